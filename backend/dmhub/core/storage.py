@@ -1,0 +1,168 @@
+"""Content-addressed blob store on a local folder.
+
+Blobs are named by the SHA-256 of their bytes. A write streams into a temporary file inside the store,
+hashing as it goes, is fsynced, and is then atomically renamed to its final name (and the directory
+fsynced), so a crash at any point never leaves a partial blob visible under a hash name. Temporary files
+left by a crash are swept by :meth:`BlobStore.sweep_temporary`.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import re
+import tempfile
+import time
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import BinaryIO
+
+CHUNK_BYTES = 1024 * 1024
+_HASH_RE = re.compile(r"^[0-9a-f]{64}$")
+
+
+class BlobNotFound(KeyError):
+    pass
+
+
+class BlobTooLarge(ValueError):
+    def __init__(self, limit: int) -> None:
+        super().__init__(f"the data is larger than the limit of {limit} bytes")
+        self.limit = limit
+
+
+@dataclass(frozen=True)
+class BlobInfo:
+    sha256: str
+    size_bytes: int
+    created: bool  # False when identical content was already stored
+
+
+def _fsync_dir(path: Path) -> None:
+    try:
+        fd = os.open(path, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
+class BlobStore:
+    def __init__(self, root: Path) -> None:
+        self.root = Path(root)
+        self.tmp_dir = self.root / "tmp"
+        self.root.mkdir(parents=True, exist_ok=True)
+        self.tmp_dir.mkdir(parents=True, exist_ok=True)
+
+    # -- naming ---------------------------------------------------------------------------------------------
+    def path_for(self, sha256: str) -> Path:
+        if not _HASH_RE.match(sha256):
+            raise BlobNotFound(sha256)
+        return self.root / sha256[:2] / sha256[2:4] / sha256
+
+    def exists(self, sha256: str) -> bool:
+        try:
+            return self.path_for(sha256).is_file()
+        except BlobNotFound:
+            return False
+
+    # -- writing --------------------------------------------------------------------------------------------
+    def temporary_file(self) -> tuple[BinaryIO, Path]:
+        """An open temporary file inside the store (same filesystem, so the final rename is atomic)."""
+        fd, name = tempfile.mkstemp(prefix="blob-", suffix=".part", dir=self.tmp_dir)
+        return os.fdopen(fd, "w+b"), Path(name)
+
+    def write_chunks(self, chunks: Iterable[bytes], *, max_bytes: int | None = None) -> BlobInfo:
+        """Store the concatenation of ``chunks`` without holding it in memory."""
+        fh, tmp = self.temporary_file()
+        digest = hashlib.sha256()
+        size = 0
+        try:
+            with fh:
+                for chunk in chunks:
+                    if not chunk:
+                        continue
+                    size += len(chunk)
+                    if max_bytes is not None and size > max_bytes:
+                        raise BlobTooLarge(max_bytes)
+                    digest.update(chunk)
+                    fh.write(chunk)
+                fh.flush()
+                os.fsync(fh.fileno())
+            return self._commit(tmp, digest.hexdigest(), size)
+        except BaseException:
+            tmp.unlink(missing_ok=True)
+            raise
+
+    def write_file(self, src: BinaryIO, *, max_bytes: int | None = None) -> BlobInfo:
+        return self.write_chunks(iter(lambda: src.read(CHUNK_BYTES), b""), max_bytes=max_bytes)
+
+    def write_bytes(self, data: bytes) -> BlobInfo:
+        return self.write_chunks([data])
+
+    def adopt(self, tmp: Path) -> BlobInfo:
+        """Hash a finished temporary file of this store (e.g. one written by h5py) and commit it."""
+        digest = hashlib.sha256()
+        size = 0
+        with open(tmp, "rb") as fh:
+            for chunk in iter(lambda: fh.read(CHUNK_BYTES), b""):
+                digest.update(chunk)
+                size += len(chunk)
+            os.fsync(fh.fileno())
+        return self._commit(tmp, digest.hexdigest(), size)
+
+    def _commit(self, tmp: Path, sha256: str, size: int) -> BlobInfo:
+        final = self.path_for(sha256)
+        if final.is_file():
+            tmp.unlink(missing_ok=True)
+            return BlobInfo(sha256, size, created=False)
+        final.parent.mkdir(parents=True, exist_ok=True)
+        os.chmod(tmp, 0o444)  # blobs are immutable
+        os.replace(tmp, final)
+        _fsync_dir(final.parent)
+        return BlobInfo(sha256, size, created=True)
+
+    # -- reading --------------------------------------------------------------------------------------------
+    def open(self, sha256: str) -> BinaryIO:
+        path = self.path_for(sha256)
+        try:
+            return open(path, "rb")
+        except FileNotFoundError as exc:
+            raise BlobNotFound(sha256) from exc
+
+    def iter_chunks(self, sha256: str, chunk_bytes: int = CHUNK_BYTES) -> Iterator[bytes]:
+        with self.open(sha256) as fh:
+            yield from iter(lambda: fh.read(chunk_bytes), b"")
+
+    def size(self, sha256: str) -> int:
+        try:
+            return self.path_for(sha256).stat().st_size
+        except FileNotFoundError as exc:
+            raise BlobNotFound(sha256) from exc
+
+    def delete(self, sha256: str) -> None:
+        """Remove a blob that no row references (used to undo a rejected upload)."""
+        self.path_for(sha256).unlink(missing_ok=True)
+
+    # -- health and housekeeping ----------------------------------------------------------------------------
+    def check_writable(self) -> None:
+        fh, tmp = self.temporary_file()
+        with fh:
+            fh.write(b"ok")
+        tmp.unlink()
+
+    def sweep_temporary(self, older_than_s: float = 3600.0) -> int:
+        """Delete temporary files left by crashed writers; returns how many were removed."""
+        now = time.time()
+        removed = 0
+        for p in self.tmp_dir.glob("*.part"):
+            try:
+                if now - p.stat().st_mtime >= older_than_s:
+                    p.unlink()
+                    removed += 1
+            except FileNotFoundError:
+                continue
+        return removed

@@ -1,0 +1,119 @@
+"""Application factory: settings, database, blob store, routers, error envelope and the built frontend."""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import AsyncIterator
+from contextlib import asynccontextmanager
+from pathlib import Path
+
+from fastapi import APIRouter, FastAPI, Request
+from fastapi.middleware.cors import CORSMiddleware
+from fastapi.routing import APIRoute
+from starlette.responses import FileResponse, Response
+from starlette.routing import Match
+from starlette.staticfiles import StaticFiles
+
+from dmhub import __version__
+from dmhub.core.config import Settings, get_settings
+from dmhub.core.db import Database
+from dmhub.core.errors import RequestContextMiddleware, install_error_handlers, problem_response
+from dmhub.core.storage import BlobStore
+from dmhub.health.router import router as health_router
+
+log = logging.getLogger("dmhub")
+
+API_PREFIX = "/api/v1"
+
+DESCRIPTION = """
+Disturbance Model Hub: suppliers upload micro-vibration test data of spacecraft devices and turn it into
+disturbance models; system engineers review them and check results against requirement envelopes;
+analysis pipelines fetch approved models. Every error is `application/problem+json` (RFC 9457).
+"""
+
+
+def operation_id(route: APIRoute) -> str:
+    """Readable operation ids for the generated client: ``<tag>_<function name>``."""
+    tag = str(route.tags[0]).replace("-", "_").replace(" ", "_") if route.tags else "api"
+    return route.name if route.name.startswith(f"{tag}_") else f"{tag}_{route.name}"
+
+
+def api_routers() -> list[APIRouter]:
+    """The routers mounted under /api/v1; each domain package adds its own here."""
+    return []
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    settings = settings or get_settings()
+    db = Database(settings.database_url)
+    blobs = BlobStore(settings.blob_path)
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        swept = blobs.sweep_temporary()
+        if swept:
+            log.info("removed temporary blob files left by an earlier crash", extra={"count": swept})
+        yield
+        db.dispose()
+
+    app = FastAPI(
+        title="Disturbance Model Hub API",
+        version=__version__,
+        description=DESCRIPTION,
+        openapi_url=f"{API_PREFIX}/openapi.json",
+        docs_url="/api/docs",
+        redoc_url=None,
+        generate_unique_id_function=operation_id,
+        lifespan=lifespan,
+    )
+    app.state.settings = settings
+    app.state.db = db
+    app.state.blobs = blobs
+
+    install_error_handlers(app)
+    if settings.allowed_origins:
+        app.add_middleware(
+            CORSMiddleware,
+            allow_origins=settings.allowed_origins,
+            allow_credentials=True,
+            allow_methods=["*"],
+            allow_headers=["*"],
+        )
+    app.add_middleware(RequestContextMiddleware)
+
+    app.include_router(health_router)
+    for router in api_routers():
+        app.include_router(router, prefix=API_PREFIX)
+
+    mount_frontend(app, settings.frontend_dist)
+    return app
+
+
+def mount_frontend(app: FastAPI, dist: Path) -> None:
+    """Serve the built single-page app at ``/``; unknown API paths stay problem+json 404s."""
+    index = dist / "index.html"
+    if (dist / "assets").is_dir():
+        app.mount("/assets", StaticFiles(directory=dist / "assets"), name="assets")
+
+    @app.get("/{path:path}", include_in_schema=False, name="frontend_page")
+    def frontend_page(path: str, request: Request) -> Response:
+        if path.startswith(("api/", "assets/")) or path in ("api", "healthz", "readyz"):
+            return problem_response(404, f"there is nothing at {request.url.path}")
+        candidate = (dist / path).resolve()
+        if path and candidate.is_file() and dist.resolve() in candidate.parents:
+            return FileResponse(candidate)
+        if not index.is_file():
+            return problem_response(
+                404, "the web interface is not built; run `make run` (or `npm run build` in frontend/)"
+            )
+        return FileResponse(index, headers={"Cache-Control": "no-cache"})
+
+
+
+def path_has_api_route(app: FastAPI, request: Request) -> bool:
+    """True when a route other than the frontend fallback matches the path (so 405, not 404, is right)."""
+    probe = {**request.scope, "method": "__probe__"}
+    return any(
+        getattr(route, "name", None) != "frontend_page" and route.matches(probe)[0] is not Match.NONE
+        for route in app.router.routes
+    )

@@ -1,0 +1,13 @@
+"""Imports every domain's ORM models so that ``Base.metadata`` is complete (for Alembic and tests)."""
+
+from __future__ import annotations
+
+import importlib
+
+# Each domain package with tables adds its models module here.
+MODEL_MODULES: tuple[str, ...] = ()
+
+
+def import_all_models() -> None:
+    for name in MODEL_MODULES:
+        importlib.import_module(name)

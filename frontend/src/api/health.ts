@@ -1,0 +1,24 @@
+import { getJson } from "./problem";
+
+export interface ReadinessCheck {
+  name: string;
+  ok: boolean;
+  detail: string;
+}
+
+export interface Readiness {
+  status: "ready" | "not ready";
+  version: string;
+  checks: ReadinessCheck[];
+}
+
+export function fetchReadiness(): Promise<Readiness> {
+  return getJson<Readiness>("/readyz");
+}
+
+/** Summarise the readiness checks for the status bar. */
+export function readinessSummary(r: Readiness): { ok: boolean; text: string } {
+  const failing = r.checks.filter((c) => !c.ok);
+  if (failing.length === 0) return { ok: true, text: `All systems ready (v${r.version})` };
+  return { ok: false, text: `Not ready: ${failing.map((c) => `${c.name} (${c.detail})`).join(", ")}` };
+}
