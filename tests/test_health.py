@@ -22,11 +22,17 @@ def test_readiness_embedded(client: TestClient) -> None:
     assert r.status_code == 200
     body = r.json()
     assert body["status"] == "ready"
-    assert {c["name"]: c["ok"] for c in body["checks"]} == {"database": True, "blob store": True, "job backend": True}
+    assert {c["name"]: c["ok"] for c in body["checks"]} == {
+        "database": True,
+        "blob store": True,
+        "job backend": True,
+    }
 
 
 def test_readiness_reports_an_unreachable_broker(settings: Settings) -> None:
-    app = create_app(settings.model_copy(update={"job_backend": "celery", "redis_url": "redis://:pw@127.0.0.1:1/0"}))
+    app = create_app(
+        settings.model_copy(update={"job_backend": "celery", "redis_url": "redis://:pw@127.0.0.1:1/0"})
+    )
     with TestClient(app) as c:
         r = c.get("/readyz")
     assert r.status_code == 503
@@ -38,7 +44,9 @@ def test_readiness_reports_an_unreachable_broker(settings: Settings) -> None:
 
 @pytest.mark.skipif(not os.environ.get("DMHUB_TEST_REDIS_URL"), reason="DMHUB_TEST_REDIS_URL not set")
 def test_readiness_with_real_redis(settings: Settings) -> None:
-    app = create_app(settings.model_copy(update={"job_backend": "celery", "redis_url": os.environ["DMHUB_TEST_REDIS_URL"]}))
+    app = create_app(
+        settings.model_copy(update={"job_backend": "celery", "redis_url": os.environ["DMHUB_TEST_REDIS_URL"]})
+    )
     with TestClient(app) as c:
         r = c.get("/readyz")
     assert r.status_code == 200, r.text

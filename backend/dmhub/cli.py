@@ -12,7 +12,9 @@ Handler = Callable[[argparse.Namespace], int]
 _EXTENSIONS: list[Callable[[argparse._SubParsersAction], None]] = []  # type: ignore[type-arg]
 
 
-def extension(fn: Callable[[argparse._SubParsersAction], None]) -> Callable[[argparse._SubParsersAction], None]:  # type: ignore[type-arg]
+def extension(
+    fn: Callable[[argparse._SubParsersAction], None],
+) -> Callable[[argparse._SubParsersAction], None]:  # type: ignore[type-arg]
     """Register a function that adds sub-commands (used by domain modules)."""
     _EXTENSIONS.append(fn)
     return fn
@@ -32,8 +34,13 @@ def cmd_serve(args: argparse.Namespace) -> int:
         upgrade(settings.database_url)
     host = args.host or settings.host
     port = args.port or settings.port
-    print(f"Disturbance Model Hub {__version__} serving on http://{host}:{port}/  (API docs: /api/docs)", flush=True)
-    uvicorn.run("dmhub.main:create_app", factory=True, host=host, port=port, log_config=None, access_log=False)
+    print(
+        f"Disturbance Model Hub {__version__} serving on http://{host}:{port}/  (API docs: /api/docs)",
+        flush=True,
+    )
+    uvicorn.run(
+        "dmhub.main:create_app", factory=True, host=host, port=port, log_config=None, access_log=False
+    )
     return 0
 
 
@@ -57,7 +64,15 @@ def cmd_worker(args: argparse.Namespace) -> int:
 
     settings = get_settings()
     app = make_celery(settings.redis_url)
-    argv = ["worker", "--loglevel", args.loglevel, "--concurrency", str(args.concurrency), "--pool", args.pool]
+    argv = [
+        "worker",
+        "--loglevel",
+        args.loglevel,
+        "--concurrency",
+        str(args.concurrency),
+        "--pool",
+        args.pool,
+    ]
     if args.hostname:
         argv += ["--hostname", args.hostname]
     app.worker_main(argv)

@@ -109,7 +109,6 @@ def mount_frontend(app: FastAPI, dist: Path) -> None:
         return FileResponse(index, headers={"Cache-Control": "no-cache"})
 
 
-
 def path_has_api_route(app: FastAPI, request: Request) -> bool:
     """True when a route other than the frontend fallback matches the path (so 405, not 404, is right)."""
     probe = {**request.scope, "method": "__probe__"}

@@ -1,7 +1,7 @@
 """baseline: the empty schema that every later revision builds on
 
 Revision ID: 0001
-Revises: 
+Revises:
 Create Date: 2026-12-13
 """
 
@@ -9,8 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-
-revision: str = '0001'
+revision: str = "0001"
 down_revision: str | None = None
 branch_labels: str | Sequence[str] | None = None
 depends_on: str | Sequence[str] | None = None

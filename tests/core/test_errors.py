@@ -91,7 +91,9 @@ def test_service_problem(app_with_probe_routes: FastAPI) -> None:
     assert body["detail"] == "version 3 is approved and cannot change"
 
 
-def test_unhandled_exception_leaks_nothing(app_with_probe_routes: FastAPI, caplog: pytest.LogCaptureFixture) -> None:
+def test_unhandled_exception_leaks_nothing(
+    app_with_probe_routes: FastAPI, caplog: pytest.LogCaptureFixture
+) -> None:
     with TestClient(app_with_probe_routes, raise_server_exceptions=False) as c:
         with caplog.at_level(logging.ERROR, logger="dmhub.http"):
             resp = c.get("/api/v1/_probe/boom", headers={"x-request-id": "req-42"})

@@ -20,7 +20,9 @@ class Settings(BaseSettings):
 
     environment: Literal["development", "test", "production"] = "development"
     var_dir: Path = Field(default=Path("var"), description="Folder for the SQLite file and blobs by default")
-    database_url: str = Field(default="", description="SQLAlchemy URL; default: SQLite file var/dmhub.sqlite3")
+    database_url: str = Field(
+        default="", description="SQLAlchemy URL; default: SQLite file var/dmhub.sqlite3"
+    )
     blob_dir: Path | None = Field(default=None, description="Blob folder; default: var/blobs")
     job_backend: Literal["embedded", "celery"] = "embedded"
     redis_url: str = "redis://127.0.0.1:6379/0"

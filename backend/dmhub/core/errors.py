@@ -134,7 +134,12 @@ def install_error_handlers(app: FastAPI) -> None:
     @app.exception_handler(ProblemError)
     async def _problem(_request: Request, exc: ProblemError) -> JSONResponse:
         return problem_response(
-            exc.status, exc.detail, title=exc.title, slug=exc.slug, errors=exc.errors, headers=exc.headers,
+            exc.status,
+            exc.detail,
+            title=exc.title,
+            slug=exc.slug,
+            errors=exc.errors,
+            headers=exc.headers,
             extra=exc.extra,
         )
 
@@ -142,7 +147,11 @@ def install_error_handlers(app: FastAPI) -> None:
     async def _validation(_request: Request, exc: RequestValidationError) -> JSONResponse:
         items = validation_items(exc)
         fields = ", ".join(".".join(str(p) for p in i["loc"]) for i in items)
-        detail = f"{len(items)} invalid field{'s' if len(items) != 1 else ''}: {fields}" if items else "invalid request"
+        detail = (
+            f"{len(items)} invalid field{'s' if len(items) != 1 else ''}: {fields}"
+            if items
+            else "invalid request"
+        )
         return problem_response(422, detail, errors=items)
 
     @app.exception_handler(StarletteHTTPException)
