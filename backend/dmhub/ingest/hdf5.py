@@ -1,0 +1,503 @@
+"""HDF5 → :class:`~dmhub.ingest.base.RecordingData`: the canonical layout and other layouts.
+
+**Canonical layout** (``dmhub.recording`` version 1; what :mod:`dmhub.ingest.canonical` writes and the
+blob store keeps)::
+
+    /                     attrs: dmhub_format = "dmhub.recording", format_version = 1,
+                                 fs_hz (float64), t0_s (float64), n_samples (int64),
+                                 metadata_json (JSON object of str/float/int)
+    /data                 float32 or float64, shape (n_channels, n_samples), chunks
+                          (n_channels, min(65536, n_samples)), values in SI units
+    /data attrs           channel_names, quantities, units (as in the source file), si_units,
+                          sensors, axes, raw_keys (UTF-8 string arrays, "" = none), scale_to_si (float64
+                          array: the factor that was applied to the source values)
+
+**Other layouts**: every numeric 1-D dataset is a raw channel (key = its path), every numeric 2-D
+dataset gives one raw channel per row or column (the shorter dimension is the channel axis; key
+``/path[i]``). Names come from a ``name`` attribute (1-D) or ``channel_names``/``names`` (2-D), else
+the dataset's base name; units from ``unit``/``units``/``unit_string``; the sample rate from
+``fs``/``fs_hz``/``sample_rate``/``sampling_rate`` (or ``dt``/``wf_increment`` as its inverse) on the
+dataset or any parent group; a 1-D dataset named ``t``/``time`` is the time column. What cannot be
+inferred is asked for through a :class:`~dmhub.ingest.base.ChannelMapping` (keys = the paths above)
+plus ``fs_hz``.
+
+Refused as ``unsafe_file``: external links, datasets stored in external raw files, virtual datasets —
+an uploaded file must not make the server read other files.
+
+Samples are read in slices of at most ``max_samples`` per channel, so memory stays at one block.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Iterator, Mapping, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass
+from typing import Any
+
+import h5py
+import numpy as np
+from numpy.typing import NDArray
+
+from .base import (
+    ChannelInfo,
+    ChannelMapping,
+    IngestError,
+    MetadataValue,
+    RawChannel,
+    RawLayout,
+    RecordingData,
+    TimeAxis,
+    infer_from_name,
+    looks_like_time,
+    resolve_layout,
+)
+from .safety import check_file
+from .units import lookup_unit
+
+CANONICAL_FORMAT = "dmhub.recording"
+CANONICAL_VERSION = 1
+MAX_RAW_CHANNELS = 4096
+_FS_ATTRS = (
+    "fs_hz",
+    "fs",
+    "sample_rate",
+    "sampling_rate",
+    "SampleRate",
+    "samplerate",
+    "sampling_frequency",
+    "Fs",
+)
+_DT_ATTRS = ("dt", "wf_increment", "sample_interval", "dt_s")
+_T0_ATTRS = ("t0_s", "t0", "wf_start_offset", "start_time_s")
+_UNIT_ATTRS = ("unit", "units", "unit_string", "Unit", "Units")
+_NAME_ATTRS = ("channel_names", "names", "channels")
+
+
+def _display(path: str | os.PathLike[str], filename: str | None) -> str:
+    return filename if filename else os.path.basename(os.fspath(path))
+
+
+def open_h5(path: str | os.PathLike[str], file: str) -> h5py.File:
+    """Open read-only, turning HDF5 library errors into ``truncated_file`` / ``corrupt_file``."""
+    try:
+        return h5py.File(path, "r")
+    except OSError as exc:
+        text = str(exc)
+        if "truncated" in text:
+            raise IngestError(
+                "truncated_file",
+                f"{file}: the HDF5 file is truncated ({text.split('(')[-1].rstrip(')')});"
+                " upload the complete file",
+                file=file,
+            ) from None
+        raise IngestError(
+            "corrupt_file",
+            f"{file}: the HDF5 file cannot be opened ({text}); check that the upload is"
+            " complete and the file is HDF5",
+            file=file,
+        ) from None
+
+
+@contextmanager
+def _read_errors(file: str, dataset: str) -> Iterator[None]:
+    """HDF5 read failures (a missing compression filter, damaged chunks) as ``corrupt_file``."""
+    try:
+        yield
+    except OSError as exc:
+        raise IngestError(
+            "corrupt_file",
+            f"{file}: dataset '{dataset}' cannot be read ({exc}); it may use a compression filter that is "
+            "not available here (use gzip or none) or be damaged",
+            file=file,
+        ) from None
+
+
+def _text(value: Any) -> str:
+    if isinstance(value, bytes):
+        return value.decode("utf-8", errors="replace")
+    if isinstance(value, np.ndarray) and value.shape == ():
+        return _text(value[()])
+    return str(value)
+
+
+def _texts(value: Any, n: int) -> list[str] | None:
+    if value is None:
+        return None
+    if isinstance(value, str | bytes):
+        return [_text(value)] * n
+    arr = np.asarray(value)
+    if arr.ndim == 0:
+        return [_text(arr[()])] * n
+    items = [_text(v) for v in arr.ravel()]
+    return items if len(items) == n else None
+
+
+def _attr(obj: h5py.HLObject, names: Sequence[str]) -> Any:
+    for name in names:
+        if name in obj.attrs:
+            return obj.attrs[name]
+    return None
+
+
+def _number(value: Any) -> float | None:
+    if value is None:
+        return None
+    try:
+        arr = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        return None
+    return float(arr.ravel()[0]) if arr.size == 1 else None
+
+
+def check_links(f: h5py.File, file: str) -> None:
+    """Refuse external links, external raw storage and virtual datasets (``unsafe_file``)."""
+    problems: list[str] = []
+
+    def visit(name: str, link: Any) -> None:
+        if isinstance(link, h5py.ExternalLink):
+            problems.append(f"'/{name}' is an external link to {link.filename!r}")
+
+    f.visititems_links(visit)
+    if problems:
+        raise IngestError(
+            "unsafe_file",
+            f"{file}: {problems[0]}; external links are refused — copy the data into the file",
+            file=file,
+        )
+
+    def visit_ds(name: str, obj: Any) -> None:
+        if isinstance(obj, h5py.Dataset):
+            if obj.external:
+                problems.append(f"dataset '/{name}' stores its data in external file(s)")
+            elif obj.is_virtual:
+                problems.append(f"dataset '/{name}' is a virtual dataset")
+
+    f.visititems(visit_ds)
+    if problems:
+        raise IngestError(
+            "unsafe_file",
+            f"{file}: {problems[0]}; such datasets are refused — store the data in the file itself",
+            file=file,
+        )
+
+
+# ----------------------------------------------------------------------------------------------------
+# canonical
+
+
+class _CanonicalSource:
+    def __init__(self, path: str | os.PathLike[str], file: str):
+        self.path = path
+        self.file = file
+
+    def iter_raw(
+        self, rows: Sequence[int], max_samples: int, start: int, stop: int
+    ) -> Iterator[NDArray[Any]]:
+        with open_h5(self.path, self.file) as f:
+            ds = f["data"]
+            all_rows = list(rows) == list(range(ds.shape[0]))
+            for s in range(start, stop, max_samples):
+                e = min(stop, s + max_samples)
+                with _read_errors(self.file, "/data"):
+                    block = ds[:, s:e]
+                yield block if all_rows else block[list(rows)]
+
+
+def is_canonical(f: h5py.File) -> bool:
+    return _text(f.attrs.get("dmhub_format", "")) == CANONICAL_FORMAT
+
+
+def _probe_canonical(path: str | os.PathLike[str], f: h5py.File, file: str) -> RawLayout:
+    def corrupt(why: str) -> IngestError:
+        return IngestError("corrupt_file", f"{file}: canonical recording is inconsistent: {why}", file=file)
+
+    version = int(np.asarray(f.attrs.get("format_version", -1)).ravel()[0])
+    if version != CANONICAL_VERSION:
+        raise IngestError(
+            "unsupported_format",
+            f"{file}: canonical recording format version {version} is not "
+            f"supported (this software reads version {CANONICAL_VERSION})",
+            file=file,
+        )
+    if "data" not in f or not isinstance(f["data"], h5py.Dataset) or f["data"].ndim != 2:
+        raise corrupt("no 2-D /data dataset")
+    ds = f["data"]
+    n_ch, n = (int(v) for v in ds.shape)
+    if ds.dtype not in (np.dtype("float32"), np.dtype("float64")):
+        raise corrupt(f"/data has dtype {ds.dtype}, expected float32 or float64")
+    try:
+        fs = float(f.attrs["fs_hz"])
+        t0 = float(f.attrs["t0_s"])
+        n_attr = int(f.attrs["n_samples"])
+        metadata = json.loads(_text(f.attrs.get("metadata_json", "{}")))
+    except (KeyError, ValueError, TypeError) as exc:
+        raise corrupt(f"root attribute missing or unreadable ({exc})") from None
+    if n_attr != n:
+        raise corrupt(f"n_samples attribute is {n_attr} but /data has {n} samples")
+    fields = {}
+    for name in ("channel_names", "quantities", "units", "si_units", "sensors", "axes", "raw_keys"):
+        values = _texts(ds.attrs.get(name), n_ch)
+        if values is None:
+            raise corrupt(f"/data attribute {name!r} is missing or does not have {n_ch} entries")
+        fields[name] = values
+    scale = np.asarray(ds.attrs.get("scale_to_si", []), dtype=np.float64)
+    if scale.shape != (n_ch,):
+        raise corrupt("/data attribute 'scale_to_si' does not have one entry per channel")
+    infos = tuple(
+        ChannelInfo(
+            name=fields["channel_names"][i],
+            quantity=fields["quantities"][i],
+            unit=fields["units"][i],
+            si_unit=fields["si_units"][i],
+            scale_to_si=float(scale[i]),
+            sensor=fields["sensors"][i] or None,
+            axis=fields["axes"][i] or None,
+            raw=fields["raw_keys"][i] or None,
+        )
+        for i in range(n_ch)
+    )
+    raws = tuple(
+        RawChannel(
+            key=info.name,
+            name=info.name,
+            unit=info.si_unit,
+            quantity=info.quantity,
+            axis=info.axis,
+            sensor=info.sensor,
+            n_samples=n,
+            dtype=str(ds.dtype),
+        )
+        for info in infos
+    )
+    meta: dict[str, MetadataValue] = {
+        str(k): v for k, v in metadata.items() if isinstance(v, str | int | float)
+    }
+    return RawLayout(
+        file=file,
+        format=str(meta.get("format", "hdf5")),
+        raw_channels=raws,
+        source=_CanonicalSource(path, file),
+        n_samples=n,
+        fs_hz=fs,
+        fs_origin=str(meta.get("fs_origin", "canonical file")),
+        t0_s=t0,
+        metadata=meta,
+        channel_infos=infos,
+    )
+
+
+# ----------------------------------------------------------------------------------------------------
+# other layouts
+
+
+@dataclass(frozen=True)
+class _Column:
+    path: str
+    index: int | None  # row (channel-major) or column (sample-major) of a 2-D dataset
+    sample_major: bool  # 2-D dataset stored (n_samples, n_channels)
+
+
+class _GenericSource:
+    def __init__(self, path: str | os.PathLike[str], file: str, columns: Sequence[_Column]):
+        self.path = path
+        self.file = file
+        self.columns = list(columns)
+
+    def iter_raw(
+        self, rows: Sequence[int], max_samples: int, start: int, stop: int
+    ) -> Iterator[NDArray[Any]]:
+        with open_h5(self.path, self.file) as f:
+            datasets = {c.path: f[c.path] for c in (self.columns[r] for r in rows)}
+            dtype = np.result_type(*[d.dtype for d in datasets.values()], np.float32)
+            for s in range(start, stop, max_samples):
+                e = min(stop, s + max_samples)
+                cache: dict[str, NDArray[Any]] = {}
+                block = np.empty((len(rows), e - s), dtype=dtype)
+                for i, r in enumerate(rows):
+                    col = self.columns[r]
+                    ds = datasets[col.path]
+                    with _read_errors(self.file, col.path):
+                        if col.index is None:
+                            block[i] = ds[s:e]
+                        elif col.sample_major:
+                            if col.path not in cache:
+                                cache[col.path] = ds[s:e, :]
+                            block[i] = cache[col.path][:, col.index]
+                        else:
+                            block[i] = ds[col.index, s:e]
+                yield block
+
+
+def _inherited(obj: h5py.HLObject, names: Sequence[str]) -> Any:
+    node: Any = obj
+    while True:
+        value = _attr(node, names)
+        if value is not None:
+            return value
+        if node.name == "/":
+            return None
+        node = node.parent
+
+
+def _channel_fs(obj: h5py.HLObject) -> float | None:
+    fs = _number(_inherited(obj, _FS_ATTRS))
+    if fs is not None:
+        return fs
+    dt = _number(_inherited(obj, _DT_ATTRS))
+    return 1.0 / dt if dt else None
+
+
+def _probe_generic(path: str | os.PathLike[str], f: h5py.File, file: str, fmt: str) -> RawLayout:
+    datasets: list[tuple[str, h5py.Dataset]] = []
+    complex_seen: list[str] = []
+
+    def visit(name: str, obj: Any) -> None:
+        if isinstance(obj, h5py.Dataset) and obj.dtype.kind in "fiu" and obj.ndim in (1, 2) and obj.size > 0:
+            datasets.append(("/" + name, obj))
+        elif isinstance(obj, h5py.Dataset) and obj.dtype.kind == "c":
+            complex_seen.append("/" + name)
+
+    f.visititems(visit)
+    if not datasets:
+        if complex_seen:
+            raise IngestError(
+                "not_time_data",
+                f"{file}: the file holds only complex datasets ({complex_seen[0]} …), "
+                "i.e. spectra or FRFs, not time series",
+                file=file,
+            )
+        raise IngestError(
+            "no_channels", f"{file}: the HDF5 file has no numeric 1-D or 2-D dataset", file=file
+        )
+
+    raws: list[RawChannel] = []
+    columns: list[_Column] = []
+    time: TimeAxis | None = None
+    for path_name, ds in datasets:
+        fs = _channel_fs(ds)
+        base = path_name.rsplit("/", 1)[-1]
+        if ds.ndim == 1:
+            unit_attr = _attr(ds, _UNIT_ATTRS)
+            unit = _text(unit_attr) if unit_attr is not None else None
+            name_attr = _attr(ds, ("name",))
+            name = _text(name_attr) if name_attr is not None else base
+            n = int(ds.shape[0])
+            if time is None and looks_like_time(name, unit):
+                first = float(ds[0])
+                last = float(ds[-1])
+                resolution = float(np.spacing(np.asarray(max(abs(first), abs(last)), dtype=ds.dtype)))
+                info = lookup_unit(unit or "s")
+                factor = info.factor if info is not None and info.quantity == "time" else 1.0
+                time = TimeAxis(
+                    index=len(raws),
+                    first_s=first * factor,
+                    last_s=last * factor,
+                    resolution_s=resolution * factor,
+                    factor=factor,
+                )
+                raws.append(
+                    RawChannel(
+                        key=path_name,
+                        name=name,
+                        unit=unit or "s",
+                        quantity="time",
+                        n_samples=n,
+                        dtype=str(ds.dtype),
+                        is_time=True,
+                    )
+                )
+                columns.append(_Column(path_name, None, False))
+                continue
+            quantity, axis, sensor = infer_from_name(name)
+            raws.append(
+                RawChannel(
+                    key=path_name,
+                    name=name,
+                    unit=unit,
+                    quantity=quantity,
+                    axis=axis,
+                    sensor=sensor,
+                    n_samples=n,
+                    dtype=str(ds.dtype),
+                    fs_hz=fs,
+                )
+            )
+            columns.append(_Column(path_name, None, False))
+        else:
+            sample_major = ds.shape[0] > ds.shape[1]
+            n_ch = int(ds.shape[1] if sample_major else ds.shape[0])
+            n = int(ds.shape[0] if sample_major else ds.shape[1])
+            names = _texts(_attr(ds, _NAME_ATTRS), n_ch)
+            units = _texts(_attr(ds, _UNIT_ATTRS), n_ch)
+            for i in range(n_ch):
+                name = names[i] if names else f"{base}[{i}]"
+                quantity, axis, sensor = infer_from_name(name)
+                raws.append(
+                    RawChannel(
+                        key=f"{path_name}[{i}]",
+                        name=name,
+                        unit=units[i] if units else None,
+                        quantity=quantity,
+                        axis=axis,
+                        sensor=sensor,
+                        n_samples=n,
+                        dtype=str(ds.dtype),
+                        fs_hz=fs,
+                    )
+                )
+                columns.append(_Column(path_name, i, sample_major))
+        if len(raws) > MAX_RAW_CHANNELS:
+            raise IngestError(
+                "too_large", f"{file}: more than {MAX_RAW_CHANNELS} raw channels; split the file", file=file
+            )
+    root_fs = _channel_fs(f)
+    t0 = _number(_attr(f, _T0_ATTRS))
+    metadata: dict[str, MetadataValue] = {}
+    for key, value in list(f.attrs.items())[:50]:
+        if isinstance(value, bytes | str):
+            metadata[f"hdf5.{key}"] = _text(value)[:200]
+        elif np.asarray(value).size == 1 and np.asarray(value).dtype.kind in "fiu":
+            number = np.asarray(value).ravel()[0]
+            metadata[f"hdf5.{key}"] = int(number) if np.asarray(value).dtype.kind in "iu" else float(number)
+    return RawLayout(
+        file=file,
+        format=fmt,
+        raw_channels=tuple(raws),
+        source=_GenericSource(path, file, columns),
+        n_samples=None,
+        fs_hz=root_fs,
+        fs_origin="a file attribute" if root_fs else "",
+        t0_s=t0,
+        time=time,
+        metadata=metadata,
+    )
+
+
+def probe(
+    path: str | os.PathLike[str], *, filename: str | None = None, max_bytes: int | None = None
+) -> RawLayout:
+    """Raw channels of an HDF5 file (canonical or other layout), after the safety checks."""
+    file = _display(path, filename)
+    check_file(path, max_bytes=max_bytes, file=file)
+    with open_h5(path, file) as f:
+        check_links(f, file)
+        if is_canonical(f):
+            return _probe_canonical(path, f, file)
+        return _probe_generic(path, f, file, "hdf5")
+
+
+def open(
+    path: str | os.PathLike[str],
+    *,
+    filename: str | None = None,
+    mapping: Sequence[ChannelMapping] | Mapping[str, ChannelMapping] | None = None,
+    fs_hz: float | None = None,
+    t0_s: float | None = None,
+    max_bytes: int | None = None,
+    max_data_bytes: int | None = None,
+) -> RecordingData:
+    """Open an HDF5 file (see the module docstring); raises :class:`IngestError`."""
+    layout = probe(path, filename=filename, max_bytes=max_bytes)
+    return resolve_layout(layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=max_data_bytes)

@@ -1,0 +1,260 @@
+"""NumPy .npz → :class:`~dmhub.ingest.base.RecordingData`.
+
+Conventions (``np.savez(path, **arrays)``):
+
+* each 1-D numeric array is a channel named after its key (``Fx=...``);
+* a 2-D array ``data`` (or any 2-D array) gives one channel per row (channels × samples; if it has more
+  rows than columns, per column), keys ``data[0]`` …, names from a string array ``channel_names`` (or
+  ``channels``/``names``) of the same count;
+* units from a string array ``units`` aligned with ``channel_names``, or per channel ``unit_<name>``
+  (0-d string array);
+* the sample rate from ``fs``/``fs_hz`` (or ``dt``), the start time from ``t0``/``t0_s``; a 1-D array
+  ``t``/``time`` is the time column.
+
+Loaded with ``allow_pickle=False``: object arrays (which would run pickle code) are refused as
+``unsafe_file``. The members' uncompressed size is checked against ``max_data_bytes`` before anything is
+decompressed (zip bombs).
+"""
+
+from __future__ import annotations
+
+import io
+import os
+import zipfile
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+
+from .base import (
+    ArraySource,
+    ChannelMapping,
+    IngestError,
+    MetadataValue,
+    RawChannel,
+    RawLayout,
+    RecordingData,
+    TimeAxis,
+    infer_from_name,
+    resolve_layout,
+)
+from .safety import check_file
+
+_FS_KEYS = ("fs", "fs_hz", "sample_rate", "sampling_rate")
+_DT_KEYS = ("dt", "dt_s")
+_T0_KEYS = ("t0", "t0_s")
+_TIME_KEYS = ("t", "time", "t_s")
+_NAME_KEYS = ("channel_names", "channels", "names")
+
+
+def _display(path: str | os.PathLike[str], filename: str | None) -> str:
+    return filename if filename else os.path.basename(os.fspath(path))
+
+
+def probe(
+    path: str | os.PathLike[str],
+    *,
+    filename: str | None = None,
+    max_bytes: int | None = None,
+    max_data_bytes: int | None = None,
+) -> RawLayout:
+    """Raw channels of an .npz file."""
+    file = _display(path, filename)
+    check_file(path, max_bytes=max_bytes, file=file)
+    try:
+        with zipfile.ZipFile(path) as zf:
+            infos = zf.infolist()
+            bad = zf.testzip()
+    except zipfile.BadZipFile as exc:
+        with io.open(path, "rb") as fh:  # noqa: UP020 - this module defines its own open()
+            starts_like_zip = fh.read(4) == b"PK\x03\x04"
+        # a ZIP's directory is at its end: a cut-off archive keeps its first header but loses the directory
+        code = "truncated_file" if starts_like_zip else "corrupt_file"
+        raise IngestError(
+            code, f"{file}: the .npz archive cannot be opened ({exc}); upload the complete file", file=file
+        ) from None
+    except (OSError, EOFError) as exc:
+        raise IngestError(
+            "truncated_file", f"{file}: the .npz archive is damaged ({exc})", file=file
+        ) from None
+    if bad is not None:
+        raise IngestError(
+            "corrupt_file", f"{file}: member {bad!r} of the .npz archive fails its CRC check", file=file
+        )
+    expanded = sum(i.file_size for i in infos)
+    if max_data_bytes is not None and expanded > 2 * max_data_bytes:
+        raise IngestError(
+            "too_large", f"{file}: the archive expands to {expanded:,} bytes, more than the limit", file=file
+        )
+    arrays: dict[str, np.ndarray[Any, Any]] = {}
+    try:
+        with np.load(path, allow_pickle=False) as content:
+            for key in content.files:
+                arrays[key] = content[key]
+    except ValueError as exc:
+        if "pickle" in str(exc).lower() or "object" in str(exc).lower():
+            raise IngestError(
+                "unsafe_file",
+                f"{file}: the archive holds object arrays, which need pickle to load and "
+                "are refused; save numeric and string arrays only",
+                file=file,
+            ) from None
+        raise IngestError(
+            "corrupt_file", f"{file}: the .npz content cannot be read ({exc})", file=file
+        ) from None
+    except (OSError, EOFError, zipfile.BadZipFile) as exc:
+        raise IngestError(
+            "corrupt_file", f"{file}: the .npz content cannot be read ({exc})", file=file
+        ) from None
+    if not arrays:
+        raise IngestError("no_channels", f"{file}: the archive holds no arrays", file=file)
+
+    def scalar(keys: Sequence[str]) -> float | None:
+        for k in keys:
+            if k in arrays and arrays[k].size == 1 and arrays[k].dtype.kind in "fiu":
+                return float(arrays[k].ravel()[0])
+        return None
+
+    fs = scalar(_FS_KEYS)
+    if fs is None:
+        dt = scalar(_DT_KEYS)
+        fs = 1.0 / dt if dt else None
+    t0 = scalar(_T0_KEYS)
+    names_list = next(
+        (
+            arrays[k].astype(str).tolist()
+            for k in _NAME_KEYS
+            if k in arrays and arrays[k].dtype.kind in "US" and arrays[k].ndim == 1
+        ),
+        None,
+    )
+    units_arr = arrays.get("units")
+    units_list = (
+        units_arr.astype(str).tolist()
+        if units_arr is not None and units_arr.dtype.kind in "US" and units_arr.ndim == 1
+        else None
+    )
+    metadata: dict[str, MetadataValue] = {}
+    raws: list[RawChannel] = []
+    columns: list[np.ndarray[Any, Any]] = []
+    time: TimeAxis | None = None
+    special = set(_FS_KEYS + _DT_KEYS + _T0_KEYS + _NAME_KEYS) | {"units"}
+    for key, arr in arrays.items():
+        if key in special or key.startswith("unit_"):
+            continue
+        if arr.dtype.kind in "US":
+            if arr.size == 1:
+                metadata[f"npz.{key}"] = str(arr.ravel()[0])[:200]
+            continue
+        if arr.dtype.kind == "c":
+            raise IngestError(
+                "not_time_data",
+                f"{file}: array '{key}' is complex (a spectrum or FRF); only real time series can be stored",
+                file=file,
+                channel=key,
+            )
+        if arr.dtype.kind not in "fiu":
+            continue
+        if arr.size == 1:
+            metadata[f"npz.{key}"] = float(arr.ravel()[0])
+            continue
+        if arr.ndim == 1:
+            unit_arr = arrays.get(f"unit_{key}")
+            unit = str(unit_arr.ravel()[0]) if unit_arr is not None and unit_arr.dtype.kind in "US" else None
+            if (
+                unit is None
+                and names_list is not None
+                and units_list is not None
+                and key in names_list
+                and len(units_list) == len(names_list)
+            ):
+                unit = units_list[names_list.index(key)]
+            if time is None and key in _TIME_KEYS:
+                resolution = (
+                    float(np.spacing(np.asarray(max(abs(arr[0]), abs(arr[-1])), dtype=arr.dtype)))
+                    if arr.dtype.kind == "f"
+                    else 1.0
+                )
+                time = TimeAxis(
+                    index=len(raws), first_s=float(arr[0]), last_s=float(arr[-1]), resolution_s=resolution
+                )
+                raws.append(
+                    RawChannel(
+                        key=key,
+                        name=key,
+                        unit="s",
+                        quantity="time",
+                        n_samples=arr.shape[0],
+                        dtype=str(arr.dtype),
+                        is_time=True,
+                    )
+                )
+                columns.append(arr)
+                continue
+            quantity, axis, sensor = infer_from_name(key)
+            raws.append(
+                RawChannel(
+                    key=key,
+                    name=key,
+                    unit=unit,
+                    quantity=quantity,
+                    axis=axis,
+                    sensor=sensor,
+                    n_samples=arr.shape[0],
+                    dtype=str(arr.dtype),
+                )
+            )
+            columns.append(arr)
+        elif arr.ndim == 2:
+            channel_major = arr.shape[0] <= arr.shape[1]
+            n_ch = arr.shape[0] if channel_major else arr.shape[1]
+            for i in range(n_ch):
+                column = np.ascontiguousarray(arr[i] if channel_major else arr[:, i])
+                name = names_list[i] if names_list is not None and len(names_list) == n_ch else f"{key}[{i}]"
+                unit = units_list[i] if units_list is not None and len(units_list) == n_ch else None
+                unit_arr = arrays.get(f"unit_{name}")
+                if unit_arr is not None and unit_arr.dtype.kind in "US":
+                    unit = str(unit_arr.ravel()[0])
+                quantity, axis, sensor = infer_from_name(name)
+                raws.append(
+                    RawChannel(
+                        key=f"{key}[{i}]",
+                        name=name,
+                        unit=unit,
+                        quantity=quantity,
+                        axis=axis,
+                        sensor=sensor,
+                        n_samples=column.shape[0],
+                        dtype=str(arr.dtype),
+                    )
+                )
+                columns.append(column)
+    if not raws:
+        raise IngestError("no_channels", f"{file}: the archive has no numeric 1-D or 2-D array", file=file)
+    return RawLayout(
+        file=file,
+        format="npz",
+        raw_channels=tuple(raws),
+        source=ArraySource(columns),
+        n_samples=None,
+        fs_hz=fs,
+        fs_origin="the fs array" if fs else "",
+        t0_s=t0,
+        time=time,
+        metadata=metadata,
+    )
+
+
+def open(
+    path: str | os.PathLike[str],
+    *,
+    filename: str | None = None,
+    mapping: Sequence[ChannelMapping] | Mapping[str, ChannelMapping] | None = None,
+    fs_hz: float | None = None,
+    t0_s: float | None = None,
+    max_bytes: int | None = None,
+    max_data_bytes: int | None = None,
+) -> RecordingData:
+    """Open an .npz archive (see the module docstring); raises :class:`IngestError`."""
+    layout = probe(path, filename=filename, max_bytes=max_bytes, max_data_bytes=max_data_bytes)
+    return resolve_layout(layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=max_data_bytes)
