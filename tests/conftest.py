@@ -93,3 +93,72 @@ def _empty_all_tables(db: Database) -> None:
         for table in reversed(Base.metadata.sorted_tables):
             s.execute(delete(table))
     db.dispose()
+
+
+# --- accounts, projects and permissions (dmhub.auth, dmhub.projects, dmhub.demo) ----------------------
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _fast_password_hashing() -> Iterator[None]:
+    """argon2id at its lowest cost in tests only; the Settings defaults keep the real cost elsewhere.
+    Set in the environment so that `dmhub` subprocesses started by tests inherit it too."""
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("DMHUB_ARGON2_TIME_COST", "1")
+        mp.setenv("DMHUB_ARGON2_MEMORY_KIB", "8")
+        mp.setenv("DMHUB_ARGON2_PARALLELISM", "1")
+        yield
+
+
+@pytest.fixture
+def demo(app: object) -> object:
+    """The demo data (``dmhub demo``) loaded into the test database: a ``DemoData`` with the project id,
+    organisation ids and one account per role (keys: site_admin, admin, reviewer, viewer, supplier_a,
+    supplier_b; ``demo.account(key).password``)."""
+    from dmhub.demo.service import load_demo
+
+    with app.state.db.session() as session:  # type: ignore[attr-defined]
+        return load_demo(session, settings=app.state.settings)  # type: ignore[attr-defined]
+
+
+@pytest.fixture
+def client_as(app: object, demo: object) -> object:
+    """``client_as("supplier_a")``: a TestClient signed in as a demo account through the real sign-in
+    (session cookie), with its ``X-CSRF-Token`` header preset (``csrf=False`` to leave it out)."""
+    from fastapi.testclient import TestClient
+
+    def make(key: str, *, csrf: bool = True) -> TestClient:
+        account = demo.account(key)  # type: ignore[attr-defined]
+        c = TestClient(app, base_url="http://127.0.0.1")  # type: ignore[arg-type]
+        r = c.post("/api/v1/auth/sign-in", json={"email": account.email, "password": account.password})
+        assert r.status_code == 200, r.text
+        if csrf:
+            c.headers["X-CSRF-Token"] = r.json()["csrf_token"]
+        return c
+
+    return make
+
+
+@pytest.fixture
+def bearer_as(app: object, demo: object) -> object:
+    """``bearer_as("reviewer", "read")``: a TestClient that authenticates with a new personal API token
+    of a demo account (``Authorization: Bearer …``), no cookie."""
+    from fastapi.testclient import TestClient
+
+    from dmhub.auth import service
+    from dmhub.auth.principal import Principal
+    from dmhub.auth.roles import TokenScope
+
+    def make(key: str, scope: str = "read-write") -> TestClient:
+        with app.state.db.session() as session:  # type: ignore[attr-defined]
+            user = service.get_user_or_raise(session, user_id=demo.user_ids[key])  # type: ignore[attr-defined]
+            _, secret = service.create_token(
+                session,
+                user=user,
+                name=f"test {scope}",
+                scope=TokenScope(scope),
+                expires_days=1,
+                actor=Principal.cli(user),
+            )
+        return TestClient(app, base_url="http://127.0.0.1", headers={"Authorization": f"Bearer {secret}"})  # type: ignore[arg-type]
+
+    return make

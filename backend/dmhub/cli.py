@@ -122,7 +122,7 @@ def _load_extensions() -> None:
         importlib.import_module(name)
 
 
-CLI_MODULES: tuple[str, ...] = ()
+CLI_MODULES: tuple[str, ...] = ("dmhub.auth.cli", "dmhub.demo.cli")
 
 if __name__ == "__main__":
     sys.exit(main())

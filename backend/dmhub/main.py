@@ -40,7 +40,13 @@ def operation_id(route: APIRoute) -> str:
 
 def api_routers() -> list[APIRouter]:
     """The routers mounted under /api/v1; each domain package adds its own here."""
-    return []
+    from dmhub.audit.router import routers as audit_routers
+    from dmhub.auth.router import routers as auth_routers
+    from dmhub.equipment.router import router as equipment_router
+    from dmhub.measurements.router import router as measurements_router
+    from dmhub.projects.router import routers as projects_routers
+
+    return [*auth_routers, *projects_routers, *audit_routers, equipment_router, measurements_router]
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:

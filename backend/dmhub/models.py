@@ -5,7 +5,13 @@ from __future__ import annotations
 import importlib
 
 # Each domain package with tables adds its models module here.
-MODEL_MODULES: tuple[str, ...] = ()
+MODEL_MODULES: tuple[str, ...] = (
+    "dmhub.auth.models",
+    "dmhub.projects.models",
+    "dmhub.audit.models",
+    "dmhub.equipment.models",
+    "dmhub.measurements.models",
+)
 
 
 def import_all_models() -> None:

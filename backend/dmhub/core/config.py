@@ -38,8 +38,52 @@ class Settings(BaseSettings):
         default=Path(__file__).resolve().parents[3] / "frontend" / "dist",
         description="Built frontend served at /",
     )
+    # Accounts and sign-in (dmhub.auth).
+    session_idle_minutes: int = Field(default=60, ge=1, description="A session ends after this idle time")
+    session_absolute_hours: int = Field(default=12, ge=1, description="... and this long after sign-in")
+    signin_max_failures: int = Field(default=5, ge=1, description="Failed sign-ins per account per window")
+    signin_max_failures_per_address: int = Field(
+        default=50, ge=1, description="Failed sign-ins per client address per window"
+    )
+    signin_window_minutes: int = Field(default=15, ge=1, description="Sliding window of the sign-in throttle")
+    # argon2id cost (pwdlib's recommended defaults); tests lower it, nothing else should.
+    argon2_time_cost: int = Field(default=3, ge=1)
+    argon2_memory_kib: int = Field(default=65536, ge=8)
+    argon2_parallelism: int = Field(default=4, ge=1)
 
-    @field_validator("allowed_origins", mode="before")
+    # Analysis jobs (dmhub.jobs). A worker holds a lease on its running job and renews it by a heartbeat;
+    # a job whose lease expired (its worker died) is re-queued, up to its kind's max_attempts.
+    job_lease_seconds: float = Field(
+        default=60.0, gt=0, description="A running job not heartbeated for this long is taken as lost"
+    )
+    job_heartbeat_seconds: float = Field(
+        default=10.0, gt=0, description="How often a worker renews the lease of its job (< the lease)"
+    )
+    job_max_attempts: int | None = Field(
+        default=None, ge=1, description="When set, overrides every job kind's max_attempts"
+    )
+    job_poll_seconds: float = Field(
+        default=2.0, gt=0, description="Idle embedded workers look for queued jobs this often"
+    )
+    job_reaper_seconds: float = Field(default=10.0, gt=0, description="How often expired leases are looked for")
+    job_requeue_seconds: float = Field(
+        default=600.0, gt=0, description="Celery: a job still queued this long is sent to the broker again"
+    )
+    job_progress_interval_seconds: float = Field(
+        default=0.5, ge=0, description="Least time between two progress writes of one job"
+    )
+    job_events_poll_seconds: float = Field(
+        default=0.5, gt=0, description="How often a progress event stream looks at its job"
+    )
+    job_shutdown_grace_seconds: float = Field(
+        default=10.0, ge=0, description="How long `dmhub serve` waits for running jobs to stop at shutdown"
+    )
+    celery_queue: str = Field(default="dmhub", min_length=1, description="Celery queue of the job tasks")
+    extra_job_modules: Annotated[list[str], NoDecode] = Field(
+        default_factory=list, description="Modules that register job kinds, besides dmhub's own"
+    )
+
+    @field_validator("allowed_origins", "extra_job_modules", mode="before")
     @classmethod
     def _split_origins(cls, v: object) -> object:
         if isinstance(v, str) and not v.strip().startswith("["):
@@ -52,6 +96,11 @@ class Settings(BaseSettings):
             self.database_url = f"sqlite:///{(self.var_dir / 'dmhub.sqlite3').as_posix()}"
         if self.blob_dir is None:
             self.blob_dir = self.var_dir / "blobs"
+        if self.job_heartbeat_seconds >= self.job_lease_seconds:
+            raise ValueError(
+                f"job_heartbeat_seconds={self.job_heartbeat_seconds} must be shorter than "
+                f"job_lease_seconds={self.job_lease_seconds} (a live worker would lose its jobs)"
+            )
         if self.environment == "production" and (
             self.secret_key.strip().lower() in PLACEHOLDER_SECRETS or len(self.secret_key) < 32
         ):

@@ -103,8 +103,15 @@ class BlobStore:
     def write_bytes(self, data: bytes) -> BlobInfo:
         return self.write_chunks([data])
 
-    def adopt(self, tmp: Path) -> BlobInfo:
-        """Hash a finished temporary file of this store (e.g. one written by h5py) and commit it."""
+    def adopt(self, tmp: Path, *, sha256: str | None = None) -> BlobInfo:
+        """Commit a finished temporary file of this store (e.g. one written by h5py) under its hash.
+
+        ``sha256`` may be passed when the caller has just hashed the same closed file, to avoid a second
+        pass over a large file."""
+        if sha256 is not None:
+            with open(tmp, "rb") as fh:
+                os.fsync(fh.fileno())
+            return self._commit(tmp, sha256, tmp.stat().st_size)
         digest = hashlib.sha256()
         size = 0
         with open(tmp, "rb") as fh:

@@ -1,0 +1,59 @@
+"""Querying the audit log. There is no route to change or delete an entry."""
+
+from __future__ import annotations
+
+import uuid
+from typing import Annotated
+
+from fastapi import APIRouter, Depends, Query
+
+from dmhub.audit import service
+from dmhub.audit.schemas import AuditEventRead, AuditFilters, AuditPage, SiteAuditFilters
+from dmhub.auth.dependencies import SiteAdminPrincipal
+from dmhub.auth.permissions import ProjectAccess, require
+from dmhub.auth.roles import Permission
+from dmhub.core.deps import SessionDep
+
+router = APIRouter(tags=["audit"])
+
+AuditReader = Annotated[ProjectAccess, Depends(require(Permission.AUDIT_READ))]
+
+
+def _page(session: SessionDep, filters: AuditFilters, project_id: uuid.UUID | None) -> AuditPage:
+    events, total = service.list_events(
+        session,
+        project_id=project_id,
+        actor_user_id=filters.actor_id,
+        action=filters.action,
+        object_type=filters.object_type,
+        object_id=filters.object_id,
+        since=filters.since,
+        until=filters.until,
+        limit=filters.limit,
+        offset=filters.offset,
+    )
+    return AuditPage(
+        items=[AuditEventRead.model_validate(e) for e in events],
+        total=total,
+        limit=filters.limit,
+        offset=filters.offset,
+    )
+
+
+@router.get("/projects/{project_id}/audit")
+def audit_list_project_events(
+    access: AuditReader, filters: Annotated[AuditFilters, Query()], session: SessionDep
+) -> AuditPage:
+    """The project's audit events, newest first (reviewers and admins)."""
+    return _page(session, filters, access.project.id)
+
+
+@router.get("/audit")
+def audit_list_events(
+    _: SiteAdminPrincipal, filters: Annotated[SiteAuditFilters, Query()], session: SessionDep
+) -> AuditPage:
+    """Every audit event, including those outside projects (sign-ins, tokens, accounts); site admins."""
+    return _page(session, filters, filters.project_id)
+
+
+routers = [router]

@@ -1,0 +1,1 @@
+"""Accounts, browser sessions, API tokens and the permission machinery every router uses (see README.md)."""

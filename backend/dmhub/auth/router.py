@@ -1,0 +1,253 @@
+"""HTTP routes: sign-in/out, the session, password change, the caller's account and tokens, and users."""
+
+from __future__ import annotations
+
+import uuid
+
+from fastapi import APIRouter, Request, Response
+
+from dmhub.auth import service
+from dmhub.auth.authentication import (
+    SESSION_COOKIE,
+    OptionalPrincipal,
+    clear_session_cookie,
+    set_session_cookie,
+)
+from dmhub.auth.dependencies import CurrentPrincipal, SessionPrincipal, SiteAdminPrincipal
+from dmhub.auth.models import ApiToken, BrowserSession
+from dmhub.auth.permissions import PUBLIC
+from dmhub.auth.principal import ClientInfo
+from dmhub.auth.roles import Role, TokenScope
+from dmhub.auth.schemas import (
+    MeRead,
+    MeUpdate,
+    MyMembership,
+    PasswordChange,
+    SessionRead,
+    SignInRequest,
+    TokenCreate,
+    TokenCreated,
+    TokenRead,
+    UserCreate,
+    UserRead,
+    UserUpdate,
+)
+from dmhub.core.config import Settings
+from dmhub.core.deps import DatabaseDep, SessionDep, SettingsDep
+from dmhub.core.errors import NotFound
+from dmhub.projects import service as projects_service
+
+auth_router = APIRouter(prefix="/auth", tags=["auth"])
+me_router = APIRouter(prefix="/me", tags=["me"])
+tokens_router = APIRouter(prefix="/me/tokens", tags=["tokens"])
+users_router = APIRouter(prefix="/users", tags=["users"])
+
+_REFUSED = {"description": "the same generic answer for an unknown account and a wrong password"}
+
+
+def _session_read(row: BrowserSession, settings: Settings) -> SessionRead:
+    return SessionRead(
+        user=UserRead.model_validate(row.user),
+        csrf_token=row.csrf_token,
+        created_at=row.created_at,
+        expires_at=row.expires_at,
+        idle_expires_at=service.idle_expiry(row, settings),
+    )
+
+
+def _token_read(token: ApiToken) -> TokenRead:
+    return TokenRead(
+        id=token.id,
+        name=token.name,
+        scope=TokenScope(token.scope),
+        prefix=token.prefix,
+        created_at=token.created_at,
+        expires_at=token.expires_at,
+        last_used_at=token.last_used_at,
+        revoked_at=token.revoked_at,
+        status=service.token_status(token),
+    )
+
+
+# --- sign-in, sign-out, session, password ------------------------------------------------------------
+
+
+@auth_router.post(
+    "/sign-in",
+    dependencies=[PUBLIC],
+    responses={401: _REFUSED, 429: {"description": "too many failed attempts; see Retry-After"}},
+)
+def auth_sign_in(
+    body: SignInRequest,
+    request: Request,
+    response: Response,
+    session: SessionDep,
+    database: DatabaseDep,
+    settings: SettingsDep,
+) -> SessionRead:
+    """Open a browser session: sets the HttpOnly session cookie and returns the CSRF token to send as
+    ``X-CSRF-Token`` on state-changing requests."""
+    row, secret = service.sign_in(
+        session,
+        database=database,
+        email=body.email,
+        password=body.password.get_secret_value(),
+        client=ClientInfo.from_request(request),
+        settings=settings,
+        previous_secret=request.cookies.get(SESSION_COOKIE),
+    )
+    set_session_cookie(response, secret, settings)
+    return _session_read(row, settings)
+
+
+@auth_router.post("/sign-out", status_code=204, dependencies=[PUBLIC])
+def auth_sign_out(
+    principal: OptionalPrincipal, response: Response, session: SessionDep, settings: SettingsDep
+) -> None:
+    """End the browser session (if any) and clear its cookie."""
+    if principal is not None and principal.method == "session":
+        service.sign_out(session, principal=principal)
+    clear_session_cookie(response, settings)
+
+
+@auth_router.get("/session")
+def auth_read_session(principal: SessionPrincipal, session: SessionDep, settings: SettingsDep) -> SessionRead:
+    """The current browser session, with its CSRF token and expiry times."""
+    row = session.get(BrowserSession, principal.session_id)
+    if row is None:  # ended by a concurrent request
+        raise NotFound("session")
+    return _session_read(row, settings)
+
+
+@auth_router.post("/password", status_code=204, responses={403: {"description": "wrong current password"}})
+def auth_change_password(
+    body: PasswordChange,
+    principal: SessionPrincipal,
+    session: SessionDep,
+    database: DatabaseDep,
+    settings: SettingsDep,
+) -> None:
+    """Change the password (re-authenticating with the current one); every other session ends."""
+    service.change_password(
+        session,
+        database=database,
+        principal=principal,
+        current_password=body.current_password.get_secret_value(),
+        new_password=body.new_password.get_secret_value(),
+        settings=settings,
+    )
+
+
+# --- the caller's account ----------------------------------------------------------------------------
+
+
+@me_router.get("")
+def me_read(principal: CurrentPrincipal, session: SessionDep) -> MeRead:
+    """The caller's account and project memberships."""
+    memberships = [
+        MyMembership(
+            project_id=m.project_id,
+            project_name=m.project.name,
+            role=Role(m.role),
+            organisation_id=m.organisation_id,
+            organisation_name=m.organisation.name if m.organisation else None,
+        )
+        for m in projects_service.memberships_of_user(session, user_id=principal.user.id)
+    ]
+    return MeRead(**UserRead.model_validate(principal.user).model_dump(), memberships=memberships)
+
+
+@me_router.patch("")
+def me_update(
+    body: MeUpdate, principal: CurrentPrincipal, session: SessionDep, settings: SettingsDep
+) -> UserRead:
+    """Change the caller's display name."""
+    user = service.update_user(
+        session, user=principal.user, settings=settings, actor=principal, display_name=body.display_name
+    )
+    return UserRead.model_validate(user)
+
+
+# --- personal API tokens -----------------------------------------------------------------------------
+
+
+@tokens_router.get("")
+def tokens_list(principal: CurrentPrincipal, session: SessionDep) -> list[TokenRead]:
+    """The caller's tokens, newest first (never their secrets)."""
+    return [_token_read(t) for t in service.list_tokens(session, user_id=principal.user.id)]
+
+
+@tokens_router.post("", status_code=201)
+def tokens_create(body: TokenCreate, principal: SessionPrincipal, session: SessionDep) -> TokenCreated:
+    """Create a token. The secret is in this response only; it is stored as a hash and cannot be shown
+    again. Needs a browser session (a token cannot mint tokens)."""
+    token, secret = service.create_token(
+        session,
+        user=principal.user,
+        name=body.name,
+        scope=body.scope,
+        expires_days=body.expires_days,
+        actor=principal,
+    )
+    return TokenCreated(**_token_read(token).model_dump(), secret=secret)
+
+
+@tokens_router.delete("/{token_id}", status_code=204)
+def tokens_revoke(token_id: uuid.UUID, principal: CurrentPrincipal, session: SessionDep) -> None:
+    """Revoke one of the caller's tokens (idempotent); it is refused from now on."""
+    token = service.get_token_or_raise(session, token_id=token_id, user_id=principal.user.id)
+    service.revoke_token(session, token=token, actor=principal)
+
+
+# --- users (site administrators) ---------------------------------------------------------------------
+
+
+@users_router.get("")
+def users_list(_: SiteAdminPrincipal, session: SessionDep) -> list[UserRead]:
+    return [UserRead.model_validate(u) for u in service.list_users(session)]
+
+
+@users_router.post("", status_code=201)
+def users_create(
+    body: UserCreate, principal: SiteAdminPrincipal, session: SessionDep, settings: SettingsDep
+) -> UserRead:
+    user = service.create_user(
+        session,
+        email=body.email,
+        display_name=body.display_name,
+        password=body.password.get_secret_value() if body.password else None,
+        is_site_admin=body.is_site_admin,
+        settings=settings,
+        actor=principal,
+    )
+    return UserRead.model_validate(user)
+
+
+@users_router.get("/{user_id}")
+def users_get(user_id: uuid.UUID, _: SiteAdminPrincipal, session: SessionDep) -> UserRead:
+    return UserRead.model_validate(service.get_user_or_raise(session, user_id=user_id))
+
+
+@users_router.patch("/{user_id}")
+def users_update(
+    user_id: uuid.UUID,
+    body: UserUpdate,
+    principal: SiteAdminPrincipal,
+    session: SessionDep,
+    settings: SettingsDep,
+) -> UserRead:
+    """Rename, promote, deactivate or set a new password; the last two end the account's sessions."""
+    user = service.update_user(
+        session,
+        user=service.get_user_or_raise(session, user_id=user_id),
+        settings=settings,
+        actor=principal,
+        display_name=body.display_name,
+        is_site_admin=body.is_site_admin,
+        is_active=body.is_active,
+        password=body.password.get_secret_value() if body.password else None,
+    )
+    return UserRead.model_validate(user)
+
+
+routers = [auth_router, me_router, tokens_router, users_router]

@@ -1,0 +1,1 @@
+"""The demo project, organisations and one user per role (``dmhub demo``)."""

@@ -1,0 +1,50 @@
+"""``dmhub demo``: load the demo data (idempotent) and print the demo logins."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from dmhub.cli import extension
+
+
+def cmd_demo(args: argparse.Namespace) -> int:
+    from dmhub.core.config import get_settings
+    from dmhub.core.db import Database
+    from dmhub.demo.service import DEMO_PROJECT, load_demo, logins_table
+    from dmhub.demo.wheel_campaign import load_demo_campaign
+
+    settings = get_settings()
+    if settings.environment == "production" and not args.force:
+        print(
+            "refusing to create demo accounts with published passwords in production "
+            "(use --force if you mean it)",
+            file=sys.stderr,
+        )
+        return 2
+    db = Database(settings.database_url)
+    try:
+        with db.session() as session:
+            data = load_demo(session, settings=settings)
+            campaign = load_demo_campaign(
+                session,
+                settings=settings,
+                project_id=data.project_id,
+                organisation_id=data.organisation_ids["supplier_a"],
+                actor_id=data.user_ids["supplier_a"],
+            )
+    finally:
+        db.dispose()
+    state = f"{data.changes} change(s)" if data.changes else "already complete"
+    wheel = "loaded" if campaign.created else "already there"
+    print(f"Demo project {DEMO_PROJECT!r} ({state}); demo wheel campaign {wheel} ({len(campaign.run_ids)} runs).")
+    print("Demo logins:")
+    print(logins_table(data))
+    return 0
+
+
+@extension
+def add_demo_command(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    p = sub.add_parser("demo", help="load the demo project, accounts and wheel campaign (idempotent) and print the logins")
+    p.add_argument("--force", action="store_true", help="also in production (demo passwords are public!)")
+    p.set_defaults(handler=cmd_demo)

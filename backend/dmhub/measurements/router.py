@@ -1,0 +1,392 @@
+"""HTTP routes of campaigns, runs, uploads and recordings."""
+
+from __future__ import annotations
+
+import json
+from typing import Annotated
+
+from fastapi import APIRouter, Body, Header, Query, Request
+from fastapi.concurrency import run_in_threadpool
+from starlette.responses import FileResponse, JSONResponse, Response
+
+from dmhub.audit import service as audit
+from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
+from dmhub.core.errors import ProblemError, problem_response
+from dmhub.equipment.dependencies import EditableEquipment, ReadableEquipment
+from dmhub.measurements import schemas, service
+from dmhub.measurements.dependencies import (
+    EditableCampaign,
+    EditableRun,
+    EditableUpload,
+    MeasurementReader,
+    MeasurementWriter,
+    ReadableCampaign,
+    ReadableRecording,
+    ReadableRun,
+    ReadableUpload,
+)
+from dmhub.measurements.interface import InterfaceRequest, derive_interface_recording
+from dmhub.measurements.models import Recording, Upload
+
+router = APIRouter(prefix="/projects/{project_id}", tags=["measurements"])
+
+
+# -- campaigns ------------------------------------------------------------------------------------------------
+
+
+@router.get("/equipment/{equipment_id}/campaigns")
+def campaigns_list(
+    equipment: ReadableEquipment, _: MeasurementReader, session: SessionDep
+) -> list[schemas.CampaignRead]:
+    return [service.campaign_read(c) for c in service.list_campaigns(session=session, equipment=equipment)]
+
+
+@router.post("/equipment/{equipment_id}/campaigns", status_code=201)
+def campaigns_create(
+    body: schemas.CampaignCreate, equipment: EditableEquipment, access: MeasurementWriter, session: SessionDep
+) -> schemas.CampaignRead:
+    campaign = service.create_campaign(session=session, equipment=equipment, data=body)
+    audit.record(session, access.principal, "campaign.created", campaign, project_id=equipment.project_id)
+    return service.campaign_read(campaign)
+
+
+@router.get("/campaigns/{campaign_id}")
+def campaigns_get(found: ReadableCampaign) -> schemas.CampaignRead:
+    return service.campaign_read(found[0])
+
+
+@router.patch("/campaigns/{campaign_id}")
+def campaigns_update(
+    body: schemas.CampaignUpdate, found: EditableCampaign, access: MeasurementWriter, session: SessionDep
+) -> schemas.CampaignRead:
+    campaign = service.update_campaign(session=session, campaign=found[0], data=body)
+    audit.record(session, access.principal, "campaign.updated", campaign, project_id=access.project.id)
+    return service.campaign_read(campaign)
+
+
+# -- runs -----------------------------------------------------------------------------------------------------
+
+
+@router.get("/campaigns/{campaign_id}/runs")
+def runs_list(found: ReadableCampaign, session: SessionDep) -> list[schemas.RunRead]:
+    return [service.run_read(r) for r in service.list_runs(session=session, campaign=found[0])]
+
+
+@router.post("/campaigns/{campaign_id}/runs", status_code=201)
+def runs_create(
+    body: schemas.RunCreate, found: EditableCampaign, access: MeasurementWriter, session: SessionDep
+) -> schemas.RunRead:
+    run = service.create_run(session=session, campaign=found[0], data=body)
+    audit.record(session, access.principal, "run.created", run, project_id=access.project.id)
+    return service.run_read(run)
+
+
+@router.get("/runs/{run_id}")
+def runs_get(found: ReadableRun) -> schemas.RunRead:
+    return service.run_read(found[0])
+
+
+@router.patch("/runs/{run_id}")
+def runs_update(
+    body: schemas.RunUpdate, found: EditableRun, access: MeasurementWriter, session: SessionDep
+) -> schemas.RunRead:
+    run = service.update_run(session=session, campaign=found[1], run=found[0], data=body)
+    audit.record(session, access.principal, "run.updated", run, project_id=access.project.id)
+    return service.run_read(run)
+
+
+# -- uploads --------------------------------------------------------------------------------------------------
+
+
+class UploadCreate(schemas.BaseModel):
+    filename: str = schemas.Field(min_length=1, max_length=1000)
+    size_bytes: int | None = schemas.Field(default=None, ge=0, description="total size, if known (checked)")
+
+
+def _upload_read(u: Upload) -> schemas.UploadRead:
+    return schemas.UploadRead.model_validate(u)
+
+
+@router.post("/runs/{run_id}/uploads", status_code=201)
+def uploads_create(
+    body: UploadCreate,
+    found: EditableRun,
+    access: MeasurementWriter,
+    session: SessionDep,
+    blobs: BlobStoreDep,
+    settings: SettingsDep,
+) -> schemas.UploadRead:
+    """Start a (resumable) upload: send the bytes with ``PUT …/uploads/{id}/content``, then ingest."""
+    upload = service.create_upload(
+        session=session,
+        blobs=blobs,
+        run=found[0],
+        filename=body.filename,
+        size_bytes=body.size_bytes,
+        max_bytes=settings.max_upload_bytes,
+        actor_id=access.principal.user.id,
+    )
+    return _upload_read(upload)
+
+
+@router.get("/uploads/{upload_id}")
+def uploads_get(upload: ReadableUpload) -> schemas.UploadRead:
+    """State of an upload; ``received_bytes`` tells a client where to resume."""
+    return _upload_read(upload)
+
+
+@router.put(
+    "/uploads/{upload_id}/content",
+    openapi_extra={
+        "requestBody": {
+            "content": {"application/octet-stream": {"schema": {"type": "string", "format": "binary"}}}
+        }
+    },
+)
+async def uploads_append(
+    request: Request,
+    upload: EditableUpload,
+    settings: SettingsDep,
+    upload_offset: Annotated[int, Header(ge=0, description="byte offset of this part (resume)")] = 0,
+) -> schemas.UploadRead:
+    """Stream (part of) the file's bytes as the raw request body, starting at ``Upload-Offset``."""
+    await service.append_upload(
+        upload=upload, offset=upload_offset, chunks=request.stream(), max_bytes=settings.max_upload_bytes
+    )
+    return _upload_read(upload)
+
+
+@router.delete("/uploads/{upload_id}", status_code=204)
+def uploads_delete(upload: EditableUpload, session: SessionDep) -> Response:
+    """Abandon an upload that was not ingested; its staged bytes are deleted."""
+    if upload.state == "ingested":
+        raise ProblemError(409, "this upload was ingested; its recording is immutable")
+    service.discard_upload(session=session, upload=upload)
+    return Response(status_code=204)
+
+
+def _ingest_response(
+    outcome: service.IngestOutcome, upload: Upload, recording_status: int = 201
+) -> JSONResponse | schemas.RecordingRead:
+    if outcome.problem is not None:
+        p = outcome.problem
+        extra = dict(p.extra)
+        if upload.state == "needs_mapping":
+            extra["upload_id"] = str(upload.id)
+        return problem_response(p.status, p.detail, title=p.title, slug=p.slug, errors=p.errors, extra=extra)
+    assert outcome.recording is not None
+    return JSONResponse(
+        json.loads(service.recording_read(outcome.recording).model_dump_json()), status_code=recording_status
+    )
+
+
+@router.post(
+    "/uploads/{upload_id}/ingest",
+    status_code=201,
+    response_model=schemas.RecordingRead,
+    responses={
+        409: {"description": "duplicate content"},
+        422: {"description": "the file was rejected or needs a mapping"},
+    },
+)
+def uploads_ingest(
+    upload: EditableUpload,
+    access: MeasurementWriter,
+    session: SessionDep,
+    blobs: BlobStoreDep,
+    settings: SettingsDep,
+    body: Annotated[schemas.IngestOptions | None, Body()] = None,
+) -> Response:
+    """Validate the uploaded file and store it as an immutable recording.
+
+    A file that does not describe its channels leaves the upload waiting (``needs_mapping``, 422 with the
+    raw channels); post again with a ``mapping``. A rejected file is deleted: nothing of it remains.
+    """
+    from dmhub.measurements.dependencies import visible_run
+
+    found = visible_run(session, upload.run_id, access)
+    assert found is not None  # the path check saw it
+    run, _campaign, equipment = found
+    outcome = service.ingest_upload(
+        session=session,
+        blobs=blobs,
+        equipment=equipment,
+        run=run,
+        upload=upload,
+        options=body or schemas.IngestOptions(),
+        max_bytes=settings.max_upload_bytes,
+        actor_id=access.principal.user.id,
+    )
+    _audit_ingest(session, access, outcome, upload)
+    return _ingest_response(outcome, upload)
+
+
+def _audit_ingest(session, access, outcome: service.IngestOutcome, upload: Upload) -> None:  # type: ignore[no-untyped-def]
+    if outcome.recording is not None:
+        audit.record(
+            session,
+            access.principal,
+            "recording.uploaded",
+            outcome.recording,
+            project_id=access.project.id,
+            details={"filename": upload.filename, "sha256": outcome.recording.original_sha256},
+        )
+
+
+# -- recordings -----------------------------------------------------------------------------------------------
+
+
+@router.get("/runs/{run_id}/recordings")
+def recordings_list(found: ReadableRun, session: SessionDep) -> list[schemas.RecordingRead]:
+    return [service.recording_read(r) for r in service.list_recordings(session=session, run=found[0])]
+
+
+@router.post(
+    "/runs/{run_id}/recordings",
+    status_code=201,
+    response_model=schemas.RecordingRead,
+    openapi_extra={
+        "requestBody": {
+            "content": {"application/octet-stream": {"schema": {"type": "string", "format": "binary"}}}
+        }
+    },
+)
+async def recordings_upload(
+    request: Request,
+    found: EditableRun,
+    access: MeasurementWriter,
+    session: SessionDep,
+    blobs: BlobStoreDep,
+    settings: SettingsDep,
+    filename: Annotated[
+        str, Query(min_length=1, max_length=1000, description="the file's name (its format)")
+    ],
+    fs_hz: Annotated[
+        float | None, Query(gt=0, description="sample rate when the file does not state it")
+    ] = None,
+) -> Response:
+    """Upload a whole file as the raw request body and ingest it in one request.
+
+    For large files or flaky connections use the resumable ``…/uploads`` flow; when the file needs a
+    channel mapping, the 422 answer carries the ``upload_id`` to post the mapping to.
+    """
+    run, _campaign, equipment = found
+    length = request.headers.get("content-length")
+    upload = service.create_upload(
+        session=session,
+        blobs=blobs,
+        run=run,
+        filename=filename,
+        size_bytes=int(length) if length and length.isdigit() else None,
+        max_bytes=settings.max_upload_bytes,
+        actor_id=access.principal.user.id,
+    )
+    try:
+        await service.append_upload(
+            upload=upload, offset=0, chunks=request.stream(), max_bytes=settings.max_upload_bytes
+        )
+    except BaseException:
+        service.discard_upload(session=session, upload=upload)
+        raise
+    outcome = await run_in_threadpool(
+        service.ingest_upload,
+        session=session,
+        blobs=blobs,
+        equipment=equipment,
+        run=run,
+        upload=upload,
+        options=schemas.IngestOptions(fs_hz=fs_hz),
+        max_bytes=settings.max_upload_bytes,
+        actor_id=access.principal.user.id,
+    )
+    _audit_ingest(session, access, outcome, upload)
+    return _ingest_response(outcome, upload)
+
+
+@router.get("/recordings/{recording_id}")
+def recordings_get(recording: ReadableRecording) -> schemas.RecordingRead:
+    return service.recording_read(recording)
+
+
+def _download(blobs: BlobStoreDep, sha256: str, filename: str, media_type: str) -> FileResponse:
+    return FileResponse(
+        blobs.path_for(sha256),
+        media_type=media_type,
+        filename=filename,
+        headers={"ETag": f'"{sha256}"', "Cache-Control": "private, max-age=31536000, immutable"},
+    )
+
+
+@router.get("/recordings/{recording_id}/original", response_class=FileResponse)
+def recordings_download_original(recording: ReadableRecording, blobs: BlobStoreDep) -> FileResponse:
+    """The file exactly as it was uploaded."""
+    if recording.original_sha256 is None:
+        raise ProblemError(404, "this recording was derived by the system; it has no uploaded original")
+    return _download(
+        blobs, recording.original_sha256, recording.original_filename, "application/octet-stream"
+    )
+
+
+@router.get("/recordings/{recording_id}/canonical", response_class=FileResponse)
+def recordings_download_canonical(recording: ReadableRecording, blobs: BlobStoreDep) -> FileResponse:
+    """The canonical HDF5 (``dmhub.recording`` layout, SI units)."""
+    stem = recording.original_filename.rsplit(".", 1)[0]
+    return _download(blobs, recording.content_sha256, f"{stem}.dmhub.h5", "application/x-hdf5")
+
+
+@router.get("/recordings/{recording_id}/preview")
+def recordings_preview(
+    recording: ReadableRecording,
+    blobs: BlobStoreDep,
+    t_start: Annotated[float | None, Query(description="window start [s]")] = None,
+    t_end: Annotated[float | None, Query(description="window end [s]")] = None,
+    channels: Annotated[list[str] | None, Query(description="channel names (default: all)")] = None,
+    max_points: Annotated[
+        int, Query(ge=2, le=20000, description="at most this many points per channel")
+    ] = 2000,
+) -> schemas.PreviewRead:
+    """A time window decimated on the server to min/max envelopes (at most ``max_points`` per channel)."""
+    return service.preview(
+        recording=recording,
+        blobs=blobs,
+        t_start=t_start,
+        t_end=t_end,
+        channels=channels,
+        max_points=max_points,
+    )
+
+
+__all__ = ["Recording", "router"]
+
+
+@router.post("/recordings/{recording_id}/interface", status_code=201)
+def recordings_derive_interface(
+    body: InterfaceRequest,
+    recording: ReadableRecording,
+    access: MeasurementWriter,
+    session: SessionDep,
+    blobs: BlobStoreDep,
+) -> schemas.RecordingRead:
+    """Compute the 6 interface components from sensor channels (eqs. 7.2.1.1-1/-3 or N sensors) and store
+    them as a new recording with its provenance."""
+    from dmhub.measurements.dependencies import visible_run
+
+    found = visible_run(session, recording.run_id, access)
+    assert found is not None
+    derived = derive_interface_recording(
+        session=session,
+        blobs=blobs,
+        source=recording,
+        campaign=found[1],
+        request=body,
+        actor_id=access.principal.user.id,
+    )
+    audit.record(
+        session,
+        access.principal,
+        "recording.derived",
+        derived,
+        project_id=access.project.id,
+        details={"from": str(recording.id), "method": body.method},
+    )
+    return service.recording_read(derived)

@@ -1,0 +1,263 @@
+"""Test campaigns, measurement runs and recordings (DOMAIN.md §4, §7.3)."""
+
+from __future__ import annotations
+
+import datetime as dt
+import math
+import uuid
+from datetime import datetime
+from typing import Annotated, Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from dmhub.equipment.schemas import RPM_TO_RAD_S
+
+Method = Literal[
+    "dynamometer_6axis",  # Kistler table / 6-axis force plate (§7.2.1.1)
+    "force_links",  # N three-axis force links (cryocooler plates, paddle rig)
+    "spring_table",  # spring-suspended table (§7.2.2.1)
+    "air_bearing_1d",
+    "air_bearing_2d",  # air-bearing table (§7.2.2.2)
+    "cross_spring_table",
+    "tach_period",  # tachometer pulse periods (§10.1.3.3)
+    "torque_ripple_meter",  # §10.1.3.4
+]
+
+Vector3 = Annotated[list[float], Field(min_length=3, max_length=3)]
+
+
+class Sensitivity(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    sensor: str = Field(min_length=1, max_length=50, description="sensor name, e.g. S1")
+    axis: Literal["x", "y", "z"]
+    value: float = Field(gt=0)
+    unit: Literal["pC/N", "mV/N", "V/N", "pC/(N m)", "mV/(N m)"]
+
+
+class KistlerGeometry(BaseModel):
+    """Four 3-component sensors at (±a, ±b), sensor plane h below the table top, jig thickness d
+    (eq. 7.2.1.1-1)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    a_m: float = Field(gt=0)
+    b_m: float = Field(gt=0)
+    h_m: float = Field(ge=0)
+    d_m: float = Field(ge=0)
+
+
+class CampaignSetup(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    dynamometer_type: str = Field(default="", max_length=100, description="e.g. Kistler 9253B")
+    sensor_count: int | None = Field(default=None, ge=1, le=64)
+    sensor_positions_m: list[Vector3] | None = Field(
+        default=None, description="sensor positions r_i [m] from the interface reference point"
+    )
+    geometry: KistlerGeometry | None = None
+    sensitivities: list[Sensitivity] = Field(default_factory=list)
+    amplifier_gain_mv_per_pc: float | None = Field(default=None, gt=0)
+    lowpass_hz: float | None = Field(default=None, gt=0)
+    mounting: str = Field(default="", max_length=100, description="e.g. SAH / SAV on the air table")
+    jig: str = Field(default="", max_length=400)
+
+    @model_validator(mode="after")
+    def _positions(self) -> CampaignSetup:
+        positions, count = self.sensor_positions_m, self.sensor_count
+        if positions is not None and count is not None and len(positions) != count:
+            raise ValueError(f"sensor_positions_m has {len(positions)} entries but sensor_count is {count}")
+        for p in self.sensor_positions_m or []:
+            if not all(math.isfinite(v) for v in p):
+                raise ValueError("sensor_positions_m must be finite")
+        return self
+
+
+class CampaignBase(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    name: str = Field(min_length=1, max_length=200)
+    date: dt.date
+    facility: str = Field(default="", max_length=200)
+    method: Method
+    setup: CampaignSetup = Field(default_factory=CampaignSetup)
+    notes: str = Field(default="", max_length=10000)
+
+
+class CampaignCreate(CampaignBase):
+    pass
+
+
+class CampaignUpdate(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    name: str | None = Field(default=None, min_length=1, max_length=200)
+    date: dt.date | None = None
+    facility: str | None = Field(default=None, max_length=200)
+    method: Method | None = None
+    setup: CampaignSetup | None = None
+    notes: str | None = Field(default=None, max_length=10000)
+
+
+class CampaignRead(CampaignBase):
+    model_config = ConfigDict(extra="forbid", from_attributes=True)
+
+    id: uuid.UUID
+    equipment_id: uuid.UUID
+    created_at: datetime
+    updated_at: datetime
+
+
+Mode = Literal["constant_speed", "slew", "clock", "hold", "coast_down", "run_up", "operating", "off"]
+
+
+class OperatingCondition(BaseModel):
+    """What the device was doing. Speeds in rpm at the API, rad/s inside."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    speed_rpm: float | None = Field(
+        default=None, description="constant speed [rpm]; sign gives the direction"
+    )
+    direction: Literal["cw", "ccw"] | None = None
+    mode: Mode = "operating"
+    pulse_width_ms: float | None = Field(default=None, gt=0)
+    pulse_rate_hz: float | None = Field(default=None, gt=0)
+    drive_power_w: float | None = Field(default=None, ge=0)
+    temperature_c: float | None = Field(default=None, ge=-273.15)
+    environment_phase: Literal["initial", "after_environmental_test"] = "initial"
+
+    @property
+    def speed_rad_s(self) -> float | None:
+        return None if self.speed_rpm is None else self.speed_rpm * RPM_TO_RAD_S
+
+
+class Acquisition(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    fs_hz: float | None = Field(default=None, gt=0)
+    duration_s: float | None = Field(default=None, gt=0)
+    lowpass_hz: float | None = Field(default=None, gt=0)
+    highpass_hz: float | None = Field(default=None, ge=0)
+
+
+class RunBase(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    name: str = Field(min_length=1, max_length=200)
+    role: Literal["operating", "background"] = "operating"
+    condition: OperatingCondition = Field(default_factory=OperatingCondition)
+    acquisition: Acquisition = Field(default_factory=Acquisition)
+    background_before_id: uuid.UUID | None = Field(default=None, description="background run recorded before")
+    background_after_id: uuid.UUID | None = Field(default=None, description="background run recorded after")
+    notes: str = Field(default="", max_length=10000)
+
+
+class RunCreate(RunBase):
+    pass
+
+
+class RunUpdate(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    name: str | None = Field(default=None, min_length=1, max_length=200)
+    condition: OperatingCondition | None = None
+    acquisition: Acquisition | None = None
+    background_before_id: uuid.UUID | None = None
+    background_after_id: uuid.UUID | None = None
+    notes: str | None = Field(default=None, max_length=10000)
+
+
+class RunRead(RunBase):
+    model_config = ConfigDict(extra="forbid", from_attributes=True)
+
+    id: uuid.UUID
+    campaign_id: uuid.UUID
+    created_at: datetime
+
+
+class ChannelRead(BaseModel):
+    model_config = ConfigDict(from_attributes=True)
+
+    index: int
+    name: str
+    quantity: str
+    unit: str = Field(description="SI unit the samples are stored in")
+    original_unit: str = Field(description="unit in the uploaded file")
+    scale_to_si: float
+    sensor: str | None
+    axis: str | None
+
+
+class RecordingRead(BaseModel):
+    model_config = ConfigDict(from_attributes=True)
+
+    id: uuid.UUID
+    run_id: uuid.UUID
+    kind: Literal["uploaded", "interface"]
+    original_filename: str
+    source_format: str
+    fs_hz: float
+    n_samples: int
+    duration_s: float
+    t0_s: float
+    content_sha256: str = Field(description="SHA-256 of the canonical HDF5 blob")
+    original_sha256: str | None = Field(description="SHA-256 of the uploaded file")
+    size_bytes: int
+    channels: list[ChannelRead]
+    metadata: dict[str, Any] = Field(validation_alias="source_metadata")
+    provenance: dict[str, Any]
+    created_at: datetime
+
+
+class ChannelMappingIn(BaseModel):
+    """How one raw channel of the file is to be stored (the mapping step)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    key: str = Field(description="the raw channel's key as reported by the upload inspection")
+    name: str | None = Field(default=None, max_length=128)
+    quantity: str | None = None
+    unit: str | None = None
+    axis: Literal["x", "y", "z", "rx", "ry", "rz"] | None = None
+    sensor: str | None = Field(default=None, max_length=50)
+    skip: bool = False
+
+
+class IngestOptions(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    fs_hz: float | None = Field(default=None, gt=0, description="sample rate when the file does not state it")
+    mapping: list[ChannelMappingIn] | None = None
+
+
+class UploadRead(BaseModel):
+    model_config = ConfigDict(from_attributes=True)
+
+    id: uuid.UUID
+    run_id: uuid.UUID
+    filename: str
+    size_bytes: int | None
+    received_bytes: int
+    state: Literal["receiving", "needs_mapping", "ingested", "failed"]
+    inspection: dict[str, Any] | None
+    recording_id: uuid.UUID | None
+    created_at: datetime
+
+
+class PreviewChannel(BaseModel):
+    name: str
+    unit: str
+    time_s: list[float]
+    values: list[float]
+
+
+class PreviewRead(BaseModel):
+    """Min/max envelope of a time window: each bucket of ``bucket_samples`` samples contributes its
+    minimum and maximum, in time order, so no peak is lost."""
+
+    recording_id: uuid.UUID
+    t_start_s: float
+    t_end_s: float
+    bucket_samples: int
+    channels: list[PreviewChannel]

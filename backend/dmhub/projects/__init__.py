@@ -1,0 +1,1 @@
+"""Organisations (suppliers and the system integrator), projects and per-project memberships with a role."""
