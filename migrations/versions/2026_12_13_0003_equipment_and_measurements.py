@@ -1,4 +1,4 @@
-"""equipment and measurements: equipment, campaigns, runs, recordings with their channels, staged uploads
+"""equipment and measurements: equipment, campaigns, runs, recordings with their channels, staged uploads, jig corrections
 
 Revision ID: 0003
 Revises: 0002
@@ -191,8 +191,43 @@ def upgrade() -> None:
     with op.batch_alter_table("uploads", schema=None) as batch_op:
         batch_op.create_index(batch_op.f("ix_uploads_run_id"), ["run_id"], unique=False)
 
+    op.create_table(
+        "jig_corrections",
+        sa.Column("id", sa.Uuid(), nullable=False),
+        sa.Column("campaign_id", sa.Uuid(), nullable=False),
+        sa.Column("name", sa.String(length=200), nullable=False),
+        sa.Column("original_filename", sa.String(length=255), nullable=False),
+        sa.Column("source_format", sa.String(length=16), nullable=False),
+        sa.Column("frf_sha256", sa.String(length=64), nullable=False),
+        sa.Column("q_sha256", sa.String(length=64), nullable=False),
+        sa.Column("n_points", sa.Integer(), nullable=False),
+        sa.Column("n_freq", sa.Integer(), nullable=False),
+        sa.Column("f_min_hz", sa.Float(), nullable=False),
+        sa.Column("f_max_hz", sa.Float(), nullable=False),
+        sa.Column("summary", sa.JSON(), nullable=False),
+        sa.Column("provenance", sa.JSON(), nullable=False),
+        sa.Column("created_by_id", sa.Uuid(), nullable=True),
+        sa.Column("created_at", sa.DateTime(timezone=True), nullable=False),
+        sa.ForeignKeyConstraint(
+            ["campaign_id"],
+            ["campaigns.id"],
+            name=op.f("fk_jig_corrections_campaign_id_campaigns"),
+            ondelete="CASCADE",
+        ),
+        sa.ForeignKeyConstraint(
+            ["created_by_id"], ["users.id"], name=op.f("fk_jig_corrections_created_by_id_users")
+        ),
+        sa.PrimaryKeyConstraint("id", name=op.f("pk_jig_corrections")),
+    )
+    with op.batch_alter_table("jig_corrections", schema=None) as batch_op:
+        batch_op.create_index(batch_op.f("ix_jig_corrections_campaign_id"), ["campaign_id"], unique=False)
+
 
 def downgrade() -> None:
+    with op.batch_alter_table("jig_corrections", schema=None) as batch_op:
+        batch_op.drop_index(batch_op.f("ix_jig_corrections_campaign_id"))
+
+    op.drop_table("jig_corrections")
     with op.batch_alter_table("uploads", schema=None) as batch_op:
         batch_op.drop_index(batch_op.f("ix_uploads_run_id"))
 

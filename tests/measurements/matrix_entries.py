@@ -16,6 +16,7 @@ from sqlalchemy.orm import Session
 
 from dmhub.core.storage import BlobStore
 from dmhub.measurements import schemas, service
+from dmhub.measurements.jig import create_jig_correction
 from tests.auth.matrix import PROJECT_MEMBERS, PathTarget, Persona, World
 from tests.equipment.matrix_entries import _equipment_of_supplier_a
 
@@ -88,7 +89,21 @@ def _measurements_of_supplier_a(session: Session, world: World) -> None:
         actor_id=None,
     )
     assert outcome.recording is not None, outcome.problem
+    staged = Path(settings.blob_path) / "tmp" / "matrix-jig.h5"
+    staged.write_bytes(jig_h5())
+    jig = create_jig_correction(
+        session=session,
+        blobs=blobs,
+        campaign=campaign,
+        staging=staged,
+        filename="jig.h5",
+        name=None,
+        points_json=None,
+        actor_id=None,
+    )
+    staged.unlink()
     world.extra.update(
+        jig_id=jig.id,
         campaign_id=campaign.id,
         run_id=run.id,
         background_run_id=background.id,
@@ -96,6 +111,12 @@ def _measurements_of_supplier_a(session: Session, world: World) -> None:
         upload_path=upload.staging_path,
         recording_id=outcome.recording.id,
     )
+
+
+def jig_h5() -> bytes:
+    from tests.measurements.test_jig import frf_matrix, hdf5_bytes
+
+    return hdf5_bytes(frf_matrix()[0])
 
 
 def _stage_for_ingest(w: World, p: Persona) -> dict[str, Any]:
@@ -112,9 +133,14 @@ PATH_TARGETS = {
     "run_id": PathTarget(lambda w, p: str(w.extra["run_id"]), HIDDEN_FROM_B),
     "upload_id": PathTarget(lambda w, p: str(w.extra["upload_id"]), HIDDEN_FROM_B),
     "recording_id": PathTarget(lambda w, p: str(w.extra["recording_id"]), HIDDEN_FROM_B),
+    "jig_id": PathTarget(lambda w, p: str(w.extra["jig_id"]), HIDDEN_FROM_B),
 }
 
 SAMPLES = {
+    "measurements_jig_corrections_create": lambda w, p: {
+        "params": {"filename": "hammer.h5"},
+        "content": jig_h5(),
+    },
     "measurements_campaigns_create": lambda w, p: {
         "json": {"name": "Second campaign", "date": "2026-12-02", "method": "air_bearing_1d"}
     },

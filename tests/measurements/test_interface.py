@@ -117,3 +117,30 @@ def test_reviewer_cannot_derive(client_as, wheel_setup) -> None:  # type: ignore
         f"{wheel_setup.base}/recordings/{src['id']}/interface", json={"method": "kistler"}
     )
     assert r.status_code == 403
+
+
+def test_voltage_channels_with_sensitivities(client_as, wheel_setup) -> None:  # type: ignore[no-untyped-def]
+    """Volts → newtons with a charge sensitivity and amplifier gain, then eq. 7.2.1.1-1."""
+    rng = np.random.default_rng(3)
+    n = 2000
+    f = rng.normal(size=(4, 3, n))
+    names = [f"V{ax}{i}" for i in range(1, 5) for ax in "xyz"]
+    # piezo sensors of -7.8 pC/N... here +7.8 pC/N, charge amplifier 1 mV/pC, gain 10: V = F·7.8e-3·10
+    volts = f.reshape(12, n) * 7.8e-3 * 10
+    a = client_as("supplier_a")
+    src = upload(a, wheel_setup, "volts.npz", npz_bytes(names, volts, 2000.0, ["V"] * 12))
+    body = {
+        "method": "kistler",
+        "sensor_channels": [[f"Vx{i}", f"Vy{i}", f"Vz{i}"] for i in range(1, 5)],
+        "sensitivities": [
+            {"channel": c, "sensitivity_pc_per_n": 7.8, "charge_gain_mv_per_pc": 1.0, "gain": 10.0}
+            for c in names
+        ],
+    }
+    r = a.post(f"{wheel_setup.base}/recordings/{src['id']}/interface", json=body)
+    assert r.status_code == 201, r.text
+    got = canonical_data(a, wheel_setup, r.json()["id"])
+    np.testing.assert_allclose(got[:3], f.sum(axis=0), rtol=1e-12, atol=1e-12)
+    # Without the sensitivities a voltage cannot be combined.
+    r = a.post(f"{wheel_setup.base}/recordings/{src['id']}/interface", json={**body, "sensitivities": []})
+    assert r.status_code == 422 and "give its sensitivity" in r.json()["detail"]

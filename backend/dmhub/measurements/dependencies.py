@@ -17,7 +17,7 @@ from dmhub.core.deps import SessionDep
 from dmhub.core.errors import NotFound
 from dmhub.equipment.dependencies import visible_equipment
 from dmhub.equipment.models import Equipment
-from dmhub.measurements.models import Campaign, Recording, Run, Upload
+from dmhub.measurements.models import Campaign, JigCorrection, Recording, Run, Upload
 
 MeasurementReader = Annotated[ProjectAccess, Depends(require(Permission.MEASUREMENT_READ))]
 MeasurementWriter = Annotated[ProjectAccess, Depends(require(Permission.MEASUREMENT_WRITE))]
@@ -154,3 +154,25 @@ EditableRun = Annotated[tuple[Run, Campaign, Equipment], Depends(editable_run)]
 ReadableUpload = Annotated[Upload, Depends(readable_upload)]
 EditableUpload = Annotated[Upload, Depends(editable_upload)]
 ReadableRecording = Annotated[Recording, Depends(readable_recording)]
+
+
+def visible_jig(session: Session, jig_id: uuid.UUID, access: ProjectAccess | None) -> JigCorrection | None:
+    jig = session.get(JigCorrection, jig_id)
+    if jig is None or visible_campaign(session, jig.campaign_id, access) is None:
+        return None
+    return jig
+
+
+@path_object("jig_id")
+def _jig_visible(session: Session, object_id: uuid.UUID, _p: Principal, access: ProjectAccess | None) -> bool:
+    return visible_jig(session, object_id, access) is not None
+
+
+def readable_jig(jig_id: uuid.UUID, access: MeasurementReader, session: SessionDep) -> JigCorrection:
+    jig = visible_jig(session, jig_id, access)
+    if jig is None:
+        raise NotFound("jig correction")
+    return jig
+
+
+ReadableJig = Annotated[JigCorrection, Depends(readable_jig)]

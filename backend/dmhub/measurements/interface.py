@@ -40,6 +40,32 @@ OUTPUT = (
 )
 
 
+class ChannelSensitivity(BaseModel):
+    """Volts → newtons for one voltage channel (§7.2.1.1): F = V / (S·1e-3·gain) for a voltage sensor
+    [mV/N], F = V / (S_q·G·1e-3·gain) for a piezo sensor [pC/N] with a charge amplifier [mV/pC]."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    channel: str
+    sensitivity_mv_per_n: float | None = Field(default=None, gt=0)
+    sensitivity_pc_per_n: float | None = Field(default=None, gt=0)
+    charge_gain_mv_per_pc: float | None = Field(default=None, gt=0)
+    gain: float = Field(default=1.0, gt=0)
+
+    def newtons_per_volt(self) -> float:
+        try:
+            scaling = sensors.voltage_to_force(
+                np.ones(1),
+                sensitivity_mv_per_n=self.sensitivity_mv_per_n,
+                sensitivity_pc_per_n=self.sensitivity_pc_per_n,
+                charge_gain_mv_per_pc=self.charge_gain_mv_per_pc,
+                gain=self.gain,
+            )
+        except ValueError as err:
+            raise _problem(f"sensitivity of '{self.channel}': {err}", "sensitivities") from None
+        return float(scaling.values_si[0])
+
+
 class InterfaceRequest(BaseModel):
     """How to combine the sensor channels of a recording into the interface's six components."""
 
@@ -62,6 +88,9 @@ class InterfaceRequest(BaseModel):
     )
     reference_m: Vector3 = Field(
         default_factory=lambda: [0.0, 0.0, 0.0], description="torque reference point [m]"
+    )
+    sensitivities: list[ChannelSensitivity] = Field(
+        default_factory=list, description="volts → newtons for sensor channels recorded as voltages"
     )
 
 
@@ -90,21 +119,38 @@ def _problem(detail: str, field: str) -> ProblemError:
     return ProblemError(422, detail, errors=[{"loc": ["body", field], "msg": detail}])
 
 
-def _rows(rec: RecordingData, names: Sequence[str], field: str) -> list[int]:
+def _rows(
+    rec: RecordingData, names: Sequence[str], field: str, sensitivities: Sequence[ChannelSensitivity] = ()
+) -> tuple[list[int], NDArray[np.float64]]:
+    """Row of each named channel and the factor that turns it into newtons (1 for force channels)."""
     rows = []
+    scale = np.ones(len(names))
     by_name = {c.name: i for i, c in enumerate(rec.channels)}
-    for name in names:
+    given = {s.channel: s for s in sensitivities}
+    unused = sorted(set(given) - set(names))
+    if unused:
+        raise _problem(
+            f"sensitivities given for channels that are not used: {', '.join(unused)}", "sensitivities"
+        )
+    for k, name in enumerate(names):
         if name not in by_name:
             raise _problem(f"channel '{name}' is not in the recording (it has {', '.join(by_name)})", field)
         info = rec.channels[by_name[name]]
-        expected = "force" if field == "sensor_channels" else None
-        if expected and info.quantity != expected:
-            raise _problem(
-                f"channel '{name}' is {info.quantity}, not a force; convert volts with the sensitivities first",
-                field,
-            )
+        if field == "sensor_channels":
+            if info.quantity == "voltage" and name in given:
+                scale[k] = given[name].newtons_per_volt()
+            elif info.quantity == "voltage":
+                raise _problem(
+                    f"channel '{name}' is a voltage: give its sensitivity in 'sensitivities'", field
+                )
+            elif info.quantity != "force":
+                raise _problem(f"channel '{name}' is {info.quantity}, not a force", field)
+            elif name in given:
+                raise _problem(
+                    f"channel '{name}' is already a force; it takes no sensitivity", "sensitivities"
+                )
         rows.append(by_name[name])
-    return rows
+    return rows, scale
 
 
 def build_combination(
@@ -122,18 +168,19 @@ def build_combination(
     if req.method == "kistler":
         if not req.sensor_channels or len(req.sensor_channels) != 4:
             raise _problem("kistler needs exactly 4 sensors of 3 channels each", "sensor_channels")
-        rows = _rows(rec, [c for triple in req.sensor_channels for c in triple], "sensor_channels")
+        names = [c for triple in req.sensor_channels for c in triple]
+        rows, scale = _rows(rec, names, "sensor_channels", req.sensitivities)
         g = geometry  # type: ignore[possibly-undefined]
 
         def combine(x: NDArray[np.float64]) -> NDArray[np.float64]:
-            return sensors.combine_kistler(
-                x.reshape(4, 3, -1), a_m=g.a_m, b_m=g.b_m, h_m=g.h_m, d_m=g.d_m
-            ).stacked()
+            f = (x * scale[:, None]).reshape(4, 3, -1)
+            return sensors.combine_kistler(f, a_m=g.a_m, b_m=g.b_m, h_m=g.h_m, d_m=g.d_m).stacked()
 
         params = {
             "method": "eq. 7.2.1.1-1",
             "geometry": g.model_dump(),
             "sensor_channels": req.sensor_channels,
+            "sensitivities": [s.model_dump() for s in req.sensitivities],
         }
         return rows, combine, params
     if req.method == "sensors":
@@ -146,24 +193,28 @@ def build_combination(
                 f"{len(positions) if positions else 'none'}",
                 "positions_m",
             )
-        rows = _rows(rec, [c for triple in req.sensor_channels for c in triple], "sensor_channels")
+        names = [c for triple in req.sensor_channels for c in triple]
+        rows, scale = _rows(rec, names, "sensor_channels", req.sensitivities)
         n = len(req.sensor_channels)
         pos = np.asarray(positions, dtype=np.float64)
         ref = np.asarray(req.reference_m, dtype=np.float64)
 
         def combine(x: NDArray[np.float64]) -> NDArray[np.float64]:
-            return sensors.combine_sensors(x.reshape(n, 3, -1), pos, reference_m=ref).stacked()
+            return sensors.combine_sensors(
+                (x * scale[:, None]).reshape(n, 3, -1), pos, reference_m=ref
+            ).stacked()
 
         params = {
             "method": "F = sum f_i, T = sum r_i x f_i",
             "positions_m": pos.tolist(),
             "reference_m": req.reference_m,
             "sensor_channels": req.sensor_channels,
+            "sensitivities": [s.model_dump() for s in req.sensitivities],
         }
         return rows, combine, params
     if not req.plane_channels:
         raise _problem("give the six sensor-plane channels Fxp, Fyp, Fzp, Txp, Typ, Tzp", "plane_channels")
-    rows = _rows(rec, req.plane_channels, "plane_channels")
+    rows, _ = _rows(rec, req.plane_channels, "plane_channels")
     g = geometry  # type: ignore[possibly-undefined]
 
     def combine(x: NDArray[np.float64]) -> NDArray[np.float64]:

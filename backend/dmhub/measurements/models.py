@@ -125,3 +125,28 @@ class Upload(Base):
     created_by_id: Mapped[uuid.UUID | None] = mapped_column(sa.ForeignKey("users.id"), nullable=True)
     created_at: Mapped[datetime] = mapped_column(UTCDateTime, default=utcnow)
     updated_at: Mapped[datetime] = mapped_column(UTCDateTime, default=utcnow, onupdate=utcnow)
+
+
+class JigCorrection(Base):
+    """A measured FRF set of the dynamometer + jig and the correction Q(ω) = S·R#(ω) computed from it
+    (§7.2.1.1(2), App. III), kept for the analyses of the campaign."""
+
+    __tablename__ = "jig_corrections"
+
+    id: Mapped[uuid.UUID] = mapped_column(sa.Uuid, primary_key=True, default=uuid.uuid4)
+    campaign_id: Mapped[uuid.UUID] = mapped_column(
+        sa.ForeignKey("campaigns.id", ondelete="CASCADE"), index=True
+    )
+    name: Mapped[str] = mapped_column(sa.String(200))
+    original_filename: Mapped[str] = mapped_column(sa.String(255))
+    source_format: Mapped[str] = mapped_column(sa.String(16))
+    frf_sha256: Mapped[str] = mapped_column(sa.String(64))
+    q_sha256: Mapped[str] = mapped_column(sa.String(64))
+    n_points: Mapped[int] = mapped_column(sa.Integer)
+    n_freq: Mapped[int] = mapped_column(sa.Integer)
+    f_min_hz: Mapped[float] = mapped_column(sa.Float)
+    f_max_hz: Mapped[float] = mapped_column(sa.Float)
+    summary: Mapped[dict[str, Any]] = mapped_column(sa.JSON)
+    provenance: Mapped[dict[str, Any]] = mapped_column(sa.JSON)
+    created_by_id: Mapped[uuid.UUID | None] = mapped_column(sa.ForeignKey("users.id"), nullable=True)
+    created_at: Mapped[datetime] = mapped_column(UTCDateTime, default=utcnow)

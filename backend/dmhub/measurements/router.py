@@ -7,6 +7,7 @@ from typing import Annotated
 
 from fastapi import APIRouter, Body, Header, Query, Request
 from fastapi.concurrency import run_in_threadpool
+from sqlalchemy import select
 from starlette.responses import FileResponse, JSONResponse, Response
 
 from dmhub.audit import service as audit
@@ -21,12 +22,14 @@ from dmhub.measurements.dependencies import (
     MeasurementReader,
     MeasurementWriter,
     ReadableCampaign,
+    ReadableJig,
     ReadableRecording,
     ReadableRun,
     ReadableUpload,
 )
 from dmhub.measurements.interface import InterfaceRequest, derive_interface_recording
-from dmhub.measurements.models import Recording, Upload
+from dmhub.measurements.jig import create_jig_correction
+from dmhub.measurements.models import JigCorrection, Recording, Upload
 
 router = APIRouter(prefix="/projects/{project_id}", tags=["measurements"])
 
@@ -390,3 +393,83 @@ def recordings_derive_interface(
         details={"from": str(recording.id), "method": body.method},
     )
     return service.recording_read(derived)
+
+
+# -- jig corrections ------------------------------------------------------------------------------------------
+
+
+@router.post(
+    "/campaigns/{campaign_id}/jig-corrections",
+    status_code=201,
+    openapi_extra={
+        "requestBody": {
+            "content": {"application/octet-stream": {"schema": {"type": "string", "format": "binary"}}}
+        }
+    },
+)
+async def jig_corrections_create(
+    request: Request,
+    found: EditableCampaign,
+    access: MeasurementWriter,
+    session: SessionDep,
+    blobs: BlobStoreDep,
+    settings: SettingsDep,
+    filename: Annotated[
+        str, Query(min_length=1, max_length=1000, description="FRF set file name (.h5 or .uff)")
+    ],
+    name: Annotated[str | None, Query(max_length=200)] = None,
+    points: Annotated[
+        str | None, Query(description='UFF only: excitation points as JSON {"node": [x, y, z]} in metres')
+    ] = None,
+) -> schemas.JigCorrectionRead:
+    """Upload an FRF set of the dynamometer + jig (raw body) and compute Q(ω) = S·R#(ω)."""
+    fh, staging = blobs.temporary_file()
+    fh.close()
+    try:
+        received = 0
+        with open(staging, "wb") as out:
+            async for chunk in request.stream():
+                received += len(chunk)
+                if received > settings.max_upload_bytes:
+                    raise ProblemError(
+                        413,
+                        f"{filename}: more than {settings.max_upload_bytes} bytes",
+                        slug="ingest/too-large",
+                    )
+                out.write(chunk)
+        row = await run_in_threadpool(
+            create_jig_correction,
+            session=session,
+            blobs=blobs,
+            campaign=found[0],
+            staging=staging,
+            filename=filename,
+            name=name,
+            points_json=points,
+            actor_id=access.principal.user.id,
+        )
+    finally:
+        staging.unlink(missing_ok=True)
+    audit.record(session, access.principal, "jig_correction.created", row, project_id=access.project.id)
+    return schemas.JigCorrectionRead.model_validate(row)
+
+
+@router.get("/campaigns/{campaign_id}/jig-corrections")
+def jig_corrections_list(found: ReadableCampaign, session: SessionDep) -> list[schemas.JigCorrectionRead]:
+    rows = session.scalars(
+        select(JigCorrection)
+        .where(JigCorrection.campaign_id == found[0].id)
+        .order_by(JigCorrection.created_at)
+    ).all()
+    return [schemas.JigCorrectionRead.model_validate(r) for r in rows]
+
+
+@router.get("/jig-corrections/{jig_id}")
+def jig_corrections_get(jig: ReadableJig) -> schemas.JigCorrectionRead:
+    return schemas.JigCorrectionRead.model_validate(jig)
+
+
+@router.get("/jig-corrections/{jig_id}/data", response_class=FileResponse)
+def jig_corrections_download(jig: ReadableJig, blobs: BlobStoreDep) -> FileResponse:
+    """The correction as HDF5: freq_hz, q (n_freq, 6, 6) complex, rank, condition_number."""
+    return _download(blobs, jig.q_sha256, f"{jig.name.rsplit('.', 1)[0]}.jig.h5", "application/x-hdf5")

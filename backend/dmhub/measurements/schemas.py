@@ -261,3 +261,24 @@ class PreviewRead(BaseModel):
     t_end_s: float
     bucket_samples: int
     channels: list[PreviewChannel]
+
+
+class JigCorrectionRead(BaseModel):
+    model_config = ConfigDict(from_attributes=True)
+
+    id: uuid.UUID
+    campaign_id: uuid.UUID
+    name: str
+    original_filename: str
+    source_format: str
+    frf_sha256: str = Field(description="SHA-256 of the uploaded FRF set")
+    q_sha256: str = Field(description="SHA-256 of the HDF5 with freq_hz and Q (n_freq, 6, 6)")
+    n_points: int
+    n_freq: int
+    f_min_hz: float
+    f_max_hz: float
+    summary: dict[str, Any] = Field(
+        description="rank_min, condition_number_max, quasi_static_max_hz (Q within 10 % of I), full_rank"
+    )
+    provenance: dict[str, Any]
+    created_at: datetime
