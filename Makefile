@@ -62,10 +62,17 @@ test-postgres: $(PY_STAMP)
 e2e: $(PY_STAMP) $(DIST)
 	$(PYTEST) -m e2e tests/e2e
 
+.PHONY: client
+# The generated API client: the backend's OpenAPI document and its TypeScript types (both committed;
+# tests/test_openapi_client.py fails when they are out of date). Run after changing any route or schema.
+client: $(PY_STAMP) $(NODE_STAMP)
+	$(PY) frontend/scripts/write_openapi.py frontend/src/client/openapi.json
+	cd frontend && npx openapi-typescript src/client/openapi.json -o src/client/schema.d.ts
+
 lint: $(PY_STAMP) $(NODE_STAMP)
 	$(VENV)/bin/ruff check backend tests bench migrations
 	$(VENV)/bin/ruff format --check backend tests bench migrations
-	$(VENV)/bin/mypy --strict backend/dmhub/science
+	$(VENV)/bin/mypy --strict backend/dmhub/science backend/dmhub/figures
 	cd frontend && npm run --silent typecheck
 
 bench: $(PY_STAMP)

@@ -60,10 +60,14 @@ def cmd_migrate(args: argparse.Namespace) -> int:
 
 def cmd_worker(args: argparse.Namespace) -> int:
     from dmhub.core.config import get_settings
+    from dmhub.core.logging import configure_logging
     from dmhub.jobs.celery_app import make_celery
+    from dmhub.jobs.registry import load_job_modules
 
     settings = get_settings()
-    app = make_celery(settings.redis_url)
+    configure_logging(settings.log_level, settings.log_format)
+    kinds = load_job_modules(settings.extra_job_modules)  # the same job kinds as the API, by name
+    app = make_celery(settings.redis_url, queue=settings.celery_queue)
     argv = [
         "worker",
         "--loglevel",
@@ -72,9 +76,12 @@ def cmd_worker(args: argparse.Namespace) -> int:
         str(args.concurrency),
         "--pool",
         args.pool,
+        "--queues",
+        settings.celery_queue,
     ]
     if args.hostname:
         argv += ["--hostname", args.hostname]
+    print(f"dmhub worker {__version__}: job modules {', '.join(kinds) or 'none'}", flush=True)
     app.worker_main(argv)
     return 0
 

@@ -20,6 +20,7 @@ from dmhub.core.db import Database
 from dmhub.core.errors import RequestContextMiddleware, install_error_handlers, problem_response
 from dmhub.core.storage import BlobStore
 from dmhub.health.router import router as health_router
+from dmhub.jobs.runner import make_runner
 
 log = logging.getLogger("dmhub")
 
@@ -40,27 +41,42 @@ def operation_id(route: APIRoute) -> str:
 
 def api_routers() -> list[APIRouter]:
     """The routers mounted under /api/v1; each domain package adds its own here."""
+    from dmhub.analyses.router import router as analyses_router
     from dmhub.audit.router import routers as audit_routers
     from dmhub.auth.router import routers as auth_routers
     from dmhub.equipment.router import router as equipment_router
+    from dmhub.jobs.router import router as jobs_router
     from dmhub.measurements.router import router as measurements_router
     from dmhub.projects.router import routers as projects_routers
 
-    return [*auth_routers, *projects_routers, *audit_routers, equipment_router, measurements_router]
+    return [
+        *auth_routers,
+        *projects_routers,
+        *audit_routers,
+        equipment_router,
+        measurements_router,
+        jobs_router,
+        analyses_router,
+    ]
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
     settings = settings or get_settings()
     db = Database(settings.database_url)
     blobs = BlobStore(settings.blob_path)
+    jobs = make_runner(settings, db, blobs)
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         swept = blobs.sweep_temporary()
         if swept:
             log.info("removed temporary blob files left by an earlier crash", extra={"count": swept})
-        yield
-        db.dispose()
+        jobs.start()
+        try:
+            yield
+        finally:
+            jobs.stop()
+            db.dispose()
 
     app = FastAPI(
         title="Disturbance Model Hub API",
@@ -75,6 +91,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.settings = settings
     app.state.db = db
     app.state.blobs = blobs
+    app.state.jobs = jobs
 
     install_error_handlers(app)
     if settings.allowed_origins:

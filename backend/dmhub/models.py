@@ -11,6 +11,8 @@ MODEL_MODULES: tuple[str, ...] = (
     "dmhub.audit.models",
     "dmhub.equipment.models",
     "dmhub.measurements.models",
+    "dmhub.jobs.models",
+    "dmhub.analyses.models",
 )
 
 

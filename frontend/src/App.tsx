@@ -1,55 +1,167 @@
-import { useEffect, useState } from "react";
+import { useCallback, useEffect, useMemo, useState } from "react";
 import { fetchReadiness, readinessSummary, type Readiness } from "./api/health";
+import { api, onUnauthenticated, setCsrfToken } from "./api/http";
 import { ApiError, describeProblem } from "./api/problem";
+import type { MeRead, SessionRead } from "./api/types";
+import { I18nProvider, useI18n } from "./i18n/i18n";
+import { navigate, parseRoute, routePath, usePathname, type Route } from "./router";
+import { SessionContext, type SessionState } from "./session";
+import { TopBar } from "./views/TopBar";
+import { SignIn } from "./views/SignIn";
+import { ProjectsPage } from "./views/ProjectsPage";
+import { ProjectDashboard } from "./views/ProjectDashboard";
+import { EquipmentPage } from "./views/EquipmentPage";
+import { RunPage } from "./views/RunPage";
+import { RecordingPage } from "./views/RecordingPage";
+import { TokensPage } from "./views/TokensPage";
+import { AuditPage } from "./views/AuditPage";
+import { Loading } from "./views/common";
 
 export function App() {
+  return (
+    <I18nProvider>
+      <Shell />
+    </I18nProvider>
+  );
+}
+
+type Auth =
+  | { status: "loading" }
+  | { status: "anonymous"; ended: boolean }
+  | { status: "signed-in"; session: SessionRead; me: MeRead };
+
+function Shell() {
+  const { t } = useI18n();
+  const pathname = usePathname();
+  const route = useMemo(() => parseRoute(pathname), [pathname]);
+  const [auth, setAuth] = useState<Auth>({ status: "loading" });
+
+  const enter = useCallback(async (session: SessionRead) => {
+    setCsrfToken(session.csrf_token);
+    const me = await api("get", "/api/v1/me");
+    setAuth({ status: "signed-in", session, me });
+  }, []);
+
+  useEffect(() => {
+    onUnauthenticated(() => {
+      setCsrfToken(null);
+      setAuth({ status: "anonymous", ended: true });
+    });
+    api("get", "/api/v1/auth/session")
+      .then(enter)
+      .catch(() => setAuth({ status: "anonymous", ended: false }));
+    return () => onUnauthenticated(null);
+  }, [enter]);
+
+  const signOut = useCallback(async () => {
+    try {
+      await api("post", "/api/v1/auth/sign-out");
+    } finally {
+      setCsrfToken(null);
+      setAuth({ status: "anonymous", ended: false });
+      navigate("/sign-in");
+    }
+  }, []);
+
+  const sessionState: SessionState | null = useMemo(
+    () => (auth.status === "signed-in" ? { session: auth.session, me: auth.me, signOut } : null),
+    [auth, signOut],
+  );
+
+  useEffect(() => {
+    // After signing in on /sign-in, go to the projects.
+    if (auth.status === "signed-in" && route.name === "signin") navigate("/", { replace: true });
+  }, [auth.status, route.name]);
+
+  let body;
+  if (auth.status === "loading") body = <Loading />;
+  else if (auth.status === "anonymous")
+    body = <SignIn ended={auth.ended} onSignedIn={(s) => enter(s)} />;
+  else body = <RouteView route={route} />;
+
+  return (
+    <SessionContext.Provider value={sessionState}>
+      <div className="shell">
+        <a className="skip-link" href="#main">
+          {t("nav.skip")}
+        </a>
+        <TopBar route={route} />
+        <main id="main" tabIndex={-1}>
+          {body}
+        </main>
+        <StatusFooter />
+      </div>
+    </SessionContext.Provider>
+  );
+}
+
+function RouteView({ route }: { route: Route }) {
+  const { t } = useI18n();
+  switch (route.name) {
+    case "projects":
+    case "signin":
+      return <ProjectsPage />;
+    case "project":
+      return <ProjectDashboard key={route.projectId} projectId={route.projectId} />;
+    case "equipment":
+      return <EquipmentPage key={route.equipmentId} projectId={route.projectId} equipmentId={route.equipmentId} />;
+    case "run":
+      return <RunPage key={route.runId} projectId={route.projectId} runId={route.runId} />;
+    case "recording":
+      return <RecordingPage key={route.recordingId} projectId={route.projectId} recordingId={route.recordingId} />;
+    case "audit":
+      return <AuditPage key={route.projectId} projectId={route.projectId} />;
+    case "tokens":
+      return <TokensPage />;
+    case "notFound":
+      return (
+        <section>
+          <h1>{t("problem.pageNotFound")}</h1>
+          <p>
+            <code>{route.path}</code>
+          </p>
+          <p>
+            <a href={routePath({ name: "projects" })}>{t("nav.projects")}</a>
+          </p>
+        </section>
+      );
+  }
+}
+
+/** The server's readiness, small, at the bottom of every page. */
+function StatusFooter() {
+  const { t } = useI18n();
   const [readiness, setReadiness] = useState<Readiness | null>(null);
   const [error, setError] = useState<string | null>(null);
-
   useEffect(() => {
     fetchReadiness()
       .then(setReadiness)
       .catch((e: unknown) => setError(e instanceof ApiError ? describeProblem(e.problem) : String(e)));
   }, []);
-
   const summary = readiness ? readinessSummary(readiness) : null;
   return (
-    <div className="shell">
-      <header className="topbar">
-        <span className="brand">Disturbance Model Hub</span>
-        <nav aria-label="Main">
-          <a href="/api/docs">API documentation</a>
-        </nav>
-      </header>
-      <main>
-        <h1>Micro-vibration disturbance models</h1>
-        <p className="lead">
-          Upload force-plate test data of reaction wheels, gyros, cryocoolers and array drives, turn it into
-          disturbance models with the manual's standard analyses, and check them against requirement envelopes.
-        </p>
-        <section aria-label="System status" className="status">
-          {summary && (
-            <p data-testid="readiness" className={summary.ok ? "ok" : "bad"}>
-              {summary.text}
-            </p>
-          )}
-          {error && (
-            <p data-testid="readiness" className="bad">
-              {error}
-            </p>
-          )}
-          {!summary && !error && <p data-testid="readiness">Checking the server…</p>}
-          {readiness && (
-            <ul>
-              {readiness.checks.map((c) => (
-                <li key={c.name}>
-                  <span className={c.ok ? "ok" : "bad"}>{c.ok ? "●" : "✕"}</span> {c.name}: {c.detail}
-                </li>
-              ))}
-            </ul>
-          )}
-        </section>
-      </main>
-    </div>
+    <footer className="status-footer" aria-label={t("footer.status")}>
+      {summary && (
+        <span className={summary.ok ? "ok" : "bad"} title={readiness?.checks.map((c) => `${c.name}: ${c.detail}`).join("\n")}>
+          <span aria-hidden="true">{summary.ok ? "● " : "✕ "}</span>
+          <span data-testid="readiness">
+            {summary.ok
+              ? t("footer.ready", { version: readiness?.version ?? "" })
+              : t("footer.notReady", {
+                  checks: (readiness?.checks ?? [])
+                    .filter((c) => !c.ok)
+                    .map((c) => `${c.name} (${c.detail})`)
+                    .join(", "),
+                })}
+          </span>
+        </span>
+      )}
+      {error && (
+        <span data-testid="readiness" className="bad">
+          {error}
+        </span>
+      )}
+      {!summary && !error && <span data-testid="readiness">{t("footer.checking")}</span>}
+    </footer>
   );
 }

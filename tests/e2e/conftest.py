@@ -46,7 +46,8 @@ def _free_port() -> int:
 
 @pytest.fixture(scope="session")
 def live_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
-    """A migrated `dmhub serve` process with the built frontend, on a free loopback port."""
+    """A migrated `dmhub serve` process with the built frontend and the demo loaded, on a free loopback
+    port."""
     if not (ROOT / "frontend" / "dist" / "index.html").is_file():
         pytest.fail(
             "frontend/dist is not built: run `make test` (it builds it) or `npm run build` in frontend/"
@@ -64,6 +65,8 @@ def live_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
     env.pop("DMHUB_DATABASE_URL", None)
     dmhub = str(Path(sys.executable).with_name("dmhub"))
     subprocess.run([dmhub, "migrate"], env=env, check=True, capture_output=True)
+    # The demo: one account per role (demo_accounts) and supplier A's demo wheel campaign.
+    subprocess.run([dmhub, "demo"], env=env, check=True, capture_output=True)
     log = open(var / "server.log", "w")  # noqa: SIM115 - closed in the finally below
     proc = subprocess.Popen([dmhub, "serve"], env=env, stdout=log, stderr=subprocess.STDOUT)
     url = f"http://127.0.0.1:{port}"
@@ -87,6 +90,14 @@ def live_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
         except subprocess.TimeoutExpired:
             proc.kill()
         log.close()
+
+
+@pytest.fixture(scope="session")
+def demo_accounts() -> dict[str, tuple[str, str]]:
+    """The demo logins loaded into the live server: account key → (email, password)."""
+    from dmhub.demo.service import ACCOUNTS
+
+    return {a.key: (a.email, a.password) for a in ACCOUNTS}
 
 
 @pytest.fixture(scope="session")

@@ -145,13 +145,10 @@ def test_mapping_step(client_as, wheel_setup, app) -> None:  # type: ignore[no-u
     )
     assert wrong.status_code == 422
     assert wrong.json()["code"] in ("unit_mismatch", "unknown_unit")
-    # ... (a refused mapping of a waiting upload deletes it: the user uploads again) or is fixed:
-    if a.get(f"{wheel_setup.base}/uploads/{uid}").status_code == 404:
-        uid = a.post(
-            f"{wheel_setup.base}/runs/{wheel_setup.run_id}/recordings",
-            params={"filename": "raw.csv"},
-            content=data,
-        ).json()["upload_id"]
+    # ... and the upload stays waiting for a corrected mapping (no second transfer of the file):
+    waiting = a.get(f"{wheel_setup.base}/uploads/{uid}").json()
+    assert waiting["state"] == "needs_mapping"
+    assert waiting["inspection"]["last_error"]["code"] == wrong.json()["code"]
     ok = a.post(
         f"{wheel_setup.base}/uploads/{uid}/ingest",
         json={

@@ -65,7 +65,9 @@ class Settings(BaseSettings):
     job_poll_seconds: float = Field(
         default=2.0, gt=0, description="Idle embedded workers look for queued jobs this often"
     )
-    job_reaper_seconds: float = Field(default=10.0, gt=0, description="How often expired leases are looked for")
+    job_reaper_seconds: float = Field(
+        default=10.0, gt=0, description="How often expired leases are looked for"
+    )
     job_requeue_seconds: float = Field(
         default=600.0, gt=0, description="Celery: a job still queued this long is sent to the broker again"
     )

@@ -317,6 +317,12 @@ def _sha256_file(path: Path) -> str:
     return digest.hexdigest()
 
 
+MAPPING_FIXABLE = frozenset(
+    {"bad_mapping", "unit_mismatch", "unknown_unit", "duplicate_channel", "bad_channel_name", "no_channels"}
+)
+"""Ingest errors that a corrected channel mapping can fix: the waiting upload is kept for another try."""
+
+
 @dataclass
 class IngestOutcome:
     recording: Recording | None
@@ -400,6 +406,11 @@ def ingest_upload(
         session.flush()
         return IngestOutcome(None, ingest_problem(err))
     except IngestError as err:
+        if upload.state == "needs_mapping" and options.mapping is not None and err.code in MAPPING_FIXABLE:
+            # A wrong entry in the mapping form: keep the (possibly large) file waiting for a better one.
+            upload.inspection = {**(upload.inspection or {}), "last_error": err.to_dict()}
+            session.flush()
+            return IngestOutcome(None, ingest_problem(err))
         discard_upload(session=session, upload=upload)
         status = 413 if err.code == "too_large" else 422
         return IngestOutcome(None, ingest_problem(err, status=status))

@@ -1,0 +1,53 @@
+"""Permissions of the results API and the visibility of ``{analysis_id}`` in paths: an analysis belongs to
+its equipment's organisation, so a supplier sees only its own (404 otherwise, as for one that does not
+exist)."""
+
+from __future__ import annotations
+
+import uuid
+from typing import Annotated
+
+from fastapi import Depends
+from sqlalchemy.orm import Session
+
+from dmhub.auth.permissions import ProjectAccess, path_object, require
+from dmhub.auth.principal import Principal
+from dmhub.auth.roles import Permission
+from dmhub.core.deps import SessionDep
+from dmhub.core.errors import NotFound
+
+from .models import Analysis
+
+AnalysisReader = Annotated[ProjectAccess, Depends(require(Permission.ANALYSIS_READ))]
+
+
+def visible_analysis(
+    session: Session, analysis_id: uuid.UUID, access: ProjectAccess | None
+) -> Analysis | None:
+    if access is None:
+        return None
+    analysis = session.get(Analysis, analysis_id)
+    if (
+        analysis is None
+        or analysis.project_id != access.project.id
+        or not access.can_see(analysis.organisation_id)
+    ):
+        return None
+    return analysis
+
+
+@path_object("analysis_id")
+def _analysis_visible(
+    session: Session, analysis_id: uuid.UUID, _principal: Principal, access: ProjectAccess | None
+) -> bool:
+    return visible_analysis(session, analysis_id, access) is not None
+
+
+def readable_analysis(analysis_id: uuid.UUID, access: AnalysisReader, session: SessionDep) -> Analysis:
+    analysis = visible_analysis(session, analysis_id, access)
+    if analysis is None:
+        raise NotFound("analysis")
+    return analysis
+
+
+ReadableAnalysis = Annotated[Analysis, Depends(readable_analysis)]

@@ -1,0 +1,406 @@
+"""What an analysis reads: recordings (resolved and permission-checked when the job is requested, read
+from their immutable blobs when it runs), the equipment context of the defaults, and field errors.
+
+Reading goes straight to the canonical HDF5 dataset ``/data`` (layout of :mod:`dmhub.ingest.hdf5`): the
+blob was validated when it was ingested and is immutable and content-addressed, so the streaming
+re-validation of :meth:`dmhub.ingest.base.RecordingData.iter_blocks` (a copy and a finiteness pass per
+block) is not repeated on every analysis.
+"""
+
+from __future__ import annotations
+
+import uuid
+from collections.abc import Callable, Sequence
+from concurrent.futures import Future, ThreadPoolExecutor
+from dataclasses import dataclass
+from typing import Any
+
+import h5py
+import numpy as np
+from numpy.typing import NDArray
+from sqlalchemy import select
+from sqlalchemy.orm import Session
+
+from dmhub.auth.permissions import ProjectAccess
+from dmhub.core.errors import ProblemError
+from dmhub.core.storage import BlobStore
+from dmhub.equipment.models import Equipment
+from dmhub.measurements.dependencies import visible_recording, visible_run
+from dmhub.measurements.models import Campaign, Recording, Run
+from dmhub.science import preprocess
+
+from .defaults import ResolvedPreprocessing
+
+FloatArray = NDArray[np.float64]
+
+#: Channels that describe the operating state rather than the disturbance: not analysed by default.
+AUXILIARY_QUANTITIES = frozenset({"speed", "tach_pulse", "angle"})
+
+
+# --- field errors -----------------------------------------------------------------------------------
+
+
+class FieldErrors:
+    """Collects ``{loc, msg}`` items for ``params`` and raises one 422 naming every bad field."""
+
+    def __init__(self) -> None:
+        self.items: list[dict[str, Any]] = []
+
+    def add(self, loc: Sequence[str | int], msg: str) -> None:
+        self.items.append({"loc": ["body", "params", *loc], "msg": msg})
+
+    def raise_if_any(self) -> None:
+        if self.items:
+            raise problem(self.items)
+
+
+def problem(items: list[dict[str, Any]]) -> ProblemError:
+    fields = ", ".join(".".join(str(p) for p in i["loc"][1:]) for i in items)
+    first = items[0]["msg"]
+    return ProblemError(
+        422, f"invalid parameter{'s' if len(items) > 1 else ''} {fields}: {first}", errors=items
+    )
+
+
+def field_problem(loc: Sequence[str | int], msg: str) -> ProblemError:
+    return problem([{"loc": ["body", "params", *loc], "msg": msg}])
+
+
+# --- what the job reads ------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class RecordingInfo:
+    id: uuid.UUID
+    run_id: uuid.UUID
+    sha256: str
+    fs_hz: float
+    n_samples: int
+    channels: tuple[str, ...]
+    units: tuple[str, ...]
+    quantities: tuple[str, ...]
+
+    @property
+    def duration_s(self) -> float:
+        return self.n_samples / self.fs_hz
+
+    def unit_of(self, name: str) -> str:
+        return self.units[self.channels.index(name)]
+
+    def quantity_of(self, name: str) -> str:
+        return self.quantities[self.channels.index(name)]
+
+    def default_channels(self) -> tuple[str, ...]:
+        chosen = tuple(
+            c for c, q in zip(self.channels, self.quantities, strict=True) if q not in AUXILIARY_QUANTITIES
+        )
+        return chosen or self.channels
+
+
+@dataclass(frozen=True)
+class RunInfo:
+    id: uuid.UUID
+    name: str
+    role: str
+    speed_rad_s: float | None
+    condition: dict[str, Any]
+    background_ids: tuple[uuid.UUID, ...]
+
+
+@dataclass(frozen=True)
+class EquipmentInfo:
+    id: uuid.UUID
+    project_id: uuid.UUID
+    organisation_id: uuid.UUID
+    kind: str
+    name: str
+    properties_si: dict[str, Any]
+    method: str | None
+
+
+def recording_info(rec: Recording) -> RecordingInfo:
+    return RecordingInfo(
+        id=rec.id,
+        run_id=rec.run_id,
+        sha256=rec.content_sha256,
+        fs_hz=float(rec.fs_hz),
+        n_samples=int(rec.n_samples),
+        channels=tuple(c.name for c in rec.channels),
+        units=tuple(c.unit for c in rec.channels),
+        quantities=tuple(c.quantity for c in rec.channels),
+    )
+
+
+def run_info(run: Run) -> RunInfo:
+    backgrounds = tuple(i for i in (run.background_before_id, run.background_after_id) if i is not None)
+    return RunInfo(run.id, run.name, run.role, run.speed_rad_s, dict(run.condition or {}), backgrounds)
+
+
+def equipment_info(equipment: Equipment, campaign: Campaign | None) -> EquipmentInfo:
+    return EquipmentInfo(
+        id=equipment.id,
+        project_id=equipment.project_id,
+        organisation_id=equipment.organisation_id,
+        kind=equipment.kind,
+        name=equipment.name,
+        properties_si=dict(equipment.properties_si or {}),
+        method=campaign.method if campaign is not None else None,
+    )
+
+
+def latest_recording(session: Session, run_id: uuid.UUID) -> Recording | None:
+    """The newest recording of a run (a run may be re-measured; the latest is the one analysed)."""
+    return session.scalars(
+        select(Recording)
+        .where(Recording.run_id == run_id)
+        .order_by(Recording.created_at.desc(), Recording.id)
+    ).first()
+
+
+@dataclass(frozen=True)
+class Resolved:
+    """A recording resolved for a job, with its run and equipment."""
+
+    recording: RecordingInfo
+    run: RunInfo
+    equipment: EquipmentInfo
+
+
+def _chain(session: Session, run_id: uuid.UUID) -> tuple[Run, Campaign, Equipment] | None:
+    """A run with its campaign and equipment, without permission checks (inside a running job)."""
+    run = session.get(Run, run_id)
+    campaign = session.get(Campaign, run.campaign_id) if run is not None else None
+    equipment = session.get(Equipment, campaign.equipment_id) if campaign is not None else None
+    if run is None or campaign is None or equipment is None:
+        return None
+    return run, campaign, equipment
+
+
+def resolve_recording(
+    session: Session, access: ProjectAccess | None, recording_id: uuid.UUID, loc: Sequence[str | int]
+) -> Resolved:
+    """A recording the caller may see (``access=None``: no permission check, inside a running job),
+    else 422 naming ``loc`` — the same answer for one that does not exist and one of another
+    organisation, so nothing is learnt about what one may not see."""
+    found: tuple[Run, Campaign, Equipment] | None = None
+    if access is not None:
+        rec = visible_recording(session, recording_id, access)
+        found = visible_run(session, rec.run_id, access) if rec is not None else None
+    else:
+        rec = session.get(Recording, recording_id)
+        if rec is not None:
+            found = _chain(session, rec.run_id)
+    if rec is None or found is None:
+        raise field_problem(loc, f"there is no recording {recording_id} in this project")
+    run, campaign, equipment = found
+    return Resolved(recording_info(rec), run_info(run), equipment_info(equipment, campaign))
+
+
+def resolve_run(
+    session: Session, access: ProjectAccess | None, run_id: uuid.UUID, loc: Sequence[str | int]
+) -> Resolved:
+    """A visible run and its latest recording, else 422 naming ``loc``."""
+    if access is not None:
+        found = visible_run(session, run_id, access)
+    else:
+        run = session.get(Run, run_id)
+        campaign = session.get(Campaign, run.campaign_id) if run is not None else None
+        equipment = session.get(Equipment, campaign.equipment_id) if campaign is not None else None
+        found = (
+            (run, campaign, equipment)
+            if run is not None and campaign is not None and equipment is not None
+            else None
+        )
+    if found is None:
+        raise field_problem(loc, f"there is no run {run_id} in this project")
+    run, campaign, equipment = found
+    rec = latest_recording(session, run.id)
+    if rec is None:
+        raise field_problem(loc, f"run {run.name!r} has no recording yet; upload its data first")
+    return Resolved(recording_info(rec), run_info(run), equipment_info(equipment, campaign))
+
+
+def resolve_runs(
+    session: Session, access: ProjectAccess | None, run_ids: Sequence[uuid.UUID]
+) -> dict[uuid.UUID, Resolved | str]:
+    """Many runs at once (a waterfall over a campaign), each with its latest recording, in three queries;
+    a run that does not exist, cannot be seen or has no recording maps to the reason."""
+    wanted = list(dict.fromkeys(run_ids))
+    rows = session.execute(
+        select(Run, Campaign, Equipment)
+        .join(Campaign, Run.campaign_id == Campaign.id)
+        .join(Equipment, Campaign.equipment_id == Equipment.id)
+        .where(Run.id.in_(wanted))
+    ).all()
+    found: dict[uuid.UUID, tuple[Run, Campaign, Equipment]] = {}
+    for run, campaign, equipment in rows:
+        if access is not None and (
+            equipment.project_id != access.project.id or not access.can_see(equipment.organisation_id)
+        ):
+            continue
+        found[run.id] = (run, campaign, equipment)
+    latest: dict[uuid.UUID, Recording] = {}
+    if found:
+        recordings = session.scalars(
+            select(Recording)
+            .where(Recording.run_id.in_(list(found)))
+            .order_by(Recording.run_id, Recording.created_at.desc(), Recording.id)
+        ).all()
+        for rec in recordings:
+            latest.setdefault(rec.run_id, rec)
+    out: dict[uuid.UUID, Resolved | str] = {}
+    for run_id in wanted:
+        if run_id not in found:
+            out[run_id] = f"there is no run {run_id} in this project"
+            continue
+        run, campaign, equipment = found[run_id]
+        newest = latest.get(run_id)
+        if newest is None:
+            out[run_id] = f"run {run.name!r} has no recording yet; upload its data first"
+            continue
+        out[run_id] = Resolved(recording_info(newest), run_info(run), equipment_info(equipment, campaign))
+    return out
+
+
+def check_channels(
+    errors: FieldErrors, rec: RecordingInfo, names: Sequence[str] | None, loc: Sequence[str | int]
+) -> tuple[str, ...]:
+    """The channels to analyse: the requested ones (each must exist in the recording, and not repeat), or
+    the default ones."""
+    if names is None:
+        return rec.default_channels()
+    seen: set[str] = set()
+    for i, name in enumerate(names):
+        if name not in rec.channels:
+            errors.add([*loc, i], f"unknown channel {name!r}; the recording has {', '.join(rec.channels)}")
+        elif name in seen:
+            errors.add([*loc, i], f"channel {name!r} is given twice")
+        seen.add(name)
+    return tuple(names)
+
+
+# --- reading samples ---------------------------------------------------------------------------------
+
+
+def read_channels(blobs: BlobStore, rec: RecordingInfo, names: Sequence[str]) -> FloatArray:
+    """``(len(names), n_samples)`` float64 samples in SI of the named channels of a canonical blob."""
+    path = blobs.path_for(rec.sha256)
+    with h5py.File(path, "r") as f:
+        ds = f["data"]
+        stored = [str(n) for n in ds.attrs["channel_names"].astype(str)]
+        rows = [stored.index(n) for n in names]
+        n = ds.shape[1]
+        out = np.empty((len(rows), n), dtype=ds.dtype)
+        if rows == list(range(ds.shape[0])):
+            ds.read_direct(out)
+        else:
+            for j, row in enumerate(rows):
+                ds.read_direct(out, source_sel=np.s_[row, :], dest_sel=np.s_[j, :])
+    return out if out.dtype == np.float64 else out.astype(np.float64)
+
+
+def apply_preprocessing(x: FloatArray, fs_hz: float, pre: ResolvedPreprocessing) -> FloatArray:
+    """§8.2 [3] in order: ① mean, ② trend, then the zero-phase filters (science functions only)."""
+    if pre.remove_mean:
+        x = preprocess.remove_mean(x).x
+    if pre.detrend_order is not None:
+        x = preprocess.detrend(x, fs_hz, order=pre.detrend_order).x
+    if pre.highpass_hz is not None:
+        x = preprocess.highpass(x, fs_hz, cutoff_hz=pre.highpass_hz, order=pre.filter_order or 4).x
+    if pre.lowpass_hz is not None:
+        x = preprocess.lowpass(x, fs_hz, cutoff_hz=pre.lowpass_hz, order=pre.filter_order or 8).x
+    return x
+
+
+def load(
+    blobs: BlobStore, rec: RecordingInfo, names: Sequence[str], fs_hz: float, pre: ResolvedPreprocessing
+) -> FloatArray:
+    return apply_preprocessing(read_channels(blobs, rec, names), fs_hz, pre)
+
+
+class LazySignal:
+    """An array-like that reads its samples only when a science function converts it with
+    ``np.asarray`` — so a waterfall over many runs holds one or two runs in memory, not all of them."""
+
+    def __init__(self, shape: tuple[int, ...], fetch: Callable[[], FloatArray]) -> None:
+        self.shape = shape
+        self.ndim = len(shape)
+        self._fetch = fetch
+
+    def __array__(self, dtype: Any = None, copy: bool | None = None) -> FloatArray:
+        data = self._fetch()
+        return data if dtype is None else data.astype(dtype, copy=False)
+
+    def __len__(self) -> int:
+        return self.shape[0]
+
+
+class Prefetcher:
+    """Loads item ``i`` when asked and, meanwhile, the next item in the expected order on a background
+    thread, so reading one run's blob overlaps the FFTs of the previous one (the reads are I/O and
+    numpy/h5py work that releases the GIL). ``before_each(i, position)`` runs on the calling thread
+    first (progress, cancellation)."""
+
+    def __init__(
+        self,
+        loaders: Sequence[Callable[[], FloatArray]],
+        order: Sequence[int],
+        before_each: Callable[[int, int], None] | None = None,
+    ) -> None:
+        self._loaders = list(loaders)
+        self._order = list(order)
+        self._position = {item: k for k, item in enumerate(self._order)}
+        self._before = before_each
+        self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="dmhub-prefetch")
+        self._futures: dict[int, Future[FloatArray]] = {}
+        if self._order:  # start on the first item at once: it overlaps whatever runs before the first get
+            self._futures[self._order[0]] = self._pool.submit(self._loaders[self._order[0]])
+
+    def get(self, i: int) -> FloatArray:
+        position = self._position.get(i, 0)
+        if self._before is not None:
+            self._before(i, position)
+        future = self._futures.pop(i, None) or self._pool.submit(self._loaders[i])
+        if position + 1 < len(self._order):
+            following = self._order[position + 1]
+            if following not in self._futures:
+                self._futures[following] = self._pool.submit(self._loaders[following])
+        return future.result()
+
+    def lazy(self, i: int, shape: tuple[int, ...]) -> LazySignal:
+        return LazySignal(shape, lambda: self.get(i))
+
+    def close(self) -> None:
+        for future in self._futures.values():
+            future.cancel()
+        self._futures.clear()
+        self._pool.shutdown(wait=True, cancel_futures=True)
+
+    def __enter__(self) -> Prefetcher:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def tach_pulse_times(x: FloatArray, fs_hz: float, threshold: float | None) -> FloatArray:
+    """Times [s] of the rising crossings of ``threshold`` (default midway between min and max) by a tach
+    channel, interpolated linearly between the two samples around each crossing (sample 0 at t = 0)."""
+    level = 0.5 * (float(np.min(x)) + float(np.max(x))) if threshold is None else float(threshold)
+    below = x[:-1] < level
+    above = x[1:] >= level
+    k = np.flatnonzero(below & above)
+    if k.size == 0:
+        return np.zeros(0)
+    a, b = x[k], x[k + 1]
+    frac = (level - a) / (b - a)
+    return (k + frac) / fs_hz
+
+
+def software_version() -> str:
+    """dmhub and the numerical libraries whose versions decide the last bits of a result."""
+    import scipy
+
+    from dmhub import __version__
+
+    return f"dmhub {__version__}; numpy {np.__version__}; scipy {scipy.__version__}; h5py {h5py.__version__}"

@@ -1,0 +1,1809 @@
+"""The standard analyses as job kinds (issue 6): spectrum, statistics, waterfall, spectrogram, lines,
+transfer.
+
+Each kind has
+
+* a parameter model (:mod:`dmhub.analyses.schemas`), validated by the jobs API before the job exists;
+* ``prepare`` — resolves the inputs the caller may see and checks what needs them (segment longer than the
+  record, a frequency above Nyquist, unknown channels, a background run of another equipment), raising a
+  422 whose ``loc`` names the field; returns the job's scope (the equipment's organisation, so a supplier
+  sees only its own) and the recordings it reads with their content hashes;
+* ``run`` — reads the recordings' immutable blobs, computes with the functions of :mod:`dmhub.science`
+  only, writes the arrays as one HDF5 blob and returns a small JSON summary with units; the Analysis row is
+  written by ``commit`` inside the transaction that marks the job succeeded, so no partial result is ever
+  visible.
+
+A result records the parameters as requested, the parameters actually used (the defaults of the equipment
+kind filled in, run speeds), its inputs with their SHA-256 and the software version; recomputing it with
+the same inputs gives the same arrays bit for bit (and the same blob: the HDF5 writer is deterministic).
+"""
+
+from __future__ import annotations
+
+import math
+import uuid
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from functools import partial
+from typing import Any, cast
+
+import numpy as np
+import pydantic
+from numpy.typing import NDArray
+from sqlalchemy.orm import Session
+
+from dmhub.audit import service as audit
+from dmhub.auth.permissions import ProjectAccess
+from dmhub.core.errors import ProblemError
+from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobKind, JobOutcome, JobScope, register
+from dmhub.science import background as sci_background
+from dmhub.science import design as sci_design
+from dmhub.science import lines as sci_lines
+from dmhub.science import sensors as sci_sensors
+from dmhub.science import spectra as sci_spectra
+from dmhub.science import stats as sci_stats
+from dmhub.science import timefreq as sci_timefreq
+
+from .defaults import (
+    WHEEL_KINDS,
+    ParameterError,
+    ProcessingDefaults,
+    ResolvedPreprocessing,
+    ResolvedSpectral,
+    check_frequency,
+    defaults_for,
+    resolve_preprocessing,
+    resolve_spectral,
+)
+from .inputs import (
+    FieldErrors,
+    Prefetcher,
+    RecordingInfo,
+    Resolved,
+    check_channels,
+    load,
+    read_channels,
+    resolve_recording,
+    resolve_run,
+    resolve_runs,
+    software_version,
+    tach_pulse_times,
+)
+from .models import Analysis
+from .results import Array, Axis, ResultData, Table, jsonable, quantity, write_result_blob
+from .schemas import (
+    LinesParams,
+    SpectrogramParams,
+    SpectrumParams,
+    StatisticsParams,
+    TransferParams,
+    WaterfallParams,
+)
+
+FloatArray = NDArray[np.float64]
+TWO_PI = 2.0 * math.pi
+RPM_PER_RAD_S = 60.0 / TWO_PI
+
+#: Largest spectrogram (channels × frequencies × segments) a job may produce.
+MAX_SPECTROGRAM_VALUES = 30_000_000
+#: Lines per channel listed in the JSON summary (all of them are in the HDF5 result).
+SUMMARY_LINES_PER_CHANNEL = 100
+
+
+# --- units -----------------------------------------------------------------------------------------------
+
+
+def _paren(unit: str) -> str:
+    return unit if unit and all(c not in unit for c in " /*·^") else f"({unit})"
+
+
+def psd_unit(unit: str) -> str:
+    return f"{_paren(unit)}^2/Hz" if unit else "1/Hz"
+
+
+def ratio_unit(num: str, den: str) -> str:
+    if num == den:
+        return "1"
+    return f"{num or '1'}/{_paren(den) if den else '1'}"
+
+
+# --- shared machinery ------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Plan:
+    """The effective processing for one sampling rate: preprocessing, segment grid, where they came from."""
+
+    defaults: ProcessingDefaults
+    pre: ResolvedPreprocessing
+    spec: ResolvedSpectral | None
+    notes: tuple[str, ...]
+
+    def as_dict(self, fs_hz: float) -> dict[str, Any]:
+        out: dict[str, Any] = {"defaults_case": self.defaults.case, "preprocessing": self.pre.as_dict()}
+        if self.spec is not None:
+            out["spectral"] = self.spec.as_dict(fs_hz)
+        if self.notes:
+            out["notes"] = list(self.notes)
+        return out
+
+
+def make_plan(
+    params: Any,
+    equipment_kind: str,
+    method: str | None,
+    fs_hz: float,
+    n_samples: int,
+    *,
+    spectral: bool = True,
+    preprocessing_defaults: bool = True,
+) -> Plan:
+    """Raises :class:`ParameterError` naming the field."""
+    defaults = defaults_for(equipment_kind, method)
+    notes: list[str] = []
+    pre = resolve_preprocessing(params, defaults if preprocessing_defaults else None, fs_hz, notes)
+    spec = resolve_spectral(params, defaults, fs_hz, n_samples, notes) if spectral else None
+    return Plan(defaults, pre, spec, tuple(notes))
+
+
+def plan_or_error(errors: FieldErrors, build: Callable[[], Plan]) -> Plan | None:
+    try:
+        return build()
+    except ParameterError as exc:
+        errors.add([exc.field], str(exc))
+        return None
+
+
+def frequency_or_error(errors: FieldErrors, name: str, value: float | None, fs_hz: float) -> None:
+    try:
+        check_frequency(name, value, fs_hz)
+    except ParameterError as exc:
+        errors.add([exc.field], str(exc))
+
+
+def scope_of(r: Resolved) -> JobScope:
+    return JobScope(
+        project_id=r.equipment.project_id,
+        equipment_id=r.equipment.id,
+        organisation_id=r.equipment.organisation_id,
+    )
+
+
+def ref(rec: RecordingInfo) -> InputRef:
+    return InputRef(kind="recording", id=rec.id, sha256=rec.sha256)
+
+
+def unique_refs(recs: Sequence[RecordingInfo]) -> tuple[InputRef, ...]:
+    seen: dict[uuid.UUID, InputRef] = {}
+    for rec in recs:
+        seen.setdefault(rec.id, ref(rec))
+    return tuple(seen.values())
+
+
+def in_job(build: Callable[[], Any]) -> Any:
+    """Run the input resolution again inside the job; what was fine when it was requested but is not any
+    more (a recording deleted, a run edited) fails the job with the reason."""
+    try:
+        return build()
+    except ProblemError as exc:
+        details = "; ".join(f"{'.'.join(str(p) for p in e['loc'][2:])}: {e['msg']}" for e in exc.errors or [])
+        raise JobFailed(f"the inputs changed since the job was requested: {details or exc.detail}") from None
+
+
+def check_inputs(ctx: JobContext, recs: Sequence[RecordingInfo]) -> None:
+    """The recordings read are those the job was requested with (same blobs)."""
+    expected = {i.id: i.sha256 for i in ctx.inputs if i.kind == "recording"}
+    for rec in recs:
+        if expected.get(rec.id) != rec.sha256:
+            raise JobFailed(
+                f"recording {rec.id} is not the one this job was requested for (content {rec.sha256[:12]}…); "
+                "start the analysis again"
+            )
+
+
+def science(step: str, fn: Callable[[], Any]) -> Any:
+    try:
+        return fn()
+    except ValueError as exc:
+        raise JobFailed(f"{step}: {exc}") from None
+
+
+def base_metadata(ctx: JobContext, kind: str, resolved: dict[str, Any]) -> dict[str, Any]:
+    return {
+        "analysis_kind": kind,
+        "params": ctx.params,
+        "resolved": jsonable(resolved),
+        "inputs": [{"kind": i.kind, "id": str(i.id), "sha256": i.sha256} for i in ctx.inputs],
+        "software_version": software_version(),
+    }
+
+
+def finish(
+    ctx: JobContext,
+    kind: str,
+    equipment_id: uuid.UUID,
+    result: ResultData,
+    resolved: dict[str, Any],
+    summary: dict[str, Any],
+) -> JobOutcome:
+    """Store the result blob and return the outcome whose ``commit`` writes the Analysis row."""
+    ctx.progress(0.95, "storing the result")
+    sha, size = write_result_blob(result, ctx.blobs)
+    summary = jsonable(summary)
+    resolved_json = jsonable(resolved)
+    params = dict(ctx.params)
+    inputs = [{"kind": i.kind, "id": str(i.id), "sha256": i.sha256} for i in ctx.inputs]
+    version = software_version()
+    job_id = ctx.job_id
+
+    def commit(session: Session) -> dict[str, Any]:
+        from dmhub.equipment.models import Equipment
+
+        existing = session.query(Analysis).filter(Analysis.job_id == job_id).one_or_none()
+        if existing is not None:  # the same job finishing twice must not write two results
+            return {"analysis_id": str(existing.id)}
+        equipment = session.get(Equipment, equipment_id)
+        if equipment is None:
+            raise JobFailed("the equipment was deleted while the analysis ran")
+        row = Analysis(
+            id=uuid.uuid4(),
+            project_id=equipment.project_id,
+            equipment_id=equipment.id,
+            organisation_id=equipment.organisation_id,
+            kind=kind,
+            job_id=job_id,
+            params=params,
+            resolved=resolved_json,
+            inputs=inputs,
+            software_version=version,
+            summary=summary,
+            result_sha256=sha,
+            result_size_bytes=size,
+        )
+        session.add(row)
+        session.flush()
+        audit.record(session, None, "analysis.created", row, details={"kind": kind, "job_id": str(job_id)})
+        return {"analysis_id": str(row.id)}
+
+    return JobOutcome(summary=summary, blobs=[("result", sha)], commit=commit)
+
+
+def grid_summary(psd: sci_spectra.PsdResult) -> dict[str, Any]:
+    accuracy = None
+    if psd.average == "mean":
+        accuracy = sci_design.accuracy_of_psd(psd)
+    return {
+        "fs_hz": psd.fs_hz,
+        "df_hz": psd.df_hz,
+        "segment_samples": psd.segment_samples,
+        "segment_s": psd.segment_s,
+        "nfft": psd.nfft,
+        "n_segments": psd.n_segments,
+        "window": psd.window,
+        "overlap": psd.overlap,
+        "average": psd.average,
+        "normalised_random_error": accuracy,
+    }
+
+
+def freq_axis(freq_hz: FloatArray) -> Axis:
+    return Axis("freq_hz", freq_hz, "Hz", "one-sided frequency grid rfftfreq(nfft, 1/fs)")
+
+
+# --- spectrum ----------------------------------------------------------------------------------------------
+
+
+def _background_runs(
+    session: Session,
+    access: ProjectAccess | None,
+    p: SpectrumParams,
+    main: Resolved,
+    channels: Sequence[str],
+    plan: Plan | None,
+    errors: FieldErrors,
+) -> list[Resolved]:
+    wanted: list[tuple[uuid.UUID, list[str | int]]] = [
+        (run_id, ["background_run_ids", i]) for i, run_id in enumerate(p.background_run_ids)
+    ]
+    if p.use_linked_backgrounds:
+        for run_id in main.run.background_ids:
+            if run_id not in p.background_run_ids:
+                wanted.append((run_id, ["use_linked_backgrounds"]))
+    found: list[Resolved] = []
+    seen: set[uuid.UUID] = set()
+    for run_id, loc in wanted:
+        if run_id in seen:
+            errors.add(loc, f"background run {run_id} is given twice")
+            continue
+        seen.add(run_id)
+        try:
+            b = resolve_run(session, access, run_id, loc)
+        except ProblemError as exc:
+            errors.items.extend(exc.errors or [])
+            continue
+        if b.equipment.id != main.equipment.id:
+            errors.add(
+                loc,
+                f"run {b.run.name!r} belongs to another equipment ({b.equipment.name!r}); a background must be "
+                f"measured on the same equipment ({main.equipment.name!r})",
+            )
+            continue
+        if b.recording.fs_hz != main.recording.fs_hz:
+            errors.add(
+                loc,
+                f"run {b.run.name!r} was sampled at {b.recording.fs_hz:g} Hz, the recording at "
+                f"{main.recording.fs_hz:g} Hz: their spectra are on different grids",
+            )
+            continue
+        missing = [c for c in channels if c not in b.recording.channels]
+        if missing:
+            errors.add(loc, f"run {b.run.name!r} has no channel(s) {', '.join(missing)}")
+            continue
+        if plan is not None and plan.spec is not None and plan.spec.segment_samples > b.recording.n_samples:
+            errors.add(
+                loc,
+                f"run {b.run.name!r} is {b.recording.n_samples} samples long, shorter than the segment "
+                f"({plan.spec.segment_samples} samples)",
+            )
+            continue
+        found.append(b)
+    if found and p.snr_threshold_db is None:
+        errors.add(
+            ["snr_threshold_db"], "required with background runs: the S/N [dB] a bin needs to be assessable"
+        )
+    return found
+
+
+@dataclass
+class SpectrumInputs:
+    main: Resolved
+    channels: tuple[str, ...]
+    plan: Plan | None
+    backgrounds: list[Resolved] = field(default_factory=list)
+
+
+def _spectrum_inputs(session: Session, access: ProjectAccess | None, p: SpectrumParams) -> SpectrumInputs:
+    errors = FieldErrors()
+    main = resolve_recording(session, access, p.recording_id, ["recording_id"])
+    rec = main.recording
+    channels = check_channels(errors, rec, p.channels, ["channels"])
+    plan = plan_or_error(
+        errors, lambda: make_plan(p, main.equipment.kind, main.equipment.method, rec.fs_hz, rec.n_samples)
+    )
+    frequency_or_error(errors, "reference_hz", p.reference_hz, rec.fs_hz)
+    backgrounds = _background_runs(session, access, p, main, channels, plan, errors)
+    errors.raise_if_any()
+    return SpectrumInputs(main, channels, plan, backgrounds)
+
+
+def prepare_spectrum(
+    session: Session, access: ProjectAccess, params: pydantic.BaseModel
+) -> tuple[JobScope, tuple[InputRef, ...]]:
+    inputs = _spectrum_inputs(session, access, cast(SpectrumParams, params))
+    return scope_of(inputs.main), unique_refs(
+        [inputs.main.recording, *(b.recording for b in inputs.backgrounds)]
+    )
+
+
+def run_spectrum(ctx: JobContext) -> JobOutcome:
+    p = SpectrumParams.model_validate(ctx.params)
+    with ctx.database.session() as session:
+        inputs: SpectrumInputs = in_job(lambda: _spectrum_inputs(session, None, p))
+    main, channels, plan = inputs.main, inputs.channels, inputs.plan
+    assert plan is not None and plan.spec is not None
+    rec = main.recording
+    check_inputs(ctx, [rec, *(b.recording for b in inputs.backgrounds)])
+    fs = rec.fs_hz
+    units = tuple(rec.unit_of(c) for c in channels)
+    spec = plan.spec
+    kwargs = spec.kwargs()
+    ctx.progress(0.05, f"reading {len(channels)} channel(s) of {main.run.name}")
+    x = science("preprocessing", lambda: load(ctx.blobs, rec, channels, fs, plan.pre))
+    ctx.progress(0.3, "PSD")
+    psd = science("PSD", partial(sci_spectra.psd_welch, x, fs, average=spec.average, **kwargs))
+    narrow = sci_spectra.narrowband_rms(psd)
+    amplitude = sci_spectra.amplitude_from_psd(psd)
+    total = sci_spectra.cumulative_rms(psd)
+    phase = None
+    if p.phase:
+        ctx.progress(0.5, "phase spectrum")
+        phase = science(
+            "phase", lambda: sci_spectra.phase_spectrum(x, fs, reference_hz=p.reference_hz, **kwargs)
+        )
+    comparison = None
+    if inputs.backgrounds:
+        bg_psds = []
+        for k, b in enumerate(inputs.backgrounds):
+            ctx.progress(0.6 + 0.3 * k / len(inputs.backgrounds), f"background {b.run.name}")
+            xb = science(
+                "background preprocessing", partial(load, ctx.blobs, b.recording, channels, fs, plan.pre)
+            )
+            bg_psds.append(
+                science(
+                    "background PSD", partial(sci_spectra.psd_welch, xb, fs, average=spec.average, **kwargs)
+                )
+            )
+        threshold = float(p.snr_threshold_db)  # type: ignore[arg-type]
+        comparison = science(
+            "S/N", lambda: sci_background.compare_with_background(psd, bg_psds, threshold_db=threshold)
+        )
+
+    psd_units = tuple(psd_unit(u) for u in units)
+    arrays = [
+        Array("psd", psd.psd, ("channel", "freq_hz"), psd_units, "one-sided PSD (eq. 6.3.1.1-9, App. VI.2)"),
+        Array("narrowband_rms", narrow.rms, ("channel", "freq_hz"), units, "sqrt(PSD·Δf) per bin [rms]"),
+        Array(
+            "amplitude",
+            amplitude.amplitude,
+            ("channel", "freq_hz"),
+            units,
+            "one-sided 0-p amplitude, coherent-gain corrected",
+        ),
+    ]
+    if phase is not None:
+        arrays.append(
+            Array(
+                "phase_rad",
+                phase.phase_rad,
+                ("channel", "freq_hz"),
+                "rad",
+                "phase relative to the reference bin (eq. 6.3.1.1-6)",
+            )
+        )
+    if comparison is not None:
+        arrays += [
+            Array(
+                "background_psd",
+                comparison.background_psd,
+                ("channel", "freq_hz"),
+                psd_units,
+                "per-bin maximum of the background runs",
+            ),
+            Array("snr_db", comparison.snr_db, ("channel", "freq_hz"), "dB", "10·log10(PSD / background)"),
+            Array(
+                "assessable", comparison.assessable, ("channel", "freq_hz"), "", "S/N at least the threshold"
+            ),
+            Array(
+                "background_source",
+                comparison.background_source,
+                ("channel", "freq_hz"),
+                "",
+                "index of the background run giving the maximum",
+            ),
+        ]
+    resolved = {
+        "recording_id": str(rec.id),
+        "run_id": str(main.run.id),
+        "channels": list(channels),
+        "fs_hz": fs,
+        "n_samples": rec.n_samples,
+        **plan.as_dict(fs),
+        "background_runs": [
+            {"run_id": str(b.run.id), "recording_id": str(b.recording.id), "name": b.run.name}
+            for b in inputs.backgrounds
+        ],
+        "snr_threshold_db": p.snr_threshold_db if inputs.backgrounds else None,
+    }
+    result = ResultData(
+        "spectrum",
+        channels,
+        units,
+        {"freq_hz": freq_axis(psd.freq_hz)},
+        {"spectrum": Table("spectrum", tuple(arrays))},
+        base_metadata(ctx, "spectrum", resolved),
+    )
+    per_channel = []
+    first = 1 if psd.freq_hz.size > 1 else 0
+    for i, name in enumerate(channels):
+        k = first + int(np.argmax(psd.psd[i, first:]))
+        entry: dict[str, Any] = {
+            "name": name,
+            "unit": units[i],
+            "psd_unit": psd_units[i],
+            "rms_total": quantity(total.rms[i, -1], units[i]),
+            "peak": {
+                "frequency_hz": psd.freq_hz[k],
+                "psd": quantity(psd.psd[i, k], psd_units[i]),
+                "narrowband_rms": quantity(narrow.rms[i, k], units[i]),
+                "amplitude": quantity(amplitude.amplitude[i, k], units[i]),
+            },
+        }
+        if phase is not None:
+            entry["phase_reference_hz"] = phase.reference_hz[i]
+        if comparison is not None:
+            entry["assessable_fraction"] = comparison.assessable_fraction[i]
+        per_channel.append(entry)
+    summary = {
+        "kind": "spectrum",
+        "run": main.run.name,
+        "grid": grid_summary(psd),
+        "channels": per_channel,
+        "backgrounds": len(inputs.backgrounds),
+        "snr_threshold_db": resolved["snr_threshold_db"],
+    }
+    return finish(ctx, "spectrum", main.equipment.id, result, resolved, summary)
+
+
+# --- statistics ---------------------------------------------------------------------------------------------
+
+
+STAT_FIELDS = (
+    "mean",
+    "sigma_set",
+    "sigma_time",
+    "three_sigma",
+    "rms",
+    "time_rate_value",
+    "zero_to_peak",
+    "peak_to_peak",
+)
+
+
+@dataclass
+class RecordingInputs:
+    main: Resolved
+    channels: tuple[str, ...]
+    plan: Plan | None
+
+
+def _statistics_inputs(
+    session: Session, access: ProjectAccess | None, p: StatisticsParams
+) -> RecordingInputs:
+    errors = FieldErrors()
+    main = resolve_recording(session, access, p.recording_id, ["recording_id"])
+    rec = main.recording
+    channels = check_channels(errors, rec, p.channels, ["channels"])
+    plan = plan_or_error(
+        errors,
+        lambda: make_plan(
+            p,
+            main.equipment.kind,
+            main.equipment.method,
+            rec.fs_hz,
+            rec.n_samples,
+            spectral=False,
+            preprocessing_defaults=False,
+        ),
+    )
+    if p.moving_window_s is not None:
+        window = round(p.moving_window_s * rec.fs_hz)
+        if window > rec.n_samples:
+            errors.add(
+                ["moving_window_s"],
+                f"moving_window_s={p.moving_window_s:g} ({window} samples) is longer than the record ({rec.n_samples} samples, {rec.duration_s:g} s)",
+            )
+        elif window < 2:
+            errors.add(
+                ["moving_window_s"],
+                f"moving_window_s={p.moving_window_s:g} is shorter than 2 samples at fs={rec.fs_hz:g} Hz",
+            )
+    if p.spike_method == "hampel" and p.spike_window_s is None:
+        errors.add(["spike_window_s"], "the Hampel spike exclusion needs spike_window_s [s]")
+    errors.raise_if_any()
+    return RecordingInputs(main, channels, plan)
+
+
+def prepare_statistics(
+    session: Session, access: ProjectAccess, params: pydantic.BaseModel
+) -> tuple[JobScope, tuple[InputRef, ...]]:
+    inputs = _statistics_inputs(session, access, cast(StatisticsParams, params))
+    return scope_of(inputs.main), (ref(inputs.main.recording),)
+
+
+def run_statistics(ctx: JobContext) -> JobOutcome:
+    p = StatisticsParams.model_validate(ctx.params)
+    with ctx.database.session() as session:
+        inputs: RecordingInputs = in_job(lambda: _statistics_inputs(session, None, p))
+    main, channels, plan = inputs.main, inputs.channels, inputs.plan
+    assert plan is not None
+    rec = main.recording
+    check_inputs(ctx, [rec])
+    fs = rec.fs_hz
+    units = tuple(rec.unit_of(c) for c in channels)
+    ctx.progress(0.05, "reading")
+    x = science("preprocessing", lambda: load(ctx.blobs, rec, channels, fs, plan.pre))
+    options: dict[str, Any] = {
+        "sigma_form": p.sigma_form,
+        "time_rate_fraction": p.time_rate_fraction,
+        "spike_method": p.spike_method,
+        "spike_window_s": p.spike_window_s,
+        "spike_threshold_sigma": p.spike_threshold_sigma,
+        "spike_scope": p.spike_scope,
+    }
+    ctx.progress(0.3, "whole-record statistics")
+    whole: sci_stats.StatisticsResult = science(
+        "statistics", partial(sci_stats.time_statistics, x, fs, **options)
+    )
+    moving: sci_stats.MovingStatisticsResult | None = None
+    if p.moving_window_s is not None:
+        ctx.progress(0.6, "moving-window statistics")
+        moving = science(
+            "moving statistics",
+            partial(
+                sci_stats.moving_statistics,
+                x,
+                fs,
+                window_s=p.moving_window_s,
+                step_s=p.moving_step_s,
+                **options,
+            ),
+        )
+    whole_arrays = [
+        Array(name, getattr(whole, name), ("channel",), units, name.replace("_", " ")) for name in STAT_FIELDS
+    ]
+    whole_arrays += [
+        Array("n_samples", whole.n_samples, ("channel",), "", "samples used for ① … ⑤"),
+        Array("n_samples_peaks", whole.n_samples_peaks, ("channel",), "", "samples used for ⑥ and ⑦"),
+    ]
+    if whole.spikes is not None:
+        whole_arrays.append(
+            Array(
+                "n_spikes_excluded", whole.spikes.n_excluded, ("channel",), "", "samples excluded as spikes"
+            )
+        )
+    tables = {"whole": Table("whole", tuple(whole_arrays))}
+    axes: dict[str, Axis] = {}
+    if moving is not None:
+        axes["time_s"] = Axis("time_s", moving.time_s, "s", "centre of each moving window")
+        tables["moving"] = Table(
+            "moving",
+            tuple(
+                Array(name, getattr(moving, name), ("channel", "time_s"), units, name.replace("_", " "))
+                for name in STAT_FIELDS
+            ),
+        )
+    resolved = {
+        "recording_id": str(rec.id),
+        "run_id": str(main.run.id),
+        "channels": list(channels),
+        "fs_hz": fs,
+        "n_samples": rec.n_samples,
+        **plan.as_dict(fs),
+        "moving": None
+        if moving is None
+        else {
+            "window_s": moving.window_s,
+            "step_s": moving.step_s,
+            "window_samples": moving.window_samples,
+            "step_samples": moving.step_samples,
+        },
+    }
+    result = ResultData(
+        "statistics", channels, units, axes, tables, base_metadata(ctx, "statistics", resolved)
+    )
+    per_channel = []
+    for i, name in enumerate(channels):
+        entry: dict[str, Any] = {"name": name, "unit": units[i]}
+        for f_name in STAT_FIELDS:
+            entry[f_name] = quantity(getattr(whole, f_name)[i], units[i])
+        entry["n_samples"] = whole.n_samples[i]
+        if whole.spikes is not None:
+            entry["n_spikes_excluded"] = whole.spikes.n_excluded[i]
+        if moving is not None:
+            entry["moving_max"] = {
+                f_name: quantity(np.nanmax(getattr(moving, f_name)[i]), units[i])
+                for f_name in ("rms", "zero_to_peak", "peak_to_peak")
+            }
+        per_channel.append(entry)
+    summary = {
+        "kind": "statistics",
+        "run": main.run.name,
+        "sigma_form": whole.sigma_form,
+        "time_rate_fraction": whole.time_rate_fraction,
+        "spike_method": p.spike_method,
+        "moving": resolved["moving"],
+        "channels": per_channel,
+    }
+    return finish(ctx, "statistics", main.equipment.id, result, resolved, summary)
+
+
+# --- waterfall ----------------------------------------------------------------------------------------------
+
+
+@dataclass
+class WaterfallInputs:
+    runs: list[Resolved]
+    channels: tuple[str, ...]
+    plan: Plan | None
+
+
+def _waterfall_inputs(session: Session, access: ProjectAccess | None, p: WaterfallParams) -> WaterfallInputs:
+    errors = FieldErrors()
+    runs: list[Resolved] = []
+    if p.run_ids is not None:
+        seen: set[uuid.UUID] = set()
+        resolved_runs = resolve_runs(session, access, p.run_ids)
+        for i, run_id in enumerate(p.run_ids):
+            loc: list[str | int] = ["run_ids", i]
+            if run_id in seen:
+                errors.add(loc, f"run {run_id} is given twice")
+                continue
+            seen.add(run_id)
+            r = resolved_runs[run_id]
+            if isinstance(r, str):
+                errors.add(loc, r)
+                continue
+            if runs and r.equipment.id != runs[0].equipment.id:
+                errors.add(
+                    loc,
+                    f"run {r.run.name!r} belongs to another equipment ({r.equipment.name!r}) than the first run ({runs[0].equipment.name!r})",
+                )
+                continue
+            if runs and r.recording.fs_hz != runs[0].recording.fs_hz:
+                errors.add(
+                    loc,
+                    f"run {r.run.name!r} was sampled at {r.recording.fs_hz:g} Hz, the first run at {runs[0].recording.fs_hz:g} Hz",
+                )
+                continue
+            if r.run.speed_rad_s is None:
+                errors.add(
+                    loc,
+                    f"run {r.run.name!r} has no speed in its condition (speed_rpm); a waterfall stacks runs by speed",
+                )
+                continue
+            runs.append(r)
+    else:
+        assert p.run_id is not None
+        r = resolve_run(session, access, p.run_id, ["run_id"])
+        runs.append(r)
+        for name, value in (("speed_channel", p.speed_channel), ("tach_channel", p.tach_channel)):
+            if value is not None and value not in r.recording.channels:
+                errors.add(
+                    [name], f"unknown channel {value!r}; the recording has {', '.join(r.recording.channels)}"
+                )
+        if p.average != "mean":
+            errors.add(
+                ["average"],
+                "a run-up/coast-down waterfall averages the segments of each speed bin: average must be 'mean'",
+            )
+    if not runs:
+        errors.raise_if_any()
+        raise ProblemError(422, "no usable run")
+    first = runs[0].recording
+    channels = check_channels(errors, first, p.channels, ["channels"])
+    for i, r in enumerate(runs[1:], start=1):
+        missing = [c for c in channels if c not in r.recording.channels]
+        if missing:
+            errors.add(["run_ids", i], f"run {r.run.name!r} has no channel(s) {', '.join(missing)}")
+    shortest = min(r.recording.n_samples for r in runs)
+    plan = plan_or_error(
+        errors, lambda: make_plan(p, runs[0].equipment.kind, runs[0].equipment.method, first.fs_hz, shortest)
+    )
+    errors.raise_if_any()
+    return WaterfallInputs(runs, channels, plan)
+
+
+def prepare_waterfall(
+    session: Session, access: ProjectAccess, params: pydantic.BaseModel
+) -> tuple[JobScope, tuple[InputRef, ...]]:
+    inputs = _waterfall_inputs(session, access, cast(WaterfallParams, params))
+    return scope_of(inputs.runs[0]), unique_refs([r.recording for r in inputs.runs])
+
+
+def bearing_of(properties_si: dict[str, Any]) -> dict[str, Any] | None:
+    bearing = properties_si.get("bearing") if properties_si.get("kind") == "wheel" else None
+    return bearing if isinstance(bearing, dict) else None
+
+
+def bearing_at(shaft_hz: float, bearing: dict[str, Any]) -> sci_lines.BearingFrequencies:
+    return sci_lines.bearing_frequencies(
+        shaft_hz,
+        ball_diameter_m=float(bearing["ball_diameter_m"]),
+        pitch_diameter_m=float(bearing["pitch_diameter_m"]),
+        contact_angle_rad=float(bearing["contact_angle_rad"]),
+        n_balls=int(bearing["ball_count"]),
+        rotating=bearing.get("rotating_ring", "inner"),
+    )
+
+
+def waterfall_orders(
+    p: WaterfallParams, equipment_kind: str, properties_si: dict[str, Any]
+) -> dict[str, float]:
+    orders: dict[str, float] = {f"{h}N": float(h) for h in range(1, p.n_harmonics + 1)}
+    for h in p.extra_orders:
+        orders.setdefault(f"{h:g}N", float(h))
+    bearing = bearing_of(properties_si)
+    if p.bearing_orders and bearing is not None and equipment_kind in WHEEL_KINDS:
+        for label, h in bearing_at(1.0, bearing).orders().items():
+            orders.setdefault(label, h)
+    return orders
+
+
+def run_waterfall(ctx: JobContext) -> JobOutcome:
+    p = WaterfallParams.model_validate(ctx.params)
+    with ctx.database.session() as session:
+        inputs: WaterfallInputs = in_job(lambda: _waterfall_inputs(session, None, p))
+    runs, channels, plan = inputs.runs, inputs.channels, inputs.plan
+    assert plan is not None and plan.spec is not None
+    spec = plan.spec
+    check_inputs(ctx, [r.recording for r in runs])
+    first = runs[0]
+    fs = first.recording.fs_hz
+    units = tuple(first.recording.unit_of(c) for c in channels)
+    kwargs = spec.kwargs()
+    if p.run_ids is not None:
+        speeds = [abs(float(r.run.speed_rad_s)) for r in runs]  # type: ignore[arg-type]
+        order = [int(i) for i in np.argsort(np.asarray(speeds), kind="stable")]
+        loaders = [partial(load, ctx.blobs, r.recording, channels, fs, plan.pre) for r in runs]
+
+        def before_each(i: int, position: int) -> None:
+            ctx.progress(
+                0.02 + 0.9 * position / len(runs), f"run {position + 1} of {len(runs)}: {runs[i].run.name}"
+            )
+
+        with Prefetcher(loaders, order, before_each) as prefetch:
+            pairs = [
+                (speeds[i], prefetch.lazy(i, (len(channels), r.recording.n_samples)))
+                for i, r in enumerate(runs)
+            ]
+            wf = science(
+                "waterfall",
+                lambda: sci_timefreq.waterfall_from_runs(
+                    pairs, fs, speed_unit="rad/s", average=spec.average, **kwargs
+                ),  # type: ignore[arg-type]
+            )
+        row_source = np.array([str(runs[int(i)].run.id) for i in wf.source_index], dtype=object).astype(str)
+        row_names = [runs[int(i)].run.name for i in wf.source_index]
+    else:
+        rec = first.recording
+        ctx.progress(0.05, "reading")
+        x = science("preprocessing", lambda: load(ctx.blobs, rec, channels, fs, plan.pre))
+        width = p.speed_bin_width_rpm / RPM_PER_RAD_S
+        if p.speed_channel is not None:
+            speed = np.abs(read_channels(ctx.blobs, rec, [p.speed_channel])[0])
+            ctx.progress(0.3, "speed-binned waterfall")
+            wf = science(
+                "waterfall",
+                lambda: sci_timefreq.speed_binned_waterfall(
+                    x, fs, speed_rad_s=speed, speed_bin_width_rad_s=width, **kwargs
+                ),
+            )
+        else:
+            tach = read_channels(ctx.blobs, rec, [p.tach_channel])[0]  # type: ignore[list-item]
+            pulses = tach_pulse_times(tach, fs, p.tach_threshold)
+            if pulses.size < 3:
+                raise JobFailed(
+                    f"the tach channel {p.tach_channel!r} has {pulses.size} pulse edge(s); at least 3 are needed (check tach_threshold)"
+                )
+            ctx.progress(0.3, "speed-binned waterfall")
+            wf = science(
+                "waterfall",
+                lambda: sci_timefreq.speed_binned_waterfall(
+                    x,
+                    fs,
+                    pulse_times_s=pulses,
+                    pulses_per_rev=p.pulses_per_rev,
+                    speed_bin_width_rad_s=width,
+                    **kwargs,
+                ),
+            )
+        row_source = np.array([f"bin {int(i)}" for i in wf.source_index], dtype=object).astype(str)
+        row_names = list(row_source)
+    orders = waterfall_orders(p, first.equipment.kind, first.equipment.properties_si)
+    lines = sci_timefreq.order_lines(wf.speed_rad_s, orders)
+    psd_units = tuple(psd_unit(u) for u in units)
+    axes = {
+        "speed_rad_s": Axis("speed_rad_s", wf.speed_rad_s, "rad/s", "speed of each row"),
+        "freq_hz": freq_axis(wf.freq_hz),
+        "order": Axis("order", lines.orders, "1", "order h of each order line (f = h·Ω/2π)"),
+    }
+    tables = {
+        "waterfall": Table(
+            "waterfall",
+            (
+                Array(
+                    "psd", wf.psd, ("channel", "speed_rad_s", "freq_hz"), psd_units, "one-sided PSD per speed"
+                ),
+                Array(
+                    "narrowband_rms",
+                    wf.narrowband_rms,
+                    ("channel", "speed_rad_s", "freq_hz"),
+                    units,
+                    "sqrt(PSD·Δf) [rms]",
+                ),
+            ),
+        ),
+        "rows": Table(
+            "rows",
+            (
+                Array("speed_rpm", wf.speed_rpm, ("speed_rad_s",), "rpm", "speed of each row"),
+                Array("n_segments", wf.n_segments, ("speed_rad_s",), "", "segments averaged"),
+                Array(
+                    "source", row_source, ("speed_rad_s",), "", "run id (constant-speed runs) or speed bin"
+                ),
+            ),
+        ),
+        "orders": Table(
+            "orders",
+            (
+                Array(
+                    "label", np.array(lines.labels, dtype=object).astype(str), ("order",), "", "order label"
+                ),
+            ),
+        ),
+        "order_lines": Table(
+            "order_lines", (Array("freq_hz", lines.freq_hz, ("order", "speed_rad_s"), "Hz", "f = h·Ω/(2π)"),)
+        ),
+    }
+    resolved = {
+        "channels": list(channels),
+        "fs_hz": fs,
+        "method": wf.method,
+        "speed_source": wf.speed_source,
+        **plan.as_dict(fs),
+        "runs": [
+            {
+                "run_id": str(r.run.id),
+                "recording_id": str(r.recording.id),
+                "name": r.run.name,
+                "speed_rad_s": r.run.speed_rad_s,
+            }
+            for r in runs
+        ],
+        "speed_bin_width_rpm": p.speed_bin_width_rpm if p.run_id is not None else None,
+        "orders": orders,
+    }
+    result = ResultData("waterfall", channels, units, axes, tables, base_metadata(ctx, "waterfall", resolved))
+    per_channel = []
+    for i, name in enumerate(channels):
+        nb = wf.narrowband_rms[i]
+        row, col = np.unravel_index(
+            int(np.argmax(nb[:, 1:])) if nb.shape[1] > 1 else 0,
+            nb[:, 1:].shape if nb.shape[1] > 1 else nb.shape,
+        )
+        col = col + 1 if nb.shape[1] > 1 else col
+        per_channel.append(
+            {
+                "name": name,
+                "unit": units[i],
+                "psd_unit": psd_units[i],
+                "max_narrowband_rms": {
+                    **quantity(nb[row, col], units[i]),
+                    "speed_rpm": wf.speed_rpm[row],
+                    "frequency_hz": wf.freq_hz[col],
+                },
+            }
+        )
+    summary = {
+        "kind": "waterfall",
+        "method": wf.method,
+        "speed_source": wf.speed_source,
+        "n_rows": int(wf.speed_rad_s.size),
+        "speeds_rpm": wf.speed_rpm,
+        "rows": row_names,
+        "n_segments_unused": wf.n_segments_unused,
+        "grid": {
+            "fs_hz": fs,
+            "df_hz": wf.df_hz,
+            "segment_samples": wf.segment_samples,
+            "nfft": wf.nfft,
+            "window": wf.window,
+            "overlap": wf.overlap,
+            "average": wf.average,
+        },
+        "order_lines": list(lines.labels),
+        "channels": per_channel,
+    }
+    return finish(ctx, "waterfall", first.equipment.id, result, resolved, summary)
+
+
+# --- spectrogram --------------------------------------------------------------------------------------------
+
+
+def _spectrogram_inputs(
+    session: Session, access: ProjectAccess | None, p: SpectrogramParams
+) -> RecordingInputs:
+    errors = FieldErrors()
+    main = resolve_recording(session, access, p.recording_id, ["recording_id"])
+    rec = main.recording
+    channels = check_channels(errors, rec, p.channels, ["channels"])
+    plan = plan_or_error(
+        errors, lambda: make_plan(p, main.equipment.kind, main.equipment.method, rec.fs_hz, rec.n_samples)
+    )
+    if p.average != "mean":
+        errors.add(["average"], "a spectrogram keeps every segment; average does not apply (leave it 'mean')")
+    if plan is not None and plan.spec is not None:
+        grid = sci_spectra.make_segment_grid(
+            rec.n_samples, rec.fs_hz, segment_samples=plan.spec.segment_samples, overlap=plan.spec.overlap
+        )
+        values = len(channels) * (plan.spec.nfft // 2 + 1) * grid.n_segments
+        if values > MAX_SPECTROGRAM_VALUES:
+            errors.add(
+                ["overlap" if p.overlap else "segment_s"],
+                f"the spectrogram would hold {values:.3g} values (limit {MAX_SPECTROGRAM_VALUES:.0e}); use fewer "
+                "channels, longer segments or less overlap",
+            )
+    errors.raise_if_any()
+    return RecordingInputs(main, channels, plan)
+
+
+def prepare_spectrogram(
+    session: Session, access: ProjectAccess, params: pydantic.BaseModel
+) -> tuple[JobScope, tuple[InputRef, ...]]:
+    inputs = _spectrogram_inputs(session, access, cast(SpectrogramParams, params))
+    return scope_of(inputs.main), (ref(inputs.main.recording),)
+
+
+def run_spectrogram(ctx: JobContext) -> JobOutcome:
+    p = SpectrogramParams.model_validate(ctx.params)
+    with ctx.database.session() as session:
+        inputs: RecordingInputs = in_job(lambda: _spectrogram_inputs(session, None, p))
+    main, channels, plan = inputs.main, inputs.channels, inputs.plan
+    assert plan is not None and plan.spec is not None
+    rec = main.recording
+    check_inputs(ctx, [rec])
+    fs = rec.fs_hz
+    units = tuple(rec.unit_of(c) for c in channels)
+    ctx.progress(0.05, "reading")
+    x = science("preprocessing", lambda: load(ctx.blobs, rec, channels, fs, plan.pre))
+    ctx.progress(0.3, "STFT")
+    sg = science("spectrogram", partial(sci_timefreq.spectrogram, x, fs, **plan.spec.kwargs()))
+    psd_units = tuple(psd_unit(u) for u in units)
+    axes = {
+        "freq_hz": freq_axis(sg.freq_hz),
+        "time_s": Axis("time_s", sg.time_s, "s", "centre of each segment (sample 0 at t = 0)"),
+    }
+    tables = {
+        "spectrogram": Table(
+            "spectrogram",
+            (
+                Array(
+                    "psd", sg.psd, ("channel", "freq_hz", "time_s"), psd_units, "periodogram of each segment"
+                ),
+            ),
+        )
+    }
+    resolved = {
+        "recording_id": str(rec.id),
+        "run_id": str(main.run.id),
+        "channels": list(channels),
+        "fs_hz": fs,
+        "n_samples": rec.n_samples,
+        **plan.as_dict(fs),
+    }
+    result = ResultData(
+        "spectrogram", channels, units, axes, tables, base_metadata(ctx, "spectrogram", resolved)
+    )
+    per_channel = []
+    for i, name in enumerate(channels):
+        k, j = np.unravel_index(int(np.argmax(sg.psd[i])), sg.psd[i].shape)
+        per_channel.append(
+            {
+                "name": name,
+                "unit": units[i],
+                "psd_unit": psd_units[i],
+                "max_psd": {
+                    **quantity(sg.psd[i, k, j], psd_units[i]),
+                    "frequency_hz": sg.freq_hz[k],
+                    "time_s": sg.time_s[j],
+                },
+            }
+        )
+    summary = {
+        "kind": "spectrogram",
+        "run": main.run.name,
+        "n_segments": int(sg.time_s.size),
+        "grid": {
+            "fs_hz": fs,
+            "df_hz": sg.df_hz,
+            "segment_samples": sg.segment_samples,
+            "step_samples": sg.step_samples,
+            "nfft": sg.nfft,
+            "window": sg.window,
+            "overlap": sg.overlap,
+        },
+        "channels": per_channel,
+    }
+    return finish(ctx, "spectrogram", main.equipment.id, result, resolved, summary)
+
+
+# --- lines --------------------------------------------------------------------------------------------------
+
+
+def _lines_inputs(session: Session, access: ProjectAccess | None, p: LinesParams) -> RecordingInputs:
+    errors = FieldErrors()
+    main = resolve_recording(session, access, p.recording_id, ["recording_id"])
+    rec = main.recording
+    channels = check_channels(errors, rec, p.channels, ["channels"])
+    plan = plan_or_error(
+        errors, lambda: make_plan(p, main.equipment.kind, main.equipment.method, rec.fs_hz, rec.n_samples)
+    )
+    frequency_or_error(errors, "f_max_hz", p.f_max_hz, rec.fs_hz)
+    frequency_or_error(errors, "f_min_hz", p.f_min_hz, rec.fs_hz)
+    if p.f_min_hz is not None and p.f_max_hz is not None and p.f_min_hz >= p.f_max_hz:
+        errors.add(["f_min_hz"], f"f_min_hz={p.f_min_hz:g} must be below f_max_hz={p.f_max_hz:g}")
+    errors.raise_if_any()
+    return RecordingInputs(main, channels, plan)
+
+
+def prepare_lines(
+    session: Session, access: ProjectAccess, params: pydantic.BaseModel
+) -> tuple[JobScope, tuple[InputRef, ...]]:
+    inputs = _lines_inputs(session, access, cast(LinesParams, params))
+    return scope_of(inputs.main), (ref(inputs.main.recording),)
+
+
+def line_references(
+    p: LinesParams, main: Resolved
+) -> tuple[list[sci_lines.ReferenceFrequency], dict[str, Any]]:
+    """Reference frequencies from the run's speed, the equipment's bearing geometry, drive frequency,
+    spin rate and pulse rate; and a record of where each family came from."""
+    refs: list[sci_lines.ReferenceFrequency] = []
+    used: dict[str, Any] = {}
+    props = main.equipment.properties_si
+    speed_rad_s = p.speed_rpm / RPM_PER_RAD_S if p.speed_rpm is not None else main.run.speed_rad_s
+    n = p.n_harmonics
+    if speed_rad_s:
+        shaft_hz = abs(float(speed_rad_s)) / TWO_PI
+        refs += sci_lines.harmonic_series(shaft_hz, n)
+        used["shaft_hz"] = shaft_hz
+        used["speed_from"] = "params.speed_rpm" if p.speed_rpm is not None else "run condition"
+        bearing = bearing_of(props)
+        if bearing is not None:
+            refs += sci_lines.bearing_references(bearing_at(shaft_hz, bearing))
+            used["bearing"] = bearing
+    elif props.get("kind") == "gyro" and props.get("spin_rate_hz"):
+        spin = float(props["spin_rate_hz"])
+        refs += sci_lines.harmonic_series(spin, n)
+        used["spin_rate_hz"] = spin
+    if props.get("kind") == "cryocooler" and props.get("drive_frequency_hz"):
+        fd = float(props["drive_frequency_hz"])
+        refs += sci_lines.harmonic_series(fd, n, name="fd")
+        used["drive_frequency_hz"] = fd
+    pulse_rate = main.run.condition.get("pulse_rate_hz")
+    if pulse_rate:
+        refs += sci_lines.harmonic_series(float(pulse_rate), n, name="fp")
+        used["pulse_rate_hz"] = float(pulse_rate)
+    if props.get("kind") == "drive" and props.get("pulse_width_s"):
+        fw = 1.0 / float(props["pulse_width_s"])
+        refs += sci_lines.harmonic_series(fw, n, name="fw")
+        used["pulse_interval_hz"] = fw
+    return refs, used
+
+
+def run_lines(ctx: JobContext) -> JobOutcome:
+    p = LinesParams.model_validate(ctx.params)
+    with ctx.database.session() as session:
+        inputs: RecordingInputs = in_job(lambda: _lines_inputs(session, None, p))
+    main, channels, plan = inputs.main, inputs.channels, inputs.plan
+    assert plan is not None and plan.spec is not None
+    rec = main.recording
+    check_inputs(ctx, [rec])
+    fs = rec.fs_hz
+    units = tuple(rec.unit_of(c) for c in channels)
+    ctx.progress(0.05, "reading")
+    x = science("preprocessing", lambda: load(ctx.blobs, rec, channels, fs, plan.pre))
+    ctx.progress(0.3, "PSD")
+    spec = plan.spec
+    psd = science("PSD", partial(sci_spectra.psd_welch, x, fs, average=spec.average, **spec.kwargs()))
+    ctx.progress(0.6, "line extraction")
+    extraction = science(
+        "line extraction",
+        lambda: sci_lines.extract_lines(
+            psd,
+            prominence_db=p.prominence_db,
+            floor_window_hz=p.floor_window_hz,
+            half_width_bins=p.half_width_bins,
+            refine=p.refine,
+            subtract_floor=p.subtract_floor,
+            f_min_hz=p.f_min_hz,
+            f_max_hz=p.f_max_hz,
+        ),
+    )
+    refs, used = line_references(p, main)
+    if refs:
+        extraction = science(
+            "labelling",
+            lambda: sci_lines.label_lines(
+                extraction,
+                refs,
+                tolerance_hz=p.tolerance_hz,
+                tolerance_rel=p.tolerance_rel,
+                sum_difference=p.sum_difference,
+            ),
+        )
+    rows: dict[str, list[Any]] = {
+        k: []
+        for k in (
+            "channel",
+            "unit",
+            "frequency_hz",
+            "rms",
+            "amplitude_0p",
+            "prominence_db",
+            "label",
+            "order_h",
+            "reference_hz",
+            "peak_bin",
+        )
+    }
+    per_channel = []
+    for i, name in enumerate(channels):
+        table = extraction.table(i)
+        listed = []
+        for line in table.lines:
+            rows["channel"].append(name)
+            rows["unit"].append(units[i])
+            rows["frequency_hz"].append(line.frequency_hz)
+            rows["rms"].append(line.rms)
+            rows["amplitude_0p"].append(line.amplitude_0p)
+            rows["prominence_db"].append(line.prominence_db)
+            rows["label"].append(line.label or "")
+            rows["order_h"].append(np.nan if line.order_h is None else line.order_h)
+            rows["reference_hz"].append(np.nan if line.reference_hz is None else line.reference_hz)
+            rows["peak_bin"].append(line.peak_bin)
+            listed.append(
+                {
+                    "frequency_hz": line.frequency_hz,
+                    "rms": quantity(line.rms, units[i]),
+                    "amplitude_0p": quantity(line.amplitude_0p, units[i]),
+                    "prominence_db": line.prominence_db,
+                    "label": line.label,
+                    "order_h": line.order_h,
+                    "reference_hz": line.reference_hz,
+                }
+            )
+        strongest = sorted(listed, key=lambda d: -float(d["rms"]["value"] or 0.0))[:SUMMARY_LINES_PER_CHANNEL]
+        per_channel.append(
+            {
+                "name": name,
+                "unit": units[i],
+                "n_lines": len(listed),
+                "lines": sorted(strongest, key=lambda d: float(d["frequency_hz"])),
+                "lines_listed": min(len(listed), SUMMARY_LINES_PER_CHANNEL),
+            }
+        )
+    line_arrays = (
+        Array(
+            "channel",
+            np.array(rows["channel"], dtype=object).astype(str),
+            ("line",),
+            "",
+            "channel of the line",
+        ),
+        Array(
+            "unit",
+            np.array(rows["unit"], dtype=object).astype(str),
+            ("line",),
+            "",
+            "unit of rms and amplitude_0p",
+        ),
+        Array(
+            "frequency_hz",
+            np.array(rows["frequency_hz"], dtype=np.float64),
+            ("line",),
+            "Hz",
+            "refined line frequency",
+        ),
+        Array(
+            "rms",
+            np.array(rows["rms"], dtype=np.float64),
+            ("line",),
+            "",
+            "band power over the main lobe, sqrt(Σ PSD·Δf) [channel unit, rms]",
+        ),
+        Array(
+            "amplitude_0p",
+            np.array(rows["amplitude_0p"], dtype=np.float64),
+            ("line",),
+            "",
+            "√2 · rms [channel unit, 0-p]",
+        ),
+        Array(
+            "prominence_db",
+            np.array(rows["prominence_db"], dtype=np.float64),
+            ("line",),
+            "dB",
+            "peak above the local floor",
+        ),
+        Array(
+            "label",
+            np.array(rows["label"], dtype=object).astype(str),
+            ("line",),
+            "",
+            "matched reference (1N, BPFO, 1N+FTF …)",
+        ),
+        Array(
+            "order_h",
+            np.array(rows["order_h"], dtype=np.float64),
+            ("line",),
+            "1",
+            "order of the matched reference",
+        ),
+        Array(
+            "reference_hz",
+            np.array(rows["reference_hz"], dtype=np.float64),
+            ("line",),
+            "Hz",
+            "matched reference frequency",
+        ),
+        Array("peak_bin", np.array(rows["peak_bin"], dtype=np.int64), ("line",), "", "bin of the peak"),
+    )
+    psd_units = tuple(psd_unit(u) for u in units)
+    tables = {
+        "lines": Table("lines", line_arrays),
+        "spectrum": Table(
+            "spectrum",
+            (
+                Array("psd", psd.psd, ("channel", "freq_hz"), psd_units, "one-sided PSD"),
+                Array(
+                    "floor_psd",
+                    extraction.floor_psd,
+                    ("channel", "freq_hz"),
+                    psd_units,
+                    "running-median floor",
+                ),
+            ),
+        ),
+    }
+    resolved = {
+        "recording_id": str(rec.id),
+        "run_id": str(main.run.id),
+        "channels": list(channels),
+        "fs_hz": fs,
+        "n_samples": rec.n_samples,
+        **plan.as_dict(fs),
+        "references": used,
+        "half_width_bins": extraction.half_width_bins,
+        "floor_window_hz": extraction.floor_window_hz,
+        "tolerance_hz": extraction.tolerance_hz,
+        "tolerance_rel": extraction.tolerance_rel,
+    }
+    result = ResultData(
+        "lines",
+        channels,
+        units,
+        {"freq_hz": freq_axis(psd.freq_hz)},
+        tables,
+        base_metadata(ctx, "lines", resolved),
+    )
+    summary = {
+        "kind": "lines",
+        "run": main.run.name,
+        "grid": grid_summary(psd),
+        "labelled": bool(refs),
+        "references": used,
+        "prominence_db": p.prominence_db,
+        "channels": per_channel,
+    }
+    return finish(ctx, "lines", main.equipment.id, result, resolved, summary)
+
+
+# --- transfer -----------------------------------------------------------------------------------------------
+
+
+AXES = ("x", "y", "z")
+
+
+@dataclass
+class TransferInputs:
+    main: Resolved | None
+    excitations: list[Resolved]
+    operating: Resolved | None
+    plan: Plan | None
+
+    @property
+    def first(self) -> Resolved:
+        if self.main is not None:
+            return self.main
+        return self.excitations[0]
+
+
+def _transfer_inputs(session: Session, access: ProjectAccess | None, p: TransferParams) -> TransferInputs:
+    errors = FieldErrors()
+    main = None
+    lengths: list[int] = []
+    if p.recording_id is not None:
+        main = resolve_recording(session, access, p.recording_id, ["recording_id"])
+        check_channels(errors, main.recording, p.excitation_channels, ["excitation_channels"])
+        check_channels(errors, main.recording, p.response_channels, ["response_channels"])
+        lengths.append(main.recording.n_samples)
+    excitations: list[Resolved] = []
+    operating = None
+    reference: Resolved | None = main
+    if p.jig is not None:
+        jig = p.jig
+        n_points = len(jig.points_m)
+        if len(jig.excitations) != 3 * n_points:
+            errors.add(
+                ["jig", "excitations"],
+                f"{n_points} point(s) need 3 × {n_points} = {3 * n_points} excitation tests (x, y, z at each), got {len(jig.excitations)}",
+            )
+        combos: set[tuple[int, str]] = set()
+        for i, ex in enumerate(jig.excitations):
+            loc: list[str | int] = ["jig", "excitations", i]
+            if ex.point >= n_points:
+                errors.add(
+                    [*loc, "point"], f"point={ex.point} is not an index into points_m ({n_points} points)"
+                )
+            if (ex.point, ex.axis) in combos:
+                errors.add([*loc, "axis"], f"point {ex.point} along {ex.axis} is excited twice")
+            combos.add((ex.point, ex.axis))
+            try:
+                r = resolve_recording(session, access, ex.recording_id, [*loc, "recording_id"])
+            except ProblemError as exc:
+                errors.items.extend(exc.errors or [])
+                continue
+            if reference is not None and r.equipment.id != reference.equipment.id:
+                errors.add(
+                    [*loc, "recording_id"], f"this recording is of another equipment ({r.equipment.name!r})"
+                )
+                continue
+            if reference is not None and r.recording.fs_hz != reference.recording.fs_hz:
+                errors.add(
+                    [*loc, "recording_id"],
+                    f"sampled at {r.recording.fs_hz:g} Hz, not {reference.recording.fs_hz:g} Hz",
+                )
+                continue
+            if ex.channel not in r.recording.channels:
+                errors.add(
+                    [*loc, "channel"],
+                    f"unknown channel {ex.channel!r}; the recording has {', '.join(r.recording.channels)}",
+                )
+            missing = [c for c in p.response_channels if c not in r.recording.channels]
+            if missing:
+                errors.add(
+                    [*loc, "recording_id"], f"the recording has no response channel(s) {', '.join(missing)}"
+                )
+            reference = reference or r
+            excitations.append(r)
+            lengths.append(r.recording.n_samples)
+        if jig.apply_to_recording_id is not None:
+            loc = ["jig", "apply_to_recording_id"]
+            try:
+                operating = resolve_recording(session, access, jig.apply_to_recording_id, loc)
+            except ProblemError as exc:
+                errors.items.extend(exc.errors or [])
+            else:
+                if reference is not None and operating.equipment.id != reference.equipment.id:
+                    errors.add(loc, f"this recording is of another equipment ({operating.equipment.name!r})")
+                elif reference is not None and operating.recording.fs_hz != reference.recording.fs_hz:
+                    errors.add(
+                        loc,
+                        f"sampled at {operating.recording.fs_hz:g} Hz, not {reference.recording.fs_hz:g} Hz: Q is on another grid",
+                    )
+                missing = [c for c in p.response_channels if c not in operating.recording.channels]
+                if missing:
+                    errors.add(loc, f"the recording has no channel(s) {', '.join(missing)}")
+                lengths.append(operating.recording.n_samples)
+    if p.average != "mean":
+        errors.add(["average"], "H1 and coherence use mean averaging: average must be 'mean'")
+    plan = None
+    if reference is not None and lengths:
+        ref_rec = reference.recording
+        plan = plan_or_error(
+            errors,
+            lambda: make_plan(
+                p,
+                reference.equipment.kind,
+                reference.equipment.method,
+                ref_rec.fs_hz,
+                min(lengths),
+                preprocessing_defaults=False,
+            ),  # type: ignore[union-attr]
+        )
+    errors.raise_if_any()
+    return TransferInputs(main, excitations, operating, plan)
+
+
+def prepare_transfer(
+    session: Session, access: ProjectAccess, params: pydantic.BaseModel
+) -> tuple[JobScope, tuple[InputRef, ...]]:
+    inputs = _transfer_inputs(session, access, cast(TransferParams, params))
+    recs = [
+        r.recording
+        for r in ([inputs.main] if inputs.main else [])
+        + inputs.excitations
+        + ([inputs.operating] if inputs.operating else [])
+    ]
+    return scope_of(inputs.first), unique_refs(recs)
+
+
+def run_transfer(ctx: JobContext) -> JobOutcome:
+    p = TransferParams.model_validate(ctx.params)
+    with ctx.database.session() as session:
+        inputs: TransferInputs = in_job(lambda: _transfer_inputs(session, None, p))
+    plan = inputs.plan
+    assert plan is not None and plan.spec is not None
+    kwargs = plan.spec.kwargs()
+    first = inputs.first
+    fs = first.recording.fs_hz
+    recs = [
+        r.recording
+        for r in ([inputs.main] if inputs.main else [])
+        + inputs.excitations
+        + ([inputs.operating] if inputs.operating else [])
+    ]
+    check_inputs(ctx, recs)
+    response = tuple(p.response_channels)
+    units = tuple(first.recording.unit_of(c) for c in response)
+    axes: dict[str, Axis] = {}
+    tables: dict[str, Table] = {}
+    summary: dict[str, Any] = {"kind": "transfer", "response_channels": list(response)}
+    resolved: dict[str, Any] = {"fs_hz": fs, "response_channels": list(response), **plan.as_dict(fs)}
+    freq: FloatArray | None = None
+    if inputs.main is not None:
+        main = inputs.main
+        excitation = tuple(p.excitation_channels or ())
+        ex_units = [main.recording.unit_of(c) for c in excitation]
+        ctx.progress(0.05, "reading")
+        xe = read_channels(ctx.blobs, main.recording, excitation)
+        ye = read_channels(ctx.blobs, main.recording, response)
+        ctx.progress(0.2, "H1 and coherence")
+        tf = science(
+            "FRF", lambda: sci_spectra.transfer_function_h1(xe[None, :, :], ye[:, None, :], fs, **kwargs)
+        )
+        freq = tf.freq_hz
+        axes["excitation"] = Axis(
+            "excitation", np.array(excitation, dtype=object).astype(str), "", "excitation (input) channel"
+        )
+        same = len(set(ex_units)) == 1
+        h1_units = tuple(ratio_unit(u, ex_units[0]) if same else f"{u}/(excitation unit)" for u in units)
+        tables["frf"] = Table(
+            "frf",
+            (
+                Array(
+                    "h1",
+                    tf.h1,
+                    ("channel", "excitation", "freq_hz"),
+                    h1_units,
+                    "H1 = P_xy / P_xx (x excitation, y response)",
+                ),
+                Array(
+                    "coherence",
+                    tf.coherence,
+                    ("channel", "excitation", "freq_hz"),
+                    "1",
+                    "magnitude-squared coherence",
+                ),
+            ),
+        )
+        pairs = []
+        for i, resp in enumerate(response):
+            for j, exc in enumerate(excitation):
+                mag = np.abs(tf.h1[i, j])
+                k = int(np.nanargmax(mag[1:])) + 1 if mag.size > 1 else 0
+                pairs.append(
+                    {
+                        "response": resp,
+                        "excitation": exc,
+                        "unit": ratio_unit(units[i], ex_units[j]),
+                        "max_magnitude": {
+                            **quantity(mag[k], ratio_unit(units[i], ex_units[j])),
+                            "frequency_hz": tf.freq_hz[k],
+                        },
+                        "mean_coherence": float(np.nanmean(tf.coherence[i, j])),
+                    }
+                )
+        summary["frf"] = {"recording": main.run.name, "pairs": pairs}
+        resolved["frf"] = {"recording_id": str(main.recording.id), "excitation_channels": list(excitation)}
+    if p.jig is not None:
+        jig = p.jig
+        n_tests = len(jig.excitations)
+        r_matrix: NDArray[np.complex128] | None = None
+        for t, (ex, r) in enumerate(zip(jig.excitations, inputs.excitations, strict=True)):
+            ctx.progress(0.3 + 0.4 * t / n_tests, f"excitation test {t + 1} of {n_tests}")
+            xe1 = read_channels(ctx.blobs, r.recording, [ex.channel])[0]
+            ye1 = read_channels(ctx.blobs, r.recording, response)
+            tf1 = science(
+                f"jig.excitations[{t}] FRF", partial(sci_spectra.transfer_function_h1, xe1, ye1, fs, **kwargs)
+            )
+            if r_matrix is None:
+                freq = tf1.freq_hz
+                r_matrix = np.empty((tf1.freq_hz.size, 6, 3 * len(jig.points_m)), dtype=np.complex128)
+            column = 3 * ex.point + AXES.index(ex.axis)
+            if not np.all(np.isfinite(tf1.h1)):
+                bad = tf1.freq_hz[~np.all(np.isfinite(tf1.h1), axis=0)]
+                raise JobFailed(
+                    f"jig.excitations[{t}]: the excitation channel {ex.channel!r} has no power at {bad[:3].tolist()} Hz; R cannot be formed there"
+                )
+            r_matrix[:, :, column] = tf1.h1.T
+        assert r_matrix is not None and freq is not None
+        geometry = science(
+            "jig geometry",
+            lambda: sci_sensors.excitation_geometry_matrix(jig.points_m, reference_m=jig.reference_m),
+        )
+        ctx.progress(0.75, "Q = S·R#")
+        correction = science(
+            "jig correction",
+            lambda: sci_sensors.jig_correction_matrix(r_matrix, geometry, freq, rcond=jig.rcond),
+        )
+        labels = [f"p{k}{a}" for k in range(len(jig.points_m)) for a in AXES]
+        axes["w_component"] = Axis(
+            "w_component",
+            np.array(response, dtype=object).astype(str),
+            "",
+            "blocked-force component W (row of Q)",
+        )
+        axes["f_component"] = Axis(
+            "f_component",
+            np.array(response, dtype=object).astype(str),
+            "",
+            "dynamometer output F₁ (column of Q)",
+        )
+        axes["excitation_test"] = Axis(
+            "excitation_test",
+            np.array(labels, dtype=object).astype(str),
+            "",
+            "excitation point and axis (column of R)",
+        )
+        tables["jig_q"] = Table(
+            "jig_q",
+            (
+                Array(
+                    "q",
+                    correction.q,
+                    ("freq_hz", "w_component", "f_component"),
+                    "1",
+                    "Q(ω) = S·R#(ω) (eq. 7.2.1.1-9)",
+                ),
+            ),
+        )
+        tables["jig_quality"] = Table(
+            "jig_quality",
+            (
+                Array(
+                    "rank",
+                    correction.rank,
+                    ("freq_hz",),
+                    "",
+                    "numerical rank of R (6 for a usable measurement)",
+                ),
+                Array("condition_number", correction.condition_number, ("freq_hz",), "1", "σ_max/σ_min of R"),
+            ),
+        )
+        tables["jig_frf"] = Table(
+            "jig_frf",
+            (
+                Array(
+                    "r",
+                    r_matrix,
+                    ("freq_hz", "f_component", "excitation_test"),
+                    "",
+                    "measured R(ω): dynamometer output per excitation force",
+                ),
+            ),
+        )
+        identity = np.eye(6)
+        deviation = np.linalg.norm(correction.q - identity, axis=(1, 2)) / math.sqrt(6.0)
+        near = deviation <= 0.1
+        quasi_static = None
+        if near.size > 1 and near[1]:
+            stop = int(np.argmin(near[1:])) + 1 if not np.all(near[1:]) else near.size
+            quasi_static = float(freq[stop - 1])
+        summary["jig"] = {
+            "points": len(jig.points_m),
+            "min_rank": int(correction.rank.min()),
+            "max_condition_number": float(np.max(correction.condition_number)),
+            "quasi_static_up_to_hz": quasi_static,
+            "quasi_static_criterion": "‖Q − I‖_F / √6 ≤ 0.1 from the lowest bin up",
+        }
+        resolved["jig"] = {
+            "excitation_recordings": [str(r.recording.id) for r in inputs.excitations],
+            "points_m": jig.points_m,
+            "reference_m": jig.reference_m,
+            "rcond": jig.rcond,
+            "correction": jig.correction,
+        }
+        if inputs.operating is not None:
+            op = inputs.operating
+            ctx.progress(0.85, f"correcting {op.run.name}")
+            xo = read_channels(ctx.blobs, op.recording, response)
+            df = fs / plan.spec.nfft
+            if jig.correction == "matrix":
+                cs = science(
+                    "cross-spectral matrix",
+                    lambda: sci_spectra.csd_welch(xo[:, None, :], xo[None, :, :], fs, **kwargs),
+                )
+                s_ff = np.conj(cs.csd)  # S_ij = <F_i F_j*>; csd_welch gives <F_i* F_j>
+                qs = np.stack(
+                    [sci_sensors.apply_jig_correction(correction.q, s_ff[:, j, :]) for j in range(6)], axis=1
+                )
+                qsqh = np.stack(
+                    [sci_sensors.apply_jig_correction(correction.q, np.conj(qs[j, :, :])) for j in range(6)],
+                    axis=1,
+                )
+                psd_before = np.real(np.diagonal(s_ff, axis1=0, axis2=1)).T.copy()
+                psd_after = np.real(np.diagonal(qsqh, axis1=0, axis2=1)).T.copy()
+            else:
+                psd0 = science("PSD", lambda: sci_spectra.psd_welch(xo, fs, **kwargs))
+                narrow0 = sci_spectra.narrowband_rms(psd0).rms
+                gains = np.abs(np.diagonal(correction.q, axis1=1, axis2=2))
+                corrected = np.abs(sci_sensors.apply_jig_correction(gains, narrow0))
+                psd_before = psd0.psd
+                psd_after = corrected**2 / df
+            psd_units = tuple(psd_unit(u) for u in units)
+            tables["corrected"] = Table(
+                "corrected",
+                (
+                    Array(
+                        "psd",
+                        psd_before,
+                        ("channel", "freq_hz"),
+                        psd_units,
+                        "PSD of the dynamometer output F₁",
+                    ),
+                    Array("psd_corrected", psd_after, ("channel", "freq_hz"), psd_units, "PSD of W = Q·F₁"),
+                    Array(
+                        "narrowband_rms",
+                        np.sqrt(psd_before * df),
+                        ("channel", "freq_hz"),
+                        units,
+                        "sqrt(PSD·Δf) of F₁",
+                    ),
+                    Array(
+                        "narrowband_rms_corrected",
+                        np.sqrt(np.maximum(psd_after, 0.0) * df),
+                        ("channel", "freq_hz"),
+                        units,
+                        "sqrt(PSD·Δf) of W",
+                    ),
+                ),
+            )
+            summary["corrected"] = {
+                "recording": op.run.name,
+                "correction": jig.correction,
+                "channels": [
+                    {
+                        "name": name,
+                        "rms_before": quantity(math.sqrt(float(np.sum(psd_before[i])) * df), units[i]),
+                        "rms_after": quantity(
+                            math.sqrt(max(float(np.sum(psd_after[i])), 0.0) * df), units[i]
+                        ),
+                    }
+                    for i, name in enumerate(response)
+                ],
+            }
+            resolved["jig"]["apply_to_recording_id"] = str(op.recording.id)
+    assert freq is not None
+    axes["freq_hz"] = freq_axis(freq)
+    summary["grid"] = {
+        "fs_hz": fs,
+        "df_hz": fs / plan.spec.nfft,
+        "segment_samples": plan.spec.segment_samples,
+        "nfft": plan.spec.nfft,
+        "window": plan.spec.window,
+        "overlap": plan.spec.overlap,
+    }
+    result = ResultData("transfer", response, units, axes, tables, base_metadata(ctx, "transfer", resolved))
+    return finish(ctx, "transfer", first.equipment.id, result, resolved, summary)
+
+
+# --- registration -------------------------------------------------------------------------------------------
+
+KINDS = (
+    JobKind(
+        "spectrum",
+        SpectrumParams,
+        prepare_spectrum,
+        run_spectrum,
+        "PSD, narrowband RMS, amplitude and phase per channel, with background S/N",
+    ),
+    JobKind(
+        "statistics",
+        StatisticsParams,
+        prepare_statistics,
+        run_statistics,
+        "table 6.3.4-1 per channel, whole record and moving window",
+    ),
+    JobKind(
+        "waterfall",
+        WaterfallParams,
+        prepare_waterfall,
+        run_waterfall,
+        "spectra against speed with order lines",
+    ),
+    JobKind(
+        "spectrogram", SpectrogramParams, prepare_spectrogram, run_spectrogram, "STFT as a one-sided PSD"
+    ),
+    JobKind("lines", LinesParams, prepare_lines, run_lines, "the labelled line table per channel"),
+    JobKind(
+        "transfer",
+        TransferParams,
+        prepare_transfer,
+        run_transfer,
+        "H1 FRFs and coherence; jig correction Q = S·R#",
+    ),
+)
+for _kind in KINDS:
+    register(_kind)

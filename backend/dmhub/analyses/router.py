@@ -1,0 +1,182 @@
+"""HTTP routes of analysis results (the analyses themselves are started as jobs: ``POST …/jobs`` with
+``kind`` one of spectrum, statistics, waterfall, spectrogram, lines, transfer) and the instant
+processing-design calculator."""
+
+from __future__ import annotations
+
+import uuid
+from typing import Annotated, Literal
+
+from fastapi import APIRouter, Query
+from fastapi.responses import FileResponse, Response, StreamingResponse
+
+from dmhub.core.deps import BlobStoreDep, SessionDep
+from dmhub.core.errors import ProblemError
+
+from . import plots, service
+from .dependencies import AnalysisReader, ReadableAnalysis
+from .results import hdf5_bytes, iter_csv, jsonable
+from .schemas import AnalysisKind, AnalysisListItem, AnalysisRead, DesignRead, DesignRequest
+
+router = APIRouter(prefix="/projects/{project_id}", tags=["analyses"])
+
+
+@router.get("/analyses")
+def analyses_list(
+    access: AnalysisReader,
+    session: SessionDep,
+    response: Response,
+    equipment_id: Annotated[uuid.UUID | None, Query(description="only this equipment's")] = None,
+    kind: Annotated[AnalysisKind | None, Query(description="only this kind")] = None,
+    limit: Annotated[int, Query(ge=1, le=500)] = 100,
+    offset: Annotated[int, Query(ge=0)] = 0,
+) -> list[AnalysisListItem]:
+    """The project's analysis results, newest first (a supplier sees only its organisation's). The total
+    count is in the ``X-Total-Count`` header."""
+    items, total = service.list_analyses(
+        session=session,
+        project_id=access.project.id,
+        organisation_id=access.organisation_scope,
+        equipment_id=equipment_id,
+        kind=kind,
+        limit=limit,
+        offset=offset,
+    )
+    response.headers["X-Total-Count"] = str(total)
+    return [AnalysisListItem.model_validate(a) for a in items]
+
+
+@router.get("/analyses/{analysis_id}")
+def analyses_get(analysis: ReadableAnalysis, blobs: BlobStoreDep) -> AnalysisRead:
+    """One result: parameters as requested and as used, inputs with their hashes, software version and the
+    summary (values with their units); the arrays are in ``…/data``."""
+    return service.analysis_read(analysis, service.result_listing(blobs=blobs, analysis=analysis))
+
+
+@router.get(
+    "/analyses/{analysis_id}/data",
+    response_class=Response,
+    responses={200: {"content": {"application/x-hdf5": {}, "text/csv": {}}, "description": "the arrays"}},
+)
+def analyses_data(
+    analysis: ReadableAnalysis,
+    blobs: BlobStoreDep,
+    format: Annotated[
+        Literal["h5", "csv"], Query(description="HDF5 (the stored blob) or CSV (one table)")
+    ] = "h5",
+    channel: Annotated[
+        list[str] | None, Query(description="only these channels (repeat the parameter)")
+    ] = None,
+    table: Annotated[str | None, Query(description="CSV: which table (default the first)")] = None,
+) -> Response:
+    """The result arrays: the stored HDF5 blob as it is (``format=h5``), a smaller HDF5 with only some
+    channels (``channel=…``), or one table as CSV with units in the header (``format=csv``)."""
+    result = service.result_data(blobs=blobs, analysis=analysis)
+    stem = f"{analysis.kind}-{analysis.id}"
+    if format == "h5":
+        if not channel:
+            return FileResponse(
+                blobs.path_for(analysis.result_sha256),
+                media_type="application/x-hdf5",
+                filename=f"{stem}.h5",
+                headers={"ETag": f'"{analysis.result_sha256}"'},
+            )
+        subset = service.select_channels(result, channel)
+        return Response(
+            hdf5_bytes(subset),
+            media_type="application/x-hdf5",
+            headers={"Content-Disposition": f'attachment; filename="{stem}-{"-".join(channel)}.h5"'},
+        )
+    subset = service.select_channels(result, channel)
+    if table is not None and table not in subset.tables:
+        raise ProblemError(
+            422,
+            f"unknown table {table!r}; this result has {', '.join(subset.tables)}",
+            errors=[{"loc": ["query", "table"], "msg": f"one of {', '.join(subset.tables)}"}],
+        )
+    name = table or next(iter(subset.tables))
+    return StreamingResponse(
+        iter_csv(subset, name),
+        media_type="text/csv; charset=utf-8",
+        headers={"Content-Disposition": f'attachment; filename="{stem}-{name}.csv"'},
+    )
+
+
+@router.get("/analyses/{analysis_id}/plot")
+def analyses_plot(
+    analysis: ReadableAnalysis,
+    blobs: BlobStoreDep,
+    max_points: Annotated[
+        int, Query(ge=16, le=20000, description="at most this many points per trace")
+    ] = 2000,
+    channel: Annotated[list[str] | None, Query(description="only these channels")] = None,
+    quantity: Annotated[str | None, Query(description="what to plot (default per kind)")] = None,
+    f_min_hz: Annotated[float | None, Query(ge=0, description="lowest frequency shown")] = None,
+) -> dict[str, object]:
+    """A plotting payload decimated on the server: logarithmic frequency buckets that each keep their
+    maximum (no peak is lost), at most ``max_points`` points per trace."""
+    result = service.select_channels(service.result_data(blobs=blobs, analysis=analysis), channel)
+    try:
+        payload = plots.plot_payload(result, quantity=quantity, max_points=max_points, f_min_hz=f_min_hz)
+    except ValueError as exc:
+        raise ProblemError(422, str(exc), errors=[{"loc": ["query", "quantity"], "msg": str(exc)}]) from None
+    return jsonable({"analysis_id": str(analysis.id), **payload})
+
+
+@router.get("/analyses/{analysis_id}/figure")
+def analyses_figure(
+    analysis: ReadableAnalysis,
+    blobs: BlobStoreDep,
+    quantity: Annotated[
+        str | None, Query(description="psd, narrowband_rms or amplitude (default per kind)")
+    ] = None,
+    channel: Annotated[
+        str | None, Query(description="waterfall / spectrogram: the channel (default the first)")
+    ] = None,
+    max_points: Annotated[
+        int, Query(ge=16, le=20000, description="points per trace / frequency columns")
+    ] = 2000,
+    f_min_hz: Annotated[float | None, Query(ge=0)] = None,
+    f_max_hz: Annotated[float | None, Query(gt=0)] = None,
+) -> dict[str, object]:
+    """The standard plotly figure of a spectrum, waterfall, line-table or spectrogram result
+    (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``."""
+    from .figures import figure_for
+
+    result = service.result_data(blobs=blobs, analysis=analysis)
+    if channel is not None:
+        service.select_channels(result, [channel])
+    span = None
+    if f_min_hz is not None or f_max_hz is not None:
+        freq = result.axes["freq_hz"].values if "freq_hz" in result.axes else None
+        lo = (
+            f_min_hz
+            if f_min_hz is not None
+            else (float(freq[1]) if freq is not None and freq.size > 1 else 0.0)
+        )
+        hi = f_max_hz if f_max_hz is not None else (float(freq[-1]) if freq is not None else lo)
+        if not lo < hi:
+            raise ProblemError(
+                422,
+                f"f_min_hz={lo:g} must be below f_max_hz={hi:g}",
+                errors=[{"loc": ["query", "f_min_hz"], "msg": "must be below f_max_hz"}],
+            )
+        span = (lo, hi)
+    try:
+        return figure_for(
+            result,
+            analysis_id=str(analysis.id),
+            quantity=quantity,
+            channel=channel,
+            max_points=max_points,
+            freq_range_hz=span,
+        )
+    except ValueError as exc:
+        raise ProblemError(422, str(exc), errors=[{"loc": ["query", "quantity"], "msg": str(exc)}]) from None
+
+
+@router.post("/design")
+def analyses_design(body: DesignRequest, _access: AnalysisReader) -> DesignRead:
+    """The processing-design calculator of §8.2 [1]: sampling interval, record length, number of samples,
+    zero padding and smoothing for a required accuracy σ/m and effective bandwidth (instant, no job)."""
+    return service.design(body)

@@ -1,0 +1,184 @@
+"""Finding analysis results and reading their arrays (the results API; results are written by the job
+kinds of :mod:`dmhub.analyses.kinds`)."""
+
+from __future__ import annotations
+
+import threading
+import uuid
+from collections import OrderedDict
+from collections.abc import Sequence
+
+import sqlalchemy as sa
+from sqlalchemy.orm import Session
+
+from dmhub.core.errors import NotFound, ProblemError
+from dmhub.core.storage import BlobNotFound, BlobStore
+from dmhub.science import design as sci_design
+
+from . import schemas
+from .models import Analysis
+from .results import ResultData, read_hdf5, read_listing
+
+
+def get(*, session: Session, analysis_id: uuid.UUID) -> Analysis | None:
+    return session.get(Analysis, analysis_id)
+
+
+def get_or_raise(*, session: Session, analysis_id: uuid.UUID) -> Analysis:
+    analysis = get(session=session, analysis_id=analysis_id)
+    if analysis is None:
+        raise NotFound("analysis")
+    return analysis
+
+
+def list_analyses(
+    *,
+    session: Session,
+    project_id: uuid.UUID,
+    organisation_id: uuid.UUID | None,
+    equipment_id: uuid.UUID | None = None,
+    kind: str | None = None,
+    limit: int = 100,
+    offset: int = 0,
+) -> tuple[Sequence[Analysis], int]:
+    """The project's analyses, newest first; ``organisation_id`` restricts to one organisation's (a
+    supplier's view)."""
+    where = [Analysis.project_id == project_id]
+    if organisation_id is not None:
+        where.append(Analysis.organisation_id == organisation_id)
+    if equipment_id is not None:
+        where.append(Analysis.equipment_id == equipment_id)
+    if kind is not None:
+        where.append(Analysis.kind == kind)
+    total = int(session.scalar(sa.select(sa.func.count()).select_from(Analysis).where(*where)) or 0)
+    items = session.scalars(
+        sa.select(Analysis)
+        .where(*where)
+        .order_by(Analysis.created_at.desc(), Analysis.id)
+        .limit(limit)
+        .offset(offset)
+    ).all()
+    return items, total
+
+
+class _ResultCache:
+    """Recently read results, up to a byte budget (blobs are immutable: a hash names one content)."""
+
+    def __init__(self, budget_bytes: int) -> None:
+        self.budget = budget_bytes
+        self.items: OrderedDict[str, tuple[ResultData, int]] = OrderedDict()
+        self.lock = threading.Lock()
+
+    def get(self, path: str, sha256: str, size: int) -> ResultData:
+        with self.lock:
+            hit = self.items.get(sha256)
+            if hit is not None:
+                self.items.move_to_end(sha256)
+                return hit[0]
+        data = read_hdf5(path)
+        if size <= self.budget // 4:
+            with self.lock:
+                self.items[sha256] = (data, size)
+                while sum(s for _, s in self.items.values()) > self.budget:
+                    self.items.popitem(last=False)
+        return data
+
+
+_CACHE = _ResultCache(256 * 1024 * 1024)
+
+
+def _blob_path(blobs: BlobStore, analysis: Analysis) -> str:
+    try:
+        path = blobs.path_for(analysis.result_sha256)
+        if not path.is_file():
+            raise BlobNotFound(analysis.result_sha256)
+    except BlobNotFound:
+        raise ProblemError(
+            500,
+            f"the result blob of analysis {analysis.id} is missing from the blob store; restore it from backup",
+        ) from None
+    return str(path)
+
+
+def result_data(*, blobs: BlobStore, analysis: Analysis) -> ResultData:
+    """The result arrays (blobs are immutable and named by their hash, so reading them can be cached)."""
+    return _CACHE.get(_blob_path(blobs, analysis), analysis.result_sha256, analysis.result_size_bytes)
+
+
+def result_listing(*, blobs: BlobStore, analysis: Analysis) -> dict[str, list[str]]:
+    """The tables of the result and their arrays (reads no array)."""
+    return read_listing(_blob_path(blobs, analysis))
+
+
+def select_channels(result: ResultData, channels: Sequence[str] | None) -> ResultData:
+    if not channels:
+        return result
+    unknown = [c for c in channels if c not in result.channels]
+    if unknown:
+        raise ProblemError(
+            422,
+            f"unknown channel(s) {', '.join(unknown)}; this result has {', '.join(result.channels)}",
+            errors=[{"loc": ["query", "channel"], "msg": f"unknown channel {c!r}"} for c in unknown],
+        )
+    return result.select(list(channels))
+
+
+def analysis_read(analysis: Analysis, tables: dict[str, list[str]]) -> schemas.AnalysisRead:
+    return schemas.AnalysisRead(
+        id=analysis.id,
+        project_id=analysis.project_id,
+        equipment_id=analysis.equipment_id,
+        organisation_id=analysis.organisation_id,
+        kind=analysis.kind,  # type: ignore[arg-type]
+        job_id=analysis.job_id,
+        result_sha256=analysis.result_sha256,
+        result_size_bytes=analysis.result_size_bytes,
+        software_version=analysis.software_version,
+        created_at=analysis.created_at,
+        params=analysis.params,
+        resolved=analysis.resolved,
+        inputs=[schemas.InputRead(**i) for i in analysis.inputs],
+        summary=analysis.summary,
+        tables=tables,
+    )
+
+
+DESIGN_EQUATIONS = [
+    "Δt < 1/(2 f_h) (eq. 8.2-2)",
+    "σ/m ≈ 1/sqrt(B_e T) (eq. 8.2-3) → T = 1/(B_e (σ/m)²) (eq. 8.2-4)",
+    "N = T/Δt (eq. 8.2-5); L zeros to the next power of two",
+    "(2n+1)·N/(N+L) = B_e T (eq. 8.2-6); Ŝ(ω_k) = 1/(2n+1) Σ S̃(ω_{k+m}) (eq. 8.2-7)",
+]
+
+
+def design(body: schemas.DesignRequest) -> schemas.DesignRead:
+    """The processing-design calculator of §8.2 [1]; a science ValueError becomes a 422 naming its field."""
+    kwargs = {} if body.sampling_margin is None else {"sampling_margin": body.sampling_margin}
+    try:
+        d = sci_design.design_processing(
+            body.f_high_hz, body.accuracy, body.effective_bandwidth_hz, fs_hz=body.fs_hz, **kwargs
+        )
+    except ValueError as exc:
+        message = str(exc)
+        name = message.split("=", 1)[0] if "=" in message.split(" ", 1)[0] else "body"
+        loc = ["body", name] if name in schemas.DesignRequest.model_fields else ["body"]
+        raise ProblemError(422, message, errors=[{"loc": loc, "msg": message}]) from None
+    return schemas.DesignRead(
+        f_high_hz=d.f_high_hz,
+        accuracy=d.accuracy,
+        effective_bandwidth_hz=d.effective_bandwidth_hz,
+        fs_hz=d.fs_hz,
+        dt_s=d.dt_s,
+        sampling_margin=d.sampling_margin,
+        record_s=d.record_s,
+        recorded_s=d.recorded_s,
+        n_samples=d.n_samples,
+        n_zeros=d.n_zeros,
+        nfft=d.nfft,
+        smoothing_n=d.smoothing_n,
+        smoothing_count=d.smoothing_count,
+        bin_width_hz=d.bin_width_hz,
+        achieved_bandwidth_hz=d.achieved_bandwidth_hz,
+        achieved_accuracy=d.achieved_accuracy,
+        equations=DESIGN_EQUATIONS,
+    )

@@ -1,0 +1,151 @@
+"""HTTP routes of jobs: start (202), list, get, cancel, and progress as Server-Sent Events."""
+
+from __future__ import annotations
+
+import uuid
+from collections.abc import AsyncIterator
+from typing import Annotated
+
+import anyio
+import anyio.to_thread
+from fastapi import APIRouter, Header, Query, Request, Response
+from fastapi.sse import EventSourceResponse, ServerSentEvent
+
+from dmhub.audit import service as audit
+from dmhub.core.db import Database
+from dmhub.core.deps import DatabaseDep, SessionDep, SettingsDep
+from dmhub.jobs import service
+from dmhub.jobs.dependencies import CancellableJob, JobReader, JobStarter, ReadableJob
+from dmhub.jobs.models import FINISHED, Job
+from dmhub.jobs.registry import registered_kinds
+from dmhub.jobs.schemas import JobCreate, JobEvent, JobFilters, JobKindRead, JobPage, JobRead
+
+router = APIRouter(prefix="/projects/{project_id}", tags=["jobs"])
+
+
+def _location(job: Job) -> str:
+    return f"/api/v1/projects/{job.project_id}/jobs/{job.id}"
+
+
+@router.post(
+    "/jobs",
+    status_code=202,
+    responses={
+        200: {"model": JobRead, "description": "the job this Idempotency-Key already started (a replay)"},
+        409: {"description": "the Idempotency-Key was used for a different request"},
+        422: {"description": "unknown kind, or invalid params (the error's loc names the field)"},
+    },
+)
+def jobs_create(
+    body: JobCreate,
+    access: JobStarter,
+    session: SessionDep,
+    settings: SettingsDep,
+    request: Request,
+    response: Response,
+    idempotency_key: Annotated[
+        str | None,
+        Header(
+            alias="Idempotency-Key",
+            description="retrying a request with the same key returns the job it started instead of a new one",
+        ),
+    ] = None,
+) -> JobRead:
+    """Start a job: 202 with the queued job (poll it, or follow ``…/events``). The parameters and inputs
+    are checked first; nothing is created for a request that cannot run."""
+    kind = service.kind_or_422(body.kind)
+    params = service.validate_params(kind, body.params)
+    key = service.check_idempotency_key(idempotency_key)
+    job, created = service.create(
+        session, access=access, kind=kind, params=params, idempotency_key=key, settings=settings
+    )
+    if created:
+        audit.record(session, access.principal, "job.created", job, details={"kind": job.kind})
+        runner = request.app.state.jobs
+        job_id = job.id
+        service.after_commit(session, lambda: runner.submitted(job_id))
+    else:
+        response.status_code = 200
+        response.headers["Idempotent-Replayed"] = "true"
+    response.headers["Location"] = _location(job)
+    return service.job_read(job)
+
+
+@router.get("/jobs")
+def jobs_list(access: JobReader, filters: Annotated[JobFilters, Query()], session: SessionDep) -> JobPage:
+    """The project's jobs, newest first (a supplier sees only its organisation's)."""
+    items, total = service.list_jobs(
+        session,
+        project_id=access.project.id,
+        organisation_id=access.organisation_scope,
+        kind=filters.kind,
+        status=filters.status,
+        equipment_id=filters.equipment_id,
+        limit=filters.limit,
+        offset=filters.offset,
+    )
+    return JobPage(
+        items=[service.job_read(j) for j in items], total=total, limit=filters.limit, offset=filters.offset
+    )
+
+
+@router.get("/jobs/{job_id}")
+def jobs_get(job: ReadableJob) -> JobRead:
+    """A job: status, progress, attempts and, once succeeded, its result."""
+    return service.job_read(job)
+
+
+@router.post("/jobs/{job_id}/cancel")
+def jobs_cancel(job: CancellableJob, access: JobStarter, session: SessionDep) -> JobRead:
+    """Cancel a job: a queued one is cancelled at once; a running one stops at its next progress report
+    (``cancel_requested`` is true until then); a finished one is left as it is."""
+    outcome = service.cancel(session, job=job)
+    if outcome != "finished":
+        action = "job.cancelled" if outcome == "cancelled" else "job.cancel_requested"
+        audit.record(session, access.principal, action, job, details={"kind": job.kind})
+    return service.job_read(job)
+
+
+def _read_event(database: Database, job_id: uuid.UUID) -> JobEvent | None:
+    with database.session() as session:
+        job = session.get(Job, job_id)
+        return service.job_event(job) if job is not None else None
+
+
+@router.get(
+    "/jobs/{job_id}/events",
+    response_class=EventSourceResponse,
+    responses={200: {"description": "`progress` events while the job runs, then one `end` event"}},
+)
+async def jobs_events(
+    job: ReadableJob, database: DatabaseDep, settings: SettingsDep
+) -> AsyncIterator[ServerSentEvent]:
+    """Progress as Server-Sent Events (``text/event-stream``): a ``progress`` event whenever status,
+    progress or message change (data: status, progress, message, attempts, error), and a last ``end``
+    event when the job has finished; then the stream closes (close your EventSource on ``end``)."""
+    job_id = job.id
+    last: JobEvent | None = None
+    sequence = 0
+    while True:
+        state = await anyio.to_thread.run_sync(_read_event, database, job_id)
+        if state is None:
+            return
+        done = state.status in FINISHED
+        if state != last or done:
+            sequence += 1
+            yield ServerSentEvent(
+                data=state.model_dump(mode="json"),
+                event="end" if done else "progress",
+                id=str(sequence),
+                retry=2000 if sequence == 1 else None,
+            )
+            last = state
+        if done:
+            return
+        await anyio.sleep(settings.job_events_poll_seconds)
+
+
+@router.get("/job-kinds")
+def jobs_list_kinds(_access: JobReader) -> list[JobKindRead]:
+    """The kinds of job this server runs, with the JSON Schema of their params."""
+    return [service.kind_read(k) for k in registered_kinds().values()]

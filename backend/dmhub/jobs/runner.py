@@ -1,0 +1,188 @@
+"""The job runners behind one interface: ``start()``, ``stop()``, ``submitted(job_id)``.
+
+- :class:`EmbeddedRunner` (``DMHUB_JOB_BACKEND=embedded``, the default): ``settings.embedded_workers``
+  background threads of ``dmhub serve`` that claim queued jobs from the database. Threads, not processes:
+  the work is numpy/scipy/h5py, which release the GIL in their inner loops, so threads use the cores
+  while sharing the engine, the blob store and the job registry without pickling; a crash of the
+  process is handled like any lost worker (the lease expires, the next ``dmhub serve`` — or another one
+  sharing the database — re-queues the job). Queued jobs live in the database, so a restart loses none.
+- :class:`CeleryDispatcher` (``DMHUB_JOB_BACKEND=celery``): the API sends ``dmhub.run_job(job_id)`` to
+  Redis after the job's row is committed; ``dmhub worker`` processes claim and run it with the same
+  code (:mod:`dmhub.jobs.execution`). The API process also runs the reaper, and re-sends jobs that
+  stayed queued too long (a message lost with a broker).
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import uuid
+from typing import Protocol
+
+from dmhub.core.config import Settings
+from dmhub.core.db import Database
+from dmhub.core.storage import BlobStore
+from dmhub.jobs.execution import (
+    PeriodicThread,
+    Runtime,
+    claim_next,
+    execute,
+    reap,
+    stale_queued,
+    worker_name,
+)
+from dmhub.jobs.registry import load_job_modules
+
+log = logging.getLogger("dmhub.jobs")
+
+
+class JobRunner(Protocol):
+    name: str
+
+    def start(self) -> None: ...
+
+    def stop(self) -> None: ...
+
+    def submitted(self, job_id: uuid.UUID) -> None:
+        """A job was queued and its row committed (called after the commit)."""
+        ...
+
+
+class EmbeddedRunner:
+    """Worker threads in this process that claim queued jobs from the database, and a reaper."""
+
+    name = "embedded"
+
+    def __init__(self, runtime: Runtime, *, workers: int) -> None:
+        self.runtime = runtime
+        self.workers = workers
+        self._stopping = threading.Event()
+        self._wakeup = threading.Condition()
+        self._signals = 0
+        self._threads: list[threading.Thread] = []
+        self._reaper = PeriodicThread("dmhub-job-reaper", runtime.settings.job_reaper_seconds, self._reap)
+        self._started = False
+
+    def start(self) -> None:
+        if self._started:
+            return
+        self._started = True
+        self._stopping = threading.Event()
+        self._reaper = PeriodicThread(
+            "dmhub-job-reaper", self.runtime.settings.job_reaper_seconds, self._reap
+        )
+        self._threads = [
+            threading.Thread(
+                target=self._work, args=(i, self._stopping), name=f"dmhub-job-worker-{i}", daemon=True
+            )
+            for i in range(self.workers)
+        ]
+        for thread in self._threads:
+            thread.start()
+        self._reaper.start()
+        log.info("embedded job runner started", extra={"workers": self.workers})
+
+    def stop(self) -> None:
+        """Stop claiming; running jobs stop at their next progress() and go back to the queue."""
+        if not self._started:
+            return
+        self._stopping.set()
+        with self._wakeup:
+            self._wakeup.notify_all()
+        self._reaper.stop()
+        grace = self.runtime.settings.job_shutdown_grace_seconds
+        for thread in self._threads:
+            thread.join(grace)
+        busy = [t.name for t in self._threads if t.is_alive()]
+        if busy:
+            log.warning(
+                "job workers still busy at shutdown; their jobs will be retried when their lease expires",
+                extra={"threads": busy},
+            )
+        self._started = False
+
+    def submitted(self, job_id: uuid.UUID) -> None:
+        with self._wakeup:
+            self._signals += 1
+            self._wakeup.notify()
+
+    def _wait(self, stopping: threading.Event) -> None:
+        with self._wakeup:
+            if self._signals == 0 and not stopping.is_set():
+                self._wakeup.wait(self.runtime.settings.job_poll_seconds)
+            self._signals = max(0, self._signals - 1)
+
+    def _work(self, index: int, stopping: threading.Event) -> None:
+        owner = worker_name("embedded", index)
+        while not stopping.is_set():
+            try:
+                job_id = claim_next(self.runtime, owner=owner)
+            except Exception:
+                log.warning("could not claim a job", exc_info=True)
+                stopping.wait(self.runtime.settings.job_poll_seconds)
+                continue
+            if job_id is None:
+                self._wait(stopping)
+                continue
+            try:
+                execute(self.runtime, job_id, owner=owner, shutdown=stopping)
+            except Exception:  # the database went away while finishing; the lease will expire
+                log.exception("job could not be finished", extra={"job_id": str(job_id)})
+
+    def _reap(self) -> None:
+        report = reap(self.runtime)
+        for job_id in report.requeued:
+            self.submitted(job_id)
+
+
+class CeleryDispatcher:
+    """Hands jobs to Celery workers through Redis; runs the reaper in the API process."""
+
+    name = "celery"
+
+    def __init__(self, runtime: Runtime) -> None:
+        from dmhub.jobs.celery_app import make_celery
+
+        self.runtime = runtime
+        self.celery = make_celery(runtime.settings.redis_url, queue=runtime.settings.celery_queue)
+        self._reaper = PeriodicThread("dmhub-job-reaper", runtime.settings.job_reaper_seconds, self._reap)
+        self._started = False
+
+    def start(self) -> None:
+        if not self._started:
+            self._started = True
+            self._reaper = PeriodicThread(
+                "dmhub-job-reaper", self.runtime.settings.job_reaper_seconds, self._reap
+            )
+            self._reaper.start()
+
+    def stop(self) -> None:
+        if self._started:
+            self._reaper.stop()
+            self._started = False
+
+    def submitted(self, job_id: uuid.UUID) -> None:
+        from dmhub.jobs.celery_app import send_run_job
+
+        try:
+            send_run_job(self.celery, job_id)
+        except Exception:  # the row is committed: the reaper re-sends it after job_requeue_seconds
+            log.exception("could not send the job to the broker", extra={"job_id": str(job_id)})
+
+    def _reap(self) -> None:
+        report = reap(self.runtime)
+        resend = [
+            *report.requeued,
+            *stale_queued(self.runtime, older_than_s=self.runtime.settings.job_requeue_seconds),
+        ]
+        for job_id in resend:
+            self.submitted(job_id)
+
+
+def make_runner(settings: Settings, database: Database, blobs: BlobStore) -> JobRunner:
+    """The runner of ``settings.job_backend``, after importing the modules that register job kinds."""
+    load_job_modules(settings.extra_job_modules)
+    runtime = Runtime(settings=settings, database=database, blobs=blobs)
+    if settings.job_backend == "celery":
+        return CeleryDispatcher(runtime)
+    return EmbeddedRunner(runtime, workers=settings.embedded_workers)

@@ -1,0 +1,41 @@
+/** Names for the generated schemas the views use (src/client/schema.d.ts is generated; never edit it). */
+import type { components } from "../client/schema";
+
+type S = components["schemas"];
+
+export type SessionRead = S["SessionRead"];
+export type UserRead = S["UserRead"];
+export type MeRead = S["MeRead"];
+export type MyMembership = S["MyMembership"];
+export type ProjectRead = S["ProjectRead"];
+export type MembershipRead = S["MembershipRead"];
+export type Role = ProjectRead["my_role"];
+export type EquipmentRead = S["EquipmentRead"];
+export type EquipmentCreate = S["EquipmentCreate"];
+export type EquipmentKind = EquipmentRead["kind"];
+export type Build = NonNullable<EquipmentRead["build"]>;
+export type MassProperties = S["MassProperties"];
+export type WheelProperties = S["WheelProperties"];
+export type GyroProperties = S["GyroProperties"];
+export type CryocoolerProperties = S["CryocoolerProperties"];
+export type DriveProperties = S["DriveProperties"];
+export type OtherProperties = S["OtherProperties"];
+export type CampaignRead = S["CampaignRead"];
+export type CampaignCreate = S["CampaignCreate"];
+export type Method = CampaignRead["method"];
+export type RunRead = S["RunRead"];
+export type RunCreate = S["RunCreate"];
+export type OperatingCondition = S["OperatingCondition"];
+export type RunMode = NonNullable<OperatingCondition["mode"]>;
+export type RecordingRead = S["RecordingRead"];
+export type ChannelRead = S["ChannelRead"];
+export type UploadRead = S["UploadRead"];
+export type ChannelMappingIn = S["ChannelMappingIn"];
+export type IngestOptions = S["IngestOptions"];
+export type PreviewRead = S["PreviewRead"];
+export type PreviewChannel = S["PreviewChannel"];
+export type TokenRead = S["TokenRead"];
+export type TokenCreated = S["TokenCreated"];
+export type TokenCreate = S["TokenCreate"];
+export type AuditEventRead = S["AuditEventRead"];
+export type AuditPage = S["AuditPage"];

@@ -1,0 +1,35 @@
+import { describe, expect, it } from "vitest";
+import { parseRoute, routePath, routeProject, type Route } from "./router";
+
+describe("routes", () => {
+  const cases: [string, Route][] = [
+    ["/", { name: "projects" }],
+    ["/projects/p1", { name: "project", projectId: "p1" }],
+    ["/projects/p1/equipment/e1", { name: "equipment", projectId: "p1", equipmentId: "e1" }],
+    ["/projects/p1/runs/r1", { name: "run", projectId: "p1", runId: "r1" }],
+    ["/projects/p1/recordings/x1", { name: "recording", projectId: "p1", recordingId: "x1" }],
+    ["/projects/p1/audit", { name: "audit", projectId: "p1" }],
+    ["/tokens", { name: "tokens" }],
+    ["/sign-in", { name: "signin" }],
+  ];
+  it("parse and print each other", () => {
+    for (const [path, route] of cases) {
+      expect(parseRoute(path)).toEqual(route);
+      expect(routePath(route)).toBe(path);
+    }
+  });
+
+  it("accept a trailing slash and decode ids", () => {
+    expect(parseRoute("/projects/a%20b/")).toEqual({ name: "project", projectId: "a b" });
+    expect(routePath({ name: "project", projectId: "a b" })).toBe("/projects/a%20b");
+  });
+
+  it("name unknown paths", () => {
+    expect(parseRoute("/nope/x")).toEqual({ name: "notFound", path: "/nope/x" });
+  });
+
+  it("tell the project of a route", () => {
+    expect(routeProject({ name: "run", projectId: "p", runId: "r" })).toBe("p");
+    expect(routeProject({ name: "tokens" })).toBeNull();
+  });
+});

@@ -1,0 +1,105 @@
+/**
+ * A small path router: the server answers every non-API path with index.html, so the app reads
+ * ``location.pathname``, and links push history entries without reloading.
+ */
+import { useEffect, useState, type AnchorHTMLAttributes, type MouseEvent } from "react";
+
+export type Route =
+  | { name: "projects" }
+  | { name: "project"; projectId: string }
+  | { name: "equipment"; projectId: string; equipmentId: string }
+  | { name: "run"; projectId: string; runId: string }
+  | { name: "recording"; projectId: string; recordingId: string }
+  | { name: "audit"; projectId: string }
+  | { name: "tokens" }
+  | { name: "signin" }
+  | { name: "notFound"; path: string };
+
+const ID = "([^/]+)";
+const PATTERNS: [RegExp, (m: string[]) => Route][] = [
+  [/^\/?$/, () => ({ name: "projects" })],
+  [/^\/projects\/?$/, () => ({ name: "projects" })],
+  [new RegExp(`^/projects/${ID}/?$`), (m) => ({ name: "project", projectId: m[1] })],
+  [new RegExp(`^/projects/${ID}/equipment/${ID}/?$`), (m) => ({ name: "equipment", projectId: m[1], equipmentId: m[2] })],
+  [new RegExp(`^/projects/${ID}/runs/${ID}/?$`), (m) => ({ name: "run", projectId: m[1], runId: m[2] })],
+  [new RegExp(`^/projects/${ID}/recordings/${ID}/?$`), (m) => ({ name: "recording", projectId: m[1], recordingId: m[2] })],
+  [new RegExp(`^/projects/${ID}/audit/?$`), (m) => ({ name: "audit", projectId: m[1] })],
+  [/^\/tokens\/?$/, () => ({ name: "tokens" })],
+  [/^\/sign-in\/?$/, () => ({ name: "signin" })],
+];
+
+export function parseRoute(pathname: string): Route {
+  for (const [re, make] of PATTERNS) {
+    const m = re.exec(pathname);
+    if (m) return make(m.map((part, i) => (i === 0 ? part : decodeURIComponent(part))));
+  }
+  return { name: "notFound", path: pathname };
+}
+
+const enc = encodeURIComponent;
+
+export function routePath(route: Route): string {
+  switch (route.name) {
+    case "projects":
+      return "/";
+    case "project":
+      return `/projects/${enc(route.projectId)}`;
+    case "equipment":
+      return `/projects/${enc(route.projectId)}/equipment/${enc(route.equipmentId)}`;
+    case "run":
+      return `/projects/${enc(route.projectId)}/runs/${enc(route.runId)}`;
+    case "recording":
+      return `/projects/${enc(route.projectId)}/recordings/${enc(route.recordingId)}`;
+    case "audit":
+      return `/projects/${enc(route.projectId)}/audit`;
+    case "tokens":
+      return "/tokens";
+    case "signin":
+      return "/sign-in";
+    case "notFound":
+      return route.path;
+  }
+}
+
+/** The project a route is in, if any (for the role shown in the top bar). */
+export function routeProject(route: Route): string | null {
+  return "projectId" in route ? route.projectId : null;
+}
+
+const CHANGE = "dmhub:navigate";
+
+export function navigate(to: string, options: { replace?: boolean } = {}): void {
+  if (to === window.location.pathname + window.location.search) return;
+  if (options.replace) window.history.replaceState(null, "", to);
+  else window.history.pushState(null, "", to);
+  window.dispatchEvent(new Event(CHANGE));
+  window.scrollTo?.(0, 0);
+}
+
+/** The current path; re-renders on navigation and on the browser's back/forward. */
+export function usePathname(): string {
+  const [path, setPath] = useState(() => window.location.pathname);
+  useEffect(() => {
+    const update = () => setPath(window.location.pathname);
+    window.addEventListener("popstate", update);
+    window.addEventListener(CHANGE, update);
+    return () => {
+      window.removeEventListener("popstate", update);
+      window.removeEventListener(CHANGE, update);
+    };
+  }, []);
+  return path;
+}
+
+type LinkProps = AnchorHTMLAttributes<HTMLAnchorElement> & { to: string };
+
+/** A link that navigates inside the app (a modified click or middle click still opens a new tab). */
+export function Link({ to, onClick, ...rest }: LinkProps) {
+  const handle = (e: MouseEvent<HTMLAnchorElement>) => {
+    onClick?.(e);
+    if (e.defaultPrevented || e.button !== 0 || e.metaKey || e.ctrlKey || e.shiftKey || e.altKey) return;
+    e.preventDefault();
+    navigate(to);
+  };
+  return <a href={to} onClick={handle} {...rest} />;
+}

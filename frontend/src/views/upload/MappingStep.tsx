@@ -1,0 +1,188 @@
+import type { Dispatch, ReactNode } from "react";
+import type { Problem } from "../../api/problem";
+import { useI18n } from "../../i18n/i18n";
+import { AXES, QUANTITIES, UNIT_SUGGESTIONS, placeProblem, type MappingAction, type MappingIssues, type MappingState } from "./mapping";
+
+/**
+ * The table of the file's raw channels: name, quantity, unit and axis per channel, pre-filled with what
+ * the server inferred. A problem of the server about one channel is shown in that channel's row.
+ */
+export function MappingStep({
+  file,
+  detail,
+  state,
+  dispatch,
+  issues,
+  problem,
+  showIssues,
+}: {
+  file: string;
+  detail: string | undefined;
+  state: MappingState;
+  dispatch: Dispatch<MappingAction>;
+  issues: MappingIssues;
+  problem: Problem | null;
+  showIssues: boolean;
+}) {
+  const { t, label } = useI18n();
+  const placed = problem ? placeProblem(state, problem) : { rowKey: null, field: null };
+  const allUnits = [...new Set(Object.values(UNIT_SUGGESTIONS).flat())];
+  return (
+    <div className="mapping" data-testid="mapping-step">
+      <h3>{t("mapping.title", { file })}</h3>
+      {detail && <p className="muted">{detail}</p>}
+      {state.timeKeys.length > 0 && <p className="hint">{t("mapping.timeColumn", { keys: state.timeKeys.join(", ") })}</p>}
+      <datalist id="unit-suggestions">
+        {allUnits.map((u) => (
+          <option key={u} value={u} />
+        ))}
+      </datalist>
+      <div className="table-wrap">
+        <table className="mapping-table">
+          <colgroup>
+            <col className="col-raw" />
+            <col className="col-name" />
+            <col className="col-quantity" />
+            <col className="col-unit" />
+            <col className="col-axis" />
+            <col className="col-sensor" />
+            <col className="col-skip" />
+          </colgroup>
+          <caption className="sr-only">{t("mapping.title", { file })}</caption>
+          <thead>
+            <tr>
+              <th scope="col">{t("mapping.raw")}</th>
+              <th scope="col">{t("mapping.name")}</th>
+              <th scope="col">{t("mapping.quantity")}</th>
+              <th scope="col">{t("mapping.unit")}</th>
+              <th scope="col">{t("mapping.axis")}</th>
+              <th scope="col">{t("mapping.sensor")}</th>
+              <th scope="col">{t("mapping.skip")}</th>
+            </tr>
+          </thead>
+          <tbody>
+            {state.rows.map((r) => {
+              const own = showIssues ? (issues[r.key] ?? {}) : {};
+              const server = placed.rowKey === r.key ? placed.field : null;
+              const msg = (field: "name" | "unit" | "quantity" | "axis" | "row") =>
+                own[field] ? t(own[field]!) : server === field && problem ? problem.detail ?? problem.title : null;
+              const rowMsg = msg("row");
+              const invalid = Object.keys(own).length > 0 || server !== null;
+              const errId = (f: string) => `map-${r.key}-${f}-error`;
+              const cell = (field: "name" | "unit" | "quantity" | "axis", input: ReactNode) => {
+                const m = msg(field);
+                return (
+                  <td className={m ? "cell-invalid" : undefined}>
+                    {input}
+                    {m && (
+                      <p className="field-error" id={errId(field)} role="alert" data-testid={`mapping-error-${r.key}`}>
+                        {m}
+                      </p>
+                    )}
+                  </td>
+                );
+              };
+              const unitList = r.quantity && UNIT_SUGGESTIONS[r.quantity] ? `unit-suggestions-${r.quantity}` : "unit-suggestions";
+              return (
+                <tr key={r.key} className={`${invalid ? "row-invalid" : ""} ${r.skip ? "row-skipped" : ""}`} data-testid={`mapping-row-${r.key}`}>
+                  <th scope="row">
+                    <code>{r.key}</code>
+                    {r.unresolved && !r.skip && !r.unit.trim() && <span className="badge badge-warn">{t("mapping.needsDescription")}</span>}
+                    {rowMsg && (
+                      <p className="field-error" role="alert" data-testid={`mapping-error-${r.key}`}>
+                        {rowMsg}
+                      </p>
+                    )}
+                  </th>
+                  {cell(
+                    "name",
+                    <input
+                      aria-label={t("mapping.nameOf", { key: r.key })}
+                      value={r.name}
+                      disabled={r.skip}
+                      aria-invalid={msg("name") ? true : undefined}
+                      aria-describedby={msg("name") ? errId("name") : undefined}
+                      onChange={(e) => dispatch({ type: "set", key: r.key, field: "name", value: e.target.value })}
+                    />,
+                  )}
+                  {cell(
+                    "quantity",
+                    <select
+                      aria-label={t("mapping.quantityOf", { key: r.key })}
+                      value={r.quantity}
+                      disabled={r.skip}
+                      onChange={(e) => dispatch({ type: "set", key: r.key, field: "quantity", value: e.target.value })}
+                    >
+                      <option value="">{t("mapping.fromUnit")}</option>
+                      {QUANTITIES.map((q) => (
+                        <option key={q} value={q}>
+                          {label("quantity", q)}
+                        </option>
+                      ))}
+                    </select>,
+                  )}
+                  {cell(
+                    "unit",
+                    <>
+                      <input
+                        className="input-unit"
+                        aria-label={t("mapping.unitOf", { key: r.key })}
+                        value={r.unit}
+                        list={unitList}
+                        disabled={r.skip}
+                        placeholder={t("mapping.unitPlaceholder")}
+                        aria-invalid={msg("unit") ? true : undefined}
+                        aria-describedby={msg("unit") ? errId("unit") : undefined}
+                        onChange={(e) => dispatch({ type: "set", key: r.key, field: "unit", value: e.target.value })}
+                      />
+                      {r.quantity && UNIT_SUGGESTIONS[r.quantity] && (
+                        <datalist id={unitList}>
+                          {UNIT_SUGGESTIONS[r.quantity].map((u) => (
+                            <option key={u} value={u} />
+                          ))}
+                        </datalist>
+                      )}
+                    </>,
+                  )}
+                  {cell(
+                    "axis",
+                    <select
+                      aria-label={t("mapping.axisOf", { key: r.key })}
+                      value={r.axis}
+                      disabled={r.skip}
+                      onChange={(e) => dispatch({ type: "set", key: r.key, field: "axis", value: e.target.value })}
+                    >
+                      <option value="">—</option>
+                      {AXES.map((a) => (
+                        <option key={a} value={a}>
+                          {label("axis", a)}
+                        </option>
+                      ))}
+                    </select>,
+                  )}
+                  <td>
+                    <input
+                      className="input-sensor"
+                      aria-label={t("mapping.sensorOf", { key: r.key })}
+                      value={r.sensor}
+                      disabled={r.skip}
+                      onChange={(e) => dispatch({ type: "set", key: r.key, field: "sensor", value: e.target.value })}
+                    />
+                  </td>
+                  <td>
+                    <input
+                      type="checkbox"
+                      aria-label={t("mapping.skipOf", { key: r.key })}
+                      checked={r.skip}
+                      onChange={(e) => dispatch({ type: "skip", key: r.key, skip: e.target.checked })}
+                    />
+                  </td>
+                </tr>
+              );
+            })}
+          </tbody>
+        </table>
+      </div>
+    </div>
+  );
+}

@@ -1,0 +1,98 @@
+import { describe, expect, it } from "vitest";
+import type { RawChannel } from "../../api/problem";
+import { hasIssues, initialMapping, mappingBody, mappingReducer, placeProblem, validateMapping } from "./mapping";
+
+const raw = (key: string, extra: Partial<RawChannel> = {}): RawChannel => ({
+  key,
+  name: key,
+  unit: null,
+  quantity: null,
+  axis: null,
+  sensor: null,
+  n_samples: null,
+  dtype: "float64",
+  is_time: false,
+  fs_hz: null,
+  ...extra,
+});
+
+// What the server answers for "time,ch1,ch2" (a CSV without units).
+const RAW = [raw("time", { unit: "s", quantity: "time", is_time: true }), raw("ch1"), raw("ch2"), raw("Fz [N]", { name: "Fz", unit: "N", quantity: "force", axis: "z" })];
+
+describe("initialMapping", () => {
+  it("lists the non-time channels, pre-filled with what the server inferred", () => {
+    const s = initialMapping(RAW, ["ch1", "ch2"]);
+    expect(s.timeKeys).toEqual(["time"]);
+    expect(s.rows.map((r) => [r.key, r.name, r.quantity, r.unit, r.axis, r.unresolved])).toEqual([
+      ["ch1", "ch1", "", "", "", true],
+      ["ch2", "ch2", "", "", "", true],
+      ["Fz [N]", "Fz", "force", "N", "z", false],
+    ]);
+  });
+
+  it("drops an axis the form does not offer", () => {
+    expect(initialMapping([raw("a", { axis: "w" })]).rows[0].axis).toBe("");
+  });
+});
+
+describe("mappingReducer", () => {
+  it("edits one field of one row and skips rows", () => {
+    let s = initialMapping(RAW, ["ch1", "ch2"]);
+    s = mappingReducer(s, { type: "set", key: "ch1", field: "unit", value: "N" });
+    s = mappingReducer(s, { type: "set", key: "ch1", field: "name", value: "Fx" });
+    s = mappingReducer(s, { type: "skip", key: "ch2", skip: true });
+    expect(s.rows[0]).toMatchObject({ name: "Fx", unit: "N" });
+    expect(s.rows[1].skip).toBe(true);
+    expect(s.rows[2]).toMatchObject({ name: "Fz", unit: "N" }); // untouched
+  });
+});
+
+describe("validateMapping", () => {
+  it("asks for a unit and a name for every kept channel and refuses duplicate names", () => {
+    let s = initialMapping(RAW, ["ch1", "ch2"]);
+    expect(validateMapping(s)).toEqual({ ch1: { unit: "mapping.needUnit" }, ch2: { unit: "mapping.needUnit" } });
+    s = mappingReducer(s, { type: "set", key: "ch1", field: "unit", value: "N" });
+    s = mappingReducer(s, { type: "set", key: "ch1", field: "name", value: "fz" }); // same as Fz, case-folded
+    s = mappingReducer(s, { type: "skip", key: "ch2", skip: true });
+    const issues = validateMapping(s);
+    expect(issues).toEqual({ "Fz [N]": { name: "mapping.duplicateName" } });
+    expect(hasIssues(issues)).toBe(true);
+    s = mappingReducer(s, { type: "set", key: "ch1", field: "name", value: "Fx" });
+    expect(hasIssues(validateMapping(s))).toBe(false);
+  });
+
+  it("needs at least one channel kept", () => {
+    let s = initialMapping([raw("a")]);
+    s = mappingReducer(s, { type: "skip", key: "a", skip: true });
+    expect(validateMapping(s)).toEqual({ a: { row: "mapping.nothingKept" } });
+  });
+});
+
+describe("mappingBody", () => {
+  it("sends every channel, empty fields as null, skipped ones as skip", () => {
+    let s = initialMapping(RAW, ["ch1", "ch2"]);
+    s = mappingReducer(s, { type: "set", key: "ch1", field: "name", value: " Fx " });
+    s = mappingReducer(s, { type: "set", key: "ch1", field: "unit", value: "mN" });
+    s = mappingReducer(s, { type: "set", key: "ch1", field: "axis", value: "x" });
+    s = mappingReducer(s, { type: "skip", key: "ch2", skip: true });
+    expect(mappingBody(s)).toEqual([
+      { key: "ch1", name: "Fx", quantity: null, unit: "mN", axis: "x", sensor: null, skip: false },
+      { key: "ch2", skip: true },
+      { key: "Fz [N]", name: "Fz", quantity: "force", unit: "N", axis: "z", sensor: null, skip: false },
+    ]);
+  });
+});
+
+describe("placeProblem", () => {
+  const base = { type: "x", title: "t", status: 422 };
+  it("puts the server's problem on the row it names, by key or by mapped name, and on the field of its code", () => {
+    let s = initialMapping(RAW, ["ch1", "ch2"]);
+    s = mappingReducer(s, { type: "set", key: "ch1", field: "name", value: "Fx" });
+    expect(placeProblem(s, { ...base, code: "unit_mismatch", channel: "Fx" })).toEqual({ rowKey: "ch1", field: "unit" });
+    expect(placeProblem(s, { ...base, code: "unknown_unit", channel: "ch2" })).toEqual({ rowKey: "ch2", field: "unit" });
+    expect(placeProblem(s, { ...base, code: "duplicate_channel", channel: "fz" })).toEqual({ rowKey: "Fz [N]", field: "name" });
+    expect(placeProblem(s, { ...base, code: "nan_values", channel: "Fx" })).toEqual({ rowKey: "ch1", field: "row" });
+    expect(placeProblem(s, { ...base, code: "missing_sample_rate", channel: null })).toEqual({ rowKey: null, field: null });
+    expect(placeProblem(s, { ...base, code: "unit_mismatch", channel: "nowhere" })).toEqual({ rowKey: null, field: null });
+  });
+});

@@ -1,0 +1,176 @@
+/**
+ * The channel-mapping step's state: one row per raw channel of the file, pre-filled with what the server
+ * inferred, edited by the user, checked here for the obvious (a unit, a name, no duplicates) and posted as
+ * the ``mapping`` of ``POST …/uploads/{id}/ingest``. The server stays the authority: its answer names the
+ * channel (``channel``) and the kind of problem (``code``), which :func:`placeProblem` puts on a row and
+ * field.
+ */
+import type { Problem, RawChannel } from "../../api/problem";
+import type { ChannelMappingIn } from "../../api/types";
+
+export const QUANTITIES = [
+  "force",
+  "torque",
+  "acceleration",
+  "displacement",
+  "velocity",
+  "voltage",
+  "speed",
+  "tach_pulse",
+  "angle",
+  "other",
+] as const;
+
+export const AXES = ["x", "y", "z", "rx", "ry", "rz"] as const;
+export type AxisValue = (typeof AXES)[number];
+
+/** Suggestions for the unit field (the server's unit table knows more spellings). */
+export const UNIT_SUGGESTIONS: Record<string, string[]> = {
+  force: ["N", "mN", "kN", "uN", "lbf", "kgf"],
+  torque: ["N m", "mN m", "uN m", "N mm", "lbf in"],
+  acceleration: ["m/s^2", "g", "mg", "ug", "rad/s^2"],
+  displacement: ["m", "mm", "um", "nm"],
+  velocity: ["m/s", "mm/s", "um/s"],
+  voltage: ["V", "mV", "uV"],
+  speed: ["rad/s", "rpm", "Hz", "deg/s"],
+  tach_pulse: ["V", "1"],
+  angle: ["rad", "mrad", "urad", "deg", "arcsec"],
+  other: ["1", "pC", "A", "Pa"],
+};
+
+export type MappingField = "name" | "quantity" | "unit" | "axis" | "sensor";
+
+export interface MappingRow {
+  key: string;
+  name: string;
+  quantity: string; // "" = from the unit
+  unit: string;
+  axis: string; // "" = none
+  sensor: string;
+  skip: boolean;
+  /** The server could not describe this channel on its own. */
+  unresolved: boolean;
+  nSamples: number | null;
+}
+
+export interface MappingState {
+  rows: MappingRow[];
+  /** Raw channels recognised as the time column (used for the sample rate, not stored as data). */
+  timeKeys: string[];
+}
+
+export function initialMapping(raw: RawChannel[], unresolved: string[] = []): MappingState {
+  const open = new Set(unresolved);
+  return {
+    rows: raw
+      .filter((c) => !c.is_time)
+      .map((c) => ({
+        key: c.key,
+        name: c.name ?? c.key,
+        quantity: c.quantity ?? "",
+        unit: c.unit ?? "",
+        axis: c.axis && (AXES as readonly string[]).includes(c.axis) ? c.axis : "",
+        sensor: c.sensor ?? "",
+        skip: false,
+        unresolved: open.has(c.key),
+        nSamples: c.n_samples,
+      })),
+    timeKeys: raw.filter((c) => c.is_time).map((c) => c.key),
+  };
+}
+
+export type MappingAction =
+  | { type: "set"; key: string; field: MappingField; value: string }
+  | { type: "skip"; key: string; skip: boolean }
+  | { type: "reset"; state: MappingState };
+
+export function mappingReducer(state: MappingState, action: MappingAction): MappingState {
+  switch (action.type) {
+    case "reset":
+      return action.state;
+    case "set":
+      return {
+        ...state,
+        rows: state.rows.map((r) => (r.key === action.key ? { ...r, [action.field]: action.value } : r)),
+      };
+    case "skip":
+      return { ...state, rows: state.rows.map((r) => (r.key === action.key ? { ...r, skip: action.skip } : r)) };
+  }
+}
+
+/** Message keys of the client-side checks, by row key and field (empty: nothing to say). */
+export type MappingIssues = Record<string, Partial<Record<MappingField | "row", MappingIssue>>>;
+export type MappingIssue = "mapping.needUnit" | "mapping.needName" | "mapping.duplicateName" | "mapping.nothingKept";
+
+export function validateMapping(state: MappingState): MappingIssues {
+  const issues: MappingIssues = {};
+  const put = (key: string, field: MappingField | "row", issue: MappingIssue) => {
+    issues[key] = { ...(issues[key] ?? {}), [field]: issue };
+  };
+  const kept = state.rows.filter((r) => !r.skip);
+  if (kept.length === 0 && state.rows.length > 0) put(state.rows[0].key, "row", "mapping.nothingKept");
+  const seen = new Map<string, string>();
+  for (const r of kept) {
+    const name = r.name.trim();
+    if (!name) put(r.key, "name", "mapping.needName");
+    if (!r.unit.trim()) put(r.key, "unit", "mapping.needUnit");
+    const folded = name.toLowerCase();
+    if (name && seen.has(folded)) put(r.key, "name", "mapping.duplicateName");
+    else if (name) seen.set(folded, r.key);
+  }
+  return issues;
+}
+
+export function hasIssues(issues: MappingIssues): boolean {
+  return Object.values(issues).some((f) => Object.keys(f).length > 0);
+}
+
+const orNull = (s: string) => (s.trim() === "" ? null : s.trim());
+
+/** The ``mapping`` body: every non-time raw channel, skipped ones with ``skip: true``. */
+export function mappingBody(state: MappingState): ChannelMappingIn[] {
+  return state.rows.map((r) =>
+    r.skip
+      ? { key: r.key, skip: true }
+      : {
+          key: r.key,
+          name: orNull(r.name),
+          quantity: orNull(r.quantity),
+          unit: orNull(r.unit),
+          axis: (orNull(r.axis) as AxisValue | null) ?? null,
+          sensor: orNull(r.sensor),
+          skip: false,
+        },
+  );
+}
+
+const FIELD_OF_CODE: Record<string, MappingField | "row"> = {
+  unit_mismatch: "unit",
+  unknown_unit: "unit",
+  duplicate_channel: "name",
+  bad_channel_name: "name",
+  needs_mapping: "unit",
+  empty_channel: "row",
+  nan_values: "row",
+  inf_values: "row",
+  missing_values: "row",
+  bad_number: "row",
+};
+
+export interface PlacedProblem {
+  /** The row the server's answer is about (by raw key or by the name the mapping gave it), if any. */
+  rowKey: string | null;
+  field: MappingField | "row" | null;
+}
+
+/** Where on the mapping form the server's problem belongs. */
+export function placeProblem(state: MappingState, problem: Problem): PlacedProblem {
+  const channel = problem.channel ?? null;
+  if (!channel) return { rowKey: null, field: null };
+  const row =
+    state.rows.find((r) => r.key === channel) ??
+    state.rows.find((r) => !r.skip && r.name.trim() === channel) ??
+    state.rows.find((r) => !r.skip && r.name.trim().toLowerCase() === channel.toLowerCase());
+  if (!row) return { rowKey: null, field: null };
+  return { rowKey: row.key, field: FIELD_OF_CODE[problem.code ?? ""] ?? "row" };
+}

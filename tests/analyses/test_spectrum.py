@@ -1,0 +1,376 @@
+"""The ``spectrum`` job kind end to end through the API on the embedded runner (demo wheel campaign): the
+stored arrays are the science functions on the same recording, defaults come from the equipment kind,
+backgrounds give S/N and validity, a re-run is bit-identical, bad parameters are refused with a 422 naming
+the field before any job exists, suppliers see only their own, and the downloads and plot payloads are
+faithful."""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import io
+import math
+from typing import Any
+
+import numpy as np
+import pytest
+
+from dmhub.analyses.results import read_hdf5
+from dmhub.science.background import compare_with_background
+from dmhub.science.preprocess import remove_mean
+from dmhub.science.spectra import amplitude_from_psd, narrowband_rms, phase_spectrum, psd_welch
+from tests.analyses.conftest import (
+    World,
+    add_equipment,
+    add_recording,
+    analyse,
+    download_h5,
+    locs,
+    recording_array,
+    refused,
+    result_of,
+)
+
+CHANNELS = ["Fx", "Fy", "Fz", "Mx", "My", "Mz"]
+
+
+@pytest.fixture(scope="module")
+def spectrum(world: World) -> dict[str, Any]:
+    """The 3000 rpm run with the wheel defaults and its linked background runs (6 dB threshold)."""
+    return analyse(
+        world,
+        "spectrum",
+        {"recording_id": world.rec("3000 rpm"), "use_linked_backgrounds": True, "snr_threshold_db": 6},
+    )
+
+
+def test_the_result_is_the_science_functions_on_the_same_recording(
+    world: World, spectrum: dict[str, Any]
+) -> None:
+    x, fs = recording_array(world, world.rec("3000 rpm"))
+    prepared = remove_mean(x).x  # the wheel-on-Kistler default: mean removal, Hanning, 1 Hz, 50 %
+    psd = psd_welch(prepared, fs, segment_samples=3000, overlap=0.5, window="hanning")
+    result = result_of(world, spectrum["id"])
+    table = result.table("spectrum")
+    np.testing.assert_allclose(table.array("psd").data, psd.psd, rtol=1e-12, atol=0)
+    np.testing.assert_allclose(
+        table.array("narrowband_rms").data, narrowband_rms(psd).rms, rtol=1e-12, atol=0
+    )
+    np.testing.assert_allclose(
+        table.array("amplitude").data, amplitude_from_psd(psd).amplitude, rtol=1e-12, atol=0
+    )
+    phase = phase_spectrum(prepared, fs, segment_samples=3000, overlap=0.5, window="hanning")
+    np.testing.assert_allclose(table.array("phase_rad").data, phase.phase_rad, rtol=1e-12, atol=1e-15)
+    np.testing.assert_array_equal(result.axes["freq_hz"].values, psd.freq_hz)
+    backgrounds = [
+        psd_welch(
+            remove_mean(recording_array(world, world.rec(name))[0]).x, fs, segment_samples=3000, overlap=0.5
+        )
+        for name in ("background before", "background after")
+    ]
+    comparison = compare_with_background(psd, backgrounds, threshold_db=6.0)
+    np.testing.assert_allclose(
+        table.array("background_psd").data, comparison.background_psd, rtol=1e-12, atol=0
+    )
+    np.testing.assert_array_equal(table.array("assessable").data, comparison.assessable)
+    assert result.channels == tuple(CHANNELS)
+    assert table.array("psd").unit == ("N^2/Hz",) * 3 + ("(N m)^2/Hz",) * 3
+
+
+def test_the_summary_has_units_and_the_record_of_what_was_done(
+    world: World, spectrum: dict[str, Any]
+) -> None:
+    s = spectrum["summary"]
+    assert s["grid"]["window"] == "hanning" and s["grid"]["df_hz"] == 1.0 and s["grid"]["overlap"] == 0.5
+    assert s["grid"]["n_segments"] == 15  # 8 s at 3 kHz, 1 s segments, 50 % overlap
+    fx = s["channels"][0]
+    assert fx["name"] == "Fx" and fx["unit"] == "N" and fx["psd_unit"] == "N^2/Hz"
+    assert fx["rms_total"]["unit"] == "N" and fx["rms_total"]["value"] > 0
+    assert fx["peak"]["frequency_hz"] == 50.0  # the 1N imbalance line at 3000 rpm
+    assert s["channels"][5]["rms_total"]["unit"] == "N m"
+    assert 0 < fx["assessable_fraction"] < 1
+    assert s["backgrounds"] == 2 and s["snr_threshold_db"] == 6
+    resolved = spectrum["resolved"]
+    assert resolved["defaults_case"].startswith("wheel on a 6-axis dynamometer")
+    assert resolved["preprocessing"]["remove_mean"] is True
+    assert resolved["spectral"] == {
+        "window": "hanning",
+        "segment_samples": 3000,
+        "segment_s": 1.0,
+        "nfft": 3000,
+        "df_hz": 1.0,
+        "overlap": 0.5,
+        "average": "mean",
+    }
+    with world.app.state.db.session() as session:
+        from dmhub.measurements.models import Recording
+
+        hashes = {str(r.id): r.content_sha256 for r in session.query(Recording).all()}
+    assert {i["id"] for i in spectrum["inputs"]} == {
+        world.rec(n) for n in ("3000 rpm", "background before", "background after")
+    }
+    assert all(hashes[i["id"]] == i["sha256"] and i["kind"] == "recording" for i in spectrum["inputs"])
+    assert spectrum["software_version"].startswith("dmhub ") and "numpy" in spectrum["software_version"]
+    assert spectrum["params"]["recording_id"] == world.rec("3000 rpm")
+    assert spectrum["tables"]["spectrum"][:3] == ["psd", "narrowband_rms", "amplitude"]
+    assert spectrum["_job"]["result"]["analysis_id"] == spectrum["id"]
+
+
+def test_a_rerun_recomputes_identically(world: World, spectrum: dict[str, Any]) -> None:
+    again = analyse(world, "spectrum", spectrum["params"])
+    assert again["id"] != spectrum["id"]
+    assert again["result_sha256"] == spectrum["result_sha256"]  # the same bytes, hence the same blob
+    first, second = result_of(world, spectrum["id"]), result_of(world, again["id"])
+    for a, b in zip(first.table("spectrum").arrays, second.table("spectrum").arrays, strict=True):
+        assert a.data.tobytes() == b.data.tobytes(), a.name
+
+
+def test_explicit_parameters_override_the_defaults(world: World) -> None:
+    params = {
+        "recording_id": world.rec("2000 rpm"),
+        "channels": ["Mz", "Fx"],
+        "window": "flattop",
+        "segment_samples": 4096,
+        "overlap": 0.75,
+        "remove_mean": False,
+        "detrend_order": 1,
+        "lowpass_hz": 400,
+        "phase": False,
+    }
+    result = analyse(world, "spectrum", params)
+    x, fs = recording_array(world, world.rec("2000 rpm"), ["Mz", "Fx"])
+    from dmhub.science.preprocess import detrend, lowpass
+
+    expected = psd_welch(
+        lowpass(detrend(x, fs, order=1).x, fs, cutoff_hz=400).x,
+        fs,
+        segment_samples=4096,
+        overlap=0.75,
+        window="flattop",
+    )
+    stored = result_of(world, result["id"])
+    assert stored.channels == ("Mz", "Fx")
+    np.testing.assert_allclose(stored.table("spectrum").array("psd").data, expected.psd, rtol=1e-12, atol=0)
+    assert "phase_rad" not in result["tables"]["spectrum"]
+    assert result["resolved"]["preprocessing"] == {
+        "remove_mean": False,
+        "detrend_order": 1,
+        "highpass_hz": None,
+        "lowpass_hz": 400.0,
+        "filter_order": None,
+    }
+
+
+# --- refused before any job exists ------------------------------------------------------------------
+
+
+def test_bad_parameters_are_refused_naming_the_field(world: World) -> None:
+    rec = world.rec("3000 rpm")
+    cases: list[tuple[dict[str, Any], list[Any]]] = [
+        ({"segment_s": 100.0}, ["body", "params", "segment_s"]),  # the record is 8 s
+        ({"segment_samples": 30000}, ["body", "params", "segment_samples"]),
+        ({"resolution_hz": 0.01}, ["body", "params", "resolution_hz"]),
+        ({"overlap": 1.0}, ["body", "params", "overlap"]),
+        ({"overlap": 1.5}, ["body", "params", "overlap"]),
+        ({"lowpass_hz": 1500.0}, ["body", "params", "lowpass_hz"]),  # Nyquist is 1500 Hz
+        ({"highpass_hz": 2000.0}, ["body", "params", "highpass_hz"]),
+        ({"reference_hz": 1600.0}, ["body", "params", "reference_hz"]),
+        ({"window": "kaiser"}, ["body", "params", "window"]),
+        ({"channels": ["Fx", "Fq"]}, ["body", "params", "channels", 1]),
+        ({"nfft": 1024}, ["body", "params", "nfft"]),  # shorter than the 3000-sample default segment
+    ]
+    for extra, loc in cases:
+        problem = refused(world, "spectrum", {"recording_id": rec, **extra})
+        assert loc in locs(problem), (extra, problem)
+    problem = refused(world, "spectrum", {"recording_id": rec, "segment_s": 100.0})
+    assert "longer than the record" in problem["errors"][0]["msg"]
+    problem = refused(
+        world, "spectrum", {"recording_id": rec, "background_run_ids": [world.run_id("background before")]}
+    )
+    assert ["body", "params", "snr_threshold_db"] in locs(problem)
+
+
+def test_a_background_of_another_equipment_is_refused(world: World) -> None:
+    other = add_equipment(world, name="another wheel")
+    rng = np.random.default_rng(3)
+    run_id, _ = add_recording(
+        world,
+        equipment_id=other,
+        run_name="bg other",
+        data=rng.normal(size=(6, 24000)),
+        names=CHANNELS,
+        units=["N"] * 3 + ["N m"] * 3,
+        fs_hz=3000.0,
+        role="background",
+    )
+    problem = refused(
+        world,
+        "spectrum",
+        {
+            "recording_id": world.rec("3000 rpm"),
+            "background_run_ids": [world.run_id("background before"), str(run_id)],
+            "snr_threshold_db": 6,
+        },
+    )
+    assert locs(problem) == [["body", "params", "background_run_ids", 1]]
+    assert "another equipment" in problem["errors"][0]["msg"]
+    # a run the caller cannot see (another supplier's) reads as one that does not exist
+    b_eq = add_equipment(world, name="supplier B cooler", kind="cryocooler", organisation="supplier_b")
+    b_run, _ = add_recording(
+        world,
+        equipment_id=b_eq,
+        run_name="bg b",
+        data=rng.normal(size=(6, 24000)),
+        names=CHANNELS,
+        units=["N"] * 3 + ["N m"] * 3,
+        fs_hz=3000.0,
+        role="background",
+    )
+    problem = refused(
+        world,
+        "spectrum",
+        {"recording_id": world.rec("3000 rpm"), "background_run_ids": [str(b_run)], "snr_threshold_db": 6},
+    )
+    assert locs(problem) == [["body", "params", "background_run_ids", 0]]
+    assert "there is no run" in problem["errors"][0]["msg"]
+
+
+# --- supplier isolation -------------------------------------------------------------------------------
+
+
+def test_another_supplier_sees_nothing_of_it(world: World, spectrum: dict[str, Any]) -> None:
+    b = world.clients["supplier_b"]
+    url = f"{world.base}/analyses/{spectrum['id']}"
+    for suffix in ("", "/data", "/data?format=csv", "/plot"):
+        r = b.get(url + suffix)
+        assert r.status_code == 404, (suffix, r.text)
+        assert r.headers["content-type"].startswith("application/problem+json")
+    listed = b.get(f"{world.base}/analyses")
+    assert listed.status_code == 200 and spectrum["id"] not in {a["id"] for a in listed.json()}
+    assert b.get(f"{world.base}/jobs/{spectrum['job_id']}").status_code == 404
+    # nor can it analyse supplier A's recording
+    problem = refused(world, "spectrum", {"recording_id": world.rec("3000 rpm")}, client=b)
+    assert locs(problem) == [["body", "params", "recording_id"]]
+    for key in ("reviewer", "viewer"):
+        assert world.clients[key].get(url).status_code == 200
+
+
+def test_the_list_filters_by_equipment_and_kind(world: World, spectrum: dict[str, Any]) -> None:
+    a = world.a
+    everything = a.get(f"{world.base}/analyses")
+    assert everything.status_code == 200
+    assert int(everything.headers["x-total-count"]) == len(everything.json()) >= 1
+    mine = a.get(
+        f"{world.base}/analyses",
+        params={"equipment_id": str(world.campaign.equipment_id), "kind": "spectrum"},
+    ).json()
+    assert spectrum["id"] in {x["id"] for x in mine} and all(x["kind"] == "spectrum" for x in mine)
+    assert (
+        a.get(
+            f"{world.base}/analyses",
+            params={"kind": "waterfall", "equipment_id": str(world.campaign.equipment_id)},
+        ).json()
+        == []
+    )
+    assert a.get(f"{world.base}/analyses", params={"kind": "nonsense"}).status_code == 422
+
+
+# --- downloads ------------------------------------------------------------------------------------------
+
+
+def test_the_hdf5_download_is_the_stored_blob(world: World, spectrum: dict[str, Any]) -> None:
+    blob = download_h5(world, spectrum["id"])
+    assert hashlib.sha256(blob).hexdigest() == spectrum["result_sha256"]
+    assert len(blob) == spectrum["result_size_bytes"]
+    subset = read_hdf5(io.BytesIO(download_h5(world, spectrum["id"], channel=["Mz"])))
+    full = read_hdf5(io.BytesIO(blob))
+    assert subset.channels == ("Mz",)
+    np.testing.assert_array_equal(
+        subset.table("spectrum").array("psd").data[0], full.table("spectrum").array("psd").data[5]
+    )
+    assert subset.metadata == full.metadata
+
+
+def test_the_csv_parses_back_to_the_same_numbers(world: World, spectrum: dict[str, Any]) -> None:
+    r = world.a.get(
+        f"{world.base}/analyses/{spectrum['id']}/data", params={"format": "csv", "channel": ["Fx", "Mz"]}
+    )
+    assert r.status_code == 200 and r.headers["content-type"].startswith("text/csv")
+    rows = list(csv.reader(io.StringIO(r.text)))
+    header, body = rows[0], rows[1:]
+    assert header[:3] == ["freq_hz [Hz]", "Fx psd [N^2/Hz]", "Mz psd [(N m)^2/Hz]"]
+    assert "Fx narrowband_rms [N]" in header and "Mz assessable" in header
+    full = result_of(world, spectrum["id"])
+    table = full.table("spectrum")
+    columns = {name: [row[k] for row in body] for k, name in enumerate(header)}
+    np.testing.assert_array_equal(np.array(columns["freq_hz [Hz]"], dtype=float), full.axes["freq_hz"].values)
+    np.testing.assert_array_equal(
+        np.array(columns["Fx psd [N^2/Hz]"], dtype=float), table.array("psd").data[0]
+    )
+    np.testing.assert_array_equal(
+        np.array(columns["Mz narrowband_rms [N m]"], dtype=float), table.array("narrowband_rms").data[5]
+    )
+    np.testing.assert_array_equal(
+        np.array(columns["Mz assessable"], dtype=int).astype(bool), table.array("assessable").data[5]
+    )
+    assert (
+        world.a.get(
+            f"{world.base}/analyses/{spectrum['id']}/data", params={"format": "csv", "table": "nope"}
+        ).status_code
+        == 422
+    )
+    assert (
+        world.a.get(
+            f"{world.base}/analyses/{spectrum['id']}/data", params={"format": "csv", "channel": "Fq"}
+        ).status_code
+        == 422
+    )
+
+
+# --- plot payload -----------------------------------------------------------------------------------------
+
+
+def test_the_plot_payload_is_bounded_and_keeps_every_peak(world: World, spectrum: dict[str, Any]) -> None:
+    full = result_of(world, spectrum["id"])
+    freq = full.axes["freq_hz"].values
+    psd = full.table("spectrum").array("psd").data
+    for max_points in (16, 50, 200):
+        r = world.a.get(f"{world.base}/analyses/{spectrum['id']}/plot", params={"max_points": max_points})
+        assert r.status_code == 200, r.text
+        payload = r.json()
+        assert payload["x_axis"]["scale"] == "log"
+        traces = [t for t in payload["traces"] if t["quantity"] == "psd"]
+        assert [t["channel"] for t in traces] == CHANNELS
+        assert {t["quantity"] for t in payload["traces"]} == {"psd", "background_psd"}
+        for i, trace in enumerate(traces):
+            assert 0 < len(trace["x"]) <= max_points and trace["n_source"] == freq.size
+            x, y = np.array(trace["x"]), np.array(trace["y"])
+            assert np.all(np.diff(x) > 0) and x[0] > 0  # log axis: no DC
+            # every point is a real bin, with its own value
+            k = np.searchsorted(freq, x)
+            np.testing.assert_array_equal(freq[k], x)
+            np.testing.assert_array_equal(psd[i, k], y)
+            # no peak is lost: the largest bin above DC is there, and so is the largest bin of every decade
+            top = 1 + int(np.argmax(psd[i, 1:]))
+            assert freq[top] in set(x.tolist())
+            for lo in (1.0, 10.0, 100.0, 1000.0):
+                band = (freq >= lo) & (freq < 10 * lo)
+                assert psd[i, band].max() <= y.max()
+                assert psd[i, band].max() in set(y[(x >= lo) & (x < 10 * lo)].tolist()) or max_points < 50
+    one = world.a.get(
+        f"{world.base}/analyses/{spectrum['id']}/plot", params={"channel": "Mz", "quantity": "narrowband_rms"}
+    ).json()
+    assert [t["channel"] for t in one["traces"]] == ["Mz", "Mz"]
+    assert one["traces"][0]["unit"] == "N m"
+    phase = world.a.get(
+        f"{world.base}/analyses/{spectrum['id']}/plot", params={"quantity": "phase_rad", "max_points": 100}
+    ).json()
+    assert all(len(t["y"]) <= 100 and all(abs(v) <= math.pi for v in t["y"]) for t in phase["traces"])
+    assert (
+        world.a.get(f"{world.base}/analyses/{spectrum['id']}/plot", params={"quantity": "speed"}).status_code
+        == 422
+    )
+    assert (
+        world.a.get(f"{world.base}/analyses/{spectrum['id']}/plot", params={"max_points": 5}).status_code
+        == 422
+    )
