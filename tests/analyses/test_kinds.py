@@ -525,6 +525,19 @@ def test_the_standard_figures_of_results(world: World, waterfall: dict[str, Any]
     assert fig["layout"]["meta"]["analysis_id"] == spectrum["id"]
     spectra = [t for t in fig["data"] if (t.get("meta") or {}).get("role") == "spectrum"]
     assert len(spectra) == 6 and all(len(t["x"]) <= 300 for t in spectra)
+    # Bins under the S/N threshold against the background are shaded "not assessable".
+    data = world.a.get(f"{world.base}/analyses/{spectrum['id']}/data", params={"format": "h5"}).content
+    import io
+
+    import h5py
+
+    with h5py.File(io.BytesIO(data)) as f:
+        names = []
+        f.visit(names.append)
+        (path,) = [n for n in names if n.endswith("assessable") and not n.endswith("not_assessable")]
+        n_not = int((~f[path][()].astype(bool)).sum())
+    shapes = fig["layout"].get("shapes", [])
+    assert (len(shapes) > 0) == (n_not > 0)
     r = world.a.get(
         f"{world.base}/analyses/{waterfall['id']}/figure", params={"channel": "Mz", "max_points": 200}
     )

@@ -45,10 +45,10 @@ def figure_for(
             bg = table.array("background_psd").data
             df = float(freq[1] - freq[0]) if freq.size > 1 else 1.0
             background = bg if q == "psd" else np.sqrt(bg * df)
-        # The not-assessable shading is left out for now: dmhub.figures adds one layout shape per range
-        # with fig.add_shape, which is quadratic in plotly (600 ranges took a minute). The validity mask
-        # is in the plot payload (quantity=snr_db) and in the data.
+        # Bins whose S/N against the background is under the threshold are shaded "not assessable".
         not_assessable = None
+        if "assessable" in names and q != "amplitude":
+            not_assessable = ~np.asarray(table.array("assessable").data, dtype=bool)
         threshold = None
         fig = spectrum_figure_from_arrays(
             freq,

@@ -173,22 +173,28 @@ def add_mask_shapes(
 ) -> int:
     """Rectangles over the flagged bins, full height of the row; returns how many were added."""
     ranges = mask_ranges(freq_hz, mask, max_ranges=max_ranges, scale="log" if x_log else "linear")
-    for i, (lo, hi) in enumerate(ranges):
-        fig.add_shape(
-            type="rect",
-            xref=axis_ref("x", row_index),
-            yref=f"{axis_ref('y', row_index)} domain",
-            x0=float(lo),
-            x1=float(hi),
-            y0=0.0,
-            y1=1.0,
-            fillcolor=fill,
-            line={"width": 0},
-            layer="below",
-            name=name,
-            legendgroup=legendgroup,
-            showlegend=bool(showlegend and i == 0),
-        )
+    # One layout update for all rectangles: fig.add_shape re-validates the whole layout each call, which
+    # is quadratic in the number of shapes (hundreds of ranges took a minute).
+    shapes = [
+        {
+            "type": "rect",
+            "xref": axis_ref("x", row_index),
+            "yref": f"{axis_ref('y', row_index)} domain",
+            "x0": float(lo),
+            "x1": float(hi),
+            "y0": 0.0,
+            "y1": 1.0,
+            "fillcolor": fill,
+            "line": {"width": 0},
+            "layer": "below",
+            "name": name,
+            "legendgroup": legendgroup,
+            "showlegend": bool(showlegend and i == 0),
+        }
+        for i, (lo, hi) in enumerate(ranges)
+    ]
+    if shapes:
+        fig.update_layout(shapes=[*fig.layout.shapes, *shapes])
     return int(ranges.shape[0])
 
 
