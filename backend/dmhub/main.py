@@ -44,10 +44,14 @@ def api_routers() -> list[APIRouter]:
     from dmhub.analyses.router import router as analyses_router
     from dmhub.audit.router import routers as audit_routers
     from dmhub.auth.router import routers as auth_routers
+    from dmhub.compliance.router import router as compliance_router
+    from dmhub.disturbance_models.router import router as models_router
+    from dmhub.dynamics.router import router as dynamics_router
     from dmhub.equipment.router import router as equipment_router
     from dmhub.jobs.router import router as jobs_router
     from dmhub.measurements.router import router as measurements_router
     from dmhub.projects.router import routers as projects_routers
+    from dmhub.requirements.router import router as requirements_router
 
     return [
         *auth_routers,
@@ -57,6 +61,10 @@ def api_routers() -> list[APIRouter]:
         measurements_router,
         jobs_router,
         analyses_router,
+        dynamics_router,
+        models_router,
+        requirements_router,
+        compliance_router,
     ]
 
 

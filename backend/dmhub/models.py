@@ -13,6 +13,10 @@ MODEL_MODULES: tuple[str, ...] = (
     "dmhub.measurements.models",
     "dmhub.jobs.models",
     "dmhub.analyses.models",
+    "dmhub.dynamics.models",
+    "dmhub.disturbance_models.models",
+    "dmhub.requirements.models",
+    "dmhub.compliance.models",
 )
 
 

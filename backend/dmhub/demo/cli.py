@@ -11,6 +11,7 @@ from dmhub.cli import extension
 def cmd_demo(args: argparse.Namespace) -> int:
     from dmhub.core.config import get_settings
     from dmhub.core.db import Database
+    from dmhub.demo.requirements import load_demo_requirements
     from dmhub.demo.service import DEMO_PROJECT, load_demo, logins_table
     from dmhub.demo.wheel_campaign import load_demo_campaign
 
@@ -33,11 +34,17 @@ def cmd_demo(args: argparse.Namespace) -> int:
                 organisation_id=data.organisation_ids["supplier_a"],
                 actor_id=data.user_ids["supplier_a"],
             )
+            requirement = load_demo_requirements(
+                session, project_id=data.project_id, actor_id=data.user_ids["reviewer"]
+            )
     finally:
         db.dispose()
     state = f"{data.changes} change(s)" if data.changes else "already complete"
     wheel = "loaded" if campaign.created else "already there"
-    print(f"Demo project {DEMO_PROJECT!r} ({state}); demo wheel campaign {wheel} ({len(campaign.run_ids)} runs).")
+    print(
+        f"Demo project {DEMO_PROJECT!r} ({state}); demo wheel campaign {wheel} ({len(campaign.run_ids)} runs)."
+    )
+    print(f"TYPE-M requirement set {'loaded' if requirement.created else 'already there'}.")
     print("Demo logins:")
     print(logins_table(data))
     return 0
@@ -45,6 +52,8 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
 @extension
 def add_demo_command(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
-    p = sub.add_parser("demo", help="load the demo project, accounts and wheel campaign (idempotent) and print the logins")
+    p = sub.add_parser(
+        "demo", help="load the demo project, accounts and wheel campaign (idempotent) and print the logins"
+    )
     p.add_argument("--force", action="store_true", help="also in production (demo passwords are public!)")
     p.set_defaults(handler=cmd_demo)

@@ -1,4 +1,5 @@
-"""The demo campaign: a TYPE-M-like reaction wheel on a Kistler table (DOMAIN.md §6, §10.1.3.1).
+"""The demo campaign: a TYPE-M-like reaction wheel on a Kistler table (DOMAIN.md §6, §10.1.3.1), whose
+dynamic imbalance is over the requirement (see DEMO_DYNAMIC_IMBALANCE_KG_M2).
 
 Constant-speed runs from 500 to 4000 rpm with background runs before and after, synthesised by
 :func:`dmhub.science.synth.synth_wheel_campaign` from the stated harmonic table of
@@ -27,13 +28,24 @@ from dmhub.equipment import service as eq_service
 from dmhub.equipment.models import Equipment
 from dmhub.measurements import schemas as m_schemas
 from dmhub.measurements import service as m_service
-from dmhub.science.synth import campaign_seed, synth_wheel_run, type_m_like_spec
+from dmhub.science.synth import WheelSynthSpec, campaign_seed, synth_wheel_run, type_m_like_spec
 
 DEMO_WHEEL_NAME = "RW-M demo wheel"
 DEMO_SPEEDS_RPM = (500, 1000, 1500, 2000, 2500, 3000, 3500, 4000)
 DEMO_FS_HZ = 3000.0
 DEMO_DURATION_S = 8.0
 DEMO_SEED = 20261213
+DEMO_DYNAMIC_IMBALANCE_KG_M2 = 2.4e-6
+"""The demo EM unit's dynamic imbalance: 2.4 g·cm², over the 1.01 g·cm² that the TYPE-M torque requirement
+(4×10⁻⁵·f² N m) allows at 1N, so a reviewer sees Mx and My FAIL at every speed (the static imbalance stays
+inside the force requirement, about 11 dB under it). The rest is :func:`type_m_like_spec`."""
+
+
+def demo_spec() -> WheelSynthSpec:
+    """The harmonic table of the demo wheel (stated, so its analyses can be checked against it)."""
+    import dataclasses
+
+    return dataclasses.replace(type_m_like_spec(), dynamic_imbalance_kg_m2=DEMO_DYNAMIC_IMBALANCE_KG_M2)
 
 
 @dataclass(frozen=True)
@@ -45,7 +57,7 @@ class DemoCampaign:
 
 
 def _wheel_create() -> eq_schemas.EquipmentCreate:
-    spec = type_m_like_spec()
+    spec = demo_spec()
     assert spec.bearing is not None
     return eq_schemas.EquipmentCreate(
         kind="reaction_wheel",
@@ -129,7 +141,7 @@ def load_demo_campaign(
             f"{DEMO_SEED}); {DEMO_DURATION_S:g} s per run at {DEMO_FS_HZ:g} Hz.",
         ),
     )
-    spec = type_m_like_spec()
+    spec = demo_spec()
     quiet = type(spec)(sensor_noise_rms=spec.sensor_noise_rms, broadband_rms=spec.broadband_rms)
     run_ids: dict[str, uuid.UUID] = {}
 

@@ -40,7 +40,7 @@ if TYPE_CHECKING:
 log = logging.getLogger("dmhub.jobs")
 
 # Modules that register job kinds when imported; the analyses add theirs here.
-JOB_MODULES: tuple[str, ...] = ("dmhub.analyses.kinds",)
+JOB_MODULES: tuple[str, ...] = ("dmhub.analyses.kinds", "dmhub.compliance.kinds", "dmhub.dynamics.kinds")
 
 
 class JobCancelled(Exception):

@@ -2259,21 +2259,59 @@ _REGISTRY: Final[dict[str, Any]] = {
         HarmonicModel,
     )
 }
-#: Every representation kind, as written in ``to_dict()["kind"]``.
+#: Every representation kind of this module, as written in ``to_dict()["kind"]``.
 REPRESENTATION_KINDS: Final[tuple[str, ...]] = tuple(_REGISTRY)
+
+#: Modules that register more kinds (the dynamics models of §6.3.3), imported on first use.
+EXTENSION_MODULES: Final[tuple[str, ...]] = ("dmhub.science.dynamics.representations",)
+
+
+def register_representation(cls: type[Any]) -> type[Any]:
+    """Add a representation class (``kind`` class attribute, ``from_dict``, ``to_dict``, ``to_lines``,
+    ``to_spectrum``, ``to_time_series`` with the signatures of this module) so that
+    :func:`representation_from_dict` rebuilds it. Registering the same class again is harmless."""
+    kind = getattr(cls, "kind", None)
+    if not isinstance(kind, str) or not kind:
+        raise ValueError(f"{cls!r} has no kind")
+    existing = _REGISTRY.get(kind)
+    same = existing is not None and (existing.__module__, existing.__qualname__) == (
+        cls.__module__,
+        cls.__qualname__,
+    )
+    if existing is not None and not same:
+        raise ValueError(f"representation kind {kind!r} is already registered by {existing!r}")
+    _REGISTRY[kind] = cls
+    return cls
+
+
+def _load_extensions() -> None:
+    import importlib
+
+    for name in EXTENSION_MODULES:
+        importlib.import_module(name)
+
+
+def representation_kinds() -> tuple[str, ...]:
+    """Every registered kind: those of this module and of :data:`EXTENSION_MODULES`."""
+    _load_extensions()
+    return tuple(_REGISTRY)
 
 
 def representation_from_dict(data: Mapping[str, Any]) -> Representation:
-    """The representation a ``to_dict()`` came from, by its ``kind``."""
+    """The representation a ``to_dict()`` came from, by its ``kind`` (extension kinds included; they
+    share the evaluation interface of :data:`Representation`)."""
     kind = data.get("kind")
     if kind not in _REGISTRY:
-        raise ValueError(f"kind={kind!r} is not one of {', '.join(REPRESENTATION_KINDS)}")
+        _load_extensions()
+    if kind not in _REGISTRY:
+        raise ValueError(f"kind={kind!r} is not one of {', '.join(_REGISTRY)}")
     out: Representation = _REGISTRY[str(kind)].from_dict(data)
     return out
 
 
 __all__ = [
     "AMPLITUDE_MEANINGS",
+    "EXTENSION_MODULES",
     "REPRESENTATION_KINDS",
     "SCHEMA_VERSION",
     "ContinuousSpectrum",
@@ -2295,6 +2333,8 @@ __all__ = [
     "line_quantity",
     "lines_from_table",
     "lines_to_narrowband",
+    "register_representation",
     "representation_from_dict",
+    "representation_kinds",
     "spectrum_from_psd",
 ]

@@ -1009,6 +1009,706 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/projects/{project_id}/equipment/{equipment_id}/dynamics/bearing-frequencies": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Dynamics Bearing Frequencies
+         * @description Cage, ball spin, ball defect, outer and inner race frequencies of the wheel's bearing at a speed
+         *     (eqs. 10.1.2-1 … -4), with each line's order h (its multiple of the shaft speed).
+         */
+        get: operations["dynamics_bearing_frequencies"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/equipment/{equipment_id}/dynamics/static-mass-matrix": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Dynamics Static Mass Matrix
+         * @description The 6×6 static mass matrix about the interface reference point from the equipment's mass, centre of
+         *     mass and inertia tensor (eq. II.1-38).
+         */
+        get: operations["dynamics_static_mass_matrix"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/dynamics/whirl": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Dynamics Whirl
+         * @description Forward and backward rocking whirl frequencies against speed (eq. V-9), with the identities
+         *     ω_f·ω_b = k_θ/I_rr and ω_f − ω_b = Ω·I_zz/I_rr.
+         */
+        post: operations["dynamics_whirl"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/dynamics/campbell": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Dynamics Campbell
+         * @description The Campbell diagram (whirl branches, radial mode and harmonic rays against speed) with the speeds
+         *     where each ray crosses a branch — closed forms of eqs. V-2/V-21 and the numerical roots on the grid —
+         *     and its plotly figure.
+         */
+        post: operations["dynamics_campbell"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/dynamics/isolator": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Dynamics Isolator
+         * @description Transmissibility of a spring–mass–damper isolator (eq. 10.2.2.2-5), its true peak and the manual's
+         *     ω_n·sqrt(1 − 2ζ²); lines (a gyro's spin-rate line) carried through it; the vector-sum bound of several
+         *     gyros' imbalance forces.
+         */
+        post: operations["dynamics_isolator"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/dynamics/cryocooler": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Dynamics Cryocooler
+         * @description Residual axial force of two opposed drive mechanisms with asymmetries (fig. 10.3.1.2-2): the linear
+         *     closed form and the lines at n·f_drive (harmonics from a quadratic / cubic spring).
+         */
+        post: operations["dynamics_cryocooler"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/dynamics/stepper": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Dynamics Stepper
+         * @description A stepping-motor drive's interface torque from rest (decimated to ``max_points``) and its
+         *     steady-state lines at multiples of the pulse rate (§10.4).
+         */
+        post: operations["dynamics_stepper"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/dynamics/evaluate": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Dynamics Evaluate
+         * @description Evaluate a representation dict — any kind of §6.3 or a dynamics model (wheel_analytical_model,
+         *     isolated_gyro_lines, cryocooler_opposed_pair, stepper_drive) — to lines, a binned spectrum or a time
+         *     series, without storing anything.
+         */
+        post: operations["dynamics_evaluate"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/dynamics/results": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Dynamics Results List
+         * @description The project's dynamics results, newest first (a supplier sees only its organisation's); the total
+         *     count is in the ``X-Total-Count`` header.
+         */
+        get: operations["dynamics_results_list"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/dynamics/results/{dynamics_result_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Dynamics Results Get
+         * @description One result: parameters as requested and as used, inputs with their hashes, software version and the
+         *     summary (values with their units: harmonic tables with C in kg m / kg m² and per Hz², imbalance in
+         *     kg m / kg m² and g·cm / g·cm², or the E_s map).
+         */
+        get: operations["dynamics_results_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/dynamics/results/{dynamics_result_id}/data": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Dynamics Results Data
+         * @description The result arrays: the stored HDF5 blob, or one table as CSV with units in the header.
+         */
+        get: operations["dynamics_results_data"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/dynamics/results/{dynamics_result_id}/figure": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Dynamics Results Figure
+         * @description The plotly figure: the E_s heatmap per β with the validity contour (gyro_validity), or the fitted
+         *     amplitudes against speed with the C·Ω² curves of one component (wheel_fit).
+         */
+        get: operations["dynamics_results_figure"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/dynamics/results/{dynamics_result_id}/lines": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Dynamics Results Lines
+         * @description The fitted harmonic model of a wheel_fit result evaluated at a speed: lines at h_i·Ω/2π of 0-p
+         *     amplitude C_i·Ω² (the model's phases are unknown).
+         */
+        get: operations["dynamics_results_lines"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Models List
+         * @description The project's disturbance models (a supplier sees only its organisation's).
+         */
+        get: operations["models_list"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/equipment/{equipment_id}/models": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Models Create
+         * @description A disturbance model of this equipment for one requirement item; it has no version yet.
+         */
+        post: operations["models_create"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Models Get */
+        get: operations["models_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        /**
+         * Models Update
+         * @description Rename or describe a model (its versions do not change).
+         */
+        patch: operations["models_update"];
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/versions": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Models Versions List */
+        get: operations["models_versions_list"];
+        put?: never;
+        /**
+         * Models Versions Create
+         * @description A new draft version with one representation per axis. Each representation is checked by the
+         *     science (a bad one answers 422 naming ``["body", "representations", i, field]``) and stored in its
+         *     normalised form, so what is read back is exactly what the evaluation uses.
+         */
+        post: operations["models_versions_create"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/build-version": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Models Versions Build
+         * @description A new draft version built from analysis results: ``source`` ``lines`` (line spectrum), ``spectrum``
+         *     (PSD / narrowband envelope of several runs or units, ``variation`` says how they are combined),
+         *     ``statistics`` (table 6.3.4-1) or ``waterfall`` (speed-dependent harmonic model). The sources, their
+         *     content hashes and the parameters are recorded in the version's provenance.
+         */
+        post: operations["models_versions_build"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/import-version": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Models Versions Import
+         * @description A new draft version from an exported ``dmhub.disturbance-model/1`` document (``…/export?format=json``).
+         *     When the document has ``content_sha256`` it must match its content; the document's model, version
+         *     and provenance are recorded in the new version's provenance.
+         */
+        post: operations["models_versions_import"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Models Versions Get */
+        get: operations["models_versions_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/spectrum": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Models Versions Spectrum
+         * @description The version evaluated on a frequency grid: per axis the PSD [unit²/Hz] or the narrowband RMS per bin
+         *     of Δf [unit rms] on the bins k·Δf in [f_min_hz, f_max_hz], or the lines (0-p or rms). Lines have no
+         *     PSD and continuous spectra no lines: those requests answer 422 naming both.
+         */
+        get: operations["models_versions_spectrum"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/time-series": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Models Versions Time Series
+         * @description The version as a time series at ``fs_hz`` for ``duration_s``, with the phases as given or random
+         *     from a recorded seed (each axis reports the phases and seed it used).
+         */
+        get: operations["models_versions_time_series"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/figure": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Models Versions Figure
+         * @description The version evaluated like ``…/spectrum`` as the standard plotly figure: a spectrum per axis (one
+         *     row each) or a stem plot of the lines, optionally with a requirement set's envelope lines.
+         */
+        get: operations["models_versions_figure"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/export": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Models Versions Export
+         * @description The version for system analyses: the versioned JSON document ``dmhub.disturbance-model/1`` (re-imports
+         *     exactly), CSV per axis, MATLAB .mat or HDF5 (layouts in :mod:`dmhub.disturbance_models.document`).
+         */
+        get: operations["models_versions_export"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/variation": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Models Variation
+         * @description Combine several units or runs of one axis (table 6.3.5-1): worst-case, margin (nominal × factor or
+         *     + percent %) or statistical (mean + kσ, RMS), per bin on one grid or per line matched by frequency.
+         *     Instant; nothing is stored.
+         */
+        post: operations["models_variation"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/requirement-sets": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Requirements List */
+        get: operations["requirements_list"];
+        put?: never;
+        /**
+         * Requirements Create
+         * @description A requirement set: envelope lines per axis for one requirement item. Each line, axis and segment
+         *     is checked (a bad one answers 422 naming ``["body", "lines", i, "axes", j, "segments", k, field]``).
+         */
+        post: operations["requirements_create"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/envelopes/evaluate": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Requirements Preview
+         * @description Envelope values of lines being edited (not saved) on a grid, with their vertices and joins, for the
+         *     editor's live plot.
+         */
+        post: operations["requirements_preview"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/requirement-sets/{requirement_set_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Requirements Get */
+        get: operations["requirements_get"];
+        put?: never;
+        post?: never;
+        /** Requirements Delete */
+        delete: operations["requirements_delete"];
+        options?: never;
+        head?: never;
+        /**
+         * Requirements Update
+         * @description Edit a set. Compliance results keep the snapshot of the requirement they were judged against.
+         */
+        patch: operations["requirements_update"];
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/requirement-sets/{requirement_set_id}/envelope": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Requirements Envelope
+         * @description The set's envelopes on a grid: ``n_points`` log- or linearly spaced in [f_min_hz, f_max_hz] (default
+         *     the band), or the bins k·Δf with ``delta_f_hz``; null outside the band.
+         */
+        get: operations["requirements_envelope"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/compliance": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Compliance List
+         * @description Compliance results, newest first (a supplier sees only its organisation's); total in
+         *     ``X-Total-Count``.
+         */
+        get: operations["compliance_list"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/compliance/{compliance_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Compliance Get
+         * @description The report: overall verdict; per envelope line and axis the verdict (pass / fail / not assessable),
+         *     the worst margin 20·log10(limit/value) dB (10·log10 for a PSD) and its frequency, the exceeding ranges
+         *     and the point counts; the flight-model-vs-model comparison; the requirement as judged.
+         */
+        get: operations["compliance_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/compliance/{compliance_id}/table": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Compliance Table
+         * @description The results table: one row per envelope line and axis.
+         */
+        get: operations["compliance_table"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/compliance/{compliance_id}/figure": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Compliance Figure Get
+         * @description The compliance figure of one envelope line (plotly ``{"data", "layout"}``): per axis the measured
+         *     value against the requirement, exceeding ranges red, not-assessable bins grey, a PASS / FAIL badge and
+         *     the worst margin; the other lines of the requirement dotted.
+         */
+        get: operations["compliance_figure_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
 }
 export type webhooks = Record<string, never>;
 export interface components {
@@ -1218,6 +1918,42 @@ export interface components {
             /** Offset */
             offset: number;
         };
+        /** AxisEnvelopeRead */
+        AxisEnvelopeRead: {
+            /** Axis */
+            axis: string;
+            /** Quantity */
+            quantity: {
+                [key: string]: unknown;
+            };
+            /** Description */
+            description: string;
+            /**
+             * Unit
+             * @description unit of the limits as displayed (N rms, N m 0-p, N²/Hz)
+             */
+            unit: string;
+            /** Band Hz */
+            band_hz: number[];
+            /** Freq Hz */
+            freq_hz: number[];
+            /**
+             * Limit
+             * @description null outside the band and in gaps
+             */
+            limit: (number | null)[];
+            /**
+             * Vertices Freq Hz
+             * @description segment end points (null separates segments)
+             */
+            vertices_freq_hz: (number | null)[];
+            /** Vertices Limit */
+            vertices_limit: (number | null)[];
+            /** Joins */
+            joins: components["schemas"]["JoinRead"][];
+            /** Continuous */
+            continuous: boolean;
+        };
         /** Bearing */
         Bearing: {
             /**
@@ -1246,6 +1982,52 @@ export interface components {
              * @enum {string}
              */
             rotating_ring: "inner" | "outer";
+        };
+        /** BearingFrequenciesRead */
+        BearingFrequenciesRead: {
+            /**
+             * Equipment Id
+             * Format: uuid
+             */
+            equipment_id: string;
+            /** Speed Rpm */
+            speed_rpm: number;
+            /** Shaft Hz */
+            shaft_hz: number;
+            /**
+             * Rotating Ring
+             * @enum {string}
+             */
+            rotating_ring: "inner" | "outer";
+            /**
+             * Gamma
+             * @description γ = D_w cos α / D_pw
+             */
+            gamma: number;
+            /** Ball Diameter M */
+            ball_diameter_m: number;
+            /** Pitch Diameter M */
+            pitch_diameter_m: number;
+            /** Contact Angle Deg */
+            contact_angle_deg: number;
+            /** Ball Count */
+            ball_count: number;
+            /** Lines */
+            lines: components["schemas"]["BearingLineRead"][];
+            /** Equations */
+            equations: string[];
+        };
+        /** BearingLineRead */
+        BearingLineRead: {
+            /** Name */
+            name: string;
+            /** Freq Hz */
+            freq_hz: number;
+            /**
+             * Order
+             * @description multiple h of the shaft speed
+             */
+            order: number;
         };
         /** CampaignCreate */
         CampaignCreate: {
@@ -1367,6 +2149,94 @@ export interface components {
             /** Notes */
             notes?: string | null;
         };
+        /** CampbellCrossingRead */
+        CampbellCrossingRead: {
+            /** H */
+            h: number;
+            /**
+             * Branch
+             * @enum {string}
+             */
+            branch: "forward" | "backward" | "radial";
+            /**
+             * Speed Rpm
+             * @description closed form (eq. V-21 / V-2) [rpm]
+             */
+            speed_rpm: number;
+            /** Speed Rad S */
+            speed_rad_s: number;
+            /**
+             * Speed Numerical Rpm
+             * @description root on the grid (brentq); null if not bracketed
+             */
+            speed_numerical_rpm: number | null;
+            /** Freq Hz */
+            freq_hz: number;
+            /** In Range */
+            in_range: boolean;
+            /** Closed Form */
+            closed_form: string;
+        };
+        /** CampbellRead */
+        CampbellRead: {
+            /** Speeds Rpm */
+            speeds_rpm: number[];
+            /** Forward Hz */
+            forward_hz: number[];
+            /** Backward Hz */
+            backward_hz: number[];
+            /** Radial Hz */
+            radial_hz: number;
+            /** Harmonics */
+            harmonics: number[];
+            /** Rays Hz */
+            rays_hz: number[][];
+            /** Crossings */
+            crossings: components["schemas"]["CampbellCrossingRead"][];
+            /** Figure */
+            figure: {
+                [key: string]: unknown;
+            } | null;
+        };
+        /** CampbellRequest */
+        CampbellRequest: {
+            structure: components["schemas"]["WheelStructureBody"];
+            /**
+             * Speed Min Rpm
+             * @description lowest speed [rpm]
+             * @default 0
+             */
+            speed_min_rpm: number;
+            /**
+             * Speed Max Rpm
+             * @description highest speed [rpm]
+             */
+            speed_max_rpm: number;
+            /**
+             * N Speeds
+             * @description speeds on the grid
+             * @default 201
+             */
+            n_speeds: number;
+            /**
+             * Harmonics
+             * @description rays h
+             */
+            harmonics?: number[];
+            /**
+             * Figure
+             * @description also return the plotly figure
+             * @default true
+             */
+            figure: boolean;
+            /**
+             * Speed Unit
+             * @description speed axis of the figure
+             * @default rpm
+             * @enum {string}
+             */
+            speed_unit: "rpm" | "rad/s" | "Hz";
+        };
         /**
          * ChannelMappingIn
          * @description How one raw channel of the file is to be stored (the mapping step).
@@ -1438,6 +2308,186 @@ export interface components {
              */
             gain: number;
         };
+        /** ComplianceListItem */
+        ComplianceListItem: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /**
+             * Project Id
+             * Format: uuid
+             */
+            project_id: string;
+            /**
+             * Equipment Id
+             * Format: uuid
+             */
+            equipment_id: string;
+            /**
+             * Organisation Id
+             * Format: uuid
+             */
+            organisation_id: string;
+            /** Job Id */
+            job_id: string | null;
+            /** Requirement Set Id */
+            requirement_set_id: string | null;
+            /** Subject Kind */
+            subject_kind: string;
+            /**
+             * Subject Id
+             * Format: uuid
+             */
+            subject_id: string;
+            /** Verdict */
+            verdict: string;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+        };
+        /** ComplianceRead */
+        ComplianceRead: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /**
+             * Project Id
+             * Format: uuid
+             */
+            project_id: string;
+            /**
+             * Equipment Id
+             * Format: uuid
+             */
+            equipment_id: string;
+            /**
+             * Organisation Id
+             * Format: uuid
+             */
+            organisation_id: string;
+            /** Job Id */
+            job_id: string | null;
+            /** Requirement Set Id */
+            requirement_set_id: string | null;
+            /** Subject Kind */
+            subject_kind: string;
+            /**
+             * Subject Id
+             * Format: uuid
+             */
+            subject_id: string;
+            /** Verdict */
+            verdict: string;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /**
+             * Requirement
+             * @description the requirement judged against, as it was then
+             */
+            requirement: {
+                [key: string]: unknown;
+            };
+            /** Requirement Sha256 */
+            requirement_sha256: string;
+            /** Params */
+            params: {
+                [key: string]: unknown;
+            };
+            /** Inputs */
+            inputs: {
+                [key: string]: unknown;
+            }[];
+            /**
+             * Summary
+             * @description verdict; per envelope line and axis: verdict, worst margin [dB] and its frequency, exceeding ranges, counts of pass / fail / not assessable / outside points; the model comparison
+             */
+            summary: {
+                [key: string]: unknown;
+            };
+            /** Software Version */
+            software_version: string;
+            /** Result Sha256 */
+            result_sha256: string;
+        };
+        /** ComplianceRow */
+        ComplianceRow: {
+            /** Line */
+            line: string;
+            /** Axis */
+            axis: string;
+            /** Quantity */
+            quantity: string;
+            /** Verdict */
+            verdict: string;
+            /** Worst Margin Db */
+            worst_margin_db: number | null;
+            /** Worst Freq Hz */
+            worst_freq_hz: number | null;
+            /** N Pass */
+            n_pass: number;
+            /** N Fail */
+            n_fail: number;
+            /** N Not Assessable */
+            n_not_assessable: number;
+            /**
+             * Exceedances
+             * @description the exceeding ranges, 'f1–f2 Hz (margin dB)'
+             */
+            exceedances: string;
+            /**
+             * Model Flagged
+             * @description points above the model (flight model vs model)
+             */
+            model_flagged?: number | null;
+            /** Model Worst Margin Db */
+            model_worst_margin_db?: number | null;
+        };
+        /**
+         * Conditions
+         * @description Conditions of use (§9.1 ④): the model is valid in these conditions only.
+         */
+        Conditions: {
+            /**
+             * Speed Min Rpm
+             * @description lowest speed the model covers [rpm]
+             */
+            speed_min_rpm?: number | null;
+            /**
+             * Speed Max Rpm
+             * @description highest speed the model covers [rpm]
+             */
+            speed_max_rpm?: number | null;
+            /**
+             * Mode
+             * @description operating mode (constant speed, slew, …)
+             * @default
+             */
+            mode: string;
+            /**
+             * Temperature Min C
+             * @description lowest temperature [°C]
+             */
+            temperature_min_c?: number | null;
+            /**
+             * Temperature Max C
+             * @description highest temperature [°C]
+             */
+            temperature_max_c?: number | null;
+            /**
+             * Notes
+             * @default
+             */
+            notes: string;
+        };
         /** CryocoolerProperties */
         CryocoolerProperties: {
             /**
@@ -1459,6 +2509,88 @@ export interface components {
              * @enum {string}
              */
             unit: "compressor" | "expander" | "both";
+        };
+        /** CryocoolerRead */
+        CryocoolerRead: {
+            /**
+             * Closed Form
+             * @description linear residual at the drive frequency (fig. 10.3.1.2-2)
+             */
+            closed_form: {
+                [key: string]: number;
+            };
+            lines: components["schemas"]["LinesRead"];
+            /** Representation */
+            representation: {
+                [key: string]: unknown;
+            };
+        };
+        /**
+         * CryocoolerRequest
+         * @description Two opposed drive mechanisms m_e ẍ + c_e ẋ + k_e x = F sin ωt split by the asymmetries (§10.3).
+         */
+        CryocoolerRequest: {
+            /**
+             * Axis
+             * @default Fz
+             */
+            axis: string;
+            /** Drive Freq Hz */
+            drive_freq_hz: number;
+            /** Mass Kg */
+            mass_kg: number;
+            /** Damping N S M */
+            damping_n_s_m: number;
+            /** Stiffness N M */
+            stiffness_n_m: number;
+            /** Force Amplitude N */
+            force_amplitude_n: number;
+            /**
+             * Delta Mass Kg
+             * @default 0
+             */
+            delta_mass_kg: number;
+            /**
+             * Delta Damping N S M
+             * @default 0
+             */
+            delta_damping_n_s_m: number;
+            /**
+             * Delta Stiffness N M
+             * @default 0
+             */
+            delta_stiffness_n_m: number;
+            /**
+             * Delta Force N
+             * @default 0
+             */
+            delta_force_n: number;
+            /**
+             * Delta Phase Rad
+             * @default 0
+             */
+            delta_phase_rad: number;
+            /**
+             * Quadratic Stiffness N M2
+             * @default 0
+             */
+            quadratic_stiffness_n_m2: number;
+            /**
+             * Cubic Stiffness N M3
+             * @default 0
+             */
+            cubic_stiffness_n_m3: number;
+            /**
+             * N Harmonics
+             * @default 1
+             */
+            n_harmonics: number;
+            /**
+             * Method
+             * @default harmonic_balance
+             * @enum {string}
+             */
+            method: "harmonic_balance" | "time_integration";
         };
         /** DesignRead */
         DesignRead: {
@@ -1544,6 +2676,53 @@ export interface components {
             sampling_margin?: number | null;
         };
         /**
+         * DisturbanceModelDocument
+         * @description An exported version to import (``dmhub.disturbance-model/1``); ``model``, ``version`` and the
+         *     other descriptive keys are informative — the new version takes ``conditions``, ``representations``
+         *     and ``variation``, and records the rest in its provenance.
+         */
+        DisturbanceModelDocument: {
+            /**
+             * Schema
+             * @constant
+             */
+            schema: "dmhub.disturbance-model/1";
+            model?: components["schemas"]["DocumentModelInfo"] | null;
+            /** Version */
+            version?: {
+                [key: string]: unknown;
+            } | null;
+            conditions?: components["schemas"]["Conditions"];
+            /** Representations */
+            representations: {
+                [key: string]: unknown;
+            }[];
+            /** Variation */
+            variation?: {
+                [key: string]: unknown;
+            } | null;
+            /** Provenance */
+            provenance?: {
+                [key: string]: unknown;
+            } | null;
+            /** Software Version */
+            software_version?: string | null;
+            /**
+             * Content Sha256
+             * @description checked when given: the content is unchanged
+             */
+            content_sha256?: string | null;
+        };
+        /** DocumentModelInfo */
+        DocumentModelInfo: {
+            /** Name */
+            name?: string | null;
+            /** Item */
+            item?: string | null;
+        } & {
+            [key: string]: unknown;
+        };
+        /**
          * DriveProperties
          * @description Stepping-motor drives: paddle (solar array) and antenna drives.
          */
@@ -1565,6 +2744,156 @@ export interface components {
             pulse_width_ms: number;
             /** Gear Ratio */
             gear_ratio: number;
+        };
+        /** DynamicsResultListItem */
+        DynamicsResultListItem: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /**
+             * Project Id
+             * Format: uuid
+             */
+            project_id: string;
+            /** Equipment Id */
+            equipment_id: string | null;
+            /** Organisation Id */
+            organisation_id: string | null;
+            /**
+             * Kind
+             * @enum {string}
+             */
+            kind: "wheel_fit" | "gyro_validity";
+            /** Job Id */
+            job_id: string | null;
+            /**
+             * Result Sha256
+             * @description SHA-256 of the HDF5 result blob
+             */
+            result_sha256: string;
+            /** Result Size Bytes */
+            result_size_bytes: number;
+            /** Software Version */
+            software_version: string;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+        };
+        /** DynamicsResultRead */
+        DynamicsResultRead: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /**
+             * Project Id
+             * Format: uuid
+             */
+            project_id: string;
+            /** Equipment Id */
+            equipment_id: string | null;
+            /** Organisation Id */
+            organisation_id: string | null;
+            /**
+             * Kind
+             * @enum {string}
+             */
+            kind: "wheel_fit" | "gyro_validity";
+            /** Job Id */
+            job_id: string | null;
+            /**
+             * Result Sha256
+             * @description SHA-256 of the HDF5 result blob
+             */
+            result_sha256: string;
+            /** Result Size Bytes */
+            result_size_bytes: number;
+            /** Software Version */
+            software_version: string;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /**
+             * Params
+             * @description the parameters as requested (validated)
+             */
+            params: {
+                [key: string]: unknown;
+            };
+            /**
+             * Resolved
+             * @description the parameters actually used
+             */
+            resolved: {
+                [key: string]: unknown;
+            };
+            /**
+             * Inputs
+             * @description what was read, with the SHA-256 of its blob
+             */
+            inputs: components["schemas"]["InputRead"][];
+            /**
+             * Summary
+             * @description small results, values with their units
+             */
+            summary: {
+                [key: string]: unknown;
+            };
+            /**
+             * Tables
+             * @description array tables of the result (data?table=…)
+             */
+            tables: {
+                [key: string]: string[];
+            };
+        };
+        /** EnvelopeEvaluation */
+        EnvelopeEvaluation: {
+            /** Lines */
+            lines: components["schemas"]["LineEnvelopeRead"][];
+        };
+        /**
+         * EnvelopePreview
+         * @description Evaluate lines that are not saved yet (the editor's live plot).
+         */
+        EnvelopePreview: {
+            /**
+             * F Min Hz
+             * @description default: the lowest band edge
+             */
+            f_min_hz?: number | null;
+            /**
+             * F Max Hz
+             * @description default: the highest band edge
+             */
+            f_max_hz?: number | null;
+            /**
+             * N Points
+             * @default 400
+             */
+            n_points: number;
+            /**
+             * Scale
+             * @default log
+             * @enum {string}
+             */
+            scale: "log" | "linear";
+            /**
+             * Delta F Hz
+             * @description instead of n_points: the bins k·Δf
+             */
+            delta_f_hz?: number | null;
+            /** Lines */
+            lines: {
+                [key: string]: unknown;
+            }[];
         };
         /** EquipmentCreate */
         EquipmentCreate: {
@@ -1673,6 +3002,122 @@ export interface components {
             /** Properties */
             properties?: (components["schemas"]["WheelProperties"] | components["schemas"]["GyroProperties"] | components["schemas"]["CryocoolerProperties"] | components["schemas"]["DriveProperties"] | components["schemas"]["OtherProperties"]) | null;
         };
+        /** EvaluateRead */
+        EvaluateRead: {
+            /** Kind */
+            kind: string;
+            lines?: components["schemas"]["LinesRead"] | null;
+            spectrum?: components["schemas"]["SpectrumRead"] | null;
+            time_series?: components["schemas"]["SeriesRead"] | null;
+        };
+        /**
+         * EvaluateRequest
+         * @description Evaluate any representation dict (§6.3 kinds and the dynamics models) without storing it.
+         */
+        EvaluateRequest: {
+            /**
+             * Representation
+             * @description a representation's to_dict() (with its kind)
+             */
+            representation: {
+                [key: string]: unknown;
+            };
+            /**
+             * Output
+             * @default lines
+             * @enum {string}
+             */
+            output: "lines" | "spectrum" | "time_series";
+            /**
+             * Speed Rpm
+             * @description for speed-dependent models [rpm]
+             */
+            speed_rpm?: number | null;
+            /**
+             * Quantity
+             * @description lines: line_0p (default) / line_rms; spectrum: narrowband_rms (default) / psd
+             */
+            quantity?: ("line_0p" | "line_rms" | "psd" | "narrowband_rms") | null;
+            /**
+             * F Max Hz
+             * @description lines: highest line (where needed)
+             */
+            f_max_hz?: number | null;
+            /**
+             * F Min Hz
+             * @description spectrum: first bin centre [Hz]
+             * @default 0
+             */
+            f_min_hz: number;
+            /**
+             * Delta F Hz
+             * @description spectrum: bin width Δf [Hz]
+             */
+            delta_f_hz?: number | null;
+            /**
+             * N Bins
+             * @description spectrum: number of bins
+             * @default 1000
+             */
+            n_bins: number;
+            /**
+             * Fs Hz
+             * @description time series: sampling [Hz]
+             */
+            fs_hz?: number | null;
+            /**
+             * Duration S
+             * @description time series: length [s]
+             */
+            duration_s?: number | null;
+            /**
+             * Phase Seed
+             * @description time series: seed of random phases
+             */
+            phase_seed?: number | null;
+            /**
+             * Max Points
+             * @description time series: points returned
+             * @default 4000
+             */
+            max_points: number;
+        };
+        /** EvaluatedAxis */
+        EvaluatedAxis: {
+            /** Axis */
+            axis: string;
+            /** Unit */
+            unit: string;
+            /**
+             * Quantity
+             * @description kind, unit, delta_f_hz, band of the values
+             */
+            quantity: {
+                [key: string]: unknown;
+            };
+            /**
+             * Basis
+             * @enum {string}
+             */
+            basis: "bins" | "lines";
+            /** Freq Hz */
+            freq_hz: number[];
+            /**
+             * Value
+             * @description bins: value per bin (null where undefined); lines: amplitude
+             */
+            value: (number | null)[];
+            /** Phase Rad */
+            phase_rad?: (number | null)[] | null;
+            /** Labels */
+            labels?: string[];
+            /** Speed Rad S */
+            speed_rad_s?: number | null;
+            /** Source Kind */
+            source_kind: string;
+            /** Conversions */
+            conversions: string[];
+        };
         /** GyroProperties */
         GyroProperties: {
             /**
@@ -1688,6 +3133,16 @@ export interface components {
              */
             spin_rate_hz: number;
             isolator?: components["schemas"]["Isolator"] | null;
+        };
+        /**
+         * GyroSumRequest
+         * @description Gyros with slightly different speeds: the vector-sum bound of their imbalance forces.
+         */
+        GyroSumRequest: {
+            /** Amplitudes N */
+            amplitudes_n: number[];
+            /** Spin Axes */
+            spin_axes: number[][];
         };
         /** HTTPValidationError */
         HTTPValidationError: {
@@ -1777,6 +3232,102 @@ export interface components {
             natural_frequency_hz: number;
             /** Damping Ratio */
             damping_ratio: number;
+        };
+        /** IsolatorLine */
+        IsolatorLine: {
+            /** Freq Hz */
+            freq_hz: number;
+            /**
+             * Amplitude N
+             * @description 0-p amplitude before the isolator [N]
+             */
+            amplitude_n: number;
+        };
+        /** IsolatorRead */
+        IsolatorRead: {
+            /** Natural Freq Hz */
+            natural_freq_hz: number;
+            /** Damping Ratio */
+            damping_ratio: number;
+            /**
+             * Peak Freq Hz
+             * @description maximum of |T|
+             */
+            peak_freq_hz: number;
+            /** Peak Transmissibility */
+            peak_transmissibility: number;
+            /**
+             * Displacement Peak Freq Hz
+             * @description the manual's ω_n sqrt(1 − 2ζ²)
+             */
+            displacement_peak_freq_hz: number | null;
+            /** Mass Kg */
+            mass_kg: number | null;
+            /** Stiffness N M */
+            stiffness_n_m: number | null;
+            /** Damping N S M */
+            damping_n_s_m: number | null;
+            /** Freq Hz */
+            freq_hz: number[];
+            /** Transmissibility */
+            transmissibility: number[];
+            /** Phase Deg */
+            phase_deg: number[];
+            /** Lines */
+            lines: {
+                [key: string]: number;
+            }[];
+            /** Gyro Sum */
+            gyro_sum: {
+                [key: string]: unknown;
+            } | null;
+            /** Equation */
+            equation: string;
+        };
+        /**
+         * IsolatorRequest
+         * @description A spring–mass–damper isolator given by ω_n and ζ, or by m, k, c (eqs. 10.2.2.2-5 … -8).
+         */
+        IsolatorRequest: {
+            /** Natural Freq Hz */
+            natural_freq_hz?: number | null;
+            /** Damping Ratio */
+            damping_ratio?: number | null;
+            /** Mass Kg */
+            mass_kg?: number | null;
+            /** Stiffness N M */
+            stiffness_n_m?: number | null;
+            /** Damping N S M */
+            damping_n_s_m?: number | null;
+            /**
+             * F Min Hz
+             * @description lowest frequency of the curve [Hz]
+             * @default 1
+             */
+            f_min_hz: number;
+            /**
+             * F Max Hz
+             * @description highest frequency of the curve [Hz]
+             * @default 1000
+             */
+            f_max_hz: number;
+            /**
+             * N Points
+             * @default 400
+             */
+            n_points: number;
+            /**
+             * Spacing
+             * @default log
+             * @enum {string}
+             */
+            spacing: "log" | "linear";
+            /**
+             * Lines
+             * @description lines to carry through
+             */
+            lines?: components["schemas"]["IsolatorLine"][];
+            gyro_sum?: components["schemas"]["GyroSumRequest"] | null;
         };
         /** JigCorrectionRead */
         JigCorrectionRead: {
@@ -1972,6 +3523,21 @@ export interface components {
          * @enum {string}
          */
         JobStatus: "queued" | "running" | "succeeded" | "failed" | "cancelled";
+        /** JoinRead */
+        JoinRead: {
+            /** Freq Hz */
+            freq_hz: number;
+            /** Gap Hz */
+            gap_hz: number;
+            /** Left Limit */
+            left_limit: number;
+            /** Right Limit */
+            right_limit: number;
+            /** Relative Jump */
+            relative_jump: number;
+            /** Owner */
+            owner: string;
+        };
         /**
          * KistlerGeometry
          * @description Four 3-component sensors at (±a, ±b), sensor plane h below the table top, jig thickness d
@@ -1986,6 +3552,130 @@ export interface components {
             h_m: number;
             /** D M */
             d_m: number;
+        };
+        /** LineEnvelopeRead */
+        LineEnvelopeRead: {
+            /** Name */
+            name: string;
+            /** Description */
+            description: string;
+            /** Axes */
+            axes: components["schemas"]["AxisEnvelopeRead"][];
+        };
+        /** LineRead */
+        LineRead: {
+            /** Freq Hz */
+            freq_hz: number;
+            /** Amplitude */
+            amplitude: number;
+            /** Phase Rad */
+            phase_rad: number | null;
+            /** Label */
+            label: string | null;
+        };
+        /** LineSummary */
+        LineSummary: {
+            /** Name */
+            name: string;
+            /** Axes */
+            axes: string[];
+            /**
+             * Quantities
+             * @description per axis: the bounded quantity, e.g. narrowband_rms (Δf = 1 Hz) [N rms]
+             */
+            quantities: {
+                [key: string]: string;
+            };
+            /** Band Hz */
+            band_hz: {
+                [key: string]: number[];
+            };
+            /**
+             * Continuous
+             * @description per axis: no gap or jump at any join
+             */
+            continuous: {
+                [key: string]: boolean;
+            };
+        };
+        /**
+         * LinesBuild
+         * @description Line spectrum per axis from ``lines`` analyses (band-power rms of each line); several analyses
+         *     (units, runs) are combined line by line, matched by frequency.
+         */
+        LinesBuild: {
+            /** Analysis Ids */
+            analysis_ids: string[];
+            /**
+             * Channels
+             * @description channels to model (default every channel of the result)
+             */
+            channels?: string[] | null;
+            /**
+             * Axis Names
+             * @description axis name per channel (default the channel name: Fx … Mz)
+             */
+            axis_names?: {
+                [key: string]: string;
+            };
+            /** @description conditions of use (default: the speed range of the runs analysed) */
+            conditions?: components["schemas"]["Conditions"] | null;
+            /**
+             * Notes
+             * @default
+             */
+            notes: string;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            source: "lines";
+            /** @description required with several analyses */
+            variation?: components["schemas"]["VariationSpec"] | null;
+            /**
+             * Tolerance Hz
+             * @description line matching: |Δf| ≤ max(tol_hz, tol_rel·f)
+             * @default 0.5
+             */
+            tolerance_hz: number;
+            /**
+             * Tolerance Rel
+             * @default 0
+             */
+            tolerance_rel: number;
+            /**
+             * Missing
+             * @default skip
+             * @enum {string}
+             */
+            missing: "skip" | "zero";
+            /** F Min Hz */
+            f_min_hz?: number | null;
+            /** F Max Hz */
+            f_max_hz?: number | null;
+        };
+        /** LinesRead */
+        LinesRead: {
+            /** Axis */
+            axis: string;
+            /**
+             * Quantity
+             * @description line_0p or line_rms
+             */
+            quantity: string;
+            /**
+             * Unit
+             * @description e.g. 'N 0-p', 'N m rms'
+             */
+            unit: string;
+            /** Speed Rpm */
+            speed_rpm: number | null;
+            /** Dc Value */
+            dc_value: number;
+            /** Lines */
+            lines: components["schemas"]["LineRead"][];
+            /** Source Kind */
+            source_kind: string;
         };
         /** Liveness */
         Liveness: {
@@ -2114,6 +3804,80 @@ export interface components {
             role: components["schemas"]["Role"];
             /** Organisation Id */
             organisation_id?: string | null;
+        };
+        /** ModelCreate */
+        ModelCreate: {
+            /**
+             * Item
+             * @description the requirement item the model answers (§9.1 ②)
+             * @enum {string}
+             */
+            item: "disturbance_vibration" | "ripple" | "torque_variation" | "imbalance" | "loss_torque" | "other";
+            /** Name */
+            name: string;
+            /**
+             * Description
+             * @default
+             */
+            description: string;
+        };
+        /** ModelRead */
+        ModelRead: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /**
+             * Project Id
+             * Format: uuid
+             */
+            project_id: string;
+            /**
+             * Equipment Id
+             * Format: uuid
+             */
+            equipment_id: string;
+            /**
+             * Organisation Id
+             * Format: uuid
+             */
+            organisation_id: string;
+            /**
+             * Item
+             * @enum {string}
+             */
+            item: "disturbance_vibration" | "ripple" | "torque_variation" | "imbalance" | "loss_torque" | "other";
+            /** Name */
+            name: string;
+            /** Description */
+            description: string;
+            /** Created By Id */
+            created_by_id: string | null;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /**
+             * Updated At
+             * Format: date-time
+             */
+            updated_at: string;
+            /** N Versions */
+            n_versions: number;
+            /**
+             * Latest Version
+             * @description number of the newest version (None before the first)
+             */
+            latest_version: number | null;
+        };
+        /** ModelUpdate */
+        ModelUpdate: {
+            /** Name */
+            name?: string | null;
+            /** Description */
+            description?: string | null;
         };
         /** MyMembership */
         MyMembership: {
@@ -2366,6 +4130,92 @@ export interface components {
              */
             created_at: string;
         };
+        /** RequirementSetCreate */
+        RequirementSetCreate: {
+            /**
+             * Item
+             * @description the requirement item (disturbance vibration, ripple …)
+             * @enum {string}
+             */
+            item: "disturbance_vibration" | "ripple" | "torque_variation" | "imbalance" | "loss_torque" | "other";
+            /** Name */
+            name: string;
+            /**
+             * Description
+             * @default
+             */
+            description: string;
+            /**
+             * Source
+             * @description where the requirement comes from
+             * @default
+             */
+            source: string;
+            /**
+             * Lines
+             * @description envelope lines (e.g. manufacturing target, specification)
+             */
+            lines: {
+                [key: string]: unknown;
+            }[];
+        };
+        /** RequirementSetRead */
+        RequirementSetRead: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /**
+             * Project Id
+             * Format: uuid
+             */
+            project_id: string;
+            /**
+             * Item
+             * @enum {string}
+             */
+            item: "disturbance_vibration" | "ripple" | "torque_variation" | "imbalance" | "loss_torque" | "other";
+            /** Name */
+            name: string;
+            /** Description */
+            description: string;
+            /** Source */
+            source: string;
+            /** Lines */
+            lines: {
+                [key: string]: unknown;
+            }[];
+            /** Summary */
+            summary: components["schemas"]["LineSummary"][];
+            /** Content Sha256 */
+            content_sha256: string;
+            /** Created By Id */
+            created_by_id: string | null;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /**
+             * Updated At
+             * Format: date-time
+             */
+            updated_at: string;
+        };
+        /** RequirementSetUpdate */
+        RequirementSetUpdate: {
+            /** Name */
+            name?: string | null;
+            /** Description */
+            description?: string | null;
+            /** Source */
+            source?: string | null;
+            /** Lines */
+            lines?: {
+                [key: string]: unknown;
+            }[] | null;
+        };
         /**
          * Role
          * @enum {string}
@@ -2475,6 +4325,32 @@ export interface components {
              */
             unit: "pC/N" | "mV/N" | "V/N" | "pC/(N m)" | "mV/(N m)";
         };
+        /** SeriesRead */
+        SeriesRead: {
+            /** Axis */
+            axis: string;
+            /** Unit */
+            unit: string;
+            /** Fs Hz */
+            fs_hz: number;
+            /** N Samples */
+            n_samples: number;
+            /**
+             * Time S
+             * @description kept sample times (min/max envelope when decimated)
+             */
+            time_s: number[];
+            /** Value */
+            value: number[];
+            /** Decimated */
+            decimated: boolean;
+            /** Phase Source */
+            phase_source: string;
+            /** Phase Seed */
+            phase_seed: number | null;
+            /** Note */
+            note: string;
+        };
         /**
          * SessionRead
          * @description The current browser session. Send ``csrf_token`` as ``X-CSRF-Token`` on state-changing requests.
@@ -2510,6 +4386,323 @@ export interface components {
              * Format: password
              */
             password: string;
+        };
+        /**
+         * SpectrumBuild
+         * @description Continuous spectrum per axis (PSD or narrowband RMS) from ``spectrum`` analyses; several analyses are
+         *     combined bin by bin (envelope: worst-case; or margin, mean + kσ, RMS).
+         */
+        SpectrumBuild: {
+            /** Analysis Ids */
+            analysis_ids: string[];
+            /**
+             * Channels
+             * @description channels to model (default every channel of the result)
+             */
+            channels?: string[] | null;
+            /**
+             * Axis Names
+             * @description axis name per channel (default the channel name: Fx … Mz)
+             */
+            axis_names?: {
+                [key: string]: string;
+            };
+            /** @description conditions of use (default: the speed range of the runs analysed) */
+            conditions?: components["schemas"]["Conditions"] | null;
+            /**
+             * Notes
+             * @default
+             */
+            notes: string;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            source: "spectrum";
+            /**
+             * Quantity
+             * @default psd
+             * @enum {string}
+             */
+            quantity: "psd" | "narrowband_rms";
+            /** @description required with several analyses */
+            variation?: components["schemas"]["VariationSpec"] | null;
+            /**
+             * F Min Hz
+             * @description lowest frequency kept [Hz]
+             */
+            f_min_hz?: number | null;
+            /**
+             * F Max Hz
+             * @description highest frequency kept [Hz]
+             */
+            f_max_hz?: number | null;
+        };
+        /** SpectrumEvaluation */
+        SpectrumEvaluation: {
+            /**
+             * Version Id
+             * Format: uuid
+             */
+            version_id: string;
+            /** Quantity */
+            quantity: string;
+            /** Speed Rpm */
+            speed_rpm: number | null;
+            /** Axes */
+            axes: components["schemas"]["EvaluatedAxis"][];
+        };
+        /** SpectrumRead */
+        SpectrumRead: {
+            /** Axis */
+            axis: string;
+            /** Quantity */
+            quantity: string;
+            /** Unit */
+            unit: string;
+            /** Delta F Hz */
+            delta_f_hz: number | null;
+            /** Freq Hz */
+            freq_hz: number[];
+            /**
+             * Value
+             * @description null where the representation does not define it
+             */
+            value: (number | null)[];
+            /** Speed Rpm */
+            speed_rpm: number | null;
+            /** Source Kind */
+            source_kind: string;
+        };
+        /** StaticMassRead */
+        StaticMassRead: {
+            /**
+             * Equipment Id
+             * Format: uuid
+             */
+            equipment_id: string;
+            /**
+             * Matrix
+             * @description 6×6 M_S: [Fx Fy Fz Tx Ty Tz] = M_S [a_x a_y a_z α_x α_y α_z]
+             */
+            matrix: number[][];
+            /** Row Units */
+            row_units: string[];
+            /** Column Units */
+            column_units: string[];
+            /** Mass Kg */
+            mass_kg: number;
+            /** Centre Of Mass M */
+            centre_of_mass_m: number[];
+            /** Inertia About Reference Kg M2 */
+            inertia_about_reference_kg_m2: number[][];
+            /** Inertia About Centre Of Mass Kg M2 */
+            inertia_about_centre_of_mass_kg_m2: number[][];
+            /** Equation */
+            equation: string;
+        };
+        /**
+         * StatisticsBuild
+         * @description Statistics model per axis (table 6.3.4-1) from one ``statistics`` analysis.
+         */
+        StatisticsBuild: {
+            /** Analysis Ids */
+            analysis_ids: string[];
+            /**
+             * Channels
+             * @description channels to model (default every channel of the result)
+             */
+            channels?: string[] | null;
+            /**
+             * Axis Names
+             * @description axis name per channel (default the channel name: Fx … Mz)
+             */
+            axis_names?: {
+                [key: string]: string;
+            };
+            /** @description conditions of use (default: the speed range of the runs analysed) */
+            conditions?: components["schemas"]["Conditions"] | null;
+            /**
+             * Notes
+             * @default
+             */
+            notes: string;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            source: "statistics";
+        };
+        /** StepperRead */
+        StepperRead: {
+            waveform: components["schemas"]["SeriesRead"];
+            lines: components["schemas"]["LinesRead"];
+            /** Gear Torsion Freq Hz */
+            gear_torsion_freq_hz: number;
+            /** Representation */
+            representation: {
+                [key: string]: unknown;
+            };
+        };
+        /**
+         * StepperRequest
+         * @description A pulse train through a spring–damper gear (§10.4): the torque waveform and its lines.
+         */
+        StepperRequest: {
+            /**
+             * Axis
+             * @default Mz
+             */
+            axis: string;
+            /** Pulse Rate Hz */
+            pulse_rate_hz: number;
+            /** Pulse Width S */
+            pulse_width_s: number;
+            /**
+             * Motor Model
+             * @enum {string}
+             */
+            motor_model: "magnetic_spring" | "torque_pulse" | "torque_doublet";
+            /** Motor Inertia Kg M2 */
+            motor_inertia_kg_m2: number;
+            /** Load Inertia Kg M2 */
+            load_inertia_kg_m2: number;
+            /** Gear Stiffness N M Rad */
+            gear_stiffness_n_m_rad: number;
+            /** Gear Damping N M S Rad */
+            gear_damping_n_m_s_rad: number;
+            /**
+             * Gear Ratio
+             * @default 1
+             */
+            gear_ratio: number;
+            /**
+             * Motor Damping N M S Rad
+             * @default 0
+             */
+            motor_damping_n_m_s_rad: number;
+            /**
+             * Load Damping N M S Rad
+             * @default 0
+             */
+            load_damping_n_m_s_rad: number;
+            /**
+             * Direction
+             * @default cw
+             * @enum {string}
+             */
+            direction: "cw" | "ccw";
+            /**
+             * Step Angle Rad
+             * @description motor-side step angle [rad]
+             * @default 0
+             */
+            step_angle_rad: number;
+            /**
+             * Energized Stiffness N M Rad
+             * @default 0
+             */
+            energized_stiffness_n_m_rad: number;
+            /**
+             * Detent Stiffness N M Rad
+             * @default 0
+             */
+            detent_stiffness_n_m_rad: number;
+            /**
+             * Pulse Torque N M
+             * @default 0
+             */
+            pulse_torque_n_m: number;
+            /**
+             * Settle S
+             * @default 5
+             */
+            settle_s: number;
+            /**
+             * Record Periods
+             * @default 4
+             */
+            record_periods: number;
+            /**
+             * Oversampling
+             * @default 32
+             */
+            oversampling: number;
+            /**
+             * Fs Hz
+             * @description sampling of the waveform [Hz]
+             * @default 3000
+             */
+            fs_hz: number;
+            /**
+             * Duration S
+             * @description waveform length from rest [s]
+             * @default 1
+             */
+            duration_s: number;
+            /**
+             * F Max Hz
+             * @description highest line [Hz]
+             * @default 250
+             */
+            f_max_hz: number;
+            /**
+             * Max Points
+             * @description waveform points returned
+             * @default 4000
+             */
+            max_points: number;
+        };
+        /** TimeSeriesAxis */
+        TimeSeriesAxis: {
+            /** Axis */
+            axis: string;
+            /** Unit */
+            unit: string;
+            /** Fs Hz */
+            fs_hz: number;
+            /** T0 S */
+            t0_s: number;
+            /** N Samples */
+            n_samples: number;
+            /** Data */
+            data: number[];
+            /**
+             * Phase Source
+             * @description given (the model's phases), random (from phase_seed) or none
+             */
+            phase_source: string;
+            /** Phase Seed */
+            phase_seed: number | null;
+            /** Phase Rad */
+            phase_rad: number[] | null;
+            /** Speed Rad S */
+            speed_rad_s: number | null;
+            /** Source Kind */
+            source_kind: string;
+            /** Note */
+            note: string;
+        };
+        /** TimeSeriesEvaluation */
+        TimeSeriesEvaluation: {
+            /**
+             * Version Id
+             * Format: uuid
+             */
+            version_id: string;
+            /** Fs Hz */
+            fs_hz: number;
+            /** Duration S */
+            duration_s: number;
+            /** Speed Rpm */
+            speed_rpm: number | null;
+            /**
+             * Phase Seed
+             * @description the seed asked for; each axis i uses phase_seed + i
+             */
+            phase_seed: number | null;
+            /** Axes */
+            axes: components["schemas"]["TimeSeriesAxis"][];
         };
         /** TokenCreate */
         TokenCreate: {
@@ -2722,6 +4915,320 @@ export interface components {
             /** Context */
             ctx?: Record<string, never>;
         };
+        /** VariationInput */
+        VariationInput: {
+            /** Freq Hz */
+            freq_hz: number[];
+            /** Values */
+            values: number[];
+            /**
+             * Name
+             * @description unit or run (serial, run name)
+             * @default
+             */
+            name: string;
+        };
+        /** VariationRead */
+        VariationRead: {
+            /** Basis */
+            basis: string;
+            /**
+             * Family
+             * @description worst-case, margin or statistical (table 6.3.5-1)
+             */
+            family: string;
+            /** Record */
+            record: {
+                [key: string]: unknown;
+            };
+            /** Quantity */
+            quantity: {
+                [key: string]: unknown;
+            };
+            /** Freq Hz */
+            freq_hz: number[];
+            /** Value */
+            value: (number | null)[];
+            /** Mean */
+            mean?: (number | null)[] | null;
+            /** Sigma */
+            sigma?: (number | null)[] | null;
+            /** N Present */
+            n_present?: number[] | null;
+            /** Unmatched */
+            unmatched?: {
+                [key: string]: unknown;
+            }[];
+        };
+        /**
+         * VariationRequest
+         * @description Combine several units / runs of one axis (table 6.3.5-1) — per bin (same grid) or per line
+         *     (matched by frequency).
+         */
+        VariationRequest: {
+            /**
+             * Basis
+             * @enum {string}
+             */
+            basis: "bins" | "lines";
+            /**
+             * Quantity
+             * @enum {string}
+             */
+            quantity: "psd" | "narrowband_rms" | "amplitude_0p" | "line_0p" | "line_rms";
+            /** Unit */
+            unit: string;
+            /**
+             * Delta F Hz
+             * @description bin width of narrowband_rms / amplitude_0p
+             */
+            delta_f_hz?: number | null;
+            /**
+             * Axis
+             * @default x
+             */
+            axis: string;
+            /** Inputs */
+            inputs: components["schemas"]["VariationInput"][];
+            variation: components["schemas"]["VariationSpec"];
+            /**
+             * Tolerance Hz
+             * @default 0
+             */
+            tolerance_hz: number;
+            /**
+             * Tolerance Rel
+             * @default 0
+             */
+            tolerance_rel: number;
+            /**
+             * Missing
+             * @default skip
+             * @enum {string}
+             */
+            missing: "skip" | "zero";
+        };
+        /**
+         * VariationSpec
+         * @description Table 6.3.5-1: worst-case, margin (nominal × factor or + percent %) or statistical (mean + kσ, RMS).
+         */
+        VariationSpec: {
+            /**
+             * Method
+             * @enum {string}
+             */
+            method: "worst-case" | "margin" | "mean+k-sigma" | "rms";
+            /**
+             * K Sigma
+             * @description k of mean + k·σ
+             */
+            k_sigma?: number | null;
+            /**
+             * Factor
+             * @description margin: nominal × factor
+             */
+            factor?: number | null;
+            /**
+             * Percent
+             * @description margin: nominal + percent %
+             */
+            percent?: number | null;
+            /**
+             * Nominal
+             * @description margin: the nominal (a statistic, or the index of the nominal input)
+             */
+            nominal?: ("mean" | "median" | "worst-case") | number | null;
+        };
+        /**
+         * VersionCreate
+         * @description A new draft version with one representation per axis.
+         */
+        VersionCreate: {
+            /**
+             * Representations
+             * @description one science dict per axis (kind, version, axis, unit and the kind's fields)
+             */
+            representations: {
+                [key: string]: unknown;
+            }[];
+            conditions?: components["schemas"]["Conditions"];
+            /**
+             * Variation
+             * @description how unit/run variation was covered (a VariationRecord: method, n_inputs, k_sigma, factor, percent, nominal, basis …), if it was
+             */
+            variation?: {
+                [key: string]: unknown;
+            } | null;
+            /**
+             * Source Analysis Ids
+             * @description analyses the model was made from (provenance)
+             */
+            source_analysis_ids?: string[];
+            /**
+             * Notes
+             * @default
+             */
+            notes: string;
+        };
+        /** VersionRead */
+        VersionRead: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /**
+             * Model Id
+             * Format: uuid
+             */
+            model_id: string;
+            /** Number */
+            number: number;
+            /**
+             * State
+             * @description draft (the review states belong to the review workflow)
+             */
+            state: string;
+            /** Axes */
+            axes: string[];
+            /** Kinds */
+            kinds: string[];
+            /**
+             * Content Sha256
+             * @description SHA-256 of the canonical JSON of the delivered content
+             */
+            content_sha256: string;
+            /** Created By Id */
+            created_by_id: string | null;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            conditions: components["schemas"]["Conditions"];
+            /** Representations */
+            representations: {
+                [key: string]: unknown;
+            }[];
+            /** Variation */
+            variation: {
+                [key: string]: unknown;
+            } | null;
+            /** Provenance */
+            provenance: {
+                [key: string]: unknown;
+            };
+            /** Notes */
+            notes: string;
+            /** Software Version */
+            software_version: string;
+        };
+        /** VersionSummary */
+        VersionSummary: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /**
+             * Model Id
+             * Format: uuid
+             */
+            model_id: string;
+            /** Number */
+            number: number;
+            /**
+             * State
+             * @description draft (the review states belong to the review workflow)
+             */
+            state: string;
+            /** Axes */
+            axes: string[];
+            /** Kinds */
+            kinds: string[];
+            /**
+             * Content Sha256
+             * @description SHA-256 of the canonical JSON of the delivered content
+             */
+            content_sha256: string;
+            /** Created By Id */
+            created_by_id: string | null;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+        };
+        /**
+         * WaterfallBuild
+         * @description Speed-dependent harmonic model m(t) = Σ C_i Ω² sin(h_i Ω t + φ_i) per axis from one ``waterfall``
+         *     analysis of constant-speed runs (ridges through the origin, C_i by least squares against Ω²).
+         */
+        WaterfallBuild: {
+            /** Analysis Ids */
+            analysis_ids: string[];
+            /**
+             * Channels
+             * @description channels to model (default every channel of the result)
+             */
+            channels?: string[] | null;
+            /**
+             * Axis Names
+             * @description axis name per channel (default the channel name: Fx … Mz)
+             */
+            axis_names?: {
+                [key: string]: string;
+            };
+            /** @description conditions of use (default: the speed range of the runs analysed) */
+            conditions?: components["schemas"]["Conditions"] | null;
+            /**
+             * Notes
+             * @default
+             */
+            notes: string;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            source: "waterfall";
+            /**
+             * Mode Freq Hz
+             * @description structural modes whose crossings are not fitted
+             */
+            mode_freq_hz?: number[];
+            /**
+             * Mode Tolerance
+             * @default 0.1
+             */
+            mode_tolerance: number;
+            /**
+             * Detection Snr
+             * @description peak above the running-median floor
+             * @default 10
+             */
+            detection_snr: number;
+            /**
+             * Min Runs
+             * @description speeds a ridge must be seen at
+             * @default 3
+             */
+            min_runs: number;
+            /**
+             * Cluster Tolerance
+             * @default 0.01
+             */
+            cluster_tolerance: number;
+            /**
+             * Line Half Width Bins
+             * @default 3
+             */
+            line_half_width_bins: number;
+            /**
+             * H Max
+             * @description highest harmonic number searched
+             */
+            h_max?: number | null;
+        };
         /** WheelProperties */
         WheelProperties: {
             /**
@@ -2755,6 +5262,94 @@ export interface components {
              */
             angular_momentum_nms?: number | null;
             bearing?: components["schemas"]["Bearing"] | null;
+        };
+        /**
+         * WheelStructureBody
+         * @description The App. V structure: radial translation (M, k, c) and rocking (I_rr, I_zz, k_θ, c_θ).
+         */
+        WheelStructureBody: {
+            /**
+             * Rotor Mass Kg
+             * @description rotor mass M_t [kg]
+             */
+            rotor_mass_kg: number;
+            /**
+             * Radial Stiffness N M
+             * @description radial stiffness k [N/m]
+             */
+            radial_stiffness_n_m: number;
+            /**
+             * Radial Damping N S M
+             * @description radial damping c [N s/m]
+             * @default 0
+             */
+            radial_damping_n_s_m: number;
+            /**
+             * I Rr Kg M2
+             * @description transverse inertia I_rr [kg m²]
+             */
+            i_rr_kg_m2: number;
+            /**
+             * I Zz Kg M2
+             * @description polar inertia I_zz [kg m²]
+             */
+            i_zz_kg_m2: number;
+            /**
+             * Rocking Stiffness N M Rad
+             * @description rocking stiffness k_θ [N m/rad]
+             */
+            rocking_stiffness_n_m_rad: number;
+            /**
+             * Rocking Damping N M S Rad
+             * @description rocking damping c_θ [N m s/rad]
+             * @default 0
+             */
+            rocking_damping_n_m_s_rad: number;
+        };
+        /** WhirlRead */
+        WhirlRead: {
+            /** Speeds Rpm */
+            speeds_rpm: number[];
+            /** Forward Hz */
+            forward_hz: number[];
+            /** Backward Hz */
+            backward_hz: number[];
+            /**
+             * Rocking Freq At Rest Hz
+             * @description ω₀/2π, ω₀ = sqrt(k_θ/I_rr)
+             */
+            rocking_freq_at_rest_hz: number;
+            /**
+             * Radial Freq Hz
+             * @description ω_r/2π, ω_r = sqrt(k/M_t) (eq. V-2)
+             */
+            radial_freq_hz: number;
+            /**
+             * Inertia Ratio
+             * @description I_zz/I_rr
+             */
+            inertia_ratio: number;
+            /**
+             * Product Rad2 S2
+             * @description ω_f·ω_b (= k_θ/I_rr)
+             */
+            product_rad2_s2: number[];
+            /**
+             * Difference Rad S
+             * @description ω_f − ω_b (= Ω·I_zz/I_rr)
+             */
+            difference_rad_s: number[];
+            /** Equation */
+            equation: string;
+        };
+        /** WhirlRequest */
+        WhirlRequest: {
+            structure: components["schemas"]["WheelStructureBody"];
+            /**
+             * Speeds Rpm
+             * @description wheel speeds [rpm] (>= 0: forward is the spin sense)
+             */
+            speeds_rpm: number[];
         };
     };
     responses: never;
@@ -5078,6 +7673,1383 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["DesignRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    dynamics_bearing_frequencies: {
+        parameters: {
+            query: {
+                /** @description shaft speed [rpm]; the sign is the sense of rotation */
+                speed_rpm: number;
+                /** @description default: the bearing's own setting */
+                rotating_ring?: ("inner" | "outer") | null;
+            };
+            header?: never;
+            path: {
+                equipment_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["BearingFrequenciesRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    dynamics_static_mass_matrix: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                equipment_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["StaticMassRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    dynamics_whirl: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["WhirlRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["WhirlRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    dynamics_campbell: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["CampbellRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CampbellRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    dynamics_isolator: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["IsolatorRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["IsolatorRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    dynamics_cryocooler: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["CryocoolerRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CryocoolerRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    dynamics_stepper: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["StepperRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["StepperRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    dynamics_evaluate: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["EvaluateRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["EvaluateRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    dynamics_results_list: {
+        parameters: {
+            query?: {
+                /** @description only this equipment's */
+                equipment_id?: string | null;
+                /** @description only this kind */
+                kind?: ("wheel_fit" | "gyro_validity") | null;
+                limit?: number;
+                offset?: number;
+            };
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["DynamicsResultListItem"][];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    dynamics_results_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                dynamics_result_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["DynamicsResultRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    dynamics_results_data: {
+        parameters: {
+            query?: {
+                /** @description HDF5 (the stored blob) or CSV (one table) */
+                format?: "h5" | "csv";
+                /** @description CSV: which table (default the first) */
+                table?: string | null;
+            };
+            header?: never;
+            path: {
+                dynamics_result_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description the arrays */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/x-hdf5": unknown;
+                    "text/csv": unknown;
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    dynamics_results_figure: {
+        parameters: {
+            query?: {
+                /** @description wheel_fit: the component (default the first) */
+                component?: string | null;
+            };
+            header?: never;
+            path: {
+                dynamics_result_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": {
+                        [key: string]: unknown;
+                    };
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    dynamics_results_lines: {
+        parameters: {
+            query: {
+                /** @description the fitted component (Fx … Mz) */
+                component: string;
+                /** @description wheel speed [rpm] (measured or not) */
+                speed_rpm: number;
+                quantity?: "line_0p" | "line_rms";
+                /** @description allow speeds outside the measured range */
+                extrapolate?: boolean;
+            };
+            header?: never;
+            path: {
+                dynamics_result_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["LinesRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    models_list: {
+        parameters: {
+            query?: {
+                /** @description only this equipment's models */
+                equipment_id?: string | null;
+                /** @description only models of this requirement item */
+                item?: ("disturbance_vibration" | "ripple" | "torque_variation" | "imbalance" | "loss_torque" | "other") | null;
+            };
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ModelRead"][];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    models_create: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                equipment_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ModelCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ModelRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    models_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                model_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ModelRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    models_update: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                model_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ModelUpdate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ModelRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    models_versions_list: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                model_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VersionSummary"][];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    models_versions_create: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                model_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["VersionCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VersionRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    models_versions_build: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                model_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["LinesBuild"] | components["schemas"]["SpectrumBuild"] | components["schemas"]["StatisticsBuild"] | components["schemas"]["WaterfallBuild"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VersionRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    models_versions_import: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                model_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["DisturbanceModelDocument"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VersionRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    models_versions_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VersionRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    models_versions_spectrum: {
+        parameters: {
+            query?: {
+                /** @description what to evaluate: a binned spectrum (psd, narrowband_rms) or lines */
+                quantity?: "psd" | "narrowband_rms" | "line_0p" | "line_rms";
+                /** @description lowest frequency [Hz] */
+                f_min_hz?: number;
+                /** @description highest frequency [Hz] */
+                f_max_hz?: number;
+                /** @description bin width Δf [Hz]: the grid k·Δf and the narrowband RMS bins */
+                delta_f_hz?: number;
+                /** @description wheel speed [rpm], for speed-dependent models */
+                speed_rpm?: number | null;
+                /** @description only these axes (repeat the parameter) */
+                axis?: string[] | null;
+            };
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SpectrumEvaluation"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    models_versions_time_series: {
+        parameters: {
+            query: {
+                /** @description sampling rate [Hz] */
+                fs_hz: number;
+                /** @description record length [s] */
+                duration_s: number;
+                /** @description draw the phases at random from this seed (axis i uses seed + i); default the model's own phases */
+                phase_seed?: number | null;
+                /** @description wheel speed [rpm], for speed-dependent models */
+                speed_rpm?: number | null;
+                /** @description only these axes */
+                axis?: string[] | null;
+            };
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["TimeSeriesEvaluation"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    models_versions_figure: {
+        parameters: {
+            query?: {
+                /** @description what to plot */
+                quantity?: "psd" | "narrowband_rms" | "line_0p" | "line_rms";
+                f_min_hz?: number;
+                f_max_hz?: number;
+                delta_f_hz?: number;
+                speed_rpm?: number | null;
+                axis?: string[] | null;
+                /** @description draw this requirement set's envelopes (same quantity) too */
+                requirement_set_id?: string | null;
+                max_points?: number;
+            };
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": {
+                        [key: string]: unknown;
+                    };
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    models_versions_export: {
+        parameters: {
+            query?: {
+                /** @description json, csv (one axis), mat or h5 */
+                format?: "json" | "csv" | "mat" | "h5";
+                /** @description csv: the axis (required when there are several) */
+                axis?: string | null;
+            };
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description the version in the chosen format (dmhub.disturbance-model/1) */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": unknown;
+                    "text/csv": unknown;
+                    "application/x-matlab-data": unknown;
+                    "application/x-hdf5": unknown;
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    models_variation: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["VariationRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VariationRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    requirements_list: {
+        parameters: {
+            query?: {
+                /** @description only this requirement item */
+                item?: ("disturbance_vibration" | "ripple" | "torque_variation" | "imbalance" | "loss_torque" | "other") | null;
+            };
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["RequirementSetRead"][];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    requirements_create: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["RequirementSetCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["RequirementSetRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    requirements_preview: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["EnvelopePreview"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["EnvelopeEvaluation"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    requirements_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                requirement_set_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["RequirementSetRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    requirements_delete: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                requirement_set_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            204: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    requirements_update: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                requirement_set_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["RequirementSetUpdate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["RequirementSetRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    requirements_envelope: {
+        parameters: {
+            query?: {
+                /** @description default: the lowest band edge */
+                f_min_hz?: number | null;
+                /** @description default: the highest band edge */
+                f_max_hz?: number | null;
+                n_points?: number;
+                scale?: "log" | "linear";
+                /** @description instead of n_points: the bins k·Δf */
+                delta_f_hz?: number | null;
+            };
+            header?: never;
+            path: {
+                requirement_set_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["EnvelopeEvaluation"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    compliance_list: {
+        parameters: {
+            query?: {
+                equipment_id?: string | null;
+                /** @description the analysis or model version judged */
+                subject_id?: string | null;
+                requirement_set_id?: string | null;
+                limit?: number;
+                offset?: number;
+            };
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ComplianceListItem"][];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    compliance_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                compliance_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ComplianceRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    compliance_table: {
+        parameters: {
+            query?: {
+                format?: "json" | "csv";
+            };
+            header?: never;
+            path: {
+                compliance_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description one row per envelope line and axis (JSON, or CSV with format=csv) */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ComplianceRow"][];
+                    "text/csv": unknown;
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    compliance_figure_get: {
+        parameters: {
+            query?: {
+                /** @description the envelope line judged (default the first) */
+                line?: string | null;
+                max_points?: number;
+                f_min_hz?: number | null;
+                f_max_hz?: number | null;
+            };
+            header?: never;
+            path: {
+                compliance_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": {
+                        [key: string]: unknown;
+                    };
                 };
             };
             /** @description Validation Error */

@@ -1,0 +1,49 @@
+"""Compliance results: one row per finished ``compliance`` job, written in the transaction that marks the
+job succeeded and never changed afterwards.
+
+The requirement is kept as a snapshot (``requirement`` + ``requirement_sha256``), so a result still reads
+the same after its requirement set was edited or deleted; the per-point arrays (value, limit, margin,
+verdict per bin or line, per envelope line and axis) are in an immutable HDF5 blob (``result_sha256``).
+"""
+
+from __future__ import annotations
+
+import uuid
+from datetime import datetime
+from typing import Any
+
+import sqlalchemy as sa
+from sqlalchemy.orm import Mapped, mapped_column
+
+from dmhub.auth.sqltypes import UTCDateTime, utcnow
+from dmhub.core.db import Base
+
+
+class ComplianceResult(Base):
+    __tablename__ = "compliance_results"
+    audit_type = "compliance_result"
+
+    id: Mapped[uuid.UUID] = mapped_column(sa.Uuid, primary_key=True, default=uuid.uuid4)
+    project_id: Mapped[uuid.UUID] = mapped_column(
+        sa.ForeignKey("projects.id", ondelete="CASCADE"), index=True
+    )
+    equipment_id: Mapped[uuid.UUID] = mapped_column(
+        sa.ForeignKey("equipment.id", ondelete="CASCADE"), index=True
+    )
+    organisation_id: Mapped[uuid.UUID] = mapped_column(sa.ForeignKey("organisations.id"), index=True)
+    job_id: Mapped[uuid.UUID | None] = mapped_column(sa.Uuid, nullable=True, unique=True)
+    requirement_set_id: Mapped[uuid.UUID | None] = mapped_column(
+        sa.ForeignKey("requirement_sets.id", ondelete="SET NULL"), nullable=True, index=True
+    )
+    requirement: Mapped[dict[str, Any]] = mapped_column(sa.JSON)  # snapshot: Requirement.to_dict()
+    requirement_sha256: Mapped[str] = mapped_column(sa.String(64))
+    subject_kind: Mapped[str] = mapped_column(sa.String(32))  # analysis | model_version
+    subject_id: Mapped[uuid.UUID] = mapped_column(sa.Uuid, index=True)
+    verdict: Mapped[str] = mapped_column(sa.String(16))  # fail | pass | not_assessable
+    params: Mapped[dict[str, Any]] = mapped_column(sa.JSON)
+    inputs: Mapped[list[dict[str, Any]]] = mapped_column(sa.JSON)
+    summary: Mapped[dict[str, Any]] = mapped_column(sa.JSON)
+    software_version: Mapped[str] = mapped_column(sa.String(200))
+    result_sha256: Mapped[str] = mapped_column(sa.String(64))
+    result_size_bytes: Mapped[int] = mapped_column(sa.BigInteger)
+    created_at: Mapped[datetime] = mapped_column(UTCDateTime, default=utcnow)

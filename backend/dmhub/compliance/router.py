@@ -1,0 +1,166 @@
+"""HTTP routes of compliance results. A check is started as a job (``POST …/jobs`` with ``{"kind":
+"compliance", "params": {...}}``, 202); its result (``result.compliance_id`` of the succeeded job) is read
+here: the report, a table (JSON or CSV) and the compliance figure."""
+
+from __future__ import annotations
+
+import csv
+import io
+import uuid
+from typing import Annotated, Literal
+
+from fastapi import APIRouter, Query, Response
+
+from dmhub.compliance import results, service
+from dmhub.compliance.dependencies import ComplianceReader, ReadableResult
+from dmhub.compliance.schemas import ComplianceListItem, ComplianceRead, ComplianceRow
+from dmhub.core.deps import BlobStoreDep, SessionDep
+from dmhub.core.errors import ProblemError
+from dmhub.figures import ComplianceAxis, EnvelopeLine, compliance_figure, to_json_dict
+from dmhub.science.envelope import Requirement
+
+router = APIRouter(prefix="/projects/{project_id}", tags=["compliance"])
+
+
+@router.get("/compliance")
+def compliance_list(
+    access: ComplianceReader,
+    session: SessionDep,
+    response: Response,
+    equipment_id: Annotated[uuid.UUID | None, Query()] = None,
+    subject_id: Annotated[uuid.UUID | None, Query(description="the analysis or model version judged")] = None,
+    requirement_set_id: Annotated[uuid.UUID | None, Query()] = None,
+    limit: Annotated[int, Query(ge=1, le=500)] = 100,
+    offset: Annotated[int, Query(ge=0)] = 0,
+) -> list[ComplianceListItem]:
+    """Compliance results, newest first (a supplier sees only its organisation's); total in
+    ``X-Total-Count``."""
+    rows, total = service.list_results(
+        session=session,
+        project_id=access.project.id,
+        organisation_id=access.organisation_scope,
+        equipment_id=equipment_id,
+        subject_id=subject_id,
+        requirement_set_id=requirement_set_id,
+        limit=limit,
+        offset=offset,
+    )
+    response.headers["X-Total-Count"] = str(total)
+    return [ComplianceListItem.model_validate(r) for r in rows]
+
+
+@router.get("/compliance/{compliance_id}")
+def compliance_get(row: ReadableResult) -> ComplianceRead:
+    """The report: overall verdict; per envelope line and axis the verdict (pass / fail / not assessable),
+    the worst margin 20·log10(limit/value) dB (10·log10 for a PSD) and its frequency, the exceeding ranges
+    and the point counts; the flight-model-vs-model comparison; the requirement as judged."""
+    return ComplianceRead.model_validate(row)
+
+
+@router.get(
+    "/compliance/{compliance_id}/table",
+    response_model=None,
+    responses={
+        200: {
+            "model": list[ComplianceRow],
+            "content": {"text/csv": {}},
+            "description": "one row per envelope line and axis (JSON, or CSV with format=csv)",
+        }
+    },
+)
+def compliance_table(
+    row: ReadableResult,
+    format: Annotated[Literal["json", "csv"], Query()] = "json",
+) -> list[ComplianceRow] | Response:
+    """The results table: one row per envelope line and axis."""
+    rows = [ComplianceRow(**r) for r in service.table_rows(row)]
+    if format == "json":
+        return rows
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    names = list(ComplianceRow.model_fields)
+    writer.writerow(names)
+    for r in rows:
+        writer.writerow(["" if getattr(r, n) is None else getattr(r, n) for n in names])
+    return Response(
+        out.getvalue(),
+        media_type="text/csv; charset=utf-8",
+        headers={"Content-Disposition": f'attachment; filename="compliance-{row.id}.csv"'},
+    )
+
+
+@router.get("/compliance/{compliance_id}/figure")
+def compliance_figure_get(
+    row: ReadableResult,
+    blobs: BlobStoreDep,
+    line: Annotated[str | None, Query(description="the envelope line judged (default the first)")] = None,
+    max_points: Annotated[int, Query(ge=16, le=20000)] = 2000,
+    f_min_hz: Annotated[float | None, Query(gt=0)] = None,
+    f_max_hz: Annotated[float | None, Query(gt=0)] = None,
+) -> dict[str, object]:
+    """The compliance figure of one envelope line (plotly ``{"data", "layout"}``): per axis the measured
+    value against the requirement, exceeding ranges red, not-assessable bins grey, a PASS / FAIL badge and
+    the worst margin; the other lines of the requirement dotted."""
+    with blobs.open(row.result_sha256) as fh:
+        stored = results.read(io.BytesIO(fh.read()))
+    names = list(stored)
+    chosen = line if line is not None else (names[0] if names else None)
+    if chosen is None or chosen not in stored:
+        raise ProblemError(
+            422,
+            f"line must be one of {', '.join(map(repr, names))}",
+            errors=[{"loc": ["query", "line"], "msg": f"one of {', '.join(names)}"}],
+        )
+    span = None
+    if f_min_hz is not None or f_max_hz is not None:
+        lo, hi = f_min_hz or 1e-3, f_max_hz or 1e9
+        if not lo < hi:
+            raise ProblemError(
+                422,
+                "f_min_hz must be below f_max_hz",
+                errors=[{"loc": ["query", "f_min_hz"], "msg": "must be below f_max_hz"}],
+            )
+        span = (lo, hi)
+    requirement = Requirement.from_dict(row.requirement)
+    others = [ln for ln in requirement.lines if ln.name != chosen]
+    axes = []
+    for a in stored[chosen]:
+        other_limits = []
+        for other in others:
+            if a.axis in other.axis_names:
+                vf, vl = other.axis(a.axis).vertices()
+                other_limits.append(EnvelopeLine(label=other.name, freq_hz=vf, limit=vl, dash="dot"))
+        axes.append(
+            ComplianceAxis(
+                name=a.axis,
+                freq_hz=a.freq_hz,
+                measured=a.value,
+                limit=a.limit,
+                verdict=a.verdict_names(),
+                quantity=a.figure["quantity"],
+                unit=a.figure["unit"],
+                power_quantity=a.figure["power_quantity"],
+                limit_label=chosen,
+                other_limits=tuple(other_limits),
+                background=a.background,
+                axis_verdict=a.figure["verdict"],
+            )
+        )
+    if not axes:
+        raise ProblemError(
+            422,
+            f"line {chosen!r} has no judged axis",
+            errors=[{"loc": ["query", "line"], "msg": "no judged axis"}],
+        )
+    subject = row.summary.get("subject", {})
+    title = f"{requirement.name} — {chosen}: {row.verdict.upper().replace('_', ' ')}"
+    if subject.get("run"):
+        title += f" ({subject['run']})"
+    fig = compliance_figure(
+        axes,
+        max_points=max_points,
+        freq_range_hz=span,
+        title=title,
+        extra_meta={"compliance_id": str(row.id), "line": chosen, "subject": subject},
+    )
+    return to_json_dict(fig)

@@ -1,0 +1,111 @@
+"""Parameters of the ``compliance`` job kind and the responses of the compliance results API."""
+
+from __future__ import annotations
+
+import uuid
+from datetime import datetime
+from typing import Annotated, Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+AxisName = Annotated[str, Field(min_length=1, max_length=128)]
+
+
+class ComplianceParams(BaseModel):
+    """``compliance``: judge a measured analysis (a ``spectrum`` result — with its background S/N mask
+    when it has one — or a ``lines`` table), a model version, or a model version at a speed, against the
+    envelope lines of a requirement set; optionally compare the measurement with a model version
+    (flight model vs model).
+
+    Quantities must match the envelope's (kind, unit, Δf): ``measured_quantity="auto"`` picks the
+    envelope's from a spectrum (PSD or narrowband RMS of the analysis's own bins); anything else that does
+    not match is refused before the job exists, unless ``convert`` allows a defined conversion
+    (sqrt(PSD·Δf), 0-p ↔ rms by √2), which the report records."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    requirement_set_id: uuid.UUID
+    lines: list[Annotated[str, Field(min_length=1, max_length=200)]] | None = Field(
+        default=None, min_length=1, description="envelope lines to judge against (default all)"
+    )
+    analysis_id: uuid.UUID | None = Field(default=None, description="a spectrum or lines analysis")
+    model_version_id: uuid.UUID | None = Field(default=None, description="a model version")
+    speed_rpm: float | None = Field(
+        default=None,
+        description="speed [rpm] to evaluate speed-dependent models at (default the analysed run's speed)",
+    )
+    measured_quantity: Literal["auto", "psd", "narrowband_rms", "amplitude", "line_rms"] = Field(
+        default="auto", description="which quantity of the analysis to judge (auto: the envelope's)"
+    )
+    convert: bool = Field(default=False, description="allow a defined conversion to the envelope's quantity")
+    use_background: bool = Field(
+        default=True, description="bins below the analysis's background S/N threshold are not assessable"
+    )
+    compare_model_version_id: uuid.UUID | None = Field(
+        default=None, description="flight model vs model: flag where the measurement is above this model"
+    )
+    channel_axes: dict[AxisName, AxisName] = Field(
+        default_factory=dict, description="requirement axis of each measured channel (default the same name)"
+    )
+    delta_f_hz: float = Field(
+        default=1.0, gt=0, description="model subject against a PSD envelope: the grid spacing k·Δf"
+    )
+    match_tolerance_hz: float = Field(default=0.5, ge=0, description="line matching (model comparison)")
+    match_tolerance_rel: float = Field(default=0.0, ge=0)
+
+    @model_validator(mode="after")
+    def _one_subject(self) -> ComplianceParams:
+        if (self.analysis_id is None) == (self.model_version_id is None):
+            raise ValueError("give analysis_id (a measured result) or model_version_id (a model), not both")
+        if self.compare_model_version_id is not None and self.analysis_id is None:
+            raise ValueError(
+                "compare_model_version_id compares a measured analysis with a model: give analysis_id"
+            )
+        if self.speed_rpm is not None and self.speed_rpm != self.speed_rpm:
+            raise ValueError("speed_rpm must be a number")
+        return self
+
+
+class ComplianceListItem(BaseModel):
+    model_config = ConfigDict(from_attributes=True)
+
+    id: uuid.UUID
+    project_id: uuid.UUID
+    equipment_id: uuid.UUID
+    organisation_id: uuid.UUID
+    job_id: uuid.UUID | None
+    requirement_set_id: uuid.UUID | None
+    subject_kind: str
+    subject_id: uuid.UUID
+    verdict: str
+    created_at: datetime
+
+
+class ComplianceRead(ComplianceListItem):
+    requirement: dict[str, Any] = Field(description="the requirement judged against, as it was then")
+    requirement_sha256: str
+    params: dict[str, Any]
+    inputs: list[dict[str, Any]]
+    summary: dict[str, Any] = Field(
+        description="verdict; per envelope line and axis: verdict, worst margin [dB] and its frequency, "
+        "exceeding ranges, counts of pass / fail / not assessable / outside points; the model comparison"
+    )
+    software_version: str
+    result_sha256: str
+
+
+class ComplianceRow(BaseModel):
+    line: str
+    axis: str
+    quantity: str
+    verdict: str
+    worst_margin_db: float | None
+    worst_freq_hz: float | None
+    n_pass: int
+    n_fail: int
+    n_not_assessable: int
+    exceedances: str = Field(description="the exceeding ranges, 'f1–f2 Hz (margin dB)'")
+    model_flagged: int | None = Field(
+        default=None, description="points above the model (flight model vs model)"
+    )
+    model_worst_margin_db: float | None = None

@@ -1,0 +1,497 @@
+"""Building a model version from analysis results (§6.3, §6.3.5):
+
+* ``lines`` analyses → a line spectrum per axis (band-power rms of each line); several analyses (units or
+  runs) are combined line by line (:func:`dmhub.science.variation.combine_lines`);
+* ``spectrum`` analyses → a continuous spectrum per axis (PSD or narrowband RMS); several are combined bin
+  by bin — the envelope is the worst case (:func:`~dmhub.science.variation.combine_spectra`);
+* one ``statistics`` analysis → a statistics model per axis (table 6.3.4-1);
+* one ``waterfall`` analysis of constant-speed runs → a speed-dependent harmonic model per axis
+  (:func:`dmhub.science.dynamics.wheel.fit_harmonic_model`).
+
+The analyses must belong to the model's organisation (a supplier's other units of the same design are
+fine; they are recorded). Every version records its sources with their content hashes, the parameters and
+what the combination did.
+"""
+
+from __future__ import annotations
+
+import math
+import uuid
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+from sqlalchemy.orm import Session
+
+from dmhub.analyses.dependencies import visible_analysis
+from dmhub.analyses.models import Analysis
+from dmhub.analyses.results import ResultData
+from dmhub.analyses.service import result_data
+from dmhub.auth.permissions import ProjectAccess
+from dmhub.core.errors import ProblemError
+from dmhub.core.storage import BlobStore
+from dmhub.disturbance_models import schemas
+from dmhub.disturbance_models.models import DisturbanceModel
+from dmhub.disturbance_models.service import NewVersion, analysis_sources, problem_at
+from dmhub.measurements.models import Run
+from dmhub.science.dynamics.wheel import fit_harmonic_model
+from dmhub.science.representations import (
+    ContinuousSpectrum,
+    EvaluatedLines,
+    EvaluatedSpectrum,
+    HarmonicModel,
+    LineSpectrum,
+    Representation,
+    SpectralQuantity,
+    StatisticsModel,
+    spectrum_from_psd,
+)
+from dmhub.science.variation import combine_lines, combine_spectra
+
+FloatArray = NDArray[np.float64]
+RAD_S_TO_RPM = 60.0 / (2.0 * math.pi)
+
+
+@dataclass(frozen=True)
+class Source:
+    analysis: Analysis
+    result: ResultData
+
+
+@dataclass(frozen=True)
+class _Psd:
+    """The PSD of one result in the shape :func:`spectrum_from_psd` reads."""
+
+    freq_hz: FloatArray
+    psd: FloatArray
+    df_hz: float
+    unit: str
+
+
+def _load(
+    session: Session,
+    access: ProjectAccess,
+    blobs: BlobStore,
+    model: DisturbanceModel,
+    body: schemas.LinesBuild | schemas.SpectrumBuild | schemas.StatisticsBuild | schemas.WaterfallBuild,
+) -> list[Source]:
+    sources = []
+    for i, analysis_id in enumerate(body.analysis_ids):
+        loc: list[str | int] = ["body", "analysis_ids", i]
+        analysis = visible_analysis(session, analysis_id, access)
+        if analysis is None:
+            raise problem_at(loc, f"there is no analysis {analysis_id} in this project")
+        if analysis.kind != body.source:
+            raise problem_at(
+                loc,
+                f"analysis {analysis_id} is a {analysis.kind} result; source={body.source!r} needs {body.source} results",
+            )
+        if analysis.organisation_id != model.organisation_id:
+            raise problem_at(loc, f"analysis {analysis_id} belongs to another organisation than the model")
+        sources.append(Source(analysis, result_data(blobs=blobs, analysis=analysis)))
+    if len({s.analysis.id for s in sources}) != len(sources):
+        raise problem_at(["body", "analysis_ids"], "an analysis is given twice")
+    return sources
+
+
+def _channels(body: Any, sources: Sequence[Source]) -> list[str]:
+    """The channels to model: those asked for (present in every source) or the first source's."""
+    first = sources[0].result.channels
+    wanted = list(body.channels) if body.channels else list(first)
+    for i, src in enumerate(sources):
+        missing = [c for c in wanted if c not in src.result.channels]
+        if missing:
+            raise problem_at(
+                ["body", "channels"] if body.channels else ["body", "analysis_ids", i],
+                f"analysis {src.analysis.id} has no channel(s) {', '.join(missing)} "
+                f"(it has {', '.join(src.result.channels)})",
+            )
+    unknown = [c for c in body.axis_names if c not in wanted]
+    if unknown:
+        raise problem_at(
+            ["body", "axis_names"], f"axis_names names channel(s) not modelled: {', '.join(unknown)}"
+        )
+    axes = [body.axis_names.get(c, c) for c in wanted]
+    if len(set(axes)) != len(axes):
+        raise problem_at(["body", "axis_names"], f"two channels map to the same axis: {axes}")
+    return wanted
+
+
+def _unit(src: Source, channel: str) -> str:
+    return src.result.channel_units[src.result.channel_index(channel)]
+
+
+def _same_units(sources: Sequence[Source], channel: str) -> str:
+    units = {_unit(s, channel) for s in sources}
+    if len(units) != 1:
+        raise problem_at(
+            ["body", "analysis_ids"],
+            f"channel {channel!r} has different units in the analyses: {sorted(units)}",
+        )
+    return units.pop()
+
+
+def _variation_kwargs(spec: schemas.VariationSpec) -> dict[str, Any]:
+    return {
+        "method": spec.method,
+        "k_sigma": spec.k_sigma,
+        "factor": spec.factor,
+        "percent": spec.percent,
+        "nominal": spec.nominal,
+    }
+
+
+def _need_variation(body: Any, sources: Sequence[Source]) -> None:
+    if len(sources) > 1 and body.variation is None:
+        raise problem_at(
+            ["body", "variation"],
+            f"{len(sources)} analyses are combined: say how (variation.method worst-case, margin, "
+            "mean+k-sigma or rms, table 6.3.5-1)",
+        )
+
+
+def _band(freq: FloatArray, f_min: float | None, f_max: float | None) -> NDArray[np.bool_]:
+    keep = np.ones(freq.size, dtype=np.bool_)
+    if f_min is not None:
+        keep &= freq >= f_min
+    if f_max is not None:
+        keep &= freq <= f_max
+    return keep
+
+
+def _science(loc: Sequence[str | int], fn: Any) -> Any:
+    try:
+        return fn()
+    except ValueError as exc:
+        raise problem_at(loc, str(exc)) from None
+
+
+# --- per source kind -------------------------------------------------------------------------------------
+
+
+def _from_lines(
+    body: schemas.LinesBuild, sources: Sequence[Source]
+) -> tuple[list[Representation], dict[str, Any]]:
+    _need_variation(body, sources)
+    if body.f_min_hz is not None and body.f_max_hz is not None and body.f_min_hz >= body.f_max_hz:
+        raise problem_at(["body", "f_min_hz"], "f_min_hz must be below f_max_hz")
+    channels = _channels(body, sources)
+    reps: list[Representation] = []
+    details: dict[str, Any] = {}
+    for channel in channels:
+        axis = body.axis_names.get(channel, channel)
+        unit = _same_units(sources, channel)
+        sets = []
+        for src in sources:
+            table = src.result.table("lines")
+            rows = table.array("channel").data.astype(str) == channel
+            freq = np.asarray(table.array("frequency_hz").data, dtype=np.float64)[rows]
+            rms = np.asarray(table.array("rms").data, dtype=np.float64)[rows]
+            labels = tuple(str(v) for v in table.array("label").data[rows])
+            keep = _band(freq, body.f_min_hz, body.f_max_hz)
+            sets.append(
+                EvaluatedLines(
+                    axis=axis,
+                    quantity=SpectralQuantity("line_rms", unit),
+                    freq_hz=freq[keep],
+                    amplitude=rms[keep],
+                    amplitude_meaning="rms",
+                    labels=tuple(label for label, k in zip(labels, keep, strict=True) if k),
+                    source_kind="line_table",
+                )
+            )
+        if body.variation is None:
+            lines = sets[0]
+            rep: Representation = LineSpectrum(
+                axis=axis,
+                unit=unit,
+                freq_hz=tuple(float(f) for f in lines.freq_hz),
+                amplitude=tuple(float(a) for a in lines.amplitude),
+                amplitude_meaning="rms",
+                labels=lines.labels if any(lines.labels) else (),
+            )
+            details[axis] = {"n_lines": int(lines.freq_hz.size)}
+        else:
+            spec = body.variation
+            combined = _science(
+                ["body", "variation"],
+                lambda sets=sets, spec=spec: combine_lines(
+                    sets,
+                    tolerance_hz=body.tolerance_hz,
+                    tolerance_rel=body.tolerance_rel,
+                    missing=body.missing,
+                    **_variation_kwargs(spec),
+                ),
+            )
+            rep = _science(
+                ["body", "variation"], lambda c=combined: c.to_line_spectrum(amplitude_meaning="rms")
+            )
+            details[axis] = {
+                "n_lines": int(combined.freq_hz.size),
+                "unmatched": [
+                    {"freq_hz": u.freq_hz, "present_in": list(u.present_in)} for u in combined.unmatched
+                ],
+                "freq_spread_hz_max": float(np.max(combined.freq_spread_hz))
+                if combined.freq_spread_hz.size
+                else 0.0,
+            }
+        reps.append(rep)
+    return reps, details
+
+
+def _psd_of(src: Source, channel: str, table_name: str = "spectrum") -> _Psd:
+    freq = np.asarray(src.result.axes["freq_hz"].values, dtype=np.float64)
+    psd = np.asarray(src.result.table(table_name).array("psd").data, dtype=np.float64)
+    steps = np.diff(freq)
+    df = float(src.analysis.summary.get("grid", {}).get("df_hz") or (steps[0] if steps.size else 0.0))
+    return _Psd(freq, psd[src.result.channel_index(channel)], df, _unit(src, channel))
+
+
+def _from_spectrum(
+    body: schemas.SpectrumBuild, sources: Sequence[Source]
+) -> tuple[list[Representation], dict[str, Any]]:
+    _need_variation(body, sources)
+    if body.f_min_hz is not None and body.f_max_hz is not None and body.f_min_hz >= body.f_max_hz:
+        raise problem_at(["body", "f_min_hz"], "f_min_hz must be below f_max_hz")
+    channels = _channels(body, sources)
+    reps: list[Representation] = []
+    details: dict[str, Any] = {}
+    for channel in channels:
+        axis = body.axis_names.get(channel, channel)
+        _same_units(sources, channel)
+        spectra: list[EvaluatedSpectrum] = []
+        for src in sources:
+            psd = _psd_of(src, channel)
+            full = spectrum_from_psd(psd, axis=axis, quantity=body.quantity)
+            keep = _band(full.freq_hz, body.f_min_hz, body.f_max_hz)
+            if not np.any(keep):
+                raise problem_at(["body", "f_min_hz"], "no bin of the spectra lies in [f_min_hz, f_max_hz]")
+            spectra.append(replace(full, freq_hz=full.freq_hz[keep], value=full.value[keep]))
+        if body.variation is None:
+            s = spectra[0]
+            rep: Representation = ContinuousSpectrum(
+                axis=axis,
+                unit=s.quantity.unit,
+                form=body.quantity,
+                freq_hz=tuple(float(f) for f in s.freq_hz),
+                values=tuple(float(v) for v in s.value),
+                delta_f_hz=s.quantity.delta_f_hz,
+            )
+            details[axis] = {"n_bins": int(s.freq_hz.size), "delta_f_hz": s.resolution_hz}
+        else:
+            spec = body.variation
+            combined = _science(
+                ["body", "analysis_ids"],
+                lambda spectra=spectra, spec=spec: combine_spectra(spectra, **_variation_kwargs(spec)),
+            )
+            rep = _science(["body", "variation"], combined.to_continuous_spectrum)
+            details[axis] = {"n_bins": int(combined.freq_hz.size), "delta_f_hz": spectra[0].resolution_hz}
+        reps.append(rep)
+    return reps, details
+
+
+def _from_statistics(
+    body: schemas.StatisticsBuild, sources: Sequence[Source]
+) -> tuple[list[Representation], dict[str, Any]]:
+    (src,) = sources
+    channels = _channels(body, sources)
+    whole = src.result.table("whole")
+    summary = src.analysis.summary
+    params = src.analysis.params
+    sigma_form = str(summary.get("sigma_form", params.get("sigma_form", "time-series")))
+    spike_method = str(params.get("spike_method", "none"))
+    spikes = (
+        "none"
+        if spike_method == "none"
+        else f"{spike_method} (threshold {params.get('spike_threshold_sigma')} σ, scope {params.get('spike_scope')})"
+    )
+    reps: list[Representation] = []
+    for channel in channels:
+        i = src.result.channel_index(channel)
+
+        def value(name: str, i: int = i) -> float:
+            return float(np.asarray(whole.array(name).data)[i])
+
+        sigma = value("sigma_time" if sigma_form == "time-series" else "sigma_set")
+        reps.append(
+            _science(
+                ["body", "analysis_ids", 0],
+                lambda channel=channel, sigma=sigma, value=value, i=i: StatisticsModel(
+                    axis=str(body.axis_names.get(channel, channel)),
+                    unit=_unit(src, channel),
+                    mean=value("mean"),
+                    sigma=sigma,
+                    three_sigma=value("three_sigma"),
+                    rms=value("rms"),
+                    time_rate_value=value("time_rate_value"),
+                    zero_to_peak=value("zero_to_peak"),
+                    peak_to_peak=value("peak_to_peak"),
+                    sigma_form=sigma_form,  # type: ignore[arg-type]
+                    time_rate_fraction=float(summary.get("time_rate_fraction", 0.997)),
+                    n_samples=int(np.asarray(whole.array("n_samples").data)[i]),
+                    spike_exclusion=spikes,
+                ),
+            )
+        )
+    return reps, {"sigma_form": sigma_form, "spike_exclusion": spikes}
+
+
+def _from_waterfall(
+    body: schemas.WaterfallBuild, sources: Sequence[Source]
+) -> tuple[list[Representation], dict[str, Any]]:
+    (src,) = sources
+    channels = _channels(body, sources)
+    speed = np.asarray(src.result.axes["speed_rad_s"].values, dtype=np.float64)
+    freq = np.asarray(src.result.axes["freq_hz"].values, dtype=np.float64)
+    psd_all = np.asarray(src.result.table("waterfall").array("psd").data, dtype=np.float64)
+    grid = src.analysis.summary.get("grid", {})
+    df = float(grid.get("df_hz") or (freq[1] - freq[0]))
+    if body.min_runs > speed.size:
+        raise problem_at(
+            ["body", "min_runs"], f"min_runs={body.min_runs} exceeds the {speed.size} speeds of the waterfall"
+        )
+    reps: list[Representation] = []
+    details: dict[str, Any] = {"skipped_axes": {}, "harmonics": {}}
+    for channel in channels:
+        axis = body.axis_names.get(channel, channel)
+        unit = _unit(src, channel)
+        fit = _science(
+            ["body", "analysis_ids", 0],
+            lambda channel=channel, axis=axis, unit=unit: fit_harmonic_model(
+                speed,
+                freq,
+                psd_all[src.result.channel_index(channel)],
+                df_hz=df,
+                component=axis,
+                unit=unit,
+                mode_freq_hz=tuple(body.mode_freq_hz),
+                mode_tolerance=body.mode_tolerance,
+                detection_snr=body.detection_snr,
+                line_half_width_bins=body.line_half_width_bins,
+                cluster_tolerance=body.cluster_tolerance,
+                min_runs=body.min_runs,
+                h_max=body.h_max,
+            ),
+        )
+        if not fit.harmonics:
+            details["skipped_axes"][axis] = "no harmonic ridge through the origin was found"
+            continue
+        table = replace(fit.table, labels=tuple(f"{h:.4g}N" for h in fit.table.h))
+        reps.append(
+            HarmonicModel.from_table(
+                table, speed_min_rad_s=float(speed.min()), speed_max_rad_s=float(speed.max())
+            )
+        )
+        details["harmonics"][axis] = [
+            {
+                "h": item.h,
+                "h_standard_error": item.h_standard_error,
+                "coefficient": item.coefficient,
+                "coefficient_standard_error": item.coefficient_standard_error,
+                "relative_residual": item.relative_residual
+                if math.isfinite(item.relative_residual)
+                else None,
+                "fit_speeds_rpm": [float(s) * RAD_S_TO_RPM for s in item.fit_speed_rad_s],
+                "excluded_speeds_rpm": [float(s) * RAD_S_TO_RPM for s in item.excluded_speed_rad_s],
+            }
+            for item in fit.harmonics
+        ]
+    if not reps:
+        raise problem_at(
+            ["body", "analysis_ids", 0],
+            "no axis has a harmonic ridge through the origin seen at min_runs speeds; lower detection_snr or "
+            "min_runs, or check the waterfall",
+        )
+    return reps, details
+
+
+# --- conditions ------------------------------------------------------------------------------------------
+
+
+def _run_ids(sources: Sequence[Source]) -> list[uuid.UUID]:
+    ids: list[uuid.UUID] = []
+    for src in sources:
+        resolved = src.analysis.resolved
+        if resolved.get("run_id"):
+            ids.append(uuid.UUID(str(resolved["run_id"])))
+        for run in resolved.get("runs", []) or []:
+            if run.get("run_id"):
+                ids.append(uuid.UUID(str(run["run_id"])))
+    return ids
+
+
+def default_conditions(session: Session, sources: Sequence[Source]) -> schemas.Conditions:
+    """The speed range, modes and temperatures of the runs the analyses read."""
+    runs = [r for r in (session.get(Run, i) for i in _run_ids(sources)) if r is not None]
+    speeds = [abs(float(r.speed_rad_s)) * RAD_S_TO_RPM for r in runs if r.speed_rad_s is not None]
+    modes = sorted({str(r.condition.get("mode")) for r in runs if r.condition.get("mode")})
+    temps = [
+        float(r.condition["temperature_c"]) for r in runs if r.condition.get("temperature_c") is not None
+    ]
+    return schemas.Conditions(
+        speed_min_rpm=round(min(speeds), 9) if speeds else None,
+        speed_max_rpm=round(max(speeds), 9) if speeds else None,
+        mode=", ".join(modes),
+        temperature_min_c=min(temps) if temps else None,
+        temperature_max_c=max(temps) if temps else None,
+        notes=f"from the runs of the {len(sources)} analysed result(s)",
+    )
+
+
+# --- entry point -----------------------------------------------------------------------------------------
+
+
+def build(
+    *,
+    session: Session,
+    access: ProjectAccess,
+    blobs: BlobStore,
+    model: DisturbanceModel,
+    body: schemas.LinesBuild | schemas.SpectrumBuild | schemas.StatisticsBuild | schemas.WaterfallBuild,
+) -> NewVersion:
+    """The content of a new version built from the analyses ``body`` names."""
+    sources = _load(session, access, blobs, model, body)
+    try:
+        if isinstance(body, schemas.LinesBuild):
+            reps, details = _from_lines(body, sources)
+        elif isinstance(body, schemas.SpectrumBuild):
+            reps, details = _from_spectrum(body, sources)
+        elif isinstance(body, schemas.StatisticsBuild):
+            reps, details = _from_statistics(body, sources)
+        else:
+            reps, details = _from_waterfall(body, sources)
+    except KeyError as exc:  # a result without the table or array this source needs
+        raise ProblemError(
+            422, f"the analysis result lacks {exc.args[0] if exc.args else 'a table'}: recompute the analysis"
+        ) from None
+    variation = None
+    spec = getattr(body, "variation", None)
+    if spec is not None:
+        record = next((r.to_dict().get("variation") for r in reps if r.to_dict().get("variation")), None)
+        variation = {
+            "record": record,
+            "inputs": [
+                {
+                    "analysis_id": str(s.analysis.id),
+                    "equipment_id": str(s.analysis.equipment_id),
+                    "run": s.analysis.summary.get("run"),
+                }
+                for s in sources
+            ],
+        }
+    conditions = body.conditions or default_conditions(session, sources)
+    provenance = {
+        "method": body.source,
+        "sources": analysis_sources(session, access, body.analysis_ids, ["body", "analysis_ids"]),
+        "parameters": body.model_dump(mode="json", exclude={"conditions", "notes"}),
+        "details": details,
+    }
+    return NewVersion(
+        representations=[r.to_dict() for r in reps],
+        conditions=conditions.model_dump(mode="json"),
+        variation=variation,
+        provenance=provenance,
+        notes=body.notes,
+    )

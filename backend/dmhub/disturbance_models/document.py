@@ -1,0 +1,519 @@
+"""The exchange formats of a model version: the versioned JSON document, CSV per axis, MATLAB .mat, HDF5.
+
+JSON document ``dmhub.disturbance-model/1``
+===========================================
+
+One version of one disturbance model — the electronic data of the delivered package (§9.1 A) — as one
+UTF-8 JSON object. Numbers are JSON numbers written as the shortest text that reads back to the same
+IEEE-754 double (so export → import → export is exact); there is no NaN or infinity. Quantities are SI with
+the unit in the field name or in a ``unit`` field; speeds in conditions are in rpm.
+
+=================== =========================================================================================
+key                 content
+=================== =========================================================================================
+``schema``          ``"dmhub.disturbance-model/1"`` — readers refuse other values; a change that old readers
+                    cannot ignore gets a new number
+``model``           ``id``, ``name``, ``item`` (requirement item: ``disturbance_vibration``, ``ripple``,
+                    ``torque_variation``, ``imbalance``, ``loss_torque``, ``other``), ``description``,
+                    ``equipment`` {``id``, ``name``, ``kind``, ``type_designation``, ``serial``, ``build``}
+``version``         ``id``, ``number``, ``state``, ``created_at`` (ISO 8601 UTC), ``notes``
+``conditions``      conditions of use (§9.1 ④): ``speed_min_rpm``, ``speed_max_rpm``, ``mode``,
+                    ``temperature_min_c``, ``temperature_max_c``, ``notes`` (null where not stated)
+``representations`` one object per axis (component ``Fx`` … ``Mz``): ``kind``, ``version`` (layout of the
+                    object, 1), ``axis``, ``unit`` and the fields of the kind, see
+                    :data:`REPRESENTATION_FIELDS` (e.g. a line spectrum: ``freq_hz``, ``amplitude``,
+                    ``amplitude_meaning`` ∈ {``0-p worst window``, ``3sigma``, ``rms``}, ``phase_rad`` or
+                    null, ``labels``, ``variation``)
+``variation``       how unit/run variation was covered (§6.3.5): ``{"record": {method, n_inputs, k_sigma,
+                    factor, percent, nominal, basis, match_tolerance_hz, match_tolerance_rel, missing},
+                    "inputs": [...]}`` or null
+``provenance``      where the content came from: ``method`` (``manual``, ``lines``, ``spectrum``,
+                    ``statistics``, ``waterfall``, ``import``), ``sources`` [{``kind``: analysis |
+                    recording, ``id``, ``sha256`` (content hash of the result / recording blob)}],
+                    ``parameters``
+``software_version`` the software that made the version
+``content_sha256``  SHA-256 of the canonical JSON (sorted keys, no spaces, UTF-8) of ``{"schema",
+                    "conditions", "representations", "variation"}`` — the delivered content, independent of
+                    ids, dates and provenance; an import checks it when present
+=================== =========================================================================================
+
+CSV (one axis)
+==============
+
+Comment lines ``# key: value`` (JSON values) with the schema, model, version, hash, axis, kind, unit and
+every scalar field of the representation, then one header row and the table of the kind
+(:data:`CSV_COLUMNS`): units in the header (``amplitude [N rms]``); floats printed with ``repr``.
+
+MATLAB (.mat, version 5)
+========================
+
+``schema``, ``document_json`` (the whole JSON document, so the file re-imports), ``model_name``, ``item``,
+``version_number``, ``content_sha256``, ``axes`` (cell array of axis names), ``conditions`` (struct; NaN
+where not stated) and ``representations`` (cell array of structs, one per axis, the fields of the JSON
+objects; null → empty matrix).
+
+HDF5
+====
+
+Root attributes ``schema``, ``document_json``, ``content_sha256``; group ``/conditions`` (attributes);
+one group ``/representations/<index>_<axis>`` per axis with the scalar fields as attributes (objects such as
+``variation`` as JSON text, null as ``"null"``) and the list fields as datasets (numbers float64, strings
+UTF-8; an empty list is an empty float dataset). Written without timestamps, so the same version gives the
+same bytes.
+
+Kinds registered by extensions (the dynamics models of §6.3.3, :mod:`dmhub.science.dynamics.representations`)
+travel the same way: their fields are those of their ``to_dict()``, and their CSV is a field/value table.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+from collections.abc import Mapping, Sequence
+from typing import Any, Literal
+
+import h5py
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field
+
+from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
+from dmhub.disturbance_models.schemas import Conditions
+from dmhub.disturbance_models.service import (
+    DOCUMENT_SCHEMA,
+    NewVersion,
+    content_hash,
+    parse_representations,
+    parse_variation,
+    problem_at,
+    stored,
+)
+from dmhub.equipment.models import Equipment
+
+#: Fields of each representation kind (besides ``kind`` and ``version``): type and meaning.
+REPRESENTATION_FIELDS: dict[str, dict[str, str]] = {
+    "line_spectrum": {
+        "axis": "component (Fx … Mz)",
+        "unit": "unit of the disturbance (N, N m)",
+        "freq_hz": "list: line frequencies f_k [Hz], > 0, increasing",
+        "amplitude": "list: A_k [unit] in the sense of amplitude_meaning",
+        "amplitude_meaning": "'0-p worst window', '3sigma' or 'rms' (§6.3.1.2(1))",
+        "phase_rad": "list or null: φ_k [rad] of A_k sin(2π f_k t + φ_k)",
+        "labels": "list of strings (may be empty): 1N, cage …",
+        "variation": "variation record or null",
+    },
+    "continuous_spectrum": {
+        "axis": "component",
+        "unit": "unit of the disturbance",
+        "form": "'psd' [unit²/Hz], 'narrowband_rms' [unit rms per Δf] or 'amplitude_phase' [unit 0-p per Δf]",
+        "freq_hz": "list: frequencies f_i [Hz], >= 0, increasing",
+        "values": "list: values in the form's quantity",
+        "delta_f_hz": "bin width Δf [Hz] (null for a PSD)",
+        "phase_rad": "list or null: ∠Y(f_i) [rad] (amplitude_phase only)",
+        "interpolation": "'linear' or 'log-log' between the f_i",
+        "variation": "variation record or null",
+    },
+    "sine_series": {
+        "axis": "component",
+        "unit": "unit",
+        "omega_rad_s": "list: ω_i [rad/s], increasing",
+        "amplitude": "list: A_i [unit, 0-p]",
+        "phase_rad": "list or null: φ_i [rad] of A_i sin(ω_i t + φ_i)",
+    },
+    "fourier_series": {
+        "axis": "component",
+        "unit": "unit",
+        "period_s": "T [s]; ω_n = 2πn/T",
+        "a0": "a_0 [unit] (the mean is a_0/2)",
+        "a_n": "list: a_1 … a_N [unit] (cosine terms)",
+        "b_n": "list: b_1 … b_N [unit] (sine terms)",
+    },
+    "ideal_waveform": {
+        "axis": "component",
+        "unit": "unit of the torque/force",
+        "shape": "'step', 'impulse', 'ramp', 'rectangular' or 'trapezoidal' (fig. 9.2-3)",
+        "amplitude": "a: step [unit], impulse [unit s], ramp [unit/s] (transients only)",
+        "onset_s": "t_0 [s] of a transient",
+        "pulse_width_s": "impulse sampling width [s] or null",
+        "h_m": "plateau h_M of the momentum profile [unit s]",
+        "tau_m_s": "τ_M [s]",
+        "tau_0_s": "rise/fall time τ_0 [s] (trapezoidal)",
+        "period_s": "T [s]",
+        "output": "'torque' (dh_D/dt) or 'angular_momentum' (h_D)",
+    },
+    "measured_waveform": {
+        "axis": "component",
+        "unit": "unit",
+        "fs_hz": "sampling rate [Hz]",
+        "samples": "list: the record [unit]",
+        "t0_s": "time of the first sample [s]",
+        "max_abs": "derived: max |x| [unit] (written by the export, ignored on import)",
+        "max_rate_per_s": "derived: max |dx/dt| [unit/s] (written by the export, ignored on import)",
+    },
+    "statistics": {
+        "axis": "component",
+        "unit": "unit",
+        "mean": "① mean [unit]",
+        "sigma": "② σ [unit]",
+        "three_sigma": "③ 3σ [unit]",
+        "rms": "④ RMS [unit]",
+        "time_rate_value": "⑤ value not exceeded for time_rate_fraction of the time [unit]",
+        "zero_to_peak": "⑥ (max − min)/2 [unit]",
+        "peak_to_peak": "⑦ max − min [unit]",
+        "sigma_form": "'time-series' (1/N) or 'set' (1/(N−1))",
+        "time_rate_fraction": "fraction of ⑤ (0.997)",
+        "n_samples": "samples used, or null",
+        "spike_exclusion": "how spikes were excluded ('none' …)",
+    },
+    "harmonic_model": {
+        "axis": "component",
+        "unit": "unit of the disturbance",
+        "h": "list: harmonic numbers h_i (> 0)",
+        "coefficient": "list: C_i in coefficient_unit, lines of 0-p amplitude C_i Ω² at h_i Ω/2π",
+        "coefficient_unit": "derived from unit and speed_unit (kg m, kg m², N/Hz² …)",
+        "speed_unit": "'rad/s' or 'Hz': the Ω of C_i Ω²",
+        "phase_rad": "list or null: φ_i [rad]",
+        "labels": "list of strings",
+        "speed_min_rad_s": "lowest speed it may be evaluated at [rad/s] or null",
+        "speed_max_rad_s": "highest speed [rad/s] or null",
+    },
+}
+
+#: The table of each kind in the CSV export: (column, field of the dict, unit suffix rule).
+CSV_COLUMNS: dict[str, tuple[tuple[str, str], ...]] = {
+    "line_spectrum": (
+        ("frequency_hz", "freq_hz"),
+        ("amplitude", "amplitude"),
+        ("phase_rad", "phase_rad"),
+        ("label", "labels"),
+    ),
+    "continuous_spectrum": (("frequency_hz", "freq_hz"), ("value", "values"), ("phase_rad", "phase_rad")),
+    "sine_series": (("omega_rad_s", "omega_rad_s"), ("amplitude", "amplitude"), ("phase_rad", "phase_rad")),
+    "fourier_series": (("a_n", "a_n"), ("b_n", "b_n")),
+    "harmonic_model": (
+        ("h", "h"),
+        ("coefficient", "coefficient"),
+        ("phase_rad", "phase_rad"),
+        ("label", "labels"),
+    ),
+    "measured_waveform": (("sample", "samples"),),
+}
+_SCALAR_TABLE_KINDS = ("statistics", "ideal_waveform")
+
+
+# --- JSON document ---------------------------------------------------------------------------------------
+
+
+def document(version: ModelVersion, model: DisturbanceModel, equipment: Equipment) -> dict[str, Any]:
+    """The ``dmhub.disturbance-model/1`` document of a version."""
+    return {
+        "schema": DOCUMENT_SCHEMA,
+        "model": {
+            "id": str(model.id),
+            "name": model.name,
+            "item": model.item,
+            "description": model.description,
+            "equipment": {
+                "id": str(equipment.id),
+                "name": equipment.name,
+                "kind": equipment.kind,
+                "type_designation": equipment.type_designation,
+                "serial": equipment.serial,
+                "build": equipment.build,
+            },
+        },
+        "version": {
+            "id": str(version.id),
+            "number": version.number,
+            "state": version.state,
+            "created_at": version.created_at.isoformat(),
+            "notes": version.notes,
+        },
+        "conditions": version.conditions,
+        "representations": version.representations,
+        "variation": version.variation,
+        "provenance": version.provenance,
+        "software_version": version.software_version,
+        "content_sha256": version.content_sha256,
+    }
+
+
+def document_bytes(doc: Mapping[str, Any]) -> bytes:
+    return (json.dumps(doc, ensure_ascii=False, allow_nan=False, indent=1) + "\n").encode("utf-8")
+
+
+class DocumentModelInfo(BaseModel):
+    model_config = ConfigDict(extra="allow")
+
+    name: str | None = None
+    item: str | None = None
+
+
+class DisturbanceModelDocument(BaseModel):
+    """An exported version to import (``dmhub.disturbance-model/1``); ``model``, ``version`` and the
+    other descriptive keys are informative — the new version takes ``conditions``, ``representations``
+    and ``variation``, and records the rest in its provenance."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    schema_: Literal["dmhub.disturbance-model/1"] = Field(alias="schema")
+    model: DocumentModelInfo | None = None
+    version: dict[str, Any] | None = None
+    conditions: Conditions = Field(default_factory=Conditions)
+    representations: list[dict[str, Any]] = Field(min_length=1, max_length=64)
+    variation: dict[str, Any] | None = None
+    provenance: dict[str, Any] | None = None
+    software_version: str | None = None
+    content_sha256: str | None = Field(
+        default=None, pattern="^[0-9a-f]{64}$", description="checked when given: the content is unchanged"
+    )
+
+
+# --- CSV -------------------------------------------------------------------------------------------------
+
+
+def _cell(value: Any) -> str:
+    if value is None:
+        return ""
+    if isinstance(value, float):
+        return repr(value)
+    return str(value)
+
+
+def _unit_suffix(rep: Mapping[str, Any], column: str) -> str:
+    unit = str(rep.get("unit", ""))
+    kind = rep["kind"]
+    if column in ("frequency_hz", "omega_rad_s", "phase_rad", "label", "h"):
+        return ""
+    if kind == "line_spectrum" and column == "amplitude":
+        meaning = rep.get("amplitude_meaning")
+        return f" [{unit} rms]" if meaning == "rms" else f" [{unit} {meaning}]"
+    if kind == "continuous_spectrum":
+        form = rep.get("form")
+        if form == "psd":
+            return f" [({unit})^2/Hz]" if " " in unit else f" [{unit}^2/Hz]"
+        if form == "narrowband_rms":
+            return f" [{unit} rms per {rep.get('delta_f_hz')} Hz]"
+        return f" [{unit} 0-p per {rep.get('delta_f_hz')} Hz]"
+    if kind == "harmonic_model" and column == "coefficient":
+        return f" [{rep.get('coefficient_unit')}]"
+    if kind == "sine_series" and column == "amplitude":
+        return f" [{unit} 0-p]"
+    return f" [{unit}]"
+
+
+def csv_text(doc: Mapping[str, Any], axis: str) -> str:
+    """The CSV export of one axis of a document."""
+    rep = next(r for r in doc["representations"] if r["axis"] == axis)
+    out = io.StringIO()
+    head = {
+        "schema": doc["schema"],
+        "model": doc["model"]["name"],
+        "item": doc["model"]["item"],
+        "version": doc["version"]["number"],
+        "content_sha256": doc["content_sha256"],
+    }
+    for key, value in head.items():
+        out.write(f"# {key}: {json.dumps(value, ensure_ascii=False)}\n")
+    kind = rep["kind"]
+    for key, value in rep.items():
+        if not isinstance(value, list) or kind in _SCALAR_TABLE_KINDS or kind not in CSV_COLUMNS:
+            out.write(f"# {key}: {json.dumps(value, ensure_ascii=False)}\n")
+    writer = csv.writer(out, lineterminator="\n")
+    if kind in _SCALAR_TABLE_KINDS or kind not in CSV_COLUMNS:
+        # parameters rather than a table (statistics, ideal waveform, the dynamics models of §6.3.3)
+        writer.writerow(["field", "value"])
+        for key, value in rep.items():
+            if key not in ("kind", "version", "axis", "unit"):
+                cell = (
+                    json.dumps(value, ensure_ascii=False) if isinstance(value, (list, dict)) else _cell(value)
+                )
+                writer.writerow([key, cell])
+        return out.getvalue()
+    columns = [(name, field) for name, field in CSV_COLUMNS[kind] if rep.get(field) not in (None, [])]
+    if kind == "fourier_series":
+        columns = [("n", ""), *columns]
+    if kind == "measured_waveform":
+        columns = [("time_s", ""), *columns]
+    writer.writerow([f"{name}{_unit_suffix(rep, name)}" for name, _ in columns])
+    size = max((len(rep[field]) for _, field in columns if field), default=0)
+    for i in range(size):
+        row = []
+        for name, field in columns:
+            if name == "n":
+                row.append(str(i + 1))
+            elif name == "time_s":
+                row.append(repr(float(rep["t0_s"]) + i / float(rep["fs_hz"])))
+            else:
+                row.append(_cell(rep[field][i]))
+        writer.writerow(row)
+    return out.getvalue()
+
+
+# --- MATLAB ----------------------------------------------------------------------------------------------
+
+
+def _mat_value(value: Any) -> Any:
+    if value is None:
+        return np.zeros((0, 0))
+    if isinstance(value, Mapping):
+        return {str(k): _mat_value(v) for k, v in value.items()}
+    if isinstance(value, list):
+        if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
+            return np.asarray(value, dtype=np.float64)
+        cell = np.empty(len(value), dtype=object)
+        for i, v in enumerate(value):
+            cell[i] = _mat_value(v)
+        return cell
+    if isinstance(value, bool):
+        return np.bool_(value)
+    if isinstance(value, (int, float)):
+        return float(value)
+    return str(value)
+
+
+def mat_bytes(doc: Mapping[str, Any]) -> bytes:
+    import scipy.io
+
+    conditions = {k: (math.nan if v is None else v) for k, v in doc["conditions"].items()}
+    reps = np.empty(len(doc["representations"]), dtype=object)
+    for i, rep in enumerate(doc["representations"]):
+        reps[i] = _mat_value(rep)
+    axes = np.empty(len(doc["representations"]), dtype=object)
+    for i, rep in enumerate(doc["representations"]):
+        axes[i] = rep["axis"]
+    buffer = io.BytesIO()
+    scipy.io.savemat(
+        buffer,
+        {
+            "schema": doc["schema"],
+            "document_json": json.dumps(doc, ensure_ascii=False, allow_nan=False),
+            "model_name": doc["model"]["name"],
+            "item": doc["model"]["item"],
+            "version_number": float(doc["version"]["number"]),
+            "content_sha256": doc["content_sha256"],
+            "axes": axes,
+            "conditions": conditions,
+            "representations": reps,
+        },
+        format="5",
+        long_field_names=True,
+        do_compression=True,
+        oned_as="row",
+    )
+    return buffer.getvalue()
+
+
+# --- HDF5 ------------------------------------------------------------------------------------------------
+
+_STR = h5py.string_dtype("utf-8")
+
+
+def _group(parent: h5py.Group, name: str) -> h5py.Group:
+    gcpl = h5py.h5p.create(h5py.h5p.GROUP_CREATE)
+    gcpl.set_obj_track_times(False)
+    return h5py.Group(h5py.h5g.create(parent.id, name.encode(), gcpl=gcpl))
+
+
+def _attr(value: Any) -> Any:
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return np.bool_(value)
+    if isinstance(value, (dict, list)):
+        return json.dumps(value, ensure_ascii=False, allow_nan=False)
+    return value
+
+
+def h5_bytes(doc: Mapping[str, Any]) -> bytes:
+    buffer = io.BytesIO()
+    with h5py.File(buffer, "w", track_order=False) as f:
+        f.attrs["schema"] = doc["schema"]
+        f.attrs["document_json"] = json.dumps(doc, ensure_ascii=False, allow_nan=False)
+        f.attrs["content_sha256"] = doc["content_sha256"]
+        f.attrs["model_name"] = doc["model"]["name"]
+        f.attrs["item"] = doc["model"]["item"]
+        f.attrs["version_number"] = np.int64(doc["version"]["number"])
+        cond = _group(f, "conditions")
+        for key, value in doc["conditions"].items():
+            cond.attrs[key] = _attr(value)
+        reps = _group(f, "representations")
+        for i, rep in enumerate(doc["representations"]):
+            g = _group(reps, f"{i}_{rep['axis']}")
+            for key, value in rep.items():
+                if isinstance(value, list) and value and all(isinstance(v, str) for v in value):
+                    g.create_dataset(key, data=np.array(value, dtype=object), dtype=_STR, track_times=False)
+                elif isinstance(value, list) and all(
+                    isinstance(v, (int, float)) and not isinstance(v, bool) for v in value
+                ):
+                    g.create_dataset(key, data=np.asarray(value, dtype=np.float64), track_times=False)
+                else:  # scalars, null, nested objects (variation, dynamics parameters) as JSON text
+                    g.attrs[key] = _attr(value)
+    return buffer.getvalue()
+
+
+def export_bytes(doc: Mapping[str, Any], fmt: str, axis: str | None) -> tuple[bytes, str, str]:
+    """(content, media type, file suffix) of ``doc`` in ``fmt``."""
+    if fmt == "json":
+        return document_bytes(doc), "application/json", "json"
+    if fmt == "csv":
+        assert axis is not None
+        return csv_text(doc, axis).encode("utf-8"), "text/csv; charset=utf-8", f"{axis}.csv"
+    if fmt == "mat":
+        return mat_bytes(doc), "application/x-matlab-data", "mat"
+    return h5_bytes(doc), "application/x-hdf5", "h5"
+
+
+def axes_of(doc: Mapping[str, Any]) -> Sequence[str]:
+    return [str(r["axis"]) for r in doc["representations"]]
+
+
+# --- import ----------------------------------------------------------------------------------------------
+
+
+def imported(doc: DisturbanceModelDocument, model: DisturbanceModel) -> NewVersion:
+    """The content of a new version from an exported document (checked: representations, variation,
+    the content hash when given, and the requirement item when the document names one)."""
+    if doc.model is not None and doc.model.item is not None and doc.model.item != model.item:
+        raise problem_at(
+            ["body", "model", "item"],
+            f"the document is a {doc.model.item} model; this model answers {model.item}: import it into a "
+            f"{doc.model.item} model",
+        )
+    reps = parse_representations(doc.representations)
+    representations = stored(reps)
+    variation = None
+    if doc.variation is not None:
+        record = doc.variation.get("record") if isinstance(doc.variation, Mapping) else None
+        if record is not None:
+            parse_variation(record, ["body", "variation", "record"])
+        variation = doc.variation
+    conditions = doc.conditions.model_dump(mode="json")
+    digest = content_hash(conditions, representations, variation)
+    if doc.content_sha256 is not None and doc.content_sha256 != digest:
+        raise problem_at(
+            ["body", "content_sha256"],
+            f"the content hashes to {digest}, not {doc.content_sha256}: the document was changed after it "
+            "was exported (leave content_sha256 out to import edited content)",
+        )
+    original = doc.provenance or {}
+    provenance = {
+        "method": "import",
+        "sources": list(original.get("sources", [])) if isinstance(original.get("sources"), list) else [],
+        "document": {
+            "model": doc.model.model_dump(mode="json") if doc.model is not None else None,
+            "version": doc.version,
+            "content_sha256": doc.content_sha256,
+            "software_version": doc.software_version,
+        },
+        "original_provenance": original,
+    }
+    notes = str(doc.version.get("notes", "")) if isinstance(doc.version, Mapping) else ""
+    return NewVersion(
+        representations=representations,
+        conditions=conditions,
+        variation=variation,
+        provenance=provenance,
+        notes=notes,
+    )

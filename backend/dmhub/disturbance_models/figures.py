@@ -1,0 +1,82 @@
+"""The figure of an evaluated model version (``…/versions/{version_id}/figure``): the standard spectrum
+figure (one row per axis) for binned quantities, the stem plot for lines (:mod:`dmhub.figures`), with the
+envelopes of a requirement set drawn when they bound the same quantity."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+
+from dmhub.disturbance_models.schemas import SpectrumEvaluation
+from dmhub.figures import EnvelopeLine, LineSeries, spectrum_figure_from_arrays, stem_figure, to_json_dict
+from dmhub.science.envelope import EnvelopeLine as ScienceLine
+
+_DASHES = ("solid", "dot", "dash", "longdash")
+
+
+def envelopes_of(
+    lines: Sequence[Mapping[str, Any]], axes: Sequence[str], quantity: str
+) -> list[EnvelopeLine]:
+    """The requirement lines to draw: each line's envelope of every plotted axis that bounds ``quantity``
+    (an envelope of another quantity would be drawn in the wrong unit, so it is left out)."""
+    out = []
+    for i, data in enumerate(lines):
+        line = ScienceLine.from_dict(data)
+        for env in line.axes:
+            if env.axis in axes and env.quantity.kind == quantity:
+                freq, limit = env.vertices()
+                out.append(
+                    EnvelopeLine(
+                        label=line.name,
+                        freq_hz=freq,
+                        limit=limit,
+                        dash=_DASHES[i % len(_DASHES)],  # type: ignore[arg-type]
+                        applies_to=(env.axis,),
+                    )
+                )
+    return out
+
+
+def version_figure(
+    evaluation: SpectrumEvaluation, *, title: str, envelopes: Sequence[EnvelopeLine], max_points: int
+) -> dict[str, Any]:
+    axes = evaluation.axes
+    meta = {
+        "version_id": str(evaluation.version_id),
+        "quantity": evaluation.quantity,
+        "speed_rpm": evaluation.speed_rpm,
+    }
+    if evaluation.quantity in ("line_0p", "line_rms"):
+        series = [
+            LineSeries(
+                name=a.axis,
+                freq_hz=np.asarray(a.freq_hz, dtype=np.float64),
+                amplitude=np.asarray([np.nan if v is None else v for v in a.value], dtype=np.float64),
+                unit=a.unit,
+                labels=tuple(a.labels) if a.labels else None,
+            )
+            for a in axes
+        ]
+        fig = stem_figure(
+            series,
+            amplitude_kind="0-p" if evaluation.quantity == "line_0p" else "rms",
+            title=title,
+            extra_meta=meta,
+        )
+        return to_json_dict(fig)
+    freq = np.asarray(axes[0].freq_hz, dtype=np.float64)
+    values = np.asarray([[np.nan if v is None else v for v in a.value] for a in axes], dtype=np.float64)
+    fig = spectrum_figure_from_arrays(
+        freq,
+        values,
+        quantity="psd" if evaluation.quantity == "psd" else "narrowband_rms",
+        unit=[a.unit for a in axes],
+        channel_names=[a.axis for a in axes],
+        envelopes=envelopes,
+        max_points=max_points,
+        title=title,
+        extra_meta=meta,
+    )
+    return to_json_dict(fig)

@@ -1,0 +1,344 @@
+"""HTTP routes of disturbance models: models per equipment, their versions (by hand, built from analyses,
+imported), evaluation to spectra and time series, export, and the variation calculator."""
+
+from __future__ import annotations
+
+import re
+import uuid
+from typing import Annotated, Literal
+
+from fastapi import APIRouter, Body, Query
+from fastapi.responses import Response
+
+from dmhub.audit import service as audit
+from dmhub.core.deps import BlobStoreDep, SessionDep
+from dmhub.core.errors import ProblemError
+from dmhub.disturbance_models import building, document, figures, service, variation
+from dmhub.disturbance_models.dependencies import (
+    EditableModel,
+    ModelReader,
+    ModelWriter,
+    ReadableModel,
+    ReadableVersion,
+)
+from dmhub.disturbance_models.models import DisturbanceModel
+from dmhub.disturbance_models.schemas import (
+    BuildRequest,
+    ModelCreate,
+    ModelRead,
+    ModelUpdate,
+    RequirementItem,
+    SpectrumEvaluation,
+    TimeSeriesEvaluation,
+    VariationRead,
+    VariationRequest,
+    VersionCreate,
+    VersionRead,
+    VersionSummary,
+)
+from dmhub.equipment.dependencies import EditableEquipment
+from dmhub.equipment.models import Equipment
+
+router = APIRouter(prefix="/projects/{project_id}", tags=["models"])
+
+
+def _read(session: SessionDep, model: DisturbanceModel) -> ModelRead:
+    counts = service.version_counts(session, [model.id])
+    return service.model_read(model, counts.get(model.id, (0, None)))
+
+
+@router.get("/models")
+def models_list(
+    access: ModelReader,
+    session: SessionDep,
+    equipment_id: Annotated[uuid.UUID | None, Query(description="only this equipment's models")] = None,
+    item: Annotated[RequirementItem | None, Query(description="only models of this requirement item")] = None,
+) -> list[ModelRead]:
+    """The project's disturbance models (a supplier sees only its organisation's)."""
+    items = service.list_models(
+        session=session,
+        project_id=access.project.id,
+        organisation_id=access.organisation_scope,
+        equipment_id=equipment_id,
+        item=item,
+    )
+    counts = service.version_counts(session, [m.id for m in items])
+    return [service.model_read(m, counts.get(m.id, (0, None))) for m in items]
+
+
+@router.post("/equipment/{equipment_id}/models", status_code=201)
+def models_create(
+    body: ModelCreate, equipment: EditableEquipment, access: ModelWriter, session: SessionDep
+) -> ModelRead:
+    """A disturbance model of this equipment for one requirement item; it has no version yet."""
+    model = service.create_model(
+        session=session, equipment=equipment, data=body, actor_id=access.principal.user.id
+    )
+    audit.record(
+        session, access.principal, "model.created", model, details={"name": model.name, "item": model.item}
+    )
+    return service.model_read(model)
+
+
+@router.get("/models/{model_id}")
+def models_get(model: ReadableModel, session: SessionDep) -> ModelRead:
+    return _read(session, model)
+
+
+@router.patch("/models/{model_id}")
+def models_update(
+    body: ModelUpdate, model: EditableModel, access: ModelWriter, session: SessionDep
+) -> ModelRead:
+    """Rename or describe a model (its versions do not change)."""
+    model = service.update_model(session=session, model=model, data=body)
+    audit.record(
+        session, access.principal, "model.updated", model, details={"fields": sorted(body.model_fields_set)}
+    )
+    return _read(session, model)
+
+
+@router.get("/models/{model_id}/versions")
+def models_versions_list(model: ReadableModel, session: SessionDep) -> list[VersionSummary]:
+    return [service.version_summary(v) for v in service.list_versions(session=session, model=model)]
+
+
+def _created(
+    session: SessionDep, access: ModelWriter, model: DisturbanceModel, new: service.NewVersion
+) -> VersionRead:
+    version = service.create_version(session=session, model=model, new=new, actor_id=access.principal.user.id)
+    audit.record(
+        session,
+        access.principal,
+        "model_version.created",
+        version,
+        details={
+            "model_id": str(model.id),
+            "number": version.number,
+            "method": new.provenance.get("method"),
+            "content_sha256": version.content_sha256,
+        },
+    )
+    return service.version_read(version)
+
+
+@router.post("/models/{model_id}/versions", status_code=201)
+def models_versions_create(
+    body: VersionCreate, model: EditableModel, access: ModelWriter, session: SessionDep
+) -> VersionRead:
+    """A new draft version with one representation per axis. Each representation is checked by the
+    science (a bad one answers 422 naming ``["body", "representations", i, field]``) and stored in its
+    normalised form, so what is read back is exactly what the evaluation uses."""
+    reps = service.parse_representations(body.representations)
+    new = service.NewVersion(
+        representations=service.stored(reps),
+        conditions=body.conditions.model_dump(mode="json"),
+        variation=service.parse_variation(body.variation, ["body", "variation"]),
+        provenance={
+            "method": "manual",
+            "sources": service.analysis_sources(
+                session, access, body.source_analysis_ids, ["body", "source_analysis_ids"]
+            ),
+        },
+        notes=body.notes,
+    )
+    return _created(session, access, model, new)
+
+
+@router.post("/models/{model_id}/build-version", status_code=201)
+def models_versions_build(
+    body: Annotated[BuildRequest, Body()],
+    model: EditableModel,
+    access: ModelWriter,
+    session: SessionDep,
+    blobs: BlobStoreDep,
+) -> VersionRead:
+    """A new draft version built from analysis results: ``source`` ``lines`` (line spectrum), ``spectrum``
+    (PSD / narrowband envelope of several runs or units, ``variation`` says how they are combined),
+    ``statistics`` (table 6.3.4-1) or ``waterfall`` (speed-dependent harmonic model). The sources, their
+    content hashes and the parameters are recorded in the version's provenance."""
+    new = building.build(session=session, access=access, blobs=blobs, model=model, body=body)
+    return _created(session, access, model, new)
+
+
+@router.post("/models/{model_id}/import-version", status_code=201)
+def models_versions_import(
+    body: document.DisturbanceModelDocument, model: EditableModel, access: ModelWriter, session: SessionDep
+) -> VersionRead:
+    """A new draft version from an exported ``dmhub.disturbance-model/1`` document (``…/export?format=json``).
+    When the document has ``content_sha256`` it must match its content; the document's model, version
+    and provenance are recorded in the new version's provenance."""
+    new = document.imported(body, model)
+    return _created(session, access, model, new)
+
+
+@router.get("/models/{model_id}/versions/{version_id}")
+def models_versions_get(version: ReadableVersion) -> VersionRead:
+    return service.version_read(version)
+
+
+@router.get("/models/{model_id}/versions/{version_id}/spectrum")
+def models_versions_spectrum(
+    version: ReadableVersion,
+    quantity: Annotated[
+        Literal["psd", "narrowband_rms", "line_0p", "line_rms"],
+        Query(description="what to evaluate: a binned spectrum (psd, narrowband_rms) or lines"),
+    ] = "narrowband_rms",
+    f_min_hz: Annotated[float, Query(ge=0, description="lowest frequency [Hz]")] = 0.0,
+    f_max_hz: Annotated[float, Query(gt=0, description="highest frequency [Hz]")] = 1000.0,
+    delta_f_hz: Annotated[
+        float, Query(gt=0, description="bin width Δf [Hz]: the grid k·Δf and the narrowband RMS bins")
+    ] = 1.0,
+    speed_rpm: Annotated[
+        float | None, Query(description="wheel speed [rpm], for speed-dependent models")
+    ] = None,
+    axis: Annotated[list[str] | None, Query(description="only these axes (repeat the parameter)")] = None,
+) -> SpectrumEvaluation:
+    """The version evaluated on a frequency grid: per axis the PSD [unit²/Hz] or the narrowband RMS per bin
+    of Δf [unit rms] on the bins k·Δf in [f_min_hz, f_max_hz], or the lines (0-p or rms). Lines have no
+    PSD and continuous spectra no lines: those requests answer 422 naming both."""
+    return service.evaluate_spectrum(
+        version,
+        quantity=quantity,
+        f_min_hz=f_min_hz,
+        f_max_hz=f_max_hz,
+        delta_f_hz=delta_f_hz,
+        speed_rpm=speed_rpm,
+        axes=axis,
+    )
+
+
+@router.get("/models/{model_id}/versions/{version_id}/time-series")
+def models_versions_time_series(
+    version: ReadableVersion,
+    fs_hz: Annotated[float, Query(gt=0, le=1_000_000, description="sampling rate [Hz]")],
+    duration_s: Annotated[float, Query(gt=0, le=100_000, description="record length [s]")],
+    phase_seed: Annotated[
+        int | None,
+        Query(
+            ge=0,
+            le=2**62,
+            description="draw the phases at random from this seed (axis i uses seed + i); "
+            "default the model's own phases",
+        ),
+    ] = None,
+    speed_rpm: Annotated[
+        float | None, Query(description="wheel speed [rpm], for speed-dependent models")
+    ] = None,
+    axis: Annotated[list[str] | None, Query(description="only these axes")] = None,
+) -> TimeSeriesEvaluation:
+    """The version as a time series at ``fs_hz`` for ``duration_s``, with the phases as given or random
+    from a recorded seed (each axis reports the phases and seed it used)."""
+    return service.evaluate_time_series(
+        version, fs_hz=fs_hz, duration_s=duration_s, phase_seed=phase_seed, speed_rpm=speed_rpm, axes=axis
+    )
+
+
+@router.get("/models/{model_id}/versions/{version_id}/figure")
+def models_versions_figure(
+    version: ReadableVersion,
+    session: SessionDep,
+    access: ModelReader,
+    quantity: Annotated[
+        Literal["psd", "narrowband_rms", "line_0p", "line_rms"], Query(description="what to plot")
+    ] = "narrowband_rms",
+    f_min_hz: Annotated[float, Query(ge=0)] = 0.0,
+    f_max_hz: Annotated[float, Query(gt=0)] = 1000.0,
+    delta_f_hz: Annotated[float, Query(gt=0)] = 1.0,
+    speed_rpm: Annotated[float | None, Query()] = None,
+    axis: Annotated[list[str] | None, Query()] = None,
+    requirement_set_id: Annotated[
+        uuid.UUID | None, Query(description="draw this requirement set's envelopes (same quantity) too")
+    ] = None,
+    max_points: Annotated[int, Query(ge=16, le=20000)] = 2000,
+) -> dict[str, object]:
+    """The version evaluated like ``…/spectrum`` as the standard plotly figure: a spectrum per axis (one
+    row each) or a stem plot of the lines, optionally with a requirement set's envelope lines."""
+    model = service.get_model(session=session, model_id=version.model_id)
+    assert model is not None
+    evaluation = service.evaluate_spectrum(
+        version,
+        quantity=quantity,
+        f_min_hz=f_min_hz,
+        f_max_hz=f_max_hz,
+        delta_f_hz=delta_f_hz,
+        speed_rpm=speed_rpm,
+        axes=axis,
+    )
+    envelopes = []
+    if requirement_set_id is not None:
+        from dmhub.requirements.dependencies import visible_requirement_set
+
+        row = visible_requirement_set(session, requirement_set_id, access)
+        if row is None:
+            raise ProblemError(
+                422,
+                f"there is no requirement set {requirement_set_id} in this project",
+                errors=[{"loc": ["query", "requirement_set_id"], "msg": "not found"}],
+            )
+        envelopes = figures.envelopes_of(row.lines, [a.axis for a in evaluation.axes], quantity)
+    title = f"{model.name} v{version.number}"
+    return figures.version_figure(evaluation, title=title, envelopes=envelopes, max_points=max_points)
+
+
+def _filename(model: str, number: int, suffix: str) -> str:
+    stem = re.sub(r"[^A-Za-z0-9._-]+", "_", model).strip("_") or "model"
+    return f"{stem}-v{number}.{suffix}"
+
+
+@router.get(
+    "/models/{model_id}/versions/{version_id}/export",
+    response_class=Response,
+    responses={
+        200: {
+            "content": {
+                "application/json": {},
+                "text/csv": {},
+                "application/x-matlab-data": {},
+                "application/x-hdf5": {},
+            },
+            "description": "the version in the chosen format (dmhub.disturbance-model/1)",
+        }
+    },
+)
+def models_versions_export(
+    version: ReadableVersion,
+    session: SessionDep,
+    format: Annotated[
+        Literal["json", "csv", "mat", "h5"], Query(description="json, csv (one axis), mat or h5")
+    ] = "json",
+    axis: Annotated[str | None, Query(description="csv: the axis (required when there are several)")] = None,
+) -> Response:
+    """The version for system analyses: the versioned JSON document ``dmhub.disturbance-model/1`` (re-imports
+    exactly), CSV per axis, MATLAB .mat or HDF5 (layouts in :mod:`dmhub.disturbance_models.document`)."""
+    model = service.get_model(session=session, model_id=version.model_id)
+    assert model is not None
+    equipment = session.get(Equipment, model.equipment_id)
+    assert equipment is not None
+    doc = document.document(version, model, equipment)
+    axes = document.axes_of(doc)
+    if format == "csv":
+        if axis is None and len(axes) == 1:
+            axis = axes[0]
+        if axis is None or axis not in axes:
+            raise ProblemError(
+                422,
+                f"CSV holds one axis: give axis, one of {', '.join(axes)}",
+                errors=[{"loc": ["query", "axis"], "msg": f"one of {', '.join(axes)}"}],
+            )
+    content, media, suffix = document.export_bytes(doc, format, axis)
+    return Response(
+        content,
+        media_type=media,
+        headers={
+            "Content-Disposition": f'attachment; filename="{_filename(model.name, version.number, suffix)}"',
+            "ETag": f'"{version.content_sha256}-{format}{"-" + axis if axis else ""}"',
+        },
+    )
+
+
+@router.post("/variation")
+def models_variation(body: VariationRequest, _access: ModelReader) -> VariationRead:
+    """Combine several units or runs of one axis (table 6.3.5-1): worst-case, margin (nominal × factor or
+    + percent %) or statistical (mean + kσ, RMS), per bin on one grid or per line matched by frequency.
+    Instant; nothing is stored."""
+    return variation.calculate(body)

@@ -1,0 +1,310 @@
+"""Requests and responses of the disturbance-model API.
+
+Representations travel as the science dicts of :mod:`dmhub.science.representations` (``kind``,
+``version``, ``axis``, ``unit`` and the fields of that kind, see :data:`dmhub.disturbance_models.document.
+REPRESENTATION_FIELDS`); they are validated by :func:`~dmhub.science.representations.
+representation_from_dict` and stored in the normalised form ``to_dict()`` gives, so what is read back is
+exactly what the science reads. Units are in the field names (``_hz``, ``_rpm``, ``_c``); speeds at the API
+are in rpm.
+"""
+
+from __future__ import annotations
+
+import math
+import uuid
+from datetime import datetime
+from typing import Annotated, Any, Literal, get_args
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+RequirementItem = Literal[
+    "disturbance_vibration", "ripple", "torque_variation", "imbalance", "loss_torque", "other"
+]
+REQUIREMENT_ITEMS: tuple[str, ...] = get_args(RequirementItem)
+VariationMethodName = Literal["worst-case", "margin", "mean+k-sigma", "rms"]
+
+Name = Annotated[str, Field(min_length=1, max_length=200)]
+AxisName = Annotated[str, Field(min_length=1, max_length=32)]
+ChannelName = Annotated[str, Field(min_length=1, max_length=128)]
+
+
+class _Body(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+def _finite(name: str, value: float | None) -> None:
+    if value is not None and not math.isfinite(value):
+        raise ValueError(f"{name} must be a finite number")
+
+
+class Conditions(_Body):
+    """Conditions of use (§9.1 ④): the model is valid in these conditions only."""
+
+    speed_min_rpm: float | None = Field(default=None, description="lowest speed the model covers [rpm]")
+    speed_max_rpm: float | None = Field(default=None, description="highest speed the model covers [rpm]")
+    mode: str = Field(default="", max_length=200, description="operating mode (constant speed, slew, …)")
+    temperature_min_c: float | None = Field(default=None, description="lowest temperature [°C]")
+    temperature_max_c: float | None = Field(default=None, description="highest temperature [°C]")
+    notes: str = Field(default="", max_length=4000)
+
+    @model_validator(mode="after")
+    def _ranges(self) -> Conditions:
+        for name in ("speed_min_rpm", "speed_max_rpm", "temperature_min_c", "temperature_max_c"):
+            _finite(name, getattr(self, name))
+        for lo, hi in (("speed_min_rpm", "speed_max_rpm"), ("temperature_min_c", "temperature_max_c")):
+            a, b = getattr(self, lo), getattr(self, hi)
+            if a is not None and b is not None and a > b:
+                raise ValueError(f"{lo}={a:g} must not exceed {hi}={b:g}")
+        return self
+
+
+# --- models ----------------------------------------------------------------------------------------------
+
+
+class ModelCreate(_Body):
+    item: RequirementItem = Field(description="the requirement item the model answers (§9.1 ②)")
+    name: Name
+    description: str = Field(default="", max_length=20000)
+
+
+class ModelUpdate(_Body):
+    name: Name | None = None
+    description: str | None = Field(default=None, max_length=20000)
+
+
+class ModelRead(BaseModel):
+    id: uuid.UUID
+    project_id: uuid.UUID
+    equipment_id: uuid.UUID
+    organisation_id: uuid.UUID
+    item: RequirementItem
+    name: str
+    description: str
+    created_by_id: uuid.UUID | None
+    created_at: datetime
+    updated_at: datetime
+    n_versions: int
+    latest_version: int | None = Field(description="number of the newest version (None before the first)")
+
+
+# --- versions --------------------------------------------------------------------------------------------
+
+
+class VersionCreate(_Body):
+    """A new draft version with one representation per axis."""
+
+    representations: list[dict[str, Any]] = Field(
+        min_length=1,
+        max_length=64,
+        description="one science dict per axis (kind, version, axis, unit and the kind's fields)",
+    )
+    conditions: Conditions = Field(default_factory=Conditions)
+    variation: dict[str, Any] | None = Field(
+        default=None,
+        description="how unit/run variation was covered (a VariationRecord: method, n_inputs, k_sigma, "
+        "factor, percent, nominal, basis …), if it was",
+    )
+    source_analysis_ids: list[uuid.UUID] = Field(
+        default_factory=list, max_length=100, description="analyses the model was made from (provenance)"
+    )
+    notes: str = Field(default="", max_length=20000)
+
+
+class SourceRead(BaseModel):
+    kind: str
+    id: uuid.UUID
+    sha256: str
+    analysis_kind: str | None = None
+
+
+class VersionSummary(BaseModel):
+    id: uuid.UUID
+    model_id: uuid.UUID
+    number: int
+    state: str = Field(description="draft (the review states belong to the review workflow)")
+    axes: list[str]
+    kinds: list[str]
+    content_sha256: str = Field(description="SHA-256 of the canonical JSON of the delivered content")
+    created_by_id: uuid.UUID | None
+    created_at: datetime
+
+
+class VersionRead(VersionSummary):
+    conditions: Conditions
+    representations: list[dict[str, Any]]
+    variation: dict[str, Any] | None
+    provenance: dict[str, Any]
+    notes: str
+    software_version: str
+
+
+# --- building from analyses ------------------------------------------------------------------------------
+
+
+class VariationSpec(_Body):
+    """Table 6.3.5-1: worst-case, margin (nominal × factor or + percent %) or statistical (mean + kσ, RMS)."""
+
+    method: VariationMethodName
+    k_sigma: float | None = Field(default=None, gt=0, description="k of mean + k·σ")
+    factor: float | None = Field(default=None, ge=1, description="margin: nominal × factor")
+    percent: float | None = Field(default=None, ge=0, description="margin: nominal + percent %")
+    nominal: Literal["mean", "median", "worst-case"] | int | None = Field(
+        default=None, description="margin: the nominal (a statistic, or the index of the nominal input)"
+    )
+
+
+class _BuildBase(_Body):
+    analysis_ids: list[uuid.UUID] = Field(min_length=1, max_length=50)
+    channels: list[ChannelName] | None = Field(
+        default=None, min_length=1, description="channels to model (default every channel of the result)"
+    )
+    axis_names: dict[ChannelName, AxisName] = Field(
+        default_factory=dict, description="axis name per channel (default the channel name: Fx … Mz)"
+    )
+    conditions: Conditions | None = Field(
+        default=None, description="conditions of use (default: the speed range of the runs analysed)"
+    )
+    notes: str = Field(default="", max_length=20000)
+
+
+class LinesBuild(_BuildBase):
+    """Line spectrum per axis from ``lines`` analyses (band-power rms of each line); several analyses
+    (units, runs) are combined line by line, matched by frequency."""
+
+    source: Literal["lines"]
+    variation: VariationSpec | None = Field(default=None, description="required with several analyses")
+    tolerance_hz: float = Field(default=0.5, ge=0, description="line matching: |Δf| ≤ max(tol_hz, tol_rel·f)")
+    tolerance_rel: float = Field(default=0.0, ge=0)
+    missing: Literal["skip", "zero"] = "skip"
+    f_min_hz: float | None = Field(default=None, ge=0)
+    f_max_hz: float | None = Field(default=None, gt=0)
+
+
+class SpectrumBuild(_BuildBase):
+    """Continuous spectrum per axis (PSD or narrowband RMS) from ``spectrum`` analyses; several analyses are
+    combined bin by bin (envelope: worst-case; or margin, mean + kσ, RMS)."""
+
+    source: Literal["spectrum"]
+    quantity: Literal["psd", "narrowband_rms"] = "psd"
+    variation: VariationSpec | None = Field(default=None, description="required with several analyses")
+    f_min_hz: float | None = Field(default=None, ge=0, description="lowest frequency kept [Hz]")
+    f_max_hz: float | None = Field(default=None, gt=0, description="highest frequency kept [Hz]")
+
+
+class StatisticsBuild(_BuildBase):
+    """Statistics model per axis (table 6.3.4-1) from one ``statistics`` analysis."""
+
+    source: Literal["statistics"]
+    analysis_ids: list[uuid.UUID] = Field(min_length=1, max_length=1)
+
+
+class WaterfallBuild(_BuildBase):
+    """Speed-dependent harmonic model m(t) = Σ C_i Ω² sin(h_i Ω t + φ_i) per axis from one ``waterfall``
+    analysis of constant-speed runs (ridges through the origin, C_i by least squares against Ω²)."""
+
+    source: Literal["waterfall"]
+    analysis_ids: list[uuid.UUID] = Field(min_length=1, max_length=1)
+    mode_freq_hz: list[Annotated[float, Field(gt=0)]] = Field(
+        default_factory=list, max_length=50, description="structural modes whose crossings are not fitted"
+    )
+    mode_tolerance: float = Field(default=0.1, ge=0, le=1)
+    detection_snr: float = Field(default=10.0, gt=0, description="peak above the running-median floor")
+    min_runs: int = Field(default=3, ge=2, description="speeds a ridge must be seen at")
+    cluster_tolerance: float = Field(default=0.01, gt=0, le=0.5)
+    line_half_width_bins: int = Field(default=3, ge=1, le=50)
+    h_max: float | None = Field(default=None, gt=0, description="highest harmonic number searched")
+
+
+BuildRequest = Annotated[
+    LinesBuild | SpectrumBuild | StatisticsBuild | WaterfallBuild, Field(discriminator="source")
+]
+
+
+# --- evaluation ------------------------------------------------------------------------------------------
+
+
+class EvaluatedAxis(BaseModel):
+    axis: str
+    unit: str
+    quantity: dict[str, Any] = Field(description="kind, unit, delta_f_hz, band of the values")
+    basis: Literal["bins", "lines"]
+    freq_hz: list[float]
+    value: list[float | None] = Field(
+        description="bins: value per bin (null where undefined); lines: amplitude"
+    )
+    phase_rad: list[float | None] | None = None
+    labels: list[str] = Field(default_factory=list)
+    speed_rad_s: float | None = None
+    source_kind: str
+    conversions: list[str]
+
+
+class SpectrumEvaluation(BaseModel):
+    version_id: uuid.UUID
+    quantity: str
+    speed_rpm: float | None
+    axes: list[EvaluatedAxis]
+
+
+class TimeSeriesAxis(BaseModel):
+    axis: str
+    unit: str
+    fs_hz: float
+    t0_s: float
+    n_samples: int
+    data: list[float]
+    phase_source: str = Field(description="given (the model's phases), random (from phase_seed) or none")
+    phase_seed: int | None
+    phase_rad: list[float] | None
+    speed_rad_s: float | None
+    source_kind: str
+    note: str
+
+
+class TimeSeriesEvaluation(BaseModel):
+    version_id: uuid.UUID
+    fs_hz: float
+    duration_s: float
+    speed_rpm: float | None
+    phase_seed: int | None = Field(description="the seed asked for; each axis i uses phase_seed + i")
+    axes: list[TimeSeriesAxis]
+
+
+# --- variation calculator --------------------------------------------------------------------------------
+
+
+class VariationInput(_Body):
+    freq_hz: list[float] = Field(max_length=200_000)
+    values: list[float] = Field(max_length=200_000)
+    name: str = Field(default="", max_length=200, description="unit or run (serial, run name)")
+
+
+class VariationRequest(_Body):
+    """Combine several units / runs of one axis (table 6.3.5-1) — per bin (same grid) or per line
+    (matched by frequency)."""
+
+    basis: Literal["bins", "lines"]
+    quantity: Literal["psd", "narrowband_rms", "amplitude_0p", "line_0p", "line_rms"]
+    unit: Annotated[str, Field(min_length=1, max_length=32)]
+    delta_f_hz: float | None = Field(
+        default=None, gt=0, description="bin width of narrowband_rms / amplitude_0p"
+    )
+    axis: AxisName = "x"
+    inputs: list[VariationInput] = Field(min_length=1, max_length=200)
+    variation: VariationSpec
+    tolerance_hz: float = Field(default=0.0, ge=0)
+    tolerance_rel: float = Field(default=0.0, ge=0)
+    missing: Literal["skip", "zero"] = "skip"
+
+
+class VariationRead(BaseModel):
+    basis: str
+    family: str = Field(description="worst-case, margin or statistical (table 6.3.5-1)")
+    record: dict[str, Any]
+    quantity: dict[str, Any]
+    freq_hz: list[float]
+    value: list[float | None]
+    mean: list[float | None] | None = None
+    sigma: list[float | None] | None = None
+    n_present: list[int] | None = None
+    unmatched: list[dict[str, Any]] = Field(default_factory=list)

@@ -1,0 +1,205 @@
+"""HTTP routes of the dynamics models.
+
+Instant evaluations (no job, nothing stored): bearing frequencies and the static mass matrix of an
+equipment, whirl frequencies, the Campbell diagram with its crossing speeds and figure, the isolator
+transmissibility (with lines carried through it and the vector sum of several gyros), the cryocooler residual
+force, the stepper waveform and lines, and the evaluation of any representation dict (§6.3 kinds and the
+dynamics models). The fits and maps are jobs (``POST …/jobs`` with ``kind`` ``wheel_fit`` or
+``gyro_validity``); their results are read here.
+"""
+
+from __future__ import annotations
+
+import uuid
+from typing import Annotated, Literal
+
+from fastapi import APIRouter, Query
+from fastapi.responses import FileResponse, Response, StreamingResponse
+
+from dmhub.analyses.results import iter_csv
+from dmhub.core.deps import BlobStoreDep, SessionDep
+from dmhub.core.errors import ProblemError
+from dmhub.equipment.dependencies import ReadableEquipment
+
+from . import schemas, service
+from .dependencies import DynamicsReader, ReadableResult
+
+router = APIRouter(prefix="/projects/{project_id}", tags=["dynamics"])
+
+
+# --- equipment ----------------------------------------------------------------------------------------------
+
+
+@router.get("/equipment/{equipment_id}/dynamics/bearing-frequencies")
+def dynamics_bearing_frequencies(
+    equipment: ReadableEquipment,
+    _access: DynamicsReader,
+    speed_rpm: Annotated[float, Query(description="shaft speed [rpm]; the sign is the sense of rotation")],
+    rotating_ring: Annotated[
+        Literal["inner", "outer"] | None, Query(description="default: the bearing's own setting")
+    ] = None,
+) -> schemas.BearingFrequenciesRead:
+    """Cage, ball spin, ball defect, outer and inner race frequencies of the wheel's bearing at a speed
+    (eqs. 10.1.2-1 … -4), with each line's order h (its multiple of the shaft speed)."""
+    return service.bearing_frequencies(equipment, speed_rpm=speed_rpm, rotating_ring=rotating_ring)
+
+
+@router.get("/equipment/{equipment_id}/dynamics/static-mass-matrix")
+def dynamics_static_mass_matrix(
+    equipment: ReadableEquipment, _access: DynamicsReader
+) -> schemas.StaticMassRead:
+    """The 6×6 static mass matrix about the interface reference point from the equipment's mass, centre of
+    mass and inertia tensor (eq. II.1-38)."""
+    return service.static_mass(equipment)
+
+
+# --- instant evaluations ------------------------------------------------------------------------------------
+
+
+@router.post("/dynamics/whirl")
+def dynamics_whirl(body: schemas.WhirlRequest, _access: DynamicsReader) -> schemas.WhirlRead:
+    """Forward and backward rocking whirl frequencies against speed (eq. V-9), with the identities
+    ω_f·ω_b = k_θ/I_rr and ω_f − ω_b = Ω·I_zz/I_rr."""
+    return service.whirl(body)
+
+
+@router.post("/dynamics/campbell")
+def dynamics_campbell(body: schemas.CampbellRequest, _access: DynamicsReader) -> schemas.CampbellRead:
+    """The Campbell diagram (whirl branches, radial mode and harmonic rays against speed) with the speeds
+    where each ray crosses a branch — closed forms of eqs. V-2/V-21 and the numerical roots on the grid —
+    and its plotly figure."""
+    return service.campbell(body)
+
+
+@router.post("/dynamics/isolator")
+def dynamics_isolator(body: schemas.IsolatorRequest, _access: DynamicsReader) -> schemas.IsolatorRead:
+    """Transmissibility of a spring–mass–damper isolator (eq. 10.2.2.2-5), its true peak and the manual's
+    ω_n·sqrt(1 − 2ζ²); lines (a gyro's spin-rate line) carried through it; the vector-sum bound of several
+    gyros' imbalance forces."""
+    return service.isolator(body)
+
+
+@router.post("/dynamics/cryocooler")
+def dynamics_cryocooler(body: schemas.CryocoolerRequest, _access: DynamicsReader) -> schemas.CryocoolerRead:
+    """Residual axial force of two opposed drive mechanisms with asymmetries (fig. 10.3.1.2-2): the linear
+    closed form and the lines at n·f_drive (harmonics from a quadratic / cubic spring)."""
+    return service.cryocooler(body)
+
+
+@router.post("/dynamics/stepper")
+def dynamics_stepper(body: schemas.StepperRequest, _access: DynamicsReader) -> schemas.StepperRead:
+    """A stepping-motor drive's interface torque from rest (decimated to ``max_points``) and its
+    steady-state lines at multiples of the pulse rate (§10.4)."""
+    return service.stepper(body)
+
+
+@router.post("/dynamics/evaluate")
+def dynamics_evaluate(body: schemas.EvaluateRequest, _access: DynamicsReader) -> schemas.EvaluateRead:
+    """Evaluate a representation dict — any kind of §6.3 or a dynamics model (wheel_analytical_model,
+    isolated_gyro_lines, cryocooler_opposed_pair, stepper_drive) — to lines, a binned spectrum or a time
+    series, without storing anything."""
+    return service.evaluate(body)
+
+
+# --- results ------------------------------------------------------------------------------------------------
+
+
+@router.get("/dynamics/results")
+def dynamics_results_list(
+    access: DynamicsReader,
+    session: SessionDep,
+    response: Response,
+    equipment_id: Annotated[uuid.UUID | None, Query(description="only this equipment's")] = None,
+    kind: Annotated[schemas.DynamicsKind | None, Query(description="only this kind")] = None,
+    limit: Annotated[int, Query(ge=1, le=500)] = 100,
+    offset: Annotated[int, Query(ge=0)] = 0,
+) -> list[schemas.DynamicsResultListItem]:
+    """The project's dynamics results, newest first (a supplier sees only its organisation's); the total
+    count is in the ``X-Total-Count`` header."""
+    items, total = service.list_results(
+        session=session,
+        project_id=access.project.id,
+        organisation_id=access.organisation_scope,
+        equipment_id=equipment_id,
+        kind=kind,
+        limit=limit,
+        offset=offset,
+    )
+    response.headers["X-Total-Count"] = str(total)
+    return [schemas.DynamicsResultListItem.model_validate(r) for r in items]
+
+
+@router.get("/dynamics/results/{dynamics_result_id}")
+def dynamics_results_get(result: ReadableResult, blobs: BlobStoreDep) -> schemas.DynamicsResultRead:
+    """One result: parameters as requested and as used, inputs with their hashes, software version and the
+    summary (values with their units: harmonic tables with C in kg m / kg m² and per Hz², imbalance in
+    kg m / kg m² and g·cm / g·cm², or the E_s map)."""
+    return service.result_read(blobs=blobs, result=result)
+
+
+@router.get(
+    "/dynamics/results/{dynamics_result_id}/data",
+    response_class=Response,
+    responses={200: {"content": {"application/x-hdf5": {}, "text/csv": {}}, "description": "the arrays"}},
+)
+def dynamics_results_data(
+    result: ReadableResult,
+    blobs: BlobStoreDep,
+    format: Annotated[
+        Literal["h5", "csv"], Query(description="HDF5 (the stored blob) or CSV (one table)")
+    ] = "h5",
+    table: Annotated[str | None, Query(description="CSV: which table (default the first)")] = None,
+) -> Response:
+    """The result arrays: the stored HDF5 blob, or one table as CSV with units in the header."""
+    stem = f"{result.kind}-{result.id}"
+    if format == "h5":
+        return FileResponse(
+            service.blob_path(blobs, result),
+            media_type="application/x-hdf5",
+            filename=f"{stem}.h5",
+            headers={"ETag": f'"{result.result_sha256}"'},
+        )
+    data = service.result_data(blobs=blobs, result=result)
+    if table is not None and table not in data.tables:
+        raise ProblemError(
+            422,
+            f"unknown table {table!r}; this result has {', '.join(data.tables)}",
+            errors=[{"loc": ["query", "table"], "msg": f"one of {', '.join(data.tables)}"}],
+        )
+    name = table or next(iter(data.tables))
+    return StreamingResponse(
+        iter_csv(data, name),
+        media_type="text/csv; charset=utf-8",
+        headers={"Content-Disposition": f'attachment; filename="{stem}-{name}.csv"'},
+    )
+
+
+@router.get("/dynamics/results/{dynamics_result_id}/figure")
+def dynamics_results_figure(
+    result: ReadableResult,
+    blobs: BlobStoreDep,
+    component: Annotated[
+        str | None, Query(description="wheel_fit: the component (default the first)")
+    ] = None,
+) -> dict[str, object]:
+    """The plotly figure: the E_s heatmap per β with the validity contour (gyro_validity), or the fitted
+    amplitudes against speed with the C·Ω² curves of one component (wheel_fit)."""
+    try:
+        return service.result_figure(blobs=blobs, result=result, component=component)
+    except ValueError as exc:
+        raise ProblemError(422, str(exc), errors=[{"loc": ["query", "component"], "msg": str(exc)}]) from None
+
+
+@router.get("/dynamics/results/{dynamics_result_id}/lines")
+def dynamics_results_lines(
+    result: ReadableResult,
+    component: Annotated[str, Query(min_length=1, description="the fitted component (Fx … Mz)")],
+    speed_rpm: Annotated[float, Query(description="wheel speed [rpm] (measured or not)")],
+    quantity: Annotated[Literal["line_0p", "line_rms"], Query()] = "line_0p",
+    extrapolate: Annotated[bool, Query(description="allow speeds outside the measured range")] = False,
+) -> schemas.LinesRead:
+    """The fitted harmonic model of a wheel_fit result evaluated at a speed: lines at h_i·Ω/2π of 0-p
+    amplitude C_i·Ω² (the model's phases are unknown)."""
+    return service.fitted_lines(
+        result, component=component, speed_rpm=speed_rpm, quantity=quantity, extrapolate=extrapolate
+    )

@@ -1,0 +1,535 @@
+"""Bodies of the dynamics API: the parameters of the ``wheel_fit`` and ``gyro_validity`` job kinds, the
+instant evaluations and their answers.
+
+Units are in the field names; speeds at the API are in rpm (computed in rad/s), angles of the gyro map in
+degrees (computed in rad), everything else SI. Parameter models forbid unknown fields, so a typo is a 422
+naming it; checks that need stored data (a waterfall of another equipment, an unknown channel) are made by
+the kinds' ``prepare`` with the same ``loc`` (``["body", "params", …]``).
+"""
+
+from __future__ import annotations
+
+import math
+import uuid
+from datetime import datetime
+from typing import Annotated, Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from dmhub.analyses.schemas import PreprocessingParams, SpectralParams
+
+DynamicsKind = Literal["wheel_fit", "gyro_validity"]
+DYNAMICS_KINDS: tuple[str, ...] = ("wheel_fit", "gyro_validity")
+
+ChannelName = Annotated[str, Field(min_length=1, max_length=128)]
+PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+
+
+class _Body(BaseModel):
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+
+
+# --- job parameters -------------------------------------------------------------------------------------
+
+
+class WheelFitParams(PreprocessingParams, SpectralParams):
+    """``wheel_fit``: the empirical harmonic model m(t) = Σ C_i·Ω²·sin(h_i·Ω·t + φ_i) per component and the
+    static / dynamic imbalance from a waterfall of constant-speed runs (App. V, §10.1.2).
+
+    Give ``waterfall_analysis_id`` (a ``waterfall`` analysis of the equipment) or ``run_ids`` (constant-speed
+    runs; the waterfall is then computed in the job with the preprocessing and spectral parameters, which
+    take the defaults of the equipment kind when left out)."""
+
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+
+    waterfall_analysis_id: uuid.UUID | None = Field(default=None, description="a waterfall analysis")
+    run_ids: list[uuid.UUID] | None = Field(
+        default=None, min_length=2, max_length=200, description="constant-speed runs of one equipment"
+    )
+    components: list[ChannelName] | None = Field(
+        default=None,
+        min_length=1,
+        max_length=64,
+        description="channels to fit (default every force / torque channel of the waterfall)",
+    )
+    mode_freq_hz: list[PositiveFloat] = Field(
+        default_factory=list, max_length=50, description="structural modes whose crossings are excluded [Hz]"
+    )
+    mode_tolerance: float = Field(
+        default=0.1, ge=0, lt=1, description="relative half-width of the band excluded around each mode"
+    )
+    detection_snr: float = Field(default=10.0, gt=0, description="peak height over the median floor")
+    line_half_width_bins: int = Field(default=3, ge=1, le=200, description="bins each side of a line")
+    floor_half_width_bins: int = Field(default=25, ge=2, le=5000, description="bins of the floor median")
+    cluster_tolerance: float = Field(default=0.01, gt=0, lt=0.5, description="relative h clustering width")
+    min_runs: int = Field(default=3, ge=2, le=200, description="runs a ridge must be seen in")
+    h_min: float = Field(default=0.1, gt=0, description="lowest harmonic number searched")
+    h_max: float | None = Field(default=None, gt=0, description="highest harmonic number searched")
+    noise_floor_correction: bool = Field(default=True, description="subtract the floor from the band power")
+    static_imbalance_components: list[ChannelName] = Field(
+        default_factory=lambda: ["Fx", "Fy"],
+        max_length=6,
+        description="radial force channels whose 1N lines give U_s (those present are used)",
+    )
+    dynamic_imbalance_components: list[ChannelName] = Field(
+        default_factory=lambda: ["Mx", "My"],
+        max_length=6,
+        description="radial torque channels whose 1N lines give U_d (those present are used)",
+    )
+
+    @model_validator(mode="after")
+    def _one_source(self) -> WheelFitParams:
+        if (self.waterfall_analysis_id is None) == (self.run_ids is None):
+            raise ValueError(
+                "give waterfall_analysis_id (a waterfall analysis) or run_ids (constant-speed runs)"
+            )
+        if self.waterfall_analysis_id is not None:
+            given = [
+                name
+                for name in (*PreprocessingParams.model_fields, *SpectralParams.model_fields)
+                if name != "average" and getattr(self, name) is not None
+            ]
+            if given:
+                raise ValueError(
+                    f"{', '.join(given)} apply to run_ids only: a waterfall analysis has its own processing"
+                )
+        if self.floor_half_width_bins <= self.line_half_width_bins:
+            raise ValueError(
+                f"floor_half_width_bins={self.floor_half_width_bins} must exceed "
+                f"line_half_width_bins={self.line_half_width_bins}"
+            )
+        if self.h_max is not None and self.h_max <= self.h_min:
+            raise ValueError(f"h_max={self.h_max} must be above h_min={self.h_min}")
+        return self
+
+
+class EtgParametersBody(_Body):
+    """Constants of a single-gimbal ETG (TM-568 table 1 when omitted)."""
+
+    rotor_a_nms2: PositiveFloat = Field(description="rotor A about x_r [N m s²]")
+    rotor_b_nms2: PositiveFloat = Field(description="rotor B about y_r [N m s²]")
+    rotor_c_nms2: PositiveFloat = Field(description="rotor C about z_r (spin) [N m s²]")
+    gimbal_a1_nms2: PositiveFloat = Field(description="gimbal A1 [N m s²]")
+    gimbal_b1_nms2: PositiveFloat = Field(description="gimbal B1 [N m s²]")
+    gimbal_c1_nms2: PositiveFloat = Field(description="gimbal C1 [N m s²]")
+    stiffness_x1_nm_per_rad: PositiveFloat = Field(description="hinge stiffness K_x1 [N m/rad]")
+    stiffness_y1_nm_per_rad: PositiveFloat = Field(description="hinge stiffness K_y1 [N m/rad]")
+    damping_x1_nms: float = Field(default=0.0, ge=0, description="hinge damping D_x1 [N m s]")
+    damping_y1_nms: float = Field(default=0.0, ge=0, description="hinge damping D_y1 [N m s]")
+    damping_rotor_case_nms: float = Field(default=0.0, ge=0, description="rotor–case damping D_R [N m s]")
+    drag_torque_nm: float = Field(default=0.0, description="drag torque T_D along the spin axis [N m]")
+
+
+AngleDeg = Annotated[float, Field(ge=-360, le=360, allow_inf_nan=False)]
+
+
+class GyroValidityParams(_Body):
+    """``gyro_validity``: E_s of Craig's linear solution (TM-568 eq. 3.5) over case-vibration amplitude φ₀
+    × frequency f for each axis angle β, against the memo's nonlinear model or the rigorous Lagrangian one.
+    One point is one ``solve_ivp`` simulation of ``duration_s`` (about a second for the memo's 2 s)."""
+
+    equipment_id: uuid.UUID | None = Field(
+        default=None, description="the IRU the map is for (its organisation owns the result)"
+    )
+    reference: Literal["memo", "lagrange"] = Field(default="memo", description="the nonlinear model")
+    start: Literal["inertially_fixed", "at_rest"] = Field(
+        default="inertially_fixed", description="rotor inertially fixed, or at rest relative to the case"
+    )
+    parameters: EtgParametersBody | None = Field(default=None, description="default: TM-568 table 1")
+    amplitudes_deg: list[Annotated[float, Field(gt=0, lt=90, allow_inf_nan=False)]] = Field(
+        min_length=1, max_length=50, description="case-vibration amplitudes φ₀ [deg]"
+    )
+    frequencies_hz: list[PositiveFloat] = Field(
+        min_length=1, max_length=50, description="case-vibration frequencies f [Hz]"
+    )
+    axis_angles_deg: list[AngleDeg] = Field(
+        default_factory=lambda: [0.0, 45.0, 90.0], min_length=1, max_length=8, description="β [deg]"
+    )
+    phase_deg: AngleDeg = Field(default=0.0, description="initial phase of the case vibration [deg]")
+    spin_rpm: float | None = Field(default=None, gt=0, description="spin speed [rpm] (default: tuning speed)")
+    duration_s: float = Field(default=2.0, gt=0, le=20, description="simulated time T (eq. 3.4) [s]")
+    sample_interval_s: float = Field(default=1e-3, gt=0, le=1, description="sampling of E_crms [s]")
+    case_angles: Literal["eq_2_23", "projection", "tilt_vector"] = Field(
+        default="eq_2_23", description="gimbal-to-case angle conversion"
+    )
+    method: Literal["DOP853", "Radau"] = "DOP853"
+    rtol: float = Field(default=1e-10, ge=1e-13, le=1e-4, description="solve_ivp relative tolerance")
+    limit_percent: float = Field(default=1.0, gt=0, description="validity limit on E_s [%] (the memo: 1 %)")
+
+    @model_validator(mode="after")
+    def _grid(self) -> GyroValidityParams:
+        points = len(self.amplitudes_deg) * len(self.frequencies_hz) * len(self.axis_angles_deg)
+        if points > 400:
+            raise ValueError(
+                f"the grid has {points} points (β × φ₀ × f); at most 400 per job — split the map"
+            )
+        if self.sample_interval_s > self.duration_s:
+            raise ValueError(
+                f"sample_interval_s={self.sample_interval_s} exceeds duration_s={self.duration_s}"
+            )
+        count = round(self.duration_s / self.sample_interval_s)
+        if abs(count * self.sample_interval_s - self.duration_s) > 1e-9 * self.duration_s:
+            raise ValueError(
+                f"sample_interval_s={self.sample_interval_s} does not divide duration_s={self.duration_s} "
+                "into whole samples"
+            )
+        for name in ("amplitudes_deg", "frequencies_hz", "axis_angles_deg"):
+            values = getattr(self, name)
+            if len(set(values)) != len(values):
+                raise ValueError(f"{name} repeats a value")
+        return self
+
+
+# --- instant evaluations ----------------------------------------------------------------------------------
+
+
+class WheelStructureBody(_Body):
+    """The App. V structure: radial translation (M, k, c) and rocking (I_rr, I_zz, k_θ, c_θ)."""
+
+    rotor_mass_kg: PositiveFloat = Field(description="rotor mass M_t [kg]")
+    radial_stiffness_n_m: PositiveFloat = Field(description="radial stiffness k [N/m]")
+    radial_damping_n_s_m: float = Field(default=0.0, ge=0, description="radial damping c [N s/m]")
+    i_rr_kg_m2: PositiveFloat = Field(description="transverse inertia I_rr [kg m²]")
+    i_zz_kg_m2: PositiveFloat = Field(description="polar inertia I_zz [kg m²]")
+    rocking_stiffness_n_m_rad: PositiveFloat = Field(description="rocking stiffness k_θ [N m/rad]")
+    rocking_damping_n_m_s_rad: float = Field(default=0.0, ge=0, description="rocking damping c_θ [N m s/rad]")
+
+
+class WhirlRequest(_Body):
+    structure: WheelStructureBody
+    speeds_rpm: list[Annotated[float, Field(ge=0, allow_inf_nan=False)]] = Field(
+        min_length=1, max_length=10000, description="wheel speeds [rpm] (>= 0: forward is the spin sense)"
+    )
+
+
+class WhirlRead(BaseModel):
+    speeds_rpm: list[float]
+    forward_hz: list[float]
+    backward_hz: list[float]
+    rocking_freq_at_rest_hz: float = Field(description="ω₀/2π, ω₀ = sqrt(k_θ/I_rr)")
+    radial_freq_hz: float = Field(description="ω_r/2π, ω_r = sqrt(k/M_t) (eq. V-2)")
+    inertia_ratio: float = Field(description="I_zz/I_rr")
+    product_rad2_s2: list[float] = Field(description="ω_f·ω_b (= k_θ/I_rr)")
+    difference_rad_s: list[float] = Field(description="ω_f − ω_b (= Ω·I_zz/I_rr)")
+    equation: str
+
+
+class CampbellRequest(_Body):
+    structure: WheelStructureBody
+    speed_min_rpm: float = Field(default=0.0, ge=0, description="lowest speed [rpm]")
+    speed_max_rpm: PositiveFloat = Field(description="highest speed [rpm]")
+    n_speeds: int = Field(default=201, ge=2, le=5001, description="speeds on the grid")
+    harmonics: list[PositiveFloat] = Field(
+        default_factory=lambda: [1.0, 2.0, 3.0, 4.0], min_length=1, max_length=50, description="rays h"
+    )
+    figure: bool = Field(default=True, description="also return the plotly figure")
+    speed_unit: Literal["rpm", "rad/s", "Hz"] = Field(default="rpm", description="speed axis of the figure")
+
+    @model_validator(mode="after")
+    def _range(self) -> CampbellRequest:
+        if self.speed_min_rpm >= self.speed_max_rpm:
+            raise ValueError(
+                f"speed_min_rpm={self.speed_min_rpm} must be below speed_max_rpm={self.speed_max_rpm}"
+            )
+        return self
+
+
+class CampbellCrossingRead(BaseModel):
+    h: float
+    branch: Literal["forward", "backward", "radial"]
+    speed_rpm: float = Field(description="closed form (eq. V-21 / V-2) [rpm]")
+    speed_rad_s: float
+    speed_numerical_rpm: float | None = Field(description="root on the grid (brentq); null if not bracketed")
+    freq_hz: float
+    in_range: bool
+    closed_form: str
+
+
+class CampbellRead(BaseModel):
+    speeds_rpm: list[float]
+    forward_hz: list[float]
+    backward_hz: list[float]
+    radial_hz: float
+    harmonics: list[float]
+    rays_hz: list[list[float]]
+    crossings: list[CampbellCrossingRead]
+    figure: dict[str, Any] | None
+
+
+class IsolatorLine(_Body):
+    freq_hz: PositiveFloat
+    amplitude_n: float = Field(ge=0, description="0-p amplitude before the isolator [N]")
+
+
+class GyroSumRequest(_Body):
+    """Gyros with slightly different speeds: the vector-sum bound of their imbalance forces."""
+
+    amplitudes_n: list[Annotated[float, Field(ge=0)]] = Field(min_length=1, max_length=6)
+    spin_axes: list[Annotated[list[float], Field(min_length=3, max_length=3)]] = Field(
+        min_length=1, max_length=6
+    )
+
+    @model_validator(mode="after")
+    def _sizes(self) -> GyroSumRequest:
+        if len(self.amplitudes_n) != len(self.spin_axes):
+            raise ValueError(f"{len(self.amplitudes_n)} amplitudes_n but {len(self.spin_axes)} spin_axes")
+        for axis in self.spin_axes:
+            if not all(math.isfinite(v) for v in axis) or math.hypot(*axis) == 0.0:
+                raise ValueError("every spin axis must be a finite, non-zero vector")
+        return self
+
+
+class IsolatorRequest(_Body):
+    """A spring–mass–damper isolator given by ω_n and ζ, or by m, k, c (eqs. 10.2.2.2-5 … -8)."""
+
+    natural_freq_hz: PositiveFloat | None = None
+    damping_ratio: float | None = Field(default=None, ge=0, lt=1)
+    mass_kg: PositiveFloat | None = None
+    stiffness_n_m: PositiveFloat | None = None
+    damping_n_s_m: float | None = Field(default=None, ge=0)
+    f_min_hz: PositiveFloat = Field(default=1.0, description="lowest frequency of the curve [Hz]")
+    f_max_hz: PositiveFloat = Field(default=1000.0, description="highest frequency of the curve [Hz]")
+    n_points: int = Field(default=400, ge=2, le=20000)
+    spacing: Literal["log", "linear"] = "log"
+    lines: list[IsolatorLine] = Field(
+        default_factory=list, max_length=50, description="lines to carry through"
+    )
+    gyro_sum: GyroSumRequest | None = None
+
+    @model_validator(mode="after")
+    def _one_form(self) -> IsolatorRequest:
+        modal = self.natural_freq_hz is not None or self.damping_ratio is not None
+        physical = (
+            self.mass_kg is not None or self.stiffness_n_m is not None or self.damping_n_s_m is not None
+        )
+        if modal == physical:
+            raise ValueError(
+                "give natural_freq_hz and damping_ratio, or mass_kg, stiffness_n_m and damping_n_s_m"
+            )
+        if modal and (self.natural_freq_hz is None or self.damping_ratio is None):
+            raise ValueError("natural_freq_hz and damping_ratio go together")
+        if physical and (self.mass_kg is None or self.stiffness_n_m is None or self.damping_n_s_m is None):
+            raise ValueError("mass_kg, stiffness_n_m and damping_n_s_m go together")
+        if self.f_min_hz >= self.f_max_hz:
+            raise ValueError(f"f_min_hz={self.f_min_hz} must be below f_max_hz={self.f_max_hz}")
+        return self
+
+
+class CryocoolerRequest(_Body):
+    """Two opposed drive mechanisms m_e ẍ + c_e ẋ + k_e x = F sin ωt split by the asymmetries (§10.3)."""
+
+    axis: ChannelName = "Fz"
+    drive_freq_hz: PositiveFloat
+    mass_kg: PositiveFloat
+    damping_n_s_m: float = Field(ge=0)
+    stiffness_n_m: PositiveFloat
+    force_amplitude_n: float = Field(ge=0)
+    delta_mass_kg: float = 0.0
+    delta_damping_n_s_m: float = 0.0
+    delta_stiffness_n_m: float = 0.0
+    delta_force_n: float = 0.0
+    delta_phase_rad: float = 0.0
+    quadratic_stiffness_n_m2: float = 0.0
+    cubic_stiffness_n_m3: float = 0.0
+    n_harmonics: int = Field(default=1, ge=1, le=50)
+    method: Literal["harmonic_balance", "time_integration"] = "harmonic_balance"
+
+
+class StepperRequest(_Body):
+    """A pulse train through a spring–damper gear (§10.4): the torque waveform and its lines."""
+
+    axis: ChannelName = "Mz"
+    pulse_rate_hz: PositiveFloat
+    pulse_width_s: PositiveFloat
+    motor_model: Literal["magnetic_spring", "torque_pulse", "torque_doublet"]
+    motor_inertia_kg_m2: PositiveFloat
+    load_inertia_kg_m2: PositiveFloat
+    gear_stiffness_n_m_rad: PositiveFloat
+    gear_damping_n_m_s_rad: float = Field(ge=0)
+    gear_ratio: PositiveFloat = 1.0
+    motor_damping_n_m_s_rad: float = Field(default=0.0, ge=0)
+    load_damping_n_m_s_rad: float = Field(default=0.0, ge=0)
+    direction: Literal["cw", "ccw"] = "cw"
+    step_angle_rad: float = Field(default=0.0, ge=0, description="motor-side step angle [rad]")
+    energized_stiffness_n_m_rad: float = Field(default=0.0, ge=0)
+    detent_stiffness_n_m_rad: float = Field(default=0.0, ge=0)
+    pulse_torque_n_m: float = Field(default=0.0, ge=0)
+    settle_s: float = Field(default=5.0, ge=0, le=600)
+    record_periods: int = Field(default=4, ge=1, le=1000)
+    oversampling: int = Field(default=32, ge=4, le=1024)
+    fs_hz: PositiveFloat = Field(default=3000.0, description="sampling of the waveform [Hz]")
+    duration_s: PositiveFloat = Field(default=1.0, le=600, description="waveform length from rest [s]")
+    f_max_hz: PositiveFloat = Field(default=250.0, description="highest line [Hz]")
+    max_points: int = Field(default=4000, ge=16, le=200000, description="waveform points returned")
+
+    def representation_fields(self) -> dict[str, Any]:
+        return self.model_dump(exclude={"fs_hz", "duration_s", "f_max_hz", "max_points"})
+
+
+class EvaluateRequest(_Body):
+    """Evaluate any representation dict (§6.3 kinds and the dynamics models) without storing it."""
+
+    representation: dict[str, Any] = Field(description="a representation's to_dict() (with its kind)")
+    output: Literal["lines", "spectrum", "time_series"] = "lines"
+    speed_rpm: float | None = Field(default=None, description="for speed-dependent models [rpm]")
+    quantity: Literal["line_0p", "line_rms", "psd", "narrowband_rms"] | None = Field(
+        default=None,
+        description="lines: line_0p (default) / line_rms; spectrum: narrowband_rms (default) / psd",
+    )
+    f_max_hz: PositiveFloat | None = Field(default=None, description="lines: highest line (where needed)")
+    f_min_hz: float = Field(default=0.0, ge=0, description="spectrum: first bin centre [Hz]")
+    delta_f_hz: PositiveFloat | None = Field(default=None, description="spectrum: bin width Δf [Hz]")
+    n_bins: int = Field(default=1000, ge=1, le=200000, description="spectrum: number of bins")
+    fs_hz: PositiveFloat | None = Field(default=None, description="time series: sampling [Hz]")
+    duration_s: PositiveFloat | None = Field(default=None, description="time series: length [s]")
+    phase_seed: int | None = Field(default=None, description="time series: seed of random phases")
+    max_points: int = Field(default=4000, ge=16, le=200000, description="time series: points returned")
+
+
+# --- answers ------------------------------------------------------------------------------------------------
+
+
+class LineRead(BaseModel):
+    freq_hz: float
+    amplitude: float
+    phase_rad: float | None
+    label: str | None
+
+
+class LinesRead(BaseModel):
+    axis: str
+    quantity: str = Field(description="line_0p or line_rms")
+    unit: str = Field(description="e.g. 'N 0-p', 'N m rms'")
+    speed_rpm: float | None
+    dc_value: float
+    lines: list[LineRead]
+    source_kind: str
+
+
+class SeriesRead(BaseModel):
+    axis: str
+    unit: str
+    fs_hz: float
+    n_samples: int
+    time_s: list[float] = Field(description="kept sample times (min/max envelope when decimated)")
+    value: list[float]
+    decimated: bool
+    phase_source: str
+    phase_seed: int | None
+    note: str
+
+
+class SpectrumRead(BaseModel):
+    axis: str
+    quantity: str
+    unit: str
+    delta_f_hz: float | None
+    freq_hz: list[float]
+    value: list[float | None] = Field(description="null where the representation does not define it")
+    speed_rpm: float | None
+    source_kind: str
+
+
+class BearingLineRead(BaseModel):
+    name: str
+    freq_hz: float
+    order: float = Field(description="multiple h of the shaft speed")
+
+
+class BearingFrequenciesRead(BaseModel):
+    equipment_id: uuid.UUID
+    speed_rpm: float
+    shaft_hz: float
+    rotating_ring: Literal["inner", "outer"]
+    gamma: float = Field(description="γ = D_w cos α / D_pw")
+    ball_diameter_m: float
+    pitch_diameter_m: float
+    contact_angle_deg: float
+    ball_count: int
+    lines: list[BearingLineRead]
+    equations: list[str]
+
+
+class StaticMassRead(BaseModel):
+    equipment_id: uuid.UUID
+    matrix: list[list[float]] = Field(
+        description="6×6 M_S: [Fx Fy Fz Tx Ty Tz] = M_S [a_x a_y a_z α_x α_y α_z]"
+    )
+    row_units: list[str]
+    column_units: list[str]
+    mass_kg: float
+    centre_of_mass_m: list[float]
+    inertia_about_reference_kg_m2: list[list[float]]
+    inertia_about_centre_of_mass_kg_m2: list[list[float]]
+    equation: str
+
+
+class IsolatorRead(BaseModel):
+    natural_freq_hz: float
+    damping_ratio: float
+    peak_freq_hz: float = Field(description="maximum of |T|")
+    peak_transmissibility: float
+    displacement_peak_freq_hz: float | None = Field(description="the manual's ω_n sqrt(1 − 2ζ²)")
+    mass_kg: float | None
+    stiffness_n_m: float | None
+    damping_n_s_m: float | None
+    freq_hz: list[float]
+    transmissibility: list[float]
+    phase_deg: list[float]
+    lines: list[dict[str, float]]
+    gyro_sum: dict[str, Any] | None
+    equation: str
+
+
+class CryocoolerRead(BaseModel):
+    closed_form: dict[str, float] = Field(
+        description="linear residual at the drive frequency (fig. 10.3.1.2-2)"
+    )
+    lines: LinesRead
+    representation: dict[str, Any]
+
+
+class StepperRead(BaseModel):
+    waveform: SeriesRead
+    lines: LinesRead
+    gear_torsion_freq_hz: float
+    representation: dict[str, Any]
+
+
+class EvaluateRead(BaseModel):
+    kind: str
+    lines: LinesRead | None = None
+    spectrum: SpectrumRead | None = None
+    time_series: SeriesRead | None = None
+
+
+# --- results ------------------------------------------------------------------------------------------------
+
+
+class InputRead(BaseModel):
+    kind: str
+    id: uuid.UUID
+    sha256: str
+
+
+class DynamicsResultListItem(BaseModel):
+    model_config = ConfigDict(from_attributes=True)
+
+    id: uuid.UUID
+    project_id: uuid.UUID
+    equipment_id: uuid.UUID | None
+    organisation_id: uuid.UUID | None
+    kind: DynamicsKind
+    job_id: uuid.UUID | None
+    result_sha256: str = Field(description="SHA-256 of the HDF5 result blob")
+    result_size_bytes: int
+    software_version: str
+    created_at: datetime
+
+
+class DynamicsResultRead(DynamicsResultListItem):
+    params: dict[str, Any] = Field(description="the parameters as requested (validated)")
+    resolved: dict[str, Any] = Field(description="the parameters actually used")
+    inputs: list[InputRead] = Field(description="what was read, with the SHA-256 of its blob")
+    summary: dict[str, Any] = Field(description="small results, values with their units")
+    tables: dict[str, list[str]] = Field(description="array tables of the result (data?table=…)")

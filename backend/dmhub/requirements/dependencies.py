@@ -1,0 +1,61 @@
+"""Requirement permissions (reviewers own requirements: ``requirement:write``; every member reads them) and
+the visibility of ``{requirement_set_id}``: a set is visible to the members of its project."""
+
+from __future__ import annotations
+
+import uuid
+from typing import Annotated
+
+from fastapi import Depends
+from sqlalchemy.orm import Session
+
+from dmhub.auth.permissions import ProjectAccess, path_object, require
+from dmhub.auth.principal import Principal
+from dmhub.auth.roles import Permission
+from dmhub.core.deps import SessionDep
+from dmhub.core.errors import NotFound
+from dmhub.requirements.models import RequirementSet
+
+RequirementReader = Annotated[ProjectAccess, Depends(require(Permission.REQUIREMENT_READ))]
+RequirementWriter = Annotated[ProjectAccess, Depends(require(Permission.REQUIREMENT_WRITE))]
+
+
+def visible_requirement_set(
+    session: Session, requirement_set_id: uuid.UUID, access: ProjectAccess | None
+) -> RequirementSet | None:
+    if access is None:
+        return None
+    found = session.get(RequirementSet, requirement_set_id)
+    if found is None or found.project_id != access.project.id:
+        return None
+    return found
+
+
+@path_object("requirement_set_id")
+def _requirement_set_visible(
+    session: Session, requirement_set_id: uuid.UUID, _principal: Principal, access: ProjectAccess | None
+) -> bool:
+    return visible_requirement_set(session, requirement_set_id, access) is not None
+
+
+def _get(session: Session, requirement_set_id: uuid.UUID, access: ProjectAccess) -> RequirementSet:
+    found = visible_requirement_set(session, requirement_set_id, access)
+    if found is None:
+        raise NotFound("requirement set")
+    return found
+
+
+def readable_requirement_set(
+    requirement_set_id: uuid.UUID, access: RequirementReader, session: SessionDep
+) -> RequirementSet:
+    return _get(session, requirement_set_id, access)
+
+
+def editable_requirement_set(
+    requirement_set_id: uuid.UUID, access: RequirementWriter, session: SessionDep
+) -> RequirementSet:
+    return _get(session, requirement_set_id, access)
+
+
+ReadableRequirementSet = Annotated[RequirementSet, Depends(readable_requirement_set)]
+EditableRequirementSet = Annotated[RequirementSet, Depends(editable_requirement_set)]

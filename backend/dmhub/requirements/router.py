@@ -1,0 +1,108 @@
+"""HTTP routes of requirement sets: reviewers create and edit them, every member reads them and evaluates
+their envelopes on a grid (saved sets, or lines being edited)."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter, Query, Response
+
+from dmhub.audit import service as audit
+from dmhub.core.deps import SessionDep
+from dmhub.disturbance_models.schemas import RequirementItem
+from dmhub.requirements import service
+from dmhub.requirements.dependencies import (
+    EditableRequirementSet,
+    ReadableRequirementSet,
+    RequirementReader,
+    RequirementWriter,
+)
+from dmhub.requirements.schemas import (
+    EnvelopeEvaluation,
+    EnvelopePreview,
+    GridSpec,
+    RequirementSetCreate,
+    RequirementSetRead,
+    RequirementSetUpdate,
+)
+from dmhub.science.envelope import EnvelopeLine
+
+router = APIRouter(prefix="/projects/{project_id}", tags=["requirements"])
+
+
+@router.get("/requirement-sets")
+def requirements_list(
+    access: RequirementReader,
+    session: SessionDep,
+    item: Annotated[RequirementItem | None, Query(description="only this requirement item")] = None,
+) -> list[RequirementSetRead]:
+    return [
+        service.read(r) for r in service.list_sets(session=session, project_id=access.project.id, item=item)
+    ]
+
+
+@router.post("/requirement-sets", status_code=201)
+def requirements_create(
+    body: RequirementSetCreate, access: RequirementWriter, session: SessionDep
+) -> RequirementSetRead:
+    """A requirement set: envelope lines per axis for one requirement item. Each line, axis and segment
+    is checked (a bad one answers 422 naming ``["body", "lines", i, "axes", j, "segments", k, field]``)."""
+    row = service.create(
+        session=session, project_id=access.project.id, data=body, actor_id=access.principal.user.id
+    )
+    audit.record(
+        session,
+        access.principal,
+        "requirement_set.created",
+        row,
+        details={"name": row.name, "item": row.item},
+    )
+    return service.read(row)
+
+
+@router.post("/envelopes/evaluate")
+def requirements_preview(body: EnvelopePreview, _access: RequirementReader) -> EnvelopeEvaluation:
+    """Envelope values of lines being edited (not saved) on a grid, with their vertices and joins, for the
+    editor's live plot."""
+    lines = service.parse_lines(body.lines)
+    return service.evaluate(lines, body, where="body")
+
+
+@router.get("/requirement-sets/{requirement_set_id}")
+def requirements_get(row: ReadableRequirementSet) -> RequirementSetRead:
+    return service.read(row)
+
+
+@router.get("/requirement-sets/{requirement_set_id}/envelope")
+def requirements_envelope(
+    row: ReadableRequirementSet, grid: Annotated[GridSpec, Query()]
+) -> EnvelopeEvaluation:
+    """The set's envelopes on a grid: ``n_points`` log- or linearly spaced in [f_min_hz, f_max_hz] (default
+    the band), or the bins k·Δf with ``delta_f_hz``; null outside the band."""
+    return service.evaluate([EnvelopeLine.from_dict(d) for d in row.lines], grid)
+
+
+@router.patch("/requirement-sets/{requirement_set_id}")
+def requirements_update(
+    body: RequirementSetUpdate, row: EditableRequirementSet, access: RequirementWriter, session: SessionDep
+) -> RequirementSetRead:
+    """Edit a set. Compliance results keep the snapshot of the requirement they were judged against."""
+    row = service.update(session=session, row=row, data=body)
+    audit.record(
+        session,
+        access.principal,
+        "requirement_set.updated",
+        row,
+        details={"fields": sorted(body.model_fields_set)},
+    )
+    return service.read(row)
+
+
+@router.delete("/requirement-sets/{requirement_set_id}", status_code=204)
+def requirements_delete(
+    row: EditableRequirementSet, access: RequirementWriter, session: SessionDep
+) -> Response:
+    audit.record(session, access.principal, "requirement_set.deleted", row, details={"name": row.name})
+    session.delete(row)
+    session.flush()
+    return Response(status_code=204)
