@@ -88,7 +88,12 @@ def test_sigkill_of_a_celery_worker_mid_job(
     partial = []
 
     def check(j: dict[str, Any]) -> bool:
-        if j["status"] != "succeeded" and (j["result"] is not None or _rows(app, job_id)):
+        # Rows first, then the status read after them: the rows and 'succeeded' are committed together,
+        # so rows seen before a later 'not succeeded' would be a half-visible result.
+        rows_seen = _rows(app, job_id)
+        status_after = a.get(f"/api/v1/projects/{demo.project_id}/jobs/{job_id}").json()["status"]
+        half_visible = rows_seen and status_after != "succeeded"
+        if (j["status"] != "succeeded" and j["result"] is not None) or half_visible:
             partial.append(j)
         return j["status"] in ("succeeded", "failed", "cancelled")
 

@@ -103,7 +103,12 @@ def test_sigkill_of_dmhub_serve_mid_job(
         seen_partial = []
 
         def check(j: dict[str, Any]) -> bool:
-            if j["status"] != "succeeded" and (j["result"] is not None or _rows(app, killed)):
+            # Rows first, then the status read after them: the rows and 'succeeded' are committed together,
+            # so rows seen before a later 'not succeeded' would be a half-visible result.
+            rows_seen = _rows(app, killed)
+            status_after = a.get(f"/api/v1/projects/{demo.project_id}/jobs/{killed}").json()["status"]
+            half_visible = rows_seen and status_after != "succeeded"
+            if (j["status"] != "succeeded" and j["result"] is not None) or half_visible:
                 seen_partial.append(j)
             return j["status"] in ("succeeded", "failed", "cancelled")
 
