@@ -155,4 +155,44 @@ SAMPLES = {
         }
     ),
     "dynamics_evaluate": _evaluate,
+    # the measurements' matrix recording: 12 noise channels Fx1 … Fz4 at 200 Hz (2 s)
+    "dynamics_loss_torque": _json(
+        {"tach_channel": "Fx1", "pulses_per_rev": 1, "i_zz_kg_m2": 0.02, "band_hz": None}
+    ),
+    "dynamics_zero_crossing": _json(
+        {"torque_channel": "Fx1", "speed_channel": "Fx2", "speed_unit": "rad/s", "window_rad_s": 10.0}
+    ),
+    "dynamics_isolator_identify": _json(
+        {
+            "freq_hz": [20.0, 40.0, 55.0, 60.0, 65.0, 80.0, 120.0],
+            "transmissibility": [1.12, 1.9, 4.0, 5.1, 4.1, 1.6, 0.36],
+        }
+    ),
+    "dynamics_coupled_response": _json(
+        {
+            "freq_hz": [10.0],
+            "structure_dynamic_mass": {"re": [[[40.0]]]},
+            "source_dynamic_mass": {"re": [[[8.0]]]},
+            "blocked_force": {"re": [[1.0]]},
+            "dof_per_source": 1,
+        }
+    ),
+    "dynamics_coupled_response_hdf5": lambda w, p: {
+        "params": {"filename": "coupled.h5", "dof_per_source": 1},
+        "content": _coupled_h5(),
+    },
 }
+
+
+def _coupled_h5() -> bytes:
+    import io
+
+    import h5py
+
+    buf = io.BytesIO()
+    with h5py.File(buf, "w") as f:
+        f["freq_hz"] = np.array([10.0])
+        f["structure_dynamic_mass"] = np.array([[[40.0 + 1.0j]]])
+        f["source_dynamic_mass"] = np.array([[[8.0]]])
+        f["blocked_force"] = np.array([[1.0]])
+    return buf.getvalue()

@@ -13,13 +13,17 @@ from __future__ import annotations
 import uuid
 from typing import Annotated, Literal
 
-from fastapi import APIRouter, Query
+from fastapi import APIRouter, Depends, Query, Request
+from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import FileResponse, Response, StreamingResponse
 
 from dmhub.analyses.results import iter_csv
-from dmhub.core.deps import BlobStoreDep, SessionDep
-from dmhub.core.errors import ProblemError
+from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
+from dmhub.core.errors import NotFound, ProblemError
 from dmhub.equipment.dependencies import ReadableEquipment
+from dmhub.equipment.models import Equipment
+from dmhub.measurements.dependencies import visible_recording, visible_run
+from dmhub.measurements.models import Recording
 
 from . import schemas, service
 from .dependencies import DynamicsReader, ReadableResult
@@ -203,3 +207,104 @@ def dynamics_results_lines(
     return service.fitted_lines(
         result, component=component, speed_rpm=speed_rpm, quantity=quantity, extrapolate=extrapolate
     )
+
+
+# --- recordings: loss torque and zero crossing --------------------------------------------------------------
+# ``{recording_id}``'s visibility check is the measurements' one (a supplier sees its own organisation's).
+
+
+def _readable_recording(
+    recording_id: uuid.UUID, access: DynamicsReader, session: SessionDep
+) -> tuple[Recording, Equipment]:
+    recording = visible_recording(session, recording_id, access)
+    found = None if recording is None else visible_run(session, recording.run_id, access)
+    if recording is None or found is None:
+        raise NotFound("recording")
+    return recording, found[2]
+
+
+DynamicsRecording = Annotated[tuple[Recording, Equipment], Depends(_readable_recording)]
+
+
+@router.post("/recordings/{recording_id}/dynamics/loss-torque")
+def dynamics_loss_torque(
+    body: schemas.LossTorqueRequest, found: DynamicsRecording, blobs: BlobStoreDep
+) -> schemas.LossTorqueRead:
+    """Loss-torque variation from a tachometer channel (§10.1.3.3): per-revolution periods → speed →
+    ΔT = I_zz·dω/dt, band-pass filtered; max − min, rms and the 0-p amplitude spectrum (decimated), in N m.
+    I_zz defaults to the wheel's ``rotor_izz_kgm2``."""
+    recording, equipment = found
+    return service.loss_torque(blobs=blobs, recording=recording, equipment=equipment, body=body)
+
+
+@router.post("/recordings/{recording_id}/dynamics/zero-crossing")
+def dynamics_zero_crossing(
+    body: schemas.ZeroCrossingRequest, found: DynamicsRecording, blobs: BlobStoreDep
+) -> schemas.ZeroCrossingRead:
+    """Zero-crossing friction step (mean after − before) and ripple max − min of a torque channel around the
+    first sign change of a speed channel (§10.1.3.4, fig. 10.1.3.4-2)."""
+    return service.zero_crossing(blobs=blobs, recording=found[0], body=body)
+
+
+# --- isolator identification, coupled response --------------------------------------------------------------
+
+
+@router.post("/dynamics/isolator/identify")
+def dynamics_isolator_identify(
+    body: schemas.IsolatorIdentifyRequest, _access: DynamicsReader
+) -> schemas.IsolatorIdentifyRead:
+    """ω_n and ζ of a spring–mass–damper isolator from a measured |T| or complex FRF (§10.2.2.2): the
+    half-power estimate or a least-squares fit of eq. 10.2.2.2-5, with the fitted curve at ``freq_hz``."""
+    return service.isolator_identify(body)
+
+
+@router.post("/dynamics/coupled-response")
+def dynamics_coupled_response(
+    body: schemas.CoupledResponseRequest, _access: DynamicsReader
+) -> schemas.CoupledResponseRead:
+    """The coupled analysis of N sources on a structure (eqs. 6.4-1, I.4-1) per frequency: interface force
+    F₂ = ˢM(ˢM + ᴰM)⁻¹ᴰW, interface acceleration A₂ and, when ˢG is given, A₁ = ˢG·A₂. Complex arrays are
+    given as ``re`` / ``im``; for large inputs upload an HDF5 file to ``…/coupled-response/hdf5``."""
+    return service.coupled_response(body)
+
+
+@router.post(
+    "/dynamics/coupled-response/hdf5",
+    openapi_extra={
+        "requestBody": {
+            "content": {"application/x-hdf5": {"schema": {"type": "string", "format": "binary"}}},
+            "description": service.COUPLED_LAYOUT,
+        }
+    },
+)
+async def dynamics_coupled_response_hdf5(
+    request: Request,
+    _access: DynamicsReader,
+    blobs: BlobStoreDep,
+    settings: SettingsDep,
+    filename: Annotated[str, Query(min_length=1, max_length=1000, description="the file's name")],
+    dof_per_source: Annotated[int, Query(ge=1, le=6, description="interface DOF of one source")] = 6,
+) -> schemas.CoupledResponseRead:
+    """The coupled analysis (eqs. 6.4-1, I.4-1) from an HDF5 file sent as the raw body: datasets
+    ``freq_hz`` (n_freq,), ``structure_dynamic_mass`` (n_freq, n, n), ``source_dynamic_mass`` (n_freq, n, n)
+    or per-source blocks (N, n_freq, d, d), ``blocked_force`` (n_freq, n), optional ``structure_transfer``
+    (n_freq, M, n); complex datasets native complex or real. Nothing is stored."""
+    fh, staging = blobs.temporary_file()
+    fh.close()
+    try:
+        received = 0
+        with open(staging, "wb") as out:
+            async for chunk in request.stream():
+                received += len(chunk)
+                if received > settings.max_upload_bytes:
+                    raise ProblemError(
+                        413,
+                        f"{filename}: more than {settings.max_upload_bytes} bytes",
+                        slug="ingest/too-large",
+                    )
+                out.write(chunk)
+        return await run_in_threadpool(
+            service.coupled_response_hdf5, str(staging), filename=filename, dof_per_source=dof_per_source
+        )
+    finally:
+        staging.unlink(missing_ok=True)

@@ -533,3 +533,182 @@ class DynamicsResultRead(DynamicsResultListItem):
     inputs: list[InputRead] = Field(description="what was read, with the SHA-256 of its blob")
     summary: dict[str, Any] = Field(description="small results, values with their units")
     tables: dict[str, list[str]] = Field(description="array tables of the result (data?table=…)")
+
+
+# --- recordings: loss torque and zero crossing (§10.1.3.3, §10.1.3.4) ------------------------------------
+
+
+class LossTorqueRequest(_Body):
+    """Loss-torque variation ΔT = I_zz·dω/dt from a tachometer channel of the recording (§10.1.3.3)."""
+
+    tach_channel: ChannelName = Field(description="the tachometer pulse channel")
+    pulses_per_rev: int = Field(ge=1, le=100000, description="tachometer pulses per revolution P")
+    threshold: float | None = Field(
+        default=None, description="crossing level in the channel's stored unit (default midway min–max)"
+    )
+    i_zz_kg_m2: PositiveFloat | None = Field(
+        default=None, description="rotor polar inertia [kg m²] (default: the wheel's rotor_izz_kgm2)"
+    )
+    band_hz: list[PositiveFloat] | None = Field(
+        default_factory=lambda: [0.1, 10.0],
+        min_length=2,
+        max_length=2,
+        description="pass band [low, high] [Hz]; null keeps the unfiltered derivative (mean removed)",
+    )
+    filter_order: int = Field(default=4, ge=1, le=12, description="Butterworth order of the band-pass")
+    resample_hz: PositiveFloat | None = Field(
+        default=None, description="uniform grid of ω [Hz] (default the mean revolution rate)"
+    )
+    edge_trim_s: float = Field(default=0.0, ge=0, allow_inf_nan=False, description="trimmed at each end [s]")
+    max_points: int = Field(default=4000, ge=16, le=200000, description="points of the series and spectrum")
+
+
+class DecimatedRead(BaseModel):
+    x: list[float] = Field(description="abscissa (time [s] or frequency [Hz]; min/max envelope if decimated)")
+    value: list[float]
+    n_points: int = Field(description="points before decimation")
+    decimated: bool
+
+
+class LossTorqueRead(BaseModel):
+    recording_id: uuid.UUID
+    tach_channel: str
+    n_pulses: int
+    pulses_per_rev: int
+    i_zz_kg_m2: float
+    i_zz_source: Literal["body", "equipment"]
+    band_hz: list[float] | None
+    filter_order: int
+    edge_trim_s: float
+    fs_hz: float = Field(description="sampling of the resampled speed and torque [Hz]")
+    mean_speed_rad_s: float
+    mean_speed_rpm: float
+    max_minus_min_n_m: float = Field(description="max − min of ΔT over the trimmed record [N m]")
+    rms_n_m: float = Field(description="rms of ΔT over the trimmed record [N m]")
+    torque_n_m: DecimatedRead = Field(description="ΔT against time [s]")
+    speed_rad_s: DecimatedRead = Field(description="ω against time [s]")
+    spectrum_n_m: DecimatedRead = Field(description="0-p amplitude of ΔT against frequency [Hz]")
+    amplitude_kind: str
+    unit: str = "N m"
+    equation: str
+
+
+class ZeroCrossingRequest(_Body):
+    """Zero-crossing friction step and ripple from a torque channel and a speed channel (§10.1.3.4)."""
+
+    torque_channel: ChannelName = Field(description="the torque-ripple-meter channel [N m]")
+    speed_channel: ChannelName = Field(description="the wheel-speed channel")
+    speed_unit: Literal["rad/s", "rpm"] | None = Field(
+        default=None,
+        description="unit of the speed channel's stored values; default rad/s for a speed channel "
+        "(speeds are stored in rad/s at ingest), required for any other channel",
+    )
+    window_rad_s: PositiveFloat = Field(description="|Ω| up to which samples count on each side [rad/s]")
+    exclude_rad_s: float = Field(
+        default=0.0, ge=0, allow_inf_nan=False, description="|Ω| up to which samples are left out [rad/s]"
+    )
+    lowpass_hz: PositiveFloat | None = Field(default=None, description="zero-phase low-pass first [Hz]")
+    filter_order: int = Field(default=4, ge=1, le=12)
+
+
+class ZeroCrossingRead(BaseModel):
+    recording_id: uuid.UUID
+    torque_channel: str
+    torque_unit: str
+    speed_channel: str
+    speed_unit: Literal["rad/s", "rpm"]
+    crossing_time_s: float = Field(description="from the first sample of the recording [s]")
+    step_n_m: float = Field(description="mean torque after − before the crossing [N m]")
+    torque_before_n_m: float
+    torque_after_n_m: float
+    ripple_before_p_p_n_m: float
+    ripple_after_p_p_n_m: float
+    max_minus_min_n_m: float = Field(description="max − min over both sides of the window [N m]")
+    window_rad_s: float
+    exclude_rad_s: float
+    lowpass_hz: float | None
+    fs_hz: float
+
+
+# --- isolator identification, coupled response ---------------------------------------------------------
+
+
+class IsolatorIdentifyRequest(_Body):
+    """A measured transmissibility |T| or a complex FRF (re/im) → ω_n, ζ (§10.2.2.2)."""
+
+    freq_hz: list[Annotated[float, Field(ge=0, allow_inf_nan=False)]] = Field(
+        min_length=5, max_length=200000, description="increasing frequencies [Hz]"
+    )
+    transmissibility: list[Annotated[float, Field(allow_inf_nan=False)]] | None = Field(
+        default=None, max_length=200000, description="|T| at freq_hz (give this or frf_re and frf_im)"
+    )
+    frf_re: list[Annotated[float, Field(allow_inf_nan=False)]] | None = Field(
+        default=None, max_length=200000, description="Re T(jω) at freq_hz"
+    )
+    frf_im: list[Annotated[float, Field(allow_inf_nan=False)]] | None = Field(
+        default=None, max_length=200000, description="Im T(jω) at freq_hz"
+    )
+    method: Literal["least_squares", "half_power"] = "least_squares"
+
+
+class IsolatorIdentifyRead(BaseModel):
+    natural_freq_hz: float
+    damping_ratio: float
+    peak_freq_hz: float
+    peak_transmissibility: float
+    method: Literal["least_squares", "half_power"]
+    kind: Literal["magnitude", "complex"]
+    relative_rms_residual: float = Field(description="rms of log|T| (magnitude) or |ΔT|/|T| (complex)")
+    half_power_natural_freq_hz: float
+    half_power_damping_ratio: float
+    n_points: int
+    freq_hz: list[float]
+    fitted_transmissibility: list[float] = Field(description="|T| of the fitted model at freq_hz")
+    fitted_phase_deg: list[float]
+    equation: str
+
+
+class ComplexMatrices(_Body):
+    """Complex (n_freq, rows, cols) arrays as real and imaginary parts (im omitted: real)."""
+
+    re: list[list[list[float]]]
+    im: list[list[list[float]]] | None = None
+
+
+class ComplexVectors(_Body):
+    """Complex (n_freq, n) arrays as real and imaginary parts (im omitted: real)."""
+
+    re: list[list[float]]
+    im: list[list[float]] | None = None
+
+
+class CoupledResponseRequest(_Body):
+    """N sources on a structure at the interface (eqs. 6.4-1, I.4-1), per frequency; n = dof_per_source·N."""
+
+    freq_hz: list[Annotated[float, Field(ge=0, allow_inf_nan=False)]] = Field(min_length=1, max_length=20000)
+    structure_dynamic_mass: ComplexMatrices = Field(description="ˢM (n_freq, n, n) [kg, kg m, kg m²]")
+    source_dynamic_mass: ComplexMatrices = Field(description="ᴰM (n_freq, n, n), block diagonal")
+    blocked_force: ComplexVectors = Field(description="ᴰW (n_freq, n) [N, N m]")
+    structure_transfer: ComplexMatrices | None = Field(
+        default=None, description="ˢG (n_freq, M, n): interface → evaluation-point accelerations"
+    )
+    dof_per_source: int = Field(default=6, ge=1, le=6, description="interface DOF of one source")
+
+
+class ComplexRead(BaseModel):
+    re: list[list[float]]
+    im: list[list[float]]
+    abs: list[list[float]]
+
+
+class CoupledResponseRead(BaseModel):
+    freq_hz: list[float]
+    n_sources: int
+    n_interface_dof: int
+    n_evaluation_dof: int | None
+    interface_force: ComplexRead = Field(description="F₂ = ˢM(ˢM + ᴰM)⁻¹ᴰW (n_freq, n) [N, N m]")
+    interface_acceleration: ComplexRead = Field(description="A₂ = (ˢM + ᴰM)⁻¹ᴰW (n_freq, n) [m/s², rad/s²]")
+    evaluation_acceleration: ComplexRead | None = Field(
+        description="A₁ = ˢG·A₂ (n_freq, M) [m/s², rad/s²], when ˢG is given"
+    )
+    equations: list[str]

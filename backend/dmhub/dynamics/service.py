@@ -644,3 +644,403 @@ def result_figure(*, blobs: BlobStore, result: DynamicsResult, component: str | 
 
 def summary_json(value: Any) -> Any:
     return jsonable(value)
+
+
+# --- recordings: loss torque and zero crossing -----------------------------------------------------------
+
+LOSS_TORQUE_EQUATION = (
+    "T_k = t_{k+P} − t_k, ω_k = 2π/T_k (per revolution, §10.1.3.3); ΔT = I_zz·dω/dt, band-pass filtered"
+)
+#: Largest array (elements) the coupled response answers with in one request.
+MAX_COUPLED_ELEMENTS = 5_000_000
+
+
+def _channel(info: Any, name: str, field: str) -> None:
+    if name not in info.channels:
+        raise problem_at(
+            ["body", field],
+            f"{field}={name!r} is not a channel of the recording ({', '.join(info.channels)})",
+        )
+
+
+def _decimated(values: Any, fs: float, x0: float, max_points: int) -> schemas.DecimatedRead:
+    arr = np.asarray(values, dtype=np.float64)
+    dec = decimate_series(arr, fs, t0_s=x0, max_points=max_points)
+    return schemas.DecimatedRead(
+        x=_list(dec.time_s), value=_list(dec.value), n_points=int(arr.size), decimated=dec.decimated
+    )
+
+
+def loss_torque(
+    *, blobs: BlobStore, recording: Any, equipment: Equipment, body: schemas.LossTorqueRequest
+) -> schemas.LossTorqueRead:
+    """ΔT = I_zz·dω/dt from the tach channel of a recording (:func:`sci_wheel.loss_torque_from_tach`)."""
+    from dmhub.analyses.inputs import read_channels, recording_info, tach_pulse_times
+
+    info = recording_info(recording)
+    _channel(info, body.tach_channel, "tach_channel")
+    source = "body"
+    inertia = body.i_zz_kg_m2
+    if inertia is None:
+        props = equipment.properties_si or {}
+        value = props.get("rotor_izz_kgm2") if props.get("kind") == "wheel" else None
+        if not isinstance(value, int | float) or value <= 0:
+            raise problem_at(
+                ["body", "i_zz_kg_m2"],
+                f"i_zz_kg_m2 is required: equipment {equipment.name!r} has no rotor_izz_kgm2 (a wheel's)",
+            )
+        inertia, source = float(value), "equipment"
+    x = read_channels(blobs, info, [body.tach_channel])[0]
+    pulses = tach_pulse_times(x, info.fs_hz, body.threshold)
+    band = None if body.band_hz is None else (float(body.band_hz[0]), float(body.band_hz[1]))
+    known = ["pulse_times_s", "pulses_per_rev", "i_zz_kg_m2", "band_hz", "filter_order", "resample_hz"]
+    try:
+        result = sci_wheel.loss_torque_from_tach(
+            pulses,
+            pulses_per_rev=body.pulses_per_rev,
+            i_zz_kg_m2=inertia,
+            band_hz=band,
+            filter_order=body.filter_order,
+            resample_hz=body.resample_hz,
+            edge_trim_s=body.edge_trim_s,
+        )
+    except ValueError as exc:
+        message = str(exc)
+        if message.startswith("pulse_times_s"):
+            raise problem_at(
+                ["body", "tach_channel"],
+                f"{body.tach_channel!r} gives {pulses.size} pulses at threshold "
+                f"{'midway' if body.threshold is None else body.threshold}: {message}",
+            ) from None
+        if message.startswith("record too short") or message.startswith("edge_trim_s"):
+            raise problem_at(
+                ["body", "edge_trim_s" if "edge_trim_s" in message else "tach_channel"], message
+            ) from None
+        raise science_problem(exc, ["body"], known) from None
+    torque = result.torque_n_m
+    spectrum_df = float(result.freq_hz[1] - result.freq_hz[0]) if result.freq_hz.size > 1 else 1.0
+    return schemas.LossTorqueRead(
+        recording_id=recording.id,
+        tach_channel=body.tach_channel,
+        n_pulses=int(pulses.size),
+        pulses_per_rev=result.pulses_per_rev,
+        i_zz_kg_m2=result.i_zz_kg_m2,
+        i_zz_source=source,  # type: ignore[arg-type]
+        band_hz=None if result.band_hz is None else list(result.band_hz),
+        filter_order=result.filter_order,
+        edge_trim_s=result.edge_trim_s,
+        fs_hz=result.fs_hz,
+        mean_speed_rad_s=result.mean_speed_rad_s,
+        mean_speed_rpm=rad_s_to_rpm(result.mean_speed_rad_s),
+        max_minus_min_n_m=result.max_minus_min_n_m,
+        rms_n_m=float(np.sqrt(np.mean(torque**2))),
+        torque_n_m=_decimated(torque, result.fs_hz, float(result.time_s[0]), body.max_points),
+        speed_rad_s=_decimated(result.speed_rad_s, result.fs_hz, float(result.time_s[0]), body.max_points),
+        spectrum_n_m=_decimated(result.amplitude_n_m, 1.0 / spectrum_df, 0.0, body.max_points),
+        amplitude_kind=result.amplitude_kind,
+        equation=LOSS_TORQUE_EQUATION,
+    )
+
+
+def zero_crossing(
+    *, blobs: BlobStore, recording: Any, body: schemas.ZeroCrossingRequest
+) -> schemas.ZeroCrossingRead:
+    """Zero-crossing step and ripple of a recording (:func:`sci_wheel.zero_crossing_torque`)."""
+    from dmhub.analyses.inputs import read_channels, recording_info
+
+    info = recording_info(recording)
+    _channel(info, body.torque_channel, "torque_channel")
+    _channel(info, body.speed_channel, "speed_channel")
+    is_speed = info.quantity_of(body.speed_channel) == "speed"
+    unit = body.speed_unit
+    if is_speed:
+        if unit == "rpm":
+            raise problem_at(
+                ["body", "speed_unit"],
+                f"speed_unit='rpm': {body.speed_channel!r} is a speed channel, stored in rad/s at ingest; "
+                "leave speed_unit out or give rad/s",
+            )
+        unit = "rad/s"
+    elif unit is None:
+        raise problem_at(
+            ["body", "speed_unit"],
+            f"speed_unit is required: {body.speed_channel!r} is not a speed channel "
+            f"(its quantity is {info.quantity_of(body.speed_channel)!r}); give rad/s or rpm",
+        )
+    data = read_channels(blobs, info, [body.torque_channel, body.speed_channel])
+    speed = data[1] * (RPM_TO_RAD_S if unit == "rpm" else 1.0)
+    try:
+        result = sci_wheel.zero_crossing_torque(
+            data[0],
+            speed,
+            info.fs_hz,
+            window_rad_s=body.window_rad_s,
+            exclude_rad_s=body.exclude_rad_s,
+            lowpass_hz=body.lowpass_hz,
+            filter_order=body.filter_order,
+        )
+    except ValueError as exc:
+        message = str(exc)
+        if message.startswith("speed_rad_s"):
+            raise problem_at(["body", "speed_channel"], f"{body.speed_channel!r}: {message}") from None
+        raise science_problem(exc, ["body"], ["window_rad_s", "exclude_rad_s", "lowpass_hz"]) from None
+    return schemas.ZeroCrossingRead(
+        recording_id=recording.id,
+        torque_channel=body.torque_channel,
+        torque_unit=info.unit_of(body.torque_channel),
+        speed_channel=body.speed_channel,
+        speed_unit=unit,
+        crossing_time_s=result.crossing_time_s,
+        step_n_m=result.step_n_m,
+        torque_before_n_m=result.torque_before_n_m,
+        torque_after_n_m=result.torque_after_n_m,
+        ripple_before_p_p_n_m=result.ripple_before_p_p_n_m,
+        ripple_after_p_p_n_m=result.ripple_after_p_p_n_m,
+        max_minus_min_n_m=result.max_minus_min_n_m,
+        window_rad_s=result.window_rad_s,
+        exclude_rad_s=result.exclude_rad_s,
+        lowpass_hz=result.lowpass_hz,
+        fs_hz=result.fs_hz,
+    )
+
+
+# --- isolator identification -----------------------------------------------------------------------------
+
+
+def isolator_identify(body: schemas.IsolatorIdentifyRequest) -> schemas.IsolatorIdentifyRead:
+    n = len(body.freq_hz)
+    complex_given = body.frf_re is not None or body.frf_im is not None
+    if (body.transmissibility is not None) == complex_given:
+        raise problem_at(["body", "transmissibility"], "give transmissibility (|T|), or frf_re and frf_im")
+    for name in ("transmissibility", "frf_re", "frf_im"):
+        values = getattr(body, name)
+        if complex_given and name != "transmissibility" and values is None:
+            raise problem_at(["body", name], f"{name} is required with the other part of the FRF")
+        if values is not None and len(values) != n:
+            raise problem_at(["body", name], f"{name} has {len(values)} values but freq_hz has {n}")
+    freq = np.asarray(body.freq_hz, dtype=np.float64)
+    if complex_given:
+        response: Any = np.asarray(body.frf_re) + 1j * np.asarray(body.frf_im)
+        kind, field = "complex", "frf_re"
+    else:
+        response, kind, field = (
+            np.asarray(body.transmissibility, dtype=np.float64),
+            "magnitude",
+            "transmissibility",
+        )
+    try:
+        fit = sci_isolator.identify_isolator(freq, response, kind=kind, method=body.method)  # type: ignore[arg-type]
+    except ValueError as exc:
+        name = "freq_hz" if str(exc).startswith("freq_hz") else field
+        raise problem_at(["body", name], str(exc)) from None
+    curve = sci_isolator.transmissibility_complex(
+        freq, natural_freq_hz=fit.natural_freq_hz, damping_ratio=fit.damping_ratio
+    )
+    return schemas.IsolatorIdentifyRead(
+        natural_freq_hz=fit.natural_freq_hz,
+        damping_ratio=fit.damping_ratio,
+        peak_freq_hz=fit.peak_freq_hz,
+        peak_transmissibility=fit.peak_transmissibility,
+        method=fit.method,  # type: ignore[arg-type]
+        kind=fit.kind,  # type: ignore[arg-type]
+        relative_rms_residual=fit.relative_rms_residual,
+        half_power_natural_freq_hz=fit.half_power_natural_freq_hz,
+        half_power_damping_ratio=fit.half_power_damping_ratio,
+        n_points=fit.n_points,
+        freq_hz=_list(freq),
+        fitted_transmissibility=_list(np.abs(curve)),
+        fitted_phase_deg=_list(np.degrees(np.angle(curve))),
+        equation=ISOLATOR_EQUATION,
+    )
+
+
+# --- coupled response ------------------------------------------------------------------------------------
+
+COUPLED_EQUATIONS = [
+    "A₂ = (ˢM + ᴰM)⁻¹ᴰW, F₂ = ˢM·A₂ = ˢM(ˢM + ᴰM)⁻¹ᴰW (eq. I.4-1)",
+    "A₁ = ˢG·A₂ (eq. 6.4-1 / I.3-7)",
+]
+
+COUPLED_LAYOUT = """HDF5 layout of a coupled-response input (n_freq frequencies, N sources, n = dof_per_source·N
+interface DOF, M evaluation DOF; complex datasets are native complex (h5py complex128) or real):
+
+- ``freq_hz`` (n_freq,) float [Hz]
+- ``structure_dynamic_mass`` (n_freq, n, n) complex ˢM [kg, kg m, kg m²]
+- ``source_dynamic_mass`` (n_freq, n, n) complex ᴰM (block diagonal), or (N, n_freq, d, d) the per-source
+  blocks (d = dof_per_source), assembled block-diagonally
+- ``blocked_force`` (n_freq, n) complex ᴰW [N, N m]
+- ``structure_transfer`` (n_freq, M, n) complex ˢG, optional (then A₁ is answered)"""
+
+
+def _complex_read(values: Any) -> schemas.ComplexRead:
+    arr = np.asarray(values, dtype=np.complex128)
+    return schemas.ComplexRead(
+        re=[_list(r) for r in arr.real], im=[_list(r) for r in arr.imag], abs=[_list(r) for r in np.abs(arr)]
+    )
+
+
+def _complex_body(value: Any, name: str, ndim: int) -> Any:
+    try:
+        re = np.asarray(value.re, dtype=np.float64)
+        im = None if value.im is None else np.asarray(value.im, dtype=np.float64)
+    except ValueError:
+        raise problem_at(
+            ["body", name], f"{name}.re/im are ragged: every row must have the same length"
+        ) from None
+    if re.ndim != ndim:
+        raise problem_at(["body", name], f"{name}.re has shape {re.shape}: expected {ndim} dimensions")
+    if im is not None and im.shape != re.shape:
+        raise problem_at(["body", name], f"{name}.im has shape {im.shape} but {name}.re has {re.shape}")
+    return re + 0j if im is None else re + 1j * im
+
+
+def coupled_response_arrays(
+    freq: Any,
+    sm: Any,
+    dm: Any,
+    w: Any,
+    g: Any | None,
+    *,
+    dof_per_source: int,
+) -> schemas.CoupledResponseRead:
+    """Check the shapes (a 422 naming the dataset) and evaluate :func:`sci_mass.coupled_response`."""
+    freq = np.asarray(freq)
+    if freq.ndim != 1 or freq.size < 1:
+        raise problem_at(["body", "freq_hz"], f"freq_hz has shape {freq.shape}: expected (n_freq,)")
+    if not np.isrealobj(freq) or not np.all(np.isfinite(freq)):
+        raise problem_at(["body", "freq_hz"], "freq_hz must be real and finite")
+    nf = freq.size
+    sm = np.asarray(sm)
+    if sm.ndim != 3 or sm.shape[0] != nf or sm.shape[1] != sm.shape[2]:
+        raise problem_at(
+            ["body", "structure_dynamic_mass"],
+            f"structure_dynamic_mass has shape {sm.shape}, expected ({nf}, n, n) for {nf} frequencies",
+        )
+    n = sm.shape[1]
+    if n % dof_per_source:
+        raise problem_at(
+            ["body", "structure_dynamic_mass"],
+            f"structure_dynamic_mass: interface size n={n} is not a multiple of dof_per_source={dof_per_source}",
+        )
+    dm = np.asarray(dm)
+    if dm.ndim == 4:
+        d = dof_per_source
+        if dm.shape[1:] != (nf, d, d) or dm.shape[0] * d != n:
+            raise problem_at(
+                ["body", "source_dynamic_mass"],
+                f"source_dynamic_mass blocks have shape {dm.shape}, expected ({n // d}, {nf}, {d}, {d})",
+            )
+        dm = sci_mass.block_diagonal(list(dm), nf)
+    elif dm.shape != sm.shape:
+        raise problem_at(
+            ["body", "source_dynamic_mass"],
+            f"source_dynamic_mass has shape {dm.shape}, expected {sm.shape} (like structure_dynamic_mass)",
+        )
+    w = np.asarray(w)
+    if w.shape != (nf, n):
+        raise problem_at(
+            ["body", "blocked_force"], f"blocked_force has shape {w.shape}, expected ({nf}, {n})"
+        )
+    if g is not None:
+        g = np.asarray(g)
+        if g.ndim != 3 or g.shape[0] != nf or g.shape[2] != n:
+            raise problem_at(
+                ["body", "structure_transfer"],
+                f"structure_transfer has shape {g.shape}, expected ({nf}, M, {n})",
+            )
+    total = sm.size + dm.size + w.size + (0 if g is None else g.size)
+    if total > MAX_COUPLED_ELEMENTS:
+        raise problem_at(["body"], f"the input has {total} complex values; at most {MAX_COUPLED_ELEMENTS}")
+    for name, arr in (
+        ("structure_dynamic_mass", sm),
+        ("source_dynamic_mass", dm),
+        ("blocked_force", w),
+        ("structure_transfer", g),
+    ):
+        if arr is not None and not np.all(np.isfinite(arr)):
+            raise problem_at(["body", name], f"{name} has non-finite values")
+    try:
+        result = sci_mass.coupled_response(
+            freq.astype(np.float64),
+            structure_dynamic_mass=sm,
+            source_dynamic_mass=dm,
+            blocked_force=w,
+            structure_transfer=g,
+            dof_per_source=dof_per_source,
+        )
+    except np.linalg.LinAlgError as exc:
+        raise problem_at(
+            ["body", "source_dynamic_mass"], f"ˢM + ᴰM is singular at some frequency ({exc})"
+        ) from None
+    return schemas.CoupledResponseRead(
+        freq_hz=_list(result.freq_hz),
+        n_sources=result.n_sources,
+        n_interface_dof=n,
+        n_evaluation_dof=None if g is None else int(g.shape[1]),
+        interface_force=_complex_read(result.interface_force),
+        interface_acceleration=_complex_read(result.interface_acceleration),
+        evaluation_acceleration=None
+        if result.evaluation_acceleration is None
+        else _complex_read(result.evaluation_acceleration),
+        equations=COUPLED_EQUATIONS,
+    )
+
+
+def coupled_response(body: schemas.CoupledResponseRequest) -> schemas.CoupledResponseRead:
+    g = (
+        None
+        if body.structure_transfer is None
+        else _complex_body(body.structure_transfer, "structure_transfer", 3)
+    )
+    return coupled_response_arrays(
+        np.asarray(body.freq_hz, dtype=np.float64),
+        _complex_body(body.structure_dynamic_mass, "structure_dynamic_mass", 3),
+        _complex_body(body.source_dynamic_mass, "source_dynamic_mass", 3),
+        _complex_body(body.blocked_force, "blocked_force", 2),
+        g,
+        dof_per_source=body.dof_per_source,
+    )
+
+
+def coupled_response_hdf5(path: str, *, filename: str, dof_per_source: int) -> schemas.CoupledResponseRead:
+    """The coupled response from an uploaded HDF5 file (layout: :data:`COUPLED_LAYOUT`)."""
+    import h5py
+
+    try:
+        f = h5py.File(path, "r")
+    except OSError as exc:
+        raise problem_at(["body"], f"{filename}: not an HDF5 file ({exc})") from None
+    with f:
+        arrays: dict[str, Any] = {}
+        for name in (
+            "freq_hz",
+            "structure_dynamic_mass",
+            "source_dynamic_mass",
+            "blocked_force",
+            "structure_transfer",
+        ):
+            if name not in f:
+                if name == "structure_transfer":
+                    arrays[name] = None
+                    continue
+                raise problem_at(["body", name], f"{filename}: dataset {name!r} is missing")
+            ds = f[name]
+            if not isinstance(ds, h5py.Dataset) or ds.dtype.kind not in "fiuc":
+                raise problem_at(["body", name], f"{filename}: {name!r} is not a numeric dataset")
+            if ds.size > MAX_COUPLED_ELEMENTS:
+                raise problem_at(
+                    ["body", name], f"{name} has {ds.size} values; at most {MAX_COUPLED_ELEMENTS}"
+                )
+            arrays[name] = ds[()]
+    if np.iscomplexobj(arrays["freq_hz"]):
+        raise problem_at(["body", "freq_hz"], "freq_hz must be real")
+    return coupled_response_arrays(
+        np.asarray(arrays["freq_hz"], dtype=np.float64),
+        np.asarray(arrays["structure_dynamic_mass"], dtype=np.complex128),
+        np.asarray(arrays["source_dynamic_mass"], dtype=np.complex128),
+        np.asarray(arrays["blocked_force"], dtype=np.complex128),
+        None
+        if arrays["structure_transfer"] is None
+        else np.asarray(arrays["structure_transfer"], np.complex128),
+        dof_per_source=dof_per_source,
+    )
