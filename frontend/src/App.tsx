@@ -15,6 +15,9 @@ import { RunPage } from "./views/RunPage";
 import { RecordingPage } from "./views/RecordingPage";
 import { TokensPage } from "./views/TokensPage";
 import { AuditPage } from "./views/AuditPage";
+import { AnalysePage } from "./views/analysis/AnalysePage";
+import { WaterfallFormPage } from "./views/analysis/WaterfallFormPage";
+import { AnalysisPage } from "./views/analysis/AnalysisPage";
 import { Loading } from "./views/common";
 
 export function App() {
@@ -111,6 +114,12 @@ function RouteView({ route }: { route: Route }) {
       return <RecordingPage key={route.recordingId} projectId={route.projectId} recordingId={route.recordingId} />;
     case "audit":
       return <AuditPage key={route.projectId} projectId={route.projectId} />;
+    case "analyse":
+      return <AnalysePage key={route.runId} projectId={route.projectId} runId={route.runId} />;
+    case "waterfallForm":
+      return <WaterfallFormPage key={route.campaignId} projectId={route.projectId} campaignId={route.campaignId} />;
+    case "analysis":
+      return <AnalysisPage key={route.analysisId} projectId={route.projectId} analysisId={route.analysisId} />;
     case "tokens":
       return <TokensPage />;
     case "notFound":

@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import type { MeRead } from "./api/types";
-import { canReadAudit, canWriteMeasurements, membershipIn } from "./permissions";
+import { canReadAudit, canRunAnalysis, canWriteMeasurements, membershipIn } from "./permissions";
 
 const me = (role: MeRead["memberships"][number]["role"], extra: Partial<MeRead> = {}): MeRead => ({
   id: "u",
@@ -20,6 +20,15 @@ describe("what the interface offers", () => {
     expect(canWriteMeasurements(me("supplier"), "p", "org-b")).toBe(false);
     expect(canWriteMeasurements(me("supplier"), "other-project")).toBe(false);
     for (const role of ["reviewer", "viewer", "admin"] as const) expect(canWriteMeasurements(me(role), "p")).toBe(false);
+  });
+
+  it("lets suppliers (own organisation) and reviewers start analyses", () => {
+    expect(canRunAnalysis(me("supplier"), "p", "org-a")).toBe(true);
+    expect(canRunAnalysis(me("supplier"), "p", "org-b")).toBe(false);
+    expect(canRunAnalysis(me("reviewer"), "p", "org-b")).toBe(true);
+    expect(canRunAnalysis(me("viewer"), "p")).toBe(false);
+    expect(canRunAnalysis(me("admin"), "p")).toBe(false);
+    expect(canRunAnalysis(me("reviewer"), "other-project")).toBe(false);
   });
 
   it("shows the audit log to reviewers, admins and site administrators", () => {

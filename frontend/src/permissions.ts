@@ -24,3 +24,14 @@ export function canReadAudit(me: MeRead | null, projectId: string): boolean {
   const role = membershipIn(me, projectId)?.role;
   return role === "reviewer" || role === "admin";
 }
+
+/**
+ * Analyses run as jobs: a supplier on its own organisation's equipment, and reviewers (who re-run a
+ * supplier's analysis to check it); viewers and admins only read results.
+ */
+export function canRunAnalysis(me: MeRead | null, projectId: string, organisationId?: string): boolean {
+  const m = membershipIn(me, projectId);
+  if (!m) return false;
+  if (m.role === "reviewer") return true;
+  return m.role === "supplier" && (organisationId === undefined || m.organisation_id === organisationId);
+}

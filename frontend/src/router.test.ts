@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { parseRoute, routePath, routeProject, type Route } from "./router";
+import { parseRoute, routePath, routeProject, withQuery, type Route } from "./router";
 
 describe("routes", () => {
   const cases: [string, Route][] = [
@@ -9,6 +9,9 @@ describe("routes", () => {
     ["/projects/p1/runs/r1", { name: "run", projectId: "p1", runId: "r1" }],
     ["/projects/p1/recordings/x1", { name: "recording", projectId: "p1", recordingId: "x1" }],
     ["/projects/p1/audit", { name: "audit", projectId: "p1" }],
+    ["/projects/p1/runs/r1/analyse", { name: "analyse", projectId: "p1", runId: "r1" }],
+    ["/projects/p1/campaigns/c1/waterfall", { name: "waterfallForm", projectId: "p1", campaignId: "c1" }],
+    ["/projects/p1/analyses/a1", { name: "analysis", projectId: "p1", analysisId: "a1" }],
     ["/tokens", { name: "tokens" }],
     ["/sign-in", { name: "signin" }],
   ];
@@ -22,6 +25,12 @@ describe("routes", () => {
   it("accept a trailing slash and decode ids", () => {
     expect(parseRoute("/projects/a%20b/")).toEqual({ name: "project", projectId: "a b" });
     expect(routePath({ name: "project", projectId: "a b" })).toBe("/projects/a%20b");
+  });
+
+  it("add a query, leaving out empty values", () => {
+    expect(withQuery("/projects/p/runs/r/analyse", { kind: "lines", recording: null, from: "" })).toBe("/projects/p/runs/r/analyse?kind=lines");
+    expect(withQuery("/a", {})).toBe("/a");
+    expect(withQuery("/a", { lines: "x y" })).toBe("/a?lines=x+y");
   });
 
   it("name unknown paths", () => {

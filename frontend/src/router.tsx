@@ -11,6 +11,9 @@ export type Route =
   | { name: "run"; projectId: string; runId: string }
   | { name: "recording"; projectId: string; recordingId: string }
   | { name: "audit"; projectId: string }
+  | { name: "analyse"; projectId: string; runId: string }
+  | { name: "waterfallForm"; projectId: string; campaignId: string }
+  | { name: "analysis"; projectId: string; analysisId: string }
   | { name: "tokens" }
   | { name: "signin" }
   | { name: "notFound"; path: string };
@@ -24,6 +27,9 @@ const PATTERNS: [RegExp, (m: string[]) => Route][] = [
   [new RegExp(`^/projects/${ID}/runs/${ID}/?$`), (m) => ({ name: "run", projectId: m[1], runId: m[2] })],
   [new RegExp(`^/projects/${ID}/recordings/${ID}/?$`), (m) => ({ name: "recording", projectId: m[1], recordingId: m[2] })],
   [new RegExp(`^/projects/${ID}/audit/?$`), (m) => ({ name: "audit", projectId: m[1] })],
+  [new RegExp(`^/projects/${ID}/runs/${ID}/analyse/?$`), (m) => ({ name: "analyse", projectId: m[1], runId: m[2] })],
+  [new RegExp(`^/projects/${ID}/campaigns/${ID}/waterfall/?$`), (m) => ({ name: "waterfallForm", projectId: m[1], campaignId: m[2] })],
+  [new RegExp(`^/projects/${ID}/analyses/${ID}/?$`), (m) => ({ name: "analysis", projectId: m[1], analysisId: m[2] })],
   [/^\/tokens\/?$/, () => ({ name: "tokens" })],
   [/^\/sign-in\/?$/, () => ({ name: "signin" })],
 ];
@@ -52,6 +58,12 @@ export function routePath(route: Route): string {
       return `/projects/${enc(route.projectId)}/recordings/${enc(route.recordingId)}`;
     case "audit":
       return `/projects/${enc(route.projectId)}/audit`;
+    case "analyse":
+      return `/projects/${enc(route.projectId)}/runs/${enc(route.runId)}/analyse`;
+    case "waterfallForm":
+      return `/projects/${enc(route.projectId)}/campaigns/${enc(route.campaignId)}/waterfall`;
+    case "analysis":
+      return `/projects/${enc(route.projectId)}/analyses/${enc(route.analysisId)}`;
     case "tokens":
       return "/tokens";
     case "signin":
@@ -74,6 +86,29 @@ export function navigate(to: string, options: { replace?: boolean } = {}): void 
   else window.history.pushState(null, "", to);
   window.dispatchEvent(new Event(CHANGE));
   window.scrollTo?.(0, 0);
+}
+
+/** A path with a query: ``withQuery("/a", {kind: "lines", x: null})`` → ``/a?kind=lines``. */
+export function withQuery(path: string, query: Record<string, string | null | undefined>): string {
+  const q = new URLSearchParams();
+  for (const [k, v] of Object.entries(query)) if (v !== null && v !== undefined && v !== "") q.set(k, v);
+  const s = q.toString();
+  return s ? `${path}?${s}` : path;
+}
+
+/** The current query string's parameters; re-renders when navigation changes them. */
+export function useSearchParams(): URLSearchParams {
+  const [search, setSearch] = useState(() => window.location.search);
+  useEffect(() => {
+    const update = () => setSearch(window.location.search);
+    window.addEventListener("popstate", update);
+    window.addEventListener(CHANGE, update);
+    return () => {
+      window.removeEventListener("popstate", update);
+      window.removeEventListener(CHANGE, update);
+    };
+  }, []);
+  return new URLSearchParams(search);
 }
 
 /** The current path; re-renders on navigation and on the browser's back/forward. */

@@ -1285,6 +1285,115 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/projects/{project_id}/recordings/{recording_id}/dynamics/loss-torque": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Dynamics Loss Torque
+         * @description Loss-torque variation from a tachometer channel (§10.1.3.3): per-revolution periods → speed →
+         *     ΔT = I_zz·dω/dt, band-pass filtered; max − min, rms and the 0-p amplitude spectrum (decimated), in N m.
+         *     I_zz defaults to the wheel's ``rotor_izz_kgm2``.
+         */
+        post: operations["dynamics_loss_torque"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/recordings/{recording_id}/dynamics/zero-crossing": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Dynamics Zero Crossing
+         * @description Zero-crossing friction step (mean after − before) and ripple max − min of a torque channel around the
+         *     first sign change of a speed channel (§10.1.3.4, fig. 10.1.3.4-2).
+         */
+        post: operations["dynamics_zero_crossing"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/dynamics/isolator/identify": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Dynamics Isolator Identify
+         * @description ω_n and ζ of a spring–mass–damper isolator from a measured |T| or complex FRF (§10.2.2.2): the
+         *     half-power estimate or a least-squares fit of eq. 10.2.2.2-5, with the fitted curve at ``freq_hz``.
+         */
+        post: operations["dynamics_isolator_identify"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/dynamics/coupled-response": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Dynamics Coupled Response
+         * @description The coupled analysis of N sources on a structure (eqs. 6.4-1, I.4-1) per frequency: interface force
+         *     F₂ = ˢM(ˢM + ᴰM)⁻¹ᴰW, interface acceleration A₂ and, when ˢG is given, A₁ = ˢG·A₂. Complex arrays are
+         *     given as ``re`` / ``im``; for large inputs upload an HDF5 file to ``…/coupled-response/hdf5``.
+         */
+        post: operations["dynamics_coupled_response"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/dynamics/coupled-response/hdf5": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Dynamics Coupled Response Hdf5
+         * @description The coupled analysis (eqs. 6.4-1, I.4-1) from an HDF5 file sent as the raw body: datasets
+         *     ``freq_hz`` (n_freq,), ``structure_dynamic_mass`` (n_freq, n, n), ``source_dynamic_mass`` (n_freq, n, n)
+         *     or per-source blocks (N, n_freq, d, d), ``blocked_force`` (n_freq, n), optional ``structure_transfer``
+         *     (n_freq, M, n); complex datasets native complex or real. Nothing is stored.
+         */
+        post: operations["dynamics_coupled_response_hdf5"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/projects/{project_id}/models": {
         parameters: {
             query?: never;
@@ -2308,6 +2417,35 @@ export interface components {
              */
             gain: number;
         };
+        /**
+         * ComplexMatrices
+         * @description Complex (n_freq, rows, cols) arrays as real and imaginary parts (im omitted: real).
+         */
+        ComplexMatrices: {
+            /** Re */
+            re: number[][][];
+            /** Im */
+            im?: number[][][] | null;
+        };
+        /** ComplexRead */
+        ComplexRead: {
+            /** Re */
+            re: number[][];
+            /** Im */
+            im: number[][];
+            /** Abs */
+            abs: number[][];
+        };
+        /**
+         * ComplexVectors
+         * @description Complex (n_freq, n) arrays as real and imaginary parts (im omitted: real).
+         */
+        ComplexVectors: {
+            /** Re */
+            re: number[][];
+            /** Im */
+            im?: number[][] | null;
+        };
         /** ComplianceListItem */
         ComplianceListItem: {
             /**
@@ -2488,6 +2626,47 @@ export interface components {
              */
             notes: string;
         };
+        /** CoupledResponseRead */
+        CoupledResponseRead: {
+            /** Freq Hz */
+            freq_hz: number[];
+            /** N Sources */
+            n_sources: number;
+            /** N Interface Dof */
+            n_interface_dof: number;
+            /** N Evaluation Dof */
+            n_evaluation_dof: number | null;
+            /** @description F₂ = ˢM(ˢM + ᴰM)⁻¹ᴰW (n_freq, n) [N, N m] */
+            interface_force: components["schemas"]["ComplexRead"];
+            /** @description A₂ = (ˢM + ᴰM)⁻¹ᴰW (n_freq, n) [m/s², rad/s²] */
+            interface_acceleration: components["schemas"]["ComplexRead"];
+            /** @description A₁ = ˢG·A₂ (n_freq, M) [m/s², rad/s²], when ˢG is given */
+            evaluation_acceleration: components["schemas"]["ComplexRead"] | null;
+            /** Equations */
+            equations: string[];
+        };
+        /**
+         * CoupledResponseRequest
+         * @description N sources on a structure at the interface (eqs. 6.4-1, I.4-1), per frequency; n = dof_per_source·N.
+         */
+        CoupledResponseRequest: {
+            /** Freq Hz */
+            freq_hz: number[];
+            /** @description ˢM (n_freq, n, n) [kg, kg m, kg m²] */
+            structure_dynamic_mass: components["schemas"]["ComplexMatrices"];
+            /** @description ᴰM (n_freq, n, n), block diagonal */
+            source_dynamic_mass: components["schemas"]["ComplexMatrices"];
+            /** @description ᴰW (n_freq, n) [N, N m] */
+            blocked_force: components["schemas"]["ComplexVectors"];
+            /** @description ˢG (n_freq, M, n): interface → evaluation-point accelerations */
+            structure_transfer?: components["schemas"]["ComplexMatrices"] | null;
+            /**
+             * Dof Per Source
+             * @description interface DOF of one source
+             * @default 6
+             */
+            dof_per_source: number;
+        };
         /** CryocoolerProperties */
         CryocoolerProperties: {
             /**
@@ -2591,6 +2770,23 @@ export interface components {
              * @enum {string}
              */
             method: "harmonic_balance" | "time_integration";
+        };
+        /** DecimatedRead */
+        DecimatedRead: {
+            /**
+             * X
+             * @description abscissa (time [s] or frequency [Hz]; min/max envelope if decimated)
+             */
+            x: number[];
+            /** Value */
+            value: number[];
+            /**
+             * N Points
+             * @description points before decimation
+             */
+            n_points: number;
+            /** Decimated */
+            decimated: boolean;
         };
         /** DesignRead */
         DesignRead: {
@@ -3233,6 +3429,81 @@ export interface components {
             /** Damping Ratio */
             damping_ratio: number;
         };
+        /** IsolatorIdentifyRead */
+        IsolatorIdentifyRead: {
+            /** Natural Freq Hz */
+            natural_freq_hz: number;
+            /** Damping Ratio */
+            damping_ratio: number;
+            /** Peak Freq Hz */
+            peak_freq_hz: number;
+            /** Peak Transmissibility */
+            peak_transmissibility: number;
+            /**
+             * Method
+             * @enum {string}
+             */
+            method: "least_squares" | "half_power";
+            /**
+             * Kind
+             * @enum {string}
+             */
+            kind: "magnitude" | "complex";
+            /**
+             * Relative Rms Residual
+             * @description rms of log|T| (magnitude) or |ΔT|/|T| (complex)
+             */
+            relative_rms_residual: number;
+            /** Half Power Natural Freq Hz */
+            half_power_natural_freq_hz: number;
+            /** Half Power Damping Ratio */
+            half_power_damping_ratio: number;
+            /** N Points */
+            n_points: number;
+            /** Freq Hz */
+            freq_hz: number[];
+            /**
+             * Fitted Transmissibility
+             * @description |T| of the fitted model at freq_hz
+             */
+            fitted_transmissibility: number[];
+            /** Fitted Phase Deg */
+            fitted_phase_deg: number[];
+            /** Equation */
+            equation: string;
+        };
+        /**
+         * IsolatorIdentifyRequest
+         * @description A measured transmissibility |T| or a complex FRF (re/im) → ω_n, ζ (§10.2.2.2).
+         */
+        IsolatorIdentifyRequest: {
+            /**
+             * Freq Hz
+             * @description increasing frequencies [Hz]
+             */
+            freq_hz: number[];
+            /**
+             * Transmissibility
+             * @description |T| at freq_hz (give this or frf_re and frf_im)
+             */
+            transmissibility?: number[] | null;
+            /**
+             * Frf Re
+             * @description Re T(jω) at freq_hz
+             */
+            frf_re?: number[] | null;
+            /**
+             * Frf Im
+             * @description Im T(jω) at freq_hz
+             */
+            frf_im?: number[] | null;
+            /**
+             * Method
+             * @default least_squares
+             * @enum {string}
+             */
+            method: "least_squares" | "half_power";
+        };
         /** IsolatorLine */
         IsolatorLine: {
             /** Freq Hz */
@@ -3683,6 +3954,121 @@ export interface components {
             status: string;
             /** Version */
             version: string;
+        };
+        /** LossTorqueRead */
+        LossTorqueRead: {
+            /**
+             * Recording Id
+             * Format: uuid
+             */
+            recording_id: string;
+            /** Tach Channel */
+            tach_channel: string;
+            /** N Pulses */
+            n_pulses: number;
+            /** Pulses Per Rev */
+            pulses_per_rev: number;
+            /** I Zz Kg M2 */
+            i_zz_kg_m2: number;
+            /**
+             * I Zz Source
+             * @enum {string}
+             */
+            i_zz_source: "body" | "equipment";
+            /** Band Hz */
+            band_hz: number[] | null;
+            /** Filter Order */
+            filter_order: number;
+            /** Edge Trim S */
+            edge_trim_s: number;
+            /**
+             * Fs Hz
+             * @description sampling of the resampled speed and torque [Hz]
+             */
+            fs_hz: number;
+            /** Mean Speed Rad S */
+            mean_speed_rad_s: number;
+            /** Mean Speed Rpm */
+            mean_speed_rpm: number;
+            /**
+             * Max Minus Min N M
+             * @description max − min of ΔT over the trimmed record [N m]
+             */
+            max_minus_min_n_m: number;
+            /**
+             * Rms N M
+             * @description rms of ΔT over the trimmed record [N m]
+             */
+            rms_n_m: number;
+            /** @description ΔT against time [s] */
+            torque_n_m: components["schemas"]["DecimatedRead"];
+            /** @description ω against time [s] */
+            speed_rad_s: components["schemas"]["DecimatedRead"];
+            /** @description 0-p amplitude of ΔT against frequency [Hz] */
+            spectrum_n_m: components["schemas"]["DecimatedRead"];
+            /** Amplitude Kind */
+            amplitude_kind: string;
+            /**
+             * Unit
+             * @default N m
+             */
+            unit: string;
+            /** Equation */
+            equation: string;
+        };
+        /**
+         * LossTorqueRequest
+         * @description Loss-torque variation ΔT = I_zz·dω/dt from a tachometer channel of the recording (§10.1.3.3).
+         */
+        LossTorqueRequest: {
+            /**
+             * Tach Channel
+             * @description the tachometer pulse channel
+             */
+            tach_channel: string;
+            /**
+             * Pulses Per Rev
+             * @description tachometer pulses per revolution P
+             */
+            pulses_per_rev: number;
+            /**
+             * Threshold
+             * @description crossing level in the channel's stored unit (default midway min–max)
+             */
+            threshold?: number | null;
+            /**
+             * I Zz Kg M2
+             * @description rotor polar inertia [kg m²] (default: the wheel's rotor_izz_kgm2)
+             */
+            i_zz_kg_m2?: number | null;
+            /**
+             * Band Hz
+             * @description pass band [low, high] [Hz]; null keeps the unfiltered derivative (mean removed)
+             */
+            band_hz?: number[] | null;
+            /**
+             * Filter Order
+             * @description Butterworth order of the band-pass
+             * @default 4
+             */
+            filter_order: number;
+            /**
+             * Resample Hz
+             * @description uniform grid of ω [Hz] (default the mean revolution rate)
+             */
+            resample_hz?: number | null;
+            /**
+             * Edge Trim S
+             * @description trimmed at each end [s]
+             * @default 0
+             */
+            edge_trim_s: number;
+            /**
+             * Max Points
+             * @description points of the series and spectrum
+             * @default 4000
+             */
+            max_points: number;
         };
         /**
          * MassProperties
@@ -5350,6 +5736,98 @@ export interface components {
              * @description wheel speeds [rpm] (>= 0: forward is the spin sense)
              */
             speeds_rpm: number[];
+        };
+        /** ZeroCrossingRead */
+        ZeroCrossingRead: {
+            /**
+             * Recording Id
+             * Format: uuid
+             */
+            recording_id: string;
+            /** Torque Channel */
+            torque_channel: string;
+            /** Torque Unit */
+            torque_unit: string;
+            /** Speed Channel */
+            speed_channel: string;
+            /**
+             * Speed Unit
+             * @enum {string}
+             */
+            speed_unit: "rad/s" | "rpm";
+            /**
+             * Crossing Time S
+             * @description from the first sample of the recording [s]
+             */
+            crossing_time_s: number;
+            /**
+             * Step N M
+             * @description mean torque after − before the crossing [N m]
+             */
+            step_n_m: number;
+            /** Torque Before N M */
+            torque_before_n_m: number;
+            /** Torque After N M */
+            torque_after_n_m: number;
+            /** Ripple Before P P N M */
+            ripple_before_p_p_n_m: number;
+            /** Ripple After P P N M */
+            ripple_after_p_p_n_m: number;
+            /**
+             * Max Minus Min N M
+             * @description max − min over both sides of the window [N m]
+             */
+            max_minus_min_n_m: number;
+            /** Window Rad S */
+            window_rad_s: number;
+            /** Exclude Rad S */
+            exclude_rad_s: number;
+            /** Lowpass Hz */
+            lowpass_hz: number | null;
+            /** Fs Hz */
+            fs_hz: number;
+        };
+        /**
+         * ZeroCrossingRequest
+         * @description Zero-crossing friction step and ripple from a torque channel and a speed channel (§10.1.3.4).
+         */
+        ZeroCrossingRequest: {
+            /**
+             * Torque Channel
+             * @description the torque-ripple-meter channel [N m]
+             */
+            torque_channel: string;
+            /**
+             * Speed Channel
+             * @description the wheel-speed channel
+             */
+            speed_channel: string;
+            /**
+             * Speed Unit
+             * @description unit of the speed channel's stored values; default rad/s for a speed channel (speeds are stored in rad/s at ingest), required for any other channel
+             */
+            speed_unit?: ("rad/s" | "rpm") | null;
+            /**
+             * Window Rad S
+             * @description |Ω| up to which samples count on each side [rad/s]
+             */
+            window_rad_s: number;
+            /**
+             * Exclude Rad S
+             * @description |Ω| up to which samples are left out [rad/s]
+             * @default 0
+             */
+            exclude_rad_s: number;
+            /**
+             * Lowpass Hz
+             * @description zero-phase low-pass first [Hz]
+             */
+            lowpass_hz?: number | null;
+            /**
+             * Filter Order
+             * @default 4
+             */
+            filter_order: number;
         };
     };
     responses: never;
@@ -8137,6 +8615,199 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["LinesRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    dynamics_loss_torque: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                recording_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["LossTorqueRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["LossTorqueRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    dynamics_zero_crossing: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                recording_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ZeroCrossingRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ZeroCrossingRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    dynamics_isolator_identify: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["IsolatorIdentifyRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["IsolatorIdentifyRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    dynamics_coupled_response: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["CoupledResponseRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CoupledResponseRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    dynamics_coupled_response_hdf5: {
+        parameters: {
+            query: {
+                /** @description the file's name */
+                filename: string;
+                /** @description interface DOF of one source */
+                dof_per_source?: number;
+            };
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        /**
+         * @description HDF5 layout of a coupled-response input (n_freq frequencies, N sources, n = dof_per_source·N
+         *     interface DOF, M evaluation DOF; complex datasets are native complex (h5py complex128) or real):
+         *
+         *     - ``freq_hz`` (n_freq,) float [Hz]
+         *     - ``structure_dynamic_mass`` (n_freq, n, n) complex ˢM [kg, kg m, kg m²]
+         *     - ``source_dynamic_mass`` (n_freq, n, n) complex ᴰM (block diagonal), or (N, n_freq, d, d) the per-source
+         *       blocks (d = dof_per_source), assembled block-diagonally
+         *     - ``blocked_force`` (n_freq, n) complex ᴰW [N, N m]
+         *     - ``structure_transfer`` (n_freq, M, n) complex ˢG, optional (then A₁ is answered)
+         */
+        requestBody?: {
+            content: {
+                "application/x-hdf5": string;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CoupledResponseRead"];
                 };
             };
             /** @description Validation Error */

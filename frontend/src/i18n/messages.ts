@@ -3,6 +3,7 @@
  * 6成分, バックグラウンドノイズ, 6軸動力計 …). Every English key must have its Japanese text: the type of
  * ``ja`` makes a missing one a compile error.
  */
+import { analysisEn, analysisJa } from "./analysisMessages";
 export const en = {
   "app.name": "Disturbance Model Hub",
   "app.lead":
@@ -347,6 +348,8 @@ export const en = {
   "form.notNumber": "Not a number.",
   "form.notInteger": "A whole number is needed.",
   "form.positive": "Must be greater than 0.",
+
+  ...analysisEn,
 } as const;
 
 export type MessageKey = keyof typeof en;
@@ -695,4 +698,6 @@ export const ja: Record<MessageKey, string> = {
   "form.notNumber": "数値ではありません。",
   "form.notInteger": "整数を入力してください。",
   "form.positive": "0より大きい値にしてください。",
+
+  ...analysisJa,
 };

@@ -3,12 +3,13 @@ import { api } from "../api/http";
 import type { CampaignRead, RunRead } from "../api/types";
 import { formatDate, formatQuantity } from "../format/units";
 import { useI18n } from "../i18n/i18n";
-import { canWriteMeasurements } from "../permissions";
+import { canRunAnalysis, canWriteMeasurements } from "../permissions";
 import { Link, navigate, routePath } from "../router";
 import { useSession } from "../session";
 import { Breadcrumbs, Loading, Placeholder, ProblemMessage, Properties, useLoad } from "./common";
 import { CampaignForm, RunForm } from "./equipment/CampaignForms";
 import { EquipmentProperties } from "./equipment/EquipmentProperties";
+import { AnalysesList } from "./analysis/AnalysesList";
 
 interface CampaignWithRuns {
   campaign: CampaignRead;
@@ -48,6 +49,7 @@ export function EquipmentPage({ projectId, equipmentId }: { projectId: string; e
   if (!equipment.data) return <Loading />;
   const e = equipment.data;
   const canWrite = canWriteMeasurements(me, projectId, e.organisation_id);
+  const canAnalyse = canRunAnalysis(me, projectId, e.organisation_id);
   const allRuns = (campaigns.data ?? []).flatMap((c) => c.runs);
   const backgroundRuns = allRuns.filter((r) => r.role === "background");
 
@@ -105,6 +107,7 @@ export function EquipmentPage({ projectId, equipmentId }: { projectId: string; e
           runs={runs}
           allRuns={allRuns}
           canWrite={canWrite}
+          canAnalyse={canAnalyse}
           onNewRun={() => setRunFormFor(campaign.id)}
           runForm={
             runFormFor === campaign.id ? (
@@ -122,6 +125,7 @@ export function EquipmentPage({ projectId, equipmentId }: { projectId: string; e
           }
         />
       ))}
+      <AnalysesList projectId={projectId} equipmentId={equipmentId} />
     </section>
   );
 }
@@ -132,6 +136,7 @@ function CampaignSection({
   runs,
   allRuns,
   canWrite,
+  canAnalyse,
   onNewRun,
   runForm,
 }: {
@@ -140,6 +145,7 @@ function CampaignSection({
   runs: RunRead[];
   allRuns: RunRead[];
   canWrite: boolean;
+  canAnalyse: boolean;
   onNewRun: () => void;
   runForm: ReactNode;
 }) {
@@ -154,11 +160,18 @@ function CampaignSection({
     <section className="card campaign" aria-labelledby={headingId} data-testid="campaign">
       <div className="page-head">
         <h3 id={headingId}>{c.name}</h3>
-        {canWrite && !runForm && (
-          <button type="button" onClick={onNewRun}>
-            {t("run.new")}
-          </button>
-        )}
+        <div className="page-actions">
+          {canAnalyse && runs.some((r) => r.role !== "background" && r.condition?.speed_rpm != null) && (
+            <Link className="button" to={routePath({ name: "waterfallForm", projectId, campaignId: c.id })} data-testid="waterfall-link">
+              {t("waterfall.open")}
+            </Link>
+          )}
+          {canWrite && !runForm && (
+            <button type="button" onClick={onNewRun}>
+              {t("run.new")}
+            </button>
+          )}
+        </div>
       </div>
       <Properties
         items={[

@@ -2,12 +2,15 @@ import { api, downloadUrl } from "../api/http";
 import { formatBytes, formatDateTime, formatNumber, formatQuantity, prettyUnit } from "../format/units";
 import { useI18n } from "../i18n/i18n";
 import { TimeSeriesViewer } from "../plots/TimeSeriesViewer";
-import { routePath } from "../router";
+import { canRunAnalysis } from "../permissions";
+import { Link, routePath, withQuery } from "../router";
+import { useSession } from "../session";
 import { Breadcrumbs, Loading, ProblemMessage, Properties, useLoad } from "./common";
 
 /** A recording: what it holds (channels with units, sample rate, duration), its downloads, its time series. */
 export function RecordingPage({ projectId, recordingId }: { projectId: string; recordingId: string }) {
   const { t, label, locale } = useI18n();
+  const { me } = useSession();
   const loaded = useLoad(
     async (signal) => {
       const recording = await api("get", "/api/v1/projects/{project_id}/recordings/{recording_id}", {
@@ -50,6 +53,15 @@ export function RecordingPage({ projectId, recordingId }: { projectId: string; r
           </p>
         </div>
         <div className="page-actions downloads">
+          {canRunAnalysis(me, projectId, equipment.organisation_id) && (
+            <Link
+              className="button button-primary"
+              to={withQuery(routePath({ name: "analyse", projectId, runId: run.id }), { recording: r.id })}
+              data-testid="analyse"
+            >
+              {t("analysis.analyse")}
+            </Link>
+          )}
           {r.original_sha256 && (
             <a className="button" href={downloadUrl("/api/v1/projects/{project_id}/recordings/{recording_id}/original", ids)} download>
               {t("recording.downloadOriginal")}

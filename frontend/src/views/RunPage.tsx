@@ -3,7 +3,7 @@ import { api, downloadUrl } from "../api/http";
 import type { RecordingRead } from "../api/types";
 import { formatBytes, formatDateTime, formatQuantity, prettyUnit } from "../format/units";
 import { useI18n } from "../i18n/i18n";
-import { canWriteMeasurements } from "../permissions";
+import { canRunAnalysis, canWriteMeasurements } from "../permissions";
 import { Link, routePath } from "../router";
 import { useSession } from "../session";
 import { Breadcrumbs, Loading, ProblemMessage, Properties, useLoad } from "./common";
@@ -38,6 +38,7 @@ export function RunPage({ projectId, runId }: { projectId: string; runId: string
   if (!context.data) return <Loading />;
   const { run, campaign, equipment, project, siblings } = context.data;
   const canWrite = canWriteMeasurements(me, projectId, equipment.organisation_id);
+  const canAnalyse = canRunAnalysis(me, projectId, equipment.organisation_id) && (recordings.data?.length ?? 0) > 0;
   const runLink = (id: string | null | undefined) => {
     const r = siblings.find((x) => x.id === id);
     return id ? <Link to={routePath({ name: "run", projectId, runId: id })}>{r?.name ?? id}</Link> : "—";
@@ -62,6 +63,13 @@ export function RunPage({ projectId, runId }: { projectId: string; runId: string
             {label("runRole", run.role ?? "operating")} · {campaign.name}
           </p>
         </div>
+        {canAnalyse && (
+          <div className="page-actions">
+            <Link className="button button-primary" to={routePath({ name: "analyse", projectId, runId })} data-testid="analyse">
+              {t("analysis.analyse")}
+            </Link>
+          </div>
+        )}
       </div>
       <div className="grid grid-2">
         <section className="card" aria-labelledby="run-condition">

@@ -1,0 +1,392 @@
+/**
+ * Interaction on the figures the server builds (backend/dmhub/figures/, ``GET …/analyses/{id}/figure``):
+ * the browser never redraws a figure from scratch, it changes what the figure dict says — axis scales,
+ * which channels' panels are shown, which order lines are visible (from the traces' ``meta``), the shading
+ * of not-assessable bins — and hands the result to ``Plotly.react``. The spectrum at one waterfall speed is
+ * the heatmap row the browser already has (per-bucket maxima, 0.01 dB), not another request.
+ */
+
+export type Json = Record<string, unknown>;
+
+export interface Trace extends Json {
+  type?: string;
+  name?: string;
+  meta?: Json;
+  visible?: boolean | "legendonly";
+  x?: unknown[];
+  y?: unknown[];
+  z?: unknown[][];
+  xaxis?: string;
+  yaxis?: string;
+}
+
+export interface Figure {
+  data: Trace[];
+  layout: Json;
+}
+
+export type Scale = "log" | "linear";
+export type AxisLetter = "x" | "y";
+
+const AXIS_RE = { x: /^xaxis(\d*)$/, y: /^yaxis(\d*)$/ };
+
+/** Layout keys of the x (or y) axes in order: ``xaxis``, ``xaxis2`` … */
+export function axisNames(layout: Json, letter: AxisLetter): string[] {
+  return Object.keys(layout)
+    .filter((k) => AXIS_RE[letter].test(k))
+    .sort((a, b) => Number(a.slice(5) || 1) - Number(b.slice(5) || 1));
+}
+
+/** ``x2`` → ``xaxis2``, ``x`` → ``xaxis``. */
+export function axisKey(ref: string | undefined, letter: AxisLetter): string {
+  const r = ref ?? letter;
+  const n = r.slice(1);
+  return `${letter}axis${n === "1" ? "" : n}`;
+}
+
+/** ``xaxis2`` → ``x2``. */
+export function axisRef(key: string): string {
+  return `${key[0]}${key.slice(5)}`;
+}
+
+const metaOf = (t: Trace | undefined): Json => (t && typeof t.meta === "object" && t.meta ? t.meta : {});
+export const layoutMeta = (fig: Figure): Json => (typeof fig.layout.meta === "object" && fig.layout.meta ? (fig.layout.meta as Json) : {});
+
+/**
+ * The figure as the page draws it: the width follows the page (the server's figures carry the 900 px of
+ * the PDF), the legend's clicks are the page's (the checkboxes stay the one source of truth).
+ */
+export function forBrowser(fig: Figure): Figure {
+  const layout: Json = { ...fig.layout, autosize: true };
+  delete layout.width;
+  return { data: fig.data, layout };
+}
+
+/** The scale of the first x (or y) axis. */
+export function axisScale(fig: Figure, letter: AxisLetter): Scale {
+  const first = axisNames(fig.layout, letter)[0];
+  const axis = (first ? fig.layout[first] : undefined) as Json | undefined;
+  return axis?.type === "log" ? "log" : "linear";
+}
+
+/** Every x (or y) axis on ``scale``; ranges (in the old scale's units) are dropped for autorange. */
+export function withAxisScale(fig: Figure, letter: AxisLetter, scale: Scale): Figure {
+  const layout: Json = { ...fig.layout };
+  const names = axisNames(layout, letter);
+  // Already on that scale: the figure as the server made it (its ranges included).
+  if (names.length > 0 && names.every((n) => ((layout[n] as Json)?.type ?? "linear") === scale)) return fig;
+  for (const name of names.length ? names : [`${letter}axis`]) {
+    const axis: Json = { ...((layout[name] as Json) ?? {}), type: scale, autorange: true };
+    delete axis.range;
+    layout[name] = axis;
+  }
+  return { data: fig.data, layout };
+}
+
+// --- spectrum panels (one per channel) -----------------------------------------------------------------
+
+export interface Panel {
+  channel: string;
+  xaxis: string; // layout key
+  yaxis: string;
+}
+
+/** The spectrum's panels in order, from the traces with ``meta.role = "spectrum"``. */
+export function spectrumPanels(fig: Figure): Panel[] {
+  const panels: Panel[] = [];
+  for (const t of fig.data) {
+    const m = metaOf(t);
+    if (m.role !== "spectrum" || typeof m.channel !== "string") continue;
+    if (panels.some((p) => p.channel === m.channel)) continue;
+    panels.push({ channel: m.channel, xaxis: axisKey(t.xaxis, "x"), yaxis: axisKey(t.yaxis, "y") });
+  }
+  return panels;
+}
+
+const ROW_HEIGHT = 230;
+
+/** Height of a figure of ``n`` stacked panels (``style.default_height``). */
+export function panelsHeight(n: number): number {
+  return n <= 1 ? 480 : Math.min(ROW_HEIGHT * n + 120, 1600);
+}
+
+/**
+ * Only the panels of ``channels`` (in the figure's order), stacked again over the whole height: the
+ * others' traces, axes, titles and shapes are left out; the bottom panel carries the frequency axis.
+ */
+export function withChannels(fig: Figure, channels: string[]): Figure {
+  const panels = spectrumPanels(fig);
+  if (panels.length <= 1) return fig;
+  const kept = panels.filter((p) => channels.includes(p.channel));
+  if (kept.length === panels.length) return fig;
+  const keptX = new Set(kept.map((p) => p.xaxis));
+  const keptRefs = new Set(kept.flatMap((p) => [axisRef(p.xaxis), axisRef(p.yaxis)]));
+  const data = fig.data.filter((t) => {
+    const xk = axisKey(t.xaxis, "x");
+    return !panels.some((p) => p.xaxis === xk) || keptX.has(xk);
+  });
+  const layout: Json = { ...fig.layout };
+  const bottomTitle = ((fig.layout[panels[panels.length - 1].xaxis] as Json)?.title ?? { text: "Frequency [Hz]" }) as Json;
+  const k = kept.length;
+  const gap = k > 1 ? Math.min(0.08, 0.3 / (k - 1)) : 0;
+  const h = k > 0 ? (1 - gap * (k - 1)) / k : 1;
+  const bottom = kept[kept.length - 1];
+  const tops: Record<string, number> = {};
+  for (const p of panels) {
+    const i = kept.indexOf(p);
+    const x: Json = { ...((layout[p.xaxis] as Json) ?? {}) };
+    const y: Json = { ...((layout[p.yaxis] as Json) ?? {}) };
+    delete x.matches;
+    if (i < 0) {
+      x.visible = false;
+      y.visible = false;
+    } else {
+      const top = 1 - i * (h + gap);
+      y.domain = [Math.max(0, top - h), top];
+      x.visible = true;
+      y.visible = true;
+      tops[p.channel] = top;
+      if (p === bottom) {
+        x.showticklabels = true;
+        x.title = bottomTitle;
+      } else {
+        x.showticklabels = false;
+        x.title = { text: "" };
+        x.matches = axisRef(bottom.xaxis);
+      }
+    }
+    layout[p.xaxis] = x;
+    layout[p.yaxis] = y;
+  }
+  const names = new Set(panels.map((p) => p.channel));
+  if (Array.isArray(fig.layout.annotations)) {
+    // Subplot titles are paper annotations whose text is the channel's name.
+    const title = (a: Json) => (a.yref === "paper" && typeof a.text === "string" && names.has(a.text) ? a.text : null);
+    layout.annotations = (fig.layout.annotations as Json[])
+      .filter((a) => {
+        const ch = title(a);
+        return ch === null || ch in tops;
+      })
+      .map((a) => {
+        const ch = title(a);
+        return ch === null ? a : { ...a, y: tops[ch] };
+      });
+  }
+  if (Array.isArray(fig.layout.shapes)) {
+    layout.shapes = (fig.layout.shapes as Json[]).filter((s) => {
+      const xr = typeof s.xref === "string" ? s.xref.split(" ")[0] : "x";
+      return !panels.some((p) => axisRef(p.xaxis) === xr) || keptRefs.has(xr);
+    });
+  }
+  layout.height = panelsHeight(k);
+  return { data, layout };
+}
+
+// --- order lines (waterfall, Campbell) -----------------------------------------------------------------
+
+export interface OrderLine {
+  index: number;
+  label: string;
+  order: number;
+  visible: boolean;
+  inRange: boolean;
+}
+
+export function isShown(t: Trace): boolean {
+  return t.visible === undefined || t.visible === true;
+}
+
+/** The order lines of a figure, from the traces' ``meta = {role: "order-line", order, label}``. */
+export function orderLines(fig: Figure): OrderLine[] {
+  const out: OrderLine[] = [];
+  fig.data.forEach((t, index) => {
+    const m = metaOf(t);
+    if (m.role !== "order-line") return;
+    out.push({
+      index,
+      label: String(m.label ?? t.name ?? ""),
+      order: Number(m.order),
+      visible: isShown(t),
+      inRange: m.in_range !== false,
+    });
+  });
+  return out;
+}
+
+/** The figure with the order line ``label`` shown or hidden (``visible`` true / ``"legendonly"``). */
+export function withOrderLine(fig: Figure, label: string, shown: boolean): Figure {
+  return withOrderLines(fig, (l) => (l === label ? shown : undefined));
+}
+
+/** Set the visibility of several order lines: ``decide(label)`` true / false, or undefined to leave it. */
+export function withOrderLines(fig: Figure, decide: (label: string) => boolean | undefined): Figure {
+  let changed = false;
+  const data = fig.data.map((t) => {
+    const m = metaOf(t);
+    if (m.role !== "order-line") return t;
+    const want = decide(String(m.label ?? t.name ?? ""));
+    if (want === undefined || want === isShown(t)) return t;
+    changed = true;
+    return { ...t, visible: want ? true : ("legendonly" as const) };
+  });
+  return changed ? { data, layout: fig.layout } : fig;
+}
+
+// --- waterfall: the spectrum at one speed ---------------------------------------------------------------
+
+export function heatmapTrace(fig: Figure): Trace | undefined {
+  return fig.data.find((t) => t.type === "heatmap" || metaOf(t).role === "heatmap");
+}
+
+/** The speed of each row of the waterfall (the figure's ``meta.speeds``, else the heatmap's y). */
+export function waterfallSpeeds(fig: Figure): number[] {
+  const speeds = layoutMeta(fig).speeds;
+  if (Array.isArray(speeds)) return speeds.map(Number);
+  return (heatmapTrace(fig)?.y ?? []).map(Number);
+}
+
+/** Unit of the speed axis (``meta.units.y``: rpm, rad/s or Hz). */
+export function speedUnit(fig: Figure): string {
+  const units = layoutMeta(fig).units as Json | undefined;
+  return typeof units?.y === "string" ? units.y : "rpm";
+}
+
+/** Rotation frequency [Hz] of a speed in the figure's speed unit. */
+export function shaftHz(speed: number, unit: string): number {
+  if (unit === "rpm") return speed / 60;
+  if (unit === "rad/s") return speed / (2 * Math.PI);
+  return speed; // Hz: the rotation frequency itself
+}
+
+/** Row whose speed is closest to ``speed``. */
+export function nearestRow(speeds: number[], speed: number): number {
+  let best = 0;
+  for (let i = 1; i < speeds.length; i++) if (Math.abs(speeds[i] - speed) < Math.abs(speeds[best] - speed)) best = i;
+  return best;
+}
+
+/** ``dB re 1 N rms`` → ``N rms``; the value unit of the colour scale. */
+export function linearUnit(colourUnit: string): string {
+  return colourUnit.replace(/^dB re 1 /, "").replace(/^dB$/, "1");
+}
+
+export interface SliceLabels {
+  frequency: string; // "Frequency"
+  quantity: (q: string) => string; // "narrowband_rms" → "Narrowband RMS"
+  title: (channel: string, speed: string) => string;
+}
+
+const ORDER_MARKER_COLOURS = ["#555555", "#ff7f0e", "#f781bf", "#17becf", "#b8b800", "#ff9896", "#7f7f7f", "#6b8fc2"];
+
+/**
+ * The spectrum of row ``row`` of a waterfall figure: the heatmap row (dB → the linear value: 10^(L/20) for
+ * an RMS, 10^(L/10) for a PSD), log-log, with the frequencies h·Ω/2π of the shown order lines marked.
+ */
+export function waterfallSliceFigure(fig: Figure, row: number, labels: SliceLabels): Figure {
+  const heat = heatmapTrace(fig);
+  const hm = metaOf(heat);
+  const meta = layoutMeta(fig);
+  const quantity = String(hm.quantity ?? meta.quantity ?? "narrowband_rms");
+  const colourScale = String(hm.colour_scale ?? meta.colour_scale ?? "db");
+  const colourUnit = String(hm.unit ?? ((meta.units as Json) ?? {}).z ?? "");
+  const unit = colourScale === "db" ? linearUnit(colourUnit) : colourUnit;
+  const x = (heat?.x ?? []).map(Number);
+  const zRow = ((heat?.z ?? [])[row] ?? []) as (number | null)[];
+  const power = quantity === "psd";
+  const y = zRow.map((v) =>
+    v === null || v === undefined || !Number.isFinite(Number(v)) ? null : colourScale === "db" ? 10 ** (Number(v) / (power ? 10 : 20)) : Number(v),
+  );
+  const speeds = waterfallSpeeds(fig);
+  const speed = speeds[row];
+  const su = speedUnit(fig);
+  const channel = String(meta.channel ?? heat?.name ?? "");
+  const data: Trace[] = [
+    {
+      type: "scatter",
+      mode: "lines",
+      name: channel || labels.quantity(quantity),
+      x,
+      y,
+      line: { width: 1.2, color: "#0072B2" },
+      hovertemplate: `%{x:.5g} Hz<br>%{y:.4g} ${unit}<extra></extra>`,
+      meta: { role: "spectrum", channel, unit, speed, speed_unit: su, row },
+    },
+  ];
+  const finite = y.filter((v): v is number => v !== null && v > 0);
+  const yLo = finite.length ? Math.min(...finite) : 1e-12;
+  const yHi = finite.length ? Math.max(...finite) : 1;
+  const fMax = x.length ? x[x.length - 1] : 0;
+  const f1 = shaftHz(speed, su);
+  orderLines(fig)
+    .filter((l) => l.visible)
+    .forEach((l, i) => {
+      const f = l.order * f1;
+      if (!(f > 0) || f > fMax) return;
+      data.push({
+        type: "scatter",
+        mode: "lines",
+        name: `${l.label} (${f.toPrecision(4)} Hz)`,
+        x: [f, f],
+        y: [yLo, yHi],
+        line: { color: ORDER_MARKER_COLOURS[i % ORDER_MARKER_COLOURS.length], dash: "dot", width: 1 },
+        hovertemplate: `${l.label}: ${f.toPrecision(5)} Hz<extra></extra>`,
+        meta: { role: "order-marker", order: l.order, label: l.label, freq_hz: f, unit },
+      });
+    });
+  const speedText = `${Number(speed.toPrecision(5))} ${su}`;
+  return {
+    data,
+    layout: {
+      template: fig.layout.template,
+      title: { text: labels.title(channel, speedText) },
+      autosize: true,
+      height: 420,
+      margin: { l: 80, r: 30, t: 60, b: 60 },
+      showlegend: true,
+      legend: { orientation: "h", x: 0, y: -0.22, yanchor: "top" },
+      xaxis: { type: "log", title: { text: `${labels.frequency} [Hz]` } },
+      yaxis: { type: "log", title: { text: `${labels.quantity(quantity)} [${unit || "1"}]` }, exponentformat: "power" },
+      meta: { kind: "waterfall-slice", channel, speed, speed_unit: su, row, quantity, units: { x: "Hz", y: unit } },
+    },
+  };
+}
+
+// --- not-assessable bins (spectrum with background) ----------------------------------------------------
+
+/** The server shades the bins whose S/N is under the threshold with rectangles of this legend group. */
+export const NOT_ASSESSABLE_GROUP = "not-assessable";
+
+function isNotAssessable(shape: Json): boolean {
+  return shape.legendgroup === NOT_ASSESSABLE_GROUP;
+}
+
+/** How many not-assessable ranges the figure shades. */
+export function notAssessableCount(fig: Figure): number {
+  return Array.isArray(fig.layout.shapes) ? (fig.layout.shapes as Json[]).filter(isNotAssessable).length : 0;
+}
+
+/** The figure with the not-assessable shading shown or hidden (the other shapes untouched). */
+export function withNotAssessableShown(fig: Figure, shown: boolean): Figure {
+  if (!Array.isArray(fig.layout.shapes) || notAssessableCount(fig) === 0) return fig;
+  const shapes = (fig.layout.shapes as Json[]).map((sh) => (isNotAssessable(sh) ? { ...sh, visible: shown } : sh));
+  return { data: fig.data, layout: { ...fig.layout, shapes } };
+}
+
+/** Names of the traces with ``meta.role === role`` (for tests and labels). */
+export function tracesWithRole(fig: Figure, role: string): Trace[] {
+  return fig.data.filter((t) => metaOf(t).role === role);
+}
+
+/** A file name for an export: ``spectrum-2000-rpm-psd``. */
+export function exportName(...parts: (string | null | undefined)[]): string {
+  return (
+    parts
+      .filter((p): p is string => Boolean(p))
+      .join("-")
+      .normalize("NFKD")
+      .replace(/[^\w.-]+/g, "-")
+      .replace(/-+/g, "-")
+      .replace(/^-|-$/g, "")
+      .toLowerCase() || "figure"
+  );
+}

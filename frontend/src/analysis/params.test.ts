@@ -1,0 +1,191 @@
+import { describe, expect, it } from "vitest";
+import { PARAM_FIELDS, defaultsFor } from "./defaults";
+import {
+  RECORDING_KINDS,
+  formFromParams,
+  initialForm,
+  radSToRpm,
+  rpmToRadS,
+  serverProblems,
+  speedToRpm,
+  switchKind,
+  toParams,
+  type FormContext,
+  type FormKind,
+} from "./params";
+
+const ctx: FormContext = {
+  defaults: defaultsFor("reaction_wheel", "dynamometer_6axis"),
+  defaultChannels: ["Fx", "Fy", "Fz", "Mx", "My", "Mz"],
+  runSpeedRpm: 2000,
+  linkedBackgroundIds: ["bg-before", "bg-after"],
+};
+
+describe("units at the edge", () => {
+  it("convert rpm and rad/s", () => {
+    expect(rpmToRadS(60)).toBeCloseTo(2 * Math.PI, 12);
+    expect(radSToRpm(2 * Math.PI)).toBeCloseTo(60, 12);
+    expect(speedToRpm(209.43951023931956, "rad/s")).toBeCloseTo(2000, 9);
+    expect(speedToRpm(2000, "rpm")).toBe(2000);
+  });
+});
+
+describe("the form pre-filled with the device's defaults", () => {
+  it("shows the defaults in the interface's units", () => {
+    const f = initialForm("spectrum", ctx, "rec-1");
+    expect(f).toMatchObject({
+      recordingId: "rec-1",
+      window: "hanning",
+      segmentBy: "resolution_hz",
+      segment: "1",
+      overlapPct: "50",
+      zeroPad: "no",
+      removeMean: "yes",
+      detrendOrder: "",
+      backgroundRunIds: ["bg-before", "bg-after"],
+      snrThresholdDb: "6",
+      speed: "2000",
+    });
+    expect(initialForm("statistics", ctx).removeMean).toBe("no"); // statistics remove nothing by default
+    const drive = initialForm("spectrum", { ...ctx, defaults: defaultsFor("paddle_drive", null) });
+    expect(drive).toMatchObject({ segmentBy: "segment_s", segment: "2", zeroPad: "yes", lowpassHz: "250" });
+  });
+
+  it("sends only what differs from the defaults (the server fills the same defaults in)", () => {
+    const f = initialForm("spectrum", ctx, "rec-1");
+    expect(toParams(f, ctx)).toEqual({
+      params: { recording_id: "rec-1", background_run_ids: ["bg-before", "bg-after"], snr_threshold_db: 6 },
+      errors: {},
+    });
+    expect(toParams({ ...f, backgroundRunIds: [] }, ctx).params).toEqual({ recording_id: "rec-1" });
+    const drive = { ...ctx, defaults: defaultsFor("paddle_drive", null) };
+    expect(toParams(initialForm("spectrogram", drive, "r"), drive).params).toEqual({ recording_id: "r" });
+  });
+
+  it("turns the interface's units into the API's: % → ratio, rad/s → rpm", () => {
+    const f = {
+      ...initialForm("lines", ctx, "rec-1"),
+      overlapPct: "75",
+      segmentBy: "segment_s" as const,
+      segment: "0.5",
+      window: "flattop",
+      speed: "314.1592653589793",
+      speedUnit: "rad/s" as const,
+      tolerancePct: "2",
+      channels: ["Fx", "Mz"],
+    };
+    const { params, errors } = toParams(f, ctx);
+    expect(errors).toEqual({});
+    expect(params.overlap).toBeCloseTo(0.75, 12);
+    expect(params.segment_s).toBe(0.5);
+    expect(params.window).toBe("flattop");
+    expect(params.speed_rpm).toBeCloseTo(3000, 9);
+    expect(params.tolerance_rel).toBeCloseTo(0.02, 12);
+    expect(params.channels).toEqual(["Fx", "Mz"]);
+    // The run's own speed, typed in rad/s, is the default: not sent.
+    expect(toParams({ ...f, speed: String(rpmToRadS(2000)) }, ctx).params.speed_rpm).toBeUndefined();
+  });
+
+  it("names the field of each problem with the API's name", () => {
+    const f = initialForm("spectrum", ctx, "rec-1");
+    expect(toParams({ ...f, overlapPct: "100" }, ctx).errors).toEqual({ overlap: { key: "form.below", params: { max: 100 } } });
+    expect(toParams({ ...f, snrThresholdDb: "" }, ctx).errors).toEqual({ snr_threshold_db: { key: "form.required" } });
+    expect(toParams({ ...f, segment: "abc" }, ctx).errors).toEqual({ resolution_hz: { key: "form.notNumber" } });
+    expect(toParams({ ...f, segmentBy: "segment_samples", segment: "1.5" }, ctx).errors).toEqual({
+      segment_samples: { key: "form.notInteger" },
+    });
+    expect(toParams({ ...f, channels: [] }, ctx).errors.channels).toEqual({ key: "analysis.needChannels" });
+    expect(toParams({ ...initialForm("waterfall", ctx) }, ctx).errors.run_ids).toEqual({ key: "analysis.needRuns" });
+    expect(toParams({ ...initialForm("lines", ctx, "r"), fMinHz: "200", fMaxHz: "100" }, ctx).errors.f_min_hz).toEqual({
+      key: "analysis.minBelowMax",
+    });
+  });
+
+  it("maps the statistics options (σ, 99.7 %, moving window)", () => {
+    const f = initialForm("statistics", ctx, "rec-1");
+    expect(toParams(f, ctx).params).toEqual({ recording_id: "rec-1" });
+    expect(toParams({ ...f, movingWindow: false }, ctx).params).toEqual({ recording_id: "rec-1", moving_window_s: null });
+    const p = toParams({ ...f, timeRatePct: "99", sigmaForm: "set", spikeMethod: "hampel", spikeWindowS: "0.1", removeMean: "yes" }, ctx).params;
+    expect(p).toMatchObject({ sigma_form: "set", spike_method: "hampel", spike_window_s: 0.1, remove_mean: true });
+    expect(p.time_rate_fraction).toBeCloseTo(0.99, 12);
+    expect(toParams({ ...f, spikeMethod: "hampel" }, ctx).errors.spike_window_s).toEqual({ key: "form.required" });
+  });
+
+  it("maps the waterfall's runs and order lines", () => {
+    const f = { ...initialForm("waterfall", ctx), runIds: ["r1", "r2"], extraOrders: "0.5, 1.5", bearingOrders: false, orderHarmonics: "8" };
+    expect(toParams(f, ctx).params).toEqual({ run_ids: ["r1", "r2"], extra_orders: [0.5, 1.5], bearing_orders: false, n_harmonics: 8 });
+    expect(toParams({ ...f, extraOrders: "0.5, x" }, ctx).errors.extra_orders).toEqual({ key: "form.positiveList" });
+  });
+
+  it("never sends a field the kind's parameter model does not have", () => {
+    const kinds: FormKind[] = [...RECORDING_KINDS, "waterfall"];
+    for (const kind of kinds) {
+      const f = {
+        ...initialForm(kind, ctx, "rec-1"),
+        runIds: ["r1"],
+        overlapPct: "60",
+        window: "hamming",
+        nfft: "4096",
+        highpassHz: "5",
+        referenceHz: "33",
+        phase: false,
+        prominenceDb: "12",
+        extraOrders: "1.5",
+        timeRatePct: "99",
+        channels: ["Fx"],
+      };
+      const { params, errors } = toParams(f, ctx);
+      expect(errors, kind).toEqual({});
+      for (const key of Object.keys(params)) expect(PARAM_FIELDS[kind], `${kind}.${key}`).toContain(key);
+    }
+    // statistics has no spectral grid, lines no phase, spectrogram no background
+    const stats = toParams({ ...initialForm("statistics", ctx, "r"), overlapPct: "60" }, ctx).params;
+    expect(stats.overlap).toBeUndefined();
+  });
+
+  it("gives back the form of an analysis's params (run again with changes)", () => {
+    const cases: [FormKind, Record<string, unknown>][] = [
+      ["spectrum", { recording_id: "r", overlap: 0.25, segment_samples: 4096, window: "flattop", background_run_ids: ["bg-after"], snr_threshold_db: 10, phase: false, lowpass_hz: 400 }],
+      ["lines", { recording_id: "r", speed_rpm: 3000, prominence_db: 6, n_harmonics: 20, tolerance_rel: 0.01, subtract_floor: true, refine: "parabolic-log" }],
+      ["statistics", { recording_id: "r", moving_window_s: null, sigma_form: "set", time_rate_fraction: 0.99 }],
+      ["statistics", { recording_id: "r", moving_window_s: 2, moving_step_s: 0.5 }],
+      ["waterfall", { run_ids: ["a", "b"], n_harmonics: 4, extra_orders: [0.5], resolution_hz: 0.5, detrend_order: 1 }],
+      ["spectrogram", { recording_id: "r", nfft: 8192, zero_pad_pow2: true, channels: ["Fz"] }],
+    ];
+    for (const [kind, params] of cases) {
+      const round = toParams(formFromParams(kind, params, ctx), ctx);
+      expect(round.errors, kind).toEqual({});
+      if (typeof params.overlap === "number") expect(round.params.overlap as number, kind).toBeCloseTo(params.overlap, 12);
+      else expect(round.params.overlap, kind).toBeUndefined();
+      expect({ ...round.params, overlap: undefined }, kind).toEqual({ ...params, overlap: undefined });
+    }
+  });
+
+  it("keeps what the kinds share when the kind changes", () => {
+    const f = { ...initialForm("spectrum", ctx, "r"), overlapPct: "75", channels: ["Fx"] };
+    const stats = switchKind(f, "statistics", ctx);
+    expect(stats).toMatchObject({ kind: "statistics", overlapPct: "75", channels: ["Fx"], removeMean: "no" });
+    expect(switchKind(stats, "lines", ctx).removeMean).toBe("yes");
+    expect(switchKind(f, "spectrogram", ctx).removeMean).toBe("yes");
+  });
+});
+
+describe("the server's 422", () => {
+  it("is keyed by the API field", () => {
+    const problem = {
+      type: "about:blank",
+      title: "Invalid request",
+      status: 422,
+      errors: [
+        { loc: ["body", "params", "overlap"], msg: "Input should be less than 1" },
+        { loc: ["body", "params", "run_ids", 2], msg: "run '4000 rpm' was sampled at 1000 Hz" },
+        { loc: ["body", "params"], msg: "Value error, give run_ids or run_id" },
+      ],
+    };
+    expect(serverProblems(problem)).toEqual({
+      overlap: "Input should be less than 1",
+      "run_ids.2": "run '4000 rpm' was sampled at 1000 Hz",
+      _: "give run_ids or run_id",
+    });
+  });
+});
