@@ -87,6 +87,10 @@ from dmhub.science.representations import (
     lines_to_narrowband,
     register_representation,
 )
+from dmhub.science.representations import _check_name as _core_check_name
+from dmhub.science.representations import _finite as _core_finite
+from dmhub.science.representations import _non_negative as _core_non_negative
+from dmhub.science.representations import _positive as _core_positive
 
 FloatArray = NDArray[np.float64]
 
@@ -112,33 +116,11 @@ _BLOCK_ELEMENTS: Final[int] = 2_000_000
 # ---------------------------------------------------------------------------------------------- validation
 
 
-def _name(name: str, value: object) -> str:
-    if not isinstance(value, str) or not value.strip():
-        raise ValueError(f"{name}={value!r} must be a non-empty string")
-    return value
-
-
-def _number(name: str, value: object) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise ValueError(f"{name}={value!r} must be a finite number")
-    out = float(value)
-    if not math.isfinite(out):
-        raise ValueError(f"{name}={value!r} must be a finite number")
-    return out
-
-
-def _positive(name: str, value: object) -> float:
-    out = _number(name, value)
-    if out <= 0.0:
-        raise ValueError(f"{name}={value!r} must be > 0")
-    return out
-
-
-def _non_negative(name: str, value: object) -> float:
-    out = _number(name, value)
-    if out < 0.0:
-        raise ValueError(f"{name}={value!r} must be >= 0")
-    return out
+# The scalar checks are those of the core representations (one definition for both modules).
+_name = _core_check_name
+_number = _core_finite
+_positive = _core_positive
+_non_negative = _core_non_negative
 
 
 def _integer(name: str, value: object, *, minimum: int) -> int:
