@@ -135,6 +135,20 @@ def _optional_positive(name: str, value: object) -> float | None:
     return None if value is None else _positive(name, value)
 
 
+def speed_in_range(
+    speed_rad_s: float | None, speed_min_rad_s: float | None, speed_max_rad_s: float | None, *, model: str
+) -> float:
+    """The evaluation speed of a speed-dependent model, checked against the model's range of validity."""
+    if speed_rad_s is None:
+        raise ValueError(f"{model} depends on speed: give speed_rad_s")
+    speed = _non_negative("speed_rad_s", speed_rad_s)
+    if speed_min_rad_s is not None and speed < speed_min_rad_s * (1 - 1e-12):
+        raise ValueError(f"speed_rad_s={speed:g} is below the model's range ({speed_min_rad_s:g} rad/s)")
+    if speed_max_rad_s is not None and speed > speed_max_rad_s * (1 + 1e-12):
+        raise ValueError(f"speed_rad_s={speed:g} is above the model's range ({speed_max_rad_s:g} rad/s)")
+    return speed
+
+
 def _float_tuple(
     name: str,
     values: object,
@@ -2114,18 +2128,9 @@ class HarmonicModel:
         return self.table().coefficient_unit
 
     def _speed(self, speed_rad_s: float | None) -> float:
-        if speed_rad_s is None:
-            raise ValueError("a harmonic model depends on speed: give speed_rad_s")
-        speed = _non_negative("speed_rad_s", speed_rad_s)
-        if self.speed_min_rad_s is not None and speed < self.speed_min_rad_s * (1 - 1e-12):
-            raise ValueError(
-                f"speed_rad_s={speed:g} is below the model's range ({self.speed_min_rad_s:g} rad/s)"
-            )
-        if self.speed_max_rad_s is not None and speed > self.speed_max_rad_s * (1 + 1e-12):
-            raise ValueError(
-                f"speed_rad_s={speed:g} is above the model's range ({self.speed_max_rad_s:g} rad/s)"
-            )
-        return speed
+        return speed_in_range(
+            speed_rad_s, self.speed_min_rad_s, self.speed_max_rad_s, model="a harmonic model"
+        )
 
     def to_lines(
         self,

@@ -86,6 +86,7 @@ from dmhub.science.representations import (
     convert_lines,
     lines_to_narrowband,
     register_representation,
+    speed_in_range,
 )
 from dmhub.science.representations import _check_name as _core_check_name
 from dmhub.science.representations import _finite as _core_finite
@@ -379,18 +380,7 @@ class WheelAnalyticalModel:
         )
 
     def _speed(self, speed_rad_s: float | None) -> float:
-        if speed_rad_s is None:
-            raise ValueError("a wheel model depends on speed: give speed_rad_s")
-        speed = _non_negative("speed_rad_s", speed_rad_s)
-        if self.speed_min_rad_s is not None and speed < self.speed_min_rad_s * (1 - 1e-12):
-            raise ValueError(
-                f"speed_rad_s={speed:g} is below the model's range ({self.speed_min_rad_s:g} rad/s)"
-            )
-        if self.speed_max_rad_s is not None and speed > self.speed_max_rad_s * (1 + 1e-12):
-            raise ValueError(
-                f"speed_rad_s={speed:g} is above the model's range ({self.speed_max_rad_s:g} rad/s)"
-            )
-        return speed
+        return speed_in_range(speed_rad_s, self.speed_min_rad_s, self.speed_max_rad_s, model="a wheel model")
 
     def _transmitted(
         self, speed: float, phase: FloatArray | None
