@@ -6,6 +6,9 @@
 
 Every test that touches the database (through ``database_url``) is marked ``uses_db`` automatically, so
 the PostgreSQL pass selects exactly those with ``-m uses_db``.
+
+Hypothesis runs derandomized (the same examples every run, so CI cannot fail on a lucky draw);
+``HYPOTHESIS_PROFILE=explore`` draws fresh random examples, to hunt for new counterexamples locally.
 """
 
 from __future__ import annotations
@@ -15,6 +18,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from hypothesis import settings as hypothesis_settings
 from sqlalchemy import delete
 
 from dmhub.core.config import Settings
@@ -25,6 +29,10 @@ from dmhub.models import import_all_models
 REPO_ROOT = Path(__file__).resolve().parents[1]
 SHARED_DIR = REPO_ROOT.parent / "shared"
 BACKEND = os.environ.get("DMHUB_TEST_BACKEND", "sqlite")
+
+hypothesis_settings.register_profile("ci", derandomize=True, database=None)
+hypothesis_settings.register_profile("explore", max_examples=500)
+hypothesis_settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
 
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:

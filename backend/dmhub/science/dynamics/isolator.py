@@ -76,8 +76,10 @@ def transmissibility(freq_hz: ArrayLike, *, natural_freq_hz: float, damping_rati
     fn = _positive("natural_freq_hz", natural_freq_hz)
     zeta = _damping(damping_ratio)
     r = np.asarray(freq_hz, dtype=np.float64) / fn
-    two_zr2 = (2.0 * zeta * r) ** 2
-    return np.asarray(np.sqrt((1.0 + two_zr2) / ((1.0 - r**2) ** 2 + two_zr2)), dtype=np.float64)
+    two_zr = 2.0 * zeta * r
+    # hypot instead of squares: (2ζr)² underflows to 0 for tiny ζ at r = 1, hypot does not
+    with np.errstate(divide="ignore"):
+        return np.asarray(np.hypot(1.0, two_zr) / np.hypot(1.0 - r**2, two_zr), dtype=np.float64)
 
 
 def transmissibility_peak_ratio(damping_ratio: float) -> float:
