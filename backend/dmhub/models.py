@@ -17,6 +17,8 @@ MODEL_MODULES: tuple[str, ...] = (
     "dmhub.disturbance_models.models",
     "dmhub.requirements.models",
     "dmhub.compliance.models",
+    "dmhub.reviews.models",
+    "dmhub.model_documents.models",
 )
 
 

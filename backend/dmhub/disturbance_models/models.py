@@ -60,7 +60,9 @@ class ModelVersion(Base):
         sa.ForeignKey("disturbance_models.id", ondelete="CASCADE"), index=True
     )
     number: Mapped[int] = mapped_column(sa.Integer)
-    state: Mapped[str] = mapped_column(sa.String(16), default="draft")
+    # draft, submitted, in_review, approved, changes_requested, withdrawn, superseded (dmhub.reviews.workflow)
+    state: Mapped[str] = mapped_column(sa.String(24), default="draft")
+    state_changed_at: Mapped[datetime | None] = mapped_column(UTCDateTime, nullable=True)
     # conditions of use (§9.1 ④): speed range [rpm], mode, temperature range [°C], notes
     conditions: Mapped[dict[str, Any]] = mapped_column(sa.JSON)
     # one science dict per axis (representation_from_dict reads each back)
