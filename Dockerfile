@@ -10,7 +10,8 @@ FROM python:3.11-slim-bookworm AS app
 ENV PYTHONDONTWRITEBYTECODE=1 PYTHONUNBUFFERED=1 \
     DMHUB_VAR_DIR=/var/lib/dmhub DMHUB_BLOB_DIR=/var/lib/dmhub/blobs DMHUB_HOST=0.0.0.0 \
     BROWSER_PATH=/usr/bin/chromium
-RUN apt-get update && apt-get install -y --no-install-recommends chromium fonts-noto-cjk libpango-1.0-0 libpangoft2-1.0-0 \
+RUN apt-get update && apt-get install -y --no-install-recommends chromium fonts-noto-cjk fonts-dejavu-core \
+    libpango-1.0-0 libpangoft2-1.0-0 libharfbuzz-subset0 \
     && rm -rf /var/lib/apt/lists/*
 WORKDIR /app
 COPY requirements.lock ./

@@ -15,7 +15,7 @@ FRONTEND_SRC := $(shell find frontend/src -type f 2>/dev/null) frontend/index.ht
 export DMHUB_HOST ?= 127.0.0.1
 export DMHUB_PORT ?= 8000
 
-.PHONY: help run test test-python test-postgres test-frontend e2e lint bench install frontend clean
+.PHONY: help run test test-python test-postgres test-frontend e2e lint bench install frontend clean pdf-libs
 
 help:
 	@echo "make run    install what is missing, migrate, load the demo, serve on http://$(DMHUB_HOST):$(DMHUB_PORT)/"
@@ -36,15 +36,21 @@ $(NODE_STAMP): frontend/package.json frontend/package-lock.json
 $(DIST): $(NODE_STAMP) $(FRONTEND_SRC)
 	cd frontend && npm run --silent build
 
+# WeasyPrint (PDF of model description documents) needs Debian's Pango/HarfBuzz; say so rather than fail later.
+pdf-libs: $(PY_STAMP)
+	@$(PY) -c "import weasyprint" >/dev/null 2>&1 || echo "warning: WeasyPrint cannot load its libraries, so \
+	document PDFs will fail; install them with: apt-get install libpango-1.0-0 libpangoft2-1.0-0 \
+	libharfbuzz-subset0 fonts-dejavu-core"
+
 install: $(PY_STAMP) $(NODE_STAMP)
 frontend: $(DIST)
 
-run: $(PY_STAMP) $(DIST)
+run: $(PY_STAMP) $(DIST) pdf-libs
 	$(DMHUB) migrate
 	@if $(DMHUB) --help | grep -q ' demo '; then $(DMHUB) demo; fi
 	$(DMHUB) serve
 
-test: $(PY_STAMP) $(DIST)
+test: $(PY_STAMP) $(DIST) pdf-libs
 	@$(MAKE) --no-print-directory test-frontend
 	@$(MAKE) --no-print-directory test-python
 	@if [ -n "$$DMHUB_TEST_DATABASE_URL" ]; then $(MAKE) --no-print-directory test-postgres; \

@@ -50,8 +50,10 @@ def api_routers() -> list[APIRouter]:
     from dmhub.equipment.router import router as equipment_router
     from dmhub.jobs.router import router as jobs_router
     from dmhub.measurements.router import router as measurements_router
+    from dmhub.model_documents.router import router as documents_router
     from dmhub.projects.router import routers as projects_routers
     from dmhub.requirements.router import router as requirements_router
+    from dmhub.reviews.router import router as reviews_router
 
     return [
         *auth_routers,
@@ -63,8 +65,10 @@ def api_routers() -> list[APIRouter]:
         analyses_router,
         dynamics_router,
         models_router,
+        documents_router,
         requirements_router,
         compliance_router,
+        reviews_router,
     ]
 
 

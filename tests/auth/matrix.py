@@ -11,7 +11,10 @@ A later domain adds its part in ``tests/<domain>/matrix_entries.py`` (found auto
   PROJECT_MEMBERS - {"supplier_b"})}`` — the id to put in the path and the accounts that may see it;
 - ``SAMPLES``: ``{"equipment_create": lambda w, p: {"json": {...}}}`` — keyword arguments of
   ``TestClient.request`` that make the operation succeed for an allowed persona (required for every
-  route that takes a body).
+  route that takes a body);
+- ``ROUTE_PATH_TARGETS``: ``{"reviews_transition": {"version_id": PathTarget(...)}}`` — path targets for
+  one operation only, for a route whose success depends on the object's state (a review decision needs
+  a version under review, not the shared draft).
 """
 
 from __future__ import annotations
@@ -112,6 +115,14 @@ PATH_TARGETS: dict[str, PathTarget] = {
     "user_id": PathTarget(lambda w, p: str(w.candidate_id), EVERYONE),  # site-admin routes only
 }
 
+# operation id → path parameter → target, overriding PATH_TARGETS for that operation only
+ROUTE_PATH_TARGETS: dict[str, dict[str, PathTarget]] = {}
+
+
+def path_target(route: Any, param: str) -> PathTarget:
+    return ROUTE_PATH_TARGETS.get(route.unique_id, {}).get(param) or PATH_TARGETS[param]
+
+
 NEW_PASSWORD = "matrix-new-password-1"
 
 SAMPLES: dict[str, Callable[[World, Persona], dict[str, Any]]] = {
@@ -145,6 +156,8 @@ def load_domain_entries(tests_dir: Path) -> list[str]:
                 raise ValueError(f"{name}: path parameter {param!r} is already defined")
             PATH_TARGETS[param] = target
         SAMPLES.update(getattr(module, "SAMPLES", {}))
+        for operation_id, targets in getattr(module, "ROUTE_PATH_TARGETS", {}).items():
+            ROUTE_PATH_TARGETS.setdefault(operation_id, {}).update(targets)
         WORLD_SETUP.extend(s for s in getattr(module, "WORLD_SETUP", []) if s not in WORLD_SETUP)
         loaded.append(name)
     return loaded
@@ -175,7 +188,7 @@ def expected_status(decl: RouteDeclaration, route: Any, method: str, persona: Pe
         if persona.user not in PROJECT_ROLE and not site_admin:
             return 404
         params = [p for p in params if p != "project_id"]
-    if any(persona.user not in PATH_TARGETS[p].visible_to for p in params):
+    if any(persona.user not in path_target(route, p).visible_to for p in params):
         return 404
     if decl.kind == "project":
         role = PROJECT_ROLE.get(persona.user)
@@ -195,5 +208,5 @@ def expected_status(decl: RouteDeclaration, route: Any, method: str, persona: Pe
 
 def fill_path(route: Any, world: World, persona: Persona) -> str:
     return re.sub(
-        r"{(\w+)(:[^}]*)?}", lambda m: PATH_TARGETS[m.group(1)].value(world, persona), str(route.path)
+        r"{(\w+)(:[^}]*)?}", lambda m: path_target(route, m.group(1)).value(world, persona), str(route.path)
     )

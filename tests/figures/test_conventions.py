@@ -17,6 +17,7 @@ from dmhub.figures import (
     campbell_figure,
     compliance_figure,
     moving_statistics_figure,
+    requirement_figure,
     spectrogram_figure,
     spectrum_figure_from_arrays,
     statistics_figure,
@@ -31,6 +32,7 @@ from dmhub.figures import (
 )
 from dmhub.science.dynamics.stepper import ideal_waveform, ideal_waveform_fourier
 from dmhub.science.dynamics.wheel import campbell_diagram
+from dmhub.science.envelope import type_m_wheel_requirement
 from dmhub.science.stats import moving_statistics, time_statistics
 from dmhub.science.timefreq import spectrogram
 from tests.figures.test_campbell import SPEEDS, WHEEL
@@ -69,6 +71,7 @@ def _builders() -> dict[str, Callable[[], go.Figure]]:
             ideal_waveform_fourier("rectangular", h_m_n_m_s=1e-3, tau_m_s=0.1, period_s=0.25)
         ),
         "gyro-validity": lambda: validity_figure(_map()),
+        "requirement": lambda: requirement_figure(type_m_wheel_requirement().lines),
     }
 
 

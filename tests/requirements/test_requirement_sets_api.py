@@ -140,6 +140,14 @@ def test_the_editor_evaluates_unsaved_lines(world: World) -> None:
     assert spec["freq_hz"] == pytest.approx([10.0, 100.0, 1000.0])
     assert spec["limit"][:2] == pytest.approx([0.02, 2.0]) and spec["limit"][2] is None
     assert tab["limit"] == pytest.approx([0.01, 1.0, 1.0])  # log-log between the table's points
+    assert r.json()["figure"] is None  # only when asked for
+    r = world.a.post(f"{world.base}/envelopes/evaluate", json={"lines": lines + table, "figure": True})
+    assert r.status_code == 200, r.text
+    figure = r.json()["figure"]
+    assert figure["layout"]["meta"]["kind"] == "requirement"
+    assert figure["layout"]["yaxis"]["title"]["text"] == "Narrowband RMS [N rms]"
+    drawn = {t["meta"]["line"]: t for t in figure["data"] if t["meta"]["role"] == "envelope"}
+    assert set(drawn) == {"specification", "table line"}
     r = world.a.post(
         f"{world.base}/envelopes/evaluate", json={"lines": _broken([0, "axes", 0, "segments", 0, "p"], "two")}
     )

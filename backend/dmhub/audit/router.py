@@ -27,6 +27,7 @@ def _page(session: SessionDep, filters: AuditFilters, project_id: uuid.UUID | No
         action=filters.action,
         object_type=filters.object_type,
         object_id=filters.object_id,
+        model_id=filters.model_id,
         since=filters.since,
         until=filters.until,
         limit=filters.limit,

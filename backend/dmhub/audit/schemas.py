@@ -43,6 +43,11 @@ class AuditFilters(BaseModel):
     action: str | None = Field(default=None, max_length=64, description="exact, or a prefix such as token.*")
     object_type: str | None = Field(default=None, max_length=64)
     object_id: str | None = Field(default=None, max_length=64)
+    model_id: uuid.UUID | None = Field(
+        default=None,
+        description="a disturbance model's whole history: events about the model itself or naming it in "
+        "details.model_id (its versions, transitions, comments, documents, attachments)",
+    )
     since: AwareDatetime | None = Field(default=None, description="inclusive")
     until: AwareDatetime | None = Field(default=None, description="exclusive")
     limit: int = Field(default=50, ge=1, le=500)

@@ -130,6 +130,7 @@ def list_events(
     action: str | None = None,
     object_type: str | None = None,
     object_id: str | None = None,
+    model_id: uuid.UUID | None = None,
     since: datetime | None = None,
     until: datetime | None = None,
     limit: int = 50,
@@ -138,7 +139,8 @@ def list_events(
     """Events matching every given filter, newest first, and the total number of matches.
 
     ``action`` ending in ``.*`` matches a prefix (``token.*``); ``since`` is inclusive, ``until``
-    exclusive.
+    exclusive. ``model_id`` matches events whose object is that model or whose ``details.model_id`` names
+    it (JSON path extraction: ``json_extract`` on SQLite, ``->>`` on PostgreSQL).
     """
     conditions: list[sa.ColumnElement[bool]] = []
     if project_id is not None:
@@ -155,6 +157,13 @@ def list_events(
         conditions.append(AuditEvent.object_type == object_type)
     if object_id:
         conditions.append(AuditEvent.object_id == object_id)
+    if model_id is not None:
+        conditions.append(
+            sa.or_(
+                AuditEvent.object_id == str(model_id),
+                AuditEvent.details["model_id"].as_string() == str(model_id),
+            )
+        )
     if since is not None:
         conditions.append(AuditEvent.occurred_at >= since)
     if until is not None:

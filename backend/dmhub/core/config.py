@@ -29,6 +29,9 @@ class Settings(BaseSettings):
     embedded_workers: int = Field(default=2, ge=1, le=64)
     secret_key: str = DEV_SECRET
     max_upload_bytes: int = Field(default=2 * 1024**3, gt=0, description="Largest accepted upload")
+    attachment_max_bytes: int = Field(
+        default=25 * 1024**2, gt=0, description="Largest file attached to a model description document"
+    )
     allowed_origins: Annotated[list[str], NoDecode] = Field(default_factory=list)
     host: str = "127.0.0.1"
     port: int = Field(default=8000, ge=1, le=65535)

@@ -11,6 +11,7 @@ from dmhub.cli import extension
 def cmd_demo(args: argparse.Namespace) -> int:
     from dmhub.core.config import get_settings
     from dmhub.core.db import Database
+    from dmhub.demo.models import DEMO_MODEL_NAME, load_demo_models
     from dmhub.demo.requirements import load_demo_requirements
     from dmhub.demo.service import DEMO_PROJECT, load_demo, logins_table
     from dmhub.demo.wheel_campaign import load_demo_campaign
@@ -37,6 +38,15 @@ def cmd_demo(args: argparse.Namespace) -> int:
             requirement = load_demo_requirements(
                 session, project_id=data.project_id, actor_id=data.user_ids["reviewer"]
             )
+            models = load_demo_models(
+                session,
+                settings=settings,
+                project_id=data.project_id,
+                campaign=campaign,
+                supplier_id=data.user_ids["supplier_a"],
+                reviewer_id=data.user_ids["reviewer"],
+                requirement_set_id=requirement.requirement_set_id,
+            )
     finally:
         db.dispose()
     state = f"{data.changes} change(s)" if data.changes else "already complete"
@@ -45,6 +55,10 @@ def cmd_demo(args: argparse.Namespace) -> int:
         f"Demo project {DEMO_PROJECT!r} ({state}); demo wheel campaign {wheel} ({len(campaign.run_ids)} runs)."
     )
     print(f"TYPE-M requirement set {'loaded' if requirement.created else 'already there'}.")
+    states = ", ".join(f"v{n} {s.replace('_', ' ')}" for n, s in sorted(models.states.items()))
+    print(f"Demo model {DEMO_MODEL_NAME!r}: {states} ({models.changes} change(s)).")
+    for note in models.notes:
+        print(f"  note: {note}")
     print("Demo logins:")
     print(logins_table(data))
     return 0

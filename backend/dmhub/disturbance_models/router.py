@@ -21,7 +21,7 @@ from dmhub.disturbance_models.dependencies import (
     ReadableModel,
     ReadableVersion,
 )
-from dmhub.disturbance_models.models import DisturbanceModel
+from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.disturbance_models.schemas import (
     BuildRequest,
     ModelCreate,
@@ -38,13 +38,19 @@ from dmhub.disturbance_models.schemas import (
 )
 from dmhub.equipment.dependencies import EditableEquipment
 from dmhub.equipment.models import Equipment
+from dmhub.reviews.workflow import allowed_actions
 
 router = APIRouter(prefix="/projects/{project_id}", tags=["models"])
 
 
 def _read(session: SessionDep, model: DisturbanceModel) -> ModelRead:
     counts = service.version_counts(session, [model.id])
-    return service.model_read(model, counts.get(model.id, (0, None)))
+    states = service.version_states(session, [model.id])
+    return service.model_read(model, counts.get(model.id, (0, None)), states.get(model.id, (None, None)))
+
+
+def _actions(access: ModelReader, version: ModelVersion) -> list[str]:
+    return allowed_actions(version.state, access.permissions)
 
 
 @router.get("/models")
@@ -63,7 +69,8 @@ def models_list(
         item=item,
     )
     counts = service.version_counts(session, [m.id for m in items])
-    return [service.model_read(m, counts.get(m.id, (0, None))) for m in items]
+    states = service.version_states(session, [m.id for m in items])
+    return [service.model_read(m, counts.get(m.id, (0, None)), states.get(m.id, (None, None))) for m in items]
 
 
 @router.post("/equipment/{equipment_id}/models", status_code=201)
@@ -75,7 +82,11 @@ def models_create(
         session=session, equipment=equipment, data=body, actor_id=access.principal.user.id
     )
     audit.record(
-        session, access.principal, "model.created", model, details={"name": model.name, "item": model.item}
+        session,
+        access.principal,
+        "model.created",
+        model,
+        details={"model_id": str(model.id), "name": model.name, "item": model.item},
     )
     return service.model_read(model)
 
@@ -92,14 +103,23 @@ def models_update(
     """Rename or describe a model (its versions do not change)."""
     model = service.update_model(session=session, model=model, data=body)
     audit.record(
-        session, access.principal, "model.updated", model, details={"fields": sorted(body.model_fields_set)}
+        session,
+        access.principal,
+        "model.updated",
+        model,
+        details={"model_id": str(model.id), "fields": sorted(body.model_fields_set)},
     )
     return _read(session, model)
 
 
 @router.get("/models/{model_id}/versions")
-def models_versions_list(model: ReadableModel, session: SessionDep) -> list[VersionSummary]:
-    return [service.version_summary(v) for v in service.list_versions(session=session, model=model)]
+def models_versions_list(
+    model: ReadableModel, access: ModelReader, session: SessionDep
+) -> list[VersionSummary]:
+    return [
+        service.version_summary(v, _actions(access, v))
+        for v in service.list_versions(session=session, model=model)
+    ]
 
 
 def _created(
@@ -111,6 +131,7 @@ def _created(
         access.principal,
         "model_version.created",
         version,
+        project_id=model.project_id,  # a version has no project_id: without it the project log misses it
         details={
             "model_id": str(model.id),
             "number": version.number,
@@ -118,7 +139,7 @@ def _created(
             "content_sha256": version.content_sha256,
         },
     )
-    return service.version_read(version)
+    return service.version_read(version, _actions(access, version))
 
 
 @router.post("/models/{model_id}/versions", status_code=201)
@@ -172,8 +193,8 @@ def models_versions_import(
 
 
 @router.get("/models/{model_id}/versions/{version_id}")
-def models_versions_get(version: ReadableVersion) -> VersionRead:
-    return service.version_read(version)
+def models_versions_get(version: ReadableVersion, access: ModelReader) -> VersionRead:
+    return service.version_read(version, _actions(access, version))
 
 
 @router.get("/models/{model_id}/versions/{version_id}/spectrum")

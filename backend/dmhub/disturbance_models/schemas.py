@@ -85,6 +85,10 @@ class ModelRead(BaseModel):
     updated_at: datetime
     n_versions: int
     latest_version: int | None = Field(description="number of the newest version (None before the first)")
+    latest_state: str | None = Field(default=None, description="state of the newest version")
+    approved_version_number: int | None = Field(
+        default=None, description="number of the current approved version (None when there is none)"
+    )
 
 
 # --- versions --------------------------------------------------------------------------------------------
@@ -121,7 +125,14 @@ class VersionSummary(BaseModel):
     id: uuid.UUID
     model_id: uuid.UUID
     number: int
-    state: str = Field(description="draft (the review states belong to the review workflow)")
+    state: str = Field(
+        description="draft, submitted, in_review, approved, changes_requested, withdrawn or superseded "
+        "(dmhub.reviews.workflow)"
+    )
+    state_changed_at: datetime | None = Field(default=None, description="when the state last changed")
+    allowed_actions: list[str] = Field(
+        default_factory=list, description="the review transitions the caller may apply now"
+    )
     axes: list[str]
     kinds: list[str]
     content_sha256: str = Field(description="SHA-256 of the canonical JSON of the delivered content")

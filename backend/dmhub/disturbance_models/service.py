@@ -289,7 +289,43 @@ def version_counts(
     return {row[0]: (int(row[1]), row[2]) for row in rows}
 
 
-def model_read(model: DisturbanceModel, counts: tuple[int, int | None] = (0, None)) -> schemas.ModelRead:
+def version_states(
+    session: Session, model_ids: Sequence[uuid.UUID]
+) -> dict[uuid.UUID, tuple[str | None, int | None]]:
+    """Per model: the state of its newest version and the number of its approved version (if any)."""
+    if not model_ids:
+        return {}
+    ids = list(model_ids)
+    newest = (
+        sa.select(ModelVersion.model_id, sa.func.max(ModelVersion.number).label("n"))
+        .where(ModelVersion.model_id.in_(ids))
+        .group_by(ModelVersion.model_id)
+        .subquery()
+    )
+    latest = {
+        row[0]: row[1]
+        for row in session.execute(
+            sa.select(ModelVersion.model_id, ModelVersion.state).join(
+                newest, sa.and_(ModelVersion.model_id == newest.c.model_id, ModelVersion.number == newest.c.n)
+            )
+        )
+    }
+    approved = {
+        row[0]: row[1]
+        for row in session.execute(
+            sa.select(ModelVersion.model_id, sa.func.max(ModelVersion.number))
+            .where(ModelVersion.model_id.in_(ids), ModelVersion.state == "approved")
+            .group_by(ModelVersion.model_id)
+        )
+    }
+    return {i: (latest.get(i), approved.get(i)) for i in ids}
+
+
+def model_read(
+    model: DisturbanceModel,
+    counts: tuple[int, int | None] = (0, None),
+    states: tuple[str | None, int | None] = (None, None),
+) -> schemas.ModelRead:
     return schemas.ModelRead(
         id=model.id,
         project_id=model.project_id,
@@ -303,6 +339,8 @@ def model_read(model: DisturbanceModel, counts: tuple[int, int | None] = (0, Non
         updated_at=model.updated_at,
         n_versions=counts[0],
         latest_version=counts[1],
+        latest_state=states[0],
+        approved_version_number=states[1],
     )
 
 
@@ -362,12 +400,16 @@ def create_version(
     return version
 
 
-def version_summary(version: ModelVersion) -> schemas.VersionSummary:
+def version_summary(version: ModelVersion, allowed_actions: Sequence[str] = ()) -> schemas.VersionSummary:
+    """``allowed_actions``: the review transitions the caller may apply (the router computes them from the
+    caller's permissions, :func:`dmhub.reviews.workflow.allowed_actions`)."""
     return schemas.VersionSummary(
         id=version.id,
         model_id=version.model_id,
         number=version.number,
         state=version.state,
+        state_changed_at=version.state_changed_at,
+        allowed_actions=list(allowed_actions),
         axes=[str(d.get("axis")) for d in version.representations],
         kinds=[str(d.get("kind")) for d in version.representations],
         content_sha256=version.content_sha256,
@@ -376,9 +418,9 @@ def version_summary(version: ModelVersion) -> schemas.VersionSummary:
     )
 
 
-def version_read(version: ModelVersion) -> schemas.VersionRead:
+def version_read(version: ModelVersion, allowed_actions: Sequence[str] = ()) -> schemas.VersionRead:
     return schemas.VersionRead(
-        **version_summary(version).model_dump(),
+        **version_summary(version, allowed_actions).model_dump(),
         conditions=schemas.Conditions.model_validate(version.conditions),
         representations=version.representations,
         variation=version.variation,

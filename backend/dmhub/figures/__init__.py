@@ -29,6 +29,7 @@ from dmhub.figures.decimate import (
     decimate_spectrum,
     mask_ranges,
 )
+from dmhub.figures.envelope import requirement_figure
 from dmhub.figures.export import (
     ExportUnavailableError,
     browser_available,
@@ -74,6 +75,7 @@ __all__ = [
     "moving_statistics_figure",
     "nearest_speed_index",
     "overall_verdict",
+    "requirement_figure",
     "resolve_browser_path",
     "round_decimals",
     "round_significant",

@@ -1,28 +1,85 @@
 """Is a version's description document complete enough to submit? (§9.1 B; issue 9)
 
 :func:`missing` lists what is missing as ``{"loc": [...], "msg": ...}`` items (empty when complete); the
-submit transition refuses with that list.
+submit transition refuses with that list. Complete means:
+
+* each of the four sections (① overview, ② requirement items, ③ representation, ④ how to use) has text
+  of its own once the template's guidance — HTML comments ``<!-- … -->`` — and the directives
+  (``{{parameters}}`` …, which only insert the model's tables and figures) are taken out;
+* every field of the electronic data (:func:`dmhub.model_documents.service.electronic_fields`) is in
+  ``fields`` with a non-blank definition and a non-blank unit (``—`` for text, ``1`` for a pure number);
+  loc ``["document", "fields", name]``.
+
+Fields the supplier defines besides those are allowed and not checked.
 """
 
 from __future__ import annotations
 
+import re
+from collections.abc import Mapping, Sequence
 from typing import Any
 
-from sqlalchemy import select
 from sqlalchemy.orm import Session
 
 from dmhub.disturbance_models.models import ModelVersion
-from dmhub.model_documents.models import ModelDocument
+from dmhub.model_documents.service import SECTION_TITLES, SECTIONS, field_names, get_document
 
-SECTIONS: tuple[str, ...] = ("overview", "requirements", "representation", "usage")
+GUIDANCE = re.compile(r"<!--.*?(?:-->|\Z)", re.S)
+DIRECTIVE = re.compile(r"\{\{\s*[a-z]+(?::[a-z_]+)?\s*\}\}")
+
+__all__ = ["SECTIONS", "missing", "missing_in", "own_text"]
+
+
+def own_text(markdown: str) -> str:
+    """The author's own text of a section: without guidance comments, directives and blank space."""
+    return DIRECTIVE.sub("", GUIDANCE.sub("", markdown or "")).strip()
+
+
+def missing_in(
+    sections: Mapping[str, Any], fields: Sequence[Mapping[str, Any]], required_fields: Sequence[str]
+) -> list[dict[str, Any]]:
+    """What a document with these sections and field definitions lacks for a version whose electronic
+    data has ``required_fields``."""
+    out: list[dict[str, Any]] = []
+    for name in SECTIONS:
+        text = str(sections.get(name) or "")
+        if not own_text(text):
+            only = "only the template's guidance and directives" if text.strip() else "nothing"
+            out.append(
+                {
+                    "loc": ["document", "sections", name],
+                    "msg": f"section {SECTION_TITLES[name]} has {only}: write it",
+                }
+            )
+    defined = {str(f.get("name")): f for f in fields if isinstance(f, Mapping)}
+    for name in required_fields:
+        entry = defined.get(name)
+        if entry is None:
+            out.append(
+                {"loc": ["document", "fields", name], "msg": "not defined: add its definition and unit"}
+            )
+            continue
+        blank = [part for part in ("definition", "unit") if not str(entry.get(part) or "").strip()]
+        if blank:
+            hint = " (— for text, 1 for a pure number)" if "unit" in blank else ""
+            out.append(
+                {
+                    "loc": ["document", "fields", name],
+                    "msg": f"{' and '.join(blank)} {'is' if len(blank) == 1 else 'are'} blank{hint}",
+                }
+            )
+    return out
 
 
 def missing(session: Session, version: ModelVersion) -> list[dict[str, Any]]:
-    doc = session.scalar(select(ModelDocument).where(ModelDocument.version_id == version.id))
+    """What the stored document of ``version`` lacks (a version without one lacks the document)."""
+    doc = get_document(session, version)
     if doc is None:
-        return [{"loc": ["document"], "msg": "the version has no description document yet"}]
-    out: list[dict[str, Any]] = []
-    for name in SECTIONS:
-        if not str((doc.sections or {}).get(name) or "").strip():
-            out.append({"loc": ["document", "sections", name], "msg": "this section is empty"})
-    return out
+        return [
+            {
+                "loc": ["document"],
+                "msg": "the version has no description document yet: open it, complete the proposed text "
+                "and save it",
+            }
+        ]
+    return missing_in(doc.sections or {}, doc.fields or [], field_names(version))

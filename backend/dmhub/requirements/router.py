@@ -10,6 +10,7 @@ from fastapi import APIRouter, Query, Response
 from dmhub.audit import service as audit
 from dmhub.core.deps import SessionDep
 from dmhub.disturbance_models.schemas import RequirementItem
+from dmhub.figures import requirement_figure, to_json_dict
 from dmhub.requirements import service
 from dmhub.requirements.dependencies import (
     EditableRequirementSet,
@@ -63,9 +64,12 @@ def requirements_create(
 @router.post("/envelopes/evaluate")
 def requirements_preview(body: EnvelopePreview, _access: RequirementReader) -> EnvelopeEvaluation:
     """Envelope values of lines being edited (not saved) on a grid, with their vertices and joins, for the
-    editor's live plot."""
+    editor's live plot; with ``figure: true`` also the requirement figure the editor draws."""
     lines = service.parse_lines(body.lines)
-    return service.evaluate(lines, body, where="body")
+    out = service.evaluate(lines, body, where="body")
+    if body.figure:
+        out.figure = to_json_dict(requirement_figure(lines))
+    return out
 
 
 @router.get("/requirement-sets/{requirement_set_id}")

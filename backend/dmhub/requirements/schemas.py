@@ -90,6 +90,9 @@ class EnvelopePreview(GridSpec):
     """Evaluate lines that are not saved yet (the editor's live plot)."""
 
     lines: list[dict[str, Any]] = Field(min_length=1, max_length=16)
+    figure: bool = Field(
+        default=False, description="also return the plotly figure of the lines (dmhub.figures.envelope)"
+    )
 
 
 class JoinRead(BaseModel):
@@ -123,3 +126,6 @@ class LineEnvelopeRead(BaseModel):
 
 class EnvelopeEvaluation(BaseModel):
     lines: list[LineEnvelopeRead]
+    figure: dict[str, Any] | None = Field(
+        default=None, description="the requirement figure (log-log, one row per unit) when asked for"
+    )

@@ -1,0 +1,60 @@
+"""Review permissions as typed dependencies, and the visibility of ``{comment_id}``: a comment is visible
+exactly when its version is (its model's organisation, for a supplier; 404 otherwise, as for a comment
+that does not exist).
+
+A transition's permission depends on the action asked for (suppliers submit and withdraw with
+``model:write``, reviewers decide with ``model:review``): the route requires ``review:write`` — taking part
+in a review, which both roles hold and viewers and admins do not — and the service checks the action's
+own permission (403)."""
+
+from __future__ import annotations
+
+import uuid
+from typing import Annotated
+
+from fastapi import Depends
+from sqlalchemy.orm import Session
+
+from dmhub.auth.permissions import ProjectAccess, path_object, require
+from dmhub.auth.principal import Principal
+from dmhub.auth.roles import Permission
+from dmhub.core.deps import SessionDep
+from dmhub.core.errors import NotFound
+from dmhub.disturbance_models.dependencies import visible_version
+from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
+from dmhub.reviews.models import ReviewComment
+
+ReviewReader = Annotated[ProjectAccess, Depends(require(Permission.REVIEW_READ))]
+ReviewWriter = Annotated[ProjectAccess, Depends(require(Permission.REVIEW_WRITE))]
+
+
+def visible_comment(
+    session: Session, comment_id: uuid.UUID, access: ProjectAccess | None
+) -> tuple[ReviewComment, ModelVersion, DisturbanceModel] | None:
+    comment = session.get(ReviewComment, comment_id)
+    if comment is None:
+        return None
+    found = visible_version(session, comment.version_id, access)
+    if found is None:
+        return None
+    version, model = found
+    return comment, version, model
+
+
+@path_object("comment_id")
+def _comment_visible(
+    session: Session, comment_id: uuid.UUID, _principal: Principal, access: ProjectAccess | None
+) -> bool:
+    return visible_comment(session, comment_id, access) is not None
+
+
+def writable_comment(
+    comment_id: uuid.UUID, access: ReviewWriter, session: SessionDep
+) -> tuple[ReviewComment, ModelVersion, DisturbanceModel]:
+    found = visible_comment(session, comment_id, access)
+    if found is None:
+        raise NotFound("comment")
+    return found
+
+
+WritableComment = Annotated[tuple[ReviewComment, ModelVersion, DisturbanceModel], Depends(writable_comment)]
