@@ -36,9 +36,10 @@ DEMO_FS_HZ = 3000.0
 DEMO_DURATION_S = 8.0
 DEMO_SEED = 20261213
 DEMO_DYNAMIC_IMBALANCE_KG_M2 = 2.4e-6
-"""The demo EM unit's dynamic imbalance: 2.4 g·cm², over the 1.01 g·cm² that the TYPE-M torque requirement
-(4×10⁻⁵·f² N m) allows at 1N, so a reviewer sees Mx and My FAIL at every speed (the static imbalance stays
-inside the force requirement, about 11 dB under it). The rest is :func:`type_m_like_spec`."""
+"""The demo EM unit's dynamic imbalance: 24 g·cm² (2.4×10⁻⁶ kg m²), over the 10.1 g·cm² (4×10⁻⁵/(2π)² kg m²)
+that the TYPE-M torque requirement (4×10⁻⁵·f² N m) allows at 1N, so a reviewer sees Mx and My FAIL at every
+speed (the static imbalance stays inside the force requirement, about 11 dB under it). The rest is
+:func:`type_m_like_spec`."""
 
 
 def demo_spec() -> WheelSynthSpec:
