@@ -18,6 +18,18 @@ import { AuditPage } from "./views/AuditPage";
 import { AnalysePage } from "./views/analysis/AnalysePage";
 import { WaterfallFormPage } from "./views/analysis/WaterfallFormPage";
 import { AnalysisPage } from "./views/analysis/AnalysisPage";
+import { ModelsPage } from "./views/models/ModelsPage";
+import { ModelPage } from "./views/models/ModelPage";
+import { VersionPage } from "./views/models/VersionPage";
+import { DiffPage } from "./views/models/DiffPage";
+import { BuildModelPage } from "./views/models/BuildModelPage";
+import { InboxPage } from "./views/reviews/InboxPage";
+import { ComplianceListPage } from "./views/compliance/ComplianceListPage";
+import { CompliancePage } from "./views/compliance/CompliancePage";
+import { ComplianceStartPage } from "./views/compliance/ComplianceStartPage";
+import { RequirementsListPage } from "./views/requirements/RequirementsListPage";
+import { RequirementEditorPage } from "./views/requirements/RequirementEditorPage";
+import { CampbellPage } from "./views/dynamics/CampbellPage";
 import { Loading } from "./views/common";
 
 export function App() {
@@ -120,6 +132,41 @@ function RouteView({ route }: { route: Route }) {
       return <WaterfallFormPage key={route.campaignId} projectId={route.projectId} campaignId={route.campaignId} />;
     case "analysis":
       return <AnalysisPage key={route.analysisId} projectId={route.projectId} analysisId={route.analysisId} />;
+    case "models":
+      return <ModelsPage key={route.projectId} projectId={route.projectId} />;
+    case "model":
+      return <ModelPage key={route.modelId} projectId={route.projectId} modelId={route.modelId} />;
+    case "modelVersion":
+    case "versionReview":
+      return (
+        <VersionPage
+          key={route.versionId}
+          projectId={route.projectId}
+          modelId={route.modelId}
+          versionId={route.versionId}
+          tab={route.name === "versionReview" ? "review" : "model"}
+        />
+      );
+    case "modelDiff":
+      return <DiffPage key={route.modelId} projectId={route.projectId} modelId={route.modelId} />;
+    case "buildModel":
+      return <BuildModelPage key={route.equipmentId} projectId={route.projectId} equipmentId={route.equipmentId} />;
+    case "inbox":
+      return <InboxPage key={route.projectId} projectId={route.projectId} />;
+    case "complianceList":
+      return <ComplianceListPage key={route.projectId} projectId={route.projectId} />;
+    case "complianceNew":
+      return <ComplianceStartPage key={route.projectId} projectId={route.projectId} />;
+    case "compliance":
+      return <CompliancePage key={route.complianceId} projectId={route.projectId} complianceId={route.complianceId} />;
+    case "requirements":
+      return <RequirementsListPage key={route.projectId} projectId={route.projectId} />;
+    case "requirementNew":
+      return <RequirementEditorPage key="new" projectId={route.projectId} requirementSetId={null} />;
+    case "requirement":
+      return <RequirementEditorPage key={route.requirementSetId} projectId={route.projectId} requirementSetId={route.requirementSetId} />;
+    case "campbell":
+      return <CampbellPage key={route.equipmentId} projectId={route.projectId} equipmentId={route.equipmentId} />;
     case "tokens":
       return <TokensPage />;
     case "notFound":

@@ -12,6 +12,13 @@ describe("routes", () => {
     ["/projects/p1/runs/r1/analyse", { name: "analyse", projectId: "p1", runId: "r1" }],
     ["/projects/p1/campaigns/c1/waterfall", { name: "waterfallForm", projectId: "p1", campaignId: "c1" }],
     ["/projects/p1/analyses/a1", { name: "analysis", projectId: "p1", analysisId: "a1" }],
+    ["/projects/p1/compliance", { name: "complianceList", projectId: "p1" }],
+    ["/projects/p1/compliance/new", { name: "complianceNew", projectId: "p1" }],
+    ["/projects/p1/compliance/c1", { name: "compliance", projectId: "p1", complianceId: "c1" }],
+    ["/projects/p1/requirements", { name: "requirements", projectId: "p1" }],
+    ["/projects/p1/requirements/new", { name: "requirementNew", projectId: "p1" }],
+    ["/projects/p1/requirements/s1", { name: "requirement", projectId: "p1", requirementSetId: "s1" }],
+    ["/projects/p1/equipment/e1/campbell", { name: "campbell", projectId: "p1", equipmentId: "e1" }],
     ["/tokens", { name: "tokens" }],
     ["/sign-in", { name: "signin" }],
   ];

@@ -14,6 +14,20 @@ export type Route =
   | { name: "analyse"; projectId: string; runId: string }
   | { name: "waterfallForm"; projectId: string; campaignId: string }
   | { name: "analysis"; projectId: string; analysisId: string }
+  | { name: "complianceList"; projectId: string }
+  | { name: "complianceNew"; projectId: string }
+  | { name: "compliance"; projectId: string; complianceId: string }
+  | { name: "requirements"; projectId: string }
+  | { name: "requirementNew"; projectId: string }
+  | { name: "requirement"; projectId: string; requirementSetId: string }
+  | { name: "campbell"; projectId: string; equipmentId: string }
+  | { name: "models"; projectId: string }
+  | { name: "model"; projectId: string; modelId: string }
+  | { name: "modelVersion"; projectId: string; modelId: string; versionId: string }
+  | { name: "versionReview"; projectId: string; modelId: string; versionId: string }
+  | { name: "modelDiff"; projectId: string; modelId: string }
+  | { name: "buildModel"; projectId: string; equipmentId: string }
+  | { name: "inbox"; projectId: string }
   | { name: "tokens" }
   | { name: "signin" }
   | { name: "notFound"; path: string };
@@ -30,6 +44,20 @@ const PATTERNS: [RegExp, (m: string[]) => Route][] = [
   [new RegExp(`^/projects/${ID}/runs/${ID}/analyse/?$`), (m) => ({ name: "analyse", projectId: m[1], runId: m[2] })],
   [new RegExp(`^/projects/${ID}/campaigns/${ID}/waterfall/?$`), (m) => ({ name: "waterfallForm", projectId: m[1], campaignId: m[2] })],
   [new RegExp(`^/projects/${ID}/analyses/${ID}/?$`), (m) => ({ name: "analysis", projectId: m[1], analysisId: m[2] })],
+  [new RegExp(`^/projects/${ID}/compliance/?$`), (m) => ({ name: "complianceList", projectId: m[1] })],
+  [new RegExp(`^/projects/${ID}/compliance/new/?$`), (m) => ({ name: "complianceNew", projectId: m[1] })],
+  [new RegExp(`^/projects/${ID}/compliance/${ID}/?$`), (m) => ({ name: "compliance", projectId: m[1], complianceId: m[2] })],
+  [new RegExp(`^/projects/${ID}/requirements/?$`), (m) => ({ name: "requirements", projectId: m[1] })],
+  [new RegExp(`^/projects/${ID}/requirements/new/?$`), (m) => ({ name: "requirementNew", projectId: m[1] })],
+  [new RegExp(`^/projects/${ID}/requirements/${ID}/?$`), (m) => ({ name: "requirement", projectId: m[1], requirementSetId: m[2] })],
+  [new RegExp(`^/projects/${ID}/equipment/${ID}/campbell/?$`), (m) => ({ name: "campbell", projectId: m[1], equipmentId: m[2] })],
+  [new RegExp(`^/projects/${ID}/models/?$`), (m) => ({ name: "models", projectId: m[1] })],
+  [new RegExp(`^/projects/${ID}/models/${ID}/?$`), (m) => ({ name: "model", projectId: m[1], modelId: m[2] })],
+  [new RegExp(`^/projects/${ID}/models/${ID}/versions/${ID}/?$`), (m) => ({ name: "modelVersion", projectId: m[1], modelId: m[2], versionId: m[3] })],
+  [new RegExp(`^/projects/${ID}/models/${ID}/versions/${ID}/review/?$`), (m) => ({ name: "versionReview", projectId: m[1], modelId: m[2], versionId: m[3] })],
+  [new RegExp(`^/projects/${ID}/models/${ID}/diff/?$`), (m) => ({ name: "modelDiff", projectId: m[1], modelId: m[2] })],
+  [new RegExp(`^/projects/${ID}/equipment/${ID}/build-model/?$`), (m) => ({ name: "buildModel", projectId: m[1], equipmentId: m[2] })],
+  [new RegExp(`^/projects/${ID}/inbox/?$`), (m) => ({ name: "inbox", projectId: m[1] })],
   [/^\/tokens\/?$/, () => ({ name: "tokens" })],
   [/^\/sign-in\/?$/, () => ({ name: "signin" })],
 ];
@@ -64,6 +92,34 @@ export function routePath(route: Route): string {
       return `/projects/${enc(route.projectId)}/campaigns/${enc(route.campaignId)}/waterfall`;
     case "analysis":
       return `/projects/${enc(route.projectId)}/analyses/${enc(route.analysisId)}`;
+    case "complianceList":
+      return `/projects/${enc(route.projectId)}/compliance`;
+    case "complianceNew":
+      return `/projects/${enc(route.projectId)}/compliance/new`;
+    case "compliance":
+      return `/projects/${enc(route.projectId)}/compliance/${enc(route.complianceId)}`;
+    case "requirements":
+      return `/projects/${enc(route.projectId)}/requirements`;
+    case "requirementNew":
+      return `/projects/${enc(route.projectId)}/requirements/new`;
+    case "requirement":
+      return `/projects/${enc(route.projectId)}/requirements/${enc(route.requirementSetId)}`;
+    case "campbell":
+      return `/projects/${enc(route.projectId)}/equipment/${enc(route.equipmentId)}/campbell`;
+    case "models":
+      return `/projects/${enc(route.projectId)}/models`;
+    case "model":
+      return `/projects/${enc(route.projectId)}/models/${enc(route.modelId)}`;
+    case "modelVersion":
+      return `/projects/${enc(route.projectId)}/models/${enc(route.modelId)}/versions/${enc(route.versionId)}`;
+    case "versionReview":
+      return `/projects/${enc(route.projectId)}/models/${enc(route.modelId)}/versions/${enc(route.versionId)}/review`;
+    case "modelDiff":
+      return `/projects/${enc(route.projectId)}/models/${enc(route.modelId)}/diff`;
+    case "buildModel":
+      return `/projects/${enc(route.projectId)}/equipment/${enc(route.equipmentId)}/build-model`;
+    case "inbox":
+      return `/projects/${enc(route.projectId)}/inbox`;
     case "tokens":
       return "/tokens";
     case "signin":

@@ -548,7 +548,8 @@ def test_the_standard_figures_of_results(world: World, waterfall: dict[str, Any]
     assert world.a.get(f"{world.base}/analyses/{lines['id']}/figure").status_code == 200
     stats = analyse(world, "statistics", {"recording_id": world.rec("2000 rpm"), "channels": ["Fx"]})
     r = world.a.get(f"{world.base}/analyses/{stats['id']}/figure")
-    assert r.status_code == 422 and "no standard figure" in r.json()["detail"]
+    # a statistics result has its figure too (tests/analyses/test_result_figures.py)
+    assert r.status_code == 200 and r.json()["layout"]["meta"]["kind"] == "statistics"
     assert (
         world.a.get(f"{world.base}/analyses/{waterfall['id']}/figure", params={"channel": "Tq"}).status_code
         == 422

@@ -7,9 +7,12 @@ the job's event stream; the result draws the server's PSD figure (a trace per ch
 units, the not-assessable bins shaded), switches the value axis log ↔ linear, exports a PNG, and extracts
 the labelled line table (1N at the shaft frequency). Then a waterfall over the demo campaign's
 constant-speed runs: the 2N order line toggled off and on (the trace's visibility follows), a click on a
-speed row gives that speed's spectrum with the order frequencies marked; the result in Japanese.
+speed row asks the server for that speed's spectrum (``…/figure?speed_index=``) and draws it with the order
+frequencies marked; the result in Japanese. A statistics result draws the server's figures: the analysed
+series with its mean, ±σ / ±3σ bands, and the moving-window statistics.
 
-Screenshots (1280×800) go to tests/e2e/artifacts/. The first test checks, without a browser, that the
+Screenshots (1280×800, and 1920×1080 of the dashboard, a waterfall and a statistics result) go to
+tests/e2e/artifacts/. The first test checks, without a browser, that the
 frontend's mirror of the processing defaults and parameter fields matches the backend.
 """
 
@@ -18,6 +21,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import re
+import time
 from pathlib import Path
 from typing import Any, get_args
 
@@ -100,6 +104,46 @@ def open_demo_wheel(page: Any) -> None:
     page.get_by_role("link", name=DEMO_WHEEL).click()
     page.get_by_role("heading", name=DEMO_WHEEL).wait_for()
     page.get_by_test_id("runs-table").first.wait_for()
+
+
+def run_analysis(browser: Any, url: str, account: tuple[str, str], kind: str, params: dict[str, Any]) -> str:
+    """Start an analysis job of the demo project through the API, wait for it; the analysis page's URL."""
+    ctx = browser.new_context()
+    try:
+        r = ctx.request.post(url + "/api/v1/auth/sign-in", data={"email": account[0], "password": account[1]})
+        assert r.ok, r.text()
+        csrf = {"X-CSRF-Token": r.json()["csrf_token"]}
+        project = next(
+            p for p in ctx.request.get(url + "/api/v1/projects").json() if p["name"] == DEMO_PROJECT
+        )
+        base = f"{url}/api/v1/projects/{project['id']}"
+        if "run_names" in params:
+            wheel = next(e for e in ctx.request.get(base + "/equipment").json() if e["name"] == DEMO_WHEEL)
+            campaign = ctx.request.get(f"{base}/equipment/{wheel['id']}/campaigns").json()[0]
+            runs = {r["name"]: r for r in ctx.request.get(f"{base}/campaigns/{campaign['id']}/runs").json()}
+            names = params.pop("run_names")
+            if kind == "waterfall":
+                params["run_ids"] = [runs[n]["id"] for n in names]
+            else:
+                (name,) = names
+                params["recording_id"] = ctx.request.get(f"{base}/runs/{runs[name]['id']}/recordings").json()[
+                    0
+                ]["id"]
+        job = ctx.request.post(f"{base}/jobs", data={"kind": kind, "params": params}, headers=csrf)
+        assert job.status == 202, job.text()
+        job_id = job.json()["id"]
+        for _ in range(600):
+            state = ctx.request.get(f"{base}/jobs/{job_id}").json()
+            if state["status"] in ("succeeded", "failed", "cancelled"):
+                break
+            time.sleep(0.1)
+        assert state["status"] == "succeeded", state
+        return f"{url}/projects/{project['id']}/analyses/{state['result']['analysis_id']}"
+    finally:
+        ctx.close()
+
+
+DEMO_RUNS = [f"{rpm} rpm" for rpm in (500, 1000, 1500, 2000, 2500, 3000, 3500, 4000)]
 
 
 def test_supplier_runs_a_spectrum_with_backgrounds_and_lines(  # type: ignore[no-untyped-def]
@@ -319,5 +363,79 @@ def test_analysis_form_fits_full_hd(  # type: ignore[no-untyped-def]
         )
         assert page.evaluate("document.documentElement.scrollWidth <= window.innerWidth")
         page.screenshot(path=str(artifacts / "analysis-form-1920.png"))
+    finally:
+        context.close()
+
+
+def test_statistics_result_draws_the_servers_figures(  # type: ignore[no-untyped-def]
+    live_server: str, browser, page, artifacts: Path, demo_accounts
+) -> None:
+    errors: list[str] = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    target = run_analysis(
+        browser,
+        live_server,
+        demo_accounts["supplier_a"],
+        "statistics",
+        {"run_names": ["3000 rpm"], "moving_window_s": 0.5},
+    )
+    sign_in(page, live_server, *demo_accounts["supplier_a"])
+    page.goto(target)
+    page.get_by_test_id("analysis-statistics").wait_for()
+    wait_rendered(page, "statistics-plot")
+    fig = plot_json(page, "statistics-plot")
+    roles = [(t.get("meta") or {}).get("role") for t in fig["data"]]
+    assert roles.count("band") == 2 and "series" in roles and "mean" in roles and "time-rate" in roles
+    assert fig["layout"]["xaxis"]["title"]["text"] == "Time [s]"
+    assert fig["layout"]["yaxis"]["title"]["text"] == "Fx [N]"
+    wait_rendered(page, "statistics-moving-plot")
+    moving = plot_json(page, "statistics-moving-plot")
+    assert [
+        t["meta"]["statistic"] for t in moving["data"] if (t.get("meta") or {}).get("role") == "moving"
+    ] == [
+        "mean",
+        "rms",
+        "zero_to_peak",
+        "peak_to_peak",
+    ]
+    page.get_by_test_id("statistics-table").wait_for()
+    page.screenshot(path=str(artifacts / "statistics.png"), full_page=True)
+    # Another channel: the server's figure of that channel, in its unit.
+    before = rendered(page, "statistics-plot")
+    page.get_by_test_id("statistics-channel").select_option("Mz")
+    wait_rendered(page, "statistics-plot", before + 1)
+    assert plot_json(page, "statistics-plot")["layout"]["yaxis"]["title"]["text"] == "Mz [N m]"
+    assert errors == []
+
+
+@pytest.mark.parametrize("view", ["waterfall", "statistics"])
+def test_results_fit_full_hd(  # type: ignore[no-untyped-def]
+    live_server: str, browser, artifacts: Path, demo_accounts, view: str
+) -> None:
+    """At 1920×1080 the result views use the width and nothing overflows sideways."""
+    if view == "waterfall":
+        target = run_analysis(
+            browser, live_server, demo_accounts["supplier_a"], "waterfall", {"run_names": DEMO_RUNS}
+        )
+    else:
+        target = run_analysis(
+            browser, live_server, demo_accounts["supplier_a"], "statistics", {"run_names": ["2000 rpm"]}
+        )
+    context = browser.new_context(viewport={"width": 1920, "height": 1080})
+    page = context.new_page()
+    try:
+        sign_in(page, live_server, *demo_accounts["supplier_a"])
+        page.goto(target)
+        if view == "waterfall":
+            wait_rendered(page, "waterfall-plot")
+            page.get_by_test_id("slice-speed").select_option(label="3,000\u00a0rpm")
+            wait_rendered(page, "waterfall-slice")
+            assert "at 3000 rpm" in plot_json(page, "waterfall-slice")["layout"]["title"]["text"]
+        else:
+            wait_rendered(page, "statistics-plot")
+            wait_rendered(page, "statistics-moving-plot")
+        assert page.evaluate("document.documentElement.scrollWidth <= window.innerWidth")
+        page.screenshot(path=str(artifacts / f"{view}-1920.png"))
+        page.screenshot(path=str(artifacts / f"{view}-1920-full.png"), full_page=True)
     finally:
         context.close()

@@ -99,7 +99,12 @@ def test_supplier_uploads_maps_and_zooms(  # type: ignore[no-untyped-def]
     page.get_by_role("link", name=DEMO_PROJECT).click()
     table = page.get_by_test_id("equipment-table")
     table.wait_for()
-    assert "no model yet" in table.text_content()  # the column later issues fill is labelled, not faked
+    # the demo wheel's row: its newest model with its version and state, and the latest compliance verdict
+    # (the live server is shared by the e2e modules, so which model and verdict are newest depends on them)
+    wheel_row = table.locator("tr", has=page.get_by_role("link", name=DEMO_WHEEL))
+    wheel_row.get_by_test_id("latest-verdict").locator("[data-verdict]").first.wait_for()
+    state = wheel_row.get_by_test_id("model-state").text_content() or ""
+    assert re.search(r"v\d+", state) and "no model yet" not in state, state
     page.screenshot(path=str(artifacts / "dashboard.png"))
 
     page.get_by_role("link", name=DEMO_WHEEL).click()
@@ -175,7 +180,7 @@ def test_supplier_uploads_maps_and_zooms(  # type: ignore[no-untyped-def]
     box = page.locator("[data-testid=timeseries-plot] .nsewdrag").first.bounding_box()
     assert box is not None
     y = box["y"] + box["height"] / 2
-    with page.expect_request(lambda r: "/preview?" in r.url and "t_start=" in r.url) as zoomed:
+    with page.expect_request(lambda r: "/figure?" in r.url and "t_start_s=" in r.url) as zoomed:
         page.mouse.move(box["x"] + box["width"] * 0.30, y)
         page.mouse.down()
         page.mouse.move(box["x"] + box["width"] * 0.40, y + 2, steps=5)
@@ -183,7 +188,7 @@ def test_supplier_uploads_maps_and_zooms(  # type: ignore[no-untyped-def]
         page.mouse.up()
     query = zoomed.value.url.split("?", 1)[1]
     params = dict(p.split("=", 1) for p in query.split("&"))
-    t_start, t_end = float(params["t_start"]), float(params["t_end"])
+    t_start, t_end = float(params["t_start_s"]), float(params["t_end_s"])
     assert 1.2 < t_start < t_end < 3.3 and t_end - t_start < 1.5
     assert 200 <= int(params["max_points"]) <= 20000
     page.wait_for_function(
@@ -192,6 +197,15 @@ def test_supplier_uploads_maps_and_zooms(  # type: ignore[no-untyped-def]
     wait_for_plot(page, renders=2)
     shown = page.get_by_test_id("preview-status").text_content()
     assert "per channel" in shown
+    # The server's figure of the new window: its time axis held where the user put it, units on the axes.
+    drawn = page.evaluate(
+        """(() => { const gd = document.querySelector('[data-testid=timeseries-plot]');
+            return { range: gd.layout.xaxis.range, kind: gd.layout.meta.kind, window: gd.layout.meta.time_range_s,
+                     x: gd.layout.xaxis.title.text, y: gd.layout.yaxis.title.text }; })()"""
+    )
+    assert drawn["kind"] == "timeseries" and drawn["range"] == [t_start, t_end]
+    assert t_start <= drawn["window"][0] < drawn["window"][1] <= t_end
+    assert drawn["x"] == "Time [s]" and drawn["y"] == "Force [N]"
     page.screenshot(path=str(artifacts / "recording-zoomed.png"), full_page=True)
     assert errors == []
 
@@ -213,6 +227,9 @@ def test_other_supplier_cannot_see_the_demo_wheel(  # type: ignore[no-untyped-de
     page.screenshot(path=str(artifacts / "supplier-b.png"))
 
 
+JA_VERSION_STATES = ("下書き", "提出済み", "レビュー中", "承認済み", "修正依頼", "取り下げ", "旧承認版")
+
+
 def test_language_switch_to_japanese(  # type: ignore[no-untyped-def]
     live_server: str, browser, page, artifacts: Path, demo_accounts
 ) -> None:
@@ -224,7 +241,8 @@ def test_language_switch_to_japanese(  # type: ignore[no-untyped-def]
     page.get_by_role("heading", name="機器").wait_for()
     header = page.get_by_test_id("equipment-table").locator("thead").text_content()
     assert "擾乱モデル" in header and "適合判定" in header and "製造番号" in header
-    assert "モデル未作成" in page.get_by_test_id("equipment-table").text_content()
+    states = page.get_by_test_id("model-state").first.text_content() or ""
+    assert any(s in states for s in JA_VERSION_STATES), states  # the version state badge is in Japanese
     assert page.get_by_role("link", name="監査ログ").first.is_visible()
     assert "レビュア" in page.get_by_test_id("role").text_content()
     assert page.evaluate("document.documentElement.lang") == "ja"

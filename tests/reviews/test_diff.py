@@ -179,11 +179,13 @@ def test_the_document_text_is_diffed_section_by_section(world: World) -> None:
     assert list(sections)[:5] == ["title", "overview", "requirements", "representation", "usage"]
     assert sections["overview"] == sections["requirements"] == sections["representation"] == ""
     want = "".join(
-        difflib.unified_diff(
-            SECTION_TEXT["usage"].splitlines(keepends=True),
-            usage.splitlines(keepends=True),
+        line + "\n"
+        for line in difflib.unified_diff(
+            SECTION_TEXT["usage"].splitlines(),
+            usage.splitlines(),
             fromfile="v1/usage",
             tofile="v2/usage",
+            lineterm="",
         )
     )
     assert sections["usage"] == want and "+Above 3500 rpm use the v2 lines." in want
@@ -262,3 +264,13 @@ def test_the_overlay_of_a_continuous_spectrum(world: World) -> None:
         and fig["layout"]["yaxis"]["title"]["text"] == "Narrowband RMS [N rms]"
     )
     assert fig["layout"]["meta"]["delta_f_hz"] == 0.5
+
+
+def test_text_diff_keeps_a_last_line_without_newline_on_its_own_line() -> None:
+    from dmhub.reviews.diff import text_diff
+
+    assert text_diff("a\nb", "a\nc", old_name="v1", new_name="v2") == (
+        "--- v1\n+++ v2\n@@ -1,2 +1,2 @@\n a\n-b\n+c\n"
+    )
+    assert text_diff("RW-1", "RW-2", old_name="v1", new_name="v2").splitlines()[-2:] == ["-RW-1", "+RW-2"]
+    assert text_diff("same", "same", old_name="v1", new_name="v2") == ""

@@ -126,22 +126,41 @@ def analyses_plot(
 @router.get("/analyses/{analysis_id}/figure")
 def analyses_figure(
     analysis: ReadableAnalysis,
+    access: AnalysisReader,
+    session: SessionDep,
     blobs: BlobStoreDep,
     quantity: Annotated[
         str | None, Query(description="psd, narrowband_rms or amplitude (default per kind)")
     ] = None,
     channel: Annotated[
-        str | None, Query(description="waterfall / spectrogram: the channel (default the first)")
+        str | None,
+        Query(description="waterfall / spectrogram / statistics: the channel (default the first)"),
     ] = None,
     max_points: Annotated[
         int, Query(ge=16, le=20000, description="points per trace / frequency columns")
     ] = 2000,
     f_min_hz: Annotated[float | None, Query(ge=0)] = None,
     f_max_hz: Annotated[float | None, Query(gt=0)] = None,
+    speed_index: Annotated[
+        int | None, Query(ge=0, description="waterfall: the spectrum at this speed row (0 = slowest)")
+    ] = None,
+    speed_rpm: Annotated[
+        float | None,
+        Query(allow_inf_nan=False, description="waterfall: the spectrum at the speed row nearest this [rpm]"),
+    ] = None,
+    view: Annotated[
+        Literal["series", "moving"] | None,
+        Query(
+            description="statistics: the analysed series with its mean, ±σ, ±3σ bands (series, default) "
+            "or the moving-window statistics (moving)"
+        ),
+    ] = None,
 ) -> dict[str, object]:
-    """The standard plotly figure of a spectrum, waterfall, line-table or spectrogram result
-    (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``."""
-    from .figures import figure_for
+    """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
+    (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``. With
+    ``speed_index`` or ``speed_rpm`` a waterfall gives the spectrum at that one speed, order frequencies
+    marked."""
+    from .figures import FigureQueryError, figure_for, statistics_series
 
     result = service.result_data(blobs=blobs, analysis=analysis)
     if channel is not None:
@@ -162,6 +181,9 @@ def analyses_figure(
                 errors=[{"loc": ["query", "f_min_hz"], "msg": "must be below f_max_hz"}],
             )
         span = (lo, hi)
+    samples = None
+    if result.kind == "statistics" and view in (None, "series"):
+        samples = statistics_series(session=session, blobs=blobs, analysis=analysis, access=access)
     try:
         return figure_for(
             result,
@@ -170,7 +192,14 @@ def analyses_figure(
             channel=channel,
             max_points=max_points,
             freq_range_hz=span,
+            speed_index=speed_index,
+            speed_rpm=speed_rpm,
+            view=view,
+            samples=samples,
         )
+    except FigureQueryError as exc:
+        loc = ["query", exc.parameter] if exc.parameter != "kind" else ["path", "analysis_id"]
+        raise ProblemError(422, str(exc), errors=[{"loc": loc, "msg": str(exc)}]) from None
     except ValueError as exc:
         raise ProblemError(422, str(exc), errors=[{"loc": ["query", "quantity"], "msg": str(exc)}]) from None
 

@@ -7,6 +7,9 @@ moving statistics against time.
 * :func:`moving_statistics_figure` — window centres on x: the moving mean with its ±3σ band and the
   moving RMS, 0-p and p-p, optionally over the raw series.
 
+:func:`statistics_figure_from_arrays` and :func:`moving_statistics_figure_from_arrays` draw the same from
+plain values (a stored result: ``GET …/analyses/{id}/figure`` of a statistics analysis).
+
 Trace ``meta["role"]``: ``"series"``, ``"mean"``, ``"band"`` (``meta["band"]`` ``"sigma"`` /
 ``"three_sigma"``), ``"time-rate"``, ``"moving"`` (``meta["statistic"]``).
 """
@@ -93,6 +96,18 @@ def _band_trace(
     )
 
 
+#: The numbers of table 6.3.4-1 a statistics figure states (``sigma`` is the σ of the result's form).
+STATISTIC_NAMES: tuple[str, ...] = (
+    "mean",
+    "sigma",
+    "three_sigma",
+    "rms",
+    "time_rate_value",
+    "zero_to_peak",
+    "peak_to_peak",
+)
+
+
 def statistics_figure(
     x: ArrayLike,
     fs: float,
@@ -129,19 +144,82 @@ def statistics_figure(
     idx = _index(channel)
     lead = np.asarray(stats.mean).shape
     series = _series_row(x, idx)
-    mean = _pick(stats.mean, idx, lead, "mean")
-    sigma = _pick(_sigma(stats), idx, lead, "sigma")
-    three = _pick(stats.three_sigma, idx, lead, "three_sigma")
     values = {
-        "mean": mean,
-        "sigma": sigma,
-        "three_sigma": three,
+        "mean": _pick(stats.mean, idx, lead, "mean"),
+        "sigma": _pick(_sigma(stats), idx, lead, "sigma"),
+        "three_sigma": _pick(stats.three_sigma, idx, lead, "three_sigma"),
         "rms": _pick(stats.rms, idx, lead, "rms"),
         "time_rate_value": _pick(stats.time_rate_value, idx, lead, "time_rate_value"),
         "zero_to_peak": _pick(stats.zero_to_peak, idx, lead, "zero_to_peak"),
         "peak_to_peak": _pick(stats.peak_to_peak, idx, lead, "peak_to_peak"),
     }
-    unit = stats.unit
+    return statistics_figure_from_arrays(
+        series,
+        fs,
+        statistics=values,
+        unit=stats.unit,
+        sigma_form=stats.sigma_form,
+        time_rate_fraction=stats.time_rate_fraction,
+        spike_method=stats.spikes.method if stats.spikes is not None else "none",
+        channel_name=channel_name,
+        t0_s=t0_s,
+        bands=bands,
+        show_time_rate=show_time_rate,
+        max_points=max_points,
+        time_range_s=time_range_s,
+        title=title,
+        width=width,
+        height=height,
+        extra_meta=extra_meta,
+    )
+
+
+def statistics_figure_from_arrays(
+    x: ArrayLike,
+    fs: float,
+    *,
+    statistics: Mapping[str, float],
+    unit: str,
+    sigma_form: str = "time-series",
+    time_rate_fraction: float = 0.997,
+    spike_method: str = "none",
+    channel_name: str = "",
+    t0_s: float = 0.0,
+    bands: Sequence[Band] = ("three_sigma", "sigma"),
+    show_time_rate: bool = True,
+    max_points: int = 4000,
+    time_range_s: tuple[float, float] | None = None,
+    title: str | None = None,
+    width: int | None = None,
+    height: int | None = None,
+    extra_meta: Mapping[str, Any] | None = None,
+) -> go.Figure:
+    """The statistics figure of one series from plain values (a stored statistics result).
+
+    Parameters
+    ----------
+    x : array_like
+        ``(n,)`` the samples the statistics were computed from (sample ``i`` at ``t0_s + i/fs``).
+    fs : float
+        Sampling frequency [Hz].
+    statistics : mapping
+        The numbers of :data:`STATISTIC_NAMES` in ``unit``: ``mean``, ``sigma`` (the σ of ``sigma_form``),
+        ``three_sigma``, ``rms``, ``time_rate_value``, ``zero_to_peak``, ``peak_to_peak``.
+    unit : str
+        Unit of ``x`` (``"N"``).
+    sigma_form, time_rate_fraction, spike_method
+        How the statistics were computed (stated in ``layout.meta``; ``time_rate_fraction`` names the
+        time-rate lines).
+    Other parameters as :func:`statistics_figure`.
+    """
+    missing = [k for k in STATISTIC_NAMES if k not in statistics]
+    if missing:
+        raise ValueError(f"statistics lacks {', '.join(missing)} (needs {', '.join(STATISTIC_NAMES)})")
+    values = {k: float(statistics[k]) for k in STATISTIC_NAMES}
+    mean, sigma, three = values["mean"], values["sigma"], values["three_sigma"]
+    series = np.asarray(x, dtype=np.float64)
+    if series.ndim != 1:
+        raise ValueError(f"x must be one series (n,), got shape {series.shape}")
     d = decimate_series(series, fs, t0_s=t0_s, max_points=max_points, time_range_s=time_range_s)
     t_first = float(d.time_s[0]) if d.time_s.size else t0_s
     t_last = float(d.time_s[-1]) if d.time_s.size else t0_s
@@ -182,7 +260,7 @@ def statistics_figure(
     )
     if show_time_rate:
         v = values["time_rate_value"]
-        pct = f"{100.0 * stats.time_rate_fraction:g} %"
+        pct = f"{100.0 * time_rate_fraction:g} %"
         for sign, show in ((1.0, True), (-1.0, False)):
             fig.add_trace(
                 go.Scatter(
@@ -206,9 +284,9 @@ def statistics_figure(
         "units": {"x": "s", "y": unit},
         "channel": channel_name,
         "statistics": values,
-        "sigma_form": stats.sigma_form,
-        "time_rate_fraction": stats.time_rate_fraction,
-        "spike_exclusion": stats.spikes.method if stats.spikes is not None else "none",
+        "sigma_form": sigma_form,
+        "time_rate_fraction": time_rate_fraction,
+        "spike_exclusion": spike_method,
         "decimated": d.decimated,
     }
     if extra_meta:
@@ -254,7 +332,7 @@ def moving_statistics_figure(
         The raw samples (at ``moving.fs_hz``, first at ``t0_s``), drawn light grey underneath.
     """
     idx = _index(channel)
-    t = np.asarray(moving.time_s, dtype=np.float64) + t0_s
+    n_windows = np.asarray(moving.time_s).shape
 
     def row(values: NDArray[Any], what: str) -> NDArray[np.float64]:
         arr = np.asarray(values, dtype=np.float64)
@@ -266,14 +344,89 @@ def moving_statistics_figure(
             out = np.asarray(arr[idx], dtype=np.float64)
         except IndexError:
             raise ValueError(f"channel={channel!r} is not an index into {arr.shape[:-1]}") from None
-        if out.shape != t.shape:
-            raise ValueError(f"{what}[channel] has shape {out.shape}, expected {t.shape}")
+        if out.shape != n_windows:
+            raise ValueError(f"{what}[channel] has shape {out.shape}, expected {n_windows}")
         return out
 
-    unit = moving.unit
+    wanted = dict.fromkeys([*quantities, *(("mean", "three_sigma") if three_sigma_band else ("mean",))])
+    values = {}
+    for q in wanted:
+        if q not in _MOVING_LABELS:
+            raise ValueError(f"quantity {q!r} must be one of {', '.join(_MOVING_LABELS)}")
+        values[q] = row(getattr(moving, q), q)
+    return moving_statistics_figure_from_arrays(
+        moving.time_s,
+        values,
+        unit=moving.unit,
+        window_s=moving.window_s,
+        step_s=moving.step_s,
+        sigma_form=moving.sigma_form,
+        channel_name=channel_name,
+        quantities=quantities,
+        three_sigma_band=three_sigma_band,
+        x=None if x is None else _series_row(x, idx),
+        fs_hz=moving.fs_hz,
+        t0_s=t0_s,
+        max_points=max_points,
+        title=title,
+        width=width,
+        height=height,
+        extra_meta=extra_meta,
+    )
+
+
+def moving_statistics_figure_from_arrays(
+    time_s: ArrayLike,
+    values: Mapping[str, ArrayLike],
+    *,
+    unit: str,
+    window_s: float,
+    step_s: float,
+    sigma_form: str = "time-series",
+    channel_name: str = "",
+    quantities: Sequence[MovingQuantity] = ("mean", "rms", "zero_to_peak", "peak_to_peak"),
+    three_sigma_band: bool = True,
+    x: ArrayLike | None = None,
+    fs_hz: float | None = None,
+    t0_s: float = 0.0,
+    max_points: int = 4000,
+    title: str | None = None,
+    width: int | None = None,
+    height: int | None = None,
+    extra_meta: Mapping[str, Any] | None = None,
+) -> go.Figure:
+    """The moving-statistics figure of one channel from plain arrays (a stored statistics result).
+
+    Parameters
+    ----------
+    time_s : array_like
+        ``(n_windows,)`` window centres [s], sample 0 at t = 0 (``t0_s`` is added).
+    values : mapping
+        ``(n_windows,)`` moving statistics by name (``mean``, ``three_sigma``, ``rms``, ``zero_to_peak``,
+        ``peak_to_peak``, ``time_rate_value``) in ``unit``; those drawn must be present.
+    window_s, step_s : float
+        Window length and step [s] (in the title and ``layout.meta``).
+    x, fs_hz : optional
+        The raw ``(n,)`` samples at ``fs_hz``, drawn light grey underneath.
+    Other parameters as :func:`moving_statistics_figure`.
+    """
+    t = np.asarray(time_s, dtype=np.float64).ravel() + t0_s
+
+    def row(name: str) -> NDArray[np.float64]:
+        if name not in _MOVING_LABELS:
+            raise ValueError(f"quantity {name!r} must be one of {', '.join(_MOVING_LABELS)}")
+        if name not in values:
+            raise ValueError(f"values lacks {name!r} (has {', '.join(values)})")
+        out = np.asarray(values[name], dtype=np.float64)
+        if out.shape != t.shape:
+            raise ValueError(f"{name} has shape {out.shape}, expected {t.shape}")
+        return out
+
     fig = go.Figure()
     if x is not None:
-        d = decimate_series(_series_row(x, idx), moving.fs_hz, t0_s=t0_s, max_points=max_points)
+        if fs_hz is None:
+            raise ValueError("x needs fs_hz, the sampling frequency of the samples [Hz]")
+        d = decimate_series(np.asarray(x, dtype=np.float64), fs_hz, t0_s=t0_s, max_points=max_points)
         fig.add_trace(
             go.Scatter(
                 x=d.time_s,
@@ -285,9 +438,9 @@ def moving_statistics_figure(
                 meta={"role": "series", "unit": unit, "decimated": d.decimated},
             )
         )
-    mean = row(moving.mean, "mean")
     if three_sigma_band:
-        three = row(moving.three_sigma, "three_sigma")
+        mean = row("mean")
+        three = row("three_sigma")
         fig.add_trace(
             go.Scatter(
                 x=t,
@@ -316,13 +469,11 @@ def moving_statistics_figure(
             )
         )
     for q in quantities:
-        if q not in _MOVING_LABELS:
-            raise ValueError(f"quantity {q!r} must be one of {', '.join(_MOVING_LABELS)}")
-        values = row(getattr(moving, q), q)
+        y = row(q)
         fig.add_trace(
             go.Scatter(
                 x=t,
-                y=values,
+                y=y,
                 mode="lines+markers" if t.size <= 60 else "lines",
                 name=_MOVING_LABELS[q],
                 line={"color": _MOVING_COLOURS[q], "width": 1.6},
@@ -338,10 +489,10 @@ def moving_statistics_figure(
     meta: dict[str, Any] = {
         "units": {"x": "s", "y": unit},
         "channel": channel_name,
-        "window_s": moving.window_s,
-        "step_s": moving.step_s,
+        "window_s": window_s,
+        "step_s": step_s,
         "n_windows": int(t.size),
-        "sigma_form": moving.sigma_form,
+        "sigma_form": sigma_form,
         "quantities": list(quantities),
     }
     if extra_meta:
@@ -350,7 +501,7 @@ def moving_statistics_figure(
     return finish_layout(
         fig,
         kind="moving-statistics",
-        title=title or f"{label}moving statistics ({moving.window_s:g} s windows)",
+        title=title or f"{label}moving statistics ({window_s:g} s windows)",
         meta=meta,
         width=width,
         height=height,

@@ -9,8 +9,8 @@ reach the browser as at most ``max_bins`` columns and no line disappears; dB val
 Each order line (1N, 2N, cage, ball pass …) is its own trace with
 ``meta = {"role": "order-line", "order": h, "label": "1N"}``, ``legendgroup = "order:<label>"`` and
 ``visible`` True or ``"legendonly"`` — the UI toggles them without asking the server.
-:func:`waterfall_speed_figure` is the spectrum at one speed (a click on the heatmap) with the order
-frequencies at that speed marked.
+:func:`waterfall_speed_figure` (and :func:`waterfall_speed_figure_from_arrays`, from a stored result) is
+the spectrum at one speed (a click on the heatmap) with the order frequencies at that speed marked.
 """
 
 from __future__ import annotations
@@ -399,32 +399,101 @@ def waterfall_speed_figure(
     "freq_hz": f}``.
     """
     row = nearest_speed_index(waterfall, speed, speed_unit=speed_unit)
-    values = _quantity_matrix(waterfall, channel, quantity)[row]
-    factor = speed_factor(speed_unit)
-    omega = float(waterfall.speed_rad_s[row])
-    shown = omega * factor
-    name = channel_name or "spectrum"
-    fig = spectrum_figure_from_arrays(
+    return waterfall_speed_figure_from_arrays(
+        waterfall.speed_rad_s,
         waterfall.freq_hz,
-        values,
+        _quantity_matrix(waterfall, channel, quantity)[row],
+        speed_index=row,
         quantity=quantity,
         unit=waterfall.unit,
-        channel_names=[name],
+        channel_name=channel_name or "spectrum",
+        orders=orders,
+        speed_unit=speed_unit,
         x_log=x_log,
         y_log=y_log,
         max_points=max_points,
         freq_range_hz=freq_range_hz,
-        title=title or f"{name} at {shown:.5g} {speed_unit}",
+        title=title,
         width=width,
         height=height,
-        extra_meta={"speed": shown, "speed_unit": speed_unit, "speed_index": row, "speed_rad_s": omega},
+    )
+
+
+def waterfall_speed_figure_from_arrays(
+    speed_rad_s: ArrayLike,
+    freq_hz: ArrayLike,
+    values: ArrayLike,
+    *,
+    speed_index: int,
+    quantity: WaterfallQuantity,
+    unit: str,
+    channel_name: str = "spectrum",
+    orders: Orders | None = None,
+    speed_unit: SpeedDisplayUnit = "rpm",
+    x_log: bool = True,
+    y_log: bool = True,
+    max_points: int = 2000,
+    freq_range_hz: tuple[float, float] | None = None,
+    title: str | None = None,
+    width: int | None = None,
+    height: int | None = None,
+    extra_meta: Mapping[str, Any] | None = None,
+) -> go.Figure:
+    """The spectrum of row ``speed_index`` of a waterfall given as plain arrays (a stored result).
+
+    Parameters
+    ----------
+    speed_rad_s : array_like
+        ``(n_speeds,)`` the waterfall's speeds Ω [rad/s].
+    freq_hz : array_like
+        ``(n_freq,)`` its frequencies [Hz].
+    values : array_like
+        ``(n_freq,)`` the row: PSD [unit²/Hz] or narrowband RMS [unit rms] (``quantity``).
+    speed_index : int
+        Which row ``values`` is (its speed is in the title, ``Fx at 2000 rpm``, and in ``layout.meta``).
+    orders : optional
+        Order lines whose frequencies h·Ω/(2π) at that speed are marked.
+    Other parameters as :func:`spectrum_figure_from_arrays` / :func:`waterfall_figure_from_arrays`.
+    """
+    speeds = np.asarray(speed_rad_s, dtype=np.float64).ravel()
+    if not 0 <= speed_index < speeds.size:
+        raise ValueError(f"speed_index={speed_index} must be in 0 … {speeds.size - 1}")
+    freq = np.asarray(freq_hz, dtype=np.float64).ravel()
+    row_values = np.asarray(values, dtype=np.float64).ravel()
+    factor = speed_factor(speed_unit)
+    omega = float(speeds[speed_index])
+    shown = omega * factor
+    meta: dict[str, Any] = {
+        "speed": shown,
+        "speed_unit": speed_unit,
+        "speed_index": speed_index,
+        "speed_rad_s": omega,
+        "channel": channel_name,
+    }
+    if extra_meta:
+        meta.update(extra_meta)
+    fig = spectrum_figure_from_arrays(
+        freq,
+        row_values,
+        quantity=quantity,
+        unit=unit,
+        channel_names=[channel_name],
+        x_log=x_log,
+        y_log=y_log,
+        max_points=max_points,
+        freq_range_hz=freq_range_hz,
+        title=title or f"{channel_name} at {shown:.5g} {speed_unit}",
+        width=width,
+        height=height,
+        extra_meta=meta,
     )
     if orders is not None:
-        positive = values[np.isfinite(values) & (values > 0)] if y_log else values[np.isfinite(values)]
+        finite = np.isfinite(row_values)
+        positive = row_values[finite & (row_values > 0)] if y_log else row_values[finite]
         if positive.size:
             y_span = [float(positive.min()), float(positive.max())]
-            f_max = float(waterfall.freq_hz[-1]) if freq_range_hz is None else float(freq_range_hz[1])
-            value_unit = quantity_unit(quantity, waterfall.unit)
+            f_max = float(freq[-1]) if freq_range_hz is None else float(freq_range_hz[1])
+            value_unit = quantity_unit(quantity, unit)
             for i, (label, h) in enumerate(order_table(orders)):
                 f = h * omega / (2.0 * math.pi)
                 if f > f_max or f <= 0:

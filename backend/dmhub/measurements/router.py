@@ -359,6 +359,36 @@ def recordings_preview(
     )
 
 
+@router.get("/recordings/{recording_id}/figure")
+def recordings_figure(
+    recording: ReadableRecording,
+    blobs: BlobStoreDep,
+    channel: Annotated[
+        list[str] | None, Query(description="only these channels (repeat the parameter; default all)")
+    ] = None,
+    t_start_s: Annotated[
+        float | None, Query(allow_inf_nan=False, description="window start [s] (default the first sample)")
+    ] = None,
+    t_end_s: Annotated[
+        float | None, Query(allow_inf_nan=False, description="window end [s] (default the last sample)")
+    ] = None,
+    max_points: Annotated[
+        int, Query(ge=2, le=20000, description="at most this many points per channel")
+    ] = 2000,
+) -> dict[str, object]:
+    """The standard time-series figure of a window (``{"data": [...], "layout": {...}}`` for
+    ``Plotly.react``): min/max envelopes decimated on the server so no peak is lost, one row per unit,
+    time [s] and the channels' SI units on the axes. A viewer zooms by asking again for the new window."""
+    return service.figure(
+        recording=recording,
+        blobs=blobs,
+        channels=channel,
+        t_start_s=t_start_s,
+        t_end_s=t_end_s,
+        max_points=max_points,
+    )
+
+
 __all__ = ["Recording", "router"]
 
 

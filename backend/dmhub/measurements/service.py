@@ -562,6 +562,76 @@ def preview(
     )
 
 
+def _quantity_label(channel: RecordingChannel) -> str:
+    """``force`` → ``Force``; a channel of no named quantity is labelled by its name."""
+    q = (channel.quantity or "").replace("_", " ").strip()
+    return q[:1].upper() + q[1:] if q and q != "other" else channel.name
+
+
+def figure(
+    *,
+    recording: Recording,
+    blobs: BlobStore,
+    channels: list[str] | None,
+    t_start_s: float | None,
+    t_end_s: float | None,
+    max_points: int,
+) -> dict[str, Any]:
+    """The standard time-series figure of a window of the recording (:mod:`dmhub.figures.timeseries`):
+    min/max envelopes of at most ``max_points`` points per channel, one row per unit, time [s] on the
+    recording's time axis. The window is read block by block; the record is never wholly in memory."""
+    from dmhub.figures import to_json_dict
+    from dmhub.figures.decimate import sample_window
+    from dmhub.figures.timeseries import decimate_blocks, timeseries_figure_from_series
+
+    known = {c.name: c for c in recording.channels}
+    if channels:
+        unknown = [c for c in channels if c not in known]
+        if unknown:
+            raise ProblemError(
+                422,
+                f"unknown channel(s) {', '.join(unknown)}; this recording has {', '.join(known)}",
+                errors=[{"loc": ["query", "channel"], "msg": f"unknown channel {u}"} for u in unknown],
+            )
+    if t_start_s is not None and t_end_s is not None and not t_end_s > t_start_s:
+        msg = f"t_end_s={t_end_s:g} must be after t_start_s={t_start_s:g}"
+        raise ProblemError(422, msg, errors=[{"loc": ["query", "t_end_s"], "msg": msg}])
+    names = list(dict.fromkeys(channels)) if channels else [c.name for c in recording.channels]
+    rec = canonical.read_canonical(blobs.path_for(recording.content_sha256)).select(names)
+    t0, fs, n = rec.t0_s, rec.fs_hz, rec.n_samples
+    end = t0 + (n - 1) / fs
+    i0, i1 = 0, n
+    if t_start_s is not None or t_end_s is not None:
+        lo = t0 if t_start_s is None else t_start_s
+        hi = end if t_end_s is None else t_end_s
+        i0, i1 = sample_window(n, fs, t0_s=t0, time_range_s=(lo, hi)) if hi > lo else (0, 0)
+        if i1 <= i0:
+            msg = f"the window {lo:g} … {hi:g} s holds no sample of this recording ({t0:g} … {end:g} s)"
+            raise ProblemError(422, msg, errors=[{"loc": ["query", "t_start_s"], "msg": msg}])
+    series = decimate_blocks(
+        rec.iter_blocks(start=i0, stop=i1),
+        fs=fs,
+        t0_s=t0,
+        start_index=i0,
+        stop_index=i1,
+        max_points=max_points,
+    )
+    chosen = [known[name] for name in names]
+    fig = timeseries_figure_from_series(
+        series,
+        fs=fs,
+        n_samples=n,
+        t0_s=t0,
+        units=[c.unit for c in chosen],
+        channel_names=names,
+        quantity=[_quantity_label(c) for c in chosen],
+        arrangement="units",
+        title=f"{recording.original_filename} — time series",
+        extra_meta={"recording_id": str(recording.id)},
+    )
+    return to_json_dict(fig)
+
+
 def stage_local_file(*, upload: Upload, source: Path) -> None:
     """Fill an upload from a file on the server (the demo loader and CLI imports use the same path as a
     browser upload from here on)."""

@@ -22,12 +22,19 @@ from typing import Any
 from sqlalchemy.orm import Session
 
 from dmhub.disturbance_models.models import ModelVersion
-from dmhub.model_documents.service import SECTION_TITLES, SECTIONS, field_names, get_document
+from dmhub.model_documents.service import (
+    SECTION_TITLES,
+    SECTIONS,
+    EffectiveDocument,
+    effective,
+    field_names,
+    model_and_equipment,
+)
 
 GUIDANCE = re.compile(r"<!--.*?(?:-->|\Z)", re.S)
 DIRECTIVE = re.compile(r"\{\{\s*[a-z]+(?::[a-z_]+)?\s*\}\}")
 
-__all__ = ["SECTIONS", "missing", "missing_in", "own_text"]
+__all__ = ["SECTIONS", "missing", "missing_in", "missing_of", "own_text"]
 
 
 def own_text(markdown: str) -> str:
@@ -71,15 +78,23 @@ def missing_in(
     return out
 
 
-def missing(session: Session, version: ModelVersion) -> list[dict[str, Any]]:
-    """What the stored document of ``version`` lacks (a version without one lacks the document)."""
-    doc = get_document(session, version)
-    if doc is None:
-        return [
+def missing_of(doc: EffectiveDocument, version: ModelVersion) -> list[dict[str, Any]]:
+    """What ``doc`` (stored, or the proposal shown for a version without one) lacks; an unsaved proposal
+    also lacks being saved, so the refusal of a submit and ``GET …/document`` list the same items."""
+    out = missing_in(doc.sections, doc.fields, field_names(version))
+    if not doc.stored:
+        out.insert(
+            0,
             {
                 "loc": ["document"],
-                "msg": "the version has no description document yet: open it, complete the proposed text "
-                "and save it",
-            }
-        ]
-    return missing_in(doc.sections or {}, doc.fields or [], field_names(version))
+                "msg": f"not saved yet: this is the {doc.source.replace('_', ' ')} "
+                "proposal; complete it and save it",
+            },
+        )
+    return out
+
+
+def missing(session: Session, version: ModelVersion) -> list[dict[str, Any]]:
+    """What the document of ``version`` lacks (a version without a saved one: the proposal's gaps too)."""
+    model, equipment = model_and_equipment(session, version)
+    return missing_of(effective(session, version, model, equipment), version)

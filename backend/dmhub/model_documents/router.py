@@ -64,16 +64,7 @@ def _read(
 ) -> DocumentRead:
     _, equipment = service.model_and_equipment(session, version)
     doc = service.effective(session, version, model, equipment)
-    missing = completeness.missing_in(doc.sections, doc.fields, service.field_names(version))
-    if not doc.stored:  # what the submit says of a version without a saved document
-        missing.insert(
-            0,
-            {
-                "loc": ["document"],
-                "msg": f"not saved yet: this is the {doc.source.replace('_', ' ')} "
-                "proposal; complete it and save it",
-            },
-        )
+    missing = completeness.missing_of(doc, version)
     return DocumentRead.model_validate(
         {
             "version_id": version.id,

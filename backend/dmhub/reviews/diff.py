@@ -173,11 +173,14 @@ def _document_texts(session: Session, version: ModelVersion) -> dict[str, str]:
 
 
 def text_diff(old: str, new: str, *, old_name: str, new_name: str) -> str:
+    """Unified diff, line by line; every line is compared without its ending (so a last line without a
+    newline is not glued to the next hunk line) and written with ``\n``."""
     if old == new:
         return ""
     return "".join(
-        difflib.unified_diff(
-            old.splitlines(keepends=True), new.splitlines(keepends=True), fromfile=old_name, tofile=new_name
+        line if line.endswith("\n") else line + "\n"
+        for line in difflib.unified_diff(
+            old.splitlines(), new.splitlines(), fromfile=old_name, tofile=new_name, lineterm=""
         )
     )
 

@@ -1,24 +1,24 @@
 /**
  * The interaction on the server's figures. The fixtures are real figure dicts of the demo, from
  * ``GET …/analyses/{id}/figure?max_points=48`` (a spectrum with two background runs, its not-assessable bins
- * shaded; the waterfall of the 8 demo runs, channel Fx).
+ * shaded; the waterfall of the 8 demo runs, channel Fx; and ``&speed_index=3``, its spectrum at 2000 rpm).
  */
 import { describe, expect, it } from "vitest";
 import spectrumJson from "./fixtures/spectrum-figure.json";
 import waterfallJson from "./fixtures/waterfall-figure.json";
+import sliceJson from "./fixtures/waterfall-slice-figure.json";
 import {
   axisNames,
   axisScale,
   exportName,
   forBrowser,
-  heatmapTrace,
   nearestRow,
   notAssessableCount,
   orderLines,
-  shaftHz,
+  rowOfClick,
+  speedUnit,
   spectrumPanels,
   tracesWithRole,
-  waterfallSliceFigure,
   waterfallSpeeds,
   withAxisScale,
   withChannels,
@@ -31,6 +31,7 @@ import {
 
 const spectrum = spectrumJson as unknown as Figure;
 const waterfall = waterfallJson as unknown as Figure;
+const slice = sliceJson as unknown as Figure;
 const axis = (fig: Figure, key: string) => fig.layout[key] as Json;
 
 describe("a server figure in the page", () => {
@@ -139,39 +140,43 @@ describe("order lines from the traces' meta", () => {
 });
 
 describe("the spectrum at one waterfall speed", () => {
-  const labels = {
-    frequency: "Frequency",
-    quantity: (q: string) => (q === "psd" ? "PSD" : "Narrowband RMS"),
-    title: (ch: string, speed: string) => `${ch} at ${speed}`,
-  };
-
   it("picks the row nearest a clicked speed", () => {
     const speeds = waterfallSpeeds(waterfall);
     expect(speeds).toHaveLength(8);
+    expect(speedUnit(waterfall)).toBe("rpm");
     expect(nearestRow(speeds, 2100)).toBe(3);
     expect(nearestRow(speeds, -5)).toBe(0);
     expect(nearestRow(speeds, 9999)).toBe(7);
-    expect(shaftHz(3000, "rpm")).toBe(50);
-    expect(shaftHz(2 * Math.PI, "rad/s")).toBeCloseTo(1, 12);
+    expect(rowOfClick({ points: [{ x: 120, y: 2480 }] }, speeds)).toBe(4);
+    expect(rowOfClick({ points: [{ x: 120, y: "1500" }] }, speeds)).toBe(2);
+    expect(rowOfClick({ points: [] }, speeds)).toBeNull();
+    expect(rowOfClick({}, speeds)).toBeNull();
+    expect(rowOfClick({ points: [{ y: 2000 }] }, [])).toBeNull();
   });
 
-  it("is the heatmap row in linear units, log-log, with the shown order frequencies marked", () => {
-    const heat = heatmapTrace(waterfall)!;
-    const z = heat.z![3] as number[];
-    const f = waterfallSliceFigure(waterfall, 3, labels);
-    const [trace, ...markers] = f.data;
-    expect(trace.x).toEqual(heat.x);
-    (trace.y as number[]).forEach((v, k) => expect(v).toBeCloseTo(10 ** (z[k] / 20), 12)); // dB re 1 N rms → N rms
-    expect(axis(f, "xaxis")).toMatchObject({ type: "log", title: { text: "Frequency [Hz]" } });
-    expect(axis(f, "yaxis")).toMatchObject({ type: "log", title: { text: "Narrowband RMS [N rms]" } });
-    expect((f.layout.title as Json).text).toBe("Fx at 2000 rpm");
-    const f1 = 2000 / 60;
-    const twoN = markers.find((m) => (m.meta as Json).label === "2N")!;
-    expect(twoN.x).toEqual([2 * f1, 2 * f1]);
-    expect(markers.every((m) => (m.meta as Json).role === "order-marker")).toBe(true);
-    const hidden = waterfallSliceFigure(withOrderLine(waterfall, "2N", false), 3, labels);
-    expect(hidden.data.some((m) => (m.meta as Json).label === "2N")).toBe(false);
-    expect(hidden.data).toHaveLength(f.data.length - 1);
+  it("is the server's spectrum of that row, log-log, with the order frequencies marked", () => {
+    expect(slice.layout.meta).toMatchObject({ kind: "waterfall-slice", speed_index: 3, speed: 2000, speed_unit: "rpm" });
+    expect((slice.layout.title as Json).text).toBe("Fx at 2000 rpm");
+    expect(axis(slice, "xaxis")).toMatchObject({ type: "log", title: { text: "Frequency [Hz]" } });
+    expect(axis(slice, "yaxis")).toMatchObject({ type: "log", title: { text: "Narrowband RMS [N rms]" } });
+    const [spectrum] = tracesWithRole(slice, "spectrum");
+    expect((spectrum.x ?? []).length).toBeLessThanOrEqual(48);
+    const twoN = tracesWithRole(slice, "order-marker").find((m) => (m.meta as Json).label === "2N")!;
+    expect(twoN.x![0]).toBeCloseTo((2 * 2000) / 60, 9);
+  });
+
+  it("greys out the markers of the order lines switched off, and only those", () => {
+    const markers = tracesWithRole(slice, "order-marker");
+    expect(markers.map((m) => (m.meta as Json).label)).toEqual(orderLines(waterfall).map((l) => l.label));
+    const hidden = new Set(["2N", "FTF"]);
+    const shown = withOrderLines(slice, (label) => !hidden.has(label));
+    const state = Object.fromEntries(tracesWithRole(shown, "order-marker").map((m) => [(m.meta as Json).label, m.visible ?? true]));
+    expect(state["2N"]).toBe("legendonly");
+    expect(state["FTF"]).toBe("legendonly");
+    expect(Object.values(state).filter((v) => v === true)).toHaveLength(markers.length - 2);
+    expect(tracesWithRole(shown, "spectrum")[0]).toBe(tracesWithRole(slice, "spectrum")[0]);
+    expect(withOrderLines(slice, () => true)).toBe(slice); // all shown: the server's figure as it is
+    expect(withAxisScale(withAxisScale(forBrowser(slice), "x", "log"), "y", "linear").layout.yaxis).toMatchObject({ type: "linear", autorange: true });
   });
 });
 

@@ -3,7 +3,8 @@
  * the browser never redraws a figure from scratch, it changes what the figure dict says — axis scales,
  * which channels' panels are shown, which order lines are visible (from the traces' ``meta``), the shading
  * of not-assessable bins — and hands the result to ``Plotly.react``. The spectrum at one waterfall speed is
- * the heatmap row the browser already has (per-bucket maxima, 0.01 dB), not another request.
+ * the server's figure too (``…/figure?speed_index=``, the stored spectrum of that row); the page only
+ * picks the row (a click on the heatmap, the speed picker) and greys out the markers of hidden order lines.
  */
 
 export type Json = Record<string, unknown>;
@@ -218,12 +219,17 @@ export function withOrderLine(fig: Figure, label: string, shown: boolean): Figur
   return withOrderLines(fig, (l) => (l === label ? shown : undefined));
 }
 
-/** Set the visibility of several order lines: ``decide(label)`` true / false, or undefined to leave it. */
+const ORDER_ROLES = new Set(["order-line", "order-marker"]);
+
+/**
+ * Set the visibility of several order lines — and of the order markers of a waterfall slice, which follow
+ * their line's checkbox: ``decide(label)`` true / false, or undefined to leave it.
+ */
 export function withOrderLines(fig: Figure, decide: (label: string) => boolean | undefined): Figure {
   let changed = false;
   const data = fig.data.map((t) => {
     const m = metaOf(t);
-    if (m.role !== "order-line") return t;
+    if (!ORDER_ROLES.has(String(m.role))) return t;
     const want = decide(String(m.label ?? t.name ?? ""));
     if (want === undefined || want === isShown(t)) return t;
     changed = true;
@@ -232,7 +238,7 @@ export function withOrderLines(fig: Figure, decide: (label: string) => boolean |
   return changed ? { data, layout: fig.layout } : fig;
 }
 
-// --- waterfall: the spectrum at one speed ---------------------------------------------------------------
+// --- waterfall: the speed rows -------------------------------------------------------------------------
 
 export function heatmapTrace(fig: Figure): Trace | undefined {
   return fig.data.find((t) => t.type === "heatmap" || metaOf(t).role === "heatmap");
@@ -251,13 +257,6 @@ export function speedUnit(fig: Figure): string {
   return typeof units?.y === "string" ? units.y : "rpm";
 }
 
-/** Rotation frequency [Hz] of a speed in the figure's speed unit. */
-export function shaftHz(speed: number, unit: string): number {
-  if (unit === "rpm") return speed / 60;
-  if (unit === "rad/s") return speed / (2 * Math.PI);
-  return speed; // Hz: the rotation frequency itself
-}
-
 /** Row whose speed is closest to ``speed``. */
 export function nearestRow(speeds: number[], speed: number): number {
   let best = 0;
@@ -265,90 +264,11 @@ export function nearestRow(speeds: number[], speed: number): number {
   return best;
 }
 
-/** ``dB re 1 N rms`` → ``N rms``; the value unit of the colour scale. */
-export function linearUnit(colourUnit: string): string {
-  return colourUnit.replace(/^dB re 1 /, "").replace(/^dB$/, "1");
-}
-
-export interface SliceLabels {
-  frequency: string; // "Frequency"
-  quantity: (q: string) => string; // "narrowband_rms" → "Narrowband RMS"
-  title: (channel: string, speed: string) => string;
-}
-
-const ORDER_MARKER_COLOURS = ["#555555", "#ff7f0e", "#f781bf", "#17becf", "#b8b800", "#ff9896", "#7f7f7f", "#6b8fc2"];
-
-/**
- * The spectrum of row ``row`` of a waterfall figure: the heatmap row (dB → the linear value: 10^(L/20) for
- * an RMS, 10^(L/10) for a PSD), log-log, with the frequencies h·Ω/2π of the shown order lines marked.
- */
-export function waterfallSliceFigure(fig: Figure, row: number, labels: SliceLabels): Figure {
-  const heat = heatmapTrace(fig);
-  const hm = metaOf(heat);
-  const meta = layoutMeta(fig);
-  const quantity = String(hm.quantity ?? meta.quantity ?? "narrowband_rms");
-  const colourScale = String(hm.colour_scale ?? meta.colour_scale ?? "db");
-  const colourUnit = String(hm.unit ?? ((meta.units as Json) ?? {}).z ?? "");
-  const unit = colourScale === "db" ? linearUnit(colourUnit) : colourUnit;
-  const x = (heat?.x ?? []).map(Number);
-  const zRow = ((heat?.z ?? [])[row] ?? []) as (number | null)[];
-  const power = quantity === "psd";
-  const y = zRow.map((v) =>
-    v === null || v === undefined || !Number.isFinite(Number(v)) ? null : colourScale === "db" ? 10 ** (Number(v) / (power ? 10 : 20)) : Number(v),
-  );
-  const speeds = waterfallSpeeds(fig);
-  const speed = speeds[row];
-  const su = speedUnit(fig);
-  const channel = String(meta.channel ?? heat?.name ?? "");
-  const data: Trace[] = [
-    {
-      type: "scatter",
-      mode: "lines",
-      name: channel || labels.quantity(quantity),
-      x,
-      y,
-      line: { width: 1.2, color: "#0072B2" },
-      hovertemplate: `%{x:.5g} Hz<br>%{y:.4g} ${unit}<extra></extra>`,
-      meta: { role: "spectrum", channel, unit, speed, speed_unit: su, row },
-    },
-  ];
-  const finite = y.filter((v): v is number => v !== null && v > 0);
-  const yLo = finite.length ? Math.min(...finite) : 1e-12;
-  const yHi = finite.length ? Math.max(...finite) : 1;
-  const fMax = x.length ? x[x.length - 1] : 0;
-  const f1 = shaftHz(speed, su);
-  orderLines(fig)
-    .filter((l) => l.visible)
-    .forEach((l, i) => {
-      const f = l.order * f1;
-      if (!(f > 0) || f > fMax) return;
-      data.push({
-        type: "scatter",
-        mode: "lines",
-        name: `${l.label} (${f.toPrecision(4)} Hz)`,
-        x: [f, f],
-        y: [yLo, yHi],
-        line: { color: ORDER_MARKER_COLOURS[i % ORDER_MARKER_COLOURS.length], dash: "dot", width: 1 },
-        hovertemplate: `${l.label}: ${f.toPrecision(5)} Hz<extra></extra>`,
-        meta: { role: "order-marker", order: l.order, label: l.label, freq_hz: f, unit },
-      });
-    });
-  const speedText = `${Number(speed.toPrecision(5))} ${su}`;
-  return {
-    data,
-    layout: {
-      template: fig.layout.template,
-      title: { text: labels.title(channel, speedText) },
-      autosize: true,
-      height: 420,
-      margin: { l: 80, r: 30, t: 60, b: 60 },
-      showlegend: true,
-      legend: { orientation: "h", x: 0, y: -0.22, yanchor: "top" },
-      xaxis: { type: "log", title: { text: `${labels.frequency} [Hz]` } },
-      yaxis: { type: "log", title: { text: `${labels.quantity(quantity)} [${unit || "1"}]` }, exponentformat: "power" },
-      meta: { kind: "waterfall-slice", channel, speed, speed_unit: su, row, quantity, units: { x: "Hz", y: unit } },
-    },
-  };
+/** The row a click on the heatmap points at (its y is the speed), or null for a click elsewhere. */
+export function rowOfClick(event: Json, speeds: number[]): number | null {
+  const point = (event.points as { y?: unknown }[] | undefined)?.[0];
+  const y = Number(point?.y);
+  return point && speeds.length > 0 && Number.isFinite(y) ? nearestRow(speeds, y) : null;
 }
 
 // --- not-assessable bins (spectrum with background) ----------------------------------------------------

@@ -696,6 +696,28 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/projects/{project_id}/recordings/{recording_id}/figure": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Recordings Figure
+         * @description The standard time-series figure of a window (``{"data": [...], "layout": {...}}`` for
+         *     ``Plotly.react``): min/max envelopes decimated on the server so no peak is lost, one row per unit,
+         *     time [s] and the channels' SI units on the axes. A viewer zooms by asking again for the new window.
+         */
+        get: operations["measurements_recordings_figure"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/projects/{project_id}/recordings/{recording_id}/interface": {
         parameters: {
             query?: never;
@@ -976,8 +998,10 @@ export interface paths {
         };
         /**
          * Analyses Figure
-         * @description The standard plotly figure of a spectrum, waterfall, line-table or spectrogram result
-         *     (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``.
+         * @description The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
+         *     (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``. With
+         *     ``speed_index`` or ``speed_rpm`` a waterfall gives the spectrum at that one speed, order frequencies
+         *     marked.
          */
         get: operations["analyses_figure"];
         put?: never;
@@ -1252,8 +1276,9 @@ export interface paths {
         };
         /**
          * Dynamics Results Figure
-         * @description The plotly figure: the E_s heatmap per β with the validity contour (gyro_validity), or the fitted
-         *     amplitudes against speed with the C·Ω² curves of one component (wheel_fit).
+         * @description The plotly figure: the E_s heatmap per β with the validity contour (gyro_validity), the fitted
+         *     amplitudes against speed with the C·Ω² curves of one component (wheel_fit), or the evaluated time series
+         *     (min/max envelope), spectrum (per-bucket maxima) or lines (dynamics_evaluate).
          */
         get: operations["dynamics_results_figure"];
         put?: never;
@@ -1365,6 +1390,30 @@ export interface paths {
          *     given as ``re`` / ``im``; for large inputs upload an HDF5 file to ``…/coupled-response/hdf5``.
          */
         post: operations["dynamics_coupled_response"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/dynamics/dynamic-mass": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Dynamics Dynamic Mass
+         * @description The dynamic mass M(ω) = M_S + Σ_i ω²·H_i(ω)·M_ei from modal data (eq. II.1-35): natural frequencies,
+         *     damping ratios and effective masses (or coupling vectors δ_i and modal masses μ_i, M_ei = δ_i·δ_iᵀ/μ_i),
+         *     with the static mass M_S or the residual mass M_R = M_S − Σ M_ei. Complex values as re / im (and |M|,
+         *     phase in degrees); units kg, kg m, kg m². ``format=h5`` answers the HDF5 file of the coupled-response
+         *     input layout (``source_dynamic_mass`` or ``structure_dynamic_mass`` by ``role``). Nothing is stored.
+         */
+        post: operations["dynamics_dynamic_mass"];
         delete?: never;
         options?: never;
         head?: never;
@@ -1647,6 +1696,120 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/document": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Documents Get
+         * @description The version's description document; before the first save (``stored`` false, nothing is written)
+         *     the previous version's document, else the template: guidance and directives in each section and every
+         *     field of the electronic data with the definitions and units the schema knows. ``missing`` lists what
+         *     the submit would refuse.
+         */
+        get: operations["documents_get"];
+        /**
+         * Documents Update
+         * @description Save the document of a draft version (409 for any other state). It may be saved incomplete;
+         *     ``missing`` says what is left. An unknown directive (``{{paramters}}``) is refused (422).
+         */
+        put: operations["documents_update"];
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/document/render": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Documents Render
+         * @description The document rendered with its directives expanded: the parameter, condition, field, provenance and
+         *     compliance tables and the version's figures. PDF: A4 via WeasyPrint with vector (SVG) figures; takes
+         *     a few seconds (Chromium renders the figures).
+         */
+        get: operations["documents_render"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/attachments": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Documents Attachments List */
+        get: operations["documents_attachments_list"];
+        put?: never;
+        /**
+         * Documents Attachments Create
+         * @description Attach a file (multipart: ``file``, ``kind`` certificate | report | drawing | other,
+         *     ``description``) to a draft version's document. The type comes from the content: PDF, PNG, JPEG,
+         *     plain text or CSV (415 otherwise, or when the name says another type); at most
+         *     ``DMHUB_ATTACHMENT_MAX_BYTES`` (413).
+         */
+        post: operations["documents_attachments_create"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/attachments/{attachment_id}/content": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Documents Attachments Content
+         * @description The attached file, byte for byte, with its sniffed media type.
+         */
+        get: operations["documents_attachments_content"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/attachments/{attachment_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        post?: never;
+        /**
+         * Documents Attachments Delete
+         * @description Remove an attachment of a draft version (409 for any other state).
+         */
+        delete: operations["documents_attachments_delete"];
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/projects/{project_id}/requirement-sets": {
         parameters: {
             query?: never;
@@ -1681,7 +1844,7 @@ export interface paths {
         /**
          * Requirements Preview
          * @description Envelope values of lines being edited (not saved) on a grid, with their vertices and joins, for the
-         *     editor's live plot.
+         *     editor's live plot; with ``figure: true`` also the requirement figure the editor draws.
          */
         post: operations["requirements_preview"];
         delete?: never;
@@ -1810,6 +1973,228 @@ export interface paths {
          *     the worst margin; the other lines of the requirement dotted.
          */
         get: operations["compliance_figure_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/transitions": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Reviews Transitions List
+         * @description The version's decision record: every state change, oldest first, with actor and reason.
+         */
+        get: operations["reviews_transitions_list"];
+        put?: never;
+        /**
+         * Reviews Transition
+         * @description Move the version on (see the states in the README): suppliers ``submit`` (the description document
+         *     must be complete: 409 listing what is missing) and ``withdraw``; reviewers ``start_review``, ``approve``
+         *     (supersedes the previously approved version of the same equipment and item) and ``request_changes``.
+         *     ``reason`` is required for approve, request_changes and withdraw. A role without the action's
+         *     permission gets 403; an action that does not apply in the current state 409 with ``state`` and
+         *     ``allowed_actions``.
+         */
+        post: operations["reviews_transition"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/history": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Reviews History
+         * @description The model's history, oldest first: created, versions created, document edits, transitions with their
+         *     reasons, comments and resolved threads.
+         */
+        get: operations["reviews_history"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/equipment/{equipment_id}/approved-models": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Reviews Approved Models
+         * @description The current approved version of each disturbance model of the equipment (at most one per
+         *     requirement item) — what analysis pipelines fetch (a ``read`` API token is enough).
+         */
+        get: operations["reviews_approved_models"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/inbox": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Reviews Inbox
+         * @description What waits for the caller: reviewers the versions submitted or in review; suppliers their
+         *     organisation's versions sent back (not yet continued in a newer version) and those waiting for a
+         *     decision. Viewers and admins have nothing to act on (empty lists).
+         */
+        get: operations["reviews_inbox"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/comments": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Reviews Comments List
+         * @description The version's comment threads, oldest first, each with its replies.
+         */
+        get: operations["reviews_comments_list"];
+        put?: never;
+        /**
+         * Reviews Comments Create
+         * @description A new thread (optionally anchored: an axis of the version, a frequency range, a line, a section of
+         *     the document) or, with ``parent_id``, a reply. 409 once the version's review is over.
+         */
+        post: operations["reviews_comments_create"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/comments/{comment_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        /**
+         * Reviews Comments Update
+         * @description Edit a comment's text (its author only; 403 for anyone else).
+         */
+        patch: operations["reviews_comments_update"];
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/comments/{comment_id}/resolve": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Reviews Comments Resolve
+         * @description Resolve a thread (at its first comment; resolving a resolved thread changes nothing).
+         */
+        post: operations["reviews_comments_resolve"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/comments/{comment_id}/reopen": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Reviews Comments Reopen
+         * @description Reopen a resolved thread (at its first comment; reopening an open thread changes nothing).
+         */
+        post: operations["reviews_comments_reopen"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/diff": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Reviews Diff
+         * @description What changed from version ``against`` to this one: conditions, each axis (scalar fields, line
+         *     tables matched by frequency, other arrays) and the description document's text (unified diffs).
+         */
+        get: operations["reviews_diff"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/diff/figure": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Reviews Diff Figure
+         * @description Both versions overlaid, one row per axis: line tables as stems (rms), continuous spectra as the
+         *     narrowband RMS per bin of ``delta_f_hz`` — the older version grey, the newer in colour. Axes that
+         *     cannot be drawn as a spectrum (statistics, waveforms without one) are listed in
+         *     ``layout.meta.not_drawn``.
+         */
+        get: operations["reviews_diff_figure"];
         put?: never;
         post?: never;
         delete?: never;
@@ -1954,6 +2339,174 @@ export interface components {
                 [key: string]: string[];
             };
         };
+        /**
+         * AnchorIn
+         * @description Where a comment points: ``axis`` {axis}; ``frequency_range`` {f_min_hz, f_max_hz, axis?};
+         *     ``line`` {axis, freq_hz}; ``section`` {section: overview | requirements | representation | usage}.
+         */
+        AnchorIn: {
+            /**
+             * Kind
+             * @enum {string}
+             */
+            kind: "axis" | "frequency_range" | "line" | "section";
+            /** Axis */
+            axis?: string | null;
+            /**
+             * F Min Hz
+             * @description [Hz], ≥ 0
+             */
+            f_min_hz?: number | null;
+            /**
+             * F Max Hz
+             * @description [Hz], > f_min_hz
+             */
+            f_max_hz?: number | null;
+            /**
+             * Freq Hz
+             * @description the line's frequency [Hz]
+             */
+            freq_hz?: number | null;
+            /**
+             * Section
+             * @description a section of the document
+             */
+            section?: string | null;
+        };
+        /** AnchorRead */
+        AnchorRead: {
+            /**
+             * Kind
+             * @enum {string}
+             */
+            kind: "axis" | "frequency_range" | "line" | "section";
+            /** Axis */
+            axis?: string | null;
+            /** F Min Hz */
+            f_min_hz?: number | null;
+            /** F Max Hz */
+            f_max_hz?: number | null;
+            /** Freq Hz */
+            freq_hz?: number | null;
+            /** Section */
+            section?: string | null;
+        };
+        /**
+         * ApprovedVersionRead
+         * @description A current approved version with the model it belongs to (what analysis pipelines fetch).
+         */
+        ApprovedVersionRead: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /**
+             * Model Id
+             * Format: uuid
+             */
+            model_id: string;
+            /** Number */
+            number: number;
+            /**
+             * State
+             * @description draft, submitted, in_review, approved, changes_requested, withdrawn or superseded (dmhub.reviews.workflow)
+             */
+            state: string;
+            /**
+             * State Changed At
+             * @description when the state last changed
+             */
+            state_changed_at?: string | null;
+            /**
+             * Allowed Actions
+             * @description the review transitions the caller may apply now
+             */
+            allowed_actions?: string[];
+            /** Axes */
+            axes: string[];
+            /** Kinds */
+            kinds: string[];
+            /**
+             * Content Sha256
+             * @description SHA-256 of the canonical JSON of the delivered content
+             */
+            content_sha256: string;
+            /** Created By Id */
+            created_by_id: string | null;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            conditions: components["schemas"]["Conditions"];
+            /** Representations */
+            representations: {
+                [key: string]: unknown;
+            }[];
+            /** Variation */
+            variation: {
+                [key: string]: unknown;
+            } | null;
+            /** Provenance */
+            provenance: {
+                [key: string]: unknown;
+            };
+            /** Notes */
+            notes: string;
+            /** Software Version */
+            software_version: string;
+            /** Model Name */
+            model_name: string;
+            /**
+             * Item
+             * @enum {string}
+             */
+            item: "disturbance_vibration" | "ripple" | "torque_variation" | "imbalance" | "loss_torque" | "other";
+            /**
+             * Equipment Id
+             * Format: uuid
+             */
+            equipment_id: string;
+        };
+        /** AttachmentRead */
+        AttachmentRead: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /**
+             * Version Id
+             * Format: uuid
+             */
+            version_id: string;
+            /** Filename */
+            filename: string;
+            /**
+             * Media Type
+             * @description from the content: application/pdf, image/png, image/jpeg, text/…
+             */
+            media_type: string;
+            /**
+             * Kind
+             * @description certificate, report, drawing or other
+             */
+            kind: string;
+            /** Description */
+            description: string;
+            /** Size Bytes */
+            size_bytes: number;
+            /** Sha256 */
+            sha256: string;
+            /** Uploaded By Id */
+            uploaded_by_id: string | null;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+        };
         /** AttemptRead */
         AttemptRead: {
             /** Attempt */
@@ -2026,6 +2579,32 @@ export interface components {
             limit: number;
             /** Offset */
             offset: number;
+        };
+        /** AxisDiff */
+        AxisDiff: {
+            /** Axis */
+            axis: string;
+            /**
+             * Status
+             * @enum {string}
+             */
+            status: "added" | "removed" | "changed" | "unchanged";
+            /** Kind Old */
+            kind_old: string | null;
+            /** Kind New */
+            kind_new: string | null;
+            /**
+             * Fields
+             * @description scalar fields that differ (unit, form, amplitude_meaning …)
+             */
+            fields: components["schemas"]["FieldChange"][];
+            /**
+             * Changed Arrays
+             * @description list or object fields that differ, other than the line table (values, phase_rad …)
+             */
+            changed_arrays: string[];
+            /** @description line tables (line spectra, sine series); null otherwise */
+            lines: components["schemas"]["LinesDiff"] | null;
         };
         /** AxisEnvelopeRead */
         AxisEnvelopeRead: {
@@ -2417,6 +2996,26 @@ export interface components {
              */
             gain: number;
         };
+        /** CommentCreate */
+        CommentCreate: {
+            /**
+             * Body
+             * @description Markdown text
+             */
+            body: string;
+            /** @description what the thread is about (roots only) */
+            anchor?: components["schemas"]["AnchorIn"] | null;
+            /**
+             * Parent Id
+             * @description reply to this thread
+             */
+            parent_id?: string | null;
+        };
+        /** CommentUpdate */
+        CommentUpdate: {
+            /** Body */
+            body: string;
+        };
         /**
          * ComplexMatrices
          * @description Complex (n_freq, rows, cols) arrays as real and imaginary parts (im omitted: real).
@@ -2426,6 +3025,17 @@ export interface components {
             re: number[][][];
             /** Im */
             im?: number[][][] | null;
+        };
+        /** ComplexMatricesRead */
+        ComplexMatricesRead: {
+            /** Re */
+            re: number[][][];
+            /** Im */
+            im: number[][][];
+            /** Abs */
+            abs: number[][][];
+            /** Phase Deg */
+            phase_deg: number[][][];
         };
         /** ComplexRead */
         ComplexRead: {
@@ -2918,6 +3528,94 @@ export interface components {
         } & {
             [key: string]: unknown;
         };
+        /** DocumentRead */
+        DocumentRead: {
+            /**
+             * Version Id
+             * Format: uuid
+             */
+            version_id: string;
+            /** Title */
+            title: string;
+            sections: components["schemas"]["DocumentSections"];
+            /** Fields */
+            fields: components["schemas"]["FieldDefinition"][];
+            /**
+             * Complete
+             * @description nothing is missing: the version may be submitted
+             */
+            complete: boolean;
+            /**
+             * Missing
+             * @description what is missing, as the submit refusal lists it
+             */
+            missing: components["schemas"]["MissingItem"][];
+            /**
+             * Editable
+             * @description the caller may change it now (a draft, and model:write)
+             */
+            editable: boolean;
+            /**
+             * Stored
+             * @description false: nothing saved yet, this is the proposal below
+             */
+            stored: boolean;
+            /**
+             * Source
+             * @description stored; or, before the first save, a copy of the previous version's document or the template
+             * @enum {string}
+             */
+            source: "stored" | "previous_version" | "template";
+            /**
+             * Based On Version
+             * @description number of the version whose document was copied (source previous_version)
+             */
+            based_on_version?: number | null;
+            /** Updated At */
+            updated_at?: string | null;
+        };
+        /**
+         * DocumentSections
+         * @description The four sections of §9.1 B, Markdown each. HTML comments (``<!-- … -->``) are guidance for the
+         *     author: never shown and not counted as content.
+         */
+        DocumentSections: {
+            /**
+             * Overview
+             * @description ① device overview
+             * @default
+             */
+            overview: string;
+            /**
+             * Requirements
+             * @description ② the requirement items the model answers
+             * @default
+             */
+            requirements: string;
+            /**
+             * Representation
+             * @description ③ the representation of each item (dynamics models: the mathematical model and the meaning of each parameter)
+             * @default
+             */
+            representation: string;
+            /**
+             * Usage
+             * @description ④ how to use the model: conditions of use, the fields of the electronic data and how to read them
+             * @default
+             */
+            usage: string;
+        };
+        /** DocumentWrite */
+        DocumentWrite: {
+            /**
+             * Title
+             * @default
+             */
+            title: string;
+            sections: components["schemas"]["DocumentSections"];
+            /** Fields */
+            fields?: components["schemas"]["FieldDefinition"][];
+        };
         /**
          * DriveProperties
          * @description Stepping-motor drives: paddle (solar array) and antenna drives.
@@ -2941,6 +3639,95 @@ export interface components {
             /** Gear Ratio */
             gear_ratio: number;
         };
+        /** DynamicMassModeRead */
+        DynamicMassModeRead: {
+            /** Natural Freq Hz */
+            natural_freq_hz: number;
+            /** Damping Ratio */
+            damping_ratio: number;
+            /**
+             * Effective Mass
+             * @description M_ei [kg, kg m, kg m²]
+             */
+            effective_mass: number[][];
+        };
+        /** DynamicMassRead */
+        DynamicMassRead: {
+            /** Freq Hz */
+            freq_hz: number[];
+            /** N Dof */
+            n_dof: number;
+            /** Dof */
+            dof: ("translation" | "rotation")[];
+            /**
+             * Unit
+             * @description unit of each element: kg, kg m or kg m^2
+             */
+            unit: string[][];
+            /** @description M(ω) (n_freq, n, n); re/im can be sent as source_dynamic_mass or structure_dynamic_mass of POST …/dynamics/coupled-response */
+            dynamic_mass: components["schemas"]["ComplexMatricesRead"];
+            /**
+             * Static Mass
+             * @description M_S = M(0)
+             */
+            static_mass: number[][];
+            /**
+             * Residual Mass
+             * @description M_R = M_S − Σ M_ei = M(∞)
+             */
+            residual_mass: number[][];
+            /** Modes */
+            modes: components["schemas"]["DynamicMassModeRead"][];
+            /**
+             * Role
+             * @enum {string}
+             */
+            role: "source" | "structure";
+            /** Equation */
+            equation: string;
+        };
+        /**
+         * DynamicMassRequest
+         * @description The dynamic mass M(ω) = M_S + Σ_i ω²·H_i(ω)·M_ei of eq. II.1-35 from modal data, on a frequency grid.
+         *
+         *     Give the static mass M_S (eq. II.1-38, M(0)) or the residual mass M_R = M_S − Σ M_ei (the mass rigidly on
+         *     the interface, M(∞)). ``?format=h5`` answers an HDF5 file holding ``freq_hz`` and
+         *     ``<role>_dynamic_mass`` as ``POST …/dynamics/coupled-response/hdf5`` reads them.
+         */
+        DynamicMassRequest: {
+            /**
+             * Freq Hz
+             * @description frequencies [Hz]
+             */
+            freq_hz: number[];
+            /**
+             * Static Mass
+             * @description M_S (n × n) [kg, kg m, kg m²]
+             */
+            static_mass?: number[][] | null;
+            /**
+             * Residual Mass
+             * @description M_R = M_S − Σ M_ei (n × n)
+             */
+            residual_mass?: number[][] | null;
+            /**
+             * Modes
+             * @description the modes
+             */
+            modes?: components["schemas"]["ModeBody"][];
+            /**
+             * Dof
+             * @description kind of each interface DOF, for the units (default: x y z translations and rotations for n = 6, translations otherwise)
+             */
+            dof?: ("translation" | "rotation")[] | null;
+            /**
+             * Role
+             * @description HDF5: store it as source_dynamic_mass (ᴰM) or structure_dynamic_mass (ˢM)
+             * @default source
+             * @enum {string}
+             */
+            role: "source" | "structure";
+        };
         /** DynamicsResultListItem */
         DynamicsResultListItem: {
             /**
@@ -2961,7 +3748,7 @@ export interface components {
              * Kind
              * @enum {string}
              */
-            kind: "wheel_fit" | "gyro_validity";
+            kind: "wheel_fit" | "gyro_validity" | "dynamics_evaluate";
             /** Job Id */
             job_id: string | null;
             /**
@@ -2999,7 +3786,7 @@ export interface components {
              * Kind
              * @enum {string}
              */
-            kind: "wheel_fit" | "gyro_validity";
+            kind: "wheel_fit" | "gyro_validity" | "dynamics_evaluate";
             /** Job Id */
             job_id: string | null;
             /**
@@ -3054,6 +3841,13 @@ export interface components {
         EnvelopeEvaluation: {
             /** Lines */
             lines: components["schemas"]["LineEnvelopeRead"][];
+            /**
+             * Figure
+             * @description the requirement figure (log-log, one row per unit) when asked for
+             */
+            figure?: {
+                [key: string]: unknown;
+            } | null;
         };
         /**
          * EnvelopePreview
@@ -3090,6 +3884,12 @@ export interface components {
             lines: {
                 [key: string]: unknown;
             }[];
+            /**
+             * Figure
+             * @description also return the plotly figure of the lines (dmhub.figures.envelope)
+             * @default false
+             */
+            figure: boolean;
         };
         /** EquipmentCreate */
         EquipmentCreate: {
@@ -3252,7 +4052,7 @@ export interface components {
             delta_f_hz?: number | null;
             /**
              * N Bins
-             * @description spectrum: number of bins
+             * @description spectrum: number of bins (at most 200000 here; more in a dynamics_evaluate job)
              * @default 1000
              */
             n_bins: number;
@@ -3314,6 +4114,36 @@ export interface components {
             /** Conversions */
             conversions: string[];
         };
+        /** FieldChange */
+        FieldChange: {
+            /** Field */
+            field: string;
+            /** Old */
+            old?: unknown;
+            /** New */
+            new?: unknown;
+        };
+        /**
+         * FieldDefinition
+         * @description What one field of the electronic data means and its unit (``—`` for text and dimensionless values).
+         */
+        FieldDefinition: {
+            /**
+             * Name
+             * @description e.g. conditions.speed_max_rpm
+             */
+            name: string;
+            /**
+             * Definition
+             * @default
+             */
+            definition: string;
+            /**
+             * Unit
+             * @default
+             */
+            unit: string;
+        };
         /** GyroProperties */
         GyroProperties: {
             /**
@@ -3344,6 +4174,79 @@ export interface components {
         HTTPValidationError: {
             /** Detail */
             detail?: components["schemas"]["ValidationError"][];
+        };
+        /** HistoryEventRead */
+        HistoryEventRead: {
+            /**
+             * At
+             * Format: date-time
+             */
+            at: string;
+            /**
+             * Event
+             * @description model_created, version_created, document_edited, attachment_<verb>, a transition action (submit, start_review, approve, request_changes, withdraw, supersede), comment, reply, thread_resolved
+             */
+            event: string;
+            /** Version Number */
+            version_number: number | null;
+            actor: components["schemas"]["UserRef"] | null;
+            /** Details */
+            details: {
+                [key: string]: unknown;
+            };
+        };
+        /** InboxItem */
+        InboxItem: {
+            /**
+             * Model Id
+             * Format: uuid
+             */
+            model_id: string;
+            /** Model Name */
+            model_name: string;
+            /** Item */
+            item: string;
+            /**
+             * Equipment Id
+             * Format: uuid
+             */
+            equipment_id: string;
+            /** Equipment Name */
+            equipment_name: string;
+            /**
+             * Version Id
+             * Format: uuid
+             */
+            version_id: string;
+            /** Number */
+            number: number;
+            /** State */
+            state: string;
+            /** State Changed At */
+            state_changed_at: string | null;
+            /**
+             * Open Threads
+             * @description comment threads not resolved yet
+             */
+            open_threads: number;
+        };
+        /** InboxRead */
+        InboxRead: {
+            /**
+             * Awaiting Review
+             * @description submitted and in review (reviewers)
+             */
+            awaiting_review: components["schemas"]["InboxItem"][];
+            /**
+             * Sent Back
+             * @description changes requested and not yet continued in a newer version (the supplier's organisation)
+             */
+            sent_back: components["schemas"]["InboxItem"][];
+            /**
+             * Submitted
+             * @description the supplier organisation's versions waiting for a decision
+             */
+            submitted: components["schemas"]["InboxItem"][];
         };
         /** IngestOptions */
         IngestOptions: {
@@ -3824,6 +4727,24 @@ export interface components {
             /** D M */
             d_m: number;
         };
+        /** LineChange */
+        LineChange: {
+            /** Freq Hz Old */
+            freq_hz_old: number;
+            /** Freq Hz New */
+            freq_hz_new: number;
+            /** Amplitude Old */
+            amplitude_old: number;
+            /** Amplitude New */
+            amplitude_new: number;
+            /**
+             * Label
+             * @description the new label
+             */
+            label: string;
+            /** Label Old */
+            label_old: string;
+        };
         /** LineEnvelopeRead */
         LineEnvelopeRead: {
             /** Name */
@@ -3832,17 +4753,6 @@ export interface components {
             description: string;
             /** Axes */
             axes: components["schemas"]["AxisEnvelopeRead"][];
-        };
-        /** LineRead */
-        LineRead: {
-            /** Freq Hz */
-            freq_hz: number;
-            /** Amplitude */
-            amplitude: number;
-            /** Phase Rad */
-            phase_rad: number | null;
-            /** Label */
-            label: string | null;
         };
         /** LineSummary */
         LineSummary: {
@@ -3925,6 +4835,21 @@ export interface components {
             /** F Max Hz */
             f_max_hz?: number | null;
         };
+        /**
+         * LinesDiff
+         * @description Lines matched by frequency (|Δf| ≤ 1e-9·max(1, f)); a matched line whose amplitude or label
+         *     changed is ``changed``.
+         */
+        LinesDiff: {
+            /** Added */
+            added: components["schemas"]["dmhub__reviews__schemas__LineRead"][];
+            /** Removed */
+            removed: components["schemas"]["dmhub__reviews__schemas__LineRead"][];
+            /** Changed */
+            changed: components["schemas"]["LineChange"][];
+            /** N Unchanged */
+            n_unchanged: number;
+        };
         /** LinesRead */
         LinesRead: {
             /** Axis */
@@ -3944,7 +4869,7 @@ export interface components {
             /** Dc Value */
             dc_value: number;
             /** Lines */
-            lines: components["schemas"]["LineRead"][];
+            lines: components["schemas"]["dmhub__dynamics__schemas__LineRead"][];
             /** Source Kind */
             source_kind: string;
         };
@@ -4191,6 +5116,45 @@ export interface components {
             /** Organisation Id */
             organisation_id?: string | null;
         };
+        /** MissingItem */
+        MissingItem: {
+            /** Loc */
+            loc: (string | number)[];
+            /** Msg */
+            msg: string;
+        };
+        /**
+         * ModeBody
+         * @description One fixed-interface mode: f_i, ζ_i and its effective mass M_ei, given directly or as the coupling
+         *     vector δ_i with the modal mass μ_i (M_ei = δ_i·δ_iᵀ/μ_i, eqs. II.1-22/-23/-28).
+         */
+        ModeBody: {
+            /**
+             * Natural Freq Hz
+             * @description fixed-interface natural frequency f_i [Hz]
+             */
+            natural_freq_hz: number;
+            /**
+             * Damping Ratio
+             * @description modal damping ratio ζ_i
+             */
+            damping_ratio: number;
+            /**
+             * Effective Mass
+             * @description M_ei (n × n, symmetric) [kg, kg m, kg m²]
+             */
+            effective_mass?: number[][] | null;
+            /**
+             * Participation
+             * @description coupling vector δ_i (n values) such that δ_i·δ_iᵀ/μ_i is M_ei
+             */
+            participation?: number[] | null;
+            /**
+             * Modal Mass Kg
+             * @description modal mass μ_i with participation (default 1: mass-normalised modes)
+             */
+            modal_mass_kg?: number | null;
+        };
         /** ModelCreate */
         ModelCreate: {
             /**
@@ -4257,6 +5221,16 @@ export interface components {
              * @description number of the newest version (None before the first)
              */
             latest_version: number | null;
+            /**
+             * Latest State
+             * @description state of the newest version
+             */
+            latest_state?: string | null;
+            /**
+             * Approved Version Number
+             * @description number of the current approved version (None when there is none)
+             */
+            approved_version_number?: number | null;
         };
         /** ModelUpdate */
         ModelUpdate: {
@@ -4516,6 +5490,23 @@ export interface components {
              */
             created_at: string;
         };
+        /** RenderedDocument */
+        RenderedDocument: {
+            /**
+             * Html
+             * @description the document as an HTML fragment; a figure is <div class="dmhub-figure" data-figure="fig-1"></div>
+             */
+            html: string;
+            /**
+             * Figures
+             * @description plotly figure dicts by id (fig-1, fig-2 …)
+             */
+            figures: {
+                [key: string]: {
+                    [key: string]: unknown;
+                };
+            };
+        };
         /** RequirementSetCreate */
         RequirementSetCreate: {
             /**
@@ -4601,6 +5592,84 @@ export interface components {
             lines?: {
                 [key: string]: unknown;
             }[] | null;
+        };
+        /** ReviewCommentRead */
+        ReviewCommentRead: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /**
+             * Version Id
+             * Format: uuid
+             */
+            version_id: string;
+            /**
+             * Parent Id
+             * @description the thread's root (null for the root itself)
+             */
+            parent_id: string | null;
+            /** Body */
+            body: string;
+            anchor: components["schemas"]["AnchorRead"] | null;
+            author: components["schemas"]["UserRef"] | null;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /**
+             * Updated At
+             * Format: date-time
+             */
+            updated_at: string;
+            /**
+             * Resolved At
+             * @description roots only: when the thread was resolved
+             */
+            resolved_at: string | null;
+            resolved_by: components["schemas"]["UserRef"] | null;
+        };
+        /** ReviewThreadRead */
+        ReviewThreadRead: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /**
+             * Version Id
+             * Format: uuid
+             */
+            version_id: string;
+            /**
+             * Parent Id
+             * @description the thread's root (null for the root itself)
+             */
+            parent_id: string | null;
+            /** Body */
+            body: string;
+            anchor: components["schemas"]["AnchorRead"] | null;
+            author: components["schemas"]["UserRef"] | null;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /**
+             * Updated At
+             * Format: date-time
+             */
+            updated_at: string;
+            /**
+             * Resolved At
+             * @description roots only: when the thread was resolved
+             */
+            resolved_at: string | null;
+            resolved_by: components["schemas"]["UserRef"] | null;
+            /** Replies */
+            replies: components["schemas"]["ReviewCommentRead"][];
         };
         /**
          * Role
@@ -4690,6 +5759,19 @@ export interface components {
             background_after_id?: string | null;
             /** Notes */
             notes?: string | null;
+        };
+        /** SectionDiff */
+        SectionDiff: {
+            /**
+             * Section
+             * @description title, the four sections, then fields (the field definitions)
+             */
+            section: string;
+            /**
+             * Diff
+             * @description unified diff of the text (empty when equal)
+             */
+            diff: string;
         };
         /** Sensitivity */
         Sensitivity: {
@@ -5185,6 +6267,63 @@ export interface components {
          * @enum {string}
          */
         TokenScope: "read" | "read-write";
+        /** TransitionRead */
+        TransitionRead: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /**
+             * Version Id
+             * Format: uuid
+             */
+            version_id: string;
+            /**
+             * Action
+             * @description the action, or supersede (the system, when another version is approved)
+             */
+            action: string;
+            /** From State */
+            from_state: string;
+            /** To State */
+            to_state: string;
+            /** Reason */
+            reason: string;
+            /**
+             * Details
+             * @description e.g. supersedes (ids) on approve, superseded_by on supersede
+             */
+            details: {
+                [key: string]: unknown;
+            };
+            /** @description who decided (null: the system or a deleted account) */
+            actor: components["schemas"]["UserRef"] | null;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+        };
+        /**
+         * TransitionRequest
+         * @description Move the version on: suppliers ``submit`` / ``withdraw``, reviewers ``start_review`` / ``approve`` /
+         *     ``request_changes``. ``reason`` is the decision record, required (non-blank) for approve, request_changes
+         *     and withdraw.
+         */
+        TransitionRequest: {
+            /**
+             * Action
+             * @enum {string}
+             */
+            action: "submit" | "start_review" | "approve" | "request_changes" | "withdraw";
+            /**
+             * Reason
+             * @description why (the decision record)
+             * @default
+             */
+            reason: string;
+        };
         /** UploadCreate */
         UploadCreate: {
             /** Filename */
@@ -5270,6 +6409,16 @@ export interface components {
              * Format: date-time
              */
             created_at: string;
+        };
+        /** UserRef */
+        UserRef: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /** Display Name */
+            display_name: string;
         };
         /** UserUpdate */
         UserUpdate: {
@@ -5456,6 +6605,17 @@ export interface components {
              */
             notes: string;
         };
+        /** VersionDiff */
+        VersionDiff: {
+            from: components["schemas"]["VersionRef"];
+            to: components["schemas"]["VersionRef"];
+            /** Conditions */
+            conditions: components["schemas"]["FieldChange"][];
+            /** Axes */
+            axes: components["schemas"]["AxisDiff"][];
+            /** Document */
+            document: components["schemas"]["SectionDiff"][];
+        };
         /** VersionRead */
         VersionRead: {
             /**
@@ -5472,9 +6632,19 @@ export interface components {
             number: number;
             /**
              * State
-             * @description draft (the review states belong to the review workflow)
+             * @description draft, submitted, in_review, approved, changes_requested, withdrawn or superseded (dmhub.reviews.workflow)
              */
             state: string;
+            /**
+             * State Changed At
+             * @description when the state last changed
+             */
+            state_changed_at?: string | null;
+            /**
+             * Allowed Actions
+             * @description the review transitions the caller may apply now
+             */
+            allowed_actions?: string[];
             /** Axes */
             axes: string[];
             /** Kinds */
@@ -5509,6 +6679,16 @@ export interface components {
             /** Software Version */
             software_version: string;
         };
+        /** VersionRef */
+        VersionRef: {
+            /**
+             * Version Id
+             * Format: uuid
+             */
+            version_id: string;
+            /** Number */
+            number: number;
+        };
         /** VersionSummary */
         VersionSummary: {
             /**
@@ -5525,9 +6705,19 @@ export interface components {
             number: number;
             /**
              * State
-             * @description draft (the review states belong to the review workflow)
+             * @description draft, submitted, in_review, approved, changes_requested, withdrawn or superseded (dmhub.reviews.workflow)
              */
             state: string;
+            /**
+             * State Changed At
+             * @description when the state last changed
+             */
+            state_changed_at?: string | null;
+            /**
+             * Allowed Actions
+             * @description the review transitions the caller may apply now
+             */
+            allowed_actions?: string[];
             /** Axes */
             axes: string[];
             /** Kinds */
@@ -5828,6 +7018,26 @@ export interface components {
              * @default 4
              */
             filter_order: number;
+        };
+        /** LineRead */
+        dmhub__dynamics__schemas__LineRead: {
+            /** Freq Hz */
+            freq_hz: number;
+            /** Amplitude */
+            amplitude: number;
+            /** Phase Rad */
+            phase_rad: number | null;
+            /** Label */
+            label: string | null;
+        };
+        /** LineRead */
+        dmhub__reviews__schemas__LineRead: {
+            /** Freq Hz */
+            freq_hz: number;
+            /** Amplitude */
+            amplitude: number;
+            /** Label */
+            label: string;
         };
     };
     responses: never;
@@ -6675,6 +7885,8 @@ export interface operations {
                 action?: string | null;
                 object_type?: string | null;
                 object_id?: string | null;
+                /** @description a disturbance model's whole history: events about the model itself or naming it in details.model_id (its versions, transitions, comments, documents, attachments) */
+                model_id?: string | null;
                 /** @description inclusive */
                 since?: string | null;
                 /** @description exclusive */
@@ -6719,6 +7931,8 @@ export interface operations {
                 action?: string | null;
                 object_type?: string | null;
                 object_id?: string | null;
+                /** @description a disturbance model's whole history: events about the model itself or naming it in details.model_id (its versions, transitions, comments, documents, attachments) */
+                model_id?: string | null;
                 /** @description inclusive */
                 since?: string | null;
                 /** @description exclusive */
@@ -7544,6 +8758,49 @@ export interface operations {
             };
         };
     };
+    measurements_recordings_figure: {
+        parameters: {
+            query?: {
+                /** @description only these channels (repeat the parameter; default all) */
+                channel?: string[] | null;
+                /** @description window start [s] (default the first sample) */
+                t_start_s?: number | null;
+                /** @description window end [s] (default the last sample) */
+                t_end_s?: number | null;
+                /** @description at most this many points per channel */
+                max_points?: number;
+            };
+            header?: never;
+            path: {
+                recording_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": {
+                        [key: string]: unknown;
+                    };
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
     measurements_recordings_derive_interface: {
         parameters: {
             query?: never;
@@ -8091,12 +9348,18 @@ export interface operations {
             query?: {
                 /** @description psd, narrowband_rms or amplitude (default per kind) */
                 quantity?: string | null;
-                /** @description waterfall / spectrogram: the channel (default the first) */
+                /** @description waterfall / spectrogram / statistics: the channel (default the first) */
                 channel?: string | null;
                 /** @description points per trace / frequency columns */
                 max_points?: number;
                 f_min_hz?: number | null;
                 f_max_hz?: number | null;
+                /** @description waterfall: the spectrum at this speed row (0 = slowest) */
+                speed_index?: number | null;
+                /** @description waterfall: the spectrum at the speed row nearest this [rpm] */
+                speed_rpm?: number | null;
+                /** @description statistics: the analysed series with its mean, ±σ, ±3σ bands (series, default) or the moving-window statistics (moving) */
+                view?: ("series" | "moving") | null;
             };
             header?: never;
             path: {
@@ -8449,7 +9712,7 @@ export interface operations {
                 /** @description only this equipment's */
                 equipment_id?: string | null;
                 /** @description only this kind */
-                kind?: ("wheel_fit" | "gyro_validity") | null;
+                kind?: ("wheel_fit" | "gyro_validity" | "dynamics_evaluate") | null;
                 limit?: number;
                 offset?: number;
             };
@@ -8554,8 +9817,12 @@ export interface operations {
     dynamics_results_figure: {
         parameters: {
             query?: {
-                /** @description wheel_fit: the component (default the first) */
+                /** @description wheel_fit: the component (default the first); dynamics_evaluate: one axis (default all) */
                 component?: string | null;
+                /** @description dynamics_evaluate: which output (default the first computed) */
+                view?: ("time_series" | "spectrum" | "lines") | null;
+                /** @description dynamics_evaluate: points per trace at most */
+                max_points?: number;
             };
             header?: never;
             path: {
@@ -8757,6 +10024,59 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["CoupledResponseRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    dynamics_dynamic_mass: {
+        parameters: {
+            query?: {
+                /** @description json, or h5: a file POST …/dynamics/coupled-response/hdf5 reads */
+                format?: "json" | "h5";
+            };
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["DynamicMassRequest"];
+            };
+        };
+        responses: {
+            /**
+             * @description M(ω) as JSON, or with ?format=h5 as HDF5:
+             *
+             *     HDF5 answer of POST …/dynamics/dynamic-mass?format=h5 (``dmhub.dynamic-mass`` version 1, no
+             *     timestamps: the same request gives the same bytes):
+             *
+             *     - root attributes ``dmhub_format`` = ``"dmhub.dynamic-mass"``, ``format_version`` 1, ``role``, ``dof_json``,
+             *       ``unit_json`` (n × n units), ``equation``
+             *     - ``freq_hz`` (n_freq,) float64 [Hz]
+             *     - ``source_dynamic_mass`` (role ``source``) or ``structure_dynamic_mass`` (role ``structure``) (n_freq, n, n)
+             *       complex128 — the dataset names of ``POST …/dynamics/coupled-response/hdf5``: add the other datasets
+             *       (``blocked_force`` …) to the file and send it there
+             *     - ``static_mass`` (n, n), ``residual_mass`` (n, n), ``effective_mass`` (n_modes, n, n) float64;
+             *       ``natural_freq_hz``, ``damping_ratio`` (n_modes,) float64
+             */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["DynamicMassRead"];
+                    "application/x-hdf5": string;
                 };
             };
             /** @description Validation Error */
@@ -9346,6 +10666,266 @@ export interface operations {
             };
         };
     };
+    documents_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["DocumentRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    documents_update: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["DocumentWrite"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["DocumentRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    documents_render: {
+        parameters: {
+            query?: {
+                /** @description json (fragment + figures, for the UI), html (standalone page) or pdf */
+                format?: "json" | "html" | "pdf";
+            };
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description json: {html, figures}; html: a standalone page; pdf: the printable document */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["RenderedDocument"];
+                    "text/html": unknown;
+                    "application/pdf": unknown;
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    documents_attachments_list: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["AttachmentRead"][];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    documents_attachments_create: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "multipart/form-data": {
+                    /**
+                     * Format: binary
+                     * @description the file
+                     */
+                    file: string;
+                    /**
+                     * @default other
+                     * @enum {string}
+                     */
+                    kind?: "certificate" | "report" | "drawing" | "other";
+                    /** @default  */
+                    description?: string;
+                };
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["AttachmentRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    documents_attachments_content: {
+        parameters: {
+            query?: {
+                /** @description show in the browser instead of downloading */
+                inline?: boolean;
+            };
+            header?: never;
+            path: {
+                attachment_id: string;
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description the file as uploaded */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/octet-stream": unknown;
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    documents_attachments_delete: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                attachment_id: string;
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            204: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
     requirements_list: {
         parameters: {
             query?: {
@@ -9706,6 +11286,427 @@ export interface operations {
             header?: never;
             path: {
                 compliance_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": {
+                        [key: string]: unknown;
+                    };
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    reviews_transitions_list: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["TransitionRead"][];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    reviews_transition: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["TransitionRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VersionRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    reviews_history: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                model_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HistoryEventRead"][];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    reviews_approved_models: {
+        parameters: {
+            query?: {
+                /** @description only this requirement item */
+                item?: ("disturbance_vibration" | "ripple" | "torque_variation" | "imbalance" | "loss_torque" | "other") | null;
+            };
+            header?: never;
+            path: {
+                equipment_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApprovedVersionRead"][];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    reviews_inbox: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["InboxRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    reviews_comments_list: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ReviewThreadRead"][];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    reviews_comments_create: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["CommentCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ReviewCommentRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    reviews_comments_update: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                comment_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["CommentUpdate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ReviewCommentRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    reviews_comments_resolve: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                comment_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ReviewThreadRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    reviews_comments_reopen: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                comment_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ReviewThreadRead"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    reviews_diff: {
+        parameters: {
+            query: {
+                /** @description the other version of the same model (the older side) */
+                against: string;
+            };
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VersionDiff"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    reviews_diff_figure: {
+        parameters: {
+            query: {
+                /** @description the other version of the same model (the older side) */
+                against: string;
+                /** @description lowest frequency [Hz] */
+                f_min_hz?: number;
+                /** @description highest frequency [Hz] */
+                f_max_hz?: number;
+                /** @description bin width of the narrowband RMS [Hz] */
+                delta_f_hz?: number;
+                /** @description wheel speed [rpm], for speed-dependent models */
+                speed_rpm?: number | null;
+                max_points?: number;
+            };
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
                 project_id: string;
             };
             cookie?: never;

@@ -4,6 +4,8 @@
  * ``ja`` makes a missing one a compile error.
  */
 import { analysisEn, analysisJa } from "./analysisMessages";
+import { modelEn, modelJa } from "./modelMessages";
+import { complianceEn, complianceJa } from "./complianceMessages";
 export const en = {
   "app.name": "Disturbance Model Hub",
   "app.lead":
@@ -350,6 +352,8 @@ export const en = {
   "form.positive": "Must be greater than 0.",
 
   ...analysisEn,
+  ...modelEn,
+  ...complianceEn,
 } as const;
 
 export type MessageKey = keyof typeof en;
@@ -700,4 +704,6 @@ export const ja: Record<MessageKey, string> = {
   "form.positive": "0より大きい値にしてください。",
 
   ...analysisJa,
+  ...modelJa,
+  ...complianceJa,
 };

@@ -9,6 +9,8 @@ export interface FigureEvents {
   onClick?: (event: Record<string, unknown>) => void;
   /** A click on a legend item; return false to keep plotly from toggling the trace itself. */
   onLegendClick?: (event: Record<string, unknown>) => boolean;
+  /** A zoom, pan or double click (plotly's ``plotly_relayout``): the new axis ranges. */
+  onRelayout?: (event: Record<string, unknown>) => void;
 }
 
 /**
@@ -53,6 +55,7 @@ export function FigureView({
           listening.current = true;
           gd.on("plotly_click", (e) => handlers.current?.onClick?.(e));
           gd.on("plotly_legendclick", (e) => (handlers.current?.onLegendClick ? handlers.current.onLegendClick(e) : true));
+          gd.on("plotly_relayout", (e) => handlers.current?.onRelayout?.(e));
         }
         el.dataset.rendered = String(Number(el.dataset.rendered ?? "0") + 1);
         setError(null);

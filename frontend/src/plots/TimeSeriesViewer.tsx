@@ -1,69 +1,71 @@
-import { useEffect, useId, useRef, useState, type FormEvent } from "react";
+import { useEffect, useId, useMemo, useRef, useState, type FormEvent } from "react";
 import { api } from "../api/http";
-import type { PreviewRead, RecordingRead } from "../api/types";
+import type { RecordingRead } from "../api/types";
+import { exportName, forBrowser, type Figure } from "../analysis/figures";
 import { formatNumber, formatQuantity, parseNumber } from "../format/units";
 import { useI18n } from "../i18n/i18n";
 import { ProblemMessage } from "../views/common";
-import { loadPlotly } from "./plotly";
+import { ExportImageButtons, FigureView } from "./FigureView";
 import {
   FULL_RECORD,
   clampWindow,
-  previewQuery,
+  figureQuery,
   sameWindow,
-  timeSeriesFigure,
+  shownWindow,
   windowFromRelayout,
+  withTimeRange,
   type RecordBounds,
   type TimeWindow,
 } from "./timeseries";
 
-const capitalise = (s: string) => s.charAt(0).toUpperCase() + s.slice(1);
+/** Wait this long after the last zoom / pan step before asking the server (a drag fires several). */
+const ZOOM_DEBOUNCE_MS = 150;
 
 /**
- * A recording's time series: the server's min/max preview of a window, drawn with plotly. Zooming (drag,
- * double click to reset, or the From/To fields) asks the server for a decimated window at the new range;
- * the browser never receives the whole record.
+ * A recording's time series: the server's standard figure of a window (``GET …/recordings/{id}/figure``,
+ * min/max envelopes, one panel per unit), drawn as it comes. Zooming (drag, double click to reset, or the
+ * From/To fields) asks the server for the new window, decimated again; the browser never receives the
+ * whole record and builds no figure of its own.
  */
 export function TimeSeriesViewer({ projectId, recording }: { projectId: string; recording: RecordingRead }) {
-  const { t, label, locale, lang } = useI18n();
+  const { t, locale } = useI18n();
   const bounds: RecordBounds = { start: recording.t0_s, end: recording.t0_s + recording.duration_s };
   const allNames = recording.channels.map((c) => c.name);
   const [selected, setSelected] = useState<string[]>(allNames);
   const [win, setWin] = useState<TimeWindow>(FULL_RECORD);
-  const [preview, setPreview] = useState<PreviewRead | null>(null);
+  const [figure, setFigure] = useState<Figure | null>(null);
   const [error, setError] = useState<unknown>(null);
   const [loading, setLoading] = useState(false);
   const [requests, setRequests] = useState(0);
-  const [plotError, setPlotError] = useState<string | null>(null);
-  const plotRef = useRef<HTMLDivElement>(null);
+  const plotRef = useRef<HTMLDivElement | null>(null);
   const winRef = useRef(win);
   winRef.current = win;
   const boundsRef = useRef(bounds);
   boundsRef.current = bounds;
-  const listening = useRef(false);
   const debounce = useRef<number | undefined>(undefined);
   const [fromText, setFromText] = useState("");
   const [toText, setToText] = useState("");
   const fromId = useId();
   const toId = useId();
 
-  // Ask the server for the window (a newer request cancels an older one).
+  // Ask the server for the window's figure (a newer request cancels an older one).
   useEffect(() => {
     if (selected.length === 0) {
-      setPreview(null);
+      setFigure(null);
       return;
     }
     const ctl = new AbortController();
     const width = plotRef.current?.clientWidth || 1000;
-    const query = previewQuery(win, selected.length === allNames.length ? null : selected, width);
+    const query = figureQuery(win, selected.length === allNames.length ? null : selected, width);
     setLoading(true);
     setError(null);
-    api("get", "/api/v1/projects/{project_id}/recordings/{recording_id}/preview", {
+    api("get", "/api/v1/projects/{project_id}/recordings/{recording_id}/figure", {
       path: { project_id: projectId, recording_id: recording.id },
       query,
       signal: ctl.signal,
     })
-      .then((p) => {
-        setPreview(p);
+      .then((fig) => {
+        setFigure(fig as unknown as Figure);
         setRequests((n) => n + 1);
         setLoading(false);
       })
@@ -84,49 +86,18 @@ export function TimeSeriesViewer({ projectId, recording }: { projectId: string; 
     // eslint-disable-next-line react-hooks/exhaustive-deps
   }, [win, recording.id]);
 
-  // Draw (and redraw when the data or the language change).
-  useEffect(() => {
-    const el = plotRef.current;
-    if (!el || !preview) return;
-    let cancelled = false;
-    loadPlotly()
-      .then(async (Plotly) => {
-        if (cancelled) return;
-        const fig = timeSeriesFigure(preview, recording.channels, winRef.current, boundsRef.current, {
-          time: t("plot.time"),
-          quantity: (q) => capitalise(label("quantity", q)),
-        });
-        const gd = await Plotly.react(el, fig.data, fig.layout, {
-          responsive: true,
-          displaylogo: false,
-          scrollZoom: false,
-          toImageButtonOptions: { format: "png", filename: recording.original_filename.replace(/\.[^.]+$/, "") },
-        });
-        if (!listening.current) {
-          listening.current = true;
-          gd.on("plotly_relayout", (ev) => {
-            const next = windowFromRelayout(ev, boundsRef.current);
-            if (!next || sameWindow(next, winRef.current, boundsRef.current)) return;
-            window.clearTimeout(debounce.current);
-            debounce.current = window.setTimeout(() => setWin(next), 150);
-          });
-        }
-        el.dataset.rendered = String(Number(el.dataset.rendered ?? "0") + 1);
-      })
-      .catch((e: unknown) => setPlotError(String(e)));
-    return () => {
-      cancelled = true;
-    };
-    // eslint-disable-next-line react-hooks/exhaustive-deps
-  }, [preview, lang]);
+  useEffect(() => () => window.clearTimeout(debounce.current), []);
 
-  useEffect(() => {
-    const el = plotRef.current;
-    return () => {
+  // The server's figure, the width following the page, the time axis held on the window asked for.
+  const shown = useMemo(() => (figure ? withTimeRange(forBrowser(figure), winRef.current, boundsRef.current) : null), [figure]);
+  const events = {
+    onRelayout: (ev: Record<string, unknown>) => {
+      const next = windowFromRelayout(ev, boundsRef.current);
+      if (!next || sameWindow(next, winRef.current, boundsRef.current)) return;
       window.clearTimeout(debounce.current);
-      if (el) void loadPlotly().then((P) => P.purge(el));
-    };
-  }, []);
+      debounce.current = window.setTimeout(() => setWin(next), ZOOM_DEBOUNCE_MS);
+    },
+  };
 
   const apply = (e: FormEvent) => {
     e.preventDefault();
@@ -142,10 +113,13 @@ export function TimeSeriesViewer({ projectId, recording }: { projectId: string; 
   const toggle = (name: string, on: boolean) =>
     setSelected((s) => (on ? allNames.filter((n) => n === name || s.includes(n)) : s.filter((n) => n !== name)));
 
-  const points = preview?.channels[0]?.values.length ?? 0;
+  const status = figure ? shownWindow(figure) : null;
   return (
     <section className="card viewer" aria-labelledby="viewer-title" data-testid="timeseries-viewer">
-      <h2 id="viewer-title">{t("plot.title")}</h2>
+      <div className="page-head">
+        <h2 id="viewer-title">{t("plot.title")}</h2>
+        <ExportImageButtons target={plotRef} filename={exportName(recording.original_filename.replace(/\.[^.]+$/, ""))} testId="export-timeseries" />
+      </div>
       <fieldset className="channel-picker">
         <legend>{t("plot.channels")}</legend>
         {recording.channels.map((c) => (
@@ -167,23 +141,25 @@ export function TimeSeriesViewer({ projectId, recording }: { projectId: string; 
         <span className="muted">{t("plot.zoomHint")}</span>
       </form>
       <ProblemMessage error={error} compact />
-      {plotError && <p className="bad">{plotError}</p>}
-      <div
-        ref={plotRef}
-        className="plot"
-        data-testid="timeseries-plot"
-        role="img"
-        aria-label={t("plot.aria", { channels: selected.join(", ") })}
-      />
+      {selected.length > 0 && (
+        <FigureView
+          figure={shown}
+          testId="timeseries-plot"
+          label={t("plot.aria", { channels: selected.join(", ") })}
+          events={events}
+          elementRef={plotRef}
+          className="plot figure figure-timeseries"
+        />
+      )}
       <p className="muted preview-status" data-testid="preview-status" aria-live="polite">
         {loading
           ? t("common.loading")
-          : preview
-            ? t(preview.bucket_samples <= 1 ? "plot.statusRaw" : "plot.status", {
-                from: formatQuantity(preview.t_start_s, "s", locale, { digits: 6 }),
-                to: formatQuantity(preview.t_end_s, "s", locale, { digits: 6 }),
-                bucket: formatNumber(preview.bucket_samples, locale),
-                points: formatNumber(points, locale),
+          : status
+            ? t(status.bucketSamples <= 1 ? "plot.statusRaw" : "plot.status", {
+                from: formatQuantity(status.from, "s", locale, { digits: 6 }),
+                to: formatQuantity(status.to, "s", locale, { digits: 6 }),
+                bucket: formatNumber(status.bucketSamples, locale),
+                points: formatNumber(status.points, locale),
                 requests: formatNumber(requests, locale),
               })
             : ""}

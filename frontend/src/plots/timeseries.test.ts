@@ -1,6 +1,15 @@
+/**
+ * The time-series viewer's logic. The fixture is the server's standard figure (backend/dmhub/figures/
+ * timeseries.py, ``arrangement="units"`` as ``GET …/recordings/{id}/figure`` draws it — the endpoint's
+ * equality with the builder is tested in tests/measurements/test_recording_figure.py): Fx and Fz in N on
+ * the top panel, Mz in N m below, the window 1 … 6 s of an 8 s record at 100 Hz, 40 points per channel.
+ */
 import { describe, expect, it } from "vitest";
-import type { ChannelRead, PreviewRead } from "../api/types";
-import { FULL_RECORD, clampWindow, maxPointsFor, previewQuery, sameWindow, timeSeriesFigure, unitGroups, windowFromRelayout } from "./timeseries";
+import type { Figure, Json } from "../analysis/figures";
+import figureJson from "./fixtures/timeseries-figure.json";
+import { FULL_RECORD, clampWindow, figureQuery, maxPointsFor, sameWindow, shownWindow, windowFromRelayout, withTimeRange } from "./timeseries";
+
+const FIGURE = figureJson as unknown as Figure;
 
 const BOUNDS = { start: 0, end: 8 };
 
@@ -11,8 +20,16 @@ describe("zoom → request", () => {
     expect(windowFromRelayout({ "xaxis.range[0]": "1.5", "xaxis.range[1]": "2" }, BOUNDS)).toEqual({ tStart: 1.5, tEnd: 2 });
   });
 
+  it("takes a zoom on any panel: they share the time axis", () => {
+    expect(windowFromRelayout({ "xaxis2.range[0]": 2, "xaxis2.range[1]": 3 }, BOUNDS)).toEqual({ tStart: 2, tEnd: 3 });
+    expect(windowFromRelayout({ "xaxis2.range": [4, 5], "yaxis2.range": [0, 1] }, BOUNDS)).toEqual({ tStart: 4, tEnd: 5 });
+    expect(windowFromRelayout({ "xaxis2.range[0]": 2 }, BOUNDS)).toBeNull(); // half a range says nothing
+  });
+
   it("takes a double click (autorange) as the whole record", () => {
     expect(windowFromRelayout({ "xaxis.autorange": true, "yaxis.autorange": true }, BOUNDS)).toEqual(FULL_RECORD);
+    expect(windowFromRelayout({ "xaxis2.autorange": true }, BOUNDS)).toEqual(FULL_RECORD);
+    expect(windowFromRelayout({ "yaxis2.autorange": true }, BOUNDS)).toBeNull();
   });
 
   it("ignores events that do not change the time axis", () => {
@@ -27,10 +44,10 @@ describe("zoom → request", () => {
     expect(clampWindow({ tStart: 5, tEnd: 2 }, BOUNDS)).toEqual({ tStart: 2, tEnd: 5 });
   });
 
-  it("builds the preview query from the window, the channels and the plot width", () => {
-    expect(previewQuery({ tStart: 1.25, tEnd: 2.5 }, ["Fx", "Mz"], 800)).toEqual({ t_start: 1.25, t_end: 2.5, channels: ["Fx", "Mz"], max_points: 1600 });
-    expect(previewQuery(FULL_RECORD, null, 1000)).toEqual({ max_points: 2000 });
-    expect(previewQuery({ tStart: 2, tEnd: null }, [], 1000)).toEqual({ t_start: 2, max_points: 2000 });
+  it("builds the figure query from the window, the channels and the plot width", () => {
+    expect(figureQuery({ tStart: 1.25, tEnd: 2.5 }, ["Fx", "Mz"], 800)).toEqual({ t_start_s: 1.25, t_end_s: 2.5, channel: ["Fx", "Mz"], max_points: 1600 });
+    expect(figureQuery(FULL_RECORD, null, 1000)).toEqual({ max_points: 2000 });
+    expect(figureQuery({ tStart: 2, tEnd: null }, [], 1000)).toEqual({ t_start_s: 2, max_points: 2000 });
   });
 
   it("asks for two points per pixel, within the server's limits", () => {
@@ -47,59 +64,32 @@ describe("zoom → request", () => {
   });
 });
 
-const ch = (name: string, quantity: string, unit: string, index: number): ChannelRead => ({
-  index,
-  name,
-  quantity,
-  unit,
-  original_unit: unit,
-  scale_to_si: 1,
-  sensor: null,
-  axis: null,
-});
-
-const PREVIEW: PreviewRead = {
-  recording_id: "r",
-  t_start_s: 1,
-  t_end_s: 2,
-  bucket_samples: 10,
-  channels: [
-    { name: "Fx", unit: "N", time_s: [1, 1.5, 2], values: [-1, 1, 0] },
-    { name: "Mz", unit: "N m", time_s: [1, 1.5, 2], values: [0.1, -0.1, 0] },
-    { name: "Fz", unit: "N", time_s: [1, 1.5, 2], values: [2, -2, 0] },
-  ],
-};
-const CHANNELS = [ch("Fx", "force", "N", 0), ch("Fz", "force", "N", 1), ch("Mz", "torque", "N m", 2)];
-const LABELS = { time: "Time", quantity: (q: string) => q[0].toUpperCase() + q.slice(1) };
-
-describe("timeSeriesFigure", () => {
-  it("puts one panel per unit, with the unit on its axis, and the time axis in seconds", () => {
-    expect(unitGroups(PREVIEW)).toEqual([
-      { unit: "N", names: ["Fx", "Fz"] },
-      { unit: "N m", names: ["Mz"] },
-    ]);
-    const fig = timeSeriesFigure(PREVIEW, CHANNELS, { tStart: 1, tEnd: 2 }, BOUNDS, LABELS);
-    expect(fig.data.map((d) => [d.name, d.yaxis])).toEqual([
-      ["Fx [N]", "y"],
-      ["Fz [N]", "y"],
-      ["Mz [N m]", "y2"],
-    ]);
-    const layout = fig.layout as Record<string, { title: { text: string }; domain?: number[]; range?: number[] }>;
-    expect(layout.xaxis.title.text).toBe("Time [s]");
-    expect(layout.yaxis.title.text).toBe("Force [N]");
-    expect(layout.yaxis2.title.text).toBe("Torque [N m]");
-    expect(layout.yaxis.domain![0]).toBeGreaterThan(layout.yaxis2.domain![1]); // forces on top
-    expect(layout.xaxis.range).toEqual([1, 2]);
+describe("the server's figure in the viewer", () => {
+  it("says which window it shows and how it was decimated", () => {
+    expect(shownWindow(FIGURE)).toEqual({ from: 1, to: 6, bucketSamples: 26, points: 40 });
+    expect(shownWindow({ data: [], layout: {} })).toBeNull();
   });
 
-  it("shows the whole record when no window is set", () => {
-    const fig = timeSeriesFigure(PREVIEW, CHANNELS, FULL_RECORD, BOUNDS, LABELS);
-    expect((fig.layout.xaxis as { range: number[] }).range).toEqual([0, 8]);
+  it("has one panel per unit with the units on the axes", () => {
+    expect(FIGURE.data.map((t) => [t.name, t.yaxis ?? "y"])).toEqual([
+      ["Fx", "y"],
+      ["Fz", "y"],
+      ["Mz", "y2"],
+    ]);
+    expect(((FIGURE.layout.yaxis as Json).title as Json).text).toBe("Force [N]");
+    expect(((FIGURE.layout.yaxis2 as Json).title as Json).text).toBe("Torque [N m]");
+    expect(((FIGURE.layout.xaxis2 as Json).title as Json).text).toBe("Time [s]");
+    // the spike of one sample survives the min/max decimation
+    expect(Math.max(...(FIGURE.data[1].y as number[]))).toBe(3);
   });
 
-  it("passes the preview's points through unchanged (min/max pairs)", () => {
-    const fig = timeSeriesFigure(PREVIEW, CHANNELS, FULL_RECORD, BOUNDS, LABELS);
-    expect(fig.data[0].x).toEqual([1, 1.5, 2]);
-    expect(fig.data[0].y).toEqual([-1, 1, 0]);
+  it("holds every time axis on the window asked for, changing nothing else", () => {
+    const held = withTimeRange(FIGURE, { tStart: 2, tEnd: null }, BOUNDS);
+    expect(held.layout.xaxis).toMatchObject({ range: [2, 8], autorange: false, matches: "x2" });
+    expect(held.layout.xaxis2).toMatchObject({ range: [2, 8], autorange: false, title: { text: "Time [s]" } });
+    expect(held.layout.yaxis).toBe(FIGURE.layout.yaxis);
+    expect(held.data).toBe(FIGURE.data);
+    expect((FIGURE.layout.xaxis as Json).range).toBeUndefined(); // the server's figure is not changed
+    expect(withTimeRange({ data: [], layout: {} }, FULL_RECORD, BOUNDS).layout.xaxis).toEqual({ range: [0, 8], autorange: false });
   });
 });

@@ -1,10 +1,10 @@
 /**
- * The time-series viewer's logic: which window to ask the server for (zoom → ``t_start``/``t_end``),
- * how many points (the plot's width), and the plotly figure of a min/max preview — one panel per unit
- * (forces in N, torques in N m …) sharing the time axis.
+ * The time-series viewer's logic: which window to ask the server for (zoom → ``t_start_s``/``t_end_s``),
+ * how many points (the plot's width), and what the server's figure says it shows. The figure itself is
+ * built on the server (``GET …/recordings/{id}/figure``, backend/dmhub/figures/timeseries.py: min/max
+ * envelopes, one panel per unit sharing the time axis); the browser only draws it and asks again on zoom.
  */
-import type { ChannelRead, PreviewRead } from "../api/types";
-import { prettyUnit } from "../format/units";
+import type { Figure, Json } from "../analysis/figures";
 
 /** A time window in seconds; null ends mean "from the start" / "to the end" of the record. */
 export interface TimeWindow {
@@ -45,22 +45,32 @@ export function clampWindow(w: TimeWindow, bounds: RecordBounds): TimeWindow {
   return { tStart: a <= bounds.start + eps ? null : a, tEnd: b >= bounds.end - eps ? null : b };
 }
 
+const X_RANGE = /^xaxis(\d*)\.range(?:\[([01])\])?$/;
+const X_AUTO = /^xaxis\d*\.autorange$/;
+
 /**
  * The window a plotly relayout event asks for, or null when the event does not change the time axis
- * (a y-only zoom, a legend click, a resize). Handles ``xaxis.range[0]``/``[1]``, ``xaxis.range`` and
- * ``xaxis.autorange`` (double click = the whole record).
+ * (a y-only zoom, a legend click, a resize). The panels share the time axis, so a zoom on any of them
+ * counts: ``xaxis2.range[0]``/``[1]``, ``xaxis.range`` and ``xaxisN.autorange`` (double click = the whole
+ * record).
  */
 export function windowFromRelayout(event: Record<string, unknown>, bounds: RecordBounds): TimeWindow | null {
-  if (event["xaxis.autorange"] === true) return FULL_RECORD;
-  let a = asNumber(event["xaxis.range[0]"]);
-  let b = asNumber(event["xaxis.range[1]"]);
-  const range = event["xaxis.range"];
-  if ((a === null || b === null) && Array.isArray(range) && range.length === 2) {
-    a = asNumber(range[0]);
-    b = asNumber(range[1]);
+  if (Object.keys(event).some((k) => X_AUTO.test(k) && event[k] === true)) return FULL_RECORD;
+  const byAxis = new Map<string, [number | null, number | null]>();
+  for (const [key, value] of Object.entries(event)) {
+    const m = X_RANGE.exec(key);
+    if (!m) continue;
+    const pair = byAxis.get(m[1]) ?? [null, null];
+    if (m[2] === undefined) {
+      if (Array.isArray(value) && value.length === 2) {
+        pair[0] = asNumber(value[0]);
+        pair[1] = asNumber(value[1]);
+      }
+    } else pair[Number(m[2])] = asNumber(value);
+    byAxis.set(m[1], pair);
   }
-  if (a === null || b === null) return null;
-  return clampWindow({ tStart: a, tEnd: b }, bounds);
+  for (const [a, b] of byAxis.values()) if (a !== null && b !== null) return clampWindow({ tStart: a, tEnd: b }, bounds);
+  return null;
 }
 
 export function sameWindow(x: TimeWindow, y: TimeWindow, bounds: RecordBounds): boolean {
@@ -69,105 +79,51 @@ export function sameWindow(x: TimeWindow, y: TimeWindow, bounds: RecordBounds): 
   return eq(x.tStart, y.tStart) && eq(x.tEnd, y.tEnd);
 }
 
-export interface PreviewQuery {
-  t_start?: number;
-  t_end?: number;
-  channels?: string[];
+export interface FigureQuery {
+  t_start_s?: number;
+  t_end_s?: number;
+  channel?: string[];
   max_points: number;
 }
 
-/** The query of ``GET …/recordings/{id}/preview`` for a window, the chosen channels and the plot width. */
-export function previewQuery(w: TimeWindow, channels: string[] | null, widthPx: number): PreviewQuery {
-  const q: PreviewQuery = { max_points: maxPointsFor(widthPx) };
-  if (w.tStart !== null) q.t_start = w.tStart;
-  if (w.tEnd !== null) q.t_end = w.tEnd;
-  if (channels && channels.length > 0) q.channels = channels;
+/** The query of ``GET …/recordings/{id}/figure`` for a window, the chosen channels and the plot width. */
+export function figureQuery(w: TimeWindow, channels: string[] | null, widthPx: number): FigureQuery {
+  const q: FigureQuery = { max_points: maxPointsFor(widthPx) };
+  if (w.tStart !== null) q.t_start_s = w.tStart;
+  if (w.tEnd !== null) q.t_end_s = w.tEnd;
+  if (channels && channels.length > 0) q.channel = channels;
   return q;
 }
 
-const COLOURS = ["#1f5fa8", "#c2451e", "#2e8540", "#8a3ffc", "#b28600", "#007d79", "#9f1853", "#4d5358"];
-
-export interface FigureLabels {
-  time: string; // "Time"
-  quantity: (quantity: string) => string; // "force" → "Force"
+export interface ShownWindow {
+  from: number;
+  to: number;
+  bucketSamples: number;
+  points: number; // of the first channel
 }
 
-export interface Figure {
-  data: Record<string, unknown>[];
-  layout: Record<string, unknown>;
-}
-
-/** Group the preview's channels by unit, in the order they first appear. */
-export function unitGroups(preview: PreviewRead): { unit: string; names: string[] }[] {
-  const groups: { unit: string; names: string[] }[] = [];
-  for (const ch of preview.channels) {
-    const g = groups.find((x) => x.unit === ch.unit);
-    if (g) g.names.push(ch.name);
-    else groups.push({ unit: ch.unit, names: [ch.name] });
-  }
-  return groups;
+/** What a server time-series figure shows, from its ``layout.meta`` (window, samples per bucket). */
+export function shownWindow(fig: Figure): ShownWindow | null {
+  const meta = (fig.layout.meta ?? {}) as Json;
+  const range = meta.time_range_s;
+  if (!Array.isArray(range) || range.length !== 2) return null;
+  return {
+    from: Number(range[0]),
+    to: Number(range[1]),
+    bucketSamples: Number(meta.bucket_samples ?? 1),
+    points: (fig.data[0]?.x ?? []).length,
+  };
 }
 
 /**
- * The plotly figure of a preview: one panel per unit, stacked, sharing the time axis; the time axis shows
- * ``w`` (or the whole record) so that a zoom stays where the user put it while the finer data arrive.
+ * The server's figure with its time axes held on ``w`` (or the whole record): while the finer data of a
+ * zoom are on their way, and after they arrive, the view stays where the user put it. Every x axis (the
+ * panels share time) gets the range; nothing else changes.
  */
-export function timeSeriesFigure(
-  preview: PreviewRead,
-  channels: ChannelRead[],
-  w: TimeWindow,
-  bounds: RecordBounds,
-  labels: FigureLabels,
-): Figure {
-  const groups = unitGroups(preview);
-  const n = Math.max(1, groups.length);
-  const gap = n > 1 ? 0.06 : 0;
-  const height = (1 - gap * (n - 1)) / n;
-  const quantityOf = (name: string) => channels.find((c) => c.name === name)?.quantity ?? "other";
-  const data: Record<string, unknown>[] = [];
-  const layout: Record<string, unknown> = {
-    margin: { l: 72, r: 24, t: 16, b: 48 },
-    showlegend: true,
-    legend: { orientation: "h", y: -0.12 },
-    hovermode: "x unified",
-    dragmode: "zoom",
-    font: { family: "system-ui, 'Noto Sans JP', sans-serif", size: 12 },
-    xaxis: {
-      title: { text: `${labels.time} [s]` },
-      range: [w.tStart ?? bounds.start, w.tEnd ?? bounds.end],
-      autorange: false,
-      anchor: `y${n > 1 ? n : ""}`,
-      zeroline: false,
-    },
-  };
-  groups.forEach((g, i) => {
-    // The first group on top: plotly's domains count from the bottom.
-    const top = 1 - i * (height + gap);
-    const axis = i === 0 ? "yaxis" : `yaxis${i + 1}`;
-    const quantities = [...new Set(g.names.map(quantityOf))].map(labels.quantity).join(", ");
-    layout[axis] = {
-      domain: [Math.max(0, top - height), top],
-      title: { text: `${quantities} [${prettyUnit(g.unit)}]` },
-      anchor: "x",
-      autorange: true,
-      exponentformat: "power",
-      zeroline: false,
-    };
-    for (const name of g.names) {
-      const ch = preview.channels.find((c) => c.name === name)!;
-      const colour = COLOURS[preview.channels.indexOf(ch) % COLOURS.length];
-      data.push({
-        type: "scatter",
-        mode: "lines",
-        name: `${ch.name} [${prettyUnit(ch.unit)}]`,
-        x: ch.time_s,
-        y: ch.values,
-        yaxis: i === 0 ? "y" : `y${i + 1}`,
-        xaxis: "x",
-        line: { width: 1, color: colour },
-        hovertemplate: `%{y:.4g} ${prettyUnit(ch.unit)}<extra>${ch.name}</extra>`,
-      });
-    }
-  });
-  return { data, layout };
+export function withTimeRange(fig: Figure, w: TimeWindow, bounds: RecordBounds): Figure {
+  const range = [w.tStart ?? bounds.start, w.tEnd ?? bounds.end];
+  const layout: Json = { ...fig.layout };
+  const keys = Object.keys(layout).filter((k) => /^xaxis\d*$/.test(k));
+  for (const key of keys.length ? keys : ["xaxis"]) layout[key] = { ...((layout[key] as Json) ?? {}), range, autorange: false };
+  return { data: fig.data, layout };
 }

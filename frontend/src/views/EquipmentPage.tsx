@@ -4,12 +4,13 @@ import type { CampaignRead, RunRead } from "../api/types";
 import { formatDate, formatQuantity } from "../format/units";
 import { useI18n } from "../i18n/i18n";
 import { canRunAnalysis, canWriteMeasurements } from "../permissions";
-import { Link, navigate, routePath } from "../router";
+import { Link, navigate, routePath, withQuery } from "../router";
 import { useSession } from "../session";
-import { Breadcrumbs, Loading, Placeholder, ProblemMessage, Properties, useLoad } from "./common";
+import { Breadcrumbs, Loading, ProblemMessage, Properties, useLoad } from "./common";
 import { CampaignForm, RunForm } from "./equipment/CampaignForms";
 import { EquipmentProperties } from "./equipment/EquipmentProperties";
 import { AnalysesList } from "./analysis/AnalysesList";
+import { EquipmentModels } from "./models/ModelsPage";
 
 interface CampaignWithRuns {
   campaign: CampaignRead;
@@ -69,13 +70,20 @@ export function EquipmentPage({ projectId, equipmentId }: { projectId: string; e
             {[e.type_designation, e.serial, e.build].filter(Boolean).join(" · ")}
           </p>
         </div>
+        <div className="page-actions">
+          <Link to={withQuery(routePath({ name: "complianceList", projectId }), { equipment: e.id })} data-testid="equipment-compliance">
+            {t("compliance.results")}
+          </Link>
+          {e.kind === "reaction_wheel" && (
+            <Link className="button" to={routePath({ name: "campbell", projectId, equipmentId: e.id })} data-testid="campbell-link">
+              {t("campbell.title")}
+            </Link>
+          )}
+        </div>
       </div>
       <EquipmentProperties equipment={e} />
 
-      <section aria-labelledby="models-title" className="card">
-        <h2 id="models-title">{t("equipment.models")}</h2>
-        <Placeholder>{t("equipment.noModel")}</Placeholder>
-      </section>
+      <EquipmentModels projectId={projectId} equipmentId={equipmentId} organisationId={e.organisation_id} />
 
       <div className="page-head">
         <h2>{t("campaign.title")}</h2>

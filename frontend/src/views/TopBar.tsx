@@ -28,6 +28,11 @@ export function TopBar({ route }: { route: Route }) {
             <Link to={routePath({ name: "projects" })} aria-current={route.name === "projects" ? "page" : undefined}>
               {t("nav.projects")}
             </Link>
+            {projectId && (
+              <Link to={routePath({ name: "inbox", projectId })} aria-current={route.name === "inbox" ? "page" : undefined} data-testid="inbox-link">
+                {t("nav.inbox")}
+              </Link>
+            )}
             {projectId && canReadAudit(me, projectId) && (
               <Link to={routePath({ name: "audit", projectId })} aria-current={route.name === "audit" ? "page" : undefined}>
                 {t("nav.audit")}

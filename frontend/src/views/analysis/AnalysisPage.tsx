@@ -2,10 +2,11 @@ import { useMemo, useRef, useState, type ReactNode } from "react";
 import { api, downloadUrl } from "../../api/http";
 import type { AnalysisRead } from "../../api/types";
 import { axisScale, exportName, forBrowser, withAxisScale, type Figure, type Scale } from "../../analysis/figures";
-import { formatBytes, formatDateTime, formatNumber, formatQuantity, prettyUnit } from "../../format/units";
+import { formatBytes, formatDateTime, formatQuantity, prettyUnit } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";
 import { canRunAnalysis } from "../../permissions";
+import { canWriteModel } from "../../models/permissions";
 import { Link, routePath, withQuery } from "../../router";
 import { useSession } from "../../session";
 import { ExportImageButtons, FigureView } from "../../plots/FigureView";
@@ -13,7 +14,9 @@ import { Breadcrumbs, Loading, ProblemMessage, SelectField, useLoad } from "../c
 import { CsvLink, ScaleToggle } from "./controls";
 import { LinesTable } from "./LinesTable";
 import { SpectrumResult, fetchFigure } from "./SpectrumResult";
+import { StatisticsResult } from "./StatisticsResult";
 import { WaterfallResult } from "./WaterfallResult";
+import { ComplianceOfSubject } from "../compliance/ComplianceOfSubject";
 
 /** An analysis result: what was computed from what, its plots and tables, and their export. */
 export function AnalysisPage({ projectId, analysisId }: { projectId: string; analysisId: string }) {
@@ -46,6 +49,7 @@ export function AnalysisPage({ projectId, analysisId }: { projectId: string; ana
   const kindLabel = t(`analysisKind.${kind}` as MessageKey);
   const title = kind === "waterfall" ? t("analysis.resultTitleWaterfall", { kind: kindLabel, equipment: equipment.name }) : t("analysis.resultTitle", { kind: kindLabel, run: summary.run ?? run?.name ?? "" });
   const canRun = canRunAnalysis(me, projectId, analysis.organisation_id);
+  const canBuildModel = ["lines", "spectrum", "statistics", "waterfall"].includes(kind) && canWriteModel(me, projectId, analysis.organisation_id);
   const again =
     !canRun || !run
       ? null
@@ -84,6 +88,20 @@ export function AnalysisPage({ projectId, analysisId }: { projectId: string; ana
           </p>
         </div>
         <div className="page-actions">
+          {canBuildModel && (
+            <Link
+              className="button"
+              to={withQuery(routePath({ name: "buildModel", projectId, equipmentId: equipment.id }), { analysis: analysis.id })}
+              data-testid="build-model"
+            >
+              {t("buildModel.open")}
+            </Link>
+          )}
+          {canRun && (kind === "spectrum" || kind === "lines") && (
+            <Link className="button" to={withQuery(routePath({ name: "complianceNew", projectId }), { analysis: analysis.id })} data-testid="check-compliance-head">
+              {t("compliance.check")}
+            </Link>
+          )}
           {again && (
             <Link className="button" to={again} data-testid="run-again">
               {t("analysis.runAgain")}
@@ -99,6 +117,7 @@ export function AnalysisPage({ projectId, analysisId }: { projectId: string; ana
         </div>
       </div>
       {body}
+      {(kind === "spectrum" || kind === "lines") && <ComplianceOfSubject projectId={projectId} subjectId={analysis.id} canCheck={canRun} />}
       <ParametersCard projectId={projectId} analysis={analysis} />
     </section>
   );
@@ -300,101 +319,6 @@ function SpectrogramResult({ projectId, analysis }: { projectId: string; analysi
       />
       <div className="actions">
         <CsvLink projectId={projectId} analysisId={analysis.id} table="spectrogram" label={t("export.csv")} />
-      </div>
-    </section>
-  );
-}
-
-const STAT_FIELDS = ["mean", "sigma_set", "sigma_time", "three_sigma", "rms", "time_rate_value", "zero_to_peak", "peak_to_peak"] as const;
-
-interface StatisticsSummary {
-  sigma_form?: string;
-  time_rate_fraction?: number;
-  spike_method?: string;
-  moving?: { window_s: number; step_s: number } | null;
-  channels?: ({ name: string; unit: string; n_samples: number; n_spikes_excluded?: number; moving_max?: Record<string, { value: number | null; unit: string }> } & Record<
-    string,
-    unknown
-  >)[];
-}
-
-function StatisticsResult({ projectId, analysis }: { projectId: string; analysis: AnalysisRead }) {
-  const { t, locale } = useI18n();
-  const s = analysis.summary as StatisticsSummary;
-  const value = (c: Record<string, unknown>, f: string) => {
-    const q = c[f] as { value: number | null; unit: string } | undefined;
-    return formatQuantity(q?.value, q?.unit ?? "", locale, { digits: 5 });
-  };
-  return (
-    <section className="card" aria-labelledby="stats-title">
-      <h2 id="stats-title">{t("statistics.title")}</h2>
-      <p className="muted">
-        {t("statistics.lead", {
-          sigma: t(s.sigma_form === "set" ? "analysis.sigma.set" : "analysis.sigma.timeSeries"),
-          rate: formatQuantity((s.time_rate_fraction ?? 0.997) * 100, "%", locale),
-          spikes: s.spike_method ?? "none",
-        })}
-      </p>
-      <div className="table-wrap">
-        <table data-testid="statistics-table">
-          <thead>
-            <tr>
-              <th scope="col">{t("analysis.channel")}</th>
-              {STAT_FIELDS.map((f) => (
-                <th key={f} scope="col" className="num">
-                  {t(`stat.${f}`)}
-                </th>
-              ))}
-              <th scope="col" className="num">{t("statistics.samples")}</th>
-            </tr>
-          </thead>
-          <tbody>
-            {(s.channels ?? []).map((c) => (
-              <tr key={c.name}>
-                <th scope="row">{c.name}</th>
-                {STAT_FIELDS.map((f) => (
-                  <td key={f} className="num">
-                    {value(c, f)}
-                  </td>
-                ))}
-                <td className="num">{formatNumber(c.n_samples, locale, { digits: 21 })}</td>
-              </tr>
-            ))}
-          </tbody>
-        </table>
-      </div>
-      {s.moving && (
-        <>
-          <h3>{t("statistics.moving", { window: formatQuantity(s.moving.window_s, "s", locale), step: formatQuantity(s.moving.step_s, "s", locale) })}</h3>
-          <div className="table-wrap">
-            <table data-testid="statistics-moving">
-              <thead>
-                <tr>
-                  <th scope="col">{t("analysis.channel")}</th>
-                  <th scope="col" className="num">{t("stat.rms")} max</th>
-                  <th scope="col" className="num">{t("stat.zero_to_peak")} max</th>
-                  <th scope="col" className="num">{t("stat.peak_to_peak")} max</th>
-                </tr>
-              </thead>
-              <tbody>
-                {(s.channels ?? []).map((c) => (
-                  <tr key={c.name}>
-                    <th scope="row">{c.name}</th>
-                    {(["rms", "zero_to_peak", "peak_to_peak"] as const).map((f) => (
-                      <td key={f} className="num">
-                        {formatQuantity(c.moving_max?.[f]?.value, c.moving_max?.[f]?.unit ?? "", locale, { digits: 5 })}
-                      </td>
-                    ))}
-                  </tr>
-                ))}
-              </tbody>
-            </table>
-          </div>
-        </>
-      )}
-      <div className="actions">
-        <CsvLink projectId={projectId} analysisId={analysis.id} table="whole" label={t("export.csvWhole")} />
-        {s.moving && <CsvLink projectId={projectId} analysisId={analysis.id} table="moving" label={t("export.csvMoving")} />}
       </div>
     </section>
   );

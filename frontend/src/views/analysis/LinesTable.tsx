@@ -5,6 +5,7 @@ import { PARAM_FIELDS } from "../../analysis/defaults";
 import { formatNumber, formatQuantity } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { canRunAnalysis } from "../../permissions";
+import { canWriteModel } from "../../models/permissions";
 import { Link, navigate, routePath, useSearchParams, withQuery } from "../../router";
 import { useSession } from "../../session";
 import { Loading, ProblemMessage, SelectField, useLoad } from "../common";
@@ -152,7 +153,18 @@ export function LinesPanel({ projectId, spectrum }: { projectId: string; spectru
       <div className="page-head">
         <h2 id="lines-title">{t("lines.title")}</h2>
         {lines.data && (
-          <Link to={routePath({ name: "analysis", projectId, analysisId: lines.data.id })}>{t("lines.openResult")}</Link>
+          <div className="page-actions">
+            <Link to={routePath({ name: "analysis", projectId, analysisId: lines.data.id })}>{t("lines.openResult")}</Link>
+            {canWriteModel(me, projectId, lines.data.organisation_id) && (
+              <Link
+                className="button"
+                to={withQuery(routePath({ name: "buildModel", projectId, equipmentId: lines.data.equipment_id }), { analysis: lines.data.id })}
+                data-testid="build-line-model"
+              >
+                {t("buildModel.open")}
+              </Link>
+            )}
+          </div>
         )}
       </div>
       {!linesId && (

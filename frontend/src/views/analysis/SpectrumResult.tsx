@@ -45,7 +45,7 @@ interface Summary {
 export async function fetchFigure(
   projectId: string,
   analysisId: string,
-  query: { quantity?: string; channel?: string; max_points?: number },
+  query: { quantity?: string; channel?: string; max_points?: number; speed_index?: number; view?: "series" | "moving" },
   signal?: AbortSignal,
 ): Promise<Figure> {
   const fig = await api("get", "/api/v1/projects/{project_id}/analyses/{analysis_id}/figure", {

@@ -3,11 +3,9 @@ import type { AnalysisRead } from "../../api/types";
 import {
   exportName,
   forBrowser,
-  heatmapTrace,
-  nearestRow,
   orderLines,
+  rowOfClick,
   speedUnit,
-  waterfallSliceFigure,
   waterfallSpeeds,
   withAxisScale,
   withOrderLines,
@@ -34,7 +32,8 @@ interface WaterfallSummary {
 /**
  * A waterfall: speed × frequency heatmap of one channel with its order lines (1N, 2N …, cage, ball pass),
  * each shown or hidden by a checkbox driven by the traces' meta; a click on a speed row (or the speed
- * picker) shows that speed's spectrum with the order frequencies marked.
+ * picker) asks the server for that speed's spectrum (``…/figure?speed_index=``: the stored spectrum of the
+ * row, order frequencies marked) and draws it; the markers of hidden order lines are greyed out.
  */
 export function WaterfallResult({ projectId, analysis }: { projectId: string; analysis: AnalysisRead }) {
   const { t, locale } = useI18n();
@@ -62,15 +61,21 @@ export function WaterfallResult({ projectId, analysis }: { projectId: string; an
   }, [figure.data, hidden, xScale]);
   const speeds = figure.data ? waterfallSpeeds(figure.data) : [];
   const unit = figure.data ? speedUnit(figure.data) : "rpm";
-  const slice = useMemo(() => {
-    if (!shown || row === null || !heatmapTrace(shown)) return null;
-    const fig = waterfallSliceFigure(shown, row, {
-      frequency: t("plot.frequency"),
-      quantity: (q) => t(q === "psd" ? "quantityLabel.psd" : "quantityLabel.narrowband_rms"),
-      title: (ch, speed) => t("waterfall.sliceTitle", { channel: ch, speed }),
-    });
+  const sliceFigure = useLoad(
+    (signal) =>
+      row === null
+        ? Promise.resolve(null)
+        : fetchFigure(projectId, analysis.id, { channel: channel || undefined, quantity, speed_index: row }, signal),
+    [analysis.id, channel, quantity, row],
+  );
+  // Redrawn when the server's figure of the row arrives (not when the row is picked: the last one stays
+  // on screen until then), and on the page's own changes (order lines shown, axis scales).
+  const drawnSlice = useMemo(() => {
+    if (!sliceFigure.data) return null;
+    const fig = withOrderLines(forBrowser(sliceFigure.data), (label) => !hidden.has(label));
     return withAxisScale(withAxisScale(fig, "x", sliceX), "y", sliceY);
-  }, [shown, row, sliceX, sliceY, t]);
+  }, [sliceFigure.data, hidden, sliceX, sliceY]);
+  const slice = row === null ? null : drawnSlice;
 
   const toggle = (label: string, on: boolean) =>
     setHidden((h) => {
@@ -83,9 +88,8 @@ export function WaterfallResult({ projectId, analysis }: { projectId: string; an
 
   const events = {
     onClick: (e: Record<string, unknown>) => {
-      const point = (e.points as { y?: unknown; data?: { type?: string } }[] | undefined)?.[0];
-      const y = Number(point?.y);
-      if (point && Number.isFinite(y)) setRow(nearestRow(speeds, y));
+      const clicked = rowOfClick(e, speeds);
+      if (clicked !== null) setRow(clicked);
     },
     onLegendClick: (e: Record<string, unknown>) => {
       const index = Number(e.curveNumber);
@@ -182,6 +186,8 @@ export function WaterfallResult({ projectId, analysis }: { projectId: string; an
             </>
           )}
         </div>
+        <ProblemMessage error={sliceFigure.error} compact />
+        {row !== null && !slice && sliceFigure.loading && <Loading />}
         {slice ? (
           <>
             <FigureView
