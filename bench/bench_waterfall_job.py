@@ -11,8 +11,21 @@ The data are 20 constant-speed runs (500 … 4000 rpm) of 6 channels × 240 000 
 wheel-on-Kistler case of §10.1.3.1) with 1N/2N lines on noise, uploaded through the normal ingest path
 beforehand (not timed). Both sides use 1 Hz resolution (3000-sample segments), Hanning, 50 % overlap, no
 preprocessing. Direct calls and jobs are interleaved; the best of ``--repeat`` of each is compared (the
-machine is shared) and the medians are printed too. The job's stored PSD is checked to be bit-identical
-to the direct result. Exit status 1 when the ratio exceeds 1.2.
+machine is shared) and the medians are printed too, with the load average before and after. The job's
+stored PSD is checked to be bit-identical to the direct result. Exit status 1 when the ratio exceeds 1.2.
+
+The job's time is its ``finished_at`` (written in the transaction that stores the result) minus the
+moment the request was sent, so how often the client polls does not count; the client polls every
+``--poll`` = 0.5 s, as ``…/events`` does (``job_events_poll_seconds``). It runs in the server's process
+(``TestClient``): a poll every 10 ms would put an HTTP request through the app 100 times a second,
+competing with the job for the GIL and the second core — a cost of this harness, not of the job (a real
+client is another process; measured here, 10 ms polling made the job look 0.3–0.9 × the direct time
+slower).
+
+How the job keeps up with the science: the recordings are read by
+:func:`dmhub.analyses.inputs.read_channels` straight from the canonical blob into the array the science
+gets (one ``readinto`` per channel and chunk, the GIL released), on the prefetch thread one run ahead
+(:class:`dmhub.analyses.inputs.Prefetcher`, which reuses the buffer of a run the science is done with).
 """
 
 from __future__ import annotations
@@ -20,6 +33,8 @@ from __future__ import annotations
 import argparse
 import io
 import math
+import os
+import shutil
 import statistics
 import sys
 import tempfile
@@ -43,7 +58,7 @@ def main() -> int:
     parser.add_argument("--samples", type=int, default=240_000)
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--verbose", action="store_true", help="print each job's queue and run times")
-    parser.add_argument("--poll", type=float, default=0.01, help="status polling interval [s]")
+    parser.add_argument("--poll", type=float, default=0.5, help="status polling interval [s]")
     args = parser.parse_args()
 
     from fastapi.testclient import TestClient
@@ -200,6 +215,7 @@ def main() -> int:
 
         job()  # warm-up: imports, first FFT plans, page cache
         direct()
+        load_before = os.getloadavg()
         t_direct: list[float] = []
         t_job: list[float] = []
         for _ in range(args.repeat):
@@ -207,6 +223,7 @@ def main() -> int:
             t_direct.append(seconds)
             seconds, analysis_id = job()
             t_job.append(seconds)
+        load_after = os.getloadavg()
         with app.state.db.session() as s:
             from dmhub.analyses.models import Analysis
 
@@ -215,6 +232,7 @@ def main() -> int:
             stored = read_hdf5(io.BytesIO(fh.read())).table("waterfall").array("psd").data
         identical = stored.tobytes() == reference.tobytes()
     app.state.db.dispose()
+    shutil.rmtree(tmp, ignore_errors=True)
 
     size_mb = args.runs * args.channels * args.samples * 8 / 1e6
     best_direct, best_job = min(t_direct), min(t_job)
@@ -230,6 +248,10 @@ def main() -> int:
     )
     print(
         f"ratio job / direct: best {ratio:.3f}, median {statistics.median(t_job) / statistics.median(t_direct):.3f} (target ≤ {TARGET})"
+    )
+    print(
+        f"load average (1, 5, 15 min) before: {', '.join(f'{v:.2f}' for v in load_before)}; after: "
+        f"{', '.join(f'{v:.2f}' for v in load_after)} on {os.cpu_count()} CPUs"
     )
     print(f"stored PSD bit-identical to the direct call: {identical}")
     if not identical:

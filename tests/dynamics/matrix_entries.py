@@ -177,6 +177,13 @@ SAMPLES = {
             "dof_per_source": 1,
         }
     ),
+    "dynamics_dynamic_mass": _json(
+        {
+            "freq_hz": [1.0, 10.0],
+            "static_mass": [[5.0]],
+            "modes": [{"natural_freq_hz": 18.0, "damping_ratio": 0.02, "effective_mass": [[3.0]]}],
+        }
+    ),
     "dynamics_coupled_response_hdf5": lambda w, p: {
         "params": {"filename": "coupled.h5", "dof_per_source": 1},
         "content": _coupled_h5(),

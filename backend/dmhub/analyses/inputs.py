@@ -4,15 +4,26 @@ from their immutable blobs when it runs), the equipment context of the defaults,
 Reading goes straight to the canonical HDF5 dataset ``/data`` (layout of :mod:`dmhub.ingest.hdf5`): the
 blob was validated when it was ingested and is immutable and content-addressed, so the streaming
 re-validation of :meth:`dmhub.ingest.base.RecordingData.iter_blocks` (a copy and a finiteness pass per
-block) is not repeated on every analysis.
+block) is not repeated on every analysis (the science functions check finiteness themselves, and the
+job checks that each blob is the one it was requested with, by its SHA-256 in the database). For the
+canonical layout — uncompressed chunks of whole channels in native byte order — HDF5 only locates the
+chunks and every channel's samples are read from the file into the final array with ``readinto``
+(:func:`plain_blocks`, :func:`read_plain`): one copy, no per-chunk buffer, and the GIL released while
+the kernel copies, so the :class:`Prefetcher`'s thread reads the next runs while the science computes
+on this one. Compressed or otherwise unusual blobs are read by HDF5; the bytes are the same either way.
 """
 
 from __future__ import annotations
 
+import inspect
+import math
+import os
+import sys
 import uuid
 from collections.abc import Callable, Sequence
 from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
+from functools import lru_cache, partial
 from typing import Any
 
 import h5py
@@ -282,21 +293,128 @@ def check_channels(
 # --- reading samples ---------------------------------------------------------------------------------
 
 
-def read_channels(blobs: BlobStore, rec: RecordingInfo, names: Sequence[str]) -> FloatArray:
-    """``(len(names), n_samples)`` float64 samples in SI of the named channels of a canonical blob."""
+def read_channels(
+    blobs: BlobStore, rec: RecordingInfo, names: Sequence[str], *, out: FloatArray | None = None
+) -> FloatArray:
+    """``(len(names), n_samples)`` float64 samples in SI of the named channels of a canonical blob.
+
+    The samples go from the file straight into the returned array: for the canonical layout (unfiltered,
+    native byte order, chunks of whole channels) each channel's run of samples in each chunk is one
+    ``readinto`` of the final array's memory (:func:`plain_blocks`), with the GIL released during the
+    copy, so a prefetching thread overlaps the FFTs of the previous run; anything else (a compressed
+    blob, another byte order) is read by HDF5. The bytes are the same either way.
+
+    ``out``, a float64 array of the right shape (C order), is filled and returned instead of a new array
+    (a float32 blob is read first and converted into it)."""
     path = blobs.path_for(rec.sha256)
     with h5py.File(path, "r") as f:
         ds = f["data"]
         stored = [str(n) for n in ds.attrs["channel_names"].astype(str)]
         rows = [stored.index(n) for n in names]
         n = ds.shape[1]
-        out = np.empty((len(rows), n), dtype=ds.dtype)
-        if rows == list(range(ds.shape[0])):
-            ds.read_direct(out)
-        else:
+        given = out
+        if given is not None and (
+            given.shape != (len(rows), n) or given.dtype != np.float64 or not given.flags.c_contiguous
+        ):
+            raise ValueError(
+                f"out has shape {given.shape} and {given.dtype}, expected ({len(rows)}, {n}) float64"
+            )
+        out = (
+            given
+            if given is not None and ds.dtype == np.float64
+            else np.empty((len(rows), n), dtype=ds.dtype)
+        )
+        layout = plain_blocks(ds)
+        if layout is None:
+            if rows == list(range(ds.shape[0])):
+                ds.read_direct(out)
+            else:
+                for j, row in enumerate(rows):
+                    ds.read_direct(out, source_sel=np.s_[row, :], dest_sel=np.s_[j, :])
+    if layout is not None:
+        read_plain(path, layout, rows, out)
+    if out.dtype == np.float64:
+        return out
+    if given is not None:
+        np.copyto(given, out)
+        return given
+    return out.astype(np.float64)
+
+
+@dataclass(frozen=True)
+class PlainLayout:
+    """Where the samples of a ``(n_channels, n_samples)`` dataset stored as plain bytes lie in its file:
+    ``blocks`` of ``(byte offset, first sample, samples)`` — the chunks along time, or one block for a
+    contiguous dataset — each holding channel ``r``'s samples at ``offset + r·row_samples·itemsize``."""
+
+    blocks: tuple[tuple[int, int, int], ...]
+    row_samples: int
+    n_samples: int
+    itemsize: int
+
+
+def plain_blocks(ds: h5py.Dataset) -> PlainLayout | None:
+    """The :class:`PlainLayout` of a dataset HDF5 would only copy (no filters, native byte order, every
+    chunk allocated and spanning all channels), or None when HDF5 must do the reading."""
+    if ds.ndim != 2 or ds.dtype.kind != "f" or not ds.dtype.isnative or ds.shape[1] == 0:
+        return None
+    n_ch, n = ds.shape
+    itemsize = ds.dtype.itemsize
+    plist = ds.id.get_create_plist()
+    if plist.get_nfilters() != 0:
+        return None
+    layout = plist.get_layout()
+    if layout == h5py.h5d.CONTIGUOUS:
+        offset = ds.id.get_offset()
+        if offset is None or ds.id.get_storage_size() != n_ch * n * itemsize:
+            return None
+        return PlainLayout(((int(offset), 0, n),), n, n, itemsize)
+    if layout != h5py.h5d.CHUNKED or ds.chunks is None or ds.chunks[0] != n_ch:
+        return None
+    per = int(ds.chunks[1])
+    count = -(-n // per)
+    if ds.id.get_num_chunks() != count:  # an unwritten chunk reads as the fill value: let HDF5 do it
+        return None
+    blocks = []
+    for i in range(count):
+        info = ds.id.get_chunk_info(i)
+        first = int(info.chunk_offset[1])
+        if info.chunk_offset[0] != 0 or info.filter_mask != 0 or info.size != n_ch * per * itemsize:
+            return None
+        if info.byte_offset is None or first % per or first >= n:
+            return None
+        blocks.append((int(info.byte_offset), first, min(per, n - first)))
+    blocks.sort(key=lambda b: b[1])
+    if [b[1] for b in blocks] != [k * per for k in range(count)]:
+        return None
+    return PlainLayout(tuple(blocks), per, n, itemsize)
+
+
+def read_plain(path: Any, layout: PlainLayout, rows: Sequence[int], out: NDArray[Any]) -> None:
+    """Channels ``rows`` of a :class:`PlainLayout` into ``out`` (``(len(rows), n_samples)``, C order, the
+    dataset's dtype): one ``readinto`` per channel and block, straight into ``out``'s memory. A short read
+    (a truncated file) raises ``OSError``."""
+    if out.shape != (len(rows), layout.n_samples) or not out.flags.c_contiguous:
+        raise ValueError(f"out has shape {out.shape}, expected ({len(rows)}, {layout.n_samples}), C order")
+    if out.dtype.itemsize != layout.itemsize:
+        raise ValueError(f"out has {out.dtype}, the dataset {layout.itemsize}-byte samples")
+    size = layout.itemsize
+    with open(path, "rb", buffering=0) as fh:
+        end = os.fstat(fh.fileno()).st_size
+        for offset, first, count in layout.blocks:
+            length = count * size
             for j, row in enumerate(rows):
-                ds.read_direct(out, source_sel=np.s_[row, :], dest_sel=np.s_[j, :])
-    return out if out.dtype == np.float64 else out.astype(np.float64)
+                start = offset + row * layout.row_samples * size
+                if start + length > end:
+                    raise OSError(f"{path}: the samples end beyond the file ({start + length} > {end} bytes)")
+                view = memoryview(out[j, first : first + count]).cast("B")
+                fh.seek(start)
+                done = 0
+                while done < length:
+                    got = fh.readinto(view[done:])
+                    if not got:
+                        raise OSError(f"{path}: short read at byte {start + done}")
+                    done += got
 
 
 def apply_preprocessing(x: FloatArray, fs_hz: float, pre: ResolvedPreprocessing) -> FloatArray:
@@ -313,9 +431,16 @@ def apply_preprocessing(x: FloatArray, fs_hz: float, pre: ResolvedPreprocessing)
 
 
 def load(
-    blobs: BlobStore, rec: RecordingInfo, names: Sequence[str], fs_hz: float, pre: ResolvedPreprocessing
+    blobs: BlobStore,
+    rec: RecordingInfo,
+    names: Sequence[str],
+    fs_hz: float,
+    pre: ResolvedPreprocessing,
+    *,
+    out: FloatArray | None = None,
 ) -> FloatArray:
-    return apply_preprocessing(read_channels(blobs, rec, names), fs_hz, pre)
+    """The preprocessed samples (read into ``out`` when given; the preprocessing returns new arrays)."""
+    return apply_preprocessing(read_channels(blobs, rec, names, out=out), fs_hz, pre)
 
 
 class LazySignal:
@@ -336,38 +461,83 @@ class LazySignal:
 
 
 class Prefetcher:
-    """Loads item ``i`` when asked and, meanwhile, the next item in the expected order on a background
-    thread, so reading one run's blob overlaps the FFTs of the previous one (the reads are I/O and
-    numpy/h5py work that releases the GIL). ``before_each(i, position)`` runs on the calling thread
-    first (progress, cancellation)."""
+    """Loads item ``i`` when asked and, meanwhile, the next ``depth`` items in the expected order on a
+    background thread, so reading the next runs' blobs overlaps the FFTs of this one (the reads release
+    the GIL: :func:`read_plain`); reading two ahead lets the reader use a core whenever one is free on a
+    shared machine instead of only while one run is computed. ``before_each(i, position)`` runs on the
+    calling thread before item ``i`` is handed out (progress, cancellation).
+
+    Loaders that take an ``out`` keyword (:func:`load`) read into a buffer of an earlier item that nothing
+    references any more (the science is done with it: its reference count is the pool's own), so a
+    waterfall over many runs does not fault in fresh pages for every run; a buffer still referenced
+    anywhere — the science holding the array or a view of it — is never written."""
 
     def __init__(
         self,
-        loaders: Sequence[Callable[[], FloatArray]],
+        loaders: Sequence[Callable[..., FloatArray]],
         order: Sequence[int],
         before_each: Callable[[int, int], None] | None = None,
+        *,
+        depth: int = 2,
     ) -> None:
+        if depth < 1:
+            raise ValueError(f"depth={depth} must be at least 1")
+        self._depth = depth
+        self._largest = 0  # bytes of the largest registered item (lazy): bounds the read-ahead
         self._loaders = list(loaders)
         self._order = list(order)
         self._position = {item: k for k, item in enumerate(self._order)}
         self._before = before_each
         self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="dmhub-prefetch")
         self._futures: dict[int, Future[FloatArray]] = {}
+        self._shapes: dict[int, tuple[int, ...]] = {}
+        self._buffers: list[FloatArray] = []
+        self._takes_out = [_accepts_out(loader) for loader in self._loaders]
+        probe = [np.empty(0)]
+        for buffer in probe:  # the count of an array referenced by the pool list only, seen from _free
+            self._unreferenced = sys.getrefcount(buffer)
         if self._order:  # start on the first item at once: it overlaps whatever runs before the first get
-            self._futures[self._order[0]] = self._pool.submit(self._loaders[self._order[0]])
+            self._futures[self._order[0]] = self._submit(self._order[0])
+
+    def _free(self, shape: tuple[int, ...]) -> FloatArray | None:
+        for buffer in self._buffers:
+            if buffer.shape == shape and sys.getrefcount(buffer) <= self._unreferenced:
+                return buffer
+        return None
+
+    def _submit(self, i: int) -> Future[FloatArray]:
+        shape = self._shapes.get(i)
+        if not self._takes_out[i] or shape is None:
+            return self._pool.submit(self._loaders[i])
+        buffer = self._free(shape)
+        if buffer is None:
+            buffer = np.empty(shape, dtype=np.float64)
+            self._buffers.append(buffer)
+            if len(self._buffers) > self._ahead() + 1:  # those read ahead and the one computed on
+                self._buffers.pop(0)
+        return self._pool.submit(self._loaders[i], out=buffer)
 
     def get(self, i: int) -> FloatArray:
         position = self._position.get(i, 0)
-        if self._before is not None:
-            self._before(i, position)
-        future = self._futures.pop(i, None) or self._pool.submit(self._loaders[i])
-        if position + 1 < len(self._order):
-            following = self._order[position + 1]
+        future = self._futures.pop(i, None) or self._submit(i)
+        for following in self._order[position + 1 : position + 1 + self._ahead()]:
             if following not in self._futures:
-                self._futures[following] = self._pool.submit(self._loaders[following])
+                self._futures[following] = self._submit(following)
+        if self._before is not None:  # after the reads are queued: a progress write overlaps them
+            self._before(i, position)
         return future.result()
 
+    #: Most bytes read ahead: beyond it (very long recordings) only the next item is read ahead.
+    LOOKAHEAD_BYTES = 256 * 2**20
+
+    def _ahead(self) -> int:
+        if self._depth > 1 and self._largest * self._depth > self.LOOKAHEAD_BYTES:
+            return 1
+        return self._depth
+
     def lazy(self, i: int, shape: tuple[int, ...]) -> LazySignal:
+        self._shapes[i] = tuple(shape)
+        self._largest = max(self._largest, 8 * math.prod(shape))
         return LazySignal(shape, lambda: self.get(i))
 
     def close(self) -> None:
@@ -375,12 +545,28 @@ class Prefetcher:
             future.cancel()
         self._futures.clear()
         self._pool.shutdown(wait=True, cancel_futures=True)
+        self._buffers.clear()
 
     def __enter__(self) -> Prefetcher:
         return self
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+def _accepts_out(loader: Callable[..., Any]) -> bool:
+    """Whether ``loader(out=…)`` is accepted (a partial of :func:`load`, or any callable with ``out``)."""
+    if isinstance(loader, partial):
+        return "out" not in loader.keywords and _takes_out(loader.func)
+    return _takes_out(loader)
+
+
+@lru_cache(maxsize=64)
+def _takes_out(fn: Callable[..., Any]) -> bool:
+    try:
+        return "out" in inspect.signature(fn).parameters
+    except (TypeError, ValueError):
+        return False
 
 
 def tach_pulse_times(x: FloatArray, fs_hz: float, threshold: float | None) -> FloatArray:

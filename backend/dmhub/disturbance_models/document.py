@@ -61,8 +61,32 @@ one group ``/representations/<index>_<axis>`` per axis with the scalar fields as
 UTF-8; an empty list is an empty float dataset). Written without timestamps, so the same version gives the
 same bytes.
 
-Kinds registered by extensions (the dynamics models of §6.3.3, :mod:`dmhub.science.dynamics.representations`)
-travel the same way: their fields are those of their ``to_dict()``, and their CSV is a field/value table.
+Dynamics models (§6.3.3)
+========================
+
+The kinds of :mod:`dmhub.science.dynamics.representations` travel in every format: their fields are those
+of their ``to_dict()`` (:data:`REPRESENTATION_FIELDS`, from the science's ``FIELD_DESCRIPTIONS``), the JSON
+document and the ``document_json`` inside MAT and HDF5 re-import them exactly, and the unit of every
+numeric field is in :data:`DYNAMICS_FIELD_UNITS` (ASCII: ``kg m^2``, ``N m/rad``; ``1`` for a pure number;
+the wheel's ``coefficient`` takes its ``coefficient_unit``):
+
+=========================== ====================================================================================
+kind                        layout
+=========================== ====================================================================================
+``wheel_analytical_model``  CSV: the structure (M_t, k, c, I_rr, I_zz, k_θ, c_θ), ``sense``, ``transmitted``,
+                            the speed range … as comment lines, then the applied harmonic table
+                            ``h, coefficient [kg m], phase_rad, label`` (phase and label columns only when
+                            given)
+``isolated_gyro_lines``     CSV: ``natural_freq_hz`` and ``damping_ratio`` as comment lines, then one row per
+                            gyro ``spin_rate_hz, imbalance_force [N 0-p], phase_rad, label``
+``cryocooler_opposed_pair`` CSV: every field as a comment line, then the table ``field, value, unit``
+``stepper_drive``           CSV: every field as a comment line, then the table ``field, value, unit``
+=========================== ====================================================================================
+
+MAT: the representation's struct has the fields of the JSON object plus ``units``, a struct field → unit of
+its numeric fields. HDF5: each dataset of the group has a ``unit`` attribute, and the group an attribute
+``units_json`` (JSON object field → unit, scalars included). Integers (``n_harmonics``,
+``record_periods``, ``oversampling``) are doubles in MAT and int64 attributes in HDF5.
 """
 
 from __future__ import annotations
@@ -90,6 +114,7 @@ from dmhub.disturbance_models.service import (
     stored,
 )
 from dmhub.equipment.models import Equipment
+from dmhub.science.dynamics.representations import FIELD_DESCRIPTIONS as DYNAMICS_FIELD_DESCRIPTIONS
 
 #: Fields of each representation kind (besides ``kind`` and ``version``): type and meaning.
 REPRESENTATION_FIELDS: dict[str, dict[str, str]] = {
@@ -178,7 +203,84 @@ REPRESENTATION_FIELDS: dict[str, dict[str, str]] = {
         "speed_min_rad_s": "lowest speed it may be evaluated at [rad/s] or null",
         "speed_max_rad_s": "highest speed [rad/s] or null",
     },
+    # the dynamics models of §6.3.3: the meanings are the science's
+    **{kind: dict(fields) for kind, fields in DYNAMICS_FIELD_DESCRIPTIONS.items()},
 }
+
+#: Units of the numeric fields of the dynamics kinds (``"1"``: a pure number; the wheel's ``coefficient`` is
+#: in its ``coefficient_unit``); fields not listed (``axis``, ``sense``, ``labels`` …) have none.
+DYNAMICS_FIELD_UNITS: dict[str, dict[str, str]] = {
+    "wheel_analytical_model": {
+        "rotor_mass_kg": "kg",
+        "radial_stiffness_n_m": "N/m",
+        "radial_damping_n_s_m": "N s/m",
+        "i_rr_kg_m2": "kg m^2",
+        "i_zz_kg_m2": "kg m^2",
+        "rocking_stiffness_n_m_rad": "N m/rad",
+        "rocking_damping_n_m_s_rad": "N m s/rad",
+        "h": "1",
+        "coefficient": "",  # coefficient_unit
+        "phase_rad": "rad",
+        "speed_min_rad_s": "rad/s",
+        "speed_max_rad_s": "rad/s",
+    },
+    "isolated_gyro_lines": {
+        "spin_rate_hz": "Hz",
+        "imbalance_force_n": "N 0-p",
+        "natural_freq_hz": "Hz",
+        "damping_ratio": "1",
+        "phase_rad": "rad",
+    },
+    "cryocooler_opposed_pair": {
+        "drive_freq_hz": "Hz",
+        "mass_kg": "kg",
+        "damping_n_s_m": "N s/m",
+        "stiffness_n_m": "N/m",
+        "force_amplitude_n": "N 0-p",
+        "delta_mass_kg": "kg",
+        "delta_damping_n_s_m": "N s/m",
+        "delta_stiffness_n_m": "N/m",
+        "delta_force_n": "N",
+        "delta_phase_rad": "rad",
+        "quadratic_stiffness_n_m2": "N/m^2",
+        "cubic_stiffness_n_m3": "N/m^3",
+        "n_harmonics": "1",
+    },
+    "stepper_drive": {
+        "pulse_rate_hz": "Hz",
+        "pulse_width_s": "s",
+        "motor_inertia_kg_m2": "kg m^2",
+        "load_inertia_kg_m2": "kg m^2",
+        "gear_stiffness_n_m_rad": "N m/rad",
+        "gear_damping_n_m_s_rad": "N m s/rad",
+        "gear_ratio": "1",
+        "motor_damping_n_m_s_rad": "N m s/rad",
+        "load_damping_n_m_s_rad": "N m s/rad",
+        "step_angle_rad": "rad",
+        "energized_stiffness_n_m_rad": "N m/rad",
+        "detent_stiffness_n_m_rad": "N m/rad",
+        "pulse_torque_n_m": "N m",
+        "settle_s": "s",
+        "record_periods": "1",
+        "oversampling": "1",
+    },
+}
+
+
+def field_unit(rep: Mapping[str, Any], field: str) -> str:
+    """Unit of a numeric field of a dynamics representation ('' when it has none or the kind is not one)."""
+    units = DYNAMICS_FIELD_UNITS.get(str(rep.get("kind")), {})
+    if rep.get("kind") == "wheel_analytical_model" and field == "coefficient":
+        return str(rep.get("coefficient_unit", ""))
+    return units.get(field, "")
+
+
+def field_units(rep: Mapping[str, Any]) -> dict[str, str]:
+    """Field → unit of every numeric field of a dynamics representation present in ``rep``."""
+    return {
+        key: field_unit(rep, key) for key in DYNAMICS_FIELD_UNITS.get(str(rep.get("kind")), {}) if key in rep
+    }
+
 
 #: The table of each kind in the CSV export: (column, field of the dict, unit suffix rule).
 CSV_COLUMNS: dict[str, tuple[tuple[str, str], ...]] = {
@@ -198,8 +300,24 @@ CSV_COLUMNS: dict[str, tuple[tuple[str, str], ...]] = {
         ("label", "labels"),
     ),
     "measured_waveform": (("sample", "samples"),),
+    "wheel_analytical_model": (
+        ("h", "h"),
+        ("coefficient", "coefficient"),
+        ("phase_rad", "phase_rad"),
+        ("label", "labels"),
+    ),
+    "isolated_gyro_lines": (
+        ("spin_rate_hz", "spin_rate_hz"),
+        ("imbalance_force", "imbalance_force_n"),
+        ("phase_rad", "phase_rad"),
+        ("label", "labels"),
+    ),
 }
 _SCALAR_TABLE_KINDS = ("statistics", "ideal_waveform")
+#: Kinds of scalar parameters only, written as a ``field, value, unit`` table.
+_PARAMETER_TABLE_KINDS = ("cryocooler_opposed_pair", "stepper_drive")
+#: Columns left out of a CSV table when the field is null or empty (the others are always written).
+_OPTIONAL_FIELDS = ("phase_rad", "labels")
 
 
 # --- JSON document ---------------------------------------------------------------------------------------
@@ -281,11 +399,14 @@ def _cell(value: Any) -> str:
     return str(value)
 
 
-def _unit_suffix(rep: Mapping[str, Any], column: str) -> str:
+def _unit_suffix(rep: Mapping[str, Any], column: str, field: str = "") -> str:
     unit = str(rep.get("unit", ""))
     kind = rep["kind"]
-    if column in ("frequency_hz", "omega_rad_s", "phase_rad", "label", "h"):
+    if column in ("frequency_hz", "omega_rad_s", "phase_rad", "label", "h", "spin_rate_hz"):
         return ""
+    if kind in DYNAMICS_FIELD_UNITS:
+        found = field_unit(rep, field)
+        return f" [{found}]" if found else ""
     if kind == "line_spectrum" and column == "amplitude":
         meaning = rep.get("amplitude_meaning")
         return f" [{unit} rms]" if meaning == "rms" else f" [{unit} {meaning}]"
@@ -321,6 +442,13 @@ def csv_text(doc: Mapping[str, Any], axis: str) -> str:
         if not isinstance(value, list) or kind in _SCALAR_TABLE_KINDS or kind not in CSV_COLUMNS:
             out.write(f"# {key}: {json.dumps(value, ensure_ascii=False)}\n")
     writer = csv.writer(out, lineterminator="\n")
+    if kind in _PARAMETER_TABLE_KINDS:
+        # the parameters of a dynamics model, one per row with its unit
+        writer.writerow(["field", "value", "unit"])
+        for key, value in rep.items():
+            if key not in ("kind", "version", "axis", "unit"):
+                writer.writerow([key, _cell(value), field_unit(rep, key)])
+        return out.getvalue()
     if kind in _SCALAR_TABLE_KINDS or kind not in CSV_COLUMNS:
         # parameters rather than a table (statistics, ideal waveform, the dynamics models of §6.3.3)
         writer.writerow(["field", "value"])
@@ -331,12 +459,16 @@ def csv_text(doc: Mapping[str, Any], axis: str) -> str:
                 )
                 writer.writerow([key, cell])
         return out.getvalue()
-    columns = [(name, field) for name, field in CSV_COLUMNS[kind] if rep.get(field) not in (None, [])]
+    columns = [
+        (name, field)
+        for name, field in CSV_COLUMNS[kind]
+        if field not in _OPTIONAL_FIELDS or rep.get(field) not in (None, [])
+    ]
     if kind == "fourier_series":
         columns = [("n", ""), *columns]
     if kind == "measured_waveform":
         columns = [("time_s", ""), *columns]
-    writer.writerow([f"{name}{_unit_suffix(rep, name)}" for name, _ in columns])
+    writer.writerow([f"{name}{_unit_suffix(rep, name, field)}" for name, field in columns])
     size = max((len(rep[field]) for _, field in columns if field), default=0)
     for i in range(size):
         row = []
@@ -380,6 +512,8 @@ def mat_bytes(doc: Mapping[str, Any]) -> bytes:
     reps = np.empty(len(doc["representations"]), dtype=object)
     for i, rep in enumerate(doc["representations"]):
         reps[i] = _mat_value(rep)
+        if rep.get("kind") in DYNAMICS_FIELD_UNITS:
+            reps[i]["units"] = field_units(rep)
     axes = np.empty(len(doc["representations"]), dtype=object)
     for i, rep in enumerate(doc["representations"]):
         axes[i] = rep["axis"]
@@ -441,15 +575,23 @@ def h5_bytes(doc: Mapping[str, Any]) -> bytes:
         reps = _group(f, "representations")
         for i, rep in enumerate(doc["representations"]):
             g = _group(reps, f"{i}_{rep['axis']}")
+            dynamics = rep.get("kind") in DYNAMICS_FIELD_UNITS
             for key, value in rep.items():
+                ds = None
                 if isinstance(value, list) and value and all(isinstance(v, str) for v in value):
-                    g.create_dataset(key, data=np.array(value, dtype=object), dtype=_STR, track_times=False)
+                    ds = g.create_dataset(
+                        key, data=np.array(value, dtype=object), dtype=_STR, track_times=False
+                    )
                 elif isinstance(value, list) and all(
                     isinstance(v, (int, float)) and not isinstance(v, bool) for v in value
                 ):
-                    g.create_dataset(key, data=np.asarray(value, dtype=np.float64), track_times=False)
+                    ds = g.create_dataset(key, data=np.asarray(value, dtype=np.float64), track_times=False)
                 else:  # scalars, null, nested objects (variation, dynamics parameters) as JSON text
                     g.attrs[key] = _attr(value)
+                if dynamics and ds is not None:
+                    ds.attrs["unit"] = field_unit(rep, key)
+            if dynamics:
+                g.attrs["units_json"] = json.dumps(field_units(rep), ensure_ascii=False, sort_keys=True)
     return buffer.getvalue()
 
 

@@ -3,6 +3,9 @@
 * ``gyro_validity``: the E_s heatmap per β with the validity contour of
   :func:`dmhub.figures.gyro.validity_figure` (the stored map is turned back into a
   :class:`~dmhub.science.dynamics.gyro.ValidityMap`).
+* ``dynamics_evaluate``: the evaluated time series (min/max envelope, :func:`dmhub.figures.timeseries_figure`),
+  spectrum (per-bucket maxima, :func:`dmhub.figures.spectrum_figure_from_arrays`) or lines (stems) of every
+  axis, or of one.
 * ``wheel_fit``: for one component, the 0-p amplitudes of every identified harmonic at the speeds used
   (markers) and the fitted C_i·Ω² (lines) against speed [rpm], log amplitude axis — how well the
   Ω² law holds, and where mode crossings were left out.
@@ -17,7 +20,14 @@ import numpy as np
 import plotly.graph_objects as go  # type: ignore[import-untyped]
 
 from dmhub.analyses.results import ResultData
-from dmhub.figures import to_json_dict, validity_figure
+from dmhub.figures import (
+    LineSeries,
+    spectrum_figure_from_arrays,
+    stem_figure,
+    timeseries_figure,
+    to_json_dict,
+    validity_figure,
+)
 from dmhub.figures.style import axis_title, channel_colour, finish_layout, peak_unit
 from dmhub.science.dynamics.gyro import EtgParameters, ValidityMap
 
@@ -116,3 +126,79 @@ def wheel_fit_figure(
             height=None,
         )
     )
+
+
+def evaluate_figure(
+    data: ResultData,
+    *,
+    summary: dict[str, Any],
+    result_id: str,
+    axis: str | None,
+    view: str | None,
+    max_points: int,
+) -> dict[str, Any]:
+    """The figure of a ``dynamics_evaluate`` result: one output (``view``, default the first computed) of
+    every axis or of ``axis``."""
+    outputs = list(summary.get("outputs", list(data.tables)))
+    chosen = view or outputs[0]
+    if chosen not in data.tables:
+        raise ValueError(f"view={view!r}: this result has {', '.join(outputs)}")
+    names = list(data.channels)
+    if axis is not None and axis not in names:
+        raise ValueError(f"component={axis!r} is not one of the evaluated axes {', '.join(names)}")
+    index = [names.index(axis)] if axis is not None else list(range(len(names)))
+    meta = {"dynamics_result_id": result_id, "view": chosen}
+    title_axes = axis if axis is not None else ", ".join(names)
+    if chosen == "time_series":
+        t = np.asarray(data.axes["time_s"].values, dtype=np.float64)
+        values = np.asarray(data.table("time_series").array("value").data, dtype=np.float64)[index]
+        fs = float(summary["axes"][index[0]]["time_series"]["fs_hz"])
+        fig = timeseries_figure(
+            values,
+            fs,
+            t0_s=float(t[0]) if t.size else 0.0,
+            units=[data.channel_units[i] for i in index],
+            channel_names=[names[i] for i in index],
+            max_points=max_points,
+            title=f"Evaluated time series: {title_axes}",
+            extra_meta=meta,
+        )
+        return to_json_dict(fig)
+    if chosen == "spectrum":
+        freq = np.asarray(data.axes["freq_hz"].values, dtype=np.float64)
+        values = np.asarray(data.table("spectrum").array("value").data, dtype=np.float64)[index]
+        quantity = str(summary["axes"][index[0]]["spectrum"]["quantity"])
+        positive = freq > 0
+        fig = spectrum_figure_from_arrays(
+            freq[positive],
+            np.where(np.isfinite(values), values, 0.0)[:, positive],
+            quantity=quantity,  # type: ignore[arg-type]
+            unit=[data.channel_units[i] for i in index],
+            channel_names=[names[i] for i in index],
+            max_points=max_points,
+            title=f"Evaluated spectrum: {title_axes}",
+            extra_meta=meta,
+        )
+        return to_json_dict(fig)
+    table = data.table("lines")
+    channel = table.array("channel").data.astype(str)
+    series = []
+    for i in index:
+        mine = channel == names[i]
+        series.append(
+            LineSeries(
+                names[i],
+                np.asarray(table.array("freq_hz").data, dtype=np.float64)[mine],
+                np.asarray(table.array("amplitude").data, dtype=np.float64)[mine],
+                data.channel_units[i],
+                tuple(str(v) or None for v in table.array("label").data.astype(str)[mine]),
+            )
+        )
+    kind = str(summary["axes"][index[0]]["lines"]["quantity"])
+    fig = stem_figure(
+        series,
+        amplitude_kind="rms" if kind == "line_rms" else "0-p",
+        title=f"Evaluated lines: {title_axes}",
+        extra_meta=meta,
+    )
+    return to_json_dict(fig)

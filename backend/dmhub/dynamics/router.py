@@ -4,8 +4,9 @@ Instant evaluations (no job, nothing stored): bearing frequencies and the static
 equipment, whirl frequencies, the Campbell diagram with its crossing speeds and figure, the isolator
 transmissibility (with lines carried through it and the vector sum of several gyros), the cryocooler residual
 force, the stepper waveform and lines, and the evaluation of any representation dict (§6.3 kinds and the
-dynamics models). The fits and maps are jobs (``POST …/jobs`` with ``kind`` ``wheel_fit`` or
-``gyro_validity``); their results are read here.
+dynamics models), and the dynamic mass from modal data (eq. II.1-35). The fits, maps and long evaluations are
+jobs (``POST …/jobs`` with ``kind`` ``wheel_fit``, ``gyro_validity`` or ``dynamics_evaluate``); their results
+are read here.
 """
 
 from __future__ import annotations
@@ -183,15 +184,29 @@ def dynamics_results_figure(
     result: ReadableResult,
     blobs: BlobStoreDep,
     component: Annotated[
-        str | None, Query(description="wheel_fit: the component (default the first)")
+        str | None,
+        Query(
+            description="wheel_fit: the component (default the first); dynamics_evaluate: one axis (default all)"
+        ),
     ] = None,
+    view: Annotated[
+        Literal["time_series", "spectrum", "lines"] | None,
+        Query(description="dynamics_evaluate: which output (default the first computed)"),
+    ] = None,
+    max_points: Annotated[
+        int, Query(ge=16, le=200000, description="dynamics_evaluate: points per trace at most")
+    ] = 4000,
 ) -> dict[str, object]:
-    """The plotly figure: the E_s heatmap per β with the validity contour (gyro_validity), or the fitted
-    amplitudes against speed with the C·Ω² curves of one component (wheel_fit)."""
+    """The plotly figure: the E_s heatmap per β with the validity contour (gyro_validity), the fitted
+    amplitudes against speed with the C·Ω² curves of one component (wheel_fit), or the evaluated time series
+    (min/max envelope), spectrum (per-bucket maxima) or lines (dynamics_evaluate)."""
     try:
-        return service.result_figure(blobs=blobs, result=result, component=component)
+        return service.result_figure(
+            blobs=blobs, result=result, component=component, view=view, max_points=max_points
+        )
     except ValueError as exc:
-        raise ProblemError(422, str(exc), errors=[{"loc": ["query", "component"], "msg": str(exc)}]) from None
+        loc = "view" if str(exc).startswith("view") else "component"
+        raise ProblemError(422, str(exc), errors=[{"loc": ["query", loc], "msg": str(exc)}]) from None
 
 
 @router.get("/dynamics/results/{dynamics_result_id}/lines")
@@ -266,6 +281,37 @@ def dynamics_coupled_response(
     F₂ = ˢM(ˢM + ᴰM)⁻¹ᴰW, interface acceleration A₂ and, when ˢG is given, A₁ = ˢG·A₂. Complex arrays are
     given as ``re`` / ``im``; for large inputs upload an HDF5 file to ``…/coupled-response/hdf5``."""
     return service.coupled_response(body)
+
+
+@router.post(
+    "/dynamics/dynamic-mass",
+    responses={
+        200: {
+            "content": {"application/x-hdf5": {"schema": {"type": "string", "format": "binary"}}},
+            "description": "M(ω) as JSON, or with ?format=h5 as HDF5:\n\n" + service.DYNAMIC_MASS_LAYOUT,
+        }
+    },
+)
+def dynamics_dynamic_mass(
+    body: schemas.DynamicMassRequest,
+    _access: DynamicsReader,
+    format: Annotated[
+        Literal["json", "h5"],
+        Query(description="json, or h5: a file POST …/dynamics/coupled-response/hdf5 reads"),
+    ] = "json",
+) -> schemas.DynamicMassRead:
+    """The dynamic mass M(ω) = M_S + Σ_i ω²·H_i(ω)·M_ei from modal data (eq. II.1-35): natural frequencies,
+    damping ratios and effective masses (or coupling vectors δ_i and modal masses μ_i, M_ei = δ_i·δ_iᵀ/μ_i),
+    with the static mass M_S or the residual mass M_R = M_S − Σ M_ei. Complex values as re / im (and |M|,
+    phase in degrees); units kg, kg m, kg m². ``format=h5`` answers the HDF5 file of the coupled-response
+    input layout (``source_dynamic_mass`` or ``structure_dynamic_mass`` by ``role``). Nothing is stored."""
+    if format == "h5":
+        return Response(  # type: ignore[return-value]
+            service.dynamic_mass_hdf5(body),
+            media_type="application/x-hdf5",
+            headers={"Content-Disposition": f'attachment; filename="{body.role}-dynamic-mass.h5"'},
+        )
+    return service.dynamic_mass(body)
 
 
 @router.post(

@@ -18,8 +18,23 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from dmhub.analyses.schemas import PreprocessingParams, SpectralParams
 
-DynamicsKind = Literal["wheel_fit", "gyro_validity"]
-DYNAMICS_KINDS: tuple[str, ...] = ("wheel_fit", "gyro_validity")
+DynamicsKind = Literal["wheel_fit", "gyro_validity", "dynamics_evaluate"]
+DYNAMICS_KINDS: tuple[str, ...] = ("wheel_fit", "gyro_validity", "dynamics_evaluate")
+
+#: Largest time series (samples) of an instant ``POST …/dynamics/evaluate``; above it the
+#: ``dynamics_evaluate`` job.
+INSTANT_SERIES_SAMPLES = 2_000_000
+#: Largest stepper simulation (samples) of an instant evaluation: it is integrated sample by sample.
+INSTANT_STEPPER_SAMPLES = 1_000_000
+#: Most spectrum bins of an instant evaluation.
+INSTANT_SPECTRUM_BINS = 200_000
+#: Largest time series of a ``dynamics_evaluate`` job, all axes together (8 bytes a sample, and as many for
+#: the time axis, in the result blob).
+JOB_SERIES_SAMPLES = 20_000_000
+#: Largest stepper simulation of a ``dynamics_evaluate`` job (about 7 s per million samples on one core).
+JOB_STEPPER_SAMPLES = 10_000_000
+#: Most spectrum bins of a ``dynamics_evaluate`` job, all axes together.
+JOB_SPECTRUM_BINS = 5_000_000
 
 ChannelName = Annotated[str, Field(min_length=1, max_length=128)]
 PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
@@ -177,6 +192,66 @@ class GyroValidityParams(_Body):
             values = getattr(self, name)
             if len(set(values)) != len(values):
                 raise ValueError(f"{name} repeats a value")
+        return self
+
+
+EvaluateOutput = Literal["time_series", "spectrum", "lines"]
+
+
+def _default_outputs() -> list[EvaluateOutput]:
+    return ["time_series"]
+
+
+class DynamicsEvaluateParams(_Body):
+    """``dynamics_evaluate``: a representation (any kind of §6.3 or a dynamics model) or the axes of a
+    disturbance-model version evaluated to a long time series, a spectrum and / or lines, stored as an HDF5
+    result (``…/dynamics/results/{id}``). For what is too large for the instant ``POST …/dynamics/evaluate``:
+    up to :data:`JOB_SERIES_SAMPLES` samples (:data:`JOB_STEPPER_SAMPLES` for a stepper drive) and
+    :data:`JOB_SPECTRUM_BINS` bins.
+
+    With a version, axis k of the evaluated axes takes the phase seed ``phase_seed + k`` (as
+    ``GET …/versions/{id}/time-series``); a single representation takes ``phase_seed``."""
+
+    representation: dict[str, Any] | None = Field(
+        default=None, description="a representation's to_dict() (with its kind)"
+    )
+    model_version_id: uuid.UUID | None = Field(default=None, description="a disturbance-model version")
+    axes: list[ChannelName] | None = Field(
+        default=None, min_length=1, max_length=64, description="version: the axes to evaluate (default all)"
+    )
+    equipment_id: uuid.UUID | None = Field(
+        default=None, description="representation: the equipment it is for (its organisation owns the result)"
+    )
+    outputs: list[EvaluateOutput] = Field(
+        default_factory=_default_outputs, min_length=1, max_length=3, description="what to compute"
+    )
+    speed_rpm: float | None = Field(default=None, description="for speed-dependent models [rpm]")
+    fs_hz: PositiveFloat | None = Field(default=None, description="time series: sampling [Hz]")
+    duration_s: PositiveFloat | None = Field(default=None, description="time series: length [s]")
+    phase_seed: int | None = Field(default=None, description="time series: seed of random phases")
+    spectrum_quantity: Literal["narrowband_rms", "psd"] = Field(
+        default="narrowband_rms", description="spectrum: the quantity of each bin"
+    )
+    f_min_hz: float = Field(default=0.0, ge=0, description="spectrum: first bin centre [Hz]")
+    delta_f_hz: PositiveFloat | None = Field(default=None, description="spectrum: bin width Δf [Hz]")
+    n_bins: int = Field(default=1000, ge=1, le=JOB_SPECTRUM_BINS, description="spectrum: number of bins")
+    line_quantity: Literal["line_0p", "line_rms"] = Field(default="line_0p", description="lines: amplitude")
+    f_max_hz: PositiveFloat | None = Field(default=None, description="lines: highest line (where needed)")
+
+    @model_validator(mode="after")
+    def _source_and_outputs(self) -> DynamicsEvaluateParams:
+        if (self.representation is None) == (self.model_version_id is None):
+            raise ValueError("give representation (a representation dict) or model_version_id (a version)")
+        if self.axes is not None and self.model_version_id is None:
+            raise ValueError("axes apply to model_version_id only: a representation has one axis")
+        if self.equipment_id is not None and self.model_version_id is not None:
+            raise ValueError("equipment_id applies to a representation only: a version has its model's")
+        if len(set(self.outputs)) != len(self.outputs):
+            raise ValueError("outputs repeats a value")
+        if "time_series" in self.outputs and (self.fs_hz is None or self.duration_s is None):
+            raise ValueError("fs_hz and duration_s are required for the time_series output")
+        if "spectrum" in self.outputs and self.delta_f_hz is None:
+            raise ValueError("delta_f_hz (the bin width) is required for the spectrum output")
         return self
 
 
@@ -379,7 +454,13 @@ class EvaluateRequest(_Body):
     f_max_hz: PositiveFloat | None = Field(default=None, description="lines: highest line (where needed)")
     f_min_hz: float = Field(default=0.0, ge=0, description="spectrum: first bin centre [Hz]")
     delta_f_hz: PositiveFloat | None = Field(default=None, description="spectrum: bin width Δf [Hz]")
-    n_bins: int = Field(default=1000, ge=1, le=200000, description="spectrum: number of bins")
+    n_bins: int = Field(
+        default=1000,
+        ge=1,
+        le=JOB_SPECTRUM_BINS,
+        description=f"spectrum: number of bins (at most {INSTANT_SPECTRUM_BINS} here; more in a "
+        "dynamics_evaluate job)",
+    )
     fs_hz: PositiveFloat | None = Field(default=None, description="time series: sampling [Hz]")
     duration_s: PositiveFloat | None = Field(default=None, description="time series: length [s]")
     phase_seed: int | None = Field(default=None, description="time series: seed of random phases")
@@ -712,3 +793,97 @@ class CoupledResponseRead(BaseModel):
         description="A₁ = ˢG·A₂ (n_freq, M) [m/s², rad/s²], when ˢG is given"
     )
     equations: list[str]
+
+
+# --- dynamic mass from modal data (eq. II.1-35) ---------------------------------------------------------
+
+MassRow = Annotated[list[Annotated[float, Field(allow_inf_nan=False)]], Field(min_length=1, max_length=60)]
+MassMatrix = Annotated[list[MassRow], Field(min_length=1, max_length=60)]
+
+
+class ModeBody(_Body):
+    """One fixed-interface mode: f_i, ζ_i and its effective mass M_ei, given directly or as the coupling
+    vector δ_i with the modal mass μ_i (M_ei = δ_i·δ_iᵀ/μ_i, eqs. II.1-22/-23/-28)."""
+
+    natural_freq_hz: PositiveFloat = Field(description="fixed-interface natural frequency f_i [Hz]")
+    damping_ratio: float = Field(ge=0, allow_inf_nan=False, description="modal damping ratio ζ_i")
+    effective_mass: MassMatrix | None = Field(
+        default=None, description="M_ei (n × n, symmetric) [kg, kg m, kg m²]"
+    )
+    participation: MassRow | None = Field(
+        default=None, description="coupling vector δ_i (n values) such that δ_i·δ_iᵀ/μ_i is M_ei"
+    )
+    modal_mass_kg: PositiveFloat | None = Field(
+        default=None, description="modal mass μ_i with participation (default 1: mass-normalised modes)"
+    )
+
+    @model_validator(mode="after")
+    def _one_form(self) -> ModeBody:
+        if (self.effective_mass is None) == (self.participation is None):
+            raise ValueError("give effective_mass (M_ei) or participation (δ_i), not both or neither")
+        if self.modal_mass_kg is not None and self.participation is None:
+            raise ValueError("modal_mass_kg goes with participation (M_ei = δ_i·δ_iᵀ/μ_i)")
+        return self
+
+
+class DynamicMassRequest(_Body):
+    """The dynamic mass M(ω) = M_S + Σ_i ω²·H_i(ω)·M_ei of eq. II.1-35 from modal data, on a frequency grid.
+
+    Give the static mass M_S (eq. II.1-38, M(0)) or the residual mass M_R = M_S − Σ M_ei (the mass rigidly on
+    the interface, M(∞)). ``?format=h5`` answers an HDF5 file holding ``freq_hz`` and
+    ``<role>_dynamic_mass`` as ``POST …/dynamics/coupled-response/hdf5`` reads them."""
+
+    freq_hz: list[Annotated[float, Field(ge=0, allow_inf_nan=False)]] = Field(
+        min_length=1, max_length=20000, description="frequencies [Hz]"
+    )
+    static_mass: MassMatrix | None = Field(default=None, description="M_S (n × n) [kg, kg m, kg m²]")
+    residual_mass: MassMatrix | None = Field(default=None, description="M_R = M_S − Σ M_ei (n × n)")
+    modes: list[ModeBody] = Field(default_factory=list, max_length=1000, description="the modes")
+    dof: list[Literal["translation", "rotation"]] | None = Field(
+        default=None,
+        min_length=1,
+        max_length=60,
+        description="kind of each interface DOF, for the units (default: x y z translations and rotations "
+        "for n = 6, translations otherwise)",
+    )
+    role: Literal["source", "structure"] = Field(
+        default="source",
+        description="HDF5: store it as source_dynamic_mass (ᴰM) or structure_dynamic_mass (ˢM)",
+    )
+
+    @model_validator(mode="after")
+    def _one_mass(self) -> DynamicMassRequest:
+        if (self.static_mass is None) == (self.residual_mass is None):
+            raise ValueError(
+                "give static_mass (M_S) or residual_mass (M_R = M_S − Σ M_ei), not both or neither"
+            )
+        return self
+
+
+class ComplexMatricesRead(BaseModel):
+    re: list[list[list[float]]]
+    im: list[list[list[float]]]
+    abs: list[list[list[float]]]
+    phase_deg: list[list[list[float]]]
+
+
+class DynamicMassModeRead(BaseModel):
+    natural_freq_hz: float
+    damping_ratio: float
+    effective_mass: list[list[float]] = Field(description="M_ei [kg, kg m, kg m²]")
+
+
+class DynamicMassRead(BaseModel):
+    freq_hz: list[float]
+    n_dof: int
+    dof: list[Literal["translation", "rotation"]]
+    unit: list[list[str]] = Field(description="unit of each element: kg, kg m or kg m^2")
+    dynamic_mass: ComplexMatricesRead = Field(
+        description="M(ω) (n_freq, n, n); re/im can be sent as source_dynamic_mass or structure_dynamic_mass "
+        "of POST …/dynamics/coupled-response"
+    )
+    static_mass: list[list[float]] = Field(description="M_S = M(0)")
+    residual_mass: list[list[float]] = Field(description="M_R = M_S − Σ M_ei = M(∞)")
+    modes: list[DynamicMassModeRead]
+    role: Literal["source", "structure"]
+    equation: str

@@ -40,9 +40,11 @@ from .models import DynamicsResult
 TWO_PI = 2.0 * math.pi
 RPM_TO_RAD_S = TWO_PI / 60.0
 #: Largest time series (samples) an instant evaluation may compute.
-MAX_SERIES_SAMPLES = 2_000_000
+MAX_SERIES_SAMPLES = schemas.INSTANT_SERIES_SAMPLES
 #: Largest stepper simulation (samples) of an instant evaluation: it is integrated sample by sample.
-MAX_STEPPER_SERIES_SAMPLES = 1_000_000
+MAX_STEPPER_SERIES_SAMPLES = schemas.INSTANT_STEPPER_SAMPLES
+#: Most spectrum bins of an instant evaluation.
+MAX_SPECTRUM_BINS = schemas.INSTANT_SPECTRUM_BINS
 
 _LEADING_NAME = re.compile(r"^([a-z_][a-z0-9_]*)")
 
@@ -448,6 +450,22 @@ def _rebuild(data: Mapping[str, Any], prefix: Sequence[str | int]) -> Any:
         raise science_problem(ValueError(str(exc)), prefix, list(data)) from None
 
 
+EVALUATE_JOB = "dynamics_evaluate"
+
+
+def too_large(loc: Sequence[str | int], what: str, limit: str, job_limit: str) -> ProblemError:
+    """A 422 for an instant evaluation above its size limit, pointing to the ``dynamics_evaluate`` job."""
+    return problem_at(
+        loc,
+        f"{what}: an instant evaluation computes at most {limit}; start a {EVALUATE_JOB} job "
+        f'(POST …/jobs with kind "{EVALUATE_JOB}", the same representation and parameters; up to '
+        f"{job_limit}) and read its result at …/dynamics/results/{{id}}",
+    )
+
+
+rebuild = _rebuild
+
+
 def evaluate(body: schemas.EvaluateRequest) -> schemas.EvaluateRead:
     rep = _rebuild(body.representation, ["body", "representation"])
     speed = None if body.speed_rpm is None else rpm_to_rad_s(abs(body.speed_rpm))
@@ -495,6 +513,13 @@ def evaluate(body: schemas.EvaluateRequest) -> schemas.EvaluateRead:
                 raise problem_at(
                     ["body", "delta_f_hz"], "delta_f_hz (the bin width) is required for a spectrum"
                 )
+            if body.n_bins > MAX_SPECTRUM_BINS:
+                raise too_large(
+                    ["body", "n_bins"],
+                    f"n_bins={body.n_bins} bins",
+                    f"{MAX_SPECTRUM_BINS} bins",
+                    f"{schemas.JOB_SPECTRUM_BINS} bins",
+                )
             grid = body.f_min_hz + body.delta_f_hz * np.arange(body.n_bins)
             spectrum = rep.to_spectrum(
                 quantity=q, freq_hz=grid, delta_f_hz=body.delta_f_hz, speed_rad_s=speed
@@ -504,11 +529,15 @@ def evaluate(body: schemas.EvaluateRequest) -> schemas.EvaluateRead:
             missing = "fs_hz" if body.fs_hz is None else "duration_s"
             raise problem_at(["body", missing], f"{missing} is required for a time series")
         n = round(body.fs_hz * body.duration_s)
-        limit = MAX_STEPPER_SERIES_SAMPLES if rep.kind == "stepper_drive" else MAX_SERIES_SAMPLES
+        stepper = rep.kind == "stepper_drive"
+        limit = MAX_STEPPER_SERIES_SAMPLES if stepper else MAX_SERIES_SAMPLES
         if n > limit:
-            raise problem_at(
+            job_limit = schemas.JOB_STEPPER_SAMPLES if stepper else schemas.JOB_SERIES_SAMPLES
+            raise too_large(
                 ["body", "duration_s"],
-                f"duration_s={body.duration_s:g} at fs_hz={body.fs_hz:g} is {n} samples; at most {limit}",
+                f"duration_s={body.duration_s:g} at fs_hz={body.fs_hz:g} is {n} samples",
+                f"{limit} samples{' for a stepper drive' if stepper else ''}",
+                f"{job_limit} samples",
             )
         series = rep.to_time_series(
             fs_hz=body.fs_hz, duration_s=body.duration_s, phase_seed=body.phase_seed, speed_rad_s=speed
@@ -633,12 +662,28 @@ def fitted_lines(
     return lines_read(lines)
 
 
-def result_figure(*, blobs: BlobStore, result: DynamicsResult, component: str | None) -> dict[str, Any]:
-    from .figures import gyro_validity_figure, wheel_fit_figure
+def result_figure(
+    *,
+    blobs: BlobStore,
+    result: DynamicsResult,
+    component: str | None,
+    view: str | None = None,
+    max_points: int = 4000,
+) -> dict[str, Any]:
+    from .figures import evaluate_figure, gyro_validity_figure, wheel_fit_figure
 
     data = result_data(blobs=blobs, result=result)
     if result.kind == "gyro_validity":
         return gyro_validity_figure(data, result_id=str(result.id))
+    if result.kind == EVALUATE_JOB:
+        return evaluate_figure(
+            data,
+            summary=result.summary,
+            result_id=str(result.id),
+            axis=component,
+            view=view,
+            max_points=max_points,
+        )
     return wheel_fit_figure(data, summary=result.summary, result_id=str(result.id), component=component)
 
 
@@ -1044,3 +1089,163 @@ def coupled_response_hdf5(path: str, *, filename: str, dof_per_source: int) -> s
         else np.asarray(arrays["structure_transfer"], np.complex128),
         dof_per_source=dof_per_source,
     )
+
+
+# --- dynamic mass from modal data ------------------------------------------------------------------------
+
+DYNAMIC_MASS_EQUATION = (
+    "M(ω) = M_S + Σ_i ω²·H_i(ω)·M_ei, H_i(ω) = 1/(ω_i² − ω² + 2jζ_iω_iω), M_ei = δ_i·δ_iᵀ/μ_i (eq. II.1-35); "
+    "M_S = M_R + Σ_i M_ei"
+)
+#: Most complex values (n_freq·n²) of a dynamic mass answered as JSON, and as HDF5.
+MAX_DYNAMIC_MASS_JSON = 1_000_000
+MAX_DYNAMIC_MASS_HDF5 = MAX_COUPLED_ELEMENTS
+
+DYNAMIC_MASS_LAYOUT = """HDF5 answer of POST …/dynamics/dynamic-mass?format=h5 (``dmhub.dynamic-mass`` version 1, no
+timestamps: the same request gives the same bytes):
+
+- root attributes ``dmhub_format`` = ``"dmhub.dynamic-mass"``, ``format_version`` 1, ``role``, ``dof_json``,
+  ``unit_json`` (n × n units), ``equation``
+- ``freq_hz`` (n_freq,) float64 [Hz]
+- ``source_dynamic_mass`` (role ``source``) or ``structure_dynamic_mass`` (role ``structure``) (n_freq, n, n)
+  complex128 — the dataset names of ``POST …/dynamics/coupled-response/hdf5``: add the other datasets
+  (``blocked_force`` …) to the file and send it there
+- ``static_mass`` (n, n), ``residual_mass`` (n, n), ``effective_mass`` (n_modes, n, n) float64;
+  ``natural_freq_hz``, ``damping_ratio`` (n_modes,) float64"""
+
+
+def _dof_units(dof: Sequence[str]) -> list[list[str]]:
+    def unit(a: str, b: str) -> str:
+        rotations = (a == "rotation") + (b == "rotation")
+        return ("kg", "kg m", "kg m^2")[rotations]
+
+    return [[unit(a, b) for b in dof] for a in dof]
+
+
+def _matrix(value: Any, loc: Sequence[str | int], n: int | None) -> np.ndarray:
+    rows = [len(r) for r in value]
+    if any(r != len(value) for r in rows):
+        raise problem_at(loc, f"must be square: {len(value)} rows of {sorted(set(rows))} values")
+    if n is not None and len(value) != n:
+        raise problem_at(loc, f"is {len(value)}×{len(value)}, but the mass matrix is {n}×{n}")
+    return np.asarray(value, dtype=np.float64)
+
+
+def dynamic_mass_arrays(body: schemas.DynamicMassRequest, *, limit: int) -> tuple[Any, list[str]]:
+    """The science's :class:`~dmhub.science.mass.DynamicMass` of the body (422s name the field) and the DOF."""
+    given_name = "static_mass" if body.static_mass is not None else "residual_mass"
+    given = _matrix(getattr(body, given_name), ["body", given_name], None)
+    n = given.shape[0]
+    if body.dof is not None and len(body.dof) != n:
+        raise problem_at(["body", "dof"], f"dof has {len(body.dof)} entries for a {n}×{n} mass matrix")
+    dof: list[str] = (
+        list(body.dof)
+        if body.dof is not None
+        else (["translation"] * 3 + ["rotation"] * 3 if n == 6 else ["translation"] * n)
+    )
+    effective = []
+    for i, mode in enumerate(body.modes):
+        if mode.effective_mass is not None:
+            effective.append(_matrix(mode.effective_mass, ["body", "modes", i, "effective_mass"], n))
+            continue
+        assert mode.participation is not None
+        if len(mode.participation) != n:
+            raise problem_at(
+                ["body", "modes", i, "participation"],
+                f"has {len(mode.participation)} values for a {n}×{n} mass matrix",
+            )
+        mu = 1.0 if mode.modal_mass_kg is None else mode.modal_mass_kg
+        effective.append(sci_mass.effective_modal_mass(mode.participation, [mu])[0])
+    size = len(body.freq_hz) * n * n
+    if size > limit:
+        raise problem_at(
+            ["body", "freq_hz"],
+            f"{len(body.freq_hz)} frequencies × {n}×{n} is {size} complex values; at most {limit} "
+            + ("as JSON: ask for ?format=h5, or fewer frequencies" if limit < MAX_DYNAMIC_MASS_HDF5 else ""),
+        )
+    me = np.asarray(effective, dtype=np.float64) if effective else np.zeros((0, n, n))
+    try:
+        result = sci_mass.modal_dynamic_mass(
+            np.asarray(body.freq_hz, dtype=np.float64),
+            natural_freq_hz=[m.natural_freq_hz for m in body.modes],
+            damping_ratio=[m.damping_ratio for m in body.modes],
+            effective_mass=me,
+            **{given_name: given},
+        )
+    except ValueError as exc:
+        message = str(exc)
+        if message.startswith("effective_mass must be symmetric"):
+            bad = next(
+                i
+                for i, m in enumerate(me)
+                if np.max(np.abs(m - m.T)) > 1e-12 * max(np.max(np.abs(m)), 1e-300)
+            )
+            raise problem_at(["body", "modes", bad, "effective_mass"], message) from None
+        if message.startswith(given_name):
+            raise problem_at(["body", given_name], message) from None
+        raise problem_at(["body"], message) from None
+    return result, dof
+
+
+def dynamic_mass(body: schemas.DynamicMassRequest) -> schemas.DynamicMassRead:
+    """M(ω) of eq. II.1-35 from modal data (:func:`sci_mass.modal_dynamic_mass`) as JSON."""
+    result, dof = dynamic_mass_arrays(body, limit=MAX_DYNAMIC_MASS_JSON)
+    m = result.matrix
+
+    def nested(arr: np.ndarray) -> list[list[list[float]]]:
+        return [[_list(row) for row in block] for block in arr]
+
+    assert result.residual_mass is not None
+    return schemas.DynamicMassRead(
+        freq_hz=_list(result.freq_hz),
+        n_dof=int(m.shape[1]),
+        dof=dof,  # type: ignore[arg-type]
+        unit=_dof_units(dof),
+        dynamic_mass=schemas.ComplexMatricesRead(
+            re=nested(m.real),
+            im=nested(m.imag),
+            abs=nested(np.abs(m)),
+            phase_deg=nested(np.degrees(np.angle(m))),
+        ),
+        static_mass=[_list(r) for r in result.static_mass],
+        residual_mass=[_list(r) for r in result.residual_mass],
+        modes=[
+            schemas.DynamicMassModeRead(
+                natural_freq_hz=float(f), damping_ratio=float(z), effective_mass=[_list(r) for r in me]
+            )
+            for f, z, me in zip(
+                result.natural_freq_hz, result.damping_ratio, result.effective_mass, strict=True
+            )
+        ],
+        role=body.role,
+        equation=DYNAMIC_MASS_EQUATION,
+    )
+
+
+def dynamic_mass_hdf5(body: schemas.DynamicMassRequest) -> bytes:
+    """M(ω) as the HDF5 file of :data:`DYNAMIC_MASS_LAYOUT`."""
+    import io
+    import json
+
+    import h5py
+
+    result, dof = dynamic_mass_arrays(body, limit=MAX_DYNAMIC_MASS_HDF5)
+    buffer = io.BytesIO()
+    with h5py.File(buffer, "w", track_order=False) as f:
+        f.attrs["dmhub_format"] = "dmhub.dynamic-mass"
+        f.attrs["format_version"] = np.int64(1)
+        f.attrs["role"] = body.role
+        f.attrs["dof_json"] = json.dumps(dof)
+        f.attrs["unit_json"] = json.dumps(_dof_units(dof))
+        f.attrs["equation"] = DYNAMIC_MASS_EQUATION
+        for name, data in (
+            ("freq_hz", result.freq_hz),
+            (f"{body.role}_dynamic_mass", result.matrix),
+            ("static_mass", result.static_mass),
+            ("residual_mass", result.residual_mass),
+            ("effective_mass", result.effective_mass),
+            ("natural_freq_hz", result.natural_freq_hz),
+            ("damping_ratio", result.damping_ratio),
+        ):
+            f.create_dataset(name, data=np.asarray(data), track_times=False)
+    return buffer.getvalue()

@@ -14,7 +14,9 @@ F = Σ m_s·a_s, T = Σ r_s × m_s·a_s for point masses with a_s = a_P + α × 
 Dynamic mass (eq. II.1-35): M(ω) = M_S + Σ_i ω²·H_i(ω)·M_ei, H_i = 1/(ω_i² − ω² + 2jζ_iω_iω), with the
 effective modal mass M_ei = δ_i·δ_iᵀ/μ_i (δ_i the coupling vector of fixed-interface mode i, μ_i its modal
 mass). The two-degree-of-freedom check of eq. II.1-42 is M(ω) = m1 + m2 + ω²·m2/(ω1² − ω² + 2jζ1ω1ω),
-ω1 = sqrt(k/m2), ζ1 = c/(2·m2·ω1) (the seed's eq. II.1-43 drops ω1 from ζ1).
+ω1 = sqrt(k/m2), ζ1 = c/(2·m2·ω1) (the seed's eq. II.1-43 drops ω1 from ζ1). Since ω²·H_i → −1 as ω → ∞,
+M(ω) tends to the residual mass M_R = M_S − Σ_i M_ei (m1 in the two-DOF case, fig. II.1-4): modal data
+may give M_R instead of M_S (:func:`modal_dynamic_mass`).
 
 Coupled response (eqs. 6.4-1, I.3-4, I.3-7, I.4-1): for N sources with block-diagonal dynamic mass ᴰM
 (6N × 6N), stacked blocked forces ᴰW (6N), structure dynamic mass ˢM (6N × 6N, the inverse of the
@@ -145,7 +147,8 @@ def effective_modal_mass(participation: ArrayLike, modal_mass: ArrayLike | None 
 
 @dataclass(frozen=True)
 class DynamicMass:
-    """M(ω) (n_freq, n, n) [kg, kg m, kg m²] at ``freq_hz`` from static mass and modes (eq. II.1-35)."""
+    """M(ω) (n_freq, n, n) [kg, kg m, kg m²] at ``freq_hz`` from static mass and modes (eq. II.1-35);
+    ``residual_mass`` is M_S − Σ_i M_ei, the high-frequency limit."""
 
     freq_hz: FloatArray
     matrix: ComplexArray
@@ -153,6 +156,103 @@ class DynamicMass:
     natural_freq_hz: FloatArray
     damping_ratio: FloatArray
     effective_mass: FloatArray
+    residual_mass: FloatArray | None = None
+
+
+def _square(name: str, value: ArrayLike, n: int | None = None) -> FloatArray:
+    arr = np.asarray(value, dtype=np.float64)
+    if arr.ndim != 2 or arr.shape[0] != arr.shape[1] or arr.shape[0] < 1:
+        raise ValueError(f"{name} must be a square matrix, got shape {arr.shape}")
+    if n is not None and arr.shape[0] != n:
+        raise ValueError(f"{name} is {arr.shape[0]}×{arr.shape[0]}, expected {n}×{n}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} has non-finite values")
+    return arr
+
+
+def _check_symmetric(name: str, arr: FloatArray) -> None:
+    scale = float(np.max(np.abs(arr))) if arr.size else 0.0
+    diff = np.abs(arr - np.swapaxes(arr, -1, -2))
+    if scale > 0.0 and float(np.max(diff)) > 1e-12 * scale:
+        where = np.unravel_index(int(np.argmax(diff)), diff.shape)
+        i, j = int(where[-2]), int(where[-1])
+        raise ValueError(
+            f"{name} must be symmetric: element [{i}][{j}] = {arr[where]!r} but [{j}][{i}] = "
+            f"{arr[(*where[:-2], j, i)]!r}"
+        )
+
+
+def modal_dynamic_mass(
+    freq_hz: ArrayLike,
+    *,
+    natural_freq_hz: ArrayLike,
+    damping_ratio: ArrayLike,
+    effective_mass: ArrayLike,
+    static_mass: ArrayLike | None = None,
+    residual_mass: ArrayLike | None = None,
+) -> DynamicMass:
+    """M(ω) = M_S + Σ_i ω²·H_i(ω)·M_ei, H_i(ω) = 1/(ω_i² − ω² + 2jζ_iω_iω) (eq. II.1-35), from the
+    effective modal masses M_ei (App. II: δ_i·δ_iᵀ/μ_i, see :func:`effective_modal_mass`).
+
+    Give exactly one of ``static_mass`` M_S (the rigid mass of eq. II.1-38, M(0)) and ``residual_mass``
+    M_R = M_S − Σ_i M_ei (the mass that stays rigidly on the interface, the limit of M(ω) for ω → ∞), so
+    M_S = M_R + Σ_i M_ei. With M_S = m1 + m2, one mode ω1 = sqrt(k/m2), ζ1 = c/(2·m2·ω1) and M_e1 = m2
+    this is eq. II.1-42 (:func:`two_dof_dynamic_mass`).
+
+    Parameters
+    ----------
+    freq_hz : array_like, shape (n_freq,)
+        Frequencies [Hz], finite and >= 0 (ω = 2πf).
+    natural_freq_hz, damping_ratio : array_like, shape (n_modes,)
+        Fixed-interface natural frequencies f_i > 0 [Hz] and modal damping ratios ζ_i >= 0.
+    effective_mass : array_like, shape (n_modes, n, n)
+        M_ei, symmetric [kg, kg m, kg m²].
+    static_mass, residual_mass : array_like, shape (n, n)
+        M_S or M_R, symmetric.
+    """
+    if (static_mass is None) == (residual_mass is None):
+        raise ValueError("give static_mass (M_S) or residual_mass (M_R = M_S − Σ M_ei), not both or neither")
+    freq = np.asarray(freq_hz, dtype=np.float64).reshape(-1)
+    if not np.all(np.isfinite(freq)) or np.any(freq < 0.0):
+        raise ValueError("freq_hz must be finite and >= 0")
+    given_name = "static_mass" if static_mass is not None else "residual_mass"
+    given = _square(given_name, static_mass if static_mass is not None else residual_mass)  # type: ignore[arg-type]
+    _check_symmetric(given_name, given)
+    n = given.shape[0]
+    fn = np.asarray(natural_freq_hz, dtype=np.float64).reshape(-1)
+    zeta = np.asarray(damping_ratio, dtype=np.float64).reshape(-1)
+    if fn.size != zeta.size:
+        raise ValueError(f"natural_freq_hz has {fn.size} values but damping_ratio has {zeta.size}")
+    if not np.all(np.isfinite(fn)) or np.any(fn <= 0.0):
+        raise ValueError("natural_freq_hz must be finite and > 0")
+    if not np.all(np.isfinite(zeta)) or np.any(zeta < 0.0):
+        raise ValueError("damping_ratio must be finite and >= 0")
+    me = np.asarray(effective_mass, dtype=np.float64)
+    if me.size == 0 and fn.size == 0:
+        me = np.zeros((0, n, n))
+    if me.shape != (fn.size, n, n):
+        raise ValueError(f"effective_mass has shape {me.shape}, expected ({fn.size}, {n}, {n})")
+    if not np.all(np.isfinite(me)):
+        raise ValueError("effective_mass has non-finite values")
+    _check_symmetric("effective_mass", me)
+    total = me.sum(axis=0)
+    if static_mass is not None:
+        ms, mr = given, given - total
+    else:
+        ms, mr = given + total, given
+    w = 2.0 * math.pi * freq[:, np.newaxis]
+    wi = 2.0 * math.pi * fn[np.newaxis, :]
+    factor = w**2 / (wi**2 - w**2 + 2j * zeta[np.newaxis, :] * wi * w)  # (n_freq, n_modes)
+    matrix = ms[np.newaxis, :, :] + np.einsum("fm,mij->fij", factor, me)
+    return DynamicMass(
+        freq_hz=freq,
+        matrix=np.asarray(matrix, dtype=np.complex128),
+        static_mass=ms,
+        natural_freq_hz=fn,
+        damping_ratio=zeta,
+        effective_mass=me,
+        residual_mass=mr,
+    )
 
 
 def dynamic_mass(
@@ -205,6 +305,7 @@ def dynamic_mass(
         natural_freq_hz=fn,
         damping_ratio=zeta,
         effective_mass=me,
+        residual_mass=ms - me.sum(axis=0),
     )
 
 
