@@ -97,4 +97,7 @@ SAMPLES = {
     "models_versions_time_series": lambda w, p: {
         "params": {"fs_hz": 100, "duration_s": 0.5, "phase_seed": 1}
     },
+    "models_versions_time_series_figure": lambda w, p: {
+        "params": {"fs_hz": 100, "duration_s": 0.5, "phase_seed": 1, "max_points": 20}
+    },
 }

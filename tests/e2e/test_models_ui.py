@@ -8,9 +8,9 @@
     FAILs on Mx and My (the demo's check against TYPE-M), the compliance view says FAIL on Mx; the reviewer
     writes a comment anchored to Mx and requests changes with a reason (refused without one); the version
     shows "changes requested" and its history the decision.
-Also: the version page's plots and parameter tables, the diff of the demo's v1 → v2 (only the Mx and My 1N
-lines changed), the model page, and the views in Japanese. Screenshots (1280×800) go to
-tests/e2e/artifacts/models-*.png.
+Also: the version page's plots, parameter tables and time series (the server's figure), the diff of the
+demo's v1 → v2 (only the Mx and My 1N lines changed), the model page, and the views in Japanese.
+Screenshots (1280×800) go to tests/e2e/artifacts/models-*.png.
 """
 
 from __future__ import annotations
@@ -77,7 +77,8 @@ def test_supplier_builds_a_line_model_and_submits_it(  # type: ignore[no-untyped
     form.get_by_label("Sample rate [Hz]").fill("1000")
     form.get_by_role("button", name="Create run").click()
     page.get_by_role("heading", name="e2e model 3000 rpm").wait_for()
-    drop_file(page, "model-3000rpm.csv", unitless_csv())
+    # 6.2 s, not test_ui.py's 6 s: the same bytes on the same wheel would be refused there as a duplicate
+    drop_file(page, "model-3000rpm.csv", unitless_csv(n=6200))
     page.get_by_test_id("mapping-step").wait_for()
     # The mapping error: a torque unit on a force, refused at that channel; then fixed.
     page.get_by_label("Name of ch1").fill("Fx")
@@ -316,6 +317,8 @@ def test_reviewer_sees_the_fail_and_requests_changes(  # type: ignore[no-untyped
         "document.querySelector('[data-testid=version-state]').dataset.state === 'changes_requested'"
     )
     assert page.get_by_test_id("version-state").text_content() == "changes requested"
+    # the rendered document's title block follows the state (it is rendered again, not kept from before)
+    page.get_by_test_id("document-rendered").get_by_text("changes requested").first.wait_for()
     history = page.get_by_test_id("transitions-list")
     decision = history.locator("li[data-action=request_changes]")
     decision.wait_for()
@@ -382,6 +385,35 @@ def test_demo_model_pages_and_diff(  # type: ignore[no-untyped-def]
         "Amplitude [N m 0-p worst window]" in page.get_by_test_id("table-Mx").locator("thead").text_content()
     )
     page.screenshot(path=str(artifacts / "models-version-v1.png"))
+
+    # v1 as a time series: the server's figure (…/time-series/figure), one row per unit with min/max
+    # envelopes decimated on the server; without a seed the phase-less lines are refused, naming the seed.
+    card = page.get_by_test_id("time-series")
+    card.locator("summary").click()
+    card.get_by_label("Duration").fill("5")
+    card.get_by_role("button", name="Evaluate").click()
+    card.get_by_text("give phase_seed").first.wait_for()
+    card.get_by_label("Random phase seed").fill("3")
+    with page.expect_response(lambda r: "/time-series/figure?" in r.url) as answered:
+        card.get_by_role("button", name="Evaluate").click()
+    assert answered.value.status == 200 and "phase_seed=3" in answered.value.url
+    wait_rendered(page, "version-timeseries-plot")
+    drawn = page.evaluate(
+        """(() => { const gd = document.querySelector('[data-testid=version-timeseries-plot]');
+            return { meta: gd.layout.meta, title: gd.layout.title.text, y: gd.layout.yaxis.title.text,
+                     y2: gd.layout.yaxis2.title.text, x2: gd.layout.xaxis2.title.text }; })()"""
+    )
+    assert drawn["meta"]["kind"] == "timeseries" and drawn["meta"]["decimated"] is True
+    assert drawn["title"] == f"{DEMO_MODEL} v1 — time series at 2000 Hz, random phases, seed 3"
+    assert (drawn["y"], drawn["y2"], drawn["x2"]) == ("Fx, Fy, Fz [N]", "Mx, My, Mz [N m]", "Time [s]")
+    traces = plot_traces(page, "version-timeseries-plot")
+    assert [t["name"] for t in traces] == ["Fx", "Fy", "Fz", "Mx", "My", "Mz"]
+    assert all(
+        t["meta"]["envelope"] == "min/max" and 0 < t["n"] <= drawn["meta"]["max_points"] for t in traces
+    )
+    assert "Fx: 10000" in card.get_by_test_id("time-series-summary").text_content()
+    card.scroll_into_view_if_needed()
+    page.screenshot(path=str(artifacts / "models-version-v1-time-series.png"))
 
     # In Japanese.
     page.get_by_test_id("language").select_option("ja")

@@ -3,8 +3,8 @@
 A supplier signs in, opens the demo wheel, creates a run, drops a CSV without units on it, fixes the
 mapping (first refused: a torque unit on a force), sees the recording and its time series, zooms and sees
 the viewer ask the server for the new window; the other supplier cannot see the demo wheel; the language
-switch turns the labels Japanese; API tokens; the audit log. Screenshots (1280×800) go to
-tests/e2e/artifacts/.
+switch turns the labels Japanese (the top bar stays one line at 1280 px); API tokens; the audit log.
+Screenshots (1280×800) go to tests/e2e/artifacts/.
 """
 
 from __future__ import annotations
@@ -74,6 +74,23 @@ def drop_file(page: Any, name: str, content: bytes) -> None:
             }
         }""",
         [name, base64.b64encode(content).decode()],
+    )
+
+
+def topbar_fits_one_line(page: Any) -> bool:
+    """Every item of the top bar (brand, links, language, name and role, sign out) on one line, and none
+    cut off at the right edge."""
+    return bool(
+        page.evaluate(
+            """(() => {
+            const bar = document.querySelector('header.topbar');
+            const items = [...bar.querySelectorAll('.brand, .topnav > a, .topbar-right > *')]
+                .map((el) => el.getBoundingClientRect());
+            const band = Math.min(...items.map((r) => r.bottom)) - Math.max(...items.map((r) => r.top));
+            return items.length >= 6 && band > 0 && bar.scrollWidth <= bar.clientWidth
+                && items.every((r) => r.right <= window.innerWidth);
+        })()"""
+        )
     )
 
 
@@ -237,8 +254,17 @@ def test_language_switch_to_japanese(  # type: ignore[no-untyped-def]
     sign_in(page, live_server, *demo_accounts["reviewer"])
     page.goto(f"{live_server}/projects/{ids['project_id']}")
     page.get_by_role("heading", name="Equipment").wait_for()
+    # A reviewer's top bar (five links, language, name with role and organisation, sign out) is one line
+    # at 1280 px, in English and in Japanese.
+    nav = page.get_by_role("navigation", name="Main")
+    for link in ("Projects", "Inbox", "Audit log", "API tokens", "API documentation"):
+        assert nav.get_by_role("link", name=link, exact=True).is_visible()
+    assert page.get_by_role("button", name="Sign out").is_visible()
+    assert topbar_fits_one_line(page)
+    page.screenshot(path=str(artifacts / "dashboard-reviewer-1280.png"))
     page.get_by_test_id("language").select_option("ja")
     page.get_by_role("heading", name="機器").wait_for()
+    assert topbar_fits_one_line(page)
     header = page.get_by_test_id("equipment-table").locator("thead").text_content()
     assert "擾乱モデル" in header and "適合判定" in header and "製造番号" in header
     states = page.get_by_test_id("model-state").first.text_content() or ""
@@ -345,6 +371,7 @@ def test_views_fit_full_hd(  # type: ignore[no-untyped-def]
             wait_for_plot(page)
             assert page.locator("[data-testid=timeseries-plot] .scatterlayer .trace").count() == 6
         assert page.evaluate("document.documentElement.scrollWidth <= window.innerWidth")
+        assert topbar_fits_one_line(page)
         page.screenshot(path=str(artifacts / f"{view}-1920.png"))
     finally:
         context.close()

@@ -38,6 +38,8 @@ from dmhub.disturbance_models.schemas import (
 )
 from dmhub.equipment.dependencies import EditableEquipment
 from dmhub.equipment.models import Equipment
+from dmhub.figures import decimate_series, to_json_dict
+from dmhub.figures.timeseries import timeseries_figure_from_series
 from dmhub.reviews.workflow import allowed_actions
 
 router = APIRouter(prefix="/projects/{project_id}", tags=["models"])
@@ -252,6 +254,67 @@ def models_versions_time_series(
     return service.evaluate_time_series(
         version, fs_hz=fs_hz, duration_s=duration_s, phase_seed=phase_seed, speed_rpm=speed_rpm, axes=axis
     )
+
+
+@router.get("/models/{model_id}/versions/{version_id}/time-series/figure")
+def models_versions_time_series_figure(
+    version: ReadableVersion,
+    session: SessionDep,
+    fs_hz: Annotated[float, Query(gt=0, le=1_000_000, description="sampling rate [Hz]")],
+    duration_s: Annotated[float, Query(gt=0, le=100_000, description="record length [s]")],
+    phase_seed: Annotated[
+        int | None,
+        Query(
+            ge=0,
+            le=2**62,
+            description="draw the phases at random from this seed (axis i uses seed + i); "
+            "default the model's own phases",
+        ),
+    ] = None,
+    speed_rpm: Annotated[
+        float | None, Query(description="wheel speed [rpm], for speed-dependent models")
+    ] = None,
+    axis: Annotated[list[str] | None, Query(description="only these axes")] = None,
+    max_points: Annotated[
+        int, Query(ge=2, le=20000, description="at most this many points per axis (min/max envelope)")
+    ] = 4000,
+) -> dict[str, object]:
+    """The version evaluated like ``…/time-series`` as the standard time-series figure
+    (:func:`dmhub.figures.timeseries_figure`): one row per unit (forces in N together, torques in N m
+    together), time [s] below, each axis decimated on the server to a min/max envelope of at most
+    ``max_points`` points so no peak is lost. ``layout.meta.axes`` carries what ``…/time-series`` reports
+    per axis (samples, phase source and seed)."""
+    model = service.get_model(session=session, model_id=version.model_id)
+    assert model is not None
+    evaluation = service.evaluate_time_series(
+        version, fs_hz=fs_hz, duration_s=duration_s, phase_seed=phase_seed, speed_rpm=speed_rpm, axes=axis
+    )
+    axes = evaluation.axes
+    phases = "the model's phases" if phase_seed is None else f"random phases, seed {phase_seed}"
+    series = [
+        decimate_series(a.data, a.fs_hz, t0_s=a.t0_s, max_points=max_points) for a in axes
+    ]  # each axis on its own clock (a measured waveform keeps its t0_s)
+    fig = timeseries_figure_from_series(
+        series,
+        fs=evaluation.fs_hz,
+        n_samples=max(a.n_samples for a in axes),
+        t0_s=axes[0].t0_s,
+        units=[a.unit for a in axes],
+        channel_names=[a.axis for a in axes],
+        arrangement="units",
+        title=f"{model.name} v{version.number} — time series at {fs_hz:g} Hz, {phases}",
+        extra_meta={
+            "version_id": str(version.id),
+            "duration_s": evaluation.duration_s,
+            "phase_seed": phase_seed,
+            "speed_rpm": speed_rpm,
+            "axes": [
+                a.model_dump(include={"axis", "unit", "t0_s", "n_samples", "phase_source", "phase_seed"})
+                for a in axes
+            ],
+        },
+    )
+    return to_json_dict(fig)
 
 
 @router.get("/models/{model_id}/versions/{version_id}/figure")

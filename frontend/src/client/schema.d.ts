@@ -1632,6 +1632,30 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/time-series/figure": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Models Versions Time Series Figure
+         * @description The version evaluated like ``…/time-series`` as the standard time-series figure
+         *     (:func:`dmhub.figures.timeseries_figure`): one row per unit (forces in N together, torques in N m
+         *     together), time [s] below, each axis decimated on the server to a min/max envelope of at most
+         *     ``max_points`` points so no peak is lost. ``layout.meta.axes`` carries what ``…/time-series`` reports
+         *     per axis (samples, phase source and seed).
+         */
+        get: operations["models_versions_time_series_figure"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/figure": {
         parameters: {
             query?: never;
@@ -10531,6 +10555,54 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["TimeSeriesEvaluation"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    models_versions_time_series_figure: {
+        parameters: {
+            query: {
+                /** @description sampling rate [Hz] */
+                fs_hz: number;
+                /** @description record length [s] */
+                duration_s: number;
+                /** @description draw the phases at random from this seed (axis i uses seed + i); default the model's own phases */
+                phase_seed?: number | null;
+                /** @description wheel speed [rpm], for speed-dependent models */
+                speed_rpm?: number | null;
+                /** @description only these axes */
+                axis?: string[] | null;
+                /** @description at most this many points per axis (min/max envelope) */
+                max_points?: number;
+            };
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": {
+                        [key: string]: unknown;
+                    };
                 };
             };
             /** @description Validation Error */

@@ -127,7 +127,7 @@ export const modelEn = {
   "timeSeries.phasesGiven": "the model's phases",
   "timeSeries.phasesRandom": "random phases (seed {seed})",
   "timeSeries.phasesNone": "no phases",
-  "timeSeries.aria": "The model evaluated as a time series, one panel per axis",
+  "timeSeries.aria": "The model evaluated as a time series, one panel per unit",
 
   "versionCompliance.ofVersion": "Compliance",
   "versionCompliance.none": "This version has not been checked against a requirement yet.",
@@ -501,7 +501,7 @@ export const modelJa: Record<keyof typeof modelEn, string> = {
   "timeSeries.phasesGiven": "モデルの位相",
   "timeSeries.phasesRandom": "ランダム位相（シード {seed}）",
   "timeSeries.phasesNone": "位相なし",
-  "timeSeries.aria": "時系列として評価したモデル（軸ごとのパネル）",
+  "timeSeries.aria": "時系列として評価したモデル（単位ごとのパネル）",
 
   "versionCompliance.ofVersion": "適合判定",
   "versionCompliance.none": "この版はまだ擾乱要求と照合されていません。",

@@ -1,80 +1,80 @@
 /**
- * The time-series evaluation of a version (``GET …/time-series``) drawn as a figure: one panel per axis,
- * time [s] below, each panel's value axis titled with its unit. The server has no figure builder for this
- * evaluation (its time-series figures are for recordings), so this small one is made here from the
- * evaluated samples, in the same style (``{data, layout}`` for FigureView).
+ * The time-series evaluation of a version, drawn by the server: ``GET …/versions/{v}/time-series/figure``
+ * answers the standard time-series figure (backend/dmhub/figures/timeseries.py: one row per unit, time [s]
+ * below, min/max envelopes decimated on the server). The page builds no figure; it turns the form's
+ * fields into the request's query and reads what ``layout.meta`` says about the evaluation (samples and
+ * phases per axis) to state it beside the plot.
  */
-import type { Figure, Trace } from "../analysis/figures";
+import { layoutMeta, type Figure, type Json } from "../analysis/figures";
+import { parseNumber } from "../format/units";
 
-export interface SeriesAxis {
+export interface TimeSeriesFields {
+  fs: string;
+  duration: string;
+  seed: string;
+  rpm: string;
+}
+
+export interface TimeSeriesQuery {
+  fs_hz: number;
+  duration_s: number;
+  phase_seed?: number;
+  speed_rpm?: number;
+  max_points?: number;
+}
+
+/**
+ * The query of ``…/time-series/figure`` from the form's text fields. A field that is not a number is sent
+ * as 0 (sample rate, duration: the server's 422 names it) or left out (seed: the model's own phases;
+ * speed: only sent when a model depends on it). ``maxPoints``: points per axis the server keeps (two per
+ * pixel column of the plot, :func:`maxPointsFor`); the server's default when not given.
+ */
+export function timeSeriesQuery(fields: TimeSeriesFields, speedNeeded: boolean, maxPoints?: number): TimeSeriesQuery {
+  const n = (s: string) => {
+    const v = parseNumber(s);
+    return typeof v === "number" ? v : undefined;
+  };
+  return {
+    fs_hz: n(fields.fs) ?? 0,
+    duration_s: n(fields.duration) ?? 0,
+    phase_seed: n(fields.seed),
+    speed_rpm: speedNeeded ? n(fields.rpm) : undefined,
+    max_points: maxPoints,
+  };
+}
+
+export interface EvaluatedAxis {
   axis: string;
   unit: string;
-  fs_hz: number;
-  t0_s: number;
-  data: number[];
-  phase_source?: string;
-  phase_seed?: number | null;
+  n_samples: number;
+  phase_source: string;
+  phase_seed: number | null;
 }
 
-/** Every ``step``-th sample, keeping each window's min and max (so peaks survive). */
-export function decimate(data: readonly number[], maxPoints: number): { index: number[]; value: number[] } {
-  if (data.length <= maxPoints) return { index: data.map((_, i) => i), value: [...data] };
-  const buckets = Math.max(1, Math.floor(maxPoints / 2));
-  const size = Math.ceil(data.length / buckets);
-  const index: number[] = [];
-  const value: number[] = [];
-  for (let start = 0; start < data.length; start += size) {
-    let lo = start;
-    let hi = start;
-    const end = Math.min(data.length, start + size);
-    for (let i = start; i < end; i++) {
-      if (data[i] < data[lo]) lo = i;
-      if (data[i] > data[hi]) hi = i;
-    }
-    for (const i of lo <= hi ? [lo, hi] : [hi, lo]) {
-      if (index[index.length - 1] !== i) {
-        index.push(i);
-        value.push(data[i]);
-      }
-    }
-  }
-  return { index, value };
+export interface TimeSeriesSummary {
+  fsHz: number | null;
+  /** Samples per min/max bucket (1: every sample is drawn). */
+  bucketSamples: number;
+  axes: EvaluatedAxis[];
 }
 
-export function timeSeriesFigure(axes: readonly SeriesAxis[], title: string, maxPoints = 4000): Figure {
-  const n = Math.max(1, axes.length);
-  const gap = 0.04;
-  const height = (1 - gap * (n - 1)) / n;
-  const data: Trace[] = [];
-  const layout: Record<string, unknown> = {
-    title: { text: title },
-    height: Math.max(260, 130 * n + 90),
-    margin: { l: 80, r: 20, t: 50, b: 50 },
-    showlegend: false,
-    template: { layout: { font: { family: "system-ui, sans-serif" } } },
+const num = (v: unknown): number | null => (typeof v === "number" && Number.isFinite(v) ? v : null);
+
+/** What the server's figure says about the evaluation (``layout.meta``: ``fs_hz``, ``axes``, …). */
+export function timeSeriesSummary(fig: Figure): TimeSeriesSummary {
+  const meta = layoutMeta(fig);
+  const axes = Array.isArray(meta.axes) ? (meta.axes as unknown[]) : [];
+  return {
+    fsHz: num(meta.fs_hz),
+    bucketSamples: num(meta.bucket_samples) ?? 1,
+    axes: axes
+      .filter((a): a is Json => typeof a === "object" && a !== null)
+      .map((a) => ({
+        axis: String(a.axis ?? ""),
+        unit: String(a.unit ?? ""),
+        n_samples: num(a.n_samples) ?? 0,
+        phase_source: String(a.phase_source ?? "none"),
+        phase_seed: num(a.phase_seed),
+      })),
   };
-  axes.forEach((a, i) => {
-    const k = i === 0 ? "" : String(i + 1);
-    const { index, value } = decimate(a.data, maxPoints);
-    data.push({
-      type: "scatter",
-      mode: "lines",
-      name: a.axis,
-      x: index.map((j) => a.t0_s + j / a.fs_hz),
-      y: value,
-      xaxis: `x${k}`,
-      yaxis: `y${k}`,
-      line: { width: 1 },
-      meta: { role: "time-series", axis: a.axis },
-    });
-    const top = 1 - i * (height + gap);
-    layout[`yaxis${k}`] = { title: { text: `${a.axis} [${a.unit}]` }, domain: [Math.max(0, top - height), top], zeroline: false };
-    layout[`xaxis${k}`] = {
-      anchor: `y${k}`,
-      matches: i === 0 ? undefined : "x",
-      showticklabels: i === n - 1,
-      title: i === n - 1 ? { text: "Time [s]" } : undefined,
-    };
-  });
-  return { data, layout };
 }

@@ -1,13 +1,19 @@
-/** The version as a time series (``GET …/time-series``): sample rate, length, random phases, speed. */
-import { useMemo, useState } from "react";
+/**
+ * The version as a time series: sample rate, length, random phases, speed. The figure is the server's
+ * (``GET …/time-series/figure``: the standard time-series figure, one row per unit, min/max envelopes
+ * decimated on the server to two points per pixel column); the page draws it with FigureView and states
+ * the evaluation's samples and phases from its ``layout.meta``.
+ */
+import { useMemo, useRef, useState } from "react";
 import { api } from "../../api/http";
-import { exportName } from "../../analysis/figures";
-import { formatQuantity, parseNumber } from "../../format/units";
+import { exportName, forBrowser, type Figure } from "../../analysis/figures";
+import { formatQuantity } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { defaultSpeed, speedDependence, type Rep } from "../../models/representation";
-import { timeSeriesFigure } from "../../models/timeseries";
+import { timeSeriesQuery, timeSeriesSummary } from "../../models/timeseries";
 import type { VersionRead } from "../../models/types";
 import { FigureView } from "../../plots/FigureView";
+import { maxPointsFor } from "../../plots/timeseries";
 import { Loading, NumberField, ProblemMessage } from "../common";
 import { Card } from "./parts";
 
@@ -18,36 +24,33 @@ export function TimeSeriesCard({ projectId, version, modelName }: { projectId: s
   const [duration, setDuration] = useState("1");
   const [seed, setSeed] = useState("");
   const [rpm, setRpm] = useState(speed.needed ? String(defaultSpeed(speed)) : "");
-  const [result, setResult] = useState<Awaited<ReturnType<typeof evaluate>> | null>(null);
+  const [figure, setFigure] = useState<Figure | null>(null);
   const [error, setError] = useState<unknown>(null);
   const [busy, setBusy] = useState(false);
+  const formRef = useRef<HTMLFormElement | null>(null);
 
-  async function evaluate() {
-    const n = (s: string) => {
-      const v = parseNumber(s);
-      return typeof v === "number" ? v : undefined;
-    };
-    return api("get", "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/time-series", {
+  async function evaluate(): Promise<Figure> {
+    const figure = await api("get", "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/time-series/figure", {
       path: { project_id: projectId, model_id: version.model_id, version_id: version.id },
-      query: { fs_hz: n(fs) ?? 0, duration_s: n(duration) ?? 0, phase_seed: n(seed), speed_rpm: speed.needed ? n(rpm) : undefined },
+      // two points (a bucket's min and max) per pixel column of the plot, which is as wide as the form
+      query: timeSeriesQuery({ fs, duration, seed, rpm }, speed.needed, maxPointsFor(formRef.current?.clientWidth ?? 0)),
     });
+    return forBrowser(figure as unknown as Figure);
   }
-  const figure = useMemo(
-    () => (result ? timeSeriesFigure(result.axes, `${modelName} v${version.number} — ${t("timeSeries.title")}`) : null),
-    [result, modelName, version.number, t],
-  );
+  const summary = useMemo(() => (figure ? timeSeriesSummary(figure) : null), [figure]);
   return (
     <Card id="timeseries-title" title={t("timeSeries.title")} testId="time-series">
       <details>
         <summary>{t("timeSeries.open")}</summary>
         <form
+          ref={formRef}
           className="plot-controls"
           onSubmit={(e) => {
             e.preventDefault();
             setBusy(true);
             setError(null);
             evaluate()
-              .then(setResult)
+              .then(setFigure)
               .catch(setError)
               .finally(() => setBusy(false));
           }}
@@ -62,12 +65,12 @@ export function TimeSeriesCard({ projectId, version, modelName }: { projectId: s
         </form>
         <ProblemMessage error={error} compact />
         {busy && <Loading />}
-        {result && (
-          <p className="hint">
-            {result.axes
+        {summary && (
+          <p className="hint" data-testid="time-series-summary">
+            {summary.axes
               .map((a) => `${a.axis}: ${a.n_samples} ${t("unit.samples")}, ${t(a.phase_source === "random" ? "timeSeries.phasesRandom" : a.phase_source === "given" ? "timeSeries.phasesGiven" : "timeSeries.phasesNone", { seed: a.phase_seed ?? "" })}`)
               .join(" · ")}{" "}
-            {formatQuantity(result.fs_hz, "Hz", locale)}
+            {summary.fsHz !== null && formatQuantity(summary.fsHz, "Hz", locale)}
           </p>
         )}
         {figure && <FigureView figure={figure} testId="version-timeseries-plot" label={t("timeSeries.aria")} />}

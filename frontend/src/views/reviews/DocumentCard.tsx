@@ -41,8 +41,9 @@ export function DocumentCard({
   const { t, locale } = useI18n();
   const { me } = useSession();
   const [tick, setTick] = useState(0);
-  const doc = useLoad((signal) => getDocument(ids, signal), [ids.version_id, tick, refresh]);
-  const rendered = useLoad((signal) => renderDocument(ids, signal), [ids.version_id, tick, refresh]);
+  // the state is part of the rendering (title block) and of what may be edited: reload when it changes
+  const doc = useLoad((signal) => getDocument(ids, signal), [ids.version_id, tick, refresh, version.state]);
+  const rendered = useLoad((signal) => renderDocument(ids, signal), [ids.version_id, tick, refresh, version.state]);
   const canEdit = canWriteModel(me, ids.project_id, model.organisation_id) && version.state === "draft" && (doc.data?.editable ?? true);
   const editing = canEdit && editorOpen;
   const missing = doc.data?.missing ?? [];
