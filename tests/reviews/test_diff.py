@@ -105,7 +105,9 @@ def test_the_diff_lists_exactly_the_changed_lines(world: World, two: dict[str, s
         "fields": [],
         "changed_arrays": [],
         "lines": {"added": [], "removed": [], "changed": [], "n_unchanged": 1},
+        "unit": "N rms",
     }
+    assert fx["unit"] == "N rms"
     assert d["conditions"] == [{"field": "speed_min_rpm", "old": 3000.0, "new": 2900.0}]
 
 
@@ -156,6 +158,7 @@ def test_scalars_other_arrays_and_axes_added_or_removed(world: World) -> None:
     assert axes["Fy"]["fields"] == [{"field": "interpolation", "old": "linear", "new": "log-log"}]
     assert axes["Fy"]["changed_arrays"] == ["values"]
     assert axes["Mz"]["fields"] == [{"field": "amplitude_meaning", "old": "rms", "new": "0-p worst window"}]
+    assert axes["Mz"]["unit"] == "N m 0-p (worst window)"  # the amplitudes' unit, of the newer version
     assert axes["Mz"]["lines"]["n_unchanged"] == 1 and axes["Mz"]["status"] == "changed"
     assert axes["Fx"]["status"] == "added" and axes["Fx"]["kind_old"] is None
     assert (

@@ -188,7 +188,8 @@ def _squared(unit: str) -> str:
     return f"({unit})²" if " " in unit else f"{unit}²"
 
 
-def _amplitude_unit(unit: str, meaning: Any) -> str:
+def amplitude_unit(unit: str, meaning: Any) -> str:
+    """The unit of a line amplitude with its meaning: ``N m 0-p (worst window)``, ``N rms``, ``N 3σ``."""
     if meaning == "rms":
         return f"{unit} rms"
     if meaning == "3sigma":
@@ -202,7 +203,7 @@ def _specific_unit(kind: str, name: str, rep: Mapping[str, Any]) -> str | None:
     """Units that follow from the representation's own content (None: no rule here)."""
     unit = str(rep.get("unit") or "")
     if kind == "line_spectrum" and name == "amplitude":
-        return _amplitude_unit(unit, rep.get("amplitude_meaning"))
+        return amplitude_unit(unit, rep.get("amplitude_meaning"))
     if kind == "continuous_spectrum" and name == "values":
         form = rep.get("form")
         if form == "psd":

@@ -23,6 +23,7 @@ from sqlalchemy.orm import Session
 
 from dmhub.disturbance_models.models import ModelVersion
 from dmhub.model_documents.models import ModelDocument
+from dmhub.model_documents.service import amplitude_unit
 from dmhub.reviews.schemas import (
     DOCUMENT_SECTIONS,
     AxisDiff,
@@ -152,7 +153,16 @@ def diff_axis(axis: str, old: Mapping[str, Any] | None, new: Mapping[str, Any] |
         fields=fields,
         changed_arrays=arrays,
         lines=lines,
+        unit=_amplitude_unit(b if new is not None else a) if lines is not None else None,
     )
+
+
+def _amplitude_unit(rep: Mapping[str, Any]) -> str | None:
+    unit = rep.get("unit")
+    if not unit:
+        return None
+    meaning = rep.get("amplitude_meaning")
+    return amplitude_unit(str(unit), meaning) if meaning else str(unit)
 
 
 # --- document --------------------------------------------------------------------------------------------

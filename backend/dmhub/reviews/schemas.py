@@ -212,6 +212,11 @@ class AxisDiff(BaseModel):
         description="list or object fields that differ, other than the line table (values, phase_rad …)"
     )
     lines: LinesDiff | None = Field(description="line tables (line spectra, sine series); null otherwise")
+    unit: str | None = Field(
+        default=None,
+        description="unit of the line amplitudes with their meaning (the newer version's), e.g. "
+        "'N m 0-p (worst window)'; null without a line table",
+    )
 
 
 class SectionDiff(BaseModel):

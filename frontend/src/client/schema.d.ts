@@ -2629,6 +2629,11 @@ export interface components {
             changed_arrays: string[];
             /** @description line tables (line spectra, sine series); null otherwise */
             lines: components["schemas"]["LinesDiff"] | null;
+            /**
+             * Unit
+             * @description unit of the line amplitudes with their meaning (the newer version's), e.g. 'N m 0-p (worst window)'; null without a line table
+             */
+            unit?: string | null;
         };
         /** AxisEnvelopeRead */
         AxisEnvelopeRead: {
