@@ -19,12 +19,11 @@ from pathlib import Path
 
 import pytest
 from hypothesis import settings as hypothesis_settings
-from sqlalchemy import delete
 
 from dmhub.core.config import Settings
-from dmhub.core.db import Base, Database
+from dmhub.core.db import Database
 from dmhub.core.migrate import upgrade
-from dmhub.models import import_all_models
+from tests.support import empty_all_tables, signed_in
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 SHARED_DIR = REPO_ROOT.parent / "shared"
@@ -96,10 +95,7 @@ def client(app: object) -> Iterator[object]:
 
 
 def _empty_all_tables(db: Database) -> None:
-    import_all_models()
-    with db.session() as s:
-        for table in reversed(Base.metadata.sorted_tables):
-            s.execute(delete(table))
+    empty_all_tables(db)
     db.dispose()
 
 
@@ -136,12 +132,7 @@ def client_as(app: object, demo: object) -> object:
 
     def make(key: str, *, csrf: bool = True) -> TestClient:
         account = demo.account(key)  # type: ignore[attr-defined]
-        c = TestClient(app, base_url="http://127.0.0.1")  # type: ignore[arg-type]
-        r = c.post("/api/v1/auth/sign-in", json={"email": account.email, "password": account.password})
-        assert r.status_code == 200, r.text
-        if csrf:
-            c.headers["X-CSRF-Token"] = r.json()["csrf_token"]
-        return c
+        return signed_in(app, account.email, account.password, csrf=csrf)
 
     return make
 

@@ -6,7 +6,6 @@ API and read recordings independently of the analysis code (``read_canonical``).
 from __future__ import annotations
 
 import tempfile
-import time
 import uuid
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
@@ -16,10 +15,9 @@ from typing import Any
 import numpy as np
 import pytest
 from fastapi.testclient import TestClient
-from sqlalchemy import delete, select
+from sqlalchemy import select
 
 from dmhub.core.config import Settings
-from dmhub.core.db import Base
 from dmhub.demo.service import DemoData, load_demo
 from dmhub.demo.wheel_campaign import DemoCampaign, load_demo_campaign
 from dmhub.equipment import schemas as eq_schemas
@@ -29,7 +27,7 @@ from dmhub.ingest.canonical import read_canonical
 from dmhub.measurements import schemas as m_schemas
 from dmhub.measurements import service as m_service
 from dmhub.measurements.models import Campaign, Recording, Run
-from dmhub.models import import_all_models
+from tests.support import empty_all_tables, signed_in, start_job, wait_job
 
 PERSONAS = ("supplier_a", "supplier_b", "reviewer", "viewer")
 
@@ -94,20 +92,11 @@ def world(database_url: str) -> Iterator[World]:
             clients = {}
             for key in PERSONAS:
                 account = demo.account(key)
-                c = TestClient(app, base_url="http://127.0.0.1")
-                r = c.post(
-                    "/api/v1/auth/sign-in", json={"email": account.email, "password": account.password}
-                )
-                assert r.status_code == 200, r.text
-                c.headers["X-CSRF-Token"] = r.json()["csrf_token"]
-                clients[key] = c
+                clients[key] = signed_in(app, account.email, account.password)
             assert lifespan_client is not None
             yield World(app, demo, campaign, recordings, clients)
     finally:
-        import_all_models()
-        with app.state.db.session() as s:
-            for table in reversed(Base.metadata.sorted_tables):
-                s.execute(delete(table))
+        empty_all_tables(app.state.db)
         app.state.db.dispose()
 
 
@@ -115,23 +104,11 @@ def world(database_url: str) -> Iterator[World]:
 
 
 def start(client: TestClient, world: World, kind: str, params: dict[str, Any]) -> dict[str, Any]:
-    r = client.post(f"{world.base}/jobs", json={"kind": kind, "params": params})
-    assert r.status_code == 202, r.text
-    body: dict[str, Any] = r.json()
-    return body
+    return start_job(client, world.base, kind, params)
 
 
 def wait(client: TestClient, world: World, job_id: str, timeout: float = 60.0) -> dict[str, Any]:
-    deadline = time.monotonic() + timeout
-    while True:
-        r = client.get(f"{world.base}/jobs/{job_id}")
-        assert r.status_code == 200, r.text
-        job: dict[str, Any] = r.json()
-        if job["status"] in ("succeeded", "failed", "cancelled"):
-            return job
-        if time.monotonic() > deadline:
-            raise AssertionError(f"job {job_id} did not finish in {timeout} s: {job}")
-        time.sleep(0.02)
+    return wait_job(client, world.base, job_id, timeout=timeout, poll_s=0.02)
 
 
 def analyse(

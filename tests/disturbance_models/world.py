@@ -10,7 +10,6 @@ Each ``conftest.py`` of tests/disturbance_models, tests/requirements and tests/c
 from __future__ import annotations
 
 import tempfile
-import time
 import uuid
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
@@ -20,10 +19,9 @@ from typing import Any
 import numpy as np
 import pytest
 from fastapi.testclient import TestClient
-from sqlalchemy import delete, select
+from sqlalchemy import select
 
 from dmhub.core.config import Settings
-from dmhub.core.db import Base
 from dmhub.demo.requirements import load_demo_requirements
 from dmhub.demo.service import DemoData, load_demo
 from dmhub.demo.wheel_campaign import DemoCampaign, load_demo_campaign
@@ -33,7 +31,7 @@ from dmhub.equipment.models import Equipment
 from dmhub.measurements import schemas as m_schemas
 from dmhub.measurements import service as m_service
 from dmhub.measurements.models import Campaign, Recording
-from dmhub.models import import_all_models
+from tests.support import empty_all_tables, signed_in, start_job, wait_job
 
 PERSONAS = ("supplier_a", "supplier_b", "reviewer", "viewer", "admin")
 
@@ -106,19 +104,10 @@ def world(database_url: str) -> Iterator[World]:
             clients = {}
             for key in PERSONAS:
                 account = demo.account(key)
-                c = TestClient(app, base_url="http://127.0.0.1")
-                r = c.post(
-                    "/api/v1/auth/sign-in", json={"email": account.email, "password": account.password}
-                )
-                assert r.status_code == 200, r.text
-                c.headers["X-CSRF-Token"] = r.json()["csrf_token"]
-                clients[key] = c
+                clients[key] = signed_in(app, account.email, account.password)
             yield World(app, demo, campaign, requirement.requirement_set_id, recordings, clients)
     finally:
-        import_all_models()
-        with app.state.db.session() as s:
-            for table in reversed(Base.metadata.sorted_tables):
-                s.execute(delete(table))
+        empty_all_tables(app.state.db)
         app.state.db.dispose()
 
 
@@ -126,23 +115,11 @@ def world(database_url: str) -> Iterator[World]:
 
 
 def start(client: TestClient, world: World, kind: str, params: dict[str, Any]) -> dict[str, Any]:
-    r = client.post(f"{world.base}/jobs", json={"kind": kind, "params": params})
-    assert r.status_code == 202, r.text
-    body: dict[str, Any] = r.json()
-    return body
+    return start_job(client, world.base, kind, params)
 
 
 def wait(client: TestClient, world: World, job_id: str, timeout: float = 60.0) -> dict[str, Any]:
-    deadline = time.monotonic() + timeout
-    while True:
-        r = client.get(f"{world.base}/jobs/{job_id}")
-        assert r.status_code == 200, r.text
-        job: dict[str, Any] = r.json()
-        if job["status"] in ("succeeded", "failed", "cancelled"):
-            return job
-        if time.monotonic() > deadline:
-            raise AssertionError(f"job {job_id} did not finish in {timeout} s: {job}")
-        time.sleep(0.02)
+    return wait_job(client, world.base, job_id, timeout=timeout, poll_s=0.02)
 
 
 def run_job(
