@@ -25,7 +25,9 @@ def _result_rows(app: Any, job_id: str) -> int:
 @pytest.mark.parametrize("job_backend", BOTH, indirect=True)
 def test_a_job_runs_to_success_and_reports_progress(app: Any, client_as: Any, demo: Any) -> None:
     a = client_as("supplier_a")
-    r = a.post(jobs_url(demo), json={"kind": "test.count", "params": {"steps": 10, "step_s": 0.08}})
+    # 10 steps of 0.25 s: long enough that polling sees two progress values even on a loaded CI machine
+    # (with 0.08 s steps a busy machine once saw only the first)
+    r = a.post(jobs_url(demo), json={"kind": "test.count", "params": {"steps": 10, "step_s": 0.25}})
     assert r.status_code == 202, r.text
     job = r.json()
     assert job["status"] == "queued" and job["progress"] == 0 and job["result"] is None
