@@ -22,11 +22,9 @@ from dmhub.demo.service import DemoData, load_demo
 from dmhub.demo.wheel_campaign import DemoCampaign, load_demo_campaign
 from dmhub.equipment import schemas as eq_schemas
 from dmhub.equipment import service as eq_service
-from dmhub.equipment.models import Equipment
 from dmhub.ingest.canonical import read_canonical
-from dmhub.measurements import schemas as m_schemas
-from dmhub.measurements import service as m_service
-from dmhub.measurements.models import Campaign, Recording, Run
+from dmhub.measurements.models import Recording, Run
+from tests import support
 from tests.support import empty_all_tables, signed_in, start_job, wait_job
 
 PERSONAS = ("supplier_a", "supplier_b", "reviewer", "viewer")
@@ -181,75 +179,10 @@ def recording_array(
     return data.to_array().astype(np.float64), data.fs_hz
 
 
-def add_recording(
-    world: World,
-    *,
-    equipment_id: uuid.UUID,
-    run_name: str,
-    data: np.ndarray,
-    names: Sequence[str],
-    units: Sequence[str],
-    fs_hz: float,
-    condition: dict[str, Any] | None = None,
-    role: str = "operating",
-    campaign_method: str = "dynamometer_6axis",
-) -> tuple[uuid.UUID, uuid.UUID]:
-    """A run (in the equipment's first campaign, created when missing) with one uploaded recording; returns
-    (run id, recording id)."""
-    settings = world.app.state.settings
-    blobs = world.app.state.blobs
-    with world.app.state.db.session() as s:
-        equipment = s.get(Equipment, equipment_id)
-        campaign = s.scalars(select(Campaign).where(Campaign.equipment_id == equipment_id)).first()
-        if campaign is None:
-            campaign = m_service.create_campaign(
-                session=s,
-                equipment=equipment,
-                data=m_schemas.CampaignCreate(
-                    name="test campaign", date="2026-12-01", method=campaign_method
-                ),  # type: ignore[arg-type]
-            )
-        run = m_service.create_run(
-            session=s,
-            campaign=campaign,
-            data=m_schemas.RunCreate(
-                name=run_name,
-                role=role,
-                condition=m_schemas.OperatingCondition(**(condition or {})),  # type: ignore[arg-type]
-            ),
-        )
-        with tempfile.TemporaryDirectory() as tmp:
-            path = Path(tmp) / f"{uuid.uuid4().hex}.npz"
-            np.savez(
-                path,
-                data=data,
-                channel_names=np.array(list(names)),
-                units=np.array(list(units)),
-                fs_hz=np.array(fs_hz),
-            )
-            up = m_service.create_upload(
-                session=s,
-                blobs=blobs,
-                run=run,
-                filename=path.name,
-                size_bytes=None,
-                max_bytes=settings.max_upload_bytes,
-                actor_id=None,
-            )
-            m_service.stage_local_file(upload=up, source=path)
-            outcome = m_service.ingest_upload(
-                session=s,
-                blobs=blobs,
-                equipment=equipment,
-                run=run,
-                upload=up,
-                options=m_schemas.IngestOptions(),
-                max_bytes=settings.max_upload_bytes,
-                actor_id=None,
-            )
-        assert outcome.problem is None, outcome.problem.detail if outcome.problem else ""
-        assert outcome.recording is not None
-        return run.id, outcome.recording.id
+def add_recording(world: World, **kwargs: Any) -> tuple[uuid.UUID, uuid.UUID]:
+    """A run with one ingested recording in the equipment's first campaign (:func:`tests.support.add_recording`);
+    returns (run id, recording id)."""
+    return support.add_recording(world.app, **kwargs)
 
 
 def add_equipment(

@@ -11,12 +11,11 @@ from __future__ import annotations
 
 import tempfile
 import uuid
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 from sqlalchemy import select
@@ -27,10 +26,8 @@ from dmhub.demo.service import DemoData, load_demo
 from dmhub.demo.wheel_campaign import DemoCampaign, load_demo_campaign
 from dmhub.equipment import schemas as eq_schemas
 from dmhub.equipment import service as eq_service
-from dmhub.equipment.models import Equipment
-from dmhub.measurements import schemas as m_schemas
-from dmhub.measurements import service as m_service
-from dmhub.measurements.models import Campaign, Recording
+from dmhub.measurements.models import Recording
+from tests import support
 from tests.support import empty_all_tables, signed_in, start_job, wait_job
 
 PERSONAS = ("supplier_a", "supplier_b", "reviewer", "viewer", "admin")
@@ -181,74 +178,10 @@ def add_equipment(
         return eq.id
 
 
-def add_recording(
-    world: World,
-    *,
-    equipment_id: uuid.UUID,
-    run_name: str,
-    data: np.ndarray,
-    names: Sequence[str],
-    units: Sequence[str],
-    fs_hz: float,
-    condition: dict[str, Any] | None = None,
-    role: str = "operating",
-) -> tuple[uuid.UUID, uuid.UUID]:
-    """A run (in the equipment's first campaign, created when missing) with one ingested recording; returns
-    (run id, recording id)."""
-    settings = world.app.state.settings
-    blobs = world.app.state.blobs
-    with world.app.state.db.session() as s:
-        equipment = s.get(Equipment, equipment_id)
-        campaign = s.scalars(select(Campaign).where(Campaign.equipment_id == equipment_id)).first()
-        if campaign is None:
-            campaign = m_service.create_campaign(
-                session=s,
-                equipment=equipment,
-                data=m_schemas.CampaignCreate(
-                    name="test campaign", date="2026-12-01", method="dynamometer_6axis"
-                ),  # type: ignore[arg-type]
-            )
-        run = m_service.create_run(
-            session=s,
-            campaign=campaign,
-            data=m_schemas.RunCreate(
-                name=run_name,
-                role=role,  # type: ignore[arg-type]
-                condition=m_schemas.OperatingCondition(**(condition or {})),
-            ),
-        )
-        with tempfile.TemporaryDirectory() as tmp:
-            path = Path(tmp) / f"{uuid.uuid4().hex}.npz"
-            np.savez(
-                path,
-                data=data,
-                channel_names=np.array(list(names)),
-                units=np.array(list(units)),
-                fs_hz=np.array(fs_hz),
-            )
-            up = m_service.create_upload(
-                session=s,
-                blobs=blobs,
-                run=run,
-                filename=path.name,
-                size_bytes=None,
-                max_bytes=settings.max_upload_bytes,
-                actor_id=None,
-            )
-            m_service.stage_local_file(upload=up, source=path)
-            outcome = m_service.ingest_upload(
-                session=s,
-                blobs=blobs,
-                equipment=equipment,
-                run=run,
-                upload=up,
-                options=m_schemas.IngestOptions(),
-                max_bytes=settings.max_upload_bytes,
-                actor_id=None,
-            )
-        assert outcome.problem is None, outcome.problem.detail if outcome.problem else ""
-        assert outcome.recording is not None
-        return run.id, outcome.recording.id
+def add_recording(world: World, **kwargs: Any) -> tuple[uuid.UUID, uuid.UUID]:
+    """A run with one ingested recording in the equipment's first campaign (:func:`tests.support.add_recording`);
+    returns (run id, recording id)."""
+    return support.add_recording(world.app, **kwargs)
 
 
 def problem_locs(body: dict[str, Any]) -> list[list[Any]]:

@@ -149,23 +149,12 @@ def load_demo_campaign(
     def upload(run_id_name: str, run: m_service.Run, data: np.ndarray, workdir: Path) -> None:
         path = workdir / f"{run_id_name.replace(' ', '_')}.npz"
         _write_npz(path, data, DEMO_FS_HZ)
-        up = m_service.create_upload(
-            session=session,
-            blobs=blobs,
-            run=run,
-            filename=path.name,
-            size_bytes=None,
-            max_bytes=settings.max_upload_bytes,
-            actor_id=actor_id,
-        )
-        m_service.stage_local_file(upload=up, source=path)
-        outcome = m_service.ingest_upload(
+        outcome = m_service.ingest_local_file(
             session=session,
             blobs=blobs,
             equipment=equipment,
             run=run,
-            upload=up,
-            options=m_schemas.IngestOptions(),
+            source=path,
             max_bytes=settings.max_upload_bytes,
             actor_id=actor_id,
         )

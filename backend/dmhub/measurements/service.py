@@ -640,3 +640,38 @@ def stage_local_file(*, upload: Upload, source: Path) -> None:
     shutil.copyfile(source, upload.staging_path)
     upload.received_bytes = Path(upload.staging_path).stat().st_size
     upload.size_bytes = upload.received_bytes
+
+
+def ingest_local_file(
+    *,
+    session: Session,
+    blobs: BlobStore,
+    equipment: Equipment,
+    run: Run,
+    source: Path,
+    max_bytes: int,
+    actor_id: uuid.UUID | None,
+    options: schemas.IngestOptions | None = None,
+) -> IngestOutcome:
+    """A file on the server through the same upload → ingest path as a browser upload (demo loader, tests):
+    :func:`create_upload`, :func:`stage_local_file`, :func:`ingest_upload`."""
+    upload = create_upload(
+        session=session,
+        blobs=blobs,
+        run=run,
+        filename=source.name,
+        size_bytes=None,
+        max_bytes=max_bytes,
+        actor_id=actor_id,
+    )
+    stage_local_file(upload=upload, source=source)
+    return ingest_upload(
+        session=session,
+        blobs=blobs,
+        equipment=equipment,
+        run=run,
+        upload=upload,
+        options=options or schemas.IngestOptions(),
+        max_bytes=max_bytes,
+        actor_id=actor_id,
+    )
