@@ -6,14 +6,10 @@
 import { api } from "../../api/http";
 import { formatDateTime, formatNumber } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
-import { Link } from "../../router";
+import { Link, routePath } from "../../router";
 import { Loading, ProblemMessage, useLoad } from "../common";
 import { VerdictBadge } from "../compliance/VerdictBadge";
 import { Card } from "./parts";
-
-export function compliancePath(projectId: string, complianceId: string): string {
-  return `/projects/${encodeURIComponent(projectId)}/compliance/${encodeURIComponent(complianceId)}`;
-}
 
 /** ``compact``: for the review page's side column (one envelope named once, no exceedance column). */
 export function ComplianceCard({ projectId, versionId, compact = false }: { projectId: string; versionId: string; compact?: boolean }) {
@@ -47,7 +43,7 @@ export function ComplianceCard({ projectId, versionId, compact = false }: { proj
           <p className="muted">
             {t("versionCompliance.latest", { when: formatDateTime(latest.created_at, locale) })}
             {!showLine && lines.length === 1 ? ` ${t("versionCompliance.envelope", { line: lines[0] })}` : ""}{" "}
-            <Link to={compliancePath(projectId, latest.id)} data-testid="compliance-link">
+            <Link to={routePath({ name: "compliance", projectId, complianceId: latest.id })} data-testid="compliance-link">
               {t("versionCompliance.open")}
             </Link>
           </p>
@@ -85,7 +81,7 @@ export function ComplianceCard({ projectId, versionId, compact = false }: { proj
               <ul className="plain-list">
                 {loaded.data!.list.slice(1).map((c) => (
                   <li key={c.id}>
-                    <Link to={compliancePath(projectId, c.id)}>{formatDateTime(c.created_at, locale)}</Link> <VerdictBadge verdict={c.verdict} />
+                    <Link to={routePath({ name: "compliance", projectId, complianceId: c.id })}>{formatDateTime(c.created_at, locale)}</Link> <VerdictBadge verdict={c.verdict} />
                   </li>
                 ))}
               </ul>
