@@ -1,6 +1,7 @@
-"""The figure of an evaluated model version (``…/versions/{version_id}/figure``): the standard spectrum
-figure (one row per axis) for binned quantities, the stem plot for lines (:mod:`dmhub.figures`), with the
-envelopes of a requirement set drawn when they bound the same quantity."""
+"""The figures of an evaluated model version: ``…/versions/{version_id}/figure``, the standard spectrum
+figure (one row per axis) for binned quantities or the stem plot for lines (:mod:`dmhub.figures`), with the
+envelopes of a requirement set drawn when they bound the same quantity; ``…/time-series/figure``, the
+standard time-series figure of the evaluated series."""
 
 from __future__ import annotations
 
@@ -9,8 +10,16 @@ from typing import Any
 
 import numpy as np
 
-from dmhub.disturbance_models.schemas import SpectrumEvaluation
-from dmhub.figures import EnvelopeLine, LineSeries, spectrum_figure_from_arrays, stem_figure, to_json_dict
+from dmhub.disturbance_models.schemas import SpectrumEvaluation, TimeSeriesEvaluation
+from dmhub.figures import (
+    EnvelopeLine,
+    LineSeries,
+    decimate_series,
+    spectrum_figure_from_arrays,
+    stem_figure,
+    to_json_dict,
+)
+from dmhub.figures.timeseries import timeseries_figure_from_series
 from dmhub.science.envelope import EnvelopeLine as ScienceLine
 
 _DASHES = ("solid", "dot", "dash", "longdash")
@@ -78,5 +87,34 @@ def version_figure(
         max_points=max_points,
         title=title,
         extra_meta=meta,
+    )
+    return to_json_dict(fig)
+
+
+def time_series_figure(
+    evaluation: TimeSeriesEvaluation, *, title: str, max_points: int, extra_meta: Mapping[str, Any]
+) -> dict[str, Any]:
+    """One row per unit (forces in N together, torques in N m together), time [s] below, each axis
+    decimated to a min/max envelope of at most ``max_points`` points on its own clock (a measured waveform
+    keeps its ``t0_s``); ``layout.meta.axes`` carries what ``…/time-series`` reports per axis."""
+    axes = evaluation.axes
+    series = [decimate_series(a.data, a.fs_hz, t0_s=a.t0_s, max_points=max_points) for a in axes]
+    fig = timeseries_figure_from_series(
+        series,
+        fs=evaluation.fs_hz,
+        n_samples=max(a.n_samples for a in axes),
+        t0_s=axes[0].t0_s,
+        units=[a.unit for a in axes],
+        channel_names=[a.axis for a in axes],
+        arrangement="units",
+        title=title,
+        extra_meta={
+            **extra_meta,
+            "duration_s": evaluation.duration_s,
+            "axes": [
+                a.model_dump(include={"axis", "unit", "t0_s", "n_samples", "phase_source", "phase_seed"})
+                for a in axes
+            ],
+        },
     )
     return to_json_dict(fig)

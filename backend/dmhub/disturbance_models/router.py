@@ -38,8 +38,6 @@ from dmhub.disturbance_models.schemas import (
 )
 from dmhub.equipment.dependencies import EditableEquipment
 from dmhub.equipment.models import Equipment
-from dmhub.figures import decimate_series, to_json_dict
-from dmhub.figures.timeseries import timeseries_figure_from_series
 from dmhub.reviews.workflow import allowed_actions
 
 router = APIRouter(prefix="/projects/{project_id}", tags=["models"])
@@ -289,32 +287,13 @@ def models_versions_time_series_figure(
     evaluation = service.evaluate_time_series(
         version, fs_hz=fs_hz, duration_s=duration_s, phase_seed=phase_seed, speed_rpm=speed_rpm, axes=axis
     )
-    axes = evaluation.axes
     phases = "the model's phases" if phase_seed is None else f"random phases, seed {phase_seed}"
-    series = [
-        decimate_series(a.data, a.fs_hz, t0_s=a.t0_s, max_points=max_points) for a in axes
-    ]  # each axis on its own clock (a measured waveform keeps its t0_s)
-    fig = timeseries_figure_from_series(
-        series,
-        fs=evaluation.fs_hz,
-        n_samples=max(a.n_samples for a in axes),
-        t0_s=axes[0].t0_s,
-        units=[a.unit for a in axes],
-        channel_names=[a.axis for a in axes],
-        arrangement="units",
+    return figures.time_series_figure(
+        evaluation,
         title=f"{model.name} v{version.number} — time series at {fs_hz:g} Hz, {phases}",
-        extra_meta={
-            "version_id": str(version.id),
-            "duration_s": evaluation.duration_s,
-            "phase_seed": phase_seed,
-            "speed_rpm": speed_rpm,
-            "axes": [
-                a.model_dump(include={"axis", "unit", "t0_s", "n_samples", "phase_source", "phase_seed"})
-                for a in axes
-            ],
-        },
+        max_points=max_points,
+        extra_meta={"version_id": str(version.id), "phase_seed": phase_seed, "speed_rpm": speed_rpm},
     )
-    return to_json_dict(fig)
 
 
 @router.get("/models/{model_id}/versions/{version_id}/figure")
