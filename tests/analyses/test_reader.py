@@ -2,7 +2,8 @@
 the canonical layout gives the bytes HDF5 gives, for every layout it accepts (chunked with a partial last
 chunk, contiguous, float32, a channel subset in any order), and hands anything else to HDF5 (compressed,
 big-endian, chunks splitting the channels, unwritten chunks); a truncated file is an error, never silent
-zeros. The :class:`~dmhub.analyses.inputs.Prefetcher` reuses a buffer only when nothing references it."""
+zeros. The :class:`~dmhub.analyses.inputs.Prefetcher` reuses a buffer only when nothing references it.
+A run stored as one float64 chunk is mapped, not copied (:func:`~dmhub.analyses.inputs.map_channels`)."""
 
 from __future__ import annotations
 
@@ -14,8 +15,16 @@ import h5py
 import numpy as np
 import pytest
 
-from dmhub.analyses.inputs import Prefetcher, RecordingInfo, plain_blocks, read_channels, read_plain
+from dmhub.analyses.inputs import (
+    Prefetcher,
+    RecordingInfo,
+    map_channels,
+    plain_blocks,
+    read_channels,
+    read_plain,
+)
 from dmhub.ingest import open_recording, write_canonical
+from dmhub.ingest.canonical import sample_layout
 
 NAMES = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
 
@@ -157,3 +166,54 @@ def test_the_prefetcher_reuses_only_unreferenced_buffers() -> None:
     assert buffer_of_3 not in after  # never the one still held …
     ids = [i for _, i in calls if i is not None]
     assert len(set(ids)) < len(ids)  # … though buffers were reused
+
+
+def _canonical_run(tmp_path: Path, x: np.ndarray) -> Path:
+    names = NAMES[: x.shape[0]]
+    np.savez(
+        tmp_path / "src.npz",
+        data=x,
+        channel_names=np.array(names),
+        units=np.array(["N"] * len(names)),
+        fs_hz=np.array(3000.0),
+    )
+    write_canonical(open_recording(tmp_path / "src.npz"), tmp_path / "run.h5")
+    return tmp_path / "run.h5"
+
+
+def test_a_run_in_one_float64_chunk_is_mapped_with_the_bytes_hdf5_gives(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    x = np.random.default_rng(9).standard_normal((6, 240_000))  # 11.5 MB: one chunk
+    path = _canonical_run(tmp_path, x)
+    layout = sample_layout(path)
+    assert layout is not None and layout["dtype"] == "<f8" and layout["offset"] % 4096 == 0
+    info = RecordingInfo(**{**_info(240_000).__dict__, "layout": layout})
+    monkeypatch.setattr(h5py, "File", None)  # with the layout recorded, HDF5 is not opened at all
+    for rows in ([0, 1, 2, 3, 4, 5], [2, 3], [5]):
+        got = map_channels(Blobs(path), info, [NAMES[r] for r in rows])
+        assert got is not None and not got.flags.writeable  # read-only: the blob is immutable
+        assert got.tobytes() == x[rows].tobytes()
+    assert map_channels(Blobs(path), info, ["Fz", "Fx"]) is None  # not consecutive ascending rows: copied
+    monkeypatch.undo()
+    without = _info(240_000)  # no layout recorded (an older recording): found in the file
+    got = map_channels(Blobs(path), without, list(NAMES))
+    assert got is not None and got.tobytes() == x.tobytes()
+
+
+@pytest.mark.parametrize("case", ["float32", "several chunks", "truncated"])
+def test_what_cannot_be_mapped_is_copied_instead(tmp_path: Path, case: str) -> None:
+    rng = np.random.default_rng(10)
+    n = 400_000 if case == "several chunks" else 20_000  # 19 MB exceeds one chunk
+    x = rng.standard_normal((6, n)).astype(np.float32 if case == "float32" else np.float64)
+    path = _canonical_run(tmp_path, x)
+    layout = sample_layout(path)
+    info = RecordingInfo(**{**_info(n).__dict__, "layout": layout})
+    if case == "truncated":
+        assert layout is not None
+        with open(path, "r+b") as fh:
+            fh.truncate(layout["offset"] + 100)
+        assert map_channels(Blobs(path), info, list(NAMES)) is None
+        return
+    assert map_channels(Blobs(path), info, list(NAMES)) is None
+    assert read_channels(Blobs(path), info, list(NAMES)).tobytes() == x.astype(np.float64).tobytes()

@@ -49,7 +49,8 @@ def test_canonical_layout(canonical):
         assert f.attrs["dmhub_format"] == "dmhub.recording" and f.attrs["format_version"] == 1
         assert f.attrs["fs_hz"] == FS and f.attrs["t0_s"] == 10.0 and f.attrs["n_samples"] == N
         ds = f["data"]
-        assert ds.shape == (3, N) and ds.chunks == (3, 65536) and ds.dtype == np.float64
+        assert ds.shape == (3, N) and ds.chunks == (3, N) and ds.dtype == np.float64  # 4.8 MB: one chunk
+        assert ds.id.get_chunk_info(0).byte_offset % 4096 == 0  # page-aligned raw data
         assert list(ds.attrs["channel_names"]) == ["Fx", "Fy", "Mz"]
         assert list(ds.attrs["si_units"]) == ["N", "N", "N m"]
         assert list(ds.attrs["axes"]) == ["x", "y", "rz"]
@@ -62,6 +63,12 @@ def test_chunks_shrink_for_many_channels():
     assert chunk_samples_for(3, 10**6, 8) == 65536
     assert chunk_samples_for(64, 10**6, 8) == 8192  # 64 × 8192 × 8 B = 4 MiB
     assert chunk_samples_for(3, 100, 8) == 100
+
+
+def test_a_run_of_up_to_16_mib_is_one_chunk():
+    assert chunk_samples_for(6, 240_000, 8) == 240_000  # 11.5 MB: 80 s at 3 kHz
+    assert chunk_samples_for(6, 349_525, 8) == 349_525  # 16 MiB − 48 B
+    assert chunk_samples_for(6, 349_526, 8) == 65536
 
 
 def test_read_window_by_time_and_channel(canonical):

@@ -11,12 +11,19 @@ chunks and every channel's samples are read from the file into the final array w
 (:func:`plain_blocks`, :func:`read_plain`): one copy, no per-chunk buffer, and the GIL released while
 the kernel copies, so the :class:`Prefetcher`'s thread reads the next runs while the science computes
 on this one. Compressed or otherwise unusual blobs are read by HDF5; the bytes are the same either way.
+
+A recording stored as one chunk (a constant-speed run of up to 16 MiB, :mod:`dmhub.ingest.canonical`) in
+float64 is not copied at all: :func:`map_channels` maps the file's bytes read-only and hands the science
+an array over the page cache. A copy of 11.5 MB costs as much as the cache and memory bandwidth it takes
+from the FFTs on the other core — measured, a concurrent copy slowed the PSD of a run by as long as the
+copy itself — so reading ahead on another thread does not hide it; mapping does.
 """
 
 from __future__ import annotations
 
 import inspect
 import math
+import mmap
 import os
 import sys
 import uuid
@@ -36,6 +43,7 @@ from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.errors import ProblemError
 from dmhub.core.storage import BlobStore
 from dmhub.equipment.models import Equipment
+from dmhub.ingest.canonical import PlainLayout, plain_blocks, sample_layout
 from dmhub.measurements.dependencies import visible_recording, visible_run
 from dmhub.measurements.models import Campaign, Recording, Run
 from dmhub.science import preprocess
@@ -90,6 +98,8 @@ class RecordingInfo:
     channels: tuple[str, ...]
     units: tuple[str, ...]
     quantities: tuple[str, ...]
+    #: :func:`dmhub.ingest.canonical.sample_layout` of the blob, when recorded at ingest.
+    layout: dict[str, Any] | None = None
 
     @property
     def duration_s(self) -> float:
@@ -139,6 +149,7 @@ def recording_info(rec: Recording) -> RecordingInfo:
         channels=tuple(c.name for c in rec.channels),
         units=tuple(c.unit for c in rec.channels),
         quantities=tuple(c.quantity for c in rec.channels),
+        layout=rec.sample_layout,
     )
 
 
@@ -341,55 +352,6 @@ def read_channels(
     return out.astype(np.float64)
 
 
-@dataclass(frozen=True)
-class PlainLayout:
-    """Where the samples of a ``(n_channels, n_samples)`` dataset stored as plain bytes lie in its file:
-    ``blocks`` of ``(byte offset, first sample, samples)`` — the chunks along time, or one block for a
-    contiguous dataset — each holding channel ``r``'s samples at ``offset + r·row_samples·itemsize``."""
-
-    blocks: tuple[tuple[int, int, int], ...]
-    row_samples: int
-    n_samples: int
-    itemsize: int
-
-
-def plain_blocks(ds: h5py.Dataset) -> PlainLayout | None:
-    """The :class:`PlainLayout` of a dataset HDF5 would only copy (no filters, native byte order, every
-    chunk allocated and spanning all channels), or None when HDF5 must do the reading."""
-    if ds.ndim != 2 or ds.dtype.kind != "f" or not ds.dtype.isnative or ds.shape[1] == 0:
-        return None
-    n_ch, n = ds.shape
-    itemsize = ds.dtype.itemsize
-    plist = ds.id.get_create_plist()
-    if plist.get_nfilters() != 0:
-        return None
-    layout = plist.get_layout()
-    if layout == h5py.h5d.CONTIGUOUS:
-        offset = ds.id.get_offset()
-        if offset is None or ds.id.get_storage_size() != n_ch * n * itemsize:
-            return None
-        return PlainLayout(((int(offset), 0, n),), n, n, itemsize)
-    if layout != h5py.h5d.CHUNKED or ds.chunks is None or ds.chunks[0] != n_ch:
-        return None
-    per = int(ds.chunks[1])
-    count = -(-n // per)
-    if ds.id.get_num_chunks() != count:  # an unwritten chunk reads as the fill value: let HDF5 do it
-        return None
-    blocks = []
-    for i in range(count):
-        info = ds.id.get_chunk_info(i)
-        first = int(info.chunk_offset[1])
-        if info.chunk_offset[0] != 0 or info.filter_mask != 0 or info.size != n_ch * per * itemsize:
-            return None
-        if info.byte_offset is None or first % per or first >= n:
-            return None
-        blocks.append((int(info.byte_offset), first, min(per, n - first)))
-    blocks.sort(key=lambda b: b[1])
-    if [b[1] for b in blocks] != [k * per for k in range(count)]:
-        return None
-    return PlainLayout(tuple(blocks), per, n, itemsize)
-
-
 def read_plain(path: Any, layout: PlainLayout, rows: Sequence[int], out: NDArray[Any]) -> None:
     """Channels ``rows`` of a :class:`PlainLayout` into ``out`` (``(len(rows), n_samples)``, C order, the
     dataset's dtype): one ``readinto`` per channel and block, straight into ``out``'s memory. A short read
@@ -417,6 +379,47 @@ def read_plain(path: Any, layout: PlainLayout, rows: Sequence[int], out: NDArray
                     done += got
 
 
+def map_channels(blobs: BlobStore, rec: RecordingInfo, names: Sequence[str]) -> FloatArray | None:
+    """The named channels as a read-only ``(len(names), n_samples)`` float64 array mapped from the blob
+    file (no copy), or None when they cannot be mapped: stored as float32, in several chunks along time,
+    compressed, in another byte order, or not consecutive rows in ascending order (then
+    :func:`read_channels` copies them). The mapping lives as long as the array (its ``base``).
+
+    Where the samples lie comes from the recording's ``layout`` (recorded at ingest), so HDF5 is not
+    opened — opening it holds the GIL for about a millisecond, time taken from the science on the other
+    thread; for a recording without one it is looked up in the file."""
+    if not names or any(n not in rec.channels for n in names):
+        return None
+    rows = [rec.channels.index(n) for n in names]
+    if rows != list(range(rows[0], rows[0] + len(rows))):
+        return None
+    path = blobs.path_for(rec.sha256)
+    layout = rec.layout if rec.layout is not None else sample_layout(path)
+    if layout is None or np.dtype(layout["dtype"]) != np.dtype("=f8"):
+        return None
+    stride = int(layout["row_stride_bytes"])
+    offset = int(layout["offset"]) + rows[0] * stride
+    length = (len(rows) - 1) * stride + rec.n_samples * 8
+    start = offset - offset % mmap.ALLOCATIONGRANULARITY
+    try:
+        with open(path, "rb") as fh:
+            if offset + length > os.fstat(fh.fileno()).st_size:
+                raise OSError(f"{path}: the samples end beyond the file")
+            flags = mmap.MAP_SHARED | getattr(mmap, "MAP_POPULATE", 0)  # page tables filled here, at once
+            mapped = mmap.mmap(
+                fh.fileno(), offset + length - start, flags=flags, prot=mmap.PROT_READ, offset=start
+            )
+    except (OSError, ValueError):
+        return None
+    return np.ndarray(
+        (len(rows), rec.n_samples),
+        dtype=np.float64,
+        buffer=mapped,
+        offset=offset - start,
+        strides=(stride, 8),
+    )
+
+
 def apply_preprocessing(x: FloatArray, fs_hz: float, pre: ResolvedPreprocessing) -> FloatArray:
     """§8.2 [3] in order: ① mean, ② trend, then the zero-phase filters (science functions only)."""
     if pre.remove_mean:
@@ -439,8 +442,12 @@ def load(
     *,
     out: FloatArray | None = None,
 ) -> FloatArray:
-    """The preprocessed samples (read into ``out`` when given; the preprocessing returns new arrays)."""
-    return apply_preprocessing(read_channels(blobs, rec, names, out=out), fs_hz, pre)
+    """The preprocessed samples: mapped read-only from the blob when it can be (:func:`map_channels`),
+    else read into ``out`` when given (the preprocessing returns new arrays)."""
+    x = map_channels(blobs, rec, names)
+    if x is None:
+        x = read_channels(blobs, rec, names, out=out)
+    return apply_preprocessing(x, fs_hz, pre)
 
 
 class LazySignal:

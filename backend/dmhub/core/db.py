@@ -49,6 +49,11 @@ def make_engine(url: str, **kwargs: Any) -> Engine:
             cur = dbapi_conn.cursor()
             cur.execute("PRAGMA foreign_keys=ON")
             cur.execute("PRAGMA journal_mode=WAL")
+            # WAL with synchronous=NORMAL: a commit is not fsynced (the WAL is at checkpoints), so a crash
+            # of the process loses nothing and the file is never corrupted; a power cut may roll back the
+            # last commits — never leaving a row without its blob, which is fsynced before the row is
+            # committed. FULL would put an fsync (~2 ms here) into every job progress write and commit.
+            cur.execute("PRAGMA synchronous=NORMAL")
             cur.execute("PRAGMA busy_timeout=30000")
             cur.close()
 

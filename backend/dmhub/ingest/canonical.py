@@ -34,6 +34,14 @@ from .hdf5 import probe as _probe_hdf5
 MAX_CHUNK_BYTES = 4 * 2**20
 """Chunks are (n_channels, 65536) unless that exceeds 4 MiB (many channels): then fewer samples."""
 
+SINGLE_CHUNK_BYTES = 16 * 2**20
+"""A recording of at most this many bytes (a constant-speed run: 6 channels × 80 s × 3 kHz in float64 is
+11.5 MB) is one chunk, so each channel's samples lie in one run of bytes that an analysis can map instead
+of copying (:func:`dmhub.analyses.inputs.map_channels`)."""
+
+ALIGNMENT_BYTES = 4096
+"""Raw data of at least 64 KiB starts on a page boundary (HDF5's file alignment)."""
+
 
 @dataclass(frozen=True)
 class CanonicalSummary:
@@ -50,8 +58,78 @@ class CanonicalSummary:
 
 
 def chunk_samples_for(n_channels: int, n_samples: int, itemsize: int) -> int:
+    if n_channels * n_samples * itemsize <= SINGLE_CHUNK_BYTES:
+        return max(1, n_samples)
     per = max(1024, MAX_CHUNK_BYTES // max(1, n_channels * itemsize))
     return max(1, min(DEFAULT_BLOCK_SAMPLES, per, n_samples))
+
+
+@dataclass(frozen=True)
+class PlainLayout:
+    """Where the samples of a ``(n_channels, n_samples)`` dataset stored as plain bytes lie in its file:
+    ``blocks`` of ``(byte offset, first sample, samples)`` — the chunks along time, or one block for a
+    contiguous dataset — each holding channel ``r``'s samples at ``offset + r·row_samples·itemsize``."""
+
+    blocks: tuple[tuple[int, int, int], ...]
+    row_samples: int
+    n_samples: int
+    itemsize: int
+
+
+def plain_blocks(ds: h5py.Dataset) -> PlainLayout | None:
+    """The :class:`PlainLayout` of a dataset HDF5 would only copy (no filters, native byte order, every
+    chunk allocated and spanning all channels), or None when HDF5 must do the reading."""
+    if ds.ndim != 2 or ds.dtype.kind != "f" or not ds.dtype.isnative or ds.shape[1] == 0:
+        return None
+    n_ch, n = ds.shape
+    itemsize = ds.dtype.itemsize
+    plist = ds.id.get_create_plist()
+    if plist.get_nfilters() != 0:
+        return None
+    layout = plist.get_layout()
+    if layout == h5py.h5d.CONTIGUOUS:
+        offset = ds.id.get_offset()
+        if offset is None or ds.id.get_storage_size() != n_ch * n * itemsize:
+            return None
+        return PlainLayout(((int(offset), 0, n),), n, n, itemsize)
+    if layout != h5py.h5d.CHUNKED or ds.chunks is None or ds.chunks[0] != n_ch:
+        return None
+    per = int(ds.chunks[1])
+    count = -(-n // per)
+    if ds.id.get_num_chunks() != count:  # an unwritten chunk reads as the fill value: let HDF5 do it
+        return None
+    blocks = []
+    for i in range(count):
+        info = ds.id.get_chunk_info(i)
+        first = int(info.chunk_offset[1])
+        if info.chunk_offset[0] != 0 or info.filter_mask != 0 or info.size != n_ch * per * itemsize:
+            return None
+        if info.byte_offset is None or first % per or first >= n:
+            return None
+        blocks.append((int(info.byte_offset), first, min(per, n - first)))
+    blocks.sort(key=lambda b: b[1])
+    if [b[1] for b in blocks] != [k * per for k in range(count)]:
+        return None
+    return PlainLayout(tuple(blocks), per, n, itemsize)
+
+
+def sample_layout(path: str | os.PathLike[str]) -> dict[str, Any] | None:
+    """Where the samples of a canonical blob lie when they are one block of plain bytes (one chunk, or a
+    contiguous dataset; no filters, native byte order): ``{"dtype", "offset", "row_stride_bytes"}`` with
+    channel ``r`` at ``offset + r·row_stride_bytes``. Recorded with the recording at ingest, so an
+    analysis maps the samples without opening the file with HDF5 (:func:`dmhub.analyses.inputs.map_channels`);
+    None for any other layout."""
+    with h5py.File(path, "r") as f:
+        ds = f["data"]
+        layout = plain_blocks(ds)
+        dtype = ds.dtype.str
+    if layout is None or len(layout.blocks) != 1:
+        return None
+    return {
+        "dtype": dtype,
+        "offset": layout.blocks[0][0],
+        "row_stride_bytes": layout.row_samples * layout.itemsize,
+    }
 
 
 def _str_array(values: Sequence[str | None]) -> NDArray[Any]:
@@ -83,7 +161,7 @@ def write_canonical(
     mins = np.full(n_ch, np.inf)
     maxs = np.full(n_ch, -np.inf)
     try:
-        with h5py.File(target, "w") as f:
+        with h5py.File(target, "w", alignment_threshold=64 * 2**10, alignment_interval=ALIGNMENT_BYTES) as f:
             f.attrs["dmhub_format"] = CANONICAL_FORMAT
             f.attrs["format_version"] = np.int64(CANONICAL_VERSION)
             f.attrs["fs_hz"] = np.float64(recording.fs_hz)

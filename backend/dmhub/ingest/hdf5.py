@@ -6,8 +6,10 @@ blob store keeps)::
     /                     attrs: dmhub_format = "dmhub.recording", format_version = 1,
                                  fs_hz (float64), t0_s (float64), n_samples (int64),
                                  metadata_json (JSON object of str/float/int)
-    /data                 float32 or float64, shape (n_channels, n_samples), chunks
-                          (n_channels, min(65536, n_samples)), values in SI units
+    /data                 float32 or float64, shape (n_channels, n_samples), values in SI units;
+                          one chunk (n_channels, n_samples) up to 16 MiB, else chunks of
+                          (n_channels, 65536) samples (fewer if that exceeds 4 MiB); raw data of
+                          64 KiB or more starts on a 4096-byte boundary
     /data attrs           channel_names, quantities, units (as in the source file), si_units,
                           sensors, axes, raw_keys (UTF-8 string arrays, "" = none), scale_to_si (float64
                           array: the factor that was applied to the source values)

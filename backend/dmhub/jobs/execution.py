@@ -244,6 +244,8 @@ class RunningJob:
     _last_write: float = -math.inf
     _last_check: float = field(default_factory=time.monotonic)
     _lock: threading.Lock = field(default_factory=threading.Lock)
+    #: Set by a running :class:`Heartbeat`: progress is then written by its thread, not the job's.
+    _wake: threading.Event | None = None
 
     # -- the JobContext API ---------------------------------------------------------------------------
 
@@ -252,7 +254,15 @@ class RunningJob:
             raise ValueError(f"progress fraction={fraction} must be between 0 and 1")
         self._raise_if_stopped()
         now = time.monotonic()
-        if now - self._last_write >= self.settings.job_progress_interval_seconds or fraction >= 1.0:
+        due = now - self._last_write >= self.settings.job_progress_interval_seconds or fraction >= 1.0
+        wake = self._wake
+        if due and wake is not None:
+            # the heartbeat thread writes it at once, so the computation never waits for the database
+            with self._lock:
+                self._pending = (float(fraction), str(message))
+                self._last_write = now
+            wake.set()
+        elif due:
             try:
                 self.renew((float(fraction), str(message)))
             except sa.exc.SQLAlchemyError:  # a database hiccup must not fail the work: the lease decides
@@ -337,15 +347,24 @@ class Heartbeat:
         self._thread = threading.Thread(target=self._run, name=f"dmhub-heartbeat-{job.job_id}", daemon=True)
 
     def __enter__(self) -> Heartbeat:
+        self._wake = threading.Event()
         self._thread.start()
+        self.job._wake = self._wake
         return self
 
     def __exit__(self, *_exc: object) -> None:
+        self.job._wake = None
         self._stop.set()
-        self._thread.join()
+        self._wake.set()
+        self._thread.join()  # a progress still pending is superseded by the job's end (or its release)
 
     def _run(self) -> None:
-        while not self._stop.wait(self.interval_s):
+        """Renew the lease every ``interval_s``, and at once when the job hands over a progress value."""
+        while True:
+            self._wake.wait(self.interval_s)
+            self._wake.clear()
+            if self._stop.is_set():
+                return
             try:
                 self.job.renew()
             except Exception:  # the database may be briefly away; the lease is the safety net
@@ -443,6 +462,10 @@ def _finish(runtime: Runtime, ctx: RunningJob, status: JobStatus, error: str) ->
         job = _lock_owned(session, ctx.job_id, ctx.owner)
         if job is None:
             return Verdict("lost")
+        with ctx._lock:
+            pending, ctx._pending = ctx._pending, None
+        if pending is not None:  # how far it got, handed to the heartbeat but not written yet
+            job.progress = pending[0]
         message = "cancelled" if status is JobStatus.CANCELLED else "failed"
         _end(job, status, now=utcnow(), error=error, message=message)
     return Verdict(status.value, error)

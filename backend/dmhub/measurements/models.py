@@ -72,6 +72,9 @@ class Recording(Base):
     size_bytes: Mapped[int] = mapped_column(sa.BigInteger)
     source_metadata: Mapped[dict[str, Any]] = mapped_column(sa.JSON)
     provenance: Mapped[dict[str, Any]] = mapped_column(sa.JSON)
+    #: Where the samples lie in the canonical blob when they are one block of plain bytes
+    #: (:func:`dmhub.ingest.canonical.sample_layout`), else None.
+    sample_layout: Mapped[dict[str, Any] | None] = mapped_column(sa.JSON, nullable=True)
     created_by_id: Mapped[uuid.UUID | None] = mapped_column(sa.ForeignKey("users.id"), nullable=True)
     created_at: Mapped[datetime] = mapped_column(UTCDateTime, default=utcnow)
 

@@ -432,6 +432,7 @@ def ingest_upload(
             content_sha256=canonical_blob.sha256,
             original_sha256=original_blob.sha256,
             size_bytes=canonical_blob.size_bytes,
+            sample_layout=canonical.sample_layout(blobs.path_for(canonical_blob.sha256)),
             source_metadata=_jsonable(dict(recording_data.metadata)),
             provenance={
                 "software": f"dmhub {__version__}",
