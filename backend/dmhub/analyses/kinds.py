@@ -72,6 +72,7 @@ from .inputs import (
 from .models import Analysis
 from .results import Array, Axis, ResultData, Table, jsonable, quantity, write_result_blob
 from .schemas import (
+    BackgroundParams,
     LinesParams,
     SpectrogramParams,
     SpectrumParams,
@@ -262,7 +263,19 @@ def finish(
         )
         session.add(row)
         session.flush()
-        audit.record(session, None, "analysis.created", row, details={"kind": kind, "job_id": str(job_id)})
+        from dmhub.auth.models import User
+        from dmhub.jobs.models import Job
+
+        job = session.get(Job, job_id)
+        requester = session.get(User, job.requested_by_id) if job and job.requested_by_id else None
+        audit.record(  # on behalf of who asked for it; where from is on the job.created event
+            session,
+            requester,
+            "analysis.created",
+            row,
+            details={"kind": kind, "job_id": str(job_id), "worker": job.lease_owner if job else None},
+            via="job",
+        )
         return {"analysis_id": str(row.id)}
 
     return JobOutcome(summary=summary, blobs=[("result", sha)], commit=commit)
@@ -296,12 +309,16 @@ def freq_axis(freq_hz: FloatArray) -> Axis:
 def _background_runs(
     session: Session,
     access: ProjectAccess | None,
-    p: SpectrumParams,
+    p: BackgroundParams,
     main: Resolved,
     channels: Sequence[str],
     plan: Plan | None,
     errors: FieldErrors,
 ) -> list[Resolved]:
+    """The background runs of ``p`` (``background_run_ids`` and, with ``use_linked_backgrounds``, the run's
+    own), each checked against the main recording: same equipment, sampling rate, channels, long enough for
+    the segment; errors name the field (``background_run_ids.<i>``). ``snr_threshold_db`` is required with
+    any. Shared by ``spectrum`` and ``lines``."""
     wanted: list[tuple[uuid.UUID, list[str | int]]] = [
         (run_id, ["background_run_ids", i]) for i, run_id in enumerate(p.background_run_ids)
     ]
@@ -354,8 +371,56 @@ def _background_runs(
     return found
 
 
+def background_comparison(
+    ctx: JobContext,
+    backgrounds: Sequence[Resolved],
+    channels: Sequence[str],
+    fs: float,
+    plan: Plan,
+    psd: sci_spectra.PsdResult,
+    threshold_db: float,
+    *,
+    progress_from: float,
+    progress_span: float,
+) -> sci_background.BackgroundComparison:
+    """The background runs' PSDs on the operating PSD's grid (same preprocessing and segment grid) and the
+    per-bin S/N against their maximum (:func:`dmhub.science.background.compare_with_background`)."""
+    assert plan.spec is not None
+    spec = plan.spec
+    kwargs = spec.kwargs()
+    bg_psds = []
+    for k, b in enumerate(backgrounds):
+        ctx.progress(progress_from + progress_span * k / len(backgrounds), f"background {b.run.name}")
+        xb = science(
+            "background preprocessing", partial(load, ctx.blobs, b.recording, channels, fs, plan.pre)
+        )
+        bg_psds.append(
+            science("background PSD", partial(sci_spectra.psd_welch, xb, fs, average=spec.average, **kwargs))
+        )
+    return cast(
+        sci_background.BackgroundComparison,
+        science(
+            "S/N",
+            lambda: sci_background.compare_with_background(psd, bg_psds, threshold_db=float(threshold_db)),
+        ),
+    )
+
+
+def background_resolved(backgrounds: Sequence[Resolved], p: BackgroundParams) -> dict[str, Any]:
+    """The background runs used and the S/N threshold, for a result's ``resolved`` parameters."""
+    return {
+        "background_runs": [
+            {"run_id": str(b.run.id), "recording_id": str(b.recording.id), "name": b.run.name}
+            for b in backgrounds
+        ],
+        "snr_threshold_db": p.snr_threshold_db if backgrounds else None,
+    }
+
+
 @dataclass
 class SpectrumInputs:
+    """The main recording, its channels and plan, and the checked background runs (``spectrum``, ``lines``)."""
+
     main: Resolved
     channels: tuple[str, ...]
     plan: Plan | None
@@ -412,20 +477,16 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
         )
     comparison = None
     if inputs.backgrounds:
-        bg_psds = []
-        for k, b in enumerate(inputs.backgrounds):
-            ctx.progress(0.6 + 0.3 * k / len(inputs.backgrounds), f"background {b.run.name}")
-            xb = science(
-                "background preprocessing", partial(load, ctx.blobs, b.recording, channels, fs, plan.pre)
-            )
-            bg_psds.append(
-                science(
-                    "background PSD", partial(sci_spectra.psd_welch, xb, fs, average=spec.average, **kwargs)
-                )
-            )
-        threshold = float(p.snr_threshold_db)  # type: ignore[arg-type]
-        comparison = science(
-            "S/N", lambda: sci_background.compare_with_background(psd, bg_psds, threshold_db=threshold)
+        comparison = background_comparison(
+            ctx,
+            inputs.backgrounds,
+            channels,
+            fs,
+            plan,
+            psd,
+            float(p.snr_threshold_db),  # type: ignore[arg-type]
+            progress_from=0.6,
+            progress_span=0.3,
         )
 
     psd_units = tuple(psd_unit(u) for u in units)
@@ -478,11 +539,7 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
         "fs_hz": fs,
         "n_samples": rec.n_samples,
         **plan.as_dict(fs),
-        "background_runs": [
-            {"run_id": str(b.run.id), "recording_id": str(b.recording.id), "name": b.run.name}
-            for b in inputs.backgrounds
-        ],
-        "snr_threshold_db": p.snr_threshold_db if inputs.backgrounds else None,
+        **background_resolved(inputs.backgrounds, p),
     }
     result = ResultData(
         "spectrum",
@@ -1100,7 +1157,7 @@ def run_spectrogram(ctx: JobContext) -> JobOutcome:
 # --- lines --------------------------------------------------------------------------------------------------
 
 
-def _lines_inputs(session: Session, access: ProjectAccess | None, p: LinesParams) -> RecordingInputs:
+def _lines_inputs(session: Session, access: ProjectAccess | None, p: LinesParams) -> SpectrumInputs:
     errors = FieldErrors()
     main = resolve_recording(session, access, p.recording_id, ["recording_id"])
     rec = main.recording
@@ -1112,15 +1169,18 @@ def _lines_inputs(session: Session, access: ProjectAccess | None, p: LinesParams
     frequency_or_error(errors, "f_min_hz", p.f_min_hz, rec.fs_hz)
     if p.f_min_hz is not None and p.f_max_hz is not None and p.f_min_hz >= p.f_max_hz:
         errors.add(["f_min_hz"], f"f_min_hz={p.f_min_hz:g} must be below f_max_hz={p.f_max_hz:g}")
+    backgrounds = _background_runs(session, access, p, main, channels, plan, errors)
     errors.raise_if_any()
-    return RecordingInputs(main, channels, plan)
+    return SpectrumInputs(main, channels, plan, backgrounds)
 
 
 def prepare_lines(
     session: Session, access: ProjectAccess, params: pydantic.BaseModel
 ) -> tuple[JobScope, tuple[InputRef, ...]]:
     inputs = _lines_inputs(session, access, cast(LinesParams, params))
-    return scope_of(inputs.main), (ref(inputs.main.recording),)
+    return scope_of(inputs.main), unique_refs(
+        [inputs.main.recording, *(b.recording for b in inputs.backgrounds)]
+    )
 
 
 def line_references(
@@ -1164,11 +1224,11 @@ def line_references(
 def run_lines(ctx: JobContext) -> JobOutcome:
     p = LinesParams.model_validate(ctx.params)
     with ctx.database.session() as session:
-        inputs: RecordingInputs = in_job(lambda: _lines_inputs(session, None, p))
+        inputs: SpectrumInputs = in_job(lambda: _lines_inputs(session, None, p))
     main, channels, plan = inputs.main, inputs.channels, inputs.plan
     assert plan is not None and plan.spec is not None
     rec = main.recording
-    check_inputs(ctx, [rec])
+    check_inputs(ctx, [rec, *(b.recording for b in inputs.backgrounds)])
     fs = rec.fs_hz
     units = tuple(rec.unit_of(c) for c in channels)
     ctx.progress(0.05, "reading")
@@ -1190,6 +1250,19 @@ def run_lines(ctx: JobContext) -> JobOutcome:
             f_max_hz=p.f_max_hz,
         ),
     )
+    comparison = None
+    if inputs.backgrounds:
+        comparison = background_comparison(
+            ctx,
+            inputs.backgrounds,
+            channels,
+            fs,
+            plan,
+            psd,
+            float(p.snr_threshold_db),  # type: ignore[arg-type]
+            progress_from=0.7,
+            progress_span=0.2,
+        )
     refs, used = line_references(p, main)
     if refs:
         extraction = science(
@@ -1217,6 +1290,8 @@ def run_lines(ctx: JobContext) -> JobOutcome:
             "peak_bin",
         )
     }
+    snr_rows: list[float] = []
+    assessable_rows: list[bool] = []
     per_channel = []
     for i, name in enumerate(channels):
         table = extraction.table(i)
@@ -1232,28 +1307,38 @@ def run_lines(ctx: JobContext) -> JobOutcome:
             rows["order_h"].append(np.nan if line.order_h is None else line.order_h)
             rows["reference_hz"].append(np.nan if line.reference_hz is None else line.reference_hz)
             rows["peak_bin"].append(line.peak_bin)
-            listed.append(
-                {
-                    "frequency_hz": line.frequency_hz,
-                    "rms": quantity(line.rms, units[i]),
-                    "amplitude_0p": quantity(line.amplitude_0p, units[i]),
-                    "prominence_db": line.prominence_db,
-                    "label": line.label,
-                    "order_h": line.order_h,
-                    "reference_hz": line.reference_hz,
-                }
-            )
-        strongest = sorted(listed, key=lambda d: -float(d["rms"]["value"] or 0.0))[:SUMMARY_LINES_PER_CHANNEL]
-        per_channel.append(
-            {
-                "name": name,
-                "unit": units[i],
-                "n_lines": len(listed),
-                "lines": sorted(strongest, key=lambda d: float(d["frequency_hz"])),
-                "lines_listed": min(len(listed), SUMMARY_LINES_PER_CHANNEL),
+            entry: dict[str, Any] = {
+                "frequency_hz": line.frequency_hz,
+                "rms": quantity(line.rms, units[i]),
+                "amplitude_0p": quantity(line.amplitude_0p, units[i]),
+                "prominence_db": line.prominence_db,
+                "label": line.label,
+                "order_h": line.order_h,
+                "reference_hz": line.reference_hz,
             }
-        )
-    line_arrays = (
+            if comparison is not None:
+                # the S/N of the line's peak bin, on the same grid as the PSD the line was found in
+                snr = float(comparison.snr_db[i, line.peak_bin])
+                ok = bool(comparison.assessable[i, line.peak_bin])
+                snr_rows.append(snr)
+                assessable_rows.append(ok)
+                entry["snr_db"] = snr
+                entry["assessable"] = ok
+            listed.append(entry)
+        strongest = sorted(listed, key=lambda d: -float(d["rms"]["value"] or 0.0))[:SUMMARY_LINES_PER_CHANNEL]
+        channel_entry: dict[str, Any] = {
+            "name": name,
+            "unit": units[i],
+            "n_lines": len(listed),
+            "lines": sorted(strongest, key=lambda d: float(d["frequency_hz"])),
+            "lines_listed": min(len(listed), SUMMARY_LINES_PER_CHANNEL),
+        }
+        if comparison is not None:
+            n_ok = sum(1 for d in listed if d["assessable"])
+            channel_entry["n_assessable"] = n_ok
+            channel_entry["n_not_assessable"] = len(listed) - n_ok
+        per_channel.append(channel_entry)
+    line_arrays: tuple[Array, ...] = (
         Array(
             "channel",
             np.array(rows["channel"], dtype=object).astype(str),
@@ -1319,6 +1404,23 @@ def run_lines(ctx: JobContext) -> JobOutcome:
         ),
         Array("peak_bin", np.array(rows["peak_bin"], dtype=np.int64), ("line",), "", "bin of the peak"),
     )
+    if comparison is not None:
+        line_arrays += (
+            Array(
+                "snr_db",
+                np.array(snr_rows, dtype=np.float64),
+                ("line",),
+                "dB",
+                "10·log10(PSD / background) at the line's peak bin",
+            ),
+            Array(
+                "assessable",
+                np.array(assessable_rows, dtype=np.bool_),
+                ("line",),
+                "",
+                "S/N at the line's peak bin at least the threshold",
+            ),
+        )
     psd_units = tuple(psd_unit(u) for u in units)
     tables = {
         "lines": Table("lines", line_arrays),
@@ -1348,6 +1450,7 @@ def run_lines(ctx: JobContext) -> JobOutcome:
         "floor_window_hz": extraction.floor_window_hz,
         "tolerance_hz": extraction.tolerance_hz,
         "tolerance_rel": extraction.tolerance_rel,
+        **background_resolved(inputs.backgrounds, p),
     }
     result = ResultData(
         "lines",
@@ -1365,6 +1468,8 @@ def run_lines(ctx: JobContext) -> JobOutcome:
         "references": used,
         "prominence_db": p.prominence_db,
         "channels": per_channel,
+        "backgrounds": len(inputs.backgrounds),
+        "snr_threshold_db": resolved["snr_threshold_db"],
     }
     return finish(ctx, "lines", main.equipment.id, result, resolved, summary)
 

@@ -75,14 +75,11 @@ class RecordingInput(_Params):
     )
 
 
-class SpectrumParams(RecordingInput, PreprocessingParams, SpectralParams):
-    """``spectrum``: PSD, narrowband RMS, amplitude and relative phase per channel (§6.3.1.1), optionally
-    against background runs of the same equipment (§7.3.1)."""
+class BackgroundParams(_Params):
+    """Background-noise runs of the same equipment to compare the operating spectrum with (§7.3.1): the S/N
+    per bin and whether it reaches ``snr_threshold_db`` (required when a background run is given). Shared by
+    ``spectrum`` and ``lines``; checked by :func:`dmhub.analyses.kinds.background_runs`."""
 
-    phase: bool = Field(default=True, description="also compute the relative phase spectrum")
-    reference_hz: float | None = Field(
-        default=None, ge=0, description="phase reference f_b [Hz]; default the PSD maximum per channel"
-    )
     background_run_ids: list[uuid.UUID] = Field(
         default_factory=list, max_length=16, description="background-noise runs of the same equipment"
     )
@@ -92,6 +89,16 @@ class SpectrumParams(RecordingInput, PreprocessingParams, SpectralParams):
     )
     snr_threshold_db: float | None = Field(
         default=None, ge=-100, le=200, description="S/N a bin needs to be assessable [dB]"
+    )
+
+
+class SpectrumParams(BackgroundParams, RecordingInput, PreprocessingParams, SpectralParams):
+    """``spectrum``: PSD, narrowband RMS, amplitude and relative phase per channel (§6.3.1.1), optionally
+    against background runs of the same equipment (§7.3.1)."""
+
+    phase: bool = Field(default=True, description="also compute the relative phase spectrum")
+    reference_hz: float | None = Field(
+        default=None, ge=0, description="phase reference f_b [Hz]; default the PSD maximum per channel"
     )
 
 
@@ -148,8 +155,9 @@ class SpectrogramParams(RecordingInput, PreprocessingParams, SpectralParams):
     """``spectrogram``: STFT scaled as a one-sided PSD (table 8.1-1)."""
 
 
-class LinesParams(RecordingInput, PreprocessingParams, SpectralParams):
-    """``lines``: the labelled line table per channel (§6.3.1.2(1), §10.1.2.2)."""
+class LinesParams(BackgroundParams, RecordingInput, PreprocessingParams, SpectralParams):
+    """``lines``: the labelled line table per channel (§6.3.1.2(1), §10.1.2.2), optionally with each line's
+    S/N against background runs of the same equipment and whether it is assessable (§7.3.1)."""
 
     prominence_db: float = Field(default=10.0, gt=0, le=200)
     floor_window_hz: float | None = Field(default=None, gt=0)

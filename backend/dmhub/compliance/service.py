@@ -7,8 +7,9 @@ What is judged, per envelope line and axis:
   of the estimate) — the envelope's quantity when ``measured_quantity="auto"`` — with the bins whose S/N
   against the background runs is below the analysis's threshold marked not assessable (the ``assessable``
   mask of the analysis), and the background in the same quantity for the figure;
-* a ``lines`` analysis: the line table's band-power rms (all lines assessable: a line table carries no
-  background comparison);
+* a ``lines`` analysis: the line table's band-power rms, with the lines whose S/N at their peak bin is
+  below the analysis's threshold marked not assessable (the line table's ``assessable`` column, when the
+  analysis was computed against background runs; otherwise every line is assessable);
 * a model version: its representation of the axis evaluated in the envelope's quantity (at ``speed_rpm``
   when it depends on speed) — a model has no background, every point is assessable.
 
@@ -299,11 +300,20 @@ def background_of(
     return mask, bg
 
 
-def measured_lines(result: ResultData, ch: MeasuredChannel, axis: str) -> EvaluatedLines:
+def lines_have_background(result: ResultData) -> bool:
+    """Whether the lines analysis was computed against background runs (its table has ``assessable``)."""
+    return "assessable" in [a.name for a in result.table("lines").arrays]
+
+
+def measured_lines(
+    result: ResultData, ch: MeasuredChannel, axis: str
+) -> tuple[EvaluatedLines, np.ndarray | None]:
+    """One channel's lines of a lines result, and which of them are above the background by the analysis's
+    S/N threshold (None when the analysis was computed without background runs)."""
     table = result.table("lines")
     rows = table.array("channel").data.astype(str) == ch.channel
     labels = tuple(str(v) for v in table.array("label").data[rows])
-    return EvaluatedLines(
+    lines = EvaluatedLines(
         axis=axis,
         quantity=SpectralQuantity("line_rms", ch.unit),
         freq_hz=np.asarray(table.array("frequency_hz").data, dtype=np.float64)[rows],
@@ -312,6 +322,10 @@ def measured_lines(result: ResultData, ch: MeasuredChannel, axis: str) -> Evalua
         labels=labels if any(labels) else (),
         source_kind="lines analysis",
     )
+    mask = None
+    if lines_have_background(result):
+        mask = np.asarray(table.array("assessable").data, dtype=np.bool_)[rows]
+    return lines, mask
 
 
 def _representations(version: ModelVersion) -> dict[str, Representation]:
@@ -484,7 +498,10 @@ def compute(blobs: BlobStore, r: Resolved, p: ComplianceParams) -> Computed:
             key = (axis, kind)
             if key not in cache:
                 if analysis.kind == "lines":
-                    cache[key] = (measured_lines(result, ch, axis), None, None)
+                    lines, line_mask = measured_lines(result, ch, axis)
+                    line_mask = line_mask if p.use_background else None
+                    background_used = background_used or line_mask is not None
+                    cache[key] = (lines, line_mask, None)
                 else:
                     spec = measured_spectrum(analysis, result, ch, axis, kind)
                     mask, bg = background_of(analysis, result, ch, spec) if p.use_background else (None, None)
@@ -501,7 +518,9 @@ def compute(blobs: BlobStore, r: Resolved, p: ComplianceParams) -> Computed:
                     continue
                 data, mask, bg = measured(env.axis, env)
                 if isinstance(data, EvaluatedLines):
-                    results.append(check_lines(data, env, convert=p.convert, line_name=line.name))
+                    results.append(
+                        check_lines(data, env, assessable=mask, convert=p.convert, line_name=line.name)
+                    )
                 else:
                     results.append(
                         check_spectrum(
@@ -514,8 +533,14 @@ def compute(blobs: BlobStore, r: Resolved, p: ComplianceParams) -> Computed:
                 "the spectrum analysis has no background comparison (or use_background is false): every bin is "
                 "counted as assessable"
             )
-        if analysis.kind == "lines":
-            notes.append("a line table carries no background comparison: every line is counted as assessable")
+        if analysis.kind == "lines" and not background_used:
+            if lines_have_background(result):
+                notes.append("use_background is false: every line is counted as assessable")
+            else:
+                notes.append(
+                    "a line table carries no background comparison: every line is counted as assessable "
+                    "(compute the lines analysis with background runs to mark the lines below the background)"
+                )
         if r.compare is not None:
             assert r.compare.version is not None
             reps = _representations(r.compare.version)

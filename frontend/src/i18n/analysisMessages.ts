@@ -263,6 +263,11 @@ export const analysisEn = {
   "lines.truncated": "The strongest lines are listed: {channels}; the CSV has them all.",
   "lines.stems": "Lines",
   "lines.stemsAria": "Line amplitudes per channel",
+  "lines.snr": "S/N",
+  "lines.assessable": "Assessable",
+  "lines.assessableYes": "yes",
+  "lines.assessableNo": "no (background)",
+  "lines.backgroundUsed": "S/N at each line's peak bin against {n} background run(s): a line is assessable when it is at least {db} dB.",
 
   "waterfall.open": "Waterfall…",
   "waterfall.title": "Waterfall of {campaign}",
@@ -584,6 +589,11 @@ export const analysisJa: Record<keyof typeof analysisEn, string> = {
   "lines.truncated": "強い順に一部のみ表示: {channels}。CSVにはすべて含まれます。",
   "lines.stems": "線スペクトル",
   "lines.stemsAria": "チャンネルごとの線スペクトルの振幅",
+  "lines.snr": "S/N",
+  "lines.assessable": "評価可否",
+  "lines.assessableYes": "評価可能",
+  "lines.assessableNo": "判定不能（バックグラウンド）",
+  "lines.backgroundUsed": "各線スペクトルのピークビンのS/Nをバックグラウンドノイズ {n} 件と比較し、{db} dB 以上の線を評価可能とします。",
 
   "waterfall.open": "ウォーターフォール…",
   "waterfall.title": "{campaign} のウォーターフォール",

@@ -20,12 +20,17 @@ interface Line {
   label: string | null;
   order_h: number | null;
   reference_hz: number | null;
+  /** With background runs only: S/N at the line's peak bin [dB] and whether it reaches the threshold. */
+  snr_db?: number | null;
+  assessable?: boolean;
 }
 
 interface LinesSummary {
   labelled?: boolean;
   references?: { shaft_hz?: number; speed_from?: string };
   prominence_db?: number;
+  backgrounds?: number;
+  snr_threshold_db?: number | null;
   channels?: { name: string; unit: string; n_lines: number; lines: Line[]; lines_listed: number }[];
 }
 
@@ -37,7 +42,8 @@ export function linesParamsFrom(spectrumParams: Record<string, unknown>): Record
   return out;
 }
 
-/** The labelled line table of a ``lines`` result (§6.3.1.2(1)): frequency, rms, 0-p, prominence, label. */
+/** The labelled line table of a ``lines`` result (§6.3.1.2(1)): frequency, rms, 0-p, prominence, label;
+ * with background runs also each line's S/N and whether it is assessable (§7.3.1). */
 export function LinesTable({ projectId, analysis }: { projectId: string; analysis: AnalysisRead }) {
   const { t, locale } = useI18n();
   const summary = analysis.summary as LinesSummary;
@@ -51,6 +57,7 @@ export function LinesTable({ projectId, analysis }: { projectId: string; analysi
     [channels, channel],
   );
   const truncated = channels.filter((c) => c.n_lines > c.lines_listed);
+  const withBackground = (summary.backgrounds ?? 0) > 0;
   return (
     <div data-testid="lines-panel">
       <div className="plot-controls">
@@ -64,7 +71,8 @@ export function LinesTable({ projectId, analysis }: { projectId: string; analysi
           {summary.references?.shaft_hz
             ? t("lines.references", { f: formatQuantity(summary.references.shaft_hz, "Hz", locale, { digits: 5 }), rpm: formatQuantity(summary.references.shaft_hz * 60, "rpm", locale, { digits: 5 }) })
             : t("lines.noReferences")}{" "}
-          {summary.prominence_db !== undefined && t("lines.prominenceUsed", { db: formatNumber(summary.prominence_db, locale) })}
+          {summary.prominence_db !== undefined && t("lines.prominenceUsed", { db: formatNumber(summary.prominence_db, locale) })}{" "}
+          {withBackground && t("lines.backgroundUsed", { n: summary.backgrounds ?? 0, db: formatNumber(summary.snr_threshold_db ?? null, locale) })}
         </p>
       </div>
       <div className="table-wrap">
@@ -80,18 +88,20 @@ export function LinesTable({ projectId, analysis }: { projectId: string; analysi
               <th scope="col">{t("lines.label")}</th>
               <th scope="col" className="num">{t("lines.order")} h [1]</th>
               <th scope="col" className="num">{t("lines.reference")} [Hz]</th>
+              {withBackground && <th scope="col" className="num">{t("lines.snr")} [dB]</th>}
+              {withBackground && <th scope="col">{t("lines.assessable")}</th>}
             </tr>
           </thead>
           <tbody>
             {rows.length === 0 && (
               <tr>
-                <td colSpan={8} className="muted">
+                <td colSpan={withBackground ? 10 : 8} className="muted">
                   {t("lines.none")}
                 </td>
               </tr>
             )}
             {rows.map((l, i) => (
-              <tr key={`${l.channel}-${i}`} data-label={l.label ?? ""}>
+              <tr key={`${l.channel}-${i}`} data-label={l.label ?? ""} data-assessable={withBackground ? String(l.assessable ?? false) : undefined}>
                 <th scope="row">{l.channel}</th>
                 <td className="num">{formatNumber(l.frequency_hz, locale, { digits: 6 })}</td>
                 <td className="num">{formatQuantity(l.rms.value, `${l.rms.unit} rms`, locale, { digits: 4 })}</td>
@@ -100,6 +110,10 @@ export function LinesTable({ projectId, analysis }: { projectId: string; analysi
                 <td>{l.label ? <span className="line-label">{l.label}</span> : <span className="muted">—</span>}</td>
                 <td className="num">{formatNumber(l.order_h, locale, { digits: 4 })}</td>
                 <td className="num">{formatNumber(l.reference_hz, locale, { digits: 6 })}</td>
+                {withBackground && <td className="num">{formatNumber(l.snr_db ?? null, locale, { digits: 3 })}</td>}
+                {withBackground && (
+                  <td>{l.assessable ? t("lines.assessableYes") : <span className="muted">{t("lines.assessableNo")}</span>}</td>
+                )}
               </tr>
             ))}
           </tbody>

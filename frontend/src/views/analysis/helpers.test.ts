@@ -51,10 +51,10 @@ describe("the form's helpers", () => {
     expect(snrRatio("")).toBe("—");
   });
 
-  it("take the line extraction's params from a spectrum's", () => {
+  it("take the line extraction's params from a spectrum's (its backgrounds too: each line's S/N)", () => {
     expect(
-      linesParamsFrom({ recording_id: "r", channels: ["Fx"], overlap: 0.25, background_run_ids: ["b"], snr_threshold_db: 6, phase: false, window: null }),
-    ).toEqual({ recording_id: "r", channels: ["Fx"], overlap: 0.25 });
+      linesParamsFrom({ recording_id: "r", channels: ["Fx"], overlap: 0.25, background_run_ids: ["b"], snr_threshold_db: 6, phase: false, reference_hz: 5, window: null }),
+    ).toEqual({ recording_id: "r", channels: ["Fx"], overlap: 0.25, background_run_ids: ["b"], snr_threshold_db: 6 });
   });
 });
 
