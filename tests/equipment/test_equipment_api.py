@@ -132,3 +132,59 @@ def test_read_token_cannot_write(bearer_as, demo) -> None:  # type: ignore[no-un
     r = bearer_as("supplier_a", "read").post(url(demo), json=WHEEL)
     assert r.status_code == 403
     assert bearer_as("supplier_a", "read-write").post(url(demo), json=WHEEL).status_code == 201
+
+
+@pytest.mark.parametrize(
+    ("kind", "properties", "stored_si"),
+    [
+        (
+            "iru_gyro",
+            {
+                "kind": "gyro",
+                "gyro_count": 3,
+                "spin_rate_hz": 155.0,
+                "isolator": {"natural_frequency_hz": 40.0, "damping_ratio": 0.05},
+            },
+            {"gyro_count": 3, "spin_rate_hz": 155.0},
+        ),
+        (
+            "cryocooler",
+            {"kind": "cryocooler", "drive_frequency_hz": 50.0, "drive_axis": "x", "unit": "compressor"},
+            {"drive_frequency_hz": 50.0, "drive_axis": "x", "unit": "compressor"},
+        ),
+        (
+            "paddle_drive",
+            {"kind": "drive", "step_angle_deg": 0.075, "pulse_width_ms": 15.6, "gear_ratio": 120.0},
+            {"step_angle_rad": math.radians(0.075), "pulse_width_s": 15.6e-3, "gear_ratio": 120.0},
+        ),
+        (
+            "antenna_drive",
+            {"kind": "drive", "step_angle_deg": 0.9, "pulse_width_ms": 5.0, "gear_ratio": 50.0},
+            {"step_angle_rad": math.radians(0.9), "pulse_width_s": 5e-3, "gear_ratio": 50.0},
+        ),
+    ],
+)
+def test_kind_specific_properties_are_stored_and_returned(  # type: ignore[no-untyped-def]
+    client_as, demo, app, kind, properties, stored_si
+) -> None:
+    a = client_as("supplier_a")
+    r = a.post(
+        url(demo), json={"kind": kind, "name": f"unit {kind}", "serial": "K-1", "properties": properties}
+    )
+    assert r.status_code == 201, r.text
+    body = r.json()
+    assert body["kind"] == kind
+    assert body["properties"] == properties  # in the API's units (deg, ms), as given
+    assert a.get(url(demo, f"/{body['id']}")).json() == body
+    from dmhub.equipment.models import Equipment
+
+    with app.state.db.session() as s:
+        row = s.get(Equipment, __import__("uuid").UUID(body["id"]))
+        for key, value in stored_si.items():
+            got = row.properties_si[key]
+            assert got == value if isinstance(value, str) else math.isclose(got, value, rel_tol=1e-15), key
+    # an update replaces them and reads back the same way
+    changed = {**properties, **({"gear_ratio": 160.0} if properties["kind"] == "drive" else {})}
+    p = a.patch(url(demo, f"/{body['id']}"), json={"properties": changed})
+    assert p.status_code == 200, p.text
+    assert a.get(url(demo, f"/{body['id']}")).json()["properties"] == changed

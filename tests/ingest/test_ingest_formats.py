@@ -1,4 +1,4 @@
-"""Binary formats (HDF5, TDMS, MAT v5/v7.3, NPZ, UFF written by their own libraries) load with the
+"""Binary formats (HDF5, TDMS, MAT v5/v7/v7.3, NPZ, UFF written by their own libraries) load with the
 right channels, units, rates, and round-trip bit for bit through the canonical HDF5 blob."""
 
 from __future__ import annotations
@@ -215,6 +215,27 @@ def test_mat_v5_vectors_units_struct_and_fs(tmp_path):
     data = rec.to_array()
     assert_bitwise(data[0], FX)
     np.testing.assert_array_equal(data[1], FZ * 1e-3)
+    roundtrip(rec, tmp_path)
+
+
+def test_mat_v7_compressed_loads_and_round_trips_exactly(tmp_path):
+    """MATLAB's default -v7 is the v5 container with zlib-compressed variables (scipy do_compression)."""
+    path = tmp_path / "v7.mat"
+    scipy.io.savemat(
+        path,
+        {"Fx": FX, "Fy": FY32, "Fz": FZ, "fs": 4096.0, "units": {"Fx": "N", "Fy": "N", "Fz": "N"}},
+        do_compression=True,
+    )
+    plain = tmp_path / "v5.mat"
+    scipy.io.savemat(plain, {"Fx": FX, "Fy": FY32, "Fz": FZ, "fs": 4096.0})
+    assert path.stat().st_size < plain.stat().st_size  # the variables really are compressed
+    rec = mat_reader.open(path)
+    assert rec.names == ("Fx", "Fy", "Fz") and rec.fs_hz == 4096.0
+    assert rec.metadata["mat.version"] == "5"
+    data = rec.to_array()
+    assert_bitwise(data[0], FX)
+    np.testing.assert_array_equal(data[1], FY32.astype(np.float64))
+    assert_bitwise(data[2], FZ)
     roundtrip(rec, tmp_path)
 
 

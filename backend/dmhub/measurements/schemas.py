@@ -10,7 +10,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from dmhub.equipment.schemas import RPM_TO_RAD_S
+from dmhub.equipment.schemas import RPM_TO_RAD_S, MassProperties
 
 Method = Literal[
     "dynamometer_6axis",  # Kistler table / 6-axis force plate (§7.2.1.1)
@@ -61,6 +61,12 @@ class CampaignSetup(BaseModel):
     lowpass_hz: float | None = Field(default=None, gt=0)
     mounting: str = Field(default="", max_length=100, description="e.g. SAH / SAV on the air table")
     jig: str = Field(default="", max_length=400)
+    table_mass_properties: MassProperties | None = Field(
+        default=None,
+        description="spring-suspended table (§7.2.2.1): the table's mass, centre of mass and inertia, with "
+        "the centre of mass from the interface reference point at which the accelerations are measured "
+        "(ᵀM_S of eq. 7.2.2.1-2)",
+    )
 
     @model_validator(mode="after")
     def _positions(self) -> CampaignSetup:

@@ -7,7 +7,7 @@
   paddle-drive rig; §10.3.3.3: done on the time series, before any FFT);
 * indirect methods: spring-suspended table ᴰW = (ᵀM_S + ᴰM_S)·A₂ (eqs. 7.2.2.1-1/-2) with the static
   mass matrix of eq. II.1-38, and the air-bearing table ᴰW = −ω²(ᴰM + ᴬM)X + jωC·X + K·X
-  (eqs. 7.2.2.2-3/-4);
+  (eqs. 7.2.2.2-3/-4), on a spectrum or, through rfft/irfft, on a whole time record;
 * the high-frequency jig correction W = Q·F₁, Q(ω) = S·R#(ω) (eqs. 7.2.1.1-4…-9, III.1-6).
 
 Conventions: six-component arrays are ordered (Fx, Fy, Fz, Tx, Ty, Tz) [N, N m]; time series and
@@ -560,6 +560,112 @@ def air_bearing_blocked_force(
         wrench = wrench[:1]
     return AirBearingForce(
         freq_hz=f, blocked_force=np.asarray(wrench, dtype=np.complex128), magnitude=np.abs(wrench)
+    )
+
+
+AIR_BEARING_MAX_SAMPLES = 2**22
+"""Longest record (samples per channel) :func:`air_bearing_blocked_force_series` transforms whole.
+
+At 2²² samples one axis needs about 32 MB for its samples, 32 MB for its spectrum and as much for the
+operator and the result: a few hundred MB for a 3-axis table, which a server can hold. Air-bearing tests
+cover 0.1–10 Hz at low rates (2²² samples are 11.6 h at 100 Hz, 70 min at 1 kHz); longer records are to
+be decimated or split first."""
+
+
+@dataclass(frozen=True)
+class AirBearingSeries:
+    """Blocked-force time series on the air-bearing table (eq. 7.2.2.2-3 applied through the DFT).
+
+    Attributes
+    ----------
+    force : (k, n) ᴰW(t) per axis [N for translations, N m for rotations].
+    fs_hz : sample rate [Hz].
+    method : the equation and how it was applied.
+    """
+
+    force: FloatArray
+    fs_hz: float
+    method: str
+
+
+def _is_diagonal(m: FloatArray) -> bool:
+    return bool(np.all(m == np.diag(np.diag(m))))
+
+
+def air_bearing_blocked_force_series(
+    displacement: ArrayLike,
+    fs_hz: float,
+    *,
+    source_mass: ArrayLike,
+    slider_mass: ArrayLike,
+    damping: ArrayLike = 0.0,
+    stiffness: ArrayLike = 0.0,
+    max_samples: int = AIR_BEARING_MAX_SAMPLES,
+) -> AirBearingSeries:
+    """ᴰW(t) = IDFT(H(ω)·X(ω)), H(ω) = −ω²(ᴰM + ᴬM) + jωC + K (eq. 7.2.2.2-3), from a displacement
+    time series over the whole record.
+
+    ``X = numpy.fft.rfft(x)`` at ω_k = 2π·k·fs/n, :func:`air_bearing_blocked_force` applies H per
+    frequency and ``numpy.fft.irfft`` returns to the time domain (numpy's e^{−jωt} forward transform, so
+    d/dt ↔ jω). This is spectral differentiation: exact for content periodic in the record (an integer
+    number of periods), otherwise the jump between the record's end and start leaks and −ω² amplifies it
+    — detrend or window the record's ends before if that matters. For an even n the Nyquist bin keeps
+    only the real part of H·X (the imaginary part of jωC·X there has no real time-domain counterpart).
+    The whole record is transformed at once (H·X couples every sample with every other), so its length
+    is bounded by ``max_samples`` (:data:`AIR_BEARING_MAX_SAMPLES`).
+
+    Parameters
+    ----------
+    displacement : (n,) or (k, n) displacements x(t) [m, or rad for a rotation axis], real.
+    fs_hz : sample rate [Hz].
+    source_mass, slider_mass : ᴰM, ᴬM [kg, or kg m² for a rotation axis]: scalars, per-axis values (k,)
+        or (k, k) matrices.
+    damping : C [N s/m, N m s/rad]; stiffness : K [N/m, N m/rad] (same forms); default 0 (eq. 7.2.2.2-2
+        without spring and damper).
+    max_samples : refuse longer records (ValueError).
+
+    Returns
+    -------
+    AirBearingSeries with ``force`` of shape (k, n) (k = 1 for a 1-D ``displacement``).
+    """
+    x = _as_float("displacement", displacement)
+    x2 = x[None, :] if x.ndim == 1 else x
+    if x2.ndim != 2 or x2.shape[1] < 1:
+        raise ValueError(f"displacement must be (n,) or (k, n) with n ≥ 1, got shape {x.shape}")
+    if not (np.isfinite(fs_hz) and fs_hz > 0):
+        raise ValueError(f"fs_hz={fs_hz} must be a positive sample rate")
+    k, n = x2.shape
+    if n > max_samples:
+        raise ValueError(
+            f"the record has {n} samples per channel; the whole-record transform accepts at most "
+            f"{max_samples}: decimate or split it"
+        )
+    m_total = _axis_matrix("source_mass", source_mass, k) + _axis_matrix("slider_mass", slider_mass, k)
+    c = _axis_matrix("damping", damping, k)
+    kk = _axis_matrix("stiffness", stiffness, k)
+    freq = np.fft.rfftfreq(n, d=1.0 / fs_hz)
+    out = np.empty((k, n), dtype=np.float64)
+    if _is_diagonal(m_total) and _is_diagonal(c) and _is_diagonal(kk):
+        # Uncoupled axes one at a time: the (n_freq, k, k) operator stack is never built.
+        for i in range(k):
+            spectrum = np.fft.rfft(x2[i])
+            w = air_bearing_blocked_force(
+                spectrum,
+                freq,
+                source_mass=m_total[i, i],
+                slider_mass=0.0,
+                damping=c[i, i],
+                stiffness=kk[i, i],
+            ).blocked_force[0]
+            out[i] = np.fft.irfft(w, n=n)
+    else:
+        spectra = np.fft.rfft(x2, axis=1)
+        w2 = air_bearing_blocked_force(
+            spectra, freq, source_mass=m_total, slider_mass=0.0, damping=c, stiffness=kk
+        ).blocked_force
+        out[:] = np.fft.irfft(w2, n=n, axis=1)
+    return AirBearingSeries(
+        force=out, fs_hz=float(fs_hz), method="eq. 7.2.2.2-3 over the whole record (rfft/irfft)"
     )
 
 

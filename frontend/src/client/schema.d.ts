@@ -2242,6 +2242,47 @@ export interface components {
             /** Highpass Hz */
             highpass_hz?: number | null;
         };
+        /**
+         * AirBearingAxis
+         * @description One axis of the air-bearing table (§7.2.2.2): the displacement channel measuring it and the masses,
+         *     damping and stiffness of eq. 7.2.2.2-3 along it (translation: kg, N s/m, N/m; rotation: kg m²,
+         *     N m s/rad, N m/rad).
+         */
+        AirBearingAxis: {
+            /**
+             * Axis
+             * @description x, y, z (force Fx, Fy, Fz) or rx, ry, rz (torque Mx, My, Mz)
+             * @enum {string}
+             */
+            axis: "x" | "y" | "z" | "rx" | "ry" | "rz";
+            /**
+             * Channel
+             * @description displacement channel [m] for x/y/z, angle channel [rad] for rx/ry/rz
+             */
+            channel: string;
+            /**
+             * Slider Mass
+             * @description ᴬM: slider mass [kg] (x/y/z) or its inertia about the axis [kg m²] (rx/ry/rz)
+             */
+            slider_mass: number;
+            /**
+             * Source Mass
+             * @description ᴰM [kg or kg m²]; default: from the equipment's mass properties, m for x/y/z and the diagonal of the inertia about the interface reference point for rx/ry/rz
+             */
+            source_mass?: number | null;
+            /**
+             * Damping
+             * @description C [N s/m or N m s/rad]
+             * @default 0
+             */
+            damping: number;
+            /**
+             * Stiffness
+             * @description K [N/m or N m/rad]
+             * @default 0
+             */
+            stiffness: number;
+        };
         /** AnalysisListItem */
         AnalysisListItem: {
             /**
@@ -2851,6 +2892,8 @@ export interface components {
              * @default
              */
             jig: string;
+            /** @description spring-suspended table (§7.2.2.1): the table's mass, centre of mass and inertia, with the centre of mass from the interface reference point at which the accelerations are measured (ᵀM_S of eq. 7.2.2.1-2) */
+            table_mass_properties?: components["schemas"]["MassProperties"] | null;
         };
         /** CampaignUpdate */
         CampaignUpdate: {
@@ -4317,15 +4360,15 @@ export interface components {
         };
         /**
          * InterfaceRequest
-         * @description How to combine the sensor channels of a recording into the interface's six components.
+         * @description How to combine the sensor channels of a recording into the interface's components.
          */
         InterfaceRequest: {
             /**
              * Method
-             * @description kistler: four 3-axis sensors, eq. 7.2.1.1-1; sensors: N 3-axis sensors at stated positions (F = Σf_i, T = Σ r_i × f_i); plane_shift: a dynamometer's sensor-plane output moved to the interface, eq. 7.2.1.1-3
+             * @description kistler: four 3-axis sensors, eq. 7.2.1.1-1; sensors: N 3-axis sensors at stated positions (F = Σf_i, T = Σ r_i × f_i); plane_shift: a dynamometer's sensor-plane output moved to the interface, eq. 7.2.1.1-3; spring_table: six interface accelerations, ᴰW = (ᵀM_S + ᴰM_S)·A, eq. 7.2.2.1-2; air_bearing: displacements per axis, ᴰW = −ω²(ᴰM + ᴬM)X + jωC·X + K·X, eq. 7.2.2.2-3 (whole record, at most 4194304 samples per channel; only the requested axes are output)
              * @enum {string}
              */
-            method: "kistler" | "sensors" | "plane_shift";
+            method: "kistler" | "sensors" | "plane_shift" | "spring_table" | "air_bearing";
             /**
              * Sensor Channels
              * @description per sensor the channel names of its x, y, z forces (kistler, sensors)
@@ -4350,9 +4393,23 @@ export interface components {
             reference_m?: number[];
             /**
              * Sensitivities
-             * @description volts → newtons for sensor channels recorded as voltages
+             * @description volts → newtons for sensor channels recorded as voltages (kistler, sensors); a voltage channel not listed takes the campaign set-up's sensitivity of its sensor and axis
              */
             sensitivities?: components["schemas"]["ChannelSensitivity"][];
+            /**
+             * Acceleration Channels
+             * @description spring_table: channels A_x, A_y, A_z [m/s²], α_x, α_y, α_z [rad/s²] of the table interface (quantity acceleration)
+             */
+            acceleration_channels?: string[] | null;
+            /** @description spring_table: the table's mass, centre of mass and inertia about the interface reference point's axes (ᵀM_S); default: the campaign set-up's table_mass_properties */
+            table_mass_properties?: components["schemas"]["MassProperties"] | null;
+            /** @description spring_table, air_bearing: the device's mass properties (ᴰM_S); default: the equipment's mass_properties */
+            source_mass_properties?: components["schemas"]["MassProperties"] | null;
+            /**
+             * Air Bearing Axes
+             * @description air_bearing: the measured axes (1-D table: one; 2-D table: e.g. x, y, rz)
+             */
+            air_bearing_axes?: components["schemas"]["AirBearingAxis"][] | null;
         };
         /** Isolator */
         Isolator: {
