@@ -46,7 +46,7 @@ def test_constructed_spectra() -> None:
     np.testing.assert_array_equal(
         r.clipped, [[False, False, False, False, False, True], [False, False, False, False, False, True]]
     )
-    assert (r.n_background, r.threshold_db, r.unit) == (2, 6.0, "N")
+    assert (r.n_background, r.threshold_db, r.unit, r.subtract) == (2, 6.0, "N", True)
 
 
 def test_threshold_is_inclusive_and_zero_background_is_assessable() -> None:
@@ -56,7 +56,7 @@ def test_threshold_is_inclusive_and_zero_background_is_assessable() -> None:
     assert r.snr_db[0] == pytest.approx(10.0, abs=1e-14)
     assert list(r.assessable) == [True, True, False]
     assert r.snr_db[1] == math.inf
-    assert r.subtracted_psd is None and r.clipped is None
+    assert r.subtracted_psd is None and r.clipped is None and not r.subtract
     assert compare_with_background(operating, background, threshold_db=0.0).assessable[2]
 
 

@@ -308,6 +308,104 @@ def test_nearest_reference_wins_and_tolerance_is_respected() -> None:
     assert label_lines(ex, refs).tolerance_hz == 0.5
 
 
+# ------------------------------------------------- drive, pulse-rate and difference-tone labelling
+
+
+def _lines_record(
+    components: dict[str, tuple[float, float]], fs: float, seconds: float, seed: int
+) -> np.ndarray:
+    """Sines ``a·sin(2πft + φ)`` of ``components`` (label → (f, a)) on a 1e-3 white floor."""
+    rng = np.random.default_rng(seed)
+    t = np.arange(int(seconds * fs)) / fs
+    x = np.zeros_like(t)
+    for f, a in components.values():
+        x += a * np.sin(2 * np.pi * f * t + rng.uniform(0, 2 * np.pi))
+    return x + 1e-3 * rng.standard_normal(t.size)
+
+
+def _assert_labelled(lines, components: dict[str, tuple[float, float]], df: float) -> None:  # type: ignore[no-untyped-def]
+    table = lines.table()
+    # exactly the injected lines, each with its own label (nothing spurious, nothing left unlabelled)
+    assert sorted(line.label or "?" for line in table.lines) == sorted(components)
+    for label, (f, a) in components.items():
+        line = table.by_label(label)
+        assert line is not None, label
+        assert line.reference_hz == pytest.approx(f, rel=1e-12), label
+        assert abs(line.frequency_hz - f) < 0.01 * df, label
+        assert line.amplitude_0p == pytest.approx(a, rel=0.01), label
+
+
+def test_cryocooler_drive_harmonics_are_labelled_hfd() -> None:
+    """A cryocooler driven at fd = 50 Hz (§10.3): lines at 50, 100, 150 Hz are 1fd, 2fd, 3fd."""
+    fd, fs = 50.0, 2000.0
+    components = {"1fd": (fd, 0.2), "2fd": (2 * fd, 0.05), "3fd": (3 * fd, 0.02)}
+    p = psd_welch(
+        _lines_record(components, fs, 30.0, 3), fs, segment_samples=4096, window="hanning", unit="N"
+    )
+    references = harmonic_series(fd, 10, name="fd")
+    lines = label_lines(extract_lines(p, prominence_db=20.0), references, tolerance_rel=0.005)
+    _assert_labelled(lines, components, p.df_hz)
+    table = lines.table()
+    assert [line.order_h for line in table.lines] == [1.0, 2.0, 3.0]
+    assert [line.label for line in table.lines] == ["1fd", "2fd", "3fd"]  # by increasing frequency
+    # 3fd = 2fd + 1fd as a sum tone too, but a line matching a reference itself keeps that label
+    assert table.by_label("2fd+1fd") is None
+
+
+def test_stepper_pulse_rate_harmonics_are_labelled_hfp() -> None:
+    """A paddle drive stepping at a pulse rate fp = 83.3 Hz (§10.4), not on a bin (Δf = 0.488 Hz):
+    lines at fp, 2fp, 3fp are 1fp, 2fp, 3fp — also with a cryocooler's drive harmonics in the same
+    reference set, against which they must not be matched: 3fp = 249.9 Hz lies 0.1 Hz from 5fd = 250 Hz,
+    inside the 0.5 % tolerance of both, and the nearer reference wins."""
+    fp, fd, fs = 83.3, 50.0, 2000.0
+    components = {"1fp": (fp, 0.1), "2fp": (2 * fp, 0.04), "3fp": (3 * fp, 0.015), "1fd": (fd, 0.05)}
+    p = psd_welch(_lines_record(components, fs, 30.0, 5), fs, segment_samples=4096, window="flattop")
+    references = harmonic_series(fp, 5, name="fp") + harmonic_series(fd, 5, name="fd")
+    lines = label_lines(extract_lines(p, prominence_db=20.0), references, tolerance_rel=0.005)
+    _assert_labelled(lines, components, p.df_hz)
+    table = lines.table()
+    assert table.by_label("3fp").order_h == 3.0  # type: ignore[union-attr]
+    assert table.by_label("1fd").order_h == 1.0  # type: ignore[union-attr]
+
+
+def test_difference_tones_are_labelled() -> None:
+    """Difference tones of components that were found (§10.1.2.2): on wheel data, 2N - FTF (the cage
+    modulating the second harmonic) at 100 - 20.58 = 79.42 Hz; on a stepper-plus-cryocooler record the
+    intermodulation 1fp - 1fd = 33.3 Hz, below both of its parents."""
+    b = _bearing(SHAFT_HZ)
+    wheel = {
+        "1N": (SHAFT_HZ, 0.1),
+        "2N": (2 * SHAFT_HZ, 0.03),
+        "FTF": (b.cage_hz, 0.01),
+        "BPFO": (b.outer_race_hz, 0.02),
+        "2N-FTF": (2 * SHAFT_HZ - b.cage_hz, 0.004),
+    }
+    p = psd_welch(_lines_record(wheel, FS, 40.0, 11), FS, segment_samples=8192)
+    references = harmonic_series(SHAFT_HZ, 8) + bearing_references(b)
+    lines = label_lines(extract_lines(p), references, tolerance_rel=0.005)
+    _assert_labelled(lines, wheel, p.df_hz)
+    tone = lines.table().by_label("2N-FTF")
+    assert tone is not None
+    assert tone.order_h == pytest.approx(2 - b.cage_hz / SHAFT_HZ, rel=1e-12)
+    assert any(r.label == "2N-FTF" and r.kind == "difference" for r in lines.references or ())
+    # without the second pass the tone stays unlabelled
+    plain = label_lines(extract_lines(p), references, tolerance_rel=0.005, sum_difference=False)
+    assert plain.table().by_label("2N-FTF") is None
+    assert sum(line.label is None for line in plain.table().lines) == 1
+
+    fp, fd, fs = 83.3, 50.0, 2000.0
+    mixed = {"1fp": (fp, 0.1), "1fd": (fd, 0.08), "1fp-1fd": (fp - fd, 0.01)}
+    p2 = psd_welch(_lines_record(mixed, fs, 30.0, 13), fs, segment_samples=4096)
+    refs2 = harmonic_series(fp, 3, name="fp") + harmonic_series(fd, 3, name="fd")
+    lines2 = label_lines(extract_lines(p2, prominence_db=20.0), refs2, tolerance_hz=0.1)
+    _assert_labelled(lines2, mixed, p2.df_hz)
+    # fp and fd are different base frequencies: the tone has no order (1 - 1 = 0 would be nonsense)
+    assert lines2.table().by_label("1fp-1fd").order_h is None  # type: ignore[union-attr]
+    combos = {r.label: r for r in sum_difference_references(refs2[:2] + refs2[3:4])}
+    assert combos["2fp-1fp"].order_h == 1.0 and combos["1fp+1fd"].order_h is None
+    assert combos["1fp+1fd"].frequency_hz == pytest.approx(fp + fd)
+
+
 # ----------------------------------------------------------------------------------------- bad inputs
 
 

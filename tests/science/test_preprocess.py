@@ -31,6 +31,7 @@ def test_remove_mean() -> None:
     np.testing.assert_allclose(result.x.mean(axis=-1), 0.0, atol=1e-14)
     np.testing.assert_allclose(result.mean, x.mean(axis=-1), rtol=1e-15)
     np.testing.assert_allclose(result.x + result.mean[..., None], x, rtol=0, atol=1e-14)
+    assert result.unit == "" and remove_mean(x, unit="N").unit == "N"
 
 
 def test_linear_detrend_equals_scipy() -> None:
@@ -39,7 +40,8 @@ def test_linear_detrend_equals_scipy() -> None:
     x = rng.standard_normal((3, n)) + 0.01 * np.arange(n) - 4.0
     result = detrend(x, 100.0, order=1)
     np.testing.assert_allclose(result.x, sp_signal.detrend(x, type="linear", axis=-1), atol=1e-12)
-    assert result.order == 1 and result.fs_hz == 100.0
+    assert result.order == 1 and result.fs_hz == 100.0 and result.unit == ""
+    assert detrend(x, 100.0, unit="N m").unit == "N m"
 
 
 def test_polynomial_trend_is_removed_exactly_and_coefficients_rebuild_it() -> None:
@@ -68,7 +70,8 @@ def test_difference_prewhitening() -> None:
     x = rng.standard_normal((2, 100))
     result = prewhiten_difference(x, 10.0, coefficient=0.9)
     np.testing.assert_allclose(result.x, x[:, 1:] - 0.9 * x[:, :-1], rtol=1e-15)
-    assert result.dropped_samples == 1
+    assert result.dropped_samples == 1 and result.unit == ""
+    assert prewhiten_difference(x, 10.0, coefficient=0.9, unit="N").unit == "N"
     f = np.linspace(0, 5, 11)
     expected = 1 - 2 * 0.9 * np.cos(2 * np.pi * f / 10.0) + 0.81
     np.testing.assert_allclose(result.filter.power_response(f), expected, rtol=1e-13)
@@ -100,11 +103,12 @@ def test_ar_fit_recovers_a_known_process(method: str) -> None:
     whitened = prewhiten_ar(x, 1.0, order=2, method=method)  # type: ignore[arg-type]
     assert whitened.x.shape == (2, 2**15 - 2)
     assert whitened.filter.method == f"ar-{method}"
+    assert prewhiten_ar(x, 1.0, order=2, method=method, unit="N").unit == "N"  # type: ignore[arg-type]
     np.testing.assert_allclose(whitened.filter.b[:, 0], 1.0)
     # the whitened process is white: low and high band powers per Hz agree
     psd = psd_welch(whitened.x, 1.0, segment_samples=512)
-    low = band_power(psd, 0.02, 0.12)
-    high = band_power(psd, 0.38, 0.48)
+    low = band_power(psd, 0.02, 0.12).value
+    high = band_power(psd, 0.38, 0.48).value
     np.testing.assert_allclose(low / high, 1.0, atol=0.1)
 
 
@@ -151,6 +155,8 @@ def test_lowpass_250_hz_of_the_paddle_case() -> None:
     # zero phase, unit gain in the passband, the 600 Hz line attenuated by |H|² < 1e-5
     np.testing.assert_allclose(result.x[middle], passband[middle], atol=2e-4)
     assert result.kind == "lowpass" and result.cutoff_hz == (250.0,) and result.zero_phase
+    assert (result.order, result.fs_hz, result.unit) == (8, fs, "")
+    assert lowpass(passband, fs, cutoff_hz=250.0, unit="N").unit == "N"
 
 
 def test_bandpass_and_highpass() -> None:
@@ -162,7 +168,9 @@ def test_bandpass_and_highpass() -> None:
     middle = slice(1000, -1000)
     np.testing.assert_allclose(band.x[middle], np.sin(2 * np.pi * 60.0 * t)[middle], atol=5e-3)
     assert band.cutoff_hz == (30.0, 120.0)
-    high = highpass(x, fs, cutoff_hz=150.0, order=6)
+    assert bandpass(x, fs, low_hz=30.0, high_hz=120.0, unit="m/s^2").unit == "m/s^2"
+    high = highpass(x, fs, cutoff_hz=150.0, order=6, unit="N")
+    assert (high.kind, high.order, high.unit) == ("highpass", 6, "N")
     np.testing.assert_allclose(high.x[middle], np.sin(2 * np.pi * 300.0 * t)[middle], atol=5e-3)
 
 
@@ -173,6 +181,8 @@ def test_decimation() -> None:
     result = decimate(x, fs, factor=4)
     np.testing.assert_allclose(result.x, sp_signal.decimate(x, 4, ftype="iir", zero_phase=True), rtol=1e-12)
     assert result.fs_hz == 250.0 and result.stages == (4,) and result.x.shape == (2, 2500)
+    assert (result.fs_in_hz, result.factor, result.ftype, result.unit) == (fs, 4, "iir", "")
+    assert decimate(x, fs, factor=4, unit="N").unit == "N"
     middle = slice(200, -200)
     # in the passband the shape is kept within the Chebyshev-I ripple (0.05 dB per pass, 2 passes)
     ripple = 10 ** (2 * 0.05 / 20) - 1

@@ -209,10 +209,34 @@ def welch_cases(draw: st.DrawFn) -> dict[str, object]:
         "fs": draw(st.floats(min_value=0.5, max_value=1e5, allow_nan=False)),
         "window": draw(st.sampled_from(WINDOW_NAMES)),
         "periodic": draw(st.booleans()),
-        "average": draw(st.sampled_from(["mean", "median"])),
+        "average": draw(st.sampled_from(["mean", "median", "max-hold"])),
+        # segment length given in samples, or in seconds as the manual's t_ave (n = fix(t_ave·fs));
+        # a fraction of a sample beyond n/fs is truncated away
+        "segment_by": draw(st.sampled_from(["samples", "seconds"])),
+        "extra_fraction": draw(st.sampled_from([0.0, 0.0, 0.25, 0.5, 0.99])),
         "channels": channels,
         "seed": draw(st.integers(min_value=0, max_value=2**32 - 1)),
     }
+
+
+def scipy_reference(x, fs, n, noverlap, nfft, window, periodic, average):  # type: ignore[no-untyped-def]
+    """``scipy.signal.welch`` for mean / median; for max-hold the per-bin maximum of the segment
+    periodograms of ``scipy.signal.spectrogram`` (same window, grid and density scaling)."""
+    if average != "max-hold":
+        return scipy_welch(x, fs, n, noverlap, nfft, window, periodic, average)
+    freq, _, every = sp_signal.spectrogram(
+        x,
+        fs,
+        window=get_window(window, n, periodic=periodic),
+        nperseg=n,
+        noverlap=noverlap,
+        nfft=nfft,
+        detrend=False,
+        scaling="density",
+        mode="psd",
+        axis=-1,
+    )
+    return freq, every.max(axis=-1)
 
 
 @settings(max_examples=50, deadline=None)
@@ -220,30 +244,39 @@ def welch_cases(draw: st.DrawFn) -> dict[str, object]:
 def test_psd_equals_scipy_welch(case: dict) -> None:
     rng = np.random.default_rng(case["seed"])
     x = rng.standard_normal((*case["channels"], case["n_sig"])) + 0.5
-    n, noverlap = case["n"], case["noverlap"]
+    n, noverlap, fs = case["n"], case["noverlap"], case["fs"]
     overlap = noverlap / n  # maps back to exactly `noverlap` samples
+    by_samples = case["segment_by"] == "samples"
     result = psd_welch(
         x,
-        case["fs"],
-        segment_samples=n,
+        fs,
+        segment_samples=n if by_samples else None,
+        segment_s=None if by_samples else (n + case["extra_fraction"]) / fs,
         overlap=overlap,
         nfft=case["nfft"],
         window=case["window"],
         periodic=case["periodic"],
         average=case["average"],
     )
-    freq, reference = scipy_welch(
-        x, case["fs"], n, noverlap, case["nfft"], case["window"], case["periodic"], case["average"]
+    freq, reference = scipy_reference(
+        x, fs, n, noverlap, case["nfft"], case["window"], case["periodic"], case["average"]
     )
+    assert result.segment_samples == n
     assert result.overlap_samples == noverlap
     assert result.n_segments == (case["n_sig"] - noverlap) // (n - noverlap)
     assert result.psd.shape == reference.shape
     np.testing.assert_allclose(result.freq_hz, freq, rtol=1e-15, atol=0)
-    # rtol 1e-12 per bin; FFT rounding is relative to the largest coefficient, so bins more than ~7
-    # decades below the peak (they occur: a single periodogram value is exponentially distributed) get
-    # an absolute floor of 1e-15 of the peak
-    np.testing.assert_allclose(result.psd, reference, rtol=1e-12, atol=1e-15 * reference.max())
-    assert result.df_hz == pytest.approx(case["fs"] / case["nfft"], rel=1e-15)
+    # rtol 1e-12 per bin, plus an absolute floor of 1e-16 of the channel's largest bin for the bins
+    # that are rounding-limited: the FFT's error is relative to its largest coefficient (here the DC
+    # bin, which holds the +0.5 mean), |ΔX_k| ~ ε|X|_max, so a bin far below the peak has
+    # ΔP_k/P_k ~ 2ε·sqrt(P_max/P_k), above 1e-12 once P_k < ~1e-7·P_max (a single periodogram value
+    # is exponentially distributed, so such bins occur). Measured over 3000 random cases of this
+    # strategy (mean, median, max-hold): one bin exceeded rtol 1e-12 — rel 2.6e-12, the Nyquist bin of
+    # a rectangular n = 1030 median at 8.7e-8 of the peak, absolute error 2.3e-19 of the peak.
+    floor = 1e-16 * reference.max(axis=-1, keepdims=True)
+    excess = np.abs(result.psd - reference) - (1e-12 * np.abs(reference) + floor)
+    assert np.all(excess <= 0), float(np.max(excess))
+    assert result.df_hz == pytest.approx(fs / case["nfft"], rel=1e-15)
 
 
 def test_non_integer_overlap_is_floored() -> None:
@@ -321,7 +354,7 @@ def test_parseval_rectangular_whole_record(nfft_factor: int) -> None:
     variance = float(np.mean(x**2))
     result = psd_welch(x, 123.0, window="rectangular", nfft=4321 * nfft_factor)
     assert float(np.sum(result.psd) * result.df_hz) == pytest.approx(variance, rel=1e-10)
-    assert band_power(result, 0.0, 123.0 / 2) == pytest.approx(variance, rel=1e-10)
+    assert band_power(result, 0.0, 123.0 / 2).value == pytest.approx(variance, rel=1e-10)
     assert cumulative_rms(result).rms[-1] == pytest.approx(math.sqrt(variance), rel=1e-10)
 
 
@@ -344,9 +377,9 @@ def test_sine_band_power_is_half_amplitude_squared(freq: float) -> None:
     x = _sine(amplitude, freq, fs, 20 * n)
     result = psd_welch(x, fs, segment_samples=n, overlap=0.5, window="hanning")
     df = result.df_hz
-    power = band_power(result, freq - 6 * df, freq + 6 * df)
+    power = band_power(result, freq - 6 * df, freq + 6 * df).value
     assert power == pytest.approx(amplitude**2 / 2, rel=5e-3)
-    assert band_rms(result, freq - 6 * df, freq + 6 * df) == pytest.approx(
+    assert band_rms(result, freq - 6 * df, freq + 6 * df).value == pytest.approx(
         amplitude / math.sqrt(2), rel=2.5e-3
     )
 
@@ -360,17 +393,53 @@ def test_narrowband_rms_under_reads_a_line_by_sqrt_enbw() -> None:
     assert peak == pytest.approx(amplitude / math.sqrt(2) / math.sqrt(enbw), rel=1e-6)
 
 
-@pytest.mark.parametrize("offset", np.linspace(0.0, 1.0, 11))
-def test_flattop_amplitude_reads_the_sine_amplitude(offset: float) -> None:
+def _flattop_scallop(offset_bins: float, n: int, periodic: bool) -> float:
+    """The window's own amplitude response ``|W(ν)| / W(0) - 1`` at ``ν = offset_bins`` bins (DTFT)."""
+    w = get_window("flattop", n, periodic=periodic)
+    return float(abs(np.exp(-2j * np.pi * offset_bins * np.arange(n) / n) @ w) / w.sum() - 1)
+
+
+#: 41 offsets from a bin centre to the half-bin point: by symmetry every position of a sine
+#: relative to the bin grid (for Nfft = 2n they span a whole bin of the padded grid).
+FLATTOP_OFFSETS = np.linspace(0.0, 0.5, 41)
+
+
+@pytest.mark.parametrize("periodic", [False, True])
+@pytest.mark.parametrize("base_bin", [12, 300, 777])
+def test_flattop_amplitude_reads_the_sine_amplitude(base_bin: int, periodic: bool) -> None:
+    """Flattop (MATLAB coefficients, coherent gain Σw) amplitude of a sine at every offset 0 … 0.5 bin.
+
+    The error of the peak bin is the window's own scalloping ``|W(δ)|/W(0) - 1`` at the distance ``δ``
+    of the nearest bin (the neighbour at ``1 - δ`` reads lower: -3.4 % at δ = 0); it runs from +0.0269 %
+    (at δ = 0.274 bin) down to -0.1125 % at δ = 0.5 (-0.00978 dB; the large-n and periodic value,
+    -0.11251 %; the symmetric window's N - 1 denominator widens the main lobe slightly and gives
+    -0.1120 % at n = 2048, -0.1087 % at n = 256). So:
+
+    * ``Nfft = 2n`` (the recommended setting for line amplitudes): no sine is more than 0.25 bin of
+      ``fs/n`` from a bin, and the error stays in [0, +0.027 %] — within the issue's 0.1 % everywhere;
+    * ``Nfft = n``: 0.1 % is impossible for these coefficients beyond δ = 0.4918 bin; the true worst
+      case, -0.1125 % at δ = 0.5, is asserted as the bound and equals the window's DTFT there.
+    """
     amplitude, fs, n = 1.75, 2048.0, 2048
-    freq = (300 + offset) * fs / n
-    x = _sine(amplitude, freq, fs, 8 * n, phase=1.1)
-    padded = amplitude_spectrum(x, fs, segment_samples=n, nfft=2 * n, window="flattop")
-    assert padded.amplitude.max() == pytest.approx(amplitude, rel=1e-3)
-    # without zero padding the MATLAB flattop's scalloping ripple (±0.0097 dB) allows 0.12 %
-    plain = amplitude_spectrum(x, fs, segment_samples=n, window="flattop")
-    assert plain.amplitude.max() == pytest.approx(amplitude, rel=1.2e-3)
+    freq = (base_bin + FLATTOP_OFFSETS) * fs / n
+    t = np.arange(8 * n) / fs
+    x = amplitude * np.sin(2 * np.pi * freq[:, np.newaxis] * t + 1.1)  # one channel per offset
+    padded = amplitude_spectrum(x, fs, segment_samples=n, nfft=2 * n, window="flattop", periodic=periodic)
+    error = padded.amplitude.max(axis=-1) / amplitude - 1
+    assert np.all(np.abs(error) <= 1e-3)
+    assert error.max() <= 2.71e-4 and error.min() >= -1e-5
+    plain = amplitude_spectrum(x, fs, segment_samples=n, window="flattop", periodic=periodic)
     assert plain.correction == "coherent-gain"
+    error = plain.amplitude.max(axis=-1) / amplitude - 1
+    scallop = np.array([_flattop_scallop(d, n, periodic) for d in FLATTOP_OFFSETS])
+    # the measured error is the window's scalloping, plus leakage from the negative frequency (1.2e-6
+    # at bin 12, < 1e-7 at bin 300)
+    np.testing.assert_allclose(error, scallop, rtol=0, atol=2e-6)
+    worst = -1.1251e-3 if periodic else -1.1203e-3
+    assert error.min() == pytest.approx(worst, abs=1.5e-6)
+    assert FLATTOP_OFFSETS[np.argmin(error)] == 0.5
+    assert np.all(error >= -1.126e-3) and np.all(error <= 2.71e-4)
+    assert np.all(np.abs(error[FLATTOP_OFFSETS <= 0.49]) <= 1e-3)
 
 
 def test_amplitude_of_dc_is_the_mean() -> None:
@@ -453,13 +522,23 @@ def test_band_power_bins_by_hand() -> None:
     psd = _handmade_psd([1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 256.0], df=0.5)  # f = 0 … 4 Hz
     # cells: bin k covers [0.5k - 0.25, 0.5k + 0.25]; DC [0, 0.25], Nyquist [3.75, 4]
     # [0.6, 1.75]: bin 1 (0.25..0.75) 0.3 of it, bins 2, 3 full, bin 4 (1.75..2.25) none
-    assert band_power(psd, 0.6, 1.75) == pytest.approx(0.5 * (0.3 * 2 + 4 + 8), rel=1e-14)
-    assert band_power(psd, 0.6, 1.75, edges="whole") == pytest.approx(0.5 * (4 + 8), rel=1e-14)
-    assert band_power(psd, 0.5, 2.0, edges="whole") == pytest.approx(0.5 * (2 + 4 + 8 + 16), rel=1e-14)
+    assert band_power(psd, 0.6, 1.75).value == pytest.approx(0.5 * (0.3 * 2 + 4 + 8), rel=1e-14)
+    assert band_power(psd, 0.6, 1.75, edges="whole").value == pytest.approx(0.5 * (4 + 8), rel=1e-14)
+    assert band_power(psd, 0.5, 2.0, edges="whole").value == pytest.approx(0.5 * (2 + 4 + 8 + 16), rel=1e-14)
     # the DC and Nyquist bins carry their full PSD·Δf over a half-width cell
-    assert band_power(psd, 0.0, 0.125) == pytest.approx(0.5 * 1.0 * 0.5, rel=1e-14)
-    assert band_power(psd, 0.0, 4.0) == pytest.approx(0.5 * sum(psd.psd), rel=1e-14)
-    assert band_rms(psd, 0.0, 4.0) == pytest.approx(math.sqrt(0.5 * sum(psd.psd)), rel=1e-14)
+    assert band_power(psd, 0.0, 0.125).value == pytest.approx(0.5 * 1.0 * 0.5, rel=1e-14)
+    assert band_power(psd, 0.0, 4.0).value == pytest.approx(0.5 * sum(psd.psd), rel=1e-14)
+    assert band_rms(psd, 0.0, 4.0).value == pytest.approx(math.sqrt(0.5 * sum(psd.psd)), rel=1e-14)
+    # the result records the band, the bins and weights used, Δf and the unit
+    band = band_power(psd, 0.6, 1.75)
+    assert (band.quantity, band.unit, band.value_unit, band.edges) == ("power", "N", "N^2", "fractional")
+    assert (band.f1_hz, band.f2_hz, band.df_hz) == (0.6, 1.75, 0.5)
+    np.testing.assert_array_equal(band.bins, [1, 2, 3])
+    np.testing.assert_allclose(band.weights, [0.3, 1.0, 1.0], rtol=1e-14)
+    assert band.value == pytest.approx(band.df_hz * float(band.weights @ psd.psd[band.bins]), rel=1e-15)
+    whole = band_rms(psd, 0.6, 1.75, edges="whole")
+    assert (whole.quantity, whole.value_unit, whole.edges) == ("rms", "N rms", "whole")
+    np.testing.assert_array_equal(whole.bins, [2, 3])
 
 
 def test_band_power_is_additive_and_continuous() -> None:
@@ -467,19 +546,19 @@ def test_band_power_is_additive_and_continuous() -> None:
     result = psd_welch(rng.standard_normal((2, 4096)), 100.0, segment_samples=256)
     edges = np.sort(rng.uniform(0, 50, 9))
     edges = np.concatenate([[0.0], edges, [50.0]])
-    parts = sum(band_power(result, a, b) for a, b in itertools.pairwise(edges))
+    parts = sum(band_power(result, a, b).value for a, b in itertools.pairwise(edges))
     np.testing.assert_allclose(parts, result.psd.sum(axis=-1) * result.df_hz, rtol=1e-12)
-    a = band_power(result, 10.0, 20.0)
-    b = band_power(result, 10.0 + 1e-9, 20.0)
+    a = band_power(result, 10.0, 20.0).value
+    b = band_power(result, 10.0 + 1e-9, 20.0).value
     np.testing.assert_allclose(a, b, rtol=1e-7)
-    assert isinstance(band_power(psd_welch(np.ones(16) + np.arange(16), 1.0), 0.1, 0.4), float)
+    assert isinstance(band_power(psd_welch(np.ones(16) + np.arange(16), 1.0), 0.1, 0.4).value, float)
 
 
 def test_cumulative_rms_by_hand() -> None:
     psd = _handmade_psd([1.0, 3.0, 5.0, 7.0, 9.0], df=2.0)
     result = cumulative_rms(psd)
     np.testing.assert_allclose(result.rms, np.sqrt(2.0 * np.array([1, 4, 9, 16, 25])), rtol=1e-15)
-    assert result.rms[2] == pytest.approx(math.sqrt(band_power(psd, 0.0, 5.0)), rel=1e-14)
+    assert result.rms[2] == pytest.approx(math.sqrt(band_power(psd, 0.0, 5.0).value), rel=1e-14)
 
 
 def test_third_octave_centres_follow_iec_61260() -> None:
@@ -511,6 +590,8 @@ def test_octave_band_power_of_white_noise_grows_with_bandwidth() -> None:
     fs = 4096.0
     result = psd_welch(rng.standard_normal(2**17), fs, segment_samples=4096, overlap=0.5)
     bands = octave_band_power(result, fraction=3)
+    assert (bands.f_min_hz, bands.f_max_hz, bands.df_hz) == (result.df_hz, fs / 2, result.df_hz)
+    assert (bands.fraction, bands.base, bands.edges) == (3, 10, "fractional")
     level = 2.0 / fs
     width = bands.upper_hz - bands.lower_hz
     expected = level * width
@@ -524,7 +605,7 @@ def test_octave_band_power_of_white_noise_grows_with_bandwidth() -> None:
     bound = 5 * relative_sd * np.sqrt(2 / n_bins[wide])
     assert np.all(np.abs(bands.power[wide] / expected[wide] - 1) < bound)
     assert bands.power.sum() == pytest.approx(
-        band_power(result, bands.lower_hz[0], bands.upper_hz[-1]), rel=1e-12
+        band_power(result, bands.lower_hz[0], bands.upper_hz[-1]).value, rel=1e-12
     )
     np.testing.assert_allclose(bands.rms, np.sqrt(bands.power))
     assert bands.lower_hz[0] >= result.df_hz and bands.upper_hz[-1] <= fs / 2

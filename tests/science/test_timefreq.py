@@ -177,6 +177,10 @@ def test_resample_to_angle_samples_the_angle_uniformly() -> None:
     # the shaft really is at those angles at those times
     assert np.allclose(np.interp(r.time_s, t, theta), r.angle_rad, atol=1e-6)
     np.testing.assert_allclose(r.x[1], np.sin(r.angle_rad), atol=1e-4)
+    assert (r.unit, r.fs_hz, r.pulses_per_rev, r.speed_source) == ("", FS, None, "speed channel")
+    pulses = np.interp(np.arange(0, theta[-1], 2 * np.pi / 8), theta, t)
+    tach = resample_to_angle(x, FS, pulse_times_s=pulses, pulses_per_rev=8, samples_per_rev=32, unit="N")
+    assert (tach.unit, tach.fs_hz, tach.pulses_per_rev, tach.speed_source) == ("N", FS, 8, "tach pulses")
 
 
 def test_speed_binned_waterfall_of_a_run_up() -> None:

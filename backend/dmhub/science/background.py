@@ -70,7 +70,9 @@ class BackgroundComparison:
     n_background : int
         Number of background runs.
     unit : str
-        Unit of the quantity (PSD in unit²/Hz).
+        Unit of the quantity (PSD in unit²/Hz), from the operating spectrum.
+    subtract : bool
+        Whether the power subtraction was asked for (``subtracted_psd`` and ``clipped`` are set).
     """
 
     freq_hz: FloatArray
@@ -85,6 +87,7 @@ class BackgroundComparison:
     clipped: NDArray[np.bool_] | None
     n_background: int
     unit: str
+    subtract: bool = False
 
 
 def _checked_psd(name: str, spectrum: SpectrumLike) -> tuple[FloatArray, FloatArray]:
@@ -186,4 +189,5 @@ def compare_with_background(
         clipped=clipped,
         n_background=len(bg_psds),
         unit=operating.unit,
+        subtract=bool(subtract),
     )

@@ -305,13 +305,29 @@ def bearing_references(
     return tuple(refs)
 
 
+def _base_hz(ref: ReferenceFrequency) -> float | None:
+    """Base frequency ``f / h`` of a reference's family, ``None`` without a (non-zero) order."""
+    if ref.order_h is None or ref.order_h == 0:
+        return None
+    return ref.frequency_hz / ref.order_h
+
+
+def _same_base(a: ReferenceFrequency, b: ReferenceFrequency) -> bool:
+    base_a, base_b = _base_hz(a), _base_hz(b)
+    return base_a is not None and base_b is not None and math.isclose(base_a, base_b, rel_tol=1e-9)
+
+
 def sum_difference_references(
     references: Sequence[ReferenceFrequency],
 ) -> tuple[ReferenceFrequency, ...]:
     """Sum and difference tones ``f_a + f_b`` and ``|f_a - f_b|`` of every pair of ``references``.
 
-    Labels are ``"a+b"`` and ``"a-b"`` with ``a`` the higher frequency of the two; the order is
-    the sum / difference of the orders when both have one. Zero differences are left out.
+    Labels are ``"a+b"`` and ``"a-b"`` with ``a`` the higher frequency of the two. The order is the
+    sum / difference of the orders when both are orders of the *same* base frequency
+    (``f_a / h_a = f_b / h_b``, e.g. ``2N - FTF`` = ``2 - FTF/N``: shaft harmonics and bearing lines are
+    both orders of the shaft speed); a tone mixing two families, such as ``1fp - 1fd`` of a stepper's
+    pulse rate and a cryocooler's drive frequency, has no order (``None``) — adding the two orders
+    would give a meaningless ``0``. Zero differences are left out.
     """
     out: list[ReferenceFrequency] = []
     refs = list(references)
@@ -319,7 +335,7 @@ def sum_difference_references(
         for b in refs[i + 1 :]:
             hi, lo = (a, b) if a.frequency_hz >= b.frequency_hz else (b, a)
             sum_order = difference_order = None
-            if hi.order_h is not None and lo.order_h is not None:
+            if _same_base(hi, lo) and hi.order_h is not None and lo.order_h is not None:
                 sum_order = hi.order_h + lo.order_h
                 difference_order = hi.order_h - lo.order_h
             out.append(

@@ -6,7 +6,8 @@ Steps of the manual (§8.2 [3]): ① remove the mean, ② remove the trend (leas
 signal is divided by the filter's power response ``|H(f)|²`` (:func:`recolour`).
 
 Every function works along the last axis of ``x`` (all channels at once where the operation allows)
-and returns a frozen dataclass holding the processed samples and the parameters used.
+and returns a frozen dataclass holding the processed samples, the parameters used and the unit of ``x``
+(given as ``unit=``, recorded only: ``""`` when not given), for provenance.
 """
 
 from __future__ import annotations
@@ -72,18 +73,23 @@ class MeanRemovalResult:
     x : NDArray[np.float64]
         ``(..., n_samples)`` zero-mean signal.
     mean : NDArray[np.float64]
-        ``(...)`` removed mean per channel (0-d array for a single channel).
+        ``(...)`` removed mean per channel (0-d array for a single channel) [unit].
+    unit : str
+        Unit of ``x`` and ``mean``.
     """
 
     x: FloatArray
     mean: FloatArray
+    unit: str = ""
 
 
-def remove_mean(x: ArrayLike) -> MeanRemovalResult:
-    """Remove the mean along the last axis (§8.2 [3] ①)."""
+def remove_mean(x: ArrayLike, *, unit: str = "") -> MeanRemovalResult:
+    """Remove the mean along the last axis (§8.2 [3] ①); ``unit`` is the unit of ``x`` (recorded)."""
     signal = _as_signal(x)
     mean = signal.mean(axis=-1)
-    return MeanRemovalResult(x=signal - mean[..., np.newaxis], mean=np.asarray(mean, dtype=np.float64))
+    return MeanRemovalResult(
+        x=signal - mean[..., np.newaxis], mean=np.asarray(mean, dtype=np.float64), unit=unit
+    )
 
 
 @dataclass(frozen=True)
@@ -104,6 +110,8 @@ class DetrendResult:
         Polynomial order ``p`` (0 = mean removal, 1 = linear).
     fs_hz : float
         Sampling frequency [Hz].
+    unit : str
+        Unit of ``x``, ``trend`` and the coefficients.
     """
 
     x: FloatArray
@@ -111,9 +119,10 @@ class DetrendResult:
     coefficients: FloatArray
     order: int
     fs_hz: float
+    unit: str = ""
 
 
-def detrend(x: ArrayLike, fs: float, *, order: int = 1) -> DetrendResult:
+def detrend(x: ArrayLike, fs: float, *, order: int = 1, unit: str = "") -> DetrendResult:
     """Least-squares removal of a polynomial trend of order ``p`` (§8.2 [3] ②, least squares preferred).
 
     The fit uses a Legendre basis in the normalised time ``u ∈ [-1, 1]`` (well conditioned for any
@@ -127,6 +136,8 @@ def detrend(x: ArrayLike, fs: float, *, order: int = 1) -> DetrendResult:
         Sampling frequency [Hz] (recorded; the fit is in sample time).
     order : int
         Polynomial order ``p >= 0``; must be below the number of samples.
+    unit : str
+        Unit of ``x`` (recorded).
 
     Returns
     -------
@@ -154,6 +165,7 @@ def detrend(x: ArrayLike, fs: float, *, order: int = 1) -> DetrendResult:
         coefficients=padded.reshape((*signal.shape[:-1], p + 1)),
         order=p,
         fs_hz=fs_value,
+        unit=unit,
     )
 
 
@@ -207,11 +219,14 @@ class WhiteningResult:
         The filter applied; pass it (or this result) to :func:`recolour`.
     dropped_samples : int
         ``p``.
+    unit : str
+        Unit of ``x`` (the FIR filter has ``b_0 = 1``: the output keeps the input's unit).
     """
 
     x: FloatArray
     filter: WhiteningFilter
     dropped_samples: int
+    unit: str = ""
 
 
 def _apply_fir(signal: FloatArray, b: FloatArray) -> FloatArray:
@@ -224,7 +239,9 @@ def _apply_fir(signal: FloatArray, b: FloatArray) -> FloatArray:
     return out
 
 
-def prewhiten_difference(x: ArrayLike, fs: float, *, coefficient: float = 0.95) -> WhiteningResult:
+def prewhiten_difference(
+    x: ArrayLike, fs: float, *, coefficient: float = 0.95, unit: str = ""
+) -> WhiteningResult:
     """First-order difference pre-whitening ``y[n] = x[n] - a·x[n-1]`` (§8.2 [3] ③).
 
     ``|H(f)|² = 1 - 2a cos(2πf/fs) + a²``; flattens spectra falling like ``1/f²`` (a ≈ 1).
@@ -236,7 +253,10 @@ def prewhiten_difference(x: ArrayLike, fs: float, *, coefficient: float = 0.95) 
     fs : float
         Sampling frequency [Hz].
     coefficient : float
-        ``a``, finite, ``|a| <= 1`` (``a = 1`` is the plain difference, whose response is 0 at DC).
+        ``a``, finite, ``|a| <= 1`` (``a = 1`` is the plain difference, whose response is 0 at DC);
+        recorded as ``filter.b = [1, -a]``.
+    unit : str
+        Unit of ``x`` (recorded).
     """
     fs_value = _validate_fs(fs)
     signal = _as_signal(x)
@@ -247,7 +267,7 @@ def prewhiten_difference(x: ArrayLike, fs: float, *, coefficient: float = 0.95) 
         raise ValueError(f"x needs at least 2 samples for a first-order difference (has {signal.shape[-1]})")
     b = np.array([1.0, -a])
     whitening = WhiteningFilter(b=b, method="difference", order=1, fs_hz=fs_value)
-    return WhiteningResult(x=_apply_fir(signal, b), filter=whitening, dropped_samples=1)
+    return WhiteningResult(x=_apply_fir(signal, b), filter=whitening, dropped_samples=1, unit=unit)
 
 
 def fit_ar(
@@ -302,18 +322,20 @@ def prewhiten_ar(
     *,
     order: int,
     method: Literal["yule-walker", "least-squares"] = "yule-walker",
+    unit: str = "",
 ) -> WhiteningResult:
     """Pre-whitening with a fitted AR(p) filter ``y[n] = x[n] - Σ_k φ_k x[n-k]`` (§8.2 [3] ③).
 
     The AR model is fitted per channel (:func:`fit_ar`); its inverse filter ``b = [1, -φ]`` turns an
     AR(p) process into its white innovation. Recolour the PSD of ``y`` with :func:`recolour`.
+    ``unit`` is the unit of ``x`` (recorded).
     """
     fs_value = _validate_fs(fs)
     signal = _as_signal(x)
     phi = fit_ar(signal, order=order, method=method)
     b = np.concatenate([np.ones((*phi.shape[:-1], 1)), -phi], axis=-1)
     whitening = WhiteningFilter(b=b, method=f"ar-{method}", order=int(order), fs_hz=fs_value)
-    return WhiteningResult(x=_apply_fir(signal, b), filter=whitening, dropped_samples=int(order))
+    return WhiteningResult(x=_apply_fir(signal, b), filter=whitening, dropped_samples=int(order), unit=unit)
 
 
 def recolour(psd: PsdResult, whitening: WhiteningFilter | WhiteningResult) -> PsdResult:
@@ -374,6 +396,8 @@ class FilterResult:
     fs_hz : float
     zero_phase : bool
         Always ``True``.
+    unit : str
+        Unit of ``x``.
     """
 
     x: FloatArray
@@ -383,10 +407,17 @@ class FilterResult:
     order: int
     fs_hz: float
     zero_phase: bool = True
+    unit: str = ""
 
 
 def _butterworth(
-    x: ArrayLike, fs: float, cutoffs: tuple[float, ...], names: tuple[str, ...], kind: str, order: int
+    x: ArrayLike,
+    fs: float,
+    cutoffs: tuple[float, ...],
+    names: tuple[str, ...],
+    kind: str,
+    order: int,
+    unit: str,
 ) -> FilterResult:
     fs_value = _validate_fs(fs)
     signal = _as_signal(x)
@@ -415,10 +446,11 @@ def _butterworth(
         cutoff_hz=tuple(float(c) for c in cutoffs),
         order=n_order,
         fs_hz=fs_value,
+        unit=unit,
     )
 
 
-def lowpass(x: ArrayLike, fs: float, *, cutoff_hz: float, order: int = 8) -> FilterResult:
+def lowpass(x: ArrayLike, fs: float, *, cutoff_hz: float, order: int = 8, unit: str = "") -> FilterResult:
     """Zero-phase Butterworth low-pass (e.g. the 250 Hz low-pass of the paddle case, §10.4.3.3).
 
     Parameters
@@ -431,18 +463,25 @@ def lowpass(x: ArrayLike, fs: float, *, cutoff_hz: float, order: int = 8) -> Fil
         Design cut-off, ``0 < f_c < fs/2`` [Hz].
     order : int
         Butterworth order of the single pass.
+    unit : str
+        Unit of ``x`` (recorded).
     """
-    return _butterworth(x, fs, (float(cutoff_hz),), ("cutoff_hz",), "lowpass", order)
+    return _butterworth(x, fs, (float(cutoff_hz),), ("cutoff_hz",), "lowpass", order, unit)
 
 
-def highpass(x: ArrayLike, fs: float, *, cutoff_hz: float, order: int = 4) -> FilterResult:
+def highpass(x: ArrayLike, fs: float, *, cutoff_hz: float, order: int = 4, unit: str = "") -> FilterResult:
     """Zero-phase Butterworth high-pass; parameters as :func:`lowpass`."""
-    return _butterworth(x, fs, (float(cutoff_hz),), ("cutoff_hz",), "highpass", order)
+    return _butterworth(x, fs, (float(cutoff_hz),), ("cutoff_hz",), "highpass", order, unit)
 
 
-def bandpass(x: ArrayLike, fs: float, *, low_hz: float, high_hz: float, order: int = 4) -> FilterResult:
-    """Zero-phase Butterworth band-pass between ``low_hz`` and ``high_hz`` (``0 < low < high < fs/2``)."""
-    return _butterworth(x, fs, (float(low_hz), float(high_hz)), ("low_hz", "high_hz"), "bandpass", order)
+def bandpass(
+    x: ArrayLike, fs: float, *, low_hz: float, high_hz: float, order: int = 4, unit: str = ""
+) -> FilterResult:
+    """Zero-phase Butterworth band-pass between ``low_hz`` and ``high_hz`` (``0 < low < high < fs/2``);
+    ``unit`` as for :func:`lowpass`."""
+    return _butterworth(
+        x, fs, (float(low_hz), float(high_hz)), ("low_hz", "high_hz"), "bandpass", order, unit
+    )
 
 
 @dataclass(frozen=True)
@@ -466,6 +505,8 @@ class DecimationResult:
         ``20·q + 1`` taps, applied by ``resample_poly``).
     zero_phase : bool
         Always ``True``.
+    unit : str
+        Unit of ``x``.
     """
 
     x: FloatArray
@@ -475,6 +516,7 @@ class DecimationResult:
     stages: tuple[int, ...]
     ftype: str
     zero_phase: bool = True
+    unit: str = ""
 
 
 def _stages(factor: int, largest: int) -> tuple[int, ...]:
@@ -493,12 +535,13 @@ def _stages(factor: int, largest: int) -> tuple[int, ...]:
 
 
 def decimate(
-    x: ArrayLike, fs: float, *, factor: int, ftype: Literal["iir", "fir"] = "iir"
+    x: ArrayLike, fs: float, *, factor: int, ftype: Literal["iir", "fir"] = "iir", unit: str = ""
 ) -> DecimationResult:
     """Decimate by an integer ``factor`` with zero-phase anti-alias filtering.
 
     Large IIR factors are split into stages of at most 13 (scipy's advice for its order-8 Chebyshev
-    filter); each stage is ``scipy.signal.decimate(x, q, ftype=ftype, zero_phase=True)``.
+    filter); each stage is ``scipy.signal.decimate(x, q, ftype=ftype, zero_phase=True)``. ``unit`` is
+    the unit of ``x`` (recorded).
     """
     fs_value = _validate_fs(fs)
     signal = _as_signal(x)
@@ -524,4 +567,5 @@ def decimate(
         factor=q,
         stages=stages,
         ftype=ftype,
+        unit=unit,
     )

@@ -1,6 +1,9 @@
 """Spectra of the manual's §6.3.1.1 and App. VI: PSD (Welch / periodogram), amplitude, phase, energy,
 narrowband power, band power, 1/n-octave bands, cumulative RMS, smoothing, cross spectra.
 
+Every estimate is returned as a frozen dataclass holding the parameters it was computed with and the
+signal's unit (for provenance; phase in rad and coherence, being dimensionless, carry no unit).
+
 Every spectral estimate here is built on one *segment grid*, the manual's program ``psd_average``
 (App. VI.2): a record of ``n_sig`` samples is cut into segments of ``n`` samples overlapping by the ratio
 ``r``; the step between segment starts is ``n - n_overlap`` with ``n_overlap = ⌊r·n⌋`` (``r·n`` within
@@ -544,7 +547,8 @@ class AmplitudeSpectrumResult:
         ``A`` there (DC reads the mean). Segments are power-averaged (``sqrt⟨|X|²⟩``, the mode given by
         ``average``), so for noise this is ``sqrt(2 · PSD · ENBW_Hz)``.
     grid : SegmentGrid
-        Segment grid and window (``"flattop"`` by default: flat-top scalloping ±0.0097 dB).
+        Segment grid and window (``"flattop"`` by default: scalloping +0.0023 / -0.0098 dB, see
+        :func:`amplitude_spectrum`).
     average : str
         Segment averaging.
     unit : str
@@ -599,8 +603,21 @@ def amplitude_spectrum(
     """One-sided zero-to-peak amplitude spectrum with coherent-gain correction (eq. 6.3.1.1-4).
 
     Parameters are those of :func:`psd_welch` (default window ``"flattop"``, for line amplitudes as the
-    manual recommends). A sine of amplitude ``A`` at any frequency reads ``A`` at its peak bin within the
-    window's scalloping loss (flattop: -0.11 % worst case at ``Nfft = n``, 0.03 % with ``Nfft >= 2n``).
+    manual recommends). The coherent gain ``Σw`` (App. VI.1.5.2 (2)) makes a bin-centred sine of
+    amplitude ``A`` read exactly ``A``; off-centre, its peak bin reads ``A`` times the window's own
+    amplitude response ``|W(δ)|/W(0)`` at the distance ``δ`` (bins of ``fs/n``) to the nearest bin — the
+    scalloping. For the MATLAB flattop coefficients of table VI.1-1 (measured over offsets 0 … 0.5 bin,
+    ``tests/science/test_spectra.py``):
+
+    * ``Nfft = n``: from +0.0269 % (δ = 0.274) down to **-0.1125 %** at δ = 0.5 (-0.00978 dB; the
+      periodic window and the large-``n`` limit; the symmetric form's ``N - 1`` denominator widens the
+      main lobe slightly and gives -0.1120 % at n = 2048, -0.1087 % at n = 256). The loss exceeds 0.1 %
+      only for δ > 0.4918 bin; it is a property of the coefficients, not of the normalisation;
+    * ``Nfft >= 2n`` (**recommended for line amplitudes**): no frequency is more than 0.25 bin of
+      ``fs/n`` from a bin and the error lies in [0, +0.027 %] — within 0.1 % at every frequency (more
+      than a few bins from DC and Nyquist, where the negative-frequency image leaks in).
+
+    The default ``nfft`` is the segment length, as for :func:`psd_welch`; pass ``nfft=2 * n``.
 
     Returns
     -------
@@ -756,9 +773,71 @@ def band_weights(
     raise ValueError(f"edges={edges!r} is not one of fractional, whole")
 
 
+@dataclass(frozen=True)
+class BandPowerResult:
+    """Band power ``P_s(f1 < f < f2)`` (eq. 6.3.1.1-11) or band RMS ``sqrt(P_s)`` (§6.3.1.1 (5)).
+
+    Attributes
+    ----------
+    value : float | NDArray[np.float64]
+        Band power [unit²] (``quantity="power"``) or band RMS [unit rms] (``quantity="rms"``); a float
+        for a single-channel PSD, else an array of the PSD's leading (channel) shape.
+    quantity : str
+        ``"power"`` or ``"rms"``.
+    unit : str
+        Unit of the signal (the PSD is in unit²/Hz); :attr:`value_unit` is the unit of ``value``.
+    f1_hz, f2_hz : float
+        Band limits used [Hz].
+    edges : str
+        ``"fractional"`` or ``"whole"`` (see :func:`band_power`).
+    bins : NDArray[np.int64]
+        ``(n_bins,)`` indices of the bins that contributed (non-zero weight).
+    weights : NDArray[np.float64]
+        ``(n_bins,)`` their weights: the fraction of each bin's cell inside the band (``"fractional"``)
+        or 1 (``"whole"``).
+    df_hz : float
+        Bin width ``fs / Nfft`` [Hz]; ``P_s = Δf · Σ_k weight_k · PSD_k``.
+    """
+
+    value: float | FloatArray
+    quantity: str
+    unit: str
+    f1_hz: float
+    f2_hz: float
+    edges: str
+    bins: NDArray[np.int64]
+    weights: FloatArray
+    df_hz: float
+
+    @property
+    def value_unit(self) -> str:
+        """Unit of :attr:`value`: ``"unit^2"`` for power, ``"unit rms"`` for rms (``""`` if unitless)."""
+        if not self.unit:
+            return ""
+        u = self.unit if " " not in self.unit else f"({self.unit})"
+        return f"{u}^2" if self.quantity == "power" else f"{self.unit} rms"
+
+
+def _band_power(psd: PsdResult, f1_hz: float, f2_hz: float, edges: BandEdges) -> BandPowerResult:
+    weights = band_weights(psd, f1_hz, f2_hz, edges=edges)
+    power = np.asarray(psd.psd @ weights, dtype=np.float64) * psd.df_hz
+    bins = np.flatnonzero(weights > 0).astype(np.int64)
+    return BandPowerResult(
+        value=float(power) if power.ndim == 0 else power,
+        quantity="power",
+        unit=psd.unit,
+        f1_hz=float(f1_hz),
+        f2_hz=float(f2_hz),
+        edges=str(edges),
+        bins=bins,
+        weights=np.asarray(weights[bins], dtype=np.float64),
+        df_hz=psd.df_hz,
+    )
+
+
 def band_power(
     psd: PsdResult, f1_hz: float, f2_hz: float, *, edges: BandEdges = "fractional"
-) -> float | FloatArray:
+) -> BandPowerResult:
     """Band power ``P_s(f1 < f < f2) = ∫ E(f) df`` over ``[f1, f2]`` (eq. 6.3.1.1-11) [unit²].
 
     Each bin ``k`` stands for the cell ``[f_k - Δf/2, f_k + Δf/2]`` clipped to ``[0, fs/2]`` and
@@ -779,24 +858,22 @@ def band_power(
 
     Returns
     -------
-    float or NDArray[np.float64]
-        A float for a single-channel PSD, else an array of the leading (channel) shape.
+    BandPowerResult
+        ``value`` [unit²]: a float for a single-channel PSD, else an array of the leading (channel)
+        shape; with the band, the bins and weights used and ``Δf``.
     """
-    weights = band_weights(psd, f1_hz, f2_hz, edges=edges)
-    power = np.asarray(psd.psd @ weights, dtype=np.float64) * psd.df_hz
-    if power.ndim == 0:
-        return float(power)
-    return power
+    return _band_power(psd, f1_hz, f2_hz, edges)
 
 
 def band_rms(
     psd: PsdResult, f1_hz: float, f2_hz: float, *, edges: BandEdges = "fractional"
-) -> float | FloatArray:
-    """Band RMS ``sqrt(P_s(f1, f2))`` [unit rms] (§6.3.1.1 (5)); bins as in :func:`band_power`."""
-    power = band_power(psd, f1_hz, f2_hz, edges=edges)
-    if isinstance(power, float):
-        return math.sqrt(power)
-    return np.sqrt(power)
+) -> BandPowerResult:
+    """Band RMS ``sqrt(P_s(f1, f2))`` [unit rms] (§6.3.1.1 (5), eq. 6.3.1.1-11); bins as in
+    :func:`band_power`. Returns a :class:`BandPowerResult` with ``quantity="rms"``."""
+    power = _band_power(psd, f1_hz, f2_hz, edges)
+    value = power.value
+    rms: float | FloatArray = math.sqrt(value) if isinstance(value, float) else np.sqrt(value)
+    return replace(power, value=rms, quantity="rms")
 
 
 @dataclass(frozen=True)
@@ -817,7 +894,13 @@ class OctaveBandResult:
     base : int
         10: octave ratio ``G = 10^(3/10)`` (IEC 61260-1 recommended); 2: ``G = 2``.
     unit : str
-        Unit of ``rms``.
+        Unit of ``rms`` (``power`` is in unit²).
+    f_min_hz, f_max_hz : float | None
+        The range the bands were chosen in [Hz] (only bands entirely inside it are returned).
+    df_hz : float | None
+        Bin width of the PSD [Hz].
+    edges : str
+        Always ``"fractional"`` (:func:`band_power`).
     """
 
     centre_hz: FloatArray
@@ -828,6 +911,10 @@ class OctaveBandResult:
     fraction: int
     base: int
     unit: str
+    f_min_hz: float | None = None
+    f_max_hz: float | None = None
+    df_hz: float | None = None
+    edges: str = "fractional"
 
 
 def octave_band_edges(
@@ -911,6 +998,9 @@ def octave_band_power(
         fraction=int(fraction),
         base=int(base),
         unit=psd.unit,
+        f_min_hz=f_min,
+        f_max_hz=f_max,
+        df_hz=psd.df_hz,
     )
 
 

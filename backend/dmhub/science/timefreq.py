@@ -565,6 +565,12 @@ class AngleResampled:
     samples_per_rev : int
     speed_source : str
         ``"speed channel"`` or ``"tach pulses"``.
+    unit : str
+        Unit of ``x``.
+    fs_hz : float | None
+        Sampling frequency of the original record [Hz].
+    pulses_per_rev : int | None
+        Tach pulses per revolution (``None`` with a speed channel).
     """
 
     angle_rad: FloatArray
@@ -572,6 +578,9 @@ class AngleResampled:
     x: FloatArray
     samples_per_rev: int
     speed_source: str
+    unit: str = ""
+    fs_hz: float | None = None
+    pulses_per_rev: int | None = None
 
 
 def resample_to_angle(
@@ -582,6 +591,7 @@ def resample_to_angle(
     pulse_times_s: ArrayLike | None = None,
     pulses_per_rev: int = 1,
     samples_per_rev: int = 64,
+    unit: str = "",
 ) -> AngleResampled:
     """Resample ``x`` uniformly in shaft angle (computed order tracking).
 
@@ -593,7 +603,7 @@ def resample_to_angle(
 
     No tracking anti-alias filter is applied: content above ``samples_per_rev/2`` orders at the lowest
     speed aliases in the order domain. Choose ``samples_per_rev`` so that ``samples_per_rev/2 · Ω_min/(2π)``
-    is above the signal's band (or low-pass ``x`` first).
+    is above the signal's band (or low-pass ``x`` first). ``unit`` is the unit of ``x`` (recorded).
     """
     fs_hz = _validate_fs(fs)
     signal = _as_signal(x, "x")
@@ -634,6 +644,9 @@ def resample_to_angle(
         x=resampled,
         samples_per_rev=int(samples_per_rev),
         speed_source=source,
+        unit=unit,
+        fs_hz=fs_hz,
+        pulses_per_rev=None if speed_rad_s is not None else int(pulses_per_rev),
     )
 
 
@@ -731,6 +744,7 @@ def order_spectrum(
         pulse_times_s=pulse_times_s,
         pulses_per_rev=pulses_per_rev,
         samples_per_rev=samples_per_rev,
+        unit=unit,
     )
     segment = int(revs_per_segment) * resampled.samples_per_rev
     m = resampled.angle_rad.size
