@@ -37,7 +37,7 @@ import h5py
 import numpy as np
 from numpy.typing import NDArray
 from sqlalchemy import select
-from sqlalchemy.orm import Session
+from sqlalchemy.orm import Session, defer, noload
 
 from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.errors import ProblemError
@@ -45,7 +45,7 @@ from dmhub.core.storage import BlobStore
 from dmhub.equipment.models import Equipment
 from dmhub.ingest.canonical import PlainLayout, plain_blocks, sample_layout
 from dmhub.measurements.dependencies import visible_recording, visible_run
-from dmhub.measurements.models import Campaign, Recording, Run
+from dmhub.measurements.models import Campaign, Recording, RecordingChannel, Run
 from dmhub.science import preprocess
 
 from .defaults import ResolvedPreprocessing
@@ -139,16 +139,19 @@ class EquipmentInfo:
     method: str | None
 
 
-def recording_info(rec: Recording) -> RecordingInfo:
+def recording_info(rec: Recording, channels: Sequence[tuple[str, str, str]] | None = None) -> RecordingInfo:
+    """``channels``: (name, unit, quantity) in stored order, when already queried; else ``rec.channels``."""
+    if channels is None:
+        channels = [(c.name, c.unit, c.quantity) for c in rec.channels]
     return RecordingInfo(
         id=rec.id,
         run_id=rec.run_id,
         sha256=rec.content_sha256,
         fs_hz=float(rec.fs_hz),
         n_samples=int(rec.n_samples),
-        channels=tuple(c.name for c in rec.channels),
-        units=tuple(c.unit for c in rec.channels),
-        quantities=tuple(c.quantity for c in rec.channels),
+        channels=tuple(c[0] for c in channels),
+        units=tuple(c[1] for c in channels),
+        quantities=tuple(c[2] for c in channels),
         layout=rec.sample_layout,
     )
 
@@ -248,14 +251,24 @@ def resolve_runs(
     """Many runs at once (a waterfall over a campaign), each with its latest recording, in three queries;
     a run that does not exist, cannot be seen or has no recording maps to the reason."""
     wanted = list(dict.fromkeys(run_ids))
-    rows = session.execute(
-        select(Run, Campaign, Equipment)
-        .join(Campaign, Run.campaign_id == Campaign.id)
-        .join(Equipment, Campaign.equipment_id == Equipment.id)
-        .where(Run.id.in_(wanted))
-    ).all()
+    runs = session.scalars(select(Run).where(Run.id.in_(wanted))).all()
+    # the runs of a waterfall share one campaign and equipment: each is loaded (and its JSON parsed) once
+    campaigns = {
+        c.id: c
+        for c in session.scalars(select(Campaign).where(Campaign.id.in_({r.campaign_id for r in runs})))
+    }
+    equipment_of = {
+        e.id: e
+        for e in session.scalars(
+            select(Equipment).where(Equipment.id.in_({c.equipment_id for c in campaigns.values()}))
+        )
+    }
     found: dict[uuid.UUID, tuple[Run, Campaign, Equipment]] = {}
-    for run, campaign, equipment in rows:
+    for run in runs:
+        campaign = campaigns.get(run.campaign_id)
+        equipment = equipment_of.get(campaign.equipment_id) if campaign is not None else None
+        if campaign is None or equipment is None:
+            continue
         if access is not None and (
             equipment.project_id != access.project.id or not access.can_see(equipment.organisation_id)
         ):
@@ -265,11 +278,28 @@ def resolve_runs(
     if found:
         recordings = session.scalars(
             select(Recording)
+            # neither the JSON nor the channel objects are needed: the channels come in one plain query
+            .options(
+                defer(Recording.provenance), defer(Recording.source_metadata), noload(Recording.channels)
+            )
             .where(Recording.run_id.in_(list(found)))
             .order_by(Recording.run_id, Recording.created_at.desc(), Recording.id)
         ).all()
         for rec in recordings:
             latest.setdefault(rec.run_id, rec)
+    channels: dict[uuid.UUID, list[tuple[str, str, str]]] = {rec.id: [] for rec in latest.values()}
+    if channels:
+        for rec_id, name, unit, quantity in session.execute(
+            select(
+                RecordingChannel.recording_id,
+                RecordingChannel.name,
+                RecordingChannel.unit,
+                RecordingChannel.quantity,
+            )
+            .where(RecordingChannel.recording_id.in_(list(channels)))
+            .order_by(RecordingChannel.recording_id, RecordingChannel.index)
+        ):
+            channels[rec_id].append((name, unit, quantity))
     out: dict[uuid.UUID, Resolved | str] = {}
     for run_id in wanted:
         if run_id not in found:
@@ -280,7 +310,9 @@ def resolve_runs(
         if newest is None:
             out[run_id] = f"run {run.name!r} has no recording yet; upload its data first"
             continue
-        out[run_id] = Resolved(recording_info(newest), run_info(run), equipment_info(equipment, campaign))
+        out[run_id] = Resolved(
+            recording_info(newest, channels[newest.id]), run_info(run), equipment_info(equipment, campaign)
+        )
     return out
 
 
