@@ -122,3 +122,29 @@ def test_decimate_minmax_properties(x, max_points):
     np.testing.assert_array_equal(env.values, x[env.index])  # points are real samples
     assert np.all(np.diff(env.index) >= 0)  # in time order
     assert env.values.max() == x.max() and env.values.min() == x.min()  # peaks survive
+
+
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+def test_chunks_written_directly_read_back_exactly_with_a_partial_last_chunk(tmp_path, dtype):
+    """Uncompressed chunks are handed to HDF5 as their bytes (``write_direct_chunk``), the last one padded
+    to full size: every sample reads back bit for bit, nothing beyond the end is visible, and the
+    statistics are those of the samples."""
+    n = 5 * 2**20 // 3 + 17  # 21 MB in float32, 42 MB in float64: several chunks, the last one partial
+    x = np.random.default_rng(12).standard_normal((3, n)).astype(dtype)
+    np.savez(
+        tmp_path / "src.npz",
+        data=x,
+        channel_names=np.array(["a", "b", "c"]),
+        units=np.array(["N"] * 3),
+        fs=FS,
+    )
+    summary = write_canonical(open_recording(tmp_path / "src.npz"), tmp_path / "big.h5")
+    with h5py.File(tmp_path / "big.h5") as f:
+        ds = f["data"]
+        assert ds.shape == (3, n) and ds.dtype == dtype
+        assert ds.chunks == (3, 65536) and n % 65536
+        assert ds[...].tobytes() == x.tobytes()
+    wide = x.astype(np.float64)
+    np.testing.assert_allclose(summary.mean, wide.mean(axis=1), rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(summary.rms, np.sqrt((wide**2).mean(axis=1)), rtol=1e-12)
+    assert summary.min == tuple(wide.min(axis=1)) and summary.max == tuple(wide.max(axis=1))

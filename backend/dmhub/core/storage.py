@@ -50,6 +50,39 @@ def _fsync_dir(path: Path) -> None:
         os.close(fd)
 
 
+class WritebackFlusher:
+    """While a large file is being written, push what has been written so far to the disk from a
+    background thread (``fdatasync`` releases the GIL), so that the disk writes overlap the work that
+    produces the bytes and the final ``fsync`` finds little left — without it the fsync of a 520 MB upload
+    waits for the whole file after the last byte (0.7–0.9 s here). The final fsync stays with the caller:
+    this only changes when the pages are written, not what is guaranteed.
+
+    ``with WritebackFlusher(fh.fileno()): …write…``"""
+
+    def __init__(self, fd: int, *, interval_s: float = 0.05) -> None:
+        import threading
+
+        self._fd = fd
+        self._interval_s = interval_s
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, name="dmhub-writeback", daemon=True)
+
+    def _run(self) -> None:
+        while not self._stop.wait(self._interval_s):
+            try:
+                os.fdatasync(self._fd)
+            except OSError:  # the caller's own fsync reports a real failure
+                return
+
+    def __enter__(self) -> WritebackFlusher:
+        self._thread.start()
+        return self
+
+    def __exit__(self, *_exc: object) -> None:
+        self._stop.set()
+        self._thread.join()
+
+
 class BlobStore:
     def __init__(self, root: Path) -> None:
         self.root = Path(root)

@@ -186,14 +186,22 @@ def write_canonical(
             ds.attrs["raw_keys"] = _str_array([c.raw for c in ch])
             ds.attrs["scale_to_si"] = np.array([c.scale_to_si for c in ch], dtype=np.float64)
             pos = 0
+            direct = not kwargs  # uncompressed: a block of whole chunks is the chunk's bytes, in C order
             for block in recording.iter_blocks(chunk):
                 b = block.shape[1]
-                ds[:, pos : pos + b] = block
-                wide = block.astype(np.float64, copy=False)
-                sums += wide.sum(axis=1)
-                sumsq += np.einsum("ij,ij->i", wide, wide)
-                mins = np.minimum(mins, wide.min(axis=1))
-                maxs = np.maximum(maxs, wide.max(axis=1))
+                if direct and block.dtype == ds.dtype and (b == chunk or pos + b == n):
+                    # HDF5 only places the chunk (no conversion, no copy through its chunk cache); the
+                    # last chunk is padded to full size as HDF5 stores it (the padding is never read)
+                    data = np.ascontiguousarray(block)
+                    if b < chunk:
+                        data = np.concatenate([data, np.zeros((n_ch, chunk - b), dtype=data.dtype)], axis=1)
+                    ds.id.write_direct_chunk((0, pos), data.data)
+                else:
+                    ds[:, pos : pos + b] = block
+                sums += block.sum(axis=1, dtype=np.float64)
+                sumsq += np.einsum("ij,ij->i", block, block, dtype=np.float64)
+                mins = np.minimum(mins, block.min(axis=1))
+                maxs = np.maximum(maxs, block.max(axis=1))
                 pos += b
     except BaseException:
         if created is not None:

@@ -28,7 +28,7 @@ from sqlalchemy.orm import Session
 
 from dmhub import __version__
 from dmhub.core.errors import ProblemError
-from dmhub.core.storage import BlobInfo, BlobStore
+from dmhub.core.storage import BlobInfo, BlobStore, WritebackFlusher
 from dmhub.equipment.models import Equipment
 from dmhub.ingest import canonical
 from dmhub.ingest.base import ChannelMapping, IngestError, NeedsMappingError, RecordingData
@@ -259,7 +259,7 @@ async def append_upload(*, upload: Upload, offset: int, chunks: AsyncIterator[by
     # a resumed upload is hashed at ingest (a hash state cannot be carried across requests).
     digest = hashlib.sha256() if offset == 0 else None
     upload.sha256 = None
-    with open(path, "r+b" if path.exists() else "w+b") as fh:
+    with open(path, "r+b" if path.exists() else "w+b") as fh, WritebackFlusher(fh.fileno()):
         fh.seek(received)
         fh.truncate()
         async for chunk in chunks:
@@ -390,7 +390,7 @@ def ingest_upload(
         )
         fh, canonical_tmp = blobs.temporary_file()
         try:
-            with fh:
+            with fh, WritebackFlusher(fh.fileno()):
                 summary = canonical.write_canonical(recording_data, fh)
         except BaseException:
             canonical_tmp.unlink(missing_ok=True)
