@@ -37,7 +37,7 @@ import h5py
 import numpy as np
 from numpy.typing import NDArray
 from sqlalchemy import select
-from sqlalchemy.orm import Session, defer, noload
+from sqlalchemy.orm import Session, defer, lazyload
 
 from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.errors import ProblemError
@@ -280,7 +280,7 @@ def resolve_runs(
             select(Recording)
             # neither the JSON nor the channel objects are needed: the channels come in one plain query
             .options(
-                defer(Recording.provenance), defer(Recording.source_metadata), noload(Recording.channels)
+                defer(Recording.provenance), defer(Recording.source_metadata), lazyload(Recording.channels)
             )
             .where(Recording.run_id.in_(list(found)))
             .order_by(Recording.run_id, Recording.created_at.desc(), Recording.id)
