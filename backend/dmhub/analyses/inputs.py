@@ -45,7 +45,7 @@ from dmhub.core.storage import BlobStore
 from dmhub.equipment.models import Equipment
 from dmhub.ingest.canonical import PlainLayout, plain_blocks, sample_layout
 from dmhub.measurements.dependencies import visible_recording, visible_run
-from dmhub.measurements.models import Campaign, Recording, RecordingChannel, Run
+from dmhub.measurements.models import Campaign, JigCorrection, Recording, RecordingChannel, Run
 from dmhub.science import preprocess
 
 from .defaults import ResolvedPreprocessing
@@ -314,6 +314,39 @@ def resolve_runs(
             recording_info(newest, channels[newest.id]), run_info(run), equipment_info(equipment, campaign)
         )
     return out
+
+
+@dataclass(frozen=True)
+class JigCorrectionInfo:
+    """A stored jig correction Q(ω) (:class:`dmhub.measurements.models.JigCorrection`) for a job: the
+    blob it reads (``q_sha256``, content-addressed) and its frequency range."""
+
+    id: uuid.UUID
+    name: str
+    campaign_id: uuid.UUID
+    q_sha256: str
+    f_min_hz: float
+    f_max_hz: float
+
+
+def resolve_jig_correction(
+    session: Session, jig_id: uuid.UUID, equipment: EquipmentInfo, loc: Sequence[str | int]
+) -> JigCorrectionInfo:
+    """A jig correction of a campaign of ``equipment`` (the equipment of a recording the caller may
+    see, so no other check is needed), else 422 naming ``loc`` — the same answer for one that does not
+    exist, one of another equipment and one of another organisation."""
+    jig = session.get(JigCorrection, jig_id)
+    campaign = session.get(Campaign, jig.campaign_id) if jig is not None else None
+    if jig is None or campaign is None or campaign.equipment_id != equipment.id:
+        raise field_problem(loc, f"there is no jig correction {jig_id} of equipment {equipment.name!r}")
+    return JigCorrectionInfo(
+        id=jig.id,
+        name=jig.name,
+        campaign_id=jig.campaign_id,
+        q_sha256=jig.q_sha256,
+        f_min_hz=float(jig.f_min_hz),
+        f_max_hz=float(jig.f_max_hz),
+    )
 
 
 def check_channels(

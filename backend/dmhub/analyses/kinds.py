@@ -23,7 +23,7 @@ from __future__ import annotations
 import math
 import uuid
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import partial
 from typing import Any, cast
 
@@ -36,6 +36,7 @@ from dmhub.audit import service as audit
 from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.errors import ProblemError
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobKind, JobOutcome, JobScope, register
+from dmhub.measurements.jig import interpolate_q, read_q
 from dmhub.science import background as sci_background
 from dmhub.science import design as sci_design
 from dmhub.science import lines as sci_lines
@@ -57,12 +58,14 @@ from .defaults import (
 )
 from .inputs import (
     FieldErrors,
+    JigCorrectionInfo,
     Prefetcher,
     RecordingInfo,
     Resolved,
     check_channels,
     load,
     read_channels,
+    resolve_jig_correction,
     resolve_recording,
     resolve_run,
     resolve_runs,
@@ -202,6 +205,24 @@ def check_inputs(ctx: JobContext, recs: Sequence[RecordingInfo]) -> None:
             )
 
 
+def jig_ref(jig: JigCorrectionInfo) -> InputRef:
+    """A stored jig correction as a job input: its Q blob's SHA-256."""
+    return InputRef(kind="jig_correction", id=jig.id, sha256=jig.q_sha256)
+
+
+def check_jig_input(ctx: JobContext, jig: JigCorrectionInfo) -> None:
+    """The jig correction read is the one the job was requested with (same Q blob), as
+    :func:`check_inputs` for recordings."""
+    expected = {i.id: i.sha256 for i in ctx.inputs if i.kind == "jig_correction"}
+    requested = expected.get(jig.id)
+    if requested != jig.q_sha256:
+        was = f"requested with Q {requested[:12]}…" if requested else "not requested with it"
+        raise JobFailed(
+            f"jig correction {jig.id} ({jig.name!r}) is not the one this job was requested for: its Q is now "
+            f"{jig.q_sha256[:12]}…, the job was {was}; start the analysis again"
+        )
+
+
 def science(step: str, fn: Callable[[], Any]) -> Any:
     try:
         return fn()
@@ -303,6 +324,78 @@ def freq_axis(freq_hz: FloatArray) -> Axis:
     return Axis("freq_hz", freq_hz, "Hz", "one-sided frequency grid rfftfreq(nfft, 1/fs)")
 
 
+# --- jig correction applied to a spectrum (transfer and spectrum) ------------------------------------------
+
+#: The six interface channels a jig correction Q applies to, in the order of Q's rows and columns.
+INTERFACE_CHANNELS: tuple[tuple[str, str], ...] = (
+    ("Fx", "force"),
+    ("Fy", "force"),
+    ("Fz", "force"),
+    ("Mx", "torque"),
+    ("My", "torque"),
+    ("Mz", "torque"),
+)
+
+
+def cross_spectral_matrix(x: FloatArray, fs: float, kwargs: dict[str, Any]) -> NDArray[np.complex128]:
+    """``S[i, j] = ⟨F_i F_j*⟩`` (n, n, n_freq) of the rows of ``x``: mean-averaged Welch cross-spectra
+    (:func:`dmhub.science.spectra.csd_welch`, which gives ⟨F_i* F_j⟩) of each row against itself and the
+    rows after it, the lower triangle by Hermitian symmetry: n (n + 1) channel FFTs instead of 2 n², and
+    no (n, n, samples) copy of the signal."""
+    n = x.shape[0]
+    out: NDArray[np.complex128] | None = None
+    for i in range(n):
+        c = sci_spectra.csd_welch(x[i], x[i:], fs, **kwargs).csd  # (n - i, n_freq): ⟨F_i* F_j⟩, j ≥ i
+        if out is None:
+            out = np.empty((n, n, c.shape[-1]), dtype=np.complex128)
+        out[i, i:] = np.conj(c)
+        out[i + 1 :, i] = c[1:]
+    assert out is not None
+    return out
+
+
+def apply_jig_to_psd(
+    x: FloatArray,
+    fs: float,
+    kwargs: dict[str, Any],
+    q: NDArray[np.complex128],
+    mode: str,
+    *,
+    psd: sci_spectra.PsdResult | None = None,
+) -> tuple[FloatArray, FloatArray]:
+    """The PSDs (6, n_freq) of the six dynamometer outputs F₁ before and after the jig correction
+    W = Q·F₁ (eq. 7.2.1.1-8): the application of Q shared by ``transfer`` (``jig.apply_to_recording_id``)
+    and ``spectrum`` (``jig_correction_id``).
+
+    ``x`` holds Fx, Fy, Fz, Mx, My, Mz in this order (the rows and columns of Q); ``q`` (n_freq, 6, 6) is Q
+    on the PSD grid of ``kwargs`` (segment, nfft, overlap, window). ``mode``:
+
+    * ``"matrix"``: S_WW = Q S_FF Qᴴ on the 6×6 cross-spectral matrix S_FF (mean-averaged,
+      :func:`cross_spectral_matrix`); the corrected PSD is its diagonal, "before" the diagonal of S_FF;
+    * ``"per-axis-gain"``: |Q_ii|² on each axis's PSD, applied as |Q_ii| on the narrowband RMS (the
+      paddle-drive case, §10.4.3.3); "before" is ``psd`` (:func:`psd_welch` of ``x`` when not given).
+    """
+    df = fs / kwargs["nfft"]
+    if mode == "matrix":
+        s_ff = science("cross-spectral matrix", lambda: cross_spectral_matrix(x, fs, kwargs))
+
+        def sandwich() -> NDArray[np.complex128]:
+            qs = np.stack([sci_sensors.apply_jig_correction(q, s_ff[:, j, :]) for j in range(6)], axis=1)
+            return np.stack(
+                [sci_sensors.apply_jig_correction(q, np.conj(qs[j, :, :])) for j in range(6)], axis=1
+            )
+
+        qsqh = science("jig correction", sandwich)
+        before = np.real(np.diagonal(s_ff, axis1=0, axis2=1)).T.copy()
+        after = np.real(np.diagonal(qsqh, axis1=0, axis2=1)).T.copy()
+        return before, after
+    psd0 = psd if psd is not None else science("PSD", lambda: sci_spectra.psd_welch(x, fs, **kwargs))
+    narrow0 = sci_spectra.narrowband_rms(psd0).rms
+    gains = np.abs(np.diagonal(q, axis1=1, axis2=2))
+    corrected = np.abs(science("jig correction", lambda: sci_sensors.apply_jig_correction(gains, narrow0)))
+    return psd0.psd, corrected**2 / df
+
+
 # --- spectrum ----------------------------------------------------------------------------------------------
 
 
@@ -382,9 +475,12 @@ def background_comparison(
     *,
     progress_from: float,
     progress_span: float,
+    correct: Callable[[FloatArray, sci_spectra.PsdResult], sci_spectra.PsdResult] | None = None,
 ) -> sci_background.BackgroundComparison:
     """The background runs' PSDs on the operating PSD's grid (same preprocessing and segment grid) and the
-    per-bin S/N against their maximum (:func:`dmhub.science.background.compare_with_background`)."""
+    per-bin S/N against their maximum (:func:`dmhub.science.background.compare_with_background`).
+    ``correct(samples, psd)``, when given, is applied to each background PSD as it was to the operating
+    one (the spectrum's jig correction), so both are compared in the same quantity."""
     assert plan.spec is not None
     spec = plan.spec
     kwargs = spec.kwargs()
@@ -394,9 +490,10 @@ def background_comparison(
         xb = science(
             "background preprocessing", partial(load, ctx.blobs, b.recording, channels, fs, plan.pre)
         )
-        bg_psds.append(
-            science("background PSD", partial(sci_spectra.psd_welch, xb, fs, average=spec.average, **kwargs))
+        bg_psd = science(
+            "background PSD", partial(sci_spectra.psd_welch, xb, fs, average=spec.average, **kwargs)
         )
+        bg_psds.append(bg_psd if correct is None else correct(xb, bg_psd))
     return cast(
         sci_background.BackgroundComparison,
         science(
@@ -425,6 +522,67 @@ class SpectrumInputs:
     channels: tuple[str, ...]
     plan: Plan | None
     backgrounds: list[Resolved] = field(default_factory=list)
+    jig: JigCorrectionInfo | None = None
+
+
+def _spectrum_jig(
+    session: Session,
+    p: SpectrumParams,
+    main: Resolved,
+    channels: Sequence[str],
+    plan: Plan | None,
+    errors: FieldErrors,
+) -> JigCorrectionInfo | None:
+    """The stored jig correction of ``jig_correction_id``, checked against the spectrum: a correction of
+    the recording's equipment (else the answer for one that does not exist), the six interface channels
+    Fx … Mz (forces and torques) among those analysed, mean averaging for the matrix form, and at least
+    one bin of the PSD grid within Q's frequency range."""
+    assert p.jig_correction_id is not None
+    loc: list[str | int] = ["jig_correction_id"]
+    try:
+        jig = resolve_jig_correction(session, p.jig_correction_id, main.equipment, loc)
+    except ProblemError as exc:
+        errors.items.extend(exc.errors or [])
+        return None
+    rec = main.recording
+    names = [name for name, _ in INTERFACE_CHANNELS]
+    absent = [n for n in names if n not in rec.channels]
+    if absent:
+        errors.add(
+            loc,
+            f"a jig correction applies to the six interface channels {', '.join(names)}; the recording has "
+            f"no {', '.join(absent)} (derive its interface recording first)",
+        )
+        return jig
+    for name, wanted in INTERFACE_CHANNELS:
+        if rec.quantity_of(name) != wanted:
+            errors.add(
+                loc,
+                f"channel {name!r} is {rec.quantity_of(name)} in {rec.unit_of(name)}, not a {wanted}: Q "
+                "applies to the interface forces [N] and torques [N m]",
+            )
+    left_out = [n for n in names if n not in channels]
+    if left_out:
+        errors.add(
+            ["channels"],
+            f"the jig correction needs the six interface channels {', '.join(names)} analysed together; add "
+            f"{', '.join(left_out)}",
+        )
+    if (p.jig_correction or "matrix") == "matrix" and p.average != "mean":
+        errors.add(
+            ["average"],
+            f"the matrix jig correction uses the cross-spectral matrix of mean-averaged segments: average "
+            f"must be 'mean' (not {p.average!r}), or use jig_correction 'per-axis-gain'",
+        )
+    if plan is not None and plan.spec is not None:
+        freq = np.fft.rfftfreq(plan.spec.nfft, 1.0 / rec.fs_hz)
+        if not np.any((freq >= jig.f_min_hz) & (freq <= jig.f_max_hz)):
+            errors.add(
+                loc,
+                f"Q of {jig.name!r} covers {jig.f_min_hz:g}–{jig.f_max_hz:g} Hz, where the spectrum "
+                f"(0–{freq[-1]:g} Hz, Δf = {rec.fs_hz / plan.spec.nfft:g} Hz) has no bin",
+            )
+    return jig
 
 
 def _spectrum_inputs(session: Session, access: ProjectAccess | None, p: SpectrumParams) -> SpectrumInputs:
@@ -437,17 +595,95 @@ def _spectrum_inputs(session: Session, access: ProjectAccess | None, p: Spectrum
     )
     frequency_or_error(errors, "reference_hz", p.reference_hz, rec.fs_hz)
     backgrounds = _background_runs(session, access, p, main, channels, plan, errors)
+    jig = None
+    if p.jig_correction_id is not None:
+        jig = _spectrum_jig(session, p, main, channels, plan, errors)
     errors.raise_if_any()
-    return SpectrumInputs(main, channels, plan, backgrounds)
+    return SpectrumInputs(main, channels, plan, backgrounds, jig)
 
 
 def prepare_spectrum(
     session: Session, access: ProjectAccess, params: pydantic.BaseModel
 ) -> tuple[JobScope, tuple[InputRef, ...]]:
     inputs = _spectrum_inputs(session, access, cast(SpectrumParams, params))
-    return scope_of(inputs.main), unique_refs(
-        [inputs.main.recording, *(b.recording for b in inputs.backgrounds)]
-    )
+    refs = unique_refs([inputs.main.recording, *(b.recording for b in inputs.backgrounds)])
+    if inputs.jig is not None:
+        refs = (*refs, jig_ref(inputs.jig))
+    return scope_of(inputs.main), refs
+
+
+@dataclass(frozen=True)
+class SpectrumJig:
+    """A stored Q on a spectrum's PSD grid (:func:`dmhub.measurements.jig.interpolate_q`): the rows of the
+    six interface channels among the analysed ones, Q (identity outside its range) and the bins within
+    its range."""
+
+    info: JigCorrectionInfo
+    mode: str
+    rows: tuple[int, ...]
+    q: NDArray[np.complex128]
+    inside: NDArray[np.bool_]
+    fs_hz: float
+    kwargs: dict[str, Any]
+
+    def correct(self, x: FloatArray, psd: sci_spectra.PsdResult) -> sci_spectra.PsdResult:
+        """``psd`` (of the analysed channels, samples ``x``) with the interface rows replaced by the PSD of
+        W = Q·F₁ (:func:`apply_jig_to_psd`) at the bins within Q's range; the other bins and channels keep
+        their values. A matrix-corrected PSD that rounding leaves below zero is clipped to zero."""
+        rows = list(self.rows)
+        before = psd.psd[rows]
+        _, after = apply_jig_to_psd(
+            np.asarray(x)[rows], self.fs_hz, self.kwargs, self.q, self.mode, psd=replace(psd, psd=before)
+        )
+        out = psd.psd.copy()
+        out[rows] = np.where(self.inside, np.maximum(after, 0.0), before)
+        return replace(psd, psd=out, processing=(*psd.processing, f"jig correction ({self.mode})"))
+
+    def flags(self, n_channels: int) -> NDArray[np.bool_]:
+        """(channels, n_freq): whether each bin of each channel is corrected."""
+        out = np.zeros((n_channels, self.inside.size), dtype=bool)
+        out[list(self.rows)] = self.inside
+        return out
+
+
+def spectrum_jig(
+    ctx: JobContext,
+    jig: JigCorrectionInfo,
+    p: SpectrumParams,
+    channels: Sequence[str],
+    fs: float,
+    spec: ResolvedSpectral,
+    freq_hz: FloatArray,
+) -> SpectrumJig:
+    """Read the stored Q (the blob the job was requested with) and put it on the PSD grid."""
+    try:
+        freq_q, q = read_q(ctx.blobs.path_for(jig.q_sha256))
+    except (OSError, KeyError, ValueError) as exc:
+        raise JobFailed(f"jig correction {jig.id} ({jig.name!r}): its Q cannot be read ({exc})") from None
+    q_on, inside = interpolate_q(freq_q, q, freq_hz)
+    rows = tuple(channels.index(name) for name, _ in INTERFACE_CHANNELS)
+    return SpectrumJig(jig, p.jig_correction or "matrix", rows, q_on, inside, fs, spec.kwargs())
+
+
+def _jig_summary(sj: SpectrumJig, plan: Plan, freq_hz: FloatArray) -> dict[str, Any]:
+    """The bins corrected and whether they cover the equipment kind's band of interest (``band_hz`` of
+    the defaults; an open end is the grid's end, DC excluded)."""
+    lo, hi = plan.defaults.band_hz
+    band = (freq_hz > 0) if lo is None else (freq_hz >= lo)
+    if hi is not None:
+        band &= freq_hz <= hi
+    corrected = freq_hz[sj.inside]
+    return {
+        "id": str(sj.info.id),
+        "name": sj.info.name,
+        "mode": sj.mode,
+        "q_range_hz": [sj.info.f_min_hz, sj.info.f_max_hz],
+        "corrected_bins": int(sj.inside.sum()),
+        "uncorrected_bins": int((~sj.inside).sum()),
+        "corrected_band_hz": [float(corrected[0]), float(corrected[-1])] if corrected.size else None,
+        "band_of_interest_hz": [lo, hi],
+        "band_of_interest_covered": bool(np.all(sj.inside[band])),
+    }
 
 
 def run_spectrum(ctx: JobContext) -> JobOutcome:
@@ -458,6 +694,8 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
     assert plan is not None and plan.spec is not None
     rec = main.recording
     check_inputs(ctx, [rec, *(b.recording for b in inputs.backgrounds)])
+    if inputs.jig is not None:
+        check_jig_input(ctx, inputs.jig)
     fs = rec.fs_hz
     units = tuple(rec.unit_of(c) for c in channels)
     spec = plan.spec
@@ -466,6 +704,12 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
     x = science("preprocessing", lambda: load(ctx.blobs, rec, channels, fs, plan.pre))
     ctx.progress(0.3, "PSD")
     psd = science("PSD", partial(sci_spectra.psd_welch, x, fs, average=spec.average, **kwargs))
+    uncorrected: sci_spectra.PsdResult | None = None
+    sj: SpectrumJig | None = None
+    if inputs.jig is not None:
+        ctx.progress(0.4, f"jig correction {inputs.jig.name}")
+        sj = spectrum_jig(ctx, inputs.jig, p, channels, fs, spec, psd.freq_hz)
+        uncorrected, psd = psd, sj.correct(x, psd)
     narrow = sci_spectra.narrowband_rms(psd)
     amplitude = sci_spectra.amplitude_from_psd(psd)
     total = sci_spectra.cumulative_rms(psd)
@@ -487,11 +731,15 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
             float(p.snr_threshold_db),  # type: ignore[arg-type]
             progress_from=0.6,
             progress_span=0.3,
+            correct=sj.correct if sj is not None else None,
         )
 
     psd_units = tuple(psd_unit(u) for u in units)
+    psd_text = "one-sided PSD (eq. 6.3.1.1-9, App. VI.2)"
+    if sj is not None:
+        psd_text += " of W = Q·F₁ where jig_corrected (the stored jig correction), else of F₁"
     arrays = [
-        Array("psd", psd.psd, ("channel", "freq_hz"), psd_units, "one-sided PSD (eq. 6.3.1.1-9, App. VI.2)"),
+        Array("psd", psd.psd, ("channel", "freq_hz"), psd_units, psd_text),
         Array("narrowband_rms", narrow.rms, ("channel", "freq_hz"), units, "sqrt(PSD·Δf) per bin [rms]"),
         Array(
             "amplitude",
@@ -508,7 +756,8 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
                 phase.phase_rad,
                 ("channel", "freq_hz"),
                 "rad",
-                "phase relative to the reference bin (eq. 6.3.1.1-6)",
+                "phase relative to the reference bin (eq. 6.3.1.1-6)"
+                + (" of the uncorrected outputs F₁" if sj is not None else ""),
             )
         )
     if comparison is not None:
@@ -532,6 +781,23 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
                 "index of the background run giving the maximum",
             ),
         ]
+    if sj is not None and uncorrected is not None:
+        arrays += [
+            Array(
+                "psd_uncorrected",
+                uncorrected.psd,
+                ("channel", "freq_hz"),
+                psd_units,
+                "one-sided PSD of the dynamometer outputs F₁ before the jig correction",
+            ),
+            Array(
+                "jig_corrected",
+                sj.flags(len(channels)),
+                ("channel", "freq_hz"),
+                "",
+                "the bin is corrected with Q (an interface channel, within Q's frequency range)",
+            ),
+        ]
     resolved = {
         "recording_id": str(rec.id),
         "run_id": str(main.run.id),
@@ -541,6 +807,19 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
         **plan.as_dict(fs),
         **background_resolved(inputs.backgrounds, p),
     }
+    if sj is not None:
+        resolved["jig_correction"] = {
+            "id": str(sj.info.id),
+            "name": sj.info.name,
+            "q_sha256": sj.info.q_sha256,
+            "mode": sj.mode,
+            "channels": [name for name, _ in INTERFACE_CHANNELS],
+            "q_range_hz": [sj.info.f_min_hz, sj.info.f_max_hz],
+            "interpolation": "linear in the real and imaginary parts of Q, within Q's range only",
+            "outside_q_range": "left uncorrected (jig_corrected false)",
+            "backgrounds": "corrected as the operating PSD" if inputs.backgrounds else None,
+            "phase": "of the uncorrected outputs" if p.phase else None,
+        }
     result = ResultData(
         "spectrum",
         channels,
@@ -551,6 +830,7 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
     )
     per_channel = []
     first = 1 if psd.freq_hz.size > 1 else 0
+    uncorrected_total = sci_spectra.cumulative_rms(uncorrected) if uncorrected is not None else None
     for i, name in enumerate(channels):
         k = first + int(np.argmax(psd.psd[i, first:]))
         entry: dict[str, Any] = {
@@ -569,6 +849,8 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
             entry["phase_reference_hz"] = phase.reference_hz[i]
         if comparison is not None:
             entry["assessable_fraction"] = comparison.assessable_fraction[i]
+        if uncorrected_total is not None:
+            entry["rms_total_uncorrected"] = quantity(uncorrected_total.rms[i, -1], units[i])
         per_channel.append(entry)
     summary = {
         "kind": "spectrum",
@@ -578,6 +860,8 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
         "backgrounds": len(inputs.backgrounds),
         "snr_threshold_db": resolved["snr_threshold_db"],
     }
+    if sj is not None:
+        summary["jig_correction"] = _jig_summary(sj, plan, psd.freq_hz)
     return finish(ctx, "spectrum", main.equipment.id, result, resolved, summary)
 
 
@@ -1795,28 +2079,7 @@ def run_transfer(ctx: JobContext) -> JobOutcome:
             ctx.progress(0.85, f"correcting {op.run.name}")
             xo = read_channels(ctx.blobs, op.recording, response)
             df = fs / plan.spec.nfft
-            if jig.correction == "matrix":
-                cs = science(
-                    "cross-spectral matrix",
-                    lambda: sci_spectra.csd_welch(xo[:, None, :], xo[None, :, :], fs, **kwargs),
-                )
-                s_ff = np.conj(cs.csd)  # S_ij = <F_i F_j*>; csd_welch gives <F_i* F_j>
-                qs = np.stack(
-                    [sci_sensors.apply_jig_correction(correction.q, s_ff[:, j, :]) for j in range(6)], axis=1
-                )
-                qsqh = np.stack(
-                    [sci_sensors.apply_jig_correction(correction.q, np.conj(qs[j, :, :])) for j in range(6)],
-                    axis=1,
-                )
-                psd_before = np.real(np.diagonal(s_ff, axis1=0, axis2=1)).T.copy()
-                psd_after = np.real(np.diagonal(qsqh, axis1=0, axis2=1)).T.copy()
-            else:
-                psd0 = science("PSD", lambda: sci_spectra.psd_welch(xo, fs, **kwargs))
-                narrow0 = sci_spectra.narrowband_rms(psd0).rms
-                gains = np.abs(np.diagonal(correction.q, axis1=1, axis2=2))
-                corrected = np.abs(sci_sensors.apply_jig_correction(gains, narrow0))
-                psd_before = psd0.psd
-                psd_after = corrected**2 / df
+            psd_before, psd_after = apply_jig_to_psd(xo, fs, kwargs, correction.q, jig.correction)
             psd_units = tuple(psd_unit(u) for u in units)
             tables["corrected"] = Table(
                 "corrected",

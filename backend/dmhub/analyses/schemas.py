@@ -15,7 +15,16 @@ import uuid
 from datetime import datetime
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    SerializerFunctionWrapHandler,
+    ValidationInfo,
+    field_validator,
+    model_serializer,
+    model_validator,
+)
 
 from dmhub.science.spectra import AverageName
 from dmhub.science.windows import WindowName
@@ -92,6 +101,13 @@ class BackgroundParams(_Params):
     )
 
 
+JigCorrectionMode = Literal["matrix", "per-axis-gain"]
+JIG_CORRECTION_MODES = (
+    "matrix: S_WW = Q S_FF Qᴴ on the 6×6 cross-spectral matrix; per-axis-gain: |Q_ii|² on each axis's PSD "
+    "(the paddle-drive case, §10.4.3.3)"
+)
+
+
 class SpectrumParams(BackgroundParams, RecordingInput, PreprocessingParams, SpectralParams):
     """``spectrum``: PSD, narrowband RMS, amplitude and relative phase per channel (§6.3.1.1), optionally
     against background runs of the same equipment (§7.3.1)."""
@@ -100,6 +116,35 @@ class SpectrumParams(BackgroundParams, RecordingInput, PreprocessingParams, Spec
     reference_hz: float | None = Field(
         default=None, ge=0, description="phase reference f_b [Hz]; default the PSD maximum per channel"
     )
+    jig_correction_id: uuid.UUID | None = Field(
+        default=None,
+        description="a stored jig correction Q(ω) = S·R#(ω) of the recording's equipment (uploaded FRF set, "
+        "§7.2.1.1(2)) applied to the six interface channels Fx, Fy, Fz, Mx, My, Mz; bins outside Q's "
+        "frequency range are left uncorrected and flagged (jig_corrected)",
+    )
+    jig_correction: JigCorrectionMode | None = Field(
+        default=None,
+        description="with jig_correction_id (default matrix): " + JIG_CORRECTION_MODES,
+    )
+
+    @field_validator("jig_correction")
+    @classmethod
+    def _mode_needs_a_correction(
+        cls, value: JigCorrectionMode | None, info: ValidationInfo
+    ) -> JigCorrectionMode | None:
+        if value is not None and info.data.get("jig_correction_id") is None:
+            raise ValueError("jig_correction applies only with jig_correction_id (the stored Q to apply)")
+        return value
+
+    @model_serializer(mode="wrap")
+    def _without_unused_jig_fields(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
+        """Without a jig correction the parameters are dumped as before these fields existed, so the
+        stored parameters (and the result blob's bytes) of a plain spectrum do not change."""
+        data: dict[str, Any] = handler(self)
+        if self.jig_correction_id is None:
+            data.pop("jig_correction_id", None)
+            data.pop("jig_correction", None)
+        return data
 
 
 class StatisticsParams(RecordingInput, PreprocessingParams):
@@ -194,11 +239,7 @@ class JigParams(_Params):
     apply_to_recording_id: uuid.UUID | None = Field(
         default=None, description="an operating recording whose spectrum is corrected with Q"
     )
-    correction: Literal["matrix", "per-axis-gain"] = Field(
-        default="matrix",
-        description="matrix: S_WW = Q S_FF Qᴴ on the 6×6 cross-spectral matrix; per-axis-gain: |Q_ii| on "
-        "each axis's narrowband spectrum (the paddle-drive case, §10.4.3.3)",
-    )
+    correction: JigCorrectionMode = Field(default="matrix", description=JIG_CORRECTION_MODES)
     rcond: float = Field(default=1e-10, gt=0, lt=1)
 
 

@@ -49,7 +49,7 @@ from dmhub.ingest.base import (
     resolve_layout,
 )
 from dmhub.measurements.models import Campaign, Recording, RecordingChannel
-from dmhub.measurements.schemas import KistlerGeometry
+from dmhub.measurements.schemas import KistlerGeometry, SignedSensitivity
 from dmhub.science import mass as sci_mass
 from dmhub.science import sensors
 
@@ -77,13 +77,20 @@ record at once (see :func:`dmhub.science.sensors.air_bearing_blocked_force_serie
 
 class ChannelSensitivity(BaseModel):
     """Volts → newtons for one voltage channel (§7.2.1.1): F = V / (S·1e-3·gain) for a voltage sensor
-    [mV/N], F = V / (S_q·G·1e-3·gain) for a piezo sensor [pC/N] with a charge amplifier [mV/pC]."""
+    [mV/N], F = V / (S_q·G·1e-3·gain) for a piezo sensor [pC/N] with a charge amplifier [mV/pC]. A
+    sensitivity may be negative (its sign is the sensor's polarity, e.g. −7.8 pC/N for Fx of a Kistler
+    9253B): it flips the sign of the force; zero is refused."""
 
     model_config = ConfigDict(extra="forbid")
 
     channel: str
-    sensitivity_mv_per_n: float | None = Field(default=None, gt=0)
-    sensitivity_pc_per_n: float | None = Field(default=None, gt=0)
+    sensitivity_mv_per_n: SignedSensitivity | None = Field(
+        default=None, description="voltage sensor [mV/N]; finite, non-zero, the sign is the polarity"
+    )
+    sensitivity_pc_per_n: SignedSensitivity | None = Field(
+        default=None,
+        description="piezo sensor [pC/N]; finite, non-zero, the sign is the polarity (e.g. -7.8 pC/N)",
+    )
     charge_gain_mv_per_pc: float | None = Field(default=None, gt=0)
     gain: float = Field(default=1.0, gt=0)
 
@@ -139,7 +146,9 @@ class InterfaceRequest(BaseModel):
         default=None, description="per sensor the channel names of its x, y, z forces (kistler, sensors)"
     )
     plane_channels: Annotated[list[str], Field(min_length=6, max_length=6)] | None = Field(
-        default=None, description="channels Fxp, Fyp, Fzp, Txp, Typ, Tzp (plane_shift)"
+        default=None,
+        description="channels Fxp, Fyp, Fzp [N] (quantity force), Txp, Typ, Tzp [N m] (quantity torque) "
+        "(plane_shift)",
     )
     geometry: KistlerGeometry | None = Field(default=None, description="a, b, h, d; default: the campaign's")
     positions_m: list[Vector3] | None = Field(
@@ -150,8 +159,9 @@ class InterfaceRequest(BaseModel):
     )
     sensitivities: list[ChannelSensitivity] = Field(
         default_factory=list,
-        description="volts → newtons for sensor channels recorded as voltages (kistler, sensors); a voltage "
-        "channel not listed takes the campaign set-up's sensitivity of its sensor and axis",
+        description="volts → newtons for sensor channels recorded as voltages (kistler, sensors; refused "
+        "with the other methods); a voltage channel not listed takes the campaign set-up's sensitivity of "
+        "its sensor and axis",
     )
     acceleration_channels: Annotated[list[str], Field(min_length=6, max_length=6)] | None = Field(
         default=None,
@@ -405,7 +415,20 @@ def build_combination(
         raise _problem(f"method {req.method} is not an instantaneous combination", "method")
     if not req.plane_channels:
         raise _problem("give the six sensor-plane channels Fxp, Fyp, Fzp, Txp, Typ, Tzp", "plane_channels")
+    _no_sensitivities(req)
+    _distinct(req.plane_channels, "channel", "plane_channels")
     rows, _, _ = _rows(rec, req.plane_channels, "plane_channels")
+    for k, row in enumerate(rows):
+        info = rec.channels[row]
+        label = PLANE_INPUTS[k]
+        want, unit = ("force", "N") if k < 3 else ("torque", "N m")
+        if info.quantity != want:
+            raise _problem(
+                f"channel '{info.name}' ({label}) is {info.quantity} in {info.si_unit}, not a {want} in {unit}: "
+                "plane_shift moves the dynamometer's sensor-plane forces and torques (record them as such, "
+                "or combine the sensor voltages with kistler and their sensitivities)",
+                "plane_channels",
+            )
     g = geometry  # type: ignore[possibly-undefined]
 
     def combine(x: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -417,6 +440,8 @@ def build_combination(
         {"method": "eq. 7.2.1.1-3", "geometry": g.model_dump(), "plane_channels": req.plane_channels},
     )
 
+
+PLANE_INPUTS = ("Fxp", "Fyp", "Fzp", "Txp", "Typ", "Tzp")
 
 SPRING_TABLE_INPUTS = (
     ("A_x", "m/s^2"),

@@ -175,8 +175,39 @@ def _write_q(blobs: BlobStore, q: sensors.JigCorrection) -> str:
 
 
 def read_q(path: Path) -> tuple[NDArray[np.float64], NDArray[np.complex128]]:
+    """``(freq_hz (n,), q (n, 6, 6))`` of a stored Q blob (:func:`_write_q`); ``ValueError`` when the
+    blob does not hold a finite Q on a strictly increasing grid."""
     with h5py.File(path, "r") as f:
-        return np.asarray(f["freq_hz"][()]), np.asarray(f["q"][()])
+        freq = np.asarray(f["freq_hz"][()], dtype=np.float64)
+        q = np.asarray(f["q"][()], dtype=np.complex128)
+    if freq.ndim != 1 or freq.size < 1 or q.shape != (freq.size, 6, 6):
+        raise ValueError(f"the Q blob holds freq_hz {freq.shape} and q {q.shape}, not (n,) and (n, 6, 6)")
+    if not (np.all(np.isfinite(freq)) and np.all(np.diff(freq) > 0) and np.all(np.isfinite(q))):
+        raise ValueError("the Q blob's frequencies are not strictly increasing or Q is not finite")
+    return freq, q
+
+
+def interpolate_q(
+    freq_q: NDArray[np.float64], q: NDArray[np.complex128], freq_hz: NDArray[np.float64]
+) -> tuple[NDArray[np.complex128], NDArray[np.bool_]]:
+    """Q(ω), given on its own grid ``freq_q``, on the grid ``freq_hz`` (a PSD's bins).
+
+    Each of the 36 entries is interpolated linearly in its real and its imaginary part (``numpy.interp``
+    of each) between the two neighbouring frequencies of ``freq_q`` — only for bins within Q's range
+    ``freq_q[0] ≤ f ≤ freq_q[-1]``: there is no extrapolation. Returns ``(q_on, inside)``: ``q_on``
+    ``(len(freq_hz), 6, 6)`` with the identity at the bins outside the range, and ``inside`` the bins
+    within it (those a correction applies to)."""
+    f = np.asarray(freq_hz, dtype=np.float64)
+    inside = (f >= freq_q[0]) & (f <= freq_q[-1])
+    out = np.broadcast_to(np.eye(6, dtype=np.complex128), (f.size, 6, 6)).copy()
+    at = f[inside]
+    flat = q.reshape(q.shape[0], 36)
+    part = np.empty((at.size, 36), dtype=np.complex128)
+    for k in range(36):
+        part[:, k].real = np.interp(at, freq_q, flat[:, k].real)
+        part[:, k].imag = np.interp(at, freq_q, flat[:, k].imag)
+    out[inside] = part.reshape(at.size, 6, 6)
+    return out, inside
 
 
 def create_jig_correction(

@@ -8,7 +8,7 @@ import uuid
 from datetime import datetime
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, model_validator
 
 from dmhub.equipment.schemas import RPM_TO_RAD_S, MassProperties
 
@@ -26,12 +26,33 @@ Method = Literal[
 Vector3 = Annotated[list[float], Field(min_length=3, max_length=3)]
 
 
+def _nonzero_sensitivity(value: float) -> float:
+    if value == 0:
+        raise ValueError(
+            "a sensitivity of 0 cannot be inverted: give the sensor's sensitivity, its sign being the "
+            "polarity (piezo force sensors are often negative, e.g. -7.8 pC/N)"
+        )
+    return value
+
+
+SignedSensitivity = Annotated[
+    float,
+    Field(
+        allow_inf_nan=False,
+        description="finite and non-zero; the sign is the sensor's polarity (e.g. -7.8 pC/N for a piezo "
+        "sensor whose charge is negative under a positive force)",
+    ),
+    AfterValidator(_nonzero_sensitivity),
+]
+"""A sensor sensitivity: any finite non-zero value (a negative one flips the sign of the measured quantity)."""
+
+
 class Sensitivity(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     sensor: str = Field(min_length=1, max_length=50, description="sensor name, e.g. S1")
     axis: Literal["x", "y", "z"]
-    value: float = Field(gt=0)
+    value: SignedSensitivity
     unit: Literal["pC/N", "mV/N", "V/N", "pC/(N m)", "mV/(N m)"]
 
 
