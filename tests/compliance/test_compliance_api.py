@@ -16,7 +16,7 @@ import pytest
 
 from dmhub.demo.wheel_campaign import DEMO_SPEEDS_RPM
 from dmhub.science.envelope import AxisEnvelope, EnvelopeLine, PowerLawSegment
-from dmhub.science.representations import SpectralQuantity
+from dmhub.science.representations import SpectralQuantity, SpeedSpectrum
 from tests.disturbance_models.world import (
     World,
     add_equipment,
@@ -109,6 +109,50 @@ def test_one_db_under_passes_with_a_1_00_db_margin_and_half_a_db_over_fails(worl
     fy = next(r for r in rows if r["axis"] == "Fy")
     assert fy["verdict"] == "fail" and fy["exceedances"] == "50–50 Hz (-0.50 dB)"
     assert [r["verdict"] for r in rows if r["axis"] == "Mz"] == ["not_assessable"]
+
+
+def test_a_speed_spectrum_model_is_judged_at_a_speed(world: World) -> None:
+    """A spectrum per speed (1000, 2000, 3000 rpm) of Fx against the TYPE-M force envelope: every bin at a
+    tenth of the limit but 50 Hz, 1 dB under at 2000 rpm and 0.5 dB over at 3000 rpm; at 2500 rpm the bin
+    is the power average of the two rows."""
+    rpm = 2 * math.pi / 60
+    f = np.arange(0.0, 251.0)
+    limit = np.where(f <= 100.0, 2e-4 * f**2, 2.0)
+    rows = []
+    for over_db in (-3.0, -1.0, 0.5):
+        row = 0.1 * limit
+        row[50] = limit[50] * 10 ** (over_db / 20)
+        rows.append(row)
+    rep = SpeedSpectrum(
+        axis="Fx",
+        unit="N",
+        form="narrowband_rms",
+        speeds_rad_s=(1000 * rpm, 2000 * rpm, 3000 * rpm),
+        freq_hz=tuple(f.tolist()),
+        values=np.array(rows),
+        delta_f_hz=1.0,
+        sources=("run 1000", "run 2000", "run 3000"),
+    )
+    model_id = new_model(world, name="per-speed model judged")
+    version = new_version(world, model_id, {"representations": [rep.to_dict()]})
+    base = {"requirement_set_id": str(world.requirement_set_id), "model_version_id": version["id"]}
+    body = _refused(world, base)
+    assert problem_locs(body) == [["body", "params", "speed_rpm"]] and "speed spectrum" in body["detail"]
+    body = _refused(world, {**base, "speed_rpm": 4000})
+    assert problem_locs(body) == [["body", "params", "speed_rpm"]]
+    assert "outside the measured speeds" in body["detail"] and "(1000 … 3000 rpm)" in body["detail"]
+    at_2000 = _axes(comply(world, {**base, "speed_rpm": 2000}))["Fx"]
+    assert at_2000["verdict"] == "pass" and at_2000["worst_freq_hz"] == 50.0
+    assert at_2000["worst_margin_db"] == pytest.approx(1.0, abs=1e-12)
+    assert at_2000["counts"]["not_assessable"] == 0 and at_2000["counts"]["pass"] == 191
+    at_3000 = comply(world, {**base, "speed_rpm": 3000})
+    fx = _axes(at_3000)["Fx"]
+    assert fx["verdict"] == "fail" and fx["worst_margin_db"] == pytest.approx(-0.5, abs=1e-12)
+    assert at_3000["summary"]["speed_rpm"] == pytest.approx(3000)
+    between = _axes(comply(world, {**base, "speed_rpm": 2500}))["Fx"]
+    value = math.sqrt(0.5 * (10 ** (-1 / 10) + 10 ** (0.5 / 10))) * limit[50]
+    assert between["worst_freq_hz"] == 50.0
+    assert between["worst_margin_db"] == pytest.approx(20 * math.log10(limit[50] / value), abs=1e-9)
 
 
 # --- the demo wheel at each measured speed -------------------------------------------------------------------

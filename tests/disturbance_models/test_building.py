@@ -324,3 +324,145 @@ def test_a_speed_dependent_harmonic_model_from_the_demo_waterfall(world: World) 
     assert one_n["value"][k] == pytest.approx(
         fx["coefficient"][i] * (3000 * 2 * math.pi / 60) ** 2, rel=1e-12
     )
+
+
+# --- a spectrum per speed from waterfalls of a small synthetic world -------------------------------------------
+
+PER_SPEED_RPM = (1200, 2400, 3600)
+PER_SPEED_UNITS = {"PS-1": 1.0, "PS-2": 1.5}  # imbalance scale of each unit
+
+
+@pytest.fixture(scope="module")
+def per_speed_waterfalls(world: World) -> dict[str, Any]:
+    """Two units of one design, each run at 1200, 2400 and 3600 rpm for 4 s at 3 kHz: Fx a 1N line of
+    amplitude scale·U·Ω² plus noise, Fz noise only; one waterfall analysis per unit."""
+    t = np.arange(int(4 * FS)) / FS
+    out: dict[str, Any] = {"analyses": [], "runs": [], "equipment": []}
+    for k, (serial, scale) in enumerate(PER_SPEED_UNITS.items()):
+        eq = add_equipment(world, name="RW-S unit", serial=serial)
+        runs = []
+        for rpm in PER_SPEED_RPM:
+            omega = rpm * 2 * math.pi / 60
+            rng = np.random.default_rng(1000 * k + rpm)
+            fx = scale * 2e-6 * omega**2 * np.sin(omega * t) + rng.normal(scale=1e-3, size=t.size)
+            fz = rng.normal(scale=2e-3, size=t.size)
+            run, _ = add_recording(
+                world,
+                equipment_id=eq,
+                run_name=f"{serial} {rpm} rpm",
+                data=np.stack([fx, fz]),
+                names=["Fx", "Fz"],
+                units=["N", "N"],
+                fs_hz=FS,
+                condition={"speed_rpm": rpm, "mode": "constant_speed", "temperature_c": 20.0},
+            )
+            runs.append(str(run))
+        out["analyses"].append(analyse(world, "waterfall", {"run_ids": runs, "resolution_hz": 1.0}))
+        out["runs"].append(runs)
+        out["equipment"].append(eq)
+    out["model"] = new_model(world, name="RW-S per speed", equipment_id=out["equipment"][0])
+    return out
+
+
+def test_a_per_speed_model_from_a_waterfall_holds_its_rows_exactly(
+    world: World, per_speed_waterfalls: dict[str, Any]
+) -> None:
+    analysis = per_speed_waterfalls["analyses"][0]
+    model_id = per_speed_waterfalls["model"]
+    version = _build(
+        world,
+        model_id,
+        {"source": "waterfall", "mode": "per_speed", "analysis_ids": [analysis], "f_max_hz": 200},
+    )
+    reps = {r["axis"]: r for r in version["representations"]}
+    assert set(reps) == {"Fx", "Fz"}
+    fx = reps["Fx"]
+    assert fx["kind"] == "speed_spectrum" and fx["form"] == "narrowband_rms" and fx["delta_f_hz"] == 1.0
+    assert fx["unit"] == "N" and fx["sources"] == per_speed_waterfalls["runs"][0] and fx["variation"] is None
+    result = _arrays(world, analysis)
+    speeds = result.axes["speed_rad_s"].values
+    freq = result.axes["freq_hz"].values
+    keep = freq <= 200
+    nb = result.table("waterfall").array("narrowband_rms").data[result.channel_index("Fx")]
+    assert fx["speeds_rad_s"] == list(speeds) and fx["freq_hz"] == list(freq[keep])
+    assert fx["values"] == nb[:, keep].tolist()
+    # conditions of use: the measured speed range; provenance: the analysis, its recordings and each row's run
+    assert version["conditions"]["speed_min_rpm"] == pytest.approx(1200)
+    assert version["conditions"]["speed_max_rpm"] == pytest.approx(3600)
+    provenance = version["provenance"]
+    assert provenance["method"] == "waterfall" and provenance["parameters"]["mode"] == "per_speed"
+    assert "detection_snr" not in provenance["parameters"]
+    assert provenance["sources"][0]["id"] == analysis
+    assert sum(s["kind"] == "recording" for s in provenance["sources"]) == 3
+    rows = provenance["details"]["rows"]
+    assert [r["speed_rpm"] for r in rows] == pytest.approx(list(PER_SPEED_RPM))
+    assert [r["sources"] for r in rows] == [[run] for run in per_speed_waterfalls["runs"][0]]
+    # evaluated at a measured speed the model is that waterfall row, bit for bit (through the API)
+    url = f"{world.base}/models/{model_id}/versions/{version['id']}/spectrum"
+    query = {"quantity": "narrowband_rms", "f_min_hz": 0, "f_max_hz": 200, "delta_f_hz": 1.0, "axis": "Fx"}
+    for j, rpm in enumerate(PER_SPEED_RPM):
+        got = world.a.get(url, params={**query, "speed_rpm": rpm}).json()["axes"][0]
+        assert got["freq_hz"] == list(freq[keep]) and got["value"] == nb[j, keep].tolist()
+    # between two speeds: the power average of the neighbouring rows
+    got = world.a.get(url, params={**query, "speed_rpm": 3000}).json()["axes"][0]
+    w = (3000 - 2400) / 1200
+    assert np.allclose(got["value"], np.sqrt((1 - w) * nb[1, keep] ** 2 + w * nb[2, keep] ** 2), rtol=1e-13)
+    # the 1N line at 40 Hz (2400 rpm) holds the imbalance force's rms (its power over the window's bins)
+    omega = 2400 * 2 * math.pi / 60
+    assert math.sqrt(float(np.sum(nb[1, 36:45] ** 2))) == pytest.approx(
+        2e-6 * omega**2 / math.sqrt(2), rel=0.02
+    )
+    r = world.a.get(url, params={**query, "speed_rpm": 600})
+    assert r.status_code == 422 and problem_locs(r.json()) == [["query", "speed_rpm"]]
+    assert "(1200 … 3600 rpm)" in r.json()["detail"]
+    psd = _build(
+        world,
+        model_id,
+        {
+            "source": "waterfall",
+            "mode": "per_speed",
+            "analysis_ids": [analysis],
+            "quantity": "psd",
+            "channels": ["Fz"],
+        },
+    )
+    (fz,) = psd["representations"]
+    wf_psd = result.table("waterfall").array("psd").data[result.channel_index("Fz")]
+    assert fz["form"] == "psd" and fz["delta_f_hz"] is None and fz["values"] == wf_psd.tolist()
+
+
+def test_per_speed_models_of_two_units_combine_per_speed_and_bin(
+    world: World, per_speed_waterfalls: dict[str, Any]
+) -> None:
+    analyses = per_speed_waterfalls["analyses"]
+    body = {
+        "source": "waterfall",
+        "mode": "per_speed",
+        "analysis_ids": analyses,
+        "channels": ["Fx"],
+        "f_min_hz": 10,
+        "f_max_hz": 100,
+        "variation": {"method": "worst-case"},
+    }
+    version = _build(world, per_speed_waterfalls["model"], body)
+    (fx,) = version["representations"]
+    by_hand = []
+    for analysis in analyses:
+        result = _arrays(world, analysis)
+        freq = result.axes["freq_hz"].values
+        keep = (freq >= 10) & (freq <= 100)
+        by_hand.append(result.table("waterfall").array("narrowband_rms").data[0][:, keep])
+    assert np.array_equal(np.array(fx["values"]), np.maximum(by_hand[0], by_hand[1]))
+    assert fx["variation"]["method"] == "worst-case" and fx["variation"]["n_inputs"] == 2
+    assert fx["sources"] == [f"{a}; {b}" for a, b in zip(*per_speed_waterfalls["runs"], strict=True)]
+    assert [i["analysis_id"] for i in version["variation"]["inputs"]] == analyses
+    url = f"{world.base}/models/{per_speed_waterfalls['model']}/build-version"
+    r = world.a.post(url, json={k: v for k, v in body.items() if k != "variation"})
+    assert r.status_code == 422 and problem_locs(r.json()) == [["body", "variation"]]
+    r = world.a.post(url, json={"source": "waterfall", "analysis_ids": analyses})
+    assert r.status_code == 422 and problem_locs(r.json()) == [["body", "analysis_ids"]]
+    assert "mode='per_speed' combines several" in r.json()["detail"]
+    r = world.a.post(url, json={**body, "detection_snr": 5.0})
+    assert r.status_code == 422 and problem_locs(r.json()) == [["body", "detection_snr"]]
+    r = world.a.post(url, json={"source": "waterfall", "analysis_ids": analyses[:1], "quantity": "psd"})
+    assert r.status_code == 422 and problem_locs(r.json()) == [["body", "quantity"]]

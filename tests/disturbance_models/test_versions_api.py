@@ -23,6 +23,7 @@ from dmhub.science.representations import (
     LineSpectrum,
     MeasuredWaveform,
     SineSeries,
+    SpeedSpectrum,
     StatisticsModel,
     VariationRecord,
     representation_from_dict,
@@ -92,6 +93,17 @@ def examples() -> list[Any]:
             labels=("1N", "2N", "cage"),
             speed_min_rad_s=0.0,
             speed_max_rad_s=628.3,
+        ),
+        SpeedSpectrum(
+            axis="Fz-speed",
+            unit="N",
+            form="narrowband_rms",
+            speeds_rad_s=(500 * RPM, 1000 * RPM, 0.1 + 0.2 + 400),
+            freq_hz=(0.0, 1 / 3, 2.0),
+            values=((1e-300, 0.1 + 0.2, 5e-324), (0.0, 1.0, 2 / 3), (3e-3, 1e-9, 7.0)),
+            delta_f_hz=1 / 3,
+            sources=("run-a", "run-ç", "bin 3"),
+            variation=VariationRecord(method="rms", n_inputs=2),
         ),
     ]
 
@@ -357,6 +369,155 @@ def test_csv_mat_and_hdf5_exports_carry_the_numbers(world: World, line_model: di
             g["amplitude"][()], LINES_MZ.amplitude
         )
         assert json.loads(f.attrs["document_json"])["content_sha256"] == f.attrs["content_sha256"]
+
+
+# --- a spectrum per speed ------------------------------------------------------------------------------------
+
+SPEED_RPM = (1000.0, 2000.0, 3000.0)
+SPEED_FREQ = tuple(float(f) for f in range(0, 21))
+
+
+def _speed_rows() -> list[list[float]]:
+    f = np.array(SPEED_FREQ)
+    return [list(0.01 * (k + 1) * (1.0 + np.cos(f / (k + 2)))) for k in range(len(SPEED_RPM))]
+
+
+SPEED_FX = SpeedSpectrum(
+    axis="Fx",
+    unit="N",
+    form="narrowband_rms",
+    speeds_rad_s=tuple(v * RPM for v in SPEED_RPM),
+    freq_hz=SPEED_FREQ,
+    values=tuple(tuple(r) for r in _speed_rows()),
+    delta_f_hz=1.0,
+    sources=("run 1000", "run 2000", "run 3000"),
+)
+SPEED_MZ = SpeedSpectrum(
+    axis="Mz",
+    unit="N m",
+    form="psd",
+    speeds_rad_s=tuple(v * RPM for v in SPEED_RPM),
+    freq_hz=SPEED_FREQ,
+    values=tuple(tuple(1e-6 * v for v in r) for r in _speed_rows()),
+)
+
+
+@pytest.fixture(scope="module")
+def speed_model(world: World) -> dict[str, str]:
+    model_id = new_model(world, name="spectrum per speed")
+    version = new_version(
+        world,
+        model_id,
+        {
+            "representations": [SPEED_FX.to_dict(), SPEED_MZ.to_dict()],
+            "conditions": {"speed_min_rpm": 1000, "speed_max_rpm": 3000, "mode": "constant speed"},
+        },
+    )
+    return {"model_id": model_id, "version_id": version["id"]}
+
+
+def test_a_speed_spectrum_evaluates_at_a_measured_speed_between_them_and_nowhere_else(
+    world: World, speed_model: dict[str, str]
+) -> None:
+    url = _url(world, speed_model, "spectrum")
+    query = {"quantity": "narrowband_rms", "f_min_hz": 0, "f_max_hz": 20, "delta_f_hz": 1.0, "axis": "Fx"}
+    r = world.a.get(url, params={**query})
+    assert r.status_code == 422 and problem_locs(r.json()) == [["query", "speed_rpm"]]
+    assert "speed-dependent speed spectrum" in r.json()["detail"]
+    rows = _speed_rows()
+    for rpm, row in zip(SPEED_RPM, rows, strict=True):
+        fx = world.a.get(url, params={**query, "speed_rpm": rpm}).json()["axes"][0]
+        assert fx["value"] == row and fx["conversions"] == []  # the stored row, bit for bit
+    fx = world.a.get(url, params={**query, "speed_rpm": 2500}).json()["axes"][0]
+    expected = np.sqrt(0.5 * np.array(rows[1]) ** 2 + 0.5 * np.array(rows[2]) ** 2)
+    assert np.allclose(fx["value"], expected, rtol=1e-14, atol=0)
+    assert fx["speed_rad_s"] == pytest.approx(2500 * RPM) and fx["conversions"][0].startswith("speed: linear")
+    r = world.a.get(url, params={**query, "speed_rpm": 3500})
+    assert r.status_code == 422 and problem_locs(r.json()) == [["query", "speed_rpm"]]
+    assert "outside the measured speeds" in r.json()["detail"] and "(1000 … 3000 rpm)" in r.json()["detail"]
+    mz = world.a.get(url, params={**query, "quantity": "psd", "axis": "Mz", "speed_rpm": 1500}).json()
+    want = 0.5 * 1e-6 * (np.array(rows[0]) + np.array(rows[1]))
+    assert np.allclose(mz["axes"][0]["value"], want, rtol=1e-14, atol=0)
+    ts = world.a.get(
+        _url(world, speed_model, "time-series"),
+        params={"fs_hz": 100, "duration_s": 2, "speed_rpm": 2000, "phase_seed": 4, "axis": "Fx"},
+    )
+    assert ts.status_code == 200, ts.text
+    series = ts.json()["axes"][0]
+    assert series["phase_source"] == "random" and series["phase_seed"] == 4
+    assert series["source_kind"] == "speed_spectrum" and series["speed_rad_s"] == pytest.approx(2000 * RPM)
+    r = world.a.get(_url(world, speed_model, "time-series"), params={"fs_hz": 100, "duration_s": 2})
+    assert r.status_code == 422 and problem_locs(r.json()) == [["query", "speed_rpm"]]
+
+
+def test_a_speed_spectrum_is_drawn_at_a_speed_and_as_a_heatmap_of_its_rows(
+    world: World, speed_model: dict[str, str], line_model: dict[str, str]
+) -> None:
+    fig = world.a.get(
+        _url(world, speed_model, "figure"), params={"speed_rpm": 2000, "f_max_hz": 20, "axis": "Fx"}
+    ).json()
+    assert fig["layout"]["meta"]["speed_rpm"] == 2000
+    heat = world.clients["viewer"].get(_url(world, speed_model, "speed-figure"))
+    assert heat.status_code == 200, heat.text
+    meta = heat.json()["layout"]["meta"]
+    assert meta["kind"] == "speed_spectrum" and meta["channel"] == "Fx" and meta["n_speeds"] == 3
+    assert meta["speeds"] == pytest.approx(list(SPEED_RPM)) and meta["sources"] == list(SPEED_FX.sources)
+    assert meta["units"]["x"] == "Hz" and meta["units"]["y"] == "rpm" and meta["quantity"] == "narrowband_rms"
+    mz = world.a.get(
+        _url(world, speed_model, "speed-figure"), params={"axis": "Mz", "colour_scale": "linear"}
+    )
+    assert mz.json()["layout"]["meta"]["form"] == "psd"
+    r = world.a.get(_url(world, line_model, "speed-figure"))
+    assert r.status_code == 422 and problem_locs(r.json()) == [["query", "axis"]]
+    r = world.a.get(_url(world, line_model, "speed-figure"), params={"axis": "Fx"})
+    assert r.status_code == 422 and "is a line_spectrum, not a speed spectrum" in r.json()["detail"]
+
+
+def test_a_speed_spectrum_round_trips_through_the_json_export_and_is_in_csv_mat_and_hdf5(
+    world: World, speed_model: dict[str, str]
+) -> None:
+    url = _url(world, speed_model, "export")
+    doc = world.a.get(url, params={"format": "json"}).json()
+    assert doc["representations"] == [SPEED_FX.to_dict(), SPEED_MZ.to_dict()]
+    target = new_model(world, name="speed spectra re-imported")
+    r = world.a.post(f"{world.base}/models/{target}/import-version", json=doc)
+    assert r.status_code == 201, r.text
+    assert r.json()["representations"] == doc["representations"]
+    assert r.json()["content_sha256"] == doc["content_sha256"]
+    assert [representation_from_dict(d) for d in r.json()["representations"]] == [SPEED_FX, SPEED_MZ]
+    text = world.a.get(url, params={"format": "csv", "axis": "Fx"}).text
+    comments = [line for line in text.splitlines() if line.startswith("#")]
+    assert '# form: "narrowband_rms"' in comments and "# delta_f_hz: 1.0" in comments
+    assert not any(line.startswith("# values") or line.startswith("# speeds_rad_s") for line in comments)
+    rows = list(csv.reader(line for line in text.splitlines() if not line.startswith("#")))
+    assert rows[0] == ["speed_rad_s", "speed_rpm", "frequency_hz", "value [N rms per 1.0 Hz]", "source"]
+    assert len(rows) == 1 + len(SPEED_RPM) * len(SPEED_FREQ)
+    table = rows[1:]
+    for j, (speed, row) in enumerate(zip(SPEED_FX.speeds_rad_s, SPEED_FX.values, strict=True)):
+        block = table[j * len(SPEED_FREQ) : (j + 1) * len(SPEED_FREQ)]
+        assert {float(b[0]) for b in block} == {speed} and {b[4] for b in block} == {SPEED_FX.sources[j]}
+        assert float(block[0][1]) == pytest.approx(SPEED_RPM[j], rel=1e-12)
+        assert [float(b[2]) for b in block] == list(SPEED_FREQ) and [float(b[3]) for b in block] == list(row)
+    mz_text = world.a.get(url, params={"format": "csv", "axis": "Mz"}).text
+    header = next(line for line in mz_text.splitlines() if not line.startswith("#"))
+    assert header == "speed_rad_s,speed_rpm,frequency_hz,value [(N m)^2/Hz]"
+    mat = scipy.io.loadmat(
+        io.BytesIO(world.a.get(url, params={"format": "mat"}).content), simplify_cells=True
+    )
+    fx = mat["representations"][0]
+    assert fx["kind"] == "speed_spectrum" and fx["values"].shape == (3, len(SPEED_FREQ))
+    assert np.array_equal(fx["values"], np.array(SPEED_FX.values)) and np.array_equal(
+        fx["speeds_rad_s"], SPEED_FX.speeds_rad_s
+    )
+    assert list(fx["sources"]) == list(SPEED_FX.sources)
+    with h5py.File(io.BytesIO(world.a.get(url, params={"format": "h5"}).content), "r") as f:
+        g = f["representations/0_Fx"]
+        assert g["values"].shape == (3, len(SPEED_FREQ)) and g["values"].dtype == np.float64
+        assert np.array_equal(g["values"][()], np.array(SPEED_FX.values))
+        assert np.array_equal(g["speeds_rad_s"][()], SPEED_FX.speeds_rad_s)
+        assert [s.decode() for s in g["sources"][()]] == list(SPEED_FX.sources)
+        assert g.attrs["form"] == "narrowband_rms" and g.attrs["delta_f_hz"] == 1.0
+        assert f["representations/1_Mz"].attrs["delta_f_hz"] == "null"
 
 
 # --- permissions ---------------------------------------------------------------------------------------------

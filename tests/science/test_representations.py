@@ -26,6 +26,7 @@ from dmhub.science.representations import (
     MeasuredWaveform,
     SineSeries,
     SpectralQuantity,
+    SpeedSpectrum,
     StatisticsModel,
     VariationRecord,
     convert_lines,
@@ -99,6 +100,20 @@ def _examples() -> list[Any]:
             labels=("1N", "2N", "cage"),
             speed_min_rad_s=0.0,
             speed_max_rad_s=628.3,
+        ),
+        SpeedSpectrum(
+            axis="Fz",
+            unit="N",
+            form="narrowband_rms",
+            speeds_rad_s=(52.35987755982988, 104.71975511965977, 0.1 + 314.0),
+            freq_hz=(0.0, 1 / 3, 2.0),
+            values=((1e-300, 0.1 + 0.2, 5e-324), (0.0, 1.0, 2 / 3), (3e-3, 1e-9, 7.0)),
+            delta_f_hz=1 / 3,
+            sources=("run-a", "run-ç", ""),
+            variation=VariationRecord(method="worst-case", n_inputs=2),
+        ),
+        SpeedSpectrum(
+            axis="Mz", unit="N m", form="psd", speeds_rad_s=(100.0,), freq_hz=(5.0,), values=((1e-12,),)
         ),
     ]
 
@@ -558,6 +573,135 @@ def test_harmonic_model_wraps_the_wheel_table() -> None:
     hz = HarmonicModel.from_table(table.in_speed_unit("Hz"))
     np.testing.assert_allclose(hz.to_lines(speed_rad_s=omega).amplitude, lines.amplitude, rtol=1e-13)
     assert hz.coefficient_unit == "N/Hz^2" and model.coefficient_unit == "kg m"
+
+
+# ------------------------------------------------------------------------------------------ speed spectrum
+
+SPEEDS = (100.0, 200.0, 400.0)  # rad/s
+NB_ROWS = ((1.0, 2.0, 3.0, 0.5), (3.0, 1.0, 0.0, 0.5), (0.5, 0.5, 0.5, 4.0))  # N rms per 0.5 Hz bin
+
+
+def _speed_model(form: str = "narrowband_rms") -> SpeedSpectrum:
+    return SpeedSpectrum(
+        axis="Fx",
+        unit="N",
+        form=form,  # type: ignore[arg-type]
+        speeds_rad_s=SPEEDS,
+        freq_hz=(10.0, 10.5, 11.0, 11.5),
+        values=NB_ROWS,
+        delta_f_hz=0.5 if form == "narrowband_rms" else None,
+        sources=("r1", "r2", "r3"),
+    )
+
+
+def test_speed_spectrum_validation_names_the_field() -> None:
+    base: dict[str, Any] = {
+        "axis": "Fx",
+        "unit": "N",
+        "form": "narrowband_rms",
+        "speeds_rad_s": SPEEDS,
+        "freq_hz": (10.0, 10.5, 11.0, 11.5),
+        "values": NB_ROWS,
+        "delta_f_hz": 0.5,
+    }
+    for change, message in (
+        ({"speeds_rad_s": (100.0, 100.0, 400.0)}, "speeds_rad_s must be strictly increasing"),
+        ({"speeds_rad_s": (-1.0, 200.0, 400.0)}, "speeds_rad_s must be >= 0"),
+        ({"speeds_rad_s": ()}, "speeds_rad_s must hold at least 1 values"),
+        ({"values": NB_ROWS[:2]}, r"values has shape \(2, 4\) but there are 3 speeds × 4 frequencies"),
+        ({"values": (NB_ROWS[0], NB_ROWS[1][:3], NB_ROWS[2])}, "values must be a table of numbers"),
+        ({"values": (NB_ROWS[0], NB_ROWS[1], (0.5, -0.5, 0.5, 4.0))}, "values must be >= 0"),
+        ({"values": (NB_ROWS[0], NB_ROWS[1], (0.5, math.nan, 0.5, 4.0))}, "NaN/inf cannot be stored"),
+        ({"delta_f_hz": None}, "needs delta_f_hz"),
+        ({"form": "psd"}, "delta_f_hz does not apply"),
+        ({"form": "amplitude_phase"}, "form='amplitude_phase' is not one of"),
+        ({"sources": ("r1",)}, "sources has 1 entries but there are 3 speeds"),
+        (
+            {"freq_hz": (10.0, 10.5, 11.0)},
+            r"values has shape \(3, 4\) but there are 3 speeds × 3 frequencies",
+        ),
+    ):
+        with pytest.raises(ValueError, match=message):
+            SpeedSpectrum(**{**base, **change})
+    assert SpeedSpectrum(**base).quantity == SpectralQuantity("narrowband_rms", "N", delta_f_hz=0.5)
+
+
+def test_speed_spectrum_at_a_measured_speed_is_that_row_exactly() -> None:
+    model = _speed_model()
+    for j, speed in enumerate(SPEEDS):
+        nb = model.to_spectrum(quantity="narrowband_rms", freq_hz=model.freq_hz, speed_rad_s=speed)
+        assert nb.value.tolist() == list(NB_ROWS[j]) and nb.conversions == () and nb.speed_rad_s == speed
+        assert model.at_speed(speed).values == NB_ROWS[j]
+    # a speed one rounding away (rpm → rad/s) is the measured one
+    assert model.bracket(200.0 * (1 + 1e-13))[1:] == (1, 0.0)
+    psd = model.to_spectrum(quantity="psd", freq_hz=model.freq_hz, speed_rad_s=200.0)
+    np.testing.assert_allclose(psd.value, np.array(NB_ROWS[1]) ** 2 / 0.5, rtol=1e-15)
+    assert psd.conversions == ("narrowband_rms -> psd (rms²/Δf)",)
+
+
+def test_speed_spectrum_between_two_speeds_is_the_power_average() -> None:
+    model = _speed_model()
+    r0, r1, r2 = (np.array(r) for r in NB_ROWS)
+    # 150 rad/s: halfway between 100 and 200; 250 rad/s: a quarter of the way from 200 to 400
+    for speed, expected in (
+        (150.0, np.sqrt(0.5 * r0**2 + 0.5 * r1**2)),
+        (250.0, np.sqrt(0.75 * r1**2 + 0.25 * r2**2)),
+    ):
+        nb = model.to_spectrum(quantity="narrowband_rms", freq_hz=model.freq_hz, speed_rad_s=speed)
+        np.testing.assert_allclose(nb.value, expected, rtol=1e-15)
+        assert nb.conversions[0].startswith("speed: linear in rms² between the rows")
+    # by hand, bin 0 at 150 rad/s: sqrt((1² + 3²)/2) = sqrt(5) — not the amplitude mean (2)
+    mid = model.to_spectrum(quantity="narrowband_rms", freq_hz=[10.0], delta_f_hz=0.5, speed_rad_s=150.0)
+    assert mid.value[0] == pytest.approx(math.sqrt(5.0), rel=1e-15)
+    # a PSD model: linear in the PSD; off the grid linear in frequency too, NaN outside it
+    psd_model = _speed_model("psd")
+    psd = psd_model.to_spectrum(quantity="psd", freq_hz=[9.0, 10.25, 11.5], speed_rad_s=300.0)
+    assert np.isnan(psd.value[0])
+    assert psd.value[1] == pytest.approx(
+        0.5 * (0.5 * 3.0 + 0.5 * 0.5) + 0.5 * (0.5 * 1.0 + 0.5 * 0.5), rel=1e-15
+    )
+    assert psd.value[2] == pytest.approx(0.5 * 0.5 + 0.5 * 4.0, rel=1e-15)
+    # narrowband of another Δf from a PSD model: sqrt(PSD·Δf)
+    nb = psd_model.to_spectrum(quantity="narrowband_rms", freq_hz=[11.5], delta_f_hz=0.25, speed_rad_s=400.0)
+    assert nb.value[0] == pytest.approx(math.sqrt(4.0 * 0.25), rel=1e-15)
+
+
+def test_speed_spectrum_refuses_outside_the_measured_speeds_and_without_a_speed() -> None:
+    model = _speed_model()
+    grid = model.freq_hz
+    with pytest.raises(ValueError, match=r"depends on speed: give speed_rad_s \(measured at 100 … 400 rad/s"):
+        model.to_spectrum(quantity="narrowband_rms", freq_hz=grid)
+    for speed in (99.0, 400.5):
+        with pytest.raises(
+            ValueError,
+            match=rf"speed_rad_s={speed:g} .* is outside the measured speeds 100 … 400 rad/s "
+            r"\(954\.93 … 3819\.72 rpm\): a speed spectrum is not extrapolated",
+        ):
+            model.to_spectrum(quantity="narrowband_rms", freq_hz=grid, speed_rad_s=speed)
+    with pytest.raises(ValueError, match="outside the measured speeds"):
+        model.to_time_series(fs_hz=100.0, duration_s=1.0, phase_seed=1, speed_rad_s=500.0)
+    with pytest.raises(ValueError, match="has no lines"):
+        model.to_lines(speed_rad_s=200.0)
+    one = SpeedSpectrum(
+        axis="Fx", unit="N", form="psd", speeds_rad_s=(300.0,), freq_hz=(1.0, 2.0), values=((1.0, 2.0),)
+    )
+    assert one.to_spectrum(quantity="psd", freq_hz=[1.0, 2.0], speed_rad_s=300.0).value.tolist() == [1.0, 2.0]
+    with pytest.raises(ValueError, match="outside the measured speeds 300 … 300 rad/s"):
+        one.to_spectrum(quantity="psd", freq_hz=[1.0], speed_rad_s=301.0)
+
+
+def test_speed_spectrum_time_series_is_the_spectrum_at_the_speed_with_a_recorded_seed() -> None:
+    model = _speed_model()
+    with pytest.raises(ValueError, match="give phase_seed"):
+        model.to_time_series(fs_hz=100.0, duration_s=4.0, speed_rad_s=150.0)
+    series = model.to_time_series(fs_hz=100.0, duration_s=4.0, phase_seed=9, speed_rad_s=150.0)
+    reference = model.at_speed(150.0).to_time_series(fs_hz=100.0, duration_s=4.0, phase_seed=9)
+    assert np.array_equal(series.data, reference.data)
+    assert series.phase_source == "random" and series.phase_seed == 9 and series.speed_rad_s == 150.0
+    assert series.source_kind == "speed_spectrum" and "150 rad/s" in series.note
+    # Parseval on the record's grid (Δf = 0.25 Hz): mean(x²) = Σ PSD(f_k)·Δf with the interpolated PSD
+    psd = model.to_spectrum(quantity="psd", freq_hz=np.arange(40, 47) * 0.25, speed_rad_s=150.0)
+    assert float(np.mean(series.data**2)) == pytest.approx(float(np.sum(psd.value) * 0.25), rel=1e-12)
 
 
 # -------------------------------------------------------------------------------------------- properties

@@ -416,7 +416,8 @@ def check(r: Resolved, p: ComplianceParams) -> None:
                 if _needs_speed(rep) and r.speed_rad_s is None:
                     raise problem_at(
                         _at("speed_rpm"),
-                        f"axis {env.axis} of the model is speed dependent (harmonic model): give speed_rpm",
+                        f"axis {env.axis} of the model is speed dependent ({rep.kind.replace('_', ' ')}): "
+                        "give speed_rpm",
                     )
                 try:
                     _judge_model(rep, env, line.name, r, p)

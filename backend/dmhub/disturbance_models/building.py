@@ -5,8 +5,13 @@
 * ``spectrum`` analyses → a continuous spectrum per axis (PSD or narrowband RMS); several are combined bin
   by bin — the envelope is the worst case (:func:`~dmhub.science.variation.combine_spectra`);
 * one ``statistics`` analysis → a statistics model per axis (table 6.3.4-1);
-* one ``waterfall`` analysis of constant-speed runs → a speed-dependent harmonic model per axis
-  (:func:`dmhub.science.dynamics.wheel.fit_harmonic_model`).
+* ``waterfall`` analyses → a speed-dependent model per axis, by ``mode``: ``per_order`` (one analysis of
+  constant-speed runs) a harmonic model (:func:`dmhub.science.dynamics.wheel.fit_harmonic_model`);
+  ``per_speed`` a speed spectrum (:class:`~dmhub.science.representations.SpeedSpectrum`) — the
+  waterfall's narrowband RMS or PSD row of each measured speed, as it is; several waterfalls (units of one
+  design at the same speeds, within ``speed_tolerance_rpm``) are combined per speed and bin
+  (:func:`~dmhub.science.variation.combine_spectra`). The conditions of use default to the measured speed
+  range; the provenance lists each row's speed and run.
 
 The analyses must belong to the model's organisation (a supplier's other units of the same design are
 fine; they are recorded). Every version records its sources with their content hashes, the parameters and
@@ -45,6 +50,7 @@ from dmhub.science.representations import (
     LineSpectrum,
     Representation,
     SpectralQuantity,
+    SpeedSpectrum,
     StatisticsModel,
     spectrum_from_psd,
 )
@@ -338,9 +344,29 @@ def _from_statistics(
     return reps, {"sigma_form": sigma_form, "spike_exclusion": spikes}
 
 
+def _check_mode_fields(body: schemas.WaterfallBuild) -> None:
+    """Refuse the options of the other mode (they would be silently ignored)."""
+    other = (
+        schemas.WATERFALL_PER_SPEED_FIELDS if body.mode == "per_order" else schemas.WATERFALL_PER_ORDER_FIELDS
+    )
+    for name in other:
+        if name in body.model_fields_set:
+            raise problem_at(
+                ["body", name],
+                f"{name} applies to mode={'per_speed' if body.mode == 'per_order' else 'per_order'!r}, "
+                f"not to mode={body.mode!r}",
+            )
+
+
 def _from_waterfall(
     body: schemas.WaterfallBuild, sources: Sequence[Source]
 ) -> tuple[list[Representation], dict[str, Any]]:
+    if len(sources) != 1:
+        raise problem_at(
+            ["body", "analysis_ids"],
+            f"mode='per_order' fits a harmonic model to one waterfall analysis, not {len(sources)}; "
+            "mode='per_speed' combines several",
+        )
     (src,) = sources
     channels = _channels(body, sources)
     speed = np.asarray(src.result.axes["speed_rad_s"].values, dtype=np.float64)
@@ -407,6 +433,142 @@ def _from_waterfall(
     return reps, details
 
 
+def _row_sources(src: Source) -> list[str]:
+    """The run id (constant-speed runs) or speed bin of each row of a waterfall result."""
+    try:
+        raw = src.result.table("rows").array("source").data
+    except KeyError:
+        return []
+    return [str(v) for v in np.asarray(raw).ravel()]
+
+
+def _waterfall_speeds(sources: Sequence[Source], tolerance_rpm: float) -> FloatArray:
+    """The measured speeds [rad/s] of the first waterfall, checked: one row per speed, and the same speeds
+    (within ``tolerance_rpm``) in every other waterfall."""
+    first = np.asarray(sources[0].result.axes["speed_rad_s"].values, dtype=np.float64)
+    if first.size == 0:
+        raise problem_at(["body", "analysis_ids", 0], "the waterfall has no speed rows")
+    same = np.flatnonzero(np.diff(first) <= 0.0)
+    if same.size:
+        j = int(same[0])
+        rows = _row_sources(sources[0])
+        names = f" ({rows[j]}, {rows[j + 1]})" if len(rows) == first.size else ""
+        raise problem_at(
+            ["body", "analysis_ids", 0],
+            f"rows {j} and {j + 1}{names} of the waterfall are both at {first[j] * RAD_S_TO_RPM:.6g} rpm: a "
+            "per-speed model holds one spectrum per speed (analyse one run per speed, or combine the units' "
+            "waterfalls with a variation)",
+        )
+    for i, src in enumerate(sources[1:], start=1):
+        speeds = np.asarray(src.result.axes["speed_rad_s"].values, dtype=np.float64)
+        if speeds.shape != first.shape or np.any(
+            np.abs(speeds - first) * RAD_S_TO_RPM > tolerance_rpm + 1e-9 * np.maximum(speeds, first)
+        ):
+            raise problem_at(
+                ["body", "analysis_ids", i],
+                f"analysis {src.analysis.id} was measured at "
+                f"{', '.join(f'{v * RAD_S_TO_RPM:.6g}' for v in speeds)} rpm, analysis "
+                f"{sources[0].analysis.id} at {', '.join(f'{v * RAD_S_TO_RPM:.6g}' for v in first)} rpm: "
+                f"combining waterfalls per speed needs the same speeds (within speed_tolerance_rpm="
+                f"{tolerance_rpm:g})",
+            )
+    return first
+
+
+def _from_waterfall_per_speed(
+    body: schemas.WaterfallBuild, sources: Sequence[Source]
+) -> tuple[list[Representation], dict[str, Any]]:
+    _need_variation(body, sources)
+    if body.f_min_hz is not None and body.f_max_hz is not None and body.f_min_hz >= body.f_max_hz:
+        raise problem_at(["body", "f_min_hz"], "f_min_hz must be below f_max_hz")
+    channels = _channels(body, sources)
+    speeds = _waterfall_speeds(sources, body.speed_tolerance_rpm)
+    freq = np.asarray(sources[0].result.axes["freq_hz"].values, dtype=np.float64)
+    keep = _band(freq, body.f_min_hz, body.f_max_hz)
+    if not np.any(keep):
+        raise problem_at(["body", "f_min_hz"], "no bin of the waterfall lies in [f_min_hz, f_max_hz]")
+    steps = np.diff(freq)
+    grid = sources[0].analysis.summary.get("grid", {})
+    df = float(grid.get("df_hz") or (steps[0] if steps.size else 0.0))
+    per_source_rows = [_row_sources(s) for s in sources]
+    row_sources = [
+        "; ".join(rows[j] for rows in per_source_rows if len(rows) == speeds.size) for j in range(speeds.size)
+    ]
+    reps: list[Representation] = []
+    for channel in channels:
+        axis = body.axis_names.get(channel, channel)
+        unit = _same_units(sources, channel)
+        quantity = SpectralQuantity(
+            body.quantity, unit, delta_f_hz=df if body.quantity == "narrowband_rms" else None
+        )
+        tables = []
+        for i, src in enumerate(sources):
+            src_freq = np.asarray(src.result.axes["freq_hz"].values, dtype=np.float64)
+            if src_freq.shape != freq.shape or not np.allclose(src_freq, freq, rtol=1e-9, atol=0.0):
+                raise problem_at(
+                    ["body", "analysis_ids", i],
+                    f"analysis {src.analysis.id} has {src_freq.size} bins up to {src_freq[-1]:g} Hz, analysis "
+                    f"{sources[0].analysis.id} {freq.size} up to {freq[-1]:g} Hz: compute the waterfalls on "
+                    "one grid (same resolution and sampling rate)",
+                )
+            data = np.asarray(src.result.table("waterfall").array(body.quantity).data, dtype=np.float64)
+            tables.append(data[src.result.channel_index(channel)][:, keep])
+        record = None
+        if body.variation is None:
+            values = tables[0]
+        else:
+            spec = body.variation
+            rows = []
+            for j in range(speeds.size):
+                spectra = [
+                    EvaluatedSpectrum(axis=axis, quantity=quantity, freq_hz=freq[keep], value=t[j])
+                    for t in tables
+                ]
+                combined = _science(
+                    ["body", "variation"],
+                    lambda spectra=spectra, spec=spec: combine_spectra(spectra, **_variation_kwargs(spec)),
+                )
+                if not np.all(np.isfinite(combined.value)):
+                    raise problem_at(
+                        ["body", "variation"],
+                        f"the combination is undefined (NaN) at {speeds[j] * RAD_S_TO_RPM:.6g} rpm",
+                    )
+                rows.append(combined.value)
+                record = combined.record
+            values = np.stack(rows, axis=0)
+        reps.append(
+            _science(
+                ["body", "analysis_ids", 0],
+                lambda axis=axis, unit=unit, values=values, record=record: SpeedSpectrum(
+                    axis=axis,
+                    unit=unit,
+                    form=body.quantity,
+                    speeds_rad_s=tuple(speeds.tolist()),
+                    freq_hz=tuple(freq[keep].tolist()),
+                    values=values,
+                    delta_f_hz=df if body.quantity == "narrowband_rms" else None,
+                    sources=tuple(row_sources) if any(row_sources) else (),
+                    variation=record,
+                ),
+            )
+        )
+    details = {
+        "mode": "per_speed",
+        "quantity": body.quantity,
+        "delta_f_hz": df,
+        "n_bins": int(np.count_nonzero(keep)),
+        "rows": [
+            {
+                "speed_rad_s": float(v),
+                "speed_rpm": float(v) * RAD_S_TO_RPM,
+                "sources": [rows[j] for rows in per_source_rows if len(rows) == speeds.size],
+            }
+            for j, v in enumerate(speeds)
+        ],
+    }
+    return reps, details
+
+
 # --- conditions ------------------------------------------------------------------------------------------
 
 
@@ -461,7 +623,11 @@ def build(
         elif isinstance(body, schemas.StatisticsBuild):
             reps, details = _from_statistics(body, sources)
         else:
-            reps, details = _from_waterfall(body, sources)
+            _check_mode_fields(body)
+            if body.mode == "per_speed":
+                reps, details = _from_waterfall_per_speed(body, sources)
+            else:
+                reps, details = _from_waterfall(body, sources)
     except KeyError as exc:  # a result without the table or array this source needs
         raise ProblemError(
             422, f"the analysis result lacks {exc.args[0] if exc.args else 'a table'}: recompute the analysis"
@@ -482,10 +648,25 @@ def build(
             ],
         }
     conditions = body.conditions or default_conditions(session, sources)
+    exclude = {"conditions", "notes"}
+    if isinstance(body, schemas.WaterfallBuild):
+        per_speed = body.mode == "per_speed"
+        exclude |= set(
+            schemas.WATERFALL_PER_ORDER_FIELDS if per_speed else schemas.WATERFALL_PER_SPEED_FIELDS
+        )
+        speeds = [s for r in reps if isinstance(r, SpeedSpectrum) for s in r.speeds_rad_s]
+        if body.conditions is None and speeds:
+            # the model is defined at the measured speeds only: those are its conditions of use
+            conditions = conditions.model_copy(
+                update={
+                    "speed_min_rpm": round(min(speeds) * RAD_S_TO_RPM, 9),
+                    "speed_max_rpm": round(max(speeds) * RAD_S_TO_RPM, 9),
+                }
+            )
     provenance = {
         "method": body.source,
         "sources": analysis_sources(session, access, body.analysis_ids, ["body", "analysis_ids"]),
-        "parameters": body.model_dump(mode="json", exclude={"conditions", "notes"}),
+        "parameters": body.model_dump(mode="json", exclude=exclude),
         "details": details,
     }
     return NewVersion(

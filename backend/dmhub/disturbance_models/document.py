@@ -44,13 +44,19 @@ Comment lines ``# key: value`` (JSON values) with the schema, model, version, ha
 every scalar field of the representation, then one header row and the table of the kind
 (:data:`CSV_COLUMNS`): units in the header (``amplitude [N rms]``); floats printed with ``repr``.
 
+A ``speed_spectrum`` (one spectrum per measured speed) is written long: one row per (speed, frequency),
+speeds in increasing order and the frequencies within each, columns ``speed_rad_s``, ``speed_rpm``
+(``speed_rad_s·60/2π``, for reading), ``frequency_hz``, ``value [N rms per 1.0 Hz]`` (narrowband RMS) or
+``value [N^2/Hz]`` (PSD) and, when the model states them, ``source`` (the run the row came from).
+
 MATLAB (.mat, version 5)
 ========================
 
 ``schema``, ``document_json`` (the whole JSON document, so the file re-imports), ``model_name``, ``item``,
 ``version_number``, ``content_sha256``, ``axes`` (cell array of axis names), ``conditions`` (struct; NaN
 where not stated) and ``representations`` (cell array of structs, one per axis, the fields of the JSON
-objects; null → empty matrix).
+objects; null → empty matrix). A list of equal-length number lists — the ``values`` of a
+``speed_spectrum``, one row per speed — is a 2-D double matrix (n_speed × n_freq).
 
 HDF5
 ====
@@ -58,8 +64,9 @@ HDF5
 Root attributes ``schema``, ``document_json``, ``content_sha256``; group ``/conditions`` (attributes);
 one group ``/representations/<index>_<axis>`` per axis with the scalar fields as attributes (objects such as
 ``variation`` as JSON text, null as ``"null"``) and the list fields as datasets (numbers float64, strings
-UTF-8; an empty list is an empty float dataset). Written without timestamps, so the same version gives the
-same bytes.
+UTF-8; an empty list is an empty float dataset; a list of equal-length number lists — the ``values`` of a
+``speed_spectrum`` — a 2-D float64 dataset, one row per speed). Written without timestamps, so the same
+version gives the same bytes.
 
 Dynamics models (§6.3.3)
 ========================
@@ -203,6 +210,19 @@ REPRESENTATION_FIELDS: dict[str, dict[str, str]] = {
         "speed_min_rad_s": "lowest speed it may be evaluated at [rad/s] or null",
         "speed_max_rad_s": "highest speed [rad/s] or null",
     },
+    "speed_spectrum": {
+        "axis": "component",
+        "unit": "unit of the disturbance",
+        "form": "'psd' [unit²/Hz] or 'narrowband_rms' [unit rms per Δf]: the quantity of values",
+        "speeds_rad_s": "list: the measured speeds Ω_j [rad/s], >= 0, increasing",
+        "freq_hz": "list: frequencies f_i [Hz], >= 0, increasing, shared by every speed",
+        "values": "list of rows, one per speed (n_speed × n_freq), in the form's quantity "
+        "[(unit)²/Hz (psd) or unit rms per Δf (narrowband_rms)]; between two speeds each bin is "
+        "interpolated linearly in PSD / rms², outside them the model is not defined",
+        "delta_f_hz": "bin width Δf [Hz] (null for a PSD)",
+        "sources": "list of strings, one per speed (may be empty): the run id or speed bin of each row",
+        "variation": "variation record or null",
+    },
     # the dynamics models of §6.3.3: the meanings are the science's
     **{kind: dict(fields) for kind, fields in DYNAMICS_FIELD_DESCRIPTIONS.items()},
 }
@@ -314,6 +334,9 @@ CSV_COLUMNS: dict[str, tuple[tuple[str, str], ...]] = {
     ),
 }
 _SCALAR_TABLE_KINDS = ("statistics", "ideal_waveform")
+#: Kinds of one table per speed (``values`` n_speed × n_freq), written long: a row per (speed, frequency).
+_SPEED_TABLE_KINDS = ("speed_spectrum",)
+_RAD_S_TO_RPM = 60.0 / (2.0 * math.pi)
 #: Kinds of scalar parameters only, written as a ``field, value, unit`` table.
 _PARAMETER_TABLE_KINDS = ("cryocooler_opposed_pair", "stepper_drive")
 #: Columns left out of a CSV table when the field is null or empty (the others are always written).
@@ -410,7 +433,7 @@ def _unit_suffix(rep: Mapping[str, Any], column: str, field: str = "") -> str:
     if kind == "line_spectrum" and column == "amplitude":
         meaning = rep.get("amplitude_meaning")
         return f" [{unit} rms]" if meaning == "rms" else f" [{unit} {meaning}]"
-    if kind == "continuous_spectrum":
+    if kind in ("continuous_spectrum", "speed_spectrum"):
         form = rep.get("form")
         if form == "psd":
             return f" [({unit})^2/Hz]" if " " in unit else f" [{unit}^2/Hz]"
@@ -439,9 +462,21 @@ def csv_text(doc: Mapping[str, Any], axis: str) -> str:
         out.write(f"# {key}: {json.dumps(value, ensure_ascii=False)}\n")
     kind = rep["kind"]
     for key, value in rep.items():
-        if not isinstance(value, list) or kind in _SCALAR_TABLE_KINDS or kind not in CSV_COLUMNS:
+        table_field = isinstance(value, list) and (kind in CSV_COLUMNS or kind in _SPEED_TABLE_KINDS)
+        if not table_field or kind in _SCALAR_TABLE_KINDS:
             out.write(f"# {key}: {json.dumps(value, ensure_ascii=False)}\n")
     writer = csv.writer(out, lineterminator="\n")
+    if kind in _SPEED_TABLE_KINDS:
+        # one spectrum per speed, long: a row per (speed, frequency)
+        sources = rep.get("sources") or []
+        header = ["speed_rad_s", "speed_rpm", "frequency_hz", f"value{_unit_suffix(rep, 'value')}"]
+        writer.writerow(header + (["source"] if sources else []))
+        for j, speed in enumerate(rep["speeds_rad_s"]):
+            rpm = _cell(float(speed) * _RAD_S_TO_RPM)
+            tail = [str(sources[j])] if sources else []
+            for f, v in zip(rep["freq_hz"], rep["values"][j], strict=True):
+                writer.writerow([_cell(float(speed)), rpm, _cell(f), _cell(v), *tail])
+        return out.getvalue()
     if kind in _PARAMETER_TABLE_KINDS:
         # the parameters of a dynamics model, one per row with its unit
         writer.writerow(["field", "value", "unit"])
@@ -486,6 +521,19 @@ def csv_text(doc: Mapping[str, Any], axis: str) -> str:
 # --- MATLAB ----------------------------------------------------------------------------------------------
 
 
+def _is_matrix(value: Any) -> bool:
+    """A non-empty list of equal-length, non-empty lists of numbers (a ``speed_spectrum``'s ``values``)."""
+    if not isinstance(value, list) or not value:
+        return False
+    if not all(isinstance(row, list) and row for row in value):
+        return False
+    width = len(value[0])
+    return all(
+        len(row) == width and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in row)
+        for row in value
+    )
+
+
 def _mat_value(value: Any) -> Any:
     if value is None:
         return np.zeros((0, 0))
@@ -494,6 +542,8 @@ def _mat_value(value: Any) -> Any:
     if isinstance(value, list):
         if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
             return np.asarray(value, dtype=np.float64)
+        if _is_matrix(value):
+            return np.asarray(value, dtype=np.float64).reshape(len(value), len(value[0]))
         cell = np.empty(len(value), dtype=object)
         for i, v in enumerate(value):
             cell[i] = _mat_value(v)
@@ -582,9 +632,10 @@ def h5_bytes(doc: Mapping[str, Any]) -> bytes:
                     ds = g.create_dataset(
                         key, data=np.array(value, dtype=object), dtype=_STR, track_times=False
                     )
-                elif isinstance(value, list) and all(
-                    isinstance(v, (int, float)) and not isinstance(v, bool) for v in value
-                ):
+                elif (
+                    isinstance(value, list)
+                    and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)
+                ) or _is_matrix(value):  # numbers; or one row of numbers per speed (speed_spectrum values)
                     ds = g.create_dataset(key, data=np.asarray(value, dtype=np.float64), track_times=False)
                 else:  # scalars, null, nested objects (variation, dynamics parameters) as JSON text
                     g.attrs[key] = _attr(value)

@@ -1,12 +1,13 @@
 """The figures of an evaluated model version: ``…/versions/{version_id}/figure``, the standard spectrum
 figure (one row per axis) for binned quantities or the stem plot for lines (:mod:`dmhub.figures`), with the
 envelopes of a requirement set drawn when they bound the same quantity; ``…/time-series/figure``, the
-standard time-series figure of the evaluated series."""
+standard time-series figure of the evaluated series; ``…/speed-figure``, the stored spectra of a speed
+spectrum (one per measured speed) as the standard waterfall heatmap (frequency across, speed up)."""
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 
@@ -18,9 +19,11 @@ from dmhub.figures import (
     spectrum_figure_from_arrays,
     stem_figure,
     to_json_dict,
+    waterfall_figure_from_arrays,
 )
 from dmhub.figures.timeseries import timeseries_figure_from_series
 from dmhub.science.envelope import EnvelopeLine as ScienceLine
+from dmhub.science.representations import SpeedSpectrum
 
 _DASHES = ("solid", "dot", "dash", "longdash")
 
@@ -115,6 +118,40 @@ def time_series_figure(
                 a.model_dump(include={"axis", "unit", "t0_s", "n_samples", "phase_source", "phase_seed"})
                 for a in axes
             ],
+        },
+    )
+    return to_json_dict(fig)
+
+
+def speed_spectrum_figure(
+    rep: SpeedSpectrum,
+    *,
+    title: str,
+    colour_scale: Literal["db", "linear"],
+    max_bins: int,
+    extra_meta: Mapping[str, Any],
+) -> dict[str, Any]:
+    """The rows of a speed spectrum as they are stored (no interpolation): a waterfall heatmap
+    (:func:`dmhub.figures.waterfall_figure_from_arrays`) of the model's quantity — PSD or narrowband RMS
+    — against frequency [Hz] and speed [rpm], decimated to at most ``max_bins`` frequency columns
+    (per-column maxima, so no peak is lost). ``layout.meta`` adds the form, Δf and each row's source."""
+    fig = waterfall_figure_from_arrays(
+        np.asarray(rep.speeds_rad_s, dtype=np.float64),
+        np.asarray(rep.freq_hz, dtype=np.float64),
+        np.asarray(rep.values, dtype=np.float64),
+        quantity=rep.form,
+        unit=rep.unit,
+        channel_name=rep.axis,
+        colour_scale=colour_scale,
+        speed_unit="rpm",
+        max_bins=max_bins,
+        title=title,
+        extra_meta={
+            **extra_meta,
+            "kind": rep.kind,
+            "form": rep.form,
+            "delta_f_hz": rep.delta_f_hz,
+            "sources": list(rep.sources),
         },
     )
     return to_json_dict(fig)

@@ -175,8 +175,9 @@ def models_versions_build(
 ) -> VersionRead:
     """A new draft version built from analysis results: ``source`` ``lines`` (line spectrum), ``spectrum``
     (PSD / narrowband envelope of several runs or units, ``variation`` says how they are combined),
-    ``statistics`` (table 6.3.4-1) or ``waterfall`` (speed-dependent harmonic model). The sources, their
-    content hashes and the parameters are recorded in the version's provenance."""
+    ``statistics`` (table 6.3.4-1) or ``waterfall`` (speed dependent: ``mode`` ``per_order`` a harmonic
+    model, ``per_speed`` a spectrum per measured speed). The sources, their content hashes and the
+    parameters are recorded in the version's provenance."""
     new = building.build(session=session, access=access, blobs=blobs, model=model, body=body)
     return _created(session, access, model, new)
 
@@ -341,6 +342,34 @@ def models_versions_figure(
         envelopes = figures.envelopes_of(row.lines, [a.axis for a in evaluation.axes], quantity)
     title = f"{model.name} v{version.number}"
     return figures.version_figure(evaluation, title=title, envelopes=envelopes, max_points=max_points)
+
+
+@router.get("/models/{model_id}/versions/{version_id}/speed-figure")
+def models_versions_speed_figure(
+    version: ReadableVersion,
+    session: SessionDep,
+    axis: Annotated[
+        str | None, Query(description="the speed-spectrum axis (default the version's first)")
+    ] = None,
+    colour_scale: Annotated[
+        Literal["db", "linear"], Query(description="colour as dB (10·log10 PSD, 20·log10 rms) or linear")
+    ] = "db",
+    max_bins: Annotated[int, Query(ge=16, le=8192, description="frequency columns at most")] = 1024,
+) -> dict[str, object]:
+    """The spectra a speed spectrum stores, one per measured speed, as the standard waterfall heatmap
+    (frequency [Hz] across, speed [rpm] up, colour the model's PSD or narrowband RMS): the measurements
+    themselves, without interpolation. ``…/figure?speed_rpm=`` draws the spectrum at one speed
+    (interpolated in power between the measured ones)."""
+    model = service.get_model(session=session, model_id=version.model_id)
+    assert model is not None
+    rep = service.speed_spectrum_of(version, axis)
+    return figures.speed_spectrum_figure(
+        rep,
+        title=f"{model.name} v{version.number} — {rep.axis} per speed",
+        colour_scale=colour_scale,
+        max_bins=max_bins,
+        extra_meta={"version_id": str(version.id)},
+    )
 
 
 def _filename(model: str, number: int, suffix: str) -> str:

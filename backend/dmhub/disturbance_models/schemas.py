@@ -209,12 +209,56 @@ class StatisticsBuild(_BuildBase):
     analysis_ids: list[uuid.UUID] = Field(min_length=1, max_length=1)
 
 
+#: Fields of :class:`WaterfallBuild` that belong to one mode only (the other mode refuses them).
+WATERFALL_PER_ORDER_FIELDS: tuple[str, ...] = (
+    "mode_freq_hz",
+    "mode_tolerance",
+    "detection_snr",
+    "min_runs",
+    "cluster_tolerance",
+    "line_half_width_bins",
+    "h_max",
+)
+WATERFALL_PER_SPEED_FIELDS: tuple[str, ...] = (
+    "quantity",
+    "variation",
+    "f_min_hz",
+    "f_max_hz",
+    "speed_tolerance_rpm",
+)
+
+
 class WaterfallBuild(_BuildBase):
-    """Speed-dependent harmonic model m(t) = Σ C_i Ω² sin(h_i Ω t + φ_i) per axis from one ``waterfall``
-    analysis of constant-speed runs (ridges through the origin, C_i by least squares against Ω²)."""
+    """A speed-dependent model per axis from ``waterfall`` analyses, ``mode``:
+
+    * ``per_order`` (default): the harmonic model m(t) = Σ C_i Ω² sin(h_i Ω t + φ_i) from one waterfall of
+      constant-speed runs (ridges through the origin, C_i by least squares against Ω²);
+    * ``per_speed``: a speed spectrum — the waterfall's narrowband RMS (or PSD) at each measured speed,
+      interpolated in power between them and refused outside them; several waterfalls (units of one
+      design, measured at the same speeds) are combined per speed and bin (``variation``, table 6.3.5-1).
+    """
 
     source: Literal["waterfall"]
-    analysis_ids: list[uuid.UUID] = Field(min_length=1, max_length=1)
+    mode: Literal["per_order", "per_speed"] = Field(
+        default="per_order",
+        description="per_order: harmonic model (one analysis); per_speed: a spectrum at each measured speed",
+    )
+    analysis_ids: list[uuid.UUID] = Field(
+        min_length=1, max_length=50, description="one waterfall (per_order); one or more (per_speed)"
+    )
+    quantity: Literal["psd", "narrowband_rms"] = Field(
+        default="narrowband_rms", description="per_speed: the waterfall quantity the model stores"
+    )
+    variation: VariationSpec | None = Field(
+        default=None, description="per_speed: how several waterfalls are combined (required with several)"
+    )
+    f_min_hz: float | None = Field(default=None, ge=0, description="per_speed: lowest frequency kept [Hz]")
+    f_max_hz: float | None = Field(default=None, gt=0, description="per_speed: highest frequency kept [Hz]")
+    speed_tolerance_rpm: float = Field(
+        default=0.5,
+        ge=0,
+        description="per_speed with several waterfalls: their speeds must agree within this [rpm]",
+    )
     mode_freq_hz: list[Annotated[float, Field(gt=0)]] = Field(
         default_factory=list, max_length=50, description="structural modes whose crossings are not fitted"
     )

@@ -30,12 +30,18 @@ from dmhub.science.representations import (
     EvaluatedLines,
     EvaluatedSpectrum,
     Representation,
+    SpeedSpectrum,
     VariationRecord,
     representation_from_dict,
 )
 
 DOCUMENT_SCHEMA = "dmhub.disturbance-model/1"
 RPM_TO_RAD_S = 2.0 * math.pi / 60.0
+#: Kinds whose evaluation needs a speed, and what to call them in a message.
+SPEED_DEPENDENT_KINDS: dict[str, str] = {
+    "harmonic_model": "harmonic model",
+    "speed_spectrum": "speed spectrum (a spectrum per measured speed)",
+}
 #: Largest frequency grid an evaluation may ask for.
 MAX_GRID_POINTS = 200_001
 #: Largest time series (samples over all axes) an evaluation may return.
@@ -478,14 +484,39 @@ def _select(reps: Sequence[Representation], axes: Sequence[str] | None) -> list[
     return [have[a] for a in axes]
 
 
+def speed_spectrum_of(version: ModelVersion, axis: str | None) -> SpeedSpectrum:
+    """The speed spectrum of ``axis`` (default the version's first); 422 naming ``query.axis`` when there
+    is none."""
+    reps = representations_of(version)
+    found = [r for r in reps if isinstance(r, SpeedSpectrum)]
+    if axis is None:
+        if not found:
+            raise problem_at(
+                ["query", "axis"],
+                f"this version has no speed spectrum (its axes are {', '.join(f'{r.axis} ({r.kind})' for r in reps)})",
+            )
+        return found[0]
+    for r in reps:
+        if r.axis == axis:
+            if isinstance(r, SpeedSpectrum):
+                return r
+            raise problem_at(
+                ["query", "axis"], f"axis {axis} is a {r.kind}, not a speed spectrum (one spectrum per speed)"
+            )
+    raise problem_at(
+        ["query", "axis"], f"unknown axis {axis}; this version has {', '.join(r.axis for r in reps)}"
+    )
+
+
 def _speed_rad_s(reps: Sequence[Representation], speed_rpm: float | None) -> float | None:
     if speed_rpm is None:
-        needing = [r.axis for r in reps if r.kind == "harmonic_model"]
+        needing = [r for r in reps if r.kind in SPEED_DEPENDENT_KINDS]
         if needing:
+            what = " / ".join(dict.fromkeys(SPEED_DEPENDENT_KINDS[r.kind] for r in needing))
             raise problem_at(
                 ["query", "speed_rpm"],
-                f"axis {', '.join(needing)} is a speed-dependent harmonic model: give speed_rpm, the wheel "
-                "speed to evaluate it at",
+                f"axis {', '.join(r.axis for r in needing)} is a speed-dependent {what}: give speed_rpm, the "
+                "wheel speed to evaluate it at",
             )
         return None
     if not math.isfinite(speed_rpm):

@@ -974,7 +974,7 @@ def run_gyro_validity(ctx: JobContext) -> JobOutcome:
 
 # --- dynamics_evaluate ------------------------------------------------------------------------------------
 
-SPEED_KINDS = ("harmonic_model", "wheel_analytical_model")
+SPEED_KINDS = ("harmonic_model", "wheel_analytical_model", "speed_spectrum")
 
 
 @dataclass

@@ -78,6 +78,7 @@ KIND_NAMES: dict[str, str] = {
     "measured_waveform": "measured waveform",
     "statistics": "statistics",
     "harmonic_model": "harmonic model (speed-dependent)",
+    "speed_spectrum": "spectrum per speed (speed-dependent)",
     "wheel_analytical_model": "wheel analytical model (dynamics)",
     "isolated_gyro_lines": "isolated gyro lines (dynamics)",
     "cryocooler_opposed_pair": "cryocooler opposed pair (dynamics)",
@@ -204,14 +205,14 @@ def _specific_unit(kind: str, name: str, rep: Mapping[str, Any]) -> str | None:
     unit = str(rep.get("unit") or "")
     if kind == "line_spectrum" and name == "amplitude":
         return amplitude_unit(unit, rep.get("amplitude_meaning"))
-    if kind == "continuous_spectrum" and name == "values":
+    if kind in ("continuous_spectrum", "speed_spectrum") and name == "values":
         form = rep.get("form")
         if form == "psd":
             return f"{_squared(unit)}/Hz"
         df = rep.get("delta_f_hz")
         per = f" per {df:g} Hz" if isinstance(df, (int, float)) else " per Δf"
         return f"{unit} rms{per}" if form == "narrowband_rms" else f"{unit} 0-p{per}"
-    if kind == "continuous_spectrum" and name == "delta_f_hz":
+    if kind in ("continuous_spectrum", "speed_spectrum") and name == "delta_f_hz":
         return "Hz"
     if kind == "sine_series" and name == "amplitude":
         return f"{unit} 0-p"

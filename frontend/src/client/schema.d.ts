@@ -1540,8 +1540,9 @@ export interface paths {
          * Models Versions Build
          * @description A new draft version built from analysis results: ``source`` ``lines`` (line spectrum), ``spectrum``
          *     (PSD / narrowband envelope of several runs or units, ``variation`` says how they are combined),
-         *     ``statistics`` (table 6.3.4-1) or ``waterfall`` (speed-dependent harmonic model). The sources, their
-         *     content hashes and the parameters are recorded in the version's provenance.
+         *     ``statistics`` (table 6.3.4-1) or ``waterfall`` (speed dependent: ``mode`` ``per_order`` a harmonic
+         *     model, ``per_speed`` a spectrum per measured speed). The sources, their content hashes and the
+         *     parameters are recorded in the version's provenance.
          */
         post: operations["models_versions_build"];
         delete?: never;
@@ -1669,6 +1670,29 @@ export interface paths {
          *     row each) or a stem plot of the lines, optionally with a requirement set's envelope lines.
          */
         get: operations["models_versions_figure"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/speed-figure": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Models Versions Speed Figure
+         * @description The spectra a speed spectrum stores, one per measured speed, as the standard waterfall heatmap
+         *     (frequency [Hz] across, speed [rpm] up, colour the model's PSD or narrowband RMS): the measurements
+         *     themselves, without interpolation. ``…/figure?speed_rpm=`` draws the spectrum at one speed
+         *     (interpolated in power between the measured ones).
+         */
+        get: operations["models_versions_speed_figure"];
         put?: never;
         post?: never;
         delete?: never;
@@ -3051,14 +3075,22 @@ export interface components {
         /**
          * ChannelSensitivity
          * @description Volts → newtons for one voltage channel (§7.2.1.1): F = V / (S·1e-3·gain) for a voltage sensor
-         *     [mV/N], F = V / (S_q·G·1e-3·gain) for a piezo sensor [pC/N] with a charge amplifier [mV/pC].
+         *     [mV/N], F = V / (S_q·G·1e-3·gain) for a piezo sensor [pC/N] with a charge amplifier [mV/pC]. A
+         *     sensitivity may be negative (its sign is the sensor's polarity, e.g. −7.8 pC/N for Fx of a Kistler
+         *     9253B): it flips the sign of the force; zero is refused.
          */
         ChannelSensitivity: {
             /** Channel */
             channel: string;
-            /** Sensitivity Mv Per N */
+            /**
+             * Sensitivity Mv Per N
+             * @description voltage sensor [mV/N]; finite, non-zero, the sign is the polarity
+             */
             sensitivity_mv_per_n?: number | null;
-            /** Sensitivity Pc Per N */
+            /**
+             * Sensitivity Pc Per N
+             * @description piezo sensor [pC/N]; finite, non-zero, the sign is the polarity (e.g. -7.8 pC/N)
+             */
             sensitivity_pc_per_n?: number | null;
             /** Charge Gain Mv Per Pc */
             charge_gain_mv_per_pc?: number | null;
@@ -4376,7 +4408,7 @@ export interface components {
             sensor_channels?: string[][] | null;
             /**
              * Plane Channels
-             * @description channels Fxp, Fyp, Fzp, Txp, Typ, Tzp (plane_shift)
+             * @description channels Fxp, Fyp, Fzp [N] (quantity force), Txp, Typ, Tzp [N m] (quantity torque) (plane_shift)
              */
             plane_channels?: string[] | null;
             /** @description a, b, h, d; default: the campaign's */
@@ -4393,7 +4425,7 @@ export interface components {
             reference_m?: number[];
             /**
              * Sensitivities
-             * @description volts → newtons for sensor channels recorded as voltages (kistler, sensors); a voltage channel not listed takes the campaign set-up's sensitivity of its sensor and axis
+             * @description volts → newtons for sensor channels recorded as voltages (kistler, sensors; refused with the other methods); a voltage channel not listed takes the campaign set-up's sensitivity of its sensor and axis
              */
             sensitivities?: components["schemas"]["ChannelSensitivity"][];
             /**
@@ -5871,7 +5903,10 @@ export interface components {
              * @enum {string}
              */
             axis: "x" | "y" | "z";
-            /** Value */
+            /**
+             * Value
+             * @description finite and non-zero; the sign is the sensor's polarity (e.g. -7.8 pC/N for a piezo sensor whose charge is negative under a positive force)
+             */
             value: number;
             /**
              * Unit
@@ -6823,11 +6858,19 @@ export interface components {
         };
         /**
          * WaterfallBuild
-         * @description Speed-dependent harmonic model m(t) = Σ C_i Ω² sin(h_i Ω t + φ_i) per axis from one ``waterfall``
-         *     analysis of constant-speed runs (ridges through the origin, C_i by least squares against Ω²).
+         * @description A speed-dependent model per axis from ``waterfall`` analyses, ``mode``:
+         *
+         *     * ``per_order`` (default): the harmonic model m(t) = Σ C_i Ω² sin(h_i Ω t + φ_i) from one waterfall of
+         *       constant-speed runs (ridges through the origin, C_i by least squares against Ω²);
+         *     * ``per_speed``: a speed spectrum — the waterfall's narrowband RMS (or PSD) at each measured speed,
+         *       interpolated in power between them and refused outside them; several waterfalls (units of one
+         *       design, measured at the same speeds) are combined per speed and bin (``variation``, table 6.3.5-1).
          */
         WaterfallBuild: {
-            /** Analysis Ids */
+            /**
+             * Analysis Ids
+             * @description one waterfall (per_order); one or more (per_speed)
+             */
             analysis_ids: string[];
             /**
              * Channels
@@ -6853,6 +6896,38 @@ export interface components {
              * @enum {string}
              */
             source: "waterfall";
+            /**
+             * Mode
+             * @description per_order: harmonic model (one analysis); per_speed: a spectrum at each measured speed
+             * @default per_order
+             * @enum {string}
+             */
+            mode: "per_order" | "per_speed";
+            /**
+             * Quantity
+             * @description per_speed: the waterfall quantity the model stores
+             * @default narrowband_rms
+             * @enum {string}
+             */
+            quantity: "psd" | "narrowband_rms";
+            /** @description per_speed: how several waterfalls are combined (required with several) */
+            variation?: components["schemas"]["VariationSpec"] | null;
+            /**
+             * F Min Hz
+             * @description per_speed: lowest frequency kept [Hz]
+             */
+            f_min_hz?: number | null;
+            /**
+             * F Max Hz
+             * @description per_speed: highest frequency kept [Hz]
+             */
+            f_max_hz?: number | null;
+            /**
+             * Speed Tolerance Rpm
+             * @description per_speed with several waterfalls: their speeds must agree within this [rpm]
+             * @default 0.5
+             */
+            speed_tolerance_rpm: number;
             /**
              * Mode Freq Hz
              * @description structural modes whose crossings are not fitted
@@ -10691,6 +10766,48 @@ export interface operations {
                 /** @description draw this requirement set's envelopes (same quantity) too */
                 requirement_set_id?: string | null;
                 max_points?: number;
+            };
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": {
+                        [key: string]: unknown;
+                    };
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    models_versions_speed_figure: {
+        parameters: {
+            query?: {
+                /** @description the speed-spectrum axis (default the version's first) */
+                axis?: string | null;
+                /** @description colour as dB (10·log10 PSD, 20·log10 rms) or linear */
+                colour_scale?: "db" | "linear";
+                /** @description frequency columns at most */
+                max_bins?: number;
             };
             header?: never;
             path: {

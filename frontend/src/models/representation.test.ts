@@ -26,6 +26,14 @@ describe("parameters with units", () => {
     expect(scalarParams(stats)).toContainEqual({ field: "sigma", value: 0.002, unit: "N m" });
     expect(scalarParams(stats)).toContainEqual({ field: "time_rate_fraction", value: 0.997, unit: "1" });
     expect(scalarParams(harmonic)).toContainEqual({ field: "speed_max_rad_s", value: 418.8790204786391, unit: "rad/s" });
+    const perSpeed: Rep = { kind: "speed_spectrum", version: 1, axis: "Fx", unit: "N", form: "psd", speeds_rad_s: [100, 200, 300], freq_hz: [1, 2], values: [[1, 2], [3, 4], [5, 6]], delta_f_hz: null, sources: null };
+    expect(scalarParams(perSpeed)).toEqual([
+      { field: "form", value: "psd", unit: "" },
+      { field: "n_speeds", value: 3, unit: "" },
+      { field: "n_bins", value: 2, unit: "" },
+      { field: "delta_f_hz", value: null, unit: "Hz" },
+      { field: "sources", value: null, unit: "" },
+    ]);
     expect(scalarParams({ kind: "ideal_waveform", axis: "Mz", unit: "N m", shape: "impulse", amplitude: 2, h_m: null, tau_m_s: 0.1 })).toEqual([
       { field: "shape", value: "impulse", unit: "" },
       { field: "amplitude", value: 2, unit: "N m s" },

@@ -110,6 +110,12 @@ export function scalarParams(rep: Rep): ScalarParam[] {
       out.push({ field: "n_samples", value: Array.isArray(value) ? value.length : 0, unit: "" });
       continue;
     }
+    if (rep.kind === "speed_spectrum" && Array.isArray(value)) {
+      // its table is speeds × bins (drawn as a heatmap and at a speed): only its size is a parameter here
+      if (field === "speeds_rad_s") out.push({ field: "n_speeds", value: value.length, unit: "" });
+      if (field === "freq_hz") out.push({ field: "n_bins", value: value.length, unit: "" });
+      continue;
+    }
     out.push({ field, value, unit: scalarUnit(rep, field) });
   }
   return out;

@@ -1,7 +1,7 @@
 /**
  * "Build a model" from analysis results (``/projects/:p/equipment/:e/build-model?analysis=&model=``): the
  * source (a line table → a line spectrum, spectra → a continuous spectrum, statistics, a waterfall → a
- * speed-dependent harmonic model), the analyses, the model (an existing one of this equipment, or a new
+ * speed-dependent harmonic model per order, or a spectrum per measured speed), the analyses, the model (an existing one of this equipment, or a new
  * one: name and requirement item), the channels and their axis names, the source's options and how
  * several analyses are combined (table 6.3.5-1). It creates the model if needed (``POST
  * …/equipment/{e}/models``), then the draft version (``POST …/models/{m}/build-version``), and opens it.
@@ -79,6 +79,7 @@ export function BuildModelPage({ projectId, equipmentId }: { projectId: string; 
   const [busy, setBusy] = useState(false);
   const [error, setError] = useState<unknown>(null);
   const [createdModel, setCreatedModel] = useState<ModelRead | null>(null);
+  const [waterfallMode, setWaterfallMode] = useState<"per_order" | "per_speed">("per_order");
 
   const selected = useMemo(() => (analyses.data ?? []).filter((a) => form?.analysisIds.includes(a.id)), [analyses.data, form?.analysisIds]);
   const channelNames = useMemo(() => channelsOf(selected[0] ?? null), [selected]);
@@ -89,7 +90,8 @@ export function BuildModelPage({ projectId, equipmentId }: { projectId: string; 
   const canBuild = canWriteModel(me, projectId, equipment.organisation_id);
   const set = (change: Partial<BuildForm>) => setForm({ ...form, ...change });
   const errors = fieldErrors(problemOf(error));
-  const single = source === "statistics" || source === "waterfall";
+  const perSpeed = source === "waterfall" && waterfallMode === "per_speed";
+  const single = source === "statistics" || (source === "waterfall" && !perSpeed);
   const chosenChannels = form.channels ?? channelNames;
 
   const submit = async () => {
@@ -106,7 +108,10 @@ export function BuildModelPage({ projectId, equipmentId }: { projectId: string; 
         setForm({ ...form, modelId: m.id });
         modelId = m.id;
       }
-      const body = buildRequest({ ...form, channels: form.channels }, channelNames);
+      // a spectrum per speed takes the spectrum options (quantity, band, variation) with mode per_speed
+      const body = perSpeed
+        ? { ...buildRequest({ ...form, source: "spectrum", channels: form.channels }, channelNames), source: "waterfall", mode: "per_speed", quantity: form.quantity }
+        : buildRequest({ ...form, channels: form.channels }, channelNames);
       const v = (await api("post", "/api/v1/projects/{project_id}/models/{model_id}/build-version", {
         path: { project_id: projectId, model_id: modelId },
         body: body as never,
@@ -156,6 +161,23 @@ export function BuildModelPage({ projectId, equipmentId }: { projectId: string; 
             ))}
             <p className="hint">{t(`buildModel.source.${source}.hint` as MessageKey)}</p>
           </div>
+          {source === "waterfall" && (
+            <div className="grid grid-3" data-testid="build-waterfall-mode">
+              <SelectField
+                className="field-wide"
+                label={t("buildModel.waterfallMode")}
+                value={waterfallMode}
+                onChange={(v) => {
+                  const mode = v as "per_order" | "per_speed";
+                  setWaterfallMode(mode);
+                  set({ quantity: mode === "per_speed" ? "narrowband_rms" : form.quantity, analysisIds: mode === "per_order" ? form.analysisIds.slice(0, 1) : form.analysisIds });
+                }}
+                error={errors.mode}
+                hint={perSpeed ? t("buildModel.waterfallMode.per_speed.hint") : undefined}
+                options={(["per_order", "per_speed"] as const).map((m) => ({ value: m, label: t(`buildModel.waterfallMode.${m}` as MessageKey) }))}
+              />
+            </div>
+          )}
         </fieldset>
 
         <fieldset>
@@ -256,11 +278,11 @@ export function BuildModelPage({ projectId, equipmentId }: { projectId: string; 
           </fieldset>
         )}
 
-        {(source === "lines" || source === "spectrum") && (
+        {(source === "lines" || source === "spectrum" || perSpeed) && (
           <fieldset>
             <legend>{t("buildModel.options")}</legend>
             <div className="grid grid-4">
-              {source === "spectrum" && (
+              {(source === "spectrum" || perSpeed) && (
                 <SelectField
                   label={t("plot.quantity")}
                   value={form.quantity}

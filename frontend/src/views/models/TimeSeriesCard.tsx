@@ -16,14 +16,16 @@ import { FigureView } from "../../plots/FigureView";
 import { maxPointsFor } from "../../plots/timeseries";
 import { Loading, NumberField, ProblemMessage } from "../common";
 import { Card } from "./parts";
+import { defaultMeasuredSpeed, mergeSpeed, speedSpectrumDependence } from "./speedSpectrum";
 
 export function TimeSeriesCard({ projectId, version, modelName }: { projectId: string; version: VersionRead; modelName: string }) {
   const { t, locale } = useI18n();
-  const speed = speedDependence(version.representations as Rep[]);
+  const reps = version.representations as Rep[];
+  const speed = mergeSpeed(speedDependence(reps), speedSpectrumDependence(reps));
   const [fs, setFs] = useState("2000");
   const [duration, setDuration] = useState("1");
   const [seed, setSeed] = useState("");
-  const [rpm, setRpm] = useState(speed.needed ? String(defaultSpeed(speed)) : "");
+  const [rpm, setRpm] = useState(speed.needed ? String(defaultMeasuredSpeed(reps) ?? defaultSpeed(speed)) : "");
   const [figure, setFigure] = useState<Figure | null>(null);
   const [error, setError] = useState<unknown>(null);
   const [busy, setBusy] = useState(false);

@@ -2,6 +2,8 @@
  * The plots of a version: the server's figure (``GET …/versions/{v}/figure``) for each group of axes —
  * stems for line-like representations, spectra for continuous ones — in the quantity chosen, at a speed
  * for speed-dependent models, optionally with a requirement set's envelopes; log/linear and PNG/SVG.
+ * Speed spectra (a spectrum per measured speed) get their own group, drawn at a speed, and the heatmap of
+ * their measured rows (``GET …/versions/{v}/speed-figure``).
  */
 import { useMemo, useRef, useState } from "react";
 import { api } from "../../api/http";
@@ -15,16 +17,18 @@ import { ExportImageButtons, FigureView } from "../../plots/FigureView";
 import { Loading, NumberField, ProblemMessage, SelectField, useLoad } from "../common";
 import { ScaleToggle } from "../analysis/controls";
 import { Card } from "./parts";
+import { defaultMeasuredSpeed, mergeSpeed, speedSpectrumDependence, speedSpectrumGroup, type SpeedDependence } from "./speedSpectrum";
 
 export function VersionPlots({ projectId, version, modelName }: { projectId: string; version: VersionRead; modelName: string }) {
   const { t } = useI18n();
   const reps = version.representations as Rep[];
   const groups = plotGroups(reps);
+  const speedGroup = speedSpectrumGroup(reps);
   const requirementSets = useLoad(
     (signal) => api("get", "/api/v1/projects/{project_id}/requirement-sets", { path: { project_id: projectId }, signal }).catch(() => []),
     [projectId],
   );
-  if (groups.length === 0) {
+  if (groups.length === 0 && !speedGroup) {
     return (
       <Card id="plots-title" title={t("version.plots")}>
         <p className="muted">{t("version.noPlot")}</p>
@@ -40,11 +44,63 @@ export function VersionPlots({ projectId, version, modelName }: { projectId: str
           version={version}
           modelName={modelName}
           group={g}
-          onlyGroup={groups.length === 1}
+          onlyGroup={groups.length === 1 && !speedGroup}
           requirementSets={(requirementSets.data ?? []).map((r) => ({ id: r.id, name: r.name }))}
         />
       ))}
+      {speedGroup && (
+        <>
+          <GroupPlot
+            projectId={projectId}
+            version={version}
+            modelName={modelName}
+            group={speedGroup}
+            name="speed"
+            onlyGroup={groups.length === 0}
+            speedOf={(axes) => speedSpectrumDependence(axes)}
+            firstSpeed={defaultMeasuredSpeed(reps.filter((r) => speedGroup.axes.includes(r.axis)))}
+            requirementSets={(requirementSets.data ?? []).map((r) => ({ id: r.id, name: r.name }))}
+          />
+          <SpeedMapPlot projectId={projectId} version={version} modelName={modelName} axes={speedGroup.axes} />
+        </>
+      )}
     </>
+  );
+}
+
+/** The rows a speed spectrum stores, one per measured speed, as the server's waterfall heatmap. */
+function SpeedMapPlot({ projectId, version, modelName, axes }: { projectId: string; version: VersionRead; modelName: string; axes: string[] }) {
+  const { t } = useI18n();
+  const [axis, setAxis] = useState(axes[0]);
+  const ref = useRef<HTMLDivElement | null>(null);
+  const figure = useLoad(
+    async (signal) =>
+      (await api("get", "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/speed-figure", {
+        path: { project_id: projectId, model_id: version.model_id, version_id: version.id },
+        query: { axis },
+        signal,
+      })) as unknown as Figure,
+    [version.id, axis],
+  );
+  const shown = useMemo(() => (figure.data ? forBrowser(figure.data) : null), [figure.data]);
+  const title = t("version.speedMap");
+  return (
+    <Card
+      id="plot-speed-map-title"
+      title={title}
+      testId="plot-speed-map"
+      actions={<ExportImageButtons target={ref} filename={exportName(modelName, `v${version.number}`, `${axis}-per-speed`)} testId="export-speed-map" />}
+    >
+      <p className="hint">{t("version.speedMapHint")}</p>
+      {axes.length > 1 && (
+        <form className="plot-controls" aria-label={t("plot.display")} onSubmit={(e) => e.preventDefault()}>
+          <SelectField label={t("version.axis")} value={axis} onChange={setAxis} options={axes.map((a) => ({ value: a, label: a }))} />
+        </form>
+      )}
+      <ProblemMessage error={figure.error} compact />
+      {figure.loading && !figure.data && <Loading />}
+      <FigureView figure={shown} testId="version-speed-map" label={t("version.plotAria", { title, axes: axis, quantity: t("version.speedMapQuantity") })} elementRef={ref} />
+    </Card>
   );
 }
 
@@ -53,21 +109,31 @@ function GroupPlot({
   version,
   modelName,
   group,
+  name = group.basis,
   onlyGroup,
+  speedOf,
+  firstSpeed = null,
   requirementSets,
 }: {
   projectId: string;
   version: VersionRead;
   modelName: string;
   group: PlotGroup;
+  /** What the ids and test ids are named after (default the basis). */
+  name?: string;
   onlyGroup: boolean;
+  /** The speed dependence of kinds the generic ``speedDependence`` does not know (speed spectra). */
+  speedOf?: (reps: Rep[]) => SpeedDependence;
+  /** The speed to show first (default the middle of the range). */
+  firstSpeed?: number | null;
   requirementSets: { id: string; name: string }[];
 }) {
   const { t } = useI18n();
   const reps = version.representations as Rep[];
-  const speed = speedDependence(reps.filter((r) => group.axes.includes(r.axis)));
+  const mine = reps.filter((r) => group.axes.includes(r.axis));
+  const speed = speedOf ? mergeSpeed(speedDependence(mine), speedOf(mine)) : speedDependence(mine);
   const [quantity, setQuantity] = useState<Quantity>(group.quantity);
-  const [speedText, setSpeedText] = useState(speed.needed ? String(defaultSpeed(speed)) : "");
+  const [speedText, setSpeedText] = useState(speed.needed ? String(firstSpeed ?? defaultSpeed(speed)) : "");
   const [fMaxText, setFMaxText] = useState("1000");
   const [dfText, setDfText] = useState("1");
   const [requirement, setRequirement] = useState("");
@@ -104,15 +170,15 @@ function GroupPlot({
     }
     return fig;
   }, [figure.data, scales]);
-  const testId = group.basis === "lines" ? "version-lines-plot" : "version-spectrum-plot";
-  const title = group.basis === "lines" ? t("version.linesPlot") : t("version.spectrumPlot");
+  const testId = name === "speed" ? "version-speed-plot" : group.basis === "lines" ? "version-lines-plot" : "version-spectrum-plot";
+  const title = name === "speed" ? t("version.speedSpectrumPlot") : group.basis === "lines" ? t("version.linesPlot") : t("version.spectrumPlot");
   const qLabel = (q: Quantity) => t(`modelQuantity.${q}` as MessageKey);
   return (
     <Card
-      id={`plot-${group.basis}-title`}
+      id={`plot-${name}-title`}
       title={title}
-      testId={`plot-${group.basis}`}
-      actions={<ExportImageButtons target={ref} filename={exportName(modelName, `v${version.number}`, quantity)} testId={`export-${group.basis}`} />}
+      testId={`plot-${name}`}
+      actions={<ExportImageButtons target={ref} filename={exportName(modelName, `v${version.number}`, quantity)} testId={`export-${name}`} />}
     >
       <form
         className="plot-controls"
@@ -151,7 +217,7 @@ function GroupPlot({
               label={letter === "x" ? t("plot.frequencyAxis") : t("plot.valueAxis")}
               value={scales[letter] ?? axisScale(figure.data!, letter)}
               onChange={(s) => setScales((x) => ({ ...x, [letter]: s }))}
-              testId={`${group.basis}-${letter}-scale`}
+              testId={`${name}-${letter}-scale`}
             />
           ))}
       </form>
