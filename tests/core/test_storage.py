@@ -118,3 +118,25 @@ def test_sweep_keeps_recent_temporary_files(tmp_path: Path) -> None:
     fh.close()
     assert store.sweep_temporary(older_than_s=3600) == 0
     assert tmp.exists()
+
+
+def test_the_writeback_flusher_syncs_while_writing_and_stops(tmp_path, monkeypatch):
+    """The background fdatasync runs during the write (so the caller's final fsync finds little left) and
+    stops with the block; the file's bytes are what was written."""
+    import threading
+
+    from dmhub.core.storage import WritebackFlusher
+
+    calls: list[str] = []
+    real = os.fdatasync
+    monkeypatch.setattr(os, "fdatasync", lambda fd: (calls.append(threading.current_thread().name), real(fd)))
+    path = tmp_path / "big.part"
+    with open(path, "wb") as fh, WritebackFlusher(fh.fileno(), interval_s=0.01):
+        for _ in range(20):
+            fh.write(b"x" * 65536)
+            fh.flush()
+            time.sleep(0.005)
+    n = len(calls)
+    time.sleep(0.05)
+    assert n > 0 and set(calls) == {"dmhub-writeback"} and len(calls) == n  # ran, then stopped
+    assert path.read_bytes() == b"x" * 65536 * 20

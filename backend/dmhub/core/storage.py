@@ -12,6 +12,7 @@ import hashlib
 import os
 import re
 import tempfile
+import threading
 import time
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
@@ -60,8 +61,6 @@ class WritebackFlusher:
     ``with WritebackFlusher(fh.fileno()): …write…``"""
 
     def __init__(self, fd: int, *, interval_s: float = 0.05) -> None:
-        import threading
-
         self._fd = fd
         self._interval_s = interval_s
         self._stop = threading.Event()
