@@ -467,8 +467,9 @@ def test_a_speed_spectrum_is_drawn_at_a_speed_and_as_a_heatmap_of_its_rows(
         _url(world, speed_model, "speed-figure"), params={"axis": "Mz", "colour_scale": "linear"}
     )
     assert mz.json()["layout"]["meta"]["form"] == "psd"
-    r = world.a.get(_url(world, line_model, "speed-figure"))
-    assert r.status_code == 422 and problem_locs(r.json()) == [["query", "axis"]]
+    r = world.a.get(_url(world, line_model, "speed-figure"))  # a figure that says there is nothing to draw
+    assert r.status_code == 200 and r.json()["data"] == []
+    assert "no speed spectrum" in r.json()["layout"]["annotations"][0]["text"]
     r = world.a.get(_url(world, line_model, "speed-figure"), params={"axis": "Fx"})
     assert r.status_code == 422 and "is a line_spectrum, not a speed spectrum" in r.json()["detail"]
 

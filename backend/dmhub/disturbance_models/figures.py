@@ -155,3 +155,30 @@ def speed_spectrum_figure(
         },
     )
     return to_json_dict(fig)
+
+
+def no_speed_spectrum_figure(
+    *, title: str, axes: Sequence[str], extra_meta: Mapping[str, Any]
+) -> dict[str, Any]:
+    """What ``…/speed-figure`` draws for a version without a speed spectrum: no trace, a note saying so
+    (a figure route answers with a figure; asking for a named axis that is not one is a 422)."""
+    import plotly.graph_objects as go
+
+    fig = go.Figure()
+    fig.update_layout(
+        title={"text": title},
+        xaxis={"visible": False},
+        yaxis={"visible": False},
+        annotations=[
+            {
+                "text": f"this version has no speed spectrum (axes: {', '.join(axes)})",
+                "showarrow": False,
+                "xref": "paper",
+                "yref": "paper",
+                "x": 0.5,
+                "y": 0.5,
+            }
+        ],
+        meta={**extra_meta, "kind": None},
+    )
+    return to_json_dict(fig)

@@ -39,6 +39,7 @@ from dmhub.disturbance_models.schemas import (
 from dmhub.equipment.dependencies import EditableEquipment
 from dmhub.equipment.models import Equipment
 from dmhub.reviews.workflow import allowed_actions
+from dmhub.science.representations import SpeedSpectrum
 
 router = APIRouter(prefix="/projects/{project_id}", tags=["models"])
 
@@ -362,6 +363,13 @@ def models_versions_speed_figure(
     (interpolated in power between the measured ones)."""
     model = service.get_model(session=session, model_id=version.model_id)
     assert model is not None
+    reps = service.representations_of(version)
+    if axis is None and not any(isinstance(r, SpeedSpectrum) for r in reps):
+        return figures.no_speed_spectrum_figure(
+            title=f"{model.name} v{version.number}",
+            axes=[f"{r.axis} ({r.kind})" for r in reps],
+            extra_meta={"version_id": str(version.id)},
+        )
     rep = service.speed_spectrum_of(version, axis)
     return figures.speed_spectrum_figure(
         rep,
