@@ -133,6 +133,8 @@ describe("the form pre-filled with the device's defaults", () => {
         extraOrders: "1.5",
         timeRatePct: "99",
         channels: ["Fx"],
+        jigCorrectionId: "jig-1",
+        jigCorrection: "per-axis-gain" as const,
       };
       const { params, errors } = toParams(f, ctx);
       expect(errors, kind).toEqual({});
@@ -151,6 +153,9 @@ describe("the form pre-filled with the device's defaults", () => {
       ["statistics", { recording_id: "r", moving_window_s: 2, moving_step_s: 0.5 }],
       ["waterfall", { run_ids: ["a", "b"], n_harmonics: 4, extra_orders: [0.5], resolution_hz: 0.5, detrend_order: 1 }],
       ["spectrogram", { recording_id: "r", nfft: 8192, zero_pad_pow2: true, channels: ["Fz"] }],
+      ["lines", { recording_id: "r", background_run_ids: ["bg-after"], snr_threshold_db: 3, n_harmonics: 5 }],
+      ["spectrum", { recording_id: "r", jig_correction_id: "jig-1", jig_correction: "per-axis-gain", average: "median" }],
+      ["spectrum", { recording_id: "r", jig_correction_id: "jig-1", jig_correction: "matrix" }],
     ];
     for (const [kind, params] of cases) {
       const round = toParams(formFromParams(kind, params, ctx), ctx);
@@ -167,6 +172,109 @@ describe("the form pre-filled with the device's defaults", () => {
     expect(stats).toMatchObject({ kind: "statistics", overlapPct: "75", channels: ["Fx"], removeMean: "no" });
     expect(switchKind(stats, "lines", ctx).removeMean).toBe("yes");
     expect(switchKind(f, "spectrogram", ctx).removeMean).toBe("yes");
+  });
+
+  it("carries the background runs between spectrum and lines, the jig correction only for the spectrum", () => {
+    const f = { ...initialForm("spectrum", ctx, "r"), backgroundRunIds: ["bg-after"], snrThresholdDb: "10", jigCorrectionId: "jig-1" };
+    const lines = switchKind(f, "lines", ctx);
+    expect(lines).toMatchObject({ kind: "lines", backgroundRunIds: ["bg-after"], snrThresholdDb: "10" });
+    const p = toParams(lines, ctx).params;
+    expect(p).toMatchObject({ background_run_ids: ["bg-after"], snr_threshold_db: 10 });
+    expect(p).not.toHaveProperty("jig_correction_id");
+    expect(p).not.toHaveProperty("jig_correction");
+    const back = switchKind({ ...lines, backgroundRunIds: [] }, "spectrum", ctx);
+    expect(back).toMatchObject({ backgroundRunIds: [], jigCorrectionId: "jig-1" });
+    expect(toParams(back, ctx).params).toEqual({ recording_id: "r", jig_correction_id: "jig-1", jig_correction: "matrix" });
+  });
+});
+
+describe("background runs of a line table (BackgroundParams, as for a spectrum)", () => {
+  it("pre-selects the run's own backgrounds with the 6 dB threshold, and maps them as for a spectrum", () => {
+    const f = initialForm("lines", ctx, "rec-1");
+    expect(f).toMatchObject({ backgroundRunIds: ["bg-before", "bg-after"], snrThresholdDb: "6" });
+    expect(toParams(f, ctx)).toEqual({
+      params: { recording_id: "rec-1", background_run_ids: ["bg-before", "bg-after"], snr_threshold_db: 6 },
+      errors: {},
+    });
+    const chosen = { ...f, backgroundRunIds: ["bg-after"], snrThresholdDb: "3" };
+    const spectrum = { ...initialForm("spectrum", ctx, "rec-1"), backgroundRunIds: ["bg-after"], snrThresholdDb: "3" };
+    const pick = (p: Record<string, unknown>) => ({ a: p.background_run_ids, b: p.use_linked_backgrounds, c: p.snr_threshold_db });
+    expect(pick(toParams(chosen, ctx).params)).toEqual(pick(toParams(spectrum, ctx).params));
+    expect(pick(toParams(chosen, ctx).params)).toEqual({ a: ["bg-after"], b: undefined, c: 3 });
+  });
+
+  it("sends none of the background fields without a background run", () => {
+    const p = toParams({ ...initialForm("lines", ctx, "rec-1"), backgroundRunIds: [] }, ctx).params;
+    expect(p).toEqual({ recording_id: "rec-1" });
+    for (const k of ["background_run_ids", "use_linked_backgrounds", "snr_threshold_db"]) expect(p).not.toHaveProperty(k);
+  });
+
+  it("checks the S/N threshold under the API's name", () => {
+    const f = initialForm("lines", ctx, "rec-1");
+    expect(toParams({ ...f, snrThresholdDb: "" }, ctx).errors).toEqual({ snr_threshold_db: { key: "form.required" } });
+    expect(toParams({ ...f, snrThresholdDb: "300" }, ctx).errors).toEqual({ snr_threshold_db: { key: "form.atMost", params: { max: 200 } } });
+  });
+
+  it("gives back a line table's backgrounds when it is run again (linked ones, or none)", () => {
+    expect(formFromParams("lines", { recording_id: "r", use_linked_backgrounds: true }, ctx).backgroundRunIds).toEqual(["bg-before", "bg-after"]);
+    expect(formFromParams("lines", { recording_id: "r" }, ctx).backgroundRunIds).toEqual([]);
+    expect(toParams(formFromParams("lines", { recording_id: "r" }, ctx), ctx).params).toEqual({ recording_id: "r" });
+  });
+});
+
+describe("a stored jig correction of a spectrum", () => {
+  const f = { ...initialForm("spectrum", ctx, "rec-1"), backgroundRunIds: [] };
+
+  it("is none by default: the params stay exactly as before (neither field)", () => {
+    expect(f).toMatchObject({ jigCorrectionId: "", jigCorrection: "matrix" });
+    const p = toParams(f, ctx).params;
+    expect(p).toEqual({ recording_id: "rec-1" });
+    expect(p).not.toHaveProperty("jig_correction_id");
+    expect(p).not.toHaveProperty("jig_correction");
+    // the mode alone, with no correction chosen, is not sent (the server would refuse it)
+    expect(toParams({ ...f, jigCorrection: "per-axis-gain" }, ctx).params).toEqual({ recording_id: "rec-1" });
+  });
+
+  it("sends the correction and its mode when one is chosen", () => {
+    expect(toParams({ ...f, jigCorrectionId: "jig-1" }, ctx)).toEqual({
+      params: { recording_id: "rec-1", jig_correction_id: "jig-1", jig_correction: "matrix" },
+      errors: {},
+    });
+    expect(toParams({ ...f, jigCorrectionId: "jig-1", jigCorrection: "per-axis-gain" }, ctx).params).toEqual({
+      recording_id: "rec-1",
+      jig_correction_id: "jig-1",
+      jig_correction: "per-axis-gain",
+    });
+  });
+
+  it("needs mean averaging for the matrix form (the server's check, on the same field)", () => {
+    expect(toParams({ ...f, jigCorrectionId: "jig-1", average: "median" }, ctx).errors).toEqual({ average: { key: "analysis.jigNeedsMean" } });
+    expect(toParams({ ...f, jigCorrectionId: "jig-1", jigCorrection: "per-axis-gain", average: "median" }, ctx).errors).toEqual({});
+    expect(toParams({ ...f, average: "median" }, ctx).errors).toEqual({});
+  });
+
+  it("is never sent for another kind", () => {
+    for (const kind of ["lines", "spectrogram", "statistics", "waterfall"] as FormKind[]) {
+      const p = toParams({ ...initialForm(kind, ctx, "rec-1"), runIds: ["r1"], jigCorrectionId: "jig-1" }, ctx).params;
+      expect(p, kind).not.toHaveProperty("jig_correction_id");
+      expect(p, kind).not.toHaveProperty("jig_correction");
+    }
+  });
+
+  it("takes the 422 of these fields at their own names", () => {
+    const problem = {
+      type: "about:blank",
+      title: "Invalid request",
+      status: 422,
+      errors: [
+        { loc: ["body", "params", "jig_correction_id"], msg: "no jig correction of this equipment" },
+        { loc: ["body", "params", "jig_correction"], msg: "Value error, jig_correction applies only with jig_correction_id" },
+      ],
+    };
+    expect(serverProblems(problem)).toMatchObject({
+      jig_correction_id: "no jig correction of this equipment",
+      jig_correction: "jig_correction applies only with jig_correction_id",
+    });
   });
 });
 

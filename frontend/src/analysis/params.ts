@@ -21,6 +21,9 @@ export const RECORDING_KINDS: RecordingKind[] = ["spectrum", "statistics", "spec
 export type SegmentBy = "resolution_hz" | "segment_s" | "segment_samples";
 export type YesNo = "yes" | "no";
 export type SpeedUnit = "rpm" | "rad/s";
+/** How a stored jig correction Q(ω) is applied (``JigCorrectionMode``): Q S_FF Qᴴ, or |Q_ii|² per axis. */
+export type JigCorrectionMode = "matrix" | "per-axis-gain";
+export const JIG_CORRECTION_MODES: JigCorrectionMode[] = ["matrix", "per-axis-gain"];
 
 export const RPM_PER_RAD_S = 60 / (2 * Math.PI);
 
@@ -60,11 +63,14 @@ export interface AnalysisForm {
   highpassHz: string;
   lowpassHz: string;
   filterOrder: string;
-  // spectrum
+  // spectrum and lines: background runs (``BackgroundParams``)
   backgroundRunIds: string[];
   snrThresholdDb: string;
+  // spectrum
   phase: boolean;
   referenceHz: string;
+  jigCorrectionId: string; // "" = none
+  jigCorrection: JigCorrectionMode;
   // lines
   prominenceDb: string;
   fMinHz: string;
@@ -101,7 +107,7 @@ export interface FormContext {
   defaultChannels: string[];
   /** The run's speed from its condition [rpm] (lines: the 1N reference). */
   runSpeedRpm: number | null;
-  /** The run's own backgrounds (before / after), pre-selected for a spectrum. */
+  /** The run's own backgrounds (before / after), pre-selected for a spectrum and a line table. */
   linkedBackgroundIds: string[];
 }
 
@@ -163,6 +169,8 @@ export function initialForm(kind: FormKind, ctx: FormContext, recordingId = ""):
     snrThresholdDb: numberText(FIELD_DEFAULTS.snrThresholdDb),
     phase: true,
     referenceHz: "",
+    jigCorrectionId: "",
+    jigCorrection: "matrix",
     prominenceDb: numberText(FIELD_DEFAULTS.prominenceDb),
     fMinHz: "",
     fMaxHz: "",
@@ -315,14 +323,21 @@ export function toParams(form: AnalysisForm, ctx: FormContext): ParamsResult {
   if (kind !== "statistics") spectralParams(form, d, errors, out);
   preprocessingParams(form, d, errors, out);
 
+  if ((kind === "spectrum" || kind === "lines") && form.backgroundRunIds.length > 0) {
+    out.background_run_ids = [...form.backgroundRunIds];
+    const snr = readNumber(form.snrThresholdDb, "snr_threshold_db", errors, { min: -100, max: 200 }, true);
+    if (snr !== undefined) out.snr_threshold_db = snr;
+  }
   if (kind === "spectrum") {
     if (!form.phase) out.phase = false;
     const ref = readNumber(form.referenceHz, "reference_hz", errors, { min: 0 });
     if (ref !== undefined) out.reference_hz = ref;
-    if (form.backgroundRunIds.length > 0) {
-      out.background_run_ids = [...form.backgroundRunIds];
-      const snr = readNumber(form.snrThresholdDb, "snr_threshold_db", errors, { min: -100, max: 200 }, true);
-      if (snr !== undefined) out.snr_threshold_db = snr;
+    // Without a correction neither field is sent: the stored params stay as they were before these existed.
+    if (form.jigCorrectionId) {
+      out.jig_correction_id = form.jigCorrectionId;
+      out.jig_correction = form.jigCorrection;
+      // The matrix form works on the cross-spectral matrix of mean-averaged segments (the server's check).
+      if (form.jigCorrection === "matrix" && (form.average || "mean") !== "mean") errors.average = { key: "analysis.jigNeedsMean" };
     }
   }
   if (kind === "lines") {
@@ -407,12 +422,14 @@ export function formFromParams(kind: FormKind, params: Record<string, unknown>, 
   if (num("lowpass_hz") !== null) f.lowpassHz = numberText(num("lowpass_hz"));
   if (num("filter_order") !== null) f.filterOrder = numberText(num("filter_order"));
   if (Array.isArray(params.background_run_ids)) f.backgroundRunIds = params.background_run_ids.map(String);
-  else if (kind === "spectrum") f.backgroundRunIds = params.use_linked_backgrounds ? [...ctx.linkedBackgroundIds] : [];
+  else if (kind === "spectrum" || kind === "lines") f.backgroundRunIds = params.use_linked_backgrounds ? [...ctx.linkedBackgroundIds] : [];
   if (params.use_linked_backgrounds === true)
     for (const id of ctx.linkedBackgroundIds) if (!f.backgroundRunIds.includes(id)) f.backgroundRunIds.push(id);
   if (num("snr_threshold_db") !== null) f.snrThresholdDb = numberText(num("snr_threshold_db"));
   if (typeof params.phase === "boolean") f.phase = params.phase;
   if (num("reference_hz") !== null) f.referenceHz = numberText(num("reference_hz"));
+  if (typeof params.jig_correction_id === "string") f.jigCorrectionId = params.jig_correction_id;
+  if (params.jig_correction === "matrix" || params.jig_correction === "per-axis-gain") f.jigCorrection = params.jig_correction;
   if (num("prominence_db") !== null) f.prominenceDb = numberText(num("prominence_db"));
   if (num("f_min_hz") !== null) f.fMinHz = numberText(num("f_min_hz"));
   if (num("f_max_hz") !== null) f.fMaxHz = numberText(num("f_max_hz"));
@@ -465,8 +482,11 @@ export function segmentProblem(problems: Record<string, string>): string | undef
 }
 
 /**
- * The form after choosing another kind: what the kinds share is kept; the preprocessing is reset to the
- * new kind's defaults when switching to or from statistics (which removes nothing unless asked).
+ * The form after choosing another kind: what the kinds share is kept (between spectrum and lines: the
+ * spectral grid, the preprocessing, the background runs and the S/N threshold; fields of one kind only,
+ * such as the spectrum's jig correction, stay in the form but are sent for their own kind only); the
+ * preprocessing is reset to the new kind's defaults when switching to or from statistics (which removes
+ * nothing unless asked).
  */
 export function switchKind(form: AnalysisForm, kind: FormKind, ctx: FormContext): AnalysisForm {
   if (form.kind === kind) return form;

@@ -2,8 +2,10 @@ import { useEffect, useMemo, useRef, useState, type FormEvent, type ReactNode } 
 import { api } from "../../api/http";
 import { ApiError } from "../../api/problem";
 import type { RecordingRead, RunRead } from "../../api/types";
+import type { components } from "../../client/schema";
 import { defaultsFor } from "../../analysis/defaults";
 import {
+  JIG_CORRECTION_MODES,
   RECORDING_KINDS,
   formFromParams,
   initialForm,
@@ -14,9 +16,10 @@ import {
   type AnalysisForm,
   type FormContext,
   type FormProblems,
+  type JigCorrectionMode,
   type RecordingKind,
 } from "../../analysis/params";
-import { formatQuantity } from "../../format/units";
+import { formatQuantity, formatRange } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";
 import { canRunAnalysis } from "../../permissions";
@@ -28,6 +31,8 @@ import { ChannelsFieldset, Checkbox, PreprocessingFieldset, ResolvedPanel, Spect
 import { JobProgressView, useJob } from "./JobProgress";
 
 const AUXILIARY = new Set(["speed", "tach_pulse", "angle"]);
+
+type JigCorrectionRead = components["schemas"]["JigCorrectionRead"];
 
 /** The channels the server analyses when none are named (``RecordingInfo.default_channels``). */
 export function defaultChannels(rec: RecordingRead): string[] {
@@ -68,11 +73,16 @@ export function AnalysePage({ projectId, runId }: { projectId: string; runId: st
         path: { project_id: projectId, campaign_id: run.campaign_id },
         signal,
       });
-      const [equipment, project, siblings, recordings, from] = await Promise.all([
+      const [equipment, project, siblings, recordings, jigCorrections, from] = await Promise.all([
         api("get", "/api/v1/projects/{project_id}/equipment/{equipment_id}", { path: { project_id: projectId, equipment_id: campaign.equipment_id }, signal }),
         api("get", "/api/v1/projects/{project_id}", { path: { project_id: projectId }, signal }),
         api("get", "/api/v1/projects/{project_id}/campaigns/{campaign_id}/runs", { path: { project_id: projectId, campaign_id: campaign.id }, signal }),
         api("get", "/api/v1/projects/{project_id}/runs/{run_id}/recordings", { path: { project_id: projectId, run_id: runId }, signal }),
+        // The campaign's stored jig corrections Q(ω) (spectrum: jig_correction_id).
+        api("get", "/api/v1/projects/{project_id}/campaigns/{campaign_id}/jig-corrections", {
+          path: { project_id: projectId, campaign_id: campaign.id },
+          signal,
+        }),
         fromId
           ? api("get", "/api/v1/projects/{project_id}/analyses/{analysis_id}", { path: { project_id: projectId, analysis_id: fromId }, signal })
           : Promise.resolve(null),
@@ -85,7 +95,7 @@ export function AnalysePage({ projectId, runId }: { projectId: string; runId: st
           .map((id) => api("get", "/api/v1/projects/{project_id}/runs/{run_id}", { path: { project_id: projectId, run_id: id }, signal })),
       );
       const backgrounds = [...siblings.filter((r) => r.role === "background" && r.id !== run.id), ...extra];
-      return { run, campaign, equipment, project, recordings, backgrounds, linked, from };
+      return { run, campaign, equipment, project, recordings, backgrounds, linked, jigCorrections, from };
     },
     [runId, fromId],
   );
@@ -113,6 +123,7 @@ function AnalyseForm({
   recordings,
   backgrounds,
   linked,
+  jigCorrections,
   from,
 }: {
   projectId: string;
@@ -123,6 +134,7 @@ function AnalyseForm({
   recordings: RecordingRead[];
   backgrounds: RunRead[];
   linked: string[];
+  jigCorrections: JigCorrectionRead[];
   from: { kind: string; params: Record<string, unknown> } | null;
 }) {
   const { t, label, locale } = useI18n();
@@ -261,12 +273,13 @@ function AnalyseForm({
             onChange={(v) => set({ channels: v })}
             error={text("channels", ...form.channels.map((_, i) => `channels.${i}`))}
           />
-          {form.kind === "spectrum" && (
-            <BackgroundFields form={form} set={set} backgrounds={backgrounds} linked={ctx.linkedBackgroundIds} text={text} />
+          {(form.kind === "spectrum" || form.kind === "lines") && (
+            <BackgroundFields form={form} set={set} backgrounds={backgrounds} linked={ctx.linkedBackgroundIds} text={text} lines={form.kind === "lines"} />
           )}
           {form.kind !== "statistics" && <SpectralFieldset form={form} set={set} defaults={defaults} text={text} />}
           <PreprocessingFieldset form={form} set={set} defaults={defaults} text={text} statistics={form.kind === "statistics"} />
           {form.kind === "spectrum" && <SpectrumFields form={form} set={set} text={text} />}
+          {form.kind === "spectrum" && <JigCorrectionFields form={form} set={set} text={text} jigCorrections={jigCorrections} />}
           {form.kind === "lines" && <LinesFields form={form} set={set} text={text} runSpeed={ctx.runSpeedRpm} />}
           {form.kind === "statistics" && <StatisticsFields form={form} set={set} text={text} />}
           {text("_") && (
@@ -321,12 +334,15 @@ function BackgroundFields({
   backgrounds,
   linked,
   text,
+  lines = false,
 }: {
   form: AnalysisForm;
   set: SetForm;
   backgrounds: RunRead[];
   linked: string[];
   text: Text;
+  /** The line table's: each line's S/N rather than each bin's. */
+  lines?: boolean;
 }) {
   const { t } = useI18n();
   const toggle = (id: string, on: boolean) =>
@@ -340,7 +356,7 @@ function BackgroundFields({
   return (
     <fieldset data-testid="background-fields" className={generalError ? "field-invalid" : undefined}>
       <legend>{t("analysis.backgrounds")}</legend>
-      <p className="hint">{t("analysis.backgroundsHint")}</p>
+      <p className="hint">{t(lines ? "analysis.backgroundsHintLines" : "analysis.backgroundsHint")}</p>
       {backgrounds.length === 0 && <p className="muted">{t("analysis.noBackgrounds")}</p>}
       <ul className="plain-list">
         {backgrounds.map((b) => (
@@ -403,6 +419,80 @@ function SpectrumFields({ form, set, text }: { form: AnalysisForm; set: SetForm;
           hint={t("analysis.referenceHint")}
         />
       </div>
+    </fieldset>
+  );
+}
+
+/** The label of a stored jig correction: its name and Q's frequency range. */
+export function jigCorrectionLabel(j: Pick<JigCorrectionRead, "name" | "f_min_hz" | "f_max_hz">, locale: string): string {
+  return `${j.name} (${formatRange(j.f_min_hz, j.f_max_hz, "Hz", locale)})`;
+}
+
+/** The spectrum's stored jig correction Q(ω) (§7.2.1.1(2)): none by default; when one is chosen, how it applies. */
+function JigCorrectionFields({
+  form,
+  set,
+  text,
+  jigCorrections,
+}: {
+  form: AnalysisForm;
+  set: SetForm;
+  text: Text;
+  jigCorrections: JigCorrectionRead[];
+}) {
+  const { t, locale } = useI18n();
+  const chosen = form.jigCorrectionId;
+  // A correction of another campaign of the equipment (an analysis run again) stays selectable.
+  const unknown = chosen && !jigCorrections.some((j) => j.id === chosen);
+  const modeError = text("jig_correction");
+  const modeLabel: Record<JigCorrectionMode, string> = {
+    matrix: t("analysis.jigMode.matrix"),
+    "per-axis-gain": t("analysis.jigMode.perAxisGain"),
+  };
+  return (
+    <fieldset data-testid="jig-fields">
+      <legend>{t("analysis.jigFieldset")}</legend>
+      {jigCorrections.length === 0 && !unknown && <p className="muted">{t("analysis.noJigCorrections")}</p>}
+      <div className="grid grid-2">
+        <SelectField
+          label={t("analysis.jigCorrection")}
+          value={chosen}
+          onChange={(v) => set({ jigCorrectionId: v })}
+          options={[
+            { value: "", label: t("analysis.jigNone") },
+            ...jigCorrections.map((j) => ({ value: j.id, label: jigCorrectionLabel(j, locale) })),
+            ...(unknown ? [{ value: chosen, label: t("analysis.jigUnknown", { id: chosen }) }] : []),
+          ]}
+          error={text("jig_correction_id")}
+          hint={t("analysis.jigHint")}
+          name="jig_correction_id"
+          data-testid="jig-correction-select"
+        />
+      </div>
+      {chosen && (
+        <fieldset className={`kind-picker${modeError ? " field-invalid" : ""}`} data-testid="jig-mode">
+          <legend>{t("analysis.jigMode")}</legend>
+          {JIG_CORRECTION_MODES.map((m) => (
+            <label key={m} className="check">
+              <input
+                type="radio"
+                name="jig_correction"
+                value={m}
+                checked={form.jigCorrection === m}
+                onChange={() => set({ jigCorrection: m })}
+                aria-invalid={modeError ? true : undefined}
+              />
+              {modeLabel[m]}
+            </label>
+          ))}
+          <p className="hint">{t("analysis.jigModeHint")}</p>
+          {modeError && (
+            <p className="field-error" role="alert">
+              {modeError}
+            </p>
+          )}
+        </fieldset>
+      )}
     </fieldset>
   );
 }

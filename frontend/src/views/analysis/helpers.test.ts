@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import type { RecordingRead, RunRead } from "../../api/types";
-import { defaultChannels, snrRatio } from "./AnalysePage";
+import { defaultChannels, jigCorrectionLabel, snrRatio } from "./AnalysePage";
 import { flattenParams, paramUnit } from "./AnalysisPage";
 import { linesParamsFrom } from "./LinesTable";
 import { preselectRuns, stackableRuns, type RunWithRecording } from "./WaterfallFormPage";
@@ -49,6 +49,10 @@ describe("the form's helpers", () => {
     expect(snrRatio("6")).toBe("3.98");
     expect(snrRatio("10")).toBe("10.0");
     expect(snrRatio("")).toBe("—");
+  });
+
+  it("name a stored jig correction with Q's frequency range", () => {
+    expect(jigCorrectionLabel({ name: "hammer 2024-05", f_min_hz: 10, f_max_hz: 2000 }, "en")).toBe("hammer 2024-05 (10 … 2,000\u00a0Hz)");
   });
 
   it("take the line extraction's params from a spectrum's (its backgrounds too: each line's S/N)", () => {
