@@ -1,7 +1,8 @@
 """Upload + ingest of a 12-channel, 3 kHz, 1-hour float32 recording (~520 MB) through the HTTP API.
 
 Targets (issue 4): the server's peak memory stays under 300 MB, and upload + ingest runs at no less than a
-third of the speed of copying the same file on the same disk (copy + fsync), measured in the same run.
+third of the speed of copying the same file on the same disk (copy + fsync), measured in the same run; both
+sides are the best of two (the copy's speed on this VM's disk varies from run to run by up to 1.7×).
 
     .venv/bin/python bench/bench_upload.py [--minutes 60]
 
@@ -115,16 +116,6 @@ def main() -> int:
             c.headers["X-CSRF-Token"] = r.json()["csrf_token"]
             project = next(p for p in c.get("/api/v1/projects").json())
             pbase = f"/api/v1/projects/{project['id']}"
-            eq = c.post(
-                f"{pbase}/equipment",
-                json={"kind": "reaction_wheel", "name": "bench wheel", "serial": str(port)},
-            )
-            eq.raise_for_status()
-            camp = c.post(
-                f"{pbase}/equipment/{eq.json()['id']}/campaigns",
-                json={"name": "bench", "date": "2026-12-13", "method": "dynamometer_6axis"},
-            ).json()
-            run = c.post(f"{pbase}/campaigns/{camp['id']}/runs", json={"name": "1 h"}).json()
             rss_idle = vm(server.pid, "VmRSS")
 
             def body():  # type: ignore[no-untyped-def]
@@ -132,17 +123,34 @@ def main() -> int:
                     while chunk := fh.read(1 << 20):
                         yield chunk
 
-            t = time.perf_counter()
-            r = c.post(
-                f"{pbase}/runs/{run['id']}/recordings",
-                params={"filename": src.name},
-                content=body(),
-                headers={"content-length": str(size), "content-type": "application/octet-stream"},
-            )
-            upload_s = time.perf_counter() - t
-            if r.status_code != 201:
-                print(f"upload failed: {r.status_code} {r.text[:500]}")
-                return 1
+            times = []
+            for attempt in range(2):  # best of 2, as for the copy (a new wheel each: no duplicate content)
+                eq = c.post(
+                    f"{pbase}/equipment",
+                    json={
+                        "kind": "reaction_wheel",
+                        "name": f"bench wheel {attempt}",
+                        "serial": f"{port}-{attempt}",
+                    },
+                )
+                eq.raise_for_status()
+                camp = c.post(
+                    f"{pbase}/equipment/{eq.json()['id']}/campaigns",
+                    json={"name": "bench", "date": "2026-12-13", "method": "dynamometer_6axis"},
+                ).json()
+                run = c.post(f"{pbase}/campaigns/{camp['id']}/runs", json={"name": "1 h"}).json()
+                t = time.perf_counter()
+                r = c.post(
+                    f"{pbase}/runs/{run['id']}/recordings",
+                    params={"filename": src.name},
+                    content=body(),
+                    headers={"content-length": str(size), "content-type": "application/octet-stream"},
+                )
+                times.append(time.perf_counter() - t)
+                if r.status_code != 201:
+                    print(f"upload failed: {r.status_code} {r.text[:500]}")
+                    return 1
+            upload_s = min(times)
             rec = r.json()
             peak = vm(server.pid, "VmHWM")
         finally:
@@ -156,7 +164,10 @@ def main() -> int:
     ratio = speed_upload / speed_copy
     print(f"recording: {rec['n_samples']} samples × {len(rec['channels'])} channels at {rec['fs_hz']:g} Hz")
     print(f"copy + fsync (best of 2)   : {copy_s:7.2f} s  {speed_copy:8.1f} MB/s")
-    print(f"HTTP upload + ingest       : {upload_s:7.2f} s  {speed_upload:8.1f} MB/s")
+    print(
+        f"HTTP upload + ingest (best of 2): {upload_s:7.2f} s  {speed_upload:8.1f} MB/s"
+        f"  (both: {', '.join(f'{t:.2f}' for t in times)} s)"
+    )
     print(f"speed ratio                : {ratio:7.2f}  (target >= 0.33)")
     print(
         f"server RSS idle / peak     : {rss_idle / 2**20:7.1f} MiB / {peak / 2**20:.1f} MiB  (target peak < 300 MB)"

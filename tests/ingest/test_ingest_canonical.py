@@ -148,3 +148,26 @@ def test_chunks_written_directly_read_back_exactly_with_a_partial_last_chunk(tmp
     np.testing.assert_allclose(summary.mean, wide.mean(axis=1), rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(summary.rms, np.sqrt((wide**2).mean(axis=1)), rtol=1e-12)
     assert summary.min == tuple(wide.min(axis=1)) and summary.max == tuple(wide.max(axis=1))
+
+
+def test_read_ahead_keeps_order_raises_where_the_producer_failed_and_stops_early():
+    import threading
+
+    from dmhub.ingest.canonical import read_ahead
+
+    def blocks(fail_at=None):
+        for i in range(10):
+            if i == fail_at:
+                raise ValueError(f"block {i} is broken")
+            yield np.full((2, 3), i)
+
+    assert [int(b[0, 0]) for b in read_ahead(blocks())] == list(range(10))
+    seen = []
+    with pytest.raises(ValueError, match="block 4 is broken"):
+        for b in read_ahead(blocks(fail_at=4)):
+            seen.append(int(b[0, 0]))
+    assert seen == [0, 1, 2, 3]  # every block before the broken one, none after
+    it = read_ahead(blocks(), depth=1)
+    next(it)
+    it.close()  # the consumer stops early: the producer thread ends too
+    assert not any(t.name == "dmhub-read-ahead" and t.is_alive() for t in threading.enumerate())

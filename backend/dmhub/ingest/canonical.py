@@ -18,7 +18,7 @@ import io
 import json
 import math
 import os
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Any, Literal
@@ -132,6 +132,51 @@ def sample_layout(path: str | os.PathLike[str]) -> dict[str, Any] | None:
     }
 
 
+def read_ahead(blocks: Iterator[NDArray[Any]], depth: int = 2) -> Iterator[NDArray[Any]]:
+    """``blocks`` produced on a thread ``depth`` blocks ahead of the consumer: the next block is read and
+    validated while this one is written and summed (the numpy work of both sides releases the GIL). An
+    exception of the producer is raised here, at the block where it happened; a consumer that stops early
+    stops the producer."""
+    import queue
+    import threading
+
+    q: queue.Queue[tuple[str, Any]] = queue.Queue(maxsize=depth)
+    stop = threading.Event()
+
+    def produce() -> None:
+        try:
+            for block in blocks:
+                while not stop.is_set():
+                    try:
+                        q.put(("block", block), timeout=0.1)
+                        break
+                    except queue.Full:
+                        continue
+                if stop.is_set():
+                    return
+            q.put(("end", None))
+        except BaseException as exc:  # handed to the consumer
+            q.put(("error", exc))
+
+    thread = threading.Thread(target=produce, name="dmhub-read-ahead", daemon=True)
+    thread.start()
+    try:
+        while True:
+            kind, item = q.get()
+            if kind == "end":
+                return
+            if kind == "error":
+                raise item
+            yield item
+    finally:
+        stop.set()
+        while thread.is_alive():  # unblock a producer waiting on a full queue
+            try:
+                q.get_nowait()
+            except queue.Empty:
+                thread.join(0.05)
+
+
 def _str_array(values: Sequence[str | None]) -> NDArray[Any]:
     return np.array([v or "" for v in values], dtype=h5py.string_dtype("utf-8"))
 
@@ -187,7 +232,7 @@ def write_canonical(
             ds.attrs["scale_to_si"] = np.array([c.scale_to_si for c in ch], dtype=np.float64)
             pos = 0
             direct = not kwargs  # uncompressed: a block of whole chunks is the chunk's bytes, in C order
-            for block in recording.iter_blocks(chunk):
+            for block in read_ahead(recording.iter_blocks(chunk)):
                 b = block.shape[1]
                 if direct and block.dtype == ds.dtype and (b == chunk or pos + b == n):
                     # HDF5 only places the chunk (no conversion, no copy through its chunk cache); the

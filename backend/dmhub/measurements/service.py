@@ -390,8 +390,10 @@ def ingest_upload(
         )
         fh, canonical_tmp = blobs.temporary_file()
         try:
+            # HDF5 writes the file by its name with its own driver (a Python file object would route every
+            # write through Python); this descriptor lets the flusher sync the same file meanwhile
             with fh, WritebackFlusher(fh.fileno()):
-                summary = canonical.write_canonical(recording_data, fh)
+                summary = canonical.write_canonical(recording_data, canonical_tmp)
         except BaseException:
             canonical_tmp.unlink(missing_ok=True)
             raise
