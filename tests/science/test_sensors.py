@@ -8,6 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
+from dmhub.science.mass import inertia_tensor, static_mass_matrix
 from dmhub.science.sensors import (
     air_bearing_blocked_force,
     apply_jig_correction,
@@ -19,7 +20,6 @@ from dmhub.science.sensors import (
     kistler_sensor_positions,
     shift_reference,
     spring_table_blocked_force,
-    static_mass_matrix,
     voltage_to_force,
     voltage_to_torque,
 )
@@ -176,8 +176,8 @@ def test_combination_rejects_bad_shapes():
 
 def test_static_mass_matrix_layout_of_eq_II_1_38():
     m, (X, Y, Z) = 2.0, (0.1, -0.2, 0.3)
-    inertia = (1.0, 2.0, 3.0, 0.1, 0.2, 0.3)  # Ixx, Iyy, Izz, Ixy, Ixz, Iyz
-    M = static_mass_matrix(m, (X, Y, Z), inertia).matrix
+    inertia = inertia_tensor(ixx=1.0, iyy=2.0, izz=3.0, ixy=0.1, ixz=0.2, iyz=0.3)
+    M = static_mass_matrix(m, (X, Y, Z), inertia, inertia_about="reference_point").matrix
     expected = np.array(
         [
             [m, 0, 0, 0, m * Z, -m * Y],
@@ -207,15 +207,19 @@ def test_static_mass_matrix_equals_point_mass_dynamics():
     acc = A_lin + np.cross(alpha, points)
     F = (masses[:, None] * acc).sum(axis=0)
     T = np.cross(points, masses[:, None] * acc).sum(axis=0)
-    for inertia, about in ((inertia_p, "reference"), (inertia_cg, "cg")):
+    for inertia, about in ((inertia_p, "reference_point"), (inertia_cg, "centre_of_mass")):
         M = static_mass_matrix(m, cg, inertia, inertia_about=about).matrix
         np.testing.assert_allclose(M @ np.concatenate([A_lin, alpha]), np.concatenate([F, T]), rtol=1e-12)
 
 
 def test_spring_table_static_masses_closed_form():
     # table: 10 kg point-like mass at the reference; source: 2 kg with CG 0.1 m above along z
-    table = static_mass_matrix(10.0, (0.0, 0.0, 0.0), np.diag([0.5, 0.5, 0.8]))
-    source = static_mass_matrix(2.0, (0.0, 0.0, 0.1), np.diag([0.01, 0.01, 0.02]), inertia_about="cg")
+    table = static_mass_matrix(
+        10.0, (0.0, 0.0, 0.0), np.diag([0.5, 0.5, 0.8]), inertia_about="reference_point"
+    )
+    source = static_mass_matrix(
+        2.0, (0.0, 0.0, 0.1), np.diag([0.01, 0.01, 0.02]), inertia_about="centre_of_mass"
+    )
     t = np.arange(200) / 200.0
     accel = np.zeros((6, t.size))
     accel[0] = 0.01 * np.sin(2 * np.pi * 3 * t)  # A_x

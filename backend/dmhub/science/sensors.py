@@ -24,8 +24,8 @@ spectra are ``(components, samples)`` / ``(components, frequencies)``; sensor fo
 rank R# = Rᴴ(RRᴴ)⁻¹, with the conjugate transpose because R is complex), computed by
 ``numpy.linalg.pinv`` (SVD) for every frequency at once.
 
-The static mass matrix is implemented here (``static_mass_matrix``); ``science/mass.py`` (written
-separately) may re-export or replace it.
+The static mass matrices of the spring-table method (eq. II.1-38) come from
+:func:`dmhub.science.mass.static_mass_matrix`.
 """
 
 from __future__ import annotations
@@ -35,6 +35,8 @@ from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+from .mass import skew
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
@@ -348,84 +350,6 @@ def kistler_plane_shift(force_n: ArrayLike, torque_nm: ArrayLike, *, h_m: float,
 # static mass and indirect methods
 
 
-def _skew(c: FloatArray) -> FloatArray:
-    """[c]× with [c]× v = c × v."""
-    return np.array([[0.0, -c[2], c[1]], [c[2], 0.0, -c[0]], [-c[1], c[0], 0.0]])
-
-
-@dataclass(frozen=True)
-class StaticMass:
-    """Static (rigid-body) mass matrix M_S about a reference point P, eq. II.1-38.
-
-    Attributes
-    ----------
-    matrix : (6, 6) [kg, kg m, kg m²] mapping (A_x, A_y, A_z, α_x, α_y, α_z) at P to (F, T) at P.
-    mass_kg : m.
-    cg_m : (X, Y, Z)_CG relative to P.
-    inertia_about_reference_kgm2 : (3, 3) inertia tensor about P (eq. II.1-37, products with their minus).
-    """
-
-    matrix: FloatArray
-    mass_kg: float
-    cg_m: FloatArray
-    inertia_about_reference_kgm2: FloatArray
-
-
-def static_mass_matrix(
-    mass_kg: float,
-    cg_m: ArrayLike,
-    inertia_kgm2: ArrayLike,
-    *,
-    inertia_about: Literal["reference", "cg"] = "reference",
-) -> StaticMass:
-    """Static mass matrix about the reference point, eq. II.1-38::
-
-        [ m     0     0     0     mZ   −mY ]
-        [ 0     m     0    −mZ    0     mX ]
-        [ 0     0     m     mY   −mX    0  ]
-        [ 0    −mZ    mY    Ixx  −Ixy  −Ixz]
-        [ mZ    0    −mX   −Iyx   Iyy  −Iyz]
-        [−mY    mX    0    −Izx  −Izy   Izz]
-
-    Parameters
-    ----------
-    mass_kg : mass m [kg].
-    cg_m : centre of mass (X, Y, Z)_CG relative to the reference point [m].
-    inertia_kgm2 : either the (3, 3) inertia tensor (eq. II.1-37, off-diagonals −Ixy …) or the six
-        values (Ixx, Iyy, Izz, Ixy, Ixz, Iyz) with products of inertia Ixy = ∫xy dm [kg m²].
-    inertia_about : ``"reference"`` if the inertia is about P, ``"cg"`` if about the centre of mass (then
-        the parallel-axis theorem I_P = I_CG + m(|c|²E − c cᵀ) is applied).
-    """
-    if not (np.isfinite(mass_kg) and mass_kg > 0):
-        raise ValueError(f"mass_kg={mass_kg} must be positive")
-    c = _as_float("cg_m", cg_m)
-    if c.shape != (3,):
-        raise ValueError(f"cg_m must have 3 coordinates, got shape {c.shape}")
-    inertia = _as_float("inertia_kgm2", inertia_kgm2)
-    if inertia.shape == (6,):
-        ixx, iyy, izz, ixy, ixz, iyz = inertia
-        tensor = np.array([[ixx, -ixy, -ixz], [-ixy, iyy, -iyz], [-ixz, -iyz, izz]])
-    elif inertia.shape == (3, 3):
-        if not np.allclose(
-            inertia, inertia.T, rtol=1e-9, atol=1e-12 * max(1.0, float(np.abs(inertia).max()))
-        ):
-            raise ValueError("inertia_kgm2 (3 × 3) must be symmetric")
-        tensor = inertia.copy()
-    else:
-        raise ValueError(f"inertia_kgm2 must have shape (3, 3) or (6,), got {inertia.shape}")
-    if inertia_about == "cg":
-        tensor = tensor + mass_kg * (float(c @ c) * np.eye(3) - np.outer(c, c))
-    elif inertia_about != "reference":
-        raise ValueError(f"inertia_about={inertia_about!r} must be 'reference' or 'cg'")
-    m = float(mass_kg)
-    matrix = np.zeros((6, 6))
-    matrix[:3, :3] = m * np.eye(3)
-    matrix[:3, 3:] = -m * _skew(c)
-    matrix[3:, :3] = m * _skew(c)
-    matrix[3:, 3:] = tensor
-    return StaticMass(matrix=matrix, mass_kg=m, cg_m=c.copy(), inertia_about_reference_kgm2=tensor)
-
-
 @dataclass(frozen=True)
 class BlockedForce:
     """Blocked force ᴰW from an indirect method.
@@ -472,7 +396,7 @@ def spring_table_blocked_force(
     acceleration : (6, n) table-interface accelerations (A_x, A_y, A_z [m/s²], α_x, α_y, α_z [rad/s²]),
         a time series or a spectrum (complex).
     table_mass, source_mass : static masses (6, 6) (eq. 7.2.2.1-2, valid above the suspension modes and
-        below the first elastic mode; e.g. :func:`static_mass_matrix`), or dynamic masses (n, 6, 6) per
+        below the first elastic mode; e.g. :func:`dmhub.science.mass.static_mass_matrix`), or dynamic masses (n, 6, 6) per
         frequency for a spectrum (eq. 7.2.2.1-1).
     """
     a = np.asarray(acceleration)
@@ -684,7 +608,7 @@ def excitation_geometry_matrix(
     ref = _as_float("reference_m", reference_m)
     if ref.shape != (3,):
         raise ValueError(f"reference_m must have 3 coordinates, got shape {ref.shape}")
-    blocks = [np.vstack([np.eye(3), _skew(p - ref)]) for p in r]
+    blocks = [np.vstack([np.eye(3), skew(p - ref)]) for p in r]
     return np.hstack(blocks)
 
 
