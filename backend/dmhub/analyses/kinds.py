@@ -194,11 +194,15 @@ def in_job(build: Callable[[], Any]) -> Any:
         raise JobFailed(f"the inputs changed since the job was requested: {details or exc.detail}") from None
 
 
+def requested_sha256(ctx: JobContext, kind: str, input_id: uuid.UUID) -> str | None:
+    """The content hash an input of ``kind`` had when the job was requested (None: not an input)."""
+    return next((i.sha256 for i in ctx.inputs if i.kind == kind and i.id == input_id), None)
+
+
 def check_inputs(ctx: JobContext, recs: Sequence[RecordingInfo]) -> None:
     """The recordings read are those the job was requested with (same blobs)."""
-    expected = {i.id: i.sha256 for i in ctx.inputs if i.kind == "recording"}
     for rec in recs:
-        if expected.get(rec.id) != rec.sha256:
+        if requested_sha256(ctx, "recording", rec.id) != rec.sha256:
             raise JobFailed(
                 f"recording {rec.id} is not the one this job was requested for (content {rec.sha256[:12]}…); "
                 "start the analysis again"
@@ -213,8 +217,7 @@ def jig_ref(jig: JigCorrectionInfo) -> InputRef:
 def check_jig_input(ctx: JobContext, jig: JigCorrectionInfo) -> None:
     """The jig correction read is the one the job was requested with (same Q blob), as
     :func:`check_inputs` for recordings."""
-    expected = {i.id: i.sha256 for i in ctx.inputs if i.kind == "jig_correction"}
-    requested = expected.get(jig.id)
+    requested = requested_sha256(ctx, "jig_correction", jig.id)
     if requested != jig.q_sha256:
         was = f"requested with Q {requested[:12]}…" if requested else "not requested with it"
         raise JobFailed(

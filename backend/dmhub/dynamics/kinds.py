@@ -55,7 +55,7 @@ from dmhub.analyses.inputs import (
     resolve_runs,
     software_version,
 )
-from dmhub.analyses.kinds import Plan, make_plan, plan_or_error
+from dmhub.analyses.kinds import Plan, check_inputs, make_plan, plan_or_error
 from dmhub.analyses.models import Analysis
 from dmhub.analyses.results import Array, Axis, ResultData, Table, jsonable, read_hdf5, write_result_blob
 from dmhub.audit import service as audit
@@ -380,12 +380,7 @@ def _read_waterfall(ctx: JobContext, src: WaterfallSource) -> Waterfall:
 def _compute_waterfall(ctx: JobContext, src: WaterfallSource) -> Waterfall:
     runs, plan = src.runs, src.plan
     assert runs is not None and plan is not None and plan.spec is not None
-    expected = {i.id: i.sha256 for i in ctx.inputs if i.kind == "recording"}
-    for r in runs:
-        if expected.get(r.recording.id) != r.recording.sha256:
-            raise JobFailed(
-                f"recording {r.recording.id} is not the one this job was requested for; start again"
-            )
+    check_inputs(ctx, [r.recording for r in runs])
     fs = src.fs_hz
     speeds = [abs(float(r.run.speed_rad_s)) for r in runs]  # type: ignore[arg-type]
     order = [int(i) for i in np.argsort(np.asarray(speeds), kind="stable")]
