@@ -230,24 +230,29 @@ def models_versions_spectrum(
     )
 
 
+# the query of a time-series evaluation, shared by the series and its figure
+FsQuery = Annotated[float, Query(gt=0, le=1_000_000, description="sampling rate [Hz]")]
+DurationQuery = Annotated[float, Query(gt=0, le=100_000, description="record length [s]")]
+PhaseSeedQuery = Annotated[
+    int | None,
+    Query(
+        ge=0,
+        le=2**62,
+        description="draw the phases at random from this seed (axis i uses seed + i); default the model's own phases",
+    ),
+]
+SpeedQuery = Annotated[float | None, Query(description="wheel speed [rpm], for speed-dependent models")]
+AxesQuery = Annotated[list[str] | None, Query(description="only these axes")]
+
+
 @router.get("/models/{model_id}/versions/{version_id}/time-series")
 def models_versions_time_series(
     version: ReadableVersion,
-    fs_hz: Annotated[float, Query(gt=0, le=1_000_000, description="sampling rate [Hz]")],
-    duration_s: Annotated[float, Query(gt=0, le=100_000, description="record length [s]")],
-    phase_seed: Annotated[
-        int | None,
-        Query(
-            ge=0,
-            le=2**62,
-            description="draw the phases at random from this seed (axis i uses seed + i); "
-            "default the model's own phases",
-        ),
-    ] = None,
-    speed_rpm: Annotated[
-        float | None, Query(description="wheel speed [rpm], for speed-dependent models")
-    ] = None,
-    axis: Annotated[list[str] | None, Query(description="only these axes")] = None,
+    fs_hz: FsQuery,
+    duration_s: DurationQuery,
+    phase_seed: PhaseSeedQuery = None,
+    speed_rpm: SpeedQuery = None,
+    axis: AxesQuery = None,
 ) -> TimeSeriesEvaluation:
     """The version as a time series at ``fs_hz`` for ``duration_s``, with the phases as given or random
     from a recorded seed (each axis reports the phases and seed it used)."""
@@ -260,21 +265,11 @@ def models_versions_time_series(
 def models_versions_time_series_figure(
     version: ReadableVersion,
     session: SessionDep,
-    fs_hz: Annotated[float, Query(gt=0, le=1_000_000, description="sampling rate [Hz]")],
-    duration_s: Annotated[float, Query(gt=0, le=100_000, description="record length [s]")],
-    phase_seed: Annotated[
-        int | None,
-        Query(
-            ge=0,
-            le=2**62,
-            description="draw the phases at random from this seed (axis i uses seed + i); "
-            "default the model's own phases",
-        ),
-    ] = None,
-    speed_rpm: Annotated[
-        float | None, Query(description="wheel speed [rpm], for speed-dependent models")
-    ] = None,
-    axis: Annotated[list[str] | None, Query(description="only these axes")] = None,
+    fs_hz: FsQuery,
+    duration_s: DurationQuery,
+    phase_seed: PhaseSeedQuery = None,
+    speed_rpm: SpeedQuery = None,
+    axis: AxesQuery = None,
     max_points: Annotated[
         int, Query(ge=2, le=20000, description="at most this many points per axis (min/max envelope)")
     ] = 4000,
