@@ -30,6 +30,7 @@ import math
 import re
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field, replace
+from datetime import UTC, datetime
 from typing import Any, Literal, Protocol
 
 import numpy as np
@@ -277,6 +278,10 @@ class RawLayout:
     position_hint: Callable[[int], str] | None = None
     channel_infos: tuple[ChannelInfo, ...] | None = None
     """Set by the canonical reader only: channels already resolved (data already in SI)."""
+    start_time: datetime | None = None
+    """Absolute time of the first sample (timezone-aware, UTC) when the file states it: UFF id3 / the
+    record's date, TDMS ``wf_start_time`` / ``NI_ExpStartTimeStamp``, an HDF5 or MAT attribute, a CSV
+    column of ISO time stamps. None when the file does not say."""
 
 
 @dataclass(frozen=True)
@@ -303,8 +308,9 @@ class RecordingData:
     fs_hz : sample rate [Hz].
     t0_s : time of the first sample [s].
     n_samples : samples per channel.
-    metadata : source format (``format``), file name, vendor header fields (UFF id lines, dates, TDMS
-        properties …), where the sample rate came from (``fs_origin``).
+    metadata : source format (``format`` and ``source_format``), file name, vendor header fields (UFF
+        id lines, dates, TDMS properties …), where the sample rate came from (``fs_origin``).
+    start_time : absolute time of the first sample (UTC, timezone-aware) if the file states it.
     """
 
     channels: tuple[ChannelInfo, ...]
@@ -316,6 +322,7 @@ class RecordingData:
     _plan: _Plan = field(repr=False, compare=False)
     _file: str = field(default="", repr=False, compare=False)
     _position_hint: Callable[[int], str] | None = field(default=None, repr=False, compare=False)
+    start_time: datetime | None = None
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -658,6 +665,15 @@ def looks_like_time(name: str | None, unit: str | None) -> bool:
 # resolution
 
 
+def as_utc(value: datetime | None) -> datetime | None:
+    """A timezone-aware UTC time; a naive time is taken as UTC (what the file formats mean by one)."""
+    if value is None:
+        return None
+    if value.tzinfo is None:
+        return value.replace(tzinfo=UTC)
+    return value.astimezone(UTC)
+
+
 def _validate_name(name: str, file: str) -> str:
     clean = name.strip()
     if not clean:
@@ -949,6 +965,7 @@ def resolve_layout(
 
     metadata: dict[str, MetadataValue] = {"format": layout.format, "file": file, "fs_origin": fs_origin}
     metadata.update(layout.metadata)
+    metadata.setdefault("source_format", layout.format)
     if time is not None and time_dt > 0 and time.resolution_s > 0.25 * time_dt:
         metadata["time_check"] = (
             f"the time stamps have a resolution of {time.resolution_s:.3g} s, coarser than dt/4 = "
@@ -975,6 +992,7 @@ def resolve_layout(
         _plan=plan,
         _file=file,
         _position_hint=layout.position_hint,
+        start_time=as_utc(layout.start_time),
     )
 
 

@@ -212,6 +212,8 @@ def write_canonical(
             f.attrs["fs_hz"] = np.float64(recording.fs_hz)
             f.attrs["t0_s"] = np.float64(recording.t0_s)
             f.attrs["n_samples"] = np.int64(n)
+            if recording.start_time is not None:
+                f.attrs["start_time_utc"] = recording.start_time.isoformat()
             f.attrs["metadata_json"] = json.dumps(recording.metadata, sort_keys=True, allow_nan=True)
             kwargs: dict[str, Any] = {}
             if compression == "gzip":

@@ -36,6 +36,7 @@ import os
 from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
+from datetime import datetime
 from typing import Any
 
 import h5py
@@ -234,6 +235,8 @@ def _probe_canonical(path: str | os.PathLike[str], f: h5py.File, file: str) -> R
         t0 = float(f.attrs["t0_s"])
         n_attr = int(f.attrs["n_samples"])
         metadata = json.loads(_text(f.attrs.get("metadata_json", "{}")))
+        start_text = f.attrs.get("start_time_utc")
+        start_time = datetime.fromisoformat(_text(start_text)) if start_text is not None else None
     except (KeyError, ValueError, TypeError) as exc:
         raise corrupt(f"root attribute missing or unreadable ({exc})") from None
     if n_attr != n:
@@ -287,6 +290,7 @@ def _probe_canonical(path: str | os.PathLike[str], f: h5py.File, file: str) -> R
         t0_s=t0,
         metadata=meta,
         channel_infos=infos,
+        start_time=start_time,
     )
 
 

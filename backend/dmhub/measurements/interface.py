@@ -623,6 +623,7 @@ def derive_interface_recording(
         fs_hz=rec.fs_hz,
         fs_origin="input recording",
         t0_s=rec.t0_s,
+        start_time=rec.start_time,
     )
     try:
         derived = resolve_layout(layout)
@@ -650,6 +651,7 @@ def derive_interface_recording(
             fs_hz=derived.fs_hz,
             n_samples=derived.n_samples,
             t0_s=derived.t0_s,
+            start_time=derived.start_time,
             content_sha256=blob.sha256,
             original_sha256=None,
             size_bytes=blob.size_bytes,

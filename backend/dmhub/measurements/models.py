@@ -67,6 +67,8 @@ class Recording(Base):
     fs_hz: Mapped[float] = mapped_column(sa.Float)
     n_samples: Mapped[int] = mapped_column(sa.BigInteger)
     t0_s: Mapped[float] = mapped_column(sa.Float, default=0.0)
+    start_time: Mapped[datetime | None] = mapped_column(UTCDateTime, nullable=True)
+    """Absolute time of the first sample (UTC) when the file states it (UFF id3, TDMS wf_start_time …)."""
     content_sha256: Mapped[str] = mapped_column(sa.String(64), index=True)
     original_sha256: Mapped[str | None] = mapped_column(sa.String(64), nullable=True, index=True)
     size_bytes: Mapped[int] = mapped_column(sa.BigInteger)

@@ -227,7 +227,11 @@ class RecordingRead(BaseModel):
     fs_hz: float
     n_samples: int
     duration_s: float
-    t0_s: float
+    t0_s: float = Field(description="time of the first sample on the recording's own time axis [s]")
+    start_time: datetime | None = Field(
+        default=None,
+        description="absolute time of the first sample (UTC, ISO 8601) when the file states it; null otherwise",
+    )
     content_sha256: str = Field(description="SHA-256 of the canonical HDF5 blob")
     original_sha256: str | None = Field(description="SHA-256 of the uploaded file")
     size_bytes: int

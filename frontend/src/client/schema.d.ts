@@ -5578,8 +5578,16 @@ export interface components {
             n_samples: number;
             /** Duration S */
             duration_s: number;
-            /** T0 S */
+            /**
+             * T0 S
+             * @description time of the first sample on the recording's own time axis [s]
+             */
             t0_s: number;
+            /**
+             * Start Time
+             * @description absolute time of the first sample (UTC, ISO 8601) when the file states it; null otherwise
+             */
+            start_time?: string | null;
             /**
              * Content Sha256
              * @description SHA-256 of the canonical HDF5 blob
