@@ -78,6 +78,7 @@ def main() -> int:
     from dmhub.main import create_app
     from dmhub.measurements import schemas as m_schemas
     from dmhub.measurements import service as m_service
+    from dmhub.measurements import uploads as m_uploads
     from dmhub.measurements.models import Recording
     from dmhub.science.timefreq import waterfall_from_runs
 
@@ -140,7 +141,7 @@ def main() -> int:
                 np.savez(
                     path, data=data, channel_names=np.array(names), units=np.array(units), fs_hz=np.array(fs)
                 )
-                up = m_service.create_upload(
+                up = m_uploads.create_upload(
                     session=s,
                     blobs=app.state.blobs,
                     run=run,
@@ -149,16 +150,14 @@ def main() -> int:
                     max_bytes=settings.max_upload_bytes,
                     actor_id=None,
                 )
-                m_service.stage_local_file(upload=up, source=path)
-                outcome = m_service.ingest_upload(
+                m_uploads.stage_local_file(upload=up, source=path)
+                outcome = m_uploads.ingest_upload(
                     session=s,
                     blobs=app.state.blobs,
-                    equipment=equipment,
-                    run=run,
+                    equipment_id=equipment.id,
                     upload=up,
                     options=m_schemas.IngestOptions(),
                     max_bytes=settings.max_upload_bytes,
-                    actor_id=None,
                 )
                 assert outcome.problem is None, outcome.problem.detail if outcome.problem else ""
                 path.unlink()

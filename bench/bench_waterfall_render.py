@@ -100,6 +100,7 @@ def setup(var: Path, n_runs: int) -> dict[str, object]:
     from dmhub.main import create_app
     from dmhub.measurements import schemas as m_schemas
     from dmhub.measurements import service as m_service
+    from dmhub.measurements import uploads as m_uploads
 
     settings = Settings(environment="test", var_dir=var, log_level="WARNING")
     upgrade(settings.database_url)
@@ -144,7 +145,7 @@ def setup(var: Path, n_runs: int) -> dict[str, object]:
                     units=np.array(["N"]),
                     fs_hz=np.array(FS_HZ),
                 )
-                up = m_service.create_upload(
+                up = m_uploads.create_upload(
                     session=s,
                     blobs=app.state.blobs,
                     run=run,
@@ -153,16 +154,14 @@ def setup(var: Path, n_runs: int) -> dict[str, object]:
                     max_bytes=settings.max_upload_bytes,
                     actor_id=None,
                 )
-                m_service.stage_local_file(upload=up, source=path)
-                outcome = m_service.ingest_upload(
+                m_uploads.stage_local_file(upload=up, source=path)
+                outcome = m_uploads.ingest_upload(
                     session=s,
                     blobs=app.state.blobs,
-                    equipment=equipment,
-                    run=run,
+                    equipment_id=equipment.id,
                     upload=up,
                     options=m_schemas.IngestOptions(),
                     max_bytes=settings.max_upload_bytes,
-                    actor_id=None,
                 )
                 assert outcome.problem is None, outcome.problem.detail if outcome.problem else ""
                 path.unlink()

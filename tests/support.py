@@ -19,6 +19,7 @@ from dmhub.core.db import Base, Database
 from dmhub.equipment.models import Equipment
 from dmhub.measurements import schemas as m_schemas
 from dmhub.measurements import service as m_service
+from dmhub.measurements import uploads as m_uploads
 from dmhub.measurements.models import Campaign
 from dmhub.models import import_all_models
 
@@ -111,7 +112,7 @@ def add_recording(
                 units=np.array(list(units)),
                 fs_hz=np.array(fs_hz),
             )
-            outcome = m_service.ingest_local_file(
+            outcome = m_uploads.ingest_local_file(
                 session=s,
                 blobs=app.state.blobs,
                 equipment=equipment,

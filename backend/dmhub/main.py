@@ -80,6 +80,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        # staged uploads first (older versions staged them in the temporary folder that is swept next)
+        from dmhub.measurements.uploads import reconcile_staging
+
+        staging = reconcile_staging(db=db, blobs=blobs, expiry_hours=settings.upload_expiry_hours)
+        if staging.any():
+            log.info("staged uploads cross-checked against their rows", extra=vars(staging))
         swept = blobs.sweep_temporary()
         if swept:
             log.info("removed temporary blob files left by an earlier crash", extra={"count": swept})

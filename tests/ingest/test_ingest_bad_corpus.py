@@ -29,7 +29,7 @@ CORPUS: list[tuple[str, str, str, dict[str, Any]]] = [
         "'Fx' is sampled at 1000 Hz but 'Fy' at 500 Hz",
         {},
     ),
-    ("duplicate_channel.csv", "duplicate_channel", "two columns named 'Fx'", {}),
+    ("duplicate_channel.csv", "duplicate_channel", "two channels are named 'Fx'", {}),
     ("empty.csv", "corrupt_file", "the file is empty", {}),
     ("empty_channel.csv", "empty_channel", "channel 'Fz' has no values", {}),
     ("external_link.h5", "unsafe_file", "external link", {}),

@@ -16,6 +16,7 @@ from sqlalchemy.orm import Session
 
 from dmhub.core.storage import BlobStore
 from dmhub.measurements import schemas, service
+from dmhub.measurements import uploads as m_uploads
 from dmhub.measurements.jig import create_jig_correction
 from tests.auth.matrix import PROJECT_MEMBERS, PathTarget, Persona, World
 from tests.equipment.matrix_entries import _equipment_of_supplier_a
@@ -58,7 +59,7 @@ def _measurements_of_supplier_a(session: Session, world: World) -> None:
         campaign=campaign,
         data=schemas.RunCreate(name="op", background_before_id=background.id),
     )
-    upload = service.create_upload(
+    upload = m_uploads.create_upload(
         session=session,
         blobs=blobs,
         run=run,
@@ -67,7 +68,7 @@ def _measurements_of_supplier_a(session: Session, world: World) -> None:
         max_bytes=settings.max_upload_bytes,
         actor_id=None,
     )
-    rec_upload = service.create_upload(
+    rec_upload = m_uploads.create_upload(
         session=session,
         blobs=blobs,
         run=run,
@@ -78,15 +79,13 @@ def _measurements_of_supplier_a(session: Session, world: World) -> None:
     )
     Path(rec_upload.staging_path).write_bytes(kistler_npz(1))
     rec_upload.received_bytes = Path(rec_upload.staging_path).stat().st_size
-    outcome = service.ingest_upload(
+    outcome = m_uploads.ingest_upload(
         session=session,
         blobs=blobs,
-        equipment=equipment,
-        run=run,
+        equipment_id=equipment.id,
         upload=rec_upload,
         options=schemas.IngestOptions(),
         max_bytes=settings.max_upload_bytes,
-        actor_id=None,
     )
     assert outcome.recording is not None, outcome.problem
     staged = Path(settings.blob_path) / "tmp" / "matrix-jig.h5"

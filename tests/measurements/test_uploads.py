@@ -6,11 +6,14 @@ from __future__ import annotations
 import hashlib
 import io
 import itertools
+import json
 from pathlib import Path
 
 import h5py
 import numpy as np
 import pytest
+
+from dmhub.measurements.uploads import MAPPING_FIXABLE
 from sqlalchemy import func, select
 
 from dmhub.measurements.models import Recording, RecordingChannel, Upload
@@ -236,11 +239,67 @@ def test_broken_files_are_refused_and_leave_nothing(path: Path, client_as, wheel
     body = r.json()
     assert r.headers["content-type"].startswith("application/problem+json")
     assert body["detail"] and body["title"]
-    if path.name == "needs_mapping.csv":
-        # Not refused: it waits for the mapping step (staged, not stored). Abandoning it removes it all.
-        assert r.status_code == 422 and body["code"] == "needs_mapping"
+    if body.get("code") in MAPPING_FIXABLE:
+        # Not refused: a mapping can fix it, so it waits for the mapping step (staged, not stored) and the
+        # answer names the upload to post the mapping to. Abandoning it removes it all.
+        assert r.status_code == 422 and body["upload_state"] == "needs_mapping"
         assert counts(app)[:2] == before[:2]
+        staged = a.get(f"{wheel_setup.base}/uploads/{body['upload_id']}").json()
+        assert staged["state"] == "needs_mapping" and staged["inspection"]["code"] == body["code"]
         assert a.delete(f"{wheel_setup.base}/uploads/{body['upload_id']}").status_code == 204
     else:
-        assert body.get("code") != "needs_mapping", f"{path.name} should be refused, not wait for a mapping"
+        assert "upload_id" not in body, f"{path.name} was refused, yet its upload was kept"
     assert counts(app) == before, "a refused upload left a row or a file behind"
+
+
+def test_single_request_upload_takes_a_mapping(client_as, wheel_setup, app) -> None:  # type: ignore[no-untyped-def]
+    a = client_as("supplier_a")
+    mapping = [
+        {"key": "ch1", "name": "Fx", "quantity": "force", "unit": "N", "axis": "x"},
+        {"key": "ch2", "name": "Fz", "quantity": "force", "unit": "N", "axis": "z"},
+    ]
+    r = a.post(
+        f"{wheel_setup.base}/runs/{wheel_setup.run_id}/recordings",
+        params={"filename": "raw.csv", "mapping": json.dumps(mapping)},
+        content=csv_bytes(units=False),
+    )
+    assert r.status_code == 201, r.text
+    assert [(c["name"], c["unit"], c["axis"]) for c in r.json()["channels"]] == [
+        ("Fx", "N", "x"),
+        ("Fz", "N", "z"),
+    ]
+    bad = a.post(
+        f"{wheel_setup.base}/runs/{wheel_setup.run_id}/recordings",
+        params={"filename": "raw2.csv", "mapping": '[{"key": "ch1", "axis": "w"}]'},
+        content=csv_bytes(units=False) + b"\n",
+    )
+    assert bad.status_code == 422 and bad.json()["errors"][0]["loc"] == ["query", "mapping"]
+    assert "axis" in bad.json()["detail"]
+    assert counts(app)[2] == 1  # the refused mapping was refused before any byte was staged
+
+
+def test_a_refusal_a_mapping_can_fix_keeps_the_file_and_lists_it_for_the_run(
+    client_as, wheel_setup, app
+) -> None:  # type: ignore[no-untyped-def]
+    """Repeated channel names: the answer names the upload, the run lists it as pending (a reloaded page
+    finds it), and a mapping that renames one channel stores it — the file is sent once."""
+    a = client_as("supplier_a")
+    r = a.post(
+        f"{wheel_setup.base}/runs/{wheel_setup.run_id}/recordings",
+        params={"filename": "twice.csv"},
+        content=(BAD_DIR / "duplicate_channel.csv").read_bytes(),
+    )
+    assert r.status_code == 422 and r.json()["code"] == "duplicate_channel", r.text
+    uid = r.json()["upload_id"]
+    keys = [c["key"] for c in r.json()["raw_channels"]]
+    pending = a.get(f"{wheel_setup.base}/runs/{wheel_setup.run_id}/uploads").json()
+    assert [(p["id"], p["state"]) for p in pending] == [(uid, "needs_mapping")]
+    assert [c["key"] for c in pending[0]["inspection"]["raw_channels"]] == keys
+    value_keys = [k for k, c in zip(keys, r.json()["raw_channels"], strict=True) if not c["is_time"]]
+    ok = a.post(
+        f"{wheel_setup.base}/uploads/{uid}/ingest",
+        json={"mapping": [{"key": value_keys[1], "name": "Fx2"}]},
+    )
+    assert ok.status_code == 201, ok.text
+    assert [c["name"] for c in ok.json()["channels"]] == ["Fx", "Fx2"]
+    assert a.get(f"{wheel_setup.base}/runs/{wheel_setup.run_id}/uploads").json() == []

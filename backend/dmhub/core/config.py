@@ -29,6 +29,12 @@ class Settings(BaseSettings):
     embedded_workers: int = Field(default=2, ge=1, le=64)
     secret_key: str = DEV_SECRET
     max_upload_bytes: int = Field(default=2 * 1024**3, gt=0, description="Largest accepted upload")
+    upload_expiry_hours: float = Field(
+        default=168.0,
+        gt=0,
+        description="An upload not ingested (still receiving or waiting for a mapping) and untouched this long "
+        "is deleted with its staged bytes",
+    )
     attachment_max_bytes: int = Field(
         default=25 * 1024**2, gt=0, description="Largest file attached to a model description document"
     )

@@ -86,8 +86,12 @@ class BlobStore:
     def __init__(self, root: Path) -> None:
         self.root = Path(root)
         self.tmp_dir = self.root / "tmp"
+        self.staging_dir = self.root / "staging"
+        """Bytes of uploads still being received or waiting for a channel mapping: one file per upload row,
+        kept as long as the row (never swept by age, unlike :attr:`tmp_dir`)."""
         self.root.mkdir(parents=True, exist_ok=True)
         self.tmp_dir.mkdir(parents=True, exist_ok=True)
+        self.staging_dir.mkdir(parents=True, exist_ok=True)
 
     # -- naming ---------------------------------------------------------------------------------------------
     def path_for(self, sha256: str) -> Path:
@@ -106,6 +110,31 @@ class BlobStore:
         """An open temporary file inside the store (same filesystem, so the final rename is atomic)."""
         fd, name = tempfile.mkstemp(prefix="blob-", suffix=".part", dir=self.tmp_dir)
         return os.fdopen(fd, "w+b"), Path(name)
+
+    def staging_path(self, key: str) -> Path:
+        """Where the staged bytes of upload ``key`` (its id) live."""
+        if not re.fullmatch(r"[0-9a-f-]{1,64}", key):
+            raise ValueError(f"staging key {key!r} must be an upload id")
+        return self.staging_dir / f"{key}.upload"
+
+    def staged_keys(self) -> list[str]:
+        """The keys of every staged file (for the startup cross-check against the upload rows)."""
+        return sorted(p.name.removesuffix(".upload") for p in self.staging_dir.glob("*.upload"))
+
+    def link_for_adoption(self, path: Path) -> Path:
+        """A second name for ``path`` in the temporary folder (a hard link, else a copy), to adopt as a blob
+        while the original stays in place until the row that points at the blob is committed."""
+        fd, name = tempfile.mkstemp(prefix="blob-", suffix=".part", dir=self.tmp_dir)
+        os.close(fd)
+        tmp = Path(name)
+        tmp.unlink()
+        try:
+            os.link(path, tmp)
+        except OSError:
+            import shutil
+
+            shutil.copyfile(path, tmp)
+        return tmp
 
     def write_chunks(self, chunks: Iterable[bytes], *, max_bytes: int | None = None) -> BlobInfo:
         """Store the concatenation of ``chunks`` without holding it in memory."""

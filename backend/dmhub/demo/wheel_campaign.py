@@ -28,6 +28,7 @@ from dmhub.equipment import service as eq_service
 from dmhub.equipment.models import Equipment
 from dmhub.measurements import schemas as m_schemas
 from dmhub.measurements import service as m_service
+from dmhub.measurements import uploads as m_uploads
 from dmhub.science.synth import WheelSynthSpec, campaign_seed, synth_wheel_run, type_m_like_spec
 
 DEMO_WHEEL_NAME = "RW-M demo wheel"
@@ -149,7 +150,7 @@ def load_demo_campaign(
     def upload(run_id_name: str, run: m_service.Run, data: np.ndarray, workdir: Path) -> None:
         path = workdir / f"{run_id_name.replace(' ', '_')}.npz"
         _write_npz(path, data, DEMO_FS_HZ)
-        outcome = m_service.ingest_local_file(
+        outcome = m_uploads.ingest_local_file(
             session=session,
             blobs=blobs,
             equipment=equipment,

@@ -576,7 +576,9 @@ def probe(
     raws: list[RawChannel] = []
     for i, (name, unit) in enumerate(zip(header.names, header.units, strict=True)):
         quantity, axis, sensor = infer_from_name(name) if name else (None, None, None)
-        key = names[i]
+        # a repeated header keeps its name (refused as a duplicate channel unless a mapping renames it)
+        # but gets a key of its own, so that the mapping can say which column it means
+        key = names[i] if names.count(names[i]) == 1 else f"{names[i]} (column {i + 1})"
         raws.append(
             RawChannel(
                 key=key,
@@ -589,15 +591,6 @@ def probe(
                 dtype="float64",
                 is_time=i == time_index,
             )
-        )
-    keys = [r.key for r in raws]
-    if len(set(keys)) != len(keys):
-        dup = next(k for k in keys if keys.count(k) > 1)
-        raise IngestError(
-            "duplicate_channel",
-            f"{file}: the header has two columns named '{dup}'; rename one",
-            file=file,
-            channel=dup,
         )
 
     source = _CsvSource(path, file, header, n_fields, extent.n_rows, names)

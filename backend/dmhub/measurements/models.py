@@ -108,9 +108,11 @@ class RecordingChannel(Base):
 
 
 class Upload(Base):
-    """A staged upload: bytes received into the blob store's temporary folder, then inspected and either
-    ingested into a recording or kept waiting for a channel mapping. A rejected upload is deleted with its
-    file, so nothing of it remains."""
+    """A staged upload: bytes received into the blob store's staging folder (one file per row, living as long
+    as the row), then inspected and either ingested into a recording or kept waiting for a channel mapping. A
+    rejected upload is deleted with its file, so nothing of it remains. ``resumable`` is False for a
+    single-request upload (its client never learnt the id, so a server killed mid-request leaves a row that
+    the next start removes)."""
 
     __tablename__ = "uploads"
 
@@ -122,6 +124,7 @@ class Upload(Base):
     staging_path: Mapped[str] = mapped_column(sa.String(1024))
     sha256: Mapped[str | None] = mapped_column(sa.String(64), nullable=True)
     state: Mapped[str] = mapped_column(sa.String(16), default="receiving")
+    resumable: Mapped[bool] = mapped_column(sa.Boolean, default=True, server_default=sa.true())
     inspection: Mapped[dict[str, Any] | None] = mapped_column(sa.JSON, nullable=True)
     fs_hz: Mapped[float | None] = mapped_column(sa.Float, nullable=True)
     recording_id: Mapped[uuid.UUID | None] = mapped_column(

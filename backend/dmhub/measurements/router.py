@@ -11,10 +11,10 @@ from sqlalchemy import select
 from starlette.responses import FileResponse, JSONResponse, Response
 
 from dmhub.audit import service as audit
-from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
+from dmhub.core.deps import BlobStoreDep, DatabaseDep, SessionDep, SettingsDep
 from dmhub.core.errors import ProblemError, problem_response
 from dmhub.equipment.dependencies import EditableEquipment, ReadableEquipment
-from dmhub.measurements import schemas, service
+from dmhub.measurements import schemas, service, uploads
 from dmhub.measurements.dependencies import (
     EditableCampaign,
     EditableRun,
@@ -103,7 +103,9 @@ def runs_update(
 
 class UploadCreate(schemas.BaseModel):
     filename: str = schemas.Field(min_length=1, max_length=1000)
-    size_bytes: int | None = schemas.Field(default=None, ge=0, description="total size, if known (checked)")
+    size_bytes: int | None = schemas.Field(
+        default=None, ge=0, le=2**62, description="total size, if known (checked)"
+    )
 
 
 def _upload_read(u: Upload) -> schemas.UploadRead:
@@ -120,7 +122,7 @@ def uploads_create(
     settings: SettingsDep,
 ) -> schemas.UploadRead:
     """Start a (resumable) upload: send the bytes with ``PUT …/uploads/{id}/content``, then ingest."""
-    upload = service.create_upload(
+    upload = uploads.create_upload(
         session=session,
         blobs=blobs,
         run=found[0],
@@ -130,6 +132,13 @@ def uploads_create(
         actor_id=access.principal.user.id,
     )
     return _upload_read(upload)
+
+
+@router.get("/runs/{run_id}/uploads")
+def uploads_list(found: ReadableRun, session: SessionDep) -> list[schemas.UploadRead]:
+    """The run's uploads that are not ingested yet — still receiving, or waiting for a channel mapping —
+    newest first (a client that was closed finds its pending mapping here)."""
+    return [_upload_read(u) for u in uploads.list_pending(session=session, run=found[0])]
 
 
 @router.get("/uploads/{upload_id}")
@@ -149,14 +158,26 @@ def uploads_get(upload: ReadableUpload) -> schemas.UploadRead:
 async def uploads_append(
     request: Request,
     upload: EditableUpload,
+    session: SessionDep,
+    db: DatabaseDep,
     settings: SettingsDep,
-    upload_offset: Annotated[int, Header(ge=0, description="byte offset of this part (resume)")] = 0,
+    upload_offset: Annotated[
+        int, Header(ge=0, le=2**62, description="byte offset of this part (resume)")
+    ] = 0,
 ) -> schemas.UploadRead:
-    """Stream (part of) the file's bytes as the raw request body, starting at ``Upload-Offset``."""
-    await service.append_upload(
-        upload=upload, offset=upload_offset, chunks=request.stream(), max_bytes=settings.max_upload_bytes
+    """Stream (part of) the file's bytes as the raw request body, starting at ``Upload-Offset``. The bytes
+    are durable (and counted in ``received_bytes``) every 16 MiB, so a part cut off midway resumes from
+    there."""
+    upload_id = upload.id
+    service.end_reads(session)
+    fresh = await uploads.append_upload(
+        db=db,
+        upload_id=upload_id,
+        offset=upload_offset,
+        chunks=request.stream(),
+        max_bytes=settings.max_upload_bytes,
     )
-    return _upload_read(upload)
+    return _upload_read(fresh)
 
 
 @router.delete("/uploads/{upload_id}", status_code=204)
@@ -164,18 +185,19 @@ def uploads_delete(upload: EditableUpload, session: SessionDep) -> Response:
     """Abandon an upload that was not ingested; its staged bytes are deleted."""
     if upload.state == "ingested":
         raise ProblemError(409, "this upload was ingested; its recording is immutable")
-    service.discard_upload(session=session, upload=upload)
+    uploads.discard_upload(session=session, upload=upload)
     return Response(status_code=204)
 
 
 def _ingest_response(
-    outcome: service.IngestOutcome, upload: Upload, recording_status: int = 201
+    outcome: uploads.IngestOutcome, recording_status: int = 201
 ) -> JSONResponse | schemas.RecordingRead:
     if outcome.problem is not None:
         p = outcome.problem
         extra = dict(p.extra)
-        if upload.state == "needs_mapping":
-            extra["upload_id"] = str(upload.id)
+        if outcome.kept_for_mapping:
+            extra["upload_id"] = str(outcome.upload_id)
+            extra["upload_state"] = outcome.upload_state
         return problem_response(p.status, p.detail, title=p.title, slug=p.slug, errors=p.errors, extra=extra)
     assert outcome.recording is not None
     return JSONResponse(
@@ -189,6 +211,7 @@ def _ingest_response(
     response_model=schemas.RecordingRead,
     responses={
         409: {"description": "duplicate content"},
+        413: {"description": "the file's data exceed a size limit"},
         422: {"description": "the file was rejected or needs a mapping"},
     },
 )
@@ -196,44 +219,54 @@ def uploads_ingest(
     upload: EditableUpload,
     access: MeasurementWriter,
     session: SessionDep,
+    db: DatabaseDep,
     blobs: BlobStoreDep,
     settings: SettingsDep,
     body: Annotated[schemas.IngestOptions | None, Body()] = None,
 ) -> Response:
     """Validate the uploaded file and store it as an immutable recording.
 
-    A file that does not describe its channels leaves the upload waiting (``needs_mapping``, 422 with the
-    raw channels); post again with a ``mapping``. A rejected file is deleted: nothing of it remains.
+    A file that does not describe its channels — or whose refusal a mapping can fix (unknown unit,
+    repeated channel names, missing sample rate …) — leaves the upload waiting (``needs_mapping``, 422 with
+    the raw channels and the ``upload_id``); post again with a ``mapping`` or ``fs_hz``. Any other refused
+    file is deleted: nothing of it remains.
     """
     from dmhub.measurements.dependencies import visible_run
 
     found = visible_run(session, upload.run_id, access)
     assert found is not None  # the path check saw it
-    run, _campaign, equipment = found
-    outcome = service.ingest_upload(
-        session=session,
+    _run, _campaign, equipment = found
+    upload_id, equipment_id, project_id = upload.id, equipment.id, access.project.id
+    service.end_reads(session)
+    outcome = uploads.ingest_staged(
+        db=db,
         blobs=blobs,
-        equipment=equipment,
-        run=run,
-        upload=upload,
+        equipment_id=equipment_id,
+        upload_id=upload_id,
         options=body or schemas.IngestOptions(),
         max_bytes=settings.max_upload_bytes,
-        actor_id=access.principal.user.id,
+        actor=access.principal,
+        project_id=project_id,
     )
-    _audit_ingest(session, access, outcome, upload)
-    return _ingest_response(outcome, upload)
+    return _ingest_response(outcome)
 
 
-def _audit_ingest(session, access, outcome: service.IngestOutcome, upload: Upload) -> None:  # type: ignore[no-untyped-def]
-    if outcome.recording is not None:
-        audit.record(
-            session,
-            access.principal,
-            "recording.uploaded",
-            outcome.recording,
-            project_id=access.project.id,
-            details={"filename": upload.filename, "sha256": outcome.recording.original_sha256},
-        )
+def _mapping_query(text: str | None) -> list[schemas.ChannelMappingIn] | None:
+    if text is None:
+        return None
+    try:
+        return schemas.ChannelMappingList.validate_json(text)
+    except ValueError as exc:
+        errors = getattr(exc, "errors", None)
+        msg = "; ".join(
+            f"{'.'.join(str(x) for x in e['loc'])}: {e['msg']}" if e.get("loc") else e["msg"]
+            for e in (errors() if callable(errors) else [])
+        ) or str(exc)
+        raise ProblemError(
+            422,
+            f"mapping: not a JSON list of channel mappings ({msg})",
+            errors=[{"loc": ["query", "mapping"], "msg": msg}],
+        ) from None
 
 
 # -- recordings -----------------------------------------------------------------------------------------------
@@ -259,51 +292,66 @@ async def recordings_upload(
     found: EditableRun,
     access: MeasurementWriter,
     session: SessionDep,
+    db: DatabaseDep,
     blobs: BlobStoreDep,
     settings: SettingsDep,
     filename: Annotated[
         str, Query(min_length=1, max_length=1000, description="the file's name (its format)")
     ],
     fs_hz: Annotated[
-        float | None, Query(gt=0, description="sample rate when the file does not state it")
+        float | None, Query(gt=0, le=1e9, description="sample rate when the file does not state it")
+    ] = None,
+    mapping: Annotated[
+        str | None,
+        Query(
+            max_length=100_000,
+            description="the channel mapping as a JSON list of {key, name, quantity, unit, axis, sensor, skip} "
+            "(as posted to …/uploads/{id}/ingest), for files that do not describe their channels",
+        ),
     ] = None,
 ) -> Response:
     """Upload a whole file as the raw request body and ingest it in one request.
 
     For large files or flaky connections use the resumable ``…/uploads`` flow; when the file needs a
-    channel mapping, the 422 answer carries the ``upload_id`` to post the mapping to.
+    channel mapping (or its refusal is one a mapping can fix), the 422 answer carries the ``upload_id`` to
+    post the mapping to — the file is kept, not sent again. The upload row is committed before the body
+    streams and the recording inserted in a short transaction at the end: no database transaction is
+    open while the body streams or the file is read.
     """
     run, _campaign, equipment = found
+    options = schemas.IngestOptions(fs_hz=fs_hz, mapping=_mapping_query(mapping))
     length = request.headers.get("content-length")
-    upload = service.create_upload(
-        session=session,
+    actor, project_id, equipment_id = access.principal, access.project.id, equipment.id
+    service.end_reads(session)
+    upload = uploads.start_upload(
+        db=db,
         blobs=blobs,
         run=run,
         filename=filename,
         size_bytes=int(length) if length and length.isdigit() else None,
         max_bytes=settings.max_upload_bytes,
-        actor_id=access.principal.user.id,
+        actor_id=actor.user.id,
+        resumable=False,
     )
     try:
-        await service.append_upload(
-            upload=upload, offset=0, chunks=request.stream(), max_bytes=settings.max_upload_bytes
+        await uploads.append_upload(
+            db=db, upload_id=upload.id, offset=0, chunks=request.stream(), max_bytes=settings.max_upload_bytes
         )
     except BaseException:
-        service.discard_upload(session=session, upload=upload)
+        await run_in_threadpool(uploads.discard_by_id, db=db, upload_id=upload.id)
         raise
     outcome = await run_in_threadpool(
-        service.ingest_upload,
-        session=session,
+        uploads.ingest_staged,
+        db=db,
         blobs=blobs,
-        equipment=equipment,
-        run=run,
-        upload=upload,
-        options=schemas.IngestOptions(fs_hz=fs_hz),
+        equipment_id=equipment_id,
+        upload_id=upload.id,
+        options=options,
         max_bytes=settings.max_upload_bytes,
-        actor_id=access.principal.user.id,
+        actor=actor,
+        project_id=project_id,
     )
-    _audit_ingest(session, access, outcome, upload)
-    return _ingest_response(outcome, upload)
+    return _ingest_response(outcome)
 
 
 @router.get("/recordings/{recording_id}")

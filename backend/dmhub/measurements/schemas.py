@@ -8,7 +8,7 @@ import uuid
 from datetime import datetime
 from typing import Annotated, Any, Literal
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field, model_validator
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, TypeAdapter, model_validator
 
 from dmhub.equipment.schemas import RPM_TO_RAD_S, MassProperties
 
@@ -255,11 +255,17 @@ class ChannelMappingIn(BaseModel):
     skip: bool = False
 
 
+ChannelMappingList = TypeAdapter(list[ChannelMappingIn])
+"""A mapping sent as JSON text (the single-request upload's ``mapping`` query parameter)."""
+
+
 class IngestOptions(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
-    fs_hz: float | None = Field(default=None, gt=0, description="sample rate when the file does not state it")
-    mapping: list[ChannelMappingIn] | None = None
+    fs_hz: float | None = Field(
+        default=None, gt=0, le=1e9, description="sample rate when the file does not state it"
+    )
+    mapping: list[ChannelMappingIn] | None = Field(default=None, max_length=10_000)
 
 
 class UploadRead(BaseModel):
@@ -271,9 +277,16 @@ class UploadRead(BaseModel):
     size_bytes: int | None
     received_bytes: int
     state: Literal["receiving", "needs_mapping", "ingested", "failed"]
-    inspection: dict[str, Any] | None
+    resumable: bool = Field(
+        default=True, description="false for a single-request upload (its bytes cannot be continued)"
+    )
+    inspection: dict[str, Any] | None = Field(
+        description="for needs_mapping: raw_channels (what the file says of each), unresolved (keys that need a "
+        "mapping entry), code and detail of the refusal a mapping can fix"
+    )
     recording_id: uuid.UUID | None
     created_at: datetime
+    updated_at: datetime | None = None
 
 
 class PreviewChannel(BaseModel):

@@ -1,40 +1,22 @@
-"""Campaigns, runs, uploads and recordings: the business logic (no HTTP, no numpy arithmetic here).
-
-Upload life cycle (nothing is half-saved):
-
-1. ``create_upload`` — an :class:`Upload` row in state ``receiving`` and an empty staging file in the
-   blob store's temporary folder.
-2. ``append_upload`` — bytes are streamed to the staging file at the given offset (resumable: a client
-   that lost its connection asks for ``received_bytes`` and continues from there).
-3. ``ingest_upload`` — the staging file is inspected by the format readers; if channels need describing
-   the upload waits in state ``needs_mapping`` with the raw channels listed; if the file is rejected the
-   upload row and the staging file are deleted (no row, no blob remains); otherwise the samples are
-   streamed into the canonical HDF5 (validated block by block), the original file and the canonical file
-   become content-addressed blobs, and the :class:`Recording` rows are written in the same transaction.
+"""Campaigns, runs and recordings: the business logic (no HTTP, no numpy arithmetic here). The upload
+life cycle that creates recordings is :mod:`dmhub.measurements.uploads`.
 """
 
 from __future__ import annotations
 
-import hashlib
-import os
 import uuid
-from collections.abc import AsyncIterator, Sequence
-from dataclasses import dataclass
-from pathlib import Path
+from collections.abc import Sequence
 from typing import Any
 
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
-from dmhub import __version__
 from dmhub.core.errors import ProblemError
-from dmhub.core.storage import BlobInfo, BlobStore, WritebackFlusher
+from dmhub.core.storage import BlobStore
 from dmhub.equipment.models import Equipment
 from dmhub.ingest import canonical
-from dmhub.ingest.base import ChannelMapping, IngestError, NeedsMappingError, RecordingData
-from dmhub.ingest.safety import safe_filename
 from dmhub.measurements import schemas
-from dmhub.measurements.models import Campaign, Recording, RecordingChannel, Run, Upload
+from dmhub.measurements.models import Campaign, Recording, RecordingChannel, Run
 
 # -- campaigns ------------------------------------------------------------------------------------------------
 
@@ -190,303 +172,14 @@ def run_read(r: Run) -> schemas.RunRead:
     )
 
 
-# -- uploads --------------------------------------------------------------------------------------------------
+def end_reads(session: Session) -> None:
+    """End the request's transaction once its permission checks have read what they need, before a body
+    streams or a file is read: its connection goes back to the pool and no lock or snapshot is held
+    meanwhile (anything the request had pending — a session's last-seen time — is written now)."""
+    session.commit()
 
 
-def ingest_problem(err: IngestError, *, status: int = 422) -> ProblemError:
-    """An ingest error as a problem document: the code, the file and the channel are machine-readable."""
-    extra: dict[str, Any] = {"code": err.code, "file": err.file, "channel": err.channel}
-    if isinstance(err, NeedsMappingError):
-        extra["raw_channels"] = [c.to_dict() for c in err.raw_channels]
-        extra["unresolved"] = list(err.unresolved)
-    return ProblemError(
-        status, err.detail, title=err.title, slug=f"ingest/{err.code.replace('_', '-')}", extra=extra
-    )
-
-
-def create_upload(
-    *,
-    session: Session,
-    blobs: BlobStore,
-    run: Run,
-    filename: str,
-    size_bytes: int | None,
-    max_bytes: int,
-    actor_id: uuid.UUID | None,
-) -> Upload:
-    try:
-        name = safe_filename(filename)
-    except IngestError as err:
-        raise ingest_problem(err) from None
-    if size_bytes is not None and size_bytes > max_bytes:
-        raise ProblemError(
-            413,
-            f"{name}: the file has {size_bytes} bytes, more than the limit of {max_bytes} bytes",
-            slug="ingest/too-large",
-        )
-    fh, path = blobs.temporary_file()
-    fh.close()
-    upload = Upload(
-        run_id=run.id,
-        filename=name,
-        size_bytes=size_bytes,
-        received_bytes=0,
-        staging_path=str(path),
-        state="receiving",
-        created_by_id=actor_id,
-    )
-    session.add(upload)
-    session.flush()
-    return upload
-
-
-async def append_upload(*, upload: Upload, offset: int, chunks: AsyncIterator[bytes], max_bytes: int) -> int:
-    """Write the streamed body at ``offset`` (which must equal the bytes already received). Returns the
-    new received size. The caller commits the row."""
-    if upload.state not in ("receiving",):
-        raise ProblemError(409, f"upload {upload.id} is {upload.state}; it takes no more data")
-    if offset != upload.received_bytes:
-        raise ProblemError(
-            409,
-            f"the upload has {upload.received_bytes} bytes; send the next part from offset {upload.received_bytes}, "
-            f"not {offset}",
-            extra={"received_bytes": upload.received_bytes},
-        )
-    path = Path(upload.staging_path)
-    limit = upload.size_bytes if upload.size_bytes is not None else max_bytes
-    received = upload.received_bytes
-    # A body that starts at 0 is hashed as it arrives, which saves a pass over a large file at ingest;
-    # a resumed upload is hashed at ingest (a hash state cannot be carried across requests).
-    digest = hashlib.sha256() if offset == 0 else None
-    upload.sha256 = None
-    with open(path, "r+b" if path.exists() else "w+b") as fh, WritebackFlusher(fh.fileno()):
-        fh.seek(received)
-        fh.truncate()
-        async for chunk in chunks:
-            if not chunk:
-                continue
-            received += len(chunk)
-            if received > limit:
-                fh.truncate(upload.received_bytes)
-                what = "the declared size" if upload.size_bytes is not None else "the upload size limit"
-                raise ProblemError(
-                    413,
-                    f"{upload.filename}: more than {limit} bytes ({what}); split the recording or ask for a higher limit",
-                    slug="ingest/too-large",
-                    extra={"code": "too_large", "file": upload.filename},
-                )
-            fh.write(chunk)
-            if digest is not None:
-                digest.update(chunk)
-        fh.flush()
-        os.fsync(fh.fileno())
-    upload.received_bytes = received
-    if digest is not None:
-        upload.sha256 = digest.hexdigest()
-    return received
-
-
-def discard_upload(*, session: Session, upload: Upload) -> None:
-    Path(upload.staging_path).unlink(missing_ok=True)
-    session.delete(upload)
-    session.flush()
-
-
-def _mapping(options: schemas.IngestOptions) -> list[ChannelMapping] | None:
-    if options.mapping is None:
-        return None
-    return [
-        ChannelMapping(
-            raw=m.key,
-            name=m.name,
-            quantity=m.quantity,
-            unit=m.unit,
-            axis=m.axis,
-            sensor=m.sensor,
-            skip=m.skip,
-        )
-        for m in options.mapping
-    ]
-
-
-def _sha256_file(path: Path) -> str:
-    digest = hashlib.sha256()
-    with open(path, "rb") as fh:
-        for chunk in iter(lambda: fh.read(1 << 20), b""):
-            digest.update(chunk)
-    return digest.hexdigest()
-
-
-MAPPING_FIXABLE = frozenset(
-    {"bad_mapping", "unit_mismatch", "unknown_unit", "duplicate_channel", "bad_channel_name", "no_channels"}
-)
-"""Ingest errors that a corrected channel mapping can fix: the waiting upload is kept for another try."""
-
-
-@dataclass
-class IngestOutcome:
-    recording: Recording | None
-    problem: ProblemError | None
-    duplicate_of: Recording | None = None
-
-
-def ingest_upload(
-    *,
-    session: Session,
-    blobs: BlobStore,
-    equipment: Equipment,
-    run: Run,
-    upload: Upload,
-    options: schemas.IngestOptions,
-    max_bytes: int,
-    actor_id: uuid.UUID | None,
-) -> IngestOutcome:
-    """Turn a fully received upload into a recording, or say why not.
-
-    Returns the problem instead of raising so that the caller's transaction can commit the deletion of a
-    rejected upload (or the ``needs_mapping`` state) together with the error response.
-    """
-    from dmhub.ingest import open_recording
-
-    if upload.state == "ingested":
-        raise ProblemError(409, f"upload {upload.id} was already ingested as recording {upload.recording_id}")
-    if upload.size_bytes is not None and upload.received_bytes != upload.size_bytes:
-        raise ProblemError(
-            409,
-            f"{upload.filename}: {upload.received_bytes} of {upload.size_bytes} bytes received; send the rest first",
-            extra={"received_bytes": upload.received_bytes},
-        )
-    staging = Path(upload.staging_path)
-    original_sha = upload.sha256 or _sha256_file(staging)
-
-    duplicate = session.scalars(
-        select(Recording)
-        .join(Run, Recording.run_id == Run.id)
-        .join(Campaign, Run.campaign_id == Campaign.id)
-        .where(Campaign.equipment_id == equipment.id, Recording.original_sha256 == original_sha)
-    ).first()
-    if duplicate is not None:
-        discard_upload(session=session, upload=upload)
-        dup_run = session.get(Run, duplicate.run_id)
-        return IngestOutcome(
-            None,
-            ProblemError(
-                409,
-                f"{upload.filename}: the same content was already uploaded as '{duplicate.original_filename}' "
-                f"(recording {duplicate.id} of run '{dup_run.name if dup_run else duplicate.run_id}')",
-                slug="ingest/duplicate",
-                extra={"code": "duplicate", "recording_id": str(duplicate.id)},
-            ),
-            duplicate_of=duplicate,
-        )
-
-    try:
-        recording_data: RecordingData = open_recording(
-            staging,
-            filename=upload.filename,
-            fs_hz=options.fs_hz,
-            mapping=_mapping(options),
-            max_bytes=max_bytes,
-        )
-        fh, canonical_tmp = blobs.temporary_file()
-        try:
-            # HDF5 writes the file by its name with its own driver (a Python file object would route every
-            # write through Python); this descriptor lets the flusher sync the same file meanwhile
-            with fh, WritebackFlusher(fh.fileno()):
-                summary = canonical.write_canonical(recording_data, canonical_tmp)
-        except BaseException:
-            canonical_tmp.unlink(missing_ok=True)
-            raise
-    except NeedsMappingError as err:
-        upload.state = "needs_mapping"
-        upload.inspection = {
-            "raw_channels": [c.to_dict() for c in err.raw_channels],
-            "unresolved": list(err.unresolved),
-            "detail": err.detail,
-        }
-        upload.sha256 = original_sha
-        session.flush()
-        return IngestOutcome(None, ingest_problem(err))
-    except IngestError as err:
-        if upload.state == "needs_mapping" and options.mapping is not None and err.code in MAPPING_FIXABLE:
-            # A wrong entry in the mapping form: keep the (possibly large) file waiting for a better one.
-            upload.inspection = {**(upload.inspection or {}), "last_error": err.to_dict()}
-            session.flush()
-            return IngestOutcome(None, ingest_problem(err))
-        discard_upload(session=session, upload=upload)
-        status = 413 if err.code == "too_large" else 422
-        return IngestOutcome(None, ingest_problem(err, status=status))
-
-    created: list[BlobInfo] = []
-    try:
-        canonical_blob = blobs.adopt(canonical_tmp)
-        created.append(canonical_blob)
-        original_blob = blobs.adopt(staging, sha256=original_sha)
-        created.append(original_blob)
-        recording = Recording(
-            run_id=run.id,
-            kind="uploaded",
-            original_filename=upload.filename,
-            source_format=str(recording_data.metadata.get("source_format", "unknown"))[:32],
-            fs_hz=recording_data.fs_hz,
-            n_samples=recording_data.n_samples,
-            t0_s=recording_data.t0_s,
-            start_time=recording_data.start_time,
-            content_sha256=canonical_blob.sha256,
-            original_sha256=original_blob.sha256,
-            size_bytes=canonical_blob.size_bytes,
-            sample_layout=canonical.sample_layout(blobs.path_for(canonical_blob.sha256)),
-            source_metadata=_jsonable(dict(recording_data.metadata)),
-            provenance={
-                "software": f"dmhub {__version__}",
-                "upload_id": str(upload.id),
-                "original_sha256": original_blob.sha256,
-                "original_size_bytes": original_blob.size_bytes,
-                "fs_hz_given": options.fs_hz,
-                "mapping": [m.model_dump() for m in options.mapping] if options.mapping else None,
-                "summary": {"min": summary.min, "max": summary.max, "mean": summary.mean, "rms": summary.rms},
-            },
-            created_by_id=actor_id,
-            channels=[
-                RecordingChannel(
-                    index=i,
-                    name=c.name,
-                    quantity=c.quantity,
-                    unit=c.si_unit,
-                    original_unit=c.unit,
-                    scale_to_si=c.scale_to_si,
-                    sensor=c.sensor,
-                    axis=c.axis,
-                )
-                for i, c in enumerate(recording_data.channels)
-            ],
-        )
-        session.add(recording)
-        session.flush()
-        upload.state = "ingested"
-        upload.sha256 = original_sha
-        upload.recording_id = recording.id
-        upload.inspection = None
-        session.flush()
-    except BaseException:
-        # Undo the blobs this call created (content-addressed: only those no other row points at).
-        for info in created:
-            if info.created:
-                blobs.delete(info.sha256)
-        raise
-    return IngestOutcome(recording, None)
-
-
-def _jsonable(d: dict[str, Any]) -> dict[str, Any]:
-    out: dict[str, Any] = {}
-    for k, v in d.items():
-        if isinstance(v, float) and (v != v or v in (float("inf"), float("-inf"))):
-            out[str(k)] = str(v)
-        elif isinstance(v, (str, int, float, bool)) or v is None:
-            out[str(k)] = v
-        else:
-            out[str(k)] = str(v)
-    return out
+# -- recordings ---------------------------------------------------------------------------------------------
 
 
 def recording_read(r: Recording) -> schemas.RecordingRead:
@@ -635,48 +328,3 @@ def figure(
         extra_meta={"recording_id": str(recording.id)},
     )
     return to_json_dict(fig)
-
-
-def stage_local_file(*, upload: Upload, source: Path) -> None:
-    """Fill an upload from a file on the server (the demo loader and CLI imports use the same path as a
-    browser upload from here on)."""
-    import shutil
-
-    shutil.copyfile(source, upload.staging_path)
-    upload.received_bytes = Path(upload.staging_path).stat().st_size
-    upload.size_bytes = upload.received_bytes
-
-
-def ingest_local_file(
-    *,
-    session: Session,
-    blobs: BlobStore,
-    equipment: Equipment,
-    run: Run,
-    source: Path,
-    max_bytes: int,
-    actor_id: uuid.UUID | None,
-    options: schemas.IngestOptions | None = None,
-) -> IngestOutcome:
-    """A file on the server through the same upload → ingest path as a browser upload (demo loader, tests):
-    :func:`create_upload`, :func:`stage_local_file`, :func:`ingest_upload`."""
-    upload = create_upload(
-        session=session,
-        blobs=blobs,
-        run=run,
-        filename=source.name,
-        size_bytes=None,
-        max_bytes=max_bytes,
-        actor_id=actor_id,
-    )
-    stage_local_file(upload=upload, source=source)
-    return ingest_upload(
-        session=session,
-        blobs=blobs,
-        equipment=equipment,
-        run=run,
-        upload=upload,
-        options=options or schemas.IngestOptions(),
-        max_bytes=max_bytes,
-        actor_id=actor_id,
-    )

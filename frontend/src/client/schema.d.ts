@@ -515,7 +515,12 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        get?: never;
+        /**
+         * Uploads List
+         * @description The run's uploads that are not ingested yet — still receiving, or waiting for a channel mapping —
+         *     newest first (a client that was closed finds its pending mapping here).
+         */
+        get: operations["measurements_uploads_list"];
         put?: never;
         /**
          * Uploads Create
@@ -562,7 +567,9 @@ export interface paths {
         get?: never;
         /**
          * Uploads Append
-         * @description Stream (part of) the file's bytes as the raw request body, starting at ``Upload-Offset``.
+         * @description Stream (part of) the file's bytes as the raw request body, starting at ``Upload-Offset``. The bytes
+         *     are durable (and counted in ``received_bytes``) every 16 MiB, so a part cut off midway resumes from
+         *     there.
          */
         put: operations["measurements_uploads_append"];
         post?: never;
@@ -585,8 +592,10 @@ export interface paths {
          * Uploads Ingest
          * @description Validate the uploaded file and store it as an immutable recording.
          *
-         *     A file that does not describe its channels leaves the upload waiting (``needs_mapping``, 422 with the
-         *     raw channels); post again with a ``mapping``. A rejected file is deleted: nothing of it remains.
+         *     A file that does not describe its channels — or whose refusal a mapping can fix (unknown unit,
+         *     repeated channel names, missing sample rate …) — leaves the upload waiting (``needs_mapping``, 422 with
+         *     the raw channels and the ``upload_id``); post again with a ``mapping`` or ``fs_hz``. Any other refused
+         *     file is deleted: nothing of it remains.
          */
         post: operations["measurements_uploads_ingest"];
         delete?: never;
@@ -610,7 +619,10 @@ export interface paths {
          * @description Upload a whole file as the raw request body and ingest it in one request.
          *
          *     For large files or flaky connections use the resumable ``…/uploads`` flow; when the file needs a
-         *     channel mapping, the 422 answer carries the ``upload_id`` to post the mapping to.
+         *     channel mapping (or its refusal is one a mapping can fix), the 422 answer carries the ``upload_id`` to
+         *     post the mapping to — the file is kept, not sent again. The upload row is committed before the body
+         *     streams and the recording inserted in a short transaction at the end: no database transaction is
+         *     open while the body streams or the file is read.
          */
         post: operations["measurements_recordings_upload"];
         delete?: never;
@@ -6486,7 +6498,16 @@ export interface components {
              * @enum {string}
              */
             state: "receiving" | "needs_mapping" | "ingested" | "failed";
-            /** Inspection */
+            /**
+             * Resumable
+             * @description false for a single-request upload (its bytes cannot be continued)
+             * @default true
+             */
+            resumable: boolean;
+            /**
+             * Inspection
+             * @description for needs_mapping: raw_channels (what the file says of each), unresolved (keys that need a mapping entry), code and detail of the refusal a mapping can fix
+             */
             inspection: {
                 [key: string]: unknown;
             } | null;
@@ -6497,6 +6518,8 @@ export interface components {
              * Format: date-time
              */
             created_at: string;
+            /** Updated At */
+            updated_at?: string | null;
         };
         /** UserCreate */
         UserCreate: {
@@ -8543,6 +8566,38 @@ export interface operations {
             };
         };
     };
+    measurements_uploads_list: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                run_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["UploadRead"][];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
     measurements_uploads_create: {
         parameters: {
             query?: never;
@@ -8712,6 +8767,13 @@ export interface operations {
                 };
                 content?: never;
             };
+            /** @description the file's data exceed a size limit */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
             /** @description the file was rejected or needs a mapping */
             422: {
                 headers: {
@@ -8760,6 +8822,8 @@ export interface operations {
                 filename: string;
                 /** @description sample rate when the file does not state it */
                 fs_hz?: number | null;
+                /** @description the channel mapping as a JSON list of {key, name, quantity, unit, axis, sensor, skip} (as posted to …/uploads/{id}/ingest), for files that do not describe their channels */
+                mapping?: string | null;
             };
             header?: never;
             path: {
