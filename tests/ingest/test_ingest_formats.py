@@ -374,7 +374,9 @@ def test_uff_multi_channel_time_data(tmp_path, uff58):
     )  # an FRF in the same file: skipped
     _write_uff(path, sets)
     rec = uff_reader.open(path)
-    assert rec.names == ("Point1:1:+X", "Point1:1:+Y", "Point1:1:+Z")
+    # the entity name repeats: the records are named by their (unique) ID line 1
+    assert rec.names == ("Point1:+X", "Point1:+Y", "Point1:+Z")
+    assert [c.raw for c in rec.channels] == ["58#1", "58#2", "58#3"]
     assert [c.axis for c in rec.channels] == ["x", "y", "z"]
     assert rec.fs_hz == 2048.0  # 1/4.88281E-04 snapped to the whole rate within the printed precision
     assert "frequency response function" in str(rec.metadata["uff.skipped"])

@@ -14,10 +14,24 @@ What other content gets:
 * complex ordinates (ord_data_type 5/6) with function type 1: ``not_time_data``.
 
 Channel names: the response entity name (record 6) if set, else ID line 1 (without a trailing
-``" : <unit>"``), else ``channel <n>``; duplicates get ``:<node>:<direction>`` appended. Axis from the
+``" : <unit>"``), else ``channel <n>``. When an entity name repeats across records (m+p SO Analyzer
+names every record of a run the same), the records sharing it are named, in this order of preference,
+by their ID line 1 when those are unique, else by node + direction (``N12+X``) when those are
+unique, else by ``<name> #<dataset number>``. The raw channel key is always ``58#<dataset number>``
+(the record's 1-based position in the file, stable whatever the name), so a mapping can rename any
+channel. Axis from the
 response direction (1…6 = +X…+RZ; negative directions are recorded in the metadata and get no axis,
 the data are not sign-flipped). Units from the ordinate axis units label (record 9); without a label
 the ordinate specific data type gives the quantity (and SI units if dataset 164 says the file is SI).
+
+Start time: ID line 3 of the first time record, written ``DD-MMM-YY HH:MM:SS`` (``18-Apr-16
+13:49:58``; a 4-digit year and ISO 8601 are also read) → :attr:`RawLayout.start_time`. The line has no
+time zone: the local time is taken as UTC and ``uff.start_time_zone`` says so; an ID line 3 that is
+not a date gives no start time (``uff.start_time_note``).
+
+Parsing is :func:`read_records` (every dataset 58 as a :class:`Record58`: function type, abscissa,
+ordinate, units, node/direction, ID lines), which the spectrum importers use as well; :func:`probe`
+keeps the time records.
 
 Sample rate: record 7 prints the abscissa increment with six significant digits (E13.5), so 1/dt is
 known only to ~5e-6; when an integer rate lies inside that rounding interval it is taken (e.g.
@@ -30,7 +44,8 @@ import builtins
 import math
 import os
 import warnings
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -49,6 +64,7 @@ from .base import (
     resolve_layout,
 )
 from .safety import check_file
+from .start_time import parse_uff_date
 
 FUNCTION_TYPES = {
     0: "general or unknown",
@@ -168,10 +184,160 @@ def _clean(value: Any) -> str:
     return str(value).strip() if value is not None else ""
 
 
-def probe(
-    path: str | os.PathLike[str], *, filename: str | None = None, max_bytes: int | None = None
-) -> RawLayout:
-    """Read a UFF file (headers first, then the time datasets)."""
+@dataclass(frozen=True)
+class Record58:
+    """One dataset 58/58b as parsed by pyuff (what :func:`read_records` returns).
+
+    Attributes
+    ----------
+    index : 0-based position of the dataset in the file (all dataset types counted).
+    number : ``index + 1``; the raw channel key of a time record is ``58#<number>``.
+    func_type : record 6 field 1 (1 time response, 2 auto spectrum, 4 FRF, 9 PSD …; :data:`FUNCTION_TYPES`).
+    id_lines : ID lines 1–5 (records 1–5) as written, ``""`` for ``NONE``.
+    rsp_name, rsp_node, rsp_dir, ref_name, ref_node, ref_dir : response / reference entity name, node
+        and direction (record 6; directions 1…6 = +X…+RZ, negative = −X…, 0 = scalar).
+    binary : True for 58b.
+    ord_data_type : record 7 field 1 (2/4 real single/double, 5/6 complex single/double).
+    abscissa_even : True for even spacing (record 7 field 3 = 1): ``abscissa_min + k·abscissa_inc``.
+    abscissa_min, abscissa_inc : record 7 (the increment is printed E13.5: six significant digits).
+    abscissa_spec_data_type : record 8 field 1 (17 time, 18 frequency …).
+    abscissa_label, abscissa_units : record 8 axis label and units label.
+    ordinate_spec_data_type, ordinate_label, ordinate_units : record 9 (numerator).
+    ordinate_len_unit_exp : record 9 length-unit exponent.
+    denominator_spec_data_type, denominator_label, denominator_units : record 10 (e.g. ``Hz`` of a PSD).
+    x : abscissa values (even spacing: computed by pyuff); None when read header-only.
+    data : ordinate values (real or complex); None when read header-only.
+    header : every field pyuff returned except ``x``/``data`` (for anything not listed above).
+    """
+
+    index: int
+    func_type: int
+    id_lines: tuple[str, str, str, str, str]
+    rsp_name: str
+    rsp_node: int
+    rsp_dir: int
+    ref_name: str
+    ref_node: int
+    ref_dir: int
+    binary: bool
+    ord_data_type: int
+    abscissa_even: bool
+    abscissa_min: float
+    abscissa_inc: float
+    abscissa_spec_data_type: int
+    abscissa_label: str
+    abscissa_units: str
+    ordinate_spec_data_type: int
+    ordinate_label: str
+    ordinate_units: str
+    ordinate_len_unit_exp: int
+    denominator_spec_data_type: int
+    denominator_label: str
+    denominator_units: str
+    x: np.ndarray[Any, Any] | None
+    data: np.ndarray[Any, Any] | None
+    header: Mapping[str, Any]
+
+    @property
+    def number(self) -> int:
+        return self.index + 1
+
+    @property
+    def func_name(self) -> str:
+        return FUNCTION_TYPES.get(self.func_type, f"function type {self.func_type}")
+
+    @property
+    def is_time(self) -> bool:
+        """A time record: function type 1, or 0 (general) with a time abscissa (data type 17)."""
+        return self.func_type == 1 or (self.func_type == 0 and self.abscissa_spec_data_type == 17)
+
+    @property
+    def num_pts(self) -> int | None:
+        value = self.header.get("num_pts")
+        return int(value) if value not in (None, "") else None
+
+
+@dataclass(frozen=True)
+class UffContent:
+    """What :func:`read_records` found: every dataset type in order, the 58 records, the header
+    fields of datasets 151/164 (``uff.<type>.<field>``) and whether dataset 164 says SI units."""
+
+    file: str
+    types: tuple[int, ...]
+    records: tuple[Record58, ...]
+    header_fields: Mapping[str, MetadataValue]
+    si_units: bool
+
+
+def _text_field(header: Mapping[str, Any], key: str) -> str:
+    value = _clean(header.get(key))
+    return "" if value in _NONE else value
+
+
+def _int_field(header: Mapping[str, Any], key: str, default: int = 0) -> int:
+    try:
+        return int(header.get(key, default))
+    except (TypeError, ValueError):
+        return default
+
+
+def _float_field(header: Mapping[str, Any], key: str) -> float:
+    try:
+        return float(header.get(key, 0.0))
+    except (TypeError, ValueError):
+        return 0.0
+
+
+def _record(index: int, header: Mapping[str, Any], with_data: bool) -> Record58:
+    x = np.asarray(header["x"]) if with_data and header.get("x") is not None else None
+    data = np.asarray(header["data"]) if with_data and header.get("data") is not None else None
+    id_lines = tuple(_text_field(header, f"id{k}") for k in range(1, 6))
+    return Record58(
+        index=index,
+        func_type=_int_field(header, "func_type", -1),
+        id_lines=(id_lines[0], id_lines[1], id_lines[2], id_lines[3], id_lines[4]),
+        rsp_name=_text_field(header, "rsp_ent_name"),
+        rsp_node=_int_field(header, "rsp_node"),
+        rsp_dir=_int_field(header, "rsp_dir"),
+        ref_name=_text_field(header, "ref_ent_name"),
+        ref_node=_int_field(header, "ref_node"),
+        ref_dir=_int_field(header, "ref_dir"),
+        binary=bool(_int_field(header, "binary")),
+        ord_data_type=_int_field(header, "ord_data_type", 2),
+        abscissa_even=_int_field(header, "abscissa_spacing", 1) == 1,
+        abscissa_min=_float_field(header, "abscissa_min"),
+        abscissa_inc=_float_field(header, "abscissa_inc"),
+        abscissa_spec_data_type=_int_field(header, "abscissa_spec_data_type"),
+        abscissa_label=_text_field(header, "abscissa_axis_lab"),
+        abscissa_units=_text_field(header, "abscissa_axis_units_lab"),
+        ordinate_spec_data_type=_int_field(header, "ordinate_spec_data_type"),
+        ordinate_label=_text_field(header, "ordinate_axis_lab"),
+        ordinate_units=_text_field(header, "ordinate_axis_units_lab"),
+        ordinate_len_unit_exp=_int_field(header, "ordinate_len_unit_exp"),
+        denominator_spec_data_type=_int_field(header, "orddenom_spec_data_type"),
+        denominator_label=_text_field(header, "orddenom_axis_lab"),
+        denominator_units=_text_field(header, "orddenom_axis_units_lab"),
+        x=x,
+        data=data,
+        header={k: v for k, v in header.items() if k not in ("x", "data")},
+    )
+
+
+def read_records(
+    path: str | os.PathLike[str],
+    *,
+    filename: str | None = None,
+    max_bytes: int | None = None,
+    with_data: bool | Callable[[Record58], bool] = True,
+) -> UffContent:
+    """Parse a UFF file: every dataset 58/58b as a :class:`Record58`, plus the 151/164 header fields.
+
+    The file checks of :func:`probe` apply (size, delimiters, a missing end tag = ``truncated_file``,
+    what pyuff cannot parse = ``corrupt_file``); nothing is refused for its content. ``with_data``
+    says which records get their ``x``/``data`` read (True: all; a predicate on the header-only
+    record, e.g. ``lambda r: r.func_type == 9``); the others have ``x = data = None``. Raises only
+    :class:`IngestError`.
+    """
     file = _display(path, filename)
     check_file(path, max_bytes=max_bytes, file=file)
     tags = _count_tags(path)
@@ -197,31 +363,83 @@ def probe(
         raise IngestError(
             "corrupt_file", f"{file}: the UFF file cannot be parsed ({exc})", file=file
         ) from None
-    metadata: dict[str, MetadataValue] = {"uff.datasets": " ".join(str(t) for t in types)}
-    time_sets: list[int] = []
-    skipped: list[str] = []
+    header_fields: dict[str, MetadataValue] = {}
+    records: list[Record58] = []
     si_units = False
     for i, t in enumerate(types):
         if t == 58:
-            header = _read(uff, i, file, header_only=True)
-            func = int(header.get("func_type", -1))
-            abscissa = int(header.get("abscissa_spec_data_type", 0))
-            if func == 1 or (func == 0 and abscissa == 17):
-                time_sets.append(i)
-            else:
-                skipped.append(f"58 #{i + 1} ({FUNCTION_TYPES.get(func, f'function type {func}')})")
+            head = _record(i, _read(uff, i, file, header_only=True), False)
+            wanted = with_data(head) if callable(with_data) else with_data
+            records.append(_record(i, _read(uff, i, file, header_only=False), True) if wanted else head)
         elif t in (151, 164):
             header = _read(uff, i, file, header_only=False)
             for key, value in header.items():
                 if key != "type" and isinstance(value, str | int | float) and _clean(value) not in _NONE:
-                    metadata[f"uff.{t}.{key}"] = (
+                    header_fields[f"uff.{t}.{key}"] = (
                         value if isinstance(value, int | float) else _clean(value)[:200]
                     )
             if t == 164:
                 si_units = int(header.get("units_code", 0)) == 1 or (
                     float(header.get("length", 0)) == 1.0 and float(header.get("force", 0)) == 1.0
                 )
-    if not time_sets:
+    return UffContent(
+        file=file, types=tuple(types), records=tuple(records), header_fields=header_fields, si_units=si_units
+    )
+
+
+def _id1_name(id1: str) -> str:
+    """ID line 1 without a trailing ``" : <unit>"`` (HBM catman writes ``1x : m/s²``)."""
+    return id1.split(" : ")[0].strip() if " : " in id1 else id1
+
+
+def _channel_names(records: Sequence[Record58]) -> list[str]:
+    """Unique channel names for the time records (see the module docstring, "Channel names")."""
+    base: list[str] = []
+    for n, r in enumerate(records):
+        id1 = r.id_lines[0]
+        if r.rsp_name:
+            base.append(r.rsp_name)
+        elif id1:
+            base.append(_id1_name(id1))
+        else:
+            base.append(f"channel {n + 1}")
+    repeated = [n for n, name in enumerate(base) if base.count(name) > 1]
+    if not repeated:
+        return base
+    kept = {name for n, name in enumerate(base) if n not in repeated}
+
+    def usable(candidates: list[str]) -> bool:
+        return all(candidates) and len(set(candidates)) == len(candidates) and not kept & set(candidates)
+
+    by_id1 = [_id1_name(records[n].id_lines[0]) for n in repeated]
+    by_node = [
+        f"N{records[n].rsp_node}{_DIR_LABEL.get(records[n].rsp_dir, str(records[n].rsp_dir))}"
+        for n in repeated
+    ]
+    for candidates in (by_id1, by_node):
+        if usable(candidates):
+            break
+    else:
+        candidates = [f"{base[n]} #{records[n].number}" for n in repeated]
+    names = list(base)
+    for n, name in zip(repeated, candidates, strict=True):
+        names[n] = name
+    return names
+
+
+def probe(
+    path: str | os.PathLike[str], *, filename: str | None = None, max_bytes: int | None = None
+) -> RawLayout:
+    """Read a UFF file (headers first, then the time datasets)."""
+    content = read_records(path, filename=filename, max_bytes=max_bytes, with_data=lambda r: r.is_time)
+    file = content.file
+    types = content.types
+    metadata: dict[str, MetadataValue] = {"uff.datasets": " ".join(str(t) for t in types)}
+    metadata.update(content.header_fields)
+    si_units = content.si_units
+    sets = [r for r in content.records if r.is_time]
+    skipped = [f"58 #{r.number} ({r.func_name})" for r in content.records if not r.is_time]
+    if not sets:
         contents = (
             ", ".join(skipped)
             if skipped
@@ -236,108 +454,98 @@ def probe(
     if skipped:
         metadata["uff.skipped"] = "; ".join(skipped)[:500]
 
-    sets = [_read(uff, i, file, header_only=False) for i in time_sets]
     first = sets[0]
-    for key in ("id1", "id2", "id3", "id4", "id5"):
-        if _clean(first.get(key)) not in _NONE:
-            metadata[f"uff.{key}"] = _clean(first.get(key))[:200]
-    metadata["uff.binary"] = int(first.get("binary", 0))
-    metadata["uff.abscissa_inc"] = float(first.get("abscissa_inc", 0.0))
+    for k, line in enumerate(first.id_lines, start=1):
+        if line:
+            metadata[f"uff.id{k}"] = line[:200]
+    metadata["uff.binary"] = int(first.binary)
+    metadata["uff.abscissa_inc"] = float(first.abscissa_inc)
+    start_time = None
+    if first.id_lines[2]:
+        parsed = parse_uff_date(first.id_lines[2])
+        if parsed is None:
+            metadata["uff.start_time_note"] = (
+                f"ID line 3 {first.id_lines[2][:40]!r} is not a date DD-MMM-YY HH:MM:SS; no start time"
+            )
+        else:
+            start_time, note = parsed
+            if note:
+                metadata["uff.start_time_zone"] = note
 
     arrays: list[np.ndarray[Any, Any]] = []
-    raws: list[RawChannel] = []
-    base_names: list[str] = []
-    for n, s in enumerate(sets):
-        data = np.asarray(s.get("data"))
-        if np.iscomplexobj(data) or int(s.get("ord_data_type", 2)) in (5, 6):
+    for s in sets:
+        assert s.data is not None
+        data = s.data
+        if np.iscomplexobj(data) or s.ord_data_type in (5, 6):
             raise IngestError(
                 "not_time_data",
-                f"{file}: dataset 58 #{time_sets[n] + 1} is a time response with "
+                f"{file}: dataset 58 #{s.number} is a time response with "
                 "complex values; only real time series can be stored",
                 file=file,
             )
-        if data.shape[0] != int(s.get("num_pts") or data.shape[0]):
+        if data.shape[0] != (s.num_pts or data.shape[0]):
             raise IngestError(
                 "truncated_file",
-                f"{file}: dataset 58 #{time_sets[n] + 1} announces {s.get('num_pts')} "
+                f"{file}: dataset 58 #{s.number} announces {s.num_pts} "
                 f"points but holds {data.shape[0]}; the file is truncated",
                 file=file,
             )
-        entity = _clean(s.get("rsp_ent_name"))
-        id1 = _clean(s.get("id1"))
-        unit_label = _clean(s.get("ordinate_axis_units_lab"))
-        if entity not in _NONE:
-            name = entity
-        elif id1 not in _NONE:
-            name = id1.split(" : ")[0].strip() if " : " in id1 else id1
-        else:
-            name = f"channel {n + 1}"
-        base_names.append(name)
         arrays.append(data)
-        raws.append(RawChannel(key="", name=name, unit=unit_label if unit_label not in _NONE else None))
     final: list[RawChannel] = []
-    for n, (s, raw) in enumerate(zip(sets, raws, strict=True)):
-        node = int(s.get("rsp_node", 0))
-        direction = int(s.get("rsp_dir", 0))
-        name = raw.name or f"channel {n + 1}"
-        if base_names.count(name) > 1:
-            name = f"{name}:{node}:{_DIR_LABEL.get(direction, direction)}"
-        unit = raw.unit
+    for s, name, data in zip(sets, _channel_names(sets), arrays, strict=True):
+        unit = s.ordinate_units or None
         quantity, axis, sensor = infer_from_name(name)
-        spec = SPEC_DATA_TYPES.get(int(s.get("ordinate_spec_data_type", 0)))
+        spec = SPEC_DATA_TYPES.get(s.ordinate_spec_data_type)
         if unit is None and spec is not None:
             quantity = spec[0]
-            if si_units and int(s.get("ordinate_len_unit_exp", 0)) == 0:
+            if si_units and s.ordinate_len_unit_exp == 0:
                 unit = spec[1]
-        if direction in _DIRECTIONS:
-            axis = _DIRECTIONS[direction]
-        elif direction < 0:
+        if s.rsp_dir in _DIRECTIONS:
+            axis = _DIRECTIONS[s.rsp_dir]
+        elif s.rsp_dir < 0:
             axis = None
-            metadata[f"uff.direction.{name}"] = _DIR_LABEL.get(direction, str(direction))
-        if node:
-            sensor = f"node {node}"
-        key = f"58#{time_sets[n] + 1}"
+            metadata[f"uff.direction.{name}"] = _DIR_LABEL.get(s.rsp_dir, str(s.rsp_dir))
+        if s.rsp_node:
+            sensor = f"node {s.rsp_node}"
         final.append(
             RawChannel(
-                key=key,
+                key=f"58#{s.number}",
                 name=name,
                 unit=unit,
                 quantity=quantity,
                 axis=axis,
                 sensor=sensor,
-                n_samples=int(arrays[n].shape[0]),
+                n_samples=int(data.shape[0]),
                 dtype="float64",
             )
         )
     # a common abscissa
     ref = sets[0]
     for n, s in enumerate(sets[1:], start=1):
-        if int(s.get("abscissa_spacing", 1)) != int(ref.get("abscissa_spacing", 1)) or not math.isclose(
-            float(s.get("abscissa_inc", 0)), float(ref.get("abscissa_inc", 0)), rel_tol=1e-6
+        if s.abscissa_even != ref.abscissa_even or not math.isclose(
+            s.abscissa_inc, ref.abscissa_inc, rel_tol=1e-6
         ):
             raise IngestError(
                 "contradictory_sample_rate",
                 f"{file}: channel '{final[n].name}' has abscissa increment "
-                f"{s.get('abscissa_inc')} s but '{final[0].name}' has {ref.get('abscissa_inc')} s; "
+                f"{s.abscissa_inc} s but '{final[0].name}' has {ref.abscissa_inc} s; "
                 "upload channels of different rates separately",
                 file=file,
                 channel=final[n].name,
             )
-        if not math.isclose(
-            float(s.get("abscissa_min", 0)), float(ref.get("abscissa_min", 0)), abs_tol=1e-12
-        ):
+        if not math.isclose(s.abscissa_min, ref.abscissa_min, abs_tol=1e-12):
             raise IngestError(
                 "contradictory_sample_rate",
                 f"{file}: channel '{final[n].name}' starts at "
-                f"{s.get('abscissa_min')} s but '{final[0].name}' at {ref.get('abscissa_min')} s",
+                f"{s.abscissa_min} s but '{final[0].name}' at {ref.abscissa_min} s",
                 file=file,
                 channel=final[n].name,
             )
     fs: float | None = None
     time: TimeAxis | None = None
-    t0 = float(ref.get("abscissa_min", 0.0))
-    if int(ref.get("abscissa_spacing", 1)) == 1:
-        inc = float(ref.get("abscissa_inc", 0.0))
+    t0 = ref.abscissa_min
+    if ref.abscissa_even:
+        inc = ref.abscissa_inc
         if not inc > 0:
             raise IngestError(
                 "missing_sample_rate",
@@ -346,13 +554,9 @@ def probe(
             )
         fs = _fs_from_increment(inc)
     else:
-        x = np.asarray(ref.get("x"), dtype=np.float64)
+        x = np.asarray(ref.x, dtype=np.float64)
         arrays.append(x)
-        quantum = (
-            5e-6 * float(np.max(np.abs(x)))
-            if not int(ref.get("binary", 0))
-            else float(np.spacing(np.max(np.abs(x))))
-        )
+        quantum = 5e-6 * float(np.max(np.abs(x))) if not ref.binary else float(np.spacing(np.max(np.abs(x))))
         time = TimeAxis(index=len(final), first_s=float(x[0]), last_s=float(x[-1]), resolution_s=2 * quantum)
         final.append(
             RawChannel(
@@ -375,6 +579,7 @@ def probe(
         t0_s=t0,
         time=time,
         metadata=metadata,
+        start_time=start_time,
     )
 
 
