@@ -23,39 +23,49 @@ def _matlab_char(group: h5py.Group, name: str, text: str) -> h5py.Dataset:
     return ds
 
 
-def write_mat73(path: Path, variables: dict[str, Any]) -> None:
+_MATLAB_CLASSES = {
+    np.dtype("float64"): b"double",
+    np.dtype("float32"): b"single",
+    np.dtype("int16"): b"int16",
+    np.dtype("int32"): b"int32",
+    np.dtype("uint8"): b"uint8",
+}
+
+
+def _matlab_value(group: h5py.Group, refs: h5py.Group, name: str, value: Any) -> None:
+    if isinstance(value, str):  # 1×k char
+        _matlab_char(group, name, value)
+    elif isinstance(value, dict):  # scalar struct: its fields (text, numeric, cells, structs)
+        g = group.create_group(name)
+        g.attrs["MATLAB_class"] = np.bytes_(b"struct")
+        for field, item in value.items():
+            _matlab_value(g, refs, field, item)
+    elif isinstance(value, list):  # 1×c cell of char
+        ref_ds = group.create_dataset(name, shape=(len(value), 1), dtype=h5py.ref_dtype)
+        for i, text in enumerate(value):
+            item = _matlab_char(refs, f"r{len(refs)}", text)
+            ref_ds[i, 0] = item.ref
+        ref_ds.attrs["MATLAB_class"] = np.bytes_(b"cell")
+    else:
+        arr = np.asarray(value)
+        matlab = arr.reshape(-1, 1) if arr.ndim <= 1 else arr  # MATLAB shape (n × 1 for vectors)
+        ds = group.create_dataset(name, data=np.ascontiguousarray(matlab.T))
+        ds.attrs["MATLAB_class"] = np.bytes_(_MATLAB_CLASSES[arr.dtype])
+
+
+def write_mat73(path: Path, variables: dict[str, Any], *, header: bytes | None = None) -> None:
     """Write ``variables`` the way MATLAB's ``save -v7.3`` does: 512-byte text header, HDF5 datasets
     transposed (a MATLAB n × c matrix is an HDF5 (c, n) dataset), MATLAB_class attributes, char as uint16,
-    cells as object references into /#refs#, structs as groups."""
+    cells as object references into /#refs#, structs as groups (fields: text, numbers, cells, structs).
+    ``header`` replaces the header text (other tools write e.g. "MATLAB 7.0 MAT-file … HDF5 schema")."""
     with h5py.File(path, "w", userblock_size=512) as f:
         refs = f.create_group("#refs#")
-        counter = 0
         for name, value in variables.items():
-            if isinstance(value, dict):  # struct of char fields
-                g = f.create_group(name)
-                g.attrs["MATLAB_class"] = np.bytes_(b"struct")
-                for field, text in value.items():
-                    _matlab_char(g, field, text)
-            elif isinstance(value, list):  # 1×c cell of char
-                ref_ds = f.create_dataset(name, shape=(len(value), 1), dtype=h5py.ref_dtype)
-                for i, text in enumerate(value):
-                    item = _matlab_char(refs, f"r{counter}", text)
-                    counter += 1
-                    ref_ds[i, 0] = item.ref
-                ref_ds.attrs["MATLAB_class"] = np.bytes_(b"cell")
-            else:
-                arr = np.asarray(value)
-                cls = {
-                    np.dtype("float64"): b"double",
-                    np.dtype("float32"): b"single",
-                    np.dtype("int16"): b"int16",
-                }[arr.dtype]
-                matlab = arr.reshape(-1, 1) if arr.ndim <= 1 else arr  # MATLAB shape (n × 1 for vectors)
-                ds = f.create_dataset(name, data=np.ascontiguousarray(matlab.T))
-                ds.attrs["MATLAB_class"] = np.bytes_(cls)
-    header = (
-        b"MATLAB 7.3 MAT-file, Platform: GLNXA64, Created on: Mon Jan  1 00:00:00 2024 HDF5 schema 1.00 ."
-    )
+            _matlab_value(f, refs, name, value)
+    if header is None:
+        header = (
+            b"MATLAB 7.3 MAT-file, Platform: GLNXA64, Created on: Mon Jan  1 00:00:00 2024 HDF5 schema 1.00 ."
+        )
     block = header.ljust(116, b" ") + b"\x00" * 8 + b"\x00\x02" + b"IM"
     block = block.ljust(512, b"\x00")
     with open(path, "r+b") as fh:

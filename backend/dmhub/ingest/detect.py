@@ -7,7 +7,9 @@ extension                   format   content required
 ==========================  =======  ===============================================
 .csv .tsv .txt .tab .dat    csv      text (no NUL bytes), not a UFF file
 .h5 .hdf5 .hdf .he5         hdf5     HDF5 signature ``\\x89HDF\\r\\n\\x1a\\n``
-.mat                        mat      ``MATLAB 5.0`` header (v5/v7) or ``MATLAB 7.3`` + HDF5
+.mat                        mat      v5/v7 text header (``IM`` at 126), a ``MATLAB …`` header
+                                     + HDF5 at 512 (v7.3, whatever the header's version
+                                     text), or a MATLAB v4 variable header
 .uff .unv .uf .58 .bunv     uff      text starting with a ``    -1`` line and a dataset number
 .tdms                       tdms     ``TDSm`` lead-in
 .npz                        npz      ZIP signature ``PK\\x03\\x04``
@@ -69,11 +71,13 @@ def sniff(path: str | os.PathLike[str]) -> str:
         head = fh.read(4096)
     if head.startswith(b"\x89HDF\r\n\x1a\n"):
         return "hdf5"
-    if head.startswith(b"MATLAB 7.3") and head[512:520] == b"\x89HDF\r\n\x1a\n":
-        return "mat"
+    if head[512:520] == b"\x89HDF\r\n\x1a\n":  # HDF5 after a 512-byte user block
+        return "mat" if head.startswith(b"MATLAB") else "hdf5"
     if head.startswith(b"MATLAB 5.0") or (
         len(head) >= 128 and head[126:128] in (b"IM", b"MI") and head[:116].isascii()
     ):
+        return "mat"
+    if mat.v4_header(head, 0) is not None:
         return "mat"
     if head.startswith(b"TDSm"):
         return "tdms"
