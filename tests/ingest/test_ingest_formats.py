@@ -4,9 +4,11 @@ right channels, units, rates, and round-trip bit for bit through the canonical H
 from __future__ import annotations
 
 import io
+from datetime import UTC, datetime
 from pathlib import Path
 
 import h5py
+import nptdms
 import numpy as np
 import pytest
 import pyuff
@@ -486,3 +488,105 @@ def test_probe_lists_raw_channels_for_a_mapping_form(tmp_path):
     rows = [r.to_dict() for r in layout.raw_channels]
     assert [r["key"] for r in rows] == ["ch0", "ch1", "time"]
     assert rows[2]["is_time"] and rows[0]["unit"] is None and rows[0]["n_samples"] == N
+
+
+# ---------------------------------------------------------------------------------------------------
+# TDMS units as DAQmx writes them; NI's own files
+
+
+NPTDMS_DATA = Path(nptdms.__file__).parent / "test/data"  # NI's files, when npTDMS ships them
+
+
+@pytest.mark.parametrize("unit", ["Volts", "°C", "Hz", "m/s^2", " N ", "g"])
+def test_tdms_unit_strings_pass_through_untouched(tmp_path, unit):
+    path = tmp_path / "u.tdms"
+    with TdmsWriter(str(path)) as w:
+        w.write_segment(
+            [
+                RootObject(),
+                GroupObject("Dev1"),
+                ChannelObject(
+                    "Dev1", "ai0", FX[:100], properties={"unit_string": unit, "wf_increment": 1e-3}
+                ),
+            ]
+        )
+    layout = tdms_reader.probe(path)
+    assert layout.raw_channels[0].unit == unit.strip()
+
+
+def test_tdms_unknown_unit_names_the_channel_and_a_mapping_fixes_it(tmp_path):
+    path = tmp_path / "u.tdms"
+    with TdmsWriter(str(path)) as w:
+        w.write_segment(
+            [
+                RootObject(),
+                GroupObject("Dev1"),
+                ChannelObject("Dev1", "Fx", FX[:100], properties={"unit_string": "N", "wf_increment": 1e-3}),
+                ChannelObject(
+                    "Dev1",
+                    "ai1",
+                    FX[:100],
+                    properties={"unit_string": "furlong/fortnight", "wf_increment": 1e-3},
+                ),
+            ]
+        )
+    with pytest.raises(IngestError) as err:
+        tdms_reader.open(path)
+    assert err.value.code == "unknown_unit" and err.value.channel == "ai1"
+    assert "furlong/fortnight" in err.value.detail and "ai1" in err.value.detail
+    rec = tdms_reader.open(path, mapping=[ChannelMapping("Dev1/ai1", unit="m/s")])
+    assert rec.channels[1].unit == "m/s"
+
+
+@pytest.mark.skipif(not (NPTDMS_DATA / "raw1.tdms").exists(), reason="npTDMS ships no test files")
+def test_tdms_ni_files_units_and_start_times(tmp_path):
+    layout = tdms_reader.probe(NPTDMS_DATA / "raw1.tdms")  # DAQmx-style file: unit_string 'Volts'
+    assert {r.unit for r in layout.raw_channels} == {"Volts"}
+    volts = [ChannelMapping(r.key, unit="V") for r in layout.raw_channels]
+    rec = tdms_reader.open(NPTDMS_DATA / "raw1.tdms", mapping=volts)
+    assert rec.start_time == datetime(2016, 12, 15, 22, 35, 21, tzinfo=UTC)
+    assert rec.metadata["tdms.start_time_origin"] == "wf_start_time"
+    write_canonical(rec, tmp_path / "c.h5")
+    assert read_canonical(tmp_path / "c.h5").start_time == rec.start_time
+    # relative waveforms: wf_start_time is the 1904 epoch, NI_ExpStartTimeStamp holds the start
+    big = NPTDMS_DATA / "big_endian.tdms"
+    mapping = [ChannelMapping(r.key, unit="V") for r in tdms_reader.probe(big).raw_channels]
+    rec = tdms_reader.open(big, mapping=mapping)
+    assert rec.start_time == datetime(2018, 11, 13, 23, 4, 49, 403585, tzinfo=UTC)
+    assert rec.metadata["tdms.start_time_origin"] == "NI_ExpStartTimeStamp"
+    stamps = NPTDMS_DATA / "raw_timestamps.tdms"
+    rec = tdms_reader.open(stamps, mapping=[ChannelMapping("Untitled/Untitled", unit="V")])
+    assert rec.start_time == datetime(2024, 1, 24, 1, 48, 43, 68614, tzinfo=UTC)
+
+
+def test_tdms_wf_start_time_written_by_nptdms_and_group_start_stamp(tmp_path):
+    path = tmp_path / "s.tdms"
+    start = np.datetime64("2024-05-06T07:08:09.123456")
+    with TdmsWriter(str(path)) as w:
+        w.write_segment(
+            [
+                RootObject({"NI_ExpStartTimeStamp": np.datetime64("2000-01-01T00:00:00")}),
+                GroupObject("g"),
+                ChannelObject(
+                    "g",
+                    "Fx",
+                    FX,
+                    properties={"unit_string": "N", "wf_increment": 1e-3, "wf_start_time": start},
+                ),
+            ]
+        )
+    rec = tdms_reader.open(path)
+    assert rec.start_time == datetime(2024, 5, 6, 7, 8, 9, 123456, tzinfo=UTC)
+    write_canonical(rec, tmp_path / "c.h5")
+    assert read_canonical(tmp_path / "c.h5").start_time == rec.start_time
+    with TdmsWriter(str(path)) as w:  # no wf_start_time: the file's NI_ExpStartTimeStamp
+        w.write_segment(
+            [
+                RootObject({"NI_ExpStartTimeStamp": start}),
+                GroupObject("g"),
+                ChannelObject("g", "Fx", FX, properties={"unit_string": "N", "wf_increment": 1e-3}),
+            ]
+        )
+    rec = tdms_reader.open(path)
+    assert rec.start_time == datetime(2024, 5, 6, 7, 8, 9, 123456, tzinfo=UTC)
+    assert rec.metadata["tdms.start_time_origin"] == "file NI_ExpStartTimeStamp"

@@ -2,10 +2,16 @@
 
 * Raw channels: every channel of every group (key ``group/channel``). The name is the channel name,
   or ``group/channel`` when the same channel name occurs in several groups.
-* Units from the ``unit_string`` property (DAQmx, LabVIEW waveforms), also ``NI_UnitDescription``/``unit``.
-* Sample rate and start time from the waveform properties ``wf_increment`` (dt, s) and
-  ``wf_start_offset`` (s); channels of one recording must share them. ``wf_start_time`` (absolute
-  timestamp) and the file/group properties go to the metadata.
+* Units from the ``unit_string`` property (DAQmx, LabVIEW waveforms), also ``NI_UnitDescription``/``unit``,
+  passed on as written (``Volts``, ``°C``, ``m/s^2`` …; only surrounding blanks are dropped): the unit
+  table decides, and a unit it does not know is the mapping-fixable ``unknown_unit`` naming the channel.
+* Sample rate and relative start from the waveform properties ``wf_increment`` (dt, s) and
+  ``wf_start_offset`` (s); channels of one recording must share them. The file/group properties go to
+  the metadata.
+* Absolute start time (:attr:`RawLayout.start_time`, UTC): the first data channel's ``wf_start_time``,
+  else ``NI_ExpStartTimeStamp`` of that channel, its group or the file; ``wf_start_time`` =
+  1904-01-01 00:00:00 (the TDMS epoch: LabVIEW's "relative time") counts as not set.
+  ``tdms.start_time_origin`` says which property it came from.
 * A channel with unit ``s`` named ``time`` is a time column.
 * Truncated files: before anything else the segment chain is walked (28-byte lead-ins only) and a
   segment running past the end of the file is ``truncated_file`` (npTDMS would silently read a short
@@ -19,6 +25,7 @@ import builtins
 import os
 import struct
 from collections.abc import Iterator, Mapping, Sequence
+from datetime import UTC, datetime
 from typing import Any
 
 import numpy as np
@@ -38,6 +45,7 @@ from .base import (
     resolve_layout,
 )
 from .safety import check_file
+from .start_time import from_datetime64
 from .units import lookup_unit
 
 _LEAD_IN = struct.Struct("<4sI")
@@ -183,6 +191,8 @@ def probe(
         keys: list[tuple[str, str]] = []
         time: TimeAxis | None = None
         t0: float | None = None
+        start_time: datetime | None = None
+        start_origin = ""
         for group_name, chan_name, chan in entries:
             props = _props(chan)
             dtype = np.dtype(chan.dtype) if chan.dtype is not None else np.dtype("float64")
@@ -199,6 +209,8 @@ def probe(
                 t0 = float(props["wf_start_offset"])
             if "wf_start_time" in props:
                 metadata.setdefault("tdms.wf_start_time", str(props["wf_start_time"]))
+            if start_time is None and not looks_like_time(name, unit):
+                start_time, start_origin = _start_time(f, group_name, props)
             key = f"{group_name}/{chan_name}"
             if time is None and unit is not None and looks_like_time(name, unit) and n > 0:
                 info = lookup_unit(unit)
@@ -245,6 +257,8 @@ def probe(
                 )
             )
             keys.append((group_name, chan_name))
+    if start_time is not None:
+        metadata["tdms.start_time_origin"] = start_origin
     return RawLayout(
         file=file,
         format="tdms",
@@ -256,7 +270,33 @@ def probe(
         t0_s=t0,
         time=time,
         metadata=metadata,
+        start_time=start_time,
     )
+
+
+_TDMS_EPOCH = datetime(1904, 1, 1, tzinfo=UTC)
+
+
+def _start_time(f: Any, group_name: str, props: Mapping[str, Any]) -> tuple[datetime | None, str]:
+    """The absolute start of a channel: its ``wf_start_time``, else ``NI_ExpStartTimeStamp`` of the
+    channel, its group or the file (npTDMS gives TDMS timestamps as UTC ``datetime64``). A
+    ``wf_start_time`` at the TDMS epoch 1904-01-01 00:00:00 means "relative time, not set" (LabVIEW
+    writes it so for relative waveforms) and is passed over."""
+    candidates = (
+        ("wf_start_time", props.get("wf_start_time")),
+        ("NI_ExpStartTimeStamp", props.get("NI_ExpStartTimeStamp")),
+        (f"group {group_name!r} NI_ExpStartTimeStamp", _props(f[group_name]).get("NI_ExpStartTimeStamp")),
+        ("file NI_ExpStartTimeStamp", _props(f).get("NI_ExpStartTimeStamp")),
+    )
+    for origin, value in candidates:
+        if value is None:
+            continue
+        converted = from_datetime64(value) if isinstance(value, np.datetime64) else None
+        if converted is None and isinstance(value, datetime):
+            converted = value if value.tzinfo else value.replace(tzinfo=UTC)
+        if converted is not None and converted != _TDMS_EPOCH:
+            return converted.astimezone(UTC), origin
+    return None, ""
 
 
 def open(
