@@ -144,6 +144,33 @@ def _attr(obj: h5py.HLObject, names: Sequence[str]) -> Any:
     return None
 
 
+_START_ATTRS = ("start_time_utc", "start_time", "t0_utc", "datetime")
+
+
+def _start_time_attrs(
+    f: h5py.File, datasets: Sequence[tuple[str, h5py.Dataset]], metadata: dict[str, MetadataValue]
+) -> datetime | None:
+    """The absolute start time (UTC) from an attribute ``start_time_utc``/``start_time``/``t0_utc``/
+    ``datetime`` of the root, else of the first channel dataset: ISO 8601 text (no zone = UTC, noted as
+    ``hdf5.start_time_zone``) or a POSIX time (1980–2100). Other values are noted, not refused."""
+    from .start_time import parse_start_time  # here: the rest of this module is the bombs work's
+
+    for owner, obj in (("/", f), *((name, ds) for name, ds in datasets[:1])):
+        for key in _START_ATTRS:
+            if key not in obj.attrs:
+                continue
+            parsed = parse_start_time(obj.attrs[key], numbers="posix")
+            if parsed is None:
+                metadata["hdf5.start_time_note"] = (
+                    f"attribute {key!r} of {owner} is neither ISO 8601 text nor a POSIX time; no start time"
+                )
+                continue
+            if parsed[1]:
+                metadata["hdf5.start_time_zone"] = parsed[1]
+            return parsed[0]
+    return None
+
+
 def _number(value: Any) -> float | None:
     if value is None:
         return None
@@ -478,6 +505,7 @@ def _probe_generic(path: str | os.PathLike[str], f: h5py.File, file: str, fmt: s
         t0_s=t0,
         time=time,
         metadata=metadata,
+        start_time=_start_time_attrs(f, datasets, metadata),
     )
 
 

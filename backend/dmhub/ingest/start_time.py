@@ -6,7 +6,7 @@ Every reader that finds the absolute time of the first sample fills :attr:`RawLa
 * ISO 8601 text (``2024-03-01T12:00:00Z``, ``2024-03-01 12:00:00.25+01:00``, ``2024-03-01T12:00:00``);
 * UFF ID-line dates ``DD-MMM-YY HH:MM:SS`` (``18-Apr-16 13:49:58``; also a 4-digit year), see
   :func:`parse_uff_date`;
-* a POSIX time (seconds since 1970-01-01 UTC; HDF5 attributes);
+* a POSIX time (seconds since 1970-01-01 UTC, 1980–2100; HDF5 attributes);
 * a MATLAB ``datenum`` (days since year 0, ``datenum(2024,3,1) = 739312``; MAT files);
 * a ``numpy.datetime64`` (npTDMS returns TDMS timestamps as UTC ``datetime64``).
 
@@ -29,8 +29,8 @@ NAIVE_NOTE = "the file states no time zone; the local time was taken as UTC"
 DATENUM_RANGE = (693962.0, 767011.0)
 """MATLAB datenums accepted as absolute times: 1900-01-01 … 2100-01-01."""
 
-POSIX_RANGE = (0.0, 4102444800.0)
-"""POSIX times accepted: 1970-01-01 … 2100-01-01."""
+POSIX_RANGE = (315532800.0, 4102444800.0)
+"""POSIX times accepted: 1980-01-01 … 2100-01-01 (smaller numbers are relative times, not dates)."""
 
 _UFF_DATE = re.compile(
     r"^\s*(\d{1,2})-([A-Za-z]{3})-(\d{2}|\d{4})\s+(\d{1,2}):(\d{2}):(\d{2})(?:\.(\d{1,6}))?\s*$"
