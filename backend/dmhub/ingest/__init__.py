@@ -45,7 +45,7 @@ from .canonical import (
     write_canonical,
 )
 from .detect import EXTENSIONS, detect_format, open_recording, probe_recording
-from .safety import check_size, safe_filename
+from .safety import IngestLimits, check_size, safe_filename
 from .units import CHANNEL_QUANTITIES, UnitInfo, lookup_unit
 
 __all__ = [
@@ -60,6 +60,7 @@ __all__ = [
     "ChannelInfo",
     "ChannelMapping",
     "IngestError",
+    "IngestLimits",
     "MinMaxEnvelope",
     "NeedsMappingError",
     "Preview",

@@ -64,6 +64,7 @@ ERROR_CODES: dict[str, str] = {
     "unsafe_filename": "The file name is not safe to store",
     "unsafe_file": "The file refers to other files or holds content that is refused",
     "too_large": "The file or its data exceed the configured size limit",
+    "decompression_bomb": "The file declares far more data than it stores (compressed or unwritten data)",
     "needs_mapping": "The file does not describe its channels; a channel mapping is needed",
     "bad_mapping": "The channel mapping does not fit the file",
     "no_channels": "No data channel to store",

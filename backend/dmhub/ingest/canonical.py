@@ -30,6 +30,7 @@ from numpy.typing import NDArray
 from .base import DEFAULT_BLOCK_SAMPLES, IngestError, RecordingData, resolve_layout
 from .hdf5 import CANONICAL_FORMAT, CANONICAL_VERSION, is_canonical, open_h5
 from .hdf5 import probe as _probe_hdf5
+from .safety import TRUSTED_LIMITS
 
 MAX_CHUNK_BYTES = 4 * 2**20
 """Chunks are (n_channels, 65536) unless that exceeds 4 MiB (many channels): then fewer samples."""
@@ -278,7 +279,8 @@ def read_canonical(path: str | os.PathLike[str], *, filename: str | None = None)
                 f"{file}: not a canonical dmhub recording (no dmhub_format attribute)",
                 file=file,
             )
-    return resolve_layout(_probe_hdf5(path, filename=file))
+    # a stored blob was written by this server: the upload limits do not apply to it
+    return resolve_layout(_probe_hdf5(path, filename=file, limits=TRUSTED_LIMITS))
 
 
 @dataclass(frozen=True)

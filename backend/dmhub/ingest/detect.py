@@ -27,7 +27,7 @@ from pathlib import PurePath
 
 from . import csv_reader, hdf5, mat, npz, tdms, uff
 from .base import ChannelMapping, IngestError, RawLayout, RecordingData, resolve_layout
-from .safety import check_file, safe_filename
+from .safety import IngestLimits, check_file, resolve_limits, safe_filename
 
 EXTENSIONS: dict[str, str] = {
     ".csv": "csv",
@@ -153,21 +153,45 @@ def probe_recording(
     max_data_bytes: int | None = None,
     csv_delimiter: str | None = None,
     csv_decimal: str | None = None,
+    limits: IngestLimits | None = None,
 ) -> RawLayout:
-    """The raw channels of a file and what could be inferred about them (for a mapping form)."""
+    """The raw channels of a file and what could be inferred about them (for a mapping form).
+
+    ``limits`` (see :class:`~dmhub.ingest.safety.IngestLimits`; default: derived from ``max_bytes``,
+    else from ``DMHUB_MAX_UPLOAD_BYTES``, with ``max_data_bytes`` replacing the decoded-size limit)
+    are checked by every reader on the declared sizes before it decodes anything. A ``MemoryError``,
+    ``OverflowError``, ``ValueError`` or ``RecursionError`` that a library raises on a hostile file
+    is turned into ``too_large`` / ``corrupt_file`` here, so that none escapes as a server error.
+    """
     display = safe_filename(filename) if filename is not None else os.path.basename(os.fspath(path))
     check_file(path, max_bytes=max_bytes, file=display)
+    limits = resolve_limits(limits, max_bytes=max_bytes, max_data_bytes=max_data_bytes)
     fmt = format or detect_format(path, filename=display)
-    if fmt == "csv":
-        return csv_reader.probe(
-            path, filename=display, delimiter=csv_delimiter, decimal=csv_decimal, max_bytes=max_bytes
-        )
-    if fmt == "npz":
-        return npz.probe(path, filename=display, max_bytes=max_bytes, max_data_bytes=max_data_bytes)
     readers = {"hdf5": hdf5.probe, "mat": mat.probe, "uff": uff.probe, "tdms": tdms.probe}
-    if fmt not in readers:
+    if fmt not in readers and fmt not in ("csv", "npz"):
         raise ValueError(f"format={fmt!r} must be one of csv, npz, {', '.join(readers)}")
-    return readers[fmt](path, filename=display, max_bytes=max_bytes)
+    try:
+        if fmt == "csv":
+            return csv_reader.probe(
+                path, filename=display, delimiter=csv_delimiter, decimal=csv_decimal, max_bytes=max_bytes
+            )
+        if fmt == "npz":
+            return npz.probe(path, filename=display, max_bytes=max_bytes, limits=limits)
+        return readers[fmt](path, filename=display, max_bytes=max_bytes, limits=limits)
+    except (MemoryError, OverflowError) as exc:
+        raise IngestError(
+            "too_large",
+            f"{display}: the file declares data too large to read ({type(exc).__name__}); the limit is "
+            f"{limits.max_data_bytes / 2**20:,.1f} MiB of sample data — split the record",
+            file=display,
+        ) from None
+    except (ValueError, RecursionError) as exc:
+        raise IngestError(
+            "corrupt_file",
+            f"{display}: the file cannot be read ({type(exc).__name__}: {str(exc)[:200]}); it is "
+            "damaged or not what its extension says — export it again",
+            file=display,
+        ) from None
 
 
 def open_recording(
@@ -182,6 +206,7 @@ def open_recording(
     max_data_bytes: int | None = None,
     csv_delimiter: str | None = None,
     csv_decimal: str | None = None,
+    limits: IngestLimits | None = None,
 ) -> RecordingData:
     """Detect the format, check name and size, read the header and return the recording.
 
@@ -194,16 +219,22 @@ def open_recording(
     mapping : channel descriptions for files that do not describe their channels.
     fs_hz, t0_s : sample rate [Hz] and start time [s] stated by the user; must agree with the file.
     max_bytes : file size limit (``too_large``); max_data_bytes : limit on channels × samples × itemsize.
+    limits : what the file may make the readers decode (:class:`~dmhub.ingest.safety.IngestLimits`);
+        default derived from ``max_bytes`` (4×), else from ``DMHUB_MAX_UPLOAD_BYTES`` (2 GiB), so a
+        caller passing nothing is still protected; ``max_data_bytes`` overrides its decoded-size limit.
 
     The samples are validated while :meth:`RecordingData.iter_blocks` streams them.
     """
+    limits = resolve_limits(limits, max_bytes=max_bytes, max_data_bytes=max_data_bytes)
     layout = probe_recording(
         path,
         filename=filename,
         format=format,
         max_bytes=max_bytes,
-        max_data_bytes=max_data_bytes,
         csv_delimiter=csv_delimiter,
         csv_decimal=csv_decimal,
+        limits=limits,
     )
-    return resolve_layout(layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=max_data_bytes)
+    return resolve_layout(
+        layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=limits.max_data_bytes
+    )

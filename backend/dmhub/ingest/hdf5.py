@@ -27,11 +27,19 @@ Refused as ``unsafe_file``: external links, datasets stored in external raw file
 an uploaded file must not make the server read other files.
 
 Samples are read in slices of at most ``max_samples`` per channel, so memory stays at one block.
+
+**Limits** (:class:`~dmhub.ingest.safety.IngestLimits`, checked on the declared shapes and the storage
+HDF5 reports before any sample is read): at most ``max_variables`` objects; per channel dataset a chunk
+of at most ``max_chunk_bytes``, and decoded bytes at most ``max_expansion`` × the bytes it stores
+(``dsid.get_storage_size()``) unless below ``expansion_floor_bytes`` — a dataset of unwritten chunks
+(read back as its fill value) or gzip of zeros is ``decompression_bomb``; all channel datasets together
+at most ``max_chunks`` chunks and the file's decoded budget (``too_large`` / ``decompression_bomb``).
 """
 
 from __future__ import annotations
 
 import json
+import math
 import os
 from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
@@ -56,7 +64,7 @@ from .base import (
     looks_like_time,
     resolve_layout,
 )
-from .safety import check_file
+from .safety import IngestLimits, check_decoded, check_file, resolve_limits, too_large_data
 from .units import lookup_unit
 
 CANONICAL_FORMAT = "dmhub.recording"
@@ -108,6 +116,12 @@ def _read_errors(file: str, dataset: str) -> Iterator[None]:
     """HDF5 read failures (a missing compression filter, damaged chunks) as ``corrupt_file``."""
     try:
         yield
+    except MemoryError:
+        raise IngestError(
+            "too_large",
+            f"{file}: dataset '{dataset}' does not fit in the server's memory; split the record",
+            file=file,
+        ) from None
     except OSError as exc:
         raise IngestError(
             "corrupt_file",
@@ -154,15 +168,30 @@ def _number(value: Any) -> float | None:
     return float(arr.ravel()[0]) if arr.size == 1 else None
 
 
-def check_links(f: h5py.File, file: str) -> None:
-    """Refuse external links, external raw storage and virtual datasets (``unsafe_file``)."""
+def check_links(f: h5py.File, file: str, limits: IngestLimits | None = None) -> None:
+    """Refuse external links, external raw storage and virtual datasets (``unsafe_file``), and more
+    than ``limits.max_variables`` links (``too_large``, counted while visiting: stops at the limit)."""
     problems: list[str] = []
+    max_objects = (limits or IngestLimits.default()).max_variables
+    count = 0
 
-    def visit(name: str, link: Any) -> None:
+    def visit(name: str, link: Any) -> bool | None:
+        nonlocal count
+        count += 1
+        if count > max_objects:
+            return True  # stops the visit
         if isinstance(link, h5py.ExternalLink):
             problems.append(f"'/{name}' is an external link to {link.filename!r}")
+        return None
 
     f.visititems_links(visit)
+    if count > max_objects:
+        raise IngestError(
+            "too_large",
+            f"{file}: the HDF5 file holds more than the limit of {max_objects:,} groups and datasets; "
+            "store the recording in fewer, larger datasets",
+            file=file,
+        )
     if problems:
         raise IngestError(
             "unsafe_file",
@@ -184,6 +213,78 @@ def check_links(f: h5py.File, file: str) -> None:
             f"{file}: {problems[0]}; such datasets are refused — store the data in the file itself",
             file=file,
         )
+
+
+def dataset_decoded_bytes(
+    ds: h5py.Dataset, name: str, file: str, file_bytes: int, limits: IngestLimits
+) -> tuple[int, int]:
+    """Check one dataset's declared size against its storage; return (decoded bytes, chunk count).
+
+    Refused before any read: a chunk larger than ``max_chunk_bytes`` or more than ``max_data_bytes``
+    (``too_large``); more decoded bytes than the file's budget, or than ``max_expansion`` × the bytes
+    the dataset stores (``decompression_bomb``: unwritten chunks read as the fill value, gzip of
+    zeros) — naming the dataset, its written chunks and the limit.
+    """
+    shape = tuple(int(v) for v in ds.shape)
+    itemsize = int(ds.dtype.itemsize)
+    decoded = math.prod(shape) * itemsize
+    what = f"dataset '{name}' ({' × '.join(str(v) for v in shape)} {ds.dtype})"
+    n_chunks = 1
+    if ds.chunks is not None:
+        chunk_bytes = math.prod(int(c) for c in ds.chunks) * itemsize
+        if chunk_bytes > limits.max_chunk_bytes:
+            raise IngestError(
+                "too_large",
+                f"{file}: {what} has chunks of {chunk_bytes:,} bytes, more than the limit of "
+                f"{limits.max_chunk_bytes:,} bytes per chunk; write it with smaller chunks",
+                file=file,
+                channel=name,
+            )
+        n_chunks = math.prod(-(-n // int(c)) for n, c in zip(shape, ds.chunks, strict=True))
+    if decoded > limits.max_data_bytes:
+        raise too_large_data(file, what, decoded, limits, name)
+    stored = int(ds.id.get_storage_size())
+    if decoded > limits.expansion_floor_bytes and decoded > limits.max_expansion * stored:
+        if ds.chunks is not None:
+            written = int(ds.id.get_num_chunks())
+            what += (
+                f" has only {written:,} of its {n_chunks:,} chunks written ({stored:,} bytes stored; "
+                "the rest would read as the fill value)"
+                if written < n_chunks
+                else f" is compressed {decoded / max(stored, 1):,.0f}:1 ({stored:,} bytes stored)"
+            )
+        else:
+            what += f" has {stored:,} bytes of storage allocated (its samples are the fill value)"
+        what += f", more than the limit of {limits.max_expansion:g}× expansion"
+        raise IngestError(
+            "decompression_bomb",
+            f"{file}: {what}; the file is refused before decoding it. Export the data again with the "
+            "vendor software (a genuine measurement is stored in full and does not compress that well)",
+            file=file,
+            channel=name,
+        )
+    return decoded, n_chunks
+
+
+def check_datasets(
+    datasets: Sequence[tuple[str, h5py.Dataset]], file: str, file_bytes: int, limits: IngestLimits
+) -> None:
+    """:func:`dataset_decoded_bytes` for each dataset, then their sum against the file's decoded
+    budget and their chunk count against ``max_chunks``."""
+    total = 0
+    chunks = 0
+    for name, ds in datasets:
+        decoded, n_chunks = dataset_decoded_bytes(ds, name, file, file_bytes, limits)
+        total += decoded
+        chunks += n_chunks
+    if chunks > limits.max_chunks:
+        raise IngestError(
+            "too_large",
+            f"{file}: the {len(datasets)} channel dataset(s) have {chunks:,} chunks together, more than "
+            f"the limit of {limits.max_chunks:,}; write them with larger chunks",
+            file=file,
+        )
+    check_decoded(file, f"the {len(datasets)} channel dataset(s) together", total, file_bytes, limits)
 
 
 # ----------------------------------------------------------------------------------------------------
@@ -212,7 +313,9 @@ def is_canonical(f: h5py.File) -> bool:
     return _text(f.attrs.get("dmhub_format", "")) == CANONICAL_FORMAT
 
 
-def _probe_canonical(path: str | os.PathLike[str], f: h5py.File, file: str) -> RawLayout:
+def _probe_canonical(
+    path: str | os.PathLike[str], f: h5py.File, file: str, file_bytes: int, limits: IngestLimits
+) -> RawLayout:
     def corrupt(why: str) -> IngestError:
         return IngestError("corrupt_file", f"{file}: canonical recording is inconsistent: {why}", file=file)
 
@@ -230,6 +333,7 @@ def _probe_canonical(path: str | os.PathLike[str], f: h5py.File, file: str) -> R
     n_ch, n = (int(v) for v in ds.shape)
     if ds.dtype not in (np.dtype("float32"), np.dtype("float64")):
         raise corrupt(f"/data has dtype {ds.dtype}, expected float32 or float64")
+    check_datasets([("/data", ds)], file, file_bytes, limits)
     try:
         fs = float(f.attrs["fs_hz"])
         t0 = float(f.attrs["t0_s"])
@@ -355,7 +459,9 @@ def _channel_fs(obj: h5py.HLObject) -> float | None:
     return 1.0 / dt if dt else None
 
 
-def _probe_generic(path: str | os.PathLike[str], f: h5py.File, file: str, fmt: str) -> RawLayout:
+def _probe_generic(
+    path: str | os.PathLike[str], f: h5py.File, file: str, fmt: str, file_bytes: int, limits: IngestLimits
+) -> RawLayout:
     datasets: list[tuple[str, h5py.Dataset]] = []
     complex_seen: list[str] = []
 
@@ -377,6 +483,7 @@ def _probe_generic(path: str | os.PathLike[str], f: h5py.File, file: str, fmt: s
         raise IngestError(
             "no_channels", f"{file}: the HDF5 file has no numeric 1-D or 2-D dataset", file=file
         )
+    check_datasets(datasets, file, file_bytes, limits)
 
     raws: list[RawChannel] = []
     columns: list[_Column] = []
@@ -482,16 +589,23 @@ def _probe_generic(path: str | os.PathLike[str], f: h5py.File, file: str, fmt: s
 
 
 def probe(
-    path: str | os.PathLike[str], *, filename: str | None = None, max_bytes: int | None = None
+    path: str | os.PathLike[str],
+    *,
+    filename: str | None = None,
+    max_bytes: int | None = None,
+    limits: IngestLimits | None = None,
 ) -> RawLayout:
-    """Raw channels of an HDF5 file (canonical or other layout), after the safety checks."""
+    """Raw channels of an HDF5 file (canonical or other layout), after the safety checks and the
+    size limits (``limits``; default derived from ``max_bytes``, see
+    :func:`~dmhub.ingest.safety.resolve_limits`)."""
     file = _display(path, filename)
-    check_file(path, max_bytes=max_bytes, file=file)
+    file_bytes = check_file(path, max_bytes=max_bytes, file=file)
+    limits = resolve_limits(limits, max_bytes=max_bytes)
     with open_h5(path, file) as f:
-        check_links(f, file)
+        check_links(f, file, limits)
         if is_canonical(f):
-            return _probe_canonical(path, f, file)
-        return _probe_generic(path, f, file, "hdf5")
+            return _probe_canonical(path, f, file, file_bytes, limits)
+        return _probe_generic(path, f, file, "hdf5", file_bytes, limits)
 
 
 def open(
@@ -503,7 +617,11 @@ def open(
     t0_s: float | None = None,
     max_bytes: int | None = None,
     max_data_bytes: int | None = None,
+    limits: IngestLimits | None = None,
 ) -> RecordingData:
     """Open an HDF5 file (see the module docstring); raises :class:`IngestError`."""
-    layout = probe(path, filename=filename, max_bytes=max_bytes)
-    return resolve_layout(layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=max_data_bytes)
+    limits = resolve_limits(limits, max_bytes=max_bytes, max_data_bytes=max_data_bytes)
+    layout = probe(path, filename=filename, max_bytes=max_bytes, limits=limits)
+    return resolve_layout(
+        layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=limits.max_data_bytes
+    )

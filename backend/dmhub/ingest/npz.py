@@ -12,16 +12,26 @@ Conventions (``np.savez(path, **arrays)``):
   ``t``/``time`` is the time column.
 
 Loaded with ``allow_pickle=False``: object arrays (which would run pickle code) are refused as
-``unsafe_file``. The members' uncompressed size is checked against ``max_data_bytes`` before anything is
-decompressed (zip bombs).
+``unsafe_file``.
+
+**Limits** (:class:`~dmhub.ingest.safety.IngestLimits`), checked before anything is decompressed or
+allocated (:func:`check_members`): at most ``max_variables`` members; the sizes the ZIP directory
+declares (each member's and their sum) against ``max_data_bytes``, the file's decoded budget and
+``max_expansion`` × the compressed size (``too_large`` / ``decompression_bomb``); then each member's
+``.npy`` header (``numpy.lib.format.read_magic`` / ``read_array_header_*``, a few hundred bytes inflated):
+a shape whose ``prod(shape) × itemsize`` exceeds what the member holds is ``decompression_bomb`` (numpy
+would allocate the declared size first), text arrays at most ``max_string_bytes``. Only then is the
+CRC of every member checked and the arrays loaded.
 """
 
 from __future__ import annotations
 
 import io
+import math
 import os
 import zipfile
 from collections.abc import Mapping, Sequence
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -38,13 +48,15 @@ from .base import (
     infer_from_name,
     resolve_layout,
 )
-from .safety import check_file
+from .safety import IngestLimits, bomb, check_decoded, check_file, resolve_limits
 
 _FS_KEYS = ("fs", "fs_hz", "sample_rate", "sampling_rate")
 _DT_KEYS = ("dt", "dt_s")
 _T0_KEYS = ("t0", "t0_s")
 _TIME_KEYS = ("t", "time", "t_s")
 _NAME_KEYS = ("channel_names", "channels", "names")
+NPY_HEADER_SLACK = 4096
+"""Bytes of a member's ZIP size allowed for its ``.npy`` header in the directory check."""
 
 
 def _display(path: str | os.PathLike[str], filename: str | None) -> str:
@@ -57,13 +69,15 @@ def probe(
     filename: str | None = None,
     max_bytes: int | None = None,
     max_data_bytes: int | None = None,
+    limits: IngestLimits | None = None,
 ) -> RawLayout:
-    """Raw channels of an .npz file."""
+    """Raw channels of an .npz file (``limits`` default derived from ``max_bytes`` / ``max_data_bytes``)."""
     file = _display(path, filename)
-    check_file(path, max_bytes=max_bytes, file=file)
+    file_bytes = check_file(path, max_bytes=max_bytes, file=file)
+    limits = resolve_limits(limits, max_bytes=max_bytes, max_data_bytes=max_data_bytes)
     try:
         with zipfile.ZipFile(path) as zf:
-            infos = zf.infolist()
+            check_members(zf, file, file_bytes, limits)
             bad = zf.testzip()
     except zipfile.BadZipFile as exc:
         with io.open(path, "rb") as fh:  # noqa: UP020 - this module defines its own open()
@@ -80,11 +94,6 @@ def probe(
     if bad is not None:
         raise IngestError(
             "corrupt_file", f"{file}: member {bad!r} of the .npz archive fails its CRC check", file=file
-        )
-    expanded = sum(i.file_size for i in infos)
-    if max_data_bytes is not None and expanded > 2 * max_data_bytes:
-        raise IngestError(
-            "too_large", f"{file}: the archive expands to {expanded:,} bytes, more than the limit", file=file
         )
     arrays: dict[str, np.ndarray[Any, Any]] = {}
     try:
@@ -105,6 +114,10 @@ def probe(
     except (OSError, EOFError, zipfile.BadZipFile) as exc:
         raise IngestError(
             "corrupt_file", f"{file}: the .npz content cannot be read ({exc})", file=file
+        ) from None
+    except MemoryError:
+        raise IngestError(
+            "too_large", f"{file}: the arrays do not fit in the server's memory; split the record", file=file
         ) from None
     if not arrays:
         raise IngestError("no_channels", f"{file}: the archive holds no arrays", file=file)
@@ -254,7 +267,103 @@ def open(
     t0_s: float | None = None,
     max_bytes: int | None = None,
     max_data_bytes: int | None = None,
+    limits: IngestLimits | None = None,
 ) -> RecordingData:
     """Open an .npz archive (see the module docstring); raises :class:`IngestError`."""
-    layout = probe(path, filename=filename, max_bytes=max_bytes, max_data_bytes=max_data_bytes)
-    return resolve_layout(layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=max_data_bytes)
+    limits = resolve_limits(limits, max_bytes=max_bytes, max_data_bytes=max_data_bytes)
+    layout = probe(path, filename=filename, max_bytes=max_bytes, limits=limits)
+    return resolve_layout(
+        layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=limits.max_data_bytes
+    )
+
+
+def _member_name(info: zipfile.ZipInfo) -> str:
+    return info.filename[:-4] if info.filename.endswith(".npy") else info.filename
+
+
+def check_members(zf: zipfile.ZipFile, file: str, file_bytes: int, limits: IngestLimits) -> None:
+    """The archive's declared sizes and every ``.npy`` header against ``limits`` (module docstring).
+
+    Reads the ZIP directory and, per member, only the ``.npy`` header (its first bytes, inflated
+    through ``zipfile``, which never yields more than the member's declared size)."""
+    infos = zf.infolist()
+    if len(infos) > limits.max_variables:
+        raise IngestError(
+            "too_large",
+            f"{file}: the archive has {len(infos):,} members, more than the limit of "
+            f"{limits.max_variables:,}",
+            file=file,
+        )
+    # the directory's sizes include each member's .npy header: allow NPY_HEADER_SLACK bytes for it
+    directory = replace(limits, max_data_bytes=limits.max_data_bytes + NPY_HEADER_SLACK * len(infos))
+    for info in infos:
+        check_decoded(
+            file,
+            f"array '{_member_name(info)}'",
+            info.file_size,
+            file_bytes,
+            directory,
+            stored_bytes=info.compress_size,
+            channel=_member_name(info),
+        )
+    check_decoded(
+        file,
+        f"the {len(infos)} arrays together",
+        sum(i.file_size for i in infos),
+        file_bytes,
+        directory,
+        stored_bytes=sum(i.compress_size for i in infos),
+    )
+    declared = sum(_check_npy_header(zf, i, file, limits) for i in infos if i.filename.endswith(".npy"))
+    check_decoded(file, "the sample arrays' .npy headers together", declared, file_bytes, limits)
+
+
+def _check_npy_header(zf: zipfile.ZipFile, info: zipfile.ZipInfo, file: str, limits: IngestLimits) -> int:
+    """Declared shape × itemsize of one ``.npy`` member against what the member holds; returns it for
+    numeric arrays of more than one value (the sample data), else 0."""
+    from numpy.lib import format as npy_format
+
+    key = _member_name(info)
+    try:
+        with zf.open(info) as fh:
+            version = npy_format.read_magic(fh)
+            if version == (1, 0):
+                shape, _fortran, dtype = npy_format.read_array_header_1_0(fh)
+            elif version == (2, 0):
+                shape, _fortran, dtype = npy_format.read_array_header_2_0(fh)
+            else:
+                shape, _fortran, dtype = npy_format._read_array_header(fh, version)
+            header_bytes = fh.tell()
+    except (ValueError, TypeError, SyntaxError, OSError, EOFError, zipfile.BadZipFile) as exc:
+        raise IngestError(
+            "corrupt_file",
+            f"{file}: array '{key}' has an unreadable .npy header ({exc}); save the archive again with numpy.savez",
+            file=file,
+            channel=key,
+        ) from None
+    if dtype.hasobject:
+        raise IngestError(
+            "unsafe_file",
+            f"{file}: the archive holds object arrays, which need pickle to load and "
+            "are refused; save numeric and string arrays only",
+            file=file,
+        )
+    declared = math.prod(int(v) for v in shape) * int(dtype.itemsize)
+    held = info.file_size - header_bytes
+    shown = f"array '{key}' (shape {tuple(int(v) for v in shape)}, {dtype})"
+    if declared > held:
+        raise bomb(
+            file,
+            f"{shown} declares {declared:,} bytes in its .npy header but its member holds only "
+            f"{max(held, 0):,} bytes (the limit is what the member holds)",
+            key,
+        )
+    if dtype.kind in "US" and declared > limits.max_string_bytes:
+        raise IngestError(
+            "too_large",
+            f"{file}: text {shown} has {declared:,} bytes, more than the limit of "
+            f"{limits.max_string_bytes:,} bytes for a text array",
+            file=file,
+            channel=key,
+        )
+    return declared if dtype.kind in "fiubc" and math.prod(int(v) for v in shape) > 1 else 0

@@ -37,7 +37,7 @@ from .base import (
     looks_like_time,
     resolve_layout,
 )
-from .safety import check_file
+from .safety import IngestLimits, check_decoded, check_file, resolve_limits
 from .units import lookup_unit
 
 _LEAD_IN = struct.Struct("<4sI")
@@ -152,11 +152,16 @@ class _TdmsSource:
 
 
 def probe(
-    path: str | os.PathLike[str], *, filename: str | None = None, max_bytes: int | None = None
+    path: str | os.PathLike[str],
+    *,
+    filename: str | None = None,
+    max_bytes: int | None = None,
+    limits: IngestLimits | None = None,
 ) -> RawLayout:
-    """Raw channels of a TDMS file, after the segment check."""
+    """Raw channels of a TDMS file, after the segment check and :func:`check_declared_sizes`."""
     file = _display(path, filename)
-    check_file(path, max_bytes=max_bytes, file=file)
+    file_bytes = check_file(path, max_bytes=max_bytes, file=file)
+    limits = resolve_limits(limits, max_bytes=max_bytes)
     check_segments(path, file)
     try:
         f = TdmsFile.open(path)
@@ -178,6 +183,7 @@ def probe(
                 entries.append((group.name, chan.name, chan))
         if not entries:
             raise IngestError("no_channels", f"{file}: the TDMS file has no channels", file=file)
+        check_declared_sizes(entries, file, file_bytes, limits)
         names = [c for _, c, _ in entries]
         raws: list[RawChannel] = []
         keys: list[tuple[str, str]] = []
@@ -268,7 +274,32 @@ def open(
     t0_s: float | None = None,
     max_bytes: int | None = None,
     max_data_bytes: int | None = None,
+    limits: IngestLimits | None = None,
 ) -> RecordingData:
     """Open a TDMS file (see the module docstring); raises :class:`IngestError`."""
-    layout = probe(path, filename=filename, max_bytes=max_bytes)
-    return resolve_layout(layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=max_data_bytes)
+    limits = resolve_limits(limits, max_bytes=max_bytes, max_data_bytes=max_data_bytes)
+    layout = probe(path, filename=filename, max_bytes=max_bytes, limits=limits)
+    return resolve_layout(
+        layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=limits.max_data_bytes
+    )
+
+
+def check_declared_sizes(
+    entries: Sequence[tuple[str, str, Any]], file: str, file_bytes: int, limits: IngestLimits
+) -> None:
+    """At most ``max_variables`` channels (``too_large``), and the values npTDMS counts for the
+    numeric channels (from the segments' declared raw data, which :func:`check_segments` has bounded
+    by the file size) × itemsize against ``max_data_bytes`` and the file's decoded budget."""
+    if len(entries) > limits.max_variables:
+        raise IngestError(
+            "too_large",
+            f"{file}: the TDMS file has {len(entries):,} channels, more than the limit of "
+            f"{limits.max_variables:,}",
+            file=file,
+        )
+    total = 0
+    for _, _, chan in entries:
+        dtype = np.dtype(chan.dtype) if chan.dtype is not None else None
+        if dtype is not None and dtype.kind in "fiu":
+            total += len(chan) * dtype.itemsize
+    check_decoded(file, f"the {len(entries)} channels together", total, file_bytes, limits)

@@ -48,7 +48,7 @@ from .base import (
     infer_from_name,
     resolve_layout,
 )
-from .safety import check_file
+from .safety import IngestLimits, bomb, check_file, resolve_limits, too_large_data
 
 FUNCTION_TYPES = {
     0: "general or unknown",
@@ -169,11 +169,16 @@ def _clean(value: Any) -> str:
 
 
 def probe(
-    path: str | os.PathLike[str], *, filename: str | None = None, max_bytes: int | None = None
+    path: str | os.PathLike[str],
+    *,
+    filename: str | None = None,
+    max_bytes: int | None = None,
+    limits: IngestLimits | None = None,
 ) -> RawLayout:
-    """Read a UFF file (headers first, then the time datasets)."""
+    """Read a UFF file (headers first, then the time datasets; :func:`check_declared_points` between)."""
     file = _display(path, filename)
-    check_file(path, max_bytes=max_bytes, file=file)
+    file_bytes = check_file(path, max_bytes=max_bytes, file=file)
+    limits = resolve_limits(limits, max_bytes=max_bytes)
     tags = _count_tags(path)
     if tags == 0:
         raise IngestError(
@@ -236,6 +241,7 @@ def probe(
     if skipped:
         metadata["uff.skipped"] = "; ".join(skipped)[:500]
 
+    check_declared_points(uff, time_sets, file, file_bytes, limits)
     sets = [_read(uff, i, file, header_only=False) for i in time_sets]
     first = sets[0]
     for key in ("id1", "id2", "id3", "id4", "id5"):
@@ -403,7 +409,42 @@ def open(
     t0_s: float | None = None,
     max_bytes: int | None = None,
     max_data_bytes: int | None = None,
+    limits: IngestLimits | None = None,
 ) -> RecordingData:
     """Open a UFF file (see the module docstring); raises :class:`IngestError`."""
-    layout = probe(path, filename=filename, max_bytes=max_bytes)
-    return resolve_layout(layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=max_data_bytes)
+    limits = resolve_limits(limits, max_bytes=max_bytes, max_data_bytes=max_data_bytes)
+    layout = probe(path, filename=filename, max_bytes=max_bytes, limits=limits)
+    return resolve_layout(
+        layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=limits.max_data_bytes
+    )
+
+
+MIN_BYTES_PER_POINT = 4
+"""The fewest bytes one point of dataset 58 occupies in a file (binary single precision; ASCII needs
+13 or 20 characters)."""
+
+
+def check_declared_points(
+    uff: Any, time_sets: Sequence[int], file: str, file_bytes: int, limits: IngestLimits
+) -> None:
+    """Record 7's ``num_pts`` of the time datasets (headers only) against the file: more points than
+    ``file bytes / MIN_BYTES_PER_POINT`` is ``decompression_bomb`` (a forged or broken header), more
+    than ``max_data_bytes`` as float64 is ``too_large`` — before the data are parsed."""
+    total = 0
+    for i in time_sets:
+        header = _read(uff, i, file, header_only=True)
+        try:
+            points = max(int(header.get("num_pts") or 0), 0)
+        except (TypeError, ValueError):
+            continue  # the full read reports the damaged record
+        total += points
+        what = f"dataset 58 #{i + 1} ({_clean(header.get('id1')) or 'no id'})"
+        if points * MIN_BYTES_PER_POINT > file_bytes:
+            raise bomb(
+                file,
+                f"{what} declares {points:,} points in record 7, which need at least "
+                f"{points * MIN_BYTES_PER_POINT:,} bytes, but the file has only {file_bytes:,} bytes "
+                "(the limit is what the file holds)",
+            )
+        if total * 8 > limits.max_data_bytes:
+            raise too_large_data(file, f"{what} and the time datasets before it", total * 8, limits)
