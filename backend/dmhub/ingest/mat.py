@@ -511,8 +511,11 @@ def check_v5_sizes(path: str | os.PathLike[str], file: str, file_bytes: int, lim
        as soon as the total exceeds the decoded budget (``decompression_bomb``; this also covers cells
        and structs whose content whosmat does not show).
 
-    A file scipy cannot list is left to ``loadmat`` to report (truncated or corrupt).
+    Step 2 runs first: scipy inflates a compressed variable's first 128 KiB of input whole even to
+    read its header (up to ~130 MB for zeros), so the budget must hold before whosmat runs. A file
+    scipy cannot list is left to ``loadmat`` to report (truncated or corrupt).
     """
+    _count_inflated_v5(path, file, file_bytes, limits)
     try:
         variables = scipy.io.whosmat(path)
     except Exception:  # loadmat raises the same on the same bytes, with the right message
@@ -543,14 +546,14 @@ def check_v5_sizes(path: str | os.PathLike[str], file: str, file_bytes: int, lim
             check_decoded(file, what, declared, file_bytes, limits, channel=name)
             total += declared
     check_decoded(file, f"the {len(variables)} variables together", total, file_bytes, limits)
-    _count_inflated_v5(path, file, file_bytes, limits, [v[0] for v in variables])
 
 
 def _count_inflated_v5(
-    path: str | os.PathLike[str], file: str, file_bytes: int, limits: IngestLimits, names: Sequence[str]
+    path: str | os.PathLike[str], file: str, file_bytes: int, limits: IngestLimits
 ) -> None:
-    """Inflate each top-level compressed element of a v5 file without keeping it; raise
-    ``decompression_bomb`` once the inflated total passes the decoded budget."""
+    """Inflate each top-level compressed element of a v5 file in 1 MiB pieces without keeping it;
+    raise ``decompression_bomb`` (naming the variable, read from the inflated header) once the
+    inflated total passes the decoded budget."""
     import struct
     import zlib
 
@@ -566,7 +569,7 @@ def _count_inflated_v5(
             if len(tag) < 8:
                 return
             mdtype, byte_count = struct.unpack(endian + "II", tag)
-            name = names[index] if index < len(names) else f"#{index + 1}"
+            name = f"#{index + 1}"
             if mdtype != _MAT5_COMPRESSED:
                 if mdtype != _MAT5_MATRIX:
                     return  # not a v5 element stream: loadmat reports it
@@ -581,7 +584,10 @@ def _count_inflated_v5(
                         return  # truncated: loadmat reports it
                     left -= len(data)
                     try:
-                        total += len(inflater.decompress(data, piece))
+                        out = inflater.decompress(data, piece)
+                        if total == 0 or name.startswith("#"):
+                            name = _v5_name(out, endian) or name
+                        total += len(out)
                         while inflater.unconsumed_tail and total <= budget:
                             total += len(inflater.decompress(inflater.unconsumed_tail, piece))
                     except zlib.error:
@@ -589,10 +595,33 @@ def _count_inflated_v5(
                     if total > budget:
                         raise bomb(
                             file,
-                            f"the compressed variables (up to '{name}') inflate to more than "
+                            f"the compressed variables up to '{name}' inflate to more than "
                             f"{budget / 2**20:,.1f} MiB from a {file_bytes:,}-byte file; at most "
                             f"{limits.max_expansion:g}× the file size is accepted",
                             name,
                         )
                 fh.seek(left, 1)
             index += 1
+
+
+def _v5_name(head: bytes, endian: str) -> str | None:
+    """The variable name in the first inflated bytes of a v5 miMATRIX element (tag, array flags,
+    dimensions, name), or None when they are too short or not one."""
+    import struct
+
+    try:
+        mdtype, _ = struct.unpack_from(endian + "II", head, 0)
+        if mdtype != _MAT5_MATRIX:
+            return None
+        pos = 8 + 16  # array flags: tag + 8 bytes
+        _, dims_bytes = struct.unpack_from(endian + "II", head, pos)
+        pos += 8 + dims_bytes + (-dims_bytes % 8)
+        word = struct.unpack_from(endian + "I", head, pos)[0]
+        if word >> 16:  # small element: length in the upper half, data in the same 8 bytes
+            raw = head[pos + 4 : pos + 4 + (word >> 16)]
+        else:
+            length = struct.unpack_from(endian + "I", head, pos + 4)[0]
+            raw = head[pos + 8 : pos + 8 + min(length, 64)]
+        return raw.decode("latin-1") or None
+    except struct.error:
+        return None
