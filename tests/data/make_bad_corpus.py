@@ -264,6 +264,33 @@ def npz_files() -> None:
     (BAD / "spreadsheet.xlsx").write_bytes(buf.getvalue())
 
 
+def bomb_files() -> None:
+    """Small decompression / declared-size bombs (tests/ingest/test_ingest_bombs.py builds larger ones)."""
+    with h5py.File(BAD / "bomb_fill_value.h5", "w") as f:
+        ds = f.create_dataset("Fx", shape=(5 * 10**7,), chunks=(65536,), dtype="f8", fillvalue=0.0)
+        ds.attrs["unit"] = "N"
+        f.attrs["fs_hz"] = 1000.0
+    npy = io.BytesIO()
+    np.lib.format.write_array_header_1_0(npy, {"descr": "<f8", "fortran_order": False, "shape": (10**12,)})
+    with zipfile.ZipFile(BAD / "bomb_npy_shape.npz", "w") as zf:
+        zf.writestr("Fx.npy", npy.getvalue() + np.arange(10.0).tobytes())
+    path = BAD / "bomb_num_pts.uff"
+    path.unlink(missing_ok=True)
+    pyuff.UFF(str(path)).write_sets(uff58(data=np.arange(6.0), id1="acc"), mode="overwrite")
+    lines = path.read_text().split("\n")
+    row = next(i for i, line in enumerate(lines) if line[10:20].strip() == "6" and "e-03" in line)
+    lines[row] = lines[row][:10] + f"{10**9:10d}" + lines[row][20:]
+    text("bomb_num_pts.uff", "\n".join(lines))
+    path = BAD / "bomb_char.mat"
+    with h5py.File(path, "w", userblock_size=512) as f:
+        fx = f.create_dataset("Fx", data=np.arange(8.0).reshape(1, 8))
+        fx.attrs["MATLAB_class"] = np.bytes_(b"double")
+        notes = f.create_dataset("notes", shape=(10**8, 1), chunks=(65536, 1), dtype=np.uint16, fillvalue=65)
+        notes.attrs["MATLAB_class"] = np.bytes_(b"char")
+    with open(path, "r+b") as fh:
+        fh.write(b"MATLAB 7.3 MAT-file, Platform: GLNXA64, HDF5 schema 1.00 .")
+
+
 def main() -> None:
     BAD.mkdir(exist_ok=True)
     csv_files()
@@ -272,6 +299,7 @@ def main() -> None:
     uff_files()
     mat_files()
     npz_files()
+    bomb_files()
     for p in sorted(BAD.iterdir()):
         print(f"{p.stat().st_size:6d}  {p.name}")
 

@@ -18,6 +18,10 @@ README = BAD.parent / "README.md"
 CORPUS: list[tuple[str, str, str, dict[str, Any]]] = [
     ("bad..name.csv", "unsafe_filename", "contains '..'", {}),
     ("bad_number.csv", "bad_number", "line 3, column 'Fx': 'abc' is not a number", {}),
+    ("bomb_char.mat", "too_large", "char variable 'notes' declares 200,000,000 bytes", {}),
+    ("bomb_fill_value.h5", "decompression_bomb", "only 0 of its 763 chunks written", {}),
+    ("bomb_npy_shape.npz", "decompression_bomb", "member holds only 80 bytes", {}),
+    ("bomb_num_pts.uff", "decompression_bomb", "declares 1,000,000,000 points", {}),
     ("binary.csv", "corrupt_file", "unrecognised binary data", {}),
     ("blank_line_inside.csv", "corrupt_file", "line 3 is empty but data follow it", {}),
     ("canonical_future_version.h5", "unsupported_format", "version 99 is not supported", {}),
@@ -125,6 +129,7 @@ def test_corpus_is_large_and_covers_the_codes():
         "unsafe_filename",
         "needs_mapping",
         "too_large",
+        "decompression_bomb",
     ):
         assert code in covered, code
 

@@ -207,7 +207,8 @@ def bomb(file: str, what: str, channel: str | None = None) -> IngestError:
     return IngestError(
         "decompression_bomb",
         f"{file}: {what}; the file is refused before decoding it. Export the data again with the "
-        "vendor software (a genuine measurement does not compress that well)",
+        "vendor software (a genuine export stores what its headers declare, and measured data do not "
+        "compress that well)",
         file=file,
         channel=channel,
     )
