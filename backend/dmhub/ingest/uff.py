@@ -63,7 +63,7 @@ from .base import (
     infer_from_name,
     resolve_layout,
 )
-from .safety import check_file
+from .safety import IngestLimits, bomb, check_file, resolve_limits, too_large_data
 from .start_time import parse_uff_date
 
 FUNCTION_TYPES = {
@@ -329,6 +329,7 @@ def read_records(
     filename: str | None = None,
     max_bytes: int | None = None,
     with_data: bool | Callable[[Record58], bool] = True,
+    limits: IngestLimits | None = None,
 ) -> UffContent:
     """Parse a UFF file: every dataset 58/58b as a :class:`Record58`, plus the 151/164 header fields.
 
@@ -339,7 +340,8 @@ def read_records(
     :class:`IngestError`.
     """
     file = _display(path, filename)
-    check_file(path, max_bytes=max_bytes, file=file)
+    file_bytes = check_file(path, max_bytes=max_bytes, file=file)
+    limits = resolve_limits(limits, max_bytes=max_bytes)
     tags = _count_tags(path)
     if tags == 0:
         raise IngestError(
@@ -366,11 +368,16 @@ def read_records(
     header_fields: dict[str, MetadataValue] = {}
     records: list[Record58] = []
     si_units = False
+    heads = {
+        i: _record(i, _read(uff, i, file, header_only=True), False) for i, t in enumerate(types) if t == 58
+    }
+    wanted = {i for i, h in heads.items() if (with_data(h) if callable(with_data) else with_data)}
+    check_declared_points([heads[i] for i in sorted(wanted)], file, file_bytes, limits)
     for i, t in enumerate(types):
         if t == 58:
-            head = _record(i, _read(uff, i, file, header_only=True), False)
-            wanted = with_data(head) if callable(with_data) else with_data
-            records.append(_record(i, _read(uff, i, file, header_only=False), True) if wanted else head)
+            records.append(
+                _record(i, _read(uff, i, file, header_only=False), True) if i in wanted else heads[i]
+            )
         elif t in (151, 164):
             header = _read(uff, i, file, header_only=False)
             for key, value in header.items():
@@ -428,10 +435,16 @@ def _channel_names(records: Sequence[Record58]) -> list[str]:
 
 
 def probe(
-    path: str | os.PathLike[str], *, filename: str | None = None, max_bytes: int | None = None
+    path: str | os.PathLike[str],
+    *,
+    filename: str | None = None,
+    max_bytes: int | None = None,
+    limits: IngestLimits | None = None,
 ) -> RawLayout:
-    """Read a UFF file (headers first, then the time datasets)."""
-    content = read_records(path, filename=filename, max_bytes=max_bytes, with_data=lambda r: r.is_time)
+    """Read a UFF file (headers first, then the time datasets; :func:`check_declared_points` between)."""
+    content = read_records(
+        path, filename=filename, max_bytes=max_bytes, with_data=lambda r: r.is_time, limits=limits
+    )
     file = content.file
     types = content.types
     metadata: dict[str, MetadataValue] = {"uff.datasets": " ".join(str(t) for t in types)}
@@ -608,7 +621,38 @@ def open(
     t0_s: float | None = None,
     max_bytes: int | None = None,
     max_data_bytes: int | None = None,
+    limits: IngestLimits | None = None,
 ) -> RecordingData:
     """Open a UFF file (see the module docstring); raises :class:`IngestError`."""
-    layout = probe(path, filename=filename, max_bytes=max_bytes)
-    return resolve_layout(layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=max_data_bytes)
+    limits = resolve_limits(limits, max_bytes=max_bytes, max_data_bytes=max_data_bytes)
+    layout = probe(path, filename=filename, max_bytes=max_bytes, limits=limits)
+    return resolve_layout(
+        layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=limits.max_data_bytes
+    )
+
+
+MIN_BYTES_PER_POINT = 4
+"""The fewest bytes one point of dataset 58 occupies in a file (binary single precision; ASCII needs
+13 or 20 characters)."""
+
+
+def check_declared_points(
+    heads: Sequence[Record58], file: str, file_bytes: int, limits: IngestLimits
+) -> None:
+    """Record 7's ``num_pts`` of the datasets about to be read (headers only) against the file: more points
+    than ``file bytes / MIN_BYTES_PER_POINT`` is ``decompression_bomb`` (a forged or broken header), more
+    than ``max_data_bytes`` as float64 is ``too_large`` — before the data are parsed."""
+    total = 0
+    for head in heads:
+        points = max(head.num_pts or 0, 0)
+        total += points
+        what = f"dataset 58 #{head.number} ({head.id_lines[0] or 'no id'})"
+        if points * MIN_BYTES_PER_POINT > file_bytes:
+            raise bomb(
+                file,
+                f"{what} declares {points:,} points in record 7, which need at least "
+                f"{points * MIN_BYTES_PER_POINT:,} bytes, but the file has only {file_bytes:,} bytes "
+                "(the limit is what the file holds)",
+            )
+        if total * 8 > limits.max_data_bytes:
+            raise too_large_data(file, f"{what} and the datasets before it", total * 8, limits)
