@@ -46,6 +46,8 @@ from dmhub.equipment.models import Equipment
 from dmhub.ingest.canonical import PlainLayout, plain_blocks, sample_layout
 from dmhub.measurements.dependencies import visible_recording, visible_run
 from dmhub.measurements.models import Campaign, JigCorrection, Recording, RecordingChannel, Run
+from dmhub.measurements.spectra import SPECTRUM_RECORDING_KINDS
+from dmhub.measurements.spectra import describe as describe_spectra
 from dmhub.science import preprocess
 
 from .defaults import ResolvedPreprocessing
@@ -100,6 +102,14 @@ class RecordingInfo:
     quantities: tuple[str, ...]
     #: :func:`dmhub.ingest.canonical.sample_layout` of the blob, when recorded at ingest.
     layout: dict[str, Any] | None = None
+    #: The recording's kind: uploaded / interface (time series), spectrum / frf (measured spectra).
+    kind: str = "uploaded"
+    #: For measured spectra, what they are (``provenance["spectrum"]``); None for time series.
+    spectrum: dict[str, Any] | None = None
+
+    @property
+    def is_spectrum(self) -> bool:
+        return self.kind in SPECTRUM_RECORDING_KINDS
 
     @property
     def duration_s(self) -> float:
@@ -153,7 +163,28 @@ def recording_info(rec: Recording, channels: Sequence[tuple[str, str, str]] | No
         units=tuple(c[1] for c in channels),
         quantities=tuple(c[2] for c in channels),
         layout=rec.sample_layout,
+        kind=rec.kind,
+        spectrum=_spectrum_summary(rec),
     )
+
+
+def _spectrum_summary(rec: Recording) -> dict[str, Any] | None:
+    if rec.kind not in SPECTRUM_RECORDING_KINDS:
+        return None
+    info = (rec.provenance or {}).get("spectrum")
+    return dict(info) if isinstance(info, dict) else {}
+
+
+def time_series_only(rec: RecordingInfo, loc: Sequence[str | int], name: str | None = None) -> None:
+    """A 422 naming ``loc`` when ``rec`` holds measured spectra: the analyses other than ``spectrum``
+    (and ``spectrum`` itself unless it is a measured PSD) read time samples."""
+    if rec.is_spectrum:
+        what = describe_spectra(rec.kind, {"spectrum": rec.spectrum} if rec.spectrum else None)
+        of = f" of run {name!r}" if name else ""
+        raise field_problem(
+            loc,
+            f"recording {rec.id}{of} holds {what}, not time series; this analysis needs a time recording",
+        )
 
 
 def run_info(run: Run) -> RunInfo:
@@ -202,11 +233,17 @@ def _chain(session: Session, run_id: uuid.UUID) -> tuple[Run, Campaign, Equipmen
 
 
 def resolve_recording(
-    session: Session, access: ProjectAccess | None, recording_id: uuid.UUID, loc: Sequence[str | int]
+    session: Session,
+    access: ProjectAccess | None,
+    recording_id: uuid.UUID,
+    loc: Sequence[str | int],
+    *,
+    spectra: bool = False,
 ) -> Resolved:
     """A recording the caller may see (``access=None``: no permission check, inside a running job),
     else 422 naming ``loc`` — the same answer for one that does not exist and one of another
-    organisation, so nothing is learnt about what one may not see."""
+    organisation, so nothing is learnt about what one may not see. A recording of measured spectra is
+    refused (:func:`time_series_only`) unless ``spectra``."""
     found: tuple[Run, Campaign, Equipment] | None = None
     if access is not None:
         rec = visible_recording(session, recording_id, access)
@@ -218,7 +255,10 @@ def resolve_recording(
     if rec is None or found is None:
         raise field_problem(loc, f"there is no recording {recording_id} in this project")
     run, campaign, equipment = found
-    return Resolved(recording_info(rec), run_info(run), equipment_info(equipment, campaign))
+    info = recording_info(rec)
+    if not spectra:
+        time_series_only(info, loc)
+    return Resolved(info, run_info(run), equipment_info(equipment, campaign))
 
 
 def resolve_run(
@@ -242,7 +282,9 @@ def resolve_run(
     rec = latest_recording(session, run.id)
     if rec is None:
         raise field_problem(loc, f"run {run.name!r} has no recording yet; upload its data first")
-    return Resolved(recording_info(rec), run_info(run), equipment_info(equipment, campaign))
+    info = recording_info(rec)
+    time_series_only(info, loc, run.name)
+    return Resolved(info, run_info(run), equipment_info(equipment, campaign))
 
 
 def resolve_runs(
@@ -309,6 +351,12 @@ def resolve_runs(
         newest = latest.get(run_id)
         if newest is None:
             out[run_id] = f"run {run.name!r} has no recording yet; upload its data first"
+            continue
+        if newest.kind in SPECTRUM_RECORDING_KINDS:
+            out[run_id] = (
+                f"the latest recording of run {run.name!r} ({newest.id}) holds measured spectra, not time "
+                "series; this analysis needs a time recording"
+            )
             continue
         out[run_id] = Resolved(
             recording_info(newest, channels[newest.id]), run_info(run), equipment_info(equipment, campaign)

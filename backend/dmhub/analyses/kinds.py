@@ -590,8 +590,10 @@ def _spectrum_jig(
 
 def _spectrum_inputs(session: Session, access: ProjectAccess | None, p: SpectrumParams) -> SpectrumInputs:
     errors = FieldErrors()
-    main = resolve_recording(session, access, p.recording_id, ["recording_id"])
+    main = resolve_recording(session, access, p.recording_id, ["recording_id"], spectra=True)
     rec = main.recording
+    if rec.is_spectrum:
+        return _measured_psd_inputs(p, main, errors)
     channels = check_channels(errors, rec, p.channels, ["channels"])
     plan = plan_or_error(
         errors, lambda: make_plan(p, main.equipment.kind, main.equipment.method, rec.fs_hz, rec.n_samples)
@@ -603,6 +605,235 @@ def _spectrum_inputs(session: Session, access: ProjectAccess | None, p: Spectrum
         jig = _spectrum_jig(session, p, main, channels, plan, errors)
     errors.raise_if_any()
     return SpectrumInputs(main, channels, plan, backgrounds, jig)
+
+
+# --- a measured PSD (a recording of kind spectrum) -------------------------------------------------------
+
+#: Parameters of the Welch estimate and of what it needs time samples for: they do not apply to a PSD
+#: imported as measured, and are refused when given (a silently ignored window or segment would be a
+#: result that does not say what the request asked).
+WELCH_ONLY_PARAMS = (
+    "window",
+    "resolution_hz",
+    "segment_s",
+    "segment_samples",
+    "overlap",
+    "nfft",
+    "zero_pad_pow2",
+    "remove_mean",
+    "detrend_order",
+    "highpass_hz",
+    "lowpass_hz",
+    "filter_order",
+    "reference_hz",
+    "jig_correction_id",
+    "jig_correction",
+    "snr_threshold_db",
+)
+MEASURED_PSD_RTOL = 1e-6
+"""How closely the lines of a measured PSD must lie on the lattice k·Δf (relative to f_max)."""
+
+
+def _measured_psd_inputs(p: SpectrumParams, main: Resolved, errors: FieldErrors) -> SpectrumInputs:
+    """The checks of a spectrum analysis of a measured PSD: a PSD (not an auto spectrum or FRF) on a
+    uniform grid of lines k·Δf, and none of the parameters that only a Welch estimate from time samples
+    uses (phase is left at its default and recorded as not available)."""
+    rec = main.recording
+    info = rec.spectrum or {}
+    kind = info.get("kind")
+    loc: list[str | int] = ["recording_id"]
+    if kind != "psd":
+        what = {
+            "autospectrum": "auto spectra",
+            "cross_spectrum": "cross spectra",
+            "spectrum": "amplitude spectra",
+        }
+        held = what.get(str(kind), "frequency response functions" if rec.kind == "frf" else f"{kind} spectra")
+        errors.add(
+            loc,
+            f"recording {rec.id} holds measured {held}; the spectrum analysis takes time series or a measured "
+            "PSD (export the spectra as PSDs in unit²/Hz: an auto spectrum's window noise bandwidth is not "
+            "in the file, so it cannot be turned into a PSD here)",
+        )
+    elif not info.get("uniform", False):
+        errors.add(
+            loc,
+            f"recording {rec.id} is a measured PSD on a non-uniform frequency grid; narrowband and "
+            "cumulative RMS need equally spaced lines (export it on a uniform grid)",
+        )
+    else:
+        df, f_min, f_max = float(info["df_hz"]), float(info["f_min_hz"]), float(info["f_max_hz"])
+        if not (
+            df > 0
+            and abs(f_min / df - round(f_min / df)) * df <= MEASURED_PSD_RTOL * f_max
+            and abs(f_max / df - round(f_max / df)) * df <= MEASURED_PSD_RTOL * f_max
+        ):
+            errors.add(
+                loc,
+                f"recording {rec.id}: the PSD's lines ({f_min:g}–{f_max:g} Hz, Δf = {df:g} Hz) are not at "
+                "whole multiples of Δf, so they are not the bins of a spectrum estimate",
+            )
+    channels = check_channels(errors, rec, p.channels, ["channels"])
+    given = p.model_fields_set
+    for name in WELCH_ONLY_PARAMS:
+        if name in given and getattr(p, name) is not None:
+            errors.add(
+                [name],
+                f"{name} does not apply to recording {rec.id}: it is a PSD imported as measured, not "
+                "estimated here from time samples; leave it out",
+            )
+    if p.average != "mean":
+        errors.add(["average"], "a measured PSD is used as it is; average does not apply (leave it 'mean')")
+    if "phase" in given and p.phase:
+        errors.add(["phase"], "a measured PSD has no phase; set phase to false or leave it out")
+    if p.background_run_ids or p.use_linked_backgrounds:
+        errors.add(
+            ["background_run_ids"],
+            "background comparison of a measured PSD is not supported yet; analyse it without backgrounds",
+        )
+    errors.raise_if_any()
+    return SpectrumInputs(main, channels, None)
+
+
+def run_measured_psd(ctx: JobContext, p: SpectrumParams, inputs: SpectrumInputs) -> JobOutcome:
+    """The ``spectrum`` result of a measured PSD: the same arrays as from a Welch estimate (psd,
+    narrowband_rms, amplitude) with no estimation — ``psd`` is the file's PSD in SI, narrowband RMS and
+    cumulative RMS use its Δf, the amplitude is ``sqrt(c·PSD·Δf)`` (c = 2, 1 at DC and f_max: the 0-p
+    amplitude of a line centred on a bin of a rectangular-window estimate — the file does not say which
+    window its analyser used)."""
+    from dmhub.ingest.spectra import read_spectrum
+
+    main, channels = inputs.main, inputs.channels
+    rec = main.recording
+    check_inputs(ctx, [rec])
+    ctx.progress(0.1, f"reading the measured PSD of {main.run.name}")
+    try:
+        spectrum = read_spectrum(ctx.blobs.path_for(rec.sha256))
+    except (OSError, KeyError, ValueError) as exc:
+        raise JobFailed(f"recording {rec.id}: its spectra cannot be read ({exc})") from None
+    names = spectrum.channel_names
+    rows = [names.index(c) for c in channels]
+    measured = np.asarray(spectrum.values[rows], dtype=np.float64)
+    base_units = tuple(spectrum.channels[i].base_unit for i in rows)
+    df = spectrum.df_hz
+    f_max = float(spectrum.freq_hz[-1])
+    first = round(float(spectrum.freq_hz[0]) / df)
+    nfft = round(2.0 * f_max / df)
+    fs = nfft * df
+    # The measured lines are bins first … first + n_freq − 1 of the one-sided grid of an nfft-point
+    # estimate at fs = 2·f_max; the lines below the first (none for a PSD from 0 Hz) are zero power.
+    full = np.zeros((len(rows), first + spectrum.n_freq), dtype=np.float64)
+    full[:, first:] = measured
+    grid = np.arange(first + spectrum.n_freq, dtype=np.float64) * df
+    grid[first:] = spectrum.freq_hz
+    psd_full = sci_spectra.PsdResult(
+        freq_hz=grid,
+        psd=full,
+        df_hz=df,
+        fs_hz=fs,
+        window="rectangular",
+        periodic=True,
+        segment_samples=nfft,
+        nfft=nfft,
+        overlap=0.0,
+        n_segments=1,
+        average="mean",
+        unit="",
+        processing=("measured PSD imported",),
+    )
+    ctx.progress(0.4, "narrowband and cumulative RMS")
+    narrow = science("narrowband RMS", lambda: sci_spectra.narrowband_rms(psd_full))
+    amplitude = science("amplitude", lambda: sci_spectra.amplitude_from_psd(psd_full))
+    total = science("cumulative RMS", lambda: sci_spectra.cumulative_rms(psd_full))
+    keep = slice(first, None)
+    freq = spectrum.freq_hz
+    psd_units = tuple(psd_unit(u) for u in base_units)
+    source = f"measured PSD imported from {spectrum.file} (UFF 58, function type {spectrum.function_type})"
+    arrays = [
+        Array("psd", measured, ("channel", "freq_hz"), psd_units, f"one-sided PSD: {source}, in SI"),
+        Array(
+            "narrowband_rms",
+            narrow.rms[:, keep],
+            ("channel", "freq_hz"),
+            base_units,
+            "sqrt(PSD·Δf) per bin [rms]",
+        ),
+        Array(
+            "amplitude",
+            amplitude.amplitude[:, keep],
+            ("channel", "freq_hz"),
+            base_units,
+            "one-sided 0-p amplitude sqrt(c·PSD·Δf) of a bin-centred line (rectangular-window equivalent)",
+        ),
+    ]
+    resolved = {
+        "recording_id": str(rec.id),
+        "run_id": str(main.run.id),
+        "channels": list(channels),
+        "source": source,
+        "measured_psd": {
+            "file": spectrum.file,
+            "function_type": spectrum.function_type,
+            "df_hz": df,
+            "f_min_hz": float(freq[0]),
+            "f_max_hz": f_max,
+            "n_freq": spectrum.n_freq,
+            "original_units": [spectrum.channels[i].original_unit for i in rows],
+            "scale_to_si": [spectrum.channels[i].scale_to_si for i in rows],
+        },
+        "welch": "not applied: the PSD is used as measured (window, segments, preprocessing do not apply)",
+        "phase": "not available: a measured PSD has no phase" if p.phase else None,
+        "background_runs": [],
+        "snr_threshold_db": None,
+    }
+    result = ResultData(
+        "spectrum",
+        channels,
+        base_units,
+        {"freq_hz": Axis("freq_hz", freq, "Hz", f"the lines of the {source}")},
+        {"spectrum": Table("spectrum", tuple(arrays))},
+        base_metadata(ctx, "spectrum", resolved),
+    )
+    per_channel = []
+    cumulative = total.rms[:, keep]
+    start = 1 if freq[0] == 0 and freq.size > 1 else 0
+    for i, name in enumerate(channels):
+        k = start + int(np.argmax(measured[i, start:]))
+        per_channel.append(
+            {
+                "name": name,
+                "unit": base_units[i],
+                "psd_unit": psd_units[i],
+                "rms_total": quantity(cumulative[i, -1], base_units[i]),
+                "peak": {
+                    "frequency_hz": freq[k],
+                    "psd": quantity(measured[i, k], psd_units[i]),
+                    "narrowband_rms": quantity(narrow.rms[i, first + k], base_units[i]),
+                    "amplitude": quantity(amplitude.amplitude[i, first + k], base_units[i]),
+                },
+            }
+        )
+    summary = {
+        "kind": "spectrum",
+        "run": main.run.name,
+        "source": "measured_psd",
+        "grid": {
+            "fs_hz": fs,
+            "df_hz": df,
+            "segment_samples": None,
+            "segment_s": 1.0 / df,
+            "nfft": nfft,
+            "n_segments": None,
+            "window": None,
+            "overlap": None,
+            "average": None,
+            "normalised_random_error": None,
+        },
+        "channels": per_channel,
+        "backgrounds": 0,
+        "snr_threshold_db": None,
+    }
+    return finish(ctx, "spectrum", main.equipment.id, result, resolved, summary)
 
 
 def prepare_spectrum(
@@ -693,6 +924,8 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
     p = SpectrumParams.model_validate(ctx.params)
     with ctx.database.session() as session:
         inputs: SpectrumInputs = in_job(lambda: _spectrum_inputs(session, None, p))
+    if inputs.main.recording.is_spectrum:
+        return run_measured_psd(ctx, p, inputs)
     main, channels, plan = inputs.main, inputs.channels, inputs.plan
     assert plan is not None and plan.spec is not None
     rec = main.recording

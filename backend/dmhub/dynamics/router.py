@@ -235,6 +235,9 @@ def _readable_recording(
     found = None if recording is None else visible_run(session, recording.run_id, access)
     if recording is None or found is None:
         raise NotFound("recording")
+    from dmhub.measurements.spectra import require_time_series
+
+    require_time_series(recording, "a dynamics evaluation")  # measured spectra hold no samples
     return recording, found[2]
 
 

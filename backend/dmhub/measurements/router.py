@@ -15,6 +15,7 @@ from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
 from dmhub.core.errors import ProblemError, problem_response
 from dmhub.equipment.dependencies import EditableEquipment, ReadableEquipment
 from dmhub.measurements import schemas, service
+from dmhub.measurements import spectra as measured_spectra
 from dmhub.measurements.dependencies import (
     EditableCampaign,
     EditableRun,
@@ -349,6 +350,7 @@ def recordings_preview(
     ] = 2000,
 ) -> schemas.PreviewRead:
     """A time window decimated on the server to min/max envelopes (at most ``max_points`` per channel)."""
+    measured_spectra.require_time_series(recording, "a time-series preview")
     return service.preview(
         recording=recording,
         blobs=blobs,
@@ -379,6 +381,7 @@ def recordings_figure(
     """The standard time-series figure of a window (``{"data": [...], "layout": {...}}`` for
     ``Plotly.react``): min/max envelopes decimated on the server so no peak is lost, one row per unit,
     time [s] and the channels' SI units on the axes. A viewer zooms by asking again for the new window."""
+    measured_spectra.require_time_series(recording, "the time-series figure")
     return service.figure(
         recording=recording,
         blobs=blobs,
@@ -404,6 +407,7 @@ def recordings_derive_interface(
     them as a new recording with its provenance."""
     from dmhub.measurements.dependencies import visible_run
 
+    measured_spectra.require_time_series(recording, "the interface derivation")
     found = visible_run(session, recording.run_id, access)
     assert found is not None
     derived = derive_interface_recording(

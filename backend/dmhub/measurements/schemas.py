@@ -216,12 +216,33 @@ class ChannelRead(BaseModel):
     axis: str | None
 
 
+class SpectrumSummary(BaseModel):
+    """What a measured-spectrum recording (kind ``spectrum`` or ``frf``) holds, instead of samples."""
+
+    kind: Literal["psd", "autospectrum", "cross_spectrum", "spectrum", "frf"]
+    function_type: int = Field(description="UFF 58 function type (9 PSD, 2 auto spectrum, 4 FRF …)")
+    function_name: str
+    n_freq: int = Field(description="number of spectral lines (also the recording's n_samples)")
+    f_min_hz: float
+    f_max_hz: float = Field(description="highest line; the recording's fs_hz is 2·f_max_hz")
+    df_hz: float = Field(description="line spacing (the mean step when the grid is not uniform)")
+    uniform: bool
+    complex: bool
+    amplitude_scaling: Literal["rms", "peak", "peak_to_peak"] | None = Field(
+        description="for amplitude and auto spectra, as the file states it; null for PSDs and FRFs"
+    )
+    amplitude_scaling_source: str | None = None
+
+
 class RecordingRead(BaseModel):
     model_config = ConfigDict(from_attributes=True)
 
     id: uuid.UUID
     run_id: uuid.UUID
-    kind: Literal["uploaded", "interface"]
+    kind: Literal["uploaded", "interface", "spectrum", "frf"] = Field(
+        description="uploaded / interface: time series; spectrum (PSD, auto spectrum …) / frf: measured "
+        "spectra on a frequency grid (see spectrum), fs_hz = 2·f_max and n_samples = number of lines"
+    )
     original_filename: str
     source_format: str
     fs_hz: float
@@ -239,6 +260,19 @@ class RecordingRead(BaseModel):
     metadata: dict[str, Any] = Field(validation_alias="source_metadata")
     provenance: dict[str, Any]
     created_at: datetime
+    spectrum: SpectrumSummary | None = Field(
+        default=None, description="for kind spectrum / frf: what the measured spectra are"
+    )
+
+    @model_validator(mode="before")
+    @classmethod
+    def _spectrum_from_provenance(cls, data: Any) -> Any:
+        """A measured-spectrum recording keeps its summary in ``provenance["spectrum"]``."""
+        if isinstance(data, dict) and data.get("kind") in ("spectrum", "frf") and "spectrum" not in data:
+            provenance = data.get("provenance") or {}
+            if isinstance(provenance, dict) and isinstance(provenance.get("spectrum"), dict):
+                data = {**data, "spectrum": provenance["spectrum"]}
+        return data
 
 
 class ChannelMappingIn(BaseModel):

@@ -380,6 +380,22 @@ def ingest_upload(
             duplicate_of=duplicate,
         )
 
+    # Measured spectra (UFF 58 PSD / auto spectrum / FRF …) are a recording kind of their own (issue #14):
+    # routed to their own service before the time-series readers, which would refuse them.
+    from dmhub.measurements import spectra as measured_spectra
+
+    if measured_spectra.is_spectrum_upload(staging, upload.filename):
+        return measured_spectra.ingest_spectrum_upload(
+            session=session,
+            blobs=blobs,
+            run=run,
+            upload=upload,
+            options=options,
+            original_sha=original_sha,
+            max_bytes=max_bytes,
+            actor_id=actor_id,
+        )
+
     try:
         recording_data: RecordingData = open_recording(
             staging,
