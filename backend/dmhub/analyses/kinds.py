@@ -637,7 +637,7 @@ MEASURED_PSD_RTOL = 1e-6
 def _measured_psd_inputs(p: SpectrumParams, main: Resolved, errors: FieldErrors) -> SpectrumInputs:
     """The checks of a spectrum analysis of a measured PSD: a PSD (not an auto spectrum or FRF) on a
     uniform grid of lines k·Δf, and none of the parameters that only a Welch estimate from time samples
-    uses (phase is left at its default and recorded as not available)."""
+    uses. ``phase`` (default true) is ignored: the result records that a measured PSD has none."""
     rec = main.recording
     info = rec.spectrum or {}
     kind = info.get("kind")
@@ -674,9 +674,8 @@ def _measured_psd_inputs(p: SpectrumParams, main: Resolved, errors: FieldErrors)
                 "whole multiples of Δf, so they are not the bins of a spectrum estimate",
             )
     channels = check_channels(errors, rec, p.channels, ["channels"])
-    given = p.model_fields_set
-    for name in WELCH_ONLY_PARAMS:
-        if name in given and getattr(p, name) is not None:
+    for name in WELCH_ONLY_PARAMS:  # their default is None: a value is a request
+        if getattr(p, name) is not None:
             errors.add(
                 [name],
                 f"{name} does not apply to recording {rec.id}: it is a PSD imported as measured, not "
@@ -684,8 +683,6 @@ def _measured_psd_inputs(p: SpectrumParams, main: Resolved, errors: FieldErrors)
             )
     if p.average != "mean":
         errors.add(["average"], "a measured PSD is used as it is; average does not apply (leave it 'mean')")
-    if "phase" in given and p.phase:
-        errors.add(["phase"], "a measured PSD has no phase; set phase to false or leave it out")
     if p.background_run_ids or p.use_linked_backgrounds:
         errors.add(
             ["background_run_ids"],

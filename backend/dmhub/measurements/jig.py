@@ -35,7 +35,7 @@ from dmhub import __version__
 from dmhub.core.errors import ProblemError
 from dmhub.core.storage import BlobStore
 from dmhub.ingest.safety import safe_filename
-from dmhub.measurements.models import Campaign, JigCorrection
+from dmhub.measurements.models import Campaign, JigCorrection, Recording
 from dmhub.science import sensors
 
 QUASI_STATIC_TOLERANCE = 0.1
@@ -111,6 +111,14 @@ def read_uff(path: Path, file: str, points_by_node: dict[str, list[float]]) -> F
     frfs = [s for s in sets if s.get("type") == 58 and int(s.get("func_type", -1)) == 4]
     if not frfs:
         raise _bad(file, "no dataset 58 with function type 4 (FRF) found")
+    return frf_set_from_records(file, frfs, points_by_node)
+
+
+def frf_set_from_records(
+    file: str, frfs: list[dict[str, Any]], points_by_node: dict[str, list[float]]
+) -> FrfSet:
+    """The FRF set of UFF-58-like records (``x``, ``data``, ``rsp_dir``, ``ref_node``, ``ref_dir``): one
+    record per (output, excitation) pair, as described in the module docstring."""
     if not points_by_node:
         raise _bad(
             file, "give the excitation points' coordinates (points: node → [x, y, z] m) with the upload"
@@ -226,36 +234,115 @@ def create_jig_correction(
     if ext in ("h5", "hdf5", "hdf"):
         frf_set = read_hdf5(staging, file)
     elif ext in ("uff", "unv", "58"):
-        try:
-            points = json.loads(points_json) if points_json else {}
-        except json.JSONDecodeError as exc:
-            raise ProblemError(
-                422,
-                f"points is not valid JSON: {exc}",
-                errors=[{"loc": ["query", "points"], "msg": str(exc)}],
-            ) from None
-        if not isinstance(points, dict) or not all(
-            isinstance(v, list) and len(v) == 3 and all(isinstance(c, int | float) for c in v)
-            for v in points.values()
-        ):
-            raise ProblemError(
-                422,
-                "points must map node numbers to [x, y, z] in metres",
-                errors=[{"loc": ["query", "points"], "msg": "node → [x, y, z]"}],
-            )
-        frf_set = read_uff(staging, file, {str(k): v for k, v in points.items()})
+        frf_set = read_uff(staging, file, _points(points_json))
     else:
         raise _bad(file, f"extension '.{ext}' is not an FRF set format (use .h5 or .uff)")
-    q, summary = compute_correction(frf_set)
     with open(staging, "rb") as fh:
         frf_blob = blobs.write_file(fh)
+    return _store(session, blobs, campaign, frf_set, file, name, frf_blob.sha256, actor_id, {})
+
+
+def _points(points_json: str | None) -> dict[str, list[float]]:
+    try:
+        points = json.loads(points_json) if points_json else {}
+    except json.JSONDecodeError as exc:
+        raise ProblemError(
+            422,
+            f"points is not valid JSON: {exc}",
+            errors=[{"loc": ["query", "points"], "msg": str(exc)}],
+        ) from None
+    if not isinstance(points, dict) or not all(
+        isinstance(v, list) and len(v) == 3 and all(isinstance(c, int | float) for c in v)
+        for v in points.values()
+    ):
+        raise ProblemError(
+            422,
+            "points must map node numbers to [x, y, z] in metres",
+            errors=[{"loc": ["query", "points"], "msg": "node → [x, y, z]"}],
+        )
+    return {str(k): v for k, v in points.items()}
+
+
+#: SI units an FRF of the jig set must have, by response direction (1…3 forces, 4…6 torques, per N).
+_JIG_FRF_UNITS = {1: "N", 2: "N", 3: "N", 4: "N m", 5: "N m", 6: "N m"}
+
+
+def create_jig_correction_from_recording(
+    *,
+    session: Session,
+    blobs: BlobStore,
+    campaign: Campaign,
+    recording: Recording,
+    name: str | None,
+    points_json: str | None,
+    actor_id: uuid.UUID | None,
+) -> JigCorrection:
+    """Q(ω) from an FRF recording (kind ``frf``, a UFF 58 FRF set uploaded to a run of this campaign):
+    the same records as :func:`read_uff` reads from the file, in SI (forces and torques per newton)."""
+    from dmhub.ingest.spectra import read_spectrum
+
+    loc = [{"loc": ["query", "recording_id"], "msg": "not an FRF recording of this campaign"}]
+    file = recording.original_filename
+    if recording.kind != "frf":
+        from dmhub.measurements.spectra import describe
+
+        what = (
+            describe(recording.kind, recording.provenance) if recording.kind == "spectrum" else "time series"
+        )
+        raise ProblemError(
+            422,
+            f"recording {recording.id} ('{file}') holds {what}; a jig correction needs an FRF recording (a "
+            "UFF file of FRFs, function type 4, uploaded to a run)",
+            errors=loc,
+        )
+    try:
+        spectrum = read_spectrum(blobs.path_for(recording.content_sha256))
+    except (OSError, KeyError, ValueError) as exc:
+        raise _bad(file, f"the FRF recording's spectra cannot be read ({exc})") from None
+    records = []
+    for i, c in enumerate(spectrum.channels):
+        wanted = _JIG_FRF_UNITS.get(abs(c.response_dir))
+        if wanted is not None and (c.base_unit != wanted or c.reference_unit != "N"):
+            raise _bad(
+                file,
+                f"FRF '{c.name}' (dataset 58 #{c.record}) is in {c.unit}; output direction {c.response_dir} "
+                f"of the jig set must be in {wanted}/N (the dynamometer output per newton of excitation)",
+            )
+        records.append(
+            {
+                "x": spectrum.freq_hz,
+                "data": spectrum.values[i],
+                "rsp_dir": c.response_dir,
+                "ref_node": c.reference_node,
+                "ref_dir": c.reference_dir,
+            }
+        )
+    frf_set = frf_set_from_records(file, records, _points(points_json))
+    frf_sha = recording.original_sha256 or recording.content_sha256
+    return _store(
+        session, blobs, campaign, frf_set, file, name, frf_sha, actor_id, {"recording_id": str(recording.id)}
+    )
+
+
+def _store(
+    session: Session,
+    blobs: BlobStore,
+    campaign: Campaign,
+    frf_set: FrfSet,
+    file: str,
+    name: str | None,
+    frf_sha256: str,
+    actor_id: uuid.UUID | None,
+    extra: dict[str, Any],
+) -> JigCorrection:
+    q, summary = compute_correction(frf_set)
     q_sha = _write_q(blobs, q)
     row = JigCorrection(
         campaign_id=campaign.id,
         name=name or file,
         original_filename=file,
         source_format=frf_set.source_format,
-        frf_sha256=frf_blob.sha256,
+        frf_sha256=frf_sha256,
         q_sha256=q_sha,
         n_points=int(frf_set.points_m.shape[0]),
         n_freq=int(frf_set.freq_hz.size),
@@ -267,8 +354,9 @@ def create_jig_correction(
             "method": "Q = S·R# (Moore–Penrose, numpy.linalg.pinv), eqs. 7.2.1.1-4…-9",
             "points_m": frf_set.points_m.tolist(),
             "reference_m": frf_set.reference_m.tolist(),
-            "frf_sha256": frf_blob.sha256,
+            "frf_sha256": frf_sha256,
             "rcond": q.rcond,
+            **extra,
         },
         created_by_id=actor_id,
     )

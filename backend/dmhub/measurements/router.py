@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import uuid
 from typing import Annotated
 
 from fastapi import APIRouter, Body, Header, Query, Request
@@ -449,14 +450,35 @@ async def jig_corrections_create(
     blobs: BlobStoreDep,
     settings: SettingsDep,
     filename: Annotated[
-        str, Query(min_length=1, max_length=1000, description="FRF set file name (.h5 or .uff)")
-    ],
+        str | None,
+        Query(
+            min_length=1,
+            max_length=1000,
+            description="FRF set file name (.h5 or .uff); required unless recording_id is given",
+        ),
+    ] = None,
     name: Annotated[str | None, Query(max_length=200)] = None,
     points: Annotated[
-        str | None, Query(description='UFF only: excitation points as JSON {"node": [x, y, z]} in metres')
+        str | None,
+        Query(description='UFF / FRF recording: excitation points as JSON {"node": [x, y, z]} in metres'),
+    ] = None,
+    recording_id: Annotated[
+        uuid.UUID | None,
+        Query(
+            description="instead of a file: an FRF recording (kind frf) of a run of this campaign, whose "
+            "FRFs are used as an uploaded UFF FRF set would be (no body)"
+        ),
     ] = None,
 ) -> schemas.JigCorrectionRead:
-    """Upload an FRF set of the dynamometer + jig (raw body) and compute Q(ω) = S·R#(ω)."""
+    """Upload an FRF set of the dynamometer + jig (raw body) and compute Q(ω) = S·R#(ω); or compute it from
+    an FRF recording already uploaded to a run of the campaign (``recording_id``, empty body)."""
+    if recording_id is not None:
+        return await _jig_from_recording(request, found, access, session, blobs, recording_id, name, points)
+    if filename is None:
+        msg = (
+            "give the FRF set file's name (filename) with its bytes, or the recording_id of an FRF recording"
+        )
+        raise ProblemError(422, msg, errors=[{"loc": ["query", "filename"], "msg": msg}])
     fh, staging = blobs.temporary_file()
     fh.close()
     try:
@@ -485,6 +507,51 @@ async def jig_corrections_create(
     finally:
         staging.unlink(missing_ok=True)
     audit.record(session, access.principal, "jig_correction.created", row, project_id=access.project.id)
+    return schemas.JigCorrectionRead.model_validate(row)
+
+
+async def _jig_from_recording(  # type: ignore[no-untyped-def]
+    request: Request,
+    found,
+    access,
+    session,
+    blobs,
+    recording_id: uuid.UUID,
+    name: str | None,
+    points: str | None,
+) -> schemas.JigCorrectionRead:
+    from dmhub.measurements.dependencies import visible_recording
+    from dmhub.measurements.jig import create_jig_correction_from_recording
+    from dmhub.measurements.models import Run
+
+    async for chunk in request.stream():
+        if chunk:
+            msg = "give either an FRF set file (body) or recording_id, not both"
+            raise ProblemError(422, msg, errors=[{"loc": ["query", "recording_id"], "msg": msg}])
+    campaign = found[0]
+    recording = visible_recording(session, recording_id, access)
+    run = session.get(Run, recording.run_id) if recording is not None else None
+    if recording is None or run is None or run.campaign_id != campaign.id:
+        msg = f"there is no recording {recording_id} in campaign '{campaign.name}'"
+        raise ProblemError(422, msg, errors=[{"loc": ["query", "recording_id"], "msg": msg}])
+    row = await run_in_threadpool(
+        create_jig_correction_from_recording,
+        session=session,
+        blobs=blobs,
+        campaign=campaign,
+        recording=recording,
+        name=name,
+        points_json=points,
+        actor_id=access.principal.user.id,
+    )
+    audit.record(
+        session,
+        access.principal,
+        "jig_correction.created",
+        row,
+        project_id=access.project.id,
+        details={"from_recording": str(recording_id)},
+    )
     return schemas.JigCorrectionRead.model_validate(row)
 
 
