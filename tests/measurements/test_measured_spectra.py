@@ -23,19 +23,17 @@ from tests.measurements.test_jig import FREQ, POINTS, frf_matrix
 G = 9.80665
 
 
-def _run(world: World, name: str) -> str:
-    r = world.a.post(
-        f"{world.base}/campaigns/{world.campaign.campaign_id}/runs",
+def _run(w: World, name: str) -> str:
+    r = w.a.post(
+        f"{w.base}/campaigns/{w.campaign.campaign_id}/runs",
         json={"name": name, "condition": {"speed_rpm": 3000, "mode": "constant_speed"}},
     )
     assert r.status_code == 201, r.text
     return str(r.json()["id"])
 
 
-def _upload(world: World, run_id: str, filename: str, content: bytes) -> Any:
-    return world.a.post(
-        f"{world.base}/runs/{run_id}/recordings", params={"filename": filename}, content=content
-    )
+def _upload(w: World, run_id: str, filename: str, content: bytes) -> Any:
+    return w.a.post(f"{w.base}/runs/{run_id}/recordings", params={"filename": filename}, content=content)
 
 
 def _uff(tmp_path: Path, name: str, sets: list[dict[str, Any]]) -> bytes:
@@ -45,14 +43,14 @@ def _uff(tmp_path: Path, name: str, sets: list[dict[str, Any]]) -> bytes:
     return path.read_bytes()
 
 
-def _arrays(world: World, analysis_id: str) -> Any:
-    r = world.a.get(f"{world.base}/analyses/{analysis_id}/data", params={"format": "h5"})
+def _arrays(w: World, analysis_id: str) -> Any:
+    r = w.a.get(f"{w.base}/analyses/{analysis_id}/data", params={"format": "h5"})
     assert r.status_code == 200, r.text
     return read_hdf5(io.BytesIO(r.content))
 
 
-def _build(world: World, model_id: str, body: dict[str, Any]) -> dict[str, Any]:
-    r = world.a.post(f"{world.base}/models/{model_id}/build-version", json=body)
+def _build(w: World, model_id: str, body: dict[str, Any]) -> dict[str, Any]:
+    r = w.a.post(f"{w.base}/models/{model_id}/build-version", json=body)
     assert r.status_code == 201, r.text
     out: dict[str, Any] = r.json()
     return out
