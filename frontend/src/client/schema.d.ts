@@ -751,7 +751,8 @@ export interface paths {
         put?: never;
         /**
          * Jig Corrections Create
-         * @description Upload an FRF set of the dynamometer + jig (raw body) and compute Q(ω) = S·R#(ω).
+         * @description Upload an FRF set of the dynamometer + jig (raw body) and compute Q(ω) = S·R#(ω); or compute it from
+         *     an FRF recording already uploaded to a run of the campaign (``recording_id``, empty body).
          */
         post: operations["measurements_jig_corrections_create"];
         delete?: never;
@@ -5565,9 +5566,10 @@ export interface components {
             run_id: string;
             /**
              * Kind
+             * @description uploaded / interface: time series; spectrum (PSD, auto spectrum …) / frf: measured spectra on a frequency grid (see spectrum), fs_hz = 2·f_max and n_samples = number of lines
              * @enum {string}
              */
-            kind: "uploaded" | "interface";
+            kind: "uploaded" | "interface" | "spectrum" | "frf";
             /** Original Filename */
             original_filename: string;
             /** Source Format */
@@ -5615,6 +5617,8 @@ export interface components {
              * Format: date-time
              */
             created_at: string;
+            /** @description for kind spectrum / frf: what the measured spectra are */
+            spectrum?: components["schemas"]["SpectrumSummary"] | null;
         };
         /** RenderedDocument */
         RenderedDocument: {
@@ -6070,6 +6074,52 @@ export interface components {
             speed_rpm: number | null;
             /** Source Kind */
             source_kind: string;
+        };
+        /**
+         * SpectrumSummary
+         * @description What a measured-spectrum recording (kind ``spectrum`` or ``frf``) holds, instead of samples.
+         */
+        SpectrumSummary: {
+            /**
+             * Kind
+             * @enum {string}
+             */
+            kind: "psd" | "autospectrum" | "cross_spectrum" | "spectrum" | "frf";
+            /**
+             * Function Type
+             * @description UFF 58 function type (9 PSD, 2 auto spectrum, 4 FRF …)
+             */
+            function_type: number;
+            /** Function Name */
+            function_name: string;
+            /**
+             * N Freq
+             * @description number of spectral lines (also the recording's n_samples)
+             */
+            n_freq: number;
+            /** F Min Hz */
+            f_min_hz: number;
+            /**
+             * F Max Hz
+             * @description highest line; the recording's fs_hz is 2·f_max_hz
+             */
+            f_max_hz: number;
+            /**
+             * Df Hz
+             * @description line spacing (the mean step when the grid is not uniform)
+             */
+            df_hz: number;
+            /** Uniform */
+            uniform: boolean;
+            /** Complex */
+            complex: boolean;
+            /**
+             * Amplitude Scaling
+             * @description for amplitude and auto spectra, as the file states it; null for PSDs and FRFs
+             */
+            amplitude_scaling: ("rms" | "peak" | "peak_to_peak") | null;
+            /** Amplitude Scaling Source */
+            amplitude_scaling_source?: string | null;
         };
         /** StaticMassRead */
         StaticMassRead: {
@@ -9040,12 +9090,14 @@ export interface operations {
     };
     measurements_jig_corrections_create: {
         parameters: {
-            query: {
-                /** @description FRF set file name (.h5 or .uff) */
-                filename: string;
+            query?: {
+                /** @description FRF set file name (.h5 or .uff); required unless recording_id is given */
+                filename?: string | null;
                 name?: string | null;
-                /** @description UFF only: excitation points as JSON {"node": [x, y, z]} in metres */
+                /** @description UFF / FRF recording: excitation points as JSON {"node": [x, y, z]} in metres */
                 points?: string | null;
+                /** @description instead of a file: an FRF recording (kind frf) of a run of this campaign, whose FRFs are used as an uploaded UFF FRF set would be (no body) */
+                recording_id?: string | null;
             };
             header?: never;
             path: {
