@@ -47,7 +47,9 @@ from dmhub.core.storage import BlobInfo, BlobStore, WritebackFlusher
 from dmhub.ingest import canonical
 from dmhub.ingest.base import ChannelMapping, IngestError, NeedsMappingError, RecordingData
 from dmhub.ingest.safety import safe_filename
+from dmhub.ingest.spectra import SpectrumData
 from dmhub.measurements import schemas
+from dmhub.measurements import spectra as measured_spectra
 from dmhub.measurements.models import Campaign, Recording, RecordingChannel, Run, Upload
 
 log = logging.getLogger(__name__)
@@ -322,12 +324,22 @@ class _Staged:
 
 @dataclass
 class _Parsed:
+    """What reading a staged file gave: time data or measured spectra (with the canonical file written to
+    a temporary name), or the refusal."""
+
     data: RecordingData | None = None
+    spectrum: SpectrumData | None = None
     canonical_tmp: Path | None = None
     summary: canonical.CanonicalSummary | None = None
     error: IngestError | None = None
     raw_channels: list[dict[str, Any]] = field(default_factory=list)
     unresolved: list[str] = field(default_factory=list)
+    mappable: bool = True
+    """False for measured spectra: the file describes its channels, so no mapping can fix a refusal."""
+
+    @property
+    def kept_for_mapping(self) -> bool:
+        return self.error is not None and self.mappable and self.error.code in MAPPING_FIXABLE
 
 
 def _mapping(options: schemas.IngestOptions) -> list[ChannelMapping] | None:
@@ -410,10 +422,19 @@ def _raw_channels_of(path: Path, filename: str) -> list[dict[str, Any]]:
 
 
 def _parse(blobs: BlobStore, staged: _Staged, options: schemas.IngestOptions, max_bytes: int) -> _Parsed:
-    """Read the staged file and write its canonical HDF5 to a temporary file (no database access)."""
+    """Read the staged file and write its canonical HDF5 to a temporary file (no database access).
+    Measured spectra (UFF 58 PSD, auto spectra, FRFs …) are read by :mod:`dmhub.measurements.spectra`."""
     from dmhub.ingest import open_recording
 
     try:
+        if measured_spectra.is_spectrum_upload(staged.path, staged.filename):
+            try:
+                spectrum, tmp = measured_spectra.parse_spectrum_upload(
+                    blobs, staged.path, staged.filename, options, max_bytes, max_data_bytes_for(max_bytes)
+                )
+            except IngestError as err:
+                return _Parsed(error=err, mappable=False)
+            return _Parsed(spectrum=spectrum, canonical_tmp=tmp)
         data = open_recording(
             staged.path,
             filename=staged.filename,
@@ -483,8 +504,8 @@ def _store(
 ) -> Recording:
     """Adopt the blobs and insert the recording; the upload's state changes only if nobody else ingested
     it meanwhile (else 409, and the blobs this call created are removed again)."""
-    data, summary, canonical_tmp = parsed.data, parsed.summary, parsed.canonical_tmp
-    assert data is not None and summary is not None and canonical_tmp is not None
+    canonical_tmp = parsed.canonical_tmp
+    assert canonical_tmp is not None
     created: list[BlobInfo] = []
     try:
         canonical_blob = blobs.adopt(canonical_tmp)
@@ -500,44 +521,22 @@ def _store(
             raise ProblemError(
                 409, f"upload {staged.id} was ingested or deleted by another request meanwhile"
             )
-        recording = Recording(
-            run_id=staged.run_id,
-            kind="uploaded",
-            original_filename=staged.filename,
-            source_format=str(data.metadata.get("source_format", "unknown"))[:32],
-            fs_hz=data.fs_hz,
-            n_samples=data.n_samples,
-            t0_s=data.t0_s,
-            start_time=data.start_time,
-            content_sha256=canonical_blob.sha256,
-            original_sha256=original_blob.sha256,
-            size_bytes=canonical_blob.size_bytes,
-            sample_layout=canonical.sample_layout(blobs.path_for(canonical_blob.sha256)),
-            source_metadata=_jsonable(dict(data.metadata)),
-            provenance={
-                "software": f"dmhub {__version__}",
-                "upload_id": str(staged.id),
-                "original_sha256": original_blob.sha256,
-                "original_size_bytes": original_blob.size_bytes,
-                "fs_hz_given": options.fs_hz,
-                "mapping": [m.model_dump() for m in options.mapping] if options.mapping else None,
-                "summary": {"min": summary.min, "max": summary.max, "mean": summary.mean, "rms": summary.rms},
-            },
-            created_by_id=actor.user.id if actor is not None else None,
-            channels=[
-                RecordingChannel(
-                    index=i,
-                    name=c.name,
-                    quantity=c.quantity,
-                    unit=c.si_unit,
-                    original_unit=c.unit,
-                    scale_to_si=c.scale_to_si,
-                    sensor=c.sensor,
-                    axis=c.axis,
-                )
-                for i, c in enumerate(data.channels)
-            ],
-        )
+        actor_id = actor.user.id if actor is not None else None
+        if parsed.spectrum is not None:
+            recording = measured_spectra.recording_row(
+                parsed.spectrum,
+                run_id=staged.run_id,
+                upload_id=staged.id,
+                filename=staged.filename,
+                canonical=canonical_blob,
+                original=original_blob,
+                actor_id=actor_id,
+            )
+            recording.source_metadata = _jsonable(dict(parsed.spectrum.metadata))
+        else:
+            recording = _time_recording_row(
+                parsed, staged, canonical_blob, original_blob, blobs, options, actor_id
+            )
         session.add(recording)
         session.flush()
         session.execute(update(Upload).where(Upload.id == staged.id).values(recording_id=recording.id))
@@ -559,6 +558,57 @@ def _store(
         canonical_tmp.unlink(missing_ok=True)
         raise
     return recording
+
+
+def _time_recording_row(
+    parsed: _Parsed,
+    staged: _Staged,
+    canonical_blob: BlobInfo,
+    original_blob: BlobInfo,
+    blobs: BlobStore,
+    options: schemas.IngestOptions,
+    actor_id: uuid.UUID | None,
+) -> Recording:
+    data, summary = parsed.data, parsed.summary
+    assert data is not None and summary is not None
+    return Recording(
+        run_id=staged.run_id,
+        kind="uploaded",
+        original_filename=staged.filename,
+        source_format=str(data.metadata.get("source_format", "unknown"))[:32],
+        fs_hz=data.fs_hz,
+        n_samples=data.n_samples,
+        t0_s=data.t0_s,
+        start_time=data.start_time,
+        content_sha256=canonical_blob.sha256,
+        original_sha256=original_blob.sha256,
+        size_bytes=canonical_blob.size_bytes,
+        sample_layout=canonical.sample_layout(blobs.path_for(canonical_blob.sha256)),
+        source_metadata=_jsonable(dict(data.metadata)),
+        provenance={
+            "software": f"dmhub {__version__}",
+            "upload_id": str(staged.id),
+            "original_sha256": original_blob.sha256,
+            "original_size_bytes": original_blob.size_bytes,
+            "fs_hz_given": options.fs_hz,
+            "mapping": [m.model_dump() for m in options.mapping] if options.mapping else None,
+            "summary": {"min": summary.min, "max": summary.max, "mean": summary.mean, "rms": summary.rms},
+        },
+        created_by_id=actor_id,
+        channels=[
+            RecordingChannel(
+                index=i,
+                name=c.name,
+                quantity=c.quantity,
+                unit=c.si_unit,
+                original_unit=c.unit,
+                scale_to_si=c.scale_to_si,
+                sensor=c.sensor,
+                axis=c.axis,
+            )
+            for i, c in enumerate(data.channels)
+        ],
+    )
 
 
 def _jsonable(d: dict[str, Any]) -> dict[str, Any]:
@@ -613,7 +663,7 @@ def _ingest(
     with transaction() as session:
         if parsed.error is not None:
             err = parsed.error
-            if err.code in MAPPING_FIXABLE:
+            if parsed.kept_for_mapping:
                 state = _keep_for_mapping(session, staged, parsed, sha256)
                 return IngestOutcome(None, _with_channels(ingest_problem(err), parsed), staged.id, state)
             upload = session.get(Upload, staged.id)
