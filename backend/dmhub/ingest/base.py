@@ -36,7 +36,7 @@ from typing import Any, Literal, Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-from .units import CHANNEL_QUANTITIES, UnitInfo, lookup_unit, suggest_units
+from .units import CHANNEL_QUANTITIES, UnitInfo, as_quantity, explain_unknown, lookup_unit, not_stored_reason
 
 Axis = Literal["x", "y", "z", "rx", "ry", "rz"]
 AXES: tuple[str, ...] = ("x", "y", "z", "rx", "ry", "rz")
@@ -694,12 +694,11 @@ def _validate_name(name: str, file: str) -> str:
 
 
 def _unit_error(file: str, channel: str, unit: str) -> IngestError:
-    near = suggest_units(unit)
-    hint = f" (did you mean {', '.join(repr(u) for u in near)}?)" if near else ""
+    why = explain_unknown(unit, quantity=infer_from_name(channel)[0])
     return IngestError(
         "unknown_unit",
-        f"{file}: channel '{channel}' has unit {unit!r}, which is not in the unit"
-        f" table{hint}; state a known unit in the header or in the channel mapping",
+        f"{file}: channel '{channel}' has unit {unit!r}, which cannot be used ({why}); state a unit"
+        " the hub knows (N, N m, m/s^2, g, m, V, rad/s, rpm …) in the header or in the channel mapping",
         file=file,
         channel=channel,
     )
@@ -709,6 +708,11 @@ _COMPATIBLE = {("tach_pulse", "voltage"), ("tach_pulse", "other")}
 
 
 def _check_quantity(file: str, channel: str, quantity: str, unit: UnitInfo, unit_text: str) -> None:
+    not_stored = not_stored_reason(unit, unit_text)
+    if not_stored is not None and (quantity == unit.quantity or unit.quantity == "temperature"):
+        raise IngestError(
+            "unit_mismatch", f"{file}: channel '{channel}': {not_stored}", file=file, channel=channel
+        )
     if quantity not in CHANNEL_QUANTITIES:
         raise IngestError(
             "bad_mapping",
@@ -847,6 +851,9 @@ def resolve_layout(
             quantity = unit.quantity
             if raw.quantity == "tach_pulse" and unit.quantity in ("voltage", "other"):
                 quantity = "tach_pulse"
+            elif unit.quantity == "frequency" and "speed" in (raw.quantity, infer_from_name(name)[0]):
+                quantity = "speed"  # a speed in Hz is revolutions per second (units.as_quantity)
+        unit = as_quantity(unit, quantity)
         _check_quantity(file, name, quantity, unit, unit_text)
         inferred_axis, inferred_sensor = raw.axis, raw.sensor
         if entry is not None and entry.name:  # renamed: what the raw name suggested no longer applies
