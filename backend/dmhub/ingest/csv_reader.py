@@ -19,15 +19,32 @@ Layout understood::
   ``N/A``, ``#N/A``, ``NULL`` count as missing: trailing ones make a channel shorter
   (``unequal_lengths``), others are ``missing_values``; ``nan``/``inf`` text is ``nan_values``/
   ``inf_values``.
-* Streaming: :func:`open` reads the header and makes one pass over the raw lines without parsing them
-  (line count, first and last row → number of samples and sample rate); the samples are parsed block
-  by block (``numpy.loadtxt`` on at most ``max_samples`` lines at a time) when the recording is
-  iterated, so memory stays at one block whatever the file size.
+* Header cells: ``Fx [N]``, ``Fx[N]``, ``Fx (N)``, ``Fx in N``, ``Fx/N``, ``Fx_N``, ``Mz_Nm``,
+  ``time_s`` (:func:`dmhub.ingest.units.split_name_unit`: the ``in``/``/``/``_`` forms only when what
+  follows is a unit of the quantity the name suggests, so ``Fx_1``, ``acc_x`` stay names).
+* Numbers: plain ASCII decimal or scientific notation with an optional sign (``1.5``, ``-.5``,
+  ``+2e-3``), and ``nan``/``inf``/``infinity`` in any case (reported later as NaN/Inf values). Refused
+  with the line and column: ``1_000``, non-ASCII digits (``٣``, ``３``), hexadecimal, and values that
+  underflow to 0 (``1e-400``) or overflow to infinity (``1e400``) in float64.
+* Time column: checked to be uniform to the column's own resolution: the finest decimal step printed
+  among the first rows (the first 256 KiB) and among the last rows (the last 64 KiB), the coarser of the
+  two (a column printed with ``%g`` gets coarser as time grows; one printed with trailing zeros dropped
+  shows its full resolution in both). A leading ``0`` or ``1.5`` does not widen it. Gaps, repeated rows
+  and jitter beyond that resolution are refused with the line of the file.
+* Streaming: :func:`open` reads the header and makes one pass over the raw bytes without parsing them
+  (newline count, blank-line check, first and last row → number of samples and sample rate); the
+  samples are parsed when the recording is iterated, in chunks of about :data:`CHUNK_BYTES` of whole
+  lines, each by ``pyarrow.csv`` (multi-threaded C++ parser, strict float conversion), so memory stays
+  at one chunk whatever the file size. A chunk that pyarrow refuses, or whose parsed values hold 0 or
+  ±inf that could be an underflow/overflow, is re-read line by line (``_slow``) to name the exact line,
+  column and problem. Whitespace-delimited files (runs of blanks, which pyarrow does not split) are
+  parsed by ``numpy.loadtxt`` with the same checks.
 """
 
 from __future__ import annotations
 
 import builtins
+import math
 import os
 import re
 from collections.abc import Iterator, Mapping, Sequence
@@ -50,7 +67,7 @@ from .base import (
     resolve_layout,
 )
 from .safety import check_file
-from .units import lookup_unit
+from .units import lookup_unit, split_name_unit
 
 HEAD_BYTES = 256 * 1024
 MISSING_TOKENS = {"", "na", "n/a", "#n/a", "null", "none", "-", "--"}
@@ -68,8 +85,30 @@ _FS_KEYS = {
     "rate",
 }
 _DT_KEYS = {"dt", "dt_s", "sample_interval", "sampling_interval", "time_step", "increment"}
-_NUMBER = re.compile(r"^[+-]?(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d+))?$")
+_NUMBER = re.compile(r"^[+-]?(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d+))?$", re.ASCII)
+_STRICT_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?", re.ASCII)
+_NON_FINITE = re.compile(r"[+-]?(?:nan|inf|infinity)", re.ASCII | re.IGNORECASE)
+_MANTISSA_NONZERO = re.compile(r"^[^eE]*[1-9]", re.ASCII)
 _UNIT_IN_NAME = re.compile(r"^(.*?)\s*[\[(]([^\[\]()]*)[\])]\s*$")
+CHUNK_BYTES = 8 << 20
+"""Bytes of whole lines parsed at a time (pyarrow parses them on all cores)."""
+TAIL_BYTES = 64 * 1024
+_PA_NULLS = sorted({v for t in MISSING_TOKENS for v in (t, t.upper(), t.capitalize())})
+
+
+def parse_number(token: str) -> float:
+    """One field as float64, strictly (see the module docstring); raises ValueError with the reason."""
+    t = token.strip()
+    if _STRICT_NUMBER.fullmatch(t):
+        value = float(t)
+        if value == 0.0 and _MANTISSA_NONZERO.match(t):
+            raise ValueError("underflows to 0 in float64 (smaller than 2.2e-308)")
+        if math.isinf(value):
+            raise ValueError("overflows float64 (larger than 1.8e308)")
+        return value
+    if _NON_FINITE.fullmatch(t):
+        return float(t)
+    raise ValueError("is not a number (plain ASCII digits, an optional sign, '.' and e-notation)")
 
 
 @dataclass(frozen=True)
@@ -109,11 +148,7 @@ def _is_number(token: str, decimal: str) -> bool:
         t = t.replace(",", ".")
     if not t:
         return False
-    try:
-        float(t)
-    except ValueError:
-        return False
-    return True
+    return bool(_STRICT_NUMBER.fullmatch(t) or _NON_FINITE.fullmatch(t))
 
 
 def token_resolution(token: str, decimal: str = ".") -> float:
@@ -289,9 +324,18 @@ def _read_header(
     units = []
     for i, header in enumerate(header_fields):
         m = _UNIT_IN_NAME.match(header)
-        name, unit = (m.group(1).strip(), m.group(2).strip()) if m else (header.strip(), "")
-        if not unit and units_row is not None and i < len(units_row):
-            unit = units_row[i].strip().strip("[]()").strip()
+        row_unit = (
+            units_row[i].strip().strip("[]()").strip() if units_row is not None and i < len(units_row) else ""
+        )
+        if m:
+            name, unit = m.group(1).strip(), m.group(2).strip()
+        elif row_unit:
+            name, unit = header.strip(), ""
+        else:
+            split_name, split_unit = split_name_unit(header, name_quantity=lambda n: infer_from_name(n)[0])
+            name, unit = split_name, split_unit or ""
+        if not unit:
+            unit = row_unit
         if not name:
             raise IngestError(
                 "bad_header",
@@ -320,33 +364,87 @@ class _Extent:
     ends_with_newline: bool
 
 
+_BLANK_LINE = re.compile(rb"\n[ \t\r]*\n")
+_SCAN_BYTES = 16 << 20
+
+
 def _scan(path: str | os.PathLike[str], offset: int, file: str, first_line_no: int) -> _Extent:
-    """One pass over the raw lines: count the data rows (blank lines only at the end)."""
-    n_rows = 0
-    first = b""
-    last = b""
-    blank_at: int | None = None
-    ends_nl = True
+    """One pass over the raw bytes (no decoding, no parsing): count the data rows, refuse a blank line
+    followed by data (blank lines only at the end), and keep the first and last rows."""
+    size = os.path.getsize(path)
     with builtins.open(path, "rb") as fh:
+        # the end of the data: the file's end less trailing blank lines
+        end = size
+        while end > offset:
+            fh.seek(max(offset, end - TAIL_BYTES))
+            tail = fh.read(end - max(offset, end - TAIL_BYTES))
+            stripped = tail.rstrip(b" \t\r\n")
+            end = end - len(tail) + len(stripped)
+            if stripped:
+                break
+        ends_nl = False
+        if size:
+            fh.seek(size - 1)
+            ends_nl = fh.read(1) == b"\n"
+        if end <= offset:
+            return _Extent(0, b"", b"", ends_nl)
         fh.seek(offset)
-        for line in fh:
-            ends_nl = line.endswith(b"\n")
-            if not line.strip():
-                if blank_at is None:
-                    blank_at = first_line_no + n_rows
-                continue
-            if blank_at is not None:
+        newlines = 0
+        pos = offset
+        carry = b""  # the last partial line of the previous piece, with its leading newline
+        first = b""
+        while pos < end:
+            piece = fh.read(min(_SCAN_BYTES, end - pos))
+            if not piece:
+                break
+            if not first:
+                first = piece.split(b"\n", 1)[0]
+            window = carry + piece
+            m = _BLANK_LINE.search(window)
+            if m:
+                before = newlines - carry.count(b"\n") + window.count(b"\n", 0, m.start() + 1)
                 raise IngestError(
                     "corrupt_file",
-                    f"{file}: line {blank_at} is empty but data follow it; remove the"
+                    f"{file}: line {first_line_no + before} is empty but data follow it; remove the"
                     " blank line (or split the file)",
                     file=file,
                 )
-            if n_rows == 0:
-                first = line
-            last = line
-            n_rows += 1
-    return _Extent(n_rows, first, last, ends_nl)
+            newlines += piece.count(b"\n")
+            cut = window.rfind(b"\n")
+            carry = window[cut:] if cut >= 0 else window
+            pos += len(piece)
+        fh.seek(max(offset, end - TAIL_BYTES))
+        last_piece = fh.read(end - max(offset, end - TAIL_BYTES))
+        last = last_piece.rsplit(b"\n", 1)[-1].lstrip(b"\r")
+    return _Extent(newlines + 1, first, last, ends_nl)
+
+
+def _time_resolution(
+    path: str | os.PathLike[str], header: _Header, index: int, n_fields: int, file: str
+) -> float:
+    """The time column's resolution (raw units): the finest decimal step among the first rows and among
+    the last rows, the coarser of the two (see the module docstring)."""
+    dialect = header.dialect
+    size = os.path.getsize(path)
+    with builtins.open(path, "rb") as fh:
+        fh.seek(header.data_offset)
+        head = fh.read(HEAD_BYTES)
+        fh.seek(max(header.data_offset, size - TAIL_BYTES))
+        tail = fh.read(TAIL_BYTES)
+    finest: list[float] = []
+    for text, drop_first in ((head, False), (tail, size - TAIL_BYTES > header.data_offset)):
+        lines = text.split(b"\n")
+        lines = lines[1 if drop_first else 0 : -1] if len(lines) > 1 else lines
+        best = math.inf
+        for raw in lines:
+            fields = _split(raw.decode(dialect.encoding, "replace").rstrip("\r"), dialect.delimiter)
+            if index < len(fields):
+                q = token_resolution(fields[index], dialect.decimal)
+                if q > 0:
+                    best = min(best, q)
+        if math.isfinite(best):
+            finest.append(best)
+    return max(finest) if finest else 0.0
 
 
 class _CsvSource:
@@ -369,68 +467,190 @@ class _CsvSource:
     def line_of(self, sample: int) -> str:
         return f"line {self.header.data_first_line + sample}"
 
-    def _lines(self, start: int, stop: int, max_samples: int) -> Iterator[list[str]]:
-        encoding = self.header.dialect.encoding
-        chunk: list[str] = []
+    def _chunks(self, start: int, stop: int, max_samples: int) -> Iterator[tuple[int, bytes]]:
+        """(row of the first line, bytes of whole lines) from the chunk holding row ``start`` to the one
+        holding row ``stop - 1``; a chunk holds about ``max_samples`` lines (at most :data:`CHUNK_BYTES`).
+        Blank lines occur only at the end of the data (:func:`_scan` refused others), so rows are counted
+        by newlines."""
+        size = os.path.getsize(self.path) - self.header.data_offset
+        line_bytes = max(1.0, size / max(1, self.n_rows))
+        chunk_bytes = int(min(CHUNK_BYTES, max(64 * 1024, max_samples * line_bytes)))
         with builtins.open(self.path, "rb") as fh:
             fh.seek(self.header.data_offset)
             row = 0
-            for raw in fh:
-                if row >= stop:
-                    break
-                if not raw.strip():
+            rest = b""
+            while row < stop:
+                piece = fh.read(chunk_bytes)
+                if not piece:
+                    if rest.strip():
+                        yield row, rest
+                    return
+                cut = piece.rfind(b"\n")
+                if cut < 0:
+                    rest += piece
                     continue
-                if row >= start:
-                    chunk.append(raw.decode(encoding, errors="replace"))
-                    if len(chunk) == max_samples:
-                        yield chunk
-                        chunk = []
-                row += 1
-        if chunk:
-            yield chunk
+                body = rest + piece[: cut + 1] if rest else piece[: cut + 1]
+                rest = piece[cut + 1 :]
+                n = body.count(b"\n")
+                if row + n > start:
+                    yield row, body
+                row += n
 
     def iter_raw(
         self, rows: Sequence[int], max_samples: int, start: int, stop: int
     ) -> Iterator[NDArray[Any]]:
-        dialect = self.header.dialect
         cols = list(rows)
         empties = _EmptyTracker(len(cols))
-        position = start
-        for chunk in self._lines(start, stop, max_samples):
-            text_lines = [ln.replace(",", ".") for ln in chunk] if dialect.decimal == "," else chunk
-            if dialect.trailing_delimiter:
-                d = dialect.delimiter or ","
-                text_lines = [ln.rstrip("\r\n ").removesuffix(d) for ln in text_lines]
-            try:
-                block = np.loadtxt(
-                    text_lines,
-                    delimiter=dialect.delimiter,
-                    dtype=np.float64,
-                    ndmin=2,
-                    comments=None,
-                    quotechar='"',
-                    encoding=None,
-                )
-                if block.shape[1] != self.n_fields:
-                    raise ValueError("field count")
-                data = np.ascontiguousarray(block[:, cols].T)
+        carry: NDArray[np.float64] | None = None
+        for first_row, body in self._chunks(start, stop, max_samples):
+            data, missing = self._parse(body, cols, first_row)
+            m = data.shape[1]
+            lo = max(start, first_row) - first_row
+            hi = min(stop, first_row + m) - first_row
+            if lo >= hi:
+                continue
+            if lo or hi < m:
+                data = data[:, lo:hi]
+                missing = missing[:, lo:hi] if missing is not None else None
+            if missing is None:
                 empties.full(data.shape[1])
-            except ValueError:
-                data = self._slow(text_lines, cols, position, empties)
-            yield data
-            position += data.shape[1]
+            else:
+                empties.update(missing, first_row + lo)
+            # full blocks of max_samples (the canonical file's chunk length), the rest carried over
+            if carry is not None:
+                take = max_samples - carry.shape[1]
+                carry = np.concatenate([carry, data[:, :take]], axis=1)
+                data = data[:, take:]
+                if carry.shape[1] < max_samples:
+                    continue
+                yield carry
+                carry = None
+            full = data.shape[1] - data.shape[1] % max_samples
+            for s0 in range(0, full, max_samples):
+                yield data[:, s0 : s0 + max_samples]
+            if full < data.shape[1]:
+                carry = data[:, full:].copy()
+        if carry is not None:
+            yield carry
         empties.raise_if_any(self, [self.names[c] for c in cols])
 
+    def _parse(
+        self, body: bytes, cols: Sequence[int], first_row: int
+    ) -> tuple[NDArray[np.float64], NDArray[np.bool_] | None]:
+        """Parse one chunk: ``(values (len(cols), rows), missing mask or None)``, exact errors via
+        :meth:`_slow`."""
+        dialect = self.header.dialect
+        try:
+            if dialect.delimiter is not None:
+                data, missing = self._parse_arrow(body, cols)
+            else:
+                data, missing = self._parse_loadtxt(body, cols), None
+        except ValueError:  # pyarrow.ArrowInvalid is a ValueError
+            return self._slow(self._text_lines(body), cols, first_row)
+        # a 0 may be an underflow (1e-400), an inf an overflow (1e400): check those fields' text
+        suspicious = np.isinf(data)
+        if b"e-" in body or b"E-" in body:
+            suspicious |= data == 0.0
+        if suspicious.any():
+            self._verify(body, np.flatnonzero(suspicious.any(axis=0)), cols, first_row)
+        return data, missing
+
+    def _parse_arrow(
+        self, body: bytes, cols: Sequence[int]
+    ) -> tuple[NDArray[np.float64], NDArray[np.bool_] | None]:
+        import pyarrow as pa
+        import pyarrow.csv as pacsv
+
+        dialect = self.header.dialect
+        names = [f"c{i}" for i in range(self.n_fields + (1 if dialect.trailing_delimiter else 0))]
+        need = [names[c] for c in dict.fromkeys(cols)]
+        table = pacsv.read_csv(
+            pa.py_buffer(body),
+            read_options=pacsv.ReadOptions(column_names=names, use_threads=True, block_size=1 << 20),
+            parse_options=pacsv.ParseOptions(
+                delimiter=dialect.delimiter, quote_char='"', double_quote=True, ignore_empty_lines=True
+            ),
+            convert_options=pacsv.ConvertOptions(
+                column_types={n: pa.float64() for n in need},
+                include_columns=need,
+                null_values=_PA_NULLS,
+                strings_can_be_null=False,
+                quoted_strings_can_be_null=True,
+                decimal_point=dialect.decimal,
+            ),
+        )
+        data = np.empty((len(cols), table.num_rows), dtype=np.float64)
+        missing: NDArray[np.bool_] | None = None
+        for j, c in enumerate(cols):
+            column = table.column(names[c])
+            data[j] = column.to_numpy()
+            if column.null_count:
+                if missing is None:
+                    missing = np.zeros(data.shape, dtype=bool)
+                missing[j] = column.is_null().to_numpy()
+        return data, missing
+
+    def _parse_loadtxt(self, body: bytes, cols: Sequence[int]) -> NDArray[np.float64]:
+        dialect = self.header.dialect
+        text_lines = self._text_lines(body)
+        if dialect.decimal == ",":
+            text_lines = [ln.replace(",", ".") for ln in text_lines]
+        block = np.loadtxt(
+            text_lines, delimiter=None, dtype=np.float64, ndmin=2, comments=None, encoding=None
+        )
+        if block.shape[1] != self.n_fields:
+            raise ValueError("field count")
+        return np.ascontiguousarray(block[:, list(cols)].T)
+
+    def _text_lines(self, body: bytes) -> list[str]:
+        encoding = self.header.dialect.encoding
+        return [ln.decode(encoding, errors="replace") for ln in body.split(b"\n") if ln.strip()]
+
+    def _fields(self, line: str) -> list[str]:
+        dialect = self.header.dialect
+        line = line.rstrip("\r\n")
+        if dialect.trailing_delimiter:
+            line = line.rstrip(" ").removesuffix(dialect.delimiter or ",")
+        return _split(line, dialect.delimiter)
+
+    def _bad_number(self, k: int, column: int, token: str, why: str) -> IngestError:
+        return IngestError(
+            "bad_number",
+            f"{self.file}: {self.line_of(k)}, column '{self.names[column]}': {token[:40]!r} {why}; fix the"
+            f" value (decimal mark '{self.header.dialect.decimal}')",
+            file=self.file,
+            channel=self.names[column],
+        )
+
+    def _token_value(self, k: int, column: int, token: str) -> float:
+        text = token.replace(",", ".") if self.header.dialect.decimal == "," else token
+        try:
+            return parse_number(text)
+        except ValueError as exc:
+            raise self._bad_number(k, column, token, str(exc)) from None
+
+    def _verify(self, body: bytes, rows: NDArray[np.intp], cols: Sequence[int], first_row: int) -> None:
+        """Re-read the fields of ``rows`` of the chunk whose values are 0 or ±inf (underflow/overflow)."""
+        ends = np.flatnonzero(np.frombuffer(body, dtype=np.uint8) == 10)
+        encoding = self.header.dialect.encoding
+        for i in rows.tolist():
+            lo = int(ends[i - 1]) + 1 if i > 0 else 0
+            hi = int(ends[i]) if i < ends.size else len(body)
+            fields = self._fields(body[lo:hi].decode(encoding, errors="replace"))
+            for c in cols:
+                token = fields[c] if c < len(fields) else ""
+                if token.lower() not in MISSING_TOKENS:
+                    self._token_value(first_row + i, c, token)
+
     def _slow(
-        self, lines: Sequence[str], cols: Sequence[int], position: int, empties: _EmptyTracker
-    ) -> NDArray[Any]:
-        """Line-by-line parse of a block the fast parser refused: finds the exact line and field."""
+        self, lines: Sequence[str], cols: Sequence[int], position: int
+    ) -> tuple[NDArray[np.float64], NDArray[np.bool_] | None]:
+        """Line-by-line parse of a chunk the fast parser refused: finds the exact line and field."""
         n = len(lines)
         out = np.empty((len(cols), n), dtype=np.float64)
         missing = np.zeros((len(cols), n), dtype=bool)
-        delimiter = self.header.dialect.delimiter
         for i, line in enumerate(lines):
-            fields = _split(line.rstrip("\r\n"), delimiter)
+            fields = self._fields(line)
             k = position + i
             if len(fields) > self.n_fields:
                 raise IngestError(
@@ -453,19 +673,8 @@ class _CsvSource:
                     out[j, i] = np.nan
                     missing[j, i] = True
                     continue
-                try:
-                    out[j, i] = float(token)
-                except ValueError:
-                    raise IngestError(
-                        "bad_number",
-                        f"{self.file}: {self.line_of(k)}, column '{self.names[c]}': "
-                        f"{token[:40]!r} is not a number; fix the value (decimal mark "
-                        f"'{self.header.dialect.decimal}')",
-                        file=self.file,
-                        channel=self.names[c],
-                    ) from None
-        empties.update(missing, position)
-        return out
+                out[j, i] = self._token_value(k, c, token)
+        return out, (missing if missing.any() else None)
 
     def _ends_with_newline(self) -> bool:
         with builtins.open(self.path, "rb") as fh:
@@ -630,13 +839,7 @@ def probe(
                 f"'{names[time_index]}' is missing or not a number",
                 file=file,
             ) from None
-        resolution = (
-            max(
-                token_resolution(first_tok[time_index], header.dialect.decimal),
-                token_resolution(last_tok[time_index], header.dialect.decimal),
-            )
-            * factor
-        )
+        resolution = _time_resolution(path, header, time_index, n_fields, file) * factor
         time = TimeAxis(
             index=time_index,
             first_s=t_first * factor,
