@@ -239,3 +239,163 @@ def test_large_csv_streams_in_blocks(tmp_path):
     # materialising the file would hold its 14 MB of text or at least 6.4 MB of floats; one block of 4096
     # lines needs about 1.4 MB (the line strings and the parser's buffers)
     assert peak < path.stat().st_size / 4, f"peak {peak} bytes suggests the file was materialised"
+
+
+# ---------------------------------------------------------------------------------------------------
+# time column checked to its own resolution (issue #14, finding 2)
+
+
+def _time_csv(tmp_path: Path, t: np.ndarray, fmt: str = "{:.6f}", first: str | None = None) -> Path:
+    rng = np.random.default_rng(7)
+    x = rng.normal(size=t.size)
+    cells = [fmt.format(v) for v in t]
+    if first is not None:
+        cells[0] = first
+    rows = "\n".join(f"{c},{v:.6g}" for c, v in zip(cells, x, strict=True))
+    return _write(tmp_path, "time.csv", "t [s],Fx [N]\n" + rows + "\n")
+
+
+def test_ten_missing_samples_after_a_bare_zero_are_refused_with_the_line(tmp_path):
+    # "0" then 6 decimals: the bare "0" must not widen the tolerance to 1 s
+    rng = np.random.default_rng(11)
+    drop = np.sort(rng.choice(np.arange(100, 1900), size=10, replace=False))
+    t = np.delete(np.arange(2010) / 1000.0, drop)
+    assert t.size == 2000
+    rec = csv_reader.open(_time_csv(tmp_path, t, first="0"))
+    with pytest.raises(IngestError) as err:
+        rec.validate()
+    assert err.value.code == "non_uniform_time"
+    # the first gap: sample drop[0] is the first one whose step is 2 ms; file line = sample + 2 (header)
+    assert f"sample {drop[0]} " in err.value.detail and f"line {drop[0] + 2})" in err.value.detail
+
+
+def test_one_repeated_row_is_refused_with_the_line(tmp_path):
+    t = np.arange(2000) / 1000.0
+    t = np.insert(t, 1234, t[1233])
+    rec = csv_reader.open(_time_csv(tmp_path, t, first="0"))
+    with pytest.raises(IngestError) as err:
+        rec.validate()
+    assert err.value.code == "non_uniform_time"
+    assert "sample 1234 " in err.value.detail and "line 1236" in err.value.detail
+
+
+def test_jitter_beyond_the_resolution_is_refused(tmp_path):
+    rng = np.random.default_rng(5)
+    t = np.arange(3000) / 3000.0
+    k = int(rng.integers(200, 2800))
+    t[k] += 3e-6  # 3 quanta of the 6-decimal column
+    rec = csv_reader.open(_time_csv(tmp_path, t))
+    with pytest.raises(IngestError) as err:
+        rec.validate()
+    assert err.value.code == "non_uniform_time"
+    assert f"line {k + 2}" in err.value.detail
+
+
+def test_clean_3khz_column_rounded_to_6_decimals_passes(tmp_path):
+    # 1/3000 is not exact: every value is rounded by up to 5e-7 s, within the column's resolution
+    t = np.arange(30000) / 3000.0
+    rec = csv_reader.open(_time_csv(tmp_path, t, first="0"))
+    rec.validate()
+    assert rec.fs_hz == 3000.0
+    assert "time_check" not in rec.metadata
+
+
+def test_g_format_time_column_gets_coarser_and_passes(tmp_path):
+    # %g keeps 6 significant digits: 1e-9 s resolution near 0, 1e-5 s at 10 s; fs = 3 kHz, dt/4 ≈ 8e-5 s
+    t = np.arange(30000) / 3000.0
+    rec = csv_reader.open(_time_csv(tmp_path, t, fmt="{:.6g}"))
+    rec.validate()
+    assert rec.fs_hz == pytest.approx(3000.0, rel=1e-6)
+
+
+# ---------------------------------------------------------------------------------------------------
+# numbers (finding 3)
+
+
+@pytest.mark.parametrize(
+    "token, why",
+    [
+        ("1_000", "not a number"),
+        ("\u0663", "not a number"),  # Arabic-Indic three
+        ("\uff13", "not a number"),  # full-width three
+        ("0x10", "not a number"),
+        ("1e-400", "underflows"),
+        ("-2.5e-330", "underflows"),
+        ("1e400", "overflows"),
+        ("-1.8e308", "overflows"),
+    ],
+)
+@pytest.mark.parametrize("delimiter", [",", ";", " "])
+def test_numbers_that_float_accepts_but_are_refused(tmp_path, token, why, delimiter):
+    rows = [f"{k / 1000:.3f}{delimiter}{k}{delimiter}{k}" for k in range(200)]
+    rows[150] = f"0.150{delimiter}{token}{delimiter}1"
+    header = delimiter.join(["t [s]", "Fx [N]", "Fy [N]"])
+    rec = csv_reader.open(_write(tmp_path, "n.csv", header + "\n" + "\n".join(rows) + "\n"))
+    with pytest.raises(IngestError) as err:
+        rec.validate()
+    assert err.value.code == "bad_number" and err.value.channel == "Fx"
+    assert "line 152" in err.value.detail and "column 'Fx'" in err.value.detail and why in err.value.detail
+
+
+@pytest.mark.parametrize("token", ["+1.5", "-.5", "5.", "1E5", "-2.5e-300", "4.9e-324", " 7 ", '"3.25"'])
+def test_plain_ascii_numbers_are_read_exactly(tmp_path, token):
+    rows = [f"{k / 1000:.3f},{token if k == 3 else k}" for k in range(10)]
+    rec = csv_reader.open(_write(tmp_path, "ok.csv", "t [s],Fx [N]\n" + "\n".join(rows) + "\n"))
+    assert rec.to_array()[0, 3] == float(token.strip().strip('"'))
+
+
+@pytest.mark.parametrize(
+    "token, code", [("nan", "nan_values"), ("NaN", "nan_values"), ("-inf", "inf_values")]
+)
+def test_nan_and_inf_text_are_reported_as_before(tmp_path, token, code):
+    rows = [f"{k / 1000:.3f},{token if k == 4 else k}" for k in range(10)]
+    rec = csv_reader.open(_write(tmp_path, "nf.csv", "t [s],Fx [N]\n" + "\n".join(rows) + "\n"))
+    with pytest.raises(IngestError) as err:
+        rec.validate()
+    assert err.value.code == code and "sample 4" in err.value.detail
+
+
+def test_zeros_in_scientific_data_are_values(tmp_path):
+    rows = [f"{k / 1000:.3f},{0.0 if k % 3 else 1.5e-5:.6e},0" for k in range(300)]
+    rec = csv_reader.open(_write(tmp_path, "z.csv", "t [s],Fx [N],Fy [N]\n" + "\n".join(rows) + "\n"))
+    data = rec.to_array()
+    assert np.count_nonzero(data[0]) == 100 and not data[1].any()
+
+
+# ---------------------------------------------------------------------------------------------------
+# header spellings (finding 4) end to end; the table of cells is in test_ingest_units.py
+
+
+def test_header_spellings_end_to_end(tmp_path):
+    header = "time_s,Fx_N,Fy/N,Fz in N,Mz_Nm,Mx (N.m),ax (m/s^2),Fx_1,acc_x"
+    rows = "\n".join(f"{k / 100:.2f},1,2,3,4,5,6,7,8" for k in range(4))
+    path = _write(tmp_path, "h.csv", header + "\n" + rows + "\n")
+    with pytest.raises(NeedsMappingError) as err:
+        csv_reader.open(path)
+    assert err.value.unresolved == ("Fx_1", "acc_x")  # names, not name + unit
+    raw = {r.key: r for r in err.value.raw_channels}
+    assert (raw["Fx_1"].quantity, raw["Fx_1"].axis, raw["Fx_1"].sensor) == ("force", "x", "1")
+    assert raw["acc_x"].axis == "x"
+    rec = csv_reader.open(
+        path, mapping=[ChannelMapping("Fx_1", skip=True), ChannelMapping("acc_x", skip=True)]
+    )
+    assert rec.names == ("Fx", "Fy", "Fz", "Mz", "Mx", "ax")
+    assert [c.quantity for c in rec.channels] == ["force"] * 3 + ["torque"] * 2 + ["acceleration"]
+    assert [c.axis for c in rec.channels] == ["x", "y", "z", "rz", "rx", "x"]
+    assert rec.fs_hz == 100.0
+
+
+@pytest.mark.parametrize("header, factor", [("t [ms]", 1e-3), ("Time (s)", 1.0), ("t_ms", 1e-3)])
+def test_time_header_spellings(tmp_path, header, factor):
+    rows = "\n".join(f"{k * 2},{k}" for k in range(5))
+    rec = csv_reader.open(_write(tmp_path, "t.csv", f"{header},Fx [N]\n" + rows + "\n"))
+    assert rec.names == ("Fx",)
+    assert rec.fs_hz == pytest.approx(1 / (2 * factor), rel=1e-12)
+
+
+def test_blank_line_inside_the_data_is_refused_with_its_line(tmp_path):
+    rows = [f"{k / 1000:.3f},{k}" for k in range(10)]
+    rows.insert(6, "  ")
+    with pytest.raises(IngestError) as err:
+        csv_reader.open(_write(tmp_path, "b.csv", "t [s],Fx [N]\n" + "\n".join(rows) + "\n\n \n"))
+    assert err.value.code == "corrupt_file" and "line 8 " in err.value.detail
