@@ -1,22 +1,31 @@
-"""Upload + ingest of a 12-channel, 3 kHz, 1-hour float32 recording (~520 MB) through the HTTP API.
+"""Upload + ingest through the HTTP API, HDF5 and CSV, against the plain alternatives measured in the same run.
 
-Targets (issue 4): the server's peak memory stays under 300 MB, and upload + ingest runs at no less than a
-third of the speed of copying the same file on the same disk (copy + fsync), measured in the same run; both
-sides are the best of two (the copy's speed on this VM's disk varies from run to run by up to 1.7×).
+Inputs: a 12-channel, 3 kHz float32 HDF5 (``--minutes``, 60 min ≈ 520 MB; one (12, n) dataset, a vendor
+layout, not the canonical one) and a CSV of the same kind of data (``--csv-minutes``, 22 min ≈ 520 MB:
+a 6-decimal time column and 12 columns at 7 significant digits). The server parses, validates
+(time column, NaN/Inf per block), converts to the canonical HDF5 and hashes everything.
 
-    .venv/bin/python bench/bench_upload.py [--minutes 60]
+Baselines, interleaved with the uploads (A/B, ``--reps`` ≥ 3 rounds; each line reports the median and
+the spread min–max):
 
-The file is an HDF5 with one (12, n) float32 dataset (a vendor-style layout, not the canonical one), so
-the server parses, validates (NaN/Inf per block), converts to the canonical HDF5 and hashes everything.
+* HDF5: copy + fsync of the file, and an ``h5py`` read of its data. Target: upload + ingest speed
+  ≥ 0.5 × copy + fsync speed.
+* CSV: ``pyarrow.csv.read_csv`` of the file (and ``pandas.read_csv`` if pandas is importable) plus a
+  copy + fsync of it. Target: upload + ingest time ≤ 1.2 × (fastest library parse + copy).
+* The server's peak RSS (VmHWM over all uploads) < 300 MB.
+
+    .venv/bin/python bench/bench_upload.py [--minutes 60] [--csv-minutes 22] [--reps 3]
 """
 
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import os
 import shutil
 import signal
 import socket
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -62,6 +71,50 @@ def timed_copy(src: Path, dst: Path) -> float:
     return time.perf_counter() - t
 
 
+def make_csv(path: Path, minutes: float, fs: float = 3000.0, channels: int = 12) -> int:
+    n = int(minutes * 60 * fs)
+    rng = np.random.default_rng(2)
+    names = [f"F{ax}{i}" for i in range(1, 5) for ax in "xyz"][:channels]
+    with path.open("w") as fh:
+        fh.write("t [s]," + ",".join(f"{name} [N]" for name in names) + "\n")
+        block = 1 << 16
+        for start in range(0, n, block):
+            stop = min(n, start + block)
+            t = np.arange(start, stop) / fs
+            data = rng.standard_normal((stop - start, channels)) * (0.01 + start % 7)
+            np.savetxt(fh, np.column_stack([t, data]), fmt=["%.6f"] + ["%.7g"] * channels, delimiter=",")
+    return path.stat().st_size
+
+
+def timed_h5py_read(src: Path) -> float:
+    t = time.perf_counter()
+    with h5py.File(src, "r") as f:
+        ds = f["data"]
+        for start in range(0, ds.shape[1], 1 << 18):
+            ds[:, start : start + (1 << 18)]
+    return time.perf_counter() - t
+
+
+def timed_parsers(src: Path) -> dict[str, float]:
+    import pyarrow.csv as pacsv
+
+    out: dict[str, float] = {}
+    t = time.perf_counter()
+    pacsv.read_csv(src)
+    out["pyarrow.csv.read_csv"] = time.perf_counter() - t
+    if importlib.util.find_spec("pandas") is not None:
+        import pandas as pd
+
+        t = time.perf_counter()
+        pd.read_csv(src, engine="c")
+        out["pandas.read_csv"] = time.perf_counter() - t
+    return out
+
+
+def spread(values: list[float]) -> str:
+    return f"median {statistics.median(values):7.2f}  ({min(values):.2f}–{max(values):.2f})"
+
+
 def vm(pid: int, key: str) -> int:
     for line in Path(f"/proc/{pid}/status").read_text().splitlines():
         if line.startswith(key + ":"):
@@ -72,19 +125,28 @@ def vm(pid: int, key: str) -> int:
 def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--minutes", type=float, default=60.0)
+    ap.add_argument("--csv-minutes", type=float, default=22.0)
+    ap.add_argument("--reps", type=int, default=3)
     args = ap.parse_args()
+    if args.reps < 3:
+        ap.error("--reps must be at least 3")
     work = Path(
         tempfile.mkdtemp(prefix="dmhub-bench-", dir=ROOT / "var" if (ROOT / "var").is_dir() else None)
     )
-    try:
-        src = work / "campaign_1h.h5"
-        t = time.perf_counter()
-        size = make_file(src, args.minutes)
-        print(f"input: {src.name}, {size / 1e6:.1f} MB (generated in {time.perf_counter() - t:.1f} s)")
-        copy_s = min(timed_copy(src, work / f"copy{i}.h5") for i in range(2))
-        for i in range(2):
-            (work / f"copy{i}.h5").unlink()
+    times: dict[str, list[float]] = {}
 
+    def note(key: str, seconds: float) -> None:
+        times.setdefault(key, []).append(seconds)
+
+    try:
+        h5 = work / "campaign.h5"
+        csv = work / "campaign.csv"
+        t = time.perf_counter()
+        sizes = {"hdf5": make_file(h5, args.minutes), "csv": make_csv(csv, args.csv_minutes)}
+        print(
+            f"inputs: {h5.name} {sizes['hdf5'] / 1e6:.1f} MB, {csv.name} {sizes['csv'] / 1e6:.1f} MB"
+            f" (generated in {time.perf_counter() - t:.1f} s)"
+        )
         port = free_port()
         env = {
             **os.environ,
@@ -110,48 +172,58 @@ def main() -> int:
             from dmhub.demo.service import ACCOUNTS
 
             supplier = next(a for a in ACCOUNTS if a.key == "supplier_a")
-            c = httpx.Client(base_url=base, timeout=600)
+            c = httpx.Client(base_url=base, timeout=1800)
             r = c.post("/api/v1/auth/sign-in", json={"email": supplier.email, "password": supplier.password})
             r.raise_for_status()
             c.headers["X-CSRF-Token"] = r.json()["csrf_token"]
             project = next(p for p in c.get("/api/v1/projects").json())
             pbase = f"/api/v1/projects/{project['id']}"
             rss_idle = vm(server.pid, "VmRSS")
+            counter = iter(range(1_000_000))
 
-            def body():  # type: ignore[no-untyped-def]
-                with open(src, "rb") as fh:
-                    while chunk := fh.read(1 << 20):
-                        yield chunk
-
-            times = []
-            for attempt in range(2):  # best of 2, as for the copy (a new wheel each: no duplicate content)
+            def upload(src: Path) -> float:
+                i = next(counter)  # a new wheel each: no duplicate content
                 eq = c.post(
                     f"{pbase}/equipment",
-                    json={
-                        "kind": "reaction_wheel",
-                        "name": f"bench wheel {attempt}",
-                        "serial": f"{port}-{attempt}",
-                    },
+                    json={"kind": "reaction_wheel", "name": f"bench wheel {i}", "serial": f"{port}-{i}"},
                 )
                 eq.raise_for_status()
                 camp = c.post(
                     f"{pbase}/equipment/{eq.json()['id']}/campaigns",
                     json={"name": "bench", "date": "2026-12-13", "method": "dynamometer_6axis"},
                 ).json()
-                run = c.post(f"{pbase}/campaigns/{camp['id']}/runs", json={"name": "1 h"}).json()
+                run = c.post(f"{pbase}/campaigns/{camp['id']}/runs", json={"name": "bench"}).json()
+
+                def body():  # type: ignore[no-untyped-def]
+                    with open(src, "rb") as fh:
+                        while chunk := fh.read(1 << 20):
+                            yield chunk
+
                 t = time.perf_counter()
                 r = c.post(
                     f"{pbase}/runs/{run['id']}/recordings",
                     params={"filename": src.name},
                     content=body(),
-                    headers={"content-length": str(size), "content-type": "application/octet-stream"},
+                    headers={
+                        "content-length": str(src.stat().st_size),
+                        "content-type": "application/octet-stream",
+                    },
                 )
-                times.append(time.perf_counter() - t)
+                seconds = time.perf_counter() - t
                 if r.status_code != 201:
-                    print(f"upload failed: {r.status_code} {r.text[:500]}")
-                    return 1
-            upload_s = min(times)
-            rec = r.json()
+                    raise RuntimeError(f"upload of {src.name} failed: {r.status_code} {r.text[:500]}")
+                return seconds
+
+            for _ in range(args.reps):  # interleaved A/B rounds
+                note("hdf5 copy", timed_copy(h5, work / "copy.h5"))
+                (work / "copy.h5").unlink()
+                note("hdf5 upload", upload(h5))
+                note("hdf5 h5py read", timed_h5py_read(h5))
+                note("csv copy", timed_copy(csv, work / "copy.csv"))
+                (work / "copy.csv").unlink()
+                for name, seconds in timed_parsers(csv).items():
+                    note(f"csv {name}", seconds)
+                note("csv upload", upload(csv))
             peak = vm(server.pid, "VmHWM")
         finally:
             server.send_signal(signal.SIGTERM)
@@ -159,20 +231,21 @@ def main() -> int:
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
-    speed_copy = size / copy_s / 1e6
-    speed_upload = size / upload_s / 1e6
-    ratio = speed_upload / speed_copy
-    print(f"recording: {rec['n_samples']} samples × {len(rec['channels'])} channels at {rec['fs_hz']:g} Hz")
-    print(f"copy + fsync (best of 2)   : {copy_s:7.2f} s  {speed_copy:8.1f} MB/s")
+    print(f"{args.reps} interleaved rounds; seconds per operation:")
+    for key, values in times.items():
+        kind = key.split()[0]
+        mb_s = sizes[kind] / statistics.median(values) / 1e6
+        print(f"  {key:28s} {spread(values)} s  {mb_s:8.1f} MB/s")
+    h5_ratio = [cp / up for cp, up in zip(times["hdf5 copy"], times["hdf5 upload"], strict=True)]
+    parsers = [k for k in times if k.startswith("csv ") and k not in ("csv copy", "csv upload")]
+    fastest = [min(times[k][i] for k in parsers) + times["csv copy"][i] for i in range(args.reps)]
+    csv_ratio = [up / base for up, base in zip(times["csv upload"], fastest, strict=True)]
+    print(f"HDF5 upload speed / copy+fsync speed : {spread(h5_ratio)}  (target >= 0.5)")
+    print(f"CSV upload time / (fastest parse + copy): {spread(csv_ratio)}  (target <= 1.2)")
     print(
-        f"HTTP upload + ingest (best of 2): {upload_s:7.2f} s  {speed_upload:8.1f} MB/s"
-        f"  (both: {', '.join(f'{t:.2f}' for t in times)} s)"
+        f"server RSS idle / peak: {rss_idle / 2**20:.1f} MiB / {peak / 2**20:.1f} MiB  (target peak < 300 MB)"
     )
-    print(f"speed ratio                : {ratio:7.2f}  (target >= 0.33)")
-    print(
-        f"server RSS idle / peak     : {rss_idle / 2**20:7.1f} MiB / {peak / 2**20:.1f} MiB  (target peak < 300 MB)"
-    )
-    ok = ratio >= 1 / 3 and peak < 300e6
+    ok = statistics.median(h5_ratio) >= 0.5 and statistics.median(csv_ratio) <= 1.2 and peak < 300e6
     print("all targets met" if ok else "TARGET MISSED")
     return 0 if ok else 1
 

@@ -578,6 +578,7 @@ class _CsvSource:
                 quoted_strings_can_be_null=True,
                 decimal_point=dialect.decimal,
             ),
+            memory_pool=pa.system_memory_pool(),  # malloc gives chunks back; mimalloc keeps its peak in RSS
         )
         data = np.empty((len(cols), table.num_rows), dtype=np.float64)
         missing: NDArray[np.bool_] | None = None
