@@ -23,6 +23,7 @@ from __future__ import annotations
 import tempfile
 import uuid
 from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -46,7 +47,7 @@ from dmhub.auth.principal import Principal
 from dmhub.auth.roles import ROLE_PERMISSIONS, Permission, Role, TokenScope
 from dmhub.core.config import Settings
 from dmhub.core.db import Base
-from dmhub.core.deps import get_session
+from dmhub.core.deps import get_database, get_session
 from dmhub.demo.service import load_demo
 from dmhub.main import create_app
 from dmhub.models import import_all_models
@@ -89,14 +90,38 @@ ROUTES = _route_table()
 # --- the shared world ------------------------------------------------------------------------------
 
 
-def _rollback_session(request: Request) -> Iterator[Session]:
-    """Every matrix request runs for real but is never committed: each cell sees the same world."""
+def _matrix_session(request: Request) -> Iterator[Session]:
+    """Every matrix request runs for real but is never committed: each cell sees the same world. A
+    service's own short transactions (``Database.session()``, e.g. the upload life cycle) and an early
+    end of the request's reads (``session.commit()``) only flush into this one session."""
     session: Session = request.app.state.db.session_factory()
+    session.commit = session.flush  # type: ignore[method-assign]
     try:
         yield session
     finally:
         session.rollback()
         session.close()
+
+
+def _rollback_session(session: Session = Depends(_matrix_session)) -> Session:
+    return session
+
+
+class _OneSessionDatabase:
+    """Stands in for :class:`dmhub.core.db.Database` in a matrix request: every ``session()`` is the
+    request's rolled-back session."""
+
+    def __init__(self, session: Session) -> None:
+        self._session = session
+
+    @contextmanager
+    def session(self) -> Iterator[Session]:
+        yield self._session
+        self._session.flush()
+
+
+def _rollback_database(session: Session = Depends(_matrix_session)) -> _OneSessionDatabase:
+    return _OneSessionDatabase(session)
 
 
 @dataclass
@@ -201,6 +226,7 @@ def matrix(tmp_path_factory: pytest.TempPathFactory, database_url: str) -> Itera
                 csrf[persona.key] = r.json()["csrf_token"]
             clients[persona.key] = client
         app.dependency_overrides[get_session] = _rollback_session
+        app.dependency_overrides[get_database] = _rollback_database
         yield Matrix(app, world, clients, cookies, csrf)
     finally:
         app.dependency_overrides.clear()

@@ -68,6 +68,7 @@ def _measurements_of_supplier_a(session: Session, world: World) -> None:
         max_bytes=settings.max_upload_bytes,
         actor_id=None,
     )
+    upload.received_bytes = len(kistler_npz(2))  # what _stage_for_ingest stages before each cell
     rec_upload = m_uploads.create_upload(
         session=session,
         blobs=blobs,
