@@ -34,6 +34,8 @@ export interface Problem {
   raw_channels?: RawChannel[];
   unresolved?: string[];
   upload_id?: string;
+  /** Ingest refusals: ``needs_mapping`` when the upload waits on the server for a mapping or a sample rate. */
+  upload_state?: string;
   /** A resumable upload that was sent from the wrong offset: where to continue. */
   received_bytes?: number;
   recording_id?: string;

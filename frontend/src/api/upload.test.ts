@@ -5,7 +5,7 @@ import type { UploadRead } from "./types";
 import { chunkRanges, forgetUpload, progressPercent, rememberUpload, rememberedUpload, resumeKey, sendFile, type UploadTransport } from "./upload";
 
 function upload(received: number, size: number | null, state: UploadRead["state"] = "receiving", id = "u1"): UploadRead {
-  return { id, run_id: "r", filename: "f.csv", size_bytes: size, received_bytes: received, state, inspection: null, recording_id: null, created_at: "" };
+  return { id, run_id: "r", filename: "f.csv", size_bytes: size, received_bytes: received, state, resumable: true, inspection: null, recording_id: null, created_at: "" };
 }
 
 /** A server holding one upload, with hooks to fail some PUTs. */

@@ -6,6 +6,7 @@
 import { analysisEn, analysisJa } from "./analysisMessages";
 import { modelEn, modelJa } from "./modelMessages";
 import { complianceEn, complianceJa } from "./complianceMessages";
+import { uploadEn, uploadJa } from "./uploadMessages";
 export const en = {
   "app.name": "Disturbance Model Hub",
   "app.lead":
@@ -354,6 +355,7 @@ export const en = {
   ...analysisEn,
   ...modelEn,
   ...complianceEn,
+  ...uploadEn,
 } as const;
 
 export type MessageKey = keyof typeof en;
@@ -706,4 +708,5 @@ export const ja: Record<MessageKey, string> = {
   ...analysisJa,
   ...modelJa,
   ...complianceJa,
+  ...uploadJa,
 };

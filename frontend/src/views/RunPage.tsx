@@ -106,7 +106,7 @@ export function RunPage({ projectId, runId }: { projectId: string; runId: string
         </section>
       </div>
 
-      {canWrite && <Uploader projectId={projectId} runId={runId} onRecording={() => recordings.reload()} />}
+      {canWrite && <Uploader projectId={projectId} runId={runId} runFsHz={a?.fs_hz} onRecording={() => recordings.reload()} />}
 
       <h2>{t("recording.title")}</h2>
       {recordings.loading && !recordings.data && <Loading />}

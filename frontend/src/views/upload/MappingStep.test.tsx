@@ -5,7 +5,7 @@ import { afterEach, beforeEach, describe, expect, it } from "vitest";
 import type { Problem, RawChannel } from "../../api/problem";
 import { I18nProvider } from "../../i18n/i18n";
 import { MappingStep } from "./MappingStep";
-import { initialMapping, mappingReducer, validateMapping, type MappingState } from "./mapping";
+import { initialMapping, mappingReducer, validateMapping, type FormErrors, type MappingState } from "./mapping";
 
 (globalThis as { IS_REACT_ACT_ENVIRONMENT?: boolean }).IS_REACT_ACT_ENVIRONMENT = true;
 
@@ -27,18 +27,18 @@ let root: Root;
 let host: HTMLDivElement;
 let latest: MappingState;
 
-function Harness({ problem, showIssues }: { problem: Problem | null; showIssues: boolean }) {
+function Harness({ problem, showIssues, formErrors }: { problem: Problem | null; showIssues: boolean; formErrors?: FormErrors }) {
   const [state, dispatch] = useReducer(mappingReducer, initialMapping([raw("time", { is_time: true, unit: "s" }), raw("ch1"), raw("ch2")], ["ch1", "ch2"]));
   latest = state;
   return (
     <I18nProvider>
-      <MappingStep file="raw.csv" detail="2 channel(s) have no name or unit" state={state} dispatch={dispatch} issues={validateMapping(state)} problem={problem} showIssues={showIssues} />
+      <MappingStep file="raw.csv" reason="2 channel(s) have no name or unit" state={state} dispatch={dispatch} issues={validateMapping(state)} problem={problem} formErrors={formErrors} showIssues={showIssues} />
     </I18nProvider>
   );
 }
 
-function render(problem: Problem | null, showIssues = false) {
-  act(() => root.render(<Harness problem={problem} showIssues={showIssues} />));
+function render(problem: Problem | null, showIssues = false, formErrors?: FormErrors) {
+  act(() => root.render(<Harness problem={problem} formErrors={formErrors} showIssues={showIssues} />));
 }
 
 function type(input: HTMLInputElement, value: string) {
@@ -88,9 +88,31 @@ describe("MappingStep", () => {
   it("puts the server's problem on the channel's unit", () => {
     render({ type: "x", title: "A unit does not measure the channel's quantity", status: 422, code: "unit_mismatch", channel: "ch2", detail: "channel 'ch2' is a force but its unit 'N m' measures torque" });
     const err = host.querySelector('[data-testid="mapping-error-ch2"]');
-    expect(err?.textContent).toContain("measures torque");
+    expect(err?.textContent).toBe("This unit does not measure the chosen quantity.");
     expect(host.querySelector('[data-testid="mapping-row-ch2"]')?.className).toContain("row-invalid");
     expect(host.querySelector('input[aria-label="Unit of ch2"]')?.getAttribute("aria-invalid")).toBe("true");
     expect(host.querySelector('[data-testid="mapping-error-ch1"]')).toBeNull();
+  });
+
+  it("shows why the step is open above the table, and the server's sentence folded when translated", () => {
+    render(null);
+    expect(host.querySelector('[data-testid="mapping-reason"]')?.textContent).toBe("2 channel(s) have no name or unit");
+    expect(host.querySelector("details")).toBeNull();
+  });
+
+  it("puts a refused field of the request on its row and field, in plain words", () => {
+    render(null, false, { rows: { ch2: { axis: "mapping.invalid.axis" } }, fs: null, other: [] });
+    const err = host.querySelector('[data-testid="mapping-error-ch2"]');
+    expect(err?.textContent).toBe("Choose one of the axes offered.");
+    expect(host.querySelector('select[aria-label="Axis of ch2"]')?.getAttribute("aria-invalid")).toBe("true");
+    expect(host.textContent).not.toContain("body.");
+    expect(host.textContent).not.toContain("mapping.0");
+  });
+
+  it("speaks Japanese", () => {
+    localStorage.setItem("dmhub.lang", "ja");
+    render({ type: "x", title: "t", status: 422, code: "unknown_unit", channel: "ch1", detail: "channel 'ch1' has unit 'furlong'" });
+    expect(host.querySelector('[data-testid="mapping-error-ch1"]')?.textContent).toBe("認識できない単位です。候補から選んでください。");
+    expect(host.querySelector('input[aria-label="ch1 の単位"]')?.getAttribute("aria-invalid")).toBe("true");
   });
 });

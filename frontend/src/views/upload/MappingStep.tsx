@@ -1,28 +1,51 @@
 import type { Dispatch, ReactNode } from "react";
 import type { Problem } from "../../api/problem";
 import { useI18n } from "../../i18n/i18n";
-import { AXES, QUANTITIES, UNIT_SUGGESTIONS, placeProblem, type MappingAction, type MappingIssues, type MappingState } from "./mapping";
+import {
+  AXES,
+  QUANTITIES,
+  UNIT_SUGGESTIONS,
+  fieldReasonKey,
+  placeProblem,
+  type FormErrors,
+  type MappingAction,
+  type MappingIssues,
+  type MappingState,
+} from "./mapping";
+
+const NO_FORM_ERRORS: FormErrors = { rows: {}, fs: null, other: [] };
 
 /**
  * The table of the file's raw channels: name, quantity, unit and axis per channel, pre-filled with what
- * the server inferred. A problem of the server about one channel is shown in that channel's row.
+ * the server inferred. Why the server asks (``reason``, in the interface's language) stands above the
+ * table; a problem of the server about one channel, and a refused field of the request, are shown in
+ * that channel's row, at the field concerned.
  */
 export function MappingStep({
   file,
-  detail,
+  reason,
+  serverDetail,
   state,
   dispatch,
   issues,
   problem,
+  formErrors = NO_FORM_ERRORS,
   showIssues,
+  children,
 }: {
   file: string;
-  detail: string | undefined;
+  /** Why the mapping is asked for, in plain words (the refusal's detail or its translation). */
+  reason: string | undefined;
+  /** The server's own sentence when ``reason`` is a translation of it (shown folded). */
+  serverDetail?: string;
   state: MappingState;
   dispatch: Dispatch<MappingAction>;
   issues: MappingIssues;
   problem: Problem | null;
+  formErrors?: FormErrors;
   showIssues: boolean;
+  /** Fields of the step besides the table (the sample rate). */
+  children?: ReactNode;
 }) {
   const { t, label } = useI18n();
   const placed = problem ? placeProblem(state, problem) : { rowKey: null, field: null };
@@ -30,7 +53,18 @@ export function MappingStep({
   return (
     <div className="mapping" data-testid="mapping-step">
       <h3>{t("mapping.title", { file })}</h3>
-      {detail && <p className="muted">{detail}</p>}
+      {reason && (
+        <div className="mapping-reason" role="alert" data-testid="mapping-reason" data-code={problem?.code ?? ""}>
+          <p>{reason}</p>
+          {serverDetail && serverDetail !== reason && (
+            <details>
+              <summary>{t("reason.serverSays")}</summary>
+              <p className="muted">{serverDetail}</p>
+            </details>
+          )}
+        </div>
+      )}
+      {children}
       {state.timeKeys.length > 0 && <p className="hint">{t("mapping.timeColumn", { keys: state.timeKeys.join(", ") })}</p>}
       <datalist id="unit-suggestions">
         {allUnits.map((u) => (
@@ -63,13 +97,20 @@ export function MappingStep({
           <tbody>
             {state.rows.map((r) => {
               const own = showIssues ? (issues[r.key] ?? {}) : {};
+              const refused = formErrors.rows[r.key] ?? {};
               const server = placed.rowKey === r.key ? placed.field : null;
-              const msg = (field: "name" | "unit" | "quantity" | "axis" | "row") =>
-                own[field] ? t(own[field]!) : server === field && problem ? problem.detail ?? problem.title : null;
+              const msg = (field: "name" | "unit" | "quantity" | "axis" | "sensor" | "row") =>
+                own[field as keyof typeof own]
+                  ? t(own[field as keyof typeof own]!)
+                  : refused[field]
+                    ? t(refused[field]!)
+                    : server === field && problem
+                      ? t(fieldReasonKey(field === "row" ? null : problem.code))
+                      : null;
               const rowMsg = msg("row");
-              const invalid = Object.keys(own).length > 0 || server !== null;
+              const invalid = Object.keys(own).length > 0 || Object.keys(refused).length > 0 || server !== null;
               const errId = (f: string) => `map-${r.key}-${f}-error`;
-              const cell = (field: "name" | "unit" | "quantity" | "axis", input: ReactNode) => {
+              const cell = (field: "name" | "unit" | "quantity" | "axis" | "sensor", input: ReactNode) => {
                 const m = msg(field);
                 return (
                   <td className={m ? "cell-invalid" : undefined}>
@@ -111,6 +152,8 @@ export function MappingStep({
                       aria-label={t("mapping.quantityOf", { key: r.key })}
                       value={r.quantity}
                       disabled={r.skip}
+                      aria-invalid={msg("quantity") ? true : undefined}
+                      aria-describedby={msg("quantity") ? errId("quantity") : undefined}
                       onChange={(e) => dispatch({ type: "set", key: r.key, field: "quantity", value: e.target.value })}
                     >
                       <option value="">{t("mapping.fromUnit")}</option>
@@ -150,6 +193,8 @@ export function MappingStep({
                       aria-label={t("mapping.axisOf", { key: r.key })}
                       value={r.axis}
                       disabled={r.skip}
+                      aria-invalid={msg("axis") ? true : undefined}
+                      aria-describedby={msg("axis") ? errId("axis") : undefined}
                       onChange={(e) => dispatch({ type: "set", key: r.key, field: "axis", value: e.target.value })}
                     >
                       <option value="">—</option>
@@ -160,15 +205,18 @@ export function MappingStep({
                       ))}
                     </select>,
                   )}
-                  <td>
+                  {cell(
+                    "sensor",
                     <input
                       className="input-sensor"
                       aria-label={t("mapping.sensorOf", { key: r.key })}
                       value={r.sensor}
                       disabled={r.skip}
+                      aria-invalid={msg("sensor") ? true : undefined}
+                      aria-describedby={msg("sensor") ? errId("sensor") : undefined}
                       onChange={(e) => dispatch({ type: "set", key: r.key, field: "sensor", value: e.target.value })}
-                    />
-                  </td>
+                    />,
+                  )}
                   <td>
                     <input
                       type="checkbox"

@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import type { RawChannel } from "../../api/problem";
-import { hasIssues, initialMapping, mappingBody, mappingReducer, placeProblem, validateMapping } from "./mapping";
+import { fieldReasonKey, hasIssues, initialMapping, mappingBody, mappingReducer, placeProblem, placeValidationErrors, reasonKey, validateMapping } from "./mapping";
 
 const raw = (key: string, extra: Partial<RawChannel> = {}): RawChannel => ({
   key,
@@ -94,5 +94,72 @@ describe("placeProblem", () => {
     expect(placeProblem(s, { ...base, code: "nan_values", channel: "Fx" })).toEqual({ rowKey: "ch1", field: "row" });
     expect(placeProblem(s, { ...base, code: "missing_sample_rate", channel: null })).toEqual({ rowKey: null, field: null });
     expect(placeProblem(s, { ...base, code: "unit_mismatch", channel: "nowhere" })).toEqual({ rowKey: null, field: null });
+  });
+});
+
+// What the server answers for duplicate_channel.csv ("t [s],Fx [N],Fx [N]"): the repeated header gets keys of its own.
+const TWICE = [
+  raw("t", { unit: "s", quantity: "time", is_time: true }),
+  raw("Fx (column 2)", { name: "Fx", unit: "N", quantity: "force", axis: "x" }),
+  raw("Fx (column 3)", { name: "Fx", unit: "N", quantity: "force", axis: "x" }),
+];
+
+describe("repeated channel names", () => {
+  const base = { type: "x", title: "t", status: 422 };
+  it("are two rows with distinct keys; the problem is placed on the last of them, and renaming one clears it", () => {
+    let s = initialMapping(TWICE);
+    expect(s.rows.map((r) => [r.key, r.name])).toEqual([
+      ["Fx (column 2)", "Fx"],
+      ["Fx (column 3)", "Fx"],
+    ]);
+    expect(placeProblem(s, { ...base, code: "duplicate_channel", channel: "Fx" })).toEqual({ rowKey: "Fx (column 3)", field: "name" });
+    expect(validateMapping(s)).toEqual({ "Fx (column 3)": { name: "mapping.duplicateName" } });
+    s = mappingReducer(s, { type: "set", key: "Fx (column 3)", field: "name", value: "Fx2" });
+    expect(hasIssues(validateMapping(s))).toBe(false);
+    expect(mappingBody(s).map((m) => [m.key, m.name])).toEqual([
+      ["Fx (column 2)", "Fx"],
+      ["Fx (column 3)", "Fx2"],
+    ]);
+  });
+});
+
+describe("placeValidationErrors", () => {
+  const s = initialMapping(RAW, ["ch1", "ch2"]);
+  const problem = (...locs: (string | number)[][]) => ({
+    type: "x",
+    title: "Invalid request",
+    status: 422,
+    detail: `${locs.length} invalid field: body.mapping.0.axis`,
+    errors: locs.map((loc) => ({ loc, msg: "Input should be 'x', 'y', 'z', 'rx', 'ry' or 'rz'" })),
+  });
+
+  it("puts body.mapping.<i>.<field> on the i-th row's field and body.fs_hz on the sample rate", () => {
+    const e = placeValidationErrors(s, problem(["body", "mapping", 0, "axis"], ["body", "mapping", 2, "name"], ["body", "fs_hz"]));
+    expect(e.rows).toEqual({ ch1: { axis: "mapping.invalid.axis" }, "Fz [N]": { name: "mapping.invalid.name" } });
+    expect(e.fs).toBe("upload.fsInvalid");
+    expect(e.other).toEqual([]);
+  });
+
+  it("puts an entry refused as a whole on its row, and what belongs to no field apart", () => {
+    const e = placeValidationErrors(s, problem(["body", "mapping", 1], ["body", "mapping", 1, "skip"], ["body", "mapping", 9, "unit"], ["body", "mapping"], ["body", "extra"]));
+    expect(e.rows).toEqual({ ch2: { row: "mapping.invalid.row" } });
+    expect(e.other).toEqual(["mapping.invalid.other"]);
+  });
+
+  it("has nothing to say about an answer without errors", () => {
+    expect(placeValidationErrors(s, null)).toEqual({ rows: {}, fs: null, other: [] });
+    expect(placeValidationErrors(s, { type: "x", title: "t", status: 422, code: "unknown_unit", channel: "ch1" })).toEqual({ rows: {}, fs: null, other: [] });
+  });
+});
+
+describe("reason keys", () => {
+  it("name every code a mapping can fix, and fall back for the others", () => {
+    for (const c of ["needs_mapping", "bad_mapping", "unit_mismatch", "unknown_unit", "duplicate_channel", "bad_channel_name", "no_channels", "missing_sample_rate"]) {
+      expect(reasonKey(c)).toBe(`reason.${c}`);
+    }
+    expect(reasonKey("nan_values")).toBe("reason.other");
+    expect(reasonKey(undefined)).toBe("reason.other");
+    expect(fieldReasonKey("unknown_unit")).toBe("fieldReason.unknown_unit");
+    expect(fieldReasonKey("bad_mapping")).toBe("fieldReason.row");
   });
 });

@@ -150,6 +150,7 @@ const FIELD_OF_CODE: Record<string, MappingField | "row"> = {
   duplicate_channel: "name",
   bad_channel_name: "name",
   needs_mapping: "unit",
+  bad_mapping: "row",
   empty_channel: "row",
   nan_values: "row",
   inf_values: "row",
@@ -163,14 +164,100 @@ export interface PlacedProblem {
   field: MappingField | "row" | null;
 }
 
-/** Where on the mapping form the server's problem belongs. */
+/** Where on the mapping form the server's problem belongs. Two channels of one name
+ * (``duplicate_channel``): the last of them, the one to rename. */
 export function placeProblem(state: MappingState, problem: Problem): PlacedProblem {
   const channel = problem.channel ?? null;
   if (!channel) return { rowKey: null, field: null };
+  const kept = state.rows.filter((r) => !r.skip);
+  const pick = (rows: MappingRow[]) => (problem.code === "duplicate_channel" ? rows[rows.length - 1] : rows[0]);
   const row =
     state.rows.find((r) => r.key === channel) ??
-    state.rows.find((r) => !r.skip && r.name.trim() === channel) ??
-    state.rows.find((r) => !r.skip && r.name.trim().toLowerCase() === channel.toLowerCase());
+    pick(kept.filter((r) => r.name.trim() === channel)) ??
+    pick(kept.filter((r) => r.name.trim().toLowerCase() === channel.toLowerCase()));
   if (!row) return { rowKey: null, field: null };
   return { rowKey: row.key, field: FIELD_OF_CODE[problem.code ?? ""] ?? "row" };
+}
+
+/** Codes with a sentence of their own (``reason.<code>``, ``fieldReason.<code>``). */
+export const REASON_CODES = [
+  "needs_mapping",
+  "bad_mapping",
+  "unit_mismatch",
+  "unknown_unit",
+  "duplicate_channel",
+  "bad_channel_name",
+  "no_channels",
+  "missing_sample_rate",
+] as const;
+export type ReasonCode = (typeof REASON_CODES)[number];
+
+export function reasonKey(code: string | null | undefined): `reason.${ReasonCode}` | "reason.other" {
+  return code && (REASON_CODES as readonly string[]).includes(code) ? (`reason.${code}` as `reason.${ReasonCode}`) : "reason.other";
+}
+
+const FIELD_REASONS = new Set(["unit_mismatch", "unknown_unit", "duplicate_channel", "bad_channel_name", "needs_mapping"]);
+
+export type FieldReasonKey =
+  | "fieldReason.unit_mismatch"
+  | "fieldReason.unknown_unit"
+  | "fieldReason.duplicate_channel"
+  | "fieldReason.bad_channel_name"
+  | "fieldReason.needs_mapping"
+  | "fieldReason.row";
+
+/** The short sentence shown at the field the server's problem is placed on. */
+export function fieldReasonKey(code: string | null | undefined): FieldReasonKey {
+  return code && FIELD_REASONS.has(code) ? (`fieldReason.${code}` as FieldReasonKey) : "fieldReason.row";
+}
+
+export const SAMPLE_RATE_CODES = new Set(["missing_sample_rate", "contradictory_sample_rate"]);
+
+// --- a 422 of the request body (errors[].loc) on the form's fields ------------------------------------
+
+export type InvalidKey =
+  | "mapping.invalid.name"
+  | "mapping.invalid.quantity"
+  | "mapping.invalid.unit"
+  | "mapping.invalid.axis"
+  | "mapping.invalid.sensor"
+  | "mapping.invalid.row"
+  | "mapping.invalid.other"
+  | "upload.fsInvalid";
+
+export interface FormErrors {
+  /** By row key and field: the sentence to show there (never the API's path). */
+  rows: Record<string, Partial<Record<MappingField | "row", InvalidKey>>>;
+  fs: InvalidKey | null;
+  /** Errors that belong to no field (shown above the form, in plain words). */
+  other: InvalidKey[];
+}
+
+const FIELDS: readonly string[] = ["name", "quantity", "unit", "axis", "sensor"];
+
+/**
+ * The request's validation errors placed on the form: ``["body","mapping",i,field]`` is the row the
+ * ``i``-th entry of :func:`mappingBody` came from (every row is sent, in order), ``["body","fs_hz"]`` the
+ * sample rate field.
+ */
+export function placeValidationErrors(state: MappingState, problem: Problem | null | undefined): FormErrors {
+  const out: FormErrors = { rows: {}, fs: null, other: [] };
+  for (const e of problem?.errors ?? []) {
+    const loc = [...e.loc];
+    if (loc[0] === "body" || loc[0] === "query") loc.shift();
+    if (loc[0] === "fs_hz") {
+      out.fs = "upload.fsInvalid";
+      continue;
+    }
+    if (loc[0] === "mapping" && typeof loc[1] === "number" && state.rows[loc[1]]) {
+      const row = state.rows[loc[1]];
+      const f = String(loc[2] ?? "");
+      const field = (FIELDS.includes(f) ? f : "row") as MappingField | "row";
+      const key = (field === "row" ? "mapping.invalid.row" : `mapping.invalid.${field}`) as InvalidKey;
+      out.rows[row.key] = { ...(out.rows[row.key] ?? {}), [field]: key };
+      continue;
+    }
+    if (!out.other.includes("mapping.invalid.other")) out.other.push("mapping.invalid.other");
+  }
+  return out;
 }
