@@ -25,6 +25,7 @@ export function MappingStep({
   file,
   reason,
   serverDetail,
+  code,
   state,
   dispatch,
   issues,
@@ -38,6 +39,8 @@ export function MappingStep({
   reason: string | undefined;
   /** The server's own sentence when ``reason`` is a translation of it (shown folded). */
   serverDetail?: string;
+  /** The code of the server's answer the step shows (for tests and styles). */
+  code?: string | null;
   state: MappingState;
   dispatch: Dispatch<MappingAction>;
   issues: MappingIssues;
@@ -54,7 +57,7 @@ export function MappingStep({
     <div className="mapping" data-testid="mapping-step">
       <h3>{t("mapping.title", { file })}</h3>
       {reason && (
-        <div className="mapping-reason" role="alert" data-testid="mapping-reason" data-code={problem?.code ?? ""}>
+        <div className="mapping-reason" role="alert" data-testid="mapping-reason" data-code={code ?? problem?.code ?? ""}>
           <p>{reason}</p>
           {serverDetail && serverDetail !== reason && (
             <details>

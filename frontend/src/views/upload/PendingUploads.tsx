@@ -65,7 +65,7 @@ export function PendingUploads({
                   : ""}
                 {formatDateTime(it.createdAt, locale)}
               </span>
-              {it.opening && it.code && <span className="pending-reason">{label("reasonShort", it.code)}</span>}
+              {it.opening && it.code && <span className="pending-reason">{t("pending.reason", { reason: label("reasonShort", it.code) })}</span>}
             </div>
             <div className="actions pending-actions">
               {it.opening && (

@@ -321,7 +321,7 @@ export function Uploader({
       </div>
       {phase !== "mapping" && <div className="grid grid-3">{fsField(false)}</div>}
 
-      {filename && (
+      {filename && phase !== "mapping" && (
         <p className="upload-file">
           <strong>{filename}</strong>
           {file && <> · {formatBytes(file.size, locale)}</>}
@@ -350,6 +350,7 @@ export function Uploader({
             file={filename}
             reason={reason}
             serverDetail={serverDetail}
+            code={code}
             state={mapping}
             dispatch={dispatch}
             issues={validateMapping(mapping)}
