@@ -166,11 +166,12 @@ def test_supplier_uploads_maps_and_zooms(  # type: ignore[no-untyped-def]
     page.get_by_role("button", name="Store the recording with this mapping").click()
     row_error = page.get_by_test_id("mapping-error-ch1")
     row_error.wait_for()
-    assert "measures torque" in row_error.text_content()
+    assert row_error.text_content() == "This unit does not measure the chosen quantity."
+    assert "measures torque" in page.get_by_test_id("mapping-reason").text_content()
     assert page.get_by_label("Unit of ch1").get_attribute("aria-invalid") == "true"
     page.screenshot(path=str(artifacts / "mapping-error.png"), full_page=True)
 
-    # Fixed: the file is sent again (the refused upload was deleted) and stored.
+    # Fixed: the refused upload waited on the server (unit_mismatch keeps it), so it is stored at once.
     page.get_by_label("Unit of ch1").fill("N")
     page.get_by_role("button", name="Store the recording with this mapping").click()
     page.get_by_test_id("upload-done").wait_for()
