@@ -63,7 +63,7 @@ describe("PendingUploads", () => {
     expect(items[0].textContent).toContain("twice.csv");
     expect(items[0].textContent).toContain("Reason: two channels of the same name");
     expect(items[1].textContent).toContain("incomplete upload — send the file again to resume");
-    expect(items[1].textContent).toContain("1.02 kB of 2.05 kB received");
+    expect(items[1].textContent).toContain("1.02\u00a0kB of 2.05\u00a0kB received");
     expect([...items[0].querySelectorAll("button")].map((b) => b.textContent)).toEqual(["Continue mapping", "Discard"]);
     expect([...items[1].querySelectorAll("button")].map((b) => b.textContent)).toEqual(["Discard"]);
     act(() => (items[0].querySelector("button") as HTMLButtonElement).click());
