@@ -4,6 +4,7 @@ comes back equal from the canonical file; the converters against closed forms.""
 from __future__ import annotations
 
 from datetime import UTC, datetime, timedelta
+from pathlib import Path
 
 import h5py
 import numpy as np
@@ -122,3 +123,15 @@ def test_converters_against_closed_forms():
     assert st.parse_start_time(b"2024-03-01T12:30:15.25Z", numbers="posix") == (START, "")
     assert st.parse_start_time(np.array([1.0, 2.0]), numbers="posix") is None
     assert st.parse_start_time(True, numbers="posix") is None
+
+
+def test_csv_start_time_from_a_comment_line(tmp_path: Path) -> None:
+    path = tmp_path / "logger.csv"
+    path.write_text("# fs = 1000 Hz\n# start_time = 2026-11-02T09:30:15+09:00\nFx [N]\n1.0\n2.0\n3.0\n")
+    rec = open_recording(path)
+    assert rec.start_time == datetime(2026, 11, 2, 0, 30, 15, tzinfo=UTC)
+    naive = tmp_path / "naive.csv"
+    naive.write_text("# fs = 1000 Hz\n# start_time: 2026-11-02 09:30:15\nFx [N]\n1.0\n2.0\n")
+    rec = open_recording(naive)
+    assert rec.start_time == datetime(2026, 11, 2, 9, 30, 15, tzinfo=UTC)
+    assert "UTC" in str(rec.metadata["csv.start_time_zone"])

@@ -282,7 +282,7 @@ class RawLayout:
     start_time: datetime | None = None
     """Absolute time of the first sample (timezone-aware, UTC) when the file states it: UFF id3 / the
     record's date, TDMS ``wf_start_time`` / ``NI_ExpStartTimeStamp``, an HDF5 or MAT attribute, a CSV
-    column of ISO time stamps. None when the file does not say."""
+    comment line ``# start_time = <ISO 8601>``. None when the file does not say."""
 
 
 @dataclass(frozen=True)

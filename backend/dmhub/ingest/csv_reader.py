@@ -49,6 +49,7 @@ import os
 import re
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
+from datetime import datetime
 from typing import Any
 
 import numpy as np
@@ -67,6 +68,7 @@ from .base import (
     resolve_layout,
 )
 from .safety import check_file
+from .start_time import parse_iso
 from .units import lookup_unit, split_name_unit
 
 HEAD_BYTES = 256 * 1024
@@ -865,6 +867,7 @@ def probe(
     metadata["csv.decimal"] = header.dialect.decimal
     metadata["csv.encoding"] = header.dialect.encoding
     metadata["value_parsing"] = "decimal text parsed to float64"
+    start_time = _comment_start_time(header.comments, metadata)
     return RawLayout(
         file=file,
         format="csv",
@@ -877,7 +880,28 @@ def probe(
         time=time,
         metadata=metadata,
         position_hint=source.line_of,
+        start_time=start_time,
     )
+
+
+_START_KEYS = ("start_time", "start_time_utc", "t0_utc", "start", "datetime", "date_time", "recorded")
+
+
+def _comment_start_time(
+    comments: dict[str, MetadataValue], metadata: dict[str, MetadataValue]
+) -> datetime | None:
+    """The absolute start time from a comment line ``# start_time = 2026-11-02T09:30:15Z`` (ISO 8601; a
+    time without a zone is taken as UTC and ``csv.start_time_zone`` says so)."""
+    for key in _START_KEYS:
+        value = comments.get(f"csv.{key}")
+        if isinstance(value, str):
+            parsed = parse_iso(value)
+            if parsed is not None:
+                when, note = parsed
+                if note:
+                    metadata["csv.start_time_zone"] = note
+                return when
+    return None
 
 
 def open(
