@@ -76,8 +76,8 @@ client: $(PY_STAMP) $(NODE_STAMP)
 	cd frontend && npx openapi-typescript src/client/openapi.json -o src/client/schema.d.ts
 
 lint: $(PY_STAMP) $(NODE_STAMP)
-	$(VENV)/bin/ruff check backend tests bench migrations
-	$(VENV)/bin/ruff format --check backend tests bench migrations
+	$(VENV)/bin/ruff check backend tests bench
+	$(VENV)/bin/ruff format --check backend tests bench
 	$(VENV)/bin/mypy --strict backend/dmhub/science backend/dmhub/figures
 	cd frontend && npm run --silent typecheck
 

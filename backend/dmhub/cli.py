@@ -20,6 +20,46 @@ def extension(
     return fn
 
 
+class CommandError(Exception):
+    """A refusal of an administration command: printed as ``dmhub <command>: <message>``, exit code 2."""
+
+
+def admin_command(name: str, work: Callable[..., list[str]]) -> int:
+    """Run ``work(session, settings)`` in one unit of work against ``DMHUB_DATABASE_URL`` (committed only if
+    it returns: nothing is half-done) and print the lines it returns. A refusal — unknown account, bad
+    value, database unreachable — is one line on stderr and exit code 2, never a traceback."""
+    from sqlalchemy.exc import SQLAlchemyError
+
+    from dmhub.core.config import get_settings
+    from dmhub.core.db import Database
+    from dmhub.core.errors import ProblemError
+
+    try:
+        settings = get_settings()
+        db = Database(settings.database_url)
+        try:
+            with db.session() as session:
+                lines = work(session, settings)
+        finally:
+            db.dispose()
+    except ProblemError as exc:
+        return _refuse(name, exc.detail or exc.title)
+    except (CommandError, ValueError, LookupError) as exc:
+        return _refuse(name, str(exc))
+    except SQLAlchemyError as exc:
+        return _refuse(
+            name, f"database error ({type(exc).__name__}); is DMHUB_DATABASE_URL right and migrated?"
+        )
+    for line in lines:
+        print(line)
+    return 0
+
+
+def _refuse(name: str, message: str) -> int:
+    print(f"dmhub {name}: {message}", file=sys.stderr)
+    return 2
+
+
 def cmd_serve(args: argparse.Namespace) -> int:
     import uvicorn
 
@@ -129,7 +169,7 @@ def _load_extensions() -> None:
         importlib.import_module(name)
 
 
-CLI_MODULES: tuple[str, ...] = ("dmhub.auth.cli", "dmhub.demo.cli")
+CLI_MODULES: tuple[str, ...] = ("dmhub.auth.cli", "dmhub.projects.cli", "dmhub.jobs.cli", "dmhub.demo.cli")
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -141,8 +141,11 @@ def update_user(
     is_site_admin: bool | None = None,
     is_active: bool | None = None,
     password: str | None = None,
+    client: ClientInfo | None = None,
+    via: str | None = None,
 ) -> User:
-    """Change an account (site administrators). A new password or deactivation ends its sessions."""
+    """Change an account (site administrators, ``dmhub user …``). A new password or deactivation ends its
+    sessions."""
     changed: dict[str, object] = {}
     if display_name is not None and display_name.strip() != user.display_name:
         user.display_name = display_name.strip()
@@ -164,8 +167,78 @@ def update_user(
     if password is not None or is_active is False:
         changed["sessions_ended"] = end_user_sessions(session, user_id=user.id)
     if changed:
-        audit.record(session, actor, "user.updated", user, details=changed)
+        audit.record(session, actor, "user.updated", user, details=changed, client=client, via=via)
     return user
+
+
+# --- administration from the server's shell (``dmhub user|token|membership …``) -------------------------
+
+CLI_VIA = "cli"
+
+
+def cli_client() -> ClientInfo:
+    """How the audit log names a command run on the server: no address, the operating-system account."""
+    import getpass
+
+    try:
+        who = getpass.getuser()
+    except (KeyError, OSError):  # no passwd entry (a container's arbitrary uid)
+        who = "unknown"
+    return ClientInfo(ip=None, user_agent=f"dmhub cli (os user {who})")
+
+
+def get_user_by_email_or_raise(session: Session, *, email: str) -> User:
+    user = get_user_by_email(session, email=email)
+    if user is None:
+        raise NotFound(f"account {normalise_email(email)}")
+    return user
+
+
+def check_new_password(password: str) -> str:
+    from dmhub.auth.passwords import MAX_PASSWORD_LENGTH, MIN_PASSWORD_LENGTH
+
+    if not MIN_PASSWORD_LENGTH <= len(password) <= MAX_PASSWORD_LENGTH:
+        raise ValueError(f"a password needs {MIN_PASSWORD_LENGTH} to {MAX_PASSWORD_LENGTH} characters")
+    return password
+
+
+def set_user_active(session: Session, *, user: User, active: bool, settings: Settings) -> bool:
+    """Activate or deactivate an account from the CLI (deactivation ends its browser sessions; its tokens
+    stop working while it is inactive). Returns whether anything changed (audited only then)."""
+    if user.is_active == active:
+        return False
+    update_user(
+        session, user=user, settings=settings, actor=None, is_active=active, client=cli_client(), via=CLI_VIA
+    )
+    return True
+
+
+def reset_password(session: Session, *, user: User, password: str, settings: Settings) -> None:
+    """Set a new password from the CLI (a forgotten one); ends every browser session of the account."""
+    update_user(
+        session,
+        user=user,
+        settings=settings,
+        actor=None,
+        password=check_new_password(password),
+        client=cli_client(),
+        via=CLI_VIA,
+    )
+
+
+def list_all_tokens(session: Session, *, user_id: uuid.UUID | None = None) -> Sequence[ApiToken]:
+    """Every account's tokens (or one account's), by owner then newest first."""
+    stmt = sa.select(ApiToken).join(ApiToken.user)
+    if user_id is not None:
+        stmt = stmt.where(ApiToken.user_id == user_id)
+    return session.scalars(stmt.order_by(User.email, ApiToken.created_at.desc())).unique().all()
+
+
+def get_any_token_or_raise(session: Session, *, token_id: uuid.UUID) -> ApiToken:
+    token = session.get(ApiToken, token_id)
+    if token is None:
+        raise NotFound(f"token {token_id}")
+    return token
 
 
 # --- browser sessions --------------------------------------------------------------------------------
@@ -480,11 +553,26 @@ def get_token_or_raise(session: Session, *, token_id: uuid.UUID, user_id: uuid.U
     return token
 
 
-def revoke_token(session: Session, *, token: ApiToken, actor: audit.Actor) -> ApiToken:
+def revoke_token(
+    session: Session,
+    *,
+    token: ApiToken,
+    actor: audit.Actor,
+    client: ClientInfo | None = None,
+    via: str | None = None,
+) -> ApiToken:
     """Revoke (idempotent). The row stays, so the list and the audit log can still name it."""
     if token.revoked_at is None:
         token.revoked_at = utcnow()
-        audit.record(session, actor, "token.revoked", token, details={"name": token.name})
+        audit.record(
+            session,
+            actor,
+            "token.revoked",
+            token,
+            details={"name": token.name, "owner": token.user.email},
+            client=client,
+            via=via,
+        )
     return token
 
 

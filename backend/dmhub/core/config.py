@@ -13,6 +13,18 @@ PLACEHOLDER_SECRETS = frozenset({"", "changeme", "change-me", "secret", "dev-ins
 DEV_SECRET = "dev-insecure-secret-key"
 
 
+PACKAGED_FRONTEND_DIST = Path(__file__).resolve().parents[1] / "frontend_dist"
+SOURCE_FRONTEND_DIST = Path(__file__).resolve().parents[3] / "frontend" / "dist"
+
+
+def default_frontend_dist() -> Path:
+    """The web interface built into the wheel (``dmhub/frontend_dist``, filled by ``make wheel``), else the
+    source tree's ``frontend/dist`` (``make run`` from a checkout)."""
+    if (PACKAGED_FRONTEND_DIST / "index.html").is_file():
+        return PACKAGED_FRONTEND_DIST
+    return SOURCE_FRONTEND_DIST
+
+
 class Settings(BaseSettings):
     """Every setting of the service; see the configuration table in the README."""
 
@@ -44,8 +56,8 @@ class Settings(BaseSettings):
     log_level: Literal["DEBUG", "INFO", "WARNING", "ERROR"] = "INFO"
     log_format: Literal["json", "text"] = "json"
     frontend_dist: Path = Field(
-        default=Path(__file__).resolve().parents[3] / "frontend" / "dist",
-        description="Built frontend served at /",
+        default_factory=lambda: default_frontend_dist(),
+        description="Built frontend served at /; default: the copy packaged in a wheel, else the source tree's",
     )
     # Accounts and sign-in (dmhub.auth).
     session_idle_minutes: int = Field(default=60, ge=1, description="A session ends after this idle time")
@@ -88,6 +100,12 @@ class Settings(BaseSettings):
     )
     job_shutdown_grace_seconds: float = Field(
         default=10.0, ge=0, description="How long `dmhub serve` waits for running jobs to stop at shutdown"
+    )
+    worker_heartbeat_seconds: float = Field(
+        default=5.0,
+        gt=0,
+        le=300,
+        description="Celery: each worker announces itself this often; /readyz counts those heard within 3 beats",
     )
     celery_queue: str = Field(default="dmhub", min_length=1, description="Celery queue of the job tasks")
     extra_job_modules: Annotated[list[str], NoDecode] = Field(

@@ -9,7 +9,7 @@ from alembic.config import Config
 
 from dmhub.core.db import normalise_url
 
-MIGRATIONS_DIR = Path(__file__).resolve().parents[3] / "migrations"
+MIGRATIONS_DIR = Path(__file__).resolve().parents[1] / "migrations"  # packaged: a wheel install can migrate
 
 
 def alembic_config(database_url: str) -> Config:

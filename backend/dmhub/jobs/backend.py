@@ -1,4 +1,5 @@
-"""Reachability of the configured job backend, for ``/readyz``."""
+"""Reachability of the configured job backend (the Celery broker), for ``/readyz``; the job *capacity*
+(live workers) is the runner's ``health()``."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ def check_job_backend(settings: Settings) -> tuple[bool, str]:
         return True, f"embedded runner, {settings.embedded_workers} worker(s) in this process"
     import redis
 
-    client = redis.Redis.from_url(settings.redis_url, socket_connect_timeout=2, socket_timeout=2)
+    client = redis.Redis.from_url(settings.redis_url, socket_connect_timeout=1, socket_timeout=2)
     try:
         client.ping()
     except redis.RedisError as exc:

@@ -24,7 +24,10 @@ from dmhub import __version__
 log = logging.getLogger("dmhub.jobs")
 
 RUN_JOB = "dmhub.run_job"
-_SEND_RETRY = {"max_retries": 3, "interval_start": 0, "interval_step": 0.2, "interval_max": 1}
+# A send gives up after ~3 s when the broker is away (the job stays queued and is re-sent); it runs on the
+# API's sender thread, never on a request.
+_SEND_RETRY = {"max_retries": 2, "interval_start": 0, "interval_step": 0.2, "interval_max": 0.5}
+CONNECT_TIMEOUT_S = 1.0
 
 
 def make_celery(redis_url: str, queue: str = "dmhub") -> Celery:
@@ -37,6 +40,10 @@ def make_celery(redis_url: str, queue: str = "dmhub") -> Celery:
         result_serializer="json",
         accept_content=["json"],
         broker_connection_retry_on_startup=True,
+        # A closed or unroutable broker fails a connection in about a second instead of hanging.
+        broker_connection_timeout=CONNECT_TIMEOUT_S,
+        broker_transport_options={"socket_connect_timeout": CONNECT_TIMEOUT_S},
+        redis_socket_connect_timeout=CONNECT_TIMEOUT_S,
         result_expires=3600,
         task_default_queue=queue,
         worker_hijack_root_logger=False,
@@ -65,6 +72,7 @@ _runtimes: dict[int, Any] = {}
 _runtime_lock = threading.Lock()
 _shutting_down = threading.Event()
 _reaper: Any = None
+_heartbeat: Any = None
 
 
 def worker_runtime() -> Any:
@@ -110,11 +118,26 @@ def run_job_in_worker(app: Celery, job_id: uuid.UUID) -> None:
 
 @signals.worker_ready.connect(weak=False, dispatch_uid="dmhub-job-reaper-start")
 def _start_reaper(sender: Any = None, **_kwargs: Any) -> None:
-    global _reaper
+    global _reaper, _heartbeat
     from dmhub.jobs.execution import PeriodicThread, reap, stale_queued
+    from dmhub.jobs.heartbeat import HeartbeatThread
 
     runtime = worker_runtime()
     app = sender.app if sender is not None else None
+    settings = runtime.settings
+    controller = getattr(sender, "controller", None)
+    _heartbeat = HeartbeatThread(
+        settings.redis_url,
+        settings.celery_queue,
+        interval_s=settings.worker_heartbeat_seconds,
+        nodename=str(getattr(sender, "hostname", None) or "celery"),
+        concurrency=getattr(controller, "concurrency", None),
+    )
+    try:
+        _heartbeat.beat()  # counted at once, not one interval later
+    except Exception:
+        log.warning("could not write the first worker heartbeat", exc_info=True)
+    _heartbeat.start()
 
     def _reap() -> None:
         report = reap(runtime)
@@ -131,5 +154,7 @@ def _start_reaper(sender: Any = None, **_kwargs: Any) -> None:
 def _stop_jobs(**_kwargs: Any) -> None:
     """A warm shutdown: running jobs stop at their next progress() and go back to the queue."""
     _shutting_down.set()
+    if _heartbeat is not None:
+        _heartbeat.stop()  # no longer counted as capacity
     if _reaper is not None:
         _reaper.stop()

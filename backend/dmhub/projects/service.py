@@ -10,7 +10,7 @@ from sqlalchemy.orm import Session
 
 from dmhub.audit import service as audit
 from dmhub.auth.models import User
-from dmhub.auth.principal import Principal
+from dmhub.auth.principal import ClientInfo, Principal
 from dmhub.auth.roles import OrganisationKind, Role
 from dmhub.auth.sqltypes import utcnow
 from dmhub.core.errors import Conflict, NotFound, ProblemError
@@ -247,6 +247,8 @@ def create_membership(
     role: Role,
     organisation_id: uuid.UUID | None,
     actor: audit.Actor,
+    client: ClientInfo | None = None,
+    via: str | None = None,
 ) -> Membership:
     organisation = _check_organisation(session, role, organisation_id)
     existing = session.scalar(
@@ -277,6 +279,8 @@ def create_membership(
             "role": role,
             "organisation": organisation.name if organisation else None,
         },
+        client=client,
+        via=via,
     )
     return membership
 
@@ -308,7 +312,14 @@ def update_membership(
     return membership
 
 
-def delete_membership(session: Session, *, membership: Membership, actor: audit.Actor) -> None:
+def delete_membership(
+    session: Session,
+    *,
+    membership: Membership,
+    actor: audit.Actor,
+    client: ClientInfo | None = None,
+    via: str | None = None,
+) -> None:
     _keep_an_admin(session, membership, actor)
     audit.record(
         session,
@@ -316,5 +327,7 @@ def delete_membership(session: Session, *, membership: Membership, actor: audit.
         "membership.deleted",
         membership,
         details={"user": membership.user.email, "role": membership.role},
+        client=client,
+        via=via,
     )
     session.delete(membership)
