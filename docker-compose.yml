@@ -1,10 +1,14 @@
 # A real deployment: PostgreSQL + Redis + a one-off migration + the API + Celery workers.
-# Set DMHUB_SECRET_KEY (and POSTGRES_PASSWORD) in the environment or an .env file before `docker compose up`.
+# Set DMHUB_SECRET_KEY and POSTGRES_PASSWORD in the environment or an .env file before `docker compose up`
+# (compose refuses to start without them: no secret is written here).
+# Health: postgres/redis answer their own probes; `api` is healthy when /readyz answers 200 (it says
+# "degraded" but stays in service when no worker is alive); `worker` is healthy while its heartbeat is
+# live in Redis (`dmhub worker-health`).
 name: dmhub
 
 x-dmhub-env: &dmhub-env
   DMHUB_ENVIRONMENT: production
-  DMHUB_DATABASE_URL: postgresql://dmhub:${POSTGRES_PASSWORD:-dmhub}@postgres:5432/dmhub
+  DMHUB_DATABASE_URL: postgresql://dmhub:${POSTGRES_PASSWORD:?set POSTGRES_PASSWORD}@postgres:5432/dmhub
   DMHUB_REDIS_URL: redis://redis:6379/0
   DMHUB_JOB_BACKEND: celery
   DMHUB_BLOB_DIR: /var/lib/dmhub/blobs
@@ -16,7 +20,7 @@ services:
     image: postgres:15
     environment:
       POSTGRES_USER: dmhub
-      POSTGRES_PASSWORD: ${POSTGRES_PASSWORD:-dmhub}
+      POSTGRES_PASSWORD: ${POSTGRES_PASSWORD:?set POSTGRES_PASSWORD}
       POSTGRES_DB: dmhub
     volumes:
       - pgdata:/var/lib/postgresql/data
@@ -65,6 +69,7 @@ services:
       interval: 15s
       timeout: 5s
       retries: 10
+      start_period: 20s
 
   worker:
     image: dmhub:latest
@@ -77,6 +82,12 @@ services:
         condition: service_completed_successfully
       redis:
         condition: service_healthy
+    healthcheck:
+      test: ["CMD", "dmhub", "worker-health"]
+      interval: 15s
+      timeout: 5s
+      retries: 3
+      start_period: 30s
 
 volumes:
   pgdata:

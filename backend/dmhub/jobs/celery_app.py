@@ -63,7 +63,9 @@ def make_celery(redis_url: str, queue: str = "dmhub") -> Celery:
 
 
 def send_run_job(app: Celery, job_id: uuid.UUID) -> None:
-    app.send_task(RUN_JOB, args=[str(job_id)], retry=True, retry_policy=_SEND_RETRY)
+    # No result is kept for a job message: the database has the outcome (and the result backend is
+    # not contacted, so a send fails fast when Redis is down).
+    app.send_task(RUN_JOB, args=[str(job_id)], retry=True, retry_policy=_SEND_RETRY, ignore_result=True)
 
 
 # --- the worker side ---------------------------------------------------------------------------------

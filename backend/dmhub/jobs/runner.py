@@ -210,7 +210,7 @@ class CeleryDispatcher:
             return set(self._unsent)
 
     def _send_loop(self, stopping: threading.Event) -> None:
-        from dmhub.jobs.celery_app import send_run_job
+        from dmhub.jobs import celery_app
 
         while not stopping.is_set():
             try:
@@ -218,7 +218,7 @@ class CeleryDispatcher:
             except queue.Empty:
                 continue
             try:
-                send_run_job(self.celery, job_id)
+                celery_app.send_run_job(self.celery, job_id)
             except Exception as exc:  # the row is committed and queued: it is sent again later
                 pending = [job_id, *self._drain()]  # the broker is away: do not wait on it once per job
                 with self._unsent_lock:
