@@ -144,7 +144,7 @@ def test_runtime_stage_installs_only_hashed_runtime_dependencies_and_runs_unpriv
     assert not any(re.search(r"\b(gcc|build-essential|npm|pip-tools|pytest|playwright)\b", a) for a in runs)
     user = [a for ins, a in runtime if ins == "USER"]
     assert user == ["dmhub"]
-    assert [i for i, (ins, _) in enumerate(runtime) if ins == "USER"][0] > max(
+    assert next(i for i, (ins, _) in enumerate(runtime) if ins == "USER") > max(
         i for i, (ins, a) in enumerate(runtime) if ins == "RUN"
     )  # nothing runs as root after the switch
     health = [a for ins, a in runtime if ins == "HEALTHCHECK"]
@@ -202,7 +202,7 @@ def test_requirements_dev_adds_hashed_tools_on_top_of_the_runtime_pins() -> None
     text = (ROOT / "requirements-dev.txt").read_text()
     assert "\n-r requirements.txt\n" in "\n" + text
     dev, runtime = pins(ROOT / "requirements-dev.txt"), pins(ROOT / "requirements.txt")
-    assert DEV_TOOLS <= set(dev) and not set(dev) & set(runtime)  # each pin in one file
+    assert set(dev) >= DEV_TOOLS and not set(dev) & set(runtime)  # each pin in one file
     assert all(hashes for hashes in dev.values())
 
 

@@ -8,8 +8,8 @@ describe("readinessSummary", () => {
       status: "ready",
       version: "0.1.0",
       checks: [
-        { name: "database", ok: true, detail: "sqlite" },
-        { name: "blob store", ok: true, detail: "writable" },
+        { name: "database", ok: true, detail: "sqlite", required: true },
+        { name: "blob store", ok: true, detail: "writable", required: true },
       ],
     });
     expect(s).toEqual({ ok: true, text: "All systems ready (v0.1.0)" });
@@ -20,12 +20,24 @@ describe("readinessSummary", () => {
       status: "not ready",
       version: "0.1.0",
       checks: [
-        { name: "database", ok: true, detail: "sqlite" },
-        { name: "job backend", ok: false, detail: "redis unreachable" },
+        { name: "database", ok: false, detail: "OperationalError", required: true },
+        { name: "job backend", ok: true, detail: "embedded", required: false },
       ],
     });
     expect(s.ok).toBe(false);
-    expect(s.text).toBe("Not ready: job backend (redis unreachable)");
+    expect(s.text).toBe("Not ready: database (OperationalError)");
+  });
+
+  it("says degraded when only the job capacity is missing", () => {
+    const s = readinessSummary({
+      status: "degraded",
+      version: "0.1.0",
+      checks: [
+        { name: "database", ok: true, detail: "sqlite", required: true },
+        { name: "job workers", ok: false, detail: "no Celery worker heard", required: false },
+      ],
+    });
+    expect(s).toEqual({ ok: false, text: "Degraded: job workers (no Celery worker heard)" });
   });
 });
 

@@ -4,10 +4,12 @@ export interface ReadinessCheck {
   name: string;
   ok: boolean;
   detail: string;
+  /** a failing required check makes the server not ready (503); any other only degraded */
+  required: boolean;
 }
 
 export interface Readiness {
-  status: "ready" | "not ready";
+  status: "ready" | "degraded" | "not ready";
   version: string;
   checks: ReadinessCheck[];
 }
@@ -20,5 +22,6 @@ export function fetchReadiness(): Promise<Readiness> {
 export function readinessSummary(r: Readiness): { ok: boolean; text: string } {
   const failing = r.checks.filter((c) => !c.ok);
   if (failing.length === 0) return { ok: true, text: `All systems ready (v${r.version})` };
-  return { ok: false, text: `Not ready: ${failing.map((c) => `${c.name} (${c.detail})`).join(", ")}` };
+  const label = r.status === "degraded" ? "Degraded" : "Not ready";
+  return { ok: false, text: `${label}: ${failing.map((c) => `${c.name} (${c.detail})`).join(", ")}` };
 }

@@ -33,7 +33,8 @@ export interface paths {
         };
         /**
          * Readiness
-         * @description Database, blob store and job backend are reachable.
+         * @description Database and blob store reachable (else 503), job backend reachable and job workers alive (else
+         *     200 with ``status: degraded``: reads are served, jobs wait in the queue).
          */
         get: operations["health_readiness"];
         put?: never;
@@ -5548,8 +5549,11 @@ export interface components {
         };
         /** Readiness */
         Readiness: {
-            /** Status */
-            status: string;
+            /**
+             * Status
+             * @enum {string}
+             */
+            status: "ready" | "degraded" | "not ready";
             /** Version */
             version: string;
             /** Checks */
@@ -5563,6 +5567,11 @@ export interface components {
             ok: boolean;
             /** Detail */
             detail: string;
+            /**
+             * Required
+             * @description a failing required check makes the instance not ready (503); any other makes it degraded (200)
+             */
+            required: boolean;
         };
         /** RecordingRead */
         RecordingRead: {
@@ -7328,7 +7337,7 @@ export interface operations {
                     "application/json": components["schemas"]["Readiness"];
                 };
             };
-            /** @description a dependency is not reachable */
+            /** @description the database or the blob store is not reachable */
             503: {
                 headers: {
                     [name: string]: unknown;
