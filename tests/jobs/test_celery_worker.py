@@ -43,3 +43,44 @@ def test_worker_process_answers_ping(tmp_path: Path) -> None:
         except subprocess.TimeoutExpired:
             worker.kill()
             worker.wait()
+
+
+@pytest.mark.celery
+def test_a_real_worker_is_counted_by_readyz_and_passes_worker_health(
+    celery_worker: subprocess.Popen[str], settings_celery: object
+) -> None:
+    from fastapi.testclient import TestClient
+
+    from dmhub.main import create_app
+    from tests.jobs.conftest import process_env
+
+    with TestClient(create_app(settings_celery)) as c:  # type: ignore[arg-type]
+        body = c.get("/readyz").json()
+    workers = next(check for check in body["checks"] if check["name"] == "job workers")
+    assert body["status"] == "ready" and workers["ok"] is True
+    assert workers["detail"].startswith("1 Celery worker(s), 1 slot(s)")  # the solo pool: one slot
+    dmhub = Path(sys.executable).with_name("dmhub")
+    health = subprocess.run(
+        [str(dmhub), "worker-health"],
+        env=process_env(settings_celery),
+        capture_output=True,
+        text=True,  # type: ignore[arg-type]
+    )
+    assert health.returncode == 0, health.stderr
+    assert f"pid {celery_worker.pid}: alive" in health.stdout
+    other = subprocess.run(
+        [str(dmhub), "worker-health", "--machine", "elsewhere"],
+        env=process_env(settings_celery),  # type: ignore[arg-type]
+        capture_output=True,
+        text=True,
+    )
+    assert other.returncode == 1 and "no live worker heartbeat of elsewhere" in other.stderr
+
+
+@pytest.fixture
+def settings_celery(tmp_path: Path, database_url: str, jobs_blob_dir: Path, celery_queue: str) -> object:
+    from tests.jobs.conftest import make_settings
+
+    return make_settings(
+        tmp_path, database_url, jobs_blob_dir, job_backend="celery", celery_queue=celery_queue
+    )
