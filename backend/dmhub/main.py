@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import asyncio
 import logging
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
@@ -81,18 +82,26 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         # staged uploads first (older versions staged them in the temporary folder that is swept next)
-        from dmhub.measurements.uploads import reconcile_staging
+        from dmhub.measurements.uploads import reconcile_staging, staging_sweeper
 
-        staging = reconcile_staging(db=db, blobs=blobs, expiry_hours=settings.upload_expiry_hours)
+        staging_args = {
+            "db": db,
+            "blobs": blobs,
+            "expiry_hours": settings.upload_expiry_hours,
+            "stale_seconds": settings.upload_stale_seconds,
+        }
+        staging = reconcile_staging(**staging_args)  # type: ignore[arg-type]
         if staging.any():
             log.info("staged uploads cross-checked against their rows", extra=vars(staging))
         swept = blobs.sweep_temporary()
         if swept:
             log.info("removed temporary blob files left by an earlier crash", extra={"count": swept})
+        sweeper = asyncio.get_running_loop().create_task(staging_sweeper(**staging_args))  # type: ignore[arg-type]
         jobs.start()
         try:
             yield
         finally:
+            sweeper.cancel()
             jobs.stop()
             db.dispose()
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import io
+import os
 import signal
 import subprocess
 import threading
@@ -47,13 +48,13 @@ def _npz_bytes(n_samples: int, seed: int = 7) -> bytes:
 class Served:
     """A `dmhub serve` process on the test's database and blob folder."""
 
-    def __init__(self, settings: Any, log_path: Path) -> None:
+    def __init__(self, settings: Any, log_path: Path, **env: str) -> None:
         self.port = free_port()
         self.base_url = f"http://127.0.0.1:{self.port}"
         with open(log_path, "a") as log:
             self.proc = subprocess.Popen(
                 [str(DMHUB), "serve"],
-                env=process_env(settings, DMHUB_PORT=str(self.port)),
+                env=process_env(settings, DMHUB_PORT=str(self.port), **env),
                 cwd=REPO_ROOT,
                 stdout=log,
                 stderr=subprocess.STDOUT,
@@ -212,7 +213,9 @@ def test_single_request_upload_killed_midway_leaves_nothing_after_restart(
         release.set()
         server.stop()
     sender.join(10)
-    server = Served(served_settings, tmp_path / "serve.log")
+    # a server starting now takes the killed request's upload as abandoned (with the default grace of
+    # DMHUB_UPLOAD_STALE_SECONDS it would wait 2 min, so as not to take another live server's upload for one)
+    server = Served(served_settings, tmp_path / "serve.log", DMHUB_UPLOAD_STALE_SECONDS="0")
     server.stop()
     with app.state.db.session() as s:
         assert s.scalar(sa.select(sa.func.count()).select_from(Upload)) == 0
@@ -300,7 +303,20 @@ def test_startup_cross_checks_staging_against_rows(app: Any, client_as: Any, whe
     with open(blobs.staging_path(shortened), "r+b") as fh:  # a power cut took the last bytes
         fh.truncate(200)
 
-    report = reconcile_staging(db=db, blobs=blobs, expiry_hours=168)
+    live_single = new_upload("streaming right now.npz")  # another server process is receiving it
+    with db.session() as s:
+        s.execute(sa.update(Upload).where(Upload.id == uuid.UUID(live_single)).values(resumable=False))
+        s.execute(
+            sa.update(Upload)
+            .where(Upload.id == uuid.UUID(single))
+            .values(updated_at=utcnow() - timedelta(seconds=600))
+        )
+    fresh_orphan = blobs.staging_path(str(uuid.uuid4()))  # staged a moment ago, its row not committed yet
+    fresh_orphan.write_bytes(b"x")
+    old = time.time() - 600
+    os.utime(orphan, (old, old))
+
+    report = reconcile_staging(db=db, blobs=blobs, expiry_hours=168, stale_seconds=120)
 
     assert (report.orphan_files, report.expired, report.abandoned_single_requests, report.shortened) == (
         1,
@@ -308,10 +324,10 @@ def test_startup_cross_checks_staging_against_rows(app: Any, client_as: Any, whe
         1,
         1,
     )
-    assert not orphan.exists()
+    assert not orphan.exists() and fresh_orphan.exists()
     with db.session() as s:
         left = {str(u.id): u for u in s.scalars(sa.select(Upload))}
-    assert set(left) == {paused, shortened}
+    assert set(left) == {paused, shortened, live_single}
     assert left[paused].received_bytes == 1000 and blobs.staging_path(paused).stat().st_size == 1000
     assert left[shortened].received_bytes == 200  # the client resumes from where the bytes really end
     resumed = a.put(
@@ -320,4 +336,9 @@ def test_startup_cross_checks_staging_against_rows(app: Any, client_as: Any, whe
         headers={"Upload-Offset": "200"},
     )
     assert resumed.status_code == 200 and resumed.json()["received_bytes"] == 500
-    assert {p.name for p in _staged_files(app)} == {f"{paused}.upload", f"{shortened}.upload"}
+    assert {p.name for p in _staged_files(app)} == {
+        f"{paused}.upload",
+        f"{shortened}.upload",
+        f"{live_single}.upload",
+        fresh_orphan.name,
+    }

@@ -47,6 +47,13 @@ class Settings(BaseSettings):
         description="An upload not ingested (still receiving or waiting for a mapping) and untouched this long "
         "is deleted with its staged bytes",
     )
+    upload_stale_seconds: float = Field(
+        default=120.0,
+        ge=0,
+        description="A single-request upload whose bytes stopped arriving this long ago (its server was killed), and "
+        "a staged file without an upload row this old, are removed by the staging sweep (at start-up and every few "
+        "minutes); live uploads checkpoint at least every 30 s",
+    )
     attachment_max_bytes: int = Field(
         default=25 * 1024**2, gt=0, description="Largest file attached to a model description document"
     )

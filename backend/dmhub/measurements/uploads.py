@@ -25,6 +25,7 @@ from __future__ import annotations
 import hashlib
 import logging
 import os
+import time
 import uuid
 from collections.abc import AsyncIterator, Callable, Iterator
 from contextlib import contextmanager
@@ -56,6 +57,11 @@ log = logging.getLogger(__name__)
 
 CHECKPOINT_BYTES = 16 * 2**20
 """Received bytes between two durable checkpoints of a streaming upload (fsync + ``received_bytes``)."""
+
+CHECKPOINT_SECONDS = 30.0
+"""... or at most this long between two checkpoints of a slow upload, so that a live upload's row is never
+older than that: the staging sweep of another server process (:func:`reconcile_staging`) tells a live upload
+from an abandoned one by it."""
 
 DECODED_BYTES_PER_UPLOAD_BYTE = 4
 """The decoded samples of a file may take at most this many times the upload limit (float32 data stored
@@ -222,6 +228,7 @@ async def append_upload(
             fh.seek(received)
             fh.truncate()
             since_checkpoint = 0
+            last_checkpoint = time.monotonic()
             try:
                 async for chunk in chunks:
                     if not chunk:
@@ -244,10 +251,13 @@ async def append_upload(
                     since_checkpoint += len(chunk)
                     if digest is not None:
                         digest.update(chunk)
-                    if since_checkpoint >= CHECKPOINT_BYTES:
+                    if (
+                        since_checkpoint >= CHECKPOINT_BYTES
+                        or time.monotonic() - last_checkpoint >= CHECKPOINT_SECONDS
+                    ):
                         fh.flush()
                         await run_in_threadpool(_checkpoint, db, upload_id, fh.fileno(), received, None)
-                        since_checkpoint = 0
+                        since_checkpoint, last_checkpoint = 0, time.monotonic()
             except ProblemError:
                 raise
             except BaseException:
@@ -802,12 +812,22 @@ class StagingReport:
 
 
 def reconcile_staging(
-    *, db: Database, blobs: BlobStore, expiry_hours: float, now: datetime | None = None
+    *,
+    db: Database,
+    blobs: BlobStore,
+    expiry_hours: float,
+    stale_seconds: float,
+    now: datetime | None = None,
 ) -> StagingReport:
-    """Cross-check the staging folder against the upload rows (at startup, before serving):
+    """Cross-check the staging folder against the upload rows (at start-up, before serving, and every few
+    minutes while serving — :func:`staging_sweeper`):
 
-    * a staged file without a live upload row is deleted (a request killed before its row was committed);
-    * a single-request upload still ``receiving`` is deleted with its file (its client never learnt the id);
+    * a staged file without a live upload row, untouched for ``stale_seconds``, is deleted (a request killed
+      before its row was committed);
+    * a single-request upload still ``receiving`` whose bytes stopped arriving ``stale_seconds`` ago is deleted
+      with its file (its server was killed: its client never learnt the id). A live upload checkpoints at
+      least every :data:`CHECKPOINT_SECONDS`, so another server process sharing the database and blob folder
+      never takes it for an abandoned one;
     * an upload untouched for ``expiry_hours`` (``DMHUB_UPLOAD_EXPIRY_HOURS``) is deleted with its file;
     * ``received_bytes`` is lowered to the staged size when fewer bytes reached the disk (a power cut), so
       the client resumes from where the bytes really end; a waiting upload whose file is gone is deleted;
@@ -816,6 +836,7 @@ def reconcile_staging(
     report = StagingReport()
     now = now or utcnow()
     cutoff = now - timedelta(hours=expiry_hours)
+    stale_cutoff = now - timedelta(seconds=stale_seconds)
     live: set[str] = set()
     with db.session() as session:
         for upload in session.scalars(select(Upload).where(Upload.state.in_(LIVE_STATES))):
@@ -826,7 +847,7 @@ def reconcile_staging(
                 report.moved += 1
             if old != path:
                 upload.staging_path = str(path)
-            if upload.state == "receiving" and not upload.resumable:
+            if upload.state == "receiving" and not upload.resumable and upload.updated_at <= stale_cutoff:
                 report.abandoned_single_requests += 1
                 discard_upload(session=session, upload=upload)
                 continue
@@ -850,7 +871,35 @@ def reconcile_staging(
         session.flush()
         # rows that are gone or done: their staged files (if any) are orphans
         for key in blobs.staged_keys():
-            if key not in live:
-                blobs.staging_path(key).unlink(missing_ok=True)
+            path = blobs.staging_path(key)
+            try:
+                fresh = path.stat().st_mtime > stale_cutoff.timestamp()
+            except FileNotFoundError:
+                continue
+            if key not in live and not fresh:
+                path.unlink(missing_ok=True)
                 report.orphan_files += 1
     return report
+
+
+SWEEP_INTERVAL_SECONDS = 300.0
+
+
+async def staging_sweeper(
+    *, db: Database, blobs: BlobStore, expiry_hours: float, stale_seconds: float
+) -> None:
+    """Run :func:`reconcile_staging` every :data:`SWEEP_INTERVAL_SECONDS` (a task of the serving process),
+    so that uploads abandoned while it runs — and expired ones — go without waiting for a restart."""
+    import asyncio
+
+    while True:
+        await asyncio.sleep(SWEEP_INTERVAL_SECONDS)
+        try:
+            report = await run_in_threadpool(
+                reconcile_staging, db=db, blobs=blobs, expiry_hours=expiry_hours, stale_seconds=stale_seconds
+            )
+        except Exception:  # a failed sweep is retried at the next interval; serving goes on
+            log.exception("staging sweep failed")
+            continue
+        if report.any():
+            log.info("staged uploads swept", extra=vars(report))
