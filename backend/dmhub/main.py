@@ -15,9 +15,11 @@ from starlette.routing import Match
 from starlette.staticfiles import StaticFiles
 
 from dmhub import __version__
+from dmhub.core.api_docs import install_api_docs
 from dmhub.core.config import Settings, get_settings
 from dmhub.core.db import Database
 from dmhub.core.errors import RequestContextMiddleware, install_error_handlers, problem_response
+from dmhub.core.security_headers import SecurityHeadersMiddleware
 from dmhub.core.storage import BlobStore
 from dmhub.health.router import router as health_router
 from dmhub.jobs.runner import make_runner
@@ -101,7 +103,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         version=__version__,
         description=DESCRIPTION,
         openapi_url=f"{API_PREFIX}/openapi.json",
-        docs_url="/api/docs",
+        docs_url=None,  # served from local files by install_api_docs
         redoc_url=None,
         generate_unique_id_function=operation_id,
         lifespan=lifespan,
@@ -121,8 +123,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             allow_headers=["*"],
         )
     app.add_middleware(RequestContextMiddleware)
+    # outermost: every response gets the headers, the last-resort 500 of RequestContextMiddleware too
+    app.add_middleware(SecurityHeadersMiddleware, hsts=settings.environment == "production")
 
     app.include_router(health_router)
+    install_api_docs(app, openapi_url=f"{API_PREFIX}/openapi.json")
     for router in api_routers():
         app.include_router(router, prefix=API_PREFIX)
 

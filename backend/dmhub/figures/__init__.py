@@ -43,7 +43,7 @@ from dmhub.figures.serialize import round_decimals, round_significant, to_json_d
 from dmhub.figures.spectrogram import spectrogram_figure, spectrogram_figure_from_arrays
 from dmhub.figures.spectrum import EnvelopeLine, spectrum_figure, spectrum_figure_from_arrays
 from dmhub.figures.statistics import moving_statistics_figure, statistics_figure
-from dmhub.figures.style import VERDICT_COLOURS
+from dmhub.figures.style import PLOTLY_CONFIG, VERDICT_COLOURS
 from dmhub.figures.timeseries import timeseries_figure
 from dmhub.figures.waterfall import (
     nearest_speed_index,
@@ -54,6 +54,7 @@ from dmhub.figures.waterfall import (
 from dmhub.figures.waveform import waveform_figure, waveform_fourier_figure
 
 __all__ = [
+    "PLOTLY_CONFIG",
     "VERDICT_COLOURS",
     "ComplianceAxis",
     "DecimatedHeatmap",

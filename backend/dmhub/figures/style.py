@@ -206,3 +206,19 @@ def finish_layout(
         meta={"kind": kind, **dict(meta)},
     )
     return fig
+
+
+# The plotly.js config wherever a figure is drawn in a browser outside the web interface (the standalone
+# description document); the web interface's own is frontend/src/plots/config.ts, with the same values.
+# Nothing may leave this server: plotly.js 4 offers "Share chart…" (upload to Plotly Cloud) by default.
+PLOTLY_CLOUD_BUTTONS = ("sendChartToCloud", "sendDataToCloud", "editInChartStudio")
+PLOTLY_CONFIG: dict[str, Any] = {
+    "responsive": True,
+    "displaylogo": False,
+    "showLink": False,
+    "showSendToCloud": False,
+    "showEditInChartStudio": False,
+    "plotlyServerURL": "",
+    "topojsonURL": "/assets/no-topojson/",
+    "modeBarButtonsToRemove": [*PLOTLY_CLOUD_BUTTONS, "select2d", "lasso2d"],
+}

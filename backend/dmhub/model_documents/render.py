@@ -50,6 +50,7 @@ Outputs
 from __future__ import annotations
 
 import base64
+import functools
 import html
 import json
 import math
@@ -63,8 +64,10 @@ from markdown_it import MarkdownIt
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
+from dmhub.core.security_headers import sandboxed_document_csp, script_hash
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.equipment.models import Equipment
+from dmhub.figures.style import PLOTLY_CONFIG
 from dmhub.model_documents.models import ModelAttachment
 from dmhub.model_documents.service import (
     KIND_NAMES,
@@ -696,19 +699,39 @@ def _json_for_script(value: Any) -> str:
     return text.replace("<", "\\u003c").replace(">", "\\u003e").replace("&", "\\u0026")
 
 
-def render_html_page(inp: RenderInput) -> str:
-    """The standalone page: the fragment, the figures as JSON and plotly.js inlined (works offline)."""
+# Draws every figure of the standalone page from the JSON block; the plotly config is the app's (nothing
+# offered that sends a figure elsewhere). A constant, so its CSP hash is too.
+_DRAW_SCRIPT = (
+    "(function(){var figs=JSON.parse(document.getElementById('dmhub-figures').textContent);"
+    f"var config={json.dumps(PLOTLY_CONFIG, separators=(',', ':'))};"
+    "document.querySelectorAll('.dmhub-figure').forEach(function(el){var f=figs[el.dataset.figure];"
+    "if(f){Plotly.newPlot(el,f.data,f.layout||{},config);}});})();"
+)
+
+
+@functools.cache
+def _plotly_script() -> tuple[str, str]:
+    """plotly.js as shipped by the plotly package, and its CSP hash (≈4.6 MB: hashed once)."""
     from plotly.offline import get_plotlyjs  # type: ignore[import-untyped]
 
+    source = str(get_plotlyjs())
+    return source, script_hash(source)
+
+
+def html_page_csp() -> str:
+    """The Content-Security-Policy of :func:`render_html_page`'s page: sandboxed (an opaque origin, so its
+    inline plotly can never reach the app's cookies or API), running only its two inline scripts."""
+    return sandboxed_document_csp([_plotly_script()[1], script_hash(_DRAW_SCRIPT)])
+
+
+def render_html_page(inp: RenderInput) -> str:
+    """The standalone page: the fragment, the figures as JSON and plotly.js inlined (works offline).
+
+    Serve it with :func:`html_page_csp`."""
     body, figures, _ = render_fragment(inp)
-    draw = (
-        "<script>(function(){var figs=JSON.parse(document.getElementById('dmhub-figures').textContent);"
-        "document.querySelectorAll('.dmhub-figure').forEach(function(el){var f=figs[el.dataset.figure];"
-        "if(f){Plotly.newPlot(el,f.data,f.layout||{},{responsive:true,displaylogo:false});}});})();</script>"
-    )
     tail = (
         f'<script type="application/json" id="dmhub-figures">{_json_for_script(figures)}</script>'
-        f"<script>{get_plotlyjs()}</script>{draw}"
+        f"<script>{_plotly_script()[0]}</script><script>{_DRAW_SCRIPT}</script>"
     )
     return _page(inp, body, _SCREEN_CSS, tail=tail)
 

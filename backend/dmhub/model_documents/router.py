@@ -23,6 +23,7 @@ from dmhub.auth.permissions import ProjectAccess
 from dmhub.auth.roles import Permission
 from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
 from dmhub.core.errors import ProblemError
+from dmhub.core.security_headers import ATTACHMENT_CSP
 from dmhub.core.storage import BlobNotFound
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.model_documents import attachments, completeness, render, service
@@ -157,7 +158,10 @@ def documents_render(
     if format == "html":
         return HTMLResponse(
             render.render_html_page(inp),
-            headers={"Content-Disposition": f'inline; filename="{filename}.html"'},
+            headers={
+                "Content-Disposition": f'inline; filename="{filename}.html"',
+                "Content-Security-Policy": render.html_page_csp(),
+            },
         )
     from dmhub.figures.export import ExportUnavailableError
 
@@ -314,8 +318,7 @@ def documents_attachments_content(
             f"filename*=UTF-8''{quote(attachment.filename)}",
             "Content-Length": str(size),
             "ETag": f'"{attachment.sha256}"',
-            "X-Content-Type-Options": "nosniff",
-            "Content-Security-Policy": "default-src 'none'; img-src 'self'; style-src 'unsafe-inline'",
+            "Content-Security-Policy": ATTACHMENT_CSP,
         },
     )
 

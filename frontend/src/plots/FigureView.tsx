@@ -2,6 +2,7 @@ import { useEffect, useRef, useState, type MutableRefObject } from "react";
 import type { PlotlyElement } from "plotly.js-dist-min";
 import type { Figure } from "../analysis/figures";
 import { useI18n } from "../i18n/i18n";
+import { PLOT_CONFIG } from "./config";
 import { loadPlotly } from "./plotly";
 
 export interface FigureEvents {
@@ -46,11 +47,7 @@ export function FigureView({
     loadPlotly()
       .then(async (Plotly) => {
         if (cancelled) return;
-        const gd: PlotlyElement = await Plotly.react(el, figure.data, figure.layout, {
-          responsive: true,
-          displaylogo: false,
-          modeBarButtonsToRemove: ["toImage", "select2d", "lasso2d"],
-        });
+        const gd: PlotlyElement = await Plotly.react(el, figure.data, figure.layout, { ...PLOT_CONFIG });
         if (!listening.current) {
           listening.current = true;
           gd.on("plotly_click", (e) => handlers.current?.onClick?.(e));
