@@ -17,6 +17,7 @@ from pypdf import PdfWriter
 from sqlalchemy import select
 
 from dmhub.audit.models import AuditEvent
+from dmhub.core.security_headers import ATTACHMENT_CSP
 from dmhub.disturbance_models.models import ModelVersion
 from dmhub.model_documents.models import ModelDocument
 from dmhub.science.representations import LineSpectrum
@@ -411,6 +412,11 @@ def test_accepted_files_are_stored_as_uploaded(
     assert got.headers["content-type"].startswith(media_type)
     assert got.headers["x-content-type-options"] == "nosniff"
     assert got.headers["content-disposition"].startswith("attachment;")
+    assert got.headers["content-security-policy"] == ATTACHMENT_CSP  # its own, kept by the middleware
+    assert got.headers["x-frame-options"] == "DENY"
+    shown = world.reviewer.get(f"{attach_url}/attachments/{row['id']}/content", params={"inline": True})
+    assert shown.headers["content-disposition"].startswith("inline;")
+    assert shown.headers["content-security-policy"] == ATTACHMENT_CSP
     assert world.clients["supplier_b"].get(f"{attach_url}/attachments/{row['id']}/content").status_code == 404
 
 
