@@ -80,7 +80,7 @@ def rendered(page: Any, test_id: str) -> int:
 
 def wait_rendered(page: Any, test_id: str, at_least: int = 1) -> None:
     page.wait_for_function(
-        f"Number(document.querySelector('[data-testid={test_id}]')?.dataset.rendered ?? 0) >= {at_least}",
+        f"() => Number(document.querySelector('[data-testid={test_id}]')?.dataset.rendered ?? 0) >= {at_least}",
         timeout=30_000,
     )
 
@@ -199,11 +199,12 @@ def test_supplier_runs_a_spectrum_with_backgrounds_and_lines(  # type: ignore[no
     progress = page.get_by_test_id("job-progress")
     progress.wait_for()
     page.wait_for_function(
-        "['queued','running','succeeded'].includes(document.querySelector('[data-testid=job-progress]')?.dataset.status)"
+        "() => ['queued','running','succeeded'].includes(document.querySelector('[data-testid=job-progress]')?.dataset.status)"
     )
     page.screenshot(path=str(artifacts / "analysis-progress.png"))
     page.wait_for_function(
-        "document.querySelector('[data-testid=job-progress]')?.dataset.status === 'succeeded'", timeout=30_000
+        "() => document.querySelector('[data-testid=job-progress]')?.dataset.status === 'succeeded'",
+        timeout=30_000,
     )
     assert progress.get_attribute("data-transport") == "sse"
     assert int(progress.get_attribute("data-updates")) >= 1

@@ -100,7 +100,7 @@ def test_reviewer_edits_an_envelope_and_sees_the_plot_follow(  # type: ignore[no
     c.fill("8×10⁻⁵")
     wait_rendered(page, "envelope-plot", before + 1)
     page.wait_for_function(
-        "document.querySelector('[data-testid=plot-status]').dataset.status === 'ok'", timeout=10_000
+        "() => document.querySelector('[data-testid=plot-status]').dataset.status === 'ok'", timeout=10_000
     )
     assert abs(envelope_at(page, "Mx", 10.0) - 8e-3) < 1e-15
     assert abs(envelope_at(page, "Mx", 100.0) - 0.8) < 1e-12
@@ -123,7 +123,7 @@ def test_reviewer_edits_an_envelope_and_sees_the_plot_follow(  # type: ignore[no
     page.locator("[data-testid=segments-table] .cell-error", has_text="Not a number").wait_for()
     c.fill("0.00004")
     page.wait_for_function(
-        "document.querySelector('[data-testid=plot-status]').dataset.status === 'ok'", timeout=10_000
+        "() => document.querySelector('[data-testid=plot-status]').dataset.status === 'ok'", timeout=10_000
     )
     assert page.locator("[data-testid=segments-table] .cell-error").count() == 0
     assert errors == []
@@ -174,7 +174,7 @@ def _check_through_the_ui(page: Any, artifacts: Path) -> None:
         label=f"{TYPE_M} (Disturbance (6 components vs frequency))"
     )
     page.wait_for_function(
-        "document.querySelector('[data-testid=analysis-select]').value !== ''", timeout=15_000
+        "() => document.querySelector('[data-testid=analysis-select]').value !== ''", timeout=15_000
     )
     assert "3000 rpm" in form.get_by_label("Analysis (spectrum or line table)").evaluate(
         "s => s.options[s.selectedIndex].text"

@@ -29,7 +29,7 @@ SECTIONS = ("overview", "requirements", "representation", "usage")
 
 def wait_rendered(page: Any, test_id: str, at_least: int = 1) -> None:
     page.wait_for_function(
-        f"Number(document.querySelector('[data-testid={test_id}]')?.dataset.rendered ?? 0) >= {at_least}",
+        f"() => Number(document.querySelector('[data-testid={test_id}]')?.dataset.rendered ?? 0) >= {at_least}",
         timeout=30_000,
     )
 
@@ -181,7 +181,7 @@ def test_supplier_builds_a_line_model_and_submits_it(  # type: ignore[no-untyped
         page.get_by_test_id("save-document").click()
     assert saved.value.status == 200 and saved.value.json()["complete"] is True
     page.wait_for_function(
-        "document.querySelector('[data-testid=document-status]')?.dataset.complete === 'true'"
+        "() => document.querySelector('[data-testid=document-status]')?.dataset.complete === 'true'"
         " && document.querySelector('[data-testid=document-rendered]')?.textContent.includes('Valid at 3000 rpm only.')"
     )
     assert page.get_by_test_id("submit-refused").count() == 0
@@ -211,7 +211,7 @@ def test_supplier_builds_a_line_model_and_submits_it(  # type: ignore[no-untyped
         page.get_by_test_id("reason-dialog").get_by_test_id("confirm-action").click()
     assert submitted.value.status == 200
     page.wait_for_function(
-        "document.querySelector('[data-testid=version-state]').dataset.state === 'submitted'"
+        "() => document.querySelector('[data-testid=version-state]').dataset.state === 'submitted'"
     )
     assert page.get_by_test_id("version-state").text_content() == "submitted"
     page.get_by_test_id("transitions-list").locator("li[data-action=submit]").wait_for()
@@ -259,7 +259,7 @@ def test_reviewer_sees_the_fail_and_requests_changes(  # type: ignore[no-untyped
     ).first
     figure.wait_for()
     page.wait_for_function(
-        "Number(document.querySelector('.dmhub-figure [data-testid^=document-figure-]')?.dataset.rendered ?? 0) >= 1",
+        "() => Number(document.querySelector('.dmhub-figure [data-testid^=document-figure-]')?.dataset.rendered ?? 0) >= 1",
         timeout=30_000,
     )
     assert page.get_by_test_id("document-pdf").get_attribute("href").endswith("format=pdf")
@@ -314,7 +314,7 @@ def test_reviewer_sees_the_fail_and_requests_changes(  # type: ignore[no-untyped
         dialog.get_by_test_id("confirm-action").click()
     assert sent_back.value.status == 200 and sent_back.value.json()["state"] == "changes_requested"
     page.wait_for_function(
-        "document.querySelector('[data-testid=version-state]').dataset.state === 'changes_requested'"
+        "() => document.querySelector('[data-testid=version-state]').dataset.state === 'changes_requested'"
     )
     assert page.get_by_test_id("version-state").text_content() == "changes requested"
     # the rendered document's title block follows the state (it is rendered again, not kept from before)

@@ -11,7 +11,9 @@ def test_shell_loads_and_reports_ready(live_server: str, page, artifacts: Path) 
     page.goto(live_server + "/")
     status = page.get_by_test_id("readiness")
     status.wait_for()
-    page.wait_for_function("document.querySelector('[data-testid=readiness]').textContent.includes('ready')")
+    page.wait_for_function(
+        "() => document.querySelector('[data-testid=readiness]').textContent.includes('ready')"
+    )
     assert status.text_content().startswith("All systems ready")
     assert page.title() == "Disturbance Model Hub"
     assert page.get_by_role("link", name="API documentation").get_attribute("href") == "/api/docs"

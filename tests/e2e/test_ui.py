@@ -96,7 +96,7 @@ def topbar_fits_one_line(page: Any) -> bool:
 
 def wait_for_plot(page: Any, renders: int = 1) -> None:
     page.wait_for_function(
-        f"Number(document.querySelector('[data-testid=timeseries-plot]')?.dataset.rendered ?? 0) >= {renders}"
+        f"() => Number(document.querySelector('[data-testid=timeseries-plot]')?.dataset.rendered ?? 0) >= {renders}"
     )
 
 
@@ -209,7 +209,7 @@ def test_supplier_uploads_maps_and_zooms(  # type: ignore[no-untyped-def]
     assert 1.2 < t_start < t_end < 3.3 and t_end - t_start < 1.5
     assert 200 <= int(params["max_points"]) <= 20000
     page.wait_for_function(
-        "document.querySelector('[data-testid=preview-status]').textContent.includes('server requests: 2')"
+        "() => document.querySelector('[data-testid=preview-status]').textContent.includes('server requests: 2')"
     )
     wait_for_plot(page, renders=2)
     shown = page.get_by_test_id("preview-status").text_content()
@@ -341,7 +341,7 @@ def test_audit_log_for_reviewers(  # type: ignore[no-untyped-def]
     page.get_by_label("Actor").select_option(label="Alex Aster <supplier-a@demo.example>")
     page.get_by_role("button", name="Filter", exact=True).click()
     page.wait_for_function(
-        "[...document.querySelectorAll('[data-testid=audit-table] tbody th')].every(th => th.textContent.startsWith('run.'))"
+        "() => [...document.querySelectorAll('[data-testid=audit-table] tbody th')].every(th => th.textContent.startsWith('run.'))"
     )
     table = page.get_by_test_id("audit-table").text_content()
     assert "run.created" in table and "supplier-a@demo.example" in table

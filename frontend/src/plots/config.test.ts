@@ -1,11 +1,9 @@
-import { readFileSync } from "node:fs";
-import { createRequire } from "node:module";
 import { describe, expect, it } from "vitest";
+import plotlySource from "plotly.js-dist-min/plotly.min.js?raw";
 import { CLOUD_BUTTONS, PLOT_CONFIG } from "./config";
 
 // The plotly.js the app actually bundles: its mode bar buttons and config defaults are read from it, so
 // an upgrade that adds a cloud button or a new outside URL fails here.
-const plotlySource = readFileSync(createRequire(import.meta.url).resolve("plotly.js-dist-min"), "utf8");
 
 describe("PLOT_CONFIG", () => {
   it("turns off every way plotly offers to send a figure elsewhere", () => {
