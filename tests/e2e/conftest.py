@@ -2,6 +2,11 @@
 
 Chromium is never downloaded (`playwright install` is not used): the tests drive /usr/bin/chromium
 (or $BROWSER_PATH). Screenshots go to tests/e2e/artifacts/.
+
+The app's Content-Security-Policy forbids eval: give ``page.wait_for_function`` a function
+(``"() => document.querySelector(…)"``), never a bare expression, which Playwright evaluates with eval and
+the page refuses ("Evaluating a string as JavaScript violates … 'unsafe-eval'"). ``page.evaluate`` is not
+affected.
 """
 
 from __future__ import annotations
