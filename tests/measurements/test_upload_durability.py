@@ -224,53 +224,73 @@ def test_single_request_upload_killed_midway_leaves_nothing_after_restart(
 
 
 @pytest.mark.slow
-def test_a_slow_upload_blocks_no_other_request(
+def test_slow_uploads_block_no_other_request(
     app: Any, demo: Any, wheel_setup: Any, served_settings: Any, tmp_path: Path
 ) -> None:
-    """A client trickling a file for ~5 s (one request: the row is committed before the body, the recording
-    after) while another signs in, starts jobs and reads: every other request is answered while the upload
-    is still streaming, and none fails."""
-    data = _npz_bytes(60_000)  # 2.9 MB
+    """Eight clients trickling files at once for ~5 s (single requests and a resumable part: the rows are
+    committed before the bodies, the recordings after, every database step off the event loop) while another
+    signs in, creates runs (a write), starts jobs and reads: every other request is answered while the
+    uploads still stream, and none fails."""
     server = Served(served_settings, tmp_path / "serve.log")
     try:
         uploader = server.client(demo, "supplier_a")
-        done = threading.Event()
-        result: dict[str, Any] = {}
+        results: list[tuple[int, str]] = []
+        lock = threading.Lock()
 
-        def trickle() -> Iterator[bytes]:
-            step = len(data) // 50
-            for i in range(0, len(data), step):
-                yield data[i : i + step]
+        def trickle(seed: int) -> Iterator[bytes]:
+            body = _npz_bytes(20_000, seed=seed)
+            step = len(body) // 50
+            for i in range(0, len(body), step):
+                yield body[i : i + step]
                 time.sleep(0.1)
 
-        def upload() -> None:
+        def single(seed: int) -> None:
             r = uploader.post(
                 f"{wheel_setup.base}/runs/{wheel_setup.run_id}/recordings",
-                params={"filename": "slow.npz"},
-                content=trickle(),
+                params={"filename": f"slow{seed}.npz"},
+                content=trickle(seed),
             )
-            result["status"], result["body"] = r.status_code, r.text
-            done.set()
+            with lock:
+                results.append((r.status_code, r.text[:200]))
 
-        t = threading.Thread(target=upload, daemon=True)
-        t.start()
-        time.sleep(0.5)  # the upload's row is committed and its body streaming
+        def part() -> None:
+            up = uploader.post(
+                f"{wheel_setup.base}/runs/{wheel_setup.run_id}/uploads", json={"filename": "slow part.npz"}
+            ).json()
+            r = uploader.put(f"{wheel_setup.base}/uploads/{up['id']}/content", content=trickle(99))
+            with lock:
+                results.append((r.status_code, r.text[:200]))
+
+        threads = [threading.Thread(target=single, args=(k,), daemon=True) for k in range(7)]
+        threads.append(threading.Thread(target=part, daemon=True))
+        for t in threads:
+            t.start()
+        time.sleep(0.5)  # the uploads' rows are committed and their bodies streaming
+
+        def streaming() -> bool:
+            return any(t.is_alive() for t in threads) and len(results) == 0
+
         answered_during: list[tuple[str, int]] = []
-        other = server.client(demo, "supplier_b")
+        other = server.client(demo, "supplier_a")
         jobs_url = f"/api/v1/projects/{demo.project_id}/jobs"
-        for _ in range(4):
+        for k in range(3):
             signed = server.client(demo, "reviewer")  # a sign-in writes a session row
+            run = other.post(
+                f"{wheel_setup.base}/campaigns/{wheel_setup.campaign_id}/runs", json={"name": f"during {k}"}
+            )
             job = other.post(jobs_url, json={"kind": "test.count", "params": {"steps": 1}})
             listed = signed.get(f"/api/v1/projects/{demo.project_id}/models")
-            for what, r in (("sign-in", None), ("job start", job), ("list", listed)):
-                status = 200 if r is None else r.status_code
-                if not done.is_set():
-                    answered_during.append((what, status))
+            pending = other.get(f"{wheel_setup.base}/runs/{wheel_setup.run_id}/uploads")
+            for what, r in (("run", run), ("job start", job), ("list", listed), ("pending", pending)):
+                if streaming():
+                    answered_during.append((what, r.status_code))
+            assert run.status_code == 201, run.text
             assert job.status_code == 202, job.text
-            assert listed.status_code == 200, listed.text
-        assert not done.is_set(), "the upload finished before the other requests: the test proves nothing"
-        t.join(60)
-        assert result["status"] == 201, result["body"]
+            assert listed.status_code == 200 and pending.status_code == 200
+        assert streaming(), "the uploads finished before the other requests: the test proves nothing"
+        for t in threads:
+            t.join(60)
+        assert sorted(status for status, _ in results) == [200] + [201] * 7, results
         assert len(answered_during) == 12 and all(s < 500 for _, s in answered_during)
     finally:
         server.stop()

@@ -238,7 +238,7 @@ def test_broken_files_are_refused_and_leave_nothing(path: Path, client_as, wheel
     body = r.json()
     assert r.headers["content-type"].startswith("application/problem+json")
     assert body["detail"] and body["title"]
-    if body.get("code") in MAPPING_FIXABLE:
+    if body.get("code") in MAPPING_FIXABLE and body.get("raw_channels"):
         # Not refused: a mapping can fix it, so it waits for the mapping step (staged, not stored) and the
         # answer names the upload to post the mapping to. Abandoning it removes it all.
         assert r.status_code == 422 and body["upload_state"] == "needs_mapping"

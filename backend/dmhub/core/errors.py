@@ -16,6 +16,7 @@ from typing import Any
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.requests import ClientDisconnect
 from starlette.responses import JSONResponse
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
@@ -153,6 +154,15 @@ def install_error_handlers(app: FastAPI) -> None:
             else "invalid request"
         )
         return problem_response(422, detail, errors=items)
+
+    @app.exception_handler(ClientDisconnect)
+    async def _client_gone(request: Request, _exc: ClientDisconnect) -> JSONResponse:
+        # nobody reads this answer; what matters is that it is not logged as a server error
+        log.info(
+            "the client closed the connection before its request body was complete",
+            extra={"path": request.url.path},
+        )
+        return problem_response(400, "the connection closed before the request body was complete")
 
     @app.exception_handler(StarletteHTTPException)
     async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:

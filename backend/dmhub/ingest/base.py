@@ -56,6 +56,14 @@ amount (plus what the time column's resolution allows) are contradictory."""
 
 MAX_CHANNEL_NAME = 128
 
+MAX_CHANNELS = 10_000
+"""Raw channels of one file at most (as :attr:`IngestLimits.max_variables`): checked before any sample is read."""
+
+MIN_FS_HZ = 1e-3
+MAX_FS_HZ = 1e9
+"""Sample rates outside [MIN_FS_HZ, MAX_FS_HZ] are refused: slower than a sample every 1000 s or faster than
+1 GHz is no micro-vibration recording (and 5e-324 Hz would make every time stamp overflow)."""
+
 ERROR_CODES: dict[str, str] = {
     "unsupported_format": "The file format is not supported",
     "format_mismatch": "The file's extension does not match its content",
@@ -800,6 +808,13 @@ def resolve_layout(
     column's resolution). The stated value wins over the one derived from a time column.
     """
     file = layout.file
+    if len(layout.raw_channels) > MAX_CHANNELS:
+        raise IngestError(
+            "too_large",
+            f"{file}: the file has {len(layout.raw_channels)} channels (columns, datasets or records), more than "
+            f"the limit of {MAX_CHANNELS}; split it",
+            file=file,
+        )
     entries = _mapping_dict(mapping, layout)
     if layout.channel_infos is not None and entries:
         raise IngestError(
@@ -931,7 +946,7 @@ def resolve_layout(
             "unequal_lengths",
             f"{file}: channels have different lengths: {shortest!r} has "
             f"{known[shortest]} samples but {longest!r} has {known[longest]}; export all channels over "
-            "the same time span",
+            "the same time span, or skip the shorter channels in the channel mapping",
             file=file,
             channel=shortest,
         )
@@ -951,6 +966,13 @@ def resolve_layout(
 
     layout = _with_channel_fs(layout, rows, infos)
     fs, fs_origin, time_dt, time_tol = _resolve_fs(layout, time, n_samples, fs_hz)
+    if not MIN_FS_HZ <= fs <= MAX_FS_HZ:
+        raise IngestError(
+            "contradictory_sample_rate" if fs_origin != "the fs_hz parameter" else "missing_sample_rate",
+            f"{file}: the sample rate from {fs_origin} is {_fmt_fs(fs)}, outside {MIN_FS_HZ:g} … {MAX_FS_HZ:g} Hz; "
+            "check the rate (and the unit of a time column: s, ms, µs)",
+            file=file,
+        )
     t0 = (
         t0_s
         if t0_s is not None

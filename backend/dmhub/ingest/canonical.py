@@ -27,7 +27,7 @@ import h5py
 import numpy as np
 from numpy.typing import NDArray
 
-from .base import DEFAULT_BLOCK_SAMPLES, IngestError, RecordingData, resolve_layout
+from .base import DEFAULT_BLOCK_SAMPLES, ChannelInfo, IngestError, RecordingData, resolve_layout
 from .hdf5 import CANONICAL_FORMAT, CANONICAL_VERSION, is_canonical, open_h5
 from .hdf5 import probe as _probe_hdf5
 from .safety import TRUSTED_LIMITS
@@ -182,6 +182,18 @@ def _str_array(values: Sequence[str | None]) -> NDArray[Any]:
     return np.array([v or "" for v in values], dtype=h5py.string_dtype("utf-8"))
 
 
+def _format_for(channels: Sequence[ChannelInfo]) -> dict[str, Any]:
+    """The HDF5 file format version: the oldest (most widely readable) unless the channel attributes would
+    not fit in an object header (64 KiB, a few thousand channels): then the 1.8 format, whose dense
+    attribute storage has no such limit."""
+    text = sum(
+        len(x or "") + 8
+        for c in channels
+        for x in (c.name, c.quantity, c.unit, c.si_unit, c.sensor, c.axis, c.raw)
+    )
+    return {"libver": ("v108", "latest")} if text + 8 * len(channels) > 48 * 2**10 else {}
+
+
 def write_canonical(
     recording: RecordingData,
     dest: str | os.PathLike[str] | IO[bytes],
@@ -207,7 +219,13 @@ def write_canonical(
     mins = np.full(n_ch, np.inf)
     maxs = np.full(n_ch, -np.inf)
     try:
-        with h5py.File(target, "w", alignment_threshold=64 * 2**10, alignment_interval=ALIGNMENT_BYTES) as f:
+        with h5py.File(
+            target,
+            "w",
+            alignment_threshold=64 * 2**10,
+            alignment_interval=ALIGNMENT_BYTES,
+            **_format_for(recording.channels),
+        ) as f:
             f.attrs["dmhub_format"] = CANONICAL_FORMAT
             f.attrs["format_version"] = np.int64(CANONICAL_VERSION)
             f.attrs["fs_hz"] = np.float64(recording.fs_hz)

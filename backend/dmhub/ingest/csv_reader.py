@@ -175,8 +175,38 @@ def _parse_value(text: str) -> tuple[float, str] | None:
         return None
 
 
+def _looks_shift_jis(raw: bytes) -> str | None:
+    """``raw`` as Shift-JIS (cp932) text when it reads as Japanese: strict cp932, at least one double-byte
+    character whose lead byte is 0x81–0x9F (kana and level-1 kanji; in Windows-1252 those bytes are
+    punctuation that rarely stands before a letter), and no half-width katakana (``°``, ``µ`` and ``²`` of
+    a Latin-1 header would read as those). Else None."""
+    try:
+        text = raw.decode("cp932")
+    except UnicodeDecodeError:
+        return None
+    if any("\uff61" <= ch <= "\uff9f" for ch in text):
+        return None
+    i, n = 0, len(raw)
+    while i < n:
+        b = raw[i]
+        if 0x81 <= b <= 0x9F or 0xE0 <= b <= 0xFC:
+            if b <= 0x9F:
+                return text
+            i += 2
+        else:
+            i += 1
+    return None
+
+
 def _decode(raw: bytes) -> tuple[str, str]:
-    for encoding in ("utf-8", "cp1252", "latin-1"):
+    try:
+        return raw.decode("utf-8"), "utf-8"
+    except UnicodeDecodeError:
+        pass
+    japanese = _looks_shift_jis(raw)
+    if japanese is not None:
+        return japanese, "cp932"
+    for encoding in ("cp1252", "latin-1"):
         try:
             return raw.decode(encoding), encoding
         except UnicodeDecodeError:
@@ -737,7 +767,7 @@ class _EmptyTracker:
                     f"{source.file}: channel '{name}' has {self.last_filled[j] + 1} "
                     f"values but '{names[longest]}' has {self.last_filled[longest] + 1} (its column is "
                     f"empty from {source.line_of(offset + self.last_filled[j] + 1)} on); export all "
-                    "channels over the same time span",
+                    "channels over the same time span, or skip the shorter channel in the channel mapping",
                     file=source.file,
                     channel=name,
                 )

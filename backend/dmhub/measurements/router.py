@@ -171,7 +171,7 @@ async def uploads_append(
     are durable (and counted in ``received_bytes``) every 16 MiB, so a part cut off midway resumes from
     there."""
     upload_id = upload.id
-    service.end_reads(session)
+    await run_in_threadpool(service.end_reads, session)
     fresh = await uploads.append_upload(
         db=db,
         upload_id=upload_id,
@@ -301,7 +301,7 @@ async def recordings_upload(
         str, Query(min_length=1, max_length=1000, description="the file's name (its format)")
     ],
     fs_hz: Annotated[
-        float | None, Query(gt=0, le=1e9, description="sample rate when the file does not state it")
+        float | None, Query(ge=1e-3, le=1e9, description="sample rate [Hz] when the file does not state it")
     ] = None,
     mapping: Annotated[
         str | None,
@@ -324,8 +324,10 @@ async def recordings_upload(
     options = schemas.IngestOptions(fs_hz=fs_hz, mapping=_mapping_query(mapping))
     length = request.headers.get("content-length")
     actor, project_id, equipment_id = access.principal, access.project.id, equipment.id
-    service.end_reads(session)
-    upload = uploads.start_upload(
+    await run_in_threadpool(service.end_reads, session)
+    # database steps on worker threads, never on the event loop (see uploads.append_upload)
+    upload = await run_in_threadpool(
+        uploads.start_upload,
         db=db,
         blobs=blobs,
         run=run,

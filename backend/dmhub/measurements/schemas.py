@@ -297,7 +297,7 @@ class IngestOptions(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     fs_hz: float | None = Field(
-        default=None, gt=0, le=1e9, description="sample rate when the file does not state it"
+        default=None, ge=1e-3, le=1e9, description="sample rate [Hz] when the file does not state it"
     )
     mapping: list[ChannelMappingIn] | None = Field(default=None, max_length=10_000)
 

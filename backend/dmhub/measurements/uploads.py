@@ -25,6 +25,7 @@ from __future__ import annotations
 import hashlib
 import logging
 import os
+import threading
 import time
 import uuid
 from collections.abc import AsyncIterator, Callable, Iterator
@@ -77,10 +78,14 @@ MAPPING_FIXABLE = frozenset(
         "bad_channel_name",
         "no_channels",
         "missing_sample_rate",
+        "unequal_lengths",
+        "empty_channel",
     }
 )
-"""Ingest errors that a corrected channel mapping (or a stated sample rate) can fix: the upload is kept
-waiting (``needs_mapping``) and the answer carries its id, so the file is never sent twice."""
+"""Ingest errors that a corrected channel mapping (or a stated sample rate) can fix — a short or empty
+channel by skipping it: the upload is kept waiting (``needs_mapping``) and the answer carries its id, so the
+file is never sent twice. Only when the file has raw channels to map: a file with none (a MAT file of text
+only) is refused for good."""
 
 LIVE_STATES = ("receiving", "needs_mapping")
 """States of an upload whose staged bytes are kept."""
@@ -186,6 +191,30 @@ def _checkpoint(db: Database, upload_id: uuid.UUID, fd: int, received: int, sha2
         )
 
 
+def _begin_part(db: Database, upload_id: uuid.UUID) -> Upload:
+    """The upload row at the start of a part, with ``received_bytes`` lowered to the staged size if bytes
+    were lost (a power cut before their fsync)."""
+    with db.session() as session:
+        upload = session.get(Upload, upload_id)
+        if upload is None:
+            raise ProblemError(404, f"upload {upload_id} not found")
+        if upload.state != "receiving":
+            raise ProblemError(409, f"upload {upload.id} is {upload.state}; it takes no more data")
+        path = Path(upload.staging_path)
+        if not path.is_file() or path.stat().st_size < upload.received_bytes:
+            upload.received_bytes = path.stat().st_size if path.is_file() else 0
+            path.touch()
+        return upload
+
+
+def _get_upload(db: Database, upload_id: uuid.UUID) -> Upload:
+    with db.session() as session:
+        fresh = session.get(Upload, upload_id)
+        if fresh is None:
+            raise ProblemError(404, f"upload {upload_id} not found")
+        return fresh
+
+
 async def append_upload(
     *,
     db: Database,
@@ -195,20 +224,13 @@ async def append_upload(
     max_bytes: int,
 ) -> Upload:
     """Write the streamed body at ``offset`` (which must equal the bytes already received); the bytes are
-    durable and counted at every checkpoint and at the end. Returns the upload as committed."""
-    with db.session() as session:
-        upload = session.get(Upload, upload_id)
-        if upload is None:
-            raise ProblemError(404, f"upload {upload_id} not found")
-        if upload.state != "receiving":
-            raise ProblemError(409, f"upload {upload.id} is {upload.state}; it takes no more data")
-        path = Path(upload.staging_path)
-        received = upload.received_bytes
-        if not path.is_file() or path.stat().st_size < received:
-            # the staged bytes were lost (a power cut before their fsync): say where they really end
-            received = path.stat().st_size if path.is_file() else 0
-            upload.received_bytes = received
-            path.touch()
+    durable and counted at every checkpoint and at the end. Returns the upload as committed.
+
+    Every database step runs on a worker thread, never on the event loop: a step that waits for SQLite's
+    write lock must not stop the loop, or the requests holding the lock could never finish."""
+    upload = await run_in_threadpool(_begin_part, db, upload_id)
+    path = Path(upload.staging_path)
+    received = upload.received_bytes
     if offset != received:
         raise ProblemError(
             409,
@@ -270,10 +292,7 @@ async def append_upload(
             await run_in_threadpool(_checkpoint, db, upload_id, fh.fileno(), received, sha)
     finally:
         _receiving.discard(upload_id)
-    with db.session() as session:
-        fresh = session.get(Upload, upload_id)
-        assert fresh is not None
-        return fresh
+    return await run_in_threadpool(_get_upload, db, upload_id)
 
 
 def discard_upload(*, session: Session, upload: Upload) -> None:
@@ -520,7 +539,13 @@ def _store(
     try:
         canonical_blob = blobs.adopt(canonical_tmp)
         created.append(canonical_blob)
-        original_blob = blobs.adopt(blobs.link_for_adoption(staged.path), sha256=sha256)
+        try:
+            second_name = blobs.link_for_adoption(staged.path)
+        except FileNotFoundError:
+            raise ProblemError(
+                409, f"upload {staged.id} was ingested or deleted by another request meanwhile"
+            ) from None
+        original_blob = blobs.adopt(second_name, sha256=sha256)
         created.append(original_blob)
         claimed = session.execute(
             update(Upload)
@@ -656,6 +681,45 @@ def _ingest(
     project_id: uuid.UUID | None,
 ) -> IngestOutcome:
     """The ingest steps, each database step in ``transaction()`` (a context manager giving a session)."""
+    with _ingesting_lock:
+        if upload_id in _ingesting:
+            raise ProblemError(
+                409, f"upload {upload_id} is being ingested by another request; wait for its answer"
+            )
+        _ingesting.add(upload_id)
+    try:
+        return _ingest_steps(
+            transaction,
+            blobs=blobs,
+            equipment_id=equipment_id,
+            upload_id=upload_id,
+            options=options,
+            max_bytes=max_bytes,
+            actor=actor,
+            project_id=project_id,
+        )
+    finally:
+        with _ingesting_lock:
+            _ingesting.discard(upload_id)
+
+
+_ingesting_lock = threading.Lock()
+_ingesting: set[uuid.UUID] = set()
+"""Uploads a request of this process is ingesting (a second concurrent ingest is refused with 409; across
+processes the conditional state change in :func:`_store` decides)."""
+
+
+def _ingest_steps(
+    transaction: Callable[[], Any],
+    *,
+    blobs: BlobStore,
+    equipment_id: uuid.UUID,
+    upload_id: uuid.UUID,
+    options: schemas.IngestOptions,
+    max_bytes: int,
+    actor: Principal | None,
+    project_id: uuid.UUID | None,
+) -> IngestOutcome:
     with transaction() as session:
         staged = _load_staged(session, upload_id)
     sha256 = staged.sha256 or _sha256_file(staged.path)
@@ -673,7 +737,8 @@ def _ingest(
     with transaction() as session:
         if parsed.error is not None:
             err = parsed.error
-            if parsed.kept_for_mapping:
+            mappable = parsed.raw_channels or (staged.inspection or {}).get("raw_channels")
+            if parsed.kept_for_mapping and mappable:
                 state = _keep_for_mapping(session, staged, parsed, sha256)
                 return IngestOutcome(None, _with_channels(ingest_problem(err), parsed), staged.id, state)
             upload = session.get(Upload, staged.id)
