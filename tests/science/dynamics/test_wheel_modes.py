@@ -177,3 +177,50 @@ def test_validation_names_the_value() -> None:
         fit_harmonics_with_modes([1.0, 2.0], [1.0], np.ones((1, 2)), detection_ratio=0.9)
     with pytest.raises(ValueError, match="damping_ratio"):
         ModeStart("fixed", 100.0, 2.0)
+
+
+# ------------------------------------------------------------------------------------------------
+# through the waterfall: fit_harmonic_model on a synthetic campaign with a radial mode in band
+# ------------------------------------------------------------------------------------------------
+
+
+def _mode_campaign() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    from scipy import signal
+
+    from dmhub.science.dynamics.wheel import HarmonicTable
+    from dmhub.science.synth import StructuralMode, WheelSynthSpec, synth_wheel_campaign
+
+    spec = WheelSynthSpec(
+        harmonics=(HarmonicTable("Fx", "N", h=np.array([2.0, 4.7]), coefficient=C_TRUE[1:].copy()),),
+        static_imbalance_kg_m=float(C_TRUE[0]),
+        # the radial translation mode of App. V (eq. V-1): base force (k + jωc)x = transmissibility
+        structural_modes=(StructuralMode(150.0, 0.03, kind="transmissibility", components=("Fx", "Fy")),),
+        sensor_noise_rms=1e-3,
+        broadband_rms=2e-3,
+    )
+    speeds = np.linspace(1000.0, 4000.0, 12) * RPM
+    runs = synth_wheel_campaign(spec, speeds, fs_hz=3000.0, duration_s=8.0, seed=20)
+    data = np.stack([run.data[0] for run in runs])
+    freq, psd = signal.welch(data, fs=3000.0, nperseg=6000, window="hann", detrend=False, axis=-1)
+    return speeds, freq, psd
+
+
+def test_waterfall_fit_with_a_mode_in_band_recovers_the_table() -> None:
+    """Issue #20's finding, redone: 12 speeds, a radial mode at 150 Hz; the classic fit excluding ±10 %
+    of the declared mode is off by tens of %, the joint fit is within 3 %."""
+    from dmhub.science.dynamics.wheel import fit_harmonic_model
+
+    speeds, freq, psd = _mode_campaign()
+    common = {"df_hz": 0.5, "component": "Fx", "unit": "N"}
+    classic = fit_harmonic_model(speeds, freq, psd, mode_freq_hz=[150.0], mode_model="exclude", **common)  # type: ignore[arg-type]
+    joint = fit_harmonic_model(speeds, freq, psd, mode_gain="transmissibility", **common)  # type: ignore[arg-type]
+    assert joint.mode_model == "auto"
+    assert joint.table.h.size == 3 and classic.table.h.size == 3
+    classic_errors = np.abs(classic.table.coefficient / C_TRUE - 1.0)
+    assert np.max(classic_errors) > 0.3
+    np.testing.assert_allclose(joint.table.coefficient, C_TRUE, rtol=0.03)
+    assert len(joint.modes) == 1
+    assert joint.modes[0].freq_hz == pytest.approx(150.0, rel=0.02)
+    assert joint.modes[0].damping_ratio == pytest.approx(0.03, rel=0.25)
+    assert not any(h.flagged for h in joint.harmonics)
+    assert all(h.coefficient_standard_error > 0 for h in joint.harmonics)

@@ -73,6 +73,14 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import ndimage, optimize, signal  # type: ignore[import-untyped]
 
+from dmhub.science.dynamics.wheel_modes import (
+    FittedMode,
+    GainKind,
+    HarmonicModesFit,
+    ModeStart,
+    fit_harmonics_with_modes,
+)
+
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
 
@@ -86,6 +94,8 @@ SpeedUnit = Literal["rad/s", "Hz"]
 Transmitted = Literal["spring_and_damper", "spring_only"]
 WhirlSense = Literal["forward", "backward"]
 ExcitationSense = Literal["forward", "backward", "planar"]
+ModeModel = Literal["auto", "fit", "exclude"]
+MODE_MODELS: tuple[str, ...] = ("auto", "fit", "exclude")
 BearingLineKind = Literal["cage", "ball_spin", "ball_defect", "outer_race", "inner_race"]
 BEARING_LINE_KINDS: tuple[str, ...] = ("cage", "ball_spin", "ball_defect", "outer_race", "inner_race")
 
@@ -557,6 +567,12 @@ class FittedHarmonic:
     fit_amplitude: FloatArray
     excluded_speed_rad_s: FloatArray
     relative_residual: float
+    flagged: bool = False
+    flag_reason: str = ""
+    speed_exponent: float = math.nan
+    model_amplitude: FloatArray | None = None
+    measured_amplification: FloatArray | None = None
+    model_amplification: FloatArray | None = None
 
 
 @dataclass(frozen=True)
@@ -579,6 +595,9 @@ class HarmonicFitResult:
     h_min: float
     h_max: float
     noise_floor_correction: bool
+    mode_model: str = "exclude"
+    modes: tuple[FittedMode, ...] = ()
+    mode_fit: HarmonicModesFit | None = None
 
 
 def _refine_peaks(freq: FloatArray, row: FloatArray, peaks: NDArray[np.intp], hw: int) -> FloatArray:
@@ -609,6 +628,10 @@ def fit_harmonic_model(
     h_min: float = 0.1,
     h_max: float | None = None,
     noise_floor_correction: bool = True,
+    mode_model: ModeModel = "auto",
+    mode_gain: GainKind = "compliance",
+    max_modes: int = 2,
+    whirl_inertia_ratios: Sequence[float] = (),
 ) -> HarmonicFitResult:
     """Identify m(t) = Σ C_i·Ω²·sin(h_i·Ω·t + φ_i) from a waterfall of constant-speed PSDs (App. V).
 
@@ -626,7 +649,14 @@ def fit_harmonic_model(
     4. amplitudes A_ik = sqrt(2·P_ik) (0-p) from the band power P over the line's ±hw bins at h_i·f_k
        (:func:`line_band_power`, noise floor subtracted), for every run whose line h_i·f_k is not within
        ``mode_tolerance``·f_mode of a listed structural mode;
-    5. C_i = Σ A_ik Ω_k² / Σ Ω_k⁴ (least squares through the origin against Ω², Ω in rad/s).
+    5. C_i = Σ A_ik Ω_k² / Σ Ω_k⁴ (least squares through the origin against Ω², Ω in rad/s) — or, with
+       structural amplification, C_i of A_ik = C_i·Ω_k²·Π_m|G_m(h_iΩ_k)| fitted jointly with the modes
+       (:func:`dmhub.science.dynamics.wheel_modes.fit_harmonics_with_modes`): ``mode_model="auto"``
+       (default) detects amplification shared by the harmonics and fits it when found (without it the
+       result is exactly step 5), ``"fit"`` fits the declared ``mode_freq_hz`` as start values (or
+       detects), ``"exclude"`` is the classic exclusion of crossings within ``mode_tolerance``
+       (declared modes are excluded in ``"auto"`` too). Each harmonic gets a standard uncertainty,
+       its relative residual and a flag when its amplitude does not follow the model.
 
     Parameters
     ----------
@@ -668,6 +698,9 @@ def fit_harmonic_model(
     if not np.allclose(np.diff(freq), df, rtol=1e-6, atol=0.0):
         raise ValueError(f"freq_hz is not a uniform grid with spacing df_hz={df}")
     modes = tuple(_positive("mode_freq_hz", f) for f in mode_freq_hz)
+    if mode_model not in MODE_MODELS:
+        raise ValueError(f"mode_model={mode_model!r} must be one of {MODE_MODELS}")
+    exclude_declared = mode_model != "fit"
     _non_negative("mode_tolerance", mode_tolerance)
     _positive("detection_snr", detection_snr)
     _positive("cluster_tolerance", cluster_tolerance)
@@ -705,7 +738,7 @@ def fit_harmonic_model(
     order = np.argsort(ratios)
     runs, f_peaks, ratios = runs[order], f_peaks[order], ratios[order]
     breaks = np.flatnonzero(np.diff(ratios) > cluster_tolerance * ratios[:-1]) + 1
-    harmonics: list[FittedHarmonic] = []
+    ridges: list[dict[str, object]] = []
     for members in np.split(np.arange(ratios.size), breaks):
         if members.size == 0 or np.unique(runs[members]).size < min_runs:
             continue
@@ -720,11 +753,12 @@ def fit_harmonic_model(
         det_freq = f_peaks[picked]
         # 3. h through the origin
         h, h_err, _ = _fit_through_origin(f_speed[det_runs], det_freq)
-        # 4. amplitudes from band power away from the structural modes
+        # 4. amplitudes from band power (away from the declared structural modes unless they are fitted)
         line_f = h * f_speed
         excluded = np.zeros(speed.size, dtype=bool)
-        for f_mode in modes:
-            excluded |= np.abs(line_f - f_mode) <= mode_tolerance * f_mode
+        if exclude_declared:
+            for f_mode in modes:
+                excluded |= np.abs(line_f - f_mode) <= mode_tolerance * f_mode
         power = line_band_power(
             freq,
             spectra,
@@ -736,23 +770,57 @@ def fit_harmonic_model(
         usable = ~excluded & np.isfinite(power)
         if np.count_nonzero(usable) < 1:
             continue
-        amplitude = np.sqrt(2.0 * power[usable])
-        omega2 = speed[usable] ** 2
-        # 5. C through the origin against Ω²
-        c, c_err, residual_rms = _fit_through_origin(omega2, amplitude)
-        scale = float(np.sqrt(np.mean(amplitude**2)))
+        ridges.append(
+            {
+                "h": h,
+                "h_err": h_err,
+                "det_speed": speed[det_runs],
+                "det_freq": det_freq,
+                "usable": usable,
+                "excluded": excluded,
+                "amplitude": np.where(usable, np.sqrt(2.0 * np.where(usable, power, 0.0)), np.nan),
+            }
+        )
+    # 5. C through the origin against Ω², jointly with the structural modes where they amplify
+    mode_fit: HarmonicModesFit | None = None
+    if ridges:
+        starts: Sequence[ModeStart] | None
+        if mode_model == "exclude":
+            starts = ()
+        elif mode_model == "fit" and modes:
+            starts = [ModeStart("fixed", f, 0.03) for f in modes]
+        else:
+            starts = None
+        mode_fit = fit_harmonics_with_modes(
+            speed,
+            np.array([float(r["h"]) for r in ridges]),  # type: ignore[arg-type]
+            np.vstack([np.asarray(r["amplitude"]) for r in ridges]),
+            modes=starts,
+            max_modes=int(max_modes),
+            gain=mode_gain,
+            whirl_inertia_ratios=tuple(whirl_inertia_ratios),
+        )
+    harmonics: list[FittedHarmonic] = []
+    for ridge, joint in zip(ridges, mode_fit.harmonics if mode_fit is not None else (), strict=True):
+        usable_r = np.asarray(ridge["usable"], dtype=bool)
         harmonics.append(
             FittedHarmonic(
-                h=h,
-                h_standard_error=h_err,
-                coefficient=max(c, 0.0),
-                coefficient_standard_error=c_err,
-                detected_speed_rad_s=speed[det_runs],
-                detected_freq_hz=det_freq,
-                fit_speed_rad_s=speed[usable],
-                fit_amplitude=amplitude,
-                excluded_speed_rad_s=speed[excluded],
-                relative_residual=residual_rms / scale if scale > 0.0 else math.nan,
+                h=float(ridge["h"]),  # type: ignore[arg-type]
+                h_standard_error=float(ridge["h_err"]),  # type: ignore[arg-type]
+                coefficient=max(joint.coefficient, 0.0),
+                coefficient_standard_error=joint.coefficient_standard_uncertainty,
+                detected_speed_rad_s=np.asarray(ridge["det_speed"], dtype=np.float64),
+                detected_freq_hz=np.asarray(ridge["det_freq"], dtype=np.float64),
+                fit_speed_rad_s=speed[usable_r],
+                fit_amplitude=joint.amplitude,
+                excluded_speed_rad_s=speed[np.asarray(ridge["excluded"], dtype=bool)],
+                relative_residual=joint.relative_residual,
+                flagged=joint.flagged,
+                flag_reason=joint.flag_reason,
+                speed_exponent=joint.speed_exponent,
+                model_amplitude=joint.model_amplitude,
+                measured_amplification=joint.measured_amplification,
+                model_amplification=joint.model_amplification,
             )
         )
     harmonics.sort(key=lambda item: item.h)
@@ -781,6 +849,9 @@ def fit_harmonic_model(
         h_min=h_lo,
         h_max=h_hi,
         noise_floor_correction=bool(noise_floor_correction),
+        mode_model=mode_model,
+        modes=mode_fit.modes if mode_fit is not None else (),
+        mode_fit=mode_fit,
     )
 
 
