@@ -8,7 +8,9 @@
   axis, or of one.
 * ``wheel_fit``: for one component, the 0-p amplitudes of every identified harmonic at the speeds used
   (markers) and the fitted C_i·Ω² (lines) against speed [rpm], log amplitude axis — how well the
-  Ω² law holds, and where mode crossings were left out.
+  Ω² law holds, and where mode crossings were left out; with fitted structural modes the lines are
+  C_i·Ω²·Π|G_m(h_iΩ)|. ``view="amplification"``: A/(C_i·Ω²) against the line frequency with the fitted
+  amplification (:func:`dmhub.figures.wheel_modes.amplification_figure`).
 """
 
 from __future__ import annotations
@@ -29,6 +31,7 @@ from dmhub.figures import (
     validity_figure,
 )
 from dmhub.figures.style import axis_title, channel_colour, finish_layout, peak_unit
+from dmhub.figures.wheel_modes import amplification_figure, fitted_modes_from_summary
 from dmhub.science.dynamics.gyro import EtgParameters, ValidityMap
 
 RPM_PER_RAD_S = 60.0 / (2.0 * math.pi)
@@ -60,8 +63,20 @@ def gyro_validity_figure(data: ResultData, *, result_id: str) -> dict[str, Any]:
     return to_json_dict(fig)
 
 
+def _amplification(modes: Any, h: float, speed: Any) -> Any:
+    gain = np.ones(np.shape(speed))
+    for mode in modes:
+        gain = gain * mode.gain_at(h * np.asarray(speed) / (2.0 * math.pi), speed)
+    return gain
+
+
 def wheel_fit_figure(
-    data: ResultData, *, summary: dict[str, Any], result_id: str, component: str | None
+    data: ResultData,
+    *,
+    summary: dict[str, Any],
+    result_id: str,
+    component: str | None,
+    view: str = "amplitude",
 ) -> dict[str, Any]:
     names = list(data.channels)
     name = component or (names[0] if names else None)
@@ -75,7 +90,28 @@ def wheel_fit_figure(
     speed_points = np.asarray(points.array("speed_rad_s").data, dtype=np.float64)
     amp_points = np.asarray(points.array("amplitude").data, dtype=np.float64)
     speeds = np.asarray(data.axes["speed_rad_s"].values, dtype=np.float64)
-    grid = np.linspace(0.0, float(speeds.max()) if speeds.size else 1.0, 200)
+    grid = np.linspace(0.0, float(speeds.max()) if speeds.size else 1.0, 400)
+    modes = fitted_modes_from_summary(entry.get("modes", []))
+    if view == "amplification":
+        ratios = []
+        for harmonic in entry["harmonics"]:
+            h = float(harmonic["h"])
+            c = float(harmonic["coefficient"]["value"])
+            mine = (comp == name) & np.isclose(h_points, h, rtol=0, atol=1e-12)
+            s = speed_points[mine]
+            ratio = amp_points[mine] / (c * s**2) if c > 0 else np.full(s.size, np.nan)
+            ratios.append((str(harmonic["label"]), h, s, ratio))
+        lo = float(speeds.min()) if speeds.size else 1.0
+        hi = float(speeds.max()) if speeds.size else 1.0
+        return to_json_dict(
+            amplification_figure(
+                ratios,
+                modes,
+                component=name,
+                speed_range_rad_s=(lo, hi),
+                extra_meta={"dynamics_result_id": result_id},
+            )
+        )
     fig = go.Figure()
     for i, harmonic in enumerate(entry["harmonics"]):
         colour = channel_colour(i)
@@ -97,13 +133,18 @@ def wheel_fit_figure(
         fig.add_trace(
             go.Scatter(
                 x=grid[1:] * RPM_PER_RAD_S,
-                y=c * grid[1:] ** 2,
+                y=c * grid[1:] ** 2 * _amplification(modes, h, grid[1:]),
                 mode="lines",
                 name=f"{harmonic['label']}: C = {c:.4g} {harmonic['coefficient']['unit']}",
                 legendgroup=harmonic["label"],
                 line={"color": colour, "width": 1.8},
                 hoverinfo="skip",
-                meta={"role": "fit-curve", "h": h, "coefficient": c},
+                meta={
+                    "role": "fit-curve",
+                    "h": h,
+                    "coefficient": c,
+                    "flagged": bool(harmonic.get("flagged")),
+                },
             )
         )
     fig.update_layout(
@@ -114,7 +155,7 @@ def wheel_fit_figure(
         finish_layout(
             fig,
             kind="wheel-fit",
-            title=f"Harmonic model of {name}: A = C·Ω²",
+            title=f"Harmonic model of {name}: A = C·Ω²" + ("·Π|G|" if modes else ""),
             meta={
                 "units": {"x": "rpm", "y": peak_unit(unit)},
                 "x_log": False,

@@ -439,11 +439,38 @@ def _excluded(freq_line_hz: FloatArray, modes: Sequence[float], tolerance: float
     return out
 
 
+def _one_n_amplification(fit: sci_wheel.HarmonicFitResult, speed_rad_s: FloatArray) -> FloatArray | None:
+    """Π|G| of the component's fitted structural modes at the 1N line (None: no mode fitted)."""
+    if fit.mode_fit is None or not fit.mode_fit.modes:
+        return None
+    return fit.mode_fit.amplification(speed_rad_s / TWO_PI, speed_rad_s)
+
+
+def _mode_summary(mode: Any) -> dict[str, Any]:
+    return {
+        "kind": mode.kind,
+        "freq_hz": mode.freq_hz,
+        "freq_standard_uncertainty_hz": mode.freq_standard_uncertainty_hz,
+        "damping_ratio": mode.damping_ratio,
+        "damping_standard_uncertainty": mode.damping_standard_uncertainty,
+        "inertia_ratio": mode.inertia_ratio,
+        "inertia_ratio_standard_uncertainty": mode.inertia_ratio_standard_uncertainty,
+        "gain": mode.gain,
+        "detected": mode.detected,
+    }
+
+
 def _imbalance(
-    wf: Waterfall, p: WheelFitParams, names: Sequence[str], *, torque: bool
+    wf: Waterfall,
+    p: WheelFitParams,
+    names: Sequence[str],
+    *,
+    torque: bool,
+    gains: dict[str, FloatArray | None] | None = None,
 ) -> tuple[dict[str, Any] | None, dict[str, tuple[FloatArray, NDArray[np.bool_]]]]:
     """U_s or U_d from the 1N lines of the listed components (those in the waterfall), by least squares
-    through the origin against Ω² over every (component, usable speed) pair."""
+    through the origin against Ω² over every (component, usable speed) pair. Where the component's fit
+    found structural modes the 1N amplitudes are divided by their amplification Π|G| at Ω/2π first."""
     present = [c for c in names if c in wf.components]
     per: dict[str, tuple[FloatArray, NDArray[np.bool_]]] = {}
     if not present:
@@ -464,7 +491,10 @@ def _imbalance(
             floor_half_width_bins=p.floor_half_width_bins if p.noise_floor_correction else None,
         )
         amplitude = np.sqrt(2.0 * power)
-        usable = ~excluded & np.isfinite(amplitude)
+        gain = (gains or {}).get(name)
+        if gain is not None:
+            amplitude = amplitude / gain
+        usable = (~excluded if p.mode_model != "fit" else np.ones_like(excluded)) & np.isfinite(amplitude)
         per[name] = (amplitude, usable)
         if np.count_nonzero(usable) < 1:
             continue
@@ -571,12 +601,17 @@ def wheel_fit_result(
                 h_min=p.h_min,
                 h_max=p.h_max,
                 noise_floor_correction=p.noise_floor_correction,
+                mode_model=p.mode_model,
+                mode_gain=p.mode_gain,
+                max_modes=p.max_modes,
+                whirl_inertia_ratios=tuple(p.whirl_inertia_ratios),
             ),
         )
         fits.append(fit)
     progress(0.92, "imbalance from the 1N lines")
-    static, static_lines = _imbalance(wf, p, p.static_imbalance_components, torque=False)
-    dynamic, dynamic_lines = _imbalance(wf, p, p.dynamic_imbalance_components, torque=True)
+    gains = {fit.component: _one_n_amplification(fit, wf.speed_rad_s) for fit in fits}
+    static, static_lines = _imbalance(wf, p, p.static_imbalance_components, torque=False, gains=gains)
+    dynamic, dynamic_lines = _imbalance(wf, p, p.dynamic_imbalance_components, torque=True, gains=gains)
     speed_lo, speed_hi = float(np.min(wf.speed_rad_s)), float(np.max(wf.speed_rad_s))
 
     components_summary: list[dict[str, Any]] = []
@@ -593,6 +628,7 @@ def wheel_fit_result(
             "coefficient_hz",
             "coefficient_hz_unit",
             "relative_residual",
+            "flagged",
             "n_detected",
             "n_fit",
             "n_excluded",
@@ -629,6 +665,9 @@ def wheel_fit_result(
                     "detected_speeds_rpm": _rpm(h.detected_speed_rad_s),
                     "fit_speeds_rpm": _rpm(h.fit_speed_rad_s),
                     "excluded_speeds_rpm": _rpm(h.excluded_speed_rad_s),
+                    "flagged": h.flagged,
+                    "flag_reason": h.flag_reason,
+                    "speed_exponent": h.speed_exponent,
                 }
             )
             for key, value in (
@@ -642,6 +681,7 @@ def wheel_fit_result(
                 ("coefficient_hz", c_hz),
                 ("coefficient_hz_unit", unit_hz),
                 ("relative_residual", h.relative_residual),
+                ("flagged", bool(h.flagged)),
                 ("n_detected", int(h.detected_speed_rad_s.size)),
                 ("n_fit", int(h.fit_speed_rad_s.size)),
                 ("n_excluded", int(h.excluded_speed_rad_s.size)),
@@ -661,6 +701,10 @@ def wheel_fit_result(
                 "coefficient_unit_hz": unit_hz,
                 "n_harmonics": len(harmonics),
                 "harmonics": harmonics,
+                "mode_model": fit.mode_model,
+                "modes": [_mode_summary(m) for m in fit.modes],
+                "relative_residual": None if fit.mode_fit is None else fit.mode_fit.relative_residual,
+                "n_flagged": sum(1 for h in fit.harmonics if h.flagged),
                 "representation": model.to_dict(),
             }
         )
@@ -728,6 +772,13 @@ def wheel_fit_result(
                 ("harmonic",),
                 "1",
                 "rms residual / rms amplitude",
+            ),
+            Array(
+                "flagged",
+                np.asarray(rows["flagged"], dtype=np.bool_),
+                ("harmonic",),
+                "",
+                "amplitude does not follow C·Ω²·Π|G| (residual or speed exponent, wheel_modes)",
             ),
             Array(
                 "n_detected",
@@ -810,7 +861,9 @@ def wheel_fit_result(
         "speeds_rpm": _rpm(wf.speed_rad_s),
         "speed_range_rpm": [speed_lo * RPM_PER_RAD_S, speed_hi * RPM_PER_RAD_S],
         "df_hz": wf.df_hz,
-        "model": "m(t) = Σ C_i·Ω²·sin(h_i·Ω·t + φ_i), Ω in rad/s (App. V); phases unknown (from PSDs)",
+        "model": "m(t) = Σ C_i·Ω²·sin(h_i·Ω·t + φ_i), Ω in rad/s (App. V); phases unknown (from PSDs); "
+        "measured amplitudes fitted as C_i·Ω²·Π|G_m(h_iΩ)| with the structural modes of each component",
+        "mode_model": p.mode_model,
         "components": components_summary,
         "imbalance": {"static": static, "dynamic": dynamic},
     }

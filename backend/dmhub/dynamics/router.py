@@ -190,8 +190,12 @@ def dynamics_results_figure(
         ),
     ] = None,
     view: Annotated[
-        Literal["time_series", "spectrum", "lines"] | None,
-        Query(description="dynamics_evaluate: which output (default the first computed)"),
+        Literal["time_series", "spectrum", "lines", "amplitude", "amplification"] | None,
+        Query(
+            description="dynamics_evaluate: which output (default the first computed); wheel_fit: amplitude "
+            "(default, amplitudes against speed with the fitted model) or amplification (A/(C·Ω²) against "
+            "frequency with the fitted structural modes)"
+        ),
     ] = None,
     max_points: Annotated[
         int, Query(ge=16, le=200000, description="dynamics_evaluate: points per trace at most")

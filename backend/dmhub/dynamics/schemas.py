@@ -81,6 +81,25 @@ class WheelFitParams(PreprocessingParams, SpectralParams):
     h_min: float = Field(default=0.1, gt=0, description="lowest harmonic number searched")
     h_max: float | None = Field(default=None, gt=0, description="highest harmonic number searched")
     noise_floor_correction: bool = Field(default=True, description="subtract the floor from the band power")
+    mode_model: Literal["auto", "fit", "exclude"] = Field(
+        default="auto",
+        description=(
+            "structural modes in the harmonic fit: auto = detect amplification shared by the harmonics and fit "
+            "A = C·Ω²·Π|G| jointly when found (exactly the Ω² fit otherwise; declared modes are still excluded); "
+            "fit = fit the declared mode_freq_hz as start values (or detect); exclude = only exclude the "
+            "crossings of the declared modes (the fit before issue #20)"
+        ),
+    )
+    mode_gain: Literal["compliance", "transmissibility"] = Field(
+        default="compliance",
+        description="gain shape of a mode: 1/(1 − r² + 2jζr) or (1 + 2jζr)/(1 − r² + 2jζr), r = f/f_n",
+    )
+    max_modes: int = Field(default=2, ge=0, le=5, description="most structural modes detected per component")
+    whirl_inertia_ratios: list[PositiveFloat] = Field(
+        default_factory=list,
+        max_length=5,
+        description="I_zz/I_rr start values: also try each detected mode as a rocking whirl branch (App. V)",
+    )
     static_imbalance_components: list[ChannelName] = Field(
         default_factory=lambda: ["Fx", "Fy"],
         max_length=6,

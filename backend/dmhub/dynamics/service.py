@@ -684,7 +684,11 @@ def result_figure(
             view=view,
             max_points=max_points,
         )
-    return wheel_fit_figure(data, summary=result.summary, result_id=str(result.id), component=component)
+    if view not in (None, "amplitude", "amplification"):
+        raise ValueError(f"view={view!r}: a wheel_fit result has the views 'amplitude' and 'amplification'")
+    return wheel_fit_figure(
+        data, summary=result.summary, result_id=str(result.id), component=component, view=view or "amplitude"
+    )
 
 
 def summary_json(value: Any) -> Any:

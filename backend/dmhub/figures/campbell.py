@@ -10,15 +10,22 @@ crossing inside the speed range at the closed-form speed, with h and the branch 
 from __future__ import annotations
 
 import math
-from collections.abc import Collection, Mapping
+from collections.abc import Collection, Mapping, Sequence
 from typing import Any
 
 import numpy as np
 import plotly.graph_objects as go  # type: ignore[import-untyped]
 
 from dmhub.figures.style import axis_title, finish_layout
-from dmhub.figures.waterfall import SpeedDisplayUnit, add_order_lines, speed_axis_title, speed_factor
+from dmhub.figures.waterfall import (
+    SpeedDisplayUnit,
+    add_mode_lines,
+    add_order_lines,
+    speed_axis_title,
+    speed_factor,
+)
 from dmhub.science.dynamics.wheel import CampbellDiagram
+from dmhub.science.dynamics.wheel_modes import FittedMode
 
 BRANCH_COLOURS: dict[str, str] = {"forward": "#0072B2", "backward": "#E69F00", "radial": "#882255"}
 RAY_COLOURS: tuple[str, ...] = ("#555555", "#56B4E9", "#CC79A7", "#44AA99", "#999933", "#332288")
@@ -35,6 +42,7 @@ def campbell_figure(
     ray_labels: Mapping[float, str] | None = None,
     visible_orders: Collection[str] | None = None,
     show_radial: bool = True,
+    fitted_modes: Sequence[FittedMode] = (),
     freq_max_hz: float | None = None,
     title: str | None = None,
     width: int | None = None,
@@ -54,6 +62,9 @@ def campbell_figure(
         Ray labels that start visible (default all).
     show_radial : bool
         Draw the speed-independent radial translation mode ω_r/(2π).
+    fitted_modes : sequence of FittedMode
+        Structural modes identified from measurements (:func:`dmhub.science.dynamics.wheel_modes.
+        fit_harmonics_with_modes`), drawn as dotted red lines (fixed f_n, or the whirl branch of eq. V-9).
     freq_max_hz : float, optional
         Top of the frequency axis (default: the largest branch frequency, rays clipped there).
     """
@@ -101,6 +112,15 @@ def campbell_figure(
         colours=RAY_COLOURS,
         orientation="speed-x",
     )
+    if fitted_modes:
+        add_mode_lines(
+            fig,
+            fitted_modes,
+            speed_min_rad_s=float(speed[0]),
+            speed_max_rad_s=float(speed[-1]),
+            speed_unit=speed_unit,
+            orientation="speed-x",
+        )
     inside = [
         c
         for c in diagram.crossings
@@ -135,6 +155,9 @@ def campbell_figure(
         "x_log": False,
         "y_log": False,
         "orders": [labels[float(h)] for h in diagram.h],
+        "fitted_modes": [
+            {"kind": m.kind, "freq_hz": m.freq_hz, "damping_ratio": m.damping_ratio} for m in fitted_modes
+        ],
         "crossings": [
             {
                 "label": labels.get(c.h, _ray_label(c.h)),

@@ -33,6 +33,7 @@ from dmhub.figures.style import (
     db_unit,
     finish_layout,
 )
+from dmhub.science.dynamics.wheel_modes import FittedMode
 from dmhub.science.timefreq import OrderLines, WaterfallResult
 
 FloatArray = NDArray[np.float64]
@@ -141,6 +142,56 @@ def add_order_lines(
     return labels
 
 
+MODE_LINE_COLOUR = "#d62728"
+
+
+def add_mode_lines(
+    fig: go.Figure,
+    modes: Sequence[FittedMode],
+    *,
+    speed_min_rad_s: float,
+    speed_max_rad_s: float,
+    speed_unit: str,
+    orientation: Literal["freq-x", "speed-x"] = "freq-x",
+    n_points: int = 61,
+) -> None:
+    """Draw fitted structural modes (:mod:`dmhub.science.dynamics.wheel_modes`): a fixed mode as the
+    line f = f_n, a whirl branch as ω_f,b(Ω)/2π (eq. V-9) over the speed range; ``meta.role`` =
+    ``"fitted-mode"`` with the kind, f_n [Hz], ζ and their standard uncertainties."""
+    factor = speed_factor(speed_unit)
+    for i, mode in enumerate(modes):
+        n = 2 if mode.kind == "fixed" else int(n_points)
+        speeds = np.linspace(float(speed_min_rad_s), float(speed_max_rad_s), n)
+        freqs = mode.natural_freq_hz(speeds)
+        shown = speeds * factor
+        x, y = (freqs, shown) if orientation == "freq-x" else (shown, freqs)
+        label = "mode" if mode.kind == "fixed" else mode.kind.replace("_", " ")
+        name = f"{label} {mode.freq_hz:.4g} Hz, ζ = {mode.damping_ratio:.3g}"
+        fig.add_trace(
+            go.Scatter(
+                x=x,
+                y=y,
+                mode="lines",
+                name=name,
+                legendgroup=f"mode:{i}",
+                line={"color": MODE_LINE_COLOUR, "width": 2.0, "dash": "dot"},
+                hovertemplate=(
+                    f"{label}: f_n = {mode.freq_hz:.4g} ± {mode.freq_standard_uncertainty_hz:.2g} Hz, "
+                    f"ζ = {mode.damping_ratio:.3g} ± {mode.damping_standard_uncertainty:.2g}<extra></extra>"
+                ),
+                meta={
+                    "role": "fitted-mode",
+                    "kind": mode.kind,
+                    "freq_hz": mode.freq_hz,
+                    "freq_standard_uncertainty_hz": mode.freq_standard_uncertainty_hz,
+                    "damping_ratio": mode.damping_ratio,
+                    "damping_standard_uncertainty": mode.damping_standard_uncertainty,
+                    "inertia_ratio": mode.inertia_ratio,
+                },
+            )
+        )
+
+
 def waterfall_figure_from_arrays(
     speed_rad_s: ArrayLike,
     freq_hz: ArrayLike,
@@ -152,6 +203,7 @@ def waterfall_figure_from_arrays(
     colour_scale: ColourScale = "db",
     orders: Orders | None = None,
     visible_orders: Collection[str] | None = None,
+    modes: Sequence[FittedMode] = (),
     speed_unit: SpeedDisplayUnit = "rpm",
     max_bins: int = 1024,
     freq_range_hz: tuple[float, float] | None = None,
@@ -269,6 +321,15 @@ def waterfall_figure_from_arrays(
             speed_unit=speed_unit,
             visible_orders=visible_orders,
         )
+    if modes:
+        add_mode_lines(
+            fig,
+            modes,
+            speed_min_rad_s=float(speed[0]),
+            speed_max_rad_s=float(speed[-1]),
+            speed_unit=speed_unit,
+            orientation="freq-x",
+        )
     fig.update_layout(
         xaxis={"type": "linear", "title": {"text": axis_title("Frequency", "Hz")}, "range": [f_lo, f_hi]},
         yaxis={"type": "linear", "title": {"text": speed_title}},
@@ -287,6 +348,9 @@ def waterfall_figure_from_arrays(
         "bins_per_column": heat.bins_per_column,
         "decimated": heat.decimated,
         "orders": order_labels,
+        "fitted_modes": [
+            {"kind": m.kind, "freq_hz": m.freq_hz, "damping_ratio": m.damping_ratio} for m in modes
+        ],
         "freq_range_hz": list(freq_range_hz) if freq_range_hz is not None else None,
     }
     if extra_meta:
@@ -320,6 +384,7 @@ def waterfall_figure(
     colour_scale: ColourScale = "db",
     orders: Orders | None = None,
     visible_orders: Collection[str] | None = None,
+    modes: Sequence[FittedMode] = (),
     speed_unit: SpeedDisplayUnit = "rpm",
     max_bins: int = 1024,
     freq_range_hz: tuple[float, float] | None = None,
@@ -354,6 +419,7 @@ def waterfall_figure(
         colour_scale=colour_scale,
         orders=orders,
         visible_orders=visible_orders,
+        modes=modes,
         speed_unit=speed_unit,
         max_bins=max_bins,
         freq_range_hz=freq_range_hz,

@@ -10113,8 +10113,8 @@ export interface operations {
             query?: {
                 /** @description wheel_fit: the component (default the first); dynamics_evaluate: one axis (default all) */
                 component?: string | null;
-                /** @description dynamics_evaluate: which output (default the first computed) */
-                view?: ("time_series" | "spectrum" | "lines") | null;
+                /** @description dynamics_evaluate: which output (default the first computed); wheel_fit: amplitude (default, amplitudes against speed with the fitted model) or amplification (A/(C·Ω²) against frequency with the fitted structural modes) */
+                view?: ("time_series" | "spectrum" | "lines" | "amplitude" | "amplification") | null;
                 /** @description dynamics_evaluate: points per trace at most */
                 max_points?: number;
             };
