@@ -210,8 +210,10 @@ def test_subtract_floor_removes_noise_under_the_line() -> None:
     amplitude = 0.1
     x = amplitude * np.sin(2 * np.pi * 123.4 * t) + 0.2 * rng.standard_normal(t.size)
     p = psd_welch(x, fs, segment_samples=m, window="flattop")
-    plain = extract_lines(p, prominence_db=6.0, f_min_hz=120, f_max_hz=127)
-    net = extract_lines(p, prominence_db=6.0, f_min_hz=120, f_max_hz=127, subtract_floor=True)
+    # subtract_floor is on by default since issue #20; the gross band power needs subtract_floor=False
+    plain = extract_lines(p, prominence_db=6.0, f_min_hz=120, f_max_hz=127, subtract_floor=False)
+    net = extract_lines(p, prominence_db=6.0, f_min_hz=120, f_max_hz=127)
+    assert net.subtract_floor and net.floor_estimator == "mean"
     (a,) = plain.table().lines
     (b,) = net.table().lines
     expected = amplitude / math.sqrt(2)

@@ -12,6 +12,15 @@ A *line* is a peak of a one-sided PSD that stands above the local noise floor by
   depend on the window: the PSD is normalised by the window power ``Σw²`` (App. VI.2), so a sine of
   amplitude ``A`` has ``Σ_all PSD·Δf = A²/2`` and nearly all of it lies in the main lobe. The narrowband
   value ``sqrt(PSD·Δf)`` of the peak bin would under-read by ``sqrt(ENBW)`` (0.816 for Hanning);
+* noise floor under the line — by default (``subtract_floor=True``) the floor power ``N̂·B`` over the
+  line's band ``B = (2h + 1)·Δf`` is taken off the band power, ``A_0p² = 2·(P_band − N̂·B)`` (DOMAIN §6);
+  without it the amplitude reads high by ``≈ ½·(N·B/P)`` relative. ``N̂`` is the *mean* of the bins of
+  the floor window that are not in a detected line's lobes (``floor_estimator="mean"``): the bins of a
+  Welch PSD are ``N·χ²_ν/ν`` distributed, so their mean is ``N`` whatever ``ν``, while their running
+  median (used only to *detect* peaks) lies below it by the median of ``χ²_ν/ν`` (0.69 for ``ν = 2``,
+  0.97 for ``ν = 64``);
+* uncertainty — ``σ_P`` of the floor-subtracted band power from the noise floor, the window and the
+  segment grid (:func:`line_power_variance`), ``σ_A/A = σ_P/(2P)``;
 * frequency — power-weighted centroid ``Σ f_k P_k / Σ P_k`` over the same bins (unbiased for a sine on a
   white floor: the sampled ``|W(ν)|²`` of a length-``N`` window has an exact first moment), or a
   parabola through the log PSD of the peak bin and its two neighbours.
@@ -19,6 +28,12 @@ A *line* is a peak of a one-sided PSD that stands above the local noise floor by
 The main-lobe half width ``h`` defaults per window (rectangular 1, Hanning and Hamming 2, 3-term
 Blackman-Harris 3, flattop 5 bins without zero padding) and is scaled by ``nfft / segment_samples`` when
 the segments were zero padded.
+
+For the estimator bound, :func:`refine_lines_lsq` fits ``Σ A_i sin(2π f_i t + φ_i)`` to the time data by
+least squares (``scipy.optimize.least_squares``, seeded from the PSD lines) and gives frequency,
+amplitude and phase per line with their Cramér-Rao standard deviations; :func:`harmonic_phases` fits
+the harmonics ``h·f_1`` of a shaft speed and states their phases relative to a once-per-revolution
+reference (a tach pulse, or the 1N line: ``φ_h − h·φ_1``).
 
 Labelling matches each line to the nearest reference frequency within a tolerance: shaft harmonics
 ``hN`` (1N = imbalance), the bearing frequencies of :func:`bearing_frequencies` (eqs. 10.1.2-1 … 10.1.2-4),
@@ -35,11 +50,15 @@ from dataclasses import dataclass
 from typing import Final, Literal, Protocol
 
 import numpy as np
-from numpy.typing import NDArray
-from scipy.ndimage import median_filter  # type: ignore[import-untyped]
+from numpy.typing import ArrayLike, NDArray
+from scipy.ndimage import median_filter, uniform_filter1d  # type: ignore[import-untyped]
+from scipy.optimize import least_squares  # type: ignore[import-untyped]
 from scipy.signal import find_peaks  # type: ignore[import-untyped]
 
+from dmhub.science.windows import get_window
+
 RefineMethod = Literal["centroid", "parabolic-log"]
+FloorEstimator = Literal["mean", "median"]
 RotatingRing = Literal["inner", "outer"]
 
 #: Main-lobe half width [bins, no zero padding] used for the band power of a line, per window of
@@ -371,15 +390,28 @@ class SpectralLine:
     frequency_hz : float
         Refined line frequency [Hz].
     rms : float
-        ``sqrt(Σ PSD·Δf)`` over bins ``first_bin … last_bin`` [unit rms].
+        ``sqrt(Σ PSD·Δf − N̂·B)`` over bins ``first_bin … last_bin`` (floor subtracted, the default), or
+        ``sqrt(Σ PSD·Δf)`` [unit rms]; with ``method="lsq"`` ``A/√2`` of the time-domain fit.
     amplitude_0p : float
         ``√2 · rms`` [unit, 0-p] — the amplitude of the equivalent sine.
     prominence_db : float
-        Peak bin above the local floor, ``10·log10(PSD_k0 / floor_k0)`` [dB].
+        Peak bin above the running-median (detection) floor, ``10·log10(PSD_k0 / median_k0)`` [dB].
     peak_bin, first_bin, last_bin : int
         Peak bin and the bins summed for ``rms``.
     label, order_h, reference_hz
         Matched reference (``None`` until labelled or when nothing matched within tolerance).
+    snr_db : float
+        Line S/N in its band, ``10·log10(P / (N̂·B))`` with ``B = (2h + 1)·Δf`` and ``N̂`` the (mean) floor
+        [dB]; ``-inf`` when the floor-subtracted power is 0.
+    rms_std, amplitude_0p_std : float
+        One standard deviation of ``rms`` and ``amplitude_0p`` (:func:`line_power_variance`; for ``lsq`` the
+        Cramér-Rao bound ``σ_A = sqrt(N̂/T)``) [unit]; ``nan`` when the segment grid is unknown or the PSD
+        was not a mean of segments.
+    frequency_std_hz : float
+        Standard deviation of ``frequency_hz`` (``lsq`` only: ``sqrt(3·N̂ / (π²·A²·T³))``) [Hz], else ``nan``.
+    phase_rad, phase_std_rad : float | None
+        Sine phase ``φ`` of ``A·sin(2π f t + φ)`` with ``t = 0`` at the first sample, and its standard
+        deviation ``2·σ_A / A`` [rad] (``lsq`` only; ``None`` from a PSD, which has no phase).
     """
 
     frequency_hz: float
@@ -392,6 +424,12 @@ class SpectralLine:
     label: str | None = None
     order_h: float | None = None
     reference_hz: float | None = None
+    snr_db: float = math.nan
+    rms_std: float = math.nan
+    amplitude_0p_std: float = math.nan
+    frequency_std_hz: float = math.nan
+    phase_rad: float | None = None
+    phase_std_rad: float | None = None
 
 
 @dataclass(frozen=True)
@@ -436,11 +474,20 @@ class LineExtraction:
     freq_hz : NDArray[np.float64]
         Frequency grid of the PSD.
     floor_psd : NDArray[np.float64]
-        ``(..., n_freq)`` running-median floor [unit²/Hz].
+        ``(..., n_freq)`` noise floor used for the line powers and S/N [unit²/Hz]: the running mean of the
+        bins outside the detected lines' lobes (``floor_estimator="mean"``) or the running median.
+    detection_floor_psd : NDArray[np.float64]
+        ``(..., n_freq)`` running median that peaks are detected against (``prominence_db``).
     df_hz, window, half_width_bins, prominence_db, floor_window_hz, floor_window_bins, refine,
     subtract_floor, f_min_hz, f_max_hz, unit
-        Parameters used. With ``subtract_floor`` the floor power ``floor_k0 · (2h+1) · Δf`` was taken off
-        each line's band power (clipped at 0).
+        Parameters used. With ``subtract_floor`` (the default) the floor power ``floor_k0 · (2h+1) · Δf``
+        was taken off each line's band power (clipped at 0).
+    floor_estimator : str
+        ``"mean"`` or ``"median"``.
+    method : str
+        ``"psd"`` (band power) or ``"lsq"`` (refined on the time data by :func:`refine_lines_lsq`).
+    n_segments : int | None
+        Segments averaged in the PSD (for the uncertainties), ``None`` if unknown.
     references : tuple[ReferenceFrequency, ...] | None
         References the lines were labelled against (including the sum/difference tones tried).
     tolerance_hz, tolerance_rel : float | None
@@ -465,6 +512,10 @@ class LineExtraction:
     references: tuple[ReferenceFrequency, ...] | None = None
     tolerance_hz: float | None = None
     tolerance_rel: float | None = None
+    detection_floor_psd: NDArray[np.float64] | None = None
+    floor_estimator: str = "mean"
+    method: str = "psd"
+    n_segments: int | None = None
 
     def table(self, channel: tuple[int, ...] | int = ()) -> LineTable:
         """Line table of one channel (index into the leading axes)."""
@@ -482,7 +533,8 @@ def extract_lines(
     floor_window_hz: float | None = None,
     half_width_bins: int | None = None,
     refine: RefineMethod = "centroid",
-    subtract_floor: bool = False,
+    subtract_floor: bool = True,
+    floor_estimator: FloorEstimator = "mean",
     f_min_hz: float | None = None,
     f_max_hz: float | None = None,
 ) -> LineExtraction:
@@ -492,8 +544,9 @@ def extract_lines(
     ----------
     spectrum : PsdResult
         One-sided PSD ``(..., n_freq)`` [unit²/Hz] with its grid, bin width, window, ``nfft`` and
-        ``segment_samples`` (for the main-lobe width under zero padding).
-    prominence_db, floor_window_hz, half_width_bins, refine, subtract_floor, f_min_hz, f_max_hz
+        ``segment_samples`` (for the main-lobe width under zero padding); its ``n_segments``, ``overlap``,
+        ``periodic``, ``fs_hz`` and ``average``, when present, give the per-line uncertainties.
+    prominence_db, floor_window_hz, half_width_bins, refine, subtract_floor, floor_estimator, f_min_hz, f_max_hz
         As for :func:`extract_lines_from_arrays`.
 
     Returns
@@ -501,6 +554,14 @@ def extract_lines(
     LineExtraction
     """
     zero_padding = spectrum.nfft / spectrum.segment_samples if spectrum.segment_samples > 0 else 1.0
+    n_segments = getattr(spectrum, "n_segments", None)
+    overlap = getattr(spectrum, "overlap", None)
+    step = None
+    if n_segments is not None and overlap is not None:
+        shared = min(
+            math.floor(float(overlap) * spectrum.segment_samples + 1e-9), spectrum.segment_samples - 1
+        )
+        step = spectrum.segment_samples - shared
     return extract_lines_from_arrays(
         spectrum.freq_hz,
         spectrum.psd,
@@ -512,9 +573,16 @@ def extract_lines(
         half_width_bins=half_width_bins,
         refine=refine,
         subtract_floor=subtract_floor,
+        floor_estimator=floor_estimator,
         f_min_hz=f_min_hz,
         f_max_hz=f_max_hz,
         unit=spectrum.unit,
+        segment_samples=spectrum.segment_samples if n_segments is not None else None,
+        nfft=spectrum.nfft,
+        n_segments=None if n_segments is None else int(n_segments),
+        step_samples=step,
+        periodic=bool(getattr(spectrum, "periodic", False)),
+        average=str(getattr(spectrum, "average", "mean")),
     )
 
 
@@ -529,6 +597,154 @@ def _validate_grid(freq_hz: NDArray[np.float64], psd: NDArray[np.float64], df_hz
         raise ValueError(f"df_hz={df_hz!r} does not match the spacing of freq_hz")
 
 
+@dataclass(frozen=True)
+class LineVarianceFactors:
+    """Window and segment-grid factors of the variance of a line's floor-subtracted band power.
+
+    With ``N`` the one-sided noise PSD [unit²/Hz] at the line, ``P`` the line power [unit²] and
+    ``K`` segments (see :func:`line_power_variance`):
+
+    ``var P̂ = 2·N·P·fs·cross / K_cross + (N·Δf)²·(band + B_bins²·all_lags / n_floor) / K_noise``.
+
+    Attributes
+    ----------
+    cross : float
+        ``Σw⁴ / (Σw²)²`` [1/sample] — the noise × line term (1/n for a rectangular window).
+    band : float
+        ``Σ_{k,l ∈ band} |ρ_{k−l}|²`` with the bin correlation ``ρ_d = Σ w_t² e^{−i2πdt/nfft} / Σw²``
+        (``2h + 1`` for uncorrelated bins).
+    all_lags : float
+        ``Σ_d |ρ_d|²`` — variance factor of one floor bin of the mean floor.
+    k_cross, k_noise : float
+        Effective numbers of averages of the two terms: ``K / (1 + 2 Σ_{j≥1} (1 − j/K) c(jD))`` with
+        ``c(D) = Σ w_t² w_{t+D}² / Σ w⁴`` (line term) and ``(Σ w_t w_{t+D} / Σ w²)²`` (noise term), ``D``
+        the segment step.
+    """
+
+    cross: float
+    band: float
+    all_lags: float
+    k_cross: float
+    k_noise: float
+
+
+def line_variance_factors(
+    *,
+    window: str,
+    segment_samples: int,
+    nfft: int,
+    step_samples: int,
+    n_segments: int,
+    half_width_bins: int,
+    periodic: bool = False,
+) -> LineVarianceFactors:
+    """Factors of :class:`LineVarianceFactors` for one window and segment grid.
+
+    Derivation (a sine ``A sin(ωt + φ)`` in white noise of variance ``σ² = N·fs/2``): the band power of
+    one segment is ``c·Σ_band |S_k + E_k|²`` with ``c = 2 / (nfft·Σw²)``. Its mean is ``P + N·B``; its
+    fluctuation is the cross term ``2c·Re Σ S_k* E_k = (2/Σw²)·Σ_t w_t² s_t e_t`` (variance
+    ``4σ²·P·Σw⁴/(Σw²)² = 2·N·P·fs·Σw⁴/(Σw²)²``, which for a rectangular window is the least-squares
+    bound ``σ_A² = 2σ²/n``) plus the noise-only term ``c·Σ_band |E_k|²`` (variance
+    ``(N·Δf)²·Σ_{k,l} |ρ_{k−l}|²``, complex Gaussian bins). Subtracting the floor ``N̂·B``, ``N̂`` the mean
+    of ``n_floor`` bins, adds ``(N·B)²·Σ_d |ρ_d|² / n_floor``. Overlapping segments share samples:
+    the line term of two segments ``D`` apart correlates by ``c(D)``, the noise term by
+    ``(Σ w_t w_{t+D}/Σw²)²`` (Welch 1967).
+    """
+    m, n, d, k, h = int(segment_samples), int(nfft), int(step_samples), int(n_segments), int(half_width_bins)
+    if m < 2 or n < m or d < 1 or k < 1 or h < 1:
+        raise ValueError(
+            f"segment_samples={segment_samples!r}, nfft={nfft!r}, step_samples={step_samples!r}, "
+            f"n_segments={n_segments!r} and half_width_bins={half_width_bins!r} must describe a segment grid"
+        )
+    w = get_window(window, m, periodic=periodic)
+    w2 = w * w
+    s2 = float(np.sum(w2))
+    s4 = float(np.sum(w2 * w2))
+    rho2 = np.abs(np.fft.fft(w2, n=n) / s2) ** 2
+    lags = np.arange(-2 * h, 2 * h + 1)
+    band = float(np.sum((2 * h + 1 - np.abs(lags)) * rho2[lags % n]))
+    all_lags = float(np.sum(rho2))
+
+    def effective(correlation: NDArray[np.float64]) -> float:
+        j = np.arange(1, k)
+        return k / (1.0 + 2.0 * float(np.sum((1.0 - j / k) * correlation)))
+
+    shifts = d * np.arange(1, k)
+    c_cross = np.zeros(shifts.size)
+    c_noise = np.zeros(shifts.size)
+    for i, shift in enumerate(shifts):
+        if shift >= m:
+            break
+        c_cross[i] = float(np.dot(w2[: m - shift], w2[shift:])) / s4
+        c_noise[i] = (float(np.dot(w[: m - shift], w[shift:])) / s2) ** 2
+    return LineVarianceFactors(
+        cross=s4 / s2**2,
+        band=band,
+        all_lags=all_lags,
+        k_cross=effective(c_cross),
+        k_noise=effective(c_noise),
+    )
+
+
+def line_power_variance(
+    power: float,
+    floor_psd: float,
+    *,
+    fs_hz: float,
+    df_hz: float,
+    factors: LineVarianceFactors,
+    n_floor_bins: int,
+    half_width_bins: int,
+) -> float:
+    """Variance of a line's floor-subtracted band power ``P̂ = Σ_band PSD·Δf − N̂·B`` [unit⁴].
+
+    ``var P̂ = 2·N·P·fs·Σw⁴/(Σw²)² / K_cross + (N·Δf)²·(Σ_band|ρ|² + (2h+1)²·Σ|ρ|²/n_floor) / K_noise``
+    (:func:`line_variance_factors`). In terms of the band S/N ``= P/(N·B)`` and, for a rectangular
+    window without overlap, ``σ_P/P ≈ sqrt(2 / ((2h+1)·S/N·K))`` at high S/N: the amplitude's
+    ``σ_A/A = σ_P/(2P)`` falls as ``1/sqrt(S/N · K)``.
+    """
+    n_line = 2 * half_width_bins + 1
+    cross = 2.0 * floor_psd * max(power, 0.0) * fs_hz * factors.cross / factors.k_cross
+    noise = (
+        (floor_psd * df_hz) ** 2
+        * (factors.band + n_line**2 * factors.all_lags / max(n_floor_bins, 1))
+        / factors.k_noise
+    )
+    return cross + noise
+
+
+def _amplitude_std(power: float, power_std: float) -> float:
+    """σ of ``rms = sqrt(P)`` from σ of ``P``: ``σ_P / (2·sqrt(P))`` (linearised), ``sqrt(σ_P)`` near 0."""
+    if not math.isfinite(power_std):
+        return math.nan
+    if power > power_std:
+        return power_std / (2.0 * math.sqrt(power))
+    return math.sqrt(power_std)
+
+
+def _mean_floor(
+    p2: NDArray[np.float64],
+    median: NDArray[np.float64],
+    peaks_per_row: Sequence[NDArray[np.intp]],
+    exclude_half_width: int,
+    floor_bins: int,
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Running mean over ``floor_bins`` of the bins outside ``±exclude_half_width`` of every peak, and the
+    number of bins it averaged (the running median where a window holds none)."""
+    usable = np.ones_like(p2)
+    n_freq = p2.shape[-1]
+    for row, peaks in enumerate(peaks_per_row):
+        for k0 in peaks:
+            usable[
+                row, max(0, int(k0) - exclude_half_width) : min(n_freq, int(k0) + exclude_half_width + 1)
+            ] = 0.0
+    total = uniform_filter1d(p2 * usable, size=floor_bins, axis=-1, mode="constant", cval=0.0)
+    count = uniform_filter1d(usable, size=floor_bins, axis=-1, mode="constant", cval=0.0)
+    n_bins = np.rint(count * floor_bins)
+    mean = np.where(n_bins >= 1, total / np.maximum(count, 1e-300), median)
+    return mean, n_bins
+
+
 def extract_lines_from_arrays(
     freq_hz: NDArray[np.floating],
     psd: NDArray[np.floating],
@@ -540,10 +756,17 @@ def extract_lines_from_arrays(
     floor_window_hz: float | None = None,
     half_width_bins: int | None = None,
     refine: RefineMethod = "centroid",
-    subtract_floor: bool = False,
+    subtract_floor: bool = True,
+    floor_estimator: FloorEstimator = "mean",
     f_min_hz: float | None = None,
     f_max_hz: float | None = None,
     unit: str = "",
+    segment_samples: int | None = None,
+    nfft: int | None = None,
+    n_segments: int | None = None,
+    step_samples: int | None = None,
+    periodic: bool = False,
+    average: str = "mean",
 ) -> LineExtraction:
     """Lines of a one-sided PSD given as arrays.
 
@@ -560,10 +783,10 @@ def extract_lines_from_arrays(
     zero_padding : float
         ``nfft / segment_samples`` (≥ 1): widens the default main lobe accordingly.
     prominence_db : float
-        Minimum height of a line's peak bin above the local floor [dB] (> 0).
+        Minimum height of a line's peak bin above the running-median floor [dB] (> 0).
     floor_window_hz : float, optional
-        Width of the running median giving the floor [Hz]; default ``15 · (2h + 1)`` bins. It must cover
-        at least ``3 · (2h + 1)`` bins so that a line does not lift its own floor.
+        Width of the running floor [Hz]; default ``15 · (2h + 1)`` bins. It must cover at least
+        ``3 · (2h + 1)`` bins so that a line does not lift its own floor.
     half_width_bins : int, optional
         Main-lobe half width ``h`` [bins]; default from :data:`MAIN_LOBE_HALF_WIDTH_BINS` ×
         ``zero_padding``, rounded up.
@@ -572,10 +795,20 @@ def extract_lines_from_arrays(
         parabola through ``ln PSD`` at the peak bin and its neighbours.
     subtract_floor : bool
         Take the floor power ``floor_k0 · Δf`` per bin off the line's band power (and centroid weights).
+        Default ``True``: without it a line at band S/N ``ρ`` reads ``sqrt(1 + 1/ρ)`` high (+4.9 % at
+        10 dB).
+    floor_estimator : {"mean", "median"}
+        ``"mean"`` (default): running mean of the bins outside ``±2h`` of every detected peak — unbiased
+        for any number of averages. ``"median"``: the running median, which reads low by the median of
+        ``χ²_ν/ν`` (``ν ≈ 2 K``; 0.69 for a single periodogram).
     f_min_hz, f_max_hz : float, optional
         Only peaks in ``[f_min_hz, f_max_hz]`` are reported (default: the whole grid).
     unit : str
         Unit of the quantity (the PSD is unit²/Hz).
+    segment_samples, nfft, n_segments, step_samples, periodic, average
+        Segment grid of the PSD. With ``segment_samples``, ``n_segments`` and ``step_samples`` given and
+        ``average="mean"`` each line gets ``rms_std`` / ``amplitude_0p_std`` (:func:`line_power_variance`);
+        otherwise they are ``nan``.
 
     Returns
     -------
@@ -614,48 +847,107 @@ def extract_lines_from_arrays(
     floor_bins += 1 - floor_bins % 2  # odd, centred
     if refine not in ("centroid", "parabolic-log"):
         raise ValueError(f"refine={refine!r} must be 'centroid' or 'parabolic-log'")
+    if floor_estimator not in ("mean", "median"):
+        raise ValueError(f"floor_estimator={floor_estimator!r} must be 'mean' or 'median'")
     lo_f = float(freq[0]) if f_min_hz is None else float(f_min_hz)
     hi_f = float(freq[-1]) if f_max_hz is None else float(f_max_hz)
     if not (math.isfinite(lo_f) and math.isfinite(hi_f) and lo_f < hi_f):
         raise ValueError(f"f_min_hz={f_min_hz!r} and f_max_hz={f_max_hz!r} must give a non-empty band")
+    factors: LineVarianceFactors | None = None
+    if (
+        segment_samples is not None
+        and n_segments is not None
+        and step_samples is not None
+        and average == "mean"
+    ):
+        factors = line_variance_factors(
+            window=window,
+            segment_samples=segment_samples,
+            nfft=int(nfft) if nfft is not None else round(segment_samples * zero_padding),
+            step_samples=step_samples,
+            n_segments=n_segments,
+            half_width_bins=h,
+            periodic=periodic,
+        )
+    fs_hz = df * (int(nfft) if nfft is not None else round((segment_samples or 0) * zero_padding))
 
     lead = p.shape[:-1]
     n_freq = freq.size
     p2 = p.reshape(-1, n_freq)
-    floor = median_filter(p2, size=(1, floor_bins), mode="nearest")
+    median = median_filter(p2, size=(1, floor_bins), mode="nearest")
     tiny = np.finfo(np.float64).tiny
     level_db = 10.0 * np.log10(np.maximum(p2, tiny))
-    floor_db = 10.0 * np.log10(np.maximum(floor, tiny))
+    median_db = 10.0 * np.log10(np.maximum(median, tiny))
+    rows = list(np.ndindex(*lead)) if lead else [()]
+    peaks_per_row = [
+        find_peaks(level_db[row], height=median_db[row] + prominence, distance=line_bins)[0]
+        for row in range(len(rows))
+    ]
+    if floor_estimator == "mean":
+        floor, n_floor = _mean_floor(p2, median, peaks_per_row, 2 * h, floor_bins)
+    else:
+        floor, n_floor = median, np.full(p2.shape, float(floor_bins))
     tables: list[LineTable] = []
-    for row, channel in enumerate(np.ndindex(*lead) if lead else [()]):
-        peaks, _ = find_peaks(level_db[row], height=floor_db[row] + prominence, distance=line_bins)
+    for row, channel in enumerate(rows):
         lines: list[SpectralLine] = []
-        for k0 in peaks:
+        for k0 in peaks_per_row[row]:
             if not (lo_f <= freq[k0] <= hi_f):
                 continue
             first = max(0, int(k0) - h)
             last = min(n_freq - 1, int(k0) + h)
             band = p2[row, first : last + 1]
+            n0 = float(floor[row, k0])
             if subtract_floor:
-                band = np.maximum(band - floor[row, k0], 0.0)
-            power = float(np.sum(band)) * df
-            if refine == "centroid" and power > 0:
+                band = np.maximum(band - n0, 0.0)
+            gross = float(np.sum(p2[row, first : last + 1])) * df
+            net = gross - n0 * (last - first + 1) * df
+            power = max(net, 0.0) if subtract_floor else gross
+            if refine == "centroid" and float(np.sum(band)) > 0:
                 frequency = float(np.dot(freq[first : last + 1], band) / np.sum(band))
             else:
-                a, b, c = np.log(np.maximum(p2[row, k0 - 1 : k0 + 2], tiny))
+                a, b, c = np.log(np.maximum(p2[row, max(k0 - 1, 0) : k0 + 2], tiny))[:3]
                 curvature = a - 2 * b + c
                 delta = 0.5 * (a - c) / curvature if curvature < 0 else 0.0
                 frequency = float(freq[k0] + delta * df)
+            noise_power = n0 * (last - first + 1) * df
+            snr_db = (
+                10.0 * math.log10(net / noise_power)
+                if net > 0 and noise_power > 0
+                else (math.inf if net > 0 else -math.inf)
+            )
+            rms_std = math.nan
+            if factors is not None and fs_hz > 0:
+                variance = line_power_variance(
+                    max(net, 0.0),
+                    n0,
+                    fs_hz=fs_hz,
+                    df_hz=df,
+                    factors=factors,
+                    n_floor_bins=int(n_floor[row, k0]),
+                    half_width_bins=h,
+                )
+                if not subtract_floor:
+                    variance -= (
+                        (n0 * df) ** 2
+                        * line_bins**2
+                        * factors.all_lags
+                        / max(int(n_floor[row, k0]), 1)
+                        / factors.k_noise
+                    )
+                rms_std = _amplitude_std(power, math.sqrt(max(variance, 0.0)))
             rms = math.sqrt(power)
             lines.append(
                 SpectralLine(
                     frequency_hz=frequency,
                     rms=rms,
                     amplitude_0p=math.sqrt(2.0) * rms,
-                    prominence_db=float(level_db[row, k0] - floor_db[row, k0]),
+                    prominence_db=float(level_db[row, k0] - median_db[row, k0]),
                     peak_bin=int(k0),
                     first_bin=first,
                     last_bin=last,
+                    snr_db=snr_db,
+                    rms_std=rms_std,
+                    amplitude_0p_std=math.sqrt(2.0) * rms_std,
                 )
             )
         tables.append(LineTable(channel=tuple(int(i) for i in channel), lines=tuple(lines)))
@@ -675,6 +967,9 @@ def extract_lines_from_arrays(
         f_min_hz=lo_f,
         f_max_hz=hi_f,
         unit=unit,
+        detection_floor_psd=median.reshape(p.shape),
+        floor_estimator=floor_estimator,
+        n_segments=n_segments,
     )
 
 
@@ -772,3 +1067,357 @@ def label_lines(
         tolerance_hz=tol_hz,
         tolerance_rel=tol_rel,
     )
+
+
+# ---------------------------------------------------------------------------------- least-squares lines
+
+
+def _sine_fit(
+    t: NDArray[np.float64],
+    y: NDArray[np.float64],
+    freq_hz: NDArray[np.float64],
+    *,
+    bound_hz: float,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Least squares ``y ≈ c + Σ a_i sin(2π f_i t) + b_i cos(2π f_i t)`` over ``f_i`` (within ``±bound_hz``
+    of the seeds), ``a_i``, ``b_i`` and ``c``; returns ``(f, a, b)``. Seeds of ``a, b`` are the linear
+    least-squares solution at the seed frequencies."""
+    n_lines = freq_hz.size
+    # the least-squares cost has local minima 1/T apart: seed each frequency at the peak of the
+    # zero-padded periodogram of the whole record within ±bound_hz of the PSD line
+    nfft = 1 << (8 * t.size - 1).bit_length()
+    spectrum = np.abs(np.fft.rfft(y, nfft))
+    grid = np.fft.rfftfreq(nfft, float(t[1] - t[0]))
+    freq_hz = freq_hz.copy()
+    for i, f in enumerate(freq_hz):
+        near = np.flatnonzero(np.abs(grid - f) <= bound_hz)
+        if near.size:
+            freq_hz[i] = grid[near[np.argmax(spectrum[near])]]
+
+    def design(f: NDArray[np.float64]) -> NDArray[np.float64]:
+        arg = 2.0 * np.pi * np.outer(t, f)
+        return np.hstack([np.sin(arg), np.cos(arg), np.ones((t.size, 1))])
+
+    coefficients, *_ = np.linalg.lstsq(design(freq_hz), y, rcond=None)
+    x0 = np.concatenate([freq_hz, coefficients])
+
+    def unpack(theta: NDArray[np.float64]) -> tuple[NDArray[np.float64], ...]:
+        return (
+            theta[:n_lines],
+            theta[n_lines : 2 * n_lines],
+            theta[2 * n_lines : 3 * n_lines],
+            theta[3 * n_lines :],
+        )
+
+    def residual(theta: NDArray[np.float64]) -> NDArray[np.float64]:
+        f, a, b, c = unpack(theta)
+        arg = 2.0 * np.pi * np.outer(t, f)
+        return np.sin(arg) @ a + np.cos(arg) @ b + c[0] - y  # type: ignore[no-any-return]
+
+    def jacobian(theta: NDArray[np.float64]) -> NDArray[np.float64]:
+        f, a, b, _ = unpack(theta)
+        arg = 2.0 * np.pi * np.outer(t, f)
+        s, c = np.sin(arg), np.cos(arg)
+        d_f = 2.0 * np.pi * t[:, None] * (c * a - s * b)
+        return np.hstack([d_f, s, c, np.ones((t.size, 1))])
+
+    lower = np.full(x0.size, -np.inf)
+    upper = np.full(x0.size, np.inf)
+    lower[:n_lines] = freq_hz - bound_hz / 4
+    upper[:n_lines] = freq_hz + bound_hz / 4
+    solution = least_squares(residual, x0, jac=jacobian, bounds=(lower, upper), method="trf", x_scale="jac")
+    f, a, b, _ = unpack(np.asarray(solution.x, dtype=np.float64))
+    return f, a, b
+
+
+#: Largest design matrix (samples × parameters) :func:`refine_lines_lsq` builds per channel.
+MAX_LSQ_VALUES: Final[int] = 60_000_000
+
+
+def _time_signal(x: ArrayLike, fs_hz: float) -> tuple[NDArray[np.float64], float]:
+    samples = np.asarray(x, dtype=np.float64)
+    fs = _positive_finite("fs_hz", fs_hz)
+    if samples.ndim < 1 or samples.shape[-1] < 8:
+        raise ValueError(f"x must have at least 8 samples on its last axis, got shape {samples.shape}")
+    if not np.all(np.isfinite(samples)):
+        raise ValueError("x must be finite")
+    return samples, fs
+
+
+def refine_lines_lsq(x: ArrayLike, fs_hz: float, extraction: LineExtraction) -> LineExtraction:
+    """Frequency, amplitude and phase of every extracted line by least squares on the time data.
+
+    Fits ``x(t) ≈ c + Σ_i A_i sin(2π f_i t + φ_i)`` (``t = 0`` at the first sample) to each channel with
+    ``scipy.optimize.least_squares``, all lines of the channel together, seeded from the PSD lines
+    (frequency within ±1 bin). This is the estimator bound for sines in white noise: with ``N̂`` the
+    (mean) floor PSD at the line and ``T = n/fs`` the record length, the Cramér-Rao standard deviations
+    ``σ_A = sqrt(N̂/T)`` (= ``sqrt(2σ²/n)``), ``σ_φ = 2·σ_A/A`` (the phase at ``t = 0``, the start of the
+    record: twice the σ at its centre, because a frequency error turns the phase there) and ``σ_f = sqrt(3·N̂/(π²·A²·T³))`` are
+    stored with each line (Kay 1993, §3.11, with ``σ² = N̂·fs/2``).
+
+    Parameters
+    ----------
+    x : array_like, shape (..., n)
+        The samples the PSD of ``extraction`` was computed from (same leading axes) [unit].
+    fs_hz : float
+        Sampling frequency [Hz].
+    extraction : LineExtraction
+        Lines from :func:`extract_lines` (labels are kept).
+
+    Returns
+    -------
+    LineExtraction
+        A copy with ``method="lsq"``; the band-power S/N, bins and labels are unchanged.
+    """
+    samples, fs = _time_signal(x, fs_hz)
+    if samples.shape[:-1] != extraction.channel_shape:
+        raise ValueError(
+            f"x has leading shape {samples.shape[:-1]}, the extraction's channels {extraction.channel_shape}"
+        )
+    n = samples.shape[-1]
+    duration = n / fs
+    t = np.arange(n, dtype=np.float64) / fs
+    flat = samples.reshape(-1, n)
+    floor = extraction.floor_psd.reshape(-1, extraction.freq_hz.size)
+    tables: list[LineTable] = []
+    for row, table in enumerate(extraction.tables):
+        if not table.lines:
+            tables.append(table)
+            continue
+        if n * (3 * len(table.lines) + 1) > MAX_LSQ_VALUES:
+            raise ValueError(
+                f"a least-squares fit of {len(table.lines)} lines to {n} samples exceeds {MAX_LSQ_VALUES:.0e} "
+                "values; shorten the record or narrow f_min_hz / f_max_hz"
+            )
+        seeds = table.frequency_hz
+        f, a, b = _sine_fit(t, flat[row] - float(np.mean(flat[row])), seeds, bound_hz=extraction.df_hz)
+        lines = []
+        for i, line in enumerate(table.lines):
+            amplitude = float(math.hypot(a[i], b[i]))
+            n0 = float(floor[row, line.peak_bin])
+            sigma_a = math.sqrt(n0 / duration)
+            lines.append(
+                dataclasses.replace(
+                    line,
+                    frequency_hz=float(f[i]),
+                    amplitude_0p=amplitude,
+                    rms=amplitude / math.sqrt(2.0),
+                    amplitude_0p_std=sigma_a,
+                    rms_std=sigma_a / math.sqrt(2.0),
+                    frequency_std_hz=math.sqrt(3.0 * n0 / (math.pi**2 * amplitude**2 * duration**3))
+                    if amplitude > 0
+                    else math.inf,
+                    phase_rad=float(math.atan2(b[i], a[i])),
+                    phase_std_rad=2.0 * sigma_a / amplitude if amplitude > 0 else math.inf,
+                )
+            )
+        tables.append(LineTable(channel=table.channel, lines=tuple(lines)))
+    return dataclasses.replace(extraction, tables=tuple(tables), method="lsq")
+
+
+# ------------------------------------------------------------------------------------- harmonic phases
+
+
+def wrap_phase(phase_rad: ArrayLike) -> NDArray[np.float64]:
+    """Phase wrapped to ``(-π, π]`` [rad]."""
+    p = np.asarray(phase_rad, dtype=np.float64)
+    wrapped = np.atleast_1d(np.angle(np.exp(1j * p))).astype(np.float64)
+    wrapped[wrapped <= -math.pi] += 2 * math.pi
+    out: NDArray[np.float64] = wrapped.reshape(p.shape)
+    return out
+
+
+@dataclass(frozen=True)
+class HarmonicPhases:
+    """Harmonics ``h·f_1`` of a shaft speed fitted to the time data, with phases against a once-per-rev
+    reference (§6.3.1.1 phase spectrum relative to a reference, eq. 6.3.1.1-5/6, applied to lines).
+
+    Attributes
+    ----------
+    fundamental_hz : float
+        Shaft frequency ``f_1`` used (tach: revolutions / time between the first and last pulse; else fitted).
+    orders : NDArray[np.int64]
+        ``(n_orders,)`` harmonic numbers ``h``.
+    frequency_hz : NDArray[np.float64]
+        ``h·f_1`` [Hz].
+    amplitude_0p, amplitude_0p_std : NDArray[np.float64]
+        ``(..., n_orders)`` 0-p amplitudes and their Cramér-Rao σ ``sqrt(N/T)`` [unit].
+    phase_rad : NDArray[np.float64]
+        ``(..., n_orders)`` sine phase ``φ_h`` of ``A_h·sin(2π h f_1 t + φ_h)``, ``t = 0`` at the first sample.
+    relative_phase_rad, relative_phase_std_rad : NDArray[np.float64]
+        ``(..., n_orders)`` phase against the reference, wrapped to ``(-π, π]``: ``φ_h + 2π h f_1 t_ref``
+        (time counted from the tach pulse ``t_ref``), or ``φ_h − h·φ_1`` (the 1N line; 0 for h = 1). The σ
+        is ``σ_A/A`` (tach) or ``sqrt((σ_h/A_h)² + h²·(σ_1/A_1)²)`` (1N).
+    reference : str
+        ``"tach"`` or ``"1N"``.
+    reference_time_s : float | None
+        Time of the tach pulse used [s].
+    """
+
+    fundamental_hz: float
+    orders: NDArray[np.int64]
+    frequency_hz: NDArray[np.float64]
+    amplitude_0p: NDArray[np.float64]
+    amplitude_0p_std: NDArray[np.float64]
+    phase_rad: NDArray[np.float64]
+    relative_phase_rad: NDArray[np.float64]
+    relative_phase_std_rad: NDArray[np.float64]
+    reference: str
+    reference_time_s: float | None
+
+
+def harmonic_phases(
+    x: ArrayLike,
+    fs_hz: float,
+    *,
+    fundamental_hz: float,
+    n_harmonics: int,
+    pulse_times_s: ArrayLike | None = None,
+    pulses_per_rev: int = 1,
+    noise_psd: ArrayLike | None = None,
+) -> HarmonicPhases:
+    """Amplitudes and phases of the shaft harmonics ``h = 1 … n_harmonics`` relative to a once-per-rev
+    reference.
+
+    Model per channel: ``x(t) ≈ c + Σ_h A_h sin(2π h f_1 t + φ_h)``. With ``pulse_times_s`` (a tach),
+    ``f_1`` is the mean pulse rate / ``pulses_per_rev`` and the fit is linear; the phases are stated with
+    time counted from the first pulse, ``φ_h + 2π h f_1 t_pulse``. Without a tach, ``f_1`` is fitted
+    jointly with all harmonics (``scipy.optimize.least_squares``, seeded from ``fundamental_hz``, within
+    ±1/T) per channel and the phases are stated relative to the 1N line, ``φ_h − h·φ_1`` — both forms are
+    independent of where the record starts. Only integer harmonics are phase-locked to the rotation;
+    bearing lines have no fixed phase and are not fitted here.
+
+    Parameters
+    ----------
+    x : array_like, shape (..., n)
+        Samples [unit]; leading axes are channels.
+    fs_hz : float
+        Sampling frequency [Hz].
+    fundamental_hz : float
+        Shaft speed [Hz] (the run's condition or the waterfall's speed).
+    n_harmonics : int
+        Highest harmonic ``h`` (``h·f_1`` below Nyquist).
+    pulse_times_s : array_like, optional
+        Tach pulse times [s] (≥ 2 pulses).
+    pulses_per_rev : int
+        Tach pulses per revolution.
+    noise_psd : array_like, optional
+        ``(..., n_orders)`` one-sided noise PSD at each harmonic [unit²/Hz] for the uncertainties; default
+        the residual variance as white noise, ``2·var(r)/fs``.
+
+    Returns
+    -------
+    HarmonicPhases
+    """
+    samples, fs = _time_signal(x, fs_hz)
+    f1 = _positive_finite("fundamental_hz", fundamental_hz)
+    if isinstance(n_harmonics, bool) or not (isinstance(n_harmonics, (int, np.integer)) and n_harmonics >= 1):
+        raise ValueError(f"n_harmonics={n_harmonics!r} must be a positive integer")
+    if n_harmonics * f1 >= fs / 2:
+        raise ValueError(f"n_harmonics={n_harmonics} × {f1:g} Hz reaches the Nyquist frequency {fs / 2:g} Hz")
+    n = samples.shape[-1]
+    duration = n / fs
+    t = np.arange(n, dtype=np.float64) / fs
+    orders = np.arange(1, int(n_harmonics) + 1, dtype=np.int64)
+    flat = samples.reshape(-1, n)
+    lead = samples.shape[:-1]
+    reference_time: float | None = None
+    if pulse_times_s is not None:
+        pulses = np.asarray(pulse_times_s, dtype=np.float64).ravel()
+        if pulses.size < 2 or not np.all(np.diff(pulses) > 0):
+            raise ValueError("pulse_times_s needs at least 2 increasing pulse times")
+        if isinstance(pulses_per_rev, bool) or not (isinstance(pulses_per_rev, int) and pulses_per_rev >= 1):
+            raise ValueError(f"pulses_per_rev={pulses_per_rev!r} must be a positive integer")
+        f1 = (pulses.size - 1) / pulses_per_rev / float(pulses[-1] - pulses[0])
+        reference_time = float(pulses[0])
+    amplitude = np.empty((flat.shape[0], orders.size))
+    phase = np.empty_like(amplitude)
+    residual_var = np.empty(flat.shape[0])
+    fitted_f1 = np.empty(flat.shape[0])
+    for row in range(flat.shape[0]):
+        y = flat[row] - float(np.mean(flat[row]))
+        if reference_time is None:
+            f, a, b = _harmonic_fit(t, y, f1, orders, bound_hz=1.0 / duration)
+        else:
+            f = f1
+            arg = 2.0 * np.pi * np.outer(t, f1 * orders)
+            design = np.hstack([np.sin(arg), np.cos(arg), np.ones((n, 1))])
+            coefficients, *_ = np.linalg.lstsq(design, y, rcond=None)
+            a, b = coefficients[: orders.size], coefficients[orders.size : 2 * orders.size]
+        fitted_f1[row] = f
+        amplitude[row] = np.hypot(a, b)
+        phase[row] = np.arctan2(b, a)
+        arg = 2.0 * np.pi * np.outer(t, f * orders)
+        residual_var[row] = float(np.var(y - np.sin(arg) @ a - np.cos(arg) @ b))
+    if noise_psd is None:
+        n0 = np.repeat((2.0 * residual_var / fs)[:, None], orders.size, axis=1)
+    else:
+        n0 = np.broadcast_to(np.asarray(noise_psd, dtype=np.float64), (*lead, orders.size)).reshape(
+            -1, orders.size
+        )
+    sigma_a = np.sqrt(n0 / duration)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rel_sigma = sigma_a / amplitude
+    if reference_time is None:
+        relative = wrap_phase(phase - orders[None, :] * phase[:, :1])
+        relative_std = np.sqrt(rel_sigma**2 + (orders[None, :] * rel_sigma[:, :1]) ** 2)
+        relative_std[:, 0] = 0.0
+        reference = "1N"
+        f1_out = float(np.mean(fitted_f1))
+    else:
+        relative = wrap_phase(phase + 2.0 * np.pi * orders[None, :] * f1 * reference_time)
+        relative_std = rel_sigma
+        reference = "tach"
+        f1_out = f1
+    shape = (*lead, orders.size)
+    return HarmonicPhases(
+        fundamental_hz=f1_out,
+        orders=orders,
+        frequency_hz=(orders * f1_out).astype(np.float64),
+        amplitude_0p=amplitude.reshape(shape),
+        amplitude_0p_std=sigma_a.reshape(shape),
+        phase_rad=phase.reshape(shape),
+        relative_phase_rad=relative.reshape(shape),
+        relative_phase_std_rad=relative_std.reshape(shape),
+        reference=reference,
+        reference_time_s=reference_time,
+    )
+
+
+def _harmonic_fit(
+    t: NDArray[np.float64],
+    y: NDArray[np.float64],
+    f1: float,
+    orders: NDArray[np.int64],
+    *,
+    bound_hz: float,
+) -> tuple[float, NDArray[np.float64], NDArray[np.float64]]:
+    """Least squares ``y ≈ c + Σ_h a_h sin(2π h f_1 t) + b_h cos(2π h f_1 t)`` over ``f_1`` (within
+    ``±bound_hz``), ``a_h``, ``b_h``, ``c``."""
+    m = orders.size
+    h = orders.astype(np.float64)
+
+    def parts(f: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        arg = 2.0 * np.pi * np.outer(t, f * h)
+        return np.sin(arg), np.cos(arg)
+
+    s, c = parts(f1)
+    coefficients, *_ = np.linalg.lstsq(np.hstack([s, c, np.ones((t.size, 1))]), y, rcond=None)
+    x0 = np.concatenate([[f1], coefficients])
+
+    def residual(theta: NDArray[np.float64]) -> NDArray[np.float64]:
+        s, c = parts(float(theta[0]))
+        return s @ theta[1 : 1 + m] + c @ theta[1 + m : 1 + 2 * m] + theta[-1] - y  # type: ignore[no-any-return]
+
+    def jacobian(theta: NDArray[np.float64]) -> NDArray[np.float64]:
+        s, c = parts(float(theta[0]))
+        a, b = theta[1 : 1 + m], theta[1 + m : 1 + 2 * m]
+        d_f = 2.0 * np.pi * t * ((c * h) @ a - (s * h) @ b)
+        return np.hstack([d_f[:, None], s, c, np.ones((t.size, 1))])
+
+    lower = np.full(x0.size, -np.inf)
+    upper = np.full(x0.size, np.inf)
+    lower[0], upper[0] = f1 - bound_hz, f1 + bound_hz
+    solution = least_squares(residual, x0, jac=jacobian, bounds=(lower, upper), method="trf", x_scale="jac")
+    theta = np.asarray(solution.x, dtype=np.float64)
+    return float(theta[0]), theta[1 : 1 + m], theta[1 + m : 1 + 2 * m]
