@@ -160,14 +160,12 @@ def test_the_csv_of_the_line_table_carries_the_s_n_and_the_mask(world: World, be
 # --- refused before any job exists ------------------------------------------------------------------------
 
 
-def test_background_runs_need_a_threshold(world: World, bench: dict[str, Any]) -> None:
+def test_background_runs_default_to_a_6_db_threshold(world: World, bench: dict[str, Any]) -> None:
+    # issue #20: no 422 without snr_threshold_db (it used to be required); the manual's practice, 6 dB
     params = {"recording_id": str(bench["recording"]), "background_run_ids": [str(bench["bg_run"])]}
-    problem = refused(world, "lines", params)
-    assert locs(problem) == [["body", "params", "snr_threshold_db"]]
-    assert "required with background runs" in problem["errors"][0]["msg"]
-    # the demo run's own backgrounds (before / after) need one too
-    problem = refused(world, "lines", {"recording_id": world.rec("3000 rpm"), "use_linked_backgrounds": True})
-    assert locs(problem) == [["body", "params", "snr_threshold_db"]]
+    analysis = analyse(world, "lines", params)
+    assert analysis["summary"]["snr_threshold_db"] == 6.0
+    assert analysis["summary"]["backgrounds"] == 1
     problem = refused(world, "lines", {"recording_id": world.rec("3000 rpm"), "snr_threshold_db": 500})
     assert ["body", "params", "snr_threshold_db"] in locs(problem)
 
@@ -207,3 +205,23 @@ def test_a_background_of_another_equipment_is_refused_naming_it(world: World, be
     )
     assert locs(problem) == [["body", "params", "background_run_ids", i] for i in (1, 2)]
     assert "given twice" in problem["errors"][0]["msg"] and "1000 Hz" in problem["errors"][1]["msg"]
+
+
+def test_lines_default_to_unbiased_amplitudes_and_lsq_gives_phases(
+    world: World, bench: dict[str, Any]
+) -> None:
+    # issue #20: subtract_floor is on by default (it used to be off); method="lsq" refines on the samples
+    params = {"recording_id": str(bench["recording"]), "f_min_hz": 5.0, "f_max_hz": 400.0}
+    psd = analyse(world, "lines", params)
+    lsq = analyse(world, "lines", {**params, "method": "lsq"})
+    resolved = psd["resolved"]
+    assert resolved["subtract_floor"] is True and resolved["floor_estimator"] == "mean"
+    assert resolved["method"] == "psd"
+    (a,) = [d for d in psd["summary"]["channels"][0]["lines"] if abs(d["frequency_hz"] - DEVICE_HZ) < 1]
+    (b,) = [d for d in lsq["summary"]["channels"][0]["lines"] if abs(d["frequency_hz"] - DEVICE_HZ) < 1]
+    # 1 N 0-p at 50 Hz in 1 mN white noise: the least-squares σ is sqrt(2·1e-6/24000) = 9.1e-6 N
+    assert b["amplitude_0p"]["value"] == pytest.approx(1.0, abs=5 * 9.1e-6)
+    assert b["amplitude_0p_std"]["value"] == pytest.approx(9.1e-6, rel=0.1)
+    assert a["amplitude_0p"]["value"] == pytest.approx(1.0, rel=1e-3)
+    assert a["phase_rad"] is None and b["phase_rad"] == pytest.approx(0.0, abs=1e-3)  # a sine at t = 0
+    assert a["line_snr_db"] > 40

@@ -184,8 +184,15 @@ def test_bad_parameters_are_refused_naming_the_field(world: World) -> None:
         assert loc in locs(problem), (extra, problem)
     problem = refused(world, "spectrum", {"recording_id": rec, "segment_s": 100.0})
     assert "longer than the record" in problem["errors"][0]["msg"]
+    # issue #20: background runs without snr_threshold_db are no longer refused (6 dB default); out of range is
     problem = refused(
-        world, "spectrum", {"recording_id": rec, "background_run_ids": [world.run_id("background before")]}
+        world,
+        "spectrum",
+        {
+            "recording_id": rec,
+            "background_run_ids": [world.run_id("background before")],
+            "snr_threshold_db": 500,
+        },
     )
     assert ["body", "params", "snr_threshold_db"] in locs(problem)
 

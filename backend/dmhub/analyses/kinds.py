@@ -413,8 +413,8 @@ def _background_runs(
 ) -> list[Resolved]:
     """The background runs of ``p`` (``background_run_ids`` and, with ``use_linked_backgrounds``, the run's
     own), each checked against the main recording: same equipment, sampling rate, channels, long enough for
-    the segment; errors name the field (``background_run_ids.<i>``). ``snr_threshold_db`` is required with
-    any. Shared by ``spectrum`` and ``lines``."""
+    the segment; errors name the field (``background_run_ids.<i>``). ``snr_threshold_db`` defaults to 6 dB.
+    Shared by ``spectrum`` and ``lines``."""
     wanted: list[tuple[uuid.UUID, list[str | int]]] = [
         (run_id, ["background_run_ids", i]) for i, run_id in enumerate(p.background_run_ids)
     ]
@@ -460,10 +460,6 @@ def _background_runs(
             )
             continue
         found.append(b)
-    if found and p.snr_threshold_db is None:
-        errors.add(
-            ["snr_threshold_db"], "required with background runs: the S/N [dB] a bin needs to be assessable"
-        )
     return found
 
 
@@ -674,8 +670,8 @@ def _measured_psd_inputs(p: SpectrumParams, main: Resolved, errors: FieldErrors)
                 "whole multiples of Δf, so they are not the bins of a spectrum estimate",
             )
     channels = check_channels(errors, rec, p.channels, ["channels"])
-    for name in WELCH_ONLY_PARAMS:  # their default is None: a value is a request
-        if getattr(p, name) is not None:
+    for name in WELCH_ONLY_PARAMS:  # a value given is a request (snr_threshold_db has a 6 dB default)
+        if name in p.model_fields_set and getattr(p, name) is not None:
             errors.add(
                 [name],
                 f"{name} does not apply to recording {rec.id}: it is a PSD imported as measured, not "
@@ -961,7 +957,7 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
             fs,
             plan,
             psd,
-            float(p.snr_threshold_db),  # type: ignore[arg-type]
+            float(p.snr_threshold_db),
             progress_from=0.6,
             progress_span=0.3,
             correct=sj.correct if sj is not None else None,
@@ -1763,10 +1759,14 @@ def run_lines(ctx: JobContext) -> JobOutcome:
             half_width_bins=p.half_width_bins,
             refine=p.refine,
             subtract_floor=p.subtract_floor,
+            floor_estimator=p.floor_estimator,
             f_min_hz=p.f_min_hz,
             f_max_hz=p.f_max_hz,
         ),
     )
+    if p.method == "lsq":
+        ctx.progress(0.65, "least-squares line refinement")
+        extraction = science("least-squares lines", lambda: sci_lines.refine_lines_lsq(x, fs, extraction))
     comparison = None
     if inputs.backgrounds:
         comparison = background_comparison(
@@ -1776,7 +1776,7 @@ def run_lines(ctx: JobContext) -> JobOutcome:
             fs,
             plan,
             psd,
-            float(p.snr_threshold_db),  # type: ignore[arg-type]
+            float(p.snr_threshold_db),
             progress_from=0.7,
             progress_span=0.2,
         )
@@ -1805,6 +1805,9 @@ def run_lines(ctx: JobContext) -> JobOutcome:
             "order_h",
             "reference_hz",
             "peak_bin",
+            "line_snr_db",
+            "amplitude_0p_std",
+            "phase_rad",
         )
     }
     snr_rows: list[float] = []
@@ -1824,6 +1827,9 @@ def run_lines(ctx: JobContext) -> JobOutcome:
             rows["order_h"].append(np.nan if line.order_h is None else line.order_h)
             rows["reference_hz"].append(np.nan if line.reference_hz is None else line.reference_hz)
             rows["peak_bin"].append(line.peak_bin)
+            rows["line_snr_db"].append(line.snr_db)
+            rows["amplitude_0p_std"].append(line.amplitude_0p_std)
+            rows["phase_rad"].append(np.nan if line.phase_rad is None else line.phase_rad)
             entry: dict[str, Any] = {
                 "frequency_hz": line.frequency_hz,
                 "rms": quantity(line.rms, units[i]),
@@ -1832,6 +1838,11 @@ def run_lines(ctx: JobContext) -> JobOutcome:
                 "label": line.label,
                 "order_h": line.order_h,
                 "reference_hz": line.reference_hz,
+                "line_snr_db": line.snr_db if math.isfinite(line.snr_db) else None,
+                "amplitude_0p_std": quantity(line.amplitude_0p_std, units[i])
+                if math.isfinite(line.amplitude_0p_std)
+                else None,
+                "phase_rad": line.phase_rad,
             }
             if comparison is not None:
                 # the S/N of the line's peak bin, on the same grid as the PSD the line was found in
@@ -1920,6 +1931,27 @@ def run_lines(ctx: JobContext) -> JobOutcome:
             "matched reference frequency",
         ),
         Array("peak_bin", np.array(rows["peak_bin"], dtype=np.int64), ("line",), "", "bin of the peak"),
+        Array(
+            "line_snr_db",
+            np.array(rows["line_snr_db"], dtype=np.float64),
+            ("line",),
+            "dB",
+            "line power over the noise floor in the line's band, 10·log10(P / (N·(2h+1)·Δf))",
+        ),
+        Array(
+            "amplitude_0p_std",
+            np.array(rows["amplitude_0p_std"], dtype=np.float64),
+            ("line",),
+            "",
+            "one standard deviation of amplitude_0p from the S/N and the averages [channel unit]",
+        ),
+        Array(
+            "phase_rad",
+            np.array(rows["phase_rad"], dtype=np.float64),
+            ("line",),
+            "rad",
+            "sine phase at the first sample (method='lsq'; NaN from a PSD)",
+        ),
     )
     if comparison is not None:
         line_arrays += (
@@ -1950,7 +1982,7 @@ def run_lines(ctx: JobContext) -> JobOutcome:
                     extraction.floor_psd,
                     ("channel", "freq_hz"),
                     psd_units,
-                    "running-median floor",
+                    "noise floor under the lines (mean of the bins outside the lines, or running median)",
                 ),
             ),
         ),
@@ -1965,6 +1997,9 @@ def run_lines(ctx: JobContext) -> JobOutcome:
         "references": used,
         "half_width_bins": extraction.half_width_bins,
         "floor_window_hz": extraction.floor_window_hz,
+        "subtract_floor": extraction.subtract_floor,
+        "floor_estimator": extraction.floor_estimator,
+        "method": extraction.method,
         "tolerance_hz": extraction.tolerance_hz,
         "tolerance_rel": extraction.tolerance_rel,
         **background_resolved(inputs.backgrounds, p),

@@ -84,9 +84,13 @@ class RecordingInput(_Params):
     )
 
 
+#: S/N [dB] a bin or line needs above the background to be assessable, when none is given (§7.3.1 practice).
+DEFAULT_SNR_THRESHOLD_DB = 6.0
+
+
 class BackgroundParams(_Params):
     """Background-noise runs of the same equipment to compare the operating spectrum with (§7.3.1): the S/N
-    per bin and whether it reaches ``snr_threshold_db`` (required when a background run is given). Shared by
+    per bin and whether it reaches ``snr_threshold_db`` (default 6 dB, the manual's practice). Shared by
     ``spectrum`` and ``lines``; checked by :func:`dmhub.analyses.kinds.background_runs`."""
 
     background_run_ids: list[uuid.UUID] = Field(
@@ -96,8 +100,11 @@ class BackgroundParams(_Params):
         default=False,
         description="add the run's own background runs (background_before_id / background_after_id)",
     )
-    snr_threshold_db: float | None = Field(
-        default=None, ge=-100, le=200, description="S/N a bin needs to be assessable [dB]"
+    snr_threshold_db: float = Field(
+        default=DEFAULT_SNR_THRESHOLD_DB,
+        ge=-100,
+        le=200,
+        description="S/N a bin needs to be assessable against the background runs [dB] (default 6 dB)",
     )
 
 
@@ -208,7 +215,19 @@ class LinesParams(BackgroundParams, RecordingInput, PreprocessingParams, Spectra
     floor_window_hz: float | None = Field(default=None, gt=0)
     half_width_bins: int | None = Field(default=None, ge=1, le=1000)
     refine: Literal["centroid", "parabolic-log"] = "centroid"
-    subtract_floor: bool = False
+    subtract_floor: bool = Field(
+        default=True,
+        description="take the noise floor under each line off its band power (unbiased amplitude)",
+    )
+    floor_estimator: Literal["mean", "median"] = Field(
+        default="mean",
+        description="noise floor: mean of the bins outside the lines (unbiased) or running median (reads low)",
+    )
+    method: Literal["psd", "lsq"] = Field(
+        default="psd",
+        description="line amplitudes from the PSD band power, or refined by a least-squares sine fit on the "
+        "time data (frequency, amplitude and phase)",
+    )
     f_min_hz: float | None = Field(default=None, ge=0)
     f_max_hz: float | None = Field(default=None, gt=0)
     speed_rpm: float | None = Field(

@@ -148,7 +148,7 @@ describe("the form pre-filled with the device's defaults", () => {
   it("gives back the form of an analysis's params (run again with changes)", () => {
     const cases: [FormKind, Record<string, unknown>][] = [
       ["spectrum", { recording_id: "r", overlap: 0.25, segment_samples: 4096, window: "flattop", background_run_ids: ["bg-after"], snr_threshold_db: 10, phase: false, lowpass_hz: 400 }],
-      ["lines", { recording_id: "r", speed_rpm: 3000, prominence_db: 6, n_harmonics: 20, tolerance_rel: 0.01, subtract_floor: true, refine: "parabolic-log" }],
+      ["lines", { recording_id: "r", speed_rpm: 3000, prominence_db: 6, n_harmonics: 20, tolerance_rel: 0.01, subtract_floor: false, refine: "parabolic-log" }],
       ["statistics", { recording_id: "r", moving_window_s: null, sigma_form: "set", time_rate_fraction: 0.99 }],
       ["statistics", { recording_id: "r", moving_window_s: 2, moving_step_s: 0.5 }],
       ["waterfall", { run_ids: ["a", "b"], n_harmonics: 4, extra_orders: [0.5], resolution_hz: 0.5, detrend_order: 1 }],

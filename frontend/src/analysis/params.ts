@@ -113,7 +113,7 @@ export interface FormContext {
 
 /** Server defaults of the fields that are not processing defaults (schemas.py). */
 export const FIELD_DEFAULTS = {
-  snrThresholdDb: 6, // not a server default: S/N is required with backgrounds; 6 dB = 4× the background power
+  snrThresholdDb: 6, // the server default (issue #20): 6 dB = 4× the background power
   prominenceDb: 10,
   nHarmonics: 10,
   refine: "centroid",
@@ -180,7 +180,7 @@ export function initialForm(kind: FormKind, ctx: FormContext, recordingId = ""):
     toleranceHz: "",
     tolerancePct: "",
     refine: FIELD_DEFAULTS.refine,
-    subtractFloor: false,
+    subtractFloor: true, // the server default since issue #20 (unbiased line amplitudes)
     sumDifference: true,
     sigmaForm: FIELD_DEFAULTS.sigmaForm,
     timeRatePct: numberText(FIELD_DEFAULTS.timeRateFraction * 100),
@@ -360,7 +360,7 @@ export function toParams(form: AnalysisForm, ctx: FormContext): ParamsResult {
     const tolPct = readNumber(form.tolerancePct, "tolerance_rel", errors, { min: 0, below: 100 });
     if (tolPct !== undefined) out.tolerance_rel = tolPct / 100;
     if (form.refine !== FIELD_DEFAULTS.refine) out.refine = form.refine;
-    if (form.subtractFloor) out.subtract_floor = true;
+    if (!form.subtractFloor) out.subtract_floor = false;
     if (!form.sumDifference) out.sum_difference = false;
   }
   if (kind === "statistics") {
