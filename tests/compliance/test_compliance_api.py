@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import csv
 import io
+import itertools
 import math
 from typing import Any
 
@@ -136,8 +137,14 @@ def test_a_speed_spectrum_model_is_judged_at_a_speed(world: World) -> None:
     model_id = new_model(world, name="per-speed model judged")
     version = new_version(world, model_id, {"representations": [rep.to_dict()]})
     base = {"requirement_set_id": str(world.requirement_set_id), "model_version_id": version["id"]}
-    body = _refused(world, base)
-    assert problem_locs(body) == [["body", "params", "speed_rpm"]] and "speed spectrum" in body["detail"]
+    # without speed_rpm a speed spectrum is judged over its measured speeds (default since issue #20;
+    # it used to be refused): the worst speed is the 3000 rpm row, 0.5 dB over at 50 Hz
+    swept = comply(world, base)
+    sweep = swept["summary"]["speed_sweep"]["lines"][0]
+    assert swept["verdict"] == "fail" and swept["summary"]["speed_range_rpm"] == pytest.approx([1000, 3000])
+    assert sweep["worst_speed_rpm"] == pytest.approx(3000) and sweep["worst_freq_hz"] == 50.0
+    assert sweep["worst_margin_db"] == pytest.approx(-0.5, abs=1e-12) and sweep["worst_axis"] == "Fx"
+    assert _axes(swept)["Fx"]["worst_margin_db"] == pytest.approx(-0.5, abs=1e-12)
     body = _refused(world, {**base, "speed_rpm": 4000})
     assert problem_locs(body) == [["body", "params", "speed_rpm"]]
     assert "outside the measured speeds" in body["detail"] and "(1000 … 3000 rpm)" in body["detail"]
@@ -153,6 +160,57 @@ def test_a_speed_spectrum_model_is_judged_at_a_speed(world: World) -> None:
     value = math.sqrt(0.5 * (10 ** (-1 / 10) + 10 ** (0.5 / 10))) * limit[50]
     assert between["worst_freq_hz"] == 50.0
     assert between["worst_margin_db"] == pytest.approx(20 * math.log10(limit[50] / value), abs=1e-9)
+
+
+def test_a_harmonic_model_is_judged_over_its_speed_range_with_the_worst_speed_and_the_figure(
+    world: World,
+) -> None:
+    """Fx = C·Ω² at 1N (C = 2.5e-6 kg m) over 6000 … 9000 rpm: the line 100 … 150 Hz lies on the 2 N rms
+    plateau of the TYPE-M force envelope, so the margin 20·log10(2/(C·Ω²/√2)) falls with speed and the
+    worst case is the top of the range, 150 Hz (closed form). The model states no speed range: without
+    speed_range_rpm it is refused; the grid holds the crossing of the 1N line with the 100 Hz breakpoint."""
+    rpm = 2 * math.pi / 60
+    model_id = new_model(world, name="harmonic over speed")
+    rep = {"kind": "harmonic_model", "axis": "Fx", "unit": "N", "h": [1.0], "coefficient": [2.5e-6]}
+    version = new_version(world, model_id, {"representations": [rep]})
+    base = {"requirement_set_id": str(world.requirement_set_id), "model_version_id": version["id"]}
+    body = _refused(world, base)
+    assert problem_locs(body) == [["body", "params", "speed_rpm"]] and "speed_range_rpm" in body["detail"]
+    body = _refused(world, {**base, "speed_rpm": 3000, "speed_range_rpm": [6000, 9000]})
+    assert problem_locs(body) == [["body", "params"]]
+    report = comply(world, {**base, "speed_range_rpm": [6000, 9000], "speed_points": 31})
+    sweep = report["summary"]["speed_sweep"]["lines"][0]
+    top = 9000 * rpm
+    expected = 20 * math.log10(2.0 / (2.5e-6 * top**2 / math.sqrt(2)))
+    assert sweep["worst_speed_rpm"] == pytest.approx(9000) and sweep["worst_freq_hz"] == 150.0
+    assert (
+        sweep["worst_margin_db"] == pytest.approx(expected, abs=1e-9) and sweep["verdict"] == "not_assessable"
+    )
+    assert [c["speed_rpm"] for c in sweep["grid"]["crossings"]] == [pytest.approx(6000.0)]
+    fx = _axes(report)["Fx"]
+    assert fx["worst_margin_db"] == pytest.approx(expected, abs=1e-9) and fx["worst_freq_hz"] == 150.0
+    url = f"{world.base}/compliance/{report['id']}"
+    rows = world.a.get(f"{url}/speed-sweep").json()
+    assert len(rows) == 31 and rows[-1]["speed_rpm"] == pytest.approx(9000)
+    assert rows[-1]["margin_db"] == pytest.approx(expected, abs=1e-9) and rows[-1]["worst_axis"] == "Fx"
+    margins = [r["margin_db"] for r in rows]
+    assert all(a > b for a, b in itertools.pairwise(margins))
+    text = world.a.get(f"{url}/speed-sweep", params={"format": "csv"}).text
+    table = list(csv.DictReader(io.StringIO(text)))
+    assert len(table) == 31 and float(table[-1]["margin_db_Fx"]) == pytest.approx(expected, abs=1e-9)
+    fig = world.a.get(f"{url}/speed-figure").json()
+    assert fig["layout"]["meta"]["kind"] == "margin-vs-speed" and fig["layout"]["meta"]["has_sweep"] is True
+    worst = next(t for t in fig["data"] if t["meta"]["role"] == "worst-case")
+    assert worst["x"] == [pytest.approx(9000)] and worst["meta"]["axis"] == "Fx"
+    assert world.a.get(f"{url}/speed-figure", params={"line": "nope"}).status_code == 422
+    # a model with its own range is judged over it by default
+    ranged = new_version(
+        world, model_id, {"representations": [{**rep, "speed_min_rad_s": 6000 * rpm, "speed_max_rad_s": top}]}
+    )
+    again = comply(world, {**base, "model_version_id": ranged["id"], "speed_points": 31})
+    assert again["summary"]["speed_sweep"]["lines"][0]["worst_margin_db"] == pytest.approx(expected, abs=1e-9)
+    body = _refused(world, {**base, "model_version_id": ranged["id"], "speed_range_rpm": [6000, 9500]})
+    assert problem_locs(body) == [["body", "params", "speed_range_rpm"]] and "above" in body["detail"]
 
 
 # --- the demo wheel at each measured speed -------------------------------------------------------------------

@@ -14,8 +14,10 @@ import pytest
 from dmhub.figures import (
     ComplianceAxis,
     LineSeries,
+    WorstSpeed,
     campbell_figure,
     compliance_figure,
+    margin_vs_speed_figure,
     moving_statistics_figure,
     requirement_figure,
     spectrogram_figure,
@@ -51,6 +53,12 @@ def _builders() -> dict[str, Callable[[], go.Figure]]:
         "spectrum": lambda: spectrum_figure_from_arrays(FREQ, 1.0 / FREQ, quantity="psd", unit="N"),
         "waterfall": lambda: waterfall_figure(wf, orders={"1N": 1}),
         "waterfall-slice": lambda: waterfall_speed_figure(wf, speed=1000.0, orders={"1N": 1}),
+        "margin-vs-speed": lambda: margin_vs_speed_figure(
+            np.linspace(1000.0, 6000.0, 11),
+            -np.linspace(-3.0, 2.0, 11),
+            worst=WorstSpeed(6000.0, -2.0, 100.0, "Fx"),
+            point_kinds=["end"] + ["uniform"] * 4 + ["breakpoint"] + ["uniform"] * 4 + ["end"],
+        ),
         "campbell": lambda: campbell_figure(campbell_diagram(WHEEL, SPEEDS, [1.0, 2.0])),
         "line-stems": lambda: stem_figure(LineSeries("Fx", [10.0, 20.0], [1.0, 0.5], unit="N")),
         "compliance": lambda: compliance_figure(

@@ -76,7 +76,9 @@ def run_compliance(ctx: JobContext) -> JobOutcome:
         subject = (r.subject.kind, r.subject.id, r.subject.equipment_id, r.subject.organisation_id)
         requirement_set_id = r.requirement_set.id
     ctx.progress(0.9, "storing the result")
-    info = ctx.blobs.write_bytes(results.write(computed.reports, computed.comparisons, summary))
+    info = ctx.blobs.write_bytes(
+        results.write(computed.reports, computed.comparisons, summary, computed.sweeps)
+    )
     params = dict(ctx.params)
     inputs = [{"kind": i.kind, "id": str(i.id), "sha256": i.sha256} for i in ctx.inputs]
     job_id = ctx.job_id

@@ -8,7 +8,12 @@ Layout, written without timestamps (the same result gives the same bytes):
   power flag) with datasets ``freq_hz``, ``value``, ``limit``, ``margin_db`` (NaN where not judged),
   ``verdict_code`` (0 outside, 1 pass, 2 fail, 3 not assessable), optional ``background`` and ``labels``;
 * ``/comparison/<j>`` per axis of the flight-model-vs-model comparison: ``freq_hz``, ``measured``,
-  ``model``, ``margin_db``, ``flagged``, ``assessable`` (attributes ``axis``, ``summary_json``).
+  ``model``, ``margin_db``, ``flagged``, ``assessable`` (attributes ``axis``, ``summary_json``);
+* ``/speed_sweep/<i>`` per envelope line when a model was judged over a speed range (attributes ``name``,
+  ``summary_json`` — :meth:`SpeedRangeReport.summary`) with datasets ``speed_rad_s``, ``kind`` (why each
+  speed is in the grid: uniform, end, breakpoint, mode, measured), ``margin_db`` (minimum over the axes,
+  NaN where nothing was judged), ``worst_freq_hz``, ``worst_axis``, and ``/speed_sweep/<i>/<j>`` per axis
+  (attribute ``axis``) with ``margin_db`` and ``worst_freq_hz``. Results without a sweep have no group.
 """
 
 from __future__ import annotations
@@ -23,6 +28,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from dmhub.science.compliance import VERDICT_NAMES, VERDICT_OUTSIDE, ComplianceReport, ModelComparison
+from dmhub.science.speed_compliance import SpeedRangeReport
 
 FORMAT = "dmhub.compliance"
 FORMAT_VERSION = 1
@@ -50,7 +56,10 @@ def _data(g: h5py.Group, name: str, values: Any) -> None:
 
 
 def write(
-    reports: list[ComplianceReport], comparisons: list[ModelComparison], summary: dict[str, Any]
+    reports: list[ComplianceReport],
+    comparisons: list[ModelComparison],
+    summary: dict[str, Any],
+    sweeps: list[SpeedRangeReport] | None = None,
 ) -> bytes:
     buffer = io.BytesIO()
     with h5py.File(buffer, "w", track_order=False) as f:
@@ -85,7 +94,68 @@ def write(
             gc.attrs["axis"] = c.axis
             for name in ("freq_hz", "measured", "model", "margin_db", "flagged", "assessable"):
                 _data(gc, name, getattr(c, name))
+        if sweeps:
+            sg = _group(f, "speed_sweep")
+            for i, sweep in enumerate(sweeps):
+                g = _group(sg, str(i))
+                g.attrs["name"] = sweep.line_name
+                g.attrs["summary_json"] = _json(sweep.summary())
+                _data(g, "speed_rad_s", sweep.speed_rad_s)
+                _data(g, "kind", np.array(sweep.grid.kinds.tolist(), dtype=object))
+                _data(g, "margin_db", sweep.margin_db)
+                _data(g, "worst_freq_hz", sweep.worst_freq_hz)
+                _data(g, "worst_axis", np.array(list(sweep.worst_axis), dtype=object))
+                for j, axis_sweep in enumerate(sweep.axes):
+                    ga = _group(g, str(j))
+                    ga.attrs["axis"] = axis_sweep.axis
+                    _data(ga, "margin_db", axis_sweep.margin_db)
+                    _data(ga, "worst_freq_hz", axis_sweep.worst_freq_hz)
     return buffer.getvalue()
+
+
+@dataclass(frozen=True)
+class StoredSweep:
+    """The margin against speed of one envelope line, as stored."""
+
+    line: str
+    summary: dict[str, Any]
+    speed_rad_s: NDArray[np.float64]
+    kind: tuple[str, ...]
+    margin_db: NDArray[np.float64]
+    worst_freq_hz: NDArray[np.float64]
+    worst_axis: tuple[str, ...]
+    axis_margin_db: dict[str, NDArray[np.float64]]
+
+
+def _strings(values: Any) -> tuple[str, ...]:
+    return tuple(v.decode() if isinstance(v, bytes) else str(v) for v in values)
+
+
+def read_sweeps(source: Any) -> dict[str, StoredSweep]:
+    """Envelope line name → its margin against speed (empty when the result has no sweep)."""
+    out: dict[str, StoredSweep] = {}
+    with h5py.File(source, "r") as f:
+        if f.attrs.get("dmhub_format") != FORMAT:
+            raise ValueError("not a dmhub compliance result")
+        if "speed_sweep" not in f:
+            return out
+        for i in sorted(f["speed_sweep"], key=int):
+            g = f["speed_sweep"][i]
+            axes = {
+                str(g[j].attrs["axis"]): g[j]["margin_db"][()]
+                for j in sorted((k for k in g if k.isdigit()), key=int)
+            }
+            out[str(g.attrs["name"])] = StoredSweep(
+                line=str(g.attrs["name"]),
+                summary=json.loads(g.attrs["summary_json"]),
+                speed_rad_s=g["speed_rad_s"][()],
+                kind=_strings(g["kind"][()]),
+                margin_db=g["margin_db"][()],
+                worst_freq_hz=g["worst_freq_hz"][()],
+                worst_axis=_strings(g["worst_axis"][()]),
+                axis_margin_db=axes,
+            )
+    return out
 
 
 @dataclass(frozen=True)

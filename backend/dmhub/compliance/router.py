@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import csv
 import io
+import math
 import uuid
 from typing import Annotated, Literal
 
@@ -13,10 +14,17 @@ from fastapi import APIRouter, Query, Response
 
 from dmhub.compliance import results, service
 from dmhub.compliance.dependencies import ComplianceReader, ReadableResult
-from dmhub.compliance.schemas import ComplianceListItem, ComplianceRead, ComplianceRow
+from dmhub.compliance.schemas import ComplianceListItem, ComplianceRead, ComplianceRow, SpeedSweepRow
 from dmhub.core.deps import BlobStoreDep, SessionDep
 from dmhub.core.errors import ProblemError
-from dmhub.figures import ComplianceAxis, EnvelopeLine, compliance_figure, to_json_dict
+from dmhub.figures import (
+    ComplianceAxis,
+    EnvelopeLine,
+    WorstSpeed,
+    compliance_figure,
+    margin_vs_speed_figure,
+    to_json_dict,
+)
 from dmhub.science.envelope import Requirement
 
 router = APIRouter(prefix="/projects/{project_id}", tags=["compliance"])
@@ -87,6 +95,131 @@ def compliance_table(
         media_type="text/csv; charset=utf-8",
         headers={"Content-Disposition": f'attachment; filename="compliance-{row.id}.csv"'},
     )
+
+
+RAD_S_TO_RPM = 60.0 / (2.0 * math.pi)
+
+
+def _finite(value: float) -> float | None:
+    return float(value) if math.isfinite(value) else None
+
+
+def _sweeps(row: ReadableResult, blobs: BlobStoreDep) -> dict[str, results.StoredSweep]:
+    with blobs.open(row.result_sha256) as fh:
+        return results.read_sweeps(io.BytesIO(fh.read()))
+
+
+def _chosen_line(names: list[str], line: str | None) -> str | None:
+    if line is None:
+        return names[0] if names else None
+    if line not in names:
+        raise ProblemError(
+            422,
+            f"line must be one of {', '.join(map(repr, names))}",
+            errors=[{"loc": ["query", "line"], "msg": f"one of {', '.join(names)}"}],
+        )
+    return line
+
+
+@router.get(
+    "/compliance/{compliance_id}/speed-sweep",
+    response_model=None,
+    responses={
+        200: {
+            "model": list[SpeedSweepRow],
+            "content": {"text/csv": {}},
+            "description": "one row per speed of the grid (JSON, or CSV with format=csv); empty when the "
+            "result was judged at one speed",
+        }
+    },
+)
+def compliance_speed_sweep(
+    row: ReadableResult,
+    blobs: BlobStoreDep,
+    line: Annotated[str | None, Query(description="the envelope line (default every line)")] = None,
+    format: Annotated[Literal["json", "csv"], Query()] = "json",
+) -> list[SpeedSweepRow] | Response:
+    """Margin against speed of a model judged over a speed range: per speed of the grid the smallest
+    margin over the axes, the axis and frequency that set it, and each axis's margin [dB]."""
+    stored = _sweeps(row, blobs)
+    names = list(stored) if line is None else [n for n in [_chosen_line(list(stored), line)] if n]
+    rows: list[SpeedSweepRow] = []
+    for name in names:
+        sw = stored[name]
+        for i, speed in enumerate(sw.speed_rad_s):
+            rows.append(
+                SpeedSweepRow(
+                    line=name,
+                    speed_rpm=float(speed) * RAD_S_TO_RPM,
+                    speed_rad_s=float(speed),
+                    point=sw.kind[i],
+                    margin_db=_finite(float(sw.margin_db[i])),
+                    worst_axis=sw.worst_axis[i] or None,
+                    worst_freq_hz=_finite(float(sw.worst_freq_hz[i])),
+                    axis_margin_db={a: _finite(float(m[i])) for a, m in sw.axis_margin_db.items()},
+                )
+            )
+    if format == "json":
+        return rows
+    axes = list(dict.fromkeys(a for r in rows for a in r.axis_margin_db))
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    fixed = [n for n in SpeedSweepRow.model_fields if n != "axis_margin_db"]
+    writer.writerow([*fixed, *(f"margin_db_{a}" for a in axes)])
+    for r in rows:
+        cells = [getattr(r, n) for n in fixed] + [r.axis_margin_db.get(a) for a in axes]
+        writer.writerow(["" if c is None else (repr(c) if isinstance(c, float) else c) for c in cells])
+    return Response(
+        out.getvalue(),
+        media_type="text/csv; charset=utf-8",
+        headers={"Content-Disposition": f'attachment; filename="compliance-{row.id}-speed.csv"'},
+    )
+
+
+@router.get("/compliance/{compliance_id}/speed-figure")
+def compliance_speed_figure(
+    row: ReadableResult,
+    blobs: BlobStoreDep,
+    line: Annotated[str | None, Query(description="the envelope line (default the first)")] = None,
+) -> dict[str, object]:
+    """Margin against speed of one envelope line (plotly ``{"data", "layout"}``): the smallest margin over
+    the axes at each speed of the grid, each axis dotted, the line / breakpoint crossings marked, the worst
+    case (speed, margin, frequency, axis) marked and written. A result judged at one speed has no sweep:
+    the figure is empty and says so (``layout.meta.has_sweep`` false)."""
+    stored = _sweeps(row, blobs)
+    chosen = _chosen_line(list(stored), line)
+    requirement_name = row.requirement.get("name", "requirement")
+    if chosen is None:
+        fig = margin_vs_speed_figure(
+            [0.0],
+            [float("nan")],
+            worst=None,
+            title=f"{requirement_name}: judged at one speed (no speed range)",
+        )
+        fig.update_layout(meta={**fig.layout.meta, "has_sweep": False, "compliance_id": str(row.id)})
+        return to_json_dict(fig)
+    sw = stored[chosen]
+    s = sw.summary
+    worst = (
+        None
+        if s.get("worst_margin_db") is None
+        else WorstSpeed(
+            speed_rpm=float(s["worst_speed_rpm"]),
+            margin_db=float(s["worst_margin_db"]),
+            freq_hz=float(s["worst_freq_hz"]),
+            axis=str(s["worst_axis"]),
+        )
+    )
+    fig = margin_vs_speed_figure(
+        sw.speed_rad_s * RAD_S_TO_RPM,
+        sw.margin_db,
+        worst=worst,
+        axis_margins=sw.axis_margin_db,
+        point_kinds=sw.kind,
+        title=f"{requirement_name} — {chosen}: margin against speed ({s['verdict'].upper().replace('_', ' ')})",
+        extra_meta={"compliance_id": str(row.id), "line": chosen, "has_sweep": True, "grid": s.get("grid")},
+    )
+    return to_json_dict(fig)
 
 
 @router.get("/compliance/{compliance_id}/figure")

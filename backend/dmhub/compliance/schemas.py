@@ -34,6 +34,15 @@ class ComplianceParams(BaseModel):
         default=None,
         description="speed [rpm] to evaluate speed-dependent models at (default the analysed run's speed)",
     )
+    speed_range_rpm: tuple[float, float] | None = Field(
+        default=None,
+        description="model subject: judge at every speed of [lo, hi] rpm (a uniform grid of speed_points plus "
+        "every speed where a line h·Ω crosses an envelope breakpoint or a wheel mode); default, when the model "
+        "is speed dependent and speed_rpm is not given: the model's own speed range",
+    )
+    speed_points: int = Field(
+        default=201, ge=2, le=2001, description="uniform points of the speed grid (both ends included)"
+    )
     measured_quantity: Literal["auto", "psd", "narrowband_rms", "amplitude", "line_rms"] = Field(
         default="auto", description="which quantity of the analysis to judge (auto: the envelope's)"
     )
@@ -63,6 +72,14 @@ class ComplianceParams(BaseModel):
             )
         if self.speed_rpm is not None and self.speed_rpm != self.speed_rpm:
             raise ValueError("speed_rpm must be a number")
+        if self.speed_range_rpm is not None:
+            lo, hi = self.speed_range_rpm
+            if not (0.0 <= lo < hi < float("inf")):
+                raise ValueError(f"speed_range_rpm={[lo, hi]} must satisfy 0 <= lo < hi (rpm)")
+            if self.speed_rpm is not None:
+                raise ValueError("give speed_rpm (one speed) or speed_range_rpm (a range), not both")
+            if self.model_version_id is None:
+                raise ValueError("speed_range_rpm judges a model over speed: give model_version_id")
         return self
 
 
@@ -109,3 +126,18 @@ class ComplianceRow(BaseModel):
         default=None, description="points above the model (flight model vs model)"
     )
     model_worst_margin_db: float | None = None
+
+
+class SpeedSweepRow(BaseModel):
+    """One speed of a model judged over its speed range (one envelope line)."""
+
+    line: str
+    speed_rpm: float
+    speed_rad_s: float
+    point: str = Field(description="why the speed is in the grid: uniform, end, breakpoint, mode, measured")
+    margin_db: float | None = Field(description="smallest margin over the axes at this speed [dB]")
+    worst_axis: str | None
+    worst_freq_hz: float | None
+    axis_margin_db: dict[str, float | None] = Field(
+        description="axis → its smallest margin at this speed [dB]"
+    )

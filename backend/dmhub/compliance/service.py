@@ -11,7 +11,12 @@ What is judged, per envelope line and axis:
   below the analysis's threshold marked not assessable (the line table's ``assessable`` column, when the
   analysis was computed against background runs; otherwise every line is assessable);
 * a model version: its representation of the axis evaluated in the envelope's quantity (at ``speed_rpm``
-  when it depends on speed) — a model has no background, every point is assessable.
+  when it depends on speed) — a model has no background, every point is assessable;
+* a speed-dependent model version (harmonic model, analytical wheel model, speed spectrum) without
+  ``speed_rpm``: judged at every speed of ``speed_range_rpm`` or, by default, of the model's own range
+  (the intersection of its speed-dependent axes' ranges; a harmonic table without one takes the version's
+  conditions of use) on the grid of :mod:`dmhub.science.speed_compliance` — margin against speed, the
+  worst speed, frequency and axis; the per-axis report is the one at that axis's worst speed.
 
 Flight model vs model: the measurement and the model (evaluated in the measurement's quantity on its grid,
 or as lines matched by frequency) compared with :func:`~dmhub.science.compliance.compare_with_model`.
@@ -63,6 +68,12 @@ from dmhub.science.representations import (
     convert_spectrum,
     representation_from_dict,
 )
+from dmhub.science.speed_compliance import (
+    SpeedRangeReport,
+    is_speed_dependent,
+    judge_line_over_speed,
+    model_speed_range,
+)
 
 RPM_TO_RAD_S = 2.0 * math.pi / 60.0
 PARAMS = ("body", "params")
@@ -99,6 +110,8 @@ class Resolved:
     speed_rad_s: float | None
     run_speed_rad_s: float | None = None
     notes: list[str] = field(default_factory=list)
+    speed_range_rad_s: tuple[float, float] | None = None
+    speed_range_source: str | None = None
 
 
 def _model_subject(
@@ -186,7 +199,42 @@ def resolve(session: Session, access: ProjectAccess | None, p: ComplianceParams)
         speed: float | None = abs(p.speed_rpm) * RPM_TO_RAD_S
     else:
         speed = run_speed
-    return Resolved(row, requirement, lines, subject, compare, speed, run_speed, notes)
+    sweep, source = (None, None) if subject.version is None else _sweep_range(subject.version, p)
+    return Resolved(row, requirement, lines, subject, compare, speed, run_speed, notes, sweep, source)
+
+
+def _sweep_range(version: ModelVersion, p: ComplianceParams) -> tuple[tuple[float, float] | None, str | None]:
+    """The speed range a model is judged over [rad/s] and where it came from, or ``None`` (one speed)."""
+    if p.speed_range_rpm is not None:
+        lo, hi = p.speed_range_rpm
+        return (lo * RPM_TO_RAD_S, hi * RPM_TO_RAD_S), "speed_range_rpm"
+    if p.speed_rpm is not None:
+        return None, None
+    try:
+        reps = _representations(version)
+    except ValueError:
+        return None, None
+    dependent = [rep for rep in reps.values() if is_speed_dependent(rep)]
+    if not dependent:
+        return None, None
+    cond = version.conditions or {}
+    fallback = None
+    c_lo, c_hi = cond.get("speed_min_rpm"), cond.get("speed_max_rpm")
+    if c_lo is not None and c_hi is not None and 0 <= float(c_lo) < float(c_hi):
+        fallback = (float(c_lo) * RPM_TO_RAD_S, float(c_hi) * RPM_TO_RAD_S)
+    ranges = []
+    for rep in dependent:
+        own = model_speed_range(rep) or fallback
+        if own is None:
+            return None, None  # check() asks for speed_rpm or speed_range_rpm
+        ranges.append(own)
+    lo, hi = max(a for a, _ in ranges), min(b for _, b in ranges)
+    if not lo < hi:
+        raise problem_at(
+            _at("speed_range_rpm"),
+            "the speed-dependent axes of the model share no speed range: give speed_range_rpm or speed_rpm",
+        )
+    return (lo, hi), "the model's own speed range"
 
 
 # --- what is measured, per axis --------------------------------------------------------------------------
@@ -348,10 +396,16 @@ def _model_grid(envelope: AxisEnvelope, p: ComplianceParams) -> np.ndarray | Non
 
 
 def _judge_model(
-    rep: Representation, envelope: AxisEnvelope, line: str, r: Resolved, p: ComplianceParams
+    rep: Representation,
+    envelope: AxisEnvelope,
+    line: str,
+    r: Resolved,
+    p: ComplianceParams,
+    speed_rad_s: float | None = None,
 ) -> AxisCompliance:
+    speed = r.speed_rad_s if speed_rad_s is None else speed_rad_s
     return check_representation(
-        rep, envelope, freq_hz=_model_grid(envelope, p), speed_rad_s=r.speed_rad_s, line_name=line
+        rep, envelope, freq_hz=_model_grid(envelope, p), speed_rad_s=speed, line_name=line
     )
 
 
@@ -413,11 +467,22 @@ def check(r: Resolved, p: ComplianceParams) -> None:
                 if rep is None:
                     continue
                 common += 1
+                if r.speed_range_rad_s is not None:
+                    # the sweep's ends: a range outside the model's own is refused here, not in the job
+                    for end in r.speed_range_rad_s:
+                        try:
+                            _judge_model(rep, env, line.name, r, p, speed_rad_s=end)
+                        except ValueError as exc:
+                            where = "speed_range_rpm" if "speed" in str(exc) else "model_version_id"
+                            if where == "speed_range_rpm":
+                                raise problem_at(_at(where), f"axis {env.axis} of the model: {exc}") from None
+                            raise _refused(_at(where), exc) from None
+                    continue
                 if _needs_speed(rep) and r.speed_rad_s is None:
                     raise problem_at(
                         _at("speed_rpm"),
-                        f"axis {env.axis} of the model is speed dependent ({rep.kind.replace('_', ' ')}): "
-                        "give speed_rpm",
+                        f"axis {env.axis} of the model is speed dependent ({rep.kind.replace('_', ' ')}) and "
+                        "states no speed range: give speed_rpm (one speed) or speed_range_rpm (a range)",
                     )
                 try:
                     _judge_model(rep, env, line.name, r, p)
@@ -454,6 +519,7 @@ class Computed:
     verdict: str
     background_used: bool
     notes: list[str]
+    sweeps: list[SpeedRangeReport] = field(default_factory=list)
 
 
 def _evaluate_model_like(
@@ -485,6 +551,7 @@ def compute(blobs: BlobStore, r: Resolved, p: ComplianceParams) -> Computed:
     comparisons: list[ModelComparison] = []
     notes = list(r.notes)
     background_used = False
+    sweeps: list[SpeedRangeReport] = []
     if r.subject.kind == "analysis":
         analysis = r.subject.analysis
         assert analysis is not None
@@ -563,6 +630,35 @@ def compute(blobs: BlobStore, r: Resolved, p: ComplianceParams) -> Computed:
                         tolerance_rel=p.match_tolerance_rel,
                     )
                 )
+    elif r.speed_range_rad_s is not None:
+        assert r.subject.version is not None
+        reps = _representations(r.subject.version)
+        for line in r.lines:
+            sweep = judge_line_over_speed(
+                reps,
+                line,
+                r.speed_range_rad_s,
+                n_uniform=p.speed_points,
+                freq_hz={env.axis: _model_grid(env, p) for env in line.axes},
+            )
+            sweeps.append(sweep)
+            results = []
+            for axis_sweep in sweep.axes:
+                if axis_sweep.at_worst is not None:
+                    results.append(axis_sweep.at_worst)
+                else:  # nothing of the model in band at any speed: the report at the range's top
+                    env = line.axis(axis_sweep.axis)
+                    results.append(
+                        _judge_model(reps[env.axis], env, line.name, r, p, speed_rad_s=r.speed_range_rad_s[1])
+                    )
+            reports.append(_report(line.name, results, list(sweep.missing_axes)))
+        notes.append("a model has no background: every point is assessable")
+        lo, hi = r.speed_range_rad_s
+        notes.append(
+            f"judged at every speed of {lo / RPM_TO_RAD_S:.6g} … {hi / RPM_TO_RAD_S:.6g} rpm "
+            f"({r.speed_range_source}): {sweeps[0].grid.describe() if sweeps else ''}; each axis's report is "
+            "the one at its worst speed"
+        )
     else:
         assert r.subject.version is not None
         reps = _representations(r.subject.version)
@@ -583,7 +679,7 @@ def compute(blobs: BlobStore, r: Resolved, p: ComplianceParams) -> Computed:
         if "fail" in verdicts
         else ("pass" if verdicts and all(v == "pass" for v in verdicts) else "not_assessable")
     )
-    return Computed(reports, comparisons, verdict, background_used, notes)
+    return Computed(reports, comparisons, verdict, background_used, notes, sweeps)
 
 
 def _report(name: str, results: Sequence[AxisCompliance], missing: Sequence[str]) -> ComplianceReport:
@@ -635,7 +731,15 @@ def summary(r: Resolved, c: Computed, p: ComplianceParams) -> dict[str, Any]:
             "lines": [line.name for line in r.lines],
         },
         "subject": subject_dict(r.subject),
-        "speed_rpm": None if r.speed_rad_s is None else r.speed_rad_s / RPM_TO_RAD_S,
+        "speed_rpm": None
+        if r.speed_rad_s is None or r.speed_range_rad_s is not None
+        else r.speed_rad_s / RPM_TO_RAD_S,
+        "speed_range_rpm": None
+        if r.speed_range_rad_s is None
+        else [v / RPM_TO_RAD_S for v in r.speed_range_rad_s],
+        "speed_sweep": None
+        if r.speed_range_rad_s is None
+        else {"source": r.speed_range_source, "lines": [s.summary() for s in c.sweeps]},
         "background_used": c.background_used,
         "lines": [report.summary() for report in c.reports],
         "model_comparison": None

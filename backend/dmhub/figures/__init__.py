@@ -42,6 +42,7 @@ from dmhub.figures.lines import LineSeries, line_table_figure, stem_figure
 from dmhub.figures.serialize import round_decimals, round_significant, to_json_dict
 from dmhub.figures.spectrogram import spectrogram_figure, spectrogram_figure_from_arrays
 from dmhub.figures.spectrum import EnvelopeLine, spectrum_figure, spectrum_figure_from_arrays
+from dmhub.figures.speed_margin import WorstSpeed, margin_vs_speed_figure
 from dmhub.figures.statistics import moving_statistics_figure, statistics_figure
 from dmhub.figures.style import PLOTLY_CONFIG, VERDICT_COLOURS
 from dmhub.figures.timeseries import timeseries_figure
@@ -63,6 +64,7 @@ __all__ = [
     "EnvelopeLine",
     "ExportUnavailableError",
     "LineSeries",
+    "WorstSpeed",
     "browser_available",
     "campbell_figure",
     "compliance_figure",
@@ -72,6 +74,7 @@ __all__ = [
     "export_figure",
     "export_figures",
     "line_table_figure",
+    "margin_vs_speed_figure",
     "mask_ranges",
     "moving_statistics_figure",
     "nearest_speed_index",
