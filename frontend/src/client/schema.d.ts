@@ -2021,6 +2021,50 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/projects/{project_id}/compliance/{compliance_id}/speed-sweep": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Compliance Speed Sweep
+         * @description Margin against speed of a model judged over a speed range: per speed of the grid the smallest
+         *     margin over the axes, the axis and frequency that set it, and each axis's margin [dB].
+         */
+        get: operations["compliance_speed_sweep"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/compliance/{compliance_id}/speed-figure": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Compliance Speed Figure
+         * @description Margin against speed of one envelope line (plotly ``{"data", "layout"}``): the smallest margin over
+         *     the axes at each speed of the grid, each axis dotted, the line / breakpoint crossings marked, the worst
+         *     case (speed, margin, frequency, axis) marked and written. A result judged at one speed has no sweep:
+         *     the figure is empty and says so (``layout.meta.has_sweep`` false).
+         */
+        get: operations["compliance_speed_figure"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/projects/{project_id}/compliance/{compliance_id}/figure": {
         parameters: {
             query?: never;
@@ -6141,6 +6185,39 @@ export interface components {
             amplitude_scaling: ("rms" | "peak" | "peak_to_peak") | null;
             /** Amplitude Scaling Source */
             amplitude_scaling_source?: string | null;
+        };
+        /**
+         * SpeedSweepRow
+         * @description One speed of a model judged over its speed range (one envelope line).
+         */
+        SpeedSweepRow: {
+            /** Line */
+            line: string;
+            /** Speed Rpm */
+            speed_rpm: number;
+            /** Speed Rad S */
+            speed_rad_s: number;
+            /**
+             * Point
+             * @description why the speed is in the grid: uniform, end, breakpoint, mode, measured
+             */
+            point: string;
+            /**
+             * Margin Db
+             * @description smallest margin over the axes at this speed [dB]
+             */
+            margin_db: number | null;
+            /** Worst Axis */
+            worst_axis: string | null;
+            /** Worst Freq Hz */
+            worst_freq_hz: number | null;
+            /**
+             * Axis Margin Db
+             * @description axis → its smallest margin at this speed [dB]
+             */
+            axis_margin_db: {
+                [key: string]: number | null;
+            };
         };
         /** StaticMassRead */
         StaticMassRead: {
@@ -11645,6 +11722,80 @@ export interface operations {
                 content: {
                     "application/json": components["schemas"]["ComplianceRow"][];
                     "text/csv": unknown;
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    compliance_speed_sweep: {
+        parameters: {
+            query?: {
+                /** @description the envelope line (default every line) */
+                line?: string | null;
+                format?: "json" | "csv";
+            };
+            header?: never;
+            path: {
+                compliance_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description one row per speed of the grid (JSON, or CSV with format=csv); empty when the result was judged at one speed */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SpeedSweepRow"][];
+                    "text/csv": unknown;
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    compliance_speed_figure: {
+        parameters: {
+            query?: {
+                /** @description the envelope line (default the first) */
+                line?: string | null;
+            };
+            header?: never;
+            path: {
+                compliance_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": {
+                        [key: string]: unknown;
+                    };
                 };
             };
             /** @description Validation Error */

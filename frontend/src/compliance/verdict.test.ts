@@ -12,6 +12,7 @@ import {
   lineOf,
   modelStates,
   quantityUnit,
+  sweepOf,
   type ReportSummary,
 } from "./verdict";
 import { complianceIdOf, complianceParams, initialComplianceForm, startProblems } from "./startForm";
@@ -165,5 +166,22 @@ describe("starting a check", () => {
     expect(complianceIdOf({ compliance_id: "c-1", verdict: "fail" })).toBe("c-1");
     expect(complianceIdOf({})).toBeNull();
     expect(complianceIdOf(null)).toBeNull();
+  });
+});
+
+describe("speed sweep", () => {
+  it("is null for a result judged at one speed and picks the chosen line's worst case otherwise", () => {
+    expect(sweepOf(summary, null)).toBeNull();
+    const swept: ReportSummary = {
+      speed_range_rpm: [6000, 9000],
+      speed_sweep: {
+        lines: [
+          { line_name: "specification", verdict: "pass", worst_margin_db: 2.09, worst_speed_rpm: 9000, worst_freq_hz: 150, worst_axis: "Fx" },
+          { line_name: "target", verdict: "fail", worst_margin_db: -1, worst_speed_rpm: 7000, worst_freq_hz: 116.7, worst_axis: "Fy" },
+        ],
+      },
+    };
+    expect(sweepOf(swept, null)?.worst_speed_rpm).toBe(9000);
+    expect(sweepOf(swept, "target")?.worst_axis).toBe("Fy");
   });
 });

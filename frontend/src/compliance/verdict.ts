@@ -55,10 +55,30 @@ export interface ReportSummary {
   requirement?: { requirement_set_id?: string; name?: string; item?: string; lines?: string[] };
   subject?: { kind?: string; id?: string; analysis_kind?: string; run?: string | null; model_id?: string; model_name?: string; version_number?: number };
   speed_rpm?: number | null;
+  /** Set when a model was judged at every speed of a range (issue #20). */
+  speed_range_rpm?: [number, number] | null;
+  speed_sweep?: { source?: string; lines: SpeedSweepLine[] } | null;
   background_used?: boolean;
   lines?: LineSummary[];
   model_comparison?: unknown;
   notes?: string[];
+}
+
+/** The margin against speed of one envelope line, as the server summarises it. */
+export interface SpeedSweepLine {
+  line_name: string;
+  verdict: string;
+  worst_margin_db: number | null;
+  worst_speed_rpm: number | null;
+  worst_freq_hz: number | null;
+  worst_axis: string | null;
+  grid?: { n_points?: number; n_uniform?: number; crossings?: unknown[] };
+}
+
+/** The sweep of the chosen line (or the first), null when the result was judged at one speed. */
+export function sweepOf(summary: ReportSummary, line: string | null): SpeedSweepLine | null {
+  const lines = summary.speed_sweep?.lines ?? [];
+  return lines.find((l) => l.line_name === line) ?? lines[0] ?? null;
 }
 
 export interface AxisBadge {

@@ -17,6 +17,7 @@ import {
   lineNames,
   lineOf,
   quantityUnit,
+  sweepOf,
   type AxisSummary,
   type LineSummary,
   type Quantity,
@@ -132,6 +133,12 @@ export function CompliancePage({ projectId, complianceId }: { projectId: string;
                   {formatQuantity(summary.speed_rpm, "rpm", locale, { digits: 6 })}
                 </li>
               )}
+              {summary.speed_range_rpm && (
+                <li data-testid="speed-range">
+                  <span className="label">{t("compliance.speedRange")}</span>
+                  {formatNumber(summary.speed_range_rpm[0], locale)}–{formatQuantity(summary.speed_range_rpm[1], "rpm", locale, { digits: 6 })}
+                </li>
+              )}
               {subject.kind === "analysis" && (
                 <li>
                   <span className="label">{t("compliance.background")}</span>
@@ -171,6 +178,7 @@ export function CompliancePage({ projectId, complianceId }: { projectId: string;
         </fieldset>
       )}
       {chosen && <AxisBadges line={chosen} />}
+      {chosen && summary.speed_sweep && <SpeedSweep projectId={projectId} complianceId={report.id} summary={summary} line={chosen.line_name} />}
       {chosen && <ComplianceFigure projectId={projectId} complianceId={report.id} line={chosen} filename={`compliance-${subject.run ?? report.id}-${chosen.line_name}`} />}
       <MarginTable summary={summary} />
       {(summary.notes?.length ?? 0) > 0 && (
@@ -224,6 +232,47 @@ function AxisBadges({ line }: { line: LineSummary }) {
           </li>
         ))}
       </ul>
+    </section>
+  );
+}
+
+/** Margin against speed (the server's figure) and one line of text for the worst case. */
+function SpeedSweep({ projectId, complianceId, summary, line }: { projectId: string; complianceId: string; summary: ReportSummary; line: string }) {
+  const { t, locale } = useI18n();
+  const sweep = sweepOf(summary, line);
+  const figure = useLoad(
+    async (signal) =>
+      (await api("get", "/api/v1/projects/{project_id}/compliance/{compliance_id}/speed-figure", {
+        path: { project_id: projectId, compliance_id: complianceId },
+        query: { line },
+        signal,
+      })) as unknown as Figure,
+    [complianceId, line],
+  );
+  const shown = useMemo(() => (figure.data ? forBrowser(figure.data) : null), [figure.data]);
+  const csv = `${downloadUrl("/api/v1/projects/{project_id}/compliance/{compliance_id}/speed-sweep", { project_id: projectId, compliance_id: complianceId })}?format=csv`;
+  return (
+    <section className="card" aria-labelledby="speed-sweep-title" data-testid="speed-sweep">
+      <div className="page-head">
+        <h2 id="speed-sweep-title">{t("compliance.speedSweepTitle", { line })}</h2>
+        <a className="button" href={csv} download data-testid="speed-sweep-csv">
+          {t("compliance.speedSweepCsv")}
+        </a>
+      </div>
+      <p className="hint">{t("compliance.speedSweepHint")}</p>
+      <p data-testid="speed-sweep-worst">
+        {sweep && sweep.worst_margin_db != null && sweep.worst_speed_rpm != null
+          ? t("compliance.speedSweepWorst", {
+              margin: formatMarginDb(sweep.worst_margin_db, locale),
+              speed: formatQuantity(sweep.worst_speed_rpm, "rpm", locale, { digits: 5 }),
+              freq: formatHz(sweep.worst_freq_hz, locale),
+              axis: sweep.worst_axis ?? "",
+            })
+          : t("compliance.speedSweepNone")}
+      </p>
+      {figure.loading && !figure.data && <Loading />}
+      <ProblemMessage error={figure.error} compact />
+      <FigureView figure={shown} testId="speed-sweep-plot" label={t("compliance.speedSweepAria", { line })} />
     </section>
   );
 }
