@@ -4414,7 +4414,7 @@ export interface components {
         IngestOptions: {
             /**
              * Fs Hz
-             * @description sample rate when the file does not state it
+             * @description sample rate [Hz] when the file does not state it
              */
             fs_hz?: number | null;
             /** Mapping */
@@ -8956,7 +8956,7 @@ export interface operations {
             query: {
                 /** @description the file's name (its format) */
                 filename: string;
-                /** @description sample rate when the file does not state it */
+                /** @description sample rate [Hz] when the file does not state it */
                 fs_hz?: number | null;
                 /** @description the channel mapping as a JSON list of {key, name, quantity, unit, axis, sensor, skip} (as posted to …/uploads/{id}/ingest), for files that do not describe their channels */
                 mapping?: string | null;
