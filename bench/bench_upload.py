@@ -14,7 +14,12 @@ the spread min–max):
   copy + fsync of it. Target: upload + ingest time ≤ 1.2 × (fastest library parse + copy).
 * The server's peak RSS (VmHWM over all uploads) < 300 MB.
 
+The server runs this source tree (``PYTHONPATH`` = its ``backend``). Each line reports the load average
+(``os.getloadavg``) seen during the measurement; the server's VmHWM is reset before each upload
+(``/proc/PID/clear_refs``) so the peak of an HDF5 and of a CSV upload are reported separately.
+
     .venv/bin/python bench/bench_upload.py [--minutes 60] [--csv-minutes 22] [--reps 3]
+        [--only hdf5|csv] [--inputs DIR (keep/reuse the generated files)]
 """
 
 from __future__ import annotations
@@ -115,6 +120,19 @@ def spread(values: list[float]) -> str:
     return f"median {statistics.median(values):7.2f}  ({min(values):.2f}–{max(values):.2f})"
 
 
+def load() -> str:
+    return "load {:.2f} {:.2f} {:.2f}".format(*os.getloadavg())
+
+
+def reset_hwm(pid: int) -> bool:
+    """Reset the process's VmHWM to its current RSS (Linux ``clear_refs`` 5); False if not allowed."""
+    try:
+        Path(f"/proc/{pid}/clear_refs").write_text("5")
+        return True
+    except OSError:
+        return False
+
+
 def vm(pid: int, key: str) -> int:
     for line in Path(f"/proc/{pid}/status").read_text().splitlines():
         if line.startswith(key + ":"):
@@ -127,6 +145,8 @@ def main() -> int:
     ap.add_argument("--minutes", type=float, default=60.0)
     ap.add_argument("--csv-minutes", type=float, default=22.0)
     ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--only", choices=("hdf5", "csv"), default=None)
+    ap.add_argument("--inputs", type=Path, default=None, help="folder to keep (and reuse) the input files")
     args = ap.parse_args()
     if args.reps < 3:
         ap.error("--reps must be at least 3")
@@ -139,10 +159,15 @@ def main() -> int:
         times.setdefault(key, []).append(seconds)
 
     try:
-        h5 = work / "campaign.h5"
-        csv = work / "campaign.csv"
+        inputs = args.inputs or work
+        inputs.mkdir(parents=True, exist_ok=True)
+        h5 = inputs / f"campaign-{args.minutes:g}min.h5"
+        csv = inputs / f"campaign-{args.csv_minutes:g}min.csv"
         t = time.perf_counter()
-        sizes = {"hdf5": make_file(h5, args.minutes), "csv": make_csv(csv, args.csv_minutes)}
+        sizes = {
+            "hdf5": h5.stat().st_size if h5.is_file() else make_file(h5, args.minutes),
+            "csv": csv.stat().st_size if csv.is_file() else make_csv(csv, args.csv_minutes),
+        }
         print(
             f"inputs: {h5.name} {sizes['hdf5'] / 1e6:.1f} MB, {csv.name} {sizes['csv'] / 1e6:.1f} MB"
             f" (generated in {time.perf_counter() - t:.1f} s)"
@@ -154,6 +179,10 @@ def main() -> int:
             "DMHUB_PORT": str(port),
             "DMHUB_ENVIRONMENT": "test",
             "DMHUB_LOG_LEVEL": "WARNING",
+            # the server imports this tree, not whatever dmhub the venv has installed
+            "PYTHONPATH": os.pathsep.join(
+                [str(ROOT / "backend"), *filter(None, [os.environ.get("PYTHONPATH")])]
+            ),
         }
         env.pop("DMHUB_DATABASE_URL", None)
         subprocess.run([DMHUB, "migrate"], env=env, check=True, capture_output=True)
@@ -179,6 +208,8 @@ def main() -> int:
             project = next(p for p in c.get("/api/v1/projects").json())
             pbase = f"/api/v1/projects/{project['id']}"
             rss_idle = vm(server.pid, "VmRSS")
+            peaks: dict[str, list[int]] = {}
+            loads: list[str] = [load()]
             counter = iter(range(1_000_000))
 
             def upload(src: Path) -> float:
@@ -199,6 +230,7 @@ def main() -> int:
                         while chunk := fh.read(1 << 20):
                             yield chunk
 
+                can_reset = reset_hwm(server.pid)
                 t = time.perf_counter()
                 r = c.post(
                     f"{pbase}/runs/{run['id']}/recordings",
@@ -210,42 +242,61 @@ def main() -> int:
                     },
                 )
                 seconds = time.perf_counter() - t
+                kind = "hdf5" if src.suffix == ".h5" else "csv"
+                peaks.setdefault(kind, []).append(vm(server.pid, "VmHWM") if can_reset else 0)
                 if r.status_code != 201:
                     raise RuntimeError(f"upload of {src.name} failed: {r.status_code} {r.text[:500]}")
                 return seconds
 
             for _ in range(args.reps):  # interleaved A/B rounds
-                note("hdf5 copy", timed_copy(h5, work / "copy.h5"))
-                (work / "copy.h5").unlink()
-                note("hdf5 upload", upload(h5))
-                note("hdf5 h5py read", timed_h5py_read(h5))
-                note("csv copy", timed_copy(csv, work / "copy.csv"))
-                (work / "copy.csv").unlink()
-                for name, seconds in timed_parsers(csv).items():
-                    note(f"csv {name}", seconds)
-                note("csv upload", upload(csv))
-            peak = vm(server.pid, "VmHWM")
+                if args.only in (None, "hdf5"):
+                    note("hdf5 copy", timed_copy(h5, work / "copy.h5"))
+                    (work / "copy.h5").unlink()
+                    note("hdf5 upload", upload(h5))
+                    note("hdf5 h5py read", timed_h5py_read(h5))
+                if args.only in (None, "csv"):
+                    note("csv copy", timed_copy(csv, work / "copy.csv"))
+                    (work / "copy.csv").unlink()
+                    for name, seconds in timed_parsers(csv).items():
+                        note(f"csv {name}", seconds)
+                    note("csv upload", upload(csv))
+                loads.append(load())
+            peak = max([vm(server.pid, "VmHWM")] + [v for vs in peaks.values() for v in vs])
         finally:
             server.send_signal(signal.SIGTERM)
             server.wait(timeout=30)
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
-    print(f"{args.reps} interleaved rounds; seconds per operation:")
+    print(
+        f"{args.reps} interleaved rounds; {os.cpu_count()} cores; before/after each round: {'; '.join(loads)}"
+    )
+    print("seconds per operation:")
     for key, values in times.items():
         kind = key.split()[0]
         mb_s = sizes[kind] / statistics.median(values) / 1e6
         print(f"  {key:28s} {spread(values)} s  {mb_s:8.1f} MB/s")
-    h5_ratio = [cp / up for cp, up in zip(times["hdf5 copy"], times["hdf5 upload"], strict=True)]
-    parsers = [k for k in times if k.startswith("csv ") and k not in ("csv copy", "csv upload")]
-    fastest = [min(times[k][i] for k in parsers) + times["csv copy"][i] for i in range(args.reps)]
-    csv_ratio = [up / base for up, base in zip(times["csv upload"], fastest, strict=True)]
-    print(f"HDF5 upload speed / copy+fsync speed : {spread(h5_ratio)}  (target >= 0.5)")
-    print(f"CSV upload time / (fastest parse + copy): {spread(csv_ratio)}  (target <= 1.2)")
+    ok = peak < 300e6
+    if "hdf5 upload" in times:
+        h5_ratio = [cp / up for cp, up in zip(times["hdf5 copy"], times["hdf5 upload"], strict=True)]
+        print(f"HDF5 upload speed / copy+fsync speed : {spread(h5_ratio)}  (target >= 0.5)")
+        ok = ok and statistics.median(h5_ratio) >= 0.5
+    if "csv upload" in times:
+        parsers = [k for k in times if k.startswith("csv ") and k not in ("csv copy", "csv upload")]
+        fastest = [min(times[k][i] for k in parsers) + times["csv copy"][i] for i in range(args.reps)]
+        csv_ratio = [up / base for up, base in zip(times["csv upload"], fastest, strict=True)]
+        print(f"CSV upload time / (fastest parse + copy): {spread(csv_ratio)}  (target <= 1.2)")
+        ok = ok and statistics.median(csv_ratio) <= 1.2
+    for kind, values in peaks.items():
+        if any(values):
+            print(
+                f"server VmHWM during {kind} uploads: "
+                + ", ".join(f"{v / 2**20:.1f}" for v in values)
+                + " MiB"
+            )
     print(
         f"server RSS idle / peak: {rss_idle / 2**20:.1f} MiB / {peak / 2**20:.1f} MiB  (target peak < 300 MB)"
     )
-    ok = statistics.median(h5_ratio) >= 0.5 and statistics.median(csv_ratio) <= 1.2 and peak < 300e6
     print("all targets met" if ok else "TARGET MISSED")
     return 0 if ok else 1
 
