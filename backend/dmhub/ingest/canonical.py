@@ -246,8 +246,11 @@ def write_canonical(
                     ds.id.write_direct_chunk((0, pos), data.data)
                 else:
                     ds[:, pos : pos + b] = block
-                sums += block.sum(axis=1, dtype=np.float64)
-                sumsq += np.einsum("ij,ij->i", block, block, dtype=np.float64)
+                # one conversion, then native float64 reductions (casting inside each reduction is
+                # slower than converting once)
+                wide = block if block.dtype == np.float64 else block.astype(np.float64)
+                sums += wide.sum(axis=1)
+                sumsq += np.einsum("ij,ij->i", wide, wide)
                 mins = np.minimum(mins, block.min(axis=1))
                 maxs = np.maximum(maxs, block.max(axis=1))
                 pos += b

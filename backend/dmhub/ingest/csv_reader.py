@@ -92,8 +92,10 @@ _STRICT_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?", re.ASC
 _NON_FINITE = re.compile(r"[+-]?(?:nan|inf|infinity)", re.ASCII | re.IGNORECASE)
 _MANTISSA_NONZERO = re.compile(r"^[^eE]*[1-9]", re.ASCII)
 _UNIT_IN_NAME = re.compile(r"^(.*?)\s*[\[(]([^\[\]()]*)[\])]\s*$")
-CHUNK_BYTES = 8 << 20
-"""Bytes of whole lines parsed at a time (pyarrow parses them on all cores)."""
+CHUNK_BYTES = 4 << 20
+"""Bytes of whole lines parsed at a time (pyarrow parses them on all cores, in blocks of 1 MiB). The
+parse of one chunk holds about 5× its size (text, pyarrow's columns, the float64 values and the blocks
+cut from them); 8 MiB was no faster here and raised the server's peak by ~30 MB."""
 TAIL_BYTES = 64 * 1024
 _PA_NULLS = sorted({v for t in MISSING_TOKENS for v in (t, t.upper(), t.capitalize())})
 
@@ -367,7 +369,9 @@ class _Extent:
 
 
 _BLANK_LINE = re.compile(rb"\n[ \t\r]*\n")
-_SCAN_BYTES = 16 << 20
+_BLANK_LINE_STARTS = (b"\n\n", b"\n\r", b"\n ", b"\n\t")
+"""A blank line starts with one of these (a memchr-fast test before the slower regular expression)."""
+_SCAN_BYTES = 4 << 20
 
 
 def _scan(path: str | os.PathLike[str], offset: int, file: str, first_line_no: int) -> _Extent:
@@ -399,12 +403,21 @@ def _scan(path: str | os.PathLike[str], offset: int, file: str, first_line_no: i
             piece = fh.read(min(_SCAN_BYTES, end - pos))
             if not piece:
                 break
+            head_end = piece.find(b"\n")
             if not first:
-                first = piece.split(b"\n", 1)[0]
-            window = carry + piece
-            m = _BLANK_LINE.search(window)
+                first = piece[:head_end] if head_end >= 0 else piece
+            # a blank line across the boundary (the carried partial line + this piece's first line), then
+            # one inside this piece (no copy of the piece)
+            boundary = carry + (piece[: head_end + 1] if head_end >= 0 else piece)
+            m = _BLANK_LINE.search(boundary)
+            before = None
             if m:
-                before = newlines - carry.count(b"\n") + window.count(b"\n", 0, m.start() + 1)
+                before = newlines - carry.count(b"\n") + boundary.count(b"\n", 0, m.start() + 1)
+            elif any(pair in piece for pair in _BLANK_LINE_STARTS):  # else no line can be blank
+                m = _BLANK_LINE.search(piece)
+                if m:
+                    before = newlines + piece.count(b"\n", 0, m.start() + 1)
+            if before is not None:
                 raise IngestError(
                     "corrupt_file",
                     f"{file}: line {first_line_no + before} is empty but data follow it; remove the"
@@ -412,8 +425,8 @@ def _scan(path: str | os.PathLike[str], offset: int, file: str, first_line_no: i
                     file=file,
                 )
             newlines += piece.count(b"\n")
-            cut = window.rfind(b"\n")
-            carry = window[cut:] if cut >= 0 else window
+            cut = piece.rfind(b"\n")
+            carry = piece[cut:] if cut >= 0 else carry + piece
             pos += len(piece)
         fh.seek(max(offset, end - TAIL_BYTES))
         last_piece = fh.read(end - max(offset, end - TAIL_BYTES))
@@ -491,8 +504,10 @@ class _CsvSource:
                 if cut < 0:
                     rest += piece
                     continue
-                body = rest + piece[: cut + 1] if rest else piece[: cut + 1]
+                # one copy: the carried partial line and this piece's whole lines
+                body = b"".join((rest, memoryview(piece)[: cut + 1]))
                 rest = piece[cut + 1 :]
+                del piece
                 n = body.count(b"\n")
                 if row + n > start:
                     yield row, body
@@ -503,7 +518,10 @@ class _CsvSource:
     ) -> Iterator[NDArray[Any]]:
         cols = list(rows)
         empties = _EmptyTracker(len(cols))
-        carry: NDArray[np.float64] | None = None
+        # blocks of exactly max_samples (the canonical file's chunk length) cut from the parsed chunks:
+        # the parts of the next block are gathered and joined once
+        parts: list[NDArray[np.float64]] = []
+        have = 0
         for first_row, body in self._chunks(start, stop, max_samples):
             data, missing = self._parse(body, cols, first_row)
             m = data.shape[1]
@@ -518,22 +536,17 @@ class _CsvSource:
                 empties.full(data.shape[1])
             else:
                 empties.update(missing, first_row + lo)
-            # full blocks of max_samples (the canonical file's chunk length), the rest carried over
-            if carry is not None:
-                take = max_samples - carry.shape[1]
-                carry = np.concatenate([carry, data[:, :take]], axis=1)
-                data = data[:, take:]
-                if carry.shape[1] < max_samples:
-                    continue
-                yield carry
-                carry = None
-            full = data.shape[1] - data.shape[1] % max_samples
-            for s0 in range(0, full, max_samples):
-                yield data[:, s0 : s0 + max_samples]
-            if full < data.shape[1]:
-                carry = data[:, full:].copy()
-        if carry is not None:
-            yield carry
+            pos, m = 0, data.shape[1]
+            while pos < m:
+                take = min(max_samples - have, m - pos)
+                parts.append(data[:, pos : pos + take])
+                have += take
+                pos += take
+                if have == max_samples:
+                    yield parts[0] if len(parts) == 1 else np.concatenate(parts, axis=1)
+                    parts, have = [], 0
+        if parts:
+            yield parts[0] if len(parts) == 1 else np.concatenate(parts, axis=1)
         empties.raise_if_any(self, [self.names[c] for c in cols])
 
     def _parse(

@@ -48,8 +48,8 @@ from typing import Any
 
 import h5py
 import numpy as np
-import scipy.io
-import scipy.sparse
+
+from dmhub.core.lazy import lazy_module
 
 from .base import (
     ArraySource,
@@ -68,6 +68,9 @@ from .hdf5 import _Column, _GenericSource, check_datasets, check_links, open_h5
 from .safety import IngestLimits, bomb, check_decoded, check_file, resolve_limits, too_large_data
 from .start_time import NAIVE_NOTE, from_datenum, parse_iso
 from .units import lookup_unit
+
+scipy_io = lazy_module("scipy.io")
+scipy_sparse = lazy_module("scipy.sparse")
 
 _FS_NAMES = {"fs", "fs_hz", "sample_rate", "samplerate", "sampling_rate", "sampling_frequency", "srate"}
 _DT_NAMES = {"dt", "dt_s", "sample_interval"}
@@ -415,7 +418,7 @@ def _load_v5(path: str | os.PathLike[str], file: str) -> dict[str, Any]:
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            return dict(scipy.io.loadmat(path, simplify_cells=True, mat_dtype=False))
+            return dict(scipy_io.loadmat(path, simplify_cells=True, mat_dtype=False))
     except MemoryError:
         raise IngestError(
             "too_large", f"{file}: the MAT file's variables do not fit in memory", file=file
@@ -468,7 +471,7 @@ def _collect_v5(
             else:
                 contents.append(f"'{label}' (a nested struct)")
             continue
-        if scipy.sparse.issparse(value):
+        if scipy_sparse.issparse(value):
             contents.append(f"'{label}' (a sparse matrix)")
             continue
         if isinstance(value, str):
@@ -796,7 +799,7 @@ def check_v5_sizes(path: str | os.PathLike[str], file: str, file_bytes: int, lim
     """
     _count_inflated_v5(path, file, file_bytes, limits)
     try:
-        variables = scipy.io.whosmat(path)
+        variables = scipy_io.whosmat(path)
     except Exception:  # loadmat raises the same on the same bytes, with the right message
         variables = []
     if len(variables) > limits.max_variables:

@@ -22,6 +22,7 @@ before and after, each in a transaction of a few milliseconds.
 
 from __future__ import annotations
 
+import asyncio
 import hashlib
 import logging
 import os
@@ -180,6 +181,51 @@ def _checkpoint(db: Database, upload_id: uuid.UUID, fd: int, received: int, sha2
         )
 
 
+WRITE_BYTES = 4 * 2**20
+"""A streaming body is written (and hashed) in pieces of about this size."""
+
+
+def _write_all(fh: Any, data: bytearray) -> None:
+    view = memoryview(data)
+    while view:
+        view = view[fh.write(view) :]
+
+
+class _PipelinedWriter:
+    """Writes (and hashes) pieces of a body on a worker thread, one at a time and in order, so that the
+    event loop receives the next piece meanwhile. A write error is raised at the next submit/drain."""
+
+    def __init__(self, fh: Any, digest: Any) -> None:
+        self._fh = fh
+        self._digest = digest
+        self._pending: asyncio.Future[None] | None = None
+
+    def _write(self, data: bytearray) -> None:
+        _write_all(self._fh, data)
+        if self._digest is not None:
+            self._digest.update(data)
+
+    async def submit(self, data: bytearray) -> None:
+        await self.drain()
+        if data:
+            self._pending = asyncio.get_running_loop().run_in_executor(None, self._write, data)
+
+    async def drain(self) -> None:
+        pending, self._pending = self._pending, None
+        if pending is not None:
+            await pending
+
+
+async def _shielded(aw: Any) -> Any:
+    """Run ``aw`` to its end even if the request is being cancelled (the bytes already received are kept)."""
+    task = asyncio.ensure_future(aw)
+    try:
+        return await asyncio.shield(task)
+    except asyncio.CancelledError:
+        await task
+        raise
+
+
 async def append_upload(
     *,
     db: Database,
@@ -218,15 +264,18 @@ async def append_upload(
     start = received
     _receiving.add(upload_id)
     try:
-        with open(path, "r+b") as fh, WritebackFlusher(fh.fileno()):
+        with open(path, "r+b", buffering=0) as fh, WritebackFlusher(fh.fileno()):
             fh.seek(received)
             fh.truncate()
+            writer = _PipelinedWriter(fh, digest)
             since_checkpoint = 0
+            buffer = bytearray()
             try:
                 async for chunk in chunks:
                     if not chunk:
                         continue
-                    if received + len(chunk) > limit:
+                    if received + len(buffer) + len(chunk) > limit:
+                        await writer.drain()
                         fh.truncate(start)
                         await run_in_threadpool(_checkpoint, db, upload_id, fh.fileno(), start, None)
                         what = (
@@ -239,23 +288,32 @@ async def append_upload(
                             slug="ingest/too-large",
                             extra={"code": "too_large", "file": upload.filename},
                         )
-                    fh.write(chunk)
-                    received += len(chunk)
-                    since_checkpoint += len(chunk)
-                    if digest is not None:
-                        digest.update(chunk)
-                    if since_checkpoint >= CHECKPOINT_BYTES:
-                        fh.flush()
-                        await run_in_threadpool(_checkpoint, db, upload_id, fh.fileno(), received, None)
-                        since_checkpoint = 0
+                    # the server hands over small pieces (64–256 KiB): gather them, and write + hash each
+                    # WRITE_BYTES on a worker thread while the next ones arrive (both release the GIL)
+                    buffer += chunk
+                    if len(buffer) >= WRITE_BYTES:
+                        piece, buffer = buffer, bytearray()
+                        await writer.submit(piece)
+                        received += len(piece)
+                        since_checkpoint += len(piece)
+                        if since_checkpoint >= CHECKPOINT_BYTES:
+                            await writer.drain()
+                            await run_in_threadpool(_checkpoint, db, upload_id, fh.fileno(), received, None)
+                            since_checkpoint = 0
             except ProblemError:
                 raise
             except BaseException:
                 # the client went away (or the server is stopping): keep what arrived, for a resume
-                fh.flush()
-                await run_in_threadpool(_checkpoint, db, upload_id, fh.fileno(), received, None)
+                try:
+                    await _shielded(writer.drain())
+                    _write_all(fh, buffer)
+                finally:  # what really reached the file (it was truncated to ``start`` above)
+                    received = os.fstat(fh.fileno()).st_size
+                await _shielded(run_in_threadpool(_checkpoint, db, upload_id, fh.fileno(), received, None))
                 raise
-            fh.flush()
+            await writer.submit(buffer)
+            received += len(buffer)
+            await writer.drain()
             sha = digest.hexdigest() if digest is not None else None
             await run_in_threadpool(_checkpoint, db, upload_id, fh.fileno(), received, sha)
     finally:

@@ -36,8 +36,11 @@ from typing import Final, Literal, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.ndimage import median_filter  # type: ignore[import-untyped]
-from scipy.signal import find_peaks  # type: ignore[import-untyped]
+
+from dmhub.core.lazy import lazy_callable
+
+median_filter = lazy_callable("scipy.ndimage", "median_filter")
+find_peaks = lazy_callable("scipy.signal", "find_peaks")
 
 RefineMethod = Literal["centroid", "parabolic-log"]
 RotatingRing = Literal["inner", "outer"]

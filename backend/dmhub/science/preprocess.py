@@ -17,11 +17,13 @@ from dataclasses import dataclass, replace
 from typing import Literal
 
 import numpy as np
-import scipy.linalg as sp_linalg  # type: ignore[import-untyped]
-import scipy.signal as sp_signal  # type: ignore[import-untyped]
 from numpy.typing import ArrayLike, NDArray
 
+from dmhub.core.lazy import lazy_module
 from dmhub.science.spectra import PsdResult
+
+sp_linalg = lazy_module("scipy.linalg")
+sp_signal = lazy_module("scipy.signal")
 
 FloatArray = NDArray[np.float64]
 

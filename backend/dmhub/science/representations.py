@@ -69,13 +69,15 @@ from dataclasses import dataclass, fields, replace
 from typing import Any, ClassVar, Final, Literal, Protocol, TypeAlias, get_args
 
 import numpy as np
-import scipy.fft as sp_fft  # type: ignore[import-untyped]
 from numpy.typing import ArrayLike, NDArray
 
+from dmhub.core.lazy import lazy_module
 from dmhub.science.dynamics.stepper import ideal_waveform, ideal_waveform_fourier
 from dmhub.science.dynamics.wheel import HarmonicTable, SpeedUnit
 from dmhub.science.spectra import psd_welch
 from dmhub.science.stats import SigmaForm, StatisticsResult, time_statistics
+
+sp_fft = lazy_module("scipy.fft")
 
 FloatArray = NDArray[np.float64]
 

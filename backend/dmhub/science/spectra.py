@@ -44,11 +44,13 @@ from dataclasses import dataclass, replace
 from typing import Final, Literal, get_args
 
 import numpy as np
-import scipy.fft as sp_fft  # type: ignore[import-untyped]
 from numpy.lib.stride_tricks import sliding_window_view
 from numpy.typing import ArrayLike, NDArray
 
+from dmhub.core.lazy import lazy_module
 from dmhub.science.windows import WindowName, get_window, validate_window_name
+
+sp_fft = lazy_module("scipy.fft")
 
 AverageName = Literal["mean", "median", "max-hold"]
 AVERAGE_NAMES: Final[tuple[str, ...]] = get_args(AverageName)

@@ -31,12 +31,15 @@ from typing import Final, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.integrate import cumulative_trapezoid  # type: ignore[import-untyped]
-from scipy.interpolate import PchipInterpolator, make_interp_spline  # type: ignore[import-untyped]
-from scipy.signal import ShortTimeFFT  # type: ignore[import-untyped]
 
+from dmhub.core.lazy import lazy_callable
 from dmhub.science.spectra import AverageName, make_segment_grid, psd_welch
 from dmhub.science.windows import WindowName
+
+cumulative_trapezoid = lazy_callable("scipy.integrate", "cumulative_trapezoid")
+PchipInterpolator = lazy_callable("scipy.interpolate", "PchipInterpolator")
+make_interp_spline = lazy_callable("scipy.interpolate", "make_interp_spline")
+ShortTimeFFT = lazy_callable("scipy.signal", "ShortTimeFFT")
 
 SpeedUnit = Literal["rad/s", "rpm"]
 

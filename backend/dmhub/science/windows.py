@@ -29,7 +29,10 @@ from typing import Final, Literal, get_args
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.signal import windows as sp_windows  # type: ignore[import-untyped]
+
+from dmhub.core.lazy import lazy_module
+
+sp_windows = lazy_module("scipy.signal.windows")
 
 WindowName = Literal["rectangular", "hanning", "hamming", "blackman-harris", "flattop"]
 

@@ -28,7 +28,11 @@ from typing import Literal
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy import integrate, optimize  # type: ignore[import-untyped]
+
+from dmhub.core.lazy import lazy_module
+
+integrate = lazy_module("scipy.integrate")
+optimize = lazy_module("scipy.optimize")
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]

@@ -56,10 +56,12 @@ from typing import Literal
 
 import numpy as np
 import numpy.typing as npt
-import scipy.linalg as sp_linalg  # type: ignore[import-untyped]
-from scipy.integrate import solve_ivp  # type: ignore[import-untyped]
 
+from dmhub.core.lazy import lazy_callable, lazy_module
 from dmhub.science.dynamics.gyro_lagrange import GimbalRotorLagrangian, Vec2, Vec3
+
+sp_linalg = lazy_module("scipy.linalg")
+solve_ivp = lazy_callable("scipy.integrate", "solve_ivp")
 
 FloatArray = npt.NDArray[np.float64]
 

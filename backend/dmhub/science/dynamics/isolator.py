@@ -41,7 +41,10 @@ from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import optimize  # type: ignore[import-untyped]
+
+from dmhub.core.lazy import lazy_module
+
+optimize = lazy_module("scipy.optimize")
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]

@@ -42,7 +42,10 @@ from typing import Literal
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy import linalg  # type: ignore[import-untyped]
+
+from dmhub.core.lazy import lazy_module
+
+linalg = lazy_module("scipy.linalg")
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]

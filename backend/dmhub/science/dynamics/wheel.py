@@ -71,7 +71,12 @@ from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import ndimage, optimize, signal  # type: ignore[import-untyped]
+
+from dmhub.core.lazy import lazy_module
+
+ndimage = lazy_module("scipy.ndimage")
+optimize = lazy_module("scipy.optimize")
+signal = lazy_module("scipy.signal")
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
