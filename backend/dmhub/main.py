@@ -18,7 +18,6 @@ from dmhub import __version__
 from dmhub.core.config import Settings, get_settings
 from dmhub.core.db import Database
 from dmhub.core.errors import RequestContextMiddleware, install_error_handlers, problem_response
-from dmhub.core.memory import release_large_allocations
 from dmhub.core.storage import BlobStore
 from dmhub.health.router import router as health_router
 from dmhub.jobs.runner import make_runner
@@ -75,7 +74,6 @@ def api_routers() -> list[APIRouter]:
 
 def create_app(settings: Settings | None = None) -> FastAPI:
     settings = settings or get_settings()
-    release_large_allocations()
     db = Database(settings.database_url)
     blobs = BlobStore(settings.blob_path)
     jobs = make_runner(settings, db, blobs)
