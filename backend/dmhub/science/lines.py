@@ -51,11 +51,14 @@ from typing import Final, Literal, Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.ndimage import median_filter, uniform_filter1d  # type: ignore[import-untyped]
-from scipy.optimize import least_squares  # type: ignore[import-untyped]
-from scipy.signal import find_peaks  # type: ignore[import-untyped]
 
+from dmhub.science._lazy import lazy_callable
 from dmhub.science.windows import get_window
+
+median_filter = lazy_callable("scipy.ndimage", "median_filter")
+uniform_filter1d = lazy_callable("scipy.ndimage", "uniform_filter1d")
+least_squares = lazy_callable("scipy.optimize", "least_squares")
+find_peaks = lazy_callable("scipy.signal", "find_peaks")
 
 RefineMethod = Literal["centroid", "parabolic-log"]
 FloorEstimator = Literal["mean", "median"]

@@ -71,8 +71,8 @@ from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import ndimage, optimize, signal  # type: ignore[import-untyped]
 
+from dmhub.science._lazy import lazy_module
 from dmhub.science.dynamics.wheel_modes import (
     FittedMode,
     GainKind,
@@ -80,6 +80,10 @@ from dmhub.science.dynamics.wheel_modes import (
     ModeStart,
     fit_harmonics_with_modes,
 )
+
+ndimage = lazy_module("scipy.ndimage")
+optimize = lazy_module("scipy.optimize")
+signal = lazy_module("scipy.signal")
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
