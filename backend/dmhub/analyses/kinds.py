@@ -670,7 +670,9 @@ def _measured_psd_inputs(p: SpectrumParams, main: Resolved, errors: FieldErrors)
                 "whole multiples of Δf, so they are not the bins of a spectrum estimate",
             )
     channels = check_channels(errors, rec, p.channels, ["channels"])
-    for name in WELCH_ONLY_PARAMS:  # a value given is a request (snr_threshold_db has a 6 dB default)
+    for name in WELCH_ONLY_PARAMS:  # a value given is a request
+        if name == "snr_threshold_db" and p.snr_threshold_db == SpectrumParams.model_fields[name].default:
+            continue  # the default (6 dB) is in every stored request; it only acts with background runs
         if name in p.model_fields_set and getattr(p, name) is not None:
             errors.add(
                 [name],
