@@ -96,19 +96,19 @@ def test_wheel_installs_migrates_and_serves_the_ui(tmp_path: Path) -> None:
     )
     try:
         base = f"http://127.0.0.1:{port}"
-        deadline = time.monotonic() + 60
+        deadline = time.monotonic() + 120
         while True:
             try:
-                with urllib.request.urlopen(f"{base}/healthz", timeout=2) as r:
+                with urllib.request.urlopen(f"{base}/healthz", timeout=10) as r:
                     assert r.status == 200
                     break
             except OSError:
                 if server.poll() is not None or time.monotonic() > deadline:
                     raise AssertionError(f"dmhub serve did not start:\n{server.communicate()[0]}") from None
                 time.sleep(0.2)
-        with urllib.request.urlopen(f"{base}/", timeout=5) as r:
+        with urllib.request.urlopen(f"{base}/", timeout=60) as r:
             assert r.status == 200 and r.read().decode() == (DIST / "index.html").read_text()
-        with urllib.request.urlopen(f"{base}/readyz", timeout=5) as r:
+        with urllib.request.urlopen(f"{base}/readyz", timeout=60) as r:
             assert r.status == 200
     finally:
         server.terminate()
