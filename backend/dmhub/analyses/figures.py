@@ -36,6 +36,7 @@ from dmhub.figures.statistics import moving_statistics_figure_from_arrays, stati
 from dmhub.figures.waterfall import waterfall_speed_figure_from_arrays
 
 from .models import Analysis
+from .overlays import FittedModes
 from .results import ResultData
 
 FIGURE_KINDS = ("spectrum", "waterfall", "lines", "spectrogram", "statistics")
@@ -65,14 +66,31 @@ def figure_for(
     speed_rpm: float | None = None,
     view: str | None = None,
     samples: SeriesLoader | None = None,
+    fitted_modes: FittedModes | None = None,
 ) -> dict[str, Any]:
     """The figure dict; raises :class:`FigureQueryError` (answered 422) for a kind without a figure or a
     parameter it does not take.
 
     ``speed_index`` (a row) or ``speed_rpm`` (the nearest row) of a waterfall: the spectrum at that speed.
     ``view`` of a statistics result: ``"series"`` (default; ``samples`` loads them) or ``"moving"``.
+    ``fitted_modes`` (a waterfall heatmap only): structural modes of a wheel fit drawn as dotted red lines
+    (:func:`dmhub.figures.waterfall.add_mode_lines`), their source in ``meta.fitted_modes_source``.
     """
-    meta = {"analysis_id": analysis_id, "analysis_kind": result.kind}
+    meta: dict[str, Any] = {"analysis_id": analysis_id, "analysis_kind": result.kind}
+    if fitted_modes is not None:
+        if result.kind != "waterfall":
+            raise FigureQueryError(
+                "wheel_fit_id", f"wheel_fit_id applies to waterfall results, not to a {result.kind} result"
+            )
+        if speed_index is not None or speed_rpm is not None:
+            raise FigureQueryError(
+                "wheel_fit_id",
+                "wheel_fit_id applies to the waterfall itself, not to the spectrum at one speed",
+            )
+        meta["fitted_modes_source"] = {
+            "wheel_fit_id": fitted_modes.source_id,
+            "component": fitted_modes.component,
+        }
     if result.kind != "waterfall" and (speed_index is not None or speed_rpm is not None):
         name = "speed_index" if speed_index is not None else "speed_rpm"
         raise FigureQueryError(name, f"{name} applies to waterfall results, not to a {result.kind} result")
@@ -143,6 +161,7 @@ def figure_for(
             unit=result.channel_units[i],
             channel_name=result.channels[i],
             orders=orders,
+            modes=fitted_modes.modes if fitted_modes is not None else (),
             max_bins=max_points,
             freq_range_hz=freq_range_hz,
             extra_meta=meta,

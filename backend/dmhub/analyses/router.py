@@ -155,16 +155,51 @@ def analyses_figure(
             "or the moving-window statistics (moving)"
         ),
     ] = None,
+    wheel_fit_id: Annotated[
+        uuid.UUID | None,
+        Query(
+            description="waterfall: draw the structural modes this wheel_fit result (GET …/dynamics/results) "
+            "found as dotted red lines (a fixed f_n, or a whirl branch of eq. V-9); a result the caller may "
+            "not see is refused like one that does not exist"
+        ),
+    ] = None,
+    wheel_fit_component: Annotated[
+        str | None,
+        Query(
+            min_length=1,
+            max_length=128,
+            description="which fitted component's modes (default the waterfall's channel, else the first "
+            "with a fitted mode)",
+        ),
+    ] = None,
 ) -> dict[str, object]:
     """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
     (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``. With
     ``speed_index`` or ``speed_rpm`` a waterfall gives the spectrum at that one speed, order frequencies
-    marked."""
+    marked; with ``wheel_fit_id`` a waterfall shows the structural modes of that wheel fit."""
     from .figures import FigureQueryError, figure_for, statistics_series
+    from .overlays import FittedModesRefused, load_fitted_modes
 
     result = service.result_data(blobs=blobs, analysis=analysis)
     if channel is not None:
         service.select_channels(result, [channel])
+    fitted = None
+    if wheel_fit_id is not None:
+        try:
+            fitted = load_fitted_modes(
+                session,
+                access,
+                wheel_fit_id,
+                component=wheel_fit_component,
+                channel=channel or (result.channels[0] if result.channels else None),
+            )
+        except FittedModesRefused as exc:
+            raise ProblemError(
+                422, str(exc), errors=[{"loc": ["query", exc.parameter], "msg": str(exc)}]
+            ) from None
+    elif wheel_fit_component is not None:
+        msg = "wheel_fit_component needs wheel_fit_id"
+        raise ProblemError(422, msg, errors=[{"loc": ["query", "wheel_fit_component"], "msg": msg}])
     span = None
     if f_min_hz is not None or f_max_hz is not None:
         freq = result.axes["freq_hz"].values if "freq_hz" in result.axes else None
@@ -196,6 +231,7 @@ def analyses_figure(
             speed_rpm=speed_rpm,
             view=view,
             samples=samples,
+            fitted_modes=fitted,
         )
     except FigureQueryError as exc:
         loc = ["query", exc.parameter] if exc.parameter != "kind" else ["path", "analysis_id"]

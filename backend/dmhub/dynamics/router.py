@@ -69,11 +69,14 @@ def dynamics_whirl(body: schemas.WhirlRequest, _access: DynamicsReader) -> schem
 
 
 @router.post("/dynamics/campbell")
-def dynamics_campbell(body: schemas.CampbellRequest, _access: DynamicsReader) -> schemas.CampbellRead:
+def dynamics_campbell(
+    body: schemas.CampbellRequest, access: DynamicsReader, session: SessionDep
+) -> schemas.CampbellRead:
     """The Campbell diagram (whirl branches, radial mode and harmonic rays against speed) with the speeds
     where each ray crosses a branch — closed forms of eqs. V-2/V-21 and the numerical roots on the grid —
-    and its plotly figure."""
-    return service.campbell(body)
+    and its plotly figure; with ``wheel_fit_id`` the structural modes that wheel fit found drawn over it
+    (a result the caller may not see is refused like one that does not exist, 422 at the field)."""
+    return service.campbell(body, session=session, access=access)
 
 
 @router.post("/dynamics/isolator")

@@ -318,6 +318,14 @@ class CampbellRequest(_Body):
     )
     figure: bool = Field(default=True, description="also return the plotly figure")
     speed_unit: Literal["rpm", "rad/s", "Hz"] = Field(default="rpm", description="speed axis of the figure")
+    wheel_fit_id: uuid.UUID | None = Field(
+        default=None,
+        description="a wheel_fit result of this project: draw the structural modes it found (dotted red: a "
+        "fixed f_n, or a whirl branch of eq. V-9) over the diagram",
+    )
+    wheel_fit_component: ChannelName | None = Field(
+        default=None, description="which fitted component's modes (default the first with a fitted mode)"
+    )
 
     @model_validator(mode="after")
     def _range(self) -> CampbellRequest:

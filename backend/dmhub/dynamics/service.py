@@ -17,7 +17,9 @@ import numpy as np
 import sqlalchemy as sa
 from sqlalchemy.orm import Session
 
+from dmhub.analyses.overlays import FittedModes, FittedModesRefused, register_fitted_mode_loader
 from dmhub.analyses.results import ResultData, jsonable, read_hdf5, read_listing
+from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.errors import NotFound, ProblemError
 from dmhub.core.storage import BlobNotFound, BlobStore
 from dmhub.equipment.models import Equipment
@@ -202,7 +204,21 @@ CLOSED_FORMS = {
 }
 
 
-def campbell(body: schemas.CampbellRequest) -> schemas.CampbellRead:
+def campbell(
+    body: schemas.CampbellRequest, *, session: Session | None = None, access: ProjectAccess | None = None
+) -> schemas.CampbellRead:
+    """The diagram; with ``body.wheel_fit_id`` (needs ``session`` and ``access``) the structural modes that
+    wheel fit found are drawn over it (:func:`fitted_modes_of`; refused at ``["body", …]``)."""
+    fitted = None
+    if body.wheel_fit_id is not None:
+        if session is None or access is None:
+            raise ValueError("campbell: wheel_fit_id needs the session and the caller's access")
+        try:
+            fitted = fitted_modes_of(session, access, body.wheel_fit_id, body.wheel_fit_component, None)
+        except FittedModesRefused as exc:
+            raise problem_at(["body", exc.parameter], str(exc)) from None
+    elif body.wheel_fit_component is not None:
+        raise problem_at(["body", "wheel_fit_component"], "wheel_fit_component needs wheel_fit_id")
     structure = structure_of(body.structure)
     speed = np.linspace(body.speed_min_rpm, body.speed_max_rpm, body.n_speeds) * RPM_TO_RAD_S
     diagram = sci_wheel.campbell_diagram(structure, speed, body.harmonics)
@@ -224,7 +240,22 @@ def campbell(body: schemas.CampbellRequest) -> schemas.CampbellRead:
     ]
     figure = None
     if body.figure:
-        figure = to_json_dict(campbell_figure(diagram, speed_unit=body.speed_unit))
+        modes = fitted.modes if fitted is not None else ()
+        branch_top = max(float(np.max(diagram.forward_hz)), diagram.radial_hz)
+        # a fitted mode above the branches would fall off the default axis (1.15 × the top branch)
+        top = max([1.15 * branch_top, *(1.1 * float(np.max(m.natural_freq_hz(speed))) for m in modes)])
+        extra = None
+        if fitted is not None:
+            extra = {"fitted_modes_source": {"wheel_fit_id": fitted.source_id, "component": fitted.component}}
+        figure = to_json_dict(
+            campbell_figure(
+                diagram,
+                speed_unit=body.speed_unit,
+                fitted_modes=modes,
+                freq_max_hz=top if modes else None,
+                extra_meta=extra,
+            )
+        )
     return schemas.CampbellRead(
         speeds_rpm=_list(speed / RPM_TO_RAD_S),
         forward_hz=_list(diagram.forward_hz),
@@ -1253,3 +1284,55 @@ def dynamic_mass_hdf5(body: schemas.DynamicMassRequest) -> bytes:
         ):
             f.create_dataset(name, data=np.asarray(data), track_times=False)
     return buffer.getvalue()
+
+
+# --- fitted modes over other figures (issue #20 item 1) ------------------------------------------------
+
+
+def fitted_modes_of(
+    session: Session,
+    access: ProjectAccess,
+    wheel_fit_id: uuid.UUID,
+    component: str | None,
+    channel: str | None,
+) -> FittedModes:
+    """The structural modes one component of a ``wheel_fit`` result found, for the waterfall and Campbell
+    figures. The component: ``component`` if given; else ``channel`` (the waterfall's) when the fit has it;
+    else the first component with a fitted mode (else the first). A result the caller may not see is refused
+    exactly like one that does not exist (:class:`FittedModesRefused`, answered 422 at the parameter)."""
+    from dmhub.figures.wheel_modes import fitted_modes_from_summary
+
+    from .dependencies import visible_result
+
+    result = visible_result(session, wheel_fit_id, access)
+    if result is None:
+        raise FittedModesRefused("wheel_fit_id", f"no wheel_fit result {wheel_fit_id} in this project")
+    if result.kind != "wheel_fit":
+        raise FittedModesRefused(
+            "wheel_fit_id", f"dynamics result {wheel_fit_id} is a {result.kind} result, not a wheel_fit one"
+        )
+    entries = [c for c in result.summary.get("components", []) if isinstance(c, dict)]
+    names = [str(c.get("name")) for c in entries]
+    if component is not None:
+        if component not in names:
+            raise FittedModesRefused(
+                "wheel_fit_component",
+                f"wheel_fit_component={component!r} is not one of the fitted {', '.join(names) or 'none'}",
+            )
+        chosen = component
+    elif channel is not None and channel in names:
+        chosen = channel
+    else:
+        with_modes = [str(c["name"]) for c in entries if c.get("modes")]
+        if not (with_modes or names):
+            raise FittedModesRefused("wheel_fit_id", f"wheel_fit result {wheel_fit_id} fitted no component")
+        chosen = (with_modes or names)[0]
+    entry = entries[names.index(chosen)]
+    return FittedModes(
+        source_id=str(result.id),
+        component=chosen,
+        modes=fitted_modes_from_summary(entry.get("modes", [])),
+    )
+
+
+register_fitted_mode_loader("wheel_fit", fitted_modes_of)

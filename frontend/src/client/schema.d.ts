@@ -1015,7 +1015,7 @@ export interface paths {
          * @description The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
          *     (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``. With
          *     ``speed_index`` or ``speed_rpm`` a waterfall gives the spectrum at that one speed, order frequencies
-         *     marked.
+         *     marked; with ``wheel_fit_id`` a waterfall shows the structural modes of that wheel fit.
          */
         get: operations["analyses_figure"];
         put?: never;
@@ -1123,7 +1123,8 @@ export interface paths {
          * Dynamics Campbell
          * @description The Campbell diagram (whirl branches, radial mode and harmonic rays against speed) with the speeds
          *     where each ray crosses a branch — closed forms of eqs. V-2/V-21 and the numerical roots on the grid —
-         *     and its plotly figure.
+         *     and its plotly figure; with ``wheel_fit_id`` the structural modes that wheel fit found drawn over it
+         *     (a result the caller may not see is refused like one that does not exist, 422 at the field).
          */
         post: operations["dynamics_campbell"];
         delete?: never;
@@ -3078,6 +3079,16 @@ export interface components {
              * @enum {string}
              */
             speed_unit: "rpm" | "rad/s" | "Hz";
+            /**
+             * Wheel Fit Id
+             * @description a wheel_fit result of this project: draw the structural modes it found (dotted red: a fixed f_n, or a whirl branch of eq. V-9) over the diagram
+             */
+            wheel_fit_id?: string | null;
+            /**
+             * Wheel Fit Component
+             * @description which fitted component's modes (default the first with a fitted mode)
+             */
+            wheel_fit_component?: string | null;
         };
         /**
          * ChannelMappingIn
@@ -9731,6 +9742,10 @@ export interface operations {
                 speed_rpm?: number | null;
                 /** @description statistics: the analysed series with its mean, ±σ, ±3σ bands (series, default) or the moving-window statistics (moving) */
                 view?: ("series" | "moving") | null;
+                /** @description waterfall: draw the structural modes this wheel_fit result (GET …/dynamics/results) found as dotted red lines (a fixed f_n, or a whirl branch of eq. V-9); a result the caller may not see is refused like one that does not exist */
+                wheel_fit_id?: string | null;
+                /** @description which fitted component's modes (default the waterfall's channel, else the first with a fitted mode) */
+                wheel_fit_component?: string | null;
             };
             header?: never;
             path: {
