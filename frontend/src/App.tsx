@@ -30,6 +30,7 @@ import { ComplianceStartPage } from "./views/compliance/ComplianceStartPage";
 import { RequirementsListPage } from "./views/requirements/RequirementsListPage";
 import { RequirementEditorPage } from "./views/requirements/RequirementEditorPage";
 import { CampbellPage } from "./views/dynamics/CampbellPage";
+import { WheelFitPage } from "./views/dynamics/WheelFitPage";
 import { Loading } from "./views/common";
 
 export function App() {
@@ -167,6 +168,8 @@ function RouteView({ route }: { route: Route }) {
       return <RequirementEditorPage key={route.requirementSetId} projectId={route.projectId} requirementSetId={route.requirementSetId} />;
     case "campbell":
       return <CampbellPage key={route.equipmentId} projectId={route.projectId} equipmentId={route.equipmentId} />;
+    case "wheelFit":
+      return <WheelFitPage key={route.resultId} projectId={route.projectId} resultId={route.resultId} />;
     case "tokens":
       return <TokensPage />;
     case "notFound":

@@ -19,6 +19,7 @@ describe("routes", () => {
     ["/projects/p1/requirements/new", { name: "requirementNew", projectId: "p1" }],
     ["/projects/p1/requirements/s1", { name: "requirement", projectId: "p1", requirementSetId: "s1" }],
     ["/projects/p1/equipment/e1/campbell", { name: "campbell", projectId: "p1", equipmentId: "e1" }],
+    ["/projects/p1/dynamics/results/r1", { name: "wheelFit", projectId: "p1", resultId: "r1" }],
     ["/tokens", { name: "tokens" }],
     ["/sign-in", { name: "signin" }],
   ];

@@ -21,6 +21,7 @@ export type Route =
   | { name: "requirementNew"; projectId: string }
   | { name: "requirement"; projectId: string; requirementSetId: string }
   | { name: "campbell"; projectId: string; equipmentId: string }
+  | { name: "wheelFit"; projectId: string; resultId: string }
   | { name: "models"; projectId: string }
   | { name: "model"; projectId: string; modelId: string }
   | { name: "modelVersion"; projectId: string; modelId: string; versionId: string }
@@ -51,6 +52,7 @@ const PATTERNS: [RegExp, (m: string[]) => Route][] = [
   [new RegExp(`^/projects/${ID}/requirements/new/?$`), (m) => ({ name: "requirementNew", projectId: m[1] })],
   [new RegExp(`^/projects/${ID}/requirements/${ID}/?$`), (m) => ({ name: "requirement", projectId: m[1], requirementSetId: m[2] })],
   [new RegExp(`^/projects/${ID}/equipment/${ID}/campbell/?$`), (m) => ({ name: "campbell", projectId: m[1], equipmentId: m[2] })],
+  [new RegExp(`^/projects/${ID}/dynamics/results/${ID}/?$`), (m) => ({ name: "wheelFit", projectId: m[1], resultId: m[2] })],
   [new RegExp(`^/projects/${ID}/models/?$`), (m) => ({ name: "models", projectId: m[1] })],
   [new RegExp(`^/projects/${ID}/models/${ID}/?$`), (m) => ({ name: "model", projectId: m[1], modelId: m[2] })],
   [new RegExp(`^/projects/${ID}/models/${ID}/versions/${ID}/?$`), (m) => ({ name: "modelVersion", projectId: m[1], modelId: m[2], versionId: m[3] })],
@@ -106,6 +108,8 @@ export function routePath(route: Route): string {
       return `/projects/${enc(route.projectId)}/requirements/${enc(route.requirementSetId)}`;
     case "campbell":
       return `/projects/${enc(route.projectId)}/equipment/${enc(route.equipmentId)}/campbell`;
+    case "wheelFit":
+      return `/projects/${enc(route.projectId)}/dynamics/results/${enc(route.resultId)}`;
     case "models":
       return `/projects/${enc(route.projectId)}/models`;
     case "model":

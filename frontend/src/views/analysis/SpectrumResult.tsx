@@ -45,7 +45,15 @@ interface Summary {
 export async function fetchFigure(
   projectId: string,
   analysisId: string,
-  query: { quantity?: string; channel?: string; max_points?: number; speed_index?: number; view?: "series" | "moving" },
+  query: {
+    quantity?: string;
+    channel?: string;
+    max_points?: number;
+    speed_index?: number;
+    view?: "series" | "moving";
+    wheel_fit_id?: string;
+    wheel_fit_component?: string;
+  },
   signal?: AbortSignal,
 ): Promise<Figure> {
   const fig = await api("get", "/api/v1/projects/{project_id}/analyses/{analysis_id}/figure", {

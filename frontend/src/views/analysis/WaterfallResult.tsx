@@ -16,6 +16,9 @@ import { formatNumber, formatQuantity } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { ExportImageButtons, FigureView } from "../../plots/FigureView";
 import { Loading, ProblemMessage, SelectField, useLoad } from "../common";
+import { FittedModesPicker } from "../dynamics/FittedModesPicker";
+import { fittedModeCount, modeChoiceFromQuery, modeQuery, type ModeChoice } from "../dynamics/wheelFit";
+import { keepInQuery } from "../dynamics/keepInQuery";
 import { CsvLink, ScaleToggle } from "./controls";
 import { fetchFigure } from "./SpectrumResult";
 
@@ -46,13 +49,19 @@ export function WaterfallResult({ projectId, analysis }: { projectId: string; an
   const [row, setRow] = useState<number | null>(null);
   const [sliceX, setSliceX] = useState<Scale>("log");
   const [sliceY, setSliceY] = useState<Scale>("log");
+  const [modes, setModes] = useState<ModeChoice>(() => modeChoiceFromQuery(new URLSearchParams(window.location.search)));
   const plotRef = useRef<HTMLDivElement | null>(null);
   const sliceRef = useRef<HTMLDivElement | null>(null);
+  const pickModes = (choice: ModeChoice) => {
+    setModes(choice);
+    keepInQuery(choice);
+  };
 
   const figure = useLoad(
-    (signal) => fetchFigure(projectId, analysis.id, { channel: channel || undefined, quantity }, signal),
-    [analysis.id, channel, quantity],
+    (signal) => fetchFigure(projectId, analysis.id, { channel: channel || undefined, quantity, ...modeQuery(modes) }, signal),
+    [analysis.id, channel, quantity, modes.fitId, modes.component],
   );
+  const modeLines = fittedModeCount(figure.data);
   const lines = figure.data ? orderLines(figure.data) : [];
   const shown = useMemo(() => {
     if (!figure.data) return null;
@@ -124,6 +133,18 @@ export function WaterfallResult({ projectId, analysis }: { projectId: string; an
           />
           <ScaleToggle label={t("plot.frequencyAxis")} value={xScale} onChange={setXScale} testId="x-scale" />
         </div>
+        <FittedModesPicker
+          projectId={projectId}
+          equipmentId={analysis.equipment_id}
+          value={modes}
+          onChange={pickModes}
+          preferredComponent={channel}
+        />
+        {modes.fitId && figure.data && (
+          <p className="hint" data-testid="fitted-modes-shown">
+            {t("modes.drawn", { n: formatNumber(modeLines, locale) })}
+          </p>
+        )}
         {lines.length > 0 && (
           <fieldset className="channel-picker order-lines" data-testid="order-lines">
             <legend>{t("waterfall.orderLines")}</legend>

@@ -30,6 +30,9 @@ import {
   type Crossing,
   type SpeedUnit,
 } from "./campbell";
+import { FittedModesPicker } from "./FittedModesPicker";
+import { keepInQuery } from "./keepInQuery";
+import { fittedModeCount, modeBody, modeChoiceFromQuery, modeChoiceQuery, type ModeChoice } from "./wheelFit";
 
 export function CampbellPage({ projectId, equipmentId }: { projectId: string; equipmentId: string }) {
   const loaded = useLoad(
@@ -60,11 +63,12 @@ function Campbell({ projectId, projectName, equipment }: { projectId: string; pr
   const [result, setResult] = useState<Result | null>(null);
   const [busy, setBusy] = useState(false);
   const [scales, setScales] = useState<Record<"x" | "y", Scale | null>>({ x: null, y: null });
+  const [modes, setModes] = useState<ModeChoice>(() => modeChoiceFromQuery(search));
   const formRef = useRef<HTMLFormElement>(null);
   const plotRef = useRef<HTMLDivElement | null>(null);
   const path = routePath({ name: "campbell", projectId, equipmentId: equipment.id });
 
-  const draw = async (f: CampbellForm) => {
+  const draw = async (f: CampbellForm, m: ModeChoice = modes) => {
     const { body, problems: found } = campbellBody(f);
     setProblems(found);
     setServer({});
@@ -78,7 +82,7 @@ function Campbell({ projectId, projectName, equipment }: { projectId: string; pr
       const r = await api("post", "/api/v1/projects/{project_id}/dynamics/campbell", {
         path: { project_id: projectId },
         // the generated type marks the server's defaults as required; they are left out on purpose
-        body: body as never,
+        body: { ...body, ...modeBody(m) } as never,
       });
       setResult(r as Result);
     } catch (e) {
@@ -98,8 +102,14 @@ function Campbell({ projectId, projectName, equipment }: { projectId: string; pr
 
   const submit = (e: FormEvent) => {
     e.preventDefault();
-    navigate(withQuery(path, campbellQuery(form)), { replace: true });
+    navigate(withQuery(path, { ...campbellQuery(form), ...modeChoiceQuery(modes) }), { replace: true });
     void draw(form);
+  };
+  // "show fitted modes from …": the server draws the diagram again with that fit's modes
+  const pickModes = (choice: ModeChoice) => {
+    setModes(choice);
+    keepInQuery(choice);
+    if (result) void draw(form, choice);
   };
 
   const text = (key: string) => (problems[key] ? t(`campbell.problem.${problems[key]}` as MessageKey) : server[key]);
@@ -178,6 +188,12 @@ function Campbell({ projectId, projectName, equipment }: { projectId: string; pr
                 <ScaleToggle label={t("plot.frequencyAxis")} value={scales.y ?? axisScale(figure, "y")} onChange={(s) => setScales((v) => ({ ...v, y: s }))} testId="y-scale" />
                 <ExportImageButtons target={plotRef} filename={`campbell-${equipment.name.replace(/\s+/g, "-")}`} />
               </div>
+            )}
+            <FittedModesPicker projectId={projectId} equipmentId={equipment.id} value={modes} onChange={pickModes} />
+            {modes.fitId && figure && (
+              <p className="hint" data-testid="fitted-modes-shown">
+                {t("modes.drawn", { n: formatNumber(fittedModeCount(figure), locale) })}
+              </p>
             )}
             <FigureView figure={figure} testId="campbell-plot" label={t("campbell.plotAria", { equipment: equipment.name })} elementRef={plotRef} />
           </section>
