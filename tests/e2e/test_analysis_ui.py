@@ -340,7 +340,78 @@ def test_supplier_runs_a_waterfall_and_picks_a_speed(  # type: ignore[no-untyped
     assert "表示する次数線" in page.get_by_test_id("order-lines").text_content()
     page.screenshot(path=str(artifacts / "waterfall-ja.png"), full_page=True)
     page.get_by_test_id("language").select_option("en")
+
+    # Issue #20 item 1: a wheel fit of this waterfall, its modes over the waterfall, its own page.
+    analysis_id = page.url.rstrip("/").split("/")[-1]
+    start_wheel_fit(page.context.browser, live_server, demo_accounts["supplier_a"], analysis_id)
+    page.reload()
+    wait_rendered(page, "waterfall-plot")
+    picker = page.get_by_test_id("fitted-modes-fit")
+    picker.wait_for()
+    before = rendered(page, "waterfall-plot")
+    picker.select_option(index=1)
+    wait_rendered(page, "waterfall-plot", before + 1)
+    page.get_by_test_id("fitted-modes-shown").wait_for()
+    modes = [
+        t
+        for t in plot_json(page, "waterfall-plot")["data"]
+        if (t.get("meta") or {}).get("role") == "fitted-mode"
+    ]
+    assert modes and all(m["meta"]["kind"] == "fixed" for m in modes)
+    # (the demo's 140 Hz mode is a "peaking" section, not the fitted gain shapes: f_n is whatever the fit
+    # says; the science tests check the recovery, this one that the page draws what the server fitted)
+    assert all(m["meta"]["freq_hz"] > 0 for m in modes)
+    assert "modes_from=" in page.url
+    page.screenshot(path=str(artifacts / "waterfall-modes.png"), full_page=True)
+    page.get_by_test_id("fitted-modes-open").click()
+    page.get_by_test_id("wheel-fit-harmonics").wait_for()
+    wait_rendered(page, "wheel-fit-plot")
+    amp = plot_json(page, "wheel-fit-plot")
+    roles = [(t.get("meta") or {}).get("role") for t in amp["data"]]
+    assert "measured-amplification" in roles and "fitted-amplification" in roles and "fitted-mode" in roles
+    assert (
+        amp["layout"]["xaxis"]["type"] == "log"
+        and amp["layout"]["xaxis"]["title"]["text"] == "Line frequency [Hz]"
+    )
+    assert page.get_by_test_id("wheel-fit-modes").locator("tbody tr").count() >= 1
+    assert "±" in page.get_by_test_id("wheel-fit-modes").text_content()
+    page.screenshot(path=str(artifacts / "wheel-fit-amplification.png"), full_page=False)
+    page.screenshot(path=str(artifacts / "wheel-fit-full.png"), full_page=True)
+    page.get_by_test_id("language").select_option("ja")
+    page.get_by_role("heading", name="Fx の高調波テーブル").wait_for()
+    page.screenshot(path=str(artifacts / "wheel-fit-ja.png"), full_page=True)
+    page.get_by_test_id("language").select_option("en")
     assert errors == []
+
+
+def start_wheel_fit(browser: Any, url: str, account: tuple[str, str], waterfall_analysis_id: str) -> str:
+    """A wheel_fit job of a waterfall analysis through the API (the demo wheel's 140 Hz mode as the start
+    value of the joint fit); the dynamics result id."""
+    ctx = browser.new_context()
+    try:
+        r = ctx.request.post(url + "/api/v1/auth/sign-in", data={"email": account[0], "password": account[1]})
+        assert r.ok, r.text()
+        csrf = {"X-CSRF-Token": r.json()["csrf_token"]}
+        project = next(
+            p for p in ctx.request.get(url + "/api/v1/projects").json() if p["name"] == DEMO_PROJECT
+        )
+        base = f"{url}/api/v1/projects/{project['id']}"
+        params = {
+            "waterfall_analysis_id": waterfall_analysis_id,
+            "mode_model": "fit",
+            "mode_freq_hz": [140.0],
+        }
+        job = ctx.request.post(f"{base}/jobs", data={"kind": "wheel_fit", "params": params}, headers=csrf)
+        assert job.status == 202, job.text()
+        for _ in range(600):
+            state = ctx.request.get(f"{base}/jobs/{job.json()['id']}").json()
+            if state["status"] in ("succeeded", "failed", "cancelled"):
+                break
+            time.sleep(0.1)
+        assert state["status"] == "succeeded", state
+        return str(state["result"]["dynamics_result_id"])
+    finally:
+        ctx.close()
 
 
 @pytest.mark.parametrize("width,height", [(1920, 1080)])

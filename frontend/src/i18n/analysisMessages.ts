@@ -342,9 +342,9 @@ export const analysisEn = {
   "modes.showFrom": "Show fitted modes from",
   "modes.none": "(none)",
   "modes.component": "Modes of component",
-  "modes.count": "{n} modes",
+  "modes.count": "modes: {n}",
   "modes.openFit": "Open this wheel fit",
-  "modes.drawn": "{n} fitted mode lines drawn (dotted red); hover one for f_n ± u and ζ ± u.",
+  "modes.drawn": "Fitted modes drawn (dotted red): {n}. Hover a line for f_n ± u and ζ ± u.",
   "modes.noFits": "No wheel fit of this equipment yet: fitted structural modes can be shown once one exists.",
 
   "wheelFit.title": "Wheel harmonic fit",

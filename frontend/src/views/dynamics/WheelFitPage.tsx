@@ -131,7 +131,7 @@ function ModesCard({ component }: { component: FittedComponent }) {
         <p className="muted" data-testid="wheel-fit-no-modes">{t("wheelFit.noModes")}</p>
       ) : (
         <div className="table-wrap">
-          <table data-testid="wheel-fit-modes">
+          <table data-testid="wheel-fit-modes" className="table-nowrap-num">
             <thead>
               <tr>
                 <th scope="col">{t("wheelFit.modeKind")}</th>
@@ -171,7 +171,7 @@ function HarmonicsCard({ component }: { component: FittedComponent }) {
         </p>
       )}
       <div className="table-wrap">
-        <table data-testid="wheel-fit-harmonics">
+        <table data-testid="wheel-fit-harmonics" className="table-nowrap-num">
           <thead>
             <tr>
               <th scope="col">{t("wheelFit.harmonic")}</th>
