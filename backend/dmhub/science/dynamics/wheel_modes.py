@@ -78,6 +78,10 @@ FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
 
 GainKind = Literal["compliance", "transmissibility"]
+
+MAX_DETECTED_DAMPING = 0.3
+"""A detected mode whose fitted damping ratio exceeds this is dropped (and the fit redone without it): no
+wheel or table mode is damped like that, and such a 'mode' only bends the fit to the noise."""
 ModeKind = Literal["fixed", "forward_whirl", "backward_whirl"]
 MODE_KINDS: tuple[str, ...] = ("fixed", "forward_whirl", "backward_whirl")
 GAIN_KINDS: tuple[str, ...] = ("compliance", "transmissibility")
@@ -489,6 +493,7 @@ def fit_harmonics_with_modes(
     whirl_inertia_ratios: Sequence[float] = (),
     flag_relative_residual: float = 0.10,
     flag_exponent_tolerance: float = 0.25,
+    _detected: bool = False,
 ) -> HarmonicModesFit:
     """Fit C_i of A_ik = C_i·Ω_k²·Π_m|G_m(h_iΩ_k)| jointly with the structural modes (module docstring).
 
@@ -579,6 +584,25 @@ def fit_harmonics_with_modes(
             theta, _ = _solve(problem, starts, theta, scale, use, f_range)
         scale = _noise_scale(problem, starts, theta, scale)
     flags = _flags(problem, starts, theta, scale, flag_relative_residual, flag_exponent_tolerance)
+    if modes is None and starts:
+        # a detected mode the fit drove out of physical reach (a damping no wheel structure has, or a
+        # frequency outside the lines' range) explains nothing but the noise: fit again without it
+        plausible = [
+            ModeStart(kind, f, z, inertia_ratio=rho)  # type: ignore[arg-type]
+            for kind, f, z, rho in _unpack(starts, theta)
+            if z <= MAX_DETECTED_DAMPING and f_range[0] < f < f_range[1]
+        ]
+        if len(plausible) < len(starts):
+            return fit_harmonics_with_modes(
+                speed,
+                harmonics,
+                amp,
+                modes=plausible,
+                gain=gain,
+                flag_relative_residual=flag_relative_residual,
+                flag_exponent_tolerance=flag_exponent_tolerance,
+                _detected=True,
+            )
     cov, s2, n_points, n_par = _covariance(problem, starts, theta, scale, use)
     used = np.flatnonzero(use)
     g = _basis(problem, starts, theta)
@@ -601,7 +625,7 @@ def fit_harmonics_with_modes(
                 assert rho is not None
                 u_rho = rho * math.sqrt(max(float(var_theta[j]), 0.0))
                 j += 1
-        fitted_modes.append(FittedMode(kind, f, u_f, z, u_z, rho, u_rho, gain, modes is None))
+        fitted_modes.append(FittedMode(kind, f, u_f, z, u_z, rho, u_rho, gain, modes is None or _detected))
 
     amplification = g / np.where(mask, speed**2, 1.0)
     results: list[HarmonicModeFit] = []
