@@ -142,7 +142,8 @@ def test_refusals_open_the_mapping_step_and_survive_a_reload(  # type: ignore[no
     page.get_by_label("Unit of Fx").fill("N")
     page.get_by_role("button", name=SUBMIT).click()
     page.get_by_test_id("upload-done").filter(has_text="unknown_unit.csv").wait_for()
-    assert page.get_by_test_id("pending-uploads").count() == 0
+    # the list is fetched again after the store: wait for it to go (both uploads are recordings now)
+    page.get_by_test_id("pending-uploads").wait_for(state="detached")
     table = page.get_by_test_id("recordings-table")
     table.filter(has_text="unknown_unit.csv").wait_for()
     assert "duplicate_channel.csv" in table.inner_text()
