@@ -20,6 +20,7 @@ the same inputs gives the same arrays bit for bit (and the same blob: the HDF5 w
 
 from __future__ import annotations
 
+import json
 import math
 import uuid
 from collections.abc import Callable, Sequence
@@ -38,6 +39,7 @@ from dmhub.core.errors import ProblemError
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobKind, JobOutcome, JobScope, register
 from dmhub.measurements.jig import interpolate_q, read_q
 from dmhub.science import background as sci_background
+from dmhub.science import cross_spectra as sci_cross
 from dmhub.science import design as sci_design
 from dmhub.science import lines as sci_lines
 from dmhub.science import sensors as sci_sensors
@@ -59,6 +61,7 @@ from .defaults import (
 from .inputs import (
     FieldErrors,
     JigCorrectionInfo,
+    LazySignal,
     Prefetcher,
     RecordingInfo,
     Resolved,
@@ -599,6 +602,18 @@ def _spectrum_inputs(session: Session, access: ProjectAccess | None, p: Spectrum
     jig = None
     if p.jig_correction_id is not None:
         jig = _spectrum_jig(session, p, main, channels, plan, errors)
+    if p.cross_spectra and p.jig_correction_id is not None:
+        errors.add(
+            ["cross_spectra"],
+            "the cross-spectral matrix of a jig-corrected spectrum (S_W = conj(Q)·S_F·Qᵀ) is not computed yet; "
+            "leave out jig_correction_id or cross_spectra",
+        )
+    if p.cross_spectra and p.average != "mean":
+        errors.add(
+            ["cross_spectra"],
+            f"a cross-spectral matrix is a mean of segment products; average={p.average!r} does not define one "
+            "(use average 'mean')",
+        )
     errors.raise_if_any()
     return SpectrumInputs(main, channels, plan, backgrounds, jig)
 
@@ -679,6 +694,11 @@ def _measured_psd_inputs(p: SpectrumParams, main: Resolved, errors: FieldErrors)
             )
     if p.average != "mean":
         errors.add(["average"], "a measured PSD is used as it is; average does not apply (leave it 'mean')")
+    if p.cross_spectra:
+        errors.add(
+            ["cross_spectra"],
+            f"recording {rec.id} is a measured PSD: it has no phase, so no cross spectra (analyse time series)",
+        )
     if p.background_run_ids or p.use_linked_backgrounds:
         errors.add(
             ["background_run_ids"],
@@ -948,6 +968,13 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
         phase = science(
             "phase", lambda: sci_spectra.phase_spectrum(x, fs, reference_hz=p.reference_hz, **kwargs)
         )
+    matrix = None
+    if p.cross_spectra:
+        ctx.progress(0.55, "cross-spectral matrix")
+        matrix = science(
+            "cross-spectral matrix",
+            lambda: sci_cross.cross_spectral_matrix(x, fs, channels=channels, units=units, **kwargs),
+        )
     comparison = None
     if inputs.backgrounds:
         comparison = background_comparison(
@@ -1049,12 +1076,19 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
             "backgrounds": "corrected as the operating PSD" if inputs.backgrounds else None,
             "phase": "of the uncorrected outputs" if p.phase else None,
         }
+    tables = {"spectrum": Table("spectrum", tuple(arrays))}
+    if matrix is not None:
+        tables[CROSS_SPECTRA_TABLE] = cross_spectra_table(matrix)
+        resolved["cross_spectra"] = {
+            "convention": "S_ij = one-sided <X_i* X_j> / (fs Σw²), unit_i·unit_j/Hz (eq. VI.1.3-10)",
+            "grid": "the PSD's segment grid; diagonal = psd",
+        }
     result = ResultData(
         "spectrum",
         channels,
         units,
         {"freq_hz": freq_axis(psd.freq_hz)},
-        {"spectrum": Table("spectrum", tuple(arrays))},
+        tables,
         base_metadata(ctx, "spectrum", resolved),
     )
     per_channel = []
@@ -1091,7 +1125,48 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
     }
     if sj is not None:
         summary["jig_correction"] = _jig_summary(sj, plan, psd.freq_hz)
+    if matrix is not None:
+        summary["cross_spectra"] = {"channels": list(channels), "n_freq": int(matrix.freq_hz.size)}
     return finish(ctx, "spectrum", main.equipment.id, result, resolved, summary)
+
+
+#: The table of a spectrum result that holds the cross-spectral matrix (``cross_spectra: true``).
+CROSS_SPECTRA_TABLE = "cross_spectra"
+
+
+def cross_spectra_table(matrix: sci_cross.CrossSpectralMatrix) -> Table:
+    """``csd`` (freq_hz, channel_i, channel_j) complex, ``S_ij = ⟨X_i*·X_j⟩`` in unit_i·unit_j/Hz."""
+    units = [[f"{a}·{b}/Hz" if a != b else psd_unit(a) for b in matrix.units] for a in matrix.units]
+    return Table(
+        CROSS_SPECTRA_TABLE,
+        (
+            Array(
+                "csd",
+                matrix.csd,
+                ("freq_hz", "channel_i", "channel_j"),
+                json.dumps(units, ensure_ascii=False),
+                "one-sided cross-spectral matrix S_ij = <X_i* X_j> (eq. VI.1.3-10); unit: [i][j] JSON",
+            ),
+        ),
+    )
+
+
+def cross_spectra_of(result: ResultData) -> sci_cross.CrossSpectralMatrix | None:
+    """The cross-spectral matrix stored in a spectrum result, or None."""
+    table = result.tables.get(CROSS_SPECTRA_TABLE)
+    if table is None:
+        return None
+    freq = np.asarray(result.axes["freq_hz"].values, dtype=np.float64)
+    grid = result.metadata.get("resolved", {}).get("grid") or {}
+    df = float(freq[1] - freq[0]) if freq.size > 1 else float(grid.get("df_hz") or 0.0)
+    return sci_cross.CrossSpectralMatrix(
+        freq_hz=freq,
+        csd=np.asarray(table.array("csd").data, dtype=np.complex128),
+        channels=tuple(result.channels),
+        units=tuple(result.channel_units),
+        df_hz=df,
+        n_averaged=0,
+    )
 
 
 # --- statistics ---------------------------------------------------------------------------------------------
@@ -1311,6 +1386,13 @@ def _waterfall_inputs(session: Session, access: ProjectAccess | None, p: Waterfa
                     f"run {r.run.name!r} has no speed in its condition (speed_rpm); a waterfall stacks runs by speed",
                 )
                 continue
+            if p.tach_channel is not None and p.tach_channel not in r.recording.channels:
+                errors.add(
+                    ["tach_channel"],
+                    f"run {r.run.name!r} has no channel {p.tach_channel!r} (the tach for the phases); it has "
+                    f"{', '.join(r.recording.channels)}",
+                )
+                continue
             runs.append(r)
     else:
         assert p.run_id is not None
@@ -1391,6 +1473,7 @@ def run_waterfall(ctx: JobContext) -> JobOutcome:
     fs = first.recording.fs_hz
     units = tuple(first.recording.unit_of(c) for c in channels)
     kwargs = spec.kwargs()
+    phase_table: HarmonicPhaseTable | None = None
     if p.run_ids is not None:
         speeds = [abs(float(r.run.speed_rad_s)) for r in runs]  # type: ignore[arg-type]
         order = [int(i) for i in np.argsort(np.asarray(speeds), kind="stable")]
@@ -1401,9 +1484,23 @@ def run_waterfall(ctx: JobContext) -> JobOutcome:
                 0.02 + 0.9 * position / len(runs), f"run {position + 1} of {len(runs)}: {runs[i].run.name}"
             )
 
+        fits: dict[int, sci_lines.HarmonicPhases | str] = {}
+
+        def phased(i: int, lazy: LazySignal) -> FloatArray:
+            data = np.asarray(lazy)
+            if p.phases:  # on the samples the PSD is computed from, before the buffer is reused
+                fits[i] = run_harmonic_phases(ctx, p, runs[i], data, fs, speeds[i], kwargs)
+            return data
+
         with Prefetcher(loaders, order, before_each) as prefetch:
             pairs = [
-                (speeds[i], prefetch.lazy(i, (len(channels), r.recording.n_samples)))
+                (
+                    speeds[i],
+                    LazySignal(
+                        (len(channels), r.recording.n_samples),
+                        partial(phased, i, prefetch.lazy(i, (len(channels), r.recording.n_samples))),
+                    ),
+                )
                 for i, r in enumerate(runs)
             ]
             wf = science(
@@ -1414,6 +1511,8 @@ def run_waterfall(ctx: JobContext) -> JobOutcome:
             )
         row_source = np.array([str(runs[int(i)].run.id) for i in wf.source_index], dtype=object).astype(str)
         row_names = [runs[int(i)].run.name for i in wf.source_index]
+        if p.phases:
+            phase_table = harmonic_phase_table(p, [fits[int(i)] for i in wf.source_index], len(channels))
     else:
         rec = first.recording
         ctx.progress(0.05, "reading")
@@ -1495,6 +1594,33 @@ def run_waterfall(ctx: JobContext) -> JobOutcome:
             "order_lines", (Array("freq_hz", lines.freq_hz, ("order", "speed_rad_s"), "Hz", "f = h·Ω/(2π)"),)
         ),
     }
+    phase_summary = None
+    if phase_table is not None:
+        axes["harmonic"] = Axis(
+            "harmonic", phase_table.orders.astype(np.float64), "1", "integer order h of the phase fits"
+        )
+        tables["harmonic_phases"] = phase_table.table(units)
+        tables["rows"] = Table(
+            "rows",
+            (
+                *tables["rows"].arrays,
+                Array(
+                    "phase_fundamental_hz",
+                    phase_table.fundamental_hz,
+                    ("speed_rad_s",),
+                    "Hz",
+                    "shaft frequency f_1 of the phase fit (tach: pulses; else fitted), NaN without a fit",
+                ),
+                Array(
+                    "phase_note",
+                    np.array(phase_table.notes, dtype=object).astype(str),
+                    ("speed_rad_s",),
+                    "",
+                    "why a run has no phases ('' when it has)",
+                ),
+            ),
+        )
+        phase_summary = phase_table.summary()
     resolved = {
         "channels": list(channels),
         "fs_hz": fs,
@@ -1554,7 +1680,162 @@ def run_waterfall(ctx: JobContext) -> JobOutcome:
         "order_lines": list(lines.labels),
         "channels": per_channel,
     }
+    if phase_summary is not None:
+        summary["harmonic_phases"] = phase_summary
     return finish(ctx, "waterfall", first.equipment.id, result, resolved, summary)
+
+
+@dataclass(frozen=True)
+class HarmonicPhaseTable:
+    """The per-run phase fits of a waterfall, on its rows (sorted by speed): ``(channel, row, order)``."""
+
+    orders: NDArray[np.int64]
+    amplitude_0p: FloatArray
+    amplitude_0p_std: FloatArray
+    relative_phase_rad: FloatArray
+    relative_phase_std_rad: FloatArray
+    tach_phase_rad: FloatArray
+    tach_phase_std_rad: FloatArray
+    fundamental_hz: FloatArray
+    notes: list[str]
+    reference: str
+    max_std_rad: float
+
+    def table(self, units: Sequence[str]) -> Table:
+        dims = ("channel", "speed_rad_s", "harmonic")
+        kept = f"NaN where σ > {self.max_std_rad:g} rad"
+        return Table(
+            "harmonic_phases",
+            (
+                Array(
+                    "amplitude_0p", self.amplitude_0p, dims, tuple(units), "0-p amplitude of h·f_1 (LSQ fit)"
+                ),
+                Array(
+                    "amplitude_0p_std", self.amplitude_0p_std, dims, tuple(units), "Cramér-Rao σ sqrt(N/T)"
+                ),
+                Array(
+                    "relative_phase_rad",
+                    self.relative_phase_rad,
+                    dims,
+                    "rad",
+                    f"φ_h − h·φ_1 (against the 1N line), wrapped; {kept} or the 1N line's own σ is",
+                ),
+                Array("relative_phase_std_rad", self.relative_phase_std_rad, dims, "rad", "its σ"),
+                Array(
+                    "tach_phase_rad",
+                    self.tach_phase_rad,
+                    dims,
+                    "rad",
+                    f"φ_h with t = 0 at the first tach pulse (NaN without tach_channel); {kept}",
+                ),
+                Array("tach_phase_std_rad", self.tach_phase_std_rad, dims, "rad", "its σ"),
+            ),
+        )
+
+    def summary(self) -> dict[str, Any]:
+        return {
+            "reference": self.reference,
+            "orders": [int(h) for h in self.orders],
+            "max_std_rad": self.max_std_rad,
+            "rows_with_phases": int(
+                np.sum(np.any(np.isfinite(self.relative_phase_rad[:, :, 1:]), axis=(0, 2)))
+            )
+            if self.orders.size > 1
+            else 0,
+            "notes": [n for n in self.notes if n],
+        }
+
+
+def run_harmonic_phases(
+    ctx: JobContext,
+    p: WaterfallParams,
+    r: Resolved,
+    x: FloatArray,
+    fs: float,
+    speed_rad_s: float,
+    kwargs: dict[str, Any],
+) -> sci_lines.HarmonicPhases | str:
+    """The phase fit of one constant-speed run (:func:`~dmhub.science.lines.harmonic_phases`), with the
+    noise under each order from the run's own PSD (:func:`~dmhub.science.lines.harmonic_noise_floor`),
+    or why there is none."""
+    f1 = speed_rad_s / (2.0 * math.pi)
+    if f1 <= 0:
+        return "speed 0: no shaft harmonics"
+    n_h = min(p.n_harmonics, math.ceil(fs / 2.0 / f1) - 1)
+    if n_h < 1:
+        return "1N is above the Nyquist frequency"
+    pulses = None
+    if p.tach_channel is not None:
+        tach = read_channels(ctx.blobs, r.recording, [p.tach_channel])[0]
+        pulses = tach_pulse_times(tach, fs, p.tach_threshold)
+        if pulses.size < 3:
+            return f"the tach channel has {pulses.size} pulse edge(s) (check tach_threshold)"
+    try:
+        psd = sci_spectra.psd_welch(x, fs, **kwargs)
+        lobe = sci_lines.MAIN_LOBE_HALF_WIDTH_BINS.get(str(kwargs.get("window")), 3)
+        exclude = math.ceil(lobe * psd.nfft / psd.segment_samples) + 1
+        floor = sci_lines.harmonic_noise_floor(
+            psd.freq_hz,
+            psd.psd,
+            f1 * np.arange(1, n_h + 1),
+            exclude_bins=exclude,
+            window_bins=4 * exclude + 8,
+        )
+        return sci_lines.harmonic_phases(
+            x,
+            fs,
+            fundamental_hz=f1,
+            n_harmonics=n_h,
+            pulse_times_s=pulses,
+            pulses_per_rev=p.pulses_per_rev,
+            noise_psd=floor,
+            fundamental_search="shared",
+        )
+    except ValueError as exc:
+        return f"no phase fit: {exc}"
+
+
+def harmonic_phase_table(
+    p: WaterfallParams, fits: Sequence[sci_lines.HarmonicPhases | str], n_channels: int
+) -> HarmonicPhaseTable:
+    """The fits of the rows in one table; a phase is kept where its σ ≤ ``phase_max_std_rad`` and, against
+    the 1N line, where the 1N line's own σ is too (the 1N line stands above the floor)."""
+    orders = np.arange(1, p.n_harmonics + 1, dtype=np.int64)
+    shape = (n_channels, len(fits), orders.size)
+    out = {name: np.full(shape, np.nan) for name in ("a", "sa", "rel", "srel", "tach", "stach")}
+    fundamental = np.full(len(fits), np.nan)
+    notes: list[str] = []
+    limit = p.phase_max_std_rad
+    for row, fit in enumerate(fits):
+        if isinstance(fit, str):
+            notes.append(fit)
+            continue
+        m = fit.orders.size
+        fundamental[row] = fit.fundamental_hz
+        out["a"][:, row, :m] = fit.amplitude_0p
+        out["sa"][:, row, :m] = fit.amplitude_0p_std
+        rel, srel = sci_lines.phases_against_1n(fit)
+        ok = (srel <= limit) & (sci_lines.one_n_phase_std(fit)[:, None] <= limit)
+        out["rel"][:, row, :m] = np.where(ok, rel, np.nan)
+        out["srel"][:, row, :m] = np.where(ok, srel, np.nan)
+        if fit.reference == "tach":
+            ok_tach = fit.relative_phase_std_rad <= limit
+            out["tach"][:, row, :m] = np.where(ok_tach, fit.relative_phase_rad, np.nan)
+            out["stach"][:, row, :m] = np.where(ok_tach, fit.relative_phase_std_rad, np.nan)
+        notes.append("" if np.any(ok[:, 1:]) or (m == 1 and np.any(ok)) else "no order above the floor")
+    return HarmonicPhaseTable(
+        orders=orders,
+        amplitude_0p=out["a"],
+        amplitude_0p_std=out["sa"],
+        relative_phase_rad=out["rel"],
+        relative_phase_std_rad=out["srel"],
+        tach_phase_rad=out["tach"],
+        tach_phase_std_rad=out["stach"],
+        fundamental_hz=fundamental,
+        notes=notes,
+        reference="tach" if p.tach_channel is not None else "1N",
+        max_std_rad=limit,
+    )
 
 
 # --- spectrogram --------------------------------------------------------------------------------------------

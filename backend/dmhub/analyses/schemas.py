@@ -11,6 +11,7 @@ in rpm (stored and computed in rad/s).
 
 from __future__ import annotations
 
+import math
 import uuid
 from datetime import datetime
 from typing import Annotated, Any, Literal
@@ -133,6 +134,11 @@ class SpectrumParams(BackgroundParams, RecordingInput, PreprocessingParams, Spec
         default=None,
         description="with jig_correction_id (default matrix): " + JIG_CORRECTION_MODES,
     )
+    cross_spectra: bool = Field(
+        default=False,
+        description="also compute the n×n cross-spectral matrix of the channels (one-sided, ⟨X_i*·X_j⟩, on "
+        "the PSD's grid; mean averaging, no jig correction)",
+    )
 
     @field_validator("jig_correction")
     @classmethod
@@ -151,6 +157,8 @@ class SpectrumParams(BackgroundParams, RecordingInput, PreprocessingParams, Spec
         if self.jig_correction_id is None:
             data.pop("jig_correction_id", None)
             data.pop("jig_correction", None)
+        if not self.cross_spectra:
+            data.pop("cross_spectra", None)
         return data
 
 
@@ -191,6 +199,15 @@ class WaterfallParams(PreprocessingParams, SpectralParams):
     bearing_orders: bool = Field(
         default=True, description="add the bearing orders when the geometry is known"
     )
+    phases: bool = Field(
+        default=True,
+        description="constant-speed runs: fit the phases of the integer orders 1N … n_harmonics·N per run "
+        "(against the tach pulses when tach_channel is given, else against the 1N line), kept where the "
+        "phase σ is at most phase_max_std_rad",
+    )
+    phase_max_std_rad: float = Field(
+        default=0.1, gt=0, le=math.pi, description="largest phase σ [rad] of a phase that is kept"
+    )
 
     @model_validator(mode="after")
     def _one_source(self) -> WaterfallParams:
@@ -198,8 +215,10 @@ class WaterfallParams(PreprocessingParams, SpectralParams):
             raise ValueError("give run_ids (constant-speed runs) or run_id (one run-up/coast-down run)")
         if self.run_id is not None and (self.speed_channel is None) == (self.tach_channel is None):
             raise ValueError("a run-up/coast-down run needs exactly one of speed_channel or tach_channel")
-        if self.run_ids is not None and (self.speed_channel or self.tach_channel):
-            raise ValueError("speed_channel/tach_channel apply to run_id only; run_ids use the run speeds")
+        if self.run_ids is not None and self.speed_channel:
+            raise ValueError("speed_channel applies to run_id only; run_ids use the run speeds")
+        if self.run_ids is not None and self.tach_channel and not self.phases:
+            raise ValueError("with run_ids, tach_channel is the phase reference: it needs phases true")
         return self
 
 

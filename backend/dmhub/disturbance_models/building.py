@@ -41,7 +41,9 @@ from dmhub.disturbance_models import schemas
 from dmhub.disturbance_models.models import DisturbanceModel
 from dmhub.disturbance_models.service import NewVersion, analysis_sources, problem_at
 from dmhub.measurements.models import Run
+from dmhub.science.cross_spectra import CrossSpectralMatrix, mean_matrix, rescale_to_auto_spectra
 from dmhub.science.dynamics.wheel import fit_harmonic_model
+from dmhub.science.lines import circular_mean
 from dmhub.science.representations import (
     ContinuousSpectrum,
     EvaluatedLines,
@@ -190,6 +192,7 @@ def _from_lines(
         axis = body.axis_names.get(channel, channel)
         unit = _same_units(sources, channel)
         sets = []
+        phases: list[FloatArray] = []
         for src in sources:
             table = src.result.table("lines")
             rows = table.array("channel").data.astype(str) == channel
@@ -197,6 +200,11 @@ def _from_lines(
             rms = np.asarray(table.array("rms").data, dtype=np.float64)[rows]
             labels = tuple(str(v) for v in table.array("label").data[rows])
             keep = _band(freq, body.f_min_hz, body.f_max_hz)
+            try:
+                phase = np.asarray(table.array("phase_rad").data, dtype=np.float64)[rows][keep]
+            except KeyError:  # a line table from before the phases
+                phase = np.full(int(np.count_nonzero(keep)), np.nan)
+            phases.append(phase)
             sets.append(
                 EvaluatedLines(
                     axis=axis,
@@ -210,15 +218,24 @@ def _from_lines(
             )
         if body.variation is None:
             lines = sets[0]
+            # the least-squares phases (method lsq) of one record: every line's phase at t = 0 of that
+            # record, so the set is a waveform; all-or-none like the representation's phases
+            known = phases[0].size > 0 and bool(np.all(np.isfinite(phases[0])))
             rep: Representation = LineSpectrum(
                 axis=axis,
                 unit=unit,
                 freq_hz=tuple(float(f) for f in lines.freq_hz),
                 amplitude=tuple(float(a) for a in lines.amplitude),
                 amplitude_meaning="rms",
+                phase_rad=tuple(float(v) for v in phases[0]) if known else None,
                 labels=lines.labels if any(lines.labels) else (),
             )
-            details[axis] = {"n_lines": int(lines.freq_hz.size)}
+            details[axis] = {
+                "n_lines": int(lines.freq_hz.size),
+                "phases": "the lines' least-squares phases at the record start (t = 0)"
+                if known
+                else "none: the line table has no phase for every line (lines method 'lsq' gives them)",
+            }
         else:
             spec = body.variation
             combined = _science(
@@ -235,6 +252,7 @@ def _from_lines(
                 ["body", "variation"], lambda c=combined: c.to_line_spectrum(amplitude_meaning="rms")
             )
             details[axis] = {
+                "phases": "none: phases of different records have no common time origin",
                 "n_lines": int(combined.freq_hz.size),
                 "unmatched": [
                     {"freq_hz": u.freq_hz, "present_in": list(u.present_in)} for u in combined.unmatched
@@ -296,6 +314,67 @@ def _from_spectrum(
             details[axis] = {"n_bins": int(combined.freq_hz.size), "delta_f_hz": spectra[0].resolution_hz}
         reps.append(rep)
     return reps, details
+
+
+def _spectrum_cross_spectra(
+    body: schemas.SpectrumBuild, sources: Sequence[Source], reps: Sequence[Representation]
+) -> CrossSpectralMatrix | None:
+    """The cross-spectral matrix of the modelled axes: the mean over the analyses (§6.3.5: the worst-case
+    rules do not apply to complex off-diagonal terms), put on the model's own auto spectra — its
+    variation-rule diagonals, a narrowband RMS as rms²/Δf — by D·S̄·D, D = diag(sqrt(E_i/S̄_ii))
+    (:func:`~dmhub.science.cross_spectra.rescale_to_auto_spectra`: coherence and phases of the mean,
+    positive semi-definite, the diagonal the model's PSD)."""
+    from dmhub.analyses.kinds import cross_spectra_of
+
+    if body.cross_spectra is False:
+        return None
+    matrices = [cross_spectra_of(src.result) for src in sources]
+    missing = [i for i, m in enumerate(matrices) if m is None]
+    if missing:
+        if body.cross_spectra:
+            raise problem_at(
+                ["body", "analysis_ids", missing[0]],
+                f"analysis {sources[missing[0]].analysis.id} has no cross-spectral matrix: run the spectrum "
+                "analysis with cross_spectra true (or build without cross_spectra)",
+            )
+        return None
+    channels = _channels(body, sources)
+    if len(channels) < 2:
+        if body.cross_spectra:
+            raise problem_at(["body", "channels"], "a cross-spectral matrix needs at least two channels")
+        return None
+    parts = []
+    for m in matrices:
+        assert m is not None
+        idx = [m.channels.index(c) for c in channels]
+        keep = _band(m.freq_hz, body.f_min_hz, body.f_max_hz)
+        parts.append(
+            replace(
+                m,
+                freq_hz=m.freq_hz[keep],
+                csd=np.ascontiguousarray(m.csd[keep][:, idx][:, :, idx]),
+                channels=tuple(body.axis_names.get(c, c) for c in channels),
+                units=tuple(m.units[k] for k in idx),
+                n_averaged=1,
+            )
+        )
+    mean = _science(["body", "analysis_ids"], lambda: mean_matrix(parts))
+    by_axis = {r.axis: r for r in reps}
+    target = []
+    for axis in mean.channels:
+        rep = by_axis[axis]
+        assert isinstance(rep, ContinuousSpectrum)
+        values = np.asarray(rep.values, dtype=np.float64)
+        if not np.array_equal(np.asarray(rep.freq_hz), mean.freq_hz):
+            raise problem_at(["body", "analysis_ids"], "the cross spectra are on another grid than the PSDs")
+        target.append(values if rep.form == "psd" else values**2 / float(rep.delta_f_hz or 1.0))
+    scaled = rescale_to_auto_spectra(mean, np.stack(target))
+    rule = (
+        "one analysis (Welch)"
+        if len(parts) == 1
+        else f"mean over {len(parts)} analyses, rescaled to the model's auto spectra (D·S̄·D)"
+    )
+    return replace(scaled, rule=rule, n_averaged=len(parts))
 
 
 def _from_statistics(
@@ -404,7 +483,9 @@ def _from_waterfall(
         if not fit.harmonics:
             details["skipped_axes"][axis] = "no harmonic ridge through the origin was found"
             continue
-        table = replace(fit.table, labels=tuple(f"{h:.4g}N" for h in fit.table.h))
+        phase, phase_details = _harmonic_model_phases(body, src, channel, fit.harmonics)
+        table = replace(fit.table, labels=tuple(f"{h:.4g}N" for h in fit.table.h), phase_rad=phase)
+        details.setdefault("phases", {})[axis] = phase_details
         reps.append(
             HarmonicModel.from_table(
                 table, speed_min_rad_s=float(speed.min()), speed_max_rad_s=float(speed.max())
@@ -431,6 +512,85 @@ def _from_waterfall(
             "min_runs, or check the waterfall",
         )
     return reps, details
+
+
+#: A fitted harmonic number is an integer order (phase-locked to the rotation) within this relative distance.
+INTEGER_ORDER_RTOL = 0.01
+
+
+def _harmonic_model_phases(
+    body: schemas.WaterfallBuild, src: Source, channel: str, harmonics: Sequence[Any]
+) -> tuple[FloatArray | None, dict[str, Any]]:
+    """Each fitted harmonic's phase from the waterfall's per-run fits (table ``harmonic_phases``).
+
+    Rule: for a harmonic h within 1 % of an integer order k, the weighted circular mean of φ_k − k·φ_1 over
+    the speeds the coefficient was fitted at (``fit_speeds``) that have a phase, weights 1/σ²; kept when
+    the circular standard deviation over those speeds is ≤ ``phase_max_spread_rad`` (and, with several
+    fit speeds, at least two have a phase). 1N is 0 by definition (the reference). The table stores phases
+    only when every harmonic has one (the representation's phases are all-or-none); the per-harmonic
+    results are in the details either way."""
+    try:
+        table = src.result.table("harmonic_phases")
+        orders = np.asarray(src.result.axes["harmonic"].values, dtype=np.float64)
+    except KeyError:
+        return None, {"stored": False, "reason": "the waterfall has no phase fits (recompute it)"}
+    speeds = np.asarray(src.result.axes["speed_rad_s"].values, dtype=np.float64)
+    i = src.result.channel_index(channel)
+    rel = np.asarray(table.array("relative_phase_rad").data, dtype=np.float64)[i]
+    std = np.asarray(table.array("relative_phase_std_rad").data, dtype=np.float64)[i]
+    per: list[dict[str, Any]] = []
+    values: list[float] = []
+    for item in harmonics:
+        h = float(item.h)
+        k = round(h)
+        entry: dict[str, Any] = {"h": h, "phase_rad": None}
+        per.append(entry)
+        if k < 1 or abs(h - k) > INTEGER_ORDER_RTOL * k:
+            entry["reason"] = "not an integer order: not phase-locked to the rotation"
+            continue
+        where = np.flatnonzero(np.isclose(orders, k))
+        if where.size == 0:
+            entry["reason"] = f"order {k} is above the waterfall's n_harmonics"
+            continue
+        fit_speeds = np.asarray(item.fit_speed_rad_s, dtype=np.float64)
+        rows = [int(np.argmin(np.abs(speeds - v))) for v in fit_speeds]
+        phi = rel[rows, int(where[0])]
+        sigma = std[rows, int(where[0])]
+        known = np.isfinite(phi)
+        entry["n_speeds"] = int(np.count_nonzero(known))
+        entry["n_fit_speeds"] = len(rows)
+        needed = min(2, len(rows))
+        if entry["n_speeds"] < max(needed, 1):
+            entry["reason"] = (
+                f"a phase at {entry['n_speeds']} of the {len(rows)} fit speeds: the 1N line or this order "
+                "is not above the floor there (or no tach)"
+            )
+            continue
+        if k == 1:
+            entry.update(phase_rad=0.0, spread_rad=0.0, reason="")
+            values.append(0.0)
+            continue
+        weights = 1.0 / np.maximum(sigma[known], 1e-9) ** 2
+        mean = circular_mean(phi[known], weights)
+        entry["spread_rad"] = mean.circular_std_rad
+        entry["resultant_length"] = mean.resultant_length
+        if not mean.circular_std_rad <= body.phase_max_spread_rad:
+            entry["reason"] = (
+                f"inconsistent over the speeds: circular σ {mean.circular_std_rad:.3g} rad > "
+                f"phase_max_spread_rad={body.phase_max_spread_rad:g}"
+            )
+            continue
+        entry.update(phase_rad=mean.mean_rad, reason="")
+        values.append(mean.mean_rad)
+    stored = len(values) == len(per) and bool(per)
+    out = {
+        "stored": stored,
+        "reference": "phase of the 1N line (φ_1 = 0): φ_h − h·φ_1, circular mean over the fit speeds",
+        "harmonics": per,
+    }
+    if not stored:
+        out["reason"] = "not every harmonic of the table has a consistent phase (phases are all-or-none)"
+    return (np.asarray(values, dtype=np.float64) if stored else None), out
 
 
 def _row_sources(src: Source) -> list[str]:
@@ -615,11 +775,16 @@ def build(
 ) -> NewVersion:
     """The content of a new version built from the analyses ``body`` names."""
     sources = _load(session, access, blobs, model, body)
+    cross_spectra: dict[str, Any] | None = None
     try:
         if isinstance(body, schemas.LinesBuild):
             reps, details = _from_lines(body, sources)
         elif isinstance(body, schemas.SpectrumBuild):
             reps, details = _from_spectrum(body, sources)
+            matrix = _spectrum_cross_spectra(body, sources, reps)
+            if matrix is not None:
+                cross_spectra = matrix.to_dict()
+                details["cross_spectra"] = {"channels": list(matrix.channels), "rule": matrix.rule}
         elif isinstance(body, schemas.StatisticsBuild):
             reps, details = _from_statistics(body, sources)
         else:
@@ -675,4 +840,5 @@ def build(
         variation=variation,
         provenance=provenance,
         notes=body.notes,
+        cross_spectra=cross_spectra,
     )

@@ -107,6 +107,7 @@ from typing import Any, Literal
 
 import h5py
 import numpy as np
+from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, Field
 
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
@@ -115,12 +116,14 @@ from dmhub.disturbance_models.service import (
     DOCUMENT_SCHEMA,
     NewVersion,
     content_hash,
+    parse_cross_spectra,
     parse_representations,
     parse_variation,
     problem_at,
     stored,
 )
 from dmhub.equipment.models import Equipment
+from dmhub.science.cross_spectra import CrossSpectralMatrix
 from dmhub.science.dynamics.representations import FIELD_DESCRIPTIONS as DYNAMICS_FIELD_DESCRIPTIONS
 
 #: Fields of each representation kind (besides ``kind`` and ``version``): type and meaning.
@@ -374,6 +377,7 @@ def document(version: ModelVersion, model: DisturbanceModel, equipment: Equipmen
         "conditions": version.conditions,
         "representations": version.representations,
         "variation": version.variation,
+        **({"cross_spectra": version.cross_spectra} if version.cross_spectra is not None else {}),
         "provenance": version.provenance,
         "software_version": version.software_version,
         "content_sha256": version.content_sha256,
@@ -404,6 +408,9 @@ class DisturbanceModelDocument(BaseModel):
     conditions: Conditions = Field(default_factory=Conditions)
     representations: list[dict[str, Any]] = Field(min_length=1, max_length=64)
     variation: dict[str, Any] | None = None
+    cross_spectra: dict[str, Any] | None = Field(
+        default=None, description="the cross-spectral matrix (layout in the module docstring) or absent"
+    )
     provenance: dict[str, Any] | None = None
     software_version: str | None = None
     content_sha256: str | None = Field(
@@ -518,6 +525,94 @@ def csv_text(doc: Mapping[str, Any], axis: str) -> str:
     return out.getvalue()
 
 
+# --- cross-spectral matrix -------------------------------------------------------------------------------
+
+
+def _cross_arrays(
+    raw: Mapping[str, Any],
+) -> tuple[NDArray[np.complex128], NDArray[np.float64], NDArray[np.float64]]:
+    """``(csd, relative_phase_rad, coherence)`` of a stored matrix, ``(n_freq, n, n)`` each."""
+    matrix = CrossSpectralMatrix.from_dict(dict(raw))
+    return matrix.csd, matrix.relative_phase(), matrix.coherence()
+
+
+def cross_unit(unit_i: str, unit_j: str) -> str:
+    """Unit of ``S_ij``: ``N^2/Hz``, ``(N m)^2/Hz`` on the diagonal, ``N·N m/Hz`` off it (ASCII powers)."""
+    if unit_i == unit_j:
+        return f"({unit_i})^2/Hz" if " " in unit_i else f"{unit_i}^2/Hz"
+    return f"{unit_i}·{unit_j}/Hz"
+
+
+def cross_spectra_csv(doc: Mapping[str, Any]) -> str:
+    """The cross-spectral matrix as CSV, long: one row per (frequency, i, j) over every pair."""
+    raw = doc["cross_spectra"]
+    _, phase, coherence = _cross_arrays(raw)
+    out = io.StringIO()
+    head = {
+        "schema": doc["schema"],
+        "model": doc["model"]["name"],
+        "item": doc["model"]["item"],
+        "version": doc["version"]["number"],
+        "content_sha256": doc["content_sha256"],
+        "table": "cross_spectra",
+    }
+    for key, value in head.items():
+        out.write(f"# {key}: {json.dumps(value, ensure_ascii=False)}\n")
+    for key in ("channels", "units", "df_hz", "n_averaged", "rule", "convention"):
+        out.write(f"# {key}: {json.dumps(raw.get(key), ensure_ascii=False)}\n")
+    out.write(
+        "# derived: phase_rad = arg S_ij (relative phase of axis_j against axis_i), "
+        "coherence = |S_ij|^2/(S_ii S_jj)\n"
+    )
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(["frequency_hz", "axis_i", "axis_j", "re", "im", "unit", "phase_rad", "coherence"])
+    channels, units = list(raw["channels"]), list(raw["units"])
+    real, imag = raw["real"], raw["imag"]
+    for k, f in enumerate(raw["freq_hz"]):
+        for i, a in enumerate(channels):
+            for j, b in enumerate(channels):
+                c = float(coherence[k, i, j])
+                writer.writerow(
+                    [
+                        _cell(float(f)),
+                        a,
+                        b,
+                        _cell(float(real[k][i][j])),
+                        _cell(float(imag[k][i][j])),
+                        cross_unit(units[i], units[j]),
+                        _cell(float(phase[k, i, j])),
+                        _cell(c) if math.isfinite(c) else "",
+                    ]
+                )
+    return out.getvalue()
+
+
+def _cross_mat(raw: Mapping[str, Any]) -> dict[str, Any]:
+    csd, phase, coherence = _cross_arrays(raw)
+    channels, units = list(raw["channels"]), list(raw["units"])
+    names = np.empty(len(channels), dtype=object)
+    unit_cells = np.empty(len(units), dtype=object)
+    for i, (c, u) in enumerate(zip(channels, units, strict=True)):
+        names[i], unit_cells[i] = c, u
+    csd_units = np.empty((len(units), len(units)), dtype=object)
+    for i, a in enumerate(units):
+        for j, b in enumerate(units):
+            csd_units[i, j] = cross_unit(a, b)
+    return {
+        "channels": names,
+        "units": unit_cells,
+        "csd_unit": csd_units,
+        "freq_hz": np.asarray(raw["freq_hz"], dtype=np.float64),
+        "csd": csd,
+        "relative_phase_rad": phase,
+        "coherence": coherence,
+        "df_hz": float(raw["df_hz"]),
+        "n_averaged": float(raw.get("n_averaged", 0)),
+        "rule": str(raw.get("rule", "")),
+        "convention": str(raw.get("convention", "")),
+    }
+
+
 # --- MATLAB ----------------------------------------------------------------------------------------------
 
 
@@ -580,6 +675,7 @@ def mat_bytes(doc: Mapping[str, Any]) -> bytes:
             "axes": axes,
             "conditions": conditions,
             "representations": reps,
+            **({"cross_spectra": _cross_mat(doc["cross_spectra"])} if doc.get("cross_spectra") else {}),
         },
         format="5",
         long_field_names=True,
@@ -643,13 +739,38 @@ def h5_bytes(doc: Mapping[str, Any]) -> bytes:
                     ds.attrs["unit"] = field_unit(rep, key)
             if dynamics:
                 g.attrs["units_json"] = json.dumps(field_units(rep), ensure_ascii=False, sort_keys=True)
+        if doc.get("cross_spectra"):
+            _cross_h5(_group(f, "cross_spectra"), doc["cross_spectra"])
     return buffer.getvalue()
 
 
-def export_bytes(doc: Mapping[str, Any], fmt: str, axis: str | None) -> tuple[bytes, str, str]:
-    """(content, media type, file suffix) of ``doc`` in ``fmt``."""
+def _cross_h5(g: h5py.Group, raw: Mapping[str, Any]) -> None:
+    csd, phase, coherence = _cross_arrays(raw)
+    units = list(raw["units"])
+    for key in ("channels", "units", "rule", "convention"):
+        g.attrs[key] = _attr(raw.get(key))
+    g.attrs["df_hz"] = float(raw["df_hz"])
+    g.attrs["n_averaged"] = np.int64(raw.get("n_averaged", 0))
+    csd_units = [[cross_unit(a, b) for b in units] for a in units]
+    for name, data, unit in (
+        ("freq_hz", np.asarray(raw["freq_hz"], dtype=np.float64), "Hz"),
+        ("csd", csd, json.dumps(csd_units, ensure_ascii=False)),
+        ("relative_phase_rad", phase, "rad"),
+        ("coherence", coherence, "1"),
+    ):
+        ds = g.create_dataset(name, data=data, track_times=False)
+        ds.attrs["unit"] = unit
+
+
+def export_bytes(
+    doc: Mapping[str, Any], fmt: str, axis: str | None, table: str = "representation"
+) -> tuple[bytes, str, str]:
+    """(content, media type, file suffix) of ``doc`` in ``fmt`` (CSV: one axis, or ``table`` =
+    ``cross_spectra``)."""
     if fmt == "json":
         return document_bytes(doc), "application/json", "json"
+    if fmt == "csv" and table == "cross_spectra":
+        return cross_spectra_csv(doc).encode("utf-8"), "text/csv; charset=utf-8", "cross_spectra.csv"
     if fmt == "csv":
         assert axis is not None
         return csv_text(doc, axis).encode("utf-8"), "text/csv; charset=utf-8", f"{axis}.csv"
@@ -683,7 +804,8 @@ def imported(doc: DisturbanceModelDocument, model: DisturbanceModel) -> NewVersi
             parse_variation(record, ["body", "variation", "record"])
         variation = doc.variation
     conditions = doc.conditions.model_dump(mode="json")
-    digest = content_hash(conditions, representations, variation)
+    cross_spectra = parse_cross_spectra(doc.cross_spectra, reps, ["body", "cross_spectra"])
+    digest = content_hash(conditions, representations, variation, cross_spectra)
     if doc.content_sha256 is not None and doc.content_sha256 != digest:
         raise problem_at(
             ["body", "content_sha256"],
@@ -709,4 +831,5 @@ def imported(doc: DisturbanceModelDocument, model: DisturbanceModel) -> NewVersi
         variation=variation,
         provenance=provenance,
         notes=notes,
+        cross_spectra=cross_spectra,
     )

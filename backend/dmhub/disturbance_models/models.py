@@ -69,6 +69,8 @@ class ModelVersion(Base):
     representations: Mapped[list[dict[str, Any]]] = mapped_column(sa.JSON)
     # how unit/run variation was covered (§6.3.5): the VariationRecord and its inputs, or null
     variation: Mapped[dict[str, Any] | None] = mapped_column(sa.JSON, nullable=True)
+    # the n×n cross-spectral matrix of a continuous model (CrossSpectralMatrix.to_dict), or null
+    cross_spectra: Mapped[dict[str, Any] | None] = mapped_column(sa.JSON, nullable=True)
     # where it came from: {"method": ..., "sources": [{kind, id, sha256, ...}], "parameters": {...}}
     provenance: Mapped[dict[str, Any]] = mapped_column(sa.JSON)
     notes: Mapped[str] = mapped_column(sa.Text, default="")

@@ -402,15 +402,45 @@ def models_versions_export(
         Literal["json", "csv", "mat", "h5"], Query(description="json, csv (one axis), mat or h5")
     ] = "json",
     axis: Annotated[str | None, Query(description="csv: the axis (required when there are several)")] = None,
+    table: Annotated[
+        Literal["representation", "cross_spectra"],
+        Query(
+            description="csv: an axis's representation (default) or the cross-spectral matrix (long: frequency, "
+            "axis_i, axis_j, re, im, unit, phase_rad, coherence)"
+        ),
+    ] = "representation",
 ) -> Response:
     """The version for system analyses: the versioned JSON document ``dmhub.disturbance-model/1`` (re-imports
-    exactly), CSV per axis, MATLAB .mat or HDF5 (layouts in :mod:`dmhub.disturbance_models.document`)."""
+    exactly), CSV per axis (or the cross-spectral matrix), MATLAB .mat or HDF5 (layouts in
+    :mod:`dmhub.disturbance_models.document`)."""
     model = service.get_model(session=session, model_id=version.model_id)
     assert model is not None
     equipment = session.get(Equipment, model.equipment_id)
     assert equipment is not None
     doc = document.document(version, model, equipment)
     axes = document.axes_of(doc)
+    if table == "cross_spectra":
+        if format != "csv":
+            raise ProblemError(
+                422,
+                "table applies to format=csv; json, mat and h5 hold the cross-spectral matrix already",
+                errors=[{"loc": ["query", "table"], "msg": "only with format=csv"}],
+            )
+        if version.cross_spectra is None:
+            raise ProblemError(
+                422,
+                "this version has no cross-spectral matrix (build it from spectrum analyses with cross_spectra)",
+                errors=[{"loc": ["query", "table"], "msg": "the version has no cross_spectra"}],
+            )
+        content, media, suffix = document.export_bytes(doc, format, None, table)
+        return Response(
+            content,
+            media_type=media,
+            headers={
+                "Content-Disposition": f'attachment; filename="{_filename(model.name, version.number, suffix)}"',
+                "ETag": f'"{version.content_sha256}-csv-cross_spectra"',
+            },
+        )
     if format == "csv":
         if axis is None and len(axes) == 1:
             axis = axes[0]

@@ -140,6 +140,19 @@ class VersionSummary(BaseModel):
     created_at: datetime
 
 
+class CrossSpectraSummary(BaseModel):
+    """What a version's cross-spectral matrix holds (the matrix itself is in the exports)."""
+
+    channels: list[str] = Field(description="the axes of the matrix, in order")
+    units: list[str]
+    n_freq: int
+    f_min_hz: float
+    f_max_hz: float
+    df_hz: float
+    rule: str = Field(description="how it was combined over the analyses and scaled to the auto spectra")
+    n_averaged: int
+
+
 class VersionRead(VersionSummary):
     conditions: Conditions
     representations: list[dict[str, Any]]
@@ -147,6 +160,10 @@ class VersionRead(VersionSummary):
     provenance: dict[str, Any]
     notes: str
     software_version: str
+    cross_spectra: CrossSpectraSummary | None = Field(
+        default=None,
+        description="the 6×6 (n×n) cross-spectral matrix stored with a continuous model, or null",
+    )
 
 
 # --- building from analyses ------------------------------------------------------------------------------
@@ -200,6 +217,12 @@ class SpectrumBuild(_BuildBase):
     variation: VariationSpec | None = Field(default=None, description="required with several analyses")
     f_min_hz: float | None = Field(default=None, ge=0, description="lowest frequency kept [Hz]")
     f_max_hz: float | None = Field(default=None, gt=0, description="highest frequency kept [Hz]")
+    cross_spectra: bool | None = Field(
+        default=None,
+        description="store the cross-spectral matrix of the modelled axes (mean over the analyses, rescaled to "
+        "the model's auto spectra): true requires every analysis to have one (spectrum with cross_spectra), "
+        "false leaves it out, null (default) stores it when every analysis has one",
+    )
 
 
 class StatisticsBuild(_BuildBase):
@@ -218,6 +241,7 @@ WATERFALL_PER_ORDER_FIELDS: tuple[str, ...] = (
     "cluster_tolerance",
     "line_half_width_bins",
     "h_max",
+    "phase_max_spread_rad",
 )
 WATERFALL_PER_SPEED_FIELDS: tuple[str, ...] = (
     "quantity",
@@ -268,6 +292,13 @@ class WaterfallBuild(_BuildBase):
     cluster_tolerance: float = Field(default=0.01, gt=0, le=0.5)
     line_half_width_bins: int = Field(default=3, ge=1, le=50)
     h_max: float | None = Field(default=None, gt=0, description="highest harmonic number searched")
+    phase_max_spread_rad: float = Field(
+        default=0.35,
+        gt=0,
+        le=3.2,
+        description="per_order: a harmonic's phase (weighted circular mean of φ_h − h·φ_1 over the fit speeds) "
+        "is kept when the circular standard deviation over the speeds is at most this [rad]",
+    )
 
 
 BuildRequest = Annotated[

@@ -27,6 +27,7 @@ from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.equipment.models import Equipment
 from dmhub.science.representations import (
     REPRESENTATION_KINDS,
+    ContinuousSpectrum,
     EvaluatedLines,
     EvaluatedSpectrum,
     Representation,
@@ -94,18 +95,90 @@ def canonical_json(value: Any) -> bytes:
 
 
 def content_hash(
-    conditions: Mapping[str, Any], representations: Sequence[Mapping[str, Any]], variation: Any
+    conditions: Mapping[str, Any],
+    representations: Sequence[Mapping[str, Any]],
+    variation: Any,
+    cross_spectra: Mapping[str, Any] | None = None,
 ) -> str:
-    """SHA-256 of the delivered content of a version: schema, conditions of use, representations and
-    variation record (not the provenance, which says where the content came from, nor ids and dates), so
-    an exported and re-imported version hashes the same."""
-    payload = {
+    """SHA-256 of the delivered content of a version: schema, conditions of use, representations,
+    variation record and, when there is one, the cross-spectral matrix (not the provenance, which says
+    where the content came from, nor ids and dates), so an exported and re-imported version hashes the
+    same. Without a matrix the key is absent, so the hashes of versions without one are unchanged."""
+    payload: dict[str, Any] = {
         "schema": DOCUMENT_SCHEMA,
         "conditions": dict(conditions),
         "representations": list(representations),
         "variation": variation,
     }
+    if cross_spectra is not None:
+        payload["cross_spectra"] = dict(cross_spectra)
     return hashlib.sha256(canonical_json(payload)).hexdigest()
+
+
+def parse_cross_spectra(
+    raw: Mapping[str, Any] | None, reps: Sequence[Representation], loc: Sequence[str | int]
+) -> dict[str, Any] | None:
+    """A cross-spectral matrix given with a version (import): readable, on channels that are axes of the
+    version with their units, Hermitian per bin, and its diagonal the axes' PSDs where they are continuous
+    PSD spectra on the same grid (relative 1e-9). Returned as given (a round trip is bit-exact)."""
+    if raw is None:
+        return None
+    from dmhub.science.cross_spectra import CrossSpectralMatrix
+
+    try:
+        matrix = CrossSpectralMatrix.from_dict(dict(raw))
+    except KeyError as exc:
+        name = str(exc.args[0]) if exc.args else "?"
+        raise problem_at([*loc, name], f"{name} is required in a cross-spectral matrix") from None
+    except (ValueError, TypeError) as exc:
+        raise problem_at(list(loc), str(exc)) from None
+    known = set(matrix.to_dict())
+    unknown = sorted(set(raw) - known)
+    if unknown:
+        raise problem_at([*loc, unknown[0]], f"{unknown[0]} is not a field of a cross-spectral matrix")
+    by_axis = {r.axis: r for r in reps}
+    for i, (axis, unit) in enumerate(zip(matrix.channels, matrix.units, strict=True)):
+        rep = by_axis.get(axis)
+        if rep is None:
+            raise problem_at(
+                [*loc, "channels", i], f"{axis!r} is not an axis of the version ({', '.join(by_axis)})"
+            )
+        if getattr(rep, "unit", unit) != unit:
+            raise problem_at([*loc, "units", i], f"axis {axis} is in {rep.unit!r}, the matrix says {unit!r}")
+    csd = matrix.csd
+    if not np.all(np.isfinite(csd.real)) or not np.all(np.isfinite(csd.imag)):
+        raise problem_at([*loc, "real"], "the matrix must be finite")
+    scale = max(float(np.max(np.abs(csd))) if csd.size else 0.0, 1e-300)
+    if float(np.max(np.abs(csd - np.conj(np.swapaxes(csd, 1, 2))))) > 1e-12 * scale:
+        raise problem_at([*loc, "imag"], "the matrix is not Hermitian (S_ji = conj(S_ij)) in every bin")
+    for i, axis in enumerate(matrix.channels):
+        rep = by_axis[axis]
+        if isinstance(rep, ContinuousSpectrum) and rep.form == "psd" and rep.freq_hz == tuple(matrix.freq_hz):
+            values = np.asarray(rep.values, dtype=np.float64)
+            if not np.allclose(
+                matrix.psd[i], values, rtol=1e-9, atol=1e-12 * float(np.max(values, initial=0))
+            ):
+                raise problem_at(
+                    [*loc, "real"],
+                    f"the diagonal of {axis} is not the axis's PSD (it must be its auto spectrum)",
+                )
+    return dict(raw)
+
+
+def cross_spectra_summary(raw: Mapping[str, Any] | None) -> schemas.CrossSpectraSummary | None:
+    if raw is None:
+        return None
+    freq = list(raw.get("freq_hz") or [])
+    return schemas.CrossSpectraSummary(
+        channels=list(raw["channels"]),
+        units=list(raw["units"]),
+        n_freq=len(freq),
+        f_min_hz=float(freq[0]) if freq else 0.0,
+        f_max_hz=float(freq[-1]) if freq else 0.0,
+        df_hz=float(raw["df_hz"]),
+        rule=str(raw.get("rule", "")),
+        n_averaged=int(raw.get("n_averaged", 0)),
+    )
 
 
 # --- representations -------------------------------------------------------------------------------------
@@ -374,6 +447,7 @@ class NewVersion:
     variation: dict[str, Any] | None
     provenance: dict[str, Any]
     notes: str = ""
+    cross_spectra: dict[str, Any] | None = None
 
 
 def create_version(
@@ -393,8 +467,9 @@ def create_version(
         variation=new.variation,
         provenance=new.provenance,
         notes=new.notes,
+        cross_spectra=new.cross_spectra,
         software_version=software_version(),
-        content_sha256=content_hash(new.conditions, new.representations, new.variation),
+        content_sha256=content_hash(new.conditions, new.representations, new.variation, new.cross_spectra),
         created_by_id=actor_id,
     )
     session.add(version)
@@ -433,6 +508,7 @@ def version_read(version: ModelVersion, allowed_actions: Sequence[str] = ()) -> 
         provenance=version.provenance,
         notes=version.notes,
         software_version=version.software_version,
+        cross_spectra=cross_spectra_summary(version.cross_spectra),
     )
 
 

@@ -1275,6 +1275,7 @@ def harmonic_phases(
     pulse_times_s: ArrayLike | None = None,
     pulses_per_rev: int = 1,
     noise_psd: ArrayLike | None = None,
+    fundamental_search: Literal["lsq", "shared"] = "lsq",
 ) -> HarmonicPhases:
     """Amplitudes and phases of the shaft harmonics ``h = 1 … n_harmonics`` relative to a once-per-rev
     reference.
@@ -1304,6 +1305,12 @@ def harmonic_phases(
     noise_psd : array_like, optional
         ``(..., n_orders)`` one-sided noise PSD at each harmonic [unit²/Hz] for the uncertainties; default
         the residual variance as white noise, ``2·var(r)/fs``.
+    fundamental_search : {"lsq", "shared"}
+        Without a tach: ``"lsq"`` fits ``f_1`` per channel jointly with the harmonics (nonlinear least
+        squares); ``"shared"`` takes one ``f_1`` for all channels (one shaft), the maximum within ±1/T of
+        ``Σ_channels Σ_h |X(h f)|²`` (the harmonics' periodogram at ``h·f``, a grid of 4·n_harmonics + 1
+        points then a bounded Brent search), and fits the harmonics linearly at it — the least-squares
+        estimate for well-separated lines, 10–100× faster on long records (the waterfall job uses it).
 
     Returns
     -------
@@ -1322,6 +1329,15 @@ def harmonic_phases(
     flat = samples.reshape(-1, n)
     lead = samples.shape[:-1]
     reference_time: float | None = None
+    if fundamental_search not in ("lsq", "shared"):
+        raise ValueError(f"fundamental_search={fundamental_search!r} is not one of 'lsq', 'shared'")
+    if pulse_times_s is None and fundamental_search == "shared":
+        f1 = _shared_fundamental(t, samples.reshape(-1, n), f1, int(n_harmonics), bound_hz=1.0 / duration)
+        if n_harmonics * f1 >= fs / 2:
+            raise ValueError(
+                f"n_harmonics={n_harmonics} × {f1:g} Hz reaches the Nyquist frequency {fs / 2:g} Hz"
+            )
+    shared = pulse_times_s is None and fundamental_search == "shared"
     if pulse_times_s is not None:
         pulses = np.asarray(pulse_times_s, dtype=np.float64).ravel()
         if pulses.size < 2 or not np.all(np.diff(pulses) > 0):
@@ -1334,16 +1350,20 @@ def harmonic_phases(
     phase = np.empty_like(amplitude)
     residual_var = np.empty(flat.shape[0])
     fitted_f1 = np.empty(flat.shape[0])
+    design: NDArray[np.float64] | None = None
+    linear = np.zeros((0, 0))
     for row in range(flat.shape[0]):
         y = flat[row] - float(np.mean(flat[row]))
-        if reference_time is None:
+        if reference_time is None and not shared:
             f, a, b = _harmonic_fit(t, y, f1, orders, bound_hz=1.0 / duration)
         else:
             f = f1
-            arg = 2.0 * np.pi * np.outer(t, f1 * orders)
-            design = np.hstack([np.sin(arg), np.cos(arg), np.ones((n, 1))])
-            coefficients, *_ = np.linalg.lstsq(design, y, rcond=None)
-            a, b = coefficients[: orders.size], coefficients[orders.size : 2 * orders.size]
+            if design is None:  # one f_1 for every channel: one solve with a right-hand side per channel
+                arg = 2.0 * np.pi * np.outer(t, f1 * orders)
+                design = np.hstack([np.sin(arg), np.cos(arg), np.ones((n, 1))])
+                centred = flat - np.mean(flat, axis=-1, keepdims=True)
+                linear, *_ = np.linalg.lstsq(design, centred.T, rcond=None)
+            a, b = linear[: orders.size, row], linear[orders.size : 2 * orders.size, row]
         fitted_f1[row] = f
         amplitude[row] = np.hypot(a, b)
         phase[row] = np.arctan2(b, a)
@@ -1421,3 +1441,160 @@ def _harmonic_fit(
     solution = least_squares(residual, x0, jac=jacobian, bounds=(lower, upper), method="trf", x_scale="jac")
     theta = np.asarray(solution.x, dtype=np.float64)
     return float(theta[0]), theta[1 : 1 + m], theta[1 + m : 1 + 2 * m]
+
+
+def harmonic_noise_floor(
+    freq_hz: ArrayLike,
+    psd: ArrayLike,
+    line_freq_hz: ArrayLike,
+    *,
+    exclude_bins: int = 3,
+    window_bins: int = 16,
+) -> NDArray[np.float64]:
+    """The noise PSD under each line, for the uncertainties of :func:`harmonic_phases` (``noise_psd``).
+
+    Per channel and line the median of the PSD bins within ``±window_bins`` of the line's bin, leaving out
+    the bins within ``±exclude_bins`` of **every** line of ``line_freq_hz`` (the main lobes). The median is
+    robust to other lines in the window (bearing tones); for a Welch mean of K segments the bins are
+    N·χ²_{2K}/(2K) distributed, whose median is N·(1 − 2/(9·2K))³ ≈ N (0.97 N for K = 8), so the σ it gives
+    is ≤ 2 % low.
+
+    Parameters
+    ----------
+    freq_hz : array_like
+        ``(n_freq,)`` uniform grid of the PSD [Hz].
+    psd : array_like
+        ``(..., n_freq)`` one-sided PSD [unit²/Hz].
+    line_freq_hz : array_like
+        ``(n_lines,)`` line frequencies [Hz].
+    exclude_bins, window_bins : int
+        Half widths [bins] of the excluded main lobes and of the floor window.
+
+    Returns
+    -------
+    NDArray[np.float64]
+        ``(..., n_lines)`` noise PSD [unit²/Hz] (NaN where the window holds no bin outside the lines).
+    """
+    freq = np.asarray(freq_hz, dtype=np.float64)
+    values = np.asarray(psd, dtype=np.float64)
+    lines = np.atleast_1d(np.asarray(line_freq_hz, dtype=np.float64))
+    if freq.ndim != 1 or freq.size < 2 or values.shape[-1] != freq.size:
+        raise ValueError(f"psd has shape {values.shape}: its last axis must match freq_hz ({freq.size} bins)")
+    if exclude_bins < 0 or window_bins <= exclude_bins:
+        raise ValueError(
+            f"window_bins={window_bins} must exceed exclude_bins={exclude_bins} (and exclude_bins >= 0)"
+        )
+    df = float(freq[1] - freq[0])
+    k_lines = np.rint((lines - freq[0]) / df).astype(np.int64)
+    k = np.arange(freq.size)
+    near_any = np.zeros(freq.size, dtype=np.bool_)
+    for k_line in k_lines:
+        near_any |= np.abs(k - k_line) <= exclude_bins
+    out = np.full((*values.shape[:-1], lines.size), np.nan)
+    for j, k_line in enumerate(k_lines):
+        use = (np.abs(k - k_line) <= window_bins) & ~near_any
+        if np.any(use):
+            out[..., j] = np.median(values[..., use], axis=-1)
+    return out
+
+
+@dataclass(frozen=True)
+class CircularMean:
+    """A weighted circular mean of phases.
+
+    Attributes
+    ----------
+    mean_rad : float
+        ``arg Σ w_k e^{iφ_k}`` in ``(-π, π]`` [rad] (NaN for no phases).
+    resultant_length : float
+        ``R = |Σ w_k e^{iφ_k}| / Σ w_k`` in [0, 1]: 1 when the phases agree.
+    circular_std_rad : float
+        ``sqrt(−2 ln R)`` [rad] (Mardia & Jupp 2000, eq. 2.3.11): the spread of the phases; it equals
+        the ordinary standard deviation for small, wrapped-normal scatter.
+    n : int
+        Phases combined.
+    """
+
+    mean_rad: float
+    resultant_length: float
+    circular_std_rad: float
+    n: int
+
+
+def circular_mean(phase_rad: ArrayLike, weights: ArrayLike | None = None) -> CircularMean:
+    """The weighted circular mean of ``phase_rad`` [rad] (:class:`CircularMean`); non-finite phases and
+    their weights are left out. ``weights`` ≥ 0 (default 1), e.g. ``1/σ_k²`` (inverse variance)."""
+    phase = np.atleast_1d(np.asarray(phase_rad, dtype=np.float64))
+    w = np.ones_like(phase) if weights is None else np.atleast_1d(np.asarray(weights, dtype=np.float64))
+    if w.shape != phase.shape:
+        raise ValueError(f"weights has shape {w.shape}, phase_rad {phase.shape}")
+    keep = np.isfinite(phase) & np.isfinite(w)
+    if np.any(w[keep] < 0):
+        raise ValueError("weights must be >= 0")
+    phase, w = phase[keep], w[keep]
+    if phase.size == 0 or float(np.sum(w)) <= 0.0:
+        return CircularMean(math.nan, math.nan, math.nan, 0)
+    resultant = complex(np.sum(w * np.exp(1j * phase))) / float(np.sum(w))
+    length = min(abs(resultant), 1.0)
+    std = math.sqrt(-2.0 * math.log(length)) if length > 0 else math.inf
+    return CircularMean(float(wrap_phase(np.angle(resultant))), length, std, int(phase.size))
+
+
+def phases_against_1n(fit: HarmonicPhases) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """``(φ_h − h·φ_1, σ)`` [rad] of a :func:`harmonic_phases` fit, whatever its reference.
+
+    Against a tach the time shift to the pulse cancels: ``(φ_h + 2πhf_1t) − h(φ_1 + 2πf_1t) = φ_h − hφ_1``.
+    σ = ``sqrt((σ_h/A_h)² + h²(σ_1/A_1)²)`` (0 for h = 1), the same for both references.
+
+    Returns
+    -------
+    tuple of NDArray[np.float64]
+        ``(..., n_orders)`` phases wrapped to ``(-π, π]`` and their σ.
+    """
+    orders = fit.orders.astype(np.float64)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rel_sigma = fit.amplitude_0p_std / fit.amplitude_0p
+    phase = wrap_phase(fit.phase_rad - orders * fit.phase_rad[..., :1])
+    std = np.sqrt(rel_sigma**2 + (orders * rel_sigma[..., :1]) ** 2)
+    std[..., 0] = 0.0
+    return phase, np.asarray(std, dtype=np.float64)
+
+
+def one_n_phase_std(fit: HarmonicPhases) -> NDArray[np.float64]:
+    """``(...,)`` σ of the 1N line's own phase, ``σ_A1/A_1`` [rad]: small when the 1N line stands above the
+    floor (the condition for using it as the reference)."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.asarray(fit.amplitude_0p_std[..., 0] / fit.amplitude_0p[..., 0], dtype=np.float64)
+
+
+def _shared_fundamental(
+    t: NDArray[np.float64], rows: NDArray[np.float64], f1: float, n_harmonics: int, *, bound_hz: float
+) -> float:
+    """The ``f`` within ``f1 ± bound_hz`` maximising ``Σ_rows Σ_h |Σ_t y(t) e^{−i2πhft}|²`` (means removed)."""
+    from scipy.optimize import minimize_scalar
+
+    y = rows - np.mean(rows, axis=-1, keepdims=True)
+
+    def energy(f: float) -> float:
+        z = np.exp(-2j * np.pi * f * t)
+        zh = np.ones_like(z)
+        total = 0.0
+        for _ in range(n_harmonics):
+            zh = zh * z
+            # einsum, not BLAS: a matrix-vector product is not worth threads (and they may be contended)
+            total += float(
+                np.sum(np.einsum("ij,j->i", y, zh.real) ** 2 + np.einsum("ij,j->i", y, zh.imag) ** 2)
+            )
+        return total
+
+    lo, hi = max(f1 - bound_hz, 0.5 * f1), f1 + bound_hz
+    # spacing 1/(2·n_harmonics·T): finer than the main lobe of the highest harmonic
+    grid = np.linspace(lo, hi, 4 * n_harmonics + 1)
+    values = np.array([energy(float(f)) for f in grid])
+    k = int(np.argmax(values))
+    a, b = float(grid[max(k - 1, 0)]), float(grid[min(k + 1, grid.size - 1)])
+    found = minimize_scalar(
+        lambda f: -energy(float(f)), bounds=(a, b), method="bounded", options={"xatol": 1e-6 * bound_hz}
+    )
+    best = float(found.x)
+    return best if energy(best) >= values[k] else float(grid[k])
