@@ -1725,7 +1725,8 @@ export interface paths {
         /**
          * Models Versions Export
          * @description The version for system analyses: the versioned JSON document ``dmhub.disturbance-model/1`` (re-imports
-         *     exactly), CSV per axis, MATLAB .mat or HDF5 (layouts in :mod:`dmhub.disturbance_models.document`).
+         *     exactly), CSV per axis (or the cross-spectral matrix), MATLAB .mat or HDF5 (layouts in
+         *     :mod:`dmhub.disturbance_models.document`).
          */
         get: operations["models_versions_export"];
         put?: never;
@@ -2603,6 +2604,8 @@ export interface components {
             notes: string;
             /** Software Version */
             software_version: string;
+            /** @description the 6×6 (n×n) cross-spectral matrix stored with a continuous model, or null */
+            cross_spectra?: components["schemas"]["CrossSpectraSummary"] | null;
             /** Model Name */
             model_name: string;
             /**
@@ -3439,6 +3442,34 @@ export interface components {
              */
             dof_per_source: number;
         };
+        /**
+         * CrossSpectraSummary
+         * @description What a version's cross-spectral matrix holds (the matrix itself is in the exports).
+         */
+        CrossSpectraSummary: {
+            /**
+             * Channels
+             * @description the axes of the matrix, in order
+             */
+            channels: string[];
+            /** Units */
+            units: string[];
+            /** N Freq */
+            n_freq: number;
+            /** F Min Hz */
+            f_min_hz: number;
+            /** F Max Hz */
+            f_max_hz: number;
+            /** Df Hz */
+            df_hz: number;
+            /**
+             * Rule
+             * @description how it was combined over the analyses and scaled to the auto spectra
+             */
+            rule: string;
+            /** N Averaged */
+            n_averaged: number;
+        };
         /** CryocoolerProperties */
         CryocoolerProperties: {
             /**
@@ -3667,6 +3698,13 @@ export interface components {
             }[];
             /** Variation */
             variation?: {
+                [key: string]: unknown;
+            } | null;
+            /**
+             * Cross Spectra
+             * @description the cross-spectral matrix (layout in the module docstring) or absent
+             */
+            cross_spectra?: {
                 [key: string]: unknown;
             } | null;
             /** Provenance */
@@ -6103,6 +6141,11 @@ export interface components {
              * @description highest frequency kept [Hz]
              */
             f_max_hz?: number | null;
+            /**
+             * Cross Spectra
+             * @description store the cross-spectral matrix of the modelled axes (mean over the analyses, rescaled to the model's auto spectra): true requires every analysis to have one (spectrum with cross_spectra), false leaves it out, null (default) stores it when every analysis has one
+             */
+            cross_spectra?: boolean | null;
         };
         /** SpectrumEvaluation */
         SpectrumEvaluation: {
@@ -6966,6 +7009,8 @@ export interface components {
             notes: string;
             /** Software Version */
             software_version: string;
+            /** @description the 6×6 (n×n) cross-spectral matrix stored with a continuous model, or null */
+            cross_spectra?: components["schemas"]["CrossSpectraSummary"] | null;
         };
         /** VersionRef */
         VersionRef: {
@@ -7132,6 +7177,12 @@ export interface components {
              * @description highest harmonic number searched
              */
             h_max?: number | null;
+            /**
+             * Phase Max Spread Rad
+             * @description per_order: a harmonic's phase (weighted circular mean of φ_h − h·φ_1 over the fit speeds) is kept when the circular standard deviation over the speeds is at most this [rad]
+             * @default 0.35
+             */
+            phase_max_spread_rad: number;
         };
         /** WheelProperties */
         WheelProperties: {
@@ -11058,6 +11109,8 @@ export interface operations {
                 format?: "json" | "csv" | "mat" | "h5";
                 /** @description csv: the axis (required when there are several) */
                 axis?: string | null;
+                /** @description csv: an axis's representation (default) or the cross-spectral matrix (long: frequency, axis_i, axis_j, re, im, unit, phase_rad, coherence) */
+                table?: "representation" | "cross_spectra";
             };
             header?: never;
             path: {
