@@ -27,6 +27,13 @@ key                 content
 ``variation``       how unit/run variation was covered (§6.3.5): ``{"record": {method, n_inputs, k_sigma,
                     factor, percent, nominal, basis, match_tolerance_hz, match_tolerance_rel, missing},
                     "inputs": [...]}`` or null
+``cross_spectra``   only with a continuous model built with the matrix: ``channels`` (axes), ``units``,
+                    ``freq_hz``, ``real`` and ``imag`` ([n_freq][n][n], S_ij = one-sided ⟨X_i*·X_j⟩ in
+                    unit_i·unit_j/Hz; the diagonal is the axes' PSD), ``df_hz``, ``n_averaged``, ``rule``,
+                    ``convention``; part of ``content_sha256`` when present. CSV ``table=cross_spectra``:
+                    frequency_hz, axis_i, axis_j, re, im, unit, phase_rad (arg S_ij), coherence; MAT variable
+                    and HDF5 group ``cross_spectra``: complex ``csd``, ``relative_phase_rad``, ``coherence``,
+                    ``freq_hz`` with units
 ``provenance``      where the content came from: ``method`` (``manual``, ``lines``, ``spectrum``,
                     ``statistics``, ``waterfall``, ``import``), ``sources`` [{``kind``: analysis |
                     recording, ``id``, ``sha256`` (content hash of the result / recording blob)}],
