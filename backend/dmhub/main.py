@@ -18,6 +18,7 @@ from dmhub import __version__
 from dmhub.core.config import Settings, get_settings
 from dmhub.core.db import Database
 from dmhub.core.errors import RequestContextMiddleware, install_error_handlers, problem_response
+from dmhub.core.openapi import install_problem_openapi
 from dmhub.core.storage import BlobStore
 from dmhub.health.router import router as health_router
 from dmhub.jobs.runner import make_runner
@@ -112,6 +113,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.jobs = jobs
 
     install_error_handlers(app)
+    install_problem_openapi(app, api_prefix=API_PREFIX)
     if settings.allowed_origins:
         app.add_middleware(
             CORSMiddleware,

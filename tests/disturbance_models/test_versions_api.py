@@ -575,3 +575,16 @@ def test_the_version_figure_draws_the_evaluation_and_the_requirement(
     assert stems["layout"]["meta"]["quantity"] == "line_0p"
     r = world.a.get(url, params={"requirement_set_id": "00000000-0000-0000-0000-000000000000"})
     assert r.status_code == 422 and problem_locs(r.json()) == [["query", "requirement_set_id"]]
+
+
+@pytest.mark.parametrize("axis", ["軸", "Fx\r\nSet-Cookie: a=b", "\x1b"])
+def test_export_etag_is_a_hash_whatever_the_axis(world: World, line_model: dict[str, str], axis: str) -> None:
+    """Issue #15: the raw ``axis`` went into the ETag (a 500 for non-Latin-1; CR/LF dropped the
+    connection)."""
+    url = f"{world.base}/models/{line_model['model_id']}/versions/{line_model['version_id']}/export"
+    r = world.a.get(url, params={"format": "json", "axis": axis})
+    assert r.status_code == 200, r.text
+    assert r.headers["etag"].isascii() and len(r.headers["etag"]) == 42
+    assert r.headers["etag"] != world.a.get(url, params={"format": "json"}).headers["etag"]
+    bad_csv = world.a.get(url, params={"format": "csv", "axis": axis})
+    assert bad_csv.status_code == 422 and bad_csv.json()["errors"][0]["loc"] == ["query", "axis"]

@@ -408,3 +408,24 @@ def test_evaluate_any_representation(world: World) -> None:
         },
     )
     assert _error_locs(r) == [["body"]] and "Nyquist" in r.json()["errors"][0]["msg"]
+
+
+@pytest.mark.parametrize(
+    ("change", "loc"),
+    [
+        ({"speed_max_rpm": 5e-324}, ["body"]),  # the rpm → rad/s grid was not strictly increasing
+        ({"speed_min_rpm": 0.9999999999999999, "speed_max_rpm": 1.0}, ["body"]),
+        ({"speed_max_rpm": 1e308}, ["body", "speed_max_rpm"]),  # whirl frequencies overflowed to inf
+        ({"structure": {**STRUCTURE, "rotor_mass_kg": 5e-324}}, ["body", "structure", "rotor_mass_kg"]),
+        ({"structure": {**STRUCTURE, "i_rr_kg_m2": 5e-324}}, ["body", "structure", "i_rr_kg_m2"]),
+        ({"harmonics": [5e-324]}, ["body", "harmonics", 0]),
+    ],
+)
+def test_campbell_of_tiny_or_degenerate_inputs_is_a_422_naming_the_parameter(
+    world: World, change: dict[str, Any], loc: list[Any]
+) -> None:
+    """Issue #15: these were ValueErrors of the science (a 500)."""
+    body = {"structure": STRUCTURE, "speed_max_rpm": 6000.0, **change}
+    r = world.a.post(f"{world.base}/dynamics/campbell", json=body)
+    assert r.status_code == 422, r.text
+    assert r.json()["errors"][0]["loc"] == loc

@@ -130,3 +130,18 @@ def test_bad_frf_sets_are_refused(client_as, wheel_setup, app, mutate, needle) -
 def test_reviewer_cannot_upload(client_as, wheel_setup) -> None:  # type: ignore[no-untyped-def]
     frf, _ = frf_matrix()
     assert post(client_as("reviewer"), wheel_setup, "x.h5", hdf5_bytes(frf)).status_code == 403
+
+
+@pytest.mark.parametrize("filename", ["../x.h5", "\x1b.h5", "a:b.h5"])
+def test_unsafe_frf_set_file_name_is_a_422_naming_the_parameter(
+    client_as, wheel_setup, app, filename
+) -> None:  # type: ignore[no-untyped-def]
+    """Issue #15: the refusal of the name escaped as a 500 (and only after the whole body was read)."""
+    frf, _ = frf_matrix()
+    r = post(client_as("supplier_a"), wheel_setup, filename, hdf5_bytes(frf))
+    assert r.status_code == 422, r.text
+    body = r.json()
+    assert r.headers["content-type"].startswith("application/problem+json")
+    assert body["errors"][0]["loc"] == ["query", "filename"]
+    assert "is refused" in body["errors"][0]["msg"]
+    assert [p for p in app.state.blobs.root.rglob("*") if p.is_file()] == []

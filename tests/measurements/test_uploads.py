@@ -12,11 +12,10 @@ from pathlib import Path
 import h5py
 import numpy as np
 import pytest
-
-from dmhub.measurements.uploads import MAPPING_FIXABLE
 from sqlalchemy import func, select
 
 from dmhub.measurements.models import Recording, RecordingChannel, Upload
+from dmhub.measurements.uploads import MAPPING_FIXABLE
 
 BAD_DIR = Path(__file__).resolve().parents[1] / "data" / "bad"
 

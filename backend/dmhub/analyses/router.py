@@ -12,6 +12,8 @@ from fastapi.responses import FileResponse, Response, StreamingResponse
 
 from dmhub.core.deps import BlobStoreDep, SessionDep
 from dmhub.core.errors import ProblemError
+from dmhub.core.http import content_disposition
+from dmhub.core.paging import PageLimit, PageOffset
 
 from . import plots, service
 from .dependencies import AnalysisReader, ReadableAnalysis
@@ -28,8 +30,8 @@ def analyses_list(
     response: Response,
     equipment_id: Annotated[uuid.UUID | None, Query(description="only this equipment's")] = None,
     kind: Annotated[AnalysisKind | None, Query(description="only this kind")] = None,
-    limit: Annotated[int, Query(ge=1, le=500)] = 100,
-    offset: Annotated[int, Query(ge=0)] = 0,
+    limit: Annotated[PageLimit, Query()] = 100,
+    offset: Annotated[PageOffset, Query()] = 0,
 ) -> list[AnalysisListItem]:
     """The project's analysis results, newest first (a supplier sees only its organisation's). The total
     count is in the ``X-Total-Count`` header."""
@@ -85,7 +87,7 @@ def analyses_data(
         return Response(
             hdf5_bytes(subset),
             media_type="application/x-hdf5",
-            headers={"Content-Disposition": f'attachment; filename="{stem}-{"-".join(channel)}.h5"'},
+            headers={"Content-Disposition": content_disposition(f"{stem}-{'-'.join(channel)}.h5")},
         )
     subset = service.select_channels(result, channel)
     if table is not None and table not in subset.tables:
@@ -98,7 +100,7 @@ def analyses_data(
     return StreamingResponse(
         iter_csv(subset, name),
         media_type="text/csv; charset=utf-8",
-        headers={"Content-Disposition": f'attachment; filename="{stem}-{name}.csv"'},
+        headers={"Content-Disposition": content_disposition(f"{stem}-{name}.csv")},
     )
 
 

@@ -8,6 +8,8 @@ from typing import Any
 
 from pydantic import AwareDatetime, BaseModel, ConfigDict, Field
 
+from dmhub.core.paging import PageLimit, PageOffset
+
 
 class AuditEventRead(BaseModel):
     model_config = ConfigDict(from_attributes=True)
@@ -50,8 +52,8 @@ class AuditFilters(BaseModel):
     )
     since: AwareDatetime | None = Field(default=None, description="inclusive")
     until: AwareDatetime | None = Field(default=None, description="exclusive")
-    limit: int = Field(default=50, ge=1, le=500)
-    offset: int = Field(default=0, ge=0)
+    limit: PageLimit = 50
+    offset: PageOffset = 0
 
 
 class SiteAuditFilters(AuditFilters):

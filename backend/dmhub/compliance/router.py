@@ -16,6 +16,7 @@ from dmhub.compliance.dependencies import ComplianceReader, ReadableResult
 from dmhub.compliance.schemas import ComplianceListItem, ComplianceRead, ComplianceRow
 from dmhub.core.deps import BlobStoreDep, SessionDep
 from dmhub.core.errors import ProblemError
+from dmhub.core.paging import PageLimit, PageOffset
 from dmhub.figures import ComplianceAxis, EnvelopeLine, compliance_figure, to_json_dict
 from dmhub.science.envelope import Requirement
 
@@ -30,8 +31,8 @@ def compliance_list(
     equipment_id: Annotated[uuid.UUID | None, Query()] = None,
     subject_id: Annotated[uuid.UUID | None, Query(description="the analysis or model version judged")] = None,
     requirement_set_id: Annotated[uuid.UUID | None, Query()] = None,
-    limit: Annotated[int, Query(ge=1, le=500)] = 100,
-    offset: Annotated[int, Query(ge=0)] = 0,
+    limit: Annotated[PageLimit, Query()] = 100,
+    offset: Annotated[PageOffset, Query()] = 0,
 ) -> list[ComplianceListItem]:
     """Compliance results, newest first (a supplier sees only its organisation's); total in
     ``X-Total-Count``."""

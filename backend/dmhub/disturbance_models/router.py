@@ -13,6 +13,7 @@ from fastapi.responses import Response
 from dmhub.audit import service as audit
 from dmhub.core.deps import BlobStoreDep, SessionDep
 from dmhub.core.errors import ProblemError
+from dmhub.core.http import content_disposition, etag
 from dmhub.disturbance_models import building, document, figures, service, variation
 from dmhub.disturbance_models.dependencies import (
     EditableModel,
@@ -425,8 +426,8 @@ def models_versions_export(
         content,
         media_type=media,
         headers={
-            "Content-Disposition": f'attachment; filename="{_filename(model.name, version.number, suffix)}"',
-            "ETag": f'"{version.content_sha256}-{format}{"-" + axis if axis else ""}"',
+            "Content-Disposition": content_disposition(_filename(model.name, version.number, suffix)),
+            "ETag": etag(version.content_sha256, format, axis or ""),
         },
     )
 

@@ -21,6 +21,8 @@ from fastapi.responses import FileResponse, Response, StreamingResponse
 from dmhub.analyses.results import iter_csv
 from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
 from dmhub.core.errors import NotFound, ProblemError
+from dmhub.core.http import content_disposition
+from dmhub.core.paging import PageLimit, PageOffset
 from dmhub.equipment.dependencies import ReadableEquipment
 from dmhub.equipment.models import Equipment
 from dmhub.measurements.dependencies import visible_recording, visible_run
@@ -116,8 +118,8 @@ def dynamics_results_list(
     response: Response,
     equipment_id: Annotated[uuid.UUID | None, Query(description="only this equipment's")] = None,
     kind: Annotated[schemas.DynamicsKind | None, Query(description="only this kind")] = None,
-    limit: Annotated[int, Query(ge=1, le=500)] = 100,
-    offset: Annotated[int, Query(ge=0)] = 0,
+    limit: Annotated[PageLimit, Query()] = 100,
+    offset: Annotated[PageOffset, Query()] = 0,
 ) -> list[schemas.DynamicsResultListItem]:
     """The project's dynamics results, newest first (a supplier sees only its organisation's); the total
     count is in the ``X-Total-Count`` header."""
@@ -175,7 +177,7 @@ def dynamics_results_data(
     return StreamingResponse(
         iter_csv(data, name),
         media_type="text/csv; charset=utf-8",
-        headers={"Content-Disposition": f'attachment; filename="{stem}-{name}.csv"'},
+        headers={"Content-Disposition": content_disposition(f"{stem}-{name}.csv")},
     )
 
 

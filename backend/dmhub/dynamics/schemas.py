@@ -258,21 +258,35 @@ class DynamicsEvaluateParams(_Body):
 # --- instant evaluations ----------------------------------------------------------------------------------
 
 
+# Physical ranges of the App. V structure: wide enough for any wheel or gyro (a few grams to tonnes), narrow
+# enough that the whirl frequencies stay finite floating-point numbers (a 5e-324 kg rotor made them inf).
+StructureMass = Annotated[float, Field(ge=1e-6, le=1e6)]
+StructureInertia = Annotated[float, Field(ge=1e-12, le=1e6)]
+StructureStiffness = Annotated[float, Field(ge=1e-6, le=1e15)]
+StructureDamping = Annotated[float, Field(ge=0, le=1e12)]
+MAX_SPEED_RPM = 1e6
+MIN_SPEED_STEP_RPM = 1e-6
+"""Highest wheel speed anywhere in the dynamics API [rpm] (real wheels: < 2×10⁴)."""
+WheelSpeedRpm = Annotated[float, Field(ge=0, le=MAX_SPEED_RPM)]
+
+
 class WheelStructureBody(_Body):
     """The App. V structure: radial translation (M, k, c) and rocking (I_rr, I_zz, k_θ, c_θ)."""
 
-    rotor_mass_kg: PositiveFloat = Field(description="rotor mass M_t [kg]")
-    radial_stiffness_n_m: PositiveFloat = Field(description="radial stiffness k [N/m]")
-    radial_damping_n_s_m: float = Field(default=0.0, ge=0, description="radial damping c [N s/m]")
-    i_rr_kg_m2: PositiveFloat = Field(description="transverse inertia I_rr [kg m²]")
-    i_zz_kg_m2: PositiveFloat = Field(description="polar inertia I_zz [kg m²]")
-    rocking_stiffness_n_m_rad: PositiveFloat = Field(description="rocking stiffness k_θ [N m/rad]")
-    rocking_damping_n_m_s_rad: float = Field(default=0.0, ge=0, description="rocking damping c_θ [N m s/rad]")
+    rotor_mass_kg: StructureMass = Field(description="rotor mass M_t [kg]")
+    radial_stiffness_n_m: StructureStiffness = Field(description="radial stiffness k [N/m]")
+    radial_damping_n_s_m: StructureDamping = Field(default=0.0, description="radial damping c [N s/m]")
+    i_rr_kg_m2: StructureInertia = Field(description="transverse inertia I_rr [kg m²]")
+    i_zz_kg_m2: StructureInertia = Field(description="polar inertia I_zz [kg m²]")
+    rocking_stiffness_n_m_rad: StructureStiffness = Field(description="rocking stiffness k_θ [N m/rad]")
+    rocking_damping_n_m_s_rad: StructureDamping = Field(
+        default=0.0, description="rocking damping c_θ [N m s/rad]"
+    )
 
 
 class WhirlRequest(_Body):
     structure: WheelStructureBody
-    speeds_rpm: list[Annotated[float, Field(ge=0, allow_inf_nan=False)]] = Field(
+    speeds_rpm: list[WheelSpeedRpm] = Field(
         min_length=1, max_length=10000, description="wheel speeds [rpm] (>= 0: forward is the spin sense)"
     )
 
@@ -291,10 +305,10 @@ class WhirlRead(BaseModel):
 
 class CampbellRequest(_Body):
     structure: WheelStructureBody
-    speed_min_rpm: float = Field(default=0.0, ge=0, description="lowest speed [rpm]")
-    speed_max_rpm: PositiveFloat = Field(description="highest speed [rpm]")
+    speed_min_rpm: WheelSpeedRpm = Field(default=0.0, description="lowest speed [rpm]")
+    speed_max_rpm: WheelSpeedRpm = Field(gt=0, description="highest speed [rpm]")
     n_speeds: int = Field(default=201, ge=2, le=5001, description="speeds on the grid")
-    harmonics: list[PositiveFloat] = Field(
+    harmonics: list[Annotated[float, Field(ge=1e-3, le=1e3)]] = Field(
         default_factory=lambda: [1.0, 2.0, 3.0, 4.0], min_length=1, max_length=50, description="rays h"
     )
     figure: bool = Field(default=True, description="also return the plotly figure")
@@ -305,6 +319,13 @@ class CampbellRequest(_Body):
         if self.speed_min_rpm >= self.speed_max_rpm:
             raise ValueError(
                 f"speed_min_rpm={self.speed_min_rpm} must be below speed_max_rpm={self.speed_max_rpm}"
+            )
+        step = (self.speed_max_rpm - self.speed_min_rpm) / (self.n_speeds - 1)
+        if step < MIN_SPEED_STEP_RPM:
+            raise ValueError(
+                f"the speed grid {self.speed_min_rpm} … {self.speed_max_rpm} rpm in {self.n_speeds} speeds has "
+                f"steps of {step:.3g} rpm; they must be at least {MIN_SPEED_STEP_RPM} rpm (widen the range "
+                "or use fewer speeds)"
             )
         return self
 

@@ -205,7 +205,10 @@ CLOSED_FORMS = {
 def campbell(body: schemas.CampbellRequest) -> schemas.CampbellRead:
     structure = structure_of(body.structure)
     speed = np.linspace(body.speed_min_rpm, body.speed_max_rpm, body.n_speeds) * RPM_TO_RAD_S
-    diagram = sci_wheel.campbell_diagram(structure, speed, body.harmonics)
+    try:
+        diagram = sci_wheel.campbell_diagram(structure, speed, body.harmonics)
+    except ValueError as exc:
+        raise science_problem(exc, ["body"], ["structure", "harmonics"]) from None
     lo, hi = float(speed[0]), float(speed[-1])
     crossings = [
         schemas.CampbellCrossingRead(

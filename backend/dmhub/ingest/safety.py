@@ -68,6 +68,15 @@ def safe_filename(name: str, *, max_chars: int = MAX_FILENAME_CHARS) -> str:
     return norm
 
 
+def checked_filename(name: str) -> str:
+    """:func:`safe_filename` for a request parameter's validator: the refusal as a ``ValueError`` (the web
+    layer's 422 naming the parameter) instead of an ``IngestError``."""
+    try:
+        return safe_filename(name)
+    except IngestError as err:
+        raise ValueError(err.detail) from None
+
+
 def check_size(n_bytes: int, *, max_bytes: int | None, file: str) -> None:
     """Raise ``too_large`` when ``n_bytes`` exceeds ``max_bytes`` (None: no limit). The web layer calls
     this while receiving an upload, the readers on the stored file."""

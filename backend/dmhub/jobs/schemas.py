@@ -8,6 +8,7 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from dmhub.core.paging import PageLimit, PageOffset
 from dmhub.jobs.models import JobStatus
 
 
@@ -78,8 +79,8 @@ class JobFilters(BaseModel):
     kind: str | None = Field(default=None, max_length=64)
     status: JobStatus | None = None
     equipment_id: uuid.UUID | None = Field(default=None, description="only the jobs on this equipment")
-    limit: int = Field(default=50, ge=1, le=500)
-    offset: int = Field(default=0, ge=0)
+    limit: PageLimit = 50
+    offset: PageOffset = 0
 
 
 class JobKindRead(BaseModel):

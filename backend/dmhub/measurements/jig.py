@@ -34,6 +34,7 @@ from sqlalchemy.orm import Session
 from dmhub import __version__
 from dmhub.core.errors import ProblemError
 from dmhub.core.storage import BlobStore
+from dmhub.ingest.base import IngestError
 from dmhub.ingest.safety import safe_filename
 from dmhub.measurements.models import Campaign, JigCorrection, Recording
 from dmhub.science import sensors
@@ -229,7 +230,10 @@ def create_jig_correction(
     points_json: str | None,
     actor_id: uuid.UUID | None,
 ) -> JigCorrection:
-    file = safe_filename(filename)
+    try:
+        file = safe_filename(filename)
+    except IngestError as err:
+        raise _bad(filename[:60], err.detail) from None
     ext = file.rsplit(".", 1)[-1].lower() if "." in file else ""
     if ext in ("h5", "hdf5", "hdf"):
         frf_set = read_hdf5(staging, file)

@@ -498,7 +498,7 @@ async def jig_corrections_create(
     blobs: BlobStoreDep,
     settings: SettingsDep,
     filename: Annotated[
-        str | None,
+        schemas.UploadFilename | None,
         Query(
             min_length=1,
             max_length=1000,

@@ -11,6 +11,7 @@ from typing import Annotated, Any, Literal
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, TypeAdapter, model_validator
 
 from dmhub.equipment.schemas import RPM_TO_RAD_S, MassProperties
+from dmhub.ingest.safety import checked_filename
 
 Method = Literal[
     "dynamometer_6axis",  # Kistler table / 6-axis force plate (§7.2.1.1)
@@ -45,6 +46,12 @@ SignedSensitivity = Annotated[
     AfterValidator(_nonzero_sensitivity),
 ]
 """A sensor sensitivity: any finite non-zero value (a negative one flips the sign of the measured quantity)."""
+
+
+UploadFilename = Annotated[str, AfterValidator(checked_filename)]
+"""An uploaded file's name, refused (422 naming the parameter) before any byte is read when it is not safe
+to keep (:func:`dmhub.ingest.safety.safe_filename`: path separators, ``..``, control characters, a drive
+colon …)."""
 
 
 class Sensitivity(BaseModel):

@@ -11,7 +11,6 @@ from __future__ import annotations
 import time
 import uuid
 from typing import Annotated, Any, Literal
-from urllib.parse import quote
 
 from fastapi import APIRouter, Query, Request
 from fastapi.concurrency import run_in_threadpool
@@ -23,6 +22,7 @@ from dmhub.auth.permissions import ProjectAccess
 from dmhub.auth.roles import Permission
 from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
 from dmhub.core.errors import ProblemError
+from dmhub.core.http import content_disposition
 from dmhub.core.storage import BlobNotFound
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.model_documents import attachments, completeness, render, service
@@ -157,7 +157,7 @@ def documents_render(
     if format == "html":
         return HTMLResponse(
             render.render_html_page(inp),
-            headers={"Content-Disposition": f'inline; filename="{filename}.html"'},
+            headers={"Content-Disposition": content_disposition(f"{filename}.html", inline=True)},
         )
     from dmhub.figures.export import ExportUnavailableError
 
@@ -176,7 +176,7 @@ def documents_render(
         pdf,
         media_type="application/pdf",
         headers={
-            "Content-Disposition": f'inline; filename="{filename}.pdf"',
+            "Content-Disposition": content_disposition(f"{filename}.pdf", inline=True),
             "X-Render-Seconds": f"{time.perf_counter() - started:.2f}",
         },
     )
@@ -304,14 +304,11 @@ def documents_attachments_content(
     except BlobNotFound:
         raise ProblemError(500, "the attachment's content is missing from the blob store") from None
     media = attachment.media_type + ("; charset=utf-8" if attachment.media_type.startswith("text/") else "")
-    disposition = "inline" if inline else "attachment"
-    ascii_name = attachment.filename.encode("ascii", "replace").decode().replace('"', "_")
     return StreamingResponse(
         chunks,
         media_type=media,
         headers={
-            "Content-Disposition": f'{disposition}; filename="{ascii_name}"; '
-            f"filename*=UTF-8''{quote(attachment.filename)}",
+            "Content-Disposition": content_disposition(attachment.filename, inline=inline),
             "Content-Length": str(size),
             "ETag": f'"{attachment.sha256}"',
             "X-Content-Type-Options": "nosniff",

@@ -1077,6 +1077,11 @@ def campbell_diagram(structure: WheelStructure, speed_rad_s: ArrayLike, h: Array
     ratio = structure.inertia_ratio
     w0 = structure.rocking_freq_rad_s
     wr = structure.radial_freq_rad_s
+    if not (np.all(np.isfinite(whirl.forward_rad_s)) and np.all(np.isfinite(whirl.backward_rad_s))):
+        raise ValueError(
+            f"structure gives non-finite whirl frequencies (I_zz/I_rr = {ratio:.3g}, ω₀ = {w0:.3g} rad/s, "
+            f"ω_r = {wr:.3g} rad/s, speeds up to {float(speed[-1]):.3g} rad/s)"
+        )
 
     def branch_rad_s(name: str, omega: float) -> float:
         if name == "radial":
