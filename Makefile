@@ -63,7 +63,7 @@ test-python: $(PY_STAMP)
 	DMHUB_TEST_BACKEND=sqlite $(PYTEST)
 
 test-postgres: $(PY_STAMP)
-	DMHUB_TEST_BACKEND=postgresql $(PYTEST) -m uses_db
+	DMHUB_TEST_BACKEND=postgresql $(PYTEST) -m "uses_db and not fuzz"
 
 e2e: $(PY_STAMP) $(DIST)
 	$(PYTEST) -m e2e tests/e2e

@@ -374,3 +374,16 @@ def test_the_plot_payload_is_bounded_and_keeps_every_peak(world: World, spectrum
         world.a.get(f"{world.base}/analyses/{spectrum['id']}/plot", params={"max_points": 5}).status_code
         == 422
     )
+
+
+def test_a_job_needing_more_memory_than_the_limit_is_refused_before_it_is_queued(world: World) -> None:
+    """Issue #15: nfft = 2⁴⁰ was accepted (202) and the job died of MemoryError."""
+    problem = refused(world, "spectrum", {"recording_id": world.rec("3000 rpm"), "nfft": 2**40})
+    assert ["body", "params", "nfft"] in locs(problem)
+    msg = problem["errors"][0]["msg"]
+    assert msg.startswith("nfft = 1099511627776 needs ≈ ") and "TiB of working memory" in msg
+    assert "the limit is 4 GiB (DMHUB_JOB_MAX_MEMORY_BYTES)" in msg
+    beyond = refused(world, "spectrum", {"recording_id": world.rec("3000 rpm"), "nfft": 2**40 + 1})
+    assert ["body", "params", "nfft"] in locs(beyond)
+    jobs = world.a.get(f"{world.base}/jobs", params={"kind": "spectrum", "limit": 500}).json()["items"]
+    assert all(j["params"].get("nfft") not in (2**40, 2**40 + 1) for j in jobs)

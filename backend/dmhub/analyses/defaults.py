@@ -270,6 +270,11 @@ def resolve_spectral(
         nfft_value = next_power_of_two(segment)
     else:
         nfft_value = segment
+    check_working_memory(
+        "nfft" if nfft is not None else (given[0] if given else "recording_id"),
+        spectral_working_bytes(n_samples=n_samples, segment=segment, nfft=nfft_value),
+        f"nfft = {nfft_value}" if nfft is not None else f"a segment of {segment} samples",
+    )
     average = _get(params, "average") or "mean"
     return ResolvedSpectral(
         window=cast(WindowName, window),
@@ -278,6 +283,36 @@ def resolve_spectral(
         overlap=overlap,
         average=cast(AverageName, average),
     )
+
+
+def spectral_working_bytes(*, n_samples: int, segment: int, nfft: int) -> int:
+    """Working memory of a Welch-type estimate of one channel [bytes]: the record (float64), a segment
+    and its window, and the complex FFT with scipy's work arrays (about four complex128 arrays of nfft)."""
+    return 8 * n_samples + 16 * segment + 4 * 16 * (nfft // 2 + 1) + 8 * nfft
+
+
+def check_working_memory(field: str, estimate_bytes: int, what: str) -> None:
+    """Refuse (:class:`ParameterError` naming ``field``) what needs more working memory than the jobs may
+    use (``DMHUB_JOB_MAX_MEMORY_BYTES``); checked in ``prepare``, before the job is queued."""
+    from dmhub.core.config import get_settings
+
+    limit = get_settings().job_max_memory_bytes
+    if estimate_bytes > limit:
+        raise ParameterError(
+            field,
+            f"{what} needs ≈ {format_bytes(estimate_bytes)} of working memory per channel; the limit is "
+            f"{format_bytes(limit)} (DMHUB_JOB_MAX_MEMORY_BYTES)",
+        )
+
+
+def format_bytes(n: int) -> str:
+    """``17592186044416`` → ``"16 TiB"`` (binary units, three significant digits)."""
+    value = float(n)
+    for unit in ("B", "KiB", "MiB", "GiB", "TiB", "PiB"):
+        if value < 1024 or unit == "PiB":
+            return f"{value:.3g} {unit}"
+        value /= 1024
+    raise AssertionError("unreachable")
 
 
 def check_frequency(name: str, value: float | None, fs_hz: float, *, inclusive: bool = True) -> None:

@@ -66,9 +66,9 @@ class SpectralParams(_Params):
         default=None, gt=0, description="frequency resolution 1/T_segment [Hz] (segment = 1/resolution)"
     )
     segment_s: float | None = Field(default=None, gt=0, description="segment duration t_ave [s]")
-    segment_samples: int | None = Field(default=None, ge=2, description="segment length [samples]")
+    segment_samples: int | None = Field(default=None, ge=2, le=2**31, description="segment length [samples]")
     overlap: float | None = Field(default=None, ge=0, lt=1, description="overlap ratio r, 0 <= r < 1")
-    nfft: int | None = Field(default=None, ge=2, description="FFT length >= segment (zero padding)")
+    nfft: int | None = Field(default=None, ge=2, le=2**40, description="FFT length >= segment (zero padding)")
     zero_pad_pow2: bool | None = Field(
         default=None, description="zero-pad each segment to the next power of two"
     )

@@ -71,6 +71,11 @@ class Settings(BaseSettings):
     job_max_attempts: int | None = Field(
         default=None, ge=1, description="When set, overrides every job kind's max_attempts"
     )
+    job_max_memory_bytes: int = Field(
+        default=4 * 1024**3,
+        ge=16 * 1024**2,
+        description="Largest working memory a job may need, estimated from its inputs before it is queued",
+    )
     job_poll_seconds: float = Field(
         default=2.0, gt=0, description="Idle embedded workers look for queued jobs this often"
     )

@@ -1,0 +1,106 @@
+"""A live ``dmhub serve`` for the fuzz suite: the test database with the demo data, and a bearer token per
+caller kind (a site administrator and a supplier).
+
+One server for the whole module (starting one per operation would cost more than the fuzzing); every
+table is emptied when the module ends, as the ``app`` fixture does for the other tests.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import httpx
+import pytest
+
+from dmhub.core.config import Settings
+from tests.jobs.conftest import DMHUB, REPO_ROOT, free_port, process_env, stop_process
+from tests.support import empty_all_tables
+
+CALLERS = ("site_admin", "supplier_a")
+
+
+@dataclass(frozen=True)
+class FuzzServer:
+    base_url: str
+    project_id: str
+    tokens: dict[str, str]  # caller kind → bearer token
+
+
+def _token(app: Any, user_id: Any) -> str:
+    from dmhub.auth import service
+    from dmhub.auth.principal import Principal
+    from dmhub.auth.roles import TokenScope
+
+    with app.state.db.session() as session:
+        user = service.get_user_or_raise(session, user_id=user_id)
+        _, secret = service.create_token(
+            session,
+            user=user,
+            name="fuzz",
+            scope=TokenScope.READ_WRITE,
+            expires_days=1,
+            actor=Principal.cli(user),
+        )
+    return str(secret)
+
+
+@pytest.fixture(scope="module")
+def fuzz_server(database_url: str, tmp_path_factory: pytest.TempPathFactory) -> Iterator[FuzzServer]:
+    from dmhub.demo.service import load_demo
+    from dmhub.main import create_app
+
+    tmp = tmp_path_factory.mktemp("fuzz")
+    settings = Settings(
+        environment="test",
+        var_dir=tmp,
+        database_url=database_url,
+        blob_dir=tmp / "blobs",
+        log_format="text",
+        embedded_workers=1,
+    )
+    app = create_app(settings)
+    with app.state.db.session() as session:
+        demo = load_demo(session, settings=settings)
+    tokens = {key: _token(app, demo.user_ids[key]) for key in CALLERS}
+    port = free_port()
+    log_path = Path(tmp) / "serve.log"
+    with open(log_path, "a") as log:
+        proc = subprocess.Popen(
+            [str(DMHUB), "serve"],
+            env=process_env(settings, DMHUB_PORT=str(port), DMHUB_HOST="127.0.0.1"),
+            cwd=REPO_ROOT,
+            stdout=log,
+            stderr=subprocess.STDOUT,
+            text=True,
+        )
+    base_url = f"http://127.0.0.1:{port}"
+    try:
+        _wait_until_up(base_url, proc, log_path)
+        yield FuzzServer(base_url=base_url, project_id=str(demo.project_id), tokens=tokens)
+    finally:
+        stop_process(proc)
+        if os.environ.get("DMHUB_FUZZ_SHOW_LOG"):
+            print(log_path.read_text())
+        empty_all_tables(app.state.db)
+        app.state.db.dispose()
+
+
+def _wait_until_up(base_url: str, proc: subprocess.Popen[str], log_path: Path) -> None:
+    import time
+
+    deadline = time.monotonic() + 60
+    while True:
+        try:
+            if httpx.get(f"{base_url}/healthz", timeout=1).status_code == 200:
+                return
+        except httpx.HTTPError:
+            pass
+        if proc.poll() is not None or time.monotonic() > deadline:
+            stop_process(proc)
+            raise AssertionError(f"dmhub serve did not start:\n{log_path.read_text()}")
+        time.sleep(0.1)
