@@ -135,3 +135,13 @@ def test_json_logs_carry_the_request_id(client: TestClient, capsys: pytest.Captu
     assert line["request_id"] == "abc123"
     assert line["path"] == "/x"
     assert line["level"] == "INFO"
+
+
+def test_an_unparsable_body_is_the_validation_problem_not_a_400(bearer_as, demo) -> None:  # type: ignore[no-untyped-def]
+    """Issue #15: an undocumented 400 ("There was an error parsing the body") for a malformed body."""
+    r = bearer_as("supplier_a").post(
+        "/api/v1/me/tokens", content=b"\xff{not json", headers={"content-type": "application/json"}
+    )
+    assert r.status_code == 422, r.text
+    assert r.headers["content-type"].startswith("application/problem+json")
+    assert r.json()["errors"][0]["loc"][0] == "body"

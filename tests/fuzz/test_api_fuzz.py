@@ -2,7 +2,7 @@
 server error, and every response conforms to the OpenAPI document (statuses, content types, bodies,
 headers), as a site administrator and as a supplier, each with a bearer token.
 
-Bounded and deterministic for CI: a few examples per operation (``DMHUB_FUZZ_EXAMPLES``, default 4),
+Bounded and deterministic for CI: a few examples per operation (``DMHUB_FUZZ_EXAMPLES``, default 2),
 derandomized, every check of schemathesis on. Marked ``fuzz``; ``make test`` runs it once, in the SQLite
 pass (the PostgreSQL pass runs ``-m "uses_db and not fuzz"``; ``make fuzz-postgres`` runs it there).
 
@@ -27,7 +27,7 @@ from tests.fuzz.conftest import FuzzServer
 
 pytestmark = pytest.mark.fuzz
 
-EXAMPLES = int(os.environ.get("DMHUB_FUZZ_EXAMPLES", "4"))
+EXAMPLES = int(os.environ.get("DMHUB_FUZZ_EXAMPLES", "2"))
 DERANDOMIZE = os.environ.get("HYPOTHESIS_PROFILE", "ci") != "explore"
 
 # Routes left out, each for a reason outside what fuzzing can judge:

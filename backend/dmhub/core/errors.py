@@ -162,6 +162,11 @@ def install_error_handlers(app: FastAPI) -> None:
         elif status == 405 and not _path_has_api_route(request):
             # Only the GET fallback of the web interface matched: for the caller there is nothing here.
             return problem_response(404, f"there is nothing at {request.url.path}")
+        elif status == 400 and exc.detail == "There was an error parsing the body":
+            # FastAPI's refusal of a body it cannot parse (JSON, form): the same validation problem as any
+            # other invalid body, so that clients meet one status and one shape (and the OpenAPI's 422).
+            msg = "the body cannot be parsed: send it in the documented content type"
+            return problem_response(422, f"body: {msg}", errors=[{"loc": ["body"], "msg": msg}])
         elif status == 405 and exc.detail in (None, "Method Not Allowed"):
             detail = f"{request.method} is not allowed on {request.url.path}"
         else:
