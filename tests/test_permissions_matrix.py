@@ -293,7 +293,8 @@ def test_spot_checks(matrix: Matrix, operation_id: str, persona_key: str, status
 
 def test_undefined_methods_are_405_and_never_run(matrix: Matrix) -> None:
     """Nothing can change or delete audit entries (or anything else not routed): PUT/PATCH/DELETE/POST
-    answer 405; a GET on a path without GET falls to the web interface's fallback: a 404 problem."""
+    answer 405, and so does a GET on a path without GET (an API path never falls into the web interface's
+    fallback), with the path's methods in ``Allow``."""
     by_path: dict[str, set[str]] = {}
     for route in api_routes(matrix.app):
         by_path.setdefault(str(route.path), set()).update(route.methods)
@@ -307,7 +308,8 @@ def test_undefined_methods_are_405_and_never_run(matrix: Matrix) -> None:
                 continue
             for persona in (PERSONA["anonymous"], PERSONA["site_admin"]):
                 resp = matrix.request(persona, method, fill_path(route, matrix.world, persona), json={})
-                assert resp.status_code == (404 if method == "GET" else 405), (method, path, persona.key)
+                assert resp.status_code == 405, (method, path, persona.key)
+                assert set(resp.headers["allow"].split(", ")) - {"HEAD"} == methods - {"HEAD"}
                 checked += 1
     audit_paths = ["/api/v1/audit", f"/api/v1/projects/{matrix.world.demo.project_id}/audit"]
     for method in ("PUT", "PATCH", "DELETE", "POST"):

@@ -11,8 +11,9 @@ from fastapi import APIRouter, FastAPI, Request
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.routing import APIRoute
 from starlette.responses import FileResponse, Response
-from starlette.routing import Match
+from starlette.routing import Match, Route
 from starlette.staticfiles import StaticFiles
+from starlette.types import Scope
 
 from dmhub import __version__
 from dmhub.core.config import Settings, get_settings
@@ -133,15 +134,18 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
 
 def mount_frontend(app: FastAPI, dist: Path) -> None:
-    """Serve the built single-page app at ``/``; unknown API paths stay problem+json 404s."""
+    """Serve the built single-page app at ``/`` for every GET the API does not own.
+
+    The fallback is a route that never matches an API path (``/api``, ``/api/...``, the health probes,
+    ``/assets/...``): such a path is routed by the API alone, so a known path with a method it lacks is a
+    405 listing the path's methods and an unknown one a 404 problem, whatever the method.
+    """
     index = dist / "index.html"
     if (dist / "assets").is_dir():
         app.mount("/assets", StaticFiles(directory=dist / "assets"), name="assets")
 
-    @app.get("/{path:path}", include_in_schema=False, name="frontend_page")
-    def frontend_page(path: str, request: Request) -> Response:
-        if path.startswith(("api/", "assets/")) or path in ("api", "healthz", "readyz"):
-            return problem_response(404, f"there is nothing at {request.url.path}")
+    def frontend_page(request: Request) -> Response:
+        path = str(request.path_params["path"])
         candidate = (dist / path).resolve()
         if path and candidate.is_file() and dist.resolve() in candidate.parents:
             return FileResponse(candidate)
@@ -151,11 +155,27 @@ def mount_frontend(app: FastAPI, dist: Path) -> None:
             )
         return FileResponse(index, headers={"Cache-Control": "no-cache"})
 
-
-def path_has_api_route(app: FastAPI, request: Request) -> bool:
-    """True when a route other than the frontend fallback matches the path (so 405, not 404, is right)."""
-    probe = {**request.scope, "method": "__probe__"}
-    return any(
-        getattr(route, "name", None) != "frontend_page" and route.matches(probe)[0] is not Match.NONE
-        for route in app.router.routes
+    app.router.routes.append(
+        FrontendRoute(
+            "/{path:path}",
+            frontend_page,
+            methods=["GET", "HEAD"],
+            name="frontend_page",
+            include_in_schema=False,
+        )
     )
+
+
+def is_api_path(path: str) -> bool:
+    """True for a path (without its leading slash) that belongs to the API, never to the web interface."""
+    return path in ("api", "healthz", "readyz", "assets") or path.startswith(("api/", "assets/"))
+
+
+class FrontendRoute(Route):
+    """The web interface's catch-all GET: matches nothing :func:`is_api_path` claims."""
+
+    def matches(self, scope: Scope) -> tuple[Match, Scope]:
+        match, child = super().matches(scope)
+        if match is not Match.NONE and is_api_path(str(child.get("path_params", {}).get("path", ""))):
+            return Match.NONE, {}
+        return match, child

@@ -109,6 +109,7 @@ def _measurements_of_supplier_a(session: Session, world: World) -> None:
         upload_id=upload.id,
         upload_path=upload.staging_path,
         recording_id=outcome.recording.id,
+        engine=session.get_bind(),
     )
 
 
@@ -119,8 +120,19 @@ def jig_h5() -> bytes:
 
 
 def _stage_for_ingest(w: World, p: Persona) -> dict[str, Any]:
-    """Put bytes into the staged upload (the DB row is rolled back to 'receiving' after every cell)."""
-    Path(w.extra["upload_path"]).write_bytes(kistler_npz(2))
+    """Put bytes into the staged upload (the DB row is rolled back to 'receiving' after every cell), and
+    record them as received: an append cell commits its count outside the rolled-back transaction, and
+    ingest refuses a staged file whose size differs from the bytes received (lost in a restart)."""
+    from sqlalchemy import update
+
+    from dmhub.measurements.models import Upload
+
+    path = Path(w.extra["upload_path"])
+    path.write_bytes(kistler_npz(2))
+    with Session(w.extra["engine"]) as s, s.begin():
+        s.execute(
+            update(Upload).where(Upload.id == w.extra["upload_id"]).values(received_bytes=path.stat().st_size)
+        )
     return {"json": {}}
 
 

@@ -17,6 +17,7 @@ from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.responses import JSONResponse
+from starlette.routing import Match
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from dmhub.core.logging import request_id_var
@@ -159,25 +160,44 @@ def install_error_handlers(app: FastAPI) -> None:
         status = exc.status_code
         if status == 404 and exc.detail in (None, "Not Found"):
             detail = f"there is nothing at {request.url.path}"
-        elif status == 405 and not _path_has_api_route(request):
-            # Only the GET fallback of the web interface matched: for the caller there is nothing here.
-            return problem_response(404, f"there is nothing at {request.url.path}")
         elif status == 400 and exc.detail == "There was an error parsing the body":
             # FastAPI's refusal of a body it cannot parse (JSON, form): the same validation problem as any
             # other invalid body, so that clients meet one status and one shape (and the OpenAPI's 422).
             msg = "the body cannot be parsed: send it in the documented content type"
             return problem_response(422, f"body: {msg}", errors=[{"loc": ["body"], "msg": msg}])
-        elif status == 405 and exc.detail in (None, "Method Not Allowed"):
-            detail = f"{request.method} is not allowed on {request.url.path}"
+        elif status == 405:
+            # The route that answered knows only its own methods; a path served by several routes
+            # (GET and DELETE, say) allows the union of theirs (RFC 9110 section 15.5.6).
+            allow = ", ".join(allowed_methods(request.app, request.scope)) or (exc.headers or {}).get(
+                "Allow", ""
+            )
+            detail = (
+                f"{request.method} is not allowed on {request.url.path}"
+                if exc.detail in (None, "Method Not Allowed")
+                else str(exc.detail)
+            )
+            return problem_response(status, detail, headers={**(exc.headers or {}), "Allow": allow})
         else:
             detail = str(exc.detail)
         return problem_response(status, detail, headers=getattr(exc, "headers", None))
 
 
-def _path_has_api_route(request: Request) -> bool:
-    from dmhub.main import path_has_api_route
-
-    return path_has_api_route(request.app, request)
+def allowed_methods(app: Any, scope: Scope) -> list[str]:
+    """The methods of every route whose path matches the request's (sorted; empty when none does),
+    including the routes of included routers (which FastAPI >= 0.16x keeps nested in ``app.routes``)."""
+    try:
+        from fastapi.routing import iter_route_contexts
+    except ImportError:  # older FastAPI: included routes are copied into app.routes
+        routes: list[Any] = list(app.router.routes)
+    else:
+        routes = list(iter_route_contexts(app.router.routes))
+    probe = {**scope, "method": "__probe__"}
+    methods: set[str] = set()
+    for route in routes:
+        route_methods = getattr(route, "methods", None)
+        if route_methods and route.matches(probe)[0] is Match.PARTIAL:
+            methods.update(route_methods)
+    return sorted(methods)
 
 
 _VALID_RID = frozenset("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_.")
