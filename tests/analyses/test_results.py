@@ -152,7 +152,12 @@ def test_defaults_per_device_kind() -> None:
     paddle = defaults_for("paddle_drive", "force_links")
     notes: list[str] = []
     spec = resolve_spectral(
-        SpectrumParams(recording_id="00000000-0000-0000-0000-000000000000"), paddle, 3000.0, 540_000, notes
+        SpectrumParams(recording_id="00000000-0000-0000-0000-000000000000"),
+        paddle,
+        3000.0,
+        540_000,
+        notes,
+        max_memory_bytes=2**32,
     )  # type: ignore[arg-type]
     assert (spec.segment_samples, spec.nfft, spec.window, spec.overlap) == (
         6000,
@@ -171,7 +176,12 @@ def test_defaults_per_device_kind() -> None:
     # a default segment longer than the record becomes the whole record, with a note
     notes = []
     short = resolve_spectral(
-        SpectrumParams(recording_id="00000000-0000-0000-0000-000000000000"), wheel, 3000.0, 1200, notes
+        SpectrumParams(recording_id="00000000-0000-0000-0000-000000000000"),
+        wheel,
+        3000.0,
+        1200,
+        notes,
+        max_memory_bytes=2**32,
     )  # type: ignore[arg-type]
     assert short.segment_samples == 1200 and "periodogram" in notes[0]
     # a default low-pass above Nyquist is left out, with a note
@@ -196,6 +206,7 @@ def test_defaults_per_device_kind() -> None:
             3000.0,
             1200,
             [],
+            max_memory_bytes=2**32,
         )  # type: ignore[arg-type]
     assert err.value.field == "segment_s" and "longer than the record" in str(err.value)
 

@@ -387,3 +387,17 @@ def test_a_job_needing_more_memory_than_the_limit_is_refused_before_it_is_queued
     assert ["body", "params", "nfft"] in locs(beyond)
     jobs = world.a.get(f"{world.base}/jobs", params={"kind": "spectrum", "limit": 500}).json()["items"]
     assert all(j["params"].get("nfft") not in (2**40, 2**40 + 1) for j in jobs)
+
+
+def test_the_memory_limit_is_the_apps_setting_not_the_environments(world: World) -> None:
+    """The check reads the settings the app was created with (``job_max_memory_bytes``), not
+    ``get_settings()`` (the environment): an app limited to 1 MiB refuses a default spectrum of a record
+    that fits in the default 4 GiB."""
+    original = world.app.state.settings
+    world.app.state.settings = original.model_copy(update={"job_max_memory_bytes": 2**20})
+    try:
+        problem = refused(world, "spectrum", {"recording_id": world.rec("3000 rpm"), "nfft": 2**20})
+    finally:
+        world.app.state.settings = original
+    assert ["body", "params", "nfft"] in locs(problem)
+    assert "the limit is 1 MiB (DMHUB_JOB_MAX_MEMORY_BYTES)" in problem["errors"][0]["msg"]

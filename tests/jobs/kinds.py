@@ -29,6 +29,7 @@ from dmhub.audit import service as audit
 from dmhub.audit.models import AuditEvent
 from dmhub.audit.service import ObjectRef
 from dmhub.auth.permissions import ProjectAccess
+from dmhub.core.config import Settings
 from dmhub.core.errors import ProblemError
 from dmhub.equipment.dependencies import visible_equipment
 from dmhub.jobs.models import Job
@@ -80,14 +81,14 @@ def _scope(session: Session, access: ProjectAccess, equipment_id: uuid.UUID | No
 
 
 def prepare_count(
-    session: Session, access: ProjectAccess, params: BaseModel
+    session: Session, access: ProjectAccess, params: BaseModel, settings: Settings
 ) -> tuple[JobScope, tuple[InputRef, ...]]:
     assert isinstance(params, CountParams)
     return _scope(session, access, params.equipment_id), ()
 
 
 def prepare_spectra(
-    session: Session, access: ProjectAccess, params: BaseModel
+    session: Session, access: ProjectAccess, params: BaseModel, settings: Settings
 ) -> tuple[JobScope, tuple[InputRef, ...]]:
     assert isinstance(params, SpectraParams)
     if params.segment_samples > params.n_samples:

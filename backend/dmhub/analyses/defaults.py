@@ -213,6 +213,7 @@ def resolve_spectral(
     n_samples: int,
     notes: list[str],
     *,
+    max_memory_bytes: int,
     record_field: str = "recording_id",
 ) -> ResolvedSpectral:
     """Explicit segment grid for a record of ``n_samples`` at ``fs_hz``.
@@ -274,6 +275,7 @@ def resolve_spectral(
         "nfft" if nfft is not None else (given[0] if given else "recording_id"),
         spectral_working_bytes(n_samples=n_samples, segment=segment, nfft=nfft_value),
         f"nfft = {nfft_value}" if nfft is not None else f"a segment of {segment} samples",
+        limit=max_memory_bytes,
     )
     average = _get(params, "average") or "mean"
     return ResolvedSpectral(
@@ -291,12 +293,10 @@ def spectral_working_bytes(*, n_samples: int, segment: int, nfft: int) -> int:
     return 8 * n_samples + 16 * segment + 4 * 16 * (nfft // 2 + 1) + 8 * nfft
 
 
-def check_working_memory(field: str, estimate_bytes: int, what: str) -> None:
+def check_working_memory(field: str, estimate_bytes: int, what: str, *, limit: int) -> None:
     """Refuse (:class:`ParameterError` naming ``field``) what needs more working memory than the jobs may
-    use (``DMHUB_JOB_MAX_MEMORY_BYTES``); checked in ``prepare``, before the job is queued."""
-    from dmhub.core.config import get_settings
-
-    limit = get_settings().job_max_memory_bytes
+    use (``limit``: the app's ``Settings.job_max_memory_bytes``, ``DMHUB_JOB_MAX_MEMORY_BYTES``); checked
+    in ``prepare``, before the job is queued, and again when the job resolves its inputs."""
     if estimate_bytes > limit:
         raise ParameterError(
             field,

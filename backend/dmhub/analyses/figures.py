@@ -290,6 +290,7 @@ def statistics_series(
         main.equipment.method,
         rec.fs_hz,
         rec.n_samples,
+        max_memory_bytes=None,
         spectral=False,
         preprocessing_defaults=False,
     )

@@ -34,6 +34,7 @@ from sqlalchemy.orm import Session
 
 from dmhub.audit import service as audit
 from dmhub.auth.permissions import ProjectAccess
+from dmhub.core.config import Settings
 from dmhub.core.errors import ProblemError
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobKind, JobOutcome, JobScope, register
 from dmhub.measurements.jig import interpolate_q, read_q
@@ -139,14 +140,20 @@ def make_plan(
     fs_hz: float,
     n_samples: int,
     *,
+    max_memory_bytes: int | None,
     spectral: bool = True,
     preprocessing_defaults: bool = True,
 ) -> Plan:
-    """Raises :class:`ParameterError` naming the field."""
+    """Raises :class:`ParameterError` naming the field. ``max_memory_bytes`` (the app's
+    ``job_max_memory_bytes``) bounds the spectral estimate; it is needed when ``spectral``."""
     defaults = defaults_for(equipment_kind, method)
     notes: list[str] = []
     pre = resolve_preprocessing(params, defaults if preprocessing_defaults else None, fs_hz, notes)
-    spec = resolve_spectral(params, defaults, fs_hz, n_samples, notes) if spectral else None
+    spec = None
+    if spectral:
+        if max_memory_bytes is None:
+            raise TypeError("make_plan(spectral=True) needs max_memory_bytes")
+        spec = resolve_spectral(params, defaults, fs_hz, n_samples, notes, max_memory_bytes=max_memory_bytes)
     return Plan(defaults, pre, spec, tuple(notes))
 
 
@@ -588,7 +595,9 @@ def _spectrum_jig(
     return jig
 
 
-def _spectrum_inputs(session: Session, access: ProjectAccess | None, p: SpectrumParams) -> SpectrumInputs:
+def _spectrum_inputs(
+    session: Session, access: ProjectAccess | None, p: SpectrumParams, max_memory_bytes: int
+) -> SpectrumInputs:
     errors = FieldErrors()
     main = resolve_recording(session, access, p.recording_id, ["recording_id"], spectra=True)
     rec = main.recording
@@ -596,7 +605,15 @@ def _spectrum_inputs(session: Session, access: ProjectAccess | None, p: Spectrum
         return _measured_psd_inputs(p, main, errors)
     channels = check_channels(errors, rec, p.channels, ["channels"])
     plan = plan_or_error(
-        errors, lambda: make_plan(p, main.equipment.kind, main.equipment.method, rec.fs_hz, rec.n_samples)
+        errors,
+        lambda: make_plan(
+            p,
+            main.equipment.kind,
+            main.equipment.method,
+            rec.fs_hz,
+            rec.n_samples,
+            max_memory_bytes=max_memory_bytes,
+        ),
     )
     frequency_or_error(errors, "reference_hz", p.reference_hz, rec.fs_hz)
     backgrounds = _background_runs(session, access, p, main, channels, plan, errors)
@@ -834,9 +851,9 @@ def run_measured_psd(ctx: JobContext, p: SpectrumParams, inputs: SpectrumInputs)
 
 
 def prepare_spectrum(
-    session: Session, access: ProjectAccess, params: pydantic.BaseModel
+    session: Session, access: ProjectAccess, params: pydantic.BaseModel, settings: Settings
 ) -> tuple[JobScope, tuple[InputRef, ...]]:
-    inputs = _spectrum_inputs(session, access, cast(SpectrumParams, params))
+    inputs = _spectrum_inputs(session, access, cast(SpectrumParams, params), settings.job_max_memory_bytes)
     refs = unique_refs([inputs.main.recording, *(b.recording for b in inputs.backgrounds)])
     if inputs.jig is not None:
         refs = (*refs, jig_ref(inputs.jig))
@@ -920,7 +937,9 @@ def _jig_summary(sj: SpectrumJig, plan: Plan, freq_hz: FloatArray) -> dict[str, 
 def run_spectrum(ctx: JobContext) -> JobOutcome:
     p = SpectrumParams.model_validate(ctx.params)
     with ctx.database.session() as session:
-        inputs: SpectrumInputs = in_job(lambda: _spectrum_inputs(session, None, p))
+        inputs: SpectrumInputs = in_job(
+            lambda: _spectrum_inputs(session, None, p, ctx.settings.job_max_memory_bytes)
+        )
     if inputs.main.recording.is_spectrum:
         return run_measured_psd(ctx, p, inputs)
     main, channels, plan = inputs.main, inputs.channels, inputs.plan
@@ -1121,7 +1140,9 @@ class RecordingInputs:
 
 
 def _statistics_inputs(
-    session: Session, access: ProjectAccess | None, p: StatisticsParams
+    session: Session,
+    access: ProjectAccess | None,
+    p: StatisticsParams,
 ) -> RecordingInputs:
     errors = FieldErrors()
     main = resolve_recording(session, access, p.recording_id, ["recording_id"])
@@ -1135,6 +1156,7 @@ def _statistics_inputs(
             main.equipment.method,
             rec.fs_hz,
             rec.n_samples,
+            max_memory_bytes=None,
             spectral=False,
             preprocessing_defaults=False,
         ),
@@ -1158,7 +1180,7 @@ def _statistics_inputs(
 
 
 def prepare_statistics(
-    session: Session, access: ProjectAccess, params: pydantic.BaseModel
+    session: Session, access: ProjectAccess, params: pydantic.BaseModel, settings: Settings
 ) -> tuple[JobScope, tuple[InputRef, ...]]:
     inputs = _statistics_inputs(session, access, cast(StatisticsParams, params))
     return scope_of(inputs.main), (ref(inputs.main.recording),)
@@ -1281,7 +1303,9 @@ class WaterfallInputs:
     plan: Plan | None
 
 
-def _waterfall_inputs(session: Session, access: ProjectAccess | None, p: WaterfallParams) -> WaterfallInputs:
+def _waterfall_inputs(
+    session: Session, access: ProjectAccess | None, p: WaterfallParams, max_memory_bytes: int
+) -> WaterfallInputs:
     errors = FieldErrors()
     runs: list[Resolved] = []
     if p.run_ids is not None:
@@ -1341,16 +1365,24 @@ def _waterfall_inputs(session: Session, access: ProjectAccess | None, p: Waterfa
             errors.add(["run_ids", i], f"run {r.run.name!r} has no channel(s) {', '.join(missing)}")
     shortest = min(r.recording.n_samples for r in runs)
     plan = plan_or_error(
-        errors, lambda: make_plan(p, runs[0].equipment.kind, runs[0].equipment.method, first.fs_hz, shortest)
+        errors,
+        lambda: make_plan(
+            p,
+            runs[0].equipment.kind,
+            runs[0].equipment.method,
+            first.fs_hz,
+            shortest,
+            max_memory_bytes=max_memory_bytes,
+        ),
     )
     errors.raise_if_any()
     return WaterfallInputs(runs, channels, plan)
 
 
 def prepare_waterfall(
-    session: Session, access: ProjectAccess, params: pydantic.BaseModel
+    session: Session, access: ProjectAccess, params: pydantic.BaseModel, settings: Settings
 ) -> tuple[JobScope, tuple[InputRef, ...]]:
-    inputs = _waterfall_inputs(session, access, cast(WaterfallParams, params))
+    inputs = _waterfall_inputs(session, access, cast(WaterfallParams, params), settings.job_max_memory_bytes)
     return scope_of(inputs.runs[0]), unique_refs([r.recording for r in inputs.runs])
 
 
@@ -1386,7 +1418,9 @@ def waterfall_orders(
 def run_waterfall(ctx: JobContext) -> JobOutcome:
     p = WaterfallParams.model_validate(ctx.params)
     with ctx.database.session() as session:
-        inputs: WaterfallInputs = in_job(lambda: _waterfall_inputs(session, None, p))
+        inputs: WaterfallInputs = in_job(
+            lambda: _waterfall_inputs(session, None, p, ctx.settings.job_max_memory_bytes)
+        )
     runs, channels, plan = inputs.runs, inputs.channels, inputs.plan
     assert plan is not None and plan.spec is not None
     spec = plan.spec
@@ -1565,14 +1599,25 @@ def run_waterfall(ctx: JobContext) -> JobOutcome:
 
 
 def _spectrogram_inputs(
-    session: Session, access: ProjectAccess | None, p: SpectrogramParams
+    session: Session,
+    access: ProjectAccess | None,
+    p: SpectrogramParams,
+    max_memory_bytes: int,
 ) -> RecordingInputs:
     errors = FieldErrors()
     main = resolve_recording(session, access, p.recording_id, ["recording_id"])
     rec = main.recording
     channels = check_channels(errors, rec, p.channels, ["channels"])
     plan = plan_or_error(
-        errors, lambda: make_plan(p, main.equipment.kind, main.equipment.method, rec.fs_hz, rec.n_samples)
+        errors,
+        lambda: make_plan(
+            p,
+            main.equipment.kind,
+            main.equipment.method,
+            rec.fs_hz,
+            rec.n_samples,
+            max_memory_bytes=max_memory_bytes,
+        ),
     )
     if p.average != "mean":
         errors.add(["average"], "a spectrogram keeps every segment; average does not apply (leave it 'mean')")
@@ -1592,16 +1637,20 @@ def _spectrogram_inputs(
 
 
 def prepare_spectrogram(
-    session: Session, access: ProjectAccess, params: pydantic.BaseModel
+    session: Session, access: ProjectAccess, params: pydantic.BaseModel, settings: Settings
 ) -> tuple[JobScope, tuple[InputRef, ...]]:
-    inputs = _spectrogram_inputs(session, access, cast(SpectrogramParams, params))
+    inputs = _spectrogram_inputs(
+        session, access, cast(SpectrogramParams, params), settings.job_max_memory_bytes
+    )
     return scope_of(inputs.main), (ref(inputs.main.recording),)
 
 
 def run_spectrogram(ctx: JobContext) -> JobOutcome:
     p = SpectrogramParams.model_validate(ctx.params)
     with ctx.database.session() as session:
-        inputs: RecordingInputs = in_job(lambda: _spectrogram_inputs(session, None, p))
+        inputs: RecordingInputs = in_job(
+            lambda: _spectrogram_inputs(session, None, p, ctx.settings.job_max_memory_bytes)
+        )
     main, channels, plan = inputs.main, inputs.channels, inputs.plan
     assert plan is not None and plan.spec is not None
     rec = main.recording
@@ -1674,13 +1723,23 @@ def run_spectrogram(ctx: JobContext) -> JobOutcome:
 # --- lines --------------------------------------------------------------------------------------------------
 
 
-def _lines_inputs(session: Session, access: ProjectAccess | None, p: LinesParams) -> SpectrumInputs:
+def _lines_inputs(
+    session: Session, access: ProjectAccess | None, p: LinesParams, max_memory_bytes: int
+) -> SpectrumInputs:
     errors = FieldErrors()
     main = resolve_recording(session, access, p.recording_id, ["recording_id"])
     rec = main.recording
     channels = check_channels(errors, rec, p.channels, ["channels"])
     plan = plan_or_error(
-        errors, lambda: make_plan(p, main.equipment.kind, main.equipment.method, rec.fs_hz, rec.n_samples)
+        errors,
+        lambda: make_plan(
+            p,
+            main.equipment.kind,
+            main.equipment.method,
+            rec.fs_hz,
+            rec.n_samples,
+            max_memory_bytes=max_memory_bytes,
+        ),
     )
     frequency_or_error(errors, "f_max_hz", p.f_max_hz, rec.fs_hz)
     frequency_or_error(errors, "f_min_hz", p.f_min_hz, rec.fs_hz)
@@ -1692,9 +1751,9 @@ def _lines_inputs(session: Session, access: ProjectAccess | None, p: LinesParams
 
 
 def prepare_lines(
-    session: Session, access: ProjectAccess, params: pydantic.BaseModel
+    session: Session, access: ProjectAccess, params: pydantic.BaseModel, settings: Settings
 ) -> tuple[JobScope, tuple[InputRef, ...]]:
-    inputs = _lines_inputs(session, access, cast(LinesParams, params))
+    inputs = _lines_inputs(session, access, cast(LinesParams, params), settings.job_max_memory_bytes)
     return scope_of(inputs.main), unique_refs(
         [inputs.main.recording, *(b.recording for b in inputs.backgrounds)]
     )
@@ -1741,7 +1800,9 @@ def line_references(
 def run_lines(ctx: JobContext) -> JobOutcome:
     p = LinesParams.model_validate(ctx.params)
     with ctx.database.session() as session:
-        inputs: SpectrumInputs = in_job(lambda: _lines_inputs(session, None, p))
+        inputs: SpectrumInputs = in_job(
+            lambda: _lines_inputs(session, None, p, ctx.settings.job_max_memory_bytes)
+        )
     main, channels, plan = inputs.main, inputs.channels, inputs.plan
     assert plan is not None and plan.spec is not None
     rec = main.recording
@@ -2011,7 +2072,9 @@ class TransferInputs:
         return self.excitations[0]
 
 
-def _transfer_inputs(session: Session, access: ProjectAccess | None, p: TransferParams) -> TransferInputs:
+def _transfer_inputs(
+    session: Session, access: ProjectAccess | None, p: TransferParams, max_memory_bytes: int
+) -> TransferInputs:
     errors = FieldErrors()
     main = None
     lengths: list[int] = []
@@ -2101,6 +2164,7 @@ def _transfer_inputs(session: Session, access: ProjectAccess | None, p: Transfer
                 reference.equipment.method,
                 ref_rec.fs_hz,
                 min(lengths),
+                max_memory_bytes=max_memory_bytes,
                 preprocessing_defaults=False,
             ),  # type: ignore[union-attr]
         )
@@ -2109,9 +2173,9 @@ def _transfer_inputs(session: Session, access: ProjectAccess | None, p: Transfer
 
 
 def prepare_transfer(
-    session: Session, access: ProjectAccess, params: pydantic.BaseModel
+    session: Session, access: ProjectAccess, params: pydantic.BaseModel, settings: Settings
 ) -> tuple[JobScope, tuple[InputRef, ...]]:
-    inputs = _transfer_inputs(session, access, cast(TransferParams, params))
+    inputs = _transfer_inputs(session, access, cast(TransferParams, params), settings.job_max_memory_bytes)
     recs = [
         r.recording
         for r in ([inputs.main] if inputs.main else [])
@@ -2124,7 +2188,9 @@ def prepare_transfer(
 def run_transfer(ctx: JobContext) -> JobOutcome:
     p = TransferParams.model_validate(ctx.params)
     with ctx.database.session() as session:
-        inputs: TransferInputs = in_job(lambda: _transfer_inputs(session, None, p))
+        inputs: TransferInputs = in_job(
+            lambda: _transfer_inputs(session, None, p, ctx.settings.job_max_memory_bytes)
+        )
     plan = inputs.plan
     assert plan is not None and plan.spec is not None
     kwargs = plan.spec.kwargs()

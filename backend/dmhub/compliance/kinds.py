@@ -21,6 +21,7 @@ from dmhub.auth.permissions import ProjectAccess
 from dmhub.compliance import results, service
 from dmhub.compliance.models import ComplianceResult
 from dmhub.compliance.schemas import ComplianceParams
+from dmhub.core.config import Settings
 from dmhub.core.errors import ProblemError
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobKind, JobOutcome, JobScope, register
 from dmhub.requirements.service import requirement_hash
@@ -37,7 +38,7 @@ def _inputs(r: service.Resolved) -> tuple[InputRef, ...]:
 
 
 def prepare_compliance(
-    session: Session, access: ProjectAccess, params: pydantic.BaseModel
+    session: Session, access: ProjectAccess, params: pydantic.BaseModel, settings: Settings
 ) -> tuple[JobScope, tuple[InputRef, ...]]:
     p = cast(ComplianceParams, params)
     r = service.resolve(session, access, p)

@@ -60,6 +60,7 @@ from dmhub.analyses.models import Analysis
 from dmhub.analyses.results import Array, Axis, ResultData, Table, jsonable, read_hdf5, write_result_blob
 from dmhub.audit import service as audit
 from dmhub.auth.permissions import ProjectAccess
+from dmhub.core.config import Settings
 from dmhub.core.errors import ProblemError
 from dmhub.equipment.models import Equipment
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobKind, JobOutcome, JobScope, register
@@ -213,7 +214,9 @@ def _check_components(
     return comps, tuple(unit_of.get(c, "") for c in comps)
 
 
-def _waterfall_source(session: Session, access: ProjectAccess | None, p: WheelFitParams) -> WaterfallSource:
+def _waterfall_source(
+    session: Session, access: ProjectAccess | None, p: WheelFitParams, max_memory_bytes: int
+) -> WaterfallSource:
     errors = FieldErrors()
     if p.waterfall_analysis_id is not None:
         where = ["waterfall_analysis_id"]
@@ -297,7 +300,10 @@ def _waterfall_source(session: Session, access: ProjectAccess | None, p: WheelFi
         errors.add(["min_runs"], f"min_runs={p.min_runs} exceeds the {len(runs)} runs given")
     shortest = min(r.recording.n_samples for r in runs)
     eq = runs[0].equipment
-    plan = plan_or_error(errors, lambda: make_plan(p, eq.kind, eq.method, first.fs_hz, shortest))
+    plan = plan_or_error(
+        errors,
+        lambda: make_plan(p, eq.kind, eq.method, first.fs_hz, shortest, max_memory_bytes=max_memory_bytes),
+    )
     errors.raise_if_any()
     comp_units = tuple(first.unit_of(c) if c in first.channels else "" for c in comps)
     return WaterfallSource(
@@ -315,10 +321,10 @@ def _waterfall_source(session: Session, access: ProjectAccess | None, p: WheelFi
 
 
 def prepare_wheel_fit(
-    session: Session, access: ProjectAccess, params: pydantic.BaseModel
+    session: Session, access: ProjectAccess, params: pydantic.BaseModel, settings: Settings
 ) -> tuple[JobScope, tuple[InputRef, ...]]:
     p = cast(WheelFitParams, params)
-    src = _waterfall_source(session, access, p)
+    src = _waterfall_source(session, access, p, settings.job_max_memory_bytes)
     scope = JobScope(
         project_id=src.project_id, equipment_id=src.equipment_id, organisation_id=src.organisation_id
     )
@@ -524,7 +530,9 @@ def _imbalance(
 def run_wheel_fit(ctx: JobContext) -> JobOutcome:
     p = WheelFitParams.model_validate(ctx.params)
     with ctx.database.session() as session:
-        src: WaterfallSource = in_job(lambda: _waterfall_source(session, None, p))
+        src: WaterfallSource = in_job(
+            lambda: _waterfall_source(session, None, p, ctx.settings.job_max_memory_bytes)
+        )
     wf = _read_waterfall(ctx, src) if src.analysis is not None else _compute_waterfall(ctx, src)
     result, resolved, summary = wheel_fit_result(
         wf, p, equipment_id=src.equipment_id, equipment_name=src.equipment_name, progress=ctx.progress
@@ -857,7 +865,7 @@ def _gyro_checks(
 
 
 def prepare_gyro_validity(
-    session: Session, access: ProjectAccess, params: pydantic.BaseModel
+    session: Session, access: ProjectAccess, params: pydantic.BaseModel, settings: Settings
 ) -> tuple[JobScope, tuple[InputRef, ...]]:
     p = cast(GyroValidityParams, params)
     _, equipment = _gyro_checks(session, access, p)
@@ -1179,7 +1187,7 @@ def _evaluate_one(
 
 
 def prepare_dynamics_evaluate(
-    session: Session, access: ProjectAccess, params: pydantic.BaseModel
+    session: Session, access: ProjectAccess, params: pydantic.BaseModel, settings: Settings
 ) -> tuple[JobScope, tuple[InputRef, ...]]:
     p = cast(DynamicsEvaluateParams, params)
     plan = _evaluate_plan(session, access, p, dry_run=True)

@@ -115,7 +115,9 @@ class JobKind:
 
     name: str
     params_model: type[pydantic.BaseModel]
-    prepare: Callable[[Session, ProjectAccess, pydantic.BaseModel], tuple[JobScope, tuple[InputRef, ...]]]
+    prepare: Callable[
+        [Session, ProjectAccess, pydantic.BaseModel, Settings], tuple[JobScope, tuple[InputRef, ...]]
+    ]
     run: Callable[[JobContext], JobOutcome]
     description: str = ""
     max_attempts: int = 3

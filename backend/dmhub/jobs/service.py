@@ -111,7 +111,7 @@ def create(
         existing = _by_key(session, requester, idempotency_key)
         if existing is not None:
             return _replay(existing, digest, idempotency_key), False
-    scope, inputs = kind.prepare(session, access, params)
+    scope, inputs = kind.prepare(session, access, params, settings)
     if scope.project_id != access.project.id or not access.can_see(scope.organisation_id):
         raise RuntimeError(f"job kind {kind.name!r} prepared a scope outside the caller's view: {scope}")
     now = utcnow()
