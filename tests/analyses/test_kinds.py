@@ -495,6 +495,11 @@ def test_the_design_calculator_answers_at_once(world: World) -> None:
         f"{world.base}/design", json={"f_high_hz": 1000, "accuracy": 2, "effective_bandwidth_hz": 1.0}
     )
     assert r.status_code == 422 and r.json()["errors"][0]["loc"] == ["body", "accuracy"]
+    # issue #15 (fuzzing): accuracy 5e-324 divided by zero (a 500); the inputs are physically bounded now
+    for field, value in (("accuracy", 5e-324), ("effective_bandwidth_hz", 5e-324), ("f_high_hz", 1e300)):
+        body = {"f_high_hz": 1000, "accuracy": 0.1, "effective_bandwidth_hz": 1.0, field: value}
+        r = world.a.post(f"{world.base}/design", json=body)
+        assert r.status_code == 422 and r.json()["errors"][0]["loc"] == ["body", field], (field, r.text)
 
 
 def test_unknown_kind_and_malformed_params(world: World) -> None:

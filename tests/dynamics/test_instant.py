@@ -323,6 +323,15 @@ def test_stepper_waveform_and_lines_at_pulse_rate_multiples(world: World) -> Non
     assert _error_locs(r) == [["body", "pulse_width_s"]]
     r = world.a.post(f"{world.base}/dynamics/stepper", json={**body, "step_angle_rad": 0.0})
     assert _error_locs(r) == [["body", "step_angle_rad"]]
+    # issue #15 (fuzzing): a pulse rate of 5e-324 Hz made f_max/rate infinite, an OverflowError (500)
+    r = world.a.post(
+        f"{world.base}/dynamics/stepper", json={**body, "pulse_rate_hz": 5e-324, "pulse_width_s": 1e-3}
+    )
+    assert r.status_code == 422 and _error_locs(r) == [["body", "f_max_hz"]], r.text
+    # every frequency, inertia and stiffness is physically bounded: a 422 naming it, before any work
+    for field, value in (("fs_hz", 1e300), ("motor_inertia_kg_m2", 1e300), ("gear_stiffness_n_m_rad", 1e300)):
+        r = world.a.post(f"{world.base}/dynamics/stepper", json={**body, field: value})
+        assert r.status_code == 422 and _error_locs(r) == [["body", field]], (field, r.text)
 
 
 # --- representations ----------------------------------------------------------------------------------------

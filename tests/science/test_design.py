@@ -149,3 +149,11 @@ def test_reverse_functions_reject_bad_parameters() -> None:
         accuracy_from_segments(4, overlap=1.0)
     with pytest.raises(ValueError, match="segment_samples must be given"):
         accuracy_from_segments(4, overlap=0.5)
+
+
+def test_a_design_beyond_2_to_the_53_samples_is_a_value_error_not_a_division_by_zero() -> None:
+    """Issue #15 (fuzzing): accuracy 1e-200 made (σ/m)² zero and the record 1/0 (a 500)."""
+    with pytest.raises(ValueError, match=r"effective_bandwidth_hz=1.0 with accuracy=1e-200 needs a record"):
+        design_processing(100.0, 1e-200, 1.0)
+    with pytest.raises(ValueError, match=r"more than 9.01e\+15 samples"):
+        design_processing(100.0, 1e-3, 1e-10)

@@ -10,6 +10,7 @@ from typing import Annotated, Literal
 from fastapi import APIRouter, Query
 from fastapi.responses import FileResponse, Response, StreamingResponse
 
+from dmhub.core.bounds import MAX_FREQUENCY_HZ
 from dmhub.core.deps import BlobStoreDep, SessionDep
 from dmhub.core.errors import ProblemError
 from dmhub.core.http import content_disposition
@@ -113,7 +114,9 @@ def analyses_plot(
     ] = 2000,
     channel: Annotated[list[str] | None, Query(description="only these channels")] = None,
     quantity: Annotated[str | None, Query(description="what to plot (default per kind)")] = None,
-    f_min_hz: Annotated[float | None, Query(ge=0, description="lowest frequency shown")] = None,
+    f_min_hz: Annotated[
+        float | None, Query(ge=0, le=MAX_FREQUENCY_HZ, description="lowest frequency shown")
+    ] = None,
 ) -> dict[str, object]:
     """A plotting payload decimated on the server: logarithmic frequency buckets that each keep their
     maximum (no peak is lost), at most ``max_points`` points per trace."""
@@ -141,10 +144,11 @@ def analyses_figure(
     max_points: Annotated[
         int, Query(ge=16, le=20000, description="points per trace / frequency columns")
     ] = 2000,
-    f_min_hz: Annotated[float | None, Query(ge=0)] = None,
-    f_max_hz: Annotated[float | None, Query(gt=0)] = None,
+    f_min_hz: Annotated[float | None, Query(ge=0, le=MAX_FREQUENCY_HZ)] = None,
+    f_max_hz: Annotated[float | None, Query(gt=0, le=MAX_FREQUENCY_HZ)] = None,
     speed_index: Annotated[
-        int | None, Query(ge=0, description="waterfall: the spectrum at this speed row (0 = slowest)")
+        int | None,
+        Query(ge=0, le=10**6, description="waterfall: the spectrum at this speed row (0 = slowest)"),
     ] = None,
     speed_rpm: Annotated[
         float | None,

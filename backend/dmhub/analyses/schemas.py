@@ -26,6 +26,7 @@ from pydantic import (
     model_validator,
 )
 
+from dmhub.core.bounds import MAX_FREQUENCY_HZ
 from dmhub.science.spectra import AverageName
 from dmhub.science.windows import WindowName
 
@@ -314,11 +315,17 @@ class DesignRequest(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    f_high_hz: float = Field(gt=0, description="highest frequency of interest f_h [Hz]")
-    accuracy: float = Field(gt=0, le=1, description="required normalised random error σ/m (0.1 = 10 %)")
-    effective_bandwidth_hz: float = Field(gt=0, description="effective bandwidth B_e [Hz]")
-    fs_hz: float | None = Field(default=None, gt=0, description="sampling frequency [Hz] (> 2 f_h)")
-    sampling_margin: float | None = Field(default=None, gt=2, description="fs / f_h when fs_hz is not given")
+    f_high_hz: float = Field(gt=0, le=MAX_FREQUENCY_HZ, description="highest frequency of interest f_h [Hz]")
+    accuracy: float = Field(ge=1e-3, le=1, description="required normalised random error σ/m (0.1 = 10 %)")
+    effective_bandwidth_hz: float = Field(
+        ge=1e-4, le=MAX_FREQUENCY_HZ, description="effective bandwidth B_e [Hz]"
+    )
+    fs_hz: float | None = Field(
+        default=None, gt=0, le=10 * MAX_FREQUENCY_HZ, description="sampling frequency [Hz] (> 2 f_h)"
+    )
+    sampling_margin: float | None = Field(
+        default=None, gt=2, le=1e3, description="fs / f_h when fs_hz is not given"
+    )
 
 
 class DesignRead(BaseModel):

@@ -14,6 +14,7 @@ from fastapi import APIRouter, Query, Response
 from dmhub.compliance import results, service
 from dmhub.compliance.dependencies import ComplianceReader, ReadableResult
 from dmhub.compliance.schemas import ComplianceListItem, ComplianceRead, ComplianceRow
+from dmhub.core.bounds import MAX_FREQUENCY_HZ
 from dmhub.core.deps import BlobStoreDep, SessionDep
 from dmhub.core.errors import ProblemError
 from dmhub.core.paging import PageLimit, PageOffset
@@ -96,8 +97,8 @@ def compliance_figure_get(
     blobs: BlobStoreDep,
     line: Annotated[str | None, Query(description="the envelope line judged (default the first)")] = None,
     max_points: Annotated[int, Query(ge=16, le=20000)] = 2000,
-    f_min_hz: Annotated[float | None, Query(gt=0)] = None,
-    f_max_hz: Annotated[float | None, Query(gt=0)] = None,
+    f_min_hz: Annotated[float | None, Query(gt=0, le=MAX_FREQUENCY_HZ)] = None,
+    f_max_hz: Annotated[float | None, Query(gt=0, le=MAX_FREQUENCY_HZ)] = None,
 ) -> dict[str, object]:
     """The compliance figure of one envelope line (plotly ``{"data", "layout"}``): per axis the measured
     value against the requirement, exceeding ranges red, not-assessable bins grey, a PASS / FAIL badge and

@@ -11,6 +11,7 @@ from fastapi import APIRouter, Body, Query
 from fastapi.responses import Response
 
 from dmhub.audit import service as audit
+from dmhub.core.bounds import MAX_FREQUENCY_HZ, MAX_SPEED_RPM
 from dmhub.core.deps import BlobStoreDep, SessionDep
 from dmhub.core.errors import ProblemError
 from dmhub.core.http import content_disposition, etag
@@ -207,13 +208,23 @@ def models_versions_spectrum(
         Literal["psd", "narrowband_rms", "line_0p", "line_rms"],
         Query(description="what to evaluate: a binned spectrum (psd, narrowband_rms) or lines"),
     ] = "narrowband_rms",
-    f_min_hz: Annotated[float, Query(ge=0, description="lowest frequency [Hz]")] = 0.0,
-    f_max_hz: Annotated[float, Query(gt=0, description="highest frequency [Hz]")] = 1000.0,
+    f_min_hz: Annotated[float, Query(ge=0, le=MAX_FREQUENCY_HZ, description="lowest frequency [Hz]")] = 0.0,
+    f_max_hz: Annotated[
+        float, Query(gt=0, le=MAX_FREQUENCY_HZ, description="highest frequency [Hz]")
+    ] = 1000.0,
     delta_f_hz: Annotated[
-        float, Query(gt=0, description="bin width Δf [Hz]: the grid k·Δf and the narrowband RMS bins")
+        float,
+        Query(
+            gt=0,
+            le=MAX_FREQUENCY_HZ,
+            description="bin width Δf [Hz]: the grid k·Δf and the narrowband RMS bins",
+        ),
     ] = 1.0,
     speed_rpm: Annotated[
-        float | None, Query(description="wheel speed [rpm], for speed-dependent models")
+        float | None,
+        Query(
+            ge=-MAX_SPEED_RPM, le=MAX_SPEED_RPM, description="wheel speed [rpm], for speed-dependent models"
+        ),
     ] = None,
     axis: Annotated[list[str] | None, Query(description="only these axes (repeat the parameter)")] = None,
 ) -> SpectrumEvaluation:
@@ -242,7 +253,10 @@ PhaseSeedQuery = Annotated[
         description="draw the phases at random from this seed (axis i uses seed + i); default the model's own phases",
     ),
 ]
-SpeedQuery = Annotated[float | None, Query(description="wheel speed [rpm], for speed-dependent models")]
+SpeedQuery = Annotated[
+    float | None,
+    Query(ge=-MAX_SPEED_RPM, le=MAX_SPEED_RPM, description="wheel speed [rpm], for speed-dependent models"),
+]
 AxesQuery = Annotated[list[str] | None, Query(description="only these axes")]
 
 
@@ -302,10 +316,10 @@ def models_versions_figure(
     quantity: Annotated[
         Literal["psd", "narrowband_rms", "line_0p", "line_rms"], Query(description="what to plot")
     ] = "narrowband_rms",
-    f_min_hz: Annotated[float, Query(ge=0)] = 0.0,
-    f_max_hz: Annotated[float, Query(gt=0)] = 1000.0,
-    delta_f_hz: Annotated[float, Query(gt=0)] = 1.0,
-    speed_rpm: Annotated[float | None, Query()] = None,
+    f_min_hz: Annotated[float, Query(ge=0, le=MAX_FREQUENCY_HZ)] = 0.0,
+    f_max_hz: Annotated[float, Query(gt=0, le=MAX_FREQUENCY_HZ)] = 1000.0,
+    delta_f_hz: Annotated[float, Query(gt=0, le=MAX_FREQUENCY_HZ)] = 1.0,
+    speed_rpm: Annotated[float | None, Query(ge=-MAX_SPEED_RPM, le=MAX_SPEED_RPM)] = None,
     axis: Annotated[list[str] | None, Query()] = None,
     requirement_set_id: Annotated[
         uuid.UUID | None, Query(description="draw this requirement set's envelopes (same quantity) too")

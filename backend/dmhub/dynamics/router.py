@@ -19,6 +19,7 @@ from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import FileResponse, Response, StreamingResponse
 
 from dmhub.analyses.results import iter_csv
+from dmhub.core.bounds import MAX_SPEED_RPM
 from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
 from dmhub.core.errors import NotFound, ProblemError
 from dmhub.core.http import content_disposition
@@ -41,7 +42,14 @@ router = APIRouter(prefix="/projects/{project_id}", tags=["dynamics"])
 def dynamics_bearing_frequencies(
     equipment: ReadableEquipment,
     _access: DynamicsReader,
-    speed_rpm: Annotated[float, Query(description="shaft speed [rpm]; the sign is the sense of rotation")],
+    speed_rpm: Annotated[
+        float,
+        Query(
+            ge=-MAX_SPEED_RPM,
+            le=MAX_SPEED_RPM,
+            description="shaft speed [rpm]; the sign is the sense of rotation",
+        ),
+    ],
     rotating_ring: Annotated[
         Literal["inner", "outer"] | None, Query(description="default: the bearing's own setting")
     ] = None,
@@ -215,7 +223,9 @@ def dynamics_results_figure(
 def dynamics_results_lines(
     result: ReadableResult,
     component: Annotated[str, Query(min_length=1, description="the fitted component (Fx … Mz)")],
-    speed_rpm: Annotated[float, Query(description="wheel speed [rpm] (measured or not)")],
+    speed_rpm: Annotated[
+        float, Query(ge=-MAX_SPEED_RPM, le=MAX_SPEED_RPM, description="wheel speed [rpm] (measured or not)")
+    ],
     quantity: Annotated[Literal["line_0p", "line_rms"], Query()] = "line_0p",
     extrapolate: Annotated[bool, Query(description="allow speeds outside the measured range")] = False,
 ) -> schemas.LinesRead:

@@ -36,8 +36,25 @@ JOB_STEPPER_SAMPLES = 10_000_000
 #: Most spectrum bins of a ``dynamics_evaluate`` job, all axes together.
 JOB_SPECTRUM_BINS = 5_000_000
 
+from dmhub.core.bounds import (  # noqa: E402
+    MAX_DURATION_S,
+    MAX_SPEED_RPM,
+    Damping,
+    DurationS,
+    ForceN,
+    FrequencyHz,
+    FrequencyOrZeroHz,
+    InertiaKgM2,
+    MassKg,
+    SpeedRpm,
+    Stiffness,
+)
+
+AngularSpeedRadS = Annotated[
+    float, Field(gt=0, le=MAX_SPEED_RPM * 2 * 3.141592653589793 / 60, allow_inf_nan=False)
+]
+DurationOrZeroS = Annotated[float, Field(ge=0, le=MAX_DURATION_S, allow_inf_nan=False)]
 ChannelName = Annotated[str, Field(min_length=1, max_length=128)]
-PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 
 
 class _Body(BaseModel):
@@ -67,19 +84,19 @@ class WheelFitParams(PreprocessingParams, SpectralParams):
         max_length=64,
         description="channels to fit (default every force / torque channel of the waterfall)",
     )
-    mode_freq_hz: list[PositiveFloat] = Field(
+    mode_freq_hz: list[FrequencyHz] = Field(
         default_factory=list, max_length=50, description="structural modes whose crossings are excluded [Hz]"
     )
     mode_tolerance: float = Field(
         default=0.1, ge=0, lt=1, description="relative half-width of the band excluded around each mode"
     )
-    detection_snr: float = Field(default=10.0, gt=0, description="peak height over the median floor")
+    detection_snr: float = Field(default=10.0, gt=0, le=1e6, description="peak height over the median floor")
     line_half_width_bins: int = Field(default=3, ge=1, le=200, description="bins each side of a line")
     floor_half_width_bins: int = Field(default=25, ge=2, le=5000, description="bins of the floor median")
     cluster_tolerance: float = Field(default=0.01, gt=0, lt=0.5, description="relative h clustering width")
     min_runs: int = Field(default=3, ge=2, le=200, description="runs a ridge must be seen in")
-    h_min: float = Field(default=0.1, gt=0, description="lowest harmonic number searched")
-    h_max: float | None = Field(default=None, gt=0, description="highest harmonic number searched")
+    h_min: float = Field(default=0.1, gt=0, le=1e3, description="lowest harmonic number searched")
+    h_max: float | None = Field(default=None, gt=0, le=1e3, description="highest harmonic number searched")
     noise_floor_correction: bool = Field(default=True, description="subtract the floor from the band power")
     static_imbalance_components: list[ChannelName] = Field(
         default_factory=lambda: ["Fx", "Fy"],
@@ -121,18 +138,24 @@ class WheelFitParams(PreprocessingParams, SpectralParams):
 class EtgParametersBody(_Body):
     """Constants of a single-gimbal ETG (TM-568 table 1 when omitted)."""
 
-    rotor_a_nms2: PositiveFloat = Field(description="rotor A about x_r [N m s²]")
-    rotor_b_nms2: PositiveFloat = Field(description="rotor B about y_r [N m s²]")
-    rotor_c_nms2: PositiveFloat = Field(description="rotor C about z_r (spin) [N m s²]")
-    gimbal_a1_nms2: PositiveFloat = Field(description="gimbal A1 [N m s²]")
-    gimbal_b1_nms2: PositiveFloat = Field(description="gimbal B1 [N m s²]")
-    gimbal_c1_nms2: PositiveFloat = Field(description="gimbal C1 [N m s²]")
-    stiffness_x1_nm_per_rad: PositiveFloat = Field(description="hinge stiffness K_x1 [N m/rad]")
-    stiffness_y1_nm_per_rad: PositiveFloat = Field(description="hinge stiffness K_y1 [N m/rad]")
+    rotor_a_nms2: InertiaKgM2 = Field(description="rotor A about x_r [N m s²]")
+    rotor_b_nms2: InertiaKgM2 = Field(description="rotor B about y_r [N m s²]")
+    rotor_c_nms2: InertiaKgM2 = Field(description="rotor C about z_r (spin) [N m s²]")
+    gimbal_a1_nms2: InertiaKgM2 = Field(description="gimbal A1 [N m s²]")
+    gimbal_b1_nms2: InertiaKgM2 = Field(description="gimbal B1 [N m s²]")
+    gimbal_c1_nms2: InertiaKgM2 = Field(description="gimbal C1 [N m s²]")
+    stiffness_x1_nm_per_rad: Stiffness = Field(description="hinge stiffness K_x1 [N m/rad]")
+    stiffness_y1_nm_per_rad: Stiffness = Field(description="hinge stiffness K_y1 [N m/rad]")
     damping_x1_nms: float = Field(default=0.0, ge=0, description="hinge damping D_x1 [N m s]")
     damping_y1_nms: float = Field(default=0.0, ge=0, description="hinge damping D_y1 [N m s]")
     damping_rotor_case_nms: float = Field(default=0.0, ge=0, description="rotor–case damping D_R [N m s]")
-    drag_torque_nm: float = Field(default=0.0, description="drag torque T_D along the spin axis [N m]")
+    drag_torque_nm: float = Field(
+        default=0.0,
+        ge=-1e6,
+        le=1e6,
+        allow_inf_nan=False,
+        description="drag torque T_D along the spin axis [N m]",
+    )
 
 
 AngleDeg = Annotated[float, Field(ge=-360, le=360, allow_inf_nan=False)]
@@ -154,14 +177,16 @@ class GyroValidityParams(_Body):
     amplitudes_deg: list[Annotated[float, Field(gt=0, lt=90, allow_inf_nan=False)]] = Field(
         min_length=1, max_length=50, description="case-vibration amplitudes φ₀ [deg]"
     )
-    frequencies_hz: list[PositiveFloat] = Field(
+    frequencies_hz: list[FrequencyHz] = Field(
         min_length=1, max_length=50, description="case-vibration frequencies f [Hz]"
     )
     axis_angles_deg: list[AngleDeg] = Field(
         default_factory=lambda: [0.0, 45.0, 90.0], min_length=1, max_length=8, description="β [deg]"
     )
     phase_deg: AngleDeg = Field(default=0.0, description="initial phase of the case vibration [deg]")
-    spin_rpm: float | None = Field(default=None, gt=0, description="spin speed [rpm] (default: tuning speed)")
+    spin_rpm: float | None = Field(
+        default=None, gt=0, le=MAX_SPEED_RPM, description="spin speed [rpm] (default: tuning speed)"
+    )
     duration_s: float = Field(default=2.0, gt=0, le=20, description="simulated time T (eq. 3.4) [s]")
     sample_interval_s: float = Field(default=1e-3, gt=0, le=1, description="sampling of E_crms [s]")
     case_angles: Literal["eq_2_23", "projection", "tilt_vector"] = Field(
@@ -169,7 +194,9 @@ class GyroValidityParams(_Body):
     )
     method: Literal["DOP853", "Radau"] = "DOP853"
     rtol: float = Field(default=1e-10, ge=1e-13, le=1e-4, description="solve_ivp relative tolerance")
-    limit_percent: float = Field(default=1.0, gt=0, description="validity limit on E_s [%] (the memo: 1 %)")
+    limit_percent: float = Field(
+        default=1.0, gt=0, le=100, description="validity limit on E_s [%] (the memo: 1 %)"
+    )
 
     @model_validator(mode="after")
     def _grid(self) -> GyroValidityParams:
@@ -225,18 +252,20 @@ class DynamicsEvaluateParams(_Body):
     outputs: list[EvaluateOutput] = Field(
         default_factory=_default_outputs, min_length=1, max_length=3, description="what to compute"
     )
-    speed_rpm: float | None = Field(default=None, description="for speed-dependent models [rpm]")
-    fs_hz: PositiveFloat | None = Field(default=None, description="time series: sampling [Hz]")
-    duration_s: PositiveFloat | None = Field(default=None, description="time series: length [s]")
-    phase_seed: int | None = Field(default=None, description="time series: seed of random phases")
+    speed_rpm: SpeedRpm | None = Field(default=None, description="for speed-dependent models [rpm]")
+    fs_hz: FrequencyHz | None = Field(default=None, description="time series: sampling [Hz]")
+    duration_s: DurationS | None = Field(default=None, description="time series: length [s]")
+    phase_seed: int | None = Field(
+        default=None, ge=0, le=2**63 - 1, description="time series: seed of random phases"
+    )
     spectrum_quantity: Literal["narrowband_rms", "psd"] = Field(
         default="narrowband_rms", description="spectrum: the quantity of each bin"
     )
     f_min_hz: float = Field(default=0.0, ge=0, description="spectrum: first bin centre [Hz]")
-    delta_f_hz: PositiveFloat | None = Field(default=None, description="spectrum: bin width Δf [Hz]")
+    delta_f_hz: FrequencyHz | None = Field(default=None, description="spectrum: bin width Δf [Hz]")
     n_bins: int = Field(default=1000, ge=1, le=JOB_SPECTRUM_BINS, description="spectrum: number of bins")
     line_quantity: Literal["line_0p", "line_rms"] = Field(default="line_0p", description="lines: amplitude")
-    f_max_hz: PositiveFloat | None = Field(default=None, description="lines: highest line (where needed)")
+    f_max_hz: FrequencyHz | None = Field(default=None, description="lines: highest line (where needed)")
 
     @model_validator(mode="after")
     def _source_and_outputs(self) -> DynamicsEvaluateParams:
@@ -264,7 +293,6 @@ StructureMass = Annotated[float, Field(ge=1e-6, le=1e6)]
 StructureInertia = Annotated[float, Field(ge=1e-12, le=1e6)]
 StructureStiffness = Annotated[float, Field(ge=1e-6, le=1e15)]
 StructureDamping = Annotated[float, Field(ge=0, le=1e12)]
-MAX_SPEED_RPM = 1e6
 MIN_SPEED_STEP_RPM = 1e-6
 """Highest wheel speed anywhere in the dynamics API [rpm] (real wheels: < 2×10⁴)."""
 WheelSpeedRpm = Annotated[float, Field(ge=0, le=MAX_SPEED_RPM)]
@@ -353,14 +381,14 @@ class CampbellRead(BaseModel):
 
 
 class IsolatorLine(_Body):
-    freq_hz: PositiveFloat
-    amplitude_n: float = Field(ge=0, description="0-p amplitude before the isolator [N]")
+    freq_hz: FrequencyHz
+    amplitude_n: ForceN = Field(description="0-p amplitude before the isolator [N]")
 
 
 class GyroSumRequest(_Body):
     """Gyros with slightly different speeds: the vector-sum bound of their imbalance forces."""
 
-    amplitudes_n: list[Annotated[float, Field(ge=0)]] = Field(min_length=1, max_length=6)
+    amplitudes_n: list[ForceN] = Field(min_length=1, max_length=6)
     spin_axes: list[Annotated[list[float], Field(min_length=3, max_length=3)]] = Field(
         min_length=1, max_length=6
     )
@@ -378,13 +406,13 @@ class GyroSumRequest(_Body):
 class IsolatorRequest(_Body):
     """A spring–mass–damper isolator given by ω_n and ζ, or by m, k, c (eqs. 10.2.2.2-5 … -8)."""
 
-    natural_freq_hz: PositiveFloat | None = None
+    natural_freq_hz: FrequencyHz | None = None
     damping_ratio: float | None = Field(default=None, ge=0, lt=1)
-    mass_kg: PositiveFloat | None = None
-    stiffness_n_m: PositiveFloat | None = None
+    mass_kg: MassKg | None = None
+    stiffness_n_m: Stiffness | None = None
     damping_n_s_m: float | None = Field(default=None, ge=0)
-    f_min_hz: PositiveFloat = Field(default=1.0, description="lowest frequency of the curve [Hz]")
-    f_max_hz: PositiveFloat = Field(default=1000.0, description="highest frequency of the curve [Hz]")
+    f_min_hz: FrequencyHz = Field(default=1.0, description="lowest frequency of the curve [Hz]")
+    f_max_hz: FrequencyHz = Field(default=1000.0, description="highest frequency of the curve [Hz]")
     n_points: int = Field(default=400, ge=2, le=20000)
     spacing: Literal["log", "linear"] = "log"
     lines: list[IsolatorLine] = Field(
@@ -415,11 +443,11 @@ class CryocoolerRequest(_Body):
     """Two opposed drive mechanisms m_e ẍ + c_e ẋ + k_e x = F sin ωt split by the asymmetries (§10.3)."""
 
     axis: ChannelName = "Fz"
-    drive_freq_hz: PositiveFloat
-    mass_kg: PositiveFloat
-    damping_n_s_m: float = Field(ge=0)
-    stiffness_n_m: PositiveFloat
-    force_amplitude_n: float = Field(ge=0)
+    drive_freq_hz: FrequencyHz
+    mass_kg: MassKg
+    damping_n_s_m: Damping = Field()
+    stiffness_n_m: Stiffness
+    force_amplitude_n: ForceN = Field()
     delta_mass_kg: float = 0.0
     delta_damping_n_s_m: float = 0.0
     delta_stiffness_n_m: float = 0.0
@@ -435,14 +463,14 @@ class StepperRequest(_Body):
     """A pulse train through a spring–damper gear (§10.4): the torque waveform and its lines."""
 
     axis: ChannelName = "Mz"
-    pulse_rate_hz: PositiveFloat
-    pulse_width_s: PositiveFloat
+    pulse_rate_hz: FrequencyHz
+    pulse_width_s: DurationS
     motor_model: Literal["magnetic_spring", "torque_pulse", "torque_doublet"]
-    motor_inertia_kg_m2: PositiveFloat
-    load_inertia_kg_m2: PositiveFloat
-    gear_stiffness_n_m_rad: PositiveFloat
-    gear_damping_n_m_s_rad: float = Field(ge=0)
-    gear_ratio: PositiveFloat = 1.0
+    motor_inertia_kg_m2: InertiaKgM2
+    load_inertia_kg_m2: InertiaKgM2
+    gear_stiffness_n_m_rad: Stiffness
+    gear_damping_n_m_s_rad: Damping = Field()
+    gear_ratio: float = Field(default=1.0, gt=0, le=1e4, allow_inf_nan=False)
     motor_damping_n_m_s_rad: float = Field(default=0.0, ge=0)
     load_damping_n_m_s_rad: float = Field(default=0.0, ge=0)
     direction: Literal["cw", "ccw"] = "cw"
@@ -453,9 +481,9 @@ class StepperRequest(_Body):
     settle_s: float = Field(default=5.0, ge=0, le=600)
     record_periods: int = Field(default=4, ge=1, le=1000)
     oversampling: int = Field(default=32, ge=4, le=1024)
-    fs_hz: PositiveFloat = Field(default=3000.0, description="sampling of the waveform [Hz]")
-    duration_s: PositiveFloat = Field(default=1.0, le=600, description="waveform length from rest [s]")
-    f_max_hz: PositiveFloat = Field(default=250.0, description="highest line [Hz]")
+    fs_hz: FrequencyHz = Field(default=3000.0, description="sampling of the waveform [Hz]")
+    duration_s: DurationS = Field(default=1.0, le=600, description="waveform length from rest [s]")
+    f_max_hz: FrequencyHz = Field(default=250.0, description="highest line [Hz]")
     max_points: int = Field(default=4000, ge=16, le=200000, description="waveform points returned")
 
     def representation_fields(self) -> dict[str, Any]:
@@ -467,14 +495,14 @@ class EvaluateRequest(_Body):
 
     representation: dict[str, Any] = Field(description="a representation's to_dict() (with its kind)")
     output: Literal["lines", "spectrum", "time_series"] = "lines"
-    speed_rpm: float | None = Field(default=None, description="for speed-dependent models [rpm]")
+    speed_rpm: SpeedRpm | None = Field(default=None, description="for speed-dependent models [rpm]")
     quantity: Literal["line_0p", "line_rms", "psd", "narrowband_rms"] | None = Field(
         default=None,
         description="lines: line_0p (default) / line_rms; spectrum: narrowband_rms (default) / psd",
     )
-    f_max_hz: PositiveFloat | None = Field(default=None, description="lines: highest line (where needed)")
+    f_max_hz: FrequencyHz | None = Field(default=None, description="lines: highest line (where needed)")
     f_min_hz: float = Field(default=0.0, ge=0, description="spectrum: first bin centre [Hz]")
-    delta_f_hz: PositiveFloat | None = Field(default=None, description="spectrum: bin width Δf [Hz]")
+    delta_f_hz: FrequencyHz | None = Field(default=None, description="spectrum: bin width Δf [Hz]")
     n_bins: int = Field(
         default=1000,
         ge=1,
@@ -482,9 +510,11 @@ class EvaluateRequest(_Body):
         description=f"spectrum: number of bins (at most {INSTANT_SPECTRUM_BINS} here; more in a "
         "dynamics_evaluate job)",
     )
-    fs_hz: PositiveFloat | None = Field(default=None, description="time series: sampling [Hz]")
-    duration_s: PositiveFloat | None = Field(default=None, description="time series: length [s]")
-    phase_seed: int | None = Field(default=None, description="time series: seed of random phases")
+    fs_hz: FrequencyHz | None = Field(default=None, description="time series: sampling [Hz]")
+    duration_s: DurationS | None = Field(default=None, description="time series: length [s]")
+    phase_seed: int | None = Field(
+        default=None, ge=0, le=2**63 - 1, description="time series: seed of random phases"
+    )
     max_points: int = Field(default=4000, ge=16, le=200000, description="time series: points returned")
 
 
@@ -648,17 +678,17 @@ class LossTorqueRequest(_Body):
     threshold: float | None = Field(
         default=None, description="crossing level in the channel's stored unit (default midway min–max)"
     )
-    i_zz_kg_m2: PositiveFloat | None = Field(
+    i_zz_kg_m2: InertiaKgM2 | None = Field(
         default=None, description="rotor polar inertia [kg m²] (default: the wheel's rotor_izz_kgm2)"
     )
-    band_hz: list[PositiveFloat] | None = Field(
+    band_hz: list[FrequencyHz] | None = Field(
         default_factory=lambda: [0.1, 10.0],
         min_length=2,
         max_length=2,
         description="pass band [low, high] [Hz]; null keeps the unfiltered derivative (mean removed)",
     )
     filter_order: int = Field(default=4, ge=1, le=12, description="Butterworth order of the band-pass")
-    resample_hz: PositiveFloat | None = Field(
+    resample_hz: FrequencyHz | None = Field(
         default=None, description="uniform grid of ω [Hz] (default the mean revolution rate)"
     )
     edge_trim_s: float = Field(default=0.0, ge=0, allow_inf_nan=False, description="trimmed at each end [s]")
@@ -705,11 +735,11 @@ class ZeroCrossingRequest(_Body):
         description="unit of the speed channel's stored values; default rad/s for a speed channel "
         "(speeds are stored in rad/s at ingest), required for any other channel",
     )
-    window_rad_s: PositiveFloat = Field(description="|Ω| up to which samples count on each side [rad/s]")
+    window_rad_s: DurationS = Field(description="|Ω| up to which samples count on each side [rad/s]")
     exclude_rad_s: float = Field(
         default=0.0, ge=0, allow_inf_nan=False, description="|Ω| up to which samples are left out [rad/s]"
     )
-    lowpass_hz: PositiveFloat | None = Field(default=None, description="zero-phase low-pass first [Hz]")
+    lowpass_hz: FrequencyHz | None = Field(default=None, description="zero-phase low-pass first [Hz]")
     filter_order: int = Field(default=4, ge=1, le=12)
 
 
@@ -738,7 +768,7 @@ class ZeroCrossingRead(BaseModel):
 class IsolatorIdentifyRequest(_Body):
     """A measured transmissibility |T| or a complex FRF (re/im) → ω_n, ζ (§10.2.2.2)."""
 
-    freq_hz: list[Annotated[float, Field(ge=0, allow_inf_nan=False)]] = Field(
+    freq_hz: list[FrequencyOrZeroHz] = Field(
         min_length=5, max_length=200000, description="increasing frequencies [Hz]"
     )
     transmissibility: list[Annotated[float, Field(allow_inf_nan=False)]] | None = Field(
@@ -787,7 +817,7 @@ class ComplexVectors(_Body):
 class CoupledResponseRequest(_Body):
     """N sources on a structure at the interface (eqs. 6.4-1, I.4-1), per frequency; n = dof_per_source·N."""
 
-    freq_hz: list[Annotated[float, Field(ge=0, allow_inf_nan=False)]] = Field(min_length=1, max_length=20000)
+    freq_hz: list[FrequencyOrZeroHz] = Field(min_length=1, max_length=20000)
     structure_dynamic_mass: ComplexMatrices = Field(description="ˢM (n_freq, n, n) [kg, kg m, kg m²]")
     source_dynamic_mass: ComplexMatrices = Field(description="ᴰM (n_freq, n, n), block diagonal")
     blocked_force: ComplexVectors = Field(description="ᴰW (n_freq, n) [N, N m]")
@@ -826,15 +856,15 @@ class ModeBody(_Body):
     """One fixed-interface mode: f_i, ζ_i and its effective mass M_ei, given directly or as the coupling
     vector δ_i with the modal mass μ_i (M_ei = δ_i·δ_iᵀ/μ_i, eqs. II.1-22/-23/-28)."""
 
-    natural_freq_hz: PositiveFloat = Field(description="fixed-interface natural frequency f_i [Hz]")
-    damping_ratio: float = Field(ge=0, allow_inf_nan=False, description="modal damping ratio ζ_i")
+    natural_freq_hz: FrequencyHz = Field(description="fixed-interface natural frequency f_i [Hz]")
+    damping_ratio: Damping = Field(allow_inf_nan=False, description="modal damping ratio ζ_i")
     effective_mass: MassMatrix | None = Field(
         default=None, description="M_ei (n × n, symmetric) [kg, kg m, kg m²]"
     )
     participation: MassRow | None = Field(
         default=None, description="coupling vector δ_i (n values) such that δ_i·δ_iᵀ/μ_i is M_ei"
     )
-    modal_mass_kg: PositiveFloat | None = Field(
+    modal_mass_kg: MassKg | None = Field(
         default=None, description="modal mass μ_i with participation (default 1: mass-normalised modes)"
     )
 
@@ -854,9 +884,7 @@ class DynamicMassRequest(_Body):
     the interface, M(∞)). ``?format=h5`` answers an HDF5 file holding ``freq_hz`` and
     ``<role>_dynamic_mass`` as ``POST …/dynamics/coupled-response/hdf5`` reads them."""
 
-    freq_hz: list[Annotated[float, Field(ge=0, allow_inf_nan=False)]] = Field(
-        min_length=1, max_length=20000, description="frequencies [Hz]"
-    )
+    freq_hz: list[FrequencyOrZeroHz] = Field(min_length=1, max_length=20000, description="frequencies [Hz]")
     static_mass: MassMatrix | None = Field(default=None, description="M_S (n × n) [kg, kg m, kg m²]")
     residual_mass: MassMatrix | None = Field(default=None, description="M_R = M_S − Σ M_ei (n × n)")
     modes: list[ModeBody] = Field(default_factory=list, max_length=1000, description="the modes")

@@ -391,8 +391,12 @@ def recordings_download_canonical(recording: ReadableRecording, blobs: BlobStore
 def recordings_preview(
     recording: ReadableRecording,
     blobs: BlobStoreDep,
-    t_start: Annotated[float | None, Query(description="window start [s]")] = None,
-    t_end: Annotated[float | None, Query(description="window end [s]")] = None,
+    t_start: Annotated[
+        float | None, Query(allow_inf_nan=False, ge=-1e9, le=1e9, description="window start [s]")
+    ] = None,
+    t_end: Annotated[
+        float | None, Query(allow_inf_nan=False, ge=-1e9, le=1e9, description="window end [s]")
+    ] = None,
     channels: Annotated[list[str] | None, Query(description="channel names (default: all)")] = None,
     max_points: Annotated[
         int, Query(ge=2, le=20000, description="at most this many points per channel")

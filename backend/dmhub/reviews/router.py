@@ -9,6 +9,7 @@ from typing import Annotated, Any
 
 from fastapi import APIRouter, Query
 
+from dmhub.core.bounds import MAX_FREQUENCY_HZ, MAX_SPEED_RPM
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import ProblemError
 from dmhub.disturbance_models import service as models_service
@@ -340,11 +341,18 @@ def reviews_diff_figure(
     access: ModelReader,
     session: SessionDep,
     against: Against,
-    f_min_hz: Annotated[float, Query(ge=0, description="lowest frequency [Hz]")] = 0.0,
-    f_max_hz: Annotated[float, Query(gt=0, description="highest frequency [Hz]")] = 1000.0,
-    delta_f_hz: Annotated[float, Query(gt=0, description="bin width of the narrowband RMS [Hz]")] = 1.0,
+    f_min_hz: Annotated[float, Query(ge=0, le=MAX_FREQUENCY_HZ, description="lowest frequency [Hz]")] = 0.0,
+    f_max_hz: Annotated[
+        float, Query(gt=0, le=MAX_FREQUENCY_HZ, description="highest frequency [Hz]")
+    ] = 1000.0,
+    delta_f_hz: Annotated[
+        float, Query(gt=0, le=MAX_FREQUENCY_HZ, description="bin width of the narrowband RMS [Hz]")
+    ] = 1.0,
     speed_rpm: Annotated[
-        float | None, Query(description="wheel speed [rpm], for speed-dependent models")
+        float | None,
+        Query(
+            ge=-MAX_SPEED_RPM, le=MAX_SPEED_RPM, description="wheel speed [rpm], for speed-dependent models"
+        ),
     ] = None,
     max_points: Annotated[int, Query(ge=16, le=20000)] = 2000,
 ) -> dict[str, object]:

@@ -38,6 +38,10 @@ DEFAULT_SAMPLING_MARGIN: Final[float] = 2.5
 _TOLERANCE: Final[float] = 1e-9
 
 
+#: Most samples a design may ask for (2⁵³: beyond it a float no longer counts samples exactly).
+MAX_SAMPLES = 2**53
+
+
 def _positive(name: str, value: float) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
         number = math.nan
@@ -167,7 +171,13 @@ def design_processing(
             f"effective_bandwidth_hz={effective_bandwidth_hz!r} must be below fs/2 = {fs / 2:g} Hz"
         )
     dt = 1.0 / fs
-    record = 1.0 / (b_e * sigma_m**2)
+    denominator = b_e * sigma_m**2  # underflows to 0 for σ/m below about 1e-162
+    record = 1.0 / denominator if denominator > 0 else math.inf
+    if not (math.isfinite(record * fs) and record * fs <= MAX_SAMPLES):
+        raise ValueError(
+            f"effective_bandwidth_hz={effective_bandwidth_hz!r} with accuracy={accuracy!r} needs a record of "
+            f"{record:.3g} s ({record * fs:.3g} samples at {fs:g} Hz): more than {MAX_SAMPLES:.3g} samples"
+        )
     n_samples = max(1, _ceil_tolerant(record * fs))
     nfft = next_power_of_two(n_samples)
     count_needed = b_e * nfft * dt  # 2n + 1 from eq. 8.2-6 with T = N Δt

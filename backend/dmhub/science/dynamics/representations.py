@@ -113,6 +113,9 @@ _ZERO_LINE: Final[float] = 1e-12
 MAX_STEPPER_SAMPLES: Final[int] = 1_000_000
 _BLOCK_ELEMENTS: Final[int] = 2_000_000
 
+#: Most harmonics of the pulse rate a stepper's steady state is resolved into (``steady_lines``).
+MAX_STEADY_LINES = 100_000
+
 
 # ---------------------------------------------------------------------------------------------- validation
 
@@ -1075,7 +1078,13 @@ class StepperDriveModel:
         """(freq, 0-p torque amplitude, sine phase, mean torque) of the periodic steady state."""
         f_max = _positive("f_max_hz", f_max_hz)
         rate = self.pulse_rate_hz
-        n_lines = math.floor(f_max / rate + 1e-9)
+        ratio = f_max / rate
+        if not (math.isfinite(ratio) and ratio <= MAX_STEADY_LINES):
+            raise ValueError(
+                f"f_max_hz={f_max!r} is {ratio:.3g} times the pulse rate {rate:g} Hz: at most "
+                f"{MAX_STEADY_LINES} lines"
+            )
+        n_lines = math.floor(ratio + 1e-9)
         if n_lines < 1:
             raise ValueError(f"f_max_hz={f_max!r} is below the first line at the pulse rate {rate:g} Hz")
         per_period = max(64, math.ceil(self.oversampling * f_max / rate))
