@@ -8,6 +8,11 @@ from collections.abc import Callable, Sequence
 
 from dmhub import __version__
 
+#: Largest request line + headers ``dmhub serve`` reads (uvicorn's default is 16 KiB, which refused —
+#: as a bare 400 before the app — the documented query parameters at their maxLength, e.g. a
+#: single-request upload's ``mapping`` of 100 000 characters, three times as long percent-encoded).
+MAX_REQUEST_HEAD_BYTES = 1024 * 1024
+
 Handler = Callable[[argparse.Namespace], int]
 _EXTENSIONS: list[Callable[[argparse._SubParsersAction], None]] = []  # type: ignore[type-arg]
 
@@ -39,7 +44,13 @@ def cmd_serve(args: argparse.Namespace) -> int:
         flush=True,
     )
     uvicorn.run(
-        "dmhub.main:create_app", factory=True, host=host, port=port, log_config=None, access_log=False
+        "dmhub.main:create_app",
+        factory=True,
+        host=host,
+        port=port,
+        log_config=None,
+        access_log=False,
+        h11_max_incomplete_event_size=MAX_REQUEST_HEAD_BYTES,
     )
     return 0
 

@@ -187,6 +187,12 @@ def test_bad_filters_are_422(client_as: Any, demo: Any) -> None:
         {"limit": 501},
         {"actor_id": "me"},
         {"colour": "red"},
+        # issue #15 (fuzzing): a number was read as Unix time; the OpenAPI says date-time
+        {"until": "0.5"},
+        {"since": "1700000000"},
+        {"until": "-1e3"},
     ):
         r = c.get(path, params=params)
         assert r.status_code == 422, params
+        assert r.json()["errors"][0]["loc"] == ["query", next(iter(params))], params
+    assert c.get(path, params={"until": "2026-12-13T10:00:00Z"}).status_code == 200

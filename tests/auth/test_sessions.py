@@ -214,3 +214,20 @@ def test_deactivating_an_account_ends_its_sessions(app: FastAPI, client_as: Any,
         admin.patch(f"/api/v1/users/{demo.user_ids['site_admin']}", json={"is_active": False}).status_code
         == 409
     )
+
+
+def test_sign_out_documents_its_credentials_as_optional(client: Any) -> None:
+    """Issue #15 (fuzzing): sign-out answers 204 without credentials (a no-op), so its OpenAPI security
+    must include the empty requirement; every other operation that declares security refuses anonymous
+    callers (tests/test_permissions_matrix.py)."""
+    spec = client.get("/api/v1/openapi.json").json()
+    security = spec["paths"]["/api/v1/auth/sign-out"]["post"]["security"]
+    assert {} in security and {"HTTPBearer": []} in security and {"APIKeyCookie": []} in security
+    optional = [
+        f"{method.upper()} {path}"
+        for path, operations in spec["paths"].items()
+        for method, operation in operations.items()
+        if {} in operation.get("security", [])
+    ]
+    assert optional == ["POST /api/v1/auth/sign-out"]
+    assert client.post("/api/v1/auth/sign-out").status_code == 204

@@ -82,3 +82,32 @@ def test_the_ui_catch_all_still_serves_index_html(tmp_path: Path, settings: Sett
 def test_is_api_path() -> None:
     assert all(is_api_path(p) for p in ("api", "api/", "api/v1/x", "healthz", "readyz", "assets/a.js"))
     assert not any(is_api_path(p) for p in ("", "apiary", "projects/api", "healthzz"))
+
+
+def test_the_server_reads_request_heads_as_long_as_the_documented_queries(
+    client: TestClient, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Issue #15 (fuzzing): a single-request upload with a ``mapping`` near its maxLength was refused by
+    uvicorn (16 KiB of request head by default) as a bare 400 "Invalid HTTP request received."."""
+    import argparse
+
+    import uvicorn
+
+    from dmhub import cli
+
+    spec = client.get("/api/v1/openapi.json").json()
+    longest = 0
+    for operations in spec["paths"].values():
+        for operation in operations.values():
+            total = 0
+            for parameter in operation.get("parameters", []):
+                schema = parameter.get("schema", {})
+                lengths = [s.get("maxLength", 0) for s in [schema, *schema.get("anyOf", [])]]
+                total += len(parameter["name"]) + 2 + 3 * max(lengths)  # name=value&, percent-encoded
+            longest = max(longest, total)
+    assert longest > 100_000
+    assert longest + 64 * 1024 <= cli.MAX_REQUEST_HEAD_BYTES  # and 64 KiB of headers
+    seen: dict[str, object] = {}
+    monkeypatch.setattr(uvicorn, "run", lambda *a, **kw: seen.update(kw))
+    cli.cmd_serve(argparse.Namespace(host=None, port=None, migrate=False))
+    assert seen["h11_max_incomplete_event_size"] == cli.MAX_REQUEST_HEAD_BYTES

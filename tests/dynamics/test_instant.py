@@ -156,6 +156,16 @@ def test_whirl_identities(world: World) -> None:
     assert body["rocking_freq_at_rest_hz"] == pytest.approx(math.sqrt(k_over_i) / (2 * math.pi))
     r = world.a.post(f"{world.base}/dynamics/whirl", json={"structure": STRUCTURE, "speeds_rpm": [100, -5]})
     assert _error_locs(r) == [["body", "speeds_rpm", 1]]
+    # issue #15 (fuzzing): false was read as 0 rpm; a number is required
+    r = world.a.post(f"{world.base}/dynamics/whirl", json={"structure": STRUCTURE, "speeds_rpm": [False]})
+    assert _error_locs(r) == [["body", "speeds_rpm", 0]]
+    # at the extremes of the physical bounds every number is finite (never null)
+    extreme = {**STRUCTURE, "i_rr_kg_m2": 1e-12, "i_zz_kg_m2": 1e6, "rocking_stiffness_n_m_rad": 1e15}
+    r = world.a.post(f"{world.base}/dynamics/whirl", json={"structure": extreme, "speeds_rpm": [0, 1e6]})
+    assert r.status_code == 200, r.text
+    numbers = [v for v in r.json().values() if not isinstance(v, str)]
+    flat = [x for v in numbers for x in (v if isinstance(v, list) else [v])]
+    assert all(isinstance(x, float) and math.isfinite(x) for x in flat)
 
 
 def test_campbell_crossing_speeds_are_the_closed_forms(world: World) -> None:
@@ -287,6 +297,22 @@ def test_cryocooler_residual_force_closed_form(world: World) -> None:
     assert _error_locs(r) == [["body", "delta_mass_kg"]]
     r = world.a.post(f"{world.base}/dynamics/cryocooler", json={**body, "mass_kg": -1})
     assert _error_locs(r) == [["body", "mass_kg"]]
+    # issue #15 (fuzzing): without a drive force the cancellation ratio is undefined: null, as documented
+    # (it was NaN, serialised as null against a schema of numbers)
+    r = world.a.post(
+        f"{world.base}/dynamics/cryocooler", json={**body, "force_amplitude_n": 0.0, "delta_force_n": 0.0}
+    )
+    assert r.status_code == 200, r.text
+    closed = r.json()["closed_form"]
+    assert closed["cancellation_ratio"] is None
+    assert all(
+        isinstance(v, float) and math.isfinite(v) for k, v in closed.items() if k != "cancellation_ratio"
+    )
+    schema = world.app.openapi()["components"]["schemas"]["CryocoolerRead"]["properties"]["closed_form"]
+    assert {"type": "null"} in schema["additionalProperties"]["anyOf"]
+    # a boolean is not a number (pydantic would read false as 0.0)
+    r = world.a.post(f"{world.base}/dynamics/cryocooler", json={**body, "cubic_stiffness_n_m3": False})
+    assert _error_locs(r) == [["body", "cubic_stiffness_n_m3"]]
 
 
 def test_stepper_waveform_and_lines_at_pulse_rate_multiples(world: World) -> None:

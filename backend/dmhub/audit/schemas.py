@@ -6,8 +6,9 @@ import uuid
 from datetime import datetime
 from typing import Any
 
-from pydantic import AwareDatetime, BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field
 
+from dmhub.core.bounds import IsoDatetime
 from dmhub.core.paging import PageLimit, PageOffset
 
 
@@ -50,8 +51,8 @@ class AuditFilters(BaseModel):
         description="a disturbance model's whole history: events about the model itself or naming it in "
         "details.model_id (its versions, transitions, comments, documents, attachments)",
     )
-    since: AwareDatetime | None = Field(default=None, description="inclusive")
-    until: AwareDatetime | None = Field(default=None, description="exclusive")
+    since: IsoDatetime | None = Field(default=None, description="inclusive")
+    until: IsoDatetime | None = Field(default=None, description="exclusive")
     limit: PageLimit = 50
     offset: PageOffset = 0
 

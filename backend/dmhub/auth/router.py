@@ -100,7 +100,14 @@ def auth_sign_in(
     return _session_read(row, settings)
 
 
-@auth_router.post("/sign-out", status_code=204, dependencies=[PUBLIC])
+@auth_router.post(
+    "/sign-out",
+    status_code=204,
+    dependencies=[PUBLIC],
+    # The credentials are optional (signing out without a session is a no-op 204): the empty requirement
+    # says so in the OpenAPI (FastAPI appends it to the bearer/cookie alternatives it derives).
+    openapi_extra={"security": [{}]},
+)
 def auth_sign_out(
     principal: OptionalPrincipal, response: Response, session: SessionDep, settings: SettingsDep
 ) -> None:

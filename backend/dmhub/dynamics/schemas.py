@@ -39,6 +39,7 @@ JOB_SPECTRUM_BINS = 5_000_000
 from dmhub.core.bounds import (  # noqa: E402
     MAX_DURATION_S,
     MAX_SPEED_RPM,
+    MAX_STIFFNESS,
     Damping,
     DurationS,
     ForceN,
@@ -51,9 +52,9 @@ from dmhub.core.bounds import (  # noqa: E402
 )
 
 AngularSpeedRadS = Annotated[
-    float, Field(gt=0, le=MAX_SPEED_RPM * 2 * 3.141592653589793 / 60, allow_inf_nan=False)
+    float, Field(gt=0, le=MAX_SPEED_RPM * 2 * 3.141592653589793 / 60, allow_inf_nan=False, strict=True)
 ]
-DurationOrZeroS = Annotated[float, Field(ge=0, le=MAX_DURATION_S, allow_inf_nan=False)]
+DurationOrZeroS = Annotated[float, Field(ge=0, le=MAX_DURATION_S, allow_inf_nan=False, strict=True)]
 ChannelName = Annotated[str, Field(min_length=1, max_length=128)]
 
 
@@ -158,7 +159,7 @@ class EtgParametersBody(_Body):
     )
 
 
-AngleDeg = Annotated[float, Field(ge=-360, le=360, allow_inf_nan=False)]
+AngleDeg = Annotated[float, Field(ge=-360, le=360, allow_inf_nan=False, strict=True)]
 
 
 class GyroValidityParams(_Body):
@@ -289,13 +290,12 @@ class DynamicsEvaluateParams(_Body):
 
 # Physical ranges of the App. V structure: wide enough for any wheel or gyro (a few grams to tonnes), narrow
 # enough that the whirl frequencies stay finite floating-point numbers (a 5e-324 kg rotor made them inf).
-StructureMass = Annotated[float, Field(ge=1e-6, le=1e6)]
-StructureInertia = Annotated[float, Field(ge=1e-12, le=1e6)]
-StructureStiffness = Annotated[float, Field(ge=1e-6, le=1e15)]
-StructureDamping = Annotated[float, Field(ge=0, le=1e12)]
+StructureMass = Annotated[float, Field(ge=1e-6, le=1e6, strict=True)]
+StructureInertia = Annotated[float, Field(ge=1e-12, le=1e6, strict=True)]
+StructureStiffness = Annotated[float, Field(ge=1e-6, le=1e15, strict=True)]
+StructureDamping = Annotated[float, Field(ge=0, le=1e12, strict=True)]
 MIN_SPEED_STEP_RPM = 1e-6
-"""Highest wheel speed anywhere in the dynamics API [rpm] (real wheels: < 2×10⁴)."""
-WheelSpeedRpm = Annotated[float, Field(ge=0, le=MAX_SPEED_RPM)]
+WheelSpeedRpm = Annotated[float, Field(ge=0, le=MAX_SPEED_RPM, strict=True)]
 
 
 class WheelStructureBody(_Body):
@@ -454,7 +454,9 @@ class CryocoolerRequest(_Body):
     delta_force_n: float = 0.0
     delta_phase_rad: float = 0.0
     quadratic_stiffness_n_m2: float = 0.0
-    cubic_stiffness_n_m3: float = 0.0
+    cubic_stiffness_n_m3: float = Field(
+        default=0.0, ge=-MAX_STIFFNESS, le=MAX_STIFFNESS, allow_inf_nan=False, strict=True
+    )
     n_harmonics: int = Field(default=1, ge=1, le=50)
     method: Literal["harmonic_balance", "time_integration"] = "harmonic_balance"
 
@@ -614,8 +616,9 @@ class IsolatorRead(BaseModel):
 
 
 class CryocoolerRead(BaseModel):
-    closed_form: dict[str, float] = Field(
-        description="linear residual at the drive frequency (fig. 10.3.1.2-2)"
+    closed_form: dict[str, float | None] = Field(
+        description="linear residual at the drive frequency (fig. 10.3.1.2-2); cancellation_ratio "
+        "(|F̂_res|/|F̂_a|) is null when force_amplitude_n is 0"
     )
     lines: LinesRead
     representation: dict[str, Any]

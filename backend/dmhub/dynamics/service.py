@@ -352,7 +352,10 @@ def cryocooler(body: schemas.CryocoolerRequest) -> schemas.CryocoolerRead:
             "base_force_b_n": closed.base_force_b_n,
             "stroke_a_m": closed.stroke_a_m,
             "stroke_b_m": closed.stroke_b_m,
-            "cancellation_ratio": closed.cancellation_ratio,
+            # |F̂_res|/|F̂_a| is undefined (NaN) without a drive force: null, as the schema says
+            "cancellation_ratio": (
+                closed.cancellation_ratio if math.isfinite(closed.cancellation_ratio) else None
+            ),
         },
         lines=lines_read(lines),
         representation=model.to_dict(),

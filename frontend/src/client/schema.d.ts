@@ -3420,10 +3420,10 @@ export interface components {
         CryocoolerRead: {
             /**
              * Closed Form
-             * @description linear residual at the drive frequency (fig. 10.3.1.2-2)
+             * @description linear residual at the drive frequency (fig. 10.3.1.2-2); cancellation_ratio (|F̂_res|/|F̂_a|) is null when force_amplitude_n is 0
              */
             closed_form: {
-                [key: string]: number;
+                [key: string]: number | null;
             };
             lines: components["schemas"]["LinesRead"];
             /** Representation */
