@@ -84,29 +84,38 @@ def test_is_api_path() -> None:
     assert not any(is_api_path(p) for p in ("", "apiary", "projects/api", "healthzz"))
 
 
-def test_the_server_reads_request_heads_as_long_as_the_documented_queries(
+def test_every_documented_query_fits_in_a_url_the_server_parses(
     client: TestClient, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    """Issue #15 (fuzzing): a single-request upload with a ``mapping`` near its maxLength was refused by
-    uvicorn (16 KiB of request head by default) as a bare 400 "Invalid HTTP request received."."""
+    """Issue #15 (fuzzing): a single-request upload with ``mapping`` at its maxLength (100 000 characters)
+    was refused by the HTTP parser (httptools: URLs up to 65 535 bytes; h11: heads up to 16 KiB by
+    default) as a bare 400 "Invalid HTTP request received.". Every string query parameter has a
+    maxLength, and all of an operation's at their longest, percent-encoded, fit in both limits."""
     import argparse
 
+    import httptools
     import uvicorn
 
     from dmhub import cli
 
     spec = client.get("/api/v1/openapi.json").json()
     longest = 0
-    for operations in spec["paths"].values():
-        for operation in operations.values():
-            total = 0
-            for parameter in operation.get("parameters", []):
+    for path, operations in spec["paths"].items():
+        for method, operation in operations.items():
+            query = [p for p in operation.get("parameters", []) if p["in"] == "query"]
+            values = []
+            for parameter in query:
                 schema = parameter.get("schema", {})
-                lengths = [s.get("maxLength", 0) for s in [schema, *schema.get("anyOf", [])]]
-                total += len(parameter["name"]) + 2 + 3 * max(lengths)  # name=value&, percent-encoded
-            longest = max(longest, total)
-    assert longest > 100_000
-    assert longest + 64 * 1024 <= cli.MAX_REQUEST_HEAD_BYTES  # and 64 KiB of headers
+                alternatives = [schema, *schema.get("anyOf", [])]
+                if any(s.get("type") == "string" and not {"enum", "format"} & set(s) for s in alternatives):
+                    assert any("maxLength" in s for s in alternatives), (method, path, parameter["name"])
+                n = max(s.get("maxLength", 24) for s in alternatives)
+                values.append(f"{parameter['name']}={'%7B' * n}")
+            url = _filled(path) + "?" + "&".join(values)
+            longest = max(longest, len(url))
+            httptools.parse_url(url.encode())  # raises HttpParserInvalidURLError beyond 65 535 bytes
+    assert longest > 40_000
+    assert longest + 64 * 1024 <= cli.MAX_REQUEST_HEAD_BYTES  # h11, with 64 KiB of headers
     seen: dict[str, object] = {}
     monkeypatch.setattr(uvicorn, "run", lambda *a, **kw: seen.update(kw))
     cli.cmd_serve(argparse.Namespace(host=None, port=None, migrate=False))

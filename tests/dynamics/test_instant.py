@@ -313,6 +313,8 @@ def test_cryocooler_residual_force_closed_form(world: World) -> None:
     # a boolean is not a number (pydantic would read false as 0.0)
     r = world.a.post(f"{world.base}/dynamics/cryocooler", json={**body, "cubic_stiffness_n_m3": False})
     assert _error_locs(r) == [["body", "cubic_stiffness_n_m3"]]
+    r = world.a.post(f"{world.base}/dynamics/cryocooler", json={**body, "quadratic_stiffness_n_m2": True})
+    assert _error_locs(r) == [["body", "quadratic_stiffness_n_m2"]]
 
 
 def test_stepper_waveform_and_lines_at_pulse_rate_multiples(world: World) -> None:

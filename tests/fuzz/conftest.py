@@ -104,3 +104,28 @@ def _wait_until_up(base_url: str, proc: subprocess.Popen[str], log_path: Path) -
             stop_process(proc)
             raise AssertionError(f"dmhub serve did not start:\n{log_path.read_text()}")
         time.sleep(0.1)
+
+
+# --- the one-line summary ---------------------------------------------------------------------------------
+
+_RESULTS: dict[str, dict[str, float]] = {}
+
+
+def pytest_runtest_logreport(report: pytest.TestReport) -> None:
+    if "tests/fuzz/" not in report.nodeid or "::test_api_as_" not in report.nodeid:
+        return
+    caller = report.nodeid.split("::test_api_as_", 1)[1].split("[", 1)[0]
+    row = _RESULTS.setdefault(caller, {"operations": 0, "failed": 0, "seconds": 0.0})
+    row["seconds"] += report.duration
+    if report.when == "call" or (report.when == "setup" and report.outcome != "passed"):
+        row["operations"] += 1
+        row["failed"] += report.outcome == "failed"
+
+
+def pytest_terminal_summary(terminalreporter: Any) -> None:
+    if _RESULTS:
+        parts = [
+            f"{caller}: {int(r['operations'])} operations, {int(r['failed'])} failed, {r['seconds']:.0f} s"
+            for caller, r in sorted(_RESULTS.items())
+        ]
+        terminalreporter.write_line("fuzz (seed 15, every check) — " + "; ".join(parts))

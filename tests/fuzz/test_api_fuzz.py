@@ -40,10 +40,15 @@ SKIPPED_OPERATIONS = (
 OPENAPI_DOCUMENT = Path(__file__).resolve().parents[2] / "frontend" / "src" / "client" / "openapi.json"
 
 
-def config() -> schemathesis.Config:
+def config(*, coverage: bool) -> schemathesis.Config:
     return schemathesis.Config.from_dict(
         {
             "seed": 15,
+            "phases": {
+                "examples": {"enabled": True},
+                "coverage": {"enabled": coverage},
+                "fuzzing": {"enabled": True},
+            },
             "generation": {"max-examples": EXAMPLES, "deterministic": DERANDOMIZE, "database": "none"},
             "checks": {
                 "positive_data_acceptance": {
@@ -57,10 +62,23 @@ def config() -> schemathesis.Config:
 
 # The committed document (tests/test_openapi_client.py keeps it equal to the backend's): the operations are
 # known when the tests are collected, one test per operation and caller; the server starts with the first.
-schema = schemathesis.openapi.from_dict(json.loads(OPENAPI_DOCUMENT.read_text("utf-8")), config=config())
-for _label in SKIPPED_OPERATIONS:
-    _method, _path = _label.split(" ", 1)
-    schema = schema.exclude(method=_method, path=_path)
+#
+# Within the CI budget (both callers in under 5 minutes on two cores): the site administrator runs every
+# phase (examples, coverage — boundary values, negative data, undeclared methods, missing auth — and
+# fuzzing); the supplier runs examples and fuzzing only, because the coverage phase's cases test what does
+# not depend on the caller (validation, routing, 405s happen before the permission check), while what does
+# (404 for what a supplier may not see, 403 for what it may not do) is reached by every positive case.
+def _schema(*, coverage: bool) -> Any:
+    document = json.loads(OPENAPI_DOCUMENT.read_text("utf-8"))
+    loaded = schemathesis.openapi.from_dict(document, config=config(coverage=coverage))
+    for label in SKIPPED_OPERATIONS:
+        method, path = label.split(" ", 1)
+        loaded = loaded.exclude(method=method, path=path)
+    return loaded
+
+
+schema_all_phases = _schema(coverage=True)
+schema_without_coverage = _schema(coverage=False)
 
 
 def _call(case: Any, server: FuzzServer, caller: str) -> None:
@@ -82,11 +100,11 @@ def _is_uuid(value: str) -> bool:
     return True
 
 
-@schema.parametrize()
+@schema_all_phases.parametrize()
 def test_api_as_site_admin(case: Any, fuzz_server: FuzzServer) -> None:
     _call(case, fuzz_server, "site_admin")
 
 
-@schema.parametrize()
+@schema_without_coverage.parametrize()
 def test_api_as_supplier(case: Any, fuzz_server: FuzzServer) -> None:
     _call(case, fuzz_server, "supplier_a")

@@ -157,3 +157,9 @@ def test_a_design_beyond_2_to_the_53_samples_is_a_value_error_not_a_division_by_
         design_processing(100.0, 1e-200, 1.0)
     with pytest.raises(ValueError, match=r"more than 9.01e\+15 samples"):
         design_processing(100.0, 1e-3, 1e-10)
+
+
+def test_a_sampling_margin_that_is_not_finite_is_a_value_error() -> None:
+    """Issue #15 (fuzzing): f_high_hz=5e-324 with fs_hz=1 gave fs/f_h = inf (null in the answer)."""
+    with pytest.raises(ValueError, match="fs/f_h is not finite"):
+        design_processing(5e-324, 0.1, 0.1, fs_hz=1.0)

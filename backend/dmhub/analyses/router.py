@@ -70,7 +70,9 @@ def analyses_data(
     channel: Annotated[
         list[str] | None, Query(description="only these channels (repeat the parameter)")
     ] = None,
-    table: Annotated[str | None, Query(description="CSV: which table (default the first)")] = None,
+    table: Annotated[
+        str | None, Query(max_length=128, description="CSV: which table (default the first)")
+    ] = None,
 ) -> Response:
     """The result arrays: the stored HDF5 blob as it is (``format=h5``), a smaller HDF5 with only some
     channels (``channel=…``), or one table as CSV with units in the header (``format=csv``)."""
@@ -113,7 +115,9 @@ def analyses_plot(
         int, Query(ge=16, le=20000, description="at most this many points per trace")
     ] = 2000,
     channel: Annotated[list[str] | None, Query(description="only these channels")] = None,
-    quantity: Annotated[str | None, Query(description="what to plot (default per kind)")] = None,
+    quantity: Annotated[
+        str | None, Query(max_length=128, description="what to plot (default per kind)")
+    ] = None,
     f_min_hz: Annotated[
         float | None, Query(ge=0, le=MAX_FREQUENCY_HZ, description="lowest frequency shown")
     ] = None,
@@ -135,11 +139,14 @@ def analyses_figure(
     session: SessionDep,
     blobs: BlobStoreDep,
     quantity: Annotated[
-        str | None, Query(description="psd, narrowband_rms or amplitude (default per kind)")
+        str | None, Query(max_length=128, description="psd, narrowband_rms or amplitude (default per kind)")
     ] = None,
     channel: Annotated[
         str | None,
-        Query(description="waterfall / spectrogram / statistics: the channel (default the first)"),
+        Query(
+            max_length=128,
+            description="waterfall / spectrogram / statistics: the channel (default the first)",
+        ),
     ] = None,
     max_points: Annotated[
         int, Query(ge=16, le=20000, description="points per trace / frequency columns")

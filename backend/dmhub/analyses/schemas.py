@@ -315,7 +315,9 @@ class DesignRequest(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    f_high_hz: float = Field(gt=0, le=MAX_FREQUENCY_HZ, description="highest frequency of interest f_h [Hz]")
+    f_high_hz: float = Field(
+        ge=1e-3, le=MAX_FREQUENCY_HZ, description="highest frequency of interest f_h [Hz]"
+    )
     accuracy: float = Field(ge=1e-3, le=1, description="required normalised random error σ/m (0.1 = 10 %)")
     effective_bandwidth_hz: float = Field(
         ge=1e-4, le=MAX_FREQUENCY_HZ, description="effective bandwidth B_e [Hz]"

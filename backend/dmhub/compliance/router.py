@@ -95,7 +95,9 @@ def compliance_table(
 def compliance_figure_get(
     row: ReadableResult,
     blobs: BlobStoreDep,
-    line: Annotated[str | None, Query(description="the envelope line judged (default the first)")] = None,
+    line: Annotated[
+        str | None, Query(max_length=128, description="the envelope line judged (default the first)")
+    ] = None,
     max_points: Annotated[int, Query(ge=16, le=20000)] = 2000,
     f_min_hz: Annotated[float | None, Query(gt=0, le=MAX_FREQUENCY_HZ)] = None,
     f_max_hz: Annotated[float | None, Query(gt=0, le=MAX_FREQUENCY_HZ)] = None,

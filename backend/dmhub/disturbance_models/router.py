@@ -360,7 +360,7 @@ def models_versions_speed_figure(
     version: ReadableVersion,
     session: SessionDep,
     axis: Annotated[
-        str | None, Query(description="the speed-spectrum axis (default the version's first)")
+        str | None, Query(max_length=128, description="the speed-spectrum axis (default the version's first)")
     ] = None,
     colour_scale: Annotated[
         Literal["db", "linear"], Query(description="colour as dB (10·log10 PSD, 20·log10 rms) or linear")
@@ -416,7 +416,9 @@ def models_versions_export(
     format: Annotated[
         Literal["json", "csv", "mat", "h5"], Query(description="json, csv (one axis), mat or h5")
     ] = "json",
-    axis: Annotated[str | None, Query(description="csv: the axis (required when there are several)")] = None,
+    axis: Annotated[
+        str | None, Query(max_length=128, description="csv: the axis (required when there are several)")
+    ] = None,
 ) -> Response:
     """The version for system analyses: the versioned JSON document ``dmhub.disturbance-model/1`` (re-imports
     exactly), CSV per axis, MATLAB .mat or HDF5 (layouts in :mod:`dmhub.disturbance_models.document`)."""

@@ -163,7 +163,9 @@ def dynamics_results_data(
     format: Annotated[
         Literal["h5", "csv"], Query(description="HDF5 (the stored blob) or CSV (one table)")
     ] = "h5",
-    table: Annotated[str | None, Query(description="CSV: which table (default the first)")] = None,
+    table: Annotated[
+        str | None, Query(max_length=128, description="CSV: which table (default the first)")
+    ] = None,
 ) -> Response:
     """The result arrays: the stored HDF5 blob, or one table as CSV with units in the header."""
     stem = f"{result.kind}-{result.id}"
@@ -196,7 +198,8 @@ def dynamics_results_figure(
     component: Annotated[
         str | None,
         Query(
-            description="wheel_fit: the component (default the first); dynamics_evaluate: one axis (default all)"
+            max_length=128,
+            description="wheel_fit: the component (default the first); dynamics_evaluate: one axis (default all)",
         ),
     ] = None,
     view: Annotated[
@@ -222,7 +225,9 @@ def dynamics_results_figure(
 @router.get("/dynamics/results/{dynamics_result_id}/lines")
 def dynamics_results_lines(
     result: ReadableResult,
-    component: Annotated[str, Query(min_length=1, description="the fitted component (Fx … Mz)")],
+    component: Annotated[
+        str, Query(max_length=128, min_length=1, description="the fitted component (Fx … Mz)")
+    ],
     speed_rpm: Annotated[
         float, Query(ge=-MAX_SPEED_RPM, le=MAX_SPEED_RPM, description="wheel speed [rpm] (measured or not)")
     ],

@@ -12,9 +12,10 @@ from __future__ import annotations
 import math
 import uuid
 from datetime import datetime
-from typing import Annotated, Any, Literal
+from types import UnionType
+from typing import Annotated, Any, Literal, Union, get_args, get_origin
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 
 from dmhub.analyses.schemas import PreprocessingParams, SpectralParams
 
@@ -60,6 +61,27 @@ ChannelName = Annotated[str, Field(min_length=1, max_length=128)]
 
 class _Body(BaseModel):
     model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+
+    @field_validator("*", mode="before")
+    @classmethod
+    def _a_number_is_not_a_boolean(cls, value: Any, info: ValidationInfo) -> Any:
+        """pydantic reads ``false`` as 0.0 for a plain ``float`` field; the OpenAPI says number (issue #15).
+        (Nested and bounded number types are strict themselves.)"""
+        field = cls.model_fields.get(info.field_name or "")
+        if isinstance(value, bool) and field is not None and _is_number(field.annotation):
+            raise ValueError("a number is required, not true or false")
+        return value
+
+
+def _is_number(annotation: Any) -> bool:
+    """``float``, ``int`` or an optional / annotated one (not ``bool``)."""
+    if annotation in (float, int):
+        return True
+    args = [a for a in get_args(annotation) if a is not type(None)]
+    origin = get_origin(annotation)
+    if origin is Annotated:
+        return _is_number(args[0])
+    return origin in (Union, UnionType) and len(args) == 1 and _is_number(args[0])
 
 
 # --- job parameters -------------------------------------------------------------------------------------

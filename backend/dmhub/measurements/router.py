@@ -35,6 +35,11 @@ from dmhub.measurements.models import JigCorrection, Recording, Upload
 
 router = APIRouter(prefix="/projects/{project_id}", tags=["measurements"])
 
+#: Longest JSON text taken in a query parameter: percent-encoded (up to 3 bytes a character) with the rest
+#: of the URL it stays under the 64 KiB URL limit of the HTTP parser (httptools), which refuses a longer
+#: one as a bare 400 before the app (issue #15). About 100 channel mappings.
+MAX_JSON_QUERY_CHARS = 16_000
+
 
 # -- campaigns ------------------------------------------------------------------------------------------------
 
@@ -306,9 +311,10 @@ async def recordings_upload(
     mapping: Annotated[
         str | None,
         Query(
-            max_length=100_000,
+            max_length=MAX_JSON_QUERY_CHARS,
             description="the channel mapping as a JSON list of {key, name, quantity, unit, axis, sensor, skip} "
-            "(as posted to …/uploads/{id}/ingest), for files that do not describe their channels",
+            "(as posted to …/uploads/{id}/ingest), for files that do not describe their channels; a longer "
+            "one goes in the body of the resumable flow's ingest",
         ),
     ] = None,
 ) -> Response:
@@ -512,7 +518,10 @@ async def jig_corrections_create(
     name: Annotated[str | None, Query(max_length=200)] = None,
     points: Annotated[
         str | None,
-        Query(description='UFF / FRF recording: excitation points as JSON {"node": [x, y, z]} in metres'),
+        Query(
+            max_length=MAX_JSON_QUERY_CHARS,
+            description='UFF / FRF recording: excitation points as JSON {"node": [x, y, z]} in metres',
+        ),
     ] = None,
     recording_id: Annotated[
         uuid.UUID | None,

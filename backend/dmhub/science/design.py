@@ -166,6 +166,10 @@ def design_processing(
         if fs <= 2 * f_h:
             raise ValueError(f"fs_hz={fs_hz!r} must exceed 2·f_high_hz = {2 * f_h:g} Hz (eq. 8.2-1)")
         margin = fs / f_h
+        if not math.isfinite(margin):
+            raise ValueError(
+                f"f_high_hz={f_high_hz!r} is too small for fs_hz={fs_hz!r}: fs/f_h is not finite"
+            )
     if b_e >= fs / 2:
         raise ValueError(
             f"effective_bandwidth_hz={effective_bandwidth_hz!r} must be below fs/2 = {fs / 2:g} Hz"

@@ -10417,7 +10417,7 @@ export interface operations {
                 filename: string;
                 /** @description sample rate when the file does not state it */
                 fs_hz?: number | null;
-                /** @description the channel mapping as a JSON list of {key, name, quantity, unit, axis, sensor, skip} (as posted to …/uploads/{id}/ingest), for files that do not describe their channels */
+                /** @description the channel mapping as a JSON list of {key, name, quantity, unit, axis, sensor, skip} (as posted to …/uploads/{id}/ingest), for files that do not describe their channels; a longer one goes in the body of the resumable flow's ingest */
                 mapping?: string | null;
             };
             header?: never;
