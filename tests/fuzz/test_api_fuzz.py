@@ -2,9 +2,12 @@
 server error, and every response conforms to the OpenAPI document (statuses, content types, bodies,
 headers), as a site administrator and as a supplier, each with a bearer token.
 
-Bounded and deterministic for CI: a few examples per operation (``DMHUB_FUZZ_EXAMPLES``, default 2),
-derandomized, every check of schemathesis on. Marked ``fuzz``; ``make test`` runs it once, in the SQLite
-pass (the PostgreSQL pass runs ``-m "uses_db and not fuzz"``; ``make fuzz-postgres`` runs it there).
+Bounded and deterministic for CI (both callers in under 5 minutes on two cores): seed 15, a few examples
+per operation (``DMHUB_FUZZ_EXAMPLES``, default 2), derandomized, every check of schemathesis on; the
+coverage phase for the site administrator only (see ``_schema``); a one-line summary per caller at the
+end (tests/fuzz/conftest.py). Marked ``fuzz``; ``make test`` runs it once, in the SQLite pass (the
+PostgreSQL pass runs ``-m "uses_db and not fuzz"``; ``DMHUB_TEST_BACKEND=postgresql pytest -m fuzz
+tests/fuzz`` runs it there).
 
 To hunt for new failures locally: ``DMHUB_FUZZ_EXAMPLES=50 HYPOTHESIS_PROFILE=explore pytest -m fuzz``.
 The one relaxation: ``positive_data_acceptance`` also accepts 422, because some rules span several fields
@@ -36,6 +39,10 @@ SKIPPED_OPERATIONS = (
     "GET /api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/document/render",
 )
 
+
+# An HDF5 request body (``POST …/dynamics/coupled-response/hdf5``) is bytes like any binary upload:
+# schemathesis has no serializer for application/x-hdf5 and would error before sending anything.
+schemathesis.serializer.alias("application/x-hdf5", "application/octet-stream")
 
 OPENAPI_DOCUMENT = Path(__file__).resolve().parents[2] / "frontend" / "src" / "client" / "openapi.json"
 
