@@ -156,6 +156,16 @@ def test_whirl_identities(world: World) -> None:
     assert body["rocking_freq_at_rest_hz"] == pytest.approx(math.sqrt(k_over_i) / (2 * math.pi))
     r = world.a.post(f"{world.base}/dynamics/whirl", json={"structure": STRUCTURE, "speeds_rpm": [100, -5]})
     assert _error_locs(r) == [["body", "speeds_rpm", 1]]
+    # issue #15 (fuzzing): false was read as 0 rpm; a number is required
+    r = world.a.post(f"{world.base}/dynamics/whirl", json={"structure": STRUCTURE, "speeds_rpm": [False]})
+    assert _error_locs(r) == [["body", "speeds_rpm", 0]]
+    # at the extremes of the physical bounds every number is finite (never null)
+    extreme = {**STRUCTURE, "i_rr_kg_m2": 1e-12, "i_zz_kg_m2": 1e6, "rocking_stiffness_n_m_rad": 1e15}
+    r = world.a.post(f"{world.base}/dynamics/whirl", json={"structure": extreme, "speeds_rpm": [0, 1e6]})
+    assert r.status_code == 200, r.text
+    numbers = [v for v in r.json().values() if not isinstance(v, str)]
+    flat = [x for v in numbers for x in (v if isinstance(v, list) else [v])]
+    assert all(isinstance(x, float) and math.isfinite(x) for x in flat)
 
 
 def test_campbell_crossing_speeds_are_the_closed_forms(world: World) -> None:
@@ -287,6 +297,24 @@ def test_cryocooler_residual_force_closed_form(world: World) -> None:
     assert _error_locs(r) == [["body", "delta_mass_kg"]]
     r = world.a.post(f"{world.base}/dynamics/cryocooler", json={**body, "mass_kg": -1})
     assert _error_locs(r) == [["body", "mass_kg"]]
+    # issue #15 (fuzzing): without a drive force the cancellation ratio is undefined: null, as documented
+    # (it was NaN, serialised as null against a schema of numbers)
+    r = world.a.post(
+        f"{world.base}/dynamics/cryocooler", json={**body, "force_amplitude_n": 0.0, "delta_force_n": 0.0}
+    )
+    assert r.status_code == 200, r.text
+    closed = r.json()["closed_form"]
+    assert closed["cancellation_ratio"] is None
+    assert all(
+        isinstance(v, float) and math.isfinite(v) for k, v in closed.items() if k != "cancellation_ratio"
+    )
+    schema = world.app.openapi()["components"]["schemas"]["CryocoolerRead"]["properties"]["closed_form"]
+    assert {"type": "null"} in schema["additionalProperties"]["anyOf"]
+    # a boolean is not a number (pydantic would read false as 0.0)
+    r = world.a.post(f"{world.base}/dynamics/cryocooler", json={**body, "cubic_stiffness_n_m3": False})
+    assert _error_locs(r) == [["body", "cubic_stiffness_n_m3"]]
+    r = world.a.post(f"{world.base}/dynamics/cryocooler", json={**body, "quadratic_stiffness_n_m2": True})
+    assert _error_locs(r) == [["body", "quadratic_stiffness_n_m2"]]
 
 
 def test_stepper_waveform_and_lines_at_pulse_rate_multiples(world: World) -> None:
@@ -323,6 +351,15 @@ def test_stepper_waveform_and_lines_at_pulse_rate_multiples(world: World) -> Non
     assert _error_locs(r) == [["body", "pulse_width_s"]]
     r = world.a.post(f"{world.base}/dynamics/stepper", json={**body, "step_angle_rad": 0.0})
     assert _error_locs(r) == [["body", "step_angle_rad"]]
+    # issue #15 (fuzzing): a pulse rate of 5e-324 Hz made f_max/rate infinite, an OverflowError (500)
+    r = world.a.post(
+        f"{world.base}/dynamics/stepper", json={**body, "pulse_rate_hz": 5e-324, "pulse_width_s": 1e-3}
+    )
+    assert r.status_code == 422 and _error_locs(r) == [["body", "f_max_hz"]], r.text
+    # every frequency, inertia and stiffness is physically bounded: a 422 naming it, before any work
+    for field, value in (("fs_hz", 1e300), ("motor_inertia_kg_m2", 1e300), ("gear_stiffness_n_m_rad", 1e300)):
+        r = world.a.post(f"{world.base}/dynamics/stepper", json={**body, field: value})
+        assert r.status_code == 422 and _error_locs(r) == [["body", field]], (field, r.text)
 
 
 # --- representations ----------------------------------------------------------------------------------------
@@ -408,3 +445,24 @@ def test_evaluate_any_representation(world: World) -> None:
         },
     )
     assert _error_locs(r) == [["body"]] and "Nyquist" in r.json()["errors"][0]["msg"]
+
+
+@pytest.mark.parametrize(
+    ("change", "loc"),
+    [
+        ({"speed_max_rpm": 5e-324}, ["body"]),  # the rpm → rad/s grid was not strictly increasing
+        ({"speed_min_rpm": 0.9999999999999999, "speed_max_rpm": 1.0}, ["body"]),
+        ({"speed_max_rpm": 1e308}, ["body", "speed_max_rpm"]),  # whirl frequencies overflowed to inf
+        ({"structure": {**STRUCTURE, "rotor_mass_kg": 5e-324}}, ["body", "structure", "rotor_mass_kg"]),
+        ({"structure": {**STRUCTURE, "i_rr_kg_m2": 5e-324}}, ["body", "structure", "i_rr_kg_m2"]),
+        ({"harmonics": [5e-324]}, ["body", "harmonics", 0]),
+    ],
+)
+def test_campbell_of_tiny_or_degenerate_inputs_is_a_422_naming_the_parameter(
+    world: World, change: dict[str, Any], loc: list[Any]
+) -> None:
+    """Issue #15: these were ValueErrors of the science (a 500)."""
+    body = {"structure": STRUCTURE, "speed_max_rpm": 6000.0, **change}
+    r = world.a.post(f"{world.base}/dynamics/campbell", json=body)
+    assert r.status_code == 422, r.text
+    assert r.json()["errors"][0]["loc"] == loc

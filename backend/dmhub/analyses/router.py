@@ -10,8 +10,11 @@ from typing import Annotated, Literal
 from fastapi import APIRouter, Query
 from fastapi.responses import FileResponse, Response, StreamingResponse
 
+from dmhub.core.bounds import MAX_FREQUENCY_HZ
 from dmhub.core.deps import BlobStoreDep, SessionDep
 from dmhub.core.errors import ProblemError
+from dmhub.core.http import content_disposition
+from dmhub.core.paging import PageLimit, PageOffset
 
 from . import plots, service
 from .dependencies import AnalysisReader, ReadableAnalysis
@@ -28,8 +31,8 @@ def analyses_list(
     response: Response,
     equipment_id: Annotated[uuid.UUID | None, Query(description="only this equipment's")] = None,
     kind: Annotated[AnalysisKind | None, Query(description="only this kind")] = None,
-    limit: Annotated[int, Query(ge=1, le=500)] = 100,
-    offset: Annotated[int, Query(ge=0)] = 0,
+    limit: Annotated[PageLimit, Query()] = 100,
+    offset: Annotated[PageOffset, Query()] = 0,
 ) -> list[AnalysisListItem]:
     """The project's analysis results, newest first (a supplier sees only its organisation's). The total
     count is in the ``X-Total-Count`` header."""
@@ -67,7 +70,9 @@ def analyses_data(
     channel: Annotated[
         list[str] | None, Query(description="only these channels (repeat the parameter)")
     ] = None,
-    table: Annotated[str | None, Query(description="CSV: which table (default the first)")] = None,
+    table: Annotated[
+        str | None, Query(max_length=128, description="CSV: which table (default the first)")
+    ] = None,
 ) -> Response:
     """The result arrays: the stored HDF5 blob as it is (``format=h5``), a smaller HDF5 with only some
     channels (``channel=…``), or one table as CSV with units in the header (``format=csv``)."""
@@ -85,7 +90,7 @@ def analyses_data(
         return Response(
             hdf5_bytes(subset),
             media_type="application/x-hdf5",
-            headers={"Content-Disposition": f'attachment; filename="{stem}-{"-".join(channel)}.h5"'},
+            headers={"Content-Disposition": content_disposition(f"{stem}-{'-'.join(channel)}.h5")},
         )
     subset = service.select_channels(result, channel)
     if table is not None and table not in subset.tables:
@@ -98,7 +103,7 @@ def analyses_data(
     return StreamingResponse(
         iter_csv(subset, name),
         media_type="text/csv; charset=utf-8",
-        headers={"Content-Disposition": f'attachment; filename="{stem}-{name}.csv"'},
+        headers={"Content-Disposition": content_disposition(f"{stem}-{name}.csv")},
     )
 
 
@@ -110,8 +115,12 @@ def analyses_plot(
         int, Query(ge=16, le=20000, description="at most this many points per trace")
     ] = 2000,
     channel: Annotated[list[str] | None, Query(description="only these channels")] = None,
-    quantity: Annotated[str | None, Query(description="what to plot (default per kind)")] = None,
-    f_min_hz: Annotated[float | None, Query(ge=0, description="lowest frequency shown")] = None,
+    quantity: Annotated[
+        str | None, Query(max_length=128, description="what to plot (default per kind)")
+    ] = None,
+    f_min_hz: Annotated[
+        float | None, Query(ge=0, le=MAX_FREQUENCY_HZ, description="lowest frequency shown")
+    ] = None,
 ) -> dict[str, object]:
     """A plotting payload decimated on the server: logarithmic frequency buckets that each keep their
     maximum (no peak is lost), at most ``max_points`` points per trace."""
@@ -130,19 +139,23 @@ def analyses_figure(
     session: SessionDep,
     blobs: BlobStoreDep,
     quantity: Annotated[
-        str | None, Query(description="psd, narrowband_rms or amplitude (default per kind)")
+        str | None, Query(max_length=128, description="psd, narrowband_rms or amplitude (default per kind)")
     ] = None,
     channel: Annotated[
         str | None,
-        Query(description="waterfall / spectrogram / statistics: the channel (default the first)"),
+        Query(
+            max_length=128,
+            description="waterfall / spectrogram / statistics: the channel (default the first)",
+        ),
     ] = None,
     max_points: Annotated[
         int, Query(ge=16, le=20000, description="points per trace / frequency columns")
     ] = 2000,
-    f_min_hz: Annotated[float | None, Query(ge=0)] = None,
-    f_max_hz: Annotated[float | None, Query(gt=0)] = None,
+    f_min_hz: Annotated[float | None, Query(ge=0, le=MAX_FREQUENCY_HZ)] = None,
+    f_max_hz: Annotated[float | None, Query(gt=0, le=MAX_FREQUENCY_HZ)] = None,
     speed_index: Annotated[
-        int | None, Query(ge=0, description="waterfall: the spectrum at this speed row (0 = slowest)")
+        int | None,
+        Query(ge=0, le=10**6, description="waterfall: the spectrum at this speed row (0 = slowest)"),
     ] = None,
     speed_rpm: Annotated[
         float | None,

@@ -27,6 +27,7 @@ from pydantic import (
     model_validator,
 )
 
+from dmhub.core.bounds import MAX_FREQUENCY_HZ
 from dmhub.science.spectra import AverageName
 from dmhub.science.windows import WindowName
 
@@ -67,9 +68,9 @@ class SpectralParams(_Params):
         default=None, gt=0, description="frequency resolution 1/T_segment [Hz] (segment = 1/resolution)"
     )
     segment_s: float | None = Field(default=None, gt=0, description="segment duration t_ave [s]")
-    segment_samples: int | None = Field(default=None, ge=2, description="segment length [samples]")
+    segment_samples: int | None = Field(default=None, ge=2, le=2**31, description="segment length [samples]")
     overlap: float | None = Field(default=None, ge=0, lt=1, description="overlap ratio r, 0 <= r < 1")
-    nfft: int | None = Field(default=None, ge=2, description="FFT length >= segment (zero padding)")
+    nfft: int | None = Field(default=None, ge=2, le=2**40, description="FFT length >= segment (zero padding)")
     zero_pad_pow2: bool | None = Field(
         default=None, description="zero-pad each segment to the next power of two"
     )
@@ -352,11 +353,19 @@ class DesignRequest(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    f_high_hz: float = Field(gt=0, description="highest frequency of interest f_h [Hz]")
-    accuracy: float = Field(gt=0, le=1, description="required normalised random error σ/m (0.1 = 10 %)")
-    effective_bandwidth_hz: float = Field(gt=0, description="effective bandwidth B_e [Hz]")
-    fs_hz: float | None = Field(default=None, gt=0, description="sampling frequency [Hz] (> 2 f_h)")
-    sampling_margin: float | None = Field(default=None, gt=2, description="fs / f_h when fs_hz is not given")
+    f_high_hz: float = Field(
+        ge=1e-3, le=MAX_FREQUENCY_HZ, description="highest frequency of interest f_h [Hz]"
+    )
+    accuracy: float = Field(ge=1e-3, le=1, description="required normalised random error σ/m (0.1 = 10 %)")
+    effective_bandwidth_hz: float = Field(
+        ge=1e-4, le=MAX_FREQUENCY_HZ, description="effective bandwidth B_e [Hz]"
+    )
+    fs_hz: float | None = Field(
+        default=None, gt=0, le=10 * MAX_FREQUENCY_HZ, description="sampling frequency [Hz] (> 2 f_h)"
+    )
+    sampling_margin: float | None = Field(
+        default=None, gt=2, le=1e3, description="fs / f_h when fs_hz is not given"
+    )
 
 
 class DesignRead(BaseModel):

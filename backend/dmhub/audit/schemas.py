@@ -6,7 +6,10 @@ import uuid
 from datetime import datetime
 from typing import Any
 
-from pydantic import AwareDatetime, BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field
+
+from dmhub.core.bounds import IsoDatetime
+from dmhub.core.paging import PageLimit, PageOffset
 
 
 class AuditEventRead(BaseModel):
@@ -48,10 +51,10 @@ class AuditFilters(BaseModel):
         description="a disturbance model's whole history: events about the model itself or naming it in "
         "details.model_id (its versions, transitions, comments, documents, attachments)",
     )
-    since: AwareDatetime | None = Field(default=None, description="inclusive")
-    until: AwareDatetime | None = Field(default=None, description="exclusive")
-    limit: int = Field(default=50, ge=1, le=500)
-    offset: int = Field(default=0, ge=0)
+    since: IsoDatetime | None = Field(default=None, description="inclusive")
+    until: IsoDatetime | None = Field(default=None, description="exclusive")
+    limit: PageLimit = 50
+    offset: PageOffset = 0
 
 
 class SiteAuditFilters(AuditFilters):

@@ -15,8 +15,10 @@ from fastapi import APIRouter, Query, Response
 from dmhub.compliance import results, service
 from dmhub.compliance.dependencies import ComplianceReader, ReadableResult
 from dmhub.compliance.schemas import ComplianceListItem, ComplianceRead, ComplianceRow, SpeedSweepRow
+from dmhub.core.bounds import MAX_FREQUENCY_HZ
 from dmhub.core.deps import BlobStoreDep, SessionDep
 from dmhub.core.errors import ProblemError
+from dmhub.core.paging import PageLimit, PageOffset
 from dmhub.figures import (
     ComplianceAxis,
     EnvelopeLine,
@@ -38,8 +40,8 @@ def compliance_list(
     equipment_id: Annotated[uuid.UUID | None, Query()] = None,
     subject_id: Annotated[uuid.UUID | None, Query(description="the analysis or model version judged")] = None,
     requirement_set_id: Annotated[uuid.UUID | None, Query()] = None,
-    limit: Annotated[int, Query(ge=1, le=500)] = 100,
-    offset: Annotated[int, Query(ge=0)] = 0,
+    limit: Annotated[PageLimit, Query()] = 100,
+    offset: Annotated[PageOffset, Query()] = 0,
 ) -> list[ComplianceListItem]:
     """Compliance results, newest first (a supplier sees only its organisation's); total in
     ``X-Total-Count``."""
@@ -226,10 +228,12 @@ def compliance_speed_figure(
 def compliance_figure_get(
     row: ReadableResult,
     blobs: BlobStoreDep,
-    line: Annotated[str | None, Query(description="the envelope line judged (default the first)")] = None,
+    line: Annotated[
+        str | None, Query(max_length=128, description="the envelope line judged (default the first)")
+    ] = None,
     max_points: Annotated[int, Query(ge=16, le=20000)] = 2000,
-    f_min_hz: Annotated[float | None, Query(gt=0)] = None,
-    f_max_hz: Annotated[float | None, Query(gt=0)] = None,
+    f_min_hz: Annotated[float | None, Query(gt=0, le=MAX_FREQUENCY_HZ)] = None,
+    f_max_hz: Annotated[float | None, Query(gt=0, le=MAX_FREQUENCY_HZ)] = None,
 ) -> dict[str, object]:
     """The compliance figure of one envelope line (plotly ``{"data", "layout"}``): per axis the measured
     value against the requirement, exceeding ranges red, not-assessable bins grey, a PASS / FAIL badge and

@@ -19,8 +19,11 @@ from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import FileResponse, Response, StreamingResponse
 
 from dmhub.analyses.results import iter_csv
+from dmhub.core.bounds import MAX_SPEED_RPM
 from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
 from dmhub.core.errors import NotFound, ProblemError
+from dmhub.core.http import content_disposition
+from dmhub.core.paging import PageLimit, PageOffset
 from dmhub.equipment.dependencies import ReadableEquipment
 from dmhub.equipment.models import Equipment
 from dmhub.measurements.dependencies import visible_recording, visible_run
@@ -39,7 +42,14 @@ router = APIRouter(prefix="/projects/{project_id}", tags=["dynamics"])
 def dynamics_bearing_frequencies(
     equipment: ReadableEquipment,
     _access: DynamicsReader,
-    speed_rpm: Annotated[float, Query(description="shaft speed [rpm]; the sign is the sense of rotation")],
+    speed_rpm: Annotated[
+        float,
+        Query(
+            ge=-MAX_SPEED_RPM,
+            le=MAX_SPEED_RPM,
+            description="shaft speed [rpm]; the sign is the sense of rotation",
+        ),
+    ],
     rotating_ring: Annotated[
         Literal["inner", "outer"] | None, Query(description="default: the bearing's own setting")
     ] = None,
@@ -119,8 +129,8 @@ def dynamics_results_list(
     response: Response,
     equipment_id: Annotated[uuid.UUID | None, Query(description="only this equipment's")] = None,
     kind: Annotated[schemas.DynamicsKind | None, Query(description="only this kind")] = None,
-    limit: Annotated[int, Query(ge=1, le=500)] = 100,
-    offset: Annotated[int, Query(ge=0)] = 0,
+    limit: Annotated[PageLimit, Query()] = 100,
+    offset: Annotated[PageOffset, Query()] = 0,
 ) -> list[schemas.DynamicsResultListItem]:
     """The project's dynamics results, newest first (a supplier sees only its organisation's); the total
     count is in the ``X-Total-Count`` header."""
@@ -156,7 +166,9 @@ def dynamics_results_data(
     format: Annotated[
         Literal["h5", "csv"], Query(description="HDF5 (the stored blob) or CSV (one table)")
     ] = "h5",
-    table: Annotated[str | None, Query(description="CSV: which table (default the first)")] = None,
+    table: Annotated[
+        str | None, Query(max_length=128, description="CSV: which table (default the first)")
+    ] = None,
 ) -> Response:
     """The result arrays: the stored HDF5 blob, or one table as CSV with units in the header."""
     stem = f"{result.kind}-{result.id}"
@@ -178,7 +190,7 @@ def dynamics_results_data(
     return StreamingResponse(
         iter_csv(data, name),
         media_type="text/csv; charset=utf-8",
-        headers={"Content-Disposition": f'attachment; filename="{stem}-{name}.csv"'},
+        headers={"Content-Disposition": content_disposition(f"{stem}-{name}.csv")},
     )
 
 
@@ -189,7 +201,8 @@ def dynamics_results_figure(
     component: Annotated[
         str | None,
         Query(
-            description="wheel_fit: the component (default the first); dynamics_evaluate: one axis (default all)"
+            max_length=128,
+            description="wheel_fit: the component (default the first); dynamics_evaluate: one axis (default all)",
         ),
     ] = None,
     view: Annotated[
@@ -219,8 +232,12 @@ def dynamics_results_figure(
 @router.get("/dynamics/results/{dynamics_result_id}/lines")
 def dynamics_results_lines(
     result: ReadableResult,
-    component: Annotated[str, Query(min_length=1, description="the fitted component (Fx … Mz)")],
-    speed_rpm: Annotated[float, Query(description="wheel speed [rpm] (measured or not)")],
+    component: Annotated[
+        str, Query(max_length=128, min_length=1, description="the fitted component (Fx … Mz)")
+    ],
+    speed_rpm: Annotated[
+        float, Query(ge=-MAX_SPEED_RPM, le=MAX_SPEED_RPM, description="wheel speed [rpm] (measured or not)")
+    ],
     quantity: Annotated[Literal["line_0p", "line_rms"], Query()] = "line_0p",
     extrapolate: Annotated[bool, Query(description="allow speeds outside the measured range")] = False,
 ) -> schemas.LinesRead:

@@ -221,7 +221,10 @@ def campbell(
         raise problem_at(["body", "wheel_fit_component"], "wheel_fit_component needs wheel_fit_id")
     structure = structure_of(body.structure)
     speed = np.linspace(body.speed_min_rpm, body.speed_max_rpm, body.n_speeds) * RPM_TO_RAD_S
-    diagram = sci_wheel.campbell_diagram(structure, speed, body.harmonics)
+    try:
+        diagram = sci_wheel.campbell_diagram(structure, speed, body.harmonics)
+    except ValueError as exc:
+        raise science_problem(exc, ["body"], ["structure", "harmonics"]) from None
     lo, hi = float(speed[0]), float(speed[-1])
     crossings = [
         schemas.CampbellCrossingRead(
@@ -380,7 +383,10 @@ def cryocooler(body: schemas.CryocoolerRequest) -> schemas.CryocoolerRead:
             "base_force_b_n": closed.base_force_b_n,
             "stroke_a_m": closed.stroke_a_m,
             "stroke_b_m": closed.stroke_b_m,
-            "cancellation_ratio": closed.cancellation_ratio,
+            # |F̂_res|/|F̂_a| is undefined (NaN) without a drive force: null, as the schema says
+            "cancellation_ratio": (
+                closed.cancellation_ratio if math.isfinite(closed.cancellation_ratio) else None
+            ),
         },
         lines=lines_read(lines),
         representation=model.to_dict(),

@@ -35,6 +35,11 @@ from dmhub.measurements.models import JigCorrection, Recording, Upload
 
 router = APIRouter(prefix="/projects/{project_id}", tags=["measurements"])
 
+#: Longest JSON text taken in a query parameter: percent-encoded (up to 3 bytes a character) with the rest
+#: of the URL it stays under the 64 KiB URL limit of the HTTP parser (httptools), which refuses a longer
+#: one as a bare 400 before the app (issue #15). About 100 channel mappings.
+MAX_JSON_QUERY_CHARS = 16_000
+
 
 # -- campaigns ------------------------------------------------------------------------------------------------
 
@@ -306,9 +311,10 @@ async def recordings_upload(
     mapping: Annotated[
         str | None,
         Query(
-            max_length=100_000,
+            max_length=MAX_JSON_QUERY_CHARS,
             description="the channel mapping as a JSON list of {key, name, quantity, unit, axis, sensor, skip} "
-            "(as posted to …/uploads/{id}/ingest), for files that do not describe their channels",
+            "(as posted to …/uploads/{id}/ingest), for files that do not describe their channels; a longer "
+            "one goes in the body of the resumable flow's ingest",
         ),
     ] = None,
 ) -> Response:
@@ -393,8 +399,12 @@ def recordings_download_canonical(recording: ReadableRecording, blobs: BlobStore
 def recordings_preview(
     recording: ReadableRecording,
     blobs: BlobStoreDep,
-    t_start: Annotated[float | None, Query(description="window start [s]")] = None,
-    t_end: Annotated[float | None, Query(description="window end [s]")] = None,
+    t_start: Annotated[
+        float | None, Query(allow_inf_nan=False, ge=-1e9, le=1e9, description="window start [s]")
+    ] = None,
+    t_end: Annotated[
+        float | None, Query(allow_inf_nan=False, ge=-1e9, le=1e9, description="window end [s]")
+    ] = None,
     channels: Annotated[list[str] | None, Query(description="channel names (default: all)")] = None,
     max_points: Annotated[
         int, Query(ge=2, le=20000, description="at most this many points per channel")
@@ -500,7 +510,7 @@ async def jig_corrections_create(
     blobs: BlobStoreDep,
     settings: SettingsDep,
     filename: Annotated[
-        str | None,
+        schemas.UploadFilename | None,
         Query(
             min_length=1,
             max_length=1000,
@@ -510,7 +520,10 @@ async def jig_corrections_create(
     name: Annotated[str | None, Query(max_length=200)] = None,
     points: Annotated[
         str | None,
-        Query(description='UFF / FRF recording: excitation points as JSON {"node": [x, y, z]} in metres'),
+        Query(
+            max_length=MAX_JSON_QUERY_CHARS,
+            description='UFF / FRF recording: excitation points as JSON {"node": [x, y, z]} in metres',
+        ),
     ] = None,
     recording_id: Annotated[
         uuid.UUID | None,
