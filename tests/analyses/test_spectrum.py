@@ -408,3 +408,17 @@ def test_the_memory_limit_is_the_apps_setting_not_the_environments(world: World)
         world.app.state.settings = original
     assert ["body", "params", "nfft"] in locs(problem)
     assert "the limit is 1 MiB (DMHUB_JOB_MAX_MEMORY_BYTES)" in problem["errors"][0]["msg"]
+
+
+def test_a_statistics_job_beyond_the_memory_limit_is_refused_before_it_is_queued(world: World) -> None:
+    """The statistics job holds four float64 arrays of the record per channel: an app limited to 64 KiB
+    refuses it, naming the recording and the limit."""
+    original = world.app.state.settings
+    world.app.state.settings = original.model_copy(update={"job_max_memory_bytes": 2**16})
+    try:
+        problem = refused(world, "statistics", {"recording_id": world.rec("3000 rpm")})
+    finally:
+        world.app.state.settings = original
+    assert ["body", "params", "recording_id"] in locs(problem)
+    msg = next(e["msg"] for e in problem["errors"] if e["loc"] == ["body", "params", "recording_id"])
+    assert "of working memory" in msg and "the limit is 64 KiB (DMHUB_JOB_MAX_MEMORY_BYTES)" in msg

@@ -55,6 +55,7 @@ from .defaults import (
     ResolvedPreprocessing,
     ResolvedSpectral,
     check_frequency,
+    check_working_memory,
     defaults_for,
     resolve_preprocessing,
     resolve_spectral,
@@ -1216,6 +1217,7 @@ def _statistics_inputs(
     session: Session,
     access: ProjectAccess | None,
     p: StatisticsParams,
+    max_memory_bytes: int,
 ) -> RecordingInputs:
     errors = FieldErrors()
     main = resolve_recording(session, access, p.recording_id, ["recording_id"])
@@ -1249,20 +1251,39 @@ def _statistics_inputs(
     if p.spike_method == "hampel" and p.spike_window_s is None:
         errors.add(["spike_window_s"], "the Hampel spike exclusion needs spike_window_s [s]")
     errors.raise_if_any()
+    try:
+        # the record, its sorted copy (percentiles), the spike mask and filter: four float64 arrays
+        check_working_memory(
+            "recording_id",
+            STATISTICS_ARRAYS * 8 * rec.n_samples,
+            f"the statistics of {rec.n_samples} samples",
+            limit=max_memory_bytes,
+        )
+    except ParameterError as err:
+        errors.add([err.field], str(err))
+        errors.raise_if_any()
     return RecordingInputs(main, channels, plan)
+
+
+STATISTICS_ARRAYS = 4
+"""float64 arrays of the record's length the statistics job holds per channel (its memory estimate)."""
 
 
 def prepare_statistics(
     session: Session, access: ProjectAccess, params: pydantic.BaseModel, settings: Settings
 ) -> tuple[JobScope, tuple[InputRef, ...]]:
-    inputs = _statistics_inputs(session, access, cast(StatisticsParams, params))
+    inputs = _statistics_inputs(
+        session, access, cast(StatisticsParams, params), settings.job_max_memory_bytes
+    )
     return scope_of(inputs.main), (ref(inputs.main.recording),)
 
 
 def run_statistics(ctx: JobContext) -> JobOutcome:
     p = StatisticsParams.model_validate(ctx.params)
     with ctx.database.session() as session:
-        inputs: RecordingInputs = in_job(lambda: _statistics_inputs(session, None, p))
+        inputs: RecordingInputs = in_job(
+            lambda: _statistics_inputs(session, None, p, ctx.settings.job_max_memory_bytes)
+        )
     main, channels, plan = inputs.main, inputs.channels, inputs.plan
     assert plan is not None
     rec = main.recording
