@@ -66,7 +66,7 @@ test-python: $(PY_STAMP)
 	DMHUB_TEST_BACKEND=sqlite $(PYTEST)
 
 test-postgres: $(PY_STAMP)
-	DMHUB_TEST_BACKEND=postgresql $(PYTEST) -m "uses_db and not fuzz"
+	DMHUB_TEST_BACKEND=postgresql $(PYTEST) -m "uses_db and not fuzz and not backend_agnostic"
 
 e2e: $(PY_STAMP) $(DIST)
 	$(PYTEST) -m e2e tests/e2e

@@ -29,6 +29,8 @@ from sqlalchemy import func, select
 from dmhub.measurements.models import Recording, Upload
 from dmhub.measurements.uploads import MAPPING_FIXABLE
 
+pytestmark = pytest.mark.backend_agnostic  # the readers' work; the PostgreSQL pass has nothing to add
+
 REPO_ROOT = Path(__file__).resolve().parents[2]
 SHARED = REPO_ROOT.parent / "shared" / "data"
 SCIPY_MAT = Path(scipy.io.matlab.__file__).parent / "tests" / "data"

@@ -128,6 +128,7 @@ def _staged_files(app: Any) -> list[Path]:
 
 
 @pytest.mark.slow
+@pytest.mark.backend_agnostic
 def test_sigkill_mid_upload_restart_and_resume_keeps_every_byte(
     app: Any, demo: Any, wheel_setup: Any, served_settings: Any, tmp_path: Path
 ) -> None:
@@ -186,6 +187,7 @@ def test_sigkill_mid_upload_restart_and_resume_keeps_every_byte(
 
 
 @pytest.mark.slow
+@pytest.mark.backend_agnostic
 def test_single_request_upload_killed_midway_leaves_nothing_after_restart(
     app: Any, demo: Any, wheel_setup: Any, served_settings: Any, tmp_path: Path
 ) -> None:
