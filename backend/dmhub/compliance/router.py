@@ -138,7 +138,9 @@ def _chosen_line(names: list[str], line: str | None) -> str | None:
 def compliance_speed_sweep(
     row: ReadableResult,
     blobs: BlobStoreDep,
-    line: Annotated[str | None, Query(description="the envelope line (default every line)")] = None,
+    line: Annotated[
+        str | None, Query(max_length=128, description="the envelope line (default every line)")
+    ] = None,
     format: Annotated[Literal["json", "csv"], Query()] = "json",
 ) -> list[SpeedSweepRow] | Response:
     """Margin against speed of a model judged over a speed range: per speed of the grid the smallest
@@ -182,7 +184,9 @@ def compliance_speed_sweep(
 def compliance_speed_figure(
     row: ReadableResult,
     blobs: BlobStoreDep,
-    line: Annotated[str | None, Query(description="the envelope line (default the first)")] = None,
+    line: Annotated[
+        str | None, Query(max_length=128, description="the envelope line (default the first)")
+    ] = None,
 ) -> dict[str, object]:
     """Margin against speed of one envelope line (plotly ``{"data", "layout"}``): the smallest margin over
     the axes at each speed of the grid, each axis dotted, the line / breakpoint crossings marked, the worst
