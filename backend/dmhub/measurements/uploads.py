@@ -669,6 +669,28 @@ def _duplicate_problem(session: Session, staged: _Staged, duplicate: Recording) 
     )
 
 
+_ingesting_lock = threading.Lock()
+_ingesting: set[uuid.UUID] = set()
+"""Uploads a request of this process is ingesting (a second concurrent ingest is refused with 409; across
+processes the conditional state change in :func:`_store` decides)."""
+
+
+@contextmanager
+def _ingesting_alone(upload_id: uuid.UUID) -> Iterator[None]:
+    """Hold ``upload_id`` as being ingested by this request; 409 if another request of this process is."""
+    with _ingesting_lock:
+        if upload_id in _ingesting:
+            raise ProblemError(
+                409, f"upload {upload_id} is being ingested by another request; wait for its answer"
+            )
+        _ingesting.add(upload_id)
+    try:
+        yield
+    finally:
+        with _ingesting_lock:
+            _ingesting.discard(upload_id)
+
+
 def _ingest(
     transaction: Callable[[], Any],
     *,
@@ -681,45 +703,6 @@ def _ingest(
     project_id: uuid.UUID | None,
 ) -> IngestOutcome:
     """The ingest steps, each database step in ``transaction()`` (a context manager giving a session)."""
-    with _ingesting_lock:
-        if upload_id in _ingesting:
-            raise ProblemError(
-                409, f"upload {upload_id} is being ingested by another request; wait for its answer"
-            )
-        _ingesting.add(upload_id)
-    try:
-        return _ingest_steps(
-            transaction,
-            blobs=blobs,
-            equipment_id=equipment_id,
-            upload_id=upload_id,
-            options=options,
-            max_bytes=max_bytes,
-            actor=actor,
-            project_id=project_id,
-        )
-    finally:
-        with _ingesting_lock:
-            _ingesting.discard(upload_id)
-
-
-_ingesting_lock = threading.Lock()
-_ingesting: set[uuid.UUID] = set()
-"""Uploads a request of this process is ingesting (a second concurrent ingest is refused with 409; across
-processes the conditional state change in :func:`_store` decides)."""
-
-
-def _ingest_steps(
-    transaction: Callable[[], Any],
-    *,
-    blobs: BlobStore,
-    equipment_id: uuid.UUID,
-    upload_id: uuid.UUID,
-    options: schemas.IngestOptions,
-    max_bytes: int,
-    actor: Principal | None,
-    project_id: uuid.UUID | None,
-) -> IngestOutcome:
     with transaction() as session:
         staged = _load_staged(session, upload_id)
     sha256 = staged.sha256 or _sha256_file(staged.path)
@@ -771,17 +754,19 @@ def ingest_staged(
     project_id: uuid.UUID | None,
 ) -> IngestOutcome:
     """Turn a fully received upload into a recording, or say why not — each database step a short
-    transaction of its own, none open while the file is read and converted."""
-    return _ingest(
-        db.session,
-        blobs=blobs,
-        equipment_id=equipment_id,
-        upload_id=upload_id,
-        options=options,
-        max_bytes=max_bytes,
-        actor=actor,
-        project_id=project_id,
-    )
+    transaction of its own, none open while the file is read and converted. A second concurrent ingest of
+    the same upload in this process is a 409 at once."""
+    with _ingesting_alone(upload_id):
+        return _ingest(
+            db.session,
+            blobs=blobs,
+            equipment_id=equipment_id,
+            upload_id=upload_id,
+            options=options,
+            max_bytes=max_bytes,
+            actor=actor,
+            project_id=project_id,
+        )
 
 
 def ingest_upload(
