@@ -14,11 +14,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import httpx
 import pytest
 
 from dmhub.core.config import Settings
-from tests.jobs.conftest import DMHUB, REPO_ROOT, free_port, process_env, stop_process
+from tests.jobs.conftest import serve, stop_process
 from tests.support import empty_all_tables
 
 CALLERS = ("site_admin", "supplier_a")
@@ -67,43 +66,18 @@ def fuzz_server(database_url: str, tmp_path_factory: pytest.TempPathFactory) -> 
     with app.state.db.session() as session:
         demo = load_demo(session, settings=settings)
     tokens = {key: _token(app, demo.user_ids[key]) for key in CALLERS}
-    port = free_port()
     log_path = Path(tmp) / "serve.log"
-    with open(log_path, "a") as log:
-        proc = subprocess.Popen(
-            [str(DMHUB), "serve"],
-            env=process_env(settings, DMHUB_PORT=str(port), DMHUB_HOST="127.0.0.1"),
-            cwd=REPO_ROOT,
-            stdout=log,
-            stderr=subprocess.STDOUT,
-            text=True,
-        )
-    base_url = f"http://127.0.0.1:{port}"
+    proc: subprocess.Popen[str] | None = None
     try:
-        _wait_until_up(base_url, proc, log_path)
+        proc, base_url = serve(settings, log_path, DMHUB_HOST="127.0.0.1")
         yield FuzzServer(base_url=base_url, project_id=str(demo.project_id), tokens=tokens)
     finally:
-        stop_process(proc)
+        if proc is not None:
+            stop_process(proc)
         if os.environ.get("DMHUB_FUZZ_SHOW_LOG"):
             print(log_path.read_text())
         empty_all_tables(app.state.db)
         app.state.db.dispose()
-
-
-def _wait_until_up(base_url: str, proc: subprocess.Popen[str], log_path: Path) -> None:
-    import time
-
-    deadline = time.monotonic() + 60
-    while True:
-        try:
-            if httpx.get(f"{base_url}/healthz", timeout=1).status_code == 200:
-                return
-        except httpx.HTTPError:
-            pass
-        if proc.poll() is not None or time.monotonic() > deadline:
-            stop_process(proc)
-            raise AssertionError(f"dmhub serve did not start:\n{log_path.read_text()}")
-        time.sleep(0.1)
 
 
 # --- the one-line summary ---------------------------------------------------------------------------------

@@ -25,6 +25,7 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
+import httpx
 import pytest
 
 from dmhub.core.config import Settings
@@ -126,6 +127,33 @@ def process_env(settings: Settings, **extra: str) -> dict[str, str]:
         env[f"DMHUB_{name.upper()}"] = str(getattr(settings, name))
     env.update(extra)
     return env
+
+
+def serve(settings: Settings, log_path: Path, **env: str) -> tuple[subprocess.Popen[str], str]:
+    """A real `dmhub serve` on the test's database and blobs (``env``: more variables), answering
+    ``/healthz`` when this returns; its output is appended to ``log_path``. Returns it and its base URL."""
+    port = free_port()
+    with open(log_path, "a") as log:
+        proc = subprocess.Popen(
+            [str(DMHUB), "serve"],
+            env=process_env(settings, DMHUB_PORT=str(port), **env),
+            cwd=REPO_ROOT,
+            stdout=log,
+            stderr=subprocess.STDOUT,
+            text=True,
+        )
+    base_url = f"http://127.0.0.1:{port}"
+    deadline = time.monotonic() + 60
+    while True:
+        try:
+            if httpx.get(f"{base_url}/healthz", timeout=1).status_code == 200:
+                return proc, base_url
+        except httpx.HTTPError:
+            pass
+        if proc.poll() is not None or time.monotonic() > deadline:
+            stop_process(proc)
+            raise AssertionError(f"dmhub serve did not start:\n{log_path.read_text()}")
+        time.sleep(0.1)
 
 
 def start_workers(settings: Settings, *names: str) -> list[subprocess.Popen[str]]:

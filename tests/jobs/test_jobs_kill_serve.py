@@ -12,19 +12,15 @@ import uuid
 from pathlib import Path
 from typing import Any
 
-import httpx
 import pytest
 import sqlalchemy as sa
 from fastapi.testclient import TestClient
 
 from dmhub.jobs.models import Job
 from tests.jobs.conftest import (
-    DMHUB,
-    REPO_ROOT,
-    free_port,
     make_settings,
     poll,
-    process_env,
+    serve,
     start,
     stop_process,
     wait_for,
@@ -35,29 +31,8 @@ LONG = {"n_channels": 8, "n_samples": 50_000, "segment_samples": 2048, "seed": 3
 
 
 def _serve(settings: Any, log_path: Path) -> tuple[subprocess.Popen[str], int]:
-    port = free_port()
-    with open(log_path, "w") as log:
-        proc = subprocess.Popen(
-            [str(DMHUB), "serve"],
-            env=process_env(
-                settings, DMHUB_PORT=str(port), DMHUB_EMBEDDED_WORKERS=str(settings.embedded_workers)
-            ),
-            cwd=REPO_ROOT,
-            stdout=log,
-            stderr=subprocess.STDOUT,
-            text=True,
-        )
-    deadline = time.monotonic() + 60
-    while True:
-        try:
-            if httpx.get(f"http://127.0.0.1:{port}/healthz", timeout=1).status_code == 200:
-                return proc, port
-        except httpx.HTTPError:
-            pass
-        if proc.poll() is not None or time.monotonic() > deadline:
-            stop_process(proc)
-            raise AssertionError(f"dmhub serve did not start:\n{log_path.read_text()}")
-        time.sleep(0.1)
+    proc, base_url = serve(settings, log_path, DMHUB_EMBEDDED_WORKERS=str(settings.embedded_workers))
+    return proc, int(base_url.rsplit(":", 1)[1])
 
 
 def _rows(app: Any, job_id: str) -> int:

@@ -10,7 +10,6 @@ import hashlib
 import io
 import os
 import signal
-import subprocess
 import threading
 import time
 import uuid
@@ -27,7 +26,7 @@ import sqlalchemy as sa
 from dmhub.auth.sqltypes import utcnow
 from dmhub.measurements.models import Recording, Upload
 from dmhub.measurements.uploads import CHECKPOINT_BYTES, reconcile_staging
-from tests.jobs.conftest import DMHUB, REPO_ROOT, free_port, make_settings, process_env, stop_process
+from tests.jobs.conftest import make_settings, serve, stop_process
 
 MiB = 2**20
 
@@ -49,28 +48,7 @@ class Served:
     """A `dmhub serve` process on the test's database and blob folder."""
 
     def __init__(self, settings: Any, log_path: Path, **env: str) -> None:
-        self.port = free_port()
-        self.base_url = f"http://127.0.0.1:{self.port}"
-        with open(log_path, "a") as log:
-            self.proc = subprocess.Popen(
-                [str(DMHUB), "serve"],
-                env=process_env(settings, DMHUB_PORT=str(self.port), **env),
-                cwd=REPO_ROOT,
-                stdout=log,
-                stderr=subprocess.STDOUT,
-                text=True,
-            )
-        deadline = time.monotonic() + 60
-        while True:
-            try:
-                if httpx.get(f"{self.base_url}/healthz", timeout=1).status_code == 200:
-                    return
-            except httpx.HTTPError:
-                pass
-            if self.proc.poll() is not None or time.monotonic() > deadline:
-                stop_process(self.proc)
-                raise AssertionError(f"dmhub serve did not start:\n{log_path.read_text()}")
-            time.sleep(0.1)
+        self.proc, self.base_url = serve(settings, log_path, **env)
 
     def client(self, demo: Any, key: str) -> httpx.Client:
         account = demo.account(key)
