@@ -35,7 +35,7 @@ import math
 import threading
 import uuid
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import asdict, dataclass, replace
 from functools import partial
 from typing import Any, cast
 
@@ -452,20 +452,6 @@ def _one_n_amplification(fit: sci_wheel.HarmonicFitResult, speed_rad_s: FloatArr
     return fit.mode_fit.amplification(speed_rad_s / TWO_PI, speed_rad_s)
 
 
-def _mode_summary(mode: Any) -> dict[str, Any]:
-    return {
-        "kind": mode.kind,
-        "freq_hz": mode.freq_hz,
-        "freq_standard_uncertainty_hz": mode.freq_standard_uncertainty_hz,
-        "damping_ratio": mode.damping_ratio,
-        "damping_standard_uncertainty": mode.damping_standard_uncertainty,
-        "inertia_ratio": mode.inertia_ratio,
-        "inertia_ratio_standard_uncertainty": mode.inertia_ratio_standard_uncertainty,
-        "gain": mode.gain,
-        "detected": mode.detected,
-    }
-
-
 def _imbalance(
     wf: Waterfall,
     p: WheelFitParams,
@@ -710,7 +696,7 @@ def wheel_fit_result(
                 "n_harmonics": len(harmonics),
                 "harmonics": harmonics,
                 "mode_model": fit.mode_model,
-                "modes": [_mode_summary(m) for m in fit.modes],
+                "modes": [asdict(m) for m in fit.modes],  # FittedMode: values and uncertainties
                 "relative_residual": None if fit.mode_fit is None else fit.mode_fit.relative_residual,
                 "n_flagged": sum(1 for h in fit.harmonics if h.flagged),
                 "representation": model.to_dict(),
