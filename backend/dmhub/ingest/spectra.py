@@ -50,7 +50,7 @@ from numpy.typing import NDArray
 
 from .base import IngestError
 from .safety import check_file
-from .uff import FUNCTION_TYPES, _count_tags
+from .uff import FUNCTION_TYPES, _count_tags, _read
 from .units import UnitInfo, lookup_unit
 
 SPECTRUM_FORMAT = "dmhub.spectrum"
@@ -198,22 +198,6 @@ def _open_uff(path: str | os.PathLike[str], file: str) -> Any:
             "corrupt_file", f"{file}: the UFF file cannot be parsed ({exc})", file=file
         ) from None
     return uff
-
-
-def _read(uff: Any, index: int, file: str, *, header_only: bool) -> dict[str, Any]:
-    try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            result = uff.read_sets(index, header_only=header_only)
-    except Exception as exc:
-        raise IngestError(
-            "corrupt_file",
-            f"{file}: UFF dataset #{index + 1} cannot be read ({exc}); the file is damaged or truncated",
-            file=file,
-        ) from None
-    if not isinstance(result, dict):
-        raise IngestError("corrupt_file", f"{file}: UFF dataset #{index + 1} cannot be read", file=file)
-    return result
 
 
 def is_spectrum_file(path: str | os.PathLike[str], *, filename: str | None = None) -> bool:
