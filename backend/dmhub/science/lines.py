@@ -1574,7 +1574,7 @@ def _shared_fundamental(
     t: NDArray[np.float64], rows: NDArray[np.float64], f1: float, n_harmonics: int, *, bound_hz: float
 ) -> float:
     """The ``f`` within ``f1 ± bound_hz`` maximising ``Σ_rows Σ_h |Σ_t y(t) e^{−i2πhft}|²`` (means removed)."""
-    from scipy.optimize import minimize_scalar
+    from scipy.optimize import minimize_scalar  # type: ignore[import-untyped]
 
     y = rows - np.mean(rows, axis=-1, keepdims=True)
 
