@@ -28,13 +28,13 @@ from typing import Any, get_args
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-MIRROR = ROOT / "frontend" / "src" / "analysis" / "backendMirror.json"
+MIRROR = ROOT / "frontend" / "src" / "features" / "analysis" / "backendMirror.json"
 DEMO_PROJECT = "DEMO-SAT"
 DEMO_WHEEL = "RW-M demo wheel"
 
 
 def test_frontend_mirror_matches_backend() -> None:
-    """frontend/src/analysis/backendMirror.json is what the form shows as "what the server will use"."""
+    """frontend/src/features/analysis/backendMirror.json is what the form shows as "what the server will use"."""
     from dmhub.analyses import defaults
     from dmhub.analyses.schemas import PARAMS_MODELS
     from dmhub.equipment.schemas import EquipmentKind

@@ -3,10 +3,10 @@
  * 6成分, バックグラウンドノイズ, 6軸動力計 …). Every English key must have its Japanese text: the type of
  * ``ja`` makes a missing one a compile error.
  */
-import { analysisEn, analysisJa } from "./analysisMessages";
-import { modelEn, modelJa } from "./modelMessages";
-import { complianceEn, complianceJa } from "./complianceMessages";
-import { uploadEn, uploadJa } from "./uploadMessages";
+import { analysisEn, analysisJa } from "../features/analysis/messages";
+import { modelEn, modelJa } from "../features/models/messages";
+import { complianceEn, complianceJa } from "../features/compliance/messages";
+import { uploadEn, uploadJa } from "../features/upload/messages";
 export const en = {
   "app.name": "Disturbance Model Hub",
   "app.lead":

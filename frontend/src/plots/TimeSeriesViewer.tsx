@@ -1,10 +1,10 @@
 import { useEffect, useId, useMemo, useRef, useState, type FormEvent } from "react";
 import { api } from "../api/http";
 import type { RecordingRead } from "../api/types";
-import { exportName, forBrowser, type Figure } from "../analysis/figures";
+import { exportName, forBrowser, type Figure } from "../features/analysis/figures";
 import { formatNumber, formatQuantity, parseNumber } from "../format/units";
 import { useI18n } from "../i18n/i18n";
-import { ProblemMessage } from "../views/common";
+import { ProblemMessage } from "../ui/common";
 import { ExportImageButtons, FigureView } from "./FigureView";
 import {
   FULL_RECORD,

@@ -1,0 +1,283 @@
+/**
+ * The processing defaults of the server (backend/dmhub/analyses/defaults.py), mirrored read-only so the
+ * form can say what the server will use before the job runs: the case of the device kind and measurement
+ * method, and the explicit segment grid and preprocessing for one sampling rate and record length,
+ * resolved exactly as ``resolve_spectral`` / ``resolve_preprocessing`` do. The result's ``resolved``
+ * parameters stay the truth; tests/e2e/test_analysis_ui.py checks this mirror against the backend.
+ */
+import mirror from "./backendMirror.json";
+import type { MessageKey } from "../../i18n/messages";
+
+export type WindowName = "rectangular" | "hanning" | "hamming" | "blackman-harris" | "flattop";
+/** Windows of table VI.1-1 and their cosine coefficients (``windows.COSINE_COEFFICIENTS``). */
+const WINDOW_COEFFICIENTS = mirror.windows as Record<WindowName, number[]>;
+export const WINDOWS = Object.keys(WINDOW_COEFFICIENTS) as WindowName[];
+export type AverageName = "mean" | "median" | "max-hold";
+export const AVERAGES = mirror.averages as AverageName[];
+
+export interface ProcessingDefaults {
+  /** Key of the case (wheel_kistler, iru …), for the interface text. */
+  key: string;
+  /** The backend's own description of the case (English, with the manual's section). */
+  case: string;
+  window: WindowName;
+  resolution_hz: number | null;
+  segment_s: number | null;
+  overlap: number;
+  zero_pad_pow2: boolean;
+  remove_mean: boolean;
+  detrend_order: number | null;
+  lowpass_hz: number | null;
+  highpass_hz: number | null;
+  band_hz: [number | null, number | null];
+}
+
+type Cases = Record<string, Omit<ProcessingDefaults, "key">>;
+const CASES = mirror.cases as unknown as Cases;
+const SELECT = mirror.select as Record<string, Record<string, string>>;
+
+/** Parameter fields of each kind's model (schemas.py PARAMS_MODELS): nothing else may be sent. */
+export const PARAM_FIELDS = mirror.params as Record<string, string[]>;
+
+/** The key of the case that matches the equipment kind and the campaign's measurement method. */
+export function defaultsKey(equipmentKind: string, method: string | null | undefined): string {
+  const byMethod = SELECT[equipmentKind] ?? SELECT["*"];
+  return (method ? byMethod[method] : undefined) ?? byMethod["*"];
+}
+
+/** ``defaults_for(kind, method)``. */
+export function defaultsFor(equipmentKind: string, method: string | null | undefined): ProcessingDefaults {
+  const key = defaultsKey(equipmentKind, method);
+  return { key, ...CASES[key] };
+}
+
+/** A problem with a parameter (an i18n key and its values), named by the API field it concerns. */
+export interface Issue {
+  field: string;
+  key: MessageKey;
+  params?: Record<string, string | number>;
+}
+
+export interface SpectralRequest {
+  window?: string | null;
+  resolution_hz?: number | null;
+  segment_s?: number | null;
+  segment_samples?: number | null;
+  overlap?: number | null;
+  nfft?: number | null;
+  zero_pad_pow2?: boolean | null;
+  average?: string | null;
+}
+
+export interface PreprocessingRequest {
+  remove_mean?: boolean | null;
+  detrend_order?: number | null;
+  highpass_hz?: number | null;
+  lowpass_hz?: number | null;
+  filter_order?: number | null;
+}
+
+export interface ResolvedSpectral {
+  window: string;
+  segment_samples: number;
+  segment_s: number;
+  nfft: number;
+  df_hz: number;
+  overlap: number;
+  average: string;
+}
+
+export interface ResolvedPreprocessing {
+  remove_mean: boolean;
+  detrend_order: number | null;
+  highpass_hz: number | null;
+  lowpass_hz: number | null;
+  filter_order: number | null;
+}
+
+export interface Resolution<T> {
+  value: T | null;
+  /** Defaults adapted to the record (a note in the result too). */
+  notes: Issue[];
+  /** What the server will refuse with a 422 naming the field. */
+  errors: Issue[];
+}
+
+export function nextPowerOfTwo(n: number): number {
+  let p = 1;
+  while (p < n) p *= 2;
+  return p;
+}
+
+const given = (v: unknown): boolean => v !== null && v !== undefined;
+
+/** ``resolve_preprocessing``: ``defaults = null`` means none unless asked for (statistics). */
+export function resolvePreprocessing(
+  params: PreprocessingRequest,
+  defaults: ProcessingDefaults | null,
+  fsHz: number,
+): Resolution<ResolvedPreprocessing> {
+  const nyquist = fsHz / 2;
+  const notes: Issue[] = [];
+  const errors: Issue[] = [];
+  let removeMean = params.remove_mean ?? null;
+  let detrend = params.detrend_order ?? null;
+  const highpass = params.highpass_hz ?? null;
+  let lowpass = params.lowpass_hz ?? null;
+  for (const [name, value] of [
+    ["highpass_hz", highpass],
+    ["lowpass_hz", lowpass],
+  ] as const) {
+    if (value !== null && value >= nyquist) {
+      errors.push({ field: name, key: "resolve.aboveNyquist", params: { value, nyquist, fs: fsHz } });
+    }
+  }
+  if (highpass !== null && lowpass !== null && highpass >= lowpass) {
+    errors.push({ field: "highpass_hz", key: "resolve.highAboveLow", params: { high: highpass, low: lowpass } });
+  }
+  let high = highpass;
+  if (defaults) {
+    if (removeMean === null) removeMean = defaults.remove_mean;
+    if (detrend === null) detrend = defaults.detrend_order;
+    if (lowpass === null && defaults.lowpass_hz !== null) {
+      if (defaults.lowpass_hz < nyquist && (highpass === null || highpass < defaults.lowpass_hz)) {
+        lowpass = defaults.lowpass_hz;
+      } else {
+        notes.push({ field: "lowpass_hz", key: "resolve.noteLowpassDropped", params: { value: defaults.lowpass_hz, nyquist } });
+      }
+    }
+    if (high === null && defaults.highpass_hz !== null && defaults.highpass_hz < nyquist) high = defaults.highpass_hz;
+  }
+  return {
+    value: errors.length
+      ? null
+      : { remove_mean: Boolean(removeMean), detrend_order: detrend, highpass_hz: high, lowpass_hz: lowpass, filter_order: params.filter_order ?? null },
+    notes,
+    errors,
+  };
+}
+
+const SEGMENT_FIELDS = ["resolution_hz", "segment_s", "segment_samples"] as const;
+
+/** ``resolve_spectral``: the explicit segment grid for a record of ``nSamples`` at ``fsHz``. */
+export function resolveSpectral(
+  params: SpectralRequest,
+  defaults: ProcessingDefaults,
+  fsHz: number,
+  nSamples: number,
+): Resolution<ResolvedSpectral> {
+  const notes: Issue[] = [];
+  const errors: Issue[] = [];
+  const named = SEGMENT_FIELDS.filter((n) => given(params[n]));
+  if (named.length > 1) {
+    errors.push({ field: named[1], key: "resolve.oneSegment", params: { given: named.join(", ") } });
+    return { value: null, notes, errors };
+  }
+  const window = params.window || defaults.window;
+  const overlap = given(params.overlap) ? Number(params.overlap) : defaults.overlap;
+  const recordS = nSamples / fsHz;
+  let segment: number;
+  if (named.length === 1) {
+    const name = named[0];
+    const value = Number(params[name]);
+    if (name === "segment_samples") segment = Math.trunc(value);
+    else {
+      const seconds = name === "resolution_hz" ? 1 / value : value;
+      segment = Math.floor(seconds * fsHz + 1e-9);
+      if (segment < 2) {
+        errors.push({ field: name, key: "resolve.segmentTooShort", params: { value, segment, fs: fsHz } });
+        return { value: null, notes, errors };
+      }
+    }
+    if (segment > nSamples) {
+      errors.push({
+        field: name,
+        key: "resolve.segmentTooLong",
+        params: { value, segment, seconds: segment / fsHz, n: nSamples, record: recordS },
+      });
+      return { value: null, notes, errors };
+    }
+  } else {
+    const seconds = defaults.segment_s !== null ? defaults.segment_s : 1 / (defaults.resolution_hz || 1);
+    segment = Math.floor(seconds * fsHz + 1e-9);
+    if (segment > nSamples) {
+      notes.push({ field: "segment", key: "resolve.noteWholeRecord", params: { seconds, record: recordS } });
+      segment = nSamples;
+    }
+  }
+  const nfft = params.nfft ?? null;
+  let pad = params.zero_pad_pow2 ?? null;
+  if (pad === null) pad = defaults.zero_pad_pow2 && named.length === 0 && nfft === null;
+  let nfftValue: number;
+  if (nfft !== null) {
+    if (nfft < segment) {
+      errors.push({ field: "nfft", key: "resolve.nfftShort", params: { nfft, segment } });
+      return { value: null, notes, errors };
+    }
+    nfftValue = Math.trunc(nfft);
+  } else nfftValue = pad ? nextPowerOfTwo(segment) : segment;
+  return {
+    value: {
+      window,
+      segment_samples: segment,
+      segment_s: segment / fsHz,
+      nfft: nfftValue,
+      df_hz: fsHz / nfftValue,
+      overlap,
+      average: params.average || "mean",
+    },
+    notes,
+    errors,
+  };
+}
+
+/**
+ * Segments of a Welch estimate over the record (``make_segment_grid``: overlap ``⌊r·n⌋`` samples, at most
+ * ``n − 1``; step ``s = n − overlap``; ``K = ⌊(N − overlap)/s⌋``), for the accuracy shown beside the form.
+ */
+export function segmentCount(nSamples: number, segmentSamples: number, overlap: number): number {
+  if (segmentSamples > nSamples || segmentSamples < 1) return 0;
+  const nOverlap = Math.min(Math.floor(overlap * segmentSamples + 1e-9), segmentSamples - 1);
+  return Math.floor((nSamples - nOverlap) / (segmentSamples - nOverlap));
+}
+
+/**
+ * The symmetric window of table VI.1-1 (``windows.get_window``, ``N − 1`` in the denominators):
+ * ``W(n) = a0 − a1 cos(2πn/(N−1)) + a2 cos(4πn/(N−1)) − …``.
+ */
+export function windowValues(name: string, n: number): Float64Array {
+  const a = WINDOW_COEFFICIENTS[name as WindowName] ?? [1];
+  const w = new Float64Array(n);
+  if (n === 1 || a.length === 1) return w.fill(1);
+  for (let i = 0; i < n; i++) {
+    let v = 0;
+    for (let k = 0; k < a.length; k++) v += (k % 2 === 0 ? 1 : -1) * a[k] * Math.cos((2 * Math.PI * k * i) / (n - 1));
+    w[i] = v;
+  }
+  return w;
+}
+
+/**
+ * σ/m of a mean-averaged Welch PSD of Gaussian noise over ``K`` segments (``design.accuracy_from_segments``,
+ * Welch 1967): ``(σ/m)² = (1/K)[1 + 2 Σ_j (1 − j/K) ρ(jS)²]``, ρ the window's overlap correlation.
+ */
+export function accuracyFromSegments(nSegments: number, segmentSamples: number, overlap: number, window: string): number {
+  const k = nSegments;
+  if (k < 1) return NaN;
+  if (overlap === 0 || k === 1) return 1 / Math.sqrt(k);
+  const n = segmentSamples;
+  const w = windowValues(window, n);
+  const step = n - Math.min(Math.floor(overlap * n + 1e-9), n - 1);
+  let power = 0;
+  for (let i = 0; i < n; i++) power += w[i] * w[i];
+  let total = 1;
+  for (let j = 1; j < k; j++) {
+    const shift = j * step;
+    if (shift >= n) break;
+    let dot = 0;
+    for (let i = 0; i < n - shift; i++) dot += w[i] * w[i + shift];
+    const rho = dot / power;
+    total += 2 * (1 - j / k) * rho * rho;
+  }
+  return Math.sqrt(total / k);
+}

@@ -1,0 +1,208 @@
+/**
+ * Comment anchors (issue 9): a comment may point at an axis ("Mx"), a frequency range ("100–200 Hz"), a line
+ * ("line 42.5 Hz") or a section of the description document ("section ③"). This module turns the API's
+ * anchor into its chip text and back (a reviewer may type a chip), and checks a new anchor the way the
+ * server does (the axis one of the version's, 0 ≤ f_min < f_max, the section one of the four) so the form
+ * says what is wrong before it is sent.
+ */
+import { SECTIONS, type Anchor, type AnchorKind, type SectionName } from "../models/types";
+
+export const SECTION_MARKS: Record<SectionName, string> = {
+  overview: "①",
+  requirements: "②",
+  representation: "③",
+  usage: "④",
+};
+
+const MARK_TO_SECTION: Record<string, SectionName> = { "①": "overview", "②": "requirements", "③": "representation", "④": "usage" };
+
+/** The words of the chips, in the interface language. */
+export interface ChipWords {
+  line: string;
+  section: string;
+}
+
+export const ENGLISH_CHIP_WORDS: ChipWords = { line: "line", section: "section" };
+
+/** A frequency as people write it: up to 6 significant digits, no grouping ("42.5", "1000"). */
+export function formatHz(f: number): string {
+  if (!Number.isFinite(f)) return String(f);
+  return String(Number(f.toPrecision(6)));
+}
+
+/** The chip of an anchor: "Mx", "100–200 Hz", "line 42.5 Hz", "section ③". */
+export function anchorChip(anchor: Anchor | null | undefined, words: ChipWords = ENGLISH_CHIP_WORDS): string | null {
+  if (!anchor) return null;
+  const axis = anchor.axis ? `${anchor.axis} · ` : "";
+  switch (anchor.kind) {
+    case "axis":
+      return anchor.axis ?? "—";
+    case "frequency_range":
+      return `${axis}${formatHz(anchor.f_min_hz ?? 0)}–${formatHz(anchor.f_max_hz ?? 0)} Hz`;
+    case "line":
+      return `${axis}${words.line} ${formatHz(anchor.freq_hz ?? 0)} Hz`;
+    case "section":
+      return `${words.section} ${SECTION_MARKS[anchor.section as SectionName] ?? "?"}`;
+  }
+}
+
+/** A stable key of an anchor (threads on the same spot group together). */
+export function anchorKey(anchor: Anchor | null | undefined): string {
+  if (!anchor) return "";
+  switch (anchor.kind) {
+    case "axis":
+      return `axis:${anchor.axis ?? ""}`;
+    case "frequency_range":
+      return `range:${anchor.axis ?? ""}:${anchor.f_min_hz}:${anchor.f_max_hz}`;
+    case "line":
+      return `line:${anchor.axis ?? ""}:${anchor.freq_hz}`;
+    case "section":
+      return `section:${anchor.section ?? ""}`;
+  }
+}
+
+export type AnchorProblem = "axisUnknown" | "rangeOrder" | "negative" | "notNumber" | "sectionUnknown" | "unreadable";
+
+export type ParsedAnchor = { ok: true; anchor: Anchor | null } | { ok: false; problem: AnchorProblem };
+
+const NUM = String.raw`[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?`;
+const HZ = String.raw`\s*(?:hz)?`;
+
+/**
+ * Read a typed chip back into an anchor: "Mx", "100-200 Hz", "100–200", "Mx 100–200 Hz", "line 42.5 Hz",
+ * "42.5 Hz", "Fx line 42.5", "section ③", "section 3", "§3", "③", or a section's name. Empty text is no
+ * anchor. ``axes`` are the version's axes (case-insensitive; the chip is normalised to their spelling).
+ */
+export function parseAnchor(text: string, axes: readonly string[]): ParsedAnchor {
+  let s = text.trim().replace(/\u2212/g, "-");
+  if (s === "") return { ok: true, anchor: null };
+  const lower = s.toLowerCase();
+  // A section: "section ③", "section 3", "§3", "③", "overview", "節 ③".
+  const sectionMatch = /^(?:section|§|節|セクション)?\s*([①②③④]|[1-4])$/i.exec(s);
+  if (sectionMatch) {
+    const m = sectionMatch[1];
+    const name = MARK_TO_SECTION[m] ?? SECTIONS[Number(m) - 1];
+    return { ok: true, anchor: { kind: "section", section: name } };
+  }
+  if ((SECTIONS as string[]).includes(lower)) return { ok: true, anchor: { kind: "section", section: lower as SectionName } };
+  if (/^(section|§|節)/i.test(s)) return { ok: false, problem: "sectionUnknown" };
+
+  // An optional leading axis: "Mx", "Mx 100–200 Hz", "Fx · line 42.5 Hz".
+  let axis: string | null = null;
+  const head = /^([A-Za-z][A-Za-z0-9_]*)\b\s*(?:·|:)?\s*(.*)$/.exec(s);
+  if (head && !/^(line|hz)$/i.test(head[1])) {
+    const found = axes.find((a) => a.toLowerCase() === head[1].toLowerCase());
+    if (!found) {
+      // Not an axis of this version: a bare word is an unknown axis; other text cannot be read.
+      return { ok: false, problem: head[2] === "" || /^\d|^line|^線/i.test(head[2]) ? "axisUnknown" : "unreadable" };
+    }
+    axis = found;
+    s = head[2];
+    if (s === "") return { ok: true, anchor: { kind: "axis", axis } };
+  }
+  const range = new RegExp(`^(${NUM})${HZ}\\s*(?:-|–|—|~|〜|to|…|\\.\\.)\\s*(${NUM})${HZ}$`, "i").exec(s);
+  if (range) {
+    const lo = Number(range[1]);
+    const hi = Number(range[2]);
+    const problem = checkRange(lo, hi);
+    if (problem) return { ok: false, problem };
+    return { ok: true, anchor: { kind: "frequency_range", axis, f_min_hz: lo, f_max_hz: hi } };
+  }
+  const line = new RegExp(`^(?:line|線)?\\s*(${NUM})${HZ}$`, "i").exec(s);
+  if (line) {
+    const f = Number(line[1]);
+    if (f < 0) return { ok: false, problem: "negative" };
+    return { ok: true, anchor: { kind: "line", axis, freq_hz: f } };
+  }
+  return { ok: false, problem: "unreadable" };
+}
+
+function checkRange(lo: number, hi: number): AnchorProblem | null {
+  if (!Number.isFinite(lo) || !Number.isFinite(hi)) return "notNumber";
+  if (lo < 0 || hi < 0) return "negative";
+  if (!(lo < hi)) return "rangeOrder";
+  return null;
+}
+
+/** The anchor form's fields (text as typed). */
+export interface AnchorForm {
+  kind: AnchorKind | "";
+  axis: string;
+  fMin: string;
+  fMax: string;
+  freq: string;
+  section: SectionName | "";
+}
+
+export const EMPTY_ANCHOR_FORM: AnchorForm = { kind: "", axis: "", fMin: "", fMax: "", freq: "", section: "" };
+
+export type AnchorFormResult = { ok: true; anchor: Anchor | null } | { ok: false; errors: Partial<Record<keyof AnchorForm, AnchorProblem>> };
+
+function num(text: string): number | null {
+  const t = text.trim().replace(/\u2212/g, "-");
+  if (t === "" || !new RegExp(`^${NUM}$`).test(t)) return null;
+  return Number(t);
+}
+
+/** The form → the API's anchor, with the server's checks (an axis is optional on a frequency or line). */
+export function anchorFromForm(form: AnchorForm, axes: readonly string[]): AnchorFormResult {
+  const axis = form.axis.trim() || null;
+  if (form.kind === "") return { ok: true, anchor: null };
+  if (axis !== null && !axes.includes(axis)) return { ok: false, errors: { axis: "axisUnknown" } };
+  switch (form.kind) {
+    case "axis":
+      if (axis === null) return { ok: false, errors: { axis: "axisUnknown" } };
+      return { ok: true, anchor: { kind: "axis", axis } };
+    case "frequency_range": {
+      const lo = num(form.fMin);
+      const hi = num(form.fMax);
+      const errors: Partial<Record<keyof AnchorForm, AnchorProblem>> = {};
+      if (lo === null) errors.fMin = "notNumber";
+      if (hi === null) errors.fMax = "notNumber";
+      if (lo !== null && lo < 0) errors.fMin = "negative";
+      if (hi !== null && hi < 0) errors.fMax = "negative";
+      if (Object.keys(errors).length === 0 && !(lo! < hi!)) errors.fMax = "rangeOrder";
+      if (Object.keys(errors).length > 0) return { ok: false, errors };
+      return { ok: true, anchor: { kind: "frequency_range", axis, f_min_hz: lo, f_max_hz: hi } };
+    }
+    case "line": {
+      const f = num(form.freq);
+      if (f === null) return { ok: false, errors: { freq: "notNumber" } };
+      if (f < 0) return { ok: false, errors: { freq: "negative" } };
+      return { ok: true, anchor: { kind: "line", axis, freq_hz: f } };
+    }
+    case "section":
+      if (!form.section) return { ok: false, errors: { section: "sectionUnknown" } };
+      return { ok: true, anchor: { kind: "section", section: form.section } };
+  }
+}
+
+/** An anchor → the form (to edit a typed chip in the fields). */
+export function formFromAnchor(anchor: Anchor | null): AnchorForm {
+  if (!anchor) return { ...EMPTY_ANCHOR_FORM };
+  return {
+    kind: anchor.kind,
+    axis: anchor.axis ?? "",
+    fMin: anchor.f_min_hz === null || anchor.f_min_hz === undefined ? "" : formatHz(anchor.f_min_hz),
+    fMax: anchor.f_max_hz === null || anchor.f_max_hz === undefined ? "" : formatHz(anchor.f_max_hz),
+    freq: anchor.freq_hz === null || anchor.freq_hz === undefined ? "" : formatHz(anchor.freq_hz),
+    section: (SECTIONS as string[]).includes(anchor.section ?? "") ? (anchor.section as SectionName) : "",
+  };
+}
+
+/** The anchor as the API takes it: only the fields of its kind (no nulls the server would have to read). */
+export function apiAnchor(anchor: Anchor | null): Anchor | null {
+  if (!anchor) return null;
+  const out: Anchor = { kind: anchor.kind };
+  if (anchor.axis) out.axis = anchor.axis;
+  if (anchor.kind === "frequency_range") {
+    out.f_min_hz = anchor.f_min_hz ?? null;
+    out.f_max_hz = anchor.f_max_hz ?? null;
+  }
+  if (anchor.kind === "line") out.freq_hz = anchor.freq_hz ?? null;
+  if (anchor.kind === "section") {
+    delete out.axis;
+    out.section = anchor.section ?? null;
+  }
+  return out;
+}
