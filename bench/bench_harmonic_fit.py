@@ -23,7 +23,8 @@ import numpy as np
 from scipy import ndimage, signal
 
 from dmhub.science.dynamics import wheel
-from dmhub.science.synth import RPM_TO_RAD_S, synth_wheel_campaign, type_m_like_spec
+from dmhub.science.synth import synth_wheel_campaign, type_m_like_spec
+from dmhub.science.units import RAD_S_PER_RPM
 
 TARGET_RATIO = 4.0
 REPEATS = 7
@@ -42,7 +43,7 @@ def best_of(fn: Callable[[], Any], repeats: int = REPEATS) -> float:
 
 def main() -> int:
     spec = type_m_like_spec()
-    speeds = np.linspace(500.0, 4000.0, 40) * RPM_TO_RAD_S
+    speeds = np.linspace(500.0, 4000.0, 40) * RAD_S_PER_RPM
     t0 = time.perf_counter()
     runs = synth_wheel_campaign(spec, speeds, fs_hz=FS, duration_s=8.0, seed=1)
     data = np.stack([run.data for run in runs])

@@ -16,7 +16,6 @@ from dmhub.science.dynamics.wheel import (
     line_band_power,
 )
 from dmhub.science.synth import (
-    RPM_TO_RAD_S,
     BearingLine,
     StructuralMode,
     WheelSynthSpec,
@@ -25,6 +24,7 @@ from dmhub.science.synth import (
     synth_wheel_run,
     type_m_like_spec,
 )
+from dmhub.science.units import RAD_S_PER_RPM
 
 BEARING = BearingGeometry(7.144e-3, 35e-3, math.radians(15.0), 11)
 OMEGA = 2 * math.pi * 20.0  # 1200 rpm: integer harmonics fall on the bins of a 2 s record at 1 kHz
@@ -129,7 +129,7 @@ def test_noise_levels_and_the_resonance_hump() -> None:
 
 def test_campaign_seeds_and_type_m_like_spec() -> None:
     spec = type_m_like_spec()
-    speeds = np.array([1000.0, 2500.0, 4000.0]) * RPM_TO_RAD_S
+    speeds = np.array([1000.0, 2500.0, 4000.0]) * RAD_S_PER_RPM
     runs = synth_wheel_campaign(spec, speeds, fs_hz=3000.0, duration_s=1.0, seed=11)
     assert [run.seed for run in runs] == [campaign_seed(11, k) for k in range(3)]
     assert len({run.seed for run in runs}) == 3
@@ -137,7 +137,7 @@ def test_campaign_seeds_and_type_m_like_spec() -> None:
     np.testing.assert_array_equal(runs[2].data, again[2].data)
     one_n = runs[2].truth_for("Fx")
     i = int(np.argmin(np.abs(one_n.h - 1.0)))
-    assert one_n.coefficient[i] * speeds[2] ** 2 == pytest.approx(2.5e-6 * (4000 * RPM_TO_RAD_S) ** 2)
+    assert one_n.coefficient[i] * speeds[2] ** 2 == pytest.approx(2.5e-6 * (4000 * RAD_S_PER_RPM) ** 2)
     # within the example requirement of §10.1 (force ≤ 2e-4·f² N at the 1N frequency)
     f1 = speeds[2] / (2 * math.pi)
     assert one_n.coefficient[i] * speeds[2] ** 2 < 2e-4 * f1**2

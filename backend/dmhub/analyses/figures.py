@@ -34,6 +34,7 @@ from dmhub.figures import (
 )
 from dmhub.figures.statistics import moving_statistics_figure_from_arrays, statistics_figure_from_arrays
 from dmhub.figures.waterfall import waterfall_speed_figure_from_arrays
+from dmhub.science.units import RPM_PER_RAD_S
 
 from .models import Analysis
 from .overlays import FittedModes
@@ -222,7 +223,7 @@ def _speed_row(result: ResultData, speed_index: int | None, speed_rpm: float | N
     assert speed_rpm is not None
     if not math.isfinite(speed_rpm):
         raise FigureQueryError("speed_rpm", f"speed_rpm={speed_rpm!r} must be finite")
-    rpm = result.axes["speed_rad_s"].values * (60.0 / (2.0 * math.pi))
+    rpm = result.axes["speed_rad_s"].values * RPM_PER_RAD_S
     return int(np.argmin(np.abs(rpm - speed_rpm)))
 
 

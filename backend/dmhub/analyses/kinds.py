@@ -47,6 +47,7 @@ from dmhub.science import sensors as sci_sensors
 from dmhub.science import spectra as sci_spectra
 from dmhub.science import stats as sci_stats
 from dmhub.science import timefreq as sci_timefreq
+from dmhub.science.units import RPM_PER_RAD_S
 
 from .defaults import (
     WHEEL_KINDS,
@@ -91,7 +92,6 @@ from .schemas import (
 
 FloatArray = NDArray[np.float64]
 TWO_PI = 2.0 * math.pi
-RPM_PER_RAD_S = 60.0 / TWO_PI
 
 #: Largest spectrogram (channels × frequencies × segments) a job may produce.
 MAX_SPECTROGRAM_VALUES = 30_000_000

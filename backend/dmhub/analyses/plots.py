@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from dmhub.ingest.canonical import decimate_minmax
+from dmhub.science.units import RPM_PER_RAD_S
 
 from .results import (
     Array,
@@ -27,7 +28,6 @@ from .results import (
     peak_trace,
 )
 
-RPM_PER_RAD_S = 60.0 / (2.0 * math.pi)
 MAX_TIME_BUCKETS = 600
 
 #: Quantities a ``plot`` can show per kind; the first is the default.

@@ -28,6 +28,7 @@ from dmhub.figures import (
     to_json_dict,
 )
 from dmhub.science.envelope import Requirement
+from dmhub.science.units import RPM_PER_RAD_S
 
 router = APIRouter(prefix="/projects/{project_id}", tags=["compliance"])
 
@@ -99,9 +100,6 @@ def compliance_table(
     )
 
 
-RAD_S_TO_RPM = 60.0 / (2.0 * math.pi)
-
-
 def _finite(value: float) -> float | None:
     return float(value) if math.isfinite(value) else None
 
@@ -154,7 +152,7 @@ def compliance_speed_sweep(
             rows.append(
                 SpeedSweepRow(
                     line=name,
-                    speed_rpm=float(speed) * RAD_S_TO_RPM,
+                    speed_rpm=float(speed) * RPM_PER_RAD_S,
                     speed_rad_s=float(speed),
                     point=sw.kind[i],
                     margin_db=_finite(float(sw.margin_db[i])),
@@ -217,7 +215,7 @@ def compliance_speed_figure(
         )
     )
     fig = margin_vs_speed_figure(
-        sw.speed_rad_s * RAD_S_TO_RPM,
+        sw.speed_rad_s * RPM_PER_RAD_S,
         sw.margin_db,
         worst=worst,
         axis_margins=sw.axis_margin_db,

@@ -74,8 +74,8 @@ from dmhub.science.speed_compliance import (
     judge_line_over_speed,
     model_speed_range,
 )
+from dmhub.science.units import RAD_S_PER_RPM
 
-RPM_TO_RAD_S = 2.0 * math.pi / 60.0
 PARAMS = ("body", "params")
 
 
@@ -196,7 +196,7 @@ def resolve(session: Session, access: ProjectAccess | None, p: ComplianceParams)
         if compare.organisation_id != subject.organisation_id:
             raise problem_at(_at("compare_model_version_id"), "the model belongs to another organisation")
     if p.speed_rpm is not None:
-        speed: float | None = abs(p.speed_rpm) * RPM_TO_RAD_S
+        speed: float | None = abs(p.speed_rpm) * RAD_S_PER_RPM
     else:
         speed = run_speed
     sweep, source = (None, None) if subject.version is None else _sweep_range(subject.version, p)
@@ -207,7 +207,7 @@ def _sweep_range(version: ModelVersion, p: ComplianceParams) -> tuple[tuple[floa
     """The speed range a model is judged over [rad/s] and where it came from, or ``None`` (one speed)."""
     if p.speed_range_rpm is not None:
         lo, hi = p.speed_range_rpm
-        return (lo * RPM_TO_RAD_S, hi * RPM_TO_RAD_S), "speed_range_rpm"
+        return (lo * RAD_S_PER_RPM, hi * RAD_S_PER_RPM), "speed_range_rpm"
     if p.speed_rpm is not None:
         return None, None
     try:
@@ -221,7 +221,7 @@ def _sweep_range(version: ModelVersion, p: ComplianceParams) -> tuple[tuple[floa
     fallback = None
     c_lo, c_hi = cond.get("speed_min_rpm"), cond.get("speed_max_rpm")
     if c_lo is not None and c_hi is not None and 0 <= float(c_lo) < float(c_hi):
-        fallback = (float(c_lo) * RPM_TO_RAD_S, float(c_hi) * RPM_TO_RAD_S)
+        fallback = (float(c_lo) * RAD_S_PER_RPM, float(c_hi) * RAD_S_PER_RPM)
     ranges = []
     for rep in dependent:
         own = model_speed_range(rep) or fallback
@@ -655,7 +655,7 @@ def compute(blobs: BlobStore, r: Resolved, p: ComplianceParams) -> Computed:
         notes.append("a model has no background: every point is assessable")
         lo, hi = r.speed_range_rad_s
         notes.append(
-            f"judged at every speed of {lo / RPM_TO_RAD_S:.6g} … {hi / RPM_TO_RAD_S:.6g} rpm "
+            f"judged at every speed of {lo / RAD_S_PER_RPM:.6g} … {hi / RAD_S_PER_RPM:.6g} rpm "
             f"({r.speed_range_source}): {sweeps[0].grid.describe() if sweeps else ''}; each axis's report is "
             "the one at its worst speed"
         )
@@ -733,10 +733,10 @@ def summary(r: Resolved, c: Computed, p: ComplianceParams) -> dict[str, Any]:
         "subject": subject_dict(r.subject),
         "speed_rpm": None
         if r.speed_rad_s is None or r.speed_range_rad_s is not None
-        else r.speed_rad_s / RPM_TO_RAD_S,
+        else r.speed_rad_s / RAD_S_PER_RPM,
         "speed_range_rpm": None
         if r.speed_range_rad_s is None
-        else [v / RPM_TO_RAD_S for v in r.speed_range_rad_s],
+        else [v / RAD_S_PER_RPM for v in r.speed_range_rad_s],
         "speed_sweep": None
         if r.speed_range_rad_s is None
         else {"source": r.speed_range_source, "lines": [s.summary() for s in c.sweeps]},

@@ -46,6 +46,7 @@ from dmhub.model_documents import service as doc_service
 from dmhub.model_documents.schemas import DocumentWrite
 from dmhub.science.representations import LineSpectrum
 from dmhub.science.synth import WheelSynthSpec, synth_wheel_run, type_m_like_spec
+from dmhub.science.units import rpm_to_rad_s
 
 DEMO_MODEL_NAME = "RW-A disturbance lines"
 DEMO_MODEL_SPEED_RPM = 3000.0
@@ -90,7 +91,7 @@ def _label(raw: str, h: float) -> str:
 def wheel_lines(spec: WheelSynthSpec, speed_rpm: float) -> list[dict[str, Any]]:
     """One ``line_spectrum`` dict per axis Fx … Mz: the spec's lines at ``speed_rpm`` (0-p, worst window;
     amplitudes to 4 significant digits, as a test report gives them)."""
-    omega = speed_rpm * 2.0 * math.pi / 60.0
+    omega = rpm_to_rad_s(speed_rpm)
     # the truth table only (a few samples): which lines, their C and labels; the noise is irrelevant here
     run = synth_wheel_run(spec, omega, fs_hz=DEMO_FS_HZ, duration_s=0.01, seed=DEMO_SEED)
     out = []

@@ -30,6 +30,7 @@ from dmhub.measurements import schemas as m_schemas
 from dmhub.measurements import service as m_service
 from dmhub.measurements import uploads as m_uploads
 from dmhub.science.synth import WheelSynthSpec, campaign_seed, synth_wheel_run, type_m_like_spec
+from dmhub.science.units import rpm_to_rad_s
 
 DEMO_WHEEL_NAME = "RW-M demo wheel"
 DEMO_SPEEDS_RPM = (500, 1000, 1500, 2000, 2500, 3000, 3500, 4000)
@@ -205,7 +206,7 @@ def load_demo_campaign(
             )
             synth = synth_wheel_run(
                 spec,
-                rpm * 2 * math.pi / 60,
+                rpm_to_rad_s(rpm),
                 fs_hz=DEMO_FS_HZ,
                 duration_s=DEMO_DURATION_S,
                 seed=campaign_seed(DEMO_SEED, k),

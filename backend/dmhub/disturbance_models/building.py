@@ -56,10 +56,10 @@ from dmhub.science.representations import (
     StatisticsModel,
     spectrum_from_psd,
 )
+from dmhub.science.units import RPM_PER_RAD_S
 from dmhub.science.variation import combine_lines, combine_spectra
 
 FloatArray = NDArray[np.float64]
-RAD_S_TO_RPM = 60.0 / (2.0 * math.pi)
 
 
 @dataclass(frozen=True)
@@ -500,8 +500,8 @@ def _from_waterfall(
                 "relative_residual": item.relative_residual
                 if math.isfinite(item.relative_residual)
                 else None,
-                "fit_speeds_rpm": [float(s) * RAD_S_TO_RPM for s in item.fit_speed_rad_s],
-                "excluded_speeds_rpm": [float(s) * RAD_S_TO_RPM for s in item.excluded_speed_rad_s],
+                "fit_speeds_rpm": [float(s) * RPM_PER_RAD_S for s in item.fit_speed_rad_s],
+                "excluded_speeds_rpm": [float(s) * RPM_PER_RAD_S for s in item.excluded_speed_rad_s],
             }
             for item in fit.harmonics
         ]
@@ -615,20 +615,20 @@ def _waterfall_speeds(sources: Sequence[Source], tolerance_rpm: float) -> FloatA
         names = f" ({rows[j]}, {rows[j + 1]})" if len(rows) == first.size else ""
         raise problem_at(
             ["body", "analysis_ids", 0],
-            f"rows {j} and {j + 1}{names} of the waterfall are both at {first[j] * RAD_S_TO_RPM:.6g} rpm: a "
+            f"rows {j} and {j + 1}{names} of the waterfall are both at {first[j] * RPM_PER_RAD_S:.6g} rpm: a "
             "per-speed model holds one spectrum per speed (analyse one run per speed, or combine the units' "
             "waterfalls with a variation)",
         )
     for i, src in enumerate(sources[1:], start=1):
         speeds = np.asarray(src.result.axes["speed_rad_s"].values, dtype=np.float64)
         if speeds.shape != first.shape or np.any(
-            np.abs(speeds - first) * RAD_S_TO_RPM > tolerance_rpm + 1e-9 * np.maximum(speeds, first)
+            np.abs(speeds - first) * RPM_PER_RAD_S > tolerance_rpm + 1e-9 * np.maximum(speeds, first)
         ):
             raise problem_at(
                 ["body", "analysis_ids", i],
                 f"analysis {src.analysis.id} was measured at "
-                f"{', '.join(f'{v * RAD_S_TO_RPM:.6g}' for v in speeds)} rpm, analysis "
-                f"{sources[0].analysis.id} at {', '.join(f'{v * RAD_S_TO_RPM:.6g}' for v in first)} rpm: "
+                f"{', '.join(f'{v * RPM_PER_RAD_S:.6g}' for v in speeds)} rpm, analysis "
+                f"{sources[0].analysis.id} at {', '.join(f'{v * RPM_PER_RAD_S:.6g}' for v in first)} rpm: "
                 f"combining waterfalls per speed needs the same speeds (within speed_tolerance_rpm="
                 f"{tolerance_rpm:g})",
             )
@@ -691,7 +691,7 @@ def _from_waterfall_per_speed(
                 if not np.all(np.isfinite(combined.value)):
                     raise problem_at(
                         ["body", "variation"],
-                        f"the combination is undefined (NaN) at {speeds[j] * RAD_S_TO_RPM:.6g} rpm",
+                        f"the combination is undefined (NaN) at {speeds[j] * RPM_PER_RAD_S:.6g} rpm",
                     )
                 rows.append(combined.value)
                 record = combined.record
@@ -720,7 +720,7 @@ def _from_waterfall_per_speed(
         "rows": [
             {
                 "speed_rad_s": float(v),
-                "speed_rpm": float(v) * RAD_S_TO_RPM,
+                "speed_rpm": float(v) * RPM_PER_RAD_S,
                 "sources": [rows[j] for rows in per_source_rows if len(rows) == speeds.size],
             }
             for j, v in enumerate(speeds)
@@ -747,7 +747,7 @@ def _run_ids(sources: Sequence[Source]) -> list[uuid.UUID]:
 def default_conditions(session: Session, sources: Sequence[Source]) -> schemas.Conditions:
     """The speed range, modes and temperatures of the runs the analyses read."""
     runs = [r for r in (session.get(Run, i) for i in _run_ids(sources)) if r is not None]
-    speeds = [abs(float(r.speed_rad_s)) * RAD_S_TO_RPM for r in runs if r.speed_rad_s is not None]
+    speeds = [abs(float(r.speed_rad_s)) * RPM_PER_RAD_S for r in runs if r.speed_rad_s is not None]
     modes = sorted({str(r.condition.get("mode")) for r in runs if r.condition.get("mode")})
     temps = [
         float(r.condition["temperature_c"]) for r in runs if r.condition.get("temperature_c") is not None
@@ -824,8 +824,8 @@ def build(
             # the model is defined at the measured speeds only: those are its conditions of use
             conditions = conditions.model_copy(
                 update={
-                    "speed_min_rpm": round(min(speeds) * RAD_S_TO_RPM, 9),
-                    "speed_max_rpm": round(max(speeds) * RAD_S_TO_RPM, 9),
+                    "speed_min_rpm": round(min(speeds) * RPM_PER_RAD_S, 9),
+                    "speed_max_rpm": round(max(speeds) * RPM_PER_RAD_S, 9),
                 }
             )
     provenance = {

@@ -132,6 +132,7 @@ from dmhub.disturbance_models.service import (
 from dmhub.equipment.models import Equipment
 from dmhub.science.cross_spectra import CrossSpectralMatrix
 from dmhub.science.dynamics.representations import FIELD_DESCRIPTIONS as DYNAMICS_FIELD_DESCRIPTIONS
+from dmhub.science.units import RPM_PER_RAD_S
 
 #: Fields of each representation kind (besides ``kind`` and ``version``): type and meaning.
 REPRESENTATION_FIELDS: dict[str, dict[str, str]] = {
@@ -346,7 +347,6 @@ CSV_COLUMNS: dict[str, tuple[tuple[str, str], ...]] = {
 _SCALAR_TABLE_KINDS = ("statistics", "ideal_waveform")
 #: Kinds of one table per speed (``values`` n_speed × n_freq), written long: a row per (speed, frequency).
 _SPEED_TABLE_KINDS = ("speed_spectrum",)
-_RAD_S_TO_RPM = 60.0 / (2.0 * math.pi)
 #: Kinds of scalar parameters only, written as a ``field, value, unit`` table.
 _PARAMETER_TABLE_KINDS = ("cryocooler_opposed_pair", "stepper_drive")
 #: Columns left out of a CSV table when the field is null or empty (the others are always written).
@@ -486,7 +486,7 @@ def csv_text(doc: Mapping[str, Any], axis: str) -> str:
         header = ["speed_rad_s", "speed_rpm", "frequency_hz", f"value{_unit_suffix(rep, 'value')}"]
         writer.writerow(header + (["source"] if sources else []))
         for j, speed in enumerate(rep["speeds_rad_s"]):
-            rpm = _cell(float(speed) * _RAD_S_TO_RPM)
+            rpm = _cell(float(speed) * RPM_PER_RAD_S)
             tail = [str(sources[j])] if sources else []
             for f, v in zip(rep["freq_hz"], rep["values"][j], strict=True):
                 writer.writerow([_cell(float(speed)), rpm, _cell(f), _cell(v), *tail])

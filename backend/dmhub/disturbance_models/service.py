@@ -26,7 +26,7 @@ from dmhub.disturbance_models import schemas
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.equipment.models import Equipment
 from dmhub.science.representations import (
-    REPRESENTATION_KINDS,
+    FIELD_DESCRIPTIONS,
     ContinuousSpectrum,
     EvaluatedLines,
     EvaluatedSpectrum,
@@ -34,10 +34,11 @@ from dmhub.science.representations import (
     SpeedSpectrum,
     VariationRecord,
     representation_from_dict,
+    representation_kinds,
 )
+from dmhub.science.units import rpm_to_rad_s
 
 DOCUMENT_SCHEMA = "dmhub.disturbance-model/1"
-RPM_TO_RAD_S = 2.0 * math.pi / 60.0
 #: Kinds whose evaluation needs a speed, and what to call them in a message.
 SPEED_DEPENDENT_KINDS: dict[str, str] = {
     "harmonic_model": "harmonic model",
@@ -185,17 +186,13 @@ def cross_spectra_summary(raw: Mapping[str, Any] | None) -> schemas.CrossSpectra
 
 
 def known_kinds() -> tuple[str, ...]:
-    """Every representation kind the science rebuilds, the §6.3 kinds and any registered extension (the
-    dynamics models of §6.3.3)."""
-    from dmhub.science import representations as science
-
-    kinds = getattr(science, "representation_kinds", None)
-    return tuple(kinds()) if callable(kinds) else REPRESENTATION_KINDS
+    """Every representation kind the science rebuilds: the §6.3 kinds and the dynamics models of §6.3.3
+    (the registry's explicit list)."""
+    return representation_kinds()
 
 
 def _documented_fields(kind: str) -> set[str]:
     from dmhub.disturbance_models.document import REPRESENTATION_FIELDS
-    from dmhub.science.dynamics.representations import FIELD_DESCRIPTIONS
 
     documented = REPRESENTATION_FIELDS.get(kind) or FIELD_DESCRIPTIONS.get(kind, {})
     return set(documented) | {"kind", "version"}
@@ -597,7 +594,7 @@ def _speed_rad_s(reps: Sequence[Representation], speed_rpm: float | None) -> flo
         return None
     if not math.isfinite(speed_rpm):
         raise problem_at(["query", "speed_rpm"], "speed_rpm must be finite")
-    return abs(speed_rpm) * RPM_TO_RAD_S
+    return rpm_to_rad_s(abs(speed_rpm))
 
 
 def _science_loc(message: str) -> list[str]:

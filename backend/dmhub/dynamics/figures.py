@@ -33,8 +33,7 @@ from dmhub.figures import (
 from dmhub.figures.style import axis_title, channel_colour, finish_layout, peak_unit
 from dmhub.figures.wheel_modes import amplification_figure, fitted_modes_from_summary
 from dmhub.science.dynamics.gyro import EtgParameters, ValidityMap
-
-RPM_PER_RAD_S = 60.0 / (2.0 * math.pi)
+from dmhub.science.units import RPM_PER_RAD_S
 
 
 def gyro_validity_figure(data: ResultData, *, result_id: str) -> dict[str, Any]:

@@ -68,6 +68,7 @@ from dmhub.science import timefreq as sci_timefreq
 from dmhub.science.dynamics import gyro as sci_gyro
 from dmhub.science.dynamics import wheel as sci_wheel
 from dmhub.science.representations import HarmonicModel, representation_from_dict
+from dmhub.science.units import RPM_PER_RAD_S
 
 from . import schemas, service
 from .models import DynamicsResult
@@ -75,7 +76,6 @@ from .schemas import DynamicsEvaluateParams, GyroValidityParams, WheelFitParams
 
 FloatArray = NDArray[np.float64]
 TWO_PI = 2.0 * math.pi
-RPM_PER_RAD_S = 60.0 / TWO_PI
 FORCE_TORQUE_UNITS = ("N", "N m")
 EVALUATE_KIND = service.EVALUATE_JOB
 

@@ -51,9 +51,10 @@ from dmhub.core.bounds import (  # noqa: E402
     SpeedRpm,
     Stiffness,
 )
+from dmhub.science.units import RAD_S_PER_RPM  # noqa: E402
 
 AngularSpeedRadS = Annotated[
-    float, Field(gt=0, le=MAX_SPEED_RPM * 2 * 3.141592653589793 / 60, allow_inf_nan=False, strict=True)
+    float, Field(gt=0, le=MAX_SPEED_RPM * RAD_S_PER_RPM, allow_inf_nan=False, strict=True)
 ]
 DurationOrZeroS = Annotated[float, Field(ge=0, le=MAX_DURATION_S, allow_inf_nan=False, strict=True)]
 ChannelName = Annotated[str, Field(min_length=1, max_length=128)]

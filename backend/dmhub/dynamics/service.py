@@ -35,12 +35,12 @@ from dmhub.science.representations import (
     HarmonicModel,
     representation_from_dict,
 )
+from dmhub.science.units import RAD_S_PER_RPM, rad_s_to_rpm, rpm_to_hz, rpm_to_rad_s
 
 from . import schemas
 from .models import DynamicsResult
 
 TWO_PI = 2.0 * math.pi
-RPM_TO_RAD_S = TWO_PI / 60.0
 #: Largest time series (samples) an instant evaluation may compute.
 MAX_SERIES_SAMPLES = schemas.INSTANT_SERIES_SAMPLES
 #: Largest stepper simulation (samples) of an instant evaluation: it is integrated sample by sample.
@@ -67,14 +67,6 @@ def science_problem(exc: ValueError, prefix: Sequence[str | int], known: Sequenc
     name = match.group(1) if match else None
     loc = [*prefix, name] if name is not None and name in known else list(prefix)
     return problem_at(loc, message)
-
-
-def rpm_to_rad_s(speed_rpm: float) -> float:
-    return speed_rpm * RPM_TO_RAD_S
-
-
-def rad_s_to_rpm(speed_rad_s: float) -> float:
-    return speed_rad_s / RPM_TO_RAD_S
 
 
 def _list(values: Any) -> list[float]:
@@ -113,7 +105,7 @@ def bearing_frequencies(
         contact_angle_rad=float(bearing["contact_angle_rad"]),
         n_balls=int(bearing["ball_count"]),
     )
-    shaft_hz = abs(speed_rpm) / 60.0
+    shaft_hz = rpm_to_hz(abs(speed_rpm))
     freqs = sci_wheel.bearing_frequencies(shaft_hz, geometry, rotating_ring=ring)  # type: ignore[arg-type]
     orders = freqs.orders()
     values = {
@@ -182,7 +174,7 @@ WHIRL_EQUATION = "ω_f,b = ±Ω·I_zz/(2 I_rr) + sqrt((Ω·I_zz/(2 I_rr))² + k_
 
 def whirl(body: schemas.WhirlRequest) -> schemas.WhirlRead:
     structure = structure_of(body.structure)
-    speed = np.asarray(body.speeds_rpm, dtype=np.float64) * RPM_TO_RAD_S
+    speed = np.asarray(body.speeds_rpm, dtype=np.float64) * RAD_S_PER_RPM
     w = sci_wheel.whirl_frequencies(structure, speed)
     return schemas.WhirlRead(
         speeds_rpm=list(body.speeds_rpm),
@@ -220,7 +212,7 @@ def campbell(
     elif body.wheel_fit_component is not None:
         raise problem_at(["body", "wheel_fit_component"], "wheel_fit_component needs wheel_fit_id")
     structure = structure_of(body.structure)
-    speed = np.linspace(body.speed_min_rpm, body.speed_max_rpm, body.n_speeds) * RPM_TO_RAD_S
+    speed = np.linspace(body.speed_min_rpm, body.speed_max_rpm, body.n_speeds) * RAD_S_PER_RPM
     try:
         diagram = sci_wheel.campbell_diagram(structure, speed, body.harmonics)
     except ValueError as exc:
@@ -260,7 +252,7 @@ def campbell(
             )
         )
     return schemas.CampbellRead(
-        speeds_rpm=_list(speed / RPM_TO_RAD_S),
+        speeds_rpm=_list(speed / RAD_S_PER_RPM),
         forward_hz=_list(diagram.forward_hz),
         backward_hz=_list(diagram.backward_hz),
         radial_hz=diagram.radial_hz,
@@ -854,7 +846,7 @@ def zero_crossing(
             f"(its quantity is {info.quantity_of(body.speed_channel)!r}); give rad/s or rpm",
         )
     data = read_channels(blobs, info, [body.torque_channel, body.speed_channel])
-    speed = data[1] * (RPM_TO_RAD_S if unit == "rpm" else 1.0)
+    speed = data[1] * (RAD_S_PER_RPM if unit == "rpm" else 1.0)
     try:
         result = sci_wheel.zero_crossing_torque(
             data[0],

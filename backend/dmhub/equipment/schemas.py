@@ -14,12 +14,13 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from dmhub.science.units import RAD_S_PER_RPM
+
 EquipmentKind = Literal[
     "reaction_wheel", "momentum_wheel", "iru_gyro", "cryocooler", "paddle_drive", "antenna_drive", "other"
 ]
 Build = Literal["EM", "QM", "FM", "PFM"]
 
-RPM_TO_RAD_S = 2.0 * math.pi / 60.0
 DEG_TO_RAD = math.pi / 180.0
 
 Vector3 = Annotated[list[float], Field(min_length=3, max_length=3)]
@@ -233,8 +234,8 @@ class EquipmentRead(EquipmentBase):
 # -- SI storage of the kind-specific properties ---------------------------------------------------------------
 _SI_FIELDS: dict[str, tuple[str, float]] = {
     # api field: (stored SI field, factor api→SI)
-    "speed_min_rpm": ("speed_min_rad_s", RPM_TO_RAD_S),
-    "speed_max_rpm": ("speed_max_rad_s", RPM_TO_RAD_S),
+    "speed_min_rpm": ("speed_min_rad_s", RAD_S_PER_RPM),
+    "speed_max_rpm": ("speed_max_rad_s", RAD_S_PER_RPM),
     "contact_angle_deg": ("contact_angle_rad", DEG_TO_RAD),
     "step_angle_deg": ("step_angle_rad", DEG_TO_RAD),
     "pulse_width_ms": ("pulse_width_s", 1e-3),

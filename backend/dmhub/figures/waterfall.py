@@ -35,6 +35,7 @@ from dmhub.figures.style import (
 )
 from dmhub.science.dynamics.wheel_modes import FittedMode
 from dmhub.science.timefreq import OrderLines, WaterfallResult
+from dmhub.science.units import RPM_PER_RAD_S
 
 FloatArray = NDArray[np.float64]
 WaterfallQuantity = Literal["psd", "narrowband_rms"]
@@ -42,7 +43,7 @@ ColourScale = Literal["db", "linear"]
 SpeedDisplayUnit = Literal["rpm", "rad/s", "Hz"]
 Orders = OrderLines | Mapping[str, float] | Sequence[float]
 
-_SPEED_FACTORS: dict[str, float] = {"rpm": 60.0 / (2.0 * math.pi), "rad/s": 1.0, "Hz": 1.0 / (2.0 * math.pi)}
+_SPEED_FACTORS: dict[str, float] = {"rpm": RPM_PER_RAD_S, "rad/s": 1.0, "Hz": 1.0 / (2.0 * math.pi)}
 _SPEED_LABELS: dict[str, str] = {"rpm": "Speed", "rad/s": "Speed", "Hz": "Rotation frequency"}
 
 

@@ -21,6 +21,7 @@ from numpy.typing import ArrayLike
 from dmhub.figures.style import axis_title, channel_colour, finish_layout
 from dmhub.figures.waterfall import MODE_LINE_COLOUR
 from dmhub.science.dynamics.wheel_modes import FittedMode
+from dmhub.science.units import RPM_PER_RAD_S
 
 HarmonicRatios = tuple[str, float, ArrayLike, ArrayLike]  # (label, h, speed_rad_s, measured ratio)
 
@@ -72,7 +73,7 @@ def amplification_figure(
                 name=f"{label} measured",
                 legendgroup=label,
                 marker={"color": channel_colour(i), "size": 8},
-                customdata=speed_a * 60.0 / (2.0 * math.pi),
+                customdata=speed_a * RPM_PER_RAD_S,
                 hovertemplate=f"{label}<br>%{{x:.4g}} Hz (%{{customdata:.5g}} rpm)<br>A/(CΩ²) = %{{y:.3g}}<extra></extra>",
                 meta={"role": "measured-amplification", "h": float(h), "label": label},
             )

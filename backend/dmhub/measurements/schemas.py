@@ -10,8 +10,9 @@ from typing import Annotated, Any, Literal
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, TypeAdapter, model_validator
 
-from dmhub.equipment.schemas import RPM_TO_RAD_S, MassProperties
+from dmhub.equipment.schemas import MassProperties
 from dmhub.ingest.safety import checked_filename
+from dmhub.science.units import RAD_S_PER_RPM
 
 Method = Literal[
     "dynamometer_6axis",  # Kistler table / 6-axis force plate (§7.2.1.1)
@@ -163,7 +164,7 @@ class OperatingCondition(BaseModel):
 
     @property
     def speed_rad_s(self) -> float | None:
-        return None if self.speed_rpm is None else self.speed_rpm * RPM_TO_RAD_S
+        return None if self.speed_rpm is None else self.speed_rpm * RAD_S_PER_RPM
 
 
 class Acquisition(BaseModel):

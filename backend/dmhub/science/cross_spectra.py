@@ -34,7 +34,7 @@ from typing import Any, Final
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from dmhub.science.spectra import _one_sided_factor, _segment_ffts, make_segment_grid
+from dmhub.science.spectra.segments import _one_sided_factor, _segment_ffts, make_segment_grid
 from dmhub.science.windows import WindowName
 
 FloatArray = NDArray[np.float64]

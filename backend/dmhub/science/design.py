@@ -31,6 +31,7 @@ from typing import Final
 import numpy as np
 
 from dmhub.science.spectra import PsdResult
+from dmhub.science.validate import check_positive
 from dmhub.science.windows import WindowName, get_window
 
 #: Default ``fs / f_h`` (see the module notes).
@@ -40,16 +41,6 @@ _TOLERANCE: Final[float] = 1e-9
 
 #: Most samples a design may ask for (2⁵³: beyond it a float no longer counts samples exactly).
 MAX_SAMPLES = 2**53
-
-
-def _positive(name: str, value: float) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        number = math.nan
-    else:
-        number = float(value)
-    if not (math.isfinite(number) and number > 0):
-        raise ValueError(f"{name}={value!r} must be a positive finite number")
-    return number
 
 
 def _ceil_tolerant(value: float) -> int:
@@ -151,18 +142,18 @@ def design_processing(
     -------
     ProcessingDesign
     """
-    f_h = _positive("f_high_hz", f_high_hz)
-    sigma_m = _positive("accuracy", accuracy)
+    f_h = check_positive("f_high_hz", f_high_hz)
+    sigma_m = check_positive("accuracy", accuracy)
     if sigma_m > 1:
         raise ValueError(f"accuracy={accuracy!r} must be at most 1 (σ/m of a single raw estimate)")
-    b_e = _positive("effective_bandwidth_hz", effective_bandwidth_hz)
+    b_e = check_positive("effective_bandwidth_hz", effective_bandwidth_hz)
     if fs_hz is None:
-        margin = _positive("sampling_margin", sampling_margin)
+        margin = check_positive("sampling_margin", sampling_margin)
         if margin <= 2:
             raise ValueError(f"sampling_margin={sampling_margin!r} must exceed 2 (fs > 2 f_h, eq. 8.2-1)")
         fs = margin * f_h
     else:
-        fs = _positive("fs_hz", fs_hz)
+        fs = check_positive("fs_hz", fs_hz)
         if fs <= 2 * f_h:
             raise ValueError(f"fs_hz={fs_hz!r} must exceed 2·f_high_hz = {2 * f_h:g} Hz (eq. 8.2-1)")
         margin = fs / f_h
@@ -208,8 +199,8 @@ def design_processing(
 
 def accuracy_from_record(record_s: float, effective_bandwidth_hz: float) -> float:
     """``σ/m ≅ 1/sqrt(B_e T)`` (eq. 8.2-3), capped at 1 (a single raw estimate has ``σ/m = 1``)."""
-    t = _positive("record_s", record_s)
-    b_e = _positive("effective_bandwidth_hz", effective_bandwidth_hz)
+    t = check_positive("record_s", record_s)
+    b_e = check_positive("effective_bandwidth_hz", effective_bandwidth_hz)
     return min(1.0, 1.0 / math.sqrt(b_e * t))
 
 

@@ -33,7 +33,6 @@ The table writes the bands ``[10~100Hz]`` and ``[100<200Hz]``: the first closed,
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from typing import Any, ClassVar, Final, Literal, TypeAlias
@@ -42,6 +41,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from dmhub.science.representations import SCHEMA_VERSION, SpectralQuantity
+from dmhub.science.validate import check_finite
 
 FloatArray = NDArray[np.float64]
 
@@ -51,15 +51,6 @@ ENVELOPE_QUANTITY_KINDS: Final[tuple[str, ...]] = ("narrowband_rms", "line_0p", 
 BOUNDARY_RTOL: Final[float] = 1e-12
 #: Default relative jump tolerated by :meth:`AxisEnvelope.is_continuous`.
 CONTINUITY_RTOL: Final[float] = 1e-9
-
-
-def _finite(name: str, value: object) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise ValueError(f"{name}={value!r} must be a finite number")
-    out = float(value)
-    if not math.isfinite(out):
-        raise ValueError(f"{name}={value!r} must be a finite number")
-    return out
 
 
 def _bool(name: str, value: object) -> bool:
@@ -112,12 +103,12 @@ class PowerLawSegment:
     include_max: bool = True
 
     def __post_init__(self) -> None:
-        c = _finite("c", self.c)
+        c = check_finite("c", self.c)
         if c <= 0.0:
             raise ValueError(f"c={self.c!r} must be > 0 (a limit c·f^p is positive)")
-        p = _finite("p", self.p)
-        lo = _finite("f_min_hz", self.f_min_hz)
-        hi = _finite("f_max_hz", self.f_max_hz)
+        p = check_finite("p", self.p)
+        lo = check_finite("f_min_hz", self.f_min_hz)
+        hi = check_finite("f_max_hz", self.f_max_hz)
         if lo < 0.0 or not lo < hi:
             raise ValueError(f"f_min_hz={lo!r} and f_max_hz={hi!r} must satisfy 0 <= f_min_hz < f_max_hz")
         if lo == 0.0 and p < 0.0:
@@ -442,7 +433,7 @@ class AxisEnvelope:
 
     def scaled(self, factor: float) -> AxisEnvelope:
         """The same envelope with every limit × ``factor`` (> 0)."""
-        k = _finite("factor", factor)
+        k = check_finite("factor", factor)
         if k <= 0.0:
             raise ValueError(f"factor={factor!r} must be > 0")
         return replace(self, segments=tuple(s.scaled(k) for s in self.segments))
@@ -654,7 +645,7 @@ def type_m_wheel_requirement(
     )
     lines = [spec]
     if manufacturing_margin_db is not None:
-        margin = _finite("manufacturing_margin_db", manufacturing_margin_db)
+        margin = check_finite("manufacturing_margin_db", manufacturing_margin_db)
         if margin < 0.0:
             raise ValueError(f"manufacturing_margin_db={margin!r} must be >= 0 (a target below the spec)")
         lines.insert(

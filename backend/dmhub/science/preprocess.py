@@ -21,38 +21,12 @@ from numpy.typing import ArrayLike, NDArray
 
 from dmhub.science._lazy import lazy_module
 from dmhub.science.spectra import PsdResult
+from dmhub.science.validate import as_signal, check_fs
 
 sp_linalg = lazy_module("scipy.linalg")
 sp_signal = lazy_module("scipy.signal")
 
 FloatArray = NDArray[np.float64]
-
-
-def _as_signal(x: ArrayLike, name: str = "x") -> FloatArray:
-    array = np.asarray(x)
-    if np.iscomplexobj(array):
-        raise ValueError(f"{name} must be real-valued (got dtype {array.dtype})")
-    if array.dtype.kind not in "biuf":
-        raise ValueError(f"{name} must be a numeric array (got dtype {array.dtype})")
-    array = np.asarray(array, dtype=np.float64)
-    if array.ndim == 0:
-        raise ValueError(f"{name} must have at least one axis of samples (got a scalar)")
-    if array.size == 0:
-        raise ValueError(f"{name} is empty (shape {array.shape}); the last axis holds the samples")
-    if not np.all(np.isfinite(array)):
-        n_bad = int(np.count_nonzero(~np.isfinite(array)))
-        raise ValueError(f"{name} contains {n_bad} non-finite value(s) (NaN or inf)")
-    return array
-
-
-def _validate_fs(fs: float) -> float:
-    if isinstance(fs, bool) or not isinstance(fs, (int, float, np.integer, np.floating)):
-        value = math.nan
-    else:
-        value = float(fs)
-    if not (math.isfinite(value) and value > 0):
-        raise ValueError(f"fs={fs!r} must be a positive finite sampling frequency [Hz]")
-    return value
 
 
 def _validate_order(order: int, name: str = "order", minimum: int = 0) -> int:
@@ -87,7 +61,7 @@ class MeanRemovalResult:
 
 def remove_mean(x: ArrayLike, *, unit: str = "") -> MeanRemovalResult:
     """Remove the mean along the last axis (§8.2 [3] ①); ``unit`` is the unit of ``x`` (recorded)."""
-    signal = _as_signal(x)
+    signal = as_signal(x)
     mean = signal.mean(axis=-1)
     return MeanRemovalResult(
         x=signal - mean[..., np.newaxis], mean=np.asarray(mean, dtype=np.float64), unit=unit
@@ -145,8 +119,8 @@ def detrend(x: ArrayLike, fs: float, *, order: int = 1, unit: str = "") -> Detre
     -------
     DetrendResult
     """
-    fs_value = _validate_fs(fs)
-    signal = _as_signal(x)
+    fs_value = check_fs(fs)
+    signal = as_signal(x)
     p = _validate_order(order)
     n = signal.shape[-1]
     if p >= n:
@@ -260,8 +234,8 @@ def prewhiten_difference(
     unit : str
         Unit of ``x`` (recorded).
     """
-    fs_value = _validate_fs(fs)
-    signal = _as_signal(x)
+    fs_value = check_fs(fs)
+    signal = as_signal(x)
     a = float(coefficient)
     if not (math.isfinite(a) and abs(a) <= 1.0):
         raise ValueError(f"coefficient={coefficient!r} must be finite with |a| <= 1")
@@ -288,7 +262,7 @@ def fit_ar(
     NDArray[np.float64]
         ``(..., p)``.
     """
-    signal = _as_signal(x)
+    signal = as_signal(x)
     p = _validate_order(order, minimum=1)
     n = signal.shape[-1]
     if n <= 2 * p:
@@ -332,8 +306,8 @@ def prewhiten_ar(
     AR(p) process into its white innovation. Recolour the PSD of ``y`` with :func:`recolour`.
     ``unit`` is the unit of ``x`` (recorded).
     """
-    fs_value = _validate_fs(fs)
-    signal = _as_signal(x)
+    fs_value = check_fs(fs)
+    signal = as_signal(x)
     phi = fit_ar(signal, order=order, method=method)
     b = np.concatenate([np.ones((*phi.shape[:-1], 1)), -phi], axis=-1)
     whitening = WhiteningFilter(b=b, method=f"ar-{method}", order=int(order), fs_hz=fs_value)
@@ -421,8 +395,8 @@ def _butterworth(
     order: int,
     unit: str,
 ) -> FilterResult:
-    fs_value = _validate_fs(fs)
-    signal = _as_signal(x)
+    fs_value = check_fs(fs)
+    signal = as_signal(x)
     n_order = _validate_order(order, minimum=1)
     nyquist = 0.5 * fs_value
     for name, value in zip(names, cutoffs, strict=True):
@@ -545,8 +519,8 @@ def decimate(
     filter); each stage is ``scipy.signal.decimate(x, q, ftype=ftype, zero_phase=True)``. ``unit`` is
     the unit of ``x`` (recorded).
     """
-    fs_value = _validate_fs(fs)
-    signal = _as_signal(x)
+    fs_value = check_fs(fs)
+    signal = as_signal(x)
     q = _validate_order(factor, "factor", minimum=1)
     if ftype not in ("iir", "fir"):
         raise ValueError(f"ftype={ftype!r} is not one of iir, fir")

@@ -49,6 +49,7 @@ from numpy.typing import ArrayLike, NDArray
 from dmhub.science.compliance import AxisCompliance, AxisVerdict, check_representation
 from dmhub.science.envelope import AxisEnvelope, EnvelopeLine
 from dmhub.science.representations import Representation, SpectralQuantity
+from dmhub.science.units import RPM_PER_RAD_S
 
 FloatArray = NDArray[np.float64]
 
@@ -58,7 +59,6 @@ DEFAULT_SPEED_POINTS: Final[int] = 201
 MAX_SPEED_POINTS: Final[int] = 5001
 #: Two grid speeds closer than this (relative to the range's top) are one.
 SPEED_MERGE_RTOL: Final[float] = 1e-9
-_RAD_S_TO_RPM: Final[float] = 60.0 / (2.0 * math.pi)
 
 SpeedPointKind = Literal["uniform", "end", "breakpoint", "mode", "measured"]
 #: Name of each speed-point kind (index = code in :attr:`SpeedGrid.kind_code`); lower codes win a merge.
@@ -87,7 +87,7 @@ class SpeedCrossing:
             "h": self.h,
             "freq_hz": self.freq_hz,
             "speed_rad_s": self.speed_rad_s,
-            "speed_rpm": self.speed_rad_s * _RAD_S_TO_RPM,
+            "speed_rpm": self.speed_rad_s * RPM_PER_RAD_S,
             "what": self.what,
         }
 
@@ -123,7 +123,7 @@ class SpeedGrid:
     def describe(self) -> str:
         lo, hi = self.speed_range_rad_s
         return (
-            f"{self.speed_rad_s.size} speeds over {lo * _RAD_S_TO_RPM:.6g} … {hi * _RAD_S_TO_RPM:.6g} rpm: "
+            f"{self.speed_rad_s.size} speeds over {lo * RPM_PER_RAD_S:.6g} … {hi * RPM_PER_RAD_S:.6g} rpm: "
             f"{self.n_uniform} uniform and {len(self.crossings)} crossings of a line with an envelope "
             "breakpoint or a mode (Ω = 2π·f_b/h)"
         )
@@ -386,7 +386,7 @@ class AxisSpeedSweep:
             "worst_speed_rad_s": self.worst_speed_rad_s,
             "worst_speed_rpm": None
             if self.worst_speed_rad_s is None
-            else self.worst_speed_rad_s * _RAD_S_TO_RPM,
+            else self.worst_speed_rad_s * RPM_PER_RAD_S,
             "worst_freq_hz": self.worst_freq_hz_overall,
             "n_speeds": int(self.speed_rad_s.size),
             "n_fail": sum(v == "fail" for v in self.verdicts),
@@ -513,7 +513,7 @@ class SpeedRangeReport:
             "worst_speed_rad_s": self.worst_speed_rad_s,
             "worst_speed_rpm": None
             if self.worst_speed_rad_s is None
-            else self.worst_speed_rad_s * _RAD_S_TO_RPM,
+            else self.worst_speed_rad_s * RPM_PER_RAD_S,
             "worst_freq_hz": self.worst_freq_hz_overall,
             "worst_axis": self.worst_axis_overall,
             "missing_axes": list(self.missing_axes),

@@ -48,6 +48,8 @@ import numpy as np
 from numpy.lib.stride_tricks import sliding_window_view
 from numpy.typing import NDArray
 
+from dmhub.science.validate import check_fs
+
 SpikeMethod = Literal["none", "hampel", "mad"]
 SpikeScope = Literal["peaks", "all"]
 SigmaForm = Literal["time-series", "set"]
@@ -185,16 +187,6 @@ class MovingStatisticsResult:
 # ---------------------------------------------------------------------------------------------- validation
 
 
-def _validate_fs(fs: float) -> float:
-    if (
-        isinstance(fs, bool)
-        or not isinstance(fs, (int, float, np.floating, np.integer))
-        or not (math.isfinite(float(fs)) and fs > 0)
-    ):
-        raise ValueError(f"fs={fs!r} must be a positive finite sampling frequency [Hz]")
-    return float(fs)
-
-
 def _validate_x(
     x: NDArray[np.floating] | NDArray[np.integer], *, min_samples: int = 1
 ) -> NDArray[np.float64]:
@@ -289,7 +281,7 @@ def detect_spikes(
     -------
     SpikeExclusion
     """
-    fs_hz = _validate_fs(fs)
+    fs_hz = check_fs(fs)
     arr = _validate_x(x)
     return _detect_spikes(arr, fs_hz, method, window_s, threshold_sigma, scope, prefix="")
 
@@ -488,7 +480,7 @@ def time_statistics(
     -------
     StatisticsResult
     """
-    fs_hz = _validate_fs(fs)
+    fs_hz = check_fs(fs)
     arr = _validate_x(x)
     _validate_sigma_form(sigma_form)
     numerator, denominator = _fraction_parts(time_rate_fraction)
@@ -558,7 +550,7 @@ def moving_statistics(
     -------
     MovingStatisticsResult
     """
-    fs_hz = _validate_fs(fs)
+    fs_hz = check_fs(fs)
     arr = _validate_x(x)
     _validate_sigma_form(sigma_form)
     n = arr.shape[-1]

@@ -38,12 +38,11 @@ from dmhub.science.dynamics.wheel import (
     RotatingRing,
     bearing_frequencies,
 )
+from dmhub.science.units import RAD_S_PER_RPM
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
 ModeKind = Literal["peaking", "transmissibility"]
-
-RPM_TO_RAD_S = 2.0 * math.pi / 60.0
 
 
 @dataclass(frozen=True)
@@ -195,7 +194,7 @@ class SynthWheelRun:
 
     @property
     def speed_rpm(self) -> float:
-        return self.speed_rad_s / RPM_TO_RAD_S
+        return self.speed_rad_s / RAD_S_PER_RPM
 
     @property
     def n_samples(self) -> int:

@@ -27,13 +27,15 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Final, Literal
+from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from dmhub.science._lazy import lazy_callable
 from dmhub.science.spectra import AverageName, make_segment_grid, psd_welch
+from dmhub.science.units import RPM_PER_RAD_S
+from dmhub.science.validate import as_signal, check_fs
 from dmhub.science.windows import WindowName
 
 cumulative_trapezoid = lazy_callable("scipy.integrate", "cumulative_trapezoid")
@@ -43,32 +45,8 @@ ShortTimeFFT = lazy_callable("scipy.signal", "ShortTimeFFT")
 
 SpeedUnit = Literal["rad/s", "rpm"]
 
-#: rpm per rad/s, 60 / (2π).
-RPM_PER_RAD_S: Final[float] = 60.0 / (2.0 * math.pi)
 
 FloatArray = NDArray[np.float64]
-
-
-def _as_signal(x: ArrayLike, name: str) -> FloatArray:
-    arr = np.asarray(x)
-    if arr.dtype.kind not in "biuf":
-        raise ValueError(f"{name} must be a real numeric array (got dtype {arr.dtype})")
-    if arr.ndim == 0 or arr.shape[-1] == 0:
-        raise ValueError(f"{name} must have samples along its last axis (got shape {arr.shape})")
-    out = np.asarray(arr, dtype=np.float64)
-    if not np.all(np.isfinite(out)):
-        raise ValueError(f"{name} contains NaN or infinite samples")
-    return out
-
-
-def _validate_fs(fs: float) -> float:
-    if (
-        isinstance(fs, bool)
-        or not isinstance(fs, (int, float, np.integer, np.floating))
-        or not (math.isfinite(float(fs)) and fs > 0)
-    ):
-        raise ValueError(f"fs={fs!r} must be a positive finite sampling frequency [Hz]")
-    return float(fs)
 
 
 def _require_segment(segment_samples: int | None, segment_s: float | None) -> None:
@@ -145,8 +123,8 @@ def spectrogram(
     -------
     SpectrogramResult
     """
-    fs_hz = _validate_fs(fs)
-    signal = _as_signal(x, "x")
+    fs_hz = check_fs(fs)
+    signal = as_signal(x, "x")
     _require_segment(segment_samples, segment_s)
     grid = make_segment_grid(
         signal.shape[-1],
@@ -304,7 +282,7 @@ def waterfall_from_runs(
     WaterfallResult
         Rows sorted by increasing speed (stable for equal speeds); ``source_index`` maps rows to runs.
     """
-    fs_hz = _validate_fs(fs)
+    fs_hz = check_fs(fs)
     _require_segment(segment_samples, segment_s)
     if len(runs) == 0:
         raise ValueError("runs is empty: give at least one (speed, x) pair")
@@ -377,7 +355,7 @@ def waterfall_from_runs(
 
 
 def _angle_from_speed(speed_rad_s: ArrayLike, n: int, fs_hz: float) -> FloatArray:
-    speed = _as_signal(speed_rad_s, "speed_rad_s")
+    speed = as_signal(speed_rad_s, "speed_rad_s")
     if speed.ndim != 1 or speed.size != n:
         raise ValueError(f"speed_rad_s must be one speed per sample of x ({n}), got shape {speed.shape}")
     if np.any(speed <= 0):
@@ -389,7 +367,7 @@ def _angle_from_speed(speed_rad_s: ArrayLike, n: int, fs_hz: float) -> FloatArra
 
 
 def _pulse_angle_map(pulse_times_s: ArrayLike, pulses_per_rev: int) -> tuple[FloatArray, FloatArray]:
-    times = _as_signal(pulse_times_s, "pulse_times_s")
+    times = as_signal(pulse_times_s, "pulse_times_s")
     if times.ndim != 1 or times.size < 3:
         raise ValueError(
             f"pulse_times_s must be a 1-D array of at least 3 pulse times, got shape {times.shape}"
@@ -462,8 +440,8 @@ def speed_binned_waterfall(
     WaterfallResult
         Non-empty bins only, by increasing speed; ``speed_rad_s`` is the mean segment speed per bin.
     """
-    fs_hz = _validate_fs(fs)
-    signal = _as_signal(x, "x")
+    fs_hz = check_fs(fs)
+    signal = as_signal(x, "x")
     source = _validate_speed_source(speed_rad_s, pulse_times_s)
     if (speed_bin_width_rad_s is None) == (speed_bin_edges_rad_s is None):
         raise ValueError("give exactly one of speed_bin_width_rad_s or speed_bin_edges_rad_s")
@@ -483,7 +461,7 @@ def speed_binned_waterfall(
     starts = np.arange(n_seg, dtype=np.int64) * spec.step_samples
     stops = starts + spec.segment_samples  # exclusive
     if speed_rad_s is not None:
-        speed = _as_signal(speed_rad_s, "speed_rad_s")
+        speed = as_signal(speed_rad_s, "speed_rad_s")
         if speed.ndim != 1 or speed.size != n:
             raise ValueError(f"speed_rad_s must be one speed per sample of x ({n}), got shape {speed.shape}")
         cumulative = np.concatenate(([0.0], np.cumsum(speed)))
@@ -498,7 +476,7 @@ def speed_binned_waterfall(
         with np.errstate(invalid="ignore", divide="ignore"):
             seg_speed = np.where(inside, turned / np.maximum(t_stop - t_start, 1.0 / fs_hz), np.nan)
     if speed_bin_edges_rad_s is not None:
-        edges = _as_signal(speed_bin_edges_rad_s, "speed_bin_edges_rad_s")
+        edges = as_signal(speed_bin_edges_rad_s, "speed_bin_edges_rad_s")
         if edges.ndim != 1 or edges.size < 2 or np.any(np.diff(edges) <= 0):
             raise ValueError("speed_bin_edges_rad_s must be a 1-D increasing array of at least 2 edges")
     else:
@@ -608,8 +586,8 @@ def resample_to_angle(
     speed aliases in the order domain. Choose ``samples_per_rev`` so that ``samples_per_rev/2 · Ω_min/(2π)``
     is above the signal's band (or low-pass ``x`` first). ``unit`` is the unit of ``x`` (recorded).
     """
-    fs_hz = _validate_fs(fs)
-    signal = _as_signal(x, "x")
+    fs_hz = check_fs(fs)
+    signal = as_signal(x, "x")
     source = _validate_speed_source(speed_rad_s, pulse_times_s)
     if isinstance(samples_per_rev, bool) or not (
         isinstance(samples_per_rev, (int, np.integer)) and samples_per_rev >= 4
@@ -826,7 +804,7 @@ def order_lines(speed_rad_s: ArrayLike, orders: Mapping[str, float] | Sequence[f
     -------
     OrderLines
     """
-    speed = _as_signal(np.atleast_1d(np.asarray(speed_rad_s, dtype=np.float64)), "speed_rad_s")
+    speed = as_signal(np.atleast_1d(np.asarray(speed_rad_s, dtype=np.float64)), "speed_rad_s")
     if speed.ndim != 1 or np.any(speed < 0):
         raise ValueError("speed_rad_s must be a 1-D array of speeds >= 0 [rad/s]")
     if isinstance(orders, Mapping):

@@ -32,12 +32,12 @@ from dmhub.science.dynamics.wheel import (
     zero_crossing_torque,
 )
 from dmhub.science.synth import (
-    RPM_TO_RAD_S,
     BearingLine,
     StructuralMode,
     WheelSynthSpec,
     synth_wheel_campaign,
 )
+from dmhub.science.units import RAD_S_PER_RPM
 
 # ------------------------------------------------------------------------------------------------
 # bearings
@@ -98,7 +98,7 @@ def test_harmonic_table_speed_unit_conversion_is_two_pi_squared() -> None:
     in_hz = table.in_speed_unit("Hz")
     assert in_hz.coefficient_unit == "N/Hz^2" and table.coefficient_unit == "kg m"
     np.testing.assert_allclose(in_hz.coefficient, table.coefficient * (2 * math.pi) ** 2, rtol=1e-15)
-    omega = 3000.0 * RPM_TO_RAD_S
+    omega = 3000.0 * RAD_S_PER_RPM
     np.testing.assert_allclose(in_hz.amplitude(omega), table.amplitude(omega), rtol=1e-14)
     np.testing.assert_allclose(table.amplitude(omega), [5e-6 * omega**2, 1e-7 * omega**2], rtol=1e-15)
     np.testing.assert_allclose(in_hz.in_speed_unit("rad/s").coefficient, table.coefficient, rtol=1e-15)
@@ -181,7 +181,7 @@ def _truth_spec() -> WheelSynthSpec:
 @pytest.fixture(scope="module")
 def waterfall() -> tuple[np.ndarray, np.ndarray, np.ndarray, tuple]:  # type: ignore[type-arg]
     # 13 constant-speed runs 1000–4000 rpm; h = 3 crosses the 150 Hz mode at 3000 rpm
-    speeds = np.linspace(1000.0, 4000.0, 13) * RPM_TO_RAD_S
+    speeds = np.linspace(1000.0, 4000.0, 13) * RAD_S_PER_RPM
     runs = synth_wheel_campaign(_truth_spec(), speeds, fs_hz=FS, duration_s=8.0, seed=7)
     data = np.stack([run.data for run in runs])
     freq, psd = signal.welch(data, fs=FS, nperseg=SEGMENT, window="hann", detrend=False, axis=-1)
@@ -213,7 +213,7 @@ def test_fit_recovers_harmonic_table(waterfall, row: int, component: str, unit: 
     crossing = result.harmonics[int(np.argmin(np.abs(result.table.h - 3.0)))] if unit == "N" else None
     if crossing is not None:
         # the run at 3000 rpm puts h = 3 on the mode and is excluded from the amplitude fit
-        assert np.any(np.isclose(crossing.excluded_speed_rad_s, 3000.0 * RPM_TO_RAD_S))
+        assert np.any(np.isclose(crossing.excluded_speed_rad_s, 3000.0 * RAD_S_PER_RPM))
 
 
 def test_fit_without_mode_exclusion_is_biased_at_the_crossing(waterfall) -> None:  # type: ignore[no-untyped-def]
@@ -455,7 +455,7 @@ def _tach_pulses(
 
 @pytest.mark.parametrize("with_encoder_error", [False, True])
 def test_loss_torque_from_tach_recovers_sinusoidal_speed_variation(with_encoder_error: bool) -> None:
-    omega0, d_omega, f_var, p, i_zz = 3000 * RPM_TO_RAD_S, 0.02, 1.0, 64, 0.05
+    omega0, d_omega, f_var, p, i_zz = 3000 * RAD_S_PER_RPM, 0.02, 1.0, 64, 0.05
     error = np.random.default_rng(3).normal(0.0, 2e-3, p) if with_encoder_error else None
     pulses = _tach_pulses(omega0, d_omega, f_var, p, 60.0, error)
     # the 0.2 Hz band edge rings for ~2 of its periods: trim 12 s at each end of the 60 s record

@@ -43,18 +43,12 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from dmhub.science._lazy import lazy_module
+from dmhub.science.validate import check_positive
 
 optimize = lazy_module("scipy.optimize")
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
-
-
-def _positive(name: str, value: float) -> float:
-    value = float(value)
-    if not math.isfinite(value) or value <= 0.0:
-        raise ValueError(f"{name}={value!r} must be a finite positive number")
-    return value
 
 
 def _damping(value: float) -> float:
@@ -68,7 +62,7 @@ def transmissibility_complex(
     freq_hz: ArrayLike, *, natural_freq_hz: float, damping_ratio: float
 ) -> ComplexArray:
     """T(jω) = (1 + 2jζr)/(1 − r² + 2jζr), r = f/f_n: base force per force on the isolated mass."""
-    fn = _positive("natural_freq_hz", natural_freq_hz)
+    fn = check_positive("natural_freq_hz", natural_freq_hz)
     zeta = _damping(damping_ratio)
     r = np.asarray(freq_hz, dtype=np.float64) / fn
     return np.asarray((1.0 + 2j * zeta * r) / (1.0 - r**2 + 2j * zeta * r), dtype=np.complex128)
@@ -76,7 +70,7 @@ def transmissibility_complex(
 
 def transmissibility(freq_hz: ArrayLike, *, natural_freq_hz: float, damping_ratio: float) -> FloatArray:
     """|T| = sqrt((1 + (2ζr)²)/((1 − r²)² + (2ζr)²)) (eq. 10.2.2.2-5, corrected numerator)."""
-    fn = _positive("natural_freq_hz", natural_freq_hz)
+    fn = check_positive("natural_freq_hz", natural_freq_hz)
     zeta = _damping(damping_ratio)
     r = np.asarray(freq_hz, dtype=np.float64) / fn
     two_zr = 2.0 * zeta * r
@@ -114,8 +108,8 @@ def isolator_parameters(*, mass_kg: float, stiffness_n_m: float, damping_n_s_m: 
 
     ``displacement_peak_freq_hz`` is NaN when 2ζ² >= 1 (no displacement resonance).
     """
-    m = _positive("mass_kg", mass_kg)
-    k = _positive("stiffness_n_m", stiffness_n_m)
+    m = check_positive("mass_kg", mass_kg)
+    k = check_positive("stiffness_n_m", stiffness_n_m)
     c = float(damping_n_s_m)
     if not math.isfinite(c) or c < 0.0:
         raise ValueError(f"damping_n_s_m={damping_n_s_m!r} must be >= 0")
@@ -140,8 +134,8 @@ def isolator_from_modal(
     *, mass_kg: float, natural_freq_hz: float, damping_ratio: float
 ) -> IsolatorParameters:
     """k = m·ω_n² (eq. 10.2.2.2-6) and c = 2ζ·sqrt(km) (eq. 10.2.2.2-8) from identified ω_n, ζ."""
-    m = _positive("mass_kg", mass_kg)
-    wn = 2.0 * math.pi * _positive("natural_freq_hz", natural_freq_hz)
+    m = check_positive("mass_kg", mass_kg)
+    wn = 2.0 * math.pi * check_positive("natural_freq_hz", natural_freq_hz)
     k = m * wn * wn
     return isolator_parameters(
         mass_kg=m, stiffness_n_m=k, damping_n_s_m=2.0 * _damping(damping_ratio) * math.sqrt(k * m)
@@ -295,7 +289,7 @@ def isolated_line(
     freq_hz: float, amplitude: float, *, natural_freq_hz: float, damping_ratio: float
 ) -> IsolatedLine:
     """Carry a line A·sin(2πft + φ) through the isolator: |T(f)|·A·sin(2πft + φ + arg T(f))."""
-    f = _positive("freq_hz", freq_hz)
+    f = check_positive("freq_hz", freq_hz)
     a = float(amplitude)
     if not math.isfinite(a) or a < 0.0:
         raise ValueError(f"amplitude={amplitude!r} must be >= 0")
@@ -414,8 +408,8 @@ def gyro_vector_sum(
     phase_rad : sequence of float, optional
         Initial phases; drawn uniformly from ``seed`` when omitted.
     """
-    fs = _positive("fs_hz", fs_hz)
-    duration = _positive("duration_s", duration_s)
+    fs = check_positive("fs_hz", fs_hz)
+    duration = check_positive("duration_s", duration_s)
     amp = np.asarray(amplitudes_n, dtype=np.float64).reshape(-1)
     freq = np.asarray(spin_freq_hz, dtype=np.float64).reshape(-1)
     axes = np.asarray(spin_axes, dtype=np.float64).reshape(-1, 3)

@@ -44,6 +44,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from dmhub.science._lazy import lazy_module
+from dmhub.science.validate import check_non_negative, check_positive
 
 linalg = lazy_module("scipy.linalg")
 
@@ -52,20 +53,6 @@ ComplexArray = NDArray[np.complex128]
 Direction = Literal["cw", "ccw"]
 MotorModel = Literal["magnetic_spring", "torque_pulse", "torque_doublet"]
 WaveformKind = Literal["rectangular", "trapezoidal"]
-
-
-def _positive(name: str, value: float) -> float:
-    value = float(value)
-    if not math.isfinite(value) or value <= 0.0:
-        raise ValueError(f"{name}={value!r} must be a finite positive number")
-    return value
-
-
-def _non_negative(name: str, value: float) -> float:
-    value = float(value)
-    if not math.isfinite(value) or value < 0.0:
-        raise ValueError(f"{name}={value!r} must be a finite number >= 0")
-    return value
 
 
 @dataclass(frozen=True)
@@ -81,13 +68,13 @@ class GearTrain:
     load_damping_n_m_s_rad: float = 0.0
 
     def __post_init__(self) -> None:
-        _positive("motor_inertia_kg_m2", self.motor_inertia_kg_m2)
-        _positive("load_inertia_kg_m2", self.load_inertia_kg_m2)
-        _positive("gear_stiffness_n_m_rad", self.gear_stiffness_n_m_rad)
-        _non_negative("gear_damping_n_m_s_rad", self.gear_damping_n_m_s_rad)
-        _positive("gear_ratio", self.gear_ratio)
-        _non_negative("motor_damping_n_m_s_rad", self.motor_damping_n_m_s_rad)
-        _non_negative("load_damping_n_m_s_rad", self.load_damping_n_m_s_rad)
+        check_positive("motor_inertia_kg_m2", self.motor_inertia_kg_m2)
+        check_positive("load_inertia_kg_m2", self.load_inertia_kg_m2)
+        check_positive("gear_stiffness_n_m_rad", self.gear_stiffness_n_m_rad)
+        check_non_negative("gear_damping_n_m_s_rad", self.gear_damping_n_m_s_rad)
+        check_positive("gear_ratio", self.gear_ratio)
+        check_non_negative("motor_damping_n_m_s_rad", self.motor_damping_n_m_s_rad)
+        check_non_negative("load_damping_n_m_s_rad", self.load_damping_n_m_s_rad)
 
     def torsion_freq_hz(self) -> float:
         """Natural frequency of the gear torsion mode with the motor held: sqrt(k_g/J_L)/(2π)."""
@@ -117,11 +104,11 @@ class StepperMotor:
                 f"model={self.model!r} must be 'magnetic_spring', 'torque_pulse' or 'torque_doublet'"
             )
         if self.model == "magnetic_spring":
-            _positive("step_angle_rad", self.step_angle_rad)
-            _positive("energized_stiffness_n_m_rad", self.energized_stiffness_n_m_rad)
-            _non_negative("detent_stiffness_n_m_rad", self.detent_stiffness_n_m_rad)
+            check_positive("step_angle_rad", self.step_angle_rad)
+            check_positive("energized_stiffness_n_m_rad", self.energized_stiffness_n_m_rad)
+            check_non_negative("detent_stiffness_n_m_rad", self.detent_stiffness_n_m_rad)
         else:
-            _positive("pulse_torque_n_m", self.pulse_torque_n_m)
+            check_positive("pulse_torque_n_m", self.pulse_torque_n_m)
 
 
 @dataclass(frozen=True)
@@ -162,15 +149,15 @@ def pulse_train(
 
     The width may equal the spacing (consecutive pulses, the slew case) but not exceed it.
     """
-    fs = _positive("fs_hz", fs_hz)
-    duration = _positive("duration_s", duration_s)
-    rate = _positive("pulse_rate_hz", pulse_rate_hz)
-    width = _positive("pulse_width_s", pulse_width_s)
+    fs = check_positive("fs_hz", fs_hz)
+    duration = check_positive("duration_s", duration_s)
+    rate = check_positive("pulse_rate_hz", pulse_rate_hz)
+    width = check_positive("pulse_width_s", pulse_width_s)
     if width > 1.0 / rate * (1.0 + 1e-12):
         raise ValueError(f"pulse_width_s={width} exceeds the pulse spacing 1/pulse_rate_hz = {1.0 / rate}")
     if direction not in ("cw", "ccw"):
         raise ValueError(f"direction={direction!r} must be 'cw' or 'ccw'")
-    start = _non_negative("start_s", start_s)
+    start = check_non_negative("start_s", start_s)
     times = start + np.arange(math.floor((duration - start) * rate) + 1) / rate
     times = times[times < duration]
     if n_pulses is not None:
@@ -340,13 +327,13 @@ def _check_waveform(kind: str, h_m: float, tau_m: float, period: float, tau_0: f
         raise ValueError(f"kind={kind!r} must be 'rectangular' or 'trapezoidal'")
     if not math.isfinite(h_m):
         raise ValueError(f"h_m_n_m_s={h_m!r} must be finite")
-    _positive("tau_m_s", tau_m)
-    _positive("period_s", period)
+    check_positive("tau_m_s", tau_m)
+    check_positive("period_s", period)
     if kind == "rectangular":
         if tau_m >= period:
             raise ValueError(f"tau_m_s={tau_m} must be shorter than period_s={period}")
     else:
-        _positive("tau_0_s", tau_0)
+        check_positive("tau_0_s", tau_0)
         if tau_0 > tau_m:
             raise ValueError(f"tau_0_s={tau_0} must not exceed tau_m_s={tau_m} (rise within the duration)")
         if tau_m + tau_0 > period:
@@ -397,8 +384,8 @@ def ideal_waveform(
     so that Σ torque·Δt reproduces the momentum steps.
     """
     _check_waveform(kind, h_m_n_m_s, tau_m_s, period_s, tau_0_s)
-    fs = _positive("fs_hz", fs_hz)
-    n = round(_positive("duration_s", duration_s) * fs)
+    fs = check_positive("fs_hz", fs_hz)
+    n = round(check_positive("duration_s", duration_s) * fs)
     t = np.arange(n, dtype=np.float64) / fs
     phase = np.mod(t, period_s)
     momentum = _momentum(kind, phase, h_m_n_m_s, tau_m_s, tau_0_s)

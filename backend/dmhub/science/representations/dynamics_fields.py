@@ -1,0 +1,82 @@
+"""What each field of a dynamics-model representation means (§6.3.3, App. V, §10.2–§10.4), for model
+documents and field-by-field validation.
+"""
+
+from __future__ import annotations
+
+from typing import Final
+
+#: What each field of a dynamics representation means (for documents and field-by-field validation).
+FIELD_DESCRIPTIONS: Final[dict[str, dict[str, str]]] = {
+    "wheel_analytical_model": {
+        "axis": "transmitted component: Fx, Fy (radial mode) or Mx, My (rocking mode)",
+        "unit": "N for Fx/Fy, N m for Mx/My",
+        "rotor_mass_kg": "rotor mass M_t [kg] (eq. V-1)",
+        "radial_stiffness_n_m": "radial support stiffness k [N/m]",
+        "radial_damping_n_s_m": "radial support damping c [N s/m]",
+        "i_rr_kg_m2": "rotor transverse inertia I_rr [kg m²]",
+        "i_zz_kg_m2": "rotor polar inertia I_zz [kg m²]",
+        "rocking_stiffness_n_m_rad": "rocking stiffness k_θ [N m/rad] (eq. V-11)",
+        "rocking_damping_n_m_s_rad": "rocking damping c_θ [N m s/rad]",
+        "h": "list: harmonic numbers h_i of the applied lines (x member of the pair)",
+        "coefficient": "list: C_i of the applied lines, A = C_i·Ω² (unit: coefficient_unit)",
+        "coefficient_unit": "kg m / kg m² for Ω in rad/s, N/Hz² / N m/Hz² for Ω in Hz (derived)",
+        "speed_unit": "'rad/s' or 'Hz': the unit of Ω in A = C·Ω²",
+        "phase_rad": "list or null: sine phases of the applied lines [rad]",
+        "labels": "list of strings (may be empty)",
+        "sense": "'forward' (rotating with the spin), 'backward' or 'planar' excitation",
+        "transmitted": "'spring_and_damper' (k x + c ẋ) or 'spring_only' (eqs. V-17, V-26)",
+        "speed_min_rad_s": "lowest speed of use [rad/s] or null",
+        "speed_max_rad_s": "highest speed of use [rad/s] or null",
+    },
+    "isolated_gyro_lines": {
+        "axis": "component",
+        "unit": "N",
+        "spin_rate_hz": "list: spin frequency of each gyro [Hz], increasing",
+        "imbalance_force_n": "list: imbalance force of each gyro along this axis before the isolator [N 0-p]",
+        "natural_freq_hz": "isolator natural frequency f_n = sqrt(k/m)/2π [Hz]",
+        "damping_ratio": "isolator damping ratio ζ = c/(2 sqrt(km)), 0 <= ζ < 1",
+        "phase_rad": "list or null: sine phases before the isolator [rad]",
+        "labels": "list of strings (may be empty)",
+    },
+    "cryocooler_opposed_pair": {
+        "axis": "component (the drive axis for the residual force)",
+        "unit": "N",
+        "drive_freq_hz": "drive frequency [Hz]",
+        "mass_kg": "nominal moving mass m_e [kg]",
+        "damping_n_s_m": "nominal damping c_e [N s/m]",
+        "stiffness_n_m": "nominal stiffness k_e [N/m]",
+        "force_amplitude_n": "nominal drive force amplitude F [N 0-p]",
+        "delta_mass_kg": "asymmetry Δm (a − b) [kg]",
+        "delta_damping_n_s_m": "asymmetry Δc [N s/m]",
+        "delta_stiffness_n_m": "asymmetry Δk [N/m]",
+        "delta_force_n": "asymmetry ΔF [N]",
+        "delta_phase_rad": "drive phase difference Δφ [rad]",
+        "quadratic_stiffness_n_m2": "k₂ of the spring force k₂x² [N/m²]",
+        "cubic_stiffness_n_m3": "k₃ of the spring force k₃x³ [N/m³]",
+        "n_harmonics": "highest harmonic of the drive frequency computed (nonlinear springs)",
+        "method": "'harmonic_balance' or 'time_integration'",
+    },
+    "stepper_drive": {
+        "axis": "component (the drive axis torque, usually Mz)",
+        "unit": "N m",
+        "pulse_rate_hz": "drive pulses per second [Hz] (1/15.6 ms = 64.1 Hz in slew)",
+        "pulse_width_s": "pulse width [s] (<= 1/pulse_rate_hz)",
+        "motor_model": "'magnetic_spring', 'torque_pulse' or 'torque_doublet'",
+        "motor_inertia_kg_m2": "motor rotor inertia J_m [kg m²]",
+        "load_inertia_kg_m2": "load (paddle, antenna) inertia J_L [kg m²]",
+        "gear_stiffness_n_m_rad": "gear torsional stiffness k_g, output side [N m/rad]",
+        "gear_damping_n_m_s_rad": "gear damping c_g, output side [N m s/rad]",
+        "gear_ratio": "N: motor turns per output turn",
+        "motor_damping_n_m_s_rad": "motor damping to the housing [N m s/rad]",
+        "load_damping_n_m_s_rad": "load damping to the housing [N m s/rad]",
+        "direction": "'cw' or 'ccw'",
+        "step_angle_rad": "motor-side step angle [rad] (magnetic_spring)",
+        "energized_stiffness_n_m_rad": "magnetic stiffness while a pulse is applied [N m/rad]",
+        "detent_stiffness_n_m_rad": "detent stiffness between pulses [N m/rad]",
+        "pulse_torque_n_m": "torque of each pulse [N m] (torque_pulse, torque_doublet)",
+        "settle_s": "simulated start-up discarded before the steady-state lines [s]",
+        "record_periods": "pulse periods the lines are computed over",
+        "oversampling": "simulation rate for lines, as a multiple of the highest line",
+    },
+}
