@@ -35,13 +35,13 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
-from typing import Any, ClassVar, Final, Literal, TypeAlias
+from typing import Any, ClassVar, Final, Literal, TypeAlias, TypeVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from dmhub.science.representations import SCHEMA_VERSION, SpectralQuantity
-from dmhub.science.validate import check_finite
+from dmhub.science.validate import check_finite, check_name
 
 FloatArray = NDArray[np.float64]
 
@@ -75,6 +75,28 @@ def _interval(lo: float, hi: float, include_min: bool, include_max: bool) -> str
 
 
 # ------------------------------------------------------------------------------------------------ segments
+
+
+_Named = TypeVar("_Named")
+
+
+def _unique_by_name(
+    items: tuple[_Named, ...], names: list[str], owner: str, one: str, plural: str
+) -> tuple[_Named, ...]:
+    """``items`` if there is at least one and their ``names`` are unique (an envelope's lines, a line's axes)."""
+    if not items:
+        raise ValueError(f"{owner} needs at least one {one}")
+    if len(set(names)) != len(names):
+        raise ValueError(f"{owner}: {plural} {names} must be unique")
+    return items
+
+
+def _named(items: tuple[_Named, ...], names: tuple[str, ...], name: str, missing: str) -> _Named:
+    """The item called ``name``; a ``ValueError`` starting with ``missing`` that lists the names otherwise."""
+    for item, item_name in zip(items, names, strict=True):
+        if item_name == name:
+            return item
+    raise ValueError(f"{missing} (it has {', '.join(names)})")
 
 
 @dataclass(frozen=True)
@@ -474,14 +496,10 @@ class EnvelopeLine:
     description: str = ""
 
     def __post_init__(self) -> None:
-        if not isinstance(self.name, str) or not self.name.strip():
-            raise ValueError(f"name={self.name!r} must be a non-empty string")
-        axes = tuple(self.axes)
-        if not axes:
-            raise ValueError(f"line {self.name!r} needs at least one axis envelope")
-        names = [a.axis for a in axes]
-        if len(set(names)) != len(names):
-            raise ValueError(f"line {self.name!r}: axes {names} must be unique")
+        check_name("name", self.name)
+        axes = _unique_by_name(
+            tuple(self.axes), [a.axis for a in self.axes], f"line {self.name!r}", "axis envelope", "axes"
+        )
         object.__setattr__(self, "axes", axes)
 
     @property
@@ -489,11 +507,8 @@ class EnvelopeLine:
         return tuple(a.axis for a in self.axes)
 
     def axis(self, name: str) -> AxisEnvelope:
-        for a in self.axes:
-            if a.axis == name:
-                return a
-        raise ValueError(
-            f"line {self.name!r} has no envelope for axis {name!r} (it has {', '.join(self.axis_names)})"
+        return _named(
+            self.axes, self.axis_names, name, f"line {self.name!r} has no envelope for axis {name!r}"
         )
 
     def scaled(self, factor: float, *, name: str, description: str = "") -> EnvelopeLine:
@@ -526,15 +541,15 @@ class Requirement:
     source: str = ""
 
     def __post_init__(self) -> None:
-        for label, value in (("name", self.name), ("item", self.item)):
-            if not isinstance(value, str) or not value.strip():
-                raise ValueError(f"{label}={value!r} must be a non-empty string")
-        lines = tuple(self.lines)
-        if not lines:
-            raise ValueError(f"requirement {self.name!r} needs at least one envelope line")
-        names = [line.name for line in lines]
-        if len(set(names)) != len(names):
-            raise ValueError(f"requirement {self.name!r}: line names {names} must be unique")
+        check_name("name", self.name)
+        check_name("item", self.item)
+        lines = _unique_by_name(
+            tuple(self.lines),
+            [line.name for line in self.lines],
+            f"requirement {self.name!r}",
+            "envelope line",
+            "line names",
+        )
         object.__setattr__(self, "lines", lines)
 
     @property
@@ -542,12 +557,7 @@ class Requirement:
         return tuple(line.name for line in self.lines)
 
     def line(self, name: str) -> EnvelopeLine:
-        for line in self.lines:
-            if line.name == name:
-                return line
-        raise ValueError(
-            f"requirement {self.name!r} has no line {name!r} (it has {', '.join(self.line_names)})"
-        )
+        return _named(self.lines, self.line_names, name, f"requirement {self.name!r} has no line {name!r}")
 
     def to_dict(self) -> dict[str, Any]:
         return {

@@ -1,8 +1,8 @@
 """Dynamics models as disturbance-model representations (§6.3.3, App. V, §10.2–§10.4).
 
-They live in the representations package, one model a module (:mod:`dmhub.science.representations.
-wheel_model`, ``gyro_lines``, ``cryocooler_pair``, ``stepper_drive``), and are listed in its registry; this
-module names them under their former path.
+They live in the representations package (:mod:`dmhub.science.representations.rotor_lines` and
+:mod:`dmhub.science.representations.drives`) and are listed in its registry; this module names them under
+their former path.
 """
 
 from __future__ import annotations

@@ -14,18 +14,18 @@ from dmhub.science.representations.evaluated import (
     EvaluatedTimeSeries,
     convert_lines,
 )
-from dmhub.science.representations.line_based import LineBased
+from dmhub.science.representations.line_based import (
+    LineBased,
+    _check_below_nyquist,
+    _n_samples,
+    _phases,
+)
 from dmhub.science.representations.quantities import LineQuantityKind, SpectralQuantity
 from dmhub.science.representations.schema import (
     SCHEMA_VERSION,
     JsonFields,
     _list_or_none,
     speed_in_range,
-)
-from dmhub.science.representations.synthesis import (
-    _check_below_nyquist,
-    _n_samples,
-    _phases,
 )
 from dmhub.science.validate import (
     check_name,

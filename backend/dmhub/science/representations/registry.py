@@ -14,17 +14,13 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any, Final, TypeAlias
 
-from dmhub.science.representations.continuous import ContinuousSpectrum
-from dmhub.science.representations.cryocooler_pair import CryocoolerPairModel
-from dmhub.science.representations.gyro_lines import IsolatedGyroLines
+from dmhub.science.representations.drives import CryocoolerPairModel, StepperDriveModel
 from dmhub.science.representations.harmonic import HarmonicModel
-from dmhub.science.representations.line_spectrum import LineSpectrum
-from dmhub.science.representations.series import FourierSeries, SineSeries
-from dmhub.science.representations.speed_spectrum import SpeedSpectrum
+from dmhub.science.representations.line_based import FourierSeries, LineSpectrum, SineSeries
+from dmhub.science.representations.rotor_lines import IsolatedGyroLines, WheelAnalyticalModel
+from dmhub.science.representations.spectra import ContinuousSpectrum, SpeedSpectrum
 from dmhub.science.representations.statistics import StatisticsModel
-from dmhub.science.representations.stepper_drive import StepperDriveModel
 from dmhub.science.representations.waveforms import IdealWaveformModel, MeasuredWaveform
-from dmhub.science.representations.wheel_model import WheelAnalyticalModel
 
 #: A dynamics model (§6.3.3) as a representation.
 DynamicsRepresentation: TypeAlias = (

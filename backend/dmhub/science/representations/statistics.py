@@ -10,9 +10,9 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from dmhub.science.representations.evaluated import EvaluatedLines, EvaluatedSpectrum, EvaluatedTimeSeries
+from dmhub.science.representations.line_based import _n_samples
 from dmhub.science.representations.quantities import BinQuantityKind, LineQuantityKind
 from dmhub.science.representations.schema import JsonFields
-from dmhub.science.representations.synthesis import _n_samples
 from dmhub.science.stats import SigmaForm, StatisticsResult, time_statistics
 from dmhub.science.validate import check_choice, check_finite, check_name, check_non_negative, check_positive
 

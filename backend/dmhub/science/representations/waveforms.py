@@ -21,7 +21,7 @@ from dmhub.science.representations.evaluated import (
     _grid,
     convert_lines,
 )
-from dmhub.science.representations.line_based import LineBased
+from dmhub.science.representations.line_based import LineBased, _n_samples
 from dmhub.science.representations.quantities import (
     BIN_QUANTITY_KINDS,
     GRID_RTOL,
@@ -34,7 +34,6 @@ from dmhub.science.representations.quantities import (
     _same_df,
 )
 from dmhub.science.representations.schema import SCHEMA_VERSION, JsonFields
-from dmhub.science.representations.synthesis import _n_samples
 from dmhub.science.spectra import psd_welch
 from dmhub.science.validate import (
     check_choice,
