@@ -35,21 +35,25 @@ Averaging (``average``):
 * ``"max-hold"`` — the largest segment PSD per bin (no correction; an envelope, not an estimate of the
   mean PSD).
 
-One idea a module: ``segments`` (the segment grid of ``psd_average``), ``psd``, ``amplitude``
-(amplitude, energy, narrowband power), ``bands`` (band power, octave bands, cumulative RMS, smoothing),
-``phase``, ``cross`` (cross spectra, coherence, H1).
+One idea a module: ``segments`` (the segment grid of ``psd_average``), ``auto_spectra`` (spectra of one
+signal: PSD, amplitude, energy, narrowband power, phase), ``bands`` (band power, octave bands, cumulative
+RMS, smoothing), ``cross`` (cross spectra, coherence, H1).
 """
 
 from __future__ import annotations
 
-from dmhub.science.spectra.amplitude import (
+from dmhub.science.spectra.auto_spectra import (
     AmplitudeSpectrumResult,
     EnergySpectrumResult,
     NarrowbandResult,
+    PhaseSpectrumResult,
+    PsdResult,
     amplitude_from_psd,
     amplitude_spectrum,
     energy_spectrum,
     narrowband_rms,
+    phase_spectrum,
+    psd_welch,
 )
 from dmhub.science.spectra.bands import (
     BandPowerResult,
@@ -71,8 +75,6 @@ from dmhub.science.spectra.cross import (
     csd_welch,
     transfer_function_h1,
 )
-from dmhub.science.spectra.phase import PhaseSpectrumResult, phase_spectrum
-from dmhub.science.spectra.psd import PsdResult, psd_welch
 from dmhub.science.spectra.segments import (
     AVERAGE_NAMES,
     AverageName,

@@ -8,7 +8,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import NDArray
 
-from dmhub.science.spectra.psd import PsdResult
+from dmhub.science.spectra.auto_spectra import PsdResult
 from dmhub.science.spectra.segments import _INTEGER_TOLERANCE, BandEdges, FloatArray, OctaveBase
 from dmhub.science.validate import is_integer
 
