@@ -51,6 +51,7 @@ def api_routers() -> list[APIRouter]:
     from dmhub.auth.router import routers as auth_routers
     from dmhub.compliance.router import router as compliance_router
     from dmhub.disturbance_models.router import router as models_router
+    from dmhub.disturbance_models.schema_router import router as schemas_router
     from dmhub.dynamics.router import router as dynamics_router
     from dmhub.equipment.router import router as equipment_router
     from dmhub.jobs.router import router as jobs_router
@@ -70,6 +71,7 @@ def api_routers() -> list[APIRouter]:
         analyses_router,
         dynamics_router,
         models_router,
+        schemas_router,
         documents_router,
         requirements_router,
         compliance_router,

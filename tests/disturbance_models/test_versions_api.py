@@ -161,7 +161,14 @@ def test_the_json_export_reimports_exactly(world: World, all_kinds: dict[str, An
     assert r2.status_code == 201, r2.text
     imported = r2.json()
     assert imported["representations"] == doc["representations"]
-    assert imported["conditions"] == doc["conditions"] and imported["variation"] == doc["variation"]
+    # the export adds the speeds in rad/s and the units (derived); the version keeps the stored fields
+    derived = {"speed_min_rad_s", "speed_max_rad_s", "units"}
+    assert imported["conditions"] == {k: v for k, v in doc["conditions"].items() if k not in derived}
+    assert (
+        doc["conditions"]["speed_min_rad_s"] == 500 * RPM
+        and doc["conditions"]["units"]["speed_min_rad_s"] == "rad/s"
+    )
+    assert imported["variation"] == doc["variation"]
     assert imported["content_sha256"] == doc["content_sha256"] == version["content_sha256"]
     assert imported["provenance"]["method"] == "import"
     assert imported["provenance"]["document"]["version"]["id"] == version["id"]

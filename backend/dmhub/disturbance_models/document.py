@@ -117,6 +117,7 @@ import numpy as np
 from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, Field
 
+from dmhub.disturbance_models.json_schema import SCHEMA_PATH
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.disturbance_models.schemas import Conditions
 from dmhub.disturbance_models.service import (
@@ -128,6 +129,15 @@ from dmhub.disturbance_models.service import (
     parse_variation,
     problem_at,
     stored,
+)
+from dmhub.disturbance_models.system_blocks import (
+    DERIVED_CONDITION_KEYS,
+    RPM_TO_RAD_S,
+    conditions_block,
+    equipment_block,
+    phases_block,
+    representation_units,
+    rpm_from_rad_s,
 )
 from dmhub.equipment.models import Equipment
 from dmhub.science.cross_spectra import CrossSpectralMatrix
@@ -356,23 +366,19 @@ _OPTIONAL_FIELDS = ("phase_rad", "labels")
 # --- JSON document ---------------------------------------------------------------------------------------
 
 
-def document(version: ModelVersion, model: DisturbanceModel, equipment: Equipment) -> dict[str, Any]:
-    """The ``dmhub.disturbance-model/1`` document of a version."""
-    return {
+def document(
+    version: ModelVersion, model: DisturbanceModel, equipment: Equipment, *, schema_url: str = SCHEMA_PATH
+) -> dict[str, Any]:
+    """The ``dmhub.disturbance-model/1`` document of a version (``schema_url``: where its JSON Schema is)."""
+    doc: dict[str, Any] = {
         "schema": DOCUMENT_SCHEMA,
+        "schema_url": schema_url,
         "model": {
             "id": str(model.id),
             "name": model.name,
             "item": model.item,
             "description": model.description,
-            "equipment": {
-                "id": str(equipment.id),
-                "name": equipment.name,
-                "kind": equipment.kind,
-                "type_designation": equipment.type_designation,
-                "serial": equipment.serial,
-                "build": equipment.build,
-            },
+            "equipment": equipment_block(equipment),
         },
         "version": {
             "id": str(version.id),
@@ -381,13 +387,34 @@ def document(version: ModelVersion, model: DisturbanceModel, equipment: Equipmen
             "created_at": version.created_at.isoformat(),
             "notes": version.notes,
         },
-        "conditions": version.conditions,
+        "conditions": conditions_block(version.conditions),
         "representations": version.representations,
+        "units": {
+            "representations": [representation_units(r) for r in version.representations],
+            **(
+                {"cross_spectra": cross_spectra_units(version.cross_spectra)} if version.cross_spectra else {}
+            ),
+        },
+        "phases": [],
         "variation": version.variation,
         **({"cross_spectra": version.cross_spectra} if version.cross_spectra is not None else {}),
         "provenance": version.provenance,
         "software_version": version.software_version,
         "content_sha256": version.content_sha256,
+    }
+    doc["phases"] = phases_block(doc)
+    return doc
+
+
+def cross_spectra_units(raw: Mapping[str, Any]) -> dict[str, Any]:
+    """Units of the cross-spectral matrix's fields: ``real``/``imag`` element [i][j] in ``csd[i][j]``."""
+    units = list(raw["units"])
+    return {
+        "freq_hz": "Hz",
+        "df_hz": "Hz",
+        "csd": [[cross_unit(a, b) for b in units] for a in units],
+        "real": "csd[i][j]",
+        "imag": "csd[i][j]",
     }
 
 
@@ -402,18 +429,52 @@ class DocumentModelInfo(BaseModel):
     item: str | None = None
 
 
+class ExportedConditions(Conditions):
+    """The conditions as exported: the stored fields (rpm, °C) plus the derived ``speed_*_rad_s`` and
+    ``units``. Stored are the rpm values when given (exact), else the rad/s ones converted."""
+
+    speed_min_rad_s: float | None = Field(default=None, description="lowest speed [rad/s] (derived)")
+    speed_max_rad_s: float | None = Field(default=None, description="highest speed [rad/s] (derived)")
+    units: dict[str, str] | None = Field(default=None, description="derived: the unit of every field")
+
+    def stored(self) -> dict[str, Any]:
+        values = self.model_dump(mode="json", exclude=set(DERIVED_CONDITION_KEYS))
+        for end in ("min", "max"):
+            rad_s, rpm = getattr(self, f"speed_{end}_rad_s"), getattr(self, f"speed_{end}_rpm")
+            if rad_s is None:
+                continue
+            if rpm is None:
+                values[f"speed_{end}_rpm"] = rpm_from_rad_s(rad_s)
+            elif not math.isclose(rad_s, rpm * RPM_TO_RAD_S, rel_tol=1e-9, abs_tol=1e-12):
+                raise problem_at(
+                    ["body", "conditions", f"speed_{end}_rad_s"],
+                    f"speed_{end}_rad_s={rad_s!r} is not speed_{end}_rpm={rpm!r} in rad/s "
+                    f"({rpm * RPM_TO_RAD_S!r}): give one of them, or both consistent",
+                )
+        return Conditions.model_validate(values).model_dump(mode="json")
+
+
 class DisturbanceModelDocument(BaseModel):
     """An exported version to import (``dmhub.disturbance-model/1``); ``model``, ``version`` and the
-    other descriptive keys are informative — the new version takes ``conditions``, ``representations``
-    and ``variation``, and records the rest in its provenance."""
+    other descriptive keys are informative — the new version takes ``conditions``, ``representations``,
+    ``variation`` and ``cross_spectra``, and records the rest in its provenance. The derived keys
+    (``schema_url``, ``units``, ``phases``, the conditions' ``speed_*_rad_s`` and ``units``) are
+    accepted and recomputed on export."""
 
     model_config = ConfigDict(extra="forbid")
 
     schema_: Literal["dmhub.disturbance-model/1"] = Field(alias="schema")
+    schema_url: str | None = Field(
+        default=None, max_length=2000, description="derived: the JSON Schema's URL"
+    )
     model: DocumentModelInfo | None = None
     version: dict[str, Any] | None = None
-    conditions: Conditions = Field(default_factory=Conditions)
+    conditions: ExportedConditions = Field(default_factory=ExportedConditions)
     representations: list[dict[str, Any]] = Field(min_length=1, max_length=64)
+    units: dict[str, Any] | None = Field(default=None, description="derived: units of the fields")
+    phases: list[dict[str, Any]] | None = Field(
+        default=None, max_length=64, description="derived: per axis, the phase and its reference or why none"
+    )
     variation: dict[str, Any] | None = None
     cross_spectra: dict[str, Any] | None = Field(
         default=None, description="the cross-spectral matrix (layout in the module docstring) or absent"
@@ -682,6 +743,9 @@ def mat_bytes(doc: Mapping[str, Any]) -> bytes:
             "axes": axes,
             "conditions": conditions,
             "representations": reps,
+            "equipment": _mat_value(doc["model"]["equipment"]),
+            "units": _mat_value(doc["units"]),
+            "phases": _mat_value(doc["phases"]),
             **({"cross_spectra": _cross_mat(doc["cross_spectra"])} if doc.get("cross_spectra") else {}),
         },
         format="5",
@@ -748,7 +812,38 @@ def h5_bytes(doc: Mapping[str, Any]) -> bytes:
                 g.attrs["units_json"] = json.dumps(field_units(rep), ensure_ascii=False, sort_keys=True)
         if doc.get("cross_spectra"):
             _cross_h5(_group(f, "cross_spectra"), doc["cross_spectra"])
+        _equipment_h5(_group(f, "equipment"), doc["model"]["equipment"])
+        f.attrs["phases_json"] = json.dumps(doc["phases"], ensure_ascii=False)
     return buffer.getvalue()
+
+
+def _equipment_h5(g: h5py.Group, equipment: Mapping[str, Any]) -> None:
+    """``/equipment``: identity and frame text as attributes, the frame's and the mass properties' numbers
+    as datasets with a ``unit`` attribute (``mass_kg`` an attribute; absent datasets when not given)."""
+    frame = equipment["interface_frame"]
+    for key in ("id", "name", "kind", "type_designation", "serial", "build"):
+        g.attrs[key] = _attr(equipment.get(key))
+    for key in ("reference_point", "axes", "mechanical_frame", "components", "component_units"):
+        g.attrs[key] = _attr(frame.get(key))
+    for key in ("origin_m", "axes_in_mechanical_frame"):
+        if frame.get(key) is not None:
+            ds = g.create_dataset(key, data=np.asarray(frame[key], dtype=np.float64), track_times=False)
+            ds.attrs["unit"] = frame["units"][key]
+    mp = equipment.get("mass_properties")
+    if mp is None:
+        g.attrs["mass_properties_missing"] = str(equipment.get("mass_properties_missing", ""))
+        return
+    g.attrs["mass_kg"] = float(mp["mass_kg"])
+    g.attrs["inertia_given_about"] = mp["inertia_given_about"]
+    g.attrs["inertia_convention"] = mp["inertia_convention"]
+    for key in (
+        "centre_of_mass_m",
+        "inertia_about_reference_point_kg_m2",
+        "inertia_about_centre_of_mass_kg_m2",
+        "static_mass_matrix",
+    ):
+        ds = g.create_dataset(key, data=np.asarray(mp[key], dtype=np.float64), track_times=False)
+        ds.attrs["unit"] = mp["units"][key]
 
 
 def _cross_h5(g: h5py.Group, raw: Mapping[str, Any]) -> None:
@@ -810,7 +905,7 @@ def imported(doc: DisturbanceModelDocument, model: DisturbanceModel) -> NewVersi
         if record is not None:
             parse_variation(record, ["body", "variation", "record"])
         variation = doc.variation
-    conditions = doc.conditions.model_dump(mode="json")
+    conditions = doc.conditions.stored()
     cross_spectra = parse_cross_spectra(doc.cross_spectra, reps, ["body", "cross_spectra"])
     digest = content_hash(conditions, representations, variation, cross_spectra)
     if doc.content_sha256 is not None and doc.content_sha256 != digest:

@@ -7,7 +7,7 @@ import re
 import uuid
 from typing import Annotated, Literal
 
-from fastapi import APIRouter, Body, Query
+from fastapi import APIRouter, Body, Query, Request
 from fastapi.responses import Response
 
 from dmhub.audit import service as audit
@@ -24,6 +24,7 @@ from dmhub.disturbance_models.dependencies import (
     ReadableVersion,
 )
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
+from dmhub.disturbance_models.schema_router import schema_url
 from dmhub.disturbance_models.schemas import (
     BuildRequest,
     ModelCreate,
@@ -411,6 +412,7 @@ def _filename(model: str, number: int, suffix: str) -> str:
     },
 )
 def models_versions_export(
+    request: Request,
     version: ReadableVersion,
     session: SessionDep,
     format: Annotated[
@@ -434,7 +436,7 @@ def models_versions_export(
     assert model is not None
     equipment = session.get(Equipment, model.equipment_id)
     assert equipment is not None
-    doc = document.document(version, model, equipment)
+    doc = document.document(version, model, equipment, schema_url=schema_url(request))
     axes = document.axes_of(doc)
     if table == "cross_spectra":
         if format != "csv":

@@ -12,6 +12,7 @@ import uuid
 from datetime import datetime
 from typing import Annotated, Literal
 
+import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 EquipmentKind = Literal[
@@ -64,21 +65,67 @@ class MassProperties(BaseModel):
                     raise ValueError(
                         f"inertia_kgm2 must be symmetric: [{i}][{j}]={m[i][j]} but [{j}][{i}]={m[j][i]}"
                     )
-        d = sorted(m[i][i] for i in range(3))
-        if d[0] + d[1] < d[2] * (1 - 1e-9):
+        # the principal moments: a body's tensor is positive semi-definite and its principal moments obey
+        # the triangle inequality (I1 + I2 ≥ I3); the diagonal alone does not show either
+        principal = sorted(float(v) for v in np.linalg.eigvalsh(np.asarray(m, dtype=np.float64)))
+        scale = max(abs(v) for v in principal)
+        if principal[0] < -1e-9 * scale:
             raise ValueError(
-                "inertia_kgm2 violates the triangle inequality of principal moments (Ixx+Iyy ≥ Izz …)"
+                f"inertia_kgm2 must be positive semi-definite: its smallest principal moment is {principal[0]:.6g}"
+            )
+        if principal[0] + principal[1] < principal[2] * (1 - 1e-9):
+            raise ValueError(
+                "inertia_kgm2 violates the triangle inequality of principal moments (I1 + I2 ≥ I3): "
+                f"{principal[0]:.6g} + {principal[1]:.6g} < {principal[2]:.6g}"
             )
         return m
 
 
 class InterfaceFrame(BaseModel):
-    """The interface reference point and axes in which the 6 components are delivered."""
+    """The interface frame: its origin (the reference point, where the 6 components and the mass properties
+    refer to) and axes. The text fields describe them for people; the optional numbers place the frame in
+    the unit's mechanical (drawing) frame for a system model: ``origin_m`` is the reference point and the
+    rows of ``axes_in_mechanical_frame`` are the interface X, Y, Z unit vectors, both in the mechanical
+    frame (a right-handed rotation, so ``v_mech = Rᵀ·v_if`` with R the matrix as given)."""
 
     model_config = ConfigDict(extra="forbid")
 
     reference_point: str = Field(default="centre of the mounting interface plane", max_length=200)
     axes: str = Field(default="Z along the spin/drive axis, X and Y in the mounting plane", max_length=400)
+    mechanical_frame: str | None = Field(
+        default=None, max_length=400, description="the unit's mechanical (drawing) frame the numbers refer to"
+    )
+    origin_m: Vector3 | None = Field(
+        default=None, description="reference point (interface origin) in the mechanical frame [m]"
+    )
+    axes_in_mechanical_frame: Annotated[list[Vector3], Field(min_length=3, max_length=3)] | None = Field(
+        default=None,
+        description="rotation R [1]: row i is interface axis i (X, Y, Z) as a unit vector in the mechanical "
+        "frame; orthonormal with det R = +1",
+    )
+
+    @field_validator("origin_m")
+    @classmethod
+    def _origin_finite(cls, v: list[float] | None) -> list[float] | None:
+        return None if v is None else _finite(v, "origin_m")
+
+    @field_validator("axes_in_mechanical_frame")
+    @classmethod
+    def _rotation(cls, m: list[list[float]] | None) -> list[list[float]] | None:
+        if m is None:
+            return None
+        for row in m:
+            _finite(row, "axes_in_mechanical_frame")
+        r = np.asarray(m, dtype=np.float64)
+        error = float(np.max(np.abs(r @ r.T - np.eye(3))))
+        if error > 1e-9:
+            raise ValueError(
+                f"axes_in_mechanical_frame must be orthonormal (R·Rᵀ = I), off by {error:.3g}: give unit "
+                "vectors at right angles"
+            )
+        if float(np.linalg.det(r)) < 0:
+            raise ValueError("axes_in_mechanical_frame must be right-handed (det R = +1), got det R = -1")
+        return m
 
 
 class Bearing(BaseModel):

@@ -102,12 +102,21 @@ class FieldSpec:
 
 
 CONDITION_DEFINITIONS: dict[str, tuple[str, str]] = {
+    "speed_min_rad_s": (
+        "lowest speed the model covers, SI (derived from speed_min_rpm; null: not stated)",
+        "rad/s",
+    ),
+    "speed_max_rad_s": (
+        "highest speed the model covers, SI (derived from speed_max_rpm; null: not stated)",
+        "rad/s",
+    ),
     "speed_min_rpm": ("lowest speed the model covers (null: not stated)", "rpm"),
     "speed_max_rpm": ("highest speed the model covers (null: not stated)", "rpm"),
     "mode": ("operating mode the model is valid in (constant speed, slew, …)", NO_UNIT),
     "temperature_min_c": ("lowest temperature the model covers (null: not stated)", "°C"),
     "temperature_max_c": ("highest temperature the model covers (null: not stated)", "°C"),
     "notes": ("further conditions of use, free text", NO_UNIT),
+    "units": ("the unit of each condition field (derived)", NO_UNIT),
 }
 
 VARIATION_DEFINITIONS: dict[str, tuple[str, str]] = {
@@ -289,8 +298,11 @@ def electronic_fields(version: ModelVersion) -> list[FieldSpec]:
     from dmhub.disturbance_models.schemas import Conditions
 
     out: list[FieldSpec] = []
-    for name, info in Conditions.model_fields.items():
-        definition, unit = CONDITION_DEFINITIONS.get(name, (info.description or "", ""))
+    # the exported conditions: the SI speeds (derived), the stored fields, their units (derived)
+    for name in ("speed_min_rad_s", "speed_max_rad_s", *Conditions.model_fields, "units"):
+        info = Conditions.model_fields.get(name)
+        description = info.description if info is not None else None
+        definition, unit = CONDITION_DEFINITIONS.get(name, (description or "", ""))
         out.append(FieldSpec(f"conditions.{name}", definition, unit))
     reps = [r for r in version.representations if isinstance(r, Mapping)]
     for name, (definition, unit) in COMMON_REPRESENTATION_FIELDS.items():

@@ -1760,6 +1760,27 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/schemas/disturbance-model-1.json": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Schemas Disturbance Model 1
+         * @description The JSON Schema (draft 2020-12) of ``dmhub.disturbance-model/1``, the document of
+         *     ``…/versions/{version_id}/export?format=json`` (its ``schema_url``). Cacheable for a day.
+         */
+        get: operations["schemas_disturbance_model_1"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/document": {
         parameters: {
             query?: never;
@@ -3688,8 +3709,10 @@ export interface components {
         /**
          * DisturbanceModelDocument
          * @description An exported version to import (``dmhub.disturbance-model/1``); ``model``, ``version`` and the
-         *     other descriptive keys are informative — the new version takes ``conditions``, ``representations``
-         *     and ``variation``, and records the rest in its provenance.
+         *     other descriptive keys are informative — the new version takes ``conditions``, ``representations``,
+         *     ``variation`` and ``cross_spectra``, and records the rest in its provenance. The derived keys
+         *     (``schema_url``, ``units``, ``phases``, the conditions' ``speed_*_rad_s`` and ``units``) are
+         *     accepted and recomputed on export.
          */
         DisturbanceModelDocument: {
             /**
@@ -3697,16 +3720,35 @@ export interface components {
              * @constant
              */
             schema: "dmhub.disturbance-model/1";
+            /**
+             * Schema Url
+             * @description derived: the JSON Schema's URL
+             */
+            schema_url?: string | null;
             model?: components["schemas"]["DocumentModelInfo"] | null;
             /** Version */
             version?: {
                 [key: string]: unknown;
             } | null;
-            conditions?: components["schemas"]["Conditions"];
+            conditions?: components["schemas"]["ExportedConditions"];
             /** Representations */
             representations: {
                 [key: string]: unknown;
             }[];
+            /**
+             * Units
+             * @description derived: units of the fields
+             */
+            units?: {
+                [key: string]: unknown;
+            } | null;
+            /**
+             * Phases
+             * @description derived: per axis, the phase and its reference or why none
+             */
+            phases?: {
+                [key: string]: unknown;
+            }[] | null;
             /** Variation */
             variation?: {
                 [key: string]: unknown;
@@ -4325,6 +4367,61 @@ export interface components {
             /** Conversions */
             conversions: string[];
         };
+        /**
+         * ExportedConditions
+         * @description The conditions as exported: the stored fields (rpm, °C) plus the derived ``speed_*_rad_s`` and
+         *     ``units``. Stored are the rpm values when given (exact), else the rad/s ones converted.
+         */
+        ExportedConditions: {
+            /**
+             * Speed Min Rpm
+             * @description lowest speed the model covers [rpm]
+             */
+            speed_min_rpm?: number | null;
+            /**
+             * Speed Max Rpm
+             * @description highest speed the model covers [rpm]
+             */
+            speed_max_rpm?: number | null;
+            /**
+             * Mode
+             * @description operating mode (constant speed, slew, …)
+             * @default
+             */
+            mode: string;
+            /**
+             * Temperature Min C
+             * @description lowest temperature [°C]
+             */
+            temperature_min_c?: number | null;
+            /**
+             * Temperature Max C
+             * @description highest temperature [°C]
+             */
+            temperature_max_c?: number | null;
+            /**
+             * Notes
+             * @default
+             */
+            notes: string;
+            /**
+             * Speed Min Rad S
+             * @description lowest speed [rad/s] (derived)
+             */
+            speed_min_rad_s?: number | null;
+            /**
+             * Speed Max Rad S
+             * @description highest speed [rad/s] (derived)
+             */
+            speed_max_rad_s?: number | null;
+            /**
+             * Units
+             * @description derived: the unit of every field
+             */
+            units?: {
+                [key: string]: string;
+            } | null;
+        };
         /** FieldChange */
         FieldChange: {
             /** Field */
@@ -4478,7 +4575,11 @@ export interface components {
         };
         /**
          * InterfaceFrame
-         * @description The interface reference point and axes in which the 6 components are delivered.
+         * @description The interface frame: its origin (the reference point, where the 6 components and the mass properties
+         *     refer to) and axes. The text fields describe them for people; the optional numbers place the frame in
+         *     the unit's mechanical (drawing) frame for a system model: ``origin_m`` is the reference point and the
+         *     rows of ``axes_in_mechanical_frame`` are the interface X, Y, Z unit vectors, both in the mechanical
+         *     frame (a right-handed rotation, so ``v_mech = Rᵀ·v_if`` with R the matrix as given).
          */
         InterfaceFrame: {
             /**
@@ -4491,6 +4592,21 @@ export interface components {
              * @default Z along the spin/drive axis, X and Y in the mounting plane
              */
             axes: string;
+            /**
+             * Mechanical Frame
+             * @description the unit's mechanical (drawing) frame the numbers refer to
+             */
+            mechanical_frame?: string | null;
+            /**
+             * Origin M
+             * @description reference point (interface origin) in the mechanical frame [m]
+             */
+            origin_m?: number[] | null;
+            /**
+             * Axes In Mechanical Frame
+             * @description rotation R [1]: row i is interface axis i (X, Y, Z) as a unit vector in the mechanical frame; orthonormal with det R = +1
+             */
+            axes_in_mechanical_frame?: number[][] | null;
         };
         /**
          * InterfaceRequest
@@ -14499,6 +14615,62 @@ export interface operations {
             };
             /** @description the object's current state does not allow this */
             409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    schemas_disturbance_model_1: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description JSON Schema draft 2020-12 */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/schema+json": unknown;
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
                 headers: {
                     [name: string]: unknown;
                 };
