@@ -350,8 +350,9 @@ def test_time_series_phases_are_given_or_drawn_from_a_recorded_seed(
 
 def test_csv_mat_and_hdf5_exports_carry_the_numbers(world: World, line_model: dict[str, str]) -> None:
     url = _url(world, line_model, "export")
-    r = world.a.get(url, params={"format": "csv"})
-    assert r.status_code == 422 and problem_locs(r.json()) == [["query", "axis"]]  # two axes: say which
+    r = world.a.get(url, params={"format": "csv"})  # without axis: one CSV of every axis (an axis column)
+    assert r.status_code == 200 and r.text.startswith("axis,axis_index,kind,")
+    assert {row.split(",")[0] for row in r.text.splitlines()[1:]} == {"Fx", "Mz"}
     text = world.a.get(url, params={"format": "csv", "axis": "Fx"}).text
     comments = [line for line in text.splitlines() if line.startswith("#")]
     assert '# schema: "dmhub.disturbance-model/1"' in comments and '# amplitude_meaning: "rms"' in comments

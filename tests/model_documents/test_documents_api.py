@@ -87,9 +87,19 @@ def test_before_the_first_save_the_template_is_proposed_and_nothing_is_stored(
     assert "{{parameters}}" in doc["sections"]["representation"]
     assert doc["sections"]["overview"].lstrip().startswith("<!--")
     names = [f["name"] for f in doc["fields"]]
-    assert names[:6] == [
+    assert names[:9] == [
         f"conditions.{k}"
-        for k in ("speed_min_rpm", "speed_max_rpm", "mode", "temperature_min_c", "temperature_max_c", "notes")
+        for k in (
+            "speed_min_rad_s",
+            "speed_max_rad_s",
+            "speed_min_rpm",
+            "speed_max_rpm",
+            "mode",
+            "temperature_min_c",
+            "temperature_max_c",
+            "notes",
+            "units",
+        )
     ]
     assert "representations[line_spectrum].amplitude" in names
     amplitude = next(f for f in doc["fields"] if f["name"] == "representations[line_spectrum].amplitude")

@@ -6,7 +6,10 @@ JSON document ``dmhub.disturbance-model/1``
 One version of one disturbance model — the electronic data of the delivered package (§9.1 A) — as one
 UTF-8 JSON object. Numbers are JSON numbers written as the shortest text that reads back to the same
 IEEE-754 double (so export → import → export is exact); there is no NaN or infinity. Quantities are SI with
-the unit in the field name or in a ``unit`` field; speeds in conditions are in rpm.
+the unit in the field name or in a ``unit``/``units`` field. The full field tables, the one-file CSV and the
+NASTRAN bulk data (:mod:`dmhub.disturbance_models.nastran`) are in ``docs/exports.md``; the JSON Schema is
+:mod:`dmhub.disturbance_models.json_schema`; the derived blocks (equipment frame and mass properties,
+conditions in SI, units, phases) are :mod:`dmhub.disturbance_models.system_blocks`.
 
 =================== =========================================================================================
 key                 content
@@ -15,10 +18,15 @@ key                 content
                     cannot ignore gets a new number
 ``model``           ``id``, ``name``, ``item`` (requirement item: ``disturbance_vibration``, ``ripple``,
                     ``torque_variation``, ``imbalance``, ``loss_torque``, ``other``), ``description``,
-                    ``equipment`` {``id``, ``name``, ``kind``, ``type_designation``, ``serial``, ``build``}
+                    ``equipment`` {``id``, ``name``, ``kind``, ``type_designation``, ``serial``, ``build``,
+                    ``interface_frame``, ``mass_properties`` (SI, interface frame, eq. II.1-38 matrix)}
 ``version``         ``id``, ``number``, ``state``, ``created_at`` (ISO 8601 UTC), ``notes``
-``conditions``      conditions of use (§9.1 ④): ``speed_min_rpm``, ``speed_max_rpm``, ``mode``,
-                    ``temperature_min_c``, ``temperature_max_c``, ``notes`` (null where not stated)
+``schema_url``      URL of the JSON Schema (derived)
+``conditions``      conditions of use (§9.1 ④): ``speed_min_rad_s``, ``speed_max_rad_s`` (derived),
+                    ``speed_min_rpm``, ``speed_max_rpm`` (display, stored), ``mode``, ``temperature_min_c``,
+                    ``temperature_max_c`` [degC], ``notes`` (null where not stated), ``units`` (derived)
+``units``           derived: field → unit of every numeric field of each representation, and of the matrix
+``phases``          derived: per axis ``phase`` (given / relative / none), ``field``, ``reference``, ``reason``
 ``representations`` one object per axis (component ``Fx`` … ``Mz``): ``kind``, ``version`` (layout of the
                     object, 1), ``axis``, ``unit`` and the fields of the kind, see
                     :data:`REPRESENTATION_FIELDS` (e.g. a line spectrum: ``freq_hz``, ``amplitude``,
@@ -44,8 +52,14 @@ key                 content
                     ids, dates and provenance; an import checks it when present
 =================== =========================================================================================
 
-CSV (one axis)
-==============
+CSV (every axis: ``format=csv`` without ``axis``)
+================================================
+
+One header row (:data:`TABLE_COLUMNS`) and no comment lines, an ``axis`` column (and ``axis_index``); the
+JSON document is its sidecar. See :func:`table_csv`.
+
+CSV (one axis: ``format=csv&axis=…``)
+=====================================
 
 Comment lines ``# key: value`` (JSON values) with the schema, model, version, hash, axis, kind, unit and
 every scalar field of the representation, then one header row and the table of the kind
@@ -873,8 +887,9 @@ def export_bytes(
         return document_bytes(doc), "application/json", "json"
     if fmt == "csv" and table == "cross_spectra":
         return cross_spectra_csv(doc).encode("utf-8"), "text/csv; charset=utf-8", "cross_spectra.csv"
+    if fmt == "csv" and axis is None:
+        return table_csv(doc).encode("utf-8"), "text/csv; charset=utf-8", "csv"
     if fmt == "csv":
-        assert axis is not None
         return csv_text(doc, axis).encode("utf-8"), "text/csv; charset=utf-8", f"{axis}.csv"
     if fmt == "mat":
         return mat_bytes(doc), "application/x-matlab-data", "mat"
@@ -935,3 +950,120 @@ def imported(doc: DisturbanceModelDocument, model: DisturbanceModel) -> NewVersi
         notes=notes,
         cross_spectra=cross_spectra,
     )
+
+
+# --- one CSV for the whole model ----------------------------------------------------------------------------
+
+#: Columns of the single CSV (``format=csv`` without ``axis``), in order; see docs/exports.md.
+TABLE_COLUMNS = (
+    "axis",
+    "axis_index",
+    "kind",
+    "quantity",
+    "speed_rad_s",
+    "h",
+    "frequency_hz",
+    "omega_rad_s",
+    "n",
+    "time_s",
+    "value",
+    "unit",
+    "phase_rad",
+    "label",
+)
+#: The table of each kind in the single CSV: field of ``value``, the ``quantity`` written, and the fields of
+#: the other columns (column → field); the numeric scalars of every kind follow as one row each.
+_TABLE_ROWS: dict[str, tuple[str, str | None, dict[str, str]]] = {
+    "line_spectrum": ("amplitude", "amplitude", {"frequency_hz": "freq_hz", "phase_rad": "phase_rad"}),
+    "continuous_spectrum": ("values", None, {"frequency_hz": "freq_hz", "phase_rad": "phase_rad"}),
+    "sine_series": ("amplitude", "amplitude", {"omega_rad_s": "omega_rad_s", "phase_rad": "phase_rad"}),
+    "harmonic_model": ("coefficient", "coefficient", {"h": "h", "phase_rad": "phase_rad"}),
+    "wheel_analytical_model": ("coefficient", "coefficient", {"h": "h", "phase_rad": "phase_rad"}),
+    "isolated_gyro_lines": (
+        "imbalance_force_n",
+        "imbalance_force_n",
+        {"frequency_hz": "spin_rate_hz", "phase_rad": "phase_rad"},
+    ),
+    "measured_waveform": ("samples", "sample", {}),
+}
+#: Fields never written as a scalar row: written in the table, text, or derived from the table.
+_NOT_SCALAR_ROWS = {"version", "max_abs", "max_rate_per_s", "n_samples", "a0"}
+
+
+def _plain(text: Any) -> str:
+    """Text safe in a cell that ``np.genfromtxt`` splits on commas and cuts at ``#`` (it knows no quotes):
+    ``,`` → ``;``, ``#`` → ``No.``, quotes and line breaks → ``'`` and space (the JSON keeps the exact text)."""
+    out = "" if text is None else str(text)
+    for old, new in ((",", ";"), ("#", "No."), ('"', "'"), ("\r", " "), ("\n", " ")):
+        out = out.replace(old, new)
+    return out
+
+
+def _table_rows(index: int, rep: Mapping[str, Any], units: Mapping[str, str]) -> list[dict[str, Any]]:
+    kind = str(rep["kind"])
+    base = {"axis": _plain(rep["axis"]), "axis_index": index, "kind": kind}
+    rows: list[dict[str, Any]] = []
+    in_table: set[str] = set()
+    labels = list(rep.get("labels") or [])
+    if kind in _TABLE_ROWS:
+        value_field, quantity, columns = _TABLE_ROWS[kind]
+        in_table |= {value_field, *columns.values(), "labels"}
+        for i, value in enumerate(rep.get(value_field) or []):
+            row = {
+                **base,
+                "quantity": quantity or rep.get("form"),
+                "value": value,
+                "unit": _plain(units.get(value_field)),
+            }
+            for column, field in columns.items():
+                seq = rep.get(field)
+                row[column] = seq[i] if isinstance(seq, list) else None
+            if kind == "sine_series":
+                row["frequency_hz"] = float(rep["omega_rad_s"][i]) / (2.0 * math.pi)
+            if kind == "measured_waveform":
+                row["time_s"] = float(rep["t0_s"]) + i / float(rep["fs_hz"])
+            row["label"] = _plain(labels[i]) if i < len(labels) else None
+            rows.append(row)
+    elif kind == "speed_spectrum":
+        in_table |= {"values", "speeds_rad_s", "freq_hz", "sources"}
+        sources = list(rep.get("sources") or [])
+        for j, speed in enumerate(rep["speeds_rad_s"]):
+            for f, v in zip(rep["freq_hz"], rep["values"][j], strict=True):
+                rows.append(
+                    {
+                        **base,
+                        "quantity": rep["form"],
+                        "speed_rad_s": speed,
+                        "frequency_hz": f,
+                        "value": v,
+                        "unit": _plain(units.get("values")),
+                        "label": _plain(sources[j]) if j < len(sources) else None,
+                    }
+                )
+    elif kind == "fourier_series":
+        in_table |= {"a_n", "b_n"}
+        rows.append({**base, "quantity": "a0", "n": 0, "value": rep["a0"], "unit": _plain(units.get("a0"))})
+        for name in ("a_n", "b_n"):
+            for n, v in enumerate(rep[name], start=1):
+                rows.append({**base, "quantity": name, "n": n, "value": v, "unit": _plain(units.get(name))})
+    for key, value in rep.items():
+        numeric = isinstance(value, (int, float)) and not isinstance(value, bool)
+        if numeric and key not in in_table and key not in _NOT_SCALAR_ROWS:
+            rows.append({**base, "quantity": key, "value": value, "unit": _plain(units.get(key, ""))})
+    return rows
+
+
+def table_csv(doc: Mapping[str, Any]) -> str:
+    """Every axis of the document in one CSV with an ``axis`` column: one header row of plain names
+    (:data:`TABLE_COLUMNS`), no comment lines, so ``np.genfromtxt(f, names=True, delimiter=",")`` and
+    ``pandas.read_csv(f)`` read it without options. The metadata (units of the other fields, frame, mass
+    properties, conditions) is the JSON document, its sidecar (``format=json``)."""
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(TABLE_COLUMNS)
+    for index, (rep, units) in enumerate(
+        zip(doc["representations"], doc["units"]["representations"], strict=True)
+    ):
+        for row in _table_rows(index, rep, units):
+            writer.writerow([_cell(row.get(c)) for c in TABLE_COLUMNS])
+    return out.getvalue()

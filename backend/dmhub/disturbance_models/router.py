@@ -15,7 +15,7 @@ from dmhub.core.bounds import MAX_FREQUENCY_HZ, MAX_SPEED_RPM
 from dmhub.core.deps import BlobStoreDep, SessionDep
 from dmhub.core.errors import ProblemError
 from dmhub.core.http import content_disposition, etag
-from dmhub.disturbance_models import building, document, figures, service, variation
+from dmhub.disturbance_models import building, document, figures, nastran, service, variation
 from dmhub.disturbance_models.dependencies import (
     EditableModel,
     ModelReader,
@@ -406,6 +406,7 @@ def _filename(model: str, number: int, suffix: str) -> str:
                 "text/csv": {},
                 "application/x-matlab-data": {},
                 "application/x-hdf5": {},
+                "text/plain": {},
             },
             "description": "the version in the chosen format (dmhub.disturbance-model/1)",
         }
@@ -416,10 +417,33 @@ def models_versions_export(
     version: ReadableVersion,
     session: SessionDep,
     format: Annotated[
-        Literal["json", "csv", "mat", "h5"], Query(description="json, csv (one axis), mat or h5")
+        Literal["json", "csv", "mat", "h5", "bdf"],
+        Query(description="json, csv (every axis, or one with axis), mat, h5 or bdf (NASTRAN bulk data)"),
     ] = "json",
     axis: Annotated[
-        str | None, Query(max_length=128, description="csv: the axis (required when there are several)")
+        str | None,
+        Query(
+            max_length=128,
+            description="csv: one axis in the per-axis layout (without: one CSV of every axis)",
+        ),
+    ] = None,
+    grid_id: Annotated[
+        int,
+        Query(ge=1, le=99_999_999, description="bdf: the GRID the interface DOFs (Fx … Mz = 1 … 6) act at"),
+    ] = 1,
+    first_id: Annotated[
+        int,
+        Query(
+            ge=1, le=99_999_000, description="bdf: the first id of the DLOAD/RLOAD2/DAREA/TABLED1/RANDPS sets"
+        ),
+    ] = 1000,
+    speed_rpm: Annotated[
+        float | None,
+        Query(
+            ge=-MAX_SPEED_RPM,
+            le=MAX_SPEED_RPM,
+            description="bdf: the speed [rpm] to evaluate a harmonic model or speed spectrum at",
+        ),
     ] = None,
     table: Annotated[
         Literal["representation", "cross_spectra"],
@@ -460,24 +484,36 @@ def models_versions_export(
                 "ETag": f'"{version.content_sha256}-csv-cross_spectra"',
             },
         )
-    if format == "csv":
-        if axis is None and len(axes) == 1:
-            axis = axes[0]
-        if axis is None or axis not in axes:
-            raise ProblemError(
-                422,
-                f"CSV holds one axis: give axis, one of {', '.join(axes)}",
-                errors=[{"loc": ["query", "axis"], "msg": f"one of {', '.join(axes)}"}],
-            )
+    if format == "csv" and axis is not None and axis not in axes:
+        raise ProblemError(
+            422,
+            f"axis must be one of {', '.join(axes)} (or left out: one CSV of every axis)",
+            errors=[{"loc": ["query", "axis"], "msg": f"one of {', '.join(axes)}"}],
+        )
+    if format == "bdf":
+        speed = None if speed_rpm is None else speed_rpm * service.RPM_TO_RAD_S
+        try:
+            text = nastran.bdf_text(doc, grid_id=grid_id, first_id=first_id, speed_rad_s=speed)
+        except ValueError as exc:  # NastranError, or the science refusing the speed
+            loc = "speed_rpm" if "speed" in str(exc) else "format"
+            raise ProblemError(422, str(exc), errors=[{"loc": ["query", loc], "msg": str(exc)}]) from None
+        return Response(
+            text.encode("ascii", "replace"),
+            media_type="text/plain; charset=us-ascii",
+            headers={
+                "Content-Disposition": content_disposition(_filename(model.name, version.number, "bdf")),
+                "ETag": etag(version.content_sha256, format, str(grid_id), str(first_id), repr(speed_rpm)),
+            },
+        )
     content, media, suffix = document.export_bytes(doc, format, axis)
-    return Response(
-        content,
-        media_type=media,
-        headers={
-            "Content-Disposition": content_disposition(_filename(model.name, version.number, suffix)),
-            "ETag": etag(version.content_sha256, format, axis or ""),
-        },
-    )
+    headers = {
+        "Content-Disposition": content_disposition(_filename(model.name, version.number, suffix)),
+        "ETag": etag(version.content_sha256, format, axis or ""),
+    }
+    if format == "csv" and axis is None:  # the one CSV: its metadata is the JSON document
+        sidecar = request.url.remove_query_params(["axis", "format"]).include_query_params(format="json")
+        headers["Link"] = f'<{sidecar}>; rel="describedby"; type="application/json"'
+    return Response(content, media_type=media, headers=headers)
 
 
 @router.post("/variation")

@@ -17,6 +17,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from dmhub.equipment.models import Equipment
+from dmhub.figures.statistics import STATISTIC_NAMES
 from dmhub.science.mass import static_mass_matrix
 
 RPM_TO_RAD_S = 2.0 * math.pi / 60.0
@@ -151,20 +152,8 @@ _BY_NAME = {
     "time_rate_fraction": "1",
     "n_samples": "1",
 }
-_SAME_AS_UNIT = (
-    "samples",
-    "mean",
-    "sigma",
-    "three_sigma",
-    "rms",
-    "time_rate_value",
-    "zero_to_peak",
-    "peak_to_peak",
-    "max_abs",
-    "a0",
-    "a_n",
-    "b_n",
-)
+#: Fields in the disturbance's own unit: the waveform, Fourier coefficients and the numbers of table 6.3.4-1.
+_SAME_AS_UNIT = ("samples", "max_abs", "a0", "a_n", "b_n", *STATISTIC_NAMES)
 
 
 def representation_units(rep: Mapping[str, Any]) -> dict[str, str]:

@@ -14495,10 +14495,16 @@ export interface operations {
     models_versions_export: {
         parameters: {
             query?: {
-                /** @description json, csv (one axis), mat or h5 */
-                format?: "json" | "csv" | "mat" | "h5";
-                /** @description csv: the axis (required when there are several) */
+                /** @description json, csv (every axis, or one with axis), mat, h5 or bdf (NASTRAN bulk data) */
+                format?: "json" | "csv" | "mat" | "h5" | "bdf";
+                /** @description csv: one axis in the per-axis layout (without: one CSV of every axis) */
                 axis?: string | null;
+                /** @description bdf: the GRID the interface DOFs (Fx … Mz = 1 … 6) act at */
+                grid_id?: number;
+                /** @description bdf: the first id of the DLOAD/RLOAD2/DAREA/TABLED1/RANDPS sets */
+                first_id?: number;
+                /** @description bdf: the speed [rpm] to evaluate a harmonic model or speed spectrum at */
+                speed_rpm?: number | null;
                 /** @description csv: an axis's representation (default) or the cross-spectral matrix (long: frequency, axis_i, axis_j, re, im, unit, phase_rad, coherence) */
                 table?: "representation" | "cross_spectra";
             };
@@ -14522,6 +14528,7 @@ export interface operations {
                     "text/csv": unknown;
                     "application/x-matlab-data": unknown;
                     "application/x-hdf5": unknown;
+                    "text/plain": unknown;
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */

@@ -195,6 +195,9 @@ export function ExportsCard({ ids, version }: { ids: VersionIds; version: Versio
         <a className="button" href={exportUrl(ids, "json")} download data-testid="export-json">
           JSON
         </a>
+        <a className="button" href={exportUrl(ids, "csv")} download data-testid="export-csv">
+          CSV
+        </a>
         {version.axes.map((axis) => (
           <a key={axis} className="button" href={exportUrl(ids, "csv", axis)} download data-testid={`export-csv-${axis}`}>
             CSV {axis}
