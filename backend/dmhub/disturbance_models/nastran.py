@@ -52,20 +52,51 @@ def nastran_real(value: float) -> str:
         raise NastranError(f"{value!r} is not a finite number")
     if x == 0.0:
         return "0."
-    candidates: list[tuple[float, int, str]] = []
-    for digits in range(8):
-        mantissa, exponent = f"{x:.{digits}e}".split("e")
-        if "." not in mantissa:
-            mantissa += "."
-        fixed = f"{x:.{digits}f}"
-        for text in (f"{mantissa}{int(exponent):+d}", fixed if "." in fixed else fixed + "."):
-            if len(text) <= FIELD and read_real(text) != 0.0:
-                candidates.append((abs(read_real(text) - x), len(text), text))
+    candidates = [t for t in (_exponent_form(x), _fixed_form(x)) if t and read_real(t) != 0.0]
     # the most precise; of equally precise ones the shortest (1. rather than 1.0000+0)
-    best = min(candidates)[2] if candidates else ""
+    best = min(((abs(read_real(t) - x), len(t), t) for t in candidates), default=(0.0, 0, ""))[2]
     if not best:
         raise NastranError(f"{value!r} does not fit an 8-character field")
     return best
+
+
+def _exponent_form(x: float) -> str:
+    """``x`` as mantissa and signed exponent without ``E`` in at most 8 characters (the most digits)."""
+    exponent = int(f"{x:e}".split("e")[1])
+    for _ in range(2):  # rounding may carry into the exponent (9.99996-5 → 1.0000-4): then once more
+        room = FIELD - (x < 0) - 2 - len(f"{exponent:+d}")
+        if room < 0:
+            return ""
+        mantissa, written = f"{x:.{room}e}".split("e")
+        if int(written) == exponent:
+            text = f"{mantissa if '.' in mantissa else mantissa + '.'}{exponent:+d}"
+            return _shortest(text, x)
+        exponent = int(written)
+    return ""
+
+
+def _fixed_form(x: float) -> str:
+    """``x`` as a plain decimal in at most 8 characters, or '' when its integer part does not fit."""
+    whole = len(str(int(abs(x)))) + (x < 0)
+    room = FIELD - whole - 1
+    if room < 0:
+        return ""
+    text = f"{x:.{room}f}"
+    if len(text) > FIELD:  # rounding carried into a new integer digit (99999.995 → 100000.00)
+        text = f"{x:.{room - 1}f}" if room > 0 else ""
+    return _shortest(text if "." in text else text + ".", x) if text else ""
+
+
+def _shortest(text: str, x: float) -> str:
+    """Trailing zeros of the mantissa dropped when that reads back the same (1.0000+0 → 1.+0, 50.000 → 50.)."""
+    mantissa, tail = text, ""
+    for i in range(len(text) - 1, 0, -1):
+        if text[i] in "+-" and text[i - 1].isdigit() and "." in text[:i]:
+            mantissa, tail = text[:i], text[i:]
+            break
+    trimmed = mantissa.rstrip("0") if "." in mantissa else mantissa
+    candidate = trimmed + tail
+    return candidate if read_real(candidate) == read_real(text) else text
 
 
 def read_real(text: str) -> float:
