@@ -13,6 +13,7 @@ import math
 from typing import Any
 
 import h5py
+import jsonschema_rs
 import numpy as np
 import pytest
 import scipy.io
@@ -128,6 +129,18 @@ def test_a_harmonic_model_from_the_waterfall_carries_the_phases_in_every_export(
     model_id, version_id = phase_campaign["model"], version["id"]
     doc = json.loads(_export(world, model_id, version_id, format="json"))
     assert next(r for r in doc["representations"] if r["axis"] == "Fx")["phase_rad"] == fx["phase_rad"]
+    # the document says what the phases are relative to, and validates against the published schema
+    phases = {p["axis"]: p for p in doc["phases"]}
+    assert phases["Fx"]["phase"] == "given" and "1N" in phases["Fx"]["reference"]
+    schema = world.a.get("/api/v1/schemas/disturbance-model-1.json").json()
+    assert jsonschema_rs.Draft202012Validator(schema).is_valid(doc)
+    # the one CSV carries them in its phase_rad column; NASTRAN's TP tables as φ − 90° (checked there)
+    table = np.genfromtxt(
+        io.BytesIO(_export(world, model_id, version_id, format="csv")), names=True, delimiter=","
+    )
+    index = [r["axis"] for r in doc["representations"]].index("Fx")
+    mine = table[(table["axis_index"] == index) & np.isfinite(table["h"])]
+    assert mine["phase_rad"].tolist() == fx["phase_rad"]
     rows = list(
         csv.reader(io.StringIO(_export(world, model_id, version_id, format="csv", axis="Fx").decode()))
     )
@@ -156,6 +169,10 @@ def test_phases_inconsistent_over_the_speeds_are_not_stored(
     assert fx["phase_rad"] is None
     details = version["provenance"]["details"]["phases"]["Fx"]
     assert details["stored"] is False and "inconsistent" in details["harmonics"][1]["reason"]
+    # the export says why there is none: the build's own reason
+    doc = json.loads(_export(world, phase_campaign["model"], version["id"], format="json"))
+    entry = next(p for p in doc["phases"] if p["axis"] == "Fx")
+    assert entry["phase"] == "none" and entry["reason"] == details["reason"]
 
 
 # --- cross-spectral matrix ----------------------------------------------------------------------------------
@@ -285,6 +302,8 @@ def test_the_matrix_round_trips_through_every_export(world: World, cross_units: 
     again = r.json()
     assert again["content_sha256"] == version["content_sha256"]
     assert _stored(world, model_id, again["id"]) == raw
+    # the PSD axes' phases are relative, in the matrix
+    assert {p["axis"]: p["phase"] for p in doc["phases"]} == {a: "relative" for a in raw["channels"]}
     # CSV: long, every (f, i, j), floats that read back exactly, with the unit and the derived phase
     text = _export(world, model_id, vid, format="csv", table="cross_spectra").decode()
     rows = list(csv.reader(io.StringIO(text)))
