@@ -399,7 +399,10 @@ def test_psds_are_tabrnd1_randps_with_the_cross_spectra(world: World, psd_model:
         assert close8(texts, part)
 
 
-def test_what_nastran_cannot_take_is_a_422_that_says_why(world: World) -> None:
+def test_what_nastran_cannot_take_is_a_422_that_says_why(world: World, lines_model: dict[str, str]) -> None:
+    # My is a harmonic model valid up to 6000 rpm
+    r = world.a.get(_url(world, lines_model), params={"format": "bdf", "speed_rpm": 7000})
+    assert r.status_code == 422 and problem_locs(r.json()) == [["query", "speed_rpm"]], r.text
     model_id = new_model(world, name="statistics only")
     stats = StatisticsModel.from_samples(np.linspace(-1, 1, 50), 100.0, axis="Fx", unit="N")
     v = new_version(world, model_id, {"representations": [stats.to_dict()]})

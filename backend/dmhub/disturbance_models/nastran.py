@@ -223,21 +223,21 @@ def bulk_data(
             "$",
             f"$ --- spectral densities: random analysis, case control: RANDOM = {randps}, one SUBCASE per DOF:",
         ]
-        subcase_of = {}
-        for k, axis in enumerate(psds):
+        subcase_of: dict[str, int] = {}
+        for k, density in enumerate(psds):
             subcase = base + 1 + k
-            subcase_of[axis.component] = subcase
-            dof = DOF_OF_COMPONENT[axis.component]
+            subcase_of[density.component] = subcase
+            dof = DOF_OF_COMPONENT[density.component]
             rload, darea, unit_table, tid = base + 10 + k, base + 20 + k, base + 30 + k, base + 40 + k
             out.append(
-                f"$ SUBCASE {subcase}: DLOAD = {rload} — {axis.component} [{axis.unit}] unit load at GRID "
-                f"{grid_id} component {dof}; PSD {axis.note}"
+                f"$ SUBCASE {subcase}: DLOAD = {rload} — {density.component} [{density.unit}] unit load at GRID "
+                f"{grid_id} component {dof}; PSD {density.note}"
             )
             out += card("DAREA", [darea, grid_id, dof, 1.0])
             out += card("RLOAD2", [rload, darea, None, None, unit_table, None, 0])
-            lo, hi = float(axis.freq_hz[0]), float(axis.freq_hz[-1])
+            lo, hi = float(density.freq_hz[0]), float(density.freq_hz[-1])
             out += _table("TABLED1", unit_table, [(lo, 1.0), (hi if hi > lo else lo + 1.0, 1.0)])
-            out += _table("TABRND1", tid, list(zip(axis.freq_hz, axis.psd, strict=True)))
+            out += _table("TABRND1", tid, list(zip(density.freq_hz, density.psd, strict=True)))
             out += card("RANDPS", [randps, subcase, subcase, 1.0, 0.0, tid])
         if cross is not None:
             channels = list(cross["channels"])
@@ -323,6 +323,9 @@ def bdf_text(doc: Mapping[str, Any], *, grid_id: int, first_id: int, speed_rad_s
             kind == "continuous_spectrum" and raw.get("form") in ("psd", "narrowband_rms")
         ):
             grid = np.asarray(raw["freq_hz"], dtype=np.float64)
+            if grid.size == 0:
+                skipped.append(f"axis {axis}: no frequencies")
+                continue
             spectrum = rep.to_spectrum(quantity="psd", freq_hz=grid, speed_rad_s=speed_rad_s)
             values = np.asarray(spectrum.value, dtype=np.float64)
             if not np.all(np.isfinite(values)):

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from typing import Any
+from typing import Any, Literal
 
 from dmhub.equipment.models import Equipment
 from dmhub.figures.statistics import STATISTIC_NAMES
@@ -61,7 +61,9 @@ def equipment_block(equipment: Equipment) -> dict[str, Any]:
             "the equipment record has no mass properties (set mass_kg, cg_m, inertia_kgm2 on the equipment)"
         )
         return block
-    about = "centre_of_mass" if mp.get("inertia_about", "cg") == "cg" else "reference_point"
+    about: Literal["centre_of_mass", "reference_point"] = (
+        "centre_of_mass" if mp.get("inertia_about", "cg") == "cg" else "reference_point"
+    )
     static = static_mass_matrix(float(mp["mass_kg"]), mp["cg_m"], mp["inertia_kgm2"], inertia_about=about)
     block["mass_properties"] = {
         "frame": "interface",
