@@ -311,6 +311,7 @@ def test_lines_at_a_speed_are_tabled1_rload2_darea_with_phases(
         assert close8([y for (_, y), m in zip(p, mine, strict=True) if m], want)
     assert seen == {"Fx", "My", "Mz"}
     assert "no phases in the model" in r.text and "GRID 1234" in r.text
+    assert r.content.isascii() and "?" not in r.text  # a deck is ASCII: no symbol replaced
 
 
 @pytest.fixture(scope="module")

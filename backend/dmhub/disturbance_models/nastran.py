@@ -185,7 +185,7 @@ def bulk_data(
     """The bulk data text (see the module docstring for the mapping)."""
     _check_grid(grid_id, first_id)
     out = [
-        f"$ dmhub.disturbance-model/1 — {title}",
+        f"$ dmhub.disturbance-model/1 - {title}",
         f"$ content_sha256 {content_sha256}",
         "$ units: SI (N, N m, Hz); RLOAD2 phase tables in degrees; PSD tables in N^2/Hz, (N m)^2/Hz",
         f"$ interface DOFs at GRID {grid_id}: Fx=1 Fy=2 Fz=3 Mx=4 My=5 Mz=6 (the grid's displacement "
@@ -230,7 +230,7 @@ def bulk_data(
             dof = DOF_OF_COMPONENT[density.component]
             rload, darea, unit_table, tid = base + 10 + k, base + 20 + k, base + 30 + k, base + 40 + k
             out.append(
-                f"$ SUBCASE {subcase}: DLOAD = {rload} — {density.component} [{density.unit}] unit load at GRID "
+                f"$ SUBCASE {subcase}: DLOAD = {rload} - {density.component} [{density.unit}] unit load at GRID "
                 f"{grid_id} component {dof}; PSD {density.note}"
             )
             out += card("DAREA", [darea, grid_id, dof, 1.0])
@@ -303,8 +303,12 @@ def bdf_text(doc: Mapping[str, Any], *, grid_id: int, first_id: int, speed_rad_s
             meaning = raw.get("amplitude_meaning", "0-p")
             note = (
                 f"{kind}, amplitude 0-p (from {meaning})"
-                + (", √2·rms" if meaning == "rms" else "")
-                + ("; phase φ − 90°" if known else "; no phases in the model: φ = −90° (sines at t = 0)")
+                + (", sqrt(2)*rms" if meaning == "rms" else "")
+                + (
+                    "; phase = phi - 90 deg"
+                    if known
+                    else "; no phases in the model: phase = -90 deg (sines at t = 0)"
+                )
             )
             if freq.size:
                 lines.append(
@@ -337,7 +341,7 @@ def bdf_text(doc: Mapping[str, Any], *, grid_id: int, first_id: int, speed_rad_s
                     unit=str(raw["unit"]),
                     freq_hz=tuple(float(f) for f in grid),
                     psd=tuple(float(v) for v in values),
-                    note=f"from {kind} ({form}{', rms²/Δf' if form == 'narrowband_rms' else ''})",
+                    note=f"from {kind} ({form}{', rms^2/df' if form == 'narrowband_rms' else ''})",
                 )
             )
         else:
