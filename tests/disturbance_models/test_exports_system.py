@@ -214,6 +214,13 @@ def test_the_frame_and_mass_properties_are_editable_and_in_the_export(
     assert "no mass properties" in bare_doc["model"]["equipment"]["mass_properties_missing"]
 
 
+def test_the_nastran_deck_states_the_frame_and_mass_properties(world: World, wheel: dict[str, Any]) -> None:
+    text = _export(world, wheel["model_id"], wheel["version_id"], format="bdf").text
+    comments = [line for line in text.splitlines() if line.startswith("$")]
+    assert "$ mass [kg] 4.2; centre of mass [m] [0.01, -0.02, 0.065]" in comments
+    assert any("origin in the mechanical frame [m]: [0.0, 0.0, -0.05]" in c for c in comments)
+
+
 def test_mass_properties_travel_in_mat_and_hdf5(world: World, wheel: dict[str, Any]) -> None:
     import io
 

@@ -181,6 +181,7 @@ def bulk_data(
     first_id: int,
     speed_note: str,
     skipped: Sequence[str],
+    equipment_notes: Sequence[str] = (),
 ) -> str:
     """The bulk data text (see the module docstring for the mapping)."""
     _check_grid(grid_id, first_id)
@@ -193,6 +194,7 @@ def bulk_data(
     ]
     if speed_note:
         out.append(f"$ {speed_note}")
+    out += [f"$ {note}" for note in equipment_notes]
     for note in skipped:
         out.append(f"$ not in NASTRAN form: {note}")
     if lines:
@@ -374,4 +376,25 @@ def bdf_text(doc: Mapping[str, Any], *, grid_id: int, first_id: int, speed_rad_s
         first_id=first_id,
         speed_note=speed_note,
         skipped=skipped,
+        equipment_notes=_equipment_comments(doc["model"].get("equipment") or {}),
     )
+
+
+def _equipment_comments(equipment: Mapping[str, Any]) -> list[str]:
+    """Comment lines with the interface frame and the mass properties (SI, interface frame, about the
+    reference point) for the structural model the loads go into (a CONM2 is the analyst's to write: its
+    product-of-inertia sign convention differs between solvers)."""
+    frame = equipment.get("interface_frame") or {}
+    out = [f"interface frame: reference point {frame.get('reference_point')!s}; axes {frame.get('axes')!s}"]
+    if frame.get("origin_m") is not None:
+        out.append(f"  origin in the mechanical frame [m]: {frame['origin_m']}")
+    if frame.get("axes_in_mechanical_frame") is not None:
+        out.append(f"  interface axes (rows) in the mechanical frame: {frame['axes_in_mechanical_frame']}")
+    mp = equipment.get("mass_properties")
+    if mp is None:
+        out.append("mass properties: none on the equipment record")
+        return out
+    out.append(f"mass [kg] {mp['mass_kg']!r}; centre of mass [m] {mp['centre_of_mass_m']}")
+    out.append("inertia about the reference point [kg m^2] (tensor, off-diagonal -int(xy dm)):")
+    out += [f"  {row}" for row in mp["inertia_about_reference_point_kg_m2"]]
+    return [line.encode("ascii", "replace").decode("ascii") for line in out]
