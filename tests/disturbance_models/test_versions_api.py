@@ -161,7 +161,14 @@ def test_the_json_export_reimports_exactly(world: World, all_kinds: dict[str, An
     assert r2.status_code == 201, r2.text
     imported = r2.json()
     assert imported["representations"] == doc["representations"]
-    assert imported["conditions"] == doc["conditions"] and imported["variation"] == doc["variation"]
+    # the export adds the speeds in rad/s and the units (derived); the version keeps the stored fields
+    derived = {"speed_min_rad_s", "speed_max_rad_s", "units"}
+    assert imported["conditions"] == {k: v for k, v in doc["conditions"].items() if k not in derived}
+    assert (
+        doc["conditions"]["speed_min_rad_s"] == 500 * RPM
+        and doc["conditions"]["units"]["speed_min_rad_s"] == "rad/s"
+    )
+    assert imported["variation"] == doc["variation"]
     assert imported["content_sha256"] == doc["content_sha256"] == version["content_sha256"]
     assert imported["provenance"]["method"] == "import"
     assert imported["provenance"]["document"]["version"]["id"] == version["id"]
@@ -343,8 +350,9 @@ def test_time_series_phases_are_given_or_drawn_from_a_recorded_seed(
 
 def test_csv_mat_and_hdf5_exports_carry_the_numbers(world: World, line_model: dict[str, str]) -> None:
     url = _url(world, line_model, "export")
-    r = world.a.get(url, params={"format": "csv"})
-    assert r.status_code == 422 and problem_locs(r.json()) == [["query", "axis"]]  # two axes: say which
+    r = world.a.get(url, params={"format": "csv"})  # without axis: one CSV of every axis (an axis column)
+    assert r.status_code == 200 and r.text.startswith("axis,axis_index,kind,")
+    assert {row.split(",")[0] for row in r.text.splitlines()[1:]} == {"Fx", "Mz"}
     text = world.a.get(url, params={"format": "csv", "axis": "Fx"}).text
     comments = [line for line in text.splitlines() if line.startswith("#")]
     assert '# schema: "dmhub.disturbance-model/1"' in comments and '# amplitude_meaning: "rms"' in comments

@@ -6,7 +6,10 @@ JSON document ``dmhub.disturbance-model/1``
 One version of one disturbance model — the electronic data of the delivered package (§9.1 A) — as one
 UTF-8 JSON object. Numbers are JSON numbers written as the shortest text that reads back to the same
 IEEE-754 double (so export → import → export is exact); there is no NaN or infinity. Quantities are SI with
-the unit in the field name or in a ``unit`` field; speeds in conditions are in rpm.
+the unit in the field name or in a ``unit``/``units`` field. The full field tables, the one-file CSV and the
+NASTRAN bulk data (:mod:`dmhub.disturbance_models.nastran`) are in ``docs/exports.md``; the JSON Schema is
+:mod:`dmhub.disturbance_models.json_schema`; the derived blocks (equipment frame and mass properties,
+conditions in SI, units, phases) are :mod:`dmhub.disturbance_models.system_blocks`.
 
 =================== =========================================================================================
 key                 content
@@ -15,10 +18,15 @@ key                 content
                     cannot ignore gets a new number
 ``model``           ``id``, ``name``, ``item`` (requirement item: ``disturbance_vibration``, ``ripple``,
                     ``torque_variation``, ``imbalance``, ``loss_torque``, ``other``), ``description``,
-                    ``equipment`` {``id``, ``name``, ``kind``, ``type_designation``, ``serial``, ``build``}
+                    ``equipment`` {``id``, ``name``, ``kind``, ``type_designation``, ``serial``, ``build``,
+                    ``interface_frame``, ``mass_properties`` (SI, interface frame, eq. II.1-38 matrix)}
 ``version``         ``id``, ``number``, ``state``, ``created_at`` (ISO 8601 UTC), ``notes``
-``conditions``      conditions of use (§9.1 ④): ``speed_min_rpm``, ``speed_max_rpm``, ``mode``,
-                    ``temperature_min_c``, ``temperature_max_c``, ``notes`` (null where not stated)
+``schema_url``      URL of the JSON Schema (derived)
+``conditions``      conditions of use (§9.1 ④): ``speed_min_rad_s``, ``speed_max_rad_s`` (derived),
+                    ``speed_min_rpm``, ``speed_max_rpm`` (display, stored), ``mode``, ``temperature_min_c``,
+                    ``temperature_max_c`` [degC], ``notes`` (null where not stated), ``units`` (derived)
+``units``           derived: field → unit of every numeric field of each representation, and of the matrix
+``phases``          derived: per axis ``phase`` (given / relative / none), ``field``, ``reference``, ``reason``
 ``representations`` one object per axis (component ``Fx`` … ``Mz``): ``kind``, ``version`` (layout of the
                     object, 1), ``axis``, ``unit`` and the fields of the kind, see
                     :data:`REPRESENTATION_FIELDS` (e.g. a line spectrum: ``freq_hz``, ``amplitude``,
@@ -44,8 +52,14 @@ key                 content
                     ids, dates and provenance; an import checks it when present
 =================== =========================================================================================
 
-CSV (one axis)
-==============
+CSV (every axis: ``format=csv`` without ``axis``)
+================================================
+
+One header row (:data:`TABLE_COLUMNS`) and no comment lines, an ``axis`` column (and ``axis_index``); the
+JSON document is its sidecar. See :func:`table_csv`.
+
+CSV (one axis: ``format=csv&axis=…``)
+=====================================
 
 Comment lines ``# key: value`` (JSON values) with the schema, model, version, hash, axis, kind, unit and
 every scalar field of the representation, then one header row and the table of the kind
@@ -117,6 +131,7 @@ import numpy as np
 from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, Field
 
+from dmhub.disturbance_models.json_schema import SCHEMA_PATH
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.disturbance_models.schemas import Conditions
 from dmhub.disturbance_models.service import (
@@ -128,6 +143,15 @@ from dmhub.disturbance_models.service import (
     parse_variation,
     problem_at,
     stored,
+)
+from dmhub.disturbance_models.system_blocks import (
+    DERIVED_CONDITION_KEYS,
+    RPM_TO_RAD_S,
+    conditions_block,
+    equipment_block,
+    phases_block,
+    representation_units,
+    rpm_from_rad_s,
 )
 from dmhub.equipment.models import Equipment
 from dmhub.science.cross_spectra import CrossSpectralMatrix
@@ -356,23 +380,19 @@ _OPTIONAL_FIELDS = ("phase_rad", "labels")
 # --- JSON document ---------------------------------------------------------------------------------------
 
 
-def document(version: ModelVersion, model: DisturbanceModel, equipment: Equipment) -> dict[str, Any]:
-    """The ``dmhub.disturbance-model/1`` document of a version."""
-    return {
+def document(
+    version: ModelVersion, model: DisturbanceModel, equipment: Equipment, *, schema_url: str = SCHEMA_PATH
+) -> dict[str, Any]:
+    """The ``dmhub.disturbance-model/1`` document of a version (``schema_url``: where its JSON Schema is)."""
+    doc: dict[str, Any] = {
         "schema": DOCUMENT_SCHEMA,
+        "schema_url": schema_url,
         "model": {
             "id": str(model.id),
             "name": model.name,
             "item": model.item,
             "description": model.description,
-            "equipment": {
-                "id": str(equipment.id),
-                "name": equipment.name,
-                "kind": equipment.kind,
-                "type_designation": equipment.type_designation,
-                "serial": equipment.serial,
-                "build": equipment.build,
-            },
+            "equipment": equipment_block(equipment),
         },
         "version": {
             "id": str(version.id),
@@ -381,13 +401,34 @@ def document(version: ModelVersion, model: DisturbanceModel, equipment: Equipmen
             "created_at": version.created_at.isoformat(),
             "notes": version.notes,
         },
-        "conditions": version.conditions,
+        "conditions": conditions_block(version.conditions),
         "representations": version.representations,
+        "units": {
+            "representations": [representation_units(r) for r in version.representations],
+            **(
+                {"cross_spectra": cross_spectra_units(version.cross_spectra)} if version.cross_spectra else {}
+            ),
+        },
+        "phases": [],
         "variation": version.variation,
         **({"cross_spectra": version.cross_spectra} if version.cross_spectra is not None else {}),
         "provenance": version.provenance,
         "software_version": version.software_version,
         "content_sha256": version.content_sha256,
+    }
+    doc["phases"] = phases_block(doc)
+    return doc
+
+
+def cross_spectra_units(raw: Mapping[str, Any]) -> dict[str, Any]:
+    """Units of the cross-spectral matrix's fields: ``real``/``imag`` element [i][j] in ``csd[i][j]``."""
+    units = list(raw["units"])
+    return {
+        "freq_hz": "Hz",
+        "df_hz": "Hz",
+        "csd": [[cross_unit(a, b) for b in units] for a in units],
+        "real": "csd[i][j]",
+        "imag": "csd[i][j]",
     }
 
 
@@ -402,18 +443,52 @@ class DocumentModelInfo(BaseModel):
     item: str | None = None
 
 
+class ExportedConditions(Conditions):
+    """The conditions as exported: the stored fields (rpm, °C) plus the derived ``speed_*_rad_s`` and
+    ``units``. Stored are the rpm values when given (exact), else the rad/s ones converted."""
+
+    speed_min_rad_s: float | None = Field(default=None, description="lowest speed [rad/s] (derived)")
+    speed_max_rad_s: float | None = Field(default=None, description="highest speed [rad/s] (derived)")
+    units: dict[str, str] | None = Field(default=None, description="derived: the unit of every field")
+
+    def stored(self) -> dict[str, Any]:
+        values = self.model_dump(mode="json", exclude=set(DERIVED_CONDITION_KEYS))
+        for end in ("min", "max"):
+            rad_s, rpm = getattr(self, f"speed_{end}_rad_s"), getattr(self, f"speed_{end}_rpm")
+            if rad_s is None:
+                continue
+            if rpm is None:
+                values[f"speed_{end}_rpm"] = rpm_from_rad_s(rad_s)
+            elif not math.isclose(rad_s, rpm * RPM_TO_RAD_S, rel_tol=1e-9, abs_tol=1e-12):
+                raise problem_at(
+                    ["body", "conditions", f"speed_{end}_rad_s"],
+                    f"speed_{end}_rad_s={rad_s!r} is not speed_{end}_rpm={rpm!r} in rad/s "
+                    f"({rpm * RPM_TO_RAD_S!r}): give one of them, or both consistent",
+                )
+        return Conditions.model_validate(values).model_dump(mode="json")
+
+
 class DisturbanceModelDocument(BaseModel):
     """An exported version to import (``dmhub.disturbance-model/1``); ``model``, ``version`` and the
-    other descriptive keys are informative — the new version takes ``conditions``, ``representations``
-    and ``variation``, and records the rest in its provenance."""
+    other descriptive keys are informative — the new version takes ``conditions``, ``representations``,
+    ``variation`` and ``cross_spectra``, and records the rest in its provenance. The derived keys
+    (``schema_url``, ``units``, ``phases``, the conditions' ``speed_*_rad_s`` and ``units``) are
+    accepted and recomputed on export."""
 
     model_config = ConfigDict(extra="forbid")
 
     schema_: Literal["dmhub.disturbance-model/1"] = Field(alias="schema")
+    schema_url: str | None = Field(
+        default=None, max_length=2000, description="derived: the JSON Schema's URL"
+    )
     model: DocumentModelInfo | None = None
     version: dict[str, Any] | None = None
-    conditions: Conditions = Field(default_factory=Conditions)
+    conditions: ExportedConditions = Field(default_factory=ExportedConditions)
     representations: list[dict[str, Any]] = Field(min_length=1, max_length=64)
+    units: dict[str, Any] | None = Field(default=None, description="derived: units of the fields")
+    phases: list[dict[str, Any]] | None = Field(
+        default=None, max_length=64, description="derived: per axis, the phase and its reference or why none"
+    )
     variation: dict[str, Any] | None = None
     cross_spectra: dict[str, Any] | None = Field(
         default=None, description="the cross-spectral matrix (layout in the module docstring) or absent"
@@ -682,6 +757,9 @@ def mat_bytes(doc: Mapping[str, Any]) -> bytes:
             "axes": axes,
             "conditions": conditions,
             "representations": reps,
+            "equipment": _mat_value(doc["model"]["equipment"]),
+            "units": _mat_value(doc["units"]),
+            "phases": _mat_value(doc["phases"]),
             **({"cross_spectra": _cross_mat(doc["cross_spectra"])} if doc.get("cross_spectra") else {}),
         },
         format="5",
@@ -748,7 +826,38 @@ def h5_bytes(doc: Mapping[str, Any]) -> bytes:
                 g.attrs["units_json"] = json.dumps(field_units(rep), ensure_ascii=False, sort_keys=True)
         if doc.get("cross_spectra"):
             _cross_h5(_group(f, "cross_spectra"), doc["cross_spectra"])
+        _equipment_h5(_group(f, "equipment"), doc["model"]["equipment"])
+        f.attrs["phases_json"] = json.dumps(doc["phases"], ensure_ascii=False)
     return buffer.getvalue()
+
+
+def _equipment_h5(g: h5py.Group, equipment: Mapping[str, Any]) -> None:
+    """``/equipment``: identity and frame text as attributes, the frame's and the mass properties' numbers
+    as datasets with a ``unit`` attribute (``mass_kg`` an attribute; absent datasets when not given)."""
+    frame = equipment["interface_frame"]
+    for key in ("id", "name", "kind", "type_designation", "serial", "build"):
+        g.attrs[key] = _attr(equipment.get(key))
+    for key in ("reference_point", "axes", "mechanical_frame", "components", "component_units"):
+        g.attrs[key] = _attr(frame.get(key))
+    for key in ("origin_m", "axes_in_mechanical_frame"):
+        if frame.get(key) is not None:
+            ds = g.create_dataset(key, data=np.asarray(frame[key], dtype=np.float64), track_times=False)
+            ds.attrs["unit"] = frame["units"][key]
+    mp = equipment.get("mass_properties")
+    if mp is None:
+        g.attrs["mass_properties_missing"] = str(equipment.get("mass_properties_missing", ""))
+        return
+    g.attrs["mass_kg"] = float(mp["mass_kg"])
+    g.attrs["inertia_given_about"] = mp["inertia_given_about"]
+    g.attrs["inertia_convention"] = mp["inertia_convention"]
+    for key in (
+        "centre_of_mass_m",
+        "inertia_about_reference_point_kg_m2",
+        "inertia_about_centre_of_mass_kg_m2",
+        "static_mass_matrix",
+    ):
+        ds = g.create_dataset(key, data=np.asarray(mp[key], dtype=np.float64), track_times=False)
+        ds.attrs["unit"] = mp["units"][key]
 
 
 def _cross_h5(g: h5py.Group, raw: Mapping[str, Any]) -> None:
@@ -778,8 +887,9 @@ def export_bytes(
         return document_bytes(doc), "application/json", "json"
     if fmt == "csv" and table == "cross_spectra":
         return cross_spectra_csv(doc).encode("utf-8"), "text/csv; charset=utf-8", "cross_spectra.csv"
+    if fmt == "csv" and axis is None:
+        return table_csv(doc).encode("utf-8"), "text/csv; charset=utf-8", "csv"
     if fmt == "csv":
-        assert axis is not None
         return csv_text(doc, axis).encode("utf-8"), "text/csv; charset=utf-8", f"{axis}.csv"
     if fmt == "mat":
         return mat_bytes(doc), "application/x-matlab-data", "mat"
@@ -810,7 +920,7 @@ def imported(doc: DisturbanceModelDocument, model: DisturbanceModel) -> NewVersi
         if record is not None:
             parse_variation(record, ["body", "variation", "record"])
         variation = doc.variation
-    conditions = doc.conditions.model_dump(mode="json")
+    conditions = doc.conditions.stored()
     cross_spectra = parse_cross_spectra(doc.cross_spectra, reps, ["body", "cross_spectra"])
     digest = content_hash(conditions, representations, variation, cross_spectra)
     if doc.content_sha256 is not None and doc.content_sha256 != digest:
@@ -840,3 +950,120 @@ def imported(doc: DisturbanceModelDocument, model: DisturbanceModel) -> NewVersi
         notes=notes,
         cross_spectra=cross_spectra,
     )
+
+
+# --- one CSV for the whole model ----------------------------------------------------------------------------
+
+#: Columns of the single CSV (``format=csv`` without ``axis``), in order; see docs/exports.md.
+TABLE_COLUMNS = (
+    "axis",
+    "axis_index",
+    "kind",
+    "quantity",
+    "speed_rad_s",
+    "h",
+    "frequency_hz",
+    "omega_rad_s",
+    "n",
+    "time_s",
+    "value",
+    "unit",
+    "phase_rad",
+    "label",
+)
+#: The table of each kind in the single CSV: field of ``value``, the ``quantity`` written, and the fields of
+#: the other columns (column → field); the numeric scalars of every kind follow as one row each.
+_TABLE_ROWS: dict[str, tuple[str, str | None, dict[str, str]]] = {
+    "line_spectrum": ("amplitude", "amplitude", {"frequency_hz": "freq_hz", "phase_rad": "phase_rad"}),
+    "continuous_spectrum": ("values", None, {"frequency_hz": "freq_hz", "phase_rad": "phase_rad"}),
+    "sine_series": ("amplitude", "amplitude", {"omega_rad_s": "omega_rad_s", "phase_rad": "phase_rad"}),
+    "harmonic_model": ("coefficient", "coefficient", {"h": "h", "phase_rad": "phase_rad"}),
+    "wheel_analytical_model": ("coefficient", "coefficient", {"h": "h", "phase_rad": "phase_rad"}),
+    "isolated_gyro_lines": (
+        "imbalance_force_n",
+        "imbalance_force_n",
+        {"frequency_hz": "spin_rate_hz", "phase_rad": "phase_rad"},
+    ),
+    "measured_waveform": ("samples", "sample", {}),
+}
+#: Fields never written as a scalar row: written in the table, text, or derived from the table.
+_NOT_SCALAR_ROWS = {"version", "max_abs", "max_rate_per_s", "n_samples", "a0"}
+
+
+def _plain(text: Any) -> str:
+    """Text safe in a cell that ``np.genfromtxt`` splits on commas and cuts at ``#`` (it knows no quotes):
+    ``,`` → ``;``, ``#`` → ``No.``, quotes and line breaks → ``'`` and space (the JSON keeps the exact text)."""
+    out = "" if text is None else str(text)
+    for old, new in ((",", ";"), ("#", "No."), ('"', "'"), ("\r", " "), ("\n", " ")):
+        out = out.replace(old, new)
+    return out
+
+
+def _table_rows(index: int, rep: Mapping[str, Any], units: Mapping[str, str]) -> list[dict[str, Any]]:
+    kind = str(rep["kind"])
+    base = {"axis": _plain(rep["axis"]), "axis_index": index, "kind": kind}
+    rows: list[dict[str, Any]] = []
+    in_table: set[str] = set()
+    labels = list(rep.get("labels") or [])
+    if kind in _TABLE_ROWS:
+        value_field, quantity, columns = _TABLE_ROWS[kind]
+        in_table |= {value_field, *columns.values(), "labels"}
+        for i, value in enumerate(rep.get(value_field) or []):
+            row = {
+                **base,
+                "quantity": quantity or rep.get("form"),
+                "value": value,
+                "unit": _plain(units.get(value_field)),
+            }
+            for column, field in columns.items():
+                seq = rep.get(field)
+                row[column] = seq[i] if isinstance(seq, list) else None
+            if kind == "sine_series":
+                row["frequency_hz"] = float(rep["omega_rad_s"][i]) / (2.0 * math.pi)
+            if kind == "measured_waveform":
+                row["time_s"] = float(rep["t0_s"]) + i / float(rep["fs_hz"])
+            row["label"] = _plain(labels[i]) if i < len(labels) else None
+            rows.append(row)
+    elif kind == "speed_spectrum":
+        in_table |= {"values", "speeds_rad_s", "freq_hz", "sources"}
+        sources = list(rep.get("sources") or [])
+        for j, speed in enumerate(rep["speeds_rad_s"]):
+            for f, v in zip(rep["freq_hz"], rep["values"][j], strict=True):
+                rows.append(
+                    {
+                        **base,
+                        "quantity": rep["form"],
+                        "speed_rad_s": speed,
+                        "frequency_hz": f,
+                        "value": v,
+                        "unit": _plain(units.get("values")),
+                        "label": _plain(sources[j]) if j < len(sources) else None,
+                    }
+                )
+    elif kind == "fourier_series":
+        in_table |= {"a_n", "b_n"}
+        rows.append({**base, "quantity": "a0", "n": 0, "value": rep["a0"], "unit": _plain(units.get("a0"))})
+        for name in ("a_n", "b_n"):
+            for n, v in enumerate(rep[name], start=1):
+                rows.append({**base, "quantity": name, "n": n, "value": v, "unit": _plain(units.get(name))})
+    for key, value in rep.items():
+        numeric = isinstance(value, (int, float)) and not isinstance(value, bool)
+        if numeric and key not in in_table and key not in _NOT_SCALAR_ROWS:
+            rows.append({**base, "quantity": key, "value": value, "unit": _plain(units.get(key, ""))})
+    return rows
+
+
+def table_csv(doc: Mapping[str, Any]) -> str:
+    """Every axis of the document in one CSV with an ``axis`` column: one header row of plain names
+    (:data:`TABLE_COLUMNS`), no comment lines, so ``np.genfromtxt(f, names=True, delimiter=",")`` and
+    ``pandas.read_csv(f)`` read it without options. The metadata (units of the other fields, frame, mass
+    properties, conditions) is the JSON document, its sidecar (``format=json``)."""
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(TABLE_COLUMNS)
+    for index, (rep, units) in enumerate(
+        zip(doc["representations"], doc["units"]["representations"], strict=True)
+    ):
+        for row in _table_rows(index, rep, units):
+            writer.writerow([_cell(row.get(c)) for c in TABLE_COLUMNS])
+    return out.getvalue()
