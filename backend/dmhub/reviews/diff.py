@@ -27,9 +27,9 @@ from dmhub.model_documents.service import amplitude_unit
 from dmhub.reviews.schemas import (
     DOCUMENT_SECTIONS,
     AxisDiff,
+    DiffLineRead,
     FieldChange,
     LineChange,
-    LineRead,
     LinesDiff,
     SectionDiff,
     VersionDiff,
@@ -55,7 +55,7 @@ def field_changes(old: Mapping[str, Any] | None, new: Mapping[str, Any] | None) 
 # --- line tables -----------------------------------------------------------------------------------------
 
 
-def line_table(rep: Mapping[str, Any] | None) -> list[LineRead] | None:
+def line_table(rep: Mapping[str, Any] | None) -> list[DiffLineRead] | None:
     """The lines of a representation with a line table, or None for other kinds."""
     if rep is None:
         return None
@@ -71,7 +71,8 @@ def line_table(rep: Mapping[str, Any] | None) -> list[LineRead] | None:
     amp = [float(a) for a in rep.get("amplitude") or []]
     labels = labels + [""] * (len(freq) - len(labels))
     return [
-        LineRead(freq_hz=f, amplitude=a, label=str(lab)) for f, a, lab in zip(freq, amp, labels, strict=False)
+        DiffLineRead(freq_hz=f, amplitude=a, label=str(lab))
+        for f, a, lab in zip(freq, amp, labels, strict=False)
     ]
 
 
@@ -79,12 +80,12 @@ def same_line(f_old: float, f_new: float) -> bool:
     return abs(f_old - f_new) <= LINE_MATCH_REL * max(1.0, abs(f_old), abs(f_new))
 
 
-def diff_lines(old: Sequence[LineRead], new: Sequence[LineRead]) -> LinesDiff:
+def diff_lines(old: Sequence[DiffLineRead], new: Sequence[DiffLineRead]) -> LinesDiff:
     """Merge the two tables by frequency (both sorted; line frequencies are strictly increasing)."""
     a = sorted(old, key=lambda line: line.freq_hz)
     b = sorted(new, key=lambda line: line.freq_hz)
-    added: list[LineRead] = []
-    removed: list[LineRead] = []
+    added: list[DiffLineRead] = []
+    removed: list[DiffLineRead] = []
     changed: list[LineChange] = []
     unchanged = 0
     i = j = 0

@@ -175,7 +175,7 @@ class FieldChange(BaseModel):
     new: Any = None
 
 
-class LineRead(BaseModel):
+class DiffLineRead(BaseModel):
     freq_hz: float
     amplitude: float
     label: str
@@ -194,8 +194,8 @@ class LinesDiff(BaseModel):
     """Lines matched by frequency (|Δf| ≤ 1e-9·max(1, f)); a matched line whose amplitude or label
     changed is ``changed``."""
 
-    added: list[LineRead]
-    removed: list[LineRead]
+    added: list[DiffLineRead]
+    removed: list[DiffLineRead]
     changed: list[LineChange]
     n_unchanged: int
 

@@ -3685,6 +3685,15 @@ export interface components {
              */
             sampling_margin?: number | null;
         };
+        /** DiffLineRead */
+        DiffLineRead: {
+            /** Freq Hz */
+            freq_hz: number;
+            /** Amplitude */
+            amplitude: number;
+            /** Label */
+            label: string;
+        };
         /**
          * DisturbanceModelDocument
          * @description An exported version to import (``dmhub.disturbance-model/1``); ``model``, ``version`` and the
@@ -4974,6 +4983,17 @@ export interface components {
             /** Axes */
             axes: components["schemas"]["AxisEnvelopeRead"][];
         };
+        /** LineRead */
+        LineRead: {
+            /** Freq Hz */
+            freq_hz: number;
+            /** Amplitude */
+            amplitude: number;
+            /** Phase Rad */
+            phase_rad: number | null;
+            /** Label */
+            label: string | null;
+        };
         /** LineSummary */
         LineSummary: {
             /** Name */
@@ -5062,9 +5082,9 @@ export interface components {
          */
         LinesDiff: {
             /** Added */
-            added: components["schemas"]["dmhub__reviews__schemas__LineRead"][];
+            added: components["schemas"]["DiffLineRead"][];
             /** Removed */
-            removed: components["schemas"]["dmhub__reviews__schemas__LineRead"][];
+            removed: components["schemas"]["DiffLineRead"][];
             /** Changed */
             changed: components["schemas"]["LineChange"][];
             /** N Unchanged */
@@ -5089,7 +5109,7 @@ export interface components {
             /** Dc Value */
             dc_value: number;
             /** Lines */
-            lines: components["schemas"]["dmhub__dynamics__schemas__LineRead"][];
+            lines: components["schemas"]["LineRead"][];
             /** Source Kind */
             source_kind: string;
         };
@@ -7390,26 +7410,6 @@ export interface components {
              * @default 4
              */
             filter_order: number;
-        };
-        /** LineRead */
-        dmhub__dynamics__schemas__LineRead: {
-            /** Freq Hz */
-            freq_hz: number;
-            /** Amplitude */
-            amplitude: number;
-            /** Phase Rad */
-            phase_rad: number | null;
-            /** Label */
-            label: string | null;
-        };
-        /** LineRead */
-        dmhub__reviews__schemas__LineRead: {
-            /** Freq Hz */
-            freq_hz: number;
-            /** Amplitude */
-            amplitude: number;
-            /** Label */
-            label: string;
         };
         /**
          * Problem

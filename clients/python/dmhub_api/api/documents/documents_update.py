@@ -1,0 +1,243 @@
+from http import HTTPStatus
+from typing import Any
+from urllib.parse import quote
+from uuid import UUID
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.document_read import DocumentRead
+from ...models.document_write import DocumentWrite
+from ...models.problem import Problem
+from ...types import Response
+
+
+def _get_kwargs(
+    project_id: UUID,
+    model_id: UUID,
+    version_id: UUID,
+    *,
+    body: DocumentWrite,
+) -> dict[str, Any]:
+    headers: dict[str, Any] = {}
+
+    _kwargs: dict[str, Any] = {
+        "method": "put",
+        "url": "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/document".format(
+            project_id=quote(str(project_id), safe=""),
+            model_id=quote(str(model_id), safe=""),
+            version_id=quote(str(version_id), safe=""),
+        ),
+    }
+
+    _kwargs["json"] = body.to_dict()
+
+    headers["Content-Type"] = "application/json"
+
+    _kwargs["headers"] = headers
+    return _kwargs
+
+
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> DocumentRead | Problem | None:
+    if response.status_code == 200:
+        response_200 = DocumentRead.from_dict(response.json())
+
+        return response_200
+
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = Problem.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 409:
+        response_409 = Problem.from_dict(response.json())
+
+        return response_409
+
+    if response.status_code == 422:
+        response_422 = Problem.from_dict(response.json())
+
+        return response_422
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[DocumentRead | Problem]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    project_id: UUID,
+    model_id: UUID,
+    version_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: DocumentWrite,
+) -> Response[DocumentRead | Problem]:
+    """Documents Update
+
+     Save the document of a draft version (409 for any other state). It may be saved incomplete;
+    ``missing`` says what is left. An unknown directive (``{{paramters}}``) is refused (422).
+
+    Args:
+        project_id (UUID):
+        model_id (UUID):
+        version_id (UUID):
+        body (DocumentWrite):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[DocumentRead | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        model_id=model_id,
+        version_id=version_id,
+        body=body,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    project_id: UUID,
+    model_id: UUID,
+    version_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: DocumentWrite,
+) -> DocumentRead | Problem | None:
+    """Documents Update
+
+     Save the document of a draft version (409 for any other state). It may be saved incomplete;
+    ``missing`` says what is left. An unknown directive (``{{paramters}}``) is refused (422).
+
+    Args:
+        project_id (UUID):
+        model_id (UUID):
+        version_id (UUID):
+        body (DocumentWrite):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        DocumentRead | Problem
+    """
+
+    return sync_detailed(
+        project_id=project_id,
+        model_id=model_id,
+        version_id=version_id,
+        client=client,
+        body=body,
+    ).parsed
+
+
+async def asyncio_detailed(
+    project_id: UUID,
+    model_id: UUID,
+    version_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: DocumentWrite,
+) -> Response[DocumentRead | Problem]:
+    """Documents Update
+
+     Save the document of a draft version (409 for any other state). It may be saved incomplete;
+    ``missing`` says what is left. An unknown directive (``{{paramters}}``) is refused (422).
+
+    Args:
+        project_id (UUID):
+        model_id (UUID):
+        version_id (UUID):
+        body (DocumentWrite):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[DocumentRead | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        model_id=model_id,
+        version_id=version_id,
+        body=body,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    project_id: UUID,
+    model_id: UUID,
+    version_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: DocumentWrite,
+) -> DocumentRead | Problem | None:
+    """Documents Update
+
+     Save the document of a draft version (409 for any other state). It may be saved incomplete;
+    ``missing`` says what is left. An unknown directive (``{{paramters}}``) is refused (422).
+
+    Args:
+        project_id (UUID):
+        model_id (UUID):
+        version_id (UUID):
+        body (DocumentWrite):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        DocumentRead | Problem
+    """
+
+    return (
+        await asyncio_detailed(
+            project_id=project_id,
+            model_id=model_id,
+            version_id=version_id,
+            client=client,
+            body=body,
+        )
+    ).parsed

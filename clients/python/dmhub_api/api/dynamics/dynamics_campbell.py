@@ -1,0 +1,227 @@
+from http import HTTPStatus
+from typing import Any
+from urllib.parse import quote
+from uuid import UUID
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.campbell_read import CampbellRead
+from ...models.campbell_request import CampbellRequest
+from ...models.problem import Problem
+from ...types import Response
+
+
+def _get_kwargs(
+    project_id: UUID,
+    *,
+    body: CampbellRequest,
+) -> dict[str, Any]:
+    headers: dict[str, Any] = {}
+
+    _kwargs: dict[str, Any] = {
+        "method": "post",
+        "url": "/api/v1/projects/{project_id}/dynamics/campbell".format(
+            project_id=quote(str(project_id), safe=""),
+        ),
+    }
+
+    _kwargs["json"] = body.to_dict()
+
+    headers["Content-Type"] = "application/json"
+
+    _kwargs["headers"] = headers
+    return _kwargs
+
+
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> CampbellRead | Problem | None:
+    if response.status_code == 200:
+        response_200 = CampbellRead.from_dict(response.json())
+
+        return response_200
+
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = Problem.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 409:
+        response_409 = Problem.from_dict(response.json())
+
+        return response_409
+
+    if response.status_code == 422:
+        response_422 = Problem.from_dict(response.json())
+
+        return response_422
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[CampbellRead | Problem]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    project_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: CampbellRequest,
+) -> Response[CampbellRead | Problem]:
+    """Dynamics Campbell
+
+     The Campbell diagram (whirl branches, radial mode and harmonic rays against speed) with the speeds
+    where each ray crosses a branch — closed forms of eqs. V-2/V-21 and the numerical roots on the grid
+    —
+    and its plotly figure; with ``wheel_fit_id`` the structural modes that wheel fit found drawn over it
+    (a result the caller may not see is refused like one that does not exist, 422 at the field).
+
+    Args:
+        project_id (UUID):
+        body (CampbellRequest):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[CampbellRead | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        body=body,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    project_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: CampbellRequest,
+) -> CampbellRead | Problem | None:
+    """Dynamics Campbell
+
+     The Campbell diagram (whirl branches, radial mode and harmonic rays against speed) with the speeds
+    where each ray crosses a branch — closed forms of eqs. V-2/V-21 and the numerical roots on the grid
+    —
+    and its plotly figure; with ``wheel_fit_id`` the structural modes that wheel fit found drawn over it
+    (a result the caller may not see is refused like one that does not exist, 422 at the field).
+
+    Args:
+        project_id (UUID):
+        body (CampbellRequest):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        CampbellRead | Problem
+    """
+
+    return sync_detailed(
+        project_id=project_id,
+        client=client,
+        body=body,
+    ).parsed
+
+
+async def asyncio_detailed(
+    project_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: CampbellRequest,
+) -> Response[CampbellRead | Problem]:
+    """Dynamics Campbell
+
+     The Campbell diagram (whirl branches, radial mode and harmonic rays against speed) with the speeds
+    where each ray crosses a branch — closed forms of eqs. V-2/V-21 and the numerical roots on the grid
+    —
+    and its plotly figure; with ``wheel_fit_id`` the structural modes that wheel fit found drawn over it
+    (a result the caller may not see is refused like one that does not exist, 422 at the field).
+
+    Args:
+        project_id (UUID):
+        body (CampbellRequest):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[CampbellRead | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        body=body,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    project_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: CampbellRequest,
+) -> CampbellRead | Problem | None:
+    """Dynamics Campbell
+
+     The Campbell diagram (whirl branches, radial mode and harmonic rays against speed) with the speeds
+    where each ray crosses a branch — closed forms of eqs. V-2/V-21 and the numerical roots on the grid
+    —
+    and its plotly figure; with ``wheel_fit_id`` the structural modes that wheel fit found drawn over it
+    (a result the caller may not see is refused like one that does not exist, 422 at the field).
+
+    Args:
+        project_id (UUID):
+        body (CampbellRequest):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        CampbellRead | Problem
+    """
+
+    return (
+        await asyncio_detailed(
+            project_id=project_id,
+            client=client,
+            body=body,
+        )
+    ).parsed

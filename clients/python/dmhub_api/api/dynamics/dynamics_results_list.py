@@ -1,0 +1,275 @@
+from http import HTTPStatus
+from typing import Any
+from urllib.parse import quote
+from uuid import UUID
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.dynamics_result_list_item import DynamicsResultListItem
+from ...models.dynamics_results_list_kind_type_0 import DynamicsResultsListKindType0
+from ...models.problem import Problem
+from ...types import UNSET, Response, Unset
+
+
+def _get_kwargs(
+    project_id: UUID,
+    *,
+    equipment_id: None | Unset | UUID = UNSET,
+    kind: DynamicsResultsListKindType0 | None | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> dict[str, Any]:
+
+    params: dict[str, Any] = {}
+
+    json_equipment_id: None | str | Unset
+    if isinstance(equipment_id, Unset):
+        json_equipment_id = UNSET
+    elif isinstance(equipment_id, UUID):
+        json_equipment_id = str(equipment_id)
+    else:
+        json_equipment_id = equipment_id
+    params["equipment_id"] = json_equipment_id
+
+    json_kind: None | str | Unset
+    if isinstance(kind, Unset):
+        json_kind = UNSET
+    elif isinstance(kind, DynamicsResultsListKindType0):
+        json_kind = kind.value
+    else:
+        json_kind = kind
+    params["kind"] = json_kind
+
+    params["limit"] = limit
+
+    params["offset"] = offset
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
+    _kwargs: dict[str, Any] = {
+        "method": "get",
+        "url": "/api/v1/projects/{project_id}/dynamics/results".format(
+            project_id=quote(str(project_id), safe=""),
+        ),
+        "params": params,
+    }
+
+    return _kwargs
+
+
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Problem | list[DynamicsResultListItem] | None:
+    if response.status_code == 200:
+        response_200 = []
+        _response_200 = response.json()
+        for response_200_item_data in _response_200:
+            response_200_item = DynamicsResultListItem.from_dict(response_200_item_data)
+
+            response_200.append(response_200_item)
+
+        return response_200
+
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = Problem.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 422:
+        response_422 = Problem.from_dict(response.json())
+
+        return response_422
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[Problem | list[DynamicsResultListItem]]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    project_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    equipment_id: None | Unset | UUID = UNSET,
+    kind: DynamicsResultsListKindType0 | None | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[Problem | list[DynamicsResultListItem]]:
+    """Dynamics Results List
+
+     The project's dynamics results, newest first (a supplier sees only its organisation's); the total
+    count is in the ``X-Total-Count`` header.
+
+    Args:
+        project_id (UUID):
+        equipment_id (None | Unset | UUID): only this equipment's
+        kind (DynamicsResultsListKindType0 | None | Unset): only this kind
+        limit (int | Unset):  Default: 100.
+        offset (int | Unset):  Default: 0.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Problem | list[DynamicsResultListItem]]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        equipment_id=equipment_id,
+        kind=kind,
+        limit=limit,
+        offset=offset,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    project_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    equipment_id: None | Unset | UUID = UNSET,
+    kind: DynamicsResultsListKindType0 | None | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Problem | list[DynamicsResultListItem] | None:
+    """Dynamics Results List
+
+     The project's dynamics results, newest first (a supplier sees only its organisation's); the total
+    count is in the ``X-Total-Count`` header.
+
+    Args:
+        project_id (UUID):
+        equipment_id (None | Unset | UUID): only this equipment's
+        kind (DynamicsResultsListKindType0 | None | Unset): only this kind
+        limit (int | Unset):  Default: 100.
+        offset (int | Unset):  Default: 0.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Problem | list[DynamicsResultListItem]
+    """
+
+    return sync_detailed(
+        project_id=project_id,
+        client=client,
+        equipment_id=equipment_id,
+        kind=kind,
+        limit=limit,
+        offset=offset,
+    ).parsed
+
+
+async def asyncio_detailed(
+    project_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    equipment_id: None | Unset | UUID = UNSET,
+    kind: DynamicsResultsListKindType0 | None | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[Problem | list[DynamicsResultListItem]]:
+    """Dynamics Results List
+
+     The project's dynamics results, newest first (a supplier sees only its organisation's); the total
+    count is in the ``X-Total-Count`` header.
+
+    Args:
+        project_id (UUID):
+        equipment_id (None | Unset | UUID): only this equipment's
+        kind (DynamicsResultsListKindType0 | None | Unset): only this kind
+        limit (int | Unset):  Default: 100.
+        offset (int | Unset):  Default: 0.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Problem | list[DynamicsResultListItem]]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        equipment_id=equipment_id,
+        kind=kind,
+        limit=limit,
+        offset=offset,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    project_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    equipment_id: None | Unset | UUID = UNSET,
+    kind: DynamicsResultsListKindType0 | None | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Problem | list[DynamicsResultListItem] | None:
+    """Dynamics Results List
+
+     The project's dynamics results, newest first (a supplier sees only its organisation's); the total
+    count is in the ``X-Total-Count`` header.
+
+    Args:
+        project_id (UUID):
+        equipment_id (None | Unset | UUID): only this equipment's
+        kind (DynamicsResultsListKindType0 | None | Unset): only this kind
+        limit (int | Unset):  Default: 100.
+        offset (int | Unset):  Default: 0.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Problem | list[DynamicsResultListItem]
+    """
+
+    return (
+        await asyncio_detailed(
+            project_id=project_id,
+            client=client,
+            equipment_id=equipment_id,
+            kind=kind,
+            limit=limit,
+            offset=offset,
+        )
+    ).parsed

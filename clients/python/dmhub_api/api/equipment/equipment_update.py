@@ -1,0 +1,217 @@
+from http import HTTPStatus
+from typing import Any
+from urllib.parse import quote
+from uuid import UUID
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.equipment_read import EquipmentRead
+from ...models.equipment_update import EquipmentUpdate
+from ...models.problem import Problem
+from ...types import Response
+
+
+def _get_kwargs(
+    project_id: UUID,
+    equipment_id: UUID,
+    *,
+    body: EquipmentUpdate,
+) -> dict[str, Any]:
+    headers: dict[str, Any] = {}
+
+    _kwargs: dict[str, Any] = {
+        "method": "patch",
+        "url": "/api/v1/projects/{project_id}/equipment/{equipment_id}".format(
+            project_id=quote(str(project_id), safe=""),
+            equipment_id=quote(str(equipment_id), safe=""),
+        ),
+    }
+
+    _kwargs["json"] = body.to_dict()
+
+    headers["Content-Type"] = "application/json"
+
+    _kwargs["headers"] = headers
+    return _kwargs
+
+
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> EquipmentRead | Problem | None:
+    if response.status_code == 200:
+        response_200 = EquipmentRead.from_dict(response.json())
+
+        return response_200
+
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = Problem.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 409:
+        response_409 = Problem.from_dict(response.json())
+
+        return response_409
+
+    if response.status_code == 422:
+        response_422 = Problem.from_dict(response.json())
+
+        return response_422
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[EquipmentRead | Problem]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    project_id: UUID,
+    equipment_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: EquipmentUpdate,
+) -> Response[EquipmentRead | Problem]:
+    """Equipment Update
+
+    Args:
+        project_id (UUID):
+        equipment_id (UUID):
+        body (EquipmentUpdate):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[EquipmentRead | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        equipment_id=equipment_id,
+        body=body,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    project_id: UUID,
+    equipment_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: EquipmentUpdate,
+) -> EquipmentRead | Problem | None:
+    """Equipment Update
+
+    Args:
+        project_id (UUID):
+        equipment_id (UUID):
+        body (EquipmentUpdate):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        EquipmentRead | Problem
+    """
+
+    return sync_detailed(
+        project_id=project_id,
+        equipment_id=equipment_id,
+        client=client,
+        body=body,
+    ).parsed
+
+
+async def asyncio_detailed(
+    project_id: UUID,
+    equipment_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: EquipmentUpdate,
+) -> Response[EquipmentRead | Problem]:
+    """Equipment Update
+
+    Args:
+        project_id (UUID):
+        equipment_id (UUID):
+        body (EquipmentUpdate):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[EquipmentRead | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        equipment_id=equipment_id,
+        body=body,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    project_id: UUID,
+    equipment_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: EquipmentUpdate,
+) -> EquipmentRead | Problem | None:
+    """Equipment Update
+
+    Args:
+        project_id (UUID):
+        equipment_id (UUID):
+        body (EquipmentUpdate):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        EquipmentRead | Problem
+    """
+
+    return (
+        await asyncio_detailed(
+            project_id=project_id,
+            equipment_id=equipment_id,
+            client=client,
+            body=body,
+        )
+    ).parsed

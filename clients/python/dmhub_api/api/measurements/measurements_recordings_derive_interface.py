@@ -1,0 +1,233 @@
+from http import HTTPStatus
+from typing import Any
+from urllib.parse import quote
+from uuid import UUID
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.interface_request import InterfaceRequest
+from ...models.problem import Problem
+from ...models.recording_read import RecordingRead
+from ...types import Response
+
+
+def _get_kwargs(
+    project_id: UUID,
+    recording_id: UUID,
+    *,
+    body: InterfaceRequest,
+) -> dict[str, Any]:
+    headers: dict[str, Any] = {}
+
+    _kwargs: dict[str, Any] = {
+        "method": "post",
+        "url": "/api/v1/projects/{project_id}/recordings/{recording_id}/interface".format(
+            project_id=quote(str(project_id), safe=""),
+            recording_id=quote(str(recording_id), safe=""),
+        ),
+    }
+
+    _kwargs["json"] = body.to_dict()
+
+    headers["Content-Type"] = "application/json"
+
+    _kwargs["headers"] = headers
+    return _kwargs
+
+
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Problem | RecordingRead | None:
+    if response.status_code == 201:
+        response_201 = RecordingRead.from_dict(response.json())
+
+        return response_201
+
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = Problem.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 409:
+        response_409 = Problem.from_dict(response.json())
+
+        return response_409
+
+    if response.status_code == 422:
+        response_422 = Problem.from_dict(response.json())
+
+        return response_422
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[Problem | RecordingRead]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    project_id: UUID,
+    recording_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: InterfaceRequest,
+) -> Response[Problem | RecordingRead]:
+    """Recordings Derive Interface
+
+     Compute the 6 interface components from sensor channels (eqs. 7.2.1.1-1/-3 or N sensors) and store
+    them as a new recording with its provenance.
+
+    Args:
+        project_id (UUID):
+        recording_id (UUID):
+        body (InterfaceRequest): How to combine the sensor channels of a recording into the
+            interface's components.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Problem | RecordingRead]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        recording_id=recording_id,
+        body=body,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    project_id: UUID,
+    recording_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: InterfaceRequest,
+) -> Problem | RecordingRead | None:
+    """Recordings Derive Interface
+
+     Compute the 6 interface components from sensor channels (eqs. 7.2.1.1-1/-3 or N sensors) and store
+    them as a new recording with its provenance.
+
+    Args:
+        project_id (UUID):
+        recording_id (UUID):
+        body (InterfaceRequest): How to combine the sensor channels of a recording into the
+            interface's components.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Problem | RecordingRead
+    """
+
+    return sync_detailed(
+        project_id=project_id,
+        recording_id=recording_id,
+        client=client,
+        body=body,
+    ).parsed
+
+
+async def asyncio_detailed(
+    project_id: UUID,
+    recording_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: InterfaceRequest,
+) -> Response[Problem | RecordingRead]:
+    """Recordings Derive Interface
+
+     Compute the 6 interface components from sensor channels (eqs. 7.2.1.1-1/-3 or N sensors) and store
+    them as a new recording with its provenance.
+
+    Args:
+        project_id (UUID):
+        recording_id (UUID):
+        body (InterfaceRequest): How to combine the sensor channels of a recording into the
+            interface's components.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Problem | RecordingRead]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        recording_id=recording_id,
+        body=body,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    project_id: UUID,
+    recording_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: InterfaceRequest,
+) -> Problem | RecordingRead | None:
+    """Recordings Derive Interface
+
+     Compute the 6 interface components from sensor channels (eqs. 7.2.1.1-1/-3 or N sensors) and store
+    them as a new recording with its provenance.
+
+    Args:
+        project_id (UUID):
+        recording_id (UUID):
+        body (InterfaceRequest): How to combine the sensor channels of a recording into the
+            interface's components.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Problem | RecordingRead
+    """
+
+    return (
+        await asyncio_detailed(
+            project_id=project_id,
+            recording_id=recording_id,
+            client=client,
+            body=body,
+        )
+    ).parsed

@@ -1,0 +1,208 @@
+from http import HTTPStatus
+from typing import Any
+from urllib.parse import quote
+from uuid import UUID
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.problem import Problem
+from ...models.upload_read import UploadRead
+from ...types import Response
+
+
+def _get_kwargs(
+    project_id: UUID,
+    run_id: UUID,
+) -> dict[str, Any]:
+
+    _kwargs: dict[str, Any] = {
+        "method": "get",
+        "url": "/api/v1/projects/{project_id}/runs/{run_id}/uploads".format(
+            project_id=quote(str(project_id), safe=""),
+            run_id=quote(str(run_id), safe=""),
+        ),
+    }
+
+    return _kwargs
+
+
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Problem | list[UploadRead] | None:
+    if response.status_code == 200:
+        response_200 = []
+        _response_200 = response.json()
+        for response_200_item_data in _response_200:
+            response_200_item = UploadRead.from_dict(response_200_item_data)
+
+            response_200.append(response_200_item)
+
+        return response_200
+
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = Problem.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 422:
+        response_422 = Problem.from_dict(response.json())
+
+        return response_422
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[Problem | list[UploadRead]]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    project_id: UUID,
+    run_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Response[Problem | list[UploadRead]]:
+    """Uploads List
+
+     The run's uploads that are not ingested yet — still receiving, or waiting for a channel mapping —
+    newest first (a client that was closed finds its pending mapping here).
+
+    Args:
+        project_id (UUID):
+        run_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Problem | list[UploadRead]]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        run_id=run_id,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    project_id: UUID,
+    run_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Problem | list[UploadRead] | None:
+    """Uploads List
+
+     The run's uploads that are not ingested yet — still receiving, or waiting for a channel mapping —
+    newest first (a client that was closed finds its pending mapping here).
+
+    Args:
+        project_id (UUID):
+        run_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Problem | list[UploadRead]
+    """
+
+    return sync_detailed(
+        project_id=project_id,
+        run_id=run_id,
+        client=client,
+    ).parsed
+
+
+async def asyncio_detailed(
+    project_id: UUID,
+    run_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Response[Problem | list[UploadRead]]:
+    """Uploads List
+
+     The run's uploads that are not ingested yet — still receiving, or waiting for a channel mapping —
+    newest first (a client that was closed finds its pending mapping here).
+
+    Args:
+        project_id (UUID):
+        run_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Problem | list[UploadRead]]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        run_id=run_id,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    project_id: UUID,
+    run_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Problem | list[UploadRead] | None:
+    """Uploads List
+
+     The run's uploads that are not ingested yet — still receiving, or waiting for a channel mapping —
+    newest first (a client that was closed finds its pending mapping here).
+
+    Args:
+        project_id (UUID):
+        run_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Problem | list[UploadRead]
+    """
+
+    return (
+        await asyncio_detailed(
+            project_id=project_id,
+            run_id=run_id,
+            client=client,
+        )
+    ).parsed

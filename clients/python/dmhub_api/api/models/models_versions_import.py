@@ -1,0 +1,253 @@
+from http import HTTPStatus
+from typing import Any
+from urllib.parse import quote
+from uuid import UUID
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.disturbance_model_document import DisturbanceModelDocument
+from ...models.problem import Problem
+from ...models.version_read import VersionRead
+from ...types import Response
+
+
+def _get_kwargs(
+    project_id: UUID,
+    model_id: UUID,
+    *,
+    body: DisturbanceModelDocument,
+) -> dict[str, Any]:
+    headers: dict[str, Any] = {}
+
+    _kwargs: dict[str, Any] = {
+        "method": "post",
+        "url": "/api/v1/projects/{project_id}/models/{model_id}/import-version".format(
+            project_id=quote(str(project_id), safe=""),
+            model_id=quote(str(model_id), safe=""),
+        ),
+    }
+
+    _kwargs["json"] = body.to_dict()
+
+    headers["Content-Type"] = "application/json"
+
+    _kwargs["headers"] = headers
+    return _kwargs
+
+
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Problem | VersionRead | None:
+    if response.status_code == 201:
+        response_201 = VersionRead.from_dict(response.json())
+
+        return response_201
+
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = Problem.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 409:
+        response_409 = Problem.from_dict(response.json())
+
+        return response_409
+
+    if response.status_code == 422:
+        response_422 = Problem.from_dict(response.json())
+
+        return response_422
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[Problem | VersionRead]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    project_id: UUID,
+    model_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: DisturbanceModelDocument,
+) -> Response[Problem | VersionRead]:
+    """Models Versions Import
+
+     A new draft version from an exported ``dmhub.disturbance-model/1`` document
+    (``…/export?format=json``).
+    When the document has ``content_sha256`` it must match its content; the document's model, version
+    and provenance are recorded in the new version's provenance.
+
+    Args:
+        project_id (UUID):
+        model_id (UUID):
+        body (DisturbanceModelDocument): An exported version to import (``dmhub.disturbance-
+            model/1``); ``model``, ``version`` and the
+            other descriptive keys are informative — the new version takes ``conditions``,
+            ``representations``
+            and ``variation``, and records the rest in its provenance.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Problem | VersionRead]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        model_id=model_id,
+        body=body,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    project_id: UUID,
+    model_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: DisturbanceModelDocument,
+) -> Problem | VersionRead | None:
+    """Models Versions Import
+
+     A new draft version from an exported ``dmhub.disturbance-model/1`` document
+    (``…/export?format=json``).
+    When the document has ``content_sha256`` it must match its content; the document's model, version
+    and provenance are recorded in the new version's provenance.
+
+    Args:
+        project_id (UUID):
+        model_id (UUID):
+        body (DisturbanceModelDocument): An exported version to import (``dmhub.disturbance-
+            model/1``); ``model``, ``version`` and the
+            other descriptive keys are informative — the new version takes ``conditions``,
+            ``representations``
+            and ``variation``, and records the rest in its provenance.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Problem | VersionRead
+    """
+
+    return sync_detailed(
+        project_id=project_id,
+        model_id=model_id,
+        client=client,
+        body=body,
+    ).parsed
+
+
+async def asyncio_detailed(
+    project_id: UUID,
+    model_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: DisturbanceModelDocument,
+) -> Response[Problem | VersionRead]:
+    """Models Versions Import
+
+     A new draft version from an exported ``dmhub.disturbance-model/1`` document
+    (``…/export?format=json``).
+    When the document has ``content_sha256`` it must match its content; the document's model, version
+    and provenance are recorded in the new version's provenance.
+
+    Args:
+        project_id (UUID):
+        model_id (UUID):
+        body (DisturbanceModelDocument): An exported version to import (``dmhub.disturbance-
+            model/1``); ``model``, ``version`` and the
+            other descriptive keys are informative — the new version takes ``conditions``,
+            ``representations``
+            and ``variation``, and records the rest in its provenance.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Problem | VersionRead]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        model_id=model_id,
+        body=body,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    project_id: UUID,
+    model_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: DisturbanceModelDocument,
+) -> Problem | VersionRead | None:
+    """Models Versions Import
+
+     A new draft version from an exported ``dmhub.disturbance-model/1`` document
+    (``…/export?format=json``).
+    When the document has ``content_sha256`` it must match its content; the document's model, version
+    and provenance are recorded in the new version's provenance.
+
+    Args:
+        project_id (UUID):
+        model_id (UUID):
+        body (DisturbanceModelDocument): An exported version to import (``dmhub.disturbance-
+            model/1``); ``model``, ``version`` and the
+            other descriptive keys are informative — the new version takes ``conditions``,
+            ``representations``
+            and ``variation``, and records the rest in its provenance.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Problem | VersionRead
+    """
+
+    return (
+        await asyncio_detailed(
+            project_id=project_id,
+            model_id=model_id,
+            client=client,
+            body=body,
+        )
+    ).parsed

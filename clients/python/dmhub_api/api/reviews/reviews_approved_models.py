@@ -1,0 +1,237 @@
+from http import HTTPStatus
+from typing import Any
+from urllib.parse import quote
+from uuid import UUID
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.approved_version_read import ApprovedVersionRead
+from ...models.problem import Problem
+from ...models.reviews_approved_models_item_type_0 import ReviewsApprovedModelsItemType0
+from ...types import UNSET, Response, Unset
+
+
+def _get_kwargs(
+    project_id: UUID,
+    equipment_id: UUID,
+    *,
+    item: None | ReviewsApprovedModelsItemType0 | Unset = UNSET,
+) -> dict[str, Any]:
+
+    params: dict[str, Any] = {}
+
+    json_item: None | str | Unset
+    if isinstance(item, Unset):
+        json_item = UNSET
+    elif isinstance(item, ReviewsApprovedModelsItemType0):
+        json_item = item.value
+    else:
+        json_item = item
+    params["item"] = json_item
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
+    _kwargs: dict[str, Any] = {
+        "method": "get",
+        "url": "/api/v1/projects/{project_id}/equipment/{equipment_id}/approved-models".format(
+            project_id=quote(str(project_id), safe=""),
+            equipment_id=quote(str(equipment_id), safe=""),
+        ),
+        "params": params,
+    }
+
+    return _kwargs
+
+
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Problem | list[ApprovedVersionRead] | None:
+    if response.status_code == 200:
+        response_200 = []
+        _response_200 = response.json()
+        for response_200_item_data in _response_200:
+            response_200_item = ApprovedVersionRead.from_dict(response_200_item_data)
+
+            response_200.append(response_200_item)
+
+        return response_200
+
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = Problem.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 422:
+        response_422 = Problem.from_dict(response.json())
+
+        return response_422
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[Problem | list[ApprovedVersionRead]]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    project_id: UUID,
+    equipment_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    item: None | ReviewsApprovedModelsItemType0 | Unset = UNSET,
+) -> Response[Problem | list[ApprovedVersionRead]]:
+    """Reviews Approved Models
+
+     The current approved version of each disturbance model of the equipment (at most one per
+    requirement item) — what analysis pipelines fetch (a ``read`` API token is enough).
+
+    Args:
+        project_id (UUID):
+        equipment_id (UUID):
+        item (None | ReviewsApprovedModelsItemType0 | Unset): only this requirement item
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Problem | list[ApprovedVersionRead]]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        equipment_id=equipment_id,
+        item=item,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    project_id: UUID,
+    equipment_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    item: None | ReviewsApprovedModelsItemType0 | Unset = UNSET,
+) -> Problem | list[ApprovedVersionRead] | None:
+    """Reviews Approved Models
+
+     The current approved version of each disturbance model of the equipment (at most one per
+    requirement item) — what analysis pipelines fetch (a ``read`` API token is enough).
+
+    Args:
+        project_id (UUID):
+        equipment_id (UUID):
+        item (None | ReviewsApprovedModelsItemType0 | Unset): only this requirement item
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Problem | list[ApprovedVersionRead]
+    """
+
+    return sync_detailed(
+        project_id=project_id,
+        equipment_id=equipment_id,
+        client=client,
+        item=item,
+    ).parsed
+
+
+async def asyncio_detailed(
+    project_id: UUID,
+    equipment_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    item: None | ReviewsApprovedModelsItemType0 | Unset = UNSET,
+) -> Response[Problem | list[ApprovedVersionRead]]:
+    """Reviews Approved Models
+
+     The current approved version of each disturbance model of the equipment (at most one per
+    requirement item) — what analysis pipelines fetch (a ``read`` API token is enough).
+
+    Args:
+        project_id (UUID):
+        equipment_id (UUID):
+        item (None | ReviewsApprovedModelsItemType0 | Unset): only this requirement item
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Problem | list[ApprovedVersionRead]]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        equipment_id=equipment_id,
+        item=item,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    project_id: UUID,
+    equipment_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    item: None | ReviewsApprovedModelsItemType0 | Unset = UNSET,
+) -> Problem | list[ApprovedVersionRead] | None:
+    """Reviews Approved Models
+
+     The current approved version of each disturbance model of the equipment (at most one per
+    requirement item) — what analysis pipelines fetch (a ``read`` API token is enough).
+
+    Args:
+        project_id (UUID):
+        equipment_id (UUID):
+        item (None | ReviewsApprovedModelsItemType0 | Unset): only this requirement item
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Problem | list[ApprovedVersionRead]
+    """
+
+    return (
+        await asyncio_detailed(
+            project_id=project_id,
+            equipment_id=equipment_id,
+            client=client,
+            item=item,
+        )
+    ).parsed

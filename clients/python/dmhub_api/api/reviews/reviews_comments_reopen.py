@@ -1,0 +1,204 @@
+from http import HTTPStatus
+from typing import Any
+from urllib.parse import quote
+from uuid import UUID
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.problem import Problem
+from ...models.review_thread_read import ReviewThreadRead
+from ...types import Response
+
+
+def _get_kwargs(
+    project_id: UUID,
+    comment_id: UUID,
+) -> dict[str, Any]:
+
+    _kwargs: dict[str, Any] = {
+        "method": "post",
+        "url": "/api/v1/projects/{project_id}/comments/{comment_id}/reopen".format(
+            project_id=quote(str(project_id), safe=""),
+            comment_id=quote(str(comment_id), safe=""),
+        ),
+    }
+
+    return _kwargs
+
+
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Problem | ReviewThreadRead | None:
+    if response.status_code == 200:
+        response_200 = ReviewThreadRead.from_dict(response.json())
+
+        return response_200
+
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = Problem.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 409:
+        response_409 = Problem.from_dict(response.json())
+
+        return response_409
+
+    if response.status_code == 422:
+        response_422 = Problem.from_dict(response.json())
+
+        return response_422
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[Problem | ReviewThreadRead]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    project_id: UUID,
+    comment_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Response[Problem | ReviewThreadRead]:
+    """Reviews Comments Reopen
+
+     Reopen a resolved thread (at its first comment; reopening an open thread changes nothing).
+
+    Args:
+        project_id (UUID):
+        comment_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Problem | ReviewThreadRead]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        comment_id=comment_id,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    project_id: UUID,
+    comment_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Problem | ReviewThreadRead | None:
+    """Reviews Comments Reopen
+
+     Reopen a resolved thread (at its first comment; reopening an open thread changes nothing).
+
+    Args:
+        project_id (UUID):
+        comment_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Problem | ReviewThreadRead
+    """
+
+    return sync_detailed(
+        project_id=project_id,
+        comment_id=comment_id,
+        client=client,
+    ).parsed
+
+
+async def asyncio_detailed(
+    project_id: UUID,
+    comment_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Response[Problem | ReviewThreadRead]:
+    """Reviews Comments Reopen
+
+     Reopen a resolved thread (at its first comment; reopening an open thread changes nothing).
+
+    Args:
+        project_id (UUID):
+        comment_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Problem | ReviewThreadRead]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        comment_id=comment_id,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    project_id: UUID,
+    comment_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Problem | ReviewThreadRead | None:
+    """Reviews Comments Reopen
+
+     Reopen a resolved thread (at its first comment; reopening an open thread changes nothing).
+
+    Args:
+        project_id (UUID):
+        comment_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Problem | ReviewThreadRead
+    """
+
+    return (
+        await asyncio_detailed(
+            project_id=project_id,
+            comment_id=comment_id,
+            client=client,
+        )
+    ).parsed

@@ -1,0 +1,749 @@
+"""Contains all the data models used in inputs/outputs"""
+
+from .acquisition import Acquisition
+from .air_bearing_axis import AirBearingAxis
+from .air_bearing_axis_axis import AirBearingAxisAxis
+from .analyses_data_format import AnalysesDataFormat
+from .analyses_figure_response_analyses_figure import (
+    AnalysesFigureResponseAnalysesFigure,
+)
+from .analyses_figure_view_type_0 import AnalysesFigureViewType0
+from .analyses_list_kind_type_0 import AnalysesListKindType0
+from .analyses_plot_response_analyses_plot import AnalysesPlotResponseAnalysesPlot
+from .analysis_list_item import AnalysisListItem
+from .analysis_list_item_kind import AnalysisListItemKind
+from .analysis_read import AnalysisRead
+from .analysis_read_kind import AnalysisReadKind
+from .analysis_read_params import AnalysisReadParams
+from .analysis_read_resolved import AnalysisReadResolved
+from .analysis_read_summary import AnalysisReadSummary
+from .analysis_read_tables import AnalysisReadTables
+from .anchor_in import AnchorIn
+from .anchor_in_kind import AnchorInKind
+from .anchor_read import AnchorRead
+from .anchor_read_kind import AnchorReadKind
+from .approved_version_read import ApprovedVersionRead
+from .approved_version_read_item import ApprovedVersionReadItem
+from .approved_version_read_provenance import ApprovedVersionReadProvenance
+from .approved_version_read_representations_item import (
+    ApprovedVersionReadRepresentationsItem,
+)
+from .approved_version_read_variation_type_0 import ApprovedVersionReadVariationType0
+from .attachment_read import AttachmentRead
+from .attempt_read import AttemptRead
+from .audit_event_read import AuditEventRead
+from .audit_event_read_details import AuditEventReadDetails
+from .audit_page import AuditPage
+from .axis_diff import AxisDiff
+from .axis_diff_status import AxisDiffStatus
+from .axis_envelope_read import AxisEnvelopeRead
+from .axis_envelope_read_quantity import AxisEnvelopeReadQuantity
+from .bearing import Bearing
+from .bearing_frequencies_read import BearingFrequenciesRead
+from .bearing_frequencies_read_rotating_ring import BearingFrequenciesReadRotatingRing
+from .bearing_line_read import BearingLineRead
+from .bearing_rotating_ring import BearingRotatingRing
+from .campaign_create import CampaignCreate
+from .campaign_create_method import CampaignCreateMethod
+from .campaign_read import CampaignRead
+from .campaign_read_method import CampaignReadMethod
+from .campaign_setup import CampaignSetup
+from .campaign_update import CampaignUpdate
+from .campaign_update_method_type_0 import CampaignUpdateMethodType0
+from .campbell_crossing_read import CampbellCrossingRead
+from .campbell_crossing_read_branch import CampbellCrossingReadBranch
+from .campbell_read import CampbellRead
+from .campbell_read_figure_type_0 import CampbellReadFigureType0
+from .campbell_request import CampbellRequest
+from .campbell_request_speed_unit import CampbellRequestSpeedUnit
+from .channel_mapping_in import ChannelMappingIn
+from .channel_mapping_in_axis_type_0 import ChannelMappingInAxisType0
+from .channel_read import ChannelRead
+from .channel_sensitivity import ChannelSensitivity
+from .comment_create import CommentCreate
+from .comment_update import CommentUpdate
+from .complex_matrices import ComplexMatrices
+from .complex_matrices_read import ComplexMatricesRead
+from .complex_read import ComplexRead
+from .complex_vectors import ComplexVectors
+from .compliance_figure_get_response_compliance_figure_get import (
+    ComplianceFigureGetResponseComplianceFigureGet,
+)
+from .compliance_list_item import ComplianceListItem
+from .compliance_read import ComplianceRead
+from .compliance_read_inputs_item import ComplianceReadInputsItem
+from .compliance_read_params import ComplianceReadParams
+from .compliance_read_requirement import ComplianceReadRequirement
+from .compliance_read_summary import ComplianceReadSummary
+from .compliance_row import ComplianceRow
+from .compliance_speed_figure_response_compliance_speed_figure import (
+    ComplianceSpeedFigureResponseComplianceSpeedFigure,
+)
+from .compliance_speed_sweep_format import ComplianceSpeedSweepFormat
+from .compliance_table_format import ComplianceTableFormat
+from .conditions import Conditions
+from .coupled_response_read import CoupledResponseRead
+from .coupled_response_request import CoupledResponseRequest
+from .cross_spectra_summary import CrossSpectraSummary
+from .cryocooler_properties import CryocoolerProperties
+from .cryocooler_properties_drive_axis import CryocoolerPropertiesDriveAxis
+from .cryocooler_properties_unit import CryocoolerPropertiesUnit
+from .cryocooler_read import CryocoolerRead
+from .cryocooler_read_closed_form import CryocoolerReadClosedForm
+from .cryocooler_read_representation import CryocoolerReadRepresentation
+from .cryocooler_request import CryocoolerRequest
+from .cryocooler_request_method import CryocoolerRequestMethod
+from .decimated_read import DecimatedRead
+from .design_read import DesignRead
+from .design_request import DesignRequest
+from .diff_line_read import DiffLineRead
+from .disturbance_model_document import DisturbanceModelDocument
+from .disturbance_model_document_cross_spectra_type_0 import (
+    DisturbanceModelDocumentCrossSpectraType0,
+)
+from .disturbance_model_document_provenance_type_0 import (
+    DisturbanceModelDocumentProvenanceType0,
+)
+from .disturbance_model_document_representations_item import (
+    DisturbanceModelDocumentRepresentationsItem,
+)
+from .disturbance_model_document_variation_type_0 import (
+    DisturbanceModelDocumentVariationType0,
+)
+from .disturbance_model_document_version_type_0 import (
+    DisturbanceModelDocumentVersionType0,
+)
+from .document_model_info import DocumentModelInfo
+from .document_read import DocumentRead
+from .document_read_source import DocumentReadSource
+from .document_sections import DocumentSections
+from .document_write import DocumentWrite
+from .documents_attachments_create_body import DocumentsAttachmentsCreateBody
+from .documents_attachments_create_body_kind import DocumentsAttachmentsCreateBodyKind
+from .documents_render_format import DocumentsRenderFormat
+from .drive_properties import DriveProperties
+from .dynamic_mass_mode_read import DynamicMassModeRead
+from .dynamic_mass_read import DynamicMassRead
+from .dynamic_mass_read_dof_item import DynamicMassReadDofItem
+from .dynamic_mass_read_role import DynamicMassReadRole
+from .dynamic_mass_request import DynamicMassRequest
+from .dynamic_mass_request_dof_type_0_item import DynamicMassRequestDofType0Item
+from .dynamic_mass_request_role import DynamicMassRequestRole
+from .dynamics_bearing_frequencies_rotating_ring_type_0 import (
+    DynamicsBearingFrequenciesRotatingRingType0,
+)
+from .dynamics_dynamic_mass_format import DynamicsDynamicMassFormat
+from .dynamics_result_list_item import DynamicsResultListItem
+from .dynamics_result_list_item_kind import DynamicsResultListItemKind
+from .dynamics_result_read import DynamicsResultRead
+from .dynamics_result_read_kind import DynamicsResultReadKind
+from .dynamics_result_read_params import DynamicsResultReadParams
+from .dynamics_result_read_resolved import DynamicsResultReadResolved
+from .dynamics_result_read_summary import DynamicsResultReadSummary
+from .dynamics_result_read_tables import DynamicsResultReadTables
+from .dynamics_results_data_format import DynamicsResultsDataFormat
+from .dynamics_results_figure_response_dynamics_results_figure import (
+    DynamicsResultsFigureResponseDynamicsResultsFigure,
+)
+from .dynamics_results_figure_view_type_0 import DynamicsResultsFigureViewType0
+from .dynamics_results_lines_quantity import DynamicsResultsLinesQuantity
+from .dynamics_results_list_kind_type_0 import DynamicsResultsListKindType0
+from .envelope_evaluation import EnvelopeEvaluation
+from .envelope_evaluation_figure_type_0 import EnvelopeEvaluationFigureType0
+from .envelope_preview import EnvelopePreview
+from .envelope_preview_lines_item import EnvelopePreviewLinesItem
+from .envelope_preview_scale import EnvelopePreviewScale
+from .equipment_create import EquipmentCreate
+from .equipment_create_build import EquipmentCreateBuild
+from .equipment_create_kind import EquipmentCreateKind
+from .equipment_read import EquipmentRead
+from .equipment_read_build import EquipmentReadBuild
+from .equipment_read_kind import EquipmentReadKind
+from .equipment_update import EquipmentUpdate
+from .equipment_update_build_type_0 import EquipmentUpdateBuildType0
+from .evaluate_read import EvaluateRead
+from .evaluate_request import EvaluateRequest
+from .evaluate_request_output import EvaluateRequestOutput
+from .evaluate_request_quantity_type_0 import EvaluateRequestQuantityType0
+from .evaluate_request_representation import EvaluateRequestRepresentation
+from .evaluated_axis import EvaluatedAxis
+from .evaluated_axis_basis import EvaluatedAxisBasis
+from .evaluated_axis_quantity import EvaluatedAxisQuantity
+from .field_change import FieldChange
+from .field_definition import FieldDefinition
+from .gyro_properties import GyroProperties
+from .gyro_sum_request import GyroSumRequest
+from .history_event_read import HistoryEventRead
+from .history_event_read_details import HistoryEventReadDetails
+from .inbox_item import InboxItem
+from .inbox_read import InboxRead
+from .ingest_options import IngestOptions
+from .input_read import InputRead
+from .interface_frame import InterfaceFrame
+from .interface_request import InterfaceRequest
+from .interface_request_method import InterfaceRequestMethod
+from .isolator import Isolator
+from .isolator_identify_read import IsolatorIdentifyRead
+from .isolator_identify_read_kind import IsolatorIdentifyReadKind
+from .isolator_identify_read_method import IsolatorIdentifyReadMethod
+from .isolator_identify_request import IsolatorIdentifyRequest
+from .isolator_identify_request_method import IsolatorIdentifyRequestMethod
+from .isolator_line import IsolatorLine
+from .isolator_read import IsolatorRead
+from .isolator_read_gyro_sum_type_0 import IsolatorReadGyroSumType0
+from .isolator_read_lines_item import IsolatorReadLinesItem
+from .isolator_request import IsolatorRequest
+from .isolator_request_spacing import IsolatorRequestSpacing
+from .jig_correction_read import JigCorrectionRead
+from .jig_correction_read_provenance import JigCorrectionReadProvenance
+from .jig_correction_read_summary import JigCorrectionReadSummary
+from .job_create import JobCreate
+from .job_create_params import JobCreateParams
+from .job_kind_read import JobKindRead
+from .job_kind_read_params_schema import JobKindReadParamsSchema
+from .job_page import JobPage
+from .job_read import JobRead
+from .job_read_params import JobReadParams
+from .job_read_result_type_0 import JobReadResultType0
+from .job_status import JobStatus
+from .join_read import JoinRead
+from .kistler_geometry import KistlerGeometry
+from .line_change import LineChange
+from .line_envelope_read import LineEnvelopeRead
+from .line_read import LineRead
+from .line_summary import LineSummary
+from .line_summary_band_hz import LineSummaryBandHz
+from .line_summary_continuous import LineSummaryContinuous
+from .line_summary_quantities import LineSummaryQuantities
+from .lines_build import LinesBuild
+from .lines_build_axis_names import LinesBuildAxisNames
+from .lines_build_missing import LinesBuildMissing
+from .lines_diff import LinesDiff
+from .lines_read import LinesRead
+from .liveness import Liveness
+from .loss_torque_read import LossTorqueRead
+from .loss_torque_read_i_zz_source import LossTorqueReadIZzSource
+from .loss_torque_request import LossTorqueRequest
+from .mass_properties import MassProperties
+from .mass_properties_inertia_about import MassPropertiesInertiaAbout
+from .me_read import MeRead
+from .me_update import MeUpdate
+from .measurements_recordings_figure_response_measurements_recordings_figure import (
+    MeasurementsRecordingsFigureResponseMeasurementsRecordingsFigure,
+)
+from .member_organisation import MemberOrganisation
+from .member_user import MemberUser
+from .membership_create import MembershipCreate
+from .membership_read import MembershipRead
+from .membership_update import MembershipUpdate
+from .missing_item import MissingItem
+from .mode_body import ModeBody
+from .model_create import ModelCreate
+from .model_create_item import ModelCreateItem
+from .model_read import ModelRead
+from .model_read_item import ModelReadItem
+from .model_update import ModelUpdate
+from .models_list_item_type_0 import ModelsListItemType0
+from .models_versions_export_format import ModelsVersionsExportFormat
+from .models_versions_export_table import ModelsVersionsExportTable
+from .models_versions_figure_quantity import ModelsVersionsFigureQuantity
+from .models_versions_figure_response_models_versions_figure import (
+    ModelsVersionsFigureResponseModelsVersionsFigure,
+)
+from .models_versions_spectrum_quantity import ModelsVersionsSpectrumQuantity
+from .models_versions_speed_figure_colour_scale import (
+    ModelsVersionsSpeedFigureColourScale,
+)
+from .models_versions_speed_figure_response_models_versions_speed_figure import (
+    ModelsVersionsSpeedFigureResponseModelsVersionsSpeedFigure,
+)
+from .models_versions_time_series_figure_response_models_versions_time_series_figure import (
+    ModelsVersionsTimeSeriesFigureResponseModelsVersionsTimeSeriesFigure,
+)
+from .my_membership import MyMembership
+from .operating_condition import OperatingCondition
+from .operating_condition_direction_type_0 import OperatingConditionDirectionType0
+from .operating_condition_environment_phase import OperatingConditionEnvironmentPhase
+from .operating_condition_mode import OperatingConditionMode
+from .organisation_create import OrganisationCreate
+from .organisation_kind import OrganisationKind
+from .organisation_read import OrganisationRead
+from .organisation_update import OrganisationUpdate
+from .other_properties import OtherProperties
+from .password_change import PasswordChange
+from .preview_channel import PreviewChannel
+from .preview_read import PreviewRead
+from .problem import Problem
+from .problem_errors_item import ProblemErrorsItem
+from .project_create import ProjectCreate
+from .project_read import ProjectRead
+from .project_update import ProjectUpdate
+from .readiness import Readiness
+from .readiness_check import ReadinessCheck
+from .readiness_status import ReadinessStatus
+from .recording_read import RecordingRead
+from .recording_read_kind import RecordingReadKind
+from .recording_read_metadata import RecordingReadMetadata
+from .recording_read_provenance import RecordingReadProvenance
+from .rendered_document import RenderedDocument
+from .rendered_document_figures import RenderedDocumentFigures
+from .rendered_document_figures_additional_property import (
+    RenderedDocumentFiguresAdditionalProperty,
+)
+from .requirement_set_create import RequirementSetCreate
+from .requirement_set_create_item import RequirementSetCreateItem
+from .requirement_set_create_lines_item import RequirementSetCreateLinesItem
+from .requirement_set_read import RequirementSetRead
+from .requirement_set_read_item import RequirementSetReadItem
+from .requirement_set_read_lines_item import RequirementSetReadLinesItem
+from .requirement_set_update import RequirementSetUpdate
+from .requirement_set_update_lines_type_0_item import RequirementSetUpdateLinesType0Item
+from .requirements_envelope_scale import RequirementsEnvelopeScale
+from .requirements_list_item_type_0 import RequirementsListItemType0
+from .review_comment_read import ReviewCommentRead
+from .review_thread_read import ReviewThreadRead
+from .reviews_approved_models_item_type_0 import ReviewsApprovedModelsItemType0
+from .reviews_diff_figure_response_reviews_diff_figure import (
+    ReviewsDiffFigureResponseReviewsDiffFigure,
+)
+from .role import Role
+from .run_create import RunCreate
+from .run_create_role import RunCreateRole
+from .run_read import RunRead
+from .run_read_role import RunReadRole
+from .run_update import RunUpdate
+from .section_diff import SectionDiff
+from .sensitivity import Sensitivity
+from .sensitivity_axis import SensitivityAxis
+from .sensitivity_unit import SensitivityUnit
+from .series_read import SeriesRead
+from .session_read import SessionRead
+from .sign_in_request import SignInRequest
+from .spectrum_build import SpectrumBuild
+from .spectrum_build_axis_names import SpectrumBuildAxisNames
+from .spectrum_build_quantity import SpectrumBuildQuantity
+from .spectrum_evaluation import SpectrumEvaluation
+from .spectrum_read import SpectrumRead
+from .spectrum_summary import SpectrumSummary
+from .spectrum_summary_amplitude_scaling_type_0 import (
+    SpectrumSummaryAmplitudeScalingType0,
+)
+from .spectrum_summary_kind import SpectrumSummaryKind
+from .speed_sweep_row import SpeedSweepRow
+from .speed_sweep_row_axis_margin_db import SpeedSweepRowAxisMarginDb
+from .static_mass_read import StaticMassRead
+from .statistics_build import StatisticsBuild
+from .statistics_build_axis_names import StatisticsBuildAxisNames
+from .stepper_read import StepperRead
+from .stepper_read_representation import StepperReadRepresentation
+from .stepper_request import StepperRequest
+from .stepper_request_direction import StepperRequestDirection
+from .stepper_request_motor_model import StepperRequestMotorModel
+from .time_series_axis import TimeSeriesAxis
+from .time_series_evaluation import TimeSeriesEvaluation
+from .token_create import TokenCreate
+from .token_created import TokenCreated
+from .token_read import TokenRead
+from .token_scope import TokenScope
+from .transition_read import TransitionRead
+from .transition_read_details import TransitionReadDetails
+from .transition_request import TransitionRequest
+from .transition_request_action import TransitionRequestAction
+from .upload_create import UploadCreate
+from .upload_read import UploadRead
+from .upload_read_inspection_type_0 import UploadReadInspectionType0
+from .upload_read_state import UploadReadState
+from .user_create import UserCreate
+from .user_read import UserRead
+from .user_ref import UserRef
+from .user_update import UserUpdate
+from .variation_input import VariationInput
+from .variation_read import VariationRead
+from .variation_read_quantity import VariationReadQuantity
+from .variation_read_record import VariationReadRecord
+from .variation_read_unmatched_item import VariationReadUnmatchedItem
+from .variation_request import VariationRequest
+from .variation_request_basis import VariationRequestBasis
+from .variation_request_missing import VariationRequestMissing
+from .variation_request_quantity import VariationRequestQuantity
+from .variation_spec import VariationSpec
+from .variation_spec_method import VariationSpecMethod
+from .variation_spec_nominal_type_0 import VariationSpecNominalType0
+from .version_create import VersionCreate
+from .version_create_representations_item import VersionCreateRepresentationsItem
+from .version_create_variation_type_0 import VersionCreateVariationType0
+from .version_diff import VersionDiff
+from .version_read import VersionRead
+from .version_read_provenance import VersionReadProvenance
+from .version_read_representations_item import VersionReadRepresentationsItem
+from .version_read_variation_type_0 import VersionReadVariationType0
+from .version_ref import VersionRef
+from .version_summary import VersionSummary
+from .waterfall_build import WaterfallBuild
+from .waterfall_build_axis_names import WaterfallBuildAxisNames
+from .waterfall_build_mode import WaterfallBuildMode
+from .waterfall_build_quantity import WaterfallBuildQuantity
+from .wheel_properties import WheelProperties
+from .wheel_structure_body import WheelStructureBody
+from .whirl_read import WhirlRead
+from .whirl_request import WhirlRequest
+from .zero_crossing_read import ZeroCrossingRead
+from .zero_crossing_read_speed_unit import ZeroCrossingReadSpeedUnit
+from .zero_crossing_request import ZeroCrossingRequest
+from .zero_crossing_request_speed_unit_type_0 import ZeroCrossingRequestSpeedUnitType0
+
+__all__ = (
+    "Acquisition",
+    "AirBearingAxis",
+    "AirBearingAxisAxis",
+    "AnalysesDataFormat",
+    "AnalysesFigureResponseAnalysesFigure",
+    "AnalysesFigureViewType0",
+    "AnalysesListKindType0",
+    "AnalysesPlotResponseAnalysesPlot",
+    "AnalysisListItem",
+    "AnalysisListItemKind",
+    "AnalysisRead",
+    "AnalysisReadKind",
+    "AnalysisReadParams",
+    "AnalysisReadResolved",
+    "AnalysisReadSummary",
+    "AnalysisReadTables",
+    "AnchorIn",
+    "AnchorInKind",
+    "AnchorRead",
+    "AnchorReadKind",
+    "ApprovedVersionRead",
+    "ApprovedVersionReadItem",
+    "ApprovedVersionReadProvenance",
+    "ApprovedVersionReadRepresentationsItem",
+    "ApprovedVersionReadVariationType0",
+    "AttachmentRead",
+    "AttemptRead",
+    "AuditEventRead",
+    "AuditEventReadDetails",
+    "AuditPage",
+    "AxisDiff",
+    "AxisDiffStatus",
+    "AxisEnvelopeRead",
+    "AxisEnvelopeReadQuantity",
+    "Bearing",
+    "BearingFrequenciesRead",
+    "BearingFrequenciesReadRotatingRing",
+    "BearingLineRead",
+    "BearingRotatingRing",
+    "CampaignCreate",
+    "CampaignCreateMethod",
+    "CampaignRead",
+    "CampaignReadMethod",
+    "CampaignSetup",
+    "CampaignUpdate",
+    "CampaignUpdateMethodType0",
+    "CampbellCrossingRead",
+    "CampbellCrossingReadBranch",
+    "CampbellRead",
+    "CampbellReadFigureType0",
+    "CampbellRequest",
+    "CampbellRequestSpeedUnit",
+    "ChannelMappingIn",
+    "ChannelMappingInAxisType0",
+    "ChannelRead",
+    "ChannelSensitivity",
+    "CommentCreate",
+    "CommentUpdate",
+    "ComplexMatrices",
+    "ComplexMatricesRead",
+    "ComplexRead",
+    "ComplexVectors",
+    "ComplianceFigureGetResponseComplianceFigureGet",
+    "ComplianceListItem",
+    "ComplianceRead",
+    "ComplianceReadInputsItem",
+    "ComplianceReadParams",
+    "ComplianceReadRequirement",
+    "ComplianceReadSummary",
+    "ComplianceRow",
+    "ComplianceSpeedFigureResponseComplianceSpeedFigure",
+    "ComplianceSpeedSweepFormat",
+    "ComplianceTableFormat",
+    "Conditions",
+    "CoupledResponseRead",
+    "CoupledResponseRequest",
+    "CrossSpectraSummary",
+    "CryocoolerProperties",
+    "CryocoolerPropertiesDriveAxis",
+    "CryocoolerPropertiesUnit",
+    "CryocoolerRead",
+    "CryocoolerReadClosedForm",
+    "CryocoolerReadRepresentation",
+    "CryocoolerRequest",
+    "CryocoolerRequestMethod",
+    "DecimatedRead",
+    "DesignRead",
+    "DesignRequest",
+    "DiffLineRead",
+    "DisturbanceModelDocument",
+    "DisturbanceModelDocumentCrossSpectraType0",
+    "DisturbanceModelDocumentProvenanceType0",
+    "DisturbanceModelDocumentRepresentationsItem",
+    "DisturbanceModelDocumentVariationType0",
+    "DisturbanceModelDocumentVersionType0",
+    "DocumentModelInfo",
+    "DocumentRead",
+    "DocumentReadSource",
+    "DocumentSections",
+    "DocumentWrite",
+    "DocumentsAttachmentsCreateBody",
+    "DocumentsAttachmentsCreateBodyKind",
+    "DocumentsRenderFormat",
+    "DriveProperties",
+    "DynamicMassModeRead",
+    "DynamicMassRead",
+    "DynamicMassReadDofItem",
+    "DynamicMassReadRole",
+    "DynamicMassRequest",
+    "DynamicMassRequestDofType0Item",
+    "DynamicMassRequestRole",
+    "DynamicsBearingFrequenciesRotatingRingType0",
+    "DynamicsDynamicMassFormat",
+    "DynamicsResultListItem",
+    "DynamicsResultListItemKind",
+    "DynamicsResultRead",
+    "DynamicsResultReadKind",
+    "DynamicsResultReadParams",
+    "DynamicsResultReadResolved",
+    "DynamicsResultReadSummary",
+    "DynamicsResultReadTables",
+    "DynamicsResultsDataFormat",
+    "DynamicsResultsFigureResponseDynamicsResultsFigure",
+    "DynamicsResultsFigureViewType0",
+    "DynamicsResultsLinesQuantity",
+    "DynamicsResultsListKindType0",
+    "EnvelopeEvaluation",
+    "EnvelopeEvaluationFigureType0",
+    "EnvelopePreview",
+    "EnvelopePreviewLinesItem",
+    "EnvelopePreviewScale",
+    "EquipmentCreate",
+    "EquipmentCreateBuild",
+    "EquipmentCreateKind",
+    "EquipmentRead",
+    "EquipmentReadBuild",
+    "EquipmentReadKind",
+    "EquipmentUpdate",
+    "EquipmentUpdateBuildType0",
+    "EvaluateRead",
+    "EvaluateRequest",
+    "EvaluateRequestOutput",
+    "EvaluateRequestQuantityType0",
+    "EvaluateRequestRepresentation",
+    "EvaluatedAxis",
+    "EvaluatedAxisBasis",
+    "EvaluatedAxisQuantity",
+    "FieldChange",
+    "FieldDefinition",
+    "GyroProperties",
+    "GyroSumRequest",
+    "HistoryEventRead",
+    "HistoryEventReadDetails",
+    "InboxItem",
+    "InboxRead",
+    "IngestOptions",
+    "InputRead",
+    "InterfaceFrame",
+    "InterfaceRequest",
+    "InterfaceRequestMethod",
+    "Isolator",
+    "IsolatorIdentifyRead",
+    "IsolatorIdentifyReadKind",
+    "IsolatorIdentifyReadMethod",
+    "IsolatorIdentifyRequest",
+    "IsolatorIdentifyRequestMethod",
+    "IsolatorLine",
+    "IsolatorRead",
+    "IsolatorReadGyroSumType0",
+    "IsolatorReadLinesItem",
+    "IsolatorRequest",
+    "IsolatorRequestSpacing",
+    "JigCorrectionRead",
+    "JigCorrectionReadProvenance",
+    "JigCorrectionReadSummary",
+    "JobCreate",
+    "JobCreateParams",
+    "JobKindRead",
+    "JobKindReadParamsSchema",
+    "JobPage",
+    "JobRead",
+    "JobReadParams",
+    "JobReadResultType0",
+    "JobStatus",
+    "JoinRead",
+    "KistlerGeometry",
+    "LineChange",
+    "LineEnvelopeRead",
+    "LineRead",
+    "LineSummary",
+    "LineSummaryBandHz",
+    "LineSummaryContinuous",
+    "LineSummaryQuantities",
+    "LinesBuild",
+    "LinesBuildAxisNames",
+    "LinesBuildMissing",
+    "LinesDiff",
+    "LinesRead",
+    "Liveness",
+    "LossTorqueRead",
+    "LossTorqueReadIZzSource",
+    "LossTorqueRequest",
+    "MassProperties",
+    "MassPropertiesInertiaAbout",
+    "MeRead",
+    "MeUpdate",
+    "MeasurementsRecordingsFigureResponseMeasurementsRecordingsFigure",
+    "MemberOrganisation",
+    "MemberUser",
+    "MembershipCreate",
+    "MembershipRead",
+    "MembershipUpdate",
+    "MissingItem",
+    "ModeBody",
+    "ModelCreate",
+    "ModelCreateItem",
+    "ModelRead",
+    "ModelReadItem",
+    "ModelUpdate",
+    "ModelsListItemType0",
+    "ModelsVersionsExportFormat",
+    "ModelsVersionsExportTable",
+    "ModelsVersionsFigureQuantity",
+    "ModelsVersionsFigureResponseModelsVersionsFigure",
+    "ModelsVersionsSpectrumQuantity",
+    "ModelsVersionsSpeedFigureColourScale",
+    "ModelsVersionsSpeedFigureResponseModelsVersionsSpeedFigure",
+    "ModelsVersionsTimeSeriesFigureResponseModelsVersionsTimeSeriesFigure",
+    "MyMembership",
+    "OperatingCondition",
+    "OperatingConditionDirectionType0",
+    "OperatingConditionEnvironmentPhase",
+    "OperatingConditionMode",
+    "OrganisationCreate",
+    "OrganisationKind",
+    "OrganisationRead",
+    "OrganisationUpdate",
+    "OtherProperties",
+    "PasswordChange",
+    "PreviewChannel",
+    "PreviewRead",
+    "Problem",
+    "ProblemErrorsItem",
+    "ProjectCreate",
+    "ProjectRead",
+    "ProjectUpdate",
+    "Readiness",
+    "ReadinessCheck",
+    "ReadinessStatus",
+    "RecordingRead",
+    "RecordingReadKind",
+    "RecordingReadMetadata",
+    "RecordingReadProvenance",
+    "RenderedDocument",
+    "RenderedDocumentFigures",
+    "RenderedDocumentFiguresAdditionalProperty",
+    "RequirementSetCreate",
+    "RequirementSetCreateItem",
+    "RequirementSetCreateLinesItem",
+    "RequirementSetRead",
+    "RequirementSetReadItem",
+    "RequirementSetReadLinesItem",
+    "RequirementSetUpdate",
+    "RequirementSetUpdateLinesType0Item",
+    "RequirementsEnvelopeScale",
+    "RequirementsListItemType0",
+    "ReviewCommentRead",
+    "ReviewThreadRead",
+    "ReviewsApprovedModelsItemType0",
+    "ReviewsDiffFigureResponseReviewsDiffFigure",
+    "Role",
+    "RunCreate",
+    "RunCreateRole",
+    "RunRead",
+    "RunReadRole",
+    "RunUpdate",
+    "SectionDiff",
+    "Sensitivity",
+    "SensitivityAxis",
+    "SensitivityUnit",
+    "SeriesRead",
+    "SessionRead",
+    "SignInRequest",
+    "SpectrumBuild",
+    "SpectrumBuildAxisNames",
+    "SpectrumBuildQuantity",
+    "SpectrumEvaluation",
+    "SpectrumRead",
+    "SpectrumSummary",
+    "SpectrumSummaryAmplitudeScalingType0",
+    "SpectrumSummaryKind",
+    "SpeedSweepRow",
+    "SpeedSweepRowAxisMarginDb",
+    "StaticMassRead",
+    "StatisticsBuild",
+    "StatisticsBuildAxisNames",
+    "StepperRead",
+    "StepperReadRepresentation",
+    "StepperRequest",
+    "StepperRequestDirection",
+    "StepperRequestMotorModel",
+    "TimeSeriesAxis",
+    "TimeSeriesEvaluation",
+    "TokenCreate",
+    "TokenCreated",
+    "TokenRead",
+    "TokenScope",
+    "TransitionRead",
+    "TransitionReadDetails",
+    "TransitionRequest",
+    "TransitionRequestAction",
+    "UploadCreate",
+    "UploadRead",
+    "UploadReadInspectionType0",
+    "UploadReadState",
+    "UserCreate",
+    "UserRead",
+    "UserRef",
+    "UserUpdate",
+    "VariationInput",
+    "VariationRead",
+    "VariationReadQuantity",
+    "VariationReadRecord",
+    "VariationReadUnmatchedItem",
+    "VariationRequest",
+    "VariationRequestBasis",
+    "VariationRequestMissing",
+    "VariationRequestQuantity",
+    "VariationSpec",
+    "VariationSpecMethod",
+    "VariationSpecNominalType0",
+    "VersionCreate",
+    "VersionCreateRepresentationsItem",
+    "VersionCreateVariationType0",
+    "VersionDiff",
+    "VersionRead",
+    "VersionReadProvenance",
+    "VersionReadRepresentationsItem",
+    "VersionReadVariationType0",
+    "VersionRef",
+    "VersionSummary",
+    "WaterfallBuild",
+    "WaterfallBuildAxisNames",
+    "WaterfallBuildMode",
+    "WaterfallBuildQuantity",
+    "WheelProperties",
+    "WheelStructureBody",
+    "WhirlRead",
+    "WhirlRequest",
+    "ZeroCrossingRead",
+    "ZeroCrossingReadSpeedUnit",
+    "ZeroCrossingRequest",
+    "ZeroCrossingRequestSpeedUnitType0",
+)

@@ -1,0 +1,13 @@
+from enum import StrEnum
+
+
+class AnalysesListKindType0(StrEnum):
+    LINES = "lines"
+    SPECTROGRAM = "spectrogram"
+    SPECTRUM = "spectrum"
+    STATISTICS = "statistics"
+    TRANSFER = "transfer"
+    WATERFALL = "waterfall"
+
+    def __str__(self) -> str:
+        return str(self.value)

@@ -1,0 +1,11 @@
+from enum import StrEnum
+
+
+class AnchorReadKind(StrEnum):
+    AXIS = "axis"
+    FREQUENCY_RANGE = "frequency_range"
+    LINE = "line"
+    SECTION = "section"
+
+    def __str__(self) -> str:
+        return str(self.value)

@@ -1,0 +1,77 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, Self, TypeVar
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+T = TypeVar("T", bound="BearingLineRead")
+
+
+@_attrs_define
+class BearingLineRead:
+    """
+    Attributes:
+        name (str):
+        freq_hz (float):
+        order (float): multiple h of the shaft speed
+    """
+
+    name: str
+    freq_hz: float
+    order: float
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        name = self.name
+
+        freq_hz = self.freq_hz
+
+        order = self.order
+
+        field_dict: dict[str, Any] = {}
+        field_dict.update(self.additional_properties)
+        field_dict.update(
+            {
+                "name": name,
+                "freq_hz": freq_hz,
+                "order": order,
+            }
+        )
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
+        d = dict(src_dict)
+        name = d.pop("name")
+
+        freq_hz = d.pop("freq_hz")
+
+        order = d.pop("order")
+
+        bearing_line_read = cls(
+            name=name,
+            freq_hz=freq_hz,
+            order=order,
+        )
+
+        bearing_line_read.additional_properties = d
+        return bearing_line_read
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

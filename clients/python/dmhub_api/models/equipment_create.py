@@ -1,0 +1,287 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, Self, TypeVar, cast
+from uuid import UUID
+
+from attrs import define as _attrs_define
+
+from ..models.equipment_create_build import EquipmentCreateBuild
+from ..models.equipment_create_kind import EquipmentCreateKind
+from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.cryocooler_properties import CryocoolerProperties
+    from ..models.drive_properties import DriveProperties
+    from ..models.gyro_properties import GyroProperties
+    from ..models.interface_frame import InterfaceFrame
+    from ..models.mass_properties import MassProperties
+    from ..models.other_properties import OtherProperties
+    from ..models.wheel_properties import WheelProperties
+
+
+T = TypeVar("T", bound="EquipmentCreate")
+
+
+@_attrs_define
+class EquipmentCreate:
+    """
+    Attributes:
+        kind (EquipmentCreateKind):
+        name (str):
+        type_designation (str | Unset): type, e.g. TYPE-M Default: ''.
+        serial (str | Unset):  Default: ''.
+        build (EquipmentCreateBuild | Unset):  Default: EquipmentCreateBuild.EM.
+        mass_properties (MassProperties | None | Unset):
+        interface (InterfaceFrame | Unset): The interface reference point and axes in which the 6 components are
+            delivered.
+        properties (CryocoolerProperties | DriveProperties | GyroProperties | None | OtherProperties | Unset |
+            WheelProperties):
+        organisation_id (None | Unset | UUID): owning supplier organisation; defaults to the supplier's own
+    """
+
+    kind: EquipmentCreateKind
+    name: str
+    type_designation: str | Unset = ""
+    serial: str | Unset = ""
+    build: EquipmentCreateBuild | Unset = EquipmentCreateBuild.EM
+    mass_properties: MassProperties | None | Unset = UNSET
+    interface: InterfaceFrame | Unset = UNSET
+    properties: (
+        CryocoolerProperties
+        | DriveProperties
+        | GyroProperties
+        | None
+        | OtherProperties
+        | Unset
+        | WheelProperties
+    ) = UNSET
+    organisation_id: None | Unset | UUID = UNSET
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.cryocooler_properties import CryocoolerProperties
+        from ..models.drive_properties import DriveProperties
+        from ..models.gyro_properties import GyroProperties
+        from ..models.mass_properties import MassProperties
+        from ..models.other_properties import OtherProperties
+        from ..models.wheel_properties import WheelProperties
+
+        kind = self.kind.value
+
+        name = self.name
+
+        type_designation = self.type_designation
+
+        serial = self.serial
+
+        build: str | Unset = UNSET
+        if not isinstance(self.build, Unset):
+            build = self.build.value
+
+        mass_properties: dict[str, Any] | None | Unset
+        if isinstance(self.mass_properties, Unset):
+            mass_properties = UNSET
+        elif isinstance(self.mass_properties, MassProperties):
+            mass_properties = self.mass_properties.to_dict()
+        else:
+            mass_properties = self.mass_properties
+
+        interface: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.interface, Unset):
+            interface = self.interface.to_dict()
+
+        properties: dict[str, Any] | None | Unset
+        if isinstance(self.properties, Unset):
+            properties = UNSET
+        elif (
+            isinstance(self.properties, WheelProperties)
+            or isinstance(self.properties, GyroProperties)
+            or isinstance(self.properties, CryocoolerProperties)
+            or isinstance(self.properties, DriveProperties)
+            or isinstance(self.properties, OtherProperties)
+        ):
+            properties = self.properties.to_dict()
+        else:
+            properties = self.properties
+
+        organisation_id: None | str | Unset
+        if isinstance(self.organisation_id, Unset):
+            organisation_id = UNSET
+        elif isinstance(self.organisation_id, UUID):
+            organisation_id = str(self.organisation_id)
+        else:
+            organisation_id = self.organisation_id
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update(
+            {
+                "kind": kind,
+                "name": name,
+            }
+        )
+        if type_designation is not UNSET:
+            field_dict["type_designation"] = type_designation
+        if serial is not UNSET:
+            field_dict["serial"] = serial
+        if build is not UNSET:
+            field_dict["build"] = build
+        if mass_properties is not UNSET:
+            field_dict["mass_properties"] = mass_properties
+        if interface is not UNSET:
+            field_dict["interface"] = interface
+        if properties is not UNSET:
+            field_dict["properties"] = properties
+        if organisation_id is not UNSET:
+            field_dict["organisation_id"] = organisation_id
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
+        from ..models.cryocooler_properties import CryocoolerProperties
+        from ..models.drive_properties import DriveProperties
+        from ..models.gyro_properties import GyroProperties
+        from ..models.interface_frame import InterfaceFrame
+        from ..models.mass_properties import MassProperties
+        from ..models.other_properties import OtherProperties
+        from ..models.wheel_properties import WheelProperties
+
+        d = dict(src_dict)
+        kind = EquipmentCreateKind(d.pop("kind"))
+
+        name = d.pop("name")
+
+        type_designation = d.pop("type_designation", UNSET)
+
+        serial = d.pop("serial", UNSET)
+
+        _build = d.pop("build", UNSET)
+        build: EquipmentCreateBuild | Unset
+        if isinstance(_build, Unset):
+            build = UNSET
+        else:
+            build = EquipmentCreateBuild(_build)
+
+        def _parse_mass_properties(data: object) -> MassProperties | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                mass_properties_type_0 = MassProperties.from_dict(data)
+
+                return mass_properties_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(MassProperties | None | Unset, data)
+
+        mass_properties = _parse_mass_properties(d.pop("mass_properties", UNSET))
+
+        _interface = d.pop("interface", UNSET)
+        interface: InterfaceFrame | Unset
+        if isinstance(_interface, Unset):
+            interface = UNSET
+        else:
+            interface = InterfaceFrame.from_dict(_interface)
+
+        def _parse_properties(
+            data: object,
+        ) -> (
+            CryocoolerProperties
+            | DriveProperties
+            | GyroProperties
+            | None
+            | OtherProperties
+            | Unset
+            | WheelProperties
+        ):
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                properties_type_0_type_0 = WheelProperties.from_dict(data)
+
+                return properties_type_0_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                properties_type_0_type_1 = GyroProperties.from_dict(data)
+
+                return properties_type_0_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                properties_type_0_type_2 = CryocoolerProperties.from_dict(data)
+
+                return properties_type_0_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                properties_type_0_type_3 = DriveProperties.from_dict(data)
+
+                return properties_type_0_type_3
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                properties_type_0_type_4 = OtherProperties.from_dict(data)
+
+                return properties_type_0_type_4
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(
+                CryocoolerProperties
+                | DriveProperties
+                | GyroProperties
+                | None
+                | OtherProperties
+                | Unset
+                | WheelProperties,
+                data,
+            )
+
+        properties = _parse_properties(d.pop("properties", UNSET))
+
+        def _parse_organisation_id(data: object) -> None | Unset | UUID:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                organisation_id_type_0 = UUID(data)
+
+                return organisation_id_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | Unset | UUID, data)
+
+        organisation_id = _parse_organisation_id(d.pop("organisation_id", UNSET))
+
+        equipment_create = cls(
+            kind=kind,
+            name=name,
+            type_designation=type_designation,
+            serial=serial,
+            build=build,
+            mass_properties=mass_properties,
+            interface=interface,
+            properties=properties,
+            organisation_id=organisation_id,
+        )
+
+        return equipment_create

@@ -1,0 +1,11 @@
+from enum import StrEnum
+
+
+class EquipmentCreateBuild(StrEnum):
+    EM = "EM"
+    FM = "FM"
+    PFM = "PFM"
+    QM = "QM"
+
+    def __str__(self) -> str:
+        return str(self.value)

@@ -1,0 +1,9 @@
+from enum import StrEnum
+
+
+class IsolatorIdentifyRequestMethod(StrEnum):
+    HALF_POWER = "half_power"
+    LEAST_SQUARES = "least_squares"
+
+    def __str__(self) -> str:
+        return str(self.value)

@@ -1,0 +1,9 @@
+from enum import StrEnum
+
+
+class RunCreateRole(StrEnum):
+    BACKGROUND = "background"
+    OPERATING = "operating"
+
+    def __str__(self) -> str:
+        return str(self.value)

@@ -1,0 +1,12 @@
+from enum import StrEnum
+
+
+class VariationRequestQuantity(StrEnum):
+    AMPLITUDE_0P = "amplitude_0p"
+    LINE_0P = "line_0p"
+    LINE_RMS = "line_rms"
+    NARROWBAND_RMS = "narrowband_rms"
+    PSD = "psd"
+
+    def __str__(self) -> str:
+        return str(self.value)
