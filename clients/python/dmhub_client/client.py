@@ -286,7 +286,11 @@ class Client:
                 part = _Part(path, offset, min(part_bytes, size - offset), bar)
                 try:
                     up = self.call(
-                        measurements_uploads_append, pid, uid, body=File(payload=part), upload_offset=offset
+                        measurements_uploads_append,
+                        pid,
+                        uid,
+                        body=File(payload=part),  # type: ignore[arg-type]  # httpx streams any object with read()
+                        upload_offset=offset,
                     )
                     offset = int(up.received_bytes)
                     failures = 0
@@ -448,7 +452,7 @@ class Client:
 
 def _sse(lines: Iterator[str] | Sequence[str]) -> Iterator[tuple[str, dict[str, Any]]]:
     """(event, JSON data) of a ``text/event-stream``: fields up to each blank line (comments ignored)."""
-    event, data = "message", []
+    event, data = "message", list[str]()
     for line in lines:
         if not line:
             if data:
