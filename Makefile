@@ -94,8 +94,8 @@ python-client: $(PY_STAMP) $(GEN_STAMP)
 	$(PY) clients/python/generate.py
 
 lint: $(PY_STAMP) $(NODE_STAMP)
-	$(VENV)/bin/ruff check backend tests bench
-	$(VENV)/bin/ruff format --check backend tests bench
+	$(VENV)/bin/ruff check backend tests bench clients/python
+	$(VENV)/bin/ruff format --check backend tests bench clients/python
 	$(VENV)/bin/mypy --strict backend/dmhub/science backend/dmhub/figures
 	cd frontend && npm run --silent typecheck
 
