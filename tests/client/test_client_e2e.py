@@ -232,6 +232,8 @@ def _readme_script() -> str:
 
 
 def test_pipeline_end_to_end(served: dict[str, Any], tmp_path: Path) -> None:
+    if not SHARED_UFF.is_file() and not os.environ.get("CI"):
+        pytest.skip(f"{SHARED_UFF} (the shared data beside the repository) is not here")
     project = served["project"]
     folder = tmp_path / "measurements"
     folder.mkdir()
