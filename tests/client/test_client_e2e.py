@@ -341,11 +341,13 @@ def test_pipeline_end_to_end(served: dict[str, Any], tmp_path: Path) -> None:
     fx = arrays["Fx"]
     freq = fx["freq_hz"]
     assert freq.max() <= 200.0
-    value_key = next(
-        k for k, v in fx.items() if isinstance(v, np.ndarray) and k != "freq_hz" and v.shape == freq.shape
-    )
-    peak_hz = freq[np.argmax(fx[value_key])]
-    assert abs(peak_hz - SINE_HZ) <= 1.0  # the sine is where it was put (1 Hz resolution)
+    assert fx["kind"] == "continuous_spectrum" and fx["form"] == "psd" and fx["unit"] == "N"
+    psd = fx["values"]
+    assert abs(freq[np.argmax(psd)] - SINE_HZ) <= 1.0  # the sine is where it was put (1 Hz resolution)
+    # a sine's band power is A²/2 (Parseval): the PSD integrated over ±5 Hz around it, from the arrays
+    df = float(np.median(np.diff(freq)))
+    band = np.abs(freq - SINE_HZ) <= 5.0
+    assert np.isclose(psd[band].sum() * df, SINE_AMPLITUDE**2 / 2, rtol=0.05)
     assert np.isclose(data[0].std(), SINE_AMPLITUDE / np.sqrt(2), rtol=1e-2)
 
     out = _cli(served, "--json", "models", "--state", "approved")
