@@ -16,7 +16,7 @@ from fastapi.sse import ServerSentEvent, format_sse_event
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "clients" / "python"))
 
 from dmhub_client import DmhubProblem, items
-from dmhub_client.cli import _param, main
+from dmhub_client.cli import _param, _parser, main
 from dmhub_client.client import ApprovedModel, _sse
 
 
@@ -93,6 +93,9 @@ def test_cli_params_and_token(capsys: pytest.CaptureFixture[str], monkeypatch: p
     assert _param("resolution_hz=0.5") == ("resolution_hz", 0.5)
     assert _param("window=hann") == ("window", "hann")
     assert _param('channels=["Fx"]') == ("channels", ["Fx"])
+    after = _parser().parse_args(["models", "--project", "X", "--json", "--state", "approved"])
+    before = _parser().parse_args(["--project", "X", "--json", "models", "--state", "approved"])
+    assert after == before
     monkeypatch.delenv("DMHUB_TOKEN", raising=False)
     assert main(["--project", "p", "wait", "j"]) == 2
     assert "DMHUB_TOKEN" in capsys.readouterr().err

@@ -36,27 +36,34 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--project", default=os.environ.get("DMHUB_PROJECT"), help="id or name ($DMHUB_PROJECT)")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.add_argument("--json", action="store_true", help="print JSON objects instead of tab-separated lines")
+    # the same options after the command too (`dmhub-client models --project X --json`)
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--project", default=argparse.SUPPRESS, help="id or name ($DMHUB_PROJECT)")
+    common.add_argument("--quiet", action="store_true", default=argparse.SUPPRESS, help="no progress bars")
+    common.add_argument("--json", action="store_true", default=argparse.SUPPRESS, help="JSON objects")
     sub = p.add_subparsers(dest="command", required=True)
 
-    up = sub.add_parser("upload", help="upload a file or every file of a folder into a run (resumable)")
+    up = sub.add_parser(
+        "upload", parents=[common], help="upload a file or every file of a folder into a run (resumable)"
+    )
     up.add_argument("path", type=Path)
     up.add_argument("--run", required=True, help="a run id, or a run name within --campaign (created if new)")
     up.add_argument("--campaign", help="the campaign id of a run given by name")
 
-    an = sub.add_parser("analyse", help="start an analysis of a recording and wait for it")
+    an = sub.add_parser("analyse", parents=[common], help="start an analysis of a recording and wait for it")
     an.add_argument("--kind", required=True, help="spectrum, lines, waterfall … (GET …/job-kinds)")
     an.add_argument("--recording", required=True, help="recording id")
     an.add_argument("--param", action="append", type=_param, default=[], help="k=v (v as JSON, else text)")
     an.add_argument("--no-wait", action="store_true", help="print the job id and return")
 
-    wt = sub.add_parser("wait", help="follow a job until it has finished")
+    wt = sub.add_parser("wait", parents=[common], help="follow a job until it has finished")
     wt.add_argument("job")
 
-    md = sub.add_parser("models", help="list the project's disturbance models")
+    md = sub.add_parser("models", parents=[common], help="list the project's disturbance models")
     md.add_argument("--state", help="approved, or the state of the newest version (draft, submitted …)")
     md.add_argument("--equipment", help="only this equipment's (id)")
 
-    ex = sub.add_parser("export", help="download a model version in an exchange format")
+    ex = sub.add_parser("export", parents=[common], help="download a model version in an exchange format")
     ex.add_argument("version", help="version id")
     ex.add_argument("--format", choices=sorted(EXPORT_FORMATS), default="json")
     ex.add_argument("--axis", help="csv: the axis (required when the version has several)")
