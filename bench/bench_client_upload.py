@@ -18,13 +18,11 @@ import argparse
 import contextlib
 import io
 import os
-import socket
 import statistics
 import subprocess
 import sys
 import tempfile
 import time
-import urllib.request
 from pathlib import Path
 
 import httpx
@@ -32,17 +30,13 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 DMHUB = str(Path(sys.executable).with_name("dmhub"))
-sys.path.insert(0, str(ROOT / "clients" / "python"))
+sys.path[:0] = [str(ROOT), str(ROOT / "backend"), str(ROOT / "clients" / "python")]
 
 from dmhub_client import Client  # noqa: E402
 
+from tests.jobs.conftest import make_settings, process_env, serve, stop_process  # noqa: E402
+
 TARGET_RATIO = 1.10
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
 
 
 def load() -> str:
@@ -76,27 +70,12 @@ def main() -> int:
     src = work / "wheel.npz"
     make_npz(src, args.mib)
     size = src.stat().st_size
-    port = free_port()
-    env = {
-        **os.environ,
-        "DMHUB_VAR_DIR": str(work / "var"),
-        "DMHUB_PORT": str(port),
-        "DMHUB_ENVIRONMENT": "test",
-        "DMHUB_LOG_LEVEL": "WARNING",
-        "PYTHONPATH": os.pathsep.join([str(ROOT / "backend"), *filter(None, [os.environ.get("PYTHONPATH")])]),
-    }
-    env.pop("DMHUB_DATABASE_URL", None)
-    subprocess.run([DMHUB, "migrate"], env=env, check=True, capture_output=True)
-    subprocess.run([DMHUB, "demo"], env=env, check=True, capture_output=True)
-    server = subprocess.Popen([DMHUB, "serve"], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    base = f"http://127.0.0.1:{port}"
+    # the tests' one live-server starter, on a database of this run (migrated, with the demo data)
+    settings = make_settings(work, f"sqlite:///{work / 'bench.sqlite3'}", work / "blobs", embedded_workers=1)
+    for command in ("migrate", "demo"):
+        subprocess.run([DMHUB, command], env=process_env(settings), check=True, capture_output=True, cwd=ROOT)
+    server, base = serve(settings, work / "serve.log")
     try:
-        for _ in range(300):
-            try:
-                urllib.request.urlopen(base + "/healthz", timeout=1)
-                break
-            except OSError:
-                time.sleep(0.1)
         from dmhub.demo.service import ACCOUNTS
 
         supplier = next(a for a in ACCOUNTS if a.key == "supplier_a")
@@ -176,8 +155,7 @@ def main() -> int:
         print(f"A/B = {ratio:.3f} (target ≤ {TARGET_RATIO}): {'met' if ok else 'MISSED'}")
         return 0 if ok else 1
     finally:
-        server.terminate()
-        server.wait(30)
+        stop_process(server)
 
 
 if __name__ == "__main__":

@@ -127,8 +127,9 @@ def _as_array(value: Any) -> Any:
 
 
 class _Part:
-    """``length`` bytes of a file from ``offset``, read in 1 MiB pieces and counted on ``progress``
-    (httpx streams an object with ``read`` as the request body)."""
+    """``length`` bytes of a file from ``offset``, as an iterable of 1 MiB pieces (httpx streams it as
+    the request body) counted on ``progress``. Not file-like on purpose: httpx reads a file-like body
+    in 64 KiB pieces."""
 
     def __init__(self, path: Path, offset: int, length: int, progress: Progress) -> None:
         self.file = path.open("rb")
@@ -136,15 +137,10 @@ class _Part:
         self.left = length
         self.progress = progress
 
-    def read(self, size: int = -1) -> bytes:
-        n = self.left if size < 0 else min(size, self.left, READ_BYTES)
-        chunk = self.file.read(n) if n > 0 else b""
-        self.left -= len(chunk)
-        self.progress.update(len(chunk))
-        return chunk
-
     def __iter__(self) -> Iterator[bytes]:
-        while chunk := self.read(READ_BYTES):
+        while self.left > 0 and (chunk := self.file.read(min(READ_BYTES, self.left))):
+            self.left -= len(chunk)
+            self.progress.update(len(chunk))
             yield chunk
 
     def close(self) -> None:
@@ -289,7 +285,7 @@ class Client:
                         measurements_uploads_append,
                         pid,
                         uid,
-                        body=File(payload=part),  # type: ignore[arg-type]  # httpx streams any object with read()
+                        body=File(payload=part),  # type: ignore[arg-type]  # httpx streams any iterable of bytes
                         upload_offset=offset,
                     )
                     offset = int(up.received_bytes)
