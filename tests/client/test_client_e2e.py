@@ -168,21 +168,25 @@ def served(tmp_path: Path, database_url: str, settings: Any, app: Any, demo: Any
         stop_process(proc)
 
 
-def _cli(served: dict[str, Any], *args: str, token: str | None = None) -> subprocess.CompletedProcess[str]:
-    env = {
-        **os.environ,
-        "DMHUB_URL": served["url"],
-        "DMHUB_TOKEN": token if token is not None else served["supplier"],
-        "DMHUB_PROJECT": served["project"],
-        "PYTHONPATH": os.pathsep.join([str(CLIENT_SRC), os.environ.get("PYTHONPATH", "")]),
-    }
+def _python(args: list[str], **env: str) -> subprocess.CompletedProcess[str]:
+    """``python *args`` with the client importable and ``env`` (DMHUB_URL, DMHUB_TOKEN …) set."""
+    path = os.pathsep.join([str(CLIENT_SRC), os.environ.get("PYTHONPATH", "")])
     return subprocess.run(
-        [sys.executable, "-m", "dmhub_client.cli", "--quiet", *args],
-        env=env,
+        [sys.executable, *args],
+        env={**os.environ, "PYTHONPATH": path, **env},
         capture_output=True,
         text=True,
         timeout=300,
         check=False,
+    )
+
+
+def _cli(served: dict[str, Any], *args: str, token: str | None = None) -> subprocess.CompletedProcess[str]:
+    return _python(
+        ["-m", "dmhub_client.cli", "--quiet", *args],
+        DMHUB_URL=served["url"],
+        DMHUB_TOKEN=token if token is not None else served["supplier"],
+        DMHUB_PROJECT=served["project"],
     )
 
 
@@ -283,18 +287,8 @@ def test_pipeline_end_to_end(served: dict[str, Any], tmp_path: Path) -> None:
     assert out.returncode == 1 and "409" in out.stderr and "already uploaded" in out.stderr, out.stderr
 
     # a spectrum followed on the event stream (CLI analyse, then the library's wait on the same job)
-    out = _cli(
-        served,
-        "--json",
-        "analyse",
-        "--kind",
-        "spectrum",
-        "--recording",
-        str(wheel.recording.id),
-        "--param",
-        "resolution_hz=1.0",
-        "--no-wait",
-    )
+    analyse = f"analyse --kind spectrum --recording {wheel.recording.id}".split()
+    out = _cli(served, "--json", *analyse, "--param", "resolution_hz=1.0", "--no-wait")
     assert out.returncode == 0, out.stderr
     job_id = json.loads(out.stdout)["job_id"]
     out = _cli(served, "--json", "wait", job_id)
@@ -396,16 +390,7 @@ def test_pipeline_end_to_end(served: dict[str, Any], tmp_path: Path) -> None:
     # errors: the problem's detail on stderr, exit 1
     out = _cli(served, "export", str(uuid.uuid4()), "--format", "json", "-o", str(tmp_path / "x.json"))
     assert out.returncode == 1 and "404" in out.stderr
-    out = _cli(
-        served,
-        "analyse",
-        "--kind",
-        "spectrum",
-        "--recording",
-        str(wheel.recording.id),
-        "--param",
-        "resolution_hz=-1",
-    )
+    out = _cli(served, *analyse, "--param", "resolution_hz=-1")
     assert out.returncode == 1 and "422" in out.stderr and "resolution_hz" in out.stderr, out.stderr
     with pytest.raises(DmhubProblem) as problem:
         supplier.start(project, "spectrum", {"recording_id": str(wheel.recording.id), "overlap": 2})
@@ -417,22 +402,13 @@ def test_pipeline_end_to_end(served: dict[str, Any], tmp_path: Path) -> None:
     third = tmp_path / "third"
     third.mkdir()
     _wheel_npz(third / "wheel-4000rpm.npz", 30_000, seed=3)
-    env = {
-        **os.environ,
-        "DMHUB_URL": served["proxy"].url,
-        "DMHUB_TOKEN": served["supplier"],
-        "DMHUB_PROJECT": DEMO_PROJECT,  # by name
-        "DMHUB_CAMPAIGN": str(campaign.id),
-        "DMHUB_FOLDER": str(third),
-        "PYTHONPATH": os.pathsep.join([str(CLIENT_SRC), os.environ.get("PYTHONPATH", "")]),
-    }
-    out = subprocess.run(
-        [sys.executable, "-c", _readme_script()],
-        env=env,
-        capture_output=True,
-        text=True,
-        timeout=300,
-        check=False,
+    out = _python(
+        ["-c", _readme_script()],
+        DMHUB_URL=served["proxy"].url,
+        DMHUB_TOKEN=served["supplier"],
+        DMHUB_PROJECT=DEMO_PROJECT,  # by name
+        DMHUB_CAMPAIGN=str(campaign.id),
+        DMHUB_FOLDER=str(third),
     )
     assert out.returncode == 0, out.stderr
     assert "RW-A pipeline model" in out.stdout and "Fx" in out.stdout
