@@ -1,10 +1,11 @@
 """The Python client's resumable upload (dmhub_client) against the same protocol spoken with plain httpx.
 
 Input: a six-axis 3 kHz float64 ``.npz`` (``--mib``, default 96 MiB). A: ``Client.upload_file`` — create
-the upload, send it in 64 MiB parts read 1 MiB at a time with the progress bar counting (to a null
+the upload, send it in parts of at most 1 GiB read 1 MiB at a time with the progress bar counting (to a null
 stream), ingest — with an API token. B: the same three requests with plain httpx (one streamed PUT of the
 whole file, 1 MiB chunks), same token. Each upload goes to a new equipment (the server refuses the same
-content twice within one). Interleaved A/B rounds (``--reps`` ≥ 3); each line reports the median and the
+content twice within one). Interleaved rounds (``--reps`` ≥ 3), A first in even ones and B first in odd
+ones (the first upload of a round paid for the previous one's ingest); each line reports the median and the
 spread min–max, with the load average seen.
 
 Target: A's median ≤ 1.10 × B's (the convenience layer costs at most 10 %). Exit status 1 when missed.
@@ -141,9 +142,10 @@ def main() -> int:
 
         times: dict[str, list[float]] = {"A dmhub_client": [], "B plain httpx": []}
         loads = [load()]
-        for _ in range(args.reps):
-            times["A dmhub_client"].append(with_client())
-            times["B plain httpx"].append(with_httpx())
+        for i in range(args.reps):  # ABBA…: the order within a round alternates
+            pair = [("A dmhub_client", with_client), ("B plain httpx", with_httpx)]
+            for name, upload in pair if i % 2 == 0 else pair[::-1]:
+                times[name].append(upload())
             loads.append(load())
         print(
             f"input {src.name}: {size / 2**20:.1f} MiB; {args.reps} interleaved rounds; {' | '.join(loads)}"

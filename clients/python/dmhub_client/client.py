@@ -41,9 +41,10 @@ from dmhub_api.types import File
 from dmhub_client.errors import DmhubProblem, JobFailed
 from dmhub_client.progress import Progress
 
-#: Bytes sent in one ``PUT …/content`` request. The server makes the received bytes durable every 16 MiB
-#: (its checkpoint), so a part cut off midway resumes from the last checkpoint, not from its start.
-PART_BYTES = 64 * 2**20
+#: Bytes sent in one ``PUT …/content`` request at most. The server makes the received bytes durable every
+#: 16 MiB (its checkpoint), so a part cut off midway resumes from the last checkpoint, not from its start:
+#: the part size only bounds one request (each part ends with a fsync and a commit on the server).
+PART_BYTES = 1024 * 2**20
 READ_BYTES = 2**20
 FINISHED = ("succeeded", "failed", "cancelled")
 EXPORT_FORMATS = {"json": "json", "csv": "csv", "mat": "mat", "hdf5": "h5", "h5": "h5"}
