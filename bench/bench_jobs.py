@@ -33,11 +33,11 @@ from fastapi.testclient import TestClient
 from pydantic import BaseModel, ConfigDict, Field
 from sqlalchemy.orm import Session
 
-from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.config import Settings
 from dmhub.core.migrate import upgrade
 from dmhub.jobs.models import Job
 from dmhub.jobs.registry import InputRef, JobContext, JobKind, JobOutcome, JobScope, register
+from dmhub.projects.access import ProjectAccess
 from dmhub.science.spectra import psd_welch
 
 ROOT = Path(__file__).resolve().parents[1]

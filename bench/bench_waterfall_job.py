@@ -76,6 +76,7 @@ def main() -> int:
     from dmhub.equipment import service as eq_service
     from dmhub.ingest.canonical import read_canonical
     from dmhub.main import create_app
+    from dmhub.measurements import receiving as m_receiving
     from dmhub.measurements import schemas as m_schemas
     from dmhub.measurements import service as m_service
     from dmhub.measurements import uploads as m_uploads
@@ -141,7 +142,7 @@ def main() -> int:
                 np.savez(
                     path, data=data, channel_names=np.array(names), units=np.array(units), fs_hz=np.array(fs)
                 )
-                up = m_uploads.create_upload(
+                up = m_receiving.create_upload(
                     session=s,
                     blobs=app.state.blobs,
                     run=run,

@@ -98,6 +98,7 @@ def setup(var: Path, n_runs: int) -> dict[str, object]:
     from dmhub.equipment import schemas as eq_schemas
     from dmhub.equipment import service as eq_service
     from dmhub.main import create_app
+    from dmhub.measurements import receiving as m_receiving
     from dmhub.measurements import schemas as m_schemas
     from dmhub.measurements import service as m_service
     from dmhub.measurements import uploads as m_uploads
@@ -145,7 +146,7 @@ def setup(var: Path, n_runs: int) -> dict[str, object]:
                     units=np.array(["N"]),
                     fs_hz=np.array(FS_HZ),
                 )
-                up = m_uploads.create_upload(
+                up = m_receiving.create_upload(
                     session=s,
                     blobs=app.state.blobs,
                     run=run,

@@ -144,8 +144,7 @@ def bearer_as(app: object, demo: object) -> object:
     from fastapi.testclient import TestClient
 
     from dmhub.auth import service
-    from dmhub.auth.principal import Principal
-    from dmhub.auth.roles import TokenScope
+    from dmhub.core.principal import Principal, TokenScope
 
     def make(key: str, scope: str = "read-write") -> TestClient:
         with app.state.db.session() as session:  # type: ignore[attr-defined]

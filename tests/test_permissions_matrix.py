@@ -36,22 +36,17 @@ from sqlalchemy.orm import Session
 
 from dmhub.auth import service as auth_service
 from dmhub.auth.authentication import SESSION_COOKIE
-from dmhub.auth.permissions import (
-    api_routes,
-    declaration,
-    require,
-    unchecked_path_params,
-    undeclared_routes,
-)
-from dmhub.auth.principal import Principal
-from dmhub.auth.roles import ROLE_PERMISSIONS, Permission, Role, TokenScope
+from dmhub.auth.permissions import api_routes, declaration, unchecked_path_params, undeclared_routes
+from dmhub.auth.roles import ROLE_PERMISSIONS, Permission, Role
 from dmhub.core.config import Settings
 from dmhub.core.db import Base
 from dmhub.core.deps import get_database, get_session
+from dmhub.core.principal import Principal, TokenScope
 from dmhub.demo.service import load_demo
 from dmhub.main import create_app
 from dmhub.models import import_all_models
 from dmhub.projects import service as projects_service
+from dmhub.projects.access import require
 from tests.auth.matrix import (
     PATH_TARGETS,
     PERSONA,

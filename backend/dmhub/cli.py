@@ -4,65 +4,15 @@ from __future__ import annotations
 
 import argparse
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 
 from dmhub import __version__
+from dmhub.core.commands import Handler, registered_extensions
 
 #: Largest request line + headers ``dmhub serve`` reads (uvicorn's default is 16 KiB, which refused —
 #: as a bare 400 before the app — the documented query parameters at their maxLength, e.g. a
 #: single-request upload's ``mapping`` of 100 000 characters, three times as long percent-encoded).
 MAX_REQUEST_HEAD_BYTES = 1024 * 1024
-
-Handler = Callable[[argparse.Namespace], int]
-_EXTENSIONS: list[Callable[[argparse._SubParsersAction], None]] = []  # type: ignore[type-arg]
-
-
-def extension(
-    fn: Callable[[argparse._SubParsersAction], None],
-) -> Callable[[argparse._SubParsersAction], None]:  # type: ignore[type-arg]
-    """Register a function that adds sub-commands (used by domain modules)."""
-    _EXTENSIONS.append(fn)
-    return fn
-
-
-class CommandError(Exception):
-    """A refusal of an administration command: printed as ``dmhub <command>: <message>``, exit code 2."""
-
-
-def admin_command(name: str, work: Callable[..., list[str]]) -> int:
-    """Run ``work(session, settings)`` in one unit of work against ``DMHUB_DATABASE_URL`` (committed only if
-    it returns: nothing is half-done) and print the lines it returns. A refusal — unknown account, bad
-    value, database unreachable — is one line on stderr and exit code 2, never a traceback."""
-    from sqlalchemy.exc import SQLAlchemyError
-
-    from dmhub.core.config import get_settings
-    from dmhub.core.db import Database
-    from dmhub.core.errors import ProblemError
-
-    try:
-        settings = get_settings()
-        db = Database(settings.database_url)
-        try:
-            with db.session() as session:
-                lines = work(session, settings)
-        finally:
-            db.dispose()
-    except ProblemError as exc:
-        return _refuse(name, exc.detail or exc.title)
-    except (CommandError, ValueError, LookupError) as exc:
-        return _refuse(name, str(exc))
-    except SQLAlchemyError as exc:
-        return _refuse(
-            name, f"database error ({type(exc).__name__}); is DMHUB_DATABASE_URL right and migrated?"
-        )
-    for line in lines:
-        print(line)
-    return 0
-
-
-def _refuse(name: str, message: str) -> int:
-    print(f"dmhub {name}: {message}", file=sys.stderr)
-    return 2
 
 
 def cmd_serve(args: argparse.Namespace) -> int:
@@ -160,7 +110,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--hostname", default=None)
     p.set_defaults(handler=cmd_worker)
 
-    for add in _EXTENSIONS:
+    for add in registered_extensions():
         add(sub)
     return parser
 

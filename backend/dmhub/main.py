@@ -17,6 +17,12 @@ from starlette.staticfiles import StaticFiles
 from starlette.types import Scope
 
 from dmhub import __version__
+from dmhub.analyses.router import router as analyses_router
+from dmhub.audit.router import build_routers as audit_routers
+from dmhub.auth.permissions import SiteAdmin
+from dmhub.auth.roles import Permission
+from dmhub.auth.router import auth_router, tokens_router, users_router
+from dmhub.compliance.router import router as compliance_router
 from dmhub.core.api_docs import install_api_docs
 from dmhub.core.config import Settings, get_settings
 from dmhub.core.db import Database
@@ -24,8 +30,20 @@ from dmhub.core.errors import RequestContextMiddleware, install_error_handlers, 
 from dmhub.core.openapi import install_problem_openapi
 from dmhub.core.security_headers import SecurityHeadersMiddleware
 from dmhub.core.storage import BlobStore
+from dmhub.disturbance_models.router import router as models_router
+from dmhub.dynamics.router import router as dynamics_router
+from dmhub.equipment.router import router as equipment_router
 from dmhub.health.router import router as health_router
+from dmhub.jobs.router import router as jobs_router
 from dmhub.jobs.runner import make_runner
+from dmhub.measurements.router import router as measurements_router
+from dmhub.measurements.staging import reconcile_staging, staging_sweeper
+from dmhub.model_documents.router import router as documents_router
+from dmhub.projects.access import require
+from dmhub.projects.me import me_router
+from dmhub.projects.router import routers as projects_routers
+from dmhub.requirements.router import router as requirements_router
+from dmhub.reviews.router import router as reviews_router
 
 log = logging.getLogger("dmhub")
 
@@ -46,24 +64,13 @@ def operation_id(route: APIRoute) -> str:
 
 def api_routers() -> list[APIRouter]:
     """The routers mounted under /api/v1; each domain package adds its own here."""
-    from dmhub.analyses.router import router as analyses_router
-    from dmhub.audit.router import routers as audit_routers
-    from dmhub.auth.router import routers as auth_routers
-    from dmhub.compliance.router import router as compliance_router
-    from dmhub.disturbance_models.router import router as models_router
-    from dmhub.dynamics.router import router as dynamics_router
-    from dmhub.equipment.router import router as equipment_router
-    from dmhub.jobs.router import router as jobs_router
-    from dmhub.measurements.router import router as measurements_router
-    from dmhub.model_documents.router import router as documents_router
-    from dmhub.projects.router import routers as projects_routers
-    from dmhub.requirements.router import router as requirements_router
-    from dmhub.reviews.router import router as reviews_router
-
     return [
-        *auth_routers,
+        auth_router,
+        me_router,
+        tokens_router,
+        users_router,
         *projects_routers,
-        *audit_routers,
+        *audit_routers(project_reader=require(Permission.AUDIT_READ), site_admin=SiteAdmin()),
         equipment_router,
         measurements_router,
         jobs_router,
@@ -86,8 +93,6 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         # staged uploads first (older versions staged them in the temporary folder that is swept next)
-        from dmhub.measurements.uploads import reconcile_staging, staging_sweeper
-
         staging_args = {
             "db": db,
             "blobs": blobs,

@@ -13,8 +13,8 @@ from fastapi import FastAPI
 
 from dmhub.audit import service as audit
 from dmhub.audit.models import AuditEvent
-from dmhub.auth.principal import ClientInfo
-from dmhub.auth.sqltypes import utcnow
+from dmhub.core.principal import ClientInfo
+from dmhub.core.sqltypes import utcnow
 from dmhub.projects.models import Project
 
 

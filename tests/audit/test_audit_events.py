@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 
-from dmhub.auth.sqltypes import utcnow
+from dmhub.core.sqltypes import utcnow
 from tests.equipment.test_equipment_api import WHEEL
 from tests.support import start_job, wait_job
 

@@ -12,8 +12,8 @@ from fastapi.testclient import TestClient
 
 from dmhub.auth.authentication import SESSION_COOKIE, set_session_cookie
 from dmhub.auth.models import BrowserSession
-from dmhub.auth.sqltypes import utcnow
 from dmhub.core.config import Settings
+from dmhub.core.sqltypes import utcnow
 
 SIGN_IN = "/api/v1/auth/sign-in"
 

@@ -32,8 +32,7 @@ class FuzzServer:
 
 def _token(app: Any, user_id: Any) -> str:
     from dmhub.auth import service
-    from dmhub.auth.principal import Principal
-    from dmhub.auth.roles import TokenScope
+    from dmhub.core.principal import Principal, TokenScope
 
     with app.state.db.session() as session:
         user = service.get_user_or_raise(session, user_id=user_id)

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from dmhub.ingest import ChannelMapping, IngestError, csv_reader
-from dmhub.ingest.base import infer_from_name
+from dmhub.ingest.naming import infer_from_name
 from dmhub.ingest.units import (
     CHANNEL_QUANTITIES,
     STANDARD_GRAVITY_M_S2,

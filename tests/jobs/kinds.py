@@ -28,12 +28,12 @@ from sqlalchemy.orm import Session
 from dmhub.audit import service as audit
 from dmhub.audit.models import AuditEvent
 from dmhub.audit.service import ObjectRef
-from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.config import Settings
 from dmhub.core.errors import ProblemError
 from dmhub.equipment.dependencies import visible_equipment
 from dmhub.jobs.models import Job
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobKind, JobOutcome, JobScope, register
+from dmhub.projects.access import ProjectAccess
 from dmhub.science.spectra import psd_welch
 
 RESULT_ACTION = "job.result_stored"

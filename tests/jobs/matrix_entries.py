@@ -9,7 +9,7 @@ from typing import Any
 
 from sqlalchemy.orm import Session
 
-from dmhub.auth.sqltypes import utcnow
+from dmhub.core.sqltypes import utcnow
 from dmhub.jobs.models import Job
 from tests.auth.matrix import PROJECT_MEMBERS, PathTarget, Persona, World
 from tests.jobs import kinds  # noqa: F401  (registers test.count, used by the sample request)

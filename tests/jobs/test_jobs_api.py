@@ -257,11 +257,11 @@ def test_a_key_that_races_in_is_answered_as_a_replay(
     """Two requests with one key at the same moment: the loser's insert hits the unique constraint and
     it answers with the winner's job (or 409 if its body differs), never with a second job."""
     from dmhub.auth import service as auth_service
-    from dmhub.auth.permissions import resolve_project_access
-    from dmhub.auth.principal import Principal
     from dmhub.core.errors import ProblemError
+    from dmhub.core.principal import Principal
     from dmhub.jobs import service
     from dmhub.jobs.registry import get_kind
+    from dmhub.projects.access import resolve_project_access
 
     kind = get_kind("test.count")
 

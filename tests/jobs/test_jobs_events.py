@@ -15,8 +15,7 @@ import pytest
 import uvicorn
 
 from dmhub.auth import service as auth_service
-from dmhub.auth.principal import Principal
-from dmhub.auth.roles import TokenScope
+from dmhub.core.principal import Principal, TokenScope
 from tests.jobs.conftest import jobs_url
 
 

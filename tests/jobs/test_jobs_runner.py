@@ -15,8 +15,8 @@ import pytest
 import sqlalchemy as sa
 from fastapi.testclient import TestClient
 
-from dmhub.auth.sqltypes import utcnow
 from dmhub.core.config import Settings
+from dmhub.core.sqltypes import utcnow
 from dmhub.jobs import execution
 from dmhub.jobs.execution import Runtime, claim, claim_next, execute, jsonable, reap
 from dmhub.jobs.models import Job, JobStatus

@@ -15,6 +15,7 @@ import numpy as np
 from sqlalchemy.orm import Session
 
 from dmhub.core.storage import BlobStore
+from dmhub.measurements import receiving as m_receiving
 from dmhub.measurements import schemas, service
 from dmhub.measurements import uploads as m_uploads
 from dmhub.measurements.jig import create_jig_correction
@@ -59,7 +60,7 @@ def _measurements_of_supplier_a(session: Session, world: World) -> None:
         campaign=campaign,
         data=schemas.RunCreate(name="op", background_before_id=background.id),
     )
-    upload = m_uploads.create_upload(
+    upload = m_receiving.create_upload(
         session=session,
         blobs=blobs,
         run=run,
@@ -69,7 +70,7 @@ def _measurements_of_supplier_a(session: Session, world: World) -> None:
         actor_id=None,
     )
     upload.received_bytes = len(kistler_npz(2))  # what _stage_for_ingest stages before each cell
-    rec_upload = m_uploads.create_upload(
+    rec_upload = m_receiving.create_upload(
         session=session,
         blobs=blobs,
         run=run,

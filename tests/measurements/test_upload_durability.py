@@ -23,9 +23,10 @@ import numpy as np
 import pytest
 import sqlalchemy as sa
 
-from dmhub.auth.sqltypes import utcnow
+from dmhub.core.sqltypes import utcnow
 from dmhub.measurements.models import Recording, Upload
-from dmhub.measurements.uploads import CHECKPOINT_BYTES, reconcile_staging
+from dmhub.measurements.receiving import CHECKPOINT_BYTES
+from dmhub.measurements.staging import reconcile_staging
 from tests.jobs.conftest import make_settings, serve, stop_process
 
 MiB = 2**20

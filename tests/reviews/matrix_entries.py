@@ -16,7 +16,7 @@ from typing import Any
 
 from sqlalchemy.orm import Session
 
-from dmhub.auth.sqltypes import utcnow
+from dmhub.core.sqltypes import utcnow
 from dmhub.disturbance_models import schemas, service
 from dmhub.disturbance_models.models import ModelVersion
 from dmhub.equipment.models import Equipment

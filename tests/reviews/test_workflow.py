@@ -14,9 +14,10 @@ import sqlalchemy as sa
 
 from dmhub.audit.models import AuditEvent
 from dmhub.core.errors import ProblemError
+from dmhub.disturbance_models import lifecycle
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.model_documents.models import ModelDocument
-from dmhub.reviews import service, workflow
+from dmhub.reviews import service
 from dmhub.reviews.models import VersionTransition
 from tests.conftest import BACKEND
 from tests.disturbance_models.world import World, add_equipment
@@ -32,7 +33,7 @@ from tests.reviews.helpers import (
 
 ROLES = ("supplier_a", "supplier_b", "reviewer", "viewer", "admin")
 
-# Written by hand from issue 9 and the contract — not derived from dmhub.reviews.workflow. The last column
+# Written by hand from issue 9 and the contract — not derived from dmhub.disturbance_models.lifecycle. The last column
 # is the state a 200 leads to.
 TABLE = """
 state             action           supplier_a supplier_b reviewer viewer admin  new_state
@@ -91,7 +92,7 @@ EXPECTED = _table()
 def test_the_table_covers_every_state_and_action_of_the_workflow() -> None:
     """The cells come from the workflow's own states and actions, so a new state or action shows up here
     as a row missing from the hand-written table."""
-    assert set(EXPECTED) == {(s, a) for s in workflow.STATES for a in workflow.ACTIONS}
+    assert set(EXPECTED) == {(s, a) for s in lifecycle.STATES for a in lifecycle.ACTIONS}
     assert len(EXPECTED) == 35
 
 
@@ -100,7 +101,7 @@ def _allowed_by_table(role: str, state: str) -> list[str]:
 
 
 def test_every_transition_for_every_role_in_every_state(world: World) -> None:
-    probes = {state: version_in_state(world, state, f"probe {state}") for state in workflow.STATES}
+    probes = {state: version_in_state(world, state, f"probe {state}") for state in lifecycle.STATES}
     for state, (model_id, version_id) in probes.items():
         r = world.a.get(version_path(world, model_id, version_id))
         assert r.json()["state"] == state
@@ -308,8 +309,7 @@ def test_approved_models_with_a_read_token(world: World) -> None:
     from fastapi.testclient import TestClient
 
     from dmhub.auth import service as auth_service
-    from dmhub.auth.principal import Principal
-    from dmhub.auth.roles import TokenScope
+    from dmhub.core.principal import Principal, TokenScope
 
     eq = add_equipment(world, name="pipeline wheel")
     m = new_model(world, "pipeline", equipment_id=eq)
@@ -356,7 +356,7 @@ def test_an_approved_version_is_immutable(world: World) -> None:
         version = s.get(ModelVersion, uuid.UUID(version_id))
         assert version is not None
         with pytest.raises(ProblemError) as exc:
-            workflow.ensure_editable(version, "the document")
+            lifecycle.ensure_editable(version, "the document")
         assert exc.value.status == 409 and exc.value.extra == {"state": "approved"}
         assert "approved versions are immutable" in exc.value.detail
     assert world.a.get(path).json()["state"] == "approved"

@@ -10,11 +10,12 @@ from typing import Annotated
 from fastapi import Depends
 from sqlalchemy.orm import Session
 
-from dmhub.auth.permissions import ProjectAccess, path_object, require
-from dmhub.auth.principal import Principal
+from dmhub.auth.permissions import path_object
 from dmhub.auth.roles import Permission
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import NotFound
+from dmhub.core.principal import Principal
+from dmhub.projects.access import ProjectAccess, require
 
 from .models import Analysis
 

@@ -21,7 +21,6 @@ import numpy as np
 from numpy.typing import NDArray
 from sqlalchemy.orm import Session
 
-from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.errors import ProblemError
 from dmhub.core.storage import BlobStore
 from dmhub.figures import (
@@ -34,6 +33,7 @@ from dmhub.figures import (
 )
 from dmhub.figures.statistics import moving_statistics_figure_from_arrays, statistics_figure_from_arrays
 from dmhub.figures.waterfall import waterfall_speed_figure_from_arrays
+from dmhub.projects.access import ProjectAccess
 
 from .models import Analysis
 from .overlays import FittedModes

@@ -39,7 +39,6 @@ from numpy.typing import NDArray
 from sqlalchemy import select
 from sqlalchemy.orm import Session, defer, lazyload
 
-from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.errors import ProblemError
 from dmhub.core.storage import BlobStore
 from dmhub.equipment.models import Equipment
@@ -48,6 +47,7 @@ from dmhub.measurements.dependencies import visible_recording, visible_run
 from dmhub.measurements.models import Campaign, JigCorrection, Recording, RecordingChannel, Run
 from dmhub.measurements.spectra import SPECTRUM_RECORDING_KINDS
 from dmhub.measurements.spectra import describe as describe_spectra
+from dmhub.projects.access import ProjectAccess
 from dmhub.science import preprocess
 
 from .defaults import ResolvedPreprocessing

@@ -34,11 +34,11 @@ from numpy.typing import NDArray
 from sqlalchemy.orm import Session
 
 from dmhub.audit import service as audit
-from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.config import Settings
 from dmhub.core.errors import ProblemError
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobKind, JobOutcome, JobScope, register
 from dmhub.measurements.jig import interpolate_q, read_q
+from dmhub.projects.access import ProjectAccess
 from dmhub.science import background as sci_background
 from dmhub.science import cross_spectra as sci_cross
 from dmhub.science import design as sci_design

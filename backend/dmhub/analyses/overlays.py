@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from sqlalchemy.orm import Session
 
-from dmhub.auth.permissions import ProjectAccess
+from dmhub.projects.access import ProjectAccess
 from dmhub.science.dynamics.wheel_modes import FittedMode
 
 

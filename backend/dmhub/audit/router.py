@@ -1,22 +1,17 @@
-"""Querying the audit log. There is no route to change or delete an entry."""
+"""Querying the audit log. There is no route to change or delete an entry.
 
-from __future__ import annotations
+The audit log sits below ``dmhub.auth`` and ``dmhub.projects`` (both record events in it), so the routes
+cannot import the permission checks: :func:`build_routers` is given them by ``dmhub.main``.
+"""
 
 import uuid
-from typing import Annotated
+from typing import Annotated, Any
 
 from fastapi import APIRouter, Depends, Query
 
 from dmhub.audit import service
 from dmhub.audit.schemas import AuditEventRead, AuditFilters, AuditPage, SiteAuditFilters
-from dmhub.auth.dependencies import SiteAdminPrincipal
-from dmhub.auth.permissions import ProjectAccess, require
-from dmhub.auth.roles import Permission
 from dmhub.core.deps import SessionDep
-
-router = APIRouter(tags=["audit"])
-
-AuditReader = Annotated[ProjectAccess, Depends(require(Permission.AUDIT_READ))]
 
 
 def _page(session: SessionDep, filters: AuditFilters, project_id: uuid.UUID | None) -> AuditPage:
@@ -41,20 +36,25 @@ def _page(session: SessionDep, filters: AuditFilters, project_id: uuid.UUID | No
     )
 
 
-@router.get("/projects/{project_id}/audit")
-def audit_list_project_events(
-    access: AuditReader, filters: Annotated[AuditFilters, Query()], session: SessionDep
-) -> AuditPage:
-    """The project's audit events, newest first (reviewers and admins)."""
-    return _page(session, filters, access.project.id)
+def build_routers(*, project_reader: Any, site_admin: Any) -> list[APIRouter]:
+    """The audit routes, guarded by ``project_reader`` (a project requirement whose value has
+    ``.project``, e.g. ``require(Permission.AUDIT_READ)``) and ``site_admin`` (e.g. ``SiteAdmin()``)."""
+    router = APIRouter(tags=["audit"])
+    AuditReader = Annotated[Any, Depends(project_reader)]
+    SiteAdminPrincipal = Annotated[Any, Depends(site_admin)]
 
+    @router.get("/projects/{project_id}/audit")
+    def audit_list_project_events(
+        access: AuditReader, filters: Annotated[AuditFilters, Query()], session: SessionDep
+    ) -> AuditPage:
+        """The project's audit events, newest first (reviewers and admins)."""
+        return _page(session, filters, access.project.id)
 
-@router.get("/audit")
-def audit_list_events(
-    _: SiteAdminPrincipal, filters: Annotated[SiteAuditFilters, Query()], session: SessionDep
-) -> AuditPage:
-    """Every audit event, including those outside projects (sign-ins, tokens, accounts); site admins."""
-    return _page(session, filters, filters.project_id)
+    @router.get("/audit")
+    def audit_list_events(
+        _: SiteAdminPrincipal, filters: Annotated[SiteAuditFilters, Query()], session: SessionDep
+    ) -> AuditPage:
+        """Every audit event, including those outside projects (sign-ins, tokens, accounts); site admins."""
+        return _page(session, filters, filters.project_id)
 
-
-routers = [router]
+    return [router]

@@ -19,10 +19,9 @@ import sqlalchemy as sa
 from sqlalchemy.orm import Session
 
 from dmhub.audit.models import AuditEvent
-from dmhub.auth.models import User
-from dmhub.auth.principal import ClientInfo, Principal
-from dmhub.auth.sqltypes import utcnow
 from dmhub.core.db import Database
+from dmhub.core.principal import Account, ClientInfo, Principal
+from dmhub.core.sqltypes import utcnow
 
 ACTION_PATTERN = re.compile(r"^[a-z][a-z0-9_]*(\.[a-z][a-z0-9_]*)+$")
 _SECRET_KEY = re.compile(r"password|secret|credential", re.IGNORECASE)
@@ -37,7 +36,8 @@ class ObjectRef:
     id: str
 
 
-Actor = Principal | User | None
+#: Who did it: the request's principal, an account (``dmhub.auth.models.User``) or nobody (the system).
+Actor = Principal | Account | None
 
 
 def object_ref(obj: object) -> ObjectRef | None:

@@ -21,11 +21,10 @@ from fastapi.security import APIKeyCookie, HTTPBearer
 
 from dmhub.auth import service
 from dmhub.auth.models import BrowserSession
-from dmhub.auth.principal import SAFE_METHODS, ClientInfo, Principal
-from dmhub.auth.roles import TokenScope
 from dmhub.core.config import Settings
 from dmhub.core.deps import SessionDep, SettingsDep
 from dmhub.core.errors import ProblemError
+from dmhub.core.principal import SAFE_METHODS, ClientInfo, Principal, TokenScope
 
 SESSION_COOKIE = "dmhub_session"
 CSRF_HEADER = "X-CSRF-Token"

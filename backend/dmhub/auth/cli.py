@@ -2,7 +2,7 @@
 an operator does from the server's shell (list, deactivate, reset a password, list and revoke tokens).
 
 Every change is audited with ``auth_method = "cli"`` and the operating-system account as user agent;
-refusals print one line on stderr and exit with code 2 (see :func:`dmhub.cli.admin_command`).
+refusals print one line on stderr and exit with code 2 (see :func:`dmhub.core.commands.admin_command`).
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ import getpass
 import sys
 from typing import TYPE_CHECKING
 
-from dmhub.cli import CommandError, admin_command, extension
+from dmhub.core.commands import CommandError, admin_command, extension
 
 if TYPE_CHECKING:
     from sqlalchemy.orm import Session
@@ -70,10 +70,9 @@ def cmd_user_create(args: argparse.Namespace) -> int:
 
 def cmd_token_create(args: argparse.Namespace) -> int:
     from dmhub.auth import service
-    from dmhub.auth.principal import Principal
-    from dmhub.auth.roles import TokenScope
     from dmhub.core.config import get_settings
     from dmhub.core.db import Database
+    from dmhub.core.principal import Principal, TokenScope
 
     settings = get_settings()
     db = Database(settings.database_url)

@@ -10,8 +10,8 @@ from sqlalchemy.orm import Session
 
 from dmhub.auth.authentication import OptionalPrincipal
 from dmhub.auth.models import ApiToken, User
-from dmhub.auth.permissions import ProjectAccess, SignedIn, SiteAdmin, path_object
-from dmhub.auth.principal import Principal
+from dmhub.auth.permissions import SignedIn, SiteAdmin, path_object
+from dmhub.core.principal import Principal
 
 __all__ = [
     "CurrentPrincipal",
@@ -34,9 +34,7 @@ CurrentUser = Annotated[User, Depends(current_user)]
 
 
 @path_object("token_id")
-def _token_visible(
-    session: Session, token_id: uuid.UUID, principal: Principal, _: ProjectAccess | None
-) -> bool:
+def _token_visible(session: Session, token_id: uuid.UUID, principal: Principal, _: object) -> bool:
     """A token is visible to its owner only (a site administrator revokes by deactivating the account)."""
     token = session.get(ApiToken, token_id)
     return token is not None and token.user_id == principal.user.id

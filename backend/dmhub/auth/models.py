@@ -9,8 +9,8 @@ from typing import ClassVar
 import sqlalchemy as sa
 from sqlalchemy.orm import Mapped, mapped_column, relationship
 
-from dmhub.auth.sqltypes import UTCDateTime, utcnow
 from dmhub.core.db import Base
+from dmhub.core.sqltypes import UTCDateTime, utcnow
 
 
 class User(Base):

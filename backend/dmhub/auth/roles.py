@@ -1,4 +1,5 @@
-"""The authorisation policy in one table: project roles, the permissions each grants, token scopes.
+"""The authorisation policy in one table: project roles and the permissions each grants
+(token scopes are :class:`dmhub.core.principal.TokenScope`).
 
 This module is pure data (no database, no web) so the policy can be read and reviewed on its own. The
 machinery that enforces it on every route is in :mod:`dmhub.auth.permissions`.
@@ -6,7 +7,7 @@ machinery that enforces it on every route is in :mod:`dmhub.auth.permissions`.
 Suppliers' data is commercially sensitive: a ``supplier`` member is tied to one organisation and every
 object that belongs to an organisation (equipment, measurements, analyses, models, their reviews and
 documents) is visible to a supplier only when it belongs to the supplier's own organisation. That object
-scope is applied by :class:`dmhub.auth.permissions.ProjectAccess.can_see`, not by this table.
+scope is applied by :class:`dmhub.projects.access.ProjectAccess.can_see`, not by this table.
 """
 
 from __future__ import annotations
@@ -19,11 +20,6 @@ class Role(StrEnum):
     REVIEWER = "reviewer"  # system engineer: reads everything, reviews models, owns requirements
     VIEWER = "viewer"  # reads everything in the project
     ADMIN = "admin"  # manages the project and its members
-
-
-class TokenScope(StrEnum):
-    READ = "read"  # safe methods only (GET, HEAD, OPTIONS)
-    READ_WRITE = "read-write"
 
 
 class OrganisationKind(StrEnum):

@@ -1,4 +1,4 @@
-"""HTTP routes: sign-in/out, the session, password change, the caller's account and tokens, and users."""
+"""HTTP routes: sign-in/out, the session, password change, the caller's tokens, and users."""
 
 from __future__ import annotations
 
@@ -16,12 +16,7 @@ from dmhub.auth.authentication import (
 from dmhub.auth.dependencies import CurrentPrincipal, SessionPrincipal, SiteAdminPrincipal
 from dmhub.auth.models import ApiToken, BrowserSession
 from dmhub.auth.permissions import PUBLIC
-from dmhub.auth.principal import ClientInfo
-from dmhub.auth.roles import Role, TokenScope
 from dmhub.auth.schemas import (
-    MeRead,
-    MeUpdate,
-    MyMembership,
     PasswordChange,
     SessionRead,
     SignInRequest,
@@ -35,10 +30,9 @@ from dmhub.auth.schemas import (
 from dmhub.core.config import Settings
 from dmhub.core.deps import DatabaseDep, SessionDep, SettingsDep
 from dmhub.core.errors import NotFound
-from dmhub.projects import service as projects_service
+from dmhub.core.principal import ClientInfo, TokenScope
 
 auth_router = APIRouter(prefix="/auth", tags=["auth"])
-me_router = APIRouter(prefix="/me", tags=["me"])
 tokens_router = APIRouter(prefix="/me/tokens", tags=["tokens"])
 users_router = APIRouter(prefix="/users", tags=["users"])
 
@@ -145,36 +139,6 @@ def auth_change_password(
     )
 
 
-# --- the caller's account ----------------------------------------------------------------------------
-
-
-@me_router.get("")
-def me_read(principal: CurrentPrincipal, session: SessionDep) -> MeRead:
-    """The caller's account and project memberships."""
-    memberships = [
-        MyMembership(
-            project_id=m.project_id,
-            project_name=m.project.name,
-            role=Role(m.role),
-            organisation_id=m.organisation_id,
-            organisation_name=m.organisation.name if m.organisation else None,
-        )
-        for m in projects_service.memberships_of_user(session, user_id=principal.user.id)
-    ]
-    return MeRead(**UserRead.model_validate(principal.user).model_dump(), memberships=memberships)
-
-
-@me_router.patch("")
-def me_update(
-    body: MeUpdate, principal: CurrentPrincipal, session: SessionDep, settings: SettingsDep
-) -> UserRead:
-    """Change the caller's display name."""
-    user = service.update_user(
-        session, user=principal.user, settings=settings, actor=principal, display_name=body.display_name
-    )
-    return UserRead.model_validate(user)
-
-
 # --- personal API tokens -----------------------------------------------------------------------------
 
 
@@ -255,6 +219,3 @@ def users_update(
         password=body.password.get_secret_value() if body.password else None,
     )
     return UserRead.model_validate(user)
-
-
-routers = [auth_router, me_router, tokens_router, users_router]

@@ -13,7 +13,8 @@ from pydantic import AfterValidator, BaseModel, ConfigDict, Field, SecretStr
 
 from dmhub.auth import service
 from dmhub.auth.passwords import MAX_PASSWORD_LENGTH, MIN_PASSWORD_LENGTH
-from dmhub.auth.roles import Role, TokenScope
+from dmhub.auth.roles import Role
+from dmhub.core.principal import TokenScope
 
 
 def _check_email(value: str) -> str:

@@ -21,12 +21,11 @@ from sqlalchemy.orm import Session
 from dmhub.audit import service as audit
 from dmhub.auth.models import ApiToken, BrowserSession, SigninFailure, User
 from dmhub.auth.passwords import hash_password, spend_verification_time, verify_password
-from dmhub.auth.principal import ClientInfo, Principal
-from dmhub.auth.roles import TokenScope
-from dmhub.auth.sqltypes import utcnow
 from dmhub.core.config import Settings
 from dmhub.core.db import Database
 from dmhub.core.errors import Conflict, NotFound, ProblemError
+from dmhub.core.principal import ClientInfo, Principal, TokenScope
+from dmhub.core.sqltypes import utcnow
 
 log = logging.getLogger("dmhub.auth")
 

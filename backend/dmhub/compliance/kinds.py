@@ -17,13 +17,13 @@ import pydantic
 from sqlalchemy.orm import Session
 
 from dmhub.audit import service as audit
-from dmhub.auth.permissions import ProjectAccess
 from dmhub.compliance import results, service
 from dmhub.compliance.models import ComplianceResult
 from dmhub.compliance.schemas import ComplianceParams
 from dmhub.core.config import Settings
 from dmhub.core.errors import ProblemError
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobKind, JobOutcome, JobScope, register
+from dmhub.projects.access import ProjectAccess
 from dmhub.requirements.service import requirement_hash
 
 

@@ -38,7 +38,6 @@ from dmhub.analyses.dependencies import visible_analysis
 from dmhub.analyses.models import Analysis
 from dmhub.analyses.results import ResultData
 from dmhub.analyses.service import result_data
-from dmhub.auth.permissions import ProjectAccess
 from dmhub.compliance.models import ComplianceResult
 from dmhub.compliance.schemas import ComplianceParams
 from dmhub.core.errors import ProblemError
@@ -47,6 +46,7 @@ from dmhub.disturbance_models.dependencies import visible_version
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.disturbance_models.service import problem_at
 from dmhub.measurements.models import Run
+from dmhub.projects.access import ProjectAccess
 from dmhub.requirements.dependencies import visible_requirement_set
 from dmhub.requirements.models import RequirementSet
 from dmhub.requirements.service import requirement_hash, requirement_of

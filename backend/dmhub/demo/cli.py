@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from dmhub.cli import extension
+from dmhub.core.commands import extension
 
 
 def cmd_demo(args: argparse.Namespace) -> int:

@@ -33,8 +33,8 @@ from sqlalchemy.orm import Session
 
 from dmhub.audit import service as audit
 from dmhub.auth.models import User
-from dmhub.auth.principal import Principal
 from dmhub.core.config import Settings
+from dmhub.core.principal import Principal
 from dmhub.core.storage import BlobStore
 from dmhub.demo.wheel_campaign import DEMO_FS_HZ, DEMO_SEED, DemoCampaign, demo_spec
 from dmhub.disturbance_models import schemas as dm_schemas

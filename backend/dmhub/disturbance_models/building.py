@@ -34,13 +34,13 @@ from dmhub.analyses.dependencies import visible_analysis
 from dmhub.analyses.models import Analysis
 from dmhub.analyses.results import ResultData
 from dmhub.analyses.service import result_data
-from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.errors import ProblemError
 from dmhub.core.storage import BlobStore
 from dmhub.disturbance_models import schemas
 from dmhub.disturbance_models.models import DisturbanceModel
 from dmhub.disturbance_models.service import NewVersion, analysis_sources, problem_at
 from dmhub.measurements.models import Run
+from dmhub.projects.access import ProjectAccess
 from dmhub.science.cross_spectra import CrossSpectralMatrix, mean_matrix, rescale_to_auto_spectra
 from dmhub.science.dynamics.wheel import fit_harmonic_model
 from dmhub.science.lines import circular_mean

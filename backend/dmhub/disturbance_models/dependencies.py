@@ -5,20 +5,42 @@ that does not exist). Writing needs ``model:write`` (suppliers, on their own equ
 from __future__ import annotations
 
 import uuid
-from typing import Annotated
+from collections.abc import Callable, Sequence
+from typing import Annotated, Any
 
 from fastapi import Depends
 from sqlalchemy.orm import Session
 
-from dmhub.auth.permissions import ProjectAccess, path_object, require
-from dmhub.auth.principal import Principal
+from dmhub.auth.permissions import path_object
 from dmhub.auth.roles import Permission
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import NotFound
+from dmhub.core.principal import Principal
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
+from dmhub.projects.access import ProjectAccess, require
 
 ModelReader = Annotated[ProjectAccess, Depends(require(Permission.MODEL_READ))]
 ModelWriter = Annotated[ProjectAccess, Depends(require(Permission.MODEL_WRITE))]
+
+#: ``(session, requirement_set_id, access)`` → the envelope lines of that requirement set, or None when
+#: the caller cannot see it. ``dmhub.requirements`` (a layer above) registers it, so a version's figure
+#: can draw a requirement set's envelopes without this package importing requirements.
+RequirementLines = Callable[[Session, uuid.UUID, ProjectAccess], Sequence[Any] | None]
+_requirement_lines: list[RequirementLines] = []
+
+
+def provide_requirement_lines(lookup: RequirementLines) -> RequirementLines:
+    """Register the lookup of a requirement set's envelope lines (once, by ``dmhub.requirements``)."""
+    _requirement_lines[:] = [lookup]
+    return lookup
+
+
+def requirement_lines(
+    session: Session, requirement_set_id: uuid.UUID, access: ProjectAccess
+) -> Sequence[Any] | None:
+    """The envelope lines of a visible requirement set; None when it is not visible (or there are no
+    requirement sets in this deployment)."""
+    return _requirement_lines[0](session, requirement_set_id, access) if _requirement_lines else None
 
 
 def visible_model(

@@ -15,8 +15,8 @@ from typing import Any
 import sqlalchemy as sa
 from sqlalchemy.orm import Mapped, mapped_column
 
-from dmhub.auth.sqltypes import UTCDateTime, utcnow
 from dmhub.core.db import Base
+from dmhub.core.sqltypes import UTCDateTime, utcnow
 
 
 class DisturbanceModel(Base):
@@ -60,7 +60,7 @@ class ModelVersion(Base):
         sa.ForeignKey("disturbance_models.id", ondelete="CASCADE"), index=True
     )
     number: Mapped[int] = mapped_column(sa.Integer)
-    # draft, submitted, in_review, approved, changes_requested, withdrawn, superseded (dmhub.reviews.workflow)
+    # draft, submitted, in_review, approved, changes_requested, withdrawn, superseded (dmhub.disturbance_models.lifecycle)
     state: Mapped[str] = mapped_column(sa.String(24), default="draft")
     state_changed_at: Mapped[datetime | None] = mapped_column(UTCDateTime, nullable=True)
     # conditions of use (§9.1 ④): speed range [rpm], mode, temperature range [°C], notes

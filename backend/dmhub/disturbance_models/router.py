@@ -22,7 +22,9 @@ from dmhub.disturbance_models.dependencies import (
     ModelWriter,
     ReadableModel,
     ReadableVersion,
+    requirement_lines,
 )
+from dmhub.disturbance_models.lifecycle import allowed_actions
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.disturbance_models.schemas import (
     BuildRequest,
@@ -40,7 +42,6 @@ from dmhub.disturbance_models.schemas import (
 )
 from dmhub.equipment.dependencies import EditableEquipment
 from dmhub.equipment.models import Equipment
-from dmhub.reviews.workflow import allowed_actions
 from dmhub.science.representations import SpeedSpectrum
 
 router = APIRouter(prefix="/projects/{project_id}", tags=["models"])
@@ -341,16 +342,14 @@ def models_versions_figure(
     )
     envelopes = []
     if requirement_set_id is not None:
-        from dmhub.requirements.dependencies import visible_requirement_set
-
-        row = visible_requirement_set(session, requirement_set_id, access)
-        if row is None:
+        lines = requirement_lines(session, requirement_set_id, access)
+        if lines is None:
             raise ProblemError(
                 422,
                 f"there is no requirement set {requirement_set_id} in this project",
                 errors=[{"loc": ["query", "requirement_set_id"], "msg": "not found"}],
             )
-        envelopes = figures.envelopes_of(row.lines, [a.axis for a in evaluation.axes], quantity)
+        envelopes = figures.envelopes_of(lines, [a.axis for a in evaluation.axes], quantity)
     title = f"{model.name} v{version.number}"
     return figures.version_figure(evaluation, title=title, envelopes=envelopes, max_points=max_points)
 

@@ -21,6 +21,8 @@ import sqlalchemy as sa
 from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
+from dmhub.analyses.dependencies import visible_analysis
+from dmhub.analyses.inputs import software_version as analyses_software_version
 from dmhub.core.errors import ProblemError
 from dmhub.disturbance_models import schemas
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
@@ -433,8 +435,6 @@ def list_versions(*, session: Session, model: DisturbanceModel) -> Sequence[Mode
 
 
 def software_version() -> str:
-    from dmhub.analyses.inputs import software_version as analyses_software_version
-
     return analyses_software_version()
 
 
@@ -483,7 +483,7 @@ def create_version(
 
 def version_summary(version: ModelVersion, allowed_actions: Sequence[str] = ()) -> schemas.VersionSummary:
     """``allowed_actions``: the review transitions the caller may apply (the router computes them from the
-    caller's permissions, :func:`dmhub.reviews.workflow.allowed_actions`)."""
+    caller's permissions, :func:`dmhub.disturbance_models.lifecycle.allowed_actions`)."""
     return schemas.VersionSummary(
         id=version.id,
         model_id=version.model_id,
@@ -517,8 +517,6 @@ def analysis_sources(
 ) -> list[dict[str, Any]]:
     """Provenance entries of analyses the caller may see (their result hash and the recordings they
     read); 422 naming the entry for one that is not visible."""
-    from dmhub.analyses.dependencies import visible_analysis
-
     sources: list[dict[str, Any]] = []
     seen: set[str] = set()
     for i, analysis_id in enumerate(analysis_ids):

@@ -59,11 +59,11 @@ from dmhub.analyses.kinds import Plan, check_inputs, make_plan, plan_or_error
 from dmhub.analyses.models import Analysis
 from dmhub.analyses.results import Array, Axis, ResultData, Table, jsonable, read_hdf5, write_result_blob
 from dmhub.audit import service as audit
-from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.config import Settings
 from dmhub.core.errors import ProblemError
 from dmhub.equipment.models import Equipment
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobKind, JobOutcome, JobScope, register
+from dmhub.projects.access import ProjectAccess
 from dmhub.science import timefreq as sci_timefreq
 from dmhub.science.dynamics import gyro as sci_gyro
 from dmhub.science.dynamics import wheel as sci_wheel

@@ -19,11 +19,11 @@ from sqlalchemy.orm import Session
 
 from dmhub.analyses.overlays import FittedModes, FittedModesRefused, register_fitted_mode_loader
 from dmhub.analyses.results import ResultData, jsonable, read_hdf5, read_listing
-from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.errors import NotFound, ProblemError
 from dmhub.core.storage import BlobNotFound, BlobStore
 from dmhub.equipment.models import Equipment
 from dmhub.figures import campbell_figure, decimate_series, to_json_dict
+from dmhub.projects.access import ProjectAccess
 from dmhub.science import mass as sci_mass
 from dmhub.science.dynamics import isolator as sci_isolator
 from dmhub.science.dynamics import wheel as sci_wheel

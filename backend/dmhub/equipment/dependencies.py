@@ -8,12 +8,13 @@ from typing import Annotated
 from fastapi import Depends
 from sqlalchemy.orm import Session
 
-from dmhub.auth.permissions import ProjectAccess, path_object, require
-from dmhub.auth.principal import Principal
+from dmhub.auth.permissions import path_object
 from dmhub.auth.roles import Permission
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import NotFound
+from dmhub.core.principal import Principal
 from dmhub.equipment.models import Equipment
+from dmhub.projects.access import ProjectAccess, require
 
 EquipmentReader = Annotated[ProjectAccess, Depends(require(Permission.EQUIPMENT_READ))]
 EquipmentWriter = Annotated[ProjectAccess, Depends(require(Permission.EQUIPMENT_WRITE))]

@@ -31,7 +31,6 @@ from .base import (
     RawLayout,
     Recording,
     RecordingData,
-    resolve_layout,
 )
 from .canonical import (
     CanonicalSummary,
@@ -45,6 +44,7 @@ from .canonical import (
     write_canonical,
 )
 from .detect import EXTENSIONS, detect_format, open_recording, probe_recording
+from .resolve import resolve_layout
 from .safety import IngestLimits, check_size, safe_filename
 from .units import CHANNEL_QUANTITIES, UnitInfo, lookup_unit
 

@@ -27,9 +27,10 @@ import h5py
 import numpy as np
 from numpy.typing import NDArray
 
-from .base import DEFAULT_BLOCK_SAMPLES, ChannelInfo, IngestError, RecordingData, resolve_layout
+from .base import DEFAULT_BLOCK_SAMPLES, ChannelInfo, IngestError, RecordingData
 from .hdf5 import CANONICAL_FORMAT, CANONICAL_VERSION, is_canonical, open_h5
 from .hdf5 import probe as _probe_hdf5
+from .resolve import resolve_layout
 from .safety import TRUSTED_LIMITS
 
 MAX_CHUNK_BYTES = 4 * 2**20

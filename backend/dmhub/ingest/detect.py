@@ -28,7 +28,8 @@ from collections.abc import Mapping, Sequence
 from pathlib import PurePath
 
 from . import csv_reader, hdf5, mat, npz, tdms, uff
-from .base import ChannelMapping, IngestError, RawLayout, RecordingData, resolve_layout
+from .base import ChannelMapping, IngestError, RawLayout, RecordingData
+from .resolve import resolve_layout
 from .safety import IngestLimits, check_file, resolve_limits, safe_filename
 
 EXTENSIONS: dict[str, str] = {

@@ -41,7 +41,7 @@ from __future__ import annotations
 import json
 import math
 import os
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
 from datetime import datetime
@@ -53,17 +53,14 @@ from numpy.typing import NDArray
 
 from .base import (
     ChannelInfo,
-    ChannelMapping,
     IngestError,
     MetadataValue,
     RawChannel,
     RawLayout,
-    RecordingData,
     TimeAxis,
-    infer_from_name,
-    looks_like_time,
-    resolve_layout,
 )
+from .naming import infer_from_name, looks_like_time
+from .resolve import reader_open
 from .safety import IngestLimits, check_decoded, check_file, resolve_limits, too_large_data
 from .units import lookup_unit
 
@@ -636,20 +633,4 @@ def probe(
         return _probe_generic(path, f, file, "hdf5", file_bytes, limits)
 
 
-def open(
-    path: str | os.PathLike[str],
-    *,
-    filename: str | None = None,
-    mapping: Sequence[ChannelMapping] | Mapping[str, ChannelMapping] | None = None,
-    fs_hz: float | None = None,
-    t0_s: float | None = None,
-    max_bytes: int | None = None,
-    max_data_bytes: int | None = None,
-    limits: IngestLimits | None = None,
-) -> RecordingData:
-    """Open an HDF5 file (see the module docstring); raises :class:`IngestError`."""
-    limits = resolve_limits(limits, max_bytes=max_bytes, max_data_bytes=max_data_bytes)
-    layout = probe(path, filename=filename, max_bytes=max_bytes, limits=limits)
-    return resolve_layout(
-        layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=limits.max_data_bytes
-    )
+open = reader_open(probe, "an HDF5 file")

@@ -30,7 +30,7 @@ import io
 import math
 import os
 import zipfile
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import replace
 from typing import Any
 
@@ -38,16 +38,14 @@ import numpy as np
 
 from .base import (
     ArraySource,
-    ChannelMapping,
     IngestError,
     MetadataValue,
     RawChannel,
     RawLayout,
-    RecordingData,
     TimeAxis,
-    infer_from_name,
-    resolve_layout,
 )
+from .naming import infer_from_name
+from .resolve import reader_open
 from .safety import IngestLimits, bomb, check_decoded, check_file, resolve_limits
 
 _FS_KEYS = ("fs", "fs_hz", "sample_rate", "sampling_rate")
@@ -258,23 +256,7 @@ def probe(
     )
 
 
-def open(
-    path: str | os.PathLike[str],
-    *,
-    filename: str | None = None,
-    mapping: Sequence[ChannelMapping] | Mapping[str, ChannelMapping] | None = None,
-    fs_hz: float | None = None,
-    t0_s: float | None = None,
-    max_bytes: int | None = None,
-    max_data_bytes: int | None = None,
-    limits: IngestLimits | None = None,
-) -> RecordingData:
-    """Open an .npz archive (see the module docstring); raises :class:`IngestError`."""
-    limits = resolve_limits(limits, max_bytes=max_bytes, max_data_bytes=max_data_bytes)
-    layout = probe(path, filename=filename, max_bytes=max_bytes, limits=limits)
-    return resolve_layout(
-        layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=limits.max_data_bytes
-    )
+open = reader_open(probe, "an .npz archive")
 
 
 def _member_name(info: zipfile.ZipInfo) -> str:

@@ -32,18 +32,9 @@ import numpy as np
 from nptdms import TdmsFile
 from numpy.typing import NDArray
 
-from .base import (
-    ChannelMapping,
-    IngestError,
-    MetadataValue,
-    RawChannel,
-    RawLayout,
-    RecordingData,
-    TimeAxis,
-    infer_from_name,
-    looks_like_time,
-    resolve_layout,
-)
+from .base import IngestError, MetadataValue, RawChannel, RawLayout, TimeAxis
+from .naming import infer_from_name, looks_like_time
+from .resolve import reader_open
 from .safety import IngestLimits, check_decoded, check_file, resolve_limits
 from .start_time import from_datetime64
 from .units import lookup_unit
@@ -305,23 +296,7 @@ def _start_time(f: Any, group_name: str, props: Mapping[str, Any]) -> tuple[date
     return None, ""
 
 
-def open(
-    path: str | os.PathLike[str],
-    *,
-    filename: str | None = None,
-    mapping: Sequence[ChannelMapping] | Mapping[str, ChannelMapping] | None = None,
-    fs_hz: float | None = None,
-    t0_s: float | None = None,
-    max_bytes: int | None = None,
-    max_data_bytes: int | None = None,
-    limits: IngestLimits | None = None,
-) -> RecordingData:
-    """Open a TDMS file (see the module docstring); raises :class:`IngestError`."""
-    limits = resolve_limits(limits, max_bytes=max_bytes, max_data_bytes=max_data_bytes)
-    layout = probe(path, filename=filename, max_bytes=max_bytes, limits=limits)
-    return resolve_layout(
-        layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=limits.max_data_bytes
-    )
+open = reader_open(probe, "a TDMS file")
 
 
 def check_declared_sizes(

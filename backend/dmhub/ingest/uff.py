@@ -53,16 +53,14 @@ import pyuff
 
 from .base import (
     ArraySource,
-    ChannelMapping,
     IngestError,
     MetadataValue,
     RawChannel,
     RawLayout,
-    RecordingData,
     TimeAxis,
-    infer_from_name,
-    resolve_layout,
 )
+from .naming import infer_from_name
+from .resolve import reader_open
 from .safety import IngestLimits, bomb, check_file, resolve_limits, too_large_data
 from .start_time import parse_uff_date
 
@@ -612,23 +610,7 @@ def _read(uff: Any, index: int, file: str, *, header_only: bool) -> dict[str, An
     return result
 
 
-def open(
-    path: str | os.PathLike[str],
-    *,
-    filename: str | None = None,
-    mapping: Sequence[ChannelMapping] | Mapping[str, ChannelMapping] | None = None,
-    fs_hz: float | None = None,
-    t0_s: float | None = None,
-    max_bytes: int | None = None,
-    max_data_bytes: int | None = None,
-    limits: IngestLimits | None = None,
-) -> RecordingData:
-    """Open a UFF file (see the module docstring); raises :class:`IngestError`."""
-    limits = resolve_limits(limits, max_bytes=max_bytes, max_data_bytes=max_data_bytes)
-    layout = probe(path, filename=filename, max_bytes=max_bytes, limits=limits)
-    return resolve_layout(
-        layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=limits.max_data_bytes
-    )
+open = reader_open(probe, "a UFF file")
 
 
 MIN_BYTES_PER_POINT = 4

@@ -10,7 +10,7 @@ import argparse
 import socket
 import sys
 
-from dmhub.cli import extension
+from dmhub.core.commands import extension
 
 
 def cmd_worker_health(args: argparse.Namespace) -> int:

@@ -42,9 +42,9 @@ from pydantic_core import to_jsonable_python
 from sqlalchemy.orm import Session
 
 from dmhub import __version__
-from dmhub.auth.sqltypes import utcnow
 from dmhub.core.config import Settings
 from dmhub.core.db import Database
+from dmhub.core.sqltypes import utcnow
 from dmhub.core.storage import BlobStore
 from dmhub.jobs.models import Job, JobStatus
 from dmhub.jobs.registry import InputRef, JobCancelled, JobFailed, JobOutcome, get_kind

@@ -32,10 +32,10 @@ import pydantic
 from sqlalchemy.orm import Session
 
 if TYPE_CHECKING:
-    from dmhub.auth.permissions import ProjectAccess
     from dmhub.core.config import Settings
     from dmhub.core.db import Database
     from dmhub.core.storage import BlobStore
+    from dmhub.projects.access import ProjectAccess
 
 log = logging.getLogger("dmhub.jobs")
 

@@ -17,13 +17,13 @@ from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
 from dmhub import __version__
-from dmhub.auth.permissions import ProjectAccess
-from dmhub.auth.sqltypes import utcnow
 from dmhub.core.config import Settings
 from dmhub.core.errors import Conflict, ProblemError
+from dmhub.core.sqltypes import utcnow
 from dmhub.jobs.models import Job, JobStatus
 from dmhub.jobs.registry import JobKind, get_kind, registered_kinds
 from dmhub.jobs.schemas import AttemptRead, InputRead, JobEvent, JobKindRead, JobRead
+from dmhub.projects.access import ProjectAccess
 
 IDEMPOTENCY_KEY = re.compile(r"^[\x21-\x7e]{1,200}$")  # visible ASCII, no spaces
 

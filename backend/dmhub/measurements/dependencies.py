@@ -10,14 +10,15 @@ from typing import Annotated
 from fastapi import Depends
 from sqlalchemy.orm import Session
 
-from dmhub.auth.permissions import ProjectAccess, path_object, require
-from dmhub.auth.principal import Principal
+from dmhub.auth.permissions import path_object
 from dmhub.auth.roles import Permission
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import NotFound
+from dmhub.core.principal import Principal
 from dmhub.equipment.dependencies import visible_equipment
 from dmhub.equipment.models import Equipment
 from dmhub.measurements.models import Campaign, JigCorrection, Recording, Run, Upload
+from dmhub.projects.access import ProjectAccess, require
 
 MeasurementReader = Annotated[ProjectAccess, Depends(require(Permission.MEASUREMENT_READ))]
 MeasurementWriter = Annotated[ProjectAccess, Depends(require(Permission.MEASUREMENT_WRITE))]

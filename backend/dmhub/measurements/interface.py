@@ -46,8 +46,8 @@ from dmhub.ingest.base import (
     RawChannel,
     RawLayout,
     RecordingData,
-    resolve_layout,
 )
+from dmhub.ingest.resolve import resolve_layout
 from dmhub.measurements.models import Campaign, Recording, RecordingChannel
 from dmhub.measurements.schemas import KistlerGeometry, SignedSensitivity
 from dmhub.science import mass as sci_mass

@@ -36,6 +36,7 @@ from dmhub.core.errors import ProblemError
 from dmhub.core.storage import BlobStore
 from dmhub.ingest.base import IngestError
 from dmhub.ingest.safety import safe_filename
+from dmhub.ingest.spectra import read_spectrum
 from dmhub.measurements.models import Campaign, JigCorrection, Recording
 from dmhub.science import sensors
 
@@ -283,8 +284,6 @@ def create_jig_correction_from_recording(
 ) -> JigCorrection:
     """Q(ω) from an FRF recording (kind ``frf``, a UFF 58 FRF set uploaded to a run of this campaign):
     the same records as :func:`read_uff` reads from the file, in SI (forces and torques per newton)."""
-    from dmhub.ingest.spectra import read_spectrum
-
     loc = [{"loc": ["query", "recording_id"], "msg": "not an FRF recording of this campaign"}]
     file = recording.original_filename
     if recording.kind != "frf":

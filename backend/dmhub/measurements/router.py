@@ -15,7 +15,7 @@ from dmhub.audit import service as audit
 from dmhub.core.deps import BlobStoreDep, DatabaseDep, SessionDep, SettingsDep
 from dmhub.core.errors import ProblemError, problem_response
 from dmhub.equipment.dependencies import EditableEquipment, ReadableEquipment
-from dmhub.measurements import schemas, service, uploads
+from dmhub.measurements import receiving, schemas, service, uploads
 from dmhub.measurements import spectra as measured_spectra
 from dmhub.measurements.dependencies import (
     EditableCampaign,
@@ -129,7 +129,7 @@ def uploads_create(
     settings: SettingsDep,
 ) -> schemas.UploadRead:
     """Start a (resumable) upload: send the bytes with ``PUT …/uploads/{id}/content``, then ingest."""
-    upload = uploads.create_upload(
+    upload = receiving.create_upload(
         session=session,
         blobs=blobs,
         run=found[0],
@@ -145,7 +145,7 @@ def uploads_create(
 def uploads_list(found: ReadableRun, session: SessionDep) -> list[schemas.UploadRead]:
     """The run's uploads that are not ingested yet — still receiving, or waiting for a channel mapping —
     newest first (a client that was closed finds its pending mapping here)."""
-    return [_upload_read(u) for u in uploads.list_pending(session=session, run=found[0])]
+    return [_upload_read(u) for u in receiving.list_pending(session=session, run=found[0])]
 
 
 @router.get("/uploads/{upload_id}")
@@ -177,7 +177,7 @@ async def uploads_append(
     there."""
     upload_id = upload.id
     await run_in_threadpool(service.end_reads, session)
-    fresh = await uploads.append_upload(
+    fresh = await receiving.append_upload(
         db=db,
         upload_id=upload_id,
         offset=upload_offset,
@@ -192,7 +192,7 @@ def uploads_delete(upload: EditableUpload, session: SessionDep) -> Response:
     """Abandon an upload that was not ingested; its staged bytes are deleted."""
     if upload.state == "ingested":
         raise ProblemError(409, "this upload was ingested; its recording is immutable")
-    uploads.discard_upload(session=session, upload=upload)
+    receiving.discard_upload(session=session, upload=upload)
     return Response(status_code=204)
 
 
@@ -331,9 +331,9 @@ async def recordings_upload(
     length = request.headers.get("content-length")
     actor, project_id, equipment_id = access.principal, access.project.id, equipment.id
     await run_in_threadpool(service.end_reads, session)
-    # database steps on worker threads, never on the event loop (see uploads.append_upload)
+    # database steps on worker threads, never on the event loop (see receiving.append_upload)
     upload = await run_in_threadpool(
-        uploads.start_upload,
+        receiving.start_upload,
         db=db,
         blobs=blobs,
         run=run,
@@ -344,11 +344,11 @@ async def recordings_upload(
         resumable=False,
     )
     try:
-        await uploads.append_upload(
+        await receiving.append_upload(
             db=db, upload_id=upload.id, offset=0, chunks=request.stream(), max_bytes=settings.max_upload_bytes
         )
     except BaseException:
-        await run_in_threadpool(uploads.discard_by_id, db=db, upload_id=upload.id)
+        await run_in_threadpool(receiving.discard_by_id, db=db, upload_id=upload.id)
         raise
     outcome = await run_in_threadpool(
         uploads.ingest_staged,

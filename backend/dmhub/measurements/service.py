@@ -14,6 +14,9 @@ from sqlalchemy.orm import Session
 from dmhub.core.errors import ProblemError
 from dmhub.core.storage import BlobStore
 from dmhub.equipment.models import Equipment
+from dmhub.figures import to_json_dict
+from dmhub.figures.decimate import sample_window
+from dmhub.figures.timeseries import decimate_blocks, timeseries_figure_from_series
 from dmhub.ingest import canonical
 from dmhub.measurements import schemas
 from dmhub.measurements.models import Campaign, Recording, RecordingChannel, Run
@@ -278,10 +281,6 @@ def figure(
     """The standard time-series figure of a window of the recording (:mod:`dmhub.figures.timeseries`):
     min/max envelopes of at most ``max_points`` points per channel, one row per unit, time [s] on the
     recording's time axis. The window is read block by block; the record is never wholly in memory."""
-    from dmhub.figures import to_json_dict
-    from dmhub.figures.decimate import sample_window
-    from dmhub.figures.timeseries import decimate_blocks, timeseries_figure_from_series
-
     known = {c.name: c for c in recording.channels}
     if channels:
         unknown = [c for c in channels if c not in known]

@@ -1,18 +1,19 @@
 """Uploads: staged bytes → a recording (the upload life cycle; no HTTP, no numpy arithmetic here).
 
-1. :func:`create_upload` — an :class:`Upload` row in state ``receiving`` and an empty staging file
-   (``BlobStore.staging_path(upload.id)``). The staging folder is not the temporary folder: a staged file
-   lives exactly as long as its row (see :func:`reconcile_staging`).
-2. :func:`append_upload` — bytes are streamed to the staging file at the given offset. Every
-   :data:`CHECKPOINT_BYTES` the file is fsynced and ``received_bytes`` committed in a short transaction of
-   its own, so a client whose connection (or whose server) died resumes from the last checkpoint: it asks
-   for ``received_bytes`` and continues from there.
-3. :func:`ingest_staged` — the staged file is read by the format readers and written to the canonical
-   HDF5 **with no database transaction open**; then one short transaction inserts the recording (and its
-   audit event) and marks the upload ``ingested`` — conditionally on its state, so two concurrent ingests
-   of one upload cannot both win. A refusal that a corrected channel mapping (or a stated sample rate) can
-   fix keeps the upload waiting in state ``needs_mapping`` with the raw channels listed; any other refusal
-   deletes the row and its file, so nothing of it remains.
+1. :func:`~dmhub.measurements.receiving.create_upload` — an :class:`Upload` row in state ``receiving``
+   and an empty staging file (``BlobStore.staging_path(upload.id)``). The staging folder is not the
+   temporary folder: a staged file lives exactly as long as its row (see
+   :func:`dmhub.measurements.staging.reconcile_staging`).
+2. :func:`~dmhub.measurements.receiving.append_upload` — bytes are streamed to the staging file at the
+   given offset. Every :data:`~dmhub.measurements.receiving.CHECKPOINT_BYTES` the file is fsynced and
+   ``received_bytes`` committed in a short transaction of its own, so a client whose connection (or whose
+   server) died resumes from the last checkpoint: it asks for ``received_bytes`` and continues from there.
+3. :func:`ingest_staged` (this module) — the staged file is read by the format readers and written to the
+   canonical HDF5 **with no database transaction open**; then one short transaction inserts the recording
+   (and its audit event) and marks the upload ``ingested`` — conditionally on its state, so two concurrent
+   ingests of one upload cannot both win. A refusal that a corrected channel mapping (or a stated sample
+   rate) can fix keeps the upload waiting in state ``needs_mapping`` with the raw channels listed; any
+   other refusal deletes the row and its file, so nothing of it remains.
 
 No request holds a database write transaction while a body streams or a file parses: the rows are written
 before and after, each in a transaction of a few milliseconds.
@@ -23,46 +24,36 @@ before and after, each in a transaction of a few milliseconds.
 from __future__ import annotations
 
 import hashlib
-import logging
-import os
 import threading
-import time
 import uuid
-from collections.abc import AsyncIterator, Callable, Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from datetime import datetime, timedelta
 from pathlib import Path
 from typing import Any
 
-from fastapi.concurrency import run_in_threadpool
 from sqlalchemy import select, update
 from sqlalchemy.orm import Session
 
 from dmhub import __version__
 from dmhub.audit import service as audit
-from dmhub.auth.principal import Principal
-from dmhub.auth.sqltypes import utcnow
 from dmhub.core.db import Database
 from dmhub.core.errors import ProblemError
+from dmhub.core.principal import Principal
+from dmhub.core.sqltypes import utcnow
 from dmhub.core.storage import BlobInfo, BlobStore, WritebackFlusher
 from dmhub.ingest import canonical
 from dmhub.ingest.base import ChannelMapping, IngestError, NeedsMappingError, RecordingData
-from dmhub.ingest.safety import safe_filename
 from dmhub.ingest.spectra import SpectrumData
 from dmhub.measurements import schemas
 from dmhub.measurements import spectra as measured_spectra
 from dmhub.measurements.models import Campaign, Recording, RecordingChannel, Run, Upload
-
-log = logging.getLogger(__name__)
-
-CHECKPOINT_BYTES = 16 * 2**20
-"""Received bytes between two durable checkpoints of a streaming upload (fsync + ``received_bytes``)."""
-
-CHECKPOINT_SECONDS = 30.0
-"""... or at most this long between two checkpoints of a slow upload, so that a live upload's row is never
-older than that: the staging sweep of another server process (:func:`reconcile_staging`) tells a live upload
-from an abandoned one by it."""
+from dmhub.measurements.receiving import (
+    LIVE_STATES,
+    create_upload,
+    discard_upload,
+    ingest_problem,
+)
 
 DECODED_BYTES_PER_UPLOAD_BYTE = 4
 """The decoded samples of a file may take at most this many times the upload limit (float32 data stored
@@ -87,237 +78,10 @@ channel by skipping it: the upload is kept waiting (``needs_mapping``) and the a
 file is never sent twice. Only when the file has raw channels to map: a file with none (a MAT file of text
 only) is refused for good."""
 
-LIVE_STATES = ("receiving", "needs_mapping")
-"""States of an upload whose staged bytes are kept."""
-
 
 def max_data_bytes_for(max_upload_bytes: int) -> int:
     """The decoded-size limit (channels × samples × 8 bytes) that goes with an upload limit."""
     return DECODED_BYTES_PER_UPLOAD_BYTE * max_upload_bytes
-
-
-def ingest_problem(err: IngestError, *, status: int = 422) -> ProblemError:
-    """An ingest error as a problem document: the code, the file and the channel are machine-readable."""
-    extra: dict[str, Any] = {"code": err.code, "file": err.file, "channel": err.channel}
-    if isinstance(err, NeedsMappingError):
-        extra["raw_channels"] = [c.to_dict() for c in err.raw_channels]
-        extra["unresolved"] = list(err.unresolved)
-    return ProblemError(
-        status, err.detail, title=err.title, slug=f"ingest/{err.code.replace('_', '-')}", extra=extra
-    )
-
-
-# -- creating and receiving -----------------------------------------------------------------------------------
-
-
-def create_upload(
-    *,
-    session: Session,
-    blobs: BlobStore,
-    run: Run,
-    filename: str,
-    size_bytes: int | None,
-    max_bytes: int,
-    actor_id: uuid.UUID | None,
-    resumable: bool = True,
-) -> Upload:
-    """A new upload row (flushed, not committed) and its empty staging file."""
-    try:
-        name = safe_filename(filename)
-    except IngestError as err:
-        raise ingest_problem(err) from None
-    if size_bytes is not None and size_bytes > max_bytes:
-        raise ProblemError(
-            413,
-            f"{name}: the file has {size_bytes} bytes, more than the limit of {max_bytes} bytes",
-            slug="ingest/too-large",
-            extra={"code": "too_large", "file": name},
-        )
-    upload_id = uuid.uuid4()
-    path = blobs.staging_path(str(upload_id))
-    upload = Upload(
-        id=upload_id,
-        run_id=run.id,
-        filename=name,
-        size_bytes=size_bytes,
-        received_bytes=0,
-        staging_path=str(path),
-        state="receiving",
-        resumable=resumable,
-        created_by_id=actor_id,
-    )
-    session.add(upload)
-    session.flush()
-    path.touch()
-    return upload
-
-
-def start_upload(
-    *,
-    db: Database,
-    blobs: BlobStore,
-    run: Run,
-    filename: str,
-    size_bytes: int | None,
-    max_bytes: int,
-    actor_id: uuid.UUID | None,
-    resumable: bool,
-) -> Upload:
-    """:func:`create_upload` committed at once in a transaction of its own (before a body streams)."""
-    with db.session() as session:
-        return create_upload(
-            session=session,
-            blobs=blobs,
-            run=run,
-            filename=filename,
-            size_bytes=size_bytes,
-            max_bytes=max_bytes,
-            actor_id=actor_id,
-            resumable=resumable,
-        )
-
-
-_receiving: set[uuid.UUID] = set()
-"""Uploads a request of this process is streaming into (a second concurrent part is refused)."""
-
-
-def _checkpoint(db: Database, upload_id: uuid.UUID, fd: int, received: int, sha256: str | None) -> None:
-    os.fsync(fd)
-    with db.session() as session:
-        session.execute(
-            update(Upload)
-            .where(Upload.id == upload_id, Upload.state == "receiving")
-            .values(received_bytes=received, sha256=sha256, updated_at=utcnow())
-        )
-
-
-def _begin_part(db: Database, upload_id: uuid.UUID) -> Upload:
-    """The upload row at the start of a part, with ``received_bytes`` lowered to the staged size if bytes
-    were lost (a power cut before their fsync)."""
-    with db.session() as session:
-        upload = session.get(Upload, upload_id)
-        if upload is None:
-            raise ProblemError(404, f"upload {upload_id} not found")
-        if upload.state != "receiving":
-            raise ProblemError(409, f"upload {upload.id} is {upload.state}; it takes no more data")
-        path = Path(upload.staging_path)
-        if not path.is_file() or path.stat().st_size < upload.received_bytes:
-            upload.received_bytes = path.stat().st_size if path.is_file() else 0
-            path.touch()
-        return upload
-
-
-def _get_upload(db: Database, upload_id: uuid.UUID) -> Upload:
-    with db.session() as session:
-        fresh = session.get(Upload, upload_id)
-        if fresh is None:
-            raise ProblemError(404, f"upload {upload_id} not found")
-        return fresh
-
-
-async def append_upload(
-    *,
-    db: Database,
-    upload_id: uuid.UUID,
-    offset: int,
-    chunks: AsyncIterator[bytes],
-    max_bytes: int,
-) -> Upload:
-    """Write the streamed body at ``offset`` (which must equal the bytes already received); the bytes are
-    durable and counted at every checkpoint and at the end. Returns the upload as committed.
-
-    Every database step runs on a worker thread, never on the event loop: a step that waits for SQLite's
-    write lock must not stop the loop, or the requests holding the lock could never finish."""
-    upload = await run_in_threadpool(_begin_part, db, upload_id)
-    path = Path(upload.staging_path)
-    received = upload.received_bytes
-    if offset != received:
-        raise ProblemError(
-            409,
-            f"the upload has {received} bytes; send the next part from offset {received}, not {offset}",
-            extra={"received_bytes": received},
-        )
-    if upload_id in _receiving:
-        raise ProblemError(409, f"upload {upload_id} is receiving another part; wait for it or resume later")
-    limit = upload.size_bytes if upload.size_bytes is not None else max_bytes
-    # A body that starts at 0 is hashed as it arrives, which saves a pass over a large file at ingest; a
-    # resumed upload is hashed at ingest (a hash state cannot be carried across requests).
-    digest = hashlib.sha256() if offset == 0 else None
-    start = received
-    _receiving.add(upload_id)
-    try:
-        with open(path, "r+b") as fh, WritebackFlusher(fh.fileno()):
-            fh.seek(received)
-            fh.truncate()
-            since_checkpoint = 0
-            last_checkpoint = time.monotonic()
-            try:
-                async for chunk in chunks:
-                    if not chunk:
-                        continue
-                    if received + len(chunk) > limit:
-                        fh.truncate(start)
-                        await run_in_threadpool(_checkpoint, db, upload_id, fh.fileno(), start, None)
-                        what = (
-                            "the declared size" if upload.size_bytes is not None else "the upload size limit"
-                        )
-                        raise ProblemError(
-                            413,
-                            f"{upload.filename}: more than {limit} bytes ({what}); split the recording or ask "
-                            "for a higher limit",
-                            slug="ingest/too-large",
-                            extra={"code": "too_large", "file": upload.filename},
-                        )
-                    fh.write(chunk)
-                    received += len(chunk)
-                    since_checkpoint += len(chunk)
-                    if digest is not None:
-                        digest.update(chunk)
-                    if (
-                        since_checkpoint >= CHECKPOINT_BYTES
-                        or time.monotonic() - last_checkpoint >= CHECKPOINT_SECONDS
-                    ):
-                        fh.flush()
-                        await run_in_threadpool(_checkpoint, db, upload_id, fh.fileno(), received, None)
-                        since_checkpoint, last_checkpoint = 0, time.monotonic()
-            except ProblemError:
-                raise
-            except BaseException:
-                # the client went away (or the server is stopping): keep what arrived, for a resume
-                fh.flush()
-                await run_in_threadpool(_checkpoint, db, upload_id, fh.fileno(), received, None)
-                raise
-            fh.flush()
-            sha = digest.hexdigest() if digest is not None else None
-            await run_in_threadpool(_checkpoint, db, upload_id, fh.fileno(), received, sha)
-    finally:
-        _receiving.discard(upload_id)
-    return await run_in_threadpool(_get_upload, db, upload_id)
-
-
-def discard_upload(*, session: Session, upload: Upload) -> None:
-    """Delete an upload that will not be ingested, with its staged bytes."""
-    Path(upload.staging_path).unlink(missing_ok=True)
-    session.delete(upload)
-    session.flush()
-
-
-def discard_by_id(*, db: Database, upload_id: uuid.UUID) -> None:
-    with db.session() as session:
-        upload = session.get(Upload, upload_id)
-        if upload is not None and upload.state != "ingested":
-            discard_upload(session=session, upload=upload)
-
-
-def list_pending(*, session: Session, run: Run) -> list[Upload]:
-    """A run's uploads that are not ingested yet (receiving, or waiting for a mapping), newest first."""
-    return list(
-        session.scalars(
-            select(Upload)
-            .where(Upload.run_id == run.id, Upload.state.in_(LIVE_STATES))
-            .order_by(Upload.created_at.desc())
-        )
-    )
 
 
 # -- ingesting ------------------------------------------------------------------------------------------------
@@ -843,113 +607,3 @@ def ingest_local_file(
     if outcome.recording is not None and actor_id is not None:
         outcome.recording.created_by_id = actor_id
     return outcome
-
-
-# -- housekeeping ---------------------------------------------------------------------------------------------
-
-
-@dataclass
-class StagingReport:
-    orphan_files: int = 0
-    abandoned_single_requests: int = 0
-    expired: int = 0
-    lost: int = 0
-    shortened: int = 0
-    moved: int = 0
-
-    def any(self) -> bool:
-        return any(vars(self).values())
-
-
-def reconcile_staging(
-    *,
-    db: Database,
-    blobs: BlobStore,
-    expiry_hours: float,
-    stale_seconds: float,
-    now: datetime | None = None,
-) -> StagingReport:
-    """Cross-check the staging folder against the upload rows (at start-up, before serving, and every few
-    minutes while serving — :func:`staging_sweeper`):
-
-    * a staged file without a live upload row, untouched for ``stale_seconds``, is deleted (a request killed
-      before its row was committed);
-    * a single-request upload still ``receiving`` whose bytes stopped arriving ``stale_seconds`` ago is deleted
-      with its file (its server was killed: its client never learnt the id). A live upload checkpoints at
-      least every :data:`CHECKPOINT_SECONDS`, so another server process sharing the database and blob folder
-      never takes it for an abandoned one;
-    * an upload untouched for ``expiry_hours`` (``DMHUB_UPLOAD_EXPIRY_HOURS``) is deleted with its file;
-    * ``received_bytes`` is lowered to the staged size when fewer bytes reached the disk (a power cut), so
-      the client resumes from where the bytes really end; a waiting upload whose file is gone is deleted;
-    * files of uploads staged by older versions in the temporary folder are moved to the staging folder.
-    """
-    report = StagingReport()
-    now = now or utcnow()
-    cutoff = now - timedelta(hours=expiry_hours)
-    stale_cutoff = now - timedelta(seconds=stale_seconds)
-    live: set[str] = set()
-    with db.session() as session:
-        for upload in session.scalars(select(Upload).where(Upload.state.in_(LIVE_STATES))):
-            path = blobs.staging_path(str(upload.id))
-            old = Path(upload.staging_path)
-            if old != path and old.is_file():
-                os.replace(old, path)
-                report.moved += 1
-            if old != path:
-                upload.staging_path = str(path)
-            if upload.state == "receiving" and not upload.resumable and upload.updated_at <= stale_cutoff:
-                report.abandoned_single_requests += 1
-                discard_upload(session=session, upload=upload)
-                continue
-            if upload.updated_at < cutoff:
-                report.expired += 1
-                discard_upload(session=session, upload=upload)
-                continue
-            size = path.stat().st_size if path.is_file() else None
-            if size is None and upload.state == "needs_mapping":
-                report.lost += 1
-                discard_upload(session=session, upload=upload)
-                continue
-            if size is None:
-                path.touch()
-                size = 0
-            if size < upload.received_bytes:
-                report.shortened += 1
-                upload.received_bytes = size
-                upload.sha256 = None
-            live.add(str(upload.id))
-        session.flush()
-        # rows that are gone or done: their staged files (if any) are orphans
-        for key in blobs.staged_keys():
-            path = blobs.staging_path(key)
-            try:
-                fresh = path.stat().st_mtime > stale_cutoff.timestamp()
-            except FileNotFoundError:
-                continue
-            if key not in live and not fresh:
-                path.unlink(missing_ok=True)
-                report.orphan_files += 1
-    return report
-
-
-SWEEP_INTERVAL_SECONDS = 300.0
-
-
-async def staging_sweeper(
-    *, db: Database, blobs: BlobStore, expiry_hours: float, stale_seconds: float
-) -> None:
-    """Run :func:`reconcile_staging` every :data:`SWEEP_INTERVAL_SECONDS` (a task of the serving process),
-    so that uploads abandoned while it runs — and expired ones — go without waiting for a restart."""
-    import asyncio
-
-    while True:
-        await asyncio.sleep(SWEEP_INTERVAL_SECONDS)
-        try:
-            report = await run_in_threadpool(
-                reconcile_staging, db=db, blobs=blobs, expiry_hours=expiry_hours, stale_seconds=stale_seconds
-            )
-        except Exception:  # a failed sweep is retried at the next interval; serving goes on
-            log.exception("staging sweep failed")
-            continue
-        if report.any():
-            log.info("staged uploads swept", extra=vars(report))

@@ -3,7 +3,7 @@
 A document and its attachments are seen by whoever sees their version (a supplier: its own
 organisation's models only; 404 otherwise, as for one that does not exist) and changed by
 ``model:write`` (the model's supplier) while the version is a draft (409 otherwise, after the permission
-check: :func:`dmhub.reviews.workflow.ensure_editable`).
+check: :func:`dmhub.disturbance_models.lifecycle.ensure_editable`).
 """
 
 from __future__ import annotations
@@ -14,14 +14,15 @@ from typing import Annotated
 from fastapi import Depends
 from sqlalchemy.orm import Session
 
-from dmhub.auth.permissions import ProjectAccess, path_object, require
-from dmhub.auth.principal import Principal
+from dmhub.auth.permissions import path_object
 from dmhub.auth.roles import Permission
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import NotFound
+from dmhub.core.principal import Principal
 from dmhub.disturbance_models.dependencies import visible_version
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.model_documents.models import ModelAttachment
+from dmhub.projects.access import ProjectAccess, require
 
 DocumentReader = Annotated[ProjectAccess, Depends(require(Permission.DOCUMENT_READ))]
 DocumentWriter = Annotated[ProjectAccess, Depends(require(Permission.MODEL_WRITE))]

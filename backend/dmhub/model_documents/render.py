@@ -64,7 +64,13 @@ from markdown_it import MarkdownIt
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
+from dmhub.compliance.models import ComplianceResult
+from dmhub.compliance.service import table_rows
+from dmhub.core.errors import ProblemError
 from dmhub.core.security_headers import sandboxed_document_csp, script_hash
+from dmhub.disturbance_models import figures as version_figures
+from dmhub.disturbance_models import service as model_service
+from dmhub.disturbance_models.document import CSV_COLUMNS
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.equipment.models import Equipment
 from dmhub.figures.style import PLOTLY_CONFIG
@@ -78,6 +84,7 @@ from dmhub.model_documents.service import (
     EffectiveDocument,
     effective,
     field_unit,
+    kind_descriptions,
     model_and_equipment,
 )
 
@@ -150,8 +157,6 @@ class RenderInput:
 
 def latest_compliance(session: Session, version: ModelVersion) -> list[Any]:
     """The newest compliance result of this version per requirement set (or requirement snapshot)."""
-    from dmhub.compliance.models import ComplianceResult
-
     rows = session.scalars(
         select(ComplianceResult)
         .where(ComplianceResult.subject_kind == "model_version", ComplianceResult.subject_id == version.id)
@@ -226,10 +231,6 @@ def _band_hz(version: ModelVersion) -> float:
 
 def figure_of(version: ModelVersion, model: DisturbanceModel, which: str) -> dict[str, Any] | str:
     """The version's standard figure (``lines`` or ``spectrum``) as a plotly dict, or why there is none."""
-    from dmhub.core.errors import ProblemError
-    from dmhub.disturbance_models import figures as version_figures
-    from dmhub.disturbance_models import service as model_service
-
     reps = version.representations
     delta_f = 1.0
     if which == "lines":
@@ -313,8 +314,6 @@ def _scalar_value(name: str, value: Any) -> str:
 
 
 def _list_columns(rep: Mapping[str, Any]) -> list[str]:
-    from dmhub.disturbance_models.document import CSV_COLUMNS
-
     kind = str(rep.get("kind"))
     if kind not in CSV_COLUMNS:
         return []
@@ -322,14 +321,12 @@ def _list_columns(rep: Mapping[str, Any]) -> list[str]:
 
 
 def parameters_html(version: ModelVersion) -> str:
-    from dmhub.model_documents.service import _kind_descriptions
-
     parts = []
     for rep in version.representations:
         kind = str(rep.get("kind"))
         axis = str(rep.get("axis"))
         unit = str(rep.get("unit") or "")
-        descriptions = _kind_descriptions(kind)
+        descriptions = kind_descriptions(kind)
         columns = _list_columns(rep)
         scalars = [k for k in rep if k not in ("kind", "version", "axis") and k not in columns]
         rows = []
@@ -440,8 +437,6 @@ def provenance_html(version: ModelVersion) -> str:
 
 
 def compliance_html(results: Sequence[Any]) -> str:
-    from dmhub.compliance.service import table_rows
-
     if not results:
         return '<p class="dmhub-note">No compliance check of this version has been run yet.</p>'
     out = []

@@ -18,13 +18,13 @@ from fastapi.responses import HTMLResponse, Response, StreamingResponse
 from starlette.datastructures import UploadFile
 
 from dmhub.audit import service as audit
-from dmhub.auth.permissions import ProjectAccess
 from dmhub.auth.roles import Permission
 from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
 from dmhub.core.errors import ProblemError
 from dmhub.core.http import content_disposition
 from dmhub.core.security_headers import ATTACHMENT_CSP
 from dmhub.core.storage import BlobNotFound
+from dmhub.disturbance_models.lifecycle import EDITABLE_STATES, ensure_editable
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.model_documents import attachments, completeness, render, service
 from dmhub.model_documents.dependencies import (
@@ -41,7 +41,7 @@ from dmhub.model_documents.schemas import (
     DocumentWrite,
     RenderedDocument,
 )
-from dmhub.reviews.workflow import EDITABLE_STATES, ensure_editable
+from dmhub.projects.access import ProjectAccess
 
 router = APIRouter(
     prefix="/projects/{project_id}/models/{model_id}/versions/{version_id}", tags=["documents"]

@@ -45,10 +45,14 @@ from typing import Any
 import sqlalchemy as sa
 from sqlalchemy.orm import Session
 
+from dmhub.disturbance_models import document
+from dmhub.disturbance_models.document import REPRESENTATION_FIELDS
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
+from dmhub.disturbance_models.schemas import Conditions
 from dmhub.equipment.models import Equipment
 from dmhub.model_documents.models import ModelDocument
 from dmhub.model_documents.schemas import DocumentWrite
+from dmhub.science.dynamics.representations import FIELD_DESCRIPTIONS
 
 SECTIONS: tuple[str, ...] = ("overview", "requirements", "representation", "usage")
 SECTION_TITLES: dict[str, str] = {
@@ -178,10 +182,7 @@ _SUFFIX_UNITS: tuple[tuple[str, str], ...] = (
 _BRACKET = re.compile(r"\[([^\]]+)\]")
 
 
-def _kind_descriptions(kind: str) -> dict[str, str]:
-    from dmhub.disturbance_models.document import REPRESENTATION_FIELDS
-    from dmhub.science.dynamics.representations import FIELD_DESCRIPTIONS
-
+def kind_descriptions(kind: str) -> dict[str, str]:
     return dict(REPRESENTATION_FIELDS.get(kind) or FIELD_DESCRIPTIONS.get(kind) or {})
 
 
@@ -238,8 +239,6 @@ def _specific_unit(kind: str, name: str, rep: Mapping[str, Any]) -> str | None:
 
 def field_unit(kind: str, name: str, rep: Mapping[str, Any], description: str) -> str:
     """The unit of field ``name`` of one representation dict ('' when the schema does not know it)."""
-    from dmhub.disturbance_models import document
-
     specific = _specific_unit(kind, name, rep)
     if specific is not None:
         return specific
@@ -286,8 +285,6 @@ def representation_field_name(kind: str, name: str) -> str:
 def electronic_fields(version: ModelVersion) -> list[FieldSpec]:
     """Every field of the version's electronic data, with the schema's definition and unit (see the
     module docstring); the order is that of the JSON document."""
-    from dmhub.disturbance_models.schemas import Conditions
-
     out: list[FieldSpec] = []
     for name, info in Conditions.model_fields.items():
         definition, unit = CONDITION_DEFINITIONS.get(name, (info.description or "", ""))
@@ -299,7 +296,7 @@ def electronic_fields(version: ModelVersion) -> list[FieldSpec]:
     for rep in reps:
         kinds.setdefault(str(rep.get("kind")), []).append(rep)
     for kind, of_kind in kinds.items():
-        descriptions = _kind_descriptions(kind)
+        descriptions = kind_descriptions(kind)
         names = list(descriptions)
         for rep in of_kind:  # fields the stored dicts have but the schema does not describe
             names += [k for k in rep if k not in ("kind", "version") and k not in names]

@@ -1,6 +1,6 @@
 """``dmhub membership add|remove|list``: project roles managed from the server's shell (the first project
 admin, or a fix when no admin can sign in). Audited like the API's membership changes, with
-``auth_method = "cli"``; refusals exit with code 2 (see :func:`dmhub.cli.admin_command`)."""
+``auth_method = "cli"``; refusals exit with code 2 (see :func:`dmhub.core.commands.admin_command`)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import argparse
 import uuid
 from typing import TYPE_CHECKING
 
-from dmhub.cli import CommandError, admin_command, extension
+from dmhub.core.commands import CommandError, admin_command, extension
 
 if TYPE_CHECKING:
     from sqlalchemy.orm import Session

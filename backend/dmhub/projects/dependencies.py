@@ -9,11 +9,12 @@ from typing import Annotated
 from fastapi import Depends
 from sqlalchemy.orm import Session
 
-from dmhub.auth.permissions import ProjectAccess, path_object, require
-from dmhub.auth.principal import Principal
+from dmhub.auth.permissions import path_object
 from dmhub.auth.roles import Permission
 from dmhub.core.deps import SessionDep
+from dmhub.core.principal import Principal
 from dmhub.projects import service
+from dmhub.projects.access import ProjectAccess, require
 from dmhub.projects.models import Membership
 
 ProjectReader = Annotated[ProjectAccess, Depends(require(Permission.PROJECT_READ))]

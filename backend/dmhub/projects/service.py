@@ -10,10 +10,10 @@ from sqlalchemy.orm import Session
 
 from dmhub.audit import service as audit
 from dmhub.auth.models import User
-from dmhub.auth.principal import ClientInfo, Principal
 from dmhub.auth.roles import OrganisationKind, Role
-from dmhub.auth.sqltypes import utcnow
 from dmhub.core.errors import Conflict, NotFound, ProblemError
+from dmhub.core.principal import ClientInfo, Principal
+from dmhub.core.sqltypes import utcnow
 from dmhub.projects.models import Membership, Organisation, Project
 
 # --- organisations -----------------------------------------------------------------------------------

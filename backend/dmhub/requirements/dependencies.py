@@ -4,16 +4,18 @@ the visibility of ``{requirement_set_id}``: a set is visible to the members of i
 from __future__ import annotations
 
 import uuid
-from typing import Annotated
+from typing import Annotated, Any
 
 from fastapi import Depends
 from sqlalchemy.orm import Session
 
-from dmhub.auth.permissions import ProjectAccess, path_object, require
-from dmhub.auth.principal import Principal
+from dmhub.auth.permissions import path_object
 from dmhub.auth.roles import Permission
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import NotFound
+from dmhub.core.principal import Principal
+from dmhub.disturbance_models.dependencies import provide_requirement_lines
+from dmhub.projects.access import ProjectAccess, require
 from dmhub.requirements.models import RequirementSet
 
 RequirementReader = Annotated[ProjectAccess, Depends(require(Permission.REQUIREMENT_READ))]
@@ -29,6 +31,15 @@ def visible_requirement_set(
     if found is None or found.project_id != access.project.id:
         return None
     return found
+
+
+@provide_requirement_lines
+def _envelope_lines(
+    session: Session, requirement_set_id: uuid.UUID, access: ProjectAccess
+) -> list[dict[str, Any]] | None:
+    """For a model version's figure (``…/versions/{version_id}/figure?requirement_set_id=``)."""
+    found = visible_requirement_set(session, requirement_set_id, access)
+    return None if found is None else list(found.lines)
 
 
 @path_object("requirement_set_id")

@@ -5,7 +5,7 @@ Anchors are checked against the version they are written on (an axis must be one
 must have ``0 ≤ f_min_hz < f_max_hz``, a section one of the four of the description document) and stored
 in a normal form holding only the keys of their kind. A reply belongs to its thread: its parent is always
 the thread's root (a reply to a reply is attached to the root) and it carries no anchor of its own.
-Nothing about the comments of a version whose review is over (:data:`~dmhub.reviews.workflow.
+Nothing about the comments of a version whose review is over (:data:`~dmhub.disturbance_models.lifecycle.
 CLOSED_STATES`) changes any more: 409. Only a comment's author may edit its text.
 """
 
@@ -20,11 +20,11 @@ import sqlalchemy as sa
 from sqlalchemy.orm import Session
 
 from dmhub.audit import service as audit
-from dmhub.auth.principal import Principal
-from dmhub.auth.sqltypes import utcnow
 from dmhub.core.errors import ProblemError
+from dmhub.core.principal import Principal
+from dmhub.core.sqltypes import utcnow
+from dmhub.disturbance_models import lifecycle
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
-from dmhub.reviews import workflow
 from dmhub.reviews.models import ReviewComment
 from dmhub.reviews.schemas import DOCUMENT_SECTIONS, AnchorIn, CommentCreate
 
@@ -157,7 +157,7 @@ def create(
     data: CommentCreate,
     actor: Principal,
 ) -> ReviewComment:
-    workflow.ensure_open_for_comments(version)
+    lifecycle.ensure_open_for_comments(version)
     parent_id = None
     if data.parent_id is not None:
         parent = session.get(ReviewComment, data.parent_id)
@@ -212,7 +212,7 @@ def update(
 ) -> ReviewComment:
     if comment.author_id != actor.user.id:
         raise ProblemError(403, "only the author of a comment can edit it; reply to it instead")
-    workflow.ensure_open_for_comments(version)
+    lifecycle.ensure_open_for_comments(version)
     comment.body = body
     comment.updated_at = utcnow()
     session.flush()
@@ -241,7 +241,7 @@ def set_resolved(
     """Resolve or reopen a thread (idempotent: resolving a resolved thread changes nothing and records
     nothing, so two people resolving at once both succeed)."""
     _root(comment, "resolved" if resolved else "reopened")
-    workflow.ensure_open_for_comments(version)
+    lifecycle.ensure_open_for_comments(version)
     if resolved == (comment.resolved_at is not None):
         return comment
     if resolved:

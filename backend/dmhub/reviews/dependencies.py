@@ -15,13 +15,14 @@ from typing import Annotated
 from fastapi import Depends
 from sqlalchemy.orm import Session
 
-from dmhub.auth.permissions import ProjectAccess, path_object, require
-from dmhub.auth.principal import Principal
+from dmhub.auth.permissions import path_object
 from dmhub.auth.roles import Permission
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import NotFound
+from dmhub.core.principal import Principal
 from dmhub.disturbance_models.dependencies import visible_version
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
+from dmhub.projects.access import ProjectAccess, require
 from dmhub.reviews.models import ReviewComment
 
 ReviewReader = Annotated[ProjectAccess, Depends(require(Permission.REVIEW_READ))]

@@ -2,7 +2,7 @@
 
 A version's current state is ``ModelVersion.state``; ``model_version_transitions`` keeps every change of
 it with the actor and the reason, in order, so a version's history (and a model's) can be read back
-without the audit log. The states and who may move between them are in :mod:`dmhub.reviews.workflow`.
+without the audit log. The states and who may move between them are in :mod:`dmhub.disturbance_models.lifecycle`.
 """
 
 from __future__ import annotations
@@ -14,8 +14,8 @@ from typing import Any
 import sqlalchemy as sa
 from sqlalchemy.orm import Mapped, mapped_column
 
-from dmhub.auth.sqltypes import UTCDateTime, utcnow
 from dmhub.core.db import Base
+from dmhub.core.sqltypes import UTCDateTime, utcnow
 
 
 class VersionTransition(Base):

@@ -1,6 +1,6 @@
 """HTTP routes of the review workflow: transitions and the decision record, a model's history, the inbox,
 comment threads, the diff of two versions (and its overlay figure), and the approved versions of an
-equipment for analysis pipelines. See :mod:`dmhub.reviews.workflow` for the states."""
+equipment for analysis pipelines. See :mod:`dmhub.disturbance_models.lifecycle` for the states."""
 
 from __future__ import annotations
 
@@ -12,6 +12,7 @@ from fastapi import APIRouter, Query
 from dmhub.core.bounds import MAX_FREQUENCY_HZ, MAX_SPEED_RPM
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import ProblemError
+from dmhub.disturbance_models import lifecycle
 from dmhub.disturbance_models import service as models_service
 from dmhub.disturbance_models.dependencies import (
     ModelReader,
@@ -24,7 +25,7 @@ from dmhub.disturbance_models.schemas import RequirementItem, VersionRead
 from dmhub.equipment.dependencies import ReadableEquipment
 from dmhub.figures.diff import AxisPair, VersionAxis, as_version_axis, version_diff_figure
 from dmhub.figures.serialize import to_json_dict
-from dmhub.reviews import comments, diff, service, workflow
+from dmhub.reviews import comments, diff, service
 from dmhub.reviews.dependencies import ReviewReader, ReviewWriter, WritableComment
 from dmhub.reviews.models import ReviewComment, VersionTransition
 from dmhub.reviews.schemas import (
@@ -80,7 +81,7 @@ def reviews_transition(
         reason=body.reason,
         access=access,
     )
-    return models_service.version_read(version, workflow.allowed_actions(version.state, access.permissions))
+    return models_service.version_read(version, lifecycle.allowed_actions(version.state, access.permissions))
 
 
 def _transition_read(t: VersionTransition, users: dict[uuid.UUID, Any]) -> TransitionRead:

@@ -9,8 +9,8 @@ from typing import Annotated, Any, Literal, get_args
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
+from dmhub.disturbance_models.lifecycle import MAX_REASON_CHARS
 from dmhub.disturbance_models.schemas import RequirementItem, VersionRead
-from dmhub.reviews.workflow import MAX_REASON_CHARS
 
 TransitionAction = Literal["submit", "start_review", "approve", "request_changes", "withdraw"]
 AnchorKind = Literal["axis", "frequency_range", "line", "section"]

@@ -31,16 +31,16 @@ from sqlalchemy.orm import Session, aliased
 from dmhub.audit import service as audit
 from dmhub.audit.models import AuditEvent
 from dmhub.auth.models import User
-from dmhub.auth.permissions import ProjectAccess
-from dmhub.auth.principal import Principal
 from dmhub.auth.roles import Permission
-from dmhub.auth.sqltypes import utcnow
 from dmhub.core.errors import ProblemError
+from dmhub.core.principal import Principal
+from dmhub.core.sqltypes import utcnow
+from dmhub.disturbance_models import lifecycle
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.equipment.models import Equipment
 from dmhub.model_documents import completeness
 from dmhub.model_documents.models import ModelAttachment, ModelDocument
-from dmhub.reviews import workflow
+from dmhub.projects.access import ProjectAccess
 from dmhub.reviews.models import ReviewComment, VersionTransition
 
 # --- applying a transition -------------------------------------------------------------------------------
@@ -61,9 +61,9 @@ def _reason_error(msg: str) -> ProblemError:
     return ProblemError(422, f"reason: {msg}", errors=[{"loc": ["body", "reason"], "msg": msg}])
 
 
-def _check_reason(rule: workflow.Transition, reason: str) -> str:
-    if len(reason) > workflow.MAX_REASON_CHARS:
-        raise _reason_error(f"at most {workflow.MAX_REASON_CHARS} characters ({len(reason)} given)")
+def _check_reason(rule: lifecycle.Transition, reason: str) -> str:
+    if len(reason) > lifecycle.MAX_REASON_CHARS:
+        raise _reason_error(f"at most {lifecycle.MAX_REASON_CHARS} characters ({len(reason)} given)")
     if rule.reason_required and not reason.strip():
         raise _reason_error(
             f"{rule.action.replace('_', ' ')} needs a reason: say why, for the decision record"
@@ -72,9 +72,9 @@ def _check_reason(rule: workflow.Transition, reason: str) -> str:
 
 
 def _state_conflict(version: ModelVersion, action: str, permissions: Collection[Permission]) -> ProblemError:
-    allowed = workflow.allowed_actions(version.state, permissions)
-    possible = workflow.actions_from(version.state)
-    rule = workflow.TRANSITIONS[action]
+    allowed = lifecycle.allowed_actions(version.state, permissions)
+    possible = lifecycle.actions_from(version.state)
+    rule = lifecycle.TRANSITIONS[action]
     detail = (
         f"version {version.number} is {version.state.replace('_', ' ')}: {action.replace('_', ' ')} applies "
         f"to a version that is {' or '.join(sorted(s.replace('_', ' ') for s in rule.from_states))}"
@@ -88,7 +88,7 @@ def _other_open_version(session: Session, version: ModelVersion) -> ModelVersion
         sa.select(ModelVersion).where(
             ModelVersion.model_id == version.model_id,
             ModelVersion.id != version.id,
-            ModelVersion.state.in_(sorted(workflow.OPEN_REVIEW_STATES)),
+            ModelVersion.state.in_(sorted(lifecycle.OPEN_REVIEW_STATES)),
         )
     ).first()
 
@@ -109,7 +109,7 @@ def _record(
     at: datetime,
     details: dict[str, Any],
 ) -> VersionTransition:
-    version.state = workflow.TRANSITIONS[action].to_state if action != workflow.SUPERSEDE else "superseded"
+    version.state = lifecycle.TRANSITIONS[action].to_state if action != lifecycle.SUPERSEDE else "superseded"
     version.state_changed_at = at
     row = VersionTransition(
         id=uuid.uuid4(),
@@ -172,7 +172,7 @@ def _supersede(
             actor=actor,
             version=old,
             model=old_model,
-            action=workflow.SUPERSEDE,
+            action=lifecycle.SUPERSEDE,
             from_state="approved",
             reason=f"superseded by the approval of {model.name} v{approved.number}",
             at=at,
@@ -196,12 +196,12 @@ def apply_transition(
 
     ``access`` None is a trusted caller (the demo loader, tests): no role check, but the state, reason
     and completeness checks and the audit record are the same; ``actor`` None records the system."""
-    rule = workflow.TRANSITIONS.get(action)
+    rule = lifecycle.TRANSITIONS.get(action)
     if rule is None:
         raise ProblemError(
             422,
-            f"action: {action!r} is not one of {', '.join(workflow.ACTIONS)}",
-            errors=[{"loc": ["body", "action"], "msg": f"one of {', '.join(workflow.ACTIONS)}"}],
+            f"action: {action!r} is not one of {', '.join(lifecycle.ACTIONS)}",
+            errors=[{"loc": ["body", "action"], "msg": f"one of {', '.join(lifecycle.ACTIONS)}"}],
         )
     if access is not None:
         access.require(rule.permission)
@@ -223,7 +223,7 @@ def apply_transition(
                 errors=missing,
                 extra={
                     "state": version.state,
-                    "allowed_actions": workflow.allowed_actions(version.state, permissions),
+                    "allowed_actions": lifecycle.allowed_actions(version.state, permissions),
                 },
             )
         other = _other_open_version(session, version)
@@ -537,7 +537,7 @@ def inbox(*, session: Session, access: ProjectAccess) -> dict[str, list[InboxEnt
     out: dict[str, list[InboxEntry]] = {"awaiting_review": [], "sent_back": [], "submitted": []}
     if access.has(Permission.MODEL_REVIEW):
         out["awaiting_review"] = _entries(
-            session, project_id=project_id, organisation_id=scope, states=workflow.OPEN_REVIEW_STATES
+            session, project_id=project_id, organisation_id=scope, states=lifecycle.OPEN_REVIEW_STATES
         )
     if access.has(Permission.MODEL_WRITE):
         out["sent_back"] = _entries(
@@ -548,6 +548,6 @@ def inbox(*, session: Session, access: ProjectAccess) -> dict[str, list[InboxEnt
             latest_only=True,
         )
         out["submitted"] = _entries(
-            session, project_id=project_id, organisation_id=scope, states=workflow.OPEN_REVIEW_STATES
+            session, project_id=project_id, organisation_id=scope, states=lifecycle.OPEN_REVIEW_STATES
         )
     return out

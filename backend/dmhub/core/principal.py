@@ -1,17 +1,33 @@
-"""Who is calling and how: the signed-in user, the way they authenticated, and where they called from."""
+"""Who is calling and how: the signed-in user, the way they authenticated, and where they called from.
+
+In ``core`` because every domain receives a :class:`Principal` (routes, services, the audit log) while only
+``dmhub.auth`` creates one; the account is typed by the :class:`Account` protocol, which
+``dmhub.auth.models.User`` satisfies, so this module needs nothing above ``core``.
+"""
 
 from __future__ import annotations
 
 import uuid
 from dataclasses import dataclass
-from typing import Literal
+from enum import StrEnum
+from typing import Literal, Protocol
 
 from starlette.requests import Request
 
-from dmhub.auth.models import User
-from dmhub.auth.roles import TokenScope
-
 SAFE_METHODS = frozenset({"GET", "HEAD", "OPTIONS"})
+
+
+class TokenScope(StrEnum):
+    READ = "read"  # safe methods only (GET, HEAD, OPTIONS)
+    READ_WRITE = "read-write"
+
+
+class Account(Protocol):
+    """What the rest of the code reads of a signed-in account (``dmhub.auth.models.User``)."""
+
+    id: uuid.UUID
+    email: str
+    is_site_admin: bool
 
 
 @dataclass(frozen=True)
@@ -35,7 +51,7 @@ class Principal:
     token; ``scope`` says whether it may write). ``cli`` is used for commands run on the server.
     """
 
-    user: User
+    user: Account
     method: Literal["session", "token", "cli"]
     scope: TokenScope
     client: ClientInfo
@@ -52,7 +68,7 @@ class Principal:
         return self.user.is_site_admin
 
     @classmethod
-    def cli(cls, user: User) -> Principal:
+    def cli(cls, user: Account) -> Principal:
         return cls(
             user=user,
             method="cli",

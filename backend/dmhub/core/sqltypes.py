@@ -1,6 +1,6 @@
 """Timezone-aware UTC datetimes that behave the same on SQLite (which stores no offset) and PostgreSQL.
 
-Shared by every domain's models; a candidate for ``dmhub.core.db``.
+Shared by every domain's models.
 """
 
 from __future__ import annotations
