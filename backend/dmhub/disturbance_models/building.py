@@ -176,16 +176,22 @@ def _science(loc: Sequence[str | int], fn: Any) -> Any:
         raise problem_at(loc, str(exc)) from None
 
 
+def _checked_channels(body: Any, sources: Sequence[Source]) -> list[str]:
+    """The channels to build from, after the checks every banded build shares (variation sources, the
+    frequency band)."""
+    _need_variation(body, sources)
+    if body.f_min_hz is not None and body.f_max_hz is not None and body.f_min_hz >= body.f_max_hz:
+        raise problem_at(["body", "f_min_hz"], "f_min_hz must be below f_max_hz")
+    return _channels(body, sources)
+
+
 # --- per source kind -------------------------------------------------------------------------------------
 
 
 def _from_lines(
     body: schemas.LinesBuild, sources: Sequence[Source]
 ) -> tuple[list[Representation], dict[str, Any]]:
-    _need_variation(body, sources)
-    if body.f_min_hz is not None and body.f_max_hz is not None and body.f_min_hz >= body.f_max_hz:
-        raise problem_at(["body", "f_min_hz"], "f_min_hz must be below f_max_hz")
-    channels = _channels(body, sources)
+    channels = _checked_channels(body, sources)
     reps: list[Representation] = []
     details: dict[str, Any] = {}
     for channel in channels:
@@ -276,10 +282,7 @@ def _psd_of(src: Source, channel: str, table_name: str = "spectrum") -> _Psd:
 def _from_spectrum(
     body: schemas.SpectrumBuild, sources: Sequence[Source]
 ) -> tuple[list[Representation], dict[str, Any]]:
-    _need_variation(body, sources)
-    if body.f_min_hz is not None and body.f_max_hz is not None and body.f_min_hz >= body.f_max_hz:
-        raise problem_at(["body", "f_min_hz"], "f_min_hz must be below f_max_hz")
-    channels = _channels(body, sources)
+    channels = _checked_channels(body, sources)
     reps: list[Representation] = []
     details: dict[str, Any] = {}
     for channel in channels:
@@ -638,10 +641,7 @@ def _waterfall_speeds(sources: Sequence[Source], tolerance_rpm: float) -> FloatA
 def _from_waterfall_per_speed(
     body: schemas.WaterfallBuild, sources: Sequence[Source]
 ) -> tuple[list[Representation], dict[str, Any]]:
-    _need_variation(body, sources)
-    if body.f_min_hz is not None and body.f_max_hz is not None and body.f_min_hz >= body.f_max_hz:
-        raise problem_at(["body", "f_min_hz"], "f_min_hz must be below f_max_hz")
-    channels = _channels(body, sources)
+    channels = _checked_channels(body, sources)
     speeds = _waterfall_speeds(sources, body.speed_tolerance_rpm)
     freq = np.asarray(sources[0].result.axes["freq_hz"].values, dtype=np.float64)
     keep = _band(freq, body.f_min_hz, body.f_max_hz)

@@ -8,19 +8,26 @@ import uuid
 from collections.abc import Callable, Sequence
 from typing import Annotated, Any
 
-from fastapi import Depends
+from fastapi import Depends, Query
 from sqlalchemy.orm import Session
 
-from dmhub.auth.permissions import path_object
 from dmhub.auth.roles import Permission
+from dmhub.core.bounds import MAX_FREQUENCY_HZ, MAX_SPEED_RPM
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import NotFound
-from dmhub.core.principal import Principal
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
-from dmhub.projects.access import ProjectAccess, require
+from dmhub.projects.access import ProjectAccess, found_or_404, require, visible_path_object
 
 ModelReader = Annotated[ProjectAccess, Depends(require(Permission.MODEL_READ))]
 ModelWriter = Annotated[ProjectAccess, Depends(require(Permission.MODEL_WRITE))]
+
+# query parameters of the routes that evaluate a version (here and in the review's comparison)
+FMinQuery = Annotated[float, Query(ge=0, le=MAX_FREQUENCY_HZ, description="lowest frequency [Hz]")]
+FMaxQuery = Annotated[float, Query(gt=0, le=MAX_FREQUENCY_HZ, description="highest frequency [Hz]")]
+SpeedQuery = Annotated[
+    float | None,
+    Query(ge=-MAX_SPEED_RPM, le=MAX_SPEED_RPM, description="wheel speed [rpm], for speed-dependent models"),
+]
 
 #: ``(session, requirement_set_id, access)`` → the envelope lines of that requirement set, or None when
 #: the caller cannot see it. ``dmhub.requirements`` (a layer above) registers it, so a version's figure
@@ -43,6 +50,7 @@ def requirement_lines(
     return _requirement_lines[0](session, requirement_set_id, access) if _requirement_lines else None
 
 
+@visible_path_object("model_id")
 def visible_model(
     session: Session, model_id: uuid.UUID, access: ProjectAccess | None
 ) -> DisturbanceModel | None:
@@ -54,6 +62,7 @@ def visible_model(
     return model
 
 
+@visible_path_object("version_id")
 def visible_version(
     session: Session, version_id: uuid.UUID, access: ProjectAccess | None
 ) -> tuple[ModelVersion, DisturbanceModel] | None:
@@ -64,33 +73,12 @@ def visible_version(
     return None if model is None else (version, model)
 
 
-@path_object("model_id")
-def _model_visible(
-    session: Session, model_id: uuid.UUID, _principal: Principal, access: ProjectAccess | None
-) -> bool:
-    return visible_model(session, model_id, access) is not None
-
-
-@path_object("version_id")
-def _version_visible(
-    session: Session, version_id: uuid.UUID, _principal: Principal, access: ProjectAccess | None
-) -> bool:
-    return visible_version(session, version_id, access) is not None
-
-
-def _model(session: Session, model_id: uuid.UUID, access: ProjectAccess) -> DisturbanceModel:
-    model = visible_model(session, model_id, access)
-    if model is None:
-        raise NotFound("model")
-    return model
-
-
 def readable_model(model_id: uuid.UUID, access: ModelReader, session: SessionDep) -> DisturbanceModel:
-    return _model(session, model_id, access)
+    return found_or_404(visible_model(session, model_id, access), "model")
 
 
 def editable_model(model_id: uuid.UUID, access: ModelWriter, session: SessionDep) -> DisturbanceModel:
-    return _model(session, model_id, access)
+    return found_or_404(visible_model(session, model_id, access), "model")
 
 
 def readable_version(

@@ -461,9 +461,8 @@ def _unit_suffix(rep: Mapping[str, Any], column: str, field: str = "") -> str:
     return f" [{unit}]"
 
 
-def csv_text(doc: Mapping[str, Any], axis: str) -> str:
-    """The CSV export of one axis of a document."""
-    rep = next(r for r in doc["representations"] if r["axis"] == axis)
+def _csv_with_head(doc: Mapping[str, Any], **extra: str) -> io.StringIO:
+    """A CSV buffer starting with the ``# key: value`` lines that name the document (and ``extra``)."""
     out = io.StringIO()
     head = {
         "schema": doc["schema"],
@@ -471,9 +470,17 @@ def csv_text(doc: Mapping[str, Any], axis: str) -> str:
         "item": doc["model"]["item"],
         "version": doc["version"]["number"],
         "content_sha256": doc["content_sha256"],
+        **extra,
     }
     for key, value in head.items():
         out.write(f"# {key}: {json.dumps(value, ensure_ascii=False)}\n")
+    return out
+
+
+def csv_text(doc: Mapping[str, Any], axis: str) -> str:
+    """The CSV export of one axis of a document."""
+    rep = next(r for r in doc["representations"] if r["axis"] == axis)
+    out = _csv_with_head(doc)
     kind = rep["kind"]
     for key, value in rep.items():
         table_field = isinstance(value, list) and (kind in CSV_COLUMNS or kind in _SPEED_TABLE_KINDS)
@@ -554,17 +561,7 @@ def cross_spectra_csv(doc: Mapping[str, Any]) -> str:
     """The cross-spectral matrix as CSV, long: one row per (frequency, i, j) over every pair."""
     raw = doc["cross_spectra"]
     _, phase, coherence = _cross_arrays(raw)
-    out = io.StringIO()
-    head = {
-        "schema": doc["schema"],
-        "model": doc["model"]["name"],
-        "item": doc["model"]["item"],
-        "version": doc["version"]["number"],
-        "content_sha256": doc["content_sha256"],
-        "table": "cross_spectra",
-    }
-    for key, value in head.items():
-        out.write(f"# {key}: {json.dumps(value, ensure_ascii=False)}\n")
+    out = _csv_with_head(doc, table="cross_spectra")
     for key in ("channels", "units", "df_hz", "n_averaged", "rule", "convention"):
         out.write(f"# {key}: {json.dumps(raw.get(key), ensure_ascii=False)}\n")
     out.write(

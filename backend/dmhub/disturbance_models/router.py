@@ -18,10 +18,13 @@ from dmhub.core.http import content_disposition, etag
 from dmhub.disturbance_models import building, document, figures, service, variation
 from dmhub.disturbance_models.dependencies import (
     EditableModel,
+    FMaxQuery,
+    FMinQuery,
     ModelReader,
     ModelWriter,
     ReadableModel,
     ReadableVersion,
+    SpeedQuery,
     requirement_lines,
 )
 from dmhub.disturbance_models.lifecycle import allowed_actions
@@ -209,10 +212,8 @@ def models_versions_spectrum(
         Literal["psd", "narrowband_rms", "line_0p", "line_rms"],
         Query(description="what to evaluate: a binned spectrum (psd, narrowband_rms) or lines"),
     ] = "narrowband_rms",
-    f_min_hz: Annotated[float, Query(ge=0, le=MAX_FREQUENCY_HZ, description="lowest frequency [Hz]")] = 0.0,
-    f_max_hz: Annotated[
-        float, Query(gt=0, le=MAX_FREQUENCY_HZ, description="highest frequency [Hz]")
-    ] = 1000.0,
+    f_min_hz: FMinQuery = 0.0,
+    f_max_hz: FMaxQuery = 1000.0,
     delta_f_hz: Annotated[
         float,
         Query(
@@ -221,12 +222,7 @@ def models_versions_spectrum(
             description="bin width Δf [Hz]: the grid k·Δf and the narrowband RMS bins",
         ),
     ] = 1.0,
-    speed_rpm: Annotated[
-        float | None,
-        Query(
-            ge=-MAX_SPEED_RPM, le=MAX_SPEED_RPM, description="wheel speed [rpm], for speed-dependent models"
-        ),
-    ] = None,
+    speed_rpm: SpeedQuery = None,
     axis: Annotated[list[str] | None, Query(description="only these axes (repeat the parameter)")] = None,
 ) -> SpectrumEvaluation:
     """The version evaluated on a frequency grid: per axis the PSD [unit²/Hz] or the narrowband RMS per bin
@@ -253,10 +249,6 @@ PhaseSeedQuery = Annotated[
         le=2**62,
         description="draw the phases at random from this seed (axis i uses seed + i); default the model's own phases",
     ),
-]
-SpeedQuery = Annotated[
-    float | None,
-    Query(ge=-MAX_SPEED_RPM, le=MAX_SPEED_RPM, description="wheel speed [rpm], for speed-dependent models"),
 ]
 AxesQuery = Annotated[list[str] | None, Query(description="only these axes")]
 

@@ -8,18 +8,16 @@ from typing import Annotated
 from fastapi import Depends
 from sqlalchemy.orm import Session
 
-from dmhub.auth.permissions import path_object
 from dmhub.auth.roles import Permission
 from dmhub.core.deps import SessionDep
-from dmhub.core.errors import NotFound
-from dmhub.core.principal import Principal
 from dmhub.equipment.models import Equipment
-from dmhub.projects.access import ProjectAccess, require
+from dmhub.projects.access import ProjectAccess, found_or_404, require, visible_path_object
 
 EquipmentReader = Annotated[ProjectAccess, Depends(require(Permission.EQUIPMENT_READ))]
 EquipmentWriter = Annotated[ProjectAccess, Depends(require(Permission.EQUIPMENT_WRITE))]
 
 
+@visible_path_object("equipment_id")
 def visible_equipment(
     session: Session, equipment_id: uuid.UUID, access: ProjectAccess | None
 ) -> Equipment | None:
@@ -36,26 +34,12 @@ def visible_equipment(
     return equipment
 
 
-@path_object("equipment_id")
-def _equipment_visible(
-    session: Session, equipment_id: uuid.UUID, _principal: Principal, access: ProjectAccess | None
-) -> bool:
-    return visible_equipment(session, equipment_id, access) is not None
-
-
-def _get(session: Session, equipment_id: uuid.UUID, access: ProjectAccess) -> Equipment:
-    equipment = visible_equipment(session, equipment_id, access)
-    if equipment is None:
-        raise NotFound("equipment")
-    return equipment
-
-
 def readable_equipment(equipment_id: uuid.UUID, access: EquipmentReader, session: SessionDep) -> Equipment:
-    return _get(session, equipment_id, access)
+    return found_or_404(visible_equipment(session, equipment_id, access), "equipment")
 
 
 def editable_equipment(equipment_id: uuid.UUID, access: EquipmentWriter, session: SessionDep) -> Equipment:
-    return _get(session, equipment_id, access)
+    return found_or_404(visible_equipment(session, equipment_id, access), "equipment")
 
 
 ReadableEquipment = Annotated[Equipment, Depends(readable_equipment)]

@@ -34,6 +34,8 @@ from typing import Any, Literal, Protocol
 import numpy as np
 from numpy.typing import NDArray
 
+from .naming import infer_from_name
+
 Axis = Literal["x", "y", "z", "rx", "ry", "rz"]
 AXES: tuple[str, ...] = ("x", "y", "z", "rx", "ry", "rz")
 
@@ -264,6 +266,66 @@ class TimeAxis:
     resolution_s: float = 0.0
     factor: float = 1.0
     """Multiply the raw time values by this to get seconds (1e-3 for a column in ms)."""
+
+
+def named_channel(
+    *,
+    key: str,
+    name: str,
+    unit: str | None,
+    n_samples: int | None,
+    dtype: Any,
+    fs_hz: float | None = None,
+    hint: str | None = None,
+) -> RawChannel:
+    """A raw data channel with the quantity, axis and sensor its name (or ``hint``) suggests
+    (:func:`~.naming.infer_from_name`; only hints, the unit decides)."""
+    quantity, axis, sensor = infer_from_name(name if hint is None else hint)
+    return RawChannel(
+        key=key,
+        name=name,
+        unit=unit,
+        quantity=quantity,
+        axis=axis,
+        sensor=sensor,
+        n_samples=n_samples,
+        dtype=str(np.dtype(dtype)),
+        fs_hz=fs_hz,
+    )
+
+
+def time_column(
+    *,
+    index: int,
+    key: str,
+    name: str | None,
+    unit: str | None,
+    first: float,
+    last: float,
+    n_samples: int | None,
+    dtype: Any,
+    factor: float = 1.0,
+    resolution: float | None = None,
+) -> tuple[TimeAxis, RawChannel]:
+    """The :class:`TimeAxis` and the raw channel of a time column at raw index ``index``, from its first and
+    last stored values (``factor`` converts them to seconds). ``resolution`` (stored units) defaults to the
+    float spacing at the larger end, or 1 for an integer column."""
+    kind = np.dtype(dtype)
+    if resolution is None:
+        resolution = (
+            float(np.spacing(np.asarray(max(abs(first), abs(last)), dtype=kind))) if kind.kind == "f" else 1.0
+        )
+    axis = TimeAxis(
+        index=index,
+        first_s=first * factor,
+        last_s=last * factor,
+        resolution_s=resolution * factor,
+        factor=factor,
+    )
+    raw = RawChannel(
+        key=key, name=name, unit=unit, quantity="time", n_samples=n_samples, dtype=str(kind), is_time=True
+    )
+    return axis, raw
 
 
 @dataclass(frozen=True)

@@ -58,8 +58,10 @@ from .base import (
     RawChannel,
     RawLayout,
     TimeAxis,
+    named_channel,
+    time_column,
 )
-from .naming import infer_from_name, looks_like_time
+from .naming import looks_like_time
 from .resolve import reader_open
 from .safety import IngestLimits, check_decoded, check_file, resolve_limits, too_large_data
 from .units import lookup_unit
@@ -524,42 +526,25 @@ def _probe_generic(
             if time is None and looks_like_time(name, unit):
                 first = float(ds[0])
                 last = float(ds[-1])
-                resolution = float(np.spacing(np.asarray(max(abs(first), abs(last)), dtype=ds.dtype)))
                 info = lookup_unit(unit or "s")
-                factor = info.factor if info is not None and info.quantity == "time" else 1.0
-                time = TimeAxis(
+                time, raw = time_column(
                     index=len(raws),
-                    first_s=first * factor,
-                    last_s=last * factor,
-                    resolution_s=resolution * factor,
-                    factor=factor,
-                )
-                raws.append(
-                    RawChannel(
-                        key=path_name,
-                        name=name,
-                        unit=unit or "s",
-                        quantity="time",
-                        n_samples=n,
-                        dtype=str(ds.dtype),
-                        is_time=True,
-                    )
-                )
-                columns.append(_Column(path_name, None, False))
-                continue
-            quantity, axis, sensor = infer_from_name(name)
-            raws.append(
-                RawChannel(
                     key=path_name,
                     name=name,
-                    unit=unit,
-                    quantity=quantity,
-                    axis=axis,
-                    sensor=sensor,
+                    unit=unit or "s",
+                    first=first,
+                    last=last,
                     n_samples=n,
-                    dtype=str(ds.dtype),
-                    fs_hz=fs,
+                    dtype=ds.dtype,
+                    factor=info.factor if info is not None and info.quantity == "time" else 1.0,
+                    # the spacing of the stored type, integer columns included (as before)
+                    resolution=float(np.spacing(np.asarray(max(abs(first), abs(last)), dtype=ds.dtype))),
                 )
+                raws.append(raw)
+                columns.append(_Column(path_name, None, False))
+                continue
+            raws.append(
+                named_channel(key=path_name, name=name, unit=unit, n_samples=n, dtype=ds.dtype, fs_hz=fs)
             )
             columns.append(_Column(path_name, None, False))
         else:
@@ -570,18 +555,10 @@ def _probe_generic(
             units = _texts(_attr(ds, _UNIT_ATTRS), n_ch)
             for i in range(n_ch):
                 name = names[i] if names else f"{base}[{i}]"
-                quantity, axis, sensor = infer_from_name(name)
+                unit = units[i] if units else None
                 raws.append(
-                    RawChannel(
-                        key=f"{path_name}[{i}]",
-                        name=name,
-                        unit=units[i] if units else None,
-                        quantity=quantity,
-                        axis=axis,
-                        sensor=sensor,
-                        n_samples=n,
-                        dtype=str(ds.dtype),
-                        fs_hz=fs,
+                    named_channel(
+                        key=f"{path_name}[{i}]", name=name, unit=unit, n_samples=n, dtype=ds.dtype, fs_hz=fs
                     )
                 )
                 columns.append(_Column(path_name, i, sample_major))

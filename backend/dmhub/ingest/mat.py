@@ -59,6 +59,8 @@ from .base import (
     RawChannel,
     RawLayout,
     TimeAxis,
+    named_channel,
+    time_column,
 )
 from .hdf5 import _Column, _GenericSource, check_links, open_h5
 from .mat_limits import (
@@ -66,7 +68,6 @@ from .mat_limits import (
     check_v73_sizes,
     h5_matlab_class,
 )
-from .naming import infer_from_name
 from .resolve import reader_open
 from .safety import IngestLimits, check_file, resolve_limits
 from .start_time import NAIVE_NOTE, from_datenum, parse_iso
@@ -303,30 +304,18 @@ def _interpret(
                 column = m.columns[0]
                 first, last = _ends(column, path, file)
                 info = lookup_unit((units_struct or {}).get(m.name, "s"))
-                factor = info.factor if info is not None and info.quantity == "time" else 1.0
-                resolution = (
-                    float(np.spacing(np.asarray(max(abs(first), abs(last)), dtype=m.dtype)))
-                    if m.dtype.kind == "f"
-                    else 1.0
-                )
-                time = TimeAxis(
+                time, raw = time_column(
                     index=len(raws),
-                    first_s=first * factor,
-                    last_s=last * factor,
-                    resolution_s=resolution * factor,
-                    factor=factor,
+                    key=scope.label(m.name),
+                    name=m.name,
+                    unit="s",
+                    first=first,
+                    last=last,
+                    n_samples=m.n_samples,
+                    dtype=m.dtype,
+                    factor=info.factor if info is not None and info.quantity == "time" else 1.0,
                 )
-                raws.append(
-                    RawChannel(
-                        key=scope.label(m.name),
-                        name=m.name,
-                        unit="s",
-                        quantity="time",
-                        n_samples=m.n_samples,
-                        dtype=str(m.dtype),
-                        is_time=True,
-                    )
-                )
+                raws.append(raw)
                 fetch.append(column)
                 continue
             for i in range(m.n_channels):
@@ -351,17 +340,13 @@ def _interpret(
                     unit = unit_list[name_list.index(name)]
                 if unit is None and unit_list is not None and m.vector is False and len(multi) == 1:
                     unit = unit_list[i] if len(unit_list) == m.n_channels else None
-                quantity, axis, sensor = infer_from_name(name)
                 raws.append(
-                    RawChannel(
+                    named_channel(
                         key=key,
                         name=name,
                         unit=unit or None,
-                        quantity=quantity,
-                        axis=axis,
-                        sensor=sensor,
                         n_samples=m.n_samples,
-                        dtype=str(m.dtype),
+                        dtype=m.dtype,
                         fs_hz=channel_fs,
                     )
                 )

@@ -43,8 +43,9 @@ from .base import (
     RawChannel,
     RawLayout,
     TimeAxis,
+    named_channel,
+    time_column,
 )
-from .naming import infer_from_name
 from .resolve import reader_open
 from .safety import IngestLimits, bomb, check_decoded, check_file, resolve_limits
 
@@ -181,40 +182,20 @@ def probe(
             ):
                 unit = units_list[names_list.index(key)]
             if time is None and key in _TIME_KEYS:
-                resolution = (
-                    float(np.spacing(np.asarray(max(abs(arr[0]), abs(arr[-1])), dtype=arr.dtype)))
-                    if arr.dtype.kind == "f"
-                    else 1.0
-                )
-                time = TimeAxis(
-                    index=len(raws), first_s=float(arr[0]), last_s=float(arr[-1]), resolution_s=resolution
-                )
-                raws.append(
-                    RawChannel(
-                        key=key,
-                        name=key,
-                        unit="s",
-                        quantity="time",
-                        n_samples=arr.shape[0],
-                        dtype=str(arr.dtype),
-                        is_time=True,
-                    )
-                )
-                columns.append(arr)
-                continue
-            quantity, axis, sensor = infer_from_name(key)
-            raws.append(
-                RawChannel(
+                time, raw = time_column(
+                    index=len(raws),
                     key=key,
                     name=key,
-                    unit=unit,
-                    quantity=quantity,
-                    axis=axis,
-                    sensor=sensor,
+                    unit="s",
+                    first=float(arr[0]),
+                    last=float(arr[-1]),
                     n_samples=arr.shape[0],
-                    dtype=str(arr.dtype),
+                    dtype=arr.dtype,
                 )
-            )
+                raws.append(raw)
+                columns.append(arr)
+                continue
+            raws.append(named_channel(key=key, name=key, unit=unit, n_samples=arr.shape[0], dtype=arr.dtype))
             columns.append(arr)
         elif arr.ndim == 2:
             channel_major = arr.shape[0] <= arr.shape[1]
@@ -226,17 +207,9 @@ def probe(
                 unit_arr = arrays.get(f"unit_{name}")
                 if unit_arr is not None and unit_arr.dtype.kind in "US":
                     unit = str(unit_arr.ravel()[0])
-                quantity, axis, sensor = infer_from_name(name)
                 raws.append(
-                    RawChannel(
-                        key=f"{key}[{i}]",
-                        name=name,
-                        unit=unit,
-                        quantity=quantity,
-                        axis=axis,
-                        sensor=sensor,
-                        n_samples=column.shape[0],
-                        dtype=str(arr.dtype),
+                    named_channel(
+                        key=f"{key}[{i}]", name=name, unit=unit, n_samples=column.shape[0], dtype=arr.dtype
                     )
                 )
                 columns.append(column)

@@ -32,8 +32,8 @@ import numpy as np
 from nptdms import TdmsFile
 from numpy.typing import NDArray
 
-from .base import IngestError, MetadataValue, RawChannel, RawLayout, TimeAxis
-from .naming import infer_from_name, looks_like_time
+from .base import IngestError, MetadataValue, RawChannel, RawLayout, TimeAxis, named_channel, time_column
+from .naming import looks_like_time
 from .resolve import reader_open
 from .safety import IngestLimits, check_decoded, check_file, resolve_limits
 from .start_time import from_datetime64
@@ -213,44 +213,23 @@ def probe(
                 info = lookup_unit(unit)
                 factor = info.factor if info is not None else 1.0
                 ends = chan.read_data(offset=0, length=1), chan.read_data(offset=n - 1, length=1)
-                first, last = float(ends[0][0]), float(ends[1][0])
-                resolution = (
-                    float(np.spacing(np.asarray(max(abs(first), abs(last)), dtype=dtype)))
-                    if dtype.kind == "f"
-                    else 1.0
-                )
-                time = TimeAxis(
+                time, raw = time_column(
                     index=len(raws),
-                    first_s=first * factor,
-                    last_s=last * factor,
-                    resolution_s=resolution * factor,
-                    factor=factor,
-                )
-                raws.append(
-                    RawChannel(
-                        key=key,
-                        name=name,
-                        unit=unit,
-                        quantity="time",
-                        n_samples=n,
-                        dtype=str(dtype),
-                        is_time=True,
-                    )
-                )
-                keys.append((group_name, chan_name))
-                continue
-            quantity, axis, sensor = infer_from_name(chan_name)
-            raws.append(
-                RawChannel(
                     key=key,
                     name=name,
                     unit=unit,
-                    quantity=quantity,
-                    axis=axis,
-                    sensor=sensor,
+                    first=float(ends[0][0]),
+                    last=float(ends[1][0]),
                     n_samples=n,
-                    dtype=str(dtype),
-                    fs_hz=fs,
+                    dtype=dtype,
+                    factor=factor,
+                )
+                raws.append(raw)
+                keys.append((group_name, chan_name))
+                continue
+            raws.append(
+                named_channel(
+                    key=key, name=name, unit=unit, n_samples=n, dtype=dtype, fs_hz=fs, hint=chan_name
                 )
             )
             keys.append((group_name, chan_name))

@@ -50,7 +50,7 @@ import re
 import threading
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import TYPE_CHECKING, Any, Literal
+from typing import TYPE_CHECKING, Any, Literal, get_args
 
 if TYPE_CHECKING:  # pint is imported lazily (import time)
     import pint
@@ -73,17 +73,8 @@ Quantity = Literal[
 """Physical quantity of a unit. ``time`` is used only for time columns; ``frequency`` and
 ``temperature`` are recognised so that the refusal can say what to do, but are never stored."""
 
-CHANNEL_QUANTITIES: tuple[str, ...] = (
-    "force",
-    "torque",
-    "acceleration",
-    "displacement",
-    "velocity",
-    "voltage",
-    "speed",
-    "tach_pulse",
-    "angle",
-    "other",
+CHANNEL_QUANTITIES: tuple[str, ...] = tuple(
+    q for q in get_args(Quantity) if q not in ("time", "frequency", "temperature")
 )
 
 STANDARD_GRAVITY_M_S2 = 9.80665

@@ -57,20 +57,7 @@ def list_campaigns(*, session: Session, equipment: Equipment) -> Sequence[Campai
 
 
 def campaign_read(c: Campaign) -> schemas.CampaignRead:
-    return schemas.CampaignRead.model_validate(
-        {
-            "id": c.id,
-            "equipment_id": c.equipment_id,
-            "name": c.name,
-            "date": c.date,
-            "facility": c.facility,
-            "method": c.method,
-            "setup": c.setup,
-            "notes": c.notes,
-            "created_at": c.created_at,
-            "updated_at": c.updated_at,
-        }
-    )
+    return schemas.CampaignRead.model_validate(c)  # from_attributes: the row's columns are the fields
 
 
 # -- runs -----------------------------------------------------------------------------------------------------
@@ -159,20 +146,7 @@ def list_runs(*, session: Session, campaign: Campaign) -> Sequence[Run]:
 
 
 def run_read(r: Run) -> schemas.RunRead:
-    return schemas.RunRead.model_validate(
-        {
-            "id": r.id,
-            "campaign_id": r.campaign_id,
-            "name": r.name,
-            "role": r.role,
-            "condition": r.condition,
-            "acquisition": r.acquisition,
-            "background_before_id": r.background_before_id,
-            "background_after_id": r.background_after_id,
-            "notes": r.notes,
-            "created_at": r.created_at,
-        }
-    )
+    return schemas.RunRead.model_validate(r)  # from_attributes: the row's columns are the fields
 
 
 def end_reads(session: Session) -> None:

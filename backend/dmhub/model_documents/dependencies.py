@@ -14,20 +14,19 @@ from typing import Annotated
 from fastapi import Depends
 from sqlalchemy.orm import Session
 
-from dmhub.auth.permissions import path_object
 from dmhub.auth.roles import Permission
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import NotFound
-from dmhub.core.principal import Principal
 from dmhub.disturbance_models.dependencies import visible_version
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.model_documents.models import ModelAttachment
-from dmhub.projects.access import ProjectAccess, require
+from dmhub.projects.access import ProjectAccess, require, visible_path_object
 
 DocumentReader = Annotated[ProjectAccess, Depends(require(Permission.DOCUMENT_READ))]
 DocumentWriter = Annotated[ProjectAccess, Depends(require(Permission.MODEL_WRITE))]
 
 
+@visible_path_object("attachment_id")
 def visible_attachment(
     session: Session, attachment_id: uuid.UUID, access: ProjectAccess | None
 ) -> ModelAttachment | None:
@@ -38,13 +37,6 @@ def visible_attachment(
     if attachment is None or visible_version(session, attachment.version_id, access) is None:
         return None
     return attachment
-
-
-@path_object("attachment_id")
-def _attachment_visible(
-    session: Session, attachment_id: uuid.UUID, _principal: Principal, access: ProjectAccess | None
-) -> bool:
-    return visible_attachment(session, attachment_id, access) is not None
 
 
 def _version(

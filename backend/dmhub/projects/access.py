@@ -10,15 +10,22 @@ order described in :mod:`dmhub.auth.permissions`. Here, not in ``dmhub.auth``, b
 from __future__ import annotations
 
 import uuid
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
+from typing import TypeVar
 
 from fastapi import Request
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
 from dmhub.auth.authentication import OptionalPrincipal
-from dmhub.auth.permissions import Requirement, authenticate, check_method_scope, check_path_objects
+from dmhub.auth.permissions import (
+    Requirement,
+    authenticate,
+    check_method_scope,
+    check_path_objects,
+    path_object,
+)
 from dmhub.auth.roles import Permission, Role, permissions_for
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import NotFound, ProblemError
@@ -147,3 +154,34 @@ def require(permission: Permission, *, session_only: bool = False) -> ProjectReq
 def require_project_role(*roles: Role, session_only: bool = False) -> ProjectRequirement:
     """A role (not a permission) in the project; a site administrator counts as ``admin``."""
     return ProjectRequirement(None, roles=roles, session_only=session_only)
+
+
+# --- objects of a project named in the path -----------------------------------------------------------
+
+T = TypeVar("T")
+Lookup = Callable[[Session, uuid.UUID, "ProjectAccess | None"], T | None]
+
+
+def visible_path_object(param: str) -> Callable[[Lookup[T]], Lookup[T]]:
+    """Register ``lookup(session, object_id, access)`` — the object (or a tuple with its parents) when
+    the caller may see it, else None — as the visibility check of ``{param}``
+    (:func:`dmhub.auth.permissions.path_object`), and return it unchanged::
+
+        @visible_path_object("equipment_id")
+        def visible_equipment(session, equipment_id, access) -> Equipment | None: ...
+    """
+
+    def register(lookup: Lookup[T]) -> Lookup[T]:
+        path_object(param)(
+            lambda session, object_id, _principal, access: lookup(session, object_id, access) is not None
+        )
+        return lookup
+
+    return register
+
+
+def found_or_404(found: T | None, what: str) -> T:
+    """``found``, or the 404 problem "``what`` was not found"."""
+    if found is None:
+        raise NotFound(what)
+    return found

@@ -9,19 +9,17 @@ from typing import Annotated, Any
 from fastapi import Depends
 from sqlalchemy.orm import Session
 
-from dmhub.auth.permissions import path_object
 from dmhub.auth.roles import Permission
 from dmhub.core.deps import SessionDep
-from dmhub.core.errors import NotFound
-from dmhub.core.principal import Principal
 from dmhub.disturbance_models.dependencies import provide_requirement_lines
-from dmhub.projects.access import ProjectAccess, require
+from dmhub.projects.access import ProjectAccess, found_or_404, require, visible_path_object
 from dmhub.requirements.models import RequirementSet
 
 RequirementReader = Annotated[ProjectAccess, Depends(require(Permission.REQUIREMENT_READ))]
 RequirementWriter = Annotated[ProjectAccess, Depends(require(Permission.REQUIREMENT_WRITE))]
 
 
+@visible_path_object("requirement_set_id")
 def visible_requirement_set(
     session: Session, requirement_set_id: uuid.UUID, access: ProjectAccess | None
 ) -> RequirementSet | None:
@@ -42,30 +40,16 @@ def _envelope_lines(
     return None if found is None else list(found.lines)
 
 
-@path_object("requirement_set_id")
-def _requirement_set_visible(
-    session: Session, requirement_set_id: uuid.UUID, _principal: Principal, access: ProjectAccess | None
-) -> bool:
-    return visible_requirement_set(session, requirement_set_id, access) is not None
-
-
-def _get(session: Session, requirement_set_id: uuid.UUID, access: ProjectAccess) -> RequirementSet:
-    found = visible_requirement_set(session, requirement_set_id, access)
-    if found is None:
-        raise NotFound("requirement set")
-    return found
-
-
 def readable_requirement_set(
     requirement_set_id: uuid.UUID, access: RequirementReader, session: SessionDep
 ) -> RequirementSet:
-    return _get(session, requirement_set_id, access)
+    return found_or_404(visible_requirement_set(session, requirement_set_id, access), "requirement set")
 
 
 def editable_requirement_set(
     requirement_set_id: uuid.UUID, access: RequirementWriter, session: SessionDep
 ) -> RequirementSet:
-    return _get(session, requirement_set_id, access)
+    return found_or_404(visible_requirement_set(session, requirement_set_id, access), "requirement set")
 
 
 ReadableRequirementSet = Annotated[RequirementSet, Depends(readable_requirement_set)]

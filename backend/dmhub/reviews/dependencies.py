@@ -15,20 +15,18 @@ from typing import Annotated
 from fastapi import Depends
 from sqlalchemy.orm import Session
 
-from dmhub.auth.permissions import path_object
 from dmhub.auth.roles import Permission
 from dmhub.core.deps import SessionDep
-from dmhub.core.errors import NotFound
-from dmhub.core.principal import Principal
 from dmhub.disturbance_models.dependencies import visible_version
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
-from dmhub.projects.access import ProjectAccess, require
+from dmhub.projects.access import ProjectAccess, found_or_404, require, visible_path_object
 from dmhub.reviews.models import ReviewComment
 
 ReviewReader = Annotated[ProjectAccess, Depends(require(Permission.REVIEW_READ))]
 ReviewWriter = Annotated[ProjectAccess, Depends(require(Permission.REVIEW_WRITE))]
 
 
+@visible_path_object("comment_id")
 def visible_comment(
     session: Session, comment_id: uuid.UUID, access: ProjectAccess | None
 ) -> tuple[ReviewComment, ModelVersion, DisturbanceModel] | None:
@@ -42,20 +40,10 @@ def visible_comment(
     return comment, version, model
 
 
-@path_object("comment_id")
-def _comment_visible(
-    session: Session, comment_id: uuid.UUID, _principal: Principal, access: ProjectAccess | None
-) -> bool:
-    return visible_comment(session, comment_id, access) is not None
-
-
 def writable_comment(
     comment_id: uuid.UUID, access: ReviewWriter, session: SessionDep
 ) -> tuple[ReviewComment, ModelVersion, DisturbanceModel]:
-    found = visible_comment(session, comment_id, access)
-    if found is None:
-        raise NotFound("comment")
-    return found
+    return found_or_404(visible_comment(session, comment_id, access), "comment")
 
 
 WritableComment = Annotated[tuple[ReviewComment, ModelVersion, DisturbanceModel], Depends(writable_comment)]

@@ -9,15 +9,18 @@ from typing import Annotated, Any
 
 from fastapi import APIRouter, Query
 
-from dmhub.core.bounds import MAX_FREQUENCY_HZ, MAX_SPEED_RPM
+from dmhub.core.bounds import MAX_FREQUENCY_HZ
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import ProblemError
 from dmhub.disturbance_models import lifecycle
 from dmhub.disturbance_models import service as models_service
 from dmhub.disturbance_models.dependencies import (
+    FMaxQuery,
+    FMinQuery,
     ModelReader,
     ReadableModel,
     ReadableVersion,
+    SpeedQuery,
     visible_version,
 )
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
@@ -342,19 +345,12 @@ def reviews_diff_figure(
     access: ModelReader,
     session: SessionDep,
     against: Against,
-    f_min_hz: Annotated[float, Query(ge=0, le=MAX_FREQUENCY_HZ, description="lowest frequency [Hz]")] = 0.0,
-    f_max_hz: Annotated[
-        float, Query(gt=0, le=MAX_FREQUENCY_HZ, description="highest frequency [Hz]")
-    ] = 1000.0,
+    f_min_hz: FMinQuery = 0.0,
+    f_max_hz: FMaxQuery = 1000.0,
     delta_f_hz: Annotated[
         float, Query(gt=0, le=MAX_FREQUENCY_HZ, description="bin width of the narrowband RMS [Hz]")
     ] = 1.0,
-    speed_rpm: Annotated[
-        float | None,
-        Query(
-            ge=-MAX_SPEED_RPM, le=MAX_SPEED_RPM, description="wheel speed [rpm], for speed-dependent models"
-        ),
-    ] = None,
+    speed_rpm: SpeedQuery = None,
     max_points: Annotated[int, Query(ge=16, le=20000)] = 2000,
 ) -> dict[str, object]:
     """Both versions overlaid, one row per axis: line tables as stems (rms), continuous spectra as the
