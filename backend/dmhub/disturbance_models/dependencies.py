@@ -5,22 +5,52 @@ that does not exist). Writing needs ``model:write`` (suppliers, on their own equ
 from __future__ import annotations
 
 import uuid
-from typing import Annotated
+from collections.abc import Callable, Sequence
+from typing import Annotated, Any
 
-from fastapi import Depends
+from fastapi import Depends, Query
 from sqlalchemy.orm import Session
 
-from dmhub.auth.permissions import ProjectAccess, path_object, require
-from dmhub.auth.principal import Principal
 from dmhub.auth.roles import Permission
+from dmhub.core.bounds import MAX_FREQUENCY_HZ, MAX_SPEED_RPM
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import NotFound
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
+from dmhub.projects.access import ProjectAccess, found_or_404, require, visible_path_object
 
 ModelReader = Annotated[ProjectAccess, Depends(require(Permission.MODEL_READ))]
 ModelWriter = Annotated[ProjectAccess, Depends(require(Permission.MODEL_WRITE))]
 
+# query parameters of the routes that evaluate a version (here and in the review's comparison)
+FMinQuery = Annotated[float, Query(ge=0, le=MAX_FREQUENCY_HZ, description="lowest frequency [Hz]")]
+FMaxQuery = Annotated[float, Query(gt=0, le=MAX_FREQUENCY_HZ, description="highest frequency [Hz]")]
+SpeedQuery = Annotated[
+    float | None,
+    Query(ge=-MAX_SPEED_RPM, le=MAX_SPEED_RPM, description="wheel speed [rpm], for speed-dependent models"),
+]
 
+#: ``(session, requirement_set_id, access)`` → the envelope lines of that requirement set, or None when
+#: the caller cannot see it. ``dmhub.requirements`` (a layer above) registers it, so a version's figure
+#: can draw a requirement set's envelopes without this package importing requirements.
+RequirementLines = Callable[[Session, uuid.UUID, ProjectAccess], Sequence[Any] | None]
+_requirement_lines: list[RequirementLines] = []
+
+
+def provide_requirement_lines(lookup: RequirementLines) -> RequirementLines:
+    """Register the lookup of a requirement set's envelope lines (once, by ``dmhub.requirements``)."""
+    _requirement_lines[:] = [lookup]
+    return lookup
+
+
+def requirement_lines(
+    session: Session, requirement_set_id: uuid.UUID, access: ProjectAccess
+) -> Sequence[Any] | None:
+    """The envelope lines of a visible requirement set; None when it is not visible (or there are no
+    requirement sets in this deployment)."""
+    return _requirement_lines[0](session, requirement_set_id, access) if _requirement_lines else None
+
+
+@visible_path_object("model_id")
 def visible_model(
     session: Session, model_id: uuid.UUID, access: ProjectAccess | None
 ) -> DisturbanceModel | None:
@@ -32,6 +62,7 @@ def visible_model(
     return model
 
 
+@visible_path_object("version_id")
 def visible_version(
     session: Session, version_id: uuid.UUID, access: ProjectAccess | None
 ) -> tuple[ModelVersion, DisturbanceModel] | None:
@@ -42,33 +73,12 @@ def visible_version(
     return None if model is None else (version, model)
 
 
-@path_object("model_id")
-def _model_visible(
-    session: Session, model_id: uuid.UUID, _principal: Principal, access: ProjectAccess | None
-) -> bool:
-    return visible_model(session, model_id, access) is not None
-
-
-@path_object("version_id")
-def _version_visible(
-    session: Session, version_id: uuid.UUID, _principal: Principal, access: ProjectAccess | None
-) -> bool:
-    return visible_version(session, version_id, access) is not None
-
-
-def _model(session: Session, model_id: uuid.UUID, access: ProjectAccess) -> DisturbanceModel:
-    model = visible_model(session, model_id, access)
-    if model is None:
-        raise NotFound("model")
-    return model
-
-
 def readable_model(model_id: uuid.UUID, access: ModelReader, session: SessionDep) -> DisturbanceModel:
-    return _model(session, model_id, access)
+    return found_or_404(visible_model(session, model_id, access), "model")
 
 
 def editable_model(model_id: uuid.UUID, access: ModelWriter, session: SessionDep) -> DisturbanceModel:
-    return _model(session, model_id, access)
+    return found_or_404(visible_model(session, model_id, access), "model")
 
 
 def readable_version(

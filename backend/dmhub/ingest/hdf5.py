@@ -41,7 +41,7 @@ from __future__ import annotations
 import json
 import math
 import os
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
 from datetime import datetime
@@ -53,17 +53,16 @@ from numpy.typing import NDArray
 
 from .base import (
     ChannelInfo,
-    ChannelMapping,
     IngestError,
     MetadataValue,
     RawChannel,
     RawLayout,
-    RecordingData,
     TimeAxis,
-    infer_from_name,
-    looks_like_time,
-    resolve_layout,
+    named_channel,
+    time_column,
 )
+from .naming import looks_like_time
+from .resolve import reader_open
 from .safety import IngestLimits, check_decoded, check_file, resolve_limits, too_large_data
 from .units import lookup_unit
 
@@ -527,42 +526,25 @@ def _probe_generic(
             if time is None and looks_like_time(name, unit):
                 first = float(ds[0])
                 last = float(ds[-1])
-                resolution = float(np.spacing(np.asarray(max(abs(first), abs(last)), dtype=ds.dtype)))
                 info = lookup_unit(unit or "s")
-                factor = info.factor if info is not None and info.quantity == "time" else 1.0
-                time = TimeAxis(
+                time, raw = time_column(
                     index=len(raws),
-                    first_s=first * factor,
-                    last_s=last * factor,
-                    resolution_s=resolution * factor,
-                    factor=factor,
-                )
-                raws.append(
-                    RawChannel(
-                        key=path_name,
-                        name=name,
-                        unit=unit or "s",
-                        quantity="time",
-                        n_samples=n,
-                        dtype=str(ds.dtype),
-                        is_time=True,
-                    )
-                )
-                columns.append(_Column(path_name, None, False))
-                continue
-            quantity, axis, sensor = infer_from_name(name)
-            raws.append(
-                RawChannel(
                     key=path_name,
                     name=name,
-                    unit=unit,
-                    quantity=quantity,
-                    axis=axis,
-                    sensor=sensor,
+                    unit=unit or "s",
+                    first=first,
+                    last=last,
                     n_samples=n,
-                    dtype=str(ds.dtype),
-                    fs_hz=fs,
+                    dtype=ds.dtype,
+                    factor=info.factor if info is not None and info.quantity == "time" else 1.0,
+                    # the spacing of the stored type, integer columns included (as before)
+                    resolution=float(np.spacing(np.asarray(max(abs(first), abs(last)), dtype=ds.dtype))),
                 )
+                raws.append(raw)
+                columns.append(_Column(path_name, None, False))
+                continue
+            raws.append(
+                named_channel(key=path_name, name=name, unit=unit, n_samples=n, dtype=ds.dtype, fs_hz=fs)
             )
             columns.append(_Column(path_name, None, False))
         else:
@@ -573,18 +555,10 @@ def _probe_generic(
             units = _texts(_attr(ds, _UNIT_ATTRS), n_ch)
             for i in range(n_ch):
                 name = names[i] if names else f"{base}[{i}]"
-                quantity, axis, sensor = infer_from_name(name)
+                unit = units[i] if units else None
                 raws.append(
-                    RawChannel(
-                        key=f"{path_name}[{i}]",
-                        name=name,
-                        unit=units[i] if units else None,
-                        quantity=quantity,
-                        axis=axis,
-                        sensor=sensor,
-                        n_samples=n,
-                        dtype=str(ds.dtype),
-                        fs_hz=fs,
+                    named_channel(
+                        key=f"{path_name}[{i}]", name=name, unit=unit, n_samples=n, dtype=ds.dtype, fs_hz=fs
                     )
                 )
                 columns.append(_Column(path_name, i, sample_major))
@@ -636,20 +610,4 @@ def probe(
         return _probe_generic(path, f, file, "hdf5", file_bytes, limits)
 
 
-def open(
-    path: str | os.PathLike[str],
-    *,
-    filename: str | None = None,
-    mapping: Sequence[ChannelMapping] | Mapping[str, ChannelMapping] | None = None,
-    fs_hz: float | None = None,
-    t0_s: float | None = None,
-    max_bytes: int | None = None,
-    max_data_bytes: int | None = None,
-    limits: IngestLimits | None = None,
-) -> RecordingData:
-    """Open an HDF5 file (see the module docstring); raises :class:`IngestError`."""
-    limits = resolve_limits(limits, max_bytes=max_bytes, max_data_bytes=max_data_bytes)
-    layout = probe(path, filename=filename, max_bytes=max_bytes, limits=limits)
-    return resolve_layout(
-        layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=limits.max_data_bytes
-    )
+open = reader_open(probe, "an HDF5 file")

@@ -30,7 +30,7 @@ import io
 import math
 import os
 import zipfile
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import replace
 from typing import Any
 
@@ -38,16 +38,15 @@ import numpy as np
 
 from .base import (
     ArraySource,
-    ChannelMapping,
     IngestError,
     MetadataValue,
     RawChannel,
     RawLayout,
-    RecordingData,
     TimeAxis,
-    infer_from_name,
-    resolve_layout,
+    named_channel,
+    time_column,
 )
+from .resolve import reader_open
 from .safety import IngestLimits, bomb, check_decoded, check_file, resolve_limits
 
 _FS_KEYS = ("fs", "fs_hz", "sample_rate", "sampling_rate")
@@ -183,40 +182,20 @@ def probe(
             ):
                 unit = units_list[names_list.index(key)]
             if time is None and key in _TIME_KEYS:
-                resolution = (
-                    float(np.spacing(np.asarray(max(abs(arr[0]), abs(arr[-1])), dtype=arr.dtype)))
-                    if arr.dtype.kind == "f"
-                    else 1.0
-                )
-                time = TimeAxis(
-                    index=len(raws), first_s=float(arr[0]), last_s=float(arr[-1]), resolution_s=resolution
-                )
-                raws.append(
-                    RawChannel(
-                        key=key,
-                        name=key,
-                        unit="s",
-                        quantity="time",
-                        n_samples=arr.shape[0],
-                        dtype=str(arr.dtype),
-                        is_time=True,
-                    )
-                )
-                columns.append(arr)
-                continue
-            quantity, axis, sensor = infer_from_name(key)
-            raws.append(
-                RawChannel(
+                time, raw = time_column(
+                    index=len(raws),
                     key=key,
                     name=key,
-                    unit=unit,
-                    quantity=quantity,
-                    axis=axis,
-                    sensor=sensor,
+                    unit="s",
+                    first=float(arr[0]),
+                    last=float(arr[-1]),
                     n_samples=arr.shape[0],
-                    dtype=str(arr.dtype),
+                    dtype=arr.dtype,
                 )
-            )
+                raws.append(raw)
+                columns.append(arr)
+                continue
+            raws.append(named_channel(key=key, name=key, unit=unit, n_samples=arr.shape[0], dtype=arr.dtype))
             columns.append(arr)
         elif arr.ndim == 2:
             channel_major = arr.shape[0] <= arr.shape[1]
@@ -228,17 +207,9 @@ def probe(
                 unit_arr = arrays.get(f"unit_{name}")
                 if unit_arr is not None and unit_arr.dtype.kind in "US":
                     unit = str(unit_arr.ravel()[0])
-                quantity, axis, sensor = infer_from_name(name)
                 raws.append(
-                    RawChannel(
-                        key=f"{key}[{i}]",
-                        name=name,
-                        unit=unit,
-                        quantity=quantity,
-                        axis=axis,
-                        sensor=sensor,
-                        n_samples=column.shape[0],
-                        dtype=str(arr.dtype),
+                    named_channel(
+                        key=f"{key}[{i}]", name=name, unit=unit, n_samples=column.shape[0], dtype=arr.dtype
                     )
                 )
                 columns.append(column)
@@ -258,23 +229,7 @@ def probe(
     )
 
 
-def open(
-    path: str | os.PathLike[str],
-    *,
-    filename: str | None = None,
-    mapping: Sequence[ChannelMapping] | Mapping[str, ChannelMapping] | None = None,
-    fs_hz: float | None = None,
-    t0_s: float | None = None,
-    max_bytes: int | None = None,
-    max_data_bytes: int | None = None,
-    limits: IngestLimits | None = None,
-) -> RecordingData:
-    """Open an .npz archive (see the module docstring); raises :class:`IngestError`."""
-    limits = resolve_limits(limits, max_bytes=max_bytes, max_data_bytes=max_data_bytes)
-    layout = probe(path, filename=filename, max_bytes=max_bytes, limits=limits)
-    return resolve_layout(
-        layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=limits.max_data_bytes
-    )
+open = reader_open(probe, "an .npz archive")
 
 
 def _member_name(info: zipfile.ZipInfo) -> str:

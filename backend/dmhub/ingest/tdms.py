@@ -32,18 +32,9 @@ import numpy as np
 from nptdms import TdmsFile
 from numpy.typing import NDArray
 
-from .base import (
-    ChannelMapping,
-    IngestError,
-    MetadataValue,
-    RawChannel,
-    RawLayout,
-    RecordingData,
-    TimeAxis,
-    infer_from_name,
-    looks_like_time,
-    resolve_layout,
-)
+from .base import IngestError, MetadataValue, RawChannel, RawLayout, TimeAxis, named_channel, time_column
+from .naming import looks_like_time
+from .resolve import reader_open
 from .safety import IngestLimits, check_decoded, check_file, resolve_limits
 from .start_time import from_datetime64
 from .units import lookup_unit
@@ -222,44 +213,23 @@ def probe(
                 info = lookup_unit(unit)
                 factor = info.factor if info is not None else 1.0
                 ends = chan.read_data(offset=0, length=1), chan.read_data(offset=n - 1, length=1)
-                first, last = float(ends[0][0]), float(ends[1][0])
-                resolution = (
-                    float(np.spacing(np.asarray(max(abs(first), abs(last)), dtype=dtype)))
-                    if dtype.kind == "f"
-                    else 1.0
-                )
-                time = TimeAxis(
+                time, raw = time_column(
                     index=len(raws),
-                    first_s=first * factor,
-                    last_s=last * factor,
-                    resolution_s=resolution * factor,
-                    factor=factor,
-                )
-                raws.append(
-                    RawChannel(
-                        key=key,
-                        name=name,
-                        unit=unit,
-                        quantity="time",
-                        n_samples=n,
-                        dtype=str(dtype),
-                        is_time=True,
-                    )
-                )
-                keys.append((group_name, chan_name))
-                continue
-            quantity, axis, sensor = infer_from_name(chan_name)
-            raws.append(
-                RawChannel(
                     key=key,
                     name=name,
                     unit=unit,
-                    quantity=quantity,
-                    axis=axis,
-                    sensor=sensor,
+                    first=float(ends[0][0]),
+                    last=float(ends[1][0]),
                     n_samples=n,
-                    dtype=str(dtype),
-                    fs_hz=fs,
+                    dtype=dtype,
+                    factor=factor,
+                )
+                raws.append(raw)
+                keys.append((group_name, chan_name))
+                continue
+            raws.append(
+                named_channel(
+                    key=key, name=name, unit=unit, n_samples=n, dtype=dtype, fs_hz=fs, hint=chan_name
                 )
             )
             keys.append((group_name, chan_name))
@@ -305,23 +275,7 @@ def _start_time(f: Any, group_name: str, props: Mapping[str, Any]) -> tuple[date
     return None, ""
 
 
-def open(
-    path: str | os.PathLike[str],
-    *,
-    filename: str | None = None,
-    mapping: Sequence[ChannelMapping] | Mapping[str, ChannelMapping] | None = None,
-    fs_hz: float | None = None,
-    t0_s: float | None = None,
-    max_bytes: int | None = None,
-    max_data_bytes: int | None = None,
-    limits: IngestLimits | None = None,
-) -> RecordingData:
-    """Open a TDMS file (see the module docstring); raises :class:`IngestError`."""
-    limits = resolve_limits(limits, max_bytes=max_bytes, max_data_bytes=max_data_bytes)
-    layout = probe(path, filename=filename, max_bytes=max_bytes, limits=limits)
-    return resolve_layout(
-        layout, mapping=mapping, fs_hz=fs_hz, t0_s=t0_s, max_data_bytes=limits.max_data_bytes
-    )
+open = reader_open(probe, "a TDMS file")
 
 
 def check_declared_sizes(

@@ -14,6 +14,9 @@ from sqlalchemy.orm import Session
 from dmhub.core.errors import ProblemError
 from dmhub.core.storage import BlobStore
 from dmhub.equipment.models import Equipment
+from dmhub.figures import to_json_dict
+from dmhub.figures.decimate import sample_window
+from dmhub.figures.timeseries import decimate_blocks, timeseries_figure_from_series
 from dmhub.ingest import canonical
 from dmhub.measurements import schemas
 from dmhub.measurements.models import Campaign, Recording, RecordingChannel, Run
@@ -54,20 +57,7 @@ def list_campaigns(*, session: Session, equipment: Equipment) -> Sequence[Campai
 
 
 def campaign_read(c: Campaign) -> schemas.CampaignRead:
-    return schemas.CampaignRead.model_validate(
-        {
-            "id": c.id,
-            "equipment_id": c.equipment_id,
-            "name": c.name,
-            "date": c.date,
-            "facility": c.facility,
-            "method": c.method,
-            "setup": c.setup,
-            "notes": c.notes,
-            "created_at": c.created_at,
-            "updated_at": c.updated_at,
-        }
-    )
+    return schemas.CampaignRead.model_validate(c)  # from_attributes: the row's columns are the fields
 
 
 # -- runs -----------------------------------------------------------------------------------------------------
@@ -156,20 +146,7 @@ def list_runs(*, session: Session, campaign: Campaign) -> Sequence[Run]:
 
 
 def run_read(r: Run) -> schemas.RunRead:
-    return schemas.RunRead.model_validate(
-        {
-            "id": r.id,
-            "campaign_id": r.campaign_id,
-            "name": r.name,
-            "role": r.role,
-            "condition": r.condition,
-            "acquisition": r.acquisition,
-            "background_before_id": r.background_before_id,
-            "background_after_id": r.background_after_id,
-            "notes": r.notes,
-            "created_at": r.created_at,
-        }
-    )
+    return schemas.RunRead.model_validate(r)  # from_attributes: the row's columns are the fields
 
 
 def end_reads(session: Session) -> None:
@@ -278,10 +255,6 @@ def figure(
     """The standard time-series figure of a window of the recording (:mod:`dmhub.figures.timeseries`):
     min/max envelopes of at most ``max_points`` points per channel, one row per unit, time [s] on the
     recording's time axis. The window is read block by block; the record is never wholly in memory."""
-    from dmhub.figures import to_json_dict
-    from dmhub.figures.decimate import sample_window
-    from dmhub.figures.timeseries import decimate_blocks, timeseries_figure_from_series
-
     known = {c.name: c for c in recording.channels}
     if channels:
         unknown = [c for c in channels if c not in known]
