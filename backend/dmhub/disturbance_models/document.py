@@ -146,7 +146,6 @@ from dmhub.disturbance_models.service import (
 )
 from dmhub.disturbance_models.system_blocks import (
     DERIVED_CONDITION_KEYS,
-    RPM_TO_RAD_S,
     conditions_block,
     equipment_block,
     phases_block,
@@ -156,7 +155,7 @@ from dmhub.disturbance_models.system_blocks import (
 from dmhub.equipment.models import Equipment
 from dmhub.science.cross_spectra import CrossSpectralMatrix
 from dmhub.science.dynamics.representations import FIELD_DESCRIPTIONS as DYNAMICS_FIELD_DESCRIPTIONS
-from dmhub.science.units import RPM_PER_RAD_S
+from dmhub.science.units import RAD_S_PER_RPM, RPM_PER_RAD_S
 
 #: Fields of each representation kind (besides ``kind`` and ``version``): type and meaning.
 REPRESENTATION_FIELDS: dict[str, dict[str, str]] = {
@@ -459,11 +458,11 @@ class ExportedConditions(Conditions):
                 continue
             if rpm is None:
                 values[f"speed_{end}_rpm"] = rpm_from_rad_s(rad_s)
-            elif not math.isclose(rad_s, rpm * RPM_TO_RAD_S, rel_tol=1e-9, abs_tol=1e-12):
+            elif not math.isclose(rad_s, rpm * RAD_S_PER_RPM, rel_tol=1e-9, abs_tol=1e-12):
                 raise problem_at(
                     ["body", "conditions", f"speed_{end}_rad_s"],
                     f"speed_{end}_rad_s={rad_s!r} is not speed_{end}_rpm={rpm!r} in rad/s "
-                    f"({rpm * RPM_TO_RAD_S!r}): give one of them, or both consistent",
+                    f"({rpm * RAD_S_PER_RPM!r}): give one of them, or both consistent",
                 )
         return Conditions.model_validate(values).model_dump(mode="json")
 

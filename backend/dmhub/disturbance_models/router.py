@@ -47,6 +47,7 @@ from dmhub.disturbance_models.schemas import (
 from dmhub.equipment.dependencies import EditableEquipment
 from dmhub.equipment.models import Equipment
 from dmhub.science.representations import SpeedSpectrum
+from dmhub.science.units import RAD_S_PER_RPM
 
 router = APIRouter(prefix="/projects/{project_id}", tags=["models"])
 
@@ -482,7 +483,7 @@ def models_versions_export(
             errors=[{"loc": ["query", "axis"], "msg": f"one of {', '.join(axes)}"}],
         )
     if format == "bdf":
-        speed = None if speed_rpm is None else speed_rpm * service.RPM_TO_RAD_S
+        speed = None if speed_rpm is None else speed_rpm * RAD_S_PER_RPM
         try:
             text = nastran.bdf_text(doc, grid_id=grid_id, first_id=first_id, speed_rad_s=speed)
         except ValueError as exc:  # NastranError, or the science refusing the speed

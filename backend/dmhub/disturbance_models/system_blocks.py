@@ -12,15 +12,14 @@ Everything here is derived from stored content: an import ignores it (and recomp
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from typing import Any, Literal
 
 from dmhub.equipment.models import Equipment
 from dmhub.figures.statistics import STATISTIC_NAMES
 from dmhub.science.mass import static_mass_matrix
+from dmhub.science.units import RAD_S_PER_RPM
 
-RPM_TO_RAD_S = 2.0 * math.pi / 60.0
 COMPONENTS = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
 COMPONENT_UNITS = ("N", "N", "N", "N m", "N m", "N m")
 
@@ -107,7 +106,7 @@ def conditions_block(stored: Mapping[str, Any]) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for end in ("min", "max"):
         rpm = stored.get(f"speed_{end}_rpm")
-        out[f"speed_{end}_rad_s"] = None if rpm is None else float(rpm) * RPM_TO_RAD_S
+        out[f"speed_{end}_rad_s"] = None if rpm is None else float(rpm) * RAD_S_PER_RPM
     out.update(stored)
     out["units"] = dict(CONDITION_UNITS)
     return out
@@ -115,7 +114,7 @@ def conditions_block(stored: Mapping[str, Any]) -> dict[str, Any]:
 
 def rpm_from_rad_s(value: float) -> float:
     """rad/s → rpm, rounded to 12 significant digits (so 1000 rpm reads back as 1000)."""
-    return float(f"{value / RPM_TO_RAD_S:.12g}")
+    return float(f"{value / RAD_S_PER_RPM:.12g}")
 
 
 # --- units of the representation fields -----------------------------------------------------------------
