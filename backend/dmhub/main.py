@@ -11,16 +11,18 @@ from pathlib import Path
 from fastapi import APIRouter, FastAPI, Request
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.routing import APIRoute
+from starlette.middleware.gzip import GZipMiddleware
 from starlette.responses import FileResponse, Response
 from starlette.routing import Match, Route
-from starlette.staticfiles import StaticFiles
 from starlette.types import Scope
 
 from dmhub import __version__
 from dmhub.core.api_docs import install_api_docs
+from dmhub.core.cache import ByteLRU
 from dmhub.core.config import Settings, get_settings
 from dmhub.core.db import Database
 from dmhub.core.errors import RequestContextMiddleware, install_error_handlers, problem_response
+from dmhub.core.http_cache import GZIP_LEVEL, ConditionalGetMiddleware, ImmutableStaticFiles
 from dmhub.core.openapi import install_problem_openapi
 from dmhub.core.security_headers import SecurityHeadersMiddleware
 from dmhub.core.storage import BlobStore
@@ -102,10 +104,18 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             log.info("removed temporary blob files left by an earlier crash", extra={"count": swept})
         sweeper = asyncio.get_running_loop().create_task(staging_sweeper(**staging_args))  # type: ignore[arg-type]
         jobs.start()
+        listener = None
+        if settings.job_backend == "celery" and not settings.is_sqlite:
+            from dmhub.jobs.signals import PgListener
+
+            listener = PgListener(settings.database_url)  # workers' NOTIFYs → this process's event streams
+            listener.start()
         try:
             yield
         finally:
             sweeper.cancel()
+            if listener is not None:
+                listener.stop()
             jobs.stop()
             db.dispose()
 
@@ -123,6 +133,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.db = db
     app.state.blobs = blobs
     app.state.jobs = jobs
+    app.state.figure_cache = ByteLRU(settings.figure_cache_bytes)
 
     install_error_handlers(app)
     install_problem_openapi(app, api_prefix=API_PREFIX)
@@ -135,6 +146,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             allow_headers=["*"],
         )
     app.add_middleware(RequestContextMiddleware)
+    # 304 for a GET whose If-None-Match names the route's ETag, then gzip for a client that takes it
+    # (never text/event-stream, never a body that is already encoded: the cached figures and assets)
+    app.add_middleware(ConditionalGetMiddleware)
+    app.add_middleware(GZipMiddleware, minimum_size=1024, compresslevel=GZIP_LEVEL)
     # outermost: every response gets the headers, the last-resort 500 of RequestContextMiddleware too
     app.add_middleware(SecurityHeadersMiddleware, hsts=settings.environment == "production")
 
@@ -143,20 +158,24 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     for router in api_routers():
         app.include_router(router, prefix=API_PREFIX)
 
-    mount_frontend(app, settings.frontend_dist)
+    mount_frontend(app, settings.frontend_dist, asset_cache=ByteLRU(settings.asset_cache_bytes))
     return app
 
 
-def mount_frontend(app: FastAPI, dist: Path) -> None:
+def mount_frontend(app: FastAPI, dist: Path, *, asset_cache: ByteLRU | None = None) -> None:
     """Serve the built single-page app at ``/`` for every GET the API does not own.
 
     The fallback is a route that never matches an API path (``/api``, ``/api/...``, the health probes,
     ``/assets/...``): such a path is routed by the API alone, so a known path with a method it lacks is a
     405 listing the path's methods and an unknown one a 404 problem, whatever the method.
+
+    ``/assets`` holds Vite's content-hashed files: cached by browsers for a year (``immutable``);
+    ``index.html``, which names them, is ``no-cache`` (revalidated every time).
     """
     index = dist / "index.html"
     if (dist / "assets").is_dir():
-        app.mount("/assets", StaticFiles(directory=dist / "assets"), name="assets")
+        assets = ImmutableStaticFiles(directory=dist / "assets", cache=asset_cache or ByteLRU(16 * 1024**2))
+        app.mount("/assets", assets, name="assets")
 
     def frontend_page(request: Request) -> Response:
         path = str(request.path_params["path"])

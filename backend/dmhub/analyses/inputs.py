@@ -533,6 +533,40 @@ def map_channels(blobs: BlobStore, rec: RecordingInfo, names: Sequence[str]) -> 
     )
 
 
+def map_blocks(blobs: BlobStore, rec: RecordingInfo, names: Sequence[str]) -> list[FloatArray] | None:
+    """The named channels as read-only ``(len(names), k)`` float64 blocks mapped from the blob file, one
+    per chunk along time, in order (no copy: a recording over 16 MiB is stored in several chunks, which
+    :func:`map_channels` cannot map as one array), or None when they cannot be mapped (float32, filtered,
+    another byte order, rows not consecutive). One mapping of the file backs every block."""
+    if not names or any(n not in rec.channels for n in names):
+        return None
+    rows = [rec.channels.index(n) for n in names]
+    if rows != list(range(rows[0], rows[0] + len(rows))):
+        return None
+    path = blobs.path_for(rec.sha256)
+    try:
+        with h5py.File(path, "r") as f:
+            ds = f["data"]
+            layout = plain_blocks(ds) if ds.dtype == np.dtype("=f8") else None
+        if layout is None:
+            return None
+        with open(path, "rb") as fh:
+            size = os.fstat(fh.fileno()).st_size
+            mapped = mmap.mmap(fh.fileno(), size, flags=mmap.MAP_SHARED, prot=mmap.PROT_READ)
+    except (OSError, ValueError):
+        return None
+    stride = layout.row_samples * 8
+    blocks = []
+    for offset, _first, count in layout.blocks:
+        start = offset + rows[0] * stride
+        if start + (len(rows) - 1) * stride + count * 8 > size:
+            return None
+        blocks.append(
+            np.ndarray((len(rows), count), dtype=np.float64, buffer=mapped, offset=start, strides=(stride, 8))
+        )
+    return blocks
+
+
 def apply_preprocessing(x: FloatArray, fs_hz: float, pre: ResolvedPreprocessing) -> FloatArray:
     """§8.2 [3] in order: ① mean, ② trend, then the zero-phase filters (science functions only)."""
     if pre.remove_mean:

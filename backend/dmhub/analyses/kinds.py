@@ -88,6 +88,7 @@ from .schemas import (
     TransferParams,
     WaterfallParams,
 )
+from .streamed import source_phase, source_psd, spectrum_source
 
 FloatArray = NDArray[np.float64]
 TWO_PI = 2.0 * math.pi
@@ -972,14 +973,20 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
     spec = plan.spec
     kwargs = spec.kwargs()
     ctx.progress(0.05, f"reading {len(channels)} channel(s) of {main.run.name}")
-    x = science("preprocessing", lambda: load(ctx.blobs, rec, channels, fs, plan.pre))
+    # only the PSD and phase needed: a large recording is streamed from its mapped chunks (x is then None)
+    stream = inputs.jig is None and not p.cross_spectra
+    src = science(
+        "preprocessing", lambda: spectrum_source(ctx.blobs, rec, channels, fs, plan.pre, stream=stream)
+    )
+    x = src.x
     ctx.progress(0.3, "PSD")
-    psd = science("PSD", partial(sci_spectra.psd_welch, x, fs, average=spec.average, **kwargs))
+    psd = science("PSD", lambda: source_psd(src, average=spec.average, kwargs=kwargs))
     uncorrected: sci_spectra.PsdResult | None = None
     sj: SpectrumJig | None = None
     if inputs.jig is not None:
         ctx.progress(0.4, f"jig correction {inputs.jig.name}")
         sj = spectrum_jig(ctx, inputs.jig, p, channels, fs, spec, psd.freq_hz)
+        assert x is not None  # never streamed with a jig correction
         uncorrected, psd = psd, sj.correct(x, psd)
     narrow = sci_spectra.narrowband_rms(psd)
     amplitude = sci_spectra.amplitude_from_psd(psd)
@@ -987,15 +994,14 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
     phase = None
     if p.phase:
         ctx.progress(0.5, "phase spectrum")
-        phase = science(
-            "phase", lambda: sci_spectra.phase_spectrum(x, fs, reference_hz=p.reference_hz, **kwargs)
-        )
+        of_x = uncorrected if uncorrected is not None else psd  # the PSD's own bins: not computed again
+        phase = science("phase", lambda: source_phase(src, of_x, reference_hz=p.reference_hz, kwargs=kwargs))
     matrix = None
     if p.cross_spectra:
         ctx.progress(0.55, "cross-spectral matrix")
         matrix = science(
             "cross-spectral matrix",
-            lambda: sci_cross.cross_spectral_matrix(x, fs, channels=channels, units=units, **kwargs),
+            lambda: sci_cross.cross_spectral_matrix(src.x, fs, channels=channels, units=units, **kwargs),
         )
     comparison = None
     if inputs.backgrounds:

@@ -7,13 +7,22 @@ from __future__ import annotations
 import uuid
 from typing import Annotated, Literal
 
-from fastapi import APIRouter, Query
+from fastapi import APIRouter, Query, Request
 from fastapi.responses import FileResponse, Response, StreamingResponse
 
+from dmhub import __version__
 from dmhub.core.bounds import MAX_FREQUENCY_HZ
 from dmhub.core.deps import BlobStoreDep, SessionDep
 from dmhub.core.errors import ProblemError
 from dmhub.core.http import content_disposition
+from dmhub.core.http_cache import (
+    REVALIDATE,
+    cached_json,
+    etag_matches,
+    not_modified,
+    request_language,
+    strong_etag,
+)
 from dmhub.core.paging import PageLimit, PageOffset
 
 from . import plots, service
@@ -49,10 +58,21 @@ def analyses_list(
     return [AnalysisListItem.model_validate(a) for a in items]
 
 
-@router.get("/analyses/{analysis_id}")
-def analyses_get(analysis: ReadableAnalysis, blobs: BlobStoreDep) -> AnalysisRead:
+@router.get(
+    "/analyses/{analysis_id}",
+    responses={304: {"description": "the result the If-None-Match ETag names has not changed"}},
+)
+def analyses_get(
+    analysis: ReadableAnalysis, blobs: BlobStoreDep, request: Request, response: Response
+) -> AnalysisRead:
     """One result: parameters as requested and as used, inputs with their hashes, software version and the
-    summary (values with their units); the arrays are in ``…/data``."""
+    summary (values with their units); the arrays are in ``…/data``. A result never changes: send its
+    ``ETag`` back in ``If-None-Match`` for a 304."""
+    tag = strong_etag("analysis", __version__, str(analysis.id), analysis.result_sha256)
+    if etag_matches(request.headers.get("if-none-match"), tag):
+        return not_modified(tag, REVALIDATE)  # type: ignore[return-value]
+    response.headers["ETag"] = tag
+    response.headers["Cache-Control"] = REVALIDATE
     return service.analysis_read(analysis, service.result_listing(blobs=blobs, analysis=analysis))
 
 
@@ -90,7 +110,10 @@ def analyses_data(
         return Response(
             hdf5_bytes(subset),
             media_type="application/x-hdf5",
-            headers={"Content-Disposition": content_disposition(f"{stem}-{'-'.join(channel)}.h5")},
+            headers={
+                "Content-Disposition": content_disposition(f"{stem}-{'-'.join(channel)}.h5"),
+                "ETag": strong_etag(analysis.result_sha256, "h5", *channel),
+            },
         )
     subset = service.select_channels(result, channel)
     if table is not None and table not in subset.tables:
@@ -103,7 +126,10 @@ def analyses_data(
     return StreamingResponse(
         iter_csv(subset, name),
         media_type="text/csv; charset=utf-8",
-        headers={"Content-Disposition": content_disposition(f"{stem}-{name}.csv")},
+        headers={
+            "Content-Disposition": content_disposition(f"{stem}-{name}.csv"),
+            "ETag": strong_etag(analysis.result_sha256, "csv", name, *(channel or ())),
+        },
     )
 
 
@@ -132,8 +158,12 @@ def analyses_plot(
     return jsonable({"analysis_id": str(analysis.id), **payload})
 
 
-@router.get("/analyses/{analysis_id}/figure")
+@router.get(
+    "/analyses/{analysis_id}/figure",
+    responses={304: {"description": "the figure the If-None-Match ETag names has not changed"}},
+)
 def analyses_figure(
+    request: Request,
     analysis: ReadableAnalysis,
     access: AnalysisReader,
     session: SessionDep,
@@ -193,11 +223,11 @@ def analyses_figure(
     from .figures import FigureQueryError, figure_for, statistics_series
     from .overlays import FittedModesRefused, load_fitted_modes
 
-    result = service.result_data(blobs=blobs, analysis=analysis)
-    if channel is not None:
-        service.select_channels(result, [channel])
     fitted = None
     if wheel_fit_id is not None:
+        result = service.result_data(blobs=blobs, analysis=analysis)
+        if channel is not None:
+            service.select_channels(result, [channel])
         try:
             fitted = load_fitted_modes(
                 session,
@@ -213,44 +243,79 @@ def analyses_figure(
     elif wheel_fit_component is not None:
         msg = "wheel_fit_component needs wheel_fit_id"
         raise ProblemError(422, msg, errors=[{"loc": ["query", "wheel_fit_component"], "msg": msg}])
-    span = None
-    if f_min_hz is not None or f_max_hz is not None:
-        freq = result.axes["freq_hz"].values if "freq_hz" in result.axes else None
-        lo = (
-            f_min_hz
-            if f_min_hz is not None
-            else (float(freq[1]) if freq is not None and freq.size > 1 else 0.0)
-        )
-        hi = f_max_hz if f_max_hz is not None else (float(freq[-1]) if freq is not None else lo)
-        if not lo < hi:
-            raise ProblemError(
-                422,
-                f"f_min_hz={lo:g} must be below f_max_hz={hi:g}",
-                errors=[{"loc": ["query", "f_min_hz"], "msg": "must be below f_max_hz"}],
-            )
-        span = (lo, hi)
     samples = None
-    if result.kind == "statistics" and view in (None, "series"):
+    if analysis.kind == "statistics" and view in (None, "series"):
         samples = statistics_series(session=session, blobs=blobs, analysis=analysis, access=access)
-    try:
-        return figure_for(
-            result,
-            analysis_id=str(analysis.id),
-            quantity=quantity,
-            channel=channel,
-            max_points=max_points,
-            freq_range_hz=span,
-            speed_index=speed_index,
-            speed_rpm=speed_rpm,
-            view=view,
-            samples=samples,
-            fitted_modes=fitted,
-        )
-    except FigureQueryError as exc:
-        loc = ["query", exc.parameter] if exc.parameter != "kind" else ["path", "analysis_id"]
-        raise ProblemError(422, str(exc), errors=[{"loc": loc, "msg": str(exc)}]) from None
-    except ValueError as exc:
-        raise ProblemError(422, str(exc), errors=[{"loc": ["query", "quantity"], "msg": str(exc)}]) from None
+
+    def build() -> dict[str, object]:
+        result = service.result_data(blobs=blobs, analysis=analysis)
+        if channel is not None:
+            service.select_channels(result, [channel])
+        span = None
+        if f_min_hz is not None or f_max_hz is not None:
+            freq = result.axes["freq_hz"].values if "freq_hz" in result.axes else None
+            lo = (
+                f_min_hz
+                if f_min_hz is not None
+                else (float(freq[1]) if freq is not None and freq.size > 1 else 0.0)
+            )
+            hi = f_max_hz if f_max_hz is not None else (float(freq[-1]) if freq is not None else lo)
+            if not lo < hi:
+                raise ProblemError(
+                    422,
+                    f"f_min_hz={lo:g} must be below f_max_hz={hi:g}",
+                    errors=[{"loc": ["query", "f_min_hz"], "msg": "must be below f_max_hz"}],
+                )
+            span = (lo, hi)
+        try:
+            return figure_for(
+                result,
+                analysis_id=str(analysis.id),
+                quantity=quantity,
+                channel=channel,
+                max_points=max_points,
+                freq_range_hz=span,
+                speed_index=speed_index,
+                speed_rpm=speed_rpm,
+                view=view,
+                samples=samples,
+                fitted_modes=fitted,
+            )
+        except FigureQueryError as exc:
+            loc = ["query", exc.parameter] if exc.parameter != "kind" else ["path", "analysis_id"]
+            raise ProblemError(422, str(exc), errors=[{"loc": loc, "msg": str(exc)}]) from None
+        except ValueError as exc:
+            raise ProblemError(
+                422, str(exc), errors=[{"loc": ["query", "quantity"], "msg": str(exc)}]
+            ) from None
+
+    # The figure is a function of the immutable result blob, these parameters, the reader's language and
+    # the software that draws it: that is its cache key and, hashed, its ETag.
+    key = "\x1f".join(
+        [
+            "analysis-figure",
+            __version__,
+            str(analysis.id),
+            analysis.result_sha256,
+            request_language(request.headers),
+            *(
+                f"{name}={value!r}"
+                for name, value in (
+                    ("quantity", quantity),
+                    ("channel", channel),
+                    ("max_points", max_points),
+                    ("f_min_hz", f_min_hz),
+                    ("f_max_hz", f_max_hz),
+                    ("speed_index", speed_index),
+                    ("speed_rpm", speed_rpm),
+                    ("view", view),
+                    ("wheel_fit_id", wheel_fit_id),
+                    ("wheel_fit_component", wheel_fit_component),
+                )
+            ),
+        ]
+    )
+    return cached_json(request, request.app.state.figure_cache, key, build)  # type: ignore[return-value]
 
 
 @router.post("/design")

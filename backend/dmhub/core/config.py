@@ -66,6 +66,18 @@ class Settings(BaseSettings):
         default_factory=lambda: default_frontend_dist(),
         description="Built frontend served at /; default: the copy packaged in a wheel, else the source tree's",
     )
+    # Caches of derived, immutable bytes (docs/performance.md). Each is an LRU counted in bytes; one entry
+    # takes at most a quarter of its budget.
+    figure_cache_bytes: int = Field(
+        default=128 * 1024**2,
+        ge=0,
+        description="Figure JSON (and its gzip form) kept per (result hash, parameters, language); 0 = off",
+    )
+    asset_cache_bytes: int = Field(
+        default=16 * 1024**2,
+        ge=0,
+        description="gzip forms of the web interface's hashed files under /assets, compressed once",
+    )
     # Accounts and sign-in (dmhub.auth).
     session_idle_minutes: int = Field(default=60, ge=1, description="A session ends after this idle time")
     session_absolute_hours: int = Field(default=12, ge=1, description="... and this long after sign-in")
@@ -108,7 +120,16 @@ class Settings(BaseSettings):
         default=0.5, ge=0, description="Least time between two progress writes of one job"
     )
     job_events_poll_seconds: float = Field(
-        default=0.5, gt=0, description="How often a progress event stream looks at its job"
+        default=0.5,
+        gt=0,
+        description="How often a progress event stream looks at its job when no change is pushed to it "
+        "(Celery on a database without LISTEN/NOTIFY)",
+    )
+    job_events_fallback_seconds: float = Field(
+        default=5.0,
+        gt=0,
+        description="A pushed event stream (embedded runner; Celery on PostgreSQL) still reads its job this "
+        "often, in case a change was made where this process cannot hear it",
     )
     job_shutdown_grace_seconds: float = Field(
         default=10.0, ge=0, description="How long `dmhub serve` waits for running jobs to stop at shutdown"

@@ -48,6 +48,7 @@ from dmhub.core.db import Database
 from dmhub.core.storage import BlobStore
 from dmhub.jobs.models import Job, JobStatus
 from dmhub.jobs.registry import InputRef, JobCancelled, JobFailed, JobOutcome, get_kind
+from dmhub.jobs.signals import notify, pg_notify
 
 log = logging.getLogger("dmhub.jobs")
 
@@ -120,6 +121,13 @@ def jsonable(value: Any) -> Any:
 # --- claiming ----------------------------------------------------------------------------------------
 
 
+def _announce(session: Session, settings: Settings, job_id: uuid.UUID) -> None:
+    """Tell other processes of this change with its transaction (Celery on PostgreSQL: ``NOTIFY``); the
+    streams of this process are woken by :func:`notify` once it is committed."""
+    if settings.job_backend == "celery":
+        pg_notify(session, job_id)
+
+
 def _claim_values(owner: str, now: datetime, lease: timedelta) -> dict[str, Any]:
     return {
         "status": JobStatus.RUNNING.value,
@@ -164,6 +172,9 @@ def claim_next(runtime: Runtime, *, owner: str) -> uuid.UUID | None:
         job_id = session.execute(statement).scalar_one_or_none()
         if job_id is not None:
             _after_claim(session, job_id, owner, now)
+            _announce(session, runtime.settings, job_id)
+    if job_id is not None:
+        notify(job_id)
     return job_id
 
 
@@ -180,6 +191,9 @@ def claim(runtime: Runtime, job_id: uuid.UUID, *, owner: str) -> bool:
         claimed = session.execute(statement).scalar_one_or_none() is not None
         if claimed:
             _after_claim(session, job_id, owner, now)
+            _announce(session, runtime.settings, job_id)
+    if claimed:
+        notify(job_id)
     return claimed
 
 
@@ -323,9 +337,13 @@ class RunningJob:
             try:
                 with self.database.session() as session:
                     row = session.execute(statement).first()
+                    if progress is not None and row is not None:
+                        _announce(session, self.settings, self.job_id)
             except BaseException:
                 self._pending = self._pending or progress  # written by the next successful renewal
                 raise
+            if progress is not None:
+                notify(self.job_id)
             self._last_write = self._last_check = time.monotonic()
             if row is None:
                 self.lost = True
@@ -458,6 +476,13 @@ def execute(
 
 
 def _finish(runtime: Runtime, ctx: RunningJob, status: JobStatus, error: str) -> Verdict:
+    try:
+        return _finish_once(runtime, ctx, status, error)
+    finally:
+        notify(ctx.job_id)
+
+
+def _finish_once(runtime: Runtime, ctx: RunningJob, status: JobStatus, error: str) -> Verdict:
     with runtime.database.session() as session:
         job = _lock_owned(session, ctx.job_id, ctx.owner)
         if job is None:
@@ -468,10 +493,18 @@ def _finish(runtime: Runtime, ctx: RunningJob, status: JobStatus, error: str) ->
             job.progress = pending[0]
         message = "cancelled" if status is JobStatus.CANCELLED else "failed"
         _end(job, status, now=utcnow(), error=error, message=message)
+        _announce(session, runtime.settings, ctx.job_id)
     return Verdict(status.value, error)
 
 
 def _succeed(runtime: Runtime, ctx: RunningJob, outcome: JobOutcome) -> Verdict:
+    try:
+        return _succeed_once(runtime, ctx, outcome)
+    finally:
+        notify(ctx.job_id)
+
+
+def _succeed_once(runtime: Runtime, ctx: RunningJob, outcome: JobOutcome) -> Verdict:
     missing = [name for name, sha in outcome.blobs if not runtime.blobs.exists(sha)]
     if missing:
         return _finish(
@@ -483,6 +516,7 @@ def _succeed(runtime: Runtime, ctx: RunningJob, outcome: JobOutcome) -> Verdict:
             if job is None:
                 return Verdict("lost")
             now = utcnow()
+            _announce(session, runtime.settings, ctx.job_id)
             if job.cancel_requested:  # asked to stop while finishing: a cancel always wins
                 _end(job, JobStatus.CANCELLED, now=now, error="cancelled on request", message="cancelled")
                 return Verdict(JobStatus.CANCELLED.value, "cancelled on request")
@@ -518,6 +552,8 @@ def release(runtime: Runtime, job_id: uuid.UUID, *, owner: str) -> Verdict:
         job.enqueued_at = now
         job.progress = 0.0
         job.progress_message = f"waiting: its worker {owner} stopped at {_fmt(now)}; it will run again"
+        _announce(session, runtime.settings, job_id)
+    notify(job_id)
     log.info("job released at shutdown", extra={"job_id": str(job_id), "worker": owner})
     return Verdict("released")
 
@@ -582,6 +618,8 @@ def reap(runtime: Runtime, *, now: datetime | None = None) -> ReapReport:
                     f"waiting for attempt {job.attempts + 1} of {job.max_attempts}: the worker was lost ({seen})"
                 )[:MESSAGE_CHARS]
                 report.requeued.append(job_id)
+            _announce(session, runtime.settings, job_id)
+        notify(job_id)
         log.warning(
             "job worker lost",
             extra={"job_id": str(job_id), "worker": owner, "requeued": job_id in report.requeued},

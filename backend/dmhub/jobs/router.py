@@ -14,11 +14,20 @@ from fastapi.sse import EventSourceResponse, ServerSentEvent
 from dmhub.audit import service as audit
 from dmhub.core.db import Database
 from dmhub.core.deps import DatabaseDep, SessionDep, SettingsDep
-from dmhub.jobs import service
+from dmhub.core.http_cache import etag_matches
+from dmhub.jobs import service, signals
 from dmhub.jobs.dependencies import CancellableJob, JobReader, JobStarter, ReadableJob
 from dmhub.jobs.models import FINISHED, Job
 from dmhub.jobs.registry import registered_kinds
-from dmhub.jobs.schemas import JobCreate, JobEvent, JobFilters, JobKindRead, JobPage, JobRead
+from dmhub.jobs.schemas import (
+    JobCreate,
+    JobEvent,
+    JobFilters,
+    JobKindRead,
+    JobPage,
+    JobRead,
+    JobStatusRead,
+)
 
 router = APIRouter(prefix="/projects/{project_id}", tags=["jobs"])
 
@@ -95,11 +104,29 @@ def jobs_get(job: ReadableJob) -> JobRead:
     return service.job_read(job)
 
 
+@router.get(
+    "/jobs/{job_id}/status",
+    responses={304: {"description": "the job has not changed since the state the If-None-Match ETag names"}},
+)
+def jobs_status(job: ReadableJob, request: Request, response: Response) -> JobStatusRead:
+    """The slim state to poll: status, progress, message and links (the result by reference, not its
+    summary: read ``links.job`` or the result itself). Send the ``ETag`` back in ``If-None-Match``: 304
+    while nothing changed. ``…/events`` pushes the same changes as they happen."""
+    tag = service.status_etag(job)
+    headers = {"ETag": tag, "Cache-Control": "private, no-cache"}
+    if etag_matches(request.headers.get("if-none-match"), tag):
+        return Response(status_code=304, headers=headers)  # type: ignore[return-value]
+    response.headers.update(headers)
+    return service.job_status(job)
+
+
 @router.post("/jobs/{job_id}/cancel")
 def jobs_cancel(job: CancellableJob, access: JobStarter, session: SessionDep) -> JobRead:
     """Cancel a job: a queued one is cancelled at once; a running one stops at its next progress report
     (``cancel_requested`` is true until then); a finished one is left as it is."""
     outcome = service.cancel(session, job=job)
+    job_id = job.id
+    service.after_commit(session, lambda: signals.notify(job_id))
     if outcome != "finished":
         action = "job.cancelled" if outcome == "cancelled" else "job.cancel_requested"
         audit.record(session, access.principal, action, job, details={"kind": job.kind})
@@ -122,27 +149,33 @@ async def jobs_events(
 ) -> AsyncIterator[ServerSentEvent]:
     """Progress as Server-Sent Events (``text/event-stream``): a ``progress`` event whenever status,
     progress or message change (data: status, progress, message, attempts, error), and a last ``end``
-    event when the job has finished; then the stream closes (close your EventSource on ``end``)."""
+    event when the job has finished; then the stream closes (close your EventSource on ``end``). The
+    changes are pushed to the stream by the workers as they write them, not polled."""
     job_id = job.id
     last: JobEvent | None = None
     sequence = 0
-    while True:
-        state = await anyio.to_thread.run_sync(_read_event, database, job_id)
-        if state is None:
-            return
-        done = state.status in FINISHED
-        if state != last or done:
-            sequence += 1
-            yield ServerSentEvent(
-                data=state.model_dump(mode="json"),
-                event="end" if done else "progress",
-                id=str(sequence),
-                retry=2000 if sequence == 1 else None,
-            )
-            last = state
-        if done:
-            return
-        await anyio.sleep(settings.job_events_poll_seconds)
+    pushed = settings.job_backend == "embedded" or not settings.is_sqlite
+    wait_s = settings.job_events_fallback_seconds if pushed else settings.job_events_poll_seconds
+    with signals.subscribe(job_id) as changed:
+        while True:
+            changed.clear()  # before reading: a change during the read wakes the next wait at once
+            state = await anyio.to_thread.run_sync(_read_event, database, job_id)
+            if state is None:
+                return
+            done = state.status in FINISHED
+            if state != last or done:
+                sequence += 1
+                yield ServerSentEvent(
+                    data=state.model_dump(mode="json"),
+                    event="end" if done else "progress",
+                    id=str(sequence),
+                    retry=2000 if sequence == 1 else None,
+                )
+                last = state
+            if done:
+                return
+            with anyio.move_on_after(wait_s):
+                await changed.wait()
 
 
 @router.get("/job-kinds")

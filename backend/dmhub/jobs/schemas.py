@@ -102,3 +102,28 @@ class JobEvent(BaseModel):
     cancel_requested: bool
     error: str | None
     result: dict[str, Any] | None
+
+
+class JobLinks(BaseModel):
+    job: str = Field(description="the full job (GET): parameters, inputs, history and the result summary")
+    events: str = Field(description="progress as Server-Sent Events")
+    result: dict[str, str] = Field(
+        default_factory=dict,
+        description="once succeeded: what the job stored, by reference (e.g. analysis_id → its URL path)",
+    )
+
+
+class JobStatusRead(BaseModel):
+    """The slim state of a job to poll (``GET …/jobs/{job_id}/status``): progress and links, not the
+    result summary. Send its ``ETag`` back in ``If-None-Match``: 304 while nothing changed."""
+
+    id: uuid.UUID
+    kind: str
+    status: JobStatus
+    progress: float = Field(ge=0, le=1)
+    message: str
+    attempts: int
+    max_attempts: int
+    cancel_requested: bool
+    error: str | None
+    links: JobLinks

@@ -23,7 +23,15 @@ from dmhub.core.config import Settings
 from dmhub.core.errors import Conflict, ProblemError
 from dmhub.jobs.models import Job, JobStatus
 from dmhub.jobs.registry import JobKind, get_kind, registered_kinds
-from dmhub.jobs.schemas import AttemptRead, InputRead, JobEvent, JobKindRead, JobRead
+from dmhub.jobs.schemas import (
+    AttemptRead,
+    InputRead,
+    JobEvent,
+    JobKindRead,
+    JobLinks,
+    JobRead,
+    JobStatusRead,
+)
 
 IDEMPOTENCY_KEY = re.compile(r"^[\x21-\x7e]{1,200}$")  # visible ASCII, no spaces
 
@@ -263,6 +271,58 @@ def job_read(job: Job) -> JobRead:
         requested_by_id=job.requested_by_id,
         idempotency_key=job.idempotency_key,
         software_version=job.software_version,
+    )
+
+
+#: Where a reference a job kind stores in its result (``analysis_id``, …) can be read, under the project.
+RESULT_PATHS = {
+    "analysis_id": "analyses",
+    "dynamics_result_id": "dynamics/results",
+    "compliance_id": "compliance",
+}
+
+
+def job_links(job: Job) -> JobLinks:
+    base = f"/api/v1/projects/{job.project_id}"
+    refs: dict[str, str] = {}
+    if job.status == JobStatus.SUCCEEDED.value and isinstance(job.result, dict):
+        for key, value in job.result.items():
+            if key in RESULT_PATHS and isinstance(value, str):
+                refs[key] = f"{base}/{RESULT_PATHS[key]}/{value}"
+            elif key.endswith("_id") and isinstance(value, str):
+                refs[key] = value
+    return JobLinks(job=f"{base}/jobs/{job.id}", events=f"{base}/jobs/{job.id}/events", result=refs)
+
+
+def job_status(job: Job) -> JobStatusRead:
+    return JobStatusRead(
+        id=job.id,
+        kind=job.kind,
+        status=JobStatus(job.status),
+        progress=job.progress,
+        message=job.progress_message,
+        attempts=job.attempts,
+        max_attempts=job.max_attempts,
+        cancel_requested=job.cancel_requested,
+        error=job.error,
+        links=job_links(job),
+    )
+
+
+def status_etag(job: Job) -> str:
+    """Names one state of the job: changes whenever status, progress, message, attempts or the cancel
+    flag do (a finished job's state never changes again)."""
+    from dmhub.core.http_cache import strong_etag
+
+    return strong_etag(
+        "job-status",
+        str(job.id),
+        job.status,
+        repr(job.progress),
+        job.progress_message,
+        str(job.attempts),
+        str(job.cancel_requested),
+        job.error or "",
     )
 
 

@@ -856,6 +856,28 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/projects/{project_id}/jobs/{job_id}/status": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Jobs Status
+         * @description The slim state to poll: status, progress, message and links (the result by reference, not its
+         *     summary: read ``links.job`` or the result itself). Send the ``ETag`` back in ``If-None-Match``: 304
+         *     while nothing changed. ``…/events`` pushes the same changes as they happen.
+         */
+        get: operations["jobs_status"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/projects/{project_id}/jobs/{job_id}/cancel": {
         parameters: {
             query?: never;
@@ -888,7 +910,8 @@ export interface paths {
          * Jobs Events
          * @description Progress as Server-Sent Events (``text/event-stream``): a ``progress`` event whenever status,
          *     progress or message change (data: status, progress, message, attempts, error), and a last ``end``
-         *     event when the job has finished; then the stream closes (close your EventSource on ``end``).
+         *     event when the job has finished; then the stream closes (close your EventSource on ``end``). The
+         *     changes are pushed to the stream by the workers as they write them, not polled.
          */
         get: operations["jobs_events"];
         put?: never;
@@ -950,7 +973,8 @@ export interface paths {
         /**
          * Analyses Get
          * @description One result: parameters as requested and as used, inputs with their hashes, software version and the
-         *     summary (values with their units); the arrays are in ``…/data``.
+         *     summary (values with their units); the arrays are in ``…/data``. A result never changes: send its
+         *     ``ETag`` back in ``If-None-Match`` for a 304.
          */
         get: operations["analyses_get"];
         put?: never;
@@ -4811,6 +4835,26 @@ export interface components {
                 [key: string]: unknown;
             };
         };
+        /** JobLinks */
+        JobLinks: {
+            /**
+             * Job
+             * @description the full job (GET): parameters, inputs, history and the result summary
+             */
+            job: string;
+            /**
+             * Events
+             * @description progress as Server-Sent Events
+             */
+            events: string;
+            /**
+             * Result
+             * @description once succeeded: what the job stored, by reference (e.g. analysis_id → its URL path)
+             */
+            result?: {
+                [key: string]: string;
+            };
+        };
         /** JobPage */
         JobPage: {
             /** Items */
@@ -4917,6 +4961,34 @@ export interface components {
          * @enum {string}
          */
         JobStatus: "queued" | "running" | "succeeded" | "failed" | "cancelled";
+        /**
+         * JobStatusRead
+         * @description The slim state of a job to poll (``GET …/jobs/{job_id}/status``): progress and links, not the
+         *     result summary. Send its ``ETag`` back in ``If-None-Match``: 304 while nothing changed.
+         */
+        JobStatusRead: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /** Kind */
+            kind: string;
+            status: components["schemas"]["JobStatus"];
+            /** Progress */
+            progress: number;
+            /** Message */
+            message: string;
+            /** Attempts */
+            attempts: number;
+            /** Max Attempts */
+            max_attempts: number;
+            /** Cancel Requested */
+            cancel_requested: boolean;
+            /** Error */
+            error: string | null;
+            links: components["schemas"]["JobLinks"];
+        };
         /** JoinRead */
         JoinRead: {
             /** Freq Hz */
@@ -11482,6 +11554,72 @@ export interface operations {
             };
         };
     };
+    jobs_status: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                job_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["JobStatusRead"];
+                };
+            };
+            /** @description the job has not changed since the state the If-None-Match ETag names */
+            304: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
     jobs_cancel: {
         parameters: {
             query?: never;
@@ -11753,6 +11891,13 @@ export interface operations {
                     "application/json": components["schemas"]["AnalysisRead"];
                 };
             };
+            /** @description the result the If-None-Match ETag names has not changed */
+            304: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
             401: {
                 headers: {
@@ -11969,6 +12114,13 @@ export interface operations {
                         [key: string]: unknown;
                     };
                 };
+            };
+            /** @description the figure the If-None-Match ETag names has not changed */
+            304: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
             401: {

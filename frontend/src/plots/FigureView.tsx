@@ -3,7 +3,7 @@ import type { PlotlyElement } from "plotly.js-dist-min";
 import type { Figure } from "../analysis/figures";
 import { useI18n } from "../i18n/i18n";
 import { PLOT_CONFIG } from "./config";
-import { loadPlotly } from "./plotly";
+import { loadPlotly, usePlotlyPreload } from "./plotly";
 
 export interface FigureEvents {
   /** A click on a data point (plotly's ``plotly_click``). */
@@ -39,6 +39,7 @@ export function FigureView({
   handlers.current = events;
   const listening = useRef(false);
   const [error, setError] = useState<string | null>(null);
+  usePlotlyPreload(); // mounted before its figure arrives: plotly downloads meanwhile
 
   useEffect(() => {
     const el = ref.current;

@@ -10,6 +10,7 @@ import { canWriteModel } from "../../models/permissions";
 import { Link, routePath, withQuery } from "../../router";
 import { useSession } from "../../session";
 import { ExportImageButtons, FigureView } from "../../plots/FigureView";
+import { usePlotlyPreload } from "../../plots/plotly";
 import { Breadcrumbs, Loading, ProblemMessage, SelectField, useLoad } from "../common";
 import { CsvLink, ScaleToggle } from "./controls";
 import { LinesTable } from "./LinesTable";
@@ -22,6 +23,7 @@ import { ComplianceOfSubject } from "../compliance/ComplianceOfSubject";
 export function AnalysisPage({ projectId, analysisId }: { projectId: string; analysisId: string }) {
   const { t, locale } = useI18n();
   const { me } = useSession();
+  usePlotlyPreload(); // with the result's request, not after its figures arrive
   const loaded = useLoad(
     async (signal) => {
       const analysis = await api("get", "/api/v1/projects/{project_id}/analyses/{analysis_id}", {
