@@ -58,6 +58,9 @@ import httpx
 
 ROOT = Path(__file__).resolve().parents[1]
 PYTHON = sys.executable
+# the `dmhub` command of this checkout (``python -m dmhub.cli`` would register the sub-commands of the
+# extension modules on a second copy of the module)
+DMHUB = [PYTHON, "-c", "import sys; from dmhub.cli import main; sys.exit(main(sys.argv[1:]))"]
 MIX = {"list": 30, "fig_cached": 30, "fig_uncached": 10, "status": 17, "job_start": 5, "healthz": 8}
 TARGETS_MS = {
     ("fig_cached", 95): 100.0,
@@ -99,6 +102,8 @@ class Server:
     email: str = ""
     password: str = ""
     scratch_db: str | None = None
+    requests_done: int = 0  # over all rounds: the leak check samples the RSS at 100 and 1 000
+    rss: dict[str, int] = field(default_factory=dict)
 
     @property
     def base(self) -> str:
@@ -121,12 +126,12 @@ def environment(work: Path, database_url: str) -> dict[str, str]:
 def start_server(name: str, database_url: str, *, scratch_db: str | None) -> Server:
     work = Path(tempfile.mkdtemp(prefix=f"dmhub-load-{name}-"))
     env = environment(work, database_url)
-    subprocess.run([PYTHON, "-m", "dmhub.cli", "migrate"], env=env, check=True, capture_output=True)
-    subprocess.run([PYTHON, "-m", "dmhub.cli", "demo"], env=env, check=True, capture_output=True)
+    subprocess.run([*DMHUB, "migrate"], env=env, check=True, capture_output=True)
+    subprocess.run([*DMHUB, "demo"], env=env, check=True, capture_output=True)
     port = free_port()
     log = open(work / "serve.log", "wb")  # noqa: SIM115 - closed with the process
     process = subprocess.Popen(
-        [PYTHON, "-m", "dmhub.cli", "serve", "--host", "127.0.0.1", "--port", str(port)],
+        [*DMHUB, "serve", "--host", "127.0.0.1", "--port", str(port)],
         env=env,
         stdout=log,
         stderr=subprocess.STDOUT,
@@ -233,7 +238,8 @@ def wait_job(client: httpx.Client, server: Server, job_id: str, timeout_s: float
 
 def warm(server: Server) -> None:
     """Four spectrum analyses to draw, their default figures built once (not timed)."""
-    with signed_in(server) as client:
+    client = signed_in(server)
+    try:
         for rec in server.recordings[:4]:
             job = wait_job(client, server, start_job(client, server, "spectrum", {"recording_id": rec}))
             if job["status"] != "succeeded":
@@ -241,6 +247,8 @@ def warm(server: Server) -> None:
             server.analyses.append(str(job["result"]["analysis_id"]))
         for analysis_id in server.analyses:
             client.get(f"{server.base}/analyses/{analysis_id}/figure", params={"max_points": 2000})
+    finally:
+        client.close()
 
 
 @dataclass
@@ -256,7 +264,7 @@ class Round:
 def run_round(server: Server, *, clients: int, duration_s: float, seed: int) -> Round:
     out = Round(load_before=loadavg())
     lock = threading.Lock()
-    count = [0]
+    sessions = [signed_in(server) for _ in range(clients + 1)]  # before the clock starts (argon2 sign-ins)
     stop_at = time.monotonic() + duration_s
     recent_jobs: list[str] = []
     etags: dict[str, str] = {}
@@ -267,10 +275,10 @@ def run_round(server: Server, *, clients: int, duration_s: float, seed: int) -> 
             out.samples[cls].append(seconds)
             if error:
                 out.errors[cls].append(error)
-            count[0] += 1
-            n = count[0]
+            server.requests_done += 1
+            n = server.requests_done
         if n in (100, 1000):
-            out.rss[f"after {n}"] = rss_bytes(server.process.pid)
+            server.rss[f"after {n}"] = rss_bytes(server.process.pid)
 
     def waterfall_keeper(client: httpx.Client) -> None:
         while time.monotonic() < stop_at:
@@ -335,7 +343,6 @@ def run_round(server: Server, *, clients: int, duration_s: float, seed: int) -> 
                 error = repr(exc)
             record(cls, time.perf_counter() - t0, error)
 
-    sessions = [signed_in(server) for _ in range(clients + 1)]
     threads = [threading.Thread(target=worker, args=(i, s), daemon=True) for i, s in enumerate(sessions[:-1])]
     threads.append(threading.Thread(target=waterfall_keeper, args=(sessions[-1],), daemon=True))
     t0 = time.monotonic()
@@ -344,7 +351,7 @@ def run_round(server: Server, *, clients: int, duration_s: float, seed: int) -> 
     for t in threads:
         t.join(duration_s + 120)
     out.elapsed_s = time.monotonic() - t0
-    out.rss["end"] = rss_bytes(server.process.pid)
+    out.rss["end"] = server.rss[f"end of round {seed}"] = rss_bytes(server.process.pid)
     out.load_after = loadavg()
     for s in sessions:
         s.close()
@@ -392,7 +399,8 @@ def print_round(name: str, i: int, rnd: Round) -> dict[str, dict[str, float]]:
     return stats
 
 
-def summarise(name: str, rounds: list[Round], tables: list[dict[str, dict[str, float]]]) -> list[str]:
+def summarise(server: Server, rounds: list[Round], tables: list[dict[str, dict[str, float]]]) -> list[str]:
+    name = server.name
     misses: list[str] = []
     print(f"\n{name}: median (min–max) over {len(rounds)} round(s)")
     for cls in ("all", *MIX):
@@ -409,11 +417,20 @@ def summarise(name: str, rounds: list[Round], tables: list[dict[str, dict[str, f
         vals = [t[cls][f"p{q}"] for t in tables if cls in t]
         if vals and statistics.median(vals) > limit:
             misses.append(f"{name}: {cls} p{q} median {statistics.median(vals):.0f} ms > {limit:.0f} ms")
+    if any(t["all"]["n"] < 100 for t in tables):
+        misses.append(f"{name}: a round made fewer than 100 requests")
     errors = sum(int(t["all"]["errors"]) for t in tables)
     if errors:
         misses.append(f"{name}: {errors} errors")
-    first = rounds[0].rss.get("after 100")
-    for label, value in [("after 1000", rounds[0].rss.get("after 1000")), ("end", rounds[-1].rss.get("end"))]:
+    first = server.rss.get("after 100")
+    print(
+        f"  {server.requests_done} requests in all; RSS "
+        + ", ".join(f"{k} {v / 2**20:.0f} MiB" for k, v in server.rss.items())
+    )
+    if "after 1000" not in server.rss:
+        misses.append(f"{name}: fewer than 1 000 requests in all: no leak check")
+    for label in ("after 1000", f"end of round {len(rounds)}"):
+        value = server.rss.get(label)
         if first and value:
             ratio = value / first
             print(f"  RSS {label} / after 100 = {ratio:.2f} ({value / 2**20:.0f} / {first / 2**20:.0f} MiB)")
@@ -463,7 +480,7 @@ def main() -> int:
                 rounds[name].append(rnd)
                 tables[name].append(print_round(name, i, rnd))
         for name in names:
-            misses += summarise(name, rounds[name], tables[name])
+            misses += summarise(servers[name], rounds[name], tables[name])
     finally:
         for server in servers.values():
             stop_server(server)

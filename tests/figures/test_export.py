@@ -61,3 +61,40 @@ def test_bad_format_is_rejected_before_starting_a_browser() -> None:
     spectrum, _ = _figures()
     with pytest.raises(ValueError, match="format='gif'"):
         export_figure(spectrum, format="gif")  # type: ignore[arg-type]
+
+
+@needs_chromium
+def test_the_browser_is_kept_alive_between_calls_and_closed_when_idle() -> None:
+    from dmhub.figures.export import KeptAliveRenderer, _options
+    from dmhub.figures.serialize import to_json_dict
+
+    spectrum, _ = _figures()
+    fig = to_json_dict(spectrum)
+    specs = [(fig, _options(fig, "svg", None, None, 1.0))]
+    kopts = {"n": 1, "timeout": 60.0, "mathjax": False, "path": resolve_browser_path()}
+    renderer = KeptAliveRenderer(kopts, idle_s=2.0)
+    try:
+        first = renderer.render(specs, timeout_s=60)
+        second = renderer.render(specs, timeout_s=60)
+        assert renderer.sessions_started == 1 and renderer.is_running()
+        for svg in (first[0], second[0]):
+            assert svg.decode("utf-8").startswith("<svg") and "PSD [N²/Hz]" in svg.decode("utf-8")
+        import time
+
+        deadline = time.monotonic() + 20
+        while renderer.is_running() and time.monotonic() < deadline:
+            time.sleep(0.2)
+        assert not renderer.is_running()  # idle for 2 s: the browser was closed
+        renderer.render(specs, timeout_s=60)  # ... and a new call starts a fresh one
+        assert renderer.sessions_started == 2
+    finally:
+        renderer.close()
+    assert not renderer.is_running()
+
+
+@needs_chromium
+def test_a_one_off_session_gives_the_same_image() -> None:
+    spectrum, _ = _figures()
+    kept = export_figure(spectrum, format="svg")
+    alone = export_figures([spectrum], format="svg", keep_alive=False)[0]
+    assert kept.decode("utf-8").count("<path") == alone.decode("utf-8").count("<path")

@@ -57,7 +57,13 @@ export function DocumentCard({
           <a href={documentUrl(ids, "html")} target="_blank" rel="noreferrer" data-testid="document-html">
             {t("document.html")}
           </a>
-          <a href={documentUrl(ids, "pdf")} data-testid="document-pdf">
+          <a
+            href={documentUrl(ids, "pdf")}
+            target="_blank"
+            rel="noreferrer"
+            data-testid="document-pdf"
+            onClick={(e) => openPreparedPdf(e, documentUrl(ids, "pdf"), t("document.pdfPreparing"), (detail) => t("document.pdfFailed", { detail }))}
+          >
             {t("document.pdf")}
           </a>
           {canEdit && !editing && (
@@ -149,4 +155,42 @@ export function RenderedView({ rendered }: { rendered: RenderedDocument }) {
       })}
     </>
   );
+}
+
+/**
+ * The PDF in a new tab that says "preparing the PDF…" while the server renders it (a few seconds: its
+ * figures are drawn by a headless browser), then shows it. A modified click (new window, download) and a
+ * blocked pop-up keep the link's own behaviour.
+ */
+export function openPreparedPdf(
+  e: { preventDefault: () => void; button: number; ctrlKey: boolean; metaKey: boolean; shiftKey: boolean; altKey: boolean },
+  url: string,
+  preparing: string,
+  failed: (detail: string) => string,
+): void {
+  if (e.button !== 0 || e.ctrlKey || e.metaKey || e.shiftKey || e.altKey) return;
+  const tab = window.open("", "_blank");
+  if (!tab) return; // pop-up blocked: the link opens the PDF itself
+  e.preventDefault();
+  tab.document.title = preparing;
+  const note = tab.document.createElement("p");
+  note.textContent = preparing;
+  note.setAttribute("data-testid", "pdf-preparing");
+  note.style.font = "16px system-ui, sans-serif";
+  note.style.margin = "2em";
+  tab.document.body.replaceChildren(note);
+  fetch(url, { credentials: "same-origin" })
+    .then(async (r) => {
+      if (!r.ok) {
+        const body = (await r.json().catch(() => null)) as { detail?: string } | null;
+        throw new Error(body?.detail ?? `${r.status} ${r.statusText}`);
+      }
+      return r.blob();
+    })
+    .then((blob) => {
+      tab.location.href = URL.createObjectURL(blob);
+    })
+    .catch((err: unknown) => {
+      note.textContent = failed(err instanceof Error ? err.message : String(err));
+    });
 }
