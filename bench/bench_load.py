@@ -102,6 +102,7 @@ class Server:
     email: str = ""
     password: str = ""
     scratch_db: str | None = None
+    status_suffix: str = "/status"  # a checkout without the slim status polls the full job
     requests_done: int = 0  # over all rounds: the leak check samples the RSS at 100 and 1 000
     rss: dict[str, int] = field(default_factory=dict)
 
@@ -110,10 +111,10 @@ class Server:
         return f"/api/v1/projects/{self.project_id}"
 
 
-def environment(work: Path, database_url: str) -> dict[str, str]:
+def environment(work: Path, database_url: str, code: Path) -> dict[str, str]:
     env = {k: v for k, v in os.environ.items() if not k.startswith("DMHUB_")}
     env.update(
-        PYTHONPATH=str(ROOT / "backend"),
+        PYTHONPATH=str(code / "backend"),
         DMHUB_VAR_DIR=str(work),
         DMHUB_DATABASE_URL=database_url,
         DMHUB_LOG_LEVEL="WARNING",
@@ -123,9 +124,9 @@ def environment(work: Path, database_url: str) -> dict[str, str]:
     return env
 
 
-def start_server(name: str, database_url: str, *, scratch_db: str | None) -> Server:
-    work = Path(tempfile.mkdtemp(prefix=f"dmhub-load-{name}-"))
-    env = environment(work, database_url)
+def start_server(name: str, database_url: str, *, scratch_db: str | None, code: Path = ROOT) -> Server:
+    work = Path(tempfile.mkdtemp(prefix=f"dmhub-load-{name.replace('@', '-')}-"))
+    env = environment(work, database_url, code)
     subprocess.run([*DMHUB, "migrate"], env=env, check=True, capture_output=True)
     subprocess.run([*DMHUB, "demo"], env=env, check=True, capture_output=True)
     port = free_port()
@@ -176,6 +177,11 @@ def describe(server: Server) -> None:
 
 
 def stop_server(server: Server) -> None:
+    log = server.work / "serve.log"
+    if log.is_file() and log.stat().st_size:
+        tail = log.read_text(errors="replace").splitlines()[-40:]
+        print(f"\n{server.name}: the last lines of its log ({log.stat().st_size} bytes):")
+        print("\n".join(f"  | {line}" for line in tail))
     if server.process.poll() is None:
         server.process.send_signal(signal.SIGTERM)
         try:
@@ -240,6 +246,9 @@ def warm(server: Server) -> None:
     """Four spectrum analyses to draw, their default figures built once (not timed)."""
     client = signed_in(server)
     try:
+        paths = client.get("/api/v1/openapi.json").json()["paths"]
+        if "/api/v1/projects/{project_id}/jobs/{job_id}/status" not in paths:
+            server.status_suffix = ""
         for rec in server.recordings[:4]:
             job = wait_job(client, server, start_job(client, server, "spectrum", {"recording_id": rec}))
             if job["status"] != "succeeded":
@@ -285,7 +294,7 @@ def run_round(server: Server, *, clients: int, duration_s: float, seed: int) -> 
             try:
                 job_id = start_job(client, server, "waterfall", {"run_ids": server.run_ids})
                 while time.monotonic() < stop_at:
-                    state = client.get(f"{server.base}/jobs/{job_id}/status").json()
+                    state = client.get(f"{server.base}/jobs/{job_id}{server.status_suffix}").json()
                     if state["status"] in ("succeeded", "failed", "cancelled"):
                         break
                     time.sleep(0.5)
@@ -317,7 +326,7 @@ def run_round(server: Server, *, clients: int, duration_s: float, seed: int) -> 
                 if job_id is None:
                     cls, path = "healthz", "/healthz"
                 else:
-                    path = f"{server.base}/jobs/{job_id}/status"
+                    path = f"{server.base}/jobs/{job_id}{server.status_suffix}"
                     if job_id in etags:
                         headers["If-None-Match"] = etags[job_id]
             elif cls == "job_start":
@@ -338,7 +347,7 @@ def run_round(server: Server, *, clients: int, duration_s: float, seed: int) -> 
                         recent_jobs.append(str(r.json()["id"]))
                         del recent_jobs[:-20]
                 elif cls == "status" and "etag" in r.headers:
-                    etags[path.rsplit("/", 2)[-2]] = r.headers["etag"]
+                    etags[str(job_id)] = r.headers["etag"]
             except httpx.HTTPError as exc:
                 error = repr(exc)
             record(cls, time.perf_counter() - t0, error)
@@ -447,31 +456,41 @@ def main() -> int:
     parser.add_argument("--duration", type=float, default=60.0, help="seconds per round (at most 600)")
     parser.add_argument("--repeat", type=int, default=3, help="rounds per database")
     parser.add_argument("--pg-url", default=_PG_URL)
+    parser.add_argument(
+        "--compare",
+        type=Path,
+        default=None,
+        help="another checkout (e.g. /work/main): its server runs the same rounds, interleaved, and the "
+        "ratios of the medians are printed",
+    )
     args = parser.parse_args()
     args.duration = min(args.duration, 600.0)
     _PG_URL = args.pg_url
-    names = [n.strip() for n in args.db.split(",") if n.strip()]
     servers: dict[str, Server] = {}
     misses: list[str] = []
     try:
-        for name in names:
-            if name == "sqlite":
-                work_db = Path(tempfile.mkdtemp(prefix="dmhub-load-db-")) / "dmhub.sqlite3"
-                servers[name] = start_server(name, f"sqlite:///{work_db}", scratch_db=None)
-            elif name == "postgres":
-                scratch, url = create_scratch(args.pg_url)
-                try:
-                    servers[name] = start_server(name, url, scratch_db=scratch)
-                except BaseException:
-                    drop_scratch(scratch)
-                    raise
-            else:
-                raise SystemExit(f"unknown --db {name!r}")
-            warm(servers[name])
-            print(
-                f"{name}: serving {servers[name].url} (pid {servers[name].process.pid}), "
-                f"{len(servers[name].recordings)} recordings, {len(servers[name].analyses)} warmed analyses"
-            )
+        codes = [("", ROOT)] + ([("@" + args.compare.name, args.compare.resolve())] if args.compare else [])
+        for db in [n.strip() for n in args.db.split(",") if n.strip()]:
+            for suffix, code in codes:
+                name = db + suffix
+                if db == "sqlite":
+                    work_db = Path(tempfile.mkdtemp(prefix="dmhub-load-db-")) / "dmhub.sqlite3"
+                    servers[name] = start_server(name, f"sqlite:///{work_db}", scratch_db=None, code=code)
+                elif db == "postgres":
+                    scratch, url = create_scratch(args.pg_url)
+                    try:
+                        servers[name] = start_server(name, url, scratch_db=scratch, code=code)
+                    except BaseException:
+                        drop_scratch(scratch)
+                        raise
+                else:
+                    raise SystemExit(f"unknown --db {db!r}")
+                warm(servers[name])
+                print(
+                    f"{name}: serving {servers[name].url} (pid {servers[name].process.pid}, code {code}), "
+                    f"{len(servers[name].recordings)} recordings, {len(servers[name].analyses)} warmed analyses"
+                )
+        names = list(servers)
         rounds: dict[str, list[Round]] = {n: [] for n in names}
         tables: dict[str, list[dict[str, dict[str, float]]]] = {n: [] for n in names}
         for i in range(args.repeat):
@@ -480,7 +499,19 @@ def main() -> int:
                 rounds[name].append(rnd)
                 tables[name].append(print_round(name, i, rnd))
         for name in names:
-            misses += summarise(servers[name], rounds[name], tables[name])
+            if "@" in name:  # the comparison checkout: reported, not held to the targets
+                summarise(servers[name], rounds[name], tables[name])
+            else:
+                misses += summarise(servers[name], rounds[name], tables[name])
+        for name in [n for n in names if "@" in n]:
+            mine = name.split("@")[0]
+            print(f"\n{mine} / {name} (median over rounds; < 1 is faster here):")
+            for cls in ("all", *MIX):
+                for key in ("rps", "p50", "p95"):
+                    a = [t[cls][key] for t in tables[mine] if cls in t and key in t[cls]]
+                    b = [t[cls][key] for t in tables[name] if cls in t and key in t[cls]]
+                    if a and b and statistics.median(b) > 0:
+                        print(f"  {cls:13s} {key}: {statistics.median(a) / statistics.median(b):.2f}")
     finally:
         for server in servers.values():
             stop_server(server)
