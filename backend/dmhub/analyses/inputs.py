@@ -492,6 +492,15 @@ def read_plain(path: Any, layout: PlainLayout, rows: Sequence[int], out: NDArray
                     done += got
 
 
+def _consecutive_rows(rec: RecordingInfo, names: Sequence[str]) -> list[int] | None:
+    """The rows of ``names`` in the blob when they are consecutive and ascending (mappable as one
+    strided array), else None."""
+    if not names or any(n not in rec.channels for n in names):
+        return None
+    rows = [rec.channels.index(n) for n in names]
+    return rows if rows == list(range(rows[0], rows[0] + len(rows))) else None
+
+
 def map_channels(blobs: BlobStore, rec: RecordingInfo, names: Sequence[str]) -> FloatArray | None:
     """The named channels as a read-only ``(len(names), n_samples)`` float64 array mapped from the blob
     file (no copy), or None when they cannot be mapped: stored as float32, in several chunks along time,
@@ -501,10 +510,8 @@ def map_channels(blobs: BlobStore, rec: RecordingInfo, names: Sequence[str]) -> 
     Where the samples lie comes from the recording's ``layout`` (recorded at ingest), so HDF5 is not
     opened — opening it holds the GIL for about a millisecond, time taken from the science on the other
     thread; for a recording without one it is looked up in the file."""
-    if not names or any(n not in rec.channels for n in names):
-        return None
-    rows = [rec.channels.index(n) for n in names]
-    if rows != list(range(rows[0], rows[0] + len(rows))):
+    rows = _consecutive_rows(rec, names)
+    if rows is None:
         return None
     path = blobs.path_for(rec.sha256)
     layout = rec.layout if rec.layout is not None else sample_layout(path)
@@ -538,10 +545,8 @@ def map_blocks(blobs: BlobStore, rec: RecordingInfo, names: Sequence[str]) -> li
     per chunk along time, in order (no copy: a recording over 16 MiB is stored in several chunks, which
     :func:`map_channels` cannot map as one array), or None when they cannot be mapped (float32, filtered,
     another byte order, rows not consecutive). One mapping of the file backs every block."""
-    if not names or any(n not in rec.channels for n in names):
-        return None
-    rows = [rec.channels.index(n) for n in names]
-    if rows != list(range(rows[0], rows[0] + len(rows))):
+    rows = _consecutive_rows(rec, names)
+    if rows is None:
         return None
     path = blobs.path_for(rec.sha256)
     try:

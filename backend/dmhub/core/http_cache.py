@@ -9,8 +9,9 @@
   when a client first asks for gzip) without rebuilding or re-serialising the figure.
 * :class:`ImmutableStaticFiles` serves the hashed build files under ``/assets`` with
   ``Cache-Control: public, max-age=31536000, immutable`` (their names change with their content) and
-  their gzip form compressed once and kept in a bounded cache (the plotly chunk is 4.6 MB; gzip level 9
-  of it costs ≈ 0.3 s of CPU, which the middleware would otherwise spend on every download).
+  their gzip form compressed once and kept in a bounded cache (the plotly chunk is 4.8 MB; gzip level 9
+  of it took 3.4 s of CPU on the loaded development machine, which the middleware would otherwise spend
+  on every download).
 
 Compression of everything else (JSON, HTML) is Starlette's ``GZipMiddleware``, which leaves
 ``text/event-stream`` alone and passes a body that already has a ``Content-Encoding`` through.
