@@ -138,7 +138,7 @@ def start_server(name: str, database_url: str, *, scratch_db: str | None, code: 
         stderr=subprocess.STDOUT,
     )
     server = Server(name, f"http://127.0.0.1:{port}", database_url, work, process, scratch_db=scratch_db)
-    deadline = time.monotonic() + 60
+    deadline = time.monotonic() + 240  # a loaded machine: the first start takes a while
     while time.monotonic() < deadline:
         try:
             if httpx.get(f"{server.url}/healthz", timeout=1).status_code == 200:
@@ -147,7 +147,7 @@ def start_server(name: str, database_url: str, *, scratch_db: str | None, code: 
             time.sleep(0.2)
     else:
         stop_server(server)
-        raise RuntimeError(f"{name}: the server did not answer /healthz in 60 s; see {work / 'serve.log'}")
+        raise RuntimeError(f"{name}: the server did not answer /healthz in 240 s; see {work / 'serve.log'}")
     describe(server)
     return server
 

@@ -22,7 +22,12 @@ from dmhub.core.cache import ByteLRU
 from dmhub.core.config import Settings, get_settings
 from dmhub.core.db import Database
 from dmhub.core.errors import RequestContextMiddleware, install_error_handlers, problem_response
-from dmhub.core.http_cache import GZIP_LEVEL, ConditionalGetMiddleware, ImmutableStaticFiles
+from dmhub.core.http_cache import (
+    GZIP_LEVEL,
+    UNCOMPRESSED_TYPES,
+    ConditionalGetMiddleware,
+    ImmutableStaticFiles,
+)
 from dmhub.core.openapi import install_problem_openapi
 from dmhub.core.security_headers import SecurityHeadersMiddleware
 from dmhub.core.storage import BlobStore
@@ -149,7 +154,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     # 304 for a GET whose If-None-Match names the route's ETag, then gzip for a client that takes it
     # (never text/event-stream, never a body that is already encoded: the cached figures and assets)
     app.add_middleware(ConditionalGetMiddleware)
-    app.add_middleware(GZipMiddleware, minimum_size=1024, compresslevel=GZIP_LEVEL)
+    app.add_middleware(
+        GZipMiddleware,
+        minimum_size=1024,
+        compresslevel=GZIP_LEVEL,
+        exclude_content_types=UNCOMPRESSED_TYPES,
+    )
     # outermost: every response gets the headers, the last-resort 500 of RequestContextMiddleware too
     app.add_middleware(SecurityHeadersMiddleware, hsts=settings.environment == "production")
 

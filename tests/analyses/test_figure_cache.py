@@ -100,3 +100,9 @@ def test_json_lists_are_compressed_but_the_event_stream_never_is(world: World) -
         assert "content-encoding" not in events.headers
         body = b"".join(events.iter_raw())
     assert b"event: end" in body
+
+
+def test_binary_downloads_are_not_compressed(world: World, spectrum: dict[str, Any]) -> None:
+    r = world.a.get(f"{world.base}/analyses/{spectrum['id']}/data", headers={"Accept-Encoding": "gzip"})
+    assert r.status_code == 200 and r.headers["content-type"] == "application/x-hdf5"
+    assert "content-encoding" not in r.headers  # float arrays gain little; a recording can be 100s of MB

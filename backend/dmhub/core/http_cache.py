@@ -28,6 +28,7 @@ from typing import Any
 
 import anyio.to_thread
 from starlette.datastructures import Headers, MutableHeaders
+from starlette.middleware.gzip import DEFAULT_EXCLUDED_CONTENT_TYPES
 from starlette.requests import Request
 from starlette.responses import FileResponse, Response
 from starlette.staticfiles import StaticFiles
@@ -42,6 +43,16 @@ REVALIDATE = "private, no-cache"
 GZIP_LEVEL = 6  # ≈ the size of level 9 at a third of its CPU on figure JSON
 COMPRESSIBLE_SUFFIXES = (".js", ".mjs", ".css", ".svg", ".json", ".map", ".html", ".txt", ".wasm")
 LANGUAGE_MAX = 16
+#: Not compressed: event streams and already-compressed or binary bodies (the default list of Starlette),
+#: and the binary downloads of this service — HDF5 and MAT files of float arrays gain little from gzip
+#: and can be hundreds of MB (a recording), PDFs are compressed inside.
+UNCOMPRESSED_TYPES = (
+    *DEFAULT_EXCLUDED_CONTENT_TYPES,
+    "application/x-hdf5",
+    "application/x-matlab-data",
+    "application/octet-stream",
+    "application/pdf",
+)
 
 
 def strong_etag(*parts: str) -> str:
