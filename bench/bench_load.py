@@ -505,7 +505,7 @@ def main() -> int:
                 misses += summarise(servers[name], rounds[name], tables[name])
         for name in [n for n in names if "@" in n]:
             mine = name.split("@")[0]
-            print(f"\n{mine} / {name} (median over rounds; < 1 is faster here):")
+            print(f"\n{mine} / {name} (median over rounds; rps > 1 is more here, latencies < 1 faster here):")
             for cls in ("all", *MIX):
                 for key in ("rps", "p50", "p95"):
                     a = [t[cls][key] for t in tables[mine] if cls in t and key in t[cls]]
