@@ -22,13 +22,8 @@ from collections.abc import Iterable
 import numpy as np
 from numpy.typing import NDArray
 
-from dmhub.science.spectra import (
-    PhaseSpectrumResult,
-    PsdResult,
-    SegmentGrid,
-    _one_sided_factor,
-    _segment_ffts,
-)
+from dmhub.science.spectra import PhaseSpectrumResult, PsdResult, SegmentGrid
+from dmhub.science.spectra.segments import _one_sided_factor, _segment_ffts
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
