@@ -91,13 +91,6 @@ def test_statistics_are_table_6_3_4_1_whole_and_moving(world: World) -> None:
     )
     assert [r["channel"] for r in rows] == CHANNELS and rows[3]["unit"] == "N m"
     assert float(rows[0]["rms"]) == float(whole.rms[0])
-    plot = world.a.get(
-        f"{world.base}/analyses/{result['id']}/plot", params={"quantity": "peak_to_peak", "max_points": 16}
-    ).json()
-    assert all(len(t["x"]) <= 16 for t in plot["traces"])
-    assert max(plot["traces"][0]["y"]) == float(
-        moving.peak_to_peak[0].max()
-    )  # the min/max envelope keeps the peak
     problem = refused(world, "statistics", {"recording_id": world.rec("1500 rpm"), "moving_window_s": 60.0})
     assert locs(problem) == [["body", "params", "moving_window_s"]]
     problem = refused(world, "statistics", {"recording_id": world.rec("1500 rpm"), "time_rate_fraction": 1.0})
@@ -141,16 +134,6 @@ def test_a_waterfall_of_constant_speed_runs_is_waterfall_from_runs(
     assert waterfall["summary"]["order_lines"] == list(orders)
     lines = order_lines(expected.speed_rad_s, orders)
     np.testing.assert_allclose(stored.table("order_lines").array("freq_hz").data, lines.freq_hz, rtol=1e-12)
-    plot = world.a.get(
-        f"{world.base}/analyses/{waterfall['id']}/plot", params={"max_points": 64, "channel": "Fx"}
-    ).json()
-    (heat,) = plot["heatmaps"]
-    assert len(heat["x"]) <= 64 and len(heat["z"]) == len(SPEEDS) and heat["y_unit"] == "rpm"
-    nb = stored.table("waterfall").array("narrowband_rms").data[0]
-    assert max(max(v for v in row if v is not None) for row in heat["z"]) == float(
-        nb[:, 1:].max()
-    )  # bucket maxima
-    assert [o["label"] for o in plot["order_lines"]] == list(orders)
     rows = list(
         csv.reader(
             io.StringIO(
@@ -289,12 +272,6 @@ def test_a_spectrogram_is_the_stft_of_the_recording(world: World) -> None:
         stored.table("spectrogram").array("psd").data, expected.psd, rtol=1e-12, atol=0
     )
     np.testing.assert_array_equal(stored.axes["time_s"].values, expected.time_s)
-    plot = world.a.get(f"{world.base}/analyses/{result['id']}/plot", params={"max_points": 40}).json()
-    assert [h["channel"] for h in plot["heatmaps"]] == ["Fx", "Mz"]
-    assert all(len(h["x"]) <= 40 and len(h["z"]) == expected.time_s.size for h in plot["heatmaps"])
-    assert max(max(v for v in row if v is not None) for row in plot["heatmaps"][0]["z"]) == float(
-        expected.psd[0, 1:, :].max()
-    )
     problem = refused(world, "spectrogram", {"recording_id": world.rec("2500 rpm"), "average": "median"})
     assert locs(problem) == [["body", "params", "average"]]
 
@@ -335,8 +312,6 @@ def test_the_line_table_is_labelled_against_the_speed_and_the_bearing(world: Wor
     one_n = next(line for line in fx["lines"] if line["label"] == "1N")
     assert abs(one_n["frequency_hz"] - 50.0) < 0.1 and one_n["rms"]["unit"] == "N" and one_n["order_h"] == 1.0
     assert result["resolved"]["references"]["shaft_hz"] == pytest.approx(50.0, rel=1e-12)
-    plot = world.a.get(f"{world.base}/analyses/{result['id']}/plot", params={"max_points": 100}).json()
-    assert len(plot["lines"]) == int(mine.size) and all(len(t["x"]) <= 100 for t in plot["traces"])
     problem = refused(world, "lines", {"recording_id": world.rec("3000 rpm"), "f_max_hz": 2000})
     assert locs(problem) == [["body", "params", "f_max_hz"]]
 
@@ -379,10 +354,6 @@ def test_frfs_are_h1_and_coherence_between_channels(world: World) -> None:
     pair = result["summary"]["frf"]["pairs"][0]
     assert pair["unit"] == "1" and pair["mean_coherence"] > 0.99
     assert abs(stored.table("frf").array("h1").data[0, 0, 1:]).mean() == pytest.approx(2.0, rel=1e-2)
-    plot = world.a.get(f"{world.base}/analyses/{result['id']}/plot", params={"max_points": 30}).json()
-    assert {t["quantity"] for t in plot["traces"]} == {"h1_magnitude", "h1_phase_rad"} and all(
-        len(t["x"]) <= 30 for t in plot["traces"]
-    )
     problem = refused(
         world,
         "transfer",

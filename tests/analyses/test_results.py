@@ -1,6 +1,6 @@
 """Result storage and the pieces of the analyses that need no database: the HDF5 layout (bit-exact and
-byte-deterministic), CSV (reads back to the same numbers), log-bucket decimation (bounded, keeps every
-bucket's maximum), and the defaults per device kind."""
+byte-deterministic), CSV (reads back to the same numbers) and the defaults per device kind (the figures'
+decimation is tested in tests/figures/test_decimate.py)."""
 
 from __future__ import annotations
 
@@ -10,8 +10,6 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
-from hypothesis import strategies as st
 
 from dmhub.analyses.defaults import ParameterError, defaults_for, resolve_preprocessing, resolve_spectral
 from dmhub.analyses.inputs import tach_pulse_times
@@ -20,12 +18,8 @@ from dmhub.analyses.results import (
     Axis,
     ResultData,
     Table,
-    bucket_max,
     hdf5_bytes,
     iter_csv,
-    log_buckets,
-    log_decimation,
-    peak_trace,
     read_hdf5,
 )
 from dmhub.analyses.schemas import SpectrumParams
@@ -109,43 +103,6 @@ def test_csv_tables_read_back_to_the_same_numbers() -> None:
     assert [r[0] for r in rows[1:66]] == ["a"] * 65
     lines = list(csv.reader(io.StringIO("".join(iter_csv(result.select(["Mz"]), "rows")))))
     assert lines == [["channel", "f [Hz]"], ["Mz", repr(math.pi)]]
-
-
-@settings(max_examples=40, deadline=None)
-@given(
-    n=st.integers(min_value=3, max_value=5000),
-    max_points=st.integers(min_value=16, max_value=400),
-    seed=st.integers(min_value=0, max_value=10_000),
-)
-def test_log_buckets_are_bounded_and_keep_each_buckets_maximum(n: int, max_points: int, seed: int) -> None:
-    rng = np.random.default_rng(seed)
-    freq = np.arange(n) * 0.25
-    y = rng.lognormal(size=n) * np.where(rng.random(n) < 0.01, 1e6, 1.0)  # sparse tall lines
-    dec = log_decimation(freq, max_points)
-    x_out, y_out = peak_trace(freq, y, dec)
-    assert 0 < len(x_out) <= max_points
-    assert x_out == sorted(x_out) and x_out[0] > 0
-    assert max(y_out) == y[1:].max()  # the tallest line above DC is always there
-    starts = dec.starts
-    ends = np.append(starts[1:], dec.freq_hz.size)
-    kept = y[dec.first :]
-    for s, e, value in zip(starts, ends, y_out, strict=True):
-        assert value == kept[s:e].max()
-    if n - 1 <= max_points:
-        assert len(x_out) == n - 1  # nothing to decimate: every bin but DC
-    else:
-        assert len(x_out) >= max_points // 2  # buckets are filled, not left mostly empty
-
-
-def test_bucket_max_of_heatmap_rows() -> None:
-    z = np.arange(24.0).reshape(2, 12)
-    z[1, 3] = np.nan
-    starts = log_buckets(np.arange(1.0, 13.0), 4)
-    got = bucket_max(z, starts)
-    ends = np.append(starts[1:], 12)
-    for j, (s, e) in enumerate(zip(starts, ends, strict=True)):
-        assert got[0, j] == z[0, s:e].max()
-        assert got[1, j] == np.nanmax(z[1, s:e])
 
 
 def test_defaults_per_device_kind() -> None:

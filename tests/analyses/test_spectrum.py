@@ -9,7 +9,6 @@ from __future__ import annotations
 import csv
 import hashlib
 import io
-import math
 from typing import Any
 
 import numpy as np
@@ -248,7 +247,7 @@ def test_a_background_of_another_equipment_is_refused(world: World) -> None:
 def test_another_supplier_sees_nothing_of_it(world: World, spectrum: dict[str, Any]) -> None:
     b = world.clients["supplier_b"]
     url = f"{world.base}/analyses/{spectrum['id']}"
-    for suffix in ("", "/data", "/data?format=csv", "/plot"):
+    for suffix in ("", "/data", "/data?format=csv"):
         r = b.get(url + suffix)
         assert r.status_code == 404, (suffix, r.text)
         assert r.headers["content-type"].startswith("application/problem+json")
@@ -334,55 +333,6 @@ def test_the_csv_parses_back_to_the_same_numbers(world: World, spectrum: dict[st
     )
 
 
-# --- plot payload -----------------------------------------------------------------------------------------
-
-
-def test_the_plot_payload_is_bounded_and_keeps_every_peak(world: World, spectrum: dict[str, Any]) -> None:
-    full = result_of(world, spectrum["id"])
-    freq = full.axes["freq_hz"].values
-    psd = full.table("spectrum").array("psd").data
-    for max_points in (16, 50, 200):
-        r = world.a.get(f"{world.base}/analyses/{spectrum['id']}/plot", params={"max_points": max_points})
-        assert r.status_code == 200, r.text
-        payload = r.json()
-        assert payload["x_axis"]["scale"] == "log"
-        traces = [t for t in payload["traces"] if t["quantity"] == "psd"]
-        assert [t["channel"] for t in traces] == CHANNELS
-        assert {t["quantity"] for t in payload["traces"]} == {"psd", "background_psd"}
-        for i, trace in enumerate(traces):
-            assert 0 < len(trace["x"]) <= max_points and trace["n_source"] == freq.size
-            x, y = np.array(trace["x"]), np.array(trace["y"])
-            assert np.all(np.diff(x) > 0) and x[0] > 0  # log axis: no DC
-            # every point is a real bin, with its own value
-            k = np.searchsorted(freq, x)
-            np.testing.assert_array_equal(freq[k], x)
-            np.testing.assert_array_equal(psd[i, k], y)
-            # no peak is lost: the largest bin above DC is there, and so is the largest bin of every decade
-            top = 1 + int(np.argmax(psd[i, 1:]))
-            assert freq[top] in set(x.tolist())
-            for lo in (1.0, 10.0, 100.0, 1000.0):
-                band = (freq >= lo) & (freq < 10 * lo)
-                assert psd[i, band].max() <= y.max()
-                assert psd[i, band].max() in set(y[(x >= lo) & (x < 10 * lo)].tolist()) or max_points < 50
-    one = world.a.get(
-        f"{world.base}/analyses/{spectrum['id']}/plot", params={"channel": "Mz", "quantity": "narrowband_rms"}
-    ).json()
-    assert [t["channel"] for t in one["traces"]] == ["Mz", "Mz"]
-    assert one["traces"][0]["unit"] == "N m"
-    phase = world.a.get(
-        f"{world.base}/analyses/{spectrum['id']}/plot", params={"quantity": "phase_rad", "max_points": 100}
-    ).json()
-    assert all(len(t["y"]) <= 100 and all(abs(v) <= math.pi for v in t["y"]) for t in phase["traces"])
-    assert (
-        world.a.get(f"{world.base}/analyses/{spectrum['id']}/plot", params={"quantity": "speed"}).status_code
-        == 422
-    )
-    assert (
-        world.a.get(f"{world.base}/analyses/{spectrum['id']}/plot", params={"max_points": 5}).status_code
-        == 422
-    )
-
-
 def test_a_job_needing_more_memory_than_the_limit_is_refused_before_it_is_queued(world: World) -> None:
     """Issue #15: nfft = 2⁴⁰ was accepted (202) and the job died of MemoryError."""
     problem = refused(world, "spectrum", {"recording_id": world.rec("3000 rpm"), "nfft": 2**40})
@@ -422,3 +372,64 @@ def test_a_statistics_job_beyond_the_memory_limit_is_refused_before_it_is_queued
     assert ["body", "params", "recording_id"] in locs(problem)
     msg = next(e["msg"] for e in problem["errors"] if e["loc"] == ["body", "params", "recording_id"])
     assert "of working memory" in msg and "the limit is 64 KiB (DMHUB_JOB_MAX_MEMORY_BYTES)" in msg
+
+
+class _Context:
+    """A job context in this process (no runner): the app's database, blobs and settings."""
+
+    def __init__(self, world: World, params: dict[str, Any], inputs: tuple[Any, ...]) -> None:
+        import uuid
+
+        self.job_id = uuid.uuid4()
+        self.settings = world.app.state.settings
+        self.blobs = world.app.state.blobs
+        self.database = world.app.state.db
+        self.params = params
+        self.inputs = inputs
+
+    def progress(self, fraction: float, message: str) -> None:
+        return None
+
+    def check_cancelled(self) -> None:
+        return None
+
+
+#: A spectrum job's measured peak is within this factor of its estimate (channels × spectral_working_bytes)
+#: either way. Measured 2.5 × above it on the 38 000-sample demo record: the Welch loop's FFT block
+#: (up to 4 MiB of segments, _BLOCK_BUDGET_BYTES) and the preprocessed copy are not in the per-channel
+#: estimate; both are bounded (the block) or a small multiple of the record, which the estimate counts.
+SPECTRUM_MEMORY_FACTOR = 3.0
+
+
+def test_a_spectrum_run_peaks_within_its_memory_estimate(world: World) -> None:
+    """Issue #15: the spectrum's estimate is per channel (the record, a segment and its window, the FFT's
+    arrays); a real run (``run_spectrum`` in this process, tracemalloc) of the whole recording's channels
+    peaks within SPECTRUM_MEMORY_FACTOR of channels × estimate."""
+    import tracemalloc
+    import uuid
+
+    from dmhub.analyses.defaults import spectral_working_bytes
+    from dmhub.analyses.kinds import run_spectrum
+    from dmhub.jobs.registry import InputRef
+    from dmhub.measurements.models import Recording
+
+    rec_id = uuid.UUID(world.rec("3000 rpm"))
+    with world.app.state.db.session() as s:
+        rec = s.get(Recording, rec_id)
+        assert rec is not None
+        n_samples, sha = rec.n_samples, rec.content_sha256
+    params = {"recording_id": str(rec_id), "phase": False}
+    ctx = _Context(world, params, (InputRef("recording", rec_id, sha),))
+    run_spectrum(ctx)  # once before measuring: imports and caches are not the job's working memory
+    tracemalloc.start()
+    try:
+        outcome = run_spectrum(ctx)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    grid = outcome.summary["grid"]
+    channels = len(outcome.summary["channels"])
+    estimate = channels * spectral_working_bytes(
+        n_samples=n_samples, segment=grid["segment_samples"], nfft=grid["nfft"]
+    )
+    assert estimate / SPECTRUM_MEMORY_FACTOR <= peak <= SPECTRUM_MEMORY_FACTOR * estimate, (peak, estimate)

@@ -528,3 +528,36 @@ def test_an_explicit_conversion_is_applied_and_recorded(
         assert a["conversions"] == ["psd -> narrowband_rms (sqrt(PSD·Δf), Δf = 1 Hz)"]
         assert a["verdict"] == plain[axis]["verdict"] and a["counts"] == plain[axis]["counts"]
         assert a["worst_margin_db"] == pytest.approx(plain[axis]["worst_margin_db"], abs=1e-9)
+
+
+def test_a_check_beyond_the_memory_limit_is_refused_and_one_within_runs(
+    world: World, demo_spectra: dict[int, str]
+) -> None:
+    """Issue #15: a measured subject needs its result blob read and decoded and the per-bin arrays of every
+    judged axis (compliance_working_bytes); one byte below that the request is refused naming the
+    analysis, the size and the limit, at that limit it runs."""
+    from dmhub.analyses.defaults import format_bytes
+    from dmhub.compliance import service
+    from dmhub.compliance.kinds import compliance_working_bytes
+    from dmhub.compliance.schemas import ComplianceParams
+
+    params = {
+        "requirement_set_id": str(world.requirement_set_id),
+        "analysis_id": demo_spectra[DEMO_SPEEDS_RPM[0]],
+    }
+    p = ComplianceParams.model_validate(params)
+    with world.app.state.db.session() as session:
+        estimate = compliance_working_bytes(service.resolve(session, None, p), p)
+    assert estimate > 0
+    original = world.app.state.settings
+    try:
+        world.app.state.settings = original.model_copy(update={"job_max_memory_bytes": estimate - 1})
+        body = _refused(world, params)
+        assert problem_locs(body) == [["body", "params", "analysis_id"]]
+        msg = body["errors"][0]["msg"]
+        assert f"needs ≈ {format_bytes(estimate)} of working memory" in msg
+        assert f"the limit is {format_bytes(estimate - 1)} (DMHUB_JOB_MAX_MEMORY_BYTES)" in msg
+        world.app.state.settings = original.model_copy(update={"job_max_memory_bytes": estimate})
+        assert comply(world, params)["verdict"] in ("pass", "fail", "not_assessable")
+    finally:
+        world.app.state.settings = original

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import tempfile
 from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -100,3 +101,23 @@ def _count(page: Any) -> int:
 
 def locs(problem: dict[str, Any]) -> list[list[Any]]:
     return [e["loc"] for e in problem.get("errors", [])]
+
+
+@contextmanager
+def memory_limit(world: World, limit_bytes: int) -> Iterator[None]:
+    """The app's ``job_max_memory_bytes`` (DMHUB_JOB_MAX_MEMORY_BYTES) set to ``limit_bytes`` meanwhile."""
+    original = world.app.state.settings
+    world.app.state.settings = original.model_copy(update={"job_max_memory_bytes": limit_bytes})
+    try:
+        yield
+    finally:
+        world.app.state.settings = original
+
+
+def refused_for_memory(problem: dict[str, Any], loc: list[Any], limit: str) -> str:
+    """The message of the memory refusal at ``loc``: it names the estimate and the limit."""
+    assert ["body", "params", *loc] in locs(problem), problem
+    msg = next(e["msg"] for e in problem["errors"] if e["loc"] == ["body", "params", *loc])
+    assert "of working memory" in msg and f"the limit is {limit} (DMHUB_JOB_MAX_MEMORY_BYTES)" in msg, msg
+    assert "needs ≈ " in msg, msg
+    return str(msg)

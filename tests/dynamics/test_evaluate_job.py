@@ -16,8 +16,10 @@ from typing import Any
 import numpy as np
 import pytest
 
+from dmhub.analyses.defaults import format_bytes
 from dmhub.analyses.results import read_hdf5
 from dmhub.dynamics.kinds import run_dynamics_evaluate
+from dmhub.dynamics.kinds.evaluate import evaluate_working_bytes
 from dmhub.dynamics.schemas import (
     INSTANT_SERIES_SAMPLES,
     INSTANT_SPECTRUM_BINS,
@@ -26,7 +28,16 @@ from dmhub.dynamics.schemas import (
 )
 from dmhub.jobs.registry import JobCancelled
 from dmhub.science.representations import HarmonicModel, LineSpectrum, representation_from_dict
-from tests.dynamics.conftest import World, locs, refused, run_job, start, wait
+from tests.dynamics.conftest import (
+    World,
+    locs,
+    memory_limit,
+    refused,
+    refused_for_memory,
+    run_job,
+    start,
+    wait,
+)
 
 RPM = 2 * math.pi / 60
 GYRO = {
@@ -359,3 +370,17 @@ def test_dynamics_evaluate_422s_name_the_field(world: World, version: dict[str, 
     assert loc_of({**ts, "representation": GYRO, "phase_seed": 1, "equipment_id": str(uuid.uuid4())}) == [
         ["body", "params", "equipment_id"]
     ]
+
+
+def test_an_evaluation_beyond_the_memory_limit_is_refused_and_one_within_runs(world: World) -> None:
+    """Issue #15: every axis's series and spectrum are kept until the result is assembled
+    (evaluate_working_bytes). With 8 MiB, 500 000 samples (≈ 34 MiB) are refused naming duration_s, the
+    size and the limit; the 50 000 samples of GYRO_JOB (≈ 3.5 MiB) run."""
+    small = evaluate_working_bytes(n_axes=1, n_samples=50_000, n_bins=100)
+    large = evaluate_working_bytes(n_axes=1, n_samples=500_000, n_bins=100)
+    assert small < 2**23 < large
+    with memory_limit(world, 2**23):
+        p = refused(world.a, world, "dynamics_evaluate", {**GYRO_JOB, "duration_s": 250.0})
+        msg = refused_for_memory(p, ["duration_s"], "8 MiB")
+        assert f"needs ≈ {format_bytes(large)}" in msg and "500000 samples" in msg
+        run_job(world.a, world, "dynamics_evaluate", GYRO_JOB)

@@ -14,7 +14,7 @@ import pytest
 from dmhub.dynamics.kinds import run_gyro_validity
 from dmhub.dynamics.schemas import GyroValidityParams
 from dmhub.science.dynamics.gyro import CaseVibration, EtgParameters, craig_error, tuning_speed_rad_s
-from tests.dynamics.conftest import World, locs, refused, run_job
+from tests.dynamics.conftest import World, locs, memory_limit, refused, refused_for_memory, run_job
 
 PARAMS: dict[str, Any] = {
     "amplitudes_deg": [0.5, 5.0],
@@ -149,3 +149,13 @@ def test_a_suppliers_map_is_its_own(world: World, vmap: dict[str, Any]) -> None:
     gyro = world.a.post(f"{world.base}/equipment", json={"kind": "iru_gyro", "name": "IRU-A"}).json()
     p = refused(world.clients["supplier_b"], world, "gyro_validity", {**PARAMS, "equipment_id": gyro["id"]})
     assert locs(p) == [["body", "params", "equipment_id"]]  # B cannot name A's gyro
+
+
+def test_a_map_beyond_the_memory_limit_is_refused_and_one_within_runs(world: World) -> None:
+    """Issue #15: one simulation holds ≈ 400 bytes per sample; with 1 MiB, 20 001 samples (8 MB) are
+    refused naming sample_interval_s, the size and the limit, and the 201 samples of PARAMS run."""
+    with memory_limit(world, 2**20):
+        p = refused(world.a, world, "gyro_validity", {**PARAMS, "sample_interval_s": 1e-5})
+        msg = refused_for_memory(p, ["sample_interval_s"], "1 MiB")
+        assert "20001 samples" in msg and "MiB of working memory" in msg
+        run_job(world.a, world, "gyro_validity", {**PARAMS, "amplitudes_deg": [1.0], "frequencies_hz": [1.0]})

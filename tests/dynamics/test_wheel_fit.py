@@ -15,6 +15,8 @@ from typing import Any
 import numpy as np
 import pytest
 
+from dmhub.analyses.defaults import format_bytes
+from dmhub.dynamics.kinds.wheel_fit import wheel_fit_working_bytes
 from dmhub.science.dynamics.wheel import HarmonicTable
 from dmhub.science.synth import (
     BearingGeometry,
@@ -24,7 +26,7 @@ from dmhub.science.synth import (
     WheelSynthSpec,
     synth_wheel_campaign,
 )
-from tests.dynamics.conftest import World, locs, refused, run_job
+from tests.dynamics.conftest import World, locs, memory_limit, refused, refused_for_memory, run_job
 
 RPM = 2 * math.pi / 60
 MODE_HZ = 150.0
@@ -316,3 +318,29 @@ def test_suppliers_see_only_their_own_fits(world: World, campaign: dict[str, Any
     ]
     reviewer = world.clients["reviewer"]
     assert reviewer.get(f"{world.base}/dynamics/results/{result_id}").status_code == 200
+
+
+def test_a_fit_beyond_the_memory_limit_is_refused_and_one_within_runs(
+    world: World, campaign: dict[str, Any]
+) -> None:
+    """Issue #15: a fit of a stored waterfall needs its PSD and narrowband RMS of every channel read, the
+    fitted components' PSD and the fit's matrices (wheel_fit_working_bytes); one byte below that the
+    request is refused naming the analysis, the size and the limit, at that limit it runs."""
+    wid = campaign["waterfall_id"]
+    analysis = world.a.get(f"{world.base}/analyses/{wid}").json()
+    n_freq = analysis["summary"]["grid"]["nfft"] // 2 + 1
+    estimate = wheel_fit_working_bytes(
+        n_read=len(analysis["resolved"]["channels"]),
+        n_components=2,
+        n_speeds=analysis["summary"]["n_rows"],
+        n_freq=n_freq,
+    )
+    params = {"waterfall_analysis_id": wid, "components": ["Fx", "Mx"], "mode_freq_hz": [MODE_HZ]}
+    with memory_limit(world, estimate - 1):
+        p = refused(world.a, world, "wheel_fit", params)
+        msg = refused_for_memory(p, ["waterfall_analysis_id"], format_bytes(estimate - 1))
+        assert (
+            f"needs ≈ {format_bytes(estimate)} of working memory" in msg and f"× {n_freq} frequencies" in msg
+        )
+    with memory_limit(world, estimate):
+        run_job(world.a, world, "wheel_fit", params)

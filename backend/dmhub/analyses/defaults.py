@@ -293,16 +293,30 @@ def spectral_working_bytes(*, n_samples: int, segment: int, nfft: int) -> int:
     return 8 * n_samples + 16 * segment + 4 * 16 * (nfft // 2 + 1) + 8 * nfft
 
 
-def check_working_memory(field: str, estimate_bytes: int, what: str, *, limit: int) -> None:
+def check_working_memory(
+    field: str, estimate_bytes: int, what: str, *, limit: int, per_channel: bool = True
+) -> None:
     """Refuse (:class:`ParameterError` naming ``field``) what needs more working memory than the jobs may
     use (``limit``: the app's ``Settings.job_max_memory_bytes``, ``DMHUB_JOB_MAX_MEMORY_BYTES``); checked
-    in ``prepare``, before the job is queued, and again when the job resolves its inputs."""
+    in ``prepare``, before the job is queued, and again when the job resolves its inputs. ``per_channel``:
+    the estimate is of one channel (the spectral kinds), else of the whole job."""
     if estimate_bytes > limit:
         raise ParameterError(
             field,
-            f"{what} needs ≈ {format_bytes(estimate_bytes)} of working memory per channel; the limit is "
-            f"{format_bytes(limit)} (DMHUB_JOB_MAX_MEMORY_BYTES)",
+            f"{what} needs ≈ {format_bytes(estimate_bytes)} of working memory{' per channel' if per_channel else ''}; "
+            f"the limit is {format_bytes(limit)} (DMHUB_JOB_MAX_MEMORY_BYTES)",
         )
+
+
+def refuse_over_memory(loc: list[str | int], estimate_bytes: int, what: str, *, limit: int) -> None:
+    """:func:`check_working_memory` of a whole job as the 422 problem naming ``loc`` (under
+    ``body.params``) that ``prepare`` raises before the job is queued."""
+    try:
+        check_working_memory(str(loc[0]), estimate_bytes, what, limit=limit, per_channel=False)
+    except ParameterError as exc:
+        from .inputs import field_problem
+
+        raise field_problem(loc, str(exc)) from None
 
 
 def format_bytes(n: int) -> str:
@@ -324,3 +338,48 @@ def check_frequency(name: str, value: float | None, fs_hz: float, *, inclusive: 
         raise ParameterError(
             name, f"{name}={value:g} Hz is above the Nyquist frequency ({nyquist:g} Hz at fs={fs_hz:g} Hz)"
         )
+
+
+# --- the plan of one job: the defaults applied to one sampling rate ----------------------------------------
+
+
+@dataclass(frozen=True)
+class Plan:
+    """The effective processing for one sampling rate: preprocessing, segment grid, where they came from."""
+
+    defaults: ProcessingDefaults
+    pre: ResolvedPreprocessing
+    spec: ResolvedSpectral | None
+    notes: tuple[str, ...]
+
+    def as_dict(self, fs_hz: float) -> dict[str, Any]:
+        out: dict[str, Any] = {"defaults_case": self.defaults.case, "preprocessing": self.pre.as_dict()}
+        if self.spec is not None:
+            out["spectral"] = self.spec.as_dict(fs_hz)
+        if self.notes:
+            out["notes"] = list(self.notes)
+        return out
+
+
+def make_plan(
+    params: Any,
+    equipment_kind: str,
+    method: str | None,
+    fs_hz: float,
+    n_samples: int,
+    *,
+    max_memory_bytes: int | None,
+    spectral: bool = True,
+    preprocessing_defaults: bool = True,
+) -> Plan:
+    """Raises :class:`ParameterError` naming the field. ``max_memory_bytes`` (the app's
+    ``job_max_memory_bytes``) bounds the spectral estimate; it is needed when ``spectral``."""
+    defaults = defaults_for(equipment_kind, method)
+    notes: list[str] = []
+    pre = resolve_preprocessing(params, defaults if preprocessing_defaults else None, fs_hz, notes)
+    spec = None
+    if spectral:
+        if max_memory_bytes is None:
+            raise TypeError("make_plan(spectral=True) needs max_memory_bytes")
+        spec = resolve_spectral(params, defaults, fs_hz, n_samples, notes, max_memory_bytes=max_memory_bytes)
+    return Plan(defaults, pre, spec, tuple(notes))

@@ -15,6 +15,7 @@ from dmhub.auth.principal import Principal
 from dmhub.auth.roles import Permission
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import NotFound
+from dmhub.jobs.results import visible_row
 
 from .models import Analysis
 
@@ -24,16 +25,7 @@ AnalysisReader = Annotated[ProjectAccess, Depends(require(Permission.ANALYSIS_RE
 def visible_analysis(
     session: Session, analysis_id: uuid.UUID, access: ProjectAccess | None
 ) -> Analysis | None:
-    if access is None:
-        return None
-    analysis = session.get(Analysis, analysis_id)
-    if (
-        analysis is None
-        or analysis.project_id != access.project.id
-        or not access.can_see(analysis.organisation_id)
-    ):
-        return None
-    return analysis
+    return visible_row(session, Analysis, analysis_id, access)
 
 
 @path_object("analysis_id")

@@ -282,11 +282,11 @@ def statistics_series(
 ) -> SeriesLoader:
     """A loader of the samples a statistics analysis was computed from: the recording it names (which the
     caller must be allowed to see, and whose content must be the one analysed), preprocessed with the
-    analysis's own plan (:func:`dmhub.analyses.kinds.make_plan`, as the job did)."""
+    analysis's own plan (:func:`dmhub.analyses.defaults.make_plan`, as the job did)."""
     from dmhub.measurements.dependencies import visible_recording
 
+    from .defaults import make_plan
     from .inputs import load, resolve_recording
-    from .kinds import make_plan
     from .schemas import StatisticsParams
 
     p = StatisticsParams.model_validate(analysis.params)

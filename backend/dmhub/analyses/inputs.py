@@ -44,6 +44,7 @@ from dmhub.core.errors import ProblemError
 from dmhub.core.storage import BlobStore
 from dmhub.equipment.models import Equipment
 from dmhub.ingest.canonical import PlainLayout, plain_blocks, sample_layout
+from dmhub.jobs.results import software_version as software_version  # re-exported: the provenance string
 from dmhub.measurements.dependencies import visible_recording, visible_run
 from dmhub.measurements.models import Campaign, JigCorrection, Recording, RecordingChannel, Run
 from dmhub.measurements.spectra import SPECTRUM_RECORDING_KINDS
@@ -701,12 +702,3 @@ def tach_pulse_times(x: FloatArray, fs_hz: float, threshold: float | None) -> Fl
     a, b = x[k], x[k + 1]
     frac = (level - a) / (b - a)
     return (k + frac) / fs_hz
-
-
-def software_version() -> str:
-    """dmhub and the numerical libraries whose versions decide the last bits of a result."""
-    import scipy
-
-    from dmhub import __version__
-
-    return f"dmhub {__version__}; numpy {np.__version__}; scipy {scipy.__version__}; h5py {h5py.__version__}"

@@ -4,17 +4,16 @@ arrays are (an immutable HDF5 blob named by its SHA-256)."""
 from __future__ import annotations
 
 import uuid
-from datetime import datetime
 from typing import Any
 
 import sqlalchemy as sa
 from sqlalchemy.orm import Mapped, mapped_column
 
-from dmhub.auth.sqltypes import UTCDateTime, utcnow
 from dmhub.core.db import Base
+from dmhub.jobs.results import ResultRow
 
 
-class Analysis(Base):
+class Analysis(ResultRow, Base):
     """One result of an analysis job. Written in the transaction that marks the job succeeded, never
     changed afterwards.
 
@@ -24,7 +23,6 @@ class Analysis(Base):
     __tablename__ = "analyses"
     audit_type = "analysis"
 
-    id: Mapped[uuid.UUID] = mapped_column(sa.Uuid, primary_key=True, default=uuid.uuid4)
     project_id: Mapped[uuid.UUID] = mapped_column(
         sa.ForeignKey("projects.id", ondelete="CASCADE"), index=True
     )
@@ -33,12 +31,4 @@ class Analysis(Base):
     )
     organisation_id: Mapped[uuid.UUID] = mapped_column(sa.ForeignKey("organisations.id"), index=True)
     kind: Mapped[str] = mapped_column(sa.String(32), index=True)
-    job_id: Mapped[uuid.UUID | None] = mapped_column(sa.Uuid, nullable=True, unique=True)
-    params: Mapped[dict[str, Any]] = mapped_column(sa.JSON)
     resolved: Mapped[dict[str, Any]] = mapped_column(sa.JSON)
-    inputs: Mapped[list[dict[str, Any]]] = mapped_column(sa.JSON)
-    software_version: Mapped[str] = mapped_column(sa.String(200))
-    summary: Mapped[dict[str, Any]] = mapped_column(sa.JSON)
-    result_sha256: Mapped[str] = mapped_column(sa.String(64), index=True)
-    result_size_bytes: Mapped[int] = mapped_column(sa.BigInteger)
-    created_at: Mapped[datetime] = mapped_column(UTCDateTime, default=utcnow)

@@ -8,17 +8,18 @@ import uuid
 from typing import Annotated, Literal
 
 from fastapi import APIRouter, Query
-from fastapi.responses import FileResponse, Response, StreamingResponse
+from fastapi.responses import Response
 
 from dmhub.core.bounds import MAX_FREQUENCY_HZ
 from dmhub.core.deps import BlobStoreDep, SessionDep
 from dmhub.core.errors import ProblemError
-from dmhub.core.http import content_disposition
 from dmhub.core.paging import PageLimit, PageOffset
+from dmhub.jobs.results import list_rows
 
-from . import plots, service
+from . import service
 from .dependencies import AnalysisReader, ReadableAnalysis
-from .results import hdf5_bytes, iter_csv, jsonable
+from .download import data_response
+from .models import Analysis
 from .schemas import AnalysisKind, AnalysisListItem, AnalysisRead, DesignRead, DesignRequest
 
 router = APIRouter(prefix="/projects/{project_id}", tags=["analyses"])
@@ -36,8 +37,9 @@ def analyses_list(
 ) -> list[AnalysisListItem]:
     """The project's analysis results, newest first (a supplier sees only its organisation's). The total
     count is in the ``X-Total-Count`` header."""
-    items, total = service.list_analyses(
-        session=session,
+    items, total = list_rows(
+        session,
+        Analysis,
         project_id=access.project.id,
         organisation_id=access.organisation_scope,
         equipment_id=equipment_id,
@@ -76,60 +78,15 @@ def analyses_data(
 ) -> Response:
     """The result arrays: the stored HDF5 blob as it is (``format=h5``), a smaller HDF5 with only some
     channels (``channel=…``), or one table as CSV with units in the header (``format=csv``)."""
-    result = service.result_data(blobs=blobs, analysis=analysis)
-    stem = f"{analysis.kind}-{analysis.id}"
-    if format == "h5":
-        if not channel:
-            return FileResponse(
-                blobs.path_for(analysis.result_sha256),
-                media_type="application/x-hdf5",
-                filename=f"{stem}.h5",
-                headers={"ETag": f'"{analysis.result_sha256}"'},
-            )
-        subset = service.select_channels(result, channel)
-        return Response(
-            hdf5_bytes(subset),
-            media_type="application/x-hdf5",
-            headers={"Content-Disposition": content_disposition(f"{stem}-{'-'.join(channel)}.h5")},
-        )
-    subset = service.select_channels(result, channel)
-    if table is not None and table not in subset.tables:
-        raise ProblemError(
-            422,
-            f"unknown table {table!r}; this result has {', '.join(subset.tables)}",
-            errors=[{"loc": ["query", "table"], "msg": f"one of {', '.join(subset.tables)}"}],
-        )
-    name = table or next(iter(subset.tables))
-    return StreamingResponse(
-        iter_csv(subset, name),
-        media_type="text/csv; charset=utf-8",
-        headers={"Content-Disposition": content_disposition(f"{stem}-{name}.csv")},
+    return data_response(
+        blobs,
+        analysis,
+        stem=f"{analysis.kind}-{analysis.id}",
+        what="analysis",
+        format=format,
+        table=table,
+        channel=channel,
     )
-
-
-@router.get("/analyses/{analysis_id}/plot")
-def analyses_plot(
-    analysis: ReadableAnalysis,
-    blobs: BlobStoreDep,
-    max_points: Annotated[
-        int, Query(ge=16, le=20000, description="at most this many points per trace")
-    ] = 2000,
-    channel: Annotated[list[str] | None, Query(description="only these channels")] = None,
-    quantity: Annotated[
-        str | None, Query(max_length=128, description="what to plot (default per kind)")
-    ] = None,
-    f_min_hz: Annotated[
-        float | None, Query(ge=0, le=MAX_FREQUENCY_HZ, description="lowest frequency shown")
-    ] = None,
-) -> dict[str, object]:
-    """A plotting payload decimated on the server: logarithmic frequency buckets that each keep their
-    maximum (no peak is lost), at most ``max_points`` points per trace."""
-    result = service.select_channels(service.result_data(blobs=blobs, analysis=analysis), channel)
-    try:
-        payload = plots.plot_payload(result, quantity=quantity, max_points=max_points, f_min_hz=f_min_hz)
-    except ValueError as exc:
-        raise ProblemError(422, str(exc), errors=[{"loc": ["query", "quantity"], "msg": str(exc)}]) from None
-    return jsonable({"analysis_id": str(analysis.id), **payload})
 
 
 @router.get("/analyses/{analysis_id}/figure")

@@ -4,61 +4,17 @@ kinds of :mod:`dmhub.analyses.kinds`)."""
 from __future__ import annotations
 
 import threading
-import uuid
 from collections import OrderedDict
 from collections.abc import Sequence
 
-import sqlalchemy as sa
-from sqlalchemy.orm import Session
-
-from dmhub.core.errors import NotFound, ProblemError
+from dmhub.core.errors import ProblemError
 from dmhub.core.storage import BlobNotFound, BlobStore
+from dmhub.jobs.results import ResultRow
 from dmhub.science import design as sci_design
 
 from . import schemas
 from .models import Analysis
 from .results import ResultData, read_hdf5, read_listing
-
-
-def get(*, session: Session, analysis_id: uuid.UUID) -> Analysis | None:
-    return session.get(Analysis, analysis_id)
-
-
-def get_or_raise(*, session: Session, analysis_id: uuid.UUID) -> Analysis:
-    analysis = get(session=session, analysis_id=analysis_id)
-    if analysis is None:
-        raise NotFound("analysis")
-    return analysis
-
-
-def list_analyses(
-    *,
-    session: Session,
-    project_id: uuid.UUID,
-    organisation_id: uuid.UUID | None,
-    equipment_id: uuid.UUID | None = None,
-    kind: str | None = None,
-    limit: int = 100,
-    offset: int = 0,
-) -> tuple[Sequence[Analysis], int]:
-    """The project's analyses, newest first; ``organisation_id`` restricts to one organisation's (a
-    supplier's view)."""
-    where = [Analysis.project_id == project_id]
-    if organisation_id is not None:
-        where.append(Analysis.organisation_id == organisation_id)
-    if equipment_id is not None:
-        where.append(Analysis.equipment_id == equipment_id)
-    if kind is not None:
-        where.append(Analysis.kind == kind)
-    total = int(session.scalar(sa.select(sa.func.count()).select_from(Analysis).where(*where)) or 0)
-    items = session.scalars(
-        sa.select(Analysis)
-        .where(*where)
-        .order_by(Analysis.created_at.desc(), Analysis.id)
-        .limit(limit)
-        .offset(offset)
-    ).all()
-    return items, total
 
 
 class _ResultCache:
@@ -87,22 +43,32 @@ class _ResultCache:
 _CACHE = _ResultCache(256 * 1024 * 1024)
 
 
-def _blob_path(blobs: BlobStore, analysis: Analysis) -> str:
+def row_blob_path(blobs: BlobStore, row: ResultRow, what: str) -> str:
+    """The path of a result row's blob; a missing blob is a 500 that says which (``what``: "analysis",
+    "dynamics result") and to restore it."""
     try:
-        path = blobs.path_for(analysis.result_sha256)
+        path = blobs.path_for(row.result_sha256)
         if not path.is_file():
-            raise BlobNotFound(analysis.result_sha256)
+            raise BlobNotFound(row.result_sha256)
     except BlobNotFound:
         raise ProblemError(
-            500,
-            f"the result blob of analysis {analysis.id} is missing from the blob store; restore it from backup",
+            500, f"the result blob of {what} {row.id} is missing from the blob store; restore it from backup"
         ) from None
     return str(path)
 
 
+def row_data(blobs: BlobStore, row: ResultRow, what: str) -> ResultData:
+    """A result row's arrays (blobs are immutable and named by their hash, so reading them is cached)."""
+    return _CACHE.get(row_blob_path(blobs, row, what), row.result_sha256, row.result_size_bytes)
+
+
+def _blob_path(blobs: BlobStore, analysis: Analysis) -> str:
+    return row_blob_path(blobs, analysis, "analysis")
+
+
 def result_data(*, blobs: BlobStore, analysis: Analysis) -> ResultData:
-    """The result arrays (blobs are immutable and named by their hash, so reading them can be cached)."""
-    return _CACHE.get(_blob_path(blobs, analysis), analysis.result_sha256, analysis.result_size_bytes)
+    """The result arrays of an analysis (:func:`row_data`)."""
+    return row_data(blobs, analysis, "analysis")
 
 
 def result_listing(*, blobs: BlobStore, analysis: Analysis) -> dict[str, list[str]]:

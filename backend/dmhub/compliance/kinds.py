@@ -10,20 +10,21 @@ marks the job succeeded.
 
 from __future__ import annotations
 
-import uuid
+import math
 from typing import Any, cast
 
 import pydantic
 from sqlalchemy.orm import Session
 
-from dmhub.audit import service as audit
+from dmhub.analyses.defaults import refuse_over_memory
 from dmhub.auth.permissions import ProjectAccess
 from dmhub.compliance import results, service
 from dmhub.compliance.models import ComplianceResult
 from dmhub.compliance.schemas import ComplianceParams
 from dmhub.core.config import Settings
-from dmhub.core.errors import ProblemError
+from dmhub.jobs import results as job_results
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobKind, JobOutcome, JobScope, register
+from dmhub.jobs.results import StoredBlob, check_input_refs, in_job, science
 from dmhub.requirements.service import requirement_hash
 
 
@@ -37,11 +38,44 @@ def _inputs(r: service.Resolved) -> tuple[InputRef, ...]:
     return tuple(refs)
 
 
+#: float64 arrays per bin (or line) of one judged axis that the report keeps: frequency, value, limit,
+#: margin, verdict, assessable mask, background and the exceeding flags.
+BIN_ARRAYS = 8
+
+
+def compliance_working_bytes(r: service.Resolved, p: ComplianceParams) -> int:
+    """Working memory of a ``compliance`` job [bytes]. A measured subject: its result blob read and
+    decoded (twice its stored size) and :data:`BIN_ARRAYS` per bin of the spectrum for every judged axis
+    of every envelope line. A model subject: :data:`BIN_ARRAYS` per point of the model grid ``k·delta_f_hz``
+    over each PSD envelope's band (:func:`dmhub.compliance.service` evaluates the model there; a speed
+    sweep keeps one speed's arrays at a time and the worst speed's report), plus the speed grid."""
+    envelopes = [env for line in r.lines for env in line.axes]
+    analysis = r.subject.analysis
+    if analysis is not None:
+        nfft = int((analysis.summary.get("grid") or {}).get("nfft") or 0)
+        bins = nfft // 2 + 1 if analysis.kind == "spectrum" else 0
+        return 2 * int(analysis.result_size_bytes) + 8 * BIN_ARRAYS * bins * len(envelopes)
+    points = 0
+    for env in envelopes:
+        if env.quantity.kind == "psd":
+            k0 = math.ceil(env.f_min_hz / p.delta_f_hz - 1e-9)
+            k1 = math.floor(env.f_max_hz / p.delta_f_hz + 1e-9)
+            points += max(k1 - k0 + 1, 0)
+    speeds = p.speed_points if r.speed_range_rad_s is not None else 1
+    return 8 * BIN_ARRAYS * points + 8 * 4 * speeds * len(envelopes)
+
+
 def prepare_compliance(
     session: Session, access: ProjectAccess, params: pydantic.BaseModel, settings: Settings
 ) -> tuple[JobScope, tuple[InputRef, ...]]:
     p = cast(ComplianceParams, params)
     r = service.resolve(session, access, p)
+    refuse_over_memory(
+        ["analysis_id"] if r.subject.kind == "analysis" else ["delta_f_hz"],
+        compliance_working_bytes(r, p),
+        f"judging {sum(len(line.axes) for line in r.lines)} envelope axis(es) of {len(r.lines)} line(s)",
+        limit=settings.job_max_memory_bytes,
+    )
     service.check(r, p)
     scope = JobScope(
         project_id=access.project.id,
@@ -55,22 +89,10 @@ def run_compliance(ctx: JobContext) -> JobOutcome:
     p = ComplianceParams.model_validate(ctx.params)
     ctx.progress(0.05, "reading the requirement and the subject")
     with ctx.database.session() as session:
-        try:
-            r = service.resolve(session, None, p)
-        except ProblemError as exc:
-            raise JobFailed(f"the inputs changed since the job was requested: {exc.detail}") from None
-        now = {(i.kind, i.id): i.sha256 for i in _inputs(r)}
-        for ref in ctx.inputs:
-            if now.get((ref.kind, ref.id)) != ref.sha256:
-                raise JobFailed(
-                    f"the {ref.kind.replace('_', ' ')} {ref.id} changed since the job was requested; start the "
-                    "compliance check again"
-                )
+        r = in_job(lambda: service.resolve(session, None, p))
+        check_input_refs(ctx, _inputs(r), "compliance check")
         ctx.progress(0.2, "judging every axis")
-        try:
-            computed = service.compute(ctx.blobs, r, p)
-        except ValueError as exc:
-            raise JobFailed(f"compliance: {exc}") from None
+        computed = science("compliance", lambda: service.compute(ctx.blobs, r, p))
         summary = service.summary(r, computed, p)
         requirement = r.requirement.to_dict()
         requirement_sha = requirement_hash(r.requirement)
@@ -80,68 +102,37 @@ def run_compliance(ctx: JobContext) -> JobOutcome:
     info = ctx.blobs.write_bytes(
         results.write(computed.reports, computed.comparisons, summary, computed.sweeps)
     )
-    params = dict(ctx.params)
-    inputs = [{"kind": i.kind, "id": str(i.id), "sha256": i.sha256} for i in ctx.inputs]
-    job_id = ctx.job_id
-    version = _software_version()
 
-    def commit(session: Session) -> dict[str, Any]:
-        existing = session.query(ComplianceResult).filter(ComplianceResult.job_id == job_id).one_or_none()
-        if existing is not None:
-            return {"compliance_id": str(existing.id)}
-        row = ComplianceResult(
-            id=uuid.uuid4(),
-            project_id=_project_of(session, subject[2]),
-            equipment_id=subject[2],
-            organisation_id=subject[3],
-            job_id=job_id,
-            requirement_set_id=requirement_set_id,
-            requirement=requirement,
-            requirement_sha256=requirement_sha,
-            subject_kind=subject[0],
-            subject_id=subject[1],
-            verdict=computed.verdict,
-            params=params,
-            inputs=inputs,
-            summary=summary,
-            software_version=version,
-            result_sha256=info.sha256,
-            result_size_bytes=info.size_bytes,
-        )
-        session.add(row)
-        session.flush()
-        audit.record(
-            session,
-            None,
-            "compliance_result.created",
-            row,
-            details={"verdict": row.verdict, "job_id": str(job_id)},
-        )
-        return {"compliance_id": str(row.id), "verdict": computed.verdict}
+    def scope(session: Session, job: object) -> dict[str, Any]:
+        from dmhub.equipment.models import Equipment
 
-    return JobOutcome(
-        summary={
+        equipment = session.get(Equipment, subject[2])
+        if equipment is None:
+            raise JobFailed("the equipment was deleted while the compliance check ran")
+        return {"project_id": equipment.project_id, "equipment_id": subject[2], "organisation_id": subject[3]}
+
+    return job_results.finish(
+        ctx,
+        ComplianceResult,
+        StoredBlob(info.sha256, info.size_bytes),
+        result_key="compliance_id",
+        summary=summary,
+        scope=scope,
+        columns={
+            "requirement_set_id": requirement_set_id,
+            "requirement": requirement,
+            "requirement_sha256": requirement_sha,
+            "subject_kind": subject[0],
+            "subject_id": subject[1],
+            "verdict": computed.verdict,
+        },
+        audit_details={"verdict": computed.verdict},
+        job_summary={
             "verdict": computed.verdict,
             "lines": [{"line": rep.line_name, "verdict": rep.verdict} for rep in computed.reports],
         },
-        blobs=[("result", info.sha256)],
-        commit=commit,
+        extra_result={"verdict": computed.verdict},
     )
-
-
-def _project_of(session: Session, equipment_id: uuid.UUID) -> uuid.UUID:
-    from dmhub.equipment.models import Equipment
-
-    equipment = session.get(Equipment, equipment_id)
-    if equipment is None:
-        raise JobFailed("the equipment was deleted while the compliance check ran")
-    return equipment.project_id
-
-
-def _software_version() -> str:
-    from dmhub.analyses.inputs import software_version
-
-    return software_version()
 
 
 KIND = register(

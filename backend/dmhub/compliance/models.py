@@ -9,21 +9,19 @@ verdict per bin or line, per envelope line and axis) are in an immutable HDF5 bl
 from __future__ import annotations
 
 import uuid
-from datetime import datetime
 from typing import Any
 
 import sqlalchemy as sa
 from sqlalchemy.orm import Mapped, mapped_column
 
-from dmhub.auth.sqltypes import UTCDateTime, utcnow
 from dmhub.core.db import Base
+from dmhub.jobs.results import ResultRow
 
 
-class ComplianceResult(Base):
+class ComplianceResult(ResultRow, Base):
     __tablename__ = "compliance_results"
     audit_type = "compliance_result"
 
-    id: Mapped[uuid.UUID] = mapped_column(sa.Uuid, primary_key=True, default=uuid.uuid4)
     project_id: Mapped[uuid.UUID] = mapped_column(
         sa.ForeignKey("projects.id", ondelete="CASCADE"), index=True
     )
@@ -31,7 +29,6 @@ class ComplianceResult(Base):
         sa.ForeignKey("equipment.id", ondelete="CASCADE"), index=True
     )
     organisation_id: Mapped[uuid.UUID] = mapped_column(sa.ForeignKey("organisations.id"), index=True)
-    job_id: Mapped[uuid.UUID | None] = mapped_column(sa.Uuid, nullable=True, unique=True)
     requirement_set_id: Mapped[uuid.UUID | None] = mapped_column(
         sa.ForeignKey("requirement_sets.id", ondelete="SET NULL"), nullable=True, index=True
     )
@@ -40,10 +37,4 @@ class ComplianceResult(Base):
     subject_kind: Mapped[str] = mapped_column(sa.String(32))  # analysis | model_version
     subject_id: Mapped[uuid.UUID] = mapped_column(sa.Uuid, index=True)
     verdict: Mapped[str] = mapped_column(sa.String(16))  # fail | pass | not_assessable
-    params: Mapped[dict[str, Any]] = mapped_column(sa.JSON)
-    inputs: Mapped[list[dict[str, Any]]] = mapped_column(sa.JSON)
-    summary: Mapped[dict[str, Any]] = mapped_column(sa.JSON)
-    software_version: Mapped[str] = mapped_column(sa.String(200))
-    result_sha256: Mapped[str] = mapped_column(sa.String(64))
-    result_size_bytes: Mapped[int] = mapped_column(sa.BigInteger)
-    created_at: Mapped[datetime] = mapped_column(UTCDateTime, default=utcnow)
+    result_sha256: Mapped[str] = mapped_column(sa.String(64))  # not indexed in this table (migration 0006)

@@ -31,7 +31,6 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-import sqlalchemy as sa
 from sqlalchemy.orm import Session
 
 from dmhub.analyses.dependencies import visible_analysis
@@ -46,6 +45,7 @@ from dmhub.core.storage import BlobStore
 from dmhub.disturbance_models.dependencies import visible_version
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.disturbance_models.service import problem_at
+from dmhub.jobs.results import list_rows, visible_row
 from dmhub.measurements.models import Run
 from dmhub.requirements.dependencies import visible_requirement_set
 from dmhub.requirements.models import RequirementSet
@@ -755,12 +755,7 @@ def summary(r: Resolved, c: Computed, p: ComplianceParams) -> dict[str, Any]:
 def visible_result(
     session: Session, compliance_id: uuid.UUID, access: ProjectAccess | None
 ) -> ComplianceResult | None:
-    if access is None:
-        return None
-    row = session.get(ComplianceResult, compliance_id)
-    if row is None or row.project_id != access.project.id or not access.can_see(row.organisation_id):
-        return None
-    return row
+    return visible_row(session, ComplianceResult, compliance_id, access)
 
 
 def list_results(
@@ -774,24 +769,18 @@ def list_results(
     limit: int = 100,
     offset: int = 0,
 ) -> tuple[Sequence[ComplianceResult], int]:
-    where = [ComplianceResult.project_id == project_id]
-    if organisation_id is not None:
-        where.append(ComplianceResult.organisation_id == organisation_id)
-    if equipment_id is not None:
-        where.append(ComplianceResult.equipment_id == equipment_id)
-    if subject_id is not None:
-        where.append(ComplianceResult.subject_id == subject_id)
-    if requirement_set_id is not None:
-        where.append(ComplianceResult.requirement_set_id == requirement_set_id)
-    total = int(session.scalar(sa.select(sa.func.count()).select_from(ComplianceResult).where(*where)) or 0)
-    rows = session.scalars(
-        sa.select(ComplianceResult)
-        .where(*where)
-        .order_by(ComplianceResult.created_at.desc(), ComplianceResult.id)
-        .limit(limit)
-        .offset(offset)
-    ).all()
-    return rows, total
+    """The project's compliance results, newest first (``organisation_id``: a supplier's view)."""
+    return list_rows(
+        session,
+        ComplianceResult,
+        project_id=project_id,
+        organisation_id=organisation_id,
+        limit=limit,
+        offset=offset,
+        equipment_id=equipment_id,
+        subject_id=subject_id,
+        requirement_set_id=requirement_set_id,
+    )
 
 
 def table_rows(row: ComplianceResult) -> list[dict[str, Any]]:

@@ -19,6 +19,7 @@ from dmhub.auth.principal import Principal
 from dmhub.auth.roles import Permission
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import NotFound
+from dmhub.jobs.results import visible_row
 
 from .models import DynamicsResult
 
@@ -28,12 +29,7 @@ DynamicsReader = Annotated[ProjectAccess, Depends(require(Permission.ANALYSIS_RE
 def visible_result(
     session: Session, result_id: uuid.UUID, access: ProjectAccess | None
 ) -> DynamicsResult | None:
-    if access is None:
-        return None
-    result = session.get(DynamicsResult, result_id)
-    if result is None or result.project_id != access.project.id or not access.can_see(result.organisation_id):
-        return None
-    return result
+    return visible_row(session, DynamicsResult, result_id, access)
 
 
 @path_object("dynamics_result_id")

@@ -5,17 +5,16 @@ the layout of :mod:`dmhub.analyses.results`)."""
 from __future__ import annotations
 
 import uuid
-from datetime import datetime
 from typing import Any
 
 import sqlalchemy as sa
 from sqlalchemy.orm import Mapped, mapped_column
 
-from dmhub.auth.sqltypes import UTCDateTime, utcnow
 from dmhub.core.db import Base
+from dmhub.jobs.results import ResultRow
 
 
-class DynamicsResult(Base):
+class DynamicsResult(ResultRow, Base):
     """One result of a dynamics job, written in the transaction that marks the job succeeded and never
     changed afterwards.
 
@@ -27,7 +26,6 @@ class DynamicsResult(Base):
     __tablename__ = "dynamics_results"
     audit_type = "dynamics_result"
 
-    id: Mapped[uuid.UUID] = mapped_column(sa.Uuid, primary_key=True, default=uuid.uuid4)
     project_id: Mapped[uuid.UUID] = mapped_column(
         sa.ForeignKey("projects.id", ondelete="CASCADE"), index=True
     )
@@ -38,12 +36,4 @@ class DynamicsResult(Base):
         sa.ForeignKey("organisations.id"), nullable=True, index=True
     )
     kind: Mapped[str] = mapped_column(sa.String(32), index=True)
-    job_id: Mapped[uuid.UUID | None] = mapped_column(sa.Uuid, nullable=True, unique=True)
-    params: Mapped[dict[str, Any]] = mapped_column(sa.JSON)
     resolved: Mapped[dict[str, Any]] = mapped_column(sa.JSON)
-    inputs: Mapped[list[dict[str, Any]]] = mapped_column(sa.JSON)
-    software_version: Mapped[str] = mapped_column(sa.String(200))
-    summary: Mapped[dict[str, Any]] = mapped_column(sa.JSON)
-    result_sha256: Mapped[str] = mapped_column(sa.String(64), index=True)
-    result_size_bytes: Mapped[int] = mapped_column(sa.BigInteger)
-    created_at: Mapped[datetime] = mapped_column(UTCDateTime, default=utcnow)

@@ -16,21 +16,22 @@ from typing import Annotated, Literal
 
 from fastapi import APIRouter, Depends, Query, Request
 from fastapi.concurrency import run_in_threadpool
-from fastapi.responses import FileResponse, Response, StreamingResponse
+from fastapi.responses import Response
 
-from dmhub.analyses.results import iter_csv
+from dmhub.analyses.download import data_response
 from dmhub.core.bounds import MAX_SPEED_RPM
 from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
 from dmhub.core.errors import NotFound, ProblemError
-from dmhub.core.http import content_disposition
 from dmhub.core.paging import PageLimit, PageOffset
 from dmhub.equipment.dependencies import ReadableEquipment
 from dmhub.equipment.models import Equipment
+from dmhub.jobs.results import list_rows
 from dmhub.measurements.dependencies import visible_recording, visible_run
 from dmhub.measurements.models import Recording
 
-from . import schemas, service
+from . import mass, recordings, schemas, service
 from .dependencies import DynamicsReader, ReadableResult
+from .models import DynamicsResult
 
 router = APIRouter(prefix="/projects/{project_id}", tags=["dynamics"])
 
@@ -134,8 +135,9 @@ def dynamics_results_list(
 ) -> list[schemas.DynamicsResultListItem]:
     """The project's dynamics results, newest first (a supplier sees only its organisation's); the total
     count is in the ``X-Total-Count`` header."""
-    items, total = service.list_results(
-        session=session,
+    items, total = list_rows(
+        session,
+        DynamicsResult,
         project_id=access.project.id,
         organisation_id=access.organisation_scope,
         equipment_id=equipment_id,
@@ -171,26 +173,8 @@ def dynamics_results_data(
     ] = None,
 ) -> Response:
     """The result arrays: the stored HDF5 blob, or one table as CSV with units in the header."""
-    stem = f"{result.kind}-{result.id}"
-    if format == "h5":
-        return FileResponse(
-            service.blob_path(blobs, result),
-            media_type="application/x-hdf5",
-            filename=f"{stem}.h5",
-            headers={"ETag": f'"{result.result_sha256}"'},
-        )
-    data = service.result_data(blobs=blobs, result=result)
-    if table is not None and table not in data.tables:
-        raise ProblemError(
-            422,
-            f"unknown table {table!r}; this result has {', '.join(data.tables)}",
-            errors=[{"loc": ["query", "table"], "msg": f"one of {', '.join(data.tables)}"}],
-        )
-    name = table or next(iter(data.tables))
-    return StreamingResponse(
-        iter_csv(data, name),
-        media_type="text/csv; charset=utf-8",
-        headers={"Content-Disposition": content_disposition(f"{stem}-{name}.csv")},
+    return data_response(
+        blobs, result, stem=f"{result.kind}-{result.id}", what="dynamics result", format=format, table=table
     )
 
 
@@ -276,7 +260,7 @@ def dynamics_loss_torque(
     ΔT = I_zz·dω/dt, band-pass filtered; max − min, rms and the 0-p amplitude spectrum (decimated), in N m.
     I_zz defaults to the wheel's ``rotor_izz_kgm2``."""
     recording, equipment = found
-    return service.loss_torque(blobs=blobs, recording=recording, equipment=equipment, body=body)
+    return recordings.loss_torque(blobs=blobs, recording=recording, equipment=equipment, body=body)
 
 
 @router.post("/recordings/{recording_id}/dynamics/zero-crossing")
@@ -285,7 +269,7 @@ def dynamics_zero_crossing(
 ) -> schemas.ZeroCrossingRead:
     """Zero-crossing friction step (mean after − before) and ripple max − min of a torque channel around the
     first sign change of a speed channel (§10.1.3.4, fig. 10.1.3.4-2)."""
-    return service.zero_crossing(blobs=blobs, recording=found[0], body=body)
+    return recordings.zero_crossing(blobs=blobs, recording=found[0], body=body)
 
 
 # --- isolator identification, coupled response --------------------------------------------------------------
@@ -307,7 +291,7 @@ def dynamics_coupled_response(
     """The coupled analysis of N sources on a structure (eqs. 6.4-1, I.4-1) per frequency: interface force
     F₂ = ˢM(ˢM + ᴰM)⁻¹ᴰW, interface acceleration A₂ and, when ˢG is given, A₁ = ˢG·A₂. Complex arrays are
     given as ``re`` / ``im``; for large inputs upload an HDF5 file to ``…/coupled-response/hdf5``."""
-    return service.coupled_response(body)
+    return mass.coupled_response(body)
 
 
 @router.post(
@@ -315,7 +299,7 @@ def dynamics_coupled_response(
     responses={
         200: {
             "content": {"application/x-hdf5": {"schema": {"type": "string", "format": "binary"}}},
-            "description": "M(ω) as JSON, or with ?format=h5 as HDF5:\n\n" + service.DYNAMIC_MASS_LAYOUT,
+            "description": "M(ω) as JSON, or with ?format=h5 as HDF5:\n\n" + mass.DYNAMIC_MASS_LAYOUT,
         }
     },
 )
@@ -334,11 +318,11 @@ def dynamics_dynamic_mass(
     input layout (``source_dynamic_mass`` or ``structure_dynamic_mass`` by ``role``). Nothing is stored."""
     if format == "h5":
         return Response(  # type: ignore[return-value]
-            service.dynamic_mass_hdf5(body),
+            mass.dynamic_mass_hdf5(body),
             media_type="application/x-hdf5",
             headers={"Content-Disposition": f'attachment; filename="{body.role}-dynamic-mass.h5"'},
         )
-    return service.dynamic_mass(body)
+    return mass.dynamic_mass(body)
 
 
 @router.post(
@@ -346,7 +330,7 @@ def dynamics_dynamic_mass(
     openapi_extra={
         "requestBody": {
             "content": {"application/x-hdf5": {"schema": {"type": "string", "format": "binary"}}},
-            "description": service.COUPLED_LAYOUT,
+            "description": mass.COUPLED_LAYOUT,
         }
     },
 )
@@ -377,7 +361,7 @@ async def dynamics_coupled_response_hdf5(
                     )
                 out.write(chunk)
         return await run_in_threadpool(
-            service.coupled_response_hdf5, str(staging), filename=filename, dof_per_source=dof_per_source
+            mass.coupled_response_hdf5, str(staging), filename=filename, dof_per_source=dof_per_source
         )
     finally:
         staging.unlink(missing_ok=True)

@@ -982,27 +982,6 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
-    "/api/v1/projects/{project_id}/analyses/{analysis_id}/plot": {
-        parameters: {
-            query?: never;
-            header?: never;
-            path?: never;
-            cookie?: never;
-        };
-        /**
-         * Analyses Plot
-         * @description A plotting payload decimated on the server: logarithmic frequency buckets that each keep their
-         *     maximum (no peak is lost), at most ``max_points`` points per trace.
-         */
-        get: operations["analyses_plot"];
-        put?: never;
-        post?: never;
-        delete?: never;
-        options?: never;
-        head?: never;
-        patch?: never;
-        trace?: never;
-    };
     "/api/v1/projects/{project_id}/analyses/{analysis_id}/figure": {
         parameters: {
             query?: never;
@@ -11818,76 +11797,6 @@ export interface operations {
                 content: {
                     "application/x-hdf5": unknown;
                     "text/csv": unknown;
-                };
-            };
-            /** @description not signed in (no session, or an unknown, expired or revoked token) */
-            401: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/problem+json": components["schemas"]["Problem"];
-                };
-            };
-            /** @description signed in, but not allowed (role, token scope, CSRF token) */
-            403: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/problem+json": components["schemas"]["Problem"];
-                };
-            };
-            /** @description no such object, or one the caller may not see */
-            404: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/problem+json": components["schemas"]["Problem"];
-                };
-            };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
-            422: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/problem+json": components["schemas"]["Problem"];
-                };
-            };
-        };
-    };
-    analyses_plot: {
-        parameters: {
-            query?: {
-                /** @description at most this many points per trace */
-                max_points?: number;
-                /** @description only these channels */
-                channel?: string[] | null;
-                /** @description what to plot (default per kind) */
-                quantity?: string | null;
-                /** @description lowest frequency shown */
-                f_min_hz?: number | null;
-            };
-            header?: never;
-            path: {
-                analysis_id: string;
-                project_id: string;
-            };
-            cookie?: never;
-        };
-        requestBody?: never;
-        responses: {
-            /** @description Successful Response */
-            200: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": {
-                        [key: string]: unknown;
-                    };
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
