@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 import uuid
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import Any, TypeVar, cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -13,7 +13,7 @@ from sqlalchemy.orm import Session
 
 from dmhub.jobs import results as job_results
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobOutcome, JobScope
-from dmhub.jobs.results import ResultRow, StoredBlob, inputs_json, requested_sha256
+from dmhub.jobs.results import ResultRow, StoredBlob, in_job, inputs_json, requested_sha256
 from dmhub.science import design as sci_design
 from dmhub.science import jig as sci_jig
 from dmhub.science import spectra as sci_spectra
@@ -24,6 +24,7 @@ from ..models import Analysis
 from ..results import Axis, ResultData, jsonable, write_result_blob
 
 FloatArray = NDArray[np.float64]
+T = TypeVar("T")
 TWO_PI = 2.0 * math.pi
 RPM_PER_RAD_S = 60.0 / TWO_PI
 
@@ -56,6 +57,14 @@ def plan_or_error(errors: FieldErrors, build: Callable[[], Plan]) -> Plan | None
     except ParameterError as exc:
         errors.add([exc.field], str(exc))
         return None
+
+
+def inputs_in_job(ctx: JobContext, resolve: Callable[[Session, None, Any, int], T], p: Any) -> T:
+    """A kind's inputs resolved again inside the job, as ``prepare`` resolved them (``resolve(session,
+    access=None, params, max_memory_bytes)``); what changed since the request fails the job
+    (:func:`dmhub.jobs.results.in_job`)."""
+    with ctx.database.session() as session:
+        return cast(T, in_job(lambda: resolve(session, None, p, ctx.settings.job_max_memory_bytes)))
 
 
 def channels_and_plan(

@@ -13,7 +13,7 @@ from sqlalchemy.orm import Session
 from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.config import Settings
 from dmhub.jobs.registry import InputRef, JobContext, JobOutcome, JobScope
-from dmhub.jobs.results import check_inputs, in_job, science
+from dmhub.jobs.results import check_inputs, science
 from dmhub.science import lines as sci_lines
 from dmhub.science import spectra as sci_spectra
 
@@ -31,6 +31,7 @@ from .common import (
     freq_axis,
     frequency_or_error,
     grid_summary,
+    inputs_in_job,
     psd_unit,
     scope_of,
     unique_refs,
@@ -106,10 +107,7 @@ def line_references(
 
 def run_lines(ctx: JobContext) -> JobOutcome:
     p = LinesParams.model_validate(ctx.params)
-    with ctx.database.session() as session:
-        inputs: SpectrumInputs = in_job(
-            lambda: _lines_inputs(session, None, p, ctx.settings.job_max_memory_bytes)
-        )
+    inputs: SpectrumInputs = inputs_in_job(ctx, _lines_inputs, p)
     main, channels, plan = inputs.main, inputs.channels, inputs.plan
     assert plan is not None and plan.spec is not None
     rec = main.recording

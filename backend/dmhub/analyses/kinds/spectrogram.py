@@ -12,7 +12,7 @@ from sqlalchemy.orm import Session
 from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.config import Settings
 from dmhub.jobs.registry import InputRef, JobContext, JobOutcome, JobScope
-from dmhub.jobs.results import check_inputs, in_job, science
+from dmhub.jobs.results import check_inputs, science
 from dmhub.science import spectra as sci_spectra
 from dmhub.science import timefreq as sci_timefreq
 
@@ -25,6 +25,7 @@ from .common import (
     channels_and_plan,
     finish,
     freq_axis,
+    inputs_in_job,
     psd_unit,
     ref,
     scope_of,
@@ -72,10 +73,7 @@ def prepare_spectrogram(
 
 def run_spectrogram(ctx: JobContext) -> JobOutcome:
     p = SpectrogramParams.model_validate(ctx.params)
-    with ctx.database.session() as session:
-        inputs: RecordingInputs = in_job(
-            lambda: _spectrogram_inputs(session, None, p, ctx.settings.job_max_memory_bytes)
-        )
+    inputs: RecordingInputs = inputs_in_job(ctx, _spectrogram_inputs, p)
     main, channels, plan = inputs.main, inputs.channels, inputs.plan
     assert plan is not None and plan.spec is not None
     rec = main.recording

@@ -18,7 +18,7 @@ from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.config import Settings
 from dmhub.core.errors import ProblemError
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobOutcome, JobScope
-from dmhub.jobs.results import check_inputs, in_job, science
+from dmhub.jobs.results import check_inputs, science
 from dmhub.measurements.jig import interpolate_q, read_q
 from dmhub.science import cross_spectra as sci_cross
 from dmhub.science import jig as sci_jig
@@ -47,6 +47,7 @@ from .common import (
     freq_axis,
     frequency_or_error,
     grid_summary,
+    inputs_in_job,
     jig_ref,
     psd_unit,
     scope_of,
@@ -477,10 +478,7 @@ def _jig_summary(sj: SpectrumJig, plan: Plan, freq_hz: FloatArray) -> dict[str, 
 
 def run_spectrum(ctx: JobContext) -> JobOutcome:
     p = SpectrumParams.model_validate(ctx.params)
-    with ctx.database.session() as session:
-        inputs: SpectrumInputs = in_job(
-            lambda: _spectrum_inputs(session, None, p, ctx.settings.job_max_memory_bytes)
-        )
+    inputs: SpectrumInputs = inputs_in_job(ctx, _spectrum_inputs, p)
     if inputs.main.recording.is_spectrum:
         return run_measured_psd(ctx, p, inputs)
     main, channels, plan = inputs.main, inputs.channels, inputs.plan

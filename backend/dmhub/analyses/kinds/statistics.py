@@ -13,14 +13,14 @@ from sqlalchemy.orm import Session
 from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.config import Settings
 from dmhub.jobs.registry import InputRef, JobContext, JobOutcome, JobScope
-from dmhub.jobs.results import check_inputs, in_job, science
+from dmhub.jobs.results import check_inputs, science
 from dmhub.science import stats as sci_stats
 
 from ..defaults import ParameterError, Plan, check_working_memory
 from ..inputs import FieldErrors, Resolved, load, resolve_recording
 from ..results import Array, Axis, ResultData, Table, quantity
 from ..schemas import StatisticsParams
-from .common import base_metadata, channels_and_plan, finish, ref, scope_of
+from .common import base_metadata, channels_and_plan, finish, inputs_in_job, ref, scope_of
 
 # --- statistics ---------------------------------------------------------------------------------------------
 
@@ -100,10 +100,7 @@ def prepare_statistics(
 
 def run_statistics(ctx: JobContext) -> JobOutcome:
     p = StatisticsParams.model_validate(ctx.params)
-    with ctx.database.session() as session:
-        inputs: RecordingInputs = in_job(
-            lambda: _statistics_inputs(session, None, p, ctx.settings.job_max_memory_bytes)
-        )
+    inputs: RecordingInputs = inputs_in_job(ctx, _statistics_inputs, p)
     main, channels, plan = inputs.main, inputs.channels, inputs.plan
     assert plan is not None
     rec = main.recording

@@ -16,7 +16,7 @@ from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.config import Settings
 from dmhub.core.errors import ProblemError
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobOutcome, JobScope
-from dmhub.jobs.results import check_inputs, in_job, science
+from dmhub.jobs.results import check_inputs, science
 from dmhub.science import jig as sci_jig
 from dmhub.science import sensors as sci_sensors
 from dmhub.science import spectra as sci_spectra
@@ -30,6 +30,7 @@ from .common import (
     base_metadata,
     finish,
     freq_axis,
+    inputs_in_job,
     plan_or_error,
     psd_unit,
     ratio_unit,
@@ -172,10 +173,7 @@ def prepare_transfer(
 
 def run_transfer(ctx: JobContext) -> JobOutcome:
     p = TransferParams.model_validate(ctx.params)
-    with ctx.database.session() as session:
-        inputs: TransferInputs = in_job(
-            lambda: _transfer_inputs(session, None, p, ctx.settings.job_max_memory_bytes)
-        )
+    inputs: TransferInputs = inputs_in_job(ctx, _transfer_inputs, p)
     plan = inputs.plan
     assert plan is not None and plan.spec is not None
     kwargs = plan.spec.kwargs()

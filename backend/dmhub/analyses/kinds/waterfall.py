@@ -18,7 +18,7 @@ from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.config import Settings
 from dmhub.core.errors import ProblemError
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobOutcome, JobScope
-from dmhub.jobs.results import check_inputs, in_job, science
+from dmhub.jobs.results import check_inputs, science
 from dmhub.science import lines as sci_lines
 from dmhub.science import spectra as sci_spectra
 from dmhub.science import timefreq as sci_timefreq
@@ -45,6 +45,7 @@ from .common import (
     base_metadata,
     finish,
     freq_axis,
+    inputs_in_job,
     plan_or_error,
     psd_unit,
     scope_of,
@@ -422,10 +423,7 @@ def _waterfall_summary(
 
 def run_waterfall(ctx: JobContext) -> JobOutcome:
     p = WaterfallParams.model_validate(ctx.params)
-    with ctx.database.session() as session:
-        inputs: WaterfallInputs = in_job(
-            lambda: _waterfall_inputs(session, None, p, ctx.settings.job_max_memory_bytes)
-        )
+    inputs: WaterfallInputs = inputs_in_job(ctx, _waterfall_inputs, p)
     runs, channels, plan = inputs.runs, inputs.channels, inputs.plan
     assert plan is not None and plan.spec is not None
     check_inputs(ctx, [r.recording for r in runs])

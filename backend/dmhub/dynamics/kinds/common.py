@@ -3,14 +3,17 @@
 from __future__ import annotations
 
 import math
+import uuid
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 from sqlalchemy.orm import Session
 
+from dmhub.analyses.inputs import field_problem
 from dmhub.analyses.kinds.common import base_metadata, finish_result
 from dmhub.analyses.results import ResultData
+from dmhub.auth.permissions import ProjectAccess
 from dmhub.equipment.models import Equipment
 from dmhub.jobs.models import Job
 from dmhub.jobs.registry import JobContext, JobFailed, JobOutcome
@@ -60,3 +63,18 @@ def finish(
 
 def _metadata(ctx: JobContext, kind: str, resolved: dict[str, Any]) -> dict[str, Any]:
     return base_metadata(ctx, kind, resolved, key="dynamics_kind")
+
+
+def equipment_param(session: Session, access: ProjectAccess | None, equipment_id: uuid.UUID) -> Equipment:
+    """The equipment ``params.equipment_id`` names, when the caller may see it (``access`` None: inside the
+    job, any); else the 422 naming ``equipment_id``."""
+    from dmhub.equipment.dependencies import visible_equipment
+
+    equipment = (
+        visible_equipment(session, equipment_id, access)
+        if access is not None
+        else session.get(Equipment, equipment_id)
+    )
+    if equipment is None:
+        raise field_problem(["equipment_id"], f"there is no equipment {equipment_id} in this project")
+    return equipment

@@ -20,14 +20,13 @@ from dmhub.analyses.inputs import FieldErrors, field_problem
 from dmhub.analyses.results import Array, Axis, ResultData, Table
 from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.config import Settings
-from dmhub.equipment.models import Equipment
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobOutcome, JobScope
 from dmhub.jobs.results import in_job, science
 from dmhub.science.representations import representation_from_dict
 
 from .. import schemas, service
 from ..schemas import DynamicsEvaluateParams
-from .common import EVALUATE_KIND, FloatArray, _metadata, finish
+from .common import EVALUATE_KIND, FloatArray, _metadata, equipment_param, finish
 
 # --- dynamics_evaluate ------------------------------------------------------------------------------------
 
@@ -123,17 +122,7 @@ def _evaluate_plan(
         inputs: tuple[InputRef, ...] = ()
         source: dict[str, Any] = {"kind": "representation", "representation_kind": rep.kind}
         if p.equipment_id is not None:
-            from dmhub.equipment.dependencies import visible_equipment
-
-            equipment = (
-                visible_equipment(session, p.equipment_id, access)
-                if access is not None
-                else session.get(Equipment, p.equipment_id)
-            )
-            if equipment is None:
-                raise field_problem(
-                    ["equipment_id"], f"there is no equipment {p.equipment_id} in this project"
-                )
+            equipment = equipment_param(session, access, p.equipment_id)
             scope = JobScope(equipment.project_id, equipment.id, equipment.organisation_id)
             source["equipment_id"] = str(equipment.id)
         elif access is not None:  # the project's, and the asking supplier's organisation's

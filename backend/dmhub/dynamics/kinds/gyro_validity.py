@@ -20,7 +20,7 @@ from dmhub.jobs.results import in_job, science
 from dmhub.science.dynamics import gyro as sci_gyro
 
 from ..schemas import GyroValidityParams
-from .common import RPM_PER_RAD_S, _metadata, finish
+from .common import RPM_PER_RAD_S, _metadata, equipment_param, finish
 
 # --- gyro_validity ----------------------------------------------------------------------------------------
 
@@ -36,15 +36,7 @@ def _gyro_checks(
 ) -> tuple[sci_gyro.EtgParameters, Equipment | None]:
     equipment = None
     if p.equipment_id is not None:
-        from dmhub.equipment.dependencies import visible_equipment
-
-        equipment = (
-            visible_equipment(session, p.equipment_id, access)
-            if access is not None
-            else session.get(Equipment, p.equipment_id)
-        )
-        if equipment is None:
-            raise field_problem(["equipment_id"], f"there is no equipment {p.equipment_id} in this project")
+        equipment = equipment_param(session, access, p.equipment_id)
         if equipment.kind != "iru_gyro":
             raise field_problem(
                 ["equipment_id"], f"equipment {equipment.name!r} is a {equipment.kind}, not an iru_gyro"

@@ -16,7 +16,7 @@ from sqlalchemy.orm import Session
 from dmhub.analyses.defaults import Plan, make_plan, refuse_over_memory
 from dmhub.analyses.dependencies import visible_analysis
 from dmhub.analyses.inputs import FieldErrors, Resolved, check_channels, field_problem
-from dmhub.analyses.kinds.common import plan_or_error
+from dmhub.analyses.kinds.common import inputs_in_job, plan_or_error
 from dmhub.analyses.kinds.waterfall import resolve_speed_runs, runs_waterfall
 from dmhub.analyses.models import Analysis
 from dmhub.analyses.results import Array, Axis, ResultData, Table, jsonable, read_hdf5
@@ -24,7 +24,7 @@ from dmhub.auth.permissions import ProjectAccess
 from dmhub.core.config import Settings
 from dmhub.equipment.models import Equipment
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobOutcome, JobScope
-from dmhub.jobs.results import check_inputs, in_job, science
+from dmhub.jobs.results import check_inputs, science
 from dmhub.science.dynamics import wheel as sci_wheel
 from dmhub.science.representations import HarmonicModel
 
@@ -403,10 +403,7 @@ def _imbalance(
 
 def run_wheel_fit(ctx: JobContext) -> JobOutcome:
     p = WheelFitParams.model_validate(ctx.params)
-    with ctx.database.session() as session:
-        src: WaterfallSource = in_job(
-            lambda: _waterfall_source(session, None, p, ctx.settings.job_max_memory_bytes)
-        )
+    src: WaterfallSource = inputs_in_job(ctx, _waterfall_source, p)
     wf = _read_waterfall(ctx, src) if src.analysis is not None else _compute_waterfall(ctx, src)
     result, resolved, summary = wheel_fit_result(
         wf, p, equipment_id=src.equipment_id, equipment_name=src.equipment_name, progress=ctx.progress
