@@ -16,13 +16,13 @@ from dmhub.jobs.results import check_inputs, science
 from dmhub.projects.access import ProjectAccess
 from dmhub.science import lines as sci_lines
 from dmhub.science import spectra as sci_spectra
+from dmhub.science.units import RPM_PER_RAD_S
 
 from ..inputs import FieldErrors, Resolved, load, resolve_recording
 from ..results import Array, ResultData, Table, quantity
 from ..schemas import LinesParams
 from .background import _background_runs, background_comparison, background_resolved
 from .common import (
-    RPM_PER_RAD_S,
     SUMMARY_LINES_PER_CHANNEL,
     TWO_PI,
     base_metadata,

@@ -22,6 +22,7 @@ from dmhub.projects.access import ProjectAccess
 from dmhub.science import lines as sci_lines
 from dmhub.science import spectra as sci_spectra
 from dmhub.science import timefreq as sci_timefreq
+from dmhub.science.units import RPM_PER_RAD_S
 
 from ..defaults import WHEEL_KINDS, Plan, make_plan
 from ..inputs import (
@@ -40,7 +41,6 @@ from ..inputs import (
 from ..results import Array, Axis, ResultData, Table, quantity
 from ..schemas import WaterfallParams
 from .common import (
-    RPM_PER_RAD_S,
     FloatArray,
     base_metadata,
     finish,

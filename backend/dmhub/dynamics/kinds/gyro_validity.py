@@ -18,9 +18,10 @@ from dmhub.jobs.registry import InputRef, JobContext, JobOutcome, JobScope
 from dmhub.jobs.results import in_job, science
 from dmhub.projects.access import ProjectAccess
 from dmhub.science.dynamics import gyro as sci_gyro
+from dmhub.science.units import RPM_PER_RAD_S
 
 from ..schemas import GyroValidityParams
-from .common import RPM_PER_RAD_S, _metadata, equipment_param, finish
+from .common import _metadata, equipment_param, finish
 
 # --- gyro_validity ----------------------------------------------------------------------------------------
 

@@ -27,9 +27,10 @@ from dmhub.jobs.results import check_inputs, science
 from dmhub.projects.access import ProjectAccess
 from dmhub.science.dynamics import wheel as sci_wheel
 from dmhub.science.representations import HarmonicModel
+from dmhub.science.units import RPM_PER_RAD_S
 
 from ..schemas import WheelFitParams
-from .common import FORCE_TORQUE_UNITS, RPM_PER_RAD_S, TWO_PI, FloatArray, _metadata, finish
+from .common import FORCE_TORQUE_UNITS, TWO_PI, FloatArray, _metadata, finish
 
 # --- wheel_fit: inputs ------------------------------------------------------------------------------------
 
