@@ -1,4 +1,4 @@
-import { useReducer, useRef, useState, type DragEvent } from "react";
+import { useReducer, useRef, type DragEvent } from "react";
 import { ApiError, type Problem } from "../../api/problem";
 import type { IngestOptions, RecordingRead } from "../../api/types";
 import {
@@ -31,8 +31,7 @@ import {
 } from "./mapping";
 import { openingFromProblem, problemOfOpening, type MappingOpening } from "./pending";
 import { PendingUploads } from "./PendingUploads";
-
-type Phase = "idle" | "uploading" | "ingesting" | "mapping" | "done" | "failed";
+import { INITIAL_UPLOAD, uploadReducer } from "./uploadState";
 
 const ACCEPT = ".csv,.tsv,.txt,.h5,.hdf5,.uff,.unv,.mat,.tdms,.npz";
 
@@ -63,17 +62,9 @@ export function Uploader({
   chunkBytes?: number;
 }) {
   const { t, lang, locale } = useI18n();
-  const [file, setFile] = useState<File | null>(null);
-  const [filename, setFilename] = useState("");
-  const [phase, setPhase] = useState<Phase>("idle");
-  const [sent, setSent] = useState(0);
-  const [problem, setProblem] = useState<unknown>(null);
-  const [fsText, setFsText] = useState("");
-  const [dragging, setDragging] = useState(false);
-  const [recording, setRecording] = useState<RecordingRead | null>(null);
+  const [upload, update] = useReducer(uploadReducer, INITIAL_UPLOAD);
+  const { file, filename, phase, sent, problem, recording, activeId, fsText, dragging, showIssues } = upload;
   const [mapping, dispatch] = useReducer(mappingReducer, { rows: [], timeKeys: [] } as MappingState);
-  const [showIssues, setShowIssues] = useState(false);
-  const [activeId, setActiveId] = useState<string | null>(null);
   const uploadId = useRef<string | null>(null);
   const abort = useRef<AbortController | null>(null);
   const inputRef = useRef<HTMLInputElement>(null);
@@ -85,7 +76,7 @@ export function Uploader({
 
   const setUpload = (id: string | null) => {
     uploadId.current = id;
-    setActiveId(id);
+    update({ type: "active", uploadId: id });
   };
 
   const fsValue = parseNumber(fsText);
@@ -95,22 +86,21 @@ export function Uploader({
   /** Open (or refresh) the mapping step for an upload waiting on the server. */
   const openMapping = (o: MappingOpening, keepEdits: boolean) => {
     const fresh = initialMapping(o.rawChannels, o.unresolved);
-    if (!keepEdits || mapping.rows.map((r) => r.key).join("\n") !== fresh.rows.map((r) => r.key).join("\n")) {
+    const freshMapping = !keepEdits || mapping.rows.map((r) => r.key).join("\n") !== fresh.rows.map((r) => r.key).join("\n");
+    if (freshMapping) {
       dispatch({ type: "reset", state: fresh });
-      setShowIssues(false);
     } else {
       const open = new Set(o.unresolved);
       dispatch({ type: "reset", state: { ...mapping, rows: mapping.rows.map((r) => ({ ...r, unresolved: open.has(r.key) })) } });
     }
-    if (SAMPLE_RATE_CODES.has(o.code) && runFs !== null) setFsText((prev) => (prev.trim() ? prev : String(runFs)));
-    setPhase("mapping");
+    update({ type: "openMapping", freshMapping, runFs: SAMPLE_RATE_CODES.has(o.code) && runFs !== null ? String(runFs) : null });
   };
 
   /** Make sure the server holds the whole file (upload or resume; not for an upload continued from the
    * list, whose file is on the server already), then ingest it with ``options``. */
   const process = async (f: File | null, options: IngestOptions, inMapping: boolean) => {
     const key = f ? resumeKey(runId, f) : null;
-    setProblem(null);
+    update({ type: "attempt" });
     abort.current = new AbortController();
     try {
       let id = uploadId.current;
@@ -125,13 +115,12 @@ export function Uploader({
           }
         }
         if (!id) {
-          setPhase("uploading");
-          setSent(0);
+          update({ type: "sending" });
           const up = await sendFile(f, transport, {
             chunkBytes,
             resumeId: uploadId.current ?? rememberedUpload(key),
             onCreated: (u) => rememberUpload(key, u.id),
-            onProgress: (s) => setSent(s),
+            onProgress: (s) => update({ type: "progress", sent: s }),
             signal: abort.current.signal,
           });
           id = up.id;
@@ -139,17 +128,16 @@ export function Uploader({
       }
       if (!id) return;
       setUpload(id);
-      setPhase("ingesting");
+      update({ type: "ingesting" });
       const rec = await ingestUpload(projectId, id, options);
       if (key) forgetUpload(key);
       setUpload(null);
-      setRecording(rec);
-      setPhase("done");
+      update({ type: "stored", recording: rec });
       onRecording(rec);
       pending.reload();
     } catch (e) {
       if (e instanceof DOMException && e.name === "AbortError") {
-        setPhase("idle");
+        update({ type: "aborted" });
         return;
       }
       const p: Problem | null = e instanceof ApiError ? e.problem : null;
@@ -158,7 +146,7 @@ export function Uploader({
         // The upload waits on the server for its mapping (or its sample rate).
         setUpload(opening.uploadId);
         openMapping(opening, inMapping);
-        setProblem(e);
+        update({ type: "failed", problem: e, phase: null });
         pending.reload();
         return;
       }
@@ -166,23 +154,19 @@ export function Uploader({
         // Any other refusal deletes the upload on the server: a new attempt sends the file again.
         setUpload(null);
         if (key) forgetUpload(key);
-        setProblem(e);
-        setPhase("failed");
+        update({ type: "failed", problem: e, phase: "failed" });
         pending.reload();
         return;
       }
-      setProblem(e);
-      setPhase(inMapping ? "mapping" : "failed");
+      update({ type: "failed", problem: e, phase: inMapping ? "mapping" : "failed" });
     }
   };
 
   const options = (): IngestOptions => ({ fs_hz: typeof fsValue === "number" ? fsValue : null });
 
   const start = (f: File) => {
-    setFile(f);
-    setFilename(f.name);
-    setRecording(null);
-    setUpload(null);
+    uploadId.current = null;
+    update({ type: "choose", file: f });
     dispatch({ type: "reset", state: { rows: [], timeKeys: [] } });
     void process(f, options(), false);
   };
@@ -190,11 +174,8 @@ export function Uploader({
   /** Continue the mapping of an upload listed as waiting (after a reload, or from another visit). */
   const resume = (o: MappingOpening) => {
     abort.current?.abort();
-    setFile(null);
-    setFilename(o.filename);
-    setRecording(null);
-    setUpload(o.uploadId);
-    setProblem(new ApiError(problemOfOpening(o)));
+    uploadId.current = o.uploadId;
+    update({ type: "resume", filename: o.filename, uploadId: o.uploadId, problem: new ApiError(problemOfOpening(o)) });
     openMapping(o, false);
   };
 
@@ -206,7 +187,7 @@ export function Uploader({
   const submitMapping = () => {
     if (!uploadId.current && !file) return;
     const issues = validateMapping(mapping);
-    setShowIssues(true);
+    update({ type: "showIssues" });
     if (hasIssues(issues) || fsError || (fsNeeded && fsValue === null)) return;
     void process(file, { ...options(), mapping: mappingBody(mapping) }, true);
   };
@@ -223,16 +204,13 @@ export function Uploader({
         /* already gone */
       }
     }
-    setPhase("idle");
-    setProblem(null);
-    setFile(null);
-    setFilename("");
+    update({ type: "abandoned" });
     pending.reload();
   };
 
   const onDrop = (e: DragEvent<HTMLDivElement>) => {
     e.preventDefault();
-    setDragging(false);
+    update({ type: "drag", over: false });
     const f = e.dataTransfer.files?.[0];
     if (f && phase !== "uploading" && phase !== "ingesting") start(f);
   };
@@ -267,7 +245,7 @@ export function Uploader({
       label={t("upload.fs")}
       unit="Hz"
       value={fsText}
-      onChange={setFsText}
+      onChange={(text) => update({ type: "setFs", text })}
       hint={inMapping && runFs !== null ? t("upload.fsFromRun", { fs: formatQuantity(runFs, "", locale) }) : t("upload.fsHint")}
       error={
         fsError ??
@@ -294,9 +272,9 @@ export function Uploader({
         data-testid="dropzone"
         onDragOver={(e) => {
           e.preventDefault();
-          setDragging(true);
+          update({ type: "drag", over: true });
         }}
-        onDragLeave={() => setDragging(false)}
+        onDragLeave={() => update({ type: "drag", over: false })}
         onDrop={onDrop}
       >
         <p>{t("upload.drop")}</p>
