@@ -60,7 +60,7 @@ test: $(PY_STAMP) $(DIST) pdf-libs
 	 else echo "DMHUB_TEST_DATABASE_URL not set: PostgreSQL pass skipped"; fi
 
 test-frontend: $(NODE_STAMP)
-	cd frontend && npm run --silent typecheck && npx vitest run
+	cd frontend && npm run --silent typecheck && npm run --silent lint && npx vitest run
 
 test-python: $(PY_STAMP)
 	DMHUB_TEST_BACKEND=sqlite $(PYTEST)
@@ -82,7 +82,7 @@ lint: $(PY_STAMP) $(NODE_STAMP)
 	$(VENV)/bin/ruff check backend tests bench
 	$(VENV)/bin/ruff format --check backend tests bench
 	$(VENV)/bin/mypy --strict backend/dmhub/science backend/dmhub/figures
-	cd frontend && npm run --silent typecheck
+	cd frontend && npm run --silent typecheck && npm run --silent lint
 
 bench: $(PY_STAMP)
 	@set -e; for b in bench/bench_*.py; do echo "== $$b"; $(PY) $$b; done

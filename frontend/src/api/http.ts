@@ -109,9 +109,9 @@ export async function api<M extends Method, P extends PathsFor<M>>(
   options: RequestOptions<Operation<P, M>> = {},
 ): Promise<ResponseOf<M, P>> {
   const url = buildUrl(
-    path as string,
+    path,
     options.path as Record<string, string> | undefined,
-    options.query as Record<string, unknown> | undefined,
+    options.query,
   );
   const verb = method.toUpperCase();
   const headers: Record<string, string> = { Accept: "application/json", ...csrfHeaders(verb), ...options.headers };
@@ -139,5 +139,5 @@ export async function api<M extends Method, P extends PathsFor<M>>(
 
 /** The URL of a download route (original file, canonical HDF5), for a plain link. */
 export function downloadUrl<P extends PathsFor<"get">>(path: P, params: Record<string, string>): string {
-  return buildUrl(path as string, params);
+  return buildUrl(path, params);
 }

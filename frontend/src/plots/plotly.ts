@@ -5,6 +5,6 @@ export type PlotlyApi = PlotlyModule["default"];
 let loading: Promise<PlotlyApi> | null = null;
 
 export function loadPlotly(): Promise<PlotlyApi> {
-  loading ??= import("plotly.js-dist-min").then((m) => (m.default ?? m) as PlotlyApi);
+  loading ??= import("plotly.js-dist-min").then((m) => (m.default ?? m));
   return loading;
 }

@@ -124,6 +124,6 @@ export function withTimeRange(fig: Figure, w: TimeWindow, bounds: RecordBounds):
   const range = [w.tStart ?? bounds.start, w.tEnd ?? bounds.end];
   const layout: Json = { ...fig.layout };
   const keys = Object.keys(layout).filter((k) => /^xaxis\d*$/.test(k));
-  for (const key of keys.length ? keys : ["xaxis"]) layout[key] = { ...((layout[key] as Json) ?? {}), range, autorange: false };
+  for (const key of keys.length ? keys : ["xaxis"]) layout[key] = { ...((layout[key]) ?? {}), range, autorange: false };
   return { data: fig.data, layout };
 }

@@ -4,6 +4,7 @@ import { ApiError, NetworkError, type Problem } from "../api/problem";
 import { useI18n } from "../i18n/i18n";
 import { prettyUnit } from "../format/units";
 import { Link } from "../router";
+import { asText } from "../format/text";
 
 // --- loading ---------------------------------------------------------------------------------------------
 
@@ -72,7 +73,7 @@ export function ProblemMessage({ error, compact = false }: { error: unknown; com
   if (!(error instanceof ApiError)) {
     return (
       <div className="problem" role="alert">
-        <p className="problem-title">{String(error instanceof Error ? error.message : error)}</p>
+        <p className="problem-title">{asText(error instanceof Error ? error.message : error)}</p>
       </div>
     );
   }

@@ -244,7 +244,7 @@ function AnalyseForm({
       </div>
       {!canRun && <p className="notice">{t("analysis.readOnly")}</p>}
       <div className="analysis-layout">
-        <form ref={formRef} className="form card analysis-form" onSubmit={submit} noValidate aria-labelledby="analyse-title" data-testid="analysis-form">
+        <form ref={formRef} className="form card analysis-form" onSubmit={(e) => void submit(e)} noValidate aria-labelledby="analyse-title" data-testid="analysis-form">
           <fieldset className="kind-picker">
             <legend>{t("analysis.kind")}</legend>
             {RECORDING_KINDS.map((k) => (
@@ -321,7 +321,7 @@ function AnalyseForm({
   );
 }
 
-function campaign_lowpass(c: { setup?: { lowpass_hz?: number | null } | null } | unknown): number | null {
+function campaign_lowpass(c: unknown): number | null {
   const setup = (c as { setup?: { lowpass_hz?: number | null } | null }).setup;
   return setup?.lowpass_hz ?? null;
 }

@@ -17,6 +17,7 @@ import { SpectrumResult, fetchFigure } from "./SpectrumResult";
 import { StatisticsResult } from "./StatisticsResult";
 import { WaterfallResult } from "./WaterfallResult";
 import { ComplianceOfSubject } from "../compliance/ComplianceOfSubject";
+import { asText } from "../../format/text";
 
 /** An analysis result: what was computed from what, its plots and tables, and their export. */
 export function AnalysisPage({ projectId, analysisId }: { projectId: string; analysisId: string }) {
@@ -156,7 +157,7 @@ function ParamValue({ name, value }: { name: string; value: unknown }) {
     if (value.every((v) => typeof v !== "object" || v === null)) return <>{value.map((v) => String(v)).join(", ")}</>;
     return <code className="wrap">{JSON.stringify(value)}</code>;
   }
-  return <>{String(value)}</>;
+  return <>{asText(value)}</>;
 }
 
 function ParametersCard({ projectId, analysis }: { projectId: string; analysis: AnalysisRead }) {

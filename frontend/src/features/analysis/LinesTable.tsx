@@ -47,7 +47,7 @@ export function linesParamsFrom(spectrumParams: Record<string, unknown>): Record
 export function LinesTable({ projectId, analysis }: { projectId: string; analysis: AnalysisRead }) {
   const { t, locale } = useI18n();
   const summary = analysis.summary as LinesSummary;
-  const channels = summary.channels ?? [];
+  const channels = useMemo(() => summary.channels ?? [], [summary.channels]);
   const [channel, setChannel] = useState<string>("");
   const rows = useMemo(
     () =>

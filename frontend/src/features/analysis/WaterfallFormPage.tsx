@@ -173,7 +173,7 @@ function WaterfallForm({
       </div>
       {!canRun && <p className="notice">{t("analysis.readOnly")}</p>}
       <div className="analysis-layout">
-        <form ref={formRef} className="form card analysis-form" onSubmit={submit} noValidate aria-labelledby="waterfall-title" data-testid="waterfall-form">
+        <form ref={formRef} className="form card analysis-form" onSubmit={(e) => void submit(e)} noValidate aria-labelledby="waterfall-title" data-testid="waterfall-form">
           <fieldset data-testid="waterfall-runs" className={text("run_ids") ? "field-invalid" : undefined}>
             <legend>{t("waterfall.runs")}</legend>
             <p className="hint">{t("waterfall.runsHint")}</p>

@@ -130,7 +130,7 @@ describe("the accuracy of the segment grid", () => {
 
   it("evaluates the symmetric windows of table VI.1-1", () => {
     const w = windowValues("hanning", 5);
-    expect(Array.from(w)).toEqual([0, 0.5, 1, 0.5, 0].map((v) => expect.closeTo(v, 12)));
+    expect(Array.from(w)).toEqual([0, 0.5, 1, 0.5, 0].map((v): unknown => expect.closeTo(v, 12)));
     const h = windowValues("hamming", 3);
     expect(h[0]).toBeCloseTo(0.08, 12);
     expect(h[1]).toBeCloseTo(1, 12);

@@ -170,7 +170,7 @@ describe("the spectrum at one waterfall speed", () => {
     expect(markers.map((m) => (m.meta as Json).label)).toEqual(orderLines(waterfall).map((l) => l.label));
     const hidden = new Set(["2N", "FTF"]);
     const shown = withOrderLines(slice, (label) => !hidden.has(label));
-    const state = Object.fromEntries(tracesWithRole(shown, "order-marker").map((m) => [(m.meta as Json).label, m.visible ?? true]));
+    const state = Object.fromEntries(tracesWithRole(shown, "order-marker").map((m): [string, unknown] => [(m.meta as { label: string }).label, (m.visible as unknown) ?? true]));
     expect(state["2N"]).toBe("legendonly");
     expect(state["FTF"]).toBe("legendonly");
     expect(Object.values(state).filter((v) => v === true)).toHaveLength(markers.length - 2);

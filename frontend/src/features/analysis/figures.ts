@@ -6,6 +6,7 @@
  * the server's figure too (``…/figure?speed_index=``, the stored spectrum of that row); the page only
  * picks the row (a click on the heatmap, the speed picker) and greys out the markers of hidden order lines.
  */
+import { asText } from "../../format/text";
 
 export type Json = Record<string, unknown>;
 
@@ -205,7 +206,7 @@ export function orderLines(fig: Figure): OrderLine[] {
     if (m.role !== "order-line") return;
     out.push({
       index,
-      label: String(m.label ?? t.name ?? ""),
+      label: asText(m.label ?? t.name ?? ""),
       order: Number(m.order),
       visible: isShown(t),
       inRange: m.in_range !== false,
@@ -230,7 +231,7 @@ export function withOrderLines(fig: Figure, decide: (label: string) => boolean |
   const data = fig.data.map((t) => {
     const m = metaOf(t);
     if (!ORDER_ROLES.has(String(m.role))) return t;
-    const want = decide(String(m.label ?? t.name ?? ""));
+    const want = decide(asText(m.label ?? t.name ?? ""));
     if (want === undefined || want === isShown(t)) return t;
     changed = true;
     return { ...t, visible: want ? true : ("legendonly" as const) };

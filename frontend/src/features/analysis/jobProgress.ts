@@ -73,7 +73,7 @@ function fromSnapshot(state: JobState, job: JobSnapshot): JobState {
   // A new attempt starts again from its own progress; within one attempt progress never goes back.
   const progress = attempts > state.attempts ? clamp01(job.progress) : Math.max(state.progress, clamp01(job.progress));
   const analysisId =
-    job.result && typeof job.result.analysis_id === "string" ? (job.result.analysis_id as string) : state.analysisId;
+    job.result && typeof job.result.analysis_id === "string" ? (job.result.analysis_id) : state.analysisId;
   return {
     ...state,
     phase: job.status,
@@ -212,7 +212,7 @@ export function watchJob(jobUrl: string, deps: WatchDeps, dispatch: (a: JobActio
 export function browserDeps(jobUrl: string): WatchDeps {
   return {
     openEvents: (url) =>
-      typeof EventSource === "undefined" ? null : (new EventSource(url, { withCredentials: true }) as unknown as EventSourceLike),
+      typeof EventSource === "undefined" ? null : (new EventSource(url, { withCredentials: true })),
     fetchJob: async () => {
       const res = await fetch(jobUrl, { credentials: "same-origin", headers: { Accept: "application/json" } });
       if (!res.ok) throw new Error(`GET ${jobUrl}: ${res.status}`);

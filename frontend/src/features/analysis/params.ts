@@ -276,7 +276,7 @@ function spectralParams(form: AnalysisForm, d: ProcessingDefaults, errors: FormP
   const defaultSeg = defaultSegment(d);
   let segmentGiven = false;
   if (seg !== undefined) {
-    const isDefault = form.segmentBy === defaultSeg.by && same(seg, parseNumber(defaultSeg.text) as number);
+    const isDefault = form.segmentBy === defaultSeg.by && same(seg, parseNumber(defaultSeg.text));
     if (!isDefault) {
       out[form.segmentBy] = seg;
       segmentGiven = true;

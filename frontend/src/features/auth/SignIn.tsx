@@ -35,7 +35,7 @@ export function SignIn({ ended, onSignedIn }: { ended: boolean; onSignedIn: (s: 
           {t("auth.ended")}
         </p>
       )}
-      <form onSubmit={submit} className="card form-narrow" aria-label={t("auth.title")}>
+      <form onSubmit={(e) => void submit(e)} className="card form-narrow" aria-label={t("auth.title")}>
         <TextField label={t("auth.email")} type="email" name="email" autoComplete="username" value={email} onChange={setEmail} required />
         <TextField label={t("auth.password")} type="password" name="password" autoComplete="current-password" value={password} onChange={setPassword} required />
         <ProblemMessage error={error} compact />

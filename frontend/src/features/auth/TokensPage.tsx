@@ -68,7 +68,7 @@ export function TokensPage() {
     <section aria-labelledby="tokens-title">
       <h1 id="tokens-title">{t("tokens.title")}</h1>
       <p className="lead">{t("tokens.lead")}</p>
-      <form className="card form" onSubmit={create} aria-labelledby="token-new-title">
+      <form className="card form" onSubmit={(e) => void create(e)} aria-labelledby="token-new-title">
         <h2 id="token-new-title">{t("tokens.new")}</h2>
         <div className="grid grid-3">
           <TextField label={t("tokens.name")} value={name} onChange={setName} required maxLength={100} error={serverErrors["name"]} placeholder={t("tokens.namePlaceholder")} />
@@ -102,7 +102,7 @@ export function TokensPage() {
             <button
               type="button"
               className="button-primary"
-              onClick={async () => setCopied(await copyText(created.secret, secretRef.current))}
+              onClick={() => void copyText(created.secret, secretRef.current).then(setCopied)}
             >
               {copied ? t("tokens.copied") : t("tokens.copy")}
             </button>

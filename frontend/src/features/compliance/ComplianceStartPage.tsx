@@ -166,7 +166,7 @@ function StartForm({
     let timer = 0;
     void api("get", "/api/v1/projects/{project_id}/jobs/{job_id}", { path: { project_id: projectId, job_id: job.state.jobId } }).then((j) => {
       if (cancelled) return;
-      const id = complianceIdOf(j.result as Record<string, unknown> | null);
+      const id = complianceIdOf(j.result);
       setResultId(id);
       if (id) timer = window.setTimeout(() => navigate(routePath({ name: "compliance", projectId, complianceId: id })), OPEN_DELAY_MS);
     });
@@ -204,7 +204,7 @@ function StartForm({
   };
 
   return (
-    <form ref={formRef} className="form card form-medium" onSubmit={submit} noValidate data-testid="compliance-form">
+    <form ref={formRef} className="form card form-medium" onSubmit={(e) => void submit(e)} noValidate data-testid="compliance-form">
       {sets.length === 0 && <p className="notice">{t("compliance.noSets")}</p>}
       <div className="grid grid-2">
         <SelectField

@@ -84,7 +84,7 @@ function Campbell({ projectId, projectName, equipment }: { projectId: string; pr
         // the generated type marks the server's defaults as required; they are left out on purpose
         body: { ...body, ...modeBody(m) } as never,
       });
-      setResult(r as Result);
+      setResult(r);
     } catch (e) {
       setError(e);
       if (e instanceof ApiError) setServer(fieldErrors(e.problem));

@@ -5,6 +5,7 @@
  * survives a reload; the crossings as CSV with units in the header.
  */
 import { parseNumber } from "../../format/units";
+import { asText } from "../../format/text";
 
 export type SpeedUnit = "rpm" | "rad/s" | "Hz";
 export const SPEED_UNITS: SpeedUnit[] = ["rpm", "rad/s", "Hz"];
@@ -134,7 +135,7 @@ export interface Crossing {
 
 function csvCell(v: unknown): string {
   if (v === null || v === undefined) return "";
-  const s = String(v);
+  const s = asText(v);
   return /[",\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s;
 }
 

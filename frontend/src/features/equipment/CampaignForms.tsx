@@ -3,7 +3,6 @@ import { api } from "../../api/http";
 import { fieldErrors } from "../../api/problem";
 import type { CampaignRead, RunRead } from "../../api/types";
 import { useI18n } from "../../i18n/i18n";
-import type { MessageKey } from "../../i18n/messages";
 import { NumberField, ProblemMessage, SelectField, TextAreaField, TextField, problemOf } from "../../ui/common";
 import { METHODS, MODES, campaignBody, emptyCampaignForm, emptyRunForm, runBody, runFormField, type FormIssues } from "./forms";
 
@@ -33,7 +32,7 @@ export function CampaignForm({
 }) {
   const { t, label } = useI18n();
   const s = useFormState(() => emptyCampaignForm(today()));
-  const err = (f: string) => (s.issues[f] ? t(s.issues[f] as MessageKey) : s.serverErrors[f]);
+  const err = (f: string) => (s.issues[f] ? t(s.issues[f]) : s.serverErrors[f]);
   const submit = async (e: FormEvent) => {
     e.preventDefault();
     const { body, issues } = campaignBody(s.form);
@@ -59,7 +58,7 @@ export function CampaignForm({
     }
   };
   return (
-    <form className="card form" onSubmit={submit} aria-labelledby="campaign-form-title" noValidate>
+    <form className="card form" onSubmit={(e) => void submit(e)} aria-labelledby="campaign-form-title" noValidate>
       <h3 id="campaign-form-title">{t("campaign.new")}</h3>
       <div className="grid grid-3">
         <TextField label={t("campaign.name")} value={s.form.name} onChange={s.set("name")} required error={err("name")} />
@@ -99,7 +98,7 @@ export function RunForm({
 }) {
   const { t, label } = useI18n();
   const s = useFormState(emptyRunForm);
-  const err = (f: string) => (s.issues[f] ? t(s.issues[f] as MessageKey) : s.serverErrors[f]);
+  const err = (f: string) => (s.issues[f] ? t(s.issues[f]) : s.serverErrors[f]);
   const background = s.form.role === "background";
   const bgOptions = [{ value: "", label: t("run.noBackground") }, ...backgroundRuns.map((r) => ({ value: r.id, label: r.name }))];
   const submit = async (e: FormEvent) => {
@@ -128,7 +127,7 @@ export function RunForm({
   };
   const titleId = `run-form-${campaign.id}`;
   return (
-    <form className="card form" onSubmit={submit} aria-labelledby={titleId} noValidate data-testid="run-form">
+    <form className="card form" onSubmit={(e) => void submit(e)} aria-labelledby={titleId} noValidate data-testid="run-form">
       <h3 id={titleId}>{t("run.newIn", { campaign: campaign.name })}</h3>
       <div className="grid grid-4">
         <TextField label={t("run.name")} value={s.form.name} onChange={s.set("name")} required error={err("name")} />

@@ -24,7 +24,7 @@ export function EquipmentForm({ projectId, onCreated, onCancel }: { projectId: s
   const [error, setError] = useState<unknown>(null);
   const [busy, setBusy] = useState(false);
   const set = (field: string) => (value: string) => setForm((f) => ({ ...f, [field]: value }));
-  const err = (field: string) => (issues[field] ? t(issues[field] as MessageKey) : serverErrors[field]);
+  const err = (field: string) => (issues[field] ? t(issues[field]) : serverErrors[field]);
   const num = (field: string, labelKey: MessageKey, unit?: string, hint?: string) => (
     <NumberField label={t(labelKey)} unit={unit} value={form[field] ?? ""} onChange={set(field)} error={err(field)} hint={hint} />
   );
@@ -52,7 +52,7 @@ export function EquipmentForm({ projectId, onCreated, onCancel }: { projectId: s
   };
 
   return (
-    <form className="card form" onSubmit={submit} aria-labelledby="equipment-form-title" noValidate>
+    <form className="card form" onSubmit={(e) => void submit(e)} aria-labelledby="equipment-form-title" noValidate>
       <h2 id="equipment-form-title">{t("equipment.new")}</h2>
       <fieldset>
         <legend>{t("equipment.identity")}</legend>

@@ -6,6 +6,7 @@ import { canRunAnalysis } from "../../permissions";
 import { Link, routePath, withQuery } from "../../router";
 import { useSession } from "../../session";
 import { Breadcrumbs, Loading, ProblemMessage, Properties, useLoad } from "../../ui/common";
+import { asText } from "../../format/text";
 
 /** A recording: what it holds (channels with units, sample rate, duration), its downloads, its time series. */
 export function RecordingPage({ projectId, recordingId }: { projectId: string; recordingId: string }) {
@@ -80,7 +81,7 @@ export function RecordingPage({ projectId, recordingId }: { projectId: string; r
             testId="recording-properties"
             items={[
               [t("recording.kind"), label("recordingKind", r.kind)],
-              [t("recording.format"), String(r.metadata?.format ?? r.source_format)],
+              [t("recording.format"), asText(r.metadata?.format ?? r.source_format)],
               [t("recording.fs"), formatQuantity(r.fs_hz, "Hz", locale)],
               [t("recording.samples"), formatNumber(r.n_samples, locale, { digits: 21 })],
               [t("recording.duration"), formatQuantity(r.duration_s, "s", locale)],

@@ -21,7 +21,7 @@ export function ComplianceCard({ projectId, versionId, compact = false }: { proj
       const rows = latest
         ? await api("get", "/api/v1/projects/{project_id}/compliance/{compliance_id}/table", { path: { project_id: projectId, compliance_id: latest.id }, signal })
         : [];
-      return { list, rows: rows as { line: string; axis: string; quantity: string; verdict: string; worst_margin_db: number | null; worst_freq_hz: number | null; exceedances: string }[] };
+      return { list, rows: rows };
     },
     [versionId],
   );

@@ -5,7 +5,7 @@
  */
 import { useMemo } from "react";
 import { api } from "../../api/http";
-import { forBrowser, type Figure } from "../analysis/figures";
+import { forBrowser } from "../analysis/figures";
 import { formatNumber } from "../../format/units";
 import { isMessageKey, useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";
@@ -40,7 +40,7 @@ export function DiffPage({ projectId, modelId }: { projectId: string; modelId: s
   const ready = Boolean(from && to && from !== to);
   const result = useLoad((signal) => (ready ? fetchDiff(ids, from, signal) : Promise.resolve(null)), [from, to, ready]);
   const figure = useLoad((signal) => (ready ? diffFigure(ids, from, signal) : Promise.resolve(null)), [from, to, ready]);
-  const shownFigure = useMemo(() => (figure.data ? forBrowser(figure.data as unknown as Figure) : null), [figure.data]);
+  const shownFigure = useMemo(() => (figure.data ? forBrowser(figure.data) : null), [figure.data]);
 
   if (base.error) return <ProblemMessage error={base.error} />;
   if (!base.data) return <Loading />;

@@ -11,6 +11,7 @@ import { Link, navigate, routePath, withQuery } from "../../router";
 import { useSession } from "../../session";
 import { Breadcrumbs, Loading, ProblemMessage, Properties, SelectField, useLoad } from "../../ui/common";
 import { Card, ShortHash, StateBadge, itemLabel } from "./parts";
+import { asText } from "../../format/text";
 
 export function ModelPage({ projectId, modelId }: { projectId: string; modelId: string }) {
   const { t, locale, label } = useI18n();
@@ -182,7 +183,7 @@ function HistoryDetails({ details }: { details: Record<string, unknown> | null }
   if (!details) return null;
   const parts: string[] = [];
   if (typeof details.from_state === "string" || typeof details.to_state === "string")
-    parts.push(`${label("versionState", String(details.from_state ?? ""))} → ${label("versionState", String(details.to_state ?? ""))}`);
+    parts.push(`${label("versionState", asText(details.from_state ?? ""))} → ${label("versionState", asText(details.to_state ?? ""))}`);
   if (typeof details.reason === "string" && details.reason) parts.push(`“${details.reason}”`);
   if (typeof details.body === "string" && details.body) parts.push(`“${details.body.length > 120 ? `${details.body.slice(0, 119)}…` : details.body}”`);
   if (parts.length === 0) return null;

@@ -11,6 +11,7 @@ import type { VersionRead } from "./types";
 import { Link, routePath } from "../../router";
 import { Properties } from "../../ui/common";
 import { Card, ShortHash } from "./parts";
+import { asText } from "../../format/text";
 
 const TABLE_ROWS_SHOWN = 25;
 
@@ -30,7 +31,7 @@ function Value({ value, unit }: { value: unknown; unit: string }) {
     return <code className="wrap">{JSON.stringify(value).slice(0, 300)}</code>;
   }
   if (typeof value === "object") return <code className="wrap">{JSON.stringify(value)}</code>;
-  return <>{String(value)}</>;
+  return <>{asText(value)}</>;
 }
 
 export function ConditionsCard({ version }: { version: VersionRead }) {
@@ -116,7 +117,7 @@ function RepTable({ rep }: { rep: Rep }) {
       <td className="num muted">{i + 1}</td>
       {r.map((v, j) => (
         <td key={j} className={table.columns[j].field === "labels" ? undefined : "num"}>
-          {typeof v === "number" ? formatNumber(v, locale, { digits: 7 }) : v === null ? "—" : <span className="line-label">{String(v)}</span>}
+          {typeof v === "number" ? formatNumber(v, locale, { digits: 7 }) : v === null ? "—" : <span className="line-label">{asText(v)}</span>}
         </td>
       ))}
     </tr>
@@ -155,7 +156,7 @@ export function ProvenanceCard({ projectId, version }: { projectId: string; vers
           [t("version.hash"), <ShortHash key="h" sha={version.content_sha256} />],
           [t("version.software"), version.software_version],
           ...(variation?.record
-            ? ([[t("version.variation"), `${String(variation.record.method ?? "")} (${formatNumber(Number(variation.record.n_inputs ?? variation.inputs?.length ?? 0), locale)} ${t("version.inputs")})`]] as [string, string][])
+            ? ([[t("version.variation"), `${asText(variation.record.method ?? "")} (${formatNumber(Number(variation.record.n_inputs ?? variation.inputs?.length ?? 0), locale)} ${t("version.inputs")})`]] as [string, string][])
             : []),
         ]}
       />

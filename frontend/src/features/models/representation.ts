@@ -5,6 +5,7 @@
  * plotted — lines as stems (line spectrum, harmonic model at a speed, sine and Fourier series, periodic
  * ideal waveforms), continuous spectra and measured waveforms as spectra, statistics not at all.
  */
+import { asText } from "../../format/text";
 
 export type Rep = Record<string, unknown> & { kind: string; axis: string; unit: string };
 
@@ -41,13 +42,13 @@ export function columnUnit(rep: Rep, field: string): string {
     case "h":
       return "";
   }
-  if (rep.kind === "line_spectrum" && field === "amplitude") return `${unit} ${String(rep.amplitude_meaning ?? "")}`.trim();
+  if (rep.kind === "line_spectrum" && field === "amplitude") return `${unit} ${asText(rep.amplitude_meaning ?? "")}`.trim();
   if (rep.kind === "continuous_spectrum") {
     if (rep.form === "psd") return squared(unit);
     if (rep.form === "narrowband_rms") return `${unit} rms`;
     return `${unit} 0-p`;
   }
-  if (rep.kind === "harmonic_model" && field === "coefficient") return String(rep.coefficient_unit ?? "");
+  if (rep.kind === "harmonic_model" && field === "coefficient") return asText(rep.coefficient_unit ?? "");
   if (rep.kind === "sine_series" && field === "amplitude") return `${unit} 0-p`;
   return unit;
 }

@@ -7,6 +7,7 @@
  */
 import { layoutMeta, type Figure, type Json } from "../analysis/figures";
 import { parseNumber } from "../../format/units";
+import { asText } from "../../format/text";
 
 export interface TimeSeriesFields {
   fs: string;
@@ -70,10 +71,10 @@ export function timeSeriesSummary(fig: Figure): TimeSeriesSummary {
     axes: axes
       .filter((a): a is Json => typeof a === "object" && a !== null)
       .map((a) => ({
-        axis: String(a.axis ?? ""),
-        unit: String(a.unit ?? ""),
+        axis: asText(a.axis ?? ""),
+        unit: asText(a.unit ?? ""),
         n_samples: num(a.n_samples) ?? 0,
-        phase_source: String(a.phase_source ?? "none"),
+        phase_source: asText(a.phase_source ?? "none"),
         phase_seed: num(a.phase_seed),
       })),
   };

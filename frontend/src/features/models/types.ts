@@ -60,8 +60,8 @@ export interface Anchor {
   f_min_hz?: number | null;
   f_max_hz?: number | null;
   freq_hz?: number | null;
-  /** one of SECTIONS when it is a section anchor */
-  section?: SectionName | string | null;
+  /** a SectionName (one of SECTIONS) when it is a section anchor */
+  section?: string | null;
 }
 
 export interface CommentBase {
@@ -153,7 +153,8 @@ export interface AttachmentRead {
   version_id?: string;
   filename: string;
   media_type: string;
-  kind: AttachmentKind | string;
+  /** an AttachmentKind, or a kind this client does not know yet */
+  kind: string;
   description: string;
   size_bytes: number;
   sha256: string;

@@ -6,7 +6,7 @@ import { Link, navigate, routePath } from "../../router";
 import { useSession } from "../../session";
 import { Breadcrumbs, Loading, Placeholder, ProblemMessage, useLoad } from "../../ui/common";
 import { EquipmentForm } from "../equipment/EquipmentForm";
-import { latestByEquipment, modelStates, type ListedResult, type ModelListed, type ModelState } from "../compliance/verdict";
+import { latestByEquipment, modelStates, type ListedResult, type ModelState } from "../compliance/verdict";
 import { formatDate } from "../../format/units";
 import { VerdictBadge } from "../compliance/VerdictBadge";
 import "../compliance/compliance.css";
@@ -40,7 +40,7 @@ export function ProjectDashboard({ projectId }: { projectId: string }) {
         );
         for (const r of more.flat()) latest.set(r.equipment_id, r);
       }
-      return { models: modelStates(models as ModelListed[]), latest };
+      return { models: modelStates(models), latest };
     },
     [projectId, equipment.data],
   );

@@ -14,7 +14,7 @@ import { formatDateTime } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";
 import { canWriteRequirements } from "./access";
-import { currentIndices, editorReducer, initialEditorState, visibleErrors, type Evaluation } from "./editorState";
+import { currentIndices, editorReducer, initialEditorState, visibleErrors } from "./editorState";
 import { EnvelopeFields } from "./EnvelopeFields";
 import { EnvelopePlot } from "./EnvelopePlot";
 import { REQUIREMENT_ITEMS, formFromLines, linesFromForm, newRequirementForm, saveBody, type RequirementForm, type RequirementItem } from "./envelopeForm";
@@ -128,7 +128,7 @@ function Editor({
       })
         .then((r) => {
           if (ctl.signal.aborted) return;
-          dispatch({ type: "previewOk", evaluation: r as Evaluation });
+          dispatch({ type: "previewOk", evaluation: r });
         })
         .catch((e: unknown) => {
           if (ctl.signal.aborted) return;
@@ -186,7 +186,7 @@ function Editor({
           path: { project_id: projectId, requirement_set_id: setId },
           body: { name: body.name, description: body.description, source: body.source, lines: body.lines },
         });
-        dispatch({ type: "saved", form: formOf(saved as SetRead), title: saved.name, savedAt: saved.updated_at });
+        dispatch({ type: "saved", form: formOf(saved), title: saved.name, savedAt: saved.updated_at });
       }
     } catch (err) {
       let found: Record<string, string> | null = null;
@@ -226,7 +226,7 @@ function Editor({
       </div>
       {!canWrite && <p className="notice readonly-note">{t("requirements.readOnly")}</p>}
       <div className="editor-layout">
-        <form id="requirement-form" ref={formRef} className="form" onSubmit={save} noValidate aria-labelledby="editor-title">
+        <form id="requirement-form" ref={formRef} className="form" onSubmit={(e) => void save(e)} noValidate aria-labelledby="editor-title">
           <SetFields form={form} errors={errors} isNew={isNew} canWrite={canWrite} dispatch={dispatch} />
           <EnvelopeFields form={form} li={li} ai={ai} errors={errors} copiedTo={state.copiedTo} canWrite={canWrite} dispatch={dispatch} />
           <ProblemMessage error={state.saveError} compact />

@@ -139,7 +139,7 @@ function mapAxis(form: RequirementForm, li: number, ai: number, patch: Patch<Axi
 }
 
 function mapSegment(form: RequirementForm, li: number, ai: number, k: number, patch: Patch<SegmentRow>): RequirementForm {
-  return mapAxis(form, li, ai, (a) => ({ ...a, segments: a.segments.map((s, j) => (j === k ? patched(s, patch as Patch<typeof s>) : s)) }));
+  return mapAxis(form, li, ai, (a) => ({ ...a, segments: a.segments.map((s, j) => (j === k ? patched(s, patch) : s)) }));
 }
 
 /** The highest band end of the axis's power laws (a new row continues after it), or null. */

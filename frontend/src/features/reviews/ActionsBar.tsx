@@ -100,7 +100,7 @@ function ReasonDialog({ action, onCancel, onConfirm }: { action: Action; onCance
       <form
         method="dialog"
         noValidate
-        onSubmit={async (e) => {
+        onSubmit={(e) => void (async () => {
           e.preventDefault();
           setTouched(true);
           if (problem) return;
@@ -108,7 +108,7 @@ function ReasonDialog({ action, onCancel, onConfirm }: { action: Action; onCance
           const err = await onConfirm(reason);
           setBusy(false);
           if (err) setError(err);
-        }}
+        })()}
       >
         <h2 id={`${id}-title`}>{t(`action.${action}.title` as MessageKey)}</h2>
         <p className="hint">{t(`action.${action}.hint` as MessageKey)}</p>

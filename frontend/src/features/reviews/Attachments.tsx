@@ -92,7 +92,7 @@ function UploadForm({ ids, onUploaded }: { ids: VersionIds; onUploaded: () => vo
     <form
       className="attachment-upload"
       aria-labelledby={`${id}-title`}
-      onSubmit={async (e) => {
+      onSubmit={(e) => void (async () => {
         e.preventDefault();
         if (!file) return;
         setBusy(true);
@@ -108,7 +108,7 @@ function UploadForm({ ids, onUploaded }: { ids: VersionIds; onUploaded: () => vo
         } finally {
           setBusy(false);
         }
-      }}
+      })()}
     >
       <h3 id={`${id}-title`}>{t("attachments.add")}</h3>
       <div className="grid grid-3">

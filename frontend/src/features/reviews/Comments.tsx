@@ -186,7 +186,7 @@ function ThreadView({ ids, thread, mayWrite, onChanged }: { ids: VersionIds; thr
           <button
             type="button"
             onClick={() =>
-              setResolved(ids.project_id, thread.id, !resolved)
+              void setResolved(ids.project_id, thread.id, !resolved)
                 .then(onChanged)
                 .catch(setError)
             }
@@ -244,7 +244,7 @@ function NewComment({ ids, axes, onPosted }: { ids: VersionIds; axes: string[]; 
       className="new-comment"
       aria-labelledby={`${id}-title`}
       data-testid="new-comment"
-      onSubmit={async (e) => {
+      onSubmit={(e) => void (async () => {
         e.preventDefault();
         setTouched(true);
         if (!body.trim() || !parsed.ok) return;
@@ -261,7 +261,7 @@ function NewComment({ ids, axes, onPosted }: { ids: VersionIds; axes: string[]; 
         } finally {
           setBusy(false);
         }
-      }}
+      })()}
     >
       <h3 id={`${id}-title`}>{t("comments.new")}</h3>
       <div className={`field ${bodyProblem ? "field-invalid" : ""}`}>

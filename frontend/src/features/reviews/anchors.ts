@@ -84,7 +84,7 @@ export function parseAnchor(text: string, axes: readonly string[]): ParsedAnchor
     const name = MARK_TO_SECTION[m] ?? SECTIONS[Number(m) - 1];
     return { ok: true, anchor: { kind: "section", section: name } };
   }
-  if ((SECTIONS as string[]).includes(lower)) return { ok: true, anchor: { kind: "section", section: lower as SectionName } };
+  if ((SECTIONS as string[]).includes(lower)) return { ok: true, anchor: { kind: "section", section: lower } };
   if (/^(section|§|節)/i.test(s)) return { ok: false, problem: "sectionUnknown" };
 
   // An optional leading axis: "Mx", "Mx 100–200 Hz", "Fx · line 42.5 Hz".

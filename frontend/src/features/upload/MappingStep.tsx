@@ -103,10 +103,10 @@ export function MappingStep({
               const refused = formErrors.rows[r.key] ?? {};
               const server = placed.rowKey === r.key ? placed.field : null;
               const msg = (field: "name" | "unit" | "quantity" | "axis" | "sensor" | "row") =>
-                own[field as keyof typeof own]
-                  ? t(own[field as keyof typeof own]!)
+                own[field]
+                  ? t(own[field])
                   : refused[field]
-                    ? t(refused[field]!)
+                    ? t(refused[field])
                     : server === field && problem
                       ? t(fieldReasonKey(field === "row" ? null : problem.code))
                       : null;

@@ -115,7 +115,7 @@ describe("sendFile", () => {
     const s = fakeServer();
     const transport: UploadTransport = {
       ...s.transport,
-      put: vi.fn(async (id, part, offset, onPart, signal) => {
+      put: vi.fn<UploadTransport["put"]>(async (id, part, offset, onPart, signal) => {
         const r = await s.transport.put(id, part, offset, onPart, signal);
         if (offset === 0) throw new NetworkError(); // the answer of the first part is lost
         return r;
