@@ -3,7 +3,7 @@ import { useCallback, useEffect, useId, useRef, useState, type ReactNode, type S
 import { ApiError, NetworkError, type Problem } from "../api/problem";
 import { useI18n } from "../i18n/i18n";
 import { prettyUnit } from "../format/units";
-import { Link } from "../router";
+import { Link, routePath } from "../router";
 import { asText } from "../format/text";
 
 // --- loading ---------------------------------------------------------------------------------------------
@@ -284,6 +284,12 @@ export function Breadcrumbs({ items }: { items: Crumb[] }) {
       </ol>
     </nav>
   );
+}
+
+/** The breadcrumbs of a page inside a project: Projects › the project › ``items``. */
+export function ProjectBreadcrumbs({ projectId, projectName, items }: { projectId: string; projectName: string; items: Crumb[] }) {
+  const { t } = useI18n();
+  return <Breadcrumbs items={[{ label: t("nav.projects"), to: "/" }, { label: projectName, to: routePath({ name: "project", projectId }) }, ...items]} />;
 }
 
 /** A two-column list of labelled values. */

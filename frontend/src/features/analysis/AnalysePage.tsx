@@ -1,6 +1,5 @@
-import { useEffect, useMemo, useRef, useState, type FormEvent, type ReactNode } from "react";
+import { useMemo, useState, type ReactNode } from "react";
 import { api } from "../../api/http";
-import { ApiError } from "../../api/problem";
 import type { RecordingRead, RunRead } from "../../api/types";
 import type { components } from "../../client/schema";
 import { defaultsFor } from "./defaults";
@@ -10,12 +9,9 @@ import {
   formFromParams,
   initialForm,
   numberText,
-  serverProblems,
   switchKind,
-  toParams,
   type AnalysisForm,
   type FormContext,
-  type FormProblems,
   type JigCorrectionMode,
   type RecordingKind,
 } from "./params";
@@ -25,10 +21,10 @@ import type { MessageKey } from "../../i18n/messages";
 import { canRunAnalysis } from "../../permissions";
 import { Link, navigate, routePath, useSearchParams, withQuery } from "../../router";
 import { useSession } from "../../session";
-import { Breadcrumbs, Loading, NumberField, ProblemMessage, SelectField, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, NumberField, ProblemMessage, SelectField, useLoad } from "../../ui/common";
 import { DesignCalculator } from "./DesignCalculator";
-import { ChannelsFieldset, Checkbox, PreprocessingFieldset, ResolvedPanel, SpectralFieldset, useFieldText, type SetForm } from "./FormFields";
-import { JobProgressView, useJob } from "./JobProgress";
+import { ChannelsFieldset, Checkbox, PreprocessingFieldset, ResolvedPanel, SpectralFieldset, type SetForm } from "./FormFields";
+import { StartActions, useAnalysisStart } from "./AnalysisStart";
 
 const AUXILIARY = new Set(["speed", "tach_pulse", "angle"]);
 
@@ -38,27 +34,6 @@ type JigCorrectionRead = components["schemas"]["JigCorrectionRead"];
 export function defaultChannels(rec: RecordingRead): string[] {
   const chosen = rec.channels.filter((c) => !AUXILIARY.has(c.quantity)).map((c) => c.name);
   return chosen.length ? chosen : rec.channels.map((c) => c.name);
-}
-
-/** After success, the result opens after this pause (the finished bar stays visible for a moment). */
-export const OPEN_RESULT_DELAY_MS = 900;
-
-/** Open the result when the job has succeeded. */
-export function useOpenResult(projectId: string, analysisId: string | null, succeeded: boolean) {
-  useEffect(() => {
-    if (!succeeded || !analysisId) return;
-    const timer = window.setTimeout(() => navigate(routePath({ name: "analysis", projectId, analysisId })), OPEN_RESULT_DELAY_MS);
-    return () => window.clearTimeout(timer);
-  }, [projectId, analysisId, succeeded]);
-}
-
-/** Focus the first field marked invalid (after a refused start), for keyboard and screen-reader users. */
-export function useFocusFirstInvalid(container: React.RefObject<HTMLElement | null>, trigger: unknown) {
-  useEffect(() => {
-    if (!trigger) return;
-    const el = container.current?.querySelector<HTMLElement>("[aria-invalid=true], .field-invalid input, .field-invalid select");
-    el?.focus();
-  }, [container, trigger]);
 }
 
 /** "Analyse": the parameter form of a recording's analyses, with the defaults of the device. */
@@ -158,18 +133,10 @@ function AnalyseForm({
   const [form, setFormState] = useState<AnalysisForm>(() =>
     from ? formFromParams(startKind, from.params, ctx) : initialForm(startKind, ctx, firstRecording.id),
   );
-  const [problems, setProblems] = useState<FormProblems>({});
-  const [server, setServer] = useState<Record<string, string>>({});
-  const [startError, setStartError] = useState<unknown>(null);
-  const [refusals, setRefusals] = useState(0);
-  const job = useJob(projectId);
-  const formRef = useRef<HTMLFormElement>(null);
-  useOpenResult(projectId, job.state.analysisId, job.state.phase === "succeeded");
-  useFocusFirstInvalid(formRef, refusals);
-  const text = useFieldText(problems, server);
+  const start = useAnalysisStart(projectId, ctx);
+  const { formRef, text, running } = start;
   const set: SetForm = (patch) => setFormState((f) => ({ ...f, ...patch }));
   const canRun = canRunAnalysis(me, projectId, equipment.organisation_id);
-  const running = job.state.phase === "starting" || job.state.phase === "queued" || job.state.phase === "running";
 
   const chooseKind = (k: RecordingKind) => {
     setFormState((f) => switchKind(f, k, ctx));
@@ -181,30 +148,9 @@ function AnalyseForm({
     set({ recordingId: id, channels: defaultChannels(rec) });
   };
 
-  const submit = async (e: FormEvent) => {
-    e.preventDefault();
-    const { params, errors } = toParams(form, ctx);
-    setProblems(errors);
-    setServer({});
-    setStartError(null);
-    if (Object.keys(errors).length > 0) {
-      setRefusals((n) => n + 1);
-      return;
-    }
-    const err = await job.start(form.kind, params);
-    if (err) {
-      setStartError(err);
-      if (err instanceof ApiError) setServer(serverProblems(err.problem));
-      setRefusals((n) => n + 1);
-    }
-  };
-
   const reset = () => {
     setFormState(initialForm(form.kind, ctx, recordingId));
-    setProblems({});
-    setServer({});
-    setStartError(null);
-    job.reset();
+    start.reset();
   };
 
   const duration = recording.duration_s;
@@ -225,10 +171,10 @@ function AnalyseForm({
 
   return (
     <section aria-labelledby="analyse-title">
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={project.name}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: project.name, to: routePath({ name: "project", projectId }) },
           { label: equipment.name, to: routePath({ name: "equipment", projectId, equipmentId: equipment.id }) },
           { label: run.name, to: routePath({ name: "run", projectId, runId: run.id }) },
           { label: t("analysis.analyse") },
@@ -244,7 +190,7 @@ function AnalyseForm({
       </div>
       {!canRun && <p className="notice">{t("analysis.readOnly")}</p>}
       <div className="analysis-layout">
-        <form ref={formRef} className="form card analysis-form" onSubmit={(e) => void submit(e)} noValidate aria-labelledby="analyse-title" data-testid="analysis-form">
+        <form ref={formRef} className="form card analysis-form" onSubmit={(e) => void start.submit(e, form)} noValidate aria-labelledby="analyse-title" data-testid="analysis-form">
           <fieldset className="kind-picker">
             <legend>{t("analysis.kind")}</legend>
             {RECORDING_KINDS.map((k) => (
@@ -287,23 +233,11 @@ function AnalyseForm({
               {text("_")}
             </p>
           )}
-          <ProblemMessage error={startError} compact />
-          <div className="actions">
-            <button type="submit" className="button-primary" disabled={!canRun || running} data-testid="start-analysis">
-              {t("analysis.start", { kind: kindLabel(form.kind) })}
-            </button>
+          <StartActions projectId={projectId} start={start} canRun={canRun} startLabel={t("analysis.start", { kind: kindLabel(form.kind) })}>
             <button type="button" onClick={reset} disabled={running}>
               {t("analysis.resetDefaults")}
             </button>
-          </div>
-          <JobProgressView state={job.state} onCancel={() => void job.cancel()} doneText={t("analysis.opening")} />
-          {job.state.phase === "succeeded" && job.state.analysisId && (
-            <p>
-              <Link to={routePath({ name: "analysis", projectId, analysisId: job.state.analysisId })} data-testid="open-result">
-                {t("analysis.openResult")}
-              </Link>
-            </p>
-          )}
+          </StartActions>
         </form>
         <aside className="analysis-aside" aria-label={t("analysis.aside")}>
           <ResolvedPanel form={form} ctx={ctx} fsHz={recording.fs_hz} nSamples={recording.n_samples} />

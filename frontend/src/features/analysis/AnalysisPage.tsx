@@ -10,7 +10,7 @@ import { canWriteModel } from "../models/permissions";
 import { Link, routePath, withQuery } from "../../router";
 import { useSession } from "../../session";
 import { ExportImageButtons, FigureView } from "../../plots/FigureView";
-import { Breadcrumbs, Loading, ProblemMessage, SelectField, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, ProblemMessage, SelectField, useLoad } from "../../ui/common";
 import { CsvLink, ScaleToggle } from "./controls";
 import { LinesTable } from "./LinesTable";
 import { SpectrumResult, fetchFigure } from "./SpectrumResult";
@@ -68,10 +68,10 @@ export function AnalysisPage({ projectId, analysisId }: { projectId: string; ana
   else body = <p className="muted">{t("analysis.noView")}</p>;
   return (
     <section aria-labelledby="result-title" data-testid={`analysis-${kind}`}>
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={project.name}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: project.name, to: routePath({ name: "project", projectId }) },
           { label: equipment.name, to: routePath({ name: "equipment", projectId, equipmentId: equipment.id }) },
           ...(run && kind !== "waterfall" ? [{ label: run.name, to: routePath({ name: "run", projectId, runId: run.id }) }] : []),
           { label: kindLabel },

@@ -1,6 +1,5 @@
-import { useMemo, useRef, useState, type FormEvent } from "react";
+import { useMemo, useState } from "react";
 import { api } from "../../api/http";
-import { ApiError } from "../../api/problem";
 import type { CampaignRead, EquipmentRead, ProjectRead, RecordingRead, RunRead } from "../../api/types";
 import { defaultsFor } from "./defaults";
 import {
@@ -8,22 +7,19 @@ import {
   initialForm,
   numberText,
   rpmToRadS,
-  serverProblems,
-  toParams,
   type AnalysisForm,
   type FormContext,
-  type FormProblems,
 } from "./params";
 import { formatNumber, formatQuantity } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { canRunAnalysis } from "../../permissions";
 import { Link, routePath, useSearchParams } from "../../router";
 import { useSession } from "../../session";
-import { Breadcrumbs, Loading, NumberField, ProblemMessage, useLoad } from "../../ui/common";
-import { defaultChannels, useFocusFirstInvalid, useOpenResult } from "./AnalysePage";
+import { ProjectBreadcrumbs, Loading, NumberField, ProblemMessage, useLoad } from "../../ui/common";
+import { defaultChannels } from "./AnalysePage";
+import { StartActions, useAnalysisStart } from "./AnalysisStart";
 import { DesignCalculator } from "./DesignCalculator";
-import { ChannelsFieldset, Checkbox, PreprocessingFieldset, ResolvedPanel, SpectralFieldset, useFieldText, type SetForm } from "./FormFields";
-import { JobProgressView, useJob } from "./JobProgress";
+import { ChannelsFieldset, Checkbox, PreprocessingFieldset, ResolvedPanel, SpectralFieldset, type SetForm } from "./FormFields";
 
 export interface RunWithRecording {
   run: RunRead;
@@ -112,18 +108,10 @@ function WaterfallForm({
     if (from) return formFromParams("waterfall", from.params, ctx);
     return { ...initialForm("waterfall", ctx), runIds: preselectRuns(runs) };
   });
-  const [problems, setProblems] = useState<FormProblems>({});
-  const [server, setServer] = useState<Record<string, string>>({});
-  const [startError, setStartError] = useState<unknown>(null);
-  const [refusals, setRefusals] = useState(0);
-  const job = useJob(projectId);
-  const formRef = useRef<HTMLFormElement>(null);
-  useOpenResult(projectId, job.state.analysisId, job.state.phase === "succeeded");
-  useFocusFirstInvalid(formRef, refusals);
-  const text = useFieldText(problems, server);
+  const start = useAnalysisStart(projectId, ctx);
+  const { formRef, text } = start;
   const set: SetForm = (patch) => setFormState((f) => ({ ...f, ...patch }));
   const canRun = canRunAnalysis(me, projectId, equipment.organisation_id);
-  const running = job.state.phase === "starting" || job.state.phase === "queued" || job.state.phase === "running";
   const selected = stackable.filter((r) => form.runIds.includes(r.run.id));
   const shortest = selected.length ? Math.min(...selected.map((r) => r.recording!.n_samples)) : null;
   const fs = selected[0]?.recording?.fs_hz ?? firstRecording?.fs_hz ?? null;
@@ -132,32 +120,14 @@ function WaterfallForm({
   const toggleRun = (id: string, on: boolean) =>
     set({ runIds: on ? stackable.map((r) => r.run.id).filter((x) => x === id || form.runIds.includes(x)) : form.runIds.filter((x) => x !== id) });
 
-  const submit = async (e: FormEvent) => {
-    e.preventDefault();
-    const { params, errors } = toParams(form, ctx);
-    setProblems(errors);
-    setServer({});
-    setStartError(null);
-    if (Object.keys(errors).length > 0) {
-      setRefusals((n) => n + 1);
-      return;
-    }
-    const err = await job.start("waterfall", params);
-    if (err) {
-      setStartError(err);
-      if (err instanceof ApiError) setServer(serverProblems(err.problem));
-      setRefusals((n) => n + 1);
-    }
-  };
-
   const runError = (id: string) => text(`run_ids.${form.runIds.indexOf(id)}`);
   const resolution = form.segmentBy === "resolution_hz" && form.segment ? form.segment : numberText(defaults.resolution_hz ?? 1);
   return (
     <section aria-labelledby="waterfall-title">
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={project.name}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: project.name, to: routePath({ name: "project", projectId }) },
           { label: equipment.name, to: routePath({ name: "equipment", projectId, equipmentId: equipment.id }) },
           { label: campaign.name, to: routePath({ name: "equipment", projectId, equipmentId: equipment.id }) },
           { label: t("analysisKind.waterfall") },
@@ -173,7 +143,7 @@ function WaterfallForm({
       </div>
       {!canRun && <p className="notice">{t("analysis.readOnly")}</p>}
       <div className="analysis-layout">
-        <form ref={formRef} className="form card analysis-form" onSubmit={(e) => void submit(e)} noValidate aria-labelledby="waterfall-title" data-testid="waterfall-form">
+        <form ref={formRef} className="form card analysis-form" onSubmit={(e) => void start.submit(e, form)} noValidate aria-labelledby="waterfall-title" data-testid="waterfall-form">
           <fieldset data-testid="waterfall-runs" className={text("run_ids") ? "field-invalid" : undefined}>
             <legend>{t("waterfall.runs")}</legend>
             <p className="hint">{t("waterfall.runsHint")}</p>
@@ -267,20 +237,7 @@ function WaterfallForm({
               <Checkbox label={t("waterfall.bearingOrders")} checked={form.bearingOrders} onChange={(v) => set({ bearingOrders: v })} hint={t("waterfall.bearingHint")} />
             </div>
           </fieldset>
-          <ProblemMessage error={startError} compact />
-          <div className="actions">
-            <button type="submit" className="button-primary" disabled={!canRun || running} data-testid="start-analysis">
-              {t("analysis.start", { kind: t("analysisKind.waterfall") })}
-            </button>
-          </div>
-          <JobProgressView state={job.state} onCancel={() => void job.cancel()} doneText={t("analysis.opening")} />
-          {job.state.phase === "succeeded" && job.state.analysisId && (
-            <p>
-              <Link to={routePath({ name: "analysis", projectId, analysisId: job.state.analysisId })} data-testid="open-result">
-                {t("analysis.openResult")}
-              </Link>
-            </p>
-          )}
+          <StartActions projectId={projectId} start={start} canRun={canRun} startLabel={t("analysis.start", { kind: t("analysisKind.waterfall") })} />
         </form>
         <aside className="analysis-aside" aria-label={t("analysis.aside")}>
           <ResolvedPanel form={form} ctx={ctx} fsHz={fs} nSamples={shortest} />

@@ -2,8 +2,7 @@ import { useState, type FormEvent } from "react";
 import { api } from "../../api/http";
 import { formatDateTime, formatNumber } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
-import { routePath } from "../../router";
-import { Breadcrumbs, Loading, ProblemMessage, SelectField, TextField, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, ProblemMessage, SelectField, TextField, useLoad } from "../../ui/common";
 import { auditQuery, pageRange, type AuditFilters } from "./audit";
 
 const COMMON_ACTIONS = ["equipment.*", "campaign.*", "run.*", "recording.*", "membership.*", "project.*"];
@@ -39,10 +38,10 @@ export function AuditPage({ projectId }: { projectId: string }) {
 
   return (
     <section aria-labelledby="audit-title">
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={project.data?.name ?? "…"}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: project.data?.name ?? "…", to: routePath({ name: "project", projectId }) },
           { label: t("nav.audit") },
         ]}
       />

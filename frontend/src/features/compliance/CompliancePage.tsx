@@ -31,7 +31,7 @@ import { ExportImageButtons, FigureView } from "../../plots/FigureView";
 import { Link, routePath, withQuery } from "../../router";
 import { useSession } from "../../session";
 import { ScaleToggle } from "../analysis/controls";
-import { Breadcrumbs, Loading, ProblemMessage, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, ProblemMessage, useLoad } from "../../ui/common";
 import { VerdictBadge } from "./VerdictBadge";
 
 /** ``narrowband RMS (Δf = 1 Hz) [N m rms]`` in the interface's language. */
@@ -94,10 +94,10 @@ export function CompliancePage({ projectId, complianceId }: { projectId: string;
 
   return (
     <section aria-labelledby="compliance-title" data-testid="compliance-result">
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={project.name}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: project.name, to: routePath({ name: "project", projectId }) },
           { label: equipment.name, to: routePath({ name: "equipment", projectId, equipmentId: equipment.id }) },
           { label: t("compliance.results"), to: withQuery(routePath({ name: "complianceList", projectId }), { equipment: equipment.id }) },
           { label: subjectText },

@@ -26,7 +26,7 @@ import { Link, navigate, routePath, useSearchParams } from "../../router";
 import { useSession } from "../../session";
 import { Checkbox } from "../analysis/FormFields";
 import { JobProgressView, useJob } from "../analysis/JobProgress";
-import { Breadcrumbs, Loading, NumberField, ProblemMessage, SelectField, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, NumberField, ProblemMessage, SelectField, useLoad } from "../../ui/common";
 
 /** After success, the result opens after this pause (the finished bar stays visible for a moment). */
 const OPEN_DELAY_MS = 900;
@@ -53,10 +53,10 @@ export function ComplianceStartPage({ projectId }: { projectId: string }) {
   if (!loaded.data) return <Loading />;
   return (
     <section aria-labelledby="check-title">
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={loaded.data.project.name}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: loaded.data.project.name, to: routePath({ name: "project", projectId }) },
           { label: t("compliance.results"), to: routePath({ name: "complianceList", projectId }) },
           { label: t("compliance.check") },
         ]}

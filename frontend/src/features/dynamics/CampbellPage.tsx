@@ -17,7 +17,7 @@ import type { MessageKey } from "../../i18n/messages";
 import { ExportImageButtons, FigureView } from "../../plots/FigureView";
 import { navigate, routePath, useSearchParams, withQuery } from "../../router";
 import { ScaleToggle } from "../analysis/controls";
-import { Breadcrumbs, Loading, NumberField, ProblemMessage, SelectField, TextField, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, NumberField, ProblemMessage, SelectField, TextField, useLoad } from "../../ui/common";
 import {
   SPEED_UNITS,
   STRUCTURE_FIELDS,
@@ -129,10 +129,10 @@ function Campbell({ projectId, projectName, equipment }: { projectId: string; pr
 
   return (
     <section aria-labelledby="campbell-title">
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={projectName}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: projectName, to: routePath({ name: "project", projectId }) },
           { label: equipment.name, to: routePath({ name: "equipment", projectId, equipmentId: equipment.id }) },
           { label: t("campbell.title") },
         ]}

@@ -13,7 +13,7 @@ import { useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";
 import { ExportImageButtons, FigureView } from "../../plots/FigureView";
 import { routePath } from "../../router";
-import { Breadcrumbs, Loading, ProblemMessage, SelectField, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, ProblemMessage, SelectField, useLoad } from "../../ui/common";
 import { fittedComponents, flagKinds, relativeUncertainty, type FittedComponent } from "./wheelFit";
 
 type View = "amplitude" | "amplification";
@@ -45,10 +45,10 @@ export function WheelFitPage({ projectId, resultId }: { projectId: string; resul
   if (result.kind !== "wheel_fit") return <p className="muted">{t("wheelFit.notAFit")}</p>;
   return (
     <section aria-labelledby="wheel-fit-title">
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={project.name}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: project.name, to: routePath({ name: "project", projectId }) },
           ...(equipment ? [{ label: equipment.name, to: routePath({ name: "equipment", projectId, equipmentId: equipment.id }) }] : []),
           { label: t("wheelFit.title") },
         ]}

@@ -6,7 +6,7 @@ import { useI18n } from "../../i18n/i18n";
 import { canRunAnalysis, canWriteMeasurements } from "../../permissions";
 import { Link, navigate, routePath, withQuery } from "../../router";
 import { useSession } from "../../session";
-import { Breadcrumbs, Loading, ProblemMessage, Properties, useLoad } from "../../ui/common";
+import { Breadcrumbs, ProjectBreadcrumbs, Loading, ProblemMessage, Properties, useLoad } from "../../ui/common";
 import { CampaignForm, RunForm } from "./CampaignForms";
 import { EquipmentProperties } from "./EquipmentProperties";
 import { AnalysesList } from "../analysis/AnalysesList";
@@ -56,10 +56,10 @@ export function EquipmentPage({ projectId, equipmentId }: { projectId: string; e
 
   return (
     <section aria-labelledby="equipment-title">
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={project.data?.name ?? "…"}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: project.data?.name ?? "…", to: routePath({ name: "project", projectId }) },
           { label: e.name },
         ]}
       />

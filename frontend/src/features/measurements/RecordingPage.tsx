@@ -5,7 +5,7 @@ import { TimeSeriesViewer } from "../../plots/TimeSeriesViewer";
 import { canRunAnalysis } from "../../permissions";
 import { Link, routePath, withQuery } from "../../router";
 import { useSession } from "../../session";
-import { Breadcrumbs, Loading, ProblemMessage, Properties, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, ProblemMessage, Properties, useLoad } from "../../ui/common";
 import { asText } from "../../format/text";
 
 /** A recording: what it holds (channels with units, sample rate, duration), its downloads, its time series. */
@@ -37,10 +37,10 @@ export function RecordingPage({ projectId, recordingId }: { projectId: string; r
   const ids = { project_id: projectId, recording_id: r.id };
   return (
     <section aria-labelledby="recording-title">
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={project.name}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: project.name, to: routePath({ name: "project", projectId }) },
           { label: equipment.name, to: routePath({ name: "equipment", projectId, equipmentId: equipment.id }) },
           { label: run.name, to: routePath({ name: "run", projectId, runId: run.id }) },
           { label: r.original_filename },

@@ -6,7 +6,7 @@ import { useI18n } from "../../i18n/i18n";
 import { canRunAnalysis, canWriteMeasurements } from "../../permissions";
 import { Link, routePath } from "../../router";
 import { useSession } from "../../session";
-import { Breadcrumbs, Loading, ProblemMessage, Properties, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, ProblemMessage, Properties, useLoad } from "../../ui/common";
 import { Uploader } from "../upload/Uploader";
 
 /** A run: its operating condition, the upload of its files, and its recordings. */
@@ -47,10 +47,10 @@ export function RunPage({ projectId, runId }: { projectId: string; runId: string
   const a = run.acquisition;
   return (
     <section aria-labelledby="run-title">
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={project.name}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: project.name, to: routePath({ name: "project", projectId }) },
           { label: equipment.name, to: routePath({ name: "equipment", projectId, equipmentId: equipment.id }) },
           { label: campaign.name, to: routePath({ name: "equipment", projectId, equipmentId: equipment.id }) },
           { label: run.name },

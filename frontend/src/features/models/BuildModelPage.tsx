@@ -19,7 +19,7 @@ import { canWriteModel } from "./permissions";
 import type { ModelRead, VersionRead } from "./types";
 import { navigate, routePath, useSearchParams } from "../../router";
 import { useSession } from "../../session";
-import { Breadcrumbs, Loading, NumberField, ProblemMessage, SelectField, TextAreaField, TextField, problemOf, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, NumberField, ProblemMessage, SelectField, TextAreaField, TextField, problemOf, useLoad } from "../../ui/common";
 import { Card, itemLabel } from "./parts";
 
 export function BuildModelPage({ projectId, equipmentId }: { projectId: string; equipmentId: string }) {
@@ -131,10 +131,10 @@ export function BuildModelPage({ projectId, equipmentId }: { projectId: string; 
 
   return (
     <section aria-labelledby="build-title" data-testid="build-model">
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={project.name}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: project.name, to: routePath({ name: "project", projectId }) },
           { label: equipment.name, to: routePath({ name: "equipment", projectId, equipmentId }) },
           { label: t("buildModel.title") },
         ]}

@@ -15,7 +15,7 @@ import { changeRows, diffStats, hasChanges, lineCounts, lineRows, parseUnifiedDi
 import type { AxisDiff, ModelRead, SectionName } from "./types";
 import { FigureView } from "../../plots/FigureView";
 import { navigate, routePath, useSearchParams, withQuery } from "../../router";
-import { Breadcrumbs, Loading, ProblemMessage, SelectField, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, ProblemMessage, SelectField, useLoad } from "../../ui/common";
 import { Card } from "./parts";
 
 export function DiffPage({ projectId, modelId }: { projectId: string; modelId: string }) {
@@ -50,10 +50,10 @@ export function DiffPage({ projectId, modelId }: { projectId: string; modelId: s
   const d = result.data;
   return (
     <section aria-labelledby="diff-title" data-testid="diff-page">
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={project.name}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: project.name, to: routePath({ name: "project", projectId }) },
           { label: model.name, to: routePath({ name: "model", projectId, modelId }) },
           { label: t("diff.title") },
         ]}

@@ -9,7 +9,7 @@ import { formatDateTime } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { Link, navigate, routePath, withQuery } from "../../router";
 import { useSession } from "../../session";
-import { Breadcrumbs, Loading, ProblemMessage, Properties, SelectField, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, ProblemMessage, Properties, SelectField, useLoad } from "../../ui/common";
 import { Card, ShortHash, StateBadge, itemLabel } from "./parts";
 import { asText } from "../../format/text";
 
@@ -40,10 +40,10 @@ export function ModelPage({ projectId, modelId }: { projectId: string; modelId: 
   const canBuild = canWriteModel(me, projectId, model.organisation_id);
   return (
     <section aria-labelledby="model-title" data-testid="model-page">
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={project.name}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: project.name, to: routePath({ name: "project", projectId }) },
           { label: equipment.name, to: routePath({ name: "equipment", projectId, equipmentId: equipment.id }) },
           { label: model.name },
         ]}

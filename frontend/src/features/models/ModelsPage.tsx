@@ -6,7 +6,7 @@ import { canWriteModel } from "./permissions";
 import { useI18n } from "../../i18n/i18n";
 import { Link, routePath } from "../../router";
 import { useSession } from "../../session";
-import { Breadcrumbs, Loading, ProblemMessage, SelectField, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, ProblemMessage, SelectField, useLoad } from "../../ui/common";
 import { ModelsTable, itemLabel } from "./parts";
 
 export function ModelsPage({ projectId }: { projectId: string }) {
@@ -28,10 +28,10 @@ export function ModelsPage({ projectId }: { projectId: string }) {
   const items = ["disturbance_vibration", "ripple", "torque_variation", "imbalance", "loss_torque", "other"];
   return (
     <section aria-labelledby="models-page-title">
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={project.data?.name ?? "…"}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: project.data?.name ?? "…", to: routePath({ name: "project", projectId }) },
           { label: t("models.title") },
         ]}
       />

@@ -13,7 +13,7 @@ import type { ModelRead, VersionRead } from "./types";
 import { formatDateTime } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { Link, navigate, routePath, withQuery } from "../../router";
-import { Breadcrumbs, Loading, ProblemMessage, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, ProblemMessage, useLoad } from "../../ui/common";
 import { ActionsBar, RefusalNotice } from "../reviews/ActionsBar";
 import { ReviewTab } from "../reviews/ReviewTab";
 import { ComplianceCard } from "./ComplianceCard";
@@ -60,10 +60,10 @@ export function VersionPage({ projectId, modelId, versionId, tab }: { projectId:
   };
   return (
     <section aria-labelledby="version-title" data-testid="version-page" data-state={version.state}>
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={project.name}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: project.name, to: routePath({ name: "project", projectId }) },
           { label: equipment.name, to: routePath({ name: "equipment", projectId, equipmentId: equipment.id }) },
           { label: model.name, to: routePath({ name: "model", projectId, modelId }) },
           { label: `v${version.number}` },

@@ -22,7 +22,7 @@ import { withEmphasis } from "./figure";
 import { SetFields } from "./SetFields";
 import { navigate, routePath, useSearchParams } from "../../router";
 import { useSession } from "../../session";
-import { Breadcrumbs, Loading, ProblemMessage, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, ProblemMessage, useLoad } from "../../ui/common";
 
 /** Wait this long after the last keystroke before asking the server for the envelope. */
 export const PREVIEW_DEBOUNCE_MS = 350;
@@ -201,10 +201,10 @@ function Editor({
 
   return (
     <section aria-labelledby="editor-title" data-testid="requirement-editor">
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={projectName}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: projectName, to: routePath({ name: "project", projectId }) },
           { label: t("requirements.title"), to: routePath({ name: "requirements", projectId }) },
           { label: title || t("requirements.newTitle") },
         ]}

@@ -12,7 +12,7 @@ import type { InboxItem } from "../models/types";
 import { membershipIn } from "../../permissions";
 import { Link, routePath } from "../../router";
 import { useSession } from "../../session";
-import { Breadcrumbs, Loading, ProblemMessage, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, ProblemMessage, useLoad } from "../../ui/common";
 import { Card, StateBadge, itemLabel } from "../models/parts";
 
 const GROUPS = ["awaiting_review", "sent_back", "submitted"] as const;
@@ -32,10 +32,10 @@ export function InboxPage({ projectId }: { projectId: string }) {
   const box = useLoad((signal) => inbox(projectId, signal), [projectId]);
   return (
     <section aria-labelledby="inbox-title" data-testid="inbox">
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={project.data?.name ?? "…"}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: project.data?.name ?? "…", to: routePath({ name: "project", projectId }) },
           { label: t("inbox.title") },
         ]}
       />
