@@ -1,6 +1,6 @@
 import { useEffect, useRef, useState, type MutableRefObject } from "react";
 import type { PlotlyElement } from "plotly.js-dist-min";
-import type { Figure } from "../features/analysis/figures";
+import type { Figure } from "./figures";
 import { useI18n } from "../i18n/i18n";
 import { PLOT_CONFIG } from "./config";
 import { loadPlotly } from "./plotly";

@@ -1,7 +1,7 @@
 import { useEffect, useId, useMemo, useRef, useState, type FormEvent } from "react";
 import { api } from "../api/http";
 import type { RecordingRead } from "../api/types";
-import { exportName, forBrowser, type Figure } from "../features/analysis/figures";
+import { exportName, forBrowser, type Figure } from "./figures";
 import { formatNumber, formatQuantity, parseNumber } from "../format/units";
 import { useI18n } from "../i18n/i18n";
 import { ProblemMessage } from "../ui/common";

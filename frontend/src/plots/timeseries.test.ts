@@ -5,7 +5,7 @@
  * the top panel, Mz in N m below, the window 1 … 6 s of an 8 s record at 100 Hz, 40 points per channel.
  */
 import { describe, expect, it } from "vitest";
-import type { Figure, Json } from "../features/analysis/figures";
+import type { Figure, Json } from "./figures";
 import figureJson from "./fixtures/timeseries-figure.json";
 import { FULL_RECORD, clampWindow, figureQuery, maxPointsFor, sameWindow, shownWindow, windowFromRelayout, withTimeRange } from "./timeseries";
 

@@ -4,7 +4,7 @@
  * built on the server (``GET …/recordings/{id}/figure``, backend/dmhub/figures/timeseries.py: min/max
  * envelopes, one panel per unit sharing the time axis); the browser only draws it and asks again on zoom.
  */
-import type { Figure, Json } from "../features/analysis/figures";
+import type { Figure, Json } from "./figures";
 
 /** A time window in seconds; null ends mean "from the start" / "to the end" of the record. */
 export interface TimeWindow {

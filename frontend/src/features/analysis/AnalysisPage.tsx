@@ -1,7 +1,7 @@
 import { useMemo, useRef, useState, type ReactNode } from "react";
 import { api, downloadUrl } from "../../api/http";
 import type { AnalysisRead } from "../../api/types";
-import { axisScale, exportName, forBrowser, withAxisScale, type Figure, type Scale } from "./figures";
+import { axisScale, exportName, forBrowser, withAxisScale, type Figure, type Scale } from "../../plots/figures";
 import { formatBytes, formatDateTime, formatQuantity, prettyUnit } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";

@@ -11,7 +11,7 @@ import {
   withNotAssessableShown,
   type Figure,
   type Scale,
-} from "./figures";
+} from "../../plots/figures";
 import { formatNumber, formatQuantity } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { ExportImageButtons, FigureView } from "../../plots/FigureView";

@@ -1,6 +1,6 @@
 import { useMemo, useRef, useState } from "react";
 import type { AnalysisRead } from "../../api/types";
-import { exportName, forBrowser } from "./figures";
+import { exportName, forBrowser } from "../../plots/figures";
 import { formatNumber, formatQuantity, prettyUnit } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { ExportImageButtons, FigureView } from "../../plots/FigureView";

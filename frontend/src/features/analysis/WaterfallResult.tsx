@@ -10,7 +10,7 @@ import {
   withAxisScale,
   withOrderLines,
   type Scale,
-} from "./figures";
+} from "../../plots/figures";
 import { rpmToRadS } from "./params";
 import { formatNumber, formatQuantity } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";

@@ -1,7 +1,7 @@
 /** Small controls of the result views: axis scale, a channel picker, data export links. */
 import { useId } from "react";
 import { downloadUrl } from "../../api/http";
-import type { Scale } from "./figures";
+import type { Scale } from "../../plots/figures";
 import { useI18n } from "../../i18n/i18n";
 
 /** Log / linear for one axis: two radio buttons in a labelled group (arrow keys move between them). */

@@ -7,7 +7,7 @@
 import "./compliance.css";
 import { useMemo, useRef, useState } from "react";
 import { api, downloadUrl } from "../../api/http";
-import { axisScale, forBrowser, withAxisScale, type Figure, type Scale } from "../analysis/figures";
+import { axisScale, forBrowser, withAxisScale, type Figure, type Scale } from "../../plots/figures";
 import {
   axisBadges,
   combinedVerdict,

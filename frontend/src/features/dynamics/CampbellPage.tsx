@@ -10,7 +10,7 @@ import { useEffect, useMemo, useRef, useState, type FormEvent } from "react";
 import { api } from "../../api/http";
 import { ApiError, fieldErrors } from "../../api/problem";
 import type { EquipmentRead, WheelProperties } from "../../api/types";
-import { axisScale, forBrowser, withAxisScale, type Figure, type Scale } from "../analysis/figures";
+import { axisScale, forBrowser, withAxisScale, type Figure, type Scale } from "../../plots/figures";
 import { formatNumber, formatQuantity } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";

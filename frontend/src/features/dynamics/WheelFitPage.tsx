@@ -7,7 +7,7 @@
  */
 import { useMemo, useRef, useState } from "react";
 import { api } from "../../api/http";
-import { forBrowser, type Figure } from "../analysis/figures";
+import { forBrowser, type Figure } from "../../plots/figures";
 import { formatNumber, prettyUnit } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";

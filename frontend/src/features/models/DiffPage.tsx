@@ -5,7 +5,7 @@
  */
 import { useMemo } from "react";
 import { api } from "../../api/http";
-import { forBrowser } from "../analysis/figures";
+import { forBrowser } from "../../plots/figures";
 import { formatNumber } from "../../format/units";
 import { isMessageKey, useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";

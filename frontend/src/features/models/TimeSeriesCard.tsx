@@ -6,7 +6,7 @@
  */
 import { useMemo, useRef, useState } from "react";
 import { api } from "../../api/http";
-import { exportName, forBrowser, type Figure } from "../analysis/figures";
+import { exportName, forBrowser, type Figure } from "../../plots/figures";
 import { formatQuantity } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { defaultSpeed, speedDependence, type Rep } from "./representation";

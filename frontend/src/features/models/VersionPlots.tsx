@@ -7,7 +7,7 @@
  */
 import { useMemo, useRef, useState } from "react";
 import { api } from "../../api/http";
-import { axisScale, exportName, forBrowser, withAxisScale, type Figure, type Scale } from "../analysis/figures";
+import { axisScale, exportName, forBrowser, withAxisScale, type Figure, type Scale } from "../../plots/figures";
 import { parseNumber } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";

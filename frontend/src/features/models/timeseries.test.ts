@@ -5,7 +5,7 @@
  * tests/disturbance_models/test_time_series_figure.py).
  */
 import { describe, expect, it } from "vitest";
-import type { Figure } from "../analysis/figures";
+import type { Figure } from "../../plots/figures";
 import { timeSeriesQuery, timeSeriesSummary } from "./timeseries";
 
 const META = {

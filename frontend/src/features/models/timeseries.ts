@@ -5,7 +5,7 @@
  * fields into the request's query and reads what ``layout.meta`` says about the evaluation (samples and
  * phases per axis) to state it beside the plot.
  */
-import { layoutMeta, type Figure, type Json } from "../analysis/figures";
+import { layoutMeta, type Figure, type Json } from "../../plots/figures";
 import { parseNumber } from "../../format/units";
 import { asText } from "../../format/text";
 

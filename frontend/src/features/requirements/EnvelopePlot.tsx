@@ -6,7 +6,7 @@ import type { MessageKey } from "../../i18n/messages";
 import { ExportImageButtons, FigureView } from "../../plots/FigureView";
 import { ProblemMessage } from "../../ui/common";
 import { ScaleToggle } from "../analysis/controls";
-import { axisScale, type Figure } from "../analysis/figures";
+import { axisScale, type Figure } from "../../plots/figures";
 import type { EditorAction, EditorState, Evaluation } from "./editorState";
 
 export function EnvelopePlot({

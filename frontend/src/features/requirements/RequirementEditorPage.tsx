@@ -9,7 +9,7 @@ import "../compliance/compliance.css";
 import { useEffect, useMemo, useReducer, useRef, type FormEvent } from "react";
 import { api } from "../../api/http";
 import { ApiError, fieldErrors } from "../../api/problem";
-import { forBrowser, withAxisScale, type Figure } from "../analysis/figures";
+import { forBrowser, withAxisScale, type Figure } from "../../plots/figures";
 import { formatDateTime } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";

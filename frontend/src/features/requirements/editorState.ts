@@ -5,7 +5,7 @@
  * what the editor does is tested in Node (editorState.test.ts) without a DOM. The view dispatches actions;
  * the requests (preview, save) stay in the view and report their outcome as actions.
  */
-import type { Scale } from "../analysis/figures";
+import type { Scale } from "../../plots/figures";
 import {
   copyAxis,
   copyLine,

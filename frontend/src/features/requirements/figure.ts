@@ -4,7 +4,7 @@
  * traces' ``meta.line`` / ``meta.axis``, and moved on top (identical envelopes of Fx, Fy, Fz overlap);
  * nothing is recomputed here.
  */
-import type { Figure, Trace } from "../analysis/figures";
+import type { Figure, Trace } from "../../plots/figures";
 
 export function withEmphasis(fig: Figure, line: string | null, axis: string | null): Figure {
   if (line === null || axis === null) return fig;

@@ -6,7 +6,7 @@
  */
 import { useEffect, useLayoutEffect, useMemo, useRef, useState } from "react";
 import { createPortal } from "react-dom";
-import { forBrowser, type Figure } from "../analysis/figures";
+import { forBrowser, type Figure } from "../../plots/figures";
 import { formatDateTime } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import type { Refusal } from "../models/actions";

@@ -6,7 +6,7 @@
  * the server's figure too (``…/figure?speed_index=``, the stored spectrum of that row); the page only
  * picks the row (a click on the heatmap, the speed picker) and greys out the markers of hidden order lines.
  */
-import { asText } from "../../format/text";
+import { asText } from "../format/text";
 
 export type Json = Record<string, unknown>;
 
