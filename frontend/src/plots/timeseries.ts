@@ -4,7 +4,7 @@
  * built on the server (``GET …/recordings/{id}/figure``, backend/dmhub/figures/timeseries.py: min/max
  * envelopes, one panel per unit sharing the time axis); the browser only draws it and asks again on zoom.
  */
-import type { Figure, Json } from "../features/analysis/figures";
+import type { Figure, Json } from "./figures";
 
 /** A time window in seconds; null ends mean "from the start" / "to the end" of the record. */
 export interface TimeWindow {
@@ -124,6 +124,6 @@ export function withTimeRange(fig: Figure, w: TimeWindow, bounds: RecordBounds):
   const range = [w.tStart ?? bounds.start, w.tEnd ?? bounds.end];
   const layout: Json = { ...fig.layout };
   const keys = Object.keys(layout).filter((k) => /^xaxis\d*$/.test(k));
-  for (const key of keys.length ? keys : ["xaxis"]) layout[key] = { ...((layout[key] as Json) ?? {}), range, autorange: false };
+  for (const key of keys.length ? keys : ["xaxis"]) layout[key] = { ...((layout[key]) ?? {}), range, autorange: false };
   return { data: fig.data, layout };
 }

@@ -1,7 +1,7 @@
 import { useMemo, useRef, useState, type ReactNode } from "react";
 import { api, downloadUrl } from "../../api/http";
 import type { AnalysisRead } from "../../api/types";
-import { axisScale, exportName, forBrowser, withAxisScale, type Figure, type Scale } from "./figures";
+import { axisScale, exportName, forBrowser, withAxisScale, type Figure, type Scale } from "../../plots/figures";
 import { formatBytes, formatDateTime, formatQuantity, prettyUnit } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";
@@ -11,13 +11,14 @@ import { Link, routePath, withQuery } from "../../router";
 import { useSession } from "../../session";
 import { ExportImageButtons, FigureView } from "../../plots/FigureView";
 import { usePlotlyPreload } from "../../plots/plotly";
-import { Breadcrumbs, Loading, ProblemMessage, SelectField, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, ProblemMessage, SelectField, useLoad } from "../../ui/common";
 import { CsvLink, ScaleToggle } from "./controls";
 import { LinesTable } from "./LinesTable";
 import { SpectrumResult, fetchFigure } from "./SpectrumResult";
 import { StatisticsResult } from "./StatisticsResult";
 import { WaterfallResult } from "./WaterfallResult";
 import { ComplianceOfSubject } from "../compliance/ComplianceOfSubject";
+import { asText } from "../../format/text";
 
 /** An analysis result: what was computed from what, its plots and tables, and their export. */
 export function AnalysisPage({ projectId, analysisId }: { projectId: string; analysisId: string }) {
@@ -69,10 +70,10 @@ export function AnalysisPage({ projectId, analysisId }: { projectId: string; ana
   else body = <p className="muted">{t("analysis.noView")}</p>;
   return (
     <section aria-labelledby="result-title" data-testid={`analysis-${kind}`}>
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={project.name}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: project.name, to: routePath({ name: "project", projectId }) },
           { label: equipment.name, to: routePath({ name: "equipment", projectId, equipmentId: equipment.id }) },
           ...(run && kind !== "waterfall" ? [{ label: run.name, to: routePath({ name: "run", projectId, runId: run.id }) }] : []),
           { label: kindLabel },
@@ -158,7 +159,7 @@ function ParamValue({ name, value }: { name: string; value: unknown }) {
     if (value.every((v) => typeof v !== "object" || v === null)) return <>{value.map((v) => String(v)).join(", ")}</>;
     return <code className="wrap">{JSON.stringify(value)}</code>;
   }
-  return <>{String(value)}</>;
+  return <>{asText(value)}</>;
 }
 
 function ParametersCard({ projectId, analysis }: { projectId: string; analysis: AnalysisRead }) {

@@ -10,14 +10,14 @@ import { useEffect, useMemo, useRef, useState, type FormEvent } from "react";
 import { api } from "../../api/http";
 import { ApiError, fieldErrors } from "../../api/problem";
 import type { EquipmentRead, WheelProperties } from "../../api/types";
-import { axisScale, forBrowser, withAxisScale, type Figure, type Scale } from "../analysis/figures";
+import { axisScale, forBrowser, withAxisScale, type Figure, type Scale } from "../../plots/figures";
 import { formatNumber, formatQuantity } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";
 import { ExportImageButtons, FigureView } from "../../plots/FigureView";
 import { navigate, routePath, useSearchParams, withQuery } from "../../router";
 import { ScaleToggle } from "../analysis/controls";
-import { Breadcrumbs, Loading, NumberField, ProblemMessage, SelectField, TextField, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, NumberField, ProblemMessage, SelectField, TextField, useLoad } from "../../ui/common";
 import {
   SPEED_UNITS,
   STRUCTURE_FIELDS,
@@ -84,7 +84,7 @@ function Campbell({ projectId, projectName, equipment }: { projectId: string; pr
         // the generated type marks the server's defaults as required; they are left out on purpose
         body: { ...body, ...modeBody(m) } as never,
       });
-      setResult(r as Result);
+      setResult(r);
     } catch (e) {
       setError(e);
       if (e instanceof ApiError) setServer(fieldErrors(e.problem));
@@ -129,10 +129,10 @@ function Campbell({ projectId, projectName, equipment }: { projectId: string; pr
 
   return (
     <section aria-labelledby="campbell-title">
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={projectName}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: projectName, to: routePath({ name: "project", projectId }) },
           { label: equipment.name, to: routePath({ name: "equipment", projectId, equipmentId: equipment.id }) },
           { label: t("campbell.title") },
         ]}

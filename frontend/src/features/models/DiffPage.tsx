@@ -5,7 +5,7 @@
  */
 import { useMemo } from "react";
 import { api } from "../../api/http";
-import { forBrowser, type Figure } from "../analysis/figures";
+import { forBrowser } from "../../plots/figures";
 import { formatNumber } from "../../format/units";
 import { isMessageKey, useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";
@@ -15,7 +15,7 @@ import { changeRows, diffStats, hasChanges, lineCounts, lineRows, parseUnifiedDi
 import type { AxisDiff, ModelRead, SectionName } from "./types";
 import { FigureView } from "../../plots/FigureView";
 import { navigate, routePath, useSearchParams, withQuery } from "../../router";
-import { Breadcrumbs, Loading, ProblemMessage, SelectField, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, ProblemMessage, SelectField, useLoad } from "../../ui/common";
 import { Card } from "./parts";
 
 export function DiffPage({ projectId, modelId }: { projectId: string; modelId: string }) {
@@ -40,7 +40,7 @@ export function DiffPage({ projectId, modelId }: { projectId: string; modelId: s
   const ready = Boolean(from && to && from !== to);
   const result = useLoad((signal) => (ready ? fetchDiff(ids, from, signal) : Promise.resolve(null)), [from, to, ready]);
   const figure = useLoad((signal) => (ready ? diffFigure(ids, from, signal) : Promise.resolve(null)), [from, to, ready]);
-  const shownFigure = useMemo(() => (figure.data ? forBrowser(figure.data as unknown as Figure) : null), [figure.data]);
+  const shownFigure = useMemo(() => (figure.data ? forBrowser(figure.data) : null), [figure.data]);
 
   if (base.error) return <ProblemMessage error={base.error} />;
   if (!base.data) return <Loading />;
@@ -50,10 +50,10 @@ export function DiffPage({ projectId, modelId }: { projectId: string; modelId: s
   const d = result.data;
   return (
     <section aria-labelledby="diff-title" data-testid="diff-page">
-      <Breadcrumbs
+      <ProjectBreadcrumbs
+        projectId={projectId}
+        projectName={project.name}
         items={[
-          { label: t("nav.projects"), to: "/" },
-          { label: project.name, to: routePath({ name: "project", projectId }) },
           { label: model.name, to: routePath({ name: "model", projectId, modelId }) },
           { label: t("diff.title") },
         ]}
