@@ -22,6 +22,7 @@ from dmhub.core.config import Settings, get_settings
 from dmhub.core.db import Database
 from dmhub.core.errors import RequestContextMiddleware, install_error_handlers, problem_response
 from dmhub.core.openapi import install_problem_openapi
+from dmhub.core.query import REFUSE_UNKNOWN_QUERY
 from dmhub.core.security_headers import SecurityHeadersMiddleware
 from dmhub.core.storage import BlobStore
 from dmhub.health.router import router as health_router
@@ -141,7 +142,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(health_router)
     install_api_docs(app, openapi_url=f"{API_PREFIX}/openapi.json")
     for router in api_routers():
-        app.include_router(router, prefix=API_PREFIX)
+        app.include_router(router, prefix=API_PREFIX, dependencies=[REFUSE_UNKNOWN_QUERY])
 
     mount_frontend(app, settings.frontend_dist)
     return app
