@@ -126,7 +126,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.jobs = jobs
 
     install_error_handlers(app)
-    install_problem_openapi(app, api_prefix=API_PREFIX)
+    from dmhub.jobs.schemas import document_job_create
+
+    install_problem_openapi(app, api_prefix=API_PREFIX, transforms=[document_job_create])
     if settings.allowed_origins:
         app.add_middleware(
             CORSMiddleware,

@@ -13,6 +13,7 @@ problems too.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from typing import Any
 
 from fastapi import FastAPI
@@ -94,12 +95,23 @@ def add_problem_responses(document: dict[str, Any], *, api_prefix: str) -> dict[
     return document
 
 
-def install_problem_openapi(app: FastAPI, *, api_prefix: str) -> None:
-    """Make ``app.openapi()`` return the document with problem responses (built once, then cached)."""
+DocumentTransform = Callable[[dict[str, Any]], None]
+
+
+def install_problem_openapi(
+    app: FastAPI, *, api_prefix: str, transforms: Sequence[DocumentTransform] = ()
+) -> None:
+    """Make ``app.openapi()`` return the document with problem responses (built once, then cached).
+
+    ``transforms`` then edit the document in place, in order (the domains' schemas that FastAPI cannot
+    derive from a route's signature, such as the job request union of the job registry)."""
 
     def openapi() -> dict[str, Any]:
         if app.openapi_schema is None:
-            app.openapi_schema = add_problem_responses(FastAPI.openapi(app), api_prefix=api_prefix)
+            document = add_problem_responses(FastAPI.openapi(app), api_prefix=api_prefix)
+            for transform in transforms:
+                transform(document)
+            app.openapi_schema = document
         return app.openapi_schema
 
     app.openapi = openapi  # type: ignore[method-assign]

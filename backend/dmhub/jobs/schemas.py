@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 import uuid
+from collections.abc import Mapping
 from datetime import datetime
-from typing import Any
+from typing import Annotated, Any, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, create_model
 
 from dmhub.core.paging import PageLimit, PageOffset
 from dmhub.jobs.models import JobStatus
+from dmhub.jobs.registry import JobKind, registered_kinds
 
 
 class JobCreate(BaseModel):
@@ -102,3 +104,52 @@ class JobEvent(BaseModel):
     cancel_requested: bool
     error: str | None
     result: dict[str, Any] | None
+
+
+def _class_name(kind: str) -> str:
+    return "".join(part.capitalize() for part in kind.replace("-", "_").split("_")) + "JobCreate"
+
+
+def job_create_variants(kinds: Mapping[str, JobKind]) -> list[type[BaseModel]]:
+    """One request model per registered kind: ``kind`` a literal, ``params`` the kind's own model."""
+    variants: list[type[BaseModel]] = []
+    for name, kind in kinds.items():
+        required = any(f.is_required() for f in kind.params_model.model_fields.values())
+        params_field = (
+            Field(description=kind.description or f"the parameters of a {name} job")
+            if required
+            else Field(
+                default_factory=kind.params_model,
+                description=kind.description or f"the parameters of a {name} job",
+            )
+        )
+        variants.append(
+            create_model(
+                _class_name(name),
+                __config__=ConfigDict(extra="forbid", title=_class_name(name)),
+                __doc__=f"Start a {name!r} job. {kind.description}".strip(),
+                kind=(Literal[name], Field(description="the job kind")),  # type: ignore[valid-type]
+                params=(kind.params_model, params_field),
+            )
+        )
+    return variants
+
+
+def document_job_create(document: dict[str, Any], kinds: Mapping[str, JobKind] | None = None) -> None:
+    """Replace the ``JobCreate`` schema of the OpenAPI ``document`` by a union discriminated on ``kind``,
+    one member per registered kind, each with its parameter model (defaults and bounds included).
+
+    The request is still parsed as :class:`JobCreate` and ``params`` checked against the kind's model by
+    the service, so that an error's ``loc`` stays ``["body", "params", <field>]`` (a pydantic union would
+    put the kind's tag into it); the document says what that check accepts."""
+    variants = job_create_variants(registered_kinds() if kinds is None else kinds)
+    schemas = document.setdefault("components", {}).setdefault("schemas", {})
+    if not variants or "JobCreate" not in schemas:
+        return
+    union = TypeAdapter(Annotated[Union[tuple(variants)], Field(discriminator="kind")])  # type: ignore[valid-type]  # noqa: UP007
+    schema = union.json_schema(ref_template="#/components/schemas/{model}")
+    for name, definition in schema.pop("$defs", {}).items():
+        schemas.setdefault(name, definition)
+    schema["title"] = "JobCreate"
+    schema["description"] = (JobCreate.__doc__ or "").strip()
+    schemas["JobCreate"] = schema
