@@ -84,4 +84,8 @@ def _design(w: World, p: Persona) -> dict[str, Any]:
     return {"json": {"f_high_hz": 500, "accuracy": 0.2, "effective_bandwidth_hz": 2.0}}
 
 
-SAMPLES = {"analyses_design": _design}
+def _defaults(w: World, p: Persona) -> dict[str, Any]:
+    return {"params": {"equipment_kind": "reaction_wheel", "method": "dynamometer_6axis"}}
+
+
+SAMPLES = {"analyses_design": _design, "analyses_defaults": _defaults}

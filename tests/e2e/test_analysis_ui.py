@@ -51,6 +51,7 @@ def test_frontend_mirror_matches_backend() -> None:
     for kind in [*get_args(EquipmentKind), "unknown_kind"]:
         for method in [*get_args(Method), None]:
             expected = dataclasses.asdict(defaults.defaults_for(kind, method))
+            del expected["key"]
             expected["band_hz"] = list(expected["band_hz"])
             assert mirror["cases"][select(kind, method)] == expected, (kind, method)
     for kind, model in PARAMS_MODELS.items():

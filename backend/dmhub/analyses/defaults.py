@@ -38,8 +38,9 @@ from dmhub.science.windows import WindowName
 
 @dataclass(frozen=True)
 class ProcessingDefaults:
-    """Defaults of one measurement case."""
+    """Defaults of one measurement case (``key``: a short name for interfaces, ``case``: the text)."""
 
+    key: str
     case: str
     window: str = "hanning"
     resolution_hz: float | None = 1.0
@@ -56,25 +57,40 @@ class ProcessingDefaults:
 WHEEL_KINDS = frozenset({"reaction_wheel", "momentum_wheel"})
 
 _WHEEL_KISTLER = ProcessingDefaults(
-    case="wheel on a 6-axis dynamometer (§10.1.3.1)", resolution_hz=1.0, band_hz=(10.0, None)
+    key="wheel_kistler",
+    case="wheel on a 6-axis dynamometer (§10.1.3.1)",
+    resolution_hz=1.0,
+    band_hz=(10.0, None),
 )
 _WHEEL_AIR = ProcessingDefaults(
+    key="wheel_air",
     case="wheel on an air-bearing table (§10.1.3.2)",
     resolution_hz=0.05,
     detrend_order=1,
     band_hz=(None, 10.0),
 )
 _WHEEL_TACH = ProcessingDefaults(
-    case="wheel tach-period measurement (§10.1.3.3)", resolution_hz=0.05, detrend_order=1, band_hz=(0.1, 10.0)
+    key="wheel_tach",
+    case="wheel tach-period measurement (§10.1.3.3)",
+    resolution_hz=0.05,
+    detrend_order=1,
+    band_hz=(0.1, 10.0),
 )
 _WHEEL_RIPPLE = ProcessingDefaults(
-    case="wheel torque-ripple meter (§10.1.3.4)", resolution_hz=0.5, lowpass_hz=100.0, band_hz=(None, 50.0)
+    key="wheel_ripple",
+    case="wheel torque-ripple meter (§10.1.3.4)",
+    resolution_hz=0.5,
+    lowpass_hz=100.0,
+    band_hz=(None, 50.0),
 )
 _IRU = ProcessingDefaults(
-    case="IRU on a 6-axis dynamometer (§10.2.3.1)", resolution_hz=0.5, band_hz=(50.0, 500.0)
+    key="iru", case="IRU on a 6-axis dynamometer (§10.2.3.1)", resolution_hz=0.5, band_hz=(50.0, 500.0)
 )
-_CRYOCOOLER = ProcessingDefaults(case="cryocooler on force links (§10.3)", resolution_hz=0.5)
+_CRYOCOOLER = ProcessingDefaults(
+    key="cryocooler", case="cryocooler on force links (§10.3)", resolution_hz=0.5
+)
 _DRIVE = ProcessingDefaults(
+    key="drive",
     case="paddle/antenna drive mechanism (§10.4.3.3)",
     resolution_hz=None,
     segment_s=2.0,
@@ -82,7 +98,7 @@ _DRIVE = ProcessingDefaults(
     lowpass_hz=250.0,
     band_hz=(None, 250.0),
 )
-_OTHER = ProcessingDefaults(case="general (table 8.1-1: Welch PSD, Hanning)")
+_OTHER = ProcessingDefaults(key="other", case="general (table 8.1-1: Welch PSD, Hanning)")
 
 
 def defaults_for(equipment_kind: str, method: str | None) -> ProcessingDefaults:

@@ -15,11 +15,20 @@ from dmhub.core.deps import BlobStoreDep, SessionDep
 from dmhub.core.errors import ProblemError
 from dmhub.core.http import content_disposition
 from dmhub.core.paging import PageLimit, PageOffset
+from dmhub.equipment.schemas import EquipmentKind
+from dmhub.measurements.schemas import Method
 
 from . import plots, service
 from .dependencies import AnalysisReader, ReadableAnalysis
 from .results import hdf5_bytes, iter_csv, jsonable
-from .schemas import AnalysisKind, AnalysisListItem, AnalysisRead, DesignRead, DesignRequest
+from .schemas import (
+    AnalysisDefaultsRead,
+    AnalysisKind,
+    AnalysisListItem,
+    AnalysisRead,
+    DesignRead,
+    DesignRequest,
+)
 
 router = APIRouter(prefix="/projects/{project_id}", tags=["analyses"])
 
@@ -251,6 +260,18 @@ def analyses_figure(
         raise ProblemError(422, str(exc), errors=[{"loc": loc, "msg": str(exc)}]) from None
     except ValueError as exc:
         raise ProblemError(422, str(exc), errors=[{"loc": ["query", "quantity"], "msg": str(exc)}]) from None
+
+
+@router.get("/analysis-defaults")
+def analyses_defaults(
+    _access: AnalysisReader,
+    equipment_kind: Annotated[EquipmentKind, Query(description="the equipment's kind")],
+    method: Annotated[Method | None, Query(description="the campaign's measurement method")] = None,
+) -> AnalysisDefaultsRead:
+    """The processing defaults the server applies for this equipment kind and measurement method (window,
+    resolution or segment, overlap, preprocessing, band), with the windows, averages and parameter fields
+    of the analysis forms: what a parameter left out (``null``) becomes."""
+    return service.analysis_defaults(equipment_kind=equipment_kind, method=method)
 
 
 @router.post("/design")

@@ -314,6 +314,34 @@ PARAMS_MODELS: dict[str, type[BaseModel]] = {
 }
 
 
+class AnalysisDefaultsRead(BaseModel):
+    """What the server uses for each processing parameter left out (``null``) for one equipment kind and
+    measurement method (``analyses/defaults.py``: the case table of DOMAIN.md §4, manual §10), and the
+    vocabularies of the analysis forms. A result's ``resolved`` parameters say what was computed."""
+
+    equipment_kind: str
+    method: str | None
+    key: str = Field(description="the case's short name: wheel_kistler, wheel_air, iru, drive, other …")
+    case: str = Field(description="the case, with the manual's section")
+    window: WindowName
+    resolution_hz: float | None = Field(description="frequency resolution [Hz]; null when segment_s is set")
+    segment_s: float | None = Field(description="segment duration [s]; null when resolution_hz is set")
+    overlap: float = Field(ge=0, lt=1)
+    zero_pad_pow2: bool = Field(description="zero-pad a default segment to the next power of two")
+    remove_mean: bool
+    detrend_order: int | None
+    lowpass_hz: float | None
+    highpass_hz: float | None
+    band_hz: tuple[float | None, float | None] = Field(description="band of interest [Hz], null = open")
+    windows: dict[str, list[float]] = Field(
+        description="every window of table VI.1-1 with its cosine coefficients a0, a1, …"
+    )
+    averages: list[AverageName]
+    params: dict[str, list[str]] = Field(
+        description="the parameter fields of each analysis kind (nothing else may be sent in its params)"
+    )
+
+
 # --- results API ---------------------------------------------------------------------------------------
 
 

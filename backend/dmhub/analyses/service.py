@@ -3,10 +3,12 @@ kinds of :mod:`dmhub.analyses.kinds`)."""
 
 from __future__ import annotations
 
+import dataclasses
 import threading
 import uuid
 from collections import OrderedDict
 from collections.abc import Sequence
+from typing import get_args
 
 import sqlalchemy as sa
 from sqlalchemy.orm import Session
@@ -14,8 +16,11 @@ from sqlalchemy.orm import Session
 from dmhub.core.errors import NotFound, ProblemError
 from dmhub.core.storage import BlobNotFound, BlobStore
 from dmhub.science import design as sci_design
+from dmhub.science.spectra import AverageName
+from dmhub.science.windows import COSINE_COEFFICIENTS, WINDOW_NAMES
 
 from . import schemas
+from .defaults import defaults_for
 from .models import Analysis
 from .results import ResultData, read_hdf5, read_listing
 
@@ -181,4 +186,17 @@ def design(body: schemas.DesignRequest) -> schemas.DesignRead:
         achieved_bandwidth_hz=d.achieved_bandwidth_hz,
         achieved_accuracy=d.achieved_accuracy,
         equations=DESIGN_EQUATIONS,
+    )
+
+
+def analysis_defaults(*, equipment_kind: str, method: str | None) -> schemas.AnalysisDefaultsRead:
+    """:func:`defaults.defaults_for` of the equipment kind and method, as the API answers it."""
+    case = dataclasses.asdict(defaults_for(equipment_kind, method))
+    return schemas.AnalysisDefaultsRead(
+        equipment_kind=equipment_kind,
+        method=method,
+        **case,
+        windows={name: list(COSINE_COEFFICIENTS[name]) for name in WINDOW_NAMES},
+        averages=list(get_args(AverageName)),
+        params={kind: sorted(model.model_fields) for kind, model in schemas.PARAMS_MODELS.items()},
     )
