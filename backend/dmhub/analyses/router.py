@@ -14,7 +14,7 @@ from dmhub.core.bounds import MAX_FREQUENCY_HZ
 from dmhub.core.deps import BlobStoreDep, SessionDep
 from dmhub.core.errors import ProblemError
 from dmhub.core.http import content_disposition
-from dmhub.core.paging import PageLimit, PageOffset
+from dmhub.core.paging import PageDep
 from dmhub.equipment.schemas import EquipmentKind
 from dmhub.measurements.schemas import Method
 
@@ -25,6 +25,7 @@ from .schemas import (
     AnalysisDefaultsRead,
     AnalysisKind,
     AnalysisListItem,
+    AnalysisPage,
     AnalysisRead,
     DesignRead,
     DesignRequest,
@@ -37,25 +38,23 @@ router = APIRouter(prefix="/projects/{project_id}", tags=["analyses"])
 def analyses_list(
     access: AnalysisReader,
     session: SessionDep,
-    response: Response,
+    page: PageDep,
     equipment_id: Annotated[uuid.UUID | None, Query(description="only this equipment's")] = None,
     kind: Annotated[AnalysisKind | None, Query(description="only this kind")] = None,
-    limit: Annotated[PageLimit, Query()] = 100,
-    offset: Annotated[PageOffset, Query()] = 0,
-) -> list[AnalysisListItem]:
-    """The project's analysis results, newest first (a supplier sees only its organisation's). The total
-    count is in the ``X-Total-Count`` header."""
+) -> AnalysisPage:
+    """The project's analysis results, newest first (a supplier sees only its organisation's)."""
     items, total = service.list_analyses(
         session=session,
         project_id=access.project.id,
         organisation_id=access.organisation_scope,
         equipment_id=equipment_id,
         kind=kind,
-        limit=limit,
-        offset=offset,
+        limit=page.limit,
+        offset=page.offset,
     )
-    response.headers["X-Total-Count"] = str(total)
-    return [AnalysisListItem.model_validate(a) for a in items]
+    return AnalysisPage.of(
+        [AnalysisListItem.model_validate(a) for a in items], total=total, **page.model_dump()
+    )
 
 
 @router.get("/analyses/{analysis_id}")

@@ -28,6 +28,7 @@ from pydantic import (
 )
 
 from dmhub.core.bounds import MAX_FREQUENCY_HZ
+from dmhub.core.paging import Page
 from dmhub.science.spectra import AverageName
 from dmhub.science.windows import WindowName
 
@@ -364,6 +365,10 @@ class AnalysisListItem(BaseModel):
     result_size_bytes: int
     software_version: str
     created_at: datetime
+
+
+class AnalysisPage(Page[AnalysisListItem]):
+    """A page of analysis results."""
 
 
 class AnalysisRead(AnalysisListItem):

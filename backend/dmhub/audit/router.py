@@ -33,8 +33,8 @@ def _page(session: SessionDep, filters: AuditFilters, project_id: uuid.UUID | No
         limit=filters.limit,
         offset=filters.offset,
     )
-    return AuditPage(
-        items=[AuditEventRead.model_validate(e) for e in events],
+    return AuditPage.of(
+        [AuditEventRead.model_validate(e) for e in events],
         total=total,
         limit=filters.limit,
         offset=filters.offset,

@@ -9,7 +9,7 @@ from typing import Any
 from pydantic import BaseModel, ConfigDict, Field
 
 from dmhub.core.bounds import IsoDatetime
-from dmhub.core.paging import PageLimit, PageOffset
+from dmhub.core.paging import Page, PageLimit, PageOffset
 
 
 class AuditEventRead(BaseModel):
@@ -30,11 +30,8 @@ class AuditEventRead(BaseModel):
     details: dict[str, Any]
 
 
-class AuditPage(BaseModel):
-    items: list[AuditEventRead]
-    total: int = Field(description="matching events in all pages")
-    limit: int
-    offset: int
+class AuditPage(Page[AuditEventRead]):
+    """A page of audit events."""
 
 
 class AuditFilters(BaseModel):

@@ -27,14 +27,17 @@ from dmhub.auth.schemas import (
     SignInRequest,
     TokenCreate,
     TokenCreated,
+    TokenPage,
     TokenRead,
     UserCreate,
+    UserPage,
     UserRead,
     UserUpdate,
 )
 from dmhub.core.config import Settings
 from dmhub.core.deps import DatabaseDep, SessionDep, SettingsDep
 from dmhub.core.errors import NotFound
+from dmhub.core.paging import PageDep
 from dmhub.projects import service as projects_service
 
 auth_router = APIRouter(prefix="/auth", tags=["auth"])
@@ -179,9 +182,11 @@ def me_update(
 
 
 @tokens_router.get("")
-def tokens_list(principal: CurrentPrincipal, session: SessionDep) -> list[TokenRead]:
+def tokens_list(principal: CurrentPrincipal, session: SessionDep, page: PageDep) -> TokenPage:
     """The caller's tokens, newest first (never their secrets)."""
-    return [_token_read(t) for t in service.list_tokens(session, user_id=principal.user.id)]
+    return TokenPage.from_list(
+        [_token_read(t) for t in service.list_tokens(session, user_id=principal.user.id)], page
+    )
 
 
 @tokens_router.post("", status_code=201)
@@ -210,8 +215,9 @@ def tokens_revoke(token_id: uuid.UUID, principal: CurrentPrincipal, session: Ses
 
 
 @users_router.get("")
-def users_list(_: SiteAdminPrincipal, session: SessionDep) -> list[UserRead]:
-    return [UserRead.model_validate(u) for u in service.list_users(session)]
+def users_list(_: SiteAdminPrincipal, session: SessionDep, page: PageDep) -> UserPage:
+    """Every user account (site administrators only)."""
+    return UserPage.from_list([UserRead.model_validate(u) for u in service.list_users(session)], page)
 
 
 @users_router.post("", status_code=201)

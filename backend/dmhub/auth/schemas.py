@@ -14,6 +14,7 @@ from pydantic import AfterValidator, BaseModel, ConfigDict, Field, SecretStr
 from dmhub.auth import service
 from dmhub.auth.passwords import MAX_PASSWORD_LENGTH, MIN_PASSWORD_LENGTH
 from dmhub.auth.roles import Role, TokenScope
+from dmhub.core.paging import Page
 
 
 def _check_email(value: str) -> str:
@@ -123,3 +124,11 @@ class UserUpdate(BaseModel):
     password: NewPassword | None = Field(
         default=None, description="a new password; ends the account's sessions"
     )
+
+
+class UserPage(Page[UserRead]):
+    """A page of user accounts."""
+
+
+class TokenPage(Page[TokenRead]):
+    """A page of personal API tokens."""

@@ -14,11 +14,17 @@ from fastapi import APIRouter, Query, Response
 
 from dmhub.compliance import results, service
 from dmhub.compliance.dependencies import ComplianceReader, ReadableResult
-from dmhub.compliance.schemas import ComplianceListItem, ComplianceRead, ComplianceRow, SpeedSweepRow
+from dmhub.compliance.schemas import (
+    ComplianceListItem,
+    CompliancePage,
+    ComplianceRead,
+    ComplianceRow,
+    SpeedSweepRow,
+)
 from dmhub.core.bounds import MAX_FREQUENCY_HZ
 from dmhub.core.deps import BlobStoreDep, SessionDep
 from dmhub.core.errors import ProblemError
-from dmhub.core.paging import PageLimit, PageOffset
+from dmhub.core.paging import PageDep
 from dmhub.figures import (
     ComplianceAxis,
     EnvelopeLine,
@@ -36,15 +42,12 @@ router = APIRouter(prefix="/projects/{project_id}", tags=["compliance"])
 def compliance_list(
     access: ComplianceReader,
     session: SessionDep,
-    response: Response,
-    equipment_id: Annotated[uuid.UUID | None, Query()] = None,
+    page: PageDep,
+    equipment_id: Annotated[uuid.UUID | None, Query(description="only this equipment's")] = None,
     subject_id: Annotated[uuid.UUID | None, Query(description="the analysis or model version judged")] = None,
-    requirement_set_id: Annotated[uuid.UUID | None, Query()] = None,
-    limit: Annotated[PageLimit, Query()] = 100,
-    offset: Annotated[PageOffset, Query()] = 0,
-) -> list[ComplianceListItem]:
-    """Compliance results, newest first (a supplier sees only its organisation's); total in
-    ``X-Total-Count``."""
+    requirement_set_id: Annotated[uuid.UUID | None, Query(description="only against this set")] = None,
+) -> CompliancePage:
+    """Compliance results, newest first (a supplier sees only its organisation's)."""
     rows, total = service.list_results(
         session=session,
         project_id=access.project.id,
@@ -52,11 +55,12 @@ def compliance_list(
         equipment_id=equipment_id,
         subject_id=subject_id,
         requirement_set_id=requirement_set_id,
-        limit=limit,
-        offset=offset,
+        limit=page.limit,
+        offset=page.offset,
     )
-    response.headers["X-Total-Count"] = str(total)
-    return [ComplianceListItem.model_validate(r) for r in rows]
+    return CompliancePage.of(
+        [ComplianceListItem.model_validate(r) for r in rows], total=total, **page.model_dump()
+    )
 
 
 @router.get("/compliance/{compliance_id}")

@@ -8,6 +8,8 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from dmhub.core.paging import Page
+
 AxisName = Annotated[str, Field(min_length=1, max_length=128)]
 
 
@@ -141,3 +143,7 @@ class SpeedSweepRow(BaseModel):
     axis_margin_db: dict[str, float | None] = Field(
         description="axis → its smallest margin at this speed [dB]"
     )
+
+
+class CompliancePage(Page[ComplianceListItem]):
+    """A page of compliance results."""

@@ -15,6 +15,7 @@ from dmhub.core.bounds import MAX_FREQUENCY_HZ, MAX_SPEED_RPM
 from dmhub.core.deps import BlobStoreDep, SessionDep
 from dmhub.core.errors import ProblemError
 from dmhub.core.http import content_disposition, etag
+from dmhub.core.paging import PageDep
 from dmhub.disturbance_models import building, document, figures, service, variation
 from dmhub.disturbance_models.dependencies import (
     EditableModel,
@@ -27,16 +28,17 @@ from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.disturbance_models.schemas import (
     BuildRequest,
     ModelCreate,
+    ModelFilters,
+    ModelPage,
     ModelRead,
     ModelUpdate,
-    RequirementItem,
     SpectrumEvaluation,
     TimeSeriesEvaluation,
     VariationRead,
     VariationRequest,
     VersionCreate,
     VersionRead,
-    VersionSummary,
+    VersionSummaryPage,
 )
 from dmhub.equipment.dependencies import EditableEquipment
 from dmhub.equipment.models import Equipment
@@ -58,22 +60,25 @@ def _actions(access: ModelReader, version: ModelVersion) -> list[str]:
 
 @router.get("/models")
 def models_list(
-    access: ModelReader,
-    session: SessionDep,
-    equipment_id: Annotated[uuid.UUID | None, Query(description="only this equipment's models")] = None,
-    item: Annotated[RequirementItem | None, Query(description="only models of this requirement item")] = None,
-) -> list[ModelRead]:
-    """The project's disturbance models (a supplier sees only its organisation's)."""
-    items = service.list_models(
+    access: ModelReader, session: SessionDep, filters: Annotated[ModelFilters, Query()]
+) -> ModelPage:
+    """The project's disturbance models, oldest first, filtered (a supplier sees only its organisation's):
+    ``?state=approved`` the models a pipeline may fetch, ``&updated_since=…`` those changed since its last
+    run."""
+    items, total = service.list_models(
         session=session,
         project_id=access.project.id,
         organisation_id=access.organisation_scope,
-        equipment_id=equipment_id,
-        item=item,
+        filters=filters,
     )
     counts = service.version_counts(session, [m.id for m in items])
     states = service.version_states(session, [m.id for m in items])
-    return [service.model_read(m, counts.get(m.id, (0, None)), states.get(m.id, (None, None))) for m in items]
+    return ModelPage.of(
+        [service.model_read(m, counts.get(m.id, (0, None)), states.get(m.id, (None, None))) for m in items],
+        total=total,
+        limit=filters.limit,
+        offset=filters.offset,
+    )
 
 
 @router.post("/equipment/{equipment_id}/models", status_code=201)
@@ -117,12 +122,16 @@ def models_update(
 
 @router.get("/models/{model_id}/versions")
 def models_versions_list(
-    model: ReadableModel, access: ModelReader, session: SessionDep
-) -> list[VersionSummary]:
-    return [
-        service.version_summary(v, _actions(access, v))
-        for v in service.list_versions(session=session, model=model)
-    ]
+    model: ReadableModel, access: ModelReader, session: SessionDep, page: PageDep
+) -> VersionSummaryPage:
+    """The model's versions, oldest first, with the review actions the caller may apply to each."""
+    return VersionSummaryPage.from_list(
+        [
+            service.version_summary(v, _actions(access, v))
+            for v in service.list_versions(session=session, model=model)
+        ],
+        page,
+    )
 
 
 def _created(

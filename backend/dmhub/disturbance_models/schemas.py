@@ -17,10 +17,19 @@ from typing import Annotated, Any, Literal, get_args
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from dmhub.core.bounds import IsoDatetime
+from dmhub.core.paging import Page, PageLimit, PageOffset
+
 RequirementItem = Literal[
     "disturbance_vibration", "ripple", "torque_variation", "imbalance", "loss_torque", "other"
 ]
 REQUIREMENT_ITEMS: tuple[str, ...] = get_args(RequirementItem)
+
+VersionState = Literal[
+    "draft", "submitted", "in_review", "approved", "changes_requested", "withdrawn", "superseded"
+]
+"""The review states of a model version (the transitions are the table of ``dmhub.reviews.workflow``)."""
+VERSION_STATES: tuple[str, ...] = get_args(VersionState)
 VariationMethodName = Literal["worst-case", "margin", "mean+k-sigma", "rms"]
 
 Name = Annotated[str, Field(min_length=1, max_length=200)]
@@ -85,10 +94,33 @@ class ModelRead(BaseModel):
     updated_at: datetime
     n_versions: int
     latest_version: int | None = Field(description="number of the newest version (None before the first)")
-    latest_state: str | None = Field(default=None, description="state of the newest version")
+    latest_state: VersionState | None = Field(default=None, description="state of the newest version")
     approved_version_number: int | None = Field(
         default=None, description="number of the current approved version (None when there is none)"
     )
+
+
+class ModelFilters(BaseModel):
+    """Every given filter must match (``GET /projects/{p}/models?state=approved&item=…``)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    equipment_id: uuid.UUID | None = Field(default=None, description="only this equipment's models")
+    item: RequirementItem | None = Field(default=None, description="only models of this requirement item")
+    state: VersionState | None = Field(
+        default=None, description="only models with a version in this state (approved: what pipelines fetch)"
+    )
+    updated_since: IsoDatetime | None = Field(
+        default=None,
+        description="only models changed at or after this time (ISO 8601 with an offset): the model, a new "
+        "version, or a version's state",
+    )
+    limit: PageLimit = 100
+    offset: PageOffset = 0
+
+
+class ModelPage(Page[ModelRead]):
+    """A page of disturbance models."""
 
 
 # --- versions --------------------------------------------------------------------------------------------
@@ -125,10 +157,7 @@ class VersionSummary(BaseModel):
     id: uuid.UUID
     model_id: uuid.UUID
     number: int
-    state: str = Field(
-        description="draft, submitted, in_review, approved, changes_requested, withdrawn or superseded "
-        "(dmhub.reviews.workflow)"
-    )
+    state: VersionState = Field(description="the review state (dmhub.reviews.workflow)")
     state_changed_at: datetime | None = Field(default=None, description="when the state last changed")
     allowed_actions: list[str] = Field(
         default_factory=list, description="the review transitions the caller may apply now"
@@ -138,6 +167,10 @@ class VersionSummary(BaseModel):
     content_sha256: str = Field(description="SHA-256 of the canonical JSON of the delivered content")
     created_by_id: uuid.UUID | None
     created_at: datetime
+
+
+class VersionSummaryPage(Page[VersionSummary]):
+    """A page of a model's versions."""
 
 
 class CrossSpectraSummary(BaseModel):

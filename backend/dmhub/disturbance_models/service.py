@@ -22,6 +22,7 @@ from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
 from dmhub.core.errors import ProblemError
+from dmhub.core.paging import PageQuery, paginate
 from dmhub.disturbance_models import schemas
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.equipment.models import Equipment
@@ -303,19 +304,37 @@ def list_models(
     session: Session,
     project_id: uuid.UUID,
     organisation_id: uuid.UUID | None,
-    equipment_id: uuid.UUID | None = None,
-    item: str | None = None,
-) -> Sequence[DisturbanceModel]:
-    where = [DisturbanceModel.project_id == project_id]
+    filters: schemas.ModelFilters,
+) -> tuple[list[DisturbanceModel], int]:
+    """One page of the project's models, oldest first, that match every given filter, and their count."""
+    where: list[sa.ColumnElement[bool]] = [DisturbanceModel.project_id == project_id]
     if organisation_id is not None:
         where.append(DisturbanceModel.organisation_id == organisation_id)
-    if equipment_id is not None:
-        where.append(DisturbanceModel.equipment_id == equipment_id)
-    if item is not None:
-        where.append(DisturbanceModel.item == item)
-    return session.scalars(
+    if filters.equipment_id is not None:
+        where.append(DisturbanceModel.equipment_id == filters.equipment_id)
+    if filters.item is not None:
+        where.append(DisturbanceModel.item == filters.item)
+    if filters.state is not None:
+        where.append(
+            sa.exists().where(
+                ModelVersion.model_id == DisturbanceModel.id, ModelVersion.state == filters.state
+            )
+        )
+    if filters.updated_since is not None:
+        since = filters.updated_since
+        where.append(
+            sa.or_(
+                DisturbanceModel.updated_at >= since,
+                sa.exists().where(
+                    ModelVersion.model_id == DisturbanceModel.id,
+                    sa.or_(ModelVersion.created_at >= since, ModelVersion.state_changed_at >= since),
+                ),
+            )
+        )
+    stmt = (
         sa.select(DisturbanceModel).where(*where).order_by(DisturbanceModel.created_at, DisturbanceModel.id)
-    ).all()
+    )
+    return paginate(session, stmt, PageQuery(limit=filters.limit, offset=filters.offset))
 
 
 def _flush_unique(session: Session, what: str) -> None:

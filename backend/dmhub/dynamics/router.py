@@ -23,7 +23,7 @@ from dmhub.core.bounds import MAX_SPEED_RPM
 from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
 from dmhub.core.errors import NotFound, ProblemError
 from dmhub.core.http import content_disposition
-from dmhub.core.paging import PageLimit, PageOffset
+from dmhub.core.paging import PageDep
 from dmhub.equipment.dependencies import ReadableEquipment
 from dmhub.equipment.models import Equipment
 from dmhub.measurements.dependencies import visible_recording, visible_run
@@ -126,25 +126,23 @@ def dynamics_evaluate(body: schemas.EvaluateRequest, _access: DynamicsReader) ->
 def dynamics_results_list(
     access: DynamicsReader,
     session: SessionDep,
-    response: Response,
+    page: PageDep,
     equipment_id: Annotated[uuid.UUID | None, Query(description="only this equipment's")] = None,
     kind: Annotated[schemas.DynamicsKind | None, Query(description="only this kind")] = None,
-    limit: Annotated[PageLimit, Query()] = 100,
-    offset: Annotated[PageOffset, Query()] = 0,
-) -> list[schemas.DynamicsResultListItem]:
-    """The project's dynamics results, newest first (a supplier sees only its organisation's); the total
-    count is in the ``X-Total-Count`` header."""
+) -> schemas.DynamicsResultPage:
+    """The project's dynamics results, newest first (a supplier sees only its organisation's)."""
     items, total = service.list_results(
         session=session,
         project_id=access.project.id,
         organisation_id=access.organisation_scope,
         equipment_id=equipment_id,
         kind=kind,
-        limit=limit,
-        offset=offset,
+        limit=page.limit,
+        offset=page.offset,
     )
-    response.headers["X-Total-Count"] = str(total)
-    return [schemas.DynamicsResultListItem.model_validate(r) for r in items]
+    return schemas.DynamicsResultPage.of(
+        [schemas.DynamicsResultListItem.model_validate(r) for r in items], total=total, **page.model_dump()
+    )
 
 
 @router.get("/dynamics/results/{dynamics_result_id}")

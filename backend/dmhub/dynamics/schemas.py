@@ -18,6 +18,7 @@ from typing import Annotated, Any, Literal, Union, get_args, get_origin
 from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 
 from dmhub.analyses.schemas import PreprocessingParams, SpectralParams
+from dmhub.core.paging import Page
 
 DynamicsKind = Literal["wheel_fit", "gyro_validity", "dynamics_evaluate"]
 DYNAMICS_KINDS: tuple[str, ...] = ("wheel_fit", "gyro_validity", "dynamics_evaluate")
@@ -990,3 +991,7 @@ class DynamicMassRead(BaseModel):
     modes: list[DynamicMassModeRead]
     role: Literal["source", "structure"]
     equation: str
+
+
+class DynamicsResultPage(Page[DynamicsResultListItem]):
+    """A page of dynamics results."""

@@ -7,6 +7,7 @@ from fastapi import APIRouter
 from dmhub.audit import service as audit
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import ProblemError
+from dmhub.core.paging import PageDep
 from dmhub.equipment import service
 from dmhub.equipment.dependencies import (
     EditableEquipment,
@@ -14,18 +15,18 @@ from dmhub.equipment.dependencies import (
     EquipmentWriter,
     ReadableEquipment,
 )
-from dmhub.equipment.schemas import EquipmentCreate, EquipmentRead, EquipmentUpdate
+from dmhub.equipment.schemas import EquipmentCreate, EquipmentPage, EquipmentRead, EquipmentUpdate
 
 router = APIRouter(prefix="/projects/{project_id}/equipment", tags=["equipment"])
 
 
 @router.get("")
-def equipment_list(access: EquipmentReader, session: SessionDep) -> list[EquipmentRead]:
-    """The project's equipment (a supplier sees only its own organisation's)."""
-    items = service.list_for_project(
-        session=session, project_id=access.project.id, organisation_id=access.organisation_scope
+def equipment_list(access: EquipmentReader, session: SessionDep, page: PageDep) -> EquipmentPage:
+    """The project's equipment by name and serial (a supplier sees only its own organisation's)."""
+    items, total = service.list_for_project(
+        session=session, project_id=access.project.id, organisation_id=access.organisation_scope, page=page
     )
-    return [service.equipment_read(e) for e in items]
+    return EquipmentPage.of([service.equipment_read(e) for e in items], total=total, **page.model_dump())
 
 
 @router.post("", status_code=201)

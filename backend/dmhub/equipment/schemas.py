@@ -14,6 +14,8 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from dmhub.core.paging import Page
+
 EquipmentKind = Literal[
     "reaction_wheel", "momentum_wheel", "iru_gyro", "cryocooler", "paddle_drive", "antenna_drive", "other"
 ]
@@ -265,3 +267,7 @@ def properties_to_si(p: BaseModel | None) -> dict[str, object] | None:
 def properties_from_si(d: dict[str, object] | None) -> dict[str, object] | None:
     """The stored SI dict → the API field values."""
     return None if d is None else _convert(d, _API_FIELDS, inverse=True)
+
+
+class EquipmentPage(Page[EquipmentRead]):
+    """A page of equipment."""

@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import uuid
-from collections.abc import Sequence
 
 from sqlalchemy import select
 from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
 from dmhub.core.errors import ProblemError
+from dmhub.core.paging import PageQuery, paginate
 from dmhub.equipment import schemas
 from dmhub.equipment.models import Equipment
 
@@ -88,10 +88,11 @@ def update(*, session: Session, equipment: Equipment, data: schemas.EquipmentUpd
 
 
 def list_for_project(
-    *, session: Session, project_id: uuid.UUID, organisation_id: uuid.UUID | None
-) -> Sequence[Equipment]:
-    """Equipment of a project; ``organisation_id`` restricts it to one supplier's (a supplier's view)."""
+    *, session: Session, project_id: uuid.UUID, organisation_id: uuid.UUID | None, page: PageQuery
+) -> tuple[list[Equipment], int]:
+    """One page of a project's equipment by name and serial, and the count of all of it;
+    ``organisation_id`` restricts it to one supplier's (a supplier's view)."""
     stmt = select(Equipment).where(Equipment.project_id == project_id)
     if organisation_id is not None:
         stmt = stmt.where(Equipment.organisation_id == organisation_id)
-    return session.scalars(stmt.order_by(Equipment.name, Equipment.serial)).all()
+    return paginate(session, stmt.order_by(Equipment.name, Equipment.serial, Equipment.id), page)

@@ -14,11 +14,12 @@ from fastapi.sse import EventSourceResponse, ServerSentEvent
 from dmhub.audit import service as audit
 from dmhub.core.db import Database
 from dmhub.core.deps import DatabaseDep, SessionDep, SettingsDep
+from dmhub.core.paging import PageDep
 from dmhub.jobs import service
 from dmhub.jobs.dependencies import CancellableJob, JobReader, JobStarter, ReadableJob
 from dmhub.jobs.models import FINISHED, Job
 from dmhub.jobs.registry import registered_kinds
-from dmhub.jobs.schemas import JobCreate, JobEvent, JobFilters, JobKindRead, JobPage, JobRead
+from dmhub.jobs.schemas import JobCreate, JobEvent, JobFilters, JobKindPage, JobPage, JobRead
 
 router = APIRouter(prefix="/projects/{project_id}", tags=["jobs"])
 
@@ -84,8 +85,8 @@ def jobs_list(access: JobReader, filters: Annotated[JobFilters, Query()], sessio
         limit=filters.limit,
         offset=filters.offset,
     )
-    return JobPage(
-        items=[service.job_read(j) for j in items], total=total, limit=filters.limit, offset=filters.offset
+    return JobPage.of(
+        [service.job_read(j) for j in items], total=total, limit=filters.limit, offset=filters.offset
     )
 
 
@@ -146,6 +147,7 @@ async def jobs_events(
 
 
 @router.get("/job-kinds")
-def jobs_list_kinds(_access: JobReader) -> list[JobKindRead]:
-    """The kinds of job this server runs, with the JSON Schema of their params."""
-    return [service.kind_read(k) for k in registered_kinds().values()]
+def jobs_list_kinds(_access: JobReader, page: PageDep) -> JobKindPage:
+    """The kinds of job this server runs, with the JSON Schema of their params (also in the ``JobCreate``
+    schema of this document)."""
+    return JobKindPage.from_list([service.kind_read(k) for k in registered_kinds().values()], page)

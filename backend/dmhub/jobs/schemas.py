@@ -9,7 +9,7 @@ from typing import Annotated, Any, Literal, Union
 
 from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, create_model
 
-from dmhub.core.paging import PageLimit, PageOffset
+from dmhub.core.paging import Page, PageLimit, PageOffset
 from dmhub.jobs.models import JobStatus
 from dmhub.jobs.registry import JobKind, registered_kinds
 
@@ -68,11 +68,8 @@ class JobRead(BaseModel):
     software_version: str
 
 
-class JobPage(BaseModel):
-    items: list[JobRead]
-    total: int = Field(description="matching jobs in all pages")
-    limit: int
-    offset: int
+class JobPage(Page[JobRead]):
+    """A page of jobs."""
 
 
 class JobFilters(BaseModel):
@@ -90,6 +87,10 @@ class JobKindRead(BaseModel):
     description: str
     max_attempts: int
     params_schema: dict[str, Any] = Field(description="JSON Schema of the kind's params")
+
+
+class JobKindPage(Page[JobKindRead]):
+    """A page of job kinds."""
 
 
 class JobEvent(BaseModel):

@@ -14,6 +14,7 @@ from starlette.responses import FileResponse, JSONResponse, Response
 from dmhub.audit import service as audit
 from dmhub.core.deps import BlobStoreDep, DatabaseDep, SessionDep, SettingsDep
 from dmhub.core.errors import ProblemError, problem_response
+from dmhub.core.paging import PageDep, paginate
 from dmhub.equipment.dependencies import EditableEquipment, ReadableEquipment
 from dmhub.measurements import schemas, service, uploads
 from dmhub.measurements import spectra as measured_spectra
@@ -46,9 +47,11 @@ MAX_JSON_QUERY_CHARS = 16_000
 
 @router.get("/equipment/{equipment_id}/campaigns")
 def campaigns_list(
-    equipment: ReadableEquipment, _: MeasurementReader, session: SessionDep
-) -> list[schemas.CampaignRead]:
-    return [service.campaign_read(c) for c in service.list_campaigns(session=session, equipment=equipment)]
+    equipment: ReadableEquipment, _: MeasurementReader, session: SessionDep, page: PageDep
+) -> schemas.CampaignPage:
+    """The equipment's test campaigns by date and name."""
+    rows, total = service.page_campaigns(session=session, equipment=equipment, page=page)
+    return schemas.CampaignPage.of([service.campaign_read(c) for c in rows], total=total, **page.model_dump())
 
 
 @router.post("/equipment/{equipment_id}/campaigns", status_code=201)
@@ -78,8 +81,10 @@ def campaigns_update(
 
 
 @router.get("/campaigns/{campaign_id}/runs")
-def runs_list(found: ReadableCampaign, session: SessionDep) -> list[schemas.RunRead]:
-    return [service.run_read(r) for r in service.list_runs(session=session, campaign=found[0])]
+def runs_list(found: ReadableCampaign, session: SessionDep, page: PageDep) -> schemas.RunPage:
+    """The campaign's runs, oldest first."""
+    rows, total = service.page_runs(session=session, campaign=found[0], page=page)
+    return schemas.RunPage.of([service.run_read(r) for r in rows], total=total, **page.model_dump())
 
 
 @router.post("/campaigns/{campaign_id}/runs", status_code=201)
@@ -142,10 +147,12 @@ def uploads_create(
 
 
 @router.get("/runs/{run_id}/uploads")
-def uploads_list(found: ReadableRun, session: SessionDep) -> list[schemas.UploadRead]:
+def uploads_list(found: ReadableRun, session: SessionDep, page: PageDep) -> schemas.UploadPage:
     """The run's uploads that are not ingested yet — still receiving, or waiting for a channel mapping —
     newest first (a client that was closed finds its pending mapping here)."""
-    return [_upload_read(u) for u in uploads.list_pending(session=session, run=found[0])]
+    return schemas.UploadPage.from_list(
+        [_upload_read(u) for u in uploads.list_pending(session=session, run=found[0])], page
+    )
 
 
 @router.get("/uploads/{upload_id}")
@@ -280,8 +287,12 @@ def _mapping_query(text: str | None) -> list[schemas.ChannelMappingIn] | None:
 
 
 @router.get("/runs/{run_id}/recordings")
-def recordings_list(found: ReadableRun, session: SessionDep) -> list[schemas.RecordingRead]:
-    return [service.recording_read(r) for r in service.list_recordings(session=session, run=found[0])]
+def recordings_list(found: ReadableRun, session: SessionDep, page: PageDep) -> schemas.RecordingPage:
+    """The run's recordings, oldest first (their metadata; the samples are in ``…/recordings/{id}/data``)."""
+    rows, total = service.list_recordings(session=session, run=found[0], page=page)
+    return schemas.RecordingPage.of(
+        [service.recording_read(r) for r in rows], total=total, **page.model_dump()
+    )
 
 
 @router.post(
@@ -619,13 +630,20 @@ async def _jig_from_recording(  # type: ignore[no-untyped-def]
 
 
 @router.get("/campaigns/{campaign_id}/jig-corrections")
-def jig_corrections_list(found: ReadableCampaign, session: SessionDep) -> list[schemas.JigCorrectionRead]:
-    rows = session.scalars(
+def jig_corrections_list(
+    found: ReadableCampaign, session: SessionDep, page: PageDep
+) -> schemas.JigCorrectionPage:
+    """The campaign's jig corrections, oldest first."""
+    rows, total = paginate(
+        session,
         select(JigCorrection)
         .where(JigCorrection.campaign_id == found[0].id)
-        .order_by(JigCorrection.created_at)
-    ).all()
-    return [schemas.JigCorrectionRead.model_validate(r) for r in rows]
+        .order_by(JigCorrection.created_at, JigCorrection.id),
+        page,
+    )
+    return schemas.JigCorrectionPage.of(
+        [schemas.JigCorrectionRead.model_validate(r) for r in rows], total=total, **page.model_dump()
+    )
 
 
 @router.get("/jig-corrections/{jig_id}")

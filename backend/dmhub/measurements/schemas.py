@@ -10,6 +10,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, TypeAdapter, model_validator
 
+from dmhub.core.paging import Page
 from dmhub.equipment.schemas import RPM_TO_RAD_S, MassProperties
 from dmhub.ingest.safety import checked_filename
 
@@ -367,3 +368,23 @@ class JigCorrectionRead(BaseModel):
     )
     provenance: dict[str, Any]
     created_at: datetime
+
+
+class CampaignPage(Page[CampaignRead]):
+    """A page of campaigns."""
+
+
+class RunPage(Page[RunRead]):
+    """A page of runs."""
+
+
+class UploadPage(Page[UploadRead]):
+    """A page of uploads."""
+
+
+class RecordingPage(Page[RecordingRead]):
+    """A page of recordings."""
+
+
+class JigCorrectionPage(Page[JigCorrectionRead]):
+    """A page of jig corrections."""

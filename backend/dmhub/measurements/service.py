@@ -8,10 +8,11 @@ import uuid
 from collections.abc import Sequence
 from typing import Any
 
-from sqlalchemy import select
+from sqlalchemy import Select, select
 from sqlalchemy.orm import Session
 
 from dmhub.core.errors import ProblemError
+from dmhub.core.paging import PageQuery, paginate
 from dmhub.core.storage import BlobStore
 from dmhub.equipment.models import Equipment
 from dmhub.ingest import canonical
@@ -46,11 +47,20 @@ def update_campaign(*, session: Session, campaign: Campaign, data: schemas.Campa
     return campaign
 
 
-def list_campaigns(*, session: Session, equipment: Equipment) -> Sequence[Campaign]:
-    stmt = (
-        select(Campaign).where(Campaign.equipment_id == equipment.id).order_by(Campaign.date, Campaign.name)
+def _campaigns(equipment: Equipment) -> Select[tuple[Campaign]]:
+    return (
+        select(Campaign)
+        .where(Campaign.equipment_id == equipment.id)
+        .order_by(Campaign.date, Campaign.name, Campaign.id)
     )
-    return session.scalars(stmt).all()
+
+
+def list_campaigns(*, session: Session, equipment: Equipment) -> Sequence[Campaign]:
+    return session.scalars(_campaigns(equipment)).all()
+
+
+def page_campaigns(*, session: Session, equipment: Equipment, page: PageQuery) -> tuple[list[Campaign], int]:
+    return paginate(session, _campaigns(equipment), page)
 
 
 def campaign_read(c: Campaign) -> schemas.CampaignRead:
@@ -150,9 +160,16 @@ def update_run(*, session: Session, campaign: Campaign, run: Run, data: schemas.
     return run
 
 
+def _runs(campaign: Campaign) -> Select[tuple[Run]]:
+    return select(Run).where(Run.campaign_id == campaign.id).order_by(Run.created_at, Run.name, Run.id)
+
+
 def list_runs(*, session: Session, campaign: Campaign) -> Sequence[Run]:
-    stmt = select(Run).where(Run.campaign_id == campaign.id).order_by(Run.created_at, Run.name)
-    return session.scalars(stmt).all()
+    return session.scalars(_runs(campaign)).all()
+
+
+def page_runs(*, session: Session, campaign: Campaign, page: PageQuery) -> tuple[list[Run], int]:
+    return paginate(session, _runs(campaign), page)
 
 
 def run_read(r: Run) -> schemas.RunRead:
@@ -206,10 +223,10 @@ def recording_read(r: Recording) -> schemas.RecordingRead:
     )
 
 
-def list_recordings(*, session: Session, run: Run) -> Sequence[Recording]:
-    return session.scalars(
-        select(Recording).where(Recording.run_id == run.id).order_by(Recording.created_at)
-    ).all()
+def list_recordings(*, session: Session, run: Run, page: PageQuery) -> tuple[list[Recording], int]:
+    """One page of a run's recordings, oldest first, and the count of all of them."""
+    stmt = select(Recording).where(Recording.run_id == run.id).order_by(Recording.created_at, Recording.id)
+    return paginate(session, stmt, page)
 
 
 def preview(

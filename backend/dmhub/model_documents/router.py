@@ -23,6 +23,7 @@ from dmhub.auth.roles import Permission
 from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
 from dmhub.core.errors import ProblemError
 from dmhub.core.http import content_disposition
+from dmhub.core.paging import PageDep
 from dmhub.core.security_headers import ATTACHMENT_CSP
 from dmhub.core.storage import BlobNotFound
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
@@ -36,6 +37,7 @@ from dmhub.model_documents.dependencies import (
     WritableDocumentVersion,
 )
 from dmhub.model_documents.schemas import (
+    AttachmentPage,
     AttachmentRead,
     DocumentRead,
     DocumentWrite,
@@ -190,8 +192,13 @@ def documents_render(
 
 
 @router.get("/attachments")
-def documents_attachments_list(found: ReadableDocumentVersion, session: SessionDep) -> list[AttachmentRead]:
-    return [AttachmentRead.model_validate(a) for a in attachments.list_for(session, found[0])]
+def documents_attachments_list(
+    found: ReadableDocumentVersion, session: SessionDep, page: PageDep
+) -> AttachmentPage:
+    """The version's attachments (test reports, drawings …), oldest first."""
+    return AttachmentPage.from_list(
+        [AttachmentRead.model_validate(a) for a in attachments.list_for(session, found[0])], page
+    )
 
 
 _MULTIPART_SCHEMA = {

@@ -15,6 +15,8 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
+from dmhub.core.paging import Page
+
 SectionName = Literal["overview", "requirements", "representation", "usage"]
 AttachmentKind = Literal["certificate", "report", "drawing", "other"]
 DocumentSource = Literal["stored", "previous_version", "template"]
@@ -114,3 +116,7 @@ class AttachmentRead(BaseModel):
     sha256: str
     uploaded_by_id: uuid.UUID | None
     created_at: datetime
+
+
+class AttachmentPage(Page[AttachmentRead]):
+    """A page of attachments."""

@@ -11,6 +11,7 @@ from dmhub.auth.dependencies import CurrentPrincipal, SiteAdminPrincipal
 from dmhub.auth.roles import Role
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import ProblemError
+from dmhub.core.paging import PageDep
 from dmhub.projects import service
 from dmhub.projects.dependencies import (
     ManagedMembership,
@@ -22,12 +23,15 @@ from dmhub.projects.dependencies import (
 from dmhub.projects.models import Membership, Project
 from dmhub.projects.schemas import (
     MembershipCreate,
+    MembershipPage,
     MembershipRead,
     MembershipUpdate,
     OrganisationCreate,
+    OrganisationPage,
     OrganisationRead,
     OrganisationUpdate,
     ProjectCreate,
+    ProjectPage,
     ProjectRead,
     ProjectUpdate,
 )
@@ -52,12 +56,15 @@ def _project_read(project: Project, membership: Membership | None) -> ProjectRea
 
 
 @organisations_router.get("")
-def organisations_list(principal: CurrentPrincipal, session: SessionDep) -> list[OrganisationRead]:
+def organisations_list(principal: CurrentPrincipal, session: SessionDep, page: PageDep) -> OrganisationPage:
     """The organisations the caller may see (a supplier: its own; see the docs of the permission model)."""
-    return [
-        OrganisationRead.model_validate(o)
-        for o in service.list_organisations(session, visible_to=principal.user)
-    ]
+    return OrganisationPage.from_list(
+        [
+            OrganisationRead.model_validate(o)
+            for o in service.list_organisations(session, visible_to=principal.user)
+        ],
+        page,
+    )
 
 
 @organisations_router.post("", status_code=201)
@@ -94,9 +101,11 @@ def organisations_update(
 
 
 @projects_router.get("")
-def projects_list(principal: CurrentPrincipal, session: SessionDep) -> list[ProjectRead]:
+def projects_list(principal: CurrentPrincipal, session: SessionDep, page: PageDep) -> ProjectPage:
     """The caller's projects (every project for a site administrator)."""
-    return [_project_read(p, m) for p, m in service.list_projects(session, user=principal.user)]
+    return ProjectPage.from_list(
+        [_project_read(p, m) for p, m in service.list_projects(session, user=principal.user)], page
+    )
 
 
 @projects_router.post("", status_code=201)
@@ -123,12 +132,12 @@ def projects_update(body: ProjectUpdate, access: ProjectManager, session: Sessio
 
 
 @memberships_router.get("")
-def memberships_list(access: MembershipReader, session: SessionDep) -> list[MembershipRead]:
+def memberships_list(access: MembershipReader, session: SessionDep, page: PageDep) -> MembershipPage:
     """The project's members; a supplier sees only the members of its own organisation."""
     members = service.list_memberships(
         session, project_id=access.project.id, organisation_id=access.organisation_scope
     )
-    return [MembershipRead.model_validate(m) for m in members]
+    return MembershipPage.from_list([MembershipRead.model_validate(m) for m in members], page)
 
 
 @memberships_router.post("", status_code=201)

@@ -10,6 +10,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from dmhub.auth.roles import OrganisationKind, Role
 from dmhub.auth.schemas import Email
+from dmhub.core.paging import Page
 
 Name = Annotated[str, Field(min_length=1, max_length=200)]
 
@@ -85,3 +86,15 @@ class MembershipRead(ORMModel):
     user: MemberUser
     organisation: MemberOrganisation | None
     created_at: datetime
+
+
+class OrganisationPage(Page[OrganisationRead]):
+    """A page of organisations."""
+
+
+class ProjectPage(Page[ProjectRead]):
+    """A page of projects."""
+
+
+class MembershipPage(Page[MembershipRead]):
+    """A page of project members."""

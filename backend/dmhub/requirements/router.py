@@ -9,6 +9,7 @@ from fastapi import APIRouter, Query, Response
 
 from dmhub.audit import service as audit
 from dmhub.core.deps import SessionDep
+from dmhub.core.paging import PageDep
 from dmhub.disturbance_models.schemas import RequirementItem
 from dmhub.figures import requirement_figure, to_json_dict
 from dmhub.requirements import service
@@ -23,6 +24,7 @@ from dmhub.requirements.schemas import (
     EnvelopePreview,
     GridSpec,
     RequirementSetCreate,
+    RequirementSetPage,
     RequirementSetRead,
     RequirementSetUpdate,
 )
@@ -35,11 +37,17 @@ router = APIRouter(prefix="/projects/{project_id}", tags=["requirements"])
 def requirements_list(
     access: RequirementReader,
     session: SessionDep,
+    page: PageDep,
     item: Annotated[RequirementItem | None, Query(description="only this requirement item")] = None,
-) -> list[RequirementSetRead]:
-    return [
-        service.read(r) for r in service.list_sets(session=session, project_id=access.project.id, item=item)
-    ]
+) -> RequirementSetPage:
+    """The project's requirement sets (envelopes per requirement item), oldest first."""
+    return RequirementSetPage.from_list(
+        [
+            service.read(r)
+            for r in service.list_sets(session=session, project_id=access.project.id, item=item)
+        ],
+        page,
+    )
 
 
 @router.post("/requirement-sets", status_code=201)

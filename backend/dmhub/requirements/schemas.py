@@ -23,6 +23,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from dmhub.core.paging import Page
 from dmhub.disturbance_models.schemas import Name, RequirementItem
 
 
@@ -129,3 +130,7 @@ class EnvelopeEvaluation(BaseModel):
     figure: dict[str, Any] | None = Field(
         default=None, description="the requirement figure (log-log, one row per unit) when asked for"
     )
+
+
+class RequirementSetPage(Page[RequirementSetRead]):
+    """A page of requirement sets."""

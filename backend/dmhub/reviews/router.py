@@ -12,6 +12,7 @@ from fastapi import APIRouter, Query
 from dmhub.core.bounds import MAX_FREQUENCY_HZ, MAX_SPEED_RPM
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import ProblemError
+from dmhub.core.paging import PageDep
 from dmhub.disturbance_models import service as models_service
 from dmhub.disturbance_models.dependencies import (
     ModelReader,
@@ -29,14 +30,18 @@ from dmhub.reviews.dependencies import ReviewReader, ReviewWriter, WritableComme
 from dmhub.reviews.models import ReviewComment, VersionTransition
 from dmhub.reviews.schemas import (
     AnchorRead,
+    ApprovedVersionPage,
     ApprovedVersionRead,
     CommentCreate,
     CommentUpdate,
     HistoryEventRead,
+    HistoryPage,
     InboxItem,
     InboxRead,
     ReviewCommentRead,
+    ReviewThreadPage,
     ReviewThreadRead,
+    TransitionPage,
     TransitionRead,
     TransitionRequest,
     UserRef,
@@ -99,32 +104,35 @@ def _transition_read(t: VersionTransition, users: dict[uuid.UUID, Any]) -> Trans
 
 @router.get(f"{VERSION}/transitions")
 def reviews_transitions_list(
-    version: ReadableVersion, _access: ReviewReader, session: SessionDep
-) -> list[TransitionRead]:
+    version: ReadableVersion, _access: ReviewReader, session: SessionDep, page: PageDep
+) -> TransitionPage:
     """The version's decision record: every state change, oldest first, with actor and reason."""
     rows = service.list_transitions(session=session, version=version)
     users = service.user_refs(session, (t.actor_id for t in rows))
-    return [_transition_read(t, users) for t in rows]
+    return TransitionPage.from_list([_transition_read(t, users) for t in rows], page)
 
 
 @router.get("/models/{model_id}/history")
 def reviews_history(
-    model: ReadableModel, _access: ReviewReader, session: SessionDep
-) -> list[HistoryEventRead]:
+    model: ReadableModel, _access: ReviewReader, session: SessionDep, page: PageDep
+) -> HistoryPage:
     """The model's history, oldest first: created, versions created, document edits, transitions with their
     reasons, comments and resolved threads."""
     events = service.history(session=session, model=model)
     users = service.user_refs(session, (e.actor_id for e in events))
-    return [
-        HistoryEventRead(
-            at=e.at,
-            event=e.event,
-            version_number=e.version_number,
-            actor=_user(users, e.actor_id),
-            details=e.details,
-        )
-        for e in events
-    ]
+    return HistoryPage.from_list(
+        [
+            HistoryEventRead(
+                at=e.at,
+                event=e.event,
+                version_number=e.version_number,
+                actor=_user(users, e.actor_id),
+                details=e.details,
+            )
+            for e in events
+        ],
+        page,
+    )
 
 
 @router.get("/equipment/{equipment_id}/approved-models")
@@ -132,19 +140,23 @@ def reviews_approved_models(
     equipment: ReadableEquipment,
     _access: ModelReader,
     session: SessionDep,
+    page: PageDep,
     item: Annotated[RequirementItem | None, Query(description="only this requirement item")] = None,
-) -> list[ApprovedVersionRead]:
+) -> ApprovedVersionPage:
     """The current approved version of each disturbance model of the equipment (at most one per
     requirement item) — what analysis pipelines fetch (a ``read`` API token is enough)."""
-    return [
-        ApprovedVersionRead(
-            **models_service.version_read(v).model_dump(),
-            model_name=m.name,
-            item=m.item,  # type: ignore[arg-type]
-            equipment_id=m.equipment_id,
-        )
-        for v, m in service.approved_versions(session=session, equipment=equipment, item=item)
-    ]
+    return ApprovedVersionPage.from_list(
+        [
+            ApprovedVersionRead(
+                **models_service.version_read(v).model_dump(),
+                model_name=m.name,
+                item=m.item,  # type: ignore[arg-type]
+                equipment_id=m.equipment_id,
+            )
+            for v, m in service.approved_versions(session=session, equipment=equipment, item=item)
+        ],
+        page,
+    )
 
 
 # --- inbox -----------------------------------------------------------------------------------------------
@@ -202,12 +214,12 @@ def _thread_read(
 
 @router.get(f"{VERSION}/comments")
 def reviews_comments_list(
-    version: ReadableVersion, _access: ReviewReader, session: SessionDep
-) -> list[ReviewThreadRead]:
+    version: ReadableVersion, _access: ReviewReader, session: SessionDep, page: PageDep
+) -> ReviewThreadPage:
     """The version's comment threads, oldest first, each with its replies."""
     threads = comments.list_threads(session=session, version=version)
     users = service.user_refs(session, comments.authors(threads))
-    return [_thread_read(root, replies, users) for root, replies in threads]
+    return ReviewThreadPage.from_list([_thread_read(root, replies, users) for root, replies in threads], page)
 
 
 @router.post(f"{VERSION}/comments", status_code=201)

@@ -9,6 +9,7 @@ from typing import Annotated, Any, Literal, get_args
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
+from dmhub.core.paging import Page
 from dmhub.disturbance_models.schemas import RequirementItem, VersionRead
 from dmhub.reviews.workflow import MAX_REASON_CHARS
 
@@ -232,3 +233,19 @@ class VersionDiff(BaseModel):
     conditions: list[FieldChange]
     axes: list[AxisDiff]
     document: list[SectionDiff]
+
+
+class TransitionPage(Page[TransitionRead]):
+    """A page of a version's transitions."""
+
+
+class HistoryPage(Page[HistoryEventRead]):
+    """A page of a model's history."""
+
+
+class ApprovedVersionPage(Page[ApprovedVersionRead]):
+    """A page of approved versions."""
+
+
+class ReviewThreadPage(Page[ReviewThreadRead]):
+    """A page of comment threads."""

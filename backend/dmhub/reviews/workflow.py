@@ -25,16 +25,10 @@ from dataclasses import dataclass
 from dmhub.auth.roles import Permission
 from dmhub.core.errors import ProblemError
 from dmhub.disturbance_models.models import ModelVersion
+from dmhub.disturbance_models.schemas import VERSION_STATES
 
-STATES: tuple[str, ...] = (
-    "draft",
-    "submitted",
-    "in_review",
-    "approved",
-    "changes_requested",
-    "withdrawn",
-    "superseded",
-)
+# the states are the VersionState enum of the API (one list, in disturbance_models.schemas)
+STATES: tuple[str, ...] = VERSION_STATES
 EDITABLE_STATES: frozenset[str] = frozenset({"draft"})
 # states in which the review is over: nothing about the version changes any more (comments included)
 CLOSED_STATES: frozenset[str] = frozenset({"approved", "changes_requested", "withdrawn", "superseded"})
