@@ -23,6 +23,7 @@ from hypothesis import settings as hypothesis_settings
 from dmhub.core.config import Settings
 from dmhub.core.db import Database
 from dmhub.core.migrate import upgrade
+from tests import status_recorder
 from tests.support import empty_all_tables, signed_in
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
@@ -42,6 +43,24 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
 
 def pytest_configure(config: pytest.Config) -> None:
     config.addinivalue_line("markers", "uses_db: touches the database (selected for the PostgreSQL pass)")
+    status_recorder.install()
+
+
+def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
+    """Fail the run when a route answered a status its OpenAPI responses do not list (tests/status_recorder)."""
+    problems = status_recorder.undocumented()
+    if not problems:
+        return
+    reporter = session.config.pluginmanager.get_plugin("terminalreporter")
+    text = "statuses answered but not in the OpenAPI document (tests/status_recorder.py):\n  " + "\n  ".join(
+        problems
+    )
+    if reporter is not None:
+        reporter.write_sep("=", "undocumented statuses", red=True)
+        reporter.write_line(text)
+    else:
+        print(text)
+    session.exitstatus = pytest.ExitCode.TESTS_FAILED
 
 
 def pytest_report_header(config: pytest.Config) -> str:

@@ -39,6 +39,59 @@ analysis pipelines fetch approved models. Every error is `application/problem+js
 """
 
 
+TAGS: list[dict[str, str]] = [
+    {"name": "auth", "description": "Sign in and out with a browser session (cookie + CSRF token)."},
+    {"name": "me", "description": "The signed-in user: profile, password, memberships."},
+    {"name": "tokens", "description": "Personal API tokens for pipelines (`Authorization: Bearer …`)."},
+    {"name": "users", "description": "User accounts (site administrators)."},
+    {"name": "organisations", "description": "Suppliers and the customer: who owns equipment and data."},
+    {"name": "projects", "description": "Projects: the unit of access; every other object belongs to one."},
+    {"name": "memberships", "description": "Who is in a project, and with which role."},
+    {"name": "audit", "description": "The audit log: who changed what, when, from where."},
+    {
+        "name": "equipment",
+        "description": "Devices under test (wheels, gyros, cryocoolers, drives) and their properties.",
+    },
+    {
+        "name": "measurements",
+        "description": "Test campaigns, runs, resumable uploads, recordings (converted to SI), jig corrections.",
+    },
+    {
+        "name": "jobs",
+        "description": "Long computations: start one (`JobCreate`, one schema per kind), follow its progress, cancel.",
+    },
+    {
+        "name": "analyses",
+        "description": "Analysis results (spectrum, waterfall, lines …), their data and figures; processing defaults.",
+    },
+    {
+        "name": "dynamics",
+        "description": "Device dynamics: wheel fits, isolators, cryocoolers, gyros, coupled response.",
+    },
+    {
+        "name": "models",
+        "description": "Disturbance models and their immutable versions: evaluation, exports, variation.",
+    },
+    {
+        "name": "documents",
+        "description": "The model document of a version: sections, attachments, HTML and PDF.",
+    },
+    {
+        "name": "requirements",
+        "description": "Requirement sets: the envelopes a model or a result must stay under.",
+    },
+    {
+        "name": "compliance",
+        "description": "Compliance of a result or a model version against a requirement set.",
+    },
+    {
+        "name": "reviews",
+        "description": "Review workflow of model versions: transitions, comments, inbox, approved models.",
+    },
+    {"name": "health", "description": "Liveness and readiness probes (outside the API prefix)."},
+]
+
+
 def operation_id(route: APIRoute) -> str:
     """Readable operation ids for the generated client: ``<tag>_<function name>``."""
     tag = str(route.tags[0]).replace("-", "_").replace(" ", "_") if route.tags else "api"
@@ -128,7 +181,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     install_error_handlers(app)
     from dmhub.jobs.schemas import document_job_create
 
-    install_problem_openapi(app, api_prefix=API_PREFIX, transforms=[document_job_create])
+    install_problem_openapi(app, api_prefix=API_PREFIX, transforms=[document_job_create], tags=TAGS)
     if settings.allowed_origins:
         app.add_middleware(
             CORSMiddleware,

@@ -253,7 +253,7 @@ def test_another_supplier_sees_nothing_of_it(world: World, spectrum: dict[str, A
         assert r.status_code == 404, (suffix, r.text)
         assert r.headers["content-type"].startswith("application/problem+json")
     listed = b.get(f"{world.base}/analyses")
-    assert listed.status_code == 200 and spectrum["id"] not in {a["id"] for a in listed.json()}
+    assert listed.status_code == 200 and spectrum["id"] not in {a["id"] for a in listed.json()["items"]}
     assert b.get(f"{world.base}/jobs/{spectrum['job_id']}").status_code == 404
     # nor can it analyse supplier A's recording
     problem = refused(world, "spectrum", {"recording_id": world.rec("3000 rpm")}, client=b)
@@ -266,17 +266,18 @@ def test_the_list_filters_by_equipment_and_kind(world: World, spectrum: dict[str
     a = world.a
     everything = a.get(f"{world.base}/analyses")
     assert everything.status_code == 200
-    assert int(everything.headers["x-total-count"]) == len(everything.json()) >= 1
+    page = everything.json()
+    assert page["total"] == len(page["items"]) >= 1 and page["next"] is None and page["offset"] == 0
     mine = a.get(
         f"{world.base}/analyses",
         params={"equipment_id": str(world.campaign.equipment_id), "kind": "spectrum"},
-    ).json()
+    ).json()["items"]
     assert spectrum["id"] in {x["id"] for x in mine} and all(x["kind"] == "spectrum" for x in mine)
     assert (
         a.get(
             f"{world.base}/analyses",
             params={"kind": "waterfall", "equipment_id": str(world.campaign.equipment_id)},
-        ).json()
+        ).json()["items"]
         == []
     )
     assert a.get(f"{world.base}/analyses", params={"kind": "nonsense"}).status_code == 422

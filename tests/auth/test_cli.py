@@ -93,7 +93,7 @@ def test_token_create_prints_the_secret_once_on_stdout(app: FastAPI, dmhub: Call
     c = TestClient(app, base_url="http://127.0.0.1", headers={"Authorization": f"Bearer {secret}"})
     assert c.get("/api/v1/me").json()["email"] == "pipeline@example.org"
     assert c.patch("/api/v1/me", json={"display_name": "x"}).status_code == 403  # a read token
-    listed = c.get("/api/v1/me/tokens").json()
+    listed = c.get("/api/v1/me/tokens").json()["items"]
     assert [t["name"] for t in listed] == ["nightly"] and secret not in str(listed)
 
 

@@ -39,8 +39,8 @@ def test_create_shows_the_secret_once_and_stores_only_its_hash(app: FastAPI, cli
     assert made["prefix"] == secret[:12] and made["status"] == "active" and made["scope"] == "read"
     listed = c.get(TOKENS)
     assert listed.status_code == 200
-    assert [t["id"] for t in listed.json()] == [made["id"]]
-    assert "secret" not in listed.json()[0] and secret not in listed.text
+    assert [t["id"] for t in listed.json()["items"]] == [made["id"]]
+    assert "secret" not in listed.json()["items"][0] and secret not in listed.text
     with app.state.db.session() as s:
         row = s.get(ApiToken, uuid.UUID(made["id"]))
         assert row is not None
@@ -86,7 +86,7 @@ def test_revoked_token_is_refused(app: FastAPI, client_as: Any) -> None:
     r = pipeline.get("/api/v1/me")
     assert r.status_code == 401 and 'error="invalid_token"' in r.headers["www-authenticate"]
     assert c.delete(f"{TOKENS}/{made['id']}").status_code == 204  # idempotent
-    (listed,) = c.get(TOKENS).json()
+    (listed,) = c.get(TOKENS).json()["items"]
     assert listed["status"] == "revoked" and listed["revoked_at"]
 
 
@@ -97,7 +97,7 @@ def test_expired_token_is_refused(app: FastAPI, client_as: Any) -> None:
         for row in s.scalars(sa.select(ApiToken)):
             row.expires_at -= timedelta(days=1, seconds=1)
     assert bearer(app, made["secret"]).get("/api/v1/me").status_code == 401
-    assert c.get(TOKENS).json()[0]["status"] == "expired"
+    assert c.get(TOKENS).json()["items"][0]["status"] == "expired"
 
 
 @pytest.mark.parametrize(
@@ -119,16 +119,16 @@ def test_someone_elses_token_cannot_be_revoked_or_seen(client_as: Any) -> None:
     mine = create(client_as("supplier_a"))
     other = client_as("supplier_b")
     assert other.delete(f"{TOKENS}/{mine['id']}").status_code == 404
-    assert other.get(TOKENS).json() == []
+    assert other.get(TOKENS).json()["items"] == []
     assert client_as("site_admin").delete(f"{TOKENS}/{mine['id']}").status_code == 404
 
 
 def test_token_use_updates_last_used_at(app: FastAPI, client_as: Any) -> None:
     c = client_as("viewer")
     made = create(c)
-    assert c.get(TOKENS).json()[0]["last_used_at"] is None
+    assert c.get(TOKENS).json()["items"][0]["last_used_at"] is None
     bearer(app, made["secret"]).get("/api/v1/me")
-    assert c.get(TOKENS).json()[0]["last_used_at"] is not None
+    assert c.get(TOKENS).json()["items"][0]["last_used_at"] is not None
 
 
 def test_the_secret_never_appears_in_logs_or_later_responses(

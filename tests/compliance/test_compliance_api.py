@@ -426,7 +426,7 @@ def test_suppliers_see_and_judge_only_their_own(
     report = demo_reports[1000]
     assert b.get(f"{world.base}/compliance/{report['id']}").status_code == 404
     assert b.get(f"{world.base}/compliance/{report['id']}/figure").status_code == 404
-    assert report["id"] not in {r["id"] for r in b.get(f"{world.base}/compliance").json()}
+    assert report["id"] not in {r["id"] for r in b.get(f"{world.base}/compliance").json()["items"]}
     body = _refused(
         world, {"requirement_set_id": str(world.requirement_set_id), "analysis_id": demo_spectra[1000]}, b
     )

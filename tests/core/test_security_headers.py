@@ -121,10 +121,10 @@ def world(database_url: str) -> Iterator[dict[str, Any]]:
             account = demo.account("supplier_a")
             client = signed_in(app, account.email, account.password)
             base = f"/api/v1/projects/{demo.project_id}"
-            model = client.get(f"{base}/models").json()[0]
-            version = client.get(f"{base}/models/{model['id']}/versions").json()[0]
+            model = client.get(f"{base}/models").json()["items"][0]
+            version = client.get(f"{base}/models/{model['id']}/versions").json()["items"][0]
             run_id = next(iter(campaign.run_ids.values()))
-            recording = client.get(f"{base}/runs/{run_id}/recordings").json()[0]
+            recording = client.get(f"{base}/runs/{run_id}/recordings").json()["items"][0]
             yield {
                 "app": app,
                 "client": client,

@@ -531,8 +531,8 @@ def test_suppliers_see_only_their_own_models_and_reviewers_cannot_write_them(
     model_url = f"{world.base}/models/{line_model['model_id']}"
     assert b.get(model_url).status_code == 404
     assert b.get(_url(world, line_model, "export")).status_code == 404
-    assert line_model["model_id"] not in [m["id"] for m in b.get(f"{world.base}/models").json()]
-    assert line_model["model_id"] in [m["id"] for m in reviewer.get(f"{world.base}/models").json()]
+    assert line_model["model_id"] not in [m["id"] for m in b.get(f"{world.base}/models").json()["items"]]
+    assert line_model["model_id"] in [m["id"] for m in reviewer.get(f"{world.base}/models").json()["items"]]
     body = {"representations": [LINES_FX.to_dict()]}
     assert b.post(f"{model_url}/versions", json=body).status_code == 404
     assert reviewer.get(model_url).status_code == 200
@@ -546,7 +546,7 @@ def test_suppliers_see_only_their_own_models_and_reviewers_cannot_write_them(
     assert (
         b.post(f"{world.base}/equipment/{eq}/models", json={"item": "other", "name": "x"}).status_code == 404
     )
-    listed = world.a.get(f"{world.base}/models", params={"equipment_id": str(eq)}).json()
+    listed = world.a.get(f"{world.base}/models", params={"equipment_id": str(eq)}).json()["items"]
     assert all(m["equipment_id"] == str(eq) for m in listed) and listed
 
 

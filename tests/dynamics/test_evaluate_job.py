@@ -156,7 +156,7 @@ def test_the_job_equals_the_instant_evaluation(world: World, gyro: dict[str, Any
 def test_results_routes_read_the_evaluation(world: World, gyro: dict[str, Any]) -> None:
     url = f"{world.base}/dynamics/results/{gyro['id']}"
     listed = world.a.get(f"{world.base}/dynamics/results", params={"kind": "dynamics_evaluate"})
-    assert listed.status_code == 200 and gyro["id"] in [x["id"] for x in listed.json()]
+    assert listed.status_code == 200 and gyro["id"] in [x["id"] for x in listed.json()["items"]]
     r = world.a.get(f"{url}/data", params={"format": "csv", "table": "spectrum"})
     assert r.status_code == 200, r.text
     lines = r.text.splitlines()

@@ -240,7 +240,7 @@ def test_wheel_fit_provenance_arrays_and_figure(world: World, campaign: dict[str
     roles = [t["meta"]["role"] for t in figure["data"]]
     assert roles.count("fit-curve") == len(_component(result, "Mx")["harmonics"])
     listed = world.a.get(f"{world.base}/dynamics/results", params={"kind": "wheel_fit"})
-    assert listed.status_code == 200 and result["id"] in [x["id"] for x in listed.json()]
+    assert listed.status_code == 200 and result["id"] in [x["id"] for x in listed.json()["items"]]
 
 
 def test_wheel_fit_from_the_runs_computes_the_same_waterfall(world: World, campaign: dict[str, Any]) -> None:
@@ -304,7 +304,7 @@ def test_suppliers_see_only_their_own_fits(world: World, campaign: dict[str, Any
         ).status_code
         == 404
     )
-    assert result_id not in [x["id"] for x in b.get(f"{world.base}/dynamics/results").json()]
+    assert result_id not in [x["id"] for x in b.get(f"{world.base}/dynamics/results").json()["items"]]
     # another organisation's waterfall is refused exactly like one that does not exist
     p = refused(b, world, "wheel_fit", {"waterfall_analysis_id": campaign["waterfall_id"]})
     assert locs(p) == [["body", "params", "waterfall_analysis_id"]]

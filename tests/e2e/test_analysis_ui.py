@@ -115,21 +115,26 @@ def run_analysis(browser: Any, url: str, account: tuple[str, str], kind: str, pa
         assert r.ok, r.text()
         csrf = {"X-CSRF-Token": r.json()["csrf_token"]}
         project = next(
-            p for p in ctx.request.get(url + "/api/v1/projects").json() if p["name"] == DEMO_PROJECT
+            p for p in ctx.request.get(url + "/api/v1/projects").json()["items"] if p["name"] == DEMO_PROJECT
         )
         base = f"{url}/api/v1/projects/{project['id']}"
         if "run_names" in params:
-            wheel = next(e for e in ctx.request.get(base + "/equipment").json() if e["name"] == DEMO_WHEEL)
-            campaign = ctx.request.get(f"{base}/equipment/{wheel['id']}/campaigns").json()[0]
-            runs = {r["name"]: r for r in ctx.request.get(f"{base}/campaigns/{campaign['id']}/runs").json()}
+            wheel = next(
+                e for e in ctx.request.get(base + "/equipment").json()["items"] if e["name"] == DEMO_WHEEL
+            )
+            campaign = ctx.request.get(f"{base}/equipment/{wheel['id']}/campaigns").json()["items"][0]
+            runs = {
+                r["name"]: r
+                for r in ctx.request.get(f"{base}/campaigns/{campaign['id']}/runs").json()["items"]
+            }
             names = params.pop("run_names")
             if kind == "waterfall":
                 params["run_ids"] = [runs[n]["id"] for n in names]
             else:
                 (name,) = names
                 params["recording_id"] = ctx.request.get(f"{base}/runs/{runs[name]['id']}/recordings").json()[
-                    0
-                ]["id"]
+                    "items"
+                ][0]["id"]
         job = ctx.request.post(f"{base}/jobs", data={"kind": kind, "params": params}, headers=csrf)
         assert job.status == 202, job.text()
         job_id = job.json()["id"]
@@ -394,7 +399,7 @@ def start_wheel_fit(browser: Any, url: str, account: tuple[str, str], waterfall_
         assert r.ok, r.text()
         csrf = {"X-CSRF-Token": r.json()["csrf_token"]}
         project = next(
-            p for p in ctx.request.get(url + "/api/v1/projects").json() if p["name"] == DEMO_PROJECT
+            p for p in ctx.request.get(url + "/api/v1/projects").json()["items"] if p["name"] == DEMO_PROJECT
         )
         base = f"{url}/api/v1/projects/{project['id']}"
         params = {

@@ -145,10 +145,10 @@ def test_a_viewer_reads_requirements_without_editing(  # type: ignore[no-untyped
 
 def _failing_result(page: Any, url: str) -> str | None:
     """A compliance result of the demo with Mx and My failing, if the demo has one."""
-    projects = page.request.get(f"{url}/api/v1/projects").json()
+    projects = page.request.get(f"{url}/api/v1/projects").json()["items"]
     project = next(p for p in projects if p["name"] == DEMO_PROJECT)
     base = f"{url}/api/v1/projects/{project['id']}"
-    for r in page.request.get(f"{base}/compliance").json():
+    for r in page.request.get(f"{base}/compliance").json()["items"]:
         report = page.request.get(f"{base}/compliance/{r['id']}").json()
         for line in report["summary"].get("lines", []):
             verdicts = {a["axis"]: a["verdict"] for a in line["axes"]}
@@ -230,7 +230,9 @@ def test_reviewer_sees_fail_on_mx_and_my(  # type: ignore[no-untyped-def]
         _check_through_the_ui(page, artifacts)
     else:
         project = next(
-            p for p in page.request.get(f"{live_server}/api/v1/projects").json() if p["name"] == DEMO_PROJECT
+            p
+            for p in page.request.get(f"{live_server}/api/v1/projects").json()["items"]
+            if p["name"] == DEMO_PROJECT
         )
         page.goto(f"{live_server}/projects/{project['id']}/compliance/{existing}")
 

@@ -47,10 +47,10 @@ def plot_traces(page: Any, test_id: str) -> list[dict[str, Any]]:
 def demo_model(page: Any, url: str) -> dict[str, Any]:
     """Ids of the demo model and its versions, through the signed-in page's API session."""
     r = page.context.request
-    project = next(p for p in r.get(url + "/api/v1/projects").json() if p["name"] == DEMO_PROJECT)
+    project = next(p for p in r.get(url + "/api/v1/projects").json()["items"] if p["name"] == DEMO_PROJECT)
     base = f"{url}/api/v1/projects/{project['id']}"
-    model = next(m for m in r.get(base + "/models").json() if m["name"] == DEMO_MODEL)
-    versions = {v["number"]: v for v in r.get(f"{base}/models/{model['id']}/versions").json()}
+    model = next(m for m in r.get(base + "/models").json()["items"] if m["name"] == DEMO_MODEL)
+    versions = {v["number"]: v for v in r.get(f"{base}/models/{model['id']}/versions").json()["items"]}
     return {"project_id": project["id"], "model": model, "versions": versions}
 
 

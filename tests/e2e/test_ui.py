@@ -51,11 +51,13 @@ def demo_ids(browser: Any, url: str, email: str, password: str) -> dict[str, str
     ctx, _ = api_session(browser, url, email, password)
     try:
         project = next(
-            p for p in ctx.request.get(url + "/api/v1/projects").json() if p["name"] == DEMO_PROJECT
+            p for p in ctx.request.get(url + "/api/v1/projects").json()["items"] if p["name"] == DEMO_PROJECT
         )
         base = f"{url}/api/v1/projects/{project['id']}"
-        wheel = next(e for e in ctx.request.get(base + "/equipment").json() if e["name"] == DEMO_WHEEL)
-        campaign = ctx.request.get(f"{base}/equipment/{wheel['id']}/campaigns").json()[0]
+        wheel = next(
+            e for e in ctx.request.get(base + "/equipment").json()["items"] if e["name"] == DEMO_WHEEL
+        )
+        campaign = ctx.request.get(f"{base}/equipment/{wheel['id']}/campaigns").json()["items"][0]
         return {"project_id": project["id"], "equipment_id": wheel["id"], "campaign_id": campaign["id"]}
     finally:
         ctx.close()
@@ -365,9 +367,9 @@ def test_views_fit_full_hd(  # type: ignore[no-untyped-def]
             page.get_by_test_id("equipment-table").wait_for()
         else:
             base = f"{live_server}/api/v1/projects/{ids['project_id']}"
-            runs = context.request.get(f"{base}/campaigns/{ids['campaign_id']}/runs").json()
+            runs = context.request.get(f"{base}/campaigns/{ids['campaign_id']}/runs").json()["items"]
             run = next(r for r in runs if r["name"] == "3000 rpm")
-            rec = context.request.get(f"{base}/runs/{run['id']}/recordings").json()[0]
+            rec = context.request.get(f"{base}/runs/{run['id']}/recordings").json()["items"][0]
             page.goto(f"{live_server}/projects/{ids['project_id']}/recordings/{rec['id']}")
             wait_for_plot(page)
             assert page.locator("[data-testid=timeseries-plot] .scatterlayer .trace").count() == 6

@@ -66,10 +66,10 @@ def test_other_supplier_cannot_see_it(client_as, demo) -> None:  # type: ignore[
     b = client_as("supplier_b")
     assert b.get(url(demo, f"/{created['id']}")).status_code == 404
     assert b.patch(url(demo, f"/{created['id']}"), json={"name": "x"}).status_code == 404
-    assert b.get(url(demo)).json() == []
+    assert b.get(url(demo)).json()["items"] == []
     # reviewers and viewers see everything of the project
     for role in ("reviewer", "viewer"):
-        assert [e["id"] for e in client_as(role).get(url(demo)).json()] == [created["id"]]
+        assert [e["id"] for e in client_as(role).get(url(demo)).json()["items"]] == [created["id"]]
 
 
 def test_reviewer_cannot_create(client_as, demo) -> None:  # type: ignore[no-untyped-def]

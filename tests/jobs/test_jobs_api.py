@@ -245,7 +245,8 @@ def test_list_filters_and_pages(client_as: Any, demo: Any) -> None:
 
 def test_job_kinds_are_listed_with_their_parameter_schema(client_as: Any, demo: Any) -> None:
     kinds = {
-        k["name"]: k for k in client_as("viewer").get(f"/api/v1/projects/{demo.project_id}/job-kinds").json()
+        k["name"]: k
+        for k in client_as("viewer").get(f"/api/v1/projects/{demo.project_id}/job-kinds").json()["items"]
     }
     assert kinds["test.count"]["params_schema"]["properties"]["overlap"]["exclusiveMaximum"] == 1
     assert kinds["test.spectra"]["max_attempts"] == 3

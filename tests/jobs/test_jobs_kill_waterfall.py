@@ -56,7 +56,9 @@ def test_sigkill_mid_waterfall_is_retried_with_the_same_result(
     during = a.get(f"/api/v1/projects/{demo.project_id}/jobs/{killed}").json()
     assert during["status"] == "running" and during["result"] is None
     assert (
-        a.get(f"/api/v1/projects/{demo.project_id}/analyses", params={"kind": "waterfall"}).json().__len__()
+        a.get(f"/api/v1/projects/{demo.project_id}/analyses", params={"kind": "waterfall"})
+        .json()["items"]
+        .__len__()
         == 1
     )
 
@@ -81,7 +83,12 @@ def test_sigkill_mid_waterfall_is_retried_with_the_same_result(
     assert retried["result"]["blobs"] == undisturbed["result"]["blobs"]  # the same waterfall, bit for bit
     assert retried["result"]["summary"] == undisturbed["result"]["summary"]
     assert (
-        len(a.get(f"/api/v1/projects/{demo.project_id}/analyses", params={"kind": "waterfall"}).json()) == 2
+        len(
+            a.get(f"/api/v1/projects/{demo.project_id}/analyses", params={"kind": "waterfall"}).json()[
+                "items"
+            ]
+        )
+        == 2
     )
     # noticed within the lease and the reaper's period, then one undisturbed run
     from datetime import datetime

@@ -68,7 +68,7 @@ def test_hdf5_frf_set_gives_the_inverse_distortion(client_as, wheel_setup) -> No
     # Q ≈ I below the resonance: the quasi-static band ends where Q departs from I by 10 %.
     qs = jig["summary"]["quasi_static_max_hz"]
     assert 150 < qs < 300
-    listed = a.get(f"{wheel_setup.base}/campaigns/{wheel_setup.campaign_id}/jig-corrections").json()
+    listed = a.get(f"{wheel_setup.base}/campaigns/{wheel_setup.campaign_id}/jig-corrections").json()["items"]
     assert [j["id"] for j in listed] == [jig["id"]]
     assert client_as("supplier_b").get(f"{wheel_setup.base}/jig-corrections/{jig['id']}").status_code == 404
 

@@ -70,9 +70,9 @@ def test_one_request_upload_stores_an_si_recording(client_as, wheel_setup, app) 
     t = np.arange(3000) / 1000.0
     np.testing.assert_allclose(fz, 0.02 * np.cos(2 * np.pi * 120 * t), rtol=0, atol=1e-9)
     # listed under the run, visible to the reviewer, invisible to the other supplier
-    assert [x["id"] for x in a.get(f"{wheel_setup.base}/runs/{wheel_setup.run_id}/recordings").json()] == [
-        rec["id"]
-    ]
+    assert [
+        x["id"] for x in a.get(f"{wheel_setup.base}/runs/{wheel_setup.run_id}/recordings").json()["items"]
+    ] == [rec["id"]]
     assert client_as("reviewer").get(f"{wheel_setup.base}/recordings/{rec['id']}").status_code == 200
     assert client_as("supplier_b").get(f"{wheel_setup.base}/recordings/{rec['id']}").status_code == 404
     assert (
@@ -291,7 +291,7 @@ def test_a_refusal_a_mapping_can_fix_keeps_the_file_and_lists_it_for_the_run(
     assert r.status_code == 422 and r.json()["code"] == "duplicate_channel", r.text
     uid = r.json()["upload_id"]
     keys = [c["key"] for c in r.json()["raw_channels"]]
-    pending = a.get(f"{wheel_setup.base}/runs/{wheel_setup.run_id}/uploads").json()
+    pending = a.get(f"{wheel_setup.base}/runs/{wheel_setup.run_id}/uploads").json()["items"]
     assert [(p["id"], p["state"]) for p in pending] == [(uid, "needs_mapping")]
     assert [c["key"] for c in pending[0]["inspection"]["raw_channels"]] == keys
     value_keys = [k for k, c in zip(keys, r.json()["raw_channels"], strict=True) if not c["is_time"]]
@@ -301,4 +301,4 @@ def test_a_refusal_a_mapping_can_fix_keeps_the_file_and_lists_it_for_the_run(
     )
     assert ok.status_code == 201, ok.text
     assert [c["name"] for c in ok.json()["channels"]] == ["Fx", "Fx2"]
-    assert a.get(f"{wheel_setup.base}/runs/{wheel_setup.run_id}/uploads").json() == []
+    assert a.get(f"{wheel_setup.base}/runs/{wheel_setup.run_id}/uploads").json()["items"] == []

@@ -103,7 +103,7 @@ def test_version_2_fails_the_torque_requirement_on_mx_and_my(world: World, demo:
     assert verdicts == {"Fx": "pass", "Fy": "pass", "Fz": "pass", "Mx": "fail", "My": "fail", "Mz": "pass"}
     assert worst["Mx"] == worst["My"] == 50.0
     listed = world.reviewer.get(f"{world.base}/compliance", params={"subject_id": str(demo.version_ids[2])})
-    assert listed.status_code == 200 and listed.json()
+    assert listed.status_code == 200 and listed.json()["items"]
 
 
 def test_the_pdf_has_the_four_sections_the_parameter_table_and_the_units(pdf: dict[str, Any]) -> None:

@@ -405,7 +405,7 @@ def test_accepted_files_are_stored_as_uploaded(
     row = r.json()
     assert (row["filename"], row["media_type"], row["size_bytes"]) == (filename, media_type, len(content))
     assert row["kind"] == "certificate" and row["description"] == "as delivered"
-    listed = world.reviewer.get(f"{attach_url}/attachments").json()
+    listed = world.reviewer.get(f"{attach_url}/attachments").json()["items"]
     assert row["id"] in [a["id"] for a in listed]
     got = world.reviewer.get(f"{attach_url}/attachments/{row['id']}/content")
     assert got.status_code == 200 and got.content == content
@@ -438,12 +438,12 @@ def test_accepted_files_are_stored_as_uploaded(
 def test_refused_files_say_why_and_leave_nothing(
     world: World, attach_url: str, filename: str, content: bytes, status: int, says: str
 ) -> None:
-    before = world.a.get(f"{attach_url}/attachments").json()
+    before = world.a.get(f"{attach_url}/attachments").json()["items"]
     r = world.a.post(f"{attach_url}/attachments", files={"file": (filename, content, "application/pdf")})
     assert r.status_code == status, r.text
     assert says in r.json()["detail"] and filename in r.json()["detail"]
     assert r.json()["errors"][0]["loc"] == ["body", "file"]
-    assert world.a.get(f"{attach_url}/attachments").json() == before
+    assert world.a.get(f"{attach_url}/attachments").json()["items"] == before
 
 
 def test_a_long_text_file_is_checked_to_the_end(world: World, attach_url: str) -> None:
@@ -490,7 +490,7 @@ def test_deleting_an_attachment(world: World, attach_url: str) -> None:
     attachment_id = r.json()["id"]
     assert world.reviewer.delete(f"{attach_url}/attachments/{attachment_id}").status_code == 403
     assert world.a.delete(f"{attach_url}/attachments/{attachment_id}").status_code == 204
-    assert attachment_id not in [a["id"] for a in world.a.get(f"{attach_url}/attachments").json()]
+    assert attachment_id not in [a["id"] for a in world.a.get(f"{attach_url}/attachments").json()["items"]]
     assert world.a.get(f"{attach_url}/attachments/{attachment_id}/content").status_code == 404
     with world.app.state.db.session() as s:
         event = s.scalar(

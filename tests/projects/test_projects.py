@@ -14,7 +14,7 @@ from dmhub.audit.models import AuditEvent
 
 def names(resp: Any) -> set[str]:
     assert resp.status_code == 200, resp.text
-    return {item["name"] for item in resp.json()}
+    return {item["name"] for item in resp.json()["items"]}
 
 
 def test_site_admin_sets_up_a_project(client_as: Any, demo: Any) -> None:
@@ -77,7 +77,7 @@ def test_membership_validation(client_as: Any, demo: Any) -> None:
 def test_change_and_remove_members_and_keep_an_admin(app: FastAPI, client_as: Any, demo: Any) -> None:
     admin = client_as("admin")
     base = f"/api/v1/projects/{demo.project_id}/members"
-    members = {m["user"]["email"]: m for m in admin.get(base).json()}
+    members = {m["user"]["email"]: m for m in admin.get(base).json()["items"]}
     viewer = members[demo.account("viewer").email]
     promoted = admin.patch(f"{base}/{viewer['id']}", json={"role": "reviewer"})
     assert promoted.status_code == 200 and promoted.json()["role"] == "reviewer"
@@ -102,13 +102,13 @@ def test_change_and_remove_members_and_keep_an_admin(app: FastAPI, client_as: An
 def test_a_supplier_sees_only_its_own_organisation(client_as: Any, demo: Any) -> None:
     base = f"/api/v1/projects/{demo.project_id}/members"
     supplier_a = client_as("supplier_a")
-    emails = {m["user"]["email"] for m in supplier_a.get(base).json()}
+    emails = {m["user"]["email"] for m in supplier_a.get(base).json()["items"]}
     assert emails == {demo.account("supplier_a").email}
     assert names(supplier_a.get("/api/v1/organisations")) == {"Aster Wheels Ltd"}
     other_org = demo.organisation_ids["supplier_b"]
     assert supplier_a.get(f"/api/v1/organisations/{other_org}").status_code == 404
     reviewer = client_as("reviewer")
-    assert len(reviewer.get(base).json()) == 5
+    assert len(reviewer.get(base).json()["items"]) == 5
     assert names(reviewer.get("/api/v1/organisations")) == {
         "Aster Wheels Ltd",
         "Borealis Cryogenics",

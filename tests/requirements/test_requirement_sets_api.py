@@ -30,7 +30,7 @@ def _body(name: str, **kwargs: Any) -> dict[str, Any]:
 def test_the_demo_project_has_the_type_m_requirement(world: World) -> None:
     r = world.clients["viewer"].get(f"{world.base}/requirement-sets")
     assert r.status_code == 200
-    (demo,) = [s for s in r.json() if s["id"] == str(world.requirement_set_id)]
+    (demo,) = [s for s in r.json()["items"] if s["id"] == str(world.requirement_set_id)]
     assert demo["name"] == "TYPE-M reaction wheel disturbance" and demo["item"] == "disturbance_vibration"
     (line,) = demo["summary"]
     assert line["name"] == "specification" and line["axes"] == ["Fx", "Fy", "Fz", "Mx", "My", "Mz"]
@@ -164,5 +164,5 @@ def test_loading_the_demo_requirement_again_changes_nothing(world: World) -> Non
         again = load_demo_requirements(s, project_id=world.demo.project_id, actor_id=None)
     assert again.created is False and again.requirement_set_id == world.requirement_set_id
     assert world.a.get(f"{world.base}/requirement-sets/{world.requirement_set_id}").json() == before
-    names = [r["name"] for r in world.a.get(f"{world.base}/requirement-sets").json()]
+    names = [r["name"] for r in world.a.get(f"{world.base}/requirement-sets").json()["items"]]
     assert names.count("TYPE-M reaction wheel disturbance") == 1

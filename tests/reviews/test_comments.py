@@ -87,11 +87,11 @@ INVALID_ANCHORS = [
 def test_invalid_anchors_are_422_naming_the_field(
     world: World, open_version: str, anchor: dict[str, Any], loc: list[str]
 ) -> None:
-    before = len(world.reviewer.get(f"{open_version}/comments").json())
+    before = len(world.reviewer.get(f"{open_version}/comments").json()["items"])
     r = _post(world, open_version, body="look here", anchor=anchor)
     assert r.status_code == 422, r.text
     assert loc in [e["loc"] for e in r.json()["errors"]], r.json()["errors"]
-    assert len(world.reviewer.get(f"{open_version}/comments").json()) == before  # nothing half-saved
+    assert len(world.reviewer.get(f"{open_version}/comments").json()["items"]) == before  # nothing half-saved
 
 
 def test_a_frequency_must_be_finite(world: World, open_version: str) -> None:
@@ -134,7 +134,7 @@ def test_threads_replies_and_resolution(world: World) -> None:
     r = _post(world, path, body="x", parent_id=foreign["id"])
     assert r.status_code == 422 and r.json()["errors"][0]["loc"] == ["body", "parent_id"]
 
-    threads = world.clients["viewer"].get(f"{path}/comments").json()
+    threads = world.clients["viewer"].get(f"{path}/comments").json()["items"]
     assert [t["id"] for t in threads] == [root["id"], other["id"]]
     assert [r["id"] for r in threads[0]["replies"]] == [reply["id"], again["id"]]
     assert threads[0]["author"]["id"] == str(world.demo.user_ids["reviewer"])
@@ -184,7 +184,7 @@ def test_only_the_author_edits(world: World) -> None:
     )
     r = world.a.patch(f"{world.base}/comments/{mine['id']}", json={"body": " "})
     assert r.status_code == 422
-    assert world.a.get(f"{path}/comments").json()[0]["body"] == "draft note, corrected"
+    assert world.a.get(f"{path}/comments").json()["items"][0]["body"] == "draft note, corrected"
 
 
 def test_comments_on_a_closed_version_are_409(world: World) -> None:
@@ -204,7 +204,7 @@ def test_comments_on_a_closed_version_are_409(world: World) -> None:
     ):
         assert r.status_code == 409, r.text
         assert r.json()["state"] == "changes_requested"
-    threads = world.reviewer.get(f"{path}/comments").json()  # still readable
+    threads = world.reviewer.get(f"{path}/comments").json()["items"]  # still readable
     assert len(threads) == 1 and threads[0]["replies"][0]["body"] == "an answer"
 
 

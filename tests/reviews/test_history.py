@@ -119,7 +119,7 @@ def test_the_history_route_tells_the_story_in_order(world: World) -> None:
     for client in (world.a, world.reviewer, world.clients["viewer"]):
         r = client.get(f"{world.base}/models/{model_id}/history")
         assert r.status_code == 200, r.text
-    history = r.json()
+    history = r.json()["items"]
     assert [(e["event"], e["version_number"]) for e in history] == [
         ("model_created", None),
         ("version_created", 1),
@@ -149,7 +149,7 @@ def test_each_version_lists_its_transitions(world: World) -> None:
     model_id = new_model(world, "transitions")
     v1 = new_version(world, model_id)
     apply(world, model_id, v1, "submit", "start_review", "approve")
-    rows = world.clients["viewer"].get(f"{version_path(world, model_id, v1)}/transitions").json()
+    rows = world.clients["viewer"].get(f"{version_path(world, model_id, v1)}/transitions").json()["items"]
     assert [(t["action"], t["from_state"], t["to_state"]) for t in rows] == [
         ("submit", "draft", "submitted"),
         ("start_review", "submitted", "in_review"),
@@ -256,7 +256,7 @@ def test_document_edits_through_the_documents_api_are_in_the_history(world: Worl
         body = {"title": "RW-1", "sections": {**SECTION_TEXT, "usage": usage}, "fields": []}
         r = world.a.put(path, json=body)
         assert r.status_code == 200, r.text
-    history = world.reviewer.get(f"{world.base}/models/{model_id}/history").json()
+    history = world.reviewer.get(f"{world.base}/models/{model_id}/history").json()["items"]
     edits = [e for e in history if e["event"] == "document_edited"]
     assert [(e["version_number"], e["details"]["action"]) for e in edits] == [
         (1, "model_document.created"),

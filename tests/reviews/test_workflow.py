@@ -151,7 +151,7 @@ def test_allowed_actions_are_the_callers(world: World) -> None:
     }
     for role, actions in want.items():
         assert world.clients[role].get(path).json()["allowed_actions"] == actions, role
-        listed = world.clients[role].get(f"{world.base}/models/{model_id}/versions").json()
+        listed = world.clients[role].get(f"{world.base}/models/{model_id}/versions").json()["items"]
         assert [v["allowed_actions"] for v in listed] == [actions], role
     assert world.clients["supplier_b"].get(path).status_code == 404
     draft = new_version(world, model_id)
@@ -179,7 +179,9 @@ def test_decisions_need_a_reason(world: World, action: str) -> None:
     assert r.status_code == 200
     (last,) = [
         t
-        for t in world.reviewer.get(f"{version_path(world, model_id, version_id)}/transitions").json()
+        for t in world.reviewer.get(f"{version_path(world, model_id, version_id)}/transitions").json()[
+            "items"
+        ]
         if t["action"] == action
     ]
     assert last["reason"] == "y" * 9_998  # stored trimmed
@@ -276,23 +278,24 @@ def test_approval_supersedes_the_previous_approved_version_of_the_equipment_and_
     assert body["state"] == "approved"
     assert (_state(world, a2), _state(world, r1), _state(world, e1)) == ("superseded", "approved", "approved")
     # the decision records: a supersede row on a2 (actor the approver), and the approval naming it
-    rows = world.reviewer.get(f"{version_path(world, a, a2)}/transitions").json()
+    rows = world.reviewer.get(f"{version_path(world, a, a2)}/transitions").json()["items"]
     assert [t["action"] for t in rows] == ["submit", "start_review", "approve", "supersede"]
     sup = rows[-1]
     assert (sup["from_state"], sup["to_state"]) == ("approved", "superseded")
     assert sup["details"] == {"superseded_by": b1}
     assert sup["actor"]["id"] == str(world.demo.user_ids["reviewer"])
-    approve = world.reviewer.get(f"{version_path(world, b, b1)}/transitions").json()[-1]
+    approve = world.reviewer.get(f"{version_path(world, b, b1)}/transitions").json()["items"][-1]
     assert approve["action"] == "approve" and approve["details"] == {"supersedes": [a2]}
     # the models say which version is approved
     models = {
-        m["id"]: m for m in world.a.get(f"{world.base}/models", params={"equipment_id": str(eq)}).json()
+        m["id"]: m
+        for m in world.a.get(f"{world.base}/models", params={"equipment_id": str(eq)}).json()["items"]
     }
     assert (models[a]["approved_version_number"], models[a]["latest_state"]) == (None, "superseded")
     assert (models[b]["approved_version_number"], models[b]["latest_state"]) == (1, "approved")
     assert world.a.get(f"{world.base}/models/{ripple}").json()["approved_version_number"] == 1
     # what pipelines fetch: one approved version per item
-    approved = world.reviewer.get(f"{world.base}/equipment/{eq}/approved-models").json()
+    approved = world.reviewer.get(f"{world.base}/equipment/{eq}/approved-models").json()["items"]
     assert sorted((m["item"], m["model_name"], m["id"]) for m in approved) == [
         ("disturbance_vibration", "B", b1),
         ("ripple", "ripple", r1),
@@ -331,8 +334,8 @@ def test_approved_models_with_a_read_token(world: World) -> None:
         world.app, base_url="http://127.0.0.1", headers={"Authorization": f"Bearer {secrets['viewer']}"}
     )
     r = pipeline.get(f"{world.base}/equipment/{eq}/approved-models")
-    assert r.status_code == 200 and [x["id"] for x in r.json()] == [v]
-    assert r.json()[0]["allowed_actions"] == [] and r.json()[0]["state"] == "approved"
+    assert r.status_code == 200 and [x["id"] for x in r.json()["items"]] == [v]
+    assert r.json()["items"][0]["allowed_actions"] == [] and r.json()["items"][0]["state"] == "approved"
     other = TestClient(
         world.app, base_url="http://127.0.0.1", headers={"Authorization": f"Bearer {secrets['supplier_b']}"}
     )

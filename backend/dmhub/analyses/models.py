@@ -23,6 +23,7 @@ class Analysis(Base):
 
     __tablename__ = "analyses"
     audit_type = "analysis"
+    __table_args__ = (sa.Index("ix_analyses_project_created", "project_id", "created_at"),)
 
     id: Mapped[uuid.UUID] = mapped_column(sa.Uuid, primary_key=True, default=uuid.uuid4)
     project_id: Mapped[uuid.UUID] = mapped_column(

@@ -37,6 +37,7 @@ from dmhub.auth.schemas import (
 from dmhub.core.config import Settings
 from dmhub.core.deps import DatabaseDep, SessionDep, SettingsDep
 from dmhub.core.errors import NotFound
+from dmhub.core.openapi import problem_responses
 from dmhub.core.paging import PageDep
 from dmhub.projects import service as projects_service
 
@@ -129,7 +130,11 @@ def auth_read_session(principal: SessionPrincipal, session: SessionDep, settings
     return _session_read(row, settings)
 
 
-@auth_router.post("/password", status_code=204, responses={403: {"description": "wrong current password"}})
+@auth_router.post(
+    "/password",
+    status_code=204,
+    responses={403: {"description": "wrong current password"}, **problem_responses(429)},
+)
 def auth_change_password(
     body: PasswordChange,
     principal: SessionPrincipal,
@@ -224,6 +229,7 @@ def users_list(_: SiteAdminPrincipal, session: SessionDep, page: PageDep) -> Use
 def users_create(
     body: UserCreate, principal: SiteAdminPrincipal, session: SessionDep, settings: SettingsDep
 ) -> UserRead:
+    """Create a user account (site administrators only)."""
     user = service.create_user(
         session,
         email=body.email,
@@ -238,6 +244,7 @@ def users_create(
 
 @users_router.get("/{user_id}")
 def users_get(user_id: uuid.UUID, _: SiteAdminPrincipal, session: SessionDep) -> UserRead:
+    """One user account (site administrators only)."""
     return UserRead.model_validate(service.get_user_or_raise(session, user_id=user_id))
 
 

@@ -22,6 +22,7 @@ from dmhub.core.db import Base
 class ComplianceResult(Base):
     __tablename__ = "compliance_results"
     audit_type = "compliance_result"
+    __table_args__ = (sa.Index("ix_compliance_results_project_created", "project_id", "created_at"),)
 
     id: Mapped[uuid.UUID] = mapped_column(sa.Uuid, primary_key=True, default=uuid.uuid4)
     project_id: Mapped[uuid.UUID] = mapped_column(

@@ -13,6 +13,7 @@ problems too.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -53,7 +54,17 @@ COMMON_ERRORS: dict[str, str] = {
     "401": "not signed in (no session, or an unknown, expired or revoked token)",
     "403": "signed in, but not allowed (role, token scope, CSRF token)",
     "404": "no such object, or one the caller may not see",
-    "422": "invalid request: the body, a parameter or a limit; `errors` names each field",
+    "422": "invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` "
+    "names each field",
+    "500": "an unexpected server error: nothing was changed; quote the `request_id` when reporting it",
+}
+#: the statuses a route declares itself, with :func:`problem_responses`, where it can answer them
+ROUTE_ERRORS: dict[int, str] = {
+    409: "the object's current state does not allow this",
+    413: "the request or the file is larger than a limit of this server (the detail names it)",
+    415: "the file's type is not one this operation takes",
+    429: "too many attempts: wait for the Retry-After seconds",
+    503: "a service this operation needs is not available now; retry later",
 }
 CHANGING_ERRORS: dict[str, str] = {"409": "the object's current state does not allow this"}
 CHANGING_METHODS = frozenset({"post", "put", "patch", "delete"})
@@ -63,11 +74,48 @@ def problem_content() -> dict[str, Any]:
     return {PROBLEM_JSON: {"schema": PROBLEM_REF}}
 
 
+def problem_responses(*statuses: int, **descriptions: str) -> dict[int | str, dict[str, Any]]:
+    """``responses=`` of a route for the problems it can answer besides the common ones:
+    ``problem_responses(413, 415)``; ``descriptions`` (``s413="…"``) say more than the standard text."""
+    return {
+        status: {
+            "description": descriptions.get(f"s{status}", ROUTE_ERRORS[status]),
+            "content": problem_content(),
+        }
+        for status in statuses
+    }
+
+
+def first_sentence(text: str) -> str:
+    """The first sentence of a docstring, on one line (a summary for people)."""
+    paragraph = " ".join(text.strip().split("\n\n", 1)[0].split())
+    paragraph = _SENTENCE_END.split(paragraph, maxsplit=1)[0]
+    for aside in ("; ", " (", " — ", ", "):  # a long sentence: its main clause
+        if len(paragraph) > 120 and aside in paragraph:
+            paragraph = paragraph.split(aside, 1)[0]
+    if paragraph.count("(") > paragraph.count(")"):  # cut inside an aside: end before it
+        paragraph = paragraph[: paragraph.rfind("(")].rstrip(" ,;")
+    return paragraph.rstrip(".").replace("``", "`")
+
+
+# a full stop followed by a space, but not of "eq. 8.2-3", "eqs. …", "e.g. …", "i.e. …"
+_SENTENCE_END = re.compile(r"(?<!\beq)(?<!\beqs)(?<!\be\.g)(?<!\bi\.e)\. ")
+
+
 def _is_plain_error(response: dict[str, Any]) -> bool:
     """No body documented, or FastAPI's own validation error: the body is in fact a problem."""
     content = response.get("content") or {}
     schemas = [media.get("schema", {}) for media in content.values()]
     return all(s in ({}, {"$ref": "#/components/schemas/HTTPValidationError"}) for s in schemas)
+
+
+def _is_generated_summary(operation: dict[str, Any]) -> bool:
+    """FastAPI's summary made from the function name (``Jobs Create``), not one written for people."""
+    summary = operation.get("summary")
+    op_id = str(operation.get("operationId", ""))
+    # the operation id is the function name, or ``<tag>_<function name>`` (dmhub.main.operation_id)
+    names = {op_id, op_id.split("_", 1)[-1]}
+    return not summary or summary in {n.replace("_", " ").title() for n in names}
 
 
 def add_problem_responses(document: dict[str, Any], *, api_prefix: str) -> dict[str, Any]:
@@ -80,6 +128,8 @@ def add_problem_responses(document: dict[str, Any], *, api_prefix: str) -> dict[
         for method, operation in item.items():
             if not isinstance(operation, dict) or "responses" not in operation:
                 continue
+            if operation.get("description") and _is_generated_summary(operation):
+                operation["summary"] = first_sentence(operation["description"])
             responses: dict[str, Any] = operation["responses"]
             if path.startswith(api_prefix):
                 wanted = dict(COMMON_ERRORS)
@@ -99,7 +149,11 @@ DocumentTransform = Callable[[dict[str, Any]], None]
 
 
 def install_problem_openapi(
-    app: FastAPI, *, api_prefix: str, transforms: Sequence[DocumentTransform] = ()
+    app: FastAPI,
+    *,
+    api_prefix: str,
+    transforms: Sequence[DocumentTransform] = (),
+    tags: Sequence[dict[str, str]] = (),
 ) -> None:
     """Make ``app.openapi()`` return the document with problem responses (built once, then cached).
 
@@ -111,6 +165,8 @@ def install_problem_openapi(
             document = add_problem_responses(FastAPI.openapi(app), api_prefix=api_prefix)
             for transform in transforms:
                 transform(document)
+            if tags:
+                document["tags"] = list(tags)
             app.openapi_schema = document
         return app.openapi_schema
 

@@ -27,6 +27,7 @@ class DisturbanceModel(Base):
     __tablename__ = "disturbance_models"
     audit_type = "disturbance_model"
     __table_args__ = (
+        sa.Index("ix_disturbance_models_project_created", "project_id", "created_at", "id"),
         sa.UniqueConstraint("equipment_id", "item", "name", name="uq_disturbance_models_equipment_item_name"),
     )
 
@@ -53,7 +54,10 @@ class ModelVersion(Base):
 
     __tablename__ = "model_versions"
     audit_type = "model_version"
-    __table_args__ = (sa.UniqueConstraint("model_id", "number", name="uq_model_versions_model_number"),)
+    __table_args__ = (
+        sa.Index("ix_model_versions_model_state", "model_id", "state"),
+        sa.UniqueConstraint("model_id", "number", name="uq_model_versions_model_number"),
+    )
 
     id: Mapped[uuid.UUID] = mapped_column(sa.Uuid, primary_key=True, default=uuid.uuid4)
     model_id: Mapped[uuid.UUID] = mapped_column(

@@ -101,6 +101,7 @@ def models_create(
 
 @router.get("/models/{model_id}")
 def models_get(model: ReadableModel, session: SessionDep) -> ModelRead:
+    """One disturbance model with its version counts and states."""
     return _read(session, model)
 
 
@@ -207,6 +208,7 @@ def models_versions_import(
 
 @router.get("/models/{model_id}/versions/{version_id}")
 def models_versions_get(version: ReadableVersion, access: ModelReader) -> VersionRead:
+    """One version of a model: representations, conditions of use, provenance, review actions."""
     return service.version_read(version, _actions(access, version))
 
 

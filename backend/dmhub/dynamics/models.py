@@ -26,6 +26,7 @@ class DynamicsResult(Base):
 
     __tablename__ = "dynamics_results"
     audit_type = "dynamics_result"
+    __table_args__ = (sa.Index("ix_dynamics_results_project_created", "project_id", "created_at"),)
 
     id: Mapped[uuid.UUID] = mapped_column(sa.Uuid, primary_key=True, default=uuid.uuid4)
     project_id: Mapped[uuid.UUID] = mapped_column(

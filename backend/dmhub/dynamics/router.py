@@ -23,6 +23,7 @@ from dmhub.core.bounds import MAX_SPEED_RPM
 from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
 from dmhub.core.errors import NotFound, ProblemError
 from dmhub.core.http import content_disposition
+from dmhub.core.openapi import problem_responses
 from dmhub.core.paging import PageDep
 from dmhub.equipment.dependencies import ReadableEquipment
 from dmhub.equipment.models import Equipment
@@ -341,6 +342,7 @@ def dynamics_dynamic_mass(
 
 @router.post(
     "/dynamics/coupled-response/hdf5",
+    responses=problem_responses(413),
     openapi_extra={
         "requestBody": {
             "content": {"application/x-hdf5": {"schema": {"type": "string", "format": "binary"}}},

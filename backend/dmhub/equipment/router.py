@@ -48,6 +48,7 @@ def equipment_create(body: EquipmentCreate, access: EquipmentWriter, session: Se
 
 @router.get("/{equipment_id}")
 def equipment_get(equipment: ReadableEquipment) -> EquipmentRead:
+    """One device: identification, kind, mass properties and operating ranges."""
     return service.equipment_read(equipment)
 
 
@@ -55,6 +56,7 @@ def equipment_get(equipment: ReadableEquipment) -> EquipmentRead:
 def equipment_update(
     body: EquipmentUpdate, equipment: EditableEquipment, access: EquipmentWriter, session: SessionDep
 ) -> EquipmentRead:
+    """Change the fields given of a device (its name and serial stay unique in the project)."""
     equipment = service.update(session=session, equipment=equipment, data=body)
     audit.record(
         session,

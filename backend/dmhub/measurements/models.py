@@ -16,6 +16,7 @@ from dmhub.core.db import Base
 
 class Campaign(Base):
     __tablename__ = "campaigns"
+    __table_args__ = (sa.Index("ix_campaigns_equipment_date", "equipment_id", "date", "name"),)
 
     id: Mapped[uuid.UUID] = mapped_column(sa.Uuid, primary_key=True, default=uuid.uuid4)
     equipment_id: Mapped[uuid.UUID] = mapped_column(
@@ -33,6 +34,7 @@ class Campaign(Base):
 
 class Run(Base):
     __tablename__ = "runs"
+    __table_args__ = (sa.Index("ix_runs_campaign_created", "campaign_id", "created_at", "id"),)
 
     id: Mapped[uuid.UUID] = mapped_column(sa.Uuid, primary_key=True, default=uuid.uuid4)
     campaign_id: Mapped[uuid.UUID] = mapped_column(
@@ -57,7 +59,10 @@ class Recording(Base):
     """An immutable recording: a canonical HDF5 blob plus these metadata rows."""
 
     __tablename__ = "recordings"
-    __table_args__ = (sa.UniqueConstraint("run_id", "content_sha256", name="uq_recordings_run_content"),)
+    __table_args__ = (
+        sa.Index("ix_recordings_run_created", "run_id", "created_at", "id"),
+        sa.UniqueConstraint("run_id", "content_sha256", name="uq_recordings_run_content"),
+    )
 
     id: Mapped[uuid.UUID] = mapped_column(sa.Uuid, primary_key=True, default=uuid.uuid4)
     run_id: Mapped[uuid.UUID] = mapped_column(sa.ForeignKey("runs.id", ondelete="CASCADE"), index=True)
@@ -115,6 +120,7 @@ class Upload(Base):
     the next start removes)."""
 
     __tablename__ = "uploads"
+    __table_args__ = (sa.Index("ix_uploads_run_created", "run_id", "created_at"),)
 
     id: Mapped[uuid.UUID] = mapped_column(sa.Uuid, primary_key=True, default=uuid.uuid4)
     run_id: Mapped[uuid.UUID] = mapped_column(sa.ForeignKey("runs.id", ondelete="CASCADE"), index=True)
@@ -140,6 +146,7 @@ class JigCorrection(Base):
     (§7.2.1.1(2), App. III), kept for the analyses of the campaign."""
 
     __tablename__ = "jig_corrections"
+    __table_args__ = (sa.Index("ix_jig_corrections_campaign_created", "campaign_id", "created_at", "id"),)
 
     id: Mapped[uuid.UUID] = mapped_column(sa.Uuid, primary_key=True, default=uuid.uuid4)
     campaign_id: Mapped[uuid.UUID] = mapped_column(

@@ -14,6 +14,7 @@ from starlette.responses import FileResponse, JSONResponse, Response
 from dmhub.audit import service as audit
 from dmhub.core.deps import BlobStoreDep, DatabaseDep, SessionDep, SettingsDep
 from dmhub.core.errors import ProblemError, problem_response
+from dmhub.core.openapi import problem_responses
 from dmhub.core.paging import PageDep, paginate
 from dmhub.equipment.dependencies import EditableEquipment, ReadableEquipment
 from dmhub.measurements import schemas, service, uploads
@@ -58,6 +59,7 @@ def campaigns_list(
 def campaigns_create(
     body: schemas.CampaignCreate, equipment: EditableEquipment, access: MeasurementWriter, session: SessionDep
 ) -> schemas.CampaignRead:
+    """Start a test campaign on the device: facility, date and measurement method."""
     campaign = service.create_campaign(session=session, equipment=equipment, data=body)
     audit.record(session, access.principal, "campaign.created", campaign, project_id=equipment.project_id)
     return service.campaign_read(campaign)
@@ -65,6 +67,7 @@ def campaigns_create(
 
 @router.get("/campaigns/{campaign_id}")
 def campaigns_get(found: ReadableCampaign) -> schemas.CampaignRead:
+    """One test campaign."""
     return service.campaign_read(found[0])
 
 
@@ -72,6 +75,7 @@ def campaigns_get(found: ReadableCampaign) -> schemas.CampaignRead:
 def campaigns_update(
     body: schemas.CampaignUpdate, found: EditableCampaign, access: MeasurementWriter, session: SessionDep
 ) -> schemas.CampaignRead:
+    """Change the fields given of a campaign."""
     campaign = service.update_campaign(session=session, campaign=found[0], data=body)
     audit.record(session, access.principal, "campaign.updated", campaign, project_id=access.project.id)
     return service.campaign_read(campaign)
@@ -91,6 +95,7 @@ def runs_list(found: ReadableCampaign, session: SessionDep, page: PageDep) -> sc
 def runs_create(
     body: schemas.RunCreate, found: EditableCampaign, access: MeasurementWriter, session: SessionDep
 ) -> schemas.RunRead:
+    """Add a run (one operating condition, or a background) to the campaign."""
     run = service.create_run(session=session, campaign=found[0], data=body)
     audit.record(session, access.principal, "run.created", run, project_id=access.project.id)
     return service.run_read(run)
@@ -98,6 +103,7 @@ def runs_create(
 
 @router.get("/runs/{run_id}")
 def runs_get(found: ReadableRun) -> schemas.RunRead:
+    """One run with its operating condition."""
     return service.run_read(found[0])
 
 
@@ -105,6 +111,7 @@ def runs_get(found: ReadableRun) -> schemas.RunRead:
 def runs_update(
     body: schemas.RunUpdate, found: EditableRun, access: MeasurementWriter, session: SessionDep
 ) -> schemas.RunRead:
+    """Change the fields given of a run."""
     run = service.update_run(session=session, campaign=found[1], run=found[0], data=body)
     audit.record(session, access.principal, "run.updated", run, project_id=access.project.id)
     return service.run_read(run)
@@ -124,7 +131,7 @@ def _upload_read(u: Upload) -> schemas.UploadRead:
     return schemas.UploadRead.model_validate(u)
 
 
-@router.post("/runs/{run_id}/uploads", status_code=201)
+@router.post("/runs/{run_id}/uploads", status_code=201, responses=problem_responses(413))
 def uploads_create(
     body: UploadCreate,
     found: EditableRun,
@@ -163,6 +170,7 @@ def uploads_get(upload: ReadableUpload) -> schemas.UploadRead:
 
 @router.put(
     "/uploads/{upload_id}/content",
+    responses=problem_responses(413),
     openapi_extra={
         "requestBody": {
             "content": {"application/octet-stream": {"schema": {"type": "string", "format": "binary"}}}
@@ -225,7 +233,7 @@ def _ingest_response(
     response_model=schemas.RecordingRead,
     responses={
         409: {"description": "duplicate content"},
-        413: {"description": "the file's data exceed a size limit"},
+        **problem_responses(413, s413="the file's data exceed a size limit"),
         422: {"description": "the file was rejected or needs a mapping"},
     },
 )
@@ -299,6 +307,7 @@ def recordings_list(found: ReadableRun, session: SessionDep, page: PageDep) -> s
     "/runs/{run_id}/recordings",
     status_code=201,
     response_model=schemas.RecordingRead,
+    responses=problem_responses(413),
     openapi_extra={
         "requestBody": {
             "content": {"application/octet-stream": {"schema": {"type": "string", "format": "binary"}}}
@@ -377,6 +386,7 @@ async def recordings_upload(
 
 @router.get("/recordings/{recording_id}")
 def recordings_get(recording: ReadableRecording) -> schemas.RecordingRead:
+    """One recording's metadata: channels, units, sampling rate, content hash and provenance."""
     return service.recording_read(recording)
 
 
@@ -507,6 +517,7 @@ def recordings_derive_interface(
 @router.post(
     "/campaigns/{campaign_id}/jig-corrections",
     status_code=201,
+    responses=problem_responses(413),
     openapi_extra={
         "requestBody": {
             "content": {"application/octet-stream": {"schema": {"type": "string", "format": "binary"}}}
@@ -648,6 +659,7 @@ def jig_corrections_list(
 
 @router.get("/jig-corrections/{jig_id}")
 def jig_corrections_get(jig: ReadableJig) -> schemas.JigCorrectionRead:
+    """One jig correction (the measured rig transfer matrix and how it was derived)."""
     return schemas.JigCorrectionRead.model_validate(jig)
 
 

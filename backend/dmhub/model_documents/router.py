@@ -23,6 +23,7 @@ from dmhub.auth.roles import Permission
 from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
 from dmhub.core.errors import ProblemError
 from dmhub.core.http import content_disposition
+from dmhub.core.openapi import problem_responses
 from dmhub.core.paging import PageDep
 from dmhub.core.security_headers import ATTACHMENT_CSP
 from dmhub.core.storage import BlobNotFound
@@ -137,7 +138,8 @@ def documents_update(
         200: {
             "content": {"application/json": {}, "text/html": {}, "application/pdf": {}},
             "description": "json: {html, figures}; html: a standalone page; pdf: the printable document",
-        }
+        },
+        **problem_responses(503, s503="the PDF cannot be made on this server now (figure export, fonts)"),
     },
 )
 def documents_render(
@@ -225,7 +227,9 @@ def _form_error(msg: str, field: str) -> ProblemError:
     return ProblemError(422, f"{field}: {msg}", errors=[{"loc": ["body", field], "msg": msg}])
 
 
-@router.post("/attachments", status_code=201, openapi_extra=_MULTIPART_SCHEMA)
+@router.post(
+    "/attachments", status_code=201, openapi_extra=_MULTIPART_SCHEMA, responses=problem_responses(413, 415)
+)
 async def documents_attachments_create(
     request: Request,
     found: WritableDocumentVersion,

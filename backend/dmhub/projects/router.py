@@ -71,6 +71,7 @@ def organisations_list(principal: CurrentPrincipal, session: SessionDep, page: P
 def organisations_create(
     body: OrganisationCreate, principal: SiteAdminPrincipal, session: SessionDep
 ) -> OrganisationRead:
+    """Create an organisation: a supplier or the customer (site administrators only)."""
     organisation = service.create_organisation(session, name=body.name, kind=body.kind, actor=principal)
     return OrganisationRead.model_validate(organisation)
 
@@ -79,6 +80,7 @@ def organisations_create(
 def organisations_get(
     organisation_id: uuid.UUID, _: CurrentPrincipal, session: SessionDep
 ) -> OrganisationRead:
+    """One organisation the caller may see."""
     return OrganisationRead.model_validate(
         service.get_organisation_or_raise(session, organisation_id=organisation_id)
     )
@@ -88,6 +90,7 @@ def organisations_get(
 def organisations_update(
     organisation_id: uuid.UUID, body: OrganisationUpdate, principal: SiteAdminPrincipal, session: SessionDep
 ) -> OrganisationRead:
+    """Change the fields given of an organisation."""
     organisation = service.update_organisation(
         session,
         organisation=service.get_organisation_or_raise(session, organisation_id=organisation_id),
@@ -117,11 +120,13 @@ def projects_create(body: ProjectCreate, principal: SiteAdminPrincipal, session:
 
 @projects_router.get("/{project_id}")
 def projects_get(access: ProjectReader) -> ProjectRead:
+    """One project, with the caller's role in it."""
     return _project_read(access.project, access.membership)
 
 
 @projects_router.patch("/{project_id}")
 def projects_update(body: ProjectUpdate, access: ProjectManager, session: SessionDep) -> ProjectRead:
+    """Change the fields given of a project."""
     project = service.update_project(
         session, project=access.project, name=body.name, description=body.description, actor=access.principal
     )
@@ -144,6 +149,7 @@ def memberships_list(access: MembershipReader, session: SessionDep, page: PageDe
 def memberships_create(
     body: MembershipCreate, access: MembershipManager, session: SessionDep
 ) -> MembershipRead:
+    """Add a member to the project with a role (a supplier's member names its organisation)."""
     user = auth_service.get_user_by_email(session, email=body.email)
     if user is None:
         raise ProblemError(
@@ -166,6 +172,7 @@ def memberships_create(
 def memberships_get(
     membership_id: uuid.UUID, access: MembershipReader, session: SessionDep
 ) -> MembershipRead:
+    """One membership of the project."""
     membership = service.get_membership_or_raise(
         session, membership_id=membership_id, project_id=access.project.id
     )
@@ -176,6 +183,7 @@ def memberships_get(
 def memberships_update(
     body: MembershipUpdate, membership: ManagedMembership, access: MembershipManager, session: SessionDep
 ) -> MembershipRead:
+    """Change a member's role (a project keeps at least one admin)."""
     updated = service.update_membership(
         session,
         membership=membership,
@@ -188,6 +196,7 @@ def memberships_update(
 
 @memberships_router.delete("/{membership_id}", status_code=204)
 def memberships_delete(membership: ManagedMembership, access: MembershipManager, session: SessionDep) -> None:
+    """Remove a member from the project (a project keeps at least one admin)."""
     service.delete_membership(session, membership=membership, actor=access.principal)
 
 

@@ -23,6 +23,7 @@ class RequirementSet(Base):
     __tablename__ = "requirement_sets"
     audit_type = "requirement_set"
     __table_args__ = (
+        sa.Index("ix_requirement_sets_project_created", "project_id", "created_at", "id"),
         sa.UniqueConstraint("project_id", "item", "name", name="uq_requirement_sets_item_name"),
     )
 

@@ -41,13 +41,8 @@ def requirements_list(
     item: Annotated[RequirementItem | None, Query(description="only this requirement item")] = None,
 ) -> RequirementSetPage:
     """The project's requirement sets (envelopes per requirement item), oldest first."""
-    return RequirementSetPage.from_list(
-        [
-            service.read(r)
-            for r in service.list_sets(session=session, project_id=access.project.id, item=item)
-        ],
-        page,
-    )
+    rows, total = service.list_sets(session=session, project_id=access.project.id, page=page, item=item)
+    return RequirementSetPage.of([service.read(r) for r in rows], total=total, **page.model_dump())
 
 
 @router.post("/requirement-sets", status_code=201)
@@ -82,6 +77,7 @@ def requirements_preview(body: EnvelopePreview, _access: RequirementReader) -> E
 
 @router.get("/requirement-sets/{requirement_set_id}")
 def requirements_get(row: ReadableRequirementSet) -> RequirementSetRead:
+    """One requirement set with its envelopes."""
     return service.read(row)
 
 
@@ -114,6 +110,7 @@ def requirements_update(
 def requirements_delete(
     row: EditableRequirementSet, access: RequirementWriter, session: SessionDep
 ) -> Response:
+    """Delete a requirement set."""
     audit.record(session, access.principal, "requirement_set.deleted", row, details={"name": row.name})
     session.delete(row)
     session.flush()

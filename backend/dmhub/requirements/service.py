@@ -16,6 +16,7 @@ from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
 from dmhub.core.errors import ProblemError
+from dmhub.core.paging import PageQuery, paginate
 from dmhub.disturbance_models.service import canonical_json, field_of, problem_at, problems
 from dmhub.requirements import schemas
 from dmhub.requirements.models import RequirementSet
@@ -159,14 +160,14 @@ def _hash(item: str, name: str, source: str, lines: Sequence[EnvelopeLine]) -> s
 
 
 def list_sets(
-    *, session: Session, project_id: uuid.UUID, item: str | None = None
-) -> Sequence[RequirementSet]:
+    *, session: Session, project_id: uuid.UUID, page: PageQuery, item: str | None = None
+) -> tuple[list[RequirementSet], int]:
+    """One page of the project's requirement sets, oldest first, and their count."""
     where = [RequirementSet.project_id == project_id]
     if item is not None:
         where.append(RequirementSet.item == item)
-    return session.scalars(
-        sa.select(RequirementSet).where(*where).order_by(RequirementSet.created_at, RequirementSet.id)
-    ).all()
+    stmt = sa.select(RequirementSet).where(*where).order_by(RequirementSet.created_at, RequirementSet.id)
+    return paginate(session, stmt, page)
 
 
 def _flush(session: Session, name: str, item: str) -> None:
