@@ -229,7 +229,7 @@ def test_a_missing_field_and_a_repeated_axis_are_named(world: World, all_kinds: 
     ).to_dict()
     r = world.a.post(url, json={"representations": [line, line]})
     assert r.status_code == 422 and problem_locs(r.json()) == [["body", "representations", 1, "axis"]]
-    before = world.a.get(url).json()
+    before = world.a.get(url).json()["items"]
     assert [v["number"] for v in before] == list(range(1, len(before) + 1))  # nothing half-saved
 
 

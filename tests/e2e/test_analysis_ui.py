@@ -18,48 +18,51 @@ frontend's mirror of the processing defaults and parameter fields matches the ba
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import re
 import time
 from pathlib import Path
-from typing import Any, get_args
+from typing import Any
 
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-MIRROR = ROOT / "frontend" / "src" / "features" / "analysis" / "backendMirror.json"
+FRONTEND_ANALYSIS = ROOT / "frontend" / "src" / "features" / "analysis"
 DEMO_PROJECT = "DEMO-SAT"
 DEMO_WHEEL = "RW-M demo wheel"
 
 
-def test_frontend_mirror_matches_backend() -> None:
-    """frontend/src/features/analysis/backendMirror.json is what the form shows as "what the server will use"."""
+def test_the_frontend_keeps_no_copy_of_the_server_defaults() -> None:
+    """The form takes its defaults from ``GET …/analysis-defaults`` (issue #17 removed the mirror of
+    defaults.py): no source file of the app holds a case of the table; the unit tests' fixture is what the
+    endpoint answers."""
     from dmhub.analyses import defaults
-    from dmhub.analyses.schemas import PARAMS_MODELS
-    from dmhub.equipment.schemas import EquipmentKind
-    from dmhub.measurements.schemas import Method
-    from dmhub.science.spectra import AverageName
-    from dmhub.science.windows import COSINE_COEFFICIENTS, WINDOW_NAMES
+    from dmhub.analyses.service import analysis_defaults
 
-    mirror = json.loads(MIRROR.read_text(encoding="utf-8"))
-
-    def select(kind: str, method: str | None) -> str:
-        by_method = mirror["select"].get(kind, mirror["select"]["*"])
-        return by_method.get(method, by_method["*"]) if method else by_method["*"]
-
-    for kind in [*get_args(EquipmentKind), "unknown_kind"]:
-        for method in [*get_args(Method), None]:
-            expected = dataclasses.asdict(defaults.defaults_for(kind, method))
-            del expected["key"]
-            expected["band_hz"] = list(expected["band_hz"])
-            assert mirror["cases"][select(kind, method)] == expected, (kind, method)
-    for kind, model in PARAMS_MODELS.items():
-        if kind in mirror["params"]:
-            assert mirror["params"][kind] == sorted(model.model_fields), kind
-    assert set(mirror["params"]) == set(PARAMS_MODELS) - {"transfer"}
-    assert mirror["windows"] == {name: list(COSINE_COEFFICIENTS[name]) for name in WINDOW_NAMES}
-    assert mirror["averages"] == list(get_args(AverageName))
+    assert not (FRONTEND_ANALYSIS / "backendMirror.json").exists()
+    cases = [c.case for c in vars(defaults).values() if isinstance(c, defaults.ProcessingDefaults)]
+    assert len(cases) == 8
+    for source in (ROOT / "frontend" / "src").rglob("*"):
+        if (
+            source.suffix not in (".ts", ".tsx", ".json")
+            or "client" in source.parts
+            or "testing" in source.parts
+            or source.name == "messages.ts"  # the cases' translated names (defaults.case.<key>)
+        ):
+            continue
+        text = source.read_text(encoding="utf-8")
+        assert not any(case in text for case in cases), source
+    fixture = json.loads(
+        (FRONTEND_ANALYSIS / "testing" / "defaults.fixture.json").read_text(encoding="utf-8")
+    )
+    asked = {
+        "wheel_kistler": ("reaction_wheel", "dynamometer_6axis"),
+        "wheel_air": ("reaction_wheel", "air_bearing_1d"),
+    }
+    for key, (kind, method) in {**asked, "drive": ("paddle_drive", None)}.items():
+        assert fixture[key] == analysis_defaults(equipment_kind=kind, method=method).model_dump(
+            mode="json"
+        ), key
 
 
 # --- browser ---------------------------------------------------------------------------------------------
@@ -132,9 +135,8 @@ def run_analysis(browser: Any, url: str, account: tuple[str, str], kind: str, pa
                 params["run_ids"] = [runs[n]["id"] for n in names]
             else:
                 (name,) = names
-                params["recording_id"] = ctx.request.get(f"{base}/runs/{runs[name]['id']}/recordings").json()[
-                    "items"
-                ][0]["id"]
+                recordings = ctx.request.get(f"{base}/runs/{runs[name]['id']}/recordings").json()["items"]
+                params["recording_id"] = recordings[0]["id"]
         job = ctx.request.post(f"{base}/jobs", data={"kind": kind, "params": params}, headers=csrf)
         assert job.status == 202, job.text()
         job_id = job.json()["id"]
@@ -150,6 +152,33 @@ def run_analysis(browser: Any, url: str, account: tuple[str, str], kind: str, pa
 
 
 DEMO_RUNS = [f"{rpm} rpm" for rpm in (500, 1000, 1500, 2000, 2500, 3000, 3500, 4000)]
+
+
+def test_the_form_shows_the_defaults_the_endpoint_answers(  # type: ignore[no-untyped-def]
+    live_server: str, page, demo_accounts
+) -> None:
+    """Change the endpoint's answer on the way (overlap 37 %, a 0.25 Hz resolution): the form shows that,
+    so its defaults can only come from ``GET …/analysis-defaults``."""
+    asked: list[str] = []
+
+    def altered(route: Any) -> None:
+        asked.append(route.request.url)
+        answer = route.fetch()
+        body = answer.json()
+        body.update(overlap=0.37, resolution_hz=0.25)
+        route.fulfill(response=answer, json=body)
+
+    page.route("**/analysis-defaults?*", altered)
+    sign_in(page, live_server, *demo_accounts["supplier_a"])
+    open_demo_wheel(page)
+    page.get_by_test_id("runs-table").first.get_by_role("link", name="2000 rpm", exact=True).click()
+    page.get_by_role("heading", name="2000 rpm").wait_for()
+    page.get_by_test_id("analyse").click()
+    form = page.get_by_test_id("analysis-form")
+    form.wait_for()
+    assert len(asked) == 1 and "equipment_kind=reaction_wheel" in asked[0], asked
+    assert form.get_by_label("Overlap r [%]").input_value() == "37"
+    assert form.get_by_label("Frequency resolution Δf [Hz]").input_value() == "0.25"
 
 
 def test_supplier_runs_a_spectrum_with_backgrounds_and_lines(  # type: ignore[no-untyped-def]

@@ -71,7 +71,7 @@ def test_the_demo_model_is_reviewed_and_documented(world: World, demo: DemoModel
         assert (doc["stored"], doc["complete"], doc["missing"], doc["editable"]) == (True, True, [], False)
     models = world.a.get(
         f"{world.base}/models", params={"equipment_id": str(world.campaign.equipment_id)}
-    ).json()
+    ).json()["items"]
     assert DEMO_MODEL_NAME in [m["name"] for m in models]
     again = _load(world)
     assert (again.changes, again.version_ids, again.compliance_id) == (

@@ -181,7 +181,7 @@ def test_decisions_need_a_reason(world: World, action: str) -> None:
         t
         for t in world.reviewer.get(f"{version_path(world, model_id, version_id)}/transitions").json()[
             "items"
-        ]
+        ]["items"]
         if t["action"] == action
     ]
     assert last["reason"] == "y" * 9_998  # stored trimmed
@@ -302,7 +302,7 @@ def test_approval_supersedes_the_previous_approved_version_of_the_equipment_and_
     ]
     only = world.reviewer.get(
         f"{world.base}/equipment/{eq}/approved-models", params={"item": "ripple"}
-    ).json()
+    ).json()["items"]
     assert [m["id"] for m in only] == [r1] and only[0]["model_id"] == ripple
     assert only[0]["representations"] and only[0]["equipment_id"] == str(eq)
 

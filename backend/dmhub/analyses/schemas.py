@@ -29,6 +29,8 @@ from pydantic import (
 
 from dmhub.core.bounds import MAX_FREQUENCY_HZ
 from dmhub.core.paging import Page
+from dmhub.equipment.schemas import EquipmentKind
+from dmhub.measurements.schemas import Method
 from dmhub.science.spectra import AverageName
 from dmhub.science.windows import WindowName
 
@@ -320,8 +322,8 @@ class AnalysisDefaultsRead(BaseModel):
     measurement method (``analyses/defaults.py``: the case table of DOMAIN.md §4, manual §10), and the
     vocabularies of the analysis forms. A result's ``resolved`` parameters say what was computed."""
 
-    equipment_kind: str
-    method: str | None
+    equipment_kind: EquipmentKind
+    method: Method | None
     key: str = Field(description="the case's short name: wheel_kistler, wheel_air, iru, drive, other …")
     case: str = Field(description="the case, with the manual's section")
     window: WindowName

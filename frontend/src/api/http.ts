@@ -141,3 +141,39 @@ export async function api<M extends Method, P extends PathsFor<M>>(
 export function downloadUrl<P extends PathsFor<"get">>(path: P, params: Record<string, string>): string {
   return buildUrl(path as string, params);
 }
+
+// --- lists ---------------------------------------------------------------------------------------------
+
+/** The paths whose GET answers one page of a list (``{items, total, limit, offset, next}``). */
+export type ListPaths = {
+  [P in PathsFor<"get">]: ResponseOf<"get", P> extends { items: unknown[]; next: number | null } ? P : never;
+}[PathsFor<"get">];
+
+/** The item type of a list path. */
+export type ItemOf<P extends ListPaths> = ResponseOf<"get", P> extends { items: (infer I)[] } ? I : never;
+
+/** Largest page the API gives (``core/paging.py`` MAX_LIMIT). */
+export const MAX_PAGE = 500;
+
+/**
+ * Every item of a list: the pages of ``limit = 500`` one after another, following ``next`` until it is
+ * null (docs/api.md, "Pagination"). ``max`` stops early (a view that shows at most so many rows).
+ */
+export async function apiList<P extends ListPaths>(
+  path: P,
+  options: RequestOptions<Operation<P, "get">> = {},
+  max = Infinity,
+): Promise<ItemOf<P>[]> {
+  const items: ItemOf<P>[] = [];
+  let offset: number | null = 0;
+  while (offset !== null && items.length < max) {
+    const query = { ...(options.query as Record<string, unknown> | undefined), limit: MAX_PAGE, offset };
+    const page = (await api("get", path, { ...options, query } as unknown as RequestOptions<Operation<P, "get">>)) as {
+      items: ItemOf<P>[];
+      next: number | null;
+    };
+    items.push(...page.items);
+    offset = page.next;
+  }
+  return items;
+}

@@ -12,7 +12,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Liveness
+         * The process is alive and serving requests
          * @description The process is alive and serving requests.
          */
         get: operations["health_liveness"];
@@ -32,7 +32,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Readiness
+         * Database and blob store reachable
          * @description Database and blob store reachable (else 503), job backend reachable and job workers alive (else
          *     200 with ``status: degraded``: reads are served, jobs wait in the queue).
          */
@@ -55,7 +55,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Auth Sign In
+         * Open a browser session: sets the HttpOnly session cookie and returns the CSRF token to send as `X-CSRF-Token` on state-changing requests
          * @description Open a browser session: sets the HttpOnly session cookie and returns the CSRF token to send as
          *     ``X-CSRF-Token`` on state-changing requests.
          */
@@ -76,7 +76,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Auth Sign Out
+         * End the browser session (if any) and clear its cookie
          * @description End the browser session (if any) and clear its cookie.
          */
         post: operations["auth_sign_out"];
@@ -94,7 +94,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Auth Read Session
+         * The current browser session, with its CSRF token and expiry times
          * @description The current browser session, with its CSRF token and expiry times.
          */
         get: operations["auth_read_session"];
@@ -116,7 +116,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Auth Change Password
+         * Change the password (re-authenticating with the current one); every other session ends
          * @description Change the password (re-authenticating with the current one); every other session ends.
          */
         post: operations["auth_change_password"];
@@ -134,7 +134,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Me Read
+         * The caller's account and project memberships
          * @description The caller's account and project memberships.
          */
         get: operations["me_read"];
@@ -144,7 +144,7 @@ export interface paths {
         options?: never;
         head?: never;
         /**
-         * Me Update
+         * Change the caller's display name
          * @description Change the caller's display name.
          */
         patch: operations["me_update"];
@@ -158,13 +158,13 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Tokens List
+         * The caller's tokens, newest first (never their secrets)
          * @description The caller's tokens, newest first (never their secrets).
          */
         get: operations["tokens_list"];
         put?: never;
         /**
-         * Tokens Create
+         * Create a token
          * @description Create a token. The secret is in this response only; it is stored as a hash and cannot be shown
          *     again. Needs a browser session (a token cannot mint tokens).
          */
@@ -186,7 +186,7 @@ export interface paths {
         put?: never;
         post?: never;
         /**
-         * Tokens Revoke
+         * Revoke one of the caller's tokens (idempotent); it is refused from now on
          * @description Revoke one of the caller's tokens (idempotent); it is refused from now on.
          */
         delete: operations["tokens_revoke"];
@@ -202,10 +202,16 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Users List */
+        /**
+         * Every user account (site administrators only)
+         * @description Every user account (site administrators only).
+         */
         get: operations["users_list"];
         put?: never;
-        /** Users Create */
+        /**
+         * Create a user account (site administrators only)
+         * @description Create a user account (site administrators only).
+         */
         post: operations["users_create"];
         delete?: never;
         options?: never;
@@ -220,7 +226,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Users Get */
+        /**
+         * One user account (site administrators only)
+         * @description One user account (site administrators only).
+         */
         get: operations["users_get"];
         put?: never;
         post?: never;
@@ -228,7 +237,7 @@ export interface paths {
         options?: never;
         head?: never;
         /**
-         * Users Update
+         * Rename, promote, deactivate or set a new password; the last two end the account's sessions
          * @description Rename, promote, deactivate or set a new password; the last two end the account's sessions.
          */
         patch: operations["users_update"];
@@ -242,12 +251,15 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Organisations List
+         * The organisations the caller may see (a supplier: its own; see the docs of the permission model)
          * @description The organisations the caller may see (a supplier: its own; see the docs of the permission model).
          */
         get: operations["organisations_list"];
         put?: never;
-        /** Organisations Create */
+        /**
+         * Create an organisation: a supplier or the customer (site administrators only)
+         * @description Create an organisation: a supplier or the customer (site administrators only).
+         */
         post: operations["organisations_create"];
         delete?: never;
         options?: never;
@@ -262,14 +274,20 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Organisations Get */
+        /**
+         * One organisation the caller may see
+         * @description One organisation the caller may see.
+         */
         get: operations["organisations_get"];
         put?: never;
         post?: never;
         delete?: never;
         options?: never;
         head?: never;
-        /** Organisations Update */
+        /**
+         * Change the fields given of an organisation
+         * @description Change the fields given of an organisation.
+         */
         patch: operations["organisations_update"];
         trace?: never;
     };
@@ -281,13 +299,13 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Projects List
+         * The caller's projects (every project for a site administrator)
          * @description The caller's projects (every project for a site administrator).
          */
         get: operations["projects_list"];
         put?: never;
         /**
-         * Projects Create
+         * Create a project; then add its members (at least one admin) under /projects/{id}/members
          * @description Create a project; then add its members (at least one admin) under /projects/{id}/members.
          */
         post: operations["projects_create"];
@@ -304,14 +322,20 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Projects Get */
+        /**
+         * One project, with the caller's role in it
+         * @description One project, with the caller's role in it.
+         */
         get: operations["projects_get"];
         put?: never;
         post?: never;
         delete?: never;
         options?: never;
         head?: never;
-        /** Projects Update */
+        /**
+         * Change the fields given of a project
+         * @description Change the fields given of a project.
+         */
         patch: operations["projects_update"];
         trace?: never;
     };
@@ -323,12 +347,15 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Memberships List
+         * The project's members; a supplier sees only the members of its own organisation
          * @description The project's members; a supplier sees only the members of its own organisation.
          */
         get: operations["memberships_list"];
         put?: never;
-        /** Memberships Create */
+        /**
+         * Add a member to the project with a role (a supplier's member names its organisation)
+         * @description Add a member to the project with a role (a supplier's member names its organisation).
+         */
         post: operations["memberships_create"];
         delete?: never;
         options?: never;
@@ -343,15 +370,24 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Memberships Get */
+        /**
+         * One membership of the project
+         * @description One membership of the project.
+         */
         get: operations["memberships_get"];
         put?: never;
         post?: never;
-        /** Memberships Delete */
+        /**
+         * Remove a member from the project (a project keeps at least one admin)
+         * @description Remove a member from the project (a project keeps at least one admin).
+         */
         delete: operations["memberships_delete"];
         options?: never;
         head?: never;
-        /** Memberships Update */
+        /**
+         * Change a member's role (a project keeps at least one admin)
+         * @description Change a member's role (a project keeps at least one admin).
+         */
         patch: operations["memberships_update"];
         trace?: never;
     };
@@ -363,7 +399,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Audit List Project Events
+         * The project's audit events, newest first (reviewers and admins)
          * @description The project's audit events, newest first (reviewers and admins).
          */
         get: operations["audit_list_project_events"];
@@ -383,7 +419,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Audit List Events
+         * Every audit event, including those outside projects (sign-ins, tokens, accounts); site admins
          * @description Every audit event, including those outside projects (sign-ins, tokens, accounts); site admins.
          */
         get: operations["audit_list_events"];
@@ -403,13 +439,13 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Equipment List
-         * @description The project's equipment (a supplier sees only its own organisation's).
+         * The project's equipment by name and serial (a supplier sees only its own organisation's)
+         * @description The project's equipment by name and serial (a supplier sees only its own organisation's).
          */
         get: operations["equipment_list"];
         put?: never;
         /**
-         * Equipment Create
+         * Register a device
          * @description Register a device. It belongs to the supplier's own organisation.
          */
         post: operations["equipment_create"];
@@ -426,14 +462,20 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Equipment Get */
+        /**
+         * One device: identification, kind, mass properties and operating ranges
+         * @description One device: identification, kind, mass properties and operating ranges.
+         */
         get: operations["equipment_get"];
         put?: never;
         post?: never;
         delete?: never;
         options?: never;
         head?: never;
-        /** Equipment Update */
+        /**
+         * Change the fields given of a device (its name and serial stay unique in the project)
+         * @description Change the fields given of a device (its name and serial stay unique in the project).
+         */
         patch: operations["equipment_update"];
         trace?: never;
     };
@@ -444,10 +486,16 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Campaigns List */
+        /**
+         * The equipment's test campaigns by date and name
+         * @description The equipment's test campaigns by date and name.
+         */
         get: operations["measurements_campaigns_list"];
         put?: never;
-        /** Campaigns Create */
+        /**
+         * Start a test campaign on the device: facility, date and measurement method
+         * @description Start a test campaign on the device: facility, date and measurement method.
+         */
         post: operations["measurements_campaigns_create"];
         delete?: never;
         options?: never;
@@ -462,14 +510,20 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Campaigns Get */
+        /**
+         * One test campaign
+         * @description One test campaign.
+         */
         get: operations["measurements_campaigns_get"];
         put?: never;
         post?: never;
         delete?: never;
         options?: never;
         head?: never;
-        /** Campaigns Update */
+        /**
+         * Change the fields given of a campaign
+         * @description Change the fields given of a campaign.
+         */
         patch: operations["measurements_campaigns_update"];
         trace?: never;
     };
@@ -480,10 +534,16 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Runs List */
+        /**
+         * The campaign's runs, oldest first
+         * @description The campaign's runs, oldest first.
+         */
         get: operations["measurements_runs_list"];
         put?: never;
-        /** Runs Create */
+        /**
+         * Add a run (one operating condition, or a background) to the campaign
+         * @description Add a run (one operating condition, or a background) to the campaign.
+         */
         post: operations["measurements_runs_create"];
         delete?: never;
         options?: never;
@@ -498,14 +558,20 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Runs Get */
+        /**
+         * One run with its operating condition
+         * @description One run with its operating condition.
+         */
         get: operations["measurements_runs_get"];
         put?: never;
         post?: never;
         delete?: never;
         options?: never;
         head?: never;
-        /** Runs Update */
+        /**
+         * Change the fields given of a run
+         * @description Change the fields given of a run.
+         */
         patch: operations["measurements_runs_update"];
         trace?: never;
     };
@@ -517,14 +583,14 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Uploads List
+         * The run's uploads that are not ingested yet — still receiving, or waiting for a channel mapping — newest first
          * @description The run's uploads that are not ingested yet — still receiving, or waiting for a channel mapping —
          *     newest first (a client that was closed finds its pending mapping here).
          */
         get: operations["measurements_uploads_list"];
         put?: never;
         /**
-         * Uploads Create
+         * Start a (resumable) upload: send the bytes with `PUT …/uploads/{id}/content`, then ingest
          * @description Start a (resumable) upload: send the bytes with ``PUT …/uploads/{id}/content``, then ingest.
          */
         post: operations["measurements_uploads_create"];
@@ -542,14 +608,14 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Uploads Get
+         * State of an upload; `received_bytes` tells a client where to resume
          * @description State of an upload; ``received_bytes`` tells a client where to resume.
          */
         get: operations["measurements_uploads_get"];
         put?: never;
         post?: never;
         /**
-         * Uploads Delete
+         * Abandon an upload that was not ingested; its staged bytes are deleted
          * @description Abandon an upload that was not ingested; its staged bytes are deleted.
          */
         delete: operations["measurements_uploads_delete"];
@@ -567,7 +633,7 @@ export interface paths {
         };
         get?: never;
         /**
-         * Uploads Append
+         * Stream (part of) the file's bytes as the raw request body, starting at `Upload-Offset`
          * @description Stream (part of) the file's bytes as the raw request body, starting at ``Upload-Offset``. The bytes
          *     are durable (and counted in ``received_bytes``) every 16 MiB, so a part cut off midway resumes from
          *     there.
@@ -590,7 +656,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Uploads Ingest
+         * Validate the uploaded file and store it as an immutable recording
          * @description Validate the uploaded file and store it as an immutable recording.
          *
          *     A file that does not describe its channels — or whose refusal a mapping can fix (unknown unit,
@@ -612,11 +678,14 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Recordings List */
+        /**
+         * The run's recordings, oldest first (their metadata; the samples are in `…/recordings/{id}/data`)
+         * @description The run's recordings, oldest first (their metadata; the samples are in ``…/recordings/{id}/data``).
+         */
         get: operations["measurements_recordings_list"];
         put?: never;
         /**
-         * Recordings Upload
+         * Upload a whole file as the raw request body and ingest it in one request
          * @description Upload a whole file as the raw request body and ingest it in one request.
          *
          *     For large files or flaky connections use the resumable ``…/uploads`` flow; when the file needs a
@@ -639,7 +708,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Recordings Get */
+        /**
+         * One recording's metadata: channels, units, sampling rate, content hash and provenance
+         * @description One recording's metadata: channels, units, sampling rate, content hash and provenance.
+         */
         get: operations["measurements_recordings_get"];
         put?: never;
         post?: never;
@@ -657,7 +729,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Recordings Download Original
+         * The file exactly as it was uploaded
          * @description The file exactly as it was uploaded.
          */
         get: operations["measurements_recordings_download_original"];
@@ -677,7 +749,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Recordings Download Canonical
+         * The canonical HDF5 (`dmhub.recording` layout, SI units)
          * @description The canonical HDF5 (``dmhub.recording`` layout, SI units).
          */
         get: operations["measurements_recordings_download_canonical"];
@@ -697,7 +769,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Recordings Preview
+         * A time window decimated on the server to min/max envelopes (at most `max_points` per channel)
          * @description A time window decimated on the server to min/max envelopes (at most ``max_points`` per channel).
          */
         get: operations["measurements_recordings_preview"];
@@ -717,7 +789,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Recordings Figure
+         * The standard time-series figure of a window
          * @description The standard time-series figure of a window (``{"data": [...], "layout": {...}}`` for
          *     ``Plotly.react``): min/max envelopes decimated on the server so no peak is lost, one row per unit,
          *     time [s] and the channels' SI units on the axes. A viewer zooms by asking again for the new window.
@@ -741,7 +813,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Recordings Derive Interface
+         * Compute the 6 interface components from sensor channels
          * @description Compute the 6 interface components from sensor channels (eqs. 7.2.1.1-1/-3 or N sensors) and store
          *     them as a new recording with its provenance.
          */
@@ -759,11 +831,14 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Jig Corrections List */
+        /**
+         * The campaign's jig corrections, oldest first
+         * @description The campaign's jig corrections, oldest first.
+         */
         get: operations["measurements_jig_corrections_list"];
         put?: never;
         /**
-         * Jig Corrections Create
+         * Upload an FRF set of the dynamometer + jig (raw body) and compute Q(ω) = S·R#(ω)
          * @description Upload an FRF set of the dynamometer + jig (raw body) and compute Q(ω) = S·R#(ω); or compute it from
          *     an FRF recording already uploaded to a run of the campaign (``recording_id``, empty body).
          */
@@ -781,7 +856,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Jig Corrections Get */
+        /**
+         * One jig correction (the measured rig transfer matrix and how it was derived)
+         * @description One jig correction (the measured rig transfer matrix and how it was derived).
+         */
         get: operations["measurements_jig_corrections_get"];
         put?: never;
         post?: never;
@@ -799,7 +877,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Jig Corrections Download
+         * The correction as HDF5: freq_hz, q (n_freq, 6, 6) complex, rank, condition_number
          * @description The correction as HDF5: freq_hz, q (n_freq, 6, 6) complex, rank, condition_number.
          */
         get: operations["measurements_jig_corrections_download"];
@@ -819,13 +897,13 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Jobs List
+         * The project's jobs, newest first (a supplier sees only its organisation's)
          * @description The project's jobs, newest first (a supplier sees only its organisation's).
          */
         get: operations["jobs_list"];
         put?: never;
         /**
-         * Jobs Create
+         * Start a job: 202 with the queued job (poll it, or follow `…/events`)
          * @description Start a job: 202 with the queued job (poll it, or follow ``…/events``). The parameters and inputs
          *     are checked first; nothing is created for a request that cannot run.
          */
@@ -844,7 +922,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Jobs Get
+         * A job: status, progress, attempts and, once succeeded, its result
          * @description A job: status, progress, attempts and, once succeeded, its result.
          */
         get: operations["jobs_get"];
@@ -866,7 +944,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Jobs Cancel
+         * Cancel a job: a queued one is cancelled at once
          * @description Cancel a job: a queued one is cancelled at once; a running one stops at its next progress report
          *     (``cancel_requested`` is true until then); a finished one is left as it is.
          */
@@ -885,7 +963,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Jobs Events
+         * Progress as Server-Sent Events
          * @description Progress as Server-Sent Events (``text/event-stream``): a ``progress`` event whenever status,
          *     progress or message change (data: status, progress, message, attempts, error), and a last ``end``
          *     event when the job has finished; then the stream closes (close your EventSource on ``end``).
@@ -907,8 +985,9 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Jobs List Kinds
-         * @description The kinds of job this server runs, with the JSON Schema of their params.
+         * The kinds of job this server runs, with the JSON Schema of their params
+         * @description The kinds of job this server runs, with the JSON Schema of their params (also in the ``JobCreate``
+         *     schema of this document).
          */
         get: operations["jobs_list_kinds"];
         put?: never;
@@ -927,9 +1006,8 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Analyses List
-         * @description The project's analysis results, newest first (a supplier sees only its organisation's). The total
-         *     count is in the ``X-Total-Count`` header.
+         * The project's analysis results, newest first (a supplier sees only its organisation's)
+         * @description The project's analysis results, newest first (a supplier sees only its organisation's).
          */
         get: operations["analyses_list"];
         put?: never;
@@ -948,7 +1026,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Analyses Get
+         * One result: parameters as requested and as used, inputs with their hashes, software version and the summary
          * @description One result: parameters as requested and as used, inputs with their hashes, software version and the
          *     summary (values with their units); the arrays are in ``…/data``.
          */
@@ -969,7 +1047,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Analyses Data
+         * The result arrays: the stored HDF5 blob as it is
          * @description The result arrays: the stored HDF5 blob as it is (``format=h5``), a smaller HDF5 with only some
          *     channels (``channel=…``), or one table as CSV with units in the header (``format=csv``).
          */
@@ -990,7 +1068,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Analyses Plot
+         * A plotting payload decimated on the server: logarithmic frequency buckets that each keep their maximum
          * @description A plotting payload decimated on the server: logarithmic frequency buckets that each keep their
          *     maximum (no peak is lost), at most ``max_points`` points per trace.
          */
@@ -1011,13 +1089,35 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Analyses Figure
+         * The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
          * @description The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
          *     (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``. With
          *     ``speed_index`` or ``speed_rpm`` a waterfall gives the spectrum at that one speed, order frequencies
          *     marked; with ``wheel_fit_id`` a waterfall shows the structural modes of that wheel fit.
          */
         get: operations["analyses_figure"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/analysis-defaults": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * The processing defaults the server applies for this equipment kind and measurement method
+         * @description The processing defaults the server applies for this equipment kind and measurement method (window,
+         *     resolution or segment, overlap, preprocessing, band), with the windows, averages and parameter fields
+         *     of the analysis forms: what a parameter left out (``null``) becomes.
+         */
+        get: operations["analyses_defaults"];
         put?: never;
         post?: never;
         delete?: never;
@@ -1036,7 +1136,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Analyses Design
+         * The processing-design calculator of §8.2 [1]: sampling interval
          * @description The processing-design calculator of §8.2 [1]: sampling interval, record length, number of samples,
          *     zero padding and smoothing for a required accuracy σ/m and effective bandwidth (instant, no job).
          */
@@ -1055,7 +1155,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Dynamics Bearing Frequencies
+         * Cage, ball spin, ball defect, outer and inner race frequencies of the wheel's bearing at a speed
          * @description Cage, ball spin, ball defect, outer and inner race frequencies of the wheel's bearing at a speed
          *     (eqs. 10.1.2-1 … -4), with each line's order h (its multiple of the shaft speed).
          */
@@ -1076,7 +1176,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Dynamics Static Mass Matrix
+         * The 6×6 static mass matrix about the interface reference point from the equipment's mass
          * @description The 6×6 static mass matrix about the interface reference point from the equipment's mass, centre of
          *     mass and inertia tensor (eq. II.1-38).
          */
@@ -1099,7 +1199,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Dynamics Whirl
+         * Forward and backward rocking whirl frequencies against speed
          * @description Forward and backward rocking whirl frequencies against speed (eq. V-9), with the identities
          *     ω_f·ω_b = k_θ/I_rr and ω_f − ω_b = Ω·I_zz/I_rr.
          */
@@ -1120,7 +1220,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Dynamics Campbell
+         * The Campbell diagram
          * @description The Campbell diagram (whirl branches, radial mode and harmonic rays against speed) with the speeds
          *     where each ray crosses a branch — closed forms of eqs. V-2/V-21 and the numerical roots on the grid —
          *     and its plotly figure; with ``wheel_fit_id`` the structural modes that wheel fit found drawn over it
@@ -1143,7 +1243,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Dynamics Isolator
+         * Transmissibility of a spring–mass–damper isolator (eq. 10.2.2.2-5), its true peak and the manual's ω_n·sqrt(1 − 2ζ²)
          * @description Transmissibility of a spring–mass–damper isolator (eq. 10.2.2.2-5), its true peak and the manual's
          *     ω_n·sqrt(1 − 2ζ²); lines (a gyro's spin-rate line) carried through it; the vector-sum bound of several
          *     gyros' imbalance forces.
@@ -1165,7 +1265,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Dynamics Cryocooler
+         * Residual axial force of two opposed drive mechanisms with asymmetries
          * @description Residual axial force of two opposed drive mechanisms with asymmetries (fig. 10.3.1.2-2): the linear
          *     closed form and the lines at n·f_drive (harmonics from a quadratic / cubic spring).
          */
@@ -1186,7 +1286,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Dynamics Stepper
+         * A stepping-motor drive's interface torque from rest
          * @description A stepping-motor drive's interface torque from rest (decimated to ``max_points``) and its
          *     steady-state lines at multiples of the pulse rate (§10.4).
          */
@@ -1207,7 +1307,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Dynamics Evaluate
+         * Evaluate a representation dict — any kind of §6.3 or a dynamics model
          * @description Evaluate a representation dict — any kind of §6.3 or a dynamics model (wheel_analytical_model,
          *     isolated_gyro_lines, cryocooler_opposed_pair, stepper_drive) — to lines, a binned spectrum or a time
          *     series, without storing anything.
@@ -1227,9 +1327,8 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Dynamics Results List
-         * @description The project's dynamics results, newest first (a supplier sees only its organisation's); the total
-         *     count is in the ``X-Total-Count`` header.
+         * The project's dynamics results, newest first (a supplier sees only its organisation's)
+         * @description The project's dynamics results, newest first (a supplier sees only its organisation's).
          */
         get: operations["dynamics_results_list"];
         put?: never;
@@ -1248,7 +1347,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Dynamics Results Get
+         * One result: parameters as requested and as used, inputs with their hashes, software version and the summary
          * @description One result: parameters as requested and as used, inputs with their hashes, software version and the
          *     summary (values with their units: harmonic tables with C in kg m / kg m² and per Hz², imbalance in
          *     kg m / kg m² and g·cm / g·cm², or the E_s map).
@@ -1270,7 +1369,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Dynamics Results Data
+         * The result arrays: the stored HDF5 blob, or one table as CSV with units in the header
          * @description The result arrays: the stored HDF5 blob, or one table as CSV with units in the header.
          */
         get: operations["dynamics_results_data"];
@@ -1290,7 +1389,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Dynamics Results Figure
+         * The plotly figure: the E_s heatmap per β with the validity contour
          * @description The plotly figure: the E_s heatmap per β with the validity contour (gyro_validity), the fitted
          *     amplitudes against speed with the C·Ω² curves of one component (wheel_fit), or the evaluated time series
          *     (min/max envelope), spectrum (per-bucket maxima) or lines (dynamics_evaluate).
@@ -1312,7 +1411,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Dynamics Results Lines
+         * The fitted harmonic model of a wheel_fit result evaluated at a speed: lines at h_i·Ω/2π of 0-p amplitude C_i·Ω²
          * @description The fitted harmonic model of a wheel_fit result evaluated at a speed: lines at h_i·Ω/2π of 0-p
          *     amplitude C_i·Ω² (the model's phases are unknown).
          */
@@ -1335,7 +1434,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Dynamics Loss Torque
+         * Loss-torque variation from a tachometer channel
          * @description Loss-torque variation from a tachometer channel (§10.1.3.3): per-revolution periods → speed →
          *     ΔT = I_zz·dω/dt, band-pass filtered; max − min, rms and the 0-p amplitude spectrum (decimated), in N m.
          *     I_zz defaults to the wheel's ``rotor_izz_kgm2``.
@@ -1357,7 +1456,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Dynamics Zero Crossing
+         * Zero-crossing friction step
          * @description Zero-crossing friction step (mean after − before) and ripple max − min of a torque channel around the
          *     first sign change of a speed channel (§10.1.3.4, fig. 10.1.3.4-2).
          */
@@ -1378,7 +1477,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Dynamics Isolator Identify
+         * ω_n and ζ of a spring–mass–damper isolator from a measured |T| or complex FRF
          * @description ω_n and ζ of a spring–mass–damper isolator from a measured |T| or complex FRF (§10.2.2.2): the
          *     half-power estimate or a least-squares fit of eq. 10.2.2.2-5, with the fitted curve at ``freq_hz``.
          */
@@ -1399,7 +1498,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Dynamics Coupled Response
+         * The coupled analysis of N sources on a structure
          * @description The coupled analysis of N sources on a structure (eqs. 6.4-1, I.4-1) per frequency: interface force
          *     F₂ = ˢM(ˢM + ᴰM)⁻¹ᴰW, interface acceleration A₂ and, when ˢG is given, A₁ = ˢG·A₂. Complex arrays are
          *     given as ``re`` / ``im``; for large inputs upload an HDF5 file to ``…/coupled-response/hdf5``.
@@ -1421,7 +1520,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Dynamics Dynamic Mass
+         * The dynamic mass M(ω) = M_S + Σ_i ω²·H_i(ω)·M_ei from modal data
          * @description The dynamic mass M(ω) = M_S + Σ_i ω²·H_i(ω)·M_ei from modal data (eq. II.1-35): natural frequencies,
          *     damping ratios and effective masses (or coupling vectors δ_i and modal masses μ_i, M_ei = δ_i·δ_iᵀ/μ_i),
          *     with the static mass M_S or the residual mass M_R = M_S − Σ M_ei. Complex values as re / im (and |M|,
@@ -1445,7 +1544,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Dynamics Coupled Response Hdf5
+         * The coupled analysis
          * @description The coupled analysis (eqs. 6.4-1, I.4-1) from an HDF5 file sent as the raw body: datasets
          *     ``freq_hz`` (n_freq,), ``structure_dynamic_mass`` (n_freq, n, n), ``source_dynamic_mass`` (n_freq, n, n)
          *     or per-source blocks (N, n_freq, d, d), ``blocked_force`` (n_freq, n), optional ``structure_transfer``
@@ -1466,8 +1565,10 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Models List
-         * @description The project's disturbance models (a supplier sees only its organisation's).
+         * The project's disturbance models, oldest first, filtered
+         * @description The project's disturbance models, oldest first, filtered (a supplier sees only its organisation's):
+         *     ``?state=approved`` the models a pipeline may fetch, ``&updated_since=…`` those changed since its last
+         *     run.
          */
         get: operations["models_list"];
         put?: never;
@@ -1488,7 +1589,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Models Create
+         * A disturbance model of this equipment for one requirement item; it has no version yet
          * @description A disturbance model of this equipment for one requirement item; it has no version yet.
          */
         post: operations["models_create"];
@@ -1505,7 +1606,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Models Get */
+        /**
+         * One disturbance model with its version counts and states
+         * @description One disturbance model with its version counts and states.
+         */
         get: operations["models_get"];
         put?: never;
         post?: never;
@@ -1513,7 +1617,7 @@ export interface paths {
         options?: never;
         head?: never;
         /**
-         * Models Update
+         * Rename or describe a model (its versions do not change)
          * @description Rename or describe a model (its versions do not change).
          */
         patch: operations["models_update"];
@@ -1526,11 +1630,14 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Models Versions List */
+        /**
+         * The model's versions, oldest first, with the review actions the caller may apply to each
+         * @description The model's versions, oldest first, with the review actions the caller may apply to each.
+         */
         get: operations["models_versions_list"];
         put?: never;
         /**
-         * Models Versions Create
+         * A new draft version with one representation per axis
          * @description A new draft version with one representation per axis. Each representation is checked by the
          *     science (a bad one answers 422 naming ``["body", "representations", i, field]``) and stored in its
          *     normalised form, so what is read back is exactly what the evaluation uses.
@@ -1552,7 +1659,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Models Versions Build
+         * A new draft version built from analysis results: `source` `lines`
          * @description A new draft version built from analysis results: ``source`` ``lines`` (line spectrum), ``spectrum``
          *     (PSD / narrowband envelope of several runs or units, ``variation`` says how they are combined),
          *     ``statistics`` (table 6.3.4-1) or ``waterfall`` (speed dependent: ``mode`` ``per_order`` a harmonic
@@ -1576,7 +1683,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Models Versions Import
+         * A new draft version from an exported `dmhub.disturbance-model/1` document (`…/export?format=json`)
          * @description A new draft version from an exported ``dmhub.disturbance-model/1`` document (``…/export?format=json``).
          *     When the document has ``content_sha256`` it must match its content; the document's model, version
          *     and provenance are recorded in the new version's provenance.
@@ -1595,7 +1702,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Models Versions Get */
+        /**
+         * One version of a model: representations, conditions of use, provenance, review actions
+         * @description One version of a model: representations, conditions of use, provenance, review actions.
+         */
         get: operations["models_versions_get"];
         put?: never;
         post?: never;
@@ -1613,7 +1723,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Models Versions Spectrum
+         * The version evaluated on a frequency grid: per axis the PSD [unit²/Hz] or the narrowband RMS per bin of Δf [unit rms] on the bins k·Δf in [f_min_hz
          * @description The version evaluated on a frequency grid: per axis the PSD [unit²/Hz] or the narrowband RMS per bin
          *     of Δf [unit rms] on the bins k·Δf in [f_min_hz, f_max_hz], or the lines (0-p or rms). Lines have no
          *     PSD and continuous spectra no lines: those requests answer 422 naming both.
@@ -1635,7 +1745,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Models Versions Time Series
+         * The version as a time series at `fs_hz` for `duration_s`, with the phases as given or random from a recorded seed
          * @description The version as a time series at ``fs_hz`` for ``duration_s``, with the phases as given or random
          *     from a recorded seed (each axis reports the phases and seed it used).
          */
@@ -1656,7 +1766,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Models Versions Time Series Figure
+         * The version evaluated like `…/time-series` as the standard time-series figure
          * @description The version evaluated like ``…/time-series`` as the standard time-series figure
          *     (:func:`dmhub.figures.timeseries_figure`): one row per unit (forces in N together, torques in N m
          *     together), time [s] below, each axis decimated on the server to a min/max envelope of at most
@@ -1680,7 +1790,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Models Versions Figure
+         * The version evaluated like `…/spectrum` as the standard plotly figure: a spectrum per axis
          * @description The version evaluated like ``…/spectrum`` as the standard plotly figure: a spectrum per axis (one
          *     row each) or a stem plot of the lines, optionally with a requirement set's envelope lines.
          */
@@ -1701,7 +1811,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Models Versions Speed Figure
+         * The spectra a speed spectrum stores, one per measured speed, as the standard waterfall heatmap
          * @description The spectra a speed spectrum stores, one per measured speed, as the standard waterfall heatmap
          *     (frequency [Hz] across, speed [rpm] up, colour the model's PSD or narrowband RMS): the measurements
          *     themselves, without interpolation. ``…/figure?speed_rpm=`` draws the spectrum at one speed
@@ -1724,7 +1834,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Models Versions Export
+         * The version for system analyses: the versioned JSON document `dmhub.disturbance-model/1`
          * @description The version for system analyses: the versioned JSON document ``dmhub.disturbance-model/1`` (re-imports
          *     exactly), CSV per axis (or the cross-spectral matrix), MATLAB .mat or HDF5 (layouts in
          *     :mod:`dmhub.disturbance_models.document`).
@@ -1748,7 +1858,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Models Variation
+         * Combine several units or runs of one axis
          * @description Combine several units or runs of one axis (table 6.3.5-1): worst-case, margin (nominal × factor or
          *     + percent %) or statistical (mean + kσ, RMS), per bin on one grid or per line matched by frequency.
          *     Instant; nothing is stored.
@@ -1768,7 +1878,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Documents Get
+         * The version's description document
          * @description The version's description document; before the first save (``stored`` false, nothing is written)
          *     the previous version's document, else the template: guidance and directives in each section and every
          *     field of the electronic data with the definitions and units the schema knows. ``missing`` lists what
@@ -1776,7 +1886,7 @@ export interface paths {
          */
         get: operations["documents_get"];
         /**
-         * Documents Update
+         * Save the document of a draft version (409 for any other state)
          * @description Save the document of a draft version (409 for any other state). It may be saved incomplete;
          *     ``missing`` says what is left. An unknown directive (``{{paramters}}``) is refused (422).
          */
@@ -1796,7 +1906,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Documents Render
+         * The document rendered with its directives expanded: the parameter
          * @description The document rendered with its directives expanded: the parameter, condition, field, provenance and
          *     compliance tables and the version's figures. PDF: A4 via WeasyPrint with vector (SVG) figures; takes
          *     a few seconds (Chromium renders the figures).
@@ -1817,11 +1927,14 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Documents Attachments List */
+        /**
+         * The version's attachments (test reports, drawings …), oldest first
+         * @description The version's attachments (test reports, drawings …), oldest first.
+         */
         get: operations["documents_attachments_list"];
         put?: never;
         /**
-         * Documents Attachments Create
+         * Attach a file
          * @description Attach a file (multipart: ``file``, ``kind`` certificate | report | drawing | other,
          *     ``description``) to a draft version's document. The type comes from the content: PDF, PNG, JPEG,
          *     plain text or CSV (415 otherwise, or when the name says another type); at most
@@ -1842,7 +1955,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Documents Attachments Content
+         * The attached file, byte for byte, with its sniffed media type
          * @description The attached file, byte for byte, with its sniffed media type.
          */
         get: operations["documents_attachments_content"];
@@ -1865,7 +1978,7 @@ export interface paths {
         put?: never;
         post?: never;
         /**
-         * Documents Attachments Delete
+         * Remove an attachment of a draft version (409 for any other state)
          * @description Remove an attachment of a draft version (409 for any other state).
          */
         delete: operations["documents_attachments_delete"];
@@ -1881,11 +1994,14 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Requirements List */
+        /**
+         * The project's requirement sets (envelopes per requirement item), oldest first
+         * @description The project's requirement sets (envelopes per requirement item), oldest first.
+         */
         get: operations["requirements_list"];
         put?: never;
         /**
-         * Requirements Create
+         * A requirement set: envelope lines per axis for one requirement item
          * @description A requirement set: envelope lines per axis for one requirement item. Each line, axis and segment
          *     is checked (a bad one answers 422 naming ``["body", "lines", i, "axes", j, "segments", k, field]``).
          */
@@ -1906,7 +2022,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Requirements Preview
+         * Envelope values of lines being edited (not saved) on a grid, with their vertices and joins, for the editor's live plot
          * @description Envelope values of lines being edited (not saved) on a grid, with their vertices and joins, for the
          *     editor's live plot; with ``figure: true`` also the requirement figure the editor draws.
          */
@@ -1924,16 +2040,22 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Requirements Get */
+        /**
+         * One requirement set with its envelopes
+         * @description One requirement set with its envelopes.
+         */
         get: operations["requirements_get"];
         put?: never;
         post?: never;
-        /** Requirements Delete */
+        /**
+         * Delete a requirement set
+         * @description Delete a requirement set.
+         */
         delete: operations["requirements_delete"];
         options?: never;
         head?: never;
         /**
-         * Requirements Update
+         * Edit a set
          * @description Edit a set. Compliance results keep the snapshot of the requirement they were judged against.
          */
         patch: operations["requirements_update"];
@@ -1947,7 +2069,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Requirements Envelope
+         * The set's envelopes on a grid: `n_points` log- or linearly spaced in [f_min_hz, f_max_hz]
          * @description The set's envelopes on a grid: ``n_points`` log- or linearly spaced in [f_min_hz, f_max_hz] (default
          *     the band), or the bins k·Δf with ``delta_f_hz``; null outside the band.
          */
@@ -1968,9 +2090,8 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Compliance List
-         * @description Compliance results, newest first (a supplier sees only its organisation's); total in
-         *     ``X-Total-Count``.
+         * Compliance results, newest first (a supplier sees only its organisation's)
+         * @description Compliance results, newest first (a supplier sees only its organisation's).
          */
         get: operations["compliance_list"];
         put?: never;
@@ -1989,7 +2110,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Compliance Get
+         * The report: overall verdict
          * @description The report: overall verdict; per envelope line and axis the verdict (pass / fail / not assessable),
          *     the worst margin 20·log10(limit/value) dB (10·log10 for a PSD) and its frequency, the exceeding ranges
          *     and the point counts; the flight-model-vs-model comparison; the requirement as judged.
@@ -2011,7 +2132,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Compliance Table
+         * The results table: one row per envelope line and axis
          * @description The results table: one row per envelope line and axis.
          */
         get: operations["compliance_table"];
@@ -2031,7 +2152,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Compliance Speed Sweep
+         * Margin against speed of a model judged over a speed range: per speed of the grid the smallest margin over the axes
          * @description Margin against speed of a model judged over a speed range: per speed of the grid the smallest
          *     margin over the axes, the axis and frequency that set it, and each axis's margin [dB].
          */
@@ -2052,7 +2173,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Compliance Speed Figure
+         * Margin against speed of one envelope line
          * @description Margin against speed of one envelope line (plotly ``{"data", "layout"}``): the smallest margin over
          *     the axes at each speed of the grid, each axis dotted, the line / breakpoint crossings marked, the worst
          *     case (speed, margin, frequency, axis) marked and written. A result judged at one speed has no sweep:
@@ -2075,7 +2196,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Compliance Figure Get
+         * The compliance figure of one envelope line
          * @description The compliance figure of one envelope line (plotly ``{"data", "layout"}``): per axis the measured
          *     value against the requirement, exceeding ranges red, not-assessable bins grey, a PASS / FAIL badge and
          *     the worst margin; the other lines of the requirement dotted.
@@ -2097,13 +2218,13 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Reviews Transitions List
+         * The version's decision record: every state change, oldest first, with actor and reason
          * @description The version's decision record: every state change, oldest first, with actor and reason.
          */
         get: operations["reviews_transitions_list"];
         put?: never;
         /**
-         * Reviews Transition
+         * Move the version on
          * @description Move the version on (see the states in the README): suppliers ``submit`` (the description document
          *     must be complete: 409 listing what is missing) and ``withdraw``; reviewers ``start_review``, ``approve``
          *     (supersedes the previously approved version of the same equipment and item) and ``request_changes``.
@@ -2126,7 +2247,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Reviews History
+         * The model's history
          * @description The model's history, oldest first: created, versions created, document edits, transitions with their
          *     reasons, comments and resolved threads.
          */
@@ -2147,7 +2268,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Reviews Approved Models
+         * The current approved version of each disturbance model of the equipment
          * @description The current approved version of each disturbance model of the equipment (at most one per
          *     requirement item) — what analysis pipelines fetch (a ``read`` API token is enough).
          */
@@ -2168,7 +2289,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Reviews Inbox
+         * What waits for the caller: reviewers the versions submitted or in review
          * @description What waits for the caller: reviewers the versions submitted or in review; suppliers their
          *     organisation's versions sent back (not yet continued in a newer version) and those waiting for a
          *     decision. Viewers and admins have nothing to act on (empty lists).
@@ -2190,13 +2311,13 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Reviews Comments List
+         * The version's comment threads, oldest first, each with its replies
          * @description The version's comment threads, oldest first, each with its replies.
          */
         get: operations["reviews_comments_list"];
         put?: never;
         /**
-         * Reviews Comments Create
+         * A new thread
          * @description A new thread (optionally anchored: an axis of the version, a frequency range, a line, a section of
          *     the document) or, with ``parent_id``, a reply. 409 once the version's review is over.
          */
@@ -2221,7 +2342,7 @@ export interface paths {
         options?: never;
         head?: never;
         /**
-         * Reviews Comments Update
+         * Edit a comment's text (its author only; 403 for anyone else)
          * @description Edit a comment's text (its author only; 403 for anyone else).
          */
         patch: operations["reviews_comments_update"];
@@ -2237,7 +2358,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Reviews Comments Resolve
+         * Resolve a thread (at its first comment; resolving a resolved thread changes nothing)
          * @description Resolve a thread (at its first comment; resolving a resolved thread changes nothing).
          */
         post: operations["reviews_comments_resolve"];
@@ -2257,7 +2378,7 @@ export interface paths {
         get?: never;
         put?: never;
         /**
-         * Reviews Comments Reopen
+         * Reopen a resolved thread (at its first comment; reopening an open thread changes nothing)
          * @description Reopen a resolved thread (at its first comment; reopening an open thread changes nothing).
          */
         post: operations["reviews_comments_reopen"];
@@ -2275,7 +2396,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Reviews Diff
+         * What changed from version `against` to this one: conditions, each axis
          * @description What changed from version ``against`` to this one: conditions, each axis (scalar fields, line
          *     tables matched by frequency, other arrays) and the description document's text (unified diffs).
          */
@@ -2296,7 +2417,7 @@ export interface paths {
             cookie?: never;
         };
         /**
-         * Reviews Diff Figure
+         * Both versions overlaid, one row per axis: line tables as stems
          * @description Both versions overlaid, one row per axis: line tables as stems (rms), continuous spectra as the
          *     narrowband RMS per bin of ``delta_f_hz`` — the older version grey, the newer in colour. Axes that
          *     cannot be drawn as a spectrum (statistics, waveforms without one) are listed in
@@ -2367,6 +2488,85 @@ export interface components {
              */
             stiffness: number;
         };
+        /**
+         * AnalysisDefaultsRead
+         * @description What the server uses for each processing parameter left out (``null``) for one equipment kind and
+         *     measurement method (``analyses/defaults.py``: the case table of DOMAIN.md §4, manual §10), and the
+         *     vocabularies of the analysis forms. A result's ``resolved`` parameters say what was computed.
+         */
+        AnalysisDefaultsRead: {
+            /**
+             * Equipment Kind
+             * @enum {string}
+             */
+            equipment_kind: "reaction_wheel" | "momentum_wheel" | "iru_gyro" | "cryocooler" | "paddle_drive" | "antenna_drive" | "other";
+            /** Method */
+            method: ("dynamometer_6axis" | "force_links" | "spring_table" | "air_bearing_1d" | "air_bearing_2d" | "cross_spring_table" | "tach_period" | "torque_ripple_meter") | null;
+            /**
+             * Key
+             * @description the case's short name: wheel_kistler, wheel_air, iru, drive, other …
+             */
+            key: string;
+            /**
+             * Case
+             * @description the case, with the manual's section
+             */
+            case: string;
+            /**
+             * Window
+             * @enum {string}
+             */
+            window: "rectangular" | "hanning" | "hamming" | "blackman-harris" | "flattop";
+            /**
+             * Resolution Hz
+             * @description frequency resolution [Hz]; null when segment_s is set
+             */
+            resolution_hz: number | null;
+            /**
+             * Segment S
+             * @description segment duration [s]; null when resolution_hz is set
+             */
+            segment_s: number | null;
+            /** Overlap */
+            overlap: number;
+            /**
+             * Zero Pad Pow2
+             * @description zero-pad a default segment to the next power of two
+             */
+            zero_pad_pow2: boolean;
+            /** Remove Mean */
+            remove_mean: boolean;
+            /** Detrend Order */
+            detrend_order: number | null;
+            /** Lowpass Hz */
+            lowpass_hz: number | null;
+            /** Highpass Hz */
+            highpass_hz: number | null;
+            /**
+             * Band Hz
+             * @description band of interest [Hz], null = open
+             */
+            band_hz: [
+                number | null,
+                number | null
+            ];
+            /**
+             * Windows
+             * @description every window of table VI.1-1 with its cosine coefficients a0, a1, …
+             */
+            windows: {
+                [key: string]: number[];
+            };
+            /** Averages */
+            averages: ("mean" | "median" | "max-hold")[];
+            /**
+             * Params
+             * @description the parameter fields of each analysis kind (nothing else may be sent in its params)
+             */
+            params: {
+                [key: string]: string[];
+            };
+        };
         /** AnalysisListItem */
         AnalysisListItem: {
             /**
@@ -2410,6 +2610,34 @@ export interface components {
              * Format: date-time
              */
             created_at: string;
+        };
+        /**
+         * AnalysisPage
+         * @description A page of analysis results.
+         */
+        AnalysisPage: {
+            /** Items */
+            items: components["schemas"]["AnalysisListItem"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
         };
         /** AnalysisRead */
         AnalysisRead: {
@@ -2541,6 +2769,34 @@ export interface components {
             section?: string | null;
         };
         /**
+         * ApprovedVersionPage
+         * @description A page of approved versions.
+         */
+        ApprovedVersionPage: {
+            /** Items */
+            items: components["schemas"]["ApprovedVersionRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
+        };
+        /**
          * ApprovedVersionRead
          * @description A current approved version with the model it belongs to (what analysis pipelines fetch).
          */
@@ -2559,9 +2815,10 @@ export interface components {
             number: number;
             /**
              * State
-             * @description draft, submitted, in_review, approved, changes_requested, withdrawn or superseded (dmhub.reviews.workflow)
+             * @description the review state (dmhub.reviews.workflow)
+             * @enum {string}
              */
-            state: string;
+            state: "draft" | "submitted" | "in_review" | "approved" | "changes_requested" | "withdrawn" | "superseded";
             /**
              * State Changed At
              * @description when the state last changed
@@ -2619,6 +2876,34 @@ export interface components {
              * Format: uuid
              */
             equipment_id: string;
+        };
+        /**
+         * AttachmentPage
+         * @description A page of attachments.
+         */
+        AttachmentPage: {
+            /** Items */
+            items: components["schemas"]["AttachmentRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
         };
         /** AttachmentRead */
         AttachmentRead: {
@@ -2717,19 +3002,33 @@ export interface components {
                 [key: string]: unknown;
             };
         };
-        /** AuditPage */
+        /**
+         * AuditPage
+         * @description A page of audit events.
+         */
         AuditPage: {
             /** Items */
             items: components["schemas"]["AuditEventRead"][];
             /**
              * Total
-             * @description matching events in all pages
+             * @description matching rows in all pages
              */
             total: number;
-            /** Limit */
+            /**
+             * Limit
+             * @description the page size asked for
+             */
             limit: number;
-            /** Offset */
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
             offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
         };
         /** AxisDiff */
         AxisDiff: {
@@ -2898,6 +3197,34 @@ export interface components {
              * @default
              */
             notes: string;
+        };
+        /**
+         * CampaignPage
+         * @description A page of campaigns.
+         */
+        CampaignPage: {
+            /** Items */
+            items: components["schemas"]["CampaignRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
         };
         /** CampaignRead */
         CampaignRead: {
@@ -3272,6 +3599,34 @@ export interface components {
              * Format: date-time
              */
             created_at: string;
+        };
+        /**
+         * CompliancePage
+         * @description A page of compliance results.
+         */
+        CompliancePage: {
+            /** Items */
+            items: components["schemas"]["ComplianceListItem"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
         };
         /** ComplianceRead */
         ComplianceRead: {
@@ -3977,6 +4332,34 @@ export interface components {
              */
             created_at: string;
         };
+        /**
+         * DynamicsResultPage
+         * @description A page of dynamics results.
+         */
+        DynamicsResultPage: {
+            /** Items */
+            items: components["schemas"]["DynamicsResultListItem"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
+        };
         /** DynamicsResultRead */
         DynamicsResultRead: {
             /**
@@ -4137,6 +4520,34 @@ export interface components {
              * @description owning supplier organisation; defaults to the supplier's own
              */
             organisation_id?: string | null;
+        };
+        /**
+         * EquipmentPage
+         * @description A page of equipment.
+         */
+        EquipmentPage: {
+            /** Items */
+            items: components["schemas"]["EquipmentRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
         };
         /** EquipmentRead */
         EquipmentRead: {
@@ -4400,6 +4811,34 @@ export interface components {
             details: {
                 [key: string]: unknown;
             };
+        };
+        /**
+         * HistoryPage
+         * @description A page of a model's history.
+         */
+        HistoryPage: {
+            /** Items */
+            items: components["schemas"]["HistoryEventRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
         };
         /** InboxItem */
         InboxItem: {
@@ -4723,6 +5162,34 @@ export interface components {
             lines?: components["schemas"]["IsolatorLine"][];
             gyro_sum?: components["schemas"]["GyroSumRequest"] | null;
         };
+        /**
+         * JigCorrectionPage
+         * @description A page of jig corrections.
+         */
+        JigCorrectionPage: {
+            /** Items */
+            items: components["schemas"]["JigCorrectionRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
+        };
         /** JigCorrectionRead */
         JigCorrectionRead: {
             /**
@@ -4779,21 +5246,36 @@ export interface components {
         /**
          * JobCreate
          * @description Start a job. ``params`` are checked against the kind's parameter model before anything is
-         *     created: a bad one answers 422 naming the field (``["body", "params", "overlap"]``).
+         *         created: a bad one answers 422 naming the field (``["body", "params", "overlap"]``).
          */
-        JobCreate: {
+        JobCreate: components["schemas"]["ComplianceJobCreate"] | components["schemas"]["DynamicsEvaluateJobCreate"] | components["schemas"]["GyroValidityJobCreate"] | components["schemas"]["LinesJobCreate"] | components["schemas"]["SpectrogramJobCreate"] | components["schemas"]["SpectrumJobCreate"] | components["schemas"]["StatisticsJobCreate"] | components["schemas"]["TransferJobCreate"] | components["schemas"]["WaterfallJobCreate"] | components["schemas"]["WheelFitJobCreate"];
+        /**
+         * JobKindPage
+         * @description A page of job kinds.
+         */
+        JobKindPage: {
+            /** Items */
+            items: components["schemas"]["JobKindRead"][];
             /**
-             * Kind
-             * @description a job kind of GET …/job-kinds
+             * Total
+             * @description matching rows in all pages
              */
-            kind: string;
+            total: number;
             /**
-             * Params
-             * @description the kind's parameters
+             * Limit
+             * @description the page size asked for
              */
-            params?: {
-                [key: string]: unknown;
-            };
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
         };
         /** JobKindRead */
         JobKindRead: {
@@ -4811,19 +5293,33 @@ export interface components {
                 [key: string]: unknown;
             };
         };
-        /** JobPage */
+        /**
+         * JobPage
+         * @description A page of jobs.
+         */
         JobPage: {
             /** Items */
             items: components["schemas"]["JobRead"][];
             /**
              * Total
-             * @description matching jobs in all pages
+             * @description matching rows in all pages
              */
             total: number;
-            /** Limit */
+            /**
+             * Limit
+             * @description the page size asked for
+             */
             limit: number;
-            /** Offset */
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
             offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
         };
         /** JobRead */
         JobRead: {
@@ -5309,6 +5805,34 @@ export interface components {
              */
             organisation_id?: string | null;
         };
+        /**
+         * MembershipPage
+         * @description A page of project members.
+         */
+        MembershipPage: {
+            /** Items */
+            items: components["schemas"]["MembershipRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
+        };
         /** MembershipRead */
         MembershipRead: {
             /**
@@ -5391,6 +5915,34 @@ export interface components {
              */
             description: string;
         };
+        /**
+         * ModelPage
+         * @description A page of disturbance models.
+         */
+        ModelPage: {
+            /** Items */
+            items: components["schemas"]["ModelRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
+        };
         /** ModelRead */
         ModelRead: {
             /**
@@ -5445,7 +5997,7 @@ export interface components {
              * Latest State
              * @description state of the newest version
              */
-            latest_state?: string | null;
+            latest_state?: ("draft" | "submitted" | "in_review" | "approved" | "changes_requested" | "withdrawn" | "superseded") | null;
             /**
              * Approved Version Number
              * @description number of the current approved version (None when there is none)
@@ -5518,6 +6070,34 @@ export interface components {
          * @enum {string}
          */
         OrganisationKind: "supplier" | "integrator";
+        /**
+         * OrganisationPage
+         * @description A page of organisations.
+         */
+        OrganisationPage: {
+            /** Items */
+            items: components["schemas"]["OrganisationRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
+        };
         /** OrganisationRead */
         OrganisationRead: {
             /**
@@ -5607,6 +6187,34 @@ export interface components {
              */
             description: string;
         };
+        /**
+         * ProjectPage
+         * @description A page of projects.
+         */
+        ProjectPage: {
+            /** Items */
+            items: components["schemas"]["ProjectRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
+        };
         /** ProjectRead */
         ProjectRead: {
             /**
@@ -5660,6 +6268,34 @@ export interface components {
              * @description a failing required check makes the instance not ready (503); any other makes it degraded (200)
              */
             required: boolean;
+        };
+        /**
+         * RecordingPage
+         * @description A page of recordings.
+         */
+        RecordingPage: {
+            /** Items */
+            items: components["schemas"]["RecordingRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
         };
         /** RecordingRead */
         RecordingRead: {
@@ -5775,6 +6411,34 @@ export interface components {
                 [key: string]: unknown;
             }[];
         };
+        /**
+         * RequirementSetPage
+         * @description A page of requirement sets.
+         */
+        RequirementSetPage: {
+            /** Items */
+            items: components["schemas"]["RequirementSetRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
+        };
         /** RequirementSetRead */
         RequirementSetRead: {
             /**
@@ -5870,6 +6534,34 @@ export interface components {
             resolved_at: string | null;
             resolved_by: components["schemas"]["UserRef"] | null;
         };
+        /**
+         * ReviewThreadPage
+         * @description A page of comment threads.
+         */
+        ReviewThreadPage: {
+            /** Items */
+            items: components["schemas"]["ReviewThreadRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
+        };
         /** ReviewThreadRead */
         ReviewThreadRead: {
             /**
@@ -5942,6 +6634,34 @@ export interface components {
              * @default
              */
             notes: string;
+        };
+        /**
+         * RunPage
+         * @description A page of runs.
+         */
+        RunPage: {
+            /** Items */
+            items: components["schemas"]["RunRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
         };
         /** RunRead */
         RunRead: {
@@ -6553,6 +7273,34 @@ export interface components {
              */
             secret: string;
         };
+        /**
+         * TokenPage
+         * @description A page of personal API tokens.
+         */
+        TokenPage: {
+            /** Items */
+            items: components["schemas"]["TokenRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
+        };
         /** TokenRead */
         TokenRead: {
             /**
@@ -6593,6 +7341,34 @@ export interface components {
          * @enum {string}
          */
         TokenScope: "read" | "read-write";
+        /**
+         * TransitionPage
+         * @description A page of a version's transitions.
+         */
+        TransitionPage: {
+            /** Items */
+            items: components["schemas"]["TransitionRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
+        };
         /** TransitionRead */
         TransitionRead: {
             /**
@@ -6660,6 +7436,34 @@ export interface components {
              */
             size_bytes?: number | null;
         };
+        /**
+         * UploadPage
+         * @description A page of uploads.
+         */
+        UploadPage: {
+            /** Items */
+            items: components["schemas"]["UploadRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
+        };
         /** UploadRead */
         UploadRead: {
             /**
@@ -6725,6 +7529,34 @@ export interface components {
              * @default false
              */
             is_site_admin: boolean;
+        };
+        /**
+         * UserPage
+         * @description A page of user accounts.
+         */
+        UserPage: {
+            /** Items */
+            items: components["schemas"]["UserRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
         };
         /** UserRead */
         UserRead: {
@@ -6956,9 +7788,10 @@ export interface components {
             number: number;
             /**
              * State
-             * @description draft, submitted, in_review, approved, changes_requested, withdrawn or superseded (dmhub.reviews.workflow)
+             * @description the review state (dmhub.reviews.workflow)
+             * @enum {string}
              */
-            state: string;
+            state: "draft" | "submitted" | "in_review" | "approved" | "changes_requested" | "withdrawn" | "superseded";
             /**
              * State Changed At
              * @description when the state last changed
@@ -7031,9 +7864,10 @@ export interface components {
             number: number;
             /**
              * State
-             * @description draft, submitted, in_review, approved, changes_requested, withdrawn or superseded (dmhub.reviews.workflow)
+             * @description the review state (dmhub.reviews.workflow)
+             * @enum {string}
              */
-            state: string;
+            state: "draft" | "submitted" | "in_review" | "approved" | "changes_requested" | "withdrawn" | "superseded";
             /**
              * State Changed At
              * @description when the state last changed
@@ -7060,6 +7894,34 @@ export interface components {
              * Format: date-time
              */
             created_at: string;
+        };
+        /**
+         * VersionSummaryPage
+         * @description A page of a model's versions.
+         */
+        VersionSummaryPage: {
+            /** Items */
+            items: components["schemas"]["VersionSummary"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
         };
         /**
          * WaterfallBuild
@@ -7432,6 +8294,1535 @@ export interface components {
         } & {
             [key: string]: unknown;
         };
+        /**
+         * ComplianceJobCreate
+         * @description Start a 'compliance' job. a measured spectrum or line table, or a model (at a speed), against a requirement set: pass / fail / not assessable per axis, worst margin, exceeding ranges; flight model vs model
+         */
+        ComplianceJobCreate: {
+            /**
+             * @description the job kind (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "compliance";
+            /** @description a measured spectrum or line table, or a model (at a speed), against a requirement set: pass / fail / not assessable per axis, worst margin, exceeding ranges; flight model vs model */
+            params: components["schemas"]["ComplianceParams"];
+        };
+        /**
+         * ComplianceParams
+         * @description ``compliance``: judge a measured analysis (a ``spectrum`` result — with its background S/N mask
+         *     when it has one — or a ``lines`` table), a model version, or a model version at a speed, against the
+         *     envelope lines of a requirement set; optionally compare the measurement with a model version
+         *     (flight model vs model).
+         *
+         *     Quantities must match the envelope's (kind, unit, Δf): ``measured_quantity="auto"`` picks the
+         *     envelope's from a spectrum (PSD or narrowband RMS of the analysis's own bins); anything else that does
+         *     not match is refused before the job exists, unless ``convert`` allows a defined conversion
+         *     (sqrt(PSD·Δf), 0-p ↔ rms by √2), which the report records.
+         */
+        ComplianceParams: {
+            /**
+             * Requirement Set Id
+             * Format: uuid
+             */
+            requirement_set_id: string;
+            /**
+             * Lines
+             * @description envelope lines to judge against (default all)
+             * @default null
+             */
+            lines: string[] | null;
+            /**
+             * Analysis Id
+             * @description a spectrum or lines analysis
+             * @default null
+             */
+            analysis_id: string | null;
+            /**
+             * Model Version Id
+             * @description a model version
+             * @default null
+             */
+            model_version_id: string | null;
+            /**
+             * Speed Rpm
+             * @description speed [rpm] to evaluate speed-dependent models at (default the analysed run's speed)
+             * @default null
+             */
+            speed_rpm: number | null;
+            /**
+             * Speed Range Rpm
+             * @description model subject: judge at every speed of [lo, hi] rpm (a uniform grid of speed_points plus every speed where a line h·Ω crosses an envelope breakpoint or a wheel mode); default, when the model is speed dependent and speed_rpm is not given: the model's own speed range
+             * @default null
+             */
+            speed_range_rpm: [
+                number,
+                number
+            ] | null;
+            /**
+             * Speed Points
+             * @description uniform points of the speed grid (both ends included)
+             * @default 201
+             */
+            speed_points: number;
+            /**
+             * Measured Quantity
+             * @description which quantity of the analysis to judge (auto: the envelope's)
+             * @default auto
+             * @enum {string}
+             */
+            measured_quantity: "auto" | "psd" | "narrowband_rms" | "amplitude" | "line_rms";
+            /**
+             * Convert
+             * @description allow a defined conversion to the envelope's quantity
+             * @default false
+             */
+            convert: boolean;
+            /**
+             * Use Background
+             * @description bins below the analysis's background S/N threshold are not assessable
+             * @default true
+             */
+            use_background: boolean;
+            /**
+             * Compare Model Version Id
+             * @description flight model vs model: flag where the measurement is above this model
+             * @default null
+             */
+            compare_model_version_id: string | null;
+            /**
+             * Channel Axes
+             * @description requirement axis of each measured channel (default the same name)
+             */
+            channel_axes?: {
+                [key: string]: string;
+            };
+            /**
+             * Delta F Hz
+             * @description model subject against a PSD envelope: the grid spacing k·Δf
+             * @default 1
+             */
+            delta_f_hz: number;
+            /**
+             * Match Tolerance Hz
+             * @description line matching (model comparison)
+             * @default 0.5
+             */
+            match_tolerance_hz: number;
+            /**
+             * Match Tolerance Rel
+             * @default 0
+             */
+            match_tolerance_rel: number;
+        };
+        /**
+         * DynamicsEvaluateJobCreate
+         * @description Start a 'dynamics_evaluate' job. a representation or a disturbance-model version evaluated to a long time series, a spectrum and / or lines
+         */
+        DynamicsEvaluateJobCreate: {
+            /**
+             * @description the job kind (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "dynamics_evaluate";
+            /** @description a representation or a disturbance-model version evaluated to a long time series, a spectrum and / or lines */
+            params?: components["schemas"]["DynamicsEvaluateParams"];
+        };
+        /**
+         * DynamicsEvaluateParams
+         * @description ``dynamics_evaluate``: a representation (any kind of §6.3 or a dynamics model) or the axes of a
+         *     disturbance-model version evaluated to a long time series, a spectrum and / or lines, stored as an HDF5
+         *     result (``…/dynamics/results/{id}``). For what is too large for the instant ``POST …/dynamics/evaluate``:
+         *     up to :data:`JOB_SERIES_SAMPLES` samples (:data:`JOB_STEPPER_SAMPLES` for a stepper drive) and
+         *     :data:`JOB_SPECTRUM_BINS` bins.
+         *
+         *     With a version, axis k of the evaluated axes takes the phase seed ``phase_seed + k`` (as
+         *     ``GET …/versions/{id}/time-series``); a single representation takes ``phase_seed``.
+         */
+        DynamicsEvaluateParams: {
+            /**
+             * Representation
+             * @description a representation's to_dict() (with its kind)
+             * @default null
+             */
+            representation: {
+                [key: string]: unknown;
+            } | null;
+            /**
+             * Model Version Id
+             * @description a disturbance-model version
+             * @default null
+             */
+            model_version_id: string | null;
+            /**
+             * Axes
+             * @description version: the axes to evaluate (default all)
+             * @default null
+             */
+            axes: string[] | null;
+            /**
+             * Equipment Id
+             * @description representation: the equipment it is for (its organisation owns the result)
+             * @default null
+             */
+            equipment_id: string | null;
+            /**
+             * Outputs
+             * @description what to compute
+             */
+            outputs?: ("time_series" | "spectrum" | "lines")[];
+            /**
+             * Speed Rpm
+             * @description for speed-dependent models [rpm]
+             * @default null
+             */
+            speed_rpm: number | null;
+            /**
+             * Fs Hz
+             * @description time series: sampling [Hz]
+             * @default null
+             */
+            fs_hz: number | null;
+            /**
+             * Duration S
+             * @description time series: length [s]
+             * @default null
+             */
+            duration_s: number | null;
+            /**
+             * Phase Seed
+             * @description time series: seed of random phases
+             * @default null
+             */
+            phase_seed: number | null;
+            /**
+             * Spectrum Quantity
+             * @description spectrum: the quantity of each bin
+             * @default narrowband_rms
+             * @enum {string}
+             */
+            spectrum_quantity: "narrowband_rms" | "psd";
+            /**
+             * F Min Hz
+             * @description spectrum: first bin centre [Hz]
+             * @default 0
+             */
+            f_min_hz: number;
+            /**
+             * Delta F Hz
+             * @description spectrum: bin width Δf [Hz]
+             * @default null
+             */
+            delta_f_hz: number | null;
+            /**
+             * N Bins
+             * @description spectrum: number of bins
+             * @default 1000
+             */
+            n_bins: number;
+            /**
+             * Line Quantity
+             * @description lines: amplitude
+             * @default line_0p
+             * @enum {string}
+             */
+            line_quantity: "line_0p" | "line_rms";
+            /**
+             * F Max Hz
+             * @description lines: highest line (where needed)
+             * @default null
+             */
+            f_max_hz: number | null;
+        };
+        /**
+         * EtgParametersBody
+         * @description Constants of a single-gimbal ETG (TM-568 table 1 when omitted).
+         */
+        EtgParametersBody: {
+            /**
+             * Rotor A Nms2
+             * @description rotor A about x_r [N m s²]
+             */
+            rotor_a_nms2: number;
+            /**
+             * Rotor B Nms2
+             * @description rotor B about y_r [N m s²]
+             */
+            rotor_b_nms2: number;
+            /**
+             * Rotor C Nms2
+             * @description rotor C about z_r (spin) [N m s²]
+             */
+            rotor_c_nms2: number;
+            /**
+             * Gimbal A1 Nms2
+             * @description gimbal A1 [N m s²]
+             */
+            gimbal_a1_nms2: number;
+            /**
+             * Gimbal B1 Nms2
+             * @description gimbal B1 [N m s²]
+             */
+            gimbal_b1_nms2: number;
+            /**
+             * Gimbal C1 Nms2
+             * @description gimbal C1 [N m s²]
+             */
+            gimbal_c1_nms2: number;
+            /**
+             * Stiffness X1 Nm Per Rad
+             * @description hinge stiffness K_x1 [N m/rad]
+             */
+            stiffness_x1_nm_per_rad: number;
+            /**
+             * Stiffness Y1 Nm Per Rad
+             * @description hinge stiffness K_y1 [N m/rad]
+             */
+            stiffness_y1_nm_per_rad: number;
+            /**
+             * Damping X1 Nms
+             * @description hinge damping D_x1 [N m s]
+             * @default 0
+             */
+            damping_x1_nms: number;
+            /**
+             * Damping Y1 Nms
+             * @description hinge damping D_y1 [N m s]
+             * @default 0
+             */
+            damping_y1_nms: number;
+            /**
+             * Damping Rotor Case Nms
+             * @description rotor–case damping D_R [N m s]
+             * @default 0
+             */
+            damping_rotor_case_nms: number;
+            /**
+             * Drag Torque Nm
+             * @description drag torque T_D along the spin axis [N m]
+             * @default 0
+             */
+            drag_torque_nm: number;
+        };
+        /**
+         * GyroValidityJobCreate
+         * @description Start a 'gyro_validity' job. E_s of Craig's linear gyro solution over φ₀ × f for each β (TM-568)
+         */
+        GyroValidityJobCreate: {
+            /**
+             * @description the job kind (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "gyro_validity";
+            /** @description E_s of Craig's linear gyro solution over φ₀ × f for each β (TM-568) */
+            params: components["schemas"]["GyroValidityParams"];
+        };
+        /**
+         * GyroValidityParams
+         * @description ``gyro_validity``: E_s of Craig's linear solution (TM-568 eq. 3.5) over case-vibration amplitude φ₀
+         *     × frequency f for each axis angle β, against the memo's nonlinear model or the rigorous Lagrangian one.
+         *     One point is one ``solve_ivp`` simulation of ``duration_s`` (about a second for the memo's 2 s).
+         */
+        GyroValidityParams: {
+            /**
+             * Equipment Id
+             * @description the IRU the map is for (its organisation owns the result)
+             * @default null
+             */
+            equipment_id: string | null;
+            /**
+             * Reference
+             * @description the nonlinear model
+             * @default memo
+             * @enum {string}
+             */
+            reference: "memo" | "lagrange";
+            /**
+             * Start
+             * @description rotor inertially fixed, or at rest relative to the case
+             * @default inertially_fixed
+             * @enum {string}
+             */
+            start: "inertially_fixed" | "at_rest";
+            /**
+             * @description default: TM-568 table 1
+             * @default null
+             */
+            parameters: components["schemas"]["EtgParametersBody"] | null;
+            /**
+             * Amplitudes Deg
+             * @description case-vibration amplitudes φ₀ [deg]
+             */
+            amplitudes_deg: number[];
+            /**
+             * Frequencies Hz
+             * @description case-vibration frequencies f [Hz]
+             */
+            frequencies_hz: number[];
+            /**
+             * Axis Angles Deg
+             * @description β [deg]
+             */
+            axis_angles_deg?: number[];
+            /**
+             * Phase Deg
+             * @description initial phase of the case vibration [deg]
+             * @default 0
+             */
+            phase_deg: number;
+            /**
+             * Spin Rpm
+             * @description spin speed [rpm] (default: tuning speed)
+             * @default null
+             */
+            spin_rpm: number | null;
+            /**
+             * Duration S
+             * @description simulated time T (eq. 3.4) [s]
+             * @default 2
+             */
+            duration_s: number;
+            /**
+             * Sample Interval S
+             * @description sampling of E_crms [s]
+             * @default 0.001
+             */
+            sample_interval_s: number;
+            /**
+             * Case Angles
+             * @description gimbal-to-case angle conversion
+             * @default eq_2_23
+             * @enum {string}
+             */
+            case_angles: "eq_2_23" | "projection" | "tilt_vector";
+            /**
+             * Method
+             * @default DOP853
+             * @enum {string}
+             */
+            method: "DOP853" | "Radau";
+            /**
+             * Rtol
+             * @description solve_ivp relative tolerance
+             * @default 1e-10
+             */
+            rtol: number;
+            /**
+             * Limit Percent
+             * @description validity limit on E_s [%] (the memo: 1 %)
+             * @default 1
+             */
+            limit_percent: number;
+        };
+        /**
+         * JigExcitation
+         * @description One hammer / shaker test: a recording with the excitation force at one point along one axis and
+         *     the six dynamometer outputs.
+         */
+        JigExcitation: {
+            /**
+             * Recording Id
+             * Format: uuid
+             */
+            recording_id: string;
+            /**
+             * Channel
+             * @description the excitation-force channel of that recording
+             */
+            channel: string;
+            /**
+             * Point
+             * @description index into points_m
+             */
+            point: number;
+            /**
+             * Axis
+             * @enum {string}
+             */
+            axis: "x" | "y" | "z";
+        };
+        /**
+         * JigParams
+         * @description Jig / dynamometer correction Q(ω) = S·R#(ω) (§7.2.1.1(2), App. III) from 3N excitation tests.
+         */
+        JigParams: {
+            /**
+             * Points M
+             * @description excitation points r_i [m]
+             */
+            points_m: number[][];
+            /** Reference M */
+            reference_m?: number[];
+            /** Excitations */
+            excitations: components["schemas"]["JigExcitation"][];
+            /**
+             * Apply To Recording Id
+             * @description an operating recording whose spectrum is corrected with Q
+             * @default null
+             */
+            apply_to_recording_id: string | null;
+            /**
+             * Correction
+             * @description matrix: S_WW = Q S_FF Qᴴ on the 6×6 cross-spectral matrix; per-axis-gain: |Q_ii|² on each axis's PSD (the paddle-drive case, §10.4.3.3)
+             * @default matrix
+             * @enum {string}
+             */
+            correction: "matrix" | "per-axis-gain";
+            /**
+             * Rcond
+             * @default 1e-10
+             */
+            rcond: number;
+        };
+        /**
+         * LinesJobCreate
+         * @description Start a 'lines' job. the labelled line table per channel
+         */
+        LinesJobCreate: {
+            /**
+             * @description the job kind (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "lines";
+            /** @description the labelled line table per channel */
+            params: components["schemas"]["LinesParams"];
+        };
+        /**
+         * LinesParams
+         * @description ``lines``: the labelled line table per channel (§6.3.1.2(1), §10.1.2.2), optionally with each line's
+         *     S/N against background runs of the same equipment and whether it is assessable (§7.3.1).
+         */
+        LinesParams: {
+            /**
+             * Window
+             * @description window of table VI.1-1
+             * @default null
+             */
+            window: ("rectangular" | "hanning" | "hamming" | "blackman-harris" | "flattop") | null;
+            /**
+             * Resolution Hz
+             * @description frequency resolution 1/T_segment [Hz] (segment = 1/resolution)
+             * @default null
+             */
+            resolution_hz: number | null;
+            /**
+             * Segment S
+             * @description segment duration t_ave [s]
+             * @default null
+             */
+            segment_s: number | null;
+            /**
+             * Segment Samples
+             * @description segment length [samples]
+             * @default null
+             */
+            segment_samples: number | null;
+            /**
+             * Overlap
+             * @description overlap ratio r, 0 <= r < 1
+             * @default null
+             */
+            overlap: number | null;
+            /**
+             * Nfft
+             * @description FFT length >= segment (zero padding)
+             * @default null
+             */
+            nfft: number | null;
+            /**
+             * Zero Pad Pow2
+             * @description zero-pad each segment to the next power of two
+             * @default null
+             */
+            zero_pad_pow2: boolean | null;
+            /**
+             * Average
+             * @description segment averaging
+             * @default mean
+             * @enum {string}
+             */
+            average: "mean" | "median" | "max-hold";
+            /**
+             * Remove Mean
+             * @description ① subtract the mean of each channel
+             * @default null
+             */
+            remove_mean: boolean | null;
+            /**
+             * Detrend Order
+             * @description ② remove a least-squares polynomial trend of this order
+             * @default null
+             */
+            detrend_order: number | null;
+            /**
+             * Highpass Hz
+             * @description zero-phase high-pass cut-off [Hz]
+             * @default null
+             */
+            highpass_hz: number | null;
+            /**
+             * Lowpass Hz
+             * @description zero-phase low-pass cut-off [Hz]
+             * @default null
+             */
+            lowpass_hz: number | null;
+            /**
+             * Filter Order
+             * @description Butterworth order of the filters (default 8 low, 4 high)
+             * @default null
+             */
+            filter_order: number | null;
+            /**
+             * Recording Id
+             * Format: uuid
+             * @description the recording to analyse
+             */
+            recording_id: string;
+            /**
+             * Channels
+             * @description channels to analyse (default: every force/torque/motion channel)
+             * @default null
+             */
+            channels: string[] | null;
+            /**
+             * Background Run Ids
+             * @description background-noise runs of the same equipment
+             */
+            background_run_ids?: string[];
+            /**
+             * Use Linked Backgrounds
+             * @description add the run's own background runs (background_before_id / background_after_id)
+             * @default false
+             */
+            use_linked_backgrounds: boolean;
+            /**
+             * Snr Threshold Db
+             * @description S/N a bin needs to be assessable against the background runs [dB] (default 6 dB)
+             * @default 6
+             */
+            snr_threshold_db: number;
+            /**
+             * Prominence Db
+             * @default 10
+             */
+            prominence_db: number;
+            /**
+             * Floor Window Hz
+             * @default null
+             */
+            floor_window_hz: number | null;
+            /**
+             * Half Width Bins
+             * @default null
+             */
+            half_width_bins: number | null;
+            /**
+             * Refine
+             * @default centroid
+             * @enum {string}
+             */
+            refine: "centroid" | "parabolic-log";
+            /**
+             * Subtract Floor
+             * @description take the noise floor under each line off its band power (unbiased amplitude)
+             * @default true
+             */
+            subtract_floor: boolean;
+            /**
+             * Floor Estimator
+             * @description noise floor: mean of the bins outside the lines (unbiased) or running median (reads low)
+             * @default mean
+             * @enum {string}
+             */
+            floor_estimator: "mean" | "median";
+            /**
+             * Method
+             * @description line amplitudes from the PSD band power, or refined by a least-squares sine fit on the time data (frequency, amplitude and phase)
+             * @default psd
+             * @enum {string}
+             */
+            method: "psd" | "lsq";
+            /**
+             * F Min Hz
+             * @default null
+             */
+            f_min_hz: number | null;
+            /**
+             * F Max Hz
+             * @default null
+             */
+            f_max_hz: number | null;
+            /**
+             * Speed Rpm
+             * @description shaft speed for 1N… and bearing labels [rpm]; default the run's speed
+             * @default null
+             */
+            speed_rpm: number | null;
+            /**
+             * N Harmonics
+             * @default 10
+             */
+            n_harmonics: number;
+            /**
+             * Tolerance Hz
+             * @default null
+             */
+            tolerance_hz: number | null;
+            /**
+             * Tolerance Rel
+             * @default null
+             */
+            tolerance_rel: number | null;
+            /**
+             * Sum Difference
+             * @default true
+             */
+            sum_difference: boolean;
+        };
+        /**
+         * SpectrogramJobCreate
+         * @description Start a 'spectrogram' job. STFT as a one-sided PSD
+         */
+        SpectrogramJobCreate: {
+            /**
+             * @description the job kind (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "spectrogram";
+            /** @description STFT as a one-sided PSD */
+            params: components["schemas"]["SpectrogramParams"];
+        };
+        /**
+         * SpectrogramParams
+         * @description ``spectrogram``: STFT scaled as a one-sided PSD (table 8.1-1).
+         */
+        SpectrogramParams: {
+            /**
+             * Window
+             * @description window of table VI.1-1
+             * @default null
+             */
+            window: ("rectangular" | "hanning" | "hamming" | "blackman-harris" | "flattop") | null;
+            /**
+             * Resolution Hz
+             * @description frequency resolution 1/T_segment [Hz] (segment = 1/resolution)
+             * @default null
+             */
+            resolution_hz: number | null;
+            /**
+             * Segment S
+             * @description segment duration t_ave [s]
+             * @default null
+             */
+            segment_s: number | null;
+            /**
+             * Segment Samples
+             * @description segment length [samples]
+             * @default null
+             */
+            segment_samples: number | null;
+            /**
+             * Overlap
+             * @description overlap ratio r, 0 <= r < 1
+             * @default null
+             */
+            overlap: number | null;
+            /**
+             * Nfft
+             * @description FFT length >= segment (zero padding)
+             * @default null
+             */
+            nfft: number | null;
+            /**
+             * Zero Pad Pow2
+             * @description zero-pad each segment to the next power of two
+             * @default null
+             */
+            zero_pad_pow2: boolean | null;
+            /**
+             * Average
+             * @description segment averaging
+             * @default mean
+             * @enum {string}
+             */
+            average: "mean" | "median" | "max-hold";
+            /**
+             * Remove Mean
+             * @description ① subtract the mean of each channel
+             * @default null
+             */
+            remove_mean: boolean | null;
+            /**
+             * Detrend Order
+             * @description ② remove a least-squares polynomial trend of this order
+             * @default null
+             */
+            detrend_order: number | null;
+            /**
+             * Highpass Hz
+             * @description zero-phase high-pass cut-off [Hz]
+             * @default null
+             */
+            highpass_hz: number | null;
+            /**
+             * Lowpass Hz
+             * @description zero-phase low-pass cut-off [Hz]
+             * @default null
+             */
+            lowpass_hz: number | null;
+            /**
+             * Filter Order
+             * @description Butterworth order of the filters (default 8 low, 4 high)
+             * @default null
+             */
+            filter_order: number | null;
+            /**
+             * Recording Id
+             * Format: uuid
+             * @description the recording to analyse
+             */
+            recording_id: string;
+            /**
+             * Channels
+             * @description channels to analyse (default: every force/torque/motion channel)
+             * @default null
+             */
+            channels: string[] | null;
+        };
+        /**
+         * SpectrumJobCreate
+         * @description Start a 'spectrum' job. PSD, narrowband RMS, amplitude and phase per channel, with background S/N
+         */
+        SpectrumJobCreate: {
+            /**
+             * @description the job kind (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "spectrum";
+            /** @description PSD, narrowband RMS, amplitude and phase per channel, with background S/N */
+            params: components["schemas"]["SpectrumParams"];
+        };
+        /**
+         * SpectrumParams
+         * @description ``spectrum``: PSD, narrowband RMS, amplitude and relative phase per channel (§6.3.1.1), optionally
+         *     against background runs of the same equipment (§7.3.1).
+         */
+        SpectrumParams: {
+            /**
+             * Window
+             * @description window of table VI.1-1
+             * @default null
+             */
+            window: ("rectangular" | "hanning" | "hamming" | "blackman-harris" | "flattop") | null;
+            /**
+             * Resolution Hz
+             * @description frequency resolution 1/T_segment [Hz] (segment = 1/resolution)
+             * @default null
+             */
+            resolution_hz: number | null;
+            /**
+             * Segment S
+             * @description segment duration t_ave [s]
+             * @default null
+             */
+            segment_s: number | null;
+            /**
+             * Segment Samples
+             * @description segment length [samples]
+             * @default null
+             */
+            segment_samples: number | null;
+            /**
+             * Overlap
+             * @description overlap ratio r, 0 <= r < 1
+             * @default null
+             */
+            overlap: number | null;
+            /**
+             * Nfft
+             * @description FFT length >= segment (zero padding)
+             * @default null
+             */
+            nfft: number | null;
+            /**
+             * Zero Pad Pow2
+             * @description zero-pad each segment to the next power of two
+             * @default null
+             */
+            zero_pad_pow2: boolean | null;
+            /**
+             * Average
+             * @description segment averaging
+             * @default mean
+             * @enum {string}
+             */
+            average: "mean" | "median" | "max-hold";
+            /**
+             * Remove Mean
+             * @description ① subtract the mean of each channel
+             * @default null
+             */
+            remove_mean: boolean | null;
+            /**
+             * Detrend Order
+             * @description ② remove a least-squares polynomial trend of this order
+             * @default null
+             */
+            detrend_order: number | null;
+            /**
+             * Highpass Hz
+             * @description zero-phase high-pass cut-off [Hz]
+             * @default null
+             */
+            highpass_hz: number | null;
+            /**
+             * Lowpass Hz
+             * @description zero-phase low-pass cut-off [Hz]
+             * @default null
+             */
+            lowpass_hz: number | null;
+            /**
+             * Filter Order
+             * @description Butterworth order of the filters (default 8 low, 4 high)
+             * @default null
+             */
+            filter_order: number | null;
+            /**
+             * Recording Id
+             * Format: uuid
+             * @description the recording to analyse
+             */
+            recording_id: string;
+            /**
+             * Channels
+             * @description channels to analyse (default: every force/torque/motion channel)
+             * @default null
+             */
+            channels: string[] | null;
+            /**
+             * Background Run Ids
+             * @description background-noise runs of the same equipment
+             */
+            background_run_ids?: string[];
+            /**
+             * Use Linked Backgrounds
+             * @description add the run's own background runs (background_before_id / background_after_id)
+             * @default false
+             */
+            use_linked_backgrounds: boolean;
+            /**
+             * Snr Threshold Db
+             * @description S/N a bin needs to be assessable against the background runs [dB] (default 6 dB)
+             * @default 6
+             */
+            snr_threshold_db: number;
+            /**
+             * Phase
+             * @description also compute the relative phase spectrum
+             * @default true
+             */
+            phase: boolean;
+            /**
+             * Reference Hz
+             * @description phase reference f_b [Hz]; default the PSD maximum per channel
+             * @default null
+             */
+            reference_hz: number | null;
+            /**
+             * Jig Correction Id
+             * @description a stored jig correction Q(ω) = S·R#(ω) of the recording's equipment (uploaded FRF set, §7.2.1.1(2)) applied to the six interface channels Fx, Fy, Fz, Mx, My, Mz; bins outside Q's frequency range are left uncorrected and flagged (jig_corrected)
+             * @default null
+             */
+            jig_correction_id: string | null;
+            /**
+             * Jig Correction
+             * @description with jig_correction_id (default matrix): matrix: S_WW = Q S_FF Qᴴ on the 6×6 cross-spectral matrix; per-axis-gain: |Q_ii|² on each axis's PSD (the paddle-drive case, §10.4.3.3)
+             * @default null
+             */
+            jig_correction: ("matrix" | "per-axis-gain") | null;
+            /**
+             * Cross Spectra
+             * @description also compute the n×n cross-spectral matrix of the channels (one-sided, ⟨X_i*·X_j⟩, on the PSD's grid; mean averaging, no jig correction)
+             * @default false
+             */
+            cross_spectra: boolean;
+        };
+        /**
+         * StatisticsJobCreate
+         * @description Start a 'statistics' job. table 6.3.4-1 per channel, whole record and moving window
+         */
+        StatisticsJobCreate: {
+            /**
+             * @description the job kind (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "statistics";
+            /** @description table 6.3.4-1 per channel, whole record and moving window */
+            params: components["schemas"]["StatisticsParams"];
+        };
+        /**
+         * StatisticsParams
+         * @description ``statistics``: table 6.3.4-1 per channel, whole record and moving window. No preprocessing unless
+         *     asked for (removing the mean would erase statistic ①).
+         */
+        StatisticsParams: {
+            /**
+             * Remove Mean
+             * @description ① subtract the mean of each channel
+             * @default null
+             */
+            remove_mean: boolean | null;
+            /**
+             * Detrend Order
+             * @description ② remove a least-squares polynomial trend of this order
+             * @default null
+             */
+            detrend_order: number | null;
+            /**
+             * Highpass Hz
+             * @description zero-phase high-pass cut-off [Hz]
+             * @default null
+             */
+            highpass_hz: number | null;
+            /**
+             * Lowpass Hz
+             * @description zero-phase low-pass cut-off [Hz]
+             * @default null
+             */
+            lowpass_hz: number | null;
+            /**
+             * Filter Order
+             * @description Butterworth order of the filters (default 8 low, 4 high)
+             * @default null
+             */
+            filter_order: number | null;
+            /**
+             * Recording Id
+             * Format: uuid
+             * @description the recording to analyse
+             */
+            recording_id: string;
+            /**
+             * Channels
+             * @description channels to analyse (default: every force/torque/motion channel)
+             * @default null
+             */
+            channels: string[] | null;
+            /**
+             * Sigma Form
+             * @default time-series
+             * @enum {string}
+             */
+            sigma_form: "time-series" | "set";
+            /**
+             * Time Rate Fraction
+             * @default 0.997
+             */
+            time_rate_fraction: number;
+            /**
+             * Spike Method
+             * @default none
+             * @enum {string}
+             */
+            spike_method: "none" | "hampel" | "mad";
+            /**
+             * Spike Window S
+             * @default null
+             */
+            spike_window_s: number | null;
+            /**
+             * Spike Threshold Sigma
+             * @default 5
+             */
+            spike_threshold_sigma: number;
+            /**
+             * Spike Scope
+             * @default peaks
+             * @enum {string}
+             */
+            spike_scope: "peaks" | "all";
+            /**
+             * Moving Window S
+             * @description moving-window length [s]; null for the whole record only
+             * @default 1
+             */
+            moving_window_s: number | null;
+            /**
+             * Moving Step S
+             * @description step [s]; default half the window
+             * @default null
+             */
+            moving_step_s: number | null;
+        };
+        /**
+         * TransferJobCreate
+         * @description Start a 'transfer' job. H1 FRFs and coherence; jig correction Q = S·R#
+         */
+        TransferJobCreate: {
+            /**
+             * @description the job kind (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "transfer";
+            /** @description H1 FRFs and coherence; jig correction Q = S·R# */
+            params: components["schemas"]["TransferParams"];
+        };
+        /**
+         * TransferParams
+         * @description ``transfer``: H1 FRFs and coherence from excitation to response channels of a recording, and
+         *     optionally the jig correction Q from excitation tests, applied to an operating spectrum.
+         */
+        TransferParams: {
+            /**
+             * Window
+             * @description window of table VI.1-1
+             * @default null
+             */
+            window: ("rectangular" | "hanning" | "hamming" | "blackman-harris" | "flattop") | null;
+            /**
+             * Resolution Hz
+             * @description frequency resolution 1/T_segment [Hz] (segment = 1/resolution)
+             * @default null
+             */
+            resolution_hz: number | null;
+            /**
+             * Segment S
+             * @description segment duration t_ave [s]
+             * @default null
+             */
+            segment_s: number | null;
+            /**
+             * Segment Samples
+             * @description segment length [samples]
+             * @default null
+             */
+            segment_samples: number | null;
+            /**
+             * Overlap
+             * @description overlap ratio r, 0 <= r < 1
+             * @default null
+             */
+            overlap: number | null;
+            /**
+             * Nfft
+             * @description FFT length >= segment (zero padding)
+             * @default null
+             */
+            nfft: number | null;
+            /**
+             * Zero Pad Pow2
+             * @description zero-pad each segment to the next power of two
+             * @default null
+             */
+            zero_pad_pow2: boolean | null;
+            /**
+             * Average
+             * @description segment averaging
+             * @default mean
+             * @enum {string}
+             */
+            average: "mean" | "median" | "max-hold";
+            /**
+             * Recording Id
+             * @description recording with excitation and responses
+             * @default null
+             */
+            recording_id: string | null;
+            /**
+             * Excitation Channels
+             * @default null
+             */
+            excitation_channels: string[] | null;
+            /** Response Channels */
+            response_channels: string[];
+            /** @default null */
+            jig: components["schemas"]["JigParams"] | null;
+        };
+        /**
+         * WaterfallJobCreate
+         * @description Start a 'waterfall' job. spectra against speed with order lines
+         */
+        WaterfallJobCreate: {
+            /**
+             * @description the job kind (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "waterfall";
+            /** @description spectra against speed with order lines */
+            params?: components["schemas"]["WaterfallParams"];
+        };
+        /**
+         * WaterfallParams
+         * @description ``waterfall``: spectra stacked against speed (§10.1.3.1, fig. 9.2-2) from constant-speed runs (speeds
+         *     from the run conditions) or from one run-up / coast-down run (speed channel or tach pulses).
+         */
+        WaterfallParams: {
+            /**
+             * Window
+             * @description window of table VI.1-1
+             * @default null
+             */
+            window: ("rectangular" | "hanning" | "hamming" | "blackman-harris" | "flattop") | null;
+            /**
+             * Resolution Hz
+             * @description frequency resolution 1/T_segment [Hz] (segment = 1/resolution)
+             * @default null
+             */
+            resolution_hz: number | null;
+            /**
+             * Segment S
+             * @description segment duration t_ave [s]
+             * @default null
+             */
+            segment_s: number | null;
+            /**
+             * Segment Samples
+             * @description segment length [samples]
+             * @default null
+             */
+            segment_samples: number | null;
+            /**
+             * Overlap
+             * @description overlap ratio r, 0 <= r < 1
+             * @default null
+             */
+            overlap: number | null;
+            /**
+             * Nfft
+             * @description FFT length >= segment (zero padding)
+             * @default null
+             */
+            nfft: number | null;
+            /**
+             * Zero Pad Pow2
+             * @description zero-pad each segment to the next power of two
+             * @default null
+             */
+            zero_pad_pow2: boolean | null;
+            /**
+             * Average
+             * @description segment averaging
+             * @default mean
+             * @enum {string}
+             */
+            average: "mean" | "median" | "max-hold";
+            /**
+             * Remove Mean
+             * @description ① subtract the mean of each channel
+             * @default null
+             */
+            remove_mean: boolean | null;
+            /**
+             * Detrend Order
+             * @description ② remove a least-squares polynomial trend of this order
+             * @default null
+             */
+            detrend_order: number | null;
+            /**
+             * Highpass Hz
+             * @description zero-phase high-pass cut-off [Hz]
+             * @default null
+             */
+            highpass_hz: number | null;
+            /**
+             * Lowpass Hz
+             * @description zero-phase low-pass cut-off [Hz]
+             * @default null
+             */
+            lowpass_hz: number | null;
+            /**
+             * Filter Order
+             * @description Butterworth order of the filters (default 8 low, 4 high)
+             * @default null
+             */
+            filter_order: number | null;
+            /**
+             * Run Ids
+             * @description constant-speed runs of one equipment
+             * @default null
+             */
+            run_ids: string[] | null;
+            /**
+             * Run Id
+             * @description one run-up / coast-down run
+             * @default null
+             */
+            run_id: string | null;
+            /**
+             * Speed Channel
+             * @description channel with the speed [rad/s]
+             * @default null
+             */
+            speed_channel: string | null;
+            /**
+             * Tach Channel
+             * @description channel with the tach pulses
+             * @default null
+             */
+            tach_channel: string | null;
+            /**
+             * Pulses Per Rev
+             * @default 1
+             */
+            pulses_per_rev: number;
+            /**
+             * Tach Threshold
+             * @description tach level of a pulse edge (default midway between min and max)
+             * @default null
+             */
+            tach_threshold: number | null;
+            /**
+             * Speed Bin Width Rpm
+             * @description speed bin width [rpm]
+             * @default 60
+             */
+            speed_bin_width_rpm: number;
+            /**
+             * Channels
+             * @default null
+             */
+            channels: string[] | null;
+            /**
+             * N Harmonics
+             * @description order lines 1N … n_harmonics·N
+             * @default 6
+             */
+            n_harmonics: number;
+            /** Extra Orders */
+            extra_orders?: number[];
+            /**
+             * Bearing Orders
+             * @description add the bearing orders when the geometry is known
+             * @default true
+             */
+            bearing_orders: boolean;
+            /**
+             * Phases
+             * @description constant-speed runs: fit the phases of the integer orders 1N … n_harmonics·N per run (against the tach pulses when tach_channel is given, else against the 1N line), kept where the phase σ is at most phase_max_std_rad
+             * @default true
+             */
+            phases: boolean;
+            /**
+             * Phase Max Std Rad
+             * @description largest phase σ [rad] of a phase that is kept
+             * @default 0.1
+             */
+            phase_max_std_rad: number;
+        };
+        /**
+         * WheelFitJobCreate
+         * @description Start a 'wheel_fit' job. harmonic model (h_i, C_i) per component and static / dynamic imbalance from a waterfall
+         */
+        WheelFitJobCreate: {
+            /**
+             * @description the job kind (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "wheel_fit";
+            /** @description harmonic model (h_i, C_i) per component and static / dynamic imbalance from a waterfall */
+            params?: components["schemas"]["WheelFitParams"];
+        };
+        /**
+         * WheelFitParams
+         * @description ``wheel_fit``: the empirical harmonic model m(t) = Σ C_i·Ω²·sin(h_i·Ω·t + φ_i) per component and the
+         *     static / dynamic imbalance from a waterfall of constant-speed runs (App. V, §10.1.2).
+         *
+         *     Give ``waterfall_analysis_id`` (a ``waterfall`` analysis of the equipment) or ``run_ids`` (constant-speed
+         *     runs; the waterfall is then computed in the job with the preprocessing and spectral parameters, which
+         *     take the defaults of the equipment kind when left out).
+         */
+        WheelFitParams: {
+            /**
+             * Window
+             * @description window of table VI.1-1
+             * @default null
+             */
+            window: ("rectangular" | "hanning" | "hamming" | "blackman-harris" | "flattop") | null;
+            /**
+             * Resolution Hz
+             * @description frequency resolution 1/T_segment [Hz] (segment = 1/resolution)
+             * @default null
+             */
+            resolution_hz: number | null;
+            /**
+             * Segment S
+             * @description segment duration t_ave [s]
+             * @default null
+             */
+            segment_s: number | null;
+            /**
+             * Segment Samples
+             * @description segment length [samples]
+             * @default null
+             */
+            segment_samples: number | null;
+            /**
+             * Overlap
+             * @description overlap ratio r, 0 <= r < 1
+             * @default null
+             */
+            overlap: number | null;
+            /**
+             * Nfft
+             * @description FFT length >= segment (zero padding)
+             * @default null
+             */
+            nfft: number | null;
+            /**
+             * Zero Pad Pow2
+             * @description zero-pad each segment to the next power of two
+             * @default null
+             */
+            zero_pad_pow2: boolean | null;
+            /**
+             * Average
+             * @description segment averaging
+             * @default mean
+             * @enum {string}
+             */
+            average: "mean" | "median" | "max-hold";
+            /**
+             * Remove Mean
+             * @description ① subtract the mean of each channel
+             * @default null
+             */
+            remove_mean: boolean | null;
+            /**
+             * Detrend Order
+             * @description ② remove a least-squares polynomial trend of this order
+             * @default null
+             */
+            detrend_order: number | null;
+            /**
+             * Highpass Hz
+             * @description zero-phase high-pass cut-off [Hz]
+             * @default null
+             */
+            highpass_hz: number | null;
+            /**
+             * Lowpass Hz
+             * @description zero-phase low-pass cut-off [Hz]
+             * @default null
+             */
+            lowpass_hz: number | null;
+            /**
+             * Filter Order
+             * @description Butterworth order of the filters (default 8 low, 4 high)
+             * @default null
+             */
+            filter_order: number | null;
+            /**
+             * Waterfall Analysis Id
+             * @description a waterfall analysis
+             * @default null
+             */
+            waterfall_analysis_id: string | null;
+            /**
+             * Run Ids
+             * @description constant-speed runs of one equipment
+             * @default null
+             */
+            run_ids: string[] | null;
+            /**
+             * Components
+             * @description channels to fit (default every force / torque channel of the waterfall)
+             * @default null
+             */
+            components: string[] | null;
+            /**
+             * Mode Freq Hz
+             * @description structural modes whose crossings are excluded [Hz]
+             */
+            mode_freq_hz?: number[];
+            /**
+             * Mode Tolerance
+             * @description relative half-width of the band excluded around each mode
+             * @default 0.1
+             */
+            mode_tolerance: number;
+            /**
+             * Detection Snr
+             * @description peak height over the median floor
+             * @default 10
+             */
+            detection_snr: number;
+            /**
+             * Line Half Width Bins
+             * @description bins each side of a line
+             * @default 3
+             */
+            line_half_width_bins: number;
+            /**
+             * Floor Half Width Bins
+             * @description bins of the floor median
+             * @default 25
+             */
+            floor_half_width_bins: number;
+            /**
+             * Cluster Tolerance
+             * @description relative h clustering width
+             * @default 0.01
+             */
+            cluster_tolerance: number;
+            /**
+             * Min Runs
+             * @description runs a ridge must be seen in
+             * @default 3
+             */
+            min_runs: number;
+            /**
+             * H Min
+             * @description lowest harmonic number searched
+             * @default 0.1
+             */
+            h_min: number;
+            /**
+             * H Max
+             * @description highest harmonic number searched
+             * @default null
+             */
+            h_max: number | null;
+            /**
+             * Noise Floor Correction
+             * @description subtract the floor from the band power
+             * @default true
+             */
+            noise_floor_correction: boolean;
+            /**
+             * Mode Model
+             * @description structural modes in the harmonic fit: auto = detect amplification shared by the harmonics and fit A = C·Ω²·Π|G| jointly when found (exactly the Ω² fit otherwise; declared modes are still excluded); fit = fit the declared mode_freq_hz as start values (or detect); exclude = only exclude the crossings of the declared modes (the fit before issue #20)
+             * @default auto
+             * @enum {string}
+             */
+            mode_model: "auto" | "fit" | "exclude";
+            /**
+             * Mode Gain
+             * @description gain shape of a mode: 1/(1 − r² + 2jζr) or (1 + 2jζr)/(1 − r² + 2jζr), r = f/f_n
+             * @default compliance
+             * @enum {string}
+             */
+            mode_gain: "compliance" | "transmissibility";
+            /**
+             * Max Modes
+             * @description most structural modes detected per component
+             * @default 2
+             */
+            max_modes: number;
+            /**
+             * Whirl Inertia Ratios
+             * @description I_zz/I_rr start values: also try each detected mode as a rocking whirl branch (App. V)
+             */
+            whirl_inertia_ratios?: number[];
+            /**
+             * Static Imbalance Components
+             * @description radial force channels whose 1N lines give U_s (those present are used)
+             */
+            static_imbalance_components?: string[];
+            /**
+             * Dynamic Imbalance Components
+             * @description radial torque channels whose 1N lines give U_d (those present are used)
+             */
+            dynamic_imbalance_components?: string[];
+        };
     };
     responses: never;
     parameters: never;
@@ -7548,7 +9939,7 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
                 headers: {
                     [name: string]: unknown;
@@ -7559,6 +9950,15 @@ export interface operations {
             };
             /** @description too many failed attempts; see Retry-After */
             429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -7620,8 +10020,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -7676,8 +10085,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -7743,8 +10161,26 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description too many attempts: wait for the Retry-After seconds */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -7799,8 +10235,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -7868,8 +10313,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -7881,7 +10335,12 @@ export interface operations {
     };
     tokens_list: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -7894,7 +10353,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["TokenRead"][];
+                    "application/json": components["schemas"]["TokenPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -7924,8 +10383,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -7993,8 +10461,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -8058,8 +10535,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -8071,7 +10557,12 @@ export interface operations {
     };
     users_list: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -8084,7 +10575,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["UserRead"][];
+                    "application/json": components["schemas"]["UserPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -8114,8 +10605,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -8183,8 +10683,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -8241,8 +10750,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -8312,8 +10830,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -8325,7 +10852,12 @@ export interface operations {
     };
     organisations_list: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -8338,7 +10870,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["OrganisationRead"][];
+                    "application/json": components["schemas"]["OrganisationPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -8368,8 +10900,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -8437,8 +10978,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -8495,8 +11045,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -8566,8 +11125,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -8579,7 +11147,12 @@ export interface operations {
     };
     projects_list: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -8592,7 +11165,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["ProjectRead"][];
+                    "application/json": components["schemas"]["ProjectPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -8622,8 +11195,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -8691,8 +11273,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -8749,8 +11340,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -8820,8 +11420,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -8833,7 +11442,12 @@ export interface operations {
     };
     memberships_list: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
             header?: never;
             path: {
                 project_id: string;
@@ -8848,7 +11462,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["MembershipRead"][];
+                    "application/json": components["schemas"]["MembershipPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -8878,8 +11492,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -8949,8 +11572,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -9008,8 +11640,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -9074,8 +11715,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -9146,8 +11796,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -9219,8 +11878,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -9292,8 +11960,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -9305,7 +11982,12 @@ export interface operations {
     };
     equipment_list: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
             header?: never;
             path: {
                 project_id: string;
@@ -9320,7 +12002,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["EquipmentRead"][];
+                    "application/json": components["schemas"]["EquipmentPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -9350,8 +12032,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -9421,8 +12112,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -9480,8 +12180,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -9552,8 +12261,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -9565,7 +12283,12 @@ export interface operations {
     };
     measurements_campaigns_list: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
             header?: never;
             path: {
                 equipment_id: string;
@@ -9581,7 +12304,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["CampaignRead"][];
+                    "application/json": components["schemas"]["CampaignPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -9611,8 +12334,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -9683,8 +12415,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -9742,8 +12483,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -9814,8 +12564,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -9827,7 +12586,12 @@ export interface operations {
     };
     measurements_runs_list: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
             header?: never;
             path: {
                 campaign_id: string;
@@ -9843,7 +12607,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["RunRead"][];
+                    "application/json": components["schemas"]["RunPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -9873,8 +12637,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -9945,8 +12718,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -10004,8 +12786,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -10076,8 +12867,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -10089,7 +12889,12 @@ export interface operations {
     };
     measurements_uploads_list: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
             header?: never;
             path: {
                 run_id: string;
@@ -10105,7 +12910,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["UploadRead"][];
+                    "application/json": components["schemas"]["UploadPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -10135,8 +12940,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -10207,8 +13021,26 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description the request or the file is larger than a limit of this server (the detail names it) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -10266,8 +13098,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -10332,8 +13173,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -10407,8 +13257,26 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description the request or the file is larger than a limit of this server (the detail names it) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -10488,8 +13356,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -10501,7 +13378,12 @@ export interface operations {
     };
     measurements_recordings_list: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
             header?: never;
             path: {
                 run_id: string;
@@ -10517,7 +13399,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["RecordingRead"][];
+                    "application/json": components["schemas"]["RecordingPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -10547,8 +13429,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -10626,8 +13517,26 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description the request or the file is larger than a limit of this server (the detail names it) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -10685,8 +13594,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -10742,8 +13660,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -10799,8 +13726,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -10867,8 +13803,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -10937,8 +13882,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -11009,8 +13963,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -11022,7 +13985,12 @@ export interface operations {
     };
     measurements_jig_corrections_list: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
             header?: never;
             path: {
                 campaign_id: string;
@@ -11038,7 +14006,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["JigCorrectionRead"][];
+                    "application/json": components["schemas"]["JigCorrectionPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -11068,8 +14036,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -11148,8 +14125,26 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description the request or the file is larger than a limit of this server (the detail names it) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -11207,8 +14202,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -11264,8 +14268,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -11329,8 +14342,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -11412,8 +14434,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -11471,8 +14502,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -11539,8 +14579,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -11598,8 +14647,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -11611,70 +14669,10 @@ export interface operations {
     };
     jobs_list_kinds: {
         parameters: {
-            query?: never;
-            header?: never;
-            path: {
-                project_id: string;
-            };
-            cookie?: never;
-        };
-        requestBody?: never;
-        responses: {
-            /** @description Successful Response */
-            200: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["JobKindRead"][];
-                };
-            };
-            /** @description not signed in (no session, or an unknown, expired or revoked token) */
-            401: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/problem+json": components["schemas"]["Problem"];
-                };
-            };
-            /** @description signed in, but not allowed (role, token scope, CSRF token) */
-            403: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/problem+json": components["schemas"]["Problem"];
-                };
-            };
-            /** @description no such object, or one the caller may not see */
-            404: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/problem+json": components["schemas"]["Problem"];
-                };
-            };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
-            422: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/problem+json": components["schemas"]["Problem"];
-                };
-            };
-        };
-    };
-    analyses_list: {
-        parameters: {
             query?: {
-                /** @description only this equipment's */
-                equipment_id?: string | null;
-                /** @description only this kind */
-                kind?: ("spectrum" | "statistics" | "waterfall" | "spectrogram" | "lines" | "transfer") | null;
+                /** @description rows to return, 1 … 500 */
                 limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
                 offset?: number;
             };
             header?: never;
@@ -11691,7 +14689,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["AnalysisListItem"][];
+                    "application/json": components["schemas"]["JobKindPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -11721,8 +14719,93 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    analyses_list: {
+        parameters: {
+            query?: {
+                /** @description only this equipment's */
+                equipment_id?: string | null;
+                /** @description only this kind */
+                kind?: ("spectrum" | "statistics" | "waterfall" | "spectrogram" | "lines" | "transfer") | null;
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["AnalysisPage"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -11780,8 +14863,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -11847,8 +14939,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -11917,8 +15018,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -11997,8 +15107,89 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    analyses_defaults: {
+        parameters: {
+            query: {
+                /** @description the equipment's kind */
+                equipment_kind: "reaction_wheel" | "momentum_wheel" | "iru_gyro" | "cryocooler" | "paddle_drive" | "antenna_drive" | "other";
+                /** @description the campaign's measurement method */
+                method?: ("dynamometer_6axis" | "force_links" | "spring_table" | "air_bearing_1d" | "air_bearing_2d" | "cross_spring_table" | "tach_period" | "torque_ripple_meter") | null;
+            };
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["AnalysisDefaultsRead"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -12068,8 +15259,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -12132,8 +15332,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -12191,8 +15400,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -12262,8 +15480,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -12333,8 +15560,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -12404,8 +15640,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -12475,8 +15720,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -12546,8 +15800,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -12617,8 +15880,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -12635,7 +15907,9 @@ export interface operations {
                 equipment_id?: string | null;
                 /** @description only this kind */
                 kind?: ("wheel_fit" | "gyro_validity" | "dynamics_evaluate") | null;
+                /** @description rows to return, 1 … 500 */
                 limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
                 offset?: number;
             };
             header?: never;
@@ -12652,7 +15926,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["DynamicsResultListItem"][];
+                    "application/json": components["schemas"]["DynamicsResultPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -12682,8 +15956,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -12741,8 +16024,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -12806,8 +16098,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -12874,8 +16175,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -12941,8 +16251,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -13013,8 +16332,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -13085,8 +16413,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -13156,8 +16493,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -13227,8 +16573,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -13316,8 +16671,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -13403,8 +16767,26 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description the request or the file is larger than a limit of this server (the detail names it) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -13421,6 +16803,12 @@ export interface operations {
                 equipment_id?: string | null;
                 /** @description only models of this requirement item */
                 item?: ("disturbance_vibration" | "ripple" | "torque_variation" | "imbalance" | "loss_torque" | "other") | null;
+                /** @description only models with a version in this state (approved: what pipelines fetch) */
+                state?: ("draft" | "submitted" | "in_review" | "approved" | "changes_requested" | "withdrawn" | "superseded") | null;
+                /** @description only models changed at or after this time (ISO 8601 with an offset): the model, a new version, or a version's state */
+                updated_since?: string | null;
+                limit?: number;
+                offset?: number;
             };
             header?: never;
             path: {
@@ -13436,7 +16824,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["ModelRead"][];
+                    "application/json": components["schemas"]["ModelPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -13466,8 +16854,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -13538,8 +16935,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -13597,8 +17003,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -13669,8 +17084,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -13682,7 +17106,12 @@ export interface operations {
     };
     models_versions_list: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
             header?: never;
             path: {
                 model_id: string;
@@ -13698,7 +17127,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["VersionSummary"][];
+                    "application/json": components["schemas"]["VersionSummaryPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -13728,8 +17157,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -13800,8 +17238,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -13872,8 +17319,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -13944,8 +17400,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -14004,8 +17469,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -14077,8 +17551,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -14148,8 +17631,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -14223,8 +17715,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -14296,8 +17797,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -14365,8 +17875,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -14435,8 +17954,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -14506,8 +18034,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -14566,8 +18103,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -14639,8 +18185,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -14704,8 +18259,26 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description the PDF cannot be made on this server now (figure export, fonts) */
+            503: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -14717,7 +18290,12 @@ export interface operations {
     };
     documents_attachments_list: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
             header?: never;
             path: {
                 model_id: string;
@@ -14734,7 +18312,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["AttachmentRead"][];
+                    "application/json": components["schemas"]["AttachmentPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -14764,8 +18342,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -14850,8 +18437,35 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description the request or the file is larger than a limit of this server (the detail names it) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description the file's type is not one this operation takes */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -14914,8 +18528,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -14982,8 +18605,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -14998,6 +18630,10 @@ export interface operations {
             query?: {
                 /** @description only this requirement item */
                 item?: ("disturbance_vibration" | "ripple" | "torque_variation" | "imbalance" | "loss_torque" | "other") | null;
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
             };
             header?: never;
             path: {
@@ -15013,7 +18649,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["RequirementSetRead"][];
+                    "application/json": components["schemas"]["RequirementSetPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -15043,8 +18679,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -15114,8 +18759,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -15185,8 +18839,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -15244,8 +18907,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -15310,8 +18982,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -15382,8 +19063,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -15450,8 +19140,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -15464,11 +19163,15 @@ export interface operations {
     compliance_list: {
         parameters: {
             query?: {
+                /** @description only this equipment's */
                 equipment_id?: string | null;
                 /** @description the analysis or model version judged */
                 subject_id?: string | null;
+                /** @description only against this set */
                 requirement_set_id?: string | null;
+                /** @description rows to return, 1 … 500 */
                 limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
                 offset?: number;
             };
             header?: never;
@@ -15485,7 +19188,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["ComplianceListItem"][];
+                    "application/json": components["schemas"]["CompliancePage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -15515,8 +19218,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -15574,8 +19286,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -15636,8 +19357,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -15700,8 +19430,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -15764,8 +19503,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -15831,8 +19579,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -15844,7 +19601,12 @@ export interface operations {
     };
     reviews_transitions_list: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
             header?: never;
             path: {
                 model_id: string;
@@ -15861,7 +19623,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["TransitionRead"][];
+                    "application/json": components["schemas"]["TransitionPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -15891,8 +19653,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -15964,8 +19735,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -15977,7 +19757,12 @@ export interface operations {
     };
     reviews_history: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
             header?: never;
             path: {
                 model_id: string;
@@ -15993,7 +19778,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HistoryEventRead"][];
+                    "application/json": components["schemas"]["HistoryPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -16023,8 +19808,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -16039,6 +19833,10 @@ export interface operations {
             query?: {
                 /** @description only this requirement item */
                 item?: ("disturbance_vibration" | "ripple" | "torque_variation" | "imbalance" | "loss_torque" | "other") | null;
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
             };
             header?: never;
             path: {
@@ -16055,7 +19853,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["ApprovedVersionRead"][];
+                    "application/json": components["schemas"]["ApprovedVersionPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -16085,8 +19883,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -16143,8 +19950,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -16156,7 +19972,12 @@ export interface operations {
     };
     reviews_comments_list: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
             header?: never;
             path: {
                 model_id: string;
@@ -16173,7 +19994,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["ReviewThreadRead"][];
+                    "application/json": components["schemas"]["ReviewThreadPage"];
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */
@@ -16203,8 +20024,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -16276,8 +20106,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -16348,8 +20187,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -16416,8 +20264,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -16484,8 +20341,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -16547,8 +20413,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -16621,8 +20496,17 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description invalid request: the body, a parameter or a limit; `errors` names each field */
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
                 headers: {
                     [name: string]: unknown;
                 };

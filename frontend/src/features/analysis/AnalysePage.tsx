@@ -1,9 +1,9 @@
 import { useEffect, useMemo, useRef, useState, type FormEvent, type ReactNode } from "react";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import { ApiError } from "../../api/problem";
 import type { RecordingRead, RunRead } from "../../api/types";
 import type { components } from "../../client/schema";
-import { defaultsFor } from "./defaults";
+import { loadDefaults, type ProcessingDefaults } from "./defaults";
 import {
   JIG_CORRECTION_MODES,
   RECORDING_KINDS,
@@ -76,10 +76,10 @@ export function AnalysePage({ projectId, runId }: { projectId: string; runId: st
       const [equipment, project, siblings, recordings, jigCorrections, from] = await Promise.all([
         api("get", "/api/v1/projects/{project_id}/equipment/{equipment_id}", { path: { project_id: projectId, equipment_id: campaign.equipment_id }, signal }),
         api("get", "/api/v1/projects/{project_id}", { path: { project_id: projectId }, signal }),
-        api("get", "/api/v1/projects/{project_id}/campaigns/{campaign_id}/runs", { path: { project_id: projectId, campaign_id: campaign.id }, signal }),
-        api("get", "/api/v1/projects/{project_id}/runs/{run_id}/recordings", { path: { project_id: projectId, run_id: runId }, signal }),
+        apiList("/api/v1/projects/{project_id}/campaigns/{campaign_id}/runs", { path: { project_id: projectId, campaign_id: campaign.id }, signal }),
+        apiList("/api/v1/projects/{project_id}/runs/{run_id}/recordings", { path: { project_id: projectId, run_id: runId }, signal }),
         // The campaign's stored jig corrections Q(ω) (spectrum: jig_correction_id).
-        api("get", "/api/v1/projects/{project_id}/campaigns/{campaign_id}/jig-corrections", {
+        apiList("/api/v1/projects/{project_id}/campaigns/{campaign_id}/jig-corrections", {
           path: { project_id: projectId, campaign_id: campaign.id },
           signal,
         }),
@@ -95,7 +95,8 @@ export function AnalysePage({ projectId, runId }: { projectId: string; runId: st
           .map((id) => api("get", "/api/v1/projects/{project_id}/runs/{run_id}", { path: { project_id: projectId, run_id: id }, signal })),
       );
       const backgrounds = [...siblings.filter((r) => r.role === "background" && r.id !== run.id), ...extra];
-      return { run, campaign, equipment, project, recordings, backgrounds, linked, jigCorrections, from };
+      const defaults = await loadDefaults(projectId, equipment.kind, campaign.method, signal);
+      return { run, campaign, equipment, project, recordings, backgrounds, linked, jigCorrections, from, defaults };
     },
     [runId, fromId],
   );
@@ -125,6 +126,7 @@ function AnalyseForm({
   linked,
   jigCorrections,
   from,
+  defaults,
 }: {
   projectId: string;
   run: RunRead;
@@ -136,11 +138,11 @@ function AnalyseForm({
   linked: string[];
   jigCorrections: JigCorrectionRead[];
   from: { kind: string; params: Record<string, unknown> } | null;
+  defaults: ProcessingDefaults;
 }) {
   const { t, label, locale } = useI18n();
   const { me } = useSession();
   const search = useSearchParams();
-  const defaults = useMemo(() => defaultsFor(equipment.kind, campaign.method), [equipment.kind, campaign.method]);
   const firstRecording = recordings.find((r) => r.id === (from?.params.recording_id ?? search.get("recording"))) ?? recordings[0];
   const [recordingId, setRecordingId] = useState(firstRecording.id);
   const recording = recordings.find((r) => r.id === recordingId) ?? firstRecording;

@@ -1,4 +1,4 @@
-import { api } from "../../api/http";
+import { apiList } from "../../api/http";
 import { formatBytes, formatDateTime } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";
@@ -10,7 +10,7 @@ export function AnalysesList({ projectId, equipmentId }: { projectId: string; eq
   const { t, locale } = useI18n();
   const list = useLoad(
     (signal) =>
-      api("get", "/api/v1/projects/{project_id}/analyses", {
+      apiList("/api/v1/projects/{project_id}/analyses", {
         path: { project_id: projectId },
         query: { equipment_id: equipmentId, limit: 20 },
         signal,

@@ -1,8 +1,7 @@
 /** The fieldsets shared by the analysis forms, and the panel of what the server will use. */
 import { useId, type ReactNode } from "react";
 import {
-  AVERAGES,
-  WINDOWS,
+  windowsOf,
   accuracyFromSegments,
   resolvePreprocessing,
   resolveSpectral,
@@ -120,7 +119,7 @@ export function SpectralFieldset({
           label={t("analysis.window")}
           value={form.window}
           onChange={(v) => set({ window: v })}
-          options={WINDOWS.map((w) => ({ value: w, label: w === defaults.window ? `${label("window", w)} ${t("analysis.isDefault")}` : label("window", w) }))}
+          options={windowsOf(defaults).map((w) => ({ value: w, label: w === defaults.window ? `${label("window", w)} ${t("analysis.isDefault")}` : label("window", w) }))}
           error={text("window")}
         />
         <SelectField
@@ -160,7 +159,7 @@ export function SpectralFieldset({
           label={t("analysis.average")}
           value={form.average}
           onChange={(v) => set({ average: v })}
-          options={AVERAGES.map((a) => ({ value: a, label: label("average", a) }))}
+          options={defaults.averages.map((a) => ({ value: a, label: label("average", a) }))}
           error={text("average")}
         />
       </div>
@@ -266,7 +265,7 @@ export function ResolvedPanel({
         if (form.kind !== "spectrogram") {
           items.push([t("analysis.segments"), formatNumber(k, locale)]);
           if (s.average === "mean" && k > 0)
-            items.push([t("analysis.accuracy"), formatQuantity(100 * accuracyFromSegments(k, s.segment_samples, s.overlap, s.window), "%", locale, { digits: 3 })]);
+            items.push([t("analysis.accuracy"), formatQuantity(100 * accuracyFromSegments(k, s.segment_samples, s.overlap, s.window, d.windows), "%", locale, { digits: 3 })]);
         }
       }
     }

@@ -1,3 +1,4 @@
+import type { components } from "../../client/schema";
 import { useCallback, useEffect, useReducer, useRef } from "react";
 import { api, buildUrl } from "../../api/http";
 import { describeError } from "../../api/problem";
@@ -15,6 +16,8 @@ import {
 import { useI18n } from "../../i18n/i18n";
 
 /** A random key, so that a retried POST …/jobs returns the job it already started (Idempotency-Key). */
+type JobCreate = components["schemas"]["JobCreate"];
+
 export function newIdempotencyKey(): string {
   const bytes = new Uint8Array(16);
   crypto.getRandomValues(bytes);
@@ -64,7 +67,9 @@ export function useJob(projectId: string): JobControl {
       try {
         const job = await api("post", "/api/v1/projects/{project_id}/jobs", {
           path: { project_id: projectId },
-          body: { kind, params },
+          // the forms build params from their fields; the server checks them against the kind's schema
+          // (the JobCreate union) and answers a 422 naming the field
+          body: { kind, params } as JobCreate,
           headers: { "Idempotency-Key": newIdempotencyKey() },
         });
         jobId.current = job.id;

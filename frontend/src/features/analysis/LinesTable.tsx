@@ -1,7 +1,6 @@
 import { useEffect, useMemo, useState } from "react";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import type { AnalysisRead } from "../../api/types";
-import { PARAM_FIELDS } from "./defaults";
 import { formatNumber, formatQuantity } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { canRunAnalysis } from "../../permissions";
@@ -34,9 +33,10 @@ interface LinesSummary {
   channels?: { name: string; unit: string; n_lines: number; lines: Line[]; lines_listed: number }[];
 }
 
-/** The params of a line extraction on the same recording and grid as a spectrum (what ``lines`` takes). */
-export function linesParamsFrom(spectrumParams: Record<string, unknown>): Record<string, unknown> {
-  const allowed = new Set(PARAM_FIELDS.lines);
+/** The params of a line extraction on the same recording and grid as a spectrum: those of its fields that
+ * ``lines`` takes (``allowed``: the fields of the kind's schema, from ``GET …/job-kinds``). */
+export function linesParamsFrom(spectrumParams: Record<string, unknown>, allowedFields: string[]): Record<string, unknown> {
+  const allowed = new Set(allowedFields);
   const out: Record<string, unknown> = {};
   for (const [k, v] of Object.entries(spectrumParams)) if (allowed.has(k) && v !== null && v !== undefined) out[k] = v;
   return out;
@@ -159,7 +159,9 @@ export function LinesPanel({ projectId, spectrum }: { projectId: string; spectru
   const running = job.state.phase === "starting" || job.state.phase === "queued" || job.state.phase === "running";
   const start = async () => {
     setStartError(null);
-    const err = await job.start("lines", linesParamsFrom(spectrum.params));
+    const kinds = await apiList("/api/v1/projects/{project_id}/job-kinds", { path: { project_id: projectId } });
+    const schema = kinds.find((k) => k.name === "lines")?.params_schema as { properties?: Record<string, unknown> } | undefined;
+    const err = await job.start("lines", linesParamsFrom(spectrum.params, Object.keys(schema?.properties ?? {})));
     if (err) setStartError(err);
   };
   return (

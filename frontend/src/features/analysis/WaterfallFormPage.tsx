@@ -1,8 +1,8 @@
 import { useMemo, useRef, useState, type FormEvent } from "react";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import { ApiError } from "../../api/problem";
 import type { CampaignRead, EquipmentRead, ProjectRead, RecordingRead, RunRead } from "../../api/types";
-import { defaultsFor } from "./defaults";
+import { loadDefaults, type ProcessingDefaults } from "./defaults";
 import {
   formFromParams,
   initialForm,
@@ -61,7 +61,7 @@ export function WaterfallFormPage({ projectId, campaignId }: { projectId: string
       const [equipment, project, runs, from] = await Promise.all([
         api("get", "/api/v1/projects/{project_id}/equipment/{equipment_id}", { path: { project_id: projectId, equipment_id: campaign.equipment_id }, signal }),
         api("get", "/api/v1/projects/{project_id}", { path: { project_id: projectId }, signal }),
-        api("get", "/api/v1/projects/{project_id}/campaigns/{campaign_id}/runs", { path: { project_id: projectId, campaign_id: campaignId }, signal }),
+        apiList("/api/v1/projects/{project_id}/campaigns/{campaign_id}/runs", { path: { project_id: projectId, campaign_id: campaignId }, signal }),
         fromId
           ? api("get", "/api/v1/projects/{project_id}/analyses/{analysis_id}", { path: { project_id: projectId, analysis_id: fromId }, signal })
           : Promise.resolve(null),
@@ -70,12 +70,13 @@ export function WaterfallFormPage({ projectId, campaignId }: { projectId: string
         runs
           .filter((r) => r.role !== "background")
           .map(async (run) => {
-            const recs = await api("get", "/api/v1/projects/{project_id}/runs/{run_id}/recordings", { path: { project_id: projectId, run_id: run.id }, signal });
+            const recs = await apiList("/api/v1/projects/{project_id}/runs/{run_id}/recordings", { path: { project_id: projectId, run_id: run.id }, signal });
             // The server stacks each run's latest recording (the list is oldest first).
             return { run, recording: recs[recs.length - 1] ?? null };
           }),
       );
-      return { campaign, equipment, project, runs: withRecordings, from };
+      const defaults = await loadDefaults(projectId, equipment.kind, campaign.method, signal);
+      return { campaign, equipment, project, runs: withRecordings, from, defaults };
     },
     [campaignId, fromId],
   );
@@ -91,6 +92,7 @@ function WaterfallForm({
   project,
   runs,
   from,
+  defaults,
 }: {
   projectId: string;
   campaign: CampaignRead;
@@ -98,10 +100,10 @@ function WaterfallForm({
   project: ProjectRead;
   runs: RunWithRecording[];
   from: { params: Record<string, unknown> } | null;
+  defaults: ProcessingDefaults;
 }) {
   const { t, label, locale } = useI18n();
   const { me } = useSession();
-  const defaults = useMemo(() => defaultsFor(equipment.kind, campaign.method), [equipment.kind, campaign.method]);
   const stackable = useMemo(() => stackableRuns(runs).sort((a, b) => Math.abs(a.run.condition!.speed_rpm!) - Math.abs(b.run.condition!.speed_rpm!)), [runs]);
   const firstRecording = stackable[0]?.recording ?? null;
   const ctx: FormContext = useMemo(

@@ -1,52 +1,30 @@
 import { describe, expect, it } from "vitest";
 import {
-  PARAM_FIELDS,
-  WINDOWS,
   accuracyFromSegments,
-  defaultsFor,
   nextPowerOfTwo,
+  paramFields,
   resolvePreprocessing,
   resolveSpectral,
   segmentCount,
   windowValues,
+  windowsOf,
 } from "./defaults";
+import { DRIVE, WHEEL_AIR, WHEEL_KISTLER } from "./testing/defaults";
 
-describe("the device's defaults (defaults.py)", () => {
-  it("pick the case from the equipment kind and the measurement method", () => {
-    expect(defaultsFor("reaction_wheel", "dynamometer_6axis").key).toBe("wheel_kistler");
-    expect(defaultsFor("reaction_wheel", null).key).toBe("wheel_kistler");
-    expect(defaultsFor("momentum_wheel", "air_bearing_2d").key).toBe("wheel_air");
-    expect(defaultsFor("reaction_wheel", "spring_table").key).toBe("wheel_air");
-    expect(defaultsFor("reaction_wheel", "tach_period").key).toBe("wheel_tach");
-    expect(defaultsFor("reaction_wheel", "torque_ripple_meter").key).toBe("wheel_ripple");
-    expect(defaultsFor("iru_gyro", "dynamometer_6axis").key).toBe("iru");
-    expect(defaultsFor("cryocooler", "force_links").key).toBe("cryocooler");
-    expect(defaultsFor("paddle_drive", null).key).toBe("drive");
-    expect(defaultsFor("antenna_drive", "force_links").key).toBe("drive");
-    expect(defaultsFor("other", "air_bearing_1d").key).toBe("other");
-    expect(defaultsFor("warp_core", null).key).toBe("other");
-  });
+const COEFFICIENTS = WHEEL_KISTLER.windows;
 
-  it("carry the case table's values", () => {
-    const wheel = defaultsFor("reaction_wheel", "dynamometer_6axis");
-    expect(wheel).toMatchObject({ window: "hanning", resolution_hz: 1, overlap: 0.5, remove_mean: true, detrend_order: null });
-    const air = defaultsFor("reaction_wheel", "air_bearing_1d");
-    expect(air).toMatchObject({ resolution_hz: 0.05, detrend_order: 1 });
-    const drive = defaultsFor("paddle_drive", null);
-    expect(drive).toMatchObject({ resolution_hz: null, segment_s: 2, zero_pad_pow2: true, lowpass_hz: 250 });
-  });
-
+describe("the server's defaults (GET …/analysis-defaults)", () => {
   it("list the parameter fields of each kind and the windows of table VI.1-1", () => {
-    expect(PARAM_FIELDS.spectrum).toContain("snr_threshold_db");
-    expect(PARAM_FIELDS.statistics).not.toContain("window");
-    expect(PARAM_FIELDS.waterfall).toContain("run_ids");
-    expect(WINDOWS).toEqual(["rectangular", "hanning", "hamming", "blackman-harris", "flattop"]);
+    expect(paramFields(WHEEL_KISTLER, "spectrum")).toContain("snr_threshold_db");
+    expect(paramFields(WHEEL_KISTLER, "statistics")).not.toContain("window");
+    expect(paramFields(WHEEL_KISTLER, "nonsense")).toEqual([]);
+    expect(windowsOf(WHEEL_KISTLER)).toEqual(["rectangular", "hanning", "hamming", "blackman-harris", "flattop"]);
   });
 });
 
 describe("resolveSpectral (resolve_spectral)", () => {
-  const wheel = defaultsFor("reaction_wheel", "dynamometer_6axis");
-  const drive = defaultsFor("paddle_drive", null);
+  const wheel = WHEEL_KISTLER;
+  const drive = DRIVE;
 
   it("takes the default resolution: 1 Hz at 3 kHz is 3000 samples", () => {
     const r = resolveSpectral({}, wheel, 3000, 24000);
@@ -64,7 +42,7 @@ describe("resolveSpectral (resolve_spectral)", () => {
   });
 
   it("shortens a default segment longer than the record, with a note", () => {
-    const r = resolveSpectral({}, defaultsFor("reaction_wheel", "air_bearing_1d"), 200, 1000);
+    const r = resolveSpectral({}, WHEEL_AIR, 200, 1000);
     expect(r.value?.segment_samples).toBe(1000); // 20 s default, 5 s record
     expect(r.notes.map((n) => n.key)).toEqual(["resolve.noteWholeRecord"]);
   });
@@ -91,7 +69,7 @@ describe("resolveSpectral (resolve_spectral)", () => {
 });
 
 describe("resolvePreprocessing (resolve_preprocessing)", () => {
-  const drive = defaultsFor("paddle_drive", null);
+  const drive = DRIVE;
   it("fills the device's defaults and drops a default low-pass above Nyquist", () => {
     expect(resolvePreprocessing({}, drive, 3000).value).toEqual({
       remove_mean: true,
@@ -124,18 +102,18 @@ describe("the accuracy of the segment grid", () => {
 
   it("gives the server's σ/m for the demo spectrum (Hanning, 50 %, K = 15)", () => {
     // summary.grid.normalised_random_error of the demo spectrum: 0.2647909468753956
-    expect(accuracyFromSegments(15, 3000, 0.5, "hanning")).toBeCloseTo(0.2647909468753956, 9);
-    expect(accuracyFromSegments(16, 256, 0, "hanning")).toBeCloseTo(0.25, 12);
+    expect(accuracyFromSegments(15, 3000, 0.5, "hanning", COEFFICIENTS)).toBeCloseTo(0.2647909468753956, 9);
+    expect(accuracyFromSegments(16, 256, 0, "hanning", COEFFICIENTS)).toBeCloseTo(0.25, 12);
   });
 
   it("evaluates the symmetric windows of table VI.1-1", () => {
-    const w = windowValues("hanning", 5);
+    const w = windowValues("hanning", 5, COEFFICIENTS);
     expect(Array.from(w)).toEqual([0, 0.5, 1, 0.5, 0].map((v) => expect.closeTo(v, 12)));
-    const h = windowValues("hamming", 3);
+    const h = windowValues("hamming", 3, COEFFICIENTS);
     expect(h[0]).toBeCloseTo(0.08, 12);
     expect(h[1]).toBeCloseTo(1, 12);
-    expect(Array.from(windowValues("rectangular", 3))).toEqual([1, 1, 1]);
-    const f = windowValues("flattop", 5);
+    expect(Array.from(windowValues("rectangular", 3, COEFFICIENTS))).toEqual([1, 1, 1]);
+    const f = windowValues("flattop", 5, COEFFICIENTS);
     expect(f[2]).toBeCloseTo(0.21557895 + 0.41663158 + 0.277263158 + 0.083578947 + 0.006947368, 9);
   });
 });

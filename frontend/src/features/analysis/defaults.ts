@@ -1,54 +1,41 @@
 /**
- * The processing defaults of the server (backend/dmhub/analyses/defaults.py), mirrored read-only so the
- * form can say what the server will use before the job runs: the case of the device kind and measurement
- * method, and the explicit segment grid and preprocessing for one sampling rate and record length,
- * resolved exactly as ``resolve_spectral`` / ``resolve_preprocessing`` do. The result's ``resolved``
- * parameters stay the truth; tests/e2e/test_analysis_ui.py checks this mirror against the backend.
+ * The processing defaults come from the server, ``GET …/analysis-defaults`` (backend/dmhub/analyses/
+ * defaults.py, by equipment kind and measurement method): the form says what the server will use before
+ * the job runs. This module resolves them for one sampling rate and record length exactly as
+ * ``resolve_spectral`` / ``resolve_preprocessing`` do, to show the segment grid and the refusals before
+ * the run; the result's ``resolved`` parameters stay the truth. No server value is copied here.
  */
-import mirror from "./backendMirror.json";
+import { api } from "../../api/http";
+import type { components, paths } from "../../client/schema";
 import type { MessageKey } from "../../i18n/messages";
 
-export type WindowName = "rectangular" | "hanning" | "hamming" | "blackman-harris" | "flattop";
-/** Windows of table VI.1-1 and their cosine coefficients (``windows.COSINE_COEFFICIENTS``). */
-const WINDOW_COEFFICIENTS = mirror.windows as Record<WindowName, number[]>;
-export const WINDOWS = Object.keys(WINDOW_COEFFICIENTS) as WindowName[];
-export type AverageName = "mean" | "median" | "max-hold";
-export const AVERAGES = mirror.averages as AverageName[];
+/** The defaults of one equipment kind and method, with the windows, averages and parameter fields. */
+export type ProcessingDefaults = components["schemas"]["AnalysisDefaultsRead"];
+export type WindowName = ProcessingDefaults["window"];
+export type AverageName = ProcessingDefaults["averages"][number];
 
-export interface ProcessingDefaults {
-  /** Key of the case (wheel_kistler, iru …), for the interface text. */
-  key: string;
-  /** The backend's own description of the case (English, with the manual's section). */
-  case: string;
-  window: WindowName;
-  resolution_hz: number | null;
-  segment_s: number | null;
-  overlap: number;
-  zero_pad_pow2: boolean;
-  remove_mean: boolean;
-  detrend_order: number | null;
-  lowpass_hz: number | null;
-  highpass_hz: number | null;
-  band_hz: [number | null, number | null];
+/** ``GET …/analysis-defaults``: the server's defaults for this equipment kind and campaign method. */
+export function loadDefaults(
+  projectId: string,
+  equipmentKind: DefaultsQuery["equipment_kind"],
+  method: string | null | undefined,
+  signal?: AbortSignal,
+): Promise<ProcessingDefaults> {
+  // a campaign's method is one of the server's (it answers 422 naming ``method`` otherwise)
+  const query: DefaultsQuery = { equipment_kind: equipmentKind, method: (method ?? null) as DefaultsQuery["method"] };
+  return api("get", "/api/v1/projects/{project_id}/analysis-defaults", { path: { project_id: projectId }, query, signal });
 }
 
-type Cases = Record<string, Omit<ProcessingDefaults, "key">>;
-const CASES = mirror.cases as unknown as Cases;
-const SELECT = mirror.select as Record<string, Record<string, string>>;
+type DefaultsQuery = NonNullable<paths["/api/v1/projects/{project_id}/analysis-defaults"]["get"]["parameters"]["query"]>;
 
-/** Parameter fields of each kind's model (schemas.py PARAMS_MODELS): nothing else may be sent. */
-export const PARAM_FIELDS = mirror.params as Record<string, string[]>;
-
-/** The key of the case that matches the equipment kind and the campaign's measurement method. */
-export function defaultsKey(equipmentKind: string, method: string | null | undefined): string {
-  const byMethod = SELECT[equipmentKind] ?? SELECT["*"];
-  return (method ? byMethod[method] : undefined) ?? byMethod["*"];
+/** The windows of table VI.1-1, in the server's order. */
+export function windowsOf(defaults: ProcessingDefaults): WindowName[] {
+  return Object.keys(defaults.windows) as WindowName[];
 }
 
-/** ``defaults_for(kind, method)``. */
-export function defaultsFor(equipmentKind: string, method: string | null | undefined): ProcessingDefaults {
-  const key = defaultsKey(equipmentKind, method);
-  return { key, ...CASES[key] };
+/** Parameter fields of a kind's model (``PARAMS_MODELS``): nothing else may be sent. */
+export function paramFields(defaults: ProcessingDefaults, kind: string): string[] {
+  return defaults.params[kind] ?? [];
 }
 
 /** A problem with a parameter (an i18n key and its values), named by the API field it concerns. */
@@ -245,8 +232,8 @@ export function segmentCount(nSamples: number, segmentSamples: number, overlap: 
  * The symmetric window of table VI.1-1 (``windows.get_window``, ``N − 1`` in the denominators):
  * ``W(n) = a0 − a1 cos(2πn/(N−1)) + a2 cos(4πn/(N−1)) − …``.
  */
-export function windowValues(name: string, n: number): Float64Array {
-  const a = WINDOW_COEFFICIENTS[name as WindowName] ?? [1];
+export function windowValues(name: string, n: number, coefficients: Record<string, number[]>): Float64Array {
+  const a = coefficients[name] ?? [1];
   const w = new Float64Array(n);
   if (n === 1 || a.length === 1) return w.fill(1);
   for (let i = 0; i < n; i++) {
@@ -261,12 +248,18 @@ export function windowValues(name: string, n: number): Float64Array {
  * σ/m of a mean-averaged Welch PSD of Gaussian noise over ``K`` segments (``design.accuracy_from_segments``,
  * Welch 1967): ``(σ/m)² = (1/K)[1 + 2 Σ_j (1 − j/K) ρ(jS)²]``, ρ the window's overlap correlation.
  */
-export function accuracyFromSegments(nSegments: number, segmentSamples: number, overlap: number, window: string): number {
+export function accuracyFromSegments(
+  nSegments: number,
+  segmentSamples: number,
+  overlap: number,
+  window: string,
+  coefficients: Record<string, number[]>,
+): number {
   const k = nSegments;
   if (k < 1) return NaN;
   if (overlap === 0 || k === 1) return 1 / Math.sqrt(k);
   const n = segmentSamples;
-  const w = windowValues(window, n);
+  const w = windowValues(window, n, coefficients);
   const step = n - Math.min(Math.floor(overlap * n + 1e-9), n - 1);
   let power = 0;
   for (let i = 0; i < n; i++) power += w[i] * w[i];

@@ -3,6 +3,8 @@ import type { RecordingRead, RunRead } from "../../api/types";
 import { defaultChannels, jigCorrectionLabel, snrRatio } from "./AnalysePage";
 import { flattenParams, paramUnit } from "./AnalysisPage";
 import { linesParamsFrom } from "./LinesTable";
+import { paramFields } from "./defaults";
+import { WHEEL_KISTLER } from "./testing/defaults";
 import { preselectRuns, stackableRuns, type RunWithRecording } from "./WaterfallFormPage";
 
 const run = (id: string, speed: number | null, mode: string | null, role: "operating" | "background" = "operating"): RunRead =>
@@ -57,7 +59,10 @@ describe("the form's helpers", () => {
 
   it("take the line extraction's params from a spectrum's (its backgrounds too: each line's S/N)", () => {
     expect(
-      linesParamsFrom({ recording_id: "r", channels: ["Fx"], overlap: 0.25, background_run_ids: ["b"], snr_threshold_db: 6, phase: false, reference_hz: 5, window: null }),
+      linesParamsFrom(
+        { recording_id: "r", channels: ["Fx"], overlap: 0.25, background_run_ids: ["b"], snr_threshold_db: 6, phase: false, reference_hz: 5, window: null },
+        paramFields(WHEEL_KISTLER, "lines"),
+      ),
     ).toEqual({ recording_id: "r", channels: ["Fx"], overlap: 0.25, background_run_ids: ["b"], snr_threshold_db: 6 });
   });
 });

@@ -1,5 +1,6 @@
 import { describe, expect, it } from "vitest";
-import { PARAM_FIELDS, defaultsFor } from "./defaults";
+import { paramFields } from "./defaults";
+import { DRIVE, WHEEL_KISTLER } from "./testing/defaults";
 import {
   RECORDING_KINDS,
   formFromParams,
@@ -15,7 +16,7 @@ import {
 } from "./params";
 
 const ctx: FormContext = {
-  defaults: defaultsFor("reaction_wheel", "dynamometer_6axis"),
+  defaults: WHEEL_KISTLER,
   defaultChannels: ["Fx", "Fy", "Fz", "Mx", "My", "Mz"],
   runSpeedRpm: 2000,
   linkedBackgroundIds: ["bg-before", "bg-after"],
@@ -47,7 +48,7 @@ describe("the form pre-filled with the device's defaults", () => {
       speed: "2000",
     });
     expect(initialForm("statistics", ctx).removeMean).toBe("no"); // statistics remove nothing by default
-    const drive = initialForm("spectrum", { ...ctx, defaults: defaultsFor("paddle_drive", null) });
+    const drive = initialForm("spectrum", { ...ctx, defaults: DRIVE });
     expect(drive).toMatchObject({ segmentBy: "segment_s", segment: "2", zeroPad: "yes", lowpassHz: "250" });
   });
 
@@ -58,7 +59,7 @@ describe("the form pre-filled with the device's defaults", () => {
       errors: {},
     });
     expect(toParams({ ...f, backgroundRunIds: [] }, ctx).params).toEqual({ recording_id: "rec-1" });
-    const drive = { ...ctx, defaults: defaultsFor("paddle_drive", null) };
+    const drive = { ...ctx, defaults: DRIVE };
     expect(toParams(initialForm("spectrogram", drive, "r"), drive).params).toEqual({ recording_id: "r" });
   });
 
@@ -138,7 +139,7 @@ describe("the form pre-filled with the device's defaults", () => {
       };
       const { params, errors } = toParams(f, ctx);
       expect(errors, kind).toEqual({});
-      for (const key of Object.keys(params)) expect(PARAM_FIELDS[kind], `${kind}.${key}`).toContain(key);
+      for (const key of Object.keys(params)) expect(paramFields(WHEEL_KISTLER, kind), `${kind}.${key}`).toContain(key);
     }
     // statistics has no spectral grid, lines no phase, spectrogram no background
     const stats = toParams({ ...initialForm("statistics", ctx, "r"), overlapPct: "60" }, ctx).params;

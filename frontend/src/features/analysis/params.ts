@@ -12,7 +12,7 @@ import type { Problem } from "../../api/problem";
 import { fieldErrors } from "../../api/problem";
 import { parseNumber } from "../../format/units";
 import type { MessageKey } from "../../i18n/messages";
-import { PARAM_FIELDS, type ProcessingDefaults } from "./defaults";
+import { paramFields, type ProcessingDefaults } from "./defaults";
 
 export type RecordingKind = "spectrum" | "statistics" | "spectrogram" | "lines";
 export type FormKind = RecordingKind | "waterfall";
@@ -389,7 +389,7 @@ export function toParams(form: AnalysisForm, ctx: FormContext): ParamsResult {
     if (!form.bearingOrders) out.bearing_orders = false;
   }
   // Only what the kind's parameter model has (extra="forbid" on the server).
-  const allowed = new Set(PARAM_FIELDS[kind] ?? []);
+  const allowed = new Set(paramFields(ctx.defaults, kind));
   const params: Record<string, unknown> = {};
   for (const [k, v] of Object.entries(out)) if (allowed.has(k)) params[k] = v;
   return { params, errors };

@@ -1,5 +1,5 @@
 import { useState, type FormEvent } from "react";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import { formatDateTime, formatNumber } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { routePath } from "../../router";
@@ -16,7 +16,7 @@ export function AuditPage({ projectId }: { projectId: string }) {
   const [page, setPage] = useState(0);
   const project = useLoad((signal) => api("get", "/api/v1/projects/{project_id}", { path: { project_id: projectId }, signal }), [projectId]);
   const members = useLoad(
-    (signal) => api("get", "/api/v1/projects/{project_id}/members", { path: { project_id: projectId }, signal }),
+    (signal) => apiList("/api/v1/projects/{project_id}/members", { path: { project_id: projectId }, signal }),
     [projectId],
   );
   const events = useLoad(

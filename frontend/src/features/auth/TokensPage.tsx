@@ -1,5 +1,5 @@
 import { useRef, useState, type FormEvent } from "react";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import { fieldErrors } from "../../api/problem";
 import type { TokenCreated } from "../../api/types";
 import { formatDateTime, parseNumber } from "../../format/units";
@@ -21,7 +21,7 @@ export async function copyText(text: string, field?: HTMLInputElement | null): P
 /** The caller's personal API tokens: list, create (the secret is shown once), revoke. */
 export function TokensPage() {
   const { t, label, locale } = useI18n();
-  const tokens = useLoad((signal) => api("get", "/api/v1/me/tokens", { signal }), []);
+  const tokens = useLoad((signal) => apiList("/api/v1/me/tokens", { signal }), []);
   const [name, setName] = useState("");
   const [scope, setScope] = useState<"read" | "read-write">("read");
   const [days, setDays] = useState("90");

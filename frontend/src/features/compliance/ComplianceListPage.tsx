@@ -3,7 +3,7 @@
  * judged against which requirement set, and the verdict; the way to start another check.
  */
 import "./compliance.css";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import type { ReportSummary } from "./verdict";
 import { formatDateTime } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
@@ -25,8 +25,8 @@ export function ComplianceListPage({ projectId }: { projectId: string }) {
     async (signal) => {
       const [project, equipment, sets] = await Promise.all([
         api("get", "/api/v1/projects/{project_id}", { path: { project_id: projectId }, signal }),
-        api("get", "/api/v1/projects/{project_id}/equipment", { path: { project_id: projectId }, signal }),
-        api("get", "/api/v1/projects/{project_id}/requirement-sets", { path: { project_id: projectId }, signal }),
+        apiList("/api/v1/projects/{project_id}/equipment", { path: { project_id: projectId }, signal }),
+        apiList("/api/v1/projects/{project_id}/requirement-sets", { path: { project_id: projectId }, signal }),
       ]);
       return { project, equipment, sets };
     },
@@ -34,7 +34,7 @@ export function ComplianceListPage({ projectId }: { projectId: string }) {
   );
   const results = useLoad(
     async (signal) => {
-      const list = await api("get", "/api/v1/projects/{project_id}/compliance", {
+      const list = await apiList("/api/v1/projects/{project_id}/compliance", {
         path: { project_id: projectId },
         query: { equipment_id: equipmentId || undefined, limit: PAGE },
         signal,

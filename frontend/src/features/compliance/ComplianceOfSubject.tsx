@@ -1,6 +1,6 @@
 /** The compliance results of one subject (an analysis or a model version) and the way to check it. */
 import "./compliance.css";
-import { api } from "../../api/http";
+import { apiList } from "../../api/http";
 import { formatDateTime } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { Link, routePath, withQuery } from "../../router";
@@ -10,10 +10,10 @@ import { VerdictBadge } from "./VerdictBadge";
 export function ComplianceOfSubject({ projectId, subjectId, canCheck }: { projectId: string; subjectId: string; canCheck: boolean }) {
   const { t, locale } = useI18n();
   const list = useLoad(
-    (signal) => api("get", "/api/v1/projects/{project_id}/compliance", { path: { project_id: projectId }, query: { subject_id: subjectId, limit: 10 }, signal }),
+    (signal) => apiList("/api/v1/projects/{project_id}/compliance", { path: { project_id: projectId }, query: { subject_id: subjectId, limit: 10 }, signal }),
     [subjectId],
   );
-  const sets = useLoad((signal) => api("get", "/api/v1/projects/{project_id}/requirement-sets", { path: { project_id: projectId }, signal }), [projectId]);
+  const sets = useLoad((signal) => apiList("/api/v1/projects/{project_id}/requirement-sets", { path: { project_id: projectId }, signal }), [projectId]);
   const setName = (id: string | null | undefined) => sets.data?.find((s) => s.id === id)?.name ?? "—";
   return (
     <section className="card" aria-labelledby="subject-compliance-title" data-testid="subject-compliance">

@@ -6,7 +6,7 @@
  */
 import "./compliance.css";
 import { useEffect, useMemo, useRef, useState, type FormEvent } from "react";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import { ApiError } from "../../api/problem";
 import type { AnalysisRead, EquipmentRead } from "../../api/types";
 import {
@@ -39,8 +39,8 @@ export function ComplianceStartPage({ projectId }: { projectId: string }) {
     async (signal) => {
       const [project, equipment, sets, from] = await Promise.all([
         api("get", "/api/v1/projects/{project_id}", { path: { project_id: projectId }, signal }),
-        api("get", "/api/v1/projects/{project_id}/equipment", { path: { project_id: projectId }, signal }),
-        api("get", "/api/v1/projects/{project_id}/requirement-sets", { path: { project_id: projectId }, signal }),
+        apiList("/api/v1/projects/{project_id}/equipment", { path: { project_id: projectId }, signal }),
+        apiList("/api/v1/projects/{project_id}/requirement-sets", { path: { project_id: projectId }, signal }),
         query.analysis
           ? api("get", "/api/v1/projects/{project_id}/analyses/{analysis_id}", { path: { project_id: projectId, analysis_id: query.analysis }, signal })
           : Promise.resolve(null),
@@ -117,7 +117,7 @@ function StartForm({
       if (!equipmentId) return [];
       const lists = await Promise.all(
         (["spectrum", "lines"] as const).map((kind) =>
-          api("get", "/api/v1/projects/{project_id}/analyses", { path: { project_id: projectId }, query: { equipment_id: equipmentId, kind, limit: 30 }, signal }),
+          apiList("/api/v1/projects/{project_id}/analyses", { path: { project_id: projectId }, query: { equipment_id: equipmentId, kind, limit: 30 }, signal }),
         ),
       );
       const items = lists.flat().sort((a, b) => Date.parse(b.created_at) - Date.parse(a.created_at)).slice(0, 30);
@@ -133,13 +133,13 @@ function StartForm({
   const models = useLoad(
     (signal) =>
       equipmentId
-        ? api("get", "/api/v1/projects/{project_id}/models", { path: { project_id: projectId }, query: { equipment_id: equipmentId }, signal })
+        ? apiList("/api/v1/projects/{project_id}/models", { path: { project_id: projectId }, query: { equipment_id: equipmentId }, signal })
         : Promise.resolve([]),
     [equipmentId],
   );
   const versions = useLoad(
     (signal) =>
-      modelId ? api("get", "/api/v1/projects/{project_id}/models/{model_id}/versions", { path: { project_id: projectId, model_id: modelId }, signal }) : Promise.resolve([]),
+      modelId ? apiList("/api/v1/projects/{project_id}/models/{model_id}/versions", { path: { project_id: projectId, model_id: modelId }, signal }) : Promise.resolve([]),
     [modelId],
   );
 

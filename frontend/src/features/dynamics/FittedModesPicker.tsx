@@ -4,7 +4,7 @@
  * page sends the choice back to the server (``wheel_fit_id`` / ``wheel_fit_component``, see ``wheelFit.ts``),
  * which redraws its figure with the fitted modes as dotted red lines. A link opens the fit itself.
  */
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import { formatDateTime } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { Link, routePath } from "../../router";
@@ -28,7 +28,7 @@ export function FittedModesPicker({
   const { t, locale } = useI18n();
   const list = useLoad(
     (signal) =>
-      api("get", "/api/v1/projects/{project_id}/dynamics/results", {
+      apiList("/api/v1/projects/{project_id}/dynamics/results", {
         path: { project_id: projectId },
         query: { kind: "wheel_fit", equipment_id: equipmentId },
         signal,

@@ -1,5 +1,5 @@
 import { useState, type ReactNode } from "react";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import type { CampaignRead, RunRead } from "../../api/types";
 import { formatDate, formatQuantity } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
@@ -25,11 +25,11 @@ export function EquipmentPage({ projectId, equipmentId }: { projectId: string; e
   const project = useLoad((signal) => api("get", "/api/v1/projects/{project_id}", { path: { project_id: projectId }, signal }), [projectId]);
   const equipment = useLoad((signal) => api("get", "/api/v1/projects/{project_id}/equipment/{equipment_id}", { path: ids, signal }), [equipmentId]);
   const campaigns = useLoad(async (signal): Promise<CampaignWithRuns[]> => {
-    const list = await api("get", "/api/v1/projects/{project_id}/equipment/{equipment_id}/campaigns", { path: ids, signal });
+    const list = await apiList("/api/v1/projects/{project_id}/equipment/{equipment_id}/campaigns", { path: ids, signal });
     return Promise.all(
       list.map(async (campaign) => ({
         campaign,
-        runs: await api("get", "/api/v1/projects/{project_id}/campaigns/{campaign_id}/runs", {
+        runs: await apiList("/api/v1/projects/{project_id}/campaigns/{campaign_id}/runs", {
           path: { project_id: projectId, campaign_id: campaign.id },
           signal,
         }),

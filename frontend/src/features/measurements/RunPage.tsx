@@ -1,5 +1,5 @@
 import type { ReactNode } from "react";
-import { api, downloadUrl } from "../../api/http";
+import { api, downloadUrl, apiList } from "../../api/http";
 import type { RecordingRead } from "../../api/types";
 import { formatBytes, formatDateTime, formatQuantity, prettyUnit } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
@@ -23,14 +23,14 @@ export function RunPage({ projectId, runId }: { projectId: string; runId: string
       const [equipment, project, siblings] = await Promise.all([
         api("get", "/api/v1/projects/{project_id}/equipment/{equipment_id}", { path: { project_id: projectId, equipment_id: campaign.equipment_id }, signal }),
         api("get", "/api/v1/projects/{project_id}", { path: { project_id: projectId }, signal }),
-        api("get", "/api/v1/projects/{project_id}/campaigns/{campaign_id}/runs", { path: { project_id: projectId, campaign_id: campaign.id }, signal }),
+        apiList("/api/v1/projects/{project_id}/campaigns/{campaign_id}/runs", { path: { project_id: projectId, campaign_id: campaign.id }, signal }),
       ]);
       return { run, campaign, equipment, project, siblings };
     },
     [runId],
   );
   const recordings = useLoad(
-    (signal) => api("get", "/api/v1/projects/{project_id}/runs/{run_id}/recordings", { path: { project_id: projectId, run_id: runId }, signal }),
+    (signal) => apiList("/api/v1/projects/{project_id}/runs/{run_id}/recordings", { path: { project_id: projectId, run_id: runId }, signal }),
     [runId],
   );
 

@@ -7,7 +7,7 @@
  * …/equipment/{e}/models``), then the draft version (``POST …/models/{m}/build-version``), and opens it.
  */
 import { useEffect, useMemo, useState } from "react";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import { fieldErrors } from "../../api/problem";
 import type { AnalysisRead } from "../../api/types";
 import { parseNumber } from "../../format/units";
@@ -33,7 +33,7 @@ export function BuildModelPage({ projectId, equipmentId }: { projectId: string; 
       const [project, equipment, models, first] = await Promise.all([
         api("get", "/api/v1/projects/{project_id}", { path: { project_id: projectId }, signal }),
         api("get", "/api/v1/projects/{project_id}/equipment/{equipment_id}", { path: { project_id: projectId, equipment_id: equipmentId }, signal }),
-        api("get", "/api/v1/projects/{project_id}/models", { path: { project_id: projectId }, query: { equipment_id: equipmentId }, signal }) as Promise<ModelRead[]>,
+        apiList("/api/v1/projects/{project_id}/models", { path: { project_id: projectId }, query: { equipment_id: equipmentId }, signal }) as Promise<ModelRead[]>,
         fromAnalysis
           ? api("get", "/api/v1/projects/{project_id}/analyses/{analysis_id}", { path: { project_id: projectId, analysis_id: fromAnalysis }, signal })
           : Promise.resolve(null),
@@ -71,7 +71,7 @@ export function BuildModelPage({ projectId, equipmentId }: { projectId: string; 
   const source = form?.source ?? initialSource;
   const analyses = useLoad(
     async (signal) => {
-      const list = await api("get", "/api/v1/projects/{project_id}/analyses", { path: { project_id: projectId }, query: { equipment_id: equipmentId, kind: source, limit: 30 }, signal });
+      const list = await apiList("/api/v1/projects/{project_id}/analyses", { path: { project_id: projectId }, query: { equipment_id: equipmentId, kind: source, limit: 30 }, signal });
       return Promise.all(list.map((a) => api("get", "/api/v1/projects/{project_id}/analyses/{analysis_id}", { path: { project_id: projectId, analysis_id: a.id }, signal })));
     },
     [equipmentId, source],

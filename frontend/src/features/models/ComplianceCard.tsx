@@ -3,7 +3,7 @@
  * and per axis the verdict, worst margin and frequency from the results table; links to the compliance
  * page (``/projects/:p/compliance/:id``, built by the compliance views).
  */
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import { formatDateTime, formatNumber } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { Link, routePath } from "../../router";
@@ -16,7 +16,7 @@ export function ComplianceCard({ projectId, versionId, compact = false }: { proj
   const { t, locale } = useI18n();
   const loaded = useLoad(
     async (signal) => {
-      const list = await api("get", "/api/v1/projects/{project_id}/compliance", { path: { project_id: projectId }, query: { subject_id: versionId, limit: 20 }, signal });
+      const list = await apiList("/api/v1/projects/{project_id}/compliance", { path: { project_id: projectId }, query: { subject_id: versionId, limit: 20 }, signal });
       const latest = list[0];
       const rows = latest
         ? await api("get", "/api/v1/projects/{project_id}/compliance/{compliance_id}/table", { path: { project_id: projectId, compliance_id: latest.id }, signal })

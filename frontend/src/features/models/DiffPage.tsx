@@ -4,7 +4,7 @@
  * (``…/diff/figure``), and the description document's text as a unified diff (+ green, − red).
  */
 import { useMemo } from "react";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import { forBrowser, type Figure } from "../analysis/figures";
 import { formatNumber } from "../../format/units";
 import { isMessageKey, useI18n } from "../../i18n/i18n";
@@ -25,7 +25,7 @@ export function DiffPage({ projectId, modelId }: { projectId: string; modelId: s
     async (signal) => {
       const [model, versions, project] = await Promise.all([
         api("get", "/api/v1/projects/{project_id}/models/{model_id}", { path: { project_id: projectId, model_id: modelId }, signal }) as Promise<ModelRead>,
-        api("get", "/api/v1/projects/{project_id}/models/{model_id}/versions", { path: { project_id: projectId, model_id: modelId }, signal }),
+        apiList("/api/v1/projects/{project_id}/models/{model_id}/versions", { path: { project_id: projectId, model_id: modelId }, signal }),
         api("get", "/api/v1/projects/{project_id}", { path: { project_id: projectId }, signal }),
       ]);
       return { model, versions: [...versions].sort((a, b) => b.number - a.number), project };

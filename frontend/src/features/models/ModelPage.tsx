@@ -1,6 +1,6 @@
 /** A disturbance model (``/projects/:p/models/:m``): its versions, a diff of two, and its history. */
 import { useState } from "react";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import { modelHistory } from "./api";
 import { canWriteModel } from "./permissions";
 import { provenanceMethod } from "./representation";
@@ -22,7 +22,7 @@ export function ModelPage({ projectId, modelId }: { projectId: string; modelId: 
       const [project, equipment, summaries] = await Promise.all([
         api("get", "/api/v1/projects/{project_id}", { path: { project_id: projectId }, signal }),
         api("get", "/api/v1/projects/{project_id}/equipment/{equipment_id}", { path: { project_id: projectId, equipment_id: model.equipment_id }, signal }),
-        api("get", "/api/v1/projects/{project_id}/models/{model_id}/versions", { path, signal }),
+        apiList("/api/v1/projects/{project_id}/models/{model_id}/versions", { path, signal }),
       ]);
       // The summaries have no provenance: read each version (a model has a handful).
       const versions = (await Promise.all(

@@ -1,6 +1,6 @@
 /** The disturbance models of a project (``/projects/:p/models``) and the models section of an equipment. */
 import { useState } from "react";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import type { ModelRead } from "./types";
 import { canWriteModel } from "./permissions";
 import { useI18n } from "../../i18n/i18n";
@@ -14,10 +14,10 @@ export function ModelsPage({ projectId }: { projectId: string }) {
   const [equipmentId, setEquipmentId] = useState("");
   const [item, setItem] = useState("");
   const project = useLoad((signal) => api("get", "/api/v1/projects/{project_id}", { path: { project_id: projectId }, signal }), [projectId]);
-  const equipment = useLoad((signal) => api("get", "/api/v1/projects/{project_id}/equipment", { path: { project_id: projectId }, signal }), [projectId]);
+  const equipment = useLoad((signal) => apiList("/api/v1/projects/{project_id}/equipment", { path: { project_id: projectId }, signal }), [projectId]);
   const models = useLoad(
     async (signal) =>
-      (await api("get", "/api/v1/projects/{project_id}/models", {
+      (await apiList("/api/v1/projects/{project_id}/models", {
         path: { project_id: projectId },
         query: { equipment_id: equipmentId || undefined, item: (item || undefined) as ModelRead["item"] | undefined },
         signal,
@@ -72,7 +72,7 @@ export function EquipmentModels({ projectId, equipmentId, organisationId }: { pr
   const { me } = useSession();
   const models = useLoad(
     async (signal) =>
-      (await api("get", "/api/v1/projects/{project_id}/models", { path: { project_id: projectId }, query: { equipment_id: equipmentId }, signal })) as ModelRead[],
+      (await apiList("/api/v1/projects/{project_id}/models", { path: { project_id: projectId }, query: { equipment_id: equipmentId }, signal })) as ModelRead[],
     [equipmentId],
   );
   const canBuild = canWriteModel(me, projectId, organisationId);

@@ -5,7 +5,7 @@
  * and the workflow actions the caller may take are above both.
  */
 import { useEffect, useState } from "react";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import type { Refusal } from "./actions";
 import type { VersionIds } from "./api";
 import { provenanceMethod } from "./representation";
@@ -32,7 +32,7 @@ export function VersionPage({ projectId, modelId, versionId, tab }: { projectId:
       const [model, version, versions, project] = await Promise.all([
         api("get", "/api/v1/projects/{project_id}/models/{model_id}", { path: { project_id: projectId, model_id: modelId }, signal }) as Promise<ModelRead>,
         api("get", "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}", { path: ids, signal }) as Promise<VersionRead>,
-        api("get", "/api/v1/projects/{project_id}/models/{model_id}/versions", { path: { project_id: projectId, model_id: modelId }, signal }),
+        apiList("/api/v1/projects/{project_id}/models/{model_id}/versions", { path: { project_id: projectId, model_id: modelId }, signal }),
         api("get", "/api/v1/projects/{project_id}", { path: { project_id: projectId }, signal }),
       ]);
       const equipment = await api("get", "/api/v1/projects/{project_id}/equipment/{equipment_id}", { path: { project_id: projectId, equipment_id: model.equipment_id }, signal });

@@ -6,7 +6,7 @@
  * their measured rows (``GET …/versions/{v}/speed-figure``).
  */
 import { useMemo, useRef, useState } from "react";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import { axisScale, exportName, forBrowser, withAxisScale, type Figure, type Scale } from "../analysis/figures";
 import { parseNumber } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
@@ -25,7 +25,7 @@ export function VersionPlots({ projectId, version, modelName }: { projectId: str
   const groups = plotGroups(reps);
   const speedGroup = speedSpectrumGroup(reps);
   const requirementSets = useLoad(
-    (signal) => api("get", "/api/v1/projects/{project_id}/requirement-sets", { path: { project_id: projectId }, signal }).catch(() => []),
+    (signal) => apiList("/api/v1/projects/{project_id}/requirement-sets", { path: { project_id: projectId }, signal }).catch(() => []),
     [projectId],
   );
   if (groups.length === 0 && !speedGroup) {

@@ -1,5 +1,5 @@
 import { useState } from "react";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import { useI18n } from "../../i18n/i18n";
 import { canReadAudit, canWriteMeasurements } from "../../permissions";
 import { Link, navigate, routePath } from "../../router";
@@ -18,7 +18,7 @@ export function ProjectDashboard({ projectId }: { projectId: string }) {
   const [creating, setCreating] = useState(false);
   const project = useLoad((signal) => api("get", "/api/v1/projects/{project_id}", { path: { project_id: projectId }, signal }), [projectId]);
   const equipment = useLoad(
-    (signal) => api("get", "/api/v1/projects/{project_id}/equipment", { path: { project_id: projectId }, signal }),
+    (signal) => apiList("/api/v1/projects/{project_id}/equipment", { path: { project_id: projectId }, signal }),
     [projectId],
   );
   const canWrite = canWriteMeasurements(me, projectId);
@@ -27,15 +27,15 @@ export function ProjectDashboard({ projectId }: { projectId: string }) {
   const status = useLoad(
     async (signal) => {
       const [models, results] = await Promise.all([
-        api("get", "/api/v1/projects/{project_id}/models", { path: { project_id: projectId }, signal }),
-        api("get", "/api/v1/projects/{project_id}/compliance", { path: { project_id: projectId }, query: { limit: 500 }, signal }),
+        apiList("/api/v1/projects/{project_id}/models", { path: { project_id: projectId }, signal }),
+        apiList("/api/v1/projects/{project_id}/compliance", { path: { project_id: projectId }, query: { limit: 500 }, signal }),
       ]);
       const latest = latestByEquipment(results);
       if (results.length === 500 && equipment.data) {
         const missing = equipment.data.filter((e) => !latest.has(e.id));
         const more = await Promise.all(
           missing.map((e) =>
-            api("get", "/api/v1/projects/{project_id}/compliance", { path: { project_id: projectId }, query: { equipment_id: e.id, limit: 1 }, signal }),
+            apiList("/api/v1/projects/{project_id}/compliance", { path: { project_id: projectId }, query: { equipment_id: e.id, limit: 1 }, signal }),
           ),
         );
         for (const r of more.flat()) latest.set(r.equipment_id, r);

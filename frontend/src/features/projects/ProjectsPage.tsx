@@ -1,4 +1,4 @@
-import { api } from "../../api/http";
+import { apiList } from "../../api/http";
 import { formatDateTime } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { Link, routePath } from "../../router";
@@ -7,7 +7,7 @@ import { Loading, ProblemMessage, useLoad } from "../../ui/common";
 /** The caller's projects. */
 export function ProjectsPage() {
   const { t, label, locale } = useI18n();
-  const projects = useLoad((signal) => api("get", "/api/v1/projects", { signal }), []);
+  const projects = useLoad((signal) => apiList("/api/v1/projects", { signal }), []);
   return (
     <section aria-labelledby="projects-title">
       <h1 id="projects-title">{t("projects.title")}</h1>

@@ -3,7 +3,7 @@
  * quantities, bands); reviewers create, duplicate and edit them, everyone else reads them.
  */
 import "../compliance/compliance.css";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import { formatDateTime, formatRange } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { canWriteRequirements } from "./access";
@@ -18,7 +18,7 @@ export function RequirementsListPage({ projectId }: { projectId: string }) {
     async (signal) => {
       const [project, sets] = await Promise.all([
         api("get", "/api/v1/projects/{project_id}", { path: { project_id: projectId }, signal }),
-        api("get", "/api/v1/projects/{project_id}/requirement-sets", { path: { project_id: projectId }, signal }),
+        apiList("/api/v1/projects/{project_id}/requirement-sets", { path: { project_id: projectId }, signal }),
       ]);
       return { project, sets };
     },

@@ -11,7 +11,7 @@ import {
   resumeKey,
   sendFile,
 } from "./api";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import { formatBytes, formatQuantity, parseNumber } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { Link, routePath } from "../../router";
@@ -79,7 +79,7 @@ export function Uploader({
   const inputRef = useRef<HTMLInputElement>(null);
   const transport = apiTransport(projectId, runId);
   const pending = useLoad(
-    (signal) => api("get", "/api/v1/projects/{project_id}/runs/{run_id}/uploads", { path: { project_id: projectId, run_id: runId }, signal }),
+    (signal) => apiList("/api/v1/projects/{project_id}/runs/{run_id}/uploads", { path: { project_id: projectId, run_id: runId }, signal }),
     [projectId, runId],
   );
 
