@@ -179,9 +179,15 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.jobs = jobs
 
     install_error_handlers(app)
-    from dmhub.jobs.schemas import document_job_create
+    from dmhub.disturbance_models.schemas import document_representation_kinds
+    from dmhub.jobs.schemas import document_job_create, document_registry_enums
 
-    install_problem_openapi(app, api_prefix=API_PREFIX, transforms=[document_job_create], tags=TAGS)
+    install_problem_openapi(
+        app,
+        api_prefix=API_PREFIX,
+        transforms=[document_job_create, document_registry_enums, document_representation_kinds],
+        tags=TAGS,
+    )
     if settings.allowed_origins:
         app.add_middleware(
             CORSMiddleware,

@@ -9,6 +9,7 @@ from typing import Annotated, Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from dmhub.core.paging import Page
+from dmhub.science.compliance import AxisVerdict
 
 AxisName = Annotated[str, Field(min_length=1, max_length=128)]
 
@@ -96,7 +97,7 @@ class ComplianceListItem(BaseModel):
     requirement_set_id: uuid.UUID | None
     subject_kind: str
     subject_id: uuid.UUID
-    verdict: str
+    verdict: AxisVerdict = Field(description="fail if any line fails, pass if every line passes")
     created_at: datetime
 
 
@@ -117,7 +118,7 @@ class ComplianceRow(BaseModel):
     line: str
     axis: str
     quantity: str
-    verdict: str
+    verdict: AxisVerdict
     worst_margin_db: float | None
     worst_freq_hz: float | None
     n_pass: int

@@ -427,3 +427,15 @@ class VariationRead(BaseModel):
     sigma: list[float | None] | None = None
     n_present: list[int] | None = None
     unmatched: list[dict[str, Any]] = Field(default_factory=list)
+
+
+def document_representation_kinds(document: dict[str, Any]) -> None:
+    """The representation kinds of the registry (``science.representations``) as the enum of a version's
+    ``kinds`` in the OpenAPI ``document`` ."""
+    from dmhub.science.representations import representation_kinds
+
+    names = sorted(representation_kinds())
+    for name, schema in document.get("components", {}).get("schemas", {}).items():
+        kinds = schema.get("properties", {}).get("kinds")
+        if "Version" in name and kinds is not None and kinds.get("items", {}).get("type") == "string":
+            kinds["items"]["enum"] = names

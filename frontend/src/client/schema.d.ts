@@ -2832,7 +2832,7 @@ export interface components {
             /** Axes */
             axes: string[];
             /** Kinds */
-            kinds: string[];
+            kinds: ("continuous_spectrum" | "cryocooler_opposed_pair" | "fourier_series" | "harmonic_model" | "ideal_waveform" | "isolated_gyro_lines" | "line_spectrum" | "measured_waveform" | "sine_series" | "speed_spectrum" | "statistics" | "stepper_drive" | "wheel_analytical_model")[];
             /**
              * Content Sha256
              * @description SHA-256 of the canonical JSON of the delivered content
@@ -3592,8 +3592,12 @@ export interface components {
              * Format: uuid
              */
             subject_id: string;
-            /** Verdict */
-            verdict: string;
+            /**
+             * Verdict
+             * @description fail if any line fails, pass if every line passes
+             * @enum {string}
+             */
+            verdict: "pass" | "fail" | "not_assessable";
             /**
              * Created At
              * Format: date-time
@@ -3661,8 +3665,12 @@ export interface components {
              * Format: uuid
              */
             subject_id: string;
-            /** Verdict */
-            verdict: string;
+            /**
+             * Verdict
+             * @description fail if any line fails, pass if every line passes
+             * @enum {string}
+             */
+            verdict: "pass" | "fail" | "not_assessable";
             /**
              * Created At
              * Format: date-time
@@ -3705,8 +3713,11 @@ export interface components {
             axis: string;
             /** Quantity */
             quantity: string;
-            /** Verdict */
-            verdict: string;
+            /**
+             * Verdict
+             * @enum {string}
+             */
+            verdict: "pass" | "fail" | "not_assessable";
             /** Worst Margin Db */
             worst_margin_db: number | null;
             /** Worst Freq Hz */
@@ -5279,8 +5290,11 @@ export interface components {
         };
         /** JobKindRead */
         JobKindRead: {
-            /** Name */
-            name: string;
+            /**
+             * Name
+             * @enum {string}
+             */
+            name: "compliance" | "dynamics_evaluate" | "gyro_validity" | "lines" | "spectrogram" | "spectrum" | "statistics" | "transfer" | "waterfall" | "wheel_fit";
             /** Description */
             description: string;
             /** Max Attempts */
@@ -5328,8 +5342,11 @@ export interface components {
              * Format: uuid
              */
             id: string;
-            /** Kind */
-            kind: string;
+            /**
+             * Kind
+             * @enum {string}
+             */
+            kind: "compliance" | "dynamics_evaluate" | "gyro_validity" | "lines" | "spectrogram" | "spectrum" | "statistics" | "transfer" | "waterfall" | "wheel_fit";
             status: components["schemas"]["JobStatus"];
             /** Params */
             params: {
@@ -7805,7 +7822,7 @@ export interface components {
             /** Axes */
             axes: string[];
             /** Kinds */
-            kinds: string[];
+            kinds: ("continuous_spectrum" | "cryocooler_opposed_pair" | "fourier_series" | "harmonic_model" | "ideal_waveform" | "isolated_gyro_lines" | "line_spectrum" | "measured_waveform" | "sine_series" | "speed_spectrum" | "statistics" | "stepper_drive" | "wheel_analytical_model")[];
             /**
              * Content Sha256
              * @description SHA-256 of the canonical JSON of the delivered content
@@ -7881,7 +7898,7 @@ export interface components {
             /** Axes */
             axes: string[];
             /** Kinds */
-            kinds: string[];
+            kinds: ("continuous_spectrum" | "cryocooler_opposed_pair" | "fourier_series" | "harmonic_model" | "ideal_waveform" | "isolated_gyro_lines" | "line_spectrum" | "measured_waveform" | "sine_series" | "speed_spectrum" | "statistics" | "stepper_drive" | "wheel_analytical_model")[];
             /**
              * Content Sha256
              * @description SHA-256 of the canonical JSON of the delivered content
@@ -14291,7 +14308,7 @@ export interface operations {
     jobs_list: {
         parameters: {
             query?: {
-                kind?: string | null;
+                kind?: ("compliance" | "dynamics_evaluate" | "gyro_validity" | "lines" | "spectrogram" | "spectrum" | "statistics" | "transfer" | "waterfall" | "wheel_fit") | null;
                 status?: components["schemas"]["JobStatus"] | null;
                 /** @description only the jobs on this equipment */
                 equipment_id?: string | null;
