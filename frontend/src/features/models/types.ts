@@ -1,54 +1,28 @@
 /**
- * Shapes of the review workflow and the description documents (issue 9), as the contract
- * (/tmp/dmhub/review_contract.md) states them. The disturbance-model shapes that already exist on the server
- * come from the generated client (src/client/schema.d.ts); these are the ones the views read from the
- * review and document routes, and they are checked against the generated types once those routes exist
- * (``contractCheck.ts``).
+ * Shapes of the review workflow and the description documents (issue 9) under the names the views use:
+ * the generated types of the API (src/client/schema.d.ts) wherever the API has the shape; the few that
+ * stay hand-written are shapes the views build themselves (anchors, drafts, comment forms, diff lines,
+ * the document draft), checked against the generated types in ``contractCheck.ts``.
  */
 import type { components } from "../../client/schema";
 
 type S = components["schemas"];
 
-export type ModelRead = S["ModelRead"] & { approved_version_number?: number | null; latest_state?: string | null };
-export type VersionSummary = S["VersionSummary"] & { state_changed_at?: string | null; allowed_actions?: string[] };
-export type VersionRead = S["VersionRead"] & { state_changed_at?: string | null; allowed_actions?: string[] };
+export type ModelRead = S["ModelRead"];
+export type VersionSummary = S["VersionSummary"];
+export type VersionRead = S["VersionRead"];
 export type Conditions = S["Conditions"];
 export type RequirementItem = S["ModelCreate"]["item"];
 
-export type VersionState =
-  | "draft"
-  | "submitted"
-  | "in_review"
-  | "approved"
-  | "changes_requested"
-  | "withdrawn"
-  | "superseded";
+export type VersionState = S["VersionSummary"]["state"];
 
 export type Action = "submit" | "start_review" | "approve" | "request_changes" | "withdraw";
 
-export interface Actor {
-  id: string;
-  display_name: string;
-}
+export type Actor = S["UserRef"];
 
-export interface TransitionRead {
-  id: string;
-  action: string;
-  from_state: string | null;
-  to_state: string;
-  reason: string;
-  details: Record<string, unknown> | null;
-  actor: Actor | null;
-  created_at: string;
-}
+export type TransitionRead = S["TransitionRead"];
 
-export interface HistoryEvent {
-  at: string;
-  event: string;
-  version_number: number | null;
-  actor: Actor | null;
-  details: Record<string, unknown> | null;
-}
+export type HistoryEvent = S["HistoryEventRead"];
 
 export type AnchorKind = "axis" | "frequency_range" | "line" | "section";
 export type SectionName = "overview" | "requirements" | "representation" | "usage";
@@ -86,30 +60,11 @@ export interface CommentCreate {
   parent_id?: string | null;
 }
 
-export interface InboxItem {
-  model_id: string;
-  model_name: string;
-  item: string;
-  equipment_id: string;
-  equipment_name: string;
-  version_id: string;
-  number: number;
-  state: string;
-  state_changed_at: string | null;
-  open_threads: number;
-}
+export type InboxItem = S["InboxItem"];
 
-export interface Inbox {
-  awaiting_review: InboxItem[];
-  sent_back: InboxItem[];
-  submitted: InboxItem[];
-}
+export type Inbox = S["InboxRead"];
 
-export interface FieldDefinition {
-  name: string;
-  definition: string;
-  unit: string;
-}
+export type FieldDefinition = S["FieldDefinition"];
 
 export type Sections = Record<SectionName, string>;
 
@@ -118,20 +73,7 @@ export interface ProblemLoc {
   msg: string;
 }
 
-export interface DocumentRead {
-  version_id: string;
-  title: string;
-  sections: Sections;
-  fields: FieldDefinition[];
-  complete: boolean;
-  missing: ProblemLoc[];
-  editable: boolean;
-  stored: boolean;
-  /** stored, or before the first save previous_version (a copy) or template */
-  source?: string;
-  based_on_version?: number | null;
-  updated_at?: string | null;
-}
+export type DocumentRead = S["DocumentRead"];
 
 export interface DocumentWrite {
   title: string;
@@ -139,34 +81,14 @@ export interface DocumentWrite {
   fields: FieldDefinition[];
 }
 
-export interface RenderedDocument {
-  html: string;
-  /** plotly figure dicts ({data, layout}) by placeholder id */
-  figures: Record<string, Record<string, unknown>>;
-}
+export type RenderedDocument = S["RenderedDocument"];
 
 export type AttachmentKind = "certificate" | "report" | "drawing" | "other";
 export const ATTACHMENT_KINDS: AttachmentKind[] = ["certificate", "report", "drawing", "other"];
 
-export interface AttachmentRead {
-  id: string;
-  version_id?: string;
-  filename: string;
-  media_type: string;
-  kind: AttachmentKind | string;
-  description: string;
-  size_bytes: number;
-  sha256: string;
-  uploaded_by?: Actor | null;
-  uploaded_by_id?: string | null;
-  created_at: string;
-}
+export type AttachmentRead = S["AttachmentRead"];
 
-export interface FieldChange {
-  field: string;
-  old?: unknown;
-  new?: unknown;
-}
+export type FieldChange = S["FieldChange"];
 
 export interface DiffLine {
   freq_hz: number;
@@ -197,10 +119,4 @@ export interface AxisDiff {
   unit?: string | null;
 }
 
-export interface VersionDiff {
-  from: { version_id: string; number: number };
-  to: { version_id: string; number: number };
-  conditions: FieldChange[];
-  axes: AxisDiff[];
-  document: { section: string; diff: string }[];
-}
+export type VersionDiff = S["VersionDiff"];

@@ -64,6 +64,7 @@ describe("editing", () => {
     missing: [],
     editable: true,
     stored: false,
+    source: "template",
     updated_at: null,
   };
   it("changes a section or a field without touching the rest", () => {
