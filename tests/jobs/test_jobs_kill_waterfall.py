@@ -86,7 +86,7 @@ def test_sigkill_mid_waterfall_is_retried_with_the_same_result(
         len(
             a.get(f"/api/v1/projects/{demo.project_id}/analyses", params={"kind": "waterfall"}).json()[
                 "items"
-            ]["items"]
+            ]
         )
         == 2
     )

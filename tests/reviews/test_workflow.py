@@ -181,7 +181,7 @@ def test_decisions_need_a_reason(world: World, action: str) -> None:
         t
         for t in world.reviewer.get(f"{version_path(world, model_id, version_id)}/transitions").json()[
             "items"
-        ]["items"]
+        ]
         if t["action"] == action
     ]
     assert last["reason"] == "y" * 9_998  # stored trimmed

@@ -4,7 +4,7 @@
  * their contract paths through ``request()`` — the same CSRF header, problem+json errors and 401 handling
  * — so the views work as soon as the routes land (the shapes are in ./types.ts).
  */
-import { buildUrl, csrfHeaders, reportUnauthenticated } from "../../api/http";
+import { MAX_PAGE, buildUrl, csrfHeaders, reportUnauthenticated } from "../../api/http";
 import { NetworkError, problemFromResponse } from "../../api/problem";
 import type {
   Action,
@@ -67,6 +67,21 @@ export async function request<T>(method: "get" | "post" | "put" | "patch" | "del
   return (text ? JSON.parse(text) : undefined) as T;
 }
 
+/** Every item of a list route (one page of ``limit = 500`` after another, following ``next``). */
+export async function requestAll<T>(template: string, options: RequestOptions = {}): Promise<T[]> {
+  const items: T[] = [];
+  let offset: number | null = 0;
+  while (offset !== null) {
+    const page: { items: T[]; next: number | null } = await request("get", template, {
+      ...options,
+      query: { ...options.query, limit: MAX_PAGE, offset },
+    });
+    items.push(...page.items);
+    offset = page.next;
+  }
+  return items;
+}
+
 /** A URL for a plain link (exports, the rendered document, attachment content). */
 export function linkUrl(template: string, path: Record<string, string>, query?: Record<string, unknown>): string {
   return buildUrl(template, path, query);
@@ -78,10 +93,10 @@ export const transition = (ids: VersionIds, action: Action, reason: string) =>
   request<VersionRead>("post", `${VERSION}/transitions`, { path: { ...ids }, body: { action, reason } });
 
 export const transitions = (ids: VersionIds, signal?: AbortSignal) =>
-  request<TransitionRead[]>("get", `${VERSION}/transitions`, { path: { ...ids }, signal });
+  requestAll<TransitionRead>(`${VERSION}/transitions`, { path: { ...ids }, signal });
 
 export const modelHistory = (projectId: string, modelId: string, signal?: AbortSignal) =>
-  request<HistoryEvent[]>("get", `${BASE}/models/{model_id}/history`, { path: { project_id: projectId, model_id: modelId }, signal });
+  requestAll<HistoryEvent>(`${BASE}/models/{model_id}/history`, { path: { project_id: projectId, model_id: modelId }, signal });
 
 export const inbox = (projectId: string, signal?: AbortSignal) =>
   request<Inbox>("get", `${BASE}/inbox`, { path: { project_id: projectId }, signal });
@@ -89,7 +104,7 @@ export const inbox = (projectId: string, signal?: AbortSignal) =>
 // --- comments ------------------------------------------------------------------------------------------
 
 export const comments = (ids: VersionIds, signal?: AbortSignal) =>
-  request<CommentThread[]>("get", `${VERSION}/comments`, { path: { ...ids }, signal });
+  requestAll<CommentThread>(`${VERSION}/comments`, { path: { ...ids }, signal });
 
 export const addComment = (ids: VersionIds, body: CommentCreate) =>
   request<unknown>("post", `${VERSION}/comments`, { path: { ...ids }, body });
@@ -128,7 +143,7 @@ export const renderDocument = (ids: VersionIds, signal?: AbortSignal) =>
 export const documentUrl = (ids: VersionIds, format: "html" | "pdf") => linkUrl(`${VERSION}/document/render`, { ...ids }, { format });
 
 export const attachments = (ids: VersionIds, signal?: AbortSignal) =>
-  request<AttachmentRead[]>("get", `${VERSION}/attachments`, { path: { ...ids }, signal });
+  requestAll<AttachmentRead>(`${VERSION}/attachments`, { path: { ...ids }, signal });
 
 export function uploadAttachment(ids: VersionIds, file: File, kind: AttachmentKind, description: string): Promise<AttachmentRead> {
   const form = new FormData();
