@@ -458,3 +458,39 @@ def test_two_concurrent_decisions_cannot_both_win(world: World) -> None:
     t.join(timeout=10)
     assert outcome == {"result": 409, "state": "approved"}
     assert _state(world, version_id) == "approved"
+
+
+def test_the_project_models_list_filters_what_a_pipeline_needs(world: World) -> None:
+    """``GET /projects/{p}/models?state=approved&item=…&equipment_id=…&updated_since=…`` (issue #17: a
+    ``state`` the route did not know answered drafts too)."""
+    eq = add_equipment(world, name="filtered wheel")
+    approved = new_model(world, "approved one", equipment_id=eq)
+    apply(world, approved, new_version(world, approved), "submit", "start_review", "approve")
+    draft = new_model(world, "draft one", item="ripple", equipment_id=eq)
+    new_version(world, draft)
+    url = f"{world.base}/models"
+
+    def ids(**query: str) -> set[str]:
+        r = world.reviewer.get(url, params={"equipment_id": eq, **query})
+        assert r.status_code == 200, r.text
+        return {m["id"] for m in r.json()["items"]}
+
+    assert ids() == {approved, draft}
+    assert ids(state="approved") == {approved}
+    assert ids(state="draft") == {draft}
+    assert ids(state="in_review") == set()
+    assert ids(item="ripple") == {draft}
+    assert ids(state="approved", item="ripple") == set()
+    assert ids(updated_since="2000-01-01T00:00:00Z") == {approved, draft}
+    assert ids(updated_since="2999-01-01T00:00:00Z") == set()
+    # the approval is a change: a pipeline polling since just before it finds the model
+    with world.app.state.db.session() as s:
+        approved_at = s.scalar(
+            sa.select(ModelVersion.state_changed_at).where(ModelVersion.model_id == uuid.UUID(approved))
+        )
+    assert approved_at is not None
+    assert approved in ids(updated_since=approved_at.isoformat())
+    for bad in ({"state": "approve"}, {"sate": "approved"}, {"updated_since": "yesterday"}):
+        r = world.reviewer.get(url, params=bad)
+        assert r.status_code == 422, (bad, r.text)
+        assert r.json()["errors"][0]["loc"] == ["query", next(iter(bad))]
