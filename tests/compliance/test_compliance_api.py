@@ -295,7 +295,7 @@ def test_a_compliance_report_for_the_demo_wheel_at_each_measured_speed(
     listed = world.a.get(
         f"{world.base}/compliance", params={"requirement_set_id": str(world.requirement_set_id)}
     )
-    assert {r["id"] for r in demo_reports.values()} <= {r["id"] for r in listed.json()}
+    assert {r["id"] for r in demo_reports.values()} <= {r["id"] for r in listed.json()["items"]}
 
 
 def test_bins_under_the_background_threshold_are_not_assessable(
