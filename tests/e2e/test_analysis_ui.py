@@ -110,6 +110,15 @@ def open_demo_wheel(page: Any) -> None:
     page.get_by_test_id("runs-table").first.wait_for()
 
 
+def open_analyse_form(page: Any, url: str, account: tuple[str, str]) -> None:
+    """Sign in and open the analysis form of the demo wheel's 2000 rpm run."""
+    sign_in(page, url, *account)
+    open_demo_wheel(page)
+    page.get_by_test_id("runs-table").first.get_by_role("link", name="2000 rpm", exact=True).click()
+    page.get_by_role("heading", name="2000 rpm").wait_for()
+    page.get_by_test_id("analyse").click()
+
+
 def run_analysis(browser: Any, url: str, account: tuple[str, str], kind: str, params: dict[str, Any]) -> str:
     """Start an analysis job of the demo project through the API, wait for it; the analysis page's URL."""
     ctx = browser.new_context()
@@ -169,11 +178,7 @@ def test_the_form_shows_the_defaults_the_endpoint_answers(  # type: ignore[no-un
         route.fulfill(response=answer, json=body)
 
     page.route("**/analysis-defaults?*", altered)
-    sign_in(page, live_server, *demo_accounts["supplier_a"])
-    open_demo_wheel(page)
-    page.get_by_test_id("runs-table").first.get_by_role("link", name="2000 rpm", exact=True).click()
-    page.get_by_role("heading", name="2000 rpm").wait_for()
-    page.get_by_test_id("analyse").click()
+    open_analyse_form(page, live_server, demo_accounts["supplier_a"])
     form = page.get_by_test_id("analysis-form")
     form.wait_for()
     assert len(asked) == 1 and "equipment_kind=reaction_wheel" in asked[0], asked
@@ -186,11 +191,7 @@ def test_supplier_runs_a_spectrum_with_backgrounds_and_lines(  # type: ignore[no
 ) -> None:
     errors: list[str] = []
     page.on("pageerror", lambda e: errors.append(str(e)))
-    sign_in(page, live_server, *demo_accounts["supplier_a"])
-    open_demo_wheel(page)
-    page.get_by_test_id("runs-table").first.get_by_role("link", name="2000 rpm", exact=True).click()
-    page.get_by_role("heading", name="2000 rpm").wait_for()
-    page.get_by_test_id("analyse").click()
+    open_analyse_form(page, live_server, demo_accounts["supplier_a"])
 
     form = page.get_by_test_id("analysis-form")
     form.wait_for()
