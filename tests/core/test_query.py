@@ -3,16 +3,10 @@ once answered drafts too)."""
 
 from __future__ import annotations
 
-import re
-import uuid
-
 from fastapi.testclient import TestClient
 
 from dmhub.core.errors import PROBLEM_JSON
-
-
-def _filled(template: str) -> str:
-    return re.sub(r"\{[^}]+\}", lambda _m: str(uuid.uuid4()), template)
+from tests.core.test_routing import _filled
 
 
 def test_every_api_operation_refuses_an_unknown_query_parameter(client: TestClient) -> None:
