@@ -35,6 +35,7 @@ from dmhub.core.http_cache import (
     ImmutableStaticFiles,
 )
 from dmhub.core.openapi import install_problem_openapi
+from dmhub.core.query import REFUSE_UNKNOWN_QUERY
 from dmhub.core.security_headers import SecurityHeadersMiddleware
 from dmhub.core.storage import BlobStore
 from dmhub.disturbance_models.router import router as models_router
@@ -62,6 +63,59 @@ Disturbance Model Hub: suppliers upload micro-vibration test data of spacecraft 
 disturbance models; system engineers review them and check results against requirement envelopes;
 analysis pipelines fetch approved models. Every error is `application/problem+json` (RFC 9457).
 """
+
+
+TAGS: list[dict[str, str]] = [
+    {"name": "auth", "description": "Sign in and out with a browser session (cookie + CSRF token)."},
+    {"name": "me", "description": "The signed-in user: profile, password, memberships."},
+    {"name": "tokens", "description": "Personal API tokens for pipelines (`Authorization: Bearer …`)."},
+    {"name": "users", "description": "User accounts (site administrators)."},
+    {"name": "organisations", "description": "Suppliers and the customer: who owns equipment and data."},
+    {"name": "projects", "description": "Projects: the unit of access; every other object belongs to one."},
+    {"name": "memberships", "description": "Who is in a project, and with which role."},
+    {"name": "audit", "description": "The audit log: who changed what, when, from where."},
+    {
+        "name": "equipment",
+        "description": "Devices under test (wheels, gyros, cryocoolers, drives) and their properties.",
+    },
+    {
+        "name": "measurements",
+        "description": "Test campaigns, runs, resumable uploads, recordings (converted to SI), jig corrections.",
+    },
+    {
+        "name": "jobs",
+        "description": "Long computations: start one (`JobCreate`, one schema per kind), follow its progress, cancel.",
+    },
+    {
+        "name": "analyses",
+        "description": "Analysis results (spectrum, waterfall, lines …), their data and figures; processing defaults.",
+    },
+    {
+        "name": "dynamics",
+        "description": "Device dynamics: wheel fits, isolators, cryocoolers, gyros, coupled response.",
+    },
+    {
+        "name": "models",
+        "description": "Disturbance models and their immutable versions: evaluation, exports, variation.",
+    },
+    {
+        "name": "documents",
+        "description": "The model document of a version: sections, attachments, HTML and PDF.",
+    },
+    {
+        "name": "requirements",
+        "description": "Requirement sets: the envelopes a model or a result must stay under.",
+    },
+    {
+        "name": "compliance",
+        "description": "Compliance of a result or a model version against a requirement set.",
+    },
+    {
+        "name": "reviews",
+        "description": "Review workflow of model versions: transitions, comments, inbox, approved models.",
+    },
+    {"name": "health", "description": "Liveness and readiness probes (outside the API prefix)."},
+]
 
 
 def operation_id(route: APIRoute) -> str:
@@ -148,7 +202,15 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.figure_cache = ByteLRU(settings.figure_cache_bytes)
 
     install_error_handlers(app)
-    install_problem_openapi(app, api_prefix=API_PREFIX)
+    from dmhub.disturbance_models.schemas import document_representation_kinds
+    from dmhub.jobs.schemas import document_job_create, document_registry_enums
+
+    install_problem_openapi(
+        app,
+        api_prefix=API_PREFIX,
+        transforms=[document_job_create, document_registry_enums, document_representation_kinds],
+        tags=TAGS,
+    )
     if settings.allowed_origins:
         app.add_middleware(
             CORSMiddleware,
@@ -173,7 +235,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(health_router)
     install_api_docs(app, openapi_url=f"{API_PREFIX}/openapi.json")
     for router in api_routers():
-        app.include_router(router, prefix=API_PREFIX)
+        app.include_router(router, prefix=API_PREFIX, dependencies=[REFUSE_UNKNOWN_QUERY])
 
     mount_frontend(app, settings.frontend_dist, asset_cache=ByteLRU(settings.asset_cache_bytes))
     return app

@@ -295,7 +295,7 @@ def test_a_compliance_report_for_the_demo_wheel_at_each_measured_speed(
     listed = world.a.get(
         f"{world.base}/compliance", params={"requirement_set_id": str(world.requirement_set_id)}
     )
-    assert {r["id"] for r in demo_reports.values()} <= {r["id"] for r in listed.json()}
+    assert {r["id"] for r in demo_reports.values()} <= {r["id"] for r in listed.json()["items"]}
 
 
 def test_bins_under_the_background_threshold_are_not_assessable(
@@ -426,7 +426,7 @@ def test_suppliers_see_and_judge_only_their_own(
     report = demo_reports[1000]
     assert b.get(f"{world.base}/compliance/{report['id']}").status_code == 404
     assert b.get(f"{world.base}/compliance/{report['id']}/figure").status_code == 404
-    assert report["id"] not in {r["id"] for r in b.get(f"{world.base}/compliance").json()}
+    assert report["id"] not in {r["id"] for r in b.get(f"{world.base}/compliance").json()["items"]}
     body = _refused(
         world, {"requirement_set_id": str(world.requirement_set_id), "analysis_id": demo_spectra[1000]}, b
     )

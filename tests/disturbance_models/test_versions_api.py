@@ -236,7 +236,7 @@ def test_a_missing_field_and_a_repeated_axis_are_named(world: World, all_kinds: 
     ).to_dict()
     r = world.a.post(url, json={"representations": [line, line]})
     assert r.status_code == 422 and problem_locs(r.json()) == [["body", "representations", 1, "axis"]]
-    before = world.a.get(url).json()
+    before = world.a.get(url).json()["items"]
     assert [v["number"] for v in before] == list(range(1, len(before) + 1))  # nothing half-saved
 
 
@@ -539,8 +539,8 @@ def test_suppliers_see_only_their_own_models_and_reviewers_cannot_write_them(
     model_url = f"{world.base}/models/{line_model['model_id']}"
     assert b.get(model_url).status_code == 404
     assert b.get(_url(world, line_model, "export")).status_code == 404
-    assert line_model["model_id"] not in [m["id"] for m in b.get(f"{world.base}/models").json()]
-    assert line_model["model_id"] in [m["id"] for m in reviewer.get(f"{world.base}/models").json()]
+    assert line_model["model_id"] not in [m["id"] for m in b.get(f"{world.base}/models").json()["items"]]
+    assert line_model["model_id"] in [m["id"] for m in reviewer.get(f"{world.base}/models").json()["items"]]
     body = {"representations": [LINES_FX.to_dict()]}
     assert b.post(f"{model_url}/versions", json=body).status_code == 404
     assert reviewer.get(model_url).status_code == 200
@@ -554,7 +554,7 @@ def test_suppliers_see_only_their_own_models_and_reviewers_cannot_write_them(
     assert (
         b.post(f"{world.base}/equipment/{eq}/models", json={"item": "other", "name": "x"}).status_code == 404
     )
-    listed = world.a.get(f"{world.base}/models", params={"equipment_id": str(eq)}).json()
+    listed = world.a.get(f"{world.base}/models", params={"equipment_id": str(eq)}).json()["items"]
     assert all(m["equipment_id"] == str(eq) for m in listed) and listed
 
 

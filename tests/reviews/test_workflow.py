@@ -152,7 +152,7 @@ def test_allowed_actions_are_the_callers(world: World) -> None:
     }
     for role, actions in want.items():
         assert world.clients[role].get(path).json()["allowed_actions"] == actions, role
-        listed = world.clients[role].get(f"{world.base}/models/{model_id}/versions").json()
+        listed = world.clients[role].get(f"{world.base}/models/{model_id}/versions").json()["items"]
         assert [v["allowed_actions"] for v in listed] == [actions], role
     assert world.clients["supplier_b"].get(path).status_code == 404
     draft = new_version(world, model_id)
@@ -180,7 +180,9 @@ def test_decisions_need_a_reason(world: World, action: str) -> None:
     assert r.status_code == 200
     (last,) = [
         t
-        for t in world.reviewer.get(f"{version_path(world, model_id, version_id)}/transitions").json()
+        for t in world.reviewer.get(f"{version_path(world, model_id, version_id)}/transitions").json()[
+            "items"
+        ]
         if t["action"] == action
     ]
     assert last["reason"] == "y" * 9_998  # stored trimmed
@@ -277,30 +279,31 @@ def test_approval_supersedes_the_previous_approved_version_of_the_equipment_and_
     assert body["state"] == "approved"
     assert (_state(world, a2), _state(world, r1), _state(world, e1)) == ("superseded", "approved", "approved")
     # the decision records: a supersede row on a2 (actor the approver), and the approval naming it
-    rows = world.reviewer.get(f"{version_path(world, a, a2)}/transitions").json()
+    rows = world.reviewer.get(f"{version_path(world, a, a2)}/transitions").json()["items"]
     assert [t["action"] for t in rows] == ["submit", "start_review", "approve", "supersede"]
     sup = rows[-1]
     assert (sup["from_state"], sup["to_state"]) == ("approved", "superseded")
     assert sup["details"] == {"superseded_by": b1}
     assert sup["actor"]["id"] == str(world.demo.user_ids["reviewer"])
-    approve = world.reviewer.get(f"{version_path(world, b, b1)}/transitions").json()[-1]
+    approve = world.reviewer.get(f"{version_path(world, b, b1)}/transitions").json()["items"][-1]
     assert approve["action"] == "approve" and approve["details"] == {"supersedes": [a2]}
     # the models say which version is approved
     models = {
-        m["id"]: m for m in world.a.get(f"{world.base}/models", params={"equipment_id": str(eq)}).json()
+        m["id"]: m
+        for m in world.a.get(f"{world.base}/models", params={"equipment_id": str(eq)}).json()["items"]
     }
     assert (models[a]["approved_version_number"], models[a]["latest_state"]) == (None, "superseded")
     assert (models[b]["approved_version_number"], models[b]["latest_state"]) == (1, "approved")
     assert world.a.get(f"{world.base}/models/{ripple}").json()["approved_version_number"] == 1
     # what pipelines fetch: one approved version per item
-    approved = world.reviewer.get(f"{world.base}/equipment/{eq}/approved-models").json()
+    approved = world.reviewer.get(f"{world.base}/equipment/{eq}/approved-models").json()["items"]
     assert sorted((m["item"], m["model_name"], m["id"]) for m in approved) == [
         ("disturbance_vibration", "B", b1),
         ("ripple", "ripple", r1),
     ]
     only = world.reviewer.get(
         f"{world.base}/equipment/{eq}/approved-models", params={"item": "ripple"}
-    ).json()
+    ).json()["items"]
     assert [m["id"] for m in only] == [r1] and only[0]["model_id"] == ripple
     assert only[0]["representations"] and only[0]["equipment_id"] == str(eq)
 
@@ -331,8 +334,8 @@ def test_approved_models_with_a_read_token(world: World) -> None:
         world.app, base_url="http://127.0.0.1", headers={"Authorization": f"Bearer {secrets['viewer']}"}
     )
     r = pipeline.get(f"{world.base}/equipment/{eq}/approved-models")
-    assert r.status_code == 200 and [x["id"] for x in r.json()] == [v]
-    assert r.json()[0]["allowed_actions"] == [] and r.json()[0]["state"] == "approved"
+    assert r.status_code == 200 and [x["id"] for x in r.json()["items"]] == [v]
+    assert r.json()["items"][0]["allowed_actions"] == [] and r.json()["items"][0]["state"] == "approved"
     other = TestClient(
         world.app, base_url="http://127.0.0.1", headers={"Authorization": f"Bearer {secrets['supplier_b']}"}
     )
@@ -455,3 +458,39 @@ def test_two_concurrent_decisions_cannot_both_win(world: World) -> None:
     t.join(timeout=10)
     assert outcome == {"result": 409, "state": "approved"}
     assert _state(world, version_id) == "approved"
+
+
+def test_the_project_models_list_filters_what_a_pipeline_needs(world: World) -> None:
+    """``GET /projects/{p}/models?state=approved&item=…&equipment_id=…&updated_since=…`` (issue #17: a
+    ``state`` the route did not know answered drafts too)."""
+    eq = add_equipment(world, name="filtered wheel")
+    approved = new_model(world, "approved one", equipment_id=eq)
+    apply(world, approved, new_version(world, approved), "submit", "start_review", "approve")
+    draft = new_model(world, "draft one", item="ripple", equipment_id=eq)
+    new_version(world, draft)
+    url = f"{world.base}/models"
+
+    def ids(**query: str) -> set[str]:
+        r = world.reviewer.get(url, params={"equipment_id": eq, **query})
+        assert r.status_code == 200, r.text
+        return {m["id"] for m in r.json()["items"]}
+
+    assert ids() == {approved, draft}
+    assert ids(state="approved") == {approved}
+    assert ids(state="draft") == {draft}
+    assert ids(state="in_review") == set()
+    assert ids(item="ripple") == {draft}
+    assert ids(state="approved", item="ripple") == set()
+    assert ids(updated_since="2000-01-01T00:00:00Z") == {approved, draft}
+    assert ids(updated_since="2999-01-01T00:00:00Z") == set()
+    # the approval is a change: a pipeline polling since just before it finds the model
+    with world.app.state.db.session() as s:
+        approved_at = s.scalar(
+            sa.select(ModelVersion.state_changed_at).where(ModelVersion.model_id == uuid.UUID(approved))
+        )
+    assert approved_at is not None
+    assert approved in ids(updated_since=approved_at.isoformat())
+    for bad in ({"state": "approve"}, {"sate": "approved"}, {"updated_since": "yesterday"}):
+        r = world.reviewer.get(url, params=bad)
+        assert r.status_code == 422, (bad, r.text)
+        assert r.json()["errors"][0]["loc"] == ["query", next(iter(bad))]

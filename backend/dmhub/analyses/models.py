@@ -22,6 +22,7 @@ class Analysis(ResultRow, Base):
 
     __tablename__ = "analyses"
     audit_type = "analysis"
+    __table_args__ = (sa.Index("ix_analyses_project_created", "project_id", "created_at"),)
 
     project_id: Mapped[uuid.UUID] = mapped_column(
         sa.ForeignKey("projects.id", ondelete="CASCADE"), index=True

@@ -22,14 +22,24 @@ from dmhub.core.http_cache import (
     request_language,
     strong_etag,
 )
-from dmhub.core.paging import PageLimit, PageOffset
+from dmhub.core.paging import PageDep
+from dmhub.equipment.schemas import EquipmentKind
 from dmhub.jobs.results import list_rows
+from dmhub.measurements.schemas import Method
 
 from . import service
 from .dependencies import AnalysisReader, ReadableAnalysis
 from .download import data_response
 from .models import Analysis
-from .schemas import AnalysisKind, AnalysisListItem, AnalysisRead, DesignRead, DesignRequest
+from .schemas import (
+    AnalysisDefaultsRead,
+    AnalysisKind,
+    AnalysisListItem,
+    AnalysisPage,
+    AnalysisRead,
+    DesignRead,
+    DesignRequest,
+)
 
 router = APIRouter(prefix="/projects/{project_id}", tags=["analyses"])
 
@@ -38,14 +48,11 @@ router = APIRouter(prefix="/projects/{project_id}", tags=["analyses"])
 def analyses_list(
     access: AnalysisReader,
     session: SessionDep,
-    response: Response,
+    page: PageDep,
     equipment_id: Annotated[uuid.UUID | None, Query(description="only this equipment's")] = None,
     kind: Annotated[AnalysisKind | None, Query(description="only this kind")] = None,
-    limit: Annotated[PageLimit, Query()] = 100,
-    offset: Annotated[PageOffset, Query()] = 0,
-) -> list[AnalysisListItem]:
-    """The project's analysis results, newest first (a supplier sees only its organisation's). The total
-    count is in the ``X-Total-Count`` header."""
+) -> AnalysisPage:
+    """The project's analysis results, newest first (a supplier sees only its organisation's)."""
     items, total = list_rows(
         session,
         Analysis,
@@ -53,11 +60,12 @@ def analyses_list(
         organisation_id=access.organisation_scope,
         equipment_id=equipment_id,
         kind=kind,
-        limit=limit,
-        offset=offset,
+        limit=page.limit,
+        offset=page.offset,
     )
-    response.headers["X-Total-Count"] = str(total)
-    return [AnalysisListItem.model_validate(a) for a in items]
+    return AnalysisPage.of(
+        [AnalysisListItem.model_validate(a) for a in items], total=total, **page.model_dump()
+    )
 
 
 @router.get(
@@ -267,6 +275,18 @@ def analyses_figure(
         ]
     )
     return cached_json(request, request.app.state.figure_cache, key, build)  # type: ignore[return-value]
+
+
+@router.get("/analysis-defaults")
+def analyses_defaults(
+    _access: AnalysisReader,
+    equipment_kind: Annotated[EquipmentKind, Query(description="the equipment's kind")],
+    method: Annotated[Method | None, Query(description="the campaign's measurement method")] = None,
+) -> AnalysisDefaultsRead:
+    """The processing defaults the server applies for this equipment kind and measurement method (window,
+    resolution or segment, overlap, preprocessing, band), with the windows, averages and parameter fields
+    of the analysis forms: what a parameter left out (``null``) becomes."""
+    return service.analysis_defaults(equipment_kind=equipment_kind, method=method)
 
 
 @router.post("/design")

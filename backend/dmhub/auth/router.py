@@ -22,14 +22,18 @@ from dmhub.auth.schemas import (
     SignInRequest,
     TokenCreate,
     TokenCreated,
+    TokenPage,
     TokenRead,
     UserCreate,
+    UserPage,
     UserRead,
     UserUpdate,
 )
 from dmhub.core.config import Settings
 from dmhub.core.deps import DatabaseDep, SessionDep, SettingsDep
 from dmhub.core.errors import NotFound
+from dmhub.core.openapi import problem_responses
+from dmhub.core.paging import PageDep
 from dmhub.core.principal import ClientInfo, TokenScope
 
 auth_router = APIRouter(prefix="/auth", tags=["auth"])
@@ -120,7 +124,11 @@ def auth_read_session(principal: SessionPrincipal, session: SessionDep, settings
     return _session_read(row, settings)
 
 
-@auth_router.post("/password", status_code=204, responses={403: {"description": "wrong current password"}})
+@auth_router.post(
+    "/password",
+    status_code=204,
+    responses={403: {"description": "wrong current password"}, **problem_responses(429)},
+)
 def auth_change_password(
     body: PasswordChange,
     principal: SessionPrincipal,
@@ -143,9 +151,11 @@ def auth_change_password(
 
 
 @tokens_router.get("")
-def tokens_list(principal: CurrentPrincipal, session: SessionDep) -> list[TokenRead]:
+def tokens_list(principal: CurrentPrincipal, session: SessionDep, page: PageDep) -> TokenPage:
     """The caller's tokens, newest first (never their secrets)."""
-    return [_token_read(t) for t in service.list_tokens(session, user_id=principal.user.id)]
+    return TokenPage.from_list(
+        [_token_read(t) for t in service.list_tokens(session, user_id=principal.user.id)], page
+    )
 
 
 @tokens_router.post("", status_code=201)
@@ -174,14 +184,16 @@ def tokens_revoke(token_id: uuid.UUID, principal: CurrentPrincipal, session: Ses
 
 
 @users_router.get("")
-def users_list(_: SiteAdminPrincipal, session: SessionDep) -> list[UserRead]:
-    return [UserRead.model_validate(u) for u in service.list_users(session)]
+def users_list(_: SiteAdminPrincipal, session: SessionDep, page: PageDep) -> UserPage:
+    """Every user account (site administrators only)."""
+    return UserPage.from_list([UserRead.model_validate(u) for u in service.list_users(session)], page)
 
 
 @users_router.post("", status_code=201)
 def users_create(
     body: UserCreate, principal: SiteAdminPrincipal, session: SessionDep, settings: SettingsDep
 ) -> UserRead:
+    """Create a user account (site administrators only)."""
     user = service.create_user(
         session,
         email=body.email,
@@ -196,6 +208,7 @@ def users_create(
 
 @users_router.get("/{user_id}")
 def users_get(user_id: uuid.UUID, _: SiteAdminPrincipal, session: SessionDep) -> UserRead:
+    """One user account (site administrators only)."""
     return UserRead.model_validate(service.get_user_or_raise(session, user_id=user_id))
 
 

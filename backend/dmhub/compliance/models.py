@@ -21,6 +21,7 @@ from dmhub.jobs.results import ResultRow
 class ComplianceResult(ResultRow, Base):
     __tablename__ = "compliance_results"
     audit_type = "compliance_result"
+    __table_args__ = (sa.Index("ix_compliance_results_project_created", "project_id", "created_at"),)
 
     project_id: Mapped[uuid.UUID] = mapped_column(
         sa.ForeignKey("projects.id", ondelete="CASCADE"), index=True

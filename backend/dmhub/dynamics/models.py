@@ -25,6 +25,7 @@ class DynamicsResult(ResultRow, Base):
 
     __tablename__ = "dynamics_results"
     audit_type = "dynamics_result"
+    __table_args__ = (sa.Index("ix_dynamics_results_project_created", "project_id", "created_at"),)
 
     project_id: Mapped[uuid.UUID] = mapped_column(
         sa.ForeignKey("projects.id", ondelete="CASCADE"), index=True

@@ -22,7 +22,8 @@ from dmhub.analyses.download import data_response
 from dmhub.core.bounds import MAX_SPEED_RPM
 from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
 from dmhub.core.errors import NotFound, ProblemError
-from dmhub.core.paging import PageLimit, PageOffset
+from dmhub.core.openapi import problem_responses
+from dmhub.core.paging import PageDep
 from dmhub.equipment.dependencies import ReadableEquipment
 from dmhub.equipment.models import Equipment
 from dmhub.jobs.results import list_rows
@@ -127,14 +128,11 @@ def dynamics_evaluate(body: schemas.EvaluateRequest, _access: DynamicsReader) ->
 def dynamics_results_list(
     access: DynamicsReader,
     session: SessionDep,
-    response: Response,
+    page: PageDep,
     equipment_id: Annotated[uuid.UUID | None, Query(description="only this equipment's")] = None,
     kind: Annotated[schemas.DynamicsKind | None, Query(description="only this kind")] = None,
-    limit: Annotated[PageLimit, Query()] = 100,
-    offset: Annotated[PageOffset, Query()] = 0,
-) -> list[schemas.DynamicsResultListItem]:
-    """The project's dynamics results, newest first (a supplier sees only its organisation's); the total
-    count is in the ``X-Total-Count`` header."""
+) -> schemas.DynamicsResultPage:
+    """The project's dynamics results, newest first (a supplier sees only its organisation's)."""
     items, total = list_rows(
         session,
         DynamicsResult,
@@ -142,11 +140,12 @@ def dynamics_results_list(
         organisation_id=access.organisation_scope,
         equipment_id=equipment_id,
         kind=kind,
-        limit=limit,
-        offset=offset,
+        limit=page.limit,
+        offset=page.offset,
     )
-    response.headers["X-Total-Count"] = str(total)
-    return [schemas.DynamicsResultListItem.model_validate(r) for r in items]
+    return schemas.DynamicsResultPage.of(
+        [schemas.DynamicsResultListItem.model_validate(r) for r in items], total=total, **page.model_dump()
+    )
 
 
 @router.get("/dynamics/results/{dynamics_result_id}")
@@ -327,6 +326,7 @@ def dynamics_dynamic_mass(
 
 @router.post(
     "/dynamics/coupled-response/hdf5",
+    responses=problem_responses(413),
     openapi_extra={
         "requestBody": {
             "content": {"application/x-hdf5": {"schema": {"type": "string", "format": "binary"}}},

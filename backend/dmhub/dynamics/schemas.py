@@ -18,6 +18,7 @@ from typing import Annotated, Any, Literal, Union, get_args, get_origin
 from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 
 from dmhub.analyses.schemas import PreprocessingParams, SpectralParams
+from dmhub.core.paging import Page
 
 DynamicsKind = Literal["wheel_fit", "gyro_validity", "dynamics_evaluate"]
 DYNAMICS_KINDS: tuple[str, ...] = ("wheel_fit", "gyro_validity", "dynamics_evaluate")
@@ -886,3 +887,7 @@ from .mass_schemas import (  # noqa: E402
 from .mass_schemas import (  # noqa: E402
     ModeBody as ModeBody,
 )
+
+
+class DynamicsResultPage(Page[DynamicsResultListItem]):
+    """A page of dynamics results."""

@@ -15,6 +15,7 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from dmhub.core.paging import Page
 from dmhub.science.units import RAD_S_PER_RPM
 
 EquipmentKind = Literal[
@@ -313,3 +314,7 @@ def properties_to_si(p: BaseModel | None) -> dict[str, object] | None:
 def properties_from_si(d: dict[str, object] | None) -> dict[str, object] | None:
     """The stored SI dict → the API field values."""
     return None if d is None else _convert(d, _API_FIELDS, inverse=True)
+
+
+class EquipmentPage(Page[EquipmentRead]):
+    """A page of equipment."""

@@ -14,6 +14,8 @@ from starlette.responses import FileResponse, JSONResponse, Response
 from dmhub.audit import service as audit
 from dmhub.core.deps import BlobStoreDep, DatabaseDep, SessionDep, SettingsDep
 from dmhub.core.errors import ProblemError, problem_response
+from dmhub.core.openapi import problem_responses
+from dmhub.core.paging import PageDep, paginate
 from dmhub.equipment.dependencies import EditableEquipment, ReadableEquipment
 from dmhub.measurements import receiving, schemas, service, uploads
 from dmhub.measurements import spectra as measured_spectra
@@ -46,15 +48,18 @@ MAX_JSON_QUERY_CHARS = 16_000
 
 @router.get("/equipment/{equipment_id}/campaigns")
 def campaigns_list(
-    equipment: ReadableEquipment, _: MeasurementReader, session: SessionDep
-) -> list[schemas.CampaignRead]:
-    return [service.campaign_read(c) for c in service.list_campaigns(session=session, equipment=equipment)]
+    equipment: ReadableEquipment, _: MeasurementReader, session: SessionDep, page: PageDep
+) -> schemas.CampaignPage:
+    """The equipment's test campaigns by date and name."""
+    rows, total = service.page_campaigns(session=session, equipment=equipment, page=page)
+    return schemas.CampaignPage.of([service.campaign_read(c) for c in rows], total=total, **page.model_dump())
 
 
 @router.post("/equipment/{equipment_id}/campaigns", status_code=201)
 def campaigns_create(
     body: schemas.CampaignCreate, equipment: EditableEquipment, access: MeasurementWriter, session: SessionDep
 ) -> schemas.CampaignRead:
+    """Start a test campaign on the device: facility, date and measurement method."""
     campaign = service.create_campaign(session=session, equipment=equipment, data=body)
     audit.record(session, access.principal, "campaign.created", campaign, project_id=equipment.project_id)
     return service.campaign_read(campaign)
@@ -62,6 +67,7 @@ def campaigns_create(
 
 @router.get("/campaigns/{campaign_id}")
 def campaigns_get(found: ReadableCampaign) -> schemas.CampaignRead:
+    """One test campaign."""
     return service.campaign_read(found[0])
 
 
@@ -69,6 +75,7 @@ def campaigns_get(found: ReadableCampaign) -> schemas.CampaignRead:
 def campaigns_update(
     body: schemas.CampaignUpdate, found: EditableCampaign, access: MeasurementWriter, session: SessionDep
 ) -> schemas.CampaignRead:
+    """Change the fields given of a campaign."""
     campaign = service.update_campaign(session=session, campaign=found[0], data=body)
     audit.record(session, access.principal, "campaign.updated", campaign, project_id=access.project.id)
     return service.campaign_read(campaign)
@@ -78,14 +85,17 @@ def campaigns_update(
 
 
 @router.get("/campaigns/{campaign_id}/runs")
-def runs_list(found: ReadableCampaign, session: SessionDep) -> list[schemas.RunRead]:
-    return [service.run_read(r) for r in service.list_runs(session=session, campaign=found[0])]
+def runs_list(found: ReadableCampaign, session: SessionDep, page: PageDep) -> schemas.RunPage:
+    """The campaign's runs, oldest first."""
+    rows, total = service.page_runs(session=session, campaign=found[0], page=page)
+    return schemas.RunPage.of([service.run_read(r) for r in rows], total=total, **page.model_dump())
 
 
 @router.post("/campaigns/{campaign_id}/runs", status_code=201)
 def runs_create(
     body: schemas.RunCreate, found: EditableCampaign, access: MeasurementWriter, session: SessionDep
 ) -> schemas.RunRead:
+    """Add a run (one operating condition, or a background) to the campaign."""
     run = service.create_run(session=session, campaign=found[0], data=body)
     audit.record(session, access.principal, "run.created", run, project_id=access.project.id)
     return service.run_read(run)
@@ -93,6 +103,7 @@ def runs_create(
 
 @router.get("/runs/{run_id}")
 def runs_get(found: ReadableRun) -> schemas.RunRead:
+    """One run with its operating condition."""
     return service.run_read(found[0])
 
 
@@ -100,6 +111,7 @@ def runs_get(found: ReadableRun) -> schemas.RunRead:
 def runs_update(
     body: schemas.RunUpdate, found: EditableRun, access: MeasurementWriter, session: SessionDep
 ) -> schemas.RunRead:
+    """Change the fields given of a run."""
     run = service.update_run(session=session, campaign=found[1], run=found[0], data=body)
     audit.record(session, access.principal, "run.updated", run, project_id=access.project.id)
     return service.run_read(run)
@@ -119,7 +131,7 @@ def _upload_read(u: Upload) -> schemas.UploadRead:
     return schemas.UploadRead.model_validate(u)
 
 
-@router.post("/runs/{run_id}/uploads", status_code=201)
+@router.post("/runs/{run_id}/uploads", status_code=201, responses=problem_responses(413))
 def uploads_create(
     body: UploadCreate,
     found: EditableRun,
@@ -142,10 +154,12 @@ def uploads_create(
 
 
 @router.get("/runs/{run_id}/uploads")
-def uploads_list(found: ReadableRun, session: SessionDep) -> list[schemas.UploadRead]:
+def uploads_list(found: ReadableRun, session: SessionDep, page: PageDep) -> schemas.UploadPage:
     """The run's uploads that are not ingested yet — still receiving, or waiting for a channel mapping —
     newest first (a client that was closed finds its pending mapping here)."""
-    return [_upload_read(u) for u in receiving.list_pending(session=session, run=found[0])]
+    return schemas.UploadPage.from_list(
+        [_upload_read(u) for u in receiving.list_pending(session=session, run=found[0])], page
+    )
 
 
 @router.get("/uploads/{upload_id}")
@@ -156,6 +170,7 @@ def uploads_get(upload: ReadableUpload) -> schemas.UploadRead:
 
 @router.put(
     "/uploads/{upload_id}/content",
+    responses=problem_responses(413),
     openapi_extra={
         "requestBody": {
             "content": {"application/octet-stream": {"schema": {"type": "string", "format": "binary"}}}
@@ -218,7 +233,7 @@ def _ingest_response(
     response_model=schemas.RecordingRead,
     responses={
         409: {"description": "duplicate content"},
-        413: {"description": "the file's data exceed a size limit"},
+        **problem_responses(413, s413="the file's data exceed a size limit"),
         422: {"description": "the file was rejected or needs a mapping"},
     },
 )
@@ -280,14 +295,19 @@ def _mapping_query(text: str | None) -> list[schemas.ChannelMappingIn] | None:
 
 
 @router.get("/runs/{run_id}/recordings")
-def recordings_list(found: ReadableRun, session: SessionDep) -> list[schemas.RecordingRead]:
-    return [service.recording_read(r) for r in service.list_recordings(session=session, run=found[0])]
+def recordings_list(found: ReadableRun, session: SessionDep, page: PageDep) -> schemas.RecordingPage:
+    """The run's recordings, oldest first (their metadata; the samples are in ``…/recordings/{id}/data``)."""
+    rows, total = service.list_recordings(session=session, run=found[0], page=page)
+    return schemas.RecordingPage.of(
+        [service.recording_read(r) for r in rows], total=total, **page.model_dump()
+    )
 
 
 @router.post(
     "/runs/{run_id}/recordings",
     status_code=201,
     response_model=schemas.RecordingRead,
+    responses=problem_responses(413),
     openapi_extra={
         "requestBody": {
             "content": {"application/octet-stream": {"schema": {"type": "string", "format": "binary"}}}
@@ -366,6 +386,7 @@ async def recordings_upload(
 
 @router.get("/recordings/{recording_id}")
 def recordings_get(recording: ReadableRecording) -> schemas.RecordingRead:
+    """One recording's metadata: channels, units, sampling rate, content hash and provenance."""
     return service.recording_read(recording)
 
 
@@ -496,6 +517,7 @@ def recordings_derive_interface(
 @router.post(
     "/campaigns/{campaign_id}/jig-corrections",
     status_code=201,
+    responses=problem_responses(413),
     openapi_extra={
         "requestBody": {
             "content": {"application/octet-stream": {"schema": {"type": "string", "format": "binary"}}}
@@ -619,17 +641,25 @@ async def _jig_from_recording(  # type: ignore[no-untyped-def]
 
 
 @router.get("/campaigns/{campaign_id}/jig-corrections")
-def jig_corrections_list(found: ReadableCampaign, session: SessionDep) -> list[schemas.JigCorrectionRead]:
-    rows = session.scalars(
+def jig_corrections_list(
+    found: ReadableCampaign, session: SessionDep, page: PageDep
+) -> schemas.JigCorrectionPage:
+    """The campaign's jig corrections, oldest first."""
+    rows, total = paginate(
+        session,
         select(JigCorrection)
         .where(JigCorrection.campaign_id == found[0].id)
-        .order_by(JigCorrection.created_at)
-    ).all()
-    return [schemas.JigCorrectionRead.model_validate(r) for r in rows]
+        .order_by(JigCorrection.created_at, JigCorrection.id),
+        page,
+    )
+    return schemas.JigCorrectionPage.of(
+        [schemas.JigCorrectionRead.model_validate(r) for r in rows], total=total, **page.model_dump()
+    )
 
 
 @router.get("/jig-corrections/{jig_id}")
 def jig_corrections_get(jig: ReadableJig) -> schemas.JigCorrectionRead:
+    """One jig correction (the measured rig transfer matrix and how it was derived)."""
     return schemas.JigCorrectionRead.model_validate(jig)
 
 

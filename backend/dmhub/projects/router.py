@@ -11,6 +11,7 @@ from dmhub.auth.dependencies import CurrentPrincipal, SiteAdminPrincipal
 from dmhub.auth.roles import Role
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import ProblemError
+from dmhub.core.paging import PageDep
 from dmhub.projects import service
 from dmhub.projects.dependencies import (
     ManagedMembership,
@@ -22,12 +23,15 @@ from dmhub.projects.dependencies import (
 from dmhub.projects.models import Membership, Project
 from dmhub.projects.schemas import (
     MembershipCreate,
+    MembershipPage,
     MembershipRead,
     MembershipUpdate,
     OrganisationCreate,
+    OrganisationPage,
     OrganisationRead,
     OrganisationUpdate,
     ProjectCreate,
+    ProjectPage,
     ProjectRead,
     ProjectUpdate,
 )
@@ -52,18 +56,22 @@ def _project_read(project: Project, membership: Membership | None) -> ProjectRea
 
 
 @organisations_router.get("")
-def organisations_list(principal: CurrentPrincipal, session: SessionDep) -> list[OrganisationRead]:
+def organisations_list(principal: CurrentPrincipal, session: SessionDep, page: PageDep) -> OrganisationPage:
     """The organisations the caller may see (a supplier: its own; see the docs of the permission model)."""
-    return [
-        OrganisationRead.model_validate(o)
-        for o in service.list_organisations(session, visible_to=principal.user)
-    ]
+    return OrganisationPage.from_list(
+        [
+            OrganisationRead.model_validate(o)
+            for o in service.list_organisations(session, visible_to=principal.user)
+        ],
+        page,
+    )
 
 
 @organisations_router.post("", status_code=201)
 def organisations_create(
     body: OrganisationCreate, principal: SiteAdminPrincipal, session: SessionDep
 ) -> OrganisationRead:
+    """Create an organisation: a supplier or the customer (site administrators only)."""
     organisation = service.create_organisation(session, name=body.name, kind=body.kind, actor=principal)
     return OrganisationRead.model_validate(organisation)
 
@@ -72,6 +80,7 @@ def organisations_create(
 def organisations_get(
     organisation_id: uuid.UUID, _: CurrentPrincipal, session: SessionDep
 ) -> OrganisationRead:
+    """One organisation the caller may see."""
     return OrganisationRead.model_validate(
         service.get_organisation_or_raise(session, organisation_id=organisation_id)
     )
@@ -81,6 +90,7 @@ def organisations_get(
 def organisations_update(
     organisation_id: uuid.UUID, body: OrganisationUpdate, principal: SiteAdminPrincipal, session: SessionDep
 ) -> OrganisationRead:
+    """Change the fields given of an organisation."""
     organisation = service.update_organisation(
         session,
         organisation=service.get_organisation_or_raise(session, organisation_id=organisation_id),
@@ -94,9 +104,11 @@ def organisations_update(
 
 
 @projects_router.get("")
-def projects_list(principal: CurrentPrincipal, session: SessionDep) -> list[ProjectRead]:
+def projects_list(principal: CurrentPrincipal, session: SessionDep, page: PageDep) -> ProjectPage:
     """The caller's projects (every project for a site administrator)."""
-    return [_project_read(p, m) for p, m in service.list_projects(session, user=principal.user)]
+    return ProjectPage.from_list(
+        [_project_read(p, m) for p, m in service.list_projects(session, user=principal.user)], page
+    )
 
 
 @projects_router.post("", status_code=201)
@@ -108,11 +120,13 @@ def projects_create(body: ProjectCreate, principal: SiteAdminPrincipal, session:
 
 @projects_router.get("/{project_id}")
 def projects_get(access: ProjectReader) -> ProjectRead:
+    """One project, with the caller's role in it."""
     return _project_read(access.project, access.membership)
 
 
 @projects_router.patch("/{project_id}")
 def projects_update(body: ProjectUpdate, access: ProjectManager, session: SessionDep) -> ProjectRead:
+    """Change the fields given of a project."""
     project = service.update_project(
         session, project=access.project, name=body.name, description=body.description, actor=access.principal
     )
@@ -123,18 +137,19 @@ def projects_update(body: ProjectUpdate, access: ProjectManager, session: Sessio
 
 
 @memberships_router.get("")
-def memberships_list(access: MembershipReader, session: SessionDep) -> list[MembershipRead]:
+def memberships_list(access: MembershipReader, session: SessionDep, page: PageDep) -> MembershipPage:
     """The project's members; a supplier sees only the members of its own organisation."""
     members = service.list_memberships(
         session, project_id=access.project.id, organisation_id=access.organisation_scope
     )
-    return [MembershipRead.model_validate(m) for m in members]
+    return MembershipPage.from_list([MembershipRead.model_validate(m) for m in members], page)
 
 
 @memberships_router.post("", status_code=201)
 def memberships_create(
     body: MembershipCreate, access: MembershipManager, session: SessionDep
 ) -> MembershipRead:
+    """Add a member to the project with a role (a supplier's member names its organisation)."""
     user = auth_service.get_user_by_email(session, email=body.email)
     if user is None:
         raise ProblemError(
@@ -157,6 +172,7 @@ def memberships_create(
 def memberships_get(
     membership_id: uuid.UUID, access: MembershipReader, session: SessionDep
 ) -> MembershipRead:
+    """One membership of the project."""
     membership = service.get_membership_or_raise(
         session, membership_id=membership_id, project_id=access.project.id
     )
@@ -167,6 +183,7 @@ def memberships_get(
 def memberships_update(
     body: MembershipUpdate, membership: ManagedMembership, access: MembershipManager, session: SessionDep
 ) -> MembershipRead:
+    """Change a member's role (a project keeps at least one admin)."""
     updated = service.update_membership(
         session,
         membership=membership,
@@ -179,6 +196,7 @@ def memberships_update(
 
 @memberships_router.delete("/{membership_id}", status_code=204)
 def memberships_delete(membership: ManagedMembership, access: MembershipManager, session: SessionDep) -> None:
+    """Remove a member from the project (a project keeps at least one admin)."""
     service.delete_membership(session, membership=membership, actor=access.principal)
 
 

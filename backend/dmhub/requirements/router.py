@@ -9,6 +9,7 @@ from fastapi import APIRouter, Query, Response
 
 from dmhub.audit import service as audit
 from dmhub.core.deps import SessionDep
+from dmhub.core.paging import PageDep
 from dmhub.disturbance_models.schemas import RequirementItem
 from dmhub.figures import requirement_figure, to_json_dict
 from dmhub.requirements import service
@@ -23,6 +24,7 @@ from dmhub.requirements.schemas import (
     EnvelopePreview,
     GridSpec,
     RequirementSetCreate,
+    RequirementSetPage,
     RequirementSetRead,
     RequirementSetUpdate,
 )
@@ -35,11 +37,12 @@ router = APIRouter(prefix="/projects/{project_id}", tags=["requirements"])
 def requirements_list(
     access: RequirementReader,
     session: SessionDep,
+    page: PageDep,
     item: Annotated[RequirementItem | None, Query(description="only this requirement item")] = None,
-) -> list[RequirementSetRead]:
-    return [
-        service.read(r) for r in service.list_sets(session=session, project_id=access.project.id, item=item)
-    ]
+) -> RequirementSetPage:
+    """The project's requirement sets (envelopes per requirement item), oldest first."""
+    rows, total = service.list_sets(session=session, project_id=access.project.id, page=page, item=item)
+    return RequirementSetPage.of([service.read(r) for r in rows], total=total, **page.model_dump())
 
 
 @router.post("/requirement-sets", status_code=201)
@@ -74,6 +77,7 @@ def requirements_preview(body: EnvelopePreview, _access: RequirementReader) -> E
 
 @router.get("/requirement-sets/{requirement_set_id}")
 def requirements_get(row: ReadableRequirementSet) -> RequirementSetRead:
+    """One requirement set with its envelopes."""
     return service.read(row)
 
 
@@ -106,6 +110,7 @@ def requirements_update(
 def requirements_delete(
     row: EditableRequirementSet, access: RequirementWriter, session: SessionDep
 ) -> Response:
+    """Delete a requirement set."""
     audit.record(session, access.principal, "requirement_set.deleted", row, details={"name": row.name})
     session.delete(row)
     session.flush()

@@ -7,7 +7,7 @@
  * …/equipment/{e}/models``), then the draft version (``POST …/models/{m}/build-version``), and opens it.
  */
 import { useEffect, useMemo, useState } from "react";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import { fieldErrors } from "../../api/problem";
 import type { AnalysisRead } from "../../api/types";
 import { parseNumber } from "../../format/units";
@@ -16,7 +16,7 @@ import { useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";
 import { buildRequest, BUILD_SOURCES, REQUIREMENT_ITEMS, VARIATION_METHODS, type BuildForm, type BuildSource } from "./build";
 import { canWriteModel } from "./permissions";
-import type { ModelRead, VersionRead } from "./types";
+import type { ModelRead } from "./types";
 import { navigate, routePath, useSearchParams } from "../../router";
 import { useSession } from "../../session";
 import { ProjectBreadcrumbs, Loading, NumberField, ProblemMessage, SelectField, TextAreaField, TextField, problemOf, useLoad } from "../../ui/common";
@@ -33,7 +33,7 @@ export function BuildModelPage({ projectId, equipmentId }: { projectId: string; 
       const [project, equipment, models, first] = await Promise.all([
         api("get", "/api/v1/projects/{project_id}", { path: { project_id: projectId }, signal }),
         api("get", "/api/v1/projects/{project_id}/equipment/{equipment_id}", { path: { project_id: projectId, equipment_id: equipmentId }, signal }),
-        api("get", "/api/v1/projects/{project_id}/models", { path: { project_id: projectId }, query: { equipment_id: equipmentId }, signal }) as Promise<ModelRead[]>,
+        apiList("/api/v1/projects/{project_id}/models", { path: { project_id: projectId }, query: { equipment_id: equipmentId }, signal }),
         fromAnalysis
           ? api("get", "/api/v1/projects/{project_id}/analyses/{analysis_id}", { path: { project_id: projectId, analysis_id: fromAnalysis }, signal })
           : Promise.resolve(null),
@@ -71,7 +71,7 @@ export function BuildModelPage({ projectId, equipmentId }: { projectId: string; 
   const source = form?.source ?? initialSource;
   const analyses = useLoad(
     async (signal) => {
-      const list = await api("get", "/api/v1/projects/{project_id}/analyses", { path: { project_id: projectId }, query: { equipment_id: equipmentId, kind: source, limit: 30 }, signal });
+      const list = await apiList("/api/v1/projects/{project_id}/analyses", { path: { project_id: projectId }, query: { equipment_id: equipmentId, kind: source, limit: 30 }, signal });
       return Promise.all(list.map((a) => api("get", "/api/v1/projects/{project_id}/analyses/{analysis_id}", { path: { project_id: projectId, analysis_id: a.id }, signal })));
     },
     [equipmentId, source],
@@ -103,7 +103,7 @@ export function BuildModelPage({ projectId, equipmentId }: { projectId: string; 
         const m = (await api("post", "/api/v1/projects/{project_id}/equipment/{equipment_id}/models", {
           path: { project_id: projectId, equipment_id: equipmentId },
           body: { name: form.name.trim(), item: form.item as ModelRead["item"], description: form.description },
-        })) as ModelRead;
+        }));
         setCreatedModel(m);
         setForm({ ...form, modelId: m.id });
         modelId = m.id;
@@ -115,7 +115,7 @@ export function BuildModelPage({ projectId, equipmentId }: { projectId: string; 
       const v = (await api("post", "/api/v1/projects/{project_id}/models/{model_id}/build-version", {
         path: { project_id: projectId, model_id: modelId },
         body: body as never,
-      })) as VersionRead;
+      }));
       navigate(routePath({ name: "modelVersion", projectId, modelId, versionId: v.id }));
     } catch (e) {
       setError(e);

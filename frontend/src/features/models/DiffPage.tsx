@@ -4,7 +4,7 @@
  * (``…/diff/figure``), and the description document's text as a unified diff (+ green, − red).
  */
 import { useMemo } from "react";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import { forBrowser } from "../../plots/figures";
 import { formatNumber } from "../../format/units";
 import { isMessageKey, useI18n } from "../../i18n/i18n";
@@ -12,7 +12,7 @@ import type { MessageKey } from "../../i18n/messages";
 import { diff as fetchDiff, diffFigure } from "./api";
 import { SECTION_MARKS } from "../reviews/anchors";
 import { changeRows, diffStats, hasChanges, lineCounts, lineRows, parseUnifiedDiff } from "./diff";
-import type { AxisDiff, ModelRead, SectionName } from "./types";
+import type { AxisDiff, SectionName } from "./types";
 import { FigureView } from "../../plots/FigureView";
 import { navigate, routePath, useSearchParams, withQuery } from "../../router";
 import { ProjectBreadcrumbs, Loading, ProblemMessage, SelectField, useLoad } from "../../ui/common";
@@ -24,8 +24,8 @@ export function DiffPage({ projectId, modelId }: { projectId: string; modelId: s
   const base = useLoad(
     async (signal) => {
       const [model, versions, project] = await Promise.all([
-        api("get", "/api/v1/projects/{project_id}/models/{model_id}", { path: { project_id: projectId, model_id: modelId }, signal }) as Promise<ModelRead>,
-        api("get", "/api/v1/projects/{project_id}/models/{model_id}/versions", { path: { project_id: projectId, model_id: modelId }, signal }),
+        api("get", "/api/v1/projects/{project_id}/models/{model_id}", { path: { project_id: projectId, model_id: modelId }, signal }),
+        apiList("/api/v1/projects/{project_id}/models/{model_id}/versions", { path: { project_id: projectId, model_id: modelId }, signal }),
         api("get", "/api/v1/projects/{project_id}", { path: { project_id: projectId }, signal }),
       ]);
       return { model, versions: [...versions].sort((a, b) => b.number - a.number), project };

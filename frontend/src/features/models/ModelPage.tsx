@@ -1,10 +1,10 @@
 /** A disturbance model (``/projects/:p/models/:m``): its versions, a diff of two, and its history. */
 import { useState } from "react";
-import { api } from "../../api/http";
+import { api, apiList } from "../../api/http";
 import { modelHistory } from "./api";
 import { canWriteModel } from "./permissions";
 import { provenanceMethod } from "./representation";
-import type { HistoryEvent, ModelRead, VersionRead } from "./types";
+import type { HistoryEvent, VersionRead } from "./types";
 import { formatDateTime } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { Link, navigate, routePath, withQuery } from "../../router";
@@ -19,16 +19,16 @@ export function ModelPage({ projectId, modelId }: { projectId: string; modelId: 
   const loaded = useLoad(
     async (signal) => {
       const path = { project_id: projectId, model_id: modelId };
-      const model = (await api("get", "/api/v1/projects/{project_id}/models/{model_id}", { path, signal })) as ModelRead;
+      const model = (await api("get", "/api/v1/projects/{project_id}/models/{model_id}", { path, signal }));
       const [project, equipment, summaries] = await Promise.all([
         api("get", "/api/v1/projects/{project_id}", { path: { project_id: projectId }, signal }),
         api("get", "/api/v1/projects/{project_id}/equipment/{equipment_id}", { path: { project_id: projectId, equipment_id: model.equipment_id }, signal }),
-        api("get", "/api/v1/projects/{project_id}/models/{model_id}/versions", { path, signal }),
+        apiList("/api/v1/projects/{project_id}/models/{model_id}/versions", { path, signal }),
       ]);
       // The summaries have no provenance: read each version (a model has a handful).
       const versions = (await Promise.all(
         summaries.map((v) => api("get", "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}", { path: { ...path, version_id: v.id }, signal })),
-      )) as VersionRead[];
+      ));
       versions.sort((a, b) => b.number - a.number);
       return { model, project, equipment, versions };
     },
