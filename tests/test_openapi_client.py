@@ -8,12 +8,11 @@ a schema changes, `make client` regenerates both; these tests fail until it has 
 from __future__ import annotations
 
 import difflib
-import importlib.util
 import json
 import shutil
 import subprocess
+import sys
 from pathlib import Path
-from types import ModuleType
 
 import pytest
 
@@ -24,14 +23,6 @@ OPENAPI_TS = FRONTEND / "node_modules" / ".bin" / "openapi-typescript"
 FIX = "the generated client is out of date: run `make client` and commit frontend/src/client/"
 
 
-def _writer() -> ModuleType:
-    spec = importlib.util.spec_from_file_location("write_openapi", FRONTEND / "scripts" / "write_openapi.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 def _diff(expected: str, actual: str, name: str) -> str:
     lines = difflib.unified_diff(
         actual.splitlines(), expected.splitlines(), f"committed {name}", f"generated {name}", lineterm="", n=1
@@ -40,8 +31,14 @@ def _diff(expected: str, actual: str, name: str) -> str:
 
 
 @pytest.fixture(scope="module")
-def fresh_spec() -> str:
-    return _writer().render_openapi()
+def fresh_spec(tmp_path_factory: pytest.TempPathFactory) -> str:
+    """The document as `make client` writes it: in a process of its own, so the job kinds that tests
+    register in this one (``test.count`` …) are not in it."""
+    out = tmp_path_factory.mktemp("openapi") / "openapi.json"
+    subprocess.run(
+        [sys.executable, str(FRONTEND / "scripts" / "write_openapi.py"), str(out)], check=True, timeout=300
+    )
+    return out.read_text(encoding="utf-8")
 
 
 def test_committed_openapi_document_matches_the_backend(fresh_spec: str) -> None:

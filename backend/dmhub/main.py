@@ -114,6 +114,10 @@ TAGS: list[dict[str, str]] = [
         "name": "reviews",
         "description": "Review workflow of model versions: transitions, comments, inbox, approved models.",
     },
+    {
+        "name": "schemas",
+        "description": "Published JSON Schemas of the export documents (public, no sign-in).",
+    },
     {"name": "health", "description": "Liveness and readiness probes (outside the API prefix)."},
 ]
 

@@ -36,7 +36,7 @@ import pytest
 import scipy.io
 
 from dmhub.demo.service import DEMO_PROJECT
-from dmhub.measurements.uploads import CHECKPOINT_BYTES
+from dmhub.measurements.receiving import CHECKPOINT_BYTES
 from tests.equipment.test_equipment_api import WHEEL
 from tests.jobs.conftest import make_settings, serve, stop_process
 
@@ -360,7 +360,11 @@ def test_pipeline_end_to_end(served: dict[str, Any], tmp_path: Path) -> None:
     doc = json.loads(files["json"].read_text())
     assert doc["schema"] == "dmhub.disturbance-model/1"
     assert doc["representations"] == api_version["representations"]
-    assert doc == supplier.export_document(project, version.id)
+    # the same document through either address; schema_url names the server it was fetched from
+    direct = supplier.export_document(project, version.id)
+    for d in (doc, direct):
+        assert d.pop("schema_url").endswith("/api/v1/schemas/disturbance-model-1.json")
+    assert doc == direct
     with h5py.File(files["hdf5"], "r") as h5:
         assert h5.attrs["content_sha256"] == doc["content_sha256"]
         groups = sorted(h5["representations"], key=lambda g: int(g.split("_", 1)[0]))

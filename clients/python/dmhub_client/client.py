@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import dmhub_api.models as api_models
 import httpx
 import numpy as np
 from dmhub_api import AuthenticatedClient
@@ -35,7 +36,7 @@ from dmhub_api.api.measurements import (
 from dmhub_api.api.models import models_list, models_versions_export, models_versions_get
 from dmhub_api.api.projects import projects_list
 from dmhub_api.api.reviews import reviews_approved_models
-from dmhub_api.models import IngestOptions, JobCreate, RunCreate, UploadCreate
+from dmhub_api.models import IngestOptions, RunCreate, UploadCreate
 from dmhub_api.types import File
 
 from dmhub_client.errors import DmhubProblem, JobFailed
@@ -58,6 +59,21 @@ def items(listed: Any) -> list[Any]:
     if isinstance(inner, list):
         return inner
     raise TypeError(f"not a list answer: {type(listed).__name__}")
+
+
+def job_body(kind: str, params: dict[str, Any]) -> Any:
+    """The ``JobCreate`` of ``kind``: the generated model of that kind (``SpectrumJobCreate`` …), its
+    ``params`` parsed by the kind's parameter model (the server checks them again: a bad one is a 422)."""
+    name = "".join(part.capitalize() for part in kind.replace("-", "_").split("_")) + "JobCreate"
+    model = getattr(api_models, name, None)
+    if model is None or not kind:
+        known = sorted(
+            n[: -len("JobCreate")] for n in dir(api_models) if n.endswith("JobCreate") and n != "JobCreate"
+        )
+        raise DmhubProblem(
+            422, "Unprocessable Content", f"unknown job kind {kind!r} (this client knows {', '.join(known)})"
+        )
+    return model.from_dict({"kind": kind, "params": params})
 
 
 def _uuid(value: str | uuid.UUID) -> uuid.UUID:
@@ -199,6 +215,20 @@ class Client:
             raise DmhubProblem.from_response(int(response.status_code), response.content)
         return response.parsed if response.parsed is not None else response.content
 
+    def list_all(self, operation: Any, *args: Any, **kwargs: Any) -> list[Any]:
+        """Every item of a list operation: its pages (``items``, ``next`` the offset of the next page) read
+        one after the other, 500 rows a request, from ``offset`` (default 0)."""
+        offset = int(kwargs.pop("offset", 0))
+        kwargs.setdefault("limit", 500)
+        out: list[Any] = []
+        while True:
+            page = self.call(operation, *args, offset=offset, **kwargs)
+            out.extend(items(page))
+            following = getattr(page, "next_", None)
+            if not isinstance(following, int) or following <= offset:
+                return out
+            offset = following
+
     def raw(self, operation: Any, *args: Any, **kwargs: Any) -> bytes:
         """The answer's bytes (file downloads); errors as in :meth:`call`."""
         response = operation.sync_detailed(*args, client=self.api, **kwargs)
@@ -212,7 +242,7 @@ class Client:
         """A project by id or by its exact name."""
         if _is_uuid(project):
             return _uuid(project)
-        found = [p for p in items(self.call(projects_list)) if p.name == project]
+        found = [p for p in self.list_all(projects_list) if p.name == project]
         if len(found) != 1:
             raise DmhubProblem(404, "Not Found", f"no project named {project!r} (or several)")
         return _uuid(found[0].id)
@@ -225,7 +255,7 @@ class Client:
             raise ValueError("a run given by name needs its campaign (an id)")
         pid, cid = self.project_id(project), _uuid(campaign)
         self.call(measurements_campaigns_get, pid, cid)
-        for r in items(self.call(measurements_runs_list, pid, cid)):
+        for r in self.list_all(measurements_runs_list, pid, cid):
             if r.name == run:
                 return _uuid(r.id)
         created = self.call(measurements_runs_create, pid, cid, body=RunCreate.from_dict({"name": run}))
@@ -314,8 +344,7 @@ class Client:
     def start(self, project: str | uuid.UUID, kind: str, params: dict[str, Any]) -> Any:
         """Start a job (an analysis: ``kind="spectrum"``, ``params={"recording_id": …}``); the queued
         ``JobRead``."""
-        body = JobCreate.from_dict({"kind": kind, "params": params})
-        return self.call(jobs_create, self.project_id(project), body=body)
+        return self.call(jobs_create, self.project_id(project), body=job_body(kind, params))
 
     def events(
         self, project: str | uuid.UUID, job_id: str | uuid.UUID
@@ -378,7 +407,7 @@ class Client:
         another state: those whose newest version is in it."""
         pid = self.project_id(project)
         kwargs = {"equipment_id": _uuid(equipment)} if equipment else {}
-        found = items(self.call(models_list, pid, **kwargs))
+        found = self.list_all(models_list, pid, **kwargs)
         if state == "approved":
             return [m for m in found if m.approved_version_number is not None]
         if state:
@@ -392,11 +421,11 @@ class Client:
         representations as numpy arrays (:meth:`ApprovedModel.arrays`)."""
         pid = self.project_id(project)
         equipment_ids = (
-            [_uuid(equipment)] if equipment else [_uuid(e.id) for e in items(self.call(equipment_list, pid))]
+            [_uuid(equipment)] if equipment else [_uuid(e.id) for e in self.list_all(equipment_list, pid)]
         )
         out: list[ApprovedModel] = []
         for eid in equipment_ids:
-            out.extend(ApprovedModel(v) for v in items(self.call(reviews_approved_models, pid, eid)))
+            out.extend(ApprovedModel(v) for v in self.list_all(reviews_approved_models, pid, eid))
         return out
 
     def version(
@@ -410,8 +439,8 @@ class Client:
     def _model_of(self, pid: uuid.UUID, vid: uuid.UUID) -> uuid.UUID:
         from dmhub_api.api.models import models_versions_list
 
-        for m in items(self.call(models_list, pid)):
-            if any(_uuid(v.id) == vid for v in items(self.call(models_versions_list, pid, _uuid(m.id)))):
+        for m in self.list_all(models_list, pid):
+            if any(_uuid(v.id) == vid for v in self.list_all(models_versions_list, pid, _uuid(m.id))):
                 return _uuid(m.id)
         raise DmhubProblem(
             404, "Not Found", f"no model version {vid} in this project (or not visible to you)"

@@ -4,14 +4,23 @@ from .acquisition import Acquisition
 from .air_bearing_axis import AirBearingAxis
 from .air_bearing_axis_axis import AirBearingAxisAxis
 from .analyses_data_format import AnalysesDataFormat
+from .analyses_defaults_equipment_kind import AnalysesDefaultsEquipmentKind
+from .analyses_defaults_method_type_0 import AnalysesDefaultsMethodType0
 from .analyses_figure_response_analyses_figure import (
     AnalysesFigureResponseAnalysesFigure,
 )
 from .analyses_figure_view_type_0 import AnalysesFigureViewType0
 from .analyses_list_kind_type_0 import AnalysesListKindType0
-from .analyses_plot_response_analyses_plot import AnalysesPlotResponseAnalysesPlot
+from .analysis_defaults_read import AnalysisDefaultsRead
+from .analysis_defaults_read_averages_item import AnalysisDefaultsReadAveragesItem
+from .analysis_defaults_read_equipment_kind import AnalysisDefaultsReadEquipmentKind
+from .analysis_defaults_read_method_type_0 import AnalysisDefaultsReadMethodType0
+from .analysis_defaults_read_params import AnalysisDefaultsReadParams
+from .analysis_defaults_read_window import AnalysisDefaultsReadWindow
+from .analysis_defaults_read_windows import AnalysisDefaultsReadWindows
 from .analysis_list_item import AnalysisListItem
 from .analysis_list_item_kind import AnalysisListItemKind
+from .analysis_page import AnalysisPage
 from .analysis_read import AnalysisRead
 from .analysis_read_kind import AnalysisReadKind
 from .analysis_read_params import AnalysisReadParams
@@ -22,13 +31,17 @@ from .anchor_in import AnchorIn
 from .anchor_in_kind import AnchorInKind
 from .anchor_read import AnchorRead
 from .anchor_read_kind import AnchorReadKind
+from .approved_version_page import ApprovedVersionPage
 from .approved_version_read import ApprovedVersionRead
 from .approved_version_read_item import ApprovedVersionReadItem
+from .approved_version_read_kinds_item import ApprovedVersionReadKindsItem
 from .approved_version_read_provenance import ApprovedVersionReadProvenance
 from .approved_version_read_representations_item import (
     ApprovedVersionReadRepresentationsItem,
 )
+from .approved_version_read_state import ApprovedVersionReadState
 from .approved_version_read_variation_type_0 import ApprovedVersionReadVariationType0
+from .attachment_page import AttachmentPage
 from .attachment_read import AttachmentRead
 from .attempt_read import AttemptRead
 from .audit_event_read import AuditEventRead
@@ -45,6 +58,7 @@ from .bearing_line_read import BearingLineRead
 from .bearing_rotating_ring import BearingRotatingRing
 from .campaign_create import CampaignCreate
 from .campaign_create_method import CampaignCreateMethod
+from .campaign_page import CampaignPage
 from .campaign_read import CampaignRead
 from .campaign_read_method import CampaignReadMethod
 from .campaign_setup import CampaignSetup
@@ -69,13 +83,21 @@ from .complex_vectors import ComplexVectors
 from .compliance_figure_get_response_compliance_figure_get import (
     ComplianceFigureGetResponseComplianceFigureGet,
 )
+from .compliance_job_create import ComplianceJobCreate
 from .compliance_list_item import ComplianceListItem
+from .compliance_list_item_verdict import ComplianceListItemVerdict
+from .compliance_page import CompliancePage
+from .compliance_params import ComplianceParams
+from .compliance_params_channel_axes import ComplianceParamsChannelAxes
+from .compliance_params_measured_quantity import ComplianceParamsMeasuredQuantity
 from .compliance_read import ComplianceRead
 from .compliance_read_inputs_item import ComplianceReadInputsItem
 from .compliance_read_params import ComplianceReadParams
 from .compliance_read_requirement import ComplianceReadRequirement
 from .compliance_read_summary import ComplianceReadSummary
+from .compliance_read_verdict import ComplianceReadVerdict
 from .compliance_row import ComplianceRow
+from .compliance_row_verdict import ComplianceRowVerdict
 from .compliance_speed_figure_response_compliance_speed_figure import (
     ComplianceSpeedFigureResponseComplianceSpeedFigure,
 )
@@ -101,12 +123,16 @@ from .disturbance_model_document import DisturbanceModelDocument
 from .disturbance_model_document_cross_spectra_type_0 import (
     DisturbanceModelDocumentCrossSpectraType0,
 )
+from .disturbance_model_document_phases_type_0_item import (
+    DisturbanceModelDocumentPhasesType0Item,
+)
 from .disturbance_model_document_provenance_type_0 import (
     DisturbanceModelDocumentProvenanceType0,
 )
 from .disturbance_model_document_representations_item import (
     DisturbanceModelDocumentRepresentationsItem,
 )
+from .disturbance_model_document_units_type_0 import DisturbanceModelDocumentUnitsType0
 from .disturbance_model_document_variation_type_0 import (
     DisturbanceModelDocumentVariationType0,
 )
@@ -133,8 +159,19 @@ from .dynamics_bearing_frequencies_rotating_ring_type_0 import (
     DynamicsBearingFrequenciesRotatingRingType0,
 )
 from .dynamics_dynamic_mass_format import DynamicsDynamicMassFormat
+from .dynamics_evaluate_job_create import DynamicsEvaluateJobCreate
+from .dynamics_evaluate_params import DynamicsEvaluateParams
+from .dynamics_evaluate_params_line_quantity import DynamicsEvaluateParamsLineQuantity
+from .dynamics_evaluate_params_outputs_item import DynamicsEvaluateParamsOutputsItem
+from .dynamics_evaluate_params_representation_type_0 import (
+    DynamicsEvaluateParamsRepresentationType0,
+)
+from .dynamics_evaluate_params_spectrum_quantity import (
+    DynamicsEvaluateParamsSpectrumQuantity,
+)
 from .dynamics_result_list_item import DynamicsResultListItem
 from .dynamics_result_list_item_kind import DynamicsResultListItemKind
+from .dynamics_result_page import DynamicsResultPage
 from .dynamics_result_read import DynamicsResultRead
 from .dynamics_result_read_kind import DynamicsResultReadKind
 from .dynamics_result_read_params import DynamicsResultReadParams
@@ -156,11 +193,13 @@ from .envelope_preview_scale import EnvelopePreviewScale
 from .equipment_create import EquipmentCreate
 from .equipment_create_build import EquipmentCreateBuild
 from .equipment_create_kind import EquipmentCreateKind
+from .equipment_page import EquipmentPage
 from .equipment_read import EquipmentRead
 from .equipment_read_build import EquipmentReadBuild
 from .equipment_read_kind import EquipmentReadKind
 from .equipment_update import EquipmentUpdate
 from .equipment_update_build_type_0 import EquipmentUpdateBuildType0
+from .etg_parameters_body import EtgParametersBody
 from .evaluate_read import EvaluateRead
 from .evaluate_request import EvaluateRequest
 from .evaluate_request_output import EvaluateRequestOutput
@@ -169,12 +208,21 @@ from .evaluate_request_representation import EvaluateRequestRepresentation
 from .evaluated_axis import EvaluatedAxis
 from .evaluated_axis_basis import EvaluatedAxisBasis
 from .evaluated_axis_quantity import EvaluatedAxisQuantity
+from .exported_conditions import ExportedConditions
+from .exported_conditions_units_type_0 import ExportedConditionsUnitsType0
 from .field_change import FieldChange
 from .field_definition import FieldDefinition
 from .gyro_properties import GyroProperties
 from .gyro_sum_request import GyroSumRequest
+from .gyro_validity_job_create import GyroValidityJobCreate
+from .gyro_validity_params import GyroValidityParams
+from .gyro_validity_params_case_angles import GyroValidityParamsCaseAngles
+from .gyro_validity_params_method import GyroValidityParamsMethod
+from .gyro_validity_params_reference import GyroValidityParamsReference
+from .gyro_validity_params_start import GyroValidityParamsStart
 from .history_event_read import HistoryEventRead
 from .history_event_read_details import HistoryEventReadDetails
+from .history_page import HistoryPage
 from .inbox_item import InboxItem
 from .inbox_read import InboxRead
 from .ingest_options import IngestOptions
@@ -194,18 +242,28 @@ from .isolator_read_gyro_sum_type_0 import IsolatorReadGyroSumType0
 from .isolator_read_lines_item import IsolatorReadLinesItem
 from .isolator_request import IsolatorRequest
 from .isolator_request_spacing import IsolatorRequestSpacing
+from .jig_correction_page import JigCorrectionPage
 from .jig_correction_read import JigCorrectionRead
 from .jig_correction_read_provenance import JigCorrectionReadProvenance
 from .jig_correction_read_summary import JigCorrectionReadSummary
-from .job_create import JobCreate
-from .job_create_params import JobCreateParams
+from .jig_excitation import JigExcitation
+from .jig_excitation_axis import JigExcitationAxis
+from .jig_params import JigParams
+from .jig_params_correction import JigParamsCorrection
+from .job_kind_page import JobKindPage
 from .job_kind_read import JobKindRead
+from .job_kind_read_name import JobKindReadName
 from .job_kind_read_params_schema import JobKindReadParamsSchema
+from .job_links import JobLinks
+from .job_links_result import JobLinksResult
 from .job_page import JobPage
 from .job_read import JobRead
+from .job_read_kind import JobReadKind
 from .job_read_params import JobReadParams
 from .job_read_result_type_0 import JobReadResultType0
 from .job_status import JobStatus
+from .job_status_read import JobStatusRead
+from .jobs_list_kind_type_0 import JobsListKindType0
 from .join_read import JoinRead
 from .kistler_geometry import KistlerGeometry
 from .line_change import LineChange
@@ -219,6 +277,13 @@ from .lines_build import LinesBuild
 from .lines_build_axis_names import LinesBuildAxisNames
 from .lines_build_missing import LinesBuildMissing
 from .lines_diff import LinesDiff
+from .lines_job_create import LinesJobCreate
+from .lines_params import LinesParams
+from .lines_params_average import LinesParamsAverage
+from .lines_params_floor_estimator import LinesParamsFloorEstimator
+from .lines_params_method import LinesParamsMethod
+from .lines_params_refine import LinesParamsRefine
+from .lines_params_window_type_0 import LinesParamsWindowType0
 from .lines_read import LinesRead
 from .liveness import Liveness
 from .loss_torque_read import LossTorqueRead
@@ -234,16 +299,20 @@ from .measurements_recordings_figure_response_measurements_recordings_figure imp
 from .member_organisation import MemberOrganisation
 from .member_user import MemberUser
 from .membership_create import MembershipCreate
+from .membership_page import MembershipPage
 from .membership_read import MembershipRead
 from .membership_update import MembershipUpdate
 from .missing_item import MissingItem
 from .mode_body import ModeBody
 from .model_create import ModelCreate
 from .model_create_item import ModelCreateItem
+from .model_page import ModelPage
 from .model_read import ModelRead
 from .model_read_item import ModelReadItem
+from .model_read_latest_state_type_0 import ModelReadLatestStateType0
 from .model_update import ModelUpdate
 from .models_list_item_type_0 import ModelsListItemType0
+from .models_list_state_type_0 import ModelsListStateType0
 from .models_versions_export_format import ModelsVersionsExportFormat
 from .models_versions_export_table import ModelsVersionsExportTable
 from .models_versions_figure_quantity import ModelsVersionsFigureQuantity
@@ -267,6 +336,7 @@ from .operating_condition_environment_phase import OperatingConditionEnvironment
 from .operating_condition_mode import OperatingConditionMode
 from .organisation_create import OrganisationCreate
 from .organisation_kind import OrganisationKind
+from .organisation_page import OrganisationPage
 from .organisation_read import OrganisationRead
 from .organisation_update import OrganisationUpdate
 from .other_properties import OtherProperties
@@ -276,11 +346,13 @@ from .preview_read import PreviewRead
 from .problem import Problem
 from .problem_errors_item import ProblemErrorsItem
 from .project_create import ProjectCreate
+from .project_page import ProjectPage
 from .project_read import ProjectRead
 from .project_update import ProjectUpdate
 from .readiness import Readiness
 from .readiness_check import ReadinessCheck
 from .readiness_status import ReadinessStatus
+from .recording_page import RecordingPage
 from .recording_read import RecordingRead
 from .recording_read_kind import RecordingReadKind
 from .recording_read_metadata import RecordingReadMetadata
@@ -293,6 +365,7 @@ from .rendered_document_figures_additional_property import (
 from .requirement_set_create import RequirementSetCreate
 from .requirement_set_create_item import RequirementSetCreateItem
 from .requirement_set_create_lines_item import RequirementSetCreateLinesItem
+from .requirement_set_page import RequirementSetPage
 from .requirement_set_read import RequirementSetRead
 from .requirement_set_read_item import RequirementSetReadItem
 from .requirement_set_read_lines_item import RequirementSetReadLinesItem
@@ -301,6 +374,7 @@ from .requirement_set_update_lines_type_0_item import RequirementSetUpdateLinesT
 from .requirements_envelope_scale import RequirementsEnvelopeScale
 from .requirements_list_item_type_0 import RequirementsListItemType0
 from .review_comment_read import ReviewCommentRead
+from .review_thread_page import ReviewThreadPage
 from .review_thread_read import ReviewThreadRead
 from .reviews_approved_models_item_type_0 import ReviewsApprovedModelsItemType0
 from .reviews_diff_figure_response_reviews_diff_figure import (
@@ -309,6 +383,7 @@ from .reviews_diff_figure_response_reviews_diff_figure import (
 from .role import Role
 from .run_create import RunCreate
 from .run_create_role import RunCreateRole
+from .run_page import RunPage
 from .run_read import RunRead
 from .run_read_role import RunReadRole
 from .run_update import RunUpdate
@@ -319,10 +394,19 @@ from .sensitivity_unit import SensitivityUnit
 from .series_read import SeriesRead
 from .session_read import SessionRead
 from .sign_in_request import SignInRequest
+from .spectrogram_job_create import SpectrogramJobCreate
+from .spectrogram_params import SpectrogramParams
+from .spectrogram_params_average import SpectrogramParamsAverage
+from .spectrogram_params_window_type_0 import SpectrogramParamsWindowType0
 from .spectrum_build import SpectrumBuild
 from .spectrum_build_axis_names import SpectrumBuildAxisNames
 from .spectrum_build_quantity import SpectrumBuildQuantity
 from .spectrum_evaluation import SpectrumEvaluation
+from .spectrum_job_create import SpectrumJobCreate
+from .spectrum_params import SpectrumParams
+from .spectrum_params_average import SpectrumParamsAverage
+from .spectrum_params_jig_correction_type_0 import SpectrumParamsJigCorrectionType0
+from .spectrum_params_window_type_0 import SpectrumParamsWindowType0
 from .spectrum_read import SpectrumRead
 from .spectrum_summary import SpectrumSummary
 from .spectrum_summary_amplitude_scaling_type_0 import (
@@ -334,6 +418,11 @@ from .speed_sweep_row_axis_margin_db import SpeedSweepRowAxisMarginDb
 from .static_mass_read import StaticMassRead
 from .statistics_build import StatisticsBuild
 from .statistics_build_axis_names import StatisticsBuildAxisNames
+from .statistics_job_create import StatisticsJobCreate
+from .statistics_params import StatisticsParams
+from .statistics_params_sigma_form import StatisticsParamsSigmaForm
+from .statistics_params_spike_method import StatisticsParamsSpikeMethod
+from .statistics_params_spike_scope import StatisticsParamsSpikeScope
 from .stepper_read import StepperRead
 from .stepper_read_representation import StepperReadRepresentation
 from .stepper_request import StepperRequest
@@ -343,17 +432,25 @@ from .time_series_axis import TimeSeriesAxis
 from .time_series_evaluation import TimeSeriesEvaluation
 from .token_create import TokenCreate
 from .token_created import TokenCreated
+from .token_page import TokenPage
 from .token_read import TokenRead
 from .token_scope import TokenScope
+from .transfer_job_create import TransferJobCreate
+from .transfer_params import TransferParams
+from .transfer_params_average import TransferParamsAverage
+from .transfer_params_window_type_0 import TransferParamsWindowType0
+from .transition_page import TransitionPage
 from .transition_read import TransitionRead
 from .transition_read_details import TransitionReadDetails
 from .transition_request import TransitionRequest
 from .transition_request_action import TransitionRequestAction
 from .upload_create import UploadCreate
+from .upload_page import UploadPage
 from .upload_read import UploadRead
 from .upload_read_inspection_type_0 import UploadReadInspectionType0
 from .upload_read_state import UploadReadState
 from .user_create import UserCreate
+from .user_page import UserPage
 from .user_read import UserRead
 from .user_ref import UserRef
 from .user_update import UserUpdate
@@ -374,15 +471,30 @@ from .version_create_representations_item import VersionCreateRepresentationsIte
 from .version_create_variation_type_0 import VersionCreateVariationType0
 from .version_diff import VersionDiff
 from .version_read import VersionRead
+from .version_read_kinds_item import VersionReadKindsItem
 from .version_read_provenance import VersionReadProvenance
 from .version_read_representations_item import VersionReadRepresentationsItem
+from .version_read_state import VersionReadState
 from .version_read_variation_type_0 import VersionReadVariationType0
 from .version_ref import VersionRef
 from .version_summary import VersionSummary
+from .version_summary_kinds_item import VersionSummaryKindsItem
+from .version_summary_page import VersionSummaryPage
+from .version_summary_state import VersionSummaryState
 from .waterfall_build import WaterfallBuild
 from .waterfall_build_axis_names import WaterfallBuildAxisNames
 from .waterfall_build_mode import WaterfallBuildMode
 from .waterfall_build_quantity import WaterfallBuildQuantity
+from .waterfall_job_create import WaterfallJobCreate
+from .waterfall_params import WaterfallParams
+from .waterfall_params_average import WaterfallParamsAverage
+from .waterfall_params_window_type_0 import WaterfallParamsWindowType0
+from .wheel_fit_job_create import WheelFitJobCreate
+from .wheel_fit_params import WheelFitParams
+from .wheel_fit_params_average import WheelFitParamsAverage
+from .wheel_fit_params_mode_gain import WheelFitParamsModeGain
+from .wheel_fit_params_mode_model import WheelFitParamsModeModel
+from .wheel_fit_params_window_type_0 import WheelFitParamsWindowType0
 from .wheel_properties import WheelProperties
 from .wheel_structure_body import WheelStructureBody
 from .whirl_read import WhirlRead
@@ -397,12 +509,21 @@ __all__ = (
     "AirBearingAxis",
     "AirBearingAxisAxis",
     "AnalysesDataFormat",
+    "AnalysesDefaultsEquipmentKind",
+    "AnalysesDefaultsMethodType0",
     "AnalysesFigureResponseAnalysesFigure",
     "AnalysesFigureViewType0",
     "AnalysesListKindType0",
-    "AnalysesPlotResponseAnalysesPlot",
+    "AnalysisDefaultsRead",
+    "AnalysisDefaultsReadAveragesItem",
+    "AnalysisDefaultsReadEquipmentKind",
+    "AnalysisDefaultsReadMethodType0",
+    "AnalysisDefaultsReadParams",
+    "AnalysisDefaultsReadWindow",
+    "AnalysisDefaultsReadWindows",
     "AnalysisListItem",
     "AnalysisListItemKind",
+    "AnalysisPage",
     "AnalysisRead",
     "AnalysisReadKind",
     "AnalysisReadParams",
@@ -413,11 +534,15 @@ __all__ = (
     "AnchorInKind",
     "AnchorRead",
     "AnchorReadKind",
+    "ApprovedVersionPage",
     "ApprovedVersionRead",
     "ApprovedVersionReadItem",
+    "ApprovedVersionReadKindsItem",
     "ApprovedVersionReadProvenance",
     "ApprovedVersionReadRepresentationsItem",
+    "ApprovedVersionReadState",
     "ApprovedVersionReadVariationType0",
+    "AttachmentPage",
     "AttachmentRead",
     "AttemptRead",
     "AuditEventRead",
@@ -434,6 +559,7 @@ __all__ = (
     "BearingRotatingRing",
     "CampaignCreate",
     "CampaignCreateMethod",
+    "CampaignPage",
     "CampaignRead",
     "CampaignReadMethod",
     "CampaignSetup",
@@ -456,13 +582,21 @@ __all__ = (
     "ComplexRead",
     "ComplexVectors",
     "ComplianceFigureGetResponseComplianceFigureGet",
+    "ComplianceJobCreate",
     "ComplianceListItem",
+    "ComplianceListItemVerdict",
+    "CompliancePage",
+    "ComplianceParams",
+    "ComplianceParamsChannelAxes",
+    "ComplianceParamsMeasuredQuantity",
     "ComplianceRead",
     "ComplianceReadInputsItem",
     "ComplianceReadParams",
     "ComplianceReadRequirement",
     "ComplianceReadSummary",
+    "ComplianceReadVerdict",
     "ComplianceRow",
+    "ComplianceRowVerdict",
     "ComplianceSpeedFigureResponseComplianceSpeedFigure",
     "ComplianceSpeedSweepFormat",
     "ComplianceTableFormat",
@@ -484,8 +618,10 @@ __all__ = (
     "DiffLineRead",
     "DisturbanceModelDocument",
     "DisturbanceModelDocumentCrossSpectraType0",
+    "DisturbanceModelDocumentPhasesType0Item",
     "DisturbanceModelDocumentProvenanceType0",
     "DisturbanceModelDocumentRepresentationsItem",
+    "DisturbanceModelDocumentUnitsType0",
     "DisturbanceModelDocumentVariationType0",
     "DisturbanceModelDocumentVersionType0",
     "DocumentModelInfo",
@@ -506,8 +642,15 @@ __all__ = (
     "DynamicMassRequestRole",
     "DynamicsBearingFrequenciesRotatingRingType0",
     "DynamicsDynamicMassFormat",
+    "DynamicsEvaluateJobCreate",
+    "DynamicsEvaluateParams",
+    "DynamicsEvaluateParamsLineQuantity",
+    "DynamicsEvaluateParamsOutputsItem",
+    "DynamicsEvaluateParamsRepresentationType0",
+    "DynamicsEvaluateParamsSpectrumQuantity",
     "DynamicsResultListItem",
     "DynamicsResultListItemKind",
+    "DynamicsResultPage",
     "DynamicsResultRead",
     "DynamicsResultReadKind",
     "DynamicsResultReadParams",
@@ -527,11 +670,13 @@ __all__ = (
     "EquipmentCreate",
     "EquipmentCreateBuild",
     "EquipmentCreateKind",
+    "EquipmentPage",
     "EquipmentRead",
     "EquipmentReadBuild",
     "EquipmentReadKind",
     "EquipmentUpdate",
     "EquipmentUpdateBuildType0",
+    "EtgParametersBody",
     "EvaluateRead",
     "EvaluateRequest",
     "EvaluateRequestOutput",
@@ -540,12 +685,21 @@ __all__ = (
     "EvaluatedAxis",
     "EvaluatedAxisBasis",
     "EvaluatedAxisQuantity",
+    "ExportedConditions",
+    "ExportedConditionsUnitsType0",
     "FieldChange",
     "FieldDefinition",
     "GyroProperties",
     "GyroSumRequest",
+    "GyroValidityJobCreate",
+    "GyroValidityParams",
+    "GyroValidityParamsCaseAngles",
+    "GyroValidityParamsMethod",
+    "GyroValidityParamsReference",
+    "GyroValidityParamsStart",
     "HistoryEventRead",
     "HistoryEventReadDetails",
+    "HistoryPage",
     "InboxItem",
     "InboxRead",
     "IngestOptions",
@@ -565,18 +719,28 @@ __all__ = (
     "IsolatorReadLinesItem",
     "IsolatorRequest",
     "IsolatorRequestSpacing",
+    "JigCorrectionPage",
     "JigCorrectionRead",
     "JigCorrectionReadProvenance",
     "JigCorrectionReadSummary",
-    "JobCreate",
-    "JobCreateParams",
+    "JigExcitation",
+    "JigExcitationAxis",
+    "JigParams",
+    "JigParamsCorrection",
+    "JobKindPage",
     "JobKindRead",
+    "JobKindReadName",
     "JobKindReadParamsSchema",
+    "JobLinks",
+    "JobLinksResult",
     "JobPage",
     "JobRead",
+    "JobReadKind",
     "JobReadParams",
     "JobReadResultType0",
     "JobStatus",
+    "JobStatusRead",
+    "JobsListKindType0",
     "JoinRead",
     "KistlerGeometry",
     "LineChange",
@@ -590,6 +754,13 @@ __all__ = (
     "LinesBuildAxisNames",
     "LinesBuildMissing",
     "LinesDiff",
+    "LinesJobCreate",
+    "LinesParams",
+    "LinesParamsAverage",
+    "LinesParamsFloorEstimator",
+    "LinesParamsMethod",
+    "LinesParamsRefine",
+    "LinesParamsWindowType0",
     "LinesRead",
     "Liveness",
     "LossTorqueRead",
@@ -603,16 +774,20 @@ __all__ = (
     "MemberOrganisation",
     "MemberUser",
     "MembershipCreate",
+    "MembershipPage",
     "MembershipRead",
     "MembershipUpdate",
     "MissingItem",
     "ModeBody",
     "ModelCreate",
     "ModelCreateItem",
+    "ModelPage",
     "ModelRead",
     "ModelReadItem",
+    "ModelReadLatestStateType0",
     "ModelUpdate",
     "ModelsListItemType0",
+    "ModelsListStateType0",
     "ModelsVersionsExportFormat",
     "ModelsVersionsExportTable",
     "ModelsVersionsFigureQuantity",
@@ -628,6 +803,7 @@ __all__ = (
     "OperatingConditionMode",
     "OrganisationCreate",
     "OrganisationKind",
+    "OrganisationPage",
     "OrganisationRead",
     "OrganisationUpdate",
     "OtherProperties",
@@ -637,11 +813,13 @@ __all__ = (
     "Problem",
     "ProblemErrorsItem",
     "ProjectCreate",
+    "ProjectPage",
     "ProjectRead",
     "ProjectUpdate",
     "Readiness",
     "ReadinessCheck",
     "ReadinessStatus",
+    "RecordingPage",
     "RecordingRead",
     "RecordingReadKind",
     "RecordingReadMetadata",
@@ -652,6 +830,7 @@ __all__ = (
     "RequirementSetCreate",
     "RequirementSetCreateItem",
     "RequirementSetCreateLinesItem",
+    "RequirementSetPage",
     "RequirementSetRead",
     "RequirementSetReadItem",
     "RequirementSetReadLinesItem",
@@ -660,12 +839,14 @@ __all__ = (
     "RequirementsEnvelopeScale",
     "RequirementsListItemType0",
     "ReviewCommentRead",
+    "ReviewThreadPage",
     "ReviewThreadRead",
     "ReviewsApprovedModelsItemType0",
     "ReviewsDiffFigureResponseReviewsDiffFigure",
     "Role",
     "RunCreate",
     "RunCreateRole",
+    "RunPage",
     "RunRead",
     "RunReadRole",
     "RunUpdate",
@@ -676,10 +857,19 @@ __all__ = (
     "SeriesRead",
     "SessionRead",
     "SignInRequest",
+    "SpectrogramJobCreate",
+    "SpectrogramParams",
+    "SpectrogramParamsAverage",
+    "SpectrogramParamsWindowType0",
     "SpectrumBuild",
     "SpectrumBuildAxisNames",
     "SpectrumBuildQuantity",
     "SpectrumEvaluation",
+    "SpectrumJobCreate",
+    "SpectrumParams",
+    "SpectrumParamsAverage",
+    "SpectrumParamsJigCorrectionType0",
+    "SpectrumParamsWindowType0",
     "SpectrumRead",
     "SpectrumSummary",
     "SpectrumSummaryAmplitudeScalingType0",
@@ -689,6 +879,11 @@ __all__ = (
     "StaticMassRead",
     "StatisticsBuild",
     "StatisticsBuildAxisNames",
+    "StatisticsJobCreate",
+    "StatisticsParams",
+    "StatisticsParamsSigmaForm",
+    "StatisticsParamsSpikeMethod",
+    "StatisticsParamsSpikeScope",
     "StepperRead",
     "StepperReadRepresentation",
     "StepperRequest",
@@ -698,17 +893,25 @@ __all__ = (
     "TimeSeriesEvaluation",
     "TokenCreate",
     "TokenCreated",
+    "TokenPage",
     "TokenRead",
     "TokenScope",
+    "TransferJobCreate",
+    "TransferParams",
+    "TransferParamsAverage",
+    "TransferParamsWindowType0",
+    "TransitionPage",
     "TransitionRead",
     "TransitionReadDetails",
     "TransitionRequest",
     "TransitionRequestAction",
     "UploadCreate",
+    "UploadPage",
     "UploadRead",
     "UploadReadInspectionType0",
     "UploadReadState",
     "UserCreate",
+    "UserPage",
     "UserRead",
     "UserRef",
     "UserUpdate",
@@ -729,15 +932,30 @@ __all__ = (
     "VersionCreateVariationType0",
     "VersionDiff",
     "VersionRead",
+    "VersionReadKindsItem",
     "VersionReadProvenance",
     "VersionReadRepresentationsItem",
+    "VersionReadState",
     "VersionReadVariationType0",
     "VersionRef",
     "VersionSummary",
+    "VersionSummaryKindsItem",
+    "VersionSummaryPage",
+    "VersionSummaryState",
     "WaterfallBuild",
     "WaterfallBuildAxisNames",
     "WaterfallBuildMode",
     "WaterfallBuildQuantity",
+    "WaterfallJobCreate",
+    "WaterfallParams",
+    "WaterfallParamsAverage",
+    "WaterfallParamsWindowType0",
+    "WheelFitJobCreate",
+    "WheelFitParams",
+    "WheelFitParamsAverage",
+    "WheelFitParamsModeGain",
+    "WheelFitParamsModeModel",
+    "WheelFitParamsWindowType0",
     "WheelProperties",
     "WheelStructureBody",
     "WhirlRead",

@@ -9,6 +9,8 @@ from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
 from ..models.approved_version_read_item import ApprovedVersionReadItem
+from ..models.approved_version_read_kinds_item import ApprovedVersionReadKindsItem
+from ..models.approved_version_read_state import ApprovedVersionReadState
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
@@ -34,10 +36,9 @@ class ApprovedVersionRead:
         id (UUID):
         model_id (UUID):
         number (int):
-        state (str): draft, submitted, in_review, approved, changes_requested, withdrawn or superseded
-            (dmhub.reviews.workflow)
+        state (ApprovedVersionReadState): the review state (dmhub.reviews.workflow)
         axes (list[str]):
-        kinds (list[str]):
+        kinds (list[ApprovedVersionReadKindsItem]):
         content_sha256 (str): SHA-256 of the canonical JSON of the delivered content
         created_by_id (None | UUID):
         created_at (datetime.datetime):
@@ -59,9 +60,9 @@ class ApprovedVersionRead:
     id: UUID
     model_id: UUID
     number: int
-    state: str
+    state: ApprovedVersionReadState
     axes: list[str]
-    kinds: list[str]
+    kinds: list[ApprovedVersionReadKindsItem]
     content_sha256: str
     created_by_id: None | UUID
     created_at: datetime.datetime
@@ -91,11 +92,14 @@ class ApprovedVersionRead:
 
         number = self.number
 
-        state = self.state
+        state = self.state.value
 
         axes = self.axes
 
-        kinds = self.kinds
+        kinds = []
+        for kinds_item_data in self.kinds:
+            kinds_item = kinds_item_data.value
+            kinds.append(kinds_item)
 
         content_sha256 = self.content_sha256
 
@@ -206,11 +210,16 @@ class ApprovedVersionRead:
 
         number = d.pop("number")
 
-        state = d.pop("state")
+        state = ApprovedVersionReadState(d.pop("state"))
 
         axes = cast(list[str], d.pop("axes"))
 
-        kinds = cast(list[str], d.pop("kinds"))
+        kinds = []
+        _kinds = d.pop("kinds")
+        for kinds_item_data in _kinds:
+            kinds_item = ApprovedVersionReadKindsItem(kinds_item_data)
+
+            kinds.append(kinds_item)
 
         content_sha256 = d.pop("content_sha256")
 

@@ -1,7 +1,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, Self, TypeVar
+from typing import TYPE_CHECKING, Any, Self, TypeVar, cast
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
@@ -15,18 +15,21 @@ T = TypeVar("T", bound="AuditPage")
 
 @_attrs_define
 class AuditPage:
-    """
+    """A page of audit events.
+
     Attributes:
         items (list[AuditEventRead]):
-        total (int): matching events in all pages
-        limit (int):
-        offset (int):
+        total (int): matching rows in all pages
+        limit (int): the page size asked for
+        offset (int): rows skipped before this page
+        next_ (int | None): the `offset` of the next page; null on the last page
     """
 
     items: list[AuditEventRead]
     total: int
     limit: int
     offset: int
+    next_: int | None
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -41,6 +44,9 @@ class AuditPage:
 
         offset = self.offset
 
+        next_: int | None
+        next_ = self.next_
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -49,6 +55,7 @@ class AuditPage:
                 "total": total,
                 "limit": limit,
                 "offset": offset,
+                "next": next_,
             }
         )
 
@@ -72,11 +79,19 @@ class AuditPage:
 
         offset = d.pop("offset")
 
+        def _parse_next_(data: object) -> int | None:
+            if data is None:
+                return data
+            return cast(int | None, data)
+
+        next_ = _parse_next_(d.pop("next"))
+
         audit_page = cls(
             items=items,
             total=total,
             limit=limit,
             offset=offset,
+            next_=next_,
         )
 
         audit_page.additional_properties = d

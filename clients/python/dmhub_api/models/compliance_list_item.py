@@ -8,6 +8,8 @@ from uuid import UUID
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..models.compliance_list_item_verdict import ComplianceListItemVerdict
+
 T = TypeVar("T", bound="ComplianceListItem")
 
 
@@ -23,7 +25,7 @@ class ComplianceListItem:
         requirement_set_id (None | UUID):
         subject_kind (str):
         subject_id (UUID):
-        verdict (str):
+        verdict (ComplianceListItemVerdict): fail if any line fails, pass if every line passes
         created_at (datetime.datetime):
     """
 
@@ -35,7 +37,7 @@ class ComplianceListItem:
     requirement_set_id: None | UUID
     subject_kind: str
     subject_id: UUID
-    verdict: str
+    verdict: ComplianceListItemVerdict
     created_at: datetime.datetime
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
@@ -64,7 +66,7 @@ class ComplianceListItem:
 
         subject_id = str(self.subject_id)
 
-        verdict = self.verdict
+        verdict = self.verdict.value
 
         created_at = self.created_at.isoformat()
 
@@ -132,7 +134,7 @@ class ComplianceListItem:
 
         subject_id = UUID(d.pop("subject_id"))
 
-        verdict = d.pop("verdict")
+        verdict = ComplianceListItemVerdict(d.pop("verdict"))
 
         created_at = datetime.datetime.fromisoformat(d.pop("created_at"))
 

@@ -8,6 +8,8 @@ from uuid import UUID
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..models.compliance_read_verdict import ComplianceReadVerdict
+
 if TYPE_CHECKING:
     from ..models.compliance_read_inputs_item import ComplianceReadInputsItem
     from ..models.compliance_read_params import ComplianceReadParams
@@ -30,7 +32,7 @@ class ComplianceRead:
         requirement_set_id (None | UUID):
         subject_kind (str):
         subject_id (UUID):
-        verdict (str):
+        verdict (ComplianceReadVerdict): fail if any line fails, pass if every line passes
         created_at (datetime.datetime):
         requirement (ComplianceReadRequirement): the requirement judged against, as it was then
         requirement_sha256 (str):
@@ -50,7 +52,7 @@ class ComplianceRead:
     requirement_set_id: None | UUID
     subject_kind: str
     subject_id: UUID
-    verdict: str
+    verdict: ComplianceReadVerdict
     created_at: datetime.datetime
     requirement: ComplianceReadRequirement
     requirement_sha256: str
@@ -86,7 +88,7 @@ class ComplianceRead:
 
         subject_id = str(self.subject_id)
 
-        verdict = self.verdict
+        verdict = self.verdict.value
 
         created_at = self.created_at.isoformat()
 
@@ -183,7 +185,7 @@ class ComplianceRead:
 
         subject_id = UUID(d.pop("subject_id"))
 
-        verdict = d.pop("verdict")
+        verdict = ComplianceReadVerdict(d.pop("verdict"))
 
         created_at = datetime.datetime.fromisoformat(d.pop("created_at"))
 

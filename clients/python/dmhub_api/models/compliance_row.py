@@ -6,6 +6,7 @@ from typing import Any, Self, TypeVar, cast
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..models.compliance_row_verdict import ComplianceRowVerdict
 from ..types import UNSET, Unset
 
 T = TypeVar("T", bound="ComplianceRow")
@@ -18,7 +19,7 @@ class ComplianceRow:
         line (str):
         axis (str):
         quantity (str):
-        verdict (str):
+        verdict (ComplianceRowVerdict):
         worst_margin_db (float | None):
         worst_freq_hz (float | None):
         n_pass (int):
@@ -32,7 +33,7 @@ class ComplianceRow:
     line: str
     axis: str
     quantity: str
-    verdict: str
+    verdict: ComplianceRowVerdict
     worst_margin_db: float | None
     worst_freq_hz: float | None
     n_pass: int
@@ -50,7 +51,7 @@ class ComplianceRow:
 
         quantity = self.quantity
 
-        verdict = self.verdict
+        verdict = self.verdict.value
 
         worst_margin_db: float | None
         worst_margin_db = self.worst_margin_db
@@ -110,7 +111,7 @@ class ComplianceRow:
 
         quantity = d.pop("quantity")
 
-        verdict = d.pop("verdict")
+        verdict = ComplianceRowVerdict(d.pop("verdict"))
 
         def _parse_worst_margin_db(data: object) -> float | None:
             if data is None:

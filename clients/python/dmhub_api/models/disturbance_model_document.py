@@ -15,15 +15,20 @@ from attrs import define as _attrs_define
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
-    from ..models.conditions import Conditions
     from ..models.disturbance_model_document_cross_spectra_type_0 import (
         DisturbanceModelDocumentCrossSpectraType0,
+    )
+    from ..models.disturbance_model_document_phases_type_0_item import (
+        DisturbanceModelDocumentPhasesType0Item,
     )
     from ..models.disturbance_model_document_provenance_type_0 import (
         DisturbanceModelDocumentProvenanceType0,
     )
     from ..models.disturbance_model_document_representations_item import (
         DisturbanceModelDocumentRepresentationsItem,
+    )
+    from ..models.disturbance_model_document_units_type_0 import (
+        DisturbanceModelDocumentUnitsType0,
     )
     from ..models.disturbance_model_document_variation_type_0 import (
         DisturbanceModelDocumentVariationType0,
@@ -32,6 +37,7 @@ if TYPE_CHECKING:
         DisturbanceModelDocumentVersionType0,
     )
     from ..models.document_model_info import DocumentModelInfo
+    from ..models.exported_conditions import ExportedConditions
 
 
 T = TypeVar("T", bound="DisturbanceModelDocument")
@@ -40,15 +46,23 @@ T = TypeVar("T", bound="DisturbanceModelDocument")
 @_attrs_define
 class DisturbanceModelDocument:
     """An exported version to import (``dmhub.disturbance-model/1``); ``model``, ``version`` and the
-    other descriptive keys are informative — the new version takes ``conditions``, ``representations``
-    and ``variation``, and records the rest in its provenance.
+    other descriptive keys are informative — the new version takes ``conditions``, ``representations``,
+    ``variation`` and ``cross_spectra``, and records the rest in its provenance. The derived keys
+    (``schema_url``, ``units``, ``phases``, the conditions' ``speed_*_rad_s`` and ``units``) are
+    accepted and recomputed on export.
 
         Attributes:
             schema (Literal['dmhub.disturbance-model/1']):
             representations (list[DisturbanceModelDocumentRepresentationsItem]):
+            schema_url (None | str | Unset): derived: the JSON Schema's URL
             model (DocumentModelInfo | None | Unset):
             version (DisturbanceModelDocumentVersionType0 | None | Unset):
-            conditions (Conditions | Unset): Conditions of use (§9.1 ④): the model is valid in these conditions only.
+            conditions (ExportedConditions | Unset): The conditions as exported: the stored fields (rpm, °C) plus the
+                derived ``speed_*_rad_s`` and
+                ``units``. Stored are the rpm values when given (exact), else the rad/s ones converted.
+            units (DisturbanceModelDocumentUnitsType0 | None | Unset): derived: units of the fields
+            phases (list[DisturbanceModelDocumentPhasesType0Item] | None | Unset): derived: per axis, the phase and its
+                reference or why none
             variation (DisturbanceModelDocumentVariationType0 | None | Unset):
             cross_spectra (DisturbanceModelDocumentCrossSpectraType0 | None | Unset): the cross-spectral matrix (layout in
                 the module docstring) or absent
@@ -59,9 +73,12 @@ class DisturbanceModelDocument:
 
     schema: Literal["dmhub.disturbance-model/1"]
     representations: list[DisturbanceModelDocumentRepresentationsItem]
+    schema_url: None | str | Unset = UNSET
     model: DocumentModelInfo | None | Unset = UNSET
     version: DisturbanceModelDocumentVersionType0 | None | Unset = UNSET
-    conditions: Conditions | Unset = UNSET
+    conditions: ExportedConditions | Unset = UNSET
+    units: DisturbanceModelDocumentUnitsType0 | None | Unset = UNSET
+    phases: list[DisturbanceModelDocumentPhasesType0Item] | None | Unset = UNSET
     variation: DisturbanceModelDocumentVariationType0 | None | Unset = UNSET
     cross_spectra: DisturbanceModelDocumentCrossSpectraType0 | None | Unset = UNSET
     provenance: DisturbanceModelDocumentProvenanceType0 | None | Unset = UNSET
@@ -74,6 +91,9 @@ class DisturbanceModelDocument:
         )
         from ..models.disturbance_model_document_provenance_type_0 import (
             DisturbanceModelDocumentProvenanceType0,
+        )
+        from ..models.disturbance_model_document_units_type_0 import (
+            DisturbanceModelDocumentUnitsType0,
         )
         from ..models.disturbance_model_document_variation_type_0 import (
             DisturbanceModelDocumentVariationType0,
@@ -89,6 +109,12 @@ class DisturbanceModelDocument:
         for representations_item_data in self.representations:
             representations_item = representations_item_data.to_dict()
             representations.append(representations_item)
+
+        schema_url: None | str | Unset
+        if isinstance(self.schema_url, Unset):
+            schema_url = UNSET
+        else:
+            schema_url = self.schema_url
 
         model: dict[str, Any] | None | Unset
         if isinstance(self.model, Unset):
@@ -109,6 +135,26 @@ class DisturbanceModelDocument:
         conditions: dict[str, Any] | Unset = UNSET
         if not isinstance(self.conditions, Unset):
             conditions = self.conditions.to_dict()
+
+        units: dict[str, Any] | None | Unset
+        if isinstance(self.units, Unset):
+            units = UNSET
+        elif isinstance(self.units, DisturbanceModelDocumentUnitsType0):
+            units = self.units.to_dict()
+        else:
+            units = self.units
+
+        phases: list[dict[str, Any]] | None | Unset
+        if isinstance(self.phases, Unset):
+            phases = UNSET
+        elif isinstance(self.phases, list):
+            phases = []
+            for phases_type_0_item_data in self.phases:
+                phases_type_0_item = phases_type_0_item_data.to_dict()
+                phases.append(phases_type_0_item)
+
+        else:
+            phases = self.phases
 
         variation: dict[str, Any] | None | Unset
         if isinstance(self.variation, Unset):
@@ -154,12 +200,18 @@ class DisturbanceModelDocument:
                 "representations": representations,
             }
         )
+        if schema_url is not UNSET:
+            field_dict["schema_url"] = schema_url
         if model is not UNSET:
             field_dict["model"] = model
         if version is not UNSET:
             field_dict["version"] = version
         if conditions is not UNSET:
             field_dict["conditions"] = conditions
+        if units is not UNSET:
+            field_dict["units"] = units
+        if phases is not UNSET:
+            field_dict["phases"] = phases
         if variation is not UNSET:
             field_dict["variation"] = variation
         if cross_spectra is not UNSET:
@@ -175,15 +227,20 @@ class DisturbanceModelDocument:
 
     @classmethod
     def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
-        from ..models.conditions import Conditions
         from ..models.disturbance_model_document_cross_spectra_type_0 import (
             DisturbanceModelDocumentCrossSpectraType0,
+        )
+        from ..models.disturbance_model_document_phases_type_0_item import (
+            DisturbanceModelDocumentPhasesType0Item,
         )
         from ..models.disturbance_model_document_provenance_type_0 import (
             DisturbanceModelDocumentProvenanceType0,
         )
         from ..models.disturbance_model_document_representations_item import (
             DisturbanceModelDocumentRepresentationsItem,
+        )
+        from ..models.disturbance_model_document_units_type_0 import (
+            DisturbanceModelDocumentUnitsType0,
         )
         from ..models.disturbance_model_document_variation_type_0 import (
             DisturbanceModelDocumentVariationType0,
@@ -192,6 +249,7 @@ class DisturbanceModelDocument:
             DisturbanceModelDocumentVersionType0,
         )
         from ..models.document_model_info import DocumentModelInfo
+        from ..models.exported_conditions import ExportedConditions
 
         d = dict(src_dict)
         schema = cast(Literal["dmhub.disturbance-model/1"], d.pop("schema"))
@@ -210,6 +268,15 @@ class DisturbanceModelDocument:
             )
 
             representations.append(representations_item)
+
+        def _parse_schema_url(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        schema_url = _parse_schema_url(d.pop("schema_url", UNSET))
 
         def _parse_model(data: object) -> DocumentModelInfo | None | Unset:
             if data is None:
@@ -248,11 +315,60 @@ class DisturbanceModelDocument:
         version = _parse_version(d.pop("version", UNSET))
 
         _conditions = d.pop("conditions", UNSET)
-        conditions: Conditions | Unset
+        conditions: ExportedConditions | Unset
         if isinstance(_conditions, Unset):
             conditions = UNSET
         else:
-            conditions = Conditions.from_dict(_conditions)
+            conditions = ExportedConditions.from_dict(_conditions)
+
+        def _parse_units(
+            data: object,
+        ) -> DisturbanceModelDocumentUnitsType0 | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                units_type_0 = DisturbanceModelDocumentUnitsType0.from_dict(data)
+
+                return units_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(DisturbanceModelDocumentUnitsType0 | None | Unset, data)
+
+        units = _parse_units(d.pop("units", UNSET))
+
+        def _parse_phases(
+            data: object,
+        ) -> list[DisturbanceModelDocumentPhasesType0Item] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                phases_type_0 = []
+                _phases_type_0 = data
+                for phases_type_0_item_data in _phases_type_0:
+                    phases_type_0_item = (
+                        DisturbanceModelDocumentPhasesType0Item.from_dict(
+                            phases_type_0_item_data
+                        )
+                    )
+
+                    phases_type_0.append(phases_type_0_item)
+
+                return phases_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(
+                list[DisturbanceModelDocumentPhasesType0Item] | None | Unset, data
+            )
+
+        phases = _parse_phases(d.pop("phases", UNSET))
 
         def _parse_variation(
             data: object,
@@ -338,9 +454,12 @@ class DisturbanceModelDocument:
         disturbance_model_document = cls(
             schema=schema,
             representations=representations,
+            schema_url=schema_url,
             model=model,
             version=version,
             conditions=conditions,
+            units=units,
+            phases=phases,
             variation=variation,
             cross_spectra=cross_spectra,
             provenance=provenance,

@@ -33,8 +33,12 @@ class EquipmentCreate:
         serial (str | Unset):  Default: ''.
         build (EquipmentCreateBuild | Unset):  Default: EquipmentCreateBuild.EM.
         mass_properties (MassProperties | None | Unset):
-        interface (InterfaceFrame | Unset): The interface reference point and axes in which the 6 components are
-            delivered.
+        interface (InterfaceFrame | Unset): The interface frame: its origin (the reference point, where the 6 components
+            and the mass properties
+            refer to) and axes. The text fields describe them for people; the optional numbers place the frame in
+            the unit's mechanical (drawing) frame for a system model: ``origin_m`` is the reference point and the
+            rows of ``axes_in_mechanical_frame`` are the interface X, Y, Z unit vectors, both in the mechanical
+            frame (a right-handed rotation, so ``v_mech = Rᵀ·v_if`` with R the matrix as given).
         properties (CryocoolerProperties | DriveProperties | GyroProperties | None | OtherProperties | Unset |
             WheelProperties):
         organisation_id (None | Unset | UUID): owning supplier organisation; defaults to the supplier's own

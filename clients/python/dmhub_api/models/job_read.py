@@ -8,6 +8,7 @@ from uuid import UUID
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..models.job_read_kind import JobReadKind
 from ..models.job_status import JobStatus
 
 if TYPE_CHECKING:
@@ -25,7 +26,7 @@ class JobRead:
     """
     Attributes:
         id (UUID):
-        kind (str):
+        kind (JobReadKind):
         status (JobStatus):
         params (JobReadParams):
         inputs (list[InputRead]):
@@ -52,7 +53,7 @@ class JobRead:
     """
 
     id: UUID
-    kind: str
+    kind: JobReadKind
     status: JobStatus
     params: JobReadParams
     inputs: list[InputRead]
@@ -82,7 +83,7 @@ class JobRead:
 
         id = str(self.id)
 
-        kind = self.kind
+        kind = self.kind.value
 
         status = self.status.value
 
@@ -208,7 +209,7 @@ class JobRead:
         d = dict(src_dict)
         id = UUID(d.pop("id"))
 
-        kind = d.pop("kind")
+        kind = JobReadKind(d.pop("kind"))
 
         status = JobStatus(d.pop("status"))
 

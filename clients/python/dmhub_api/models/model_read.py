@@ -9,6 +9,7 @@ from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
 from ..models.model_read_item import ModelReadItem
+from ..models.model_read_latest_state_type_0 import ModelReadLatestStateType0
 from ..types import UNSET, Unset
 
 T = TypeVar("T", bound="ModelRead")
@@ -30,7 +31,7 @@ class ModelRead:
         updated_at (datetime.datetime):
         n_versions (int):
         latest_version (int | None): number of the newest version (None before the first)
-        latest_state (None | str | Unset): state of the newest version
+        latest_state (ModelReadLatestStateType0 | None | Unset): state of the newest version
         approved_version_number (int | None | Unset): number of the current approved version (None when there is none)
     """
 
@@ -46,7 +47,7 @@ class ModelRead:
     updated_at: datetime.datetime
     n_versions: int
     latest_version: int | None
-    latest_state: None | str | Unset = UNSET
+    latest_state: ModelReadLatestStateType0 | None | Unset = UNSET
     approved_version_number: int | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
@@ -83,6 +84,8 @@ class ModelRead:
         latest_state: None | str | Unset
         if isinstance(self.latest_state, Unset):
             latest_state = UNSET
+        elif isinstance(self.latest_state, ModelReadLatestStateType0):
+            latest_state = self.latest_state.value
         else:
             latest_state = self.latest_state
 
@@ -162,12 +165,22 @@ class ModelRead:
 
         latest_version = _parse_latest_version(d.pop("latest_version"))
 
-        def _parse_latest_state(data: object) -> None | str | Unset:
+        def _parse_latest_state(
+            data: object,
+        ) -> ModelReadLatestStateType0 | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
                 return data
-            return cast(None | str | Unset, data)
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                latest_state_type_0 = ModelReadLatestStateType0(data)
+
+                return latest_state_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(ModelReadLatestStateType0 | None | Unset, data)
 
         latest_state = _parse_latest_state(d.pop("latest_state", UNSET))
 

@@ -2,6 +2,7 @@ from enum import StrEnum
 
 
 class ModelsVersionsExportFormat(StrEnum):
+    BDF = "bdf"
     CSV = "csv"
     H5 = "h5"
     JSON = "json"

@@ -8,6 +8,8 @@ from uuid import UUID
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..models.version_read_kinds_item import VersionReadKindsItem
+from ..models.version_read_state import VersionReadState
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
@@ -30,10 +32,9 @@ class VersionRead:
         id (UUID):
         model_id (UUID):
         number (int):
-        state (str): draft, submitted, in_review, approved, changes_requested, withdrawn or superseded
-            (dmhub.reviews.workflow)
+        state (VersionReadState): the review state (dmhub.reviews.workflow)
         axes (list[str]):
-        kinds (list[str]):
+        kinds (list[VersionReadKindsItem]):
         content_sha256 (str): SHA-256 of the canonical JSON of the delivered content
         created_by_id (None | UUID):
         created_at (datetime.datetime):
@@ -52,9 +53,9 @@ class VersionRead:
     id: UUID
     model_id: UUID
     number: int
-    state: str
+    state: VersionReadState
     axes: list[str]
-    kinds: list[str]
+    kinds: list[VersionReadKindsItem]
     content_sha256: str
     created_by_id: None | UUID
     created_at: datetime.datetime
@@ -79,11 +80,14 @@ class VersionRead:
 
         number = self.number
 
-        state = self.state
+        state = self.state.value
 
         axes = self.axes
 
-        kinds = self.kinds
+        kinds = []
+        for kinds_item_data in self.kinds:
+            kinds_item = kinds_item_data.value
+            kinds.append(kinds_item)
 
         content_sha256 = self.content_sha256
 
@@ -181,11 +185,16 @@ class VersionRead:
 
         number = d.pop("number")
 
-        state = d.pop("state")
+        state = VersionReadState(d.pop("state"))
 
         axes = cast(list[str], d.pop("axes"))
 
-        kinds = cast(list[str], d.pop("kinds"))
+        kinds = []
+        _kinds = d.pop("kinds")
+        for kinds_item_data in _kinds:
+            kinds_item = VersionReadKindsItem(kinds_item_data)
+
+            kinds.append(kinds_item)
 
         content_sha256 = d.pop("content_sha256")
 

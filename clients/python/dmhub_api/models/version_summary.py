@@ -8,6 +8,8 @@ from uuid import UUID
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..models.version_summary_kinds_item import VersionSummaryKindsItem
+from ..models.version_summary_state import VersionSummaryState
 from ..types import UNSET, Unset
 
 T = TypeVar("T", bound="VersionSummary")
@@ -20,10 +22,9 @@ class VersionSummary:
         id (UUID):
         model_id (UUID):
         number (int):
-        state (str): draft, submitted, in_review, approved, changes_requested, withdrawn or superseded
-            (dmhub.reviews.workflow)
+        state (VersionSummaryState): the review state (dmhub.reviews.workflow)
         axes (list[str]):
-        kinds (list[str]):
+        kinds (list[VersionSummaryKindsItem]):
         content_sha256 (str): SHA-256 of the canonical JSON of the delivered content
         created_by_id (None | UUID):
         created_at (datetime.datetime):
@@ -34,9 +35,9 @@ class VersionSummary:
     id: UUID
     model_id: UUID
     number: int
-    state: str
+    state: VersionSummaryState
     axes: list[str]
-    kinds: list[str]
+    kinds: list[VersionSummaryKindsItem]
     content_sha256: str
     created_by_id: None | UUID
     created_at: datetime.datetime
@@ -51,11 +52,14 @@ class VersionSummary:
 
         number = self.number
 
-        state = self.state
+        state = self.state.value
 
         axes = self.axes
 
-        kinds = self.kinds
+        kinds = []
+        for kinds_item_data in self.kinds:
+            kinds_item = kinds_item_data.value
+            kinds.append(kinds_item)
 
         content_sha256 = self.content_sha256
 
@@ -110,11 +114,16 @@ class VersionSummary:
 
         number = d.pop("number")
 
-        state = d.pop("state")
+        state = VersionSummaryState(d.pop("state"))
 
         axes = cast(list[str], d.pop("axes"))
 
-        kinds = cast(list[str], d.pop("kinds"))
+        kinds = []
+        _kinds = d.pop("kinds")
+        for kinds_item_data in _kinds:
+            kinds_item = VersionSummaryKindsItem(kinds_item_data)
+
+            kinds.append(kinds_item)
 
         content_sha256 = d.pop("content_sha256")
 

@@ -87,6 +87,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -113,7 +118,7 @@ def sync_detailed(
     channel: list[str] | None | Unset = UNSET,
     table: None | str | Unset = UNSET,
 ) -> Response[Any | Problem]:
-    """Analyses Data
+    """The result arrays: the stored HDF5 blob as it is
 
      The result arrays: the stored HDF5 blob as it is (``format=h5``), a smaller HDF5 with only some
     channels (``channel=…``), or one table as CSV with units in the header (``format=csv``).
@@ -158,7 +163,7 @@ def sync(
     channel: list[str] | None | Unset = UNSET,
     table: None | str | Unset = UNSET,
 ) -> Any | Problem | None:
-    """Analyses Data
+    """The result arrays: the stored HDF5 blob as it is
 
      The result arrays: the stored HDF5 blob as it is (``format=h5``), a smaller HDF5 with only some
     channels (``channel=…``), or one table as CSV with units in the header (``format=csv``).
@@ -198,7 +203,7 @@ async def asyncio_detailed(
     channel: list[str] | None | Unset = UNSET,
     table: None | str | Unset = UNSET,
 ) -> Response[Any | Problem]:
-    """Analyses Data
+    """The result arrays: the stored HDF5 blob as it is
 
      The result arrays: the stored HDF5 blob as it is (``format=h5``), a smaller HDF5 with only some
     channels (``channel=…``), or one table as CSV with units in the header (``format=csv``).
@@ -241,7 +246,7 @@ async def asyncio(
     channel: list[str] | None | Unset = UNSET,
     table: None | str | Unset = UNSET,
 ) -> Any | Problem | None:
-    """Analyses Data
+    """The result arrays: the stored HDF5 blob as it is
 
      The result arrays: the stored HDF5 blob as it is (``format=h5``), a smaller HDF5 with only some
     channels (``channel=…``), or one table as CSV with units in the header (``format=csv``).

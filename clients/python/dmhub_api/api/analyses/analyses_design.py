@@ -68,6 +68,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -91,7 +96,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: DesignRequest,
 ) -> Response[DesignRead | Problem]:
-    """Analyses Design
+    """The processing-design calculator of §8.2 [1]: sampling interval
 
      The processing-design calculator of §8.2 [1]: sampling interval, record length, number of samples,
     zero padding and smoothing for a required accuracy σ/m and effective bandwidth (instant, no job).
@@ -126,7 +131,7 @@ def sync(
     client: AuthenticatedClient,
     body: DesignRequest,
 ) -> DesignRead | Problem | None:
-    """Analyses Design
+    """The processing-design calculator of §8.2 [1]: sampling interval
 
      The processing-design calculator of §8.2 [1]: sampling interval, record length, number of samples,
     zero padding and smoothing for a required accuracy σ/m and effective bandwidth (instant, no job).
@@ -156,7 +161,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: DesignRequest,
 ) -> Response[DesignRead | Problem]:
-    """Analyses Design
+    """The processing-design calculator of §8.2 [1]: sampling interval
 
      The processing-design calculator of §8.2 [1]: sampling interval, record length, number of samples,
     zero padding and smoothing for a required accuracy σ/m and effective bandwidth (instant, no job).
@@ -189,7 +194,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: DesignRequest,
 ) -> DesignRead | Problem | None:
-    """Analyses Design
+    """The processing-design calculator of §8.2 [1]: sampling interval
 
      The processing-design calculator of §8.2 [1]: sampling interval, record length, number of samples,
     zero padding and smoothing for a required accuracy σ/m and effective bandwidth (instant, no job).

@@ -1,5 +1,5 @@
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
 from urllib.parse import quote
 from uuid import UUID
 
@@ -118,11 +118,15 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> AnalysesFigureResponseAnalysesFigure | Problem | None:
+) -> AnalysesFigureResponseAnalysesFigure | Any | Problem | None:
     if response.status_code == 200:
         response_200 = AnalysesFigureResponseAnalysesFigure.from_dict(response.json())
 
         return response_200
+
+    if response.status_code == 304:
+        response_304 = cast(Any, None)
+        return response_304
 
     if response.status_code == 401:
         response_401 = Problem.from_dict(response.json())
@@ -144,6 +148,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -152,7 +161,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[AnalysesFigureResponseAnalysesFigure | Problem]:
+) -> Response[AnalysesFigureResponseAnalysesFigure | Any | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -176,8 +185,8 @@ def sync_detailed(
     view: AnalysesFigureViewType0 | None | Unset = UNSET,
     wheel_fit_id: None | Unset | UUID = UNSET,
     wheel_fit_component: None | str | Unset = UNSET,
-) -> Response[AnalysesFigureResponseAnalysesFigure | Problem]:
-    """Analyses Figure
+) -> Response[AnalysesFigureResponseAnalysesFigure | Any | Problem]:
+    """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
 
      The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
     (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``. With
@@ -209,7 +218,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[AnalysesFigureResponseAnalysesFigure | Problem]
+        Response[AnalysesFigureResponseAnalysesFigure | Any | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -249,8 +258,8 @@ def sync(
     view: AnalysesFigureViewType0 | None | Unset = UNSET,
     wheel_fit_id: None | Unset | UUID = UNSET,
     wheel_fit_component: None | str | Unset = UNSET,
-) -> AnalysesFigureResponseAnalysesFigure | Problem | None:
-    """Analyses Figure
+) -> AnalysesFigureResponseAnalysesFigure | Any | Problem | None:
+    """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
 
      The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
     (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``. With
@@ -282,7 +291,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        AnalysesFigureResponseAnalysesFigure | Problem
+        AnalysesFigureResponseAnalysesFigure | Any | Problem
     """
 
     return sync_detailed(
@@ -317,8 +326,8 @@ async def asyncio_detailed(
     view: AnalysesFigureViewType0 | None | Unset = UNSET,
     wheel_fit_id: None | Unset | UUID = UNSET,
     wheel_fit_component: None | str | Unset = UNSET,
-) -> Response[AnalysesFigureResponseAnalysesFigure | Problem]:
-    """Analyses Figure
+) -> Response[AnalysesFigureResponseAnalysesFigure | Any | Problem]:
+    """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
 
      The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
     (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``. With
@@ -350,7 +359,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[AnalysesFigureResponseAnalysesFigure | Problem]
+        Response[AnalysesFigureResponseAnalysesFigure | Any | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -388,8 +397,8 @@ async def asyncio(
     view: AnalysesFigureViewType0 | None | Unset = UNSET,
     wheel_fit_id: None | Unset | UUID = UNSET,
     wheel_fit_component: None | str | Unset = UNSET,
-) -> AnalysesFigureResponseAnalysesFigure | Problem | None:
-    """Analyses Figure
+) -> AnalysesFigureResponseAnalysesFigure | Any | Problem | None:
+    """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
 
      The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
     (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``. With
@@ -421,7 +430,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        AnalysesFigureResponseAnalysesFigure | Problem
+        AnalysesFigureResponseAnalysesFigure | Any | Problem
     """
 
     return (

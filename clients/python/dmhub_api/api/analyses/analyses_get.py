@@ -1,5 +1,5 @@
 from http import HTTPStatus
-from typing import Any
+from typing import Any, cast
 from urllib.parse import quote
 from uuid import UUID
 
@@ -30,11 +30,15 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> AnalysisRead | Problem | None:
+) -> AnalysisRead | Any | Problem | None:
     if response.status_code == 200:
         response_200 = AnalysisRead.from_dict(response.json())
 
         return response_200
+
+    if response.status_code == 304:
+        response_304 = cast(Any, None)
+        return response_304
 
     if response.status_code == 401:
         response_401 = Problem.from_dict(response.json())
@@ -56,6 +60,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -64,7 +73,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[AnalysisRead | Problem]:
+) -> Response[AnalysisRead | Any | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -78,11 +87,13 @@ def sync_detailed(
     analysis_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Response[AnalysisRead | Problem]:
-    """Analyses Get
+) -> Response[AnalysisRead | Any | Problem]:
+    """One result: parameters as requested and as used, inputs with their hashes, software version and the
+    summary
 
      One result: parameters as requested and as used, inputs with their hashes, software version and the
-    summary (values with their units); the arrays are in ``…/data``.
+    summary (values with their units); the arrays are in ``…/data``. A result never changes: send its
+    ``ETag`` back in ``If-None-Match`` for a 304.
 
     Args:
         project_id (UUID):
@@ -93,7 +104,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[AnalysisRead | Problem]
+        Response[AnalysisRead | Any | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -113,11 +124,13 @@ def sync(
     analysis_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> AnalysisRead | Problem | None:
-    """Analyses Get
+) -> AnalysisRead | Any | Problem | None:
+    """One result: parameters as requested and as used, inputs with their hashes, software version and the
+    summary
 
      One result: parameters as requested and as used, inputs with their hashes, software version and the
-    summary (values with their units); the arrays are in ``…/data``.
+    summary (values with their units); the arrays are in ``…/data``. A result never changes: send its
+    ``ETag`` back in ``If-None-Match`` for a 304.
 
     Args:
         project_id (UUID):
@@ -128,7 +141,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        AnalysisRead | Problem
+        AnalysisRead | Any | Problem
     """
 
     return sync_detailed(
@@ -143,11 +156,13 @@ async def asyncio_detailed(
     analysis_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Response[AnalysisRead | Problem]:
-    """Analyses Get
+) -> Response[AnalysisRead | Any | Problem]:
+    """One result: parameters as requested and as used, inputs with their hashes, software version and the
+    summary
 
      One result: parameters as requested and as used, inputs with their hashes, software version and the
-    summary (values with their units); the arrays are in ``…/data``.
+    summary (values with their units); the arrays are in ``…/data``. A result never changes: send its
+    ``ETag`` back in ``If-None-Match`` for a 304.
 
     Args:
         project_id (UUID):
@@ -158,7 +173,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[AnalysisRead | Problem]
+        Response[AnalysisRead | Any | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -176,11 +191,13 @@ async def asyncio(
     analysis_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> AnalysisRead | Problem | None:
-    """Analyses Get
+) -> AnalysisRead | Any | Problem | None:
+    """One result: parameters as requested and as used, inputs with their hashes, software version and the
+    summary
 
      One result: parameters as requested and as used, inputs with their hashes, software version and the
-    summary (values with their units); the arrays are in ``…/data``.
+    summary (values with their units); the arrays are in ``…/data``. A result never changes: send its
+    ``ETag`` back in ``If-None-Match`` for a 304.
 
     Args:
         project_id (UUID):
@@ -191,7 +208,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        AnalysisRead | Problem
+        AnalysisRead | Any | Problem
     """
 
     return (

@@ -137,6 +137,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -168,7 +173,7 @@ def sync_detailed(
     offset: int | Unset = 0,
     project_id: None | Unset | UUID = UNSET,
 ) -> Response[AuditPage | Problem]:
-    """Audit List Events
+    """Every audit event, including those outside projects (sign-ins, tokens, accounts); site admins
 
      Every audit event, including those outside projects (sign-ins, tokens, accounts); site admins.
 
@@ -228,7 +233,7 @@ def sync(
     offset: int | Unset = 0,
     project_id: None | Unset | UUID = UNSET,
 ) -> AuditPage | Problem | None:
-    """Audit List Events
+    """Every audit event, including those outside projects (sign-ins, tokens, accounts); site admins
 
      Every audit event, including those outside projects (sign-ins, tokens, accounts); site admins.
 
@@ -283,7 +288,7 @@ async def asyncio_detailed(
     offset: int | Unset = 0,
     project_id: None | Unset | UUID = UNSET,
 ) -> Response[AuditPage | Problem]:
-    """Audit List Events
+    """Every audit event, including those outside projects (sign-ins, tokens, accounts); site admins
 
      Every audit event, including those outside projects (sign-ins, tokens, accounts); site admins.
 
@@ -341,7 +346,7 @@ async def asyncio(
     offset: int | Unset = 0,
     project_id: None | Unset | UUID = UNSET,
 ) -> AuditPage | Problem | None:
-    """Audit List Events
+    """Every audit event, including those outside projects (sign-ins, tokens, accounts); site admins
 
      Every audit event, including those outside projects (sign-ins, tokens, accounts); site admins.
 

@@ -131,6 +131,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -162,7 +167,7 @@ def sync_detailed(
     limit: int | Unset = 50,
     offset: int | Unset = 0,
 ) -> Response[AuditPage | Problem]:
-    """Audit List Project Events
+    """The project's audit events, newest first (reviewers and admins)
 
      The project's audit events, newest first (reviewers and admins).
 
@@ -222,7 +227,7 @@ def sync(
     limit: int | Unset = 50,
     offset: int | Unset = 0,
 ) -> AuditPage | Problem | None:
-    """Audit List Project Events
+    """The project's audit events, newest first (reviewers and admins)
 
      The project's audit events, newest first (reviewers and admins).
 
@@ -277,7 +282,7 @@ async def asyncio_detailed(
     limit: int | Unset = 50,
     offset: int | Unset = 0,
 ) -> Response[AuditPage | Problem]:
-    """Audit List Project Events
+    """The project's audit events, newest first (reviewers and admins)
 
      The project's audit events, newest first (reviewers and admins).
 
@@ -335,7 +340,7 @@ async def asyncio(
     limit: int | Unset = 50,
     offset: int | Unset = 0,
 ) -> AuditPage | Problem | None:
-    """Audit List Project Events
+    """The project's audit events, newest first (reviewers and admins)
 
      The project's audit events, newest first (reviewers and admins).
 

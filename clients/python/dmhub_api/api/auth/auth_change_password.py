@@ -61,6 +61,16 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 429:
+        response_429 = Problem.from_dict(response.json())
+
+        return response_429
+
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -83,7 +93,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: PasswordChange,
 ) -> Response[Any | Problem]:
-    """Auth Change Password
+    """Change the password (re-authenticating with the current one); every other session ends
 
      Change the password (re-authenticating with the current one); every other session ends.
 
@@ -114,7 +124,7 @@ def sync(
     client: AuthenticatedClient,
     body: PasswordChange,
 ) -> Any | Problem | None:
-    """Auth Change Password
+    """Change the password (re-authenticating with the current one); every other session ends
 
      Change the password (re-authenticating with the current one); every other session ends.
 
@@ -140,7 +150,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: PasswordChange,
 ) -> Response[Any | Problem]:
-    """Auth Change Password
+    """Change the password (re-authenticating with the current one); every other session ends
 
      Change the password (re-authenticating with the current one); every other session ends.
 
@@ -169,7 +179,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: PasswordChange,
 ) -> Any | Problem | None:
-    """Auth Change Password
+    """Change the password (re-authenticating with the current one); every other session ends
 
      Change the password (re-authenticating with the current one); every other session ends.
 

@@ -48,6 +48,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -69,7 +74,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Problem | SessionRead]:
-    """Auth Read Session
+    """The current browser session, with its CSRF token and expiry times
 
      The current browser session, with its CSRF token and expiry times.
 
@@ -94,7 +99,7 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> Problem | SessionRead | None:
-    """Auth Read Session
+    """The current browser session, with its CSRF token and expiry times
 
      The current browser session, with its CSRF token and expiry times.
 
@@ -115,7 +120,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Problem | SessionRead]:
-    """Auth Read Session
+    """The current browser session, with its CSRF token and expiry times
 
      The current browser session, with its CSRF token and expiry times.
 
@@ -138,7 +143,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> Problem | SessionRead | None:
-    """Auth Read Session
+    """The current browser session, with its CSRF token and expiry times
 
      The current browser session, with its CSRF token and expiry times.
 

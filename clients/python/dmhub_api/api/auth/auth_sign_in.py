@@ -68,6 +68,11 @@ def _parse_response(
 
         return response_429
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -90,7 +95,8 @@ def sync_detailed(
     client: AuthenticatedClient | Client,
     body: SignInRequest,
 ) -> Response[Problem | SessionRead]:
-    """Auth Sign In
+    """Open a browser session: sets the HttpOnly session cookie and returns the CSRF token to send as
+    `X-CSRF-Token` on state-changing requests
 
      Open a browser session: sets the HttpOnly session cookie and returns the CSRF token to send as
     ``X-CSRF-Token`` on state-changing requests.
@@ -122,7 +128,8 @@ def sync(
     client: AuthenticatedClient | Client,
     body: SignInRequest,
 ) -> Problem | SessionRead | None:
-    """Auth Sign In
+    """Open a browser session: sets the HttpOnly session cookie and returns the CSRF token to send as
+    `X-CSRF-Token` on state-changing requests
 
      Open a browser session: sets the HttpOnly session cookie and returns the CSRF token to send as
     ``X-CSRF-Token`` on state-changing requests.
@@ -149,7 +156,8 @@ async def asyncio_detailed(
     client: AuthenticatedClient | Client,
     body: SignInRequest,
 ) -> Response[Problem | SessionRead]:
-    """Auth Sign In
+    """Open a browser session: sets the HttpOnly session cookie and returns the CSRF token to send as
+    `X-CSRF-Token` on state-changing requests
 
      Open a browser session: sets the HttpOnly session cookie and returns the CSRF token to send as
     ``X-CSRF-Token`` on state-changing requests.
@@ -179,7 +187,8 @@ async def asyncio(
     client: AuthenticatedClient | Client,
     body: SignInRequest,
 ) -> Problem | SessionRead | None:
-    """Auth Sign In
+    """Open a browser session: sets the HttpOnly session cookie and returns the CSRF token to send as
+    `X-CSRF-Token` on state-changing requests
 
      Open a browser session: sets the HttpOnly session cookie and returns the CSRF token to send as
     ``X-CSRF-Token`` on state-changing requests.

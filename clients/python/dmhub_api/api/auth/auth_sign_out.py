@@ -51,6 +51,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -72,7 +77,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Any | Problem]:
-    """Auth Sign Out
+    """End the browser session (if any) and clear its cookie
 
      End the browser session (if any) and clear its cookie.
 
@@ -97,7 +102,7 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> Any | Problem | None:
-    """Auth Sign Out
+    """End the browser session (if any) and clear its cookie
 
      End the browser session (if any) and clear its cookie.
 
@@ -118,7 +123,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Any | Problem]:
-    """Auth Sign Out
+    """End the browser session (if any) and clear its cookie
 
      End the browser session (if any) and clear its cookie.
 
@@ -141,7 +146,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> Any | Problem | None:
-    """Auth Sign Out
+    """End the browser session (if any) and clear its cookie
 
      End the browser session (if any) and clear its cookie.
 

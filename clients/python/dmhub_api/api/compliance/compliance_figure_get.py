@@ -93,6 +93,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -120,7 +125,7 @@ def sync_detailed(
     f_min_hz: float | None | Unset = UNSET,
     f_max_hz: float | None | Unset = UNSET,
 ) -> Response[ComplianceFigureGetResponseComplianceFigureGet | Problem]:
-    """Compliance Figure Get
+    """The compliance figure of one envelope line
 
      The compliance figure of one envelope line (plotly ``{"data", "layout"}``): per axis the measured
     value against the requirement, exceeding ranges red, not-assessable bins grey, a PASS / FAIL badge
@@ -169,7 +174,7 @@ def sync(
     f_min_hz: float | None | Unset = UNSET,
     f_max_hz: float | None | Unset = UNSET,
 ) -> ComplianceFigureGetResponseComplianceFigureGet | Problem | None:
-    """Compliance Figure Get
+    """The compliance figure of one envelope line
 
      The compliance figure of one envelope line (plotly ``{"data", "layout"}``): per axis the measured
     value against the requirement, exceeding ranges red, not-assessable bins grey, a PASS / FAIL badge
@@ -213,7 +218,7 @@ async def asyncio_detailed(
     f_min_hz: float | None | Unset = UNSET,
     f_max_hz: float | None | Unset = UNSET,
 ) -> Response[ComplianceFigureGetResponseComplianceFigureGet | Problem]:
-    """Compliance Figure Get
+    """The compliance figure of one envelope line
 
      The compliance figure of one envelope line (plotly ``{"data", "layout"}``): per axis the measured
     value against the requirement, exceeding ranges red, not-assessable bins grey, a PASS / FAIL badge
@@ -260,7 +265,7 @@ async def asyncio(
     f_min_hz: float | None | Unset = UNSET,
     f_max_hz: float | None | Unset = UNSET,
 ) -> ComplianceFigureGetResponseComplianceFigureGet | Problem | None:
-    """Compliance Figure Get
+    """The compliance figure of one envelope line
 
      The compliance figure of one envelope line (plotly ``{"data", "layout"}``): per axis the measured
     value against the requirement, exceeding ranges red, not-assessable bins grey, a PASS / FAIL badge

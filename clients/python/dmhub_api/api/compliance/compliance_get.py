@@ -56,6 +56,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -79,7 +84,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[ComplianceRead | Problem]:
-    """Compliance Get
+    """The report: overall verdict
 
      The report: overall verdict; per envelope line and axis the verdict (pass / fail / not assessable),
     the worst margin 20·log10(limit/value) dB (10·log10 for a PSD) and its frequency, the exceeding
@@ -116,7 +121,7 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> ComplianceRead | Problem | None:
-    """Compliance Get
+    """The report: overall verdict
 
      The report: overall verdict; per envelope line and axis the verdict (pass / fail / not assessable),
     the worst margin 20·log10(limit/value) dB (10·log10 for a PSD) and its frequency, the exceeding
@@ -148,7 +153,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[ComplianceRead | Problem]:
-    """Compliance Get
+    """The report: overall verdict
 
      The report: overall verdict; per envelope line and axis the verdict (pass / fail / not assessable),
     the worst margin 20·log10(limit/value) dB (10·log10 for a PSD) and its frequency, the exceeding
@@ -183,7 +188,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> ComplianceRead | Problem | None:
-    """Compliance Get
+    """The report: overall verdict
 
      The report: overall verdict; per envelope line and axis the verdict (pass / fail / not assessable),
     the worst margin 20·log10(limit/value) dB (10·log10 for a PSD) and its frequency, the exceeding

@@ -7,7 +7,7 @@ import httpx
 
 from ... import errors
 from ...client import AuthenticatedClient, Client
-from ...models.compliance_list_item import ComplianceListItem
+from ...models.compliance_page import CompliancePage
 from ...models.problem import Problem
 from ...types import UNSET, Response, Unset
 
@@ -70,14 +70,9 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Problem | list[ComplianceListItem] | None:
+) -> CompliancePage | Problem | None:
     if response.status_code == 200:
-        response_200 = []
-        _response_200 = response.json()
-        for response_200_item_data in _response_200:
-            response_200_item = ComplianceListItem.from_dict(response_200_item_data)
-
-            response_200.append(response_200_item)
+        response_200 = CompliancePage.from_dict(response.json())
 
         return response_200
 
@@ -101,6 +96,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -109,7 +109,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[Problem | list[ComplianceListItem]]:
+) -> Response[CompliancePage | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -127,26 +127,25 @@ def sync_detailed(
     requirement_set_id: None | Unset | UUID = UNSET,
     limit: int | Unset = 100,
     offset: int | Unset = 0,
-) -> Response[Problem | list[ComplianceListItem]]:
-    """Compliance List
+) -> Response[CompliancePage | Problem]:
+    """Compliance results, newest first (a supplier sees only its organisation's)
 
-     Compliance results, newest first (a supplier sees only its organisation's); total in
-    ``X-Total-Count``.
+     Compliance results, newest first (a supplier sees only its organisation's).
 
     Args:
         project_id (UUID):
-        equipment_id (None | Unset | UUID):
+        equipment_id (None | Unset | UUID): only this equipment's
         subject_id (None | Unset | UUID): the analysis or model version judged
-        requirement_set_id (None | Unset | UUID):
-        limit (int | Unset):  Default: 100.
-        offset (int | Unset):  Default: 0.
+        requirement_set_id (None | Unset | UUID): only against this set
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[ComplianceListItem]]
+        Response[CompliancePage | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -174,26 +173,25 @@ def sync(
     requirement_set_id: None | Unset | UUID = UNSET,
     limit: int | Unset = 100,
     offset: int | Unset = 0,
-) -> Problem | list[ComplianceListItem] | None:
-    """Compliance List
+) -> CompliancePage | Problem | None:
+    """Compliance results, newest first (a supplier sees only its organisation's)
 
-     Compliance results, newest first (a supplier sees only its organisation's); total in
-    ``X-Total-Count``.
+     Compliance results, newest first (a supplier sees only its organisation's).
 
     Args:
         project_id (UUID):
-        equipment_id (None | Unset | UUID):
+        equipment_id (None | Unset | UUID): only this equipment's
         subject_id (None | Unset | UUID): the analysis or model version judged
-        requirement_set_id (None | Unset | UUID):
-        limit (int | Unset):  Default: 100.
-        offset (int | Unset):  Default: 0.
+        requirement_set_id (None | Unset | UUID): only against this set
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[ComplianceListItem]
+        CompliancePage | Problem
     """
 
     return sync_detailed(
@@ -216,26 +214,25 @@ async def asyncio_detailed(
     requirement_set_id: None | Unset | UUID = UNSET,
     limit: int | Unset = 100,
     offset: int | Unset = 0,
-) -> Response[Problem | list[ComplianceListItem]]:
-    """Compliance List
+) -> Response[CompliancePage | Problem]:
+    """Compliance results, newest first (a supplier sees only its organisation's)
 
-     Compliance results, newest first (a supplier sees only its organisation's); total in
-    ``X-Total-Count``.
+     Compliance results, newest first (a supplier sees only its organisation's).
 
     Args:
         project_id (UUID):
-        equipment_id (None | Unset | UUID):
+        equipment_id (None | Unset | UUID): only this equipment's
         subject_id (None | Unset | UUID): the analysis or model version judged
-        requirement_set_id (None | Unset | UUID):
-        limit (int | Unset):  Default: 100.
-        offset (int | Unset):  Default: 0.
+        requirement_set_id (None | Unset | UUID): only against this set
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[ComplianceListItem]]
+        Response[CompliancePage | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -261,26 +258,25 @@ async def asyncio(
     requirement_set_id: None | Unset | UUID = UNSET,
     limit: int | Unset = 100,
     offset: int | Unset = 0,
-) -> Problem | list[ComplianceListItem] | None:
-    """Compliance List
+) -> CompliancePage | Problem | None:
+    """Compliance results, newest first (a supplier sees only its organisation's)
 
-     Compliance results, newest first (a supplier sees only its organisation's); total in
-    ``X-Total-Count``.
+     Compliance results, newest first (a supplier sees only its organisation's).
 
     Args:
         project_id (UUID):
-        equipment_id (None | Unset | UUID):
+        equipment_id (None | Unset | UUID): only this equipment's
         subject_id (None | Unset | UUID): the analysis or model version judged
-        requirement_set_id (None | Unset | UUID):
-        limit (int | Unset):  Default: 100.
-        offset (int | Unset):  Default: 0.
+        requirement_set_id (None | Unset | UUID): only against this set
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[ComplianceListItem]
+        CompliancePage | Problem
     """
 
     return (

@@ -74,6 +74,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -98,7 +103,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     line: None | str | Unset = UNSET,
 ) -> Response[ComplianceSpeedFigureResponseComplianceSpeedFigure | Problem]:
-    """Compliance Speed Figure
+    """Margin against speed of one envelope line
 
      Margin against speed of one envelope line (plotly ``{"data", "layout"}``): the smallest margin over
     the axes at each speed of the grid, each axis dotted, the line / breakpoint crossings marked, the
@@ -139,7 +144,7 @@ def sync(
     client: AuthenticatedClient,
     line: None | str | Unset = UNSET,
 ) -> ComplianceSpeedFigureResponseComplianceSpeedFigure | Problem | None:
-    """Compliance Speed Figure
+    """Margin against speed of one envelope line
 
      Margin against speed of one envelope line (plotly ``{"data", "layout"}``): the smallest margin over
     the axes at each speed of the grid, each axis dotted, the line / breakpoint crossings marked, the
@@ -175,7 +180,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     line: None | str | Unset = UNSET,
 ) -> Response[ComplianceSpeedFigureResponseComplianceSpeedFigure | Problem]:
-    """Compliance Speed Figure
+    """Margin against speed of one envelope line
 
      Margin against speed of one envelope line (plotly ``{"data", "layout"}``): the smallest margin over
     the axes at each speed of the grid, each axis dotted, the line / breakpoint crossings marked, the
@@ -214,7 +219,7 @@ async def asyncio(
     client: AuthenticatedClient,
     line: None | str | Unset = UNSET,
 ) -> ComplianceSpeedFigureResponseComplianceSpeedFigure | Problem | None:
-    """Compliance Speed Figure
+    """Margin against speed of one envelope line
 
      Margin against speed of one envelope line (plotly ``{"data", "layout"}``): the smallest margin over
     the axes at each speed of the grid, each axis dotted, the line / breakpoint crossings marked, the

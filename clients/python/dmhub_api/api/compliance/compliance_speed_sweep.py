@@ -83,6 +83,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -108,7 +113,8 @@ def sync_detailed(
     line: None | str | Unset = UNSET,
     format_: ComplianceSpeedSweepFormat | Unset = ComplianceSpeedSweepFormat.JSON,
 ) -> Response[Problem | list[SpeedSweepRow]]:
-    """Compliance Speed Sweep
+    """Margin against speed of a model judged over a speed range: per speed of the grid the smallest margin
+    over the axes
 
      Margin against speed of a model judged over a speed range: per speed of the grid the smallest
     margin over the axes, the axis and frequency that set it, and each axis's margin [dB].
@@ -149,7 +155,8 @@ def sync(
     line: None | str | Unset = UNSET,
     format_: ComplianceSpeedSweepFormat | Unset = ComplianceSpeedSweepFormat.JSON,
 ) -> Problem | list[SpeedSweepRow] | None:
-    """Compliance Speed Sweep
+    """Margin against speed of a model judged over a speed range: per speed of the grid the smallest margin
+    over the axes
 
      Margin against speed of a model judged over a speed range: per speed of the grid the smallest
     margin over the axes, the axis and frequency that set it, and each axis's margin [dB].
@@ -185,7 +192,8 @@ async def asyncio_detailed(
     line: None | str | Unset = UNSET,
     format_: ComplianceSpeedSweepFormat | Unset = ComplianceSpeedSweepFormat.JSON,
 ) -> Response[Problem | list[SpeedSweepRow]]:
-    """Compliance Speed Sweep
+    """Margin against speed of a model judged over a speed range: per speed of the grid the smallest margin
+    over the axes
 
      Margin against speed of a model judged over a speed range: per speed of the grid the smallest
     margin over the axes, the axis and frequency that set it, and each axis's margin [dB].
@@ -224,7 +232,8 @@ async def asyncio(
     line: None | str | Unset = UNSET,
     format_: ComplianceSpeedSweepFormat | Unset = ComplianceSpeedSweepFormat.JSON,
 ) -> Problem | list[SpeedSweepRow] | None:
-    """Compliance Speed Sweep
+    """Margin against speed of a model judged over a speed range: per speed of the grid the smallest margin
+    over the axes
 
      Margin against speed of a model judged over a speed range: per speed of the grid the smallest
     margin over the axes, the axis and frequency that set it, and each axis's margin [dB].

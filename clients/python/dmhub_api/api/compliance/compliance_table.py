@@ -75,6 +75,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -99,7 +104,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     format_: ComplianceTableFormat | Unset = ComplianceTableFormat.JSON,
 ) -> Response[Problem | list[ComplianceRow]]:
-    """Compliance Table
+    """The results table: one row per envelope line and axis
 
      The results table: one row per envelope line and axis.
 
@@ -136,7 +141,7 @@ def sync(
     client: AuthenticatedClient,
     format_: ComplianceTableFormat | Unset = ComplianceTableFormat.JSON,
 ) -> Problem | list[ComplianceRow] | None:
-    """Compliance Table
+    """The results table: one row per envelope line and axis
 
      The results table: one row per envelope line and axis.
 
@@ -168,7 +173,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     format_: ComplianceTableFormat | Unset = ComplianceTableFormat.JSON,
 ) -> Response[Problem | list[ComplianceRow]]:
-    """Compliance Table
+    """The results table: one row per envelope line and axis
 
      The results table: one row per envelope line and axis.
 
@@ -203,7 +208,7 @@ async def asyncio(
     client: AuthenticatedClient,
     format_: ComplianceTableFormat | Unset = ComplianceTableFormat.JSON,
 ) -> Problem | list[ComplianceRow] | None:
-    """Compliance Table
+    """The results table: one row per envelope line and axis
 
      The results table: one row per envelope line and axis.
 

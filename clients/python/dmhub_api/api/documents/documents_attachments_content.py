@@ -67,6 +67,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -93,7 +98,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     inline: bool | Unset = False,
 ) -> Response[Any | Problem]:
-    """Documents Attachments Content
+    """The attached file, byte for byte, with its sniffed media type
 
      The attached file, byte for byte, with its sniffed media type.
 
@@ -136,7 +141,7 @@ def sync(
     client: AuthenticatedClient,
     inline: bool | Unset = False,
 ) -> Any | Problem | None:
-    """Documents Attachments Content
+    """The attached file, byte for byte, with its sniffed media type
 
      The attached file, byte for byte, with its sniffed media type.
 
@@ -174,7 +179,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     inline: bool | Unset = False,
 ) -> Response[Any | Problem]:
-    """Documents Attachments Content
+    """The attached file, byte for byte, with its sniffed media type
 
      The attached file, byte for byte, with its sniffed media type.
 
@@ -215,7 +220,7 @@ async def asyncio(
     client: AuthenticatedClient,
     inline: bool | Unset = False,
 ) -> Any | Problem | None:
-    """Documents Attachments Content
+    """The attached file, byte for byte, with its sniffed media type
 
      The attached file, byte for byte, with its sniffed media type.
 

@@ -67,10 +67,25 @@ def _parse_response(
 
         return response_409
 
+    if response.status_code == 413:
+        response_413 = Problem.from_dict(response.json())
+
+        return response_413
+
+    if response.status_code == 415:
+        response_415 = Problem.from_dict(response.json())
+
+        return response_415
+
     if response.status_code == 422:
         response_422 = Problem.from_dict(response.json())
 
         return response_422
+
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
 
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
@@ -97,7 +112,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: DocumentsAttachmentsCreateBody,
 ) -> Response[AttachmentRead | Problem]:
-    """Documents Attachments Create
+    """Attach a file
 
      Attach a file (multipart: ``file``, ``kind`` certificate | report | drawing | other,
     ``description``) to a draft version's document. The type comes from the content: PDF, PNG, JPEG,
@@ -140,7 +155,7 @@ def sync(
     client: AuthenticatedClient,
     body: DocumentsAttachmentsCreateBody,
 ) -> AttachmentRead | Problem | None:
-    """Documents Attachments Create
+    """Attach a file
 
      Attach a file (multipart: ``file``, ``kind`` certificate | report | drawing | other,
     ``description``) to a draft version's document. The type comes from the content: PDF, PNG, JPEG,
@@ -178,7 +193,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: DocumentsAttachmentsCreateBody,
 ) -> Response[AttachmentRead | Problem]:
-    """Documents Attachments Create
+    """Attach a file
 
      Attach a file (multipart: ``file``, ``kind`` certificate | report | drawing | other,
     ``description``) to a draft version's document. The type comes from the content: PDF, PNG, JPEG,
@@ -219,7 +234,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: DocumentsAttachmentsCreateBody,
 ) -> AttachmentRead | Problem | None:
-    """Documents Attachments Create
+    """Attach a file
 
      Attach a file (multipart: ``file``, ``kind`` certificate | report | drawing | other,
     ``description``) to a draft version's document. The type comes from the content: PDF, PNG, JPEG,

@@ -63,6 +63,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -88,7 +93,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Any | Problem]:
-    """Documents Attachments Delete
+    """Remove an attachment of a draft version (409 for any other state)
 
      Remove an attachment of a draft version (409 for any other state).
 
@@ -128,7 +133,7 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> Any | Problem | None:
-    """Documents Attachments Delete
+    """Remove an attachment of a draft version (409 for any other state)
 
      Remove an attachment of a draft version (409 for any other state).
 
@@ -163,7 +168,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Any | Problem]:
-    """Documents Attachments Delete
+    """Remove an attachment of a draft version (409 for any other state)
 
      Remove an attachment of a draft version (409 for any other state).
 
@@ -201,7 +206,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> Any | Problem | None:
-    """Documents Attachments Delete
+    """Remove an attachment of a draft version (409 for any other state)
 
      Remove an attachment of a draft version (409 for any other state).
 

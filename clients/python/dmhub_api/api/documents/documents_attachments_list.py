@@ -7,16 +7,27 @@ import httpx
 
 from ... import errors
 from ...client import AuthenticatedClient, Client
-from ...models.attachment_read import AttachmentRead
+from ...models.attachment_page import AttachmentPage
 from ...models.problem import Problem
-from ...types import Response
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     project_id: UUID,
     model_id: UUID,
     version_id: UUID,
+    *,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
 ) -> dict[str, Any]:
+
+    params: dict[str, Any] = {}
+
+    params["limit"] = limit
+
+    params["offset"] = offset
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
     _kwargs: dict[str, Any] = {
         "method": "get",
@@ -25,6 +36,7 @@ def _get_kwargs(
             model_id=quote(str(model_id), safe=""),
             version_id=quote(str(version_id), safe=""),
         ),
+        "params": params,
     }
 
     return _kwargs
@@ -32,14 +44,9 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Problem | list[AttachmentRead] | None:
+) -> AttachmentPage | Problem | None:
     if response.status_code == 200:
-        response_200 = []
-        _response_200 = response.json()
-        for response_200_item_data in _response_200:
-            response_200_item = AttachmentRead.from_dict(response_200_item_data)
-
-            response_200.append(response_200_item)
+        response_200 = AttachmentPage.from_dict(response.json())
 
         return response_200
 
@@ -63,6 +70,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -71,7 +83,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[Problem | list[AttachmentRead]]:
+) -> Response[AttachmentPage | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -86,26 +98,34 @@ def sync_detailed(
     version_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Response[Problem | list[AttachmentRead]]:
-    """Documents Attachments List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[AttachmentPage | Problem]:
+    """The version's attachments (test reports, drawings …), oldest first
+
+     The version's attachments (test reports, drawings …), oldest first.
 
     Args:
         project_id (UUID):
         model_id (UUID):
         version_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[AttachmentRead]]
+        Response[AttachmentPage | Problem]
     """
 
     kwargs = _get_kwargs(
         project_id=project_id,
         model_id=model_id,
         version_id=version_id,
+        limit=limit,
+        offset=offset,
     )
 
     response = client.get_httpx_client().request(
@@ -121,20 +141,26 @@ def sync(
     version_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Problem | list[AttachmentRead] | None:
-    """Documents Attachments List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> AttachmentPage | Problem | None:
+    """The version's attachments (test reports, drawings …), oldest first
+
+     The version's attachments (test reports, drawings …), oldest first.
 
     Args:
         project_id (UUID):
         model_id (UUID):
         version_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[AttachmentRead]
+        AttachmentPage | Problem
     """
 
     return sync_detailed(
@@ -142,6 +168,8 @@ def sync(
         model_id=model_id,
         version_id=version_id,
         client=client,
+        limit=limit,
+        offset=offset,
     ).parsed
 
 
@@ -151,26 +179,34 @@ async def asyncio_detailed(
     version_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Response[Problem | list[AttachmentRead]]:
-    """Documents Attachments List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[AttachmentPage | Problem]:
+    """The version's attachments (test reports, drawings …), oldest first
+
+     The version's attachments (test reports, drawings …), oldest first.
 
     Args:
         project_id (UUID):
         model_id (UUID):
         version_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[AttachmentRead]]
+        Response[AttachmentPage | Problem]
     """
 
     kwargs = _get_kwargs(
         project_id=project_id,
         model_id=model_id,
         version_id=version_id,
+        limit=limit,
+        offset=offset,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -184,20 +220,26 @@ async def asyncio(
     version_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Problem | list[AttachmentRead] | None:
-    """Documents Attachments List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> AttachmentPage | Problem | None:
+    """The version's attachments (test reports, drawings …), oldest first
+
+     The version's attachments (test reports, drawings …), oldest first.
 
     Args:
         project_id (UUID):
         model_id (UUID):
         version_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[AttachmentRead]
+        AttachmentPage | Problem
     """
 
     return (
@@ -206,5 +248,7 @@ async def asyncio(
             model_id=model_id,
             version_id=version_id,
             client=client,
+            limit=limit,
+            offset=offset,
         )
     ).parsed

@@ -58,6 +58,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -82,7 +87,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[DocumentRead | Problem]:
-    """Documents Get
+    """The version's description document
 
      The version's description document; before the first save (``stored`` false, nothing is written)
     the previous version's document, else the template: guidance and directives in each section and
@@ -123,7 +128,7 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> DocumentRead | Problem | None:
-    """Documents Get
+    """The version's description document
 
      The version's description document; before the first save (``stored`` false, nothing is written)
     the previous version's document, else the template: guidance and directives in each section and
@@ -159,7 +164,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[DocumentRead | Problem]:
-    """Documents Get
+    """The version's description document
 
      The version's description document; before the first save (``stored`` false, nothing is written)
     the previous version's document, else the template: guidance and directives in each section and
@@ -198,7 +203,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> DocumentRead | Problem | None:
-    """Documents Get
+    """The version's description document
 
      The version's description document; before the first save (``stored`` false, nothing is written)
     the previous version's document, else the template: guidance and directives in each section and

@@ -72,6 +72,16 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
+    if response.status_code == 503:
+        response_503 = Problem.from_dict(response.json())
+
+        return response_503
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -97,7 +107,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     format_: DocumentsRenderFormat | Unset = DocumentsRenderFormat.JSON,
 ) -> Response[Problem | RenderedDocument]:
-    """Documents Render
+    """The document rendered with its directives expanded: the parameter
 
      The document rendered with its directives expanded: the parameter, condition, field, provenance and
     compliance tables and the version's figures. PDF: A4 via WeasyPrint with vector (SVG) figures; takes
@@ -140,7 +150,7 @@ def sync(
     client: AuthenticatedClient,
     format_: DocumentsRenderFormat | Unset = DocumentsRenderFormat.JSON,
 ) -> Problem | RenderedDocument | None:
-    """Documents Render
+    """The document rendered with its directives expanded: the parameter
 
      The document rendered with its directives expanded: the parameter, condition, field, provenance and
     compliance tables and the version's figures. PDF: A4 via WeasyPrint with vector (SVG) figures; takes
@@ -178,7 +188,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     format_: DocumentsRenderFormat | Unset = DocumentsRenderFormat.JSON,
 ) -> Response[Problem | RenderedDocument]:
-    """Documents Render
+    """The document rendered with its directives expanded: the parameter
 
      The document rendered with its directives expanded: the parameter, condition, field, provenance and
     compliance tables and the version's figures. PDF: A4 via WeasyPrint with vector (SVG) figures; takes
@@ -219,7 +229,7 @@ async def asyncio(
     client: AuthenticatedClient,
     format_: DocumentsRenderFormat | Unset = DocumentsRenderFormat.JSON,
 ) -> Problem | RenderedDocument | None:
-    """Documents Render
+    """The document rendered with its directives expanded: the parameter
 
      The document rendered with its directives expanded: the parameter, condition, field, provenance and
     compliance tables and the version's figures. PDF: A4 via WeasyPrint with vector (SVG) figures; takes

@@ -72,6 +72,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -97,7 +102,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: DocumentWrite,
 ) -> Response[DocumentRead | Problem]:
-    """Documents Update
+    """Save the document of a draft version (409 for any other state)
 
      Save the document of a draft version (409 for any other state). It may be saved incomplete;
     ``missing`` says what is left. An unknown directive (``{{paramters}}``) is refused (422).
@@ -138,7 +143,7 @@ def sync(
     client: AuthenticatedClient,
     body: DocumentWrite,
 ) -> DocumentRead | Problem | None:
-    """Documents Update
+    """Save the document of a draft version (409 for any other state)
 
      Save the document of a draft version (409 for any other state). It may be saved incomplete;
     ``missing`` says what is left. An unknown directive (``{{paramters}}``) is refused (422).
@@ -174,7 +179,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: DocumentWrite,
 ) -> Response[DocumentRead | Problem]:
-    """Documents Update
+    """Save the document of a draft version (409 for any other state)
 
      Save the document of a draft version (409 for any other state). It may be saved incomplete;
     ``missing`` says what is left. An unknown directive (``{{paramters}}``) is refused (422).
@@ -213,7 +218,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: DocumentWrite,
 ) -> DocumentRead | Problem | None:
-    """Documents Update
+    """Save the document of a draft version (409 for any other state)
 
      Save the document of a draft version (409 for any other state). It may be saved incomplete;
     ``missing`` says what is left. An unknown directive (``{{paramters}}``) is refused (422).

@@ -78,6 +78,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -103,7 +108,7 @@ def sync_detailed(
     speed_rpm: float,
     rotating_ring: DynamicsBearingFrequenciesRotatingRingType0 | None | Unset = UNSET,
 ) -> Response[BearingFrequenciesRead | Problem]:
-    """Dynamics Bearing Frequencies
+    """Cage, ball spin, ball defect, outer and inner race frequencies of the wheel's bearing at a speed
 
      Cage, ball spin, ball defect, outer and inner race frequencies of the wheel's bearing at a speed
     (eqs. 10.1.2-1 … -4), with each line's order h (its multiple of the shaft speed).
@@ -145,7 +150,7 @@ def sync(
     speed_rpm: float,
     rotating_ring: DynamicsBearingFrequenciesRotatingRingType0 | None | Unset = UNSET,
 ) -> BearingFrequenciesRead | Problem | None:
-    """Dynamics Bearing Frequencies
+    """Cage, ball spin, ball defect, outer and inner race frequencies of the wheel's bearing at a speed
 
      Cage, ball spin, ball defect, outer and inner race frequencies of the wheel's bearing at a speed
     (eqs. 10.1.2-1 … -4), with each line's order h (its multiple of the shaft speed).
@@ -182,7 +187,7 @@ async def asyncio_detailed(
     speed_rpm: float,
     rotating_ring: DynamicsBearingFrequenciesRotatingRingType0 | None | Unset = UNSET,
 ) -> Response[BearingFrequenciesRead | Problem]:
-    """Dynamics Bearing Frequencies
+    """Cage, ball spin, ball defect, outer and inner race frequencies of the wheel's bearing at a speed
 
      Cage, ball spin, ball defect, outer and inner race frequencies of the wheel's bearing at a speed
     (eqs. 10.1.2-1 … -4), with each line's order h (its multiple of the shaft speed).
@@ -222,7 +227,7 @@ async def asyncio(
     speed_rpm: float,
     rotating_ring: DynamicsBearingFrequenciesRotatingRingType0 | None | Unset = UNSET,
 ) -> BearingFrequenciesRead | Problem | None:
-    """Dynamics Bearing Frequencies
+    """Cage, ball spin, ball defect, outer and inner race frequencies of the wheel's bearing at a speed
 
      Cage, ball spin, ball defect, outer and inner race frequencies of the wheel's bearing at a speed
     (eqs. 10.1.2-1 … -4), with each line's order h (its multiple of the shaft speed).

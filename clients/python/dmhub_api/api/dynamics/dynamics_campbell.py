@@ -68,6 +68,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -91,7 +96,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: CampbellRequest,
 ) -> Response[CampbellRead | Problem]:
-    """Dynamics Campbell
+    """The Campbell diagram
 
      The Campbell diagram (whirl branches, radial mode and harmonic rays against speed) with the speeds
     where each ray crosses a branch — closed forms of eqs. V-2/V-21 and the numerical roots on the grid
@@ -129,7 +134,7 @@ def sync(
     client: AuthenticatedClient,
     body: CampbellRequest,
 ) -> CampbellRead | Problem | None:
-    """Dynamics Campbell
+    """The Campbell diagram
 
      The Campbell diagram (whirl branches, radial mode and harmonic rays against speed) with the speeds
     where each ray crosses a branch — closed forms of eqs. V-2/V-21 and the numerical roots on the grid
@@ -162,7 +167,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: CampbellRequest,
 ) -> Response[CampbellRead | Problem]:
-    """Dynamics Campbell
+    """The Campbell diagram
 
      The Campbell diagram (whirl branches, radial mode and harmonic rays against speed) with the speeds
     where each ray crosses a branch — closed forms of eqs. V-2/V-21 and the numerical roots on the grid
@@ -198,7 +203,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: CampbellRequest,
 ) -> CampbellRead | Problem | None:
-    """Dynamics Campbell
+    """The Campbell diagram
 
      The Campbell diagram (whirl branches, radial mode and harmonic rays against speed) with the speeds
     where each ray crosses a branch — closed forms of eqs. V-2/V-21 and the numerical roots on the grid

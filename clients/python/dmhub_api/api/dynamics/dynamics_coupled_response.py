@@ -68,6 +68,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -91,7 +96,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: CoupledResponseRequest,
 ) -> Response[CoupledResponseRead | Problem]:
-    """Dynamics Coupled Response
+    """The coupled analysis of N sources on a structure
 
      The coupled analysis of N sources on a structure (eqs. 6.4-1, I.4-1) per frequency: interface force
     F₂ = ˢM(ˢM + ᴰM)⁻¹ᴰW, interface acceleration A₂ and, when ˢG is given, A₁ = ˢG·A₂. Complex arrays
@@ -129,7 +134,7 @@ def sync(
     client: AuthenticatedClient,
     body: CoupledResponseRequest,
 ) -> CoupledResponseRead | Problem | None:
-    """Dynamics Coupled Response
+    """The coupled analysis of N sources on a structure
 
      The coupled analysis of N sources on a structure (eqs. 6.4-1, I.4-1) per frequency: interface force
     F₂ = ˢM(ˢM + ᴰM)⁻¹ᴰW, interface acceleration A₂ and, when ˢG is given, A₁ = ˢG·A₂. Complex arrays
@@ -162,7 +167,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: CoupledResponseRequest,
 ) -> Response[CoupledResponseRead | Problem]:
-    """Dynamics Coupled Response
+    """The coupled analysis of N sources on a structure
 
      The coupled analysis of N sources on a structure (eqs. 6.4-1, I.4-1) per frequency: interface force
     F₂ = ˢM(ˢM + ᴰM)⁻¹ᴰW, interface acceleration A₂ and, when ˢG is given, A₁ = ˢG·A₂. Complex arrays
@@ -198,7 +203,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: CoupledResponseRequest,
 ) -> CoupledResponseRead | Problem | None:
-    """Dynamics Coupled Response
+    """The coupled analysis of N sources on a structure
 
      The coupled analysis of N sources on a structure (eqs. 6.4-1, I.4-1) per frequency: interface force
     F₂ = ˢM(ˢM + ᴰM)⁻¹ᴰW, interface acceleration A₂ and, when ˢG is given, A₁ = ˢG·A₂. Complex arrays

@@ -73,10 +73,20 @@ def _parse_response(
 
         return response_409
 
+    if response.status_code == 413:
+        response_413 = Problem.from_dict(response.json())
+
+        return response_413
+
     if response.status_code == 422:
         response_422 = Problem.from_dict(response.json())
 
         return response_422
+
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
 
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
@@ -103,7 +113,7 @@ def sync_detailed(
     filename: str,
     dof_per_source: int | Unset = 6,
 ) -> Response[CoupledResponseRead | Problem]:
-    """Dynamics Coupled Response Hdf5
+    """The coupled analysis
 
      The coupled analysis (eqs. 6.4-1, I.4-1) from an HDF5 file sent as the raw body: datasets
     ``freq_hz`` (n_freq,), ``structure_dynamic_mass`` (n_freq, n, n), ``source_dynamic_mass`` (n_freq,
@@ -148,7 +158,7 @@ def sync(
     filename: str,
     dof_per_source: int | Unset = 6,
 ) -> CoupledResponseRead | Problem | None:
-    """Dynamics Coupled Response Hdf5
+    """The coupled analysis
 
      The coupled analysis (eqs. 6.4-1, I.4-1) from an HDF5 file sent as the raw body: datasets
     ``freq_hz`` (n_freq,), ``structure_dynamic_mass`` (n_freq, n, n), ``source_dynamic_mass`` (n_freq,
@@ -188,7 +198,7 @@ async def asyncio_detailed(
     filename: str,
     dof_per_source: int | Unset = 6,
 ) -> Response[CoupledResponseRead | Problem]:
-    """Dynamics Coupled Response Hdf5
+    """The coupled analysis
 
      The coupled analysis (eqs. 6.4-1, I.4-1) from an HDF5 file sent as the raw body: datasets
     ``freq_hz`` (n_freq,), ``structure_dynamic_mass`` (n_freq, n, n), ``source_dynamic_mass`` (n_freq,
@@ -231,7 +241,7 @@ async def asyncio(
     filename: str,
     dof_per_source: int | Unset = 6,
 ) -> CoupledResponseRead | Problem | None:
-    """Dynamics Coupled Response Hdf5
+    """The coupled analysis
 
      The coupled analysis (eqs. 6.4-1, I.4-1) from an HDF5 file sent as the raw body: datasets
     ``freq_hz`` (n_freq,), ``structure_dynamic_mass`` (n_freq, n, n), ``source_dynamic_mass`` (n_freq,

@@ -68,6 +68,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -91,7 +96,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: CryocoolerRequest,
 ) -> Response[CryocoolerRead | Problem]:
-    """Dynamics Cryocooler
+    """Residual axial force of two opposed drive mechanisms with asymmetries
 
      Residual axial force of two opposed drive mechanisms with asymmetries (fig. 10.3.1.2-2): the linear
     closed form and the lines at n·f_drive (harmonics from a quadratic / cubic spring).
@@ -127,7 +132,7 @@ def sync(
     client: AuthenticatedClient,
     body: CryocoolerRequest,
 ) -> CryocoolerRead | Problem | None:
-    """Dynamics Cryocooler
+    """Residual axial force of two opposed drive mechanisms with asymmetries
 
      Residual axial force of two opposed drive mechanisms with asymmetries (fig. 10.3.1.2-2): the linear
     closed form and the lines at n·f_drive (harmonics from a quadratic / cubic spring).
@@ -158,7 +163,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: CryocoolerRequest,
 ) -> Response[CryocoolerRead | Problem]:
-    """Dynamics Cryocooler
+    """Residual axial force of two opposed drive mechanisms with asymmetries
 
      Residual axial force of two opposed drive mechanisms with asymmetries (fig. 10.3.1.2-2): the linear
     closed form and the lines at n·f_drive (harmonics from a quadratic / cubic spring).
@@ -192,7 +197,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: CryocoolerRequest,
 ) -> CryocoolerRead | Problem | None:
-    """Dynamics Cryocooler
+    """Residual axial force of two opposed drive mechanisms with asymmetries
 
      Residual axial force of two opposed drive mechanisms with asymmetries (fig. 10.3.1.2-2): the linear
     closed form and the lines at n·f_drive (harmonics from a quadratic / cubic spring).

@@ -81,6 +81,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -105,7 +110,7 @@ def sync_detailed(
     body: DynamicMassRequest,
     format_: DynamicsDynamicMassFormat | Unset = DynamicsDynamicMassFormat.JSON,
 ) -> Response[DynamicMassRead | Problem]:
-    """Dynamics Dynamic Mass
+    """The dynamic mass M(ω) = M_S + Σ_i ω²·H_i(ω)·M_ei from modal data
 
      The dynamic mass M(ω) = M_S + Σ_i ω²·H_i(ω)·M_ei from modal data (eq. II.1-35): natural frequencies,
     damping ratios and effective masses (or coupling vectors δ_i and modal masses μ_i, M_ei =
@@ -156,7 +161,7 @@ def sync(
     body: DynamicMassRequest,
     format_: DynamicsDynamicMassFormat | Unset = DynamicsDynamicMassFormat.JSON,
 ) -> DynamicMassRead | Problem | None:
-    """Dynamics Dynamic Mass
+    """The dynamic mass M(ω) = M_S + Σ_i ω²·H_i(ω)·M_ei from modal data
 
      The dynamic mass M(ω) = M_S + Σ_i ω²·H_i(ω)·M_ei from modal data (eq. II.1-35): natural frequencies,
     damping ratios and effective masses (or coupling vectors δ_i and modal masses μ_i, M_ei =
@@ -202,7 +207,7 @@ async def asyncio_detailed(
     body: DynamicMassRequest,
     format_: DynamicsDynamicMassFormat | Unset = DynamicsDynamicMassFormat.JSON,
 ) -> Response[DynamicMassRead | Problem]:
-    """Dynamics Dynamic Mass
+    """The dynamic mass M(ω) = M_S + Σ_i ω²·H_i(ω)·M_ei from modal data
 
      The dynamic mass M(ω) = M_S + Σ_i ω²·H_i(ω)·M_ei from modal data (eq. II.1-35): natural frequencies,
     damping ratios and effective masses (or coupling vectors δ_i and modal masses μ_i, M_ei =
@@ -251,7 +256,7 @@ async def asyncio(
     body: DynamicMassRequest,
     format_: DynamicsDynamicMassFormat | Unset = DynamicsDynamicMassFormat.JSON,
 ) -> DynamicMassRead | Problem | None:
-    """Dynamics Dynamic Mass
+    """The dynamic mass M(ω) = M_S + Σ_i ω²·H_i(ω)·M_ei from modal data
 
      The dynamic mass M(ω) = M_S + Σ_i ω²·H_i(ω)·M_ei from modal data (eq. II.1-35): natural frequencies,
     damping ratios and effective masses (or coupling vectors δ_i and modal masses μ_i, M_ei =

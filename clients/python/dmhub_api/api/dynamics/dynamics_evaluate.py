@@ -68,6 +68,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -91,7 +96,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: EvaluateRequest,
 ) -> Response[EvaluateRead | Problem]:
-    """Dynamics Evaluate
+    """Evaluate a representation dict — any kind of §6.3 or a dynamics model
 
      Evaluate a representation dict — any kind of §6.3 or a dynamics model (wheel_analytical_model,
     isolated_gyro_lines, cryocooler_opposed_pair, stepper_drive) — to lines, a binned spectrum or a time
@@ -128,7 +133,7 @@ def sync(
     client: AuthenticatedClient,
     body: EvaluateRequest,
 ) -> EvaluateRead | Problem | None:
-    """Dynamics Evaluate
+    """Evaluate a representation dict — any kind of §6.3 or a dynamics model
 
      Evaluate a representation dict — any kind of §6.3 or a dynamics model (wheel_analytical_model,
     isolated_gyro_lines, cryocooler_opposed_pair, stepper_drive) — to lines, a binned spectrum or a time
@@ -160,7 +165,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: EvaluateRequest,
 ) -> Response[EvaluateRead | Problem]:
-    """Dynamics Evaluate
+    """Evaluate a representation dict — any kind of §6.3 or a dynamics model
 
      Evaluate a representation dict — any kind of §6.3 or a dynamics model (wheel_analytical_model,
     isolated_gyro_lines, cryocooler_opposed_pair, stepper_drive) — to lines, a binned spectrum or a time
@@ -195,7 +200,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: EvaluateRequest,
 ) -> EvaluateRead | Problem | None:
-    """Dynamics Evaluate
+    """Evaluate a representation dict — any kind of §6.3 or a dynamics model
 
      Evaluate a representation dict — any kind of §6.3 or a dynamics model (wheel_analytical_model,
     isolated_gyro_lines, cryocooler_opposed_pair, stepper_drive) — to lines, a binned spectrum or a time

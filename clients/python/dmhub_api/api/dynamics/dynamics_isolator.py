@@ -68,6 +68,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -91,7 +96,8 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: IsolatorRequest,
 ) -> Response[IsolatorRead | Problem]:
-    """Dynamics Isolator
+    """Transmissibility of a spring–mass–damper isolator (eq. 10.2.2.2-5), its true peak and the manual's
+    ω_n·sqrt(1 − 2ζ²)
 
      Transmissibility of a spring–mass–damper isolator (eq. 10.2.2.2-5), its true peak and the manual's
     ω_n·sqrt(1 − 2ζ²); lines (a gyro's spin-rate line) carried through it; the vector-sum bound of
@@ -129,7 +135,8 @@ def sync(
     client: AuthenticatedClient,
     body: IsolatorRequest,
 ) -> IsolatorRead | Problem | None:
-    """Dynamics Isolator
+    """Transmissibility of a spring–mass–damper isolator (eq. 10.2.2.2-5), its true peak and the manual's
+    ω_n·sqrt(1 − 2ζ²)
 
      Transmissibility of a spring–mass–damper isolator (eq. 10.2.2.2-5), its true peak and the manual's
     ω_n·sqrt(1 − 2ζ²); lines (a gyro's spin-rate line) carried through it; the vector-sum bound of
@@ -162,7 +169,8 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: IsolatorRequest,
 ) -> Response[IsolatorRead | Problem]:
-    """Dynamics Isolator
+    """Transmissibility of a spring–mass–damper isolator (eq. 10.2.2.2-5), its true peak and the manual's
+    ω_n·sqrt(1 − 2ζ²)
 
      Transmissibility of a spring–mass–damper isolator (eq. 10.2.2.2-5), its true peak and the manual's
     ω_n·sqrt(1 − 2ζ²); lines (a gyro's spin-rate line) carried through it; the vector-sum bound of
@@ -198,7 +206,8 @@ async def asyncio(
     client: AuthenticatedClient,
     body: IsolatorRequest,
 ) -> IsolatorRead | Problem | None:
-    """Dynamics Isolator
+    """Transmissibility of a spring–mass–damper isolator (eq. 10.2.2.2-5), its true peak and the manual's
+    ω_n·sqrt(1 − 2ζ²)
 
      Transmissibility of a spring–mass–damper isolator (eq. 10.2.2.2-5), its true peak and the manual's
     ω_n·sqrt(1 − 2ζ²); lines (a gyro's spin-rate line) carried through it; the vector-sum bound of

@@ -68,6 +68,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -91,7 +96,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: IsolatorIdentifyRequest,
 ) -> Response[IsolatorIdentifyRead | Problem]:
-    """Dynamics Isolator Identify
+    """ω_n and ζ of a spring–mass–damper isolator from a measured |T| or complex FRF
 
      ω_n and ζ of a spring–mass–damper isolator from a measured |T| or complex FRF (§10.2.2.2): the
     half-power estimate or a least-squares fit of eq. 10.2.2.2-5, with the fitted curve at ``freq_hz``.
@@ -127,7 +132,7 @@ def sync(
     client: AuthenticatedClient,
     body: IsolatorIdentifyRequest,
 ) -> IsolatorIdentifyRead | Problem | None:
-    """Dynamics Isolator Identify
+    """ω_n and ζ of a spring–mass–damper isolator from a measured |T| or complex FRF
 
      ω_n and ζ of a spring–mass–damper isolator from a measured |T| or complex FRF (§10.2.2.2): the
     half-power estimate or a least-squares fit of eq. 10.2.2.2-5, with the fitted curve at ``freq_hz``.
@@ -158,7 +163,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: IsolatorIdentifyRequest,
 ) -> Response[IsolatorIdentifyRead | Problem]:
-    """Dynamics Isolator Identify
+    """ω_n and ζ of a spring–mass–damper isolator from a measured |T| or complex FRF
 
      ω_n and ζ of a spring–mass–damper isolator from a measured |T| or complex FRF (§10.2.2.2): the
     half-power estimate or a least-squares fit of eq. 10.2.2.2-5, with the fitted curve at ``freq_hz``.
@@ -192,7 +197,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: IsolatorIdentifyRequest,
 ) -> IsolatorIdentifyRead | Problem | None:
-    """Dynamics Isolator Identify
+    """ω_n and ζ of a spring–mass–damper isolator from a measured |T| or complex FRF
 
      ω_n and ζ of a spring–mass–damper isolator from a measured |T| or complex FRF (§10.2.2.2): the
     half-power estimate or a least-squares fit of eq. 10.2.2.2-5, with the fitted curve at ``freq_hz``.

@@ -70,6 +70,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -94,7 +99,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: LossTorqueRequest,
 ) -> Response[LossTorqueRead | Problem]:
-    """Dynamics Loss Torque
+    """Loss-torque variation from a tachometer channel
 
      Loss-torque variation from a tachometer channel (§10.1.3.3): per-revolution periods → speed →
     ΔT = I_zz·dω/dt, band-pass filtered; max − min, rms and the 0-p amplitude spectrum (decimated), in N
@@ -135,7 +140,7 @@ def sync(
     client: AuthenticatedClient,
     body: LossTorqueRequest,
 ) -> LossTorqueRead | Problem | None:
-    """Dynamics Loss Torque
+    """Loss-torque variation from a tachometer channel
 
      Loss-torque variation from a tachometer channel (§10.1.3.3): per-revolution periods → speed →
     ΔT = I_zz·dω/dt, band-pass filtered; max − min, rms and the 0-p amplitude spectrum (decimated), in N
@@ -171,7 +176,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: LossTorqueRequest,
 ) -> Response[LossTorqueRead | Problem]:
-    """Dynamics Loss Torque
+    """Loss-torque variation from a tachometer channel
 
      Loss-torque variation from a tachometer channel (§10.1.3.3): per-revolution periods → speed →
     ΔT = I_zz·dω/dt, band-pass filtered; max − min, rms and the 0-p amplitude spectrum (decimated), in N
@@ -210,7 +215,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: LossTorqueRequest,
 ) -> LossTorqueRead | Problem | None:
-    """Dynamics Loss Torque
+    """Loss-torque variation from a tachometer channel
 
      Loss-torque variation from a tachometer channel (§10.1.3.3): per-revolution periods → speed →
     ΔT = I_zz·dω/dt, band-pass filtered; max − min, rms and the 0-p amplitude spectrum (decimated), in N

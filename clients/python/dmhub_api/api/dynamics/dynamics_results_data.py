@@ -76,6 +76,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -101,7 +106,7 @@ def sync_detailed(
     format_: DynamicsResultsDataFormat | Unset = DynamicsResultsDataFormat.H5,
     table: None | str | Unset = UNSET,
 ) -> Response[Any | Problem]:
-    """Dynamics Results Data
+    """The result arrays: the stored HDF5 blob, or one table as CSV with units in the header
 
      The result arrays: the stored HDF5 blob, or one table as CSV with units in the header.
 
@@ -142,7 +147,7 @@ def sync(
     format_: DynamicsResultsDataFormat | Unset = DynamicsResultsDataFormat.H5,
     table: None | str | Unset = UNSET,
 ) -> Any | Problem | None:
-    """Dynamics Results Data
+    """The result arrays: the stored HDF5 blob, or one table as CSV with units in the header
 
      The result arrays: the stored HDF5 blob, or one table as CSV with units in the header.
 
@@ -178,7 +183,7 @@ async def asyncio_detailed(
     format_: DynamicsResultsDataFormat | Unset = DynamicsResultsDataFormat.H5,
     table: None | str | Unset = UNSET,
 ) -> Response[Any | Problem]:
-    """Dynamics Results Data
+    """The result arrays: the stored HDF5 blob, or one table as CSV with units in the header
 
      The result arrays: the stored HDF5 blob, or one table as CSV with units in the header.
 
@@ -217,7 +222,7 @@ async def asyncio(
     format_: DynamicsResultsDataFormat | Unset = DynamicsResultsDataFormat.H5,
     table: None | str | Unset = UNSET,
 ) -> Any | Problem | None:
-    """Dynamics Results Data
+    """The result arrays: the stored HDF5 blob, or one table as CSV with units in the header
 
      The result arrays: the stored HDF5 blob, or one table as CSV with units in the header.
 

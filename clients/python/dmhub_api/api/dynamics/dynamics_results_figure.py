@@ -88,6 +88,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -114,7 +119,7 @@ def sync_detailed(
     view: DynamicsResultsFigureViewType0 | None | Unset = UNSET,
     max_points: int | Unset = 4000,
 ) -> Response[DynamicsResultsFigureResponseDynamicsResultsFigure | Problem]:
-    """Dynamics Results Figure
+    """The plotly figure: the E_s heatmap per β with the validity contour
 
      The plotly figure: the E_s heatmap per β with the validity contour (gyro_validity), the fitted
     amplitudes against speed with the C·Ω² curves of one component (wheel_fit), or the evaluated time
@@ -164,7 +169,7 @@ def sync(
     view: DynamicsResultsFigureViewType0 | None | Unset = UNSET,
     max_points: int | Unset = 4000,
 ) -> DynamicsResultsFigureResponseDynamicsResultsFigure | Problem | None:
-    """Dynamics Results Figure
+    """The plotly figure: the E_s heatmap per β with the validity contour
 
      The plotly figure: the E_s heatmap per β with the validity contour (gyro_validity), the fitted
     amplitudes against speed with the C·Ω² curves of one component (wheel_fit), or the evaluated time
@@ -209,7 +214,7 @@ async def asyncio_detailed(
     view: DynamicsResultsFigureViewType0 | None | Unset = UNSET,
     max_points: int | Unset = 4000,
 ) -> Response[DynamicsResultsFigureResponseDynamicsResultsFigure | Problem]:
-    """Dynamics Results Figure
+    """The plotly figure: the E_s heatmap per β with the validity contour
 
      The plotly figure: the E_s heatmap per β with the validity contour (gyro_validity), the fitted
     amplitudes against speed with the C·Ω² curves of one component (wheel_fit), or the evaluated time
@@ -257,7 +262,7 @@ async def asyncio(
     view: DynamicsResultsFigureViewType0 | None | Unset = UNSET,
     max_points: int | Unset = 4000,
 ) -> DynamicsResultsFigureResponseDynamicsResultsFigure | Problem | None:
-    """Dynamics Results Figure
+    """The plotly figure: the E_s heatmap per β with the validity contour
 
      The plotly figure: the E_s heatmap per β with the validity contour (gyro_validity), the fitted
     amplitudes against speed with the C·Ω² curves of one component (wheel_fit), or the evaluated time

@@ -56,6 +56,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -79,7 +84,8 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[DynamicsResultRead | Problem]:
-    """Dynamics Results Get
+    """One result: parameters as requested and as used, inputs with their hashes, software version and the
+    summary
 
      One result: parameters as requested and as used, inputs with their hashes, software version and the
     summary (values with their units: harmonic tables with C in kg m / kg m² and per Hz², imbalance in
@@ -115,7 +121,8 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> DynamicsResultRead | Problem | None:
-    """Dynamics Results Get
+    """One result: parameters as requested and as used, inputs with their hashes, software version and the
+    summary
 
      One result: parameters as requested and as used, inputs with their hashes, software version and the
     summary (values with their units: harmonic tables with C in kg m / kg m² and per Hz², imbalance in
@@ -146,7 +153,8 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[DynamicsResultRead | Problem]:
-    """Dynamics Results Get
+    """One result: parameters as requested and as used, inputs with their hashes, software version and the
+    summary
 
      One result: parameters as requested and as used, inputs with their hashes, software version and the
     summary (values with their units: harmonic tables with C in kg m / kg m² and per Hz², imbalance in
@@ -180,7 +188,8 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> DynamicsResultRead | Problem | None:
-    """Dynamics Results Get
+    """One result: parameters as requested and as used, inputs with their hashes, software version and the
+    summary
 
      One result: parameters as requested and as used, inputs with their hashes, software version and the
     summary (values with their units: harmonic tables with C in kg m / kg m² and per Hz², imbalance in

@@ -80,6 +80,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -108,7 +113,8 @@ def sync_detailed(
     | Unset = DynamicsResultsLinesQuantity.LINE_0P,
     extrapolate: bool | Unset = False,
 ) -> Response[LinesRead | Problem]:
-    """Dynamics Results Lines
+    """The fitted harmonic model of a wheel_fit result evaluated at a speed: lines at h_i·Ω/2π of 0-p
+    amplitude C_i·Ω²
 
      The fitted harmonic model of a wheel_fit result evaluated at a speed: lines at h_i·Ω/2π of 0-p
     amplitude C_i·Ω² (the model's phases are unknown).
@@ -157,7 +163,8 @@ def sync(
     | Unset = DynamicsResultsLinesQuantity.LINE_0P,
     extrapolate: bool | Unset = False,
 ) -> LinesRead | Problem | None:
-    """Dynamics Results Lines
+    """The fitted harmonic model of a wheel_fit result evaluated at a speed: lines at h_i·Ω/2π of 0-p
+    amplitude C_i·Ω²
 
      The fitted harmonic model of a wheel_fit result evaluated at a speed: lines at h_i·Ω/2π of 0-p
     amplitude C_i·Ω² (the model's phases are unknown).
@@ -201,7 +208,8 @@ async def asyncio_detailed(
     | Unset = DynamicsResultsLinesQuantity.LINE_0P,
     extrapolate: bool | Unset = False,
 ) -> Response[LinesRead | Problem]:
-    """Dynamics Results Lines
+    """The fitted harmonic model of a wheel_fit result evaluated at a speed: lines at h_i·Ω/2π of 0-p
+    amplitude C_i·Ω²
 
      The fitted harmonic model of a wheel_fit result evaluated at a speed: lines at h_i·Ω/2π of 0-p
     amplitude C_i·Ω² (the model's phases are unknown).
@@ -248,7 +256,8 @@ async def asyncio(
     | Unset = DynamicsResultsLinesQuantity.LINE_0P,
     extrapolate: bool | Unset = False,
 ) -> LinesRead | Problem | None:
-    """Dynamics Results Lines
+    """The fitted harmonic model of a wheel_fit result evaluated at a speed: lines at h_i·Ω/2π of 0-p
+    amplitude C_i·Ω²
 
      The fitted harmonic model of a wheel_fit result evaluated at a speed: lines at h_i·Ω/2π of 0-p
     amplitude C_i·Ω² (the model's phases are unknown).

@@ -7,7 +7,7 @@ import httpx
 
 from ... import errors
 from ...client import AuthenticatedClient, Client
-from ...models.dynamics_result_list_item import DynamicsResultListItem
+from ...models.dynamics_result_page import DynamicsResultPage
 from ...models.dynamics_results_list_kind_type_0 import DynamicsResultsListKindType0
 from ...models.problem import Problem
 from ...types import UNSET, Response, Unset
@@ -61,14 +61,9 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Problem | list[DynamicsResultListItem] | None:
+) -> DynamicsResultPage | Problem | None:
     if response.status_code == 200:
-        response_200 = []
-        _response_200 = response.json()
-        for response_200_item_data in _response_200:
-            response_200_item = DynamicsResultListItem.from_dict(response_200_item_data)
-
-            response_200.append(response_200_item)
+        response_200 = DynamicsResultPage.from_dict(response.json())
 
         return response_200
 
@@ -92,6 +87,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -100,7 +100,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[Problem | list[DynamicsResultListItem]]:
+) -> Response[DynamicsResultPage | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -117,25 +117,24 @@ def sync_detailed(
     kind: DynamicsResultsListKindType0 | None | Unset = UNSET,
     limit: int | Unset = 100,
     offset: int | Unset = 0,
-) -> Response[Problem | list[DynamicsResultListItem]]:
-    """Dynamics Results List
+) -> Response[DynamicsResultPage | Problem]:
+    """The project's dynamics results, newest first (a supplier sees only its organisation's)
 
-     The project's dynamics results, newest first (a supplier sees only its organisation's); the total
-    count is in the ``X-Total-Count`` header.
+     The project's dynamics results, newest first (a supplier sees only its organisation's).
 
     Args:
         project_id (UUID):
         equipment_id (None | Unset | UUID): only this equipment's
         kind (DynamicsResultsListKindType0 | None | Unset): only this kind
-        limit (int | Unset):  Default: 100.
-        offset (int | Unset):  Default: 0.
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[DynamicsResultListItem]]
+        Response[DynamicsResultPage | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -161,25 +160,24 @@ def sync(
     kind: DynamicsResultsListKindType0 | None | Unset = UNSET,
     limit: int | Unset = 100,
     offset: int | Unset = 0,
-) -> Problem | list[DynamicsResultListItem] | None:
-    """Dynamics Results List
+) -> DynamicsResultPage | Problem | None:
+    """The project's dynamics results, newest first (a supplier sees only its organisation's)
 
-     The project's dynamics results, newest first (a supplier sees only its organisation's); the total
-    count is in the ``X-Total-Count`` header.
+     The project's dynamics results, newest first (a supplier sees only its organisation's).
 
     Args:
         project_id (UUID):
         equipment_id (None | Unset | UUID): only this equipment's
         kind (DynamicsResultsListKindType0 | None | Unset): only this kind
-        limit (int | Unset):  Default: 100.
-        offset (int | Unset):  Default: 0.
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[DynamicsResultListItem]
+        DynamicsResultPage | Problem
     """
 
     return sync_detailed(
@@ -200,25 +198,24 @@ async def asyncio_detailed(
     kind: DynamicsResultsListKindType0 | None | Unset = UNSET,
     limit: int | Unset = 100,
     offset: int | Unset = 0,
-) -> Response[Problem | list[DynamicsResultListItem]]:
-    """Dynamics Results List
+) -> Response[DynamicsResultPage | Problem]:
+    """The project's dynamics results, newest first (a supplier sees only its organisation's)
 
-     The project's dynamics results, newest first (a supplier sees only its organisation's); the total
-    count is in the ``X-Total-Count`` header.
+     The project's dynamics results, newest first (a supplier sees only its organisation's).
 
     Args:
         project_id (UUID):
         equipment_id (None | Unset | UUID): only this equipment's
         kind (DynamicsResultsListKindType0 | None | Unset): only this kind
-        limit (int | Unset):  Default: 100.
-        offset (int | Unset):  Default: 0.
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[DynamicsResultListItem]]
+        Response[DynamicsResultPage | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -242,25 +239,24 @@ async def asyncio(
     kind: DynamicsResultsListKindType0 | None | Unset = UNSET,
     limit: int | Unset = 100,
     offset: int | Unset = 0,
-) -> Problem | list[DynamicsResultListItem] | None:
-    """Dynamics Results List
+) -> DynamicsResultPage | Problem | None:
+    """The project's dynamics results, newest first (a supplier sees only its organisation's)
 
-     The project's dynamics results, newest first (a supplier sees only its organisation's); the total
-    count is in the ``X-Total-Count`` header.
+     The project's dynamics results, newest first (a supplier sees only its organisation's).
 
     Args:
         project_id (UUID):
         equipment_id (None | Unset | UUID): only this equipment's
         kind (DynamicsResultsListKindType0 | None | Unset): only this kind
-        limit (int | Unset):  Default: 100.
-        offset (int | Unset):  Default: 0.
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[DynamicsResultListItem]
+        DynamicsResultPage | Problem
     """
 
     return (

@@ -56,6 +56,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -79,7 +84,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Problem | StaticMassRead]:
-    """Dynamics Static Mass Matrix
+    """The 6×6 static mass matrix about the interface reference point from the equipment's mass
 
      The 6×6 static mass matrix about the interface reference point from the equipment's mass, centre of
     mass and inertia tensor (eq. II.1-38).
@@ -114,7 +119,7 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> Problem | StaticMassRead | None:
-    """Dynamics Static Mass Matrix
+    """The 6×6 static mass matrix about the interface reference point from the equipment's mass
 
      The 6×6 static mass matrix about the interface reference point from the equipment's mass, centre of
     mass and inertia tensor (eq. II.1-38).
@@ -144,7 +149,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Problem | StaticMassRead]:
-    """Dynamics Static Mass Matrix
+    """The 6×6 static mass matrix about the interface reference point from the equipment's mass
 
      The 6×6 static mass matrix about the interface reference point from the equipment's mass, centre of
     mass and inertia tensor (eq. II.1-38).
@@ -177,7 +182,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> Problem | StaticMassRead | None:
-    """Dynamics Static Mass Matrix
+    """The 6×6 static mass matrix about the interface reference point from the equipment's mass
 
      The 6×6 static mass matrix about the interface reference point from the equipment's mass, centre of
     mass and inertia tensor (eq. II.1-38).

@@ -68,6 +68,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -91,7 +96,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: StepperRequest,
 ) -> Response[Problem | StepperRead]:
-    """Dynamics Stepper
+    """A stepping-motor drive's interface torque from rest
 
      A stepping-motor drive's interface torque from rest (decimated to ``max_points``) and its
     steady-state lines at multiples of the pulse rate (§10.4).
@@ -127,7 +132,7 @@ def sync(
     client: AuthenticatedClient,
     body: StepperRequest,
 ) -> Problem | StepperRead | None:
-    """Dynamics Stepper
+    """A stepping-motor drive's interface torque from rest
 
      A stepping-motor drive's interface torque from rest (decimated to ``max_points``) and its
     steady-state lines at multiples of the pulse rate (§10.4).
@@ -158,7 +163,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: StepperRequest,
 ) -> Response[Problem | StepperRead]:
-    """Dynamics Stepper
+    """A stepping-motor drive's interface torque from rest
 
      A stepping-motor drive's interface torque from rest (decimated to ``max_points``) and its
     steady-state lines at multiples of the pulse rate (§10.4).
@@ -192,7 +197,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: StepperRequest,
 ) -> Problem | StepperRead | None:
-    """Dynamics Stepper
+    """A stepping-motor drive's interface torque from rest
 
      A stepping-motor drive's interface torque from rest (decimated to ``max_points``) and its
     steady-state lines at multiples of the pulse rate (§10.4).

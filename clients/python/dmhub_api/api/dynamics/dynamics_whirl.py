@@ -68,6 +68,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -91,7 +96,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: WhirlRequest,
 ) -> Response[Problem | WhirlRead]:
-    """Dynamics Whirl
+    """Forward and backward rocking whirl frequencies against speed
 
      Forward and backward rocking whirl frequencies against speed (eq. V-9), with the identities
     ω_f·ω_b = k_θ/I_rr and ω_f − ω_b = Ω·I_zz/I_rr.
@@ -126,7 +131,7 @@ def sync(
     client: AuthenticatedClient,
     body: WhirlRequest,
 ) -> Problem | WhirlRead | None:
-    """Dynamics Whirl
+    """Forward and backward rocking whirl frequencies against speed
 
      Forward and backward rocking whirl frequencies against speed (eq. V-9), with the identities
     ω_f·ω_b = k_θ/I_rr and ω_f − ω_b = Ω·I_zz/I_rr.
@@ -156,7 +161,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: WhirlRequest,
 ) -> Response[Problem | WhirlRead]:
-    """Dynamics Whirl
+    """Forward and backward rocking whirl frequencies against speed
 
      Forward and backward rocking whirl frequencies against speed (eq. V-9), with the identities
     ω_f·ω_b = k_θ/I_rr and ω_f − ω_b = Ω·I_zz/I_rr.
@@ -189,7 +194,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: WhirlRequest,
 ) -> Problem | WhirlRead | None:
-    """Dynamics Whirl
+    """Forward and backward rocking whirl frequencies against speed
 
      Forward and backward rocking whirl frequencies against speed (eq. V-9), with the identities
     ω_f·ω_b = k_θ/I_rr and ω_f − ω_b = Ω·I_zz/I_rr.

@@ -70,6 +70,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -94,7 +99,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: ZeroCrossingRequest,
 ) -> Response[Problem | ZeroCrossingRead]:
-    """Dynamics Zero Crossing
+    """Zero-crossing friction step
 
      Zero-crossing friction step (mean after − before) and ripple max − min of a torque channel around
     the
@@ -134,7 +139,7 @@ def sync(
     client: AuthenticatedClient,
     body: ZeroCrossingRequest,
 ) -> Problem | ZeroCrossingRead | None:
-    """Dynamics Zero Crossing
+    """Zero-crossing friction step
 
      Zero-crossing friction step (mean after − before) and ripple max − min of a torque channel around
     the
@@ -169,7 +174,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: ZeroCrossingRequest,
 ) -> Response[Problem | ZeroCrossingRead]:
-    """Dynamics Zero Crossing
+    """Zero-crossing friction step
 
      Zero-crossing friction step (mean after − before) and ripple max − min of a torque channel around
     the
@@ -207,7 +212,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: ZeroCrossingRequest,
 ) -> Problem | ZeroCrossingRead | None:
-    """Dynamics Zero Crossing
+    """Zero-crossing friction step
 
      Zero-crossing friction step (mean after − before) and ripple max − min of a torque channel around
     the

@@ -68,6 +68,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -91,7 +96,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: EquipmentCreate,
 ) -> Response[EquipmentRead | Problem]:
-    """Equipment Create
+    """Register a device
 
      Register a device. It belongs to the supplier's own organisation.
 
@@ -125,7 +130,7 @@ def sync(
     client: AuthenticatedClient,
     body: EquipmentCreate,
 ) -> EquipmentRead | Problem | None:
-    """Equipment Create
+    """Register a device
 
      Register a device. It belongs to the supplier's own organisation.
 
@@ -154,7 +159,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: EquipmentCreate,
 ) -> Response[EquipmentRead | Problem]:
-    """Equipment Create
+    """Register a device
 
      Register a device. It belongs to the supplier's own organisation.
 
@@ -186,7 +191,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: EquipmentCreate,
 ) -> EquipmentRead | Problem | None:
-    """Equipment Create
+    """Register a device
 
      Register a device. It belongs to the supplier's own organisation.
 

@@ -70,6 +70,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -94,7 +99,9 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: EquipmentUpdate,
 ) -> Response[EquipmentRead | Problem]:
-    """Equipment Update
+    """Change the fields given of a device (its name and serial stay unique in the project)
+
+     Change the fields given of a device (its name and serial stay unique in the project).
 
     Args:
         project_id (UUID):
@@ -129,7 +136,9 @@ def sync(
     client: AuthenticatedClient,
     body: EquipmentUpdate,
 ) -> EquipmentRead | Problem | None:
-    """Equipment Update
+    """Change the fields given of a device (its name and serial stay unique in the project)
+
+     Change the fields given of a device (its name and serial stay unique in the project).
 
     Args:
         project_id (UUID):
@@ -159,7 +168,9 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: EquipmentUpdate,
 ) -> Response[EquipmentRead | Problem]:
-    """Equipment Update
+    """Change the fields given of a device (its name and serial stay unique in the project)
+
+     Change the fields given of a device (its name and serial stay unique in the project).
 
     Args:
         project_id (UUID):
@@ -192,7 +203,9 @@ async def asyncio(
     client: AuthenticatedClient,
     body: EquipmentUpdate,
 ) -> EquipmentRead | Problem | None:
-    """Equipment Update
+    """Change the fields given of a device (its name and serial stay unique in the project)
+
+     Change the fields given of a device (its name and serial stay unique in the project).
 
     Args:
         project_id (UUID):

@@ -48,7 +48,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
 ) -> Response[Liveness]:
-    """Liveness
+    """The process is alive and serving requests
 
      The process is alive and serving requests.
 
@@ -73,7 +73,7 @@ def sync(
     *,
     client: AuthenticatedClient | Client,
 ) -> Liveness | None:
-    """Liveness
+    """The process is alive and serving requests
 
      The process is alive and serving requests.
 
@@ -94,7 +94,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
 ) -> Response[Liveness]:
-    """Liveness
+    """The process is alive and serving requests
 
      The process is alive and serving requests.
 
@@ -117,7 +117,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient | Client,
 ) -> Liveness | None:
-    """Liveness
+    """The process is alive and serving requests
 
      The process is alive and serving requests.
 

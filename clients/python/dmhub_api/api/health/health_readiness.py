@@ -53,7 +53,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
 ) -> Response[Readiness]:
-    """Readiness
+    """Database and blob store reachable
 
      Database and blob store reachable (else 503), job backend reachable and job workers alive (else
     200 with ``status: degraded``: reads are served, jobs wait in the queue).
@@ -79,7 +79,7 @@ def sync(
     *,
     client: AuthenticatedClient | Client,
 ) -> Readiness | None:
-    """Readiness
+    """Database and blob store reachable
 
      Database and blob store reachable (else 503), job backend reachable and job workers alive (else
     200 with ``status: degraded``: reads are served, jobs wait in the queue).
@@ -101,7 +101,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
 ) -> Response[Readiness]:
-    """Readiness
+    """Database and blob store reachable
 
      Database and blob store reachable (else 503), job backend reachable and job workers alive (else
     200 with ``status: degraded``: reads are served, jobs wait in the queue).
@@ -125,7 +125,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient | Client,
 ) -> Readiness | None:
-    """Readiness
+    """Database and blob store reachable
 
      Database and blob store reachable (else 503), job backend reachable and job workers alive (else
     200 with ``status: degraded``: reads are served, jobs wait in the queue).

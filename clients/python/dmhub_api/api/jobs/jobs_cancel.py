@@ -61,6 +61,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -84,7 +89,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[JobRead | Problem]:
-    """Jobs Cancel
+    """Cancel a job: a queued one is cancelled at once
 
      Cancel a job: a queued one is cancelled at once; a running one stops at its next progress report
     (``cancel_requested`` is true until then); a finished one is left as it is.
@@ -119,7 +124,7 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> JobRead | Problem | None:
-    """Jobs Cancel
+    """Cancel a job: a queued one is cancelled at once
 
      Cancel a job: a queued one is cancelled at once; a running one stops at its next progress report
     (``cancel_requested`` is true until then); a finished one is left as it is.
@@ -149,7 +154,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[JobRead | Problem]:
-    """Jobs Cancel
+    """Cancel a job: a queued one is cancelled at once
 
      Cancel a job: a queued one is cancelled at once; a running one stops at its next progress report
     (``cancel_requested`` is true until then); a finished one is left as it is.
@@ -182,7 +187,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> JobRead | Problem | None:
-    """Jobs Cancel
+    """Cancel a job: a queued one is cancelled at once
 
      Cancel a job: a queued one is cancelled at once; a running one stops at its next progress report
     (``cancel_requested`` is true until then); a finished one is left as it is.

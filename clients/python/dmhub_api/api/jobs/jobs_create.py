@@ -7,16 +7,34 @@ import httpx
 
 from ... import errors
 from ...client import AuthenticatedClient, Client
-from ...models.job_create import JobCreate
+from ...models.compliance_job_create import ComplianceJobCreate
+from ...models.dynamics_evaluate_job_create import DynamicsEvaluateJobCreate
+from ...models.gyro_validity_job_create import GyroValidityJobCreate
 from ...models.job_read import JobRead
+from ...models.lines_job_create import LinesJobCreate
 from ...models.problem import Problem
+from ...models.spectrogram_job_create import SpectrogramJobCreate
+from ...models.spectrum_job_create import SpectrumJobCreate
+from ...models.statistics_job_create import StatisticsJobCreate
+from ...models.transfer_job_create import TransferJobCreate
+from ...models.waterfall_job_create import WaterfallJobCreate
+from ...models.wheel_fit_job_create import WheelFitJobCreate
 from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     project_id: UUID,
     *,
-    body: JobCreate,
+    body: ComplianceJobCreate
+    | DynamicsEvaluateJobCreate
+    | GyroValidityJobCreate
+    | LinesJobCreate
+    | SpectrogramJobCreate
+    | SpectrumJobCreate
+    | StatisticsJobCreate
+    | TransferJobCreate
+    | WaterfallJobCreate
+    | WheelFitJobCreate,
     idempotency_key: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
@@ -30,7 +48,20 @@ def _get_kwargs(
         ),
     }
 
-    _kwargs["json"] = body.to_dict()
+    if (
+        isinstance(body, ComplianceJobCreate)
+        or isinstance(body, DynamicsEvaluateJobCreate)
+        or isinstance(body, GyroValidityJobCreate)
+        or isinstance(body, LinesJobCreate)
+        or isinstance(body, SpectrogramJobCreate)
+        or isinstance(body, SpectrumJobCreate)
+        or isinstance(body, StatisticsJobCreate)
+        or isinstance(body, TransferJobCreate)
+        or isinstance(body, WaterfallJobCreate)
+    ):
+        _kwargs["json"] = body.to_dict()
+    else:
+        _kwargs["json"] = body.to_dict()
 
     headers["Content-Type"] = "application/json"
 
@@ -76,6 +107,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -97,10 +133,19 @@ def sync_detailed(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-    body: JobCreate,
+    body: ComplianceJobCreate
+    | DynamicsEvaluateJobCreate
+    | GyroValidityJobCreate
+    | LinesJobCreate
+    | SpectrogramJobCreate
+    | SpectrumJobCreate
+    | StatisticsJobCreate
+    | TransferJobCreate
+    | WaterfallJobCreate
+    | WheelFitJobCreate,
     idempotency_key: None | str | Unset = UNSET,
 ) -> Response[JobRead | Problem]:
-    """Jobs Create
+    """Start a job: 202 with the queued job (poll it, or follow `…/events`)
 
      Start a job: 202 with the queued job (poll it, or follow ``…/events``). The parameters and inputs
     are checked first; nothing is created for a request that cannot run.
@@ -109,9 +154,11 @@ def sync_detailed(
         project_id (UUID):
         idempotency_key (None | str | Unset): retrying a request with the same key returns the job
             it started instead of a new one
-        body (JobCreate): Start a job. ``params`` are checked against the kind's parameter model
-            before anything is
-            created: a bad one answers 422 naming the field (``["body", "params", "overlap"]``).
+        body (ComplianceJobCreate | DynamicsEvaluateJobCreate | GyroValidityJobCreate |
+            LinesJobCreate | SpectrogramJobCreate | SpectrumJobCreate | StatisticsJobCreate |
+            TransferJobCreate | WaterfallJobCreate | WheelFitJobCreate): Start a job. ``params`` are
+            checked against the kind's parameter model before anything is
+                created: a bad one answers 422 naming the field (``["body", "params", "overlap"]``).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -138,10 +185,19 @@ def sync(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-    body: JobCreate,
+    body: ComplianceJobCreate
+    | DynamicsEvaluateJobCreate
+    | GyroValidityJobCreate
+    | LinesJobCreate
+    | SpectrogramJobCreate
+    | SpectrumJobCreate
+    | StatisticsJobCreate
+    | TransferJobCreate
+    | WaterfallJobCreate
+    | WheelFitJobCreate,
     idempotency_key: None | str | Unset = UNSET,
 ) -> JobRead | Problem | None:
-    """Jobs Create
+    """Start a job: 202 with the queued job (poll it, or follow `…/events`)
 
      Start a job: 202 with the queued job (poll it, or follow ``…/events``). The parameters and inputs
     are checked first; nothing is created for a request that cannot run.
@@ -150,9 +206,11 @@ def sync(
         project_id (UUID):
         idempotency_key (None | str | Unset): retrying a request with the same key returns the job
             it started instead of a new one
-        body (JobCreate): Start a job. ``params`` are checked against the kind's parameter model
-            before anything is
-            created: a bad one answers 422 naming the field (``["body", "params", "overlap"]``).
+        body (ComplianceJobCreate | DynamicsEvaluateJobCreate | GyroValidityJobCreate |
+            LinesJobCreate | SpectrogramJobCreate | SpectrumJobCreate | StatisticsJobCreate |
+            TransferJobCreate | WaterfallJobCreate | WheelFitJobCreate): Start a job. ``params`` are
+            checked against the kind's parameter model before anything is
+                created: a bad one answers 422 naming the field (``["body", "params", "overlap"]``).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -174,10 +232,19 @@ async def asyncio_detailed(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-    body: JobCreate,
+    body: ComplianceJobCreate
+    | DynamicsEvaluateJobCreate
+    | GyroValidityJobCreate
+    | LinesJobCreate
+    | SpectrogramJobCreate
+    | SpectrumJobCreate
+    | StatisticsJobCreate
+    | TransferJobCreate
+    | WaterfallJobCreate
+    | WheelFitJobCreate,
     idempotency_key: None | str | Unset = UNSET,
 ) -> Response[JobRead | Problem]:
-    """Jobs Create
+    """Start a job: 202 with the queued job (poll it, or follow `…/events`)
 
      Start a job: 202 with the queued job (poll it, or follow ``…/events``). The parameters and inputs
     are checked first; nothing is created for a request that cannot run.
@@ -186,9 +253,11 @@ async def asyncio_detailed(
         project_id (UUID):
         idempotency_key (None | str | Unset): retrying a request with the same key returns the job
             it started instead of a new one
-        body (JobCreate): Start a job. ``params`` are checked against the kind's parameter model
-            before anything is
-            created: a bad one answers 422 naming the field (``["body", "params", "overlap"]``).
+        body (ComplianceJobCreate | DynamicsEvaluateJobCreate | GyroValidityJobCreate |
+            LinesJobCreate | SpectrogramJobCreate | SpectrumJobCreate | StatisticsJobCreate |
+            TransferJobCreate | WaterfallJobCreate | WheelFitJobCreate): Start a job. ``params`` are
+            checked against the kind's parameter model before anything is
+                created: a bad one answers 422 naming the field (``["body", "params", "overlap"]``).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -213,10 +282,19 @@ async def asyncio(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-    body: JobCreate,
+    body: ComplianceJobCreate
+    | DynamicsEvaluateJobCreate
+    | GyroValidityJobCreate
+    | LinesJobCreate
+    | SpectrogramJobCreate
+    | SpectrumJobCreate
+    | StatisticsJobCreate
+    | TransferJobCreate
+    | WaterfallJobCreate
+    | WheelFitJobCreate,
     idempotency_key: None | str | Unset = UNSET,
 ) -> JobRead | Problem | None:
-    """Jobs Create
+    """Start a job: 202 with the queued job (poll it, or follow `…/events`)
 
      Start a job: 202 with the queued job (poll it, or follow ``…/events``). The parameters and inputs
     are checked first; nothing is created for a request that cannot run.
@@ -225,9 +303,11 @@ async def asyncio(
         project_id (UUID):
         idempotency_key (None | str | Unset): retrying a request with the same key returns the job
             it started instead of a new one
-        body (JobCreate): Start a job. ``params`` are checked against the kind's parameter model
-            before anything is
-            created: a bad one answers 422 naming the field (``["body", "params", "overlap"]``).
+        body (ComplianceJobCreate | DynamicsEvaluateJobCreate | GyroValidityJobCreate |
+            LinesJobCreate | SpectrogramJobCreate | SpectrumJobCreate | StatisticsJobCreate |
+            TransferJobCreate | WaterfallJobCreate | WheelFitJobCreate): Start a job. ``params`` are
+            checked against the kind's parameter model before anything is
+                created: a bad one answers 422 naming the field (``["body", "params", "overlap"]``).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.

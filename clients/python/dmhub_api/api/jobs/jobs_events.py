@@ -54,6 +54,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -77,11 +82,12 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Any | Problem]:
-    """Jobs Events
+    """Progress as Server-Sent Events
 
      Progress as Server-Sent Events (``text/event-stream``): a ``progress`` event whenever status,
     progress or message change (data: status, progress, message, attempts, error), and a last ``end``
-    event when the job has finished; then the stream closes (close your EventSource on ``end``).
+    event when the job has finished; then the stream closes (close your EventSource on ``end``). The
+    changes are pushed to the stream by the workers as they write them, not polled.
 
     Args:
         project_id (UUID):
@@ -113,11 +119,12 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> Any | Problem | None:
-    """Jobs Events
+    """Progress as Server-Sent Events
 
      Progress as Server-Sent Events (``text/event-stream``): a ``progress`` event whenever status,
     progress or message change (data: status, progress, message, attempts, error), and a last ``end``
-    event when the job has finished; then the stream closes (close your EventSource on ``end``).
+    event when the job has finished; then the stream closes (close your EventSource on ``end``). The
+    changes are pushed to the stream by the workers as they write them, not polled.
 
     Args:
         project_id (UUID):
@@ -144,11 +151,12 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Any | Problem]:
-    """Jobs Events
+    """Progress as Server-Sent Events
 
      Progress as Server-Sent Events (``text/event-stream``): a ``progress`` event whenever status,
     progress or message change (data: status, progress, message, attempts, error), and a last ``end``
-    event when the job has finished; then the stream closes (close your EventSource on ``end``).
+    event when the job has finished; then the stream closes (close your EventSource on ``end``). The
+    changes are pushed to the stream by the workers as they write them, not polled.
 
     Args:
         project_id (UUID):
@@ -178,11 +186,12 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> Any | Problem | None:
-    """Jobs Events
+    """Progress as Server-Sent Events
 
      Progress as Server-Sent Events (``text/event-stream``): a ``progress`` event whenever status,
     progress or message change (data: status, progress, message, attempts, error), and a last ``end``
-    event when the job has finished; then the stream closes (close your EventSource on ``end``).
+    event when the job has finished; then the stream closes (close your EventSource on ``end``). The
+    changes are pushed to the stream by the workers as they write them, not polled.
 
     Args:
         project_id (UUID):

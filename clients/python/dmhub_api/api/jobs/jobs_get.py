@@ -56,6 +56,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -79,7 +84,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[JobRead | Problem]:
-    """Jobs Get
+    """A job: status, progress, attempts and, once succeeded, its result
 
      A job: status, progress, attempts and, once succeeded, its result.
 
@@ -113,7 +118,7 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> JobRead | Problem | None:
-    """Jobs Get
+    """A job: status, progress, attempts and, once succeeded, its result
 
      A job: status, progress, attempts and, once succeeded, its result.
 
@@ -142,7 +147,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[JobRead | Problem]:
-    """Jobs Get
+    """A job: status, progress, attempts and, once succeeded, its result
 
      A job: status, progress, attempts and, once succeeded, its result.
 
@@ -174,7 +179,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> JobRead | Problem | None:
-    """Jobs Get
+    """A job: status, progress, attempts and, once succeeded, its result
 
      A job: status, progress, attempts and, once succeeded, its result.
 

@@ -9,6 +9,7 @@ from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.job_page import JobPage
 from ...models.job_status import JobStatus
+from ...models.jobs_list_kind_type_0 import JobsListKindType0
 from ...models.problem import Problem
 from ...types import UNSET, Response, Unset
 
@@ -16,7 +17,7 @@ from ...types import UNSET, Response, Unset
 def _get_kwargs(
     project_id: UUID,
     *,
-    kind: None | str | Unset = UNSET,
+    kind: JobsListKindType0 | None | Unset = UNSET,
     status: JobStatus | None | Unset = UNSET,
     equipment_id: None | Unset | UUID = UNSET,
     limit: int | Unset = 50,
@@ -28,6 +29,8 @@ def _get_kwargs(
     json_kind: None | str | Unset
     if isinstance(kind, Unset):
         json_kind = UNSET
+    elif isinstance(kind, JobsListKindType0):
+        json_kind = kind.value
     else:
         json_kind = kind
     params["kind"] = json_kind
@@ -95,6 +98,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -116,19 +124,19 @@ def sync_detailed(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-    kind: None | str | Unset = UNSET,
+    kind: JobsListKindType0 | None | Unset = UNSET,
     status: JobStatus | None | Unset = UNSET,
     equipment_id: None | Unset | UUID = UNSET,
     limit: int | Unset = 50,
     offset: int | Unset = 0,
 ) -> Response[JobPage | Problem]:
-    """Jobs List
+    """The project's jobs, newest first (a supplier sees only its organisation's)
 
      The project's jobs, newest first (a supplier sees only its organisation's).
 
     Args:
         project_id (UUID):
-        kind (None | str | Unset):
+        kind (JobsListKindType0 | None | Unset):
         status (JobStatus | None | Unset):
         equipment_id (None | Unset | UUID): only the jobs on this equipment
         limit (int | Unset):  Default: 50.
@@ -162,19 +170,19 @@ def sync(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-    kind: None | str | Unset = UNSET,
+    kind: JobsListKindType0 | None | Unset = UNSET,
     status: JobStatus | None | Unset = UNSET,
     equipment_id: None | Unset | UUID = UNSET,
     limit: int | Unset = 50,
     offset: int | Unset = 0,
 ) -> JobPage | Problem | None:
-    """Jobs List
+    """The project's jobs, newest first (a supplier sees only its organisation's)
 
      The project's jobs, newest first (a supplier sees only its organisation's).
 
     Args:
         project_id (UUID):
-        kind (None | str | Unset):
+        kind (JobsListKindType0 | None | Unset):
         status (JobStatus | None | Unset):
         equipment_id (None | Unset | UUID): only the jobs on this equipment
         limit (int | Unset):  Default: 50.
@@ -203,19 +211,19 @@ async def asyncio_detailed(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-    kind: None | str | Unset = UNSET,
+    kind: JobsListKindType0 | None | Unset = UNSET,
     status: JobStatus | None | Unset = UNSET,
     equipment_id: None | Unset | UUID = UNSET,
     limit: int | Unset = 50,
     offset: int | Unset = 0,
 ) -> Response[JobPage | Problem]:
-    """Jobs List
+    """The project's jobs, newest first (a supplier sees only its organisation's)
 
      The project's jobs, newest first (a supplier sees only its organisation's).
 
     Args:
         project_id (UUID):
-        kind (None | str | Unset):
+        kind (JobsListKindType0 | None | Unset):
         status (JobStatus | None | Unset):
         equipment_id (None | Unset | UUID): only the jobs on this equipment
         limit (int | Unset):  Default: 50.
@@ -247,19 +255,19 @@ async def asyncio(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-    kind: None | str | Unset = UNSET,
+    kind: JobsListKindType0 | None | Unset = UNSET,
     status: JobStatus | None | Unset = UNSET,
     equipment_id: None | Unset | UUID = UNSET,
     limit: int | Unset = 50,
     offset: int | Unset = 0,
 ) -> JobPage | Problem | None:
-    """Jobs List
+    """The project's jobs, newest first (a supplier sees only its organisation's)
 
      The project's jobs, newest first (a supplier sees only its organisation's).
 
     Args:
         project_id (UUID):
-        kind (None | str | Unset):
+        kind (JobsListKindType0 | None | Unset):
         status (JobStatus | None | Unset):
         equipment_id (None | Unset | UUID): only the jobs on this equipment
         limit (int | Unset):  Default: 50.

@@ -70,6 +70,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -94,7 +99,9 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: CampaignCreate,
 ) -> Response[CampaignRead | Problem]:
-    """Campaigns Create
+    """Start a test campaign on the device: facility, date and measurement method
+
+     Start a test campaign on the device: facility, date and measurement method.
 
     Args:
         project_id (UUID):
@@ -129,7 +136,9 @@ def sync(
     client: AuthenticatedClient,
     body: CampaignCreate,
 ) -> CampaignRead | Problem | None:
-    """Campaigns Create
+    """Start a test campaign on the device: facility, date and measurement method
+
+     Start a test campaign on the device: facility, date and measurement method.
 
     Args:
         project_id (UUID):
@@ -159,7 +168,9 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: CampaignCreate,
 ) -> Response[CampaignRead | Problem]:
-    """Campaigns Create
+    """Start a test campaign on the device: facility, date and measurement method
+
+     Start a test campaign on the device: facility, date and measurement method.
 
     Args:
         project_id (UUID):
@@ -192,7 +203,9 @@ async def asyncio(
     client: AuthenticatedClient,
     body: CampaignCreate,
 ) -> CampaignRead | Problem | None:
-    """Campaigns Create
+    """Start a test campaign on the device: facility, date and measurement method
+
+     Start a test campaign on the device: facility, date and measurement method.
 
     Args:
         project_id (UUID):

@@ -103,10 +103,20 @@ def _parse_response(
 
         return response_409
 
+    if response.status_code == 413:
+        response_413 = Problem.from_dict(response.json())
+
+        return response_413
+
     if response.status_code == 422:
         response_422 = Problem.from_dict(response.json())
 
         return response_422
+
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
 
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
@@ -136,7 +146,7 @@ def sync_detailed(
     points: None | str | Unset = UNSET,
     recording_id: None | Unset | UUID = UNSET,
 ) -> Response[JigCorrectionRead | Problem]:
-    """Jig Corrections Create
+    """Upload an FRF set of the dynamometer + jig (raw body) and compute Q(ω) = S·R#(ω)
 
      Upload an FRF set of the dynamometer + jig (raw body) and compute Q(ω) = S·R#(ω); or compute it from
     an FRF recording already uploaded to a run of the campaign (``recording_id``, empty body).
@@ -189,7 +199,7 @@ def sync(
     points: None | str | Unset = UNSET,
     recording_id: None | Unset | UUID = UNSET,
 ) -> JigCorrectionRead | Problem | None:
-    """Jig Corrections Create
+    """Upload an FRF set of the dynamometer + jig (raw body) and compute Q(ω) = S·R#(ω)
 
      Upload an FRF set of the dynamometer + jig (raw body) and compute Q(ω) = S·R#(ω); or compute it from
     an FRF recording already uploaded to a run of the campaign (``recording_id``, empty body).
@@ -237,7 +247,7 @@ async def asyncio_detailed(
     points: None | str | Unset = UNSET,
     recording_id: None | Unset | UUID = UNSET,
 ) -> Response[JigCorrectionRead | Problem]:
-    """Jig Corrections Create
+    """Upload an FRF set of the dynamometer + jig (raw body) and compute Q(ω) = S·R#(ω)
 
      Upload an FRF set of the dynamometer + jig (raw body) and compute Q(ω) = S·R#(ω); or compute it from
     an FRF recording already uploaded to a run of the campaign (``recording_id``, empty body).
@@ -288,7 +298,7 @@ async def asyncio(
     points: None | str | Unset = UNSET,
     recording_id: None | Unset | UUID = UNSET,
 ) -> JigCorrectionRead | Problem | None:
-    """Jig Corrections Create
+    """Upload an FRF set of the dynamometer + jig (raw body) and compute Q(ω) = S·R#(ω)
 
      Upload an FRF set of the dynamometer + jig (raw body) and compute Q(ω) = S·R#(ω); or compute it from
     an FRF recording already uploaded to a run of the campaign (``recording_id``, empty body).

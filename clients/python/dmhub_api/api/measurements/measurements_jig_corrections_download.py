@@ -54,6 +54,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -77,7 +82,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Any | Problem]:
-    """Jig Corrections Download
+    """The correction as HDF5: freq_hz, q (n_freq, 6, 6) complex, rank, condition_number
 
      The correction as HDF5: freq_hz, q (n_freq, 6, 6) complex, rank, condition_number.
 
@@ -111,7 +116,7 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> Any | Problem | None:
-    """Jig Corrections Download
+    """The correction as HDF5: freq_hz, q (n_freq, 6, 6) complex, rank, condition_number
 
      The correction as HDF5: freq_hz, q (n_freq, 6, 6) complex, rank, condition_number.
 
@@ -140,7 +145,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Any | Problem]:
-    """Jig Corrections Download
+    """The correction as HDF5: freq_hz, q (n_freq, 6, 6) complex, rank, condition_number
 
      The correction as HDF5: freq_hz, q (n_freq, 6, 6) complex, rank, condition_number.
 
@@ -172,7 +177,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> Any | Problem | None:
-    """Jig Corrections Download
+    """The correction as HDF5: freq_hz, q (n_freq, 6, 6) complex, rank, condition_number
 
      The correction as HDF5: freq_hz, q (n_freq, 6, 6) complex, rank, condition_number.
 

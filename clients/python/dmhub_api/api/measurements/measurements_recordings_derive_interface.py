@@ -70,6 +70,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -94,7 +99,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: InterfaceRequest,
 ) -> Response[Problem | RecordingRead]:
-    """Recordings Derive Interface
+    """Compute the 6 interface components from sensor channels
 
      Compute the 6 interface components from sensor channels (eqs. 7.2.1.1-1/-3 or N sensors) and store
     them as a new recording with its provenance.
@@ -133,7 +138,7 @@ def sync(
     client: AuthenticatedClient,
     body: InterfaceRequest,
 ) -> Problem | RecordingRead | None:
-    """Recordings Derive Interface
+    """Compute the 6 interface components from sensor channels
 
      Compute the 6 interface components from sensor channels (eqs. 7.2.1.1-1/-3 or N sensors) and store
     them as a new recording with its provenance.
@@ -167,7 +172,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: InterfaceRequest,
 ) -> Response[Problem | RecordingRead]:
-    """Recordings Derive Interface
+    """Compute the 6 interface components from sensor channels
 
      Compute the 6 interface components from sensor channels (eqs. 7.2.1.1-1/-3 or N sensors) and store
     them as a new recording with its provenance.
@@ -204,7 +209,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: InterfaceRequest,
 ) -> Problem | RecordingRead | None:
-    """Recordings Derive Interface
+    """Compute the 6 interface components from sensor channels
 
      Compute the 6 interface components from sensor channels (eqs. 7.2.1.1-1/-3 or N sensors) and store
     them as a new recording with its provenance.

@@ -98,6 +98,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -129,7 +134,7 @@ def sync_detailed(
 ) -> Response[
     MeasurementsRecordingsFigureResponseMeasurementsRecordingsFigure | Problem
 ]:
-    """Recordings Figure
+    """The standard time-series figure of a window
 
      The standard time-series figure of a window (``{"data": [...], "layout": {...}}`` for
     ``Plotly.react``): min/max envelopes decimated on the server so no peak is lost, one row per unit,
@@ -178,7 +183,7 @@ def sync(
     t_end_s: float | None | Unset = UNSET,
     max_points: int | Unset = 2000,
 ) -> MeasurementsRecordingsFigureResponseMeasurementsRecordingsFigure | Problem | None:
-    """Recordings Figure
+    """The standard time-series figure of a window
 
      The standard time-series figure of a window (``{"data": [...], "layout": {...}}`` for
     ``Plotly.react``): min/max envelopes decimated on the server so no peak is lost, one row per unit,
@@ -224,7 +229,7 @@ async def asyncio_detailed(
 ) -> Response[
     MeasurementsRecordingsFigureResponseMeasurementsRecordingsFigure | Problem
 ]:
-    """Recordings Figure
+    """The standard time-series figure of a window
 
      The standard time-series figure of a window (``{"data": [...], "layout": {...}}`` for
     ``Plotly.react``): min/max envelopes decimated on the server so no peak is lost, one row per unit,
@@ -271,7 +276,7 @@ async def asyncio(
     t_end_s: float | None | Unset = UNSET,
     max_points: int | Unset = 2000,
 ) -> MeasurementsRecordingsFigureResponseMeasurementsRecordingsFigure | Problem | None:
-    """Recordings Figure
+    """The standard time-series figure of a window
 
      The standard time-series figure of a window (``{"data": [...], "layout": {...}}`` for
     ``Plotly.react``): min/max envelopes decimated on the server so no peak is lost, one row per unit,

@@ -92,6 +92,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -119,7 +124,7 @@ def sync_detailed(
     channels: list[str] | None | Unset = UNSET,
     max_points: int | Unset = 2000,
 ) -> Response[PreviewRead | Problem]:
-    """Recordings Preview
+    """A time window decimated on the server to min/max envelopes (at most `max_points` per channel)
 
      A time window decimated on the server to min/max envelopes (at most ``max_points`` per channel).
 
@@ -165,7 +170,7 @@ def sync(
     channels: list[str] | None | Unset = UNSET,
     max_points: int | Unset = 2000,
 ) -> PreviewRead | Problem | None:
-    """Recordings Preview
+    """A time window decimated on the server to min/max envelopes (at most `max_points` per channel)
 
      A time window decimated on the server to min/max envelopes (at most ``max_points`` per channel).
 
@@ -206,7 +211,7 @@ async def asyncio_detailed(
     channels: list[str] | None | Unset = UNSET,
     max_points: int | Unset = 2000,
 ) -> Response[PreviewRead | Problem]:
-    """Recordings Preview
+    """A time window decimated on the server to min/max envelopes (at most `max_points` per channel)
 
      A time window decimated on the server to min/max envelopes (at most ``max_points`` per channel).
 
@@ -250,7 +255,7 @@ async def asyncio(
     channels: list[str] | None | Unset = UNSET,
     max_points: int | Unset = 2000,
 ) -> PreviewRead | Problem | None:
-    """Recordings Preview
+    """A time window decimated on the server to min/max envelopes (at most `max_points` per channel)
 
      A time window decimated on the server to min/max envelopes (at most ``max_points`` per channel).
 

@@ -88,10 +88,20 @@ def _parse_response(
 
         return response_409
 
+    if response.status_code == 413:
+        response_413 = Problem.from_dict(response.json())
+
+        return response_413
+
     if response.status_code == 422:
         response_422 = Problem.from_dict(response.json())
 
         return response_422
+
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
 
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
@@ -120,7 +130,7 @@ def sync_detailed(
     fs_hz: float | None | Unset = UNSET,
     mapping: None | str | Unset = UNSET,
 ) -> Response[Problem | RecordingRead]:
-    """Recordings Upload
+    """Upload a whole file as the raw request body and ingest it in one request
 
      Upload a whole file as the raw request body and ingest it in one request.
 
@@ -175,7 +185,7 @@ def sync(
     fs_hz: float | None | Unset = UNSET,
     mapping: None | str | Unset = UNSET,
 ) -> Problem | RecordingRead | None:
-    """Recordings Upload
+    """Upload a whole file as the raw request body and ingest it in one request
 
      Upload a whole file as the raw request body and ingest it in one request.
 
@@ -225,7 +235,7 @@ async def asyncio_detailed(
     fs_hz: float | None | Unset = UNSET,
     mapping: None | str | Unset = UNSET,
 ) -> Response[Problem | RecordingRead]:
-    """Recordings Upload
+    """Upload a whole file as the raw request body and ingest it in one request
 
      Upload a whole file as the raw request body and ingest it in one request.
 
@@ -278,7 +288,7 @@ async def asyncio(
     fs_hz: float | None | Unset = UNSET,
     mapping: None | str | Unset = UNSET,
 ) -> Problem | RecordingRead | None:
-    """Recordings Upload
+    """Upload a whole file as the raw request body and ingest it in one request
 
      Upload a whole file as the raw request body and ingest it in one request.
 

@@ -70,6 +70,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -94,7 +99,9 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: RunCreate,
 ) -> Response[Problem | RunRead]:
-    """Runs Create
+    """Add a run (one operating condition, or a background) to the campaign
+
+     Add a run (one operating condition, or a background) to the campaign.
 
     Args:
         project_id (UUID):
@@ -129,7 +136,9 @@ def sync(
     client: AuthenticatedClient,
     body: RunCreate,
 ) -> Problem | RunRead | None:
-    """Runs Create
+    """Add a run (one operating condition, or a background) to the campaign
+
+     Add a run (one operating condition, or a background) to the campaign.
 
     Args:
         project_id (UUID):
@@ -159,7 +168,9 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: RunCreate,
 ) -> Response[Problem | RunRead]:
-    """Runs Create
+    """Add a run (one operating condition, or a background) to the campaign
+
+     Add a run (one operating condition, or a background) to the campaign.
 
     Args:
         project_id (UUID):
@@ -192,7 +203,9 @@ async def asyncio(
     client: AuthenticatedClient,
     body: RunCreate,
 ) -> Problem | RunRead | None:
-    """Runs Create
+    """Add a run (one operating condition, or a background) to the campaign
+
+     Add a run (one operating condition, or a background) to the campaign.
 
     Args:
         project_id (UUID):

@@ -8,14 +8,25 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.problem import Problem
-from ...models.run_read import RunRead
-from ...types import Response
+from ...models.run_page import RunPage
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     project_id: UUID,
     campaign_id: UUID,
+    *,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
 ) -> dict[str, Any]:
+
+    params: dict[str, Any] = {}
+
+    params["limit"] = limit
+
+    params["offset"] = offset
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
     _kwargs: dict[str, Any] = {
         "method": "get",
@@ -23,6 +34,7 @@ def _get_kwargs(
             project_id=quote(str(project_id), safe=""),
             campaign_id=quote(str(campaign_id), safe=""),
         ),
+        "params": params,
     }
 
     return _kwargs
@@ -30,14 +42,9 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Problem | list[RunRead] | None:
+) -> Problem | RunPage | None:
     if response.status_code == 200:
-        response_200 = []
-        _response_200 = response.json()
-        for response_200_item_data in _response_200:
-            response_200_item = RunRead.from_dict(response_200_item_data)
-
-            response_200.append(response_200_item)
+        response_200 = RunPage.from_dict(response.json())
 
         return response_200
 
@@ -61,6 +68,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -69,7 +81,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[Problem | list[RunRead]]:
+) -> Response[Problem | RunPage]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -83,24 +95,32 @@ def sync_detailed(
     campaign_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Response[Problem | list[RunRead]]:
-    """Runs List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[Problem | RunPage]:
+    """The campaign's runs, oldest first
+
+     The campaign's runs, oldest first.
 
     Args:
         project_id (UUID):
         campaign_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[RunRead]]
+        Response[Problem | RunPage]
     """
 
     kwargs = _get_kwargs(
         project_id=project_id,
         campaign_id=campaign_id,
+        limit=limit,
+        offset=offset,
     )
 
     response = client.get_httpx_client().request(
@@ -115,25 +135,33 @@ def sync(
     campaign_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Problem | list[RunRead] | None:
-    """Runs List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Problem | RunPage | None:
+    """The campaign's runs, oldest first
+
+     The campaign's runs, oldest first.
 
     Args:
         project_id (UUID):
         campaign_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[RunRead]
+        Problem | RunPage
     """
 
     return sync_detailed(
         project_id=project_id,
         campaign_id=campaign_id,
         client=client,
+        limit=limit,
+        offset=offset,
     ).parsed
 
 
@@ -142,24 +170,32 @@ async def asyncio_detailed(
     campaign_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Response[Problem | list[RunRead]]:
-    """Runs List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[Problem | RunPage]:
+    """The campaign's runs, oldest first
+
+     The campaign's runs, oldest first.
 
     Args:
         project_id (UUID):
         campaign_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[RunRead]]
+        Response[Problem | RunPage]
     """
 
     kwargs = _get_kwargs(
         project_id=project_id,
         campaign_id=campaign_id,
+        limit=limit,
+        offset=offset,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -172,19 +208,25 @@ async def asyncio(
     campaign_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Problem | list[RunRead] | None:
-    """Runs List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Problem | RunPage | None:
+    """The campaign's runs, oldest first
+
+     The campaign's runs, oldest first.
 
     Args:
         project_id (UUID):
         campaign_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[RunRead]
+        Problem | RunPage
     """
 
     return (
@@ -192,5 +234,7 @@ async def asyncio(
             project_id=project_id,
             campaign_id=campaign_id,
             client=client,
+            limit=limit,
+            offset=offset,
         )
     ).parsed

@@ -67,10 +67,20 @@ def _parse_response(
 
         return response_409
 
+    if response.status_code == 413:
+        response_413 = Problem.from_dict(response.json())
+
+        return response_413
+
     if response.status_code == 422:
         response_422 = Problem.from_dict(response.json())
 
         return response_422
+
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
 
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
@@ -97,7 +107,7 @@ def sync_detailed(
     body: File | Unset = UNSET,
     upload_offset: int | Unset = 0,
 ) -> Response[Problem | UploadRead]:
-    """Uploads Append
+    """Stream (part of) the file's bytes as the raw request body, starting at `Upload-Offset`
 
      Stream (part of) the file's bytes as the raw request body, starting at ``Upload-Offset``. The bytes
     are durable (and counted in ``received_bytes``) every 16 MiB, so a part cut off midway resumes from
@@ -139,7 +149,7 @@ def sync(
     body: File | Unset = UNSET,
     upload_offset: int | Unset = 0,
 ) -> Problem | UploadRead | None:
-    """Uploads Append
+    """Stream (part of) the file's bytes as the raw request body, starting at `Upload-Offset`
 
      Stream (part of) the file's bytes as the raw request body, starting at ``Upload-Offset``. The bytes
     are durable (and counted in ``received_bytes``) every 16 MiB, so a part cut off midway resumes from
@@ -176,7 +186,7 @@ async def asyncio_detailed(
     body: File | Unset = UNSET,
     upload_offset: int | Unset = 0,
 ) -> Response[Problem | UploadRead]:
-    """Uploads Append
+    """Stream (part of) the file's bytes as the raw request body, starting at `Upload-Offset`
 
      Stream (part of) the file's bytes as the raw request body, starting at ``Upload-Offset``. The bytes
     are durable (and counted in ``received_bytes``) every 16 MiB, so a part cut off midway resumes from
@@ -216,7 +226,7 @@ async def asyncio(
     body: File | Unset = UNSET,
     upload_offset: int | Unset = 0,
 ) -> Problem | UploadRead | None:
-    """Uploads Append
+    """Stream (part of) the file's bytes as the raw request body, starting at `Upload-Offset`
 
      Stream (part of) the file's bytes as the raw request body, starting at ``Upload-Offset``. The bytes
     are durable (and counted in ``received_bytes``) every 16 MiB, so a part cut off midway resumes from

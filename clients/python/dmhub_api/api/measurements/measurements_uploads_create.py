@@ -65,10 +65,20 @@ def _parse_response(
 
         return response_409
 
+    if response.status_code == 413:
+        response_413 = Problem.from_dict(response.json())
+
+        return response_413
+
     if response.status_code == 422:
         response_422 = Problem.from_dict(response.json())
 
         return response_422
+
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
 
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
@@ -94,7 +104,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: UploadCreate,
 ) -> Response[Problem | UploadRead]:
-    """Uploads Create
+    """Start a (resumable) upload: send the bytes with `PUT …/uploads/{id}/content`, then ingest
 
      Start a (resumable) upload: send the bytes with ``PUT …/uploads/{id}/content``, then ingest.
 
@@ -131,7 +141,7 @@ def sync(
     client: AuthenticatedClient,
     body: UploadCreate,
 ) -> Problem | UploadRead | None:
-    """Uploads Create
+    """Start a (resumable) upload: send the bytes with `PUT …/uploads/{id}/content`, then ingest
 
      Start a (resumable) upload: send the bytes with ``PUT …/uploads/{id}/content``, then ingest.
 
@@ -163,7 +173,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: UploadCreate,
 ) -> Response[Problem | UploadRead]:
-    """Uploads Create
+    """Start a (resumable) upload: send the bytes with `PUT …/uploads/{id}/content`, then ingest
 
      Start a (resumable) upload: send the bytes with ``PUT …/uploads/{id}/content``, then ingest.
 
@@ -198,7 +208,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: UploadCreate,
 ) -> Problem | UploadRead | None:
-    """Uploads Create
+    """Start a (resumable) upload: send the bytes with `PUT …/uploads/{id}/content`, then ingest
 
      Start a (resumable) upload: send the bytes with ``PUT …/uploads/{id}/content``, then ingest.
 

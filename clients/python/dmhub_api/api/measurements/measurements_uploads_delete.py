@@ -59,6 +59,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -82,7 +87,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Any | Problem]:
-    """Uploads Delete
+    """Abandon an upload that was not ingested; its staged bytes are deleted
 
      Abandon an upload that was not ingested; its staged bytes are deleted.
 
@@ -116,7 +121,7 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> Any | Problem | None:
-    """Uploads Delete
+    """Abandon an upload that was not ingested; its staged bytes are deleted
 
      Abandon an upload that was not ingested; its staged bytes are deleted.
 
@@ -145,7 +150,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Any | Problem]:
-    """Uploads Delete
+    """Abandon an upload that was not ingested; its staged bytes are deleted
 
      Abandon an upload that was not ingested; its staged bytes are deleted.
 
@@ -177,7 +182,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> Any | Problem | None:
-    """Uploads Delete
+    """Abandon an upload that was not ingested; its staged bytes are deleted
 
      Abandon an upload that was not ingested; its staged bytes are deleted.
 

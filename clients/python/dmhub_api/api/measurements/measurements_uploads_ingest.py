@@ -78,6 +78,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -102,7 +107,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: IngestOptions | None | Unset = UNSET,
 ) -> Response[Problem | RecordingRead]:
-    """Uploads Ingest
+    """Validate the uploaded file and store it as an immutable recording
 
      Validate the uploaded file and store it as an immutable recording.
 
@@ -146,7 +151,7 @@ def sync(
     client: AuthenticatedClient,
     body: IngestOptions | None | Unset = UNSET,
 ) -> Problem | RecordingRead | None:
-    """Uploads Ingest
+    """Validate the uploaded file and store it as an immutable recording
 
      Validate the uploaded file and store it as an immutable recording.
 
@@ -185,7 +190,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: IngestOptions | None | Unset = UNSET,
 ) -> Response[Problem | RecordingRead]:
-    """Uploads Ingest
+    """Validate the uploaded file and store it as an immutable recording
 
      Validate the uploaded file and store it as an immutable recording.
 
@@ -227,7 +232,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: IngestOptions | None | Unset = UNSET,
 ) -> Problem | RecordingRead | None:
-    """Uploads Ingest
+    """Validate the uploaded file and store it as an immutable recording
 
      Validate the uploaded file and store it as an immutable recording.
 

@@ -8,14 +8,25 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.problem import Problem
-from ...models.upload_read import UploadRead
-from ...types import Response
+from ...models.upload_page import UploadPage
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     project_id: UUID,
     run_id: UUID,
+    *,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
 ) -> dict[str, Any]:
+
+    params: dict[str, Any] = {}
+
+    params["limit"] = limit
+
+    params["offset"] = offset
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
     _kwargs: dict[str, Any] = {
         "method": "get",
@@ -23,6 +34,7 @@ def _get_kwargs(
             project_id=quote(str(project_id), safe=""),
             run_id=quote(str(run_id), safe=""),
         ),
+        "params": params,
     }
 
     return _kwargs
@@ -30,14 +42,9 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Problem | list[UploadRead] | None:
+) -> Problem | UploadPage | None:
     if response.status_code == 200:
-        response_200 = []
-        _response_200 = response.json()
-        for response_200_item_data in _response_200:
-            response_200_item = UploadRead.from_dict(response_200_item_data)
-
-            response_200.append(response_200_item)
+        response_200 = UploadPage.from_dict(response.json())
 
         return response_200
 
@@ -61,6 +68,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -69,7 +81,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[Problem | list[UploadRead]]:
+) -> Response[Problem | UploadPage]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -83,8 +95,11 @@ def sync_detailed(
     run_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Response[Problem | list[UploadRead]]:
-    """Uploads List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[Problem | UploadPage]:
+    """The run's uploads that are not ingested yet — still receiving, or waiting for a channel mapping —
+    newest first
 
      The run's uploads that are not ingested yet — still receiving, or waiting for a channel mapping —
     newest first (a client that was closed finds its pending mapping here).
@@ -92,18 +107,22 @@ def sync_detailed(
     Args:
         project_id (UUID):
         run_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[UploadRead]]
+        Response[Problem | UploadPage]
     """
 
     kwargs = _get_kwargs(
         project_id=project_id,
         run_id=run_id,
+        limit=limit,
+        offset=offset,
     )
 
     response = client.get_httpx_client().request(
@@ -118,8 +137,11 @@ def sync(
     run_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Problem | list[UploadRead] | None:
-    """Uploads List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Problem | UploadPage | None:
+    """The run's uploads that are not ingested yet — still receiving, or waiting for a channel mapping —
+    newest first
 
      The run's uploads that are not ingested yet — still receiving, or waiting for a channel mapping —
     newest first (a client that was closed finds its pending mapping here).
@@ -127,19 +149,23 @@ def sync(
     Args:
         project_id (UUID):
         run_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[UploadRead]
+        Problem | UploadPage
     """
 
     return sync_detailed(
         project_id=project_id,
         run_id=run_id,
         client=client,
+        limit=limit,
+        offset=offset,
     ).parsed
 
 
@@ -148,8 +174,11 @@ async def asyncio_detailed(
     run_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Response[Problem | list[UploadRead]]:
-    """Uploads List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[Problem | UploadPage]:
+    """The run's uploads that are not ingested yet — still receiving, or waiting for a channel mapping —
+    newest first
 
      The run's uploads that are not ingested yet — still receiving, or waiting for a channel mapping —
     newest first (a client that was closed finds its pending mapping here).
@@ -157,18 +186,22 @@ async def asyncio_detailed(
     Args:
         project_id (UUID):
         run_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[UploadRead]]
+        Response[Problem | UploadPage]
     """
 
     kwargs = _get_kwargs(
         project_id=project_id,
         run_id=run_id,
+        limit=limit,
+        offset=offset,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -181,8 +214,11 @@ async def asyncio(
     run_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Problem | list[UploadRead] | None:
-    """Uploads List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Problem | UploadPage | None:
+    """The run's uploads that are not ingested yet — still receiving, or waiting for a channel mapping —
+    newest first
 
      The run's uploads that are not ingested yet — still receiving, or waiting for a channel mapping —
     newest first (a client that was closed finds its pending mapping here).
@@ -190,13 +226,15 @@ async def asyncio(
     Args:
         project_id (UUID):
         run_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[UploadRead]
+        Problem | UploadPage
     """
 
     return (
@@ -204,5 +242,7 @@ async def asyncio(
             project_id=project_id,
             run_id=run_id,
             client=client,
+            limit=limit,
+            offset=offset,
         )
     ).parsed

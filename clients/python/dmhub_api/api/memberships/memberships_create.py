@@ -68,6 +68,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -91,7 +96,9 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: MembershipCreate,
 ) -> Response[MembershipRead | Problem]:
-    """Memberships Create
+    """Add a member to the project with a role (a supplier's member names its organisation)
+
+     Add a member to the project with a role (a supplier's member names its organisation).
 
     Args:
         project_id (UUID):
@@ -123,7 +130,9 @@ def sync(
     client: AuthenticatedClient,
     body: MembershipCreate,
 ) -> MembershipRead | Problem | None:
-    """Memberships Create
+    """Add a member to the project with a role (a supplier's member names its organisation)
+
+     Add a member to the project with a role (a supplier's member names its organisation).
 
     Args:
         project_id (UUID):
@@ -150,7 +159,9 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: MembershipCreate,
 ) -> Response[MembershipRead | Problem]:
-    """Memberships Create
+    """Add a member to the project with a role (a supplier's member names its organisation)
+
+     Add a member to the project with a role (a supplier's member names its organisation).
 
     Args:
         project_id (UUID):
@@ -180,7 +191,9 @@ async def asyncio(
     client: AuthenticatedClient,
     body: MembershipCreate,
 ) -> MembershipRead | Problem | None:
-    """Memberships Create
+    """Add a member to the project with a role (a supplier's member names its organisation)
+
+     Add a member to the project with a role (a supplier's member names its organisation).
 
     Args:
         project_id (UUID):

@@ -59,6 +59,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -82,7 +87,9 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Any | Problem]:
-    """Memberships Delete
+    """Remove a member from the project (a project keeps at least one admin)
+
+     Remove a member from the project (a project keeps at least one admin).
 
     Args:
         project_id (UUID):
@@ -114,7 +121,9 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> Any | Problem | None:
-    """Memberships Delete
+    """Remove a member from the project (a project keeps at least one admin)
+
+     Remove a member from the project (a project keeps at least one admin).
 
     Args:
         project_id (UUID):
@@ -141,7 +150,9 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Any | Problem]:
-    """Memberships Delete
+    """Remove a member from the project (a project keeps at least one admin)
+
+     Remove a member from the project (a project keeps at least one admin).
 
     Args:
         project_id (UUID):
@@ -171,7 +182,9 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> Any | Problem | None:
-    """Memberships Delete
+    """Remove a member from the project (a project keeps at least one admin)
+
+     Remove a member from the project (a project keeps at least one admin).
 
     Args:
         project_id (UUID):

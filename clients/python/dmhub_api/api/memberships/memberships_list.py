@@ -7,20 +7,32 @@ import httpx
 
 from ... import errors
 from ...client import AuthenticatedClient, Client
-from ...models.membership_read import MembershipRead
+from ...models.membership_page import MembershipPage
 from ...models.problem import Problem
-from ...types import Response
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     project_id: UUID,
+    *,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
 ) -> dict[str, Any]:
+
+    params: dict[str, Any] = {}
+
+    params["limit"] = limit
+
+    params["offset"] = offset
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
     _kwargs: dict[str, Any] = {
         "method": "get",
         "url": "/api/v1/projects/{project_id}/members".format(
             project_id=quote(str(project_id), safe=""),
         ),
+        "params": params,
     }
 
     return _kwargs
@@ -28,14 +40,9 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Problem | list[MembershipRead] | None:
+) -> MembershipPage | Problem | None:
     if response.status_code == 200:
-        response_200 = []
-        _response_200 = response.json()
-        for response_200_item_data in _response_200:
-            response_200_item = MembershipRead.from_dict(response_200_item_data)
-
-            response_200.append(response_200_item)
+        response_200 = MembershipPage.from_dict(response.json())
 
         return response_200
 
@@ -59,6 +66,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -67,7 +79,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[Problem | list[MembershipRead]]:
+) -> Response[MembershipPage | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -80,24 +92,30 @@ def sync_detailed(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Response[Problem | list[MembershipRead]]:
-    """Memberships List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[MembershipPage | Problem]:
+    """The project's members; a supplier sees only the members of its own organisation
 
      The project's members; a supplier sees only the members of its own organisation.
 
     Args:
         project_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[MembershipRead]]
+        Response[MembershipPage | Problem]
     """
 
     kwargs = _get_kwargs(
         project_id=project_id,
+        limit=limit,
+        offset=offset,
     )
 
     response = client.get_httpx_client().request(
@@ -111,25 +129,31 @@ def sync(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Problem | list[MembershipRead] | None:
-    """Memberships List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> MembershipPage | Problem | None:
+    """The project's members; a supplier sees only the members of its own organisation
 
      The project's members; a supplier sees only the members of its own organisation.
 
     Args:
         project_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[MembershipRead]
+        MembershipPage | Problem
     """
 
     return sync_detailed(
         project_id=project_id,
         client=client,
+        limit=limit,
+        offset=offset,
     ).parsed
 
 
@@ -137,24 +161,30 @@ async def asyncio_detailed(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Response[Problem | list[MembershipRead]]:
-    """Memberships List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[MembershipPage | Problem]:
+    """The project's members; a supplier sees only the members of its own organisation
 
      The project's members; a supplier sees only the members of its own organisation.
 
     Args:
         project_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[MembershipRead]]
+        Response[MembershipPage | Problem]
     """
 
     kwargs = _get_kwargs(
         project_id=project_id,
+        limit=limit,
+        offset=offset,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -166,25 +196,31 @@ async def asyncio(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Problem | list[MembershipRead] | None:
-    """Memberships List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> MembershipPage | Problem | None:
+    """The project's members; a supplier sees only the members of its own organisation
 
      The project's members; a supplier sees only the members of its own organisation.
 
     Args:
         project_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[MembershipRead]
+        MembershipPage | Problem
     """
 
     return (
         await asyncio_detailed(
             project_id=project_id,
             client=client,
+            limit=limit,
+            offset=offset,
         )
     ).parsed

@@ -1,3 +1,4 @@
+import datetime
 from http import HTTPStatus
 from typing import Any
 from urllib.parse import quote
@@ -7,8 +8,9 @@ import httpx
 
 from ... import errors
 from ...client import AuthenticatedClient, Client
-from ...models.model_read import ModelRead
+from ...models.model_page import ModelPage
 from ...models.models_list_item_type_0 import ModelsListItemType0
+from ...models.models_list_state_type_0 import ModelsListStateType0
 from ...models.problem import Problem
 from ...types import UNSET, Response, Unset
 
@@ -18,6 +20,10 @@ def _get_kwargs(
     *,
     equipment_id: None | Unset | UUID = UNSET,
     item: ModelsListItemType0 | None | Unset = UNSET,
+    state: ModelsListStateType0 | None | Unset = UNSET,
+    updated_since: datetime.datetime | None | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
 ) -> dict[str, Any]:
 
     params: dict[str, Any] = {}
@@ -40,6 +46,28 @@ def _get_kwargs(
         json_item = item
     params["item"] = json_item
 
+    json_state: None | str | Unset
+    if isinstance(state, Unset):
+        json_state = UNSET
+    elif isinstance(state, ModelsListStateType0):
+        json_state = state.value
+    else:
+        json_state = state
+    params["state"] = json_state
+
+    json_updated_since: None | str | Unset
+    if isinstance(updated_since, Unset):
+        json_updated_since = UNSET
+    elif isinstance(updated_since, datetime.datetime):
+        json_updated_since = updated_since.isoformat()
+    else:
+        json_updated_since = updated_since
+    params["updated_since"] = json_updated_since
+
+    params["limit"] = limit
+
+    params["offset"] = offset
+
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
     _kwargs: dict[str, Any] = {
@@ -55,14 +83,9 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Problem | list[ModelRead] | None:
+) -> ModelPage | Problem | None:
     if response.status_code == 200:
-        response_200 = []
-        _response_200 = response.json()
-        for response_200_item_data in _response_200:
-            response_200_item = ModelRead.from_dict(response_200_item_data)
-
-            response_200.append(response_200_item)
+        response_200 = ModelPage.from_dict(response.json())
 
         return response_200
 
@@ -86,6 +109,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -94,7 +122,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[Problem | list[ModelRead]]:
+) -> Response[ModelPage | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -109,28 +137,45 @@ def sync_detailed(
     client: AuthenticatedClient,
     equipment_id: None | Unset | UUID = UNSET,
     item: ModelsListItemType0 | None | Unset = UNSET,
-) -> Response[Problem | list[ModelRead]]:
-    """Models List
+    state: ModelsListStateType0 | None | Unset = UNSET,
+    updated_since: datetime.datetime | None | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[ModelPage | Problem]:
+    """The project's disturbance models, oldest first, filtered
 
-     The project's disturbance models (a supplier sees only its organisation's).
+     The project's disturbance models, oldest first, filtered (a supplier sees only its organisation's):
+    ``?state=approved`` the models a pipeline may fetch, ``&updated_since=…`` those changed since its
+    last
+    run.
 
     Args:
         project_id (UUID):
         equipment_id (None | Unset | UUID): only this equipment's models
         item (ModelsListItemType0 | None | Unset): only models of this requirement item
+        state (ModelsListStateType0 | None | Unset): only models with a version in this state
+            (approved: what pipelines fetch)
+        updated_since (datetime.datetime | None | Unset): only models changed at or after this
+            time (ISO 8601 with an offset): the model, a new version, or a version's state
+        limit (int | Unset):  Default: 100.
+        offset (int | Unset):  Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[ModelRead]]
+        Response[ModelPage | Problem]
     """
 
     kwargs = _get_kwargs(
         project_id=project_id,
         equipment_id=equipment_id,
         item=item,
+        state=state,
+        updated_since=updated_since,
+        limit=limit,
+        offset=offset,
     )
 
     response = client.get_httpx_client().request(
@@ -146,22 +191,35 @@ def sync(
     client: AuthenticatedClient,
     equipment_id: None | Unset | UUID = UNSET,
     item: ModelsListItemType0 | None | Unset = UNSET,
-) -> Problem | list[ModelRead] | None:
-    """Models List
+    state: ModelsListStateType0 | None | Unset = UNSET,
+    updated_since: datetime.datetime | None | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> ModelPage | Problem | None:
+    """The project's disturbance models, oldest first, filtered
 
-     The project's disturbance models (a supplier sees only its organisation's).
+     The project's disturbance models, oldest first, filtered (a supplier sees only its organisation's):
+    ``?state=approved`` the models a pipeline may fetch, ``&updated_since=…`` those changed since its
+    last
+    run.
 
     Args:
         project_id (UUID):
         equipment_id (None | Unset | UUID): only this equipment's models
         item (ModelsListItemType0 | None | Unset): only models of this requirement item
+        state (ModelsListStateType0 | None | Unset): only models with a version in this state
+            (approved: what pipelines fetch)
+        updated_since (datetime.datetime | None | Unset): only models changed at or after this
+            time (ISO 8601 with an offset): the model, a new version, or a version's state
+        limit (int | Unset):  Default: 100.
+        offset (int | Unset):  Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[ModelRead]
+        ModelPage | Problem
     """
 
     return sync_detailed(
@@ -169,6 +227,10 @@ def sync(
         client=client,
         equipment_id=equipment_id,
         item=item,
+        state=state,
+        updated_since=updated_since,
+        limit=limit,
+        offset=offset,
     ).parsed
 
 
@@ -178,28 +240,45 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     equipment_id: None | Unset | UUID = UNSET,
     item: ModelsListItemType0 | None | Unset = UNSET,
-) -> Response[Problem | list[ModelRead]]:
-    """Models List
+    state: ModelsListStateType0 | None | Unset = UNSET,
+    updated_since: datetime.datetime | None | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[ModelPage | Problem]:
+    """The project's disturbance models, oldest first, filtered
 
-     The project's disturbance models (a supplier sees only its organisation's).
+     The project's disturbance models, oldest first, filtered (a supplier sees only its organisation's):
+    ``?state=approved`` the models a pipeline may fetch, ``&updated_since=…`` those changed since its
+    last
+    run.
 
     Args:
         project_id (UUID):
         equipment_id (None | Unset | UUID): only this equipment's models
         item (ModelsListItemType0 | None | Unset): only models of this requirement item
+        state (ModelsListStateType0 | None | Unset): only models with a version in this state
+            (approved: what pipelines fetch)
+        updated_since (datetime.datetime | None | Unset): only models changed at or after this
+            time (ISO 8601 with an offset): the model, a new version, or a version's state
+        limit (int | Unset):  Default: 100.
+        offset (int | Unset):  Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[ModelRead]]
+        Response[ModelPage | Problem]
     """
 
     kwargs = _get_kwargs(
         project_id=project_id,
         equipment_id=equipment_id,
         item=item,
+        state=state,
+        updated_since=updated_since,
+        limit=limit,
+        offset=offset,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -213,22 +292,35 @@ async def asyncio(
     client: AuthenticatedClient,
     equipment_id: None | Unset | UUID = UNSET,
     item: ModelsListItemType0 | None | Unset = UNSET,
-) -> Problem | list[ModelRead] | None:
-    """Models List
+    state: ModelsListStateType0 | None | Unset = UNSET,
+    updated_since: datetime.datetime | None | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> ModelPage | Problem | None:
+    """The project's disturbance models, oldest first, filtered
 
-     The project's disturbance models (a supplier sees only its organisation's).
+     The project's disturbance models, oldest first, filtered (a supplier sees only its organisation's):
+    ``?state=approved`` the models a pipeline may fetch, ``&updated_since=…`` those changed since its
+    last
+    run.
 
     Args:
         project_id (UUID):
         equipment_id (None | Unset | UUID): only this equipment's models
         item (ModelsListItemType0 | None | Unset): only models of this requirement item
+        state (ModelsListStateType0 | None | Unset): only models with a version in this state
+            (approved: what pipelines fetch)
+        updated_since (datetime.datetime | None | Unset): only models changed at or after this
+            time (ISO 8601 with an offset): the model, a new version, or a version's state
+        limit (int | Unset):  Default: 100.
+        offset (int | Unset):  Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[ModelRead]
+        ModelPage | Problem
     """
 
     return (
@@ -237,5 +329,9 @@ async def asyncio(
             client=client,
             equipment_id=equipment_id,
             item=item,
+            state=state,
+            updated_since=updated_since,
+            limit=limit,
+            offset=offset,
         )
     ).parsed

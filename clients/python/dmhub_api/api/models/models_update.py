@@ -70,6 +70,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -94,7 +99,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: ModelUpdate,
 ) -> Response[ModelRead | Problem]:
-    """Models Update
+    """Rename or describe a model (its versions do not change)
 
      Rename or describe a model (its versions do not change).
 
@@ -131,7 +136,7 @@ def sync(
     client: AuthenticatedClient,
     body: ModelUpdate,
 ) -> ModelRead | Problem | None:
-    """Models Update
+    """Rename or describe a model (its versions do not change)
 
      Rename or describe a model (its versions do not change).
 
@@ -163,7 +168,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: ModelUpdate,
 ) -> Response[ModelRead | Problem]:
-    """Models Update
+    """Rename or describe a model (its versions do not change)
 
      Rename or describe a model (its versions do not change).
 
@@ -198,7 +203,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: ModelUpdate,
 ) -> ModelRead | Problem | None:
-    """Models Update
+    """Rename or describe a model (its versions do not change)
 
      Rename or describe a model (its versions do not change).
 

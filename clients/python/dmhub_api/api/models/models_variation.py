@@ -68,6 +68,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -91,7 +96,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: VariationRequest,
 ) -> Response[Problem | VariationRead]:
-    """Models Variation
+    """Combine several units or runs of one axis
 
      Combine several units or runs of one axis (table 6.3.5-1): worst-case, margin (nominal × factor or
     + percent %) or statistical (mean + kσ, RMS), per bin on one grid or per line matched by frequency.
@@ -129,7 +134,7 @@ def sync(
     client: AuthenticatedClient,
     body: VariationRequest,
 ) -> Problem | VariationRead | None:
-    """Models Variation
+    """Combine several units or runs of one axis
 
      Combine several units or runs of one axis (table 6.3.5-1): worst-case, margin (nominal × factor or
     + percent %) or statistical (mean + kσ, RMS), per bin on one grid or per line matched by frequency.
@@ -162,7 +167,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: VariationRequest,
 ) -> Response[Problem | VariationRead]:
-    """Models Variation
+    """Combine several units or runs of one axis
 
      Combine several units or runs of one axis (table 6.3.5-1): worst-case, margin (nominal × factor or
     + percent %) or statistical (mean + kσ, RMS), per bin on one grid or per line matched by frequency.
@@ -198,7 +203,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: VariationRequest,
 ) -> Problem | VariationRead | None:
-    """Models Variation
+    """Combine several units or runs of one axis
 
      Combine several units or runs of one axis (table 6.3.5-1): worst-case, margin (nominal × factor or
     + percent %) or statistical (mean + kσ, RMS), per bin on one grid or per line matched by frequency.

@@ -80,6 +80,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -104,7 +109,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: LinesBuild | SpectrumBuild | StatisticsBuild | WaterfallBuild,
 ) -> Response[Problem | VersionRead]:
-    """Models Versions Build
+    """A new draft version built from analysis results: `source` `lines`
 
      A new draft version built from analysis results: ``source`` ``lines`` (line spectrum), ``spectrum``
     (PSD / narrowband envelope of several runs or units, ``variation`` says how they are combined),
@@ -145,7 +150,7 @@ def sync(
     client: AuthenticatedClient,
     body: LinesBuild | SpectrumBuild | StatisticsBuild | WaterfallBuild,
 ) -> Problem | VersionRead | None:
-    """Models Versions Build
+    """A new draft version built from analysis results: `source` `lines`
 
      A new draft version built from analysis results: ``source`` ``lines`` (line spectrum), ``spectrum``
     (PSD / narrowband envelope of several runs or units, ``variation`` says how they are combined),
@@ -181,7 +186,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: LinesBuild | SpectrumBuild | StatisticsBuild | WaterfallBuild,
 ) -> Response[Problem | VersionRead]:
-    """Models Versions Build
+    """A new draft version built from analysis results: `source` `lines`
 
      A new draft version built from analysis results: ``source`` ``lines`` (line spectrum), ``spectrum``
     (PSD / narrowband envelope of several runs or units, ``variation`` says how they are combined),
@@ -220,7 +225,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: LinesBuild | SpectrumBuild | StatisticsBuild | WaterfallBuild,
 ) -> Problem | VersionRead | None:
-    """Models Versions Build
+    """A new draft version built from analysis results: `source` `lines`
 
      A new draft version built from analysis results: ``source`` ``lines`` (line spectrum), ``spectrum``
     (PSD / narrowband envelope of several runs or units, ``variation`` says how they are combined),

@@ -70,6 +70,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -94,7 +99,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: VersionCreate,
 ) -> Response[Problem | VersionRead]:
-    """Models Versions Create
+    """A new draft version with one representation per axis
 
      A new draft version with one representation per axis. Each representation is checked by the
     science (a bad one answers 422 naming ``["body", "representations", i, field]``) and stored in its
@@ -133,7 +138,7 @@ def sync(
     client: AuthenticatedClient,
     body: VersionCreate,
 ) -> Problem | VersionRead | None:
-    """Models Versions Create
+    """A new draft version with one representation per axis
 
      A new draft version with one representation per axis. Each representation is checked by the
     science (a bad one answers 422 naming ``["body", "representations", i, field]``) and stored in its
@@ -167,7 +172,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: VersionCreate,
 ) -> Response[Problem | VersionRead]:
-    """Models Versions Create
+    """A new draft version with one representation per axis
 
      A new draft version with one representation per axis. Each representation is checked by the
     science (a bad one answers 422 naming ``["body", "representations", i, field]``) and stored in its
@@ -204,7 +209,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: VersionCreate,
 ) -> Problem | VersionRead | None:
-    """Models Versions Create
+    """A new draft version with one representation per axis
 
      A new draft version with one representation per axis. Each representation is checked by the
     science (a bad one answers 422 naming ``["body", "representations", i, field]``) and stored in its

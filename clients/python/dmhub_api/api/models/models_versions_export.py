@@ -20,6 +20,9 @@ def _get_kwargs(
     *,
     format_: ModelsVersionsExportFormat | Unset = ModelsVersionsExportFormat.JSON,
     axis: None | str | Unset = UNSET,
+    grid_id: int | Unset = 1,
+    first_id: int | Unset = 1000,
+    speed_rpm: float | None | Unset = UNSET,
     table: ModelsVersionsExportTable | Unset = ModelsVersionsExportTable.REPRESENTATION,
 ) -> dict[str, Any]:
 
@@ -37,6 +40,17 @@ def _get_kwargs(
     else:
         json_axis = axis
     params["axis"] = json_axis
+
+    params["grid_id"] = grid_id
+
+    params["first_id"] = first_id
+
+    json_speed_rpm: float | None | Unset
+    if isinstance(speed_rpm, Unset):
+        json_speed_rpm = UNSET
+    else:
+        json_speed_rpm = speed_rpm
+    params["speed_rpm"] = json_speed_rpm
 
     json_table: str | Unset = UNSET
     if not isinstance(table, Unset):
@@ -86,6 +100,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -111,9 +130,12 @@ def sync_detailed(
     client: AuthenticatedClient,
     format_: ModelsVersionsExportFormat | Unset = ModelsVersionsExportFormat.JSON,
     axis: None | str | Unset = UNSET,
+    grid_id: int | Unset = 1,
+    first_id: int | Unset = 1000,
+    speed_rpm: float | None | Unset = UNSET,
     table: ModelsVersionsExportTable | Unset = ModelsVersionsExportTable.REPRESENTATION,
 ) -> Response[Any | Problem]:
-    """Models Versions Export
+    """The version for system analyses: the versioned JSON document `dmhub.disturbance-model/1`
 
      The version for system analyses: the versioned JSON document ``dmhub.disturbance-model/1`` (re-
     imports
@@ -124,9 +146,16 @@ def sync_detailed(
         project_id (UUID):
         model_id (UUID):
         version_id (UUID):
-        format_ (ModelsVersionsExportFormat | Unset): json, csv (one axis), mat or h5 Default:
-            ModelsVersionsExportFormat.JSON.
-        axis (None | str | Unset): csv: the axis (required when there are several)
+        format_ (ModelsVersionsExportFormat | Unset): json, csv (every axis, or one with axis),
+            mat, h5 or bdf (NASTRAN bulk data) Default: ModelsVersionsExportFormat.JSON.
+        axis (None | str | Unset): csv: one axis in the per-axis layout (without: one CSV of every
+            axis)
+        grid_id (int | Unset): bdf: the GRID the interface DOFs (Fx … Mz = 1 … 6) act at Default:
+            1.
+        first_id (int | Unset): bdf: the first id of the DLOAD/RLOAD2/DAREA/TABLED1/RANDPS sets
+            Default: 1000.
+        speed_rpm (float | None | Unset): bdf: the speed [rpm] to evaluate a harmonic model or
+            speed spectrum at
         table (ModelsVersionsExportTable | Unset): csv: an axis's representation (default) or the
             cross-spectral matrix (long: frequency, axis_i, axis_j, re, im, unit, phase_rad,
             coherence) Default: ModelsVersionsExportTable.REPRESENTATION.
@@ -145,6 +174,9 @@ def sync_detailed(
         version_id=version_id,
         format_=format_,
         axis=axis,
+        grid_id=grid_id,
+        first_id=first_id,
+        speed_rpm=speed_rpm,
         table=table,
     )
 
@@ -163,9 +195,12 @@ def sync(
     client: AuthenticatedClient,
     format_: ModelsVersionsExportFormat | Unset = ModelsVersionsExportFormat.JSON,
     axis: None | str | Unset = UNSET,
+    grid_id: int | Unset = 1,
+    first_id: int | Unset = 1000,
+    speed_rpm: float | None | Unset = UNSET,
     table: ModelsVersionsExportTable | Unset = ModelsVersionsExportTable.REPRESENTATION,
 ) -> Any | Problem | None:
-    """Models Versions Export
+    """The version for system analyses: the versioned JSON document `dmhub.disturbance-model/1`
 
      The version for system analyses: the versioned JSON document ``dmhub.disturbance-model/1`` (re-
     imports
@@ -176,9 +211,16 @@ def sync(
         project_id (UUID):
         model_id (UUID):
         version_id (UUID):
-        format_ (ModelsVersionsExportFormat | Unset): json, csv (one axis), mat or h5 Default:
-            ModelsVersionsExportFormat.JSON.
-        axis (None | str | Unset): csv: the axis (required when there are several)
+        format_ (ModelsVersionsExportFormat | Unset): json, csv (every axis, or one with axis),
+            mat, h5 or bdf (NASTRAN bulk data) Default: ModelsVersionsExportFormat.JSON.
+        axis (None | str | Unset): csv: one axis in the per-axis layout (without: one CSV of every
+            axis)
+        grid_id (int | Unset): bdf: the GRID the interface DOFs (Fx … Mz = 1 … 6) act at Default:
+            1.
+        first_id (int | Unset): bdf: the first id of the DLOAD/RLOAD2/DAREA/TABLED1/RANDPS sets
+            Default: 1000.
+        speed_rpm (float | None | Unset): bdf: the speed [rpm] to evaluate a harmonic model or
+            speed spectrum at
         table (ModelsVersionsExportTable | Unset): csv: an axis's representation (default) or the
             cross-spectral matrix (long: frequency, axis_i, axis_j, re, im, unit, phase_rad,
             coherence) Default: ModelsVersionsExportTable.REPRESENTATION.
@@ -198,6 +240,9 @@ def sync(
         client=client,
         format_=format_,
         axis=axis,
+        grid_id=grid_id,
+        first_id=first_id,
+        speed_rpm=speed_rpm,
         table=table,
     ).parsed
 
@@ -210,9 +255,12 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     format_: ModelsVersionsExportFormat | Unset = ModelsVersionsExportFormat.JSON,
     axis: None | str | Unset = UNSET,
+    grid_id: int | Unset = 1,
+    first_id: int | Unset = 1000,
+    speed_rpm: float | None | Unset = UNSET,
     table: ModelsVersionsExportTable | Unset = ModelsVersionsExportTable.REPRESENTATION,
 ) -> Response[Any | Problem]:
-    """Models Versions Export
+    """The version for system analyses: the versioned JSON document `dmhub.disturbance-model/1`
 
      The version for system analyses: the versioned JSON document ``dmhub.disturbance-model/1`` (re-
     imports
@@ -223,9 +271,16 @@ async def asyncio_detailed(
         project_id (UUID):
         model_id (UUID):
         version_id (UUID):
-        format_ (ModelsVersionsExportFormat | Unset): json, csv (one axis), mat or h5 Default:
-            ModelsVersionsExportFormat.JSON.
-        axis (None | str | Unset): csv: the axis (required when there are several)
+        format_ (ModelsVersionsExportFormat | Unset): json, csv (every axis, or one with axis),
+            mat, h5 or bdf (NASTRAN bulk data) Default: ModelsVersionsExportFormat.JSON.
+        axis (None | str | Unset): csv: one axis in the per-axis layout (without: one CSV of every
+            axis)
+        grid_id (int | Unset): bdf: the GRID the interface DOFs (Fx … Mz = 1 … 6) act at Default:
+            1.
+        first_id (int | Unset): bdf: the first id of the DLOAD/RLOAD2/DAREA/TABLED1/RANDPS sets
+            Default: 1000.
+        speed_rpm (float | None | Unset): bdf: the speed [rpm] to evaluate a harmonic model or
+            speed spectrum at
         table (ModelsVersionsExportTable | Unset): csv: an axis's representation (default) or the
             cross-spectral matrix (long: frequency, axis_i, axis_j, re, im, unit, phase_rad,
             coherence) Default: ModelsVersionsExportTable.REPRESENTATION.
@@ -244,6 +299,9 @@ async def asyncio_detailed(
         version_id=version_id,
         format_=format_,
         axis=axis,
+        grid_id=grid_id,
+        first_id=first_id,
+        speed_rpm=speed_rpm,
         table=table,
     )
 
@@ -260,9 +318,12 @@ async def asyncio(
     client: AuthenticatedClient,
     format_: ModelsVersionsExportFormat | Unset = ModelsVersionsExportFormat.JSON,
     axis: None | str | Unset = UNSET,
+    grid_id: int | Unset = 1,
+    first_id: int | Unset = 1000,
+    speed_rpm: float | None | Unset = UNSET,
     table: ModelsVersionsExportTable | Unset = ModelsVersionsExportTable.REPRESENTATION,
 ) -> Any | Problem | None:
-    """Models Versions Export
+    """The version for system analyses: the versioned JSON document `dmhub.disturbance-model/1`
 
      The version for system analyses: the versioned JSON document ``dmhub.disturbance-model/1`` (re-
     imports
@@ -273,9 +334,16 @@ async def asyncio(
         project_id (UUID):
         model_id (UUID):
         version_id (UUID):
-        format_ (ModelsVersionsExportFormat | Unset): json, csv (one axis), mat or h5 Default:
-            ModelsVersionsExportFormat.JSON.
-        axis (None | str | Unset): csv: the axis (required when there are several)
+        format_ (ModelsVersionsExportFormat | Unset): json, csv (every axis, or one with axis),
+            mat, h5 or bdf (NASTRAN bulk data) Default: ModelsVersionsExportFormat.JSON.
+        axis (None | str | Unset): csv: one axis in the per-axis layout (without: one CSV of every
+            axis)
+        grid_id (int | Unset): bdf: the GRID the interface DOFs (Fx … Mz = 1 … 6) act at Default:
+            1.
+        first_id (int | Unset): bdf: the first id of the DLOAD/RLOAD2/DAREA/TABLED1/RANDPS sets
+            Default: 1000.
+        speed_rpm (float | None | Unset): bdf: the speed [rpm] to evaluate a harmonic model or
+            speed spectrum at
         table (ModelsVersionsExportTable | Unset): csv: an axis's representation (default) or the
             cross-spectral matrix (long: frequency, axis_i, axis_j, re, im, unit, phase_rad,
             coherence) Default: ModelsVersionsExportTable.REPRESENTATION.
@@ -296,6 +364,9 @@ async def asyncio(
             client=client,
             format_=format_,
             axis=axis,
+            grid_id=grid_id,
+            first_id=first_id,
+            speed_rpm=speed_rpm,
             table=table,
         )
     ).parsed

@@ -118,6 +118,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -151,7 +156,7 @@ def sync_detailed(
     requirement_set_id: None | Unset | UUID = UNSET,
     max_points: int | Unset = 2000,
 ) -> Response[ModelsVersionsFigureResponseModelsVersionsFigure | Problem]:
-    """Models Versions Figure
+    """The version evaluated like `…/spectrum` as the standard plotly figure: a spectrum per axis
 
      The version evaluated like ``…/spectrum`` as the standard plotly figure: a spectrum per axis (one
     row each) or a stem plot of the lines, optionally with a requirement set's envelope lines.
@@ -216,7 +221,7 @@ def sync(
     requirement_set_id: None | Unset | UUID = UNSET,
     max_points: int | Unset = 2000,
 ) -> ModelsVersionsFigureResponseModelsVersionsFigure | Problem | None:
-    """Models Versions Figure
+    """The version evaluated like `…/spectrum` as the standard plotly figure: a spectrum per axis
 
      The version evaluated like ``…/spectrum`` as the standard plotly figure: a spectrum per axis (one
     row each) or a stem plot of the lines, optionally with a requirement set's envelope lines.
@@ -276,7 +281,7 @@ async def asyncio_detailed(
     requirement_set_id: None | Unset | UUID = UNSET,
     max_points: int | Unset = 2000,
 ) -> Response[ModelsVersionsFigureResponseModelsVersionsFigure | Problem]:
-    """Models Versions Figure
+    """The version evaluated like `…/spectrum` as the standard plotly figure: a spectrum per axis
 
      The version evaluated like ``…/spectrum`` as the standard plotly figure: a spectrum per axis (one
     row each) or a stem plot of the lines, optionally with a requirement set's envelope lines.
@@ -339,7 +344,7 @@ async def asyncio(
     requirement_set_id: None | Unset | UUID = UNSET,
     max_points: int | Unset = 2000,
 ) -> ModelsVersionsFigureResponseModelsVersionsFigure | Problem | None:
-    """Models Versions Figure
+    """The version evaluated like `…/spectrum` as the standard plotly figure: a spectrum per axis
 
      The version evaluated like ``…/spectrum`` as the standard plotly figure: a spectrum per axis (one
     row each) or a stem plot of the lines, optionally with a requirement set's envelope lines.

@@ -58,6 +58,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -82,7 +87,9 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Problem | VersionRead]:
-    """Models Versions Get
+    """One version of a model: representations, conditions of use, provenance, review actions
+
+     One version of a model: representations, conditions of use, provenance, review actions.
 
     Args:
         project_id (UUID):
@@ -117,7 +124,9 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> Problem | VersionRead | None:
-    """Models Versions Get
+    """One version of a model: representations, conditions of use, provenance, review actions
+
+     One version of a model: representations, conditions of use, provenance, review actions.
 
     Args:
         project_id (UUID):
@@ -147,7 +156,9 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Problem | VersionRead]:
-    """Models Versions Get
+    """One version of a model: representations, conditions of use, provenance, review actions
+
+     One version of a model: representations, conditions of use, provenance, review actions.
 
     Args:
         project_id (UUID):
@@ -180,7 +191,9 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> Problem | VersionRead | None:
-    """Models Versions Get
+    """One version of a model: representations, conditions of use, provenance, review actions
+
+     One version of a model: representations, conditions of use, provenance, review actions.
 
     Args:
         project_id (UUID):

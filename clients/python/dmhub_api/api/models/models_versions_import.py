@@ -70,6 +70,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -94,7 +99,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: DisturbanceModelDocument,
 ) -> Response[Problem | VersionRead]:
-    """Models Versions Import
+    """A new draft version from an exported `dmhub.disturbance-model/1` document (`…/export?format=json`)
 
      A new draft version from an exported ``dmhub.disturbance-model/1`` document
     (``…/export?format=json``).
@@ -107,8 +112,12 @@ def sync_detailed(
         body (DisturbanceModelDocument): An exported version to import (``dmhub.disturbance-
             model/1``); ``model``, ``version`` and the
             other descriptive keys are informative — the new version takes ``conditions``,
-            ``representations``
-            and ``variation``, and records the rest in its provenance.
+            ``representations``,
+            ``variation`` and ``cross_spectra``, and records the rest in its provenance. The derived
+            keys
+            (``schema_url``, ``units``, ``phases``, the conditions' ``speed_*_rad_s`` and ``units``)
+            are
+            accepted and recomputed on export.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -138,7 +147,7 @@ def sync(
     client: AuthenticatedClient,
     body: DisturbanceModelDocument,
 ) -> Problem | VersionRead | None:
-    """Models Versions Import
+    """A new draft version from an exported `dmhub.disturbance-model/1` document (`…/export?format=json`)
 
      A new draft version from an exported ``dmhub.disturbance-model/1`` document
     (``…/export?format=json``).
@@ -151,8 +160,12 @@ def sync(
         body (DisturbanceModelDocument): An exported version to import (``dmhub.disturbance-
             model/1``); ``model``, ``version`` and the
             other descriptive keys are informative — the new version takes ``conditions``,
-            ``representations``
-            and ``variation``, and records the rest in its provenance.
+            ``representations``,
+            ``variation`` and ``cross_spectra``, and records the rest in its provenance. The derived
+            keys
+            (``schema_url``, ``units``, ``phases``, the conditions' ``speed_*_rad_s`` and ``units``)
+            are
+            accepted and recomputed on export.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -177,7 +190,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: DisturbanceModelDocument,
 ) -> Response[Problem | VersionRead]:
-    """Models Versions Import
+    """A new draft version from an exported `dmhub.disturbance-model/1` document (`…/export?format=json`)
 
      A new draft version from an exported ``dmhub.disturbance-model/1`` document
     (``…/export?format=json``).
@@ -190,8 +203,12 @@ async def asyncio_detailed(
         body (DisturbanceModelDocument): An exported version to import (``dmhub.disturbance-
             model/1``); ``model``, ``version`` and the
             other descriptive keys are informative — the new version takes ``conditions``,
-            ``representations``
-            and ``variation``, and records the rest in its provenance.
+            ``representations``,
+            ``variation`` and ``cross_spectra``, and records the rest in its provenance. The derived
+            keys
+            (``schema_url``, ``units``, ``phases``, the conditions' ``speed_*_rad_s`` and ``units``)
+            are
+            accepted and recomputed on export.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -219,7 +236,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: DisturbanceModelDocument,
 ) -> Problem | VersionRead | None:
-    """Models Versions Import
+    """A new draft version from an exported `dmhub.disturbance-model/1` document (`…/export?format=json`)
 
      A new draft version from an exported ``dmhub.disturbance-model/1`` document
     (``…/export?format=json``).
@@ -232,8 +249,12 @@ async def asyncio(
         body (DisturbanceModelDocument): An exported version to import (``dmhub.disturbance-
             model/1``); ``model``, ``version`` and the
             other descriptive keys are informative — the new version takes ``conditions``,
-            ``representations``
-            and ``variation``, and records the rest in its provenance.
+            ``representations``,
+            ``variation`` and ``cross_spectra``, and records the rest in its provenance. The derived
+            keys
+            (``schema_url``, ``units``, ``phases``, the conditions' ``speed_*_rad_s`` and ``units``)
+            are
+            accepted and recomputed on export.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.

@@ -101,6 +101,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -132,7 +137,8 @@ def sync_detailed(
     speed_rpm: float | None | Unset = UNSET,
     axis: list[str] | None | Unset = UNSET,
 ) -> Response[Problem | SpectrumEvaluation]:
-    """Models Versions Spectrum
+    """The version evaluated on a frequency grid: per axis the PSD [unit²/Hz] or the narrowband RMS per bin
+    of Δf [unit rms] on the bins k·Δf in [f_min_hz
 
      The version evaluated on a frequency grid: per axis the PSD [unit²/Hz] or the narrowband RMS per bin
     of Δf [unit rms] on the bins k·Δf in [f_min_hz, f_max_hz], or the lines (0-p or rms). Lines have no
@@ -192,7 +198,8 @@ def sync(
     speed_rpm: float | None | Unset = UNSET,
     axis: list[str] | None | Unset = UNSET,
 ) -> Problem | SpectrumEvaluation | None:
-    """Models Versions Spectrum
+    """The version evaluated on a frequency grid: per axis the PSD [unit²/Hz] or the narrowband RMS per bin
+    of Δf [unit rms] on the bins k·Δf in [f_min_hz
 
      The version evaluated on a frequency grid: per axis the PSD [unit²/Hz] or the narrowband RMS per bin
     of Δf [unit rms] on the bins k·Δf in [f_min_hz, f_max_hz], or the lines (0-p or rms). Lines have no
@@ -247,7 +254,8 @@ async def asyncio_detailed(
     speed_rpm: float | None | Unset = UNSET,
     axis: list[str] | None | Unset = UNSET,
 ) -> Response[Problem | SpectrumEvaluation]:
-    """Models Versions Spectrum
+    """The version evaluated on a frequency grid: per axis the PSD [unit²/Hz] or the narrowband RMS per bin
+    of Δf [unit rms] on the bins k·Δf in [f_min_hz
 
      The version evaluated on a frequency grid: per axis the PSD [unit²/Hz] or the narrowband RMS per bin
     of Δf [unit rms] on the bins k·Δf in [f_min_hz, f_max_hz], or the lines (0-p or rms). Lines have no
@@ -305,7 +313,8 @@ async def asyncio(
     speed_rpm: float | None | Unset = UNSET,
     axis: list[str] | None | Unset = UNSET,
 ) -> Problem | SpectrumEvaluation | None:
-    """Models Versions Spectrum
+    """The version evaluated on a frequency grid: per axis the PSD [unit²/Hz] or the narrowband RMS per bin
+    of Δf [unit rms] on the bins k·Δf in [f_min_hz
 
      The version evaluated on a frequency grid: per axis the PSD [unit²/Hz] or the narrowband RMS per bin
     of Δf [unit rms] on the bins k·Δf in [f_min_hz, f_max_hz], or the lines (0-p or rms). Lines have no

@@ -92,6 +92,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -120,7 +125,7 @@ def sync_detailed(
     | Unset = ModelsVersionsSpeedFigureColourScale.DB,
     max_bins: int | Unset = 1024,
 ) -> Response[ModelsVersionsSpeedFigureResponseModelsVersionsSpeedFigure | Problem]:
-    """Models Versions Speed Figure
+    """The spectra a speed spectrum stores, one per measured speed, as the standard waterfall heatmap
 
      The spectra a speed spectrum stores, one per measured speed, as the standard waterfall heatmap
     (frequency [Hz] across, speed [rpm] up, colour the model's PSD or narrowband RMS): the measurements
@@ -171,7 +176,7 @@ def sync(
     | Unset = ModelsVersionsSpeedFigureColourScale.DB,
     max_bins: int | Unset = 1024,
 ) -> ModelsVersionsSpeedFigureResponseModelsVersionsSpeedFigure | Problem | None:
-    """Models Versions Speed Figure
+    """The spectra a speed spectrum stores, one per measured speed, as the standard waterfall heatmap
 
      The spectra a speed spectrum stores, one per measured speed, as the standard waterfall heatmap
     (frequency [Hz] across, speed [rpm] up, colour the model's PSD or narrowband RMS): the measurements
@@ -217,7 +222,7 @@ async def asyncio_detailed(
     | Unset = ModelsVersionsSpeedFigureColourScale.DB,
     max_bins: int | Unset = 1024,
 ) -> Response[ModelsVersionsSpeedFigureResponseModelsVersionsSpeedFigure | Problem]:
-    """Models Versions Speed Figure
+    """The spectra a speed spectrum stores, one per measured speed, as the standard waterfall heatmap
 
      The spectra a speed spectrum stores, one per measured speed, as the standard waterfall heatmap
     (frequency [Hz] across, speed [rpm] up, colour the model's PSD or narrowband RMS): the measurements
@@ -266,7 +271,7 @@ async def asyncio(
     | Unset = ModelsVersionsSpeedFigureColourScale.DB,
     max_bins: int | Unset = 1024,
 ) -> ModelsVersionsSpeedFigureResponseModelsVersionsSpeedFigure | Problem | None:
-    """Models Versions Speed Figure
+    """The spectra a speed spectrum stores, one per measured speed, as the standard waterfall heatmap
 
      The spectra a speed spectrum stores, one per measured speed, as the standard waterfall heatmap
     (frequency [Hz] across, speed [rpm] up, colour the model's PSD or narrowband RMS): the measurements

@@ -97,6 +97,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -126,7 +131,8 @@ def sync_detailed(
     speed_rpm: float | None | Unset = UNSET,
     axis: list[str] | None | Unset = UNSET,
 ) -> Response[Problem | TimeSeriesEvaluation]:
-    """Models Versions Time Series
+    """The version as a time series at `fs_hz` for `duration_s`, with the phases as given or random from a
+    recorded seed
 
      The version as a time series at ``fs_hz`` for ``duration_s``, with the phases as given or random
     from a recorded seed (each axis reports the phases and seed it used).
@@ -180,7 +186,8 @@ def sync(
     speed_rpm: float | None | Unset = UNSET,
     axis: list[str] | None | Unset = UNSET,
 ) -> Problem | TimeSeriesEvaluation | None:
-    """Models Versions Time Series
+    """The version as a time series at `fs_hz` for `duration_s`, with the phases as given or random from a
+    recorded seed
 
      The version as a time series at ``fs_hz`` for ``duration_s``, with the phases as given or random
     from a recorded seed (each axis reports the phases and seed it used).
@@ -229,7 +236,8 @@ async def asyncio_detailed(
     speed_rpm: float | None | Unset = UNSET,
     axis: list[str] | None | Unset = UNSET,
 ) -> Response[Problem | TimeSeriesEvaluation]:
-    """Models Versions Time Series
+    """The version as a time series at `fs_hz` for `duration_s`, with the phases as given or random from a
+    recorded seed
 
      The version as a time series at ``fs_hz`` for ``duration_s``, with the phases as given or random
     from a recorded seed (each axis reports the phases and seed it used).
@@ -281,7 +289,8 @@ async def asyncio(
     speed_rpm: float | None | Unset = UNSET,
     axis: list[str] | None | Unset = UNSET,
 ) -> Problem | TimeSeriesEvaluation | None:
-    """Models Versions Time Series
+    """The version as a time series at `fs_hz` for `duration_s`, with the phases as given or random from a
+    recorded seed
 
      The version as a time series at ``fs_hz`` for ``duration_s``, with the phases as given or random
     from a recorded seed (each axis reports the phases and seed it used).

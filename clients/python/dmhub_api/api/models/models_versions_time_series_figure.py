@@ -108,6 +108,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -142,7 +147,7 @@ def sync_detailed(
 ) -> Response[
     ModelsVersionsTimeSeriesFigureResponseModelsVersionsTimeSeriesFigure | Problem
 ]:
-    """Models Versions Time Series Figure
+    """The version evaluated like `…/time-series` as the standard time-series figure
 
      The version evaluated like ``…/time-series`` as the standard time-series figure
     (:func:`dmhub.figures.timeseries_figure`): one row per unit (forces in N together, torques in N m
@@ -208,7 +213,7 @@ def sync(
     | Problem
     | None
 ):
-    """Models Versions Time Series Figure
+    """The version evaluated like `…/time-series` as the standard time-series figure
 
      The version evaluated like ``…/time-series`` as the standard time-series figure
     (:func:`dmhub.figures.timeseries_figure`): one row per unit (forces in N together, torques in N m
@@ -267,7 +272,7 @@ async def asyncio_detailed(
 ) -> Response[
     ModelsVersionsTimeSeriesFigureResponseModelsVersionsTimeSeriesFigure | Problem
 ]:
-    """Models Versions Time Series Figure
+    """The version evaluated like `…/time-series` as the standard time-series figure
 
      The version evaluated like ``…/time-series`` as the standard time-series figure
     (:func:`dmhub.figures.timeseries_figure`): one row per unit (forces in N together, torques in N m
@@ -331,7 +336,7 @@ async def asyncio(
     | Problem
     | None
 ):
-    """Models Versions Time Series Figure
+    """The version evaluated like `…/time-series` as the standard time-series figure
 
      The version evaluated like ``…/time-series`` as the standard time-series figure
     (:func:`dmhub.figures.timeseries_figure`): one row per unit (forces in N together, torques in N m

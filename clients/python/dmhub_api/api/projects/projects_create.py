@@ -63,6 +63,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -85,7 +90,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: ProjectCreate,
 ) -> Response[Problem | ProjectRead]:
-    """Projects Create
+    """Create a project; then add its members (at least one admin) under /projects/{id}/members
 
      Create a project; then add its members (at least one admin) under /projects/{id}/members.
 
@@ -116,7 +121,7 @@ def sync(
     client: AuthenticatedClient,
     body: ProjectCreate,
 ) -> Problem | ProjectRead | None:
-    """Projects Create
+    """Create a project; then add its members (at least one admin) under /projects/{id}/members
 
      Create a project; then add its members (at least one admin) under /projects/{id}/members.
 
@@ -142,7 +147,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: ProjectCreate,
 ) -> Response[Problem | ProjectRead]:
-    """Projects Create
+    """Create a project; then add its members (at least one admin) under /projects/{id}/members
 
      Create a project; then add its members (at least one admin) under /projects/{id}/members.
 
@@ -171,7 +176,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: ProjectCreate,
 ) -> Problem | ProjectRead | None:
-    """Projects Create
+    """Create a project; then add its members (at least one admin) under /projects/{id}/members
 
      Create a project; then add its members (at least one admin) under /projects/{id}/members.
 

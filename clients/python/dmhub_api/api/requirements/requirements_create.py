@@ -68,6 +68,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -91,7 +96,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: RequirementSetCreate,
 ) -> Response[Problem | RequirementSetRead]:
-    """Requirements Create
+    """A requirement set: envelope lines per axis for one requirement item
 
      A requirement set: envelope lines per axis for one requirement item. Each line, axis and segment
     is checked (a bad one answers 422 naming ``["body", "lines", i, "axes", j, "segments", k, field]``).
@@ -126,7 +131,7 @@ def sync(
     client: AuthenticatedClient,
     body: RequirementSetCreate,
 ) -> Problem | RequirementSetRead | None:
-    """Requirements Create
+    """A requirement set: envelope lines per axis for one requirement item
 
      A requirement set: envelope lines per axis for one requirement item. Each line, axis and segment
     is checked (a bad one answers 422 naming ``["body", "lines", i, "axes", j, "segments", k, field]``).
@@ -156,7 +161,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: RequirementSetCreate,
 ) -> Response[Problem | RequirementSetRead]:
-    """Requirements Create
+    """A requirement set: envelope lines per axis for one requirement item
 
      A requirement set: envelope lines per axis for one requirement item. Each line, axis and segment
     is checked (a bad one answers 422 naming ``["body", "lines", i, "axes", j, "segments", k, field]``).
@@ -189,7 +194,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: RequirementSetCreate,
 ) -> Problem | RequirementSetRead | None:
-    """Requirements Create
+    """A requirement set: envelope lines per axis for one requirement item
 
      A requirement set: envelope lines per axis for one requirement item. Each line, axis and segment
     is checked (a bad one answers 422 naming ``["body", "lines", i, "axes", j, "segments", k, field]``).

@@ -97,6 +97,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -125,7 +130,7 @@ def sync_detailed(
     scale: RequirementsEnvelopeScale | Unset = RequirementsEnvelopeScale.LOG,
     delta_f_hz: float | None | Unset = UNSET,
 ) -> Response[EnvelopeEvaluation | Problem]:
-    """Requirements Envelope
+    """The set's envelopes on a grid: `n_points` log- or linearly spaced in [f_min_hz, f_max_hz]
 
      The set's envelopes on a grid: ``n_points`` log- or linearly spaced in [f_min_hz, f_max_hz] (default
     the band), or the bins k·Δf with ``delta_f_hz``; null outside the band.
@@ -175,7 +180,7 @@ def sync(
     scale: RequirementsEnvelopeScale | Unset = RequirementsEnvelopeScale.LOG,
     delta_f_hz: float | None | Unset = UNSET,
 ) -> EnvelopeEvaluation | Problem | None:
-    """Requirements Envelope
+    """The set's envelopes on a grid: `n_points` log- or linearly spaced in [f_min_hz, f_max_hz]
 
      The set's envelopes on a grid: ``n_points`` log- or linearly spaced in [f_min_hz, f_max_hz] (default
     the band), or the bins k·Δf with ``delta_f_hz``; null outside the band.
@@ -220,7 +225,7 @@ async def asyncio_detailed(
     scale: RequirementsEnvelopeScale | Unset = RequirementsEnvelopeScale.LOG,
     delta_f_hz: float | None | Unset = UNSET,
 ) -> Response[EnvelopeEvaluation | Problem]:
-    """Requirements Envelope
+    """The set's envelopes on a grid: `n_points` log- or linearly spaced in [f_min_hz, f_max_hz]
 
      The set's envelopes on a grid: ``n_points`` log- or linearly spaced in [f_min_hz, f_max_hz] (default
     the band), or the bins k·Δf with ``delta_f_hz``; null outside the band.
@@ -268,7 +273,7 @@ async def asyncio(
     scale: RequirementsEnvelopeScale | Unset = RequirementsEnvelopeScale.LOG,
     delta_f_hz: float | None | Unset = UNSET,
 ) -> EnvelopeEvaluation | Problem | None:
-    """Requirements Envelope
+    """The set's envelopes on a grid: `n_points` log- or linearly spaced in [f_min_hz, f_max_hz]
 
      The set's envelopes on a grid: ``n_points`` log- or linearly spaced in [f_min_hz, f_max_hz] (default
     the band), or the bins k·Δf with ``delta_f_hz``; null outside the band.

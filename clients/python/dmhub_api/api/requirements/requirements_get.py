@@ -56,6 +56,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -79,7 +84,9 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Problem | RequirementSetRead]:
-    """Requirements Get
+    """One requirement set with its envelopes
+
+     One requirement set with its envelopes.
 
     Args:
         project_id (UUID):
@@ -111,7 +118,9 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> Problem | RequirementSetRead | None:
-    """Requirements Get
+    """One requirement set with its envelopes
+
+     One requirement set with its envelopes.
 
     Args:
         project_id (UUID):
@@ -138,7 +147,9 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Problem | RequirementSetRead]:
-    """Requirements Get
+    """One requirement set with its envelopes
+
+     One requirement set with its envelopes.
 
     Args:
         project_id (UUID):
@@ -168,7 +179,9 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> Problem | RequirementSetRead | None:
-    """Requirements Get
+    """One requirement set with its envelopes
+
+     One requirement set with its envelopes.
 
     Args:
         project_id (UUID):

@@ -8,7 +8,7 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.problem import Problem
-from ...models.requirement_set_read import RequirementSetRead
+from ...models.requirement_set_page import RequirementSetPage
 from ...models.requirements_list_item_type_0 import RequirementsListItemType0
 from ...types import UNSET, Response, Unset
 
@@ -17,6 +17,8 @@ def _get_kwargs(
     project_id: UUID,
     *,
     item: None | RequirementsListItemType0 | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
 ) -> dict[str, Any]:
 
     params: dict[str, Any] = {}
@@ -29,6 +31,10 @@ def _get_kwargs(
     else:
         json_item = item
     params["item"] = json_item
+
+    params["limit"] = limit
+
+    params["offset"] = offset
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -45,14 +51,9 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Problem | list[RequirementSetRead] | None:
+) -> Problem | RequirementSetPage | None:
     if response.status_code == 200:
-        response_200 = []
-        _response_200 = response.json()
-        for response_200_item_data in _response_200:
-            response_200_item = RequirementSetRead.from_dict(response_200_item_data)
-
-            response_200.append(response_200_item)
+        response_200 = RequirementSetPage.from_dict(response.json())
 
         return response_200
 
@@ -76,6 +77,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -84,7 +90,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[Problem | list[RequirementSetRead]]:
+) -> Response[Problem | RequirementSetPage]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -98,24 +104,32 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     item: None | RequirementsListItemType0 | Unset = UNSET,
-) -> Response[Problem | list[RequirementSetRead]]:
-    """Requirements List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[Problem | RequirementSetPage]:
+    """The project's requirement sets (envelopes per requirement item), oldest first
+
+     The project's requirement sets (envelopes per requirement item), oldest first.
 
     Args:
         project_id (UUID):
         item (None | RequirementsListItemType0 | Unset): only this requirement item
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[RequirementSetRead]]
+        Response[Problem | RequirementSetPage]
     """
 
     kwargs = _get_kwargs(
         project_id=project_id,
         item=item,
+        limit=limit,
+        offset=offset,
     )
 
     response = client.get_httpx_client().request(
@@ -130,25 +144,33 @@ def sync(
     *,
     client: AuthenticatedClient,
     item: None | RequirementsListItemType0 | Unset = UNSET,
-) -> Problem | list[RequirementSetRead] | None:
-    """Requirements List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Problem | RequirementSetPage | None:
+    """The project's requirement sets (envelopes per requirement item), oldest first
+
+     The project's requirement sets (envelopes per requirement item), oldest first.
 
     Args:
         project_id (UUID):
         item (None | RequirementsListItemType0 | Unset): only this requirement item
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[RequirementSetRead]
+        Problem | RequirementSetPage
     """
 
     return sync_detailed(
         project_id=project_id,
         client=client,
         item=item,
+        limit=limit,
+        offset=offset,
     ).parsed
 
 
@@ -157,24 +179,32 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     item: None | RequirementsListItemType0 | Unset = UNSET,
-) -> Response[Problem | list[RequirementSetRead]]:
-    """Requirements List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[Problem | RequirementSetPage]:
+    """The project's requirement sets (envelopes per requirement item), oldest first
+
+     The project's requirement sets (envelopes per requirement item), oldest first.
 
     Args:
         project_id (UUID):
         item (None | RequirementsListItemType0 | Unset): only this requirement item
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[RequirementSetRead]]
+        Response[Problem | RequirementSetPage]
     """
 
     kwargs = _get_kwargs(
         project_id=project_id,
         item=item,
+        limit=limit,
+        offset=offset,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -187,19 +217,25 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     item: None | RequirementsListItemType0 | Unset = UNSET,
-) -> Problem | list[RequirementSetRead] | None:
-    """Requirements List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Problem | RequirementSetPage | None:
+    """The project's requirement sets (envelopes per requirement item), oldest first
+
+     The project's requirement sets (envelopes per requirement item), oldest first.
 
     Args:
         project_id (UUID):
         item (None | RequirementsListItemType0 | Unset): only this requirement item
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[RequirementSetRead]
+        Problem | RequirementSetPage
     """
 
     return (
@@ -207,5 +243,7 @@ async def asyncio(
             project_id=project_id,
             client=client,
             item=item,
+            limit=limit,
+            offset=offset,
         )
     ).parsed

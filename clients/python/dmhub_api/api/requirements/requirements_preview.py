@@ -68,6 +68,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -91,7 +96,8 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: EnvelopePreview,
 ) -> Response[EnvelopeEvaluation | Problem]:
-    """Requirements Preview
+    """Envelope values of lines being edited (not saved) on a grid, with their vertices and joins, for the
+    editor's live plot
 
      Envelope values of lines being edited (not saved) on a grid, with their vertices and joins, for the
     editor's live plot; with ``figure: true`` also the requirement figure the editor draws.
@@ -126,7 +132,8 @@ def sync(
     client: AuthenticatedClient,
     body: EnvelopePreview,
 ) -> EnvelopeEvaluation | Problem | None:
-    """Requirements Preview
+    """Envelope values of lines being edited (not saved) on a grid, with their vertices and joins, for the
+    editor's live plot
 
      Envelope values of lines being edited (not saved) on a grid, with their vertices and joins, for the
     editor's live plot; with ``figure: true`` also the requirement figure the editor draws.
@@ -156,7 +163,8 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: EnvelopePreview,
 ) -> Response[EnvelopeEvaluation | Problem]:
-    """Requirements Preview
+    """Envelope values of lines being edited (not saved) on a grid, with their vertices and joins, for the
+    editor's live plot
 
      Envelope values of lines being edited (not saved) on a grid, with their vertices and joins, for the
     editor's live plot; with ``figure: true`` also the requirement figure the editor draws.
@@ -189,7 +197,8 @@ async def asyncio(
     client: AuthenticatedClient,
     body: EnvelopePreview,
 ) -> EnvelopeEvaluation | Problem | None:
-    """Requirements Preview
+    """Envelope values of lines being edited (not saved) on a grid, with their vertices and joins, for the
+    editor's live plot
 
      Envelope values of lines being edited (not saved) on a grid, with their vertices and joins, for the
     editor's live plot; with ``figure: true`` also the requirement figure the editor draws.

@@ -7,7 +7,7 @@ import httpx
 
 from ... import errors
 from ...client import AuthenticatedClient, Client
-from ...models.approved_version_read import ApprovedVersionRead
+from ...models.approved_version_page import ApprovedVersionPage
 from ...models.problem import Problem
 from ...models.reviews_approved_models_item_type_0 import ReviewsApprovedModelsItemType0
 from ...types import UNSET, Response, Unset
@@ -18,6 +18,8 @@ def _get_kwargs(
     equipment_id: UUID,
     *,
     item: None | ReviewsApprovedModelsItemType0 | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
 ) -> dict[str, Any]:
 
     params: dict[str, Any] = {}
@@ -30,6 +32,10 @@ def _get_kwargs(
     else:
         json_item = item
     params["item"] = json_item
+
+    params["limit"] = limit
+
+    params["offset"] = offset
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -47,14 +53,9 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Problem | list[ApprovedVersionRead] | None:
+) -> ApprovedVersionPage | Problem | None:
     if response.status_code == 200:
-        response_200 = []
-        _response_200 = response.json()
-        for response_200_item_data in _response_200:
-            response_200_item = ApprovedVersionRead.from_dict(response_200_item_data)
-
-            response_200.append(response_200_item)
+        response_200 = ApprovedVersionPage.from_dict(response.json())
 
         return response_200
 
@@ -78,6 +79,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -86,7 +92,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[Problem | list[ApprovedVersionRead]]:
+) -> Response[ApprovedVersionPage | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -101,8 +107,10 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     item: None | ReviewsApprovedModelsItemType0 | Unset = UNSET,
-) -> Response[Problem | list[ApprovedVersionRead]]:
-    """Reviews Approved Models
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[ApprovedVersionPage | Problem]:
+    """The current approved version of each disturbance model of the equipment
 
      The current approved version of each disturbance model of the equipment (at most one per
     requirement item) — what analysis pipelines fetch (a ``read`` API token is enough).
@@ -111,19 +119,23 @@ def sync_detailed(
         project_id (UUID):
         equipment_id (UUID):
         item (None | ReviewsApprovedModelsItemType0 | Unset): only this requirement item
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[ApprovedVersionRead]]
+        Response[ApprovedVersionPage | Problem]
     """
 
     kwargs = _get_kwargs(
         project_id=project_id,
         equipment_id=equipment_id,
         item=item,
+        limit=limit,
+        offset=offset,
     )
 
     response = client.get_httpx_client().request(
@@ -139,8 +151,10 @@ def sync(
     *,
     client: AuthenticatedClient,
     item: None | ReviewsApprovedModelsItemType0 | Unset = UNSET,
-) -> Problem | list[ApprovedVersionRead] | None:
-    """Reviews Approved Models
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> ApprovedVersionPage | Problem | None:
+    """The current approved version of each disturbance model of the equipment
 
      The current approved version of each disturbance model of the equipment (at most one per
     requirement item) — what analysis pipelines fetch (a ``read`` API token is enough).
@@ -149,13 +163,15 @@ def sync(
         project_id (UUID):
         equipment_id (UUID):
         item (None | ReviewsApprovedModelsItemType0 | Unset): only this requirement item
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[ApprovedVersionRead]
+        ApprovedVersionPage | Problem
     """
 
     return sync_detailed(
@@ -163,6 +179,8 @@ def sync(
         equipment_id=equipment_id,
         client=client,
         item=item,
+        limit=limit,
+        offset=offset,
     ).parsed
 
 
@@ -172,8 +190,10 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     item: None | ReviewsApprovedModelsItemType0 | Unset = UNSET,
-) -> Response[Problem | list[ApprovedVersionRead]]:
-    """Reviews Approved Models
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[ApprovedVersionPage | Problem]:
+    """The current approved version of each disturbance model of the equipment
 
      The current approved version of each disturbance model of the equipment (at most one per
     requirement item) — what analysis pipelines fetch (a ``read`` API token is enough).
@@ -182,19 +202,23 @@ async def asyncio_detailed(
         project_id (UUID):
         equipment_id (UUID):
         item (None | ReviewsApprovedModelsItemType0 | Unset): only this requirement item
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[ApprovedVersionRead]]
+        Response[ApprovedVersionPage | Problem]
     """
 
     kwargs = _get_kwargs(
         project_id=project_id,
         equipment_id=equipment_id,
         item=item,
+        limit=limit,
+        offset=offset,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -208,8 +232,10 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     item: None | ReviewsApprovedModelsItemType0 | Unset = UNSET,
-) -> Problem | list[ApprovedVersionRead] | None:
-    """Reviews Approved Models
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> ApprovedVersionPage | Problem | None:
+    """The current approved version of each disturbance model of the equipment
 
      The current approved version of each disturbance model of the equipment (at most one per
     requirement item) — what analysis pipelines fetch (a ``read`` API token is enough).
@@ -218,13 +244,15 @@ async def asyncio(
         project_id (UUID):
         equipment_id (UUID):
         item (None | ReviewsApprovedModelsItemType0 | Unset): only this requirement item
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[ApprovedVersionRead]
+        ApprovedVersionPage | Problem
     """
 
     return (
@@ -233,5 +261,7 @@ async def asyncio(
             equipment_id=equipment_id,
             client=client,
             item=item,
+            limit=limit,
+            offset=offset,
         )
     ).parsed

@@ -72,6 +72,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -97,7 +102,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: CommentCreate,
 ) -> Response[Problem | ReviewCommentRead]:
-    """Reviews Comments Create
+    """A new thread
 
      A new thread (optionally anchored: an axis of the version, a frequency range, a line, a section of
     the document) or, with ``parent_id``, a reply. 409 once the version's review is over.
@@ -138,7 +143,7 @@ def sync(
     client: AuthenticatedClient,
     body: CommentCreate,
 ) -> Problem | ReviewCommentRead | None:
-    """Reviews Comments Create
+    """A new thread
 
      A new thread (optionally anchored: an axis of the version, a frequency range, a line, a section of
     the document) or, with ``parent_id``, a reply. 409 once the version's review is over.
@@ -174,7 +179,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: CommentCreate,
 ) -> Response[Problem | ReviewCommentRead]:
-    """Reviews Comments Create
+    """A new thread
 
      A new thread (optionally anchored: an axis of the version, a frequency range, a line, a section of
     the document) or, with ``parent_id``, a reply. 409 once the version's review is over.
@@ -213,7 +218,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: CommentCreate,
 ) -> Problem | ReviewCommentRead | None:
-    """Reviews Comments Create
+    """A new thread
 
      A new thread (optionally anchored: an axis of the version, a frequency range, a line, a section of
     the document) or, with ``parent_id``, a reply. 409 once the version's review is over.

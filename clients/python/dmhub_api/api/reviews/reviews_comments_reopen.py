@@ -61,6 +61,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -84,7 +89,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Problem | ReviewThreadRead]:
-    """Reviews Comments Reopen
+    """Reopen a resolved thread (at its first comment; reopening an open thread changes nothing)
 
      Reopen a resolved thread (at its first comment; reopening an open thread changes nothing).
 
@@ -118,7 +123,7 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> Problem | ReviewThreadRead | None:
-    """Reviews Comments Reopen
+    """Reopen a resolved thread (at its first comment; reopening an open thread changes nothing)
 
      Reopen a resolved thread (at its first comment; reopening an open thread changes nothing).
 
@@ -147,7 +152,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Problem | ReviewThreadRead]:
-    """Reviews Comments Reopen
+    """Reopen a resolved thread (at its first comment; reopening an open thread changes nothing)
 
      Reopen a resolved thread (at its first comment; reopening an open thread changes nothing).
 
@@ -179,7 +184,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> Problem | ReviewThreadRead | None:
-    """Reviews Comments Reopen
+    """Reopen a resolved thread (at its first comment; reopening an open thread changes nothing)
 
      Reopen a resolved thread (at its first comment; reopening an open thread changes nothing).
 

@@ -70,6 +70,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -94,7 +99,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: CommentUpdate,
 ) -> Response[Problem | ReviewCommentRead]:
-    """Reviews Comments Update
+    """Edit a comment's text (its author only; 403 for anyone else)
 
      Edit a comment's text (its author only; 403 for anyone else).
 
@@ -131,7 +136,7 @@ def sync(
     client: AuthenticatedClient,
     body: CommentUpdate,
 ) -> Problem | ReviewCommentRead | None:
-    """Reviews Comments Update
+    """Edit a comment's text (its author only; 403 for anyone else)
 
      Edit a comment's text (its author only; 403 for anyone else).
 
@@ -163,7 +168,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: CommentUpdate,
 ) -> Response[Problem | ReviewCommentRead]:
-    """Reviews Comments Update
+    """Edit a comment's text (its author only; 403 for anyone else)
 
      Edit a comment's text (its author only; 403 for anyone else).
 
@@ -198,7 +203,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: CommentUpdate,
 ) -> Problem | ReviewCommentRead | None:
-    """Reviews Comments Update
+    """Edit a comment's text (its author only; 403 for anyone else)
 
      Edit a comment's text (its author only; 403 for anyone else).
 

@@ -68,6 +68,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -93,7 +98,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     against: UUID,
 ) -> Response[Problem | VersionDiff]:
-    """Reviews Diff
+    """What changed from version `against` to this one: conditions, each axis
 
      What changed from version ``against`` to this one: conditions, each axis (scalar fields, line
     tables matched by frequency, other arrays) and the description document's text (unified diffs).
@@ -134,7 +139,7 @@ def sync(
     client: AuthenticatedClient,
     against: UUID,
 ) -> Problem | VersionDiff | None:
-    """Reviews Diff
+    """What changed from version `against` to this one: conditions, each axis
 
      What changed from version ``against`` to this one: conditions, each axis (scalar fields, line
     tables matched by frequency, other arrays) and the description document's text (unified diffs).
@@ -170,7 +175,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     against: UUID,
 ) -> Response[Problem | VersionDiff]:
-    """Reviews Diff
+    """What changed from version `against` to this one: conditions, each axis
 
      What changed from version ``against`` to this one: conditions, each axis (scalar fields, line
     tables matched by frequency, other arrays) and the description document's text (unified diffs).
@@ -209,7 +214,7 @@ async def asyncio(
     client: AuthenticatedClient,
     against: UUID,
 ) -> Problem | VersionDiff | None:
-    """Reviews Diff
+    """What changed from version `against` to this one: conditions, each axis
 
      What changed from version ``against`` to this one: conditions, each axis (scalar fields, line
     tables matched by frequency, other arrays) and the description document's text (unified diffs).

@@ -92,6 +92,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -122,7 +127,7 @@ def sync_detailed(
     speed_rpm: float | None | Unset = UNSET,
     max_points: int | Unset = 2000,
 ) -> Response[Problem | ReviewsDiffFigureResponseReviewsDiffFigure]:
-    """Reviews Diff Figure
+    """Both versions overlaid, one row per axis: line tables as stems
 
      Both versions overlaid, one row per axis: line tables as stems (rms), continuous spectra as the
     narrowband RMS per bin of ``delta_f_hz`` — the older version grey, the newer in colour. Axes that
@@ -180,7 +185,7 @@ def sync(
     speed_rpm: float | None | Unset = UNSET,
     max_points: int | Unset = 2000,
 ) -> Problem | ReviewsDiffFigureResponseReviewsDiffFigure | None:
-    """Reviews Diff Figure
+    """Both versions overlaid, one row per axis: line tables as stems
 
      Both versions overlaid, one row per axis: line tables as stems (rms), continuous spectra as the
     narrowband RMS per bin of ``delta_f_hz`` — the older version grey, the newer in colour. Axes that
@@ -233,7 +238,7 @@ async def asyncio_detailed(
     speed_rpm: float | None | Unset = UNSET,
     max_points: int | Unset = 2000,
 ) -> Response[Problem | ReviewsDiffFigureResponseReviewsDiffFigure]:
-    """Reviews Diff Figure
+    """Both versions overlaid, one row per axis: line tables as stems
 
      Both versions overlaid, one row per axis: line tables as stems (rms), continuous spectra as the
     narrowband RMS per bin of ``delta_f_hz`` — the older version grey, the newer in colour. Axes that
@@ -289,7 +294,7 @@ async def asyncio(
     speed_rpm: float | None | Unset = UNSET,
     max_points: int | Unset = 2000,
 ) -> Problem | ReviewsDiffFigureResponseReviewsDiffFigure | None:
-    """Reviews Diff Figure
+    """Both versions overlaid, one row per axis: line tables as stems
 
      Both versions overlaid, one row per axis: line tables as stems (rms), continuous spectra as the
     narrowband RMS per bin of ``delta_f_hz`` — the older version grey, the newer in colour. Axes that

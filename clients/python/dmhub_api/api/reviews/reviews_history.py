@@ -7,15 +7,26 @@ import httpx
 
 from ... import errors
 from ...client import AuthenticatedClient, Client
-from ...models.history_event_read import HistoryEventRead
+from ...models.history_page import HistoryPage
 from ...models.problem import Problem
-from ...types import Response
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     project_id: UUID,
     model_id: UUID,
+    *,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
 ) -> dict[str, Any]:
+
+    params: dict[str, Any] = {}
+
+    params["limit"] = limit
+
+    params["offset"] = offset
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
     _kwargs: dict[str, Any] = {
         "method": "get",
@@ -23,6 +34,7 @@ def _get_kwargs(
             project_id=quote(str(project_id), safe=""),
             model_id=quote(str(model_id), safe=""),
         ),
+        "params": params,
     }
 
     return _kwargs
@@ -30,14 +42,9 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Problem | list[HistoryEventRead] | None:
+) -> HistoryPage | Problem | None:
     if response.status_code == 200:
-        response_200 = []
-        _response_200 = response.json()
-        for response_200_item_data in _response_200:
-            response_200_item = HistoryEventRead.from_dict(response_200_item_data)
-
-            response_200.append(response_200_item)
+        response_200 = HistoryPage.from_dict(response.json())
 
         return response_200
 
@@ -61,6 +68,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -69,7 +81,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[Problem | list[HistoryEventRead]]:
+) -> Response[HistoryPage | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -83,8 +95,10 @@ def sync_detailed(
     model_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Response[Problem | list[HistoryEventRead]]:
-    """Reviews History
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[HistoryPage | Problem]:
+    """The model's history
 
      The model's history, oldest first: created, versions created, document edits, transitions with their
     reasons, comments and resolved threads.
@@ -92,18 +106,22 @@ def sync_detailed(
     Args:
         project_id (UUID):
         model_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[HistoryEventRead]]
+        Response[HistoryPage | Problem]
     """
 
     kwargs = _get_kwargs(
         project_id=project_id,
         model_id=model_id,
+        limit=limit,
+        offset=offset,
     )
 
     response = client.get_httpx_client().request(
@@ -118,8 +136,10 @@ def sync(
     model_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Problem | list[HistoryEventRead] | None:
-    """Reviews History
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> HistoryPage | Problem | None:
+    """The model's history
 
      The model's history, oldest first: created, versions created, document edits, transitions with their
     reasons, comments and resolved threads.
@@ -127,19 +147,23 @@ def sync(
     Args:
         project_id (UUID):
         model_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[HistoryEventRead]
+        HistoryPage | Problem
     """
 
     return sync_detailed(
         project_id=project_id,
         model_id=model_id,
         client=client,
+        limit=limit,
+        offset=offset,
     ).parsed
 
 
@@ -148,8 +172,10 @@ async def asyncio_detailed(
     model_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Response[Problem | list[HistoryEventRead]]:
-    """Reviews History
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[HistoryPage | Problem]:
+    """The model's history
 
      The model's history, oldest first: created, versions created, document edits, transitions with their
     reasons, comments and resolved threads.
@@ -157,18 +183,22 @@ async def asyncio_detailed(
     Args:
         project_id (UUID):
         model_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[HistoryEventRead]]
+        Response[HistoryPage | Problem]
     """
 
     kwargs = _get_kwargs(
         project_id=project_id,
         model_id=model_id,
+        limit=limit,
+        offset=offset,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -181,8 +211,10 @@ async def asyncio(
     model_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Problem | list[HistoryEventRead] | None:
-    """Reviews History
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> HistoryPage | Problem | None:
+    """The model's history
 
      The model's history, oldest first: created, versions created, document edits, transitions with their
     reasons, comments and resolved threads.
@@ -190,13 +222,15 @@ async def asyncio(
     Args:
         project_id (UUID):
         model_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[HistoryEventRead]
+        HistoryPage | Problem
     """
 
     return (
@@ -204,5 +238,7 @@ async def asyncio(
             project_id=project_id,
             model_id=model_id,
             client=client,
+            limit=limit,
+            offset=offset,
         )
     ).parsed

@@ -54,6 +54,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -76,7 +81,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[InboxRead | Problem]:
-    """Reviews Inbox
+    """What waits for the caller: reviewers the versions submitted or in review
 
      What waits for the caller: reviewers the versions submitted or in review; suppliers their
     organisation's versions sent back (not yet continued in a newer version) and those waiting for a
@@ -109,7 +114,7 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> InboxRead | Problem | None:
-    """Reviews Inbox
+    """What waits for the caller: reviewers the versions submitted or in review
 
      What waits for the caller: reviewers the versions submitted or in review; suppliers their
     organisation's versions sent back (not yet continued in a newer version) and those waiting for a
@@ -137,7 +142,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[InboxRead | Problem]:
-    """Reviews Inbox
+    """What waits for the caller: reviewers the versions submitted or in review
 
      What waits for the caller: reviewers the versions submitted or in review; suppliers their
     organisation's versions sent back (not yet continued in a newer version) and those waiting for a
@@ -168,7 +173,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> InboxRead | Problem | None:
-    """Reviews Inbox
+    """What waits for the caller: reviewers the versions submitted or in review
 
      What waits for the caller: reviewers the versions submitted or in review; suppliers their
     organisation's versions sent back (not yet continued in a newer version) and those waiting for a

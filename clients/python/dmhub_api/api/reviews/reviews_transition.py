@@ -72,6 +72,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -97,7 +102,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: TransitionRequest,
 ) -> Response[Problem | VersionRead]:
-    """Reviews Transition
+    """Move the version on
 
      Move the version on (see the states in the README): suppliers ``submit`` (the description document
     must be complete: 409 listing what is missing) and ``withdraw``; reviewers ``start_review``,
@@ -147,7 +152,7 @@ def sync(
     client: AuthenticatedClient,
     body: TransitionRequest,
 ) -> Problem | VersionRead | None:
-    """Reviews Transition
+    """Move the version on
 
      Move the version on (see the states in the README): suppliers ``submit`` (the description document
     must be complete: 409 listing what is missing) and ``withdraw``; reviewers ``start_review``,
@@ -192,7 +197,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: TransitionRequest,
 ) -> Response[Problem | VersionRead]:
-    """Reviews Transition
+    """Move the version on
 
      Move the version on (see the states in the README): suppliers ``submit`` (the description document
     must be complete: 409 listing what is missing) and ``withdraw``; reviewers ``start_review``,
@@ -240,7 +245,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: TransitionRequest,
 ) -> Problem | VersionRead | None:
-    """Reviews Transition
+    """Move the version on
 
      Move the version on (see the states in the README): suppliers ``submit`` (the description document
     must be complete: 409 listing what is missing) and ``withdraw``; reviewers ``start_review``,

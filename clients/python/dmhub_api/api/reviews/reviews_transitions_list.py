@@ -8,15 +8,26 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.problem import Problem
-from ...models.transition_read import TransitionRead
-from ...types import Response
+from ...models.transition_page import TransitionPage
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     project_id: UUID,
     model_id: UUID,
     version_id: UUID,
+    *,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
 ) -> dict[str, Any]:
+
+    params: dict[str, Any] = {}
+
+    params["limit"] = limit
+
+    params["offset"] = offset
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
     _kwargs: dict[str, Any] = {
         "method": "get",
@@ -25,6 +36,7 @@ def _get_kwargs(
             model_id=quote(str(model_id), safe=""),
             version_id=quote(str(version_id), safe=""),
         ),
+        "params": params,
     }
 
     return _kwargs
@@ -32,14 +44,9 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Problem | list[TransitionRead] | None:
+) -> Problem | TransitionPage | None:
     if response.status_code == 200:
-        response_200 = []
-        _response_200 = response.json()
-        for response_200_item_data in _response_200:
-            response_200_item = TransitionRead.from_dict(response_200_item_data)
-
-            response_200.append(response_200_item)
+        response_200 = TransitionPage.from_dict(response.json())
 
         return response_200
 
@@ -63,6 +70,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -71,7 +83,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[Problem | list[TransitionRead]]:
+) -> Response[Problem | TransitionPage]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -86,8 +98,10 @@ def sync_detailed(
     version_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Response[Problem | list[TransitionRead]]:
-    """Reviews Transitions List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[Problem | TransitionPage]:
+    """The version's decision record: every state change, oldest first, with actor and reason
 
      The version's decision record: every state change, oldest first, with actor and reason.
 
@@ -95,19 +109,23 @@ def sync_detailed(
         project_id (UUID):
         model_id (UUID):
         version_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[TransitionRead]]
+        Response[Problem | TransitionPage]
     """
 
     kwargs = _get_kwargs(
         project_id=project_id,
         model_id=model_id,
         version_id=version_id,
+        limit=limit,
+        offset=offset,
     )
 
     response = client.get_httpx_client().request(
@@ -123,8 +141,10 @@ def sync(
     version_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Problem | list[TransitionRead] | None:
-    """Reviews Transitions List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Problem | TransitionPage | None:
+    """The version's decision record: every state change, oldest first, with actor and reason
 
      The version's decision record: every state change, oldest first, with actor and reason.
 
@@ -132,13 +152,15 @@ def sync(
         project_id (UUID):
         model_id (UUID):
         version_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[TransitionRead]
+        Problem | TransitionPage
     """
 
     return sync_detailed(
@@ -146,6 +168,8 @@ def sync(
         model_id=model_id,
         version_id=version_id,
         client=client,
+        limit=limit,
+        offset=offset,
     ).parsed
 
 
@@ -155,8 +179,10 @@ async def asyncio_detailed(
     version_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Response[Problem | list[TransitionRead]]:
-    """Reviews Transitions List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[Problem | TransitionPage]:
+    """The version's decision record: every state change, oldest first, with actor and reason
 
      The version's decision record: every state change, oldest first, with actor and reason.
 
@@ -164,19 +190,23 @@ async def asyncio_detailed(
         project_id (UUID):
         model_id (UUID):
         version_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | list[TransitionRead]]
+        Response[Problem | TransitionPage]
     """
 
     kwargs = _get_kwargs(
         project_id=project_id,
         model_id=model_id,
         version_id=version_id,
+        limit=limit,
+        offset=offset,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -190,8 +220,10 @@ async def asyncio(
     version_id: UUID,
     *,
     client: AuthenticatedClient,
-) -> Problem | list[TransitionRead] | None:
-    """Reviews Transitions List
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Problem | TransitionPage | None:
+    """The version's decision record: every state change, oldest first, with actor and reason
 
      The version's decision record: every state change, oldest first, with actor and reason.
 
@@ -199,13 +231,15 @@ async def asyncio(
         project_id (UUID):
         model_id (UUID):
         version_id (UUID):
+        limit (int | Unset): rows to return, 1 … 500 Default: 100.
+        offset (int | Unset): rows to skip (the `next` of the previous page) Default: 0.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | list[TransitionRead]
+        Problem | TransitionPage
     """
 
     return (
@@ -214,5 +248,7 @@ async def asyncio(
             model_id=model_id,
             version_id=version_id,
             client=client,
+            limit=limit,
+            offset=offset,
         )
     ).parsed

@@ -63,6 +63,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -85,7 +90,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: TokenCreate,
 ) -> Response[Problem | TokenCreated]:
-    """Tokens Create
+    """Create a token
 
      Create a token. The secret is in this response only; it is stored as a hash and cannot be shown
     again. Needs a browser session (a token cannot mint tokens).
@@ -117,7 +122,7 @@ def sync(
     client: AuthenticatedClient,
     body: TokenCreate,
 ) -> Problem | TokenCreated | None:
-    """Tokens Create
+    """Create a token
 
      Create a token. The secret is in this response only; it is stored as a hash and cannot be shown
     again. Needs a browser session (a token cannot mint tokens).
@@ -144,7 +149,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: TokenCreate,
 ) -> Response[Problem | TokenCreated]:
-    """Tokens Create
+    """Create a token
 
      Create a token. The secret is in this response only; it is stored as a hash and cannot be shown
     again. Needs a browser session (a token cannot mint tokens).
@@ -174,7 +179,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: TokenCreate,
 ) -> Problem | TokenCreated | None:
-    """Tokens Create
+    """Create a token
 
      Create a token. The secret is in this response only; it is stored as a hash and cannot be shown
     again. Needs a browser session (a token cannot mint tokens).

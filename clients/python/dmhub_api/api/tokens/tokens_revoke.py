@@ -57,6 +57,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -79,7 +84,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Any | Problem]:
-    """Tokens Revoke
+    """Revoke one of the caller's tokens (idempotent); it is refused from now on
 
      Revoke one of the caller's tokens (idempotent); it is refused from now on.
 
@@ -110,7 +115,7 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> Any | Problem | None:
-    """Tokens Revoke
+    """Revoke one of the caller's tokens (idempotent); it is refused from now on
 
      Revoke one of the caller's tokens (idempotent); it is refused from now on.
 
@@ -136,7 +141,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Any | Problem]:
-    """Tokens Revoke
+    """Revoke one of the caller's tokens (idempotent); it is refused from now on
 
      Revoke one of the caller's tokens (idempotent); it is refused from now on.
 
@@ -165,7 +170,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> Any | Problem | None:
-    """Tokens Revoke
+    """Revoke one of the caller's tokens (idempotent); it is refused from now on
 
      Revoke one of the caller's tokens (idempotent); it is refused from now on.
 

@@ -63,6 +63,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -85,7 +90,9 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: UserCreate,
 ) -> Response[Problem | UserRead]:
-    """Users Create
+    """Create a user account (site administrators only)
+
+     Create a user account (site administrators only).
 
     Args:
         body (UserCreate):
@@ -114,7 +121,9 @@ def sync(
     client: AuthenticatedClient,
     body: UserCreate,
 ) -> Problem | UserRead | None:
-    """Users Create
+    """Create a user account (site administrators only)
+
+     Create a user account (site administrators only).
 
     Args:
         body (UserCreate):
@@ -138,7 +147,9 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: UserCreate,
 ) -> Response[Problem | UserRead]:
-    """Users Create
+    """Create a user account (site administrators only)
+
+     Create a user account (site administrators only).
 
     Args:
         body (UserCreate):
@@ -165,7 +176,9 @@ async def asyncio(
     client: AuthenticatedClient,
     body: UserCreate,
 ) -> Problem | UserRead | None:
-    """Users Create
+    """Create a user account (site administrators only)
+
+     Create a user account (site administrators only).
 
     Args:
         body (UserCreate):

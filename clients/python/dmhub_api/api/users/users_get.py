@@ -54,6 +54,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -76,7 +81,9 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Problem | UserRead]:
-    """Users Get
+    """One user account (site administrators only)
+
+     One user account (site administrators only).
 
     Args:
         user_id (UUID):
@@ -105,7 +112,9 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> Problem | UserRead | None:
-    """Users Get
+    """One user account (site administrators only)
+
+     One user account (site administrators only).
 
     Args:
         user_id (UUID):
@@ -129,7 +138,9 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Problem | UserRead]:
-    """Users Get
+    """One user account (site administrators only)
+
+     One user account (site administrators only).
 
     Args:
         user_id (UUID):
@@ -156,7 +167,9 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> Problem | UserRead | None:
-    """Users Get
+    """One user account (site administrators only)
+
+     One user account (site administrators only).
 
     Args:
         user_id (UUID):

@@ -68,6 +68,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -91,7 +96,7 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: UserUpdate,
 ) -> Response[Problem | UserRead]:
-    """Users Update
+    """Rename, promote, deactivate or set a new password; the last two end the account's sessions
 
      Rename, promote, deactivate or set a new password; the last two end the account's sessions.
 
@@ -125,7 +130,7 @@ def sync(
     client: AuthenticatedClient,
     body: UserUpdate,
 ) -> Problem | UserRead | None:
-    """Users Update
+    """Rename, promote, deactivate or set a new password; the last two end the account's sessions
 
      Rename, promote, deactivate or set a new password; the last two end the account's sessions.
 
@@ -154,7 +159,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: UserUpdate,
 ) -> Response[Problem | UserRead]:
-    """Users Update
+    """Rename, promote, deactivate or set a new password; the last two end the account's sessions
 
      Rename, promote, deactivate or set a new password; the last two end the account's sessions.
 
@@ -186,7 +191,7 @@ async def asyncio(
     client: AuthenticatedClient,
     body: UserUpdate,
 ) -> Problem | UserRead | None:
-    """Users Update
+    """Rename, promote, deactivate or set a new password; the last two end the account's sessions
 
      Rename, promote, deactivate or set a new password; the last two end the account's sessions.
 

@@ -6,12 +6,14 @@ from typing import Any, Self, TypeVar
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-T = TypeVar("T", bound="AnalysesPlotResponseAnalysesPlot")
+T = TypeVar("T", bound="ComplianceParamsChannelAxes")
 
 
 @_attrs_define
-class AnalysesPlotResponseAnalysesPlot:
-    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+class ComplianceParamsChannelAxes:
+    """requirement axis of each measured channel (default the same name)"""
+
+    additional_properties: dict[str, str] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
 
@@ -23,19 +25,19 @@ class AnalysesPlotResponseAnalysesPlot:
     @classmethod
     def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
         d = dict(src_dict)
-        analyses_plot_response_analyses_plot = cls()
+        compliance_params_channel_axes = cls()
 
-        analyses_plot_response_analyses_plot.additional_properties = d
-        return analyses_plot_response_analyses_plot
+        compliance_params_channel_axes.additional_properties = d
+        return compliance_params_channel_axes
 
     @property
     def additional_keys(self) -> list[str]:
         return list(self.additional_properties.keys())
 
-    def __getitem__(self, key: str) -> Any:
+    def __getitem__(self, key: str) -> str:
         return self.additional_properties[key]
 
-    def __setitem__(self, key: str, value: Any) -> None:
+    def __setitem__(self, key: str, value: str) -> None:
         self.additional_properties[key] = value
 
     def __delitem__(self, key: str) -> None:

@@ -6,13 +6,11 @@ from typing import Any, Self, TypeVar
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-T = TypeVar("T", bound="JobCreateParams")
+T = TypeVar("T", bound="DisturbanceModelDocumentPhasesType0Item")
 
 
 @_attrs_define
-class JobCreateParams:
-    """the kind's parameters"""
-
+class DisturbanceModelDocumentPhasesType0Item:
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -25,10 +23,10 @@ class JobCreateParams:
     @classmethod
     def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
         d = dict(src_dict)
-        job_create_params = cls()
+        disturbance_model_document_phases_type_0_item = cls()
 
-        job_create_params.additional_properties = d
-        return job_create_params
+        disturbance_model_document_phases_type_0_item.additional_properties = d
+        return disturbance_model_document_phases_type_0_item
 
     @property
     def additional_keys(self) -> list[str]:

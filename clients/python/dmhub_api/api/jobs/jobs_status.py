@@ -1,0 +1,216 @@
+from http import HTTPStatus
+from typing import Any, cast
+from urllib.parse import quote
+from uuid import UUID
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.job_status_read import JobStatusRead
+from ...models.problem import Problem
+from ...types import Response
+
+
+def _get_kwargs(
+    project_id: UUID,
+    job_id: UUID,
+) -> dict[str, Any]:
+
+    _kwargs: dict[str, Any] = {
+        "method": "get",
+        "url": "/api/v1/projects/{project_id}/jobs/{job_id}/status".format(
+            project_id=quote(str(project_id), safe=""),
+            job_id=quote(str(job_id), safe=""),
+        ),
+    }
+
+    return _kwargs
+
+
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Any | JobStatusRead | Problem | None:
+    if response.status_code == 200:
+        response_200 = JobStatusRead.from_dict(response.json())
+
+        return response_200
+
+    if response.status_code == 304:
+        response_304 = cast(Any, None)
+        return response_304
+
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = Problem.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 422:
+        response_422 = Problem.from_dict(response.json())
+
+        return response_422
+
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[Any | JobStatusRead | Problem]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    project_id: UUID,
+    job_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Response[Any | JobStatusRead | Problem]:
+    """The slim state to poll: status, progress, message and links
+
+     The slim state to poll: status, progress, message and links (the result by reference, not its
+    summary: read ``links.job`` or the result itself). Send the ``ETag`` back in ``If-None-Match``: 304
+    while nothing changed. ``…/events`` pushes the same changes as they happen.
+
+    Args:
+        project_id (UUID):
+        job_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Any | JobStatusRead | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        job_id=job_id,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    project_id: UUID,
+    job_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Any | JobStatusRead | Problem | None:
+    """The slim state to poll: status, progress, message and links
+
+     The slim state to poll: status, progress, message and links (the result by reference, not its
+    summary: read ``links.job`` or the result itself). Send the ``ETag`` back in ``If-None-Match``: 304
+    while nothing changed. ``…/events`` pushes the same changes as they happen.
+
+    Args:
+        project_id (UUID):
+        job_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Any | JobStatusRead | Problem
+    """
+
+    return sync_detailed(
+        project_id=project_id,
+        job_id=job_id,
+        client=client,
+    ).parsed
+
+
+async def asyncio_detailed(
+    project_id: UUID,
+    job_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Response[Any | JobStatusRead | Problem]:
+    """The slim state to poll: status, progress, message and links
+
+     The slim state to poll: status, progress, message and links (the result by reference, not its
+    summary: read ``links.job`` or the result itself). Send the ``ETag`` back in ``If-None-Match``: 304
+    while nothing changed. ``…/events`` pushes the same changes as they happen.
+
+    Args:
+        project_id (UUID):
+        job_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Any | JobStatusRead | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        job_id=job_id,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    project_id: UUID,
+    job_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Any | JobStatusRead | Problem | None:
+    """The slim state to poll: status, progress, message and links
+
+     The slim state to poll: status, progress, message and links (the result by reference, not its
+    summary: read ``links.job`` or the result itself). Send the ``ETag`` back in ``If-None-Match``: 304
+    while nothing changed. ``…/events`` pushes the same changes as they happen.
+
+    Args:
+        project_id (UUID):
+        job_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Any | JobStatusRead | Problem
+    """
+
+    return (
+        await asyncio_detailed(
+            project_id=project_id,
+            job_id=job_id,
+            client=client,
+        )
+    ).parsed

@@ -1,0 +1,12 @@
+from enum import StrEnum
+
+
+class LinesParamsWindowType0(StrEnum):
+    BLACKMAN_HARRIS = "blackman-harris"
+    FLATTOP = "flattop"
+    HAMMING = "hamming"
+    HANNING = "hanning"
+    RECTANGULAR = "rectangular"
+
+    def __str__(self) -> str:
+        return str(self.value)

@@ -1,0 +1,14 @@
+from enum import StrEnum
+
+
+class ModelsListStateType0(StrEnum):
+    APPROVED = "approved"
+    CHANGES_REQUESTED = "changes_requested"
+    DRAFT = "draft"
+    IN_REVIEW = "in_review"
+    SUBMITTED = "submitted"
+    SUPERSEDED = "superseded"
+    WITHDRAWN = "withdrawn"
+
+    def __str__(self) -> str:
+        return str(self.value)

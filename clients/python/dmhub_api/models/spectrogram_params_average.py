@@ -1,0 +1,10 @@
+from enum import StrEnum
+
+
+class SpectrogramParamsAverage(StrEnum):
+    MAX_HOLD = "max-hold"
+    MEAN = "mean"
+    MEDIAN = "median"
+
+    def __str__(self) -> str:
+        return str(self.value)
