@@ -395,17 +395,15 @@ class _Context:
         return None
 
 
-#: A spectrum job's measured peak is within this factor of its estimate (channels × spectral_working_bytes)
-#: either way. Measured 2.5 × above it on the 38 000-sample demo record: the Welch loop's FFT block
-#: (up to 4 MiB of segments, _BLOCK_BUDGET_BYTES) and the preprocessed copy are not in the per-channel
-#: estimate; both are bounded (the block) or a small multiple of the record, which the estimate counts.
+#: A spectrum job's estimate (channels × spectral_working_bytes) is an upper bound of its measured peak, and
+#: not more than this factor above it (on the 38 000-sample demo record the block terms dominate).
 SPECTRUM_MEMORY_FACTOR = 3.0
 
 
 def test_a_spectrum_run_peaks_within_its_memory_estimate(world: World) -> None:
     """Issue #15: the spectrum's estimate is per channel (the record, a segment and its window, the FFT's
     arrays); a real run (``run_spectrum`` in this process, tracemalloc) of the whole recording's channels
-    peaks within SPECTRUM_MEMORY_FACTOR of channels × estimate."""
+    peaks at most at channels × estimate, and not SPECTRUM_MEMORY_FACTOR times less."""
     import tracemalloc
     import uuid
 
@@ -433,4 +431,4 @@ def test_a_spectrum_run_peaks_within_its_memory_estimate(world: World) -> None:
     estimate = channels * spectral_working_bytes(
         n_samples=n_samples, segment=grid["segment_samples"], nfft=grid["nfft"]
     )
-    assert estimate / SPECTRUM_MEMORY_FACTOR <= peak <= SPECTRUM_MEMORY_FACTOR * estimate, (peak, estimate)
+    assert estimate / SPECTRUM_MEMORY_FACTOR <= peak <= estimate, (peak, estimate)

@@ -33,6 +33,7 @@ from typing import Any, cast
 
 from dmhub.science.design import next_power_of_two
 from dmhub.science.spectra import AverageName
+from dmhub.science.spectra.segments import BLOCK_BUDGET_BYTES
 from dmhub.science.windows import WindowName
 
 
@@ -304,9 +305,13 @@ def resolve_spectral(
 
 
 def spectral_working_bytes(*, n_samples: int, segment: int, nfft: int) -> int:
-    """Working memory of a Welch-type estimate of one channel [bytes]: the record (float64), a segment
-    and its window, and the complex FFT with scipy's work arrays (about four complex128 arrays of nfft)."""
-    return 8 * n_samples + 16 * segment + 4 * 16 * (nfft // 2 + 1) + 8 * nfft
+    """Working memory of a Welch-type estimate of one channel [bytes], an upper bound: the record and its
+    preprocessed copy (float64), one block of windowed segments and their FFT (each at most
+    ``BLOCK_BUDGET_BYTES``, and at most the overlapped record: 2 × 8 bytes a sample at up to 50 % overlap,
+    twice that for the complex FFT), a segment and its window, and the complex FFT of one segment with
+    scipy's work arrays (about four complex128 arrays of nfft)."""
+    block = min(BLOCK_BUDGET_BYTES, 16 * n_samples) + min(BLOCK_BUDGET_BYTES, 32 * n_samples)
+    return 16 * n_samples + block + 16 * segment + 4 * 16 * (nfft // 2 + 1) + 8 * nfft
 
 
 def check_working_memory(

@@ -26,7 +26,9 @@ BandEdges = Literal["fractional", "whole"]
 OctaveBase = Literal[10, 2]
 
 #: Working-memory budget of one block of segments in the FFT engine [bytes].
-_BLOCK_BUDGET_BYTES: Final[int] = 4 * 1024 * 1024
+#: Bytes of windowed segments one block of the Welch loop holds (:func:`_segment_ffts`); its FFT is as large.
+BLOCK_BUDGET_BYTES: Final[int] = 4 * 1024 * 1024
+_BLOCK_BUDGET_BYTES = BLOCK_BUDGET_BYTES
 #: Tolerance for "r·n is an integer", "segment_s·fs is an integer" and frequency comparisons.
 _INTEGER_TOLERANCE: Final[float] = 1e-9
 
