@@ -13,44 +13,26 @@ connection before its body was complete (nobody receives that answer).
 
 from __future__ import annotations
 
-import re
+import json
 from collections import defaultdict
+from pathlib import Path
 from typing import Any
 
 from dmhub.core.errors import RequestContextMiddleware
 
-#: (app's document id, method, path template) → statuses seen, with one example request path
-RECORDED: dict[tuple[int, str, str], dict[int, str]] = defaultdict(dict)
-_DOCUMENTS: dict[int, dict[str, Any]] = {}
-_TEMPLATES: dict[int, list[tuple[re.Pattern[str], str]]] = {}
+#: (method, path template) → statuses seen, with one example request path
+RECORDED: dict[tuple[str, str], dict[int, str]] = defaultdict(dict)
+#: The document the statuses are checked against: the committed one (tests/test_openapi_client.py keeps it
+#: equal to the backend's), read at the end of the session — never while a request is being answered, which
+#: would stall a live server's event loop for the second the document takes to build.
+DOCUMENT = Path(__file__).resolve().parents[1] / "frontend" / "src" / "client" / "openapi.json"
+
 NOT_RECORDED = {400, 405}
 
 
-def _templates(app: Any) -> tuple[dict[str, Any], list[tuple[re.Pattern[str], str]]]:
-    key = id(app)
-    if key not in _DOCUMENTS:
-        document = app.openapi()
-        _DOCUMENTS[key] = document
-        patterns = []
-        for template in document.get("paths", {}):
-            regex = re.sub(
-                r"\\{[^}]+\\}", "[^/]+", re.escape(template).replace(r"\{", "{").replace(r"\}", "}")
-            )
-            patterns.append((re.compile(f"^{regex}$"), template))
-        # most literal segments first: /models/approved before /models/{model_id}
-        patterns.sort(key=lambda p: (p[1].count("{"), -len(p[1])))
-        _TEMPLATES[key] = patterns
-    return _DOCUMENTS[key], _TEMPLATES[key]
-
-
-def _record(app: Any, method: str, path: str, status: int) -> None:
-    if status in NOT_RECORDED or not hasattr(app, "openapi"):
-        return
-    document, patterns = _templates(app)
-    for pattern, template in patterns:
-        if pattern.match(path) and method.lower() in document["paths"][template]:
-            RECORDED[(id(app), method.lower(), template)].setdefault(status, path)
-            return
+def _record(method: str, template: str, path: str, status: int) -> None:
+    if status not in NOT_RECORDED:
+        RECORDED[(method.lower(), template)].setdefault(status, path)
 
 
 def install() -> None:
@@ -72,11 +54,12 @@ def install() -> None:
         try:
             await original(self, scope, receive, send_and_see)
         finally:
-            app = scope.get("app")
-            endpoint = getattr(scope.get("route"), "endpoint", None)
+            route = scope.get("route")
+            endpoint = getattr(route, "endpoint", None)
             ours = str(getattr(endpoint, "__module__", "")).startswith("dmhub.")  # not a test's probe route
-            if "status" in seen and app is not None and ours:
-                _record(app, scope.get("method", ""), scope.get("path", ""), seen["status"])
+            template = getattr(route, "path", None)
+            if "status" in seen and ours and isinstance(template, str):
+                _record(scope.get("method", ""), template, scope.get("path", ""), seen["status"])
 
     recording._recording = True  # type: ignore[attr-defined]
     RequestContextMiddleware.__call__ = recording  # type: ignore[method-assign]
@@ -84,9 +67,13 @@ def install() -> None:
 
 def undocumented() -> list[str]:
     """``"POST /api/v1/… → 413 (e.g. /api/v1/projects/…)"`` for every recorded status not documented."""
+    paths = json.loads(DOCUMENT.read_text(encoding="utf-8")).get("paths", {})
     problems = []
-    for (doc_id, method, template), statuses in sorted(RECORDED.items(), key=lambda kv: kv[0][1:]):
-        documented = _DOCUMENTS[doc_id]["paths"][template][method].get("responses", {})
+    for (method, template), statuses in sorted(RECORDED.items()):
+        operation = paths.get(template, {}).get(method)
+        if operation is None:  # not an operation of the document (a page, a static file)
+            continue
+        documented = operation.get("responses", {})
         for status, example in sorted(statuses.items()):
             if str(status) not in documented and "default" not in documented:
                 problems.append(f"{method.upper()} {template} → {status} (e.g. {example})")

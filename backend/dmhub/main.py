@@ -207,12 +207,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     install_error_handlers(app)
     from dmhub.disturbance_models.schemas import document_representation_kinds
-    from dmhub.jobs.schemas import document_job_create, document_registry_enums
+    from dmhub.jobs.schemas import document_job_create
 
     install_problem_openapi(
         app,
         api_prefix=API_PREFIX,
-        transforms=[document_job_create, document_registry_enums, document_representation_kinds],
+        transforms=[document_job_create, document_representation_kinds],
         tags=TAGS,
     )
     if settings.allowed_origins:

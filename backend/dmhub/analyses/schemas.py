@@ -335,7 +335,9 @@ class AnalysisDefaultsRead(BaseModel):
     detrend_order: int | None
     lowpass_hz: float | None
     highpass_hz: float | None
-    band_hz: tuple[float | None, float | None] = Field(description="band of interest [Hz], null = open")
+    band_hz: list[float | None] = Field(
+        min_length=2, max_length=2, description="band of interest [low, high] in Hz, null = open"
+    )
     windows: dict[str, list[float]] = Field(
         description="every window of table VI.1-1 with its cosine coefficients a0, a1, …"
     )

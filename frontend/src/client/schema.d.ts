@@ -2568,12 +2568,9 @@ export interface components {
             highpass_hz: number | null;
             /**
              * Band Hz
-             * @description band of interest [Hz], null = open
+             * @description band of interest [low, high] in Hz, null = open
              */
-            band_hz: [
-                number | null,
-                number | null
-            ];
+            band_hz: (number | null)[];
             /**
              * Windows
              * @description every window of table VI.1-1 with its cosine coefficients a0, a1, …
@@ -5418,11 +5415,8 @@ export interface components {
         };
         /** JobKindRead */
         JobKindRead: {
-            /**
-             * Name
-             * @enum {string}
-             */
-            name: "compliance" | "dynamics_evaluate" | "gyro_validity" | "lines" | "spectrogram" | "spectrum" | "statistics" | "transfer" | "waterfall" | "wheel_fit";
+            /** Name */
+            name: string;
             /** Description */
             description: string;
             /** Max Attempts */
@@ -5490,11 +5484,8 @@ export interface components {
              * Format: uuid
              */
             id: string;
-            /**
-             * Kind
-             * @enum {string}
-             */
-            kind: "compliance" | "dynamics_evaluate" | "gyro_validity" | "lines" | "spectrogram" | "spectrum" | "statistics" | "transfer" | "waterfall" | "wheel_fit";
+            /** Kind */
+            kind: string;
             status: components["schemas"]["JobStatus"];
             /** Params */
             params: {
@@ -14475,7 +14466,7 @@ export interface operations {
     jobs_list: {
         parameters: {
             query?: {
-                kind?: ("compliance" | "dynamics_evaluate" | "gyro_validity" | "lines" | "spectrogram" | "spectrum" | "statistics" | "transfer" | "waterfall" | "wheel_fit") | null;
+                kind?: string | null;
                 status?: components["schemas"]["JobStatus"] | null;
                 /** @description only the jobs on this equipment */
                 equipment_id?: string | null;

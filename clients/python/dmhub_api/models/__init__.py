@@ -252,18 +252,15 @@ from .jig_params import JigParams
 from .jig_params_correction import JigParamsCorrection
 from .job_kind_page import JobKindPage
 from .job_kind_read import JobKindRead
-from .job_kind_read_name import JobKindReadName
 from .job_kind_read_params_schema import JobKindReadParamsSchema
 from .job_links import JobLinks
 from .job_links_result import JobLinksResult
 from .job_page import JobPage
 from .job_read import JobRead
-from .job_read_kind import JobReadKind
 from .job_read_params import JobReadParams
 from .job_read_result_type_0 import JobReadResultType0
 from .job_status import JobStatus
 from .job_status_read import JobStatusRead
-from .jobs_list_kind_type_0 import JobsListKindType0
 from .join_read import JoinRead
 from .kistler_geometry import KistlerGeometry
 from .line_change import LineChange
@@ -729,18 +726,15 @@ __all__ = (
     "JigParamsCorrection",
     "JobKindPage",
     "JobKindRead",
-    "JobKindReadName",
     "JobKindReadParamsSchema",
     "JobLinks",
     "JobLinksResult",
     "JobPage",
     "JobRead",
-    "JobReadKind",
     "JobReadParams",
     "JobReadResultType0",
     "JobStatus",
     "JobStatusRead",
-    "JobsListKindType0",
     "JoinRead",
     "KistlerGeometry",
     "LineChange",

@@ -45,7 +45,7 @@ class AnalysisDefaultsRead:
             detrend_order (int | None):
             lowpass_hz (float | None):
             highpass_hz (float | None):
-            band_hz (list[float | None]): band of interest [Hz], null = open
+            band_hz (list[float | None]): band of interest [low, high] in Hz, null = open
             windows (AnalysisDefaultsReadWindows): every window of table VI.1-1 with its cosine coefficients a0, a1, …
             averages (list[AnalysisDefaultsReadAveragesItem]):
             params (AnalysisDefaultsReadParams): the parameter fields of each analysis kind (nothing else may be sent in its

@@ -6,8 +6,6 @@ from typing import TYPE_CHECKING, Any, Self, TypeVar
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..models.job_kind_read_name import JobKindReadName
-
 if TYPE_CHECKING:
     from ..models.job_kind_read_params_schema import JobKindReadParamsSchema
 
@@ -19,20 +17,20 @@ T = TypeVar("T", bound="JobKindRead")
 class JobKindRead:
     """
     Attributes:
-        name (JobKindReadName):
+        name (str):
         description (str):
         max_attempts (int):
         params_schema (JobKindReadParamsSchema): JSON Schema of the kind's params
     """
 
-    name: JobKindReadName
+    name: str
     description: str
     max_attempts: int
     params_schema: JobKindReadParamsSchema
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
-        name = self.name.value
+        name = self.name
 
         description = self.description
 
@@ -58,7 +56,7 @@ class JobKindRead:
         from ..models.job_kind_read_params_schema import JobKindReadParamsSchema
 
         d = dict(src_dict)
-        name = JobKindReadName(d.pop("name"))
+        name = d.pop("name")
 
         description = d.pop("description")
 

@@ -8,7 +8,6 @@ from uuid import UUID
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..models.job_read_kind import JobReadKind
 from ..models.job_status import JobStatus
 
 if TYPE_CHECKING:
@@ -26,7 +25,7 @@ class JobRead:
     """
     Attributes:
         id (UUID):
-        kind (JobReadKind):
+        kind (str):
         status (JobStatus):
         params (JobReadParams):
         inputs (list[InputRead]):
@@ -53,7 +52,7 @@ class JobRead:
     """
 
     id: UUID
-    kind: JobReadKind
+    kind: str
     status: JobStatus
     params: JobReadParams
     inputs: list[InputRead]
@@ -83,7 +82,7 @@ class JobRead:
 
         id = str(self.id)
 
-        kind = self.kind.value
+        kind = self.kind
 
         status = self.status.value
 
@@ -209,7 +208,7 @@ class JobRead:
         d = dict(src_dict)
         id = UUID(d.pop("id"))
 
-        kind = JobReadKind(d.pop("kind"))
+        kind = d.pop("kind")
 
         status = JobStatus(d.pop("status"))
 

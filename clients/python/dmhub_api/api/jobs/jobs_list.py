@@ -9,7 +9,6 @@ from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.job_page import JobPage
 from ...models.job_status import JobStatus
-from ...models.jobs_list_kind_type_0 import JobsListKindType0
 from ...models.problem import Problem
 from ...types import UNSET, Response, Unset
 
@@ -17,7 +16,7 @@ from ...types import UNSET, Response, Unset
 def _get_kwargs(
     project_id: UUID,
     *,
-    kind: JobsListKindType0 | None | Unset = UNSET,
+    kind: None | str | Unset = UNSET,
     status: JobStatus | None | Unset = UNSET,
     equipment_id: None | Unset | UUID = UNSET,
     limit: int | Unset = 50,
@@ -29,8 +28,6 @@ def _get_kwargs(
     json_kind: None | str | Unset
     if isinstance(kind, Unset):
         json_kind = UNSET
-    elif isinstance(kind, JobsListKindType0):
-        json_kind = kind.value
     else:
         json_kind = kind
     params["kind"] = json_kind
@@ -124,7 +121,7 @@ def sync_detailed(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-    kind: JobsListKindType0 | None | Unset = UNSET,
+    kind: None | str | Unset = UNSET,
     status: JobStatus | None | Unset = UNSET,
     equipment_id: None | Unset | UUID = UNSET,
     limit: int | Unset = 50,
@@ -136,7 +133,7 @@ def sync_detailed(
 
     Args:
         project_id (UUID):
-        kind (JobsListKindType0 | None | Unset):
+        kind (None | str | Unset):
         status (JobStatus | None | Unset):
         equipment_id (None | Unset | UUID): only the jobs on this equipment
         limit (int | Unset):  Default: 50.
@@ -170,7 +167,7 @@ def sync(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-    kind: JobsListKindType0 | None | Unset = UNSET,
+    kind: None | str | Unset = UNSET,
     status: JobStatus | None | Unset = UNSET,
     equipment_id: None | Unset | UUID = UNSET,
     limit: int | Unset = 50,
@@ -182,7 +179,7 @@ def sync(
 
     Args:
         project_id (UUID):
-        kind (JobsListKindType0 | None | Unset):
+        kind (None | str | Unset):
         status (JobStatus | None | Unset):
         equipment_id (None | Unset | UUID): only the jobs on this equipment
         limit (int | Unset):  Default: 50.
@@ -211,7 +208,7 @@ async def asyncio_detailed(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-    kind: JobsListKindType0 | None | Unset = UNSET,
+    kind: None | str | Unset = UNSET,
     status: JobStatus | None | Unset = UNSET,
     equipment_id: None | Unset | UUID = UNSET,
     limit: int | Unset = 50,
@@ -223,7 +220,7 @@ async def asyncio_detailed(
 
     Args:
         project_id (UUID):
-        kind (JobsListKindType0 | None | Unset):
+        kind (None | str | Unset):
         status (JobStatus | None | Unset):
         equipment_id (None | Unset | UUID): only the jobs on this equipment
         limit (int | Unset):  Default: 50.
@@ -255,7 +252,7 @@ async def asyncio(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-    kind: JobsListKindType0 | None | Unset = UNSET,
+    kind: None | str | Unset = UNSET,
     status: JobStatus | None | Unset = UNSET,
     equipment_id: None | Unset | UUID = UNSET,
     limit: int | Unset = 50,
@@ -267,7 +264,7 @@ async def asyncio(
 
     Args:
         project_id (UUID):
-        kind (JobsListKindType0 | None | Unset):
+        kind (None | str | Unset):
         status (JobStatus | None | Unset):
         equipment_id (None | Unset | UUID): only the jobs on this equipment
         limit (int | Unset):  Default: 50.
