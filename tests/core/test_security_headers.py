@@ -363,3 +363,24 @@ def test_a_route_cannot_be_left_without_a_policy() -> None:
     assert "script-src 'self'" in sh.APP_CSP and "'unsafe-eval'" not in sh.APP_CSP
     assert "script-src" not in sh.RESOURCE_CSP and "default-src 'none'" in sh.RESOURCE_CSP
     assert "allow-same-origin" not in sh.sandboxed_document_csp(["'sha256-x'"])
+
+
+def test_a_304_keeps_the_cached_page_s_policy() -> None:
+    """A 304 has no content type; its headers replace the stored response's, so it carries no policy of
+    its own (a resource policy on it blocked the UI's scripts on the second load of a page)."""
+    from starlette.applications import Starlette
+    from starlette.responses import Response
+    from starlette.routing import Route
+    from starlette.testclient import TestClient
+
+    from dmhub.core.security_headers import SecurityHeadersMiddleware
+
+    async def page(request: object) -> Response:
+        return Response(status_code=304, headers={"ETag": '"x"'})
+
+    app = Starlette(routes=[Route("/", page)])
+    app.add_middleware(SecurityHeadersMiddleware)
+    r = TestClient(app).get("/")
+    assert r.status_code == 304
+    assert "content-security-policy" not in r.headers
+    assert r.headers["x-content-type-options"] == "nosniff"

@@ -143,7 +143,9 @@ class SecurityHeadersMiddleware:
                 headers = MutableHeaders(scope=message)
                 for name, value in self.common.items():
                     headers[name] = value
-                if "content-security-policy" not in headers:
+                # a 304 carries no content type, and its headers replace the stored response's (RFC 9111
+                # §4.3.4): a resource policy on it would take the cached page's own policy away
+                if "content-security-policy" not in headers and message.get("status") != 304:
                     is_html = headers.get("content-type", "").lower().startswith("text/html")
                     headers["Content-Security-Policy"] = APP_CSP if is_html else RESOURCE_CSP
             await send(message)
