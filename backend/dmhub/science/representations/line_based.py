@@ -17,6 +17,7 @@ corrected here (:meth:`FourierSeries.from_samples`). §9.2's table writes the se
 from __future__ import annotations
 
 import math
+from abc import ABC, abstractmethod
 from dataclasses import dataclass
 from typing import Any, ClassVar, Final
 
@@ -168,11 +169,12 @@ def _narrowband_from_lines(
     return lines_to_narrowband(lines, freq_hz=grid, delta_f_hz=df)
 
 
-class LineBased:
+class LineBased(ABC):
     """Spectrum and time series of a representation from its lines (a mixin of the frozen dataclasses)."""
 
     kind: ClassVar[str]
 
+    @abstractmethod
     def to_lines(
         self,
         *,
@@ -180,7 +182,7 @@ class LineBased:
         speed_rad_s: float | None = None,
         f_max_hz: float | None = None,
     ) -> EvaluatedLines:
-        raise NotImplementedError
+        """The kind's lines at ``speed_rad_s`` up to ``f_max_hz``: what every line-based kind defines."""
 
     def to_spectrum(
         self,
