@@ -179,21 +179,3 @@ def document_job_create(document: dict[str, Any], kinds: Mapping[str, JobKind] |
     schema["title"] = "JobCreate"
     schema["description"] = (JobCreate.__doc__ or "").strip()
     schemas["JobCreate"] = schema
-
-
-def document_registry_enums(document: dict[str, Any], kinds: Mapping[str, JobKind] | None = None) -> None:
-    """The job kinds of the registry as the enum of every ``kind`` of a job in the OpenAPI ``document``
-    (the rows keep a plain string: a kind may be unregistered later and its old jobs still read)."""
-    names = sorted(registered_kinds() if kinds is None else kinds)
-    schemas = document.get("components", {}).get("schemas", {})
-    for model, field in (("JobRead", "kind"), ("JobKindRead", "name")):
-        prop = schemas.get(model, {}).get("properties", {}).get(field)
-        if prop is not None and prop.get("type") == "string":
-            prop["enum"] = names
-    for item in document.get("paths", {}).values():
-        for parameter in item.get("get", {}).get("parameters", []):
-            if parameter["name"] == "kind" and item["get"].get("operationId") == "jobs_list":
-                schema = parameter["schema"]
-                for choice in schema.get("anyOf", [schema]):
-                    if choice.get("type") == "string":
-                        choice["enum"] = names
