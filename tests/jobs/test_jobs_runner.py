@@ -168,7 +168,10 @@ def test_shutdown_releases_running_jobs_and_a_restart_loses_none(
     the same database: every job runs once and succeeds; the interrupted one's attempt is not counted."""
     from dmhub.main import create_app
 
-    settings = make_settings(tmp_path, database_url, jobs_blob_dir, embedded_workers=1)
+    # A lease far longer than a stall of a loaded CI machine: this test is about the release at shutdown,
+    # and a 1.5 s lease once expired under load on PostgreSQL (the reaper re-queued two running jobs).
+    slow_lease = {"job_lease_seconds": 10.0, "job_reaper_seconds": 0.5}
+    settings = make_settings(tmp_path, database_url, jobs_blob_dir, embedded_workers=1, **slow_lease)
     first = create_app(settings)
     a = client_as("supplier_a")  # of the fixture's app (no runner): only submits
     with TestClient(first):
@@ -180,11 +183,13 @@ def test_shutdown_releases_running_jobs_and_a_restart_loses_none(
     assert [h["outcome"] for h in after_stop[ids[0]]["history"]] == ["released"]
     assert after_stop[ids[0]]["message"].startswith("waiting: its worker embedded@")
 
-    second = create_app(make_settings(tmp_path, database_url, jobs_blob_dir, embedded_workers=2))
+    second = create_app(
+        make_settings(tmp_path, database_url, jobs_blob_dir, embedded_workers=2, **slow_lease)
+    )
     with TestClient(second):
         done = [wait_for(a, demo, job_id) for job_id in ids]
     assert [j["status"] for j in done] == ["succeeded"] * 4
-    assert [j["attempts"] for j in done] == [1] * 4
+    assert [j["attempts"] for j in done] == [1] * 4, [j["history"] for j in done]
     assert [h["outcome"] for h in done[0]["history"]] == ["released", "succeeded"]
     with first.state.db.session() as s:
         assert [len(result_rows(s, uuid.UUID(i))) for i in ids] == [1] * 4
