@@ -22,7 +22,7 @@ from typing import Any
 
 import numpy as np
 
-from dmhub.disturbance_models import document, nastran
+from dmhub.disturbance_models import document, document_fields, export_csv, export_hdf5, export_mat, nastran
 from dmhub.disturbance_models.system_blocks import conditions_block, phases_block, representation_units
 from dmhub.science.cross_spectra import cross_spectral_matrix
 from dmhub.science.representations import ContinuousSpectrum
@@ -59,7 +59,7 @@ def make_document() -> dict[str, Any]:
         "representations": reps,
         "units": {
             "representations": [representation_units(r) for r in reps],
-            "cross_spectra": document.cross_spectra_units(cross),
+            "cross_spectra": document_fields.cross_spectra_units(cross),
         },
         "variation": None,
         "cross_spectra": cross,
@@ -79,10 +79,10 @@ def main() -> int:
     doc = make_document()
     tasks = {
         "json": lambda: document.document_bytes(doc),
-        "csv (one file)": lambda: document.table_csv(doc),
+        "csv (one file)": lambda: export_csv.table_csv(doc),
         "bdf": lambda: nastran.bdf_text(doc, grid_id=1, first_id=1000, speed_rad_s=None),
-        "mat": lambda: document.mat_bytes(doc),
-        "h5": lambda: document.h5_bytes(doc),
+        "mat": lambda: export_mat.mat_bytes(doc),
+        "h5": lambda: export_hdf5.h5_bytes(doc),
     }
     times: dict[str, list[float]] = {name: [] for name in tasks}
     for _ in range(REPEATS):  # interleaved: each round runs every task once

@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 import pytest
 
-from dmhub.disturbance_models.document import TABLE_COLUMNS
+from dmhub.disturbance_models.export_csv import TABLE_COLUMNS
 from dmhub.disturbance_models.nastran import nastran_real
 from dmhub.science.cross_spectra import cross_spectral_matrix
 from dmhub.science.representations import (

@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 import scipy.io
 
-from dmhub.disturbance_models.document import DYNAMICS_FIELD_UNITS, field_unit
+from dmhub.disturbance_models.document_fields import DYNAMICS_FIELD_UNITS, field_unit
 from dmhub.science.dynamics.representations import (
     CryocoolerPairModel,
     IsolatedGyroLines,

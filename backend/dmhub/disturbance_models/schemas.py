@@ -1,7 +1,7 @@
 """Requests and responses of the disturbance-model API.
 
 Representations travel as the science dicts of :mod:`dmhub.science.representations` (``kind``,
-``version``, ``axis``, ``unit`` and the fields of that kind, see :data:`dmhub.disturbance_models.document.
+``version``, ``axis``, ``unit`` and the fields of that kind, see :data:`dmhub.disturbance_models.document_fields.
 REPRESENTATION_FIELDS`); they are validated by :func:`~dmhub.science.representations.
 representation_from_dict` and stored in the normalised form ``to_dict()`` gives, so what is read back is
 exactly what the science reads. Units are in the field names (``_hz``, ``_rpm``, ``_c``); speeds at the API

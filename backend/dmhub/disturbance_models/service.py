@@ -26,6 +26,7 @@ from dmhub.analyses.inputs import software_version as analyses_software_version
 from dmhub.core.errors import ProblemError
 from dmhub.core.paging import PageQuery, paginate
 from dmhub.disturbance_models import schemas
+from dmhub.disturbance_models.document_fields import REPRESENTATION_FIELDS
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.equipment.models import Equipment
 from dmhub.science.representations import (
@@ -195,8 +196,6 @@ def known_kinds() -> tuple[str, ...]:
 
 
 def _documented_fields(kind: str) -> set[str]:
-    from dmhub.disturbance_models.document import REPRESENTATION_FIELDS
-
     documented = REPRESENTATION_FIELDS.get(kind) or FIELD_DESCRIPTIONS.get(kind, {})
     return set(documented) | {"kind", "version"}
 

@@ -15,6 +15,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any, Literal
 
+from dmhub.disturbance_models.document_fields import DYNAMICS_FIELD_UNITS, field_units
 from dmhub.equipment.models import Equipment
 from dmhub.figures.statistics import STATISTIC_NAMES
 from dmhub.science.mass import static_mass_matrix
@@ -159,8 +160,6 @@ _SAME_AS_UNIT = ("samples", "max_abs", "a0", "a_n", "b_n", *STATISTIC_NAMES)
 
 def representation_units(rep: Mapping[str, Any]) -> dict[str, str]:
     """Field → unit of every numeric field present in ``rep`` (``"1"``: a pure number)."""
-    from dmhub.disturbance_models.document import DYNAMICS_FIELD_UNITS, field_units
-
     kind = str(rep.get("kind"))
     unit = str(rep.get("unit", ""))
     if kind in DYNAMICS_FIELD_UNITS:

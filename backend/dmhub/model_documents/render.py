@@ -70,7 +70,7 @@ from dmhub.core.errors import ProblemError
 from dmhub.core.security_headers import sandboxed_document_csp, script_hash
 from dmhub.disturbance_models import figures as version_figures
 from dmhub.disturbance_models import service as model_service
-from dmhub.disturbance_models.document import CSV_COLUMNS
+from dmhub.disturbance_models.export_csv import CSV_COLUMNS
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.equipment.models import Equipment
 from dmhub.figures.style import PLOTLY_CONFIG
