@@ -14,7 +14,8 @@ Three reductions, each keeping what an engineer must not miss:
   down to at most ``max_bins`` columns of equal bin count.
 
 NaN values are ignored inside a bucket; a bucket holding only NaN keeps one NaN point, so a gap in the
-data stays a gap in the figure. All functions take plain arrays and return frozen dataclasses with the
+data stays a gap in the figure. The reduction of a bucket to its extremes is :mod:`dmhub.science.extremes`,
+the one shared with the stored recordings' previews (:func:`dmhub.ingest.canonical.decimate_minmax`). All functions take plain arrays and return frozen dataclasses with the
 indices of what was kept (for tests and for a finer decimation on zoom).
 """
 
@@ -26,6 +27,8 @@ from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+from dmhub.science.extremes import bucket_extreme, fixed_starts, minmax_indices
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -77,28 +80,10 @@ def _bucket_counts(starts: IntArray, n: int) -> IntArray:
     return np.diff(np.append(starts, n)).astype(np.int64)
 
 
-def _bucket_argext(values: FloatArray, starts: IntArray, *, largest: bool) -> IntArray:
-    """Index of the first maximum (``largest``) or minimum of each bucket, NaN ignored.
-
-    A bucket of only NaN yields its first index (a NaN point: a gap stays a gap).
-    """
-    fill = -np.inf if largest else np.inf
-    cmp = np.where(np.isnan(values), fill, values)
-    ufunc = np.maximum if largest else np.minimum
-    extreme = ufunc.reduceat(cmp, starts)
-    counts = _bucket_counts(starts, values.size)
-    segment = np.repeat(np.arange(starts.size, dtype=np.int64), counts)
-    hits = np.flatnonzero(cmp == extreme[segment])
-    first = hits[np.searchsorted(segment[hits], np.arange(starts.size))]
-    return np.asarray(first, dtype=np.int64)
-
-
 def _kept_indices(values: FloatArray, starts: IntArray, keep: KeepMode) -> IntArray:
-    imax = _bucket_argext(values, starts, largest=True)
     if keep == "max":
-        return imax
-    imin = _bucket_argext(values, starts, largest=False)
-    return np.unique(np.concatenate([imin, imax])).astype(np.int64)
+        return bucket_extreme(values, starts, largest=True)
+    return minmax_indices(values, starts)
 
 
 def _points_for(bucket_ids: IntArray, keep: KeepMode) -> int:
@@ -354,8 +339,7 @@ def decimate_series(
         decimated = False
     else:
         bucket = math.ceil(n / (max_points // 2))
-        starts = np.arange(0, n, bucket, dtype=np.int64)
-        kept = _kept_indices(window, starts, "minmax")
+        kept = minmax_indices(window, fixed_starts(n, bucket))
         decimated = True
     index = (kept + i0).astype(np.int64)
     return DecimatedSeries(

@@ -27,6 +27,8 @@ import h5py
 import numpy as np
 from numpy.typing import NDArray
 
+from dmhub.science.extremes import fixed_starts, minmax_pairs
+
 from .base import DEFAULT_BLOCK_SAMPLES, ChannelInfo, IngestError, RecordingData
 from .hdf5 import CANONICAL_FORMAT, CANONICAL_VERSION, is_canonical, open_h5
 from .hdf5 import probe as _probe_hdf5
@@ -369,23 +371,10 @@ class MinMaxEnvelope:
 
 
 def _minmax_fixed(x: NDArray[Any], bucket: int) -> tuple[NDArray[np.int64], NDArray[Any]]:
-    """(index, values) of the min and max of each ``bucket`` samples along the last axis of 2-D ``x``."""
-    k, n = x.shape
-    n_buckets = -(-n // bucket)
-    pad = n_buckets * bucket - n
-    xp = np.concatenate([x, np.repeat(x[:, -1:], pad, axis=1)], axis=1) if pad else x
-    shaped = xp.reshape(k, n_buckets, bucket)
-    imin = shaped.argmin(axis=2)
-    imax = shaped.argmax(axis=2)
-    first = np.minimum(imin, imax)
-    second = np.maximum(imin, imax)
-    base = (np.arange(n_buckets) * bucket)[None, :]
-    index = np.empty((k, 2 * n_buckets), dtype=np.int64)
-    index[:, 0::2] = base + first
-    index[:, 1::2] = base + second
-    np.minimum(index, n - 1, out=index)
-    values = np.take_along_axis(x, index, axis=1)
-    return index, values
+    """(index, values) of the min and max of each ``bucket`` samples along the last axis of 2-D ``x``, in
+    time order (:func:`dmhub.science.extremes.minmax_pairs`, the figures' reduction too)."""
+    index = minmax_pairs(x, fixed_starts(x.shape[1], bucket))
+    return index, np.take_along_axis(x, index, axis=1)
 
 
 def decimate_minmax(x: NDArray[Any], max_points: int) -> MinMaxEnvelope:
