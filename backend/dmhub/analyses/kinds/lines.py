@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from functools import partial
 from typing import Any, cast
 
@@ -16,10 +17,11 @@ from dmhub.jobs.results import check_inputs, science
 from dmhub.projects.access import ProjectAccess
 from dmhub.science import lines as sci_lines
 from dmhub.science import spectra as sci_spectra
+from dmhub.science.background import BackgroundComparison
 from dmhub.science.units import RPM_PER_RAD_S
 
 from ..inputs import FieldErrors, Resolved, load, resolve_recording
-from ..results import Array, ResultData, Table, quantity
+from ..results import Array, Axis, ResultData, Table, quantity
 from ..schemas import LinesParams
 from .background import _background_runs, background_comparison, background_resolved
 from .common import (
@@ -105,63 +107,16 @@ def line_references(
     return refs, used
 
 
-def run_lines(ctx: JobContext) -> JobOutcome:
-    p = LinesParams.model_validate(ctx.params)
-    inputs: SpectrumInputs = inputs_in_job(ctx, _lines_inputs, p)
-    main, channels, plan = inputs.main, inputs.channels, inputs.plan
-    assert plan is not None and plan.spec is not None
-    rec = main.recording
-    check_inputs(ctx, [rec, *(b.recording for b in inputs.backgrounds)])
-    fs = rec.fs_hz
-    units = tuple(rec.unit_of(c) for c in channels)
-    ctx.progress(0.05, "reading")
-    x = science("preprocessing", lambda: load(ctx.blobs, rec, channels, fs, plan.pre))
-    ctx.progress(0.3, "PSD")
-    spec = plan.spec
-    psd = science("PSD", partial(sci_spectra.psd_welch, x, fs, average=spec.average, **spec.kwargs()))
-    ctx.progress(0.6, "line extraction")
-    extraction = science(
-        "line extraction",
-        lambda: sci_lines.extract_lines(
-            psd,
-            prominence_db=p.prominence_db,
-            floor_window_hz=p.floor_window_hz,
-            half_width_bins=p.half_width_bins,
-            refine=p.refine,
-            subtract_floor=p.subtract_floor,
-            floor_estimator=p.floor_estimator,
-            f_min_hz=p.f_min_hz,
-            f_max_hz=p.f_max_hz,
-        ),
-    )
-    if p.method == "lsq":
-        ctx.progress(0.65, "least-squares line refinement")
-        extraction = science("least-squares lines", lambda: sci_lines.refine_lines_lsq(x, fs, extraction))
-    comparison = None
-    if inputs.backgrounds:
-        comparison = background_comparison(
-            ctx,
-            inputs.backgrounds,
-            channels,
-            fs,
-            plan,
-            psd,
-            float(p.snr_threshold_db),
-            progress_from=0.7,
-            progress_span=0.2,
-        )
-    refs, used = line_references(p, main)
-    if refs:
-        extraction = science(
-            "labelling",
-            lambda: sci_lines.label_lines(
-                extraction,
-                refs,
-                tolerance_hz=p.tolerance_hz,
-                tolerance_rel=p.tolerance_rel,
-                sum_difference=p.sum_difference,
-            ),
-        )
+def layout_lines(
+    psd: sci_spectra.PsdResult,
+    extraction: sci_lines.LineExtraction,
+    channels: Sequence[str],
+    units: Sequence[str],
+    comparison: BackgroundComparison | None,
+) -> tuple[dict[str, Axis], dict[str, Table]]:
+    """The axis and tables of a lines result: one row per line of every channel (frequency, rms, 0-p
+    amplitude, prominence, label, order, S/N, phase; with backgrounds the S/N against them) and the PSD
+    with the floor under the lines."""
     rows: dict[str, list[Any]] = {
         k: []
         for k in (
@@ -182,11 +137,8 @@ def run_lines(ctx: JobContext) -> JobOutcome:
     }
     snr_rows: list[float] = []
     assessable_rows: list[bool] = []
-    per_channel = []
     for i, name in enumerate(channels):
-        table = extraction.table(i)
-        listed = []
-        for line in table.lines:
+        for line in extraction.table(i).lines:
             rows["channel"].append(name)
             rows["unit"].append(units[i])
             rows["frequency_hz"].append(line.frequency_hz)
@@ -200,42 +152,10 @@ def run_lines(ctx: JobContext) -> JobOutcome:
             rows["line_snr_db"].append(line.snr_db)
             rows["amplitude_0p_std"].append(line.amplitude_0p_std)
             rows["phase_rad"].append(np.nan if line.phase_rad is None else line.phase_rad)
-            entry: dict[str, Any] = {
-                "frequency_hz": line.frequency_hz,
-                "rms": quantity(line.rms, units[i]),
-                "amplitude_0p": quantity(line.amplitude_0p, units[i]),
-                "prominence_db": line.prominence_db,
-                "label": line.label,
-                "order_h": line.order_h,
-                "reference_hz": line.reference_hz,
-                "line_snr_db": line.snr_db if math.isfinite(line.snr_db) else None,
-                "amplitude_0p_std": quantity(line.amplitude_0p_std, units[i])
-                if math.isfinite(line.amplitude_0p_std)
-                else None,
-                "phase_rad": line.phase_rad,
-            }
             if comparison is not None:
                 # the S/N of the line's peak bin, on the same grid as the PSD the line was found in
-                snr = float(comparison.snr_db[i, line.peak_bin])
-                ok = bool(comparison.assessable[i, line.peak_bin])
-                snr_rows.append(snr)
-                assessable_rows.append(ok)
-                entry["snr_db"] = snr
-                entry["assessable"] = ok
-            listed.append(entry)
-        strongest = sorted(listed, key=lambda d: -float(d["rms"]["value"] or 0.0))[:SUMMARY_LINES_PER_CHANNEL]
-        channel_entry: dict[str, Any] = {
-            "name": name,
-            "unit": units[i],
-            "n_lines": len(listed),
-            "lines": sorted(strongest, key=lambda d: float(d["frequency_hz"])),
-            "lines_listed": min(len(listed), SUMMARY_LINES_PER_CHANNEL),
-        }
-        if comparison is not None:
-            n_ok = sum(1 for d in listed if d["assessable"])
-            channel_entry["n_assessable"] = n_ok
-            channel_entry["n_not_assessable"] = len(listed) - n_ok
-        per_channel.append(channel_entry)
+                snr_rows.append(float(comparison.snr_db[i, line.peak_bin]))
+                assessable_rows.append(bool(comparison.assessable[i, line.peak_bin]))
     line_arrays: tuple[Array, ...] = (
         Array(
             "channel",
@@ -357,6 +277,106 @@ def run_lines(ctx: JobContext) -> JobOutcome:
             ),
         ),
     }
+    return {"freq_hz": freq_axis(psd.freq_hz)}, tables
+
+
+def run_lines(ctx: JobContext) -> JobOutcome:
+    p = LinesParams.model_validate(ctx.params)
+    inputs: SpectrumInputs = inputs_in_job(ctx, _lines_inputs, p)
+    main, channels, plan = inputs.main, inputs.channels, inputs.plan
+    assert plan is not None and plan.spec is not None
+    rec = main.recording
+    check_inputs(ctx, [rec, *(b.recording for b in inputs.backgrounds)])
+    fs = rec.fs_hz
+    units = tuple(rec.unit_of(c) for c in channels)
+    ctx.progress(0.05, "reading")
+    x = science("preprocessing", lambda: load(ctx.blobs, rec, channels, fs, plan.pre))
+    ctx.progress(0.3, "PSD")
+    spec = plan.spec
+    psd = science("PSD", partial(sci_spectra.psd_welch, x, fs, average=spec.average, **spec.kwargs()))
+    ctx.progress(0.6, "line extraction")
+    extraction = science(
+        "line extraction",
+        lambda: sci_lines.extract_lines(
+            psd,
+            prominence_db=p.prominence_db,
+            floor_window_hz=p.floor_window_hz,
+            half_width_bins=p.half_width_bins,
+            refine=p.refine,
+            subtract_floor=p.subtract_floor,
+            floor_estimator=p.floor_estimator,
+            f_min_hz=p.f_min_hz,
+            f_max_hz=p.f_max_hz,
+        ),
+    )
+    if p.method == "lsq":
+        ctx.progress(0.65, "least-squares line refinement")
+        extraction = science("least-squares lines", lambda: sci_lines.refine_lines_lsq(x, fs, extraction))
+    comparison = None
+    if inputs.backgrounds:
+        comparison = background_comparison(
+            ctx,
+            inputs.backgrounds,
+            channels,
+            fs,
+            plan,
+            psd,
+            float(p.snr_threshold_db),
+            progress_from=0.7,
+            progress_span=0.2,
+        )
+    refs, used = line_references(p, main)
+    if refs:
+        extraction = science(
+            "labelling",
+            lambda: sci_lines.label_lines(
+                extraction,
+                refs,
+                tolerance_hz=p.tolerance_hz,
+                tolerance_rel=p.tolerance_rel,
+                sum_difference=p.sum_difference,
+            ),
+        )
+    per_channel = []
+    for i, name in enumerate(channels):
+        table = extraction.table(i)
+        listed = []
+        for line in table.lines:
+            entry: dict[str, Any] = {
+                "frequency_hz": line.frequency_hz,
+                "rms": quantity(line.rms, units[i]),
+                "amplitude_0p": quantity(line.amplitude_0p, units[i]),
+                "prominence_db": line.prominence_db,
+                "label": line.label,
+                "order_h": line.order_h,
+                "reference_hz": line.reference_hz,
+                "line_snr_db": line.snr_db if math.isfinite(line.snr_db) else None,
+                "amplitude_0p_std": quantity(line.amplitude_0p_std, units[i])
+                if math.isfinite(line.amplitude_0p_std)
+                else None,
+                "phase_rad": line.phase_rad,
+            }
+            if comparison is not None:
+                # the S/N of the line's peak bin, on the same grid as the PSD the line was found in
+                snr = float(comparison.snr_db[i, line.peak_bin])
+                ok = bool(comparison.assessable[i, line.peak_bin])
+                entry["snr_db"] = snr
+                entry["assessable"] = ok
+            listed.append(entry)
+        strongest = sorted(listed, key=lambda d: -float(d["rms"]["value"] or 0.0))[:SUMMARY_LINES_PER_CHANNEL]
+        channel_entry: dict[str, Any] = {
+            "name": name,
+            "unit": units[i],
+            "n_lines": len(listed),
+            "lines": sorted(strongest, key=lambda d: float(d["frequency_hz"])),
+            "lines_listed": min(len(listed), SUMMARY_LINES_PER_CHANNEL),
+        }
+        if comparison is not None:
+            n_ok = sum(1 for d in listed if d["assessable"])
+            channel_entry["n_assessable"] = n_ok
+            channel_entry["n_not_assessable"] = len(listed) - n_ok
+        per_channel.append(channel_entry)
+    axes, tables = layout_lines(psd, extraction, channels, units, comparison)
     resolved = {
         "recording_id": str(rec.id),
         "run_id": str(main.run.id),
@@ -378,7 +398,7 @@ def run_lines(ctx: JobContext) -> JobOutcome:
         "lines",
         channels,
         units,
-        {"freq_hz": freq_axis(psd.freq_hz)},
+        axes,
         tables,
         base_metadata(ctx, "lines", resolved),
     )

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from functools import partial
 from typing import cast
 
@@ -71,19 +72,10 @@ def prepare_spectrogram(
     return scope_of(inputs.main), (ref(inputs.main.recording),)
 
 
-def run_spectrogram(ctx: JobContext) -> JobOutcome:
-    p = SpectrogramParams.model_validate(ctx.params)
-    inputs: RecordingInputs = inputs_in_job(ctx, _spectrogram_inputs, p)
-    main, channels, plan = inputs.main, inputs.channels, inputs.plan
-    assert plan is not None and plan.spec is not None
-    rec = main.recording
-    check_inputs(ctx, [rec])
-    fs = rec.fs_hz
-    units = tuple(rec.unit_of(c) for c in channels)
-    ctx.progress(0.05, "reading")
-    x = science("preprocessing", lambda: load(ctx.blobs, rec, channels, fs, plan.pre))
-    ctx.progress(0.3, "STFT")
-    sg = science("spectrogram", partial(sci_timefreq.spectrogram, x, fs, **plan.spec.kwargs()))
+def layout_spectrogram(
+    sg: sci_timefreq.SpectrogramResult, units: Sequence[str]
+) -> tuple[dict[str, Axis], dict[str, Table]]:
+    """The axes and table of a spectrogram result: the PSD per channel × frequency × segment time."""
     psd_units = tuple(psd_unit(u) for u in units)
     axes = {
         "freq_hz": freq_axis(sg.freq_hz),
@@ -99,6 +91,24 @@ def run_spectrogram(ctx: JobContext) -> JobOutcome:
             ),
         )
     }
+    return axes, tables
+
+
+def run_spectrogram(ctx: JobContext) -> JobOutcome:
+    p = SpectrogramParams.model_validate(ctx.params)
+    inputs: RecordingInputs = inputs_in_job(ctx, _spectrogram_inputs, p)
+    main, channels, plan = inputs.main, inputs.channels, inputs.plan
+    assert plan is not None and plan.spec is not None
+    rec = main.recording
+    check_inputs(ctx, [rec])
+    fs = rec.fs_hz
+    units = tuple(rec.unit_of(c) for c in channels)
+    ctx.progress(0.05, "reading")
+    x = science("preprocessing", lambda: load(ctx.blobs, rec, channels, fs, plan.pre))
+    ctx.progress(0.3, "STFT")
+    sg = science("spectrogram", partial(sci_timefreq.spectrogram, x, fs, **plan.spec.kwargs()))
+    psd_units = tuple(psd_unit(u) for u in units)
+    axes, tables = layout_spectrogram(sg, units)
     resolved = {
         "recording_id": str(rec.id),
         "run_id": str(main.run.id),

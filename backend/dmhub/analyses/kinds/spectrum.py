@@ -22,6 +22,7 @@ from dmhub.projects.access import ProjectAccess
 from dmhub.science import cross_spectra as sci_cross
 from dmhub.science import jig as sci_jig
 from dmhub.science import spectra as sci_spectra
+from dmhub.science.background import BackgroundComparison
 
 from ..defaults import Plan, ResolvedSpectral
 from ..inputs import (
@@ -247,6 +248,39 @@ def _measured_psd_inputs(p: SpectrumParams, main: Resolved, errors: FieldErrors)
     return SpectrumInputs(main, channels, None)
 
 
+def layout_measured_psd(
+    freq_hz: FloatArray,
+    psd: FloatArray,
+    narrowband_rms: FloatArray,
+    amplitude: FloatArray,
+    units: Sequence[str],
+    source: str,
+) -> tuple[dict[str, Axis], dict[str, Table]]:
+    """The axis and table of a spectrum result from a measured PSD: the same arrays as from a Welch
+    estimate (``psd``, ``narrowband_rms``, ``amplitude``) on the file's lines."""
+    base_units = tuple(units)
+    psd_units = tuple(psd_unit(u) for u in base_units)
+    arrays = [
+        Array("psd", psd, ("channel", "freq_hz"), psd_units, f"one-sided PSD: {source}, in SI"),
+        Array(
+            "narrowband_rms",
+            narrowband_rms,
+            ("channel", "freq_hz"),
+            base_units,
+            "sqrt(PSD·Δf) per bin [rms]",
+        ),
+        Array(
+            "amplitude",
+            amplitude,
+            ("channel", "freq_hz"),
+            base_units,
+            "one-sided 0-p amplitude sqrt(c·PSD·Δf) of a bin-centred line (rectangular-window equivalent)",
+        ),
+    ]
+    axes = {"freq_hz": Axis("freq_hz", freq_hz, "Hz", f"the lines of the {source}")}
+    return axes, {"spectrum": Table("spectrum", tuple(arrays))}
+
+
 def run_measured_psd(ctx: JobContext, p: SpectrumParams, inputs: SpectrumInputs) -> JobOutcome:
     """The ``spectrum`` result of a measured PSD: the same arrays as from a Welch estimate (psd,
     narrowband_rms, amplitude) with no estimation — ``psd`` is the file's PSD in SI, narrowband RMS and
@@ -301,23 +335,9 @@ def run_measured_psd(ctx: JobContext, p: SpectrumParams, inputs: SpectrumInputs)
     freq = spectrum.freq_hz
     psd_units = tuple(psd_unit(u) for u in base_units)
     source = f"measured PSD imported from {spectrum.file} (UFF 58, function type {spectrum.function_type})"
-    arrays = [
-        Array("psd", measured, ("channel", "freq_hz"), psd_units, f"one-sided PSD: {source}, in SI"),
-        Array(
-            "narrowband_rms",
-            narrow.rms[:, keep],
-            ("channel", "freq_hz"),
-            base_units,
-            "sqrt(PSD·Δf) per bin [rms]",
-        ),
-        Array(
-            "amplitude",
-            amplitude.amplitude[:, keep],
-            ("channel", "freq_hz"),
-            base_units,
-            "one-sided 0-p amplitude sqrt(c·PSD·Δf) of a bin-centred line (rectangular-window equivalent)",
-        ),
-    ]
+    axes, tables = layout_measured_psd(
+        freq, measured, narrow.rms[:, keep], amplitude.amplitude[:, keep], base_units, source
+    )
     resolved = {
         "recording_id": str(rec.id),
         "run_id": str(main.run.id),
@@ -342,8 +362,8 @@ def run_measured_psd(ctx: JobContext, p: SpectrumParams, inputs: SpectrumInputs)
         "spectrum",
         channels,
         base_units,
-        {"freq_hz": Axis("freq_hz", freq, "Hz", f"the lines of the {source}")},
-        {"spectrum": Table("spectrum", tuple(arrays))},
+        axes,
+        tables,
         base_metadata(ctx, "spectrum", resolved),
     )
     per_channel = []
@@ -475,6 +495,92 @@ def _jig_summary(sj: SpectrumJig, plan: Plan, freq_hz: FloatArray) -> dict[str, 
     }
 
 
+def layout_spectrum(
+    psd: sci_spectra.PsdResult,
+    narrow: sci_spectra.NarrowbandResult,
+    amplitude: sci_spectra.AmplitudeSpectrumResult,
+    units: Sequence[str],
+    *,
+    phase: sci_spectra.PhaseSpectrumResult | None,
+    comparison: BackgroundComparison | None,
+    sj: SpectrumJig | None,
+    uncorrected: sci_spectra.PsdResult | None,
+    matrix: sci_cross.CrossSpectralMatrix | None,
+) -> tuple[dict[str, Axis], dict[str, Table]]:
+    """The axis and tables of a spectrum result from a record: the PSD, narrowband RMS and 0-p amplitude
+    per channel × frequency, with the phase, the background comparison, the uncorrected PSD of a jig
+    correction and the cross-spectral matrix when asked for."""
+    units = tuple(units)
+    psd_units = tuple(psd_unit(u) for u in units)
+    psd_text = "one-sided PSD (eq. 6.3.1.1-9, App. VI.2)"
+    if sj is not None:
+        psd_text += " of W = Q·F₁ where jig_corrected (the stored jig correction), else of F₁"
+    arrays = [
+        Array("psd", psd.psd, ("channel", "freq_hz"), psd_units, psd_text),
+        Array("narrowband_rms", narrow.rms, ("channel", "freq_hz"), units, "sqrt(PSD·Δf) per bin [rms]"),
+        Array(
+            "amplitude",
+            amplitude.amplitude,
+            ("channel", "freq_hz"),
+            units,
+            "one-sided 0-p amplitude, coherent-gain corrected",
+        ),
+    ]
+    if phase is not None:
+        arrays.append(
+            Array(
+                "phase_rad",
+                phase.phase_rad,
+                ("channel", "freq_hz"),
+                "rad",
+                "phase relative to the reference bin (eq. 6.3.1.1-6)"
+                + (" of the uncorrected outputs F₁" if sj is not None else ""),
+            )
+        )
+    if comparison is not None:
+        arrays += [
+            Array(
+                "background_psd",
+                comparison.background_psd,
+                ("channel", "freq_hz"),
+                psd_units,
+                "per-bin maximum of the background runs",
+            ),
+            Array("snr_db", comparison.snr_db, ("channel", "freq_hz"), "dB", "10·log10(PSD / background)"),
+            Array(
+                "assessable", comparison.assessable, ("channel", "freq_hz"), "", "S/N at least the threshold"
+            ),
+            Array(
+                "background_source",
+                comparison.background_source,
+                ("channel", "freq_hz"),
+                "",
+                "index of the background run giving the maximum",
+            ),
+        ]
+    if sj is not None and uncorrected is not None:
+        arrays += [
+            Array(
+                "psd_uncorrected",
+                uncorrected.psd,
+                ("channel", "freq_hz"),
+                psd_units,
+                "one-sided PSD of the dynamometer outputs F₁ before the jig correction",
+            ),
+            Array(
+                "jig_corrected",
+                sj.flags(psd.psd.shape[0]),
+                ("channel", "freq_hz"),
+                "",
+                "the bin is corrected with Q (an interface channel, within Q's frequency range)",
+            ),
+        ]
+    tables = {"spectrum": Table("spectrum", tuple(arrays))}
+    if matrix is not None:
+        tables[CROSS_SPECTRA_TABLE] = cross_spectra_table(matrix)
+    return {"freq_hz": freq_axis(psd.freq_hz)}, tables
+
+
 def run_spectrum(ctx: JobContext) -> JobOutcome:
     p = SpectrumParams.model_validate(ctx.params)
     inputs: SpectrumInputs = inputs_in_job(ctx, _spectrum_inputs, p)
@@ -537,69 +643,17 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
         )
 
     psd_units = tuple(psd_unit(u) for u in units)
-    psd_text = "one-sided PSD (eq. 6.3.1.1-9, App. VI.2)"
-    if sj is not None:
-        psd_text += " of W = Q·F₁ where jig_corrected (the stored jig correction), else of F₁"
-    arrays = [
-        Array("psd", psd.psd, ("channel", "freq_hz"), psd_units, psd_text),
-        Array("narrowband_rms", narrow.rms, ("channel", "freq_hz"), units, "sqrt(PSD·Δf) per bin [rms]"),
-        Array(
-            "amplitude",
-            amplitude.amplitude,
-            ("channel", "freq_hz"),
-            units,
-            "one-sided 0-p amplitude, coherent-gain corrected",
-        ),
-    ]
-    if phase is not None:
-        arrays.append(
-            Array(
-                "phase_rad",
-                phase.phase_rad,
-                ("channel", "freq_hz"),
-                "rad",
-                "phase relative to the reference bin (eq. 6.3.1.1-6)"
-                + (" of the uncorrected outputs F₁" if sj is not None else ""),
-            )
-        )
-    if comparison is not None:
-        arrays += [
-            Array(
-                "background_psd",
-                comparison.background_psd,
-                ("channel", "freq_hz"),
-                psd_units,
-                "per-bin maximum of the background runs",
-            ),
-            Array("snr_db", comparison.snr_db, ("channel", "freq_hz"), "dB", "10·log10(PSD / background)"),
-            Array(
-                "assessable", comparison.assessable, ("channel", "freq_hz"), "", "S/N at least the threshold"
-            ),
-            Array(
-                "background_source",
-                comparison.background_source,
-                ("channel", "freq_hz"),
-                "",
-                "index of the background run giving the maximum",
-            ),
-        ]
-    if sj is not None and uncorrected is not None:
-        arrays += [
-            Array(
-                "psd_uncorrected",
-                uncorrected.psd,
-                ("channel", "freq_hz"),
-                psd_units,
-                "one-sided PSD of the dynamometer outputs F₁ before the jig correction",
-            ),
-            Array(
-                "jig_corrected",
-                sj.flags(len(channels)),
-                ("channel", "freq_hz"),
-                "",
-                "the bin is corrected with Q (an interface channel, within Q's frequency range)",
-            ),
-        ]
+    axes, tables = layout_spectrum(
+        psd,
+        narrow,
+        amplitude,
+        units,
+        phase=phase,
+        comparison=comparison,
+        sj=sj,
+        uncorrected=uncorrected,
+        matrix=matrix,
+    )
     resolved = {
         "recording_id": str(rec.id),
         "run_id": str(main.run.id),
@@ -622,9 +676,7 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
             "backgrounds": "corrected as the operating PSD" if inputs.backgrounds else None,
             "phase": "of the uncorrected outputs" if p.phase else None,
         }
-    tables = {"spectrum": Table("spectrum", tuple(arrays))}
     if matrix is not None:
-        tables[CROSS_SPECTRA_TABLE] = cross_spectra_table(matrix)
         resolved["cross_spectra"] = {
             "convention": "S_ij = one-sided <X_i* X_j> / (fs Σw²), unit_i·unit_j/Hz (eq. VI.1.3-10)",
             "grid": "the PSD's segment grid; diagonal = psd",
@@ -633,7 +685,7 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
         "spectrum",
         channels,
         units,
-        {"freq_hz": freq_axis(psd.freq_hz)},
+        axes,
         tables,
         base_metadata(ctx, "spectrum", resolved),
     )

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import partial
 from typing import Any, cast
@@ -98,6 +99,39 @@ def prepare_statistics(
     return scope_of(inputs.main), (ref(inputs.main.recording),)
 
 
+def layout_statistics(
+    whole: sci_stats.StatisticsResult, moving: sci_stats.MovingStatisticsResult | None, units: Sequence[str]
+) -> tuple[dict[str, Axis], dict[str, Table]]:
+    """The axes and tables of a statistics result: the whole-record statistics ①–⑦ per channel (with the
+    samples used and the spikes excluded) and, with a moving window, each statistic per window time."""
+    units = tuple(units)
+    whole_arrays = [
+        Array(name, getattr(whole, name), ("channel",), units, name.replace("_", " ")) for name in STAT_FIELDS
+    ]
+    whole_arrays += [
+        Array("n_samples", whole.n_samples, ("channel",), "", "samples used for ① … ⑤"),
+        Array("n_samples_peaks", whole.n_samples_peaks, ("channel",), "", "samples used for ⑥ and ⑦"),
+    ]
+    if whole.spikes is not None:
+        whole_arrays.append(
+            Array(
+                "n_spikes_excluded", whole.spikes.n_excluded, ("channel",), "", "samples excluded as spikes"
+            )
+        )
+    tables = {"whole": Table("whole", tuple(whole_arrays))}
+    axes: dict[str, Axis] = {}
+    if moving is not None:
+        axes["time_s"] = Axis("time_s", moving.time_s, "s", "centre of each moving window")
+        tables["moving"] = Table(
+            "moving",
+            tuple(
+                Array(name, getattr(moving, name), ("channel", "time_s"), units, name.replace("_", " "))
+                for name in STAT_FIELDS
+            ),
+        )
+    return axes, tables
+
+
 def run_statistics(ctx: JobContext) -> JobOutcome:
     p = StatisticsParams.model_validate(ctx.params)
     inputs: RecordingInputs = inputs_in_job(ctx, _statistics_inputs, p)
@@ -135,30 +169,7 @@ def run_statistics(ctx: JobContext) -> JobOutcome:
                 **options,
             ),
         )
-    whole_arrays = [
-        Array(name, getattr(whole, name), ("channel",), units, name.replace("_", " ")) for name in STAT_FIELDS
-    ]
-    whole_arrays += [
-        Array("n_samples", whole.n_samples, ("channel",), "", "samples used for ① … ⑤"),
-        Array("n_samples_peaks", whole.n_samples_peaks, ("channel",), "", "samples used for ⑥ and ⑦"),
-    ]
-    if whole.spikes is not None:
-        whole_arrays.append(
-            Array(
-                "n_spikes_excluded", whole.spikes.n_excluded, ("channel",), "", "samples excluded as spikes"
-            )
-        )
-    tables = {"whole": Table("whole", tuple(whole_arrays))}
-    axes: dict[str, Axis] = {}
-    if moving is not None:
-        axes["time_s"] = Axis("time_s", moving.time_s, "s", "centre of each moving window")
-        tables["moving"] = Table(
-            "moving",
-            tuple(
-                Array(name, getattr(moving, name), ("channel", "time_s"), units, name.replace("_", " "))
-                for name in STAT_FIELDS
-            ),
-        )
+    axes, tables = layout_statistics(whole, moving, units)
     resolved = {
         "recording_id": str(rec.id),
         "run_id": str(main.run.id),

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import partial
 from typing import Any, cast
@@ -171,6 +172,148 @@ def prepare_transfer(
     return scope_of(inputs.first), unique_refs(recs)
 
 
+def layout_frf(
+    tf: sci_spectra.TransferFunctionResult,
+    excitation: Sequence[str],
+    h1_units: Sequence[str],
+) -> tuple[dict[str, Axis], dict[str, Table]]:
+    """The FRF part of a transfer result: the ``excitation`` axis and the ``frf`` table (H1 and the
+    coherence per response × excitation × frequency)."""
+    h1_units = tuple(h1_units)
+    axes: dict[str, Axis] = {}
+    tables: dict[str, Table] = {}
+    axes["excitation"] = Axis(
+        "excitation", np.array(excitation, dtype=object).astype(str), "", "excitation (input) channel"
+    )
+    tables["frf"] = Table(
+        "frf",
+        (
+            Array(
+                "h1",
+                tf.h1,
+                ("channel", "excitation", "freq_hz"),
+                h1_units,
+                "H1 = P_xy / P_xx (x excitation, y response)",
+            ),
+            Array(
+                "coherence",
+                tf.coherence,
+                ("channel", "excitation", "freq_hz"),
+                "1",
+                "magnitude-squared coherence",
+            ),
+        ),
+    )
+    return axes, tables
+
+
+def layout_jig(
+    correction: sci_sensors.JigCorrection,
+    r_matrix: NDArray[np.complex128],
+    response: Sequence[str],
+    n_points: int,
+) -> tuple[dict[str, Axis], dict[str, Table]]:
+    """The jig part of a transfer result: the axes of Q and R, the tables ``jig_q`` (Q = S·R#),
+    ``jig_quality`` (rank, condition number of R) and ``jig_frf`` (the measured R)."""
+    axes: dict[str, Axis] = {}
+    tables: dict[str, Table] = {}
+    labels = [f"p{k}{a}" for k in range(n_points) for a in AXES]
+    axes["w_component"] = Axis(
+        "w_component",
+        np.array(response, dtype=object).astype(str),
+        "",
+        "blocked-force component W (row of Q)",
+    )
+    axes["f_component"] = Axis(
+        "f_component",
+        np.array(response, dtype=object).astype(str),
+        "",
+        "dynamometer output F₁ (column of Q)",
+    )
+    axes["excitation_test"] = Axis(
+        "excitation_test",
+        np.array(labels, dtype=object).astype(str),
+        "",
+        "excitation point and axis (column of R)",
+    )
+    tables["jig_q"] = Table(
+        "jig_q",
+        (
+            Array(
+                "q",
+                correction.q,
+                ("freq_hz", "w_component", "f_component"),
+                "1",
+                "Q(ω) = S·R#(ω) (eq. 7.2.1.1-9)",
+            ),
+        ),
+    )
+    tables["jig_quality"] = Table(
+        "jig_quality",
+        (
+            Array(
+                "rank",
+                correction.rank,
+                ("freq_hz",),
+                "",
+                "numerical rank of R (6 for a usable measurement)",
+            ),
+            Array("condition_number", correction.condition_number, ("freq_hz",), "1", "σ_max/σ_min of R"),
+        ),
+    )
+    tables["jig_frf"] = Table(
+        "jig_frf",
+        (
+            Array(
+                "r",
+                r_matrix,
+                ("freq_hz", "f_component", "excitation_test"),
+                "",
+                "measured R(ω): dynamometer output per excitation force",
+            ),
+        ),
+    )
+    return axes, tables
+
+
+def layout_corrected(
+    psd_before: FloatArray, psd_after: FloatArray, df: float, units: Sequence[str]
+) -> dict[str, Table]:
+    """The ``corrected`` table of a transfer result: the operating run's PSD and narrowband RMS
+    before (F₁) and after (W = Q·F₁) the jig correction."""
+    units = tuple(units)
+    psd_units = tuple(psd_unit(u) for u in units)
+    return {
+        "corrected": Table(
+            "corrected",
+            (
+                Array(
+                    "psd",
+                    psd_before,
+                    ("channel", "freq_hz"),
+                    psd_units,
+                    "PSD of the dynamometer output F₁",
+                ),
+                Array("psd_corrected", psd_after, ("channel", "freq_hz"), psd_units, "PSD of W = Q·F₁"),
+                Array(
+                    "narrowband_rms",
+                    np.sqrt(psd_before * df),
+                    ("channel", "freq_hz"),
+                    units,
+                    "sqrt(PSD·Δf) of F₁",
+                ),
+                Array(
+                    "narrowband_rms_corrected",
+                    np.sqrt(np.maximum(psd_after, 0.0) * df),
+                    ("channel", "freq_hz"),
+                    units,
+                    "sqrt(PSD·Δf) of W",
+                ),
+            ),
+        )
+    }
+
+
 def run_transfer(ctx: JobContext) -> JobOutcome:
     p = TransferParams.model_validate(ctx.params)
     inputs: TransferInputs = inputs_in_job(ctx, _transfer_inputs, p)
@@ -205,30 +348,11 @@ def run_transfer(ctx: JobContext) -> JobOutcome:
             "FRF", lambda: sci_spectra.transfer_function_h1(xe[None, :, :], ye[:, None, :], fs, **kwargs)
         )
         freq = tf.freq_hz
-        axes["excitation"] = Axis(
-            "excitation", np.array(excitation, dtype=object).astype(str), "", "excitation (input) channel"
-        )
         same = len(set(ex_units)) == 1
         h1_units = tuple(ratio_unit(u, ex_units[0]) if same else f"{u}/(excitation unit)" for u in units)
-        tables["frf"] = Table(
-            "frf",
-            (
-                Array(
-                    "h1",
-                    tf.h1,
-                    ("channel", "excitation", "freq_hz"),
-                    h1_units,
-                    "H1 = P_xy / P_xx (x excitation, y response)",
-                ),
-                Array(
-                    "coherence",
-                    tf.coherence,
-                    ("channel", "excitation", "freq_hz"),
-                    "1",
-                    "magnitude-squared coherence",
-                ),
-            ),
-        )
+        frf_axes, frf_tables = layout_frf(tf, excitation, h1_units)
+        axes |= frf_axes
+        tables |= frf_tables
         pairs = []
         for i, resp in enumerate(response):
             for j, exc in enumerate(excitation):
@@ -279,62 +403,9 @@ def run_transfer(ctx: JobContext) -> JobOutcome:
             "jig correction",
             lambda: sci_sensors.jig_correction_matrix(r_matrix, geometry, freq, rcond=jig.rcond),
         )
-        labels = [f"p{k}{a}" for k in range(len(jig.points_m)) for a in AXES]
-        axes["w_component"] = Axis(
-            "w_component",
-            np.array(response, dtype=object).astype(str),
-            "",
-            "blocked-force component W (row of Q)",
-        )
-        axes["f_component"] = Axis(
-            "f_component",
-            np.array(response, dtype=object).astype(str),
-            "",
-            "dynamometer output F₁ (column of Q)",
-        )
-        axes["excitation_test"] = Axis(
-            "excitation_test",
-            np.array(labels, dtype=object).astype(str),
-            "",
-            "excitation point and axis (column of R)",
-        )
-        tables["jig_q"] = Table(
-            "jig_q",
-            (
-                Array(
-                    "q",
-                    correction.q,
-                    ("freq_hz", "w_component", "f_component"),
-                    "1",
-                    "Q(ω) = S·R#(ω) (eq. 7.2.1.1-9)",
-                ),
-            ),
-        )
-        tables["jig_quality"] = Table(
-            "jig_quality",
-            (
-                Array(
-                    "rank",
-                    correction.rank,
-                    ("freq_hz",),
-                    "",
-                    "numerical rank of R (6 for a usable measurement)",
-                ),
-                Array("condition_number", correction.condition_number, ("freq_hz",), "1", "σ_max/σ_min of R"),
-            ),
-        )
-        tables["jig_frf"] = Table(
-            "jig_frf",
-            (
-                Array(
-                    "r",
-                    r_matrix,
-                    ("freq_hz", "f_component", "excitation_test"),
-                    "",
-                    "measured R(ω): dynamometer output per excitation force",
-                ),
-            ),
-        )
+        jig_axes, jig_tables = layout_jig(correction, r_matrix, response, len(jig.points_m))
+        axes |= jig_axes
+        tables |= jig_tables
         identity = np.eye(6)
         deviation = np.linalg.norm(correction.q - identity, axis=(1, 2)) / math.sqrt(6.0)
         near = deviation <= 0.1
@@ -365,34 +436,7 @@ def run_transfer(ctx: JobContext) -> JobOutcome:
                 "jig correction",
                 lambda: sci_jig.apply_jig_to_psd(xo, fs, kwargs, correction.q, jig.correction),
             )
-            psd_units = tuple(psd_unit(u) for u in units)
-            tables["corrected"] = Table(
-                "corrected",
-                (
-                    Array(
-                        "psd",
-                        psd_before,
-                        ("channel", "freq_hz"),
-                        psd_units,
-                        "PSD of the dynamometer output F₁",
-                    ),
-                    Array("psd_corrected", psd_after, ("channel", "freq_hz"), psd_units, "PSD of W = Q·F₁"),
-                    Array(
-                        "narrowband_rms",
-                        np.sqrt(psd_before * df),
-                        ("channel", "freq_hz"),
-                        units,
-                        "sqrt(PSD·Δf) of F₁",
-                    ),
-                    Array(
-                        "narrowband_rms_corrected",
-                        np.sqrt(np.maximum(psd_after, 0.0) * df),
-                        ("channel", "freq_hz"),
-                        units,
-                        "sqrt(PSD·Δf) of W",
-                    ),
-                ),
-            )
+            tables |= layout_corrected(psd_before, psd_after, df, units)
             summary["corrected"] = {
                 "recording": op.run.name,
                 "correction": jig.correction,
@@ -409,7 +453,7 @@ def run_transfer(ctx: JobContext) -> JobOutcome:
             }
             resolved["jig"]["apply_to_recording_id"] = str(op.recording.id)
     assert freq is not None
-    axes["freq_hz"] = freq_axis(freq)
+    axes["freq_hz"] = freq_axis(freq)  # last: the frequency axis of every table above
     summary["grid"] = {
         "fs_hz": fs,
         "df_hz": fs / plan.spec.nfft,
