@@ -28,7 +28,8 @@ REQUIREMENT_ITEMS: tuple[str, ...] = get_args(RequirementItem)
 VersionState = Literal[
     "draft", "submitted", "in_review", "approved", "changes_requested", "withdrawn", "superseded"
 ]
-"""The review states of a model version (the transitions are the table of ``dmhub.reviews.workflow``)."""
+"""The review states of a model version (the transitions are the table ``TRANSITIONS`` of
+``dmhub.disturbance_models.lifecycle``)."""
 VERSION_STATES: tuple[str, ...] = get_args(VersionState)
 VariationMethodName = Literal["worst-case", "margin", "mean+k-sigma", "rms"]
 
@@ -157,7 +158,7 @@ class VersionSummary(BaseModel):
     id: uuid.UUID
     model_id: uuid.UUID
     number: int
-    state: VersionState = Field(description="the review state (dmhub.reviews.workflow)")
+    state: VersionState = Field(description="the review state (dmhub.disturbance_models.lifecycle)")
     state_changed_at: datetime | None = Field(default=None, description="when the state last changed")
     allowed_actions: list[str] = Field(
         default_factory=list, description="the review transitions the caller may apply now"

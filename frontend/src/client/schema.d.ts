@@ -2836,7 +2836,7 @@ export interface components {
             number: number;
             /**
              * State
-             * @description the review state (dmhub.reviews.workflow)
+             * @description the review state (dmhub.disturbance_models.lifecycle)
              * @enum {string}
              */
             state: "draft" | "submitted" | "in_review" | "approved" | "changes_requested" | "withdrawn" | "superseded";
@@ -7983,7 +7983,7 @@ export interface components {
             number: number;
             /**
              * State
-             * @description the review state (dmhub.reviews.workflow)
+             * @description the review state (dmhub.disturbance_models.lifecycle)
              * @enum {string}
              */
             state: "draft" | "submitted" | "in_review" | "approved" | "changes_requested" | "withdrawn" | "superseded";
@@ -8059,7 +8059,7 @@ export interface components {
             number: number;
             /**
              * State
-             * @description the review state (dmhub.reviews.workflow)
+             * @description the review state (dmhub.disturbance_models.lifecycle)
              * @enum {string}
              */
             state: "draft" | "submitted" | "in_review" | "approved" | "changes_requested" | "withdrawn" | "superseded";

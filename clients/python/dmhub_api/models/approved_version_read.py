@@ -36,7 +36,7 @@ class ApprovedVersionRead:
         id (UUID):
         model_id (UUID):
         number (int):
-        state (ApprovedVersionReadState): the review state (dmhub.reviews.workflow)
+        state (ApprovedVersionReadState): the review state (dmhub.disturbance_models.lifecycle)
         axes (list[str]):
         kinds (list[ApprovedVersionReadKindsItem]):
         content_sha256 (str): SHA-256 of the canonical JSON of the delivered content

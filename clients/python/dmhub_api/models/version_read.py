@@ -32,7 +32,7 @@ class VersionRead:
         id (UUID):
         model_id (UUID):
         number (int):
-        state (VersionReadState): the review state (dmhub.reviews.workflow)
+        state (VersionReadState): the review state (dmhub.disturbance_models.lifecycle)
         axes (list[str]):
         kinds (list[VersionReadKindsItem]):
         content_sha256 (str): SHA-256 of the canonical JSON of the delivered content

@@ -22,7 +22,7 @@ class VersionSummary:
         id (UUID):
         model_id (UUID):
         number (int):
-        state (VersionSummaryState): the review state (dmhub.reviews.workflow)
+        state (VersionSummaryState): the review state (dmhub.disturbance_models.lifecycle)
         axes (list[str]):
         kinds (list[VersionSummaryKindsItem]):
         content_sha256 (str): SHA-256 of the canonical JSON of the delivered content
