@@ -5,8 +5,9 @@ both routes, so the formats, names, ETag and errors are the same."""
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Literal
+from typing import Annotated, Any, Literal
 
+from fastapi import Query
 from fastapi.responses import FileResponse, Response, StreamingResponse
 
 from dmhub.core.errors import ProblemError
@@ -17,6 +18,15 @@ from dmhub.jobs.results import ResultRow
 
 from .results import hdf5_bytes, iter_csv
 from .service import row_blob_path, row_data, select_channels
+
+#: The ``responses`` of a ``…/data`` route: the arrays as HDF5 or CSV.
+DATA_RESPONSES: dict[int | str, dict[str, Any]] = {
+    200: {"content": {"application/x-hdf5": {}, "text/csv": {}}, "description": "the arrays"}
+}
+#: The ``format`` query parameter of a ``…/data`` route.
+DataFormat = Annotated[Literal["h5", "csv"], Query(description="HDF5 (the stored blob) or CSV (one table)")]
+#: The ``table`` query parameter of a ``…/data`` route.
+DataTable = Annotated[str | None, Query(max_length=128, description="CSV: which table (default the first)")]
 
 
 def data_response(

@@ -29,7 +29,7 @@ from dmhub.measurements.schemas import Method
 
 from . import service
 from .dependencies import AnalysisReader, ReadableAnalysis
-from .download import data_response
+from .download import DATA_RESPONSES, DataFormat, DataTable, data_response
 from .models import Analysis
 from .schemas import (
     AnalysisDefaultsRead,
@@ -89,20 +89,16 @@ def analyses_get(
 @router.get(
     "/analyses/{analysis_id}/data",
     response_class=Response,
-    responses={200: {"content": {"application/x-hdf5": {}, "text/csv": {}}, "description": "the arrays"}},
+    responses=DATA_RESPONSES,
 )
 def analyses_data(
     analysis: ReadableAnalysis,
     blobs: BlobStoreDep,
-    format: Annotated[
-        Literal["h5", "csv"], Query(description="HDF5 (the stored blob) or CSV (one table)")
-    ] = "h5",
+    format: DataFormat = "h5",
     channel: Annotated[
         list[str] | None, Query(description="only these channels (repeat the parameter)")
     ] = None,
-    table: Annotated[
-        str | None, Query(max_length=128, description="CSV: which table (default the first)")
-    ] = None,
+    table: DataTable = None,
 ) -> Response:
     """The result arrays: the stored HDF5 blob as it is (``format=h5``), a smaller HDF5 with only some
     channels (``channel=…``), or one table as CSV with units in the header (``format=csv``)."""

@@ -11,7 +11,7 @@ from typing import get_args
 
 from dmhub.core.errors import ProblemError
 from dmhub.core.storage import BlobNotFound, BlobStore
-from dmhub.jobs.results import ResultRow
+from dmhub.jobs.results import ResultRow, row_read
 from dmhub.science import design as sci_design
 from dmhub.science.spectra import AverageName
 from dmhub.science.windows import COSINE_COEFFICIENTS, WINDOW_NAMES
@@ -95,23 +95,7 @@ def select_channels(result: ResultData, channels: Sequence[str] | None) -> Resul
 
 
 def analysis_read(analysis: Analysis, tables: dict[str, list[str]]) -> schemas.AnalysisRead:
-    return schemas.AnalysisRead(
-        id=analysis.id,
-        project_id=analysis.project_id,
-        equipment_id=analysis.equipment_id,
-        organisation_id=analysis.organisation_id,
-        kind=analysis.kind,  # type: ignore[arg-type]
-        job_id=analysis.job_id,
-        result_sha256=analysis.result_sha256,
-        result_size_bytes=analysis.result_size_bytes,
-        software_version=analysis.software_version,
-        created_at=analysis.created_at,
-        params=analysis.params,
-        resolved=analysis.resolved,
-        inputs=[schemas.InputRead(**i) for i in analysis.inputs],
-        summary=analysis.summary,
-        tables=tables,
-    )
+    return row_read(schemas.AnalysisRead, analysis, tables=tables)
 
 
 DESIGN_EQUATIONS = [

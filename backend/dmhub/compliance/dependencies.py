@@ -8,34 +8,20 @@ import uuid
 from typing import Annotated
 
 from fastapi import Depends
-from sqlalchemy.orm import Session
 
-from dmhub.auth.permissions import path_object
 from dmhub.auth.roles import Permission
 from dmhub.compliance.models import ComplianceResult
 from dmhub.compliance.service import visible_result
 from dmhub.core.deps import SessionDep
-from dmhub.core.errors import NotFound
-from dmhub.core.principal import Principal
-from dmhub.projects.access import ProjectAccess, require
+from dmhub.projects.access import ProjectAccess, found_or_404, require
 
 ComplianceReader = Annotated[ProjectAccess, Depends(require(Permission.ANALYSIS_READ))]
-
-
-@path_object("compliance_id")
-def _compliance_visible(
-    session: Session, compliance_id: uuid.UUID, _principal: Principal, access: ProjectAccess | None
-) -> bool:
-    return visible_result(session, compliance_id, access) is not None
 
 
 def readable_result(
     compliance_id: uuid.UUID, access: ComplianceReader, session: SessionDep
 ) -> ComplianceResult:
-    row = visible_result(session, compliance_id, access)
-    if row is None:
-        raise NotFound("compliance result")
-    return row
+    return found_or_404(visible_result(session, compliance_id, access), "compliance result")
 
 
 ReadableResult = Annotated[ComplianceResult, Depends(readable_result)]

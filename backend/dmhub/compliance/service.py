@@ -44,7 +44,7 @@ from dmhub.core.storage import BlobStore
 from dmhub.disturbance_models.dependencies import visible_version
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.disturbance_models.service import problem_at
-from dmhub.jobs.results import list_rows, visible_row
+from dmhub.jobs.results import list_rows, visible_rows
 from dmhub.measurements.models import Run
 from dmhub.projects.access import ProjectAccess
 from dmhub.requirements.dependencies import visible_requirement_set
@@ -752,10 +752,9 @@ def summary(r: Resolved, c: Computed, p: ComplianceParams) -> dict[str, Any]:
 # --- reading results -------------------------------------------------------------------------------------
 
 
-def visible_result(
-    session: Session, compliance_id: uuid.UUID, access: ProjectAccess | None
-) -> ComplianceResult | None:
-    return visible_row(session, ComplianceResult, compliance_id, access)
+#: ``visible_result(session, compliance_id, access)``: the compliance result when the caller may see it,
+#: else None; the visibility check of ``{compliance_id}``.
+visible_result = visible_rows("compliance_id", ComplianceResult)
 
 
 def list_results(

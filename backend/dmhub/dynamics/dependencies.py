@@ -12,41 +12,25 @@ import uuid
 from typing import Annotated
 
 from fastapi import Depends
-from sqlalchemy.orm import Session
 
-from dmhub.auth.permissions import path_object
 from dmhub.auth.roles import Permission
 from dmhub.core.deps import SessionDep
-from dmhub.core.errors import NotFound
-from dmhub.core.principal import Principal
-from dmhub.jobs.results import visible_row
-from dmhub.projects.access import ProjectAccess, require
+from dmhub.jobs.results import visible_rows
+from dmhub.projects.access import ProjectAccess, found_or_404, require
 
 from .models import DynamicsResult
 
 DynamicsReader = Annotated[ProjectAccess, Depends(require(Permission.ANALYSIS_READ))]
 
 
-def visible_result(
-    session: Session, result_id: uuid.UUID, access: ProjectAccess | None
-) -> DynamicsResult | None:
-    return visible_row(session, DynamicsResult, result_id, access)
-
-
-@path_object("dynamics_result_id")
-def _result_visible(
-    session: Session, dynamics_result_id: uuid.UUID, _principal: Principal, access: ProjectAccess | None
-) -> bool:
-    return visible_result(session, dynamics_result_id, access) is not None
+#: ``visible_result(session, result_id, access)``: the dynamics result when the caller may see it, else None.
+visible_result = visible_rows("dynamics_result_id", DynamicsResult)
 
 
 def readable_result(
     dynamics_result_id: uuid.UUID, access: DynamicsReader, session: SessionDep
 ) -> DynamicsResult:
-    result = visible_result(session, dynamics_result_id, access)
-    if result is None:
-        raise NotFound("dynamics result")
-    return result
+    return found_or_404(visible_result(session, dynamics_result_id, access), "dynamics result")
 
 
 ReadableResult = Annotated[DynamicsResult, Depends(readable_result)]

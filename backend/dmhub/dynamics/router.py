@@ -18,7 +18,7 @@ from fastapi import APIRouter, Depends, Query, Request
 from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import Response
 
-from dmhub.analyses.download import data_response
+from dmhub.analyses.download import DATA_RESPONSES, DataFormat, DataTable, data_response
 from dmhub.core.bounds import MAX_SPEED_RPM
 from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
 from dmhub.core.errors import NotFound, ProblemError
@@ -159,17 +159,13 @@ def dynamics_results_get(result: ReadableResult, blobs: BlobStoreDep) -> schemas
 @router.get(
     "/dynamics/results/{dynamics_result_id}/data",
     response_class=Response,
-    responses={200: {"content": {"application/x-hdf5": {}, "text/csv": {}}, "description": "the arrays"}},
+    responses=DATA_RESPONSES,
 )
 def dynamics_results_data(
     result: ReadableResult,
     blobs: BlobStoreDep,
-    format: Annotated[
-        Literal["h5", "csv"], Query(description="HDF5 (the stored blob) or CSV (one table)")
-    ] = "h5",
-    table: Annotated[
-        str | None, Query(max_length=128, description="CSV: which table (default the first)")
-    ] = None,
+    format: DataFormat = "h5",
+    table: DataTable = None,
 ) -> Response:
     """The result arrays: the stored HDF5 blob, or one table as CSV with units in the header."""
     return data_response(

@@ -23,6 +23,7 @@ from dmhub.core.errors import ProblemError
 from dmhub.core.storage import BlobStore
 from dmhub.equipment.models import Equipment
 from dmhub.figures import campbell_figure, decimate_series, to_json_dict
+from dmhub.jobs.results import row_read
 from dmhub.projects.access import ProjectAccess
 from dmhub.science import mass as sci_mass
 from dmhub.science.dynamics import isolator as sci_isolator
@@ -588,23 +589,7 @@ def result_data(*, blobs: BlobStore, result: DynamicsResult) -> ResultData:
 
 
 def result_read(*, blobs: BlobStore, result: DynamicsResult) -> schemas.DynamicsResultRead:
-    return schemas.DynamicsResultRead(
-        id=result.id,
-        project_id=result.project_id,
-        equipment_id=result.equipment_id,
-        organisation_id=result.organisation_id,
-        kind=result.kind,  # type: ignore[arg-type]
-        job_id=result.job_id,
-        result_sha256=result.result_sha256,
-        result_size_bytes=result.result_size_bytes,
-        software_version=result.software_version,
-        created_at=result.created_at,
-        params=result.params,
-        resolved=result.resolved,
-        inputs=[schemas.InputRead(**i) for i in result.inputs],
-        summary=result.summary,
-        tables=read_listing(blob_path(blobs, result)),
-    )
+    return row_read(schemas.DynamicsResultRead, result, tables=read_listing(blob_path(blobs, result)))
 
 
 def fitted_model(result: DynamicsResult, component: str) -> HarmonicModel:

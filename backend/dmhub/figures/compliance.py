@@ -45,6 +45,7 @@ from dmhub.figures.style import (
     finish_layout,
     rows_figure,
 )
+from dmhub.science.compliance import worst_index
 
 FloatArray = NDArray[np.float64]
 
@@ -157,11 +158,8 @@ class ComplianceAxis:
     def worst(self) -> tuple[int, float] | None:
         """Bin and margin [dB] of the smallest margin over judged, assessable bins (None if none)."""
         margin = self.margin_db
-        eligible = np.isfinite(margin) & (self.verdict != "not_assessable")
-        if not np.any(eligible):
-            return None
-        index = int(np.flatnonzero(eligible)[np.argmin(margin[eligible])])
-        return index, float(margin[index])
+        index = worst_index(margin, np.isfinite(margin) & (self.verdict != "not_assessable"))
+        return None if index is None else (index, float(margin[index]))
 
     def counts(self) -> dict[str, int]:
         judged = self.verdict[self.judged]
@@ -369,51 +367,40 @@ def compliance_figure(
                 y_unit=axis.unit,
                 x_range=freq_range_hz,
             )
-        ex, ey = _overlay(
-            axis.freq_hz, axis.measured, fail, max_points=max_points, scale=scale, freq_range_hz=freq_range_hz
-        )
-        fig.add_trace(
-            go.Scatter(
-                x=ex,
-                y=ey,
-                mode="lines+markers",
-                name="exceeding",
-                legendgroup="exceeding",
-                showlegend=legend_once("exceeding"),
-                line={"color": VERDICT_COLOURS["fail"], "width": 2.6},
-                marker={"color": VERDICT_COLOURS["fail"], "size": 4},
-                connectgaps=False,
-                hovertemplate=hover("exceeding"),
-                meta={"role": "exceedance", "axis": axis.name, "verdict": "fail", "n_bins": int(fail.sum())},
-            ),
-            row=row,
-            col=col,
-        )
-        nx, ny = _overlay(
-            axis.freq_hz, axis.measured, na, max_points=max_points, scale=scale, freq_range_hz=freq_range_hz
-        )
-        fig.add_trace(
-            go.Scatter(
-                x=nx,
-                y=ny,
-                mode="lines+markers",
-                name="not assessable",
-                legendgroup="not-assessable",
-                showlegend=legend_once("not-assessable"),
-                line={"color": VERDICT_COLOURS["not_assessable"], "width": 2.0},
-                marker={"color": VERDICT_COLOURS["not_assessable"], "size": 3},
-                connectgaps=False,
-                hovertemplate=hover("not assessable"),
-                meta={
-                    "role": "not-assessable",
-                    "axis": axis.name,
-                    "verdict": "not_assessable",
-                    "n_bins": int(na.sum()),
-                },
-            ),
-            row=row,
-            col=col,
-        )
+        for verdict_bins, trace_name, group, code, line_width, marker_size in (
+            (fail, "exceeding", "exceeding", "fail", 2.6, 4),
+            (na, "not assessable", "not-assessable", "not_assessable", 2.0, 3),
+        ):
+            ox, oy = _overlay(
+                axis.freq_hz,
+                axis.measured,
+                verdict_bins,
+                max_points=max_points,
+                scale=scale,
+                freq_range_hz=freq_range_hz,
+            )
+            fig.add_trace(
+                go.Scatter(
+                    x=ox,
+                    y=oy,
+                    mode="lines+markers",
+                    name=trace_name,
+                    legendgroup=group,
+                    showlegend=legend_once(group),
+                    line={"color": VERDICT_COLOURS[code], "width": line_width},
+                    marker={"color": VERDICT_COLOURS[code], "size": marker_size},
+                    connectgaps=False,
+                    hovertemplate=hover(trace_name),
+                    meta={
+                        "role": "exceedance" if code == "fail" else group,
+                        "axis": axis.name,
+                        "verdict": code,
+                        "n_bins": int(verdict_bins.sum()),
+                    },
+                ),
+                row=row,
+                col=col,
+            )
         summary: dict[str, Any] = {
             "name": axis.name,
             "verdict": verdict,

@@ -268,6 +268,14 @@ class TimeAxis:
     """Multiply the raw time values by this to get seconds (1e-3 for a column in ms)."""
 
 
+def unit_from_lists(name: str, names: Sequence[str] | None, units: Sequence[str] | None) -> str | None:
+    """The unit of channel ``name`` from a file's parallel lists of channel names and units (``channel_names``
+    and ``units`` variables), or None when they are missing, of unequal length or do not name it."""
+    if names is None or units is None or name not in names or len(units) != len(names):
+        return None
+    return units[list(names).index(name)]
+
+
 def named_channel(
     *,
     key: str,

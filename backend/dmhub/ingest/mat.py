@@ -61,6 +61,7 @@ from .base import (
     TimeAxis,
     named_channel,
     time_column,
+    unit_from_lists,
 )
 from .hdf5 import _Column, _GenericSource, check_links, open_h5
 from .mat_limits import (
@@ -330,14 +331,8 @@ def _interpret(
                         else key
                     )
                 unit = (units_struct or {}).get(name) or (units_struct or {}).get(key)
-                if (
-                    unit is None
-                    and unit_list is not None
-                    and name_list is not None
-                    and name in name_list
-                    and len(unit_list) == len(name_list)
-                ):
-                    unit = unit_list[name_list.index(name)]
+                if unit is None:
+                    unit = unit_from_lists(name, name_list, unit_list)
                 if unit is None and unit_list is not None and m.vector is False and len(multi) == 1:
                     unit = unit_list[i] if len(unit_list) == m.n_channels else None
                 raws.append(

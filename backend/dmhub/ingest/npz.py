@@ -45,6 +45,7 @@ from .base import (
     TimeAxis,
     named_channel,
     time_column,
+    unit_from_lists,
 )
 from .resolve import reader_open
 from .safety import IngestLimits, bomb, check_decoded, check_file, resolve_limits
@@ -173,14 +174,8 @@ def probe(
         if arr.ndim == 1:
             unit_arr = arrays.get(f"unit_{key}")
             unit = str(unit_arr.ravel()[0]) if unit_arr is not None and unit_arr.dtype.kind in "US" else None
-            if (
-                unit is None
-                and names_list is not None
-                and units_list is not None
-                and key in names_list
-                and len(units_list) == len(names_list)
-            ):
-                unit = units_list[names_list.index(key)]
+            if unit is None:
+                unit = unit_from_lists(key, names_list, units_list)
             if time is None and key in _TIME_KEYS:
                 time, raw = time_column(
                     index=len(raws),

@@ -21,11 +21,13 @@ from functools import partial
 from typing import TYPE_CHECKING, Any, Protocol, TypeVar
 
 import sqlalchemy as sa
+from pydantic import BaseModel
 from sqlalchemy.orm import Mapped, Session, mapped_column
 
 from dmhub.audit import service as audit
 from dmhub.core.errors import ProblemError
 from dmhub.core.sqltypes import UTCDateTime, utcnow
+from dmhub.projects.access import visible_path_object
 
 from .registry import InputRef, JobContext, JobFailed, JobOutcome
 
@@ -241,3 +243,25 @@ def visible_row(
     if row is None or project_id != access.project.id or not access.can_see(organisation_id):
         return None
     return row
+
+
+def visible_rows(
+    param: str, row_type: type[R]
+) -> Callable[[Session, uuid.UUID, ProjectAccess | None], R | None]:
+    """``lookup(session, row_id, access)``: :func:`visible_row` of ``row_type``, registered as the visibility
+    check of the path parameter ``{param}`` (:func:`dmhub.projects.access.visible_path_object`)."""
+
+    def lookup(session: Session, row_id: uuid.UUID, access: ProjectAccess | None) -> R | None:
+        return visible_row(session, row_type, row_id, access)
+
+    return visible_path_object(param)(lookup)
+
+
+M = TypeVar("M", bound=BaseModel)
+
+
+def row_read(schema: type[M], row: ResultRow, **extra: Any) -> M:
+    """The ``…Read`` body ``schema`` of a result row: every field of the schema from the row's attribute of
+    that name, except those given in ``extra`` (what is not a column: the tables of its blob …)."""
+    fields = {name: getattr(row, name) for name in schema.model_fields if name not in extra}
+    return schema.model_validate({**fields, **extra})

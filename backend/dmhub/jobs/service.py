@@ -294,17 +294,24 @@ def job_links(job: Job) -> JobLinks:
     return JobLinks(job=f"{base}/jobs/{job.id}", events=f"{base}/jobs/{job.id}/events", result=refs)
 
 
+def _progress(job: Job) -> dict[str, Any]:
+    """Where a job stands, as the status and event bodies name it."""
+    return {
+        "status": JobStatus(job.status),
+        "progress": job.progress,
+        "message": job.progress_message,
+        "attempts": job.attempts,
+        "max_attempts": job.max_attempts,
+        "cancel_requested": job.cancel_requested,
+        "error": job.error,
+    }
+
+
 def job_status(job: Job) -> JobStatusRead:
     return JobStatusRead(
         id=job.id,
         kind=job.kind,
-        status=JobStatus(job.status),
-        progress=job.progress,
-        message=job.progress_message,
-        attempts=job.attempts,
-        max_attempts=job.max_attempts,
-        cancel_requested=job.cancel_requested,
-        error=job.error,
+        **_progress(job),
         links=job_links(job),
     )
 
@@ -329,13 +336,7 @@ def status_etag(job: Job) -> str:
 def job_event(job: Job) -> JobEvent:
     return JobEvent(
         id=job.id,
-        status=JobStatus(job.status),
-        progress=job.progress,
-        message=job.progress_message,
-        attempts=job.attempts,
-        max_attempts=job.max_attempts,
-        cancel_requested=job.cancel_requested,
-        error=job.error,
+        **_progress(job),
         result=job.result if job.status == JobStatus.SUCCEEDED.value else None,
     )
 

@@ -265,6 +265,14 @@ def _ranges(
     return tuple(out)
 
 
+def worst_index(margin: FloatArray, where: NDArray[np.bool_]) -> int | None:
+    """Index of the smallest margin among the bins ``where`` is true (the first of equal ones), None when
+    there is none."""
+    if not np.any(where):
+        return None
+    return int(np.flatnonzero(where)[np.argmin(margin[where])])
+
+
 def _judge(
     *,
     axis: str,
@@ -303,11 +311,9 @@ def _judge(
     n_fail = int(np.count_nonzero(code == VERDICT_FAIL))
     verdict: AxisVerdict = "fail" if n_fail else ("pass" if n_pass else "not_assessable")
     judged = (code == VERDICT_PASS) | (code == VERDICT_FAIL)
-    worst_margin: float | None = None
-    worst_freq: float | None = None
-    if np.any(judged):
-        k = int(np.flatnonzero(judged)[np.argmin(margin[judged])])
-        worst_margin, worst_freq = float(margin[k]), float(freq[k])
+    k = worst_index(margin, judged)
+    worst_margin = None if k is None else float(margin[k])
+    worst_freq = None if k is None else float(freq[k])
     return AxisCompliance(
         axis=axis,
         line_name=line_name,
@@ -722,11 +728,9 @@ def _finish_comparison(
     margin = np.where(defined, margin, np.nan)
     valid = ok & defined
     flagged = valid & (measured > model)
-    worst_margin: float | None = None
-    worst_freq: float | None = None
-    if np.any(valid):
-        k = int(np.flatnonzero(valid)[np.argmin(margin[valid])])
-        worst_margin, worst_freq = float(margin[k]), float(freq[k])
+    k = worst_index(margin, valid)
+    worst_margin = None if k is None else float(margin[k])
+    worst_freq = None if k is None else float(freq[k])
     return ModelComparison(
         axis=axis,
         basis=basis,

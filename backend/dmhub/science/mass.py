@@ -182,6 +182,32 @@ def _check_symmetric(name: str, arr: FloatArray) -> None:
         )
 
 
+def _frequencies(freq_hz: ArrayLike) -> FloatArray:
+    freq = np.asarray(freq_hz, dtype=np.float64).reshape(-1)
+    if not np.all(np.isfinite(freq)) or np.any(freq < 0.0):
+        raise ValueError("freq_hz must be finite and >= 0")
+    return freq
+
+
+def _modal_dynamic_mass(
+    freq: FloatArray, ms: FloatArray, fn: FloatArray, zeta: FloatArray, me: FloatArray, mr: FloatArray
+) -> DynamicMass:
+    """M(ω) = M_S + Σ_i ω²·H_i(ω)·M_ei, H_i(ω) = 1/(ω_i² − ω² + 2jζ_iω_iω) (eq. II.1-35), checked inputs."""
+    w = 2.0 * math.pi * freq[:, np.newaxis]
+    wi = 2.0 * math.pi * fn[np.newaxis, :]
+    factor = w**2 / (wi**2 - w**2 + 2j * zeta[np.newaxis, :] * wi * w)  # (n_freq, n_modes)
+    matrix = ms[np.newaxis, :, :] + np.einsum("fm,mij->fij", factor, me)
+    return DynamicMass(
+        freq_hz=freq,
+        matrix=np.asarray(matrix, dtype=np.complex128),
+        static_mass=ms,
+        natural_freq_hz=fn,
+        damping_ratio=zeta,
+        effective_mass=me,
+        residual_mass=mr,
+    )
+
+
 def modal_dynamic_mass(
     freq_hz: ArrayLike,
     *,
@@ -212,9 +238,7 @@ def modal_dynamic_mass(
     """
     if (static_mass is None) == (residual_mass is None):
         raise ValueError("give static_mass (M_S) or residual_mass (M_R = M_S − Σ M_ei), not both or neither")
-    freq = np.asarray(freq_hz, dtype=np.float64).reshape(-1)
-    if not np.all(np.isfinite(freq)) or np.any(freq < 0.0):
-        raise ValueError("freq_hz must be finite and >= 0")
+    freq = _frequencies(freq_hz)
     given_name = "static_mass" if static_mass is not None else "residual_mass"
     given = _square(given_name, static_mass if static_mass is not None else residual_mass)  # type: ignore[arg-type]
     _check_symmetric(given_name, given)
@@ -240,19 +264,7 @@ def modal_dynamic_mass(
         ms, mr = given, given - total
     else:
         ms, mr = given + total, given
-    w = 2.0 * math.pi * freq[:, np.newaxis]
-    wi = 2.0 * math.pi * fn[np.newaxis, :]
-    factor = w**2 / (wi**2 - w**2 + 2j * zeta[np.newaxis, :] * wi * w)  # (n_freq, n_modes)
-    matrix = ms[np.newaxis, :, :] + np.einsum("fm,mij->fij", factor, me)
-    return DynamicMass(
-        freq_hz=freq,
-        matrix=np.asarray(matrix, dtype=np.complex128),
-        static_mass=ms,
-        natural_freq_hz=fn,
-        damping_ratio=zeta,
-        effective_mass=me,
-        residual_mass=mr,
-    )
+    return _modal_dynamic_mass(freq, ms, fn, zeta, me, mr)
 
 
 def dynamic_mass(
@@ -279,9 +291,7 @@ def dynamic_mass(
     modal_mass : array_like, shape (n_modes,), optional
         μ_i (eq. II.1-28); 1 for mass-normalised modes.
     """
-    freq = np.asarray(freq_hz, dtype=np.float64).reshape(-1)
-    if not np.all(np.isfinite(freq)) or np.any(freq < 0.0):
-        raise ValueError("freq_hz must be finite and >= 0")
+    freq = _frequencies(freq_hz)
     ms = np.asarray(static_mass, dtype=np.float64)
     if ms.ndim != 2 or ms.shape[0] != ms.shape[1]:
         raise ValueError(f"static_mass must be square, got shape {ms.shape}")
@@ -294,19 +304,7 @@ def dynamic_mass(
         raise ValueError(
             f"participation has shape {me.shape[0]}×{me.shape[1]}, expected {fn.size} modes × {ms.shape[0]}"
         )
-    w = 2.0 * math.pi * freq[:, np.newaxis]
-    wi = 2.0 * math.pi * fn[np.newaxis, :]
-    factor = w**2 / (wi**2 - w**2 + 2j * zeta[np.newaxis, :] * wi * w)  # (n_freq, n_modes)
-    matrix = ms[np.newaxis, :, :] + np.einsum("fm,mij->fij", factor, me)
-    return DynamicMass(
-        freq_hz=freq,
-        matrix=np.asarray(matrix, dtype=np.complex128),
-        static_mass=ms,
-        natural_freq_hz=fn,
-        damping_ratio=zeta,
-        effective_mass=me,
-        residual_mass=ms - me.sum(axis=0),
-    )
+    return _modal_dynamic_mass(freq, ms, fn, zeta, me, ms - me.sum(axis=0))
 
 
 def two_dof_dynamic_mass(

@@ -46,7 +46,7 @@ from typing import Any, Final, Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from dmhub.science.compliance import AxisCompliance, AxisVerdict, check_representation
+from dmhub.science.compliance import AxisCompliance, AxisVerdict, check_representation, worst_index
 from dmhub.science.envelope import AxisEnvelope, EnvelopeLine
 from dmhub.science.representations import Representation, SpectralQuantity
 from dmhub.science.units import RPM_PER_RAD_S
@@ -562,12 +562,8 @@ def judge_line_over_speed(
         overall = "pass"
     else:
         overall = "not_assessable"
-    judged = np.isfinite(margin)
-    if np.any(judged):
-        k = int(np.flatnonzero(judged)[np.argmin(margin[judged])])
-        worst = (float(margin[k]), float(grid.speed_rad_s[k]), float(where[k]), axis_of[k])
-    else:
-        worst = None
+    k = worst_index(margin, np.isfinite(margin))
+    worst = None if k is None else (float(margin[k]), float(grid.speed_rad_s[k]), float(where[k]), axis_of[k])
     return SpeedRangeReport(
         line_name=line.name,
         grid=grid,

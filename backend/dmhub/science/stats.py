@@ -102,7 +102,29 @@ class SpikeExclusion:
 
 
 @dataclass(frozen=True)
-class StatisticsResult:
+class TableStatistics:
+    """The numbers of table 6.3.4-1 and how they were obtained: the fields :class:`StatisticsResult` (whole
+    record) and :class:`MovingStatisticsResult` (per window) share."""
+
+    mean: NDArray[np.float64]
+    sigma_set: NDArray[np.float64]
+    sigma_time: NDArray[np.float64]
+    three_sigma: NDArray[np.float64]
+    rms: NDArray[np.float64]
+    time_rate_value: NDArray[np.float64]
+    zero_to_peak: NDArray[np.float64]
+    peak_to_peak: NDArray[np.float64]
+    n_samples: NDArray[np.int64]
+    n_samples_peaks: NDArray[np.int64]
+    sigma_form: str
+    time_rate_fraction: float
+    fs_hz: float
+    unit: str
+    spikes: SpikeExclusion | None
+
+
+@dataclass(frozen=True)
+class StatisticsResult(TableStatistics):
     """Statistics of table 6.3.4-1 per channel; every array has the shape of the leading axes of ``x``.
 
     Attributes
@@ -126,25 +148,9 @@ class StatisticsResult:
         The spike exclusion applied, ``None`` if none.
     """
 
-    mean: NDArray[np.float64]
-    sigma_set: NDArray[np.float64]
-    sigma_time: NDArray[np.float64]
-    three_sigma: NDArray[np.float64]
-    rms: NDArray[np.float64]
-    time_rate_value: NDArray[np.float64]
-    zero_to_peak: NDArray[np.float64]
-    peak_to_peak: NDArray[np.float64]
-    n_samples: NDArray[np.int64]
-    n_samples_peaks: NDArray[np.int64]
-    sigma_form: str
-    time_rate_fraction: float
-    fs_hz: float
-    unit: str
-    spikes: SpikeExclusion | None
-
 
 @dataclass(frozen=True)
-class MovingStatisticsResult:
+class MovingStatisticsResult(TableStatistics):
     """Statistics of table 6.3.4-1 over moving windows; arrays are ``(..., n_windows)``.
 
     Attributes
@@ -167,21 +173,6 @@ class MovingStatisticsResult:
     step_samples: int
     window_s: float
     step_s: float
-    mean: NDArray[np.float64]
-    sigma_set: NDArray[np.float64]
-    sigma_time: NDArray[np.float64]
-    three_sigma: NDArray[np.float64]
-    rms: NDArray[np.float64]
-    time_rate_value: NDArray[np.float64]
-    zero_to_peak: NDArray[np.float64]
-    peak_to_peak: NDArray[np.float64]
-    n_samples: NDArray[np.int64]
-    n_samples_peaks: NDArray[np.int64]
-    sigma_form: str
-    time_rate_fraction: float
-    fs_hz: float
-    unit: str
-    spikes: SpikeExclusion | None
 
 
 # ---------------------------------------------------------------------------------------------- validation

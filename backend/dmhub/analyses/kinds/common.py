@@ -8,12 +8,15 @@ from collections.abc import Callable, Sequence
 from typing import Any, TypeVar, cast
 
 import numpy as np
+import pydantic
 from numpy.typing import NDArray
 from sqlalchemy.orm import Session
 
+from dmhub.core.config import Settings
 from dmhub.jobs import results as job_results
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobOutcome, JobScope
 from dmhub.jobs.results import ResultRow, StoredBlob, in_job, inputs_json, requested_sha256
+from dmhub.projects.access import ProjectAccess
 from dmhub.science import design as sci_design
 from dmhub.science import jig as sci_jig
 from dmhub.science import spectra as sci_spectra
@@ -58,6 +61,32 @@ def plan_or_error(errors: FieldErrors, build: Callable[[], Plan]) -> Plan | None
         return None
 
 
+Prepare = Callable[
+    [Session, ProjectAccess, pydantic.BaseModel, Settings], tuple[JobScope, tuple[InputRef, ...]]
+]
+
+
+def prepare_from(
+    resolve: Callable[[Session, ProjectAccess, Any, int], T],
+    scope_and_refs: Callable[[T], tuple[JobScope, tuple[InputRef, ...]]],
+) -> Prepare:
+    """The ``prepare`` of a kind: its inputs resolved for the caller (``resolve(session, access, params,
+    max_memory_bytes)``, the same function ``run`` resolves them again with, :func:`inputs_in_job`), then
+    the job's scope and its input references from them."""
+
+    def prepare(
+        session: Session, access: ProjectAccess, params: pydantic.BaseModel, settings: Settings
+    ) -> tuple[JobScope, tuple[InputRef, ...]]:
+        return scope_and_refs(resolve(session, access, params, settings.job_max_memory_bytes))
+
+    return prepare
+
+
+def recording_scope(inputs: Any) -> tuple[JobScope, tuple[InputRef, ...]]:
+    """Scope and input of a kind that reads one recording (``inputs.main``)."""
+    return scope_of(inputs.main), (ref(inputs.main.recording),)
+
+
 def inputs_in_job(ctx: JobContext, resolve: Callable[[Session, None, Any, int], T], p: Any) -> T:
     """A kind's inputs resolved again inside the job, as ``prepare`` resolved them (``resolve(session,
     access=None, params, max_memory_bytes)``); what changed since the request fails the job
@@ -94,6 +123,20 @@ def frequency_or_error(errors: FieldErrors, name: str, value: float | None, fs_h
         check_frequency(name, value, fs_hz)
     except ParameterError as exc:
         errors.add([exc.field], str(exc))
+
+
+def recording_resolved(main: Resolved, channels: Sequence[str], plan: Plan) -> dict[str, Any]:
+    """The ``resolved`` parameters every kind that reads one recording starts with: the recording, its run,
+    the channels, its sampling and the processing plan (:meth:`Plan.as_dict`)."""
+    rec = main.recording
+    return {
+        "recording_id": str(rec.id),
+        "run_id": str(main.run.id),
+        "channels": list(channels),
+        "fs_hz": rec.fs_hz,
+        "n_samples": rec.n_samples,
+        **plan.as_dict(rec.fs_hz),
+    }
 
 
 def scope_of(r: Resolved) -> JobScope:

@@ -5,13 +5,11 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from functools import partial
-from typing import Any, cast
+from typing import Any
 
 import numpy as np
-import pydantic
 from sqlalchemy.orm import Session
 
-from dmhub.core.config import Settings
 from dmhub.jobs.registry import InputRef, JobContext, JobOutcome, JobScope
 from dmhub.jobs.results import check_inputs, science
 from dmhub.projects.access import ProjectAccess
@@ -34,7 +32,9 @@ from .common import (
     frequency_or_error,
     grid_summary,
     inputs_in_job,
+    prepare_from,
     psd_unit,
+    recording_resolved,
     scope_of,
     unique_refs,
 )
@@ -60,13 +60,13 @@ def _lines_inputs(
     return SpectrumInputs(main, channels, plan, backgrounds)
 
 
-def prepare_lines(
-    session: Session, access: ProjectAccess, params: pydantic.BaseModel, settings: Settings
-) -> tuple[JobScope, tuple[InputRef, ...]]:
-    inputs = _lines_inputs(session, access, cast(LinesParams, params), settings.job_max_memory_bytes)
+def _lines_scope(inputs: SpectrumInputs) -> tuple[JobScope, tuple[InputRef, ...]]:
     return scope_of(inputs.main), unique_refs(
         [inputs.main.recording, *(b.recording for b in inputs.backgrounds)]
     )
+
+
+prepare_lines = prepare_from(_lines_inputs, _lines_scope)
 
 
 def line_references(
@@ -378,12 +378,7 @@ def run_lines(ctx: JobContext) -> JobOutcome:
         per_channel.append(channel_entry)
     axes, tables = layout_lines(psd, extraction, channels, units, comparison)
     resolved = {
-        "recording_id": str(rec.id),
-        "run_id": str(main.run.id),
-        "channels": list(channels),
-        "fs_hz": fs,
-        "n_samples": rec.n_samples,
-        **plan.as_dict(fs),
+        **recording_resolved(main, channels, plan),
         "references": used,
         "half_width_bins": extraction.half_width_bins,
         "floor_window_hz": extraction.floor_window_hz,

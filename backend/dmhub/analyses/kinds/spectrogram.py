@@ -4,14 +4,11 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from functools import partial
-from typing import cast
 
 import numpy as np
-import pydantic
 from sqlalchemy.orm import Session
 
-from dmhub.core.config import Settings
-from dmhub.jobs.registry import InputRef, JobContext, JobOutcome, JobScope
+from dmhub.jobs.registry import JobContext, JobOutcome
 from dmhub.jobs.results import check_inputs, science
 from dmhub.projects.access import ProjectAccess
 from dmhub.science import spectra as sci_spectra
@@ -27,9 +24,10 @@ from .common import (
     finish,
     freq_axis,
     inputs_in_job,
+    prepare_from,
     psd_unit,
-    ref,
-    scope_of,
+    recording_resolved,
+    recording_scope,
 )
 from .statistics import RecordingInputs
 
@@ -63,13 +61,7 @@ def _spectrogram_inputs(
     return RecordingInputs(main, channels, plan)
 
 
-def prepare_spectrogram(
-    session: Session, access: ProjectAccess, params: pydantic.BaseModel, settings: Settings
-) -> tuple[JobScope, tuple[InputRef, ...]]:
-    inputs = _spectrogram_inputs(
-        session, access, cast(SpectrogramParams, params), settings.job_max_memory_bytes
-    )
-    return scope_of(inputs.main), (ref(inputs.main.recording),)
+prepare_spectrogram = prepare_from(_spectrogram_inputs, recording_scope)
 
 
 def layout_spectrogram(
@@ -110,12 +102,7 @@ def run_spectrogram(ctx: JobContext) -> JobOutcome:
     psd_units = tuple(psd_unit(u) for u in units)
     axes, tables = layout_spectrogram(sg, units)
     resolved = {
-        "recording_id": str(rec.id),
-        "run_id": str(main.run.id),
-        "channels": list(channels),
-        "fs_hz": fs,
-        "n_samples": rec.n_samples,
-        **plan.as_dict(fs),
+        **recording_resolved(main, channels, plan),
     }
     result = ResultData(
         "spectrogram", channels, units, axes, tables, base_metadata(ctx, "spectrogram", resolved)

@@ -6,14 +6,12 @@ from __future__ import annotations
 import json
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
-from typing import Any, cast
+from typing import Any
 
 import numpy as np
-import pydantic
 from numpy.typing import NDArray
 from sqlalchemy.orm import Session
 
-from dmhub.core.config import Settings
 from dmhub.core.errors import ProblemError
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobOutcome, JobScope
 from dmhub.jobs.results import check_inputs, science
@@ -49,7 +47,9 @@ from .common import (
     grid_summary,
     inputs_in_job,
     jig_ref,
+    prepare_from,
     psd_unit,
+    recording_resolved,
     scope_of,
     unique_refs,
 )
@@ -408,14 +408,14 @@ def run_measured_psd(ctx: JobContext, p: SpectrumParams, inputs: SpectrumInputs)
     return finish(ctx, "spectrum", main.equipment.id, result, resolved, summary)
 
 
-def prepare_spectrum(
-    session: Session, access: ProjectAccess, params: pydantic.BaseModel, settings: Settings
-) -> tuple[JobScope, tuple[InputRef, ...]]:
-    inputs = _spectrum_inputs(session, access, cast(SpectrumParams, params), settings.job_max_memory_bytes)
+def _spectrum_scope(inputs: SpectrumInputs) -> tuple[JobScope, tuple[InputRef, ...]]:
     refs = unique_refs([inputs.main.recording, *(b.recording for b in inputs.backgrounds)])
     if inputs.jig is not None:
         refs = (*refs, jig_ref(inputs.jig))
     return scope_of(inputs.main), refs
+
+
+prepare_spectrum = prepare_from(_spectrum_inputs, _spectrum_scope)
 
 
 @dataclass(frozen=True)
@@ -655,12 +655,7 @@ def run_spectrum(ctx: JobContext) -> JobOutcome:
         matrix=matrix,
     )
     resolved = {
-        "recording_id": str(rec.id),
-        "run_id": str(main.run.id),
-        "channels": list(channels),
-        "fs_hz": fs,
-        "n_samples": rec.n_samples,
-        **plan.as_dict(fs),
+        **recording_resolved(main, channels, plan),
         **background_resolved(inputs.backgrounds, p),
     }
     if sj is not None:

@@ -5,14 +5,12 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import partial
-from typing import Any, cast
+from typing import Any
 
 import numpy as np
-import pydantic
 from sqlalchemy.orm import Session
 
-from dmhub.core.config import Settings
-from dmhub.jobs.registry import InputRef, JobContext, JobOutcome, JobScope
+from dmhub.jobs.registry import JobContext, JobOutcome
 from dmhub.jobs.results import check_inputs, science
 from dmhub.projects.access import ProjectAccess
 from dmhub.science import stats as sci_stats
@@ -21,7 +19,15 @@ from ..defaults import ParameterError, Plan, check_working_memory
 from ..inputs import FieldErrors, Resolved, load, resolve_recording
 from ..results import Array, Axis, ResultData, Table, quantity
 from ..schemas import StatisticsParams
-from .common import base_metadata, channels_and_plan, finish, inputs_in_job, ref, scope_of
+from .common import (
+    base_metadata,
+    channels_and_plan,
+    finish,
+    inputs_in_job,
+    prepare_from,
+    recording_resolved,
+    recording_scope,
+)
 
 # --- statistics ---------------------------------------------------------------------------------------------
 
@@ -90,13 +96,7 @@ STATISTICS_ARRAYS = 4
 """float64 arrays of the record's length the statistics job holds per channel (its memory estimate)."""
 
 
-def prepare_statistics(
-    session: Session, access: ProjectAccess, params: pydantic.BaseModel, settings: Settings
-) -> tuple[JobScope, tuple[InputRef, ...]]:
-    inputs = _statistics_inputs(
-        session, access, cast(StatisticsParams, params), settings.job_max_memory_bytes
-    )
-    return scope_of(inputs.main), (ref(inputs.main.recording),)
+prepare_statistics = prepare_from(_statistics_inputs, recording_scope)
 
 
 def layout_statistics(
@@ -171,12 +171,7 @@ def run_statistics(ctx: JobContext) -> JobOutcome:
         )
     axes, tables = layout_statistics(whole, moving, units)
     resolved = {
-        "recording_id": str(rec.id),
-        "run_id": str(main.run.id),
-        "channels": list(channels),
-        "fs_hz": fs,
-        "n_samples": rec.n_samples,
-        **plan.as_dict(fs),
+        **recording_resolved(main, channels, plan),
         "moving": None
         if moving is None
         else {

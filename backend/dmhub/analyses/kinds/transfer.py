@@ -6,14 +6,12 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import partial
-from typing import Any, cast
+from typing import Any
 
 import numpy as np
-import pydantic
 from numpy.typing import NDArray
 from sqlalchemy.orm import Session
 
-from dmhub.core.config import Settings
 from dmhub.core.errors import ProblemError
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobOutcome, JobScope
 from dmhub.jobs.results import check_inputs, science
@@ -33,6 +31,7 @@ from .common import (
     freq_axis,
     inputs_in_job,
     plan_or_error,
+    prepare_from,
     psd_unit,
     ratio_unit,
     scope_of,
@@ -159,10 +158,7 @@ def _transfer_inputs(
     return TransferInputs(main, excitations, operating, plan)
 
 
-def prepare_transfer(
-    session: Session, access: ProjectAccess, params: pydantic.BaseModel, settings: Settings
-) -> tuple[JobScope, tuple[InputRef, ...]]:
-    inputs = _transfer_inputs(session, access, cast(TransferParams, params), settings.job_max_memory_bytes)
+def _transfer_scope(inputs: TransferInputs) -> tuple[JobScope, tuple[InputRef, ...]]:
     recs = [
         r.recording
         for r in ([inputs.main] if inputs.main else [])
@@ -170,6 +166,9 @@ def prepare_transfer(
         + ([inputs.operating] if inputs.operating else [])
     ]
     return scope_of(inputs.first), unique_refs(recs)
+
+
+prepare_transfer = prepare_from(_transfer_inputs, _transfer_scope)
 
 
 def layout_frf(

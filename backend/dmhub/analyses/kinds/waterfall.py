@@ -10,11 +10,9 @@ from functools import partial
 from typing import Any, cast
 
 import numpy as np
-import pydantic
 from numpy.typing import NDArray
 from sqlalchemy.orm import Session
 
-from dmhub.core.config import Settings
 from dmhub.core.errors import ProblemError
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobOutcome, JobScope
 from dmhub.jobs.results import check_inputs, science
@@ -47,6 +45,7 @@ from .common import (
     freq_axis,
     inputs_in_job,
     plan_or_error,
+    prepare_from,
     psd_unit,
     scope_of,
     unique_refs,
@@ -159,11 +158,11 @@ def _waterfall_inputs(
     return WaterfallInputs(runs, channels, plan)
 
 
-def prepare_waterfall(
-    session: Session, access: ProjectAccess, params: pydantic.BaseModel, settings: Settings
-) -> tuple[JobScope, tuple[InputRef, ...]]:
-    inputs = _waterfall_inputs(session, access, cast(WaterfallParams, params), settings.job_max_memory_bytes)
+def _waterfall_scope(inputs: WaterfallInputs) -> tuple[JobScope, tuple[InputRef, ...]]:
     return scope_of(inputs.runs[0]), unique_refs([r.recording for r in inputs.runs])
+
+
+prepare_waterfall = prepare_from(_waterfall_inputs, _waterfall_scope)
 
 
 def bearing_of(properties_si: dict[str, Any]) -> dict[str, Any] | None:
