@@ -50,6 +50,29 @@ def test_extremes_are_the_first_min_and_max_of_each_bucket(x, bucket):
     np.testing.assert_array_equal(minmax_indices(x, starts), sorted(set(imin) | set(imax)))
 
 
+@settings(max_examples=60, deadline=None)
+@given(
+    x=arrays(
+        np.float64,
+        st.integers(2, 400),
+        elements=st.one_of(st.floats(-1e6, 1e6), st.just(float("nan")), st.sampled_from([0.0, 1.0])),
+    ),
+    cuts=st.sets(st.integers(1, 399), max_size=30),
+)
+def test_buckets_of_unequal_size_are_reduced_as_a_loop_does(x, cuts):
+    starts = np.array(sorted({0, *(c for c in cuts if c < x.size)}), dtype=np.int64)
+    imin, imax = _loop_extremes(x, starts)
+    np.testing.assert_array_equal(bucket_extreme(x, starts, largest=False), imin)
+    np.testing.assert_array_equal(bucket_extreme(x, starts, largest=True), imax)
+
+
+def test_integer_samples_are_reduced_as_their_float_values():
+    x = np.array([[3, -7, 2, 9, 9, 0, -7]], dtype=np.int16)
+    starts = fixed_starts(7, 3)
+    np.testing.assert_array_equal(minmax_pairs(x, starts), minmax_pairs(x.astype(np.float64), starts))
+    np.testing.assert_array_equal(minmax_pairs(x, starts), [[0, 1, 3, 5, 6, 6]])
+
+
 def test_two_dimensional_input_is_each_row_alone():
     rng = np.random.default_rng(3)
     x = rng.standard_normal((4, 1003)).astype(np.float32)

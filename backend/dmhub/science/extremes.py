@@ -30,6 +30,14 @@ def fixed_starts(n: int, bucket: int) -> IntArray:
     return np.arange(0, n, int(bucket), dtype=np.int64)
 
 
+def _uniform_step(starts: IntArray, n: int) -> int | None:
+    """The bucket size when every bucket has it but the last (which is no longer), else None."""
+    step = int(starts[1] - starts[0]) if starts.size > 1 else n
+    if n - int(starts[-1]) > step or (starts.size > 2 and np.any(np.diff(starts) != step)):
+        return None
+    return step
+
+
 def bucket_extreme(values: NDArray[np.floating], starts: IntArray, *, largest: bool) -> IntArray:
     """Index of the first maximum (``largest``) or minimum of each bucket along the last axis.
 
@@ -48,11 +56,24 @@ def bucket_extreme(values: NDArray[np.floating], starts: IntArray, *, largest: b
         ``(b,)`` or ``(k, b)`` index into the last axis of ``values``.
     """
     arr = np.asarray(values)
+    if not np.issubdtype(arr.dtype, np.floating):
+        arr = arr.astype(np.float64)  # integer samples: the fill values ±inf need a float
     n = arr.shape[-1]
     if starts.size == 0 or starts[0] != 0 or np.any(np.diff(starts) <= 0) or starts[-1] >= n:
         raise ValueError(f"starts must increase from 0 and stay below {n} samples")
     fill = -np.inf if largest else np.inf
-    cmp = np.where(np.isnan(arr), fill, arr)
+    nan = np.isnan(arr)
+    cmp = np.where(nan, fill, arr) if nan.any() else arr
+    step = _uniform_step(starts, n)
+    if step is not None:
+        # buckets of one size (the last one padded with the fill value, never an extreme before a sample):
+        # argmax/argmin over a reshaped view, the first extreme of each bucket
+        pad = starts.size * step - n
+        if pad:
+            cmp = np.concatenate([cmp, np.full((*cmp.shape[:-1], pad), fill, dtype=cmp.dtype)], axis=-1)
+        shaped = cmp.reshape(*cmp.shape[:-1], starts.size, step)
+        first = shaped.argmax(axis=-1) if largest else shaped.argmin(axis=-1)
+        return np.asarray(first + starts, dtype=np.int64)
     ufunc = np.maximum if largest else np.minimum
     extreme = ufunc.reduceat(cmp, starts, axis=-1)
     counts = np.diff(np.append(starts, n))
