@@ -1,5 +1,6 @@
 """The content-addressed blob store: streaming, deduplication, atomic visibility under a crash."""
 
+import asyncio
 import hashlib
 import os
 import signal
@@ -10,7 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from dmhub.core.storage import BlobNotFound, BlobStore, BlobTooLarge
+from dmhub.core.errors import ProblemError
+from dmhub.core.storage import BlobNotFound, BlobStore, BlobTooLarge, staged_body
 
 
 def visible_blobs(root: Path) -> list[Path]:
@@ -140,3 +142,35 @@ def test_the_writeback_flusher_syncs_while_writing_and_stops(tmp_path, monkeypat
     time.sleep(0.05)
     assert n > 0 and set(calls) == {"dmhub-writeback"} and len(calls) == n  # ran, then stopped
     assert path.read_bytes() == b"x" * 65536 * 20
+
+
+async def _chunks(*parts: bytes):
+    for part in parts:
+        yield part
+
+
+def test_a_staged_body_is_the_bytes_sent_and_is_removed_afterwards(tmp_path):
+    store = BlobStore(tmp_path / "blobs")
+
+    async def receive() -> tuple[bytes, bool, bool]:
+        async with staged_body(store, _chunks(b"ab", b"", b"cde"), max_bytes=5, filename="f.h5") as path:
+            inside = path.parent == store.tmp_dir
+            content = path.read_bytes()
+        return content, inside, path.exists()
+
+    content, inside, left = asyncio.run(receive())
+    assert content == b"abcde" and inside and not left
+    assert list(store.tmp_dir.iterdir()) == []
+
+
+def test_a_staged_body_over_the_limit_is_a_413_and_leaves_no_file(tmp_path):
+    store = BlobStore(tmp_path / "blobs")
+
+    async def receive() -> None:
+        async with staged_body(store, _chunks(b"abc", b"def"), max_bytes=5, filename="big.h5"):
+            raise AssertionError("the body is over the limit: the block must not run")
+
+    with pytest.raises(ProblemError) as info:
+        asyncio.run(receive())
+    assert info.value.status == 413 and "big.h5: more than 5 bytes" in info.value.detail
+    assert list(store.tmp_dir.iterdir()) == []

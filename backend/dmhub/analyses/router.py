@@ -24,7 +24,7 @@ from dmhub.core.http_cache import (
 )
 from dmhub.core.paging import PageDep
 from dmhub.equipment.schemas import EquipmentKind
-from dmhub.jobs.results import list_rows
+from dmhub.jobs.results import rows_page
 from dmhub.measurements.schemas import Method
 
 from . import service
@@ -53,18 +53,15 @@ def analyses_list(
     kind: Annotated[AnalysisKind | None, Query(description="only this kind")] = None,
 ) -> AnalysisPage:
     """The project's analysis results, newest first (a supplier sees only its organisation's)."""
-    items, total = list_rows(
+    return rows_page(
         session,
         Analysis,
-        project_id=access.project.id,
-        organisation_id=access.organisation_scope,
+        AnalysisPage,
+        AnalysisListItem,
+        access=access,
+        page=page,
         equipment_id=equipment_id,
         kind=kind,
-        limit=page.limit,
-        offset=page.offset,
-    )
-    return AnalysisPage.of(
-        [AnalysisListItem.model_validate(a) for a in items], total=total, **page.model_dump()
     )
 
 

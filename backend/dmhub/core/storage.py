@@ -14,10 +14,13 @@ import re
 import tempfile
 import threading
 import time
-from collections.abc import Iterable, Iterator
+from collections.abc import AsyncIterator, Iterable, Iterator
+from contextlib import asynccontextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import BinaryIO
+
+from dmhub.core.errors import ProblemError
 
 CHUNK_BYTES = 1024 * 1024
 _HASH_RE = re.compile(r"^[0-9a-f]{64}$")
@@ -234,3 +237,26 @@ class BlobStore:
             except FileNotFoundError:
                 continue
         return removed
+
+
+@asynccontextmanager
+async def staged_body(
+    blobs: BlobStore, chunks: AsyncIterator[bytes], *, max_bytes: int, filename: str
+) -> AsyncIterator[Path]:
+    """A raw request body (``request.stream()``) written to a temporary file of ``blobs`` — a 413 once it
+    passes ``max_bytes`` — and the file's path; the file is removed when the block ends."""
+    fh, staging = blobs.temporary_file()
+    fh.close()
+    try:
+        received = 0
+        with open(staging, "wb") as out:
+            async for chunk in chunks:
+                received += len(chunk)
+                if received > max_bytes:
+                    raise ProblemError(
+                        413, f"{filename}: more than {max_bytes} bytes", slug="ingest/too-large"
+                    )
+                out.write(chunk)
+        yield staging
+    finally:
+        staging.unlink(missing_ok=True)

@@ -24,9 +24,10 @@ from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
 from dmhub.core.errors import NotFound, ProblemError
 from dmhub.core.openapi import problem_responses
 from dmhub.core.paging import PageDep
+from dmhub.core.storage import staged_body
 from dmhub.equipment.dependencies import ReadableEquipment
 from dmhub.equipment.models import Equipment
-from dmhub.jobs.results import list_rows
+from dmhub.jobs.results import rows_page
 from dmhub.measurements.dependencies import visible_recording, visible_run
 from dmhub.measurements.models import Recording
 
@@ -133,18 +134,15 @@ def dynamics_results_list(
     kind: Annotated[schemas.DynamicsKind | None, Query(description="only this kind")] = None,
 ) -> schemas.DynamicsResultPage:
     """The project's dynamics results, newest first (a supplier sees only its organisation's)."""
-    items, total = list_rows(
+    return rows_page(
         session,
         DynamicsResult,
-        project_id=access.project.id,
-        organisation_id=access.organisation_scope,
+        schemas.DynamicsResultPage,
+        schemas.DynamicsResultListItem,
+        access=access,
+        page=page,
         equipment_id=equipment_id,
         kind=kind,
-        limit=page.limit,
-        offset=page.offset,
-    )
-    return schemas.DynamicsResultPage.of(
-        [schemas.DynamicsResultListItem.model_validate(r) for r in items], total=total, **page.model_dump()
     )
 
 
@@ -342,22 +340,9 @@ async def dynamics_coupled_response_hdf5(
     ``freq_hz`` (n_freq,), ``structure_dynamic_mass`` (n_freq, n, n), ``source_dynamic_mass`` (n_freq, n, n)
     or per-source blocks (N, n_freq, d, d), ``blocked_force`` (n_freq, n), optional ``structure_transfer``
     (n_freq, M, n); complex datasets native complex or real. Nothing is stored."""
-    fh, staging = blobs.temporary_file()
-    fh.close()
-    try:
-        received = 0
-        with open(staging, "wb") as out:
-            async for chunk in request.stream():
-                received += len(chunk)
-                if received > settings.max_upload_bytes:
-                    raise ProblemError(
-                        413,
-                        f"{filename}: more than {settings.max_upload_bytes} bytes",
-                        slug="ingest/too-large",
-                    )
-                out.write(chunk)
+    async with staged_body(
+        blobs, request.stream(), max_bytes=settings.max_upload_bytes, filename=filename
+    ) as staging:
         return await run_in_threadpool(
             mass.coupled_response_hdf5, str(staging), filename=filename, dof_per_source=dof_per_source
         )
-    finally:
-        staging.unlink(missing_ok=True)

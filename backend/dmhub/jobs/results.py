@@ -26,6 +26,7 @@ from sqlalchemy.orm import Mapped, Session, mapped_column
 
 from dmhub.audit import service as audit
 from dmhub.core.errors import ProblemError
+from dmhub.core.paging import Page, PageQuery
 from dmhub.core.sqltypes import UTCDateTime, utcnow
 from dmhub.projects.access import visible_path_object
 
@@ -265,3 +266,30 @@ def row_read(schema: type[M], row: ResultRow, **extra: Any) -> M:
     that name, except those given in ``extra`` (what is not a column: the tables of its blob …)."""
     fields = {name: getattr(row, name) for name in schema.model_fields if name not in extra}
     return schema.model_validate({**fields, **extra})
+
+
+P = TypeVar("P", bound=Page[Any])
+
+
+def rows_page(
+    session: Session,
+    row_type: type[ResultRow],
+    page_type: type[P],
+    item_type: type[BaseModel],
+    *,
+    access: ProjectAccess,
+    page: PageQuery,
+    **equal: Any,
+) -> P:
+    """One page of the result rows of ``row_type`` the caller may see (:func:`list_rows` in its project and,
+    for a supplier, its organisation), each as ``item_type``."""
+    items, total = list_rows(
+        session,
+        row_type,
+        project_id=access.project.id,
+        organisation_id=access.organisation_scope,
+        limit=page.limit,
+        offset=page.offset,
+        **equal,
+    )
+    return page_type.of([item_type.model_validate(r) for r in items], total=total, **page.model_dump())

@@ -16,6 +16,7 @@ from dmhub.core.deps import BlobStoreDep, DatabaseDep, SessionDep, SettingsDep
 from dmhub.core.errors import ProblemError, problem_response
 from dmhub.core.openapi import problem_responses
 from dmhub.core.paging import PageDep, paginate
+from dmhub.core.storage import staged_body
 from dmhub.equipment.dependencies import EditableEquipment, ReadableEquipment
 from dmhub.measurements import receiving, schemas, service, uploads
 from dmhub.measurements import spectra as measured_spectra
@@ -564,20 +565,9 @@ async def jig_corrections_create(
             "give the FRF set file's name (filename) with its bytes, or the recording_id of an FRF recording"
         )
         raise ProblemError(422, msg, errors=[{"loc": ["query", "filename"], "msg": msg}])
-    fh, staging = blobs.temporary_file()
-    fh.close()
-    try:
-        received = 0
-        with open(staging, "wb") as out:
-            async for chunk in request.stream():
-                received += len(chunk)
-                if received > settings.max_upload_bytes:
-                    raise ProblemError(
-                        413,
-                        f"{filename}: more than {settings.max_upload_bytes} bytes",
-                        slug="ingest/too-large",
-                    )
-                out.write(chunk)
+    async with staged_body(
+        blobs, request.stream(), max_bytes=settings.max_upload_bytes, filename=filename
+    ) as staging:
         row = await run_in_threadpool(
             create_jig_correction,
             session=session,
@@ -589,8 +579,6 @@ async def jig_corrections_create(
             points_json=points,
             actor_id=access.principal.user.id,
         )
-    finally:
-        staging.unlink(missing_ok=True)
     audit.record(session, access.principal, "jig_correction.created", row, project_id=access.project.id)
     return schemas.JigCorrectionRead.model_validate(row)
 
