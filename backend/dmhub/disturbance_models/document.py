@@ -29,7 +29,7 @@ key                 content
 ``phases``          derived: per axis ``phase`` (given / relative / none), ``field``, ``reference``, ``reason``
 ``representations`` one object per axis (component ``Fx`` … ``Mz``): ``kind``, ``version`` (layout of the
                     object, 1), ``axis``, ``unit`` and the fields of the kind, see
-                    :data:`REPRESENTATION_FIELDS` (e.g. a line spectrum: ``freq_hz``, ``amplitude``,
+                    :data:`~dmhub.disturbance_models.representation_bodies.REPRESENTATION_FIELDS` (e.g. a line spectrum: ``freq_hz``, ``amplitude``,
                     ``amplitude_meaning`` ∈ {``0-p worst window``, ``3sigma``, ``rms``}, ``phase_rad`` or
                     null, ``labels``, ``variation``)
 ``variation``       how unit/run variation was covered (§6.3.5): ``{"record": {method, n_inputs, k_sigma,
@@ -93,7 +93,7 @@ Dynamics models (§6.3.3)
 ========================
 
 The kinds of :mod:`dmhub.science.dynamics.representations` travel in every format: their fields are those
-of their ``to_dict()`` (:data:`REPRESENTATION_FIELDS`, from the science's ``FIELD_DESCRIPTIONS``), the JSON
+of their ``to_dict()`` (:data:`~dmhub.disturbance_models.representation_bodies.REPRESENTATION_FIELDS`, from the science's ``FIELD_DESCRIPTIONS``), the JSON
 document and the ``document_json`` inside MAT and HDF5 re-import them exactly, and the unit of every
 numeric field is in :data:`DYNAMICS_FIELD_UNITS` (ASCII: ``kg m^2``, ``N m/rad``; ``1`` for a pure number;
 the wheel's ``coefficient`` takes its ``coefficient_unit``):
@@ -133,6 +133,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from dmhub.disturbance_models.json_schema import SCHEMA_PATH
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
+from dmhub.disturbance_models.representation_bodies import RepresentationIn, RepresentationRead
 from dmhub.disturbance_models.schemas import Conditions
 from dmhub.disturbance_models.service import (
     DOCUMENT_SCHEMA,
@@ -154,112 +155,7 @@ from dmhub.disturbance_models.system_blocks import (
 )
 from dmhub.equipment.models import Equipment
 from dmhub.science.cross_spectra import CrossSpectralMatrix
-from dmhub.science.dynamics.representations import FIELD_DESCRIPTIONS as DYNAMICS_FIELD_DESCRIPTIONS
 from dmhub.science.units import RAD_S_PER_RPM, RPM_PER_RAD_S
-
-#: Fields of each representation kind (besides ``kind`` and ``version``): type and meaning.
-REPRESENTATION_FIELDS: dict[str, dict[str, str]] = {
-    "line_spectrum": {
-        "axis": "component (Fx … Mz)",
-        "unit": "unit of the disturbance (N, N m)",
-        "freq_hz": "list: line frequencies f_k [Hz], > 0, increasing",
-        "amplitude": "list: A_k [unit] in the sense of amplitude_meaning",
-        "amplitude_meaning": "'0-p worst window', '3sigma' or 'rms' (§6.3.1.2(1))",
-        "phase_rad": "list or null: φ_k [rad] of A_k sin(2π f_k t + φ_k)",
-        "labels": "list of strings (may be empty): 1N, cage …",
-        "variation": "variation record or null",
-    },
-    "continuous_spectrum": {
-        "axis": "component",
-        "unit": "unit of the disturbance",
-        "form": "'psd' [unit²/Hz], 'narrowband_rms' [unit rms per Δf] or 'amplitude_phase' [unit 0-p per Δf]",
-        "freq_hz": "list: frequencies f_i [Hz], >= 0, increasing",
-        "values": "list: values in the form's quantity",
-        "delta_f_hz": "bin width Δf [Hz] (null for a PSD)",
-        "phase_rad": "list or null: ∠Y(f_i) [rad] (amplitude_phase only)",
-        "interpolation": "'linear' or 'log-log' between the f_i",
-        "variation": "variation record or null",
-    },
-    "sine_series": {
-        "axis": "component",
-        "unit": "unit",
-        "omega_rad_s": "list: ω_i [rad/s], increasing",
-        "amplitude": "list: A_i [unit, 0-p]",
-        "phase_rad": "list or null: φ_i [rad] of A_i sin(ω_i t + φ_i)",
-    },
-    "fourier_series": {
-        "axis": "component",
-        "unit": "unit",
-        "period_s": "T [s]; ω_n = 2πn/T",
-        "a0": "a_0 [unit] (the mean is a_0/2)",
-        "a_n": "list: a_1 … a_N [unit] (cosine terms)",
-        "b_n": "list: b_1 … b_N [unit] (sine terms)",
-    },
-    "ideal_waveform": {
-        "axis": "component",
-        "unit": "unit of the torque/force",
-        "shape": "'step', 'impulse', 'ramp', 'rectangular' or 'trapezoidal' (fig. 9.2-3)",
-        "amplitude": "a: step [unit], impulse [unit s], ramp [unit/s] (transients only)",
-        "onset_s": "t_0 [s] of a transient",
-        "pulse_width_s": "impulse sampling width [s] or null",
-        "h_m": "plateau h_M of the momentum profile [unit s]",
-        "tau_m_s": "τ_M [s]",
-        "tau_0_s": "rise/fall time τ_0 [s] (trapezoidal)",
-        "period_s": "T [s]",
-        "output": "'torque' (dh_D/dt) or 'angular_momentum' (h_D)",
-    },
-    "measured_waveform": {
-        "axis": "component",
-        "unit": "unit",
-        "fs_hz": "sampling rate [Hz]",
-        "samples": "list: the record [unit]",
-        "t0_s": "time of the first sample [s]",
-        "max_abs": "derived: max |x| [unit] (written by the export, ignored on import)",
-        "max_rate_per_s": "derived: max |dx/dt| [unit/s] (written by the export, ignored on import)",
-    },
-    "statistics": {
-        "axis": "component",
-        "unit": "unit",
-        "mean": "① mean [unit]",
-        "sigma": "② σ [unit]",
-        "three_sigma": "③ 3σ [unit]",
-        "rms": "④ RMS [unit]",
-        "time_rate_value": "⑤ value not exceeded for time_rate_fraction of the time [unit]",
-        "zero_to_peak": "⑥ (max − min)/2 [unit]",
-        "peak_to_peak": "⑦ max − min [unit]",
-        "sigma_form": "'time-series' (1/N) or 'set' (1/(N−1))",
-        "time_rate_fraction": "fraction of ⑤ (0.997)",
-        "n_samples": "samples used, or null",
-        "spike_exclusion": "how spikes were excluded ('none' …)",
-    },
-    "harmonic_model": {
-        "axis": "component",
-        "unit": "unit of the disturbance",
-        "h": "list: harmonic numbers h_i (> 0)",
-        "coefficient": "list: C_i in coefficient_unit, lines of 0-p amplitude C_i Ω² at h_i Ω/2π",
-        "coefficient_unit": "derived from unit and speed_unit (kg m, kg m², N/Hz² …)",
-        "speed_unit": "'rad/s' or 'Hz': the Ω of C_i Ω²",
-        "phase_rad": "list or null: φ_i [rad]",
-        "labels": "list of strings",
-        "speed_min_rad_s": "lowest speed it may be evaluated at [rad/s] or null",
-        "speed_max_rad_s": "highest speed [rad/s] or null",
-    },
-    "speed_spectrum": {
-        "axis": "component",
-        "unit": "unit of the disturbance",
-        "form": "'psd' [unit²/Hz] or 'narrowband_rms' [unit rms per Δf]: the quantity of values",
-        "speeds_rad_s": "list: the measured speeds Ω_j [rad/s], >= 0, increasing",
-        "freq_hz": "list: frequencies f_i [Hz], >= 0, increasing, shared by every speed",
-        "values": "list of rows, one per speed (n_speed × n_freq), in the form's quantity "
-        "[(unit)²/Hz (psd) or unit rms per Δf (narrowband_rms)]; between two speeds each bin is "
-        "interpolated linearly in PSD / rms², outside them the model is not defined",
-        "delta_f_hz": "bin width Δf [Hz] (null for a PSD)",
-        "sources": "list of strings, one per speed (may be empty): the run id or speed bin of each row",
-        "variation": "variation record or null",
-    },
-    # the dynamics models of §6.3.3: the meanings are the science's
-    **{kind: dict(fields) for kind, fields in DYNAMICS_FIELD_DESCRIPTIONS.items()},
-}
 
 #: Units of the numeric fields of the dynamics kinds (``"1"``: a pure number; the wheel's ``coefficient`` is
 #: in its ``coefficient_unit``); fields not listed (``axis``, ``sense``, ``labels`` …) have none.
@@ -483,7 +379,9 @@ class DisturbanceModelDocument(BaseModel):
     model: DocumentModelInfo | None = None
     version: dict[str, Any] | None = None
     conditions: ExportedConditions = Field(default_factory=ExportedConditions)
-    representations: list[dict[str, Any]] = Field(min_length=1, max_length=64)
+    representations: list[RepresentationIn] = Field(
+        min_length=1, max_length=64, description="one per axis (checked by the science on import)"
+    )
     units: dict[str, Any] | None = Field(default=None, description="derived: units of the fields")
     phases: list[dict[str, Any]] | None = Field(
         default=None, max_length=64, description="derived: per axis, the phase and its reference or why none"
@@ -497,6 +395,30 @@ class DisturbanceModelDocument(BaseModel):
     content_sha256: str | None = Field(
         default=None, pattern="^[0-9a-f]{64}$", description="checked when given: the content is unchanged"
     )
+
+
+class ExportedDocument(BaseModel):
+    """The ``dmhub.disturbance-model/1`` document ``…/export?format=json`` sends (the JSON Schema served at
+    ``/api/v1/schemas/disturbance-model-1.json`` is the full contract; the layout is in the module
+    docstring). Only the OpenAPI uses this model: the export writes the document's bytes itself."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    schema_: Literal["dmhub.disturbance-model/1"] = Field(alias="schema")
+    schema_url: str = Field(description="the JSON Schema's URL")
+    model: dict[str, Any] = Field(description="id, name, item, description, equipment (frame, mass properties)")
+    version: dict[str, Any] = Field(description="id, number, state, created_at, notes")
+    conditions: dict[str, Any] = Field(description="conditions of use, in SI and as stored, with their units")
+    representations: list[RepresentationRead] = Field(description="one per axis (discriminator ``kind``)")
+    units: dict[str, Any] = Field(description="field → unit of every representation (and of the matrix)")
+    phases: list[dict[str, Any]] = Field(description="per axis: the phase, its reference, or why none")
+    variation: dict[str, Any] | None
+    cross_spectra: dict[str, Any] | None = Field(
+        default=None, description="only with a continuous model built with the cross-spectral matrix"
+    )
+    provenance: dict[str, Any]
+    software_version: str
+    content_sha256: str
 
 
 # --- CSV -------------------------------------------------------------------------------------------------

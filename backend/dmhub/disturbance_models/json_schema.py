@@ -2,7 +2,7 @@
 
 Served at ``GET /api/v1/schemas/disturbance-model-1.json`` (public, cacheable) and named by every exported
 document in ``schema_url``. Built from the same tables the export writes from
-(:data:`~dmhub.disturbance_models.document.REPRESENTATION_FIELDS`): one ``if kind = … then`` branch per
+(:data:`~dmhub.disturbance_models.representation_bodies.REPRESENTATION_FIELDS`): one ``if kind = … then`` branch per
 representation kind listing its fields (no others allowed), the type of each read off its description
 (``list`` → array of numbers, ``list or null``, ``list of strings``, ``list of rows`` → array of arrays).
 """
@@ -48,7 +48,7 @@ def _field_schema(name: str, description: str) -> dict[str, Any]:
 
 
 def _representation_branches() -> list[dict[str, Any]]:
-    from dmhub.disturbance_models.document import REPRESENTATION_FIELDS
+    from dmhub.disturbance_models.representation_bodies import REPRESENTATION_FIELDS
     from dmhub.disturbance_models.service import known_kinds
 
     branches = []

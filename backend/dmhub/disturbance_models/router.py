@@ -404,6 +404,7 @@ def _filename(model: str, number: int, suffix: str) -> str:
     response_class=Response,
     responses={
         200: {
+            "model": document.ExportedDocument,
             "content": {
                 "application/json": {},
                 "text/csv": {},

@@ -1,10 +1,12 @@
 """Requests and responses of the disturbance-model API.
 
 Representations travel as the science dicts of :mod:`dmhub.science.representations` (``kind``,
-``version``, ``axis``, ``unit`` and the fields of that kind, see :data:`dmhub.disturbance_models.document.
+``version``, ``axis``, ``unit`` and the fields of that kind, see :data:`dmhub.disturbance_models.representation_bodies.
 REPRESENTATION_FIELDS`); they are validated by :func:`~dmhub.science.representations.
 representation_from_dict` and stored in the normalised form ``to_dict()`` gives, so what is read back is
-exactly what the science reads. Units are in the field names (``_hz``, ``_rpm``, ``_c``); speeds at the API
+exactly what the science reads. In the OpenAPI each kind's body is a model of its own and
+``representations`` their union on ``kind`` (:mod:`dmhub.disturbance_models.representation_bodies`); in a
+request the science, not pydantic, checks them. Units are in the field names (``_hz``, ``_rpm``, ``_c``); speeds at the API
 are in rpm.
 """
 
@@ -19,6 +21,7 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from dmhub.core.bounds import IsoDatetime
 from dmhub.core.paging import Page, PageLimit, PageOffset
+from dmhub.disturbance_models.representation_bodies import RepresentationIn, RepresentationRead
 
 RequirementItem = Literal[
     "disturbance_vibration", "ripple", "torque_variation", "imbalance", "loss_torque", "other"
@@ -129,10 +132,11 @@ class ModelPage(Page[ModelRead]):
 class VersionCreate(_Body):
     """A new draft version with one representation per axis."""
 
-    representations: list[dict[str, Any]] = Field(
+    representations: list[RepresentationIn] = Field(
         min_length=1,
         max_length=64,
-        description="one science dict per axis (kind, version, axis, unit and the kind's fields)",
+        description="one science dict per axis (kind, version, axis, unit and the kind's fields), checked by "
+        "the science (a bad field answers 422 naming it)",
     )
     conditions: Conditions = Field(default_factory=Conditions)
     variation: dict[str, Any] | None = Field(
@@ -188,7 +192,9 @@ class CrossSpectraSummary(BaseModel):
 
 class VersionRead(VersionSummary):
     conditions: Conditions
-    representations: list[dict[str, Any]]
+    representations: list[RepresentationRead] = Field(
+        description="one per axis, as stored: the science dict of its kind (discriminator ``kind``)"
+    )
     variation: dict[str, Any] | None
     provenance: dict[str, Any]
     notes: str

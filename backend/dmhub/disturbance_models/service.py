@@ -195,7 +195,7 @@ def known_kinds() -> tuple[str, ...]:
 
 
 def _documented_fields(kind: str) -> set[str]:
-    from dmhub.disturbance_models.document import REPRESENTATION_FIELDS
+    from dmhub.disturbance_models.representation_bodies import REPRESENTATION_FIELDS
 
     documented = REPRESENTATION_FIELDS.get(kind) or FIELD_DESCRIPTIONS.get(kind, {})
     return set(documented) | {"kind", "version"}

@@ -12,7 +12,7 @@ and ``variation``. :func:`electronic_fields` names each field of that content on
 * ``conditions.<field>`` — the conditions of use (:class:`dmhub.disturbance_models.schemas.Conditions`);
 * ``representations[].kind`` and ``representations[].version`` — common to every axis;
 * ``representations[<kind>].<field>`` — each field of each representation kind present in the version
-  (:data:`~dmhub.disturbance_models.document.REPRESENTATION_FIELDS`, the science's ``FIELD_DESCRIPTIONS``
+  (:data:`~dmhub.disturbance_models.representation_bodies.REPRESENTATION_FIELDS`, the science's ``FIELD_DESCRIPTIONS``
   for dynamics models, else the keys of the stored dict), once per kind whatever the number of axes;
 * ``variation.record.<field>`` and ``variation.inputs`` — when the version records how unit/run
   variation was covered.
@@ -46,8 +46,8 @@ import sqlalchemy as sa
 from sqlalchemy.orm import Session
 
 from dmhub.disturbance_models import document
-from dmhub.disturbance_models.document import REPRESENTATION_FIELDS
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
+from dmhub.disturbance_models.representation_bodies import REPRESENTATION_FIELDS
 from dmhub.disturbance_models.schemas import Conditions
 from dmhub.equipment.models import Equipment
 from dmhub.model_documents.models import ModelDocument

@@ -230,8 +230,10 @@ class Client:
             offset = following
 
     def raw(self, operation: Any, *args: Any, **kwargs: Any) -> bytes:
-        """The answer's bytes (file downloads); errors as in :meth:`call`."""
-        response = operation.sync_detailed(*args, client=self.api, **kwargs)
+        """The answer's bytes (file downloads); errors as in :meth:`call`. The request is the operation's
+        own (``_get_kwargs``) but its answer is not parsed: an export is CSV, MAT, HDF5 or BDF as often as
+        the JSON document its OpenAPI schema describes."""
+        response = self.api.get_httpx_client().request(**operation._get_kwargs(*args, **kwargs))
         if int(response.status_code) >= 400:
             raise DmhubProblem.from_response(int(response.status_code), response.content)
         return bytes(response.content)

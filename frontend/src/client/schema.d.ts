@@ -2867,10 +2867,11 @@ export interface components {
              */
             created_at: string;
             conditions: components["schemas"]["Conditions"];
-            /** Representations */
-            representations: {
-                [key: string]: unknown;
-            }[];
+            /**
+             * Representations
+             * @description one per axis, as stored: the science dict of its kind (discriminator ``kind``)
+             */
+            representations: (components["schemas"]["LineSpectrumBody"] | components["schemas"]["ContinuousSpectrumBody"] | components["schemas"]["SineSeriesBody"] | components["schemas"]["FourierSeriesBody"] | components["schemas"]["IdealWaveformModelBody"] | components["schemas"]["MeasuredWaveformBody"] | components["schemas"]["StatisticsModelBody"] | components["schemas"]["HarmonicModelBody"] | components["schemas"]["SpeedSpectrumBody"] | components["schemas"]["WheelAnalyticalModelBody"] | components["schemas"]["IsolatedGyroLinesBody"] | components["schemas"]["CryocoolerPairModelBody"] | components["schemas"]["StepperDriveModelBody"])[];
             /** Variation */
             variation: {
                 [key: string]: unknown;
@@ -3799,6 +3800,140 @@ export interface components {
              */
             notes: string;
         };
+        /**
+         * ContinuousSpectrumBody
+         * @description ``continuous_spectrum``: Continuous spectrum of one axis (§6.3.1.2(2), §9.2).
+         */
+        ContinuousSpectrumBody: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "continuous_spectrum";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description unit of the disturbance
+             */
+            unit: string;
+            /**
+             * Form
+             * @description 'psd' [unit²/Hz], 'narrowband_rms' [unit rms per Δf] or 'amplitude_phase' [unit 0-p per Δf]
+             * @enum {string}
+             */
+            form: "psd" | "narrowband_rms" | "amplitude_phase";
+            /**
+             * Freq Hz
+             * @description list: frequencies f_i [Hz], >= 0, increasing
+             */
+            freq_hz: number[];
+            /**
+             * Values
+             * @description list: values in the form's quantity
+             */
+            values: number[];
+            /**
+             * Delta F Hz
+             * @description bin width Δf [Hz] (null for a PSD)
+             */
+            delta_f_hz: number | null;
+            /**
+             * Phase Rad
+             * @description list or null: ∠Y(f_i) [rad] (amplitude_phase only)
+             */
+            phase_rad: number[] | null;
+            /**
+             * Interpolation
+             * @description 'linear' or 'log-log' between the f_i
+             * @default linear
+             * @enum {string}
+             */
+            interpolation: "linear" | "log-log";
+            /**
+             * Variation
+             * @description variation record or null
+             */
+            variation: {
+                [key: string]: unknown;
+            } | null;
+        };
+        /**
+         * ContinuousSpectrumSent
+         * @description ``continuous_spectrum``: Continuous spectrum of one axis (§6.3.1.2(2), §9.2).
+         */
+        ContinuousSpectrumSent: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "continuous_spectrum";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description unit of the disturbance
+             */
+            unit: string;
+            /**
+             * Form
+             * @description 'psd' [unit²/Hz], 'narrowband_rms' [unit rms per Δf] or 'amplitude_phase' [unit 0-p per Δf]
+             * @enum {string}
+             */
+            form: "psd" | "narrowband_rms" | "amplitude_phase";
+            /**
+             * Freq Hz
+             * @description list: frequencies f_i [Hz], >= 0, increasing
+             */
+            freq_hz: number[];
+            /**
+             * Values
+             * @description list: values in the form's quantity
+             */
+            values: number[];
+            /**
+             * Delta F Hz
+             * @description bin width Δf [Hz] (null for a PSD)
+             */
+            delta_f_hz?: number | null;
+            /**
+             * Phase Rad
+             * @description list or null: ∠Y(f_i) [rad] (amplitude_phase only)
+             */
+            phase_rad?: number[] | null;
+            /**
+             * Interpolation
+             * @description 'linear' or 'log-log' between the f_i
+             * @default linear
+             * @enum {string}
+             */
+            interpolation: "linear" | "log-log";
+            /**
+             * Variation
+             * @description variation record or null
+             */
+            variation?: {
+                [key: string]: unknown;
+            } | null;
+        };
         /** CoupledResponseRead */
         CoupledResponseRead: {
             /** Freq Hz */
@@ -3867,6 +4002,220 @@ export interface components {
             rule: string;
             /** N Averaged */
             n_averaged: number;
+        };
+        /**
+         * CryocoolerPairModelBody
+         * @description ``cryocooler_opposed_pair``: Residual axial force of two opposed drive mechanisms (§10.3.1.2, fig. 10.3.1.2-2).
+         */
+        CryocoolerPairModelBody: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "cryocooler_opposed_pair";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component (the drive axis for the residual force)
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description N
+             */
+            unit: string;
+            /**
+             * Drive Freq Hz
+             * @description drive frequency [Hz]
+             */
+            drive_freq_hz: number;
+            /**
+             * Mass Kg
+             * @description nominal moving mass m_e [kg]
+             */
+            mass_kg: number;
+            /**
+             * Damping N S M
+             * @description nominal damping c_e [N s/m]
+             */
+            damping_n_s_m: number;
+            /**
+             * Stiffness N M
+             * @description nominal stiffness k_e [N/m]
+             */
+            stiffness_n_m: number;
+            /**
+             * Force Amplitude N
+             * @description nominal drive force amplitude F [N 0-p]
+             */
+            force_amplitude_n: number;
+            /**
+             * Delta Mass Kg
+             * @description asymmetry Δm (a − b) [kg]
+             * @default 0
+             */
+            delta_mass_kg: number;
+            /**
+             * Delta Damping N S M
+             * @description asymmetry Δc [N s/m]
+             * @default 0
+             */
+            delta_damping_n_s_m: number;
+            /**
+             * Delta Stiffness N M
+             * @description asymmetry Δk [N/m]
+             * @default 0
+             */
+            delta_stiffness_n_m: number;
+            /**
+             * Delta Force N
+             * @description asymmetry ΔF [N]
+             * @default 0
+             */
+            delta_force_n: number;
+            /**
+             * Delta Phase Rad
+             * @description drive phase difference Δφ [rad]
+             * @default 0
+             */
+            delta_phase_rad: number;
+            /**
+             * Quadratic Stiffness N M2
+             * @description k₂ of the spring force k₂x² [N/m²]
+             * @default 0
+             */
+            quadratic_stiffness_n_m2: number;
+            /**
+             * Cubic Stiffness N M3
+             * @description k₃ of the spring force k₃x³ [N/m³]
+             * @default 0
+             */
+            cubic_stiffness_n_m3: number;
+            /**
+             * N Harmonics
+             * @description highest harmonic of the drive frequency computed (nonlinear springs)
+             * @default 1
+             */
+            n_harmonics: number;
+            /**
+             * Method
+             * @description 'harmonic_balance' or 'time_integration'
+             * @default harmonic_balance
+             * @enum {string}
+             */
+            method: "harmonic_balance" | "time_integration";
+        };
+        /**
+         * CryocoolerPairModelSent
+         * @description ``cryocooler_opposed_pair``: Residual axial force of two opposed drive mechanisms (§10.3.1.2, fig. 10.3.1.2-2).
+         */
+        CryocoolerPairModelSent: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "cryocooler_opposed_pair";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component (the drive axis for the residual force)
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description N
+             */
+            unit: string;
+            /**
+             * Drive Freq Hz
+             * @description drive frequency [Hz]
+             */
+            drive_freq_hz: number;
+            /**
+             * Mass Kg
+             * @description nominal moving mass m_e [kg]
+             */
+            mass_kg: number;
+            /**
+             * Damping N S M
+             * @description nominal damping c_e [N s/m]
+             */
+            damping_n_s_m: number;
+            /**
+             * Stiffness N M
+             * @description nominal stiffness k_e [N/m]
+             */
+            stiffness_n_m: number;
+            /**
+             * Force Amplitude N
+             * @description nominal drive force amplitude F [N 0-p]
+             */
+            force_amplitude_n: number;
+            /**
+             * Delta Mass Kg
+             * @description asymmetry Δm (a − b) [kg]
+             * @default 0
+             */
+            delta_mass_kg: number;
+            /**
+             * Delta Damping N S M
+             * @description asymmetry Δc [N s/m]
+             * @default 0
+             */
+            delta_damping_n_s_m: number;
+            /**
+             * Delta Stiffness N M
+             * @description asymmetry Δk [N/m]
+             * @default 0
+             */
+            delta_stiffness_n_m: number;
+            /**
+             * Delta Force N
+             * @description asymmetry ΔF [N]
+             * @default 0
+             */
+            delta_force_n: number;
+            /**
+             * Delta Phase Rad
+             * @description drive phase difference Δφ [rad]
+             * @default 0
+             */
+            delta_phase_rad: number;
+            /**
+             * Quadratic Stiffness N M2
+             * @description k₂ of the spring force k₂x² [N/m²]
+             * @default 0
+             */
+            quadratic_stiffness_n_m2: number;
+            /**
+             * Cubic Stiffness N M3
+             * @description k₃ of the spring force k₃x³ [N/m³]
+             * @default 0
+             */
+            cubic_stiffness_n_m3: number;
+            /**
+             * N Harmonics
+             * @description highest harmonic of the drive frequency computed (nonlinear springs)
+             * @default 1
+             */
+            n_harmonics: number;
+            /**
+             * Method
+             * @description 'harmonic_balance' or 'time_integration'
+             * @default harmonic_balance
+             * @enum {string}
+             */
+            method: "harmonic_balance" | "time_integration";
         };
         /** CryocoolerProperties */
         CryocoolerProperties: {
@@ -4106,10 +4455,11 @@ export interface components {
                 [key: string]: unknown;
             } | null;
             conditions?: components["schemas"]["ExportedConditions"];
-            /** Representations */
-            representations: {
-                [key: string]: unknown;
-            }[];
+            /**
+             * Representations
+             * @description one per axis (checked by the science on import)
+             */
+            representations: (components["schemas"]["LineSpectrumSent"] | components["schemas"]["ContinuousSpectrumSent"] | components["schemas"]["SineSeriesSent"] | components["schemas"]["FourierSeriesSent"] | components["schemas"]["IdealWaveformModelSent"] | components["schemas"]["MeasuredWaveformSent"] | components["schemas"]["StatisticsModelSent"] | components["schemas"]["HarmonicModelSent"] | components["schemas"]["SpeedSpectrumSent"] | components["schemas"]["WheelAnalyticalModelSent"] | components["schemas"]["IsolatedGyroLinesSent"] | components["schemas"]["CryocoolerPairModelSent"] | components["schemas"]["StepperDriveModelSent"])[];
             /**
              * Units
              * @description derived: units of the fields
@@ -4853,6 +5203,83 @@ export interface components {
                 [key: string]: string;
             } | null;
         };
+        /**
+         * ExportedDocument
+         * @description The ``dmhub.disturbance-model/1`` document ``…/export?format=json`` sends (the JSON Schema served at
+         *     ``/api/v1/schemas/disturbance-model-1.json`` is the full contract; the layout is in the module
+         *     docstring). Only the OpenAPI uses this model: the export writes the document's bytes itself.
+         */
+        ExportedDocument: {
+            /**
+             * Schema
+             * @constant
+             */
+            schema: "dmhub.disturbance-model/1";
+            /**
+             * Schema Url
+             * @description the JSON Schema's URL
+             */
+            schema_url: string;
+            /**
+             * Model
+             * @description id, name, item, description, equipment (frame, mass properties)
+             */
+            model: {
+                [key: string]: unknown;
+            };
+            /**
+             * Version
+             * @description id, number, state, created_at, notes
+             */
+            version: {
+                [key: string]: unknown;
+            };
+            /**
+             * Conditions
+             * @description conditions of use, in SI and as stored, with their units
+             */
+            conditions: {
+                [key: string]: unknown;
+            };
+            /**
+             * Representations
+             * @description one per axis (discriminator ``kind``)
+             */
+            representations: (components["schemas"]["LineSpectrumBody"] | components["schemas"]["ContinuousSpectrumBody"] | components["schemas"]["SineSeriesBody"] | components["schemas"]["FourierSeriesBody"] | components["schemas"]["IdealWaveformModelBody"] | components["schemas"]["MeasuredWaveformBody"] | components["schemas"]["StatisticsModelBody"] | components["schemas"]["HarmonicModelBody"] | components["schemas"]["SpeedSpectrumBody"] | components["schemas"]["WheelAnalyticalModelBody"] | components["schemas"]["IsolatedGyroLinesBody"] | components["schemas"]["CryocoolerPairModelBody"] | components["schemas"]["StepperDriveModelBody"])[];
+            /**
+             * Units
+             * @description field → unit of every representation (and of the matrix)
+             */
+            units: {
+                [key: string]: unknown;
+            };
+            /**
+             * Phases
+             * @description per axis: the phase, its reference, or why none
+             */
+            phases: {
+                [key: string]: unknown;
+            }[];
+            /** Variation */
+            variation: {
+                [key: string]: unknown;
+            } | null;
+            /**
+             * Cross Spectra
+             * @description only with a continuous model built with the cross-spectral matrix
+             */
+            cross_spectra?: {
+                [key: string]: unknown;
+            } | null;
+            /** Provenance */
+            provenance: {
+                [key: string]: unknown;
+            };
+            /** Software Version */
+            software_version: string;
+            /** Content Sha256 */
+            content_sha256: string;
+        };
         /** FieldChange */
         FieldChange: {
             /** Field */
@@ -4883,6 +5310,100 @@ export interface components {
              */
             unit: string;
         };
+        /**
+         * FourierSeriesBody
+         * @description ``fourier_series``: Fourier series f(t) = a_0/2 + Σ_{n=1}^{N} (a_n cos ω_n t + b_n sin ω_n t), ω_n = 2πn/T (eq. 6.3.2-2).
+         */
+        FourierSeriesBody: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "fourier_series";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description unit
+             */
+            unit: string;
+            /**
+             * Period S
+             * @description T [s]; ω_n = 2πn/T
+             */
+            period_s: number;
+            /**
+             * A0
+             * @description a_0 [unit] (the mean is a_0/2)
+             */
+            a0: number;
+            /**
+             * A N
+             * @description list: a_1 … a_N [unit] (cosine terms)
+             */
+            a_n: number[];
+            /**
+             * B N
+             * @description list: b_1 … b_N [unit] (sine terms)
+             */
+            b_n: number[];
+        };
+        /**
+         * FourierSeriesSent
+         * @description ``fourier_series``: Fourier series f(t) = a_0/2 + Σ_{n=1}^{N} (a_n cos ω_n t + b_n sin ω_n t), ω_n = 2πn/T (eq. 6.3.2-2).
+         */
+        FourierSeriesSent: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "fourier_series";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description unit
+             */
+            unit: string;
+            /**
+             * Period S
+             * @description T [s]; ω_n = 2πn/T
+             */
+            period_s: number;
+            /**
+             * A0
+             * @description a_0 [unit] (the mean is a_0/2)
+             */
+            a0: number;
+            /**
+             * A N
+             * @description list: a_1 … a_N [unit] (cosine terms)
+             */
+            a_n: number[];
+            /**
+             * B N
+             * @description list: b_1 … b_N [unit] (sine terms)
+             */
+            b_n: number[];
+        };
         /** GyroProperties */
         GyroProperties: {
             /**
@@ -4908,6 +5429,146 @@ export interface components {
             amplitudes_n: number[];
             /** Spin Axes */
             spin_axes: number[][];
+        };
+        /**
+         * HarmonicModelBody
+         * @description ``harmonic_model``: Speed-dependent wheel model m(t) = Σ C_i·Ω²·sin(h_i·Ω·t + φ_i) (Masterson; App. V, §10.1).
+         */
+        HarmonicModelBody: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "harmonic_model";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description unit of the disturbance
+             */
+            unit: string;
+            /**
+             * H
+             * @description list: harmonic numbers h_i (> 0)
+             */
+            h: number[];
+            /**
+             * Coefficient
+             * @description list: C_i in coefficient_unit, lines of 0-p amplitude C_i Ω² at h_i Ω/2π
+             */
+            coefficient: number[];
+            /**
+             * Speed Unit
+             * @description 'rad/s' or 'Hz': the Ω of C_i Ω²
+             * @default rad/s
+             * @enum {string}
+             */
+            speed_unit: "rad/s" | "Hz";
+            /**
+             * Phase Rad
+             * @description list or null: φ_i [rad]
+             */
+            phase_rad: number[] | null;
+            /**
+             * Labels
+             * @description list of strings
+             * @default []
+             */
+            labels: string[];
+            /**
+             * Speed Min Rad S
+             * @description lowest speed it may be evaluated at [rad/s] or null
+             */
+            speed_min_rad_s: number | null;
+            /**
+             * Speed Max Rad S
+             * @description highest speed [rad/s] or null
+             */
+            speed_max_rad_s: number | null;
+            /**
+             * Coefficient Unit
+             * @description derived from unit and speed_unit (kg m, kg m², N/Hz² …)
+             */
+            coefficient_unit: string;
+        };
+        /**
+         * HarmonicModelSent
+         * @description ``harmonic_model``: Speed-dependent wheel model m(t) = Σ C_i·Ω²·sin(h_i·Ω·t + φ_i) (Masterson; App. V, §10.1).
+         */
+        HarmonicModelSent: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "harmonic_model";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description unit of the disturbance
+             */
+            unit: string;
+            /**
+             * H
+             * @description list: harmonic numbers h_i (> 0)
+             */
+            h: number[];
+            /**
+             * Coefficient
+             * @description list: C_i in coefficient_unit, lines of 0-p amplitude C_i Ω² at h_i Ω/2π
+             */
+            coefficient: number[];
+            /**
+             * Speed Unit
+             * @description 'rad/s' or 'Hz': the Ω of C_i Ω²
+             * @default rad/s
+             * @enum {string}
+             */
+            speed_unit: "rad/s" | "Hz";
+            /**
+             * Phase Rad
+             * @description list or null: φ_i [rad]
+             */
+            phase_rad?: number[] | null;
+            /**
+             * Labels
+             * @description list of strings
+             * @default []
+             */
+            labels: string[];
+            /**
+             * Speed Min Rad S
+             * @description lowest speed it may be evaluated at [rad/s] or null
+             */
+            speed_min_rad_s?: number | null;
+            /**
+             * Speed Max Rad S
+             * @description highest speed [rad/s] or null
+             */
+            speed_max_rad_s?: number | null;
+            /**
+             * Coefficient Unit
+             * @description derived from unit and speed_unit (kg m, kg m², N/Hz² …) (ignored when sent)
+             */
+            coefficient_unit?: string | null;
         };
         /** HistoryEventRead */
         HistoryEventRead: {
@@ -4956,6 +5617,158 @@ export interface components {
              * @description the `offset` of the next page; null on the last page
              */
             next: number | null;
+        };
+        /**
+         * IdealWaveformModelBody
+         * @description ``ideal_waveform``: Ideal waveform approximation (§6.3.2 <理想波形近似表現>, fig. 9.2-3).
+         */
+        IdealWaveformModelBody: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "ideal_waveform";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description unit of the torque/force
+             */
+            unit: string;
+            /**
+             * Shape
+             * @description 'step', 'impulse', 'ramp', 'rectangular' or 'trapezoidal' (fig. 9.2-3)
+             * @enum {string}
+             */
+            shape: "step" | "impulse" | "ramp" | "rectangular" | "trapezoidal";
+            /**
+             * Amplitude
+             * @description a: step [unit], impulse [unit s], ramp [unit/s] (transients only)
+             */
+            amplitude: number | null;
+            /**
+             * Onset S
+             * @description t_0 [s] of a transient
+             * @default 0
+             */
+            onset_s: number;
+            /**
+             * Pulse Width S
+             * @description impulse sampling width [s] or null
+             */
+            pulse_width_s: number | null;
+            /**
+             * H M
+             * @description plateau h_M of the momentum profile [unit s]
+             */
+            h_m: number | null;
+            /**
+             * Tau M S
+             * @description τ_M [s]
+             */
+            tau_m_s: number | null;
+            /**
+             * Tau 0 S
+             * @description rise/fall time τ_0 [s] (trapezoidal)
+             */
+            tau_0_s: number | null;
+            /**
+             * Period S
+             * @description T [s]
+             */
+            period_s: number | null;
+            /**
+             * Output
+             * @description 'torque' (dh_D/dt) or 'angular_momentum' (h_D)
+             * @default torque
+             * @enum {string}
+             */
+            output: "torque" | "angular_momentum";
+        };
+        /**
+         * IdealWaveformModelSent
+         * @description ``ideal_waveform``: Ideal waveform approximation (§6.3.2 <理想波形近似表現>, fig. 9.2-3).
+         */
+        IdealWaveformModelSent: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "ideal_waveform";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description unit of the torque/force
+             */
+            unit: string;
+            /**
+             * Shape
+             * @description 'step', 'impulse', 'ramp', 'rectangular' or 'trapezoidal' (fig. 9.2-3)
+             * @enum {string}
+             */
+            shape: "step" | "impulse" | "ramp" | "rectangular" | "trapezoidal";
+            /**
+             * Amplitude
+             * @description a: step [unit], impulse [unit s], ramp [unit/s] (transients only)
+             */
+            amplitude?: number | null;
+            /**
+             * Onset S
+             * @description t_0 [s] of a transient
+             * @default 0
+             */
+            onset_s: number;
+            /**
+             * Pulse Width S
+             * @description impulse sampling width [s] or null
+             */
+            pulse_width_s?: number | null;
+            /**
+             * H M
+             * @description plateau h_M of the momentum profile [unit s]
+             */
+            h_m?: number | null;
+            /**
+             * Tau M S
+             * @description τ_M [s]
+             */
+            tau_m_s?: number | null;
+            /**
+             * Tau 0 S
+             * @description rise/fall time τ_0 [s] (trapezoidal)
+             */
+            tau_0_s?: number | null;
+            /**
+             * Period S
+             * @description T [s]
+             */
+            period_s?: number | null;
+            /**
+             * Output
+             * @description 'torque' (dh_D/dt) or 'angular_momentum' (h_D)
+             * @default torque
+             * @enum {string}
+             */
+            output: "torque" | "angular_momentum";
         };
         /** InboxItem */
         InboxItem: {
@@ -5119,6 +5932,122 @@ export interface components {
              * @description air_bearing: the measured axes (1-D table: one; 2-D table: e.g. x, y, rz)
              */
             air_bearing_axes?: components["schemas"]["AirBearingAxis"][] | null;
+        };
+        /**
+         * IsolatedGyroLinesBody
+         * @description ``isolated_gyro_lines``: Gyro-speed lines of one axis carried through the IRU's shock isolator (§10.2.2.2, §10.2.3).
+         */
+        IsolatedGyroLinesBody: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "isolated_gyro_lines";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description N
+             */
+            unit: string;
+            /**
+             * Spin Rate Hz
+             * @description list: spin frequency of each gyro [Hz], increasing
+             */
+            spin_rate_hz: number[];
+            /**
+             * Imbalance Force N
+             * @description list: imbalance force of each gyro along this axis before the isolator [N 0-p]
+             */
+            imbalance_force_n: number[];
+            /**
+             * Natural Freq Hz
+             * @description isolator natural frequency f_n = sqrt(k/m)/2π [Hz]
+             */
+            natural_freq_hz: number;
+            /**
+             * Damping Ratio
+             * @description isolator damping ratio ζ = c/(2 sqrt(km)), 0 <= ζ < 1
+             */
+            damping_ratio: number;
+            /**
+             * Phase Rad
+             * @description list or null: sine phases before the isolator [rad]
+             */
+            phase_rad: number[] | null;
+            /**
+             * Labels
+             * @description list of strings (may be empty)
+             * @default []
+             */
+            labels: string[];
+        };
+        /**
+         * IsolatedGyroLinesSent
+         * @description ``isolated_gyro_lines``: Gyro-speed lines of one axis carried through the IRU's shock isolator (§10.2.2.2, §10.2.3).
+         */
+        IsolatedGyroLinesSent: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "isolated_gyro_lines";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description N
+             */
+            unit: string;
+            /**
+             * Spin Rate Hz
+             * @description list: spin frequency of each gyro [Hz], increasing
+             */
+            spin_rate_hz: number[];
+            /**
+             * Imbalance Force N
+             * @description list: imbalance force of each gyro along this axis before the isolator [N 0-p]
+             */
+            imbalance_force_n: number[];
+            /**
+             * Natural Freq Hz
+             * @description isolator natural frequency f_n = sqrt(k/m)/2π [Hz]
+             */
+            natural_freq_hz: number;
+            /**
+             * Damping Ratio
+             * @description isolator damping ratio ζ = c/(2 sqrt(km)), 0 <= ζ < 1
+             */
+            damping_ratio: number;
+            /**
+             * Phase Rad
+             * @description list or null: sine phases before the isolator [rad]
+             */
+            phase_rad?: number[] | null;
+            /**
+             * Labels
+             * @description list of strings (may be empty)
+             * @default []
+             */
+            labels: string[];
         };
         /** Isolator */
         Isolator: {
@@ -5665,6 +6594,128 @@ export interface components {
             /** Label */
             label: string | null;
         };
+        /**
+         * LineSpectrumBody
+         * @description ``line_spectrum``: Line spectrum of one axis, T_D(t) = Σ A_k sin(2π f_k t + φ_k) (§6.3.1.2(1), eq. 6.3.1.2-1).
+         */
+        LineSpectrumBody: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "line_spectrum";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component (Fx … Mz)
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description unit of the disturbance (N, N m)
+             */
+            unit: string;
+            /**
+             * Freq Hz
+             * @description list: line frequencies f_k [Hz], > 0, increasing
+             */
+            freq_hz: number[];
+            /**
+             * Amplitude
+             * @description list: A_k [unit] in the sense of amplitude_meaning
+             */
+            amplitude: number[];
+            /**
+             * Amplitude Meaning
+             * @description '0-p worst window', '3sigma' or 'rms' (§6.3.1.2(1))
+             * @enum {string}
+             */
+            amplitude_meaning: "0-p worst window" | "3sigma" | "rms";
+            /**
+             * Phase Rad
+             * @description list or null: φ_k [rad] of A_k sin(2π f_k t + φ_k)
+             */
+            phase_rad: number[] | null;
+            /**
+             * Labels
+             * @description list of strings (may be empty): 1N, cage …
+             * @default []
+             */
+            labels: string[];
+            /**
+             * Variation
+             * @description variation record or null
+             */
+            variation: {
+                [key: string]: unknown;
+            } | null;
+        };
+        /**
+         * LineSpectrumSent
+         * @description ``line_spectrum``: Line spectrum of one axis, T_D(t) = Σ A_k sin(2π f_k t + φ_k) (§6.3.1.2(1), eq. 6.3.1.2-1).
+         */
+        LineSpectrumSent: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "line_spectrum";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component (Fx … Mz)
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description unit of the disturbance (N, N m)
+             */
+            unit: string;
+            /**
+             * Freq Hz
+             * @description list: line frequencies f_k [Hz], > 0, increasing
+             */
+            freq_hz: number[];
+            /**
+             * Amplitude
+             * @description list: A_k [unit] in the sense of amplitude_meaning
+             */
+            amplitude: number[];
+            /**
+             * Amplitude Meaning
+             * @description '0-p worst window', '3sigma' or 'rms' (§6.3.1.2(1))
+             * @enum {string}
+             */
+            amplitude_meaning: "0-p worst window" | "3sigma" | "rms";
+            /**
+             * Phase Rad
+             * @description list or null: φ_k [rad] of A_k sin(2π f_k t + φ_k)
+             */
+            phase_rad?: number[] | null;
+            /**
+             * Labels
+             * @description list of strings (may be empty): 1N, cage …
+             * @default []
+             */
+            labels: string[];
+            /**
+             * Variation
+             * @description variation record or null
+             */
+            variation?: {
+                [key: string]: unknown;
+            } | null;
+        };
         /** LineSummary */
         LineSummary: {
             /** Name */
@@ -5961,6 +7012,112 @@ export interface components {
         MeUpdate: {
             /** Display Name */
             display_name: string;
+        };
+        /**
+         * MeasuredWaveformBody
+         * @description ``measured_waveform``: Disturbance time waveform at the interface (§6.3.2 <擾乱時間波形>), with its max and max rate.
+         */
+        MeasuredWaveformBody: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "measured_waveform";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description unit
+             */
+            unit: string;
+            /**
+             * Fs Hz
+             * @description sampling rate [Hz]
+             */
+            fs_hz: number;
+            /**
+             * Samples
+             * @description list: the record [unit]
+             */
+            samples: number[];
+            /**
+             * T0 S
+             * @description time of the first sample [s]
+             * @default 0
+             */
+            t0_s: number;
+            /**
+             * Max Abs
+             * @description derived: max |x| [unit] (written by the export, ignored on import)
+             */
+            max_abs: number;
+            /**
+             * Max Rate Per S
+             * @description derived: max |dx/dt| [unit/s] (written by the export, ignored on import)
+             */
+            max_rate_per_s: number;
+        };
+        /**
+         * MeasuredWaveformSent
+         * @description ``measured_waveform``: Disturbance time waveform at the interface (§6.3.2 <擾乱時間波形>), with its max and max rate.
+         */
+        MeasuredWaveformSent: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "measured_waveform";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description unit
+             */
+            unit: string;
+            /**
+             * Fs Hz
+             * @description sampling rate [Hz]
+             */
+            fs_hz: number;
+            /**
+             * Samples
+             * @description list: the record [unit]
+             */
+            samples: number[];
+            /**
+             * T0 S
+             * @description time of the first sample [s]
+             * @default 0
+             */
+            t0_s: number;
+            /**
+             * Max Abs
+             * @description derived: max |x| [unit] (written by the export, ignored on import) (ignored when sent)
+             */
+            max_abs?: number | null;
+            /**
+             * Max Rate Per S
+             * @description derived: max |dx/dt| [unit/s] (written by the export, ignored on import) (ignored when sent)
+             */
+            max_rate_per_s?: number | null;
         };
         /** MemberOrganisation */
         MemberOrganisation: {
@@ -7013,6 +8170,90 @@ export interface components {
             password: string;
         };
         /**
+         * SineSeriesBody
+         * @description ``sine_series``: Series sum f(t) = Σ A_i sin(ω_i t + φ_i) (eq. 6.3.2-1): A_i [unit, 0-p], ω_i [rad/s], φ_i [rad].
+         */
+        SineSeriesBody: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "sine_series";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description unit
+             */
+            unit: string;
+            /**
+             * Omega Rad S
+             * @description list: ω_i [rad/s], increasing
+             */
+            omega_rad_s: number[];
+            /**
+             * Amplitude
+             * @description list: A_i [unit, 0-p]
+             */
+            amplitude: number[];
+            /**
+             * Phase Rad
+             * @description list or null: φ_i [rad] of A_i sin(ω_i t + φ_i)
+             */
+            phase_rad: number[] | null;
+        };
+        /**
+         * SineSeriesSent
+         * @description ``sine_series``: Series sum f(t) = Σ A_i sin(ω_i t + φ_i) (eq. 6.3.2-1): A_i [unit, 0-p], ω_i [rad/s], φ_i [rad].
+         */
+        SineSeriesSent: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "sine_series";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description unit
+             */
+            unit: string;
+            /**
+             * Omega Rad S
+             * @description list: ω_i [rad/s], increasing
+             */
+            omega_rad_s: number[];
+            /**
+             * Amplitude
+             * @description list: A_i [unit, 0-p]
+             */
+            amplitude: number[];
+            /**
+             * Phase Rad
+             * @description list or null: φ_i [rad] of A_i sin(ω_i t + φ_i)
+             */
+            phase_rad?: number[] | null;
+        };
+        /**
          * SpectrumBuild
          * @description Continuous spectrum per axis (PSD or narrowband RMS) from ``spectrum`` analyses; several analyses are
          *     combined bin by bin (envelope: worst-case; or margin, mean + kσ, RMS).
@@ -7151,6 +8392,138 @@ export interface components {
             amplitude_scaling_source?: string | null;
         };
         /**
+         * SpeedSpectrumBody
+         * @description ``speed_spectrum``: Speed-dependent continuous spectrum of one axis: one spectrum per measured speed — the continuous     spectrum of §6.3.1.2(2) / §9.2 at each speed of a waterfall (§10.1.3.1, fig. 9.2-2).
+         */
+        SpeedSpectrumBody: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "speed_spectrum";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description unit of the disturbance
+             */
+            unit: string;
+            /**
+             * Form
+             * @description 'psd' [unit²/Hz] or 'narrowband_rms' [unit rms per Δf]: the quantity of values
+             * @enum {string}
+             */
+            form: "psd" | "narrowband_rms";
+            /**
+             * Speeds Rad S
+             * @description list: the measured speeds Ω_j [rad/s], >= 0, increasing
+             */
+            speeds_rad_s: number[];
+            /**
+             * Freq Hz
+             * @description list: frequencies f_i [Hz], >= 0, increasing, shared by every speed
+             */
+            freq_hz: number[];
+            /**
+             * Values
+             * @description list of rows, one per speed (n_speed × n_freq), in the form's quantity [(unit)²/Hz (psd) or unit rms per Δf (narrowband_rms)]; between two speeds each bin is interpolated linearly in PSD / rms², outside them the model is not defined
+             */
+            values: number[][];
+            /**
+             * Delta F Hz
+             * @description bin width Δf [Hz] (null for a PSD)
+             */
+            delta_f_hz: number | null;
+            /**
+             * Sources
+             * @description list of strings, one per speed (may be empty): the run id or speed bin of each row
+             * @default []
+             */
+            sources: string[];
+            /**
+             * Variation
+             * @description variation record or null
+             */
+            variation: {
+                [key: string]: unknown;
+            } | null;
+        };
+        /**
+         * SpeedSpectrumSent
+         * @description ``speed_spectrum``: Speed-dependent continuous spectrum of one axis: one spectrum per measured speed — the continuous     spectrum of §6.3.1.2(2) / §9.2 at each speed of a waterfall (§10.1.3.1, fig. 9.2-2).
+         */
+        SpeedSpectrumSent: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "speed_spectrum";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description unit of the disturbance
+             */
+            unit: string;
+            /**
+             * Form
+             * @description 'psd' [unit²/Hz] or 'narrowband_rms' [unit rms per Δf]: the quantity of values
+             * @enum {string}
+             */
+            form: "psd" | "narrowband_rms";
+            /**
+             * Speeds Rad S
+             * @description list: the measured speeds Ω_j [rad/s], >= 0, increasing
+             */
+            speeds_rad_s: number[];
+            /**
+             * Freq Hz
+             * @description list: frequencies f_i [Hz], >= 0, increasing, shared by every speed
+             */
+            freq_hz: number[];
+            /**
+             * Values
+             * @description list of rows, one per speed (n_speed × n_freq), in the form's quantity [(unit)²/Hz (psd) or unit rms per Δf (narrowband_rms)]; between two speeds each bin is interpolated linearly in PSD / rms², outside them the model is not defined
+             */
+            values: number[][];
+            /**
+             * Delta F Hz
+             * @description bin width Δf [Hz] (null for a PSD)
+             */
+            delta_f_hz?: number | null;
+            /**
+             * Sources
+             * @description list of strings, one per speed (may be empty): the run id or speed bin of each row
+             * @default []
+             */
+            sources: string[];
+            /**
+             * Variation
+             * @description variation record or null
+             */
+            variation?: {
+                [key: string]: unknown;
+            } | null;
+        };
+        /**
          * SpeedSweepRow
          * @description One speed of a model judged over its speed range (one envelope line).
          */
@@ -7241,6 +8614,438 @@ export interface components {
              * @enum {string}
              */
             source: "statistics";
+        };
+        /**
+         * StatisticsModelBody
+         * @description ``statistics``: Statistics representation (§6.3.4, table 6.3.4-1) of one axis.
+         */
+        StatisticsModelBody: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "statistics";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description unit
+             */
+            unit: string;
+            /**
+             * Mean
+             * @description ① mean [unit]
+             */
+            mean: number;
+            /**
+             * Sigma
+             * @description ② σ [unit]
+             */
+            sigma: number;
+            /**
+             * Three Sigma
+             * @description ③ 3σ [unit]
+             */
+            three_sigma: number;
+            /**
+             * Rms
+             * @description ④ RMS [unit]
+             */
+            rms: number;
+            /**
+             * Time Rate Value
+             * @description ⑤ value not exceeded for time_rate_fraction of the time [unit]
+             */
+            time_rate_value: number;
+            /**
+             * Zero To Peak
+             * @description ⑥ (max − min)/2 [unit]
+             */
+            zero_to_peak: number;
+            /**
+             * Peak To Peak
+             * @description ⑦ max − min [unit]
+             */
+            peak_to_peak: number;
+            /**
+             * Sigma Form
+             * @description 'time-series' (1/N) or 'set' (1/(N−1))
+             * @default time-series
+             * @enum {string}
+             */
+            sigma_form: "time-series" | "set";
+            /**
+             * Time Rate Fraction
+             * @description fraction of ⑤ (0.997)
+             * @default 0.997
+             */
+            time_rate_fraction: number;
+            /**
+             * N Samples
+             * @description samples used, or null
+             */
+            n_samples: number | null;
+            /**
+             * Spike Exclusion
+             * @description how spikes were excluded ('none' …)
+             * @default none
+             */
+            spike_exclusion: string;
+        };
+        /**
+         * StatisticsModelSent
+         * @description ``statistics``: Statistics representation (§6.3.4, table 6.3.4-1) of one axis.
+         */
+        StatisticsModelSent: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "statistics";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description unit
+             */
+            unit: string;
+            /**
+             * Mean
+             * @description ① mean [unit]
+             */
+            mean: number;
+            /**
+             * Sigma
+             * @description ② σ [unit]
+             */
+            sigma: number;
+            /**
+             * Three Sigma
+             * @description ③ 3σ [unit]
+             */
+            three_sigma: number;
+            /**
+             * Rms
+             * @description ④ RMS [unit]
+             */
+            rms: number;
+            /**
+             * Time Rate Value
+             * @description ⑤ value not exceeded for time_rate_fraction of the time [unit]
+             */
+            time_rate_value: number;
+            /**
+             * Zero To Peak
+             * @description ⑥ (max − min)/2 [unit]
+             */
+            zero_to_peak: number;
+            /**
+             * Peak To Peak
+             * @description ⑦ max − min [unit]
+             */
+            peak_to_peak: number;
+            /**
+             * Sigma Form
+             * @description 'time-series' (1/N) or 'set' (1/(N−1))
+             * @default time-series
+             * @enum {string}
+             */
+            sigma_form: "time-series" | "set";
+            /**
+             * Time Rate Fraction
+             * @description fraction of ⑤ (0.997)
+             * @default 0.997
+             */
+            time_rate_fraction: number;
+            /**
+             * N Samples
+             * @description samples used, or null
+             */
+            n_samples?: number | null;
+            /**
+             * Spike Exclusion
+             * @description how spikes were excluded ('none' …)
+             * @default none
+             */
+            spike_exclusion: string;
+        };
+        /**
+         * StepperDriveModelBody
+         * @description ``stepper_drive``: Stepping-motor paddle / antenna drive (§6.3.3 fig. 6.3.3-2, §10.4): pulse train → gear → torque.
+         */
+        StepperDriveModelBody: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "stepper_drive";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component (the drive axis torque, usually Mz)
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description N m
+             */
+            unit: string;
+            /**
+             * Pulse Rate Hz
+             * @description drive pulses per second [Hz] (1/15.6 ms = 64.1 Hz in slew)
+             */
+            pulse_rate_hz: number;
+            /**
+             * Pulse Width S
+             * @description pulse width [s] (<= 1/pulse_rate_hz)
+             */
+            pulse_width_s: number;
+            /**
+             * Motor Model
+             * @description 'magnetic_spring', 'torque_pulse' or 'torque_doublet'
+             * @enum {string}
+             */
+            motor_model: "magnetic_spring" | "torque_pulse" | "torque_doublet";
+            /**
+             * Motor Inertia Kg M2
+             * @description motor rotor inertia J_m [kg m²]
+             */
+            motor_inertia_kg_m2: number;
+            /**
+             * Load Inertia Kg M2
+             * @description load (paddle, antenna) inertia J_L [kg m²]
+             */
+            load_inertia_kg_m2: number;
+            /**
+             * Gear Stiffness N M Rad
+             * @description gear torsional stiffness k_g, output side [N m/rad]
+             */
+            gear_stiffness_n_m_rad: number;
+            /**
+             * Gear Damping N M S Rad
+             * @description gear damping c_g, output side [N m s/rad]
+             */
+            gear_damping_n_m_s_rad: number;
+            /**
+             * Gear Ratio
+             * @description N: motor turns per output turn
+             * @default 1
+             */
+            gear_ratio: number;
+            /**
+             * Motor Damping N M S Rad
+             * @description motor damping to the housing [N m s/rad]
+             * @default 0
+             */
+            motor_damping_n_m_s_rad: number;
+            /**
+             * Load Damping N M S Rad
+             * @description load damping to the housing [N m s/rad]
+             * @default 0
+             */
+            load_damping_n_m_s_rad: number;
+            /**
+             * Direction
+             * @description 'cw' or 'ccw'
+             * @default cw
+             * @enum {string}
+             */
+            direction: "cw" | "ccw";
+            /**
+             * Step Angle Rad
+             * @description motor-side step angle [rad] (magnetic_spring)
+             * @default 0
+             */
+            step_angle_rad: number;
+            /**
+             * Energized Stiffness N M Rad
+             * @description magnetic stiffness while a pulse is applied [N m/rad]
+             * @default 0
+             */
+            energized_stiffness_n_m_rad: number;
+            /**
+             * Detent Stiffness N M Rad
+             * @description detent stiffness between pulses [N m/rad]
+             * @default 0
+             */
+            detent_stiffness_n_m_rad: number;
+            /**
+             * Pulse Torque N M
+             * @description torque of each pulse [N m] (torque_pulse, torque_doublet)
+             * @default 0
+             */
+            pulse_torque_n_m: number;
+            /**
+             * Settle S
+             * @description simulated start-up discarded before the steady-state lines [s]
+             * @default 5
+             */
+            settle_s: number;
+            /**
+             * Record Periods
+             * @description pulse periods the lines are computed over
+             * @default 4
+             */
+            record_periods: number;
+            /**
+             * Oversampling
+             * @description simulation rate for lines, as a multiple of the highest line
+             * @default 32
+             */
+            oversampling: number;
+        };
+        /**
+         * StepperDriveModelSent
+         * @description ``stepper_drive``: Stepping-motor paddle / antenna drive (§6.3.3 fig. 6.3.3-2, §10.4): pulse train → gear → torque.
+         */
+        StepperDriveModelSent: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "stepper_drive";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description component (the drive axis torque, usually Mz)
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description N m
+             */
+            unit: string;
+            /**
+             * Pulse Rate Hz
+             * @description drive pulses per second [Hz] (1/15.6 ms = 64.1 Hz in slew)
+             */
+            pulse_rate_hz: number;
+            /**
+             * Pulse Width S
+             * @description pulse width [s] (<= 1/pulse_rate_hz)
+             */
+            pulse_width_s: number;
+            /**
+             * Motor Model
+             * @description 'magnetic_spring', 'torque_pulse' or 'torque_doublet'
+             * @enum {string}
+             */
+            motor_model: "magnetic_spring" | "torque_pulse" | "torque_doublet";
+            /**
+             * Motor Inertia Kg M2
+             * @description motor rotor inertia J_m [kg m²]
+             */
+            motor_inertia_kg_m2: number;
+            /**
+             * Load Inertia Kg M2
+             * @description load (paddle, antenna) inertia J_L [kg m²]
+             */
+            load_inertia_kg_m2: number;
+            /**
+             * Gear Stiffness N M Rad
+             * @description gear torsional stiffness k_g, output side [N m/rad]
+             */
+            gear_stiffness_n_m_rad: number;
+            /**
+             * Gear Damping N M S Rad
+             * @description gear damping c_g, output side [N m s/rad]
+             */
+            gear_damping_n_m_s_rad: number;
+            /**
+             * Gear Ratio
+             * @description N: motor turns per output turn
+             * @default 1
+             */
+            gear_ratio: number;
+            /**
+             * Motor Damping N M S Rad
+             * @description motor damping to the housing [N m s/rad]
+             * @default 0
+             */
+            motor_damping_n_m_s_rad: number;
+            /**
+             * Load Damping N M S Rad
+             * @description load damping to the housing [N m s/rad]
+             * @default 0
+             */
+            load_damping_n_m_s_rad: number;
+            /**
+             * Direction
+             * @description 'cw' or 'ccw'
+             * @default cw
+             * @enum {string}
+             */
+            direction: "cw" | "ccw";
+            /**
+             * Step Angle Rad
+             * @description motor-side step angle [rad] (magnetic_spring)
+             * @default 0
+             */
+            step_angle_rad: number;
+            /**
+             * Energized Stiffness N M Rad
+             * @description magnetic stiffness while a pulse is applied [N m/rad]
+             * @default 0
+             */
+            energized_stiffness_n_m_rad: number;
+            /**
+             * Detent Stiffness N M Rad
+             * @description detent stiffness between pulses [N m/rad]
+             * @default 0
+             */
+            detent_stiffness_n_m_rad: number;
+            /**
+             * Pulse Torque N M
+             * @description torque of each pulse [N m] (torque_pulse, torque_doublet)
+             * @default 0
+             */
+            pulse_torque_n_m: number;
+            /**
+             * Settle S
+             * @description simulated start-up discarded before the steady-state lines [s]
+             * @default 5
+             */
+            settle_s: number;
+            /**
+             * Record Periods
+             * @description pulse periods the lines are computed over
+             * @default 4
+             */
+            record_periods: number;
+            /**
+             * Oversampling
+             * @description simulation rate for lines, as a multiple of the highest line
+             * @default 32
+             */
+            oversampling: number;
         };
         /** StepperRead */
         StepperRead: {
@@ -7932,11 +9737,9 @@ export interface components {
         VersionCreate: {
             /**
              * Representations
-             * @description one science dict per axis (kind, version, axis, unit and the kind's fields)
+             * @description one science dict per axis (kind, version, axis, unit and the kind's fields), checked by the science (a bad field answers 422 naming it)
              */
-            representations: {
-                [key: string]: unknown;
-            }[];
+            representations: (components["schemas"]["LineSpectrumSent"] | components["schemas"]["ContinuousSpectrumSent"] | components["schemas"]["SineSeriesSent"] | components["schemas"]["FourierSeriesSent"] | components["schemas"]["IdealWaveformModelSent"] | components["schemas"]["MeasuredWaveformSent"] | components["schemas"]["StatisticsModelSent"] | components["schemas"]["HarmonicModelSent"] | components["schemas"]["SpeedSpectrumSent"] | components["schemas"]["WheelAnalyticalModelSent"] | components["schemas"]["IsolatedGyroLinesSent"] | components["schemas"]["CryocoolerPairModelSent"] | components["schemas"]["StepperDriveModelSent"])[];
             conditions?: components["schemas"]["Conditions"];
             /**
              * Variation
@@ -8014,10 +9817,11 @@ export interface components {
              */
             created_at: string;
             conditions: components["schemas"]["Conditions"];
-            /** Representations */
-            representations: {
-                [key: string]: unknown;
-            }[];
+            /**
+             * Representations
+             * @description one per axis, as stored: the science dict of its kind (discriminator ``kind``)
+             */
+            representations: (components["schemas"]["LineSpectrumBody"] | components["schemas"]["ContinuousSpectrumBody"] | components["schemas"]["SineSeriesBody"] | components["schemas"]["FourierSeriesBody"] | components["schemas"]["IdealWaveformModelBody"] | components["schemas"]["MeasuredWaveformBody"] | components["schemas"]["StatisticsModelBody"] | components["schemas"]["HarmonicModelBody"] | components["schemas"]["SpeedSpectrumBody"] | components["schemas"]["WheelAnalyticalModelBody"] | components["schemas"]["IsolatedGyroLinesBody"] | components["schemas"]["CryocoolerPairModelBody"] | components["schemas"]["StepperDriveModelBody"])[];
             /** Variation */
             variation: {
                 [key: string]: unknown;
@@ -8233,6 +10037,244 @@ export interface components {
              * @default 0.35
              */
             phase_max_spread_rad: number;
+        };
+        /**
+         * WheelAnalyticalModelBody
+         * @description ``wheel_analytical_model``: The analytical wheel model of App. V: an applied harmonic table through the rotor's support.
+         */
+        WheelAnalyticalModelBody: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "wheel_analytical_model";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description transmitted component: Fx, Fy (radial mode) or Mx, My (rocking mode)
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description N for Fx/Fy, N m for Mx/My
+             */
+            unit: string;
+            /**
+             * Rotor Mass Kg
+             * @description rotor mass M_t [kg] (eq. V-1)
+             */
+            rotor_mass_kg: number;
+            /**
+             * Radial Stiffness N M
+             * @description radial support stiffness k [N/m]
+             */
+            radial_stiffness_n_m: number;
+            /**
+             * Radial Damping N S M
+             * @description radial support damping c [N s/m]
+             */
+            radial_damping_n_s_m: number;
+            /**
+             * I Rr Kg M2
+             * @description rotor transverse inertia I_rr [kg m²]
+             */
+            i_rr_kg_m2: number;
+            /**
+             * I Zz Kg M2
+             * @description rotor polar inertia I_zz [kg m²]
+             */
+            i_zz_kg_m2: number;
+            /**
+             * Rocking Stiffness N M Rad
+             * @description rocking stiffness k_θ [N m/rad] (eq. V-11)
+             */
+            rocking_stiffness_n_m_rad: number;
+            /**
+             * Rocking Damping N M S Rad
+             * @description rocking damping c_θ [N m s/rad]
+             */
+            rocking_damping_n_m_s_rad: number;
+            /**
+             * H
+             * @description list: harmonic numbers h_i of the applied lines (x member of the pair)
+             */
+            h: number[];
+            /**
+             * Coefficient
+             * @description list: C_i of the applied lines, A = C_i·Ω² (unit: coefficient_unit)
+             */
+            coefficient: number[];
+            /**
+             * Speed Unit
+             * @description 'rad/s' or 'Hz': the unit of Ω in A = C·Ω²
+             * @default rad/s
+             * @enum {string}
+             */
+            speed_unit: "rad/s" | "Hz";
+            /**
+             * Phase Rad
+             * @description list or null: sine phases of the applied lines [rad]
+             */
+            phase_rad: number[] | null;
+            /**
+             * Labels
+             * @description list of strings (may be empty)
+             * @default []
+             */
+            labels: string[];
+            /**
+             * Sense
+             * @description 'forward' (rotating with the spin), 'backward' or 'planar' excitation
+             * @default forward
+             * @enum {string}
+             */
+            sense: "forward" | "backward" | "planar";
+            /**
+             * Transmitted
+             * @description 'spring_and_damper' (k x + c ẋ) or 'spring_only' (eqs. V-17, V-26)
+             * @default spring_and_damper
+             * @enum {string}
+             */
+            transmitted: "spring_and_damper" | "spring_only";
+            /**
+             * Speed Min Rad S
+             * @description lowest speed of use [rad/s] or null
+             */
+            speed_min_rad_s: number | null;
+            /**
+             * Speed Max Rad S
+             * @description highest speed of use [rad/s] or null
+             */
+            speed_max_rad_s: number | null;
+            /**
+             * Coefficient Unit
+             * @description kg m / kg m² for Ω in rad/s, N/Hz² / N m/Hz² for Ω in Hz (derived)
+             */
+            coefficient_unit: string;
+        };
+        /**
+         * WheelAnalyticalModelSent
+         * @description ``wheel_analytical_model``: The analytical wheel model of App. V: an applied harmonic table through the rotor's support.
+         */
+        WheelAnalyticalModelSent: {
+            /**
+             * @description the representation kind (the discriminator) (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "wheel_analytical_model";
+            /**
+             * Version
+             * @description layout of the object
+             * @default 1
+             */
+            version: number;
+            /**
+             * Axis
+             * @description transmitted component: Fx, Fy (radial mode) or Mx, My (rocking mode)
+             */
+            axis: string;
+            /**
+             * Unit
+             * @description N for Fx/Fy, N m for Mx/My
+             */
+            unit: string;
+            /**
+             * Rotor Mass Kg
+             * @description rotor mass M_t [kg] (eq. V-1)
+             */
+            rotor_mass_kg: number;
+            /**
+             * Radial Stiffness N M
+             * @description radial support stiffness k [N/m]
+             */
+            radial_stiffness_n_m: number;
+            /**
+             * Radial Damping N S M
+             * @description radial support damping c [N s/m]
+             */
+            radial_damping_n_s_m: number;
+            /**
+             * I Rr Kg M2
+             * @description rotor transverse inertia I_rr [kg m²]
+             */
+            i_rr_kg_m2: number;
+            /**
+             * I Zz Kg M2
+             * @description rotor polar inertia I_zz [kg m²]
+             */
+            i_zz_kg_m2: number;
+            /**
+             * Rocking Stiffness N M Rad
+             * @description rocking stiffness k_θ [N m/rad] (eq. V-11)
+             */
+            rocking_stiffness_n_m_rad: number;
+            /**
+             * Rocking Damping N M S Rad
+             * @description rocking damping c_θ [N m s/rad]
+             */
+            rocking_damping_n_m_s_rad: number;
+            /**
+             * H
+             * @description list: harmonic numbers h_i of the applied lines (x member of the pair)
+             */
+            h: number[];
+            /**
+             * Coefficient
+             * @description list: C_i of the applied lines, A = C_i·Ω² (unit: coefficient_unit)
+             */
+            coefficient: number[];
+            /**
+             * Speed Unit
+             * @description 'rad/s' or 'Hz': the unit of Ω in A = C·Ω²
+             * @default rad/s
+             * @enum {string}
+             */
+            speed_unit: "rad/s" | "Hz";
+            /**
+             * Phase Rad
+             * @description list or null: sine phases of the applied lines [rad]
+             */
+            phase_rad?: number[] | null;
+            /**
+             * Labels
+             * @description list of strings (may be empty)
+             * @default []
+             */
+            labels: string[];
+            /**
+             * Sense
+             * @description 'forward' (rotating with the spin), 'backward' or 'planar' excitation
+             * @default forward
+             * @enum {string}
+             */
+            sense: "forward" | "backward" | "planar";
+            /**
+             * Transmitted
+             * @description 'spring_and_damper' (k x + c ẋ) or 'spring_only' (eqs. V-17, V-26)
+             * @default spring_and_damper
+             * @enum {string}
+             */
+            transmitted: "spring_and_damper" | "spring_only";
+            /**
+             * Speed Min Rad S
+             * @description lowest speed of use [rad/s] or null
+             */
+            speed_min_rad_s?: number | null;
+            /**
+             * Speed Max Rad S
+             * @description highest speed of use [rad/s] or null
+             */
+            speed_max_rad_s?: number | null;
+            /**
+             * Coefficient Unit
+             * @description kg m / kg m² for Ω in rad/s, N/Hz² / N m/Hz² for Ω in Hz (derived) (ignored when sent)
+             */
+            coefficient_unit?: string | null;
         };
         /** WheelProperties */
         WheelProperties: {
@@ -18112,7 +20154,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": unknown;
+                    "application/json": components["schemas"]["ExportedDocument"];
                     "text/csv": unknown;
                     "application/x-matlab-data": unknown;
                     "application/x-hdf5": unknown;

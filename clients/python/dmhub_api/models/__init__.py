@@ -36,9 +36,6 @@ from .approved_version_read import ApprovedVersionRead
 from .approved_version_read_item import ApprovedVersionReadItem
 from .approved_version_read_kinds_item import ApprovedVersionReadKindsItem
 from .approved_version_read_provenance import ApprovedVersionReadProvenance
-from .approved_version_read_representations_item import (
-    ApprovedVersionReadRepresentationsItem,
-)
 from .approved_version_read_state import ApprovedVersionReadState
 from .approved_version_read_variation_type_0 import ApprovedVersionReadVariationType0
 from .attachment_page import AttachmentPage
@@ -104,9 +101,25 @@ from .compliance_speed_figure_response_compliance_speed_figure import (
 from .compliance_speed_sweep_format import ComplianceSpeedSweepFormat
 from .compliance_table_format import ComplianceTableFormat
 from .conditions import Conditions
+from .continuous_spectrum_body import ContinuousSpectrumBody
+from .continuous_spectrum_body_form import ContinuousSpectrumBodyForm
+from .continuous_spectrum_body_interpolation import ContinuousSpectrumBodyInterpolation
+from .continuous_spectrum_body_variation_type_0 import (
+    ContinuousSpectrumBodyVariationType0,
+)
+from .continuous_spectrum_sent import ContinuousSpectrumSent
+from .continuous_spectrum_sent_form import ContinuousSpectrumSentForm
+from .continuous_spectrum_sent_interpolation import ContinuousSpectrumSentInterpolation
+from .continuous_spectrum_sent_variation_type_0 import (
+    ContinuousSpectrumSentVariationType0,
+)
 from .coupled_response_read import CoupledResponseRead
 from .coupled_response_request import CoupledResponseRequest
 from .cross_spectra_summary import CrossSpectraSummary
+from .cryocooler_pair_model_body import CryocoolerPairModelBody
+from .cryocooler_pair_model_body_method import CryocoolerPairModelBodyMethod
+from .cryocooler_pair_model_sent import CryocoolerPairModelSent
+from .cryocooler_pair_model_sent_method import CryocoolerPairModelSentMethod
 from .cryocooler_properties import CryocoolerProperties
 from .cryocooler_properties_drive_axis import CryocoolerPropertiesDriveAxis
 from .cryocooler_properties_unit import CryocoolerPropertiesUnit
@@ -128,9 +141,6 @@ from .disturbance_model_document_phases_type_0_item import (
 )
 from .disturbance_model_document_provenance_type_0 import (
     DisturbanceModelDocumentProvenanceType0,
-)
-from .disturbance_model_document_representations_item import (
-    DisturbanceModelDocumentRepresentationsItem,
 )
 from .disturbance_model_document_units_type_0 import DisturbanceModelDocumentUnitsType0
 from .disturbance_model_document_variation_type_0 import (
@@ -210,8 +220,19 @@ from .evaluated_axis_basis import EvaluatedAxisBasis
 from .evaluated_axis_quantity import EvaluatedAxisQuantity
 from .exported_conditions import ExportedConditions
 from .exported_conditions_units_type_0 import ExportedConditionsUnitsType0
+from .exported_document import ExportedDocument
+from .exported_document_conditions import ExportedDocumentConditions
+from .exported_document_cross_spectra_type_0 import ExportedDocumentCrossSpectraType0
+from .exported_document_model import ExportedDocumentModel
+from .exported_document_phases_item import ExportedDocumentPhasesItem
+from .exported_document_provenance import ExportedDocumentProvenance
+from .exported_document_units import ExportedDocumentUnits
+from .exported_document_variation_type_0 import ExportedDocumentVariationType0
+from .exported_document_version import ExportedDocumentVersion
 from .field_change import FieldChange
 from .field_definition import FieldDefinition
+from .fourier_series_body import FourierSeriesBody
+from .fourier_series_sent import FourierSeriesSent
 from .gyro_properties import GyroProperties
 from .gyro_sum_request import GyroSumRequest
 from .gyro_validity_job_create import GyroValidityJobCreate
@@ -220,9 +241,19 @@ from .gyro_validity_params_case_angles import GyroValidityParamsCaseAngles
 from .gyro_validity_params_method import GyroValidityParamsMethod
 from .gyro_validity_params_reference import GyroValidityParamsReference
 from .gyro_validity_params_start import GyroValidityParamsStart
+from .harmonic_model_body import HarmonicModelBody
+from .harmonic_model_body_speed_unit import HarmonicModelBodySpeedUnit
+from .harmonic_model_sent import HarmonicModelSent
+from .harmonic_model_sent_speed_unit import HarmonicModelSentSpeedUnit
 from .history_event_read import HistoryEventRead
 from .history_event_read_details import HistoryEventReadDetails
 from .history_page import HistoryPage
+from .ideal_waveform_model_body import IdealWaveformModelBody
+from .ideal_waveform_model_body_output import IdealWaveformModelBodyOutput
+from .ideal_waveform_model_body_shape import IdealWaveformModelBodyShape
+from .ideal_waveform_model_sent import IdealWaveformModelSent
+from .ideal_waveform_model_sent_output import IdealWaveformModelSentOutput
+from .ideal_waveform_model_sent_shape import IdealWaveformModelSentShape
 from .inbox_item import InboxItem
 from .inbox_read import InboxRead
 from .ingest_options import IngestOptions
@@ -230,6 +261,8 @@ from .input_read import InputRead
 from .interface_frame import InterfaceFrame
 from .interface_request import InterfaceRequest
 from .interface_request_method import InterfaceRequestMethod
+from .isolated_gyro_lines_body import IsolatedGyroLinesBody
+from .isolated_gyro_lines_sent import IsolatedGyroLinesSent
 from .isolator import Isolator
 from .isolator_identify_read import IsolatorIdentifyRead
 from .isolator_identify_read_kind import IsolatorIdentifyReadKind
@@ -266,6 +299,12 @@ from .kistler_geometry import KistlerGeometry
 from .line_change import LineChange
 from .line_envelope_read import LineEnvelopeRead
 from .line_read import LineRead
+from .line_spectrum_body import LineSpectrumBody
+from .line_spectrum_body_amplitude_meaning import LineSpectrumBodyAmplitudeMeaning
+from .line_spectrum_body_variation_type_0 import LineSpectrumBodyVariationType0
+from .line_spectrum_sent import LineSpectrumSent
+from .line_spectrum_sent_amplitude_meaning import LineSpectrumSentAmplitudeMeaning
+from .line_spectrum_sent_variation_type_0 import LineSpectrumSentVariationType0
 from .line_summary import LineSummary
 from .line_summary_band_hz import LineSummaryBandHz
 from .line_summary_continuous import LineSummaryContinuous
@@ -290,6 +329,8 @@ from .mass_properties import MassProperties
 from .mass_properties_inertia_about import MassPropertiesInertiaAbout
 from .me_read import MeRead
 from .me_update import MeUpdate
+from .measured_waveform_body import MeasuredWaveformBody
+from .measured_waveform_sent import MeasuredWaveformSent
 from .measurements_recordings_figure_response_measurements_recordings_figure import (
     MeasurementsRecordingsFigureResponseMeasurementsRecordingsFigure,
 )
@@ -391,6 +432,8 @@ from .sensitivity_unit import SensitivityUnit
 from .series_read import SeriesRead
 from .session_read import SessionRead
 from .sign_in_request import SignInRequest
+from .sine_series_body import SineSeriesBody
+from .sine_series_sent import SineSeriesSent
 from .spectrogram_job_create import SpectrogramJobCreate
 from .spectrogram_params import SpectrogramParams
 from .spectrogram_params_average import SpectrogramParamsAverage
@@ -410,16 +453,32 @@ from .spectrum_summary_amplitude_scaling_type_0 import (
     SpectrumSummaryAmplitudeScalingType0,
 )
 from .spectrum_summary_kind import SpectrumSummaryKind
+from .speed_spectrum_body import SpeedSpectrumBody
+from .speed_spectrum_body_form import SpeedSpectrumBodyForm
+from .speed_spectrum_body_variation_type_0 import SpeedSpectrumBodyVariationType0
+from .speed_spectrum_sent import SpeedSpectrumSent
+from .speed_spectrum_sent_form import SpeedSpectrumSentForm
+from .speed_spectrum_sent_variation_type_0 import SpeedSpectrumSentVariationType0
 from .speed_sweep_row import SpeedSweepRow
 from .speed_sweep_row_axis_margin_db import SpeedSweepRowAxisMarginDb
 from .static_mass_read import StaticMassRead
 from .statistics_build import StatisticsBuild
 from .statistics_build_axis_names import StatisticsBuildAxisNames
 from .statistics_job_create import StatisticsJobCreate
+from .statistics_model_body import StatisticsModelBody
+from .statistics_model_body_sigma_form import StatisticsModelBodySigmaForm
+from .statistics_model_sent import StatisticsModelSent
+from .statistics_model_sent_sigma_form import StatisticsModelSentSigmaForm
 from .statistics_params import StatisticsParams
 from .statistics_params_sigma_form import StatisticsParamsSigmaForm
 from .statistics_params_spike_method import StatisticsParamsSpikeMethod
 from .statistics_params_spike_scope import StatisticsParamsSpikeScope
+from .stepper_drive_model_body import StepperDriveModelBody
+from .stepper_drive_model_body_direction import StepperDriveModelBodyDirection
+from .stepper_drive_model_body_motor_model import StepperDriveModelBodyMotorModel
+from .stepper_drive_model_sent import StepperDriveModelSent
+from .stepper_drive_model_sent_direction import StepperDriveModelSentDirection
+from .stepper_drive_model_sent_motor_model import StepperDriveModelSentMotorModel
 from .stepper_read import StepperRead
 from .stepper_read_representation import StepperReadRepresentation
 from .stepper_request import StepperRequest
@@ -464,13 +523,11 @@ from .variation_spec import VariationSpec
 from .variation_spec_method import VariationSpecMethod
 from .variation_spec_nominal_type_0 import VariationSpecNominalType0
 from .version_create import VersionCreate
-from .version_create_representations_item import VersionCreateRepresentationsItem
 from .version_create_variation_type_0 import VersionCreateVariationType0
 from .version_diff import VersionDiff
 from .version_read import VersionRead
 from .version_read_kinds_item import VersionReadKindsItem
 from .version_read_provenance import VersionReadProvenance
-from .version_read_representations_item import VersionReadRepresentationsItem
 from .version_read_state import VersionReadState
 from .version_read_variation_type_0 import VersionReadVariationType0
 from .version_ref import VersionRef
@@ -486,6 +543,14 @@ from .waterfall_job_create import WaterfallJobCreate
 from .waterfall_params import WaterfallParams
 from .waterfall_params_average import WaterfallParamsAverage
 from .waterfall_params_window_type_0 import WaterfallParamsWindowType0
+from .wheel_analytical_model_body import WheelAnalyticalModelBody
+from .wheel_analytical_model_body_sense import WheelAnalyticalModelBodySense
+from .wheel_analytical_model_body_speed_unit import WheelAnalyticalModelBodySpeedUnit
+from .wheel_analytical_model_body_transmitted import WheelAnalyticalModelBodyTransmitted
+from .wheel_analytical_model_sent import WheelAnalyticalModelSent
+from .wheel_analytical_model_sent_sense import WheelAnalyticalModelSentSense
+from .wheel_analytical_model_sent_speed_unit import WheelAnalyticalModelSentSpeedUnit
+from .wheel_analytical_model_sent_transmitted import WheelAnalyticalModelSentTransmitted
 from .wheel_fit_job_create import WheelFitJobCreate
 from .wheel_fit_params import WheelFitParams
 from .wheel_fit_params_average import WheelFitParamsAverage
@@ -536,7 +601,6 @@ __all__ = (
     "ApprovedVersionReadItem",
     "ApprovedVersionReadKindsItem",
     "ApprovedVersionReadProvenance",
-    "ApprovedVersionReadRepresentationsItem",
     "ApprovedVersionReadState",
     "ApprovedVersionReadVariationType0",
     "AttachmentPage",
@@ -598,9 +662,21 @@ __all__ = (
     "ComplianceSpeedSweepFormat",
     "ComplianceTableFormat",
     "Conditions",
+    "ContinuousSpectrumBody",
+    "ContinuousSpectrumBodyForm",
+    "ContinuousSpectrumBodyInterpolation",
+    "ContinuousSpectrumBodyVariationType0",
+    "ContinuousSpectrumSent",
+    "ContinuousSpectrumSentForm",
+    "ContinuousSpectrumSentInterpolation",
+    "ContinuousSpectrumSentVariationType0",
     "CoupledResponseRead",
     "CoupledResponseRequest",
     "CrossSpectraSummary",
+    "CryocoolerPairModelBody",
+    "CryocoolerPairModelBodyMethod",
+    "CryocoolerPairModelSent",
+    "CryocoolerPairModelSentMethod",
     "CryocoolerProperties",
     "CryocoolerPropertiesDriveAxis",
     "CryocoolerPropertiesUnit",
@@ -617,7 +693,6 @@ __all__ = (
     "DisturbanceModelDocumentCrossSpectraType0",
     "DisturbanceModelDocumentPhasesType0Item",
     "DisturbanceModelDocumentProvenanceType0",
-    "DisturbanceModelDocumentRepresentationsItem",
     "DisturbanceModelDocumentUnitsType0",
     "DisturbanceModelDocumentVariationType0",
     "DisturbanceModelDocumentVersionType0",
@@ -684,8 +759,19 @@ __all__ = (
     "EvaluatedAxisQuantity",
     "ExportedConditions",
     "ExportedConditionsUnitsType0",
+    "ExportedDocument",
+    "ExportedDocumentConditions",
+    "ExportedDocumentCrossSpectraType0",
+    "ExportedDocumentModel",
+    "ExportedDocumentPhasesItem",
+    "ExportedDocumentProvenance",
+    "ExportedDocumentUnits",
+    "ExportedDocumentVariationType0",
+    "ExportedDocumentVersion",
     "FieldChange",
     "FieldDefinition",
+    "FourierSeriesBody",
+    "FourierSeriesSent",
     "GyroProperties",
     "GyroSumRequest",
     "GyroValidityJobCreate",
@@ -694,9 +780,19 @@ __all__ = (
     "GyroValidityParamsMethod",
     "GyroValidityParamsReference",
     "GyroValidityParamsStart",
+    "HarmonicModelBody",
+    "HarmonicModelBodySpeedUnit",
+    "HarmonicModelSent",
+    "HarmonicModelSentSpeedUnit",
     "HistoryEventRead",
     "HistoryEventReadDetails",
     "HistoryPage",
+    "IdealWaveformModelBody",
+    "IdealWaveformModelBodyOutput",
+    "IdealWaveformModelBodyShape",
+    "IdealWaveformModelSent",
+    "IdealWaveformModelSentOutput",
+    "IdealWaveformModelSentShape",
     "InboxItem",
     "InboxRead",
     "IngestOptions",
@@ -704,6 +800,8 @@ __all__ = (
     "InterfaceFrame",
     "InterfaceRequest",
     "InterfaceRequestMethod",
+    "IsolatedGyroLinesBody",
+    "IsolatedGyroLinesSent",
     "Isolator",
     "IsolatorIdentifyRead",
     "IsolatorIdentifyReadKind",
@@ -740,6 +838,12 @@ __all__ = (
     "LineChange",
     "LineEnvelopeRead",
     "LineRead",
+    "LineSpectrumBody",
+    "LineSpectrumBodyAmplitudeMeaning",
+    "LineSpectrumBodyVariationType0",
+    "LineSpectrumSent",
+    "LineSpectrumSentAmplitudeMeaning",
+    "LineSpectrumSentVariationType0",
     "LineSummary",
     "LineSummaryBandHz",
     "LineSummaryContinuous",
@@ -764,6 +868,8 @@ __all__ = (
     "MassPropertiesInertiaAbout",
     "MeRead",
     "MeUpdate",
+    "MeasuredWaveformBody",
+    "MeasuredWaveformSent",
     "MeasurementsRecordingsFigureResponseMeasurementsRecordingsFigure",
     "MemberOrganisation",
     "MemberUser",
@@ -851,6 +957,8 @@ __all__ = (
     "SeriesRead",
     "SessionRead",
     "SignInRequest",
+    "SineSeriesBody",
+    "SineSeriesSent",
     "SpectrogramJobCreate",
     "SpectrogramParams",
     "SpectrogramParamsAverage",
@@ -868,16 +976,32 @@ __all__ = (
     "SpectrumSummary",
     "SpectrumSummaryAmplitudeScalingType0",
     "SpectrumSummaryKind",
+    "SpeedSpectrumBody",
+    "SpeedSpectrumBodyForm",
+    "SpeedSpectrumBodyVariationType0",
+    "SpeedSpectrumSent",
+    "SpeedSpectrumSentForm",
+    "SpeedSpectrumSentVariationType0",
     "SpeedSweepRow",
     "SpeedSweepRowAxisMarginDb",
     "StaticMassRead",
     "StatisticsBuild",
     "StatisticsBuildAxisNames",
     "StatisticsJobCreate",
+    "StatisticsModelBody",
+    "StatisticsModelBodySigmaForm",
+    "StatisticsModelSent",
+    "StatisticsModelSentSigmaForm",
     "StatisticsParams",
     "StatisticsParamsSigmaForm",
     "StatisticsParamsSpikeMethod",
     "StatisticsParamsSpikeScope",
+    "StepperDriveModelBody",
+    "StepperDriveModelBodyDirection",
+    "StepperDriveModelBodyMotorModel",
+    "StepperDriveModelSent",
+    "StepperDriveModelSentDirection",
+    "StepperDriveModelSentMotorModel",
     "StepperRead",
     "StepperReadRepresentation",
     "StepperRequest",
@@ -922,13 +1046,11 @@ __all__ = (
     "VariationSpecMethod",
     "VariationSpecNominalType0",
     "VersionCreate",
-    "VersionCreateRepresentationsItem",
     "VersionCreateVariationType0",
     "VersionDiff",
     "VersionRead",
     "VersionReadKindsItem",
     "VersionReadProvenance",
-    "VersionReadRepresentationsItem",
     "VersionReadState",
     "VersionReadVariationType0",
     "VersionRef",
@@ -944,6 +1066,14 @@ __all__ = (
     "WaterfallParams",
     "WaterfallParamsAverage",
     "WaterfallParamsWindowType0",
+    "WheelAnalyticalModelBody",
+    "WheelAnalyticalModelBodySense",
+    "WheelAnalyticalModelBodySpeedUnit",
+    "WheelAnalyticalModelBodyTransmitted",
+    "WheelAnalyticalModelSent",
+    "WheelAnalyticalModelSentSense",
+    "WheelAnalyticalModelSentSpeedUnit",
+    "WheelAnalyticalModelSentTransmitted",
     "WheelFitJobCreate",
     "WheelFitParams",
     "WheelFitParamsAverage",

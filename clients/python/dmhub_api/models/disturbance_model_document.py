@@ -15,6 +15,8 @@ from attrs import define as _attrs_define
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
+    from ..models.continuous_spectrum_sent import ContinuousSpectrumSent
+    from ..models.cryocooler_pair_model_sent import CryocoolerPairModelSent
     from ..models.disturbance_model_document_cross_spectra_type_0 import (
         DisturbanceModelDocumentCrossSpectraType0,
     )
@@ -23,9 +25,6 @@ if TYPE_CHECKING:
     )
     from ..models.disturbance_model_document_provenance_type_0 import (
         DisturbanceModelDocumentProvenanceType0,
-    )
-    from ..models.disturbance_model_document_representations_item import (
-        DisturbanceModelDocumentRepresentationsItem,
     )
     from ..models.disturbance_model_document_units_type_0 import (
         DisturbanceModelDocumentUnitsType0,
@@ -38,6 +37,17 @@ if TYPE_CHECKING:
     )
     from ..models.document_model_info import DocumentModelInfo
     from ..models.exported_conditions import ExportedConditions
+    from ..models.fourier_series_sent import FourierSeriesSent
+    from ..models.harmonic_model_sent import HarmonicModelSent
+    from ..models.ideal_waveform_model_sent import IdealWaveformModelSent
+    from ..models.isolated_gyro_lines_sent import IsolatedGyroLinesSent
+    from ..models.line_spectrum_sent import LineSpectrumSent
+    from ..models.measured_waveform_sent import MeasuredWaveformSent
+    from ..models.sine_series_sent import SineSeriesSent
+    from ..models.speed_spectrum_sent import SpeedSpectrumSent
+    from ..models.statistics_model_sent import StatisticsModelSent
+    from ..models.stepper_drive_model_sent import StepperDriveModelSent
+    from ..models.wheel_analytical_model_sent import WheelAnalyticalModelSent
 
 
 T = TypeVar("T", bound="DisturbanceModelDocument")
@@ -53,7 +63,10 @@ class DisturbanceModelDocument:
 
         Attributes:
             schema (Literal['dmhub.disturbance-model/1']):
-            representations (list[DisturbanceModelDocumentRepresentationsItem]):
+            representations (list[ContinuousSpectrumSent | CryocoolerPairModelSent | FourierSeriesSent | HarmonicModelSent |
+                IdealWaveformModelSent | IsolatedGyroLinesSent | LineSpectrumSent | MeasuredWaveformSent | SineSeriesSent |
+                SpeedSpectrumSent | StatisticsModelSent | StepperDriveModelSent | WheelAnalyticalModelSent]): one per axis
+                (checked by the science on import)
             schema_url (None | str | Unset): derived: the JSON Schema's URL
             model (DocumentModelInfo | None | Unset):
             version (DisturbanceModelDocumentVersionType0 | None | Unset):
@@ -72,7 +85,21 @@ class DisturbanceModelDocument:
     """
 
     schema: Literal["dmhub.disturbance-model/1"]
-    representations: list[DisturbanceModelDocumentRepresentationsItem]
+    representations: list[
+        ContinuousSpectrumSent
+        | CryocoolerPairModelSent
+        | FourierSeriesSent
+        | HarmonicModelSent
+        | IdealWaveformModelSent
+        | IsolatedGyroLinesSent
+        | LineSpectrumSent
+        | MeasuredWaveformSent
+        | SineSeriesSent
+        | SpeedSpectrumSent
+        | StatisticsModelSent
+        | StepperDriveModelSent
+        | WheelAnalyticalModelSent
+    ]
     schema_url: None | str | Unset = UNSET
     model: DocumentModelInfo | None | Unset = UNSET
     version: DisturbanceModelDocumentVersionType0 | None | Unset = UNSET
@@ -86,6 +113,8 @@ class DisturbanceModelDocument:
     content_sha256: None | str | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.continuous_spectrum_sent import ContinuousSpectrumSent
+        from ..models.cryocooler_pair_model_sent import CryocoolerPairModelSent
         from ..models.disturbance_model_document_cross_spectra_type_0 import (
             DisturbanceModelDocumentCrossSpectraType0,
         )
@@ -102,12 +131,40 @@ class DisturbanceModelDocument:
             DisturbanceModelDocumentVersionType0,
         )
         from ..models.document_model_info import DocumentModelInfo
+        from ..models.fourier_series_sent import FourierSeriesSent
+        from ..models.harmonic_model_sent import HarmonicModelSent
+        from ..models.ideal_waveform_model_sent import IdealWaveformModelSent
+        from ..models.isolated_gyro_lines_sent import IsolatedGyroLinesSent
+        from ..models.line_spectrum_sent import LineSpectrumSent
+        from ..models.measured_waveform_sent import MeasuredWaveformSent
+        from ..models.sine_series_sent import SineSeriesSent
+        from ..models.speed_spectrum_sent import SpeedSpectrumSent
+        from ..models.statistics_model_sent import StatisticsModelSent
+        from ..models.wheel_analytical_model_sent import WheelAnalyticalModelSent
 
         schema = self.schema
 
         representations = []
         for representations_item_data in self.representations:
-            representations_item = representations_item_data.to_dict()
+            representations_item: dict[str, Any]
+            if (
+                isinstance(representations_item_data, LineSpectrumSent)
+                or isinstance(representations_item_data, ContinuousSpectrumSent)
+                or isinstance(representations_item_data, SineSeriesSent)
+                or isinstance(representations_item_data, FourierSeriesSent)
+                or isinstance(representations_item_data, IdealWaveformModelSent)
+                or isinstance(representations_item_data, MeasuredWaveformSent)
+                or isinstance(representations_item_data, StatisticsModelSent)
+                or isinstance(representations_item_data, HarmonicModelSent)
+                or isinstance(representations_item_data, SpeedSpectrumSent)
+                or isinstance(representations_item_data, WheelAnalyticalModelSent)
+                or isinstance(representations_item_data, IsolatedGyroLinesSent)
+                or isinstance(representations_item_data, CryocoolerPairModelSent)
+            ):
+                representations_item = representations_item_data.to_dict()
+            else:
+                representations_item = representations_item_data.to_dict()
+
             representations.append(representations_item)
 
         schema_url: None | str | Unset
@@ -227,6 +284,8 @@ class DisturbanceModelDocument:
 
     @classmethod
     def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
+        from ..models.continuous_spectrum_sent import ContinuousSpectrumSent
+        from ..models.cryocooler_pair_model_sent import CryocoolerPairModelSent
         from ..models.disturbance_model_document_cross_spectra_type_0 import (
             DisturbanceModelDocumentCrossSpectraType0,
         )
@@ -235,9 +294,6 @@ class DisturbanceModelDocument:
         )
         from ..models.disturbance_model_document_provenance_type_0 import (
             DisturbanceModelDocumentProvenanceType0,
-        )
-        from ..models.disturbance_model_document_representations_item import (
-            DisturbanceModelDocumentRepresentationsItem,
         )
         from ..models.disturbance_model_document_units_type_0 import (
             DisturbanceModelDocumentUnitsType0,
@@ -250,6 +306,17 @@ class DisturbanceModelDocument:
         )
         from ..models.document_model_info import DocumentModelInfo
         from ..models.exported_conditions import ExportedConditions
+        from ..models.fourier_series_sent import FourierSeriesSent
+        from ..models.harmonic_model_sent import HarmonicModelSent
+        from ..models.ideal_waveform_model_sent import IdealWaveformModelSent
+        from ..models.isolated_gyro_lines_sent import IsolatedGyroLinesSent
+        from ..models.line_spectrum_sent import LineSpectrumSent
+        from ..models.measured_waveform_sent import MeasuredWaveformSent
+        from ..models.sine_series_sent import SineSeriesSent
+        from ..models.speed_spectrum_sent import SpeedSpectrumSent
+        from ..models.statistics_model_sent import StatisticsModelSent
+        from ..models.stepper_drive_model_sent import StepperDriveModelSent
+        from ..models.wheel_analytical_model_sent import WheelAnalyticalModelSent
 
         d = dict(src_dict)
         schema = cast(Literal["dmhub.disturbance-model/1"], d.pop("schema"))
@@ -261,10 +328,132 @@ class DisturbanceModelDocument:
         representations = []
         _representations = d.pop("representations")
         for representations_item_data in _representations:
-            representations_item = (
-                DisturbanceModelDocumentRepresentationsItem.from_dict(
-                    representations_item_data
-                )
+
+            def _parse_representations_item(
+                data: object,
+            ) -> (
+                ContinuousSpectrumSent
+                | CryocoolerPairModelSent
+                | FourierSeriesSent
+                | HarmonicModelSent
+                | IdealWaveformModelSent
+                | IsolatedGyroLinesSent
+                | LineSpectrumSent
+                | MeasuredWaveformSent
+                | SineSeriesSent
+                | SpeedSpectrumSent
+                | StatisticsModelSent
+                | StepperDriveModelSent
+                | WheelAnalyticalModelSent
+            ):
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_0 = LineSpectrumSent.from_dict(data)
+
+                    return representations_item_type_0
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_1 = ContinuousSpectrumSent.from_dict(data)
+
+                    return representations_item_type_1
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_2 = SineSeriesSent.from_dict(data)
+
+                    return representations_item_type_2
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_3 = FourierSeriesSent.from_dict(data)
+
+                    return representations_item_type_3
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_4 = IdealWaveformModelSent.from_dict(data)
+
+                    return representations_item_type_4
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_5 = MeasuredWaveformSent.from_dict(data)
+
+                    return representations_item_type_5
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_6 = StatisticsModelSent.from_dict(data)
+
+                    return representations_item_type_6
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_7 = HarmonicModelSent.from_dict(data)
+
+                    return representations_item_type_7
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_8 = SpeedSpectrumSent.from_dict(data)
+
+                    return representations_item_type_8
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_9 = WheelAnalyticalModelSent.from_dict(
+                        data
+                    )
+
+                    return representations_item_type_9
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_10 = IsolatedGyroLinesSent.from_dict(data)
+
+                    return representations_item_type_10
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_11 = CryocoolerPairModelSent.from_dict(
+                        data
+                    )
+
+                    return representations_item_type_11
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                if not isinstance(data, dict):
+                    raise TypeError()
+                representations_item_type_12 = StepperDriveModelSent.from_dict(data)
+
+                return representations_item_type_12
+
+            representations_item = _parse_representations_item(
+                representations_item_data
             )
 
             representations.append(representations_item)

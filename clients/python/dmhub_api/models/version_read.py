@@ -14,12 +14,22 @@ from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.conditions import Conditions
+    from ..models.continuous_spectrum_body import ContinuousSpectrumBody
     from ..models.cross_spectra_summary import CrossSpectraSummary
+    from ..models.cryocooler_pair_model_body import CryocoolerPairModelBody
+    from ..models.fourier_series_body import FourierSeriesBody
+    from ..models.harmonic_model_body import HarmonicModelBody
+    from ..models.ideal_waveform_model_body import IdealWaveformModelBody
+    from ..models.isolated_gyro_lines_body import IsolatedGyroLinesBody
+    from ..models.line_spectrum_body import LineSpectrumBody
+    from ..models.measured_waveform_body import MeasuredWaveformBody
+    from ..models.sine_series_body import SineSeriesBody
+    from ..models.speed_spectrum_body import SpeedSpectrumBody
+    from ..models.statistics_model_body import StatisticsModelBody
+    from ..models.stepper_drive_model_body import StepperDriveModelBody
     from ..models.version_read_provenance import VersionReadProvenance
-    from ..models.version_read_representations_item import (
-        VersionReadRepresentationsItem,
-    )
     from ..models.version_read_variation_type_0 import VersionReadVariationType0
+    from ..models.wheel_analytical_model_body import WheelAnalyticalModelBody
 
 
 T = TypeVar("T", bound="VersionRead")
@@ -39,7 +49,10 @@ class VersionRead:
         created_by_id (None | UUID):
         created_at (datetime.datetime):
         conditions (Conditions): Conditions of use (§9.1 ④): the model is valid in these conditions only.
-        representations (list[VersionReadRepresentationsItem]):
+        representations (list[ContinuousSpectrumBody | CryocoolerPairModelBody | FourierSeriesBody | HarmonicModelBody |
+            IdealWaveformModelBody | IsolatedGyroLinesBody | LineSpectrumBody | MeasuredWaveformBody | SineSeriesBody |
+            SpeedSpectrumBody | StatisticsModelBody | StepperDriveModelBody | WheelAnalyticalModelBody]): one per axis, as
+            stored: the science dict of its kind (discriminator ``kind``)
         variation (None | VersionReadVariationType0):
         provenance (VersionReadProvenance):
         notes (str):
@@ -60,7 +73,21 @@ class VersionRead:
     created_by_id: None | UUID
     created_at: datetime.datetime
     conditions: Conditions
-    representations: list[VersionReadRepresentationsItem]
+    representations: list[
+        ContinuousSpectrumBody
+        | CryocoolerPairModelBody
+        | FourierSeriesBody
+        | HarmonicModelBody
+        | IdealWaveformModelBody
+        | IsolatedGyroLinesBody
+        | LineSpectrumBody
+        | MeasuredWaveformBody
+        | SineSeriesBody
+        | SpeedSpectrumBody
+        | StatisticsModelBody
+        | StepperDriveModelBody
+        | WheelAnalyticalModelBody
+    ]
     variation: None | VersionReadVariationType0
     provenance: VersionReadProvenance
     notes: str
@@ -71,8 +98,20 @@ class VersionRead:
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.continuous_spectrum_body import ContinuousSpectrumBody
         from ..models.cross_spectra_summary import CrossSpectraSummary
+        from ..models.cryocooler_pair_model_body import CryocoolerPairModelBody
+        from ..models.fourier_series_body import FourierSeriesBody
+        from ..models.harmonic_model_body import HarmonicModelBody
+        from ..models.ideal_waveform_model_body import IdealWaveformModelBody
+        from ..models.isolated_gyro_lines_body import IsolatedGyroLinesBody
+        from ..models.line_spectrum_body import LineSpectrumBody
+        from ..models.measured_waveform_body import MeasuredWaveformBody
+        from ..models.sine_series_body import SineSeriesBody
+        from ..models.speed_spectrum_body import SpeedSpectrumBody
+        from ..models.statistics_model_body import StatisticsModelBody
         from ..models.version_read_variation_type_0 import VersionReadVariationType0
+        from ..models.wheel_analytical_model_body import WheelAnalyticalModelBody
 
         id = str(self.id)
 
@@ -103,7 +142,25 @@ class VersionRead:
 
         representations = []
         for representations_item_data in self.representations:
-            representations_item = representations_item_data.to_dict()
+            representations_item: dict[str, Any]
+            if (
+                isinstance(representations_item_data, LineSpectrumBody)
+                or isinstance(representations_item_data, ContinuousSpectrumBody)
+                or isinstance(representations_item_data, SineSeriesBody)
+                or isinstance(representations_item_data, FourierSeriesBody)
+                or isinstance(representations_item_data, IdealWaveformModelBody)
+                or isinstance(representations_item_data, MeasuredWaveformBody)
+                or isinstance(representations_item_data, StatisticsModelBody)
+                or isinstance(representations_item_data, HarmonicModelBody)
+                or isinstance(representations_item_data, SpeedSpectrumBody)
+                or isinstance(representations_item_data, WheelAnalyticalModelBody)
+                or isinstance(representations_item_data, IsolatedGyroLinesBody)
+                or isinstance(representations_item_data, CryocoolerPairModelBody)
+            ):
+                representations_item = representations_item_data.to_dict()
+            else:
+                representations_item = representations_item_data.to_dict()
+
             representations.append(representations_item)
 
         variation: dict[str, Any] | None
@@ -171,12 +228,22 @@ class VersionRead:
     @classmethod
     def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
         from ..models.conditions import Conditions
+        from ..models.continuous_spectrum_body import ContinuousSpectrumBody
         from ..models.cross_spectra_summary import CrossSpectraSummary
+        from ..models.cryocooler_pair_model_body import CryocoolerPairModelBody
+        from ..models.fourier_series_body import FourierSeriesBody
+        from ..models.harmonic_model_body import HarmonicModelBody
+        from ..models.ideal_waveform_model_body import IdealWaveformModelBody
+        from ..models.isolated_gyro_lines_body import IsolatedGyroLinesBody
+        from ..models.line_spectrum_body import LineSpectrumBody
+        from ..models.measured_waveform_body import MeasuredWaveformBody
+        from ..models.sine_series_body import SineSeriesBody
+        from ..models.speed_spectrum_body import SpeedSpectrumBody
+        from ..models.statistics_model_body import StatisticsModelBody
+        from ..models.stepper_drive_model_body import StepperDriveModelBody
         from ..models.version_read_provenance import VersionReadProvenance
-        from ..models.version_read_representations_item import (
-            VersionReadRepresentationsItem,
-        )
         from ..models.version_read_variation_type_0 import VersionReadVariationType0
+        from ..models.wheel_analytical_model_body import WheelAnalyticalModelBody
 
         d = dict(src_dict)
         id = UUID(d.pop("id"))
@@ -220,7 +287,131 @@ class VersionRead:
         representations = []
         _representations = d.pop("representations")
         for representations_item_data in _representations:
-            representations_item = VersionReadRepresentationsItem.from_dict(
+
+            def _parse_representations_item(
+                data: object,
+            ) -> (
+                ContinuousSpectrumBody
+                | CryocoolerPairModelBody
+                | FourierSeriesBody
+                | HarmonicModelBody
+                | IdealWaveformModelBody
+                | IsolatedGyroLinesBody
+                | LineSpectrumBody
+                | MeasuredWaveformBody
+                | SineSeriesBody
+                | SpeedSpectrumBody
+                | StatisticsModelBody
+                | StepperDriveModelBody
+                | WheelAnalyticalModelBody
+            ):
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_0 = LineSpectrumBody.from_dict(data)
+
+                    return representations_item_type_0
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_1 = ContinuousSpectrumBody.from_dict(data)
+
+                    return representations_item_type_1
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_2 = SineSeriesBody.from_dict(data)
+
+                    return representations_item_type_2
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_3 = FourierSeriesBody.from_dict(data)
+
+                    return representations_item_type_3
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_4 = IdealWaveformModelBody.from_dict(data)
+
+                    return representations_item_type_4
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_5 = MeasuredWaveformBody.from_dict(data)
+
+                    return representations_item_type_5
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_6 = StatisticsModelBody.from_dict(data)
+
+                    return representations_item_type_6
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_7 = HarmonicModelBody.from_dict(data)
+
+                    return representations_item_type_7
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_8 = SpeedSpectrumBody.from_dict(data)
+
+                    return representations_item_type_8
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_9 = WheelAnalyticalModelBody.from_dict(
+                        data
+                    )
+
+                    return representations_item_type_9
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_10 = IsolatedGyroLinesBody.from_dict(data)
+
+                    return representations_item_type_10
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    representations_item_type_11 = CryocoolerPairModelBody.from_dict(
+                        data
+                    )
+
+                    return representations_item_type_11
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                if not isinstance(data, dict):
+                    raise TypeError()
+                representations_item_type_12 = StepperDriveModelBody.from_dict(data)
+
+                return representations_item_type_12
+
+            representations_item = _parse_representations_item(
                 representations_item_data
             )
 

@@ -1,5 +1,5 @@
 from http import HTTPStatus
-from typing import Any, cast
+from typing import Any
 from urllib.parse import quote
 from uuid import UUID
 
@@ -7,6 +7,7 @@ import httpx
 
 from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...models.exported_document import ExportedDocument
 from ...models.models_versions_export_format import ModelsVersionsExportFormat
 from ...models.models_versions_export_table import ModelsVersionsExportTable
 from ...models.problem import Problem
@@ -75,9 +76,10 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Any | Problem | None:
+) -> ExportedDocument | Problem | None:
     if response.status_code == 200:
-        response_200 = cast(Any, None)
+        response_200 = ExportedDocument.from_dict(response.json())
+
         return response_200
 
     if response.status_code == 401:
@@ -113,7 +115,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[Any | Problem]:
+) -> Response[ExportedDocument | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -134,7 +136,7 @@ def sync_detailed(
     first_id: int | Unset = 1000,
     speed_rpm: float | None | Unset = UNSET,
     table: ModelsVersionsExportTable | Unset = ModelsVersionsExportTable.REPRESENTATION,
-) -> Response[Any | Problem]:
+) -> Response[ExportedDocument | Problem]:
     """The version for system analyses: the versioned JSON document `dmhub.disturbance-model/1`
 
      The version for system analyses: the versioned JSON document ``dmhub.disturbance-model/1`` (re-
@@ -165,7 +167,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | Problem]
+        Response[ExportedDocument | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -199,7 +201,7 @@ def sync(
     first_id: int | Unset = 1000,
     speed_rpm: float | None | Unset = UNSET,
     table: ModelsVersionsExportTable | Unset = ModelsVersionsExportTable.REPRESENTATION,
-) -> Any | Problem | None:
+) -> ExportedDocument | Problem | None:
     """The version for system analyses: the versioned JSON document `dmhub.disturbance-model/1`
 
      The version for system analyses: the versioned JSON document ``dmhub.disturbance-model/1`` (re-
@@ -230,7 +232,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | Problem
+        ExportedDocument | Problem
     """
 
     return sync_detailed(
@@ -259,7 +261,7 @@ async def asyncio_detailed(
     first_id: int | Unset = 1000,
     speed_rpm: float | None | Unset = UNSET,
     table: ModelsVersionsExportTable | Unset = ModelsVersionsExportTable.REPRESENTATION,
-) -> Response[Any | Problem]:
+) -> Response[ExportedDocument | Problem]:
     """The version for system analyses: the versioned JSON document `dmhub.disturbance-model/1`
 
      The version for system analyses: the versioned JSON document ``dmhub.disturbance-model/1`` (re-
@@ -290,7 +292,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | Problem]
+        Response[ExportedDocument | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -322,7 +324,7 @@ async def asyncio(
     first_id: int | Unset = 1000,
     speed_rpm: float | None | Unset = UNSET,
     table: ModelsVersionsExportTable | Unset = ModelsVersionsExportTable.REPRESENTATION,
-) -> Any | Problem | None:
+) -> ExportedDocument | Problem | None:
     """The version for system analyses: the versioned JSON document `dmhub.disturbance-model/1`
 
      The version for system analyses: the versioned JSON document ``dmhub.disturbance-model/1`` (re-
@@ -353,7 +355,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | Problem
+        ExportedDocument | Problem
     """
 
     return (

@@ -6,11 +6,11 @@ from typing import Any, Self, TypeVar
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-T = TypeVar("T", bound="DisturbanceModelDocumentRepresentationsItem")
+T = TypeVar("T", bound="SpeedSpectrumSentVariationType0")
 
 
 @_attrs_define
-class DisturbanceModelDocumentRepresentationsItem:
+class SpeedSpectrumSentVariationType0:
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -23,10 +23,10 @@ class DisturbanceModelDocumentRepresentationsItem:
     @classmethod
     def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
         d = dict(src_dict)
-        disturbance_model_document_representations_item = cls()
+        speed_spectrum_sent_variation_type_0 = cls()
 
-        disturbance_model_document_representations_item.additional_properties = d
-        return disturbance_model_document_representations_item
+        speed_spectrum_sent_variation_type_0.additional_properties = d
+        return speed_spectrum_sent_variation_type_0
 
     @property
     def additional_keys(self) -> list[str]:

@@ -6,11 +6,13 @@ from typing import Any, Self, TypeVar
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-T = TypeVar("T", bound="ApprovedVersionReadRepresentationsItem")
+T = TypeVar("T", bound="ExportedDocumentUnits")
 
 
 @_attrs_define
-class ApprovedVersionReadRepresentationsItem:
+class ExportedDocumentUnits:
+    """field → unit of every representation (and of the matrix)"""
+
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -23,10 +25,10 @@ class ApprovedVersionReadRepresentationsItem:
     @classmethod
     def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
         d = dict(src_dict)
-        approved_version_read_representations_item = cls()
+        exported_document_units = cls()
 
-        approved_version_read_representations_item.additional_properties = d
-        return approved_version_read_representations_item
+        exported_document_units.additional_properties = d
+        return exported_document_units
 
     @property
     def additional_keys(self) -> list[str]:

@@ -6,11 +6,13 @@ from typing import Any, Self, TypeVar
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-T = TypeVar("T", bound="VersionReadRepresentationsItem")
+T = TypeVar("T", bound="ExportedDocumentConditions")
 
 
 @_attrs_define
-class VersionReadRepresentationsItem:
+class ExportedDocumentConditions:
+    """conditions of use, in SI and as stored, with their units"""
+
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -23,10 +25,10 @@ class VersionReadRepresentationsItem:
     @classmethod
     def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
         d = dict(src_dict)
-        version_read_representations_item = cls()
+        exported_document_conditions = cls()
 
-        version_read_representations_item.additional_properties = d
-        return version_read_representations_item
+        exported_document_conditions.additional_properties = d
+        return exported_document_conditions
 
     @property
     def additional_keys(self) -> list[str]:

@@ -6,11 +6,13 @@ from typing import Any, Self, TypeVar
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-T = TypeVar("T", bound="VersionCreateRepresentationsItem")
+T = TypeVar("T", bound="ExportedDocumentVersion")
 
 
 @_attrs_define
-class VersionCreateRepresentationsItem:
+class ExportedDocumentVersion:
+    """id, number, state, created_at, notes"""
+
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -23,10 +25,10 @@ class VersionCreateRepresentationsItem:
     @classmethod
     def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
         d = dict(src_dict)
-        version_create_representations_item = cls()
+        exported_document_version = cls()
 
-        version_create_representations_item.additional_properties = d
-        return version_create_representations_item
+        exported_document_version.additional_properties = d
+        return exported_document_version
 
     @property
     def additional_keys(self) -> list[str]:

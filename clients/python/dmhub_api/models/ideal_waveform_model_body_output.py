@@ -1,0 +1,9 @@
+from enum import StrEnum
+
+
+class IdealWaveformModelBodyOutput(StrEnum):
+    ANGULAR_MOMENTUM = "angular_momentum"
+    TORQUE = "torque"
+
+    def __str__(self) -> str:
+        return str(self.value)

@@ -1,0 +1,9 @@
+from enum import StrEnum
+
+
+class SpeedSpectrumSentForm(StrEnum):
+    NARROWBAND_RMS = "narrowband_rms"
+    PSD = "psd"
+
+    def __str__(self) -> str:
+        return str(self.value)
