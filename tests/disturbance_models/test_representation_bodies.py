@@ -142,4 +142,6 @@ def test_the_json_export_of_every_kind_is_an_exported_document(
         )
         assert r.status_code == 200, r.text
         doc = adapter.validate_json(r.content)
-        assert adapter.dump_python(doc, mode="json", by_alias=True, exclude_unset=True) == r.json(), model.kind
+        assert adapter.dump_python(doc, mode="json", by_alias=True, exclude_unset=True) == r.json(), (
+            model.kind
+        )

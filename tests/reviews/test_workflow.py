@@ -461,7 +461,7 @@ def test_two_concurrent_decisions_cannot_both_win(world: World) -> None:
 
 
 def test_the_project_models_list_filters_what_a_pipeline_needs(world: World) -> None:
-    """``GET /projects/{p}/models?state=approved&item=…&equipment_id=…&updated_since=…`` (issue #17: a
+    """``GET /projects/{p}/models?state=approved&requirement_item=…&equipment_id=…&updated_since=…`` (issue #17: a
     ``state`` the route did not know answered drafts too)."""
     eq = add_equipment(world, name="filtered wheel")
     approved = new_model(world, "approved one", equipment_id=eq)
@@ -479,8 +479,8 @@ def test_the_project_models_list_filters_what_a_pipeline_needs(world: World) -> 
     assert ids(state="approved") == {approved}
     assert ids(state="draft") == {draft}
     assert ids(state="in_review") == set()
-    assert ids(item="ripple") == {draft}
-    assert ids(state="approved", item="ripple") == set()
+    assert ids(requirement_item="ripple") == {draft}
+    assert ids(state="approved", requirement_item="ripple") == set()
     assert ids(updated_since="2000-01-01T00:00:00Z") == {approved, draft}
     assert ids(updated_since="2999-01-01T00:00:00Z") == set()
     # the approval is a change: a pipeline polling since just before it finds the model
@@ -490,7 +490,14 @@ def test_the_project_models_list_filters_what_a_pipeline_needs(world: World) -> 
         )
     assert approved_at is not None
     assert approved in ids(updated_since=approved_at.isoformat())
-    for bad in ({"state": "approve"}, {"sate": "approved"}, {"updated_since": "yesterday"}):
+    bad_queries: tuple[dict[str, str], ...] = (
+        {"state": "approve"},
+        {"sate": "approved"},
+        {"updated_since": "yesterday"},
+        {"item": "ripple"},  # the filter is requirement_item: the old name is an unknown parameter
+        {"requirement_item": "vibration"},
+    )
+    for bad in bad_queries:
         r = world.reviewer.get(url, params=bad)
         assert r.status_code == 422, (bad, r.text)
         assert r.json()["errors"][0]["loc"] == ["query", next(iter(bad))]

@@ -406,7 +406,9 @@ class ExportedDocument(BaseModel):
 
     schema_: Literal["dmhub.disturbance-model/1"] = Field(alias="schema")
     schema_url: str = Field(description="the JSON Schema's URL")
-    model: dict[str, Any] = Field(description="id, name, item, description, equipment (frame, mass properties)")
+    model: dict[str, Any] = Field(
+        description="id, name, item, description, equipment (frame, mass properties)"
+    )
     version: dict[str, Any] = Field(description="id, number, state, created_at, notes")
     conditions: dict[str, Any] = Field(description="conditions of use, in SI and as stored, with their units")
     representations: list[RepresentationRead] = Field(description="one per axis (discriminator ``kind``)")

@@ -104,12 +104,14 @@ class ModelRead(BaseModel):
 
 
 class ModelFilters(BaseModel):
-    """Every given filter must match (``GET /projects/{p}/models?state=approved&item=…``)."""
+    """Every given filter must match (``GET /projects/{p}/models?state=approved&requirement_item=…``)."""
 
     model_config = ConfigDict(extra="forbid")
 
     equipment_id: uuid.UUID | None = Field(default=None, description="only this equipment's models")
-    item: RequirementItem | None = Field(default=None, description="only models of this requirement item")
+    requirement_item: RequirementItem | None = Field(
+        default=None, description="only models of this requirement item (a model's ``item``)"
+    )
     state: VersionState | None = Field(
         default=None, description="only models with a version in this state (approved: what pipelines fetch)"
     )

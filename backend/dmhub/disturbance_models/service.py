@@ -311,8 +311,8 @@ def list_models(
         where.append(DisturbanceModel.organisation_id == organisation_id)
     if filters.equipment_id is not None:
         where.append(DisturbanceModel.equipment_id == filters.equipment_id)
-    if filters.item is not None:
-        where.append(DisturbanceModel.item == filters.item)
+    if filters.requirement_item is not None:
+        where.append(DisturbanceModel.item == filters.requirement_item)
     if filters.state is not None:
         where.append(
             sa.exists().where(

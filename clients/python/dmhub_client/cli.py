@@ -62,6 +62,9 @@ def _parser() -> argparse.ArgumentParser:
     md = sub.add_parser("models", parents=[common], help="list the project's disturbance models")
     md.add_argument("--state", help="approved, or the state of the newest version (draft, submitted …)")
     md.add_argument("--equipment", help="only this equipment's (id)")
+    md.add_argument(
+        "--requirement-item", help="only this requirement item's (disturbance_vibration, ripple …)"
+    )
 
     ex = sub.add_parser("export", parents=[common], help="download a model version in an exchange format")
     ex.add_argument("version", help="version id")
@@ -101,7 +104,9 @@ def run(args: argparse.Namespace, client: Client) -> int:
         approved = (
             {str(a.model_id): a for a in client.approved_models(project)} if args.state == "approved" else {}
         )
-        for m in client.models(project, state=args.state, equipment=args.equipment):
+        for m in client.models(
+            project, state=args.state, equipment=args.equipment, requirement_item=args.requirement_item
+        ):
             row = {"model_id": m.id, "name": m.name, "item": m.item, "latest_state": m.latest_state}
             if str(m.id) in approved:
                 row["approved_version_id"] = approved[str(m.id)].version_id

@@ -403,12 +403,22 @@ class Client:
     # --- models ------------------------------------------------------------------------------------
 
     def models(
-        self, project: str | uuid.UUID, *, state: str | None = None, equipment: str | uuid.UUID | None = None
+        self,
+        project: str | uuid.UUID,
+        *,
+        state: str | None = None,
+        equipment: str | uuid.UUID | None = None,
+        requirement_item: str | None = None,
     ) -> list[Any]:
         """The project's models (``ModelRead``); ``state="approved"``: those with an approved version,
-        another state: those whose newest version is in it."""
+        another state: those whose newest version is in it; ``requirement_item`` (``ripple`` …): only the
+        models of that item (filtered by the server, ``?requirement_item=``)."""
+        from dmhub_api.models import ModelsListRequirementItemType0
+
         pid = self.project_id(project)
-        kwargs = {"equipment_id": _uuid(equipment)} if equipment else {}
+        kwargs: dict[str, Any] = {"equipment_id": _uuid(equipment)} if equipment else {}
+        if requirement_item:
+            kwargs["requirement_item"] = ModelsListRequirementItemType0(requirement_item)
         found = self.list_all(models_list, pid, **kwargs)
         if state == "approved":
             return [m for m in found if m.approved_version_number is not None]

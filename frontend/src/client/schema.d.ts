@@ -19028,8 +19028,8 @@ export interface operations {
             query?: {
                 /** @description only this equipment's models */
                 equipment_id?: string | null;
-                /** @description only models of this requirement item */
-                item?: ("disturbance_vibration" | "ripple" | "torque_variation" | "imbalance" | "loss_torque" | "other") | null;
+                /** @description only models of this requirement item (a model's ``item``) */
+                requirement_item?: ("disturbance_vibration" | "ripple" | "torque_variation" | "imbalance" | "loss_torque" | "other") | null;
                 /** @description only models with a version in this state (approved: what pipelines fetch) */
                 state?: ("draft" | "submitted" | "in_review" | "approved" | "changes_requested" | "withdrawn" | "superseded") | null;
                 /** @description only models changed at or after this time (ISO 8601 with an offset): the model, a new version, or a version's state */

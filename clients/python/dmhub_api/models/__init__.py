@@ -349,7 +349,7 @@ from .model_read import ModelRead
 from .model_read_item import ModelReadItem
 from .model_read_latest_state_type_0 import ModelReadLatestStateType0
 from .model_update import ModelUpdate
-from .models_list_item_type_0 import ModelsListItemType0
+from .models_list_requirement_item_type_0 import ModelsListRequirementItemType0
 from .models_list_state_type_0 import ModelsListStateType0
 from .models_versions_export_format import ModelsVersionsExportFormat
 from .models_versions_export_table import ModelsVersionsExportTable
@@ -886,7 +886,7 @@ __all__ = (
     "ModelReadItem",
     "ModelReadLatestStateType0",
     "ModelUpdate",
-    "ModelsListItemType0",
+    "ModelsListRequirementItemType0",
     "ModelsListStateType0",
     "ModelsVersionsExportFormat",
     "ModelsVersionsExportTable",

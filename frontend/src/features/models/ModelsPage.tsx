@@ -19,7 +19,7 @@ export function ModelsPage({ projectId }: { projectId: string }) {
     async (signal) =>
       (await apiList("/api/v1/projects/{project_id}/models", {
         path: { project_id: projectId },
-        query: { equipment_id: equipmentId || undefined, item: (item || undefined) as ModelRead["item"] | undefined },
+        query: { equipment_id: equipmentId || undefined, requirement_item: (item || undefined) as ModelRead["item"] | undefined },
         signal,
       })),
     [projectId, equipmentId, item],

@@ -9,7 +9,7 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.model_page import ModelPage
-from ...models.models_list_item_type_0 import ModelsListItemType0
+from ...models.models_list_requirement_item_type_0 import ModelsListRequirementItemType0
 from ...models.models_list_state_type_0 import ModelsListStateType0
 from ...models.problem import Problem
 from ...types import UNSET, Response, Unset
@@ -19,7 +19,7 @@ def _get_kwargs(
     project_id: UUID,
     *,
     equipment_id: None | Unset | UUID = UNSET,
-    item: ModelsListItemType0 | None | Unset = UNSET,
+    requirement_item: ModelsListRequirementItemType0 | None | Unset = UNSET,
     state: ModelsListStateType0 | None | Unset = UNSET,
     updated_since: datetime.datetime | None | Unset = UNSET,
     limit: int | Unset = 100,
@@ -37,14 +37,14 @@ def _get_kwargs(
         json_equipment_id = equipment_id
     params["equipment_id"] = json_equipment_id
 
-    json_item: None | str | Unset
-    if isinstance(item, Unset):
-        json_item = UNSET
-    elif isinstance(item, ModelsListItemType0):
-        json_item = item.value
+    json_requirement_item: None | str | Unset
+    if isinstance(requirement_item, Unset):
+        json_requirement_item = UNSET
+    elif isinstance(requirement_item, ModelsListRequirementItemType0):
+        json_requirement_item = requirement_item.value
     else:
-        json_item = item
-    params["item"] = json_item
+        json_requirement_item = requirement_item
+    params["requirement_item"] = json_requirement_item
 
     json_state: None | str | Unset
     if isinstance(state, Unset):
@@ -136,7 +136,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     equipment_id: None | Unset | UUID = UNSET,
-    item: ModelsListItemType0 | None | Unset = UNSET,
+    requirement_item: ModelsListRequirementItemType0 | None | Unset = UNSET,
     state: ModelsListStateType0 | None | Unset = UNSET,
     updated_since: datetime.datetime | None | Unset = UNSET,
     limit: int | Unset = 100,
@@ -152,7 +152,8 @@ def sync_detailed(
     Args:
         project_id (UUID):
         equipment_id (None | Unset | UUID): only this equipment's models
-        item (ModelsListItemType0 | None | Unset): only models of this requirement item
+        requirement_item (ModelsListRequirementItemType0 | None | Unset): only models of this
+            requirement item (a model's ``item``)
         state (ModelsListStateType0 | None | Unset): only models with a version in this state
             (approved: what pipelines fetch)
         updated_since (datetime.datetime | None | Unset): only models changed at or after this
@@ -171,7 +172,7 @@ def sync_detailed(
     kwargs = _get_kwargs(
         project_id=project_id,
         equipment_id=equipment_id,
-        item=item,
+        requirement_item=requirement_item,
         state=state,
         updated_since=updated_since,
         limit=limit,
@@ -190,7 +191,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     equipment_id: None | Unset | UUID = UNSET,
-    item: ModelsListItemType0 | None | Unset = UNSET,
+    requirement_item: ModelsListRequirementItemType0 | None | Unset = UNSET,
     state: ModelsListStateType0 | None | Unset = UNSET,
     updated_since: datetime.datetime | None | Unset = UNSET,
     limit: int | Unset = 100,
@@ -206,7 +207,8 @@ def sync(
     Args:
         project_id (UUID):
         equipment_id (None | Unset | UUID): only this equipment's models
-        item (ModelsListItemType0 | None | Unset): only models of this requirement item
+        requirement_item (ModelsListRequirementItemType0 | None | Unset): only models of this
+            requirement item (a model's ``item``)
         state (ModelsListStateType0 | None | Unset): only models with a version in this state
             (approved: what pipelines fetch)
         updated_since (datetime.datetime | None | Unset): only models changed at or after this
@@ -226,7 +228,7 @@ def sync(
         project_id=project_id,
         client=client,
         equipment_id=equipment_id,
-        item=item,
+        requirement_item=requirement_item,
         state=state,
         updated_since=updated_since,
         limit=limit,
@@ -239,7 +241,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     equipment_id: None | Unset | UUID = UNSET,
-    item: ModelsListItemType0 | None | Unset = UNSET,
+    requirement_item: ModelsListRequirementItemType0 | None | Unset = UNSET,
     state: ModelsListStateType0 | None | Unset = UNSET,
     updated_since: datetime.datetime | None | Unset = UNSET,
     limit: int | Unset = 100,
@@ -255,7 +257,8 @@ async def asyncio_detailed(
     Args:
         project_id (UUID):
         equipment_id (None | Unset | UUID): only this equipment's models
-        item (ModelsListItemType0 | None | Unset): only models of this requirement item
+        requirement_item (ModelsListRequirementItemType0 | None | Unset): only models of this
+            requirement item (a model's ``item``)
         state (ModelsListStateType0 | None | Unset): only models with a version in this state
             (approved: what pipelines fetch)
         updated_since (datetime.datetime | None | Unset): only models changed at or after this
@@ -274,7 +277,7 @@ async def asyncio_detailed(
     kwargs = _get_kwargs(
         project_id=project_id,
         equipment_id=equipment_id,
-        item=item,
+        requirement_item=requirement_item,
         state=state,
         updated_since=updated_since,
         limit=limit,
@@ -291,7 +294,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     equipment_id: None | Unset | UUID = UNSET,
-    item: ModelsListItemType0 | None | Unset = UNSET,
+    requirement_item: ModelsListRequirementItemType0 | None | Unset = UNSET,
     state: ModelsListStateType0 | None | Unset = UNSET,
     updated_since: datetime.datetime | None | Unset = UNSET,
     limit: int | Unset = 100,
@@ -307,7 +310,8 @@ async def asyncio(
     Args:
         project_id (UUID):
         equipment_id (None | Unset | UUID): only this equipment's models
-        item (ModelsListItemType0 | None | Unset): only models of this requirement item
+        requirement_item (ModelsListRequirementItemType0 | None | Unset): only models of this
+            requirement item (a model's ``item``)
         state (ModelsListStateType0 | None | Unset): only models with a version in this state
             (approved: what pipelines fetch)
         updated_since (datetime.datetime | None | Unset): only models changed at or after this
@@ -328,7 +332,7 @@ async def asyncio(
             project_id=project_id,
             client=client,
             equipment_id=equipment_id,
-            item=item,
+            requirement_item=requirement_item,
             state=state,
             updated_since=updated_since,
             limit=limit,

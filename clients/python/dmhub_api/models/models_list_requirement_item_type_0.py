@@ -1,7 +1,7 @@
 from enum import StrEnum
 
 
-class ModelsListItemType0(StrEnum):
+class ModelsListRequirementItemType0(StrEnum):
     DISTURBANCE_VIBRATION = "disturbance_vibration"
     IMBALANCE = "imbalance"
     LOSS_TORQUE = "loss_torque"
