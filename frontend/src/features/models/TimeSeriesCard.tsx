@@ -9,7 +9,7 @@ import { api } from "../../api/http";
 import { exportName, forBrowser, type Figure } from "../../plots/figures";
 import { formatQuantity } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
-import { defaultSpeed, speedDependence, type Rep } from "./representation";
+import { defaultSpeed, speedDependence } from "./representation";
 import { timeSeriesQuery, timeSeriesSummary } from "./timeseries";
 import type { VersionRead } from "./types";
 import { FigureView } from "../../plots/FigureView";
@@ -20,7 +20,7 @@ import { defaultMeasuredSpeed, mergeSpeed, speedSpectrumDependence } from "./spe
 
 export function TimeSeriesCard({ projectId, version, modelName }: { projectId: string; version: VersionRead; modelName: string }) {
   const { t, locale } = useI18n();
-  const reps = version.representations as Rep[];
+  const reps = version.representations;
   const speed = mergeSpeed(speedDependence(reps), speedSpectrumDependence(reps));
   const [fs, setFs] = useState("2000");
   const [duration, setDuration] = useState("1");

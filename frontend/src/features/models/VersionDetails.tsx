@@ -56,7 +56,7 @@ export function ConditionsCard({ version }: { version: VersionRead }) {
 
 export function ParametersCard({ version }: { version: VersionRead }) {
   const { t, label } = useI18n();
-  const reps = version.representations as Rep[];
+  const reps = version.representations;
   return (
     <Card id="parameters-title" title={t("version.parameters")} testId="parameters">
       <p className="hint">{t("version.parametersHint")}</p>

@@ -21,7 +21,7 @@ import { defaultMeasuredSpeed, mergeSpeed, speedSpectrumDependence, speedSpectru
 
 export function VersionPlots({ projectId, version, modelName }: { projectId: string; version: VersionRead; modelName: string }) {
   const { t } = useI18n();
-  const reps = version.representations as Rep[];
+  const reps = version.representations;
   const groups = plotGroups(reps);
   const speedGroup = speedSpectrumGroup(reps);
   const requirementSets = useLoad(
@@ -129,7 +129,7 @@ function GroupPlot({
   requirementSets: { id: string; name: string }[];
 }) {
   const { t } = useI18n();
-  const reps = version.representations as Rep[];
+  const reps = version.representations;
   const mine = reps.filter((r) => group.axes.includes(r.axis));
   const speed = speedOf ? mergeSpeed(speedDependence(mine), speedOf(mine)) : speedDependence(mine);
   const [quantity, setQuantity] = useState<Quantity>(group.quantity);

@@ -4,10 +4,23 @@
  * ``dmhub/disturbance_models/document.py`` CSV_COLUMNS, with the same unit rules), and how each axis is
  * plotted — lines as stems (line spectrum, harmonic model at a speed, sine and Fourier series, periodic
  * ideal waveforms), continuous spectra and measured waveforms as spectra, statistics not at all.
+ *
+ * A representation is the generated type (``VersionRead["representations"]``): a union discriminated on
+ * ``kind`` of the server's bodies (``LineSpectrumBody`` …), so a check of ``kind`` narrows it to its fields.
  */
-import { asText } from "../../format/text";
+import type { VersionRead } from "./types";
 
-export type Rep = Record<string, unknown> & { kind: string; axis: string; unit: string };
+/** A representation as the server sends it (one of the kinds' bodies, by ``kind``). */
+export type Rep = VersionRead["representations"][number];
+/** The kinds of the server's registry. */
+export type RepKind = Rep["kind"];
+/** The body of one kind. */
+export type RepOf<K extends RepKind> = Extract<Rep, { kind: K }>;
+
+/** The fields of a representation by name (the table and parameter views walk them generically). */
+export function fieldsOf(rep: Rep): Readonly<Record<string, unknown>> {
+  return rep;
+}
 
 export interface Column {
   field: string;
@@ -15,7 +28,7 @@ export interface Column {
   unit: string;
 }
 
-const COLUMNS: Record<string, [string, string][]> = {
+const COLUMNS: Partial<Record<RepKind, [string, string][]>> = {
   line_spectrum: [["freq_hz", "frequency"], ["amplitude", "amplitude"], ["phase_rad", "phase"], ["labels", "label"]],
   continuous_spectrum: [["freq_hz", "frequency"], ["values", "value"], ["phase_rad", "phase"]],
   sine_series: [["omega_rad_s", "omega"], ["amplitude", "amplitude"], ["phase_rad", "phase"]],
@@ -42,13 +55,13 @@ export function columnUnit(rep: Rep, field: string): string {
     case "h":
       return "";
   }
-  if (rep.kind === "line_spectrum" && field === "amplitude") return `${unit} ${asText(rep.amplitude_meaning ?? "")}`.trim();
+  if (rep.kind === "line_spectrum" && field === "amplitude") return `${unit} ${rep.amplitude_meaning}`.trim();
   if (rep.kind === "continuous_spectrum") {
     if (rep.form === "psd") return squared(unit);
     if (rep.form === "narrowband_rms") return `${unit} rms`;
     return `${unit} 0-p`;
   }
-  if (rep.kind === "harmonic_model" && field === "coefficient") return asText(rep.coefficient_unit ?? "");
+  if (rep.kind === "harmonic_model" && field === "coefficient") return rep.coefficient_unit;
   if (rep.kind === "sine_series" && field === "amplitude") return `${unit} 0-p`;
   return unit;
 }
@@ -57,15 +70,20 @@ export function columnUnit(rep: Rep, field: string): string {
 export function tableOf(rep: Rep): { columns: Column[]; rows: unknown[][] } | null {
   const spec = COLUMNS[rep.kind];
   if (!spec) return null;
-  const present = spec.filter(([field]) => Array.isArray(rep[field]) && (rep[field] as unknown[]).length > 0);
+  const fields = fieldsOf(rep);
+  const list = (field: string): unknown[] => {
+    const value = fields[field];
+    return Array.isArray(value) ? (value as unknown[]) : [];
+  };
+  const present = spec.filter(([field]) => list(field).length > 0);
   if (present.length === 0) return null;
-  const n = Math.max(...present.map(([field]) => (rep[field] as unknown[]).length));
+  const n = Math.max(...present.map(([field]) => list(field).length));
   const columns = present.map(([field, label]) => ({ field, label, unit: columnUnit(rep, field) }));
-  const rows = Array.from({ length: n }, (_, i) => present.map(([field]) => (rep[field] as unknown[])[i] ?? null));
+  const rows = Array.from({ length: n }, (_, i) => present.map(([field]) => list(field)[i] ?? null));
   return { columns, rows };
 }
 
-const TABLE_FIELDS = new Set(Object.values(COLUMNS).flatMap((c) => c.map(([f]) => f)));
+const TABLE_FIELDS = new Set(Object.values(COLUMNS).flatMap((c) => (c ?? []).map(([f]) => f)));
 const SKIP = new Set(["kind", "version", "axis", "unit"]);
 const IN_UNIT = new Set(["mean", "sigma", "three_sigma", "rms", "time_rate_value", "zero_to_peak", "peak_to_peak", "a0", "max_abs"]);
 
@@ -104,7 +122,7 @@ export interface ScalarParam {
 /** The representation's scalar parameters (lists of the kind's table and the common fields left out). */
 export function scalarParams(rep: Rep): ScalarParam[] {
   const out: ScalarParam[] = [];
-  for (const [field, value] of Object.entries(rep)) {
+  for (const [field, value] of Object.entries(fieldsOf(rep))) {
     if (SKIP.has(field)) continue;
     if (COLUMNS[rep.kind] && TABLE_FIELDS.has(field) && (Array.isArray(value) || value === null)) continue;
     if (rep.kind === "measured_waveform" && field === "samples") {
@@ -126,8 +144,8 @@ export function scalarParams(rep: Rep): ScalarParam[] {
 
 export type Basis = "lines" | "bins" | "none";
 
-const LINE_KINDS = new Set(["line_spectrum", "harmonic_model", "sine_series", "fourier_series"]);
-const BIN_KINDS = new Set(["continuous_spectrum", "measured_waveform"]);
+const LINE_KINDS = new Set<RepKind>(["line_spectrum", "harmonic_model", "sine_series", "fourier_series"]);
+const BIN_KINDS = new Set<RepKind>(["continuous_spectrum", "measured_waveform"]);
 
 export function basisOf(rep: Rep): Basis {
   if (LINE_KINDS.has(rep.kind)) return "lines";
@@ -159,7 +177,7 @@ export function plotGroups(reps: readonly Rep[]): PlotGroup[] {
     groups.push({ basis: "lines", axes: lines.map((r) => r.axis), quantities: ["line_rms", "line_0p", "narrowband_rms"], quantity: rms ? "line_rms" : "line_0p" });
   }
   if (bins.length > 0) {
-    const psd = bins.every((r) => r.kind === "measured_waveform" || r.form === "psd");
+    const psd = bins.every((r) => r.kind === "measured_waveform" || (r.kind === "continuous_spectrum" && r.form === "psd"));
     groups.push({ basis: "bins", axes: bins.map((r) => r.axis), quantities: ["narrowband_rms", "psd"], quantity: psd ? "psd" : "narrowband_rms" });
   }
   return groups;
@@ -167,9 +185,9 @@ export function plotGroups(reps: readonly Rep[]): PlotGroup[] {
 
 /** Does any axis need a speed to be evaluated (a harmonic model)? and its range in rpm, if stated. */
 export function speedDependence(reps: readonly Rep[]): { needed: boolean; minRpm: number | null; maxRpm: number | null } {
-  const harmonic = reps.filter((r) => r.kind === "harmonic_model");
+  const harmonic = reps.filter((r): r is RepOf<"harmonic_model"> => r.kind === "harmonic_model");
   if (harmonic.length === 0) return { needed: false, minRpm: null, maxRpm: null };
-  const toRpm = (v: unknown) => (typeof v === "number" ? (v * 60) / (2 * Math.PI) : null);
+  const toRpm = (v: number | null) => (v === null ? null : (v * 60) / (2 * Math.PI));
   const mins = harmonic.map((r) => toRpm(r.speed_min_rad_s)).filter((v): v is number => v !== null);
   const maxs = harmonic.map((r) => toRpm(r.speed_max_rad_s)).filter((v): v is number => v !== null);
   return { needed: true, minRpm: mins.length ? Math.max(...mins) : null, maxRpm: maxs.length ? Math.min(...maxs) : null };

@@ -1,11 +1,11 @@
 import { describe, expect, it } from "vitest";
-import type { Rep } from "./representation";
+import type { RepOf } from "./representation";
 import { defaultMeasuredSpeed, measuredRpm, mergeSpeed, speedSpectrumDependence, speedSpectrumGroup } from "./speedSpectrum";
 
 const RPM = (2 * Math.PI) / 60;
-const nb: Rep = { kind: "speed_spectrum", version: 1, axis: "Fx", unit: "N", form: "narrowband_rms", speeds_rad_s: [1000 * RPM, 2000 * RPM, 3000 * RPM], freq_hz: [1, 2], values: [[1, 2], [3, 4], [5, 6]], delta_f_hz: 1, sources: [], variation: null };
-const psd: Rep = { ...nb, axis: "Mz", unit: "N m", form: "psd", delta_f_hz: null, speeds_rad_s: [1500 * RPM, 4000 * RPM] };
-const lines: Rep = { kind: "line_spectrum", axis: "Fy", unit: "N", freq_hz: [1], amplitude: [1], amplitude_meaning: "rms" };
+const nb: RepOf<"speed_spectrum"> = { kind: "speed_spectrum", version: 1, axis: "Fx", unit: "N", form: "narrowband_rms", speeds_rad_s: [1000 * RPM, 2000 * RPM, 3000 * RPM], freq_hz: [1, 2], values: [[1, 2], [3, 4], [5, 6]], delta_f_hz: 1, sources: [], variation: null };
+const psd: RepOf<"speed_spectrum"> = { ...nb, axis: "Mz", unit: "N m", form: "psd", delta_f_hz: null, speeds_rad_s: [1500 * RPM, 4000 * RPM] };
+const lines: RepOf<"line_spectrum"> = { kind: "line_spectrum", version: 1, axis: "Fy", unit: "N", freq_hz: [1], amplitude: [1], amplitude_meaning: "rms", phase_rad: null, labels: [], variation: null };
 
 describe("speed spectra on the version page", () => {
   it("need a speed within the measured range of every axis", () => {

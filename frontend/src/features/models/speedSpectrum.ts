@@ -5,7 +5,7 @@
  * them) and as a heatmap of its rows (``…/speed-figure``). These helpers add it to the generic ones of
  * ``models/representation.ts``, which know the harmonic model only.
  */
-import type { PlotGroup, Quantity, Rep } from "./representation";
+import type { PlotGroup, Quantity, Rep, RepOf } from "./representation";
 
 export const SPEED_SPECTRUM = "speed_spectrum";
 
@@ -17,14 +17,14 @@ export interface SpeedDependence {
 
 const RAD_S_TO_RPM = 60 / (2 * Math.PI);
 
-export function isSpeedSpectrum(rep: Rep): boolean {
+export function isSpeedSpectrum(rep: Rep): rep is RepOf<"speed_spectrum"> {
   return rep.kind === SPEED_SPECTRUM;
 }
 
 /** The measured speeds of a speed spectrum [rpm] (empty for any other kind). */
 export function measuredRpm(rep: Rep): number[] {
-  if (!isSpeedSpectrum(rep) || !Array.isArray(rep.speeds_rad_s)) return [];
-  return (rep.speeds_rad_s as unknown[]).filter((v): v is number => typeof v === "number").map((v) => v * RAD_S_TO_RPM);
+  if (!isSpeedSpectrum(rep)) return [];
+  return rep.speeds_rad_s.map((v) => v * RAD_S_TO_RPM);
 }
 
 /** Where the speed spectra of these axes are all defined: the intersection of their measured ranges. */
