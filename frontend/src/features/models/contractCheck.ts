@@ -30,5 +30,4 @@ export type ContractChecks = [
   Check<Assignable<S["InboxRead"], Inbox>>,
   Check<Assignable<S["VersionDiff"], VersionDiff>>,
   Check<Assignable<S["VersionRead"], VersionRead>>,
-  Check<Assignable<import("./types").DocumentWrite, S["DocumentWrite"]>>, // what the editor sends
 ];

@@ -27,6 +27,7 @@ describe("line-table changes", () => {
     added: [{ freq_hz: 150, amplitude: 0.01, label: "3N" }],
     removed: [{ freq_hz: 42.5, amplitude: 0.2, label: "" }],
     changed: [{ freq_hz_old: 50, freq_hz_new: 50, amplitude_old: 0.1, amplitude_new: 0.2, label: "1N", label_old: "1N" }],
+    n_unchanged: 3,
   };
   it("make one table by frequency with the change in dB", () => {
     const rows = lineRows(lines);
@@ -43,7 +44,7 @@ describe("line-table changes", () => {
   });
 
   it("show a relabelled line as old → new", () => {
-    const [r] = lineRows({ added: [], removed: [], changed: [{ freq_hz_old: 66.6, freq_hz_new: 66.6, amplitude_old: 1, amplitude_new: 1, label: "2N", label_old: "" }] });
+    const [r] = lineRows({ added: [], removed: [], changed: [{ freq_hz_old: 66.6, freq_hz_new: 66.6, amplitude_old: 1, amplitude_new: 1, label: "2N", label_old: "" }], n_unchanged: 0 });
     expect([r.labelOld, r.labelNew, r.deltaDb]).toEqual(["", "2N", 0]);
   });
 });

@@ -69,15 +69,14 @@ export interface LineRow {
 
 function changedRow(c: ChangedLine): LineRow {
   const ratio = c.amplitude_old > 0 && c.amplitude_new > 0 ? c.amplitude_new / c.amplitude_old : null;
-  const label = c.label ?? null;
   return {
     status: "changed",
     freqOld: c.freq_hz_old,
     freqNew: c.freq_hz_new,
     ampOld: c.amplitude_old,
     ampNew: c.amplitude_new,
-    labelOld: c.label_old !== undefined ? (c.label_old ?? null) : label,
-    labelNew: c.label_new !== undefined ? (c.label_new ?? null) : label,
+    labelOld: c.label_old,
+    labelNew: c.label,
     deltaDb: ratio === null ? null : 20 * Math.log10(ratio),
   };
 }
@@ -86,8 +85,8 @@ function changedRow(c: ChangedLine): LineRow {
 export function lineRows(lines: AxisDiff["lines"]): LineRow[] {
   if (!lines) return [];
   const rows: LineRow[] = [
-    ...lines.added.map((l: DiffLine): LineRow => ({ status: "added", freqOld: null, freqNew: l.freq_hz, ampOld: null, ampNew: l.amplitude, labelOld: null, labelNew: l.label ?? null, deltaDb: null })),
-    ...lines.removed.map((l: DiffLine): LineRow => ({ status: "removed", freqOld: l.freq_hz, freqNew: null, ampOld: l.amplitude, ampNew: null, labelOld: l.label ?? null, labelNew: null, deltaDb: null })),
+    ...lines.added.map((l: DiffLine): LineRow => ({ status: "added", freqOld: null, freqNew: l.freq_hz, ampOld: null, ampNew: l.amplitude, labelOld: null, labelNew: l.label, deltaDb: null })),
+    ...lines.removed.map((l: DiffLine): LineRow => ({ status: "removed", freqOld: l.freq_hz, freqNew: null, ampOld: l.amplitude, ampNew: null, labelOld: l.label, labelNew: null, deltaDb: null })),
     ...lines.changed.map(changedRow),
   ];
   const f = (r: LineRow) => r.freqNew ?? r.freqOld ?? 0;

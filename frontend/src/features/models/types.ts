@@ -1,8 +1,8 @@
 /**
  * Shapes of the review workflow and the description documents (issue 9) under the names the views use:
- * the generated types of the API (src/client/schema.d.ts) wherever the API has the shape; the few that
- * stay hand-written are shapes the views build themselves (anchors, drafts, comment forms, diff lines,
- * the document draft), checked against the generated types in ``contractCheck.ts``.
+ * the generated types of the API (src/client/schema.d.ts) wherever the API has the shape (the document
+ * the editor sends and the version diff included); the few that stay hand-written are shapes the views
+ * build themselves (anchors, comment forms), checked against the generated types in ``contractCheck.ts``.
  */
 import type { components } from "../../client/schema";
 
@@ -66,7 +66,6 @@ export type Inbox = S["InboxRead"];
 
 export type FieldDefinition = S["FieldDefinition"];
 
-export type Sections = Record<SectionName, string>;
 
 export interface ProblemLoc {
   loc: (string | number)[];
@@ -75,11 +74,9 @@ export interface ProblemLoc {
 
 export type DocumentRead = S["DocumentRead"];
 
-export interface DocumentWrite {
-  title: string;
-  sections: Sections;
-  fields: FieldDefinition[];
-}
+/** What the document editor sends (``PUT …/document``): the generated request body, with the keys the
+ * server defaults (``title``, ``fields``) always held by the editor's draft. */
+export type DocumentWrite = Required<S["DocumentWrite"]>;
 
 export type RenderedDocument = S["RenderedDocument"];
 
@@ -90,33 +87,11 @@ export type AttachmentRead = S["AttachmentRead"];
 
 export type FieldChange = S["FieldChange"];
 
-export interface DiffLine {
-  freq_hz: number;
-  amplitude: number;
-  label?: string | null;
-}
+export type DiffLine = S["DiffLineRead"];
 
-export interface ChangedLine {
-  freq_hz_old: number;
-  freq_hz_new: number;
-  amplitude_old: number;
-  amplitude_new: number;
-  /** the new label */
-  label?: string | null;
-  label_old?: string | null;
-  label_new?: string | null;
-}
+/** A matched line whose amplitude or label changed (``label`` is the new label, ``label_old`` the old). */
+export type ChangedLine = S["LineChange"];
 
-export interface AxisDiff {
-  axis: string;
-  status: "added" | "removed" | "changed" | "unchanged";
-  kind_old: string | null;
-  kind_new: string | null;
-  fields: FieldChange[];
-  /** list or object fields that differ, other than the line table */
-  changed_arrays?: string[];
-  lines: { added: DiffLine[]; removed: DiffLine[]; changed: ChangedLine[]; n_unchanged?: number } | null;
-  unit?: string | null;
-}
+export type AxisDiff = S["AxisDiff"];
 
 export type VersionDiff = S["VersionDiff"];
