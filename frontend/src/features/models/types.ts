@@ -66,7 +66,6 @@ export type Inbox = S["InboxRead"];
 
 export type FieldDefinition = S["FieldDefinition"];
 
-
 export interface ProblemLoc {
   loc: (string | number)[];
   msg: string;
