@@ -317,6 +317,15 @@ PARAMS_MODELS: dict[str, type[BaseModel]] = {
 }
 
 
+class ParamBounds(BaseModel):
+    """The bounds of a numeric parameter: ``ge`` ≤ x, ``gt`` < x, x ≤ ``le``, x < ``lt`` (absent: none)."""
+
+    ge: float | None = None
+    gt: float | None = None
+    le: float | None = None
+    lt: float | None = None
+
+
 class AnalysisDefaultsRead(BaseModel):
     """What the server uses for each processing parameter left out (``null``) for one equipment kind and
     measurement method (``analyses/defaults.py``: the case table of DOMAIN.md §4, manual §10), and the
@@ -344,6 +353,16 @@ class AnalysisDefaultsRead(BaseModel):
     averages: list[AverageName]
     params: dict[str, list[str]] = Field(
         description="the parameter fields of each analysis kind (nothing else may be sent in its params)"
+    )
+    param_defaults: dict[str, dict[str, Any]] = Field(
+        description="per analysis kind: field → the default of the kind's parameter model (null: the "
+        "processing default above applies); fields without one are required"
+    )
+    param_bounds: dict[str, dict[str, ParamBounds]] = Field(
+        description="per analysis kind: field → the bounds the server checks (ge, gt, le, lt)"
+    )
+    param_choices: dict[str, dict[str, list[str]]] = Field(
+        description="per analysis kind: field → the values it may take (a closed vocabulary)"
     )
 
 

@@ -18,6 +18,7 @@ from dmhub.science.windows import COSINE_COEFFICIENTS, WINDOW_NAMES
 
 from . import schemas
 from .defaults import defaults_for
+from .param_contract import bounds_of, choices_of, defaults_of
 from .models import Analysis
 from .results import ResultData, read_hdf5, read_listing
 
@@ -165,4 +166,10 @@ def analysis_defaults(*, equipment_kind: str, method: str | None) -> schemas.Ana
         windows={name: list(COSINE_COEFFICIENTS[name]) for name in WINDOW_NAMES},
         averages=list(get_args(AverageName)),
         params={kind: sorted(model.model_fields) for kind, model in schemas.PARAMS_MODELS.items()},
+        param_defaults={kind: defaults_of(model) for kind, model in schemas.PARAMS_MODELS.items()},
+        param_bounds={
+            kind: {name: schemas.ParamBounds(**b) for name, b in bounds_of(model).items()}
+            for kind, model in schemas.PARAMS_MODELS.items()
+        },
+        param_choices={kind: choices_of(model) for kind, model in schemas.PARAMS_MODELS.items()},
     )

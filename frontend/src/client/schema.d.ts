@@ -2587,6 +2587,33 @@ export interface components {
             params: {
                 [key: string]: string[];
             };
+            /**
+             * Param Defaults
+             * @description per analysis kind: field → the default of the kind's parameter model (null: the processing default above applies); fields without one are required
+             */
+            param_defaults: {
+                [key: string]: {
+                    [key: string]: unknown;
+                };
+            };
+            /**
+             * Param Bounds
+             * @description per analysis kind: field → the bounds the server checks (ge, gt, le, lt)
+             */
+            param_bounds: {
+                [key: string]: {
+                    [key: string]: components["schemas"]["ParamBounds"];
+                };
+            };
+            /**
+             * Param Choices
+             * @description per analysis kind: field → the values it may take (a closed vocabulary)
+             */
+            param_choices: {
+                [key: string]: {
+                    [key: string]: string[];
+                };
+            };
         };
         /** AnalysisListItem */
         AnalysisListItem: {
@@ -7483,6 +7510,20 @@ export interface components {
              * @default
              */
             description: string;
+        };
+        /**
+         * ParamBounds
+         * @description The bounds of a numeric parameter: ``ge`` ≤ x, ``gt`` < x, x ≤ ``le``, x < ``lt`` (absent: none).
+         */
+        ParamBounds: {
+            /** Ge */
+            ge?: number | null;
+            /** Gt */
+            gt?: number | null;
+            /** Le */
+            le?: number | null;
+            /** Lt */
+            lt?: number | null;
         };
         /** PasswordChange */
         PasswordChange: {

@@ -15,6 +15,18 @@ from .analysis_defaults_read import AnalysisDefaultsRead
 from .analysis_defaults_read_averages_item import AnalysisDefaultsReadAveragesItem
 from .analysis_defaults_read_equipment_kind import AnalysisDefaultsReadEquipmentKind
 from .analysis_defaults_read_method_type_0 import AnalysisDefaultsReadMethodType0
+from .analysis_defaults_read_param_bounds import AnalysisDefaultsReadParamBounds
+from .analysis_defaults_read_param_bounds_additional_property import (
+    AnalysisDefaultsReadParamBoundsAdditionalProperty,
+)
+from .analysis_defaults_read_param_choices import AnalysisDefaultsReadParamChoices
+from .analysis_defaults_read_param_choices_additional_property import (
+    AnalysisDefaultsReadParamChoicesAdditionalProperty,
+)
+from .analysis_defaults_read_param_defaults import AnalysisDefaultsReadParamDefaults
+from .analysis_defaults_read_param_defaults_additional_property import (
+    AnalysisDefaultsReadParamDefaultsAdditionalProperty,
+)
 from .analysis_defaults_read_params import AnalysisDefaultsReadParams
 from .analysis_defaults_read_window import AnalysisDefaultsReadWindow
 from .analysis_defaults_read_windows import AnalysisDefaultsReadWindows
@@ -378,6 +390,7 @@ from .organisation_page import OrganisationPage
 from .organisation_read import OrganisationRead
 from .organisation_update import OrganisationUpdate
 from .other_properties import OtherProperties
+from .param_bounds import ParamBounds
 from .password_change import PasswordChange
 from .preview_channel import PreviewChannel
 from .preview_read import PreviewRead
@@ -580,6 +593,12 @@ __all__ = (
     "AnalysisDefaultsReadAveragesItem",
     "AnalysisDefaultsReadEquipmentKind",
     "AnalysisDefaultsReadMethodType0",
+    "AnalysisDefaultsReadParamBounds",
+    "AnalysisDefaultsReadParamBoundsAdditionalProperty",
+    "AnalysisDefaultsReadParamChoices",
+    "AnalysisDefaultsReadParamChoicesAdditionalProperty",
+    "AnalysisDefaultsReadParamDefaults",
+    "AnalysisDefaultsReadParamDefaultsAdditionalProperty",
     "AnalysisDefaultsReadParams",
     "AnalysisDefaultsReadWindow",
     "AnalysisDefaultsReadWindows",
@@ -907,6 +926,7 @@ __all__ = (
     "OrganisationRead",
     "OrganisationUpdate",
     "OtherProperties",
+    "ParamBounds",
     "PasswordChange",
     "PreviewChannel",
     "PreviewRead",

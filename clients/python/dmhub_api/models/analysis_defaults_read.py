@@ -18,6 +18,15 @@ from ..models.analysis_defaults_read_method_type_0 import (
 from ..models.analysis_defaults_read_window import AnalysisDefaultsReadWindow
 
 if TYPE_CHECKING:
+    from ..models.analysis_defaults_read_param_bounds import (
+        AnalysisDefaultsReadParamBounds,
+    )
+    from ..models.analysis_defaults_read_param_choices import (
+        AnalysisDefaultsReadParamChoices,
+    )
+    from ..models.analysis_defaults_read_param_defaults import (
+        AnalysisDefaultsReadParamDefaults,
+    )
     from ..models.analysis_defaults_read_params import AnalysisDefaultsReadParams
     from ..models.analysis_defaults_read_windows import AnalysisDefaultsReadWindows
 
@@ -50,6 +59,12 @@ class AnalysisDefaultsRead:
             averages (list[AnalysisDefaultsReadAveragesItem]):
             params (AnalysisDefaultsReadParams): the parameter fields of each analysis kind (nothing else may be sent in its
                 params)
+            param_defaults (AnalysisDefaultsReadParamDefaults): per analysis kind: field → the default of the kind's
+                parameter model (null: the processing default above applies); fields without one are required
+            param_bounds (AnalysisDefaultsReadParamBounds): per analysis kind: field → the bounds the server checks (ge, gt,
+                le, lt)
+            param_choices (AnalysisDefaultsReadParamChoices): per analysis kind: field → the values it may take (a closed
+                vocabulary)
     """
 
     equipment_kind: AnalysisDefaultsReadEquipmentKind
@@ -69,6 +84,9 @@ class AnalysisDefaultsRead:
     windows: AnalysisDefaultsReadWindows
     averages: list[AnalysisDefaultsReadAveragesItem]
     params: AnalysisDefaultsReadParams
+    param_defaults: AnalysisDefaultsReadParamDefaults
+    param_bounds: AnalysisDefaultsReadParamBounds
+    param_choices: AnalysisDefaultsReadParamChoices
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -122,6 +140,12 @@ class AnalysisDefaultsRead:
 
         params = self.params.to_dict()
 
+        param_defaults = self.param_defaults.to_dict()
+
+        param_bounds = self.param_bounds.to_dict()
+
+        param_choices = self.param_choices.to_dict()
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -143,6 +167,9 @@ class AnalysisDefaultsRead:
                 "windows": windows,
                 "averages": averages,
                 "params": params,
+                "param_defaults": param_defaults,
+                "param_bounds": param_bounds,
+                "param_choices": param_choices,
             }
         )
 
@@ -150,6 +177,15 @@ class AnalysisDefaultsRead:
 
     @classmethod
     def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
+        from ..models.analysis_defaults_read_param_bounds import (
+            AnalysisDefaultsReadParamBounds,
+        )
+        from ..models.analysis_defaults_read_param_choices import (
+            AnalysisDefaultsReadParamChoices,
+        )
+        from ..models.analysis_defaults_read_param_defaults import (
+            AnalysisDefaultsReadParamDefaults,
+        )
         from ..models.analysis_defaults_read_params import AnalysisDefaultsReadParams
         from ..models.analysis_defaults_read_windows import AnalysisDefaultsReadWindows
 
@@ -242,6 +278,16 @@ class AnalysisDefaultsRead:
 
         params = AnalysisDefaultsReadParams.from_dict(d.pop("params"))
 
+        param_defaults = AnalysisDefaultsReadParamDefaults.from_dict(
+            d.pop("param_defaults")
+        )
+
+        param_bounds = AnalysisDefaultsReadParamBounds.from_dict(d.pop("param_bounds"))
+
+        param_choices = AnalysisDefaultsReadParamChoices.from_dict(
+            d.pop("param_choices")
+        )
+
         analysis_defaults_read = cls(
             equipment_kind=equipment_kind,
             method=method,
@@ -260,6 +306,9 @@ class AnalysisDefaultsRead:
             windows=windows,
             averages=averages,
             params=params,
+            param_defaults=param_defaults,
+            param_bounds=param_bounds,
+            param_choices=param_choices,
         )
 
         analysis_defaults_read.additional_properties = d

@@ -4,7 +4,7 @@ import type { RecordingRead, RunRead } from "../../api/types";
 import type { components } from "../../client/schema";
 import { loadDefaults, type ProcessingDefaults } from "./defaults";
 import {
-  JIG_CORRECTION_MODES,
+  jigCorrectionModes,
   RECORDING_KINDS,
   formFromParams,
   initialForm,
@@ -227,7 +227,7 @@ function AnalyseForm({
           {form.kind !== "statistics" && <SpectralFieldset form={form} set={set} defaults={defaults} text={text} />}
           <PreprocessingFieldset form={form} set={set} defaults={defaults} text={text} statistics={form.kind === "statistics"} />
           {form.kind === "spectrum" && <SpectrumFields form={form} set={set} text={text} />}
-          {form.kind === "spectrum" && <JigCorrectionFields form={form} set={set} text={text} jigCorrections={jigCorrections} />}
+          {form.kind === "spectrum" && <JigCorrectionFields form={form} set={set} text={text} jigCorrections={jigCorrections} modes={jigCorrectionModes(defaults)} />}
           {form.kind === "lines" && <LinesFields form={form} set={set} text={text} runSpeed={ctx.runSpeedRpm} />}
           {form.kind === "statistics" && <StatisticsFields form={form} set={set} text={text} />}
           {text("_") && (
@@ -370,11 +370,14 @@ function JigCorrectionFields({
   set,
   text,
   jigCorrections,
+  modes,
 }: {
   form: AnalysisForm;
   set: SetForm;
   text: Text;
   jigCorrections: JigCorrectionRead[];
+  /** the server's ways of applying a correction (``param_choices``) */
+  modes: JigCorrectionMode[];
 }) {
   const { t, locale } = useI18n();
   const chosen = form.jigCorrectionId;
@@ -408,7 +411,7 @@ function JigCorrectionFields({
       {chosen && (
         <fieldset className={`kind-picker${modeError ? " field-invalid" : ""}`} data-testid="jig-mode">
           <legend>{t("analysis.jigMode")}</legend>
-          {JIG_CORRECTION_MODES.map((m) => (
+          {modes.map((m) => (
             <label key={m} className="check">
               <input
                 type="radio"

@@ -38,6 +38,25 @@ export function paramFields(defaults: ProcessingDefaults, kind: string): string[
   return defaults.params[kind] ?? [];
 }
 
+/** The default of a kind's parameter field (``param_defaults``: the parameter model's own; null: the
+ * processing default of the case applies; undefined: the field has none or the kind does not have it). */
+export function paramDefault(defaults: ProcessingDefaults, kind: string, field: string): unknown {
+  return defaults.param_defaults[kind]?.[field];
+}
+
+/** The bounds the server checks on a numeric field (``param_bounds``), scaled by ``scale`` (100: a form
+ * field in % of a fraction). */
+export function paramBounds(defaults: ProcessingDefaults, kind: string, field: string, scale = 1): { min?: number; above?: number; below?: number; max?: number } {
+  const b = defaults.param_bounds[kind]?.[field];
+  const s = (v: number | null | undefined) => (v === null || v === undefined ? undefined : v * scale);
+  return { min: s(b?.ge), above: s(b?.gt), below: s(b?.lt), max: s(b?.le) };
+}
+
+/** The values a field may take (``param_choices``), in the server's order. */
+export function paramChoices(defaults: ProcessingDefaults, kind: string, field: string): string[] {
+  return defaults.param_choices[kind]?.[field] ?? [];
+}
+
 /** A problem with a parameter (an i18n key and its values), named by the API field it concerns. */
 export interface Issue {
   field: string;

@@ -3,8 +3,10 @@ import { paramFields } from "./defaults";
 import { DRIVE, WHEEL_KISTLER } from "./testing/defaults";
 import {
   RECORDING_KINDS,
+  fieldDefaults,
   formFromParams,
   initialForm,
+  jigCorrectionModes,
   radSToRpm,
   rpmToRadS,
   serverProblems,
@@ -296,5 +298,31 @@ describe("the server's 422", () => {
       "run_ids.2": "run '4000 rpm' was sampled at 1000 Hz",
       _: "give run_ids or run_id",
     });
+  });
+});
+
+describe("what the server knows comes from the server", () => {
+  // A server whose parameter models say otherwise (another default, other bounds, other choices).
+  const other = structuredClone(WHEEL_KISTLER);
+  other.param_defaults.lines = { ...other.param_defaults.lines, prominence_db: 12, subtract_floor: false };
+  other.param_bounds.lines = { ...other.param_bounds.lines, n_harmonics: { ge: 1, gt: null, le: 20, lt: null } };
+  other.param_choices.spectrum = { ...other.param_choices.spectrum, jig_correction: ["per-axis-gain"] };
+  const otherCtx: FormContext = { ...ctx, defaults: other };
+
+  it("fills the form with the parameter models' defaults and leaves them out", () => {
+    expect(fieldDefaults(WHEEL_KISTLER).prominenceDb).toBe(WHEEL_KISTLER.param_defaults.lines.prominence_db);
+    const f = initialForm("lines", otherCtx, "rec-1");
+    expect([f.prominenceDb, f.subtractFloor]).toEqual(["12", false]);
+    expect(toParams(f, otherCtx).params).not.toHaveProperty("prominence_db");
+    expect(toParams({ ...f, prominenceDb: "10" }, otherCtx).params.prominence_db).toBe(10);
+    expect(toParams({ ...f, subtractFloor: true }, otherCtx).params.subtract_floor).toBe(true);
+  });
+
+  it("checks the server's bounds and offers its choices", () => {
+    const f = { ...initialForm("lines", otherCtx, "rec-1"), nHarmonics: "50" };
+    expect(toParams(f, otherCtx).errors.n_harmonics).toEqual({ key: "form.atMost", params: { max: 20 } });
+    expect(toParams(f, ctx).errors.n_harmonics).toBeUndefined();
+    expect(jigCorrectionModes(WHEEL_KISTLER)).toEqual(["matrix", "per-axis-gain"]);
+    expect(jigCorrectionModes(other)).toEqual(["per-axis-gain"]);
   });
 });

@@ -7,12 +7,21 @@
  * rpm), frequencies in Hz, durations in s. Problems are keyed by the API field they concern
  * (``overlap``, ``snr_threshold_db``, ``run_ids.3``), the same keys the server's 422 names, so both are
  * shown at the same field.
+ *
+ * Server knowledge comes from ``GET …/analysis-defaults``: the case's processing defaults, and per kind the
+ * parameter fields (``params``), their defaults (``param_defaults``), bounds (``param_bounds``) and choices
+ * (``param_choices``). What this module still knows of the server, for feedback before the request (the
+ * server's 422 stays the truth): which fields take whole numbers; that statistics remove nothing unless
+ * asked; that a matrix jig correction needs mean averaging; that the Hampel filter needs a window; that
+ * f_min < f_max; that extra orders are positive. The kinds the form offers (``RECORDING_KINDS``) and the
+ * pre-selected jig mode are the form's own choices.
  */
 import type { Problem } from "../../api/problem";
+import type { components } from "../../client/schema";
 import { fieldErrors } from "../../api/problem";
 import { parseNumber } from "../../format/units";
 import type { MessageKey } from "../../i18n/messages";
-import { paramFields, type ProcessingDefaults } from "./defaults";
+import { paramBounds, paramChoices, paramDefault, paramFields, type ProcessingDefaults } from "./defaults";
 
 export type RecordingKind = "spectrum" | "statistics" | "spectrogram" | "lines";
 export type FormKind = RecordingKind | "waterfall";
@@ -22,8 +31,12 @@ export type SegmentBy = "resolution_hz" | "segment_s" | "segment_samples";
 export type YesNo = "yes" | "no";
 export type SpeedUnit = "rpm" | "rad/s";
 /** How a stored jig correction Q(ω) is applied (``JigCorrectionMode``): Q S_FF Qᴴ, or |Q_ii|² per axis. */
-export type JigCorrectionMode = "matrix" | "per-axis-gain";
-export const JIG_CORRECTION_MODES: JigCorrectionMode[] = ["matrix", "per-axis-gain"];
+export type JigCorrectionMode = NonNullable<components["schemas"]["SpectrumParams"]["jig_correction"]>;
+
+/** The ways of applying a jig correction, in the server's order (``param_choices`` of the spectrum). */
+export function jigCorrectionModes(d: ProcessingDefaults): JigCorrectionMode[] {
+  return paramChoices(d, "spectrum", "jig_correction") as JigCorrectionMode[];
+}
 
 export const RPM_PER_RAD_S = 60 / (2 * Math.PI);
 
@@ -111,20 +124,42 @@ export interface FormContext {
   linkedBackgroundIds: string[];
 }
 
-/** Server defaults of the fields that are not processing defaults (schemas.py). */
-export const FIELD_DEFAULTS = {
-  snrThresholdDb: 6, // the server default (issue #20): 6 dB = 4× the background power
-  prominenceDb: 10,
-  nHarmonics: 10,
-  refine: "centroid",
-  sigmaForm: "time-series",
-  timeRateFraction: 0.997,
-  spikeMethod: "none",
-  spikeThresholdSigma: 5,
-  spikeScope: "peaks",
-  movingWindowS: 1,
-  waterfallHarmonics: 6,
-} as const;
+/**
+ * The defaults of the fields that are not processing defaults: the kinds' parameter models' own
+ * (``param_defaults`` of ``GET …/analysis-defaults``), so the form shows and leaves out exactly what the
+ * server would use. A number the server does not state is null (the field is then always sent).
+ */
+export function fieldDefaults(d: ProcessingDefaults) {
+  const num = (kind: string, field: string): number | null => {
+    const v = paramDefault(d, kind, field);
+    return typeof v === "number" ? v : null;
+  };
+  const text = (kind: string, field: string): string => {
+    const v = paramDefault(d, kind, field);
+    return typeof v === "string" ? v : "";
+  };
+  const flag = (kind: string, field: string): boolean => paramDefault(d, kind, field) === true;
+  return {
+    snrThresholdDb: num("spectrum", "snr_threshold_db"),
+    prominenceDb: num("lines", "prominence_db"),
+    nHarmonics: num("lines", "n_harmonics"),
+    refine: text("lines", "refine"),
+    sigmaForm: text("statistics", "sigma_form"),
+    timeRateFraction: num("statistics", "time_rate_fraction"),
+    spikeMethod: text("statistics", "spike_method"),
+    spikeThresholdSigma: num("statistics", "spike_threshold_sigma"),
+    spikeScope: text("statistics", "spike_scope"),
+    movingWindowS: num("statistics", "moving_window_s"),
+    waterfallHarmonics: num("waterfall", "n_harmonics"),
+    average: text("spectrum", "average"),
+    phase: flag("spectrum", "phase"),
+    subtractFloor: flag("lines", "subtract_floor"),
+    sumDifference: flag("lines", "sum_difference"),
+    bearingOrders: flag("waterfall", "bearing_orders"),
+  };
+}
+
+export type FieldDefaults = ReturnType<typeof fieldDefaults>;
 
 /** A number as typed in a field (plain, no grouping), "" for none. */
 export function numberText(v: number | null | undefined): string {
@@ -147,6 +182,7 @@ function defaultSegment(d: ProcessingDefaults): { by: SegmentBy; text: string } 
 /** The form of ``kind`` filled with the defaults of the device. */
 export function initialForm(kind: FormKind, ctx: FormContext, recordingId = ""): AnalysisForm {
   const d = ctx.defaults;
+  const fd = fieldDefaults(d);
   const pre = preprocessingDefaults(kind, d);
   const seg = defaultSegment(d);
   return {
@@ -159,42 +195,42 @@ export function initialForm(kind: FormKind, ctx: FormContext, recordingId = ""):
     overlapPct: numberText(d.overlap * 100),
     nfft: "",
     zeroPad: d.zero_pad_pow2 ? "yes" : "no",
-    average: "mean",
+    average: fd.average,
     removeMean: pre.remove_mean ? "yes" : "no",
     detrendOrder: pre.detrend_order === null ? "" : String(pre.detrend_order),
     highpassHz: numberText(pre.highpass_hz),
     lowpassHz: numberText(pre.lowpass_hz),
     filterOrder: "",
     backgroundRunIds: [...ctx.linkedBackgroundIds],
-    snrThresholdDb: numberText(FIELD_DEFAULTS.snrThresholdDb),
-    phase: true,
+    snrThresholdDb: numberText(fd.snrThresholdDb),
+    phase: fd.phase,
     referenceHz: "",
     jigCorrectionId: "",
     jigCorrection: "matrix",
-    prominenceDb: numberText(FIELD_DEFAULTS.prominenceDb),
+    prominenceDb: numberText(fd.prominenceDb),
     fMinHz: "",
     fMaxHz: "",
     speed: numberText(ctx.runSpeedRpm),
     speedUnit: "rpm",
-    nHarmonics: numberText(FIELD_DEFAULTS.nHarmonics),
+    nHarmonics: numberText(fd.nHarmonics),
     toleranceHz: "",
     tolerancePct: "",
-    refine: FIELD_DEFAULTS.refine,
-    subtractFloor: true, // the server default since issue #20 (unbiased line amplitudes)
-    sumDifference: true,
-    sigmaForm: FIELD_DEFAULTS.sigmaForm,
-    timeRatePct: numberText(FIELD_DEFAULTS.timeRateFraction * 100),
-    spikeMethod: FIELD_DEFAULTS.spikeMethod,
+    refine: fd.refine,
+    subtractFloor: fd.subtractFloor,
+    sumDifference: fd.sumDifference,
+    sigmaForm: fd.sigmaForm,
+    timeRatePct: fd.timeRateFraction === null ? "" : numberText(fd.timeRateFraction * 100),
+    spikeMethod: fd.spikeMethod,
     spikeWindowS: "",
-    spikeThresholdSigma: numberText(FIELD_DEFAULTS.spikeThresholdSigma),
-    spikeScope: FIELD_DEFAULTS.spikeScope,
+    spikeThresholdSigma: numberText(fd.spikeThresholdSigma),
+    spikeScope: fd.spikeScope,
     movingWindow: true,
-    movingWindowS: numberText(FIELD_DEFAULTS.movingWindowS),
+    movingWindowS: numberText(fd.movingWindowS),
     movingStepS: "",
     runIds: [],
-    orderHarmonics: numberText(FIELD_DEFAULTS.waterfallHarmonics),
+    orderHarmonics: numberText(fd.waterfallHarmonics),
     extraOrders: "",
-    bearingOrders: true,
+    bearingOrders: fd.bearingOrders,
   };
 }
 
@@ -269,9 +305,17 @@ function readList(text: string, field: string, errors: FormProblems): number[] |
   return out;
 }
 
+/** The rule of a numeric form field: the server's bounds of ``field`` for the form's kind (scaled for a %
+ * field), and whether the field takes whole numbers (the form's input). */
+function bounds(form: AnalysisForm, d: ProcessingDefaults, field: string, extra: NumberRule = {}, scale = 1): NumberRule {
+  const kind = form.kind;
+  return { ...paramBounds(d, kind, field, scale), ...extra };
+}
+
 function spectralParams(form: AnalysisForm, d: ProcessingDefaults, errors: FormProblems, out: Record<string, unknown>) {
   if (form.window !== d.window) out.window = form.window;
-  const rule: NumberRule = form.segmentBy === "segment_samples" ? { integer: true, min: 2 } : { above: 0 };
+  const rule: NumberRule =
+    form.segmentBy === "segment_samples" ? bounds(form, d, "segment_samples", { integer: true }) : bounds(form, d, form.segmentBy);
   const seg = readNumber(form.segment, form.segmentBy, errors, rule);
   const defaultSeg = defaultSegment(d);
   let segmentGiven = false;
@@ -282,13 +326,14 @@ function spectralParams(form: AnalysisForm, d: ProcessingDefaults, errors: FormP
       segmentGiven = true;
     }
   }
-  const pct = readNumber(form.overlapPct, "overlap", errors, { min: 0, below: 100 });
+  const pct = readNumber(form.overlapPct, "overlap", errors, bounds(form, d, "overlap", {}, 100));
   if (pct !== undefined && !same(pct / 100, d.overlap)) out.overlap = pct / 100;
-  const nfft = readNumber(form.nfft, "nfft", errors, { integer: true, min: 2 });
+  const nfft = readNumber(form.nfft, "nfft", errors, bounds(form, d, "nfft", { integer: true }));
   if (nfft !== undefined) out.nfft = nfft;
   const padByDefault = d.zero_pad_pow2 && !segmentGiven && nfft === undefined;
   if ((form.zeroPad === "yes") !== padByDefault) out.zero_pad_pow2 = form.zeroPad === "yes";
-  if (form.average && form.average !== "mean") out.average = form.average;
+  const average = fieldDefaults(d).average;
+  if (form.average && form.average !== average) out.average = form.average;
 }
 
 function preprocessingParams(form: AnalysisForm, d: ProcessingDefaults, errors: FormProblems, out: Record<string, unknown>) {
@@ -296,11 +341,11 @@ function preprocessingParams(form: AnalysisForm, d: ProcessingDefaults, errors: 
   if ((form.removeMean === "yes") !== pre.remove_mean) out.remove_mean = form.removeMean === "yes";
   const detrend = form.detrendOrder === "" ? null : Number(form.detrendOrder);
   if (detrend !== pre.detrend_order && detrend !== null) out.detrend_order = detrend;
-  const high = readNumber(form.highpassHz, "highpass_hz", errors, { above: 0 });
+  const high = readNumber(form.highpassHz, "highpass_hz", errors, bounds(form, d, "highpass_hz"));
   if (high !== undefined && !same(high, pre.highpass_hz)) out.highpass_hz = high;
-  const low = readNumber(form.lowpassHz, "lowpass_hz", errors, { above: 0 });
+  const low = readNumber(form.lowpassHz, "lowpass_hz", errors, bounds(form, d, "lowpass_hz"));
   if (low !== undefined && !same(low, pre.lowpass_hz)) out.lowpass_hz = low;
-  const order = readNumber(form.filterOrder, "filter_order", errors, { integer: true, min: 1, max: 16 });
+  const order = readNumber(form.filterOrder, "filter_order", errors, bounds(form, d, "filter_order", { integer: true }));
   if (order !== undefined) out.filter_order = order;
 }
 
@@ -309,7 +354,9 @@ export function toParams(form: AnalysisForm, ctx: FormContext): ParamsResult {
   const errors: FormProblems = {};
   const out: Record<string, unknown> = {};
   const d = ctx.defaults;
+  const fd = fieldDefaults(d);
   const kind = form.kind;
+  const rule = (field: string, extra: NumberRule = {}, scale = 1) => bounds(form, d, field, extra, scale);
 
   if (kind === "waterfall") {
     if (form.runIds.length === 0) errors.run_ids = { key: "analysis.needRuns" };
@@ -325,27 +372,27 @@ export function toParams(form: AnalysisForm, ctx: FormContext): ParamsResult {
 
   if ((kind === "spectrum" || kind === "lines") && form.backgroundRunIds.length > 0) {
     out.background_run_ids = [...form.backgroundRunIds];
-    const snr = readNumber(form.snrThresholdDb, "snr_threshold_db", errors, { min: -100, max: 200 }, true);
+    const snr = readNumber(form.snrThresholdDb, "snr_threshold_db", errors, rule("snr_threshold_db"), true);
     if (snr !== undefined) out.snr_threshold_db = snr;
   }
   if (kind === "spectrum") {
-    if (!form.phase) out.phase = false;
-    const ref = readNumber(form.referenceHz, "reference_hz", errors, { min: 0 });
+    if (form.phase !== fd.phase) out.phase = form.phase;
+    const ref = readNumber(form.referenceHz, "reference_hz", errors, rule("reference_hz"));
     if (ref !== undefined) out.reference_hz = ref;
     // Without a correction neither field is sent: the stored params stay as they were before these existed.
     if (form.jigCorrectionId) {
       out.jig_correction_id = form.jigCorrectionId;
       out.jig_correction = form.jigCorrection;
       // The matrix form works on the cross-spectral matrix of mean-averaged segments (the server's check).
-      if (form.jigCorrection === "matrix" && (form.average || "mean") !== "mean") errors.average = { key: "analysis.jigNeedsMean" };
+      if (form.jigCorrection === "matrix" && (form.average || fd.average) !== "mean") errors.average = { key: "analysis.jigNeedsMean" };
     }
   }
   if (kind === "lines") {
-    const prom = readNumber(form.prominenceDb, "prominence_db", errors, { above: 0, max: 200 });
-    if (prom !== undefined && !same(prom, FIELD_DEFAULTS.prominenceDb)) out.prominence_db = prom;
-    const lo = readNumber(form.fMinHz, "f_min_hz", errors, { min: 0 });
+    const prom = readNumber(form.prominenceDb, "prominence_db", errors, rule("prominence_db"));
+    if (prom !== undefined && !same(prom, fd.prominenceDb)) out.prominence_db = prom;
+    const lo = readNumber(form.fMinHz, "f_min_hz", errors, rule("f_min_hz"));
     if (lo !== undefined) out.f_min_hz = lo;
-    const hi = readNumber(form.fMaxHz, "f_max_hz", errors, { above: 0 });
+    const hi = readNumber(form.fMaxHz, "f_max_hz", errors, rule("f_max_hz"));
     if (hi !== undefined) out.f_max_hz = hi;
     if (lo !== undefined && hi !== undefined && !(lo < hi)) errors.f_min_hz = { key: "analysis.minBelowMax" };
     const speed = readNumber(form.speed, "speed_rpm", errors);
@@ -353,40 +400,40 @@ export function toParams(form: AnalysisForm, ctx: FormContext): ParamsResult {
       const rpm = speedToRpm(speed, form.speedUnit);
       if (!same(rpm, ctx.runSpeedRpm)) out.speed_rpm = rpm;
     }
-    const n = readNumber(form.nHarmonics, "n_harmonics", errors, { integer: true, min: 1, max: 200 });
-    if (n !== undefined && n !== FIELD_DEFAULTS.nHarmonics) out.n_harmonics = n;
-    const tolHz = readNumber(form.toleranceHz, "tolerance_hz", errors, { min: 0 });
+    const n = readNumber(form.nHarmonics, "n_harmonics", errors, rule("n_harmonics", { integer: true }));
+    if (n !== undefined && n !== fd.nHarmonics) out.n_harmonics = n;
+    const tolHz = readNumber(form.toleranceHz, "tolerance_hz", errors, rule("tolerance_hz"));
     if (tolHz !== undefined) out.tolerance_hz = tolHz;
-    const tolPct = readNumber(form.tolerancePct, "tolerance_rel", errors, { min: 0, below: 100 });
+    const tolPct = readNumber(form.tolerancePct, "tolerance_rel", errors, rule("tolerance_rel", {}, 100));
     if (tolPct !== undefined) out.tolerance_rel = tolPct / 100;
-    if (form.refine !== FIELD_DEFAULTS.refine) out.refine = form.refine;
-    if (!form.subtractFloor) out.subtract_floor = false;
-    if (!form.sumDifference) out.sum_difference = false;
+    if (form.refine !== fd.refine) out.refine = form.refine;
+    if (form.subtractFloor !== fd.subtractFloor) out.subtract_floor = form.subtractFloor;
+    if (form.sumDifference !== fd.sumDifference) out.sum_difference = form.sumDifference;
   }
   if (kind === "statistics") {
-    if (form.sigmaForm !== FIELD_DEFAULTS.sigmaForm) out.sigma_form = form.sigmaForm;
-    const rate = readNumber(form.timeRatePct, "time_rate_fraction", errors, { above: 0, below: 100 });
-    if (rate !== undefined && !same(rate / 100, FIELD_DEFAULTS.timeRateFraction)) out.time_rate_fraction = rate / 100;
-    if (form.spikeMethod !== FIELD_DEFAULTS.spikeMethod) out.spike_method = form.spikeMethod;
-    const sw = readNumber(form.spikeWindowS, "spike_window_s", errors, { above: 0 }, form.spikeMethod === "hampel");
+    if (form.sigmaForm !== fd.sigmaForm) out.sigma_form = form.sigmaForm;
+    const rate = readNumber(form.timeRatePct, "time_rate_fraction", errors, rule("time_rate_fraction", {}, 100));
+    if (rate !== undefined && !same(rate / 100, fd.timeRateFraction)) out.time_rate_fraction = rate / 100;
+    if (form.spikeMethod !== fd.spikeMethod) out.spike_method = form.spikeMethod;
+    const sw = readNumber(form.spikeWindowS, "spike_window_s", errors, rule("spike_window_s"), form.spikeMethod === "hampel");
     if (sw !== undefined) out.spike_window_s = sw;
-    const st = readNumber(form.spikeThresholdSigma, "spike_threshold_sigma", errors, { above: 0 });
-    if (st !== undefined && !same(st, FIELD_DEFAULTS.spikeThresholdSigma)) out.spike_threshold_sigma = st;
-    if (form.spikeScope !== FIELD_DEFAULTS.spikeScope) out.spike_scope = form.spikeScope;
+    const st = readNumber(form.spikeThresholdSigma, "spike_threshold_sigma", errors, rule("spike_threshold_sigma"));
+    if (st !== undefined && !same(st, fd.spikeThresholdSigma)) out.spike_threshold_sigma = st;
+    if (form.spikeScope !== fd.spikeScope) out.spike_scope = form.spikeScope;
     if (!form.movingWindow) out.moving_window_s = null;
     else {
-      const mw = readNumber(form.movingWindowS, "moving_window_s", errors, { above: 0 }, true);
-      if (mw !== undefined && !same(mw, FIELD_DEFAULTS.movingWindowS)) out.moving_window_s = mw;
-      const ms = readNumber(form.movingStepS, "moving_step_s", errors, { above: 0 });
+      const mw = readNumber(form.movingWindowS, "moving_window_s", errors, rule("moving_window_s"), true);
+      if (mw !== undefined && !same(mw, fd.movingWindowS)) out.moving_window_s = mw;
+      const ms = readNumber(form.movingStepS, "moving_step_s", errors, rule("moving_step_s"));
       if (ms !== undefined) out.moving_step_s = ms;
     }
   }
   if (kind === "waterfall") {
-    const n = readNumber(form.orderHarmonics, "n_harmonics", errors, { integer: true, min: 1, max: 50 });
-    if (n !== undefined && n !== FIELD_DEFAULTS.waterfallHarmonics) out.n_harmonics = n;
+    const n = readNumber(form.orderHarmonics, "n_harmonics", errors, rule("n_harmonics", { integer: true }));
+    if (n !== undefined && n !== fd.waterfallHarmonics) out.n_harmonics = n;
     const extra = readList(form.extraOrders, "extra_orders", errors);
     if (extra && extra.length > 0) out.extra_orders = extra;
-    if (!form.bearingOrders) out.bearing_orders = false;
+    if (form.bearingOrders !== fd.bearingOrders) out.bearing_orders = form.bearingOrders;
   }
   // Only what the kind's parameter model has (extra="forbid" on the server).
   const allowed = new Set(paramFields(ctx.defaults, kind));
