@@ -18,8 +18,8 @@ from dmhub.science.windows import COSINE_COEFFICIENTS, WINDOW_NAMES
 
 from . import schemas
 from .defaults import defaults_for
-from .param_contract import bounds_of, choices_of, defaults_of
 from .models import Analysis
+from .param_contract import bounds_of, choices_of, defaults_of
 from .results import ResultData, read_hdf5, read_listing
 
 
