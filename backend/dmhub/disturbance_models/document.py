@@ -70,6 +70,7 @@ from dmhub.disturbance_models import export_csv, export_hdf5, export_mat
 from dmhub.disturbance_models.document_fields import cross_spectra_units
 from dmhub.disturbance_models.json_schema import SCHEMA_PATH
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
+from dmhub.disturbance_models.representation_bodies import RepresentationIn
 from dmhub.disturbance_models.schemas import Conditions
 from dmhub.disturbance_models.service import (
     DOCUMENT_SCHEMA,
@@ -187,7 +188,9 @@ class DisturbanceModelDocument(BaseModel):
     model: DocumentModelInfo | None = None
     version: dict[str, Any] | None = None
     conditions: ExportedConditions = Field(default_factory=ExportedConditions)
-    representations: list[dict[str, Any]] = Field(min_length=1, max_length=64)
+    representations: list[RepresentationIn] = Field(
+        min_length=1, max_length=64, description="one per axis (checked by the science on import)"
+    )
     units: dict[str, Any] | None = Field(default=None, description="derived: units of the fields")
     phases: list[dict[str, Any]] | None = Field(
         default=None, max_length=64, description="derived: per axis, the phase and its reference or why none"

@@ -4,7 +4,9 @@ Representations travel as the science dicts of :mod:`dmhub.science.representatio
 ``version``, ``axis``, ``unit`` and the fields of that kind, see :data:`dmhub.disturbance_models.document_fields.
 REPRESENTATION_FIELDS`); they are validated by :func:`~dmhub.science.representations.
 representation_from_dict` and stored in the normalised form ``to_dict()`` gives, so what is read back is
-exactly what the science reads. Units are in the field names (``_hz``, ``_rpm``, ``_c``); speeds at the API
+exactly what the science reads. In the OpenAPI each kind's body is a model of its own and
+``representations`` their union on ``kind`` (:mod:`dmhub.disturbance_models.representation_bodies`); in a
+request the science, not pydantic, checks them. Units are in the field names (``_hz``, ``_rpm``, ``_c``); speeds at the API
 are in rpm.
 """
 
@@ -19,6 +21,7 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from dmhub.core.bounds import IsoDatetime
 from dmhub.core.paging import Page, PageLimit, PageOffset
+from dmhub.disturbance_models.representation_bodies import RepresentationIn, RepresentationRead
 
 RequirementItem = Literal[
     "disturbance_vibration", "ripple", "torque_variation", "imbalance", "loss_torque", "other"
@@ -102,12 +105,14 @@ class ModelRead(BaseModel):
 
 
 class ModelFilters(BaseModel):
-    """Every given filter must match (``GET /projects/{p}/models?state=approved&item=…``)."""
+    """Every given filter must match (``GET /projects/{p}/models?state=approved&requirement_item=…``)."""
 
     model_config = ConfigDict(extra="forbid")
 
     equipment_id: uuid.UUID | None = Field(default=None, description="only this equipment's models")
-    item: RequirementItem | None = Field(default=None, description="only models of this requirement item")
+    requirement_item: RequirementItem | None = Field(
+        default=None, description="only models of this requirement item (a model's ``item``)"
+    )
     state: VersionState | None = Field(
         default=None, description="only models with a version in this state (approved: what pipelines fetch)"
     )
@@ -130,10 +135,11 @@ class ModelPage(Page[ModelRead]):
 class VersionCreate(_Body):
     """A new draft version with one representation per axis."""
 
-    representations: list[dict[str, Any]] = Field(
+    representations: list[RepresentationIn] = Field(
         min_length=1,
         max_length=64,
-        description="one science dict per axis (kind, version, axis, unit and the kind's fields)",
+        description="one science dict per axis (kind, version, axis, unit and the kind's fields), checked by "
+        "the science (a bad field answers 422 naming it)",
     )
     conditions: Conditions = Field(default_factory=Conditions)
     variation: dict[str, Any] | None = Field(
@@ -189,7 +195,9 @@ class CrossSpectraSummary(BaseModel):
 
 class VersionRead(VersionSummary):
     conditions: Conditions
-    representations: list[dict[str, Any]]
+    representations: list[RepresentationRead] = Field(
+        description="one per axis, as stored: the science dict of its kind (discriminator ``kind``)"
+    )
     variation: dict[str, Any] | None
     provenance: dict[str, Any]
     notes: str

@@ -230,8 +230,10 @@ class Client:
             offset = following
 
     def raw(self, operation: Any, *args: Any, **kwargs: Any) -> bytes:
-        """The answer's bytes (file downloads); errors as in :meth:`call`."""
-        response = operation.sync_detailed(*args, client=self.api, **kwargs)
+        """The answer's bytes (file downloads); errors as in :meth:`call`. The request is the operation's
+        own (``_get_kwargs``) but its answer is not parsed: an export is CSV, MAT, HDF5 or BDF as often as
+        the JSON document its OpenAPI schema describes."""
+        response = self.api.get_httpx_client().request(**operation._get_kwargs(*args, **kwargs))
         if int(response.status_code) >= 400:
             raise DmhubProblem.from_response(int(response.status_code), response.content)
         return bytes(response.content)
@@ -401,12 +403,22 @@ class Client:
     # --- models ------------------------------------------------------------------------------------
 
     def models(
-        self, project: str | uuid.UUID, *, state: str | None = None, equipment: str | uuid.UUID | None = None
+        self,
+        project: str | uuid.UUID,
+        *,
+        state: str | None = None,
+        equipment: str | uuid.UUID | None = None,
+        requirement_item: str | None = None,
     ) -> list[Any]:
         """The project's models (``ModelRead``); ``state="approved"``: those with an approved version,
-        another state: those whose newest version is in it."""
+        another state: those whose newest version is in it; ``requirement_item`` (``ripple`` …): only the
+        models of that item (filtered by the server, ``?requirement_item=``)."""
+        from dmhub_api.models import ModelsListRequirementItemType0
+
         pid = self.project_id(project)
-        kwargs = {"equipment_id": _uuid(equipment)} if equipment else {}
+        kwargs: dict[str, Any] = {"equipment_id": _uuid(equipment)} if equipment else {}
+        if requirement_item:
+            kwargs["requirement_item"] = ModelsListRequirementItemType0(requirement_item)
         found = self.list_all(models_list, pid, **kwargs)
         if state == "approved":
             return [m for m in found if m.approved_version_number is not None]
