@@ -38,7 +38,7 @@ LAYERS: tuple[frozenset[str], ...] = tuple(
         "analyses",  # analysis job kinds and their results
         "disturbance_models",  # models, their versions and the version lifecycle
         "requirements dynamics",  # requirement sets; wheel/cryocooler/gyro dynamics
-        "compliance",  # compliance of model versions against requirements
+        "compliance budget",  # compliance of model versions against requirements; the system budget
         "model_documents",  # the description document of a model version
         "reviews",  # the review of a version (built on the lifecycle of disturbance_models)
         "demo",  # the demonstration data set

@@ -401,7 +401,13 @@ def test_the_policy_table_says_what_the_issue_says() -> None:
     s, r, v, a = (ROLE_PERMISSIONS[x] for x in (Role.SUPPLIER, Role.REVIEWER, Role.VIEWER, Role.ADMIN))
     reads = {p for p in Permission if p.value.endswith(":read")} - {Permission.AUDIT_READ}
     assert v == reads  # a viewer reads everything in the project, nothing more
-    assert reads <= s and reads <= r and reads <= a
+    assert reads - {Permission.BUDGET_READ} <= s and reads <= r and reads <= a
+    # issue 21: a budget combines every organisation's models, so no supplier reads it; system engineers
+    # (reviewers) write the spacecraft configuration
+    assert Permission.BUDGET_READ not in s and Permission.BUDGET_WRITE not in s
+    assert (
+        Permission.BUDGET_WRITE in r and Permission.BUDGET_WRITE not in v and Permission.BUDGET_WRITE not in a
+    )
     for p in (Permission.EQUIPMENT_WRITE, Permission.MEASUREMENT_WRITE, Permission.MODEL_WRITE):
         assert p in s and p not in r and p not in v and p not in a  # suppliers edit their own data
     for p in (Permission.MODEL_REVIEW, Permission.REQUIREMENT_WRITE):

@@ -22,6 +22,7 @@ from dmhub.audit.router import build_routers as audit_routers
 from dmhub.auth.permissions import SiteAdmin
 from dmhub.auth.roles import Permission
 from dmhub.auth.router import auth_router, tokens_router, users_router
+from dmhub.budget.router import router as budget_router
 from dmhub.compliance.router import router as compliance_router
 from dmhub.core.api_docs import install_api_docs
 from dmhub.core.cache import ByteLRU
@@ -111,6 +112,10 @@ TAGS: list[dict[str, str]] = [
         "description": "Compliance of a result or a model version against a requirement set.",
     },
     {
+        "name": "budget",
+        "description": "System disturbance budget: spacecraft configuration, transfer functions, budget results.",
+    },
+    {
         "name": "reviews",
         "description": "Review workflow of model versions: transitions, comments, inbox, approved models.",
     },
@@ -147,6 +152,7 @@ def api_routers() -> list[APIRouter]:
         documents_router,
         requirements_router,
         compliance_router,
+        budget_router,
         reviews_router,
     ]
 

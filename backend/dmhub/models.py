@@ -19,6 +19,7 @@ MODEL_MODULES: tuple[str, ...] = (
     "dmhub.compliance.models",
     "dmhub.reviews.models",
     "dmhub.model_documents.models",
+    "dmhub.budget.models",
 )
 
 

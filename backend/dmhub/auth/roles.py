@@ -54,14 +54,19 @@ class Permission(StrEnum):
     REQUIREMENT_WRITE = "requirement:write"
     DOCUMENT_READ = "document:read"
     DOCUMENT_WRITE = "document:write"
+    BUDGET_READ = "budget:read"  # the system disturbance budget: every source's model, so no supplier
+    BUDGET_WRITE = "budget:write"  # spacecraft configuration, transfer functions (system engineers)
 
 
 READ_PERMISSIONS = frozenset(
     p for p in Permission if p.value.endswith(":read") and p is not Permission.AUDIT_READ
 )
+# A budget combines the models of every organisation's sources: a supplier (tied to one organisation)
+# reads none of it.
+SUPPLIER_READ_PERMISSIONS = READ_PERMISSIONS - {Permission.BUDGET_READ}
 
 ROLE_PERMISSIONS: dict[Role, frozenset[Permission]] = {
-    Role.SUPPLIER: READ_PERMISSIONS
+    Role.SUPPLIER: SUPPLIER_READ_PERMISSIONS
     | {
         Permission.EQUIPMENT_WRITE,
         Permission.MEASUREMENT_WRITE,
@@ -78,6 +83,7 @@ ROLE_PERMISSIONS: dict[Role, frozenset[Permission]] = {
         Permission.REVIEW_WRITE,
         Permission.REQUIREMENT_WRITE,
         Permission.DOCUMENT_WRITE,
+        Permission.BUDGET_WRITE,
     },
     Role.VIEWER: READ_PERMISSIONS,
     Role.ADMIN: READ_PERMISSIONS
