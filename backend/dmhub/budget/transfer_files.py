@@ -79,8 +79,18 @@ def detect(filename: str, head: bytes) -> str:
 def _strings(field: str, value: Any) -> list[str]:
     arr = np.asarray(value)
     if arr.dtype.kind == "O":
-        items = [np.asarray(v).ravel() for v in arr.ravel()]
-        out = ["".join(str(x) for x in item) if item.dtype.kind in "US" else str(item) for item in items]
+        out = []
+        for v in arr.ravel():
+            if isinstance(v, bytes):
+                out.append(v.decode("utf-8", errors="replace"))
+                continue
+            item = np.asarray(v).ravel()
+            if item.dtype.kind == "S":
+                out.append("".join(x.decode("utf-8", errors="replace") for x in item))
+            elif item.dtype.kind == "U":
+                out.append("".join(str(x) for x in item))
+            else:
+                raise TransferError(field, f"must be text (names), got {item.dtype}")
     elif arr.dtype.kind == "S":
         out = [v.decode("utf-8") for v in arr.ravel()]
     elif arr.dtype.kind == "U":
@@ -127,7 +137,9 @@ def _assemble(data: Mapping[str, Any]) -> TransferData:
         )
     raw_units = np.asarray(data["units"])
     units = _strings("units", raw_units)
-    if (len(units) == len(inputs) and raw_units.ndim <= 1) or (len(outputs) == 1 and len(units) == len(inputs)):
+    if (len(units) == len(inputs) and raw_units.ndim <= 1) or (
+        len(outputs) == 1 and len(units) == len(inputs)
+    ):
         table = [list(units) for _ in outputs]
     elif len(units) == len(outputs) * len(inputs):
         table = [units[i * len(inputs) : (i + 1) * len(inputs)] for i in range(len(outputs))]
