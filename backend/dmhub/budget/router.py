@@ -4,16 +4,18 @@ the results of ``budget.analyse`` (the job itself starts through ``POST …/jobs
 
 from __future__ import annotations
 
+import csv
+import io
 import json
 import shutil
-from typing import Any
+from typing import Annotated, Any, Literal
 
-from fastapi import APIRouter, Request, Response
+from fastapi import APIRouter, Query, Request, Response
 from starlette.concurrency import run_in_threadpool
 from starlette.datastructures import UploadFile
 
 from dmhub.audit import service as audit
-from dmhub.budget import service
+from dmhub.budget import analysis, service
 from dmhub.budget.dependencies import (
     BudgetReader,
     BudgetWriter,
@@ -23,10 +25,14 @@ from dmhub.budget.dependencies import (
     EditableTransferFunction,
     ReadableInstallation,
     ReadablePoint,
+    ReadableResult,
     ReadableScenario,
     ReadableTransferFunction,
 )
+from dmhub.budget.models import BudgetResult
 from dmhub.budget.schemas import (
+    BudgetResultPage,
+    BudgetResultRead,
     EvaluationPointCreate,
     EvaluationPointPage,
     EvaluationPointRead,
@@ -375,3 +381,85 @@ def budget_transfer_functions_delete(
     session.delete(row)
     session.flush()
     return Response(status_code=204)
+
+
+# --- results --------------------------------------------------------------------------------------------
+
+
+def _result(session: Any, row: BudgetResult) -> BudgetResultRead:
+    stale = analysis.stale_versions(session, row.version_ids)
+    return BudgetResultRead(
+        id=row.id,
+        job_id=row.job_id,
+        scenario_id=row.scenario_id,
+        transfer_function_id=row.transfer_function_id,
+        verdict=row.verdict,
+        draft=row.draft,
+        stale=bool(stale),
+        stale_versions=stale,
+        params=row.params,
+        inputs=row.inputs,
+        software_version=row.software_version,
+        summary=row.summary,
+        result_sha256=row.result_sha256,
+        result_size_bytes=row.result_size_bytes,
+        created_at=row.created_at,
+    )
+
+
+@router.get("/results")
+def budget_results_list(access: BudgetReader, session: SessionDep, page: PageDep) -> BudgetResultPage:
+    """The project's budget results (one per finished ``budget.analyse`` job), oldest first; each says
+    whether a model version it used has been superseded since (``stale``)."""
+    rows, total = service.list_results(session=session, project_id=access.project.id, page=page)
+    return BudgetResultPage.of([_result(session, r) for r in rows], total=total, **page.model_dump())
+
+
+@router.get("/results/{budget_result_id}")
+def budget_results_get(row: ReadableResult, session: SessionDep) -> BudgetResultRead:
+    """One budget result: verdict per output and metric, contributions, allocation scales, the speed
+    sweep, the configuration it used and its provenance."""
+    return _result(session, row)
+
+
+@router.get(
+    "/results/{budget_result_id}/data",
+    response_class=Response,
+    responses={
+        200: {
+            "content": {"application/x-hdf5": {}, "text/csv": {}},
+            "description": "HDF5: every array (PSD per source and total, cumulative RMS, lines, sweep); CSV: "
+            "one row per frequency (total PSD and cumulative RMS per output)",
+        }
+    },
+)
+def budget_results_data(
+    row: ReadableResult,
+    blobs: BlobStoreDep,
+    format: Annotated[Literal["hdf5", "csv"], Query(description="hdf5 (all arrays) or csv")] = "hdf5",
+) -> Response:
+    """The result's arrays, as the stored HDF5 or as CSV."""
+    raw = blobs.open(row.result_sha256).read()
+    if format == "hdf5":
+        return Response(
+            raw,
+            media_type="application/x-hdf5",
+            headers={"Content-Disposition": f'attachment; filename="budget-{row.id}.h5"'},
+        )
+    import h5py
+
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    with h5py.File(io.BytesIO(raw), "r") as f:
+        outputs = [v.decode() if isinstance(v, bytes) else str(v) for v in f["outputs"][()]]
+        freq, psd, cum = f["f_hz"][()], f["psd_total"][()], f["cumulative_rms"][()]
+    writer.writerow(["f_hz", *(f"psd_{o}" for o in outputs), *(f"cumulative_rms_{o}" for o in outputs)])
+    for k, fk in enumerate(freq):
+        writer.writerow(
+            [repr(float(fk)), *(repr(float(v)) for v in psd[k]), *(repr(float(v)) for v in cum[k])]
+        )
+    return Response(
+        out.getvalue(),
+        media_type="text/csv; charset=utf-8",
+        headers={"Content-Disposition": f'attachment; filename="budget-{row.id}.csv"'},
+    )

@@ -21,6 +21,7 @@ from dmhub.budget import schemas, transfer_files
 from dmhub.budget.models import (
     BudgetEvaluationPoint,
     BudgetInstallation,
+    BudgetResult,
     BudgetScenario,
     BudgetTransferFunction,
 )
@@ -456,3 +457,9 @@ def store_transfer_function(
 def load_transfer_function(blobs: BlobStore, row: BudgetTransferFunction) -> transfer_files.TransferData:
     with blobs.open(row.sha256) as fh:
         return transfer_files.from_hdf5_bytes(fh.read())
+
+
+def list_results(
+    *, session: Session, project_id: uuid.UUID, page: PageQuery
+) -> tuple[list[BudgetResult], int]:
+    return _page(session, BudgetResult, project_id, page)

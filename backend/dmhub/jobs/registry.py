@@ -40,7 +40,12 @@ if TYPE_CHECKING:
 log = logging.getLogger("dmhub.jobs")
 
 # Modules that register job kinds when imported; the analyses add theirs here.
-JOB_MODULES: tuple[str, ...] = ("dmhub.analyses.kinds", "dmhub.compliance.kinds", "dmhub.dynamics.kinds")
+JOB_MODULES: tuple[str, ...] = (
+    "dmhub.analyses.kinds",
+    "dmhub.compliance.kinds",
+    "dmhub.dynamics.kinds",
+    "dmhub.budget.kinds",
+)
 
 
 class JobCancelled(Exception):
