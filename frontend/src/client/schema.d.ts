@@ -2234,6 +2234,278 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/projects/{project_id}/budget/installations": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * The project's installations
+         * @description The project's installations (sources on the spacecraft), oldest first, each with the model version
+         *     an analysis would use now.
+         */
+        get: operations["budget_installations_list"];
+        put?: never;
+        /**
+         * An installation: a model
+         * @description An installation: a model (its approved version, or a version chosen explicitly), the interface
+         *     point and the orientation (a proper rotation matrix or Euler angles; 422 otherwise).
+         */
+        post: operations["budget_installations_create"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/budget/installations/{installation_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * One installation
+         * @description One installation.
+         */
+        get: operations["budget_installations_get"];
+        put?: never;
+        post?: never;
+        /**
+         * Delete an installation that no scenario names (409 otherwise)
+         * @description Delete an installation that no scenario names (409 otherwise).
+         */
+        delete: operations["budget_installations_delete"];
+        options?: never;
+        head?: never;
+        /**
+         * Edit an installation (results keep the inputs they were computed from)
+         * @description Edit an installation (results keep the inputs they were computed from).
+         */
+        patch: operations["budget_installations_update"];
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/budget/scenarios": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * The project's operating scenarios, oldest first
+         * @description The project's operating scenarios, oldest first.
+         */
+        get: operations["budget_scenarios_list"];
+        put?: never;
+        /**
+         * An operating scenario: per installation on/off, a speed or a speed range with its step, a duty
+         * @description An operating scenario: per installation on/off, a speed or a speed range with its step, a duty.
+         */
+        post: operations["budget_scenarios_create"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/budget/scenarios/{scenario_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * One operating scenario
+         * @description One operating scenario.
+         */
+        get: operations["budget_scenarios_get"];
+        put?: never;
+        post?: never;
+        /**
+         * Delete an operating scenario (its results stay, without the link)
+         * @description Delete an operating scenario (its results stay, without the link).
+         */
+        delete: operations["budget_scenarios_delete"];
+        options?: never;
+        head?: never;
+        /**
+         * Edit an operating scenario
+         * @description Edit an operating scenario.
+         */
+        patch: operations["budget_scenarios_update"];
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/budget/points": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * The project's evaluation points with their outputs and requirements, oldest first
+         * @description The project's evaluation points with their outputs and requirements, oldest first.
+         */
+        get: operations["budget_points_list"];
+        put?: never;
+        /**
+         * An evaluation point: outputs
+         * @description An evaluation point: outputs (line-of-sight angles in rad, accelerations in m/s²), each with its
+         *     pointing-stability requirements (metric, window, limit).
+         */
+        post: operations["budget_points_create"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/budget/points/{point_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * One evaluation point
+         * @description One evaluation point.
+         */
+        get: operations["budget_points_get"];
+        put?: never;
+        post?: never;
+        /**
+         * Delete an evaluation point
+         * @description Delete an evaluation point.
+         */
+        delete: operations["budget_points_delete"];
+        options?: never;
+        head?: never;
+        /**
+         * Edit an evaluation point
+         * @description Edit an evaluation point.
+         */
+        patch: operations["budget_points_update"];
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/budget/transfer-functions": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * The project's transfer functions, oldest first
+         * @description The project's transfer functions, oldest first.
+         */
+        get: operations["budget_transfer_functions_list"];
+        put?: never;
+        /**
+         * Upload H(f) from each installation's 6 DOF to each evaluation output
+         * @description Upload H(f) from each installation's 6 DOF to each evaluation output (multipart: ``file``, ``name``,
+         *     ``description``, ``uff_nodes``): HDF5, MAT or UFF 58, optionally with ˢM(f) and ᴰM(f). Checked against
+         *     the configuration — inputs 6 × installations, outputs the evaluation outputs, units (output unit)/(N or
+         *     N m), a finite increasing grid — each refusal a 422 naming the field.
+         */
+        post: operations["budget_transfer_functions_create"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/budget/transfer-functions/{transfer_function_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * One transfer function: its grid, outputs, inputs, units and content hash
+         * @description One transfer function: its grid, outputs, inputs, units and content hash.
+         */
+        get: operations["budget_transfer_functions_get"];
+        put?: never;
+        post?: never;
+        /**
+         * Delete a transfer function (results computed with it keep its hash in their provenance)
+         * @description Delete a transfer function (results computed with it keep its hash in their provenance).
+         */
+        delete: operations["budget_transfer_functions_delete"];
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/budget/results": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * The project's budget results (one per finished `budget.analyse` job), oldest first
+         * @description The project's budget results (one per finished ``budget.analyse`` job), oldest first; each says
+         *     whether a model version it used has been superseded since (``stale``).
+         */
+        get: operations["budget_results_list"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/budget/results/{budget_result_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * One budget result: verdict per output and metric
+         * @description One budget result: verdict per output and metric, contributions, allocation scales, the speed
+         *     sweep, the configuration it used and its provenance.
+         */
+        get: operations["budget_results_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/budget/results/{budget_result_id}/data": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * The result's arrays, as the stored HDF5 or as CSV
+         * @description The result's arrays, as the stored HDF5 or as CSV.
+         */
+        get: operations["budget_results_data"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/transitions": {
         parameters: {
             query?: never;
@@ -3192,6 +3464,82 @@ export interface components {
              * @description multiple h of the shaft speed
              */
             order: number;
+        };
+        /** BudgetResultPage */
+        BudgetResultPage: {
+            /** Items */
+            items: components["schemas"]["BudgetResultRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
+        };
+        /** BudgetResultRead */
+        BudgetResultRead: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /** Job Id */
+            job_id: string | null;
+            /** Scenario Id */
+            scenario_id: string | null;
+            /** Transfer Function Id */
+            transfer_function_id: string | null;
+            /** Verdict */
+            verdict: string;
+            /**
+             * Draft
+             * @description a draft (not approved) model version was used
+             */
+            draft: boolean;
+            /**
+             * Stale
+             * @description a model version it used has been superseded since
+             */
+            stale: boolean;
+            /** Stale Versions */
+            stale_versions: string[];
+            /** Params */
+            params: {
+                [key: string]: unknown;
+            };
+            /** Inputs */
+            inputs: {
+                [key: string]: unknown;
+            }[];
+            /** Software Version */
+            software_version: string;
+            /** Summary */
+            summary: {
+                [key: string]: unknown;
+            };
+            /** Result Sha256 */
+            result_sha256: string;
+            /** Result Size Bytes */
+            result_size_bytes: number;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
         };
         /** CampaignCreate */
         CampaignCreate: {
@@ -4682,6 +5030,31 @@ export interface components {
             /** Properties */
             properties?: (components["schemas"]["WheelProperties"] | components["schemas"]["GyroProperties"] | components["schemas"]["CryocoolerProperties"] | components["schemas"]["DriveProperties"] | components["schemas"]["OtherProperties"]) | null;
         };
+        /** EulerAngles */
+        EulerAngles: {
+            /**
+             * Roll Deg
+             * @default 0
+             */
+            roll_deg: number;
+            /**
+             * Pitch Deg
+             * @default 0
+             */
+            pitch_deg: number;
+            /**
+             * Yaw Deg
+             * @default 0
+             */
+            yaw_deg: number;
+            /**
+             * Order
+             * @description intrinsic rotation order (ZYX: yaw, then pitch, then roll)
+             * @default ZYX
+             * @enum {string}
+             */
+            order: "ZYX" | "XYZ" | "ZXY" | "YXZ" | "XZY" | "YZX";
+        };
         /** EvaluateRead */
         EvaluateRead: {
             /** Kind */
@@ -4797,6 +5170,97 @@ export interface components {
             source_kind: string;
             /** Conversions */
             conversions: string[];
+        };
+        /** EvaluationOutput */
+        EvaluationOutput: {
+            /**
+             * Name
+             * @description e.g. los_x; the transfer function's output is '<point>.<name>'
+             */
+            name: string;
+            /**
+             * Quantity
+             * @enum {string}
+             */
+            quantity: "los_angle" | "acceleration";
+            /**
+             * Unit
+             * @description rad for los_angle, m/s^2 for acceleration
+             * @enum {string}
+             */
+            unit: "rad" | "m/s^2";
+            /** Requirements */
+            requirements?: components["schemas"]["StabilityRequirement"][];
+        };
+        /** EvaluationPointCreate */
+        EvaluationPointCreate: {
+            /** Name */
+            name: string;
+            /**
+             * Description
+             * @default
+             */
+            description: string;
+            /** Outputs */
+            outputs: components["schemas"]["EvaluationOutput"][];
+        };
+        /** EvaluationPointPage */
+        EvaluationPointPage: {
+            /** Items */
+            items: components["schemas"]["EvaluationPointRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
+        };
+        /** EvaluationPointRead */
+        EvaluationPointRead: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /** Name */
+            name: string;
+            /** Description */
+            description: string;
+            /** Outputs */
+            outputs: components["schemas"]["EvaluationOutput"][];
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /**
+             * Updated At
+             * Format: date-time
+             */
+            updated_at: string;
+        };
+        /** EvaluationPointUpdate */
+        EvaluationPointUpdate: {
+            /** Name */
+            name?: string | null;
+            /** Description */
+            description?: string | null;
+            /** Outputs */
+            outputs?: components["schemas"]["EvaluationOutput"][] | null;
         };
         /**
          * ExportedConditions
@@ -5031,6 +5495,151 @@ export interface components {
             id: string;
             /** Sha256 */
             sha256: string;
+        };
+        /** InstallationCreate */
+        InstallationCreate: {
+            /**
+             * Label
+             * @description unique in the project; names the input DOFs of a transfer function
+             */
+            label: string;
+            /**
+             * Group
+             * @description identical units share a group (the four wheels: 'RWA')
+             * @default
+             */
+            group: string;
+            /**
+             * Model Id
+             * Format: uuid
+             * @description the disturbance model of the source
+             */
+            model_id: string;
+            /**
+             * Model Version Id
+             * @description a version of that model; null: its approved version when the analysis runs. A version that is not approved is used as chosen and flagged draft in every result
+             */
+            model_version_id?: string | null;
+            /**
+             * Position M
+             * @description the interface point r in the spacecraft frame [m]
+             * @default [
+             *       0,
+             *       0,
+             *       0
+             *     ]
+             */
+            position_m: [
+                number,
+                number,
+                number
+            ];
+            /**
+             * Rotation
+             * @description R, interface → spacecraft frame (rows; proper: det +1, orthonormal to 1e-9)
+             */
+            rotation?: number[][] | null;
+            /** @description R as Euler angles instead of a matrix */
+            euler_deg?: components["schemas"]["EulerAngles"] | null;
+            /**
+             * Description
+             * @default
+             */
+            description: string;
+        };
+        /** InstallationPage */
+        InstallationPage: {
+            /** Items */
+            items: components["schemas"]["InstallationRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
+        };
+        /** InstallationRead */
+        InstallationRead: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /** Label */
+            label: string;
+            /** Group */
+            group: string;
+            /**
+             * Model Id
+             * Format: uuid
+             */
+            model_id: string;
+            /** Model Name */
+            model_name: string;
+            /**
+             * Equipment Id
+             * Format: uuid
+             */
+            equipment_id: string;
+            /**
+             * Model Version Id
+             * @description the version chosen; null: the approved one
+             */
+            model_version_id: string | null;
+            /** @description the version the analysis would use now; null when the model has no approved version */
+            version: components["schemas"]["ResolvedVersion"] | null;
+            /** Position M */
+            position_m: number[];
+            /** Rotation */
+            rotation: number[][];
+            /** Description */
+            description: string;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /**
+             * Updated At
+             * Format: date-time
+             */
+            updated_at: string;
+        };
+        /** InstallationUpdate */
+        InstallationUpdate: {
+            /** Label */
+            label?: string | null;
+            /** Group */
+            group?: string | null;
+            /** Model Id */
+            model_id?: string | null;
+            /** Model Version Id */
+            model_version_id?: string | null;
+            /** Position M */
+            position_m?: [
+                number,
+                number,
+                number
+            ] | null;
+            /** Rotation */
+            rotation?: number[][] | null;
+            euler_deg?: components["schemas"]["EulerAngles"] | null;
+            /** Description */
+            description?: string | null;
         };
         /**
          * InterfaceFrame
@@ -5384,7 +5993,7 @@ export interface components {
          * @description Start a job. ``params`` are checked against the kind's parameter model before anything is
          *         created: a bad one answers 422 naming the field (``["body", "params", "overlap"]``).
          */
-        JobCreate: components["schemas"]["ComplianceJobCreate"] | components["schemas"]["DynamicsEvaluateJobCreate"] | components["schemas"]["GyroValidityJobCreate"] | components["schemas"]["LinesJobCreate"] | components["schemas"]["SpectrogramJobCreate"] | components["schemas"]["SpectrumJobCreate"] | components["schemas"]["StatisticsJobCreate"] | components["schemas"]["TransferJobCreate"] | components["schemas"]["WaterfallJobCreate"] | components["schemas"]["WheelFitJobCreate"];
+        JobCreate: components["schemas"]["analyseJobCreate"] | components["schemas"]["ComplianceJobCreate"] | components["schemas"]["DynamicsEvaluateJobCreate"] | components["schemas"]["GyroValidityJobCreate"] | components["schemas"]["LinesJobCreate"] | components["schemas"]["SpectrogramJobCreate"] | components["schemas"]["SpectrumJobCreate"] | components["schemas"]["StatisticsJobCreate"] | components["schemas"]["TransferJobCreate"] | components["schemas"]["WaterfallJobCreate"] | components["schemas"]["WheelFitJobCreate"];
         /**
          * JobKindPage
          * @description A page of job kinds.
@@ -6691,6 +7300,25 @@ export interface components {
                 [key: string]: unknown;
             }[] | null;
         };
+        /** ResolvedVersion */
+        ResolvedVersion: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /** Number */
+            number: number;
+            /** State */
+            state: string;
+            /** Content Sha256 */
+            content_sha256: string;
+            /**
+             * Draft
+             * @description true when the version used is not an approved one
+             */
+            draft: boolean;
+        };
         /** ReviewCommentRead */
         ReviewCommentRead: {
             /**
@@ -6913,6 +7541,118 @@ export interface components {
             background_after_id?: string | null;
             /** Notes */
             notes?: string | null;
+        };
+        /** ScenarioCreate */
+        ScenarioCreate: {
+            /** Name */
+            name: string;
+            /**
+             * Description
+             * @default
+             */
+            description: string;
+            /** Entries */
+            entries: components["schemas"]["ScenarioEntry"][];
+        };
+        /** ScenarioEntry */
+        ScenarioEntry: {
+            /**
+             * Installation Id
+             * Format: uuid
+             */
+            installation_id: string;
+            /**
+             * On
+             * @default true
+             */
+            on: boolean;
+            /**
+             * Speed Rpm
+             * @description a constant speed
+             */
+            speed_rpm?: number | null;
+            /**
+             * Speed Range Rpm
+             * @description a speed range swept from the first to the second speed
+             */
+            speed_range_rpm?: [
+                number,
+                number
+            ] | null;
+            /**
+             * Speed Step Rpm
+             * @description the step of the range's grid
+             */
+            speed_step_rpm?: number | null;
+            /**
+             * Duty
+             * @description fraction of the time the source runs (reported; a source that is on counts in full, the worst case over a window)
+             * @default 1
+             */
+            duty: number;
+        };
+        /** ScenarioPage */
+        ScenarioPage: {
+            /** Items */
+            items: components["schemas"]["ScenarioRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
+        };
+        /** ScenarioRead */
+        ScenarioRead: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /** Name */
+            name: string;
+            /** Description */
+            description: string;
+            /** Entries */
+            entries: components["schemas"]["ScenarioEntry"][];
+            /**
+             * Sweep Points
+             * @description speed combinations the analysis evaluates (1 without a range)
+             */
+            sweep_points: number;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /**
+             * Updated At
+             * Format: date-time
+             */
+            updated_at: string;
+        };
+        /** ScenarioUpdate */
+        ScenarioUpdate: {
+            /** Name */
+            name?: string | null;
+            /** Description */
+            description?: string | null;
+            /** Entries */
+            entries?: components["schemas"]["ScenarioEntry"][] | null;
         };
         /** SectionDiff */
         SectionDiff: {
@@ -7182,6 +7922,30 @@ export interface components {
             axis_margin_db: {
                 [key: string]: number | null;
             };
+        };
+        /** StabilityRequirement */
+        StabilityRequirement: {
+            /**
+             * Metric
+             * @description rms: the whole band; windowed_mean over T_d (sinc²); jitter within T_j (1 − sinc²); stability over T_s (4 sin²); windowed_stability over T_s of means over T_d
+             * @enum {string}
+             */
+            metric: "rms" | "windowed_mean" | "jitter" | "stability" | "windowed_stability";
+            /**
+             * Window S
+             * @description T_d, T_j or T_s [s] (not for rms)
+             */
+            window_s?: number | null;
+            /**
+             * Averaging Window S
+             * @description T_d of windowed_stability [s]
+             */
+            averaging_window_s?: number | null;
+            /**
+             * Limit
+             * @description the largest RMS allowed, in the output's unit (1 µrad: 1e-6)
+             */
+            limit: number;
         };
         /** StaticMassRead */
         StaticMassRead: {
@@ -7536,6 +8300,90 @@ export interface components {
          * @enum {string}
          */
         TokenScope: "read" | "read-write";
+        /** TransferFunctionPage */
+        TransferFunctionPage: {
+            /** Items */
+            items: components["schemas"]["TransferFunctionRead"][];
+            /**
+             * Total
+             * @description matching rows in all pages
+             */
+            total: number;
+            /**
+             * Limit
+             * @description the page size asked for
+             */
+            limit: number;
+            /**
+             * Offset
+             * @description rows skipped before this page
+             */
+            offset: number;
+            /**
+             * Next
+             * @description the `offset` of the next page; null on the last page
+             */
+            next: number | null;
+        };
+        /** TransferFunctionRead */
+        TransferFunctionRead: {
+            /**
+             * Id
+             * Format: uuid
+             */
+            id: string;
+            /** Name */
+            name: string;
+            /** Description */
+            description: string;
+            /**
+             * Source Format
+             * @description hdf5, mat or uff
+             */
+            source_format: string;
+            /** Filename */
+            filename: string;
+            /**
+             * Sha256
+             * @description SHA-256 of the stored canonical HDF5
+             */
+            sha256: string;
+            /** Size Bytes */
+            size_bytes: number;
+            /** N Freq */
+            n_freq: number;
+            /** F Min Hz */
+            f_min_hz: number;
+            /** F Max Hz */
+            f_max_hz: number;
+            /**
+             * Outputs
+             * @description '<point>.<output>', H's rows
+             */
+            outputs: string[];
+            /**
+             * Inputs
+             * @description '<label>.<DOF>', H's columns
+             */
+            inputs: string[];
+            /** Units */
+            units: string[][];
+            /**
+             * Has Structure Mass
+             * @description ˢM(f) was uploaded
+             */
+            has_structure_mass: boolean;
+            /**
+             * Has Source Mass
+             * @description ᴰM(f) was uploaded
+             */
+            has_source_mass: boolean;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+        };
         /**
          * TransitionPage
          * @description A page of a version's transitions.
@@ -8468,6 +9316,48 @@ export interface components {
             }[];
         } & {
             [key: string]: unknown;
+        };
+        /**
+         * BudgetParams
+         * @description Parameters of the ``budget.analyse`` job.
+         */
+        BudgetParams: {
+            /**
+             * Scenario Id
+             * Format: uuid
+             */
+            scenario_id: string;
+            /**
+             * Transfer Function Id
+             * Format: uuid
+             */
+            transfer_function_id: string;
+            /**
+             * Summation
+             * @description lines at one frequency from sources of identical speed (one group): worst-case coherent Σ|A| or power √Σ|A|²; different frequencies and independent sources always add in power
+             * @default power
+             * @enum {string}
+             */
+            summation: "coherent_worst" | "power";
+            /**
+             * Coupling
+             * @description none: y = Σ H_i T_i W_i; dynamic_mass: eq. 6.4-1 with the uploaded ˢM and ᴰM
+             * @default none
+             * @enum {string}
+             */
+            coupling: "none" | "dynamic_mass";
+            /**
+             * F Min Hz
+             * @description lower end of the band (default: the transfer function's)
+             * @default null
+             */
+            f_min_hz: number | null;
+            /**
+             * F Max Hz
+             * @description upper end of the band (default: the transfer function's)
+             * @default null
+             */
+            f_max_hz: number | null;
         };
         /**
          * ComplianceJobCreate
@@ -9997,6 +10887,19 @@ export interface components {
              * @description radial torque channels whose 1N lines give U_d (those present are used)
              */
             dynamic_imbalance_components?: string[];
+        };
+        /**
+         * Budget.analyseJobCreate
+         * @description Start a 'budget.analyse' job. a scenario of the spacecraft configuration through a transfer function: response spectra per source and total, cumulative RMS, pointing metrics and verdicts, contributions, allocation scales, jitter against speed
+         */
+        analyseJobCreate: {
+            /**
+             * @description the job kind (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            kind: "budget.analyse";
+            /** @description a scenario of the spacecraft configuration through a transfer function: response spectra per source and total, cumulative RMS, pointing metrics and verdicts, contributions, allocation scales, jitter against speed */
+            params: components["schemas"]["BudgetParams"];
         };
     };
     responses: never;
@@ -19807,6 +20710,1670 @@ export interface operations {
                     "application/json": {
                         [key: string]: unknown;
                     };
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_installations_list: {
+        parameters: {
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["InstallationPage"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_installations_create: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["InstallationCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["InstallationRead"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description the object's current state does not allow this */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_installations_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                installation_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["InstallationRead"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_installations_delete: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                installation_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            204: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description the object's current state does not allow this */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_installations_update: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                installation_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["InstallationUpdate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["InstallationRead"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description the object's current state does not allow this */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_scenarios_list: {
+        parameters: {
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ScenarioPage"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_scenarios_create: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ScenarioCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ScenarioRead"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description the object's current state does not allow this */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_scenarios_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                scenario_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ScenarioRead"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_scenarios_delete: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                scenario_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            204: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description the object's current state does not allow this */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_scenarios_update: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                scenario_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ScenarioUpdate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ScenarioRead"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description the object's current state does not allow this */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_points_list: {
+        parameters: {
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["EvaluationPointPage"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_points_create: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["EvaluationPointCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["EvaluationPointRead"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description the object's current state does not allow this */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_points_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                point_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["EvaluationPointRead"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_points_delete: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                point_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            204: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description the object's current state does not allow this */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_points_update: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                point_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["EvaluationPointUpdate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["EvaluationPointRead"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description the object's current state does not allow this */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_transfer_functions_list: {
+        parameters: {
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["TransferFunctionPage"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_transfer_functions_create: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "multipart/form-data": {
+                    /**
+                     * Format: binary
+                     * @description HDF5, MAT or UFF 58
+                     */
+                    file: string;
+                    name: string;
+                    /** @default  */
+                    description?: string;
+                    /** @description UFF only, JSON: {"inputs": {"<node>": "<label>"}, "outputs": {"<node>:<dir>": "<point>.<output>"}} */
+                    uff_nodes?: string;
+                };
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["TransferFunctionRead"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description the object's current state does not allow this */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description the request or the file is larger than a limit of this server (the detail names it) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description the file's type is not one this operation takes */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_transfer_functions_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                transfer_function_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["TransferFunctionRead"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_transfer_functions_delete: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                transfer_function_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            204: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description the object's current state does not allow this */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_results_list: {
+        parameters: {
+            query?: {
+                /** @description rows to return, 1 … 500 */
+                limit?: number;
+                /** @description rows to skip (the `next` of the previous page) */
+                offset?: number;
+            };
+            header?: never;
+            path: {
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["BudgetResultPage"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_results_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                budget_result_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["BudgetResultRead"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    budget_results_data: {
+        parameters: {
+            query?: {
+                /** @description hdf5 (all arrays) or csv */
+                format?: "hdf5" | "csv";
+            };
+            header?: never;
+            path: {
+                budget_result_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description HDF5: every array (PSD per source and total, cumulative RMS, lines, sweep); CSV: one row per frequency (total PSD and cumulative RMS per output) */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/x-hdf5": unknown;
+                    "text/csv": unknown;
                 };
             };
             /** @description not signed in (no session, or an unknown, expired or revoked token) */

@@ -5,7 +5,7 @@ wrench at the spacecraft reference point to the outputs (the demo's analytic str
 
 ``B`` (n, 6) maps the reference wrench (Fx, Fy, Fz, Mx, My, Mz) [N, N·m] to the generalised forces of the
 n degrees of freedom, ``C`` (m, n) the displacements to the outputs (a line-of-sight angle [rad] per rad
-or per m). The undamped modes are the generalised eigenproblem K·φ = ω²·M·φ (scipy.linalg.eigh).
+or per m). The undamped modes are the eigenvalues ω² of M⁻¹·K (K·φ = ω²·M·φ).
 """
 
 from __future__ import annotations
@@ -13,7 +13,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
 
 FloatArray = NDArray[np.float64]
@@ -43,7 +42,7 @@ class LumpedStructure:
 
     def natural_frequencies_hz(self) -> FloatArray:
         """The undamped natural frequencies [Hz], ascending."""
-        eig = scipy.linalg.eigh(self.stiffness, self.mass, eigvals_only=True)
+        eig = np.sort(np.real(np.linalg.eigvals(np.linalg.solve(self.mass, self.stiffness))))
         return np.asarray(np.sqrt(np.clip(eig, 0.0, None)) / (2.0 * np.pi), dtype=np.float64)
 
     def frf(self, f_hz: ArrayLike) -> ComplexArray:

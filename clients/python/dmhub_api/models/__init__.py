@@ -56,6 +56,17 @@ from .bearing_frequencies_read import BearingFrequenciesRead
 from .bearing_frequencies_read_rotating_ring import BearingFrequenciesReadRotatingRing
 from .bearing_line_read import BearingLineRead
 from .bearing_rotating_ring import BearingRotatingRing
+from .budget_analyse_job_create import BudgetAnalyseJobCreate
+from .budget_params import BudgetParams
+from .budget_params_coupling import BudgetParamsCoupling
+from .budget_params_summation import BudgetParamsSummation
+from .budget_result_page import BudgetResultPage
+from .budget_result_read import BudgetResultRead
+from .budget_result_read_inputs_item import BudgetResultReadInputsItem
+from .budget_result_read_params import BudgetResultReadParams
+from .budget_result_read_summary import BudgetResultReadSummary
+from .budget_results_data_format import BudgetResultsDataFormat
+from .budget_transfer_functions_create_body import BudgetTransferFunctionsCreateBody
 from .campaign_create import CampaignCreate
 from .campaign_create_method import CampaignCreateMethod
 from .campaign_page import CampaignPage
@@ -200,6 +211,8 @@ from .equipment_read_kind import EquipmentReadKind
 from .equipment_update import EquipmentUpdate
 from .equipment_update_build_type_0 import EquipmentUpdateBuildType0
 from .etg_parameters_body import EtgParametersBody
+from .euler_angles import EulerAngles
+from .euler_angles_order import EulerAnglesOrder
 from .evaluate_read import EvaluateRead
 from .evaluate_request import EvaluateRequest
 from .evaluate_request_output import EvaluateRequestOutput
@@ -208,6 +221,13 @@ from .evaluate_request_representation import EvaluateRequestRepresentation
 from .evaluated_axis import EvaluatedAxis
 from .evaluated_axis_basis import EvaluatedAxisBasis
 from .evaluated_axis_quantity import EvaluatedAxisQuantity
+from .evaluation_output import EvaluationOutput
+from .evaluation_output_quantity import EvaluationOutputQuantity
+from .evaluation_output_unit import EvaluationOutputUnit
+from .evaluation_point_create import EvaluationPointCreate
+from .evaluation_point_page import EvaluationPointPage
+from .evaluation_point_read import EvaluationPointRead
+from .evaluation_point_update import EvaluationPointUpdate
 from .exported_conditions import ExportedConditions
 from .exported_conditions_units_type_0 import ExportedConditionsUnitsType0
 from .field_change import FieldChange
@@ -227,6 +247,10 @@ from .inbox_item import InboxItem
 from .inbox_read import InboxRead
 from .ingest_options import IngestOptions
 from .input_read import InputRead
+from .installation_create import InstallationCreate
+from .installation_page import InstallationPage
+from .installation_read import InstallationRead
+from .installation_update import InstallationUpdate
 from .interface_frame import InterfaceFrame
 from .interface_request import InterfaceRequest
 from .interface_request_method import InterfaceRequestMethod
@@ -370,6 +394,7 @@ from .requirement_set_update import RequirementSetUpdate
 from .requirement_set_update_lines_type_0_item import RequirementSetUpdateLinesType0Item
 from .requirements_envelope_scale import RequirementsEnvelopeScale
 from .requirements_list_item_type_0 import RequirementsListItemType0
+from .resolved_version import ResolvedVersion
 from .review_comment_read import ReviewCommentRead
 from .review_thread_page import ReviewThreadPage
 from .review_thread_read import ReviewThreadRead
@@ -384,6 +409,11 @@ from .run_page import RunPage
 from .run_read import RunRead
 from .run_read_role import RunReadRole
 from .run_update import RunUpdate
+from .scenario_create import ScenarioCreate
+from .scenario_entry import ScenarioEntry
+from .scenario_page import ScenarioPage
+from .scenario_read import ScenarioRead
+from .scenario_update import ScenarioUpdate
 from .section_diff import SectionDiff
 from .sensitivity import Sensitivity
 from .sensitivity_axis import SensitivityAxis
@@ -412,6 +442,8 @@ from .spectrum_summary_amplitude_scaling_type_0 import (
 from .spectrum_summary_kind import SpectrumSummaryKind
 from .speed_sweep_row import SpeedSweepRow
 from .speed_sweep_row_axis_margin_db import SpeedSweepRowAxisMarginDb
+from .stability_requirement import StabilityRequirement
+from .stability_requirement_metric import StabilityRequirementMetric
 from .static_mass_read import StaticMassRead
 from .statistics_build import StatisticsBuild
 from .statistics_build_axis_names import StatisticsBuildAxisNames
@@ -432,6 +464,8 @@ from .token_created import TokenCreated
 from .token_page import TokenPage
 from .token_read import TokenRead
 from .token_scope import TokenScope
+from .transfer_function_page import TransferFunctionPage
+from .transfer_function_read import TransferFunctionRead
 from .transfer_job_create import TransferJobCreate
 from .transfer_params import TransferParams
 from .transfer_params_average import TransferParamsAverage
@@ -554,6 +588,17 @@ __all__ = (
     "BearingFrequenciesReadRotatingRing",
     "BearingLineRead",
     "BearingRotatingRing",
+    "BudgetAnalyseJobCreate",
+    "BudgetParams",
+    "BudgetParamsCoupling",
+    "BudgetParamsSummation",
+    "BudgetResultPage",
+    "BudgetResultRead",
+    "BudgetResultReadInputsItem",
+    "BudgetResultReadParams",
+    "BudgetResultReadSummary",
+    "BudgetResultsDataFormat",
+    "BudgetTransferFunctionsCreateBody",
     "CampaignCreate",
     "CampaignCreateMethod",
     "CampaignPage",
@@ -674,6 +719,8 @@ __all__ = (
     "EquipmentUpdate",
     "EquipmentUpdateBuildType0",
     "EtgParametersBody",
+    "EulerAngles",
+    "EulerAnglesOrder",
     "EvaluateRead",
     "EvaluateRequest",
     "EvaluateRequestOutput",
@@ -682,6 +729,13 @@ __all__ = (
     "EvaluatedAxis",
     "EvaluatedAxisBasis",
     "EvaluatedAxisQuantity",
+    "EvaluationOutput",
+    "EvaluationOutputQuantity",
+    "EvaluationOutputUnit",
+    "EvaluationPointCreate",
+    "EvaluationPointPage",
+    "EvaluationPointRead",
+    "EvaluationPointUpdate",
     "ExportedConditions",
     "ExportedConditionsUnitsType0",
     "FieldChange",
@@ -701,6 +755,10 @@ __all__ = (
     "InboxRead",
     "IngestOptions",
     "InputRead",
+    "InstallationCreate",
+    "InstallationPage",
+    "InstallationRead",
+    "InstallationUpdate",
     "InterfaceFrame",
     "InterfaceRequest",
     "InterfaceRequestMethod",
@@ -832,6 +890,7 @@ __all__ = (
     "RequirementSetUpdateLinesType0Item",
     "RequirementsEnvelopeScale",
     "RequirementsListItemType0",
+    "ResolvedVersion",
     "ReviewCommentRead",
     "ReviewThreadPage",
     "ReviewThreadRead",
@@ -844,6 +903,11 @@ __all__ = (
     "RunRead",
     "RunReadRole",
     "RunUpdate",
+    "ScenarioCreate",
+    "ScenarioEntry",
+    "ScenarioPage",
+    "ScenarioRead",
+    "ScenarioUpdate",
     "SectionDiff",
     "Sensitivity",
     "SensitivityAxis",
@@ -870,6 +934,8 @@ __all__ = (
     "SpectrumSummaryKind",
     "SpeedSweepRow",
     "SpeedSweepRowAxisMarginDb",
+    "StabilityRequirement",
+    "StabilityRequirementMetric",
     "StaticMassRead",
     "StatisticsBuild",
     "StatisticsBuildAxisNames",
@@ -890,6 +956,8 @@ __all__ = (
     "TokenPage",
     "TokenRead",
     "TokenScope",
+    "TransferFunctionPage",
+    "TransferFunctionRead",
     "TransferJobCreate",
     "TransferParams",
     "TransferParamsAverage",

@@ -7,6 +7,7 @@ import httpx
 
 from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...models.budget_analyse_job_create import BudgetAnalyseJobCreate
 from ...models.compliance_job_create import ComplianceJobCreate
 from ...models.dynamics_evaluate_job_create import DynamicsEvaluateJobCreate
 from ...models.gyro_validity_job_create import GyroValidityJobCreate
@@ -25,7 +26,8 @@ from ...types import UNSET, Response, Unset
 def _get_kwargs(
     project_id: UUID,
     *,
-    body: ComplianceJobCreate
+    body: BudgetAnalyseJobCreate
+    | ComplianceJobCreate
     | DynamicsEvaluateJobCreate
     | GyroValidityJobCreate
     | LinesJobCreate
@@ -49,7 +51,8 @@ def _get_kwargs(
     }
 
     if (
-        isinstance(body, ComplianceJobCreate)
+        isinstance(body, BudgetAnalyseJobCreate)
+        or isinstance(body, ComplianceJobCreate)
         or isinstance(body, DynamicsEvaluateJobCreate)
         or isinstance(body, GyroValidityJobCreate)
         or isinstance(body, LinesJobCreate)
@@ -133,7 +136,8 @@ def sync_detailed(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-    body: ComplianceJobCreate
+    body: BudgetAnalyseJobCreate
+    | ComplianceJobCreate
     | DynamicsEvaluateJobCreate
     | GyroValidityJobCreate
     | LinesJobCreate
@@ -154,10 +158,10 @@ def sync_detailed(
         project_id (UUID):
         idempotency_key (None | str | Unset): retrying a request with the same key returns the job
             it started instead of a new one
-        body (ComplianceJobCreate | DynamicsEvaluateJobCreate | GyroValidityJobCreate |
-            LinesJobCreate | SpectrogramJobCreate | SpectrumJobCreate | StatisticsJobCreate |
-            TransferJobCreate | WaterfallJobCreate | WheelFitJobCreate): Start a job. ``params`` are
-            checked against the kind's parameter model before anything is
+        body (BudgetAnalyseJobCreate | ComplianceJobCreate | DynamicsEvaluateJobCreate |
+            GyroValidityJobCreate | LinesJobCreate | SpectrogramJobCreate | SpectrumJobCreate |
+            StatisticsJobCreate | TransferJobCreate | WaterfallJobCreate | WheelFitJobCreate): Start a
+            job. ``params`` are checked against the kind's parameter model before anything is
                 created: a bad one answers 422 naming the field (``["body", "params", "overlap"]``).
 
     Raises:
@@ -185,7 +189,8 @@ def sync(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-    body: ComplianceJobCreate
+    body: BudgetAnalyseJobCreate
+    | ComplianceJobCreate
     | DynamicsEvaluateJobCreate
     | GyroValidityJobCreate
     | LinesJobCreate
@@ -206,10 +211,10 @@ def sync(
         project_id (UUID):
         idempotency_key (None | str | Unset): retrying a request with the same key returns the job
             it started instead of a new one
-        body (ComplianceJobCreate | DynamicsEvaluateJobCreate | GyroValidityJobCreate |
-            LinesJobCreate | SpectrogramJobCreate | SpectrumJobCreate | StatisticsJobCreate |
-            TransferJobCreate | WaterfallJobCreate | WheelFitJobCreate): Start a job. ``params`` are
-            checked against the kind's parameter model before anything is
+        body (BudgetAnalyseJobCreate | ComplianceJobCreate | DynamicsEvaluateJobCreate |
+            GyroValidityJobCreate | LinesJobCreate | SpectrogramJobCreate | SpectrumJobCreate |
+            StatisticsJobCreate | TransferJobCreate | WaterfallJobCreate | WheelFitJobCreate): Start a
+            job. ``params`` are checked against the kind's parameter model before anything is
                 created: a bad one answers 422 naming the field (``["body", "params", "overlap"]``).
 
     Raises:
@@ -232,7 +237,8 @@ async def asyncio_detailed(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-    body: ComplianceJobCreate
+    body: BudgetAnalyseJobCreate
+    | ComplianceJobCreate
     | DynamicsEvaluateJobCreate
     | GyroValidityJobCreate
     | LinesJobCreate
@@ -253,10 +259,10 @@ async def asyncio_detailed(
         project_id (UUID):
         idempotency_key (None | str | Unset): retrying a request with the same key returns the job
             it started instead of a new one
-        body (ComplianceJobCreate | DynamicsEvaluateJobCreate | GyroValidityJobCreate |
-            LinesJobCreate | SpectrogramJobCreate | SpectrumJobCreate | StatisticsJobCreate |
-            TransferJobCreate | WaterfallJobCreate | WheelFitJobCreate): Start a job. ``params`` are
-            checked against the kind's parameter model before anything is
+        body (BudgetAnalyseJobCreate | ComplianceJobCreate | DynamicsEvaluateJobCreate |
+            GyroValidityJobCreate | LinesJobCreate | SpectrogramJobCreate | SpectrumJobCreate |
+            StatisticsJobCreate | TransferJobCreate | WaterfallJobCreate | WheelFitJobCreate): Start a
+            job. ``params`` are checked against the kind's parameter model before anything is
                 created: a bad one answers 422 naming the field (``["body", "params", "overlap"]``).
 
     Raises:
@@ -282,7 +288,8 @@ async def asyncio(
     project_id: UUID,
     *,
     client: AuthenticatedClient,
-    body: ComplianceJobCreate
+    body: BudgetAnalyseJobCreate
+    | ComplianceJobCreate
     | DynamicsEvaluateJobCreate
     | GyroValidityJobCreate
     | LinesJobCreate
@@ -303,10 +310,10 @@ async def asyncio(
         project_id (UUID):
         idempotency_key (None | str | Unset): retrying a request with the same key returns the job
             it started instead of a new one
-        body (ComplianceJobCreate | DynamicsEvaluateJobCreate | GyroValidityJobCreate |
-            LinesJobCreate | SpectrogramJobCreate | SpectrumJobCreate | StatisticsJobCreate |
-            TransferJobCreate | WaterfallJobCreate | WheelFitJobCreate): Start a job. ``params`` are
-            checked against the kind's parameter model before anything is
+        body (BudgetAnalyseJobCreate | ComplianceJobCreate | DynamicsEvaluateJobCreate |
+            GyroValidityJobCreate | LinesJobCreate | SpectrogramJobCreate | SpectrumJobCreate |
+            StatisticsJobCreate | TransferJobCreate | WaterfallJobCreate | WheelFitJobCreate): Start a
+            job. ``params`` are checked against the kind's parameter model before anything is
                 created: a bad one answers 422 naming the field (``["body", "params", "overlap"]``).
 
     Raises:

@@ -1,0 +1,230 @@
+from http import HTTPStatus
+from typing import Any
+from urllib.parse import quote
+from uuid import UUID
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.evaluation_point_read import EvaluationPointRead
+from ...models.evaluation_point_update import EvaluationPointUpdate
+from ...models.problem import Problem
+from ...types import Response
+
+
+def _get_kwargs(
+    project_id: UUID,
+    point_id: UUID,
+    *,
+    body: EvaluationPointUpdate,
+) -> dict[str, Any]:
+    headers: dict[str, Any] = {}
+
+    _kwargs: dict[str, Any] = {
+        "method": "patch",
+        "url": "/api/v1/projects/{project_id}/budget/points/{point_id}".format(
+            project_id=quote(str(project_id), safe=""),
+            point_id=quote(str(point_id), safe=""),
+        ),
+    }
+
+    _kwargs["json"] = body.to_dict()
+
+    headers["Content-Type"] = "application/json"
+
+    _kwargs["headers"] = headers
+    return _kwargs
+
+
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> EvaluationPointRead | Problem | None:
+    if response.status_code == 200:
+        response_200 = EvaluationPointRead.from_dict(response.json())
+
+        return response_200
+
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = Problem.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 409:
+        response_409 = Problem.from_dict(response.json())
+
+        return response_409
+
+    if response.status_code == 422:
+        response_422 = Problem.from_dict(response.json())
+
+        return response_422
+
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[EvaluationPointRead | Problem]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    project_id: UUID,
+    point_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: EvaluationPointUpdate,
+) -> Response[EvaluationPointRead | Problem]:
+    """Edit an evaluation point
+
+     Edit an evaluation point.
+
+    Args:
+        project_id (UUID):
+        point_id (UUID):
+        body (EvaluationPointUpdate):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[EvaluationPointRead | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        point_id=point_id,
+        body=body,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    project_id: UUID,
+    point_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: EvaluationPointUpdate,
+) -> EvaluationPointRead | Problem | None:
+    """Edit an evaluation point
+
+     Edit an evaluation point.
+
+    Args:
+        project_id (UUID):
+        point_id (UUID):
+        body (EvaluationPointUpdate):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        EvaluationPointRead | Problem
+    """
+
+    return sync_detailed(
+        project_id=project_id,
+        point_id=point_id,
+        client=client,
+        body=body,
+    ).parsed
+
+
+async def asyncio_detailed(
+    project_id: UUID,
+    point_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: EvaluationPointUpdate,
+) -> Response[EvaluationPointRead | Problem]:
+    """Edit an evaluation point
+
+     Edit an evaluation point.
+
+    Args:
+        project_id (UUID):
+        point_id (UUID):
+        body (EvaluationPointUpdate):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[EvaluationPointRead | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        point_id=point_id,
+        body=body,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    project_id: UUID,
+    point_id: UUID,
+    *,
+    client: AuthenticatedClient,
+    body: EvaluationPointUpdate,
+) -> EvaluationPointRead | Problem | None:
+    """Edit an evaluation point
+
+     Edit an evaluation point.
+
+    Args:
+        project_id (UUID):
+        point_id (UUID):
+        body (EvaluationPointUpdate):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        EvaluationPointRead | Problem
+    """
+
+    return (
+        await asyncio_detailed(
+            project_id=project_id,
+            point_id=point_id,
+            client=client,
+            body=body,
+        )
+    ).parsed
