@@ -79,7 +79,8 @@ def test_transforms_compose_like_frames(r1: np.ndarray, r2: np.ndarray, s1: int,
     T(r1, R1)·T(r2, R2) = T(r1 + R1 r2, R1 R2)."""
     R1, R2 = _random_rotation(s1), _random_rotation(s2)
     np.testing.assert_allclose(
-        wrench_transform(r1, R1), wrench_transform(r1, np.eye(3)) @ wrench_transform([0, 0, 0], R1),
+        wrench_transform(r1, R1),
+        wrench_transform(r1, np.eye(3)) @ wrench_transform([0, 0, 0], R1),
         atol=1e-12,
     )
     np.testing.assert_allclose(
