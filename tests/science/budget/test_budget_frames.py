@@ -12,9 +12,11 @@ from dmhub.science.budget import (
     rotation_from_euler_deg,
     rotation_is_proper,
     skew,
+    transform_dynamic_mass,
     wrench_transform,
 )
 from dmhub.science.budget.frames import EULER_ORDERS
+from dmhub.science.mass import static_mass_matrix
 
 vectors = st.lists(st.floats(-10.0, 10.0), min_size=3, max_size=3).map(np.array)
 angles = st.floats(-180.0, 180.0)
@@ -120,3 +122,30 @@ def test_improper_rotations_are_refused() -> None:
         rotation_from_euler_deg(0, 0, 0, order="ZYZ")
     with pytest.raises(ValueError, match="roll"):
         rotation_from_euler_deg(float("nan"), 0, 0)
+
+
+@settings(max_examples=30, deadline=None)
+@given(r=vectors, m=st.floats(0.1, 50.0), seed=st.integers(0, 10_000))
+def test_a_rigid_mass_moves_to_the_static_mass_matrix(r: np.ndarray, m: float, seed: int) -> None:
+    """A rigid body (m, inertia I_C about its centre of mass at r): its mass matrix about the centre of
+    mass, blockdiag(m·E₃, I_C), moved by T·M·Tᵀ with T = T(r, I), is the static mass matrix about the
+    reference point of eq. II.1-38 (``dmhub.science.mass.static_mass_matrix``)."""
+    Q = _random_rotation(seed)
+    I_c = Q @ np.diag([0.3, 0.5, 0.7]) @ Q.T
+    about_cm = np.zeros((6, 6))
+    about_cm[:3, :3] = m * np.eye(3)
+    about_cm[3:, 3:] = I_c
+    moved = transform_dynamic_mass(wrench_transform(r, np.eye(3)), about_cm)
+    expected = static_mass_matrix(m, r, I_c, inertia_about="centre_of_mass").matrix
+    np.testing.assert_allclose(moved.real, expected, atol=1e-10 * max(1.0, m * float(r @ r)))
+    np.testing.assert_allclose(moved.imag, 0.0, atol=0)
+
+
+def test_transform_dynamic_mass_per_frequency_and_shapes() -> None:
+    T = wrench_transform([0.1, 0.2, 0.3], rotation_from_euler_deg(10, 20, 30))
+    M = np.arange(3 * 36).reshape(3, 6, 6) * (1 + 0.5j)
+    out = transform_dynamic_mass(T, M)
+    for i in range(3):
+        np.testing.assert_allclose(out[i], T @ M[i] @ T.T, rtol=1e-13)
+    with pytest.raises(ValueError, match="M must have shape"):
+        transform_dynamic_mass(T, np.ones((6, 5)))

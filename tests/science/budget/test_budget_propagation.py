@@ -10,11 +10,14 @@ from hypothesis import strategies as st
 from scipy.linalg import block_diag, eigh
 
 from dmhub.science.budget import (
+    coupled_frf,
     coupled_response,
+    interface_force,
     interpolate_frf,
     propagate_lines,
     propagate_psd,
     rotation_from_euler_deg,
+    structure_frf,
     wrench_transform,
 )
 
@@ -187,6 +190,11 @@ def test_two_mass_psd_through_propagate_psd() -> None:
 # eq. 6.4-1 with dynamic masses against a coupled direct solve
 
 
+MH, MR, KS, CS = 0.8, 1.2, 2.0e5, 15.0  # source: housing, rotor, spring, damper
+SM1, SM2, SK2, SC2 = 5.0, 0.7, 6.0e5, 40.0  # structure: interface mass, evaluation mass, spring, damper
+FR = 2.0  # N, the rotor's excitation
+
+
 def _scalar_case(f: np.ndarray) -> tuple[np.ndarray, ...]:
     """A 3-DOF hand case along x: a source (housing mh at the interface, rotor mr on a spring ks, cs,
     excitation force fr on the rotor) on a structure (interface mass m1, spring k2, c2 to the
@@ -194,9 +202,9 @@ def _scalar_case(f: np.ndarray) -> tuple[np.ndarray, ...]:
     blocked force ᴰW = K·fr/(K − ω² mr) (housing held); ᴰM = mh + mr·K/(K − ω² mr);
     ˢM = m1 + m2·K2/(K2 − ω² m2); ˢG = ä2/ä1 = K2/(K2 − ω² m2) (the interface motion prescribed);
     and the assembled system's acceleration of m2 by a direct solve."""
-    mh, mr, ks, cs = 0.8, 1.2, 2.0e5, 15.0
-    m1, m2, k2, c2 = 5.0, 0.7, 6.0e5, 40.0
-    fr = 2.0
+    mh, mr, ks, cs = MH, MR, KS, CS
+    m1, m2, k2, c2 = SM1, SM2, SK2, SC2
+    fr = FR
     w = 2 * np.pi * f
     K, Kb = ks + 1j * w * cs, k2 + 1j * w * c2
     W = K * fr / (K - w**2 * mr)
@@ -301,6 +309,59 @@ def test_coupled_response_two_sources_against_the_assembled_system(seed: int) ->
         direct[i] = -(w**2) * x[nb:][outputs]
     out = coupled_response(G, SM, DM, W)
     np.testing.assert_allclose(out, direct, rtol=1e-8, atol=1e-10 * np.abs(direct).max())
+
+
+def _embedded_scalar_case() -> tuple[np.ndarray, ...]:
+    G, Ms, Md, W, direct = _scalar_case(F)
+    G6 = np.zeros((NF, 1, 6), dtype=complex)
+    G6[:, 0, 0] = G
+    W6 = np.zeros((NF, 6), dtype=complex)
+    W6[:, 0] = W
+    return G6, _embed(Ms, 5.0), _embed(Md, 1.0), W6, direct
+
+
+def test_coupled_frf_times_the_blocked_wrench_is_the_coupled_response() -> None:
+    """ˢG(ˢM + ᴰM)⁻¹ applied to ᴰW is eq. 6.4-1; through propagate_psd (T = I) a blocked-force PSD S_W
+    gives |ˢG/(ˢM + ᴰM)|²·S_W — the coupled direct solve's |ä2/fr|²·|fr|²/|ᴰW|²·S_W."""
+    G6, Ms6, Md6, W6, direct = _embedded_scalar_case()
+    Hc = coupled_frf(G6, Ms6, Md6)
+    np.testing.assert_allclose(np.einsum("fmk,fk->fm", Hc, W6), coupled_response(G6, Ms6, Md6, W6))
+    S = np.zeros((NF, 6, 6))
+    S[:, 0, 0] = 1e-3
+    Syy = propagate_psd(Hc, np.eye(6), S)[:, 0, 0]
+    np.testing.assert_allclose(Syy, np.abs(direct / W6[:, 0]) ** 2 * 1e-3, rtol=1e-9)
+
+
+def test_structure_frf_is_the_structure_s_own_force_to_output_frf() -> None:
+    """H = ˢG·ˢM⁻¹ against a direct solve of the structure alone (m1 —k2, c2— m2, free) under a unit
+    force on the interface mass m1: ä2/F1."""
+    G6, Ms6, _, _, _ = _embedded_scalar_case()
+    H = structure_frf(G6, Ms6)
+    expected = np.empty(NF, dtype=complex)
+    for i, fi in enumerate(F):
+        w = 2 * np.pi * fi
+        D = -(w**2) * np.diag([SM1, SM2]) + (SK2 + 1j * w * SC2) * np.array([[1, -1], [-1, 1]])
+        expected[i] = -(w**2) * np.linalg.solve(D, [1.0, 0.0])[1]
+    np.testing.assert_allclose(H[:, 0, 0], expected, rtol=1e-9)
+    np.testing.assert_allclose(H, coupled_frf(G6, Ms6, np.zeros((NF, 6, 6))), rtol=1e-12)
+
+
+def test_interface_force_is_the_spring_force_of_the_assembled_system() -> None:
+    """F₂ = ˢM(ˢM + ᴰM)⁻¹ᴰW (eq. I.4-1) equals the force the source's spring and damper put on the
+    structure in the assembled 3-DOF solve, (ks + iω cs)(x_r − x_1) — and differs from ᴰW."""
+    _, Ms6, Md6, W6, _ = _embedded_scalar_case()
+    F2 = interface_force(Ms6, Md6, W6)[:, 0]
+    expected = np.empty(NF, dtype=complex)
+    for i, fi in enumerate(F):
+        w = 2 * np.pi * fi
+        Mm = np.diag([MR, MH + SM1, SM2])
+        Kk = np.array([[KS, -KS, 0], [-KS, KS + SK2, -SK2], [0, -SK2, SK2]])
+        Cc = np.array([[CS, -CS, 0], [-CS, CS + SC2, -SC2], [0, -SC2, SC2]])
+        x = np.linalg.solve(-(w**2) * Mm + 1j * w * Cc + Kk, [FR, 0, 0])
+        # the source's wrench on the structure: spring/damper force minus the housing's inertia
+        expected[i] = (KS + 1j * w * CS) * (x[0] - x[1]) + w**2 * MH * x[1]
+    np.testing.assert_allclose(F2, expected, rtol=1e-9)
+    assert np.max(np.abs(F2 - W6[:, 0]) / np.abs(W6[:, 0])) > 0.1
 
 
 def test_coupled_response_is_refused_when_singular_or_misshaped() -> None:

@@ -8,8 +8,10 @@ wrench has the 6 components (Fx, Fy, Fz, Mx, My, Mz) in that order.
 
 One idea a module:
 
-* ``frames`` — the cross-product matrix, the 6×6 wrench transformation T_i, rotations from Euler angles.
-* ``propagation`` — FRF interpolation, S_yy = H T S_WW Tᵀ Hᴴ, line propagation, eq. 6.4-1 coupled.
+* ``frames`` — the cross-product matrix, the 6×6 wrench transformation T_i (and T·M·Tᵀ of a mass),
+  rotations from Euler angles.
+* ``propagation`` — FRF interpolation, S_yy = H T S_WW Tᵀ Hᴴ, line propagation, eq. 6.4-1 coupled
+  (its response, its FRF ˢG(ˢM + ᴰM)⁻¹, the uncoupled H = ˢG·ˢM⁻¹, the interface force of eq. I.4-1).
 * ``summation`` — coherent worst-case and power sums of lines, RSS, linear sum, time-domain summation
   with seeded random phases.
 * ``metrics`` — the windowed pointing-error weights on a one-sided PSD, cumulative RMS, the metric RMS.
@@ -21,6 +23,7 @@ from dmhub.science.budget.frames import (
     rotation_from_euler_deg,
     rotation_is_proper,
     skew,
+    transform_dynamic_mass,
     wrench_transform,
 )
 from dmhub.science.budget.metrics import (
@@ -32,10 +35,13 @@ from dmhub.science.budget.metrics import (
     windowed_stability_weight,
 )
 from dmhub.science.budget.propagation import (
+    coupled_frf,
     coupled_response,
+    interface_force,
     interpolate_frf,
     propagate_lines,
     propagate_psd,
+    structure_frf,
 )
 from dmhub.science.budget.summation import (
     LINE_RULES,
@@ -50,8 +56,10 @@ __all__ = [
     "LINE_RULES",
     "allocation_scales",
     "combine_lines",
+    "coupled_frf",
     "coupled_response",
     "cumulative_rms",
+    "interface_force",
     "interpolate_frf",
     "jitter_weight",
     "linear_sum",
@@ -63,7 +71,9 @@ __all__ = [
     "rss",
     "skew",
     "stability_weight",
+    "structure_frf",
     "time_domain_sum",
+    "transform_dynamic_mass",
     "windowed_mean_weight",
     "windowed_stability_weight",
     "wrench_transform",

@@ -10,7 +10,7 @@ M = r × F = (0, 0, −F).
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
 from dmhub.science.budget._arrays import FloatArray, check_shape, real_array
 from dmhub.science.validate import check_finite
@@ -39,7 +39,9 @@ def wrench_transform(r_m: ArrayLike, R: ArrayLike) -> FloatArray:
     """The 6×6 T = [[R, 0], [[r]×·R, R]] (DOMAIN.md §9) moving an interface wrench (F_if, M_if) [N, N·m]
     to the spacecraft-frame wrench about the reference point: F = R·F_if, M = R·M_if + r × (R·F_if).
 
-    ``r_m`` (3,) [m] is the interface point relative to the reference point, in the spacecraft frame;
+    ``r_m`` (3,) [m] is the interface point relative to the reference point, in the spacecraft frame —
+    the point at which the transfer function's 6 inputs are defined: r = 0 when the structure's model
+    gives its FRF at the interface node itself (then T only rotates);
     ``R`` (3, 3) rotates interface-frame components into spacecraft-frame components (a proper rotation,
     else ``ValueError``). T of a translation after a rotation composes as T(r, R) = T(r, I)·T(0, R).
     """
@@ -48,6 +50,26 @@ def wrench_transform(r_m: ArrayLike, R: ArrayLike) -> FloatArray:
     out[:3, :3] = rotation
     out[3:, 3:] = rotation
     out[3:, :3] = skew(r_m) @ rotation
+    return out
+
+
+def transform_dynamic_mass(T: ArrayLike, M: ArrayLike) -> NDArray[np.complex128]:
+    """A dynamic (or static) mass moved like the wrench: M' = T·M·Tᵀ, (6, 6) or (nf, 6, 6).
+
+    M maps the interface's 6 accelerations (linear, angular) to its wrench; the wrench moves by T and
+    the motion by Tᵀ (a_if = Tᵀ·a, by the invariance of power), hence T·M·Tᵀ. A rigid mass m at r
+    (T = :func:`wrench_transform` (r, I)) gives the static mass matrix about the reference point
+    (eq. II.1-38).
+    """
+    t = real_array("T", T)
+    check_shape("T", t, (6, 6))
+    m = np.asarray(M)
+    if m.dtype.kind not in "biufc" or m.shape[-2:] != (6, 6) or m.ndim not in (2, 3):
+        raise ValueError(f"M must have shape (6, 6) or (nf, 6, 6), got {m.shape}")
+    mc = np.asarray(m, dtype=np.complex128)
+    if not np.all(np.isfinite(mc)):
+        raise ValueError("M contains non-finite values (NaN or inf)")
+    out: NDArray[np.complex128] = t @ mc @ t.T
     return out
 
 
@@ -93,4 +115,11 @@ def rotation_is_proper(R: ArrayLike, atol: float = 1e-9) -> bool:
     return orthogonal and abs(float(np.linalg.det(m)) - 1.0) <= atol
 
 
-__all__ = ["EULER_ORDERS", "rotation_from_euler_deg", "rotation_is_proper", "skew", "wrench_transform"]
+__all__ = [
+    "EULER_ORDERS",
+    "rotation_from_euler_deg",
+    "rotation_is_proper",
+    "skew",
+    "transform_dynamic_mass",
+    "wrench_transform",
+]

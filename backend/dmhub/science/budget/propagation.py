@@ -67,7 +67,8 @@ def propagate_psd(H: ArrayLike, T: ArrayLike, S_ww: ArrayLike) -> ComplexArray:
     """The output cross-spectral density S_yy = H·T·S_WW·Tᵀ·Hᴴ at every frequency (DOMAIN.md §9).
 
     ``H`` (nf, M, 6) the structure's FRF from the spacecraft-frame wrench at the installation to the M
-    outputs; ``T`` (6, 6) the installation's real :func:`~dmhub.science.budget.frames.wrench_transform`;
+    outputs (more generally (nf, M, K) with T (K, K) and S_ww (nf, K, K), e.g. K = 6N for several
+    sources stacked, T block-diagonal); ``T`` (6, 6) the installation's real :func:`~dmhub.science.budget.frames.wrench_transform`;
     ``S_ww`` (nf, 6, 6) the source's one-sided cross-spectral density of its interface wrench (Hermitian;
     diagonal when only auto-spectra are known) [N²/Hz, (N·m)²/Hz, N²·m/Hz]. Returns (nf, M, M), Hermitian,
     its diagonal the outputs' one-sided auto-spectra (real, ≥ 0 up to rounding).
@@ -102,6 +103,30 @@ def propagate_lines(
     return out
 
 
+def _coupled_parts(G: ArrayLike, Ms: ArrayLike, Md: ArrayLike | None) -> tuple[ComplexArray, ComplexArray]:
+    g = complex_array("G", G, ndim=3)
+    nf, _, k = g.shape
+    if k % 6 != 0:
+        raise ValueError(f"G must have 6N interface columns, got {k}")
+    ms = complex_array("Ms", Ms)
+    check_shape("Ms", ms, (nf, k, k))
+    if Md is None:
+        return g, ms
+    md = complex_array("Md", Md)
+    check_shape("Md", md, (nf, k, k))
+    return g, ms + md
+
+
+def _solve(A: ComplexArray, B: ComplexArray, what: str) -> ComplexArray:
+    """A⁻¹·B at every frequency by ``np.linalg.solve``; a singular A names the frequency index."""
+    try:
+        out = np.asarray(np.linalg.solve(A, B), dtype=np.complex128)
+    except np.linalg.LinAlgError:
+        bad = next((i for i in range(A.shape[0]) if _singular(A[i])), 0)
+        raise ValueError(f"{what} is singular at frequency index {bad}") from None
+    return out
+
+
 def coupled_response(G: ArrayLike, Ms: ArrayLike, Md: ArrayLike, W: ArrayLike) -> ComplexArray:
     """The coupled response of eq. 6.4-1 (App. I): A₁(ω) = ˢG(ω)·(ˢM(ω) + ᴰM(ω))⁻¹·ᴰW(ω), (nf, M).
 
@@ -111,25 +136,52 @@ def coupled_response(G: ArrayLike, Ms: ArrayLike, Md: ArrayLike, W: ArrayLike) -
     ``W`` (nf, 6N) the stacked blocked wrenches (spacecraft frame, complex 0-peak or spectral
     amplitudes). (ˢM + ᴰM)·A₂ = ᴰW is solved for the interface acceleration A₂ at every frequency with
     ``np.linalg.solve`` (never an explicit inverse); a singular system raises ``ValueError`` naming the
-    frequency index. With ᴰM = 0 this is y = H·W, H = ˢG·ˢM⁻¹ (the uncoupled form).
+    frequency index. With ᴰM = 0 this is y = H·W, H = ˢG·ˢM⁻¹ (the uncoupled form). For lines off the
+    grid, interpolate G, Ms and Md at the line frequencies first (:func:`interpolate_frf`) and pass the
+    lines as the "frequencies".
     """
-    g = complex_array("G", G, ndim=3)
-    nf, _, k = g.shape
-    if k % 6 != 0:
-        raise ValueError(f"G must have 6N interface columns, got {k}")
-    ms = complex_array("Ms", Ms)
+    g, total = _coupled_parts(G, Ms, Md)
+    w = complex_array("W", W)
+    check_shape("W", w, (g.shape[0], g.shape[2]))
+    a2 = _solve(total, w[..., None], "Ms + Md")[..., 0]
+    out: ComplexArray = np.einsum("fmk,fk->fm", g, a2)
+    return out
+
+
+def coupled_frf(G: ArrayLike, Ms: ArrayLike, Md: ArrayLike) -> ComplexArray:
+    """The coupled force → output FRF of eq. 6.4-1, ˢG·(ˢM + ᴰM)⁻¹ (nf, M, 6N): what multiplies the
+    stacked blocked wrenches ᴰW (so ``coupled_frf(G, Ms, Md) @ W == coupled_response(G, Ms, Md, W)``),
+    and what :func:`propagate_psd` takes (with T = I of 6N, the sources' S_WW block-diagonal) for
+    continuous spectra with coupling. Computed as ((ˢM + ᴰM)ᵀ)⁻¹·ˢGᵀ transposed, by ``np.linalg.solve``.
+    """
+    g, total = _coupled_parts(G, Ms, Md)
+    out: ComplexArray = np.swapaxes(
+        _solve(np.swapaxes(total, -1, -2), np.swapaxes(g, -1, -2), "Ms + Md"), -1, -2
+    )
+    return out
+
+
+def structure_frf(G: ArrayLike, Ms: ArrayLike) -> ComplexArray:
+    """The uncoupled force → output FRF H = ˢG·ˢM⁻¹ (nf, M, 6N) (DOMAIN.md §9): eq. 6.4-1 with ᴰM = 0,
+    the form to use when the sources are light against the structure (ᴰM ≪ ˢM) or their dynamic masses
+    are unknown."""
+    g, ms = _coupled_parts(G, Ms, None)
+    out: ComplexArray = np.swapaxes(_solve(np.swapaxes(ms, -1, -2), np.swapaxes(g, -1, -2), "Ms"), -1, -2)
+    return out
+
+
+def interface_force(Ms: ArrayLike, Md: ArrayLike, W: ArrayLike) -> ComplexArray:
+    """The wrench actually acting on the structure, F₂ = ˢM·(ˢM + ᴰM)⁻¹·ᴰW (eq. I.4-1), (nf, 6N) —
+    not the blocked wrench ᴰW unless ᴰM ≪ ˢM."""
+    ms = complex_array("Ms", Ms, ndim=3)
+    nf, k, _ = ms.shape
     check_shape("Ms", ms, (nf, k, k))
     md = complex_array("Md", Md)
     check_shape("Md", md, (nf, k, k))
     w = complex_array("W", W)
     check_shape("W", w, (nf, k))
-    total = ms + md
-    try:
-        a2 = np.linalg.solve(total, w[..., None])[..., 0]
-    except np.linalg.LinAlgError:
-        bad = next((i for i in range(nf) if _singular(total[i])), 0)
-        raise ValueError(f"Ms + Md is singular at frequency index {bad}") from None
-    out: ComplexArray = np.einsum("fmk,fk->fm", g, a2)
+    a2 = _solve(ms + md, w[..., None], "Ms + Md")
+    out: ComplexArray = (ms @ a2)[..., 0]
     return out
 
 
@@ -141,4 +193,12 @@ def _singular(matrix: ComplexArray) -> bool:
     return False
 
 
-__all__ = ["coupled_response", "interpolate_frf", "propagate_lines", "propagate_psd"]
+__all__ = [
+    "coupled_frf",
+    "coupled_response",
+    "interface_force",
+    "interpolate_frf",
+    "propagate_lines",
+    "propagate_psd",
+    "structure_frf",
+]
