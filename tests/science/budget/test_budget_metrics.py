@@ -195,3 +195,11 @@ def test_bad_inputs_are_refused() -> None:
         metric_rms(f, None, lambda q: jitter_weight(q, 1.0))
     with pytest.raises(ValueError, match="line_amp0p has 2"):
         metric_rms(None, None, lambda q: jitter_weight(q, 1.0), [1.0], [1.0, 2.0])
+
+
+def test_a_weight_of_the_wrong_shape_is_refused() -> None:
+    f = np.linspace(0.0, 10.0, 11)
+    with pytest.raises(ValueError, match="one weight per frequency"):
+        metric_rms(f, np.ones(11), lambda q: np.ones(3))
+    with pytest.raises(ValueError, match="one weight per line"):
+        metric_rms(None, None, lambda q: np.ones(3), [1.0], [1.0])

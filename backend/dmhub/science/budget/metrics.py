@@ -96,6 +96,8 @@ def metric_rms(
         if s.ndim != 1:
             raise ValueError(f"S must be one-dimensional (nf,), got shape {s.shape}")
         w = real_array("weight(f)", weight(grid))
+        if w.shape != grid.shape:
+            raise ValueError(f"weight(f) must return one weight per frequency, got shape {w.shape}")
         total += float(np.sum(0.5 * (w[1:] * s[1:] + w[:-1] * s[:-1]) * np.diff(grid)))
     if (line_f is None) != (line_amp0p is None):
         raise ValueError("give both line_f and line_amp0p, or neither")
@@ -106,6 +108,8 @@ def metric_rms(
             raise ValueError(f"line_amp0p has {amp.size} values but line_f has {lf.size}")
         if lf.size:
             wl = real_array("weight(line_f)", weight(lf))
+            if wl.shape != lf.shape:
+                raise ValueError(f"weight(line_f) must return one weight per line, got {wl.shape}")
             total += float(np.sum(wl * amp * amp) / 2.0)
     return float(np.sqrt(max(total, 0.0)))
 

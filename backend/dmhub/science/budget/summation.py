@@ -98,10 +98,9 @@ def time_domain_sum(
     t = np.arange(n, dtype=np.float64) / rate
     a2 = a.reshape(fl.size, outputs)
     x = np.zeros((outputs, n), dtype=np.float64)
-    for k in range(fl.size):
+    for k in range(fl.size):  # |A| sin(θ + arg A) = Re(A)·sin θ + Im(A)·cos θ, all outputs at once
         arg = 2.0 * np.pi * fl[k] * t + phases[k]
-        for m in range(outputs):
-            x[m] += np.abs(a2[k, m]) * np.sin(arg + np.angle(a2[k, m]))
+        x += np.outer(a2[k].real, np.sin(arg)) + np.outer(a2[k].imag, np.cos(arg))
     return x[0] if a.ndim == 1 else x
 
 
