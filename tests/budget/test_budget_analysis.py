@@ -192,3 +192,42 @@ def test_a_result_goes_stale_when_a_version_it_used_is_superseded(world: World) 
     finally:
         with world.app.state.db.session() as s:
             s.get(ModelVersion, uuid.UUID(vid)).state = "approved"  # type: ignore[union-attr]
+
+
+def _upload_coupled(world: World, name: str, m_s: float, m_d: float) -> str:
+    labels = ["RW1", "RW2", "RW3", "RW4", "CC1"]
+    data = demo_budget.demo_transfer_function(labels)
+    k = 6 * len(labels)
+    eye = np.broadcast_to(np.eye(k), (data.f_hz.size, k, k))
+    buffer = io.BytesIO()
+    with h5py.File(buffer, "w") as f:
+        f["f_hz"] = data.f_hz
+        f["H"] = data.H
+        f["outputs"] = np.array(data.outputs, dtype=h5py.string_dtype())
+        f["inputs"] = np.array(data.inputs, dtype=h5py.string_dtype())
+        f["units"] = np.array(data.units, dtype=h5py.string_dtype())
+        f["SM"] = m_s * eye
+        f["DM"] = m_d * eye
+    r = world.reviewer.post(
+        f"{world.b}/transfer-functions",
+        files={"file": ("coupled.h5", io.BytesIO(buffer.getvalue()))},
+        data={"name": name},
+    )
+    assert r.status_code == 201, r.text
+    assert r.json()["has_structure_mass"] and r.json()["has_source_mass"]
+    return str(r.json()["id"])
+
+
+def test_dynamic_mass_coupling_scales_by_the_mass_ratio(world: World) -> None:
+    """ˢM = m_s·I, ᴰM = m_d·I: eq. 6.4-1 gives H·m_s/(m_s + m_d), so every metric scales by that ratio;
+    with ᴰM = 0 the coupled form is the uncoupled one."""
+    base = _run(world, _params(world, "nominal"))
+    base_values = {m["output"]: m["value"] for m in base["summary"]["metrics"]}
+    for name, m_s, m_d in (("coupled none", 50.0, 0.0), ("coupled heavy", 50.0, 30.0)):
+        tf_id = _upload_coupled(world, name, m_s, m_d)
+        result = _run(
+            world, {**_params(world, "nominal", coupling="dynamic_mass"), "transfer_function_id": tf_id}
+        )
+        assert result["summary"]["coupling"] == "dynamic_mass"
+        for m in result["summary"]["metrics"]:
+            assert m["value"] == pytest.approx(base_values[m["output"]] * m_s / (m_s + m_d), rel=1e-9)

@@ -8,8 +8,8 @@ frame by T_i = :func:`~dmhub.science.budget.frames.wrench_transform` (r_i, R_i) 
 H_i, the transfer function's columns of installation i: lines by
 :func:`~dmhub.science.budget.propagation.propagate_lines`, spectra by
 :func:`~dmhub.science.budget.propagation.propagate_psd`. With ``coupling="dynamic_mass"`` H is replaced
-by the coupled H_eff = ˢG·(ˢM + ᴰM)⁻¹ (ˢG = H·ˢM), each column from
-:func:`~dmhub.science.budget.propagation.coupled_response` (eq. 6.4-1).
+by the coupled H_eff = ˢG·(ˢM + ᴰM)⁻¹ (ˢG = H·ˢM; ˢM and ᴰM as uploaded, in the spacecraft frame at the
+interfaces), :func:`~dmhub.science.budget.propagation.coupled_frf` (eq. 6.4-1).
 
 Summation: lines at one frequency from the sources of one group (identical units) at one speed combine
 by the selected rule (:func:`~dmhub.science.budget.summation.combine_lines`: ``coherent_worst`` Σ|A| or
@@ -50,7 +50,7 @@ from dmhub.science.budget.metrics import (
     windowed_mean_weight,
     windowed_stability_weight,
 )
-from dmhub.science.budget.propagation import coupled_response, propagate_lines, propagate_psd
+from dmhub.science.budget.propagation import coupled_frf, propagate_lines, propagate_psd
 from dmhub.science.budget.summation import combine_lines, rss
 from dmhub.science.representations import representation_from_dict
 from dmhub.science.representations.line_based import LineBased
@@ -390,19 +390,14 @@ class Computed:
 
 
 def _effective_H(tf: transfer_files.TransferData, keep: np.ndarray, coupling: str) -> np.ndarray:
+    """H itself (``none``), or eq. 6.4-1's ˢG·(ˢM + ᴰM)⁻¹ with ˢG = H·ˢM (``dynamic_mass``)."""
     H = tf.H[keep]
     if coupling == "none":
         return H
     assert tf.SM is not None and tf.DM is not None
     SM, DM = tf.SM[keep], tf.DM[keep]
     G = np.einsum("fmk,fkl->fml", H, SM)
-    k = H.shape[2]
-    out = np.empty_like(H)
-    for col in range(k):
-        e = np.zeros((H.shape[0], k), dtype=np.complex128)
-        e[:, col] = 1.0
-        out[:, :, col] = coupled_response(G, SM, DM, e)
-    return out
+    return np.asarray(coupled_frf(G, SM, DM), dtype=np.complex128)
 
 
 def _one(
