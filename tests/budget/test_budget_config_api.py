@@ -56,11 +56,15 @@ def test_installation_crud_and_audit(world: World) -> None:
     r = c.patch(url, json={"position_m": [1.0, 0.0, 0.0], "description": "moved"})
     assert r.status_code == 200 and r.json()["position_m"] == [1.0, 0.0, 0.0]
     assert c.post(f"{world.b}/installations", json=_installation(world)).status_code == 409  # label taken
-    r = world.clients["admin"].get(f"{world.base}/audit", params={"object_id": row["id"]})
-    if r.status_code == 200:
-        actions = [e["action"] for e in r.json()["items"]]
-        assert "budget_installation.created" in actions and "budget_installation.updated" in actions
     assert c.delete(url).status_code == 204
+    r = world.clients["admin"].get(f"{world.base}/audit", params={"object_id": row["id"]})
+    assert r.status_code == 200, r.text
+    actions = sorted(e["action"] for e in r.json()["items"])
+    assert actions == [
+        "budget_installation.created",
+        "budget_installation.deleted",
+        "budget_installation.updated",
+    ]
     assert c.get(url).status_code == 404
 
 
@@ -268,3 +272,12 @@ def test_permissions(world: World) -> None:
         r = world.clients[persona].post(f"{world.b}/installations", json=_installation(world, label="V1"))
         assert r.status_code == 403
     assert world.clients["viewer"].get(f"{world.b}/installations", params={"nope": 1}).status_code == 422
+
+
+def test_loading_the_demo_budget_twice_changes_nothing(world: World) -> None:
+    from dmhub.demo.budget import load_demo_budget
+
+    with world.app.state.db.session() as s:
+        again = load_demo_budget(s, settings=world.app.state.settings, demo=world.demo)
+    assert again.changes == 0 and again.installation_ids == world.budget.installation_ids
+    assert world.budget.changes > 0

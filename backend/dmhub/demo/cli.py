@@ -11,6 +11,7 @@ from dmhub.core.commands import extension
 def cmd_demo(args: argparse.Namespace) -> int:
     from dmhub.core.config import get_settings
     from dmhub.core.db import Database
+    from dmhub.demo.budget import load_demo_budget
     from dmhub.demo.models import DEMO_MODEL_NAME, load_demo_models
     from dmhub.demo.requirements import load_demo_requirements
     from dmhub.demo.service import DEMO_PROJECT, load_demo, logins_table
@@ -47,6 +48,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
                 reviewer_id=data.user_ids["reviewer"],
                 requirement_set_id=requirement.requirement_set_id,
             )
+            budget = load_demo_budget(session, settings=settings, demo=data)
     finally:
         db.dispose()
     state = f"{data.changes} change(s)" if data.changes else "already complete"
@@ -59,6 +61,10 @@ def cmd_demo(args: argparse.Namespace) -> int:
     print(f"Demo model {DEMO_MODEL_NAME!r}: {states} ({models.changes} change(s)).")
     for note in models.notes:
         print(f"  note: {note}")
+    print(
+        f"Demo system budget: {len(budget.installation_ids)} installations, {len(budget.scenario_ids)} "
+        f"scenarios ({budget.changes} change(s)); run it with a budget.analyse job."
+    )
     print("Demo logins:")
     print(logins_table(data))
     return 0
