@@ -179,19 +179,47 @@ def test_bad_parameters_are_422_naming_the_field(world: World) -> None:
 
 
 def test_a_result_goes_stale_when_a_version_it_used_is_superseded(world: World) -> None:
-    from dmhub.disturbance_models.models import ModelVersion
+    """Approving version 2 of the cryocooler's model (review workflow: submit, start review, approve)
+    supersedes version 1: the earlier result reads stale, naming it; a new analysis uses version 2."""
+    from dmhub.disturbance_models import service as dm_service
+    from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
+    from dmhub.model_documents import service as doc_service
+    from dmhub.reviews import service as reviews
 
     result = world.extra.get("nominal") or _run(world, _params(world, "nominal"))
+    assert result["stale"] is False
     with world.app.state.db.session() as s:
-        v = s.query(ModelVersion).filter_by(model_id=world.budget.cryo_model_id, state="approved").one()
-        v.state = "superseded"  # what approving the next version does (reviews.service)
-        vid = str(v.id)
-    try:
-        again = world.reviewer.get(f"{world.b}/results/{result['id']}").json()
-        assert again["stale"] is True and again["stale_versions"] == [vid]
-    finally:
-        with world.app.state.db.session() as s:
-            s.get(ModelVersion, uuid.UUID(vid)).state = "approved"  # type: ignore[union-attr]
+        model = s.get(DisturbanceModel, world.budget.cryo_model_id)
+        assert model is not None
+        v1 = s.query(ModelVersion).filter_by(model_id=model.id, number=1).one()
+        v1_id = str(v1.id)
+        v2 = dm_service.create_version(
+            session=s,
+            model=model,
+            new=dm_service.NewVersion(
+                representations=v1.representations,
+                conditions=v1.conditions,
+                variation=None,
+                provenance={"method": "manual", "sources": [], "parameters": {}},
+                notes="version 2 (same lines, re-issued)",
+            ),
+            actor_id=None,
+        )
+        doc_service.save(s, version=v2, data=demo_budget._document(model, v2, "CC-1 v2"), actor_id=None)
+        s.flush()
+        for action in ("submit", "start_review", "approve"):
+            reviews.apply_transition(
+                session=s, version=v2, model=model, action=action, actor=None, reason="re-issued", access=None
+            )
+            s.refresh(v2)
+        v2_id = str(v2.id)
+    assert v2_id != v1_id
+    again = world.reviewer.get(f"{world.b}/results/{result['id']}").json()
+    assert again["stale"] is True and again["stale_versions"] == [v1_id]
+    listed = world.reviewer.get(f"{world.b}/results").json()["items"]
+    assert next(r for r in listed if r["id"] == result["id"])["stale"] is True
+    fresh = _run(world, _params(world, "nominal"))
+    assert fresh["stale"] is False and v2_id in fresh["summary"]["configuration"]["sources"][-1]["version_id"]
 
 
 def _upload_coupled(world: World, name: str, m_s: float, m_d: float) -> str:
