@@ -6,7 +6,6 @@ pass, the speed sweep gives jitter against speed, results go stale when a model 
 from __future__ import annotations
 
 import io
-import uuid
 from typing import Any
 
 import h5py
