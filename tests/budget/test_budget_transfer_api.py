@@ -202,3 +202,23 @@ def test_not_a_transfer_function_file(world: World, tmp_path: Path) -> None:
             f"{world.b}/transfer-functions", files={"file": ("ok.h5", fh)}, data={"name": "viewer's"}
         )
     assert r.status_code == 403
+
+
+def test_malformed_files_are_422_not_500(world: World, tmp_path: Path) -> None:
+    path = tmp_path / "text.h5"
+    with h5py.File(path, "w") as f:
+        f["f_hz"] = np.array(["a", "b"], dtype=h5py.string_dtype())
+        f["H"] = np.zeros((2, 2, 30))
+        f["outputs"] = np.array(OUTPUTS, dtype=h5py.string_dtype())
+        f["inputs"] = np.array(_inputs(), dtype=h5py.string_dtype())
+        f["units"] = np.array(_units(), dtype=h5py.string_dtype())
+    r = _upload(world, path, "text grid")
+    assert r.status_code == 422 and problem_locs(r.json()), r.text
+    broken = tmp_path / "broken.h5"
+    broken.write_bytes(b"\x89HDF\r\n\x1a\n" + b"\0" * 100)
+    r = _upload(world, broken, "broken")
+    assert r.status_code == 422 and ["body", "file"] in problem_locs(r.json()), r.text
+    uff = tmp_path / "junk.uff"
+    uff.write_text("    -1\n    58\nnot a record\n    -1\n")
+    r = _upload(world, uff, "junk", uff_nodes=json.dumps({"inputs": {}, "outputs": {}}))
+    assert r.status_code == 422, r.text

@@ -428,6 +428,8 @@ def store_transfer_function(
         transfer_files.validate(data, labels=labels, output_units=output_units(session, project_id))
     except transfer_files.TransferError as exc:
         raise problem_at(["body", exc.field], exc.message) from None
+    except (ValueError, TypeError, KeyError, IndexError, OSError) as exc:  # a malformed file
+        raise problem_at(["body", "file"], f"the file cannot be read as a transfer function: {exc}") from None
     data = transfer_files.ordered(data, labels)
     info = blobs.write_bytes(transfer_files.to_hdf5_bytes(data))
     row = BudgetTransferFunction(
