@@ -258,3 +258,33 @@ def test_dynamic_mass_coupling_scales_by_the_mass_ratio(world: World) -> None:
         assert result["summary"]["coupling"] == "dynamic_mass"
         for m in result["summary"]["metrics"]:
             assert m["value"] == pytest.approx(base_values[m["output"]] * m_s / (m_s + m_d), rel=1e-9)
+
+
+def test_a_grid_not_covering_the_models_frequencies_is_refused(world: World) -> None:
+    """The cryocooler's lines at 90 and 135 Hz and its 1 … 500 Hz PSD lie beyond a 1 … 60 Hz grid: 422 on
+    transfer_function_id; with an explicit band they are left out and the job runs."""
+    data = demo_budget.demo_transfer_function(["RW1", "RW2", "RW3", "RW4", "CC1"])
+    keep = data.f_hz <= 60.0
+    buffer = io.BytesIO()
+    with h5py.File(buffer, "w") as f:
+        f["f_hz"] = data.f_hz[keep]
+        f["H"] = data.H[keep]
+        for name in ("outputs", "inputs", "units"):
+            f[name] = np.array(getattr(data, name), dtype=h5py.string_dtype())
+    r = world.reviewer.post(
+        f"{world.b}/transfer-functions",
+        files={"file": ("short.h5", io.BytesIO(buffer.getvalue()))},
+        data={"name": "short grid"},
+    )
+    assert r.status_code == 201, r.text
+    params = {**_params(world, "nominal"), "transfer_function_id": r.json()["id"]}
+    r = world.reviewer.post(f"{world.base}/jobs", json={"kind": "budget.analyse", "params": params})
+    assert r.status_code == 422, r.text
+    assert ["body", "params", "transfer_function_id"] in problem_locs(r.json())
+    assert "outside the transfer function's grid" in r.json()["detail"] or "beyond" in r.json()["detail"]
+    result = _run(world, {**params, "f_min_hz": 1.0, "f_max_hz": 59.5})
+    assert result["summary"]["band_hz"] == [1.0, 59.5]
+    r = world.reviewer.post(
+        f"{world.base}/jobs", json={"kind": "budget.analyse", "params": {**params, "f_max_hz": 60.0}}
+    )
+    assert r.status_code == 422 and ["body", "params", "f_max_hz"] in problem_locs(r.json())

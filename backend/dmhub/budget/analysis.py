@@ -123,6 +123,7 @@ class Resolved:
     f_max_hz: float
     summation: str
     coupling: str
+    band_given: bool = False  # f_min_hz / f_max_hz given: what lies outside the band is left out
 
     @property
     def draft(self) -> bool:
@@ -273,6 +274,7 @@ def resolve(
         f_max_hz=float(f_hi),
         summation=p.summation,
         coupling=p.coupling,
+        band_given=p.f_min_hz is not None or p.f_max_hz is not None,
     )
     digest = hashlib.sha256(canonical_json(resolved.snapshot())).hexdigest()
     return Resolved(**{**vars(resolved), "config_sha256": digest})
@@ -288,11 +290,23 @@ class SourceEval:
     S_ww: np.ndarray | None  # (nf, 6, 6) on the analysis grid, or None
 
 
+class OutsideGrid(ValueError):
+    """A source's line or spectrum outside the transfer function's grid."""
+
+
 def evaluate_source(
-    source: Source, speed_rpm: float | None, grid: np.ndarray, f_lo: float, f_hi: float
+    source: Source,
+    speed_rpm: float | None,
+    grid: np.ndarray,
+    f_lo: float,
+    f_hi: float,
+    *,
+    strict: bool = False,
 ) -> SourceEval:
     """Lines (complex 0-p wrench per distinct frequency) and the diagonal PSD matrix of one source at one
-    speed, in its interface frame. ValueError (naming the axis) for what the model cannot give."""
+    speed, in its interface frame. ValueError (naming the axis) for what the model cannot give;
+    ``strict``: :class:`OutsideGrid` for a line or a spectrum reaching outside [f_lo, f_hi] (else what
+    lies outside is left out)."""
     speed = None if speed_rpm is None else rpm_to_rad_s(speed_rpm)
     lines: dict[float, np.ndarray] = {}
     S: np.ndarray | None = None
@@ -308,18 +322,34 @@ def evaluate_source(
                 phase = got.phase_rad
                 for k, (f, a) in enumerate(zip(got.freq_hz, got.amplitude, strict=True)):
                     f = float(f)
-                    if not f_lo <= f <= f_hi or a == 0:
+                    if a == 0:
+                        continue
+                    if not f_lo <= f <= f_hi:
+                        if strict:
+                            raise OutsideGrid(
+                                f"{source.label}, axis {axis}: a line at {f:g} Hz"
+                                f"{'' if speed_rpm is None else f' ({speed_rpm:g} rpm)'} is outside the "
+                                f"transfer function's grid [{f_lo:g}, {f_hi:g}] Hz"
+                            )
                         continue
                     ph = 0.0 if phase is None or not math.isfinite(float(phase[k])) else float(phase[k])
                     key = next((g for g in lines if abs(g - f) <= SAME_FREQUENCY_RTOL * max(f, 1.0)), f)
                     row = lines.setdefault(key, np.zeros(6, dtype=np.complex128))
                     row[dof] += float(a) * np.exp(1j * ph)
             else:
+                band = raw.get("freq_hz")
+                if strict and isinstance(band, list) and band and (min(band) < f_lo or max(band) > f_hi):
+                    raise OutsideGrid(
+                        f"{source.label}, axis {axis}: its spectrum spans [{min(band):g}, {max(band):g}] Hz, "
+                        f"beyond the transfer function's grid [{f_lo:g}, {f_hi:g}] Hz"
+                    )
                 spectrum = rep.to_spectrum(quantity="psd", freq_hz=grid, speed_rad_s=speed)
                 values = np.nan_to_num(np.asarray(spectrum.value, dtype=np.float64), nan=0.0)
                 if S is None:
                     S = np.zeros((grid.size, 6, 6), dtype=np.complex128)
                 S[:, dof, dof] += values
+        except OutsideGrid:
+            raise
         except ValueError as exc:
             what = f" at {speed_rpm:g} rpm" if speed_rpm is not None else " (no speed in the scenario)"
             raise ValueError(f"{source.label}, axis {axis} ({raw.get('kind')}){what}: {exc}") from None
@@ -355,7 +385,13 @@ def check(r: Resolved, tf: transfer_files.TransferData) -> None:
         for s in r.sources:
             speed = speed_of(s, combo)
             try:
-                ev = evaluate_source(s, speed, grid, r.f_min_hz, r.f_max_hz)
+                ev = evaluate_source(s, speed, grid, r.f_min_hz, r.f_max_hz, strict=not r.band_given)
+            except OutsideGrid as exc:
+                raise _p(
+                    "transfer_function_id",
+                    f"{exc}: upload a transfer function covering the models' frequencies, or give "
+                    "f_min_hz / f_max_hz to leave them out",
+                ) from None
             except ValueError as exc:
                 raise _p("scenario_id", str(exc)) from None
             del ev
