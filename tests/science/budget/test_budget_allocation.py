@@ -32,7 +32,10 @@ def test_scaled_source_meets_the_requirement_exactly(sigmas: list[float], req: f
         if others < req * (1 - 1e-9):
             assert _total(scaled, rule) == pytest.approx(req, rel=1e-12)
         else:
-            assert k[i] == pytest.approx(0.0, abs=1e-6 * req / s[i])
+            # the others leave at most a sliver of room (σ_others ≥ σ_req·(1 − 1e-9)): the scaled source
+            # may keep √(1 − (1 − 1e-9)²) ≈ 4.5e-5 of σ_req (power) or 1e-9 of it (linear), no more
+            room = np.sqrt(2e-9) if rule == "power" else 1e-9
+            assert k[i] * s[i] <= room * req * (1 + 1e-6)
 
 
 def test_hand_cases() -> None:
