@@ -70,7 +70,7 @@ from dmhub.disturbance_models import export_csv, export_hdf5, export_mat
 from dmhub.disturbance_models.document_fields import cross_spectra_units
 from dmhub.disturbance_models.json_schema import SCHEMA_PATH
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
-from dmhub.disturbance_models.representation_bodies import RepresentationIn
+from dmhub.disturbance_models.representation_bodies import RepresentationIn, RepresentationRead
 from dmhub.disturbance_models.schemas import Conditions
 from dmhub.disturbance_models.service import (
     DOCUMENT_SCHEMA,
@@ -204,6 +204,32 @@ class DisturbanceModelDocument(BaseModel):
     content_sha256: str | None = Field(
         default=None, pattern="^[0-9a-f]{64}$", description="checked when given: the content is unchanged"
     )
+
+
+class ExportedDocument(BaseModel):
+    """The ``dmhub.disturbance-model/1`` document ``…/export?format=json`` sends (the JSON Schema served at
+    ``/api/v1/schemas/disturbance-model-1.json`` is the full contract; the layout is in the module
+    docstring). Only the OpenAPI uses this model: the export writes the document's bytes itself."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    schema_: Literal["dmhub.disturbance-model/1"] = Field(alias="schema")
+    schema_url: str = Field(description="the JSON Schema's URL")
+    model: dict[str, Any] = Field(
+        description="id, name, item, description, equipment (frame, mass properties)"
+    )
+    version: dict[str, Any] = Field(description="id, number, state, created_at, notes")
+    conditions: dict[str, Any] = Field(description="conditions of use, in SI and as stored, with their units")
+    representations: list[RepresentationRead] = Field(description="one per axis (discriminator ``kind``)")
+    units: dict[str, Any] = Field(description="field → unit of every representation (and of the matrix)")
+    phases: list[dict[str, Any]] = Field(description="per axis: the phase, its reference, or why none")
+    variation: dict[str, Any] | None
+    cross_spectra: dict[str, Any] | None = Field(
+        default=None, description="only with a continuous model built with the cross-spectral matrix"
+    )
+    provenance: dict[str, Any]
+    software_version: str
+    content_sha256: str
 
 
 def export_bytes(
