@@ -32,7 +32,7 @@ from dmhub.figures import (
     waterfall_figure_from_arrays,
 )
 from dmhub.figures.statistics import moving_statistics_figure_from_arrays, statistics_figure_from_arrays
-from dmhub.figures.waterfall import waterfall_speed_figure_from_arrays
+from dmhub.figures.waterfall import order_cut_figure_from_arrays, waterfall_speed_figure_from_arrays
 from dmhub.projects.access import ProjectAccess
 from dmhub.science.units import RPM_PER_RAD_S
 
@@ -68,6 +68,7 @@ def figure_for(
     view: str | None = None,
     samples: SeriesLoader | None = None,
     fitted_modes: FittedModes | None = None,
+    order: str | None = None,
 ) -> dict[str, Any]:
     """The figure dict; raises :class:`FigureQueryError` (answered 422) for a kind without a figure or a
     parameter it does not take.
@@ -76,6 +77,8 @@ def figure_for(
     ``view`` of a statistics result: ``"series"`` (default; ``samples`` loads them) or ``"moving"``.
     ``fitted_modes`` (a waterfall heatmap only): structural modes of a wheel fit drawn as dotted red lines
     (:func:`dmhub.figures.waterfall.add_mode_lines`), their source in ``meta.fitted_modes_source``.
+    ``order`` (a waterfall's order-line label, ``1N``): the order cut, that order's RMS against speed
+    (:func:`dmhub.figures.waterfall.order_cut_figure_from_arrays`).
     """
     meta: dict[str, Any] = {"analysis_id": analysis_id, "analysis_kind": result.kind}
     if fitted_modes is not None:
@@ -92,6 +95,15 @@ def figure_for(
             "wheel_fit_id": fitted_modes.source_id,
             "component": fitted_modes.component,
         }
+    if order is not None:
+        if result.kind != "waterfall":
+            raise FigureQueryError(
+                "order", f"order applies to waterfall results, not to a {result.kind} result"
+            )
+        if speed_index is not None or speed_rpm is not None or fitted_modes is not None:
+            raise FigureQueryError(
+                "order", "order (an order cut against speed) does not combine with a speed or wheel_fit_id"
+            )
     if result.kind != "waterfall" and (speed_index is not None or speed_rpm is not None):
         name = "speed_index" if speed_index is not None else "speed_rpm"
         raise FigureQueryError(name, f"{name} applies to waterfall results, not to a {result.kind} result")
@@ -138,6 +150,23 @@ def figure_for(
         i = result.channel_index(channel) if channel else 0
         labels = result.table("orders").array("label").data
         orders = {str(label): float(h) for label, h in zip(labels, result.axes["order"].values, strict=True)}
+        if order is not None:
+            if order not in orders:
+                known = ", ".join(orders) or "none"
+                raise FigureQueryError(
+                    "order", f"order={order!r} is not an order line of this waterfall ({known})"
+                )
+            fig = order_cut_figure_from_arrays(
+                result.axes["speed_rad_s"].values,
+                result.axes["freq_hz"].values,
+                result.table("waterfall").array("psd").data[i],
+                order=orders[order],
+                label=order,
+                unit=result.channel_units[i],
+                channel_name=result.channels[i],
+                extra_meta=meta,
+            )
+            return to_json_dict(fig)
         if speed_index is not None or speed_rpm is not None:
             row = _speed_row(result, speed_index, speed_rpm)
             fig = waterfall_speed_figure_from_arrays(

@@ -174,11 +174,21 @@ def analyses_figure(
             "with a fitted mode)",
         ),
     ] = None,
+    order: Annotated[
+        str | None,
+        Query(
+            min_length=1,
+            max_length=128,
+            description="waterfall: the order cut — the RMS of this order line (its label, e.g. 1N or BPFO) "
+            "against speed, summed over the window's main lobe around h·Ω/(2π)",
+        ),
+    ] = None,
 ) -> dict[str, object]:
     """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
     (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``. With
     ``speed_index`` or ``speed_rpm`` a waterfall gives the spectrum at that one speed, order frequencies
-    marked; with ``wheel_fit_id`` a waterfall shows the structural modes of that wheel fit."""
+    marked; with ``wheel_fit_id`` a waterfall shows the structural modes of that wheel fit; with ``order``
+    a waterfall gives that order's RMS against speed (an order cut)."""
     from .figures import FigureQueryError, figure_for, statistics_series
     from .overlays import FittedModesRefused, load_fitted_modes
 
@@ -239,6 +249,7 @@ def analyses_figure(
                 view=view,
                 samples=samples,
                 fitted_modes=fitted,
+                order=order,
             )
         except FigureQueryError as exc:
             loc = ["query", exc.parameter] if exc.parameter != "kind" else ["path", "analysis_id"]
@@ -270,6 +281,7 @@ def analyses_figure(
                     ("view", view),
                     ("wheel_fit_id", wheel_fit_id),
                     ("wheel_fit_component", wheel_fit_component),
+                    ("order", order),
                 )
             ),
         ]

@@ -28,7 +28,8 @@ from dmhub.science.dynamics.wheel import CampbellDiagram
 from dmhub.science.dynamics.wheel_modes import FittedMode
 
 BRANCH_COLOURS: dict[str, str] = {"forward": "#0072B2", "backward": "#E69F00", "radial": "#882255"}
-RAY_COLOURS: tuple[str, ...] = ("#555555", "#56B4E9", "#CC79A7", "#44AA99", "#999933", "#332288")
+#: Every ray colour reads on white (WCAG contrast >= 3 against #fff, tested in tests/figures/test_palette.py).
+RAY_COLOURS: tuple[str, ...] = ("#555555", "#0077BB", "#AA3377", "#00796B", "#B8860B", "#332288")
 
 
 def _ray_label(h: float) -> str:

@@ -124,6 +124,14 @@ def _starts_from_ids(ids: IntArray) -> IntArray:
     return np.concatenate([[0], np.flatnonzero(np.diff(ids)) + 1]).astype(np.int64)
 
 
+def points_meta(shown: int, original: int) -> dict[str, int]:
+    """What a decimated trace's ``meta["points"]`` says: the points drawn and the points they stand for.
+
+    The UI shows it ("shown 2 000 of 48 001 points") whenever ``shown < original``.
+    """
+    return {"shown": int(shown), "original": int(original)}
+
+
 # ------------------------------------------------------------------------------------------- spectra
 
 

@@ -22,7 +22,7 @@ import numpy as np
 import plotly.graph_objects as go  # type: ignore[import-untyped]
 from numpy.typing import ArrayLike, NDArray
 
-from dmhub.figures.decimate import decimate_spectrum
+from dmhub.figures.decimate import decimate_spectrum, points_meta
 from dmhub.figures.lines import _stem_floor, add_stems
 from dmhub.figures.style import (
     BACKGROUND_COLOUR,
@@ -201,7 +201,13 @@ def version_diff_figure(
                 legendgroup=f"{side}:{pair.axis}",
                 line={"color": colour, "width": 1.4, "dash": "dash" if side == "from" else "solid"},
                 hovertemplate=f"%{{x:.5g}} Hz<br>%{{y:.4g}} {trace_meta['unit']}<extra>{name}</extra>",
-                meta={"role": "spectrum", **trace_meta, "decimated": d.decimated, "n_input": d.n_input},
+                meta={
+                    "role": "spectrum",
+                    **trace_meta,
+                    "decimated": d.decimated,
+                    "n_input": d.n_input,
+                    "points": points_meta(d.freq_hz.size, d.n_input),
+                },
             )
             if row is None:
                 fig.add_trace(trace)

@@ -25,7 +25,7 @@ import numpy as np
 import plotly.graph_objects as go  # type: ignore[import-untyped]
 from numpy.typing import ArrayLike, NDArray
 
-from dmhub.figures.decimate import decimate_spectrum, mask_ranges
+from dmhub.figures.decimate import decimate_spectrum, mask_ranges, points_meta
 from dmhub.figures.style import (
     BACKGROUND_COLOUR,
     ENVELOPE_COLOUR,
@@ -357,6 +357,7 @@ def spectrum_figure_from_arrays(
                 "unit": panel.unit,
                 "decimated": d.decimated,
                 "n_input": d.n_input,
+                "points": points_meta(d.freq_hz.size, d.n_input),
             },
         )
         fig.add_trace(trace, row=row_arg, col=1 if row_arg else None)
@@ -375,7 +376,12 @@ def spectrum_figure_from_arrays(
                     showlegend=(i == 0) or arrangement == "overlay",
                     line={"color": BACKGROUND_COLOUR, "dash": "dash", "width": 1.2},
                     hovertemplate=_hover("Hz", panel.unit, bg_name),
-                    meta={"role": "background", "channel": panel.name, "unit": panel.unit},
+                    meta={
+                        "role": "background",
+                        "channel": panel.name,
+                        "unit": panel.unit,
+                        "points": points_meta(db.freq_hz.size, db.n_input),
+                    },
                 ),
                 row=row_arg,
                 col=1 if row_arg else None,

@@ -44,17 +44,21 @@ CHANNEL_COLOURS: Final[tuple[str, ...]] = (
 )
 BACKGROUND_COLOUR: Final[str] = "#7f7f7f"
 ENVELOPE_COLOUR: Final[str] = "#000000"
-#: Order lines are drawn over a heatmap: light, saturated colours that read on Viridis.
+#: Order lines: each colour reads on the white legend (WCAG contrast ratio >= 3 against #fff, tested), and
+#: over the heatmap each line and label is drawn on a white outline (:data:`ORDER_LINE_OUTLINE`).
 ORDER_LINE_COLOURS: Final[tuple[str, ...]] = (
-    "#ffffff",
-    "#ff7f0e",
-    "#f781bf",
-    "#17becf",
-    "#e5e500",
-    "#ff9896",
-    "#c7c7c7",
-    "#aec7e8",
+    "#D55E00",
+    "#0072B2",
+    "#AA3377",
+    "#009E73",
+    "#B8860B",
+    "#8E44AD",
+    "#00838F",
+    "#CC79A7",
 )
+ORDER_LINE_OUTLINE: Final[str] = "rgba(255,255,255,0.85)"
+#: CSS text-shadow of an order line's label, so it reads over a dark or a light cell (plotly.js >= 2.31).
+ORDER_LABEL_SHADOW: Final[str] = "0 0 2px #fff, 0 0 2px #fff, 0 0 3px #fff"
 HEATMAP_COLOURSCALE: Final[str] = "Viridis"
 
 DEFAULT_WIDTH: Final[int] = 900

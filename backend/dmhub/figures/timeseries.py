@@ -25,7 +25,13 @@ import numpy as np
 import plotly.graph_objects as go  # type: ignore[import-untyped]
 from numpy.typing import ArrayLike, NDArray
 
-from dmhub.figures.decimate import DecimatedSeries, _kept_indices, decimate_series, sample_window
+from dmhub.figures.decimate import (
+    DecimatedSeries,
+    _kept_indices,
+    decimate_series,
+    points_meta,
+    sample_window,
+)
 from dmhub.figures.serialize import round_decimals
 from dmhub.figures.style import axis_name, axis_title, channel_colour, finish_layout, rows_figure
 
@@ -194,6 +200,7 @@ def timeseries_figure_from_series(
                     "unit": unit_list[i],
                     "envelope": "min/max" if d.decimated else "samples",
                     "bucket_samples": d.bucket_samples,
+                    "points": points_meta(d.value.size, d.n_input),
                 },
             ),
             row=row,

@@ -23,18 +23,20 @@ import numpy as np
 import plotly.graph_objects as go  # type: ignore[import-untyped]
 from numpy.typing import ArrayLike, NDArray
 
-from dmhub.figures.decimate import decimate_heatmap
+from dmhub.figures.decimate import decimate_heatmap, points_meta
 from dmhub.figures.serialize import round_decimals, round_significant
 from dmhub.figures.spectrum import QUANTITY_LABELS, quantity_unit, spectrum_figure_from_arrays
 from dmhub.figures.style import (
     HEATMAP_COLOURSCALE,
+    ORDER_LABEL_SHADOW,
     ORDER_LINE_COLOURS,
+    ORDER_LINE_OUTLINE,
     axis_title,
     db_unit,
     finish_layout,
 )
 from dmhub.science.dynamics.wheel_modes import FittedMode
-from dmhub.science.timefreq import OrderLines, WaterfallResult
+from dmhub.science.timefreq import OrderLines, WaterfallResult, order_cut
 from dmhub.science.units import RPM_PER_RAD_S
 
 FloatArray = NDArray[np.float64]
@@ -96,6 +98,45 @@ def channel_matrix(psd: FloatArray, channel: int | tuple[int, ...]) -> FloatArra
     return np.asarray(psd[index], dtype=np.float64)
 
 
+#: Smallest distance between two order labels, as a fraction of the plot's width and height.
+LABEL_SPACING = 0.06
+#: Where along its ray a label may sit (1 = the ray's top end), tried in this order.
+_LABEL_POSITIONS = (1.0, 0.88, 0.76, 0.64, 0.52, 0.94, 0.82, 0.7, 0.58)
+
+
+def label_positions(
+    rays: Sequence[tuple[float, float, float, float]],
+    *,
+    x_span: float,
+    y_span: float,
+    spacing: float = LABEL_SPACING,
+) -> list[float]:
+    """Where along each ray ``(x0, y0, x1, y1)`` its label goes (a fraction ``t``, 1 = the top end).
+
+    Greedy in the given order: each label takes the first position of :data:`_LABEL_POSITIONS` at least
+    ``spacing`` (in fractions of ``x_span`` and ``y_span``) away from the labels already placed, else
+    the position farthest from them — rays ending close together (2BSF beside BPFO at the top of the plot)
+    get their labels staggered down along the line instead of printed over each other.
+    """
+    placed: list[tuple[float, float]] = []
+    out: list[float] = []
+    sx = x_span if x_span > 0 else 1.0
+    sy = y_span if y_span > 0 else 1.0
+    for x0, y0, x1, y1 in rays:
+        best_t, best_d = 1.0, -1.0
+        for t in _LABEL_POSITIONS:
+            px, py = (x0 + t * (x1 - x0)) / sx, (y0 + t * (y1 - y0)) / sy
+            d = min((math.hypot(px - qx, py - qy) for qx, qy in placed), default=math.inf)
+            if d >= spacing:
+                best_t, best_d = t, d
+                break
+            if d > best_d:
+                best_t, best_d = t, d
+        out.append(best_t)
+        placed.append(((x0 + best_t * (x1 - x0)) / sx, (y0 + best_t * (y1 - y0)) / sy))
+    return out
+
+
 def add_order_lines(
     fig: go.Figure,
     orders: Orders,
@@ -110,33 +151,77 @@ def add_order_lines(
 ) -> list[str]:
     """Add one trace per order ray f = h·Ω/(2π), clipped to ``f <= freq_max_hz``; returns the labels.
 
-    ``orientation="freq-x"`` puts frequency on x (waterfall), ``"speed-x"`` speed on x (Campbell).
+    ``orientation="freq-x"`` puts frequency on x (waterfall), ``"speed-x"`` speed on x (Campbell). Each
+    ray carries its label at a point along it (:func:`label_positions`: staggered where rays end close
+    together; the point lies on the ray, so the line is unchanged). On a waterfall each ray is drawn over
+    a white outline trace (``meta.role = "order-outline"``, same label and visibility, no legend entry),
+    so a colour that reads on the white legend also reads on a dark heatmap cell.
     """
     factor = speed_factor(speed_unit)
     labels: list[str] = []
-    for i, (label, h) in enumerate(order_table(orders)):
+    table = order_table(orders)
+    rays: list[tuple[NDArray[np.float64], NDArray[np.float64]]] = []
+    for _label, h in table:
         top = min(speed_max_rad_s, 2.0 * math.pi * freq_max_hz / h)
         speeds = np.array([speed_min_rad_s, top]) if top > speed_min_rad_s else np.empty(0)
         freqs = h * speeds / (2.0 * math.pi)
         shown = speeds * factor
-        colour = colours[i % len(colours)]
         x, y = (freqs, shown) if orientation == "freq-x" else (shown, freqs)
+        rays.append((x, y))
+    drawn = [(float(x[0]), float(y[0]), float(x[-1]), float(y[-1])) for x, y in rays if x.size]
+    x_span = max((max(r[0], r[2]) for r in drawn), default=1.0) - min(
+        (min(r[0], r[2]) for r in drawn), default=0.0
+    )
+    y_span = max((max(r[1], r[3]) for r in drawn), default=1.0) - min(
+        (min(r[1], r[3]) for r in drawn), default=0.0
+    )
+    if orientation == "freq-x":
+        x_span = max(x_span, float(freq_max_hz))
+    positions = iter(label_positions(drawn, x_span=x_span, y_span=y_span))
+    for i, ((label, h), (x, y)) in enumerate(zip(table, rays, strict=True)):
+        colour = colours[i % len(colours)]
         visible: bool | str = True if visible_orders is None or label in visible_orders else "legendonly"
+        text: list[str] = []
+        if x.size:
+            t = next(positions)
+            if t < 1.0:
+                # a third point on the ray carries the label
+                x = np.array([x[0], x[0] + t * (x[1] - x[0]), x[1]])
+                y = np.array([y[0], y[0] + t * (y[1] - y[0]), y[1]])
+                text = ["", label, ""]
+            else:
+                text = ["", label]
+        dash = "dash" if i >= len(colours) else "solid"
+        if orientation == "freq-x":
+            fig.add_trace(
+                go.Scatter(
+                    x=x,
+                    y=y,
+                    mode="lines",
+                    name=f"{label} outline",
+                    legendgroup=f"order:{label}",
+                    showlegend=False,
+                    visible=visible,
+                    hoverinfo="skip",
+                    line={"color": ORDER_LINE_OUTLINE, "width": 4.0},
+                    meta={"role": "order-outline", "label": label},
+                )
+            )
         fig.add_trace(
             go.Scatter(
                 x=x,
                 y=y,
                 mode="lines+text",
-                text=["", label] if speeds.size else [],
+                text=text,
                 textposition="middle left" if orientation == "freq-x" else "top left",
                 cliponaxis=False,
-                textfont={"color": colour, "size": 11},
+                textfont={"color": colour, "size": 11, "shadow": ORDER_LABEL_SHADOW},
                 name=label,
                 legendgroup=f"order:{label}",
                 visible=visible,
-                line={"color": colour, "width": 1.5, "dash": "dash" if i >= len(colours) else "solid"},
+                line={"color": colour, "width": 1.8, "dash": dash},
                 hovertemplate=f"{label} (h = {h:g})<extra></extra>",
-                meta={"role": "order-line", "order": h, "label": label, "in_range": bool(speeds.size)},
+                meta={"role": "order-line", "order": h, "label": label, "in_range": bool(x.size)},
             )
         )
         labels.append(label)
@@ -306,6 +391,8 @@ def waterfall_figure_from_arrays(
                 "unit": colour_unit,
                 "bins_per_column": heat.bins_per_column,
                 "n_freq_input": heat.stop_index - heat.start_index,
+                # frequency columns drawn and the bins they stand for
+                "points": points_meta(heat.axis_values.size, heat.stop_index - heat.start_index),
             },
         )
     )
@@ -566,7 +653,6 @@ def waterfall_speed_figure_from_arrays(
                 if f > f_max or f <= 0:
                     continue
                 colour = ORDER_LINE_COLOURS[i % len(ORDER_LINE_COLOURS)]
-                colour = "#555555" if colour == "#ffffff" else colour  # white is for the heatmap
                 fig.add_trace(
                     go.Scatter(
                         x=[f, f],
@@ -587,3 +673,86 @@ def waterfall_speed_figure_from_arrays(
                 )
     fig.update_layout(meta={**fig.layout.meta, "kind": "waterfall-slice"})
     return fig
+
+
+def order_cut_figure_from_arrays(
+    speed_rad_s: ArrayLike,
+    freq_hz: ArrayLike,
+    psd: ArrayLike,
+    *,
+    order: float,
+    label: str,
+    unit: str,
+    channel_name: str = "",
+    speed_unit: SpeedDisplayUnit = "rpm",
+    half_width_bins: int = 2,
+    y_log: bool = True,
+    title: str | None = None,
+    width: int | None = None,
+    height: int | None = None,
+    extra_meta: Mapping[str, Any] | None = None,
+) -> go.Figure:
+    """The order cut of a waterfall: the RMS of order ``label`` (h = ``order``) against speed.
+
+    ``psd`` is the channel's ``(n_speeds, n_freq)`` PSD [unit²/Hz]; the level at each speed is
+    :func:`dmhub.science.timefreq.order_cut` (band RMS over the window's main lobe around h·Ω/(2π)), in
+    ``unit rms``. The trace (``meta.role = "order-cut"``) has the order frequency [Hz] of each point in
+    ``customdata``; speeds where the order lies above the frequency grid are gaps.
+    """
+    cut = order_cut(speed_rad_s, freq_hz, psd, order, half_width_bins=half_width_bins)
+    factor = speed_factor(speed_unit)
+    value_unit = quantity_unit("narrowband_rms", unit)
+    shown = cut.speed_rad_s * factor
+    fig = go.Figure()
+    fig.add_trace(
+        go.Scatter(
+            x=shown,
+            y=cut.rms,
+            customdata=cut.freq_hz,
+            mode="lines+markers",
+            name=label,
+            line={"color": ORDER_LINE_COLOURS[0], "width": 1.8},
+            marker={"size": 5},
+            hovertemplate=(
+                f"%{{x:.5g}} {speed_unit} (%{{customdata:.5g}} Hz)<br>%{{y:.4g}} {value_unit}"
+                f"<extra>{label}</extra>"
+            ),
+            meta={
+                "role": "order-cut",
+                "label": label,
+                "order": cut.order,
+                "unit": value_unit,
+                "channel": channel_name,
+                "half_width_bins": cut.half_width_bins,
+            },
+        )
+    )
+    fig.update_layout(
+        xaxis={"type": "linear", "title": {"text": speed_axis_title(speed_unit)}},
+        yaxis={
+            "type": "log" if y_log else "linear",
+            "title": {"text": axis_title(f"Order {label} RMS", value_unit)},
+        },
+    )
+    meta: dict[str, Any] = {
+        "quantity": "narrowband_rms",
+        "channel": channel_name,
+        "order": cut.order,
+        "order_label": label,
+        "units": {"x": speed_unit, "y": value_unit},
+        "x_log": False,
+        "y_log": y_log,
+        "half_width_bins": cut.half_width_bins,
+    }
+    if extra_meta:
+        meta.update(extra_meta)
+    name = f"{channel_name} " if channel_name else ""
+    return finish_layout(
+        fig,
+        kind="order-cut",
+        title=title or f"{name}order {label} (h = {cut.order:.4g}) against speed",
+        meta=meta,
+        width=width,
+        height=height,
+        showlegend=False,
+    )
