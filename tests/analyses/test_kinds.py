@@ -27,7 +27,13 @@ from dmhub.science.preprocess import remove_mean
 from dmhub.science.spectra import csd_welch, psd_welch, transfer_function_h1
 from dmhub.science.stats import moving_statistics, time_statistics
 from dmhub.science.synth import type_m_like_spec
-from dmhub.science.timefreq import order_lines, spectrogram, speed_binned_waterfall, waterfall_from_runs
+from dmhub.science.timefreq import (
+    order_cut,
+    order_lines,
+    spectrogram,
+    speed_binned_waterfall,
+    waterfall_from_runs,
+)
 from tests.analyses.conftest import (
     World,
     add_recording,
@@ -483,6 +489,29 @@ def test_unknown_kind_and_malformed_params(world: World) -> None:
 
 
 # --- figures (dmhub.figures builders) ------------------------------------------------------------------
+
+
+def test_the_order_cut_of_a_waterfall(world: World, waterfall: dict[str, Any]) -> None:
+    """``?order=1N``: that order's RMS against speed, from the stored PSD (science.timefreq.order_cut)."""
+    url = f"{world.base}/analyses/{waterfall['id']}/figure"
+    r = world.a.get(url, params={"channel": "Fx", "order": "1N"})
+    assert r.status_code == 200, r.text
+    fig = r.json()
+    assert fig["layout"]["meta"]["kind"] == "order-cut"
+    (trace,) = [t for t in fig["data"] if (t.get("meta") or {}).get("role") == "order-cut"]
+    stored = result_of(world, waterfall["id"])
+    psd = stored.table("waterfall").array("psd").data[stored.channel_index("Fx")]
+    expected = order_cut(stored.axes["speed_rad_s"].values, stored.axes["freq_hz"].values, psd, 1.0)
+    np.testing.assert_allclose(trace["y"], expected.rms, rtol=1e-12)
+    np.testing.assert_allclose(trace["x"], sorted(SPEEDS), rtol=1e-9)
+    for params, name in (
+        ({"order": "7Z"}, "order"),
+        ({"order": "1N", "speed_index": 0}, "order"),
+    ):
+        bad = world.a.get(url, params=params)
+        assert bad.status_code == 422, bad.text
+        assert bad.json()["errors"][0]["loc"] == ["query", name]
+    assert world.a.get(url, params={"order": "x" * 129}).status_code == 422
 
 
 def test_the_standard_figures_of_results(world: World, waterfall: dict[str, Any]) -> None:

@@ -1096,7 +1096,8 @@ export interface paths {
          * @description The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
          *     (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``. With
          *     ``speed_index`` or ``speed_rpm`` a waterfall gives the spectrum at that one speed, order frequencies
-         *     marked; with ``wheel_fit_id`` a waterfall shows the structural modes of that wheel fit.
+         *     marked; with ``wheel_fit_id`` a waterfall shows the structural modes of that wheel fit; with ``order``
+         *     a waterfall gives that order's RMS against speed (an order cut).
          */
         get: operations["analyses_figure"];
         put?: never;
@@ -15237,6 +15238,8 @@ export interface operations {
                 wheel_fit_id?: string | null;
                 /** @description which fitted component's modes (default the waterfall's channel, else the first with a fitted mode) */
                 wheel_fit_component?: string | null;
+                /** @description waterfall: the order cut — the RMS of this order line (its label, e.g. 1N or BPFO) against speed, summed over the window's main lobe around h·Ω/(2π) */
+                order?: string | null;
             };
             header?: never;
             path: {

@@ -29,6 +29,7 @@ def _get_kwargs(
     view: AnalysesFigureViewType0 | None | Unset = UNSET,
     wheel_fit_id: None | Unset | UUID = UNSET,
     wheel_fit_component: None | str | Unset = UNSET,
+    order: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
 
     params: dict[str, Any] = {}
@@ -101,6 +102,13 @@ def _get_kwargs(
     else:
         json_wheel_fit_component = wheel_fit_component
     params["wheel_fit_component"] = json_wheel_fit_component
+
+    json_order: None | str | Unset
+    if isinstance(order, Unset):
+        json_order = UNSET
+    else:
+        json_order = order
+    params["order"] = json_order
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -185,13 +193,16 @@ def sync_detailed(
     view: AnalysesFigureViewType0 | None | Unset = UNSET,
     wheel_fit_id: None | Unset | UUID = UNSET,
     wheel_fit_component: None | str | Unset = UNSET,
+    order: None | str | Unset = UNSET,
 ) -> Response[AnalysesFigureResponseAnalysesFigure | Any | Problem]:
     """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
 
      The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
     (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``. With
     ``speed_index`` or ``speed_rpm`` a waterfall gives the spectrum at that one speed, order frequencies
-    marked; with ``wheel_fit_id`` a waterfall shows the structural modes of that wheel fit.
+    marked; with ``wheel_fit_id`` a waterfall shows the structural modes of that wheel fit; with
+    ``order``
+    a waterfall gives that order's RMS against speed (an order cut).
 
     Args:
         project_id (UUID):
@@ -212,6 +223,8 @@ def sync_detailed(
             of eq. V-9); a result the caller may not see is refused like one that does not exist
         wheel_fit_component (None | str | Unset): which fitted component's modes (default the
             waterfall's channel, else the first with a fitted mode)
+        order (None | str | Unset): waterfall: the order cut — the RMS of this order line (its
+            label, e.g. 1N or BPFO) against speed, summed over the window's main lobe around h·Ω/(2π)
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -234,6 +247,7 @@ def sync_detailed(
         view=view,
         wheel_fit_id=wheel_fit_id,
         wheel_fit_component=wheel_fit_component,
+        order=order,
     )
 
     response = client.get_httpx_client().request(
@@ -258,13 +272,16 @@ def sync(
     view: AnalysesFigureViewType0 | None | Unset = UNSET,
     wheel_fit_id: None | Unset | UUID = UNSET,
     wheel_fit_component: None | str | Unset = UNSET,
+    order: None | str | Unset = UNSET,
 ) -> AnalysesFigureResponseAnalysesFigure | Any | Problem | None:
     """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
 
      The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
     (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``. With
     ``speed_index`` or ``speed_rpm`` a waterfall gives the spectrum at that one speed, order frequencies
-    marked; with ``wheel_fit_id`` a waterfall shows the structural modes of that wheel fit.
+    marked; with ``wheel_fit_id`` a waterfall shows the structural modes of that wheel fit; with
+    ``order``
+    a waterfall gives that order's RMS against speed (an order cut).
 
     Args:
         project_id (UUID):
@@ -285,6 +302,8 @@ def sync(
             of eq. V-9); a result the caller may not see is refused like one that does not exist
         wheel_fit_component (None | str | Unset): which fitted component's modes (default the
             waterfall's channel, else the first with a fitted mode)
+        order (None | str | Unset): waterfall: the order cut — the RMS of this order line (its
+            label, e.g. 1N or BPFO) against speed, summed over the window's main lobe around h·Ω/(2π)
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -308,6 +327,7 @@ def sync(
         view=view,
         wheel_fit_id=wheel_fit_id,
         wheel_fit_component=wheel_fit_component,
+        order=order,
     ).parsed
 
 
@@ -326,13 +346,16 @@ async def asyncio_detailed(
     view: AnalysesFigureViewType0 | None | Unset = UNSET,
     wheel_fit_id: None | Unset | UUID = UNSET,
     wheel_fit_component: None | str | Unset = UNSET,
+    order: None | str | Unset = UNSET,
 ) -> Response[AnalysesFigureResponseAnalysesFigure | Any | Problem]:
     """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
 
      The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
     (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``. With
     ``speed_index`` or ``speed_rpm`` a waterfall gives the spectrum at that one speed, order frequencies
-    marked; with ``wheel_fit_id`` a waterfall shows the structural modes of that wheel fit.
+    marked; with ``wheel_fit_id`` a waterfall shows the structural modes of that wheel fit; with
+    ``order``
+    a waterfall gives that order's RMS against speed (an order cut).
 
     Args:
         project_id (UUID):
@@ -353,6 +376,8 @@ async def asyncio_detailed(
             of eq. V-9); a result the caller may not see is refused like one that does not exist
         wheel_fit_component (None | str | Unset): which fitted component's modes (default the
             waterfall's channel, else the first with a fitted mode)
+        order (None | str | Unset): waterfall: the order cut — the RMS of this order line (its
+            label, e.g. 1N or BPFO) against speed, summed over the window's main lobe around h·Ω/(2π)
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -375,6 +400,7 @@ async def asyncio_detailed(
         view=view,
         wheel_fit_id=wheel_fit_id,
         wheel_fit_component=wheel_fit_component,
+        order=order,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -397,13 +423,16 @@ async def asyncio(
     view: AnalysesFigureViewType0 | None | Unset = UNSET,
     wheel_fit_id: None | Unset | UUID = UNSET,
     wheel_fit_component: None | str | Unset = UNSET,
+    order: None | str | Unset = UNSET,
 ) -> AnalysesFigureResponseAnalysesFigure | Any | Problem | None:
     """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
 
      The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
     (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``. With
     ``speed_index`` or ``speed_rpm`` a waterfall gives the spectrum at that one speed, order frequencies
-    marked; with ``wheel_fit_id`` a waterfall shows the structural modes of that wheel fit.
+    marked; with ``wheel_fit_id`` a waterfall shows the structural modes of that wheel fit; with
+    ``order``
+    a waterfall gives that order's RMS against speed (an order cut).
 
     Args:
         project_id (UUID):
@@ -424,6 +453,8 @@ async def asyncio(
             of eq. V-9); a result the caller may not see is refused like one that does not exist
         wheel_fit_component (None | str | Unset): which fitted component's modes (default the
             waterfall's channel, else the first with a fitted mode)
+        order (None | str | Unset): waterfall: the order cut — the RMS of this order line (its
+            label, e.g. 1N or BPFO) against speed, summed over the window's main lobe around h·Ω/(2π)
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -448,5 +479,6 @@ async def asyncio(
             view=view,
             wheel_fit_id=wheel_fit_id,
             wheel_fit_component=wheel_fit_component,
+            order=order,
         )
     ).parsed
