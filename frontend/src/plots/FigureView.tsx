@@ -12,6 +12,10 @@ export interface FigureEvents {
   onLegendClick?: (event: Record<string, unknown>) => boolean;
   /** A zoom, pan or double click (plotly's ``plotly_relayout``): the new axis ranges. */
   onRelayout?: (event: Record<string, unknown>) => void;
+  /** The cursor over a point (plotly's ``plotly_hover``; with unified hover, every trace at that x). */
+  onHover?: (event: Record<string, unknown>) => void;
+  /** The cursor left the plot. */
+  onUnhover?: (event: Record<string, unknown>) => void;
 }
 
 /**
@@ -54,6 +58,8 @@ export function FigureView({
           gd.on("plotly_click", (e) => handlers.current?.onClick?.(e));
           gd.on("plotly_legendclick", (e) => (handlers.current?.onLegendClick ? handlers.current.onLegendClick(e) : true));
           gd.on("plotly_relayout", (e) => handlers.current?.onRelayout?.(e));
+          gd.on("plotly_hover", (e) => handlers.current?.onHover?.(e));
+          gd.on("plotly_unhover", (e) => handlers.current?.onUnhover?.(e));
         }
         el.dataset.rendered = String(Number(el.dataset.rendered ?? "0") + 1);
         setError(null);

@@ -220,7 +220,7 @@ export function withOrderLine(fig: Figure, label: string, shown: boolean): Figur
   return withOrderLines(fig, (l) => (l === label ? shown : undefined));
 }
 
-const ORDER_ROLES = new Set(["order-line", "order-marker"]);
+const ORDER_ROLES = new Set(["order-line", "order-marker", "order-outline"]);
 
 /**
  * Set the visibility of several order lines — and of the order markers of a waterfall slice, which follow
@@ -310,4 +310,108 @@ export function exportName(...parts: (string | null | undefined)[]): string {
       .replace(/^-|-$/g, "")
       .toLowerCase() || "figure"
   );
+}
+
+// --- waterfall: the 3D surface view --------------------------------------------------------------------
+
+const SURFACE_LINE_POINTS = 48;
+
+/** The heatmap cell value nearest ``(x, y)`` (columns on x, rows on y), or NaN. */
+function cellValue(xs: number[], ys: number[], z: unknown[][], x: number, y: number): number {
+  if (xs.length === 0 || ys.length === 0) return Number.NaN;
+  const col = nearestRow(xs, x);
+  const row = nearestRow(ys, y);
+  const v = z[row]?.[col];
+  return typeof v === "number" ? v : Number.NaN;
+}
+
+/**
+ * The waterfall as a 3D surface: frequency × speed × level, the heatmap's colours kept; each order line
+ * and fitted mode drawn on the surface (its level looked up in the nearest cell), their ``meta`` and
+ * visibility kept so the order checkboxes still drive them. The white outlines of the 2D view are left out.
+ */
+export function asSurface(fig: Figure): Figure {
+  const heat = heatmapTrace(fig);
+  if (!heat || !Array.isArray(heat.z)) return fig;
+  const xs = (heat.x ?? []).map(Number);
+  const ys = (heat.y ?? []).map(Number);
+  const z = heat.z;
+  let zTop = Number.NEGATIVE_INFINITY;
+  let zBottom = Number.POSITIVE_INFINITY;
+  for (const row of z) for (const v of row) if (typeof v === "number") {
+    if (v > zTop) zTop = v;
+    if (v < zBottom) zBottom = v;
+  }
+  const lift = Number.isFinite(zTop - zBottom) ? (zTop - zBottom) * 0.01 : 0;
+  const colorbar = heat.colorbar as Json | undefined;
+  const surface: Trace = {
+    type: "surface",
+    x: heat.x,
+    y: heat.y,
+    z: heat.z,
+    colorscale: heat.colorscale,
+    cmin: heat.zmin,
+    cmax: heat.zmax,
+    colorbar,
+    name: heat.name,
+    showscale: true,
+    hovertemplate: heat.hovertemplate,
+    meta: { ...metaOf(heat), view: "surface" },
+  };
+  const lines: Trace[] = [];
+  for (const t of fig.data) {
+    const role = metaOf(t).role;
+    if (t === heat || role === "order-outline") continue;
+    if (!Array.isArray(t.x) || !Array.isArray(t.y) || t.x.length < 2) {
+      if (role === "order-line") lines.push({ ...t, type: "scatter3d", x: [], y: [], z: [], mode: "lines", text: undefined });
+      continue;
+    }
+    const px = t.x.map(Number);
+    const py = t.y.map(Number);
+    const x: number[] = [];
+    const y: number[] = [];
+    const zz: (number | null)[] = [];
+    for (let seg = 0; seg + 1 < px.length; seg++) {
+      for (let k = 0; k <= SURFACE_LINE_POINTS; k++) {
+        if (seg > 0 && k === 0) continue;
+        const u = k / SURFACE_LINE_POINTS;
+        const xv = px[seg] + u * (px[seg + 1] - px[seg]);
+        const yv = py[seg] + u * (py[seg + 1] - py[seg]);
+        const v = cellValue(xs, ys, z, xv, yv);
+        x.push(xv);
+        y.push(yv);
+        zz.push(Number.isFinite(v) ? v + lift : null);
+      }
+    }
+    const line = (t.line as Json | undefined) ?? {};
+    lines.push({
+      type: "scatter3d",
+      mode: "lines",
+      x,
+      y,
+      z: zz as unknown as unknown[][],
+      name: t.name,
+      legendgroup: t.legendgroup,
+      visible: t.visible,
+      line: { color: line.color, width: 4 },
+      hovertemplate: t.hovertemplate,
+      meta: t.meta,
+    });
+  }
+  const layout: Json = { ...fig.layout };
+  const xTitle = ((fig.layout.xaxis as Json | undefined)?.title ?? {}) as Json;
+  const yTitle = ((fig.layout.yaxis as Json | undefined)?.title ?? {}) as Json;
+  const zTitle = ((colorbar?.title as Json | undefined) ?? {});
+  delete layout.xaxis;
+  delete layout.yaxis;
+  layout.scene = {
+    xaxis: { title: { text: asText(xTitle.text ?? "Frequency [Hz]") } },
+    yaxis: { title: { text: asText(yTitle.text ?? "Speed") } },
+    zaxis: { title: { text: asText(zTitle.text ?? "") } },
+    camera: { eye: { x: 1.5, y: -1.6, z: 0.9 } },
+    aspectmode: "manual",
+    aspectratio: { x: 1.4, y: 1, z: 0.6 },
+  };
+  layout.meta = { ...layoutMeta(fig), view: "surface" };
+  return { data: [surface, ...lines], layout };
 }

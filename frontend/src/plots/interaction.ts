@@ -5,6 +5,7 @@
  * ranges, and the marks of the harmonic cursor, the delta cursor and the peak readout. The numbers are
  * cursors.ts; the wiring is InteractivePlot.tsx. Tested in interaction.test.ts.
  */
+import { asText } from "../format/text";
 import { dbUnit, isPowerUnit, levelDb, type Harmonic, type Peak } from "./cursors";
 import { axisKey, axisNames, axisRef, isShown, layoutMeta, withAxisScale, type Figure, type Json, type Trace } from "./figures";
 
@@ -27,7 +28,7 @@ export function traceUnit(fig: Figure, t: Trace | undefined): string {
   if (Array.isArray(y) && typeof m.channel === "string") {
     const channels = layoutMeta(fig).channels;
     const i = Array.isArray(channels) ? channels.indexOf(m.channel) : -1;
-    if (i >= 0 && typeof y[i] === "string") return y[i] as string;
+    if (i >= 0 && typeof y[i] === "string") return y[i];
   }
   return "";
 }
@@ -118,7 +119,7 @@ export function withCrosshair(fig: Figure): Figure {
   const layout: Json = { ...fig.layout, hovermode: "x unified", hoversubplots: "axis", spikedistance: -1, hoverdistance: -1 };
   const { names, bottom } = visibleXAxes(layout);
   if (!bottom) {
-    layout.xaxis = { ...((layout.xaxis as Json) ?? {}), ...SPIKES };
+    layout.xaxis = { ...((layout.xaxis) ?? {}), ...SPIKES };
     return { data: fig.data, layout };
   }
   const ref = axisRef(bottom);
@@ -300,7 +301,7 @@ export function peakSources(fig: Figure): { trace: string; yref: string; unit: s
   return fig.data
     .filter((t) => isShown(t) && MAIN_ROLES.has(String(metaOf(t).role)) && Array.isArray(t.x) && Array.isArray(t.y))
     .map((t) => ({
-      trace: String(t.name ?? metaOf(t).channel ?? ""),
+      trace: asText(t.name ?? metaOf(t).channel ?? ""),
       yref: t.yaxis ?? "y",
       unit: traceUnit(fig, t),
       x: (t.x as unknown[]).map(num),
@@ -325,7 +326,7 @@ export function decimations(fig: Figure): Decimation[] {
     const shown = Number(points.shown);
     const original = Number(points.original);
     if (Number.isFinite(shown) && Number.isFinite(original) && shown < original)
-      out.push({ trace: String(t.name ?? metaOf(t).channel ?? ""), shown, original });
+      out.push({ trace: asText(t.name ?? metaOf(t).channel ?? ""), shown, original });
   }
   return out;
 }
@@ -344,7 +345,7 @@ export function eventPoints(fig: Figure, event: Json): CursorPoint[] {
         yref: typeof yaxis?._id === "string" ? yaxis._id : (trace?.yaxis ?? "y"),
         trace: String(trace?.name ?? ""),
         unit: traceUnit(fig, trace),
-        role: String(metaOf(trace).role ?? ""),
+        role: asText(metaOf(trace).role ?? ""),
       };
     })
     .filter((p) => Number.isFinite(p.x) && Number.isFinite(p.y))

@@ -40,17 +40,30 @@ export function AnalysisPage({ projectId, analysisId }: { projectId: string; ana
           ? api("get", "/api/v1/projects/{project_id}/runs/{run_id}", { path: { project_id: projectId, run_id: runId }, signal }).catch(() => null)
           : Promise.resolve(null),
       ]);
-      return { analysis, equipment, project, run };
+      // A waterfall's result is titled as its form was ("Waterfall of <campaign>"): the campaign of its runs.
+      const campaign =
+        analysis.kind === "waterfall" && run
+          ? await api("get", "/api/v1/projects/{project_id}/campaigns/{campaign_id}", {
+              path: { project_id: projectId, campaign_id: run.campaign_id },
+              signal,
+            }).catch(() => null)
+          : null;
+      return { analysis, equipment, project, run, campaign };
     },
     [analysisId],
   );
   if (loaded.error) return <ProblemMessage error={loaded.error} />;
   if (!loaded.data) return <Loading />;
-  const { analysis, equipment, project, run } = loaded.data;
+  const { analysis, equipment, project, run, campaign } = loaded.data;
   const kind = analysis.kind;
   const summary = analysis.summary as { run?: string };
   const kindLabel = t(`analysisKind.${kind}` as MessageKey);
-  const title = kind === "waterfall" ? t("analysis.resultTitleWaterfall", { kind: kindLabel, equipment: equipment.name }) : t("analysis.resultTitle", { kind: kindLabel, run: summary.run ?? run?.name ?? "" });
+  const title =
+    kind === "waterfall"
+      ? campaign
+        ? t("waterfall.title", { campaign: campaign.name })
+        : t("analysis.resultTitleWaterfall", { kind: kindLabel, equipment: equipment.name })
+      : t("analysis.resultTitle", { kind: kindLabel, run: summary.run ?? run?.name ?? "" });
   const canRun = canRunAnalysis(me, projectId, analysis.organisation_id);
   const canBuildModel = ["lines", "spectrum", "statistics", "waterfall"].includes(kind) && canWriteModel(me, projectId, analysis.organisation_id);
   const again =

@@ -14,7 +14,8 @@ import {
 } from "../../plots/figures";
 import { formatNumber, formatQuantity } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
-import { ExportImageButtons, FigureView } from "../../plots/FigureView";
+import { ExportImageButtons } from "../../plots/FigureView";
+import { InteractivePlot } from "../../plots/InteractivePlot";
 import { Loading, ProblemMessage, SelectField, useLoad } from "../../ui/common";
 import { Checkbox } from "./FormFields";
 import { ChannelChecks, CsvLink, ScaleToggle } from "./controls";
@@ -53,6 +54,7 @@ export async function fetchFigure(
     view?: "series" | "moving";
     wheel_fit_id?: string;
     wheel_fit_component?: string;
+    order?: string;
   },
   signal?: AbortSignal,
 ): Promise<Figure> {
@@ -71,7 +73,6 @@ export function SpectrumResult({ projectId, analysis }: { projectId: string; ana
   const threshold = summary.snr_threshold_db ?? null;
   const [quantity, setQuantity] = useState<Quantity>("psd");
   const [xScale, setXScale] = useState<Scale>("log");
-  const [yScale, setYScale] = useState<Scale>("log");
   const [shade, setShade] = useState(true);
   const allChannels = (summary.channels ?? []).map((c) => c.name);
   const [channels, setChannels] = useState<string[]>(allChannels);
@@ -84,9 +85,10 @@ export function SpectrumResult({ projectId, analysis }: { projectId: string; ana
     if (!figure.data) return null;
     let fig = withNotAssessableShown(forBrowser(figure.data), shade);
     fig = withChannels(fig, channels);
-    fig = withAxisScale(withAxisScale(fig, "x", xScale), "y", yScale);
+    // the value axis (linear, log, dB) is InteractivePlot's
+    fig = withAxisScale(fig, "x", xScale);
     return fig;
-  }, [figure.data, shade, channels, xScale, yScale]);
+  }, [figure.data, shade, channels, xScale]);
 
   const panels = figure.data ? spectrumPanels(figure.data) : [];
   const q = (k: Quantity) => t(`quantityLabel.${k}`);
@@ -105,7 +107,6 @@ export function SpectrumResult({ projectId, analysis }: { projectId: string; ana
             options={(["psd", "narrowband_rms", "amplitude"] as Quantity[]).map((k) => ({ value: k, label: q(k) }))}
           />
           <ScaleToggle label={t("plot.frequencyAxis")} value={xScale} onChange={setXScale} testId="x-scale" />
-          <ScaleToggle label={t("plot.valueAxis")} value={yScale} onChange={setYScale} testId="y-scale" />
           {panels.length > 1 && (
             <ChannelChecks channels={panels.map((p) => ({ name: p.channel }))} value={channels} onChange={setChannels} legend={t("plot.channelsShown")} />
           )}
@@ -126,7 +127,7 @@ export function SpectrumResult({ projectId, analysis }: { projectId: string; ana
         ) : null}
         <ProblemMessage error={figure.error} compact />
         {!figure.data && figure.loading && <Loading />}
-        <FigureView
+        <InteractivePlot
           figure={shown}
           testId="spectrum-plot"
           label={t("spectrum.aria", { quantity: q(quantity), channels: channels.join(", ") })}

@@ -1,6 +1,7 @@
 import { useMemo, useRef, useState } from "react";
 import type { AnalysisRead } from "../../api/types";
 import {
+  asSurface,
   exportName,
   forBrowser,
   orderLines,
@@ -15,6 +16,7 @@ import { rpmToRadS } from "./params";
 import { formatNumber, formatQuantity } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { ExportImageButtons, FigureView } from "../../plots/FigureView";
+import { InteractivePlot } from "../../plots/InteractivePlot";
 import { Loading, ProblemMessage, SelectField, useLoad } from "../../ui/common";
 import { FittedModesPicker } from "../dynamics/FittedModesPicker";
 import { fittedModeCount, modeChoiceFromQuery, modeQuery, type ModeChoice } from "../dynamics/wheelFit";
@@ -23,6 +25,7 @@ import { CsvLink, ScaleToggle } from "./controls";
 import { fetchFigure } from "./SpectrumResult";
 
 type Quantity = "narrowband_rms" | "psd";
+type View = "map" | "surface";
 
 interface WaterfallSummary {
   speeds_rpm?: number[];
@@ -48,7 +51,9 @@ export function WaterfallResult({ projectId, analysis }: { projectId: string; an
   const [hidden, setHidden] = useState<Set<string>>(new Set());
   const [row, setRow] = useState<number | null>(null);
   const [sliceX, setSliceX] = useState<Scale>("log");
-  const [sliceY, setSliceY] = useState<Scale>("log");
+  const [view, setView] = useState<View>("map");
+  const [cutOrder, setCutOrder] = useState<string>("");
+  const cutRef = useRef<HTMLDivElement | null>(null);
   const [modes, setModes] = useState<ModeChoice>(() => modeChoiceFromQuery(new URLSearchParams(window.location.search)));
   const plotRef = useRef<HTMLDivElement | null>(null);
   const sliceRef = useRef<HTMLDivElement | null>(null);
@@ -65,9 +70,9 @@ export function WaterfallResult({ projectId, analysis }: { projectId: string; an
   const lines = figure.data ? orderLines(figure.data) : [];
   const shown = useMemo(() => {
     if (!figure.data) return null;
-    const fig = withOrderLines(forBrowser(figure.data), (label) => !hidden.has(label));
-    return withAxisScale(fig, "x", xScale);
-  }, [figure.data, hidden, xScale]);
+    const fig = withAxisScale(withOrderLines(forBrowser(figure.data), (label) => !hidden.has(label)), "x", xScale);
+    return view === "surface" ? asSurface(fig) : fig;
+  }, [figure.data, hidden, xScale, view]);
   const speeds = figure.data ? waterfallSpeeds(figure.data) : [];
   const unit = figure.data ? speedUnit(figure.data) : "rpm";
   const sliceFigure = useLoad(
@@ -82,9 +87,16 @@ export function WaterfallResult({ projectId, analysis }: { projectId: string; an
   const drawnSlice = useMemo(() => {
     if (!sliceFigure.data) return null;
     const fig = withOrderLines(forBrowser(sliceFigure.data), (label) => !hidden.has(label));
-    return withAxisScale(withAxisScale(fig, "x", sliceX), "y", sliceY);
-  }, [sliceFigure.data, hidden, sliceX, sliceY]);
+    return withAxisScale(fig, "x", sliceX); // the value axis (linear, log, dB) is InteractivePlot's
+  }, [sliceFigure.data, hidden, sliceX]);
   const slice = row === null ? null : drawnSlice;
+  // The order cut: one order's RMS against speed, computed on the server from the stored PSD.
+  const cutFigure = useLoad(
+    (signal) =>
+      cutOrder === "" ? Promise.resolve(null) : fetchFigure(projectId, analysis.id, { channel: channel || undefined, order: cutOrder }, signal),
+    [analysis.id, channel, cutOrder],
+  );
+  const cut = useMemo(() => (cutOrder !== "" && cutFigure.data ? forBrowser(cutFigure.data) : null), [cutFigure.data, cutOrder]);
 
   const toggle = (label: string, on: boolean) =>
     setHidden((h) => {
@@ -132,6 +144,15 @@ export function WaterfallResult({ projectId, analysis }: { projectId: string; an
             options={(["narrowband_rms", "psd"] as Quantity[]).map((k) => ({ value: k, label: q(k) }))}
           />
           <ScaleToggle label={t("plot.frequencyAxis")} value={xScale} onChange={setXScale} testId="x-scale" />
+          <fieldset className="toggle" data-testid="waterfall-view">
+            <legend>{t("waterfall.view")}</legend>
+            {(["map", "surface"] as View[]).map((v) => (
+              <label key={v} className="check">
+                <input type="radio" name="waterfall-view" value={v} checked={view === v} onChange={() => setView(v)} />
+                {t(v === "map" ? "waterfall.viewMap" : "waterfall.view3d")}
+              </label>
+            ))}
+          </fieldset>
         </div>
         <FittedModesPicker
           projectId={projectId}
@@ -167,7 +188,7 @@ export function WaterfallResult({ projectId, analysis }: { projectId: string; an
         )}
         <ProblemMessage error={figure.error} compact />
         {!figure.data && figure.loading && <Loading />}
-        <p className="hint">{t("waterfall.clickHint")}</p>
+        <p className="hint">{t(view === "surface" ? "waterfall.surfaceNote" : "waterfall.clickHint")}</p>
         <FigureView
           figure={shown}
           testId="waterfall-plot"
@@ -200,18 +221,13 @@ export function WaterfallResult({ projectId, analysis }: { projectId: string; an
             ]}
             data-testid="slice-speed"
           />
-          {slice && (
-            <>
-              <ScaleToggle label={t("plot.frequencyAxis")} value={sliceX} onChange={setSliceX} />
-              <ScaleToggle label={t("plot.valueAxis")} value={sliceY} onChange={setSliceY} />
-            </>
-          )}
+          {slice && <ScaleToggle label={t("plot.frequencyAxis")} value={sliceX} onChange={setSliceX} />}
         </div>
         <ProblemMessage error={sliceFigure.error} compact />
         {row !== null && !slice && sliceFigure.loading && <Loading />}
         {slice ? (
           <>
-            <FigureView
+            <InteractivePlot
               figure={slice}
               testId="waterfall-slice"
               label={t("waterfall.sliceAria", { channel, speed: formatQuantity(speeds[row!], unit, locale) })}
@@ -222,6 +238,37 @@ export function WaterfallResult({ projectId, analysis }: { projectId: string; an
           </>
         ) : (
           <p className="muted">{t("waterfall.noSlice")}</p>
+        )}
+      </section>
+      <section className="card" aria-labelledby="cut-title" data-testid="order-cut-section">
+        <div className="page-head">
+          <h2 id="cut-title">{t("waterfall.cutHeading")}</h2>
+          {cut && <ExportImageButtons target={cutRef} filename={exportName("order-cut", channel, cutOrder)} testId="export-order-cut" />}
+        </div>
+        <div className="plot-controls">
+          <SelectField
+            label={t("waterfall.cutOrder")}
+            value={cutOrder}
+            onChange={setCutOrder}
+            options={[{ value: "", label: t("waterfall.cutPick") }, ...lines.map((l) => ({ value: l.label, label: `${l.label} (h = ${formatNumber(l.order, locale, { digits: 4 })})` }))]}
+            data-testid="order-cut-order"
+          />
+        </div>
+        <ProblemMessage error={cutFigure.error} compact />
+        {cutOrder !== "" && !cut && cutFigure.loading && <Loading />}
+        {cut ? (
+          <>
+            <InteractivePlot
+              figure={cut}
+              testId="order-cut-plot"
+              label={t("waterfall.cutAria", { channel, order: cutOrder })}
+              elementRef={cutRef}
+              className="plot figure figure-slice"
+            />
+            <p className="hint">{t("waterfall.cutNote")}</p>
+          </>
+        ) : (
+          <p className="muted">{t("waterfall.cutNone")}</p>
         )}
       </section>
       <WaterfallSummaryCard summary={summary} />
