@@ -70,9 +70,15 @@ def test_spectrum_and_waterfall_plot_tools(  # type: ignore[no-untyped-def]
         bottom = "xaxis" + spectra[0]["xaxis"][1:]
         assert drawn["axes"][bottom]["showspikes"] and drawn["axes"][bottom]["spikemode"] == "across"
 
-        # the decimation note states the points shown and the points they stand for
-        note = page.get_by_test_id("decimation-note").text_content()
-        assert re.search(r"shown [\d,]+ of [\d,]+ points", note), note
+        # the decimation note states the points shown and the points they stand for — when the server
+        # decimated (the demo's 1 Hz grid of 1500 bins is drawn whole, and then there is no note)
+        points = [(t.get("meta") or {}).get("points") for t in plot_json(page, "spectrum-plot")["data"]]
+        decimated = [p for p in points if p and p["shown"] < p["original"]]
+        if decimated:
+            note = page.get_by_test_id("decimation-note").text_content()
+            assert re.search(r"shown [\d,]+ of [\d,]+ points", note), note
+        else:
+            assert all(p for p in points[:6]) and page.get_by_test_id("decimation-note").count() == 0
 
         # the readout: frequency and values with their units
         hover_and_click(page, "spectrum-plot", 0.5, 0.5)
@@ -89,7 +95,7 @@ def test_spectrum_and_waterfall_plot_tools(  # type: ignore[no-untyped-def]
         before = rendered(page, "spectrum-plot")
         hover_and_click(page, "spectrum-plot", 0.35, 0.5, click=True)
         wait_rendered(page, "spectrum-plot", before + 1)
-        marks = [s for s in layout_of(page, "spectrum-plot")["shapes"] if s["name"] == "cursor:harmonic"]
+        marks = [s for s in layout_of(page, "spectrum-plot")["shapes"] if s.get("name") == "cursor:harmonic"]
         assert len(marks) >= 2
         f0 = marks[0]["x0"]
         assert [round(m["x0"] / f0, 6) for m in marks] == list(range(1, len(marks) + 1))
@@ -138,7 +144,7 @@ def test_spectrum_and_waterfall_plot_tools(  # type: ignore[no-untyped-def]
         page.get_by_test_id("peak-table").wait_for()
         rows = page.get_by_test_id("peak-table").locator("tbody tr")
         assert rows.count() >= 6
-        labels = [a for a in layout_of(page, "spectrum-plot")["annotations"] if a["name"] == "cursor:peak"]
+        labels = [a for a in layout_of(page, "spectrum-plot")["annotations"] if a.get("name") == "cursor:peak"]
         assert labels and labels[0]["text"] == "P1"
         page.screenshot(path=str(artifacts / f"plot-tools-db-peaks-{width}.png"), full_page=True)
         assert page.evaluate("document.documentElement.scrollWidth <= window.innerWidth")

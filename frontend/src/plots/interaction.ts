@@ -118,16 +118,20 @@ const SPIKES: Json = {
 export function withCrosshair(fig: Figure): Figure {
   const layout: Json = { ...fig.layout, hovermode: "x unified", hoversubplots: "axis", spikedistance: -1, hoverdistance: -1 };
   const { names, bottom } = visibleXAxes(layout);
+  // the box's title states the frequency once, with its unit; each row the trace's value and unit
+  const title = { unifiedhovertitle: { text: `%{x:.5g} ${xUnit(fig)}` } };
+  const stripX = (t: Trace): Trace =>
+    typeof t.hovertemplate === "string" ? { ...t, hovertemplate: t.hovertemplate.replace(/^%\{x[^}]*\}[^<]*<br>/, "") } : t;
   if (!bottom) {
-    layout.xaxis = { ...((layout.xaxis) ?? {}), ...SPIKES };
-    return { data: fig.data, layout };
+    layout.xaxis = { ...((layout.xaxis) ?? {}), ...SPIKES, ...title };
+    return { data: fig.data.map(stripX), layout };
   }
   const ref = axisRef(bottom);
   const others = new Set(names.filter((n) => n !== bottom).map(axisRef));
   const remap = (r: unknown) => (typeof r === "string" && others.has(r.split(" ")[0]) ? r.replace(/^x\d*/, ref) : r);
-  const data = others.size ? fig.data.map((t) => (others.has(t.xaxis ?? "x") ? { ...t, xaxis: ref } : t)) : fig.data;
+  const data = fig.data.map((t) => stripX(others.has(t.xaxis ?? "x") ? { ...t, xaxis: ref } : t));
   for (const n of names) {
-    const axis: Json = { ...((layout[n] as Json) ?? {}), ...SPIKES };
+    const axis: Json = { ...((layout[n] as Json) ?? {}), ...SPIKES, ...title };
     if (n !== bottom) {
       axis.visible = false;
       delete axis.matches;
@@ -346,9 +350,10 @@ export function eventPoints(fig: Figure, event: Json): CursorPoint[] {
         trace: String(trace?.name ?? ""),
         unit: traceUnit(fig, trace),
         role: asText(metaOf(trace).role ?? ""),
+        index,
       };
     })
     .filter((p) => Number.isFinite(p.x) && Number.isFinite(p.y))
-    .sort((a, b) => Number(MAIN_ROLES.has(b.role)) - Number(MAIN_ROLES.has(a.role)))
-    .map(({ role: _role, ...p }) => p);
+    .sort((a, b) => Number(MAIN_ROLES.has(b.role)) - Number(MAIN_ROLES.has(a.role)) || a.index - b.index)
+    .map(({ role: _role, index: _index, ...p }) => p);
 }
