@@ -58,7 +58,7 @@ ORDER_LINE_COLOURS: Final[tuple[str, ...]] = (
 )
 ORDER_LINE_OUTLINE: Final[str] = "rgba(255,255,255,0.85)"
 #: CSS text-shadow of an order line's label, so it reads over a dark or a light cell (plotly.js >= 2.31).
-ORDER_LABEL_SHADOW: Final[str] = "0 0 2px #fff, 0 0 2px #fff, 0 0 3px #fff"
+ORDER_LABEL_SHADOW: Final[str] = "1px 1px 0 #fff, -1px -1px 0 #fff, 1px -1px 0 #fff, -1px 1px 0 #fff"
 HEATMAP_COLOURSCALE: Final[str] = "Viridis"
 
 DEFAULT_WIDTH: Final[int] = 900

@@ -213,9 +213,16 @@ def add_order_lines(
                 y=y,
                 mode="lines+text",
                 text=text,
-                textposition="middle left" if orientation == "freq-x" else "top left",
+                # a ray near the left edge of a waterfall gets its label on its right (not over the ticks)
+                textposition=(
+                    "top left"
+                    if orientation != "freq-x"
+                    else "middle right"
+                    if x.size and float(x[-1]) < 0.12 * x_span
+                    else "middle left"
+                ),
                 cliponaxis=False,
-                textfont={"color": colour, "size": 11, "shadow": ORDER_LABEL_SHADOW},
+                textfont={"color": colour, "size": 11, "weight": 600, "shadow": ORDER_LABEL_SHADOW},
                 name=label,
                 legendgroup=f"order:{label}",
                 visible=visible,

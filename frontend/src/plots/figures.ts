@@ -408,9 +408,9 @@ export function asSurface(fig: Figure): Figure {
     xaxis: { title: { text: asText(xTitle.text ?? "Frequency [Hz]") } },
     yaxis: { title: { text: asText(yTitle.text ?? "Speed") } },
     zaxis: { title: { text: asText(zTitle.text ?? "") } },
-    camera: { eye: { x: 1.5, y: -1.6, z: 0.9 } },
+    camera: { eye: { x: 1.15, y: -1.3, z: 0.7 } },
     aspectmode: "manual",
-    aspectratio: { x: 1.4, y: 1, z: 0.6 },
+    aspectratio: { x: 1.6, y: 1, z: 0.65 },
   };
   layout.meta = { ...layoutMeta(fig), view: "surface" };
   return { data: [surface, ...lines], layout };
