@@ -8,7 +8,12 @@ reach the browser as at most ``max_bins`` columns and no line disappears; dB val
 
 Each order line (1N, 2N, cage, ball pass …) is its own trace with
 ``meta = {"role": "order-line", "order": h, "label": "1N"}``, ``legendgroup = "order:<label>"`` and
-``visible`` True or ``"legendonly"`` — the UI toggles them without asking the server.
+``visible`` True or ``"legendonly"`` — the UI toggles them without asking the server. Each is drawn over a
+white outline trace (``meta.role = "order-outline"``, same label, no legend entry) and carries its label
+at a point along it, staggered where rays end close together (:func:`label_positions`); the colours
+(``style.ORDER_LINE_COLOURS``) read on the white legend (WCAG contrast ≥ 3, tested).
+:func:`order_cut_figure_from_arrays` is the order cut: one order's RMS against speed
+(:func:`dmhub.science.timefreq.order_cut`).
 :func:`waterfall_speed_figure` (and :func:`waterfall_speed_figure_from_arrays`, from a stored result) is
 the spectrum at one speed (a click on the heatmap) with the order frequencies at that speed marked.
 """
