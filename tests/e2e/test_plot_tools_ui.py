@@ -144,7 +144,9 @@ def test_spectrum_and_waterfall_plot_tools(  # type: ignore[no-untyped-def]
         page.get_by_test_id("peak-table").wait_for()
         rows = page.get_by_test_id("peak-table").locator("tbody tr")
         assert rows.count() >= 6
-        labels = [a for a in layout_of(page, "spectrum-plot")["annotations"] if a.get("name") == "cursor:peak"]
+        labels = [
+            a for a in layout_of(page, "spectrum-plot")["annotations"] if a.get("name") == "cursor:peak"
+        ]
         assert labels and labels[0]["text"] == "P1"
         page.screenshot(path=str(artifacts / f"plot-tools-db-peaks-{width}.png"), full_page=True)
         assert page.evaluate("document.documentElement.scrollWidth <= window.innerWidth")
