@@ -14,6 +14,7 @@ import type { MessageKey } from "../../i18n/messages";
 import { defaultSpeed, plotGroups, speedDependence, type PlotGroup, type Quantity, type Rep } from "./representation";
 import type { VersionRead } from "./types";
 import { ExportImageButtons, FigureView } from "../../plots/FigureView";
+import { InteractivePlot } from "../../plots/InteractivePlot";
 import { Loading, NumberField, ProblemMessage, SelectField, useLoad } from "../../ui/common";
 import { ScaleToggle } from "../analysis/controls";
 import { Card } from "./parts";
@@ -211,7 +212,8 @@ function GroupPlot({
           />
         )}
         {figure.data &&
-          (["x", "y"] as const).map((letter) => (
+          // a spectrum's value axis (linear, log, dB) is InteractivePlot's; a line table's stems stay lin/log
+          (lines ? (["x", "y"] as const) : (["x"] as const)).map((letter) => (
             <ScaleToggle
               key={letter}
               label={letter === "x" ? t("plot.frequencyAxis") : t("plot.valueAxis")}
@@ -223,7 +225,11 @@ function GroupPlot({
       </form>
       <ProblemMessage error={figure.error} compact />
       {figure.loading && !figure.data && <Loading />}
-      <FigureView figure={shown} testId={testId} label={t("version.plotAria", { title, axes: group.axes.join(", "), quantity: qLabel(quantity) })} elementRef={ref} />
+      {lines ? (
+        <FigureView figure={shown} testId={testId} label={t("version.plotAria", { title, axes: group.axes.join(", "), quantity: qLabel(quantity) })} elementRef={ref} />
+      ) : (
+        <InteractivePlot figure={shown} testId={testId} label={t("version.plotAria", { title, axes: group.axes.join(", "), quantity: qLabel(quantity) })} elementRef={ref} />
+      )}
     </Card>
   );
 }
