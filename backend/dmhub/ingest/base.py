@@ -349,6 +349,10 @@ class RawLayout:
     """Absolute time of the first sample (timezone-aware, UTC) when the file states it: UFF id3 / the
     record's date, TDMS ``wf_start_time`` / ``NI_ExpStartTimeStamp``, an HDF5 or MAT attribute, a CSV
     comment line ``# start_time = <ISO 8601>``. None when the file does not say."""
+    time_axis_of: Callable[[int, float], TimeAxis] | None = field(default=None, compare=False)
+    """The :class:`TimeAxis` of raw channel ``index`` read as time with ``factor`` (to seconds), for a column
+    the user maps as time: readers of text give the resolution of the printed values (CSV); None reads the
+    first and last values through :attr:`source` (resolution: the float spacing)."""
 
 
 @dataclass(frozen=True)

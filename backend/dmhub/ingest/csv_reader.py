@@ -541,40 +541,9 @@ def probe(
     source = _CsvSource(path, file, header, n_fields, extent.n_rows, names)
     time: TimeAxis | None = None
     if time_index is not None and extent.n_rows > 0:
-        unit = raws[time_index].unit or "s"
-        info = lookup_unit(unit)
-        factor = info.factor if info is not None else 1.0
-        first_tok = split_fields(
-            extent.first_line.decode(header.dialect.encoding, "replace"), header.dialect.delimiter
-        )
-        last_tok = split_fields(
-            extent.last_line.decode(header.dialect.encoding, "replace"), header.dialect.delimiter
-        )
-        try:
-            t_first = float(
-                first_tok[time_index].replace(",", ".")
-                if header.dialect.decimal == ","
-                else first_tok[time_index]
-            )
-            t_last = float(
-                last_tok[time_index].replace(",", ".")
-                if header.dialect.decimal == ","
-                else last_tok[time_index]
-            )
-        except (ValueError, IndexError):
-            raise IngestError(
-                "non_uniform_time",
-                f"{file}: the first or last value of the time column "
-                f"'{names[time_index]}' is missing or not a number",
-                file=file,
-            ) from None
-        resolution = _time_resolution(path, header, time_index, n_fields, file) * factor
-        time = TimeAxis(
-            index=time_index,
-            first_s=t_first * factor,
-            last_s=t_last * factor,
-            resolution_s=resolution,
-            factor=factor,
+        info = lookup_unit(raws[time_index].unit or "s")
+        time = _time_axis(
+            path, file, header, extent, names, time_index, info.factor if info is not None else 1.0
         )
     last_fields = (
         split_fields(
@@ -614,6 +583,38 @@ def probe(
         metadata=metadata,
         position_hint=source.line_of,
         start_time=start_time,
+        time_axis_of=lambda index, factor: _time_axis(path, file, header, extent, names, index, factor),
+    )
+
+
+def _time_axis(
+    path: str | os.PathLike[str],
+    file: str,
+    header: Header,
+    extent: _Extent,
+    names: Sequence[str],
+    index: int,
+    factor: float,
+) -> TimeAxis:
+    """The time axis of column ``index`` (raw values × ``factor`` = seconds): its first and last rows, and
+    the resolution of the printed values (:func:`_time_resolution`)."""
+    dialect = header.dialect
+
+    def value(line: bytes) -> float:
+        token = split_fields(line.decode(dialect.encoding, "replace"), dialect.delimiter)[index]
+        return float(token.replace(",", ".") if dialect.decimal == "," else token)
+
+    try:
+        t_first, t_last = value(extent.first_line), value(extent.last_line)
+    except (ValueError, IndexError):
+        raise IngestError(
+            "non_uniform_time",
+            f"{file}: the first or last value of the time column '{names[index]}' is missing or not a number",
+            file=file,
+        ) from None
+    resolution = _time_resolution(path, header, index, len(header.names), file) * factor
+    return TimeAxis(
+        index=index, first_s=t_first * factor, last_s=t_last * factor, resolution_s=resolution, factor=factor
     )
 
 

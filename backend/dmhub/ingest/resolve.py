@@ -30,6 +30,7 @@ from .base import (
     ReadPlan,
     RecordingData,
     TimeAxis,
+    time_column,
 )
 from .naming import infer_from_name
 from .safety import IngestLimits, resolve_limits
@@ -148,6 +149,75 @@ def _mapping_dict(
     return out
 
 
+def _mapped_time(
+    layout: RawLayout, entries: Mapping[str, ChannelMapping], detected: TimeAxis | None
+) -> TimeAxis | None:
+    """The time axis when the mapping names a column as time (quantity ``time``; its unit, default s,
+    must be a time unit): the sample rate is then derived from that column and its uniformity checked
+    while the samples stream, as for a time column the reader found. Else the reader's (``detected``)."""
+    file = layout.file
+    chosen = [
+        (i, raw)
+        for i, raw in enumerate(layout.raw_channels)
+        if (e := entries.get(raw.key)) is not None and not e.skip and e.quantity == "time"
+    ]
+    if detected is not None and all(i != detected.index for i, _ in chosen) and chosen:
+        chosen.insert(0, (detected.index, layout.raw_channels[detected.index]))
+    if len(chosen) > 1:
+        a, b = chosen[0][1].key, chosen[1][1].key
+        raise IngestError(
+            "bad_mapping",
+            f"{file}: columns '{a}' and '{b}' are both time columns; keep one as time and skip the other or"
+            " give it another quantity",
+            file=file,
+            channel=b,
+        )
+    if not chosen:
+        return detected
+    index, raw = chosen[0]
+    entry = entries[raw.key]
+    unit_text = (entry.unit or raw.unit or "s").strip()
+    unit = lookup_unit(unit_text)
+    if unit is None or unit.quantity != "time":
+        raise IngestError(
+            "unit_mismatch",
+            f"{file}: column '{raw.key}' is mapped as time but its unit {unit_text!r} is not a unit of time;"
+            " give the unit its values are in (s, ms or µs)",
+            file=file,
+            channel=raw.key,
+        )
+    if detected is not None and detected.index == index and detected.factor == unit.factor:
+        return detected
+    n = raw.n_samples if raw.n_samples is not None else layout.n_samples
+    if not n:
+        raise IngestError(
+            "empty_channel", f"{file}: the time column '{raw.key}' has no values", file=file, channel=raw.key
+        )
+    if layout.time_axis_of is not None:
+        return layout.time_axis_of(index, unit.factor)
+    first = float(next(iter(layout.source.iter_raw([index], 1, 0, 1)))[0, 0])
+    last = float(next(iter(layout.source.iter_raw([index], 1, n - 1, n)))[0, 0])
+    if not (math.isfinite(first) and math.isfinite(last)):
+        raise IngestError(
+            "non_uniform_time",
+            f"{file}: the first or last value of the time column '{raw.key}' is not a number",
+            file=file,
+            channel=raw.key,
+        )
+    axis, _ = time_column(
+        index=index,
+        key=raw.key,
+        name=raw.name,
+        unit=unit_text,
+        first=first,
+        last=last,
+        n_samples=n,
+        dtype=raw.dtype,
+        factor=unit.factor,
+    )
+    return axis
+
+
 def _fs_from_time(time: TimeAxis, n: int) -> tuple[float, float]:
     """(fs from the time column, its relative uncertainty from the values' resolution)."""
     span = time.last_s - time.first_s
@@ -194,6 +264,7 @@ def resolve_layout(
         time_entry = entries.get(layout.raw_channels[time.index].key)
         if time_entry is not None and (time_entry.skip or time_entry.quantity not in (None, "time")):
             time = None  # the user dropped the time column or turned it into a data channel
+    time = _mapped_time(layout, entries, time)
 
     infos: list[ChannelInfo] = []
     rows: list[int] = []
@@ -333,7 +404,7 @@ def resolve_layout(
     fs, fs_origin, time_dt, time_tol = _resolve_fs(layout, time, n_samples, fs_hz)
     if not MIN_FS_HZ <= fs <= MAX_FS_HZ:
         raise IngestError(
-            "contradictory_sample_rate" if fs_origin != "the fs_hz parameter" else "missing_sample_rate",
+            "contradictory_sample_rate" if fs_origin != "the sample rate you gave" else "missing_sample_rate",
             f"{file}: the sample rate from {fs_origin} is {_fmt_fs(fs)}, outside {MIN_FS_HZ:g} … {MAX_FS_HZ:g} Hz; "
             "check the rate (and the unit of a time column: s, ms, µs)",
             file=file,
@@ -430,7 +501,10 @@ def _resolve_fs(
     layout: RawLayout, time: TimeAxis | None, n: int, fs_param: float | None
 ) -> tuple[float, str, float, float]:
     file = layout.file
-    for value, origin in ((fs_param, "the fs_hz parameter"), (layout.fs_hz, layout.fs_origin or "the file")):
+    for value, origin in (
+        (fs_param, "the sample rate you gave"),
+        (layout.fs_hz, layout.fs_origin or "the file"),
+    ):
         if value is not None and not (math.isfinite(value) and value > 0):
             raise IngestError(
                 "missing_sample_rate" if value == 0 else "contradictory_sample_rate",
@@ -450,7 +524,7 @@ def _resolve_fs(
             file=file,
         )
     stated = fs_param if fs_param is not None else layout.fs_hz
-    origin = "the fs_hz parameter" if fs_param is not None else (layout.fs_origin or "the file")
+    origin = "the sample rate you gave" if fs_param is not None else (layout.fs_origin or "the file")
     time_dt = 0.0
     time_tol = 0.0
     if time is not None:
@@ -458,7 +532,7 @@ def _resolve_fs(
             if stated is None:
                 raise IngestError(
                     "missing_sample_rate",
-                    f"{file}: a single sample does not define a sample rate; state fs_hz",
+                    f"{file}: a single sample does not define a sample rate; give the sample rate",
                     file=file,
                 )
         else:
@@ -495,7 +569,7 @@ def _resolve_fs(
         raise IngestError(
             "missing_sample_rate",
             f"{file}: the file states no sample rate and has no time column;"
-            " give the sample rate (fs_hz) or add a time column 't [s]'",
+            " give the sample rate or add a time column 't [s]' (or map a column as time)",
             file=file,
         )
     return stated, origin, time_dt, time_tol

@@ -291,7 +291,11 @@ class ChannelMappingIn(BaseModel):
 
     key: str = Field(description="the raw channel's key as reported by the upload inspection")
     name: str | None = Field(default=None, max_length=128)
-    quantity: str | None = None
+    quantity: str | None = Field(
+        default=None,
+        description="force, torque, acceleration, … or time: the column is the time axis (unit s, ms or µs; "
+        "default s) and the sample rate is derived from it",
+    )
     unit: str | None = None
     axis: Literal["x", "y", "z", "rx", "ry", "rz"] | None = None
     sensor: str | None = Field(default=None, max_length=50)
@@ -324,8 +328,9 @@ class UploadRead(BaseModel):
         default=True, description="false for a single-request upload (its bytes cannot be continued)"
     )
     inspection: dict[str, Any] | None = Field(
-        description="for needs_mapping: raw_channels (what the file says of each), unresolved (keys that need a "
-        "mapping entry), code and detail of the refusal a mapping can fix"
+        description="for needs_mapping: raw_channels (what the file says of each), preview (the first values "
+        "of each raw channel by key, as stored in the file; null for a value that is not a finite number), "
+        "unresolved (keys that need a mapping entry), code and detail of the refusal a mapping can fix"
     )
     recording_id: uuid.UUID | None
     created_at: datetime

@@ -69,14 +69,26 @@ MAPPING_FIXABLE = frozenset(
         "bad_channel_name",
         "no_channels",
         "missing_sample_rate",
+        "contradictory_sample_rate",
         "unequal_lengths",
         "empty_channel",
     }
 )
-"""Ingest errors that a corrected channel mapping (or a stated sample rate) can fix — a short or empty
-channel by skipping it: the upload is kept waiting (``needs_mapping``) and the answer carries its id, so the
-file is never sent twice. Only when the file has raw channels to map: a file with none (a MAT file of text
-only) is refused for good."""
+"""Ingest errors that a corrected channel mapping (or a stated sample rate) can fix: a channel without a
+name or unit, or an unknown one (``needs_mapping``, ``unknown_unit``), a unit that does not fit the quantity
+(``unit_mismatch``), a mapping that does not fit the file (``bad_mapping``), two channels of one name or an
+unusable name (``duplicate_channel``, ``bad_channel_name``), nothing left to store (``no_channels``), no
+sample rate or two that disagree (``missing_sample_rate``, ``contradictory_sample_rate``: state the rate,
+map a column as time or skip the time column), a short or empty channel (``unequal_lengths``,
+``empty_channel``: skip it). The upload is kept waiting (``needs_mapping``) and the answer carries its id,
+so the file is never sent twice. Only when the file has raw channels to map: a file with none (a MAT file
+of text only) is refused for good.
+
+Not fixable by a mapping — the file itself is wrong, and the upload is deleted: ``unsupported_format``,
+``format_mismatch``, ``corrupt_file``, ``truncated_file``, ``unsafe_filename``, ``unsafe_file``,
+``too_large``, ``decompression_bomb``, ``non_uniform_time`` (samples are missing: skipping the time column
+would hide it), ``nan_values``, ``inf_values``, ``missing_values``, ``bad_number``, ``bad_header``,
+``not_time_data``."""
 
 
 def max_data_bytes_for(max_upload_bytes: int) -> int:
@@ -129,6 +141,8 @@ class _Parsed:
     unresolved: list[str] = field(default_factory=list)
     mappable: bool = True
     """False for measured spectra: the file describes its channels, so no mapping can fix a refusal."""
+    preview: dict[str, list[float | None]] = field(default_factory=dict)
+    """The first values of each raw channel (for the mapping step), when kept for a mapping."""
 
     @property
     def kept_for_mapping(self) -> bool:
@@ -214,6 +228,18 @@ def _raw_channels_of(path: Path, filename: str) -> list[dict[str, Any]]:
     return [c.to_dict() for c in layout.raw_channels]
 
 
+def _preview_of(path: Path, filename: str) -> dict[str, list[float | None]]:
+    """The first values of every raw channel of a refused file, for the mapping table ({} when the file
+    cannot even be probed)."""
+    from dmhub.ingest import probe_recording
+    from dmhub.ingest.value_preview import first_values
+
+    try:
+        return first_values(probe_recording(path, filename=filename))
+    except (IngestError, ValueError, OSError):
+        return {}
+
+
 def _parse(blobs: BlobStore, staged: _Staged, options: schemas.IngestOptions, max_bytes: int) -> _Parsed:
     """Read the staged file and write its canonical HDF5 to a temporary file (no database access).
     Measured spectra (UFF 58 PSD, auto spectra, FRFs …) are read by :mod:`dmhub.measurements.spectra`."""
@@ -276,6 +302,7 @@ def _keep_for_mapping(session: Session, staged: _Staged, parsed: _Parsed, sha256
     upload.sha256 = sha256
     upload.inspection = {
         "raw_channels": raw,
+        "preview": parsed.preview or previous.get("preview", {}),
         "unresolved": unresolved,
         "detail": err.detail,
         "code": err.code,
@@ -480,6 +507,11 @@ def _ingest(
             return IngestOutcome(None, problem, staged.id, "deleted", duplicate_of=duplicate)
 
     parsed = _parse(blobs, staged, options, max_bytes)
+    if parsed.kept_for_mapping:
+        kept = (staged.inspection or {}).get("preview")
+        parsed.preview = (
+            kept if isinstance(kept, dict) and kept else _preview_of(staged.path, staged.filename)
+        )
 
     with transaction() as session:
         if parsed.error is not None:
@@ -503,6 +535,7 @@ def _with_channels(problem: ProblemError, parsed: _Parsed) -> ProblemError:
     if parsed.raw_channels and "raw_channels" not in problem.extra:
         problem.extra["raw_channels"] = parsed.raw_channels
         problem.extra["unresolved"] = parsed.unresolved
+    problem.extra["preview"] = parsed.preview
     return problem
 
 
