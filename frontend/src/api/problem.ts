@@ -33,6 +33,8 @@ export interface Problem {
   /** needs_mapping: every raw channel of the file and the keys that still need a description. */
   raw_channels?: RawChannel[];
   unresolved?: string[];
+  /** Refusals a mapping can fix: the first values of each raw channel (by key) as the file stores them. */
+  preview?: Record<string, (number | null)[]>;
   upload_id?: string;
   /** Ingest refusals: ``needs_mapping`` when the upload waits on the server for a mapping or a sample rate. */
   upload_state?: string;

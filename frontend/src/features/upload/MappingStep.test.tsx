@@ -3,6 +3,7 @@ import { act, useReducer } from "react";
 import { createRoot, type Root } from "react-dom/client";
 import { afterEach, beforeEach, describe, expect, it } from "vitest";
 import type { Problem, RawChannel } from "../../api/problem";
+import { formatNumber } from "../../format/units";
 import { I18nProvider } from "../../i18n/i18n";
 import { MappingStep } from "./MappingStep";
 import { initialMapping, mappingReducer, validateMapping, type FormErrors, type MappingState } from "./mapping";
@@ -28,7 +29,7 @@ let host: HTMLDivElement;
 let latest: MappingState;
 
 function Harness({ problem, showIssues, formErrors }: { problem: Problem | null; showIssues: boolean; formErrors?: FormErrors }) {
-  const [state, dispatch] = useReducer(mappingReducer, initialMapping([raw("time", { is_time: true, unit: "s" }), raw("ch1"), raw("ch2")], ["ch1", "ch2"]));
+  const [state, dispatch] = useReducer(mappingReducer, initialMapping([raw("time", { is_time: true, unit: "s" }), raw("ch1"), raw("ch2")], ["ch1", "ch2"], { time: [0, 0.001], ch1: [1.5, -2.25, null, 1000, 0.5], ch2: [] }));
   latest = state;
   return (
     <I18nProvider>
@@ -62,9 +63,11 @@ afterEach(() => {
 });
 
 describe("MappingStep", () => {
-  it("shows one labelled row per data channel and the time column apart", () => {
+  it("shows one labelled row per channel, the time column as time", () => {
     render(null);
-    expect(host.querySelectorAll("tbody tr")).toHaveLength(2);
+    expect(host.querySelectorAll("tbody tr")).toHaveLength(3);
+    expect((host.querySelector('select[aria-label="Quantity of time"]') as HTMLSelectElement).value).toBe("time");
+    expect((host.querySelector('input[aria-label="Name of time"]') as HTMLInputElement).disabled).toBe(true);
     expect(host.textContent).toContain("Time column: time");
     for (const key of ["ch1", "ch2"]) {
       expect(host.querySelector(`input[aria-label="Unit of ${key}"]`)).not.toBeNull();
@@ -77,7 +80,22 @@ describe("MappingStep", () => {
   it("edits the state through the inputs", () => {
     render(null);
     type(host.querySelector('input[aria-label="Unit of ch1"]')!, "mN");
-    expect(latest.rows[0].unit).toBe("mN");
+    expect(latest.rows[1].unit).toBe("mN");
+  });
+
+  it("shows the first values of each column and applies a preset with one click", () => {
+    render(null);
+    const n = (v: number) => formatNumber(v, "en");
+    expect(host.querySelector('[data-testid="mapping-preview-ch1"]')?.textContent).toBe(`1.5; ${n(-2.25)}; —; 1,000 …`);
+    expect(host.querySelector('[data-testid="mapping-preview-ch1"]')?.getAttribute("title")).toContain(`1.5; ${n(-2.25)}; —; 1,000; 0.5`);
+    expect(host.querySelector('[data-testid="mapping-preview-ch2"]')?.textContent).toBe("no values");
+    expect(host.querySelector('[data-testid="mapping-presets"]')?.textContent).toContain("after the time column, in the file's order: ch1, ch2");
+    act(() => (host.querySelector('[data-testid="preset-accel3"]') as HTMLButtonElement).click());
+    expect(latest.rows.map((r) => [r.key, r.name, r.quantity, r.unit, r.axis])).toEqual([
+      ["time", "time", "time", "s", ""],
+      ["ch1", "ax", "acceleration", "m/s^2", "x"],
+      ["ch2", "ay", "acceleration", "m/s^2", "y"],
+    ]);
   });
 
   it("shows its own checks once asked to", () => {

@@ -1,12 +1,17 @@
 import type { Dispatch, ReactNode } from "react";
 import type { Problem } from "../../api/problem";
+import { formatNumber } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import {
   AXES,
-  QUANTITIES,
+  MAPPING_QUANTITIES,
+  PRESETS,
   UNIT_SUGGESTIONS,
   fieldReasonKey,
+  isTimeRow,
   placeProblem,
+  presetTargets,
+  type PresetName,
   type FormErrors,
   type MappingAction,
   type MappingIssues,
@@ -14,6 +19,9 @@ import {
 } from "./mapping";
 
 const NO_FORM_ERRORS: FormErrors = { rows: {}, fs: null, other: [] };
+
+/** Values shown in a row's preview cell (all of them in its tooltip). */
+const SHOWN_VALUES = 4;
 
 /**
  * The table of the file's raw channels: name, quantity, unit and axis per channel, pre-filled with what
@@ -50,7 +58,9 @@ export function MappingStep({
   /** Fields of the step besides the table (the sample rate). */
   children?: ReactNode;
 }) {
-  const { t, label } = useI18n();
+  const { t, label, locale } = useI18n();
+  const targets = presetTargets(state);
+  const fmt = (values: (number | null)[]) => values.map((v) => (v === null ? "—" : formatNumber(v, locale))).join("; ");
   const placed = problem ? placeProblem(state, problem) : { rowKey: null, field: null };
   const allUnits = [...new Set(Object.values(UNIT_SUGGESTIONS).flat())];
   return (
@@ -69,6 +79,20 @@ export function MappingStep({
       )}
       {children}
       {state.timeKeys.length > 0 && <p className="hint">{t("mapping.timeColumn", { keys: state.timeKeys.join(", ") })}</p>}
+      <div className="mapping-presets" data-testid="mapping-presets">
+        <span>{t("mapping.presets")}</span>
+        {(Object.keys(PRESETS) as PresetName[]).map((name) => (
+          <button key={name} type="button" data-testid={`preset-${name}`} disabled={targets.length === 0} onClick={() => dispatch({ type: "preset", preset: name })}>
+            {t(`mapping.preset.${name}`)}
+          </button>
+        ))}
+        {targets.length > 0 && (
+          <p className="hint">
+            {t("mapping.presetHint", { keys: targets.map((r) => r.key).join(", ") })}
+            {targets.length < 6 && targets.length !== 3 ? ` ${t("mapping.presetShort", { n: targets.length })}` : ""}
+          </p>
+        )}
+      </div>
       <datalist id="unit-suggestions">
         {allUnits.map((u) => (
           <option key={u} value={u} />
@@ -78,6 +102,7 @@ export function MappingStep({
         <table className="mapping-table">
           <colgroup>
             <col className="col-raw" />
+            <col className="col-preview" />
             <col className="col-name" />
             <col className="col-quantity" />
             <col className="col-unit" />
@@ -89,6 +114,7 @@ export function MappingStep({
           <thead>
             <tr>
               <th scope="col">{t("mapping.raw")}</th>
+              <th scope="col">{t("mapping.preview")}</th>
               <th scope="col">{t("mapping.name")}</th>
               <th scope="col">{t("mapping.quantity")}</th>
               <th scope="col">{t("mapping.unit")}</th>
@@ -127,8 +153,10 @@ export function MappingStep({
                 );
               };
               const unitList = r.quantity && UNIT_SUGGESTIONS[r.quantity] ? `unit-suggestions-${r.quantity}` : "unit-suggestions";
+              const time = isTimeRow(r);
+              const values = state.preview[r.key];
               return (
-                <tr key={r.key} className={`${invalid ? "row-invalid" : ""} ${r.skip ? "row-skipped" : ""}`} data-testid={`mapping-row-${r.key}`}>
+                <tr key={r.key} className={`${invalid ? "row-invalid" : ""} ${r.skip ? "row-skipped" : ""} ${time ? "row-time" : ""}`} data-testid={`mapping-row-${r.key}`}>
                   <th scope="row">
                     <code>{r.key}</code>
                     {r.unresolved && !r.skip && !r.unit.trim() && <span className="badge badge-warn">{t("mapping.needsDescription")}</span>}
@@ -138,12 +166,20 @@ export function MappingStep({
                       </p>
                     )}
                   </th>
+                  <td className="preview-cell" data-testid={`mapping-preview-${r.key}`} title={values ? `${t("mapping.previewOf", { key: r.key })}: ${fmt(values)}` : undefined}>
+                    {values === undefined ? "" : values.length === 0 ? <span className="muted">{t("mapping.noValues")}</span> : (
+                      <span className="preview-values">
+                        {fmt(values.slice(0, SHOWN_VALUES))}
+                        {values.length > SHOWN_VALUES ? " …" : ""}
+                      </span>
+                    )}
+                  </td>
                   {cell(
                     "name",
                     <input
                       aria-label={t("mapping.nameOf", { key: r.key })}
                       value={r.name}
-                      disabled={r.skip}
+                      disabled={r.skip || time}
                       aria-invalid={msg("name") ? true : undefined}
                       aria-describedby={msg("name") ? errId("name") : undefined}
                       onChange={(e) => dispatch({ type: "set", key: r.key, field: "name", value: e.target.value })}
@@ -160,7 +196,7 @@ export function MappingStep({
                       onChange={(e) => dispatch({ type: "set", key: r.key, field: "quantity", value: e.target.value })}
                     >
                       <option value="">{t("mapping.fromUnit")}</option>
-                      {QUANTITIES.map((q) => (
+                      {MAPPING_QUANTITIES.map((q) => (
                         <option key={q} value={q}>
                           {label("quantity", q)}
                         </option>
@@ -195,7 +231,7 @@ export function MappingStep({
                     <select
                       aria-label={t("mapping.axisOf", { key: r.key })}
                       value={r.axis}
-                      disabled={r.skip}
+                      disabled={r.skip || time}
                       aria-invalid={msg("axis") ? true : undefined}
                       aria-describedby={msg("axis") ? errId("axis") : undefined}
                       onChange={(e) => dispatch({ type: "set", key: r.key, field: "axis", value: e.target.value })}
@@ -214,7 +250,7 @@ export function MappingStep({
                       className="input-sensor"
                       aria-label={t("mapping.sensorOf", { key: r.key })}
                       value={r.sensor}
-                      disabled={r.skip}
+                      disabled={r.skip || time}
                       aria-invalid={msg("sensor") ? true : undefined}
                       aria-describedby={msg("sensor") ? errId("sensor") : undefined}
                       onChange={(e) => dispatch({ type: "set", key: r.key, field: "sensor", value: e.target.value })}

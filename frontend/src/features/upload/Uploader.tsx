@@ -1,4 +1,4 @@
-import { useReducer, useRef, type DragEvent } from "react";
+import { useEffect, useReducer, useRef, useState, type DragEvent } from "react";
 import { ApiError, type Problem } from "../../api/problem";
 import type { IngestOptions, RecordingRead } from "../../api/types";
 import {
@@ -17,7 +17,9 @@ import { useI18n } from "../../i18n/i18n";
 import { Link, routePath } from "../../router";
 import { NumberField, ProblemMessage, useLoad } from "../../ui/common";
 import { MappingStep } from "./MappingStep";
+import { clearDraft, loadDraft, restoredRows, saveDraft, type MappingDraft } from "./draft";
 import {
+  EMPTY_MAPPING,
   SAMPLE_RATE_CODES,
   hasIssues,
   initialMapping,
@@ -29,7 +31,7 @@ import {
   validateMapping,
   type MappingState,
 } from "./mapping";
-import { openingFromProblem, problemOfOpening, type MappingOpening } from "./pending";
+import { openingFromProblem, openingFromUpload, problemOfOpening, type MappingOpening } from "./pending";
 import { PendingUploads } from "./PendingUploads";
 import { INITIAL_UPLOAD, uploadReducer } from "./uploadState";
 
@@ -64,7 +66,10 @@ export function Uploader({
   const { t, lang, locale } = useI18n();
   const [upload, update] = useReducer(uploadReducer, INITIAL_UPLOAD);
   const { file, filename, phase, sent, problem, recording, activeId, fsText, dragging, showIssues } = upload;
-  const [mapping, dispatch] = useReducer(mappingReducer, { rows: [], timeKeys: [] } as MappingState);
+  const [mapping, dispatch] = useReducer(mappingReducer, EMPTY_MAPPING);
+  /** The mapping step was reopened from this tab's draft after a reload. */
+  const [restored, setRestored] = useState(false);
+  const triedDraft = useRef(false);
   const uploadId = useRef<string | null>(null);
   const abort = useRef<AbortController | null>(null);
   const inputRef = useRef<HTMLInputElement>(null);
@@ -83,17 +88,23 @@ export function Uploader({
   const fsError = fsValue === undefined || (typeof fsValue === "number" && !(fsValue > 0)) ? t("form.positive") : undefined;
   const runFs = typeof runFsHz === "number" && runFsHz > 0 ? runFsHz : null;
 
-  /** Open (or refresh) the mapping step for an upload waiting on the server. */
-  const openMapping = (o: MappingOpening, keepEdits: boolean) => {
-    const fresh = initialMapping(o.rawChannels, o.unresolved);
+  /** Open (or refresh) the mapping step for an upload waiting on the server (with a reloaded tab's
+   * ``draft``: its edits). The run's sample rate fills an empty field when no column is the time. */
+  const openMapping = (o: MappingOpening, keepEdits: boolean, draft: MappingDraft | null = null) => {
+    const fresh = initialMapping(o.rawChannels, o.unresolved, o.preview);
     const freshMapping = !keepEdits || mapping.rows.map((r) => r.key).join("\n") !== fresh.rows.map((r) => r.key).join("\n");
+    let next: MappingState;
     if (freshMapping) {
-      dispatch({ type: "reset", state: fresh });
+      next = { ...fresh, rows: restoredRows(fresh.rows, draft) };
     } else {
       const open = new Set(o.unresolved);
-      dispatch({ type: "reset", state: { ...mapping, rows: mapping.rows.map((r) => ({ ...r, unresolved: open.has(r.key) })) } });
+      const preview = Object.keys(fresh.preview).length ? fresh.preview : mapping.preview;
+      next = { ...mapping, preview, rows: mapping.rows.map((r) => ({ ...r, unresolved: open.has(r.key) })) };
     }
-    update({ type: "openMapping", freshMapping, runFs: SAMPLE_RATE_CODES.has(o.code) && runFs !== null ? String(runFs) : null });
+    dispatch({ type: "reset", state: next });
+    const hasTime = next.rows.some((r) => r.quantity === "time" && !r.skip);
+    if (draft?.fsText) update({ type: "setFs", text: draft.fsText });
+    update({ type: "openMapping", freshMapping, runFs: !hasTime && runFs !== null && !draft?.fsText ? String(runFs) : null });
   };
 
   /** Make sure the server holds the whole file (upload or resume; not for an upload continued from the
@@ -131,6 +142,7 @@ export function Uploader({
       update({ type: "ingesting" });
       const rec = await ingestUpload(projectId, id, options);
       if (key) forgetUpload(key);
+      clearDraft(runId);
       setUpload(null);
       update({ type: "stored", recording: rec });
       onRecording(rec);
@@ -154,6 +166,7 @@ export function Uploader({
         // Any other refusal deletes the upload on the server: a new attempt sends the file again.
         setUpload(null);
         if (key) forgetUpload(key);
+        clearDraft(runId);
         update({ type: "failed", problem: e, phase: "failed" });
         pending.reload();
         return;
@@ -166,30 +179,55 @@ export function Uploader({
 
   const start = (f: File) => {
     uploadId.current = null;
+    setRestored(false);
+    clearDraft(runId);
     update({ type: "choose", file: f });
-    dispatch({ type: "reset", state: { rows: [], timeKeys: [] } });
+    dispatch({ type: "reset", state: EMPTY_MAPPING });
     void process(f, options(), false);
   };
 
   /** Continue the mapping of an upload listed as waiting (after a reload, or from another visit). */
-  const resume = (o: MappingOpening) => {
+  const resume = (o: MappingOpening, draft: MappingDraft | null = null) => {
     abort.current?.abort();
     uploadId.current = o.uploadId;
+    setRestored(draft !== null);
     update({ type: "resume", filename: o.filename, uploadId: o.uploadId, problem: new ApiError(problemOfOpening(o)) });
-    openMapping(o, false);
+    openMapping(o, false, draft);
   };
+
+  // A reloaded tab continues the mapping it was in (the upload waits on the server; the file is not sent again).
+  useEffect(() => {
+    if (triedDraft.current || pending.data === undefined || pending.data === null || phase !== "idle") return;
+    triedDraft.current = true;
+    const draft = loadDraft(runId);
+    if (!draft) return;
+    const waiting = pending.data.find((u) => u.id === draft.uploadId);
+    const opening = waiting ? openingFromUpload(waiting) : null;
+    if (opening) resume(opening, draft);
+    else clearDraft(runId);
+    // eslint-disable-next-line react-hooks/exhaustive-deps
+  }, [pending.data, phase, runId]);
+
+  // Keep the mapping in progress for a reload of this tab.
+  useEffect(() => {
+    if (phase === "mapping" && activeId) saveDraft(runId, { uploadId: activeId, filename, rows: mapping.rows, fsText });
+  }, [phase, activeId, filename, mapping.rows, fsText, runId]);
 
   const p = problem instanceof ApiError ? problem.problem : null;
   const code = p?.code ?? null;
   const formErrors = phase === "mapping" ? placeValidationErrors(mapping, p) : { rows: {}, fs: null, other: [] };
-  const fsNeeded = phase === "mapping" && code !== null && SAMPLE_RATE_CODES.has(code);
+  const timeKey = mapping.timeKeys[0] ?? null;
+  const fsNeeded = phase === "mapping" && code !== null && SAMPLE_RATE_CODES.has(code) && timeKey === null;
 
   const submitMapping = () => {
     if (!uploadId.current && !file) return;
     const issues = validateMapping(mapping);
     update({ type: "showIssues" });
-    if (hasIssues(issues) || fsError || (fsNeeded && fsValue === null)) return;
-    void process(file, { ...options(), mapping: mappingBody(mapping) }, true);
+    if (hasIssues(issues) || (timeKey === null && fsError) || (fsNeeded && fsValue === null)) return;
+    // With a time column the sample rate is derived from it (a rate typed as well would only be checked
+    // against it); without one, the rate typed (or the run's) is sent.
+    const fs = timeKey === null && typeof fsValue === "number" ? fsValue : null;
+    void process(file, { fs_hz: fs, mapping: mappingBody(mapping) }, true);
   };
 
   const abandon = async () => {
@@ -204,6 +242,8 @@ export function Uploader({
         /* already gone */
       }
     }
+    clearDraft(runId);
+    setRestored(false);
     update({ type: "abandoned" });
     pending.reload();
   };
@@ -323,6 +363,11 @@ export function Uploader({
 
       {phase === "mapping" && (
         <>
+          {restored && (
+            <p className="hint" role="status" data-testid="mapping-restored">
+              {t("mapping.resumed", { file: filename })}
+            </p>
+          )}
           {showProblemBox && <ProblemMessage error={problem} compact />}
           <MappingStep
             file={filename}
@@ -336,7 +381,13 @@ export function Uploader({
             formErrors={formErrors}
             showIssues={showIssues}
           >
-            {(fsNeeded || formErrors.fs !== null || fsText.trim() !== "") && <div className="grid grid-3 mapping-fs">{fsField(true)}</div>}
+            {timeKey !== null ? (
+              <p className="hint" data-testid="fs-from-time">
+                {t("mapping.fsFromTime", { key: timeKey })}
+              </p>
+            ) : (
+              (fsNeeded || formErrors.fs !== null || fsText.trim() !== "" || runFs !== null) && <div className="grid grid-3 mapping-fs">{fsField(true)}</div>
+            )}
           </MappingStep>
           <div className="actions">
             <button type="button" className="button-primary" onClick={submitMapping} disabled={busy}>

@@ -21,6 +21,10 @@ export const QUANTITIES = [
   "other",
 ] as const;
 
+/** The quantities a column can be mapped to: those of a stored channel, and ``time`` (the time axis: the
+ * sample rate is derived from it, it is not stored as a channel). */
+export const MAPPING_QUANTITIES = [...QUANTITIES, "time"] as const;
+
 export const AXES = ["x", "y", "z", "rx", "ry", "rz"] as const;
 export type AxisValue = (typeof AXES)[number];
 
@@ -36,6 +40,7 @@ export const UNIT_SUGGESTIONS: Record<string, string[]> = {
   tach_pulse: ["V", "1"],
   angle: ["rad", "mrad", "urad", "deg", "arcsec"],
   other: ["1", "pC", "A", "Pa"],
+  time: ["s", "ms", "us"],
 };
 
 export type MappingField = "name" | "quantity" | "unit" | "axis" | "sensor";
@@ -53,62 +58,127 @@ export interface MappingRow {
   nSamples: number | null;
 }
 
+/** The first values of each raw channel as the file stores them (null: not a finite number), by key. */
+export type ValuePreview = Record<string, (number | null)[]>;
+
 export interface MappingState {
+  /** Every raw channel of the file, the time column too (quantity ``time``), in the file's order. */
   rows: MappingRow[];
-  /** Raw channels recognised as the time column (used for the sample rate, not stored as data). */
+  /** The rows mapped as time and kept (derived from ``rows``: the sample rate comes from it). */
   timeKeys: string[];
+  preview: ValuePreview;
 }
 
-export function initialMapping(raw: RawChannel[], unresolved: string[] = []): MappingState {
+export const isTimeRow = (r: MappingRow): boolean => r.quantity === "time";
+
+function withTimeKeys(state: Omit<MappingState, "timeKeys"> & { timeKeys?: string[] }): MappingState {
+  return { ...state, timeKeys: state.rows.filter((r) => isTimeRow(r) && !r.skip).map((r) => r.key) };
+}
+
+export const EMPTY_MAPPING: MappingState = { rows: [], timeKeys: [], preview: {} };
+
+export function initialMapping(raw: RawChannel[], unresolved: string[] = [], preview: ValuePreview = {}): MappingState {
   const open = new Set(unresolved);
-  return {
-    rows: raw
-      .filter((c) => !c.is_time)
-      .map((c) => ({
-        key: c.key,
-        name: c.name ?? c.key,
-        quantity: c.quantity ?? "",
-        unit: c.unit ?? "",
-        axis: c.axis && (AXES as readonly string[]).includes(c.axis) ? c.axis : "",
-        sensor: c.sensor ?? "",
-        skip: false,
-        unresolved: open.has(c.key),
-        nSamples: c.n_samples,
-      })),
-    timeKeys: raw.filter((c) => c.is_time).map((c) => c.key),
-  };
+  return withTimeKeys({
+    rows: raw.map((c) => ({
+      key: c.key,
+      name: c.name ?? c.key,
+      quantity: c.is_time ? "time" : (c.quantity ?? ""),
+      unit: c.unit ?? (c.is_time ? "s" : ""),
+      axis: !c.is_time && c.axis && (AXES as readonly string[]).includes(c.axis) ? c.axis : "",
+      sensor: c.is_time ? "" : (c.sensor ?? ""),
+      skip: false,
+      unresolved: open.has(c.key),
+      nSamples: c.n_samples,
+    })),
+    preview,
+  });
+}
+
+/** One-click descriptions of the data columns in their order (the time column and skipped ones aside). */
+export const PRESETS = {
+  /** Six columns: the forces and moments of a six-axis dynamometer. */
+  forces6: [
+    { name: "Fx", quantity: "force", unit: "N", axis: "x" },
+    { name: "Fy", quantity: "force", unit: "N", axis: "y" },
+    { name: "Fz", quantity: "force", unit: "N", axis: "z" },
+    { name: "Mx", quantity: "torque", unit: "N m", axis: "rx" },
+    { name: "My", quantity: "torque", unit: "N m", axis: "ry" },
+    { name: "Mz", quantity: "torque", unit: "N m", axis: "rz" },
+  ],
+  /** Three columns: a triaxial accelerometer. */
+  accel3: [
+    { name: "ax", quantity: "acceleration", unit: "m/s^2", axis: "x" },
+    { name: "ay", quantity: "acceleration", unit: "m/s^2", axis: "y" },
+    { name: "az", quantity: "acceleration", unit: "m/s^2", axis: "z" },
+  ],
+} as const;
+export type PresetName = keyof typeof PRESETS;
+
+/** The rows a preset describes: the kept data columns (not time), in the file's order. */
+export function presetTargets(state: MappingState): MappingRow[] {
+  return state.rows.filter((r) => !r.skip && !isTimeRow(r));
 }
 
 export type MappingAction =
   | { type: "set"; key: string; field: MappingField; value: string }
   | { type: "skip"; key: string; skip: boolean }
+  | { type: "preset"; preset: PresetName }
   | { type: "reset"; state: MappingState };
 
 export function mappingReducer(state: MappingState, action: MappingAction): MappingState {
   switch (action.type) {
     case "reset":
-      return action.state;
+      return withTimeKeys(action.state);
     case "set":
-      return {
+      return withTimeKeys({
         ...state,
-        rows: state.rows.map((r) => (r.key === action.key ? { ...r, [action.field]: action.value } : r)),
-      };
+        rows: state.rows.map((r) => {
+          if (r.key !== action.key) return r;
+          const next = { ...r, [action.field]: action.value };
+          // a column becoming time: seconds unless a time unit is given; no axis or sensor
+          if (action.field === "quantity" && action.value === "time") {
+            return { ...next, unit: UNIT_SUGGESTIONS.time.includes(r.unit.trim()) ? r.unit : "s", axis: "", sensor: "" };
+          }
+          return next;
+        }),
+      });
     case "skip":
-      return { ...state, rows: state.rows.map((r) => (r.key === action.key ? { ...r, skip: action.skip } : r)) };
+      return withTimeKeys({ ...state, rows: state.rows.map((r) => (r.key === action.key ? { ...r, skip: action.skip } : r)) });
+    case "preset": {
+      const spec = PRESETS[action.preset];
+      const targets = presetTargets(state).slice(0, spec.length).map((r) => r.key);
+      return withTimeKeys({
+        ...state,
+        rows: state.rows.map((r) => {
+          const i = targets.indexOf(r.key);
+          return i < 0 ? r : { ...r, ...spec[i] };
+        }),
+      });
+    }
   }
 }
 
 /** Message keys of the client-side checks, by row key and field (empty: nothing to say). */
 export type MappingIssues = Record<string, Partial<Record<MappingField | "row", MappingIssue>>>;
-export type MappingIssue = "mapping.needUnit" | "mapping.needName" | "mapping.duplicateName" | "mapping.nothingKept";
+export type MappingIssue =
+  | "mapping.needUnit"
+  | "mapping.needName"
+  | "mapping.duplicateName"
+  | "mapping.nothingKept"
+  | "mapping.oneTime"
+  | "mapping.timeUnit";
 
 export function validateMapping(state: MappingState): MappingIssues {
   const issues: MappingIssues = {};
   const put = (key: string, field: MappingField | "row", issue: MappingIssue) => {
     issues[key] = { ...(issues[key] ?? {}), [field]: issue };
   };
-  const kept = state.rows.filter((r) => !r.skip);
-  if (kept.length === 0 && state.rows.length > 0) put(state.rows[0].key, "row", "mapping.nothingKept");
+  const times = state.rows.filter((r) => !r.skip && isTimeRow(r));
+  times.slice(1).forEach((r) => put(r.key, "quantity", "mapping.oneTime"));
+  for (const r of times) if (!UNIT_SUGGESTIONS.time.includes(r.unit.trim()) && !["µs", "sec"].includes(r.unit.trim())) put(r.key, "unit", "mapping.timeUnit");
+  const kept = state.rows.filter((r) => !r.skip && !isTimeRow(r));
+  if (kept.length === 0 && state.rows.length > 0) put((state.rows.find((r) => !isTimeRow(r)) ?? state.rows[0]).key, "row", "mapping.nothingKept");
   const seen = new Map<string, string>();
   for (const r of kept) {
     const name = r.name.trim();
@@ -127,12 +197,15 @@ export function hasIssues(issues: MappingIssues): boolean {
 
 const orNull = (s: string) => (s.trim() === "" ? null : s.trim());
 
-/** The ``mapping`` body: every non-time raw channel, skipped ones with ``skip: true``. */
+/** The ``mapping`` body: every raw channel in order, skipped ones with ``skip: true``, the time column as
+ * ``quantity: "time"`` with its unit. */
 export function mappingBody(state: MappingState): ChannelMappingIn[] {
   return state.rows.map((r) =>
     r.skip
       ? { key: r.key, skip: true }
-      : {
+      : isTimeRow(r)
+        ? { key: r.key, quantity: "time", unit: orNull(r.unit) ?? "s", skip: false }
+        : {
           key: r.key,
           name: orNull(r.name),
           quantity: orNull(r.quantity),
@@ -152,6 +225,7 @@ const FIELD_OF_CODE: Record<string, MappingField | "row"> = {
   needs_mapping: "unit",
   bad_mapping: "row",
   empty_channel: "row",
+  unequal_lengths: "row",
   nan_values: "row",
   inf_values: "row",
   missing_values: "row",
@@ -189,6 +263,9 @@ export const REASON_CODES = [
   "bad_channel_name",
   "no_channels",
   "missing_sample_rate",
+  "contradictory_sample_rate",
+  "unequal_lengths",
+  "empty_channel",
 ] as const;
 export type ReasonCode = (typeof REASON_CODES)[number];
 

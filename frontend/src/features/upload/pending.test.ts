@@ -52,7 +52,7 @@ const upload = (id: string, state: UploadRead["state"], extra: Partial<UploadRea
 
 describe("openingFromProblem: which answers open the mapping step", () => {
   it("opens for every refusal that keeps the upload, whatever its code", () => {
-    for (const code of ["needs_mapping", "bad_mapping", "unit_mismatch", "unknown_unit", "duplicate_channel", "bad_channel_name", "no_channels", "missing_sample_rate"]) {
+    for (const code of ["needs_mapping", "bad_mapping", "unit_mismatch", "unknown_unit", "duplicate_channel", "bad_channel_name", "no_channels", "missing_sample_rate", "contradictory_sample_rate", "unequal_lengths", "empty_channel"]) {
       const o = openingFromProblem(refusal({ code }), "x.csv");
       expect(o?.code, code).toBe(code);
       expect(o?.uploadId).toBe("u1");
@@ -66,6 +66,7 @@ describe("openingFromProblem: which answers open the mapping step", () => {
       channel: "Fx",
       rawChannels: CHANNELS,
       unresolved: [],
+      preview: {},
     });
   });
 
@@ -94,6 +95,7 @@ describe("openingFromUpload: continuing an upload listed as pending", () => {
       filename: "twice.csv",
       inspection: {
         raw_channels: CHANNELS,
+        preview: { t: [0, 0.001], Fx: [1.5, null] },
         unresolved: ["Fx"],
         detail: "two channels are named 'Fx'",
         code: "duplicate_channel",
@@ -108,6 +110,7 @@ describe("openingFromUpload: continuing an upload listed as pending", () => {
       channel: "Fx",
       rawChannels: CHANNELS,
       unresolved: ["Fx"],
+      preview: { t: [0, 0.001], Fx: [1.5, null] },
     });
   });
 

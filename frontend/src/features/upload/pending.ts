@@ -18,6 +18,17 @@ export interface MappingOpening {
   channel: string | null;
   rawChannels: RawChannel[];
   unresolved: string[];
+  /** The first values of each raw channel (the mapping table's preview column). */
+  preview: Record<string, (number | null)[]>;
+}
+
+function previewOf(v: unknown): Record<string, (number | null)[]> {
+  if (!v || typeof v !== "object" || Array.isArray(v)) return {};
+  const out: Record<string, (number | null)[]> = {};
+  for (const [k, values] of Object.entries(v as Record<string, unknown>)) {
+    if (Array.isArray(values)) out[k] = values.map((x) => (typeof x === "number" && Number.isFinite(x) ? x : null));
+  }
+  return out;
 }
 
 /** The mapping step for this answer, or null when the answer does not leave an upload waiting. */
@@ -32,6 +43,7 @@ export function openingFromProblem(p: Problem | null | undefined, filename: stri
     channel: p.channel ?? null,
     rawChannels: Array.isArray(p.raw_channels) ? p.raw_channels : [],
     unresolved: Array.isArray(p.unresolved) ? p.unresolved : [],
+    preview: previewOf(p.preview),
   };
 }
 
@@ -50,6 +62,7 @@ export function openingFromUpload(u: UploadRead): MappingOpening | null {
     channel: str(last.channel) ?? null,
     rawChannels: Array.isArray(ins.raw_channels) ? (ins.raw_channels as RawChannel[]) : [],
     unresolved: Array.isArray(ins.unresolved) ? (ins.unresolved as string[]) : [],
+    preview: previewOf(ins.preview),
   };
 }
 
@@ -65,6 +78,7 @@ export function problemOfOpening(o: MappingOpening): Problem {
     file: o.filename,
     raw_channels: o.rawChannels,
     unresolved: o.unresolved,
+    preview: o.preview,
     upload_id: o.uploadId,
     upload_state: "needs_mapping",
   };
