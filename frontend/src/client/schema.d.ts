@@ -3453,7 +3453,10 @@ export interface components {
             key: string;
             /** Name */
             name?: string | null;
-            /** Quantity */
+            /**
+             * Quantity
+             * @description force, torque, acceleration, … or time: the column is the time axis (unit s, ms or µs; default s) and the sample rate is derived from it
+             */
             quantity?: string | null;
             /** Unit */
             unit?: string | null;
@@ -7690,7 +7693,7 @@ export interface components {
             resumable: boolean;
             /**
              * Inspection
-             * @description for needs_mapping: raw_channels (what the file says of each), unresolved (keys that need a mapping entry), code and detail of the refusal a mapping can fix
+             * @description for needs_mapping: raw_channels (what the file says of each), preview (the first values of each raw channel by key, as stored in the file; null for a value that is not a finite number), unresolved (keys that need a mapping entry), code and detail of the refusal a mapping can fix
              */
             inspection: {
                 [key: string]: unknown;

@@ -18,7 +18,8 @@ class ChannelMappingIn:
     Attributes:
         key (str): the raw channel's key as reported by the upload inspection
         name (None | str | Unset):
-        quantity (None | str | Unset):
+        quantity (None | str | Unset): force, torque, acceleration, … or time: the column is the time axis (unit s, ms
+            or µs; default s) and the sample rate is derived from it
         unit (None | str | Unset):
         axis (ChannelMappingInAxisType0 | None | Unset):
         sensor (None | str | Unset):

@@ -29,7 +29,8 @@ class UploadRead:
         received_bytes (int):
         state (UploadReadState):
         inspection (None | UploadReadInspectionType0): for needs_mapping: raw_channels (what the file says of each),
-            unresolved (keys that need a mapping entry), code and detail of the refusal a mapping can fix
+            preview (the first values of each raw channel by key, as stored in the file; null for a value that is not a
+            finite number), unresolved (keys that need a mapping entry), code and detail of the refusal a mapping can fix
         recording_id (None | UUID):
         created_at (datetime.datetime):
         resumable (bool | Unset): false for a single-request upload (its bytes cannot be continued) Default: True.
