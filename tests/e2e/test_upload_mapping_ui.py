@@ -3,8 +3,8 @@ item 1, issue 19 item 3), against `dmhub serve` with the demo loaded (Chromium).
 
 A supplier creates a run (1000 Hz), drops tests/data/bad/duplicate_channel.csv (two channels named "Fx")
 and tests/data/bad/unknown_unit.csv (a channel in "furlong"): each opens the mapping step with its
-reason and the channel it names marked. The page is reloaded: both uploads are listed as waiting for a
-mapping (also in Japanese); "Continue mapping" opens each with its inspection, the unit is corrected, one
+reason and the channel it names marked. The page is reloaded: the tab reopens the mapping it was in, the
+other upload is listed as waiting for a mapping (also in Japanese); "Continue mapping" opens each with its inspection, the unit is corrected, one
 of the repeated channels renamed (a too long sensor first: refused at that field, in plain words), and
 both recordings are stored — the files were sent once. A file without a sample rate is offered the run's.
 Screenshots at 1280×800 and 1920×1080, in English and Japanese, go to tests/e2e/artifacts/mapping-*.png.
@@ -89,19 +89,18 @@ def test_refusals_open_the_mapping_step_and_survive_a_reload(  # type: ignore[no
     assert page.get_by_label("Unit of Fx").input_value() == "furlong"
     pending(page, "duplicate_channel.csv").wait_for()  # listed while another one is open
 
-    # Reload: both wait on the server and are listed, newest first.
+    # Reload: both wait on the server; the tab reopens the mapping it was in (unknown_unit.csv), the
+    # other is listed.
     page.reload()
     page.get_by_role("heading", name="e2e mapping journey").wait_for()
     listed = page.get_by_test_id("pending-uploads")
     listed.wait_for()
-    assert page.get_by_test_id("mapping-step").count() == 0
+    page.get_by_test_id("mapping-restored").filter(has_text="unknown_unit.csv").wait_for()
+    assert page.get_by_label("Unit of Fx").input_value() == "furlong"
     items = page.get_by_test_id("pending-upload")
-    assert items.count() == 2
-    assert (
-        "unknown_unit.csv" in items.nth(0).inner_text()
-        and "duplicate_channel.csv" in items.nth(1).inner_text()
-    )
-    assert "two channels of the same name" in items.nth(1).inner_text()
+    assert items.count() == 1
+    assert "duplicate_channel.csv" in items.nth(0).inner_text()
+    assert "two channels of the same name" in items.nth(0).inner_text()
     shots(page, artifacts, "pending-en", listed)
 
     # In Japanese: the list and the step.
@@ -164,8 +163,9 @@ def test_refusals_open_the_mapping_step_and_survive_a_reload(  # type: ignore[no
     drop_file(page, "unknown_unit-2.csv", (BAD / "unknown_unit.csv").read_bytes() + b"0.002,1.2\n")
     page.get_by_test_id("mapping-step").wait_for()
     page.goto(run_url)
-    pending(page, "unknown_unit-2.csv").get_by_role("button", name="Discard").click()
-    page.get_by_test_id("pending-uploads").wait_for(state="detached")
+    page.get_by_test_id("mapping-restored").filter(has_text="unknown_unit-2.csv").wait_for()
+    page.get_by_role("button", name="Abandon this upload").click()
+    page.get_by_test_id("mapping-step").wait_for(state="detached")
     page.reload()
     page.get_by_role("heading", name="e2e mapping journey").wait_for()
     page.get_by_test_id("recordings-table").wait_for()

@@ -213,7 +213,7 @@ export const en = {
   "upload.openExisting": "Open the recording that has this content",
 
   "mapping.title": "Describe the channels of {file}",
-  "mapping.timeColumn": "Time column: {keys} (gives the sample rate; not stored as a channel).",
+  "mapping.timeColumn": "Time column: {keys}. The sample rate is derived from it (its steps are checked to be uniform); it is not stored as a channel.",
   "mapping.raw": "Channel in the file",
   "mapping.name": "Name",
   "mapping.quantity": "Quantity",
@@ -566,7 +566,7 @@ export const ja: Record<MessageKey, string> = {
   "upload.openExisting": "同じ内容の記録データを開く",
 
   "mapping.title": "{file} のチャンネル定義",
-  "mapping.timeColumn": "時刻列: {keys}（サンプリング周波数の算出に使用。チャンネルとしては保存しません）。",
+  "mapping.timeColumn": "時刻列: {keys}。サンプリング周波数はこの列から算出します（等間隔か確認します）。チャンネルとしては保存しません。",
   "mapping.raw": "ファイル内のチャンネル",
   "mapping.name": "名称",
   "mapping.quantity": "物理量",

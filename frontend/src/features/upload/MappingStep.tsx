@@ -78,7 +78,11 @@ export function MappingStep({
         </div>
       )}
       {children}
-      {state.timeKeys.length > 0 && <p className="hint">{t("mapping.timeColumn", { keys: state.timeKeys.join(", ") })}</p>}
+      {state.timeKeys.length > 0 && (
+        <p className="hint" data-testid="fs-from-time">
+          {t("mapping.timeColumn", { keys: state.timeKeys.join(", ") })}
+        </p>
+      )}
       <div className="mapping-presets" data-testid="mapping-presets">
         <span>{t("mapping.presets")}</span>
         {(Object.keys(PRESETS) as PresetName[]).map((name) => (

@@ -381,12 +381,8 @@ export function Uploader({
             formErrors={formErrors}
             showIssues={showIssues}
           >
-            {timeKey !== null ? (
-              <p className="hint" data-testid="fs-from-time">
-                {t("mapping.fsFromTime", { key: timeKey })}
-              </p>
-            ) : (
-              (fsNeeded || formErrors.fs !== null || fsText.trim() !== "" || runFs !== null) && <div className="grid grid-3 mapping-fs">{fsField(true)}</div>
+            {timeKey === null && (fsNeeded || formErrors.fs !== null || fsText.trim() !== "" || runFs !== null) && (
+              <div className="grid grid-3 mapping-fs">{fsField(true)}</div>
             )}
           </MappingStep>
           <div className="actions">

@@ -250,6 +250,8 @@ export function placeProblem(state: MappingState, problem: Problem): PlacedProbl
     pick(kept.filter((r) => r.name.trim() === channel)) ??
     pick(kept.filter((r) => r.name.trim().toLowerCase() === channel.toLowerCase()));
   if (!row) return { rowKey: null, field: null };
+  // "give it a unit": said of the values sent last; once the row has a unit it no longer applies
+  if (problem.code === "needs_mapping" && row.unit.trim()) return { rowKey: null, field: null };
   return { rowKey: row.key, field: FIELD_OF_CODE[problem.code ?? ""] ?? "row" };
 }
 

@@ -60,7 +60,6 @@ export const uploadEn = {
   "mapping.presetShort": "This file has {n} data columns; the preset describes the first {n}.",
   "mapping.oneTime": "Only one column can be the time: give this one another quantity or skip it.",
   "mapping.timeUnit": "A time column is in s, ms or us.",
-  "mapping.fsFromTime": "The sample rate is derived from the time column “{key}” (checked for uniform steps).",
   "mapping.resumed": "The mapping of {file} was restored after the page was reloaded; the file is still on the server.",
 
   "pending.title": "Unfinished uploads",
@@ -132,7 +131,6 @@ export const uploadJa: Record<keyof typeof uploadEn, string> = {
   "mapping.presetShort": "このファイルのデータ列は {n} 列です。プリセットは先頭の {n} 列を定義します。",
   "mapping.oneTime": "時刻にできる列は1つだけです。この列は別の物理量にするか除外してください。",
   "mapping.timeUnit": "時刻列の単位は s、ms、us のいずれかです。",
-  "mapping.fsFromTime": "サンプリング周波数は時刻列「{key}」から算出します（等間隔か確認します）。",
   "mapping.resumed": "ページの再読み込み後、{file} のチャンネル定義を復元しました。ファイルはサーバに保持されています。",
 
   "pending.title": "未完了のアップロード",
