@@ -236,3 +236,25 @@ def test_unfixable_refusals_delete_the_upload(code: str, client_as, wheel_setup)
     assert r.status_code == 422 and r.json()["code"] == code, r.text
     assert "upload_id" not in r.json()
     assert pending_ids(a, wheel_setup) == []
+
+
+def test_an_hdf5_dataset_mapped_as_time_gives_the_sample_rate(client_as, wheel_setup) -> None:  # type: ignore[no-untyped-def]
+    """The readers without a time hook (HDF5 here): first and last values read through the block source."""
+    n = 300
+    buf = io.BytesIO()
+    with h5py.File(buf, "w") as f:
+        f.create_dataset("clock", data=np.arange(n) * 0.5)  # ms, no unit attribute
+        f.create_dataset("x", data=np.sin(np.arange(n) * 0.2))
+    a = client_as("supplier_a")
+    r = send(a, wheel_setup, "clock.h5", buf.getvalue())
+    assert r.status_code == 422 and r.json()["code"] == "needs_mapping", r.text
+    keys = {k.strip("/"): k for k in r.json()["preview"]}
+    assert r.json()["preview"][keys["clock"]][:3] == [0.0, 0.5, 1.0]
+    mapping = [
+        {"key": keys["clock"], "quantity": "time", "unit": "ms"},
+        {"key": keys["x"], "name": "ax", "quantity": "acceleration", "unit": "m/s^2", "axis": "x"},
+    ]
+    ok = a.post(f"{wheel_setup.base}/uploads/{r.json()['upload_id']}/ingest", json={"mapping": mapping})
+    assert ok.status_code == 201, ok.text
+    # by hand: 300 samples 0.5 ms apart → fs = 299 / (299 · 0.5e-3 s) = 2000 Hz
+    assert ok.json()["fs_hz"] == pytest.approx(2000.0, rel=1e-12) and ok.json()["n_samples"] == n
