@@ -42,6 +42,7 @@ def test_csv_preview_gives_the_first_rows_of_every_column(client_as, wheel_setup
         k: [float(line.split(",")[j]) for line in text[1 : PREVIEW_ROWS + 1]] for j, k in enumerate("tabcdef")
     }
     assert body["preview"] == expected
+    assert body["file_fs_hz"] is None  # the file states no rate (its time column gives one)
     staged = a.get(f"{wheel_setup.base}/uploads/{body['upload_id']}").json()
     assert staged["inspection"]["preview"] == expected  # kept for a reloaded page
 
@@ -67,6 +68,7 @@ def test_hdf5_preview_gives_the_first_values_of_each_dataset(client_as, wheel_se
     r = send(a, wheel_setup, "raw.h5", buf.getvalue())
     assert r.status_code == 422 and r.json()["code"] == "needs_mapping", r.text
     preview = r.json()["preview"]
+    assert r.json()["file_fs_hz"] == 1000.0  # stated by the file's attribute
     by_name = {k.strip("/"): v for k, v in preview.items()}
     assert by_name["ch1"] == pytest.approx(ch1[:PREVIEW_ROWS].tolist(), abs=0)
     assert by_name["ch2"] == [float(v) for v in ch2[:PREVIEW_ROWS]]

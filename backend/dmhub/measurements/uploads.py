@@ -143,6 +143,8 @@ class _Parsed:
     """False for measured spectra: the file describes its channels, so no mapping can fix a refusal."""
     preview: dict[str, list[float | None]] = field(default_factory=dict)
     """The first values of each raw channel (for the mapping step), when kept for a mapping."""
+    file_fs_hz: float | None = None
+    """The sample rate the file states (None: none), when kept for a mapping."""
 
     @property
     def kept_for_mapping(self) -> bool:
@@ -228,16 +230,21 @@ def _raw_channels_of(path: Path, filename: str) -> list[dict[str, Any]]:
     return [c.to_dict() for c in layout.raw_channels]
 
 
-def _preview_of(path: Path, filename: str) -> dict[str, list[float | None]]:
+def _preview_of(path: Path, filename: str) -> tuple[dict[str, list[float | None]], float | None]:
     """The first values of every raw channel of a refused file, for the mapping table ({} when the file
-    cannot even be probed)."""
+    cannot even be probed), and the sample rate the file states itself (None: it states none, so the
+    form may offer the run's)."""
     from dmhub.ingest import probe_recording
     from dmhub.ingest.value_preview import first_values
 
     try:
-        return first_values(probe_recording(path, filename=filename))
+        layout = probe_recording(path, filename=filename)
     except (IngestError, ValueError, OSError):
-        return {}
+        return {}, None
+    stated = layout.fs_hz
+    if stated is None:
+        stated = next((c.fs_hz for c in layout.raw_channels if c.fs_hz is not None), None)
+    return first_values(layout), stated
 
 
 def _parse(blobs: BlobStore, staged: _Staged, options: schemas.IngestOptions, max_bytes: int) -> _Parsed:
@@ -303,6 +310,7 @@ def _keep_for_mapping(session: Session, staged: _Staged, parsed: _Parsed, sha256
     upload.inspection = {
         "raw_channels": raw,
         "preview": parsed.preview or previous.get("preview", {}),
+        "file_fs_hz": parsed.file_fs_hz,
         "unresolved": unresolved,
         "detail": err.detail,
         "code": err.code,
@@ -508,10 +516,12 @@ def _ingest(
 
     parsed = _parse(blobs, staged, options, max_bytes)
     if parsed.kept_for_mapping:
-        kept = (staged.inspection or {}).get("preview")
-        parsed.preview = (
-            kept if isinstance(kept, dict) and kept else _preview_of(staged.path, staged.filename)
-        )
+        previous = staged.inspection or {}
+        kept = previous.get("preview")
+        if isinstance(kept, dict) and kept:
+            parsed.preview, parsed.file_fs_hz = kept, previous.get("file_fs_hz")
+        else:
+            parsed.preview, parsed.file_fs_hz = _preview_of(staged.path, staged.filename)
 
     with transaction() as session:
         if parsed.error is not None:
@@ -536,6 +546,7 @@ def _with_channels(problem: ProblemError, parsed: _Parsed) -> ProblemError:
         problem.extra["raw_channels"] = parsed.raw_channels
         problem.extra["unresolved"] = parsed.unresolved
     problem.extra["preview"] = parsed.preview
+    problem.extra["file_fs_hz"] = parsed.file_fs_hz
     return problem
 
 

@@ -35,6 +35,8 @@ export interface Problem {
   unresolved?: string[];
   /** Refusals a mapping can fix: the first values of each raw channel (by key) as the file stores them. */
   preview?: Record<string, (number | null)[]>;
+  /** Refusals a mapping can fix: the sample rate the file states (null: none). */
+  file_fs_hz?: number | null;
   upload_id?: string;
   /** Ingest refusals: ``needs_mapping`` when the upload waits on the server for a mapping or a sample rate. */
   upload_state?: string;

@@ -7693,7 +7693,7 @@ export interface components {
             resumable: boolean;
             /**
              * Inspection
-             * @description for needs_mapping: raw_channels (what the file says of each), preview (the first values of each raw channel by key, as stored in the file; null for a value that is not a finite number), unresolved (keys that need a mapping entry), code and detail of the refusal a mapping can fix
+             * @description for needs_mapping: raw_channels (what the file says of each), preview (the first values of each raw channel by key, as stored in the file; null for a value that is not a finite number), file_fs_hz (the sample rate the file states, null if none), unresolved (keys that need a mapping entry), code and detail of the refusal a mapping can fix
              */
             inspection: {
                 [key: string]: unknown;

@@ -30,7 +30,8 @@ class UploadRead:
         state (UploadReadState):
         inspection (None | UploadReadInspectionType0): for needs_mapping: raw_channels (what the file says of each),
             preview (the first values of each raw channel by key, as stored in the file; null for a value that is not a
-            finite number), unresolved (keys that need a mapping entry), code and detail of the refusal a mapping can fix
+            finite number), file_fs_hz (the sample rate the file states, null if none), unresolved (keys that need a mapping
+            entry), code and detail of the refusal a mapping can fix
         recording_id (None | UUID):
         created_at (datetime.datetime):
         resumable (bool | Unset): false for a single-request upload (its bytes cannot be continued) Default: True.

@@ -70,6 +70,8 @@ export function Uploader({
   /** The mapping step was reopened from this tab's draft after a reload. */
   const [restored, setRestored] = useState(false);
   const triedDraft = useRef(false);
+  /** The file states no sample rate of its own (so the run's can be offered without contradicting it). */
+  const [fileStatesNoRate, setFileStatesNoRate] = useState(false);
   const uploadId = useRef<string | null>(null);
   const abort = useRef<AbortController | null>(null);
   const inputRef = useRef<HTMLInputElement>(null);
@@ -103,8 +105,11 @@ export function Uploader({
     }
     dispatch({ type: "reset", state: next });
     const hasTime = next.rows.some((r) => r.quantity === "time" && !r.skip);
+    const noRate = o.fileFsHz === null;
+    setFileStatesNoRate(noRate);
     if (draft?.fsText) update({ type: "setFs", text: draft.fsText });
-    update({ type: "openMapping", freshMapping, runFs: !hasTime && runFs !== null && !draft?.fsText ? String(runFs) : null });
+    const offer = !hasTime && runFs !== null && !draft?.fsText && (noRate || SAMPLE_RATE_CODES.has(o.code));
+    update({ type: "openMapping", freshMapping, runFs: offer ? String(runFs) : null });
   };
 
   /** Make sure the server holds the whole file (upload or resume; not for an upload continued from the
@@ -207,6 +212,13 @@ export function Uploader({
     else clearDraft(runId);
     // eslint-disable-next-line react-hooks/exhaustive-deps
   }, [pending.data, phase, runId]);
+
+  // The time column skipped (or given another quantity) in a file that states no rate: offer the run's.
+  const hasTimeRow = mapping.timeKeys.length > 0;
+  useEffect(() => {
+    if (phase === "mapping" && !hasTimeRow && fileStatesNoRate && runFs !== null && !fsText.trim()) update({ type: "setFs", text: String(runFs) });
+    // eslint-disable-next-line react-hooks/exhaustive-deps
+  }, [hasTimeRow]);
 
   // Keep the mapping in progress for a reload of this tab.
   useEffect(() => {
@@ -381,7 +393,7 @@ export function Uploader({
             formErrors={formErrors}
             showIssues={showIssues}
           >
-            {timeKey === null && (fsNeeded || formErrors.fs !== null || fsText.trim() !== "" || runFs !== null) && (
+            {timeKey === null && (fsNeeded || formErrors.fs !== null || fsText.trim() !== "" || (runFs !== null && fileStatesNoRate)) && (
               <div className="grid grid-3 mapping-fs">{fsField(true)}</div>
             )}
           </MappingStep>

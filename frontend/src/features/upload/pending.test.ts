@@ -114,6 +114,13 @@ describe("openingFromUpload: continuing an upload listed as pending", () => {
     });
   });
 
+  it("says whether the file states a sample rate of its own (null: none, so the run's may be offered)", () => {
+    expect(openingFromProblem(refusal({ file_fs_hz: null }), "x.csv")?.fileFsHz).toBeNull();
+    expect(openingFromProblem(refusal({ file_fs_hz: 1000 }), "x.csv")?.fileFsHz).toBe(1000);
+    expect(openingFromUpload(upload("u5", "needs_mapping", { inspection: { file_fs_hz: null } }))?.fileFsHz).toBeNull();
+    expect(openingFromUpload(upload("u6", "needs_mapping"))?.fileFsHz).toBeUndefined();
+  });
+
   it("copes with an inspection that lacks parts, and refuses an upload still receiving", () => {
     expect(openingFromUpload(upload("u3", "needs_mapping"))).toMatchObject({ code: "needs_mapping", rawChannels: [], channel: null, detail: undefined });
     expect(openingFromUpload(upload("u4", "receiving"))).toBeNull();

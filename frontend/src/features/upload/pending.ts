@@ -20,7 +20,11 @@ export interface MappingOpening {
   unresolved: string[];
   /** The first values of each raw channel (the mapping table's preview column). */
   preview: Record<string, (number | null)[]>;
+  /** The sample rate the file states: null when it states none, undefined when the server did not say. */
+  fileFsHz?: number | null;
 }
+
+const rate = (v: unknown): number | null | undefined => (typeof v === "number" ? v : v === null ? null : undefined);
 
 function previewOf(v: unknown): Record<string, (number | null)[]> {
   if (!v || typeof v !== "object" || Array.isArray(v)) return {};
@@ -44,6 +48,7 @@ export function openingFromProblem(p: Problem | null | undefined, filename: stri
     rawChannels: Array.isArray(p.raw_channels) ? p.raw_channels : [],
     unresolved: Array.isArray(p.unresolved) ? p.unresolved : [],
     preview: previewOf(p.preview),
+    fileFsHz: rate(p.file_fs_hz),
   };
 }
 
@@ -63,6 +68,7 @@ export function openingFromUpload(u: UploadRead): MappingOpening | null {
     rawChannels: Array.isArray(ins.raw_channels) ? (ins.raw_channels as RawChannel[]) : [],
     unresolved: Array.isArray(ins.unresolved) ? (ins.unresolved as string[]) : [],
     preview: previewOf(ins.preview),
+    fileFsHz: rate(ins.file_fs_hz),
   };
 }
 
@@ -79,6 +85,7 @@ export function problemOfOpening(o: MappingOpening): Problem {
     raw_channels: o.rawChannels,
     unresolved: o.unresolved,
     preview: o.preview,
+    file_fs_hz: o.fileFsHz,
     upload_id: o.uploadId,
     upload_state: "needs_mapping",
   };
