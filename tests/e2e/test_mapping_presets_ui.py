@@ -88,6 +88,16 @@ def test_preview_preset_reload_and_finish(  # type: ignore[no-untyped-def]
     assert page.get_by_label("Unit of d").input_value() == "N m"
     shots(page, artifacts, "presets-applied-en", step)
 
+    # Skipping the time column: the sample rate must be given, and the run's (3000 Hz) is offered, filled in.
+    page.get_by_label("Skip t").check()
+    fs = step.get_by_label("Sample rate")
+    fs.wait_for()
+    assert fs.input_value() == "3000"
+    assert "3,000 Hz" in step.inner_text() or "3000 Hz" in step.inner_text()
+    shots(page, artifacts, "presets-run-rate-en", step)
+    page.get_by_label("Skip t").uncheck()  # back to the rate the time column gives
+    fs.wait_for(state="detached")
+
     # Reload mid-mapping: the step comes back with the edits; the file is not sent again.
     sent: list[str] = []
     page.on(
