@@ -299,6 +299,13 @@ SPOT_CHECKS = [
     ("tokens_create", "anonymous", 401),
     ("users_list", "admin", 403),
     ("auth_sign_in", "anonymous", 200),
+    # replies (issue #19): the version's supplier and the reviewer reply; a viewer cannot
+    ("reviews_comments_create", "supplier_a", 201),
+    ("reviews_comments_create", "reviewer", 201),
+    ("reviews_comments_create", "viewer", 403),
+    ("reviews_comments_create", "supplier_b", 404),
+    ("reviews_new_draft", "reviewer", 403),
+    ("reviews_new_draft", "viewer", 403),
 ]
 
 

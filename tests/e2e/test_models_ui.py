@@ -288,6 +288,7 @@ def test_reviewer_sees_the_fail_and_requests_changes(  # type: ignore[no-untyped
         page.get_by_test_id("post-comment").click()
     assert posted.value.status == 201 and posted.value.json()["anchor"] == {
         "kind": "axis",
+        "figure": None,
         "axis": "Mx",
         "f_min_hz": None,
         "f_max_hz": None,

@@ -7,6 +7,10 @@
   route needs a state from which both roles that take part in a review have an action (the supplier
   withdraws, the reviewer starts the review), so ``reviews_transition`` uses that version instead of
   the shared draft.
+- A third model with a version whose changes were *requested*: ``reviews_new_draft`` continues it (only
+  the supplier may, once — the other personas are refused before anything is created).
+- ``reviews_comments_create`` is sampled as a *reply* to supplier A's thread: the version's supplier and
+  the reviewer reply, a viewer (no ``review:write``) cannot (issue #19: replies from the supplier).
 """
 
 from __future__ import annotations
@@ -71,7 +75,33 @@ def _submitted_version(session: Session, world: World) -> None:
     world.extra.update(review_model_id=model.id, review_version_id=version.id)
 
 
-WORLD_SETUP = [_comments, _submitted_version]
+def _changes_requested_version(session: Session, world: World) -> None:
+    equipment = session.get(Equipment, world.extra["equipment_id"])
+    assert equipment is not None
+    model = service.create_model(
+        session=session,
+        equipment=equipment,
+        data=schemas.ModelCreate(item="ripple", name="Matrix model sent back"),
+        actor_id=world.demo.user_ids["supplier_a"],
+    )
+    version: ModelVersion = service.create_version(
+        session=session,
+        model=model,
+        new=service.NewVersion(
+            representations=line_dicts(),
+            conditions=schemas.Conditions().model_dump(),
+            variation=None,
+            provenance={"method": "manual", "sources": []},
+        ),
+        actor_id=world.demo.user_ids["supplier_a"],
+    )
+    version.state = "changes_requested"  # as if sent back: a new draft may continue it
+    version.state_changed_at = utcnow()
+    session.flush()
+    world.extra.update(sent_back_model_id=model.id, sent_back_version_id=version.id)
+
+
+WORLD_SETUP = [_comments, _submitted_version, _changes_requested_version]
 
 
 def _own_comment(w: World, p: Persona) -> str:
@@ -84,7 +114,11 @@ ROUTE_PATH_TARGETS = {
     "reviews_transition": {
         "model_id": PathTarget(lambda w, p: str(w.extra["review_model_id"]), HIDDEN_FROM_B),
         "version_id": PathTarget(lambda w, p: str(w.extra["review_version_id"]), HIDDEN_FROM_B),
-    }
+    },
+    "reviews_new_draft": {
+        "model_id": PathTarget(lambda w, p: str(w.extra["sent_back_model_id"]), HIDDEN_FROM_B),
+        "version_id": PathTarget(lambda w, p: str(w.extra["sent_back_version_id"]), HIDDEN_FROM_B),
+    },
 }
 
 
@@ -101,7 +135,7 @@ def _against(w: World, p: Persona) -> dict[str, Any]:
 SAMPLES = {
     "reviews_transition": _transition,
     "reviews_comments_create": lambda w, p: {
-        "json": {"body": "is Fx right?", "anchor": {"kind": "line", "axis": "Fx", "freq_hz": 10.0}}
+        "json": {"body": "a reply: Fx is right", "parent_id": str(w.extra["comment_ids"]["supplier_a"])}
     },
     "reviews_comments_update": lambda w, p: {"json": {"body": "edited in the matrix"}},
     "reviews_diff": _against,

@@ -50,7 +50,15 @@ def test_valid_anchors_are_stored_in_normal_form(
 ) -> None:
     r = _post(world, open_version, body="look here", anchor=anchor)
     assert r.status_code == 201, r.text
-    want = {"axis": None, "f_min_hz": None, "f_max_hz": None, "freq_hz": None, "section": None, **stored}
+    want = {
+        "figure": None,
+        "axis": None,
+        "f_min_hz": None,
+        "f_max_hz": None,
+        "freq_hz": None,
+        "section": None,
+        **stored,
+    }
     assert r.json()["anchor"] == want
 
 

@@ -7,6 +7,11 @@
       └──withdraw──▶ withdrawn ◀──withdraw───────────┤
                                                      └──request_changes──▶ changes_requested
 
+A version whose review is over (:data:`CONTINUABLE_STATES`: changes requested, withdrawn, approved,
+superseded) can be continued in a new draft: the next version of the model with the same content,
+description document and attachments (:func:`ensure_continuable`;
+:mod:`dmhub.reviews.continuation`), the old version untouched.
+
 Only a draft is editable (its description document and attachments); every other state answers 409 to
 a change (:func:`ensure_editable`). Suppliers (``model:write``) submit and withdraw, reviewers
 (``model:review``) start reviews, approve and request changes (:data:`TRANSITIONS`). Approving a version
@@ -34,6 +39,9 @@ EDITABLE_STATES: frozenset[str] = frozenset({"draft"})
 CLOSED_STATES: frozenset[str] = frozenset({"approved", "changes_requested", "withdrawn", "superseded"})
 # waiting for a reviewer: a model has at most one version in these states at a time
 OPEN_REVIEW_STATES: frozenset[str] = frozenset({"submitted", "in_review"})
+
+# states from which a new draft may continue the version ("start a new draft from this version")
+CONTINUABLE_STATES: frozenset[str] = CLOSED_STATES
 
 #: The system's action on the previously approved version when another one is approved.
 SUPERSEDE = "supersede"
@@ -95,6 +103,23 @@ def ensure_editable(version: ModelVersion, what: str) -> None:
             409,
             f"version {version.number} is {version.state.replace('_', ' ')}: {hint}; "
             f"{what} cannot be changed — continue in a new draft version",
+            extra={"state": version.state},
+        )
+
+
+def ensure_continuable(version: ModelVersion) -> None:
+    """409 unless the version's review is over (:data:`CONTINUABLE_STATES`): a draft is edited in place
+    and a version under review waits for its decision."""
+    if version.state not in CONTINUABLE_STATES:
+        hint = (
+            "edit the draft itself"
+            if version.state in EDITABLE_STATES
+            else "wait for the decision, or withdraw it first"
+        )
+        raise ProblemError(
+            409,
+            f"version {version.number} is {version.state.replace('_', ' ')}: a new draft continues a version "
+            f"whose review is over (changes requested, withdrawn, approved or superseded) — {hint}",
             extra={"state": version.state},
         )
 

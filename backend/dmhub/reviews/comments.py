@@ -1,9 +1,12 @@
 """Review comments: threads on a model version, optionally anchored to an axis, a frequency range, a line or
 a document section; resolved and reopened at the thread's first comment.
 
-Anchors are checked against the version they are written on (an axis must be one of its axes, a range
-must have ``0 ≤ f_min_hz < f_max_hz``, a section one of the four of the description document) and stored
-in a normal form holding only the keys of their kind. A reply belongs to its thread: its parent is always
+Anchors are structured (the UI makes them from a click on a figure point or a document section; nobody
+types them) and checked against the version they are written on (an axis must be one of its axes, a range
+must have ``0 ≤ f_min_hz < f_max_hz``, a line's or a figure point's frequency > 0, a section one of the
+four of the description document, a figure one of the version page's) and stored in a normal form
+holding only the keys of their kind. The column is JSON: the ``figure`` kind added no column and every
+stored anchor of the older kinds reads as before (no migration). A reply belongs to its thread: its parent is always
 the thread's root (a reply to a reply is attached to the root) and it carries no anchor of its own.
 Nothing about the comments of a version whose review is over (:data:`~dmhub.disturbance_models.lifecycle.
 CLOSED_STATES`) changes any more: 409. Only a comment's author may edit its text.
@@ -34,8 +37,9 @@ ANCHOR_FIELDS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "frequency_range": (("f_min_hz", "f_max_hz"), ("axis",)),
     "line": (("axis", "freq_hz"), ()),
     "section": (("section",), ()),
+    "figure": (("figure", "axis", "freq_hz"), ()),
 }
-_ALL_FIELDS = ("axis", "f_min_hz", "f_max_hz", "freq_hz", "section")
+_ALL_FIELDS = ("figure", "axis", "f_min_hz", "f_max_hz", "freq_hz", "section")
 
 
 def _invalid(errors: list[dict[str, Any]]) -> ProblemError:
@@ -83,9 +87,14 @@ def normalised_anchor(anchor: AnchorIn, version: ModelVersion) -> dict[str, Any]
             {"loc": [*loc, "f_max_hz"], "msg": f"f_max_hz={f_max:g} must be above f_min_hz={f_min:g}"}
         )
     freq = given.get("freq_hz")
-    if freq is not None and math.isfinite(freq) and freq <= 0:
+    if freq is not None and math.isfinite(freq) and (freq <= 0 if anchor.kind == "line" else freq < 0):
         errors.append(
-            {"loc": [*loc, "freq_hz"], "msg": f"freq_hz={freq:g} must be > 0 Hz (a line's frequency)"}
+            {
+                "loc": [*loc, "freq_hz"],
+                "msg": f"freq_hz={freq:g} must be > 0 Hz (a line's frequency)"
+                if anchor.kind == "line"
+                else f"freq_hz={freq:g} must be ≥ 0 Hz (the frequency of the point clicked)",
+            }
         )
     if "section" in given and given["section"] not in DOCUMENT_SECTIONS:
         errors.append(

@@ -16,9 +16,11 @@ from dmhub.core.paging import PageDep
 from dmhub.disturbance_models import lifecycle
 from dmhub.disturbance_models import service as models_service
 from dmhub.disturbance_models.dependencies import (
+    EditableModel,
     FMaxQuery,
     FMinQuery,
     ModelReader,
+    ModelWriter,
     ReadableModel,
     ReadableVersion,
     SpeedQuery,
@@ -29,11 +31,12 @@ from dmhub.disturbance_models.schemas import RequirementItem, VersionRead
 from dmhub.equipment.dependencies import ReadableEquipment
 from dmhub.figures.diff import AxisPair, VersionAxis, as_version_axis, version_diff_figure
 from dmhub.figures.serialize import to_json_dict
-from dmhub.reviews import comments, diff, service
+from dmhub.reviews import approval, comments, continuation, diff, service
 from dmhub.reviews.dependencies import ReviewReader, ReviewWriter, WritableComment
 from dmhub.reviews.models import ReviewComment, VersionTransition
 from dmhub.reviews.schemas import (
     AnchorRead,
+    ApprovalPreflight,
     ApprovedVersionPage,
     ApprovedVersionRead,
     CommentCreate,
@@ -49,6 +52,7 @@ from dmhub.reviews.schemas import (
     TransitionRead,
     TransitionRequest,
     UserRef,
+    VerdictRead,
     VersionDiff,
 )
 
@@ -79,7 +83,9 @@ def reviews_transition(
     (supersedes the previously approved version of the same equipment and item) and ``request_changes``.
     ``reason`` is required for approve, request_changes and withdraw. A role without the action's
     permission gets 403; an action that does not apply in the current state 409 with ``state`` and
-    ``allowed_actions``."""
+    ``allowed_actions``. Approving a version whose latest compliance verdict is fail or not assessable
+    (see ``…/approval-preflight``) needs ``acknowledge_verdict=true``: without it 409 with ``verdict``
+    and ``results``."""
     service.apply_transition(
         session=session,
         version=version,
@@ -88,8 +94,46 @@ def reviews_transition(
         actor=access.principal,
         reason=body.reason,
         access=access,
+        acknowledge_verdict=body.acknowledge_verdict,
     )
     return models_service.version_read(version, lifecycle.allowed_actions(version.state, access.permissions))
+
+
+@router.get(f"{VERSION}/approval-preflight")
+def reviews_approval_preflight(
+    version: ReadableVersion, _access: ReviewReader, session: SessionDep
+) -> ApprovalPreflight:
+    """What a reviewer must see before approving: the version's latest compliance verdict per requirement
+    set (worst first), the worst of them (null: never checked) and whether ``approve`` needs
+    ``acknowledge_verdict=true`` (fail or not assessable)."""
+    verdicts = approval.latest_verdicts(session, version)
+    worst = approval.worst(verdicts)
+    return ApprovalPreflight(
+        verdict=worst,  # type: ignore[arg-type]
+        needs_acknowledgement=worst in approval.NEEDS_ACKNOWLEDGEMENT,
+        results=[
+            VerdictRead(
+                compliance_id=v.compliance_id,
+                requirement_set_id=v.requirement_set_id,
+                requirement_name=v.requirement_name,
+                verdict=v.verdict,  # type: ignore[arg-type]
+                created_at=v.created_at,
+            )
+            for v in verdicts
+        ],
+    )
+
+
+@router.post(f"{VERSION}/new-draft", status_code=201)
+def reviews_new_draft(
+    version: ReadableVersion, model: EditableModel, access: ModelWriter, session: SessionDep
+) -> VersionRead:
+    """Start a new draft from this version (its review over: changes requested, withdrawn, approved or
+    superseded): the model's next version with the same content, a copy of the description document and
+    of every attachment, and ``provenance.continued_from``; the old version is unchanged. 409 for a
+    version still in draft or under review, or one already continued (``continued_in``)."""
+    draft = continuation.new_draft(session=session, version=version, model=model, actor=access.principal)
+    return models_service.version_read(draft, lifecycle.allowed_actions(draft.state, access.permissions))
 
 
 def _transition_read(t: VersionTransition, users: dict[uuid.UUID, Any]) -> TransitionRead:

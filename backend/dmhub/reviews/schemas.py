@@ -14,7 +14,11 @@ from dmhub.disturbance_models.lifecycle import MAX_REASON_CHARS
 from dmhub.disturbance_models.schemas import RequirementItem, VersionRead
 
 TransitionAction = Literal["submit", "start_review", "approve", "request_changes", "withdraw"]
-AnchorKind = Literal["axis", "frequency_range", "line", "section"]
+AnchorKind = Literal["axis", "frequency_range", "line", "section", "figure"]
+#: The figures of a version's page a comment can point into (``figure`` anchors): the line stems, the
+#: continuous spectra, the speed spectra and the speed map (the heatmap of the measured rows).
+FigureName = Literal["lines", "spectrum", "speed", "speed_map"]
+FIGURE_NAMES: tuple[str, ...] = get_args(FigureName)
 DocumentSection = Literal["overview", "requirements", "representation", "usage"]
 DOCUMENT_SECTIONS: tuple[str, ...] = get_args(DocumentSection)
 MAX_COMMENT_CHARS = 20_000
@@ -39,6 +43,12 @@ class TransitionRequest(_Body):
 
     action: TransitionAction
     reason: str = Field(default="", max_length=MAX_REASON_CHARS, description="why (the decision record)")
+    acknowledge_verdict: bool = Field(
+        default=False,
+        description="approve only: the reviewer has seen that the latest compliance verdict of the version "
+        "is fail or not assessable (without it such an approval answers 409 naming the verdict; "
+        "see the approval preflight)",
+    )
 
 
 class TransitionRead(BaseModel):
@@ -112,9 +122,12 @@ def _not_blank(value: str) -> str:
 
 class AnchorIn(_Body):
     """Where a comment points: ``axis`` {axis}; ``frequency_range`` {f_min_hz, f_max_hz, axis?};
-    ``line`` {axis, freq_hz}; ``section`` {section: overview | requirements | representation | usage}."""
+    ``line`` {axis, freq_hz}; ``section`` {section: overview | requirements | representation | usage};
+    ``figure`` {figure: lines | spectrum | speed | speed_map, axis, freq_hz} — a point clicked in one of
+    the version's figures."""
 
     kind: AnchorKind
+    figure: FigureName | None = Field(default=None, description="figure anchors: the figure clicked")
     axis: str | None = Field(default=None, min_length=1, max_length=32)
     f_min_hz: float | None = Field(default=None, description="[Hz], ≥ 0")
     f_max_hz: float | None = Field(default=None, description="[Hz], > f_min_hz")
@@ -124,6 +137,7 @@ class AnchorIn(_Body):
 
 class AnchorRead(BaseModel):
     kind: AnchorKind
+    figure: FigureName | None = None
     axis: str | None = None
     f_min_hz: float | None = None
     f_max_hz: float | None = None
@@ -160,6 +174,34 @@ class ReviewCommentRead(BaseModel):
 
 class ReviewThreadRead(ReviewCommentRead):
     replies: list[ReviewCommentRead]
+
+
+# --- approval preflight -----------------------------------------------------------------------------------
+
+Verdict = Literal["pass", "fail", "not_assessable"]
+
+
+class VerdictRead(BaseModel):
+    """The latest compliance result of the version against one requirement set."""
+
+    compliance_id: uuid.UUID
+    requirement_set_id: uuid.UUID | None = Field(description="null when the set was deleted since")
+    requirement_name: str
+    verdict: Verdict
+    created_at: datetime
+
+
+class ApprovalPreflight(BaseModel):
+    """What a reviewer must know before approving: the version's latest compliance verdicts (the newest
+    result per requirement set) and the worst of them."""
+
+    verdict: Verdict | None = Field(
+        description="the worst latest verdict: fail, then not_assessable, then pass; null: never checked"
+    )
+    needs_acknowledgement: bool = Field(
+        description="approve needs acknowledge_verdict=true (the verdict is fail or not assessable)"
+    )
+    results: list[VerdictRead]
 
 
 # --- diff ------------------------------------------------------------------------------------------------

@@ -41,6 +41,7 @@ from dmhub.equipment.models import Equipment
 from dmhub.model_documents import completeness
 from dmhub.model_documents.models import ModelAttachment, ModelDocument
 from dmhub.projects.access import ProjectAccess
+from dmhub.reviews import approval
 from dmhub.reviews.models import ReviewComment, VersionTransition
 
 # --- applying a transition -------------------------------------------------------------------------------
@@ -191,11 +192,15 @@ def apply_transition(
     actor: Principal | None,
     reason: str = "",
     access: ProjectAccess | None = None,
+    acknowledge_verdict: bool = False,
 ) -> VersionTransition:
     """Apply ``action`` to ``version`` (of ``model``) and return its transition row (see the module).
 
-    ``access`` None is a trusted caller (the demo loader, tests): no role check, but the state, reason
-    and completeness checks and the audit record are the same; ``actor`` None records the system."""
+    ``access`` None is a trusted caller (the demo loader, tests): no role check and no verdict
+    acknowledgement asked for, but the state, reason and completeness checks and the audit record are
+    the same; ``actor`` None records the system. An approval of a version whose latest compliance
+    verdict is fail or not assessable needs ``acknowledge_verdict`` (409 otherwise,
+    :func:`dmhub.reviews.approval.ensure_acknowledged`)."""
     rule = lifecycle.TRANSITIONS.get(action)
     if rule is None:
         raise ProblemError(
@@ -213,6 +218,8 @@ def apply_transition(
     if version.state not in rule.from_states:
         raise _state_conflict(version, action, permissions)
     reason = _check_reason(rule, reason)
+    if action == "approve" and access is not None:
+        approval.ensure_acknowledged(session, version, acknowledge_verdict)
     if action == "submit":
         missing = completeness.missing(session, version)
         if missing:
@@ -241,6 +248,11 @@ def apply_transition(
     if action == "approve":
         superseded = _supersede(session, approved=version, model=model, actor=actor, at=at)
         details["supersedes"] = [str(v.id) for v in superseded]
+        verdict = approval.worst(approval.latest_verdicts(session, version))
+        if verdict is not None:
+            details["verdict"] = verdict
+        if acknowledge_verdict and verdict in approval.NEEDS_ACKNOWLEDGEMENT:
+            details["verdict_acknowledged"] = True
     row = _record(
         session,
         actor=actor,
