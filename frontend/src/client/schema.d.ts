@@ -2254,9 +2254,56 @@ export interface paths {
          *     (supersedes the previously approved version of the same equipment and item) and ``request_changes``.
          *     ``reason`` is required for approve, request_changes and withdraw. A role without the action's
          *     permission gets 403; an action that does not apply in the current state 409 with ``state`` and
-         *     ``allowed_actions``.
+         *     ``allowed_actions``. Approving a version whose latest compliance verdict is fail or not assessable
+         *     (see ``…/approval-preflight``) needs ``acknowledge_verdict=true``: without it 409 with ``verdict``
+         *     and ``results``.
          */
         post: operations["reviews_transition"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/approval-preflight": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * What a reviewer must see before approving: the version's latest compliance verdict per requirement set
+         * @description What a reviewer must see before approving: the version's latest compliance verdict per requirement
+         *     set (worst first), the worst of them (null: never checked) and whether ``approve`` needs
+         *     ``acknowledge_verdict=true`` (fail or not assessable).
+         */
+        get: operations["reviews_approval_preflight"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/new-draft": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Start a new draft from this version
+         * @description Start a new draft from this version (its review over: changes requested, withdrawn, approved or
+         *     superseded): the model's next version with the same content, a copy of the description document and
+         *     of every attachment, and ``provenance.continued_from``; the old version is unchanged. 409 for a
+         *     version still in draft or under review, or one already continued (``continued_in``).
+         */
+        post: operations["reviews_new_draft"];
         delete?: never;
         options?: never;
         head?: never;
@@ -2740,14 +2787,21 @@ export interface components {
         /**
          * AnchorIn
          * @description Where a comment points: ``axis`` {axis}; ``frequency_range`` {f_min_hz, f_max_hz, axis?};
-         *     ``line`` {axis, freq_hz}; ``section`` {section: overview | requirements | representation | usage}.
+         *     ``line`` {axis, freq_hz}; ``section`` {section: overview | requirements | representation | usage};
+         *     ``figure`` {figure: lines | spectrum | speed | speed_map, axis, freq_hz} — a point clicked in one of
+         *     the version's figures.
          */
         AnchorIn: {
             /**
              * Kind
              * @enum {string}
              */
-            kind: "axis" | "frequency_range" | "line" | "section";
+            kind: "axis" | "frequency_range" | "line" | "section" | "figure";
+            /**
+             * Figure
+             * @description figure anchors: the figure clicked
+             */
+            figure?: ("lines" | "spectrum" | "speed" | "speed_map") | null;
             /** Axis */
             axis?: string | null;
             /**
@@ -2777,7 +2831,9 @@ export interface components {
              * Kind
              * @enum {string}
              */
-            kind: "axis" | "frequency_range" | "line" | "section";
+            kind: "axis" | "frequency_range" | "line" | "section" | "figure";
+            /** Figure */
+            figure?: ("lines" | "spectrum" | "speed" | "speed_map") | null;
             /** Axis */
             axis?: string | null;
             /** F Min Hz */
@@ -2788,6 +2844,25 @@ export interface components {
             freq_hz?: number | null;
             /** Section */
             section?: string | null;
+        };
+        /**
+         * ApprovalPreflight
+         * @description What a reviewer must know before approving: the version's latest compliance verdicts (the newest
+         *     result per requirement set) and the worst of them.
+         */
+        ApprovalPreflight: {
+            /**
+             * Verdict
+             * @description the worst latest verdict: fail, then not_assessable, then pass; null: never checked
+             */
+            verdict: ("pass" | "fail" | "not_assessable") | null;
+            /**
+             * Needs Acknowledgement
+             * @description approve needs acknowledge_verdict=true (the verdict is fail or not assessable)
+             */
+            needs_acknowledgement: boolean;
+            /** Results */
+            results: components["schemas"]["VerdictRead"][];
         };
         /**
          * ApprovedVersionPage
@@ -7620,6 +7695,12 @@ export interface components {
              * @default
              */
             reason: string;
+            /**
+             * Acknowledge Verdict
+             * @description approve only: the reviewer has seen that the latest compliance verdict of the version is fail or not assessable (without it such an approval answers 409 naming the verdict; see the approval preflight)
+             * @default false
+             */
+            acknowledge_verdict: boolean;
         };
         /** UploadCreate */
         UploadCreate: {
@@ -7924,6 +8005,34 @@ export interface components {
              * @description margin: the nominal (a statistic, or the index of the nominal input)
              */
             nominal?: ("mean" | "median" | "worst-case") | number | null;
+        };
+        /**
+         * VerdictRead
+         * @description The latest compliance result of the version against one requirement set.
+         */
+        VerdictRead: {
+            /**
+             * Compliance Id
+             * Format: uuid
+             */
+            compliance_id: string;
+            /**
+             * Requirement Set Id
+             * @description null when the set was deleted since
+             */
+            requirement_set_id: string | null;
+            /** Requirement Name */
+            requirement_name: string;
+            /**
+             * Verdict
+             * @enum {string}
+             */
+            verdict: "pass" | "fail" | "not_assessable";
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
         };
         /**
          * VersionCreate
@@ -19949,6 +20058,153 @@ export interface operations {
         responses: {
             /** @description Successful Response */
             200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VersionRead"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description the object's current state does not allow this */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    reviews_approval_preflight: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApprovalPreflight"];
+                };
+            };
+            /** @description not signed in (no session, or an unknown, expired or revoked token) */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description signed in, but not allowed (role, token scope, CSRF token) */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description no such object, or one the caller may not see */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description invalid request: the body, a parameter (an unknown query parameter too) or a limit; `errors` names each field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description an unexpected server error: nothing was changed; quote the `request_id` when reporting it */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    reviews_new_draft: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                model_id: string;
+                version_id: string;
+                project_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            201: {
                 headers: {
                     [name: string]: unknown;
                 };

@@ -28,9 +28,13 @@ from .analysis_read_resolved import AnalysisReadResolved
 from .analysis_read_summary import AnalysisReadSummary
 from .analysis_read_tables import AnalysisReadTables
 from .anchor_in import AnchorIn
+from .anchor_in_figure_type_0 import AnchorInFigureType0
 from .anchor_in_kind import AnchorInKind
 from .anchor_read import AnchorRead
+from .anchor_read_figure_type_0 import AnchorReadFigureType0
 from .anchor_read_kind import AnchorReadKind
+from .approval_preflight import ApprovalPreflight
+from .approval_preflight_verdict_type_0 import ApprovalPreflightVerdictType0
 from .approved_version_page import ApprovedVersionPage
 from .approved_version_read import ApprovedVersionRead
 from .approved_version_read_item import ApprovedVersionReadItem
@@ -463,6 +467,8 @@ from .variation_request_quantity import VariationRequestQuantity
 from .variation_spec import VariationSpec
 from .variation_spec_method import VariationSpecMethod
 from .variation_spec_nominal_type_0 import VariationSpecNominalType0
+from .verdict_read import VerdictRead
+from .verdict_read_verdict import VerdictReadVerdict
 from .version_create import VersionCreate
 from .version_create_representations_item import VersionCreateRepresentationsItem
 from .version_create_variation_type_0 import VersionCreateVariationType0
@@ -528,9 +534,13 @@ __all__ = (
     "AnalysisReadSummary",
     "AnalysisReadTables",
     "AnchorIn",
+    "AnchorInFigureType0",
     "AnchorInKind",
     "AnchorRead",
+    "AnchorReadFigureType0",
     "AnchorReadKind",
+    "ApprovalPreflight",
+    "ApprovalPreflightVerdictType0",
     "ApprovedVersionPage",
     "ApprovedVersionRead",
     "ApprovedVersionReadItem",
@@ -921,6 +931,8 @@ __all__ = (
     "VariationSpec",
     "VariationSpecMethod",
     "VariationSpecNominalType0",
+    "VerdictRead",
+    "VerdictReadVerdict",
     "VersionCreate",
     "VersionCreateRepresentationsItem",
     "VersionCreateVariationType0",

@@ -5,6 +5,7 @@ from typing import Any, Self, TypeVar, cast
 
 from attrs import define as _attrs_define
 
+from ..models.anchor_in_figure_type_0 import AnchorInFigureType0
 from ..models.anchor_in_kind import AnchorInKind
 from ..types import UNSET, Unset
 
@@ -14,10 +15,13 @@ T = TypeVar("T", bound="AnchorIn")
 @_attrs_define
 class AnchorIn:
     """Where a comment points: ``axis`` {axis}; ``frequency_range`` {f_min_hz, f_max_hz, axis?};
-    ``line`` {axis, freq_hz}; ``section`` {section: overview | requirements | representation | usage}.
+    ``line`` {axis, freq_hz}; ``section`` {section: overview | requirements | representation | usage};
+    ``figure`` {figure: lines | spectrum | speed | speed_map, axis, freq_hz} — a point clicked in one of
+    the version's figures.
 
         Attributes:
             kind (AnchorInKind):
+            figure (AnchorInFigureType0 | None | Unset): figure anchors: the figure clicked
             axis (None | str | Unset):
             f_min_hz (float | None | Unset): [Hz], ≥ 0
             f_max_hz (float | None | Unset): [Hz], > f_min_hz
@@ -26,6 +30,7 @@ class AnchorIn:
     """
 
     kind: AnchorInKind
+    figure: AnchorInFigureType0 | None | Unset = UNSET
     axis: None | str | Unset = UNSET
     f_min_hz: float | None | Unset = UNSET
     f_max_hz: float | None | Unset = UNSET
@@ -34,6 +39,14 @@ class AnchorIn:
 
     def to_dict(self) -> dict[str, Any]:
         kind = self.kind.value
+
+        figure: None | str | Unset
+        if isinstance(self.figure, Unset):
+            figure = UNSET
+        elif isinstance(self.figure, AnchorInFigureType0):
+            figure = self.figure.value
+        else:
+            figure = self.figure
 
         axis: None | str | Unset
         if isinstance(self.axis, Unset):
@@ -72,6 +85,8 @@ class AnchorIn:
                 "kind": kind,
             }
         )
+        if figure is not UNSET:
+            field_dict["figure"] = figure
         if axis is not UNSET:
             field_dict["axis"] = axis
         if f_min_hz is not UNSET:
@@ -89,6 +104,23 @@ class AnchorIn:
     def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
         d = dict(src_dict)
         kind = AnchorInKind(d.pop("kind"))
+
+        def _parse_figure(data: object) -> AnchorInFigureType0 | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                figure_type_0 = AnchorInFigureType0(data)
+
+                return figure_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(AnchorInFigureType0 | None | Unset, data)
+
+        figure = _parse_figure(d.pop("figure", UNSET))
 
         def _parse_axis(data: object) -> None | str | Unset:
             if data is None:
@@ -137,6 +169,7 @@ class AnchorIn:
 
         anchor_in = cls(
             kind=kind,
+            figure=figure,
             axis=axis,
             f_min_hz=f_min_hz,
             f_max_hz=f_max_hz,

@@ -6,6 +6,7 @@ from typing import Any, Self, TypeVar, cast
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..models.anchor_read_figure_type_0 import AnchorReadFigureType0
 from ..models.anchor_read_kind import AnchorReadKind
 from ..types import UNSET, Unset
 
@@ -17,6 +18,7 @@ class AnchorRead:
     """
     Attributes:
         kind (AnchorReadKind):
+        figure (AnchorReadFigureType0 | None | Unset):
         axis (None | str | Unset):
         f_min_hz (float | None | Unset):
         f_max_hz (float | None | Unset):
@@ -25,6 +27,7 @@ class AnchorRead:
     """
 
     kind: AnchorReadKind
+    figure: AnchorReadFigureType0 | None | Unset = UNSET
     axis: None | str | Unset = UNSET
     f_min_hz: float | None | Unset = UNSET
     f_max_hz: float | None | Unset = UNSET
@@ -34,6 +37,14 @@ class AnchorRead:
 
     def to_dict(self) -> dict[str, Any]:
         kind = self.kind.value
+
+        figure: None | str | Unset
+        if isinstance(self.figure, Unset):
+            figure = UNSET
+        elif isinstance(self.figure, AnchorReadFigureType0):
+            figure = self.figure.value
+        else:
+            figure = self.figure
 
         axis: None | str | Unset
         if isinstance(self.axis, Unset):
@@ -72,6 +83,8 @@ class AnchorRead:
                 "kind": kind,
             }
         )
+        if figure is not UNSET:
+            field_dict["figure"] = figure
         if axis is not UNSET:
             field_dict["axis"] = axis
         if f_min_hz is not UNSET:
@@ -89,6 +102,23 @@ class AnchorRead:
     def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
         d = dict(src_dict)
         kind = AnchorReadKind(d.pop("kind"))
+
+        def _parse_figure(data: object) -> AnchorReadFigureType0 | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                figure_type_0 = AnchorReadFigureType0(data)
+
+                return figure_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(AnchorReadFigureType0 | None | Unset, data)
+
+        figure = _parse_figure(d.pop("figure", UNSET))
 
         def _parse_axis(data: object) -> None | str | Unset:
             if data is None:
@@ -137,6 +167,7 @@ class AnchorRead:
 
         anchor_read = cls(
             kind=kind,
+            figure=figure,
             axis=axis,
             f_min_hz=f_min_hz,
             f_max_hz=f_max_hz,

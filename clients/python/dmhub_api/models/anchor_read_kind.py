@@ -3,6 +3,7 @@ from enum import StrEnum
 
 class AnchorReadKind(StrEnum):
     AXIS = "axis"
+    FIGURE = "figure"
     FREQUENCY_RANGE = "frequency_range"
     LINE = "line"
     SECTION = "section"

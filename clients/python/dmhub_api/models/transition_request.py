@@ -20,15 +20,21 @@ class TransitionRequest:
         Attributes:
             action (TransitionRequestAction):
             reason (str | Unset): why (the decision record) Default: ''.
+            acknowledge_verdict (bool | Unset): approve only: the reviewer has seen that the latest compliance verdict of
+                the version is fail or not assessable (without it such an approval answers 409 naming the verdict; see the
+                approval preflight) Default: False.
     """
 
     action: TransitionRequestAction
     reason: str | Unset = ""
+    acknowledge_verdict: bool | Unset = False
 
     def to_dict(self) -> dict[str, Any]:
         action = self.action.value
 
         reason = self.reason
+
+        acknowledge_verdict = self.acknowledge_verdict
 
         field_dict: dict[str, Any] = {}
 
@@ -39,6 +45,8 @@ class TransitionRequest:
         )
         if reason is not UNSET:
             field_dict["reason"] = reason
+        if acknowledge_verdict is not UNSET:
+            field_dict["acknowledge_verdict"] = acknowledge_verdict
 
         return field_dict
 
@@ -49,9 +57,12 @@ class TransitionRequest:
 
         reason = d.pop("reason", UNSET)
 
+        acknowledge_verdict = d.pop("acknowledge_verdict", UNSET)
+
         transition_request = cls(
             action=action,
             reason=reason,
+            acknowledge_verdict=acknowledge_verdict,
         )
 
         return transition_request

@@ -110,7 +110,9 @@ def sync_detailed(
     (supersedes the previously approved version of the same equipment and item) and ``request_changes``.
     ``reason`` is required for approve, request_changes and withdraw. A role without the action's
     permission gets 403; an action that does not apply in the current state 409 with ``state`` and
-    ``allowed_actions``.
+    ``allowed_actions``. Approving a version whose latest compliance verdict is fail or not assessable
+    (see ``…/approval-preflight``) needs ``acknowledge_verdict=true``: without it 409 with ``verdict``
+    and ``results``.
 
     Args:
         project_id (UUID):
@@ -160,7 +162,9 @@ def sync(
     (supersedes the previously approved version of the same equipment and item) and ``request_changes``.
     ``reason`` is required for approve, request_changes and withdraw. A role without the action's
     permission gets 403; an action that does not apply in the current state 409 with ``state`` and
-    ``allowed_actions``.
+    ``allowed_actions``. Approving a version whose latest compliance verdict is fail or not assessable
+    (see ``…/approval-preflight``) needs ``acknowledge_verdict=true``: without it 409 with ``verdict``
+    and ``results``.
 
     Args:
         project_id (UUID):
@@ -205,7 +209,9 @@ async def asyncio_detailed(
     (supersedes the previously approved version of the same equipment and item) and ``request_changes``.
     ``reason`` is required for approve, request_changes and withdraw. A role without the action's
     permission gets 403; an action that does not apply in the current state 409 with ``state`` and
-    ``allowed_actions``.
+    ``allowed_actions``. Approving a version whose latest compliance verdict is fail or not assessable
+    (see ``…/approval-preflight``) needs ``acknowledge_verdict=true``: without it 409 with ``verdict``
+    and ``results``.
 
     Args:
         project_id (UUID):
@@ -253,7 +259,9 @@ async def asyncio(
     (supersedes the previously approved version of the same equipment and item) and ``request_changes``.
     ``reason`` is required for approve, request_changes and withdraw. A role without the action's
     permission gets 403; an action that does not apply in the current state 409 with ``state`` and
-    ``allowed_actions``.
+    ``allowed_actions``. Approving a version whose latest compliance verdict is fail or not assessable
+    (see ``…/approval-preflight``) needs ``acknowledge_verdict=true``: without it 409 with ``verdict``
+    and ``results``.
 
     Args:
         project_id (UUID):

@@ -1,0 +1,235 @@
+from http import HTTPStatus
+from typing import Any
+from urllib.parse import quote
+from uuid import UUID
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.problem import Problem
+from ...models.version_read import VersionRead
+from ...types import Response
+
+
+def _get_kwargs(
+    project_id: UUID,
+    model_id: UUID,
+    version_id: UUID,
+) -> dict[str, Any]:
+
+    _kwargs: dict[str, Any] = {
+        "method": "post",
+        "url": "/api/v1/projects/{project_id}/models/{model_id}/versions/{version_id}/new-draft".format(
+            project_id=quote(str(project_id), safe=""),
+            model_id=quote(str(model_id), safe=""),
+            version_id=quote(str(version_id), safe=""),
+        ),
+    }
+
+    return _kwargs
+
+
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Problem | VersionRead | None:
+    if response.status_code == 201:
+        response_201 = VersionRead.from_dict(response.json())
+
+        return response_201
+
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = Problem.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 409:
+        response_409 = Problem.from_dict(response.json())
+
+        return response_409
+
+    if response.status_code == 422:
+        response_422 = Problem.from_dict(response.json())
+
+        return response_422
+
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[Problem | VersionRead]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    project_id: UUID,
+    model_id: UUID,
+    version_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Response[Problem | VersionRead]:
+    """Start a new draft from this version
+
+     Start a new draft from this version (its review over: changes requested, withdrawn, approved or
+    superseded): the model's next version with the same content, a copy of the description document and
+    of every attachment, and ``provenance.continued_from``; the old version is unchanged. 409 for a
+    version still in draft or under review, or one already continued (``continued_in``).
+
+    Args:
+        project_id (UUID):
+        model_id (UUID):
+        version_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Problem | VersionRead]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        model_id=model_id,
+        version_id=version_id,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    project_id: UUID,
+    model_id: UUID,
+    version_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Problem | VersionRead | None:
+    """Start a new draft from this version
+
+     Start a new draft from this version (its review over: changes requested, withdrawn, approved or
+    superseded): the model's next version with the same content, a copy of the description document and
+    of every attachment, and ``provenance.continued_from``; the old version is unchanged. 409 for a
+    version still in draft or under review, or one already continued (``continued_in``).
+
+    Args:
+        project_id (UUID):
+        model_id (UUID):
+        version_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Problem | VersionRead
+    """
+
+    return sync_detailed(
+        project_id=project_id,
+        model_id=model_id,
+        version_id=version_id,
+        client=client,
+    ).parsed
+
+
+async def asyncio_detailed(
+    project_id: UUID,
+    model_id: UUID,
+    version_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Response[Problem | VersionRead]:
+    """Start a new draft from this version
+
+     Start a new draft from this version (its review over: changes requested, withdrawn, approved or
+    superseded): the model's next version with the same content, a copy of the description document and
+    of every attachment, and ``provenance.continued_from``; the old version is unchanged. 409 for a
+    version still in draft or under review, or one already continued (``continued_in``).
+
+    Args:
+        project_id (UUID):
+        model_id (UUID):
+        version_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Problem | VersionRead]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        model_id=model_id,
+        version_id=version_id,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    project_id: UUID,
+    model_id: UUID,
+    version_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Problem | VersionRead | None:
+    """Start a new draft from this version
+
+     Start a new draft from this version (its review over: changes requested, withdrawn, approved or
+    superseded): the model's next version with the same content, a copy of the description document and
+    of every attachment, and ``provenance.continued_from``; the old version is unchanged. 409 for a
+    version still in draft or under review, or one already continued (``continued_in``).
+
+    Args:
+        project_id (UUID):
+        model_id (UUID):
+        version_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Problem | VersionRead
+    """
+
+    return (
+        await asyncio_detailed(
+            project_id=project_id,
+            model_id=model_id,
+            version_id=version_id,
+            client=client,
+        )
+    ).parsed
