@@ -7,6 +7,7 @@ import { analysisEn, analysisJa } from "../features/analysis/messages";
 import { modelEn, modelJa } from "../features/models/messages";
 import { complianceEn, complianceJa } from "../features/compliance/messages";
 import { uploadEn, uploadJa } from "../features/upload/messages";
+import { reviewEn, reviewJa } from "../features/reviews/messages";
 export const en = {
   "app.name": "Disturbance Model Hub",
   "app.lead":
@@ -356,6 +357,7 @@ export const en = {
   ...modelEn,
   ...complianceEn,
   ...uploadEn,
+  ...reviewEn,
 } as const;
 
 export type MessageKey = keyof typeof en;
@@ -709,4 +711,5 @@ export const ja: Record<MessageKey, string> = {
   ...modelJa,
   ...complianceJa,
   ...uploadJa,
+  ...reviewJa,
 };

@@ -14,7 +14,10 @@ import { formatDateTime } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import { Link, navigate, routePath, withQuery } from "../../router";
 import { ProjectBreadcrumbs, Loading, ProblemMessage, useLoad } from "../../ui/common";
-import { ActionsBar, RefusalNotice } from "../reviews/ActionsBar";
+import { ActionsBar, NewDraftButton, RefusalNotice } from "../reviews/ActionsBar";
+import { AnchorPickerProvider } from "../reviews/anchorContext";
+import { canComment, canWriteModel } from "./permissions";
+import { useSession } from "../../session";
 import { ReviewTab } from "../reviews/ReviewTab";
 import { ComplianceCard } from "./ComplianceCard";
 import { ShortHash, StateBadge, itemLabel } from "./parts";
@@ -26,6 +29,7 @@ export type VersionTab = "model" | "review";
 
 export function VersionPage({ projectId, modelId, versionId, tab }: { projectId: string; modelId: string; versionId: string; tab: VersionTab }) {
   const { t, locale, label } = useI18n();
+  const { me } = useSession();
   const ids: VersionIds = { project_id: projectId, model_id: modelId, version_id: versionId };
   const loaded = useLoad(
     async (signal) => {
@@ -54,11 +58,15 @@ export function VersionPage({ projectId, modelId, versionId, tab }: { projectId:
   const previous = versions.filter((v) => v.number < version.number).sort((a, b) => b.number - a.number)[0];
   const modelPath = routePath({ name: "modelVersion", projectId, modelId, versionId });
   const reviewPath = routePath({ name: "versionReview", projectId, modelId, versionId });
+  const closed = ["approved", "changes_requested", "withdrawn", "superseded"].includes(version.state);
+  const mayContinue = closed && canWriteModel(me, projectId, model.organisation_id);
+  const mayComment = !closed && canComment(me, projectId);
   const openEditor = () => {
     setEditorOpen(true);
     if (tab !== "review") navigate(reviewPath);
   };
   return (
+    <AnchorPickerProvider ids={ids} enabled={mayComment}>
     <section aria-labelledby="version-title" data-testid="version-page" data-state={version.state}>
       <ProjectBreadcrumbs
         projectId={projectId}
@@ -85,6 +93,12 @@ export function VersionPage({ projectId, modelId, versionId, tab }: { projectId:
             <Link to={withQuery(routePath({ name: "modelDiff", projectId, modelId }), { from: previous.id, to: version.id })} data-testid="diff-previous">
               {t("version.diffPrevious", { from: previous.number, to: version.number })}
             </Link>
+          )}
+          {mayContinue && (
+            <NewDraftButton
+              ids={ids}
+              onCreated={(v) => navigate(routePath({ name: "versionReview", projectId, modelId, versionId: v.id }))}
+            />
           )}
           <ActionsBar
             ids={ids}
@@ -135,5 +149,6 @@ export function VersionPage({ projectId, modelId, versionId, tab }: { projectId:
         />
       )}
     </section>
+    </AnchorPickerProvider>
   );
 }

@@ -17,6 +17,11 @@ import { ExportImageButtons, FigureView } from "../../plots/FigureView";
 import { Loading, NumberField, ProblemMessage, SelectField, useLoad } from "../../ui/common";
 import { ScaleToggle } from "../analysis/controls";
 import { Card } from "./parts";
+import { anchorChip, anchorFromClick, targetFromQuery, type ClickedPoint } from "../reviews/anchors";
+import { useAnchorPicker } from "../reviews/anchorContext";
+import { withMarker } from "../reviews/marker";
+import { useSearchParams } from "../../router";
+import type { FigureName } from "./types";
 import { defaultMeasuredSpeed, mergeSpeed, speedSpectrumDependence, speedSpectrumGroup, type SpeedDependence } from "./speedSpectrum";
 
 export function VersionPlots({ projectId, version, modelName }: { projectId: string; version: VersionRead; modelName: string }) {
@@ -141,6 +146,13 @@ function GroupPlot({
   const [scales, setScales] = useState<Record<"x" | "y", Scale | null>>({ x: null, y: null });
   const ref = useRef<HTMLDivElement | null>(null);
   const lines = quantity === "line_0p" || quantity === "line_rms";
+  const figureName: FigureName = name === "speed" ? "speed" : group.basis === "lines" ? "lines" : "spectrum";
+  const picker = useAnchorPicker();
+  const [commenting, setCommenting] = useState(false);
+  const query = useSearchParams();
+  const target = targetFromQuery(query);
+  const isTarget = target !== null && (target.figure ? target.figure === figureName : target.axis !== null && group.axes.includes(target.axis));
+  const targetKey = isTarget ? query.toString() : "";
   const speedValue = parseNumber(applied.speed);
   const fMax = parseNumber(applied.fMax);
   const df = parseNumber(applied.df);
@@ -168,8 +180,10 @@ function GroupPlot({
       const s = scales[letter];
       if (s) fig = withAxisScale(fig, letter, s);
     }
+    if (isTarget && target) fig = withMarker(fig, target);
     return fig;
-  }, [figure.data, scales]);
+    // eslint-disable-next-line react-hooks/exhaustive-deps -- the target is read from targetKey (the query)
+  }, [figure.data, scales, targetKey]);
   const testId = name === "speed" ? "version-speed-plot" : group.basis === "lines" ? "version-lines-plot" : "version-spectrum-plot";
   const title = name === "speed" ? t("version.speedSpectrumPlot") : group.basis === "lines" ? t("version.linesPlot") : t("version.spectrumPlot");
   const qLabel = (q: Quantity) => t(`modelQuantity.${q}` as MessageKey);
@@ -221,9 +235,47 @@ function GroupPlot({
             />
           ))}
       </form>
+      {picker.enabled && (
+        <p className="plot-comment-mode">
+          <button type="button" aria-pressed={commenting} onClick={() => setCommenting((c) => !c)} data-testid={`comment-mode-${name}`}>
+            {t("anchor.commentMode")}
+          </button>{" "}
+          {commenting && <span className="hint">{t("anchor.commentModeOn")}</span>}
+        </p>
+      )}
+      {isTarget && target && (
+        <p className="hint anchor-mark" data-anchor-target="true" data-testid={`anchor-mark-${name}`}>
+          {t("anchor.marked", {
+            where: anchorChip(
+              target.fHz !== null
+                ? { kind: "line", axis: target.axis, freq_hz: target.fHz }
+                : target.fMinHz !== null
+                  ? { kind: "frequency_range", axis: target.axis, f_min_hz: target.fMinHz, f_max_hz: target.fMaxHz }
+                  : { kind: "axis", axis: target.axis },
+              { line: t("anchor.line"), section: t("anchor.section") },
+            ) ?? "",
+          })}
+        </p>
+      )}
       <ProblemMessage error={figure.error} compact />
       {figure.loading && !figure.data && <Loading />}
-      <FigureView figure={shown} testId={testId} label={t("version.plotAria", { title, axes: group.axes.join(", "), quantity: qLabel(quantity) })} elementRef={ref} />
+      <FigureView
+        figure={shown}
+        testId={testId}
+        label={t("version.plotAria", { title, axes: group.axes.join(", "), quantity: qLabel(quantity) })}
+        elementRef={ref}
+        events={{
+          onClick: (e) => {
+            if (!commenting || !picker.enabled) return;
+            const points = (e.points as ClickedPoint[] | undefined) ?? [];
+            const anchor = points.length ? anchorFromClick(figureName, points[0], group.axes) : null;
+            if (anchor) {
+              setCommenting(false);
+              picker.pick(anchor);
+            }
+          },
+        }}
+      />
     </Card>
   );
 }

@@ -89,8 +89,11 @@ export function linkUrl(template: string, path: Record<string, string>, query?: 
 
 // --- workflow ------------------------------------------------------------------------------------------
 
-export const transition = (ids: VersionIds, action: Action, reason: string) =>
-  request<VersionRead>("post", `${VERSION}/transitions`, { path: { ...ids }, body: { action, reason } });
+export const transition = (ids: VersionIds, action: Action, reason: string, acknowledgeVerdict = false) =>
+  request<VersionRead>("post", `${VERSION}/transitions`, {
+    path: { ...ids },
+    body: acknowledgeVerdict ? { action, reason, acknowledge_verdict: true } : { action, reason },
+  });
 
 export const transitions = (ids: VersionIds, signal?: AbortSignal) =>
   requestAll<TransitionRead>(`${VERSION}/transitions`, { path: { ...ids }, signal });
@@ -116,6 +119,19 @@ export const setResolved = (projectId: string, commentId: string, resolved: bool
   request<unknown>("post", `${BASE}/comments/{comment_id}/${resolved ? "resolve" : "reopen"}`, {
     path: { project_id: projectId, comment_id: commentId },
   });
+
+// --- continuing and approving --------------------------------------------------------------------------
+
+export interface ApprovalPreflight {
+  verdict: "pass" | "fail" | "not_assessable" | null;
+  needs_acknowledgement: boolean;
+  results: { compliance_id: string; requirement_set_id: string | null; requirement_name: string; verdict: "pass" | "fail" | "not_assessable"; created_at: string }[];
+}
+
+export const approvalPreflight = (ids: VersionIds, signal?: AbortSignal) =>
+  request<ApprovalPreflight>("get", `${VERSION}/approval-preflight`, { path: { ...ids }, signal });
+
+export const newDraft = (ids: VersionIds) => request<VersionRead>("post", `${VERSION}/new-draft`, { path: { ...ids } });
 
 // --- diff ----------------------------------------------------------------------------------------------
 

@@ -24,12 +24,17 @@ export type TransitionRead = S["TransitionRead"];
 
 export type HistoryEvent = S["HistoryEventRead"];
 
-export type AnchorKind = "axis" | "frequency_range" | "line" | "section";
+export type AnchorKind = "axis" | "frequency_range" | "line" | "section" | "figure";
+/** The figures of the version page a comment can point into (the server's ``FigureName``). */
+export type FigureName = "lines" | "spectrum" | "speed" | "speed_map";
+export const FIGURE_NAMES: FigureName[] = ["lines", "spectrum", "speed", "speed_map"];
 export type SectionName = "overview" | "requirements" | "representation" | "usage";
 export const SECTIONS: SectionName[] = ["overview", "requirements", "representation", "usage"];
 
 export interface Anchor {
   kind: AnchorKind;
+  /** a FigureName when it is a figure anchor (a point clicked in that figure) */
+  figure?: string | null;
   axis?: string | null;
   f_min_hz?: number | null;
   f_max_hz?: number | null;

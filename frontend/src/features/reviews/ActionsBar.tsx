@@ -6,11 +6,13 @@
  */
 import { useEffect, useId, useRef, useState } from "react";
 import { actionButtons, readRefusal, reasonProblem, REASON_MAX, REASON_REQUIRED, type Refusal } from "../models/actions";
-import { transition, type VersionIds } from "../models/api";
+import { approvalPreflight, newDraft, transition, type ApprovalPreflight, type VersionIds } from "../models/api";
 import type { Action, VersionRead } from "../models/types";
 import { useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";
 import { ProblemMessage, problemOf } from "../../ui/common";
+import { fromServer } from "./missing";
+import { PlainMissingList } from "./MissingList";
 
 export function ActionsBar({
   ids,
@@ -48,9 +50,10 @@ export function ActionsBar({
         <ReasonDialog
           action={open}
           onCancel={() => setOpen(null)}
-          onConfirm={async (reason) => {
+          ids={ids}
+          onConfirm={async (reason, acknowledge) => {
             try {
-              const v = await transition(ids, open, reason);
+              const v = await transition(ids, open, reason, acknowledge);
               setOpen(null);
               onChanged(v);
               return null;
@@ -71,8 +74,49 @@ export function ActionsBar({
   );
 }
 
-function ReasonDialog({ action, onCancel, onConfirm }: { action: Action; onCancel: () => void; onConfirm: (reason: string) => Promise<unknown> }) {
+/** Approving: the version's latest compliance verdict, and the confirmation a fail or not assessable needs. */
+function VerdictWarning({ preflight, acknowledged, onAcknowledge, showError }: { preflight: ApprovalPreflight | null; acknowledged: boolean; onAcknowledge: (v: boolean) => void; showError: boolean }) {
   const { t } = useI18n();
+  if (!preflight) return <p className="hint">{t("approve.checking")}</p>;
+  if (preflight.verdict === null) return <p className="hint" data-testid="approve-verdict" data-verdict="none">{t("approve.verdictNone")}</p>;
+  if (!preflight.needs_acknowledgement)
+    return (
+      <p className="ok" data-testid="approve-verdict" data-verdict={preflight.verdict}>
+        {t("approve.verdictPass")}
+      </p>
+    );
+  return (
+    <div className="problem" role="alert" data-testid="approve-verdict" data-verdict={preflight.verdict}>
+      <p className="problem-title">{preflight.verdict === "fail" ? t("approve.verdictFail") : t("approve.verdictNotAssessable")}</p>
+      <ul>
+        {preflight.results
+          .filter((r) => r.verdict !== "pass")
+          .map((r) => (
+            <li key={r.compliance_id}>{t("approve.result", { name: r.requirement_name || t("approve.deletedSet"), verdict: t(`verdict.${r.verdict}` as MessageKey) })}</li>
+          ))}
+      </ul>
+      <label className="inline-check">
+        <input type="checkbox" checked={acknowledged} onChange={(e) => onAcknowledge(e.target.checked)} data-testid="acknowledge-verdict" /> {t("approve.acknowledge")}
+      </label>
+      {showError && !acknowledged && <p className="field-error">{t("approve.acknowledgeRequired")}</p>}
+    </div>
+  );
+}
+
+function ReasonDialog({ action, ids, onCancel, onConfirm }: { action: Action; ids: VersionIds; onCancel: () => void; onConfirm: (reason: string, acknowledge: boolean) => Promise<unknown> }) {
+  const { t } = useI18n();
+  const { project_id: projectId, model_id: modelId, version_id: versionId } = ids;
+  const [preflight, setPreflight] = useState<ApprovalPreflight | null>(null);
+  const [acknowledged, setAcknowledged] = useState(false);
+  useEffect(() => {
+    if (action !== "approve") return;
+    const ctl = new AbortController();
+    approvalPreflight({ project_id: projectId, model_id: modelId, version_id: versionId }, ctl.signal)
+      .then(setPreflight)
+      .catch(() => setPreflight({ verdict: null, needs_acknowledgement: false, results: [] }));
+    return () => ctl.abort();
+  }, [action, projectId, modelId, versionId]);
+  const needsAck = action === "approve" && (preflight?.needs_acknowledgement ?? false);
   const ref = useRef<HTMLDialogElement | null>(null);
   const id = useId();
   const [reason, setReason] = useState("");
@@ -104,14 +148,16 @@ function ReasonDialog({ action, onCancel, onConfirm }: { action: Action; onCance
           e.preventDefault();
           setTouched(true);
           if (problem) return;
+          if (action === "approve" && (!preflight || (needsAck && !acknowledged))) return;
           setBusy(true);
-          const err = await onConfirm(reason);
+          const err = await onConfirm(reason, needsAck && acknowledged);
           setBusy(false);
           if (err) setError(err);
         })()}
       >
         <h2 id={`${id}-title`}>{t(`action.${action}.title` as MessageKey)}</h2>
         <p className="hint">{t(`action.${action}.hint` as MessageKey)}</p>
+        {action === "approve" && <VerdictWarning preflight={preflight} acknowledged={acknowledged} onAcknowledge={setAcknowledged} showError={touched} />}
         <div className={`field ${touched && problem ? "field-invalid" : ""}`}>
           <label htmlFor={`${id}-reason`}>{required ? t("workflow.reason") : t("workflow.note")}</label>
           <textarea
@@ -145,19 +191,42 @@ function ReasonDialog({ action, onCancel, onConfirm }: { action: Action; onCance
   );
 }
 
+/** "Start a new draft from this version" (a version whose review is over; the supplier): the new draft opens. */
+export function NewDraftButton({ ids, onCreated }: { ids: VersionIds; onCreated: (v: VersionRead) => void }) {
+  const { t } = useI18n();
+  const [busy, setBusy] = useState(false);
+  const [error, setError] = useState<unknown>(null);
+  return (
+    <div className="new-draft">
+      <button
+        type="button"
+        className="button-primary"
+        disabled={busy}
+        title={t("workflow.newDraftHint")}
+        data-testid="new-draft"
+        onClick={() => {
+          setBusy(true);
+          setError(null);
+          newDraft(ids)
+            .then(onCreated)
+            .catch(setError)
+            .finally(() => setBusy(false));
+        }}
+      >
+        {busy ? t("workflow.newDraftBusy") : t("workflow.newDraft")}
+      </button>
+      <ProblemMessage error={error} compact />
+    </div>
+  );
+}
+
 /** A refused submit: what the document still lacks (the same list is shown at the document's fields). */
 export function RefusalNotice({ refusal, onOpenEditor }: { refusal: Refusal; onOpenEditor?: () => void }) {
   const { t } = useI18n();
   return (
     <div className="problem" role="alert" data-testid="submit-refused">
       <p className="problem-title">{t("workflow.submitRefused", { n: refusal.missing.length })}</p>
-      <ul className="problem-errors">
-        {refusal.missing.map((m, i) => (
-          <li key={i}>
-            <code>{m.loc.join(".")}</code>: {m.msg}
-          </li>
-        ))}
-      </ul>
+      <PlainMissingList items={fromServer(refusal.missing)} testId="submit-refused-missing" />
       {onOpenEditor && (
         <button type="button" onClick={onOpenEditor}>
           {t("workflow.fixDocument")}

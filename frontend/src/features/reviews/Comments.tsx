@@ -1,18 +1,21 @@
 /**
  * The comment thread of a version: threads with their replies, each anchor shown as a chip ("Mx",
- * "100–200 Hz", "line 42.5 Hz", "section ③") that filters the thread list, resolve / reopen on a thread,
- * reply, edit one's own comment, and a new comment with an optional anchor typed as a chip (checked as
- * the server checks it). A version whose review is over takes no more comments (the server says 409).
+ * "100–200 Hz", "line 42.5 Hz", "section ③", "Fx · 20 Hz · line plot") that leads to its figure or section
+ * (the filter chips above the list filter it), resolve / reopen on a thread, reply (the version's supplier
+ * and the reviewers), edit one's own comment, and a new comment anchored by clicking — a figure point on
+ * the Model tab, a section's "Comment" button in the document — or to an axis picked from a list; nothing
+ * is typed. A version whose review is over takes no more comments (the server says 409).
  */
 import { useId, useMemo, useState } from "react";
 import { formatDateTime } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";
-import { anchorChip, anchorKey, apiAnchor, parseAnchor, SECTION_MARKS } from "./anchors";
+import { anchorChip, anchorKey, anchorTarget, apiAnchor } from "./anchors";
+import { useAnchorPicker } from "./anchorContext";
 import { addComment, comments as fetchComments, editComment, setResolved, type VersionIds } from "../models/api";
 import { canComment } from "../models/permissions";
 import { buildThreads, isResolved, threadAnchors, threadCounts, visibleThreads, type ThreadFilter } from "./threads";
-import { SECTIONS, type Anchor, type CommentBase, type CommentThread, type VersionRead } from "../models/types";
+import { FIGURE_NAMES, type Anchor, type CommentBase, type CommentThread, type VersionRead } from "../models/types";
 import { useSession } from "../../session";
 import { Loading, ProblemMessage, SelectField, useLoad } from "../../ui/common";
 import { Card } from "../models/parts";
@@ -21,7 +24,10 @@ const CLOSED = new Set(["approved", "changes_requested", "withdrawn", "supersede
 
 export function useChipWords() {
   const { t } = useI18n();
-  return useMemo(() => ({ line: t("anchor.line"), section: t("anchor.section") }), [t]);
+  return useMemo(
+    () => ({ line: t("anchor.line"), section: t("anchor.section"), figures: Object.fromEntries(FIGURE_NAMES.map((f) => [f, t(`anchor.figure.${f}` as MessageKey)])) }),
+    [t],
+  );
 }
 
 export function AnchorChip({ anchor, onClick, pressed }: { anchor: Anchor | null; onClick?: () => void; pressed?: boolean }) {
@@ -32,6 +38,34 @@ export function AnchorChip({ anchor, onClick, pressed }: { anchor: Anchor | null
     return (
       <button type="button" className="chip" aria-pressed={pressed} onClick={onClick} data-anchor={anchorKey(anchor)}>
         {text}
+      </button>
+    );
+  return (
+    <span className="chip" data-anchor={anchorKey(anchor)}>
+      {text}
+    </span>
+  );
+}
+
+/** A thread's chip: a link to what it points at — the figure at that frequency, or the section. */
+export function FollowChip({ anchor }: { anchor: Anchor | null }) {
+  const { t } = useI18n();
+  const words = useChipWords();
+  const picker = useAnchorPicker();
+  const text = anchorChip(anchor, words);
+  const target = anchorTarget(anchor);
+  if (!text) return null;
+  if (target)
+    return (
+      <button
+        type="button"
+        className="chip chip-link"
+        onClick={() => picker.follow(anchor)}
+        data-anchor={anchorKey(anchor)}
+        data-testid="follow-chip"
+        title={target.tab === "review" ? t("anchor.goSection") : t("anchor.goFigure")}
+      >
+        {text} <span aria-hidden="true">↗</span>
       </button>
     );
   return (
@@ -156,7 +190,7 @@ function ThreadView({ ids, thread, mayWrite, onChanged }: { ids: VersionIds; thr
   return (
     <li className={`thread ${resolved ? "thread-resolved" : ""}`} data-testid="thread" data-resolved={resolved ? "true" : "false"} data-anchor={anchorKey(thread.anchor)}>
       <div className="thread-head">
-        <AnchorChip anchor={thread.anchor} />
+        <FollowChip anchor={thread.anchor} />
         {resolved && (
           <span className="badge">
             {t("comments.resolved")}
@@ -228,16 +262,14 @@ function ThreadView({ ids, thread, mayWrite, onChanged }: { ids: VersionIds; thr
 
 function NewComment({ ids, axes, onPosted }: { ids: VersionIds; axes: string[]; onPosted: () => void }) {
   const { t } = useI18n();
-  const words = useChipWords();
   const id = useId();
+  const picker = useAnchorPicker();
   const [body, setBody] = useState("");
-  const [anchorText, setAnchorText] = useState("");
+  const [axis, setAxis] = useState("");
   const [touched, setTouched] = useState(false);
   const [busy, setBusy] = useState(false);
   const [error, setError] = useState<unknown>(null);
-  const parsed = parseAnchor(anchorText, axes);
-  const suggestions = [...axes, ...SECTIONS.map((s) => `${words.section} ${SECTION_MARKS[s]}`)];
-  const anchorProblem = parsed.ok ? null : t(`anchor.problem.${parsed.problem}` as MessageKey, { axes: axes.join(", ") });
+  const anchor: Anchor | null = picker.pending ?? (axis ? { kind: "axis", axis } : null);
   const bodyProblem = touched && !body.trim() ? t("comments.bodyRequired") : null;
   return (
     <form
@@ -247,13 +279,14 @@ function NewComment({ ids, axes, onPosted }: { ids: VersionIds; axes: string[]; 
       onSubmit={(e) => void (async () => {
         e.preventDefault();
         setTouched(true);
-        if (!body.trim() || !parsed.ok) return;
+        if (!body.trim()) return;
         setBusy(true);
         setError(null);
         try {
-          await addComment(ids, { body, anchor: apiAnchor(parsed.anchor) });
+          await addComment(ids, { body, anchor: apiAnchor(anchor) });
           setBody("");
-          setAnchorText("");
+          setAxis("");
+          picker.clear();
           setTouched(false);
           onPosted();
         } catch (err) {
@@ -264,35 +297,32 @@ function NewComment({ ids, axes, onPosted }: { ids: VersionIds; axes: string[]; 
       })()}
     >
       <h3 id={`${id}-title`}>{t("comments.new")}</h3>
+      <div className="field anchor-field" data-testid="anchor-preview">
+        {picker.pending ? (
+          <p>
+            {t("comments.about")} <AnchorChip anchor={picker.pending} />{" "}
+            <button type="button" className="button-link" onClick={picker.clear} data-testid="clear-anchor">
+              {t("comments.clearAnchor")}
+            </button>
+          </p>
+        ) : (
+          <SelectField
+            label={t("comments.about")}
+            value={axis}
+            onChange={setAxis}
+            options={[{ value: "", label: t("comments.wholeVersion") }, ...axes.map((a) => ({ value: a, label: t("comments.axisOption", { axis: a }) }))]}
+          />
+        )}
+        <p className="hint">{t("comments.anchorByClick")}</p>
+      </div>
       <div className={`field ${bodyProblem ? "field-invalid" : ""}`}>
         <label htmlFor={`${id}-body`}>{t("comments.body")}</label>
-        <textarea id={`${id}-body`} rows={4} value={body} onChange={(e) => setBody(e.target.value)} aria-invalid={bodyProblem ? true : undefined} />
+        <textarea id={`${id}-body`} rows={4} value={body} maxLength={20000} onChange={(e) => setBody(e.target.value)} aria-invalid={bodyProblem ? true : undefined} />
         {bodyProblem && (
           <p className="field-error" role="alert">
             {bodyProblem}
           </p>
         )}
-      </div>
-      <div className={`field ${anchorProblem && anchorText ? "field-invalid" : ""}`}>
-        <label htmlFor={`${id}-anchor`}>{t("comments.anchor")}</label>
-        <input
-          id={`${id}-anchor`}
-          type="text"
-          list={`${id}-anchors`}
-          value={anchorText}
-          placeholder={t("comments.anchorPlaceholder")}
-          aria-describedby={`${id}-anchor-hint`}
-          aria-invalid={anchorProblem ? true : undefined}
-          onChange={(e) => setAnchorText(e.target.value)}
-        />
-        <datalist id={`${id}-anchors`}>
-          {suggestions.map((s) => (
-            <option key={s} value={s} />
-          ))}
-        </datalist>
-        <p className={anchorProblem ? "field-error" : "hint"} id={`${id}-anchor-hint`} data-testid="anchor-preview">
-          {anchorProblem ?? (parsed.ok && parsed.anchor ? <>{t("comments.anchoredTo")} <AnchorChip anchor={parsed.anchor} /></> : t("comments.anchorHint"))}
-        </p>
       </div>
       <ProblemMessage error={error} compact />
       <div className="actions">

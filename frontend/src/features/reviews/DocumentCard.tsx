@@ -18,6 +18,9 @@ import { useSession } from "../../session";
 import { Loading, ProblemMessage, useLoad } from "../../ui/common";
 import { Card } from "../models/parts";
 import { DocumentEditor } from "./DocumentEditor";
+import { fromServer } from "./missing";
+import { PlainMissingList } from "./MissingList";
+import { useAnchorPicker } from "./anchorContext";
 
 export function DocumentCard({
   refresh = 0,
@@ -111,20 +114,8 @@ export function DocumentCard({
 }
 
 export function MissingList({ missing }: { missing: { loc: (string | number)[]; msg: string }[] }) {
-  const { t } = useI18n();
   if (missing.length === 0) return null;
-  return (
-    <details className="notice missing" data-testid="document-missing">
-      <summary>{t("document.missingSummary", { n: missing.length })}</summary>
-      <ul>
-        {missing.map((m, i) => (
-          <li key={i}>
-            <code>{m.loc.filter((x) => x !== "document").join(".")}</code>: {m.msg}
-          </li>
-        ))}
-      </ul>
-    </details>
-  );
+  return <PlainMissingList items={fromServer(missing)} testId="document-missing" />;
 }
 
 /** The server's HTML with its figures drawn into the placeholders (portals: the figures stay React's). */
@@ -132,6 +123,8 @@ export function RenderedView({ rendered }: { rendered: RenderedDocument }) {
   const { t } = useI18n();
   const ref = useRef<HTMLDivElement | null>(null);
   const [slots, setSlots] = useState<{ el: HTMLElement; id: string }[]>([]);
+  const [sectionSlots, setSectionSlots] = useState<{ el: HTMLElement; section: string }[]>([]);
+  const picker = useAnchorPicker();
   const figures = useMemo(
     () => Object.fromEntries(Object.entries(rendered.figures).map(([k, f]) => [k, forBrowser(f as unknown as Figure)])) as Record<string, Figure>,
     [rendered],
@@ -140,8 +133,22 @@ export function RenderedView({ rendered }: { rendered: RenderedDocument }) {
     const root = ref.current;
     if (!root) return;
     setSlots([...root.querySelectorAll<HTMLElement>("div.dmhub-figure[data-figure]")].map((el) => ({ el, id: el.dataset.figure ?? "" })));
+    setSectionSlots(
+      [...root.querySelectorAll<HTMLElement>("section[data-section] > h2")].map((h) => {
+        const slot = document.createElement("span");
+        slot.className = "section-comment";
+        h.appendChild(slot);
+        return { el: slot, section: (h.parentElement as HTMLElement).dataset.section ?? "" };
+      }),
+    );
   }, [rendered.html]);
-  useEffect(() => () => setSlots([]), []);
+  useEffect(
+    () => () => {
+      setSlots([]);
+      setSectionSlots([]);
+    },
+    [],
+  );
   return (
     <>
       <div ref={ref} className="rendered-document" data-testid="document-rendered" dangerouslySetInnerHTML={{ __html: rendered.html }} />
@@ -153,6 +160,16 @@ export function RenderedView({ rendered }: { rendered: RenderedDocument }) {
           id,
         );
       })}
+      {picker.enabled &&
+        sectionSlots.map(({ el, section }) =>
+          createPortal(
+            <button type="button" className="button-link" onClick={() => picker.pick({ kind: "section", section })} data-testid={`comment-section-${section}`}>
+              {t("anchor.commentSection")}
+            </button>,
+            el,
+            `section-${section}`,
+          ),
+        )}
     </>
   );
 }

@@ -1,9 +1,11 @@
 /**
  * The editor of a draft's description document: the title, the four Markdown sections with the §9.1
- * guidance beside them and the directives that fill in tables and figures, the field-definition table
- * (every field of the electronic data: definition and unit), Save (PUT). What the server still finds
- * missing is shown at the field it concerns — as a warning while editing, as an error after a refused
- * submit (``strict``).
+ * guidance beside them (the template's ``<!-- … -->`` guidance is taken out of the text: it is shown as
+ * the hint) and a live preview of each, the directives that fill in tables and figures, the
+ * field-definition table (every field of the electronic data: definition and unit), Save (PUT). A live
+ * list in plain words says what is still missing as the person types ("Overview: not written yet"); what
+ * the server finds missing is also shown at the field it concerns — as a warning while editing, as an
+ * error after a refused submit (``strict``).
  */
 import { useEffect, useId, useMemo, useRef, useState } from "react";
 import { useI18n } from "../../i18n/i18n";
@@ -11,6 +13,9 @@ import type { MessageKey } from "../../i18n/messages";
 import { putDocument, type VersionIds } from "../models/api";
 import { SECTION_MARKS } from "./anchors";
 import { draftOf, fieldRowError, missingToFieldErrors, sameDocument, unplacedErrors, withField, withSection } from "./document";
+import { MarkdownPreview } from "./markdown";
+import { liveMissing, withoutGuidance } from "./missing";
+import { PlainMissingList } from "./MissingList";
 import { SECTIONS, type DocumentRead, type ProblemLoc, type SectionName } from "../models/types";
 import { fieldErrors } from "../../api/problem";
 import { ProblemMessage, problemOf } from "../../ui/common";
@@ -36,7 +41,8 @@ export function DocumentEditor({
   const { t } = useI18n();
   const id = useId();
   const [saved, setSaved] = useState(() => draftOf(doc));
-  const [draft, setDraft] = useState(saved);
+  const [draft, setDraft] = useState(() => withoutGuidance(draftOf(doc)));
+  const [preview, setPreview] = useState(true);
   const [current, setCurrent] = useState<DocumentRead>(doc);
   const [busy, setBusy] = useState(false);
   const [error, setError] = useState<unknown>(null);
@@ -94,6 +100,7 @@ export function DocumentEditor({
   };
 
   const unplaced = unplacedErrors(errors, draft.fields);
+  const live = liveMissing(draft, { stored: current.stored, dirty });
   return (
     <form
       className="document-editor"
@@ -108,15 +115,19 @@ export function DocumentEditor({
       <p className="hint">
         {t("document.directives")} {DIRECTIVES.map((d) => <code key={d} className="directive">{d}</code>)}
       </p>
-      {unplaced.length > 0 && (
+      <PlainMissingList items={live} testId="live-missing" live />
+      {unplaced.filter(([k]) => k !== "document").length > 0 && (
         <ul className="problem-errors" data-testid="document-errors">
-          {unplaced.map(([k, m]) => (
-            <li key={k}>
-              <code>{k}</code>: {m}
-            </li>
-          ))}
+          {unplaced
+            .filter(([k]) => k !== "document")
+            .map(([k, m]) => (
+              <li key={k}>{m}</li>
+            ))}
         </ul>
       )}
+      <label className="inline-check">
+        <input type="checkbox" checked={preview} onChange={(e) => setPreview(e.target.checked)} data-testid="toggle-preview" /> {t("document.preview")}
+      </label>
       <EditorField id={`${id}-title`} label={t("document.docTitle")} message={errors.title} error={asError("title")} inputRef={focusRef("title")}>
         {(props) => <input {...props} type="text" value={draft.title} maxLength={300} onChange={(e) => setDraft({ ...draft, title: e.target.value })} />}
       </EditorField>
@@ -133,7 +144,16 @@ export function DocumentEditor({
             inputRef={focusRef(key)}
             testId={`section-${s}`}
           >
-            {(props) => <textarea {...props} rows={7} value={draft.sections[s] ?? ""} onChange={(e) => setDraft(withSection(draft, s, e.target.value))} />}
+            {(props) => (
+              <div className={preview ? "md-split" : undefined}>
+                <textarea {...props} rows={9} maxLength={200000} value={draft.sections[s] ?? ""} onChange={(e) => setDraft(withSection(draft, s, e.target.value))} />
+                {preview && (
+                  <section className="md-preview" aria-label={t("document.previewOf", { section: t(`section.${s}` as MessageKey) })}>
+                    <MarkdownPreview text={draft.sections[s] ?? ""} directiveLabel={(name) => t("document.directiveInserted", { name })} testId={`preview-${s}`} />
+                  </section>
+                )}
+              </div>
+            )}
           </EditorField>
         );
       })}

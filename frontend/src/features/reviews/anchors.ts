@@ -1,11 +1,12 @@
 /**
- * Comment anchors (issue 9): a comment may point at an axis ("Mx"), a frequency range ("100–200 Hz"), a line
- * ("line 42.5 Hz") or a section of the description document ("section ③"). This module turns the API's
- * anchor into its chip text and back (a reviewer may type a chip), and checks a new anchor the way the
- * server does (the axis one of the version's, 0 ≤ f_min < f_max, the section one of the four) so the form
- * says what is wrong before it is sent.
+ * Comment anchors (issues 9 and 19): a comment may point at an axis ("Mx"), a frequency range ("100–200
+ * Hz"), a line ("line 42.5 Hz"), a section of the description document ("section ③") or a point clicked in
+ * one of the version's figures ("Fx · 20 Hz · line plot"). Anchors are made by clicking (a figure point:
+ * :func:`anchorFromClick`; a section's "Comment" button) — nobody has to type one. This module turns the
+ * API's anchor into its chip text, says where a chip leads (:func:`anchorTarget`), and still reads a typed
+ * chip back (:func:`parseAnchor`, for the older text anchors and tests).
  */
-import { SECTIONS, type Anchor, type AnchorKind, type SectionName } from "../models/types";
+import { FIGURE_NAMES, SECTIONS, type Anchor, type AnchorKind, type FigureName, type SectionName } from "../models/types";
 
 export const SECTION_MARKS: Record<SectionName, string> = {
   overview: "①",
@@ -20,9 +21,12 @@ const MARK_TO_SECTION: Record<string, SectionName> = { "①": "overview", "②":
 export interface ChipWords {
   line: string;
   section: string;
+  /** the figures' names in chips ("line plot", "spectrum" …) */
+  figures?: Partial<Record<FigureName, string>>;
 }
 
-export const ENGLISH_CHIP_WORDS: ChipWords = { line: "line", section: "section" };
+export const ENGLISH_FIGURE_WORDS: Record<FigureName, string> = { lines: "line plot", spectrum: "spectrum", speed: "speed spectrum", speed_map: "speed map" };
+export const ENGLISH_CHIP_WORDS: ChipWords = { line: "line", section: "section", figures: ENGLISH_FIGURE_WORDS };
 
 /** A frequency as people write it: up to 6 significant digits, no grouping ("42.5", "1000"). */
 export function formatHz(f: number): string {
@@ -43,6 +47,10 @@ export function anchorChip(anchor: Anchor | null | undefined, words: ChipWords =
       return `${axis}${words.line} ${formatHz(anchor.freq_hz ?? 0)} Hz`;
     case "section":
       return `${words.section} ${SECTION_MARKS[anchor.section as SectionName] ?? "?"}`;
+    case "figure": {
+      const fig = words.figures?.[anchor.figure as FigureName] ?? ENGLISH_FIGURE_WORDS[anchor.figure as FigureName] ?? anchor.figure ?? "";
+      return `${axis}${formatHz(anchor.freq_hz ?? 0)} Hz · ${fig}`;
+    }
   }
 }
 
@@ -58,7 +66,81 @@ export function anchorKey(anchor: Anchor | null | undefined): string {
       return `line:${anchor.axis ?? ""}:${anchor.freq_hz}`;
     case "section":
       return `section:${anchor.section ?? ""}`;
+    case "figure":
+      return `figure:${anchor.figure ?? ""}:${anchor.axis ?? ""}:${anchor.freq_hz}`;
   }
+}
+
+/** A plotly click point, as much of it as an anchor needs. */
+export interface ClickedPoint {
+  x?: unknown;
+  data?: { name?: unknown; xaxis?: unknown; yaxis?: unknown; legendgroup?: unknown; meta?: unknown };
+}
+
+/**
+ * The anchor of a point clicked in one of the version's figures, or null when the point says no axis of
+ * the version or no finite frequency. The axis is the clicked trace's name (or legend group) when it is one
+ * of ``axes`` ("Fx", "envelope Fx" …: the first axis named in it), else the subplot's order (``y2`` → the
+ * second axis): the server draws one row per axis, in the version's order.
+ */
+export function anchorFromClick(figure: FigureName, point: ClickedPoint, axes: readonly string[]): Anchor | null {
+  const f = typeof point.x === "number" ? point.x : Number(point.x);
+  if (!Number.isFinite(f) || f < 0) return null;
+  const names = [point.data?.name, point.data?.legendgroup].filter((n): n is string => typeof n === "string");
+  let axis: string | undefined;
+  for (const n of names) {
+    axis = axes.find((a) => a === n) ?? axes.find((a) => new RegExp(`(^|[^A-Za-z0-9])${a}([^A-Za-z0-9]|$)`).test(n));
+    if (axis) break;
+  }
+  if (!axis) {
+    const ref = typeof point.data?.yaxis === "string" ? point.data.yaxis : "y";
+    const index = ref === "y" ? 0 : Number(ref.slice(1)) - 1;
+    axis = Number.isInteger(index) ? axes[index] : undefined;
+  }
+  if (!axis) return null;
+  return { kind: "figure", figure, axis, freq_hz: Number(f.toPrecision(6)) };
+}
+
+/** Where a chip leads: the model tab at a figure (and a frequency or range), or the review tab at a section. */
+export type AnchorTarget =
+  | { tab: "model"; figure: FigureName | null; axis: string | null; fHz: number | null; fMinHz: number | null; fMaxHz: number | null }
+  | { tab: "review"; section: SectionName };
+
+export function anchorTarget(anchor: Anchor | null | undefined): AnchorTarget | null {
+  if (!anchor) return null;
+  const axis = anchor.axis ?? null;
+  const figure = FIGURE_NAMES.includes(anchor.figure as FigureName) ? (anchor.figure as FigureName) : null;
+  switch (anchor.kind) {
+    case "section":
+      return (SECTIONS as string[]).includes(anchor.section ?? "") ? { tab: "review", section: anchor.section as SectionName } : null;
+    case "figure":
+      return { tab: "model", figure, axis, fHz: anchor.freq_hz ?? null, fMinHz: null, fMaxHz: null };
+    case "line":
+      return { tab: "model", figure: "lines", axis, fHz: anchor.freq_hz ?? null, fMinHz: null, fMaxHz: null };
+    case "frequency_range":
+      return { tab: "model", figure: null, axis, fHz: null, fMinHz: anchor.f_min_hz ?? null, fMaxHz: anchor.f_max_hz ?? null };
+    case "axis":
+      return { tab: "model", figure: null, axis, fHz: null, fMinHz: null, fMaxHz: null };
+  }
+}
+
+/** The query of the model tab that opens a figure at a target (read back by :func:`targetFromQuery`). */
+export function targetQuery(target: AnchorTarget): Record<string, string | null> {
+  if (target.tab === "review") return { section: target.section };
+  const n = (v: number | null) => (v === null ? null : formatHz(v));
+  return { figure: target.figure, axis: target.axis, f: n(target.fHz), fmin: n(target.fMinHz), fmax: n(target.fMaxHz) };
+}
+
+export function targetFromQuery(query: URLSearchParams): Extract<AnchorTarget, { tab: "model" }> | null {
+  const num = (k: string) => {
+    const v = query.get(k);
+    const x = v === null || v === "" ? NaN : Number(v);
+    return Number.isFinite(x) ? x : null;
+  };
+  const fig = query.get("figure");
+  const figure = FIGURE_NAMES.includes(fig as FigureName) ? (fig as FigureName) : null;
+  const t = { tab: "model" as const, figure, axis: query.get("axis"), fHz: num("f"), fMinHz: num("fmin"), fMaxHz: num("fmax") };
+  return t.figure || t.axis || t.fHz !== null || t.fMinHz !== null ? t : null;
 }
 
 export type AnchorProblem = "axisUnknown" | "rangeOrder" | "negative" | "notNumber" | "sectionUnknown" | "unreadable";
@@ -174,6 +256,13 @@ export function anchorFromForm(form: AnchorForm, axes: readonly string[]): Ancho
     case "section":
       if (!form.section) return { ok: false, errors: { section: "sectionUnknown" } };
       return { ok: true, anchor: { kind: "section", section: form.section } };
+    case "figure": {
+      // a figure anchor comes from a click, not from the form; its frequency is the form's line field
+      const f = num(form.freq);
+      if (f === null) return { ok: false, errors: { freq: "notNumber" } };
+      if (axis === null) return { ok: false, errors: { axis: "axisUnknown" } };
+      return { ok: true, anchor: { kind: "line", axis, freq_hz: f } };
+    }
   }
 }
 
@@ -200,6 +289,10 @@ export function apiAnchor(anchor: Anchor | null): Anchor | null {
     out.f_max_hz = anchor.f_max_hz ?? null;
   }
   if (anchor.kind === "line") out.freq_hz = anchor.freq_hz ?? null;
+  if (anchor.kind === "figure") {
+    out.figure = anchor.figure ?? null;
+    out.freq_hz = anchor.freq_hz ?? null;
+  }
   if (anchor.kind === "section") {
     delete out.axis;
     out.section = anchor.section ?? null;
