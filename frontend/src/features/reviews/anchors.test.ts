@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { anchorChip, anchorFromForm, anchorKey, apiAnchor, EMPTY_ANCHOR_FORM, formFromAnchor, parseAnchor } from "./anchors";
+import { anchorChip, anchorFromClick, anchorFromForm, anchorKey, anchorTarget, apiAnchor, EMPTY_ANCHOR_FORM, formFromAnchor, parseAnchor, targetFromQuery, targetQuery } from "./anchors";
 import type { Anchor } from "../models/types";
 
 const AXES = ["Fx", "Fy", "Fz", "Mx", "My", "Mz"];
@@ -85,5 +85,42 @@ describe("the anchor form", () => {
   it("round-trips an anchor", () => {
     const a: Anchor = { kind: "frequency_range", axis: "Mz", f_min_hz: 10, f_max_hz: 20 };
     expect(anchorFromForm(formFromAnchor(a), AXES)).toEqual({ ok: true, anchor: a });
+  });
+});
+
+describe("anchors by clicking, chips that lead somewhere", () => {
+  it("make a figure anchor from a clicked point: the trace's axis, or the subplot's", () => {
+    const axes = ["Fx", "Fz"];
+    expect(anchorFromClick("lines", { x: 20, data: { name: "Fx", yaxis: "y" } }, axes)).toEqual({ kind: "figure", figure: "lines", axis: "Fx", freq_hz: 20 });
+    expect(anchorFromClick("spectrum", { x: 123.4567891, data: { name: "envelope Fz", yaxis: "y2" } }, axes)).toEqual({
+      kind: "figure",
+      figure: "spectrum",
+      axis: "Fz",
+      freq_hz: 123.457,
+    });
+    expect(anchorFromClick("spectrum", { x: 50, data: { name: "specification", yaxis: "y2" } }, axes)?.axis).toBe("Fz");
+    expect(anchorFromClick("spectrum", { x: "nope", data: { name: "Fx" } }, axes)).toBeNull();
+    expect(anchorFromClick("spectrum", { x: 5, data: { name: "x", yaxis: "y7" } }, axes)).toBeNull();
+  });
+
+  it("print a figure chip and send only its fields", () => {
+    const a = { kind: "figure" as const, figure: "lines", axis: "Fx", freq_hz: 20 };
+    expect(anchorChip(a)).toBe("Fx · 20 Hz · line plot");
+    expect(anchorChip(a, { line: "線", section: "節", figures: { lines: "線スペクトル図" } })).toBe("Fx · 20 Hz · 線スペクトル図");
+    expect(apiAnchor({ ...a, section: "usage", f_min_hz: 3 })).toEqual(a);
+    expect(anchorKey(a)).toBe("figure:lines:Fx:20");
+  });
+
+  it("lead to the figure at the frequency, or to the section, and back through the query", () => {
+    expect(anchorTarget({ kind: "section", section: "usage" })).toEqual({ tab: "review", section: "usage" });
+    const fig = anchorTarget({ kind: "figure", figure: "spectrum", axis: "Fz", freq_hz: 42.5 });
+    expect(fig).toEqual({ tab: "model", figure: "spectrum", axis: "Fz", fHz: 42.5, fMinHz: null, fMaxHz: null });
+    expect(anchorTarget({ kind: "line", axis: "Fx", freq_hz: 10 })).toMatchObject({ figure: "lines", fHz: 10 });
+    expect(anchorTarget({ kind: "frequency_range", axis: null, f_min_hz: 100, f_max_hz: 200 })).toMatchObject({ figure: null, fMinHz: 100, fMaxHz: 200 });
+    expect(anchorTarget(null)).toBeNull();
+    const q = new URLSearchParams(Object.entries(targetQuery(fig!)).filter((e): e is [string, string] => e[1] !== null));
+    expect(q.toString()).toBe("figure=spectrum&axis=Fz&f=42.5");
+    expect(targetFromQuery(q)).toEqual(fig);
+    expect(targetFromQuery(new URLSearchParams("figure=bogus"))).toBeNull();
   });
 });
