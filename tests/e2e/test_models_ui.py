@@ -6,7 +6,7 @@
     sections are written, saved, and the submit goes through ("submitted").
 (b) A reviewer signs in, opens the inbox, the demo model's version 2 (in review): its compliance summary
     FAILs on Mx and My (the demo's check against TYPE-M), the compliance view says FAIL on Mx; the reviewer
-    writes a comment anchored to Mx and requests changes with a reason (refused without one); the version
+    picks Mx as the comment's subject and requests changes with a reason (refused without one); the version
     shows "changes requested" and its history the decision.
 Also: the version page's plots, parameter tables and time series (the server's figure), the diff of the
 demo's v1 → v2 (only the Mx and My 1N lines changed), the model page, and the views in Japanese.
@@ -280,10 +280,8 @@ def test_reviewer_sees_the_fail_and_requests_changes(  # type: ignore[no-untyped
     new.get_by_label("Comment").fill(
         "Mx exceeds the TYPE-M envelope at the 1N line (50 Hz, −4.5 dB): balance the rotor."
     )
-    new.get_by_label("Anchor (optional)").fill("Tx")
-    assert "Not an axis of this version" in page.get_by_test_id("anchor-preview").text_content()
-    new.get_by_label("Anchor (optional)").fill("Mx")
-    assert page.get_by_test_id("anchor-preview").locator(".chip").text_content() == "Mx"
+    # the anchor is picked, not typed (issue #19): an axis from the list
+    new.get_by_label("About").select_option("Mx")
     with page.expect_response(lambda r: r.url.endswith("/comments") and r.request.method == "POST") as posted:
         page.get_by_test_id("post-comment").click()
     assert posted.value.status == 201 and posted.value.json()["anchor"] == {
