@@ -57,7 +57,8 @@ def _setup(browser: Any, url: str, accounts: dict[str, tuple[str, str]]) -> dict
     project = next(p for p in r.get(url + "/api/v1/projects").json()["items"] if p["name"] == DEMO_PROJECT)
     base = f"{url}/api/v1/projects/{project['id']}"
     demo = next(m for m in r.get(base + "/models").json()["items"] if m["name"] == DEMO_MODEL)
-    demo_v = r.get(f"{base}/models/{demo['id']}/versions").json()["items"][0]
+    # the demo's v2: its Mx and My 1N lines exceed TYPE-M (the demo's compliance check FAILs)
+    demo_v = max(r.get(f"{base}/models/{demo['id']}/versions").json()["items"], key=lambda v: v["number"])
     demo_v = r.get(f"{base}/models/{demo['id']}/versions/{demo_v['id']}").json()
     wheel = next(e for e in r.get(base + "/equipment").json()["items"] if e["name"] == DEMO_WHEEL)
     model = r.post(
@@ -111,7 +112,7 @@ def _setup(browser: Any, url: str, accounts: dict[str, tuple[str, str]]) -> dict
         "project_id": project["id"],
         "model_id": model_id,
         "version_id": vid,
-        "requirement_set_id": sets[0]["id"],
+        "requirement_set_id": next(x["id"] for x in sets if x["name"].startswith("TYPE-M")),
         "page": f"{url}/projects/{project['id']}/models/{model_id}/versions/{vid}",
     }
 
@@ -261,16 +262,21 @@ def test_review_flow(live_server: str, browser: Any, page: Any, artifacts: Path,
     warning = dialog.get_by_test_id("approve-verdict")
     warning.wait_for()
     assert warning.get_attribute("data-verdict") == pre["verdict"]
-    if pre["needs_acknowledgement"]:
-        assert pre["verdict"] in ("fail", "not_assessable")
-        dialog.get_by_role("textbox").fill("Approved with the Mx/My exceedance waived by the system team.")
-        dialog.get_by_test_id("confirm-action").click()
-        dialog.get_by_text("Confirm that you approve despite the verdict.").wait_for()
-        _shots(page, artifacts, "5-approve-warning")
-        dialog.get_by_test_id("acknowledge-verdict").check()
-    else:
-        dialog.get_by_role("textbox").fill("Approved.")
+    assert pre["verdict"] == "fail" and pre["needs_acknowledgement"] is True, pre
+    assert "FAIL" in (warning.text_content() or "")
+    dialog.get_by_role("textbox").fill("Approved with the Mx/My exceedance waived by the system team.")
     dialog.get_by_test_id("confirm-action").click()
+    dialog.get_by_text("Confirm that you approve despite the verdict.").wait_for()
+    assert page.get_by_test_id("version-page").get_attribute("data-state") == "in_review"
+    _shots(page, artifacts, "5-approve-warning")
+    dialog.get_by_test_id("acknowledge-verdict").check()
+    with page.expect_response(
+        lambda r: r.url.endswith("/transitions") and r.request.method == "POST"
+    ) as approved:
+        dialog.get_by_test_id("confirm-action").click()
+    assert (
+        approved.value.status == 200 and approved.value.request.post_data_json["acknowledge_verdict"] is True
+    )
     page.wait_for_function(
         "() => document.querySelector('[data-testid=version-page]')?.dataset.state === 'approved'"
     )
