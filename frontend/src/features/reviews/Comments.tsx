@@ -65,7 +65,7 @@ export function FollowChip({ anchor }: { anchor: Anchor | null }) {
         data-testid="follow-chip"
         title={target.tab === "review" ? t("anchor.goSection") : t("anchor.goFigure")}
       >
-        {text} <span aria-hidden="true">↗</span>
+        {text}
       </button>
     );
   return (
