@@ -164,7 +164,11 @@ def test_supplier_builds_a_line_model_and_submits_it(  # type: ignore[no-untyped
         box = page.get_by_test_id(f"section-{s}")
         assert box.locator("textarea").get_attribute("aria-invalid") == "true", s
         assert "template's guidance" in box.locator(".field-error").text_content()
-    assert "<!--" in page.get_by_test_id("section-overview").locator("textarea").input_value()  # the guidance
+    # the template's <!-- guidance --> is not in the text (it is the hint above it); the live list of what
+    # is missing speaks plain words (issue #19)
+    assert "<!--" not in page.get_by_test_id("section-overview").locator("textarea").input_value()
+    live = page.get_by_test_id("live-missing").text_content() or ""
+    assert "Overview: not written yet" in live and "sections." not in live
     page.screenshot(path=str(artifacts / "models-a-refused.png"), full_page=True)
 
     # Write the four sections, save: complete; submit: submitted.
