@@ -8,6 +8,7 @@ import { modelEn, modelJa } from "../features/models/messages";
 import { complianceEn, complianceJa } from "../features/compliance/messages";
 import { uploadEn, uploadJa } from "../features/upload/messages";
 import { plotToolsEn, plotToolsJa } from "../plots/messages";
+import { reviewEn, reviewJa } from "../features/reviews/messages";
 export const en = {
   "app.name": "Disturbance Model Hub",
   "app.lead":
@@ -358,6 +359,7 @@ export const en = {
   ...complianceEn,
   ...uploadEn,
   ...plotToolsEn,
+  ...reviewEn,
 } as const;
 
 export type MessageKey = keyof typeof en;
@@ -712,4 +714,5 @@ export const ja: Record<MessageKey, string> = {
   ...complianceJa,
   ...uploadJa,
   ...plotToolsJa,
+  ...reviewJa,
 };
