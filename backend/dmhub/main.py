@@ -22,6 +22,7 @@ from dmhub.audit.router import build_routers as audit_routers
 from dmhub.auth.permissions import SiteAdmin
 from dmhub.auth.roles import Permission
 from dmhub.auth.router import auth_router, tokens_router, users_router
+from dmhub.budget.figures import router as budget_figures_router
 from dmhub.budget.router import router as budget_router
 from dmhub.compliance.router import router as compliance_router
 from dmhub.core.api_docs import install_api_docs
@@ -153,6 +154,7 @@ def api_routers() -> list[APIRouter]:
         requirements_router,
         compliance_router,
         budget_router,
+        budget_figures_router,
         reviews_router,
     ]
 
