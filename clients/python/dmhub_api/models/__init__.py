@@ -66,6 +66,15 @@ from .budget_result_read_inputs_item import BudgetResultReadInputsItem
 from .budget_result_read_params import BudgetResultReadParams
 from .budget_result_read_summary import BudgetResultReadSummary
 from .budget_results_data_format import BudgetResultsDataFormat
+from .budget_results_figure_contributions_response_budget_results_figure_contributions import (
+    BudgetResultsFigureContributionsResponseBudgetResultsFigureContributions,
+)
+from .budget_results_figure_cumulative_response_budget_results_figure_cumulative import (
+    BudgetResultsFigureCumulativeResponseBudgetResultsFigureCumulative,
+)
+from .budget_results_figure_sweep_response_budget_results_figure_sweep import (
+    BudgetResultsFigureSweepResponseBudgetResultsFigureSweep,
+)
 from .budget_transfer_functions_create_body import BudgetTransferFunctionsCreateBody
 from .campaign_create import CampaignCreate
 from .campaign_create_method import CampaignCreateMethod
@@ -598,6 +607,9 @@ __all__ = (
     "BudgetResultReadParams",
     "BudgetResultReadSummary",
     "BudgetResultsDataFormat",
+    "BudgetResultsFigureContributionsResponseBudgetResultsFigureContributions",
+    "BudgetResultsFigureCumulativeResponseBudgetResultsFigureCumulative",
+    "BudgetResultsFigureSweepResponseBudgetResultsFigureSweep",
     "BudgetTransferFunctionsCreateBody",
     "CampaignCreate",
     "CampaignCreateMethod",

@@ -1,0 +1,238 @@
+from http import HTTPStatus
+from typing import Any
+from urllib.parse import quote
+from uuid import UUID
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.budget_results_figure_contributions_response_budget_results_figure_contributions import (
+    BudgetResultsFigureContributionsResponseBudgetResultsFigureContributions,
+)
+from ...models.problem import Problem
+from ...types import Response
+
+
+def _get_kwargs(
+    project_id: UUID,
+    budget_result_id: UUID,
+) -> dict[str, Any]:
+
+    _kwargs: dict[str, Any] = {
+        "method": "get",
+        "url": "/api/v1/projects/{project_id}/budget/results/{budget_result_id}/figures/contributions".format(
+            project_id=quote(str(project_id), safe=""),
+            budget_result_id=quote(str(budget_result_id), safe=""),
+        ),
+    }
+
+    return _kwargs
+
+
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> (
+    BudgetResultsFigureContributionsResponseBudgetResultsFigureContributions
+    | Problem
+    | None
+):
+    if response.status_code == 200:
+        response_200 = BudgetResultsFigureContributionsResponseBudgetResultsFigureContributions.from_dict(
+            response.json()
+        )
+
+        return response_200
+
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = Problem.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 422:
+        response_422 = Problem.from_dict(response.json())
+
+        return response_422
+
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[
+    BudgetResultsFigureContributionsResponseBudgetResultsFigureContributions | Problem
+]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    project_id: UUID,
+    budget_result_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Response[
+    BudgetResultsFigureContributionsResponseBudgetResultsFigureContributions | Problem
+]:
+    """The stacked contributions of the sources to each output and metric, with the requirement
+
+     The stacked contributions of the sources to each output and metric, with the requirement (plotly
+    JSON ``{"data": [...], "layout": {...}}``): a bar is the metric's value split by the sources' shares
+    of
+    Σσ², the requirement a marker.
+
+    Args:
+        project_id (UUID):
+        budget_result_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[BudgetResultsFigureContributionsResponseBudgetResultsFigureContributions | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        budget_result_id=budget_result_id,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    project_id: UUID,
+    budget_result_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> (
+    BudgetResultsFigureContributionsResponseBudgetResultsFigureContributions
+    | Problem
+    | None
+):
+    """The stacked contributions of the sources to each output and metric, with the requirement
+
+     The stacked contributions of the sources to each output and metric, with the requirement (plotly
+    JSON ``{"data": [...], "layout": {...}}``): a bar is the metric's value split by the sources' shares
+    of
+    Σσ², the requirement a marker.
+
+    Args:
+        project_id (UUID):
+        budget_result_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        BudgetResultsFigureContributionsResponseBudgetResultsFigureContributions | Problem
+    """
+
+    return sync_detailed(
+        project_id=project_id,
+        budget_result_id=budget_result_id,
+        client=client,
+    ).parsed
+
+
+async def asyncio_detailed(
+    project_id: UUID,
+    budget_result_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Response[
+    BudgetResultsFigureContributionsResponseBudgetResultsFigureContributions | Problem
+]:
+    """The stacked contributions of the sources to each output and metric, with the requirement
+
+     The stacked contributions of the sources to each output and metric, with the requirement (plotly
+    JSON ``{"data": [...], "layout": {...}}``): a bar is the metric's value split by the sources' shares
+    of
+    Σσ², the requirement a marker.
+
+    Args:
+        project_id (UUID):
+        budget_result_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[BudgetResultsFigureContributionsResponseBudgetResultsFigureContributions | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        budget_result_id=budget_result_id,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    project_id: UUID,
+    budget_result_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> (
+    BudgetResultsFigureContributionsResponseBudgetResultsFigureContributions
+    | Problem
+    | None
+):
+    """The stacked contributions of the sources to each output and metric, with the requirement
+
+     The stacked contributions of the sources to each output and metric, with the requirement (plotly
+    JSON ``{"data": [...], "layout": {...}}``): a bar is the metric's value split by the sources' shares
+    of
+    Σσ², the requirement a marker.
+
+    Args:
+        project_id (UUID):
+        budget_result_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        BudgetResultsFigureContributionsResponseBudgetResultsFigureContributions | Problem
+    """
+
+    return (
+        await asyncio_detailed(
+            project_id=project_id,
+            budget_result_id=budget_result_id,
+            client=client,
+        )
+    ).parsed

@@ -1,0 +1,218 @@
+from http import HTTPStatus
+from typing import Any
+from urllib.parse import quote
+from uuid import UUID
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.budget_results_figure_sweep_response_budget_results_figure_sweep import (
+    BudgetResultsFigureSweepResponseBudgetResultsFigureSweep,
+)
+from ...models.problem import Problem
+from ...types import Response
+
+
+def _get_kwargs(
+    project_id: UUID,
+    budget_result_id: UUID,
+) -> dict[str, Any]:
+
+    _kwargs: dict[str, Any] = {
+        "method": "get",
+        "url": "/api/v1/projects/{project_id}/budget/results/{budget_result_id}/figures/sweep".format(
+            project_id=quote(str(project_id), safe=""),
+            budget_result_id=quote(str(budget_result_id), safe=""),
+        ),
+    }
+
+    return _kwargs
+
+
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> BudgetResultsFigureSweepResponseBudgetResultsFigureSweep | Problem | None:
+    if response.status_code == 200:
+        response_200 = (
+            BudgetResultsFigureSweepResponseBudgetResultsFigureSweep.from_dict(
+                response.json()
+            )
+        )
+
+        return response_200
+
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 404:
+        response_404 = Problem.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 422:
+        response_422 = Problem.from_dict(response.json())
+
+        return response_422
+
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[BudgetResultsFigureSweepResponseBudgetResultsFigureSweep | Problem]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    project_id: UUID,
+    budget_result_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Response[BudgetResultsFigureSweepResponseBudgetResultsFigureSweep | Problem]:
+    """The heatmap of the metrics (over their limits) against the wheel speed of a speed sweep (plotly
+    JSON)
+
+     The heatmap of the metrics (over their limits) against the wheel speed of a speed sweep (plotly
+    JSON); 422 when the result's scenario has no speed range.
+
+    Args:
+        project_id (UUID):
+        budget_result_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[BudgetResultsFigureSweepResponseBudgetResultsFigureSweep | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        budget_result_id=budget_result_id,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    project_id: UUID,
+    budget_result_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> BudgetResultsFigureSweepResponseBudgetResultsFigureSweep | Problem | None:
+    """The heatmap of the metrics (over their limits) against the wheel speed of a speed sweep (plotly
+    JSON)
+
+     The heatmap of the metrics (over their limits) against the wheel speed of a speed sweep (plotly
+    JSON); 422 when the result's scenario has no speed range.
+
+    Args:
+        project_id (UUID):
+        budget_result_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        BudgetResultsFigureSweepResponseBudgetResultsFigureSweep | Problem
+    """
+
+    return sync_detailed(
+        project_id=project_id,
+        budget_result_id=budget_result_id,
+        client=client,
+    ).parsed
+
+
+async def asyncio_detailed(
+    project_id: UUID,
+    budget_result_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> Response[BudgetResultsFigureSweepResponseBudgetResultsFigureSweep | Problem]:
+    """The heatmap of the metrics (over their limits) against the wheel speed of a speed sweep (plotly
+    JSON)
+
+     The heatmap of the metrics (over their limits) against the wheel speed of a speed sweep (plotly
+    JSON); 422 when the result's scenario has no speed range.
+
+    Args:
+        project_id (UUID):
+        budget_result_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[BudgetResultsFigureSweepResponseBudgetResultsFigureSweep | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        project_id=project_id,
+        budget_result_id=budget_result_id,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    project_id: UUID,
+    budget_result_id: UUID,
+    *,
+    client: AuthenticatedClient,
+) -> BudgetResultsFigureSweepResponseBudgetResultsFigureSweep | Problem | None:
+    """The heatmap of the metrics (over their limits) against the wheel speed of a speed sweep (plotly
+    JSON)
+
+     The heatmap of the metrics (over their limits) against the wheel speed of a speed sweep (plotly
+    JSON); 422 when the result's scenario has no speed range.
+
+    Args:
+        project_id (UUID):
+        budget_result_id (UUID):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        BudgetResultsFigureSweepResponseBudgetResultsFigureSweep | Problem
+    """
+
+    return (
+        await asyncio_detailed(
+            project_id=project_id,
+            budget_result_id=budget_result_id,
+            client=client,
+        )
+    ).parsed
