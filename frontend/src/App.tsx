@@ -24,6 +24,8 @@ import { VersionPage } from "./features/models/VersionPage";
 import { DiffPage } from "./features/models/DiffPage";
 import { BuildModelPage } from "./features/models/BuildModelPage";
 import { InboxPage } from "./features/reviews/InboxPage";
+import { BudgetConfigPage } from "./features/budget/BudgetConfigPage";
+import { BudgetPage } from "./features/budget/BudgetPage";
 import { ComplianceListPage } from "./features/compliance/ComplianceListPage";
 import { CompliancePage } from "./features/compliance/CompliancePage";
 import { ComplianceStartPage } from "./features/compliance/ComplianceStartPage";
@@ -160,6 +162,10 @@ function RouteView({ route }: { route: Route }) {
       return <ComplianceStartPage key={route.projectId} projectId={route.projectId} />;
     case "compliance":
       return <CompliancePage key={route.complianceId} projectId={route.projectId} complianceId={route.complianceId} />;
+    case "budget":
+      return <BudgetPage key={route.projectId} projectId={route.projectId} />;
+    case "budgetConfig":
+      return <BudgetConfigPage key={route.projectId} projectId={route.projectId} />;
     case "requirements":
       return <RequirementsListPage key={route.projectId} projectId={route.projectId} />;
     case "requirementNew":

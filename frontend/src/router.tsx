@@ -18,6 +18,8 @@ export type Route =
   | { name: "complianceNew"; projectId: string }
   | { name: "compliance"; projectId: string; complianceId: string }
   | { name: "requirements"; projectId: string }
+  | { name: "budget"; projectId: string }
+  | { name: "budgetConfig"; projectId: string }
   | { name: "requirementNew"; projectId: string }
   | { name: "requirement"; projectId: string; requirementSetId: string }
   | { name: "campbell"; projectId: string; equipmentId: string }
@@ -49,6 +51,8 @@ const PATTERNS: [RegExp, (m: string[]) => Route][] = [
   [new RegExp(`^/projects/${ID}/compliance/new/?$`), (m) => ({ name: "complianceNew", projectId: m[1] })],
   [new RegExp(`^/projects/${ID}/compliance/${ID}/?$`), (m) => ({ name: "compliance", projectId: m[1], complianceId: m[2] })],
   [new RegExp(`^/projects/${ID}/requirements/?$`), (m) => ({ name: "requirements", projectId: m[1] })],
+  [new RegExp(`^/projects/${ID}/budget/?$`), (m) => ({ name: "budget", projectId: m[1] })],
+  [new RegExp(`^/projects/${ID}/budget/config/?$`), (m) => ({ name: "budgetConfig", projectId: m[1] })],
   [new RegExp(`^/projects/${ID}/requirements/new/?$`), (m) => ({ name: "requirementNew", projectId: m[1] })],
   [new RegExp(`^/projects/${ID}/requirements/${ID}/?$`), (m) => ({ name: "requirement", projectId: m[1], requirementSetId: m[2] })],
   [new RegExp(`^/projects/${ID}/equipment/${ID}/campbell/?$`), (m) => ({ name: "campbell", projectId: m[1], equipmentId: m[2] })],
@@ -104,6 +108,10 @@ export function routePath(route: Route): string {
       return `/projects/${enc(route.projectId)}/requirements`;
     case "requirementNew":
       return `/projects/${enc(route.projectId)}/requirements/new`;
+    case "budget":
+      return `/projects/${enc(route.projectId)}/budget`;
+    case "budgetConfig":
+      return `/projects/${enc(route.projectId)}/budget/config`;
     case "requirement":
       return `/projects/${enc(route.projectId)}/requirements/${enc(route.requirementSetId)}`;
     case "campbell":

@@ -6,6 +6,7 @@
 import { analysisEn, analysisJa } from "../features/analysis/messages";
 import { modelEn, modelJa } from "../features/models/messages";
 import { complianceEn, complianceJa } from "../features/compliance/messages";
+import { budgetEn, budgetJa } from "../features/budget/messages";
 import { uploadEn, uploadJa } from "../features/upload/messages";
 export const en = {
   "app.name": "Disturbance Model Hub",
@@ -355,6 +356,7 @@ export const en = {
   ...analysisEn,
   ...modelEn,
   ...complianceEn,
+  ...budgetEn,
   ...uploadEn,
 } as const;
 
@@ -708,5 +710,6 @@ export const ja: Record<MessageKey, string> = {
   ...analysisJa,
   ...modelJa,
   ...complianceJa,
+  ...budgetJa,
   ...uploadJa,
 };

@@ -63,6 +63,11 @@ export function ProjectDashboard({ projectId }: { projectId: string }) {
           <Link to={routePath({ name: "complianceList", projectId })} data-testid="compliance-link">
             {t("compliance.results")}
           </Link>
+          {p.my_role !== "supplier" && (
+            <Link to={routePath({ name: "budget", projectId })} data-testid="budget-link">
+              {t("budget.link")}
+            </Link>
+          )}
           {canReadAudit(me, projectId) && <Link to={routePath({ name: "audit", projectId })}>{t("nav.audit")}</Link>}
           {canWrite && !creating && (
             <button type="button" className="button-primary" onClick={() => setCreating(true)}>
