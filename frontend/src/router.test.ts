@@ -16,6 +16,8 @@ describe("routes", () => {
     ["/projects/p1/compliance/new", { name: "complianceNew", projectId: "p1" }],
     ["/projects/p1/compliance/c1", { name: "compliance", projectId: "p1", complianceId: "c1" }],
     ["/projects/p1/requirements", { name: "requirements", projectId: "p1" }],
+    ["/projects/p1/budget", { name: "budget", projectId: "p1" }],
+    ["/projects/p1/budget/config", { name: "budgetConfig", projectId: "p1" }],
     ["/projects/p1/requirements/new", { name: "requirementNew", projectId: "p1" }],
     ["/projects/p1/requirements/s1", { name: "requirement", projectId: "p1", requirementSetId: "s1" }],
     ["/projects/p1/equipment/e1/campbell", { name: "campbell", projectId: "p1", equipmentId: "e1" }],
