@@ -83,5 +83,18 @@ def test_system_engineer_runs_the_failing_scenario_and_sees_the_allocation(  # t
     page.get_by_test_id("budget-config-link").click()
     page.get_by_test_id("budget-installations").wait_for()
     assert "RW1" in page.get_by_test_id("budget-installations").inner_text()
+    # a file that is no transfer function: the server's 422 is shown at the file field
+    upload = page.get_by_test_id("tf-upload")
+    upload.locator("input[type=file]").set_input_files(
+        files=[{"name": "junk.h5", "mimeType": "application/x-hdf5", "buffer": b"not an HDF5 file"}]
+    )
+    upload.get_by_label("Name").fill("junk")
+    upload.get_by_role("button", name="Upload a transfer function").click()
+    upload.locator(".field-invalid .field-error").first.wait_for()
+    # the client's own check: a scenario without a name
+    page.get_by_test_id("scenario-new").click()
+    editor = page.get_by_test_id("scenario-editor")
+    editor.get_by_role("button", name="Create").click()
+    assert editor.locator(".field-error").first.inner_text() == "Required."
     page.screenshot(path=str(artifacts / "budget-config-en-1280.png"), full_page=True)
     assert errors == []
