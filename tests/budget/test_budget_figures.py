@@ -127,7 +127,10 @@ def test_the_sweep_heatmap_holds_the_sweep_values(world: World) -> None:
     assert heat["type"] == "heatmap"
     assert heat["x"] == [c["RWA"] for c in sweep["speeds_rpm"]]
     limits = np.array([m["limit"] for m in result["summary"]["metrics"]])
-    np.testing.assert_allclose(np.array(heat["z"]).T, np.array(sweep["values"]) / limits, rtol=1e-12)
+    np.testing.assert_allclose(
+        np.array(heat["z"]).T, np.log10(np.array(sweep["values"]) / limits), rtol=1e-12
+    )
+    assert heat["zmid"] == 0.0
     assert "[1]" in heat["colorbar"]["title"]["text"]
 
 

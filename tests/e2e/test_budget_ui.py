@@ -80,6 +80,21 @@ def test_system_engineer_runs_the_failing_scenario_and_sees_the_allocation(  # t
     _shoot(page, artifacts, "ja-1280")
     page.get_by_test_id("language").select_option("en")
 
+    # the speed sweep: the heatmap of jitter against the wheel speed
+    run = page.get_by_test_id("budget-run")
+    scenario = run.get_by_label("Scenario")
+    value = scenario.evaluate(
+        "(s) => [...s.options].find(o => o.textContent.startsWith('wheel speed sweep')).value"
+    )
+    scenario.select_option(value)
+    page.get_by_test_id("budget-start").click()
+    page.wait_for_function(
+        "() => document.querySelector('[data-testid=budget-result] h2')?.textContent.includes('sweep')",
+        timeout=120_000,
+    )
+    wait_rendered(page, "budget-sweep-plot")
+    page.get_by_test_id("budget-sweep-plot").scroll_into_view_if_needed()
+    page.screenshot(path=str(artifacts / "budget-sweep-en-1280.png"), full_page=False)
     page.get_by_test_id("budget-config-link").click()
     page.get_by_test_id("budget-installations").wait_for()
     assert "RW1" in page.get_by_test_id("budget-installations").inner_text()

@@ -9,8 +9,9 @@
   the output as a horizontal line. The cumulative RMS is the unweighted one: it bounds every windowed
   metric from above, so a curve that stays below a limit meets it; a curve above it need not fail.
 * :func:`sweep_figure` — the metric values of a speed sweep as a heatmap: x the speed of the swept group
-  [rpm] (or the combination's index when several groups are swept), one row per requirement, colour the
-  value over its limit (dimensionless, 1 = at the limit); the value itself is in ``customdata``.
+  [rpm] (or the combination's index when several groups are swept), one row per requirement, colour
+  log₁₀(value / limit) on a diverging scale centred on 0 (at the limit; red above it, blue below), so a
+  dominating source does not flatten the speed dependence; the value itself is in ``customdata``.
 
 Inputs are plain arrays so the functions stay independent of the budget package; the route
 (``dmhub.budget.figures``) reads them from the result's HDF5 and summary.
@@ -31,7 +32,6 @@ from numpy.typing import NDArray
 
 from dmhub.figures.style import (
     ENVELOPE_COLOUR,
-    HEATMAP_COLOURSCALE,
     VERDICT_COLOURS,
     axis_name,
     axis_ref,
@@ -262,7 +262,8 @@ def sweep_figure(
         x = list(range(len(speeds_rpm)))
         x_title = axis_title("Speed combination (" + ", ".join(varying or groups) + ")", "index")
     limits = np.array([q.limit for q in metrics], dtype=np.float64)
-    ratio = v / limits[None, :]
+    with np.errstate(divide="ignore"):
+        level = np.log10(v / limits[None, :])  # a zero value is -inf: serialised as a gap (null)
     value_text = [[f"{v[c, j]:.3g} {q.unit}" for c in range(v.shape[0])] for j, q in enumerate(metrics)]
     speeds_text = [", ".join(f"{g} {c[g]:g} rpm" for g in groups) for c in speeds_rpm]
     fig = rows_figure(1)
@@ -270,14 +271,15 @@ def sweep_figure(
         go.Heatmap(
             x=x,
             y=[q.label for q in metrics],
-            z=ratio.T,
-            colorscale=HEATMAP_COLOURSCALE,
-            zmin=0.0,
-            colorbar={"title": {"text": axis_title("Metric / limit", "1")}},
+            z=level.T,
+            colorscale="RdBu",
+            reversescale=True,
+            zmid=0.0,
+            colorbar={"title": {"text": axis_title("log₁₀(metric / limit)", "1")}},
             customdata=[
                 [[value_text[j][c], speeds_text[c]] for c in range(v.shape[0])] for j in range(len(metrics))
             ],
-            hovertemplate="%{y}<br>%{customdata[1]}<br>%{customdata[0]} (%{z:.2f} × limit)<extra></extra>",
+            hovertemplate="%{y}<br>%{customdata[1]}<br>%{customdata[0]} (log₁₀ of value / limit: %{z:.2f})<extra></extra>",
             meta={"role": "sweep"},
         )
     )
