@@ -380,7 +380,7 @@ export function ContributionTable({ summary }: { summary: BudgetSummary }) {
             <td>{c.output}</td>
             <td>{t(`budget.metric.${c.metric}` as MessageKey)}</td>
             <td className="num">{formatQuantity(c.sigma, unitOf(summary, c.output), locale, { digits: 4 })}</td>
-            <td className="num">{formatNumber(100 * c.share, locale, { digits: 3 })} %</td>
+            <td className="num">{formatNumber(100 * c.share, locale, { digits: 4 })} %</td>
           </tr>
         ))}
       </tbody>
