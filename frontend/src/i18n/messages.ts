@@ -6,6 +6,7 @@
 import { analysisEn, analysisJa } from "../features/analysis/messages";
 import { modelEn, modelJa } from "../features/models/messages";
 import { complianceEn, complianceJa } from "../features/compliance/messages";
+import { budgetEn, budgetJa } from "../features/budget/messages";
 import { uploadEn, uploadJa } from "../features/upload/messages";
 import { plotToolsEn, plotToolsJa } from "../plots/messages";
 import { reviewEn, reviewJa } from "../features/reviews/messages";
@@ -357,6 +358,7 @@ export const en = {
   ...analysisEn,
   ...modelEn,
   ...complianceEn,
+  ...budgetEn,
   ...uploadEn,
   ...plotToolsEn,
   ...reviewEn,
@@ -712,6 +714,7 @@ export const ja: Record<MessageKey, string> = {
   ...analysisJa,
   ...modelJa,
   ...complianceJa,
+  ...budgetJa,
   ...uploadJa,
   ...plotToolsJa,
   ...reviewJa,
