@@ -39,12 +39,49 @@ def test_a_figure_revalidates_with_304_and_its_etag_names_parameters_and_languag
     other_points = c.get(url(world, spectrum["id"]), params={"max_points": 600})
     other_quantity = c.get(url(world, spectrum["id"]), params={"max_points": 500, "quantity": "amplitude"})
     other_language = c.get(
+        url(world, spectrum["id"]), params={"max_points": 500}, headers={"Accept-Language": "ja-JP,ja;q=0.9"}
+    )
+    # a language the server does not have is English: the same figure, the same tag
+    unknown_language = c.get(
         url(world, spectrum["id"]), params={"max_points": 500}, headers={"Accept-Language": "de-DE,de;q=0.9"}
     )
+    assert unknown_language.headers["etag"] == tag
     tags = {tag, other_points.headers["etag"], other_quantity.headers["etag"], other_language.headers["etag"]}
     assert len(tags) == 4
     stale = c.get(url(world, spectrum["id"]), params={"max_points": 600}, headers={"If-None-Match": tag})
     assert stale.status_code == 200 and stale.json()["data"]
+
+
+def test_a_figure_is_drawn_in_the_language_asked_for(world: World, spectrum: dict[str, Any]) -> None:
+    c = world.a
+    path = url(world, spectrum["id"])
+    en = c.get(path, params={"max_points": 400}).json()
+    by_header = c.get(path, params={"max_points": 400}, headers={"Accept-Language": "ja"})
+    by_param = c.get(path, params={"max_points": 400, "lang": "ja"}, headers={"Accept-Language": "en"})
+    assert by_header.status_code == by_param.status_code == 200
+    assert by_header.json() == by_param.json()
+    assert (
+        by_param.headers["etag"]
+        == by_header.headers["etag"]
+        != c.get(path, params={"max_points": 400}).headers["etag"]
+    )
+    ja = by_param.json()
+
+    def titles(fig: dict[str, Any]) -> set[str]:
+        return {
+            v["title"]["text"] for k, v in fig["layout"].items() if k.startswith("xaxis") and v.get("title")
+        }
+
+    assert (
+        "Frequency [Hz]" in titles(en) and "周波数 [Hz]" in titles(ja) and "Frequency [Hz]" not in titles(ja)
+    )
+    assert ja["layout"]["meta"]["language"] == "ja" and ja["data"][0]["x"] == en["data"][0]["x"]
+    forced = c.get(path, params={"max_points": 400, "lang": "en"}, headers={"Accept-Language": "ja"})
+    assert forced.json() == en
+    for bad in ("de", "japanese", ""):
+        refused = c.get(path, params={"lang": bad})
+        assert refused.status_code == 422, (bad, refused.text)
+        assert refused.json()["errors"][0]["loc"] == ["query", "lang"]
 
 
 def test_a_figure_is_served_from_the_cache_and_the_cache_is_bounded(

@@ -19,11 +19,12 @@ from dmhub.core.http_cache import (
     cached_json,
     etag_matches,
     not_modified,
-    request_language,
     strong_etag,
 )
+from dmhub.core.i18n import LangQuery, language_of
 from dmhub.core.paging import PageDep
 from dmhub.equipment.schemas import EquipmentKind
+from dmhub.figures.localize import localize_figure
 from dmhub.jobs.results import list_rows
 from dmhub.measurements.schemas import Method
 
@@ -174,6 +175,7 @@ def analyses_figure(
             "with a fitted mode)",
         ),
     ] = None,
+    lang: LangQuery = None,
 ) -> dict[str, object]:
     """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
     (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``. With
@@ -206,6 +208,8 @@ def analyses_figure(
     if analysis.kind == "statistics" and view in (None, "series"):
         samples = statistics_series(session=session, blobs=blobs, analysis=analysis, access=access)
 
+    language = language_of(request.headers, lang)
+
     def build() -> dict[str, object]:
         result = service.result_data(blobs=blobs, analysis=analysis)
         if channel is not None:
@@ -227,7 +231,7 @@ def analyses_figure(
                 )
             span = (lo, hi)
         try:
-            return figure_for(
+            figure = figure_for(
                 result,
                 analysis_id=str(analysis.id),
                 quantity=quantity,
@@ -240,6 +244,7 @@ def analyses_figure(
                 samples=samples,
                 fitted_modes=fitted,
             )
+            return localize_figure(figure, language)
         except FigureQueryError as exc:
             loc = ["query", exc.parameter] if exc.parameter != "kind" else ["path", "analysis_id"]
             raise ProblemError(422, str(exc), errors=[{"loc": loc, "msg": str(exc)}]) from None
@@ -256,7 +261,7 @@ def analyses_figure(
             __version__,
             str(analysis.id),
             analysis.result_sha256,
-            request_language(request.headers),
+            language,
             *(
                 f"{name}={value!r}"
                 for name, value in (

@@ -10,7 +10,7 @@ import math
 import uuid
 from typing import Annotated, Literal
 
-from fastapi import APIRouter, Query, Response
+from fastapi import APIRouter, Query, Request, Response
 
 from dmhub.compliance import results, service
 from dmhub.compliance.dependencies import ComplianceReader, ReadableResult
@@ -24,6 +24,7 @@ from dmhub.compliance.schemas import (
 from dmhub.core.bounds import MAX_FREQUENCY_HZ
 from dmhub.core.deps import BlobStoreDep, SessionDep
 from dmhub.core.errors import ProblemError
+from dmhub.core.i18n import LangQuery, language_of
 from dmhub.core.paging import PageDep
 from dmhub.figures import (
     ComplianceAxis,
@@ -33,6 +34,7 @@ from dmhub.figures import (
     margin_vs_speed_figure,
     to_json_dict,
 )
+from dmhub.figures.localize import localize_figure
 from dmhub.science.envelope import Requirement
 from dmhub.science.units import RPM_PER_RAD_S
 
@@ -184,11 +186,13 @@ def compliance_speed_sweep(
 
 @router.get("/compliance/{compliance_id}/speed-figure")
 def compliance_speed_figure(
+    request: Request,
     row: ReadableResult,
     blobs: BlobStoreDep,
     line: Annotated[
         str | None, Query(max_length=128, description="the envelope line (default the first)")
     ] = None,
+    lang: LangQuery = None,
 ) -> dict[str, object]:
     """Margin against speed of one envelope line (plotly ``{"data", "layout"}``): the smallest margin over
     the axes at each speed of the grid, each axis dotted, the line / breakpoint crossings marked, the worst
@@ -205,7 +209,7 @@ def compliance_speed_figure(
             title=f"{requirement_name}: judged at one speed (no speed range)",
         )
         fig.update_layout(meta={**fig.layout.meta, "has_sweep": False, "compliance_id": str(row.id)})
-        return to_json_dict(fig)
+        return localize_figure(to_json_dict(fig), language_of(request.headers, lang))
     sw = stored[chosen]
     s = sw.summary
     worst = (
@@ -227,11 +231,12 @@ def compliance_speed_figure(
         title=f"{requirement_name} — {chosen}: margin against speed ({s['verdict'].upper().replace('_', ' ')})",
         extra_meta={"compliance_id": str(row.id), "line": chosen, "has_sweep": True, "grid": s.get("grid")},
     )
-    return to_json_dict(fig)
+    return localize_figure(to_json_dict(fig), language_of(request.headers, lang))
 
 
 @router.get("/compliance/{compliance_id}/figure")
 def compliance_figure_get(
+    request: Request,
     row: ReadableResult,
     blobs: BlobStoreDep,
     line: Annotated[
@@ -240,6 +245,7 @@ def compliance_figure_get(
     max_points: Annotated[int, Query(ge=16, le=20000)] = 2000,
     f_min_hz: Annotated[float | None, Query(gt=0, le=MAX_FREQUENCY_HZ)] = None,
     f_max_hz: Annotated[float | None, Query(gt=0, le=MAX_FREQUENCY_HZ)] = None,
+    lang: LangQuery = None,
 ) -> dict[str, object]:
     """The compliance figure of one envelope line (plotly ``{"data", "layout"}``): per axis the measured
     value against the requirement, exceeding ranges red, not-assessable bins grey, a PASS / FAIL badge and
@@ -306,4 +312,4 @@ def compliance_figure_get(
         title=title,
         extra_meta={"compliance_id": str(row.id), "line": chosen, "subject": subject},
     )
-    return to_json_dict(fig)
+    return localize_figure(to_json_dict(fig), language_of(request.headers, lang))

@@ -42,7 +42,6 @@ IMMUTABLE = "public, max-age=31536000, immutable"
 REVALIDATE = "private, no-cache"
 GZIP_LEVEL = 6  # ≈ the size of level 9 at a third of its CPU on figure JSON
 COMPRESSIBLE_SUFFIXES = (".js", ".mjs", ".css", ".svg", ".json", ".map", ".html", ".txt", ".wasm")
-LANGUAGE_MAX = 16
 #: Not compressed: event streams and already-compressed or binary bodies (the default list of Starlette),
 #: and the binary downloads of this service — HDF5 and MAT files of float arrays gain little from gzip
 #: and can be hundreds of MB (a recording), PDFs are compressed inside.
@@ -88,14 +87,6 @@ def accepts_gzip(headers: Headers) -> bool:
             except ValueError:
                 return True
     return False
-
-
-def request_language(headers: Headers) -> str:
-    """The first language of ``Accept-Language`` (``"en"`` without one), as a cache-key part: the
-    figures' text is English today, but a figure keyed without the language would serve one
-    translation to every reader once they are localised."""
-    first = headers.get("accept-language", "").split(",")[0].split(";")[0].strip().lower()
-    return first[:LANGUAGE_MAX] if first and first.replace("-", "").isalnum() else "en"
 
 
 def not_modified(etag: str, cache_control: str, vary: str = "Accept-Encoding") -> Response:

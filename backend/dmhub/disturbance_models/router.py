@@ -15,6 +15,7 @@ from dmhub.core.bounds import MAX_FREQUENCY_HZ, MAX_SPEED_RPM
 from dmhub.core.deps import BlobStoreDep, SessionDep
 from dmhub.core.errors import ProblemError
 from dmhub.core.http import content_disposition, etag
+from dmhub.core.i18n import LangQuery, language_of
 from dmhub.core.paging import PageDep
 from dmhub.disturbance_models import building, document, figures, nastran, service, variation
 from dmhub.disturbance_models.dependencies import (
@@ -48,6 +49,7 @@ from dmhub.disturbance_models.schemas import (
 )
 from dmhub.equipment.dependencies import EditableEquipment
 from dmhub.equipment.models import Equipment
+from dmhub.figures.localize import localize_figure
 from dmhub.science.representations import SpeedSpectrum
 from dmhub.science.units import RAD_S_PER_RPM
 
@@ -284,6 +286,7 @@ def models_versions_time_series(
 
 @router.get("/models/{model_id}/versions/{version_id}/time-series/figure")
 def models_versions_time_series_figure(
+    request: Request,
     version: ReadableVersion,
     session: SessionDep,
     fs_hz: FsQuery,
@@ -294,6 +297,7 @@ def models_versions_time_series_figure(
     max_points: Annotated[
         int, Query(ge=2, le=20000, description="at most this many points per axis (min/max envelope)")
     ] = 4000,
+    lang: LangQuery = None,
 ) -> dict[str, object]:
     """The version evaluated like ``…/time-series`` as the standard time-series figure
     (:func:`dmhub.figures.timeseries_figure`): one row per unit (forces in N together, torques in N m
@@ -306,16 +310,18 @@ def models_versions_time_series_figure(
         version, fs_hz=fs_hz, duration_s=duration_s, phase_seed=phase_seed, speed_rpm=speed_rpm, axes=axis
     )
     phases = "the model's phases" if phase_seed is None else f"random phases, seed {phase_seed}"
-    return figures.time_series_figure(
+    figure = figures.time_series_figure(
         evaluation,
         title=f"{model.name} v{version.number} — time series at {fs_hz:g} Hz, {phases}",
         max_points=max_points,
         extra_meta={"version_id": str(version.id), "phase_seed": phase_seed, "speed_rpm": speed_rpm},
     )
+    return localize_figure(figure, language_of(request.headers, lang))
 
 
 @router.get("/models/{model_id}/versions/{version_id}/figure")
 def models_versions_figure(
+    request: Request,
     version: ReadableVersion,
     session: SessionDep,
     access: ModelReader,
@@ -331,6 +337,7 @@ def models_versions_figure(
         uuid.UUID | None, Query(description="draw this requirement set's envelopes (same quantity) too")
     ] = None,
     max_points: Annotated[int, Query(ge=16, le=20000)] = 2000,
+    lang: LangQuery = None,
 ) -> dict[str, object]:
     """The version evaluated like ``…/spectrum`` as the standard plotly figure: a spectrum per axis (one
     row each) or a stem plot of the lines, optionally with a requirement set's envelope lines."""
@@ -356,11 +363,13 @@ def models_versions_figure(
             )
         envelopes = figures.envelopes_of(lines, [a.axis for a in evaluation.axes], quantity)
     title = f"{model.name} v{version.number}"
-    return figures.version_figure(evaluation, title=title, envelopes=envelopes, max_points=max_points)
+    figure = figures.version_figure(evaluation, title=title, envelopes=envelopes, max_points=max_points)
+    return localize_figure(figure, language_of(request.headers, lang))
 
 
 @router.get("/models/{model_id}/versions/{version_id}/speed-figure")
 def models_versions_speed_figure(
+    request: Request,
     version: ReadableVersion,
     session: SessionDep,
     axis: Annotated[
@@ -370,6 +379,7 @@ def models_versions_speed_figure(
         Literal["db", "linear"], Query(description="colour as dB (10·log10 PSD, 20·log10 rms) or linear")
     ] = "db",
     max_bins: Annotated[int, Query(ge=16, le=8192, description="frequency columns at most")] = 1024,
+    lang: LangQuery = None,
 ) -> dict[str, object]:
     """The spectra a speed spectrum stores, one per measured speed, as the standard waterfall heatmap
     (frequency [Hz] across, speed [rpm] up, colour the model's PSD or narrowband RMS): the measurements
@@ -378,20 +388,25 @@ def models_versions_speed_figure(
     model = service.get_model(session=session, model_id=version.model_id)
     assert model is not None
     reps = service.representations_of(version)
+    language = language_of(request.headers, lang)
     if axis is None and not any(isinstance(r, SpeedSpectrum) for r in reps):
-        return figures.no_speed_spectrum_figure(
-            title=f"{model.name} v{version.number}",
-            axes=[f"{r.axis} ({r.kind})" for r in reps],
-            extra_meta={"version_id": str(version.id)},
+        return localize_figure(
+            figures.no_speed_spectrum_figure(
+                title=f"{model.name} v{version.number}",
+                axes=[f"{r.axis} ({r.kind})" for r in reps],
+                extra_meta={"version_id": str(version.id)},
+            ),
+            language,
         )
     rep = service.speed_spectrum_of(version, axis)
-    return figures.speed_spectrum_figure(
+    figure = figures.speed_spectrum_figure(
         rep,
         title=f"{model.name} v{version.number} — {rep.axis} per speed",
         colour_scale=colour_scale,
         max_bins=max_bins,
         extra_meta={"version_id": str(version.id)},
     )
+    return localize_figure(figure, language)
 
 
 def _filename(model: str, number: int, suffix: str) -> str:

@@ -22,10 +22,12 @@ from dmhub.analyses.download import data_response
 from dmhub.core.bounds import MAX_SPEED_RPM
 from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
 from dmhub.core.errors import NotFound, ProblemError
+from dmhub.core.i18n import LangQuery, language_of
 from dmhub.core.openapi import problem_responses
 from dmhub.core.paging import PageDep
 from dmhub.equipment.dependencies import ReadableEquipment
 from dmhub.equipment.models import Equipment
+from dmhub.figures.localize import localize_figure
 from dmhub.jobs.results import list_rows
 from dmhub.measurements.dependencies import visible_recording, visible_run
 from dmhub.measurements.models import Recording
@@ -179,6 +181,7 @@ def dynamics_results_data(
 
 @router.get("/dynamics/results/{dynamics_result_id}/figure")
 def dynamics_results_figure(
+    request: Request,
     result: ReadableResult,
     blobs: BlobStoreDep,
     component: Annotated[
@@ -199,17 +202,19 @@ def dynamics_results_figure(
     max_points: Annotated[
         int, Query(ge=16, le=200000, description="dynamics_evaluate: points per trace at most")
     ] = 4000,
+    lang: LangQuery = None,
 ) -> dict[str, object]:
     """The plotly figure: the E_s heatmap per β with the validity contour (gyro_validity), the fitted
     amplitudes against speed with the C·Ω² curves of one component (wheel_fit), or the evaluated time series
     (min/max envelope), spectrum (per-bucket maxima) or lines (dynamics_evaluate)."""
     try:
-        return service.result_figure(
+        figure = service.result_figure(
             blobs=blobs, result=result, component=component, view=view, max_points=max_points
         )
     except ValueError as exc:
         loc = "view" if str(exc).startswith("view") else "component"
         raise ProblemError(422, str(exc), errors=[{"loc": ["query", loc], "msg": str(exc)}]) from None
+    return localize_figure(figure, language_of(request.headers, lang))
 
 
 @router.get("/dynamics/results/{dynamics_result_id}/lines")

@@ -14,9 +14,11 @@ from starlette.responses import FileResponse, JSONResponse, Response
 from dmhub.audit import service as audit
 from dmhub.core.deps import BlobStoreDep, DatabaseDep, SessionDep, SettingsDep
 from dmhub.core.errors import ProblemError, problem_response
+from dmhub.core.i18n import LangQuery, language_of
 from dmhub.core.openapi import problem_responses
 from dmhub.core.paging import PageDep, paginate
 from dmhub.equipment.dependencies import EditableEquipment, ReadableEquipment
+from dmhub.figures.localize import localize_figure
 from dmhub.measurements import receiving, schemas, service, uploads
 from dmhub.measurements import spectra as measured_spectra
 from dmhub.measurements.dependencies import (
@@ -445,6 +447,7 @@ def recordings_preview(
 
 @router.get("/recordings/{recording_id}/figure")
 def recordings_figure(
+    request: Request,
     recording: ReadableRecording,
     blobs: BlobStoreDep,
     channel: Annotated[
@@ -459,12 +462,13 @@ def recordings_figure(
     max_points: Annotated[
         int, Query(ge=2, le=20000, description="at most this many points per channel")
     ] = 2000,
+    lang: LangQuery = None,
 ) -> dict[str, object]:
     """The standard time-series figure of a window (``{"data": [...], "layout": {...}}`` for
     ``Plotly.react``): min/max envelopes decimated on the server so no peak is lost, one row per unit,
     time [s] and the channels' SI units on the axes. A viewer zooms by asking again for the new window."""
     measured_spectra.require_time_series(recording, "the time-series figure")
-    return service.figure(
+    figure = service.figure(
         recording=recording,
         blobs=blobs,
         channels=channel,
@@ -472,6 +476,7 @@ def recordings_figure(
         t_end_s=t_end_s,
         max_points=max_points,
     )
+    return localize_figure(figure, language_of(request.headers, lang))
 
 
 __all__ = ["Recording", "router"]

@@ -7,11 +7,12 @@ from __future__ import annotations
 import uuid
 from typing import Annotated, Any
 
-from fastapi import APIRouter, Query
+from fastapi import APIRouter, Query, Request
 
 from dmhub.core.bounds import MAX_FREQUENCY_HZ
 from dmhub.core.deps import SessionDep
 from dmhub.core.errors import ProblemError
+from dmhub.core.i18n import LangQuery, language_of
 from dmhub.core.paging import PageDep
 from dmhub.disturbance_models import lifecycle
 from dmhub.disturbance_models import service as models_service
@@ -28,6 +29,7 @@ from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.disturbance_models.schemas import RequirementItem, VersionRead
 from dmhub.equipment.dependencies import ReadableEquipment
 from dmhub.figures.diff import AxisPair, VersionAxis, as_version_axis, version_diff_figure
+from dmhub.figures.localize import localize_figure
 from dmhub.figures.serialize import to_json_dict
 from dmhub.reviews import comments, diff, service
 from dmhub.reviews.dependencies import ReviewReader, ReviewWriter, WritableComment
@@ -353,6 +355,7 @@ def _overlay_axis(
 
 @router.get(f"{VERSION}/diff/figure")
 def reviews_diff_figure(
+    request: Request,
     version: ReadableVersion,
     access: ModelReader,
     session: SessionDep,
@@ -364,6 +367,7 @@ def reviews_diff_figure(
     ] = 1.0,
     speed_rpm: SpeedQuery = None,
     max_points: Annotated[int, Query(ge=16, le=20000)] = 2000,
+    lang: LangQuery = None,
 ) -> dict[str, object]:
     """Both versions overlaid, one row per axis: line tables as stems (rms), continuous spectra as the
     narrowband RMS per bin of ``delta_f_hz`` — the older version grey, the newer in colour. Axes that
@@ -413,4 +417,4 @@ def reviews_diff_figure(
             "not_drawn": skipped,
         },
     )
-    return to_json_dict(fig)
+    return localize_figure(to_json_dict(fig), language_of(request.headers, lang))
