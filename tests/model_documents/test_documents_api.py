@@ -320,6 +320,32 @@ def test_figures_are_placed_for_the_ui(rendered: dict[str, Any]) -> None:
     )
 
 
+def test_the_document_is_rendered_in_the_readers_language(world: World, rendered: dict[str, Any]) -> None:
+    """Issue #19 item 6: the generated headings, table headings and figures in Japanese; the user's own
+    text as written; no JSON dump anywhere (the build's parameters are a table)."""
+    url = rendered["url"]
+    ja = world.reviewer.get(f"{url}/document/render", params={"lang": "ja"})
+    by_header = world.reviewer.get(f"{url}/document/render", headers={"Accept-Language": "ja-JP,ja;q=0.9"})
+    assert ja.status_code == by_header.status_code == 200, ja.text
+    html = ja.json()["html"]
+    for title in ("① 機器の概要", "② 対応する要求項目", "③ 項目ごとの表現", "④ モデルの使い方"):
+        assert f"<h2>{title}</h2>" in html
+    assert "Device overview" not in html and "<th>パラメータ</th><th>値</th><th>単位</th>" in html
+    assert "擾乱モデル説明書（§9.1 B）" in html and "<td>回転数範囲</td>" in html
+    assert "&lt;script&gt;alert(&quot;x&quot;)&lt;/script&gt;" in html  # the supplier's text as written
+    assert by_header.json()["html"] == html
+    fig = ja.json()["figures"]["fig-1"]
+    titles = [
+        str(v.get("title", {}).get("text", "")) for k, v in fig["layout"].items() if k.startswith("xaxis")
+    ]
+    assert any("周波数 [Hz]" in t for t in titles) and not any("Frequency" in t for t in titles)
+    page = world.reviewer.get(f"{url}/document/render", params={"format": "html", "lang": "ja"}).text
+    assert '<html lang="ja">' in page and "<h2>① 機器の概要</h2>" in page
+    for text in (html, rendered["json"]["html"]):
+        assert "dmhub-json" not in text and '{"' not in text
+    assert world.reviewer.get(f"{url}/document/render", params={"lang": "fr"}).status_code == 422
+
+
 def test_the_standalone_page_works_offline(rendered: dict[str, Any]) -> None:
     page = rendered["page"]
     assert page.startswith("<!DOCTYPE html>")

@@ -58,6 +58,7 @@ import re
 import secrets
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from datetime import UTC, datetime
 from typing import Any
 
 from markdown_it import MarkdownIt
@@ -67,19 +68,20 @@ from sqlalchemy.orm import Session
 from dmhub.compliance.models import ComplianceResult
 from dmhub.compliance.service import table_rows
 from dmhub.core.errors import ProblemError
+from dmhub.core.i18n import DEFAULT_LANGUAGE, message
 from dmhub.core.security_headers import sandboxed_document_csp, script_hash
 from dmhub.disturbance_models import figures as version_figures
 from dmhub.disturbance_models import service as model_service
 from dmhub.disturbance_models.document import CSV_COLUMNS
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.equipment.models import Equipment
+from dmhub.figures.localize import localize_figure
 from dmhub.figures.style import PLOTLY_CONFIG
 from dmhub.model_documents.models import ModelAttachment
 from dmhub.model_documents.service import (
     KIND_NAMES,
     NO_UNIT,
     PURE_NUMBER,
-    SECTION_TITLES,
     SECTIONS,
     EffectiveDocument,
     effective,
@@ -138,6 +140,37 @@ def _num(value: Any) -> str:
     return _e(value)
 
 
+def _when(value: datetime | None) -> str:
+    """A time as people read it (``2026-12-25 12:18 UTC``), not ISO 8601 with seconds and offset."""
+    if value is None:
+        return "—"
+    return value.astimezone(UTC).strftime("%Y-%m-%d %H:%M UTC")
+
+
+def _setting_rows(value: Any, prefix: str = "") -> list[list[str]]:
+    """A nested mapping as rows of (setting, value): ``window`` → ``hann``, ``band_hz`` → ``[1, 500]``;
+    nested keys are joined with " › " so nothing is shown as JSON."""
+    rows: list[list[str]] = []
+    if isinstance(value, Mapping):
+        for key in sorted(value, key=str):
+            name = f"{prefix} › {key}" if prefix else str(key)
+            child = value[key]
+            if isinstance(child, Mapping) and child:
+                rows.extend(_setting_rows(child, name))
+            else:
+                rows.append([_e(name), _setting_value(child)])
+    return rows
+
+
+def _setting_value(value: Any) -> str:
+    if isinstance(value, Mapping):
+        return "—" if not value else "; ".join(f"{_e(k)} = {_setting_value(v)}" for k, v in value.items())
+    if isinstance(value, (list, tuple)):
+        shown = ", ".join(_setting_value(v) for v in value[:20])
+        return f"{shown}{', …' if len(value) > 20 else ''}" if value else "—"
+    return _num(value)
+
+
 def _unit_label(unit: str) -> str:
     return "" if unit in ("", NO_UNIT, PURE_NUMBER) else f" [{_e(unit)}]"
 
@@ -153,6 +186,7 @@ class RenderInput:
     document: EffectiveDocument
     compliance: list[Any] = field(default_factory=list)  # ComplianceResult rows, newest per requirement
     attachments: list[ModelAttachment] = field(default_factory=list)
+    lang: str = DEFAULT_LANGUAGE  # the headings' and figures' language (core/i18n.py)
 
 
 def latest_compliance(session: Session, version: ModelVersion) -> list[Any]:
@@ -309,7 +343,7 @@ def _scalar_value(name: str, value: Any) -> str:
         shown = ", ".join(_num(v) for v in value[:20])
         return f"[{shown}{', …' if len(value) > 20 else ''}]"
     if isinstance(value, Mapping):
-        return f"<code>{_e(json.dumps(value, ensure_ascii=False)[:400])}</code>"
+        return _setting_value(value)
     return _num(value)
 
 
@@ -320,7 +354,7 @@ def _list_columns(rep: Mapping[str, Any]) -> list[str]:
     return [f for _, f in CSV_COLUMNS[kind] if isinstance(rep.get(f), list) and rep.get(f)]
 
 
-def parameters_html(version: ModelVersion) -> str:
+def parameters_html(version: ModelVersion, lang: str = DEFAULT_LANGUAGE) -> str:
     parts = []
     for rep in version.representations:
         kind = str(rep.get("kind"))
@@ -336,7 +370,11 @@ def parameters_html(version: ModelVersion) -> str:
         block = [
             f'<h4 class="dmhub-axis">{_e(axis)} — {_e(KIND_NAMES.get(kind, kind))}'
             f"{f' [{_e(unit)}]' if unit else ''}</h4>",
-            _table(["Parameter", "Value", "Unit"], rows, "dmhub-scalars"),
+            _table(
+                [message(f"document.col.{c}", lang) for c in ("parameter", "value", "unit")],
+                rows,
+                "dmhub-scalars",
+            ),
         ]
         if columns:
             n = max(len(rep[c]) for c in columns)
@@ -359,7 +397,7 @@ def parameters_html(version: ModelVersion) -> str:
     return '<div class="dmhub-parameters">' + "".join(parts) + "</div>"
 
 
-def conditions_html(version: ModelVersion) -> str:
+def conditions_html(version: ModelVersion, lang: str = DEFAULT_LANGUAGE) -> str:
     c = version.conditions or {}
 
     def rng(lo: Any, hi: Any) -> str:
@@ -371,24 +409,30 @@ def conditions_html(version: ModelVersion) -> str:
 
     rows = [
         [
-            "Speed range",
+            message("document.cond.speed", lang),
             "<code>speed_min_rpm</code>, <code>speed_max_rpm</code>",
             rng(c.get("speed_min_rpm"), c.get("speed_max_rpm")),
             "rpm",
         ],
-        ["Operating mode", "<code>mode</code>", _e(c.get("mode") or "not stated"), NO_UNIT],
         [
-            "Temperature range",
+            message("document.cond.mode", lang),
+            "<code>mode</code>",
+            _e(c.get("mode") or "not stated"),
+            NO_UNIT,
+        ],
+        [
+            message("document.cond.temperature", lang),
             "<code>temperature_min_c</code>, <code>temperature_max_c</code>",
             rng(c.get("temperature_min_c"), c.get("temperature_max_c")),
             "°C",
         ],
-        ["Notes", "<code>notes</code>", _e(c.get("notes") or "—"), NO_UNIT],
+        [message("document.cond.notes", lang), "<code>notes</code>", _e(c.get("notes") or "—"), NO_UNIT],
     ]
-    return _table(["Condition of use", "Field", "Value", "Unit"], rows, "dmhub-conditions")
+    headers = [message(f"document.col.{c}", lang) for c in ("condition", "field", "value", "unit")]
+    return _table(headers, rows, "dmhub-conditions")
 
 
-def fields_html(doc: EffectiveDocument) -> str:
+def fields_html(doc: EffectiveDocument, lang: str = DEFAULT_LANGUAGE) -> str:
     rows = []
     for f in doc.fields:
         definition = f.get("definition") or ""
@@ -402,18 +446,22 @@ def fields_html(doc: EffectiveDocument) -> str:
         )
     if not rows:
         return '<p class="dmhub-note">No field definitions yet.</p>'
-    return _table(["Field of the electronic data", "Definition", "Unit"], rows, "dmhub-fields")
+    headers = [message(f"document.col.{c}", lang) for c in ("data_field", "definition", "unit")]
+    return _table(headers, rows, "dmhub-fields")
 
 
-def provenance_html(version: ModelVersion) -> str:
+def provenance_html(version: ModelVersion, lang: str = DEFAULT_LANGUAGE) -> str:
     p = version.provenance or {}
     rows = [
-        ["Made by", _e(p.get("method", "—"))],
-        ["Software", _e(version.software_version)],
-        ["Created", _e(version.created_at.isoformat(timespec="seconds") if version.created_at else "—")],
-        ["Content SHA-256", f'<code class="dmhub-hash">{_e(version.content_sha256)}</code>'],
+        [message("document.prov.made_by", lang), _e(p.get("method", "—"))],
+        [message("document.prov.software", lang), _e(version.software_version)],
+        [message("document.prov.created", lang), _e(_when(version.created_at))],
+        [
+            message("document.meta.sha256", lang),
+            f'<code class="dmhub-hash">{_e(version.content_sha256)}</code>',
+        ],
     ]
-    out = [_table(["Provenance", ""], rows, "dmhub-provenance")]
+    out = [_table([message("document.col.provenance", lang), ""], rows, "dmhub-provenance")]
     sources = p.get("sources") or []
     if sources:
         src_rows = [
@@ -426,17 +474,19 @@ def provenance_html(version: ModelVersion) -> str:
             for s in sources
             if isinstance(s, Mapping)
         ]
-        out.append(_table(["Source", "Analysis", "Id", "Content SHA-256"], src_rows, "dmhub-sources"))
+        headers = [message(f"document.col.{c}", lang) for c in ("source", "analysis", "id")]
+        out.append(_table([*headers, message("document.meta.sha256", lang)], src_rows, "dmhub-sources"))
     params = p.get("parameters")
     if params:
-        text = json.dumps(params, ensure_ascii=False, indent=1, sort_keys=True)
-        if len(text) > 4000:
-            text = text[:4000] + "\n…"
-        out.append(f'<pre class="dmhub-json">{_e(text)}</pre>')
+        # the build's parameters as a table of settings (nested keys joined), never a JSON dump
+        rows = _setting_rows(params if isinstance(params, Mapping) else {"parameters": params})
+        shown = rows[:MAX_TABLE_ROWS]
+        headers = [message("document.prov.parameters", lang), message("document.col.value", lang)]
+        out.append(_table(headers, shown, "dmhub-settings"))
     return "".join(out)
 
 
-def compliance_html(results: Sequence[Any]) -> str:
+def compliance_html(results: Sequence[Any], lang: str = DEFAULT_LANGUAGE) -> str:
     if not results:
         return '<p class="dmhub-note">No compliance check of this version has been run yet.</p>'
     out = []
@@ -469,7 +519,10 @@ def compliance_html(results: Sequence[Any]) -> str:
         out.append(
             head
             + _table(
-                ["Envelope", "Axis", "Verdict", "Worst margin [dB]", "at [Hz]", "Exceeding ranges"],
+                [
+                    message(f"document.col.{c}", lang)
+                    for c in ("envelope", "axis", "verdict", "worst_margin", "at_hz", "exceeding")
+                ],
                 rows,
                 "dmhub-compliance",
             )
@@ -497,11 +550,17 @@ class _Builder:
         fig = self._figure_cache[which]
         if isinstance(fig, str):
             return f'<p class="dmhub-note">{_e(fig)}</p>'
+        lang = self.inp.lang
         fig_id = f"fig-{len(self.figures) + 1}"
-        self.figures[fig_id] = fig
-        what = "Line spectrum" if which == "lines" else "Spectrum"
-        caption = (
-            f"Figure {len(self.figures)}. {what} of {self.inp.model.name} version {self.inp.version.number}"
+        self.figures[fig_id] = localize_figure(fig, lang)
+        what = message("document.figure.lines" if which == "lines" else "document.figure.spectrum", lang)
+        caption = message(
+            "document.figure_caption",
+            lang,
+            n=len(self.figures),
+            what=what,
+            model=self.inp.model.name,
+            version=self.inp.version.number,
         )
         self.captions[fig_id] = caption
         return (
@@ -512,15 +571,15 @@ class _Builder:
     def directive(self, name: str) -> str:
         inp = self.inp
         if name == "parameters":
-            return parameters_html(inp.version)
+            return parameters_html(inp.version, inp.lang)
         if name == "conditions":
-            return conditions_html(inp.version)
+            return conditions_html(inp.version, inp.lang)
         if name == "fields":
-            return fields_html(inp.document)
+            return fields_html(inp.document, inp.lang)
         if name == "provenance":
-            return provenance_html(inp.version)
+            return provenance_html(inp.version, inp.lang)
         if name == "compliance":
-            return compliance_html(inp.compliance)
+            return compliance_html(inp.compliance, inp.lang)
         if name.startswith("figure:"):
             return self.figure(name.split(":", 1)[1])
         return f'<p class="dmhub-missing">unknown directive {{{{{_e(name)}}}}}</p>'
@@ -556,28 +615,38 @@ class _Builder:
         equipment = " · ".join(
             _e(p) for p in (eq.name, eq.type_designation, eq.serial and f"S/N {eq.serial}", eq.build) if p
         )
+        lang = inp.lang
+
+        def t(key: str) -> str:
+            return _e(message(f"document.meta.{key}", lang))
+
         rows = [
-            ("Model", _e(m.name)),
-            ("Requirement item", _e(m.item.replace("_", " "))),
-            ("Version", f'{v.number} — <span class="dmhub-state">{_e(v.state.replace("_", " "))}</span>'),
-            ("Equipment", equipment),
-            ("Axes", _e(", ".join(str(r.get("axis")) for r in v.representations))),
-            ("Content SHA-256", f'<code class="dmhub-hash">{_e(v.content_sha256)}</code>'),
+            (t("model"), _e(m.name)),
+            (t("item"), _e(m.item.replace("_", " "))),
+            (t("version"), f'{v.number} — <span class="dmhub-state">{_e(v.state.replace("_", " "))}</span>'),
+            (t("equipment"), equipment),
+            (t("axes"), _e(", ".join(str(r.get("axis")) for r in v.representations))),
+            (t("sha256"), f'<code class="dmhub-hash">{_e(v.content_sha256)}</code>'),
         ]
         if inp.document.updated_at is not None:
-            rows.append(("Document saved", _e(inp.document.updated_at.isoformat(timespec="seconds"))))
+            rows.append((t("saved"), _e(_when(inp.document.updated_at))))
         elif not inp.document.stored:
-            rows.append(("Document", "not saved yet (proposal)"))
+            rows.append((t("document"), t("not_saved")))
         body = "".join(f"<tr><th>{k}</th><td>{val}</td></tr>" for k, val in rows)
-        title = inp.document.title or f"{m.name} — disturbance model description"
+        title = inp.document.title or message("document.default_title", lang, model=m.name)
         return (
-            f'<header class="dmhub-title-block"><p class="dmhub-kicker">Disturbance model description '
-            f'document (§9.1 B)</p><h1>{_e(title)}</h1><table class="dmhub-meta">{body}</table></header>'
+            f'<header class="dmhub-title-block"><p class="dmhub-kicker">{_e(message("document.kicker", lang))}'
+            f'</p><h1>{_e(title)}</h1><table class="dmhub-meta">{body}</table></header>'
         )
 
     def attachments(self) -> str:
         if not self.inp.attachments:
             return ""
+        lang = self.inp.lang
+        headers = [
+            *(message(f"document.col.{c}", lang) for c in ("file", "kind", "type", "bytes", "description")),
+            "SHA-256",
+        ]
         rows = [
             [
                 _e(a.filename),
@@ -590,8 +659,8 @@ class _Builder:
             for a in self.inp.attachments
         ]
         return (
-            '<section class="dmhub-section dmhub-attachments"><h2>Attachments</h2>'
-            + _table(["File", "Kind", "Type", "Bytes", "Description", "SHA-256"], rows)
+            f'<section class="dmhub-section dmhub-attachments"><h2>{_e(message("document.attachments", lang))}</h2>'
+            + _table(headers, rows)
             + "</section>"
         )
 
@@ -601,7 +670,8 @@ class _Builder:
             text = self.inp.document.sections.get(name, "")
             parts.append(
                 f'<section class="dmhub-section" data-section="{name}" id="section-{name}">'
-                f"<h2>{_e(SECTION_TITLES[name])}</h2>{self.markdown(text)}</section>"
+                f"<h2>{_e(message(f'document.section.{name}', self.inp.lang))}</h2>"
+                f"{self.markdown(text)}</section>"
             )
         parts.append(self.attachments())
         return '<article class="dmhub-document">' + "".join(parts) + "</article>"
@@ -682,7 +752,7 @@ html { font-size: 9.5pt; }
 def _page(inp: RenderInput, body: str, css: str, head_extra: str = "", tail: str = "") -> str:
     title = inp.document.title or inp.model.name
     return (
-        '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
+        f'<!DOCTYPE html>\n<html lang="{_e(inp.lang)}"><head><meta charset="utf-8">'
         f"<title>{_e(title)} — v{inp.version.number}</title>"
         f"<style>{_BASE_CSS}{css}</style>{head_extra}</head><body>{body}{tail}</body></html>"
     )

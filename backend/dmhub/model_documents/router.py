@@ -22,6 +22,7 @@ from dmhub.auth.roles import Permission
 from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
 from dmhub.core.errors import ProblemError
 from dmhub.core.http import content_disposition
+from dmhub.core.i18n import LangQuery, language_of
 from dmhub.core.openapi import problem_responses
 from dmhub.core.paging import PageDep
 from dmhub.core.security_headers import ATTACHMENT_CSP
@@ -143,18 +144,21 @@ def documents_update(
     },
 )
 def documents_render(
+    request: Request,
     found: ReadableDocumentVersion,
     session: SessionDep,
     format: Annotated[
         Literal["json", "html", "pdf"],
         Query(description="json (fragment + figures, for the UI), html (standalone page) or pdf"),
     ] = "json",
+    lang: LangQuery = None,
 ) -> Any:
     """The document rendered with its directives expanded: the parameter, condition, field, provenance and
     compliance tables and the version's figures. PDF: A4 via WeasyPrint with vector (SVG) figures; takes
     a few seconds (Chromium renders the figures)."""
     version, model = found
     inp = render.load(session, version)
+    inp.lang = language_of(request.headers, lang)  # headings, tables and figures in the reader's language
     if format == "json":
         return RenderedDocument.model_validate(render.render_json(inp))
     stem = "".join(c if c.isalnum() or c in "-_." else "_" for c in model.name).strip("_") or "model"
