@@ -14009,6 +14009,8 @@ export interface operations {
                 t_end_s?: number | null;
                 /** @description at most this many points per channel */
                 max_points?: number;
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {
@@ -15237,6 +15239,8 @@ export interface operations {
                 wheel_fit_id?: string | null;
                 /** @description which fitted component's modes (default the waterfall's channel, else the first with a fitted mode) */
                 wheel_fit_component?: string | null;
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {
@@ -16312,6 +16316,8 @@ export interface operations {
                 view?: ("time_series" | "spectrum" | "lines" | "amplitude" | "amplification") | null;
                 /** @description dynamics_evaluate: points per trace at most */
                 max_points?: number;
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {
@@ -17851,6 +17857,8 @@ export interface operations {
                 axis?: string[] | null;
                 /** @description at most this many points per axis (min/max envelope) */
                 max_points?: number;
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {
@@ -17933,6 +17941,8 @@ export interface operations {
                 /** @description draw this requirement set's envelopes (same quantity) too */
                 requirement_set_id?: string | null;
                 max_points?: number;
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {
@@ -18011,6 +18021,8 @@ export interface operations {
                 colour_scale?: "db" | "linear";
                 /** @description frequency columns at most */
                 max_bins?: number;
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {
@@ -18467,6 +18479,8 @@ export interface operations {
             query?: {
                 /** @description json (fragment + figures, for the UI), html (standalone page) or pdf */
                 format?: "json" | "html" | "pdf";
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {
@@ -19712,6 +19726,8 @@ export interface operations {
             query?: {
                 /** @description the envelope line (default the first) */
                 line?: string | null;
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {
@@ -19788,6 +19804,8 @@ export interface operations {
                 max_points?: number;
                 f_min_hz?: number | null;
                 f_max_hz?: number | null;
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {
@@ -20704,6 +20722,8 @@ export interface operations {
                 /** @description wheel speed [rpm], for speed-dependent models */
                 speed_rpm?: number | null;
                 max_points?: number;
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {

@@ -29,6 +29,7 @@ def _get_kwargs(
     view: AnalysesFigureViewType0 | None | Unset = UNSET,
     wheel_fit_id: None | Unset | UUID = UNSET,
     wheel_fit_component: None | str | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
 
     params: dict[str, Any] = {}
@@ -101,6 +102,13 @@ def _get_kwargs(
     else:
         json_wheel_fit_component = wheel_fit_component
     params["wheel_fit_component"] = json_wheel_fit_component
+
+    json_lang: None | str | Unset
+    if isinstance(lang, Unset):
+        json_lang = UNSET
+    else:
+        json_lang = lang
+    params["lang"] = json_lang
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -185,6 +193,7 @@ def sync_detailed(
     view: AnalysesFigureViewType0 | None | Unset = UNSET,
     wheel_fit_id: None | Unset | UUID = UNSET,
     wheel_fit_component: None | str | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> Response[AnalysesFigureResponseAnalysesFigure | Any | Problem]:
     """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
 
@@ -212,6 +221,8 @@ def sync_detailed(
             of eq. V-9); a result the caller may not see is refused like one that does not exist
         wheel_fit_component (None | str | Unset): which fitted component's modes (default the
             waterfall's channel, else the first with a fitted mode)
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -234,6 +245,7 @@ def sync_detailed(
         view=view,
         wheel_fit_id=wheel_fit_id,
         wheel_fit_component=wheel_fit_component,
+        lang=lang,
     )
 
     response = client.get_httpx_client().request(
@@ -258,6 +270,7 @@ def sync(
     view: AnalysesFigureViewType0 | None | Unset = UNSET,
     wheel_fit_id: None | Unset | UUID = UNSET,
     wheel_fit_component: None | str | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> AnalysesFigureResponseAnalysesFigure | Any | Problem | None:
     """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
 
@@ -285,6 +298,8 @@ def sync(
             of eq. V-9); a result the caller may not see is refused like one that does not exist
         wheel_fit_component (None | str | Unset): which fitted component's modes (default the
             waterfall's channel, else the first with a fitted mode)
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -308,6 +323,7 @@ def sync(
         view=view,
         wheel_fit_id=wheel_fit_id,
         wheel_fit_component=wheel_fit_component,
+        lang=lang,
     ).parsed
 
 
@@ -326,6 +342,7 @@ async def asyncio_detailed(
     view: AnalysesFigureViewType0 | None | Unset = UNSET,
     wheel_fit_id: None | Unset | UUID = UNSET,
     wheel_fit_component: None | str | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> Response[AnalysesFigureResponseAnalysesFigure | Any | Problem]:
     """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
 
@@ -353,6 +370,8 @@ async def asyncio_detailed(
             of eq. V-9); a result the caller may not see is refused like one that does not exist
         wheel_fit_component (None | str | Unset): which fitted component's modes (default the
             waterfall's channel, else the first with a fitted mode)
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -375,6 +394,7 @@ async def asyncio_detailed(
         view=view,
         wheel_fit_id=wheel_fit_id,
         wheel_fit_component=wheel_fit_component,
+        lang=lang,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -397,6 +417,7 @@ async def asyncio(
     view: AnalysesFigureViewType0 | None | Unset = UNSET,
     wheel_fit_id: None | Unset | UUID = UNSET,
     wheel_fit_component: None | str | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> AnalysesFigureResponseAnalysesFigure | Any | Problem | None:
     """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
 
@@ -424,6 +445,8 @@ async def asyncio(
             of eq. V-9); a result the caller may not see is refused like one that does not exist
         wheel_fit_component (None | str | Unset): which fitted component's modes (default the
             waterfall's channel, else the first with a fitted mode)
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -448,5 +471,6 @@ async def asyncio(
             view=view,
             wheel_fit_id=wheel_fit_id,
             wheel_fit_component=wheel_fit_component,
+            lang=lang,
         )
     ).parsed

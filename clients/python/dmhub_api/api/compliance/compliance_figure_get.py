@@ -22,6 +22,7 @@ def _get_kwargs(
     max_points: int | Unset = 2000,
     f_min_hz: float | None | Unset = UNSET,
     f_max_hz: float | None | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
 
     params: dict[str, Any] = {}
@@ -48,6 +49,13 @@ def _get_kwargs(
     else:
         json_f_max_hz = f_max_hz
     params["f_max_hz"] = json_f_max_hz
+
+    json_lang: None | str | Unset
+    if isinstance(lang, Unset):
+        json_lang = UNSET
+    else:
+        json_lang = lang
+    params["lang"] = json_lang
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -124,6 +132,7 @@ def sync_detailed(
     max_points: int | Unset = 2000,
     f_min_hz: float | None | Unset = UNSET,
     f_max_hz: float | None | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> Response[ComplianceFigureGetResponseComplianceFigureGet | Problem]:
     """The compliance figure of one envelope line
 
@@ -139,6 +148,8 @@ def sync_detailed(
         max_points (int | Unset):  Default: 2000.
         f_min_hz (float | None | Unset):
         f_max_hz (float | None | Unset):
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -155,6 +166,7 @@ def sync_detailed(
         max_points=max_points,
         f_min_hz=f_min_hz,
         f_max_hz=f_max_hz,
+        lang=lang,
     )
 
     response = client.get_httpx_client().request(
@@ -173,6 +185,7 @@ def sync(
     max_points: int | Unset = 2000,
     f_min_hz: float | None | Unset = UNSET,
     f_max_hz: float | None | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> ComplianceFigureGetResponseComplianceFigureGet | Problem | None:
     """The compliance figure of one envelope line
 
@@ -188,6 +201,8 @@ def sync(
         max_points (int | Unset):  Default: 2000.
         f_min_hz (float | None | Unset):
         f_max_hz (float | None | Unset):
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -205,6 +220,7 @@ def sync(
         max_points=max_points,
         f_min_hz=f_min_hz,
         f_max_hz=f_max_hz,
+        lang=lang,
     ).parsed
 
 
@@ -217,6 +233,7 @@ async def asyncio_detailed(
     max_points: int | Unset = 2000,
     f_min_hz: float | None | Unset = UNSET,
     f_max_hz: float | None | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> Response[ComplianceFigureGetResponseComplianceFigureGet | Problem]:
     """The compliance figure of one envelope line
 
@@ -232,6 +249,8 @@ async def asyncio_detailed(
         max_points (int | Unset):  Default: 2000.
         f_min_hz (float | None | Unset):
         f_max_hz (float | None | Unset):
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -248,6 +267,7 @@ async def asyncio_detailed(
         max_points=max_points,
         f_min_hz=f_min_hz,
         f_max_hz=f_max_hz,
+        lang=lang,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -264,6 +284,7 @@ async def asyncio(
     max_points: int | Unset = 2000,
     f_min_hz: float | None | Unset = UNSET,
     f_max_hz: float | None | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> ComplianceFigureGetResponseComplianceFigureGet | Problem | None:
     """The compliance figure of one envelope line
 
@@ -279,6 +300,8 @@ async def asyncio(
         max_points (int | Unset):  Default: 2000.
         f_min_hz (float | None | Unset):
         f_max_hz (float | None | Unset):
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -297,5 +320,6 @@ async def asyncio(
             max_points=max_points,
             f_min_hz=f_min_hz,
             f_max_hz=f_max_hz,
+            lang=lang,
         )
     ).parsed

@@ -19,6 +19,7 @@ def _get_kwargs(
     compliance_id: UUID,
     *,
     line: None | str | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
 
     params: dict[str, Any] = {}
@@ -29,6 +30,13 @@ def _get_kwargs(
     else:
         json_line = line
     params["line"] = json_line
+
+    json_lang: None | str | Unset
+    if isinstance(lang, Unset):
+        json_lang = UNSET
+    else:
+        json_lang = lang
+    params["lang"] = json_lang
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -102,6 +110,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     line: None | str | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> Response[ComplianceSpeedFigureResponseComplianceSpeedFigure | Problem]:
     """Margin against speed of one envelope line
 
@@ -115,6 +124,8 @@ def sync_detailed(
         project_id (UUID):
         compliance_id (UUID):
         line (None | str | Unset): the envelope line (default the first)
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -128,6 +139,7 @@ def sync_detailed(
         project_id=project_id,
         compliance_id=compliance_id,
         line=line,
+        lang=lang,
     )
 
     response = client.get_httpx_client().request(
@@ -143,6 +155,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     line: None | str | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> ComplianceSpeedFigureResponseComplianceSpeedFigure | Problem | None:
     """Margin against speed of one envelope line
 
@@ -156,6 +169,8 @@ def sync(
         project_id (UUID):
         compliance_id (UUID):
         line (None | str | Unset): the envelope line (default the first)
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -170,6 +185,7 @@ def sync(
         compliance_id=compliance_id,
         client=client,
         line=line,
+        lang=lang,
     ).parsed
 
 
@@ -179,6 +195,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     line: None | str | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> Response[ComplianceSpeedFigureResponseComplianceSpeedFigure | Problem]:
     """Margin against speed of one envelope line
 
@@ -192,6 +209,8 @@ async def asyncio_detailed(
         project_id (UUID):
         compliance_id (UUID):
         line (None | str | Unset): the envelope line (default the first)
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -205,6 +224,7 @@ async def asyncio_detailed(
         project_id=project_id,
         compliance_id=compliance_id,
         line=line,
+        lang=lang,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -218,6 +238,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     line: None | str | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> ComplianceSpeedFigureResponseComplianceSpeedFigure | Problem | None:
     """Margin against speed of one envelope line
 
@@ -231,6 +252,8 @@ async def asyncio(
         project_id (UUID):
         compliance_id (UUID):
         line (None | str | Unset): the envelope line (default the first)
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -246,5 +269,6 @@ async def asyncio(
             compliance_id=compliance_id,
             client=client,
             line=line,
+            lang=lang,
         )
     ).parsed

@@ -19,6 +19,7 @@ def _get_kwargs(
     version_id: UUID,
     *,
     format_: DocumentsRenderFormat | Unset = DocumentsRenderFormat.JSON,
+    lang: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
 
     params: dict[str, Any] = {}
@@ -28,6 +29,13 @@ def _get_kwargs(
         json_format_ = format_.value
 
     params["format"] = json_format_
+
+    json_lang: None | str | Unset
+    if isinstance(lang, Unset):
+        json_lang = UNSET
+    else:
+        json_lang = lang
+    params["lang"] = json_lang
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -106,6 +114,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     format_: DocumentsRenderFormat | Unset = DocumentsRenderFormat.JSON,
+    lang: None | str | Unset = UNSET,
 ) -> Response[Problem | RenderedDocument]:
     """The document rendered with its directives expanded: the parameter
 
@@ -119,6 +128,8 @@ def sync_detailed(
         version_id (UUID):
         format_ (DocumentsRenderFormat | Unset): json (fragment + figures, for the UI), html
             (standalone page) or pdf Default: DocumentsRenderFormat.JSON.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -133,6 +144,7 @@ def sync_detailed(
         model_id=model_id,
         version_id=version_id,
         format_=format_,
+        lang=lang,
     )
 
     response = client.get_httpx_client().request(
@@ -149,6 +161,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     format_: DocumentsRenderFormat | Unset = DocumentsRenderFormat.JSON,
+    lang: None | str | Unset = UNSET,
 ) -> Problem | RenderedDocument | None:
     """The document rendered with its directives expanded: the parameter
 
@@ -162,6 +175,8 @@ def sync(
         version_id (UUID):
         format_ (DocumentsRenderFormat | Unset): json (fragment + figures, for the UI), html
             (standalone page) or pdf Default: DocumentsRenderFormat.JSON.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -177,6 +192,7 @@ def sync(
         version_id=version_id,
         client=client,
         format_=format_,
+        lang=lang,
     ).parsed
 
 
@@ -187,6 +203,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     format_: DocumentsRenderFormat | Unset = DocumentsRenderFormat.JSON,
+    lang: None | str | Unset = UNSET,
 ) -> Response[Problem | RenderedDocument]:
     """The document rendered with its directives expanded: the parameter
 
@@ -200,6 +217,8 @@ async def asyncio_detailed(
         version_id (UUID):
         format_ (DocumentsRenderFormat | Unset): json (fragment + figures, for the UI), html
             (standalone page) or pdf Default: DocumentsRenderFormat.JSON.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -214,6 +233,7 @@ async def asyncio_detailed(
         model_id=model_id,
         version_id=version_id,
         format_=format_,
+        lang=lang,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -228,6 +248,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     format_: DocumentsRenderFormat | Unset = DocumentsRenderFormat.JSON,
+    lang: None | str | Unset = UNSET,
 ) -> Problem | RenderedDocument | None:
     """The document rendered with its directives expanded: the parameter
 
@@ -241,6 +262,8 @@ async def asyncio(
         version_id (UUID):
         format_ (DocumentsRenderFormat | Unset): json (fragment + figures, for the UI), html
             (standalone page) or pdf Default: DocumentsRenderFormat.JSON.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -257,5 +280,6 @@ async def asyncio(
             version_id=version_id,
             client=client,
             format_=format_,
+            lang=lang,
         )
     ).parsed

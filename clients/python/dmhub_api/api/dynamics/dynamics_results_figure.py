@@ -22,6 +22,7 @@ def _get_kwargs(
     component: None | str | Unset = UNSET,
     view: DynamicsResultsFigureViewType0 | None | Unset = UNSET,
     max_points: int | Unset = 4000,
+    lang: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
 
     params: dict[str, Any] = {}
@@ -43,6 +44,13 @@ def _get_kwargs(
     params["view"] = json_view
 
     params["max_points"] = max_points
+
+    json_lang: None | str | Unset
+    if isinstance(lang, Unset):
+        json_lang = UNSET
+    else:
+        json_lang = lang
+    params["lang"] = json_lang
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -118,6 +126,7 @@ def sync_detailed(
     component: None | str | Unset = UNSET,
     view: DynamicsResultsFigureViewType0 | None | Unset = UNSET,
     max_points: int | Unset = 4000,
+    lang: None | str | Unset = UNSET,
 ) -> Response[DynamicsResultsFigureResponseDynamicsResultsFigure | Problem]:
     """The plotly figure: the E_s heatmap per β with the validity contour
 
@@ -136,6 +145,8 @@ def sync_detailed(
             the fitted model) or amplification (A/(C·Ω²) against frequency with the fitted structural
             modes)
         max_points (int | Unset): dynamics_evaluate: points per trace at most Default: 4000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -151,6 +162,7 @@ def sync_detailed(
         component=component,
         view=view,
         max_points=max_points,
+        lang=lang,
     )
 
     response = client.get_httpx_client().request(
@@ -168,6 +180,7 @@ def sync(
     component: None | str | Unset = UNSET,
     view: DynamicsResultsFigureViewType0 | None | Unset = UNSET,
     max_points: int | Unset = 4000,
+    lang: None | str | Unset = UNSET,
 ) -> DynamicsResultsFigureResponseDynamicsResultsFigure | Problem | None:
     """The plotly figure: the E_s heatmap per β with the validity contour
 
@@ -186,6 +199,8 @@ def sync(
             the fitted model) or amplification (A/(C·Ω²) against frequency with the fitted structural
             modes)
         max_points (int | Unset): dynamics_evaluate: points per trace at most Default: 4000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -202,6 +217,7 @@ def sync(
         component=component,
         view=view,
         max_points=max_points,
+        lang=lang,
     ).parsed
 
 
@@ -213,6 +229,7 @@ async def asyncio_detailed(
     component: None | str | Unset = UNSET,
     view: DynamicsResultsFigureViewType0 | None | Unset = UNSET,
     max_points: int | Unset = 4000,
+    lang: None | str | Unset = UNSET,
 ) -> Response[DynamicsResultsFigureResponseDynamicsResultsFigure | Problem]:
     """The plotly figure: the E_s heatmap per β with the validity contour
 
@@ -231,6 +248,8 @@ async def asyncio_detailed(
             the fitted model) or amplification (A/(C·Ω²) against frequency with the fitted structural
             modes)
         max_points (int | Unset): dynamics_evaluate: points per trace at most Default: 4000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -246,6 +265,7 @@ async def asyncio_detailed(
         component=component,
         view=view,
         max_points=max_points,
+        lang=lang,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -261,6 +281,7 @@ async def asyncio(
     component: None | str | Unset = UNSET,
     view: DynamicsResultsFigureViewType0 | None | Unset = UNSET,
     max_points: int | Unset = 4000,
+    lang: None | str | Unset = UNSET,
 ) -> DynamicsResultsFigureResponseDynamicsResultsFigure | Problem | None:
     """The plotly figure: the E_s heatmap per β with the validity contour
 
@@ -279,6 +300,8 @@ async def asyncio(
             the fitted model) or amplification (A/(C·Ω²) against frequency with the fitted structural
             modes)
         max_points (int | Unset): dynamics_evaluate: points per trace at most Default: 4000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -296,5 +319,6 @@ async def asyncio(
             component=component,
             view=view,
             max_points=max_points,
+            lang=lang,
         )
     ).parsed

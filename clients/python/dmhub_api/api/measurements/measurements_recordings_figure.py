@@ -22,6 +22,7 @@ def _get_kwargs(
     t_start_s: float | None | Unset = UNSET,
     t_end_s: float | None | Unset = UNSET,
     max_points: int | Unset = 2000,
+    lang: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
 
     params: dict[str, Any] = {}
@@ -51,6 +52,13 @@ def _get_kwargs(
     params["t_end_s"] = json_t_end_s
 
     params["max_points"] = max_points
+
+    json_lang: None | str | Unset
+    if isinstance(lang, Unset):
+        json_lang = UNSET
+    else:
+        json_lang = lang
+    params["lang"] = json_lang
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -131,6 +139,7 @@ def sync_detailed(
     t_start_s: float | None | Unset = UNSET,
     t_end_s: float | None | Unset = UNSET,
     max_points: int | Unset = 2000,
+    lang: None | str | Unset = UNSET,
 ) -> Response[
     MeasurementsRecordingsFigureResponseMeasurementsRecordingsFigure | Problem
 ]:
@@ -148,6 +157,8 @@ def sync_detailed(
         t_start_s (float | None | Unset): window start [s] (default the first sample)
         t_end_s (float | None | Unset): window end [s] (default the last sample)
         max_points (int | Unset): at most this many points per channel Default: 2000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -164,6 +175,7 @@ def sync_detailed(
         t_start_s=t_start_s,
         t_end_s=t_end_s,
         max_points=max_points,
+        lang=lang,
     )
 
     response = client.get_httpx_client().request(
@@ -182,6 +194,7 @@ def sync(
     t_start_s: float | None | Unset = UNSET,
     t_end_s: float | None | Unset = UNSET,
     max_points: int | Unset = 2000,
+    lang: None | str | Unset = UNSET,
 ) -> MeasurementsRecordingsFigureResponseMeasurementsRecordingsFigure | Problem | None:
     """The standard time-series figure of a window
 
@@ -197,6 +210,8 @@ def sync(
         t_start_s (float | None | Unset): window start [s] (default the first sample)
         t_end_s (float | None | Unset): window end [s] (default the last sample)
         max_points (int | Unset): at most this many points per channel Default: 2000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -214,6 +229,7 @@ def sync(
         t_start_s=t_start_s,
         t_end_s=t_end_s,
         max_points=max_points,
+        lang=lang,
     ).parsed
 
 
@@ -226,6 +242,7 @@ async def asyncio_detailed(
     t_start_s: float | None | Unset = UNSET,
     t_end_s: float | None | Unset = UNSET,
     max_points: int | Unset = 2000,
+    lang: None | str | Unset = UNSET,
 ) -> Response[
     MeasurementsRecordingsFigureResponseMeasurementsRecordingsFigure | Problem
 ]:
@@ -243,6 +260,8 @@ async def asyncio_detailed(
         t_start_s (float | None | Unset): window start [s] (default the first sample)
         t_end_s (float | None | Unset): window end [s] (default the last sample)
         max_points (int | Unset): at most this many points per channel Default: 2000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -259,6 +278,7 @@ async def asyncio_detailed(
         t_start_s=t_start_s,
         t_end_s=t_end_s,
         max_points=max_points,
+        lang=lang,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -275,6 +295,7 @@ async def asyncio(
     t_start_s: float | None | Unset = UNSET,
     t_end_s: float | None | Unset = UNSET,
     max_points: int | Unset = 2000,
+    lang: None | str | Unset = UNSET,
 ) -> MeasurementsRecordingsFigureResponseMeasurementsRecordingsFigure | Problem | None:
     """The standard time-series figure of a window
 
@@ -290,6 +311,8 @@ async def asyncio(
         t_start_s (float | None | Unset): window start [s] (default the first sample)
         t_end_s (float | None | Unset): window end [s] (default the last sample)
         max_points (int | Unset): at most this many points per channel Default: 2000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -308,5 +331,6 @@ async def asyncio(
             t_start_s=t_start_s,
             t_end_s=t_end_s,
             max_points=max_points,
+            lang=lang,
         )
     ).parsed

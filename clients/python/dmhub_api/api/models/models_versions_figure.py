@@ -29,6 +29,7 @@ def _get_kwargs(
     axis: list[str] | None | Unset = UNSET,
     requirement_set_id: None | Unset | UUID = UNSET,
     max_points: int | Unset = 2000,
+    lang: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
 
     params: dict[str, Any] = {}
@@ -72,6 +73,13 @@ def _get_kwargs(
     params["requirement_set_id"] = json_requirement_set_id
 
     params["max_points"] = max_points
+
+    json_lang: None | str | Unset
+    if isinstance(lang, Unset):
+        json_lang = UNSET
+    else:
+        json_lang = lang
+    params["lang"] = json_lang
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -155,6 +163,7 @@ def sync_detailed(
     axis: list[str] | None | Unset = UNSET,
     requirement_set_id: None | Unset | UUID = UNSET,
     max_points: int | Unset = 2000,
+    lang: None | str | Unset = UNSET,
 ) -> Response[ModelsVersionsFigureResponseModelsVersionsFigure | Problem]:
     """The version evaluated like `…/spectrum` as the standard plotly figure: a spectrum per axis
 
@@ -175,6 +184,8 @@ def sync_detailed(
         requirement_set_id (None | Unset | UUID): draw this requirement set's envelopes (same
             quantity) too
         max_points (int | Unset):  Default: 2000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -196,6 +207,7 @@ def sync_detailed(
         axis=axis,
         requirement_set_id=requirement_set_id,
         max_points=max_points,
+        lang=lang,
     )
 
     response = client.get_httpx_client().request(
@@ -220,6 +232,7 @@ def sync(
     axis: list[str] | None | Unset = UNSET,
     requirement_set_id: None | Unset | UUID = UNSET,
     max_points: int | Unset = 2000,
+    lang: None | str | Unset = UNSET,
 ) -> ModelsVersionsFigureResponseModelsVersionsFigure | Problem | None:
     """The version evaluated like `…/spectrum` as the standard plotly figure: a spectrum per axis
 
@@ -240,6 +253,8 @@ def sync(
         requirement_set_id (None | Unset | UUID): draw this requirement set's envelopes (same
             quantity) too
         max_points (int | Unset):  Default: 2000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -262,6 +277,7 @@ def sync(
         axis=axis,
         requirement_set_id=requirement_set_id,
         max_points=max_points,
+        lang=lang,
     ).parsed
 
 
@@ -280,6 +296,7 @@ async def asyncio_detailed(
     axis: list[str] | None | Unset = UNSET,
     requirement_set_id: None | Unset | UUID = UNSET,
     max_points: int | Unset = 2000,
+    lang: None | str | Unset = UNSET,
 ) -> Response[ModelsVersionsFigureResponseModelsVersionsFigure | Problem]:
     """The version evaluated like `…/spectrum` as the standard plotly figure: a spectrum per axis
 
@@ -300,6 +317,8 @@ async def asyncio_detailed(
         requirement_set_id (None | Unset | UUID): draw this requirement set's envelopes (same
             quantity) too
         max_points (int | Unset):  Default: 2000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -321,6 +340,7 @@ async def asyncio_detailed(
         axis=axis,
         requirement_set_id=requirement_set_id,
         max_points=max_points,
+        lang=lang,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -343,6 +363,7 @@ async def asyncio(
     axis: list[str] | None | Unset = UNSET,
     requirement_set_id: None | Unset | UUID = UNSET,
     max_points: int | Unset = 2000,
+    lang: None | str | Unset = UNSET,
 ) -> ModelsVersionsFigureResponseModelsVersionsFigure | Problem | None:
     """The version evaluated like `…/spectrum` as the standard plotly figure: a spectrum per axis
 
@@ -363,6 +384,8 @@ async def asyncio(
         requirement_set_id (None | Unset | UUID): draw this requirement set's envelopes (same
             quantity) too
         max_points (int | Unset):  Default: 2000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -386,5 +409,6 @@ async def asyncio(
             axis=axis,
             requirement_set_id=requirement_set_id,
             max_points=max_points,
+            lang=lang,
         )
     ).parsed

@@ -26,6 +26,7 @@ def _get_kwargs(
     colour_scale: ModelsVersionsSpeedFigureColourScale
     | Unset = ModelsVersionsSpeedFigureColourScale.DB,
     max_bins: int | Unset = 1024,
+    lang: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
 
     params: dict[str, Any] = {}
@@ -44,6 +45,13 @@ def _get_kwargs(
     params["colour_scale"] = json_colour_scale
 
     params["max_bins"] = max_bins
+
+    json_lang: None | str | Unset
+    if isinstance(lang, Unset):
+        json_lang = UNSET
+    else:
+        json_lang = lang
+    params["lang"] = json_lang
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -124,6 +132,7 @@ def sync_detailed(
     colour_scale: ModelsVersionsSpeedFigureColourScale
     | Unset = ModelsVersionsSpeedFigureColourScale.DB,
     max_bins: int | Unset = 1024,
+    lang: None | str | Unset = UNSET,
 ) -> Response[ModelsVersionsSpeedFigureResponseModelsVersionsSpeedFigure | Problem]:
     """The spectra a speed spectrum stores, one per measured speed, as the standard waterfall heatmap
 
@@ -140,6 +149,8 @@ def sync_detailed(
         colour_scale (ModelsVersionsSpeedFigureColourScale | Unset): colour as dB (10·log10 PSD,
             20·log10 rms) or linear Default: ModelsVersionsSpeedFigureColourScale.DB.
         max_bins (int | Unset): frequency columns at most Default: 1024.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -156,6 +167,7 @@ def sync_detailed(
         axis=axis,
         colour_scale=colour_scale,
         max_bins=max_bins,
+        lang=lang,
     )
 
     response = client.get_httpx_client().request(
@@ -175,6 +187,7 @@ def sync(
     colour_scale: ModelsVersionsSpeedFigureColourScale
     | Unset = ModelsVersionsSpeedFigureColourScale.DB,
     max_bins: int | Unset = 1024,
+    lang: None | str | Unset = UNSET,
 ) -> ModelsVersionsSpeedFigureResponseModelsVersionsSpeedFigure | Problem | None:
     """The spectra a speed spectrum stores, one per measured speed, as the standard waterfall heatmap
 
@@ -191,6 +204,8 @@ def sync(
         colour_scale (ModelsVersionsSpeedFigureColourScale | Unset): colour as dB (10·log10 PSD,
             20·log10 rms) or linear Default: ModelsVersionsSpeedFigureColourScale.DB.
         max_bins (int | Unset): frequency columns at most Default: 1024.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -208,6 +223,7 @@ def sync(
         axis=axis,
         colour_scale=colour_scale,
         max_bins=max_bins,
+        lang=lang,
     ).parsed
 
 
@@ -221,6 +237,7 @@ async def asyncio_detailed(
     colour_scale: ModelsVersionsSpeedFigureColourScale
     | Unset = ModelsVersionsSpeedFigureColourScale.DB,
     max_bins: int | Unset = 1024,
+    lang: None | str | Unset = UNSET,
 ) -> Response[ModelsVersionsSpeedFigureResponseModelsVersionsSpeedFigure | Problem]:
     """The spectra a speed spectrum stores, one per measured speed, as the standard waterfall heatmap
 
@@ -237,6 +254,8 @@ async def asyncio_detailed(
         colour_scale (ModelsVersionsSpeedFigureColourScale | Unset): colour as dB (10·log10 PSD,
             20·log10 rms) or linear Default: ModelsVersionsSpeedFigureColourScale.DB.
         max_bins (int | Unset): frequency columns at most Default: 1024.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -253,6 +272,7 @@ async def asyncio_detailed(
         axis=axis,
         colour_scale=colour_scale,
         max_bins=max_bins,
+        lang=lang,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -270,6 +290,7 @@ async def asyncio(
     colour_scale: ModelsVersionsSpeedFigureColourScale
     | Unset = ModelsVersionsSpeedFigureColourScale.DB,
     max_bins: int | Unset = 1024,
+    lang: None | str | Unset = UNSET,
 ) -> ModelsVersionsSpeedFigureResponseModelsVersionsSpeedFigure | Problem | None:
     """The spectra a speed spectrum stores, one per measured speed, as the standard waterfall heatmap
 
@@ -286,6 +307,8 @@ async def asyncio(
         colour_scale (ModelsVersionsSpeedFigureColourScale | Unset): colour as dB (10·log10 PSD,
             20·log10 rms) or linear Default: ModelsVersionsSpeedFigureColourScale.DB.
         max_bins (int | Unset): frequency columns at most Default: 1024.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -304,5 +327,6 @@ async def asyncio(
             axis=axis,
             colour_scale=colour_scale,
             max_bins=max_bins,
+            lang=lang,
         )
     ).parsed

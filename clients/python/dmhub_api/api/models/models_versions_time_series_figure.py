@@ -25,6 +25,7 @@ def _get_kwargs(
     speed_rpm: float | None | Unset = UNSET,
     axis: list[str] | None | Unset = UNSET,
     max_points: int | Unset = 4000,
+    lang: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
 
     params: dict[str, Any] = {}
@@ -58,6 +59,13 @@ def _get_kwargs(
     params["axis"] = json_axis
 
     params["max_points"] = max_points
+
+    json_lang: None | str | Unset
+    if isinstance(lang, Unset):
+        json_lang = UNSET
+    else:
+        json_lang = lang
+    params["lang"] = json_lang
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -144,6 +152,7 @@ def sync_detailed(
     speed_rpm: float | None | Unset = UNSET,
     axis: list[str] | None | Unset = UNSET,
     max_points: int | Unset = 4000,
+    lang: None | str | Unset = UNSET,
 ) -> Response[
     ModelsVersionsTimeSeriesFigureResponseModelsVersionsTimeSeriesFigure | Problem
 ]:
@@ -168,6 +177,8 @@ def sync_detailed(
         axis (list[str] | None | Unset): only these axes
         max_points (int | Unset): at most this many points per axis (min/max envelope) Default:
             4000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -187,6 +198,7 @@ def sync_detailed(
         speed_rpm=speed_rpm,
         axis=axis,
         max_points=max_points,
+        lang=lang,
     )
 
     response = client.get_httpx_client().request(
@@ -208,6 +220,7 @@ def sync(
     speed_rpm: float | None | Unset = UNSET,
     axis: list[str] | None | Unset = UNSET,
     max_points: int | Unset = 4000,
+    lang: None | str | Unset = UNSET,
 ) -> (
     ModelsVersionsTimeSeriesFigureResponseModelsVersionsTimeSeriesFigure
     | Problem
@@ -234,6 +247,8 @@ def sync(
         axis (list[str] | None | Unset): only these axes
         max_points (int | Unset): at most this many points per axis (min/max envelope) Default:
             4000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -254,6 +269,7 @@ def sync(
         speed_rpm=speed_rpm,
         axis=axis,
         max_points=max_points,
+        lang=lang,
     ).parsed
 
 
@@ -269,6 +285,7 @@ async def asyncio_detailed(
     speed_rpm: float | None | Unset = UNSET,
     axis: list[str] | None | Unset = UNSET,
     max_points: int | Unset = 4000,
+    lang: None | str | Unset = UNSET,
 ) -> Response[
     ModelsVersionsTimeSeriesFigureResponseModelsVersionsTimeSeriesFigure | Problem
 ]:
@@ -293,6 +310,8 @@ async def asyncio_detailed(
         axis (list[str] | None | Unset): only these axes
         max_points (int | Unset): at most this many points per axis (min/max envelope) Default:
             4000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -312,6 +331,7 @@ async def asyncio_detailed(
         speed_rpm=speed_rpm,
         axis=axis,
         max_points=max_points,
+        lang=lang,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -331,6 +351,7 @@ async def asyncio(
     speed_rpm: float | None | Unset = UNSET,
     axis: list[str] | None | Unset = UNSET,
     max_points: int | Unset = 4000,
+    lang: None | str | Unset = UNSET,
 ) -> (
     ModelsVersionsTimeSeriesFigureResponseModelsVersionsTimeSeriesFigure
     | Problem
@@ -357,6 +378,8 @@ async def asyncio(
         axis (list[str] | None | Unset): only these axes
         max_points (int | Unset): at most this many points per axis (min/max envelope) Default:
             4000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -378,5 +401,6 @@ async def asyncio(
             speed_rpm=speed_rpm,
             axis=axis,
             max_points=max_points,
+            lang=lang,
         )
     ).parsed

@@ -25,6 +25,7 @@ def _get_kwargs(
     delta_f_hz: float | Unset = 1.0,
     speed_rpm: float | None | Unset = UNSET,
     max_points: int | Unset = 2000,
+    lang: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
 
     params: dict[str, Any] = {}
@@ -46,6 +47,13 @@ def _get_kwargs(
     params["speed_rpm"] = json_speed_rpm
 
     params["max_points"] = max_points
+
+    json_lang: None | str | Unset
+    if isinstance(lang, Unset):
+        json_lang = UNSET
+    else:
+        json_lang = lang
+    params["lang"] = json_lang
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -126,6 +134,7 @@ def sync_detailed(
     delta_f_hz: float | Unset = 1.0,
     speed_rpm: float | None | Unset = UNSET,
     max_points: int | Unset = 2000,
+    lang: None | str | Unset = UNSET,
 ) -> Response[Problem | ReviewsDiffFigureResponseReviewsDiffFigure]:
     """Both versions overlaid, one row per axis: line tables as stems
 
@@ -144,6 +153,8 @@ def sync_detailed(
         delta_f_hz (float | Unset): bin width of the narrowband RMS [Hz] Default: 1.0.
         speed_rpm (float | None | Unset): wheel speed [rpm], for speed-dependent models
         max_points (int | Unset):  Default: 2000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -163,6 +174,7 @@ def sync_detailed(
         delta_f_hz=delta_f_hz,
         speed_rpm=speed_rpm,
         max_points=max_points,
+        lang=lang,
     )
 
     response = client.get_httpx_client().request(
@@ -184,6 +196,7 @@ def sync(
     delta_f_hz: float | Unset = 1.0,
     speed_rpm: float | None | Unset = UNSET,
     max_points: int | Unset = 2000,
+    lang: None | str | Unset = UNSET,
 ) -> Problem | ReviewsDiffFigureResponseReviewsDiffFigure | None:
     """Both versions overlaid, one row per axis: line tables as stems
 
@@ -202,6 +215,8 @@ def sync(
         delta_f_hz (float | Unset): bin width of the narrowband RMS [Hz] Default: 1.0.
         speed_rpm (float | None | Unset): wheel speed [rpm], for speed-dependent models
         max_points (int | Unset):  Default: 2000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -222,6 +237,7 @@ def sync(
         delta_f_hz=delta_f_hz,
         speed_rpm=speed_rpm,
         max_points=max_points,
+        lang=lang,
     ).parsed
 
 
@@ -237,6 +253,7 @@ async def asyncio_detailed(
     delta_f_hz: float | Unset = 1.0,
     speed_rpm: float | None | Unset = UNSET,
     max_points: int | Unset = 2000,
+    lang: None | str | Unset = UNSET,
 ) -> Response[Problem | ReviewsDiffFigureResponseReviewsDiffFigure]:
     """Both versions overlaid, one row per axis: line tables as stems
 
@@ -255,6 +272,8 @@ async def asyncio_detailed(
         delta_f_hz (float | Unset): bin width of the narrowband RMS [Hz] Default: 1.0.
         speed_rpm (float | None | Unset): wheel speed [rpm], for speed-dependent models
         max_points (int | Unset):  Default: 2000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -274,6 +293,7 @@ async def asyncio_detailed(
         delta_f_hz=delta_f_hz,
         speed_rpm=speed_rpm,
         max_points=max_points,
+        lang=lang,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -293,6 +313,7 @@ async def asyncio(
     delta_f_hz: float | Unset = 1.0,
     speed_rpm: float | None | Unset = UNSET,
     max_points: int | Unset = 2000,
+    lang: None | str | Unset = UNSET,
 ) -> Problem | ReviewsDiffFigureResponseReviewsDiffFigure | None:
     """Both versions overlaid, one row per axis: line tables as stems
 
@@ -311,6 +332,8 @@ async def asyncio(
         delta_f_hz (float | Unset): bin width of the narrowband RMS [Hz] Default: 1.0.
         speed_rpm (float | None | Unset): wheel speed [rpm], for speed-dependent models
         max_points (int | Unset):  Default: 2000.
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -332,5 +355,6 @@ async def asyncio(
             delta_f_hz=delta_f_hz,
             speed_rpm=speed_rpm,
             max_points=max_points,
+            lang=lang,
         )
     ).parsed
