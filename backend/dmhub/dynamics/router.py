@@ -84,13 +84,16 @@ def dynamics_whirl(body: schemas.WhirlRequest, _access: DynamicsReader) -> schem
 
 @router.post("/dynamics/campbell")
 def dynamics_campbell(
-    body: schemas.CampbellRequest, access: DynamicsReader, session: SessionDep
+    request: Request, body: schemas.CampbellRequest, access: DynamicsReader, session: SessionDep
 ) -> schemas.CampbellRead:
     """The Campbell diagram (whirl branches, radial mode and harmonic rays against speed) with the speeds
     where each ray crosses a branch — closed forms of eqs. V-2/V-21 and the numerical roots on the grid —
     and its plotly figure; with ``wheel_fit_id`` the structural modes that wheel fit found drawn over it
     (a result the caller may not see is refused like one that does not exist, 422 at the field)."""
-    return service.campbell(body, session=session, access=access)
+    out = service.campbell(body, session=session, access=access)
+    if out.figure is not None:  # in the language of Accept-Language
+        out.figure = localize_figure(out.figure, language_of(request.headers))
+    return out
 
 
 @router.post("/dynamics/isolator")

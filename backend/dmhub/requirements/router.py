@@ -5,13 +5,15 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, Query, Response
+from fastapi import APIRouter, Query, Request, Response
 
 from dmhub.audit import service as audit
 from dmhub.core.deps import SessionDep
+from dmhub.core.i18n import language_of
 from dmhub.core.paging import PageDep
 from dmhub.disturbance_models.schemas import RequirementItem
 from dmhub.figures import requirement_figure, to_json_dict
+from dmhub.figures.localize import localize_figure
 from dmhub.requirements import service
 from dmhub.requirements.dependencies import (
     EditableRequirementSet,
@@ -65,13 +67,16 @@ def requirements_create(
 
 
 @router.post("/envelopes/evaluate")
-def requirements_preview(body: EnvelopePreview, _access: RequirementReader) -> EnvelopeEvaluation:
+def requirements_preview(
+    request: Request, body: EnvelopePreview, _access: RequirementReader
+) -> EnvelopeEvaluation:
     """Envelope values of lines being edited (not saved) on a grid, with their vertices and joins, for the
     editor's live plot; with ``figure: true`` also the requirement figure the editor draws."""
     lines = service.parse_lines(body.lines)
     out = service.evaluate(lines, body, where="body")
     if body.figure:
-        out.figure = to_json_dict(requirement_figure(lines))
+        figure = to_json_dict(requirement_figure(lines))
+        out.figure = localize_figure(figure, language_of(request.headers))  # Accept-Language
     return out
 
 

@@ -61,6 +61,34 @@ export function onUnauthenticated(handler: (() => void) | null): void {
   unauthenticatedHandler = handler;
 }
 
+// --- the reader's language: sent with every request, and as ``lang`` to the routes that draw text ------
+
+let requestLanguage: string | null = null;
+
+/** The interface language (set by the i18n provider): ``Accept-Language`` of every request. */
+export function setRequestLanguage(lang: string | null): void {
+  requestLanguage = lang;
+}
+
+export function getRequestLanguage(): string | null {
+  return requestLanguage;
+}
+
+/** GET routes whose answer holds text drawn by the server (figures, the rendered document). */
+const DRAWN = /(\/figure|-figure|\/document\/render)$/;
+
+/** The query with ``lang`` added for a route that draws text (so the URL, and any cache, names it). */
+export function withLanguage(method: string, template: string, query?: Record<string, unknown> | null): Record<string, unknown> | undefined {
+  if (!requestLanguage || method.toUpperCase() !== "GET" || !DRAWN.test(template)) return query ?? undefined;
+  if (query && query.lang !== undefined && query.lang !== null) return query;
+  return { ...(query ?? {}), lang: requestLanguage };
+}
+
+/** Headers every request carries: the reader's language. */
+export function languageHeaders(): Record<string, string> {
+  return requestLanguage ? { "Accept-Language": requestLanguage } : {};
+}
+
 const SAFE = new Set(["GET", "HEAD", "OPTIONS"]);
 
 /** Headers a request of this method needs for the session: the CSRF token on state-changing methods. */
@@ -111,10 +139,15 @@ export async function api<M extends Method, P extends PathsFor<M>>(
   const url = buildUrl(
     path,
     options.path as Record<string, string> | undefined,
-    options.query,
+    withLanguage(method, path, options.query as Record<string, unknown> | undefined),
   );
   const verb = method.toUpperCase();
-  const headers: Record<string, string> = { Accept: "application/json", ...csrfHeaders(verb), ...options.headers };
+  const headers: Record<string, string> = {
+    Accept: "application/json",
+    ...languageHeaders(),
+    ...csrfHeaders(verb),
+    ...options.headers,
+  };
   let body: string | undefined;
   if (options.body !== undefined) {
     headers["Content-Type"] = "application/json";

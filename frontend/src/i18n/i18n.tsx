@@ -4,6 +4,7 @@
  */
 import { createContext, useCallback, useContext, useEffect, useMemo, useState, type ReactNode } from "react";
 import { en, ja, type MessageKey } from "./messages";
+import { setRequestLanguage } from "../api/http";
 
 export type Lang = "en" | "ja";
 
@@ -72,6 +73,9 @@ export function I18nProvider({ children }: { children: ReactNode }) {
       /* private mode: the choice lasts for this page only */
     }
   }, []);
+  // every request from now on says the language (and the figure and document routes get ``lang``);
+  // set during render so the children's first requests already carry it
+  setRequestLanguage(lang);
   useEffect(() => {
     document.documentElement.lang = lang;
   }, [lang]);
@@ -86,6 +90,11 @@ export function I18nProvider({ children }: { children: ReactNode }) {
     [lang, setLang],
   );
   return <I18nContext.Provider value={value}>{children}</I18nContext.Provider>;
+}
+
+/** The interface language, or null outside the provider (hooks that only add it to their deps). */
+export function useLang(): Lang | null {
+  return useContext(I18nContext)?.lang ?? null;
 }
 
 export function useI18n(): I18n {

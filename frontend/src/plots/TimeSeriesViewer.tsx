@@ -28,7 +28,7 @@ const ZOOM_DEBOUNCE_MS = 150;
  * whole record and builds no figure of its own.
  */
 export function TimeSeriesViewer({ projectId, recording }: { projectId: string; recording: RecordingRead }) {
-  const { t, locale } = useI18n();
+  const { t, locale, lang } = useI18n();
   const bounds: RecordBounds = { start: recording.t0_s, end: recording.t0_s + recording.duration_s };
   const allNames = recording.channels.map((c) => c.name);
   const [selected, setSelected] = useState<string[]>(allNames);
@@ -77,7 +77,7 @@ export function TimeSeriesViewer({ projectId, recording }: { projectId: string; 
       });
     return () => ctl.abort();
     // eslint-disable-next-line react-hooks/exhaustive-deps
-  }, [win, selected.join("\n"), recording.id]);
+  }, [win, selected.join("\n"), recording.id, lang]);
 
   // Keep the From/To fields on the shown window.
   useEffect(() => {

@@ -1,7 +1,7 @@
 /** Building blocks shared by the views: loading, problems, labelled fields, breadcrumbs. */
 import { useCallback, useEffect, useId, useRef, useState, type ReactNode, type SelectHTMLAttributes } from "react";
 import { ApiError, NetworkError, type Problem } from "../api/problem";
-import { useI18n } from "../i18n/i18n";
+import { useI18n, useLang } from "../i18n/i18n";
 import { prettyUnit } from "../format/units";
 import { Link, routePath } from "../router";
 import { asText } from "../format/text";
@@ -23,6 +23,8 @@ export function useLoad<T>(load: (signal: AbortSignal) => Promise<T>, deps: unkn
     loading: true,
   });
   const [tick, setTick] = useState(0);
+  // a figure or document drawn by the server is in the reader's language: load it again when it changes
+  const lang = useLang();
   const loadRef = useRef(load);
   loadRef.current = load;
   useEffect(() => {
@@ -38,7 +40,7 @@ export function useLoad<T>(load: (signal: AbortSignal) => Promise<T>, deps: unkn
       });
     return () => ctl.abort();
     // eslint-disable-next-line react-hooks/exhaustive-deps
-  }, [...deps, tick]);
+  }, [...deps, tick, lang]);
   const reload = useCallback(() => setTick((n) => n + 1), []);
   return { ...state, reload };
 }

@@ -4,7 +4,7 @@
  * their contract paths through ``request()`` — the same CSRF header, problem+json errors and 401 handling
  * — so the views work as soon as the routes land (the shapes are in ./types.ts).
  */
-import { MAX_PAGE, buildUrl, csrfHeaders, reportUnauthenticated } from "../../api/http";
+import { MAX_PAGE, buildUrl, csrfHeaders, languageHeaders, reportUnauthenticated, withLanguage } from "../../api/http";
 import { NetworkError, problemFromResponse } from "../../api/problem";
 import type {
   Action,
@@ -41,9 +41,9 @@ interface RequestOptions {
 
 /** A request by path template; resolves to the JSON answer (undefined for a 204). */
 export async function request<T>(method: "get" | "post" | "put" | "patch" | "delete", template: string, options: RequestOptions = {}): Promise<T> {
-  const url = buildUrl(template, options.path, options.query);
+  const url = buildUrl(template, options.path, withLanguage(method, template, options.query));
   const verb = method.toUpperCase();
-  const headers: Record<string, string> = { Accept: "application/json", ...csrfHeaders(verb) };
+  const headers: Record<string, string> = { Accept: "application/json", ...languageHeaders(), ...csrfHeaders(verb) };
   let body: BodyInit | undefined;
   if (options.form) body = options.form;
   else if (options.body !== undefined) {
@@ -140,7 +140,8 @@ export const putDocument = (ids: VersionIds, doc: DocumentWrite) =>
 export const renderDocument = (ids: VersionIds, signal?: AbortSignal) =>
   request<RenderedDocument>("get", `${VERSION}/document/render`, { path: { ...ids }, query: { format: "json" }, signal });
 
-export const documentUrl = (ids: VersionIds, format: "html" | "pdf") => linkUrl(`${VERSION}/document/render`, { ...ids }, { format });
+export const documentUrl = (ids: VersionIds, format: "html" | "pdf") =>
+  linkUrl(`${VERSION}/document/render`, { ...ids }, withLanguage("get", `${VERSION}/document/render`, { format }));
 
 export const attachments = (ids: VersionIds, signal?: AbortSignal) =>
   requestAll<AttachmentRead>(`${VERSION}/attachments`, { path: { ...ids }, signal });
