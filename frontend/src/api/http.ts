@@ -139,7 +139,7 @@ export async function api<M extends Method, P extends PathsFor<M>>(
   const url = buildUrl(
     path,
     options.path as Record<string, string> | undefined,
-    withLanguage(method, path, options.query as Record<string, unknown> | undefined),
+    withLanguage(method, path, options.query),
   );
   const verb = method.toUpperCase();
   const headers: Record<string, string> = {
