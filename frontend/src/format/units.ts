@@ -17,19 +17,38 @@ export function prettyUnit(unit: string): string {
 export interface NumberFormatOptions {
   /** Significant digits (default 6, enough for what people type). */
   digits?: number;
+  /** Exactly this many decimals instead of significant digits (a margin in dB: 2). */
+  decimals?: number;
+  /** A "+" before positive values (margins, differences). */
+  signed?: boolean;
 }
 
-/** A number in the interface's locale; tiny and huge values in scientific notation. */
+/** The minus sign of typeset numbers (U+2212), never the hyphen-minus. */
+export const MINUS = "\u2212";
+
+/**
+ * The one number format of the interface: the locale's grouping and decimal mark, the real minus sign
+ * (U+2212, also in exponents), ``digits`` significant digits (or ``decimals`` fixed ones), tiny and huge
+ * values in scientific notation, "−0" shown as "0", and "—" for a missing value.
+ */
 export function formatNumber(value: number | null | undefined, locale: string, options: NumberFormatOptions = {}): string {
   if (value === null || value === undefined || Number.isNaN(value)) return "—";
-  if (!Number.isFinite(value)) return value > 0 ? "∞" : "−∞";
+  if (!Number.isFinite(value)) return value > 0 ? (options.signed ? "+∞" : "∞") : `${MINUS}∞`;
   const digits = options.digits ?? 6;
   const abs = Math.abs(value);
-  const scientific = abs !== 0 && (abs < 1e-4 || abs >= 1e9);
-  return new Intl.NumberFormat(locale, {
-    maximumSignificantDigits: digits,
+  const fixed = options.decimals !== undefined;
+  const scientific = !fixed && abs !== 0 && (abs < 1e-4 || abs >= 1e9);
+  const format = new Intl.NumberFormat(locale, {
+    ...(fixed
+      ? { minimumFractionDigits: options.decimals, maximumFractionDigits: options.decimals }
+      : { maximumSignificantDigits: digits }),
     notation: scientific ? "scientific" : "standard",
-  }).format(value);
+  });
+  const text = format.format(abs);
+  // the sign of what is shown: a value that rounds to zero has none
+  const zero = Number(format.formatToParts(abs).filter((p) => p.type === "integer" || p.type === "fraction").map((p) => p.value).join("")) === 0;
+  const sign = zero ? "" : value < 0 ? MINUS : options.signed ? "+" : "";
+  return `${sign}${text.replace(/-/g, MINUS)}`;
 }
 
 /** "3,000 rpm"; a missing value is "—" (no unit). */

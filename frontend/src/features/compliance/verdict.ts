@@ -6,6 +6,8 @@
  * ranges, and the latest verdict of each equipment for the dashboard.
  */
 
+import { formatNumber } from "../../format/units";
+
 export type Verdict = "pass" | "fail" | "not_assessable";
 export const VERDICTS: Verdict[] = ["pass", "fail", "not_assessable"];
 
@@ -146,16 +148,12 @@ export function combinedVerdict(badges: { verdict: Verdict }[]): Verdict {
 
 // --- numbers --------------------------------------------------------------------------------------------
 
-const MINUS = "\u2212";
 const NBSP = "\u00a0";
 
 /** ``−2.73 dB``, ``+10.90 dB``, ``0.00 dB``; null → ``—``. Two decimals: 0.01 dB is 0.1 % in amplitude. */
 export function formatMarginDb(db: number | null | undefined, locale = "en-GB"): string {
   if (db === null || db === undefined || !Number.isFinite(db)) return "—";
-  const rounded = Math.round(db * 100) / 100;
-  const text = new Intl.NumberFormat(locale, { minimumFractionDigits: 2, maximumFractionDigits: 2 }).format(Math.abs(rounded));
-  const sign = rounded > 0 ? "+" : rounded < 0 ? MINUS : "";
-  return `${sign}${text}${NBSP}dB`;
+  return `${formatNumber(db, locale, { decimals: 2, signed: true })}${NBSP}dB`;
 }
 
 /** A frequency with its unit, to 5 significant digits: ``50 Hz``, ``123.46 Hz``. */
