@@ -5,6 +5,7 @@
  */
 import { formatNumber, formatQuantity, prettyUnit } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
+import { fieldLabel, valueLabel } from "../../i18n/labels";
 import { exportUrl, type VersionIds } from "./api";
 import { provenanceMethod, scalarParams, tableOf, type Rep } from "./representation";
 import type { VersionRead } from "./types";
@@ -35,7 +36,7 @@ function Value({ value, unit }: { value: unknown; unit: string }) {
 }
 
 export function ConditionsCard({ version }: { version: VersionRead }) {
-  const { t, locale } = useI18n();
+  const { t, locale, lang } = useI18n();
   const c = version.conditions;
   const range = (lo: number | null | undefined, hi: number | null | undefined, unit: string) =>
     lo === null && hi === null ? "—" : `${formatQuantity(lo ?? null, "", locale)} … ${formatQuantity(hi ?? null, unit, locale)}`;
@@ -44,7 +45,7 @@ export function ConditionsCard({ version }: { version: VersionRead }) {
       <Properties
         items={[
           [t("version.speedRange2"), range(c.speed_min_rpm, c.speed_max_rpm, "rpm")],
-          [t("version.mode"), c.mode || "—"],
+          [t("version.mode"), valueLabel(lang, c.mode)],
           [t("version.temperature"), range(c.temperature_min_c, c.temperature_max_c, "°C")],
           ...(c.notes ? ([[t("common.notes"), c.notes]] as [string, string][]) : []),
           ...(version.notes ? ([[t("version.notes"), version.notes]] as [string, string][]) : []),
@@ -55,7 +56,7 @@ export function ConditionsCard({ version }: { version: VersionRead }) {
 }
 
 export function ParametersCard({ version }: { version: VersionRead }) {
-  const { t, label } = useI18n();
+  const { t, label, lang } = useI18n();
   const reps = version.representations as Rep[];
   return (
     <Card id="parameters-title" title={t("version.parameters")} testId="parameters">
@@ -76,8 +77,8 @@ export function ParametersCard({ version }: { version: VersionRead }) {
               <tbody>
                 {scalarParams(rep).map((p) => (
                   <tr key={p.field}>
-                    <th scope="row">
-                      <code>{p.field}</code>
+                    <th scope="row" title={p.field}>
+                      {fieldLabel(lang, p.field)}
                       {p.unit && p.unit !== "1" ? <span className="unit muted"> [{prettyUnit(p.unit)}]</span> : null}
                     </th>
                     <td>
