@@ -281,10 +281,32 @@ export function Breadcrumbs({ items }: { items: Crumb[] }) {
     <nav aria-label={t("nav.breadcrumbs")} className="breadcrumbs">
       <ol>
         {items.map((c, i) => (
-          <li key={i}>{c.to && i < items.length - 1 ? <Link to={c.to}>{c.label}</Link> : <span aria-current="page">{c.label}</span>}</li>
+          <li key={i}>
+            {c.to && i < items.length - 1 ? (
+              <Link to={c.to}>
+                <Truncated text={c.label} />
+              </Link>
+            ) : (
+              <span aria-current="page">
+                <Truncated text={c.label} />
+              </span>
+            )}
+          </li>
         ))}
       </ol>
     </nav>
+  );
+}
+
+/**
+ * A name as one line, cut with "…" where it does not fit, the whole of it in the tooltip (a 200-character
+ * name without spaces must not widen the page).
+ */
+export function Truncated({ text, className, testId }: { text: string; className?: string; testId?: string }) {
+  return (
+    <span className={className ? `truncate ${className}` : "truncate"} title={text} data-testid={testId}>
+      {text}
+    </span>
   );
 }
 

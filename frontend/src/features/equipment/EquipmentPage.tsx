@@ -6,7 +6,7 @@ import { useI18n } from "../../i18n/i18n";
 import { canRunAnalysis, canWriteMeasurements } from "../../permissions";
 import { Link, navigate, routePath, withQuery } from "../../router";
 import { useSession } from "../../session";
-import { Breadcrumbs, ProjectBreadcrumbs, Loading, ProblemMessage, Properties, useLoad } from "../../ui/common";
+import { Breadcrumbs, ProjectBreadcrumbs, Loading, ProblemMessage, Properties, Truncated, useLoad } from "../../ui/common";
 import { CampaignForm, RunForm } from "./CampaignForms";
 import { EquipmentProperties } from "./EquipmentProperties";
 import { AnalysesList } from "../analysis/AnalysesList";
@@ -161,7 +161,13 @@ function CampaignSection({
   const runName = (id: string | null | undefined) => allRuns.find((r) => r.id === id);
   const bgLink = (id: string | null | undefined) => {
     const r = runName(id);
-    return r ? <Link to={routePath({ name: "run", projectId, runId: r.id })}>{r.name}</Link> : "—";
+    return r ? (
+      <Link to={routePath({ name: "run", projectId, runId: r.id })}>
+        <Truncated text={r.name} className="cell-name" />
+      </Link>
+    ) : (
+      "—"
+    );
   };
   const headingId = `campaign-${c.id}`;
   return (
@@ -221,7 +227,9 @@ function CampaignSection({
               {runs.map((r) => (
                 <tr key={r.id} className={r.role === "background" ? "row-background" : undefined}>
                   <th scope="row">
-                    <Link to={routePath({ name: "run", projectId, runId: r.id })}>{r.name}</Link>
+                    <Link to={routePath({ name: "run", projectId, runId: r.id })}>
+                      <Truncated text={r.name} className="cell-name" />
+                    </Link>
                   </th>
                   <td>{label("runRole", r.role ?? "operating")}</td>
                   <td className="num nowrap">{formatQuantity(r.condition?.speed_rpm, "", locale)}</td>

@@ -6,7 +6,7 @@ import { useI18n } from "../../i18n/i18n";
 import { canRunAnalysis, canWriteMeasurements } from "../../permissions";
 import { Link, routePath } from "../../router";
 import { useSession } from "../../session";
-import { ProjectBreadcrumbs, Loading, ProblemMessage, Properties, useLoad } from "../../ui/common";
+import { ProjectBreadcrumbs, Loading, ProblemMessage, Properties, Truncated, useLoad } from "../../ui/common";
 import { Uploader } from "../upload/Uploader";
 
 /** A run: its operating condition, the upload of its files, and its recordings. */
@@ -41,7 +41,13 @@ export function RunPage({ projectId, runId }: { projectId: string; runId: string
   const canAnalyse = canRunAnalysis(me, projectId, equipment.organisation_id) && (recordings.data?.length ?? 0) > 0;
   const runLink = (id: string | null | undefined) => {
     const r = siblings.find((x) => x.id === id);
-    return id ? <Link to={routePath({ name: "run", projectId, runId: id })}>{r?.name ?? id}</Link> : "—";
+    return id ? (
+      <Link to={routePath({ name: "run", projectId, runId: id })}>
+        <Truncated text={r?.name ?? id} />
+      </Link>
+    ) : (
+      "—"
+    );
   };
   const c = run.condition;
   const a = run.acquisition;
@@ -57,8 +63,10 @@ export function RunPage({ projectId, runId }: { projectId: string; runId: string
         ]}
       />
       <div className="page-head">
-        <div>
-          <h1 id="run-title">{run.name}</h1>
+        <div className="page-title">
+          <h1 id="run-title">
+            <Truncated text={run.name} testId="run-name" />
+          </h1>
           <p className="muted">
             {label("runRole", run.role ?? "operating")} · {campaign.name}
           </p>
