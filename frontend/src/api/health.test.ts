@@ -57,7 +57,7 @@ describe("problems", () => {
     const err = await problemFromResponse(res);
     expect(err.problem.status).toBe(422);
     expect(err.problem.request_id).toBe("abc");
-    expect(describeProblem(err.problem)).toBe("Invalid request: 1 field is invalid — body.overlap: must be < 1");
+    expect(describeProblem(err.problem)).toBe("Invalid request: 1 field is invalid — Overlap: must be < 1");
   });
 
   it("falls back to the status text for non-JSON errors", async () => {

@@ -98,11 +98,17 @@ export async function problemFromResponse(res: Response): Promise<ApiError> {
   return new ApiError({ type: "about:blank", title: res.statusText || "Error", status: res.status });
 }
 
+/** A field name as words when no label table is at hand ("speed_min_rad_s" → "Speed min rad s"). */
+function humanize(field: string): string {
+  const text = field.replace(/_/g, " ");
+  return text.charAt(0).toUpperCase() + text.slice(1);
+}
+
 /** One line a person can read: "title: detail — field: message; ...". */
 export function describeProblem(p: Problem): string {
   const parts = [p.detail ? `${p.title}: ${p.detail}` : p.title];
   if (p.errors && p.errors.length > 0) {
-    parts.push(p.errors.map((e) => `${e.loc.join(".")}: ${e.msg}`).join("; "));
+    parts.push(p.errors.map((e) => `${locLabel(e.loc, humanize)}: ${e.msg}`).join("; "));
   }
   return parts.join(" — ");
 }
@@ -142,4 +148,53 @@ export async function getJson<T>(url: string, init?: RequestInit): Promise<T> {
   });
   if (!res.ok) throw await problemFromResponse(res);
   return (await res.json()) as T;
+}
+
+// --- errors in the words of the form (issue #19 item 5) ---------------------------------------------------
+
+/** Parts of an error's ``loc`` that are how the API nests a body, not a field a person fills in. */
+const WRAPPERS = new Set(["body", "query", "path", "header", "params"]);
+
+/** The parts of ``loc`` a person knows: without the wrappers and the union tags pydantic adds. */
+export function locParts(loc: readonly (string | number)[]): (string | number)[] {
+  const parts = loc.filter((p, i) => !(typeof p === "string" && WRAPPERS.has(p) && i < 2));
+  return parts.filter((p, i) => !(i > 0 && parts[i - 1] === "properties" && UNION_TAGS.has(String(p))) && p !== "properties");
+}
+
+/**
+ * The field an error concerns, in words: ``["body", "params", "analysis_id"]`` → "Analysis",
+ * ``["body", "channels", 2, "unit"]`` → "Channels 3 › Unit". ``label`` turns a field name into its label
+ * (``fieldLabel`` of i18n/labels.ts); an index is counted from 1.
+ */
+export function locLabel(loc: readonly (string | number)[], label: (field: string) => string): string {
+  const parts = locParts(loc);
+  const words: string[] = [];
+  for (const p of parts) {
+    if (typeof p === "number" || /^\d+$/.test(p)) {
+      if (words.length) words[words.length - 1] = `${words[words.length - 1]} ${Number(p) + 1}`;
+      else words.push(`#${Number(p) + 1}`);
+    } else words.push(label(p));
+  }
+  return words.join(" › ");
+}
+
+const API_PATH = /\b(?:body|query|path)(?:\.[A-Za-z_]\w*|\.\d+|\[\d+\])+/g;
+
+/**
+ * A problem's ``detail`` without API paths: every ``body.params.analysis_id`` (and the dotted ``loc`` of
+ * each of its errors, with or without the leading ``body``) becomes the field's label.
+ */
+export function plainDetail(detail: string, errors: readonly ProblemItem[] | undefined, label: (field: string) => string): string {
+  let text = detail;
+  const paths = new Map<string, string>();
+  for (const e of errors ?? []) {
+    const words = locLabel(e.loc, label);
+    for (let i = 0; i < e.loc.length - 1; i++) paths.set(e.loc.slice(i).join("."), words); // body.params.x, params.x
+    const inner = locParts(e.loc).join(".");
+    if (inner.includes(".") || inner.includes("_")) paths.set(inner, words);
+  }
+  for (const [path, words] of [...paths].sort((a, b) => b[0].length - a[0].length)) {
+    if (path) text = text.split(path).join(words);
+  }
+  return text.replace(API_PATH, (m) => locLabel(m.replace(/\[(\d+)\]/g, ".$1").split("."), label));
 }

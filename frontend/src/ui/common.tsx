@@ -1,6 +1,7 @@
 /** Building blocks shared by the views: loading, problems, labelled fields, breadcrumbs. */
 import { useCallback, useEffect, useId, useRef, useState, type ReactNode, type SelectHTMLAttributes } from "react";
-import { ApiError, NetworkError, type Problem } from "../api/problem";
+import { ApiError, NetworkError, locLabel, plainDetail, type Problem } from "../api/problem";
+import { fieldLabel } from "../i18n/labels";
 import { useI18n, useLang } from "../i18n/i18n";
 import { prettyUnit } from "../format/units";
 import { Link, routePath } from "../router";
@@ -62,7 +63,7 @@ export function problemOf(error: unknown): Problem | null {
 
 /** A problem from the server, readable: what went wrong, where (field, channel), and the request id. */
 export function ProblemMessage({ error, compact = false }: { error: unknown; compact?: boolean }) {
-  const { t } = useI18n();
+  const { t, lang } = useI18n();
   if (!error) return null;
   if (error instanceof DOMException && error.name === "AbortError") return null;
   if (error instanceof NetworkError) {
@@ -81,13 +82,18 @@ export function ProblemMessage({ error, compact = false }: { error: unknown; com
   }
   const p = error.problem;
   const title = p.status === 404 ? t("problem.notFound") : p.status === 403 ? t("problem.forbidden") : p.title;
+  const label = (field: string) => fieldLabel(lang, field);
+  // the fields named in words, never as API paths; a detail that only repeats the one error is not shown twice
+  const items = (p.errors ?? []).map((e) => ({ field: locLabel(e.loc, label), msg: e.msg.replace(/^Value error, /, "") }));
+  const detail = p.detail ? plainDetail(p.detail, p.errors, label) : "";
+  const repeats = items.length > 0 && items.every((e) => detail.includes(e.msg));
   return (
     <div className="problem" role="alert" data-testid="problem" data-code={p.code ?? ""}>
       <p className="problem-title">
         {title}
         {p.code && <code className="problem-code">{p.code}</code>}
       </p>
-      {p.detail && <p className="problem-detail">{p.detail}</p>}
+      {detail && !(repeats && items.length === 1) && <p className="problem-detail">{detail}</p>}
       {p.channel && (
         <p className="problem-channel">
           {t("problem.channel")}: <strong>{p.channel}</strong>
@@ -95,9 +101,11 @@ export function ProblemMessage({ error, compact = false }: { error: unknown; com
       )}
       {p.errors && p.errors.length > 0 && (
         <ul className="problem-errors">
-          {p.errors.map((e, i) => (
+          {items.map((e, i) => (
             <li key={i}>
-              <code>{e.loc.filter((x) => x !== "body").join(".")}</code>: {e.msg}
+              {e.field ? <strong>{e.field}</strong> : null}
+              {e.field ? ": " : ""}
+              {e.msg}
             </li>
           ))}
         </ul>
