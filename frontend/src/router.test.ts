@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { parseRoute, routePath, routeProject, withQuery, type Route } from "./router";
+import { parseRoute, routePath, routeProject, scrollOf, withQuery, type Route } from "./router";
 
 describe("routes", () => {
   const cases: [string, Route][] = [
@@ -48,5 +48,16 @@ describe("routes", () => {
   it("tell the project of a route", () => {
     expect(routeProject({ name: "run", projectId: "p", runId: "r" })).toBe("p");
     expect(routeProject({ name: "tokens" })).toBeNull();
+  });
+});
+
+describe("the scroll position kept in a history entry", () => {
+  it("reads a kept position and nothing else", () => {
+    expect(scrollOf({ dmhubScrollY: 1234 })).toBe(1234);
+    expect(scrollOf({ dmhubScrollY: 0 })).toBe(0);
+    expect(scrollOf(null)).toBeNull();
+    expect(scrollOf({ dmhubScrollY: -5 })).toBeNull();
+    expect(scrollOf({ dmhubScrollY: "12" })).toBeNull();
+    expect(scrollOf({ other: 1 })).toBeNull();
   });
 });

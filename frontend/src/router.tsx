@@ -142,10 +142,67 @@ const CHANGE = "dmhub:navigate";
 
 export function navigate(to: string, options: { replace?: boolean } = {}): void {
   if (to === window.location.pathname + window.location.search) return;
+  rememberScroll();
   if (options.replace) window.history.replaceState(null, "", to);
   else window.history.pushState(null, "", to);
   window.dispatchEvent(new Event(CHANGE));
   window.scrollTo?.(0, 0);
+}
+
+// --- the scroll position on Back / Forward (issue #19 item 7) ------------------------------------------
+
+const SCROLL_KEY = "dmhubScrollY";
+/** How long a page may take to grow tall enough (its data loading) for the position to be restored. */
+export const RESTORE_WITHIN_MS = 3000;
+
+/** The scroll position kept in the current history entry's state (read on Back). */
+export function scrollOf(state: unknown): number | null {
+  const y = state && typeof state === "object" ? (state as Record<string, unknown>)[SCROLL_KEY] : undefined;
+  return typeof y === "number" && Number.isFinite(y) && y >= 0 ? y : null;
+}
+
+function rememberScroll(): void {
+  try {
+    const state = (window.history.state as Record<string, unknown> | null) ?? {};
+    window.history.replaceState({ ...state, [SCROLL_KEY]: window.scrollY }, "");
+  } catch {
+    /* a state that cannot be cloned: the position is not kept */
+  }
+}
+
+/**
+ * Back and Forward return to where the page was scrolled: the position is kept in each history entry
+ * (when leaving it by a link, and as the page is scrolled), and restored once the page is tall enough —
+ * its data arrive after the navigation — or given up after RESTORE_WITHIN_MS.
+ */
+export function installScrollRestoration(): () => void {
+  if ("scrollRestoration" in window.history) window.history.scrollRestoration = "manual";
+  let timer = 0;
+  let frame = 0;
+  const onScroll = () => {
+    window.clearTimeout(timer);
+    timer = window.setTimeout(rememberScroll, 150);
+  };
+  const onPop = (e: PopStateEvent) => {
+    const y = scrollOf(e.state);
+    window.cancelAnimationFrame(frame);
+    if (y === null) return;
+    const until = Date.now() + RESTORE_WITHIN_MS;
+    const attempt = () => {
+      const reachable = document.documentElement.scrollHeight - window.innerHeight >= y;
+      if (reachable || Date.now() > until) window.scrollTo(0, y);
+      else frame = window.requestAnimationFrame(attempt);
+    };
+    frame = window.requestAnimationFrame(attempt);
+  };
+  window.addEventListener("scroll", onScroll, { passive: true });
+  window.addEventListener("popstate", onPop);
+  return () => {
+    window.removeEventListener("scroll", onScroll);
+    window.removeEventListener("popstate", onPop);
+    window.clearTimeout(timer);
+    window.cancelAnimationFrame(frame);
+  };
 }
 
 /** A path with a query: ``withQuery("/a", {kind: "lines", x: null})`` → ``/a?kind=lines``. */

@@ -5,6 +5,7 @@
  * the server checks it). A version whose review is over takes no more comments (the server says 409).
  */
 import { useId, useMemo, useState } from "react";
+import { useDraft } from "../../ui/draft";
 import { formatDateTime } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";
@@ -147,8 +148,8 @@ function Comment({ projectId, comment, mayEdit, onChanged }: { projectId: string
 function ThreadView({ ids, thread, mayWrite, onChanged }: { ids: VersionIds; thread: CommentThread; mayWrite: boolean; onChanged: () => void }) {
   const { t, locale } = useI18n();
   const { me } = useSession();
-  const [replying, setReplying] = useState(false);
-  const [reply, setReply] = useState("");
+  const [reply, setReply, clearReply] = useDraft(`reply.${thread.id}`);
+  const [replying, setReplying] = useState(() => reply !== "");
   const [error, setError] = useState<unknown>(null);
   const resolved = isResolved(thread);
   const id = useId();
@@ -203,7 +204,7 @@ function ThreadView({ ids, thread, mayWrite, onChanged }: { ids: VersionIds; thr
             e.preventDefault();
             addComment(ids, { body: reply, parent_id: thread.id })
               .then(() => {
-                setReply("");
+                clearReply();
                 setReplying(false);
                 onChanged();
               })
@@ -230,8 +231,9 @@ function NewComment({ ids, axes, onPosted }: { ids: VersionIds; axes: string[]; 
   const { t } = useI18n();
   const words = useChipWords();
   const id = useId();
-  const [body, setBody] = useState("");
-  const [anchorText, setAnchorText] = useState("");
+  // kept across a re-sign-in (the session may end while a reviewer types)
+  const [body, setBody, clearBody] = useDraft(`comment.${ids.version_id}`);
+  const [anchorText, setAnchorText, clearAnchor] = useDraft(`comment-anchor.${ids.version_id}`);
   const [touched, setTouched] = useState(false);
   const [busy, setBusy] = useState(false);
   const [error, setError] = useState<unknown>(null);
@@ -252,8 +254,8 @@ function NewComment({ ids, axes, onPosted }: { ids: VersionIds; axes: string[]; 
         setError(null);
         try {
           await addComment(ids, { body, anchor: apiAnchor(parsed.anchor) });
-          setBody("");
-          setAnchorText("");
+          clearBody();
+          clearAnchor();
           setTouched(false);
           onPosted();
         } catch (err) {
