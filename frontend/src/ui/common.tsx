@@ -259,12 +259,13 @@ export function SelectField(
   );
 }
 
-export function TextAreaField(props: FieldShell & { value: string; onChange: (v: string) => void; rows?: number }) {
+export function TextAreaField(props: FieldShell & { value: string; onChange: (v: string) => void; rows?: number; maxLength?: number }) {
   const id = useId();
-  const { value, onChange, rows = 3, ...shell } = props;
+  const { value, onChange, rows = 3, maxLength, ...shell } = props;
   return (
     <FieldFrame id={id} {...shell}>
       <textarea
+        maxLength={maxLength}
         id={id}
         value={value}
         rows={rows}

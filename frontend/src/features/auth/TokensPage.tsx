@@ -1,3 +1,4 @@
+import { maxLengthOf } from "../../api/limits";
 import { useRef, useState, type FormEvent } from "react";
 import { api, apiList } from "../../api/http";
 import { fieldErrors } from "../../api/problem";
@@ -71,7 +72,7 @@ export function TokensPage() {
       <form className="card form" onSubmit={(e) => void create(e)} aria-labelledby="token-new-title">
         <h2 id="token-new-title">{t("tokens.new")}</h2>
         <div className="grid grid-3">
-          <TextField label={t("tokens.name")} value={name} onChange={setName} required maxLength={100} error={serverErrors["name"]} placeholder={t("tokens.namePlaceholder")} />
+          <TextField label={t("tokens.name")} value={name} maxLength={maxLengthOf("TokenCreate", "name")} onChange={setName} required error={serverErrors["name"]} placeholder={t("tokens.namePlaceholder")} />
           <SelectField
             label={t("tokens.scope")}
             value={scope}

@@ -1,3 +1,4 @@
+import { maxLengthOf } from "../../api/limits";
 import { useState, type FormEvent } from "react";
 import { api } from "../../api/http";
 import { fieldErrors } from "../../api/problem";
@@ -61,14 +62,14 @@ export function CampaignForm({
     <form className="card form" onSubmit={(e) => void submit(e)} aria-labelledby="campaign-form-title" noValidate>
       <h3 id="campaign-form-title">{t("campaign.new")}</h3>
       <div className="grid grid-3">
-        <TextField label={t("campaign.name")} value={s.form.name} onChange={s.set("name")} required error={err("name")} />
+        <TextField label={t("campaign.name")} value={s.form.name} maxLength={maxLengthOf("CampaignCreate", "name")} onChange={s.set("name")} required error={err("name")} />
         <TextField label={t("campaign.date")} type="date" value={s.form.date} onChange={s.set("date")} required error={err("date")} />
-        <TextField label={t("campaign.facility")} value={s.form.facility} onChange={s.set("facility")} error={err("facility")} />
+        <TextField label={t("campaign.facility")} value={s.form.facility} maxLength={maxLengthOf("CampaignCreate", "facility")} onChange={s.set("facility")} error={err("facility")} />
         <SelectField label={t("campaign.method")} value={s.form.method} onChange={s.set("method")} options={METHODS.map((m) => ({ value: m, label: label("method", m) }))} />
         <TextField label={t("campaign.dynamometer")} value={s.form.dynamometer_type} onChange={s.set("dynamometer_type")} placeholder="Kistler 9253B" />
         <NumberField label={t("campaign.lowpass")} unit="Hz" value={s.form.lowpass_hz} onChange={s.set("lowpass_hz")} error={err("lowpass_hz")} />
       </div>
-      <TextAreaField label={t("common.notes")} value={s.form.notes} onChange={s.set("notes")} />
+      <TextAreaField label={t("common.notes")} value={s.form.notes} onChange={s.set("notes")} maxLength={maxLengthOf("RunCreate", "notes")} />
       <ProblemMessage error={s.error} compact />
       <div className="actions">
         <button type="submit" className="button-primary" disabled={s.busy}>
@@ -130,7 +131,7 @@ export function RunForm({
     <form className="card form" onSubmit={(e) => void submit(e)} aria-labelledby={titleId} noValidate data-testid="run-form">
       <h3 id={titleId}>{t("run.newIn", { campaign: campaign.name })}</h3>
       <div className="grid grid-4">
-        <TextField label={t("run.name")} value={s.form.name} onChange={s.set("name")} required error={err("name")} />
+        <TextField label={t("run.name")} value={s.form.name} maxLength={maxLengthOf("RunCreate", "name")} onChange={s.set("name")} required error={err("name")} />
         <SelectField
           label={t("run.role")}
           value={s.form.role}
@@ -159,7 +160,7 @@ export function RunForm({
           </>
         )}
       </div>
-      <TextAreaField label={t("common.notes")} value={s.form.notes} onChange={s.set("notes")} />
+      <TextAreaField label={t("common.notes")} value={s.form.notes} onChange={s.set("notes")} maxLength={maxLengthOf("RunCreate", "notes")} />
       <ProblemMessage error={s.error} compact />
       <div className="actions">
         <button type="submit" className="button-primary" disabled={s.busy}>

@@ -1,3 +1,4 @@
+import { maxLengthOf } from "../../api/limits";
 import { useState, type FormEvent } from "react";
 import { api } from "../../api/http";
 import { fieldErrors } from "../../api/problem";
@@ -63,9 +64,9 @@ export function EquipmentForm({ projectId, onCreated, onCancel }: { projectId: s
             onChange={set("kind")}
             options={EQUIPMENT_KINDS.map((k) => ({ value: k, label: label("kind", k) }))}
           />
-          <TextField label={t("equipment.name")} value={form.name} onChange={set("name")} required error={err("name")} />
-          <TextField label={t("equipment.type")} value={form.type_designation} onChange={set("type_designation")} error={err("type_designation")} />
-          <TextField label={t("equipment.serial")} value={form.serial} onChange={set("serial")} error={err("serial")} />
+          <TextField label={t("equipment.name")} value={form.name} maxLength={maxLengthOf("EquipmentCreate", "name")} onChange={set("name")} required error={err("name")} />
+          <TextField label={t("equipment.type")} value={form.type_designation} maxLength={maxLengthOf("EquipmentCreate", "type_designation")} onChange={set("type_designation")} error={err("type_designation")} />
+          <TextField label={t("equipment.serial")} value={form.serial} maxLength={maxLengthOf("EquipmentCreate", "serial")} onChange={set("serial")} error={err("serial")} />
           <SelectField label={t("equipment.build")} value={form.build} onChange={set("build")} options={BUILDS.map((b) => ({ value: b, label: label("build", b) }))} />
         </div>
       </fieldset>

@@ -6,6 +6,7 @@
  * several analyses are combined (table 6.3.5-1). It creates the model if needed (``POST
  * …/equipment/{e}/models``), then the draft version (``POST …/models/{m}/build-version``), and opens it.
  */
+import { maxLengthOf } from "../../api/limits";
 import { useEffect, useMemo, useState } from "react";
 import { api, apiList } from "../../api/http";
 import { fieldErrors } from "../../api/problem";
@@ -224,12 +225,12 @@ export function BuildModelPage({ projectId, equipmentId }: { projectId: string; 
             />
             {!form.modelId && (
               <>
-                <TextField label={t("models.name")} value={form.name} onChange={(v) => set({ name: v })} error={errors.name} required maxLength={200} />
+                <TextField label={t("models.name")} value={form.name} maxLength={maxLengthOf("ModelCreate", "name")} onChange={(v) => set({ name: v })} error={errors.name} required />
                 <SelectField label={t("models.item")} value={form.item} onChange={(v) => set({ item: v })} error={errors.item} options={REQUIREMENT_ITEMS.map((i) => ({ value: i, label: itemLabel(t, i) }))} />
               </>
             )}
           </div>
-          {!form.modelId && <TextAreaField label={t("buildModel.description")} value={form.description} onChange={(v) => set({ description: v })} rows={2} />}
+          {!form.modelId && <TextAreaField label={t("buildModel.description")} value={form.description} maxLength={maxLengthOf("ModelCreate", "description")} onChange={(v) => set({ description: v })} rows={2} />}
         </fieldset>
 
         {channelNames.length > 0 && (

@@ -1,4 +1,5 @@
 /** The requirement set's own fields (name, item, source, description), folded once the set exists. */
+import { maxLengthOf } from "../../api/limits";
 import type { Dispatch } from "react";
 import { useI18n } from "../../i18n/i18n";
 import { SelectField, TextAreaField, TextField } from "../../ui/common";
@@ -27,7 +28,7 @@ export function SetFields({
       <fieldset className="plain-fieldset" disabled={!canWrite}>
         <legend className="sr-only">{t("requirements.setTitle")}</legend>
         <div className="grid grid-2">
-          <TextField label={t("requirements.name")} value={form.name} onChange={(v) => dispatch({ type: "setFields", patch: { name: v } })} required error={errors.name} name="name" />
+          <TextField label={t("requirements.name")} value={form.name} maxLength={maxLengthOf("RequirementSetCreate", "name")} onChange={(v) => dispatch({ type: "setFields", patch: { name: v } })} required error={errors.name} name="name" />
           <SelectField
             label={t("requirements.item")}
             value={form.item}
@@ -38,8 +39,8 @@ export function SetFields({
             error={errors.item}
           />
         </div>
-        <TextField label={t("requirements.source")} value={form.source} onChange={(v) => dispatch({ type: "setFields", patch: { source: v } })} error={errors.source} />
-        <TextAreaField label={t("requirements.description")} value={form.description} onChange={(v) => dispatch({ type: "setFields", patch: { description: v } })} rows={2} error={errors.description} />
+        <TextField label={t("requirements.source")} value={form.source} maxLength={maxLengthOf("RequirementSetCreate", "source")} onChange={(v) => dispatch({ type: "setFields", patch: { source: v } })} error={errors.source} />
+        <TextAreaField label={t("requirements.description")} value={form.description} maxLength={maxLengthOf("RequirementSetCreate", "description")} onChange={(v) => dispatch({ type: "setFields", patch: { description: v } })} rows={2} error={errors.description} />
       </fieldset>
     </details>
   );

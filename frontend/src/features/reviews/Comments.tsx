@@ -4,6 +4,7 @@
  * reply, edit one's own comment, and a new comment with an optional anchor typed as a chip (checked as
  * the server checks it). A version whose review is over takes no more comments (the server says 409).
  */
+import { maxLengthOf } from "../../api/limits";
 import { useId, useMemo, useState } from "react";
 import { useDraft } from "../../ui/draft";
 import { formatDateTime } from "../../format/units";
@@ -212,7 +213,7 @@ function ThreadView({ ids, thread, mayWrite, onChanged }: { ids: VersionIds; thr
           }}
         >
           <label htmlFor={`${id}-reply`}>{t("comments.replyLabel")}</label>
-          <textarea id={`${id}-reply`} rows={3} value={reply} onChange={(e) => setReply(e.target.value)} autoFocus />
+          <textarea id={`${id}-reply`} rows={3} maxLength={maxLengthOf("CommentCreate", "body")} value={reply} onChange={(e) => setReply(e.target.value)} autoFocus />
           <div className="actions">
             <button type="submit" className="button-primary" disabled={!reply.trim()}>
               {t("comments.postReply")}
@@ -268,7 +269,7 @@ function NewComment({ ids, axes, onPosted }: { ids: VersionIds; axes: string[]; 
       <h3 id={`${id}-title`}>{t("comments.new")}</h3>
       <div className={`field ${bodyProblem ? "field-invalid" : ""}`}>
         <label htmlFor={`${id}-body`}>{t("comments.body")}</label>
-        <textarea id={`${id}-body`} rows={4} value={body} onChange={(e) => setBody(e.target.value)} aria-invalid={bodyProblem ? true : undefined} />
+        <textarea id={`${id}-body`} rows={4} maxLength={maxLengthOf("CommentCreate", "body")} value={body} onChange={(e) => setBody(e.target.value)} aria-invalid={bodyProblem ? true : undefined} />
         {bodyProblem && (
           <p className="field-error" role="alert">
             {bodyProblem}
