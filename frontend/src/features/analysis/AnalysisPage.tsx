@@ -1,3 +1,4 @@
+import { fieldWithUnit } from "../../i18n/labels";
 import { useMemo, useRef, useState, type ReactNode } from "react";
 import { api, downloadUrl } from "../../api/http";
 import type { AnalysisRead } from "../../api/types";
@@ -163,7 +164,7 @@ function ParamValue({ name, value }: { name: string; value: unknown }) {
 }
 
 function ParametersCard({ projectId, analysis }: { projectId: string; analysis: AnalysisRead }) {
-  const { t } = useI18n();
+  const { t, lang } = useI18n();
   const rows = flattenParams(analysis.resolved);
   const requested = new Set(Object.keys(analysis.params));
   return (
@@ -189,8 +190,11 @@ function ParametersCard({ projectId, analysis }: { projectId: string; analysis: 
                 const leaf = k.split(".").pop() ?? k;
                 return (
                   <tr key={k}>
-                    <th scope="row">
-                      <code>{k}</code>
+                    <th scope="row" title={k}>
+                      {k
+                        .split(".")
+                        .map((part) => fieldWithUnit(lang, part))
+                        .join(" › ")}
                     </th>
                     <td>
                       <ParamValue name={k} value={v} />
