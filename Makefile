@@ -87,6 +87,7 @@ e2e: $(PY_STAMP) $(DIST)
 client: $(PY_STAMP) $(NODE_STAMP)
 	$(PY) frontend/scripts/write_openapi.py frontend/src/client/openapi.json
 	cd frontend && npx openapi-typescript src/client/openapi.json -o src/client/schema.d.ts
+	$(PY) frontend/scripts/write_limits.py
 	@$(MAKE) --no-print-directory python-client
 
 # Regenerates clients/python/dmhub_api from frontend/src/client/openapi.json; fails on any generator warning.

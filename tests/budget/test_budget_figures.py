@@ -143,3 +143,26 @@ def test_etag_and_the_sweep_of_a_result_without_one(world: World, nominal: dict[
     assert r.status_code == 422 and problem_locs(r.json()) == [["path", "budget_result_id"]]
     assert world.reviewer.get(f"{world.b}/results/{nominal['id']}/figures/nope").status_code == 404
     assert world.clients["supplier_a"].get(url).status_code == 403
+
+
+def test_the_figures_speak_the_readers_language(world: World, nominal: dict[str, Any]) -> None:
+    """``lang=ja`` (or Accept-Language) draws the budget figures' words in Japanese: titles, axes, legend,
+    verdicts; the numbers, units and source names stay; no English phrase of the budget's table is left."""
+    from dmhub.core.i18n import MESSAGES
+
+    english = [
+        e["en"]
+        for k, e in MESSAGES.items()
+        if k.startswith(("figure.contribution", "figure.output_and", "figure.cumulative", "figure.metric"))
+    ]
+    base = f"{world.b}/results/{nominal['id']}/figures"
+    for name, title in (("contributions", "発生源ごとの寄与"), ("cumulative", "累積 RMS")):
+        ja = world.reviewer.get(f"{base}/{name}?lang=ja")
+        assert ja.status_code == 200, ja.text
+        by_header = world.reviewer.get(f"{base}/{name}", headers={"Accept-Language": "ja,en;q=0.5"})
+        assert by_header.json() == ja.json()
+        text = ja.text
+        assert title in text
+        for phrase in english:
+            assert f'"{phrase}' not in text, (name, phrase)
+        assert title not in world.reviewer.get(f"{base}/{name}?lang=en").text

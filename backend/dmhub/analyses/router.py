@@ -19,11 +19,12 @@ from dmhub.core.http_cache import (
     cached_json,
     etag_matches,
     not_modified,
-    request_language,
     strong_etag,
 )
+from dmhub.core.i18n import LangQuery, language_of
 from dmhub.core.paging import PageDep
 from dmhub.equipment.schemas import EquipmentKind
+from dmhub.figures.localize import localize_figure
 from dmhub.jobs.results import rows_page
 from dmhub.measurements.schemas import Method
 
@@ -176,6 +177,7 @@ def analyses_figure(
             "against speed, summed over the window's main lobe around h·Ω/(2π)",
         ),
     ] = None,
+    lang: LangQuery = None,
 ) -> dict[str, object]:
     """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
     (``{"data": [...], "layout": {...}}``, decimated on the server), for ``Plotly.react``. With
@@ -209,6 +211,8 @@ def analyses_figure(
     if analysis.kind == "statistics" and view in (None, "series"):
         samples = statistics_series(session=session, blobs=blobs, analysis=analysis, access=access)
 
+    language = language_of(request.headers, lang)
+
     def build() -> dict[str, object]:
         result = service.result_data(blobs=blobs, analysis=analysis)
         if channel is not None:
@@ -230,7 +234,7 @@ def analyses_figure(
                 )
             span = (lo, hi)
         try:
-            return figure_for(
+            figure = figure_for(
                 result,
                 analysis_id=str(analysis.id),
                 quantity=quantity,
@@ -244,6 +248,7 @@ def analyses_figure(
                 fitted_modes=fitted,
                 order=order,
             )
+            return localize_figure(figure, language)
         except FigureQueryError as exc:
             loc = ["query", exc.parameter] if exc.parameter != "kind" else ["path", "analysis_id"]
             raise ProblemError(422, str(exc), errors=[{"loc": loc, "msg": str(exc)}]) from None
@@ -260,7 +265,7 @@ def analyses_figure(
             __version__,
             str(analysis.id),
             analysis.result_sha256,
-            request_language(request.headers),
+            language,
             *(
                 f"{name}={value!r}"
                 for name, value in (

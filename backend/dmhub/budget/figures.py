@@ -16,7 +16,8 @@ from dmhub import __version__
 from dmhub.budget.dependencies import ReadableResult
 from dmhub.core.deps import BlobStoreDep
 from dmhub.core.errors import ProblemError
-from dmhub.core.http_cache import cached_json, request_language
+from dmhub.core.http_cache import cached_json
+from dmhub.core.i18n import LangQuery, language_of
 from dmhub.figures.budget import (
     BudgetMetric,
     contributions_figure,
@@ -24,6 +25,7 @@ from dmhub.figures.budget import (
     source_cumulative_rms,
     sweep_figure,
 )
+from dmhub.figures.localize import localize_figure
 from dmhub.figures.serialize import to_json_dict
 
 router = APIRouter(prefix="/projects/{project_id}/budget", tags=["budget"])
@@ -104,7 +106,8 @@ def _figure(name: str, raw: bytes, summary: dict[str, Any]) -> dict[str, Any]:
     return to_json_dict(sweep_figure(sweep["speeds_rpm"], np.asarray(sweep["values"], dtype=float), metrics))
 
 
-def _respond(request: Request, row: Any, blobs: Any, name: str) -> dict[str, object]:
+def _respond(request: Request, row: Any, blobs: Any, name: str, lang: str | None) -> dict[str, object]:
+    language = language_of(request.headers, lang)
     summary = row.summary if isinstance(row.summary, dict) else json.loads(row.summary)
     key = "\x1f".join(
         [
@@ -112,43 +115,43 @@ def _respond(request: Request, row: Any, blobs: Any, name: str) -> dict[str, obj
             __version__,
             str(row.id),
             row.result_sha256,
-            request_language(request.headers),
+            language,
             name,
         ]
     )
 
     def build() -> dict[str, object]:
-        return _figure(name, blobs.open(row.result_sha256).read(), summary)
+        return localize_figure(_figure(name, blobs.open(row.result_sha256).read(), summary), language)
 
     return cached_json(request, request.app.state.figure_cache, key, build)  # type: ignore[return-value]
 
 
 @router.get("/results/{budget_result_id}/figures/contributions")
 def budget_results_figure_contributions(
-    request: Request, row: ReadableResult, blobs: BlobStoreDep
+    request: Request, row: ReadableResult, blobs: BlobStoreDep, lang: LangQuery = None
 ) -> dict[str, object]:
     """The stacked contributions of the sources to each output and metric, with the requirement (plotly
     JSON ``{"data": [...], "layout": {...}}``): a bar is the metric's value split by the sources' shares of
     Σσ², the requirement a marker."""
-    return _respond(request, row, blobs, "contributions")
+    return _respond(request, row, blobs, "contributions", lang)
 
 
 @router.get("/results/{budget_result_id}/figures/cumulative")
 def budget_results_figure_cumulative(
-    request: Request, row: ReadableResult, blobs: BlobStoreDep
+    request: Request, row: ReadableResult, blobs: BlobStoreDep, lang: LangQuery = None
 ) -> dict[str, object]:
     """The cumulative RMS against frequency per output, total and per source, each requirement of the output
     as a line (plotly JSON)."""
-    return _respond(request, row, blobs, "cumulative")
+    return _respond(request, row, blobs, "cumulative", lang)
 
 
 @router.get("/results/{budget_result_id}/figures/sweep")
 def budget_results_figure_sweep(
-    request: Request, row: ReadableResult, blobs: BlobStoreDep
+    request: Request, row: ReadableResult, blobs: BlobStoreDep, lang: LangQuery = None
 ) -> dict[str, object]:
     """The heatmap of the metrics (over their limits) against the wheel speed of a speed sweep (plotly
     JSON); 422 when the result's scenario has no speed range."""
     summary = row.summary if isinstance(row.summary, dict) else json.loads(row.summary)
     if not summary.get("sweep"):
         raise ProblemError(422, NO_SWEEP, errors=[{"loc": ["path", "budget_result_id"], "msg": NO_SWEEP}])
-    return _respond(request, row, blobs, "sweep")
+    return _respond(request, row, blobs, "sweep", lang)

@@ -22,11 +22,13 @@ from dmhub.analyses.download import DATA_RESPONSES, DataFormat, DataTable, data_
 from dmhub.core.bounds import MAX_SPEED_RPM
 from dmhub.core.deps import BlobStoreDep, SessionDep, SettingsDep
 from dmhub.core.errors import NotFound, ProblemError
+from dmhub.core.i18n import LangQuery, language_of
 from dmhub.core.openapi import problem_responses
 from dmhub.core.paging import PageDep
 from dmhub.core.storage import staged_body
 from dmhub.equipment.dependencies import ReadableEquipment
 from dmhub.equipment.models import Equipment
+from dmhub.figures.localize import localize_figure
 from dmhub.jobs.results import rows_page
 from dmhub.measurements.dependencies import visible_recording, visible_run
 from dmhub.measurements.models import Recording
@@ -83,13 +85,16 @@ def dynamics_whirl(body: schemas.WhirlRequest, _access: DynamicsReader) -> schem
 
 @router.post("/dynamics/campbell")
 def dynamics_campbell(
-    body: schemas.CampbellRequest, access: DynamicsReader, session: SessionDep
+    request: Request, body: schemas.CampbellRequest, access: DynamicsReader, session: SessionDep
 ) -> schemas.CampbellRead:
     """The Campbell diagram (whirl branches, radial mode and harmonic rays against speed) with the speeds
     where each ray crosses a branch — closed forms of eqs. V-2/V-21 and the numerical roots on the grid —
     and its plotly figure; with ``wheel_fit_id`` the structural modes that wheel fit found drawn over it
     (a result the caller may not see is refused like one that does not exist, 422 at the field)."""
-    return service.campbell(body, session=session, access=access)
+    out = service.campbell(body, session=session, access=access)
+    if out.figure is not None:  # in the language of Accept-Language
+        out.figure = localize_figure(out.figure, language_of(request.headers))
+    return out
 
 
 @router.post("/dynamics/isolator")
@@ -173,6 +178,7 @@ def dynamics_results_data(
 
 @router.get("/dynamics/results/{dynamics_result_id}/figure")
 def dynamics_results_figure(
+    request: Request,
     result: ReadableResult,
     blobs: BlobStoreDep,
     component: Annotated[
@@ -193,17 +199,19 @@ def dynamics_results_figure(
     max_points: Annotated[
         int, Query(ge=16, le=200000, description="dynamics_evaluate: points per trace at most")
     ] = 4000,
+    lang: LangQuery = None,
 ) -> dict[str, object]:
     """The plotly figure: the E_s heatmap per β with the validity contour (gyro_validity), the fitted
     amplitudes against speed with the C·Ω² curves of one component (wheel_fit), or the evaluated time series
     (min/max envelope), spectrum (per-bucket maxima) or lines (dynamics_evaluate)."""
     try:
-        return service.result_figure(
+        figure = service.result_figure(
             blobs=blobs, result=result, component=component, view=view, max_points=max_points
         )
     except ValueError as exc:
         loc = "view" if str(exc).startswith("view") else "component"
         raise ProblemError(422, str(exc), errors=[{"loc": ["query", loc], "msg": str(exc)}]) from None
+    return localize_figure(figure, language_of(request.headers, lang))
 
 
 @router.get("/dynamics/results/{dynamics_result_id}/lines")

@@ -17172,6 +17172,8 @@ export interface operations {
                 t_end_s?: number | null;
                 /** @description at most this many points per channel */
                 max_points?: number;
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {
@@ -18402,6 +18404,8 @@ export interface operations {
                 wheel_fit_component?: string | null;
                 /** @description waterfall: the order cut — the RMS of this order line (its label, e.g. 1N or BPFO) against speed, summed over the window's main lobe around h·Ω/(2π) */
                 order?: string | null;
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {
@@ -19477,6 +19481,8 @@ export interface operations {
                 view?: ("time_series" | "spectrum" | "lines" | "amplitude" | "amplification") | null;
                 /** @description dynamics_evaluate: points per trace at most */
                 max_points?: number;
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {
@@ -21016,6 +21022,8 @@ export interface operations {
                 axis?: string[] | null;
                 /** @description at most this many points per axis (min/max envelope) */
                 max_points?: number;
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {
@@ -21098,6 +21106,8 @@ export interface operations {
                 /** @description draw this requirement set's envelopes (same quantity) too */
                 requirement_set_id?: string | null;
                 max_points?: number;
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {
@@ -21176,6 +21186,8 @@ export interface operations {
                 colour_scale?: "db" | "linear";
                 /** @description frequency columns at most */
                 max_bins?: number;
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {
@@ -21632,6 +21644,8 @@ export interface operations {
             query?: {
                 /** @description json (fragment + figures, for the UI), html (standalone page) or pdf */
                 format?: "json" | "html" | "pdf";
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {
@@ -22877,6 +22891,8 @@ export interface operations {
             query?: {
                 /** @description the envelope line (default the first) */
                 line?: string | null;
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {
@@ -22953,6 +22969,8 @@ export interface operations {
                 max_points?: number;
                 f_min_hz?: number | null;
                 f_max_hz?: number | null;
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {
@@ -24687,7 +24705,10 @@ export interface operations {
     };
     budget_results_figure_contributions: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
+            };
             header?: never;
             path: {
                 budget_result_id: string;
@@ -24757,7 +24778,10 @@ export interface operations {
     };
     budget_results_figure_cumulative: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
+            };
             header?: never;
             path: {
                 budget_result_id: string;
@@ -24827,7 +24851,10 @@ export interface operations {
     };
     budget_results_figure_sweep: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
+            };
             header?: never;
             path: {
                 budget_result_id: string;
@@ -25890,6 +25917,8 @@ export interface operations {
                 /** @description wheel speed [rpm], for speed-dependent models */
                 speed_rpm?: number | null;
                 max_points?: number;
+                /** @description the language of the text drawn (en or ja); default the first of Accept-Language the server has, else en */
+                lang?: string | null;
             };
             header?: never;
             path: {

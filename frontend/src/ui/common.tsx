@@ -1,7 +1,8 @@
 /** Building blocks shared by the views: loading, problems, labelled fields, breadcrumbs. */
 import { useCallback, useEffect, useId, useRef, useState, type ReactNode, type SelectHTMLAttributes } from "react";
-import { ApiError, NetworkError, type Problem } from "../api/problem";
-import { useI18n } from "../i18n/i18n";
+import { ApiError, NetworkError, locLabel, plainDetail, type Problem } from "../api/problem";
+import { fieldLabel } from "../i18n/labels";
+import { useI18n, useLang } from "../i18n/i18n";
 import { prettyUnit } from "../format/units";
 import { Link, routePath } from "../router";
 import { asText } from "../format/text";
@@ -23,6 +24,8 @@ export function useLoad<T>(load: (signal: AbortSignal) => Promise<T>, deps: unkn
     loading: true,
   });
   const [tick, setTick] = useState(0);
+  // a figure or document drawn by the server is in the reader's language: load it again when it changes
+  const lang = useLang();
   const loadRef = useRef(load);
   loadRef.current = load;
   useEffect(() => {
@@ -38,7 +41,7 @@ export function useLoad<T>(load: (signal: AbortSignal) => Promise<T>, deps: unkn
       });
     return () => ctl.abort();
     // eslint-disable-next-line react-hooks/exhaustive-deps
-  }, [...deps, tick]);
+  }, [...deps, tick, lang]);
   const reload = useCallback(() => setTick((n) => n + 1), []);
   return { ...state, reload };
 }
@@ -60,7 +63,7 @@ export function problemOf(error: unknown): Problem | null {
 
 /** A problem from the server, readable: what went wrong, where (field, channel), and the request id. */
 export function ProblemMessage({ error, compact = false }: { error: unknown; compact?: boolean }) {
-  const { t } = useI18n();
+  const { t, lang } = useI18n();
   if (!error) return null;
   if (error instanceof DOMException && error.name === "AbortError") return null;
   if (error instanceof NetworkError) {
@@ -79,13 +82,18 @@ export function ProblemMessage({ error, compact = false }: { error: unknown; com
   }
   const p = error.problem;
   const title = p.status === 404 ? t("problem.notFound") : p.status === 403 ? t("problem.forbidden") : p.title;
+  const label = (field: string) => fieldLabel(lang, field);
+  // the fields named in words, never as API paths; a detail that only repeats the one error is not shown twice
+  const items = (p.errors ?? []).map((e) => ({ field: locLabel(e.loc, label), msg: e.msg.replace(/^Value error, /, "") }));
+  const detail = p.detail ? plainDetail(p.detail, p.errors, label) : "";
+  const repeats = items.length > 0 && items.every((e) => detail.includes(e.msg));
   return (
     <div className="problem" role="alert" data-testid="problem" data-code={p.code ?? ""}>
       <p className="problem-title">
         {title}
         {p.code && <code className="problem-code">{p.code}</code>}
       </p>
-      {p.detail && <p className="problem-detail">{p.detail}</p>}
+      {detail && !(repeats && items.length === 1) && <p className="problem-detail">{detail}</p>}
       {p.channel && (
         <p className="problem-channel">
           {t("problem.channel")}: <strong>{p.channel}</strong>
@@ -93,9 +101,11 @@ export function ProblemMessage({ error, compact = false }: { error: unknown; com
       )}
       {p.errors && p.errors.length > 0 && (
         <ul className="problem-errors">
-          {p.errors.map((e, i) => (
+          {items.map((e, i) => (
             <li key={i}>
-              <code>{e.loc.filter((x) => x !== "body").join(".")}</code>: {e.msg}
+              {e.field ? <strong>{e.field}</strong> : null}
+              {e.field ? ": " : ""}
+              {e.msg}
             </li>
           ))}
         </ul>
@@ -249,12 +259,13 @@ export function SelectField(
   );
 }
 
-export function TextAreaField(props: FieldShell & { value: string; onChange: (v: string) => void; rows?: number }) {
+export function TextAreaField(props: FieldShell & { value: string; onChange: (v: string) => void; rows?: number; maxLength?: number }) {
   const id = useId();
-  const { value, onChange, rows = 3, ...shell } = props;
+  const { value, onChange, rows = 3, maxLength, ...shell } = props;
   return (
     <FieldFrame id={id} {...shell}>
       <textarea
+        maxLength={maxLength}
         id={id}
         value={value}
         rows={rows}
@@ -279,10 +290,32 @@ export function Breadcrumbs({ items }: { items: Crumb[] }) {
     <nav aria-label={t("nav.breadcrumbs")} className="breadcrumbs">
       <ol>
         {items.map((c, i) => (
-          <li key={i}>{c.to && i < items.length - 1 ? <Link to={c.to}>{c.label}</Link> : <span aria-current="page">{c.label}</span>}</li>
+          <li key={i}>
+            {c.to && i < items.length - 1 ? (
+              <Link to={c.to}>
+                <Truncated text={c.label} />
+              </Link>
+            ) : (
+              <span aria-current="page">
+                <Truncated text={c.label} />
+              </span>
+            )}
+          </li>
         ))}
       </ol>
     </nav>
+  );
+}
+
+/**
+ * A name as one line, cut with "…" where it does not fit, the whole of it in the tooltip (a 200-character
+ * name without spaces must not widen the page).
+ */
+export function Truncated({ text, className, testId }: { text: string; className?: string; testId?: string }) {
+  return (
+    <span className={className ? `truncate ${className}` : "truncate"} title={text} data-testid={testId}>
+      {text}
+    </span>
   );
 }
 

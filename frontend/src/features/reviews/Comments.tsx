@@ -6,7 +6,9 @@
  * the Model tab, a section's "Comment" button in the document — or to an axis picked from a list; nothing
  * is typed. A version whose review is over takes no more comments (the server says 409).
  */
+import { maxLengthOf } from "../../api/limits";
 import { useId, useMemo, useState } from "react";
+import { useDraft } from "../../ui/draft";
 import { formatDateTime } from "../../format/units";
 import { useI18n } from "../../i18n/i18n";
 import type { MessageKey } from "../../i18n/messages";
@@ -181,8 +183,8 @@ function Comment({ projectId, comment, mayEdit, onChanged }: { projectId: string
 function ThreadView({ ids, thread, mayWrite, onChanged }: { ids: VersionIds; thread: CommentThread; mayWrite: boolean; onChanged: () => void }) {
   const { t, locale } = useI18n();
   const { me } = useSession();
-  const [replying, setReplying] = useState(false);
-  const [reply, setReply] = useState("");
+  const [reply, setReply, clearReply] = useDraft(`reply.${thread.id}`);
+  const [replying, setReplying] = useState(() => reply !== "");
   const [error, setError] = useState<unknown>(null);
   const resolved = isResolved(thread);
   const id = useId();
@@ -237,7 +239,7 @@ function ThreadView({ ids, thread, mayWrite, onChanged }: { ids: VersionIds; thr
             e.preventDefault();
             addComment(ids, { body: reply, parent_id: thread.id })
               .then(() => {
-                setReply("");
+                clearReply();
                 setReplying(false);
                 onChanged();
               })
@@ -245,7 +247,7 @@ function ThreadView({ ids, thread, mayWrite, onChanged }: { ids: VersionIds; thr
           }}
         >
           <label htmlFor={`${id}-reply`}>{t("comments.replyLabel")}</label>
-          <textarea id={`${id}-reply`} rows={3} value={reply} onChange={(e) => setReply(e.target.value)} autoFocus />
+          <textarea id={`${id}-reply`} rows={3} maxLength={maxLengthOf("CommentCreate", "body")} value={reply} onChange={(e) => setReply(e.target.value)} autoFocus />
           <div className="actions">
             <button type="submit" className="button-primary" disabled={!reply.trim()}>
               {t("comments.postReply")}
@@ -264,7 +266,8 @@ function NewComment({ ids, axes, onPosted }: { ids: VersionIds; axes: string[]; 
   const { t } = useI18n();
   const id = useId();
   const picker = useAnchorPicker();
-  const [body, setBody] = useState("");
+  // kept across a re-sign-in (the session may end while a reviewer types)
+  const [body, setBody, clearBody] = useDraft(`comment.${ids.version_id}`);
   const [axis, setAxis] = useState("");
   const [touched, setTouched] = useState(false);
   const [busy, setBusy] = useState(false);
@@ -284,7 +287,7 @@ function NewComment({ ids, axes, onPosted }: { ids: VersionIds; axes: string[]; 
         setError(null);
         try {
           await addComment(ids, { body, anchor: apiAnchor(anchor) });
-          setBody("");
+          clearBody();
           setAxis("");
           picker.clear();
           setTouched(false);
@@ -317,7 +320,7 @@ function NewComment({ ids, axes, onPosted }: { ids: VersionIds; axes: string[]; 
       </div>
       <div className={`field ${bodyProblem ? "field-invalid" : ""}`}>
         <label htmlFor={`${id}-body`}>{t("comments.body")}</label>
-        <textarea id={`${id}-body`} rows={4} value={body} maxLength={20000} onChange={(e) => setBody(e.target.value)} aria-invalid={bodyProblem ? true : undefined} />
+        <textarea id={`${id}-body`} rows={4} maxLength={maxLengthOf("CommentCreate", "body")} value={body} onChange={(e) => setBody(e.target.value)} aria-invalid={bodyProblem ? true : undefined} />
         {bodyProblem && (
           <p className="field-error" role="alert">
             {bodyProblem}

@@ -30,6 +30,7 @@ def _get_kwargs(
     wheel_fit_id: None | Unset | UUID = UNSET,
     wheel_fit_component: None | str | Unset = UNSET,
     order: None | str | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
 
     params: dict[str, Any] = {}
@@ -109,6 +110,13 @@ def _get_kwargs(
     else:
         json_order = order
     params["order"] = json_order
+
+    json_lang: None | str | Unset
+    if isinstance(lang, Unset):
+        json_lang = UNSET
+    else:
+        json_lang = lang
+    params["lang"] = json_lang
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -194,6 +202,7 @@ def sync_detailed(
     wheel_fit_id: None | Unset | UUID = UNSET,
     wheel_fit_component: None | str | Unset = UNSET,
     order: None | str | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> Response[AnalysesFigureResponseAnalysesFigure | Any | Problem]:
     """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
 
@@ -225,6 +234,8 @@ def sync_detailed(
             waterfall's channel, else the first with a fitted mode)
         order (None | str | Unset): waterfall: the order cut — the RMS of this order line (its
             label, e.g. 1N or BPFO) against speed, summed over the window's main lobe around h·Ω/(2π)
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -248,6 +259,7 @@ def sync_detailed(
         wheel_fit_id=wheel_fit_id,
         wheel_fit_component=wheel_fit_component,
         order=order,
+        lang=lang,
     )
 
     response = client.get_httpx_client().request(
@@ -273,6 +285,7 @@ def sync(
     wheel_fit_id: None | Unset | UUID = UNSET,
     wheel_fit_component: None | str | Unset = UNSET,
     order: None | str | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> AnalysesFigureResponseAnalysesFigure | Any | Problem | None:
     """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
 
@@ -304,6 +317,8 @@ def sync(
             waterfall's channel, else the first with a fitted mode)
         order (None | str | Unset): waterfall: the order cut — the RMS of this order line (its
             label, e.g. 1N or BPFO) against speed, summed over the window's main lobe around h·Ω/(2π)
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -328,6 +343,7 @@ def sync(
         wheel_fit_id=wheel_fit_id,
         wheel_fit_component=wheel_fit_component,
         order=order,
+        lang=lang,
     ).parsed
 
 
@@ -347,6 +363,7 @@ async def asyncio_detailed(
     wheel_fit_id: None | Unset | UUID = UNSET,
     wheel_fit_component: None | str | Unset = UNSET,
     order: None | str | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> Response[AnalysesFigureResponseAnalysesFigure | Any | Problem]:
     """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
 
@@ -378,6 +395,8 @@ async def asyncio_detailed(
             waterfall's channel, else the first with a fitted mode)
         order (None | str | Unset): waterfall: the order cut — the RMS of this order line (its
             label, e.g. 1N or BPFO) against speed, summed over the window's main lobe around h·Ω/(2π)
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -401,6 +420,7 @@ async def asyncio_detailed(
         wheel_fit_id=wheel_fit_id,
         wheel_fit_component=wheel_fit_component,
         order=order,
+        lang=lang,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -424,6 +444,7 @@ async def asyncio(
     wheel_fit_id: None | Unset | UUID = UNSET,
     wheel_fit_component: None | str | Unset = UNSET,
     order: None | str | Unset = UNSET,
+    lang: None | str | Unset = UNSET,
 ) -> AnalysesFigureResponseAnalysesFigure | Any | Problem | None:
     """The standard plotly figure of a spectrum, waterfall, line-table, spectrogram or statistics result
 
@@ -455,6 +476,8 @@ async def asyncio(
             waterfall's channel, else the first with a fitted mode)
         order (None | str | Unset): waterfall: the order cut — the RMS of this order line (its
             label, e.g. 1N or BPFO) against speed, summed over the window's main lobe around h·Ω/(2π)
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -480,5 +503,6 @@ async def asyncio(
             wheel_fit_id=wheel_fit_id,
             wheel_fit_component=wheel_fit_component,
             order=order,
+            lang=lang,
         )
     ).parsed

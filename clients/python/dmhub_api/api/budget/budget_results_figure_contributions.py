@@ -11,13 +11,26 @@ from ...models.budget_results_figure_contributions_response_budget_results_figur
     BudgetResultsFigureContributionsResponseBudgetResultsFigureContributions,
 )
 from ...models.problem import Problem
-from ...types import Response
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     project_id: UUID,
     budget_result_id: UUID,
+    *,
+    lang: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
+
+    params: dict[str, Any] = {}
+
+    json_lang: None | str | Unset
+    if isinstance(lang, Unset):
+        json_lang = UNSET
+    else:
+        json_lang = lang
+    params["lang"] = json_lang
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
     _kwargs: dict[str, Any] = {
         "method": "get",
@@ -25,6 +38,7 @@ def _get_kwargs(
             project_id=quote(str(project_id), safe=""),
             budget_result_id=quote(str(budget_result_id), safe=""),
         ),
+        "params": params,
     }
 
     return _kwargs
@@ -93,6 +107,7 @@ def sync_detailed(
     budget_result_id: UUID,
     *,
     client: AuthenticatedClient,
+    lang: None | str | Unset = UNSET,
 ) -> Response[
     BudgetResultsFigureContributionsResponseBudgetResultsFigureContributions | Problem
 ]:
@@ -106,6 +121,8 @@ def sync_detailed(
     Args:
         project_id (UUID):
         budget_result_id (UUID):
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -118,6 +135,7 @@ def sync_detailed(
     kwargs = _get_kwargs(
         project_id=project_id,
         budget_result_id=budget_result_id,
+        lang=lang,
     )
 
     response = client.get_httpx_client().request(
@@ -132,6 +150,7 @@ def sync(
     budget_result_id: UUID,
     *,
     client: AuthenticatedClient,
+    lang: None | str | Unset = UNSET,
 ) -> (
     BudgetResultsFigureContributionsResponseBudgetResultsFigureContributions
     | Problem
@@ -147,6 +166,8 @@ def sync(
     Args:
         project_id (UUID):
         budget_result_id (UUID):
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -160,6 +181,7 @@ def sync(
         project_id=project_id,
         budget_result_id=budget_result_id,
         client=client,
+        lang=lang,
     ).parsed
 
 
@@ -168,6 +190,7 @@ async def asyncio_detailed(
     budget_result_id: UUID,
     *,
     client: AuthenticatedClient,
+    lang: None | str | Unset = UNSET,
 ) -> Response[
     BudgetResultsFigureContributionsResponseBudgetResultsFigureContributions | Problem
 ]:
@@ -181,6 +204,8 @@ async def asyncio_detailed(
     Args:
         project_id (UUID):
         budget_result_id (UUID):
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -193,6 +218,7 @@ async def asyncio_detailed(
     kwargs = _get_kwargs(
         project_id=project_id,
         budget_result_id=budget_result_id,
+        lang=lang,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -205,6 +231,7 @@ async def asyncio(
     budget_result_id: UUID,
     *,
     client: AuthenticatedClient,
+    lang: None | str | Unset = UNSET,
 ) -> (
     BudgetResultsFigureContributionsResponseBudgetResultsFigureContributions
     | Problem
@@ -220,6 +247,8 @@ async def asyncio(
     Args:
         project_id (UUID):
         budget_result_id (UUID):
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -234,5 +263,6 @@ async def asyncio(
             project_id=project_id,
             budget_result_id=budget_result_id,
             client=client,
+            lang=lang,
         )
     ).parsed

@@ -11,13 +11,26 @@ from ...models.budget_results_figure_cumulative_response_budget_results_figure_c
     BudgetResultsFigureCumulativeResponseBudgetResultsFigureCumulative,
 )
 from ...models.problem import Problem
-from ...types import Response
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     project_id: UUID,
     budget_result_id: UUID,
+    *,
+    lang: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
+
+    params: dict[str, Any] = {}
+
+    json_lang: None | str | Unset
+    if isinstance(lang, Unset):
+        json_lang = UNSET
+    else:
+        json_lang = lang
+    params["lang"] = json_lang
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
     _kwargs: dict[str, Any] = {
         "method": "get",
@@ -25,6 +38,7 @@ def _get_kwargs(
             project_id=quote(str(project_id), safe=""),
             budget_result_id=quote(str(budget_result_id), safe=""),
         ),
+        "params": params,
     }
 
     return _kwargs
@@ -91,6 +105,7 @@ def sync_detailed(
     budget_result_id: UUID,
     *,
     client: AuthenticatedClient,
+    lang: None | str | Unset = UNSET,
 ) -> Response[
     BudgetResultsFigureCumulativeResponseBudgetResultsFigureCumulative | Problem
 ]:
@@ -104,6 +119,8 @@ def sync_detailed(
     Args:
         project_id (UUID):
         budget_result_id (UUID):
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -116,6 +133,7 @@ def sync_detailed(
     kwargs = _get_kwargs(
         project_id=project_id,
         budget_result_id=budget_result_id,
+        lang=lang,
     )
 
     response = client.get_httpx_client().request(
@@ -130,6 +148,7 @@ def sync(
     budget_result_id: UUID,
     *,
     client: AuthenticatedClient,
+    lang: None | str | Unset = UNSET,
 ) -> (
     BudgetResultsFigureCumulativeResponseBudgetResultsFigureCumulative | Problem | None
 ):
@@ -143,6 +162,8 @@ def sync(
     Args:
         project_id (UUID):
         budget_result_id (UUID):
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -156,6 +177,7 @@ def sync(
         project_id=project_id,
         budget_result_id=budget_result_id,
         client=client,
+        lang=lang,
     ).parsed
 
 
@@ -164,6 +186,7 @@ async def asyncio_detailed(
     budget_result_id: UUID,
     *,
     client: AuthenticatedClient,
+    lang: None | str | Unset = UNSET,
 ) -> Response[
     BudgetResultsFigureCumulativeResponseBudgetResultsFigureCumulative | Problem
 ]:
@@ -177,6 +200,8 @@ async def asyncio_detailed(
     Args:
         project_id (UUID):
         budget_result_id (UUID):
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -189,6 +214,7 @@ async def asyncio_detailed(
     kwargs = _get_kwargs(
         project_id=project_id,
         budget_result_id=budget_result_id,
+        lang=lang,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -201,6 +227,7 @@ async def asyncio(
     budget_result_id: UUID,
     *,
     client: AuthenticatedClient,
+    lang: None | str | Unset = UNSET,
 ) -> (
     BudgetResultsFigureCumulativeResponseBudgetResultsFigureCumulative | Problem | None
 ):
@@ -214,6 +241,8 @@ async def asyncio(
     Args:
         project_id (UUID):
         budget_result_id (UUID):
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -228,5 +257,6 @@ async def asyncio(
             project_id=project_id,
             budget_result_id=budget_result_id,
             client=client,
+            lang=lang,
         )
     ).parsed

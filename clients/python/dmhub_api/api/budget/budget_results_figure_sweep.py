@@ -11,13 +11,26 @@ from ...models.budget_results_figure_sweep_response_budget_results_figure_sweep 
     BudgetResultsFigureSweepResponseBudgetResultsFigureSweep,
 )
 from ...models.problem import Problem
-from ...types import Response
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     project_id: UUID,
     budget_result_id: UUID,
+    *,
+    lang: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
+
+    params: dict[str, Any] = {}
+
+    json_lang: None | str | Unset
+    if isinstance(lang, Unset):
+        json_lang = UNSET
+    else:
+        json_lang = lang
+    params["lang"] = json_lang
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
     _kwargs: dict[str, Any] = {
         "method": "get",
@@ -25,6 +38,7 @@ def _get_kwargs(
             project_id=quote(str(project_id), safe=""),
             budget_result_id=quote(str(budget_result_id), safe=""),
         ),
+        "params": params,
     }
 
     return _kwargs
@@ -89,6 +103,7 @@ def sync_detailed(
     budget_result_id: UUID,
     *,
     client: AuthenticatedClient,
+    lang: None | str | Unset = UNSET,
 ) -> Response[BudgetResultsFigureSweepResponseBudgetResultsFigureSweep | Problem]:
     """The heatmap of the metrics (over their limits) against the wheel speed of a speed sweep (plotly
     JSON)
@@ -99,6 +114,8 @@ def sync_detailed(
     Args:
         project_id (UUID):
         budget_result_id (UUID):
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -111,6 +128,7 @@ def sync_detailed(
     kwargs = _get_kwargs(
         project_id=project_id,
         budget_result_id=budget_result_id,
+        lang=lang,
     )
 
     response = client.get_httpx_client().request(
@@ -125,6 +143,7 @@ def sync(
     budget_result_id: UUID,
     *,
     client: AuthenticatedClient,
+    lang: None | str | Unset = UNSET,
 ) -> BudgetResultsFigureSweepResponseBudgetResultsFigureSweep | Problem | None:
     """The heatmap of the metrics (over their limits) against the wheel speed of a speed sweep (plotly
     JSON)
@@ -135,6 +154,8 @@ def sync(
     Args:
         project_id (UUID):
         budget_result_id (UUID):
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -148,6 +169,7 @@ def sync(
         project_id=project_id,
         budget_result_id=budget_result_id,
         client=client,
+        lang=lang,
     ).parsed
 
 
@@ -156,6 +178,7 @@ async def asyncio_detailed(
     budget_result_id: UUID,
     *,
     client: AuthenticatedClient,
+    lang: None | str | Unset = UNSET,
 ) -> Response[BudgetResultsFigureSweepResponseBudgetResultsFigureSweep | Problem]:
     """The heatmap of the metrics (over their limits) against the wheel speed of a speed sweep (plotly
     JSON)
@@ -166,6 +189,8 @@ async def asyncio_detailed(
     Args:
         project_id (UUID):
         budget_result_id (UUID):
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -178,6 +203,7 @@ async def asyncio_detailed(
     kwargs = _get_kwargs(
         project_id=project_id,
         budget_result_id=budget_result_id,
+        lang=lang,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -190,6 +216,7 @@ async def asyncio(
     budget_result_id: UUID,
     *,
     client: AuthenticatedClient,
+    lang: None | str | Unset = UNSET,
 ) -> BudgetResultsFigureSweepResponseBudgetResultsFigureSweep | Problem | None:
     """The heatmap of the metrics (over their limits) against the wheel speed of a speed sweep (plotly
     JSON)
@@ -200,6 +227,8 @@ async def asyncio(
     Args:
         project_id (UUID):
         budget_result_id (UUID):
+        lang (None | str | Unset): the language of the text drawn (en or ja); default the first of
+            Accept-Language the server has, else en
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -214,5 +243,6 @@ async def asyncio(
             project_id=project_id,
             budget_result_id=budget_result_id,
             client=client,
+            lang=lang,
         )
     ).parsed
