@@ -229,6 +229,11 @@ export const FIELD_LABELS: Record<string, FieldLabel> = {
   "window": { en: "Window", ja: "窓関数" },
   "zero_pad_pow2": { en: "Zero padding", ja: "ゼロ詰め" },
   "zero_to_peak": { en: "Zero to peak", ja: "ゼロ・ツー・ピーク" },
+  // the system budget's analysis (issue #21)
+  "scenario_id": { en: "Scenario", ja: "シナリオ" },
+  "transfer_function_id": { en: "Transfer function", ja: "伝達関数" },
+  "summation": { en: "Summation rule", ja: "合成則" },
+  "coupling": { en: "Coupling", ja: "連成" },
 };
 
 export const VALUE_LABELS: Record<string, ValueLabel> = {
@@ -436,6 +441,40 @@ export const VALUE_LABELS: Record<string, ValueLabel> = {
   "y": { en: "y", ja: "y" },
   "z": { en: "z", ja: "z" },
   "zero": { en: "Zero", ja: "ゼロ" },
+  // representation fields' choices, review anchors and the system budget (issues #17, #19, #21)
+  "figure": { en: "Figure", ja: "図" },
+  "speed": { en: "Speed", ja: "回転数" },
+  "speed_map": { en: "Speed map", ja: "回転数マップ" },
+  "amplitude_phase": { en: "Amplitude and phase", ja: "振幅と位相" },
+  "log-log": { en: "Log-log", ja: "両対数" },
+  "ZYX": { en: "ZYX (yaw, pitch, roll)", ja: "ZYX（ヨー・ピッチ・ロール）" },
+  "XYZ": { en: "XYZ", ja: "XYZ" },
+  "ZXY": { en: "ZXY", ja: "ZXY" },
+  "YXZ": { en: "YXZ", ja: "YXZ" },
+  "XZY": { en: "XZY", ja: "XZY" },
+  "YZX": { en: "YZX", ja: "YZX" },
+  "los_angle": { en: "Line-of-sight angle", ja: "視線角" },
+  "acceleration": { en: "Acceleration", ja: "加速度" },
+  "rad": { en: "rad", ja: "rad" },
+  "m/s^2": { en: "m/s²", ja: "m/s²" },
+  "step": { en: "Step", ja: "ステップ" },
+  "impulse": { en: "Impulse", ja: "インパルス" },
+  "ramp": { en: "Ramp", ja: "ランプ" },
+  "trapezoidal": { en: "Trapezoidal", ja: "台形" },
+  "torque": { en: "Torque", ja: "トルク" },
+  "angular_momentum": { en: "Angular momentum", ja: "角運動量" },
+  "0-p worst window": { en: "0-p, worst window", ja: "0-p（最悪窓）" },
+  "3sigma": { en: "3σ", ja: "3σ" },
+  "windowed_mean": { en: "Windowed mean", ja: "窓平均" },
+  "jitter": { en: "Jitter", ja: "ジッタ" },
+  "stability": { en: "Stability", ja: "安定度" },
+  "windowed_stability": { en: "Windowed stability", ja: "窓付き安定度" },
+  "planar": { en: "Planar", ja: "平面" },
+  "spring_and_damper": { en: "Spring and damper", ja: "ばねとダンパ" },
+  "spring_only": { en: "Spring only", ja: "ばねのみ" },
+  "coherent_worst": { en: "Coherent, worst case (Σ|A|)", ja: "同位相の最悪ケース（Σ|A|）" },
+  "power": { en: "Power sum (√Σ|A|²)", ja: "パワー和（√Σ|A|²）" },
+  "dynamic_mass": { en: "With dynamic masses (eq. 6.4-1)", ja: "動的質量あり（式 6.4-1）" },
 };
 
 /** Words of a field name that are units, dropped by the fallback (``speed_min_rad_s`` → "speed min"). */

@@ -36,7 +36,7 @@ describe("the budget's tables", () => {
       ["1", "CC1"],
       ["2", "RW1"],
     ]);
-    expect(r[0][4]).toBe("4.6E-6\u00a0rad");
+    expect(r[0][4]).toBe("4.6E−6\u00a0rad");
     expect(r[0][5]).toBe("99.95 %");
   });
 
@@ -46,7 +46,7 @@ describe("the budget's tables", () => {
       ["CC1", "0.217", "tighten"],
       ["RW1", "∞", "not limited (σ = 0)"],
     ]);
-    expect(en[0][5]).toBe("1E-6\u00a0rad");
+    expect(en[0][5]).toBe("1E−6\u00a0rad");
     const ja = rows(render(<AllocationTable summary={summary} />, "ja"));
     expect(ja[0][6]).toBe("低減が必要");
   });
