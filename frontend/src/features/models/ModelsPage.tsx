@@ -9,6 +9,14 @@ import { useSession } from "../../session";
 import { ProjectBreadcrumbs, Loading, ProblemMessage, SelectField, useLoad } from "../../ui/common";
 import { ModelsTable, itemLabel } from "./parts";
 
+type RequirementItem = NonNullable<ModelRead["item"]>;
+/** The filter's choices, in the order the form shows them. The type is the generated one, and the check
+ * below fails to compile when the server gains (or loses) an item this list does not have. */
+const REQUIREMENT_ITEMS = ["disturbance_vibration", "ripple", "torque_variation", "imbalance", "loss_torque", "other"] as const satisfies readonly RequirementItem[];
+type Unlisted = Exclude<RequirementItem, (typeof REQUIREMENT_ITEMS)[number]>;
+const everyItemListed: [Unlisted] extends [never] ? true : Unlisted = true;
+void everyItemListed;
+
 export function ModelsPage({ projectId }: { projectId: string }) {
   const { t } = useI18n();
   const [equipmentId, setEquipmentId] = useState("");
@@ -25,7 +33,7 @@ export function ModelsPage({ projectId }: { projectId: string }) {
     [projectId, equipmentId, item],
   );
   const names = Object.fromEntries((equipment.data ?? []).map((e) => [e.id, e.name]));
-  const items = ["disturbance_vibration", "ripple", "torque_variation", "imbalance", "loss_torque", "other"];
+  const items = REQUIREMENT_ITEMS;
   return (
     <section aria-labelledby="models-page-title">
       <ProjectBreadcrumbs
