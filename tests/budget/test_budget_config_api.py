@@ -281,3 +281,4 @@ def test_loading_the_demo_budget_twice_changes_nothing(world: World) -> None:
         again = load_demo_budget(s, settings=world.app.state.settings, demo=world.demo)
     assert again.changes == 0 and again.installation_ids == world.budget.installation_ids
     assert world.budget.changes > 0
+

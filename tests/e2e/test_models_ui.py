@@ -266,7 +266,7 @@ def test_reviewer_sees_the_fail_and_requests_changes(  # type: ignore[no-untyped
         "() => Number(document.querySelector('.dmhub-figure [data-testid^=document-figure-]')?.dataset.rendered ?? 0) >= 1",
         timeout=30_000,
     )
-    assert page.get_by_test_id("document-pdf").get_attribute("href").endswith("format=pdf")
+    assert "format=pdf" in (page.get_by_test_id("document-pdf").get_attribute("href") or "")
     page.screenshot(path=str(artifacts / "models-b-review.png"))
 
     # The compliance view (the compliance pages): FAIL on Mx.

@@ -14,6 +14,7 @@ from fastapi.testclient import TestClient
 
 from dmhub.audit.models import AuditEvent
 from dmhub.demo.service import ACCOUNTS, load_demo
+from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 
 
 def count(app: FastAPI, table: Any) -> int:
@@ -84,6 +85,21 @@ def test_the_command_prints_the_logins_and_refuses_production(
     assert first.returncode == 0, first.stderr
     for account in ACCOUNTS:
         assert account.email in first.stdout and account.password in first.stdout
+    # The budget's sources are approved models of their own item (the wheel's harmonic model is
+    # ``imbalance``): approving them supersedes none of the demo's models (one approved version per
+    # equipment and item) — the demo wheel's line model keeps v1 approved and v2 in review.
+    with app.state.db.session() as s:
+        states = {
+            (name, number): state
+            for name, number, state in s.execute(
+                sa.select(DisturbanceModel.name, ModelVersion.number, ModelVersion.state).join(
+                    ModelVersion, ModelVersion.model_id == DisturbanceModel.id
+                )
+            )
+        }
+    assert states[("RW-A disturbance lines", 1)] == "approved"
+    assert states[("RW-A disturbance lines", 2)] == "in_review"
+    assert "superseded" not in states.values(), states
     second = subprocess.run(
         [dmhub, "demo"], env={**env, "DMHUB_ENVIRONMENT": "test"}, capture_output=True, text=True
     )

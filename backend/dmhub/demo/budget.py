@@ -206,6 +206,7 @@ def _approved_model(
     conditions: dm_schemas.Conditions,
     supplier_id: uuid.UUID | None,
     reviewer_id: uuid.UUID | None,
+    item: str = "disturbance_vibration",
 ) -> tuple[DisturbanceModel, int]:
     from dmhub.reviews import service as reviews
 
@@ -219,7 +220,7 @@ def _approved_model(
     model = dm_service.create_model(
         session=session,
         equipment=equipment,
-        data=dm_schemas.ModelCreate(item="disturbance_vibration", name=name, description=what),
+        data=dm_schemas.ModelCreate(item=item, name=name, description=what),
         actor_id=supplier_id,
     )
     version = dm_service.create_version(
@@ -290,6 +291,9 @@ def load_demo_budget(session: Session, *, settings: Settings, demo: DemoData) ->
         equipment=wheel,
         name=WHEEL_MODEL_NAME,
         what="Harmonic model of the RW-M demo wheel (imbalances, m = C·Ω²)",
+        # its own requirement item: approving it must not supersede the approved "RW-A disturbance lines"
+        # of the same wheel (one approved version per equipment and item)
+        item="imbalance",
         representations=wheel_representations(),
         conditions=dm_schemas.Conditions(speed_min_rpm=0.0, speed_max_rpm=6000.0, mode="constant speed"),
         supplier_id=demo.user_ids.get("supplier_a"),
