@@ -281,3 +281,41 @@ def test_loading_the_demo_budget_twice_changes_nothing(world: World) -> None:
         again = load_demo_budget(s, settings=world.app.state.settings, demo=world.demo)
     assert again.changes == 0 and again.installation_ids == world.budget.installation_ids
     assert world.budget.changes > 0
+
+
+@pytest.mark.parametrize(
+    ("speed_range", "step"),
+    [([1000, 1000.000001], 1e-300), ([0, 1e6], 0.001), ([0, 1e6], 5e-324)],
+)
+def test_a_tiny_speed_step_is_refused_before_the_grid_is_built(
+    world: World, speed_range: list[float], step: float
+) -> None:
+    # the count is arithmetic: the grids of 1e294 or 1e9 speeds are never built (the request answers)
+    ids = world.budget.installation_ids
+    url = f"{world.b}/scenarios"
+    entry = {"installation_id": str(ids["CC1"]), "speed_range_rpm": speed_range, "speed_step_rpm": step}
+    r = world.reviewer.post(url, json={"name": "tiny step", "entries": [entry]})
+    assert r.status_code == 422, r.text
+    assert ["body", "entries"] in problem_locs(r.json())
+    assert "more than 256 speed combinations" in r.text
+    r = world.reviewer.post(url, json={"name": "fine", "entries": [{"installation_id": str(ids["CC1"])}]})
+    assert r.status_code == 201, r.text
+    sid = r.json()["id"]
+    r = world.reviewer.patch(f"{url}/{sid}", json={"entries": [entry]})
+    assert r.status_code == 422 and "more than 256 speed combinations" in r.text
+    assert world.reviewer.delete(f"{url}/{sid}").status_code == 204
+
+
+def test_the_product_over_groups_is_limited(world: World) -> None:
+    # 17 × 17 = 289 > 256 combinations, though each range alone is within the limit
+    ids = world.budget.installation_ids
+    entries = [
+        {"installation_id": str(ids["RW1"]), "speed_range_rpm": [0, 160], "speed_step_rpm": 10},
+        {"installation_id": str(ids["CC1"]), "speed_range_rpm": [0, 160], "speed_step_rpm": 10},
+    ]
+    r = world.reviewer.post(f"{world.b}/scenarios", json={"name": "product", "entries": entries})
+    assert r.status_code == 422 and "more than 256 speed combinations" in r.text
+    entries[1]["speed_range_rpm"] = [0, 140]  # 17 × 15 = 255
+    r = world.reviewer.post(f"{world.b}/scenarios", json={"name": "product", "entries": entries})
+    assert r.status_code == 201 and r.json()["sweep_points"] == 255, r.text
+    assert world.reviewer.delete(f"{world.b}/scenarios/{r.json()['id']}").status_code == 204

@@ -200,7 +200,10 @@ def resolve(
                 f"transfer function {tf.name!r} has no column for {', '.join(missing)}: upload one with the "
                 "installations of this scenario",
             )
-        speeds = entry.speeds_rpm()
+        try:
+            speeds = entry.speeds_rpm()
+        except ValueError as exc:  # a scenario saved before the limit was counted first
+            raise _p("scenario_id", f"scenario {scenario.name!r}, entry {i}: {exc}") from None
         sources.append(
             Source(
                 label=inst.label,

@@ -7,6 +7,7 @@ output's unit (rad for a line-of-sight angle, m/s² for an acceleration).
 
 from __future__ import annotations
 
+import math
 import re
 import uuid
 from datetime import datetime
@@ -175,13 +176,40 @@ class ScenarioEntry(_Body):
             raise ValueError("speed_step_rpm belongs to speed_range_rpm")
         return value
 
-    def speeds_rpm(self) -> list[float] | None:
-        """The speeds of this entry (None: no speed given; one for a constant speed; the range's grid)."""
+    def _grid_steps(self) -> tuple[float, float, float, int] | None:
+        """(low, high, step, n) of the range's grid, the grid being low + k·step for k = 0 … n (and high
+        when the last step falls short of it); None without a range. n is counted with arithmetic, so a
+        tiny step costs nothing here; ``n = -1`` stands for a count too large for a float (inf)."""
         if self.speed_range_rpm is None:
-            return None if self.speed_rpm is None else [float(self.speed_rpm)]
+            return None
         lo, hi = self.speed_range_rpm
         step = float(self.speed_step_rpm or 1.0)
-        n = int((hi - lo) / step + 1e-9)
+        q = (hi - lo) / step + 1e-9
+        if not math.isfinite(q):
+            return lo, hi, step, -1
+        return lo, hi, step, int(q)
+
+    def speed_count(self) -> int | None:
+        """How many speeds :meth:`speeds_rpm` gives, without building them (None: no speed given;
+        ``MAX_SWEEP_POINTS + 1`` stands for any count above the limit)."""
+        steps = self._grid_steps()
+        if steps is None:
+            return None if self.speed_rpm is None else 1
+        lo, hi, step, n = steps
+        if n < 0 or n + 1 > MAX_SWEEP_POINTS:
+            return MAX_SWEEP_POINTS + 1
+        return n + 1 + (1 if hi - (lo + n * step) > 1e-9 * max(1.0, abs(hi)) else 0)
+
+    def speeds_rpm(self) -> list[float] | None:
+        """The speeds of this entry (None: no speed given; one for a constant speed; the range's grid).
+        ValueError when the range holds more than ``MAX_SWEEP_POINTS`` speeds (the grid is not built)."""
+        steps = self._grid_steps()
+        if steps is None:
+            return None if self.speed_rpm is None else [float(self.speed_rpm)]
+        count = self.speed_count()
+        if count is None or count > MAX_SWEEP_POINTS:
+            raise ValueError(f"the speed range gives more than {MAX_SWEEP_POINTS} speeds")
+        lo, hi, step, n = steps
         points = [lo + k * step for k in range(n + 1)]
         if hi - points[-1] > 1e-9 * max(1.0, abs(hi)):
             points.append(hi)

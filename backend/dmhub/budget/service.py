@@ -236,6 +236,27 @@ def sweep_groups(
     return grids
 
 
+def sweep_count(entries: Sequence[schemas.ScenarioEntry], group_of: dict[uuid.UUID, str]) -> int:
+    """The speed combinations of a scenario counted with arithmetic (no grid is built), so a tiny step
+    is refused before it costs memory: the product over the sweep groups of each group's first range's
+    count; ``MAX_SWEEP_POINTS + 1`` stands for any count above the limit."""
+    counts: dict[str, int] = {}
+    for entry in entries:
+        if not entry.on or entry.speed_range_rpm is None:
+            continue
+        key = group_of.get(entry.installation_id) or f"installation {entry.installation_id}"
+        count = entry.speed_count() or 1
+        if count > schemas.MAX_SWEEP_POINTS:
+            return schemas.MAX_SWEEP_POINTS + 1
+        counts.setdefault(key, count)
+    n = 1
+    for count in counts.values():
+        n *= count
+        if n > schemas.MAX_SWEEP_POINTS:
+            return schemas.MAX_SWEEP_POINTS + 1
+    return n
+
+
 def sweep_points(entries: Sequence[schemas.ScenarioEntry], group_of: dict[uuid.UUID, str]) -> int:
     n = 1
     for grid in sweep_groups(entries, group_of).values():
@@ -257,18 +278,20 @@ def _check_entries(session: Session, project_id: uuid.UUID, entries: Sequence[sc
         if entry.installation_id in seen:
             raise problem_at(loc, f"installation {found.label!r} is listed twice")
         seen.add(entry.installation_id)
+    groups = group_map(session, project_id)
+    points = sweep_count(entries, groups)  # counted first: the grids are built only within the limit
+    if points > schemas.MAX_SWEEP_POINTS:
+        raise problem_at(
+            ["body", "entries"],
+            f"the speed ranges give more than {schemas.MAX_SWEEP_POINTS} speed combinations; at most "
+            f"{schemas.MAX_SWEEP_POINTS} (use larger steps, or put identical units in one group)",
+        )
     try:
-        points = sweep_points(entries, group_map(session, project_id))
+        sweep_points(entries, groups)
     except ValueError as exc:
         where, _, msg = str(exc).partition(": ")
         index = int(where.split(".")[1])
         raise problem_at(["body", "entries", index, "speed_range_rpm"], msg) from None
-    if points > schemas.MAX_SWEEP_POINTS:
-        raise problem_at(
-            ["body", "entries"],
-            f"the speed ranges give {points} speed combinations; at most {schemas.MAX_SWEEP_POINTS} "
-            "(use larger steps, or put identical units in one group)",
-        )
 
 
 def _entries_json(entries: Sequence[schemas.ScenarioEntry]) -> list[dict[str, Any]]:
