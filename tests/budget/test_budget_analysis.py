@@ -153,8 +153,11 @@ def test_the_speed_sweep_gives_jitter_against_speed(world: World) -> None:
     worst = sweep["worst"]
     values = np.array(sweep["values"])
     assert np.max(values[:, 0]) >= values[worst, 0] - 1e-18 or np.max(values[:, 1]) >= values[worst, 1]
-    for m in result["summary"]["metrics"]:
-        assert m["worst_speeds_rpm"] == sweep["speeds_rpm"][worst]
+    # each metric at its own worst speed; the arrays at the overall worst combination, stated
+    for j, m in enumerate(result["summary"]["metrics"]):
+        assert m["worst_speeds_rpm"] == sweep["speeds_rpm"][int(np.argmax(values[:, j]))]
+        assert m["value"] == pytest.approx(float(np.max(values[:, j])), rel=1e-12)
+    assert result["summary"]["computed_at_speeds_rpm"] == sweep["speeds_rpm"][worst]
 
 
 def test_bad_parameters_are_422_naming_the_field(world: World) -> None:

@@ -584,7 +584,10 @@ def summary(r: Resolved, c: Computed) -> dict[str, Any]:
     worst_speeds = c.sweep_speeds[c.worst]
     swept = len(c.sweep_speeds) > 1
     for j, q in enumerate(reqs):
-        value = float(c.values[j])
+        # each requirement's own worst over the sweep (its largest value/limit): a requirement that fails
+        # at another speed than the overall worst combination is reported failing, at that speed
+        own = int(np.argmax(c.sweep_values[:, j])) if swept else c.worst
+        value = float(c.sweep_values[own, j]) if swept else float(c.values[j])
         metrics.append(
             {
                 "output": q.output,
@@ -594,7 +597,7 @@ def summary(r: Resolved, c: Computed) -> dict[str, Any]:
                 "value": value,
                 "limit": q.limit,
                 "verdict": "pass" if value <= q.limit else "fail",
-                "worst_speeds_rpm": dict(worst_speeds) if swept else None,
+                "worst_speeds_rpm": dict(c.sweep_speeds[own]) if swept else None,
                 "pass_at_every_speed": bool(np.all(c.sweep_values[:, j] <= q.limit)),
             }
         )
@@ -625,6 +628,7 @@ def summary(r: Resolved, c: Computed) -> dict[str, Any]:
         "fail" if any(m["verdict"] == "fail" or not m["pass_at_every_speed"] for m in metrics) else "pass"
     )
     sweep = None
+    notes = list(c.notes)
     if swept:
         sweep = {
             "speeds_rpm": c.sweep_speeds,
@@ -632,6 +636,12 @@ def summary(r: Resolved, c: Computed) -> dict[str, Any]:
             "requirements": [f"{q.output} {q.metric}" for q in reqs],
             "worst": c.worst,
         }
+        at = ", ".join(f"{g} {v:g} rpm" for g, v in worst_speeds.items() if v is not None)
+        notes.append(
+            "each metric's value, verdict and worst_speeds_rpm are its own worst over the sweep; the "
+            "contributions, allocation, outputs' RMS and the spectra are computed at the overall worst "
+            f"combination (sweep.worst = {c.worst}: {at}), the largest value/limit of any requirement"
+        )
     return {
         "verdict": verdict,
         "draft": r.draft,
@@ -646,9 +656,10 @@ def summary(r: Resolved, c: Computed) -> dict[str, Any]:
         "contributions": contributions,
         "allocation": allocations,
         "sweep": sweep,
+        "computed_at_speeds_rpm": dict(worst_speeds) if swept else None,
         "configuration": r.snapshot(),
         "configuration_sha256": r.config_sha256,
-        "notes": c.notes,
+        "notes": notes,
     }
 
 
