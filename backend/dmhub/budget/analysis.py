@@ -26,6 +26,7 @@ from __future__ import annotations
 import hashlib
 import itertools
 import math
+import re
 import uuid
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -291,6 +292,7 @@ class SourceEval:
     f_lines: np.ndarray  # (n,)
     W_lines: np.ndarray  # (n, 6) complex 0-p
     S_ww: np.ndarray | None  # (nf, 6, 6) on the analysis grid, or None
+    left_out: list[str] = field(default_factory=list)  # what an explicit band left out, for the notes
 
 
 class OutsideGrid(ValueError):
@@ -312,6 +314,7 @@ def evaluate_source(
     lies outside is left out)."""
     speed = None if speed_rpm is None else rpm_to_rad_s(speed_rpm)
     lines: dict[float, np.ndarray] = {}
+    left_out: list[str] = []
     S: np.ndarray | None = None
     for raw in source.representations:
         axis = str(raw.get("axis"))
@@ -328,12 +331,16 @@ def evaluate_source(
                     if a == 0:
                         continue
                     if not f_lo <= f <= f_hi:
+                        at = "" if speed_rpm is None else f" ({speed_rpm:g} rpm)"
                         if strict:
                             raise OutsideGrid(
-                                f"{source.label}, axis {axis}: a line at {f:g} Hz"
-                                f"{'' if speed_rpm is None else f' ({speed_rpm:g} rpm)'} is outside the "
+                                f"{source.label}, axis {axis}: a line at {f:g} Hz{at} is outside the "
                                 f"transfer function's grid [{f_lo:g}, {f_hi:g}] Hz"
                             )
+                        left_out.append(
+                            f"{source.label}, axis {axis}: the line at {f:g} Hz{at} is outside the band "
+                            f"[{f_lo:g}, {f_hi:g}] Hz and left out"
+                        )
                         continue
                     ph = 0.0 if phase is None or not math.isfinite(float(phase[k])) else float(phase[k])
                     key = next((g for g in lines if abs(g - f) <= SAME_FREQUENCY_RTOL * max(f, 1.0)), f)
@@ -341,11 +348,20 @@ def evaluate_source(
                     row[dof] += float(a) * np.exp(1j * ph)
             else:
                 band = raw.get("freq_hz")
-                if strict and isinstance(band, list) and band and (min(band) < f_lo or max(band) > f_hi):
-                    raise OutsideGrid(
-                        f"{source.label}, axis {axis}: its spectrum spans [{min(band):g}, {max(band):g}] Hz, "
-                        f"beyond the transfer function's grid [{f_lo:g}, {f_hi:g}] Hz"
-                    )
+                if isinstance(band, list) and band and (min(band) < f_lo or max(band) > f_hi):
+                    b_lo, b_hi = float(min(band)), float(max(band))
+                    if strict:
+                        raise OutsideGrid(
+                            f"{source.label}, axis {axis}: its spectrum spans [{b_lo:g}, {b_hi:g}] Hz, "
+                            f"beyond the transfer function's grid [{f_lo:g}, {f_hi:g}] Hz"
+                        )
+                    parts = [(b_lo, min(b_hi, f_lo)), (max(b_lo, f_hi), b_hi)]
+                    for a, b in parts:
+                        if b > a or (a == b and not f_lo <= a <= f_hi):
+                            left_out.append(
+                                f"{source.label}, axis {axis}: the spectrum's part [{a:g}, {b:g}] Hz is "
+                                f"outside the band [{f_lo:g}, {f_hi:g}] Hz and left out"
+                            )
                 spectrum = rep.to_spectrum(quantity="psd", freq_hz=grid, speed_rad_s=speed)
                 values = np.nan_to_num(np.asarray(spectrum.value, dtype=np.float64), nan=0.0)
                 if S is None:
@@ -358,7 +374,7 @@ def evaluate_source(
             raise ValueError(f"{source.label}, axis {axis} ({raw.get('kind')}){what}: {exc}") from None
     freqs = np.array(sorted(lines), dtype=np.float64)
     W = np.array([lines[f] for f in sorted(lines)], dtype=np.complex128).reshape(-1, 6)
-    return SourceEval(freqs, W, S)
+    return SourceEval(freqs, W, S, left_out)
 
 
 def combinations(sources: Sequence[Source]) -> list[dict[str, float | None]]:
@@ -382,8 +398,15 @@ def speed_of(source: Source, combo: dict[str, float | None]) -> float | None:
 
 
 def check(r: Resolved, tf: transfer_files.TransferData) -> None:
-    """Every source evaluates at every speed of the scenario, inside the transfer function's grid."""
+    """Every source evaluates at every speed of the scenario, inside the transfer function's grid; the
+    band holds at least two points of that grid (422 on f_min_hz otherwise)."""
     grid = analysis_grid(tf, r)
+    if grid.size < 2:
+        raise _p(
+            "f_min_hz",
+            f"the band [{r.f_min_hz:g}, {r.f_max_hz:g}] Hz is too narrow: it holds {grid.size} point(s) of "
+            f"the transfer function's grid, at least 2 are needed (widen the band)",
+        )
     for combo in combinations(r.sources):
         for s in r.sources:
             speed = speed_of(s, combo)
@@ -396,8 +419,13 @@ def check(r: Resolved, tf: transfer_files.TransferData) -> None:
                     "f_min_hz / f_max_hz to leave them out",
                 ) from None
             except ValueError as exc:
-                raise _p("scenario_id", str(exc)) from None
+                raise _p("scenario_id", plain_numbers(str(exc))) from None
             del ev
+
+
+def plain_numbers(message: str) -> str:
+    """``np.float64(1.5)`` → ``1.5`` in a message for the user (numpy's repr of a scalar)."""
+    return re.sub(r"np\.(?:float|int|complex)\d*\(([^()]*)\)", r"\1", message)
 
 
 def analysis_grid(tf: transfer_files.TransferData, r: Resolved) -> np.ndarray:
@@ -446,9 +474,14 @@ def _one(
     grid: np.ndarray,
     rows: np.ndarray,
     combo: dict[str, float | None],
-) -> tuple[np.ndarray, list[tuple[np.ndarray, np.ndarray, str]], np.ndarray]:
-    """(psd per source (N, nf, M), lines per source [(f, y complex (n, M), coherence key)])."""
+    line_grid: np.ndarray,
+    H_lines: np.ndarray,
+) -> tuple[np.ndarray, list[tuple[np.ndarray, np.ndarray, str]], list[str]]:
+    """(psd per source (N, nf, M), lines per source [(f, y complex (n, M), coherence key)], what the band
+    left out). The PSD uses ``H`` on ``grid``; the lines interpolate ``H_lines`` on ``line_grid``, the
+    band's grid widened by a point each side."""
     M = rows.size
+    left_out: list[str] = []
     psd = np.zeros((len(r.sources), grid.size, M))
     lines: list[tuple[np.ndarray, np.ndarray, str]] = []
     for i, s in enumerate(r.sources):
@@ -456,16 +489,17 @@ def _one(
         Hi = H[:, rows][:, :, cols]
         speed = speed_of(s, combo)
         ev = evaluate_source(s, speed, grid, r.f_min_hz, r.f_max_hz)
+        left_out.extend(ev.left_out)
         if ev.S_ww is not None:
             Syy = propagate_psd(Hi, s.T, ev.S_ww)
             psd[i] = np.clip(np.real(np.einsum("fmm->fm", Syy)), 0.0, None)
         if ev.f_lines.size:
-            y = propagate_lines(grid, Hi, s.T, ev.f_lines, ev.W_lines)
+            y = propagate_lines(line_grid, H_lines[:, rows][:, :, cols], s.T, ev.f_lines, ev.W_lines)
         else:
             y = np.zeros((0, M), dtype=np.complex128)
         key = f"{s.group}@{speed}" if s.group else f"{s.installation_id}"
         lines.append((ev.f_lines, y, key))
-    return psd, lines, np.zeros(0)
+    return psd, lines, left_out
 
 
 def _sum_lines(
@@ -495,8 +529,23 @@ def _sum_lines(
 def compute(blobs: BlobStore, r: Resolved, progress: Callable[[float, str], None] | None = None) -> Computed:
     tf = service.load_transfer_function(blobs, r.transfer_function)
     keep = (tf.f_hz >= r.f_min_hz - 1e-12) & (tf.f_hz <= r.f_max_hz + 1e-12)
+    # the lines interpolate H on the band's grid widened by one grid point each side, so a line inside
+    # the band but beyond its first/last grid point (a band edge on or near a line) is still propagated
+    inside = np.flatnonzero(keep)
+    if inside.size < 2:
+        raise ValueError(
+            f"the band [{r.f_min_hz:g}, {r.f_max_hz:g}] Hz holds fewer than 2 points of the transfer "
+            "function's grid"
+        )
+    lo_i, hi_i = max(int(inside[0]) - 1, 0), min(int(inside[-1]) + 1, tf.f_hz.size - 1)
+    wide = np.zeros_like(keep)
+    wide[lo_i : hi_i + 1] = True
+    H_wide = _effective_H(tf, wide, r.coupling)
+    line_grid = tf.f_hz[wide]
+    inner = slice(int(inside[0]) - lo_i, int(inside[-1]) - lo_i + 1)
     grid = tf.f_hz[keep]
-    H = _effective_H(tf, keep, r.coupling)
+    H = H_wide[inner]
+    left_out: dict[str, None] = {}
     rows = np.array([tf.outputs.index(o) for o in r.outputs])
     M = rows.size
     reqs = r.requirements
@@ -507,7 +556,8 @@ def compute(blobs: BlobStore, r: Resolved, progress: Callable[[float, str], None
     for c, combo in enumerate(combos):
         if progress is not None:
             progress(0.1 + 0.8 * c / len(combos), f"speed combination {c + 1} of {len(combos)}")
-        psd, lines, _ = _one(r, tf, H, grid, rows, combo)
+        psd, lines, dropped = _one(r, tf, H, grid, rows, combo, line_grid, H_wide)
+        left_out.update(dict.fromkeys(dropped))
         line_f, line_total = _sum_lines(lines, r.summation, M)
         psd_total = psd.sum(axis=0)
         values = np.array(
@@ -557,8 +607,20 @@ def compute(blobs: BlobStore, r: Resolved, progress: Callable[[float, str], None
             f"lines at one frequency from sources of one group at one speed: {r.summation}; everything "
             "else adds in power",
             "a source that is on counts in full whatever its duty (the worst case over a window)",
+            *_left_out_notes(list(left_out)),
         ],
     )
+
+
+#: most left-out notes listed one by one (a sweep repeats a line per speed); the rest are counted
+MAX_LEFT_OUT_NOTES = 200
+
+
+def _left_out_notes(left_out: list[str]) -> list[str]:
+    notes = left_out[:MAX_LEFT_OUT_NOTES]
+    if len(left_out) > MAX_LEFT_OUT_NOTES:
+        notes.append(f"… and {len(left_out) - MAX_LEFT_OUT_NOTES} more lines or spectrum parts left out")
+    return notes
 
 
 def _cumulative(

@@ -59,6 +59,13 @@ def prepare_budget(
     return JobScope(project_id=access.project.id, equipment_id=None, organisation_id=None), _inputs(r)
 
 
+def _compute(ctx: JobContext, r: analysis.Resolved) -> analysis.Computed:
+    try:
+        return analysis.compute(ctx.blobs, r, ctx.progress)
+    except ValueError as exc:  # the job's error shows plain numbers, never numpy's reprs
+        raise ValueError(analysis.plain_numbers(str(exc))) from None
+
+
 def run_budget(ctx: JobContext) -> JobOutcome:
     p = BudgetParams.model_validate(ctx.params)
     ctx.progress(0.05, "reading the configuration, the models and the transfer function")
@@ -71,7 +78,7 @@ def run_budget(ctx: JobContext) -> JobOutcome:
         project_id = scenario.project_id
         r = in_job(lambda: analysis.resolve(session, None, p, project_id))
         check_input_refs(ctx, _inputs(r), "budget analysis")
-        computed = science("budget", lambda: analysis.compute(ctx.blobs, r, ctx.progress))
+        computed = science("budget", lambda: _compute(ctx, r))
         summary = analysis.summary(r, computed)
         columns = {
             "scenario_id": r.scenario.id,

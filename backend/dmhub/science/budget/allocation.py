@@ -28,7 +28,7 @@ def allocation_scales(sigmas: ArrayLike, sigma_req: float, rule: str = "power") 
     if s.size == 0:
         raise ValueError("sigmas must hold at least one source's contribution")
     if np.any(s < 0.0):
-        raise ValueError(f"sigmas must be >= 0, got min {float(s.min())!r}")
+        raise ValueError(f"sigmas must be >= 0, got min {float(s.min()):g}")
     req = check_positive("sigma_req", sigma_req)
     check_choice("rule", rule, ALLOCATION_RULES)
     if rule == "power":

@@ -60,7 +60,7 @@ def _psd(f: ArrayLike, S: ArrayLike) -> tuple[FloatArray, FloatArray]:
     if s.ndim == 0 or s.shape[0] != grid.size:
         raise ValueError(f"S must have {grid.size} frequencies on its first axis, got shape {s.shape}")
     if np.any(s < 0.0):
-        raise ValueError(f"S must be a one-sided PSD (>= 0), got min {float(s.min())!r}")
+        raise ValueError(f"S must be a one-sided PSD (>= 0), got min {float(s.min()):g}")
     return grid, s
 
 

@@ -45,7 +45,7 @@ def interpolate_frf(f_grid: ArrayLike, H: ArrayLike, f_query: ArrayLike) -> Comp
     if np.any(outside):
         bad = float(flat[outside][0])
         raise ValueError(
-            f"f_query={bad!r} Hz is outside the transfer function's grid [{f[0]!r}, {f[-1]!r}] Hz"
+            f"f_query={bad:g} Hz is outside the transfer function's grid [{float(f[0]):g}, {float(f[-1]):g}] Hz"
         )
     if f.size == 1:
         out = np.broadcast_to(h[0], (flat.size, *h.shape[1:])).copy()

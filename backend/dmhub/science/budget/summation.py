@@ -79,7 +79,7 @@ def time_domain_sum(
     """
     fl = real_array("f_lines", f_lines, ndim=1)
     if np.any(fl < 0.0):
-        raise ValueError(f"f_lines must be >= 0 Hz, got min {float(fl.min())!r}")
+        raise ValueError(f"f_lines must be >= 0 Hz, got min {float(fl.min()):g}")
     a = complex_array("amplitudes", amplitudes)
     if a.ndim not in (1, 2) or a.shape[0] != fl.size:
         raise ValueError(f"amplitudes must have shape ({fl.size},) or ({fl.size}, M), got {a.shape}")
@@ -88,7 +88,7 @@ def time_domain_sum(
     check_integer("seed", seed, minimum=0)
     n = round(duration * rate)
     if n < 1:
-        raise ValueError(f"duration_s·fs = {duration * rate!r} gives no sample")
+        raise ValueError(f"duration_s·fs = {float(duration * rate):g} gives no sample")
     outputs = 1 if a.ndim == 1 else a.shape[1]
     if fl.size * n * outputs > MAX_TIME_DOMAIN_POINTS:
         raise ValueError(
