@@ -90,7 +90,17 @@ def run_budget(ctx: JobContext) -> JobOutcome:
     ctx.progress(0.95, "storing the result")
     info = ctx.blobs.write_bytes(analysis.result_hdf5(computed, summary))
 
+    scenario_id, tf_id, tf_name = r.scenario.id, r.transfer_function.id, r.transfer_function.name
+    scenario_name = r.scenario.name
+
     def scope(session: Session, job: object) -> dict[str, Any]:
+        # checked in the session that inserts the result: a clean failure, not a foreign-key error
+        from dmhub.budget.models import BudgetScenario, BudgetTransferFunction
+
+        if session.get(BudgetTransferFunction, tf_id) is None:
+            raise JobFailed(f"the transfer function {tf_name!r} was deleted while the budget analysis ran")
+        if session.get(BudgetScenario, scenario_id) is None:
+            raise JobFailed(f"the scenario {scenario_name!r} was deleted while the budget analysis ran")
         return {"project_id": project_id}
 
     return job_results.finish(

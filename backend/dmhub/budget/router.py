@@ -222,12 +222,11 @@ def budget_points_update(
 
 @router.delete("/points/{point_id}", status_code=204)
 def budget_points_delete(row: EditablePoint, access: BudgetWriter, session: SessionDep) -> Response:
-    """Delete an evaluation point."""
+    """Delete an evaluation point (409 while a transfer function has rows for it)."""
     audit.record(
         session, access.principal, "budget_evaluation_point.deleted", row, details={"name": row.name}
     )
-    session.delete(row)
-    session.flush()
+    service.delete_point(session=session, row=row)
     return Response(status_code=204)
 
 
@@ -374,12 +373,12 @@ def budget_transfer_functions_get(row: ReadableTransferFunction) -> TransferFunc
 def budget_transfer_functions_delete(
     row: EditableTransferFunction, access: BudgetWriter, session: SessionDep
 ) -> Response:
-    """Delete a transfer function (results computed with it keep its hash in their provenance)."""
+    """Delete a transfer function (results computed with it keep its hash in their provenance); 409 while
+    a queued or running budget analysis uses it."""
     audit.record(
         session, access.principal, "budget_transfer_function.deleted", row, details={"name": row.name}
     )
-    session.delete(row)
-    session.flush()
+    service.delete_transfer_function(session=session, row=row)
     return Response(status_code=204)
 
 

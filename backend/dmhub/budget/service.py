@@ -30,6 +30,7 @@ from dmhub.core.paging import PageQuery, paginate
 from dmhub.core.storage import BlobStore
 from dmhub.disturbance_models.models import DisturbanceModel, ModelVersion
 from dmhub.disturbance_models.service import problem_at
+from dmhub.jobs.models import Job, JobStatus
 from dmhub.science.budget.frames import rotation_from_euler_deg, rotation_is_proper
 
 ROTATION_TOLERANCE = 1e-9
@@ -40,12 +41,69 @@ def _flush(session: Session, what: str, name: str) -> None:
         with session.begin_nested():
             session.flush()
     except IntegrityError:
-        raise ProblemError(409, f"the project already has a {what} named {name!r}") from None
+        article = "an" if what[:1].lower() in "aeiou" else "a"
+        raise ProblemError(409, f"the project already has {article} {what} named {name!r}") from None
 
 
 def _page(session: Session, row_type: Any, project_id: uuid.UUID, page: PageQuery) -> tuple[list[Any], int]:
     stmt = sa.select(row_type).where(row_type.project_id == project_id)
     return paginate(session, stmt.order_by(row_type.created_at, row_type.id), page)
+
+
+#: the job kind of the budget analysis (its params name the scenario and the transfer function)
+ANALYSE_KIND = "budget.analyse"
+
+
+def pending_analyses(session: Session, project_id: uuid.UUID, key: str, value: uuid.UUID) -> list[Job]:
+    """The queued or running budget analyses of the project whose ``params[key]`` is ``value``."""
+    jobs = session.scalars(
+        sa.select(Job)
+        .where(
+            Job.project_id == project_id,
+            Job.kind == ANALYSE_KIND,
+            Job.status.in_([JobStatus.QUEUED.value, JobStatus.RUNNING.value]),
+        )
+        .order_by(Job.created_at, Job.id)
+    )
+    return [j for j in jobs if str((j.params or {}).get(key)) == str(value)]
+
+
+def transfer_functions_using(session: Session, project_id: uuid.UUID, point_name: str) -> list[str]:
+    """The transfer functions of the project with a row (output ``point.output``) for the point."""
+    rows = session.scalars(
+        sa.select(BudgetTransferFunction)
+        .where(BudgetTransferFunction.project_id == project_id)
+        .order_by(BudgetTransferFunction.created_at, BudgetTransferFunction.id)
+    )
+    prefix = f"{point_name}."
+    return [t.name for t in rows if any(str(o).startswith(prefix) for o in t.outputs)]
+
+
+def delete_point(*, session: Session, row: BudgetEvaluationPoint) -> None:
+    """Delete an evaluation point no transfer function has rows for (409 naming them otherwise)."""
+    used = transfer_functions_using(session, row.project_id, row.name)
+    if used:
+        raise ProblemError(
+            409,
+            f"evaluation point {row.name!r} has rows in transfer function(s) {', '.join(map(repr, used))}: "
+            "delete them first (an analysis with them needs the point's outputs and units)",
+        )
+    session.delete(row)
+    session.flush()
+
+
+def delete_transfer_function(*, session: Session, row: BudgetTransferFunction) -> None:
+    """Delete a transfer function no queued or running analysis uses (409 naming the jobs otherwise)."""
+    jobs = pending_analyses(session, row.project_id, "transfer_function_id", row.id)
+    if jobs:
+        names = ", ".join(f"{j.id} ({j.status})" for j in jobs)
+        raise ProblemError(
+            409,
+            f"transfer function {row.name!r} is used by budget analysis job(s) {names}: wait for them to "
+            "finish or cancel them first",
+        )
+    session.delete(row)
+    session.flush()
 
 
 # --- installations ---------------------------------------------------------------------------------------
