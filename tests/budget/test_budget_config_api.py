@@ -319,3 +319,22 @@ def test_the_product_over_groups_is_limited(world: World) -> None:
     r = world.reviewer.post(f"{world.b}/scenarios", json={"name": "product", "entries": entries})
     assert r.status_code == 201 and r.json()["sweep_points"] == 255, r.text
     assert world.reviewer.delete(f"{world.b}/scenarios/{r.json()['id']}").status_code == 204
+
+
+@pytest.mark.parametrize(
+    ("entry", "field"),
+    [
+        ({"speed_rpm": -3000.0}, "speed_rpm"),
+        ({"speed_range_rpm": [-1000.0, 1000.0], "speed_step_rpm": 500.0}, "speed_range_rpm"),
+    ],
+)
+def test_a_negative_speed_is_refused_at_save_time(world: World, entry: dict[str, Any], field: str) -> None:
+    ids = world.budget.installation_ids
+    body = {"name": "reverse", "entries": [{"installation_id": str(ids["RW1"]), **entry}]}
+    r = world.reviewer.post(f"{world.b}/scenarios", json=body)
+    assert r.status_code == 422, r.text
+    assert ["body", "entries", 0, field] in problem_locs(r.json())
+    assert ">= 0 rpm" in r.text
+    sid = world.budget.scenario_ids["nominal"]
+    r = world.reviewer.patch(f"{world.b}/scenarios/{sid}", json={"entries": body["entries"]})
+    assert r.status_code == 422 and ["body", "entries", 0, field] in problem_locs(r.json())

@@ -122,6 +122,9 @@ def test_the_sweep_heatmap_holds_the_sweep_values(world: World) -> None:
     fig = r.json()
     _axes_have_units(fig["layout"])
     assert fig["layout"]["xaxis"]["title"]["text"] == "Speed of RWA [rpm]"
+    ja = world.reviewer.get(f"{world.b}/results/{result['id']}/figures/sweep", params={"lang": "ja"})
+    assert ja.status_code == 200, ja.text
+    assert ja.json()["layout"]["xaxis"]["title"]["text"] == "RWA の回転数 [rpm]"  # the unit after the words
     sweep = result["summary"]["sweep"]
     heat = fig["data"][0]
     assert heat["type"] == "heatmap"

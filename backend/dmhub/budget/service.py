@@ -336,6 +336,18 @@ def _check_entries(session: Session, project_id: uuid.UUID, entries: Sequence[sc
         if entry.installation_id in seen:
             raise problem_at(loc, f"installation {found.label!r} is listed twice")
         seen.add(entry.installation_id)
+        # speeds are magnitudes (the sign of rotation is not modelled): refused here, not on reading a
+        # scenario stored before this check
+        if entry.speed_rpm is not None and entry.speed_rpm < 0:
+            raise problem_at(
+                ["body", "entries", i, "speed_rpm"],
+                f"speed_rpm={entry.speed_rpm:g} must be >= 0 rpm (the sign of rotation is not modelled)",
+            )
+        if entry.speed_range_rpm is not None and min(entry.speed_range_rpm) < 0:
+            raise problem_at(
+                ["body", "entries", i, "speed_range_rpm"],
+                "speed_range_rpm must be >= 0 rpm (the sign of rotation is not modelled)",
+            )
     groups = group_map(session, project_id)
     points = sweep_count(entries, groups)  # counted first: the grids are built only within the limit
     if points > schemas.MAX_SWEEP_POINTS:

@@ -190,6 +190,8 @@ MESSAGES: Final[Mapping[str, _M]] = {
         "ja": "ホイール回転数に対する指標",
     },
     "figure.speed_of": {"en": "Speed of {group}", "ja": "{group} の回転数"},
+    # the sweep's axis title with its unit: the unit stays after the translated words
+    "figure.speed_of_rpm": {"en": "Speed of {group} [rpm]", "ja": "{group} の回転数 [rpm]"},
     "figure.the_sources": {"en": "the sources", "ja": "各発生源"},
     "figure.speed_combination": {"en": "Speed combination ({groups})", "ja": "回転数の組合せ（{groups}）"},
     "figure.log_metric_over_limit": {"en": "log₁₀(metric / limit)", "ja": "log₁₀(指標 / 上限)"},
