@@ -2381,8 +2381,8 @@ export interface paths {
         put?: never;
         post?: never;
         /**
-         * Delete an evaluation point
-         * @description Delete an evaluation point.
+         * Delete an evaluation point (409 while a transfer function has rows for it)
+         * @description Delete an evaluation point (409 while a transfer function has rows for it).
          */
         delete: operations["budget_points_delete"];
         options?: never;
@@ -2437,7 +2437,8 @@ export interface paths {
         post?: never;
         /**
          * Delete a transfer function (results computed with it keep its hash in their provenance)
-         * @description Delete a transfer function (results computed with it keep its hash in their provenance).
+         * @description Delete a transfer function (results computed with it keep its hash in their provenance); 409 while
+         *     a queued or running budget analysis uses it.
          */
         delete: operations["budget_transfer_functions_delete"];
         options?: never;

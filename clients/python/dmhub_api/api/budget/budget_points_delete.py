@@ -87,9 +87,9 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Any | Problem]:
-    """Delete an evaluation point
+    """Delete an evaluation point (409 while a transfer function has rows for it)
 
-     Delete an evaluation point.
+     Delete an evaluation point (409 while a transfer function has rows for it).
 
     Args:
         project_id (UUID):
@@ -121,9 +121,9 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> Any | Problem | None:
-    """Delete an evaluation point
+    """Delete an evaluation point (409 while a transfer function has rows for it)
 
-     Delete an evaluation point.
+     Delete an evaluation point (409 while a transfer function has rows for it).
 
     Args:
         project_id (UUID):
@@ -150,9 +150,9 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Any | Problem]:
-    """Delete an evaluation point
+    """Delete an evaluation point (409 while a transfer function has rows for it)
 
-     Delete an evaluation point.
+     Delete an evaluation point (409 while a transfer function has rows for it).
 
     Args:
         project_id (UUID):
@@ -182,9 +182,9 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> Any | Problem | None:
-    """Delete an evaluation point
+    """Delete an evaluation point (409 while a transfer function has rows for it)
 
-     Delete an evaluation point.
+     Delete an evaluation point (409 while a transfer function has rows for it).
 
     Args:
         project_id (UUID):

@@ -89,7 +89,8 @@ def sync_detailed(
 ) -> Response[Any | Problem]:
     """Delete a transfer function (results computed with it keep its hash in their provenance)
 
-     Delete a transfer function (results computed with it keep its hash in their provenance).
+     Delete a transfer function (results computed with it keep its hash in their provenance); 409 while
+    a queued or running budget analysis uses it.
 
     Args:
         project_id (UUID):
@@ -123,7 +124,8 @@ def sync(
 ) -> Any | Problem | None:
     """Delete a transfer function (results computed with it keep its hash in their provenance)
 
-     Delete a transfer function (results computed with it keep its hash in their provenance).
+     Delete a transfer function (results computed with it keep its hash in their provenance); 409 while
+    a queued or running budget analysis uses it.
 
     Args:
         project_id (UUID):
@@ -152,7 +154,8 @@ async def asyncio_detailed(
 ) -> Response[Any | Problem]:
     """Delete a transfer function (results computed with it keep its hash in their provenance)
 
-     Delete a transfer function (results computed with it keep its hash in their provenance).
+     Delete a transfer function (results computed with it keep its hash in their provenance); 409 while
+    a queued or running budget analysis uses it.
 
     Args:
         project_id (UUID):
@@ -184,7 +187,8 @@ async def asyncio(
 ) -> Any | Problem | None:
     """Delete a transfer function (results computed with it keep its hash in their provenance)
 
-     Delete a transfer function (results computed with it keep its hash in their provenance).
+     Delete a transfer function (results computed with it keep its hash in their provenance); 409 while
+    a queued or running budget analysis uses it.
 
     Args:
         project_id (UUID):
