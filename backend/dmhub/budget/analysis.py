@@ -17,8 +17,9 @@ by the selected rule (:func:`~dmhub.science.budget.summation.combine_lines`: ``c
 Each requirement's metric is :func:`~dmhub.science.budget.metrics.metric_rms` with its window weight; the
 contribution of a source is its own metric, its share σ_i²/Σσ_j²; its allocation scale
 :func:`~dmhub.science.budget.allocation.allocation_scales` (``power`` rule, ``linear`` for
-``coherent_worst``). A speed range sweeps every combination of the groups' speeds; the arrays are kept at
-the worst combination (the largest value/limit of any requirement).
+``coherent_worst``). A speed range sweeps every combination of the groups' speeds; each requirement's
+value and verdict are its own worst over the combinations; the arrays, contributions and allocation are
+kept at the overall worst combination (the largest value/limit of any requirement), stated in the summary.
 """
 
 from __future__ import annotations
