@@ -59,6 +59,13 @@ def prepare_budget(
     return JobScope(project_id=access.project.id, equipment_id=None, organisation_id=None), _inputs(r)
 
 
+def _compute(ctx: JobContext, r: analysis.Resolved) -> analysis.Computed:
+    try:
+        return analysis.compute(ctx.blobs, r, ctx.progress)
+    except ValueError as exc:  # the job's error shows plain numbers, never numpy's reprs
+        raise ValueError(analysis.plain_numbers(str(exc))) from None
+
+
 def run_budget(ctx: JobContext) -> JobOutcome:
     p = BudgetParams.model_validate(ctx.params)
     ctx.progress(0.05, "reading the configuration, the models and the transfer function")
@@ -71,7 +78,7 @@ def run_budget(ctx: JobContext) -> JobOutcome:
         project_id = scenario.project_id
         r = in_job(lambda: analysis.resolve(session, None, p, project_id))
         check_input_refs(ctx, _inputs(r), "budget analysis")
-        computed = science("budget", lambda: analysis.compute(ctx.blobs, r, ctx.progress))
+        computed = science("budget", lambda: _compute(ctx, r))
         summary = analysis.summary(r, computed)
         columns = {
             "scenario_id": r.scenario.id,
@@ -83,7 +90,17 @@ def run_budget(ctx: JobContext) -> JobOutcome:
     ctx.progress(0.95, "storing the result")
     info = ctx.blobs.write_bytes(analysis.result_hdf5(computed, summary))
 
+    scenario_id, tf_id, tf_name = r.scenario.id, r.transfer_function.id, r.transfer_function.name
+    scenario_name = r.scenario.name
+
     def scope(session: Session, job: object) -> dict[str, Any]:
+        # checked in the session that inserts the result: a clean failure, not a foreign-key error
+        from dmhub.budget.models import BudgetScenario, BudgetTransferFunction
+
+        if session.get(BudgetTransferFunction, tf_id) is None:
+            raise JobFailed(f"the transfer function {tf_name!r} was deleted while the budget analysis ran")
+        if session.get(BudgetScenario, scenario_id) is None:
+            raise JobFailed(f"the scenario {scenario_name!r} was deleted while the budget analysis ran")
         return {"project_id": project_id}
 
     return job_results.finish(
