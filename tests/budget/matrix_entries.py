@@ -30,9 +30,27 @@ def _budget(session: Session, world: World) -> None:
         actor_id=None,
     )
     world.extra["spare_installation_id"] = spare.id
+    # the demo's evaluation point has rows in the demo transfer function (409): delete a spare one
+    spare_point = service.create_point(
+        session=session,
+        project_id=world.demo.project_id,
+        data=schemas.EvaluationPointCreate(
+            name="spare_point",
+            outputs=[schemas.EvaluationOutput(name="a", quantity="acceleration", unit="m/s^2")],
+        ),
+        actor_id=None,
+    )
+    world.extra["spare_point_id"] = spare_point.id
     blobs = BlobStore(settings.blob_path)
+    world.extra["budget_result_id"] = _result(session, world, blobs, "nominal")
+    # the sweep figure needs a result of a scenario with a speed range
+    world.extra["budget_sweep_result_id"] = _result(session, world, blobs, "wheel speed sweep")
+
+
+def _result(session: Session, world: World, blobs: BlobStore, scenario: str) -> uuid.UUID:
+    budget = world.extra["budget"]
     params = schemas.BudgetParams(
-        scenario_id=budget.scenario_ids["nominal"], transfer_function_id=budget.transfer_function_id
+        scenario_id=budget.scenario_ids[scenario], transfer_function_id=budget.transfer_function_id
     )
     r = analysis.resolve(session, None, params, world.demo.project_id)
     computed = analysis.compute(blobs, r)
@@ -56,7 +74,7 @@ def _budget(session: Session, world: World) -> None:
     )
     session.add(row)
     session.flush()
-    world.extra["budget_result_id"] = row.id
+    return row.id
 
 
 WORLD_SETUP = [_budget]
@@ -77,7 +95,13 @@ PATH_TARGETS = {
 }
 
 ROUTE_PATH_TARGETS = {
+    "budget_results_figure_sweep": {
+        "budget_result_id": PathTarget(lambda w, p: str(w.extra["budget_sweep_result_id"]), PROJECT_MEMBERS)
+    },
     # the demo's installations are in its scenarios (409): delete the spare one
+    "budget_points_delete": {
+        "point_id": PathTarget(lambda w, p: str(w.extra["spare_point_id"]), PROJECT_MEMBERS)
+    },
     "budget_installations_delete": {
         "installation_id": PathTarget(lambda w, p: str(w.extra["spare_installation_id"]), PROJECT_MEMBERS)
     },

@@ -114,6 +114,7 @@ def test_a_long_record_keeps_each_buckets_minimum_and_maximum(world: World, ids:
             "unit": "N",
             "envelope": "min/max",
             "bucket_samples": bucket,
+            "points": {"original": data.size, "shown": y.size},  # the UI's "shown N of M points"
         }
     fz = fig["data"][2]["y"]
     assert 0.5 in fz and -0.7 in fz  # the spikes survive

@@ -128,7 +128,7 @@ def test_supplier_uploads_maps_and_zooms(  # type: ignore[no-untyped-def]
 
     page.get_by_role("link", name=DEMO_WHEEL).click()
     page.get_by_role("heading", name=DEMO_WHEEL).wait_for()
-    assert "-6,000 … 6,000\u00a0rpm" in page.get_by_test_id("wheel-properties").text_content()
+    assert "\u22126,000 … 6,000\u00a0rpm" in page.get_by_test_id("wheel-properties").text_content()
     assert "15\u00a0deg" in page.get_by_test_id("bearing").text_content()
     page.get_by_test_id("runs-table").first.wait_for()
     page.screenshot(path=str(artifacts / "equipment.png"), full_page=True)
@@ -236,7 +236,8 @@ def test_other_supplier_cannot_see_the_demo_wheel(  # type: ignore[no-untyped-de
     ids = demo_ids(browser, live_server, *demo_accounts["supplier_a"])
     sign_in(page, live_server, *demo_accounts["supplier_b"])
     page.get_by_role("link", name=DEMO_PROJECT).click()
-    page.get_by_test_id("no-equipment").wait_for()
+    # supplier B sees its own equipment only (the budget demo's cryocooler), never supplier A's wheel
+    page.get_by_test_id("equipment-table").get_by_text("CC-1 demo cryocooler").wait_for()
     assert page.get_by_text(DEMO_WHEEL).count() == 0
     # Not even by its address: the answer is the same "not found" as for an id that does not exist.
     page.goto(f"{live_server}/projects/{ids['project_id']}/equipment/{ids['equipment_id']}")
