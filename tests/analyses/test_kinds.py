@@ -23,12 +23,12 @@ from dmhub.science.lines import (
     harmonic_series,
     label_lines,
 )
+from dmhub.science.order_cut import order_cut
 from dmhub.science.preprocess import remove_mean
 from dmhub.science.spectra import csd_welch, psd_welch, transfer_function_h1
 from dmhub.science.stats import moving_statistics, time_statistics
 from dmhub.science.synth import type_m_like_spec
 from dmhub.science.timefreq import (
-    order_cut,
     order_lines,
     spectrogram,
     speed_binned_waterfall,
@@ -492,7 +492,7 @@ def test_unknown_kind_and_malformed_params(world: World) -> None:
 
 
 def test_the_order_cut_of_a_waterfall(world: World, waterfall: dict[str, Any]) -> None:
-    """``?order=1N``: that order's RMS against speed, from the stored PSD (science.timefreq.order_cut)."""
+    """``?order=1N``: that order's RMS against speed, from the stored PSD (science.order_cut)."""
     url = f"{world.base}/analyses/{waterfall['id']}/figure"
     r = world.a.get(url, params={"channel": "Fx", "order": "1N"})
     assert r.status_code == 200, r.text

@@ -17,7 +17,7 @@ from dmhub.figures.waterfall import (
     order_cut_figure_from_arrays,
     waterfall_figure_from_arrays,
 )
-from dmhub.science.timefreq import order_cut
+from dmhub.science.order_cut import order_cut
 
 FS = 1000.0
 N_FREQ = 501  # 0 … 500 Hz, Δf = 1 Hz

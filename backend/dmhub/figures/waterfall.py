@@ -13,7 +13,7 @@ white outline trace (``meta.role = "order-outline"``, same label, no legend entr
 at a point along it, staggered where rays end close together (:func:`label_positions`); the colours
 (``style.ORDER_LINE_COLOURS``) read on the white legend (WCAG contrast ≥ 3, tested).
 :func:`order_cut_figure_from_arrays` is the order cut: one order's RMS against speed
-(:func:`dmhub.science.timefreq.order_cut`).
+(:func:`dmhub.science.order_cut.order_cut`).
 :func:`waterfall_speed_figure` (and :func:`waterfall_speed_figure_from_arrays`, from a stored result) is
 the spectrum at one speed (a click on the heatmap) with the order frequencies at that speed marked.
 """
@@ -41,7 +41,8 @@ from dmhub.figures.style import (
     finish_layout,
 )
 from dmhub.science.dynamics.wheel_modes import FittedMode
-from dmhub.science.timefreq import OrderLines, WaterfallResult, order_cut
+from dmhub.science.order_cut import order_cut
+from dmhub.science.timefreq import OrderLines, WaterfallResult
 from dmhub.science.units import RPM_PER_RAD_S
 
 FloatArray = NDArray[np.float64]
@@ -707,7 +708,7 @@ def order_cut_figure_from_arrays(
     """The order cut of a waterfall: the RMS of order ``label`` (h = ``order``) against speed.
 
     ``psd`` is the channel's ``(n_speeds, n_freq)`` PSD [unit²/Hz]; the level at each speed is
-    :func:`dmhub.science.timefreq.order_cut` (band RMS over the window's main lobe around h·Ω/(2π)), in
+    :func:`dmhub.science.order_cut.order_cut` (band RMS over the window's main lobe around h·Ω/(2π)), in
     ``unit rms``. The trace (``meta.role = "order-cut"``) has the order frequency [Hz] of each point in
     ``customdata``; speeds where the order lies above the frequency grid are gaps.
     """
