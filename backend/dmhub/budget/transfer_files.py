@@ -28,6 +28,8 @@ from typing import Any
 
 import numpy as np
 
+from dmhub.ingest.mat import mat_version
+
 DOFS = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
 FORMATS = ("hdf5", "mat", "uff")
 MAX_FREQUENCIES = 100_000
@@ -187,11 +189,11 @@ def read_hdf5(path: Path) -> TransferData:
 def read_mat(path: Path) -> TransferData:
     import scipy.io
 
+    if mat_version(path) == "7.3":  # an HDF5 file behind a MATLAB header: read by content, as ingest does
+        return read_hdf5(path)
     try:
         raw = scipy.io.loadmat(path, squeeze_me=True, chars_as_strings=True)
-    except NotImplementedError:  # v7.3 is HDF5
-        return read_hdf5(path)
-    except (ValueError, OSError, TypeError) as exc:
+    except Exception as exc:  # hostile files: scipy raises ValueError, TypeError, EOFError, zlib.error …
         raise TransferError("file", f"not a readable MAT file ({exc})") from None
     data = {k: v for k, v in raw.items() if not k.startswith("__")}
     return _assemble(data)
