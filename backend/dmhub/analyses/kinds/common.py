@@ -15,14 +15,22 @@ from sqlalchemy.orm import Session
 from dmhub.core.config import Settings
 from dmhub.jobs import results as job_results
 from dmhub.jobs.registry import InputRef, JobContext, JobFailed, JobOutcome, JobScope
-from dmhub.jobs.results import ResultRow, StoredBlob, in_job, inputs_json, requested_sha256
+from dmhub.jobs.results import ResultRow, StoredBlob, in_job, inputs_json, requested_sha256, science
 from dmhub.projects.access import ProjectAccess
 from dmhub.science import design as sci_design
 from dmhub.science import jig as sci_jig
 from dmhub.science import spectra as sci_spectra
 
 from ..defaults import ParameterError, Plan, check_frequency, make_plan
-from ..inputs import FieldErrors, JigCorrectionInfo, RecordingInfo, Resolved, check_channels, software_version
+from ..inputs import (
+    FieldErrors,
+    JigCorrectionInfo,
+    RecordingInfo,
+    Resolved,
+    check_channels,
+    load,
+    software_version,
+)
 from ..models import Analysis
 from ..results import Axis, ResultData, jsonable, write_result_blob
 
@@ -123,6 +131,12 @@ def frequency_or_error(errors: FieldErrors, name: str, value: float | None, fs_h
         check_frequency(name, value, fs_hz)
     except ParameterError as exc:
         errors.add([exc.field], str(exc))
+
+
+def read_preprocessed(ctx: JobContext, rec: RecordingInfo, channels: Sequence[str], plan: Plan) -> FloatArray:
+    """The recording's ``channels`` read from its blob and preprocessed by ``plan`` (the kinds' first 5 %)."""
+    ctx.progress(0.05, "reading")
+    return science("preprocessing", lambda: load(ctx.blobs, rec, channels, rec.fs_hz, plan.pre))
 
 
 def recording_resolved(main: Resolved, channels: Sequence[str], plan: Plan) -> dict[str, Any]:

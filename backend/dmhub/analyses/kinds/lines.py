@@ -18,7 +18,7 @@ from dmhub.science import spectra as sci_spectra
 from dmhub.science.background import BackgroundComparison
 from dmhub.science.units import RPM_PER_RAD_S
 
-from ..inputs import FieldErrors, Resolved, load, resolve_recording
+from ..inputs import FieldErrors, Resolved, resolve_recording
 from ..results import Array, Axis, ResultData, Table, quantity
 from ..schemas import LinesParams
 from .background import _background_runs, background_comparison, background_resolved
@@ -34,6 +34,7 @@ from .common import (
     inputs_in_job,
     prepare_from,
     psd_unit,
+    read_preprocessed,
     recording_resolved,
     scope_of,
     unique_refs,
@@ -289,8 +290,7 @@ def run_lines(ctx: JobContext) -> JobOutcome:
     check_inputs(ctx, [rec, *(b.recording for b in inputs.backgrounds)])
     fs = rec.fs_hz
     units = tuple(rec.unit_of(c) for c in channels)
-    ctx.progress(0.05, "reading")
-    x = science("preprocessing", lambda: load(ctx.blobs, rec, channels, fs, plan.pre))
+    x = read_preprocessed(ctx, rec, channels, plan)
     ctx.progress(0.3, "PSD")
     spec = plan.spec
     psd = science("PSD", partial(sci_spectra.psd_welch, x, fs, average=spec.average, **spec.kwargs()))

@@ -14,7 +14,7 @@ from dmhub.projects.access import ProjectAccess
 from dmhub.science import spectra as sci_spectra
 from dmhub.science import timefreq as sci_timefreq
 
-from ..inputs import FieldErrors, load, resolve_recording
+from ..inputs import FieldErrors, resolve_recording
 from ..results import Array, Axis, ResultData, Table, quantity
 from ..schemas import SpectrogramParams
 from .common import (
@@ -26,6 +26,7 @@ from .common import (
     inputs_in_job,
     prepare_from,
     psd_unit,
+    read_preprocessed,
     recording_resolved,
     recording_scope,
 )
@@ -95,8 +96,7 @@ def run_spectrogram(ctx: JobContext) -> JobOutcome:
     check_inputs(ctx, [rec])
     fs = rec.fs_hz
     units = tuple(rec.unit_of(c) for c in channels)
-    ctx.progress(0.05, "reading")
-    x = science("preprocessing", lambda: load(ctx.blobs, rec, channels, fs, plan.pre))
+    x = read_preprocessed(ctx, rec, channels, plan)
     ctx.progress(0.3, "STFT")
     sg = science("spectrogram", partial(sci_timefreq.spectrogram, x, fs, **plan.spec.kwargs()))
     psd_units = tuple(psd_unit(u) for u in units)

@@ -16,7 +16,7 @@ from dmhub.projects.access import ProjectAccess
 from dmhub.science import stats as sci_stats
 
 from ..defaults import ParameterError, Plan, check_working_memory
-from ..inputs import FieldErrors, Resolved, load, resolve_recording
+from ..inputs import FieldErrors, Resolved, resolve_recording
 from ..results import Array, Axis, ResultData, Table, quantity
 from ..schemas import StatisticsParams
 from .common import (
@@ -25,6 +25,7 @@ from .common import (
     finish,
     inputs_in_job,
     prepare_from,
+    read_preprocessed,
     recording_resolved,
     recording_scope,
 )
@@ -141,8 +142,7 @@ def run_statistics(ctx: JobContext) -> JobOutcome:
     check_inputs(ctx, [rec])
     fs = rec.fs_hz
     units = tuple(rec.unit_of(c) for c in channels)
-    ctx.progress(0.05, "reading")
-    x = science("preprocessing", lambda: load(ctx.blobs, rec, channels, fs, plan.pre))
+    x = read_preprocessed(ctx, rec, channels, plan)
     options: dict[str, Any] = {
         "sigma_form": p.sigma_form,
         "time_rate_fraction": p.time_rate_fraction,

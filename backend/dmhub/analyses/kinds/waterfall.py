@@ -47,6 +47,7 @@ from .common import (
     plan_or_error,
     prepare_from,
     psd_unit,
+    read_preprocessed,
     scope_of,
     unique_refs,
 )
@@ -258,8 +259,7 @@ def _speed_binned(
     assert plan.spec is not None
     kwargs = plan.spec.kwargs()
     fs = rec.fs_hz
-    ctx.progress(0.05, "reading")
-    x = science("preprocessing", lambda: load(ctx.blobs, rec, channels, fs, plan.pre))
+    x = read_preprocessed(ctx, rec, channels, plan)
     width = p.speed_bin_width_rpm / RPM_PER_RAD_S
     if p.speed_channel is not None:
         speed = np.abs(read_channels(ctx.blobs, rec, [p.speed_channel])[0])
